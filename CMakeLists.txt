@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(gyrobench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GYRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(GYRO_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GYRO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+# Every dependency comes from Debian's packages (libeigen3-dev, libboost-dev, libgtest-dev,
+# libbenchmark-dev); nothing is downloaded at build time.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(GYRO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(gyro_solvers
+  solvers/solvers.cpp
+  solvers/solve_fixed_step.cpp
+  solvers/solve_runge_kutta.cpp
+  solvers/solve_bulirsch_stoer.cpp
+  solvers/solve_rosenbrock.cpp
+  solvers/solve_expm.cpp)
+# Boost 1.74 uBLAS (used by odeint rosenbrock4) calls std::allocator::construct, removed in C++20.
+target_include_directories(gyro_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gyro_solvers PUBLIC Eigen3::Eigen Boost::headers)
+set_source_files_properties(solvers/solve_rosenbrock.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# odeint steppers copy their (not yet sized) scratch arrays when a controller is built from a
+# temporary stepper; GCC 12 flags that copy although the arrays are written before use.
+target_compile_options(gyro_solvers PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+
+add_library(gyro_reference
+  reference/manoeuvre.cpp
+  reference/vertical_model.cpp
+  reference/roitenberg_closed_forms.cpp)
+target_link_libraries(gyro_reference PUBLIC gyro_solvers)
+
+add_library(gyro_verification
+  verification/case.cpp
+  verification/case_registry.cpp
+  verification/cases_roitenberg_exact.cpp
+  verification/metrics.cpp
+  verification/verify.cpp
+  verification/json_writer.cpp)
+target_link_libraries(gyro_verification PUBLIC gyro_reference gyro_solvers)
+
+add_executable(gyrobench
+  cli/main.cpp
+  cli/cmd_list.cpp
+  cli/cmd_run.cpp
+  cli/cmd_verify.cpp)
+target_link_libraries(gyrobench PRIVATE gyro_verification)
+
+if(GYRO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(verification/tests)
+endif()
+
+if(GYRO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,2 @@
+add_executable(gyro_benchmarks bench_solve.cpp)
+target_link_libraries(gyro_benchmarks PRIVATE gyro_verification benchmark::benchmark)

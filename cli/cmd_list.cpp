@@ -1,0 +1,80 @@
+#include "args.hpp"
+
+#include "../solvers/solvers.hpp"
+#include "../verification/case.hpp"
+#include "../verification/json_writer.hpp"
+
+#include <iomanip>
+#include <iostream>
+
+namespace gyro::cli {
+
+namespace {
+const char* kHelp = R"(usage: gyrobench list [--json]
+
+Lists the cases (id, kind, paper and equations, title) and the solvers (id, kind, declared
+order, what they need).  --json prints the same as one JSON object with "cases" and "solvers".
+)";
+}
+
+int cmd_list(Args& args) {
+  bool json = false;
+  while (!args.done()) {
+    const auto a = args.next();
+    if (is_help(a)) {
+      std::cout << kHelp;
+      return kExitOk;
+    }
+    if (a == "--json") json = true;
+    else throw UsageError("list: unknown option '" + std::string(a) + "'");
+  }
+  if (json) {
+    JsonWriter w(std::cout);
+    w.begin_object().key("cases").begin_array();
+    for (const auto& c : case_list()) {
+      const CaseInfo i = c->info();
+      w.begin_object()
+          .field("id", i.id)
+          .field("title", i.title)
+          .field("paper", i.paper)
+          .field("section", i.section)
+          .field("equations", i.equations)
+          .field("kind", kind_name(i.kind))
+          .field("reference", i.reference);
+      w.key("parameters").begin_array();
+      for (const auto& p : c->params())
+        w.begin_object().field("name", p.name).field("default", p.value).field("unit", p.unit).field("help", p.help).end_object();
+      w.end_array().end_object();
+    }
+    w.end_array().key("solvers").begin_array();
+    for (const auto& s : solver_list())
+      w.begin_object()
+          .field("id", s.id)
+          .field("kind", kind_name(s.kind))
+          .field("order", s.order)
+          .field("dense", s.dense)
+          .field("needs_jacobian", s.needs_jacobian)
+          .field("needs_lti", s.needs_lti)
+          .field("description", s.description)
+          .end_object();
+    w.end_array().end_object();
+    std::cout << '\n';
+    return kExitOk;
+  }
+  std::cout << "cases:\n";
+  for (const auto& c : case_list()) {
+    const CaseInfo i = c->info();
+    std::cout << "  " << std::left << std::setw(18) << i.id << std::setw(11) << kind_name(i.kind)
+              << i.paper << ' ' << i.section << ' ' << i.equations << "\n"
+              << std::string(31, ' ') << i.title << '\n';
+  }
+  std::cout << "\nsolvers:\n";
+  for (const auto& s : solver_list()) {
+    std::cout << "  " << std::left << std::setw(25) << s.id << std::setw(11) << kind_name(s.kind)
+              << "order " << (s.order ? std::to_string(s.order) : std::string("-")) << "  "
+              << s.description << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace gyro::cli

@@ -1,0 +1,186 @@
+#include "args.hpp"
+
+#include "../solvers/solvers.hpp"
+#include "../verification/case.hpp"
+#include "../verification/json_writer.hpp"
+#include "../verification/metrics.hpp"
+#include "../verification/verify.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace gyro::cli {
+
+namespace {
+
+const char* kHelp = R"(usage: gyrobench run CASE --solver ID [--set name=value ...] [--rtol X] [--atol X]
+                     [--dt H] [--complex] [--json | --csv]
+
+Runs one case with one solver and prints the trajectory at the case's output times, the
+reference beside it, the error norms and the work counters.
+
+  --solver ID     one of the ids of 'gyrobench list'
+  --set n=v       set a parameter or initial value of the case (SI units; angles *_deg in
+                  degrees); 'gyrobench list --json' lists every case's parameters
+  --rtol X        adaptive solvers: relative tolerance (default 1e-10), in [1e-15, 1)
+  --atol X        adaptive solvers: absolute tolerance, rad (default rtol times the case's
+                  state magnitude)
+  --dt H          fixed-step solvers: step size, s (default 0.025 / the case's fastest rate)
+  --complex       integrate the complex form (6.3)/(7.1) instead of the real form (2.12)
+  --json          JSON: case, solver, state_names, times, states, reference, errors, counters
+  --csv           CSV: t, the states, the reference states
+
+exit codes: 0 ok, 1 the solver failed (step limit, non-finite state), 2 bad usage or input
+(unknown case, solver or parameter, a value that is not a number or is non-physical, a
+solver not applicable to the case).
+)";
+
+void print_counters(JsonWriter& w, const Counters& c) {
+  w.begin_object()
+      .field("rhs_evals", c.rhs_evals)
+      .field("jacobian_evals", c.jacobian_evals)
+      .field("steps_accepted", c.steps_accepted)
+      .field("steps_rejected", c.steps_rejected)
+      .field("matrix_exponentials", c.matrix_exponentials)
+      .end_object();
+}
+
+}  // namespace
+
+int cmd_run(Args& args) {
+  std::string case_id, solver_id;
+  ParamMap sets;
+  SolverOptions opt;
+  bool have_atol = false, have_dt = false, json = false, csv = false, complex_form = false;
+  while (!args.done()) {
+    const auto a = args.next();
+    if (is_help(a)) {
+      std::cout << kHelp;
+      return kExitOk;
+    }
+    if (a == "--solver") solver_id = args.value(a);
+    else if (a == "--set") {
+      const std::string_view kv = args.value(a);
+      const auto eq = kv.find('=');
+      if (eq == std::string_view::npos || eq == 0)
+        throw UsageError("--set expects name=value, got '" + std::string(kv) + "'");
+      const std::string name(kv.substr(0, eq));
+      sets[name] = parse_number(kv.substr(eq + 1), "--set " + name);
+    } else if (a == "--rtol") opt.rtol = parse_number(args.value(a), "--rtol");
+    else if (a == "--atol") { opt.atol = parse_number(args.value(a), "--atol"); have_atol = true; }
+    else if (a == "--dt") { opt.dt = parse_number(args.value(a), "--dt"); have_dt = true; }
+    else if (a == "--json") json = true;
+    else if (a == "--csv") csv = true;
+    else if (a == "--complex") complex_form = true;
+    else if (!a.empty() && a[0] == '-') throw UsageError("run: unknown option '" + std::string(a) + "'");
+    else if (case_id.empty()) case_id = a;
+    else throw UsageError("run: unexpected argument '" + std::string(a) + "'");
+  }
+  if (case_id.empty()) throw UsageError("run: which case? (gyrobench list shows them)");
+  if (solver_id.empty()) throw UsageError("run: --solver ID is required");
+  if (json && csv) throw UsageError("run: choose one of --json and --csv");
+  const Case* c = find_case(case_id);
+  if (!c) throw UsageError("unknown case '" + case_id + "' (gyrobench list shows them)");
+  const SolverInfo* s = find_solver(solver_id);
+  if (!s) throw UsageError("unknown solver '" + solver_id + "' (gyrobench list shows them)");
+
+  const ParamMap values = resolve_params(*c, sets);
+  auto run = c->build(values);
+  const double scale = run->has_reference() ? run->state_scale() : 0.0;
+  if (!have_atol) opt.atol = opt.rtol * (scale > 0 ? scale : 1.0);
+  if (!have_dt) opt.dt = dt_ladder(*run).back();
+  check_options(*s, opt);
+
+  RunOutput out = run->run(s->id, opt, complex_form);
+  if (out.status == SolveStatus::not_applicable)
+    throw UsageError("solver " + s->id + " is not applicable to case " + case_id + ": " + out.message);
+  if (out.status == SolveStatus::failed) {
+    std::cerr << "gyrobench: solver " << s->id << " failed on " << case_id << ": " << out.message << '\n';
+    return kExitFailed;
+  }
+  std::optional<ErrorMetrics> err;
+  if (out.reference) err = error_metrics(out.numeric, *out.reference, scale);
+  const auto& names = run->state_names();
+
+  if (json) {
+    JsonWriter w(std::cout);
+    w.begin_object().field("case", case_id).field("solver", s->id);
+    w.field("form", complex_form ? "complex" : "real");
+    w.key("parameters").begin_object();
+    for (const auto& [k, v] : values) w.field(k, v);
+    w.end_object();
+    w.key("options").begin_object().field("rtol", opt.rtol).field("atol", opt.atol).field("dt", opt.dt).end_object();
+    w.key("state_names").array(names);
+    w.key("times").array(out.numeric.times);
+    w.key("states").begin_array();
+    for (const auto& x : out.numeric.states) w.array(x);
+    w.end_array();
+    w.key("reference");
+    if (out.reference) {
+      w.begin_array();
+      for (const auto& x : out.reference->states) w.array(x);
+      w.end_array();
+    } else {
+      w.null();
+    }
+    w.key("errors");
+    if (err) {
+      w.begin_object()
+          .field("scale", err->scale)
+          .field("final_abs", err->final_abs).field("linf_abs", err->linf_abs).field("l2_abs", err->l2_abs)
+          .field("final_rel", err->final_rel).field("linf_rel", err->linf_rel).field("l2_rel", err->l2_rel)
+          .field("scd", err->scd);
+      w.key("linf_abs_by_component").array(err->linf_by_component);
+      w.end_object();
+    } else {
+      w.null();
+    }
+    w.key("counters");
+    print_counters(w, out.counters);
+    w.end_object();
+    std::cout << '\n';
+    return kExitOk;
+  }
+  if (csv) {
+    std::cout << 't';
+    for (const auto& n : names) std::cout << ',' << n;
+    if (out.reference)
+      for (const auto& n : names) std::cout << ",ref_" << n;
+    std::cout << '\n';
+    for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
+      std::printf("%.17g", out.numeric.times[i]);
+      for (double x : out.numeric.states[i]) std::printf(",%.17g", x);
+      if (out.reference)
+        for (double x : out.reference->states[i]) std::printf(",%.17g", x);
+      std::printf("\n");
+    }
+    return kExitOk;
+  }
+  std::printf("case %s, solver %s (%s form)", case_id.c_str(), s->id.c_str(), complex_form ? "complex" : "real");
+  if (s->kind == SolverKind::adaptive) std::printf(", rtol %.3g, atol %.3g", opt.rtol, opt.atol);
+  if (s->kind == SolverKind::fixed_step) std::printf(", dt %.6g s", opt.dt);
+  std::printf("\n%12s", "t [s]");
+  for (const auto& n : names) std::printf(" %15s", n.c_str());
+  if (out.reference) std::printf(" %12s", "max |err|");
+  std::printf("\n");
+  for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
+    std::printf("%12.6g", out.numeric.times[i]);
+    double e = 0;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      std::printf(" %15.8e", out.numeric.states[i][k]);
+      if (out.reference) e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
+    }
+    if (out.reference) std::printf(" %12.3e", e);
+    std::printf("\n");
+  }
+  if (err)
+    std::printf("errors (abs, rel to %.3e): final %.3e / %.3e, linf %.3e / %.3e, l2 %.3e / %.3e, scd %.2f\n",
+                err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs,
+                err->l2_rel, err->scd);
+  std::printf("work: %ld rhs evals, %ld jacobians, %ld steps accepted, %ld rejected, %ld matrix exponentials\n",
+              out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
+              out.counters.steps_rejected, out.counters.matrix_exponentials);
+  return kExitOk;
+}
+
+}  // namespace gyro::cli

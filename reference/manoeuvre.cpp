@@ -1,0 +1,54 @@
+#include "manoeuvre.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace gyro {
+
+SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0,
+                                   std::vector<ManoeuvreSegment> segments)
+    : t0_(t0), segs_(std::move(segments)) {
+  if (segs_.empty()) throw std::invalid_argument("a manoeuvre needs at least one segment");
+  double t = t0, v = v0, psi = psi0;
+  for (std::size_t i = 0; i < segs_.size(); ++i) {
+    const auto& s = segs_[i];
+    if (!(s.duration > 0)) throw std::invalid_argument("manoeuvre segment durations must be > 0");
+    if (!std::isfinite(s.duration) && i + 1 != segs_.size())
+      throw std::invalid_argument("only the last manoeuvre segment may be unbounded");
+    start_.push_back(t);
+    v_start_.push_back(v);
+    psi_start_.push_back(psi);
+    if (std::isfinite(s.duration)) {
+      t += s.duration;
+      v += s.accel * s.duration;
+      psi -= s.turn_rate * s.duration;  // Roitenberg (6.4): dψ/dt = −ω
+    }
+  }
+}
+
+std::size_t SegmentManoeuvre::index(double t) const {
+  // The last segment extends to +∞ and the first to −∞.
+  auto it = std::upper_bound(start_.begin(), start_.end(), t);
+  return it == start_.begin() ? 0 : static_cast<std::size_t>(it - start_.begin()) - 1;
+}
+
+InputSample SegmentManoeuvre::at(double t) const {
+  const std::size_t i = index(t);
+  const auto& s = segs_[i];
+  const double tau = t - start_[i];
+  InputSample in;
+  in.v = v_start_[i] + s.accel * tau;
+  in.v_dot = s.accel;
+  in.omega = s.turn_rate;
+  in.psi = psi_start_[i] - s.turn_rate * tau;
+  in.roll = s.roll_amp * std::sin(s.roll_freq * t);
+  in.roll_dot = s.roll_amp * s.roll_freq * std::cos(s.roll_freq * t);
+  return in;
+}
+
+std::vector<double> SegmentManoeuvre::boundaries() const {
+  return std::vector<double>(start_.begin() + 1, start_.end());
+}
+
+}  // namespace gyro

@@ -1,0 +1,54 @@
+// The ship's motion as seen by Roitenberg's model: speed v(t) along the track, turn rate ω(t),
+// course ψ(t) with dψ/dt = −ω (6.4), and rolling (orbital motion of the centre of mass, §4).
+//
+// A SegmentManoeuvre is a sequence of segments of constant turn rate, constant acceleration and
+// rolling at a fixed frequency: the exact propagator can fold such inputs in exactly.  A general
+// smooth manoeuvre (any callable) is accepted by the other solvers.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace gyro {
+
+// Inputs at one instant, with the time derivatives the Jacobian's ∂f/∂t needs.
+struct InputSample {
+  double v = 0, v_dot = 0, v_ddot = 0;  // speed along the track, m/s, m/s², m/s³
+  double omega = 0, omega_dot = 0;       // turn rate, rad/s, rad/s²
+  double psi = 0;                        // course, rad (dψ/dt = −ω)
+  double roll = 0, roll_dot = 0;         // (ϑ/g) sin(m t) of (4.1), and its derivative
+};
+
+struct ManoeuvreSegment {
+  double duration = std::numeric_limits<double>::infinity();  // s
+  double turn_rate = 0;   // ω, rad/s
+  double accel = 0;       // dv/dt, m/s²
+  double roll_freq = 0;   // m, rad/s
+  double roll_amp = 0;    // ϑ/g, dimensionless
+};
+
+class SegmentManoeuvre {
+ public:
+  SegmentManoeuvre(double t0, double v0, double psi0, std::vector<ManoeuvreSegment> segments);
+
+  InputSample at(double t) const;
+  // Start of segment i, and speed and course there.
+  double segment_start(std::size_t i) const { return start_[i]; }
+  double speed_at_start(std::size_t i) const { return v_start_[i]; }
+  double course_at_start(std::size_t i) const { return psi_start_[i]; }
+  const std::vector<ManoeuvreSegment>& segments() const { return segs_; }
+  // Interior segment boundaries (the instants where inputs have kinks).
+  std::vector<double> boundaries() const;
+  double t0() const { return t0_; }
+
+ private:
+  std::size_t index(double t) const;
+  double t0_;
+  std::vector<ManoeuvreSegment> segs_;
+  std::vector<double> start_, v_start_, psi_start_;
+};
+
+using SmoothManoeuvre = std::function<InputSample(double t)>;
+
+}  // namespace gyro

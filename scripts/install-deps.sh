@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gyrobench builds with, if any is missing.  Nothing is
+# downloaded at build time; everything comes from Debian's archive through apt-get.
+set -euo pipefail
+packages=(cmake make g++ libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "gyrobench: installing missing Debian packages: ${missing[*]}" >&2
+if [ "$(id -u)" != 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else
+    echo "gyrobench: missing packages (${missing[*]}); run as root or: apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+else
+  SUDO=
+fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,198 @@
+// The exact propagator for piecewise-constant-coefficient systems.
+//
+// On a segment, x' = A x + G z with z' = F z (z generates the inputs: constants, ramps,
+// sinusoids).  The augmented state y = (x, z) obeys y' = M y with the block-triangular
+//   M = [ A  G ]
+//       [ 0  F ],
+// so y(t + h) = exp(M h) y(t) exactly (Van Loan, "Computing integrals involving the matrix
+// exponential", IEEE TAC 23, 1978).  One matrix exponential per segment and distinct output
+// step; each output is then a matrix–vector product x ← Φ x + Γ z, z ← Ψ z.
+//
+// Balancing: the input columns of G can be orders of magnitude larger or smaller than A (a
+// speed of 15 m/s beside rates of 1e-2 1/s), which inflates ||M|| and costs digits in the x
+// block.  We use z = D z~ with D diagonal, constant within a generator group (a cos/sin pair
+// shares a scale so that F's rotation block stays a rotation), chosen so that every scaled
+// column G D has the norm of A.  The similarity is exact: exp(M~ h) = diag(I, D^-1) exp(M h)
+// diag(I, D).
+#include "solver_impl.hpp"
+#include "timeline.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace gyro::detail {
+
+namespace {
+
+template <int N>
+struct PreparedSegment {
+  const LtiSegment<N>* seg = nullptr;
+  Eigen::MatrixXd M;          // scaled augmented matrix, (N+p) x (N+p)
+  std::vector<Eigen::Index> kept;  // generators that drive x
+  Eigen::VectorXd scale;      // D (diagonal), one entry per kept generator
+  // cached exponentials, keyed by step length
+  std::vector<std::pair<double, Eigen::MatrixXd>> cache;
+};
+
+template <int N>
+PreparedSegment<N> prepare(const LtiSegment<N>& s) {
+  const Eigen::Index p = s.z0.size();
+  if (s.G.rows() != N || s.G.cols() != p || s.F.rows() != p || s.F.cols() != p)
+    throw SolverUsageError("lti segment: inconsistent dimensions of G, F, z0");
+  if (static_cast<Eigen::Index>(s.scale_group.size()) != p)
+    throw SolverUsageError("lti segment: scale_group must have one entry per generator");
+  PreparedSegment<N> ps;
+  ps.seg = &s;
+  // Keep only the generators that drive x, directly (a non-zero column of G) or through
+  // another kept generator (z_i' = F_ij z_j).  An idle ramp would otherwise add its coupling
+  // to ||M|| for nothing.
+  std::vector<bool> keep(static_cast<std::size_t>(p), false);
+  for (Eigen::Index j = 0; j < p; ++j) keep[j] = s.G.col(j).cwiseAbs().maxCoeff() > 0;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (Eigen::Index i = 0; i < p; ++i)
+      for (Eigen::Index j = 0; j < p; ++j)
+        if (keep[i] && !keep[j] && s.F(i, j) != 0) keep[j] = grew = true;
+  }
+  for (Eigen::Index j = 0; j < p; ++j)
+    if (keep[j]) ps.kept.push_back(j);
+  const Eigen::Index q = static_cast<Eigen::Index>(ps.kept.size());
+
+  // Column balancing: every kept group's columns of G D get the norm of A.
+  const double a = s.A.cwiseAbs().rowwise().sum().maxCoeff();
+  const double target = a > 0 ? a : 1.0;
+  std::map<int, double> group_norm, group_scale;
+  for (Eigen::Index j : ps.kept) {
+    double& g = group_norm[s.scale_group[j]];
+    g = std::max(g, s.G.col(j).cwiseAbs().maxCoeff());
+  }
+  for (auto& [grp, g] : group_norm) group_scale[grp] = g > 0 ? target / g : 0.0;
+  // Groups that only feed others (a constant feeding a ramp) take their scale from the
+  // coupling: D_i^-1 F_ij D_j must stay <= target, else exp(M h) loses digits to ||F||.
+  for (int pass = 0; pass < 4; ++pass)
+    for (Eigen::Index i : ps.kept)
+      for (Eigen::Index j : ps.kept) {
+        const int gi = s.scale_group[i], gj = s.scale_group[j];
+        if (gi == gj || s.F(i, j) == 0) continue;
+        double& di = group_scale[gi];
+        double& dj = group_scale[gj];
+        if (dj == 0 && di > 0) dj = di * target / std::abs(s.F(i, j));
+        if (di == 0 && dj > 0) di = dj * std::abs(s.F(i, j)) / target;
+        if (di > 0 && dj > 0) di = std::max(di, dj * std::abs(s.F(i, j)) / target);
+      }
+  ps.scale = Eigen::VectorXd::Ones(q);
+  for (Eigen::Index c = 0; c < q; ++c) {
+    const double d = group_scale[s.scale_group[ps.kept[c]]];
+    ps.scale[c] = d > 0 ? d : 1.0;
+  }
+  Eigen::MatrixXd G(N, q), F(q, q);
+  for (Eigen::Index c = 0; c < q; ++c) {
+    G.col(c) = s.G.col(ps.kept[c]);
+    for (Eigen::Index r = 0; r < q; ++r) F(r, c) = s.F(ps.kept[r], ps.kept[c]);
+  }
+  ps.M = Eigen::MatrixXd::Zero(N + q, N + q);
+  ps.M.topLeftCorner(N, N) = s.A;
+  ps.M.topRightCorner(N, q) = G * ps.scale.asDiagonal();
+  ps.M.bottomRightCorner(q, q) = ps.scale.cwiseInverse().asDiagonal() * F * ps.scale.asDiagonal();
+  return ps;
+}
+
+// z~ of the kept generators at the segment start.
+template <int N>
+Eigen::VectorXd initial_generators(const PreparedSegment<N>& ps) {
+  Eigen::VectorXd z(static_cast<Eigen::Index>(ps.kept.size()));
+  for (std::size_t c = 0; c < ps.kept.size(); ++c) z[c] = ps.seg->z0[ps.kept[c]] / ps.scale[c];
+  return z;
+}
+
+}  // namespace
+
+template <int N>
+SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
+  SolveResult<N> res;
+  if (!p.lti) {
+    res.status = SolveStatus::not_applicable;
+    res.message = p.lti_absent_reason;
+    return res;
+  }
+  const auto& segs = p.lti->segments;
+  if (segs.empty()) throw SolverUsageError("lti form has no segments");
+  for (std::size_t i = 1; i < segs.size(); ++i)
+    if (segs[i].t_begin != segs[i - 1].t_end)
+      throw SolverUsageError("lti segments must be contiguous");
+  const double t_last = p.times.empty() ? p.t0 : p.times.back();
+  if (segs.front().t_begin > p.t0 || segs.back().t_end < t_last)
+    throw SolverUsageError("lti segments do not cover the output interval");
+
+  std::vector<PreparedSegment<N>> prepared;
+  prepared.reserve(segs.size());
+  for (const auto& s : segs) prepared.push_back(prepare<N>(s));
+
+  std::size_t si = 0;
+  while (si + 1 < segs.size() && segs[si].t_end <= p.t0) ++si;
+  // z~ at the current time; generators restart at each segment's t_begin.
+  Eigen::VectorXd z;
+  auto enter = [&](std::size_t i, double t) {
+    si = i;
+    const auto& ps = prepared[si];
+    z = initial_generators<N>(ps);
+    if (t != segs[si].t_begin) {  // started inside the segment: advance the generators
+      const Eigen::Index q = z.size();
+      const Eigen::MatrixXd Fh = ps.M.bottomRightCorner(q, q) * (t - segs[si].t_begin);
+      z = Fh.exp() * z;
+      ++res.counters.matrix_exponentials;
+    }
+  };
+  enter(si, p.t0);
+
+  Eigen::Matrix<double, N, 1> xv;
+  auto propagate = [&](double h, double t_ref) {
+    auto& ps = prepared[si];
+    const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_ref), h);
+    const Eigen::MatrixXd* E = nullptr;
+    for (const auto& [hc, Ec] : ps.cache)
+      if (std::abs(hc - h) <= tol) E = &Ec;
+    if (!E) {
+      if (ps.cache.size() >= 8) ps.cache.erase(ps.cache.begin());
+      ps.cache.emplace_back(h, (ps.M * h).exp());
+      ++res.counters.matrix_exponentials;
+      E = &ps.cache.back().second;
+    }
+    const Eigen::Index q = z.size();
+    const Eigen::Matrix<double, N, 1> xn =
+        E->topLeftCorner(N, N) * xv + E->topRightCorner(N, q) * z;
+    z = E->bottomRightCorner(q, q) * z;
+    xv = xn;
+    ++res.counters.steps_accepted;
+  };
+
+  walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
+                                      std::size_t n_out, State<N>* ox) {
+    for (int i = 0; i < N; ++i) xv[i] = x[i];
+    double t = a;
+    for (std::size_t k = 0; k <= n_out; ++k) {
+      const double target = k < n_out ? ot[k] : b;
+      while (t < target) {
+        if (t >= segs[si].t_end && si + 1 < segs.size()) enter(si + 1, t);
+        const double stop = std::min(target, segs[si].t_end);
+        if (stop <= t) throw SolveFailure("lti segments do not cover the time line");
+        propagate(stop - t, stop);
+        t = stop;
+      }
+      if (k < n_out)
+        for (int i = 0; i < N; ++i) ox[k][i] = xv[i];
+    }
+    for (int i = 0; i < N; ++i) x[i] = xv[i];
+  });
+  return res;
+}
+
+#define GYRO_INST(n) template SolveResult<n> solve_expm<n>(const Problem<n>&, const SolverOptions&);
+GYRO_FOR_EACH_DIM(GYRO_INST)
+#undef GYRO_INST
+
+}  // namespace gyro::detail

@@ -1,0 +1,108 @@
+// The part every solver shares: walk the problem's time line piece by piece.
+//
+// A piece is an interval [a, b] between two consecutive restart instants (breakpoints, jumps,
+// the last output time).  Inside a piece the right-hand side is smooth, so a solver integrates
+// it in one go; at its end the solver stops exactly, jumps are applied, and the next piece
+// starts afresh (multistep histories and step-size controllers reset).
+//
+// Convention: an output time equal to a jump time reports the state after the jump.
+#pragma once
+
+#include "problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace gyro::detail {
+
+// Thrown inside a solver when the integration breaks down; turned into SolveStatus::failed.
+class SolveFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <int N>
+bool all_finite(const State<N>& x) {
+  for (double v : x)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+template <int N>
+void check_problem(const Problem<N>& p) {
+  if (!p.rhs) throw SolverUsageError("problem has no right-hand side");
+  if (!std::isfinite(p.t0)) throw SolverUsageError("problem start time is not finite");
+  double prev = p.t0;
+  for (double t : p.times) {
+    if (!std::isfinite(t) || t < prev)
+      throw SolverUsageError("output times must be finite, non-decreasing and >= the start time");
+    prev = t;
+  }
+}
+
+// advance(x, a, b, out_t, n_out, out_x): integrate x from a to b (x holds the state at a on
+// entry and at b on return), writing the state at each out_t[i] (a < out_t[i] < b) to out_x[i].
+template <int N, class Advance>
+void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& advance) {
+  check_problem(p);
+  out.assign(p.times.size(), State<N>{});
+  if (p.times.empty()) return;
+  const double t_last = p.times.back();
+
+  std::vector<double> stops;
+  for (double t : p.breakpoints)
+    if (t > p.t0 && t < t_last) stops.push_back(t);
+  for (const auto& j : p.jumps)
+    if (j.t > p.t0 && j.t <= t_last) stops.push_back(j.t);
+  stops.push_back(t_last);
+  std::sort(stops.begin(), stops.end());
+  stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+
+  auto apply_jumps_at = [&](double t, State<N>& x) {
+    for (const auto& j : p.jumps)
+      if (j.t == t)
+        for (int i = 0; i < N; ++i) x[i] += j.delta[i];
+  };
+
+  State<N> x = p.x0;
+  double t = p.t0;
+  apply_jumps_at(t, x);
+  std::size_t i = 0;
+  while (i < p.times.size() && p.times[i] == t) out[i++] = x;
+
+  for (double b : stops) {
+    std::size_t j = i;
+    while (j < p.times.size() && p.times[j] < b) ++j;
+    advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
+    if (!all_finite<N>(x)) {
+      std::ostringstream msg;
+      msg << "the solution became non-finite before t = " << b;
+      throw SolveFailure(msg.str());
+    }
+    t = b;
+    apply_jumps_at(t, x);
+    i = j;
+    while (i < p.times.size() && p.times[i] == t) out[i++] = x;
+  }
+}
+
+// Bound on the total number of step attempts of one solve (odeint's max_step_checker does the
+// same per observer interval; a solve-wide bound is what keeps a bad tolerance from hanging).
+class StepBudget {
+ public:
+  explicit StepBudget(long max_steps) : max_(max_steps) {}
+  void spend() {
+    if (++used_ > max_) {
+      std::ostringstream msg;
+      msg << "step limit reached (" << max_ << " steps): tolerance or step size too demanding";
+      throw SolveFailure(msg.str());
+    }
+  }
+
+ private:
+  long max_;
+  long used_ = 0;
+};
+
+}  // namespace gyro::detail

@@ -1,0 +1,70 @@
+#include "case.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace gyro {
+
+std::string_view kind_name(CaseKind kind) {
+  switch (kind) {
+    case CaseKind::exact: return "exact";
+    case CaseKind::asymptotic: return "asymptotic";
+    case CaseKind::invariant: return "invariant";
+  }
+  return "?";
+}
+
+double CaseRun::state_scale() const {
+  double m = 0;
+  for (double t : times())
+    for (double v : reference(t)) m = std::max(m, std::abs(v));
+  return m;
+}
+
+ParamMap resolve_params(const Case& c, const ParamMap& overrides) {
+  ParamMap values;
+  const auto specs = c.params();
+  for (const auto& p : specs) values[p.name] = p.value;
+  for (const auto& [name, v] : overrides) {
+    const ParamSpec* spec = nullptr;
+    for (const auto& p : specs)
+      if (p.name == name) spec = &p;
+    if (!spec) {
+      std::ostringstream msg;
+      msg << "case " << c.info().id << " has no parameter '" << name << "' (it accepts:";
+      for (const auto& p : specs) msg << ' ' << p.name;
+      msg << ')';
+      throw CaseInputError(msg.str());
+    }
+    if (!std::isfinite(v))
+      throw CaseInputError("parameter " + name + " must be a finite number");
+    auto bad = [&](const char* what) {
+      std::ostringstream msg;
+      msg << "parameter " << name << " = " << v << " is non-physical: it must be " << what;
+      throw CaseInputError(msg.str());
+    };
+    switch (spec->domain) {
+      case Domain::any: break;
+      case Domain::positive: if (!(v > 0)) bad("> 0"); break;
+      case Domain::nonnegative: if (!(v >= 0)) bad(">= 0"); break;
+      case Domain::count:
+        if (!(v >= 1 && v <= 1e6 && v == std::floor(v))) bad("a whole number from 1 to 1e6");
+        break;
+    }
+    values[name] = v;
+  }
+  return values;
+}
+
+std::unique_ptr<CaseRun> build_case(const Case& c, const ParamMap& overrides) {
+  return c.build(resolve_params(c, overrides));
+}
+
+std::vector<double> uniform_times(double t0, double T, int n) {
+  std::vector<double> t(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) t[static_cast<std::size_t>(i)] = t0 + (T - t0) * i / n;
+  t.back() = T;
+  return t;
+}
+
+}  // namespace gyro

@@ -1,0 +1,104 @@
+// A case: one model and claim of a paper as a runnable problem — parameters, initial state,
+// manoeuvre, output times, and a reference (the paper's closed form).
+//
+// Case       — the recipe: id, title, equations, kind, parameter list with defaults.
+// CaseRun    — one instance with resolved parameters: runs any solver, evaluates the reference.
+// New cases register themselves in case_registry.cpp; they never touch a solver.
+#pragma once
+
+#include "../solvers/solvers.hpp"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gyro {
+
+enum class CaseKind { exact, asymptotic, invariant };
+std::string_view kind_name(CaseKind kind);
+
+struct CaseInfo {
+  std::string id;
+  std::string title;
+  std::string paper;       // "Roitenberg (1943)" / "Merkin (1963)"
+  std::string section;     // "§3"
+  std::string equations;   // "(3.4)-(3.8)"
+  CaseKind kind = CaseKind::exact;
+  std::string reference;   // what the reference is, in one line
+};
+
+enum class Domain { any, positive, nonnegative, count };
+
+struct ParamSpec {
+  std::string name;
+  double value;  // default
+  std::string unit;
+  std::string help;
+  Domain domain = Domain::any;
+};
+
+using ParamMap = std::map<std::string, double>;
+
+// Bad input to a case: unknown parameter, value outside its domain, a combination the
+// reference cannot treat.  One line, ready for stderr.
+class CaseInputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct Trajectory {
+  std::vector<double> times;
+  std::vector<std::vector<double>> states;  // one row per time
+};
+
+struct RunOutput {
+  SolveStatus status = SolveStatus::ok;
+  std::string message;
+  Trajectory numeric;
+  std::optional<Trajectory> reference;
+  Counters counters;
+};
+
+class CaseRun {
+ public:
+  virtual ~CaseRun() = default;
+  virtual const std::vector<std::string>& state_names() const = 0;
+  virtual const std::vector<double>& times() const = 0;
+  // Upper bound on the rates in the problem (1/s): |eigenvalues| and input frequencies.  Sets
+  // the step-size ladder of the convergence checks.
+  virtual double fastest_rate() const = 0;
+  virtual bool has_complex_form() const = 0;
+  virtual bool has_reference() const = 0;
+  virtual std::vector<double> reference(double t) const = 0;
+  // Solve with `solver`; `times` overrides the output grid (within [t0, last output time]).
+  virtual RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form = false,
+                        const std::vector<double>* times = nullptr) const = 0;
+  // max over the output grid and the components of |reference|: the scale of relative errors.
+  double state_scale() const;
+};
+
+class Case {
+ public:
+  virtual ~Case() = default;
+  virtual CaseInfo info() const = 0;
+  virtual std::vector<ParamSpec> params() const = 0;
+  // `values` holds every parameter (defaults merged in, domains checked by resolve_params).
+  virtual std::unique_ptr<CaseRun> build(const ParamMap& values) const = 0;
+};
+
+// Merges overrides into the defaults; throws CaseInputError for an unknown name or a value
+// outside its domain.
+ParamMap resolve_params(const Case& c, const ParamMap& overrides);
+std::unique_ptr<CaseRun> build_case(const Case& c, const ParamMap& overrides = {});
+
+const std::vector<std::unique_ptr<Case>>& case_list();
+const Case* find_case(std::string_view id);
+
+// Uniform output grid t0, t0 + T/n, ..., T.
+std::vector<double> uniform_times(double t0, double T, int n);
+
+}  // namespace gyro

@@ -1,0 +1,12 @@
+// Where case files register themselves: one function per file, called once by case_list().
+#pragma once
+
+#include "case.hpp"
+
+namespace gyro {
+
+using CaseList = std::vector<std::unique_ptr<Case>>;
+
+void register_roitenberg_exact_cases(CaseList& out);
+
+}  // namespace gyro

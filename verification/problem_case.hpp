@@ -1,0 +1,77 @@
+// CaseRun for a case that is one Problem<N> (and optionally its complex-form twin) plus a
+// closed-form reference.  Most cases are this.
+#pragma once
+
+#include "case.hpp"
+
+#include <functional>
+
+namespace gyro {
+
+template <int N>
+class ProblemCaseRun : public CaseRun {
+ public:
+  using Reference = std::function<State<N>(double)>;
+
+  ProblemCaseRun(std::vector<std::string> names, Problem<N> real, std::optional<Problem<N>> complex,
+                 Reference ref, double fastest_rate)
+      : names_(std::move(names)),
+        real_(std::move(real)),
+        complex_(std::move(complex)),
+        ref_(std::move(ref)),
+        rate_(fastest_rate) {}
+
+  const std::vector<std::string>& state_names() const override { return names_; }
+  const std::vector<double>& times() const override { return real_.times; }
+  double fastest_rate() const override { return rate_; }
+  bool has_complex_form() const override { return complex_.has_value(); }
+  bool has_reference() const override { return static_cast<bool>(ref_); }
+
+  std::vector<double> reference(double t) const override {
+    const State<N> x = ref_(t);
+    return std::vector<double>(x.begin(), x.end());
+  }
+
+  RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form,
+                const std::vector<double>* times) const override {
+    RunOutput out;
+    if (complex_form && !complex_) {
+      out.status = SolveStatus::not_applicable;
+      out.message = "the case has no complex form";
+      return out;
+    }
+    const Problem<N>& base = complex_form ? *complex_ : real_;
+    const Problem<N>* pr = &base;
+    Problem<N> custom;
+    if (times) {
+      if (!times->empty() && (times->front() < base.t0 || times->back() > real_.times.back()))
+        throw CaseInputError("output times must lie within the case's interval");
+      custom = base;
+      custom.times = *times;
+      pr = &custom;
+    }
+    SolveResult<N> r = solve<N>(solver, *pr, opt);
+    out.status = r.status;
+    out.message = r.message;
+    out.counters = r.counters;
+    if (r.status != SolveStatus::ok) return out;
+    out.numeric.times = pr->times;
+    for (const auto& x : r.states) out.numeric.states.emplace_back(x.begin(), x.end());
+    if (ref_) {
+      Trajectory ref;
+      ref.times = pr->times;
+      for (double t : pr->times) ref.states.push_back(reference(t));
+      out.reference = std::move(ref);
+    }
+    return out;
+  }
+
+ private:
+  std::vector<std::string> names_;
+  Problem<N> real_;
+  std::optional<Problem<N>> complex_;
+  Reference ref_;
+  double rate_;
+};
+
+}  // namespace gyro

@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# Each suite is its own executable so that ctest runs them in parallel (-j2).
+function(gyro_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE gyro_verification GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+gyro_test(test_closed_forms)
+gyro_test(test_cases_verify)
+gyro_test(test_forms_agree)
+gyro_test(test_edge_cases)
+gyro_test(test_solver_interface)
+gyro_test(test_rosenbrock_coefficients)
+# uBLAS (odeint's rosenbrock4) does not compile as C++20 in Boost 1.74.
+set_source_files_properties(test_rosenbrock_coefficients.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+
+add_test(NAME cli_usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gyrobench>)

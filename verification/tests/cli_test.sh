@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The command line's contract: exit codes and one-line messages for bad input, and the JSON
+# field names that other tools read.  Usage: cli_test.sh path/to/gyrobench
+set -u
+bin=$1
+fail=0
+expect() {  # expect CODE PATTERN -- args...
+  local code=$1 pattern=$2; shift 3
+  local out err rc
+  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" != "$code" ]; then echo "FAIL: gyrobench $* exited $rc, expected $code ($err)"; fail=1; return; fi
+  if [ -n "$pattern" ] && ! grep -q -- "$pattern" <<<"$err"; then echo "FAIL: gyrobench $*: stderr '$err' lacks '$pattern'"; fail=1; fi
+  if [ "$code" = 2 ] && [ "$(printf '%s\n' "$err" | wc -l)" != 1 ]; then echo "FAIL: gyrobench $*: message is not one line: $err"; fail=1; fi
+}
+expect 0 "" -- --help
+expect 0 "" -- list
+expect 0 "" -- run --help
+expect 0 "" -- verify --help
+expect 2 "unknown command" -- frobnicate
+expect 2 "unknown case" -- run nope --solver rk4
+expect 2 "unknown solver" -- run r3-fixed-base --solver euler
+expect 2 "no parameter 'kk'" -- run r3-fixed-base --solver rk4 --set kk=1
+expect 2 "not a finite number" -- run r3-fixed-base --solver rk4 --set k=abc
+expect 2 "non-physical" -- run r3-fixed-base --solver rk4 --set k=-0.02
+expect 2 "rtol" -- run r3-fixed-base --solver dopri5 --rtol 0
+expect 2 "rtol" -- run r3-fixed-base --solver dopri5 --rtol 5
+expect 2 "dt" -- run r3-fixed-base --solver rk4 --dt -1
+expect 2 "resonant" -- run r5-circulation --solver expm --set s=0 --set omega=0.02
+expect 2 "no case matches" -- verify --case 'zz*'
+json=$("$bin" run r3-fixed-base --solver expm --json)
+for key in '"case"' '"solver"' '"state_names"' '"times"' '"states"' '"reference"' '"errors"' '"counters"'; do
+  grep -q -- "$key" <<<"$json" || { echo "FAIL: run --json lacks $key"; fail=1; }
+done
+grep -qi nan <<<"$json" && { echo "FAIL: NaN in JSON"; fail=1; }
+"$bin" run r3-fixed-base --solver rk4 --csv | head -1 | grep -q '^t,alpha,beta,gamma,delta,ref_alpha' || { echo "FAIL: csv header"; fail=1; }
+[ $fail = 0 ] && echo "cli: all checks passed"
+exit $fail

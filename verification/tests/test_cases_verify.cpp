@@ -1,0 +1,70 @@
+// Every case × every solver through the verification rules of verify.hpp (the same rules
+// `gyrobench verify` applies): exact propagator to 1e-12, adaptive solvers to 1e-8 at rtol
+// 1e-10 with tolerance proportionality, fixed-step solvers at their declared order ± 0.15.
+#include "verification/verify.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace gyro;
+
+namespace {
+
+struct Pair {
+  std::string case_id, solver;
+};
+
+std::vector<Pair> all_pairs() {
+  std::vector<Pair> v;
+  for (const auto& c : case_list())
+    for (const auto& s : solver_list()) v.push_back({c->info().id, s.id});
+  return v;
+}
+
+class CaseSolver : public ::testing::TestWithParam<Pair> {};
+
+TEST_P(CaseSolver, PassesItsRule) {
+  const Case* c = find_case(GetParam().case_id);
+  ASSERT_NE(c, nullptr);
+  auto run = build_case(*c);
+  const auto rows = verify_solver(GetParam().case_id, *run, *find_solver(GetParam().solver));
+  ASSERT_FALSE(rows.empty());
+  for (const auto& r : rows) {
+    // Roitenberg's §3–§5 cases are segment manoeuvres with a Jacobian: every solver applies,
+    // so "not applicable" here would be a regression, not an excuse.
+    EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;
+    if (r.check == "order") {
+      ASSERT_TRUE(r.observed.has_value());
+      EXPECT_NEAR(*r.observed, *r.expected, kOrderTol);
+    }
+    if (r.check == "tolerance" && r.observed) EXPECT_GE(*r.observed, 0.5);
+  }
+}
+
+std::string name(const ::testing::TestParamInfo<Pair>& info) {
+  std::string n = info.param.case_id + "__" + info.param.solver;
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, CaseSolver, ::testing::ValuesIn(all_pairs()), name);
+
+// The registry itself: unique ids following r<section>-<slug> / m<section>-<slug>, every case
+// accepts T, and building with defaults works.
+TEST(Registry, IdsAndParameters) {
+  std::set<std::string> ids;
+  for (const auto& c : case_list()) {
+    const auto info = c->info();
+    EXPECT_TRUE(ids.insert(info.id).second) << "duplicate id " << info.id;
+    EXPECT_TRUE(info.id.size() > 3 && (info.id[0] == 'r' || info.id[0] == 'm') &&
+                std::isdigit(static_cast<unsigned char>(info.id[1])) && info.id[2] == '-')
+        << info.id;
+    bool has_T = false;
+    for (const auto& p : c->params()) has_T |= p.name == "T";
+    EXPECT_TRUE(has_T) << info.id;
+    EXPECT_NO_THROW(build_case(*c)) << info.id;
+  }
+  EXPECT_NE(find_case("r3-fixed-base"), nullptr);
+}
+
+}  // namespace

@@ -1,0 +1,86 @@
+// Named edge cases, each with the reason it is here.
+#include "verification/verify.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace gyro;
+
+namespace {
+
+std::vector<VerifyRow> verify_all(const std::string& id, const ParamMap& sets) {
+  auto run = build_case(*find_case(id), sets);
+  std::vector<VerifyRow> rows;
+  for (const auto& s : solver_list())
+    for (auto& r : verify_solver(id, *run, s)) rows.push_back(std::move(r));
+  return rows;
+}
+
+void expect_all_pass(const std::vector<VerifyRow>& rows) {
+  for (const auto& r : rows)
+    EXPECT_EQ(r.verdict, Verdict::pass) << r.case_id << " " << r.solver << " " << r.check << ": " << r.detail;
+}
+
+}  // namespace
+
+// Zero initial state with zero input: the solution is identically zero, and a solver that
+// invents motion from nothing (a wrong input term, an uninitialised buffer) shows it exactly.
+TEST(EdgeCases, ZeroStateZeroInputStaysZero) {
+  auto run = build_case(*find_case("r3-fixed-base"),
+                        {{"U", 0}, {"alpha0", 0}, {"beta0", 0}, {"gamma0", 0}, {"delta0", 0}});
+  for (const auto& s : solver_list()) {
+    SolverOptions o;
+    o.rtol = 1e-8;
+    o.atol = 1e-12;
+    o.dt = 5;
+    const RunOutput out = run->run(s.id, o);
+    ASSERT_EQ(out.status, SolveStatus::ok) << s.id;
+    for (const auto& x : out.numeric.states)
+      for (double v : x) EXPECT_EQ(v, 0.0) << s.id;
+  }
+}
+
+// Critical damping s² = 4kr: (3.4) divides by q = 0; the reference switches to its own closed
+// form and every solver must still match it.
+TEST(EdgeCases, CriticalDamping) { expect_all_pass(verify_all("r3-fixed-base", {{"s", 0.04}})); }
+
+// Over-damped s² > 4kr: hyperbolic modes, including their exponent bookkeeping.
+TEST(EdgeCases, OverDamped) { expect_all_pass(verify_all("r3-fixed-base", {{"s", 0.1}})); }
+
+// Resonance ω² = kr with s > 0, turning the other way: (5.37) with ω < 0.
+TEST(EdgeCases, ResonanceNegativeTurn) {
+  expect_all_pass(verify_all("r5-resonance", {{"omega_sign", -1}}));
+}
+
+// Very long horizon for the exact propagator: 1e5 s (~80 free periods) with the undamped
+// circulation (s = 0), whose oscillation never decays, sampled at 1000 outputs.  Rounding in the
+// 1000 products x <- Φx + Γz must not accumulate past 1e-12.
+TEST(EdgeCases, ExpmLongHorizon) {
+  for (const char* id : {"r5-circulation", "r3-straight-run"}) {
+    ParamMap sets{{"T", 1e5}, {"n_out", 1000}};
+    if (std::string(id) == "r5-circulation") sets["s"] = 0;
+    auto run = build_case(*find_case(id), sets);
+    const auto rows = verify_solver(id, *run, *find_solver("expm"));
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].verdict, Verdict::pass) << id << ": " << rows[0].detail;
+    EXPECT_LE(rows[0].errors->linf_rel, kExactTol);
+  }
+}
+
+// Bad input is refused with a one-line CaseInputError, never a NaN downstream.
+TEST(EdgeCases, BadInputRefused) {
+  const Case& fb = *find_case("r3-fixed-base");
+  EXPECT_THROW(build_case(fb, {{"k", -0.02}}), CaseInputError);     // non-physical
+  EXPECT_THROW(build_case(fb, {{"T", 0}}), CaseInputError);         // empty interval
+  EXPECT_THROW(build_case(fb, {{"n_out", 2.5}}), CaseInputError);   // not a count
+  EXPECT_THROW(build_case(fb, {{"kk", 1}}), CaseInputError);        // unknown parameter
+  EXPECT_THROW(build_case(fb, {{"s", NAN}}), CaseInputError);       // not a number
+  // s = 0 at ω² = kr: the circulation resonates, (5.20) and (5.36) do not exist.
+  EXPECT_THROW(build_case(*find_case("r5-circulation"), {{"s", 0}, {"omega", 0.02}}), CaseInputError);
+  EXPECT_THROW(build_case(*find_case("r5-resonance"), {{"s", 0}}), CaseInputError);
+  try {
+    build_case(fb, {{"k", -1}});
+  } catch (const CaseInputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("k"), std::string::npos);
+  }
+}

@@ -1,0 +1,31 @@
+// The real form (2.12) and the complex form (6.3)/(7.1) are the same system written twice,
+// independently (vertical_model.cpp).  Run through the same solver with the same settings they
+// must agree to rounding: 1e-13 relative to the case's state magnitude.
+#include "verification/verify.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace gyro;
+
+TEST(Forms, RealAndComplexAgreeOnEveryCase) {
+  for (const auto& c : case_list()) {
+    auto run = build_case(*c);
+    if (!run->has_complex_form()) continue;  // Merkin's cases have no complex form
+    const double scale = run->state_scale();
+    for (const auto& s : solver_list()) {
+      SolverOptions o;
+      o.rtol = 1e-10;
+      o.atol = 1e-10 * scale;
+      o.dt = dt_ladder(*run).back();
+      const RunOutput a = run->run(s.id, o, false);
+      const RunOutput b = run->run(s.id, o, true);
+      ASSERT_EQ(a.status, SolveStatus::ok) << c->info().id << " " << s.id << ": " << a.message;
+      ASSERT_EQ(b.status, SolveStatus::ok) << c->info().id << " " << s.id << ": " << b.message;
+      double d = 0;
+      for (std::size_t i = 0; i < a.numeric.states.size(); ++i)
+        for (std::size_t k = 0; k < a.numeric.states[i].size(); ++k)
+          d = std::max(d, std::abs(a.numeric.states[i][k] - b.numeric.states[i][k]));
+      EXPECT_LE(d / scale, kFormsTol) << c->info().id << " with " << s.id;
+    }
+  }
+}

@@ -1,0 +1,180 @@
+#include "verify.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace gyro {
+
+std::string_view verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::pass: return "pass";
+    case Verdict::fail: return "FAIL";
+    case Verdict::not_applicable: return "not applicable";
+    case Verdict::finding: return "finding";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+SolverOptions adaptive_options(double rtol, double scale) {
+  SolverOptions o;
+  o.rtol = rtol;
+  // atol in the units of the state: the same relative demand on a state of size `scale`.
+  o.atol = rtol * (scale > 0 ? scale : 1.0);
+  return o;
+}
+
+VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* check) {
+  VerifyRow r;
+  r.case_id = case_id;
+  r.solver = s.id;
+  r.check = check;
+  return r;
+}
+
+// Runs and measures; on a solver status other than ok fills the row's verdict.
+bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row,
+             ErrorMetrics& m, Counters& c, bool complex_form = false,
+             const std::vector<double>* times = nullptr) {
+  RunOutput out = run.run(s.id, opt, complex_form, times);
+  c = out.counters;
+  if (out.status == SolveStatus::not_applicable) {
+    row.verdict = Verdict::not_applicable;
+    row.detail = out.message;
+    return false;
+  }
+  if (out.status == SolveStatus::failed) {
+    row.verdict = Verdict::fail;
+    row.detail = "solver failed: " + out.message;
+    return false;
+  }
+  m = error_metrics(out.numeric, *out.reference, run.state_scale());
+  return true;
+}
+
+}  // namespace
+
+std::vector<double> dt_ladder(const CaseRun& run) {
+  const double rate = run.fastest_rate();
+  return {0.2 / rate, 0.1 / rate, 0.05 / rate, 0.025 / rate};
+}
+
+std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run,
+                                     const SolverInfo& s) {
+  std::vector<VerifyRow> rows;
+  if (!run.has_reference()) {
+    VerifyRow r = base_row(case_id, s, "accuracy");
+    r.verdict = Verdict::not_applicable;
+    r.detail = "the case has no reference";
+    rows.push_back(r);
+    return rows;
+  }
+  const double scale = run.state_scale();
+  ErrorMetrics m;
+  Counters c;
+
+  if (s.kind == SolverKind::exact) {
+    VerifyRow r = base_row(case_id, s, "accuracy");
+    r.rule = "rel linf <= " + fmt("%.0e", kExactTol);
+    if (measure(run, s, SolverOptions{}, r, m, c)) {
+      r.errors = m;
+      r.verdict = m.linf_rel <= kExactTol ? Verdict::pass : Verdict::fail;
+      r.detail = "rel linf " + fmt("%.2e", m.linf_rel);
+    }
+    r.counters = c;
+    rows.push_back(r);
+  } else if (s.kind == SolverKind::adaptive) {
+    VerifyRow r = base_row(case_id, s, "accuracy");
+    r.rule = "rel linf <= " + fmt("%.0e", kAdaptiveTol) + " at rtol " + fmt("%.0e", kAdaptiveRtol);
+    const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c);
+    r.counters = c;
+    if (ok) {
+      r.errors = m;
+      r.verdict = m.linf_rel <= kAdaptiveTol ? Verdict::pass : Verdict::fail;
+      r.detail = "rel linf " + fmt("%.2e", m.linf_rel);
+    }
+    rows.push_back(r);
+    if (!ok) return rows;
+
+    VerifyRow t = base_row(case_id, s, "tolerance");
+    t.rule = "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-13 "
+             "round-off floor), fitted slope >= 0.5";
+    // Ten output intervals: a solver that must land on every output time would otherwise
+    // have its steps set by the output grid at loose tolerances, not by rtol.
+    const auto& ts = run.times();
+    const std::vector<double> sparse = uniform_times(ts.front(), ts.back(), 10);
+    std::vector<double> xs, ys;
+    bool monotone = true;
+    double prev = INFINITY;
+    for (double rtol : kRtolLadder) {
+      if (!measure(run, s, adaptive_options(rtol, scale), t, m, c, false, &sparse)) break;
+      t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals});
+      if (m.linf_rel > std::max(prev, kRoundoffFloor)) monotone = false;
+      prev = m.linf_rel;
+      if (m.linf_rel > kRoundoffFloor) {
+        xs.push_back(rtol);
+        ys.push_back(m.linf_rel);
+      }
+    }
+    if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) {
+      std::ostringstream d;
+      if (xs.size() >= 2) {
+        t.observed = loglog_slope(xs, ys);
+        d << "slope " << fmt("%.2f", *t.observed) << " over " << xs.size() << " rungs";
+      } else {
+        d << "every rung at the round-off floor";
+      }
+      if (!monotone) d << "; error grew as rtol fell";
+      t.detail = d.str();
+      const bool slope_ok = !t.observed || *t.observed >= 0.5;
+      t.verdict = monotone && slope_ok ? Verdict::pass : Verdict::fail;
+    }
+    rows.push_back(t);
+
+    if (s.dense) {
+      // The method's interpolant between steps, at 100 points not on the step grid.
+      VerifyRow d = base_row(case_id, s, "dense");
+      d.rule = "rel linf <= " + fmt("%.0e", kAdaptiveTol) + " at 100 dense points, rtol " + fmt("%.0e", kAdaptiveRtol);
+      const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
+      if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) {
+        d.errors = m;
+        d.verdict = m.linf_rel <= kAdaptiveTol ? Verdict::pass : Verdict::fail;
+        d.detail = "rel linf " + fmt("%.2e", m.linf_rel);
+      }
+      d.counters = c;
+      rows.push_back(d);
+    }
+  } else {
+    VerifyRow r = base_row(case_id, s, "order");
+    r.expected = s.order;
+    r.rule = "observed order = " + std::to_string(s.order) + " +- " + fmt("%.2f", kOrderTol);
+    std::vector<double> xs, ys;
+    for (double dt : dt_ladder(run)) {
+      SolverOptions o;
+      o.dt = dt;
+      if (!measure(run, s, o, r, m, c)) break;
+      r.ladder.push_back({dt, m.linf_rel, c.rhs_evals});
+      xs.push_back(dt);
+      ys.push_back(std::max(m.linf_rel, 1e-300));
+      r.errors = m;
+      r.counters = c;
+    }
+    if (r.verdict != Verdict::fail && r.verdict != Verdict::not_applicable) {
+      r.observed = loglog_slope(xs, ys);
+      r.verdict = std::abs(*r.observed - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
+      r.detail = "observed order " + fmt("%.3f", *r.observed) + ", finest rel linf " + fmt("%.2e", ys.back());
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace gyro

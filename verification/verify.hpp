@@ -1,0 +1,67 @@
+// The verification rules: one case instance × one solver → verdicts with the numbers behind them.
+//
+// Rules (each constant below carries its reason):
+//   exact propagator   rel l∞ error <= 1e-12
+//   adaptive solvers   rel l∞ error <= 1e-8 at rtol = 1e-10; the error falls as rtol falls over
+//                      1e-4 ... 1e-12 (fitted log-log slope reported)
+//   fixed-step solvers observed order from step halving = declared order ± 0.15
+#pragma once
+
+#include "metrics.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gyro {
+
+enum class Verdict { pass, fail, not_applicable, finding };
+std::string_view verdict_name(Verdict v);
+
+struct LadderPoint {
+  double knob;       // dt (s) or rtol
+  double rel_error;  // rel l∞ error
+  long rhs_evals;
+};
+
+struct VerifyRow {
+  std::string case_id;
+  std::string solver;
+  std::string check;   // "accuracy", "order", "tolerance", "dense", "complex-form"
+  Verdict verdict = Verdict::pass;
+  std::string rule;    // the criterion, e.g. "rel linf <= 1e-8 at rtol 1e-10"
+  std::string detail;  // the measured value(s) in words, or why not applicable
+  std::optional<ErrorMetrics> errors;
+  Counters counters;
+  std::optional<double> observed;  // order, slope, ...
+  std::optional<double> expected;
+  std::vector<LadderPoint> ladder;
+};
+
+// Pass thresholds (relative l∞ errors).
+// expm: the only errors are those of the Padé approximant and of rounding in the ~1e3
+// matrix-vector products of an output grid: both O(1e-15) relative per step.  1e-12 leaves
+// three decades for the accumulation over long grids, and still catches any modelling slip.
+inline constexpr double kExactTol = 1e-12;
+// Adaptive at rtol 1e-10: the local error per step is held at 1e-10 relative; the global
+// error of these stable, damped systems accumulates over at most a few hundred steps per
+// decay time, so 1e-8 (100× rtol) is the bound a correct solver meets.
+inline constexpr double kAdaptiveRtol = 1e-10;
+inline constexpr double kAdaptiveTol = 1e-8;
+// Observed order must match the declared order within this (as Boost.Odeint's
+// order_of_convergence test); the step ladder is chosen to sit in the asymptotic range.
+inline constexpr double kOrderTol = 0.15;
+// Tolerance ladder for proportionality.
+inline const std::vector<double> kRtolLadder = {1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
+// Errors below this (relative) are at the round-off floor and carry no slope information.
+inline constexpr double kRoundoffFloor = 1e-13;
+// Complex and real forms are the same system computed two ways: they must agree to rounding.
+inline constexpr double kFormsTol = 1e-13;
+
+std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run,
+                                     const SolverInfo& solver);
+
+// The dt ladder used for fixed-step order checks: c / fastest_rate, c = 0.2, 0.1, 0.05, 0.025.
+std::vector<double> dt_ladder(const CaseRun& run);
+
+}  // namespace gyro
