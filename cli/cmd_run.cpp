@@ -161,6 +161,8 @@ int cmd_run(Args& args) {
   if (s->kind == SolverKind::fixed_step) std::printf(", dt %.6g s", opt.dt);
   std::printf("\n%12s", "t [s]");
   for (const auto& n : names) std::printf(" %15s", n.c_str());
+  if (out.reference)
+    for (const auto& n : names) std::printf(" %15s", ("ref " + n).c_str());
   if (out.reference) std::printf(" %12s", "max |err|");
   std::printf("\n");
   for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
@@ -170,6 +172,8 @@ int cmd_run(Args& args) {
       std::printf(" %15.8e", out.numeric.states[i][k]);
       if (out.reference) e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
     }
+    if (out.reference)
+      for (double x : out.reference->states[i]) std::printf(" %15.8e", x);
     if (out.reference) std::printf(" %12.3e", e);
     std::printf("\n");
   }

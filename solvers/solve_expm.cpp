@@ -149,7 +149,8 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
   };
   enter(si, p.t0);
 
-  Eigen::Matrix<double, N, 1> xv;
+  Eigen::Matrix<double, N, 1> xv, xn;
+  Eigen::VectorXd zn;
   auto propagate = [&](double h, double t_ref) {
     auto& ps = prepared[si];
     const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_ref), h);
@@ -162,10 +163,13 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       ++res.counters.matrix_exponentials;
       E = &ps.cache.back().second;
     }
+    // x <- Φ x + Γ z, z <- Ψ z into preallocated storage: no temporaries on the output loop.
     const Eigen::Index q = z.size();
-    const Eigen::Matrix<double, N, 1> xn =
-        E->topLeftCorner(N, N) * xv + E->topRightCorner(N, q) * z;
-    z = E->bottomRightCorner(q, q) * z;
+    xn.noalias() = E->topLeftCorner(N, N) * xv;
+    xn.noalias() += E->topRightCorner(N, q) * z;
+    zn.resize(q);
+    zn.noalias() = E->bottomRightCorner(q, q) * z;
+    z.swap(zn);
     xv = xn;
     ++res.counters.steps_accepted;
   };

@@ -1,4 +1,5 @@
 // Named edge cases, each with the reason it is here.
+#include "reference/roitenberg_closed_forms.hpp"
 #include "verification/verify.hpp"
 
 #include <gtest/gtest.h>
@@ -83,4 +84,38 @@ TEST(EdgeCases, BadInputRefused) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("k"), std::string::npos);
   }
+}
+
+// A general smooth input (a callable, not segments): the explicit and implicit solvers take
+// it, the exact propagator says it cannot.  The input is the steady circulation written as a
+// callable, so the segment case's closed form is the reference.
+TEST(EdgeCases, SmoothInputRunsExceptOnExpm) {
+  using namespace gyro::roitenberg;
+  VerticalParams p;
+  p.U = 0;
+  p.R = INFINITY;
+  const double v = 10, w = 0.05;
+  SmoothManoeuvre in = [=](double t) {
+    InputSample s;
+    s.v = v;
+    s.omega = w;
+    s.psi = -w * t;
+    return s;
+  };
+  const std::vector<double> times = uniform_times(0, 600, 60);
+  const Problem<4> pr = make_problem(p, in, State4{}, times);
+  SolverOptions o;
+  o.rtol = 1e-10;
+  o.atol = 1e-14;
+  const auto r = solve<4>("dopri5", pr, o);
+  ASSERT_EQ(r.status, SolveStatus::ok);
+  const State4 xp = circulation_particular(p.s, p.k, p.r, v, w, p.g);
+  const double scale = std::max(std::abs(xp[ALPHA]), std::abs(xp[GAMMA]));
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const State4 ref = circulation_solution(p, v, w, State4{}, times[i]);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(r.states[i][k], ref[k], 1e-8 * scale);  // adaptive rule
+  }
+  const auto e = solve<4>("expm", pr, o);
+  EXPECT_EQ(e.status, SolveStatus::not_applicable);
+  EXPECT_NE(e.message.find("smooth"), std::string::npos) << e.message;
 }
