@@ -56,7 +56,7 @@ JsonWriter& JsonWriter::end_array() {
 
 JsonWriter& JsonWriter::key(std::string_view k) {
   before_value();
-  value(k);
+  write_string(k);
   os_ << (pretty_ ? ": " : ":");
   after_key_ = true;
   return *this;
@@ -91,6 +91,11 @@ JsonWriter& JsonWriter::null() {
 
 JsonWriter& JsonWriter::value(std::string_view s) {
   before_value();
+  write_string(s);
+  return *this;
+}
+
+void JsonWriter::write_string(std::string_view s) {
   os_ << '"';
   for (char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
@@ -111,7 +116,6 @@ JsonWriter& JsonWriter::value(std::string_view s) {
     }
   }
   os_ << '"';
-  return *this;
 }
 
 JsonWriter& JsonWriter::array(const std::vector<double>& v) {

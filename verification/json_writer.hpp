@@ -34,6 +34,7 @@ class JsonWriter {
 
  private:
   void before_value();
+  void write_string(std::string_view s);
   void newline();
   std::ostream& os_;
   bool pretty_;
