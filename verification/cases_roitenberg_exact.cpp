@@ -105,6 +105,11 @@ std::unique_ptr<CaseRun> vertical_run(const VerticalParams& p,
                                              std::move(reference), rate);
 }
 
+// A manoeuvre of one unbounded segment from t = 0 with speed v0 and course psi0.
+std::shared_ptr<const SegmentManoeuvre> single_segment(const ManoeuvreSegment& seg, double v0, double psi0) {
+  return std::make_shared<const SegmentManoeuvre>(0.0, v0, psi0, std::vector<ManoeuvreSegment>{seg});
+}
+
 double base_rate(const VerticalParams& p) { return std::sqrt(p.k * p.r) + p.s; }
 
 class FunctionCase : public Case {
@@ -125,8 +130,7 @@ class FunctionCase : public Case {
 std::unique_ptr<CaseRun> straight(const ParamMap& v, double speed) {
   const VerticalParams p = vertical(v, true);
   const double psi = v.at("psi_deg") * deg;
-  auto m = std::make_shared<const SegmentManoeuvre>(0.0, speed, psi,
-                                                    std::vector<ManoeuvreSegment>{ManoeuvreSegment{}});
+  auto m = single_segment(ManoeuvreSegment{}, speed, psi);
   const State4 x0 = initial(v);
   return vertical_run(p, m, x0, grid(v),
                       [p, psi, speed, x0](double t) { return fixed_base_solution(p, psi, speed, x0, t); },
@@ -173,7 +177,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
         ManoeuvreSegment seg;
         seg.roll_freq = m;
         seg.roll_amp = amp;
-        auto man = std::make_shared<const SegmentManoeuvre>(0.0, speed, psi, std::vector<ManoeuvreSegment>{seg});
+        auto man = single_segment(seg, speed, psi);
         const State4 x0 = initial(v);
         return vertical_run(p, man, x0, grid(v),
                             [=](double t) { return rolling_solution(p, psi, speed, m, amp, x0, t); },
@@ -194,7 +198,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
         const double j = v.at("j");
         ManoeuvreSegment seg;
         seg.accel = j;
-        auto man = std::make_shared<const SegmentManoeuvre>(0.0, v.at("v0"), 0.0, std::vector<ManoeuvreSegment>{seg});
+        auto man = single_segment(seg, v.at("v0"), 0.0);
         const State4 x0 = initial(v);
         return vertical_run(p, man, x0, grid(v),
                             [=](double t) { return acceleration_solution(p, j, x0, t); }, base_rate(p));
@@ -216,7 +220,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
           throw CaseInputError("r5-circulation: omega^2 = kr with s = 0 is resonant (5.35): the response grows without bound and (5.20) does not hold");
         ManoeuvreSegment seg;
         seg.turn_rate = w;
-        auto man = std::make_shared<const SegmentManoeuvre>(0.0, speed, 0.0, std::vector<ManoeuvreSegment>{seg});
+        auto man = single_segment(seg, speed, 0.0);
         const State4 x0 = initial(v);
         return vertical_run(p, man, x0, grid(v),
                             [=](double t) { return circulation_solution(p, speed, w, x0, t); },
@@ -240,7 +244,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
         const double speed = v.at("v"), w = sign * std::sqrt(p.k * p.r);
         ManoeuvreSegment seg;
         seg.turn_rate = w;
-        auto man = std::make_shared<const SegmentManoeuvre>(0.0, speed, 0.0, std::vector<ManoeuvreSegment>{seg});
+        auto man = single_segment(seg, speed, 0.0);
         State4 x0 = circulation_resonance(p.s, p.k, p.r, speed, w, p.g);
         const State4 off = initial(v);
         for (int i = 0; i < 4; ++i) x0[i] += off[i];
