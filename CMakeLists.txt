@@ -41,13 +41,15 @@ target_compile_options(gyro_solvers PRIVATE -Wno-uninitialized -Wno-maybe-uninit
 add_library(gyro_reference
   reference/manoeuvre.cpp
   reference/vertical_model.cpp
-  reference/roitenberg_closed_forms.cpp)
+  reference/roitenberg_closed_forms.cpp
+  reference/roitenberg_asymptotics.cpp)
 target_link_libraries(gyro_reference PUBLIC gyro_solvers)
 
 add_library(gyro_verification
   verification/case.cpp
   verification/case_registry.cpp
   verification/cases_roitenberg_exact.cpp
+  verification/cases_roitenberg_asymptotic.cpp
   verification/metrics.cpp
   verification/verify.cpp
   verification/json_writer.cpp)

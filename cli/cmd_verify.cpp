@@ -27,6 +27,10 @@ reference:
                             100 points for dense steppers
   fixed-step solvers        observed order from step halving = declared order +- 0.15
 A solver that cannot treat a case is listed as "not applicable" with the reason.
+Asymptotic cases are judged by their claims instead: the printed approximation against the
+exact solution of the model on a ladder of the small parameter, the observed order beside the
+expected one, printed numbers beside computed ones.  A claim that does not hold as printed is
+a "finding" (reported with its numbers; it does not fail the run).
 
   --case GLOB     only cases whose id matches (shell pattern, e.g. 'r5-*')
   --solver GLOB   only solvers whose id matches
@@ -122,23 +126,33 @@ int cmd_verify(Args& args) {
   std::size_t done = 0;
   const std::size_t total = cases.size() * solvers.size();
   const bool tty = isatty(fileno(stderr));
+  auto emit = [&](std::vector<VerifyRow> batch) {
+    for (auto& r : batch) {
+      if (tty) std::fprintf(stderr, "\r\033[K");
+      std::printf("%-17s %-24s %-10s %-15s %s\n", r.case_id.c_str(), r.solver.c_str(), r.check.c_str(),
+                  std::string(verdict_name(r.verdict)).c_str(), r.detail.c_str());
+      std::fflush(stdout);
+      switch (r.verdict) {
+        case Verdict::pass: ++passed; break;
+        case Verdict::fail: ++failed; break;
+        case Verdict::not_applicable: ++na; break;
+        case Verdict::finding: ++findings; break;
+      }
+      rows.push_back(std::move(r));
+    }
+  };
   for (const Case* c : cases) {
+    if (c->info().kind != CaseKind::exact) {
+      // Asymptotic and invariant cases are judged by their claims (the approximation against
+      // the exact solution of the model); the solvers are judged on the exact cases.
+      if (tty) std::fprintf(stderr, "\r[%zu/%zu] %s claims ...\033[K", done += solvers.size(), total, c->info().id.c_str());
+      emit(verify_claims(*c));
+      continue;
+    }
     auto run = build_case(*c);
     for (const SolverInfo* s : solvers) {
       if (tty) std::fprintf(stderr, "\r[%zu/%zu] %s × %s ...\033[K", ++done, total, c->info().id.c_str(), s->id.c_str());
-      for (auto& r : verify_solver(c->info().id, *run, *s)) {
-        if (tty) std::fprintf(stderr, "\r\033[K");
-        std::printf("%-17s %-24s %-10s %-15s %s\n", r.case_id.c_str(), r.solver.c_str(), r.check.c_str(),
-                    std::string(verdict_name(r.verdict)).c_str(), r.detail.c_str());
-        std::fflush(stdout);
-        switch (r.verdict) {
-          case Verdict::pass: ++passed; break;
-          case Verdict::fail: ++failed; break;
-          case Verdict::not_applicable: ++na; break;
-          case Verdict::finding: ++findings; break;
-        }
-        rows.push_back(std::move(r));
-      }
+      emit(verify_solver(c->info().id, *run, *s));
     }
   }
   if (tty) std::fprintf(stderr, "\r\033[K");

@@ -81,6 +81,20 @@ class CaseRun {
   double state_scale() const;
 };
 
+// One measured claim of an asymptotic or invariant case: the approximation's error on a ladder
+// of the small parameter against the exact solution of the model, the fitted order beside the
+// expected one, or a printed number beside the computed one.
+struct ClaimResult {
+  std::string name;       // short id, e.g. "pendulum-order"
+  std::string statement;  // what the paper claims, with the equation
+  std::string truth;      // what the claim is measured against
+  std::optional<double> expected;  // expected order, or the printed value
+  std::optional<double> observed;  // observed order, or the computed value
+  std::vector<std::pair<double, double>> ladder;  // (small parameter, relative error)
+  bool holds = false;     // false: a finding
+  std::string detail;     // the numbers in words
+};
+
 class Case {
  public:
   virtual ~Case() = default;
@@ -88,6 +102,8 @@ class Case {
   virtual std::vector<ParamSpec> params() const = 0;
   // `values` holds every parameter (defaults merged in, domains checked by resolve_params).
   virtual std::unique_ptr<CaseRun> build(const ParamMap& values) const = 0;
+  // Asymptotic and invariant cases: their claims, measured at the given parameters.
+  virtual std::vector<ClaimResult> claims(const ParamMap& values) const { return {}; }
 };
 
 // Merges overrides into the defaults; throws CaseInputError for an unknown name or a value

@@ -8,10 +8,7 @@
 //   r5-acceleration   v = v0 + jt, U = v/R = 0:   (5.5) (general start: (5.5) + (3.4))
 //   r5-circulation    v, ω const, U = v/R = 0:    (5.36) + free motion; (5.20) when s = 0
 //   r5-resonance      ω² = kr, s > 0:             (5.37) + free motion
-#include "case_registry.hpp"
-#include "problem_case.hpp"
-
-#include "../reference/roitenberg_closed_forms.hpp"
+#include "roitenberg_case_common.hpp"
 
 #include <cmath>
 #include <functional>
@@ -19,125 +16,7 @@
 
 namespace gyro {
 
-namespace {
-
-using namespace roitenberg;
-using constants::deg;
-
-const std::vector<std::string> kStateNames = {"alpha", "beta", "gamma", "delta"};
-
-std::vector<ParamSpec> gyro_params(double s = constants::roitenberg_s) {
-  return {
-      {"s", s, "1/s", "radial correction S/2H (2.13)", Domain::nonnegative},
-      {"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H (2.13)", Domain::positive},
-      {"r", constants::roitenberg_r, "1/s", "spring stiffness over 2H (2.13)", Domain::positive},
-      {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive},
-  };
-}
-
-std::vector<ParamSpec> earth_params() {
-  return {
-      {"U", constants::roitenberg_U, "rad/s", "Earth rate", Domain::nonnegative},
-      {"R", constants::roitenberg_R, "m", "Earth radius", Domain::positive},
-      {"phi_deg", 45.0, "deg", "latitude", Domain::any},
-      {"psi_deg", 30.0, "deg", "course (clockwise from north)", Domain::any},
-  };
-}
-
-std::vector<ParamSpec> initial_params(double a, double b, double c, double d,
-                                      const char* what = "initial") {
-  const std::string w = what;
-  return {
-      {"alpha0", a, "rad", w + " alpha (pendulum, towards xi)", Domain::any},
-      {"beta0", b, "rad", w + " beta (pendulum, towards eta)", Domain::any},
-      {"gamma0", c, "rad", w + " gamma (gyro 3)", Domain::any},
-      {"delta0", d, "rad", w + " delta (gyro 1)", Domain::any},
-  };
-}
-
-std::vector<ParamSpec> time_params(double T, double n_out) {
-  return {
-      {"T", T, "s", "end time", Domain::positive},
-      {"n_out", n_out, "", "number of output intervals on [0, T]", Domain::count},
-  };
-}
-
-template <class... Lists>
-std::vector<ParamSpec> join(Lists&&... lists) {
-  std::vector<ParamSpec> all;
-  (all.insert(all.end(), lists.begin(), lists.end()), ...);
-  return all;
-}
-
-VerticalParams vertical(const ParamMap& v, bool with_earth) {
-  VerticalParams p;
-  p.s = v.at("s");
-  p.k = v.at("k");
-  p.r = v.at("r");
-  p.g = v.at("g");
-  if (with_earth) {
-    p.U = v.at("U");
-    p.R = v.at("R");
-    p.phi = v.at("phi_deg") * deg;
-  } else {  // §5: "the effect of the Earth's rotation and of the ship's own speed is dropped"
-    p.U = 0;
-    p.R = std::numeric_limits<double>::infinity();
-  }
-  return p;
-}
-
-State4 initial(const ParamMap& v) {
-  return {v.at("alpha0"), v.at("beta0"), v.at("gamma0"), v.at("delta0")};
-}
-
-std::vector<double> grid(const ParamMap& v) {
-  return uniform_times(0.0, v.at("T"), static_cast<int>(v.at("n_out")));
-}
-
-// The case's run: (2.12) for the segment manoeuvre, in both forms, with a closed-form reference.
-std::unique_ptr<CaseRun> vertical_run(const VerticalParams& p,
-                                      std::shared_ptr<const SegmentManoeuvre> m, const State4& x0,
-                                      std::vector<double> times,
-                                      std::function<State4(double)> reference, double rate) {
-  Problem<4> real = make_problem(p, m, x0, times, Form::real);
-  Problem<4> cplx = make_problem(p, m, x0, times, Form::complex);
-  return std::make_unique<ProblemCaseRun<4>>(kStateNames, std::move(real), std::move(cplx),
-                                             std::move(reference), rate);
-}
-
-// A manoeuvre of one unbounded segment from t = 0 with speed v0 and course psi0.
-std::shared_ptr<const SegmentManoeuvre> single_segment(const ManoeuvreSegment& seg, double v0, double psi0) {
-  return std::make_shared<const SegmentManoeuvre>(0.0, v0, psi0, std::vector<ManoeuvreSegment>{seg});
-}
-
-double base_rate(const VerticalParams& p) { return std::sqrt(p.k * p.r) + p.s; }
-
-class FunctionCase : public Case {
- public:
-  using Builder = std::function<std::unique_ptr<CaseRun>(const ParamMap&)>;
-  FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build)
-      : info_(std::move(info)), params_(std::move(params)), build_(std::move(build)) {}
-  CaseInfo info() const override { return info_; }
-  std::vector<ParamSpec> params() const override { return params_; }
-  std::unique_ptr<CaseRun> build(const ParamMap& v) const override { return build_(v); }
-
- private:
-  CaseInfo info_;
-  std::vector<ParamSpec> params_;
-  Builder build_;
-};
-
-std::unique_ptr<CaseRun> straight(const ParamMap& v, double speed) {
-  const VerticalParams p = vertical(v, true);
-  const double psi = v.at("psi_deg") * deg;
-  auto m = single_segment(ManoeuvreSegment{}, speed, psi);
-  const State4 x0 = initial(v);
-  return vertical_run(p, m, x0, grid(v),
-                      [p, psi, speed, x0](double t) { return fixed_base_solution(p, psi, speed, x0, t); },
-                      base_rate(p));
-}
-
-}  // namespace
+using namespace rcases;
 
 void register_roitenberg_exact_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(

@@ -62,6 +62,24 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
 
 }  // namespace
 
+std::vector<VerifyRow> verify_claims(const Case& c, const ParamMap& overrides) {
+  std::vector<VerifyRow> rows;
+  for (const ClaimResult& cl : c.claims(resolve_params(c, overrides))) {
+    VerifyRow r;
+    r.case_id = c.info().id;
+    r.solver = cl.name;
+    r.check = "claim";
+    r.verdict = cl.holds ? Verdict::pass : Verdict::finding;
+    r.rule = cl.statement + " [against: " + cl.truth + "]";
+    r.detail = cl.detail;
+    r.observed = cl.observed;
+    r.expected = cl.expected;
+    for (const auto& [x, e] : cl.ladder) r.ladder.push_back({x, e, 0});
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
 std::vector<double> dt_ladder(const CaseRun& run) {
   const double rate = run.fastest_rate();
   return {0.2 / rate, 0.1 / rate, 0.05 / rate, 0.025 / rate};

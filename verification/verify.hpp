@@ -61,6 +61,10 @@ inline constexpr double kFormsTol = 1e-13;
 std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run,
                                      const SolverInfo& solver);
 
+// The claims of an asymptotic or invariant case as rows: check "claim", verdict pass when the
+// claim holds as measured, "finding" when it does not (the numbers say by how much).
+std::vector<VerifyRow> verify_claims(const Case& c, const ParamMap& overrides = {});
+
 // The dt ladder used for fixed-step order checks: c / fastest_rate, c = 0.2, 0.1, 0.05, 0.025.
 std::vector<double> dt_ladder(const CaseRun& run);
 

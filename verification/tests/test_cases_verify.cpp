@@ -15,8 +15,10 @@ struct Pair {
 
 std::vector<Pair> all_pairs() {
   std::vector<Pair> v;
-  for (const auto& c : case_list())
+  for (const auto& c : case_list()) {
+    if (c->info().kind != CaseKind::exact) continue;  // judged by their claims (test_claims)
     for (const auto& s : solver_list()) v.push_back({c->info().id, s.id});
+  }
   return v;
 }
 

@@ -1,0 +1,60 @@
+// The asymptotic claims, measured.  Each assertion pins the measured behaviour, so a change in
+// the model, the approximation or the truth shows here; a finding stays a finding.
+#include "verification/verify.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace gyro;
+
+namespace {
+
+std::map<std::string, ClaimResult> claims_of(const char* id) {
+  const Case* c = find_case(id);
+  std::map<std::string, ClaimResult> m;
+  for (auto& cl : c->claims(resolve_params(*c, {}))) m[cl.name] = cl;
+  return m;
+}
+
+}  // namespace
+
+// (4.4): with k, r, s scaled together the error falls like k/m (order 1: the neglected
+// quadrature terms are O(s/m)); with s = 0 like (k/m)² (order 2).  Orders within ±0.2.
+TEST(Claims, RollingFastOrders) {
+  auto m = claims_of("r4-rolling-fast");
+  for (const char* name : {"pendulum-order", "gyro-order", "pendulum-order-s0", "gyro-order-s0"}) {
+    ASSERT_TRUE(m.count(name)) << name;
+    const ClaimResult& c = m[name];
+    ASSERT_TRUE(c.observed && c.expected);
+    EXPECT_NEAR(*c.observed, *c.expected, 0.2) << name << ": " << c.detail;
+    EXPECT_TRUE(c.holds) << name;
+    ASSERT_EQ(c.ladder.size(), 5u);
+    for (std::size_t i = 1; i < c.ladder.size(); ++i) EXPECT_LT(c.ladder[i].second, c.ladder[i - 1].second);
+  }
+  // At the paper's parameters (k/m = 0.032) the relative error is a few per cent: the
+  // dropped damping term s/m = 0.016 dominates.
+  EXPECT_NEAR(m["pendulum-order"].ladder.front().second, 0.016, 0.004);
+}
+
+// The §4 example.  13.4' holds; 25" does not: (4.4) with the printed m = 0.63 gives 25.57",
+// (4.3) 25.59" — the printed value is truncated, 0.57" beyond its rounding.  A finding.
+TEST(Claims, RollingExampleNumbers) {
+  auto m = claims_of("r4-rolling-fast");
+  EXPECT_TRUE(m["example-gyro"].holds) << m["example-gyro"].detail;
+  EXPECT_NEAR(*m["example-gyro"].observed, 13.424, 0.001);
+  EXPECT_FALSE(m["example-pendulum"].holds) << m["example-pendulum"].detail;
+  EXPECT_NEAR(*m["example-pendulum"].observed, 25.569, 0.001);
+  EXPECT_TRUE(m["ellipse-ratio"].holds);
+  EXPECT_NEAR(*m["ellipse-ratio"].observed, 31.5, 0.05);
+}
+
+// The claim rows of `gyrobench verify`: a finding is reported as such, not as pass or fail.
+TEST(Claims, VerifyRowsCarryFindings) {
+  const auto rows = verify_claims(*find_case("r4-rolling-fast"));
+  int findings = 0;
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.check, "claim");
+    EXPECT_NE(r.verdict, Verdict::fail);
+    findings += r.verdict == Verdict::finding;
+  }
+  EXPECT_EQ(findings, 1);
+}
