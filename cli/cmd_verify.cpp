@@ -142,11 +142,12 @@ int cmd_verify(Args& args) {
     }
   };
   for (const Case* c : cases) {
-    if (c->info().kind != CaseKind::exact) {
-      // Asymptotic and invariant cases are judged by their claims (the approximation against
-      // the exact solution of the model); the solvers are judged on the exact cases.
-      if (tty) std::fprintf(stderr, "\r[%zu/%zu] %s claims ...\033[K", done += solvers.size(), total, c->info().id.c_str());
-      emit(verify_claims(*c));
+    // Asymptotic cases are judged by their claims (the approximation against the exact
+    // solution of the model); their reference is the approximation, so no solver rule applies.
+    // Invariant cases have an exact reference: solver rows and claims both.
+    if (c->info().kind != CaseKind::exact) emit(verify_claims(*c));
+    if (c->info().kind == CaseKind::asymptotic) {
+      done += solvers.size();
       continue;
     }
     auto run = build_case(*c);

@@ -33,8 +33,10 @@ std::size_t SegmentManoeuvre::index(double t) const {
   return it == start_.begin() ? 0 : static_cast<std::size_t>(it - start_.begin()) - 1;
 }
 
-InputSample SegmentManoeuvre::at(double t) const {
-  const std::size_t i = index(t);
+InputSample SegmentManoeuvre::at(double t) const { return at(t, t); }
+
+InputSample SegmentManoeuvre::at(double t, double hint) const {
+  const std::size_t i = index(hint);
   const auto& s = segs_[i];
   const double tau = t - start_[i];
   InputSample in;

@@ -33,6 +33,9 @@ class SegmentManoeuvre {
   SegmentManoeuvre(double t0, double v0, double psi0, std::vector<ManoeuvreSegment> segments);
 
   InputSample at(double t) const;
+  // The inputs of the segment that contains `hint`, extended to time t (t at the segment's
+  // end points gives its one-sided limits).
+  InputSample at(double t, double hint) const;
   // Start of segment i, and speed and course there.
   double segment_start(std::size_t i) const { return start_[i]; }
   double speed_at_start(std::size_t i) const { return v_start_[i]; }

@@ -14,8 +14,19 @@ PrecessionModel::PrecessionModel(VerticalParams p, SmoothManoeuvre inputs, Form 
   if (!in_) throw std::invalid_argument("precession model needs an input history");
 }
 
+PrecessionModel::PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs,
+                                 Form form)
+    : p_(p), seg_(std::move(inputs)), form_(form) {
+  if (!seg_) throw std::invalid_argument("precession model needs an input history");
+}
+
+InputSample PrecessionModel::inputs(double t) const {
+  if (seg_) return std::isnan(hint_) ? seg_->at(t) : seg_->at(t, hint_);
+  return in_(t);
+}
+
 void PrecessionModel::rhs(const State4& x, State4& dxdt, double t) const {
-  const InputSample in = in_(t);
+  const InputSample in = inputs(t);
   const double s = p_.s, k = p_.k, r = p_.r, g = p_.g, w = in.omega;
   const double c = p_.U * std::cos(p_.phi);
   const double inv_R = 1.0 / p_.R;  // 0 when R = +inf
@@ -56,7 +67,7 @@ Jacobian<4> system_matrix(const VerticalParams& p, double w) {
 }
 
 void PrecessionModel::jacobian(const State4& x, Jacobian<4>& J, double t, State4& dfdt) const {
-  const InputSample in = in_(t);
+  const InputSample in = inputs(t);
   J = system_matrix(p_, in.omega);
   const double k = p_.k, g = p_.g, w = in.omega, wd = in.omega_dot;
   const double c = p_.U * std::cos(p_.phi);
@@ -195,10 +206,12 @@ PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, dou
 
 namespace {
 
-Problem<4> base_problem(const VerticalParams& p, SmoothManoeuvre in, const State4& x0,
+template <class Inputs>
+Problem<4> base_problem(const VerticalParams& p, Inputs in, const State4& x0,
                         std::vector<double> times, Form form) {
   auto model = std::make_shared<PrecessionModel>(p, std::move(in), form);
   Problem<4> pr;
+  pr.on_piece = [model](double a, double b) { model->select_piece(a, b); };
   pr.rhs = [model](const State4& x, State4& dx, double t) { model->rhs(x, dx, t); };
   pr.jacobian = [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt) {
     model->jacobian(x, J, t, dfdt);
@@ -213,8 +226,7 @@ Problem<4> base_problem(const VerticalParams& p, SmoothManoeuvre in, const State
 
 Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m,
                         const State4& x0, std::vector<double> times, Form form) {
-  Problem<4> pr = base_problem(
-      p, [m](double t) { return m->at(t); }, x0, std::move(times), form);
+  Problem<4> pr = base_problem(p, m, x0, std::move(times), form);
   pr.t0 = m->t0();
   pr.breakpoints = m->boundaries();
   const double t_end = pr.times.empty() ? pr.t0 : pr.times.back();

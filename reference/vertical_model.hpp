@@ -45,6 +45,13 @@ enum class Form { real, complex };
 class PrecessionModel {
  public:
   PrecessionModel(VerticalParams p, SmoothManoeuvre inputs, Form form = Form::real);
+  PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs,
+                  Form form = Form::real);
+
+  // Segment manoeuvres: evaluate the inputs of the segment containing (a + b)/2 while a solver
+  // integrates [a, b] (Problem::on_piece).  State of the model, so one model must not serve two
+  // solves at once.
+  void select_piece(double a, double b) const { hint_ = 0.5 * (a + b); }
 
   void rhs(const State4& x, State4& dxdt, double t) const;
   // df/dx and ∂f/∂t (uses v'', ω' and the rolling derivative of the inputs).
@@ -52,9 +59,12 @@ class PrecessionModel {
   const VerticalParams& params() const { return p_; }
 
  private:
+  InputSample inputs(double t) const;
   VerticalParams p_;
   SmoothManoeuvre in_;
+  std::shared_ptr<const SegmentManoeuvre> seg_;
   Form form_;
+  mutable double hint_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The coefficient matrix of (2.12) at turn rate ω (real form, state order α, β, γ, δ).

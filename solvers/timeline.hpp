@@ -74,6 +74,7 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
   for (double b : stops) {
     std::size_t j = i;
     while (j < p.times.size() && p.times[j] < b) ++j;
+    if (p.on_piece) p.on_piece(t, b);
     advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
     if (!all_finite<N>(x)) {
       std::ostringstream msg;

@@ -7,6 +7,7 @@ const std::vector<std::unique_ptr<Case>>& case_list() {
     CaseList l;
     register_roitenberg_exact_cases(l);
     register_roitenberg_asymptotic_cases(l);
+    register_roitenberg_schuler_cases(l);
     return l;
   }();
   return list;

@@ -9,5 +9,6 @@ using CaseList = std::vector<std::unique_ptr<Case>>;
 
 void register_roitenberg_exact_cases(CaseList& out);
 void register_roitenberg_asymptotic_cases(CaseList& out);
+void register_roitenberg_schuler_cases(CaseList& out);
 
 }  // namespace gyro

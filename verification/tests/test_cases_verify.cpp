@@ -16,7 +16,8 @@ struct Pair {
 std::vector<Pair> all_pairs() {
   std::vector<Pair> v;
   for (const auto& c : case_list()) {
-    if (c->info().kind != CaseKind::exact) continue;  // judged by their claims (test_claims)
+    // Asymptotic cases have the approximation as reference: judged by their claims instead.
+    if (c->info().kind == CaseKind::asymptotic) continue;
     for (const auto& s : solver_list()) v.push_back({c->info().id, s.id});
   }
   return v;
@@ -31,8 +32,8 @@ TEST_P(CaseSolver, PassesItsRule) {
   const auto rows = verify_solver(GetParam().case_id, *run, *find_solver(GetParam().solver));
   ASSERT_FALSE(rows.empty());
   for (const auto& r : rows) {
-    // Roitenberg's §3–§5 cases are segment manoeuvres with a Jacobian: every solver applies,
-    // so "not applicable" here would be a regression, not an excuse.
+    // Roitenberg's cases are segment manoeuvres with a Jacobian: every solver applies, so
+    // "not applicable" here would be a regression, not an excuse.
     EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;
     if (r.check == "order") {
       ASSERT_TRUE(r.observed.has_value());

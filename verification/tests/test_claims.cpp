@@ -58,3 +58,17 @@ TEST(Claims, VerifyRowsCarryFindings) {
   }
   EXPECT_EQ(findings, 1);
 }
+
+// §6: the Schuler invariant over 20 seeded random manoeuvres (expm), the detuned control, and
+// the footnote's 30 knots = 45 m/s (a finding: 30 knots is 15.43 m/s; with it the printed
+// 1e-4 g ↔ 0.3' is right, with 45 m/s it would be 3.4e-4 g).
+TEST(Claims, SchulerInvariant) {
+  auto m = claims_of("r6-schuler");
+  EXPECT_TRUE(m["pendulum-on-vertical"].holds) << m["pendulum-on-vertical"].detail;
+  EXPECT_LE(*m["pendulum-on-vertical"].observed, 1e-12);
+  EXPECT_TRUE(m["gyros-follow-velocity"].holds) << m["gyros-follow-velocity"].detail;
+  EXPECT_TRUE(m["detuned-control"].holds);
+  EXPECT_GE(*m["detuned-control"].observed, 1e-6);  // the test of the invariant can fail
+  EXPECT_FALSE(m["footnote-30-knots"].holds);
+  EXPECT_NEAR(*m["footnote-30-knots"].observed, 45 * 7.3e-5 / 9.81, 1e-9);
+}

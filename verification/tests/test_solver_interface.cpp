@@ -132,3 +132,18 @@ TEST(SolverInterface, ExpmExactOnOscillator) {
     EXPECT_NEAR(r.states[i][1], -std::sin(p.times[i]), 1e-15);
   }
 }
+
+// Every solver announces each piece before integrating it, so that a model with piecewise
+// inputs evaluates the right segment at the piece's end points.
+TEST(SolverInterface, OnPieceAnnouncesEveryPiece) {
+  for (const auto& info : solver_list()) {
+    Problem<2> p = oscillator({0.0, 0.4, 1.0, 2.0});
+    p.breakpoints = {0.5, 1.5};
+    p.jumps.push_back({1.0, {0.0, 0.0}});
+    std::vector<std::pair<double, double>> seen;
+    p.on_piece = [&](double a, double b) { seen.emplace_back(a, b); };
+    ASSERT_EQ(solve<2>(info.id, p, tight()).status, SolveStatus::ok) << info.id;
+    const std::vector<std::pair<double, double>> want = {{0, 0.5}, {0.5, 1.0}, {1.0, 1.5}, {1.5, 2.0}};
+    EXPECT_EQ(seen, want) << info.id;
+  }
+}

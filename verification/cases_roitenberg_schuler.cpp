@@ -1,0 +1,189 @@
+// Roitenberg (1943) §6: Schuler tuning kr = g/R, s = 0.  An invariant of the model, not an
+// approximation: for ANY law of motion, started from (6.14), the pendulum stays on the true
+// vertical (w ≡ 0, (6.13)) and the gyros follow the absolute velocity (6.14)–(6.16).
+// (Within (2.12) the latitude is a constant, so the footnote's neglect of d(RU cos φ)/dt is
+// exact here.)  Substituting w = 0 and θ of (6.14) into (6.3) with k/g = 1/(rR) gives zero
+// residual for any v(t), ω(t) with v continuous — which is what the case measures.
+//
+//   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
+#include "roitenberg_case_common.hpp"
+
+#include <cstdio>
+#include <random>
+
+namespace gyro {
+
+using namespace rcases;
+
+namespace {
+
+// Seeded random manoeuvre: segments of 200–2000 s, turn rates up to 0.02 rad/s (a third of
+// them straight), speeds steered between 0 and 20 m/s by constant accelerations (v continuous,
+// as (6.14) needs: a speed jump would need θ to jump).
+SegmentManoeuvre random_manoeuvre(unsigned seed, int n, double T, double psi0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> dur(200, 2000), turn(-0.02, 0.02), speed(0, 20), u(0, 1);
+  std::vector<ManoeuvreSegment> segs;
+  double v = speed(rng), t = 0;
+  const double v0 = v;
+  for (int i = 0; i < n; ++i) {
+    ManoeuvreSegment s;
+    s.duration = i + 1 < n ? dur(rng) : INFINITY;
+    s.turn_rate = u(rng) < 1.0 / 3 ? 0.0 : turn(rng);
+    const double target = speed(rng);
+    s.accel = std::isfinite(s.duration) ? (target - v) / s.duration : 0.0;
+    if (std::isfinite(s.duration)) {
+      v = target;
+      t += s.duration;
+    }
+    segs.push_back(s);
+  }
+  (void)T;
+  return SegmentManoeuvre(0.0, v0, psi0, std::move(segs));
+}
+
+VerticalParams schuler_params(const ParamMap& v, double detune) {
+  VerticalParams p;
+  p.k = v.at("k");
+  p.g = v.at("g");
+  p.U = v.at("U");
+  p.R = v.at("R");
+  p.phi = v.at("phi_deg") * deg;
+  p.s = 0;
+  p.r = detune * p.g / (p.R * p.k);  // kr = detune * g/R; detune = 1 is Schuler tuning (6.6)
+  return p;
+}
+
+// (6.16): γ = −(v + RU cos φ sin ψ)/(rR), δ = (U cos φ cos ψ)/r; pendulum α = β = 0 (6.13).
+State4 schuler_state(const VerticalParams& p, const InputSample& in) {
+  const double c = p.U * std::cos(p.phi);
+  return {0.0, 0.0, -(in.v + p.R * c * std::sin(in.psi)) / (p.r * p.R), c * std::cos(in.psi) / p.r};
+}
+
+struct Sweep {
+  double max_pendulum = 0;  // max |w| over time and manoeuvres, rad
+  double max_gyro_dev = 0;  // max |θ − (6.14)|, rad
+};
+
+Sweep sweep(const ParamMap& v, double detune, int manoeuvres) {
+  Sweep out;
+  const VerticalParams p = schuler_params(v, detune);
+  const double T = v.at("T");
+  for (int i = 0; i < manoeuvres; ++i) {
+    auto m = std::make_shared<const SegmentManoeuvre>(
+        random_manoeuvre(static_cast<unsigned>(v.at("seed")) + 1000u * static_cast<unsigned>(i),
+                         static_cast<int>(v.at("segments")), T, v.at("psi_deg") * deg));
+    const std::vector<double> times = uniform_times(0, T, 400);
+    // The same start (6.14) for tuned and detuned runs: only the tuning differs.
+    const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
+    const Problem<4> pr = make_problem(p, m, x0, times);
+    const auto r = solve<4>("expm", pr, SolverOptions{});
+    if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler: expm failed: " + r.message);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const State4 ref = schuler_state(p, m->at(times[k]));
+      out.max_pendulum = std::max(out.max_pendulum, std::hypot(r.states[k][ALPHA], r.states[k][BETA]));
+      out.max_gyro_dev = std::max(out.max_gyro_dev, std::hypot(r.states[k][GAMMA] - ref[GAMMA], r.states[k][DELTA] - ref[DELTA]));
+    }
+  }
+  return out;
+}
+
+std::string fmt(const char* f, double a, double b = 0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  const int n = 20;
+  const Sweep tuned = sweep(v, 1.0, n);
+  const Sweep detuned = sweep(v, 1.2, n);
+  {
+    ClaimResult c;
+    c.name = "pendulum-on-vertical";
+    c.statement = "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion";
+    c.truth = "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)";
+    c.expected = 0.0;
+    c.observed = tuned.max_pendulum;
+    // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
+    c.holds = tuned.max_pendulum <= 1e-12;
+    c.detail = fmt("max |w| = %.2e rad over %.0f manoeuvres", tuned.max_pendulum, n);
+    out.push_back(c);
+  }
+  {
+    ClaimResult c;
+    c.name = "gyros-follow-velocity";
+    c.statement = "(6.14)-(6.16): the gyros follow the absolute velocity";
+    c.truth = "expm, the same 20 manoeuvres";
+    c.expected = 0.0;
+    c.observed = tuned.max_gyro_dev;
+    c.holds = tuned.max_gyro_dev <= 1e-12;
+    c.detail = fmt("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev);
+    out.push_back(c);
+  }
+  {
+    ClaimResult c;
+    c.name = "detuned-control";
+    c.statement = "control: detuned by 20% (kr = 1.2 g/R) the same manoeuvres move the pendulum";
+    c.truth = "expm, the same 20 manoeuvres and starts";
+    c.observed = detuned.max_pendulum;
+    // "Measurably": a million times the tuned bound; the invariant test can fail.
+    c.holds = detuned.max_pendulum >= 1e-6;
+    c.detail = fmt("max |w| = %.2e rad = %.2f arcmin", detuned.max_pendulum, detuned.max_pendulum / constants::arcmin);
+    out.push_back(c);
+  }
+  {
+    // Footnote to §6: v_N = 30 knots "i.e. 45 m/s" gives v_N U sin φ = 1e-4 g ↔ 0.3'.
+    const double U = constants::roitenberg_U, g = constants::roitenberg_g;
+    const double printed_ms = 45.0, knots_ms = 30 * constants::knot;
+    const double acc_printed = printed_ms * U / g, acc_knots = knots_ms * U / g;
+    ClaimResult c;
+    c.name = "footnote-30-knots";
+    c.statement = "§6 footnote: v_N = 30 knots = 45 m/s gives 1e-4 g, a plumb deflection of 0.3'";
+    c.truth = "v_N U sin(phi)/g at sin(phi) = 1, U = 7.3e-5 1/s";
+    c.expected = 1e-4;
+    c.observed = acc_printed;
+    c.holds = std::abs(acc_printed - 1e-4) <= 0.5e-4;  // printed to one significant figure
+    c.detail = fmt("with 45 m/s: %.2e g (%.2f')", acc_printed, acc_printed / constants::arcmin) +
+               fmt("; 30 knots is %.2f m/s", knots_ms) +
+               fmt(", giving %.2e g (%.2f'): the conversion, not the result, is wrong", acc_knots,
+                   acc_knots / constants::arcmin);
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+void register_roitenberg_schuler_cases(CaseList& out) {
+  auto params = join(std::vector<ParamSpec>{{"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H; r = g/(kR) (Schuler tuning)", Domain::positive},
+                                            {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive}},
+                     earth_params(),
+                     std::vector<ParamSpec>{{"detune", 1.0, "", "kr = detune * g/R (1: Schuler tuning)", Domain::positive},
+                                            {"seed", 1.0, "", "seed of the random manoeuvre", Domain::count},
+                                            {"segments", 10.0, "", "number of manoeuvre segments", Domain::count}},
+                     time_params(20000, 400));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"r6-schuler", "Schuler tuning: the pendulum on the true vertical for any motion",
+               "Roitenberg (1943)", "§6", "(6.6), (6.13)-(6.16)", CaseKind::invariant,
+               "(6.13) alpha = beta = 0 and the gyros of (6.16), along a seeded random segment "
+               "manoeuvre started from (6.14); exact only for detune = 1"},
+      params,
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        const double detune = v.at("detune");
+        const VerticalParams p = schuler_params(v, detune);
+        auto m = std::make_shared<const SegmentManoeuvre>(
+            random_manoeuvre(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("segments")),
+                             v.at("T"), v.at("psi_deg") * deg));
+        const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
+        double wmax = 0;
+        for (const auto& s : m->segments()) wmax = std::max(wmax, std::abs(s.turn_rate));
+        return vertical_run(p, m, x0, grid(v),
+                            [p, m](double t) { return schuler_state(p, m->at(t)); },
+                            std::sqrt(p.k * p.r) + wmax);
+      },
+      schuler_claims));
+}
+
+}  // namespace gyro
