@@ -51,6 +51,7 @@ add_library(gyro_verification
   verification/cases_roitenberg_exact.cpp
   verification/cases_roitenberg_asymptotic.cpp
   verification/cases_roitenberg_schuler.cpp
+  verification/cases_roitenberg_short_manoeuvres.cpp
   verification/metrics.cpp
   verification/verify.cpp
   verification/json_writer.cpp)

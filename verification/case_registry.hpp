@@ -10,5 +10,6 @@ using CaseList = std::vector<std::unique_ptr<Case>>;
 void register_roitenberg_exact_cases(CaseList& out);
 void register_roitenberg_asymptotic_cases(CaseList& out);
 void register_roitenberg_schuler_cases(CaseList& out);
+void register_roitenberg_short_manoeuvre_cases(CaseList& out);
 
 }  // namespace gyro

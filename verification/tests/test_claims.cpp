@@ -1,6 +1,9 @@
 // The asymptotic claims, measured.  Each assertion pins the measured behaviour, so a change in
 // the model, the approximation or the truth shows here; a finding stays a finding.
+#include "verification/claim_ladder.hpp"
 #include "verification/verify.hpp"
+
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -71,4 +74,35 @@ TEST(Claims, SchulerInvariant) {
   EXPECT_GE(*m["detuned-control"].observed, 1e-6);  // the test of the invariant can fail
   EXPECT_FALSE(m["footnote-30-knots"].holds);
   EXPECT_NEAR(*m["footnote-30-knots"].observed, 45 * 7.3e-5 / 9.81, 1e-9);
+}
+
+// §5a, short acceleration.  γ(t1) of (5.8) converges (order 1 with s > 0), β_max (5.13) at
+// order 2, (5.9) β = 0 and (5.12) at order 1 — and (5.8)'s β = −sΔv/2g is a finding: the
+// exact β(t1) → 0 with t1, so the error tends to the constant s/2k of the motion's scale.
+TEST(Claims, ShortAcceleration) {
+  auto m = claims_of("r5-short-acceleration");
+  for (const char* n : {"end-gamma", "end-beta-s0", "beta-max-s0", "after-s0"}) {
+    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+    EXPECT_NEAR(*m[n].observed, *m[n].expected, kClaimOrderTol) << n;
+  }
+  EXPECT_FALSE(m["end-beta"].holds);
+  EXPECT_LT(*m["end-beta"].observed, 0.5);
+  const double s = 0.01, k = 0.02;  // the case's defaults
+  EXPECT_NEAR(m["end-beta"].ladder.back().second, s / (2 * k), 0.05);
+}
+
+// §5b, fast circulation.  Gyros: (5.23) and (5.28) converge at order 2; (5.29), (5.30),
+// (5.32) at order 1; (5.34) at order 2.  Pendulum: (5.23)/(5.28) do not converge at all (the
+// exact motion is a slow swing at the free frequency that (5.22) discards); its largest
+// excursion in one circulation is π times the printed one.
+TEST(Claims, FastCirculation) {
+  auto m = claims_of("r5-fast-circulation");
+  for (const char* n : {"gyro-1-circ", "gyro-4-circ", "gyro-modulus", "pendulum-vanishes", "same-course",
+                        "reversal-state", "reversal-beta-max"}) {
+    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+  }
+  for (const char* n : {"pendulum-1-circ", "pendulum-4-circ", "pendulum-modulus", "pendulum-max-ratio"})
+    EXPECT_FALSE(m[n].holds) << n;
+  EXPECT_NEAR(*m["pendulum-1-circ"].observed, 0.0, 0.1);
+  EXPECT_NEAR(*m["pendulum-max-ratio"].observed, std::numbers::pi, 0.01);
 }

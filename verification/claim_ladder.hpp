@@ -1,0 +1,63 @@
+// Building a ladder claim: the error of an approximation at a sequence of values of its small
+// parameter, the fitted log–log order beside the expected one.
+#pragma once
+
+#include "case.hpp"
+#include "metrics.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace gyro {
+
+// Order within this of the expected one: the claim holds.  The ladders span a factor 16 in
+// the small parameter, so 0.2 separates "order p" from the next half-order cleanly while
+// allowing for the higher-order terms still visible at the coarse end.
+inline constexpr double kClaimOrderTol = 0.2;
+
+// Errors below this carry no order information (double rounding of the truth).
+inline constexpr double kClaimFloor = 1e-13;
+
+inline ClaimResult ladder_claim(std::string name, std::string statement, std::string truth,
+                                double expected, const std::vector<double>& params,
+                                const std::function<double(double)>& rel_error,
+                                const char* param_name) {
+  ClaimResult c;
+  c.name = std::move(name);
+  c.statement = std::move(statement);
+  c.truth = std::move(truth);
+  c.expected = expected;
+  std::vector<double> xs, ys;
+  for (double x : params) {
+    const double e = rel_error(x);
+    c.ladder.push_back({x, e});
+    if (e > kClaimFloor) {
+      xs.push_back(x);
+      ys.push_back(e);
+    }
+  }
+  char buf[256];
+  if (xs.size() >= 3) {
+    c.observed = loglog_slope(xs, ys);
+    c.holds = std::abs(*c.observed - expected) <= kClaimOrderTol;
+    std::snprintf(buf, sizeof buf, "observed order %.3f (expected %.0f); rel error %.2e at %s = %.3g, %.2e at %.3g",
+                  *c.observed, expected, c.ladder.front().second, param_name, c.ladder.front().first,
+                  c.ladder.back().second, c.ladder.back().first);
+  } else {
+    c.holds = false;
+    std::snprintf(buf, sizeof buf, "error at the rounding floor on most rungs: no order measurable");
+  }
+  c.detail = buf;
+  return c;
+}
+
+// x0, x0/2, ..., x0/2^(n-1)
+inline std::vector<double> halving(double x0, int n = 5) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) v.push_back(x0 / std::pow(2.0, i));
+  return v;
+}
+
+}  // namespace gyro
