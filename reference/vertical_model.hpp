@@ -57,9 +57,10 @@ class PrecessionModel {
   // df/dx and ∂f/∂t (uses v'', ω' and the rolling derivative of the inputs).
   void jacobian(const State4& x, Jacobian<4>& J, double t, State4& dfdt) const;
   const VerticalParams& params() const { return p_; }
+  // The inputs at t (for segment manoeuvres: of the piece selected by select_piece).
+  InputSample inputs(double t) const;
 
  private:
-  InputSample inputs(double t) const;
   VerticalParams p_;
   SmoothManoeuvre in_;
   std::shared_ptr<const SegmentManoeuvre> seg_;

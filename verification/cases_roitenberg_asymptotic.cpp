@@ -5,7 +5,7 @@
 #include "roitenberg_case_common.hpp"
 
 #include "../reference/roitenberg_asymptotics.hpp"
-#include "metrics.hpp"
+#include "claim_ladder.hpp"
 
 #include <cstdio>
 
@@ -43,30 +43,22 @@ std::array<double, 2> rolling_fast_error(double s, double k, double r, double m,
 ClaimResult rolling_order(const ParamMap& v, int component, bool with_s) {
   const double m = 2 * std::numbers::pi / v.at("roll_period"), amp = v.at("roll_amp");
   const double k = v.at("k"), r = v.at("r"), s = with_s ? v.at("s") : 0.0;
-  ClaimResult c;
   const char* who = component == 0 ? "pendulum alpha" : "gyro delta";
-  c.name = std::string(component == 0 ? "pendulum" : "gyro") + (with_s ? "-order" : "-order-s0");
-  c.statement = std::string("(4.4) approximates (4.3) for m >> k, r, s: ") + who +
-                (with_s ? " (k, r, s scaled together)" : " (s = 0)");
-  c.truth = "(4.3) with the corrected coefficient (exact forced response of (4.1))";
   // Expected order.  With s ∝ ε = k/m the neglected quadrature terms of (4.3) are
   // −(m s kr/Den)(ϑ/g) cos mt in α and (m² s k/Den)(ϑ/g) sin mt in δ: relative size s/m = O(ε).
   // With s = 0 only the in-phase corrections remain: α's coefficient is −(kr/m²)(1 + kr/m² +
   // O(ε⁴)), δ's −(k/m)(1 + kr/m² + ...): relative O(kr/m²) = O(ε²).
-  c.expected = with_s ? 1.0 : 2.0;
-  std::vector<double> xs, ys;
-  for (double lam = 1; lam >= 1.0 / 16; lam /= 2) {
-    const auto e = rolling_fast_error(lam * s, lam * k, lam * r, m, amp);
-    c.ladder.push_back({lam * k / m, e[component]});
-    xs.push_back(lam * k / m);
-    ys.push_back(e[component]);
-  }
-  c.observed = loglog_slope(xs, ys);
-  c.holds = std::abs(*c.observed - *c.expected) <= 0.2;
-  c.detail = fmt("observed order %.3f (expected %.0f)", *c.observed, *c.expected) +
-             fmt("; rel error %.2e at k/m = %.3g (the case's parameters)", ys.front(), xs.front()) +
-             fmt(", %.2e at k/m = %.3g", ys.back(), xs.back());
-  return c;
+  return ladder_claim(
+      std::string(component == 0 ? "pendulum" : "gyro") + (with_s ? "-order" : "-order-s0"),
+      std::string("(4.4) approximates (4.3) for m >> k, r, s: ") + who +
+          (with_s ? " (k, r, s scaled together)" : " (s = 0)"),
+      "(4.3) with the corrected coefficient (exact forced response of (4.1))", with_s ? 1.0 : 2.0,
+      halving(k / m),
+      [&](double eps) {
+        const double lam = eps / (k / m);
+        return rolling_fast_error(lam * s, lam * k, lam * r, m, amp)[component];
+      },
+      "k/m");
 }
 
 std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {

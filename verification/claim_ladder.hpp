@@ -38,13 +38,18 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
       ys.push_back(e);
     }
   }
-  char buf[256];
+  char buf[320];
   if (xs.size() >= 3) {
-    c.observed = loglog_slope(xs, ys);
+    // The order is fitted on the three finest rungs, the asymptotic range; the coarse end
+    // starts at the paper's parameters, where higher-order terms may still show (the
+    // whole-ladder slope is reported beside it).
+    const std::vector<double> fx(xs.end() - 3, xs.end()), fy(ys.end() - 3, ys.end());
+    c.observed = loglog_slope(fx, fy);
     c.holds = std::abs(*c.observed - expected) <= kClaimOrderTol;
-    std::snprintf(buf, sizeof buf, "observed order %.3f (expected %.0f); rel error %.2e at %s = %.3g, %.2e at %.3g",
-                  *c.observed, expected, c.ladder.front().second, param_name, c.ladder.front().first,
-                  c.ladder.back().second, c.ladder.back().first);
+    std::snprintf(buf, sizeof buf,
+                  "observed order %.3f (expected %.0f; whole ladder %.2f); rel error %.2e at %s = %.3g, %.2e at %.3g",
+                  *c.observed, expected, loglog_slope(xs, ys), c.ladder.front().second, param_name,
+                  c.ladder.front().first, c.ladder.back().second, c.ladder.back().first);
   } else {
     c.holds = false;
     std::snprintf(buf, sizeof buf, "error at the rounding floor on most rungs: no order measurable");

@@ -106,3 +106,16 @@ TEST(Claims, FastCirculation) {
   EXPECT_NEAR(*m["pendulum-1-circ"].observed, 0.0, 0.1);
   EXPECT_NEAR(*m["pendulum-max-ratio"].observed, std::numbers::pi, 0.01);
 }
+
+// (2.11) → (2.12): the precession solution is the limit of the full equations at order 1 in
+// μ sqrt(kr), from either start; and the full equations are stiff: started on the slow
+// manifold, rosenbrock4 needs several times fewer steps than the best explicit solver.
+TEST(Claims, NutationLimitAndStiffness) {
+  auto m = claims_of("r2-nutation");
+  for (const char* n : {"pendulum-limit", "gyros-limit", "pendulum-limit-slow-start", "gyros-limit-slow-start"}) {
+    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+    EXPECT_NEAR(*m[n].observed, 1.0, kClaimOrderTol) << n;
+  }
+  EXPECT_TRUE(m["stiff-work"].holds) << m["stiff-work"].detail;
+  EXPECT_GT(*m["stiff-work"].observed, 2.0) << m["stiff-work"].detail;
+}

@@ -1,0 +1,168 @@
+// Roitenberg (1943) (2.11) → (2.12): the precession equations as the limit of the full
+// equations when the nutation frequency (~ 2H/sqrt(A C1) = 1/μ) is far above the precession
+// frequency sqrt(kr).  Small parameter ε = μ sqrt(kr), with μ = A/2H = B/2H = C1/2H = C2/2H.
+//
+//   r2-nutation   fixed base with the Earth rate; reference: the precession solution (3.4)–(3.7)
+//                 (velocities from (2.12)); truth: the full 8-state system by expm (exact)
+#include "claim_ladder.hpp"
+#include "roitenberg_case_common.hpp"
+
+#include "../reference/full_model.hpp"
+
+#include <cstdio>
+
+namespace gyro {
+
+using namespace rcases;
+
+namespace {
+
+const std::vector<std::string> kFullNames = {"alpha", "beta", "gamma", "delta",
+                                             "alpha_dot", "beta_dot", "gamma_dot", "delta_dot"};
+
+struct Setup {
+  VerticalParams p;
+  double psi;
+  State4 x0;
+  std::shared_ptr<const SegmentManoeuvre> man;
+};
+
+Setup setup(const ParamMap& v) {
+  Setup s;
+  s.p = vertical(v, true);
+  s.psi = v.at("psi_deg") * deg;
+  s.x0 = initial(v);
+  s.man = single_segment(ManoeuvreSegment{}, 0.0, s.psi);
+  return s;
+}
+
+// The precession solution with its (2.12) velocities: the reference of the case.
+State8 precession8(const Setup& s, double t) {
+  const State4 x = fixed_base_solution(s.p, s.psi, 0.0, s.x0, t);
+  State4 u;
+  PrecessionModel(s.p, s.man).rhs(x, u, t);
+  State8 y;
+  for (int i = 0; i < 4; ++i) {
+    y[i] = x[i];
+    y[4 + i] = u[i];
+  }
+  return y;
+}
+
+Inertia inertia(double mu) { return {mu, mu, mu, mu}; }
+
+std::vector<State<8>> truth(const Setup& s, double mu, const std::vector<double>& times, Start start) {
+  const Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, times, start);
+  const auto r = solve<8>("expm", pr, SolverOptions{});
+  if (r.status != SolveStatus::ok) throw std::runtime_error("r2-nutation: expm failed: " + r.message);
+  return r.states;
+}
+
+// max over the grid of the position error of the precession solution in components [i0, i0+2),
+// over the largest |truth| there.
+double position_error(const Setup& s, double mu, const std::vector<double>& times, int i0, Start start) {
+  const auto tr = truth(s, mu, times, start);
+  double e = 0, m = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const State8 ap = precession8(s, times[k]);
+    for (int i = i0; i < i0 + 2; ++i) {
+      e = std::max(e, std::abs(ap[i] - tr[k][i]));
+      m = std::max(m, std::abs(tr[k][i]));
+    }
+  }
+  return e / m;
+}
+
+std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
+  const Setup s = setup(v);
+  const double n = std::sqrt(s.p.k * s.p.r), mu0 = v.at("mu");
+  const std::vector<double> times = grid(v);
+  std::vector<double> eps;
+  for (double mu : halving(mu0)) eps.push_back(mu * n);
+  const std::string truth_text = "the full equations (2.11), 8 states, by expm (exact for constant coefficients)";
+  std::vector<ClaimResult> out;
+  // Singular perturbation: x' = u, μ u' = F(x, u) with F = 0 the precession equations.  The
+  // slow manifold is u = f_prec(x) + O(μ); the slow motion differs from (2.12) by O(μ) per unit
+  // of slow time, and the start on the precession velocities leaves an O(μ) nutation: order 1.
+  const char* names[2] = {"pendulum", "gyros"};
+  for (Start start : {Start::precession_velocity, Start::slow_manifold})
+    for (int part : {0, 1}) {
+      const int i0 = part == 0 ? ALPHA : GAMMA;  // (α, β) and (γ, δ) are adjacent in the state
+      const bool slow = start == Start::slow_manifold;
+      out.push_back(ladder_claim(
+          std::string(names[part]) + (slow ? "-limit-slow-start" : "-limit"),
+          std::string("(2.12) is the limit of (2.11) for fast nutation: ") + names[part] +
+              (slow ? ", started on the slow manifold" : ", started with the (2.12) velocities"),
+          truth_text, 1.0, eps, [&, i0, start](double e) { return position_error(s, e / n, times, i0, start); },
+          "mu sqrt(kr)"));
+    }
+  {
+    // Work on the stiff problem at the case's μ, started on the slow manifold (no nutation in
+    // the solution, so a stiff solver may step over it): each solver at rtol 1e-8 against expm.
+    const auto tr = truth(s, mu0, times, Start::slow_manifold);
+    double scale = 0;
+    for (const auto& y : tr)
+      for (int i = 0; i < 4; ++i) scale = std::max(scale, std::abs(y[i]));
+    const Problem<8> pr = make_full_problem(s.p, inertia(mu0), s.man, s.x0, times, Start::slow_manifold);
+    ClaimResult c;
+    c.name = "stiff-work";
+    c.statement = "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes fewer steps than the explicit solvers";
+    c.truth = truth_text;
+    std::string detail;
+    long ros_steps = 0, min_explicit = 0;
+    bool ros_ok = false;
+    for (const auto& info : solver_list()) {
+      if (info.kind != SolverKind::adaptive) continue;
+      SolverOptions o;
+      o.rtol = 1e-8;
+      o.atol = 1e-8 * scale;
+      const auto r = solve<8>(info.id, pr, o);
+      char buf[160];
+      if (r.status != SolveStatus::ok) {
+        std::snprintf(buf, sizeof buf, "%s: %s; ", info.id.c_str(), r.message.c_str());
+      } else {
+        double e = 0;
+        for (std::size_t k = 0; k < times.size(); ++k)
+          for (int i = 0; i < 4; ++i) e = std::max(e, std::abs(r.states[k][i] - tr[k][i]));
+        std::snprintf(buf, sizeof buf, "%s %ld steps, %ld f-evals, rel err %.1e; ", info.id.c_str(),
+                      r.counters.steps_accepted, r.counters.rhs_evals, e / scale);
+        if (info.id == "rosenbrock4") {
+          ros_steps = r.counters.steps_accepted;
+          ros_ok = e / scale <= 1e-5;  // 1000× rtol: the global error of a damped stiff solve
+        } else if (!info.needs_jacobian) {
+          min_explicit = min_explicit == 0 ? r.counters.steps_accepted : std::min(min_explicit, r.counters.steps_accepted);
+        }
+      }
+      detail += buf;
+    }
+    c.observed = min_explicit > 0 && ros_steps > 0 ? static_cast<double>(min_explicit) / ros_steps : 0.0;
+    c.holds = ros_ok && c.observed && *c.observed > 1;
+    c.detail = detail + "fewest explicit steps / rosenbrock4 steps = " + std::to_string(*c.observed);
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+void register_roitenberg_nutation_cases(CaseList& out) {
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"r2-nutation", "Full equations with nutation (2.11): the precession limit",
+               "Roitenberg (1943)", "§2", "(2.11)-(2.13)", CaseKind::asymptotic,
+               "the precession solution (3.4)-(3.7) with its (2.12) velocities; truth: (2.11) "
+               "by expm"},
+      join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
+           std::vector<ParamSpec>{{"mu", 0.5, "s", "A/2H = B/2H = C1/2H = C2/2H (nutation period ~ 2 pi mu)", Domain::positive}},
+           time_params(1200, 240)),
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        const Setup s = setup(v);
+        const double mu = v.at("mu");
+        Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, grid(v));
+        return std::make_unique<ProblemCaseRun<8>>(kFullNames, std::move(pr), std::nullopt,
+                                                   [s](double t) { return precession8(s, t); },
+                                                   1.0 / mu + base_rate(s.p));
+      },
+      nutation_claims));
+}
+
+}  // namespace gyro
