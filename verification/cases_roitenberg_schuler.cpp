@@ -88,6 +88,34 @@ Sweep sweep(const ParamMap& v, double detune, int manoeuvres) {
   return out;
 }
 
+// A seeded smooth manoeuvre: speed and turn rate are sums of three sinusoids (periods 10–60
+// min), the course their exact integral (6.4).  A general callable input: expm does not apply.
+SmoothManoeuvre smooth_manoeuvre(unsigned seed, double psi0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> per(600, 3600), ph(0, 2 * std::numbers::pi), amp(0.5, 1.0);
+  struct Term { double a, w, c; };
+  std::array<Term, 3> vt, wt;
+  for (auto& t : vt) t = {2.0 * amp(rng), 2 * std::numbers::pi / per(rng), ph(rng)};
+  for (auto& t : wt) t = {0.004 * amp(rng), 2 * std::numbers::pi / per(rng), ph(rng)};
+  return [=](double t) {
+    InputSample in;
+    in.v = 10;
+    in.psi = psi0;
+    for (const auto& x : vt) {
+      in.v += x.a * std::sin(x.w * t + x.c);
+      in.v_dot += x.a * x.w * std::cos(x.w * t + x.c);
+      in.v_ddot -= x.a * x.w * x.w * std::sin(x.w * t + x.c);
+    }
+    for (const auto& x : wt) {
+      in.omega += x.a * std::sin(x.w * t + x.c);
+      in.omega_dot += x.a * x.w * std::cos(x.w * t + x.c);
+      // ψ = ψ0 − ∫0^t ω  (6.4)
+      in.psi -= x.a / x.w * (std::cos(x.c) - std::cos(x.w * t + x.c));
+    }
+    return in;
+  };
+}
+
 std::string fmt(const char* f, double a, double b = 0) {
   char buf[200];
   std::snprintf(buf, sizeof buf, f, a, b);
@@ -131,6 +159,41 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     // "Measurably": a million times the tuned bound; the invariant test can fail.
     c.holds = detuned.max_pendulum >= 1e-6;
     c.detail = fmt("max |w| = %.2e rad = %.2f arcmin", detuned.max_pendulum, detuned.max_pendulum / constants::arcmin);
+    out.push_back(c);
+  }
+  {
+    // The invariant along smooth manoeuvres, by every adaptive solver at rtol 1e-10.
+    const VerticalParams p = schuler_params(v, 1.0);
+    const std::vector<double> times = uniform_times(0, v.at("T"), 200);
+    double worst = 0, scale = 0;
+    std::string who;
+    for (int i = 0; i < 5; ++i) {
+      const SmoothManoeuvre m = smooth_manoeuvre(static_cast<unsigned>(v.at("seed")) + 77u * static_cast<unsigned>(i), v.at("psi_deg") * deg);
+      const State4 x0 = schuler_state(p, m(0.0));
+      const Problem<4> pr = make_problem(p, m, x0, times);
+      for (double t : times) scale = std::max(scale, std::abs(schuler_state(p, m(t))[GAMMA]));
+      for (const auto& info : solver_list()) {
+        if (info.kind != SolverKind::adaptive) continue;
+        SolverOptions o;
+        o.rtol = 1e-10;
+        o.atol = 1e-10 * scale;
+        const auto r = solve<4>(info.id, pr, o);
+        if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler: " + info.id + ": " + r.message);
+        for (const auto& x : r.states) {
+          const double w = std::hypot(x[ALPHA], x[BETA]);
+          if (w > worst) { worst = w; who = info.id; }
+        }
+      }
+    }
+    ClaimResult c;
+    c.name = "pendulum-on-vertical-smooth";
+    c.statement = "(6.13) along smooth manoeuvres (speed and turn rate sums of sinusoids), every adaptive solver";
+    c.truth = "the adaptive solvers at rtol 1e-10, atol 1e-10 x the gyro scale, 5 seeded manoeuvres";
+    c.expected = 0.0;
+    c.observed = worst;
+    // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
+    c.holds = worst <= 1e-8 * scale;
+    c.detail = fmt("max |w| = %.2e rad (%.1e of the gyro scale), worst solver ", worst, worst / scale) + who;
     out.push_back(c);
   }
   {

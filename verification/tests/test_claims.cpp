@@ -72,6 +72,7 @@ TEST(Claims, SchulerInvariant) {
   EXPECT_TRUE(m["gyros-follow-velocity"].holds) << m["gyros-follow-velocity"].detail;
   EXPECT_TRUE(m["detuned-control"].holds);
   EXPECT_GE(*m["detuned-control"].observed, 1e-6);  // the test of the invariant can fail
+  EXPECT_TRUE(m["pendulum-on-vertical-smooth"].holds) << m["pendulum-on-vertical-smooth"].detail;
   EXPECT_FALSE(m["footnote-30-knots"].holds);
   EXPECT_NEAR(*m["footnote-30-knots"].observed, 45 * 7.3e-5 / 9.81, 1e-9);
 }
