@@ -50,6 +50,7 @@ add_library(gyro_verification
   verification/case.cpp
   verification/case_registry.cpp
   verification/cases_roitenberg_exact.cpp
+  verification/claims_roitenberg_exact.cpp
   verification/cases_roitenberg_asymptotic.cpp
   verification/cases_roitenberg_schuler.cpp
   verification/cases_roitenberg_short_manoeuvres.cpp

@@ -145,7 +145,7 @@ int cmd_verify(Args& args) {
     // Asymptotic cases are judged by their claims (the approximation against the exact
     // solution of the model); their reference is the approximation, so no solver rule applies.
     // Invariant cases have an exact reference: solver rows and claims both.
-    if (c->info().kind != CaseKind::exact) emit(verify_claims(*c));
+    emit(verify_claims(*c));  // the printed statements behind the case
     if (c->info().kind == CaseKind::asymptotic) {
       done += solvers.size();
       continue;

@@ -93,6 +93,15 @@ struct ClaimResult {
   std::vector<std::pair<double, double>> ladder;  // (small parameter, relative error)
   bool holds = false;     // false: a finding
   std::string detail;     // the numbers in words
+  // For the papers' audit: where the claim is printed, what is printed, what gyrobench
+  // computes, and the verdict.  Status: "confirmed", "deviates" (beyond the printed
+  // rounding), "erratum" (misprint or wrong formula; `detail` gives the corrected form) or
+  // "approximation" (an asymptotic formula, with its measured error and order).
+  std::string source;     // "Roitenberg (1943) (4.4)"
+  std::string printed;
+  std::string computed;
+  std::optional<double> rel_diff;
+  std::string status;
 };
 
 class Case {

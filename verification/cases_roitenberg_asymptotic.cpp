@@ -58,7 +58,7 @@ ClaimResult rolling_order(const ParamMap& v, int component, bool with_s) {
         const double lam = eps / (k / m);
         return rolling_fast_error(lam * s, lam * k, lam * r, m, amp)[component];
       },
-      "k/m");
+      "k/m", "Roitenberg (1943) (4.4)");
 }
 
 std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
@@ -76,41 +76,25 @@ std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
     alpha_43 = std::max(alpha_43, std::abs(ex[0]));
     delta_43 = std::max(delta_43, std::abs(ex[1]));
   }
-  {
-    ClaimResult c;
-    c.name = "example-pendulum";
-    c.statement = "§4 example: pendulum amplitude alpha = 25\" by (4.4)";
-    c.truth = "(4.4) evaluated at the printed parameters (m = 0.63 1/s); (4.3) beside it";
-    c.expected = 25.0;
-    c.observed = alpha_44;
-    // The printed value has whole arcseconds: it holds if within half a unit.
-    c.holds = std::abs(alpha_44 - 25.0) <= 0.5;
-    c.detail = fmt("(4.4) gives %.2f\", exact (4.3) %.2f\"; printed 25\"", alpha_44, alpha_43 / constants::arcsec);
-    out.push_back(c);
-  }
-  {
-    ClaimResult c;
-    c.name = "example-gyro";
-    c.statement = "§4 example: gyro amplitude delta = 13.4' by (4.4)";
-    c.truth = "(4.4) evaluated at the printed parameters (m = 0.63 1/s); (4.3) beside it";
-    c.expected = 13.4;
-    c.observed = delta_44;
-    c.holds = std::abs(delta_44 - 13.4) <= 0.05;  // printed to 0.1'
-    c.detail = fmt("(4.4) gives %.3f', exact (4.3) %.3f'; printed 13.4'", delta_44, delta_43 / constants::arcmin);
-    out.push_back(c);
-  }
-  {
-    ClaimResult c;
-    c.name = "ellipse-ratio";
-    c.statement = "§4: the gyro-1 vertex ellipse has axis ratio m/r, about 30";
-    c.truth = "ratio of the delta and alpha amplitudes of (4.3)";
-    c.expected = 30.0;
-    c.observed = delta_43 / alpha_43;
-    // "≈ 30" is one significant figure: holds if the value rounds to 30 (25 <= x < 35).
-    c.holds = *c.observed >= 25 && *c.observed < 35;
-    c.detail = fmt("(4.3) amplitude ratio %.2f, m/r = %.2f; printed ~30", *c.observed, m / r);
-    out.push_back(c);
-  }
+  const std::string ex = "Roitenberg (1943) §4 example";
+  out.push_back(number_claim("example-pendulum", ex, "pendulum amplitude alpha = 25\" by (4.4)",
+                             "(4.4) at the printed parameters (m = 0.63 1/s)", 25.0, alpha_44, 0.5, "\"",
+                             fmt("(4.4) gives %.2f\", exact (4.3) %.2f\"; printed 25\" (truncated, not rounded)", alpha_44,
+                                 alpha_43 / constants::arcsec)));
+  out.push_back(number_claim("example-gyro", ex, "gyro amplitude delta = 13.4' by (4.4)",
+                             "(4.4) at the printed parameters (m = 0.63 1/s)", 13.4, delta_44, 0.05, "'",
+                             fmt("(4.4) gives %.3f', exact (4.3) %.3f'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
+  // "≈ 30" is one significant figure: within 5 of 30.
+  out.push_back(number_claim("ellipse-ratio", "Roitenberg (1943) §4", "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
+                             "ratio of the delta and alpha amplitudes of (4.3)", 30.0, delta_43 / alpha_43, 5.0, ""));
+  // The example's inputs: sqrt(kr) = 2 pi/T = 0.02 for T = 300 s, m = 2 pi/T1 = 0.63 for
+  // T1 = 10 s, and theta/g = 0.123 rad for a wave slope of 7 degrees (tan 7°).
+  out.push_back(number_claim("example-sqrt-kr", ex, "sqrt(kr) = 2 pi/T = 0.02 1/s for T = 300 s", "2 pi / 300",
+                             0.02, 2 * std::numbers::pi / 300, 0.005, " 1/s"));
+  out.push_back(number_claim("example-m", ex, "m = 2 pi/T1 = 0.63 1/s for T1 = 10 s", "2 pi / 10", 0.63,
+                             2 * std::numbers::pi / 10, 0.005, " 1/s"));
+  out.push_back(number_claim("example-wave-slope", ex, "theta/g = 0.123 rad corresponds to a wave slope of 7 degrees",
+                             "tan 7 deg", 0.123, std::tan(7 * constants::deg), 0.0005, ""));
   return out;
 }
 

@@ -8,6 +8,7 @@
 //   r5-acceleration   v = v0 + jt, U = v/R = 0:   (5.5) (general start: (5.5) + (3.4))
 //   r5-circulation    v, ω const, U = v/R = 0:    (5.36) + free motion; (5.20) when s = 0
 //   r5-resonance      ω² = kr, s > 0:             (5.37) + free motion
+#include "claims_roitenberg_exact.hpp"
 #include "roitenberg_case_common.hpp"
 
 #include <cmath>
@@ -25,7 +26,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
                "closed form (3.4)-(3.5) about the speed deviations (3.7); critically and "
                "over-damped forms of the same solution where kr <= s^2/4"},
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0), time_params(1200, 240)),
-      [](const ParamMap& v) { return straight(v, 0.0); }));
+      [](const ParamMap& v) { return straight(v, 0.0); }, claims_fixed_base));
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r3-straight-run", "Straight uniform run: the speed deviations (3.8)",
@@ -34,7 +35,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
            std::vector<ParamSpec>{{"v", 10.0, "m/s", "ship speed", Domain::any}},
            time_params(1200, 240)),
-      [](const ParamMap& v) { return straight(v, v.at("v")); }));
+      [](const ParamMap& v) { return straight(v, v.at("v")); }, claims_straight_run));
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r4-rolling", "Rolling: forced oscillation by the orbital motion of the ship",
@@ -61,7 +62,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
         return vertical_run(p, man, x0, grid(v),
                             [=](double t) { return rolling_solution(p, psi, speed, m, amp, x0, t); },
                             base_rate(p) + m);
-      }));
+      },
+      claims_rolling));
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-acceleration", "Straight run with constant acceleration",
@@ -81,7 +83,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
         const State4 x0 = initial(v);
         return vertical_run(p, man, x0, grid(v),
                             [=](double t) { return acceleration_solution(p, j, x0, t); }, base_rate(p));
-      }));
+      },
+      claims_acceleration));
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-circulation", "Steady circulation (constant speed and turn rate)",
@@ -104,7 +107,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
         return vertical_run(p, man, x0, grid(v),
                             [=](double t) { return circulation_solution(p, speed, w, x0, t); },
                             base_rate(p) + std::abs(w));
-      }));
+      },
+      claims_circulation));
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-resonance", "Circulation at the free frequency, omega^2 = kr, with s > 0",
@@ -130,7 +134,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
         return vertical_run(p, man, x0, grid(v),
                             [=](double t) { return circulation_solution(p, speed, w, x0, t); },
                             base_rate(p) + std::abs(w));
-      }));
+      },
+      claims_resonance));
 }
 
 }  // namespace gyro

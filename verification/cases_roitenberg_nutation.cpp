@@ -94,7 +94,7 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
           std::string("(2.12) is the limit of (2.11) for fast nutation: ") + names[part] +
               (slow ? ", started on the slow manifold" : ", started with the (2.12) velocities"),
           truth_text, 1.0, eps, [&, i0, start](double e) { return position_error(s, e / n, times, i0, start); },
-          "mu sqrt(kr)"));
+          "mu sqrt(kr)", "Roitenberg (1943) (2.11)-(2.12)"));
     }
   {
     // Work on the stiff problem at the case's μ, started on the slow manifold (no nutation in

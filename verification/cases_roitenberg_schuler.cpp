@@ -8,6 +8,8 @@
 //   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
 #include "roitenberg_case_common.hpp"
 
+#include "claim_ladder.hpp"
+
 #include <cstdio>
 #include <random>
 
@@ -137,6 +139,10 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
     c.holds = tuned.max_pendulum <= 1e-12;
     c.detail = fmt("max |w| = %.2e rad over %.0f manoeuvres", tuned.max_pendulum, n);
+    c.source = "Roitenberg (1943) (6.13)";
+    c.printed = "w = 0 for any law of motion";
+    c.computed = fmt("max |w| = %.1e rad", tuned.max_pendulum);
+    c.status = c.holds ? "confirmed" : "deviates";
     out.push_back(c);
   }
   {
@@ -148,6 +154,10 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.observed = tuned.max_gyro_dev;
     c.holds = tuned.max_gyro_dev <= 1e-12;
     c.detail = fmt("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev);
+    c.source = "Roitenberg (1943) (6.14)-(6.16)";
+    c.printed = "theta = -(v - iRU cos phi e^{i psi})/(rR)";
+    c.computed = fmt("max deviation %.1e rad", tuned.max_gyro_dev);
+    c.status = c.holds ? "confirmed" : "deviates";
     out.push_back(c);
   }
   {
@@ -194,6 +204,10 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
     c.holds = worst <= 1e-8 * scale;
     c.detail = fmt("max |w| = %.2e rad (%.1e of the gyro scale), worst solver ", worst, worst / scale) + who;
+    c.source = "Roitenberg (1943) (6.13)";
+    c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
+    c.computed = fmt("max |w| = %.1e rad at rtol 1e-10", worst);
+    c.status = c.holds ? "confirmed" : "deviates";
     out.push_back(c);
   }
   {
@@ -212,7 +226,18 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
                fmt("; 30 knots is %.2f m/s", knots_ms) +
                fmt(", giving %.2e g (%.2f'): the conversion, not the result, is wrong", acc_knots,
                    acc_knots / constants::arcmin);
+    c.source = "Roitenberg (1943) §6 footnote";
+    c.printed = "30 knots = 45 m/s; 1e-4 g, 0.3'";
+    c.computed = fmt("30 knots = %.2f m/s; %.2e g", knots_ms, acc_knots) + fmt(" (%.2f')", acc_knots / constants::arcmin);
+    c.rel_diff = (acc_printed - 1e-4) / 1e-4;
+    c.status = "erratum";
     out.push_back(c);
+  }
+  {
+    // §6: the Schuler period T = 2π sqrt(R/g) = 84.4 min with the paper's sqrt(gR) and g.
+    const double T = 2 * std::numbers::pi * constants::roitenberg_R / constants::roitenberg_sqrt_gR / 60;
+    out.push_back(number_claim("schuler-period", "Roitenberg (1943) §6", "the Schuler period is T = 84.4 min",
+                               "2 pi sqrt(R/g), sqrt(gR) = 7904.46 m/s, g = 9.81 m/s^2", 84.4, T, 0.05, " min"));
   }
   return out;
 }

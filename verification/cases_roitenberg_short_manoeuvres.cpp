@@ -53,7 +53,7 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
       "end-gamma", "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)", truth,
       p.s > 0 ? 1.0 : 2.0, qt,
       [&](double x) { const double tt = x / q; return std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]) / scale; },
-      "q t1"));
+      "q t1", "Roitenberg (1943) (5.8)"));
   // β(t1) = (j/g)[1 − f(t1)] with f the free solution from (1, 0): f = 1 − kr t1²/2 + O(t1³),
   // so β(t1) = Δv kr t1/(2g) + ... → 0 with t1: order 1.  (5.8)'s −sΔv/2g is a constant: for
   // s > 0 its error cannot shrink (it keeps sin qt1 ≈ qt1 but drops e^{-st1/2}'s matching
@@ -61,11 +61,11 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
   out.push_back(ladder_claim(
       "end-beta", "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)", truth, 1.0, qt,
       [&](double x) { const double tt = x / q; return std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]) / scale; },
-      "q t1"));
+      "q t1", "Roitenberg (1943) (5.8)"));
   out.push_back(ladder_claim(
       "end-beta-s0", "(5.9): beta = 0 at the end of a short acceleration (s = 0)", truth, 1.0, qt0,
       [&](double x) { const double tt = x / q0; return std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]) / scale; },
-      "q t1"));
+      "q t1", "Roitenberg (1943) (5.9)"));
   // s = 0: the free oscillation after t1 has β amplitude sqrt(β1² + (r/k)γ1²) =
   // (Δv/(g t1))·2 sin(q t1/2) = (sqrt(kr)Δv/g)(1 − (qt1)²/24 + ...): order 2.
   out.push_back(ladder_claim(
@@ -77,7 +77,7 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
         const double bm = short_acceleration_beta_max(p.k, p.r, dv, g);
         return std::abs(amp - bm) / bm;
       },
-      "q t1"));
+      "q t1", "Roitenberg (1943) (5.13)"));
   // (5.12) over one free period after t1: the exact motion starts with β(t1) = O(qt1) ≠ 0, a
   // phase offset of O(qt1): order 1.
   out.push_back(ladder_claim(
@@ -92,7 +92,7 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
         }
         return e / scale;
       },
-      "q t1"));
+      "q t1", "Roitenberg (1943) (5.12)"));
   return out;
 }
 
@@ -155,7 +155,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
               return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
             }, 2 * std::numbers::pi * circ / std::abs(w));
           },
-          "sqrt(kr)/omega"));
+          "sqrt(kr)/omega", "Roitenberg (1943) (5.23)"));
     }
   // (5.28): the moduli of (5.23) with kr − ω² ≈ −ω² (a further O(ε²)): orders as (5.23).
   for (int part : {0, 1}) {
@@ -171,7 +171,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
             return {std::abs(fast_circulation_moduli(k, r, vs, w, g, t)[part] - m), m};
           }, 2 * std::numbers::pi / std::abs(w));
         },
-        "sqrt(kr)/omega"));
+        "sqrt(kr)/omega", "Roitenberg (1943) (5.28)"));
   }
   const double gscale = 2 * k * std::abs(vs) / g;  // |θ| at reversal, the size of the motion
   // (5.29): |w| ≈ 0 for a very fast circulation, measured against the gyro scale 2kv/g: the
@@ -185,7 +185,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
           return {std::hypot(x[ALPHA], x[BETA]), gscale};
         }, 2 * std::numbers::pi / std::abs(w));
       },
-      "sqrt(kr)/omega"));
+      "sqrt(kr)/omega", "Roitenberg (1943) (5.29)"));
   {
     // The size of the pendulum's excursion in one circulation, exact against (5.28)'s maximum
     // 2 ε sqrt(kr) v/g, at the finest rung.
@@ -216,7 +216,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
         const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w));
         return std::max(std::hypot(x[ALPHA], x[BETA]), std::hypot(x[GAMMA], x[DELTA])) / gscale;
       },
-      "sqrt(kr)/omega"));
+      "sqrt(kr)/omega", "Roitenberg (1943) (5.30)"));
   // (5.32): at the reversal (ωt = π) β = O(ε)·(sqrt(kr) v/g) and γ = −2kv/g (1 + O(ε²)): order 1.
   out.push_back(ladder_claim(
       "reversal-state", "(5.32): alpha = beta = delta = 0, gamma = -2kv/g after a fast half circulation", truth, 1.0, eps,
@@ -228,7 +228,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
         for (int i = 0; i < 4; ++i) d = std::max(d, std::abs(a[i] - x[i]));
         return d / gscale;
       },
-      "sqrt(kr)/omega"));
+      "sqrt(kr)/omega", "Roitenberg (1943) (5.32)"));
   // (5.34): after the reversal, ω = 0 and s = 0: β swings with amplitude
   // sqrt(β1² + (r/k)γ1²); β1 = O(ε) enters squared, γ1's error is O(ε²): order 2.
   out.push_back(ladder_claim(
@@ -240,7 +240,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
         const double bm = reversal_beta_max(k, r, vs, g);
         return std::abs(amp - bm) / bm;
       },
-      "sqrt(kr)/omega"));
+      "sqrt(kr)/omega", "Roitenberg (1943) (5.34)"));
   return out;
 }
 

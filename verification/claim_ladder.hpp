@@ -23,8 +23,9 @@ inline constexpr double kClaimFloor = 1e-13;
 inline ClaimResult ladder_claim(std::string name, std::string statement, std::string truth,
                                 double expected, const std::vector<double>& params,
                                 const std::function<double(double)>& rel_error,
-                                const char* param_name) {
+                                const char* param_name, std::string source = {}) {
   ClaimResult c;
+  c.source = std::move(source);
   c.name = std::move(name);
   c.statement = std::move(statement);
   c.truth = std::move(truth);
@@ -55,6 +56,39 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
     std::snprintf(buf, sizeof buf, "error at the rounding floor on most rungs: no order measurable");
   }
   c.detail = buf;
+  c.status = c.holds ? "approximation" : "deviates";
+  char pr[96], co[160];
+  std::snprintf(pr, sizeof pr, "approximation, error O(%s^%.0f)", param_name, expected);
+  if (c.observed)
+    std::snprintf(co, sizeof co, "order %.2f; rel error %.2e at %s = %.3g", *c.observed, c.ladder.front().second,
+                  param_name, c.ladder.front().first);
+  else
+    std::snprintf(co, sizeof co, "no measurable order");
+  c.printed = pr;
+  c.computed = co;
+  return c;
+}
+
+// A printed number against the computed one.  Holds within the printed rounding `tol`.
+inline ClaimResult number_claim(std::string name, std::string source, std::string statement,
+                                std::string truth, double printed, double computed, double tol,
+                                const char* unit, std::string detail = {}) {
+  ClaimResult c;
+  c.name = std::move(name);
+  c.source = std::move(source);
+  c.statement = std::move(statement);
+  c.truth = std::move(truth);
+  c.expected = printed;
+  c.observed = computed;
+  c.holds = std::abs(computed - printed) <= tol;
+  c.rel_diff = printed != 0 ? (computed - printed) / std::abs(printed) : computed;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.6g%s", printed, unit);
+  c.printed = buf;
+  std::snprintf(buf, sizeof buf, "%.6g%s", computed, unit);
+  c.computed = buf;
+  c.status = c.holds ? "confirmed" : "deviates";
+  c.detail = detail.empty() ? "printed " + c.printed + ", computed " + c.computed : std::move(detail);
   return c;
 }
 

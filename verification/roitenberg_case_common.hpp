@@ -8,6 +8,7 @@
 #include "../reference/roitenberg_closed_forms.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -134,6 +135,79 @@ inline std::unique_ptr<CaseRun> straight(const ParamMap& v, double speed) {
   return vertical_run(p, m, x0, grid(v),
                       [p, psi, speed, x0](double t) { return fixed_base_solution(p, psi, speed, x0, t); },
                       base_rate(p));
+}
+
+}  // namespace gyro::rcases
+
+namespace gyro::rcases {
+
+// Residual of (2.12) along a trajectory x(t) at t: max_i |x_i' − f_i(x, t)| / max_i |x_i'|,
+// x' by a 4th-order central difference (error ~ h^4 |x^(5)|: ~1e-10 relative at h = 1e-2 s for
+// rates up to 1 1/s).  A formula that solves the model gives ~1e-10; a misprint gives O(1).
+template <class F>
+double model_residual(const PrecessionModel& model, F x, double t) {
+  const double h = 1e-2;
+  const State4 xm2 = x(t - 2 * h), xm1 = x(t - h), xp1 = x(t + h), xp2 = x(t + 2 * h);
+  const State4 x0 = x(t);
+  State4 f;
+  model.rhs(x0, f, t);
+  // Scale: the size of the terms of (2.12), ||A|| |x| — a steady state has x' = f = 0, so
+  // neither can serve.
+  const double a = system_matrix(model.params(), model.inputs(t).omega).cwiseAbs().rowwise().sum().maxCoeff();
+  double d = 0, m = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double dx = (xm2[i] - 8 * xm1[i] + 8 * xp1[i] - xp2[i]) / (12 * h);
+    d = std::max(d, std::abs(dx - f[i]));
+    m = std::max({m, std::abs(dx), std::abs(f[i]), a * std::abs(x0[i])});
+  }
+  return m > 0 ? d / m : d;
+}
+
+// A claim that a printed formula is a misprint: `residual_printed` is the residual of (2.12)
+// with the formula as printed, `residual_fixed` with the correction.
+inline ClaimResult erratum_claim(std::string name, std::string source, std::string statement,
+                                 std::string printed, std::string corrected, double residual_printed,
+                                 double residual_fixed) {
+  ClaimResult c;
+  c.name = std::move(name);
+  c.source = std::move(source);
+  c.statement = std::move(statement);
+  c.truth = "the residual of the model (2.12) along the formula";
+  c.printed = std::move(printed);
+  c.computed = corrected;
+  c.expected = 0.0;
+  c.observed = residual_printed;
+  // The misprint is confirmed when the printed form fails the model by O(1) and the corrected
+  // form satisfies it to the difference formula's accuracy.
+  const bool misprint = residual_printed > 1e-3 && residual_fixed < 1e-8;
+  c.holds = !misprint;
+  c.status = misprint ? "erratum" : "confirmed";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "residual of (2.12): as printed %.2e, corrected %.2e; corrected: ", residual_printed,
+                residual_fixed);
+  c.detail = buf + corrected;
+  return c;
+}
+
+// A statement the harness confirms by computation (status confirmed, or deviates when not).
+inline ClaimResult check_claim(std::string name, std::string source, std::string statement,
+                               std::string truth, std::string printed, double measured, double bound,
+                               std::string computed) {
+  ClaimResult c;
+  c.name = std::move(name);
+  c.source = std::move(source);
+  c.statement = std::move(statement);
+  c.truth = std::move(truth);
+  c.printed = std::move(printed);
+  c.computed = std::move(computed);
+  c.expected = 0.0;
+  c.observed = measured;
+  c.holds = measured <= bound;
+  c.status = c.holds ? "confirmed" : "deviates";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "measured %.2e (bound %.0e)", measured, bound);
+  c.detail = buf;
+  return c;
 }
 
 }  // namespace gyro::rcases

@@ -120,3 +120,36 @@ TEST(Claims, NutationLimitAndStiffness) {
   EXPECT_TRUE(m["stiff-work"].holds) << m["stiff-work"].detail;
   EXPECT_GT(*m["stiff-work"].observed, 2.0) << m["stiff-work"].detail;
 }
+
+// The misprints behind the exact cases: each printed form fails the model (2.12) by O(1), the
+// corrected one satisfies it to the difference formula's accuracy (1e-8 bound).
+TEST(Claims, ErrataAreConfirmedByTheModel) {
+  const std::vector<std::pair<const char*, const char*>> errata = {
+      {"r3-fixed-base", "delta-bracket"},   {"r4-rolling", "forced-delta-cos"},
+      {"r5-circulation", "steady-factor"},  {"r5-resonance", "resonance-factor"},
+      {"r5-acceleration", "initial-condition"}};
+  for (const auto& [id, name] : errata) {
+    auto m = claims_of(id);
+    ASSERT_TRUE(m.count(name)) << id << " " << name;
+    EXPECT_EQ(m[name].status, "erratum") << id << " " << name << ": " << m[name].detail;
+  }
+  // Formulas printed right: confirmed.
+  EXPECT_EQ(claims_of("r5-acceleration")["formula-5.5"].status, "confirmed");
+  EXPECT_EQ(claims_of("r5-circulation")["formula-5.20"].status, "confirmed");
+  EXPECT_EQ(claims_of("r5-circulation")["characteristic-polynomial"].status, "confirmed");
+  EXPECT_EQ(claims_of("r5-circulation")["hurwitz"].status, "deviates");
+  EXPECT_EQ(claims_of("r6-schuler")["schuler-period"].status, "confirmed");
+}
+
+// Every claim with a source carries what the audit table needs.
+TEST(Claims, AuditFieldsPresent) {
+  for (const auto& c : case_list())
+    for (const auto& cl : c->claims(resolve_params(*c, {}))) {
+      if (cl.source.empty()) continue;  // a measurement of ours, not a printed statement
+      EXPECT_FALSE(cl.printed.empty()) << c->info().id << " " << cl.name;
+      EXPECT_FALSE(cl.computed.empty()) << c->info().id << " " << cl.name;
+      EXPECT_TRUE(cl.status == "confirmed" || cl.status == "deviates" || cl.status == "erratum" ||
+                  cl.status == "approximation")
+          << c->info().id << " " << cl.name << ": " << cl.status;
+    }
+}
