@@ -64,8 +64,17 @@ add_executable(gyrobench
   cli/main.cpp
   cli/cmd_list.cpp
   cli/cmd_run.cpp
-  cli/cmd_verify.cpp)
+  cli/cmd_verify.cpp
+  cli/cmd_report.cpp
+  cli/report_doc.cpp
+  cli/plot.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_verification)
+# What the report's environment section says about this build.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
+target_compile_definitions(gyrobench PRIVATE
+  GYRO_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  GYRO_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}"
+  GYRO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(GYRO_BUILD_TESTS)
   enable_testing()

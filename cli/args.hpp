@@ -44,5 +44,6 @@ bool is_help(std::string_view a);
 int cmd_list(Args& args);
 int cmd_run(Args& args);
 int cmd_verify(Args& args);
+int cmd_report(Args& args);
 
 }  // namespace gyro::cli

@@ -37,6 +37,7 @@ commands:
   list     list the cases and the solvers
   run      run one case with one solver: trajectory, reference, errors, work counters
   verify   run every case with every applicable solver against its reference
+  report   write the report folder: tables, figures, the papers' audit
 
 'gyrobench <command> --help' describes each command.
 exit codes: 0 ok, 1 a verification or a solve failed, 2 bad usage or bad input.
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     if (cmd == "list") return cmd_list(args);
     if (cmd == "run") return cmd_run(args);
     if (cmd == "verify") return cmd_verify(args);
+    if (cmd == "report") return cmd_report(args);
     throw UsageError("unknown command '" + std::string(cmd) + "' (try gyrobench --help)");
   } catch (const UsageError& e) {
     std::cerr << "gyrobench: " << e.what() << '\n';

@@ -2,7 +2,7 @@
 # Installs the Debian packages gyrobench builds with, if any is missing.  Nothing is
 # downloaded at build time; everything comes from Debian's archive through apt-get.
 set -euo pipefail
-packages=(cmake make g++ libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev)
+packages=(cmake make g++ git libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -104,6 +104,21 @@ struct ClaimResult {
   std::string status;
 };
 
+// A figure a case contributes to the report beyond the standard ones (the report draws it
+// with the plotting tool; the case only supplies the numbers).
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  bool points = false;  // markers instead of a line
+};
+
+struct Figure {
+  std::string name;  // file stem, unique within the case
+  std::string title, xlabel, ylabel;
+  bool logx = false, logy = false;
+  std::vector<Series> series;
+};
+
 class Case {
  public:
   virtual ~Case() = default;
@@ -113,6 +128,8 @@ class Case {
   virtual std::unique_ptr<CaseRun> build(const ParamMap& values) const = 0;
   // Asymptotic and invariant cases: their claims, measured at the given parameters.
   virtual std::vector<ClaimResult> claims(const ParamMap& values) const { return {}; }
+  // Case-specific figures for the report.
+  virtual std::vector<Figure> figures(const ParamMap& values) const { return {}; }
 };
 
 // Merges overrides into the defaults; throws CaseInputError for an unknown name or a value

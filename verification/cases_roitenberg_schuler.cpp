@@ -242,6 +242,34 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
   return out;
 }
 
+// The pendulum deviation |w|(t) along the case's manoeuvre, tuned and detuned by 20%.
+std::vector<Figure> schuler_figures(const ParamMap& v) {
+  Figure f;
+  f.name = "invariant";
+  f.title = "Schuler tuning: pendulum deviation along a random manoeuvre (expm)";
+  f.xlabel = "t [s]";
+  f.ylabel = "|w| = |alpha + i beta| [rad]";
+  f.logy = true;
+  auto m = std::make_shared<const SegmentManoeuvre>(
+      random_manoeuvre(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("segments")), v.at("T"),
+                       v.at("psi_deg") * deg));
+  const std::vector<double> times = uniform_times(0, v.at("T"), 400);
+  const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
+  for (double detune : {1.0, 1.2}) {
+    const auto r = solve<4>("expm", make_problem(schuler_params(v, detune), m, x0, times), SolverOptions{});
+    if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler figure: " + r.message);
+    Series s;
+    s.label = detune == 1.0 ? "kr = g/R (tuned)" : "kr = 1.2 g/R (detuned)";
+    for (std::size_t i = 1; i < times.size(); ++i) {
+      s.x.push_back(times[i]);
+      // |w| below 1e-18 rad is rounding of exact zeros: shown at the floor of the log axis.
+      s.y.push_back(std::max(std::hypot(r.states[i][ALPHA], r.states[i][BETA]), 1e-18));
+    }
+    f.series.push_back(std::move(s));
+  }
+  return {f};
+}
+
 }  // namespace
 
 void register_roitenberg_schuler_cases(CaseList& out) {
@@ -271,7 +299,7 @@ void register_roitenberg_schuler_cases(CaseList& out) {
                             [p, m](double t) { return schuler_state(p, m->at(t)); },
                             std::sqrt(p.k * p.r) + wmax);
       },
-      schuler_claims));
+      schuler_claims, schuler_figures));
 }
 
 }  // namespace gyro

@@ -58,7 +58,7 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
   c.detail = buf;
   c.status = c.holds ? "approximation" : "deviates";
   char pr[96], co[160];
-  std::snprintf(pr, sizeof pr, "approximation, error O(%s^%.0f)", param_name, expected);
+  std::snprintf(pr, sizeof pr, "approximation, error O((%s)^%.0f)", param_name, expected);
   if (c.observed)
     std::snprintf(co, sizeof co, "order %.2f; rel error %.2e at %s = %.3g", *c.observed, c.ladder.front().second,
                   param_name, c.ladder.front().first);

@@ -111,13 +111,22 @@ class FunctionCase : public Case {
  public:
   using Builder = std::function<std::unique_ptr<CaseRun>(const ParamMap&)>;
   using Claims = std::function<std::vector<ClaimResult>(const ParamMap&)>;
-  FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {})
-      : info_(std::move(info)), params_(std::move(params)), build_(std::move(build)), claims_(std::move(claims)) {}
+  using Figures = std::function<std::vector<Figure>(const ParamMap&)>;
+  FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {},
+               Figures figures = {})
+      : info_(std::move(info)),
+        params_(std::move(params)),
+        build_(std::move(build)),
+        claims_(std::move(claims)),
+        figures_(std::move(figures)) {}
   CaseInfo info() const override { return info_; }
   std::vector<ParamSpec> params() const override { return params_; }
   std::unique_ptr<CaseRun> build(const ParamMap& v) const override { return build_(v); }
   std::vector<ClaimResult> claims(const ParamMap& v) const override {
     return claims_ ? claims_(v) : std::vector<ClaimResult>{};
+  }
+  std::vector<Figure> figures(const ParamMap& v) const override {
+    return figures_ ? figures_(v) : std::vector<Figure>{};
   }
 
  private:
@@ -125,6 +134,7 @@ class FunctionCase : public Case {
   std::vector<ParamSpec> params_;
   Builder build_;
   Claims claims_;
+  Figures figures_;
 };
 
 inline std::unique_ptr<CaseRun> straight(const ParamMap& v, double speed) {

@@ -14,6 +14,8 @@ gyro_test(test_edge_cases)
 gyro_test(test_solver_interface)
 gyro_test(test_json_writer)
 gyro_test(test_claims)
+gyro_test(test_report)
+target_compile_definitions(test_report PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(test_rosenbrock_coefficients)
 # uBLAS (odeint's rosenbrock4) does not compile as C++20 in Boost 1.74.
 set_source_files_properties(test_rosenbrock_coefficients.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")

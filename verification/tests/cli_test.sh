@@ -33,5 +33,18 @@ for key in '"case"' '"solver"' '"state_names"' '"times"' '"states"' '"reference"
 done
 grep -qi nan <<<"$json" && { echo "FAIL: NaN in JSON"; fail=1; }
 "$bin" run r3-fixed-base --solver rk4 --csv | head -1 | grep -q '^t,alpha,beta,gamma,delta,ref_alpha' || { echo "FAIL: csv header"; fail=1; }
+expect 2 "is not a folder" -- report --out /nonexistent-dir/report
+expect 2 "--out DIR is required" -- report
+# A report into a fresh folder: written whole, with its figures; a second run replaces it.
+tmpd=$(mktemp -d)
+if "$bin" report --out "$tmpd/rep" 2>/dev/null && [ -f "$tmpd/rep/index.html" ] && [ -n "$(ls "$tmpd/rep/figures"/*.png 2>/dev/null)" ]; then
+  echo stale > "$tmpd/rep/stale-file"
+  "$bin" report --out "$tmpd/rep" 2>/dev/null
+  [ -e "$tmpd/rep/stale-file" ] && { echo "FAIL: report did not replace the old folder"; fail=1; }
+  [ -n "$(ls -A "$tmpd" | grep -v '^rep$')" ] && { echo "FAIL: report left temporary folders: $(ls -A "$tmpd")"; fail=1; }
+else
+  echo "FAIL: report --out $tmpd/rep did not write a report"; fail=1
+fi
+rm -rf "$tmpd"
 [ $fail = 0 ] && echo "cli: all checks passed"
 exit $fail

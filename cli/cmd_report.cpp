@@ -1,0 +1,478 @@
+// gyrobench report: every case through every applicable solver and every claim, written as a
+// report folder — index.md, a self-contained index.html, results.json, CSV tables, figures
+// (PNG and SVG, with the data and gnuplot scripts beside them), the papers' audit.
+//
+// The report is built in a temporary folder next to the target and moved into place at the
+// end, so an error or an interrupted run leaves the previous report as it was.
+#include "args.hpp"
+#include "plot.hpp"
+#include "report_doc.hpp"
+
+#include "../solvers/solvers.hpp"
+#include "../verification/case.hpp"
+#include "../verification/json_writer.hpp"
+#include "../verification/verify.hpp"
+
+#include <Eigen/Core>
+#include <boost/version.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace gyro::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kHelp = R"(usage: gyrobench report --out DIR
+
+Runs every case with every applicable solver (the rules of 'gyrobench verify') and every
+claim, and writes DIR/: index.md and a self-contained index.html (figures beside it in
+DIR/figures, PNG and SVG, with their data and gnuplot scripts), results.json, accuracy.csv,
+ladders.csv, claims.csv and paper_audit.csv (every printed number and claim of the papers
+that the cases cover, beside what gyrobench computes).  Needs gnuplot (Debian: gnuplot-nox).
+
+The report is written to a temporary folder and moved into place at the end: an error or an
+interrupted run leaves the previous DIR intact.
+
+exit codes: 0 written (whatever the verdicts: they are in the report), 1 an error while
+writing, 2 bad usage.
+)";
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  if (x == 0) x = 0;  // no "-0.00"
+  std::snprintf(buf, sizeof buf, f, std::abs(x) < 5e-3 && std::string(f) == "%.2f" ? 0.0 : x);
+  return buf;
+}
+
+std::string sci(double x) { return fmt("%.2e", x); }
+
+std::string shell_out(const std::string& cmd) {
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+struct Environment {
+  std::vector<std::pair<std::string, std::string>> items;
+};
+
+Environment environment() {
+  Environment e;
+  auto add = [&](std::string k, std::string v) { e.items.emplace_back(std::move(k), std::move(v)); };
+  add("compiler", std::string("g++ ") + __VERSION__);
+  add("build type", GYRO_BUILD_TYPE);
+  add("compiler flags", GYRO_CXX_FLAGS);
+  add("Boost", BOOST_LIB_VERSION);
+  add("Eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                   std::to_string(EIGEN_MINOR_VERSION));
+  add("gnuplot", gnuplot_version());
+  std::string cpu = shell_out("grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-");
+  add("CPU", (cpu.empty() ? std::string("unknown") : cpu.substr(cpu.find_first_not_of(' '))) + ", " +
+                 std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores online");
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  add("date", date);
+  const std::string src = GYRO_SOURCE_DIR;
+  std::string commit = shell_out("git -C '" + src + "' rev-parse --short HEAD 2>/dev/null");
+  if (commit.empty()) commit = "unknown (not a git checkout)";
+  else if (!shell_out("git -C '" + src + "' status --porcelain -- reference solvers verification cli 2>/dev/null").empty())
+    commit += " + uncommitted changes";
+  add("code commit", commit);
+  return e;
+}
+
+struct CaseReport {
+  CaseInfo info;
+  ParamMap params;
+  std::vector<VerifyRow> rows;     // solver rows and claim rows
+  std::vector<ClaimResult> claims;
+  std::vector<std::pair<std::string, std::string>> figures;  // (png relative path, caption)
+};
+
+// The accuracy run of verify (same settings) as relative error against time, per solver.
+Series error_in_time(const CaseRun& run, const SolverInfo& s) {
+  SolverOptions o;
+  const double scale = run.state_scale();
+  o.rtol = kAdaptiveRtol;
+  o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
+  o.dt = dt_ladder(run).back();
+  Series se;
+  se.label = s.id;
+  const RunOutput out = run.run(s.id, o);
+  if (out.status != SolveStatus::ok || !out.reference) return se;
+  for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
+    double e = 0;
+    for (std::size_t k = 0; k < out.numeric.states[i].size(); ++k)
+      e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
+    se.x.push_back(out.numeric.times[i]);
+    // Exact zeros (the start) are drawn at 1e-17, below double rounding, on the log axis.
+    se.y.push_back(std::max(e / (scale > 0 ? scale : 1.0), 1e-17));
+  }
+  return se;
+}
+
+CaseReport collect(const Case& c, const fs::path& figdir) {
+  CaseReport r;
+  r.info = c.info();
+  r.params = resolve_params(c, {});
+  r.claims = c.claims(r.params);
+  const std::string id = r.info.id;
+  auto draw = [&](const Figure& f, const std::string& caption) {
+    const std::string stem = id + "-" + f.name;
+    render(f, figdir, stem);
+    r.figures.emplace_back("figures/" + stem + ".png", caption);
+  };
+  if (r.info.kind != CaseKind::asymptotic) {
+    auto run = c.build(r.params);
+    Figure et{"error-time", id + ": error against time (verify settings)", "t [s]", "max |error| / state scale", false, true, {}};
+    Figure conv{"convergence", id + ": fixed-step convergence", "dt [s]", "rel linf error", true, true, {}};
+    Figure tol{"tolerance", id + ": tolerance proportionality", "rtol", "rel linf error", true, true, {}};
+    Figure work{"work-precision", id + ": work against precision", "RHS evaluations", "rel linf error", true, true, {}};
+    for (const auto& s : solver_list()) {
+      for (auto& row : verify_solver(id, *run, s)) {
+        Series ladder;
+        ladder.points = true;
+        for (const auto& p : row.ladder) {
+          ladder.x.push_back(p.knob);
+          ladder.y.push_back(p.rel_error);
+        }
+        Series wp;
+        wp.points = true;
+        wp.label = s.id;
+        for (const auto& p : row.ladder) {
+          wp.x.push_back(static_cast<double>(p.rhs_evals));
+          wp.y.push_back(p.rel_error);
+        }
+        if (row.check == "order") {
+          ladder.label = s.id + " (order " + fmt("%.2f", row.observed.value_or(0)) + ")";
+          conv.series.push_back(ladder);
+          work.series.push_back(wp);
+        } else if (row.check == "tolerance") {
+          ladder.label = s.id + (row.observed ? " (slope " + fmt("%.2f", *row.observed) + ")" : std::string());
+          tol.series.push_back(ladder);
+          work.series.push_back(wp);
+        }
+        r.rows.push_back(std::move(row));
+      }
+      Series e = error_in_time(*run, s);
+      if (!e.x.empty()) et.series.push_back(std::move(e));
+    }
+    draw(et, "Relative error against time of every solver at the verification settings (expm; adaptive rtol 1e-10; fixed step at the finest rung).");
+    draw(conv, "Fixed-step solvers: error against step size; the legend gives the fitted order.");
+    draw(tol, "Adaptive solvers: error against rtol (atol = rtol x state scale); the legend gives the fitted slope.");
+    draw(work, "Work against precision: error against right-hand-side evaluations over the dt and rtol ladders (expm needs none).");
+  }
+  for (auto& row : verify_claims(c)) r.rows.push_back(std::move(row));
+  Figure cl{"claims", id + ": approximation error against the small parameter", "small parameter", "relative error", true, true, {}};
+  for (const auto& claim : r.claims) {
+    if (claim.ladder.size() < 2) continue;
+    Series s;
+    s.points = true;
+    s.label = claim.name + (claim.observed ? " (order " + fmt("%.2f", *claim.observed) + ")" : std::string());
+    for (const auto& [x, e] : claim.ladder) {
+      s.x.push_back(x);
+      s.y.push_back(e);
+    }
+    cl.series.push_back(std::move(s));
+  }
+  if (!cl.series.empty())
+    draw(cl, "Each ladder claim: the printed approximation's error against the exact solution of the model as its small parameter shrinks; the legend gives the fitted order (three finest rungs).");
+  for (const auto& f : c.figures(r.params)) draw(f, f.title);
+  return r;
+}
+
+std::string csv(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream o(p);
+  o << text;
+  if (!o) throw std::runtime_error("cannot write " + p.string());
+}
+
+std::string opt(const std::optional<double>& x) { return x ? fmt("%.6g", *x) : std::string(); }
+
+}  // namespace
+
+int cmd_report(Args& args) {
+  std::string out_dir;
+  while (!args.done()) {
+    const auto a = args.next();
+    if (is_help(a)) {
+      std::cout << kHelp;
+      return kExitOk;
+    }
+    if (a == "--out") out_dir = args.value(a);
+    else throw UsageError("report: unknown option '" + std::string(a) + "'");
+  }
+  if (out_dir.empty()) throw UsageError("report: --out DIR is required");
+  if (gnuplot_version().empty())
+    throw std::runtime_error("gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
+  fs::path target = fs::absolute(fs::path(out_dir)).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  if (!fs::is_directory(target.parent_path()))
+    throw UsageError("report: the parent of --out, " + target.parent_path().string() + ", is not a folder");
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()));
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directories(tmp / "figures", ec) || ec)
+    throw UsageError("report: cannot create " + tmp.string() + ": " + ec.message());
+  struct Cleanup {
+    fs::path p;
+    bool armed = true;
+    ~Cleanup() {
+      std::error_code e;
+      if (armed) fs::remove_all(p, e);
+    }
+  } cleanup{tmp};
+
+  const Environment env = environment();
+  std::vector<CaseReport> reports;
+  const auto& cases = case_list();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    std::fprintf(stderr, "report: [%zu/%zu] %s\n", i + 1, cases.size(), cases[i]->info().id.c_str());
+    reports.push_back(collect(*cases[i], tmp / "figures"));
+  }
+
+  // ---- tallies -------------------------------------------------------------------------
+  std::map<std::string, int> verdicts, statuses;
+  for (const auto& r : reports) {
+    for (const auto& row : r.rows) ++verdicts[std::string(verdict_name(row.verdict))];
+    for (const auto& c : r.claims)
+      if (!c.source.empty()) ++statuses[c.status];
+  }
+
+  // ---- CSV -------------------------------------------------------------------------------
+  {
+    std::ostringstream a, l, c, au;
+    a << "case,solver,check,verdict,final_rel,linf_rel,l2_rel,scd,final_abs,linf_abs,l2_abs,rhs_evals,jacobian_evals,steps_accepted,steps_rejected,matrix_exponentials,observed,expected,detail\n";
+    l << "case,solver,check,knob,rel_error,rhs_evals\n";
+    c << "case,claim,verdict,status,source,expected,observed,statement,truth,detail\n";
+    au << "paper,source,case,claim,statement,printed,computed,rel_diff,status,detail\n";
+    for (const auto& r : reports) {
+      for (const auto& row : r.rows) {
+        if (row.check == "claim") continue;
+        a << csv(row.case_id) << ',' << csv(row.solver) << ',' << row.check << ',' << verdict_name(row.verdict);
+        if (row.errors)
+          a << ',' << fmt("%.6e", row.errors->final_rel) << ',' << fmt("%.6e", row.errors->linf_rel) << ','
+            << fmt("%.6e", row.errors->l2_rel) << ',' << fmt("%.3f", row.errors->scd) << ','
+            << fmt("%.6e", row.errors->final_abs) << ',' << fmt("%.6e", row.errors->linf_abs) << ','
+            << fmt("%.6e", row.errors->l2_abs);
+        else
+          a << ",,,,,,,";
+        a << ',' << row.counters.rhs_evals << ',' << row.counters.jacobian_evals << ',' << row.counters.steps_accepted
+          << ',' << row.counters.steps_rejected << ',' << row.counters.matrix_exponentials << ',' << opt(row.observed)
+          << ',' << opt(row.expected) << ',' << csv(row.detail) << '\n';
+        for (const auto& p : row.ladder)
+          l << row.case_id << ',' << row.solver << ',' << row.check << ',' << fmt("%.6e", p.knob) << ','
+            << fmt("%.6e", p.rel_error) << ',' << p.rhs_evals << '\n';
+      }
+      for (const auto& cl : r.claims) {
+        c << r.info.id << ',' << csv(cl.name) << ',' << (cl.holds ? "pass" : "finding") << ',' << csv(cl.status) << ','
+          << csv(cl.source) << ',' << opt(cl.expected) << ',' << opt(cl.observed) << ',' << csv(cl.statement) << ','
+          << csv(cl.truth) << ',' << csv(cl.detail) << '\n';
+        for (const auto& [x, e] : cl.ladder)
+          l << r.info.id << ',' << csv(cl.name) << ",claim," << fmt("%.6e", x) << ',' << fmt("%.6e", e) << ",0\n";
+        if (!cl.source.empty())
+          au << csv(r.info.paper) << ',' << csv(cl.source) << ',' << r.info.id << ',' << csv(cl.name) << ','
+             << csv(cl.statement) << ',' << csv(cl.printed) << ',' << csv(cl.computed) << ',' << opt(cl.rel_diff) << ','
+             << cl.status << ',' << csv(cl.detail) << '\n';
+      }
+    }
+    write_file(tmp / "accuracy.csv", a.str());
+    write_file(tmp / "ladders.csv", l.str());
+    write_file(tmp / "claims.csv", c.str());
+    write_file(tmp / "paper_audit.csv", au.str());
+  }
+
+  // ---- results.json ----------------------------------------------------------------------
+  {
+    std::ofstream o(tmp / "results.json");
+    JsonWriter w(o);
+    w.begin_object();
+    w.key("environment").begin_object();
+    for (const auto& [k, v] : env.items) w.field(k, v);
+    w.end_object();
+    w.key("summary").begin_object();
+    for (const auto& [k, v] : verdicts) w.field(k, static_cast<long>(v));
+    w.key("audit").begin_object();
+    for (const auto& [k, v] : statuses) w.field(k, static_cast<long>(v));
+    w.end_object().end_object();
+    w.key("cases").begin_array();
+    for (const auto& r : reports) {
+      w.begin_object()
+          .field("id", r.info.id)
+          .field("title", r.info.title)
+          .field("paper", r.info.paper)
+          .field("section", r.info.section)
+          .field("equations", r.info.equations)
+          .field("kind", kind_name(r.info.kind))
+          .field("reference", r.info.reference);
+      w.key("parameters").begin_object();
+      for (const auto& [k, v] : r.params) w.field(k, v);
+      w.end_object();
+      w.key("rows").begin_array();
+      for (const auto& row : r.rows) {
+        if (row.check == "claim") continue;
+        w.begin_object().field("solver", row.solver).field("check", row.check).field("verdict", verdict_name(row.verdict))
+            .field("rule", row.rule).field("detail", row.detail);
+        if (row.observed) w.field("observed", *row.observed);
+        if (row.expected) w.field("expected", *row.expected);
+        if (row.errors)
+          w.key("errors").begin_object().field("final_rel", row.errors->final_rel).field("linf_rel", row.errors->linf_rel)
+              .field("l2_rel", row.errors->l2_rel).field("scd", row.errors->scd).field("scale", row.errors->scale).end_object();
+        w.key("counters").begin_object().field("rhs_evals", row.counters.rhs_evals)
+            .field("steps_accepted", row.counters.steps_accepted).field("steps_rejected", row.counters.steps_rejected)
+            .end_object();
+        w.end_object();
+      }
+      w.end_array();
+      w.key("claims").begin_array();
+      for (const auto& cl : r.claims) {
+        w.begin_object().field("name", cl.name).field("holds", cl.holds).field("statement", cl.statement)
+            .field("truth", cl.truth).field("detail", cl.detail).field("source", cl.source).field("printed", cl.printed)
+            .field("computed", cl.computed).field("status", cl.status);
+        if (cl.expected) w.field("expected", *cl.expected);
+        if (cl.observed) w.field("observed", *cl.observed);
+        if (cl.rel_diff) w.field("rel_diff", *cl.rel_diff);
+        if (!cl.ladder.empty()) {
+          w.key("ladder").begin_array();
+          for (const auto& [x, e] : cl.ladder) w.begin_object().field("parameter", x).field("rel_error", e).end_object();
+          w.end_array();
+        }
+        w.end_object();
+      }
+      w.end_array();
+      w.key("figures").begin_array();
+      for (const auto& f : r.figures) w.value(f.first);
+      w.end_array();
+      w.end_object();
+    }
+    w.end_array().end_object();
+    o << '\n';
+    if (!o) throw std::runtime_error("cannot write results.json");
+  }
+
+  // ---- the document ----------------------------------------------------------------------
+  Doc d;
+  d.h(1, "gyrobench report");
+  d.p("Generated by `gyrobench report` (the README's main command) on code commit " + env.items.back().second +
+      ". Every case of Roitenberg (1943) and Merkin (1963) that gyrobench implements, run through every applicable "
+      "solver against its reference, and every printed claim measured against the exact solution of the papers' own "
+      "models. The numbers are also in results.json and the CSV files beside this page.");
+  {
+    std::string s = "Checks: ";
+    for (const auto& [k, v] : verdicts) s += std::to_string(v) + " " + k + ", ";
+    s += "over " + std::to_string(reports.size()) + " cases. Papers' audit: ";
+    for (const auto& [k, v] : statuses) s += std::to_string(v) + " " + k + ", ";
+    s.resize(s.size() - 2);
+    d.p(s + ".");
+  }
+  d.h(2, "Contents");
+  {
+    std::vector<std::string> items = {"The papers' errors found", "The papers audited", "Cases", "Environment"};
+    for (const auto& r : reports) items.push_back(r.info.id + " — " + r.info.title);
+    d.list(items);
+  }
+  d.h(2, "The papers' errors found");
+  d.p("Every printed statement whose status is erratum (a misprint or wrong formula; the corrected form is given) or "
+      "deviates (the printed value or approximation does not hold as printed), with the numbers.");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : reports)
+      for (const auto& c : r.claims)
+        if (!c.source.empty() && (c.status == "erratum" || c.status == "deviates"))
+          rows.push_back({c.source, c.statement, c.printed, c.computed, c.status, c.detail});
+    d.table({"source", "statement", "printed", "gyrobench", "status", "numbers"}, rows);
+  }
+  d.h(2, "The papers audited");
+  d.p("Every number and claim the papers print that the cases cover: printed value, computed value, relative "
+      "difference, status (confirmed; deviates beyond the printed rounding; erratum; approximation, with its measured "
+      "error and order). Also in paper_audit.csv.");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : reports)
+      for (const auto& c : r.claims)
+        if (!c.source.empty())
+          rows.push_back({c.source, r.info.id, c.statement, c.printed, c.computed, c.rel_diff ? sci(*c.rel_diff) : "", c.status});
+    d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
+  }
+  d.h(2, "Cases");
+  d.p("Pass rules (verification/verify.hpp): expm rel linf <= 1e-12; adaptive rel linf <= 1e-8 at rtol 1e-10, error "
+      "falling with rtol over 1e-4..1e-12 (slope >= 0.5), dense output at 100 points <= 1e-8; fixed-step observed order "
+      "= declared +- 0.15. Claims: a ladder claim holds when the observed order (three finest rungs) is within 0.2 of "
+      "the expected one; a printed number holds within its printed rounding; a claim that does not hold is a finding.");
+  for (const auto& r : reports) {
+    d.h(3, r.info.id + " — " + r.info.title);
+    d.p(r.info.paper + " " + r.info.section + ", equations " + r.info.equations + "; kind: " +
+        std::string(kind_name(r.info.kind)) + ". Reference: " + r.info.reference + ".");
+    {
+      std::string ps = "Parameters: ";
+      for (const auto& [k, v] : r.params) ps += k + " = " + fmt("%.6g", v) + ", ";
+      ps.resize(ps.size() - 2);
+      d.p(ps + ".");
+    }
+    std::vector<std::vector<std::string>> solver_rows, claim_rows;
+    for (const auto& row : r.rows) {
+      if (row.check == "claim") continue;
+      solver_rows.push_back({row.solver, row.check, std::string(verdict_name(row.verdict)),
+                             row.errors ? sci(row.errors->final_rel) : "", row.errors ? sci(row.errors->linf_rel) : "",
+                             row.errors ? sci(row.errors->l2_rel) : "", row.errors ? fmt("%.1f", row.errors->scd) : "",
+                             row.observed ? fmt("%.3f", *row.observed) : "", row.expected ? fmt("%.0f", *row.expected) : "",
+                             std::to_string(row.counters.rhs_evals), std::to_string(row.counters.steps_accepted),
+                             row.detail});
+    }
+    if (!solver_rows.empty())
+      d.table({"solver", "check", "verdict", "final rel", "linf rel", "l2 rel", "scd", "observed", "expected",
+               "RHS evals", "steps", "measured"},
+              solver_rows);
+    for (const auto& c : r.claims)
+      claim_rows.push_back({c.name, c.holds ? "pass" : "finding", c.status, c.expected ? fmt("%.4g", *c.expected) : "",
+                            c.observed ? fmt("%.4g", *c.observed) : "", c.statement, c.detail});
+    if (!claim_rows.empty())
+      d.table({"claim", "verdict", "status", "expected", "observed", "statement", "measured"}, claim_rows);
+    for (const auto& [src, cap] : r.figures) d.image(src, cap);
+  }
+  d.h(2, "Environment");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& [k, v] : env.items) rows.push_back({k, v});
+    d.table({"item", "value"}, rows);
+  }
+  write_file(tmp / "index.md", d.markdown());
+  write_file(tmp / "index.html", d.html("gyrobench report"));
+  for (const auto& ref : d.references())
+    if (!fs::exists(tmp / ref)) throw std::runtime_error("report: figure " + ref + " was not written");
+
+  // ---- move into place ---------------------------------------------------------------------
+  const fs::path old = target.parent_path() / ("." + target.filename().string() + ".old-" + std::to_string(getpid()));
+  if (fs::exists(target)) fs::rename(target, old);
+  fs::rename(tmp, target);
+  cleanup.armed = false;
+  fs::remove_all(old, ec);
+  std::fprintf(stderr, "report: written to %s\n", target.string().c_str());
+  return kExitOk;
+}
+
+}  // namespace gyro::cli

@@ -1,0 +1,101 @@
+#include "plot.hpp"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+namespace gyro::cli {
+
+namespace {
+
+std::string quote_shell(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// A string for a gnuplot double-quoted literal.
+std::string quote_gp(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
+}  // namespace
+
+std::string gnuplot_version() {
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen("gnuplot --version 2>/dev/null", "r"), pclose);
+  if (!p) return {};
+  std::array<char, 256> buf{};
+  std::string out;
+  while (fgets(buf.data(), buf.size(), p.get())) out += buf.data();
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+void render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) {
+  const auto dat = dir / (stem + ".dat"), gp = dir / (stem + ".gp");
+  std::vector<std::size_t> kept(fig.series.size(), 0);
+  {
+    std::ofstream d(dat);
+    for (std::size_t s = 0; s < fig.series.size(); ++s) {
+      const auto& se = fig.series[s];
+      d << "# " << se.label << '\n';
+      for (std::size_t i = 0; i < se.x.size(); ++i) {
+        if ((fig.logx && !(se.x[i] > 0)) || (fig.logy && !(se.y[i] > 0))) continue;
+        if (!std::isfinite(se.x[i]) || !std::isfinite(se.y[i])) continue;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.10g %.10g\n", se.x[i], se.y[i]);
+        d << buf;
+        ++kept[s];
+      }
+      d << "\n\n";  // gnuplot index separator
+    }
+    if (!d) throw std::runtime_error("cannot write " + dat.string());
+  }
+  {
+    std::ofstream g(gp);
+    g << "# " << fig.title << "\n";
+    g << "set title " << quote_gp(fig.title) << " noenhanced\n";
+    g << "set xlabel " << quote_gp(fig.xlabel) << " noenhanced\nset ylabel " << quote_gp(fig.ylabel) << " noenhanced\n";
+    g << "set grid\nset key outside right top noenhanced\n";
+    if (fig.logx) g << "set logscale x\nset format x '10^{%L}'\n";
+    if (fig.logy) g << "set logscale y\nset format y '10^{%L}'\n";
+    std::string plot = "plot ";
+    bool any = false;
+    for (std::size_t s = 0; s < fig.series.size(); ++s) {
+      if (kept[s] == 0) continue;
+      if (any) plot += ", \\\n     ";
+      // Eight colours cycle; dash type and marker change with each cycle so that no two series
+      // look alike.
+      const std::string style = " lc " + std::to_string(s % 8 + 1) + " dt " + std::to_string(s / 8 + 1);
+      plot += quote_gp(dat.string()) + " index " + std::to_string(s) + " using 1:2 with " +
+              (fig.series[s].points ? "linespoints pt " + std::to_string(s % 12 + 1) + " ps 1.0" : std::string("lines lw 1.5")) +
+              style + " title " + quote_gp(fig.series[s].label);
+      any = true;
+    }
+    if (!any) plot = "set label 1 'no data on these axes' at graph 0.4, graph 0.5\nplot [0:1][0:1] NaN notitle";
+    for (const char* term : {"pngcairo size 960,600 font 'sans,10'", "svg size 960,600 dynamic font 'sans,10'"}) {
+      const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";
+      g << "set terminal " << term << "\nset output " << quote_gp((dir / (stem + ext)).string()) << "\n" << plot
+        << "\nunset output\n";
+    }
+    if (!g) throw std::runtime_error("cannot write " + gp.string());
+  }
+  const std::string cmd = "gnuplot " + quote_shell(gp.string()) + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  if (!p) throw std::runtime_error("cannot run gnuplot");
+  std::array<char, 256> buf{};
+  std::string out;
+  while (fgets(buf.data(), buf.size(), p.get())) out += buf.data();
+  const int rc = pclose(p.release());
+  if (rc != 0 || !std::filesystem::exists(dir / (stem + ".png")))
+    throw std::runtime_error("gnuplot failed on " + gp.filename().string() + ": " + out);
+}
+
+}  // namespace gyro::cli

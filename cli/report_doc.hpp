@@ -1,0 +1,36 @@
+// A small document model rendered twice, to Markdown and to self-contained HTML, so that
+// index.md and index.html say the same thing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gyro::cli {
+
+struct Block {
+  enum Kind { heading, paragraph, table, image, list } kind;
+  int level = 1;                                // heading
+  std::string text;                             // heading, paragraph; image caption
+  std::vector<std::string> header;              // table
+  std::vector<std::vector<std::string>> rows;   // table
+  std::string src, alt;                         // image (PNG; an SVG of the same stem beside it)
+  std::vector<std::string> items;               // list
+};
+
+class Doc {
+ public:
+  void h(int level, std::string text) { blocks_.push_back({Block::heading, level, std::move(text)}); }
+  void p(std::string text) { blocks_.push_back({Block::paragraph, 0, std::move(text)}); }
+  void table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows);
+  void image(std::string src, std::string caption);
+  void list(std::vector<std::string> items);
+  std::string markdown() const;
+  std::string html(const std::string& title) const;
+  // Every file an image block points at (PNG and SVG), relative to the document.
+  std::vector<std::string> references() const;
+
+ private:
+  std::vector<Block> blocks_;
+};
+
+}  // namespace gyro::cli

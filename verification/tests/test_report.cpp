@@ -1,0 +1,67 @@
+// The committed report is the output of the README's main command on the committed code:
+// every file index.md and index.html reference exists, and every case gyrobench knows appears.
+// (A case added without regenerating reports/ fails here.)
+#include "verification/case.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kReports = fs::path(GYRO_SOURCE_DIR) / "reports";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void expect_references_exist(const fs::path& doc, const std::regex& re) {
+  const std::string text = slurp(doc);
+  int n = 0;
+  for (std::sregex_iterator it(text.begin(), text.end(), re), end; it != end; ++it) {
+    const std::string ref = (*it)[1];
+    if (ref.find("://") != std::string::npos) continue;
+    EXPECT_TRUE(fs::exists(kReports / ref)) << doc.filename() << " references missing " << ref;
+    ++n;
+  }
+  EXPECT_GT(n, 10) << doc << " has suspiciously few figure references";
+}
+
+}  // namespace
+
+TEST(Report, FilesExist) {
+  for (const char* f : {"index.md", "index.html", "results.json", "accuracy.csv", "claims.csv", "ladders.csv", "paper_audit.csv"})
+    EXPECT_TRUE(fs::exists(kReports / f)) << f;
+}
+
+TEST(Report, MarkdownReferencesExist) {
+  expect_references_exist(kReports / "index.md", std::regex(R"(\]\(([^)]+)\))"));
+}
+
+TEST(Report, HtmlReferencesExist) {
+  expect_references_exist(kReports / "index.html", std::regex(R"((?:src|href)="([^"]+)\")"));
+}
+
+TEST(Report, EveryCaseAppears) {
+  const std::string md = slurp(kReports / "index.md"), html = slurp(kReports / "index.html");
+  for (const auto& c : gyro::case_list()) {
+    const std::string heading = "### " + c->info().id + " — ";
+    EXPECT_NE(md.find(heading), std::string::npos) << c->info().id << " missing from index.md: regenerate reports/";
+    EXPECT_NE(html.find("<h3>" + c->info().id + " — "), std::string::npos) << c->info().id << " missing from index.html";
+  }
+}
+
+TEST(Report, HtmlIsSelfContained) {
+  const std::string html = slurp(kReports / "index.html");
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+}
