@@ -43,7 +43,9 @@ add_library(gyro_reference
   reference/vertical_model.cpp
   reference/roitenberg_closed_forms.cpp
   reference/roitenberg_asymptotics.cpp
-  reference/full_model.cpp)
+  reference/full_model.cpp
+  reference/ballistic.cpp
+  reference/geographic_model.cpp)
 target_link_libraries(gyro_reference PUBLIC gyro_solvers)
 
 add_library(gyro_verification
@@ -55,6 +57,7 @@ add_library(gyro_verification
   verification/cases_roitenberg_schuler.cpp
   verification/cases_roitenberg_short_manoeuvres.cpp
   verification/cases_roitenberg_nutation.cpp
+  verification/cases_roitenberg_ballistic.cpp
   verification/metrics.cpp
   verification/verify.cpp
   verification/json_writer.cpp)

@@ -104,6 +104,7 @@ struct CaseReport {
   std::vector<VerifyRow> rows;     // solver rows and claim rows
   std::vector<ClaimResult> claims;
   std::vector<std::pair<std::string, std::string>> figures;  // (png relative path, caption)
+  std::vector<Table> tables;
 };
 
 // The accuracy run of verify (same settings) as relative error against time, per solver.
@@ -195,6 +196,7 @@ CaseReport collect(const Case& c, const fs::path& figdir) {
   if (!cl.series.empty())
     draw(cl, "Each ladder claim: the printed approximation's error against the exact solution of the model as its small parameter shrinks; the legend gives the fitted order (three finest rungs).");
   for (const auto& f : c.figures(r.params)) draw(f, f.title);
+  r.tables = c.tables(r.params);
   return r;
 }
 
@@ -300,6 +302,17 @@ int cmd_report(Args& args) {
              << cl.status << ',' << csv(cl.detail) << '\n';
       }
     }
+    for (const auto& r : reports)
+      for (const auto& t : r.tables) {
+        std::ostringstream tc;
+        for (std::size_t i = 0; i < t.header.size(); ++i) tc << (i ? "," : "") << csv(t.header[i]);
+        tc << '\n';
+        for (const auto& row : t.rows) {
+          for (std::size_t i = 0; i < row.size(); ++i) tc << (i ? "," : "") << csv(row[i]);
+          tc << '\n';
+        }
+        write_file(tmp / (r.info.id + "-" + t.name + ".csv"), tc.str());
+      }
     write_file(tmp / "accuracy.csv", a.str());
     write_file(tmp / "ladders.csv", l.str());
     write_file(tmp / "claims.csv", c.str());
@@ -452,6 +465,10 @@ int cmd_report(Args& args) {
                             c.observed ? fmt("%.4g", *c.observed) : "", c.statement, c.detail});
     if (!claim_rows.empty())
       d.table({"claim", "verdict", "status", "expected", "observed", "statement", "measured"}, claim_rows);
+    for (const auto& t : r.tables) {
+      d.p(t.title + " (also " + r.info.id + "-" + t.name + ".csv)");
+      d.table(t.header, t.rows);
+    }
     for (const auto& [src, cap] : r.figures) d.image(src, cap);
   }
   d.h(2, "Environment");

@@ -119,6 +119,14 @@ struct Figure {
   std::vector<Series> series;
 };
 
+// A table a case contributes to the report (a recomputed table of the paper, say).
+struct Table {
+  std::string name;   // file stem of its CSV
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
 class Case {
  public:
   virtual ~Case() = default;
@@ -130,6 +138,7 @@ class Case {
   virtual std::vector<ClaimResult> claims(const ParamMap& values) const { return {}; }
   // Case-specific figures for the report.
   virtual std::vector<Figure> figures(const ParamMap& values) const { return {}; }
+  virtual std::vector<Table> tables(const ParamMap& values) const { return {}; }
 };
 
 // Merges overrides into the defaults; throws CaseInputError for an unknown name or a value

@@ -112,13 +112,15 @@ class FunctionCase : public Case {
   using Builder = std::function<std::unique_ptr<CaseRun>(const ParamMap&)>;
   using Claims = std::function<std::vector<ClaimResult>(const ParamMap&)>;
   using Figures = std::function<std::vector<Figure>(const ParamMap&)>;
+  using Tables = std::function<std::vector<Table>(const ParamMap&)>;
   FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {},
-               Figures figures = {})
+               Figures figures = {}, Tables tables = {})
       : info_(std::move(info)),
         params_(std::move(params)),
         build_(std::move(build)),
         claims_(std::move(claims)),
-        figures_(std::move(figures)) {}
+        figures_(std::move(figures)),
+        tables_(std::move(tables)) {}
   CaseInfo info() const override { return info_; }
   std::vector<ParamSpec> params() const override { return params_; }
   std::unique_ptr<CaseRun> build(const ParamMap& v) const override { return build_(v); }
@@ -128,6 +130,9 @@ class FunctionCase : public Case {
   std::vector<Figure> figures(const ParamMap& v) const override {
     return figures_ ? figures_(v) : std::vector<Figure>{};
   }
+  std::vector<Table> tables(const ParamMap& v) const override {
+    return tables_ ? tables_(v) : std::vector<Table>{};
+  }
 
  private:
   CaseInfo info_;
@@ -135,6 +140,7 @@ class FunctionCase : public Case {
   Builder build_;
   Claims claims_;
   Figures figures_;
+  Tables tables_;
 };
 
 inline std::unique_ptr<CaseRun> straight(const ParamMap& v, double speed) {

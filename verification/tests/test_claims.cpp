@@ -153,3 +153,24 @@ TEST(Claims, AuditFieldsPresent) {
           << c->info().id << " " << cl.name << ": " << cl.status;
     }
 }
+
+// §7–§8.  The worst-case manoeuvre reproduces (1 − D^N) W_m(∞) by expm and reaches (7.37) to
+// 1e-9 for every (s, kr) with σ_1 > 0; outside that tacit domain (s = ν, kr = 0.5ν²) the best
+// manoeuvre of the family stays 8% below (7.38).  (7.32), (7.36), (7.39) confirmed; Table 1 has
+// cells beyond its rounding and its q/ν column fits s ≈ 1.708ν; B's minimum lies at 2.20ν², not
+// 2ν²; C1 > C0 from kr = ν² on, not 1.25ν²; the printed 14.5' is not the printed 4.25e-3 rad.
+TEST(Claims, Ballistic) {
+  auto m = claims_of("r7-worst-case");
+  EXPECT_TRUE(m["worst-case-limit"].holds) << m["worst-case-limit"].detail;
+  EXPECT_LE(*m["worst-case-limit"].observed, 1e-9);
+  EXPECT_FALSE(m["sigma1-negative"].holds);
+  EXPECT_NEAR(*m["sigma1-negative"].observed, 0.9205, 0.001);
+  for (const char* n : {"sin-eps-739", "A-cos-lambda-736", "cos-eps-negative", "damping-time", "inv-sqrt-gR", "vs-one-gyro"})
+    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+  EXPECT_FALSE(m["table1"].holds);
+  EXPECT_GT(*m["table1"].observed, 100);
+  EXPECT_NEAR(*m["B-minimum"].observed, 2.204, 0.002);
+  EXPECT_NEAR(*m["C1-exceeds-C0"].observed, 1.0, 0.001);
+  EXPECT_FALSE(m["Wm-example-arcmin"].holds);
+  EXPECT_NEAR(*m["Wm-example-arcmin"].observed, 14.644, 0.002);
+}
