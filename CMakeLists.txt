@@ -69,6 +69,7 @@ add_executable(gyrobench
   cli/cmd_run.cpp
   cli/cmd_verify.cpp
   cli/cmd_report.cpp
+  cli/cmd_ballistic.cpp
   cli/report_doc.cpp
   cli/plot.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_verification)

@@ -45,5 +45,6 @@ int cmd_list(Args& args);
 int cmd_run(Args& args);
 int cmd_verify(Args& args);
 int cmd_report(Args& args);
+int cmd_ballistic(Args& args);
 
 }  // namespace gyro::cli

@@ -406,7 +406,7 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
     line.label = std::string(names[k]) + " (formulas)";
     pts.label = std::string(names[k]) + " (Table 1)";
     pts.points = true;
-    for (double x = 0.8; x <= 3.2001; x += 0.02) {
+    for (double x = 1.0; x <= 3.2001; x += 0.02) {  // §8 holds for kr >= ν²
       line.x.push_back(x);
       line.y.push_back(table1_row(x, 1.73)[cols[k]]);
     }

@@ -33,6 +33,19 @@ for key in '"case"' '"solver"' '"state_names"' '"times"' '"states"' '"reference"
 done
 grep -qi nan <<<"$json" && { echo "FAIL: NaN in JSON"; fail=1; }
 "$bin" run r3-fixed-base --solver rk4 --csv | head -1 | grep -q '^t,alpha,beta,gamma,delta,ref_alpha' || { echo "FAIL: csv header"; fail=1; }
+expect 0 "" -- ballistic --s-nu 1.73 --kr-nu2 2
+expect 0 "" -- ballistic --tau-s-min 48.7333 --minimize-b --json
+expect 0 "" -- ballistic --s-nu 2 --kr-nu2 1
+expect 2 "aperiodic" -- ballistic --s-nu 3 --kr-nu2 1
+expect 2 "required" -- ballistic --s-nu 1.73
+expect 2 "not a finite number" -- ballistic --s-nu x --kr-nu2 2
+expect 2 "must be > 0" -- ballistic --s-nu 1 --kr-nu2 -2
+bj=$("$bin" ballistic --s-nu 1.73 --kr-nu2 2 --json)
+for key in q_nu lambda tg_lambda sin_eps eps D one_over_1_minus_D f1 f2 B C1 C0 Wm_rad Wm_arcmin t1_s; do
+  grep -q "\"$key\"" <<<"$bj" || { echo "FAIL: ballistic --json lacks $key"; fail=1; }
+done
+# B at the paper's instrument, from the formulas (7.38): 1.1312 (Table 1 prints 1.12)
+grep -q '"B": 1.1311' <<<"$bj" || { echo "FAIL: ballistic B at s = 1.73, kr = 2: $(grep '"B"' <<<"$bj")"; fail=1; }
 expect 2 "is not a folder" -- report --out /nonexistent-dir/report
 expect 2 "--out DIR is required" -- report
 # A report into a fresh folder: written whole, with its figures; a second run replaces it.
