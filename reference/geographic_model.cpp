@@ -138,4 +138,22 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
   return pr;
 }
 
+Problem<4> make_geographic_problem(const GeographicParams& p, VelocityFunction vf, const State<4>& x0,
+                                   std::vector<double> times, std::vector<double> breakpoints) {
+  Problem<4> pr;
+  pr.rhs = [p, vf](const State<4>& x, State<4>& dx, double t) {
+    const auto [v, f] = vf(t);
+    const cplx w{x[0], x[1]}, th{x[2], x[3]};
+    const cplx dw = -I * p.r * th - V_abs(p, v) / p.R;                 // (7.7)
+    const cplx dth = -p.s * th - I * p.k * w + I * (p.k / p.g) * f;   // (7.7)
+    dx = {dw.real(), dw.imag(), dth.real(), dth.imag()};
+  };
+  pr.lti_absent_reason = "the velocity history is a general function, not constant-coefficient legs";
+  pr.x0 = x0;
+  pr.times = std::move(times);
+  pr.t0 = 0;
+  pr.breakpoints = std::move(breakpoints);
+  return pr;
+}
+
 }  // namespace gyro::roitenberg

@@ -13,6 +13,8 @@
 #include "../solvers/problem.hpp"
 #include "ballistic.hpp"
 
+#include <array>
+#include <functional>
 #include <vector>
 
 namespace gyro::roitenberg {
@@ -44,6 +46,13 @@ class VelocityHistory {
 // The Problem of (7.7) for the history, from the state x0 at legs.front().t_start.
 Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHistory& h,
                                    const State<4>& x0, std::vector<double> times);
+
+// (7.7) for a general input: `vf(t)` returns (v_E + i v_N, v_E' + i v_N').  No lti form and
+// no Jacobian (expm and rosenbrock4 say "not applicable"); `breakpoints` are the instants
+// where f is not smooth.
+using VelocityFunction = std::function<std::array<cplx, 2>(double)>;
+Problem<4> make_geographic_problem(const GeographicParams& p, VelocityFunction vf, const State<4>& x0,
+                                   std::vector<double> times, std::vector<double> breakpoints = {});
 
 // The state with no ballistic deviation (W = Θ = 0, (7.12)): w1 = w*, θ1 = θ* of (7.9), for
 // the velocity v_E + i v_N.

@@ -13,6 +13,8 @@
 #include "../reference/geographic_model.hpp"
 
 #include <cstdio>
+#include <algorithm>
+#include <random>
 #include <string_view>
 
 namespace gyro {
@@ -217,6 +219,271 @@ double root(const std::function<double(double)>& f, double lo, double hi) {
 const char* R43 = "Roitenberg (1943) ";
 std::string src(const char* eq) { return std::string(R43) + eq; }
 
+
+// ---- §8: one instantaneous velocity change ---------------------------------------------------
+std::vector<ClaimResult> single_change_claims(const Setup& s) {
+  std::vector<ClaimResult> out;
+  const cplx dir = std::polar(1.0, s.chi);
+  const double tj = 100.0, dv = 2 * s.vm;  // a reversal: |Δv| = 2 v_m (8.3)
+  const VelocityHistory h({{0.0, -s.vm * dir.real(), -s.vm * dir.imag(), 0, 0}, {tj, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}});
+  const double t1 = s.wc.t1, period = 2 * std::numbers::pi / s.wc.q;
+  std::vector<double> times = {tj, tj + t1 * (1 - 1e-3), tj + t1, tj + t1 * (1 + 1e-3)};
+  for (int i = 0; i <= 4000; ++i) times.push_back(tj + 2 * period * i / 4000);
+  std::sort(times.begin(), times.end());
+  const Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), times);
+  const auto r = solve<4>("expm", pr, SolverOptions{});
+  if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: expm failed: " + r.message);
+  auto W_at = [&](double t) {
+    const auto it = std::find(times.begin(), times.end(), t);
+    return std::abs(ballistic_deviation(s.gp, r.states[static_cast<std::size_t>(it - times.begin())], h.velocity(t))[0]);
+  };
+  double grid_max = 0;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    grid_max = std::max(grid_max, std::abs(ballistic_deviation(s.gp, r.states[i], h.velocity(times[i]))[0]));
+  const double scale = dv * s.bp.nu / s.bp.g;  // |Δv| / sqrt(gR)
+  const double W0 = W_at(tj), W1 = W_at(tj + t1);
+  out.push_back(check_claim("W0-C0", src("(8.5)-(8.7)"), "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
+                            "(7.7) by expm, one reversal applied exactly", "C0 = s nu/kr",
+                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12, fmt("W(0) sqrt(gR)/|dv| = %.10f", W0 / scale)));
+  const bool peak = W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
+  ClaimResult c = check_claim("Wmax-C1-t1", src("(8.8)-(8.14)"), "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
+                              "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%", "C1 of (8.14) at t1 of (8.11)",
+                              std::abs(W1 / scale - s.wc.C1) / s.wc.C1, 1e-12,
+                              fmt("W(t1) sqrt(gR)/|dv| = %.10f at t1 = %.2f s", W1 / scale, t1) + (peak ? ", the maximum" : ", NOT the maximum"));
+  if (!peak) { c.holds = false; c.status = "deviates"; }
+  out.push_back(c);
+  // (8.15): W_m(∞) / W(t1) at |Δv| = 2 v_m is 1/(1 − D); W_m(∞) from the worst-case manoeuvre.
+  Setup s2 = s;
+  int N = 1;
+  while (std::pow(s.wc.D, N) > 1e-13 && N < 60) ++N;
+  const double ratio = simulated_worst(s2, N) / W1;
+  out.push_back(check_claim("accumulation-factor", src("(8.15)"), "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
+                            "both by expm: the worst-case manoeuvre and one reversal", "1/(1 - D)",
+                            std::abs(ratio * (1 - s.wc.D) - 1), 1e-10, fmt("ratio %.10f, 1/(1-D) = %.10f", ratio, 1 / (1 - s.wc.D))));
+  return out;
+}
+
+// ---- the bound: no admissible manoeuvre exceeds W_m(∞) ---------------------------------------
+// max_t |W(t)| by the Duhamel sum (7.19) (verified against every solver in this case) at the
+// legs' ends and on a grid between them.
+double max_deviation(const Setup& s, const VelocityHistory& h, double T) {
+  double m = 0;
+  std::vector<double> ts;
+  for (const auto& l : h.legs()) ts.push_back(l.t_start);
+  for (int i = 0; i <= 200; ++i) ts.push_back(T * i / 200);
+  for (double t : ts) m = std::max(m, std::abs(duhamel(s, h, t)[0]));
+  return m;
+}
+
+ClaimResult bound_claim(const Setup& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  const double half = std::numbers::pi / s.wc.q, Wm = worst_case_deviation(s.bp, s.vm);
+  const double T = 12 * half;
+  double best = 0;
+  std::string best_kind;
+  auto consider = [&](const VelocityHistory& h, const char* kind) {
+    const double r = max_deviation(s, h, T) / Wm;
+    if (r > best) { best = r; best_kind = kind; }
+  };
+  std::uniform_real_distribution<double> u(0, 1);
+  // Bang-bang: full speed, random switching instants and random directions (any direction is
+  // admissible, not only a line).
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Leg> legs;
+    double t = 0;
+    while (t < T) {
+      const cplx v = std::polar(s.vm, 2 * std::numbers::pi * u(rng));
+      legs.push_back({t, v.real(), v.imag(), 0, 0});
+      t += half * (0.2 + 1.6 * u(rng));
+    }
+    consider(VelocityHistory(legs), "random bang-bang");
+  }
+  // Smooth: speed and heading varying smoothly (sampled every 30 s, a fortieth of a free
+  // period), |v| <= v_m.
+  for (int trial = 0; trial < 20; ++trial) {
+    const double w1 = (0.5 + u(rng)) / half, w2 = (0.5 + u(rng)) / half, p1 = 6 * u(rng), p2 = 6 * u(rng);
+    std::vector<Leg> legs;
+    for (double t = 0; t < T; t += 30) {
+      const cplx v = std::polar(s.vm * (0.6 + 0.4 * std::sin(w2 * t + p2)), 3 * std::sin(w1 * t + p1));
+      legs.push_back({t, v.real(), v.imag(), 0, 0});
+    }
+    consider(VelocityHistory(legs), "smooth random");
+  }
+  // A local optimiser over the switching instants of an 8-switch bang-bang on one line,
+  // maximising |W(T)|, from random starts: it should approach W_m(∞) from below.
+  const cplx dir = std::polar(1.0, s.chi);
+  auto eval = [&](const std::vector<double>& sw) {
+    std::vector<double> ts = sw;
+    std::sort(ts.begin(), ts.end());
+    std::vector<Leg> legs{{0.0, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}};
+    double sign = 1;
+    for (double t : ts) {
+      if (!(t > legs.back().t_start) || !(t < T)) continue;
+      sign = -sign;
+      legs.push_back({t, sign * s.vm * dir.real(), sign * s.vm * dir.imag(), 0, 0});
+    }
+    const VelocityHistory h(legs);
+    return std::abs(duhamel(s, h, T)[0]);
+  };
+  double opt_best = 0;
+  for (int start = 0; start < 4; ++start) {
+    std::vector<double> sw(8);
+    for (auto& x : sw) x = T * u(rng);
+    double f = eval(sw), step = half;
+    while (step > 1e-2) {
+      bool improved = false;
+      for (auto& x : sw)
+        for (double d : {step, -step}) {
+          const double old = x;
+          x = std::clamp(old + d, 1e-6, T - 1e-6);
+          const double g = eval(sw);
+          if (g > f) { f = g; improved = true; }
+          else x = old;
+        }
+      if (!improved) step *= 0.5;
+    }
+    opt_best = std::max(opt_best, f / Wm);
+  }
+  if (opt_best > best) { best = opt_best; best_kind = "optimised switching"; }
+  ClaimResult c;
+  c.name = "bound";
+  c.source = src("(7.27)-(7.38)");
+  c.statement = "no admissible manoeuvre (|v_E + i v_N| <= v_m) exceeds W_m(inf)";
+  c.truth = "max_t |W| by (7.19) over 60 random bang-bang, 20 smooth random and 4 optimised 8-switch manoeuvres";
+  c.printed = "|W| <= W_m(inf)";
+  c.expected = 1.0;
+  c.observed = best;
+  c.holds = best <= 1 + 1e-12;
+  c.status = c.holds ? "confirmed" : "deviates";
+  c.computed = fmt("largest |W| / W_m(inf) = %.6f", best) + " (" + best_kind + ")" +
+               fmt("; the optimiser reached %.6f", opt_best);
+  c.detail = c.computed;
+  return c;
+}
+
+
+// ---- (7.19) for smooth f, and (7.2)–(7.6): geographic against track axes -----------------------
+// Composite 5-point Gauss–Legendre on [0, t]: ∫ kernel(t − τ) f(τ) dτ, 4000 panels (error far
+// below the integrator's 1e-12).
+std::array<cplx, 2> duhamel_quadrature(const Ballistic& b, const std::function<cplx(double)>& f, double t) {
+  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+  const int panels = 4000;
+  const double h = t / panels;
+  cplx W = 0, Th = 0;
+  for (int i = 0; i < panels; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const double tau = h * (i + 0.5 + 0.5 * x[j]);
+      const cplx fv = f(tau);
+      W += 0.5 * h * w[j] * kernel_W(b, t - tau) * fv;
+      Th += 0.5 * h * w[j] * kernel_Theta(b, t - tau) * fv;
+    }
+  return {W, Th};
+}
+
+ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double period = 2 * std::numbers::pi / s.wc.q, T = 2 * period;
+  double worst = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    // f = Σ c_j e^{i(w_j t + p_j)}: v = v0 + Σ c_j (e^{i(w_j t + p_j)} − e^{i p_j}) / (i w_j).
+    std::array<double, 3> c, wj, pj;
+    for (int j = 0; j < 3; ++j) {
+      c[j] = 2e-3 * (0.5 + u(rng));
+      wj[j] = (0.3 + 3 * u(rng)) * s.wc.q;
+      pj[j] = 2 * std::numbers::pi * u(rng);
+    }
+    const cplx v0 = std::polar(s.vm, 2 * std::numbers::pi * u(rng));
+    auto f = [=](double t) {
+      cplx r = 0;
+      for (int j = 0; j < 3; ++j) r += c[j] * std::exp(cplx{0, wj[j] * t + pj[j]});
+      return r;
+    };
+    auto vel = [=](double t) {
+      cplx r = v0;
+      for (int j = 0; j < 3; ++j) r += c[j] * (std::exp(cplx{0, wj[j] * t + pj[j]}) - std::exp(cplx{0, pj[j]})) / cplx{0, wj[j]};
+      return r;
+    };
+    const std::vector<double> times = uniform_times(0, T, 8);
+    const Problem<4> pr = make_geographic_problem(
+        s.gp, [=](double t) { return std::array<cplx, 2>{vel(t), f(t)}; }, no_deviation_state(s.gp, v0), times);
+    SolverOptions o;
+    o.rtol = 1e-12;
+    o.atol = 1e-16;
+    const auto r = solve<4>("fehlberg78", pr, o);
+    if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: " + r.message);
+    double m = 0, e = 0;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      const auto num = ballistic_deviation(s.gp, r.states[k], vel(times[k]));
+      const auto quad = duhamel_quadrature(s.bp, f, times[k]);
+      m = std::max({m, std::abs(quad[0]), std::abs(quad[1])});
+      e = std::max({e, std::abs(num[0] - quad[0]), std::abs(num[1] - quad[1])});
+    }
+    worst = std::max(worst, e / m);
+  }
+  // fehlberg78 at rtol 1e-12 over two free periods: a global error of ~1e-11; 1e-9 bounds it.
+  return check_claim("duhamel-smooth", src("(7.19)"), "(7.19) solves (7.16) for arbitrary f(t)",
+                     "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature",
+                     "(7.19)", worst, 1e-9, fmt("max |W, Theta difference| / max |W, Theta| = %.1e", worst));
+}
+
+ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  VerticalParams p;
+  p.s = s.bp.s;
+  p.k = s.bp.k;
+  p.r = s.bp.r;
+  p.g = s.gp.g;
+  p.R = s.gp.R;
+  p.U = s.gp.U;
+  p.phi = s.gp.phi;
+  std::vector<ManoeuvreSegment> segs;
+  double v = 5 + 10 * u(rng);
+  for (int i = 0; i < 6; ++i) {
+    ManoeuvreSegment sg;
+    sg.duration = i < 5 ? 200 + 600 * u(rng) : INFINITY;
+    sg.turn_rate = u(rng) < 0.3 ? 0.0 : 0.01 * (2 * u(rng) - 1);
+    const double target = 2 + 16 * u(rng);
+    sg.accel = std::isfinite(sg.duration) ? (target - v) / sg.duration : 0.0;
+    if (std::isfinite(sg.duration)) v = target;
+    segs.push_back(sg);
+  }
+  auto m = std::make_shared<const SegmentManoeuvre>(0.0, 5 + 10 * u(rng), 2 * std::numbers::pi * u(rng), segs);
+  const double T = 4000;
+  const std::vector<double> times = uniform_times(0, T, 80);
+  const State4 x0{2e-4, -1e-4, 3e-4, 1e-4};
+  const auto tr = solve<4>("expm", make_problem(p, m, x0, times), SolverOptions{});
+  // (7.2)–(7.6): w = w1 e^{iψ}, θ = θ1 e^{iψ}, i v = (v_E + i v_N) e^{iψ}.
+  // The inputs of the piece being integrated at its end points (see Problem::on_piece).
+  auto hint = std::make_shared<double>(0.0);
+  auto vf = [m, hint](double t) {
+    const InputSample in = m->at(t, *hint);
+    const cplx e = std::exp(cplx{0, -in.psi});
+    return std::array<cplx, 2>{cplx{0, 1} * in.v * e, cplx{0, 1} * (in.v_dot + cplx{0, 1} * in.v * in.omega) * e};
+  };
+  const cplx e0 = std::exp(cplx{0, -m->at(0).psi});
+  const cplx w0 = cplx{x0[0], x0[1]} * e0, th0 = cplx{x0[2], x0[3]} * e0;
+  SolverOptions o;
+  o.rtol = 1e-12;
+  o.atol = 1e-16;
+  Problem<4> gp = make_geographic_problem(s.gp, vf, {w0.real(), w0.imag(), th0.real(), th0.imag()}, times, m->boundaries());
+  gp.on_piece = [hint](double a, double b) { *hint = 0.5 * (a + b); };
+  const auto geo = solve<4>("fehlberg78", gp, o);
+  if (tr.status != SolveStatus::ok || geo.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: track/geographic solve failed");
+  double e = 0, mx = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const cplx rot = std::exp(cplx{0, -m->at(times[k]).psi});
+    const cplx w1 = cplx{tr.states[k][0], tr.states[k][1]} * rot, th1 = cplx{tr.states[k][2], tr.states[k][3]} * rot;
+    e = std::max({e, std::abs(w1 - cplx{geo.states[k][0], geo.states[k][1]}), std::abs(th1 - cplx{geo.states[k][2], geo.states[k][3]})});
+    mx = std::max({mx, std::abs(w1), std::abs(th1)});
+  }
+  return check_claim("track-geographic", src("(7.2)-(7.8)"), "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
+                     "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12",
+                     "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9, fmt("max difference / max |state| = %.1e", e / mx));
+}
+
 std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
   const Setup s0 = setup(v);
@@ -284,6 +551,10 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     c.detail = std::string(monotone ? "monotone; " : "NOT monotone; ") + per + c.computed;
     out.push_back(c);
   }
+  for (auto& c : single_change_claims(s0)) out.push_back(std::move(c));
+  out.push_back(bound_claim(s0, static_cast<unsigned>(v.at("seed"))));
+  out.push_back(duhamel_smooth_claim(s0, static_cast<unsigned>(v.at("seed"))));
+  out.push_back(track_geographic_claim(s0, static_cast<unsigned>(v.at("seed"))));
   // ---- the closed forms behind B --------------------------------------------------------
   {
     double d739 = 0, d736 = 0, cmax = -1;
@@ -439,6 +710,63 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
   return {f, g};
 }
 
+
+// ---- §9: a short free period, kr ≫ ν² ---------------------------------------------------------
+// (9.4): B1 = (1/(1 − D)) (sqrt(kr)/ν) exp[−(π/2 − λ) tg λ], from (9.1)–(9.2) (a ≈ k/g, b ≈ 0,
+// ε = π/2).  Units of ν.
+double B1_of(double x, double lam) {
+  const double tl = std::tan(lam);
+  const double D = std::exp(-std::numbers::pi * tl);  // (7.34) with s/(2q) = tg λ
+  return std::sqrt(x) / (1 - D) * std::exp(-(std::numbers::pi / 2 - lam) * tl);
+}
+
+std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  const double lam = std::asin(0.5 * v.at("s_over_sqrt_kr"));  // sin λ = s/(2 sqrt(kr)) (7.23)
+  const double x0 = v.at("kr_nu2");
+  // (9.3)–(9.4) against (7.38) at fixed λ as ν²/kr shrinks.  Derivation of the order, with
+  // x = kr/ν² and units of ν: A = sqrt((x − 1)² + s²)/q, so cos ε = −(s/x) q/sqrt((x−1)² + s²)
+  // ≈ −sin 2λ/x and ε − π/2 ≈ sin 2λ / x: f2 = f2(9.4)·(1 + 2 sin²λ/x).  f1 = sqrt(x − 2 + 1/x +
+  // 4 sin²λ) = sqrt(x)(1 − cos 2λ/x).  Together B/B1 = 1 + (4 sin²λ − 1)/x + O(1/x²): order 1,
+  // and order 2 at sin λ = 1/2 (s = sqrt(kr)), where the first-order terms cancel.
+  const double first = 4 * std::sin(lam) * std::sin(lam) - 1;
+  out.push_back(ladder_claim(
+      "B1-short-period", "(9.3)-(9.4): B1 replaces B for kr >> nu^2", "(7.38) at the same s, kr",
+      std::abs(first) < 1e-9 ? 2.0 : 1.0, halving(1 / x0),
+      [&](double e) {
+        const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
+        const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
+        return std::abs(B1_of(x, lam) - B) / B;
+      },
+      "nu^2/kr", src("(9.1)-(9.4)")));
+  // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
+  // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
+  out.push_back(ladder_claim(
+      "aperiodic-limit", "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)", "(9.4) evaluated as lambda -> pi/2", 2.0,
+      halving(0.2),
+      [&](double d) {
+        const double b95 = std::sqrt(x0) / std::numbers::e;
+        return std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95) / b95;
+      },
+      "pi/2 - lambda", src("(9.5)-(9.6)")));
+  // (9.7)–(9.8): the one-gyro pendulum, same damping time: (9.8)/(9.6) = e exactly.
+  {
+    const double x = x0, one = 2 * std::sqrt(x), four = 2 * std::sqrt(x) / std::numbers::e;
+    out.push_back(number_claim("ratio-e", src("(9.6)-(9.8)"), "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
+                               "(9.8) over (9.6)", 2.7, one / four, 0.05, "x"));
+    // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
+    out.push_back(ladder_claim(
+        "one-gyro-approx", "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum", "the exact (9.7)", 1.0,
+        halving(1 / x0),
+        [&](double e) {
+          const double s1 = std::sqrt(1 / e);
+          const double exact = (1 + s1 * s1) / s1;
+          return std::abs(s1 - exact) / exact;
+        },
+        "nu^2/kr", src("(9.7)")));
+  }
+  return out;
+}
 }  // namespace
 
 void register_roitenberg_ballistic_cases(CaseList& out) {
@@ -457,6 +785,7 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
           {"vm", 15.0, "m/s", "full speed v_m (30 knots as the paper rounds it)", Domain::positive},
           {"chi_deg", 30.0, "deg", "direction of the line of motion, from east", Domain::any},
           {"reversals", 6.0, "", "number of reversals N", Domain::count},
+          {"seed", 7.0, "", "seed of the random manoeuvres of the bound test", Domain::count},
           {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
           {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
       },
@@ -470,6 +799,34 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
             std::sqrt(s.bp.k * s.bp.r) + s.bp.s);
       },
       worst_case_claims, worst_case_figures, worst_case_tables));
+
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1",
+               "Roitenberg (1943)", "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
+               "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
+               "(9.3)-(9.8) against (7.38) and the limits"},
+      std::vector<ParamSpec>{
+          {"kr_nu2", 36.0, "", "kr / nu^2 (the paper's 10-15 min periods: 36-81)", Domain::positive},
+          {"s_over_sqrt_kr", 1.4, "", "s / sqrt(kr) = 2 sin lambda, in (0, 2)", Domain::positive},
+          {"vm", 15.0, "m/s", "full speed", Domain::positive},
+          {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
+          {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
+      },
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        if (!(v.at("s_over_sqrt_kr") < 2)) throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
+        ParamMap w = {{"s_nu", v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2"))}, {"kr_nu2", v.at("kr_nu2")},
+                      {"k_over_r", 1.0}, {"g", constants::roitenberg_g}, {"R", constants::roitenberg_R},
+                      {"U", constants::roitenberg_U}, {"phi_deg", 45.0}, {"vm", v.at("vm")}, {"chi_deg", 0.0},
+                      {"reversals", 6.0}, {"seed", 1.0}, {"T", v.at("T")}, {"n_out", v.at("n_out")}};
+        const Setup s = setup(w);
+        const VelocityHistory h = worst_history(s, s.reversals, s.T);
+        Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)),
+                                                uniform_times(0, s.T, static_cast<int>(v.at("n_out"))));
+        return std::make_unique<ProblemCaseRun<4>>(
+            kGeoNames, std::move(pr), std::nullopt, [s, h](double t) { return geographic_state(s, h, t); },
+            std::sqrt(s.bp.k * s.bp.r) + s.bp.s);
+      },
+      short_period_claims));
 }
 
 }  // namespace gyro

@@ -174,3 +174,22 @@ TEST(Claims, Ballistic) {
   EXPECT_FALSE(m["Wm-example-arcmin"].holds);
   EXPECT_NEAR(*m["Wm-example-arcmin"].observed, 14.644, 0.002);
 }
+
+// §8 by simulation, the bound, (7.19) for smooth f, and track against geographic axes.
+TEST(Claims, BallisticSimulations) {
+  auto m = claims_of("r7-worst-case");
+  for (const char* n : {"W0-C0", "Wmax-C1-t1", "accumulation-factor", "bound", "duhamel-smooth", "track-geographic"})
+    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+  // The optimiser approaches the bound from below.
+  EXPECT_GT(*m["bound"].observed, 0.99);
+  EXPECT_LE(*m["bound"].observed, 1 + 1e-12);
+}
+
+// §9: B1 of (9.4) against (7.38) at order 1 (the derived (4 sin²λ − 1) ν²/kr: 2.67e-2 at
+// kr = 36ν², s = 1.4 sqrt(kr)); the aperiodic limit (9.5) at order 2; the ratio e.
+TEST(Claims, ShortPeriod) {
+  auto m = claims_of("r9-short-period");
+  for (const char* n : {"B1-short-period", "aperiodic-limit", "ratio-e", "one-gyro-approx"})
+    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+  EXPECT_NEAR(m["B1-short-period"].ladder.front().second, 0.96 / 36, 0.002);
+}
