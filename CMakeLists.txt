@@ -45,7 +45,8 @@ add_library(gyro_reference
   reference/roitenberg_asymptotics.cpp
   reference/full_model.cpp
   reference/ballistic.cpp
-  reference/geographic_model.cpp)
+  reference/geographic_model.cpp
+  reference/ellipsoid.cpp)
 target_link_libraries(gyro_reference PUBLIC gyro_solvers)
 
 add_library(gyro_verification
@@ -58,6 +59,7 @@ add_library(gyro_verification
   verification/cases_roitenberg_short_manoeuvres.cpp
   verification/cases_roitenberg_nutation.cpp
   verification/cases_roitenberg_ballistic.cpp
+  verification/cases_merkin.cpp
   verification/metrics.cpp
   verification/verify.cpp
   verification/json_writer.cpp)

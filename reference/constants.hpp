@@ -28,6 +28,19 @@ inline constexpr double roitenberg_s = 0.01;  // 1/s
 inline constexpr double roitenberg_roll_period = 10.0;  // s
 inline constexpr double roitenberg_roll_amplitude = 0.123;  // ϑ/g, rad
 
+// ---- Merkin (1963) -------------------------------------------------------------------
+// (2.1): a = 6378.4 km, flattening α = (a − b)/a = 1/296.3 (Hayford / Krasovsky-era values).
+inline constexpr double merkin_a = 6378.4e3;  // m
+inline constexpr double merkin_flattening = 1.0 / 296.3;
+
+// ---- WGS84 (NIMA TR8350.2) --------------------------------------------------------------
+inline constexpr double wgs84_a = 6378137.0;  // m
+inline constexpr double wgs84_inv_flattening = 298.257223563;
+// Earth rate.  Several values are in use (7.292115, 7.2921151467, 7.2921155, 7.2921157
+// ×1e-5); tight comparisons must name theirs.  gyrobench's Merkin cases use this one (Merkin
+// prints none).
+inline constexpr double wgs84_omega = 7.292115e-5;  // rad/s
+
 // ---- Unit conversions -------------------------------------------------------------------
 inline constexpr double deg = std::numbers::pi / 180.0;
 inline constexpr double arcmin = deg / 60.0;

@@ -13,5 +13,6 @@ void register_roitenberg_schuler_cases(CaseList& out);
 void register_roitenberg_short_manoeuvre_cases(CaseList& out);
 void register_roitenberg_nutation_cases(CaseList& out);
 void register_roitenberg_ballistic_cases(CaseList& out);
+void register_merkin_cases(CaseList& out);
 
 }  // namespace gyro

@@ -205,17 +205,6 @@ double argmin(const std::function<double(double)>& f, double lo, double hi) {
   return 0.5 * (a + b);
 }
 
-// Bisection for a sign change of f on [lo, hi].
-double root(const std::function<double(double)>& f, double lo, double hi) {
-  double flo = f(lo);
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi), fm = f(mid);
-    if ((fm < 0) == (flo < 0)) { lo = mid; flo = fm; }
-    else hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 const char* R43 = "Roitenberg (1943) ";
 std::string src(const char* eq) { return std::string(R43) + eq; }
 

@@ -1,5 +1,6 @@
 #include "verify.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -123,8 +124,8 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     if (!ok) return rows;
 
     VerifyRow t = base_row(case_id, s, "tolerance");
-    t.rule = "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-13 "
-             "round-off floor), fitted slope >= 0.5";
+    t.rule = "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
+             "round-off floor); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol";
     // Ten output intervals: a solver that must land on every output time would otherwise
     // have its steps set by the output grid at loose tolerances, not by rtol.
     const auto& ts = run.times();
@@ -137,18 +138,23 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals});
       if (m.linf_rel > std::max(prev, kRoundoffFloor)) monotone = false;
       prev = m.linf_rel;
-      if (m.linf_rel > kRoundoffFloor) {
+      // A rung informs the slope only if its error is set by the tolerance: above the round-off
+      // floor and within three decades of rtol.  (On a benign problem the error sits far below
+      // every rtol and the steps are set by the piece lengths, not by the controller.)
+      if (m.linf_rel > kRoundoffFloor && m.linf_rel >= 1e-3 * rtol) {
         xs.push_back(rtol);
         ys.push_back(m.linf_rel);
       }
     }
     if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) {
       std::ostringstream d;
-      if (xs.size() >= 2) {
+      // A slope needs three informative rungs; with fewer the solver is far more accurate than
+      // asked on most of the ladder, and monotonicity is what is left to check.
+      if (xs.size() >= 3) {
         t.observed = loglog_slope(xs, ys);
         d << "slope " << fmt("%.2f", *t.observed) << " over " << xs.size() << " rungs";
       } else {
-        d << "every rung at the round-off floor";
+        d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol or at the round-off floor)";
       }
       if (!monotone) d << "; error grew as rtol fell";
       t.detail = d.str();
@@ -186,9 +192,20 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       r.counters = c;
     }
     if (r.verdict != Verdict::fail && r.verdict != Verdict::not_applicable) {
-      r.observed = loglog_slope(xs, ys);
-      r.verdict = std::abs(*r.observed - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-      r.detail = "observed order " + fmt("%.3f", *r.observed) + ", finest rel linf " + fmt("%.2e", ys.back());
+      bool all_floor = true;
+      for (double y : ys) all_floor = all_floor && y <= kRoundoffFloor;
+      if (all_floor) {
+        // The method is exact to rounding at every step size of the ladder (a nearly
+        // polynomial right-hand side): no order can be seen, and the check is that the errors
+        // stay at the floor.
+        r.verdict = Verdict::pass;
+        r.detail = "exact to rounding on every rung (largest rel linf " + fmt("%.2e", *std::max_element(ys.begin(), ys.end())) +
+                   "): order not measurable here";
+      } else {
+        r.observed = loglog_slope(xs, ys);
+        r.verdict = std::abs(*r.observed - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
+        r.detail = "observed order " + fmt("%.3f", *r.observed) + ", finest rel linf " + fmt("%.2e", ys.back());
+      }
     }
     rows.push_back(r);
   }

@@ -53,8 +53,10 @@ inline constexpr double kAdaptiveTol = 1e-8;
 inline constexpr double kOrderTol = 0.15;
 // Tolerance ladder for proportionality.
 inline const std::vector<double> kRtolLadder = {1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
-// Errors below this (relative) are at the round-off floor and carry no slope information.
-inline constexpr double kRoundoffFloor = 1e-13;
+// Errors below this (relative) are at the round-off floor and carry no slope information:
+// ~1e3–1e4 steps of rounding in states of size 1, plus the reference's own rounding (the
+// isometric-latitude difference of a rhumb line loses three digits).
+inline constexpr double kRoundoffFloor = 1e-12;
 // Complex and real forms are the same system computed two ways: they must agree to rounding.
 inline constexpr double kFormsTol = 1e-13;
 

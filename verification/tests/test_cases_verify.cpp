@@ -32,12 +32,18 @@ TEST_P(CaseSolver, PassesItsRule) {
   const auto rows = verify_solver(GetParam().case_id, *run, *find_solver(GetParam().solver));
   ASSERT_FALSE(rows.empty());
   for (const auto& r : rows) {
-    // Roitenberg's cases are segment manoeuvres with a Jacobian: every solver applies, so
-    // "not applicable" here would be a regression, not an excuse.
-    EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;
-    if (r.check == "order") {
-      ASSERT_TRUE(r.observed.has_value());
-      EXPECT_NEAR(*r.observed, *r.expected, kOrderTol);
+    // Every case has a Jacobian, so only expm may be "not applicable", and only on a
+    // nonlinear model (Merkin's); anything else would be a regression, not an excuse.
+    if (r.verdict == Verdict::not_applicable) {
+      EXPECT_EQ(r.solver, "expm") << r.detail;
+      EXPECT_EQ(GetParam().case_id[0], 'm') << r.detail;
+    } else {
+      EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;
+    }
+    if (r.check == "order" && r.observed) EXPECT_NEAR(*r.observed, *r.expected, kOrderTol);
+    if (r.check == "order" && !r.observed) {
+      // Order not measurable: every rung must then be at the round-off floor.
+      for (const auto& p : r.ladder) EXPECT_LE(p.rel_error, kRoundoffFloor) << r.detail;
     }
     if (r.check == "tolerance" && r.observed) EXPECT_GE(*r.observed, 0.5);
   }

@@ -193,3 +193,24 @@ TEST(Claims, ShortPeriod) {
     EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
   EXPECT_NEAR(m["B1-short-period"].ladder.front().second, 0.96 / 36, 0.002);
 }
+
+// Merkin: (2.8)-(2.10) against the twice-differentiated inertial position (to rounding), the
+// μ-expansions at order 2, (1.6) at order 1 with its maximum 5.94' near 45°, Q_x : Q'_x = 2.
+TEST(Claims, Merkin) {
+  auto k = claims_of("m2-kinematics");
+  for (const char* n : {"accel-2.9", "accel-2.8", "accel-2.10", "identity-2.4", "wgs84-meridian-50", "wgs84-prime-vertical-50"}) {
+    EXPECT_TRUE(k[n].holds) << n << ": " << k[n].detail;
+  }
+  EXPECT_LE(*k["accel-2.9"].observed, 1e-12);
+  auto f = claims_of("m3-first-order");
+  for (const char* n : {"R1/R2", "mu-dot", "tan-theta", "sin-theta", "cos-theta", "V-x", "V-y", "omega1", "w-zeta"})
+    EXPECT_NEAR(*f[n].observed, 2.0, kClaimOrderTol) << n;
+  EXPECT_FALSE(f["mu-range"].holds);  // e² = 0.0067385: the printed 0.00675 is rounded up
+  auto d = claims_of("m1-deflection");
+  EXPECT_TRUE(d["max-deflection"].holds);
+  EXPECT_NEAR(*d["max-deflection"].observed, 5.943, 0.001);
+  EXPECT_NEAR(*d["first-order"].observed, 1.0, kClaimOrderTol);
+  auto q = claims_of("m4-force-ratio");
+  EXPECT_TRUE(q["ratio-2"].holds);
+  EXPECT_NEAR(*q["ratio-2"].observed, 2.0, 1e-4);
+}

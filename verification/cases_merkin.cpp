@@ -1,0 +1,442 @@
+// Merkin (1963) §1–§4: the ellipsoidal Earth.
+//
+//   m2-kinematics    (2.6) along seeded piecewise rhumb-line manoeuvres (one to 85°); reference:
+//                    the exact rhumb line (meridian arc and isometric latitude); claims: (2.8),
+//                    (2.9), (2.10) against the second derivative of the inertial position
+//                    (independent of them), (2.4), (2.7), the WGS84 radii
+//   m3-first-order   the μ-expansions (2.13), (2.14), (3.2), (3.3), (3.7): error O(μ²)
+//   m1-deflection    (1.6) against the exact angle between gravity and attraction
+//   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
+// The runs of m1, m3, m4 are a meridian transit from the equator to 85° (v_E = 0, v_N const):
+// the motion of §4 and a sweep over latitude for the others.
+#include "claim_ladder.hpp"
+#include "problem_case.hpp"
+#include "roitenberg_case_common.hpp"
+
+#include "../reference/ellipsoid.hpp"
+
+#include <cstdio>
+#include <random>
+
+namespace gyro {
+
+namespace {
+
+using namespace merkin;
+using constants::deg;
+using rcases::FunctionCase;
+
+using rcases::check_claim;
+
+const std::vector<std::string> kNames = {"phi", "lambda"};
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+const char* M63 = "Merkin (1963) ";
+std::string src(const char* eq) { return std::string(M63) + eq; }
+
+// A leg of constant course χ (clockwise from north) with speed v0 + a τ.
+struct RhumbLeg {
+  double t0, duration, chi, v0, a;
+};
+
+struct Track {
+  Ellipsoid E;
+  double phi0, lam0;
+  std::vector<RhumbLeg> legs;
+  std::vector<double> start_phi, start_lam;  // at each leg start (exact)
+
+  const RhumbLeg& leg_at(double t, double hint) const {
+    const double u = std::isnan(hint) ? t : hint;
+    std::size_t i = 0;
+    while (i + 1 < legs.size() && legs[i + 1].t0 <= u) ++i;
+    return legs[i];
+  }
+  std::size_t index(double t) const {
+    std::size_t i = 0;
+    while (i + 1 < legs.size() && legs[i + 1].t0 <= t) ++i;
+    return i;
+  }
+  // The exact rhumb line from the leg start: M(φ) = M(φs) + s cos χ, λ = λs + tan χ (ψ(φ) − ψ(φs)).
+  std::array<double, 2> exact_in_leg(std::size_t i, double phis, double lams, double tau) const {
+    const RhumbLeg& l = legs[i];
+    const double s = l.v0 * tau + 0.5 * l.a * tau * tau;
+    const double c = std::cos(l.chi);
+    if (std::abs(c) < 1e-12) {  // due east or west: a parallel
+      return {phis, lams + s * std::sin(l.chi) / (R1(E, phis) * std::cos(phis))};
+    }
+    const double phi = latitude_of_arc(E, meridian_arc(E, phis) + s * c);
+    return {phi, lams + std::tan(l.chi) * (isometric_latitude(E, phi) - isometric_latitude(E, phis))};
+  }
+  void finish() {
+    start_phi = {phi0};
+    start_lam = {lam0};
+    for (std::size_t i = 0; i + 1 < legs.size(); ++i) {
+      const auto e = exact_in_leg(i, start_phi[i], start_lam[i], legs[i].duration);
+      start_phi.push_back(e[0]);
+      start_lam.push_back(e[1]);
+    }
+  }
+  std::array<double, 2> exact(double t) const {
+    const std::size_t i = index(t);
+    return exact_in_leg(i, start_phi[i], start_lam[i], t - legs[i].t0);
+  }
+  Motion motion(double t) const {
+    const std::size_t i = index(t);
+    const RhumbLeg& l = legs[i];
+    const double tau = t - l.t0, v = l.v0 + l.a * tau;
+    return {exact(t)[0], v * std::sin(l.chi), v * std::cos(l.chi), l.a * std::sin(l.chi), l.a * std::cos(l.chi)};
+  }
+};
+
+Track random_track(unsigned seed, int n, double phi0, bool to_high_latitude) {
+  Track tr;
+  tr.E = merkin_ellipsoid();
+  tr.phi0 = phi0;
+  tr.lam0 = 0.3;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  double t = 0;
+  for (int i = 0; i < n; ++i) {
+    RhumbLeg l;
+    l.t0 = t;
+    l.duration = 1800 + 3600 * u(rng);
+    if (to_high_latitude) {
+      l.chi = 0.15 * (2 * u(rng) - 1);  // nearly north
+      l.v0 = 15 + 10 * u(rng);
+    } else if (i == 1) {
+      l.chi = 90 * deg;  // one leg due east: a parallel
+      l.v0 = 5 + 10 * u(rng);
+    } else {
+      do l.chi = 2 * std::numbers::pi * u(rng); while (std::abs(std::cos(l.chi)) < 0.05);
+      l.v0 = 3 + 12 * u(rng);
+    }
+    l.a = (u(rng) - 0.5) * 2 * l.v0 / l.duration * 0.8;  // keeps the speed positive
+    tr.legs.push_back(l);
+    t += l.duration;
+  }
+  tr.legs.back().duration = INFINITY;
+  tr.finish();
+  return tr;
+}
+
+Track meridian_transit(double vN) {
+  Track tr;
+  tr.E = merkin_ellipsoid();
+  tr.phi0 = 0;
+  tr.lam0 = 0;
+  tr.legs.push_back({0.0, INFINITY, 0.0, vN, 0.0});
+  tr.finish();
+  return tr;
+}
+
+// (2.6) as a Problem on (φ, λ), with its Jacobian.
+Problem<2> kinematics_problem(std::shared_ptr<const Track> tr, std::vector<double> times) {
+  Problem<2> pr;
+  auto hint = std::make_shared<double>(NAN);
+  pr.on_piece = [hint](double a, double b) { *hint = 0.5 * (a + b); };
+  pr.rhs = [tr, hint](const State<2>& x, State<2>& dx, double t) {
+    const RhumbLeg& l = tr->leg_at(t, *hint);
+    const double v = l.v0 + l.a * (t - l.t0);
+    dx[0] = v * std::cos(l.chi) / R2(tr->E, x[0]);                        // Merkin (2.6)
+    dx[1] = v * std::sin(l.chi) / (R1(tr->E, x[0]) * std::cos(x[0]));    // Merkin (2.6)
+  };
+  pr.jacobian = [tr, hint](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) {
+    const RhumbLeg& l = tr->leg_at(t, *hint);
+    const double v = l.v0 + l.a * (t - l.t0), r2 = R2(tr->E, x[0]), rc = R1(tr->E, x[0]) * std::cos(x[0]);
+    J << -v * std::cos(l.chi) * dR2_dphi(tr->E, x[0]) / (r2 * r2), 0,
+        -v * std::sin(l.chi) * dR1cos_dphi(tr->E, x[0]) / (rc * rc), 0;
+    dfdt = {l.a * std::cos(l.chi) / r2, l.a * std::sin(l.chi) / rc};
+  };
+  pr.lti_absent_reason = "(2.6) is nonlinear in the latitude";
+  pr.x0 = {tr->phi0, tr->lam0};
+  pr.times = std::move(times);
+  for (std::size_t i = 1; i < tr->legs.size(); ++i) pr.breakpoints.push_back(tr->legs[i].t0);
+  return pr;
+}
+
+std::unique_ptr<CaseRun> track_run(std::shared_ptr<const Track> tr, double T, int n_out) {
+  Problem<2> pr = kinematics_problem(tr, uniform_times(0, T, n_out));
+  // The rate at which the right-hand side of (2.6) changes along the motion: the relative
+  // change of 1/(R1 cos φ) (tan φ φ') and of the speed (a/v).  It sets the step ladder.
+  double rate = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const Motion m = tr->motion(T * i / 200);
+    const double v = std::hypot(m.vE, m.vN), a = std::hypot(m.vE_dot, m.vN_dot);
+    rate = std::max(rate, std::abs(std::tan(m.phi)) * std::abs(m.vN) / R2(tr->E, m.phi) + a / std::max(v, 1e-3));
+  }
+  return std::make_unique<ProblemCaseRun<2>>(kNames, std::move(pr), std::nullopt,
+                                             [tr](double t) {
+                                               const auto e = tr->exact(t);
+                                               return State<2>{e[0], e[1]};
+                                             },
+                                             rate);
+}
+
+double rel3(const Vec3& a, const Vec3& b) {
+  const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), m = std::hypot(b[0], b[1], b[2]);
+  return d / m;
+}
+
+std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  double d29 = 0, d28 = 0, d210 = 0, dmax_lat = 0;
+  for (int k = 0; k < 6; ++k) {
+    const bool high = k == 5;
+    const Track tr = random_track(static_cast<unsigned>(v.at("seed")) + 31u * static_cast<unsigned>(k), 5,
+                                  high ? 60 * deg : (k * 12.0 - 20) * deg, high);
+    const double T = 5 * 3000;
+    for (int i = 0; i <= 200; ++i) {
+      const Motion m = tr.motion(T * i / 200);
+      dmax_lat = std::max(dmax_lat, std::abs(m.phi));
+      const Vec3 geo = accel_geometric(tr.E, m, true), geo_star = accel_geometric(tr.E, m, false);
+      d29 = std::max(d29, rel3(accel_29(tr.E, m), geo));
+      d28 = std::max(d28, rel3(accel_28(tr.E, m), geo));
+      d210 = std::max(d210, rel3(accel_star_210(tr.E, m), geo_star));
+    }
+  }
+  const std::string truth = "the inertial position on the rotating ellipsoid differentiated twice (second-order jets), "
+                            "projected on east-north-up; 6 seeded manoeuvres, one to " + fmt("%.1f deg", dmax_lat / deg);
+  // Rounding: accelerations ~1e-2 m/s² built from terms ~U²R ~ 3e-2 with R ~ 6e6 m: 1e-12 relative;
+  // the bound is 1e-9.
+  out.push_back(check_claim("accel-2.9", src("(2.9)"), "(2.9): the inertial acceleration of a point moving on the ellipsoid",
+                            truth, "(2.9)", d29, 1e-9, fmt("max relative difference %.1e", d29)));
+  out.push_back(check_claim("accel-2.8", src("(2.8)"), "(2.8): the same in terms of V (the text drops the capitals)", truth,
+                            "(2.8)", d28, 1e-9, fmt("max relative difference %.1e", d28)));
+  out.push_back(check_claim("accel-2.10", src("(2.10)"), "(2.10): w* = relative + Coriolis acceleration", truth + ", U^2 part removed",
+                            "(2.10)", d210, 1e-9, fmt("max relative difference %.1e", d210)));
+  {
+    const Ellipsoid E = merkin_ellipsoid();
+    double d = 0;
+    for (double phi = 0; phi < 89.5 * deg; phi += deg)
+      d = std::max(d, std::abs(dR1cos_dphi(E, phi) + R2(E, phi) * std::sin(phi)) / E.a);
+    out.push_back(check_claim("identity-2.4", src("(2.4)"), "(2.4): d(R1 cos phi)/d phi = -R2 sin phi",
+                              "the derivative of (2.3) taken directly, 0-89 deg", "(2.4)", d, 1e-14, fmt("max difference / a = %.1e", d)));
+  }
+  {
+    const Ellipsoid W = wgs84();
+    out.push_back(number_claim("wgs84-meridian-50", "WGS84 test value (open INS library)", "meridian radius R2 at 50 deg = 6372955.9257 m",
+                               "(2.3) with WGS84", 6372955.9257, R2(W, 50 * deg), 5e-5, " m"));
+    out.push_back(number_claim("wgs84-prime-vertical-50", "WGS84 test value (open INS library)",
+                               "prime-vertical radius R1 at 50 deg = 6390702.0442 m", "(2.3) with WGS84", 6390702.0442,
+                               R1(W, 50 * deg), 5e-5, " m"));
+  }
+  return out;
+}
+
+// ---- m3: first-order expansions --------------------------------------------------------------
+std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  const Ellipsoid E0 = merkin_ellipsoid();
+  Motion m{0, v.at("vE"), v.at("vN"), 0, 0};
+  struct Q {
+    const char* name;
+    const char* eq;
+    std::function<double(const FirstOrder&)> get;
+    std::function<double(const Ellipsoid&, const Motion&)> scale;  // the μ = 0 size of the quantity
+  };
+  auto Vxy = [](const Ellipsoid& E, const Motion& mm) {
+    const double Vx = mm.vE + R1(E, mm.phi) * E.U * std::cos(mm.phi);
+    return std::array<double, 2>{Vx, mm.vN};
+  };
+  const std::vector<Q> qs = {
+      {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; }, [](const Ellipsoid&, const Motion&) { return 1.0; }},
+      {"mu-dot", "(2.14)", [](const FirstOrder& f) { return f.mu_dot; },
+       [](const Ellipsoid& E, const Motion& mm) { return std::abs(2 * mm.vN / R1(E, mm.phi) * std::tan(mm.phi)); }},
+      {"tan-theta", "(3.2)", [](const FirstOrder& f) { return f.tan_theta; },
+       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::abs(V[1] / V[0]); }},
+      {"sin-theta", "(3.2)", [](const FirstOrder& f) { return f.sin_theta; }, [](const Ellipsoid&, const Motion&) { return 1.0; }},
+      {"cos-theta", "(3.2)", [](const FirstOrder& f) { return f.cos_theta; }, [](const Ellipsoid&, const Motion&) { return 1.0; }},
+      {"V-x", "(3.3)", [](const FirstOrder& f) { return f.Vx; },
+       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::hypot(V[0], V[1]); }},
+      {"V-y", "(3.3)", [](const FirstOrder& f) { return f.Vy; },
+       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::hypot(V[0], V[1]); }},
+      {"omega1", "(3.7)", [](const FirstOrder& f) { return f.omega1; },
+       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::hypot(V[0], V[1]) / R1(E, mm.phi); }},
+      {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; },
+       [](const Ellipsoid& E, const Motion& mm) { return (mm.vE * mm.vE + mm.vN * mm.vN) / R1(E, mm.phi) + 2 * E.U * std::abs(mm.vE); }},
+  };
+  // Each expansion keeps the first order in μ = e² cos²φ: the remainder is O(μ²).  The ladder
+  // scales e² (and so μ) by 1/2 per rung at fixed latitude and motion; expected order 2.
+  for (const auto& q : qs) {
+    double worst_phi = 0, worst_obs = 2;
+    ClaimResult keep;
+    bool first = true;
+    for (double lat : {10.0, 40.0, 70.0}) {
+      m.phi = lat * deg;
+      ClaimResult c = ladder_claim(
+          std::string(q.name), std::string(q.eq) + ": first-order form of " + q.name + " in mu = e^2 cos^2 phi",
+          "the exact expression on the ellipsoid", 2.0, halving(mu_of(E0, m.phi)),
+          [&](double mu) {
+            Ellipsoid E = E0;
+            E.e2 = mu / (std::cos(m.phi) * std::cos(m.phi));
+            return std::abs(q.get(first_order(E, m)) - q.get(exact_counterparts(E, m))) / q.scale(E, m);
+          },
+          "mu", src(q.eq));
+      if (first || (c.observed && std::abs(*c.observed - 2) > std::abs(worst_obs - 2))) {
+        keep = c;
+        worst_obs = c.observed.value_or(0);
+        worst_phi = lat;
+        first = false;
+      }
+    }
+    keep.detail += fmt(" (the latitude furthest from order 2 of 10, 40, 70 deg: %.0f deg)", worst_phi);
+    out.push_back(keep);
+  }
+  {
+    const double mu_max = E0.e2;  // μ at the equator
+    out.push_back(number_claim("mu-range", src("§3"), "0 <= mu <= 0.00675 (mu = 0 at the pole)", "e^2 of (2.2) with 1/296.3",
+                               0.00675, mu_max, 0.000005, ""));
+  }
+  return out;
+}
+
+// ---- m1: deflection of gravity from attraction ----------------------------------------------
+std::vector<ClaimResult> deflection_claims(const ParamMap&) {
+  std::vector<ClaimResult> out;
+  const Ellipsoid E = merkin_ellipsoid();
+  double best = 0, at = 0;
+  for (double phi = 0; phi <= 90 * deg; phi += 0.01 * deg) {
+    const double d = deflection_exact(E, phi);
+    if (d > best) { best = d; at = phi; }
+  }
+  ClaimResult c = number_claim("max-deflection", src("§1"), "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
+                               "the exact angle between gravity and attraction, 0-90 deg", 6.0, best / constants::arcmin, 0.5, "'",
+                               fmt("max %.3f' at %.2f deg (exact); (1.6) gives %.3f' at 45 deg", best / constants::arcmin, at / deg,
+                                   deflection_16(E, 45 * deg) / constants::arcmin));
+  c.holds = best / constants::arcmin < 6.0 && best / constants::arcmin > 5.5;  // "almost 6'": below 6', above 5.5'
+  c.status = c.holds ? "confirmed" : "deviates";
+  out.push_back(c);
+  // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
+  // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
+  out.push_back(ladder_claim(
+      "first-order", "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order", "the exact angle", 1.0,
+      halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+      [&](double eps) {
+        Ellipsoid F = E;
+        F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+        return std::abs(deflection_16(F, 45 * deg) - deflection_exact(F, 45 * deg)) / deflection_exact(F, 45 * deg);
+      },
+      "U^2 R1/g", src("(1.6)")));
+  return out;
+}
+
+std::vector<Figure> deflection_figures(const ParamMap&) {
+  const Ellipsoid E = merkin_ellipsoid();
+  Figure f{"deflection", "Deflection of gravity from attraction against latitude (Merkin ellipsoid)", "latitude [deg]",
+           "nu [arcmin]", false, false, {}};
+  Series a, b;
+  a.label = "(1.6), first order";
+  b.label = "exact: atan2(U^2 R1 sin phi cos phi, g + U^2 R1 cos^2 phi)";
+  for (double lat = 0; lat <= 90.001; lat += 0.5) {
+    a.x.push_back(lat);
+    a.y.push_back(deflection_16(E, lat * deg) / constants::arcmin);
+    b.x.push_back(lat);
+    b.y.push_back(deflection_exact(E, lat * deg) / constants::arcmin);
+  }
+  f.series = {a, b};
+  return {f};
+}
+
+// ---- m4: Q_x : Q'_x ----------------------------------------------------------------------------
+// Exact: Q_x° = −m w*·x̂°, x̂° along (cos ϑ, sin ϑ) with tan ϑ = R1 V_η/(R2 V_ξ) (3.1); Q'_x° =
+// −m dV/dt with V = |(V_ξ, V_η)|, dV_ξ/dt = −U sin φ v_N (2.4), dV_η/dt = v_N' = 0.
+double force_ratio(const Ellipsoid& E, double phi, double vN) {
+  const Motion m{phi, 0.0, vN, 0.0, 0.0};
+  const Vec3 w = accel_star_210(E, m);
+  const double th = std::atan2(R1(E, phi) * vN, R2(E, phi) * R1(E, phi) * E.U * std::cos(phi));
+  const double wx = w[0] * std::cos(th) + w[1] * std::sin(th);
+  const double Vx = R1(E, phi) * E.U * std::cos(phi), V = std::hypot(Vx, vN);
+  const double Vdot = Vx * (-E.U * std::sin(phi) * vN) / V;
+  return wx / Vdot;
+}
+
+std::vector<ClaimResult> force_claims(const ParamMap& v) {
+  const Ellipsoid E = merkin_ellipsoid();
+  double lo = 1e9, hi = -1e9;
+  for (double lat = 5; lat <= 85.001; lat += 1) {
+    const double r = force_ratio(E, lat * deg, v.at("vN"));
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  ClaimResult c = number_claim("ratio-2", src("§4"), "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
+                               "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg", 2.0, 0.5 * (lo + hi), 0.5, "",
+                               fmt("the ratio lies in [%.5f, %.5f] over 5-85 deg", lo, hi) + fmt(" at v_N = %.3g m/s", v.at("vN")));
+  c.holds = lo >= 1.5 && hi < 2.5;  // "≈ 2": one significant figure
+  c.status = c.holds ? "confirmed" : "deviates";
+  return {c};
+}
+
+std::vector<Figure> force_figures(const ParamMap& v) {
+  const Ellipsoid E = merkin_ellipsoid();
+  Figure f{"ratio", "Merkin §4: Q_x / Q'_x against latitude (v_E = 0, v_N const)", "latitude [deg]", "Q_x / Q'_x", false, false, {}};
+  for (double vN : {5.0, v.at("vN"), 25.0}) {
+    Series s;
+    s.label = fmt("v_N = %.3g m/s", vN);
+    for (double lat = 2; lat <= 88.001; lat += 1) {
+      s.x.push_back(lat);
+      s.y.push_back(force_ratio(E, lat * deg, vN));
+    }
+    f.series.push_back(s);
+  }
+  return {f};
+}
+
+std::unique_ptr<CaseRun> meridian_run(const ParamMap& v) {
+  auto tr = std::make_shared<const Track>(meridian_transit(v.at("vN")));
+  const double T = meridian_arc(tr->E, 85 * deg) / v.at("vN");
+  return track_run(tr, std::min(v.at("T") > 0 ? v.at("T") : T, T), static_cast<int>(v.at("n_out")));
+}
+
+std::vector<ParamSpec> meridian_params(double vN = 10.0) {
+  return {{"vN", vN, "m/s", "northward speed of the meridian transit", Domain::positive},
+          {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
+          {"n_out", 200.0, "", "number of output intervals", Domain::count}};
+}
+
+}  // namespace
+
+void register_merkin_cases(CaseList& out) {
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m2-kinematics", "A ship on the ellipsoid: latitude and longitude from (2.6), accelerations (2.8)-(2.10)",
+               "Merkin (1963)", "§2", "(2.3)-(2.10)", CaseKind::exact,
+               "the exact rhumb line per leg (meridian arc inverted by Newton, isometric latitude)"},
+      std::vector<ParamSpec>{{"seed", 3.0, "", "seed of the random manoeuvre", Domain::count},
+                             {"legs", 5.0, "", "number of rhumb-line legs", Domain::count},
+                             {"lat0_deg", 30.0, "deg", "start latitude", Domain::any},
+                             {"T", 20000.0, "s", "end time", Domain::positive},
+                             {"n_out", 200.0, "", "number of output intervals", Domain::count}},
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m2-kinematics: |lat0_deg| must be <= 80");
+        auto tr = std::make_shared<const Track>(random_track(static_cast<unsigned>(v.at("seed")),
+                                                             static_cast<int>(v.at("legs")), v.at("lat0_deg") * deg, false));
+        for (double t = 0; t <= v.at("T"); t += v.at("T") / 50)
+          if (std::abs(tr->exact(t)[0]) > 88 * deg)
+            throw CaseInputError("m2-kinematics: this manoeuvre comes within 2 deg of a pole, where (2.6) is singular: choose another seed or T");
+        return track_run(tr, v.at("T"), static_cast<int>(v.at("n_out")));
+      },
+      kinematics_claims));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m3-first-order", "First-order expansions in mu = e^2 cos^2 phi", "Merkin (1963)", "§2-§3",
+               "(2.11)-(2.14), (3.1)-(3.9)", CaseKind::asymptotic,
+               "the run: a meridian transit by (2.6); the claims: each mu-expansion against its exact form"},
+      std::vector<ParamSpec>{{"vE", 5.0, "m/s", "east speed of the motion at which the expansions are measured", Domain::any},
+                             {"vN", 8.0, "m/s", "north speed", Domain::positive},
+                             {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
+                             {"n_out", 200.0, "", "number of output intervals", Domain::count}},
+      meridian_run, first_order_claims));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)", "Merkin (1963)", "§1",
+               "(1.3), (1.6)", CaseKind::asymptotic, "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle"},
+      meridian_params(), meridian_run, deflection_claims, deflection_figures));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4", "(4.1)-(4.2)",
+               CaseKind::asymptotic, "the run: the meridian transit of §4 (v_E = 0, v_N const); the claim: the exact ratio"},
+      meridian_params(), meridian_run, force_claims, force_figures));
+}
+
+}  // namespace gyro
