@@ -46,7 +46,8 @@ add_library(gyro_reference
   reference/full_model.cpp
   reference/ballistic.cpp
   reference/geographic_model.cpp
-  reference/ellipsoid.cpp)
+  reference/ellipsoid.cpp
+  reference/gyroframe.cpp)
 target_link_libraries(gyro_reference PUBLIC gyro_solvers)
 
 add_library(gyro_verification
@@ -60,6 +61,7 @@ add_library(gyro_verification
   verification/cases_roitenberg_nutation.cpp
   verification/cases_roitenberg_ballistic.cpp
   verification/cases_merkin.cpp
+  verification/cases_merkin_gyroframe.cpp
   verification/metrics.cpp
   verification/verify.cpp
   verification/json_writer.cpp)

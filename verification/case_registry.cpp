@@ -9,6 +9,7 @@ const std::vector<std::unique_ptr<Case>>& case_list() {
     register_roitenberg_ballistic_cases(l);
     register_roitenberg_nutation_cases(l);
     register_merkin_cases(l);
+    register_merkin_gyroframe_cases(l);
     register_roitenberg_short_manoeuvre_cases(l);
     register_roitenberg_asymptotic_cases(l);
     register_roitenberg_schuler_cases(l);

@@ -14,5 +14,6 @@ void register_roitenberg_short_manoeuvre_cases(CaseList& out);
 void register_roitenberg_nutation_cases(CaseList& out);
 void register_roitenberg_ballistic_cases(CaseList& out);
 void register_merkin_cases(CaseList& out);
+void register_merkin_gyroframe_cases(CaseList& out);
 
 }  // namespace gyro

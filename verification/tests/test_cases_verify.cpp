@@ -32,11 +32,15 @@ TEST_P(CaseSolver, PassesItsRule) {
   const auto rows = verify_solver(GetParam().case_id, *run, *find_solver(GetParam().solver));
   ASSERT_FALSE(rows.empty());
   for (const auto& r : rows) {
-    // Every case has a Jacobian, so only expm may be "not applicable", and only on a
-    // nonlinear model (Merkin's); anything else would be a regression, not an excuse.
+    // "Not applicable" only where the model says why and it is true: expm on Merkin's
+    // nonlinear models, rosenbrock4 on the gyroframe (5.1), whose Jacobian gyrobench does not
+    // derive (an approximate one would cost rosenbrock4 its order silently).  Anything else is
+    // a regression, not an excuse.
     if (r.verdict == Verdict::not_applicable) {
-      EXPECT_EQ(r.solver, "expm") << r.detail;
       EXPECT_EQ(GetParam().case_id[0], 'm') << r.detail;
+      const bool ok = (r.solver == "expm" && r.detail.find("nonlinear") != std::string::npos) ||
+                      (r.solver == "rosenbrock4" && GetParam().case_id.rfind("m5-", 0) == 0);
+      EXPECT_TRUE(ok) << r.solver << ": " << r.detail;
     } else {
       EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;
     }

@@ -214,3 +214,19 @@ TEST(Claims, Merkin) {
   EXPECT_TRUE(q["ratio-2"].holds);
   EXPECT_NEAR(*q["ratio-2"].observed, 2.0, 1e-4);
 }
+
+// Merkin §5: with (5.3) the frame keeps the true vertical to the solvers' tolerance (drift
+// inside 1e-8/min|cos eps| for every realisable run); some motions are not realisable with
+// M'_x = 0; the equilibrium is not stable (a 1e-5 start grows ~120x in 10^4 s); Ishlinsky's
+// moments show the pseudo-horizon: tilt = nu to 3.4e-3 relative, 10-80 deg.
+TEST(Claims, Gyroframe) {
+  auto m = claims_of("m5-gyroframe-merkin");
+  EXPECT_TRUE(m["true-vertical"].holds) << m["true-vertical"].detail;
+  EXPECT_FALSE(m["realisable"].holds);
+  EXPECT_FALSE(m["perturbed-envelope"].holds) << m["perturbed-envelope"].detail;
+  auto i = claims_of("m5-gyroframe-ishlinsky");
+  EXPECT_TRUE(i["pseudo-horizon"].holds) << i["pseudo-horizon"].detail;
+  EXPECT_LE(*i["pseudo-horizon"].observed, 1e-2);
+  EXPECT_TRUE(i["equilibrium-holds"].holds);
+  EXPECT_TRUE(i["pseudo-horizon-moving"].holds) << i["pseudo-horizon-moving"].detail;
+}
