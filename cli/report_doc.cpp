@@ -37,21 +37,24 @@ std::string svg_of(const std::string& png) {
 }  // namespace
 
 void Doc::table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows) {
-  Block b{Block::table};
+  Block b;
+    b.kind = Block::table;
   b.header = std::move(header);
   b.rows = std::move(rows);
   blocks_.push_back(std::move(b));
 }
 
 void Doc::image(std::string src, std::string caption) {
-  Block b{Block::image};
+  Block b;
+    b.kind = Block::image;
   b.src = std::move(src);
   b.text = std::move(caption);
   blocks_.push_back(std::move(b));
 }
 
 void Doc::list(std::vector<std::string> items) {
-  Block b{Block::list};
+  Block b;
+    b.kind = Block::list;
   b.items = std::move(items);
   blocks_.push_back(std::move(b));
 }

@@ -8,7 +8,8 @@
 namespace gyro::cli {
 
 struct Block {
-  enum Kind { heading, paragraph, table, image, list } kind;
+  enum Kind { heading, paragraph, table, image, list };
+  Kind kind = paragraph;
   int level = 1;                                // heading
   std::string text;                             // heading, paragraph; image caption
   std::vector<std::string> header;              // table
@@ -19,8 +20,19 @@ struct Block {
 
 class Doc {
  public:
-  void h(int level, std::string text) { blocks_.push_back({Block::heading, level, std::move(text)}); }
-  void p(std::string text) { blocks_.push_back({Block::paragraph, 0, std::move(text)}); }
+  void h(int level, std::string text) {
+    Block b;
+    b.kind = Block::heading;
+    b.level = level;
+    b.text = std::move(text);
+    blocks_.push_back(std::move(b));
+  }
+  void p(std::string text) {
+    Block b;
+    b.kind = Block::paragraph;
+    b.text = std::move(text);
+    blocks_.push_back(std::move(b));
+  }
   void table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows);
   void image(std::string src, std::string caption);
   void list(std::vector<std::string> items);
