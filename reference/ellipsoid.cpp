@@ -1,6 +1,7 @@
 #include "ellipsoid.hpp"
 
 #include "constants.hpp"
+#include "jet.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -72,6 +73,13 @@ double isometric_latitude(const Ellipsoid& E, double phi) {
   return std::atanh(s) - e * std::atanh(e * s);
 }
 
+std::array<double, 2> rhumb_line(const Ellipsoid& E, double phis, double lams, double chi, double s) {
+  const double c = std::cos(chi);
+  if (std::abs(c) < 1e-12) return {phis, lams + s * std::sin(chi) / (R1(E, phis) * std::cos(phis))};
+  const double phi = latitude_of_arc(E, meridian_arc(E, phis) + s * c);
+  return {phi, lams + std::tan(chi) * (isometric_latitude(E, phi) - isometric_latitude(E, phis))};
+}
+
 Vec3 frame_rate(const Ellipsoid& E, const Motion& m) {
   const double r1 = R1(E, m.phi), r2 = R2(E, m.phi);
   const double Vx = m.vE + r1 * E.U * std::cos(m.phi), Vy = m.vN;  // (2.5)
@@ -104,26 +112,6 @@ Vec3 accel_star_210(const Ellipsoid& E, const Motion& m) {
           -m.vE * m.vE / r1 - m.vN * m.vN / r2 - 2 * U * m.vE * c};
 }
 
-namespace {
-
-// A second-order jet in t: value, first and second derivative.
-struct J {
-  double v, d, dd;
-};
-J operator+(J a, J b) { return {a.v + b.v, a.d + b.d, a.dd + b.dd}; }
-J operator-(J a, J b) { return {a.v - b.v, a.d - b.d, a.dd - b.dd}; }
-J operator*(J a, J b) { return {a.v * b.v, a.d * b.v + a.v * b.d, a.dd * b.v + 2 * a.d * b.d + a.v * b.dd}; }
-J operator*(double k, J a) { return {k * a.v, k * a.d, k * a.dd}; }
-J chain(J a, double f, double f1, double f2) { return {f, f1 * a.d, f2 * a.d * a.d + f1 * a.dd}; }
-J sin(J a) { return chain(a, std::sin(a.v), std::cos(a.v), -std::sin(a.v)); }
-J cos(J a) { return chain(a, std::cos(a.v), -std::sin(a.v), -std::cos(a.v)); }
-J rsqrt(J a) {  // a^{-1/2}
-  const double r = 1 / std::sqrt(a.v);
-  return chain(a, r, -0.5 * r / a.v, 0.75 * r / (a.v * a.v));
-}
-
-}  // namespace
-
 Vec3 accel_geometric(const Ellipsoid& E, const Motion& m, bool with_rotation_squared) {
   const double r1 = R1(E, m.phi), r2 = R2(E, m.phi), c = std::cos(m.phi);
   // (2.6) and its time derivative along the motion:
@@ -134,10 +122,10 @@ Vec3 accel_geometric(const Ellipsoid& E, const Motion& m, bool with_rotation_squ
   const double l1 = m.vE / (r1 * c), l2 = m.vE_dot / (r1 * c) - m.vE * dR1cos_dphi(E, m.phi) * p1 / (r1 * c * r1 * c);
   const double U = with_rotation_squared ? E.U : 0.0;
   // Inertial longitude Λ = λ + U t; only the rotation enters (Λ0 = 0 w.l.o.g.).
-  const J phi{m.phi, p1, p2}, Lam{0.0, l1 + U, l2};
-  const J sp = sin(phi), cp = cos(phi);
-  const J N = E.a * rsqrt(J{1, 0, 0} - E.e2 * (sp * sp));
-  const J X = N * cp * cos(Lam), Y = N * cp * sin(Lam), Z = (1 - E.e2) * (N * sp);
+  const Jet phi{m.phi, p1, p2}, Lam{0.0, l1 + U, l2};
+  const Jet sp = sin(phi), cp = cos(phi);
+  const Jet N = E.a * pow_m(1.0 + (-E.e2) * (sp * sp), -0.5);
+  const Jet X = N * cp * cos(Lam), Y = N * cp * sin(Lam), Z = (1 - E.e2) * (N * sp);
   Vec3 acc = {X.dd, Y.dd, Z.dd};
   if (!with_rotation_squared) {
     // Without the U² part: w* = w − w_e.  With U dropped from Λ above, the U-linear Coriolis

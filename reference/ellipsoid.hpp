@@ -33,6 +33,11 @@ double meridian_arc(const Ellipsoid& E, double phi);
 double latitude_of_arc(const Ellipsoid& E, double M);
 double isometric_latitude(const Ellipsoid& E, double phi);
 
+// The rhumb line (constant course χ, clockwise from north) from (φs, λs) after a distance s:
+// M(φ) = M(φs) + s cos χ, λ = λs + tan χ (ψ(φ) − ψ(φs)); along a parallel when cos χ = 0.
+// The exact solution of (2.6) for a constant course.  Returns (φ, λ).
+std::array<double, 2> rhumb_line(const Ellipsoid& E, double phis, double lams, double chi, double s);
+
 // The motion's state at one instant: latitude and the relative velocity and its rate.
 struct Motion {
   double phi;

@@ -61,16 +61,10 @@ struct Track {
     while (i + 1 < legs.size() && legs[i + 1].t0 <= t) ++i;
     return i;
   }
-  // The exact rhumb line from the leg start: M(φ) = M(φs) + s cos χ, λ = λs + tan χ (ψ(φ) − ψ(φs)).
+  // The exact rhumb line from the leg start (the closed-form solution of (2.6)).
   std::array<double, 2> exact_in_leg(std::size_t i, double phis, double lams, double tau) const {
     const RhumbLeg& l = legs[i];
-    const double s = l.v0 * tau + 0.5 * l.a * tau * tau;
-    const double c = std::cos(l.chi);
-    if (std::abs(c) < 1e-12) {  // due east or west: a parallel
-      return {phis, lams + s * std::sin(l.chi) / (R1(E, phis) * std::cos(phis))};
-    }
-    const double phi = latitude_of_arc(E, meridian_arc(E, phis) + s * c);
-    return {phi, lams + std::tan(l.chi) * (isometric_latitude(E, phi) - isometric_latitude(E, phis))};
+    return rhumb_line(E, phis, lams, l.chi, l.v0 * tau + 0.5 * l.a * tau * tau);
   }
   void finish() {
     start_phi = {phi0};

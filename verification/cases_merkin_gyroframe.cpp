@@ -69,9 +69,7 @@ std::array<double, 2> rhumb(const Ellipsoid& E, const MotionSpec& m, double phi0
   if (m.kind == Kind::north) chi = 0;
   if (m.kind == Kind::curved) throw std::logic_error("rhumb: the curved motion is not a rhumb line");
   const double s = m.v0 * t + (m.kind == Kind::accelerating ? m.A * (1 - std::cos(m.Omega * t)) / m.Omega : 0.0);
-  if (std::abs(std::cos(chi)) < 1e-12) return {phi0, s * std::sin(chi) / (R1(E, phi0) * std::cos(phi0))};
-  const double phi = latitude_of_arc(E, meridian_arc(E, phi0) + s * std::cos(chi));
-  return {phi, std::tan(chi) * (isometric_latitude(E, phi) - isometric_latitude(E, phi0))};
+  return rhumb_line(E, phi0, 0.0, chi, s);
 }
 
 Gyroframe frame_of(const ParamMap& v, Moments mo, double R_sphere = 0) {
