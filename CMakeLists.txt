@@ -74,9 +74,11 @@ add_executable(gyrobench
   cli/cmd_verify.cpp
   cli/cmd_report.cpp
   cli/cmd_ballistic.cpp
+  cli/cmd_sweep.cpp
   cli/report_doc.cpp
   cli/plot.cpp)
-target_link_libraries(gyrobench PRIVATE gyro_verification)
+find_package(Threads REQUIRED)
+target_link_libraries(gyrobench PRIVATE gyro_verification Threads::Threads)
 # What the report's environment section says about this build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
 target_compile_definitions(gyrobench PRIVATE

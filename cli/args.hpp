@@ -46,5 +46,6 @@ int cmd_run(Args& args);
 int cmd_verify(Args& args);
 int cmd_report(Args& args);
 int cmd_ballistic(Args& args);
+int cmd_sweep(Args& args);
 
 }  // namespace gyro::cli

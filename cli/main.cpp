@@ -39,6 +39,7 @@ commands:
   verify   run every case with every applicable solver against its reference
   report   write the report folder: tables, figures, the papers' audit
   ballistic  the worst-case ballistic deviation of one instrument (Roitenberg §7-§9)
+  sweep    parallel sweeps: the ballistic grid, a Monte Carlo over a case's seeds
 
 'gyrobench <command> --help' describes each command.
 exit codes: 0 ok, 1 a verification or a solve failed, 2 bad usage or bad input.
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
     if (cmd == "verify") return cmd_verify(args);
     if (cmd == "report") return cmd_report(args);
     if (cmd == "ballistic") return cmd_ballistic(args);
+    if (cmd == "sweep") return cmd_sweep(args);
     throw UsageError("unknown command '" + std::string(cmd) + "' (try gyrobench --help)");
   } catch (const UsageError& e) {
     std::cerr << "gyrobench: " << e.what() << '\n';

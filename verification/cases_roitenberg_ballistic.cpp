@@ -819,3 +819,15 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
 }
 
 }  // namespace gyro
+
+#include "ballistic_sim.hpp"
+
+namespace gyro {
+
+WorstCasePoint worst_case_point(double s_nu, double kr_nu2, double vm, int reversals) {
+  const ParamMap v = resolve_params(*find_case("r7-worst-case"), {{"s_nu", s_nu}, {"kr_nu2", kr_nu2}, {"vm", vm}});
+  const Setup s = setup(v);
+  return {s.wc.B, s.wc.D, worst_case_deviation(s.bp, s.vm), simulated_worst(s, reversals)};
+}
+
+}  // namespace gyro

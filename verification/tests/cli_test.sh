@@ -46,6 +46,20 @@ for key in q_nu lambda tg_lambda sin_eps eps D one_over_1_minus_D f1 f2 B C1 C0 
 done
 # B at the paper's instrument, from the formulas (7.38): 1.1312 (Table 1 prints 1.12)
 grep -q '"B": 1.1311' <<<"$bj" || { echo "FAIL: ballistic B at s = 1.73, kr = 2: $(grep '"B"' <<<"$bj")"; fail=1; }
+# Sweeps: the numbers do not depend on the thread count (JSON equal but for "threads").
+sd=$(mktemp -d)
+"$bin" sweep ballistic-grid --points 100 --threads 1 --json "$sd/g1.json" >/dev/null &&
+"$bin" sweep ballistic-grid --points 100 --threads 2 --json "$sd/g2.json" >/dev/null ||
+  { echo "FAIL: sweep ballistic-grid failed"; fail=1; }
+diff <(grep -v '"threads"' "$sd/g1.json") <(grep -v '"threads"' "$sd/g2.json") >/dev/null || { echo "FAIL: ballistic-grid depends on --threads"; fail=1; }
+"$bin" sweep monte-carlo --case r6-schuler --samples 40 --threads 1 --json "$sd/m1.json" >/dev/null &&
+"$bin" sweep monte-carlo --case r6-schuler --samples 40 --threads 2 --json "$sd/m2.json" >/dev/null ||
+  { echo "FAIL: sweep monte-carlo failed"; fail=1; }
+diff <(grep -v '"threads"' "$sd/m1.json") <(grep -v '"threads"' "$sd/m2.json") >/dev/null || { echo "FAIL: monte-carlo depends on --threads"; fail=1; }
+rm -rf "$sd"
+expect 2 "no 'seed'" -- sweep monte-carlo --case r3-fixed-base --samples 4
+expect 2 "unknown sweep" -- sweep nope
+expect 2 "--threads" -- sweep ballistic-grid --threads 0
 expect 2 "is not a folder" -- report --out /nonexistent-dir/report
 expect 2 "--out DIR is required" -- report
 # A report into a fresh folder: written whole, with its figures; a second run replaces it.

@@ -1,0 +1,199 @@
+// gyrobench sweep: embarrassingly parallel sweeps on a pool of std::threads.  Work is handed
+// out by index from an atomic counter; each result is stored at its index and reduced in index
+// order afterwards, so the numbers do not depend on the thread count.
+#include "args.hpp"
+
+#include "../verification/ballistic_sim.hpp"
+#include "../verification/case.hpp"
+#include "../verification/json_writer.hpp"
+#include "../verification/metrics.hpp"
+#include "../verification/verify.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+namespace gyro::cli {
+
+namespace {
+
+const char* kHelp = R"(usage: gyrobench sweep ballistic-grid [--points N] [--threads T] [--json FILE]
+       gyrobench sweep monte-carlo --case ID [--samples N] [--solver ID] [--threads T] [--json FILE]
+
+ballistic-grid   the Table 1 / Fig. 9 plane: a grid of about N points over s/nu in [0.3, 3]
+                 and kr/nu^2 in (max(1, s^2/4), 6]; at each the worst-case deviation (7.37)
+                 and the same by expm on (7.7) after 8 reversals; prints the largest
+                 |simulated / (1 - D^8) - formula| / formula and, per s, the kr minimising B.
+monte-carlo      N runs of a case that has a 'seed' parameter, seed = 1..N, with one solver
+                 (default expm; adaptive solvers at rtol 1e-10); prints the distribution of the
+                 rel linf error against the case's reference and of the work.
+
+--threads T      worker threads (default: the number of cores); the numbers do not depend on it
+--json FILE      every point or sample, and the summary, as JSON
+
+exit codes: 0 ok, 1 a run failed, 2 bad usage.
+)";
+
+// Runs job(i) for i in [0, n) on `threads` workers; shows progress on a terminal.
+template <class Job>
+void parallel_for(std::size_t n, int threads, const char* what, Job&& job) {
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex err_mutex;
+  std::string error;
+  auto worker = [&] {
+    for (std::size_t i; (i = next++) < n;) {
+      try {
+        job(i);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(err_mutex);
+        if (error.empty()) error = e.what();
+      }
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  const bool tty = isatty(fileno(stderr));
+  while (done.load() < n) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // progress only: no spinning
+    if (tty) std::fprintf(stderr, "\r%s: %zu/%zu\033[K", what, done.load(), n);
+  }
+  for (auto& th : pool) th.join();
+  if (tty) std::fprintf(stderr, "\r\033[K");
+  if (!error.empty()) throw std::runtime_error(error);
+}
+
+int default_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+int ballistic_grid(Args& args) {
+  long points = 10000;
+  int threads = default_threads();
+  std::string json;
+  while (!args.done()) {
+    const auto a = args.next();
+    if (is_help(a)) { std::cout << kHelp; return kExitOk; }
+    if (a == "--points") points = static_cast<long>(parse_number(args.value(a), "--points"));
+    else if (a == "--threads") threads = static_cast<int>(parse_number(args.value(a), "--threads"));
+    else if (a == "--json") json = args.value(a);
+    else throw UsageError("sweep ballistic-grid: unknown option '" + std::string(a) + "'");
+  }
+  if (points < 4 || points > 10'000'000) throw UsageError("sweep: --points must be in [4, 1e7]");
+  if (threads < 1 || threads > 256) throw UsageError("sweep: --threads must be in [1, 256]");
+  const int ns = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(points)))));
+  const int nk = static_cast<int>((points + ns - 1) / ns);
+  struct Pt { double s, kr; WorstCasePoint w; };
+  std::vector<Pt> pts(static_cast<std::size_t>(ns) * static_cast<std::size_t>(nk));
+  const int N = 8;
+  parallel_for(pts.size(), threads, "ballistic-grid", [&](std::size_t i) {
+    const int is = static_cast<int>(i) / nk, ik = static_cast<int>(i) % nk;
+    const double s = 0.3 + 2.7 * is / (ns - 1);
+    const double lo = std::max(1.0, 0.25 * s * s) * 1.01, kr = lo + (6.0 - lo) * (ik + 1) / nk;
+    pts[i] = {s, kr, worst_case_point(s, kr, 15.0, N)};
+  });
+  // Reduced in index order: the result does not depend on the thread count.
+  double worst = 0;
+  std::vector<std::pair<double, double>> minB(static_cast<std::size_t>(ns), {INFINITY, 0});
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& p = pts[i];
+    // After N reversals the simulated deviation is exactly (1 − D^N) W_m(∞) (7.35).
+    worst = std::max(worst, std::abs(p.w.Wm_simulated / (1 - std::pow(p.w.D, N)) - p.w.Wm_formula) / p.w.Wm_formula);
+    auto& m = minB[i / static_cast<std::size_t>(nk)];
+    if (p.w.B < m.first) m = {p.w.B, p.kr};
+  }
+  std::printf("ballistic-grid: %zu points (%d s x %d kr), %d threads\n", pts.size(), ns, nk, threads);
+  std::printf("max |simulated/(1-D^%d) - W_m(inf)| / W_m(inf) = %.3e\n", N, worst);
+  std::printf("%8s %12s %10s\n", "s/nu", "argmin kr/nu2", "B min");
+  for (int is = 0; is < ns; is += std::max(1, ns / 10))
+    std::printf("%8.4f %12.4f %10.6f\n", 0.3 + 2.7 * is / (ns - 1), minB[static_cast<std::size_t>(is)].second,
+                minB[static_cast<std::size_t>(is)].first);
+  if (!json.empty()) {
+    std::ofstream o(json);
+    if (!o) throw UsageError("sweep: cannot write " + json);
+    JsonWriter w(o);
+    w.begin_object().field("sweep", "ballistic-grid").field("points", static_cast<long>(pts.size())).field("threads", threads);
+    w.field("max_rel_deviation", worst).key("grid").begin_array();
+    for (const auto& p : pts)
+      w.begin_object().field("s_nu", p.s).field("kr_nu2", p.kr).field("B", p.w.B).field("D", p.w.D)
+          .field("Wm_formula", p.w.Wm_formula).field("Wm_simulated", p.w.Wm_simulated).end_object();
+    w.end_array().end_object();
+    o << '\n';
+  }
+  return worst <= 1e-10 ? kExitOk : kExitFailed;
+}
+
+int monte_carlo(Args& args) {
+  std::string case_id, solver = "expm", json;
+  long samples = 10000;
+  int threads = default_threads();
+  while (!args.done()) {
+    const auto a = args.next();
+    if (is_help(a)) { std::cout << kHelp; return kExitOk; }
+    if (a == "--case") case_id = args.value(a);
+    else if (a == "--samples") samples = static_cast<long>(parse_number(args.value(a), "--samples"));
+    else if (a == "--solver") solver = args.value(a);
+    else if (a == "--threads") threads = static_cast<int>(parse_number(args.value(a), "--threads"));
+    else if (a == "--json") json = args.value(a);
+    else throw UsageError("sweep monte-carlo: unknown option '" + std::string(a) + "'");
+  }
+  const Case* c = find_case(case_id);
+  if (!c) throw UsageError("sweep monte-carlo: unknown case '" + case_id + "'");
+  bool has_seed = false;
+  for (const auto& p : c->params()) has_seed |= p.name == "seed";
+  if (!has_seed) throw UsageError("sweep monte-carlo: case " + case_id + " has no 'seed' parameter");
+  const SolverInfo* s = find_solver(solver);
+  if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + solver + "'");
+  if (samples < 1 || samples > 10'000'000) throw UsageError("sweep: --samples must be in [1, 1e7]");
+  if (threads < 1 || threads > 256) throw UsageError("sweep: --threads must be in [1, 256]");
+  struct R { double err; long evals; };
+  std::vector<R> res(static_cast<std::size_t>(samples));
+  parallel_for(res.size(), threads, "monte-carlo", [&](std::size_t i) {
+    auto run = build_case(*c, {{"seed", static_cast<double>(i + 1)}});
+    SolverOptions o;
+    const double scale = run->state_scale();
+    o.rtol = kAdaptiveRtol;
+    o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
+    o.dt = dt_ladder(*run).back();
+    const RunOutput out = run->run(s->id, o);
+    if (out.status != SolveStatus::ok) throw std::runtime_error("sample " + std::to_string(i + 1) + ": " + out.message);
+    res[i] = {error_metrics(out.numeric, *out.reference, scale).linf_rel, out.counters.rhs_evals + out.counters.matrix_exponentials};
+  });
+  std::vector<double> e;
+  double evals = 0;
+  for (const auto& r : res) { e.push_back(r.err); evals += static_cast<double>(r.evals); }
+  std::sort(e.begin(), e.end());
+  std::printf("monte-carlo: %s with %s, %ld samples, %d threads\n", case_id.c_str(), s->id.c_str(), samples, threads);
+  std::printf("rel linf error: median %.3e, 99%% %.3e, max %.3e; mean work %.1f evaluations\n", e[e.size() / 2],
+              e[std::min(e.size() - 1, e.size() * 99 / 100)], e.back(), evals / static_cast<double>(samples));
+  if (!json.empty()) {
+    std::ofstream o(json);
+    if (!o) throw UsageError("sweep: cannot write " + json);
+    JsonWriter w(o);
+    w.begin_object().field("sweep", "monte-carlo").field("case", case_id).field("solver", s->id).field("samples", samples)
+        .field("threads", threads).field("max_rel_error", e.back()).key("errors").begin_array();
+    for (const auto& r : res) w.value(r.err);
+    w.end_array().end_object();
+    o << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int cmd_sweep(Args& args) {
+  if (args.done()) throw UsageError("sweep: which sweep? (ballistic-grid or monte-carlo; gyrobench sweep --help)");
+  const auto what = args.next();
+  if (is_help(what)) { std::cout << kHelp; return kExitOk; }
+  if (what == "ballistic-grid") return ballistic_grid(args);
+  if (what == "monte-carlo") return monte_carlo(args);
+  throw UsageError("sweep: unknown sweep '" + std::string(what) + "'");
+}
+
+}  // namespace gyro::cli
