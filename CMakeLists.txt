@@ -16,6 +16,7 @@ option(GYRO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 # libbenchmark-dev); nothing is downloaded at build time.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(GYRO_SANITIZE)
@@ -77,7 +78,6 @@ add_executable(gyrobench
   cli/cmd_sweep.cpp
   cli/report_doc.cpp
   cli/plot.cpp)
-find_package(Threads REQUIRED)
 target_link_libraries(gyrobench PRIVATE gyro_verification Threads::Threads)
 # What the report's environment section says about this build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)

@@ -7,6 +7,7 @@
 #include "../verification/case.hpp"
 #include "../verification/json_writer.hpp"
 #include "../verification/metrics.hpp"
+#include "../verification/parallel.hpp"
 #include "../verification/verify.hpp"
 
 #include <unistd.h>
@@ -41,35 +42,6 @@ monte-carlo      N runs of a case that has a 'seed' parameter, seed = 1..N, with
 
 exit codes: 0 ok, 1 a run failed, 2 bad usage.
 )";
-
-// Runs job(i) for i in [0, n) on `threads` workers; shows progress on a terminal.
-template <class Job>
-void parallel_for(std::size_t n, int threads, const char* what, Job&& job) {
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex err_mutex;
-  std::string error;
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      try {
-        job(i);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(err_mutex);
-        if (error.empty()) error = e.what();
-      }
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  const bool tty = isatty(fileno(stderr));
-  while (done.load() < n) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // progress only: no spinning
-    if (tty) std::fprintf(stderr, "\r%s: %zu/%zu\033[K", what, done.load(), n);
-  }
-  for (auto& th : pool) th.join();
-  if (tty) std::fprintf(stderr, "\r\033[K");
-  if (!error.empty()) throw std::runtime_error(error);
-}
 
 int default_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 

@@ -28,14 +28,30 @@ namespace gyro::detail {
 
 namespace {
 
+// At most this many input generators after pruning (the models use up to 6): the stepping
+// blocks then live in fixed-capacity storage, with no heap traffic and small-size kernels.
+constexpr int kMaxGenerators = 8;
+using GenVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxGenerators, 1>;
+
+template <int N>
+struct StepMatrices {
+  double h;
+  Eigen::Matrix<double, N, N> Phi;                                         // x <- Φ x
+  Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxGenerators> Gamma;   //    + Γ z
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGenerators, kMaxGenerators> Psi;  // z <- Ψ z
+  // Constant inputs only (Ψ = I: F = 0 on every kept generator): z never changes within the
+  // segment, so Γ z is one fixed vector and a step is x <- Φ x + c.
+  bool constant_inputs = false;
+  Eigen::Matrix<double, N, 1> c;
+};
+
 template <int N>
 struct PreparedSegment {
   const LtiSegment<N>* seg = nullptr;
   Eigen::MatrixXd M;          // scaled augmented matrix, (N+p) x (N+p)
   std::vector<Eigen::Index> kept;  // generators that drive x
   Eigen::VectorXd scale;      // D (diagonal), one entry per kept generator
-  // cached exponentials, keyed by step length
-  std::vector<std::pair<double, Eigen::MatrixXd>> cache;
+  std::vector<StepMatrices<N>> cache;  // exponentials, keyed by step length
 };
 
 template <int N>
@@ -61,6 +77,7 @@ PreparedSegment<N> prepare(const LtiSegment<N>& s) {
   for (Eigen::Index j = 0; j < p; ++j)
     if (keep[j]) ps.kept.push_back(j);
   const Eigen::Index q = static_cast<Eigen::Index>(ps.kept.size());
+  if (q > kMaxGenerators) throw SolverUsageError("lti segment: more than 8 input generators");
 
   // Column balancing: every kept group's columns of G D get the norm of A.
   const double a = s.A.cwiseAbs().rowwise().sum().maxCoeff();
@@ -103,8 +120,8 @@ PreparedSegment<N> prepare(const LtiSegment<N>& s) {
 
 // z~ of the kept generators at the segment start.
 template <int N>
-Eigen::VectorXd initial_generators(const PreparedSegment<N>& ps) {
-  Eigen::VectorXd z(static_cast<Eigen::Index>(ps.kept.size()));
+GenVector initial_generators(const PreparedSegment<N>& ps) {
+  GenVector z(static_cast<Eigen::Index>(ps.kept.size()));
   for (std::size_t c = 0; c < ps.kept.size(); ++c) z[c] = ps.seg->z0[ps.kept[c]] / ps.scale[c];
   return z;
 }
@@ -135,7 +152,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
   std::size_t si = 0;
   while (si + 1 < segs.size() && segs[si].t_end <= p.t0) ++si;
   // z~ at the current time; generators restart at each segment's t_begin.
-  Eigen::VectorXd z;
+  GenVector z;
   auto enter = [&](std::size_t i, double t) {
     si = i;
     const auto& ps = prepared[si];
@@ -143,33 +160,46 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     if (t != segs[si].t_begin) {  // started inside the segment: advance the generators
       const Eigen::Index q = z.size();
       const Eigen::MatrixXd Fh = ps.M.bottomRightCorner(q, q) * (t - segs[si].t_begin);
-      z = Fh.exp() * z;
+      z = (Fh.exp() * z).eval();
       ++res.counters.matrix_exponentials;
     }
   };
   enter(si, p.t0);
 
   Eigen::Matrix<double, N, 1> xv, xn;
-  Eigen::VectorXd zn;
+  GenVector zn;
   auto propagate = [&](double h, double t_ref) {
     auto& ps = prepared[si];
     const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_ref), h);
-    const Eigen::MatrixXd* E = nullptr;
-    for (const auto& [hc, Ec] : ps.cache)
-      if (std::abs(hc - h) <= tol) E = &Ec;
+    const StepMatrices<N>* E = nullptr;
+    for (const auto& c : ps.cache)
+      if (std::abs(c.h - h) <= tol) E = &c;
     if (!E) {
       if (ps.cache.size() >= 8) ps.cache.erase(ps.cache.begin());
-      ps.cache.emplace_back(h, (ps.M * h).exp());
+      const Eigen::MatrixXd Ex = (ps.M * h).exp();
+      const Eigen::Index q = z.size();
+      StepMatrices<N> sm;
+      sm.h = h;
+      sm.Phi = Ex.topLeftCorner(N, N);
+      sm.Gamma = Ex.topRightCorner(N, q);
+      sm.Psi = Ex.bottomRightCorner(q, q);
+      sm.constant_inputs = ps.M.bottomRightCorner(q, q).isZero(0.0);
+      if (sm.constant_inputs) sm.c = sm.Gamma * z;
+      ps.cache.push_back(std::move(sm));
       ++res.counters.matrix_exponentials;
-      E = &ps.cache.back().second;
+      E = &ps.cache.back();
     }
-    // x <- Φ x + Γ z, z <- Ψ z into preallocated storage: no temporaries on the output loop.
-    const Eigen::Index q = z.size();
-    xn.noalias() = E->topLeftCorner(N, N) * xv;
-    xn.noalias() += E->topRightCorner(N, q) * z;
-    zn.resize(q);
-    zn.noalias() = E->bottomRightCorner(q, q) * z;
-    z.swap(zn);
+    if (E->constant_inputs) {
+      xn.noalias() = E->Phi * xv;
+      xv = xn + E->c;
+      ++res.counters.steps_accepted;
+      return;
+    }
+    // x <- Φ x + Γ z, z <- Ψ z: fixed-size and fixed-capacity products, no temporaries.
+    xn.noalias() = E->Phi * xv;
+    xn.noalias() += E->Gamma * z;
+    zn.noalias() = E->Psi * z;
+    z = zn;
     xv = xn;
     ++res.counters.steps_accepted;
   };
