@@ -129,37 +129,16 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
   const int n = 20;
   const Sweep tuned = sweep(v, 1.0, n);
   const Sweep detuned = sweep(v, 1.2, n);
-  {
-    ClaimResult c;
-    c.name = "pendulum-on-vertical";
-    c.statement = "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion";
-    c.truth = "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)";
-    c.expected = 0.0;
-    c.observed = tuned.max_pendulum;
-    // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
-    c.holds = tuned.max_pendulum <= 1e-12;
-    c.detail = fmt("max |w| = %.2e rad over %.0f manoeuvres", tuned.max_pendulum, n);
-    c.source = "Roitenberg (1943) (6.13)";
-    c.printed = "w = 0 for any law of motion";
-    c.computed = fmt("max |w| = %.1e rad", tuned.max_pendulum);
-    c.status = c.holds ? "confirmed" : "deviates";
-    out.push_back(c);
-  }
-  {
-    ClaimResult c;
-    c.name = "gyros-follow-velocity";
-    c.statement = "(6.14)-(6.16): the gyros follow the absolute velocity";
-    c.truth = "expm, the same 20 manoeuvres";
-    c.expected = 0.0;
-    c.observed = tuned.max_gyro_dev;
-    c.holds = tuned.max_gyro_dev <= 1e-12;
-    c.detail = fmt("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev);
-    c.source = "Roitenberg (1943) (6.14)-(6.16)";
-    c.printed = "theta = -(v - iRU cos phi e^{i psi})/(rR)";
-    c.computed = fmt("max deviation %.1e rad", tuned.max_gyro_dev);
-    c.status = c.holds ? "confirmed" : "deviates";
-    out.push_back(c);
-  }
+  // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
+  out.push_back(rcases::check_claim(
+      "pendulum-on-vertical", "Roitenberg (1943) (6.13)",
+      "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
+      "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)", "w = 0 for any law of motion",
+      tuned.max_pendulum, 1e-12, fmt("max |w| = %.2e rad over %.0f manoeuvres", tuned.max_pendulum, n)));
+  out.push_back(rcases::check_claim(
+      "gyros-follow-velocity", "Roitenberg (1943) (6.14)-(6.16)", "(6.14)-(6.16): the gyros follow the absolute velocity",
+      "expm, the same 20 manoeuvres", "theta = -(v - iRU cos phi e^{i psi})/(rR)", tuned.max_gyro_dev, 1e-12,
+      fmt("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev)));
   {
     ClaimResult c;
     c.name = "detuned-control";
