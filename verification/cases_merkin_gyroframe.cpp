@@ -229,6 +229,9 @@ double ishlinsky_tilt(const Ellipsoid& E, double phi, double R) {
     const double c = R * (w * std::sin(b) + w1 * std::cos(b));
     return c * (w * std::cos(b) - w1 * std::sin(b)) - E.g * std::sin(b);
   };
+  // f(0) = R ω1 ω ≥ 0 and f(0.02) < 0: one root in between; at the equator and the pole
+  // (ω ω1 = 0) the root is β = 0 itself.
+  if (!(f(0.0) > 0)) return 0.0;
   double lo = 0, hi = 0.02;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
