@@ -66,6 +66,7 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
     g << "set grid\nset key outside right top noenhanced\n";
     if (fig.logx) g << "set logscale x\nset format x '10^{%L}'\n";
     if (fig.logy) g << "set logscale y\nset format y '10^{%L}'\n";
+    else g << "set format y '%.7g'\n";  // close values stay distinct on a linear axis
     std::string plot = "plot ";
     bool any = false;
     for (std::size_t s = 0; s < fig.series.size(); ++s) {
