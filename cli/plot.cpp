@@ -75,7 +75,7 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
       // Eight colours cycle; dash type and marker change with each cycle so that no two series
       // look alike.
       const std::string style = " lc " + std::to_string(s % 8 + 1) + " dt " + std::to_string(s / 8 + 1);
-      plot += quote_gp(dat.string()) + " index " + std::to_string(s) + " using 1:2 with " +
+      plot += quote_gp(dat.filename().string()) + " index " + std::to_string(s) + " using 1:2 with " +
               (fig.series[s].points ? "linespoints pt " + std::to_string(s % 12 + 1) + " ps 1.0" : std::string("lines lw 1.5")) +
               style + " title " + quote_gp(fig.series[s].label);
       any = true;
@@ -83,12 +83,14 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
     if (!any) plot = "set label 1 'no data on these axes' at graph 0.4, graph 0.5\nplot [0:1][0:1] NaN notitle";
     for (const char* term : {"pngcairo size 960,600 font 'sans,10'", "svg size 960,600 dynamic font 'sans,10'"}) {
       const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";
-      g << "set terminal " << term << "\nset output " << quote_gp((dir / (stem + ext)).string()) << "\n" << plot
+      g << "set terminal " << term << "\nset output " << quote_gp(stem + ext) << "\n" << plot
         << "\nunset output\n";
     }
     if (!g) throw std::runtime_error("cannot write " + gp.string());
   }
-  const std::string cmd = "gnuplot " + quote_shell(gp.string()) + " 2>&1";
+  // Run in the figures folder: the script names its data and outputs relative to it, so the
+  // committed scripts reproduce the figures from where they stand.
+  const std::string cmd = "cd " + quote_shell(dir.string()) + " && gnuplot " + quote_shell(gp.filename().string()) + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
   if (!p) throw std::runtime_error("cannot run gnuplot");
   std::array<char, 256> buf{};
