@@ -9,16 +9,16 @@ set format x '10^{%L}'
 set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
-set output "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.png"
-plot "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "dopri5 (slope 1.11)", \
-     "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "cash_karp54 (slope 0.99)", \
-     "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "fehlberg78 (slope 0.96)", \
-     "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "bulirsch_stoer (slope 1.02)"
+set output "m5-gyroframe-merkin-tolerance.png"
+plot "m5-gyroframe-merkin-tolerance.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "dopri5 (slope 1.11)", \
+     "m5-gyroframe-merkin-tolerance.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "cash_karp54 (slope 0.99)", \
+     "m5-gyroframe-merkin-tolerance.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "fehlberg78 (slope 0.96)", \
+     "m5-gyroframe-merkin-tolerance.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "bulirsch_stoer (slope 1.02)"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
-set output "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.svg"
-plot "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "dopri5 (slope 1.11)", \
-     "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "cash_karp54 (slope 0.99)", \
-     "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "fehlberg78 (slope 0.96)", \
-     "/work/main/.reports.tmp-10191/figures/m5-gyroframe-merkin-tolerance.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "bulirsch_stoer (slope 1.02)"
+set output "m5-gyroframe-merkin-tolerance.svg"
+plot "m5-gyroframe-merkin-tolerance.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "dopri5 (slope 1.11)", \
+     "m5-gyroframe-merkin-tolerance.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "cash_karp54 (slope 0.99)", \
+     "m5-gyroframe-merkin-tolerance.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "fehlberg78 (slope 0.96)", \
+     "m5-gyroframe-merkin-tolerance.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "bulirsch_stoer (slope 1.02)"
 unset output

@@ -9,22 +9,22 @@ set format x '10^{%L}'
 set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
-set output "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.png"
-plot "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "rk4", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "adams_bashforth_moulton", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "dopri5", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "cash_karp54", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "fehlberg78", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "bulirsch_stoer", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4"
+set output "r5-acceleration-work-precision.png"
+plot "r5-acceleration-work-precision.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "rk4", \
+     "r5-acceleration-work-precision.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "adams_bashforth_moulton", \
+     "r5-acceleration-work-precision.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "dopri5", \
+     "r5-acceleration-work-precision.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "cash_karp54", \
+     "r5-acceleration-work-precision.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "fehlberg78", \
+     "r5-acceleration-work-precision.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "bulirsch_stoer", \
+     "r5-acceleration-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
-set output "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.svg"
-plot "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "rk4", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "adams_bashforth_moulton", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "dopri5", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "cash_karp54", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "fehlberg78", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "bulirsch_stoer", \
-     "/work/main/.reports.tmp-10191/figures/r5-acceleration-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4"
+set output "r5-acceleration-work-precision.svg"
+plot "r5-acceleration-work-precision.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "rk4", \
+     "r5-acceleration-work-precision.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "adams_bashforth_moulton", \
+     "r5-acceleration-work-precision.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "dopri5", \
+     "r5-acceleration-work-precision.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "cash_karp54", \
+     "r5-acceleration-work-precision.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "fehlberg78", \
+     "r5-acceleration-work-precision.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "bulirsch_stoer", \
+     "r5-acceleration-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4"
 unset output

@@ -6,20 +6,20 @@ set grid
 set key outside right top noenhanced
 set format y '%.7g'
 set terminal pngcairo size 960,600 font 'sans,10'
-set output "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.png"
-plot "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title "B (formulas)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "B (Table 1)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "C1 (formulas)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "C1 (Table 1)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "C0 (formulas)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "C0 (Table 1)"
+set output "r7-worst-case-fig9-fig10.png"
+plot "r7-worst-case-fig9-fig10.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title "B (formulas)", \
+     "r7-worst-case-fig9-fig10.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "B (Table 1)", \
+     "r7-worst-case-fig9-fig10.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "C1 (formulas)", \
+     "r7-worst-case-fig9-fig10.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "C1 (Table 1)", \
+     "r7-worst-case-fig9-fig10.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "C0 (formulas)", \
+     "r7-worst-case-fig9-fig10.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "C0 (Table 1)"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
-set output "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.svg"
-plot "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title "B (formulas)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "B (Table 1)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "C1 (formulas)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "C1 (Table 1)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "C0 (formulas)", \
-     "/work/main/.reports.tmp-10191/figures/r7-worst-case-fig9-fig10.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "C0 (Table 1)"
+set output "r7-worst-case-fig9-fig10.svg"
+plot "r7-worst-case-fig9-fig10.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title "B (formulas)", \
+     "r7-worst-case-fig9-fig10.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "B (Table 1)", \
+     "r7-worst-case-fig9-fig10.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "C1 (formulas)", \
+     "r7-worst-case-fig9-fig10.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "C1 (Table 1)", \
+     "r7-worst-case-fig9-fig10.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "C0 (formulas)", \
+     "r7-worst-case-fig9-fig10.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "C0 (Table 1)"
 unset output
