@@ -65,7 +65,8 @@ add_library(gyro_verification
   verification/cases_merkin_gyroframe.cpp
   verification/metrics.cpp
   verification/verify.cpp
-  verification/json_writer.cpp)
+  verification/json_writer.cpp
+  verification/text.cpp)
 target_link_libraries(gyro_verification PUBLIC gyro_reference gyro_solvers)
 
 add_executable(gyrobench

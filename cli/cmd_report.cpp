@@ -11,6 +11,7 @@
 #include "../solvers/solvers.hpp"
 #include "../verification/case.hpp"
 #include "../verification/json_writer.hpp"
+#include "../verification/text.hpp"
 #include "../verification/verify.hpp"
 
 #include <Eigen/Core>
@@ -48,11 +49,9 @@ exit codes: 0 written (whatever the verdicts: they are in the report), 1 an erro
 writing, 2 bad usage.
 )";
 
+// gyro::format with one number, printing tiny values as 0 under "%.2f" (no "-0.00").
 std::string fmt(const char* f, double x) {
-  char buf[64];
-  if (x == 0) x = 0;  // no "-0.00"
-  std::snprintf(buf, sizeof buf, f, std::abs(x) < 5e-3 && std::string(f) == "%.2f" ? 0.0 : x);
-  return buf;
+  return format(f, std::abs(x) < 5e-3 && std::string(f) == "%.2f" ? 0.0 : x);
 }
 
 std::string sci(double x) { return fmt("%.2e", x); }

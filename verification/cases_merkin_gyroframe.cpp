@@ -3,6 +3,7 @@
 //
 //   m5-gyroframe-merkin      reference α = β = γ = 0, ε from (5.3), φ, λ the exact rhumb line
 //   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
+#include "text.hpp"
 #include "claim_ladder.hpp"
 #include "problem_case.hpp"
 #include "roitenberg_case_common.hpp"
@@ -22,11 +23,6 @@ using rcases::check_claim;
 
 const std::vector<std::string> kNames = {"alpha", "beta", "gamma", "eps", "phi", "lambda"};
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[220];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
-}
 
 enum class Kind { east = 0, north = 1, curved = 2, accelerating = 3 };
 const char* kKindNames[4] = {"east", "north", "curved", "accelerating"};
@@ -88,7 +84,7 @@ double merkin_eps(const Ellipsoid& E, const Gyroframe& G, double phi, const Ship
   const FrameInputs in = frame_inputs(E, phi, sv);
   const double c = merkin_cos_eps(G, in);
   if (!std::isfinite(c) || std::abs(c) >= 0.999)
-    throw CaseInputError(fmt("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = %.4g: raise B/ml", c));
+    throw CaseInputError(format("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = %.4g: raise B/ml", c));
   if (std::abs(c) < 1e-6)
     throw CaseInputError("m5-gyroframe-merkin: 2B cos eps = ml w*_y/omega ~ 0 (a base at rest, or no horizontal specific force): "
                          "(5.1) degenerates; move the ship");
@@ -148,7 +144,7 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   for (const auto& [m, lat] : runs) {
     double low = 0;
     if (!merkin_condition_holds(E, G, m, lat * deg, T, &low)) {
-      skipped += std::string(kKindNames[static_cast<int>(m.kind)]) + fmt("(course %.0f deg, %.0f deg, min |cos eps| %.1e) ", m.chi0 / deg, lat, low);
+      skipped += std::string(kKindNames[static_cast<int>(m.kind)]) + format("(course %.0f deg, %.0f deg, min |cos eps| %.1e) ", m.chi0 / deg, lat, low);
       continue;
     }
     ++used;
@@ -166,7 +162,7 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
       d = std::max(d, drift);
       worst_ratio = std::max(worst_ratio, drift / (1e-8 / low));
     }
-    per += std::string(solver) + fmt(" %.1e; ", d);
+    per += std::string(solver) + format(" %.1e; ", d);
     worst = std::max(worst, d);
   }
   ClaimResult c;
@@ -174,13 +170,13 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   c.source = "Merkin (1963) (5.3)";
   c.statement = "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
   c.truth = "(5.1) integrated from the equilibrium: " + std::to_string(used) +
-            " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + fmt("%.0f s", T);
+            " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + format("%.0f s", T);
   c.printed = "alpha = beta = gamma = 0";
   c.computed = "max |alpha, beta, gamma| per solver (rtol 1e-10; rk4 dt 5 s): " + per;
   c.expected = 0;
   c.observed = worst;
   c.holds = worst_ratio <= 1;
-  c.computed += fmt("largest drift / (1e-8 / min|cos eps|) = %.2f", worst_ratio);
+  c.computed += format("largest drift / (1e-8 / min|cos eps|) = %.2f", worst_ratio);
   c.status = c.holds ? "confirmed" : "deviates";
   c.detail = c.computed + (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);
   out.push_back(c);
@@ -210,9 +206,9 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
     s.expected = 1e-4;
     s.observed = env;
     s.holds = env < 1e-2;  // bounded: within 100x of the start over T
-    s.detail = fmt("envelope max |alpha, beta, gamma| over %.0f s: %.3e rad from 1e-4 (dopri5), ", T, env) +
-               fmt("%.3e (fehlberg78); %.3e from 1e-5", env78, env_small) +
-               fmt(": growth x%.1f and x%.1f", env78 / 1e-4, env_small / 1e-5) +
+    s.detail = format("envelope max |alpha, beta, gamma| over %.0f s: %.3e rad from 1e-4 (dopri5), ", T, env) +
+               format("%.3e (fehlberg78); %.3e from 1e-5", env78, env_small) +
+               format(": growth x%.1f and x%.1f", env78 / 1e-4, env_small / 1e-5) +
                (std::abs(env78 / 1e-4 - env_small / 1e-5) < 0.1 * env78 / 1e-4 ? " (linear: a growing mode of the equilibrium)" : " (not linear)");
     out.push_back(s);
   }
@@ -249,7 +245,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   for (double lat = 10; lat <= 80.001; lat += 10) {
     const double phi = lat * deg, tilt = ishlinsky_tilt(E, phi, R1(E, phi)), nu = deflection_exact(E, phi);
     worst = std::max(worst, std::abs(tilt - nu) / nu);
-    rows += fmt("%.0f deg: %.4f' vs %.4f'; ", lat, tilt / constants::arcmin, nu / constants::arcmin);
+    rows += format("%.0f deg: %.4f' vs %.4f'; ", lat, tilt / constants::arcmin, nu / constants::arcmin);
   }
   ClaimResult c;
   c.name = "pseudo-horizon";
@@ -258,7 +254,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   c.truth = "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) against the exact "
             "deflection, 10-80 deg";
   c.printed = "tilt ~ nu";
-  c.computed = fmt("max |tilt - nu| / nu = %.2e", worst);
+  c.computed = format("max |tilt - nu| / nu = %.2e", worst);
   c.expected = 0;
   c.observed = worst;
   // Both are the same first-order quantity (R1 U²/2g) sin 2φ; they differ by O(U² R1/g) = 3e-3
@@ -286,7 +282,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
         for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1] - b), std::abs(x[2])});
       else d = INFINITY;
       out.push_back(check_claim("equilibrium-holds", "", "the tilted equilibrium is a rest point of (5.1) with (5.4)",
-                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6, fmt("drift / tilt = %.1e", d / b)));
+                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6, format("drift / tilt = %.1e", d / b)));
     }
   }
   {
@@ -315,7 +311,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       mv.expected = nu;
       mv.observed = mean;
       mv.holds = std::abs(mean - nu) / nu <= 0.2;  // a mean over a finite run: within 20%
-      mv.detail = fmt("mean tilt %.4f' against nu %.4f' at v_E = %.3g m/s", mean / constants::arcmin, nu / constants::arcmin, v.at("v"));
+      mv.detail = format("mean tilt %.4f' against nu %.4f' at v_E = %.3g m/s", mean / constants::arcmin, nu / constants::arcmin, v.at("v"));
       out.push_back(mv);
     }
   }

@@ -2,6 +2,7 @@
 // whose verdict is a measurement against the exact solution of the model.
 //
 //   r4-rolling-fast   (4.4) for m ≫ k, r, s; the §4 example (25″, 13.4′, m/r ≈ 30)
+#include "text.hpp"
 #include "roitenberg_case_common.hpp"
 
 #include "../reference/roitenberg_asymptotics.hpp"
@@ -15,11 +16,6 @@ using namespace rcases;
 
 namespace {
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
-}
 
 // Relative error of (4.4) against (4.3) over one rolling period, pendulum (α) and gyro (δ)
 // separately: max_t |approx − exact| / max_t |exact|.
@@ -79,11 +75,11 @@ std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
   const std::string ex = "Roitenberg (1943) §4 example";
   out.push_back(number_claim("example-pendulum", ex, "pendulum amplitude alpha = 25\" by (4.4)",
                              "(4.4) at the printed parameters (m = 0.63 1/s)", 25.0, alpha_44, 0.5, "\"",
-                             fmt("(4.4) gives %.2f\", exact (4.3) %.2f\"; printed 25\" (truncated, not rounded)", alpha_44,
+                             format("(4.4) gives %.2f\", exact (4.3) %.2f\"; printed 25\" (truncated, not rounded)", alpha_44,
                                  alpha_43 / constants::arcsec)));
   out.push_back(number_claim("example-gyro", ex, "gyro amplitude delta = 13.4' by (4.4)",
                              "(4.4) at the printed parameters (m = 0.63 1/s)", 13.4, delta_44, 0.05, "'",
-                             fmt("(4.4) gives %.3f', exact (4.3) %.3f'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
+                             format("(4.4) gives %.3f', exact (4.3) %.3f'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
   // "≈ 30" is one significant figure: within 5 of 30.
   out.push_back(number_claim("ellipse-ratio", "Roitenberg (1943) §4", "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
                              "ratio of the delta and alpha amplitudes of (4.3)", 30.0, delta_43 / alpha_43, 5.0, ""));

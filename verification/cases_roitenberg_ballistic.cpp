@@ -6,6 +6,7 @@
 //                   a velocity history of jumps); claims: W rising as (1 − D^N) W_m(∞) towards
 //                   (7.37)–(7.38) for several (s, kr), (7.32), (7.36), (7.39), Table 1 and Fig. 9
 //                   recomputed, the minimum of B and the §7 example, §8's C1 > C0.
+#include "text.hpp"
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
 
@@ -25,11 +26,6 @@ namespace {
 
 const std::vector<std::string> kGeoNames = {"alpha1", "beta1", "gamma1", "delta1"};
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
-}
 
 // ν from the paper's constants: ν = g / sqrt(gR).
 double paper_nu(double g) { return g / constants::roitenberg_sqrt_gR; }
@@ -62,7 +58,7 @@ Setup setup(const ParamMap& v) {
   const double sigmaN = reversal_sigma(s.wc, s.reversals);
   s.T = v.at("T") > 0 ? v.at("T") : sigmaN + std::numbers::pi / s.wc.q;
   if (!(s.T > sigmaN))
-    throw CaseInputError("r7-worst-case: T must exceed sigma_N of (7.28) = " + fmt("%.6g s", sigmaN));
+    throw CaseInputError("r7-worst-case: T must exceed sigma_N of (7.28) = " + format("%.6g s", sigmaN));
   return s;
 }
 
@@ -185,7 +181,7 @@ TableAudit audit_table1(double sn) {
         ++a.flagged;
         a.flagged_cells.push_back(kTable1Columns[c] + "@" + std::string(printed[0]));
       }
-      row.push_back(std::string(printed[c]) + " / " + fmt("%.4f", comp[c]) + (bad ? " *" : ""));
+      row.push_back(std::string(printed[c]) + " / " + format("%.4f", comp[c]) + (bad ? " *" : ""));
     }
     a.rows.push_back(std::move(row));
   }
@@ -233,12 +229,12 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   const double W0 = W_at(tj), W1 = W_at(tj + t1);
   out.push_back(check_claim("W0-C0", src("(8.5)-(8.7)"), "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
                             "(7.7) by expm, one reversal applied exactly", "C0 = s nu/kr",
-                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12, fmt("W(0) sqrt(gR)/|dv| = %.10f", W0 / scale)));
+                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12, format("W(0) sqrt(gR)/|dv| = %.10f", W0 / scale)));
   const bool peak = W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
   ClaimResult c = check_claim("Wmax-C1-t1", src("(8.8)-(8.14)"), "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
                               "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%", "C1 of (8.14) at t1 of (8.11)",
                               std::abs(W1 / scale - s.wc.C1) / s.wc.C1, 1e-12,
-                              fmt("W(t1) sqrt(gR)/|dv| = %.10f at t1 = %.2f s", W1 / scale, t1) + (peak ? ", the maximum" : ", NOT the maximum"));
+                              format("W(t1) sqrt(gR)/|dv| = %.10f at t1 = %.2f s", W1 / scale, t1) + (peak ? ", the maximum" : ", NOT the maximum"));
   if (!peak) { c.holds = false; c.status = "deviates"; }
   out.push_back(c);
   // (8.15): W_m(∞) / W(t1) at |Δv| = 2 v_m is 1/(1 − D); W_m(∞) from the worst-case manoeuvre.
@@ -248,7 +244,7 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   const double ratio = simulated_worst(s2, N) / W1;
   out.push_back(check_claim("accumulation-factor", src("(8.15)"), "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
                             "both by expm: the worst-case manoeuvre and one reversal", "1/(1 - D)",
-                            std::abs(ratio * (1 - s.wc.D) - 1), 1e-10, fmt("ratio %.10f, 1/(1-D) = %.10f", ratio, 1 / (1 - s.wc.D))));
+                            std::abs(ratio * (1 - s.wc.D) - 1), 1e-10, format("ratio %.10f, 1/(1-D) = %.10f", ratio, 1 / (1 - s.wc.D))));
   return out;
 }
 
@@ -344,8 +340,8 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
   c.observed = best;
   c.holds = best <= 1 + 1e-12;
   c.status = c.holds ? "confirmed" : "deviates";
-  c.computed = fmt("largest |W| / W_m(inf) = %.6f", best) + " (" + best_kind + ")" +
-               fmt("; the optimiser reached %.6f", opt_best);
+  c.computed = format("largest |W| / W_m(inf) = %.6f", best) + " (" + best_kind + ")" +
+               format("; the optimiser reached %.6f", opt_best);
   c.detail = c.computed;
   return c;
 }
@@ -414,7 +410,7 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
   // fehlberg78 at rtol 1e-12 over two free periods: a global error of ~1e-11; 1e-9 bounds it.
   return check_claim("duhamel-smooth", src("(7.19)"), "(7.19) solves (7.16) for arbitrary f(t)",
                      "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature",
-                     "(7.19)", worst, 1e-9, fmt("max |W, Theta difference| / max |W, Theta| = %.1e", worst));
+                     "(7.19)", worst, 1e-9, format("max |W, Theta difference| / max |W, Theta| = %.1e", worst));
 }
 
 ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
@@ -470,7 +466,7 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   }
   return check_claim("track-geographic", src("(7.2)-(7.8)"), "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
                      "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12",
-                     "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9, fmt("max difference / max |state| = %.1e", e / mx));
+                     "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9, format("max difference / max |state| = %.1e", e / mx));
 }
 
 std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
@@ -498,13 +494,13 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
         c.statement = "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)";
         c.truth = "(7.7) by expm for the best manoeuvre of the (7.28) family (reversals at sigma_n > 0, with or without a final one)";
         c.printed = "W_m(inf) of (7.38)";
-        c.computed = fmt("sigma_1 = %.4g s < 0; best simulated / (7.38) = %.4f", reversal_sigma(s.wc, 1), Wlim / Wm);
+        c.computed = format("sigma_1 = %.4g s < 0; best simulated / (7.38) = %.4f", reversal_sigma(s.wc, 1), Wlim / Wm);
         c.expected = 1.0;
         c.observed = Wlim / Wm;
         c.rel_diff = Wlim / Wm - 1;
         c.holds = std::abs(Wlim / Wm - 1) <= 1e-9;
         c.status = c.holds ? "confirmed" : "deviates";
-        c.detail = fmt("at s = %.3g nu, kr = %.3g nu^2: ", sn, x) + c.computed +
+        c.detail = format("at s = %.3g nu, kr = %.3g nu^2: ", sn, x) + c.computed +
                    ": (7.38) counts a reversal at a negative sigma_1 (in the future), so it is not attained by (7.28)";
         out.push_back(c);
         continue;
@@ -522,7 +518,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
       const double Wlim = simulated_worst(s, Nlim);
       const double e = std::abs(Wlim - Wm) / Wm;
       worst_limit = std::max(worst_limit, e);
-      per += fmt("(s/nu %.3g, kr/nu2 %.3g): ", sn, x) + fmt("D = %.3g, limit rel err %.1e; ", s.wc.D, e);
+      per += format("(s/nu %.3g, kr/nu2 %.3g): ", sn, x) + format("D = %.3g, limit rel err %.1e; ", s.wc.D, e);
     }
     ClaimResult c;
     c.name = "worst-case-limit";
@@ -530,7 +526,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     c.statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)";
     c.truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs";
     c.printed = "W_m(inf) of (7.37)-(7.38)";
-    c.computed = fmt("after N reversals |W| = (1 - D^N) W_m(inf) to %.1e; limit to %.1e", worst_partial, worst_limit);
+    c.computed = format("after N reversals |W| = (1 - D^N) W_m(inf) to %.1e; limit to %.1e", worst_partial, worst_limit);
     c.expected = 0;
     c.observed = worst_limit;
     // The exact partial sums are a geometric series: expm must reproduce them to rounding
@@ -563,7 +559,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
                               "(7.20) and (7.23)", "(7.36)", d736, 1e-14, "equal to rounding"));
     out.push_back(check_claim("cos-eps-negative", src("(7.32)"), "(7.32): cos eps < 0",
                               "(7.20), 26 (s, kr) pairs", "cos eps < 0", cmax < 0 ? 0.0 : 1.0, 0.5,
-                              fmt("largest cos eps %.3f", cmax)));
+                              format("largest cos eps %.3f", cmax)));
   }
   // ---- Table 1 ------------------------------------------------------------------------------
   {
@@ -589,9 +585,9 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     std::string cells;
     for (std::size_t i = 0; i < a.flagged_cells.size() && i < 12; ++i) cells += a.flagged_cells[i] + " ";
     const TableAudit refit = audit_table1(s_fit);
-    c.detail = c.computed + fmt("; the printed q/nu column fits s = %.3f nu (s^2/4 = %.3f, not 1.73^2/4 = 0.748)", s_fit,
+    c.detail = c.computed + format("; the printed q/nu column fits s = %.3f nu (s^2/4 = %.3f, not 1.73^2/4 = 0.748)", s_fit,
                                 s_fit * s_fit / 4) +
-               fmt("; recomputed with that s, %.0f of %.0f cells are still flagged", refit.flagged, refit.cells) +
+               format("; recomputed with that s, %d of %d cells are still flagged", refit.flagged, refit.cells) +
                "; first flagged at 1.73: " + cells;
     out.push_back(c);
   }
@@ -603,7 +599,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     const double nu = paper_nu(constants::roitenberg_g);
     out.push_back(number_claim("B-minimum", src("§7 example"), "at s = 1.73 nu, B is least at kr = 2 nu^2",
                                "golden-section search of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
-                               fmt("B is least at kr = %.4f nu^2 (B = %.4f); printed 2 nu^2 (B = 1.12 in Table 1)", xmin, B_of(xmin))));
+                               format("B is least at kr = %.4f nu^2 (B = %.4f); printed 2 nu^2 (B = 1.12 in Table 1)", xmin, B_of(xmin))));
     out.push_back(number_claim("sqrt-kr-star", src("§7 example"), "(sqrt(kr))* = 1.41 nu", "sqrt of the minimising kr/nu^2",
                                1.41, std::sqrt(xmin), 0.005, " nu"));
     const double Tstar = 2 * std::numbers::pi / (std::sqrt(xmin) * nu) / 60;
@@ -614,14 +610,14 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
                                "(7.37) at the minimising kr, sqrt(gR) = 7904.46 m/s", 4.25e-3, Wm, 0.005e-3, " rad"));
     out.push_back(number_claim("Wm-example-arcmin", src("§7 example"), "W_m(inf) = 14.5' at v_m = 15 m/s",
                                "(7.37) at the minimising kr", 14.5, Wm / constants::arcmin, 0.05, "'",
-                               fmt("%.3f' (%.4e rad); the printed 4.25e-3 rad is itself 14.61'", Wm / constants::arcmin, Wm)));
+                               format("%.3f' (%.4e rad); the printed 4.25e-3 rad is itself 14.61'", Wm / constants::arcmin, Wm)));
     out.push_back(number_claim("vs-one-gyro", src("§7 example"), "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller",
                                "25' / W_m(inf)", 2.0, 25.0 / (Wm / constants::arcmin), 0.5, "x",
-                               fmt("ratio %.3f: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))));
+                               format("ratio %.3f: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))));
     const double taus = 2 * std::numbers::pi / (1.73 * nu);
     out.push_back(number_claim("damping-time", src("§7 example"), "tau_s = 2 pi/s = 48 min 44 s gives s = 1.73 nu",
                                "2 pi/(48 min 44 s)/nu", 1.73, 2 * std::numbers::pi / 2924.0 / nu, 0.005, " nu",
-                               fmt("s = %.4f nu; conversely 2 pi/(1.73 nu) = %.1f s (48 min 44 s = 2924 s)",
+                               format("s = %.4f nu; conversely 2 pi/(1.73 nu) = %.1f s (48 min 44 s = 2924 s)",
                                    2 * std::numbers::pi / 2924.0 / nu, taus)));
     out.push_back(number_claim("inv-sqrt-gR", src("(7.38)"), "1/sqrt(gR) = 1.27e-4 s/m", "1/7904.46", 1.27e-4,
                                1 / constants::roitenberg_sqrt_gR, 0.005e-4, " s/m"));
@@ -636,7 +632,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     const auto at = table1_row(1.15, sn);
     out.push_back(number_claim("C1-exceeds-C0", src("§8, Fig. 10"), "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
                                "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]", 1.25, threshold, 0.05, " nu^2",
-                               fmt("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
+                               format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
                                    "C1 = %.4f > C0 = %.4f (Table 1 prints 1.52 > 1.48 there too)", at[11], at[12])));
   }
   return out;
@@ -756,6 +752,16 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
   }
   return out;
 }
+// The run of the ballistic cases: (7.7) along the worst-case manoeuvre for evaluation at s.T,
+// from the no-deviation state, against the Duhamel solution (7.19).
+std::unique_ptr<CaseRun> worst_case_run(const Setup& s, int n_out) {
+  const VelocityHistory h = worst_history(s, s.reversals, s.T);
+  Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), uniform_times(0, s.T, n_out));
+  return std::make_unique<ProblemCaseRun<4>>(
+      kGeoNames, std::move(pr), std::nullopt, [s, h](double t) { return geographic_state(s, h, t); },
+      std::sqrt(s.bp.k * s.bp.r) + s.bp.s);
+}
+
 }  // namespace
 
 void register_roitenberg_ballistic_cases(CaseList& out) {
@@ -778,15 +784,7 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
           {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
           {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
       },
-      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-        const Setup s = setup(v);
-        const VelocityHistory h = worst_history(s, s.reversals, s.T);
-        const State4 x0 = no_deviation_state(s.gp, h.velocity(0));
-        Problem<4> pr = make_geographic_problem(s.gp, h, x0, uniform_times(0, s.T, static_cast<int>(v.at("n_out"))));
-        return std::make_unique<ProblemCaseRun<4>>(
-            kGeoNames, std::move(pr), std::nullopt, [s, h](double t) { return geographic_state(s, h, t); },
-            std::sqrt(s.bp.k * s.bp.r) + s.bp.s);
-      },
+      [](const ParamMap& v) { return worst_case_run(setup(v), static_cast<int>(v.at("n_out"))); },
       worst_case_claims, worst_case_figures, worst_case_tables));
 
   out.push_back(std::make_unique<FunctionCase>(
@@ -807,13 +805,7 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
                       {"k_over_r", 1.0}, {"g", constants::roitenberg_g}, {"R", constants::roitenberg_R},
                       {"U", constants::roitenberg_U}, {"phi_deg", 45.0}, {"vm", v.at("vm")}, {"chi_deg", 0.0},
                       {"reversals", 6.0}, {"seed", 1.0}, {"T", v.at("T")}, {"n_out", v.at("n_out")}};
-        const Setup s = setup(w);
-        const VelocityHistory h = worst_history(s, s.reversals, s.T);
-        Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)),
-                                                uniform_times(0, s.T, static_cast<int>(v.at("n_out"))));
-        return std::make_unique<ProblemCaseRun<4>>(
-            kGeoNames, std::move(pr), std::nullopt, [s, h](double t) { return geographic_state(s, h, t); },
-            std::sqrt(s.bp.k * s.bp.r) + s.bp.s);
+        return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
       },
       short_period_claims));
 }

@@ -6,6 +6,7 @@
 // residual for any v(t), ω(t) with v continuous — which is what the case measures.
 //
 //   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
+#include "text.hpp"
 #include "roitenberg_case_common.hpp"
 
 #include "claim_ladder.hpp"
@@ -118,11 +119,6 @@ SmoothManoeuvre smooth_manoeuvre(unsigned seed, double psi0) {
   };
 }
 
-std::string fmt(const char* f, double a, double b = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, a, b);
-  return buf;
-}
 
 std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
@@ -134,11 +130,11 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
       "pendulum-on-vertical", "Roitenberg (1943) (6.13)",
       "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
       "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)", "w = 0 for any law of motion",
-      tuned.max_pendulum, 1e-12, fmt("max |w| = %.2e rad over %.0f manoeuvres", tuned.max_pendulum, n)));
+      tuned.max_pendulum, 1e-12, format("max |w| = %.2e rad over %d manoeuvres", tuned.max_pendulum, n)));
   out.push_back(rcases::check_claim(
       "gyros-follow-velocity", "Roitenberg (1943) (6.14)-(6.16)", "(6.14)-(6.16): the gyros follow the absolute velocity",
       "expm, the same 20 manoeuvres", "theta = -(v - iRU cos phi e^{i psi})/(rR)", tuned.max_gyro_dev, 1e-12,
-      fmt("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev)));
+      format("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev)));
   {
     ClaimResult c;
     c.name = "detuned-control";
@@ -147,7 +143,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.observed = detuned.max_pendulum;
     // "Measurably": a million times the tuned bound; the invariant test can fail.
     c.holds = detuned.max_pendulum >= 1e-6;
-    c.detail = fmt("max |w| = %.2e rad = %.2f arcmin", detuned.max_pendulum, detuned.max_pendulum / constants::arcmin);
+    c.detail = format("max |w| = %.2e rad = %.2f arcmin", detuned.max_pendulum, detuned.max_pendulum / constants::arcmin);
     out.push_back(c);
   }
   {
@@ -182,10 +178,10 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.observed = worst;
     // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
     c.holds = worst <= 1e-8 * scale;
-    c.detail = fmt("max |w| = %.2e rad (%.1e of the gyro scale), worst solver ", worst, worst / scale) + who;
+    c.detail = format("max |w| = %.2e rad (%.1e of the gyro scale), worst solver ", worst, worst / scale) + who;
     c.source = "Roitenberg (1943) (6.13)";
     c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
-    c.computed = fmt("max |w| = %.1e rad at rtol 1e-10", worst);
+    c.computed = format("max |w| = %.1e rad at rtol 1e-10", worst);
     c.status = c.holds ? "confirmed" : "deviates";
     out.push_back(c);
   }
@@ -201,13 +197,13 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.expected = 1e-4;
     c.observed = acc_printed;
     c.holds = std::abs(acc_printed - 1e-4) <= 0.5e-4;  // printed to one significant figure
-    c.detail = fmt("with 45 m/s: %.2e g (%.2f')", acc_printed, acc_printed / constants::arcmin) +
-               fmt("; 30 knots is %.2f m/s", knots_ms) +
-               fmt(", giving %.2e g (%.2f'): the conversion, not the result, is wrong", acc_knots,
+    c.detail = format("with 45 m/s: %.2e g (%.2f')", acc_printed, acc_printed / constants::arcmin) +
+               format("; 30 knots is %.2f m/s", knots_ms) +
+               format(", giving %.2e g (%.2f'): the conversion, not the result, is wrong", acc_knots,
                    acc_knots / constants::arcmin);
     c.source = "Roitenberg (1943) §6 footnote";
     c.printed = "30 knots = 45 m/s; 1e-4 g, 0.3'";
-    c.computed = fmt("30 knots = %.2f m/s; %.2e g", knots_ms, acc_knots) + fmt(" (%.2f')", acc_knots / constants::arcmin);
+    c.computed = format("30 knots = %.2f m/s; %.2e g", knots_ms, acc_knots) + format(" (%.2f')", acc_knots / constants::arcmin);
     c.rel_diff = (acc_printed - 1e-4) / 1e-4;
     c.status = "erratum";
     out.push_back(c);

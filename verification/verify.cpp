@@ -1,3 +1,4 @@
+#include "text.hpp"
 #include "verify.hpp"
 
 #include <algorithm>
@@ -19,11 +20,6 @@ std::string_view verdict_name(Verdict v) {
 
 namespace {
 
-std::string fmt(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
 
 SolverOptions adaptive_options(double rtol, double scale) {
   SolverOptions o;
@@ -102,23 +98,23 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
 
   if (s.kind == SolverKind::exact) {
     VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= " + fmt("%.0e", kExactTol);
+    r.rule = "rel linf <= " + format("%.0e", kExactTol);
     if (measure(run, s, SolverOptions{}, r, m, c)) {
       r.errors = m;
       r.verdict = m.linf_rel <= kExactTol ? Verdict::pass : Verdict::fail;
-      r.detail = "rel linf " + fmt("%.2e", m.linf_rel);
+      r.detail = "rel linf " + format("%.2e", m.linf_rel);
     }
     r.counters = c;
     rows.push_back(r);
   } else if (s.kind == SolverKind::adaptive) {
     VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= " + fmt("%.0e", kAdaptiveTol) + " at rtol " + fmt("%.0e", kAdaptiveRtol);
+    r.rule = "rel linf <= " + format("%.0e", kAdaptiveTol) + " at rtol " + format("%.0e", kAdaptiveRtol);
     const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c);
     r.counters = c;
     if (ok) {
       r.errors = m;
       r.verdict = m.linf_rel <= kAdaptiveTol ? Verdict::pass : Verdict::fail;
-      r.detail = "rel linf " + fmt("%.2e", m.linf_rel);
+      r.detail = "rel linf " + format("%.2e", m.linf_rel);
     }
     rows.push_back(r);
     if (!ok) return rows;
@@ -152,7 +148,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       // asked on most of the ladder, and monotonicity is what is left to check.
       if (xs.size() >= 3) {
         t.observed = loglog_slope(xs, ys);
-        d << "slope " << fmt("%.2f", *t.observed) << " over " << xs.size() << " rungs";
+        d << "slope " << format("%.2f", *t.observed) << " over " << xs.size() << " rungs";
       } else {
         d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol or at the round-off floor)";
       }
@@ -166,12 +162,12 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     if (s.dense) {
       // The method's interpolant between steps, at 100 points not on the step grid.
       VerifyRow d = base_row(case_id, s, "dense");
-      d.rule = "rel linf <= " + fmt("%.0e", kAdaptiveTol) + " at 100 dense points, rtol " + fmt("%.0e", kAdaptiveRtol);
+      d.rule = "rel linf <= " + format("%.0e", kAdaptiveTol) + " at 100 dense points, rtol " + format("%.0e", kAdaptiveRtol);
       const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
       if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) {
         d.errors = m;
         d.verdict = m.linf_rel <= kAdaptiveTol ? Verdict::pass : Verdict::fail;
-        d.detail = "rel linf " + fmt("%.2e", m.linf_rel);
+        d.detail = "rel linf " + format("%.2e", m.linf_rel);
       }
       d.counters = c;
       rows.push_back(d);
@@ -179,7 +175,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
   } else {
     VerifyRow r = base_row(case_id, s, "order");
     r.expected = s.order;
-    r.rule = "observed order = " + std::to_string(s.order) + " +- " + fmt("%.2f", kOrderTol);
+    r.rule = "observed order = " + std::to_string(s.order) + " +- " + format("%.2f", kOrderTol);
     std::vector<double> xs, ys;
     for (double dt : dt_ladder(run)) {
       SolverOptions o;
@@ -199,12 +195,12 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         // polynomial right-hand side): no order can be seen, and the check is that the errors
         // stay at the floor.
         r.verdict = Verdict::pass;
-        r.detail = "exact to rounding on every rung (largest rel linf " + fmt("%.2e", *std::max_element(ys.begin(), ys.end())) +
+        r.detail = "exact to rounding on every rung (largest rel linf " + format("%.2e", *std::max_element(ys.begin(), ys.end())) +
                    "): order not measurable here";
       } else {
         r.observed = loglog_slope(xs, ys);
         r.verdict = std::abs(*r.observed - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-        r.detail = "observed order " + fmt("%.3f", *r.observed) + ", finest rel linf " + fmt("%.2e", ys.back());
+        r.detail = "observed order " + format("%.3f", *r.observed) + ", finest rel linf " + format("%.2e", ys.back());
       }
     }
     rows.push_back(r);
