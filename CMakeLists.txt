@@ -11,6 +11,10 @@ endif()
 option(GYRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GYRO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GYRO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+# SUNDIALS CVODE as a peer solver (cvode_adams, cvode_bdf).  AUTO: used if Debian's
+# libsundials-dev is installed (found by its SUNDIALSConfig.cmake); ON: required; OFF: never.
+set(GYRO_WITH_CVODE AUTO CACHE STRING "Build the SUNDIALS CVODE solvers: AUTO, ON or OFF")
+set_property(CACHE GYRO_WITH_CVODE PROPERTY STRINGS AUTO ON OFF)
 
 # Every dependency comes from Debian's packages (libeigen3-dev, libboost-dev, libgtest-dev,
 # libbenchmark-dev); nothing is downloaded at build time.
@@ -38,6 +42,23 @@ set_source_files_properties(solvers/solve_rosenbrock.cpp PROPERTIES COMPILE_OPTI
 # odeint steppers copy their (not yet sized) scratch arrays when a controller is built from a
 # temporary stepper; GCC 12 flags that copy although the arrays are written before use.
 target_compile_options(gyro_solvers PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+
+if(NOT GYRO_WITH_CVODE STREQUAL "OFF")
+  if(GYRO_WITH_CVODE STREQUAL "ON")
+    find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+  else()
+    find_package(SUNDIALS 6 QUIET COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+  endif()
+endif()
+if(SUNDIALS_FOUND)
+  message(STATUS "gyrobench: SUNDIALS ${SUNDIALS_VERSION} found, building cvode_adams and cvode_bdf")
+  target_sources(gyro_solvers PRIVATE solvers/solve_cvode.cpp)
+  target_compile_definitions(gyro_solvers PUBLIC GYRO_HAVE_CVODE=1)
+  target_link_libraries(gyro_solvers PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
+    SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
+else()
+  message(STATUS "gyrobench: SUNDIALS CVODE not used (GYRO_WITH_CVODE=${GYRO_WITH_CVODE}); install libsundials-dev for cvode_adams and cvode_bdf")
+endif()
 
 add_library(gyro_reference
   reference/manoeuvre.cpp

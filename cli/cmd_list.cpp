@@ -55,6 +55,7 @@ int cmd_list(Args& args) {
           .field("dense", s.dense)
           .field("needs_jacobian", s.needs_jacobian)
           .field("needs_lti", s.needs_lti)
+          .field("stiff", s.stiff)
           .field("description", s.description)
           .end_object();
     w.end_array().end_object();

@@ -431,8 +431,9 @@ int cmd_report(Args& args) {
     d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
   }
   d.h(2, "Cases");
-  d.p("Pass rules (verification/verify.hpp): expm rel linf <= 1e-12; adaptive rel linf <= 1e-8 at rtol 1e-10, error "
-      "falling with rtol over 1e-4..1e-12 (slope >= 0.5), dense output at 100 points <= 1e-8; fixed-step observed order "
+  d.p("Pass rules (verification/verify.hpp): expm rel linf <= 1e-12; adaptive rel linf <= max(100 rtol, 2 sqrt(N) rtol "
+      "steps) at rtol 1e-10 (the sum of the local errors over the accepted steps), error falling with rtol over "
+      "1e-4..1e-12 (slope >= 0.5), dense output at 100 points within the same bound; fixed-step observed order "
       "= declared +- 0.15. Claims: a ladder claim holds when the observed order (three finest rungs) is within 0.2 of "
       "the expected one; a printed number holds within its printed rounding; a claim that does not hold is a finding.");
   for (const auto& r : reports) {

@@ -22,9 +22,10 @@ const char* kHelp = R"(usage: gyrobench verify [--case GLOB] [--solver GLOB] [--
 Runs every case (default parameters) with every solver and checks it against the case's
 reference:
   expm                      rel linf error <= 1e-12
-  adaptive solvers          rel linf error <= 1e-8 at rtol 1e-10; the error falls as rtol
-                            falls over 1e-4..1e-12 (fitted slope); dense output checked at
-                            100 points for dense steppers
+  adaptive solvers          rel linf error <= max(1e-8, 2 sqrt(N) 1e-10 steps) at rtol 1e-10
+                            (the sum of the local errors); the error falls as rtol falls
+                            over 1e-4..1e-12 (fitted slope); dense output checked at 100
+                            points for dense steppers
   fixed-step solvers        observed order from step halving = declared order +- 0.15
 A solver that cannot treat a case is listed as "not applicable" with the reason.
 Asymptotic cases are judged by their claims instead: the printed approximation against the

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Configures and builds gyrobench.  BUILD_DIR (default build) and extra CMake arguments after
-# the script name, e.g.  scripts/build.sh -DGYRO_SANITIZE=ON
+# the script name, e.g.  scripts/build.sh -DGYRO_SANITIZE=ON.  GYRO_WITH_CVODE=OFF builds without
+# SUNDIALS (and install-deps.sh then does not install it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 build_dir=${BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DGYRO_WITH_CVODE="${GYRO_WITH_CVODE:-AUTO}" "$@" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"

@@ -31,6 +31,8 @@ SolveResult<N> solve_rosenbrock4(const Problem<N>& p, const SolverOptions& opt) 
       State<N> xs, ds;
       for (int i = 0; i < N; ++i) xs[i] = x[i];
       p->rhs(xs, ds, t);
+      // Else the error estimate is NaN, every step is rejected and the step shrinks forever.
+      if (!all_finite<N>(ds)) throw SolveFailure(non_finite_rhs_message(t));
       for (int i = 0; i < N; ++i) dxdt[i] = ds[i];
     }
   };

@@ -17,6 +17,10 @@ GYRO_DECLARE_SOLVER(solve_fehlberg78)
 GYRO_DECLARE_SOLVER(solve_bulirsch_stoer)
 GYRO_DECLARE_SOLVER(solve_rosenbrock4)
 GYRO_DECLARE_SOLVER(solve_expm)
+#ifdef GYRO_HAVE_CVODE
+GYRO_DECLARE_SOLVER(solve_cvode_adams)
+GYRO_DECLARE_SOLVER(solve_cvode_bdf)
+#endif
 #undef GYRO_DECLARE_SOLVER
 
 }  // namespace gyro::detail

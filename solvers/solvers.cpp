@@ -12,23 +12,32 @@ namespace gyro {
 
 const std::vector<SolverInfo>& solver_list() {
   static const std::vector<SolverInfo> list = {
-      {"rk4", SolverKind::fixed_step, 4, false, false, false,
+      {"rk4", SolverKind::fixed_step, 4, false, false, false, false,
        "classic Runge-Kutta, fixed step (Boost.Odeint runge_kutta4)"},
-      {"adams_bashforth_moulton", SolverKind::fixed_step, 4, false, false, false,
+      {"adams_bashforth_moulton", SolverKind::fixed_step, 4, false, false, false, false,
        "4-step Adams-Bashforth-Moulton predictor-corrector, fixed step, RK4 start"},
-      {"dopri5", SolverKind::adaptive, 5, true, false, false,
+      {"dopri5", SolverKind::adaptive, 5, true, false, false, false,
        "Dormand-Prince 5(4), FSAL, dense output (Boost.Odeint runge_kutta_dopri5)"},
-      {"cash_karp54", SolverKind::adaptive, 5, false, false, false,
+      {"cash_karp54", SolverKind::adaptive, 5, false, false, false, false,
        "Cash-Karp 5(4) embedded pair (Boost.Odeint runge_kutta_cash_karp54)"},
-      {"fehlberg78", SolverKind::adaptive, 8, false, false, false,
+      {"fehlberg78", SolverKind::adaptive, 8, false, false, false, false,
        "Runge-Kutta-Fehlberg 7(8) embedded pair (Boost.Odeint runge_kutta_fehlberg78)"},
-      {"bulirsch_stoer", SolverKind::adaptive, 0, false, false, false,
+      {"bulirsch_stoer", SolverKind::adaptive, 0, false, false, false, false,
        "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)"},
-      {"rosenbrock4", SolverKind::adaptive, 4, true, true, false,
+      {"rosenbrock4", SolverKind::adaptive, 4, true, true, false, true,
        "Rosenbrock 4(3), L-stable, implicit, dense output (Boost.Odeint rosenbrock4)"},
-      {"expm", SolverKind::exact, 0, false, false, true,
+      {"expm", SolverKind::exact, 0, false, false, true, false,
        "exact propagator: Eigen matrix exponential of the augmented (Van Loan) matrix per "
        "constant-coefficient segment"},
+#ifdef GYRO_HAVE_CVODE
+      // Declared order: the largest of the variable-order family (CVODE picks 1..max itself).
+      {"cvode_adams", SolverKind::adaptive, 12, true, false, false, false,
+       "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, CVODE's "
+       "interpolant for output"},
+      {"cvode_bdf", SolverKind::adaptive, 5, true, false, false, true,
+       "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the model's Jacobian, "
+       "else difference quotients), CVODE's interpolant for output"},
+#endif
   };
   return list;
 }
@@ -75,6 +84,10 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
     if (id == "bulirsch_stoer") return detail::solve_bulirsch_stoer<N>(problem, opt);
     if (id == "rosenbrock4") return detail::solve_rosenbrock4<N>(problem, opt);
     if (id == "expm") return detail::solve_expm<N>(problem, opt);
+#ifdef GYRO_HAVE_CVODE
+    if (id == "cvode_adams") return detail::solve_cvode_adams<N>(problem, opt);
+    if (id == "cvode_bdf") return detail::solve_cvode_bdf<N>(problem, opt);
+#endif
   } catch (const detail::SolveFailure& e) {
     SolveResult<N> r;
     r.status = SolveStatus::failed;

@@ -18,6 +18,7 @@ struct SolverInfo {
   bool dense;             // output between steps by the method's own interpolant
   bool needs_jacobian;    // requires Problem::jacobian
   bool needs_lti;         // requires Problem::lti
+  bool stiff;             // implicit, built for stiff problems (A- or A(α)-stable)
   std::string description;
 };
 

@@ -29,6 +29,14 @@ bool all_finite(const State<N>& x) {
   return true;
 }
 
+// For the implicit and multistep solvers, which check f itself: their error estimates turn NaN
+// with it, and a step controller then shrinks the step towards the bad instant without end.
+inline std::string non_finite_rhs_message(double t) {
+  std::ostringstream msg;
+  msg << "the right-hand side became non-finite at t = " << t;
+  return msg.str();
+}
+
 template <int N>
 void check_problem(const Problem<N>& p) {
   if (!p.rhs) throw SolverUsageError("problem has no right-hand side");

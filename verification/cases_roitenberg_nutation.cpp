@@ -106,7 +106,7 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
     const Problem<8> pr = make_full_problem(s.p, inertia(mu0), s.man, s.x0, times, Start::slow_manifold);
     ClaimResult c;
     c.name = "stiff-work";
-    c.statement = "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes fewer steps than the explicit solvers";
+    c.statement = "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes fewer steps than the explicit solvers (CVODE BDF, when built, is listed beside them)";
     c.truth = truth_text;
     std::string detail;
     long ros_steps = 0, min_explicit = 0;
@@ -129,7 +129,7 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
         if (info.id == "rosenbrock4") {
           ros_steps = r.counters.steps_accepted;
           ros_ok = e / scale <= 1e-5;  // 1000× rtol: the global error of a damped stiff solve
-        } else if (!info.needs_jacobian) {
+        } else if (!info.stiff) {
           min_explicit = min_explicit == 0 ? r.counters.steps_accepted : std::min(min_explicit, r.counters.steps_accepted);
         }
       }

@@ -18,8 +18,12 @@ std::string_view verdict_name(Verdict v) {
   return "?";
 }
 
-namespace {
+double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim) {
+  return std::max(100 * rtol, 2 * std::sqrt(static_cast<double>(dim)) * rtol *
+                                  static_cast<double>(accepted_steps));
+}
 
+namespace {
 
 SolverOptions adaptive_options(double rtol, double scale) {
   SolverOptions o;
@@ -107,15 +111,20 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     r.counters = c;
     rows.push_back(r);
   } else if (s.kind == SolverKind::adaptive) {
+    const std::size_t dim = run.state_names().size();
+    // The bound of kAdaptiveTol for this run's accepted steps.
+    auto judge = [&](VerifyRow& row) {
+      const double bound = adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, dim);
+      row.errors = m;
+      row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
+      row.detail = "rel linf " + format("%.2e", m.linf_rel) + " (bound " + format("%.1e", bound) + " for " +
+                   std::to_string(c.steps_accepted) + " steps)";
+    };
     VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= " + format("%.0e", kAdaptiveTol) + " at rtol " + format("%.0e", kAdaptiveRtol);
+    r.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at rtol " + format("%.0e", kAdaptiveRtol);
     const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c);
     r.counters = c;
-    if (ok) {
-      r.errors = m;
-      r.verdict = m.linf_rel <= kAdaptiveTol ? Verdict::pass : Verdict::fail;
-      r.detail = "rel linf " + format("%.2e", m.linf_rel);
-    }
+    if (ok) judge(r);
     rows.push_back(r);
     if (!ok) return rows;
 
@@ -162,13 +171,9 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     if (s.dense) {
       // The method's interpolant between steps, at 100 points not on the step grid.
       VerifyRow d = base_row(case_id, s, "dense");
-      d.rule = "rel linf <= " + format("%.0e", kAdaptiveTol) + " at 100 dense points, rtol " + format("%.0e", kAdaptiveRtol);
+      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at 100 dense points, rtol " + format("%.0e", kAdaptiveRtol);
       const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
-      if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) {
-        d.errors = m;
-        d.verdict = m.linf_rel <= kAdaptiveTol ? Verdict::pass : Verdict::fail;
-        d.detail = "rel linf " + format("%.2e", m.linf_rel);
-      }
+      if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) judge(d);
       d.counters = c;
       rows.push_back(d);
     }

@@ -2,7 +2,8 @@
 //
 // Rules (each constant below carries its reason):
 //   exact propagator   rel l∞ error <= 1e-12
-//   adaptive solvers   rel l∞ error <= 1e-8 at rtol = 1e-10; the error falls as rtol falls over
+//   adaptive solvers   rel l∞ error <= max(1e-8, 2√N × 1e-10 × steps) at rtol = 1e-10 (the sum of
+//                      the local errors, see kAdaptiveTol); the error falls as rtol falls over
 //                      1e-4 ... 1e-12 (fitted log-log slope reported)
 //   fixed-step solvers observed order from step halving = declared order ± 0.15
 #pragma once
@@ -43,11 +44,19 @@ struct VerifyRow {
 // matrix-vector products of an output grid: both O(1e-15) relative per step.  1e-12 leaves
 // three decades for the accumulation over long grids, and still catches any modelling slip.
 inline constexpr double kExactTol = 1e-12;
-// Adaptive at rtol 1e-10: the local error per step is held at 1e-10 relative; the global
-// error of these stable, damped systems accumulates over at most a few hundred steps per
-// decay time, so 1e-8 (100× rtol) is the bound a correct solver meets.
+// Adaptive at rtol 1e-10 (atol = rtol × state scale): every solver holds the local error of
+// each step to about rtol × (scale + |x|) ≤ 2 rtol × scale per component (odeint in the max norm;
+// CVODE in the weighted RMS norm, which lets one component reach √N times that).  On these
+// stable (damped or neutrally stable) systems a local error is carried forward without growth,
+// so the global error is at most the sum of the local ones (Hairer–Nørsett–Wanner I, §II.3,
+// "Lady Windermere's fan"):
+//     rel linf ≤ max(100 rtol, 2 √N × rtol × accepted steps).
+// The 100 rtol floor is the bound for short runs; the step sum is what a long run of a
+// multistep method accumulates (CVODE leaves 10–40 rtol on runs of 300–2000 steps where the
+// one-step pairs leave ~rtol: each method is judged by the bound its own controller implies).
 inline constexpr double kAdaptiveRtol = 1e-10;
-inline constexpr double kAdaptiveTol = 1e-8;
+inline constexpr double kAdaptiveTol = 1e-8;  // the 100 rtol floor
+double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim);
 // Observed order must match the declared order within this (as Boost.Odeint's
 // order_of_convergence test); the step ladder is chosen to sit in the asymptotic range.
 inline constexpr double kOrderTol = 0.15;

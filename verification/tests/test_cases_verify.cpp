@@ -12,6 +12,8 @@ namespace {
 struct Pair {
   std::string case_id, solver;
 };
+// So that ctest lists "r3-fixed-base/expm", not the object's bytes.
+void PrintTo(const Pair& p, std::ostream* os) { *os << p.case_id << "/" << p.solver; }
 
 std::vector<Pair> all_pairs() {
   std::vector<Pair> v;
@@ -44,12 +46,16 @@ TEST_P(CaseSolver, PassesItsRule) {
     } else {
       EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;
     }
-    if (r.check == "order" && r.observed) EXPECT_NEAR(*r.observed, *r.expected, kOrderTol);
+    if (r.check == "order" && r.observed) {
+      EXPECT_NEAR(*r.observed, *r.expected, kOrderTol);
+    }
     if (r.check == "order" && !r.observed) {
       // Order not measurable: every rung must then be at the round-off floor.
       for (const auto& p : r.ladder) EXPECT_LE(p.rel_error, kRoundoffFloor) << r.detail;
     }
-    if (r.check == "tolerance" && r.observed) EXPECT_GE(*r.observed, 0.5);
+    if (r.check == "tolerance" && r.observed) {
+      EXPECT_GE(*r.observed, 0.5);
+    }
   }
 }
 

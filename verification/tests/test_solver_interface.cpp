@@ -84,10 +84,39 @@ TEST(SolverInterface, StepBudgetStopsTheSolve) {
   Problem<2> p = oscillator({0.0, 100.0});
   SolverOptions o = tight();
   o.max_steps = 10;
-  for (const char* id : {"rk4", "dopri5", "fehlberg78", "rosenbrock4", "bulirsch_stoer"}) {
-    const auto r = solve<2>(id, p, o);
-    EXPECT_EQ(r.status, SolveStatus::failed) << id;
-    EXPECT_NE(r.message.find("step limit"), std::string::npos) << id << ": " << r.message;
+  for (const auto& info : solver_list()) {
+    if (info.kind == SolverKind::exact) continue;  // expm takes no steps to speak of
+    const auto r = solve<2>(info.id, p, o);
+    EXPECT_EQ(r.status, SolveStatus::failed) << info.id;
+    EXPECT_NE(r.message.find("step limit"), std::string::npos) << info.id << ": " << r.message;
+  }
+}
+
+// An exception thrown by the model leaves every solver unchanged, whether the stepper is C++
+// (odeint) or C (CVODE, whose callbacks must not let it cross): the caller sees the model's own
+// exception.  And a model that turns non-finite makes every solver fail with a message.
+TEST(SolverInterface, ModelExceptionsAndNonFiniteStates) {
+  Problem<2> p = oscillator({0.0, 1.0, 2.0});
+  p.rhs = [](const State<2>& x, State<2>& dx, double t) {
+    if (t > 0.5) throw std::domain_error("model outside its domain");
+    dx = {x[1], -x[0]};
+  };
+  for (const auto& info : solver_list()) {
+    if (info.kind == SolverKind::exact) continue;  // expm never calls rhs
+    EXPECT_THROW(solve<2>(info.id, p, tight()), std::domain_error) << info.id;
+  }
+  p.rhs = [](const State<2>& x, State<2>& dx, double t) {
+    dx = {t > 0.5 ? NAN : x[1], -x[0]};
+  };
+  SolverOptions o = tight();
+  o.max_steps = 100000;  // ~2000 steps reach t = 0.5; more means creeping up on the bad instant
+  for (const auto& info : solver_list()) {
+    if (info.kind == SolverKind::exact) continue;
+    const auto r = solve<2>(info.id, p, o);
+    EXPECT_EQ(r.status, SolveStatus::failed) << info.id;
+    // Named as non-finite, not as a step limit: a controller that shrinks its step towards
+    // t = 0.5 without end (NaN error estimates) would hit the budget instead.
+    EXPECT_NE(r.message.find("non-finite"), std::string::npos) << info.id << ": " << r.message;
   }
 }
 
@@ -145,5 +174,49 @@ TEST(SolverInterface, OnPieceAnnouncesEveryPiece) {
     ASSERT_EQ(solve<2>(info.id, p, tight()).status, SolveStatus::ok) << info.id;
     const std::vector<std::pair<double, double>> want = {{0, 0.5}, {0.5, 1.0}, {1.0, 1.5}, {1.5, 2.0}};
     EXPECT_EQ(seen, want) << info.id;
+  }
+}
+
+// The `stiff` flag tells the truth.  Prothero–Robinson, y' = −λ (y − cos t) − sin t with
+// λ = 1e6, y(0) = 1, exact y = cos t on [0, 10] (second component idle): a stiff solver follows
+// the smooth solution in a few hundred steps; an explicit one is held to h ≲ 3/λ by stability,
+// ~3e6 steps, and runs into a budget of 20000.  Run with and without the Jacobian: cvode_bdf
+// then uses CVODE's difference quotients (and must count no model Jacobian).
+TEST(SolverInterface, StiffFlagMatchesBehaviour) {
+  constexpr double lambda = 1e6;
+  Problem<2> p;
+  p.rhs = [](const State<2>& x, State<2>& dx, double t) {
+    dx = {-lambda * (x[0] - std::cos(t)) - std::sin(t), 0.0};
+  };
+  p.jacobian = [](const State<2>&, Jacobian<2>& J, double t, State<2>& dfdt) {
+    J << -lambda, 0, 0, 0;
+    dfdt = {-lambda * std::sin(t) - std::cos(t), 0.0};
+  };
+  p.lti_absent_reason = "test problem";
+  p.x0 = {1.0, 0.0};
+  p.times = {0.0, 5.0, 10.0};
+  SolverOptions o;
+  o.rtol = 1e-8;
+  o.atol = 1e-10;
+  o.max_steps = 20000;
+  for (bool with_jacobian : {true, false}) {
+    Problem<2> q = p;
+    if (!with_jacobian) q.jacobian = nullptr;
+    for (const auto& info : solver_list()) {
+      if (info.kind != SolverKind::adaptive) continue;
+      const auto r = solve<2>(info.id, q, o);
+      if (info.needs_jacobian && !with_jacobian) {
+        EXPECT_EQ(r.status, SolveStatus::not_applicable) << info.id;
+      } else if (info.stiff) {
+        ASSERT_EQ(r.status, SolveStatus::ok) << info.id << ": " << r.message;
+        EXPECT_LT(r.counters.steps_accepted, 2000) << info.id;
+        // Global error of a damped stiff solve: a few hundred local errors of 1e-8 at most.
+        EXPECT_NEAR(r.states[2][0], std::cos(10.0), 1e-6) << info.id;
+        if (!with_jacobian) EXPECT_EQ(r.counters.jacobian_evals, 0) << info.id;
+        if (with_jacobian) EXPECT_GT(r.counters.jacobian_evals, 0) << info.id;
+      } else {
+        EXPECT_EQ(r.status, SolveStatus::failed) << info.id << " took " << r.counters.steps_accepted;
+      }
+    }
   }
 }
