@@ -168,40 +168,45 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
 
   Eigen::Matrix<double, N, 1> xv, xn;
   GenVector zn;
-  auto propagate = [&](double h, double t_ref) {
+  // Two step lengths are "the same" within the rounding of the times they are differences of.
+  auto same_step = [](double h1, double h2, double t_ref) {
+    return std::abs(h1 - h2) <= 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_ref), h1);
+  };
+  // The step matrices of length h on the current segment, from the cache or computed.
+  auto step_matrices = [&](double h, double t_ref) -> const StepMatrices<N>& {
     auto& ps = prepared[si];
-    const double tol = 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_ref), h);
-    const StepMatrices<N>* E = nullptr;
     for (const auto& c : ps.cache)
-      if (std::abs(c.h - h) <= tol) E = &c;
-    if (!E) {
-      if (ps.cache.size() >= 8) ps.cache.erase(ps.cache.begin());
-      const Eigen::MatrixXd Ex = (ps.M * h).exp();
-      const Eigen::Index q = z.size();
-      StepMatrices<N> sm;
-      sm.h = h;
-      sm.Phi = Ex.topLeftCorner(N, N);
-      sm.Gamma = Ex.topRightCorner(N, q);
-      sm.Psi = Ex.bottomRightCorner(q, q);
-      sm.constant_inputs = ps.M.bottomRightCorner(q, q).isZero(0.0);
-      if (sm.constant_inputs) sm.c = sm.Gamma * z;
-      ps.cache.push_back(std::move(sm));
-      ++res.counters.matrix_exponentials;
-      E = &ps.cache.back();
+      if (same_step(c.h, h, t_ref)) return c;
+    if (ps.cache.size() >= 8) ps.cache.erase(ps.cache.begin());
+    const Eigen::MatrixXd Ex = (ps.M * h).exp();
+    const Eigen::Index q = z.size();
+    StepMatrices<N> sm;
+    sm.h = h;
+    sm.Phi = Ex.topLeftCorner(N, N);
+    sm.Gamma = Ex.topRightCorner(N, q);
+    sm.Psi = Ex.bottomRightCorner(q, q);
+    sm.constant_inputs = ps.M.bottomRightCorner(q, q).isZero(0.0);
+    if (sm.constant_inputs) sm.c = sm.Gamma * z;
+    ps.cache.push_back(std::move(sm));
+    ++res.counters.matrix_exponentials;
+    return ps.cache.back();
+  };
+  auto apply = [&](const StepMatrices<N>& E) {
+    if (E.constant_inputs) {
+      xn.noalias() = E.Phi * xv;
+      xv = xn + E.c;
+    } else {
+      // x <- Φ x + Γ z, z <- Ψ z: fixed-size and fixed-capacity products, no temporaries.
+      xn.noalias() = E.Phi * xv;
+      xn.noalias() += E.Gamma * z;
+      zn.noalias() = E.Psi * z;
+      z = zn;
+      xv = xn;
     }
-    if (E->constant_inputs) {
-      xn.noalias() = E->Phi * xv;
-      xv = xn + E->c;
-      ++res.counters.steps_accepted;
-      return;
-    }
-    // x <- Φ x + Γ z, z <- Ψ z: fixed-size and fixed-capacity products, no temporaries.
-    xn.noalias() = E->Phi * xv;
-    xn.noalias() += E->Gamma * z;
-    zn.noalias() = E->Psi * z;
-    z = zn;
-    xv = xn;
     ++res.counters.steps_accepted;
+  };
+  auto store = [](const Eigen::Matrix<double, N, 1>& v, State<N>& o) {
+    Eigen::Map<Eigen::Matrix<double, N, 1>>(o.data()) = v;
   };
 
   walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
@@ -210,15 +215,48 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     double t = a;
     for (std::size_t k = 0; k <= n_out; ++k) {
       const double target = k < n_out ? ot[k] : b;
+      const StepMatrices<N>* last = nullptr;  // the step that reached target, if one did
       while (t < target) {
         if (t >= segs[si].t_end && si + 1 < segs.size()) enter(si + 1, t);
         const double stop = std::min(target, segs[si].t_end);
         if (stop <= t) throw SolveFailure("lti segments do not cover the time line");
-        propagate(stop - t, stop);
+        last = &step_matrices(stop - t, stop);
+        apply(*last);
         t = stop;
       }
-      if (k < n_out)
-        for (int i = 0; i < N; ++i) ox[k][i] = xv[i];
+      if (k == n_out) break;
+      store(xv, ox[k]);
+      if (!last) continue;
+      // A run of equally spaced outputs inside the segment (the usual output grid): the same
+      // step for each, without the per-output segment and cache look-ups above.
+      const double seg_end = segs[si].t_end, h = last->h;
+      std::size_t j = k;  // the run is ot[k+1 .. j]
+      auto next_in_run = [&] {
+        return j + 1 < n_out && ot[j + 1] <= seg_end && same_step(ot[j + 1] - ot[j], h, ot[j + 1]);
+      };
+      if (last->constant_inputs) {
+        // Local copies: the stores to ox cannot alias them, so x stays in registers, and the
+        // time checks run in the shadow of the product's latency.
+        const Eigen::Matrix<double, N, N> Phi = last->Phi;
+        const Eigen::Matrix<double, N, 1> c = last->c;
+        Eigen::Matrix<double, N, 1> xl = xv;
+        while (next_in_run()) {
+          Eigen::Matrix<double, N, 1> y = c;
+          y.noalias() += Phi * xl;
+          xl = y;
+          std::copy(y.data(), y.data() + N, ox[++j].data());
+        }
+        xv = xl;
+        res.counters.steps_accepted += static_cast<long>(j - k);
+      } else {
+        while (next_in_run()) {
+          apply(*last);
+          store(xv, ox[++j]);
+        }
+      }
+      if (j == k) continue;
+      t = ot[j];
+      k = j;
     }
     for (int i = 0; i < N; ++i) x[i] = xv[i];
   });

@@ -41,12 +41,13 @@ template <int N>
 void check_problem(const Problem<N>& p) {
   if (!p.rhs) throw SolverUsageError("problem has no right-hand side");
   if (!std::isfinite(p.t0)) throw SolverUsageError("problem start time is not finite");
-  double prev = p.t0;
-  for (double t : p.times) {
-    if (!std::isfinite(t) || t < prev)
-      throw SolverUsageError("output times must be finite, non-decreasing and >= the start time");
-    prev = t;
-  }
+  // Non-decreasing from a finite t0 to a finite last time means every time is finite (a NaN
+  // fails its comparison).  Branch-free so that it vectorises: it runs over every output time of
+  // every solve, and the exact propagator spends only ~6 ns per output otherwise.
+  const auto& ts = p.times;
+  bool ok = ts.empty() || (ts.front() >= p.t0 && std::isfinite(ts.back()));
+  for (std::size_t i = 1; i < ts.size(); ++i) ok &= ts[i] >= ts[i - 1];
+  if (!ok) throw SolverUsageError("output times must be finite, non-decreasing and >= the start time");
 }
 
 // advance(x, a, b, out_t, n_out, out_x): integrate x from a to b (x holds the state at a on
@@ -80,8 +81,9 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
   while (i < p.times.size() && p.times[i] == t) out[i++] = x;
 
   for (double b : stops) {
-    std::size_t j = i;
-    while (j < p.times.size() && p.times[j] < b) ++j;
+    // The outputs before b (times are sorted): ot[i, j).
+    const std::size_t j = static_cast<std::size_t>(
+        std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
     if (p.on_piece) p.on_piece(t, b);
     advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
     if (!all_finite<N>(x)) {
