@@ -86,7 +86,9 @@ add_library(gyro_verification
   verification/cases_merkin_gyroframe.cpp
   verification/metrics.cpp
   verification/verify.cpp
+  verification/work_precision.cpp
   verification/json_writer.cpp
+  verification/json_reader.cpp
   verification/text.cpp)
 target_link_libraries(gyro_verification PUBLIC gyro_reference gyro_solvers)
 
@@ -99,7 +101,8 @@ add_executable(gyrobench
   cli/cmd_ballistic.cpp
   cli/cmd_sweep.cpp
   cli/report_doc.cpp
-  cli/plot.cpp)
+  cli/plot.cpp
+  cli/report_bench.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_verification Threads::Threads)
 # What the report's environment section says about this build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)

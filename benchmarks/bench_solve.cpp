@@ -1,45 +1,58 @@
-// Cost per solve: every case × solver at the verification settings (adaptive rtol 1e-10,
-// fixed step at the finest rung of the order ladder).  Counters: RHS evaluations, steps and
-// the achieved relative l∞ error, computed once outside the timed loop.
-//   build/benchmarks/gyro_benchmarks --benchmark_repetitions=10 --benchmark_out=bench.json
-#include "verification/verify.hpp"
+// Work against precision: every case of the study (verification/work_precision.hpp) × every
+// solver × every rung of its ladder, timed per solve (the solve alone, at 11 output times).
+// Counters (computed once, outside the timed loop): RHS evaluations, Jacobian evaluations, accepted and rejected steps, matrix
+// exponentials, the achieved relative l∞ error, and the rung's knob (rtol or dt).
+//
+// Names: wp/<case>/<solver>/<rung>, e.g. wp/r4-rolling/dopri5/rtol=1e-08.  The report reads the
+// JSON of these (`gyrobench report --bench FILE`); see the README for the commands.
+#include "verification/work_precision.hpp"
 
 #include <benchmark/benchmark.h>
+
+#include <memory>
 
 using namespace gyro;
 
 namespace {
 
-void bench_solve(benchmark::State& state, const Case* c, const SolverInfo* s) {
-  auto run = build_case(*c);
-  SolverOptions o;
-  o.rtol = kAdaptiveRtol;
-  o.atol = kAdaptiveRtol * run->state_scale();
-  o.dt = dt_ladder(*run).back();
-  const RunOutput first = run->run(s->id, o);
+struct Subject {
+  std::shared_ptr<const CaseRun> run;
+  std::shared_ptr<const Trajectory> truth;  // only for the stiff case
+};
+
+void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, WorkRung rung) {
+  const WorkPoint first = measure_rung(*subj.run, *s, rung, subj.truth.get());
   if (first.status != SolveStatus::ok) {
     state.SkipWithError(first.message.c_str());
     return;
   }
-  const ErrorMetrics m = error_metrics(first.numeric, *first.reference, run->state_scale());
+  // The solve alone: no reference evaluation, no conversion of the result (CaseRun::solve_only).
   for (auto _ : state) {
-    RunOutput out = run->run(s->id, o);
-    benchmark::DoNotOptimize(out.numeric.states.data());
+    SolveStatus st = subj.run->solve_only(s->id, rung.options);
+    benchmark::DoNotOptimize(st);
   }
-  state.counters["rhs_evals"] = static_cast<double>(first.counters.rhs_evals);
-  state.counters["steps"] = static_cast<double>(first.counters.steps_accepted);
-  state.counters["rejected"] = static_cast<double>(first.counters.steps_rejected);
-  state.counters["rel_error"] = m.linf_rel;
+  const Counters& c = first.counters;
+  state.counters["rhs_evals"] = static_cast<double>(c.rhs_evals);
+  state.counters["jac_evals"] = static_cast<double>(c.jacobian_evals);
+  state.counters["steps"] = static_cast<double>(c.steps_accepted);
+  state.counters["rejected"] = static_cast<double>(c.steps_rejected);
+  state.counters["expms"] = static_cast<double>(c.matrix_exponentials);
+  state.counters["rel_error"] = first.rel_error;
+  state.counters["knob"] = rung.knob;
 }
 
 const bool registered = [] {
-  for (const auto& c : case_list())
+  for (const WorkCase& wc : work_cases()) {
+    Subject subj;
+    subj.run = build_case(*find_case(wc.id), wc.params);
+    if (wc.truth_by_expm) subj.truth = std::make_shared<const Trajectory>(expm_truth(*subj.run));
     for (const auto& s : solver_list())
-      benchmark::RegisterBenchmark((c->info().id + "/" + s.id).c_str(), bench_solve, c.get(), &s)
-          ->Unit(benchmark::kMicrosecond);
+      for (const WorkRung& r : work_rungs(*subj.run, s))
+        benchmark::RegisterBenchmark(("wp/" + wc.id + "/" + s.id + "/" + r.label).c_str(), bench_rung,
+                                     subj, &s, r)
+            ->Unit(benchmark::kMicrosecond);
+  }
   return true;
 }();
 
 }  // namespace
-
-BENCHMARK_MAIN();

@@ -71,9 +71,9 @@ int cmd_list(Args& args) {
   }
   std::cout << "\nsolvers:\n";
   for (const auto& s : solver_list()) {
-    std::cout << "  " << std::left << std::setw(25) << s.id << std::setw(11) << kind_name(s.kind)
-              << "order " << (s.order ? std::to_string(s.order) : std::string("-")) << "  "
-              << s.description << '\n';
+    const std::string order = "order " + (s.order ? std::to_string(s.order) : std::string("-"));
+    std::cout << "  " << std::left << std::setw(25) << s.id << std::setw(11) << kind_name(s.kind) << std::setw(10)
+              << order << std::setw(7) << (s.stiff ? "stiff" : "") << s.description << '\n';
   }
   return kExitOk;
 }

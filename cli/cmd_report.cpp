@@ -6,6 +6,7 @@
 // end, so an error or an interrupted run leaves the previous report as it was.
 #include "args.hpp"
 #include "plot.hpp"
+#include "report_bench.hpp"
 #include "report_doc.hpp"
 
 #include "../solvers/solvers.hpp"
@@ -26,6 +27,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace gyro::cli {
@@ -34,13 +36,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kHelp = R"(usage: gyrobench report --out DIR
+const char* kHelp = R"(usage: gyrobench report --out DIR [--bench FILE]
 
 Runs every case with every applicable solver (the rules of 'gyrobench verify') and every
 claim, and writes DIR/: index.md and a self-contained index.html (figures beside it in
 DIR/figures, PNG and SVG, with their data and gnuplot scripts), results.json, accuracy.csv,
 ladders.csv, claims.csv and paper_audit.csv (every printed number and claim of the papers
 that the cases cover, beside what gyrobench computes).  Needs gnuplot (Debian: gnuplot-nox).
+
+  --bench FILE   Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of
+                 build/benchmarks/gyro_benchmarks: adds error against CPU time per case, the
+                 time-to-accuracy table (targets 1e-6 and 1e-10), gyrobench against CVODE on
+                 the LTI cases, work_time.csv and time_to_accuracy.csv
 
 The report is written to a temporary folder and moved into place at the end: an error or an
 interrupted run leaves the previous DIR intact.
@@ -217,7 +224,7 @@ std::string opt(const std::optional<double>& x) { return x ? fmt("%.6g", *x) : s
 }  // namespace
 
 int cmd_report(Args& args) {
-  std::string out_dir;
+  std::string out_dir, bench_file;
   while (!args.done()) {
     const auto a = args.next();
     if (is_help(a)) {
@@ -225,11 +232,15 @@ int cmd_report(Args& args) {
       return kExitOk;
     }
     if (a == "--out") out_dir = args.value(a);
+    else if (a == "--bench") bench_file = args.value(a);
     else throw UsageError("report: unknown option '" + std::string(a) + "'");
   }
   if (out_dir.empty()) throw UsageError("report: --out DIR is required");
   if (gnuplot_version().empty())
     throw std::runtime_error("gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
+  // Read first: a bad benchmark file is an error before any work, and leaves DIR untouched.
+  std::optional<BenchData> bench;
+  if (!bench_file.empty()) bench = read_bench(bench_file);
   fs::path target = fs::absolute(fs::path(out_dir)).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();
   if (!fs::is_directory(target.parent_path()))
@@ -403,7 +414,9 @@ int cmd_report(Args& args) {
   }
   d.h(2, "Contents");
   {
-    std::vector<std::string> items = {"The papers' errors found", "The papers audited", "Cases", "Environment"};
+    std::vector<std::string> items = {"The papers' errors found", "The papers audited", "Cases"};
+    if (bench) items.push_back("Work against time (benchmarks)");
+    items.push_back("Environment");
     for (const auto& r : reports) items.push_back(r.info.id + " — " + r.info.title);
     d.list(items);
   }
@@ -470,6 +483,13 @@ int cmd_report(Args& args) {
       d.table(t.header, t.rows);
     }
     for (const auto& [src, cap] : r.figures) d.image(src, cap);
+  }
+  if (bench) {
+    std::vector<std::string> lti;
+    for (const auto& r : reports)
+      for (const auto& row : r.rows)
+        if (row.solver == "expm" && row.check == "accuracy" && row.verdict == Verdict::pass) lti.push_back(r.info.id);
+    add_bench_section(d, *bench, tmp, lti);
   }
   d.h(2, "Environment");
   {

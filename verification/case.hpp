@@ -77,6 +77,10 @@ class CaseRun {
   // Solve with `solver`; `times` overrides the output grid (within [t0, last output time]).
   virtual RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form = false,
                         const std::vector<double>* times = nullptr) const = 0;
+  // The solve alone, as a benchmark times it: the case's own output grid, no reference, no
+  // copy of the states into a Trajectory.  Returns the status; `counters` if given.
+  virtual SolveStatus solve_only(std::string_view solver, const SolverOptions& opt,
+                                 Counters* counters = nullptr) const = 0;
   // max over the output grid and the components of |reference|: the scale of relative errors.
   double state_scale() const;
 };

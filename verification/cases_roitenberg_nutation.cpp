@@ -152,12 +152,15 @@ void register_roitenberg_nutation_cases(CaseList& out) {
                "the precession solution (3.4)-(3.7) with its (2.12) velocities; truth: (2.11) "
                "by expm"},
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
-           std::vector<ParamSpec>{{"mu", 0.5, "s", "A/2H = B/2H = C1/2H = C2/2H (nutation period ~ 2 pi mu)", Domain::positive}},
+           std::vector<ParamSpec>{{"mu", 0.5, "s", "A/2H = B/2H = C1/2H = C2/2H (nutation period ~ 2 pi mu)", Domain::positive},
+                                  {"slow_start", 0, "", "1: start on the slow manifold (no nutation excited: the stiff "
+                                   "setting); 0: with the (2.12) velocities", Domain::count}},
            time_params(1200, 240)),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         const Setup s = setup(v);
         const double mu = v.at("mu");
-        Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, grid(v));
+        const Start start = v.at("slow_start") > 0 ? Start::slow_manifold : Start::precession_velocity;
+        Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, grid(v), start);
         return std::make_unique<ProblemCaseRun<8>>(kFullNames, std::move(pr), std::nullopt,
                                                    [s](double t) { return precession8(s, t); },
                                                    1.0 / mu + base_rate(s.p));

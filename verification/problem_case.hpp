@@ -32,6 +32,12 @@ class ProblemCaseRun : public CaseRun {
     return std::vector<double>(x.begin(), x.end());
   }
 
+  SolveStatus solve_only(std::string_view solver, const SolverOptions& opt, Counters* counters) const override {
+    const SolveResult<N> r = solve<N>(solver, real_, opt);
+    if (counters) *counters = r.counters;
+    return r.status;
+  }
+
   RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form,
                 const std::vector<double>* times) const override {
     RunOutput out;

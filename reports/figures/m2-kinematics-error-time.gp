@@ -14,7 +14,9 @@ plot "m2-kinematics-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 
      "m2-kinematics-error-time.dat" index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title "cash_karp54", \
      "m2-kinematics-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
      "m2-kinematics-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
-     "m2-kinematics-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4"
+     "m2-kinematics-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4", \
+     "m2-kinematics-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "cvode_adams", \
+     "m2-kinematics-error-time.dat" index 8 using 1:2 with lines lw 1.5 lc 1 dt 2 title "cvode_bdf"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output "m2-kinematics-error-time.svg"
@@ -24,5 +26,7 @@ plot "m2-kinematics-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 
      "m2-kinematics-error-time.dat" index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title "cash_karp54", \
      "m2-kinematics-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
      "m2-kinematics-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
-     "m2-kinematics-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4"
+     "m2-kinematics-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4", \
+     "m2-kinematics-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "cvode_adams", \
+     "m2-kinematics-error-time.dat" index 8 using 1:2 with lines lw 1.5 lc 1 dt 2 title "cvode_bdf"
 unset output

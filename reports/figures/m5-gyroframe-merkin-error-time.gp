@@ -13,7 +13,9 @@ plot "m5-gyroframe-merkin-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc
      "m5-gyroframe-merkin-error-time.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "dopri5", \
      "m5-gyroframe-merkin-error-time.dat" index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title "cash_karp54", \
      "m5-gyroframe-merkin-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
-     "m5-gyroframe-merkin-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer"
+     "m5-gyroframe-merkin-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
+     "m5-gyroframe-merkin-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "cvode_adams", \
+     "m5-gyroframe-merkin-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "cvode_bdf"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output "m5-gyroframe-merkin-error-time.svg"
@@ -22,5 +24,7 @@ plot "m5-gyroframe-merkin-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc
      "m5-gyroframe-merkin-error-time.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "dopri5", \
      "m5-gyroframe-merkin-error-time.dat" index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title "cash_karp54", \
      "m5-gyroframe-merkin-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
-     "m5-gyroframe-merkin-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer"
+     "m5-gyroframe-merkin-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
+     "m5-gyroframe-merkin-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "cvode_adams", \
+     "m5-gyroframe-merkin-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "cvode_bdf"
 unset output

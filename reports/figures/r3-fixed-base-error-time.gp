@@ -15,7 +15,9 @@ plot "r3-fixed-base-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 
      "r3-fixed-base-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
      "r3-fixed-base-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
      "r3-fixed-base-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4", \
-     "r3-fixed-base-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm"
+     "r3-fixed-base-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm", \
+     "r3-fixed-base-error-time.dat" index 8 using 1:2 with lines lw 1.5 lc 1 dt 2 title "cvode_adams", \
+     "r3-fixed-base-error-time.dat" index 9 using 1:2 with lines lw 1.5 lc 2 dt 2 title "cvode_bdf"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output "r3-fixed-base-error-time.svg"
@@ -26,5 +28,7 @@ plot "r3-fixed-base-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 
      "r3-fixed-base-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
      "r3-fixed-base-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
      "r3-fixed-base-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4", \
-     "r3-fixed-base-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm"
+     "r3-fixed-base-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm", \
+     "r3-fixed-base-error-time.dat" index 8 using 1:2 with lines lw 1.5 lc 1 dt 2 title "cvode_adams", \
+     "r3-fixed-base-error-time.dat" index 9 using 1:2 with lines lw 1.5 lc 2 dt 2 title "cvode_bdf"
 unset output

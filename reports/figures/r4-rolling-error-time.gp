@@ -15,7 +15,9 @@ plot "r4-rolling-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 t
      "r4-rolling-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
      "r4-rolling-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
      "r4-rolling-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4", \
-     "r4-rolling-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm"
+     "r4-rolling-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm", \
+     "r4-rolling-error-time.dat" index 8 using 1:2 with lines lw 1.5 lc 1 dt 2 title "cvode_adams", \
+     "r4-rolling-error-time.dat" index 9 using 1:2 with lines lw 1.5 lc 2 dt 2 title "cvode_bdf"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output "r4-rolling-error-time.svg"
@@ -26,5 +28,7 @@ plot "r4-rolling-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 t
      "r4-rolling-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
      "r4-rolling-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
      "r4-rolling-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "rosenbrock4", \
-     "r4-rolling-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm"
+     "r4-rolling-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "expm", \
+     "r4-rolling-error-time.dat" index 8 using 1:2 with lines lw 1.5 lc 1 dt 2 title "cvode_adams", \
+     "r4-rolling-error-time.dat" index 9 using 1:2 with lines lw 1.5 lc 2 dt 2 title "cvode_bdf"
 unset output

@@ -16,7 +16,9 @@ plot "r5-circulation-work-precision.dat" index 0 using 1:2 with linespoints pt 1
      "r5-circulation-work-precision.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "cash_karp54", \
      "r5-circulation-work-precision.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "fehlberg78", \
      "r5-circulation-work-precision.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "bulirsch_stoer", \
-     "r5-circulation-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4"
+     "r5-circulation-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4", \
+     "r5-circulation-work-precision.dat" index 7 using 1:2 with linespoints pt 8 ps 1.0 lc 8 dt 1 title "cvode_adams", \
+     "r5-circulation-work-precision.dat" index 8 using 1:2 with linespoints pt 9 ps 1.0 lc 1 dt 2 title "cvode_bdf"
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output "r5-circulation-work-precision.svg"
@@ -26,5 +28,7 @@ plot "r5-circulation-work-precision.dat" index 0 using 1:2 with linespoints pt 1
      "r5-circulation-work-precision.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "cash_karp54", \
      "r5-circulation-work-precision.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "fehlberg78", \
      "r5-circulation-work-precision.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "bulirsch_stoer", \
-     "r5-circulation-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4"
+     "r5-circulation-work-precision.dat" index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title "rosenbrock4", \
+     "r5-circulation-work-precision.dat" index 7 using 1:2 with linespoints pt 8 ps 1.0 lc 8 dt 1 title "cvode_adams", \
+     "r5-circulation-work-precision.dat" index 8 using 1:2 with linespoints pt 9 ps 1.0 lc 1 dt 2 title "cvode_bdf"
 unset output

@@ -62,12 +62,39 @@ expect 2 "unknown sweep" -- sweep nope
 expect 2 "--threads" -- sweep ballistic-grid --threads 0
 expect 2 "is not a folder" -- report --out /nonexistent-dir/report
 expect 2 "--out DIR is required" -- report
+# A bad benchmark file stops the report before any work: one line, exit 1, nothing written.
+bd=$(mktemp -d)
+expect 1 "cannot read benchmark file" -- report --out "$bd/rep" --bench "$bd/none.json"
+echo '{"benchmarks": [' > "$bd/bad.json"
+expect 1 "is not JSON: line 2, column 1: unexpected end" -- report --out "$bd/rep" --bench "$bd/bad.json"
+echo '{"context": {}, "benchmarks": []}' > "$bd/empty.json"
+expect 1 "holds no wp/ benchmark" -- report --out "$bd/rep" --bench "$bd/empty.json"
+[ -e "$bd/rep" ] && { echo "FAIL: report wrote a folder despite a bad --bench file"; fail=1; }
+rm -rf "$bd"
 # A report into a fresh folder: written whole, with its figures; a second run replaces it.
 tmpd=$(mktemp -d)
 if "$bin" report --out "$tmpd/rep" 2>/dev/null && [ -f "$tmpd/rep/index.html" ] && [ -n "$(ls "$tmpd/rep/figures"/*.png 2>/dev/null)" ]; then
   echo stale > "$tmpd/rep/stale-file"
-  "$bin" report --out "$tmpd/rep" 2>/dev/null
+  # The second run with a (tiny, hand-written) benchmark file in Google Benchmark's format.
+  cat > "$tmpd/bench.json" <<'JSON'
+{"context": {"date": "2026-12-14", "num_cpus": 2},
+ "benchmarks": [
+  {"name": "wp/r3-fixed-base/expm/exact_median", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "aggregate",
+   "aggregate_name": "median", "repetitions": 3, "cpu_time": 3.9, "time_unit": "us", "rel_error": 1.7e-15, "rhs_evals": 0, "knob": 0},
+  {"name": "wp/r3-fixed-base/expm/exact_cv", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "aggregate",
+   "aggregate_name": "cv", "repetitions": 3, "cpu_time": 0.02, "time_unit": "us", "rel_error": 0, "rhs_evals": NaN},
+  {"name": "wp/r3-fixed-base/cvode_adams/rtol=1e-07", "run_name": "wp/r3-fixed-base/cvode_adams/rtol=1e-07",
+   "run_type": "iteration", "repetitions": 1, "cpu_time": 361000, "time_unit": "ns", "rel_error": 6.6e-7, "rhs_evals": 240, "knob": 1e-7},
+  {"name": "BM_phi_loop/240", "run_type": "iteration", "cpu_time": 1.6, "time_unit": "us"}
+ ]}
+JSON
+  "$bin" report --out "$tmpd/rep" --bench "$tmpd/bench.json" 2>/dev/null
   [ -e "$tmpd/rep/stale-file" ] && { echo "FAIL: report did not replace the old folder"; fail=1; }
+  grep -q "r3-fixed-base,1e-06,cvode_adams,rtol=1e-07,6.600e-07,361," "$tmpd/rep/time_to_accuracy.csv" ||
+    { echo "FAIL: report --bench: time_to_accuracy.csv lacks the ns-to-us converted CVODE row"; fail=1; }
+  grep -q "| r3-fixed-base | 1e-06 | expm (exact) 3.9 µs | not reached | cvode_adams (rtol=1e-07) 361 µs | 92.6 | — |" "$tmpd/rep/index.md" ||
+    { echo "FAIL: report --bench: no CVODE comparison row in index.md"; fail=1; }
+  rm -f "$tmpd/bench.json"
   [ -n "$(ls -A "$tmpd" | grep -v '^rep$')" ] && { echo "FAIL: report left temporary folders: $(ls -A "$tmpd")"; fail=1; }
 else
   echo "FAIL: report --out $tmpd/rep did not write a report"; fail=1

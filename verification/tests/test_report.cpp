@@ -2,6 +2,7 @@
 // every file index.md and index.html reference exists, and every case gyrobench knows appears.
 // (A case added without regenerating reports/ fails here.)
 #include "verification/case.hpp"
+#include "verification/work_precision.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,8 +39,19 @@ void expect_references_exist(const fs::path& doc, const std::regex& re) {
 }  // namespace
 
 TEST(Report, FilesExist) {
-  for (const char* f : {"index.md", "index.html", "results.json", "accuracy.csv", "claims.csv", "ladders.csv", "paper_audit.csv"})
+  for (const char* f : {"index.md", "index.html", "results.json", "accuracy.csv", "claims.csv", "ladders.csv",
+                        "paper_audit.csv", "work_time.csv", "time_to_accuracy.csv"})
     EXPECT_TRUE(fs::exists(kReports / f)) << f;
+}
+
+// The main command feeds the benchmarks' work–precision data into the report: the section and
+// one error-against-time figure per case of the study must be there.
+TEST(Report, WorkAgainstTimeFromTheBenchmarks) {
+  const std::string md = slurp(kReports / "index.md");
+  EXPECT_NE(md.find("## Work against time (benchmarks)"), std::string::npos) << "regenerate reports/ with the main command";
+  EXPECT_NE(md.find("### Time to accuracy"), std::string::npos);
+  for (const auto& wc : gyro::work_cases())
+    EXPECT_TRUE(fs::exists(kReports / "figures" / (wc.id + "-work-time.png"))) << wc.id;
 }
 
 TEST(Report, MarkdownReferencesExist) {

@@ -1,0 +1,79 @@
+#include "work_precision.hpp"
+
+#include "text.hpp"
+#include "verify.hpp"
+
+#include <stdexcept>
+
+namespace gyro {
+
+std::vector<WorkCase> work_cases() {
+  // Ten output intervals, as verify's tolerance ladder: a solver without dense output must land
+  // on every output time, and on the cases' own grids (240–600 intervals) its steps would be
+  // set by the grid, not by rtol.
+  const ParamMap sparse = {{"n_out", 10.0}};
+  std::vector<WorkCase> out;
+  for (const auto& c : case_list()) {
+    const auto info = c->info();
+    if (info.kind != CaseKind::asymptotic) {
+      if (build_case(*c)->has_reference()) out.push_back({info.id, false, sparse});
+    } else if (info.id == "r2-nutation") {
+      // Stiff: started on the slow manifold the solution holds no nutation, so a stiff solver
+      // may step over the fast mode; the case's reference is an approximation, hence expm.
+      ParamMap p = sparse;
+      p["slow_start"] = 1.0;
+      out.push_back({info.id, true, p});
+    }
+  }
+  return out;
+}
+
+std::vector<WorkRung> work_rungs(const CaseRun& run, const SolverInfo& solver) {
+  std::vector<WorkRung> out;
+  switch (solver.kind) {
+    case SolverKind::exact:
+      out.push_back({"exact", 0.0, SolverOptions{}});
+      break;
+    case SolverKind::fixed_step:
+      for (double dt : dt_ladder(run)) {
+        SolverOptions o;
+        o.dt = dt;
+        out.push_back({format("dt=%.4g", dt), dt, o});
+      }
+      break;
+    case SolverKind::adaptive:
+      for (int e = 4; e <= 12; ++e) {
+        const double rtol = std::pow(10.0, -e);
+        SolverOptions o;
+        o.rtol = rtol;
+        o.atol = rtol * run.state_scale();  // the same relative demand on every component
+        out.push_back({format("rtol=1e-%02d", e), rtol, o});
+      }
+      break;
+  }
+  return out;
+}
+
+Trajectory expm_truth(const CaseRun& run) {
+  RunOutput r = run.run("expm", SolverOptions{});
+  if (r.status != SolveStatus::ok) throw std::runtime_error("expm cannot give the truth: " + r.message);
+  return std::move(r.numeric);
+}
+
+WorkPoint measure_rung(const CaseRun& run, const SolverInfo& solver, const WorkRung& rung,
+                       const Trajectory* truth) {
+  WorkPoint p;
+  RunOutput r = run.run(solver.id, rung.options);
+  p.status = r.status;
+  p.message = r.message;
+  p.counters = r.counters;
+  if (r.status != SolveStatus::ok) return p;
+  if (truth) {
+    p.rel_error = error_metrics(r.numeric, *truth).linf_rel;
+  } else {
+    p.rel_error = error_metrics(r.numeric, *r.reference, run.state_scale()).linf_rel;
+  }
+  return p;
+}
+
+}  // namespace gyro
