@@ -50,6 +50,9 @@ ParamMap resolve_params(const Case& c, const ParamMap& overrides) {
       case Domain::count:
         if (!(v >= 1 && v <= 1e6 && v == std::floor(v))) bad("a whole number from 1 to 1e6");
         break;
+      case Domain::flag:
+        if (!(v == 0 || v == 1)) bad("0 or 1");
+        break;
     }
     values[name] = v;
   }

@@ -31,7 +31,7 @@ struct CaseInfo {
   std::string reference;   // what the reference is, in one line
 };
 
-enum class Domain { any, positive, nonnegative, count };
+enum class Domain { any, positive, nonnegative, count, flag };  // flag: 0 or 1
 
 struct ParamSpec {
   std::string name;

@@ -154,12 +154,12 @@ void register_roitenberg_nutation_cases(CaseList& out) {
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
            std::vector<ParamSpec>{{"mu", 0.5, "s", "A/2H = B/2H = C1/2H = C2/2H (nutation period ~ 2 pi mu)", Domain::positive},
                                   {"slow_start", 0, "", "1: start on the slow manifold (no nutation excited: the stiff "
-                                   "setting); 0: with the (2.12) velocities", Domain::count}},
+                                   "setting); 0: with the (2.12) velocities", Domain::flag}},
            time_params(1200, 240)),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         const Setup s = setup(v);
         const double mu = v.at("mu");
-        const Start start = v.at("slow_start") > 0 ? Start::slow_manifold : Start::precession_velocity;
+        const Start start = v.at("slow_start") == 1 ? Start::slow_manifold : Start::precession_velocity;
         Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, grid(v), start);
         return std::make_unique<ProblemCaseRun<8>>(kFullNames, std::move(pr), std::nullopt,
                                                    [s](double t) { return precession8(s, t); },

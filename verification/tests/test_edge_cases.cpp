@@ -75,6 +75,11 @@ TEST(EdgeCases, BadInputRefused) {
   EXPECT_THROW(build_case(fb, {{"n_out", 2.5}}), CaseInputError);   // not a count
   EXPECT_THROW(build_case(fb, {{"kk", 1}}), CaseInputError);        // unknown parameter
   EXPECT_THROW(build_case(fb, {{"s", NAN}}), CaseInputError);       // not a number
+  const Case& nut = *find_case("r2-nutation");
+  EXPECT_THROW(build_case(nut, {{"slow_start", 0.5}}), CaseInputError);  // a flag is 0 or 1
+  EXPECT_THROW(build_case(nut, {{"slow_start", 2}}), CaseInputError);
+  EXPECT_NO_THROW(build_case(nut, {{"slow_start", 0}}));
+  EXPECT_NO_THROW(build_case(nut, {{"slow_start", 1}}));
   // s = 0 at ω² = kr: the circulation resonates, (5.20) and (5.36) do not exist.
   EXPECT_THROW(build_case(*find_case("r5-circulation"), {{"s", 0}, {"omega", 0.02}}), CaseInputError);
   EXPECT_THROW(build_case(*find_case("r5-resonance"), {{"s", 0}}), CaseInputError);
