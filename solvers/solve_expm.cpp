@@ -230,9 +230,15 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       // A run of equally spaced outputs inside the segment (the usual output grid): the same
       // step for each, without the per-output segment and cache look-ups above.
       const double seg_end = segs[si].t_end, h = last->h;
+      // same_step's tolerance at the segment's largest |t|: one interval test per output.
+      const double tol = 8 * std::numeric_limits<double>::epsilon() *
+                         std::max({std::abs(segs[si].t_begin), std::abs(seg_end), h});
+      const double h_lo = h - tol, h_hi = h + tol;
       std::size_t j = k;  // the run is ot[k+1 .. j]
       auto next_in_run = [&] {
-        return j + 1 < n_out && ot[j + 1] <= seg_end && same_step(ot[j + 1] - ot[j], h, ot[j + 1]);
+        if (j + 1 >= n_out || !(ot[j + 1] <= seg_end)) return false;
+        const double d = ot[j + 1] - ot[j];
+        return d >= h_lo && d <= h_hi;
       };
       if (last->constant_inputs) {
         // Local copies: the stores to ox cannot alias them, so x stays in registers, and the
@@ -241,10 +247,8 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
         const Eigen::Matrix<double, N, 1> c = last->c;
         Eigen::Matrix<double, N, 1> xl = xv;
         while (next_in_run()) {
-          Eigen::Matrix<double, N, 1> y = c;
-          y.noalias() += Phi * xl;
-          xl = y;
-          std::copy(y.data(), y.data() + N, ox[++j].data());
+          xl = Phi * xl + c;
+          std::copy(xl.data(), xl.data() + N, ox[++j].data());
         }
         xv = xl;
         res.counters.steps_accepted += static_cast<long>(j - k);

@@ -46,7 +46,12 @@ void check_problem(const Problem<N>& p) {
   // every solve, and the exact propagator spends only ~6 ns per output otherwise.
   const auto& ts = p.times;
   bool ok = ts.empty() || (ts.front() >= p.t0 && std::isfinite(ts.back()));
-  for (std::size_t i = 1; i < ts.size(); ++i) ok &= ts[i] >= ts[i - 1];
+  if (ok && ts.size() > 1) {
+    // Eigen's vectorised count (GCC leaves the plain loop scalar): every t[i] >= t[i-1].
+    const auto n = static_cast<Eigen::Index>(ts.size()) - 1;
+    const Eigen::Map<const Eigen::ArrayXd> prev(ts.data(), n), next(ts.data() + 1, n);
+    ok = (next >= prev).count() == n;
+  }
   if (!ok) throw SolverUsageError("output times must be finite, non-decreasing and >= the start time");
 }
 
