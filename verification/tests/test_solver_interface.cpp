@@ -136,6 +136,14 @@ TEST(SolverInterface, BadOptionsAreUsageErrors) {
   Problem<2> bad = oscillator({0.0, 1.0});
   bad.times = {1.0, 0.5};  // decreasing output times
   EXPECT_THROW(solve<2>("dopri5", bad, SolverOptions{}), SolverUsageError);
+  // The vectorised order check must also catch a NaN inside, an infinite end, a start before t0.
+  for (const std::vector<double>& ts : {std::vector<double>{0.0, NAN, 1.0}, std::vector<double>{0.0, 0.5, INFINITY},
+                                        std::vector<double>{-1.0, 0.5}, std::vector<double>{0.0, 0.2, 0.1, 0.3, 0.4}}) {
+    bad.times = ts;
+    EXPECT_THROW(solve<2>("expm", bad, SolverOptions{}), SolverUsageError) << ts[1];
+  }
+  bad.times = {0.0, 0.5, 0.5, 1.0};  // repeated times are allowed (non-decreasing)
+  EXPECT_NO_THROW(solve<2>("expm", bad, SolverOptions{}));
 }
 
 // Without an lti form the exact propagator says so; without a Jacobian, rosenbrock4 does.
@@ -159,6 +167,60 @@ TEST(SolverInterface, ExpmExactOnOscillator) {
   for (std::size_t i = 0; i < p.times.size(); ++i) {
     EXPECT_NEAR(r.states[i][0], std::cos(p.times[i]), 1e-15);
     EXPECT_NEAR(r.states[i][1], -std::sin(p.times[i]), 1e-15);
+  }
+}
+
+// The exact propagator's run loop (equally spaced outputs stepped without look-ups) on grids
+// that break it: uniform runs of two spacings, a repeated time, an irregular tail, a run that
+// crosses a segment boundary, with constant inputs (x' = A x + b) and with a sinusoidal input
+// (the general Φ, Γ, Ψ step).  Exact: x = (cos t, −sin t) + particular solution.
+TEST(SolverInterface, ExpmRunsOnIrregularGrids) {
+  std::vector<double> ts;
+  for (int i = 0; i <= 40; ++i) ts.push_back(0.05 * i);            // h = 0.05 up to t = 2
+  for (int i = 1; i <= 30; ++i) ts.push_back(2.0 + 0.1 * i);       // h = 0.1 up to 5
+  ts.push_back(5.0);                                               // repeated time
+  for (double t : {5.3, 5.31, 6.0, 7.77, 9.0, 9.5, 10.0}) ts.push_back(t);
+  // Two segments, [0, 3.33] and [3.33, 10]: the h = 0.1 run crosses the boundary.  Forcing b on
+  // the first (constant, x' = A x + (0, 1)), a drive sin(2 τ) on x1' on the second.
+  Problem<2> p = oscillator(ts);
+  PiecewiseLti<2> lti;
+  LtiSegment<2> s1, s2;
+  s1.t_begin = 0; s1.t_end = 3.33;
+  s1.A << 0, 1, -1, 0;
+  s1.G = Eigen::MatrixXd::Zero(2, 1); s1.G(1, 0) = 1.0;
+  s1.F = Eigen::MatrixXd::Zero(1, 1);
+  s1.z0 = Eigen::VectorXd::Ones(1);
+  s1.scale_group = {0};
+  s2 = s1;
+  s2.t_begin = 3.33; s2.t_end = 10.0;
+  s2.G = Eigen::MatrixXd::Zero(2, 2); s2.G(1, 1) = 1.0;          // z = (cos 2τ, sin 2τ)
+  s2.F = Eigen::MatrixXd::Zero(2, 2); s2.F(0, 1) = -2; s2.F(1, 0) = 2;
+  s2.z0 = Eigen::Vector2d(1.0, 0.0);
+  s2.scale_group = {0, 0};
+  lti.segments = {s1, s2};
+  p.lti = lti;
+  p.x0 = {0.5, 0.2};
+  const auto r = solve<2>("expm", p, SolverOptions{});
+  ASSERT_EQ(r.status, SolveStatus::ok) << r.message;
+  // Exact, from x0 = (0.5, 0.2).  Segment 1, x1'' + x1 = 1: x1 = 1 + (x1₀ − 1) cos t + x2₀ sin t.
+  // Segment 2 from (a, b) at 3.33, x1'' + x1 = sin 2u (u = t − 3.33), particular −sin(2u)/3:
+  // x1 = a cos u + (b + 2/3) sin u − sin(2u)/3, x2 = x1'.
+  auto seg1 = [](double t, double& x1, double& x2) {
+    x1 = 1 - 0.5 * std::cos(t) + 0.2 * std::sin(t);
+    x2 = 0.5 * std::sin(t) + 0.2 * std::cos(t);
+  };
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const double t = ts[i];
+    double x1, x2;
+    seg1(std::min(t, 3.33), x1, x2);
+    if (t > 3.33) {
+      const double a = x1, b = x2, u = t - 3.33;
+      x1 = a * std::cos(u) + (b + 2.0 / 3) * std::sin(u) - std::sin(2 * u) / 3;
+      x2 = -a * std::sin(u) + (b + 2.0 / 3) * std::cos(u) - 2.0 / 3 * std::cos(2 * u);
+    }
+    // ~100 products of rounding 1e-16 each, on states of size 1.
+    EXPECT_NEAR(r.states[i][0], x1, 1e-13) << "t = " << t;
+    EXPECT_NEAR(r.states[i][1], x2, 1e-13) << "t = " << t;
   }
 }
 
