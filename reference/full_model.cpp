@@ -81,7 +81,6 @@ Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in,
   auto prec = std::make_shared<PrecessionModel>(p, m);
   const Eigen::Matrix<double, 8, 4> B = forcing_map(in);
   Problem<8> pr;
-  pr.on_piece = [prec](double a, double b) { prec->select_piece(a, b); };
   pr.rhs = [prec, B, p, in](const State8& y, State8& dy, double t) {
     State4 f, zero{};
     prec->rhs(zero, f, t);

@@ -67,16 +67,15 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
                                    const State<4>& x0, std::vector<double> times) {
   auto hist = std::make_shared<const VelocityHistory>(h);
   // Inside a leg the velocity and acceleration are those of the leg that contains the piece
-  // (a stage at a jump instant must not see the next leg): Problem::on_piece sets the hint.
-  auto hint = std::make_shared<double>(NAN);
-  auto leg_at = [hist, hint](double t) -> const Leg& {
+  // (a stage at a jump instant must not see the next leg): see current_piece_midpoint().
+  auto leg_at = [hist](double t) -> const Leg& {
     const auto& legs = hist->legs();
-    const double u = std::isnan(*hint) ? t : *hint;
+    const double mid = current_piece_midpoint();
+    const double u = std::isnan(mid) ? t : mid;
     auto it = std::upper_bound(legs.begin(), legs.end(), u, [](double x, const Leg& l) { return x < l.t_start; });
     return it == legs.begin() ? legs.front() : *(it - 1);
   };
   Problem<4> pr;
-  pr.on_piece = [hint](double a, double b) { *hint = 0.5 * (a + b); };
   pr.rhs = [p, leg_at](const State<4>& x, State<4>& dx, double t) {
     const Leg& l = leg_at(t);
     const double tau = t - l.t_start;

@@ -21,7 +21,10 @@ PrecessionModel::PrecessionModel(VerticalParams p, std::shared_ptr<const Segment
 }
 
 InputSample PrecessionModel::inputs(double t) const {
-  if (seg_) return std::isnan(hint_) ? seg_->at(t) : seg_->at(t, hint_);
+  if (seg_) {
+    const double mid = current_piece_midpoint();
+    return std::isnan(mid) ? seg_->at(t) : seg_->at(t, mid);
+  }
   return in_(t);
 }
 
@@ -211,7 +214,6 @@ Problem<4> base_problem(const VerticalParams& p, Inputs in, const State4& x0,
                         std::vector<double> times, Form form) {
   auto model = std::make_shared<PrecessionModel>(p, std::move(in), form);
   Problem<4> pr;
-  pr.on_piece = [model](double a, double b) { model->select_piece(a, b); };
   pr.rhs = [model](const State4& x, State4& dx, double t) { model->rhs(x, dx, t); };
   pr.jacobian = [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt) {
     model->jacobian(x, J, t, dfdt);

@@ -48,16 +48,12 @@ class PrecessionModel {
   PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs,
                   Form form = Form::real);
 
-  // Segment manoeuvres: evaluate the inputs of the segment containing (a + b)/2 while a solver
-  // integrates [a, b] (Problem::on_piece).  State of the model, so one model must not serve two
-  // solves at once.
-  void select_piece(double a, double b) const { hint_ = 0.5 * (a + b); }
-
   void rhs(const State4& x, State4& dxdt, double t) const;
   // df/dx and ∂f/∂t (uses v'', ω' and the rolling derivative of the inputs).
   void jacobian(const State4& x, Jacobian<4>& J, double t, State4& dfdt) const;
   const VerticalParams& params() const { return p_; }
-  // The inputs at t (for segment manoeuvres: of the piece selected by select_piece).
+  // The inputs at t (for segment manoeuvres: of the segment that holds the piece a solver is
+  // integrating, current_piece_midpoint(); outside a solve, of the segment that holds t).
   InputSample inputs(double t) const;
 
  private:
@@ -65,7 +61,6 @@ class PrecessionModel {
   SmoothManoeuvre in_;
   std::shared_ptr<const SegmentManoeuvre> seg_;
   Form form_;
-  mutable double hint_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The coefficient matrix of (2.12) at turn rate ω (real form, state order α, β, γ, δ).

@@ -71,12 +71,15 @@ struct Problem {
   std::vector<double> times;        // output times, non-decreasing, each >= t0
   std::vector<double> breakpoints;  // kinks of f in t: every solver restarts there
   std::vector<Jump<N>> jumps;       // state increments; every solver restarts there
-  // Called by every solver before it integrates a piece [a, b] between restart instants.  A
-  // model with piecewise inputs uses it to evaluate the inputs of *this* piece at its end
-  // points: a Runge–Kutta stage at t = b must see the segment that ends at b, not the next one
-  // (else every segment boundary costs an O(h) error and the method's order drops to 1).
-  std::function<void(double a, double b)> on_piece;
 };
+
+// The midpoint of the piece [a, b] (between restart instants) that a solver on this thread is
+// integrating, NaN outside a solve.  A model with piecewise inputs evaluates the segment that
+// contains it: a Runge–Kutta stage at t = b must see the segment that ends at b, not the next one
+// (else every segment boundary costs an O(h) error and the method's order drops to 1).  Set by
+// every solver (solvers/timeline.hpp); thread-local, so a model holds no state of the solve and
+// one Problem may be solved on several threads at once.
+double current_piece_midpoint();
 
 struct SolverOptions {
   double rtol = 1e-10;

@@ -6,9 +6,19 @@
 #include <boost/numeric/odeint/util/odeint_error.hpp>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace gyro {
+
+namespace detail {
+double& piece_midpoint_slot() {
+  thread_local double mid = std::numeric_limits<double>::quiet_NaN();
+  return mid;
+}
+}  // namespace detail
+
+double current_piece_midpoint() { return detail::piece_midpoint_slot(); }
 
 const std::vector<SolverInfo>& solver_list() {
   static const std::vector<SolverInfo> list = {

@@ -55,6 +55,20 @@ void check_problem(const Problem<N>& p) {
   if (!ok) throw SolverUsageError("output times must be finite, non-decreasing and >= the start time");
 }
 
+// The slot behind current_piece_midpoint() (solvers.cpp), and the scope that sets it for the
+// duration of one piece and restores it after (also on an exception).
+double& piece_midpoint_slot();
+class PieceScope {
+ public:
+  PieceScope(double a, double b) : saved_(piece_midpoint_slot()) { piece_midpoint_slot() = 0.5 * (a + b); }
+  ~PieceScope() { piece_midpoint_slot() = saved_; }
+  PieceScope(const PieceScope&) = delete;
+  PieceScope& operator=(const PieceScope&) = delete;
+
+ private:
+  double saved_;
+};
+
 // advance(x, a, b, out_t, n_out, out_x): integrate x from a to b (x holds the state at a on
 // entry and at b on return), writing the state at each out_t[i] (a < out_t[i] < b) to out_x[i].
 template <int N, class Advance>
@@ -89,8 +103,10 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
     // The outputs before b (times are sorted): ot[i, j).
     const std::size_t j = static_cast<std::size_t>(
         std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
-    if (p.on_piece) p.on_piece(t, b);
-    advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
+    {
+      const PieceScope piece(t, b);
+      advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
+    }
     if (!all_finite<N>(x)) {
       std::ostringstream msg;
       msg << "the solution became non-finite before t = " << b;

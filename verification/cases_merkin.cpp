@@ -46,8 +46,10 @@ struct Track {
   std::vector<RhumbLeg> legs;
   std::vector<double> start_phi, start_lam;  // at each leg start (exact)
 
-  const RhumbLeg& leg_at(double t, double hint) const {
-    const double u = std::isnan(hint) ? t : hint;
+  // The leg of the piece a solver is integrating (current_piece_midpoint()), else of t.
+  const RhumbLeg& leg_at(double t) const {
+    const double mid = current_piece_midpoint();
+    const double u = std::isnan(mid) ? t : mid;
     std::size_t i = 0;
     while (i + 1 < legs.size() && legs[i + 1].t0 <= u) ++i;
     return legs[i];
@@ -127,16 +129,14 @@ Track meridian_transit(double vN) {
 // (2.6) as a Problem on (φ, λ), with its Jacobian.
 Problem<2> kinematics_problem(std::shared_ptr<const Track> tr, std::vector<double> times) {
   Problem<2> pr;
-  auto hint = std::make_shared<double>(NAN);
-  pr.on_piece = [hint](double a, double b) { *hint = 0.5 * (a + b); };
-  pr.rhs = [tr, hint](const State<2>& x, State<2>& dx, double t) {
-    const RhumbLeg& l = tr->leg_at(t, *hint);
+  pr.rhs = [tr](const State<2>& x, State<2>& dx, double t) {
+    const RhumbLeg& l = tr->leg_at(t);
     const double v = l.v0 + l.a * (t - l.t0);
     dx[0] = v * std::cos(l.chi) / R2(tr->E, x[0]);                        // Merkin (2.6)
     dx[1] = v * std::sin(l.chi) / (R1(tr->E, x[0]) * std::cos(x[0]));    // Merkin (2.6)
   };
-  pr.jacobian = [tr, hint](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) {
-    const RhumbLeg& l = tr->leg_at(t, *hint);
+  pr.jacobian = [tr](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) {
+    const RhumbLeg& l = tr->leg_at(t);
     const double v = l.v0 + l.a * (t - l.t0), r2 = R2(tr->E, x[0]), rc = R1(tr->E, x[0]) * std::cos(x[0]);
     J << -v * std::cos(l.chi) * dR2_dphi(tr->E, x[0]) / (r2 * r2), 0,
         -v * std::sin(l.chi) * dR1cos_dphi(tr->E, x[0]) / (rc * rc), 0;

@@ -441,10 +441,10 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   const State4 x0{2e-4, -1e-4, 3e-4, 1e-4};
   const auto tr = solve<4>("expm", make_problem(p, m, x0, times), SolverOptions{});
   // (7.2)–(7.6): w = w1 e^{iψ}, θ = θ1 e^{iψ}, i v = (v_E + i v_N) e^{iψ}.
-  // The inputs of the piece being integrated at its end points (see Problem::on_piece).
-  auto hint = std::make_shared<double>(0.0);
-  auto vf = [m, hint](double t) {
-    const InputSample in = m->at(t, *hint);
+  // The inputs of the piece being integrated at its end points (see current_piece_midpoint()).
+  auto vf = [m](double t) {
+    const double mid = current_piece_midpoint();
+    const InputSample in = std::isnan(mid) ? m->at(t) : m->at(t, mid);
     const cplx e = std::exp(cplx{0, -in.psi});
     return std::array<cplx, 2>{cplx{0, 1} * in.v * e, cplx{0, 1} * (in.v_dot + cplx{0, 1} * in.v * in.omega) * e};
   };
@@ -454,7 +454,6 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   o.rtol = 1e-12;
   o.atol = 1e-16;
   Problem<4> gp = make_geographic_problem(s.gp, vf, {w0.real(), w0.imag(), th0.real(), th0.imag()}, times, m->boundaries());
-  gp.on_piece = [hint](double a, double b) { *hint = 0.5 * (a + b); };
   const auto geo = solve<4>("fehlberg78", gp, o);
   if (tr.status != SolveStatus::ok || geo.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: track/geographic solve failed");
   double e = 0, mx = 0;

@@ -3,7 +3,7 @@ include(GoogleTest)
 # Each suite is its own executable so that ctest runs them in parallel (-j2).
 function(gyro_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE gyro_verification GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE gyro_verification GTest::gtest_main Threads::Threads)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <limits>
+#include <set>
+#include <thread>
 
 using namespace gyro;
 
@@ -224,18 +228,67 @@ TEST(SolverInterface, ExpmRunsOnIrregularGrids) {
   }
 }
 
-// Every solver announces each piece before integrating it, so that a model with piecewise
-// inputs evaluates the right segment at the piece's end points.
-TEST(SolverInterface, OnPieceAnnouncesEveryPiece) {
+// Every solver tells the model which piece it integrates: at every call of f (and of the
+// Jacobian), current_piece_midpoint() is the midpoint of a piece [a, b] between restart instants
+// with a <= t <= b — also at t = b, where a Runge–Kutta stage must see the segment that ends
+// there.  Outside a solve it is NaN, also after a solve that failed by an exception.
+TEST(SolverInterface, CurrentPieceSeenByTheModel) {
+  const std::vector<std::pair<double, double>> pieces = {{0, 0.5}, {0.5, 1.0}, {1.0, 1.5}, {1.5, 2.0}};
   for (const auto& info : solver_list()) {
+    if (info.kind == SolverKind::exact) continue;  // expm never calls f
     Problem<2> p = oscillator({0.0, 0.4, 1.0, 2.0});
     p.breakpoints = {0.5, 1.5};
     p.jumps.push_back({1.0, {0.0, 0.0}});
-    std::vector<std::pair<double, double>> seen;
-    p.on_piece = [&](double a, double b) { seen.emplace_back(a, b); };
+    std::vector<std::pair<double, double>> seen;  // (t, midpoint)
+    p.rhs = [&](const State<2>& x, State<2>& dx, double t) {
+      seen.emplace_back(t, current_piece_midpoint());
+      dx = {x[1], -x[0]};
+    };
     ASSERT_EQ(solve<2>(info.id, p, tight()).status, SolveStatus::ok) << info.id;
-    const std::vector<std::pair<double, double>> want = {{0, 0.5}, {0.5, 1.0}, {1.0, 1.5}, {1.5, 2.0}};
-    EXPECT_EQ(seen, want) << info.id;
+    std::set<double> mids;
+    for (const auto& [t, mid] : seen) {
+      bool inside = false;
+      // Bulirsch–Stoer's substeps sum to b only to rounding (it was seen at b + 2 ulp).
+      const double slack = 8 * std::numeric_limits<double>::epsilon() * 2.0;
+      for (const auto& [a, b] : pieces) inside |= mid == 0.5 * (a + b) && t >= a - slack && t <= b + slack;
+      EXPECT_TRUE(inside) << info.id << ": f at t = " << t << " saw midpoint " << mid;
+      mids.insert(mid);
+    }
+    EXPECT_EQ(mids.size(), pieces.size()) << info.id << ": not every piece was seen";
+    EXPECT_TRUE(std::isnan(current_piece_midpoint())) << info.id;
+  }
+  Problem<2> p = oscillator({0.0, 1.0});
+  p.breakpoints = {0.5};
+  p.rhs = [](const State<2>& x, State<2>& dx, double t) {
+    if (t > 0.6) throw std::domain_error("stop");
+    dx = {x[1], -x[0]};
+  };
+  EXPECT_THROW(solve<2>("dopri5", p, tight()), std::domain_error);
+  EXPECT_TRUE(std::isnan(current_piece_midpoint()));
+}
+
+// The models hold no state of a solve, so one Problem solved on two threads at once gives what
+// it gives on one: a multi-segment problem whose f depends on the piece, 50 solves per thread.
+TEST(SolverInterface, OneProblemOnTwoThreads) {
+  Problem<2> p = oscillator(std::vector<double>{0.0, 1.0, 2.0, 3.0});
+  p.breakpoints = {1.0, 2.0};
+  // A forcing that is piecewise constant by piece: wrong pieces would change the result.
+  p.rhs = [](const State<2>& x, State<2>& dx, double) {
+    const double mid = current_piece_midpoint();
+    dx = {x[1], -x[0] + std::floor(mid)};
+  };
+  for (const char* id : {"rk4", "dopri5", "rosenbrock4"}) {
+    const auto want = solve<2>(id, p, tight());
+    ASSERT_EQ(want.status, SolveStatus::ok) << id;
+    std::atomic<int> mismatches{0};
+    auto work = [&] {
+      for (int i = 0; i < 50; ++i)
+        if (solve<2>(id, p, tight()).states != want.states) ++mismatches;
+    };
+    std::thread t1(work), t2(work);
+    t1.join();
+    t2.join();
+    EXPECT_EQ(mismatches.load(), 0) << id;
   }
 }
 
@@ -274,8 +327,11 @@ TEST(SolverInterface, StiffFlagMatchesBehaviour) {
         EXPECT_LT(r.counters.steps_accepted, 2000) << info.id;
         // Global error of a damped stiff solve: a few hundred local errors of 1e-8 at most.
         EXPECT_NEAR(r.states[2][0], std::cos(10.0), 1e-6) << info.id;
-        if (!with_jacobian) EXPECT_EQ(r.counters.jacobian_evals, 0) << info.id;
-        if (with_jacobian) EXPECT_GT(r.counters.jacobian_evals, 0) << info.id;
+        if (with_jacobian) {
+          EXPECT_GT(r.counters.jacobian_evals, 0) << info.id;
+        } else {
+          EXPECT_EQ(r.counters.jacobian_evals, 0) << info.id;
+        }
       } else {
         EXPECT_EQ(r.status, SolveStatus::failed) << info.id << " took " << r.counters.steps_accepted;
       }
