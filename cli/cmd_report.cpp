@@ -17,6 +17,9 @@
 
 #include <Eigen/Core>
 #include <boost/version.hpp>
+#ifdef GYRO_HAVE_CVODE
+#include <sundials/sundials_config.h>
+#endif
 
 #include <unistd.h>
 
@@ -87,6 +90,11 @@ Environment environment() {
   add("Boost", BOOST_LIB_VERSION);
   add("Eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                    std::to_string(EIGEN_MINOR_VERSION));
+#ifdef GYRO_HAVE_CVODE
+  add("SUNDIALS (CVODE)", SUNDIALS_VERSION);
+#else
+  add("SUNDIALS (CVODE)", "not built (cvode_adams and cvode_bdf absent)");
+#endif
   add("gnuplot", gnuplot_version());
   std::string cpu = shell_out("grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-");
   add("CPU", (cpu.empty() ? std::string("unknown") : cpu.substr(cpu.find_first_not_of(' '))) + ", " +

@@ -11,6 +11,7 @@
 // the motion of §4 and a sweep over latitude for the others.
 #include "text.hpp"
 #include "claim_ladder.hpp"
+#include "merkin_case_common.hpp"
 #include "problem_case.hpp"
 #include "roitenberg_case_common.hpp"
 
@@ -85,9 +86,9 @@ struct Track {
   }
 };
 
-Track random_track(unsigned seed, int n, double phi0, bool to_high_latitude) {
+Track random_track(unsigned seed, int n, double phi0, bool to_high_latitude, const Ellipsoid& E) {
   Track tr;
-  tr.E = merkin_ellipsoid();
+  tr.E = E;
   tr.phi0 = phi0;
   tr.lam0 = 0.3;
   std::mt19937 rng(seed);
@@ -178,7 +179,7 @@ std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
   for (int k = 0; k < 6; ++k) {
     const bool high = k == 5;
     const Track tr = random_track(static_cast<unsigned>(v.at("seed")) + 31u * static_cast<unsigned>(k), 5,
-                                  high ? 60 * deg : (k * 12.0 - 20) * deg, high);
+                                  high ? 60 * deg : (k * 12.0 - 20) * deg, high, case_ellipsoid(v));
     const double T = 5 * 3000;
     for (int i = 0; i <= 200; ++i) {
       const Motion m = tr.motion(T * i / 200);
@@ -399,11 +400,12 @@ void register_merkin_cases(CaseList& out) {
                              {"legs", 5.0, "", "number of rhumb-line legs", Domain::count},
                              {"lat0_deg", 30.0, "deg", "start latitude", Domain::any},
                              {"T", 20000.0, "s", "end time", Domain::positive},
-                             {"n_out", 200.0, "", "number of output intervals", Domain::count}},
+                             {"n_out", 200.0, "", "number of output intervals", Domain::count},
+                             ellipsoid_param()},
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m2-kinematics: |lat0_deg| must be <= 80");
-        auto tr = std::make_shared<const Track>(random_track(static_cast<unsigned>(v.at("seed")),
-                                                             static_cast<int>(v.at("legs")), v.at("lat0_deg") * deg, false));
+        auto tr = std::make_shared<const Track>(random_track(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("legs")),
+                                                             v.at("lat0_deg") * deg, false, case_ellipsoid(v)));
         for (double t = 0; t <= v.at("T"); t += v.at("T") / 50)
           if (std::abs(tr->exact(t)[0]) > 88 * deg)
             throw CaseInputError("m2-kinematics: this manoeuvre comes within 2 deg of a pole, where (2.6) is singular: choose another seed or T");

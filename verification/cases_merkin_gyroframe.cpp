@@ -5,6 +5,7 @@
 //   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
 #include "text.hpp"
 #include "claim_ladder.hpp"
+#include "merkin_case_common.hpp"
 #include "problem_case.hpp"
 #include "roitenberg_case_common.hpp"
 
@@ -125,7 +126,7 @@ double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m,
 
 std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
-  const Ellipsoid E = merkin_ellipsoid();
+  const Ellipsoid E = case_ellipsoid(v);
   const Gyroframe G = frame_of(v, Moments::merkin);
   const double T = v.at("T");
   std::string per, skipped;
@@ -239,7 +240,7 @@ double ishlinsky_tilt(const Ellipsoid& E, double phi, double R) {
 
 std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
-  const Ellipsoid E = merkin_ellipsoid();
+  const Ellipsoid E = case_ellipsoid(v);
   double worst = 0;
   std::string rows;
   for (double lat = 10; lat <= 80.001; lat += 10) {
@@ -318,8 +319,8 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   return out;
 }
 
-std::vector<Figure> ishlinsky_figures(const ParamMap&) {
-  const Ellipsoid E = merkin_ellipsoid();
+std::vector<Figure> ishlinsky_figures(const ParamMap& v) {
+  const Ellipsoid E = case_ellipsoid(v);
   Figure f{"tilt", "Ishlinsky's frame on the ellipsoid: equilibrium tilt against the deflection nu", "latitude [deg]",
            "angle [arcmin]", false, false, {}};
   Series a, b, c;
@@ -346,7 +347,8 @@ std::vector<ParamSpec> frame_params(double B, double ml) {
           {"chi_deg", 90.0, "deg", "course for the accelerating motion (90: east)", Domain::any},
           {"motion", 3.0, "", "0 east, 1 north, 2 swinging heading (claims only: no exact latitude), 3 accelerating", Domain::nonnegative},
           {"T", 10000.0, "s", "end time (about two Schuler periods)", Domain::positive},
-          {"n_out", 200.0, "", "number of output intervals", Domain::count}};
+          {"n_out", 200.0, "", "number of output intervals", Domain::count},
+          ellipsoid_param()};
 }
 
 }  // namespace
@@ -358,7 +360,7 @@ void register_merkin_gyroframe_cases(CaseList& out) {
                "alpha = beta = gamma = 0, eps from (5.3) along the motion, phi and lambda the exact rhumb line"},
       frame_params(15.0, 1.0),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-        const Ellipsoid E = merkin_ellipsoid();
+        const Ellipsoid E = case_ellipsoid(v);
         const Gyroframe G = frame_of(v, Moments::merkin);
         const MotionSpec m = motion_of(v);
         if (m.kind == Kind::curved)
@@ -385,7 +387,7 @@ void register_merkin_gyroframe_cases(CaseList& out) {
                "the run: the stationary tilted equilibrium (reference: itself); claims: the tilt against nu"},
       frame_params(3000.0, 1.0),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-        const Ellipsoid E = merkin_ellipsoid();
+        const Ellipsoid E = case_ellipsoid(v);
         const double phi = v.at("lat0_deg") * deg;
         if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m5-gyroframe-ishlinsky: |lat0_deg| must be <= 80");
         const double R = R1(E, phi), b = ishlinsky_tilt(E, phi, R);

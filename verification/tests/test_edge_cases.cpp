@@ -124,3 +124,22 @@ TEST(EdgeCases, SmoothInputRunsExceptOnExpm) {
   EXPECT_EQ(e.status, SolveStatus::not_applicable);
   EXPECT_NE(e.message.find("smooth"), std::string::npos) << e.message;
 }
+
+// The WGS84 figure of the Earth in Merkin's cases: every solver still meets its rule (n/a only
+// where the model says why), and the flag reaches the model — the exact latitude after the run
+// or longitude moves by the ellipsoids' difference (a and f differ by 4e-5 and 0.6 %), far above
+// rounding.
+TEST(EdgeCases, MerkinCasesOnWgs84) {
+  for (const char* id : {"m2-kinematics", "m5-gyroframe-merkin"}) {
+    for (const auto& r : verify_all(id, {{"wgs84", 1}})) {
+      if (r.verdict == Verdict::not_applicable) continue;
+      EXPECT_EQ(r.verdict, Verdict::pass) << id << " " << r.solver << " " << r.check << ": " << r.detail;
+    }
+    const auto merkin = build_case(*find_case(id)), w = build_case(*find_case(id), {{"wgs84", 1}});
+    const double T = merkin->times().back();
+    const auto a = merkin->reference(T), b = w->reference(T);
+    double d = 0;  // the largest change of a state (φ, λ; for m5 the default course is east, φ constant)
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+    EXPECT_GT(d, 1e-9) << id;
+  }
+}
