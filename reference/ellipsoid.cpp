@@ -171,6 +171,17 @@ FirstOrder first_order(const Ellipsoid& E, const Motion& m) {
   f.Vy = -mu * Vx * Vy / V;                                // (3.3)
   f.omega1 = V / r1 * (1 + mu * Vy * Vy / (V * V));        // (3.7)
   f.w_zeta = -V_star2 / r1 * (1 + mu * Vy * Vy / V_star2); // (2.13)
+  // (3.4) with (3.5): the rates of V = (V_ξ, V_η) along the motion, V_ξ = v_E + R1 U cos φ.
+  const double Vx_dot = m.vE_dot + E.U * dR1cos_dphi(E, m.phi) * m.vN / R2(E, m.phi), Vy_dot = m.vN_dot;
+  const double V_dot = (Vx * Vx_dot + Vy * Vy_dot) / V;
+  const double th0_dot = (Vx * Vy_dot - Vx_dot * Vy) / (V * V);                    // (3.5)
+  const double wx0 = V_dot - Vy / (r1 * V) * (Vx * Vx - Vx_star2) * t;             // (3.9)
+  const double wy0 = (th0_dot + Vx / r1 * V_star2 / (V * V) * t) * V;              // (3.9)
+  f.w_x = wx0 + mu * Vx * Vy / V * (wy0 / V);                                      // (3.4)
+  f.w_y = wy0 - mu * Vx * Vy / (V * V) * wx0;                                      // (3.4)
+  f.w_x9 = wx0;
+  f.w_y9 = wy0;
+  f.w_z9 = -V_star2 / r1;                                                          // (3.9)
   return f;
 }
 
@@ -188,6 +199,13 @@ FirstOrder exact_counterparts(const Ellipsoid& E, const Motion& m) {
   f.Vy = -Vx * f.sin_theta + Vy * f.cos_theta;
   f.omega1 = std::hypot(Vy / r2, Vx / r1);  // |horizontal part of (2.7)|
   f.w_zeta = accel_star_210(E, m)[2];
+  // w* of (2.10) on the axes x°, y° turned by the exact θ of (3.1) from east towards north.
+  const Vec3 w = accel_star_210(E, m);
+  f.w_x = w[0] * f.cos_theta + w[1] * f.sin_theta;
+  f.w_y = -w[0] * f.sin_theta + w[1] * f.cos_theta;
+  f.w_x9 = f.w_x;
+  f.w_y9 = f.w_y;
+  f.w_z9 = f.w_zeta;
   return f;
 }
 

@@ -71,6 +71,8 @@ struct FirstOrder {
   double Vx, Vy;       // (3.3): V, −μ V_ξ V_η / V
   double omega1;       // (3.7): (V/R1)(1 + μ V_η²/V²)
   double w_zeta;       // (2.13): −(V*²/R1)(1 + μ V_η²/V*²)
+  double w_x, w_y;     // (3.4): w* on x°, y° to first order in μ (w_z° of (3.4) is w_zeta)
+  double w_x9, w_y9, w_z9;  // (3.9): the same with the μ terms dropped
 };
 FirstOrder first_order(const Ellipsoid& E, const Motion& m);
 FirstOrder exact_counterparts(const Ellipsoid& E, const Motion& m);

@@ -223,7 +223,7 @@ std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
 std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
   const Ellipsoid E0 = merkin_ellipsoid();
-  Motion m{0, v.at("vE"), v.at("vN"), 0, 0};
+  Motion m{0, v.at("vE"), v.at("vN"), v.at("vE_dot"), v.at("vN_dot")};
   struct Q {
     const char* name;
     const char* eq;
@@ -233,6 +233,11 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
   auto Vxy = [](const Ellipsoid& E, const Motion& mm) {
     const double Vx = mm.vE + R1(E, mm.phi) * E.U * std::cos(mm.phi);
     return std::array<double, 2>{Vx, mm.vN};
+  };
+  // The size of the horizontal specific force w* (x°, y°): |w*| of (2.10), the μ = 0 scale.
+  const auto w_scale = [](const Ellipsoid& E, const Motion& mm) {
+    const Vec3 w = accel_star_210(E, mm);
+    return std::hypot(w[0], w[1]);
   };
   const std::vector<Q> qs = {
       {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; }, [](const Ellipsoid&, const Motion&) { return 1.0; }},
@@ -250,32 +255,47 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
        [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::hypot(V[0], V[1]) / R1(E, mm.phi); }},
       {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; },
        [](const Ellipsoid& E, const Motion& mm) { return (mm.vE * mm.vE + mm.vN * mm.vN) / R1(E, mm.phi) + 2 * E.U * std::abs(mm.vE); }},
+      {"w-x", "(3.4)", [](const FirstOrder& f) { return f.w_x; }, w_scale},
+      {"w-y", "(3.4)", [](const FirstOrder& f) { return f.w_y; }, w_scale},
+  };
+  // (3.9) drops the μ terms of (3.4) and (2.13): its remainder is O(μ), expected order 1.
+  const std::vector<Q> qs9 = {
+      {"w-x-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_x9; }, w_scale},
+      {"w-y-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_y9; }, w_scale},
+      {"w-z-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_z9; }, w_scale},
   };
   // Each expansion keeps the first order in μ = e² cos²φ: the remainder is O(μ²).  The ladder
-  // scales e² (and so μ) by 1/2 per rung at fixed latitude and motion; expected order 2.
-  for (const auto& q : qs) {
-    double worst_phi = 0, worst_obs = 2;
+  // scales e² (and so μ) by 1/2 per rung at fixed latitude and motion; expected order 2 (order 1
+  // for (3.9), which keeps none).
+  std::vector<std::pair<const Q*, double>> all;
+  for (const auto& q : qs) all.emplace_back(&q, 2.0);
+  for (const auto& q : qs9) all.emplace_back(&q, 1.0);
+  for (const auto& [qp, expected] : all) {
+    const Q& q = *qp;
+    double worst_phi = 0, worst_obs = expected;
     ClaimResult keep;
     bool first = true;
     for (double lat : {10.0, 40.0, 70.0}) {
       m.phi = lat * deg;
       ClaimResult c = ladder_claim(
-          std::string(q.name), std::string(q.eq) + ": first-order form of " + q.name + " in mu = e^2 cos^2 phi",
-          "the exact expression on the ellipsoid", 2.0, halving(mu_of(E0, m.phi)),
+          std::string(q.name),
+          std::string(q.eq) + (expected == 2 ? ": first-order form of " : ": zeroth-order form of ") + q.name +
+              " in mu = e^2 cos^2 phi",
+          "the exact expression on the ellipsoid", expected, halving(mu_of(E0, m.phi)),
           [&](double mu) {
             Ellipsoid E = E0;
             E.e2 = mu / (std::cos(m.phi) * std::cos(m.phi));
             return std::abs(q.get(first_order(E, m)) - q.get(exact_counterparts(E, m))) / q.scale(E, m);
           },
           "mu", src(q.eq));
-      if (first || (c.observed && std::abs(*c.observed - 2) > std::abs(worst_obs - 2))) {
+      if (first || (c.observed && std::abs(*c.observed - expected) > std::abs(worst_obs - expected))) {
         keep = c;
         worst_obs = c.observed.value_or(0);
         worst_phi = lat;
         first = false;
       }
     }
-    keep.detail += format(" (the latitude furthest from order 2 of 10, 40, 70 deg: %.0f deg)", worst_phi);
+    keep.detail += format(" (the latitude furthest from order %.0f of 10, 40, 70 deg: %.0f deg)", expected, worst_phi);
     out.push_back(keep);
   }
   {
@@ -418,6 +438,8 @@ void register_merkin_cases(CaseList& out) {
                "the run: a meridian transit by (2.6); the claims: each mu-expansion against its exact form"},
       std::vector<ParamSpec>{{"vE", 5.0, "m/s", "east speed of the motion at which the expansions are measured", Domain::any},
                              {"vN", 8.0, "m/s", "north speed", Domain::positive},
+                             {"vE_dot", 0.05, "m/s^2", "east acceleration (enters V' and theta0' of (3.4), (3.5))", Domain::any},
+                             {"vN_dot", -0.03, "m/s^2", "north acceleration", Domain::any},
                              {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
                              {"n_out", 200.0, "", "number of output intervals", Domain::count}},
       meridian_run, first_order_claims));
