@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <optional>
 
 using namespace gyro;
 
@@ -20,8 +21,12 @@ struct Subject {
   std::shared_ptr<const Trajectory> truth;  // only for the stiff case
 };
 
-void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, WorkRung rung) {
-  const WorkPoint first = measure_rung(*subj.run, *s, rung, subj.truth.get());
+// Google Benchmark calls the function several times per repetition (to size the iteration
+// count): the untimed measurement is made once per benchmark and kept.
+void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, WorkRung rung,
+                std::shared_ptr<std::optional<WorkPoint>> measured) {
+  if (!*measured) *measured = measure_rung(*subj.run, *s, rung, subj.truth.get());
+  const WorkPoint& first = **measured;
   if (first.status != SolveStatus::ok) {
     state.SkipWithError(first.message.c_str());
     return;
@@ -49,7 +54,7 @@ const bool registered = [] {
     for (const auto& s : solver_list())
       for (const WorkRung& r : work_rungs(*subj.run, s))
         benchmark::RegisterBenchmark(("wp/" + wc.id + "/" + s.id + "/" + r.label).c_str(), bench_rung,
-                                     subj, &s, r)
+                                     subj, &s, r, std::make_shared<std::optional<WorkPoint>>())
             ->Unit(benchmark::kMicrosecond);
   }
   return true;

@@ -52,8 +52,8 @@ inline constexpr double kExactTol = 1e-12;
 // "Lady Windermere's fan"):
 //     rel linf ≤ max(100 rtol, 2 √N × rtol × accepted steps).
 // The 100 rtol floor is the bound for short runs; the step sum is what a long run of a
-// multistep method accumulates (CVODE leaves 10–40 rtol on runs of 300–2000 steps where the
-// one-step pairs leave ~rtol: each method is judged by the bound its own controller implies).
+// multistep method accumulates (CVODE leaves up to ~1000 rtol on runs of 300–2250 steps, where
+// the one-step pairs leave ~rtol: each method is judged by the bound its own controller implies).
 inline constexpr double kAdaptiveRtol = 1e-10;
 inline constexpr double kAdaptiveTol = 1e-8;  // the 100 rtol floor
 double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim);
