@@ -92,8 +92,10 @@ add_library(gyro_verification
   verification/text.cpp)
 target_link_libraries(gyro_verification PUBLIC gyro_reference gyro_solvers)
 
-add_executable(gyrobench
-  cli/main.cpp
+# The command line as a library (every command but main), so that tests and fuzz targets link
+# its parsers and readers.
+add_library(gyro_cli
+  cli/args.cpp
   cli/cmd_list.cpp
   cli/cmd_run.cpp
   cli/cmd_verify.cpp
@@ -102,11 +104,15 @@ add_executable(gyrobench
   cli/cmd_sweep.cpp
   cli/report_doc.cpp
   cli/plot.cpp
-  cli/report_bench.cpp)
-target_link_libraries(gyrobench PRIVATE gyro_verification Threads::Threads)
+  cli/report_bench.cpp
+  cli/output.cpp
+  cli/spawn.cpp)
+target_link_libraries(gyro_cli PUBLIC gyro_verification Threads::Threads)
+add_executable(gyrobench cli/main.cpp)
+target_link_libraries(gyrobench PRIVATE gyro_cli)
 # What the report's environment section says about this build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
-target_compile_definitions(gyrobench PRIVATE
+target_compile_definitions(gyro_cli PRIVATE
   GYRO_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GYRO_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}"
   GYRO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -20,6 +20,10 @@ inline constexpr int kExitUsage = 2;
 
 // Parses a whole string as a finite double; `what` names it in the error.
 double parse_number(std::string_view text, std::string_view what);
+// A whole number in [lo, hi] ("1e6" is one; "4.5" is refused, never truncated).
+long parse_integer(std::string_view text, std::string_view what, long lo, long hi);
+// `s` for a one-line message: printable ASCII kept, other bytes as \xNN, at most 200 characters.
+std::string printable(std::string_view s);
 
 // Cursor over argv.
 class Args {
@@ -33,10 +37,13 @@ class Args {
     if (done()) throw UsageError("option " + std::string(opt) + " needs a value");
     return next();
   }
+  // The same for an option that may be given once: a repeat is a UsageError, not "the last wins".
+  std::string_view option(std::string_view opt);
 
  private:
   std::vector<std::string_view> v_;
   std::size_t i_ = 0;
+  std::vector<std::string_view> seen_;
 };
 
 bool is_help(std::string_view a);

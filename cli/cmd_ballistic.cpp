@@ -101,13 +101,13 @@ int cmd_ballistic(Args& args) {
       std::cout << kHelp;
       return kExitOk;
     }
-    if (a == "--s-nu") s_nu = parse_number(args.value(a), "--s-nu");
-    else if (a == "--kr-nu2") kr_nu2 = parse_number(args.value(a), "--kr-nu2");
-    else if (a == "--tau-s-min") tau = parse_number(args.value(a), "--tau-s-min");
-    else if (a == "--period-min") period = parse_number(args.value(a), "--period-min");
-    else if (a == "--vm") vm = parse_number(args.value(a), "--vm");
-    else if (a == "--sqrt-gR") sqrt_gR = parse_number(args.value(a), "--sqrt-gR");
-    else if (a == "--g") g = parse_number(args.value(a), "--g");
+    if (a == "--s-nu") s_nu = parse_number(args.option(a), "--s-nu");
+    else if (a == "--kr-nu2") kr_nu2 = parse_number(args.option(a), "--kr-nu2");
+    else if (a == "--tau-s-min") tau = parse_number(args.option(a), "--tau-s-min");
+    else if (a == "--period-min") period = parse_number(args.option(a), "--period-min");
+    else if (a == "--vm") vm = parse_number(args.option(a), "--vm");
+    else if (a == "--sqrt-gR") sqrt_gR = parse_number(args.option(a), "--sqrt-gR");
+    else if (a == "--g") g = parse_number(args.option(a), "--g");
     else if (a == "--json") json = true;
     else if (a == "--minimize-b") minimize = true;
     else throw UsageError("ballistic: unknown option '" + std::string(a) + "'");

@@ -4,12 +4,31 @@
 #include "../verification/case.hpp"
 #include "../verification/json_writer.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
 namespace gyro::cli {
 
 namespace {
+const char* domain_name(Domain d) {
+  switch (d) {
+    case Domain::any: return "any";
+    case Domain::positive: return "positive";
+    case Domain::nonnegative: return "nonnegative";
+    case Domain::count: return "count";
+    case Domain::whole: return "whole";
+    case Domain::flag: return "flag";
+  }
+  return "?";
+}
+
+double domain_max(const ParamSpec& p) {
+  if (p.domain == Domain::flag) return 1;
+  if (p.domain == Domain::count || p.domain == Domain::whole) return p.max > 0 ? p.max : kDefaultCountMax;
+  return 0;
+}
+
 const char* kHelp = R"(usage: gyrobench list [--json]
 
 Lists the cases (id, kind, paper and equations, title) and the solvers (id, kind, declared
@@ -43,7 +62,12 @@ int cmd_list(Args& args) {
           .field("reference", i.reference);
       w.key("parameters").begin_array();
       for (const auto& p : c->params())
-        w.begin_object().field("name", p.name).field("default", p.value).field("unit", p.unit).field("help", p.help).end_object();
+      {
+        w.begin_object().field("name", p.name).field("default", p.value).field("unit", p.unit).field("help", p.help)
+            .field("domain", domain_name(p.domain));
+        if (domain_max(p) > 0) w.field("max", domain_max(p));
+        w.end_object();
+      }
       w.end_array().end_object();
     }
     w.end_array().key("solvers").begin_array();
@@ -62,17 +86,22 @@ int cmd_list(Args& args) {
     std::cout << '\n';
     return kExitOk;
   }
+  // Column widths from the longest id, so that no id runs into the next column.
+  std::size_t cw = 0, sw = 0;
+  for (const auto& c : case_list()) cw = std::max(cw, c->info().id.size());
+  for (const auto& s : solver_list()) sw = std::max(sw, s.id.size());
+  const int cwi = static_cast<int>(cw) + 2, swi = static_cast<int>(sw) + 2;
   std::cout << "cases:\n";
   for (const auto& c : case_list()) {
     const CaseInfo i = c->info();
-    std::cout << "  " << std::left << std::setw(18) << i.id << std::setw(11) << kind_name(i.kind)
+    std::cout << "  " << std::left << std::setw(cwi) << i.id << std::setw(11) << kind_name(i.kind)
               << i.paper << ' ' << i.section << ' ' << i.equations << "\n"
-              << std::string(31, ' ') << i.title << '\n';
+              << std::string(static_cast<std::size_t>(cwi) + 13, ' ') << i.title << '\n';
   }
   std::cout << "\nsolvers:\n";
   for (const auto& s : solver_list()) {
     const std::string order = "order " + (s.order ? std::to_string(s.order) : std::string("-"));
-    std::cout << "  " << std::left << std::setw(25) << s.id << std::setw(11) << kind_name(s.kind) << std::setw(10)
+    std::cout << "  " << std::left << std::setw(swi) << s.id << std::setw(11) << kind_name(s.kind) << std::setw(10)
               << order << std::setw(7) << (s.stiff ? "stiff" : "") << s.description << '\n';
   }
   return kExitOk;

@@ -5,9 +5,11 @@
 // The report is built in a temporary folder next to the target and moved into place at the
 // end, so an error or an interrupted run leaves the previous report as it was.
 #include "args.hpp"
+#include "output.hpp"
 #include "plot.hpp"
 #include "report_bench.hpp"
 #include "report_doc.hpp"
+#include "spawn.hpp"
 
 #include "../solvers/solvers.hpp"
 #include "../verification/case.hpp"
@@ -66,15 +68,23 @@ std::string fmt(const char* f, double x) {
 
 std::string sci(double x) { return fmt("%.2e", x); }
 
-std::string shell_out(const std::string& cmd) {
+// A program's output, trailing newlines and spaces dropped; empty if it failed.
+std::string program_output(const std::vector<std::string>& argv) {
   std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (fgets(buf, sizeof buf, p)) out += buf;
-    pclose(p);
-  }
+  if (run_program(argv, {}, &out) != 0) return {};
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
   return out;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+      const std::string v = line.substr(line.find(':') + 1);
+      const auto b = v.find_first_not_of(' ');
+      return b == std::string::npos ? std::string() : v.substr(b);
+    }
+  return {};
 }
 
 struct Environment {
@@ -96,17 +106,17 @@ Environment environment() {
   add("SUNDIALS (CVODE)", "not built (cvode_adams and cvode_bdf absent)");
 #endif
   add("gnuplot", gnuplot_version());
-  std::string cpu = shell_out("grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-");
-  add("CPU", (cpu.empty() ? std::string("unknown") : cpu.substr(cpu.find_first_not_of(' '))) + ", " +
+  const std::string cpu = cpu_model();
+  add("CPU", (cpu.empty() ? std::string("unknown") : cpu) + ", " +
                  std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores online");
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   add("date", date);
   const std::string src = GYRO_SOURCE_DIR;
-  std::string commit = shell_out("git -C '" + src + "' rev-parse --short HEAD 2>/dev/null");
+  std::string commit = program_output({"git", "-C", src, "rev-parse", "--short", "HEAD"});
   if (commit.empty()) commit = "unknown (not a git checkout)";
-  else if (!shell_out("git -C '" + src + "' status --porcelain -- reference solvers verification cli 2>/dev/null").empty())
+  else if (!program_output({"git", "-C", src, "status", "--porcelain", "--", "reference", "solvers", "verification", "cli"}).empty())
     commit += " + uncommitted changes";
   add("code commit", commit);
   return e;
@@ -221,11 +231,7 @@ std::string csv(const std::string& s) {
   return q + "\"";
 }
 
-void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream o(p);
-  o << text;
-  if (!o) throw std::runtime_error("cannot write " + p.string());
-}
+void write_file(const fs::path& p, const std::string& text) { write_output_file(p.string(), text); }
 
 std::string opt(const std::optional<double>& x) { return x ? fmt("%.6g", *x) : std::string(); }
 
@@ -239,8 +245,8 @@ int cmd_report(Args& args) {
       std::cout << kHelp;
       return kExitOk;
     }
-    if (a == "--out") out_dir = args.value(a);
-    else if (a == "--bench") bench_file = args.value(a);
+    if (a == "--out") out_dir = args.option(a);
+    else if (a == "--bench") bench_file = args.option(a);
     else throw UsageError("report: unknown option '" + std::string(a) + "'");
   }
   if (out_dir.empty()) throw UsageError("report: --out DIR is required");
@@ -249,23 +255,10 @@ int cmd_report(Args& args) {
   // Read first: a bad benchmark file is an error before any work, and leaves DIR untouched.
   std::optional<BenchData> bench;
   if (!bench_file.empty()) bench = read_bench(bench_file);
-  fs::path target = fs::absolute(fs::path(out_dir)).lexically_normal();
-  if (target.filename().empty()) target = target.parent_path();
-  if (!fs::is_directory(target.parent_path()))
-    throw UsageError("report: the parent of --out, " + target.parent_path().string() + ", is not a folder");
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()));
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  if (!fs::create_directories(tmp / "figures", ec) || ec)
-    throw UsageError("report: cannot create " + tmp.string() + ": " + ec.message());
-  struct Cleanup {
-    fs::path p;
-    bool armed = true;
-    ~Cleanup() {
-      std::error_code e;
-      if (armed) fs::remove_all(p, e);
-    }
-  } cleanup{tmp};
+  // Validates DIR (only an empty folder or a report of ours is replaced), cleans up after
+  // killed runs, and arms the interrupt cleanup of the temporary folder.
+  ReportTarget out(out_dir);
+  const fs::path tmp = out.tmp();
 
   const Environment env = environment();
   std::vector<CaseReport> reports;
@@ -339,7 +332,7 @@ int cmd_report(Args& args) {
 
   // ---- results.json ----------------------------------------------------------------------
   {
-    std::ofstream o(tmp / "results.json");
+    std::ostringstream o;
     JsonWriter w(o);
     w.begin_object();
     w.key("environment").begin_object();
@@ -402,7 +395,7 @@ int cmd_report(Args& args) {
     }
     w.end_array().end_object();
     o << '\n';
-    if (!o) throw std::runtime_error("cannot write results.json");
+    write_file(tmp / "results.json", o.str());
   }
 
   // ---- the document ----------------------------------------------------------------------
@@ -510,13 +503,8 @@ int cmd_report(Args& args) {
   for (const auto& ref : d.references())
     if (!fs::exists(tmp / ref)) throw std::runtime_error("report: figure " + ref + " was not written");
 
-  // ---- move into place ---------------------------------------------------------------------
-  const fs::path old = target.parent_path() / ("." + target.filename().string() + ".old-" + std::to_string(getpid()));
-  if (fs::exists(target)) fs::rename(target, old);
-  fs::rename(tmp, target);
-  cleanup.armed = false;
-  fs::remove_all(old, ec);
-  std::fprintf(stderr, "report: written to %s\n", target.string().c_str());
+  out.commit();
+  std::fprintf(stderr, "report: written to %s\n", out.target().string().c_str());
   return kExitOk;
 }
 

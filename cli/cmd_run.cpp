@@ -1,13 +1,17 @@
 #include "args.hpp"
+#include "output.hpp"
 
 #include "../solvers/solvers.hpp"
 #include "../verification/case.hpp"
 #include "../verification/json_writer.hpp"
 #include "../verification/metrics.hpp"
+#include "../verification/text.hpp"
 #include "../verification/verify.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 namespace gyro::cli {
 
@@ -58,17 +62,18 @@ int cmd_run(Args& args) {
       std::cout << kHelp;
       return kExitOk;
     }
-    if (a == "--solver") solver_id = args.value(a);
+    if (a == "--solver") solver_id = args.option(a);
     else if (a == "--set") {
-      const std::string_view kv = args.value(a);
+      const std::string_view kv = args.value(a);  // repeatable, one name each
       const auto eq = kv.find('=');
       if (eq == std::string_view::npos || eq == 0)
-        throw UsageError("--set expects name=value, got '" + std::string(kv) + "'");
+        throw UsageError("--set expects name=value, got '" + printable(kv) + "'");
       const std::string name(kv.substr(0, eq));
+      if (sets.count(name)) throw UsageError("--set " + printable(name) + " is given twice");
       sets[name] = parse_number(kv.substr(eq + 1), "--set " + name);
-    } else if (a == "--rtol") opt.rtol = parse_number(args.value(a), "--rtol");
-    else if (a == "--atol") { opt.atol = parse_number(args.value(a), "--atol"); have_atol = true; }
-    else if (a == "--dt") { opt.dt = parse_number(args.value(a), "--dt"); have_dt = true; }
+    } else if (a == "--rtol") opt.rtol = parse_number(args.option(a), "--rtol");
+    else if (a == "--atol") { opt.atol = parse_number(args.option(a), "--atol"); have_atol = true; }
+    else if (a == "--dt") { opt.dt = parse_number(args.option(a), "--dt"); have_dt = true; }
     else if (a == "--json") json = true;
     else if (a == "--csv") csv = true;
     else if (a == "--complex") complex_form = true;
@@ -87,9 +92,18 @@ int cmd_run(Args& args) {
   const ParamMap values = resolve_params(*c, sets);
   auto run = c->build(values);
   const double scale = run->has_reference() ? run->state_scale() : 0.0;
+  if (!std::isfinite(scale) || scale > kMaxStateMagnitude)
+    throw UsageError("run: the reference of " + case_id + " reaches " + format("%.3g", scale) +
+                     ": inputs this large are out of range (states must stay below " + format("%.0e", kMaxStateMagnitude) + ")");
   if (!have_atol) opt.atol = opt.rtol * (scale > 0 ? scale : 1.0);
   if (!have_dt) opt.dt = dt_ladder(*run).back();
-  check_options(*s, opt);
+  try {
+    check_options(*s, opt);
+  } catch (const SolverUsageError& e) {
+    if (have_atol || s->kind != SolverKind::adaptive || (opt.atol >= 0 && opt.atol < 1)) throw;
+    throw UsageError(format("run: the derived atol = rtol x state scale = %.3g x %.3g = %.3g is outside [0, 1); "
+                            "give --atol, or smaller initial values", opt.rtol, scale, opt.atol));
+  }
 
   RunOutput out = run->run(s->id, opt, complex_form);
   if (out.status == SolveStatus::not_applicable)
@@ -102,8 +116,10 @@ int cmd_run(Args& args) {
   if (out.reference) err = error_metrics(out.numeric, *out.reference, scale);
   const auto& names = run->state_names();
 
+  // The whole output is made first and written at once: a document is complete or absent.
+  std::ostringstream o;
   if (json) {
-    JsonWriter w(std::cout);
+    JsonWriter w(o);
     w.begin_object().field("case", case_id).field("solver", s->id);
     w.field("form", complex_form ? "complex" : "real");
     w.key("parameters").begin_object();
@@ -138,52 +154,51 @@ int cmd_run(Args& args) {
     w.key("counters");
     print_counters(w, out.counters);
     w.end_object();
-    std::cout << '\n';
-    return kExitOk;
-  }
-  if (csv) {
-    std::cout << 't';
-    for (const auto& n : names) std::cout << ',' << n;
+    o << '\n';
+  } else if (csv) {
+    o << 't';
+    for (const auto& n : names) o << ',' << n;
     if (out.reference)
-      for (const auto& n : names) std::cout << ",ref_" << n;
-    std::cout << '\n';
+      for (const auto& n : names) o << ",ref_" << n;
+    o << '\n';
     for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
-      std::printf("%.17g", out.numeric.times[i]);
-      for (double x : out.numeric.states[i]) std::printf(",%.17g", x);
+      o << format("%.17g", out.numeric.times[i]);
+      for (double x : out.numeric.states[i]) o << format(",%.17g", x);
       if (out.reference)
-        for (double x : out.reference->states[i]) std::printf(",%.17g", x);
-      std::printf("\n");
+        for (double x : out.reference->states[i]) o << format(",%.17g", x);
+      o << '\n';
     }
-    return kExitOk;
-  }
-  std::printf("case %s, solver %s (%s form)", case_id.c_str(), s->id.c_str(), complex_form ? "complex" : "real");
-  if (s->kind == SolverKind::adaptive) std::printf(", rtol %.3g, atol %.3g", opt.rtol, opt.atol);
-  if (s->kind == SolverKind::fixed_step) std::printf(", dt %.6g s", opt.dt);
-  std::printf("\n%12s", "t [s]");
-  for (const auto& n : names) std::printf(" %15s", n.c_str());
-  if (out.reference)
-    for (const auto& n : names) std::printf(" %15s", ("ref " + n).c_str());
-  if (out.reference) std::printf(" %12s", "max |err|");
-  std::printf("\n");
-  for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
-    std::printf("%12.6g", out.numeric.times[i]);
-    double e = 0;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      std::printf(" %15.8e", out.numeric.states[i][k]);
-      if (out.reference) e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
-    }
+  } else {
+    o << format("case %s, solver %s (%s form)", case_id.c_str(), s->id.c_str(), complex_form ? "complex" : "real");
+    if (s->kind == SolverKind::adaptive) o << format(", rtol %.3g, atol %.3g", opt.rtol, opt.atol);
+    if (s->kind == SolverKind::fixed_step) o << format(", dt %.6g s", opt.dt);
+    o << format("\n%12s", "t [s]");
+    for (const auto& n : names) o << format(" %15s", n.c_str());
     if (out.reference)
-      for (double x : out.reference->states[i]) std::printf(" %15.8e", x);
-    if (out.reference) std::printf(" %12.3e", e);
-    std::printf("\n");
+      for (const auto& n : names) o << format(" %15s", ("ref " + n).c_str());
+    if (out.reference) o << format(" %12s", "max |err|");
+    o << '\n';
+    for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
+      o << format("%12.6g", out.numeric.times[i]);
+      double e = 0;
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        o << format(" %15.8e", out.numeric.states[i][k]);
+        if (out.reference) e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
+      }
+      if (out.reference)
+        for (double x : out.reference->states[i]) o << format(" %15.8e", x);
+      if (out.reference) o << format(" %12.3e", e);
+      o << '\n';
+    }
+    if (err)
+      o << format("errors (abs, rel to %.3e): final %.3e / %.3e, linf %.3e / %.3e, l2 %.3e / %.3e, scd %.2f\n",
+                  err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs,
+                  err->l2_rel, err->scd);
+    o << format("work: %ld rhs evals, %ld jacobians, %ld steps accepted, %ld rejected, %ld matrix exponentials\n",
+                out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
+                out.counters.steps_rejected, out.counters.matrix_exponentials);
   }
-  if (err)
-    std::printf("errors (abs, rel to %.3e): final %.3e / %.3e, linf %.3e / %.3e, l2 %.3e / %.3e, scd %.2f\n",
-                err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs,
-                err->l2_rel, err->scd);
-  std::printf("work: %ld rhs evals, %ld jacobians, %ld steps accepted, %ld rejected, %ld matrix exponentials\n",
-              out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
-              out.counters.steps_rejected, out.counters.matrix_exponentials);
+  write_stdout(o.str());
   return kExitOk;
 }
 

@@ -2,6 +2,7 @@
 // out by index from an atomic counter; each result is stored at its index and reduced in index
 // order afterwards, so the numbers do not depend on the thread count.
 #include "args.hpp"
+#include "output.hpp"
 
 #include "../verification/ballistic_sim.hpp"
 #include "../verification/case.hpp"
@@ -17,7 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -52,13 +53,12 @@ int ballistic_grid(Args& args) {
   while (!args.done()) {
     const auto a = args.next();
     if (is_help(a)) { std::cout << kHelp; return kExitOk; }
-    if (a == "--points") points = static_cast<long>(parse_number(args.value(a), "--points"));
-    else if (a == "--threads") threads = static_cast<int>(parse_number(args.value(a), "--threads"));
-    else if (a == "--json") json = args.value(a);
+    if (a == "--points") points = parse_integer(args.option(a), "sweep: --points", 4, 10'000'000);
+    else if (a == "--threads") threads = static_cast<int>(parse_integer(args.option(a), "sweep: --threads", 1, 256));
+    else if (a == "--json") json = args.option(a);
     else throw UsageError("sweep ballistic-grid: unknown option '" + std::string(a) + "'");
   }
-  if (points < 4 || points > 10'000'000) throw UsageError("sweep: --points must be in [4, 1e7]");
-  if (threads < 1 || threads > 256) throw UsageError("sweep: --threads must be in [1, 256]");
+  if (!json.empty()) check_output_file(json, "sweep: --json");
   const int ns = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(points)))));
   const int nk = static_cast<int>((points + ns - 1) / ns);
   struct Pt { double s, kr; WorstCasePoint w; };
@@ -87,8 +87,7 @@ int ballistic_grid(Args& args) {
     std::printf("%8.4f %12.4f %10.6f\n", 0.3 + 2.7 * is / (ns - 1), minB[static_cast<std::size_t>(is)].second,
                 minB[static_cast<std::size_t>(is)].first);
   if (!json.empty()) {
-    std::ofstream o(json);
-    if (!o) throw UsageError("sweep: cannot write " + json);
+    std::ostringstream o;
     JsonWriter w(o);
     w.begin_object().field("sweep", "ballistic-grid").field("points", static_cast<long>(pts.size())).field("threads", threads);
     w.field("max_rel_deviation", worst).key("grid").begin_array();
@@ -97,6 +96,7 @@ int ballistic_grid(Args& args) {
           .field("Wm_formula", p.w.Wm_formula).field("Wm_simulated", p.w.Wm_simulated).end_object();
     w.end_array().end_object();
     o << '\n';
+    write_output_file(json, o.str());
   }
   return worst <= 1e-10 ? kExitOk : kExitFailed;
 }
@@ -108,25 +108,25 @@ int monte_carlo(Args& args) {
   while (!args.done()) {
     const auto a = args.next();
     if (is_help(a)) { std::cout << kHelp; return kExitOk; }
-    if (a == "--case") case_id = args.value(a);
-    else if (a == "--samples") samples = static_cast<long>(parse_number(args.value(a), "--samples"));
-    else if (a == "--solver") solver = args.value(a);
-    else if (a == "--threads") threads = static_cast<int>(parse_number(args.value(a), "--threads"));
-    else if (a == "--json") json = args.value(a);
+    if (a == "--case") case_id = args.option(a);
+    else if (a == "--samples") samples = parse_integer(args.option(a), "sweep: --samples", 1, 10'000'000);
+    else if (a == "--solver") solver = args.option(a);
+    else if (a == "--threads") threads = static_cast<int>(parse_integer(args.option(a), "sweep: --threads", 1, 256));
+    else if (a == "--json") json = args.option(a);
     else throw UsageError("sweep monte-carlo: unknown option '" + std::string(a) + "'");
   }
+  if (case_id.empty()) throw UsageError("sweep monte-carlo: --case ID is required (a case with a 'seed' parameter)");
   const Case* c = find_case(case_id);
-  if (!c) throw UsageError("sweep monte-carlo: unknown case '" + case_id + "'");
+  if (!c) throw UsageError("sweep monte-carlo: unknown case '" + printable(case_id) + "'");
+  if (!json.empty()) check_output_file(json, "sweep: --json");
   bool has_seed = false;
   for (const auto& p : c->params()) has_seed |= p.name == "seed";
   if (!has_seed) throw UsageError("sweep monte-carlo: case " + case_id + " has no 'seed' parameter");
   const SolverInfo* s = find_solver(solver);
   if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + solver + "'");
-  if (samples < 1 || samples > 10'000'000) throw UsageError("sweep: --samples must be in [1, 1e7]");
-  if (threads < 1 || threads > 256) throw UsageError("sweep: --threads must be in [1, 256]");
-  struct R { double err; long evals; };
-  std::vector<R> res(static_cast<std::size_t>(samples));
-  parallel_for(res.size(), threads, "monte-carlo", [&](std::size_t i) {
+  struct R { double err = 0; long evals = 0; std::string failure; };
+  auto sample = [&](std::size_t i) {
+    R r;
     auto run = build_case(*c, {{"seed", static_cast<double>(i + 1)}});
     SolverOptions o;
     const double scale = run->state_scale();
@@ -134,9 +134,28 @@ int monte_carlo(Args& args) {
     o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
     o.dt = dt_ladder(*run).back();
     const RunOutput out = run->run(s->id, o);
-    if (out.status != SolveStatus::ok) throw std::runtime_error("sample " + std::to_string(i + 1) + ": " + out.message);
-    res[i] = {error_metrics(out.numeric, *out.reference, scale).linf_rel, out.counters.rhs_evals + out.counters.matrix_exponentials};
-  });
+    if (out.status == SolveStatus::not_applicable)
+      throw UsageError("sweep monte-carlo: solver " + s->id + " is not applicable to case " + case_id + ": " + out.message);
+    if (out.status != SolveStatus::ok) {
+      r.failure = out.message;
+      return r;
+    }
+    r.err = error_metrics(out.numeric, *out.reference, scale).linf_rel;
+    r.evals = out.counters.rhs_evals + out.counters.matrix_exponentials;
+    return r;
+  };
+  // Sample 1 on this thread first: a solver that does not apply is bad input, found before any
+  // other work (applicability depends on the case, not on the seed).
+  std::vector<R> res(static_cast<std::size_t>(samples));
+  res[0] = sample(0);
+  parallel_for(res.size() - 1, threads, "monte-carlo", [&](std::size_t i) { res[i + 1] = sample(i + 1); });
+  // The first failed sample by index, whatever the thread count.
+  for (std::size_t i = 0; i < res.size(); ++i)
+    if (!res[i].failure.empty()) {
+      std::fprintf(stderr, "gyrobench: sweep monte-carlo: sample %zu (seed %zu) failed: %s\n", i + 1, i + 1,
+                   res[i].failure.c_str());
+      return kExitFailed;
+    }
   std::vector<double> e;
   double evals = 0;
   for (const auto& r : res) { e.push_back(r.err); evals += static_cast<double>(r.evals); }
@@ -145,14 +164,14 @@ int monte_carlo(Args& args) {
   std::printf("rel linf error: median %.3e, 99%% %.3e, max %.3e; mean work %.1f evaluations\n", e[e.size() / 2],
               e[std::min(e.size() - 1, e.size() * 99 / 100)], e.back(), evals / static_cast<double>(samples));
   if (!json.empty()) {
-    std::ofstream o(json);
-    if (!o) throw UsageError("sweep: cannot write " + json);
+    std::ostringstream o;
     JsonWriter w(o);
     w.begin_object().field("sweep", "monte-carlo").field("case", case_id).field("solver", s->id).field("samples", samples)
         .field("threads", threads).field("max_rel_error", e.back()).key("errors").begin_array();
     for (const auto& r : res) w.value(r.err);
     w.end_array().end_object();
     o << '\n';
+    write_output_file(json, o.str());
   }
   return kExitOk;
 }

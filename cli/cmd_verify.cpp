@@ -1,4 +1,5 @@
 #include "args.hpp"
+#include "output.hpp"
 
 #include "../solvers/solvers.hpp"
 #include "../verification/case.hpp"
@@ -9,8 +10,7 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace gyro::cli {
@@ -45,12 +45,10 @@ bool matches(const std::string& pattern, const std::string& id) {
 }
 
 void write_json(const std::string& path, const std::vector<VerifyRow>& rows) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path tmp = target.string() + ".tmp";
+  // The whole document first (JsonWriter refuses a non-finite number before anything is
+  // written), then one atomic write.
+  std::ostringstream os;
   {
-    std::ofstream os(tmp);
-    if (!os) throw UsageError("cannot write --json file '" + path + "'");
     JsonWriter w(os);
     w.begin_object().key("rows").begin_array();
     for (const auto& r : rows) {
@@ -92,9 +90,8 @@ void write_json(const std::string& path, const std::vector<VerifyRow>& rows) {
     }
     w.end_array().end_object();
     os << '\n';
-    if (!os) throw std::runtime_error("write to '" + tmp.string() + "' failed");
   }
-  fs::rename(tmp, target);
+  write_output_file(path, os.str());
 }
 
 }  // namespace
@@ -107,9 +104,9 @@ int cmd_verify(Args& args) {
       std::cout << kHelp;
       return kExitOk;
     }
-    if (a == "--case") case_glob = args.value(a);
-    else if (a == "--solver") solver_glob = args.value(a);
-    else if (a == "--json") json_path = args.value(a);
+    if (a == "--case") case_glob = args.option(a);
+    else if (a == "--solver") solver_glob = args.option(a);
+    else if (a == "--json") json_path = args.option(a);
     else throw UsageError("verify: unknown option '" + std::string(a) + "'");
   }
   std::vector<const Case*> cases;
@@ -118,6 +115,7 @@ int cmd_verify(Args& args) {
   std::vector<const SolverInfo*> solvers;
   for (const auto& s : solver_list())
     if (matches(solver_glob, s.id)) solvers.push_back(&s);
+  if (!json_path.empty()) check_output_file(json_path, "verify: --json");  // before the work
   if (cases.empty()) throw UsageError("verify: no case matches '" + case_glob + "'");
   if (solvers.empty()) throw UsageError("verify: no solver matches '" + solver_glob + "'");
 

@@ -1,30 +1,15 @@
 // gyrobench: verify and benchmark ODE integrators on the classical theory of gyroscopic
 // verticals (Roitenberg 1943, Merkin 1963).
 #include "args.hpp"
+#include "output.hpp"
 
 #include "../solvers/problem.hpp"
 #include "../verification/case.hpp"
 
-#include <charconv>
-#include <cmath>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
-
-namespace gyro::cli {
-
-double parse_number(std::string_view text, std::string_view what) {
-  double v = 0;
-  const char* b = text.data();
-  const char* e = b + text.size();
-  auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || p != e || text.empty() || !std::isfinite(v))
-    throw UsageError(std::string(what) + ": '" + std::string(text) + "' is not a finite number");
-  return v;
-}
-
-bool is_help(std::string_view a) { return a == "--help" || a == "-h" || a == "help"; }
-
-}  // namespace gyro::cli
 
 namespace {
 
@@ -47,18 +32,10 @@ exit codes: 0 ok, 1 a verification or a solve failed, 2 bad usage or bad input.
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int dispatch(std::string_view cmd, gyro::cli::Args& args) {
   using namespace gyro::cli;
-  if (argc < 2) {
-    std::cerr << kUsage;
-    return kExitUsage;
-  }
-  const std::string_view cmd = argv[1];
-  if (is_help(cmd)) {
-    std::cout << kUsage;
-    return kExitOk;
-  }
-  Args args(argc, argv, 2);
   try {
     if (cmd == "list") return cmd_list(args);
     if (cmd == "run") return cmd_run(args);
@@ -66,7 +43,7 @@ int main(int argc, char** argv) {
     if (cmd == "report") return cmd_report(args);
     if (cmd == "ballistic") return cmd_ballistic(args);
     if (cmd == "sweep") return cmd_sweep(args);
-    throw UsageError("unknown command '" + std::string(cmd) + "' (try gyrobench --help)");
+    throw UsageError("unknown command '" + printable(cmd) + "' (try gyrobench --help)");
   } catch (const UsageError& e) {
     std::cerr << "gyrobench: " << e.what() << '\n';
     return kExitUsage;
@@ -79,8 +56,38 @@ int main(int argc, char** argv) {
   } catch (const std::domain_error& e) {  // a closed form refused its input
     std::cerr << "gyrobench: " << e.what() << '\n';
     return kExitUsage;
+  } catch (const OutputError& e) {
+    std::cerr << "gyrobench: " << e.what() << '\n';
+    return kExitFailed;
   } catch (const std::exception& e) {
     std::cerr << "gyrobench: error: " << e.what() << '\n';
     return kExitFailed;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gyro::cli;
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return kExitUsage;
+  }
+  const std::string_view cmd = argv[1];
+  Args args(argc, argv, 2);
+  int rc = kExitOk;
+  if (is_help(cmd)) std::cout << kUsage;
+  else rc = dispatch(cmd, args);
+  // Whatever a command printed is checked here: a full disk or a closed pipe on stdout is a
+  // failure (exit 1), never a silent exit 0.
+  errno = 0;
+  std::cout.flush();
+  const int cout_errno = errno;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    const int e = errno ? errno : cout_errno;
+    std::cerr << "gyrobench: cannot write to standard output" << (e ? std::string(": ") + std::strerror(e) : std::string())
+              << '\n';
+    return rc == kExitOk ? kExitFailed : rc;
+  }
+  return rc;
 }

@@ -1,39 +1,35 @@
 #include "plot.hpp"
 
-#include <array>
+#include "output.hpp"
+#include "spawn.hpp"
+
 #include <cstdio>
-#include <fstream>
-#include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace gyro::cli {
 
 namespace {
 
-std::string quote_shell(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// A string for a gnuplot double-quoted literal.
+// A gnuplot single-quoted literal: gnuplot substitutes backquoted commands and expands escapes
+// only inside double quotes, so a label from an input file stays text.  Control characters
+// (a newline would end the string and start a command) become spaces; a quote is doubled.
 std::string quote_gp(const std::string& s) {
-  std::string q = "\"";
+  std::string q = "'";
   for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) q += ' ';
+    else if (c == '\'') q += "''";
+    else q += c;
   }
-  return q + "\"";
+  return q + "'";
 }
 
 }  // namespace
 
 std::string gnuplot_version() {
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen("gnuplot --version 2>/dev/null", "r"), pclose);
-  if (!p) return {};
-  std::array<char, 256> buf{};
   std::string out;
-  while (fgets(buf.data(), buf.size(), p.get())) out += buf.data();
+  if (run_program({"gnuplot", "--version"}, {}, &out) != 0) return {};
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;
 }
@@ -42,7 +38,7 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
   const auto dat = dir / (stem + ".dat"), gp = dir / (stem + ".gp");
   std::vector<std::size_t> kept(fig.series.size(), 0);
   {
-    std::ofstream d(dat);
+    std::ostringstream d;
     for (std::size_t s = 0; s < fig.series.size(); ++s) {
       const auto& se = fig.series[s];
       d << "# " << se.label << '\n';
@@ -56,10 +52,10 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
       }
       d << "\n\n";  // gnuplot index separator
     }
-    if (!d) throw std::runtime_error("cannot write " + dat.string());
+    write_output_file(dat.string(), d.str());
   }
   {
-    std::ofstream g(gp);
+    std::ostringstream g;
     g << "# " << fig.title << "\n";
     g << "set title " << quote_gp(fig.title) << " noenhanced\n";
     g << "set xlabel " << quote_gp(fig.xlabel) << " noenhanced\nset ylabel " << quote_gp(fig.ylabel) << " noenhanced\n";
@@ -86,19 +82,14 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
       g << "set terminal " << term << "\nset output " << quote_gp(stem + ext) << "\n" << plot
         << "\nunset output\n";
     }
-    if (!g) throw std::runtime_error("cannot write " + gp.string());
+    write_output_file(gp.string(), g.str());
   }
   // Run in the figures folder: the script names its data and outputs relative to it, so the
-  // committed scripts reproduce the figures from where they stand.
-  const std::string cmd = "cd " + quote_shell(dir.string()) + " && gnuplot " + quote_shell(gp.filename().string()) + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  if (!p) throw std::runtime_error("cannot run gnuplot");
-  std::array<char, 256> buf{};
+  // committed scripts reproduce the figures from where they stand.  No shell between us and it.
   std::string out;
-  while (fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int rc = pclose(p.release());
+  const int rc = run_program({"gnuplot", gp.filename().string()}, dir, &out);
   if (rc != 0 || !std::filesystem::exists(dir / (stem + ".png")))
-    throw std::runtime_error("gnuplot failed on " + gp.filename().string() + ": " + out);
+    throw std::runtime_error("gnuplot failed on " + gp.filename().string() + ": " + out.substr(0, out.find('\n')));
 }
 
 }  // namespace gyro::cli

@@ -1,5 +1,7 @@
 #include "report_bench.hpp"
 
+#include "args.hpp"
+#include "output.hpp"
 #include "plot.hpp"
 
 #include "../verification/json_reader.hpp"
@@ -21,22 +23,46 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A name for a message: printable ASCII kept, every other byte as \xNN (one line, whatever
+// the file holds).
+std::string shown(const std::string& s) {
+  std::string out;
+  for (char c : s.substr(0, 120)) {
+    const auto u = static_cast<unsigned char>(c);
+    out += u >= 0x20 && u < 0x7f ? std::string(1, c) : format("\\x%02X", u);
+  }
+  return s.size() > 120 ? out + "..." : out;
+}
+
 double to_us(double t, const std::string& unit) {
   if (unit == "ns") return t * 1e-3;
   if (unit == "us") return t;
   if (unit == "ms") return t * 1e3;
   if (unit == "s") return t * 1e6;
-  throw std::runtime_error("benchmark file: unknown time unit '" + unit + "'");
+  throw UsageError("benchmark file: unknown time unit '" + shown(unit) + "'");
 }
 
-// wp/<case>/<solver>/<rung> → its three parts; false for another benchmark.
-bool split_name(const std::string& run_name, std::string& c, std::string& s, std::string& r) {
+// The parts of a benchmark name become file names, figure labels and table cells: only the
+// characters gyrobench's own ids and rungs use ("rtol=1e-04", "dt=0.1", "cvode_bdf").
+bool plain_name(const std::string& s) {
+  if (s.empty() || !std::isalnum(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '=' && c != '+' && c != '-') return false;
+  return s.size() <= 64;
+}
+
+// wp/<case>/<solver>/<rung> → its three parts; false for another benchmark.  UsageError for a
+// wp/ name whose parts are not plain names.
+bool split_name(const std::string& run_name, std::string& c, std::string& s, std::string& r, const std::string& file) {
   if (run_name.rfind("wp/", 0) != 0) return false;
   const std::size_t a = 3, b = run_name.find('/', a), e = b == std::string::npos ? b : run_name.find('/', b + 1);
   if (e == std::string::npos) return false;
   c = run_name.substr(a, b - a);
   s = run_name.substr(b + 1, e - b - 1);
   r = run_name.substr(e + 1);
+  if (!plain_name(c) || !plain_name(s) || !plain_name(r))
+    throw UsageError("benchmark file " + file + ": the benchmark '" + shown(run_name) +
+                     "' has a case, solver or rung that is not a plain name (letters, digits, _ . = + -)");
   return true;
 }
 
@@ -55,25 +81,38 @@ bool is_cvode(const std::string& s) { return s.rfind("cvode_", 0) == 0; }
 }  // namespace
 
 BenchData read_bench(const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw UsageError("--bench " + file.string() + " is a folder; give the benchmark JSON file");
   std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read benchmark file " + file.string());
+  if (!in) throw UsageError("cannot read benchmark file " + file.string());
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw UsageError("cannot read benchmark file " + file.string());
+  return parse_bench(ss.str(), file.string());
+}
+
+BenchData parse_bench(const std::string& text, const std::string& file) {
   JsonValue doc;
   try {
-    doc = parse_json(ss.str());
+    doc = parse_json(text);
   } catch (const JsonError& e) {
-    throw std::runtime_error("benchmark file " + file.string() + " is not JSON: " + e.what());
+    throw UsageError("benchmark file " + file + " is not JSON: " + e.what());
   }
   const JsonValue* benches = doc.find("benchmarks");
   const JsonValue* ctx = doc.find("context");
   if (!benches || benches->type != JsonValue::Type::array || !ctx)
-    throw std::runtime_error("benchmark file " + file.string() + " is not Google Benchmark's JSON (--benchmark_out)");
+    throw UsageError("benchmark file " + file + " is not Google Benchmark's JSON (--benchmark_out)");
   BenchData b;
-  b.source = file.string();
+  b.source = file;
+  // The context goes into the page as text: escaped control characters become spaces.
+  auto clean = [](std::string t) {
+    for (char& c : t)
+      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    return t;
+  };
   for (const auto& [k, v] : ctx->object)
-    if (v.type == JsonValue::Type::string) b.context.emplace_back(k, v.string);
-    else if (v.type == JsonValue::Type::number) b.context.emplace_back(k, format("%g", v.number));
+    if (v.type == JsonValue::Type::string) b.context.emplace_back(clean(k), clean(v.string));
+    else if (v.type == JsonValue::Type::number) b.context.emplace_back(clean(k), format("%g", v.number));
 
   // Per run: Google Benchmark's median and CV aggregates when it computed them, else the median
   // and CV of the individual repetitions (a file written without --benchmark_report_aggregates_only
@@ -87,10 +126,16 @@ BenchData read_bench(const fs::path& file) {
   for (const JsonValue& e : benches->array) {
     BenchPoint p;
     const std::string run = e.str("run_name", e.str("name"));
-    if (!split_name(run, p.case_id, p.solver, p.rung)) continue;
+    if (!split_name(run, p.case_id, p.solver, p.rung, file)) continue;
     if (e.find("error_occurred")) continue;  // skipped: the solver does not apply
     const std::string type = e.str("run_type", "iteration"), agg = e.str("aggregate_name");
-    const double t = to_us(e.num("cpu_time", 0), e.str("time_unit", "ns"));
+    const double raw = e.num("cpu_time", NAN);
+    // The times used (a repetition, or the median) are finite and positive; the other
+    // aggregates (stddev 0, CV NaN with one repetition) are not times.
+    if ((type != "aggregate" || agg == "median") && !(std::isfinite(raw) && raw > 0))
+      throw UsageError("benchmark file " + file + ": " + shown(run) + " has cpu_time " + format("%g", raw) +
+                       ", not a positive finite time");
+    const double t = to_us(raw, e.str("time_unit", "ns"));
     Runs& r = by_run[run];
     if (type == "aggregate") {
       // The CV aggregate is a ratio, written with the time unit but not scaled by it.
@@ -101,6 +146,7 @@ BenchData read_bench(const fs::path& file) {
       r.times.push_back(t);
     }
     p.knob = e.num("knob", 0);
+    if (!std::isfinite(p.knob)) throw UsageError("benchmark file " + file + ": " + shown(run) + " has a non-finite knob");
     p.rel_error = e.num("rel_error", NAN);
     p.rhs_evals = e.num("rhs_evals", 0);
     p.steps = e.num("steps", 0);
@@ -127,7 +173,7 @@ BenchData read_bench(const fs::path& file) {
     if (!p.case_id.empty() && std::isfinite(p.rel_error) && p.cpu_us > 0) b.points.push_back(p);
   }
   if (b.points.empty())
-    throw std::runtime_error("benchmark file " + file.string() + " holds no wp/ benchmark (run gyro_benchmarks with --benchmark_filter='^wp/')");
+    throw UsageError("benchmark file " + file + " holds no wp/ benchmark (run gyro_benchmarks with --benchmark_filter='^wp/')");
   return b;
 }
 
@@ -169,9 +215,7 @@ void add_bench_section(Doc& d, const BenchData& b, const fs::path& dir, const st
           o << c << ',' << s << ',' << p->rung << ',' << format("%.6e", p->knob) << ',' << format("%.6e", p->rel_error)
             << ',' << format("%.6g", p->cpu_us) << ',' << format("%.4f", p->cv) << ',' << p->repetitions << ','
             << format("%.0f", p->rhs_evals) << ',' << format("%.0f", p->steps) << ',' << format("%.0f", p->rejected) << '\n';
-    std::ofstream f(dir / "work_time.csv");
-    f << o.str();
-    if (!f) throw std::runtime_error("cannot write work_time.csv");
+    write_output_file((dir / "work_time.csv").string(), o.str());
   }
 
   // ---- time to accuracy --------------------------------------------------------------------
@@ -219,9 +263,7 @@ void add_bench_section(Doc& d, const BenchData& b, const fs::path& dir, const st
     }
   }
   {
-    std::ofstream f(dir / "time_to_accuracy.csv");
-    f << tcsv.str();
-    if (!f) throw std::runtime_error("cannot write time_to_accuracy.csv");
+    write_output_file((dir / "time_to_accuracy.csv").string(), tcsv.str());
   }
   d.h(3, "Time to accuracy");
   d.p("For each target error, each solver's cheapest rung that reaches it (least median CPU time); the fastest four "

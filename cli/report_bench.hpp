@@ -27,9 +27,12 @@ struct BenchData {
   std::vector<BenchPoint> points;
 };
 
-// Reads a --benchmark_out JSON file.  Throws std::runtime_error (one line) if the file cannot be
-// read, is not Google Benchmark's JSON, or holds no wp/ benchmark.
+// Reads a --benchmark_out JSON file.  Throws UsageError (one line, exit 2) if the file cannot be
+// read, is not Google Benchmark's JSON, holds no wp/ benchmark, names a benchmark with other
+// than plain characters, or gives a time that is not finite and positive.
 BenchData read_bench(const std::filesystem::path& file);
+// The same on the file's text (`file` names it in messages): the fuzz target's entry.
+BenchData parse_bench(const std::string& text, const std::string& file);
 
 // Adds the section to `d`, writes work_time.csv and time_to_accuracy.csv to `dir` and the
 // figures to dir/figures.  `lti_cases`: the cases the exact propagator solves (for the CVODE

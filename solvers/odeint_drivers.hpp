@@ -43,6 +43,17 @@ SolveResult<N> solve_fixed(const Problem<N>& p, const SolverOptions& opt, Steppe
   SolveResult<N> res;
   CountingSystem<N> sys{&p, &res.counters.rhs_evals};
   StepBudget budget(opt.max_steps);
+  // The whole march is counted before it starts (in floating point: len/dt may exceed a long),
+  // so a step too small is refused at once, not after hours or through an integer overflow.
+  if (!p.times.empty()) {
+    const double steps = (p.times.back() - p.t0) / opt.dt;
+    if (!(steps <= static_cast<double>(opt.max_steps))) {
+      std::ostringstream msg;
+      msg << "dt = " << opt.dt << " s needs " << steps << " steps over [" << p.t0 << ", " << p.times.back()
+          << "] s, more than the step budget (" << opt.max_steps << "): give a larger --dt";
+      throw SolverUsageError(msg.str());
+    }
+  }
   odeint::runge_kutta4<State<N>> partial;
   walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {

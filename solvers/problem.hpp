@@ -86,7 +86,10 @@ struct SolverOptions {
   double atol = 1e-14;
   double dt = 0.0;          // fixed-step solvers: step size (required > 0)
   double dt_initial = 0.0;  // adaptive solvers: first trial step; 0 means "choose"
-  long max_steps = 10'000'000;  // bound on accepted + rejected steps of one solve
+  // Bound on accepted + rejected steps of one solve: 70x the most any verification run takes
+  // (13,643, rosenbrock4 on r4-rolling), and reached in about a second (~1-2 us a step on the
+  // gyroframe), so a hopeless tolerance fails fast instead of hanging.
+  long max_steps = 1'000'000;
 };
 
 struct Counters {

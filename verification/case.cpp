@@ -48,8 +48,15 @@ ParamMap resolve_params(const Case& c, const ParamMap& overrides) {
       case Domain::positive: if (!(v > 0)) bad("> 0"); break;
       case Domain::nonnegative: if (!(v >= 0)) bad(">= 0"); break;
       case Domain::count:
-        if (!(v >= 1 && v <= 1e6 && v == std::floor(v))) bad("a whole number from 1 to 1e6");
+      case Domain::whole: {
+        const double lo = spec->domain == Domain::count ? 1 : 0, hi = spec->max > 0 ? spec->max : kDefaultCountMax;
+        if (!(v >= lo && v <= hi && v == std::floor(v))) {
+          std::ostringstream what;
+          what << "a whole number from " << lo << " to " << hi;
+          bad(what.str().c_str());
+        }
         break;
+      }
       case Domain::flag:
         if (!(v == 0 || v == 1)) bad("0 or 1");
         break;

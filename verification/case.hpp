@@ -31,7 +31,9 @@ struct CaseInfo {
   std::string reference;   // what the reference is, in one line
 };
 
-enum class Domain { any, positive, nonnegative, count, flag };  // flag: 0 or 1
+// count: a whole number from 1, whole: from 0 (a choice among numbered options), both up to
+// ParamSpec::max; flag: 0 or 1.
+enum class Domain { any, positive, nonnegative, count, whole, flag };
 
 struct ParamSpec {
   std::string name;
@@ -39,7 +41,12 @@ struct ParamSpec {
   std::string unit;
   std::string help;
   Domain domain = Domain::any;
+  // count and whole: the largest value accepted (0: kDefaultCountMax).  A bound on the work a
+  // run may be asked for, so that no accepted value hangs a command.
+  double max = 0;
 };
+
+inline constexpr double kDefaultCountMax = 1e5;
 
 using ParamMap = std::map<std::string, double>;
 
@@ -49,6 +56,11 @@ class CaseInputError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+// The largest state magnitude a run may reach: beyond it squares overflow and error norms turn
+// infinite.  A solution that passes it has diverged (a failed solve, with the time); a reference
+// that passes it means the input was out of range.
+inline constexpr double kMaxStateMagnitude = 1e150;
 
 struct Trajectory {
   std::vector<double> times;

@@ -345,7 +345,7 @@ std::vector<ParamSpec> frame_params(double B, double ml) {
           {"lat0_deg", 45.0, "deg", "start latitude", Domain::any},
           {"v", 10.0, "m/s", "ship speed", Domain::nonnegative},
           {"chi_deg", 90.0, "deg", "course for the accelerating motion (90: east)", Domain::any},
-          {"motion", 3.0, "", "0 east, 1 north, 2 swinging heading (claims only: no exact latitude), 3 accelerating", Domain::nonnegative},
+          {"motion", 3.0, "", "0 east, 1 north, 2 swinging heading (claims only: no exact latitude), 3 accelerating", Domain::whole, 3},
           {"T", 10000.0, "s", "end time (about two Schuler periods)", Domain::positive},
           {"n_out", 200.0, "", "number of output intervals", Domain::count},
           ellipsoid_param()};
@@ -371,6 +371,26 @@ void register_merkin_gyroframe_cases(CaseList& out) {
         const double phi0 = v.at("lat0_deg") * deg;
         const ShipMotion sm = ship_motion(m);
         const State<6> x0{0, 0, 0, merkin_eps(E, G, phi0, sm(0)), phi0, 0};
+        // (5.3) must hold along the whole motion, not only at the start: where ml w*_y/(2B omega)
+        // leaves (-1, 1) or reaches 0 the frame equations (5.1) degenerate and a solver only
+        // creeps on until its step budget.  Checked on the exact latitude at 1000 instants (and
+        // at every output time), so a bad input is refused before any work.
+        {
+          const double T = v.at("T");
+          std::vector<double> ts = uniform_times(0, T, 1000);
+          const std::vector<double> outs = uniform_times(0, T, static_cast<int>(v.at("n_out")));
+          ts.insert(ts.end(), outs.begin(), outs.end());
+          for (double t : ts) {
+            const double lat = rhumb(E, m, phi0, t)[0];
+            if (!(std::abs(lat) <= 80 * deg))
+              throw CaseInputError(format("m5-gyroframe-merkin: the motion reaches latitude %.1f deg at t = %.6g s (beyond "
+                                          "80 deg); shorten T", lat / deg, t));
+            const double c = merkin_cos_eps(G, frame_inputs(E, lat, sm(t)));
+            if (!std::isfinite(c) || std::abs(c) >= 0.999 || std::abs(c) < 1e-6)
+              throw CaseInputError(format("m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = %.6g s "
+                                          "ml w*_y/(2B omega) = %.4g (raise B/ml, or change the motion)", t, c));
+          }
+        }
         Problem<6> pr = make_gyroframe_problem(E, G, sm, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
         auto ref = [E, G, m, phi0, sm](double t) {
           const auto pl = rhumb(E, m, phi0, t);

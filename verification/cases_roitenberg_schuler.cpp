@@ -252,8 +252,8 @@ void register_roitenberg_schuler_cases(CaseList& out) {
                                             {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive}},
                      earth_params(),
                      std::vector<ParamSpec>{{"detune", 1.0, "", "kr = detune * g/R (1: Schuler tuning)", Domain::positive},
-                                            {"seed", 1.0, "", "seed of the random manoeuvre", Domain::count},
-                                            {"segments", 10.0, "", "number of manoeuvre segments", Domain::count}},
+                                            {"seed", 1.0, "", "seed of the random manoeuvre", Domain::count, 1e9},
+                                            {"segments", 10.0, "", "number of manoeuvre segments", Domain::count, 1000}},
                      time_params(20000, 400));
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r6-schuler", "Schuler tuning: the pendulum on the true vertical for any motion",

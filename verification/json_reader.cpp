@@ -88,7 +88,8 @@ class Parser {
           if (i_ >= t_.size() || t_[i_] != '"') fail("expected a member name");
           std::string k = string();
           expect(':');
-          v.object.emplace_back(std::move(k), value());
+          JsonValue member = value();
+          v.object.push_back(JsonMember{std::move(k), std::move(member)});
           skip_ws();
           if (i_ < t_.size() && t_[i_] == ',') { ++i_; continue; }
           expect('}');
@@ -167,6 +168,27 @@ class Parser {
     }
   }
 
+  // One multi-byte UTF-8 sequence starting at t_[i_], copied to out; malformed, overlong,
+  // surrogate or out-of-range sequences are refused.
+  void utf8_sequence(std::string& out) {
+    const auto b0 = static_cast<unsigned char>(t_[i_]);
+    int len = 0;
+    unsigned cp = 0, min = 0;
+    if (b0 >= 0xC2 && b0 <= 0xDF) { len = 2; cp = b0 & 0x1F; min = 0x80; }
+    else if (b0 >= 0xE0 && b0 <= 0xEF) { len = 3; cp = b0 & 0x0F; min = 0x800; }
+    else if (b0 >= 0xF0 && b0 <= 0xF4) { len = 4; cp = b0 & 0x07; min = 0x10000; }
+    else fail("malformed UTF-8 in a string");
+    if (i_ + static_cast<std::size_t>(len) > t_.size()) fail("truncated UTF-8 in a string");
+    for (int k = 1; k < len; ++k) {
+      const auto b = static_cast<unsigned char>(t_[i_ + static_cast<std::size_t>(k)]);
+      if ((b & 0xC0) != 0x80) fail("malformed UTF-8 in a string");
+      cp = (cp << 6) | (b & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp < 0xE000)) fail("malformed UTF-8 in a string");
+    out.append(t_.substr(i_, static_cast<std::size_t>(len)));
+    i_ += static_cast<std::size_t>(len);
+  }
+
   unsigned hex4() {
     if (i_ + 4 > t_.size()) fail("truncated \\u escape");
     unsigned v = 0;
@@ -185,7 +207,14 @@ class Parser {
     ++i_;  // the opening quote
     std::string out;
     while (i_ < t_.size() && t_[i_] != '"') {
-      const char c = t_[i_++];
+      const char c = t_[i_];
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20) fail("a control character in a string (RFC 8259 requires it escaped)");
+      if (u >= 0x80) {
+        utf8_sequence(out);
+        continue;
+      }
+      ++i_;
       if (c != '\\') {
         out += c;
         continue;
@@ -203,10 +232,14 @@ class Parser {
         case 't': out += '\t'; break;
         case 'u': {
           unsigned cp = hex4();
-          if (cp >= 0xD800 && cp < 0xDC00 && eat("\\u")) {  // a surrogate pair
+          if (cp >= 0xDC00 && cp < 0xE000) fail("an unpaired low surrogate in a \\u escape");
+          if (cp >= 0xD800 && cp < 0xDC00) {  // must be the first half of a pair
+            if (!eat("\\u")) fail("an unpaired high surrogate in a \\u escape");
             const unsigned lo = hex4();
+            if (lo < 0xDC00 || lo >= 0xE000) fail("an unpaired high surrogate in a \\u escape");
             cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
           }
+          if (cp == 0) fail("an escaped NUL in a string");
           append_utf8(out, cp);
           break;
         }

@@ -16,6 +16,8 @@ class JsonError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct JsonMember;
+
 struct JsonValue {
   enum class Type { null, boolean, number, string, array, object };
   Type type = Type::null;
@@ -23,7 +25,7 @@ struct JsonValue {
   double number = 0;
   std::string string;
   std::vector<JsonValue> array;
-  std::vector<std::pair<std::string, JsonValue>> object;  // in file order
+  std::vector<JsonMember> object;  // in file order (a vector of a type completed below: C++17)
 
   // The member `key` of an object, or nullptr (also for a non-object).
   const JsonValue* find(std::string_view key) const;
@@ -32,6 +34,14 @@ struct JsonValue {
   double num(std::string_view key, double fallback) const;
 };
 
+struct JsonMember {
+  std::string first;
+  JsonValue second;
+};
+
+// Strings are valid UTF-8 without control characters (RFC 8259: raw bytes below 0x20 must be
+// escaped; an escaped NUL or control character, an unpaired surrogate or a malformed UTF-8
+// sequence is refused), so what is read can be written into a page as it is.
 // Throws JsonError ("line L, column C: what") on malformed input.
 JsonValue parse_json(std::string_view text);
 

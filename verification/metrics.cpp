@@ -21,13 +21,19 @@ ErrorMetrics error_metrics(const Trajectory& num, const Trajectory& ref, double 
       ref_max = std::max(ref_max, std::abs(ref.states[i][c]));
       m.linf_by_component[c] = std::max(m.linf_by_component[c], e);
       row_max = std::max(row_max, e);
-      sum2 += e * e;
       ++count;
     }
     m.linf_abs = std::max(m.linf_abs, row_max);
     if (i + 1 == ref.states.size()) m.final_abs = row_max;
   }
-  m.l2_abs = std::sqrt(sum2 / static_cast<double>(count));
+  // Scaled by the largest error, so that the squares cannot overflow (l2 <= linf always).
+  if (m.linf_abs > 0)
+    for (std::size_t i = 0; i < ref.states.size(); ++i)
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double e = std::abs(num.states[i][c] - ref.states[i][c]) / m.linf_abs;
+        sum2 += e * e;
+      }
+  m.l2_abs = m.linf_abs * std::sqrt(sum2 / static_cast<double>(count));
   m.scale = scale > 0 ? scale : ref_max;
   // A reference that is identically zero: relative errors are the absolute ones.
   const double sc = m.scale > 0 ? m.scale : 1.0;

@@ -4,9 +4,23 @@
 
 #include "case.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <functional>
 
 namespace gyro {
+
+inline bool within_range(const std::vector<double>& x) {
+  for (double v : x)
+    if (!(std::abs(v) <= kMaxStateMagnitude)) return false;
+  return true;
+}
+inline std::string magnitude_text() { return "1e150"; }
+inline std::string time_text(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", t);
+  return b;
+}
 
 template <int N>
 class ProblemCaseRun : public CaseRun {
@@ -61,13 +75,29 @@ class ProblemCaseRun : public CaseRun {
     out.message = r.message;
     out.counters = r.counters;
     if (r.status != SolveStatus::ok) return out;
-    out.numeric.times = pr->times;
-    for (const auto& x : r.states) out.numeric.states.emplace_back(x.begin(), x.end());
     if (ref_) {
       Trajectory ref;
       ref.times = pr->times;
-      for (double t : pr->times) ref.states.push_back(reference(t));
+      for (double t : pr->times) {
+        ref.states.push_back(reference(t));
+        if (!within_range(ref.states.back()))
+          throw CaseInputError("the reference exceeds " + magnitude_text() + " at t = " + time_text(t) +
+                               " s: the case's inputs are out of range");
+      }
       out.reference = std::move(ref);
+    }
+    out.numeric.times = pr->times;
+    for (std::size_t i = 0; i < r.states.size(); ++i) {
+      const auto& x = r.states[i];
+      out.numeric.states.emplace_back(x.begin(), x.end());
+      if (!within_range(out.numeric.states.back())) {
+        out.status = SolveStatus::failed;
+        out.message = "the solution diverged (|state| above " + magnitude_text() + " or non-finite) by t = " +
+                      time_text(pr->times[i]) + " s";
+        out.numeric = {};
+        out.reference.reset();
+        return out;
+      }
     }
     return out;
   }

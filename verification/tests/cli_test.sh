@@ -62,16 +62,18 @@ expect 2 "unknown sweep" -- sweep nope
 expect 2 "--threads" -- sweep ballistic-grid --threads 0
 expect 2 "is not a folder" -- report --out /nonexistent-dir/report
 expect 2 "--out DIR is required" -- report
-# A bad benchmark file stops the report before any work: one line, exit 1, nothing written.
+# A bad benchmark file is bad input: it stops the report before any work, one line, exit 2,
+# nothing written.
 bd=$(mktemp -d)
-expect 1 "cannot read benchmark file" -- report --out "$bd/rep" --bench "$bd/none.json"
+expect 2 "cannot read benchmark file" -- report --out "$bd/rep" --bench "$bd/none.json"
 echo '{"benchmarks": [' > "$bd/bad.json"
-expect 1 "is not JSON: line 2, column 1: unexpected end" -- report --out "$bd/rep" --bench "$bd/bad.json"
+expect 2 "is not JSON: line 2, column 1: unexpected end" -- report --out "$bd/rep" --bench "$bd/bad.json"
 echo '{"context": {}, "benchmarks": []}' > "$bd/empty.json"
-expect 1 "holds no wp/ benchmark" -- report --out "$bd/rep" --bench "$bd/empty.json"
+expect 2 "holds no wp/ benchmark" -- report --out "$bd/rep" --bench "$bd/empty.json"
 [ -e "$bd/rep" ] && { echo "FAIL: report wrote a folder despite a bad --bench file"; fail=1; }
 rm -rf "$bd"
-# A report into a fresh folder: written whole, with its figures; a second run replaces it.
+# A report into a fresh folder: written whole, with its figures; a file of the user's put into
+# it stops the next run (it is not the report's to delete); without it a second run replaces it.
 tmpd=$(mktemp -d)
 if "$bin" report --out "$tmpd/rep" 2>/dev/null && [ -f "$tmpd/rep/index.html" ] && [ -n "$(ls "$tmpd/rep/figures"/*.png 2>/dev/null)" ]; then
   echo stale > "$tmpd/rep/stale-file"
@@ -88,8 +90,12 @@ if "$bin" report --out "$tmpd/rep" 2>/dev/null && [ -f "$tmpd/rep/index.html" ] 
   {"name": "BM_phi_loop/240", "run_type": "iteration", "cpu_time": 1.6, "time_unit": "us"}
  ]}
 JSON
+  expect 2 "holds stale-file, which a report does not write" -- report --out "$tmpd/rep" --bench "$tmpd/bench.json"
+  [ "$(cat "$tmpd/rep/stale-file")" = stale ] || { echo "FAIL: report touched a file of the user's"; fail=1; }
+  rm "$tmpd/rep/stale-file"
+  old_inode=$(stat -c %i "$tmpd/rep/index.md")
   "$bin" report --out "$tmpd/rep" --bench "$tmpd/bench.json" 2>/dev/null
-  [ -e "$tmpd/rep/stale-file" ] && { echo "FAIL: report did not replace the old folder"; fail=1; }
+  [ "$(stat -c %i "$tmpd/rep/index.md")" != "$old_inode" ] || { echo "FAIL: report did not replace the old folder"; fail=1; }
   grep -q "r3-fixed-base,1e-06,cvode_adams,rtol=1e-07,6.600e-07,361," "$tmpd/rep/time_to_accuracy.csv" ||
     { echo "FAIL: report --bench: time_to_accuracy.csv lacks the ns-to-us converted CVODE row"; fail=1; }
   grep -q "| r3-fixed-base | 1e-06 | expm (exact) 3.9 µs | not reached | cvode_adams (rtol=1e-07) 361 µs | 92.6 | — |" "$tmpd/rep/index.md" ||

@@ -84,16 +84,36 @@ TEST(SolverInterface, JumpsAppliedByEverySolver) {
 }
 
 // A step budget that is too small ends the solve with status failed and a message, not a hang.
+// A fixed-step solver knows its step count in advance: it refuses the options at once (a usage
+// error naming the budget), before any step.
 TEST(SolverInterface, StepBudgetStopsTheSolve) {
   Problem<2> p = oscillator({0.0, 100.0});
   SolverOptions o = tight();
   o.max_steps = 10;
   for (const auto& info : solver_list()) {
     if (info.kind == SolverKind::exact) continue;  // expm takes no steps to speak of
+    if (info.kind == SolverKind::fixed_step) {
+      try {
+        (void)solve<2>(info.id, p, o);
+        ADD_FAILURE() << info.id << " accepted a step count beyond its budget";
+      } catch (const SolverUsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("step budget"), std::string::npos) << info.id << ": " << e.what();
+      }
+      continue;
+    }
     const auto r = solve<2>(info.id, p, o);
     EXPECT_EQ(r.status, SolveStatus::failed) << info.id;
     EXPECT_NE(r.message.find("step limit"), std::string::npos) << info.id << ": " << r.message;
   }
+}
+
+// A step so small that (t1 - t0)/dt exceeds a long: refused, never an integer overflow that
+// collapses the march into one step (an old defect: rk4 at dt = 1e-16 took 1 step, error 1e4).
+TEST(SolverInterface, FixedStepCountBeyondLongIsRefused) {
+  Problem<2> p = oscillator({0.0, 1200.0});
+  SolverOptions o = tight();
+  o.dt = 1e-16;
+  for (const char* id : {"rk4", "adams_bashforth_moulton"}) EXPECT_THROW((void)solve<2>(id, p, o), SolverUsageError) << id;
 }
 
 // An exception thrown by the model leaves every solver unchanged, whether the stepper is C++
