@@ -2,15 +2,18 @@
 // worst-case accumulated ballistic deviation and the coefficients of Table 1 for given damping
 // and free period.
 #include "args.hpp"
+#include "output.hpp"
 
 #include "../reference/ballistic.hpp"
 #include "../reference/constants.hpp"
 #include "../verification/json_writer.hpp"
+#include "../verification/text.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 
 namespace gyro::cli {
 
@@ -35,9 +38,11 @@ t1 (8.11), the time of the largest deviation after a short manoeuvre.
                   kr > max(nu^2, s^2/4)) and report that instrument
   --json          the same as one JSON object with these names
 
-Domain: the formulas need an oscillatory vertical, kr > s^2/4.  At the aperiodic limit
-sqrt(kr) = s/2 the paper's limit (9.5)-(9.6) is given instead (B = sqrt(kr)/(e nu));
-beyond it the command refuses.  (7.28) presumes sigma_1 = (pi - eps - lambda)/q > 0, true for
+Domain: the formulas need an oscillatory vertical, kr >= s^2/4.  At the aperiodic limit
+sqrt(kr) = s/2 (within 1e-12) every quantity is the q -> 0 limit of its formula (lambda = eps =
+pi/2, D = 0, tg lambda infinite; B = ((1 + x)/sqrt(x)) exp(-(x - 1)/(x + 1)) with x = kr/nu^2,
+which tends to the paper's (9.5) sqrt(kr)/(e nu) only for kr >> nu^2); beyond it the command
+refuses.  Inputs for which a result is not finite in double precision are refused (exit 2).  (7.28) presumes sigma_1 = (pi - eps - lambda)/q > 0, true for
 kr > nu^2; otherwise a note says that (7.38) is not attained by the manoeuvre (7.28).
 
 exit codes: 0 ok, 2 bad usage or input outside the domain.
@@ -47,7 +52,7 @@ struct Result {
   double s_nu, kr_nu2;
   bool aperiodic = false;
   roitenberg::WorstCase w{};
-  double Wm_rad = 0, t1_s = 0;
+  double Wm_rad = 0, t1_s = 0, inv_1mD = 1;
   bool sigma1_positive = true;
 };
 
@@ -56,22 +61,26 @@ Result compute(double s_nu, double kr_nu2, double vm, double sqrt_gR, double g) 
   Result r{s_nu, kr_nu2};
   const double disc = kr_nu2 - 0.25 * s_nu * s_nu;
   if (disc < -1e-12 * kr_nu2)
-    throw UsageError("ballistic: kr < s^2/4 is beyond the aperiodic limit: the formulas of §7 need kr > s^2/4");
-  if (std::abs(disc) <= 1e-12 * kr_nu2) {
-    // (9.5)-(9.6): q = 0, λ = π/2, D = 0, B = sqrt(kr)/(e ν).
-    r.aperiodic = true;
-    r.w.q = 0;
-    r.w.lambda = std::numbers::pi / 2;
-    r.w.D = 0;
-    r.w.B = std::sqrt(kr_nu2) / std::numbers::e;
-    r.Wm_rad = 2 * r.w.B * vm / sqrt_gR;
-    return r;
-  }
+    throw UsageError("ballistic: kr < s^2/4 is beyond the aperiodic limit: the formulas of §7 need kr >= s^2/4");
   const double root = std::sqrt(kr_nu2);
-  r.w = roitenberg::worst_case({s_nu, root, root, 1.0, 1.0});  // units of ν: ν = g = 1
-  r.Wm_rad = 2 * r.w.B * vm / sqrt_gR;                         // (7.37)
+  // Within 1e-12 of kr = s²/4 (the rounding of the given s and kr) the instrument is taken at
+  // the limit itself, sqrt(kr) = s/2, where the formulas (7.20)-(7.38) have their q → 0 limits;
+  // the result is continuous from above (the error of the formulas is O(q²) there).
+  r.aperiodic = std::abs(disc) <= 1e-12 * kr_nu2;
+  r.w = roitenberg::worst_case({r.aperiodic ? 2 * root : s_nu, root, root, 1.0, 1.0});  // units of ν: ν = g = 1
+  r.Wm_rad = 2 * r.w.B * vm / sqrt_gR;                                                  // (7.37)
   r.t1_s = r.w.t1 / nu;
-  r.sigma1_positive = roitenberg::reversal_sigma(r.w, 1) > 0;
+  r.sigma1_positive = r.w.t1 > 0;  // σ_1 of (7.28) is t1 of (8.11)
+  const double values[] = {r.w.q, r.w.lambda, r.w.sin_eps, r.w.eps, r.w.D, r.w.f1, r.w.f2, r.w.B, r.w.C1,
+                           r.w.C0, r.Wm_rad, r.Wm_rad / constants::arcmin, r.t1_s, nu};
+  for (double x : values)
+    if (!std::isfinite(x))
+      throw UsageError(format("ballistic: s = %.6g nu, kr = %.6g nu^2, v_m = %.6g m/s are outside the range where the "
+                              "formulas (7.20)-(7.38) are finite in double precision", s_nu, kr_nu2, vm));
+  // 1/(1 − D) with 1 − D = −expm1(−π tg λ) (7.34): accurate for a small s, 1 at the limit.
+  r.inv_1mD = r.aperiodic ? 1.0 : 1 / -std::expm1(-std::numbers::pi * 0.5 * s_nu / r.w.q);
+  if (!std::isfinite(r.inv_1mD))
+    throw UsageError(format("ballistic: s = %.6g nu is too small: 1/(1 - D) is not finite in double precision", s_nu));
   return r;
 }
 
@@ -133,42 +142,50 @@ int cmd_ballistic(Args& args) {
     kr_nu2 = minimize_b(s_nu);
   }
   if (std::isnan(kr_nu2)) throw UsageError("ballistic: --kr-nu2 or --period-min is required");
+  if (!std::isfinite(kr_nu2) || !std::isfinite(s_nu))
+    throw UsageError(format("ballistic: the inputs give s = %g nu, kr = %g nu^2: out of range", s_nu, kr_nu2));
   if (!(kr_nu2 > 0)) throw UsageError("ballistic: kr must be > 0");
   if (s_nu == 0) throw UsageError("ballistic: s = 0 gives D = 1 and an unbounded accumulation (1/(1-D)); give s > 0");
   const Result r = compute(s_nu, kr_nu2, vm, sqrt_gR, g);
   const auto& w = r.w;
   const double Wm_arcmin = r.Wm_rad / constants::arcmin;
   if (json) {
-    JsonWriter j(std::cout);
+    std::ostringstream o;  // made whole first: a refused number leaves no half document
+    JsonWriter j(o);
     j.begin_object().field("s_nu", r.s_nu).field("kr_nu2", r.kr_nu2).field("aperiodic_limit", r.aperiodic);
     j.field("q_nu", w.q).field("lambda", w.lambda).field("D", w.D).field("B", w.B);
-    if (!r.aperiodic) {
-      j.field("tg_lambda", std::tan(w.lambda)).field("sin_eps", w.sin_eps).field("eps", w.eps)
-          .field("one_over_1_minus_D", 1 / (1 - w.D)).field("f1", w.f1).field("f2", w.f2).field("C1", w.C1)
-          .field("C0", w.C0).field("t1_s", r.t1_s).field("sigma1_positive", r.sigma1_positive);
-    }
+    // tg λ is infinite at the aperiodic limit: null there.
+    j.key("tg_lambda");
+    if (r.aperiodic) j.null();
+    else j.value(std::tan(w.lambda));
+    j.field("sin_eps", w.sin_eps).field("eps", w.eps).field("one_over_1_minus_D", r.inv_1mD)
+        .field("f1", w.f1).field("f2", w.f2).field("C1", w.C1).field("C0", w.C0).field("t1_s", r.t1_s)
+        .field("sigma1_positive", r.sigma1_positive);
     j.field("Wm_rad", r.Wm_rad).field("Wm_arcmin", Wm_arcmin).field("vm", vm).field("sqrt_gR", sqrt_gR);
     j.end_object();
-    std::cout << '\n';
+    o << '\n';
+    write_stdout(o.str());
     return kExitOk;
   }
-  std::printf("instrument: s = %.6g nu (tau_s = %.2f min), kr = %.6g nu^2 (free period %.2f min)%s\n", r.s_nu,
+  std::ostringstream o;
+  o << format("instrument: s = %.6g nu (tau_s = %.6g min), kr = %.6g nu^2 (free period %.6g min)%s\n", r.s_nu,
               2 * std::numbers::pi / (r.s_nu * nu) / 60, r.kr_nu2, 2 * std::numbers::pi / (std::sqrt(r.kr_nu2) * nu) / 60,
               minimize ? "  [kr minimising B]" : "");
-  if (r.aperiodic) {
-    std::printf("aperiodic limit sqrt(kr) = s/2 (9.5)-(9.6): q = 0, lambda = pi/2, D = 0, B = sqrt(kr)/(e nu) = %.6f\n", w.B);
-  } else {
-    std::printf("  q/nu       %10.6f   (3.6)\n  lambda     %10.6f   (7.23)\n  tg lambda  %10.6f\n", w.q, w.lambda, std::tan(w.lambda));
-    std::printf("  sin eps    %10.6f   (7.39)\n  eps        %10.6f   (7.20)\n  D          %10.6f   (7.34)\n", w.sin_eps, w.eps, w.D);
-    std::printf("  1/(1-D)    %10.6f\n  f2         %10.6f   (7.38)\n  f1         %10.6f   (7.38)\n", 1 / (1 - w.D), w.f2, w.f1);
-    std::printf("  B          %10.6f   (7.38)\n  C1         %10.6f   (8.14)\n  C0         %10.6f   (8.7)\n", w.B, w.C1, w.C0);
-    std::printf("  t1         %10.2f s (8.11)\n", r.t1_s);
-  }
-  std::printf("W_m(inf) = 2 B v_m/sqrt(gR) = %.6e rad = %.4f arcmin  (v_m = %.4g m/s, sqrt(gR) = %.6g m/s)  (7.37)\n",
+  if (r.aperiodic)
+    o << "aperiodic limit sqrt(kr) = s/2: q = 0, and every quantity is the q -> 0 limit of its formula\n";
+  o << format("  q/nu       %10.6f   (3.6)\n  lambda     %10.6f   (7.23)\n", w.q, w.lambda);
+  if (r.aperiodic) o << "  tg lambda    infinite (q = 0)\n";
+  else o << format("  tg lambda  %10.6g\n", std::tan(w.lambda));
+  o << format("  sin eps    %10.6f   (7.39)\n  eps        %10.6f   (7.20)\n  D          %10.6f   (7.34)\n", w.sin_eps, w.eps, w.D);
+  o << format("  1/(1-D)    %10.6g\n  f2         %10.6f   (7.38)\n  f1         %10.6f   (7.38)\n", r.inv_1mD, w.f2, w.f1);
+  o << format("  B          %10.6g   (7.38)\n  C1         %10.6f   (8.14)\n  C0         %10.6f   (8.7)\n", w.B, w.C1, w.C0);
+  o << format("  t1         %10.6g s (8.11)\n", r.t1_s);
+  o << format("W_m(inf) = 2 B v_m/sqrt(gR) = %.6e rad = %.6g arcmin  (v_m = %.4g m/s, sqrt(gR) = %.6g m/s)  (7.37)\n",
               r.Wm_rad, Wm_arcmin, vm, sqrt_gR);
-  if (!r.aperiodic && !r.sigma1_positive)
-    std::printf("note: sigma_1 = (pi - eps - lambda)/q < 0 here (kr <= nu^2): (7.38) counts a reversal that cannot "
-                "happen, and the manoeuvre (7.28) does not reach it\n");
+  if (!r.sigma1_positive)
+    o << "note: sigma_1 = (pi - eps - lambda)/q < 0 here (kr <= nu^2): (7.38) counts a reversal that cannot "
+         "happen, and the manoeuvre (7.28) does not reach it\n";
+  write_stdout(o.str());
   return kExitOk;
 }
 

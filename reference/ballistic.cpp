@@ -1,6 +1,7 @@
 #include "ballistic.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -11,28 +12,45 @@ double ballistic_b(const Ballistic& p) { return p.s * p.nu * p.nu / (p.k * p.r *
 
 WorstCase worst_case(const Ballistic& p) {
   const double kr = p.k * p.r, nu2 = p.nu * p.nu;
-  if (!(kr > 0.25 * p.s * p.s))
-    throw std::domain_error("the worst-case analysis (7.20)-(7.38) needs kr > s^2/4 (q real)");
+  const double disc = kr - 0.25 * p.s * p.s;  // q² (3.6)
+  // kr = s²/4 within rounding is the aperiodic limit q = 0, taken as the limit of the formulas.
+  if (!(disc >= -4 * std::numeric_limits<double>::epsilon() * kr))
+    throw std::domain_error("the worst-case analysis (7.20)-(7.38) needs kr >= s^2/4 (q real)");
   WorstCase w;
   const double a = ballistic_a(p), b = ballistic_b(p);
-  w.q = std::sqrt(kr - 0.25 * p.s * p.s);                                // (3.6)
-  w.A = std::sqrt(b * b * kr + a * p.r * (a * p.r + b * p.s)) / w.q;     // (7.20)
-  w.sin_eps = (2 * a * p.r + b * p.s) / (2 * w.q * w.A);                 // (7.20)
-  w.cos_eps = -b / w.A;                                                  // (7.20), < 0 by (7.32)
-  w.eps = std::atan2(w.sin_eps, w.cos_eps);
-  if (w.eps < 0) w.eps += 2 * std::numbers::pi;
+  w.q = disc > 0 ? std::sqrt(disc) : 0.0;                                // (3.6)
+  // (7.20) with both sides multiplied by q A > 0: q A = M, 2 q A sin ε = h, A cos ε = −b.
+  const double M = std::sqrt(b * b * kr + a * p.r * (a * p.r + b * p.s)), h = 2 * a * p.r + b * p.s;
+  w.A = w.q > 0 ? M / w.q : std::numeric_limits<double>::infinity();     // (7.20)
+  w.sin_eps = h / (2 * M);                                               // (7.20)
+  w.cos_eps = -b * w.q / M;                                              // (7.20), < 0 by (7.32)
+  // ε − π/2 turns (cos ε, sin ε) into (sin ε, −cos ε): δε = atan2(b q, h/2), and ε = π/2 + δε
+  // lies in (π/2, 3π/2) for b > 0, as (7.32) requires.
+  const double d_eps = std::atan2(b * w.q, 0.5 * h);
+  w.eps = std::numbers::pi / 2 + d_eps;
   // (7.39): sin ε = [2(kr/ν² − 1) + s²/kr] / [2 sqrt((1 − kr/ν²)² + s²/ν²)]
   w.sin_eps_739 = (2 * (kr / nu2 - 1) + p.s * p.s / kr) /
                   (2 * std::sqrt((1 - kr / nu2) * (1 - kr / nu2) + p.s * p.s / nu2));
-  w.lambda = std::atan2(p.s / (2 * std::sqrt(kr)), w.q / std::sqrt(kr));  // (7.23)
-  w.D = std::exp(-std::numbers::pi * p.s / (2 * w.q));                    // (7.34)
+  w.lambda = std::atan2(p.s / (2 * std::sqrt(kr)), w.q / std::sqrt(kr));  // (7.23), tg λ = s/(2q)
+  // (π − ε − λ)/q = (δλ − δε)/q with δλ = π/2 − λ = atan2(q, s/2): no cancellation of nearly
+  // equal angles near the aperiodic limit, and as q → 0 (atan2(x q, y)/q → x/y) its limit
+  // 2/s − 2b/h, so that every quantity below is continuous up to and at q = 0.
+  double rate = 0;
+  if (w.q > 0) {
+    rate = (std::atan2(w.q, 0.5 * p.s) - d_eps) / w.q;
+  } else {
+    if (!(h > 0 && p.s > 0)) throw std::domain_error("the aperiodic limit of (7.38) needs s > 0 and 2ar + bs > 0");
+    rate = 2 / p.s - 2 * b / h;
+  }
+  const double x = std::numbers::pi * p.s / (2 * w.q);                    // π tg λ, +inf at q = 0
+  w.D = std::exp(-x);                                                     // (7.34)
   w.f1 = std::sqrt((nu2 / kr) * (1 - kr / nu2) * (1 - kr / nu2) + p.s * p.s / kr);  // (7.38)
-  w.f2 = std::exp(-(std::numbers::pi - w.eps - w.lambda) * std::tan(w.lambda));    // (7.38)
-  w.B = w.f1 * w.f2 / (1 - w.D);                                                     // (7.38)
+  w.f2 = std::exp(-rate * 0.5 * p.s);                      // (7.38): (π − ε − λ) tg λ = rate · s/2
+  w.B = w.f1 * w.f2 / -std::expm1(-x);                     // (7.38), 1 − D kept accurate for small s
   w.A_cos_lambda_736 = std::sqrt((nu2 - kr) * (nu2 - kr) / kr + p.s * p.s * nu2 / kr) / p.g;  // (7.36)
   w.C1 = w.f1 * w.f2;                                                    // (8.14)
   w.C0 = p.s * p.nu / kr;                                                // (8.7)
-  w.t1 = (std::numbers::pi - (w.lambda + w.eps)) / w.q;                 // (8.11)
+  w.t1 = rate;                                                           // (8.11): (π − (λ + ε))/q
   return w;
 }
 
@@ -59,7 +77,8 @@ cplx kernel_Theta(const Ballistic& p, double sigma) {
 }
 
 double reversal_sigma(const WorstCase& w, int n) {
-  return (n * std::numbers::pi - w.eps - w.lambda) / w.q;  // (7.28)
+  // (7.28): (nπ − ε − λ)/q = (n − 1)π/q + (π − ε − λ)/q, the second term as t1 (no cancellation).
+  return n == 1 ? w.t1 : (n - 1) * std::numbers::pi / w.q + w.t1;
 }
 
 }  // namespace gyro::roitenberg

@@ -23,7 +23,8 @@ struct Ballistic {
 double ballistic_a(const Ballistic& p);
 double ballistic_b(const Ballistic& p);
 
-// The constants of the worst-case analysis, for kr > s²/4 (under-damped).
+// The constants of the worst-case analysis, for kr >= s²/4 (under-damped; at the aperiodic limit
+// kr = s²/4, q = 0, each is the limit of its formula as q → 0: λ = ε = π/2, D = 0, A infinite).
 struct WorstCase {
   double q;        // (3.6)
   double A;        // (7.20)
@@ -40,7 +41,7 @@ struct WorstCase {
   double t1;       // (8.11): (π − (λ + ε))/q, the time of the maximum after a short manoeuvre
 };
 
-// Throws std::domain_error unless kr > s²/4.
+// Throws std::domain_error unless kr >= s²/4 (within rounding).
 WorstCase worst_case(const Ballistic& p);
 
 // W_m(∞) = 2 B v_m / sqrt(gR)  (7.37), with sqrt(gR) = g/ν.

@@ -8,6 +8,7 @@ function(gyro_test name)
 endfunction()
 
 gyro_test(test_closed_forms)
+gyro_test(test_ballistic_limit)
 gyro_test(test_cases_verify)
 gyro_test(test_forms_agree)
 gyro_test(test_edge_cases)
