@@ -118,7 +118,10 @@ State4 fixed_base_solution(const VerticalParams& p, double psi, double v, const 
 std::array<double, 2> rolling_particular(double s, double k, double r, double m, double amp,
                                          double t) {
   const double kr = k * r;
-  const double den = m * m * m * m + m * m * (s * s - 2 * kr) + kr * kr;  // (4.3)
+  // (4.3)'s m⁴ + m²(s² − 2kr) + k²r², written (m² − kr)² + m² s² so that it does not cancel
+  // near the free frequency (the expanded sum is 0 or negative in rounding at a relative
+  // detuning of 1e-9 with s = 0, although its true value is positive).
+  const double den = (m * m - kr) * (m * m - kr) + m * m * s * s;
   if (!(den > 0)) throw ClosedFormDomainError("(4.3): denominator vanishes (m^2 = kr, s = 0)");
   const double sn = std::sin(m * t), cs = std::cos(m * t);
   const double alpha = (kr * kr - m * m * kr) / den * amp * sn - m * s * kr / den * amp * cs;
@@ -130,7 +133,7 @@ std::array<double, 2> rolling_particular(double s, double k, double r, double m,
 std::array<double, 2> rolling_particular_as_printed(double s, double k, double r, double m,
                                                     double amp, double t) {
   const double kr = k * r;
-  const double den = m * m * m * m + m * m * (s * s - 2 * kr) + kr * kr;
+  const double den = (m * m - kr) * (m * m - kr) + m * m * s * s;  // (4.3), as above
   if (!(den > 0)) throw ClosedFormDomainError("(4.3): denominator vanishes (m^2 = kr, s = 0)");
   const double sn = std::sin(m * t), cs = std::cos(m * t);
   const double alpha = (kr * kr - m * m * kr) / den * amp * sn - m * s * kr / den * amp * cs;

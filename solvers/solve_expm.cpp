@@ -178,6 +178,16 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     for (const auto& c : ps.cache)
       if (same_step(c.h, h, t_ref)) return c;
     if (ps.cache.size() >= 8) ps.cache.erase(ps.cache.begin());
+    // Eigen scales M h by 2^-s with s ~ log2 |M h|_1 and squares back: beyond |M h|_1 ~ 1e12
+    // (40 squarings) the result is no longer the exponential (at 1e300 it is garbage), so such a
+    // step is refused, never returned.
+    const double norm = (ps.M * h).cwiseAbs().colwise().sum().maxCoeff();
+    if (!(norm <= 1e12)) {
+      std::ostringstream msg;
+      msg << "a step of " << h << " s gives |M h|_1 = " << norm
+          << ", beyond 1e12: too long for one matrix exponential (shorten T or add output times)";
+      throw SolverUsageError(msg.str());
+    }
     const Eigen::MatrixXd Ex = (ps.M * h).exp();
     const Eigen::Index q = z.size();
     StepMatrices<N> sm;
@@ -212,7 +222,12 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
   walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
     for (int i = 0; i < N; ++i) xv[i] = x[i];
-    double t = a;
+    // t: the time line's time; tau: the time the state is at.  A cached step is reused for a
+    // length within rounding of the one wanted (same_step), so the state moves by the cached h,
+    // not by stop - t; aiming every step at stop from tau keeps |tau - t| within that rounding
+    // instead of letting the differences add up over the outputs (they did: 3e-12 rad over 400
+    // outputs of r6-schuler, against 5e-14 with exact steps).
+    double t = a, tau = a;
     for (std::size_t k = 0; k <= n_out; ++k) {
       const double target = k < n_out ? ot[k] : b;
       const StepMatrices<N>* last = nullptr;  // the step that reached target, if one did
@@ -220,8 +235,11 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
         if (t >= segs[si].t_end && si + 1 < segs.size()) enter(si + 1, t);
         const double stop = std::min(target, segs[si].t_end);
         if (stop <= t) throw SolveFailure("lti segments do not cover the time line");
-        last = &step_matrices(stop - t, stop);
-        apply(*last);
+        if (stop > tau) {  // else the state is already at stop within rounding
+          last = &step_matrices(stop - tau, stop);
+          apply(*last);
+          tau += last->h;
+        }
         t = stop;
       }
       if (k == n_out) break;
@@ -233,12 +251,16 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       // same_step's tolerance at the segment's largest |t|: one interval test per output.
       const double tol = 8 * std::numeric_limits<double>::epsilon() *
                          std::max({std::abs(segs[si].t_begin), std::abs(seg_end), h});
-      const double h_lo = h - tol, h_hi = h + tol;
       std::size_t j = k;  // the run is ot[k+1 .. j]
+      // The run's own clock, ot[k] + n h, must stay within tol of each output time: comparing
+      // neighbouring spacings alone would let a step h one rounding off the grid's mean spacing
+      // drift by an ulp per output (400 outputs at t ~ 2e4 s: 1e-9 s, an error of 3e-12 rad in
+      // r6-schuler), so the run ends when the drift reaches tol and a fresh step resynchronises.
+      const double t_run = tau;
       auto next_in_run = [&] {
         if (j + 1 >= n_out || !(ot[j + 1] <= seg_end)) return false;
-        const double d = ot[j + 1] - ot[j];
-        return d >= h_lo && d <= h_hi;
+        const double expected = t_run + static_cast<double>(j + 1 - k) * h;
+        return ot[j + 1] >= expected - tol && ot[j + 1] <= expected + tol;
       };
       if (last->constant_inputs) {
         // Local copies: the stores to ox cannot alias them, so x stays in registers, and the
@@ -260,6 +282,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       }
       if (j == k) continue;
       t = ot[j];
+      tau = t_run + static_cast<double>(j - k) * h;
       k = j;
     }
     for (int i = 0; i < N; ++i) x[i] = xv[i];

@@ -72,7 +72,12 @@ std::unique_ptr<CaseRun> build_case(const Case& c, const ParamMap& overrides) {
 
 std::vector<double> uniform_times(double t0, double T, int n) {
   std::vector<double> t(static_cast<std::size_t>(n) + 1);
-  for (int i = 0; i <= n; ++i) t[static_cast<std::size_t>(i)] = t0 + (T - t0) * i / n;
+  // (T - t0) i / n, unless (T - t0) n overflows (a huge T whose outputs are all finite): then
+  // the fraction first.
+  const double span = T - t0;
+  const bool fits = std::isfinite(span * n);
+  for (int i = 0; i <= n; ++i)
+    t[static_cast<std::size_t>(i)] = t0 + (fits ? span * i / n : span * (static_cast<double>(i) / n));
   t.back() = T;
   return t;
 }

@@ -84,7 +84,10 @@ MotionSpec motion_of(const ParamMap& v) {
 double merkin_eps(const Ellipsoid& E, const Gyroframe& G, double phi, const ShipVelocity& sv) {
   const FrameInputs in = frame_inputs(E, phi, sv);
   const double c = merkin_cos_eps(G, in);
-  if (!std::isfinite(c) || std::abs(c) >= 0.999)
+  if (!std::isfinite(c))
+    throw CaseInputError(format("m5-gyroframe-merkin: (5.3)'s ml w*_y/(2B omega) is not finite for B = %g, ml = %g, v = %g: "
+                                "out of range", G.B, G.ml, std::hypot(sv.vE, sv.vN)));
+  if (std::abs(c) >= 0.999)
     throw CaseInputError(format("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = %.4g: raise B/ml", c));
   if (std::abs(c) < 1e-6)
     throw CaseInputError("m5-gyroframe-merkin: 2B cos eps = ml w*_y/omega ~ 0 (a base at rest, or no horizontal specific force): "

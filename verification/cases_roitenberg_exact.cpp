@@ -10,6 +10,7 @@
 //   r5-resonance      ω² = kr, s > 0:             (5.37) + free motion
 #include "claims_roitenberg_exact.hpp"
 #include "roitenberg_case_common.hpp"
+#include "text.hpp"
 
 #include <cmath>
 #include <functional>
@@ -54,6 +55,19 @@ void register_roitenberg_exact_cases(CaseList& out) {
         const double m = 2 * std::numbers::pi / v.at("roll_period"), amp = v.at("roll_amp");
         if (p.s == 0 && std::abs(m * m - p.k * p.r) <= 1e-12 * p.k * p.r)
           throw CaseInputError("r4-rolling: rolling at the free frequency (m^2 = kr) with s = 0 is resonant; (4.3) does not exist");
+        // Near the free frequency with little damping the particular part (4.3) and the free
+        // motion nearly cancel: the reference's rounding error, measured against expm and dopri5
+        // (which agree), is about 0.07 eps k^2 r^2/den with den = (m^2 - kr)^2 + m^2 s^2 (5e-9 at
+        // a detuning of 1e-4 with s = 0).  Beyond k^2 r^2/den = 1e4 (an error near 1e-13) it is no
+        // longer an exact reference for the 1e-12 check of expm, so the case refuses.
+        {
+          const double kr = p.k * p.r, den = (m * m - kr) * (m * m - kr) + m * m * p.s * p.s;
+          if (!(kr * kr / den <= 1e4))
+            throw CaseInputError(format("r4-rolling: rolling this close to the free frequency (m^2/kr - 1 = %.3g, s = %g) "
+                                        "leaves the closed form (4.3) + free motion with a rounding error near %.1e "
+                                        "(k^2 r^2/den = %.3g > 1e4): no exact reference",
+                                        m * m / kr - 1, p.s, 0.07 * 2.2e-16 * kr * kr / den, kr * kr / den));
+        }
         ManoeuvreSegment seg;
         seg.roll_freq = m;
         seg.roll_amp = amp;

@@ -248,6 +248,27 @@ TEST(SolverInterface, ExpmRunsOnIrregularGrids) {
   }
 }
 
+// Outputs late in time whose spacings differ by an ulp (t_k = t0 + span (k/n), t ~ 2e4 s): the
+// exact propagator reuses a step within rounding of the one wanted, and must not let those
+// differences add up.  Bound: the state's time stays within the reuse tolerance 8 eps t of the
+// output's (error <= 8 eps t |x'| = 3.6e-11 here), plus the first exponential's rounding,
+// ~eps |A h| = eps t for the step from 0 to 2e4, plus ~400 products' rounding: 10 eps t +
+// 400 eps.  Before the state kept its own clock the differences added up: 2.9e-10, 525 of the
+// 804 checks failed.
+TEST(SolverInterface, ExpmReusedStepsDoNotDrift) {
+  std::vector<double> ts = {0.0};
+  const double t0 = 2e4, span = 400 * 0.3;
+  for (int k = 0; k <= 400; ++k) ts.push_back(t0 + span * (static_cast<double>(k) / 400));
+  const Problem<2> p = oscillator(ts);
+  const auto r = solve<2>("expm", p, SolverOptions{});
+  ASSERT_EQ(r.status, SolveStatus::ok) << r.message;
+  const double bound = 10 * 2.2e-16 * (t0 + span) + 400 * 2.2e-16;  // |x'| = 1
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    EXPECT_NEAR(r.states[i][0], std::cos(ts[i]), bound) << "t = " << ts[i];
+    EXPECT_NEAR(r.states[i][1], -std::sin(ts[i]), bound) << "t = " << ts[i];
+  }
+}
+
 // Every solver tells the model which piece it integrates: at every call of f (and of the
 // Jacobian), current_piece_midpoint() is the midpoint of a piece [a, b] between restart instants
 // with a <= t <= b — also at t = b, where a Runge–Kutta stage must see the segment that ends
