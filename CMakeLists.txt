@@ -11,6 +11,7 @@ endif()
 option(GYRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GYRO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GYRO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(GYRO_FUZZ "Build the libFuzzer targets (clang; verification/fuzz)" OFF)
 # SUNDIALS CVODE as a peer solver (cvode_adams, cvode_bdf).  AUTO: used if Debian's
 # libsundials-dev is installed (found by its SUNDIALSConfig.cmake); ON: required; OFF: never.
 set(GYRO_WITH_CVODE AUTO CACHE STRING "Build the SUNDIALS CVODE solvers: AUTO, ON or OFF")
@@ -41,7 +42,8 @@ target_link_libraries(gyro_solvers PUBLIC Eigen3::Eigen Boost::headers)
 set_source_files_properties(solvers/solve_rosenbrock.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 # odeint steppers copy their (not yet sized) scratch arrays when a controller is built from a
 # temporary stepper; GCC 12 flags that copy although the arrays are written before use.
-target_compile_options(gyro_solvers PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+target_compile_options(gyro_solvers PRIVATE -Wno-uninitialized
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 if(NOT GYRO_WITH_CVODE STREQUAL "OFF")
   if(GYRO_WITH_CVODE STREQUAL "ON")
@@ -121,6 +123,10 @@ if(GYRO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(verification/tests)
+endif()
+
+if(GYRO_FUZZ)
+  add_subdirectory(verification/fuzz)
 endif()
 
 if(GYRO_BUILD_BENCHMARKS)

@@ -41,9 +41,9 @@ std::string printable(std::string_view s) {
 }
 
 std::string_view Args::option(std::string_view opt) {
-  for (auto seen : seen_)
-    if (seen == opt) throw UsageError("option " + std::string(opt) + " is given twice");
-  seen_.push_back(opt);
+  for (const auto& seen : seen_)
+    if (seen == opt) throw UsageError("option " + printable(opt) + " is given twice");
+  seen_.emplace_back(opt);
   return value(opt);
 }
 

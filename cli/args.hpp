@@ -43,7 +43,7 @@ class Args {
  private:
   std::vector<std::string_view> v_;
   std::size_t i_ = 0;
-  std::vector<std::string_view> seen_;
+  std::vector<std::string> seen_;  // copies: the caller's option text need not outlive the call
 };
 
 bool is_help(std::string_view a);

@@ -7,6 +7,11 @@ packages=(cmake make g++ git libeigen3-dev libboost-dev libgtest-dev libbenchmar
 # MPI, PETSc and hypre (~135 packages, 70 MB, ~320 MB on disk); GYRO_WITH_CVODE=OFF skips it and
 # builds without those two solvers.
 [ "${GYRO_WITH_CVODE:-AUTO}" = OFF ] || packages+=(libsundials-dev)
+# A clang build (CXX=clang++) needs clang; the fuzz targets also libFuzzer (libclang-rt-14-dev).
+case "${CXX:-}" in clang++*) packages+=(clang) ;; esac
+# Space-separated extra Debian packages a caller needs (scripts/run-fuzz.sh).
+read -r -a extra <<<"${GYRO_EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

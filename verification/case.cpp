@@ -25,7 +25,10 @@ ParamMap resolve_params(const Case& c, const ParamMap& overrides) {
   ParamMap values;
   const auto specs = c.params();
   for (const auto& p : specs) values[p.name] = p.value;
-  for (const auto& [name, v] : overrides) {
+  for (const auto& kv : overrides) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const std::string& name = kv.first;
+    const double v = kv.second;
     const ParamSpec* spec = nullptr;
     for (const auto& p : specs)
       if (p.name == name) spec = &p;

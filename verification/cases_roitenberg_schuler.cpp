@@ -27,7 +27,7 @@ SegmentManoeuvre random_manoeuvre(unsigned seed, int n, double T, double psi0) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> dur(200, 2000), turn(-0.02, 0.02), speed(0, 20), u(0, 1);
   std::vector<ManoeuvreSegment> segs;
-  double v = speed(rng), t = 0;
+  double v = speed(rng);
   const double v0 = v;
   for (int i = 0; i < n; ++i) {
     ManoeuvreSegment s;
@@ -35,10 +35,7 @@ SegmentManoeuvre random_manoeuvre(unsigned seed, int n, double T, double psi0) {
     s.turn_rate = u(rng) < 1.0 / 3 ? 0.0 : turn(rng);
     const double target = speed(rng);
     s.accel = std::isfinite(s.duration) ? (target - v) / s.duration : 0.0;
-    if (std::isfinite(s.duration)) {
-      v = target;
-      t += s.duration;
-    }
+    if (std::isfinite(s.duration)) v = target;
     segs.push_back(s);
   }
   (void)T;

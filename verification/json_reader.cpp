@@ -1,6 +1,7 @@
 #include "json_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 
@@ -239,11 +240,16 @@ class Parser {
             if (lo < 0xDC00 || lo >= 0xE000) fail("an unpaired high surrogate in a \\u escape");
             cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
           }
-          if (cp == 0) fail("an escaped NUL in a string");
           append_utf8(out, cp);
           break;
         }
-        default: fail(std::string("bad escape '\\") + e + "'");
+        default: {
+          // The message stays one printable line whatever the byte.
+          const auto u = static_cast<unsigned char>(e);
+          char shown[8];
+          std::snprintf(shown, sizeof shown, u >= 0x20 && u < 0x7f ? "%c" : "\\x%02X", u);
+          fail(std::string("bad escape '\\") + shown + "'");
+        }
       }
     }
     if (i_ >= t_.size()) fail("unterminated string");

@@ -39,9 +39,10 @@ struct JsonMember {
   JsonValue second;
 };
 
-// Strings are valid UTF-8 without control characters (RFC 8259: raw bytes below 0x20 must be
-// escaped; an escaped NUL or control character, an unpaired surrogate or a malformed UTF-8
-// sequence is refused), so what is read can be written into a page as it is.
+// Strings come back as valid UTF-8: a raw byte below 0x20 (invalid JSON: RFC 8259 requires it
+// escaped), an unpaired surrogate or a malformed UTF-8 sequence is refused.  An escaped control
+// character (\n, \u0001) is valid JSON and is decoded as it is: a caller that puts a string into
+// a file name, a page or a plot label checks or cleans it (the --bench reader does both).
 // Throws JsonError ("line L, column C: what") on malformed input.
 JsonValue parse_json(std::string_view text);
 

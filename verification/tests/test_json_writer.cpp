@@ -98,3 +98,31 @@ TEST(JsonReader, RefusesMalformedInputWithPosition) {
     EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
   }
 }
+
+// What the reader refuses, each a named edge case of the --bench campaign (issue #11, item 11):
+// it once wrote invalid UTF-8 into index.md for "\ud800\u0041" and took raw control bytes.
+TEST(JsonReader, RefusesInvalidText) {
+  const char* bad[] = {
+      "[\"\\ud800\\u0041\"]",   // a high surrogate followed by a non-surrogate
+      "[\"\\ud800\"]",          // a lone high surrogate at the end
+      "[\"\\udc00\"]",          // a lone low surrogate
+      "[\"a\x01b\"]",           // a raw control byte (RFC 8259: must be escaped)
+      "[\"a\nb\"]",             // a raw newline inside a string
+      "[\"\xC3\"]",             // a truncated two-byte sequence
+      "[\"\xC0\xAF\"]",         // an overlong encoding of '/'
+      "[\"\xED\xA0\x80\"]",     // a surrogate encoded directly in UTF-8
+      "[\"\xF4\x90\x80\x80\"]", // beyond U+10FFFF
+      "[\"\\q\"]",              // an unknown escape
+  };
+  for (const char* text : bad) EXPECT_THROW((void)gyro::parse_json(text), gyro::JsonError) << text;
+  // A message names the offending byte on one line, whatever it is.
+  try {
+    (void)gyro::parse_json("[\"\\\n\"]");
+    ADD_FAILURE() << "a backslash-newline escape was accepted";
+  } catch (const gyro::JsonError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  }
+  // Valid text passes unchanged: a pair for U+1F600, two- and three-byte sequences.
+  const gyro::JsonValue v = gyro::parse_json("[\"\\ud83d\\ude00 caf\xC3\xA9 \xE2\x82\xAC\"]");
+  EXPECT_EQ(v.array.at(0).string, "\xF0\x9F\x98\x80 caf\xC3\xA9 \xE2\x82\xAC");
+}

@@ -1,0 +1,18 @@
+# libFuzzer targets (clang only: -DGYRO_FUZZ=ON with CXX=clang++).  Each links the few sources
+# it exercises, built with the fuzzer's coverage and AddressSanitizer + UBSan; run by
+# scripts/run-fuzz.sh.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GYRO_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
+endif()
+set(GYRO_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+function(gyro_fuzz name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE Eigen3::Eigen Boost::headers)
+  target_compile_options(${name} PRIVATE ${GYRO_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${GYRO_FUZZ_FLAGS})
+endfunction()
+set(src ${PROJECT_SOURCE_DIR})
+gyro_fuzz(fuzz_args ${src}/cli/args.cpp)
+gyro_fuzz(fuzz_bench ${src}/cli/report_bench.cpp ${src}/cli/args.cpp ${src}/cli/plot.cpp ${src}/cli/output.cpp
+  ${src}/cli/spawn.cpp ${src}/cli/report_doc.cpp ${src}/verification/json_reader.cpp ${src}/verification/text.cpp)
