@@ -22,3 +22,4 @@ gyro_test(test_rosenbrock_coefficients)
 set_source_files_properties(test_rosenbrock_coefficients.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 
 add_test(NAME cli_usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gyrobench>)
+add_test(NAME cli_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_safety_test.sh $<TARGET_FILE:gyrobench>)
