@@ -54,11 +54,17 @@ that the cases cover, beside what gyrobench computes).  Needs gnuplot (Debian: g
                  time-to-accuracy table (targets 1e-6 and 1e-10), gyrobench against CVODE on
                  the LTI cases, work_time.csv and time_to_accuracy.csv
 
-The report is written to a temporary folder and moved into place at the end: an error or an
-interrupted run leaves the previous DIR intact.
+DIR is replaced only if it does not exist, is empty, or is a report of gyrobench's (it holds
+the file .gyrobench-report and nothing a report does not write); a file, a device, a symbolic
+link or any other folder is refused before any work, and a file of yours inside a report
+(notes.txt, say) stops the run until you move it.  The report is built in a temporary folder
+beside DIR and moved into place at the end: an error or an interrupt (Ctrl-C, TERM, HUP)
+removes it and leaves the previous DIR intact; the folder a killed run (KILL) leaves is
+removed by the next report.
 
 exit codes: 0 written (whatever the verdicts: they are in the report), 1 an error while
-writing, 2 bad usage.
+writing (disk full, ...), 2 bad usage or bad input (DIR not ours, a bad --bench file),
+128 + the signal when interrupted.
 )";
 
 // gyro::format with one number, printing tiny values as 0 under "%.2f" (no "-0.00").

@@ -39,9 +39,14 @@ monte-carlo      N runs of a case that has a 'seed' parameter, seed = 1..N, with
                  rel linf error against the case's reference and of the work.
 
 --threads T      worker threads (default: the number of cores); the numbers do not depend on it
---json FILE      every point or sample, and the summary, as JSON
+--json FILE      every point or sample, and the summary, as JSON (written whole; a folder is
+                 refused before the work)
 
-exit codes: 0 ok, 1 a run failed, 2 bad usage.
+N and T are whole numbers ('4.5' is refused, not truncated); an option given twice is refused.
+A solver that does not apply to the case is refused before any sample runs; a failed sample
+is reported by its index (the first by index, whatever the thread count).
+
+exit codes: 0 ok, 1 a run failed or a write failed, 2 bad usage.
 )";
 
 int default_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }

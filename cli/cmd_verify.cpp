@@ -35,7 +35,9 @@ a "finding" (reported with its numbers; it does not fail the run).
 
   --case GLOB     only cases whose id matches (shell pattern, e.g. 'r5-*')
   --solver GLOB   only solvers whose id matches
-  --json FILE     also write every row, with its error norms and ladders, to FILE
+  --json FILE     also write every row, with its error norms and ladders, to FILE (checked
+                  before the work: a folder or a missing parent folder is refused; written
+                  whole, through a temporary file renamed over FILE)
 
 exit codes: 0 every check passed, 1 a check failed, 2 bad usage.
 )";

@@ -151,7 +151,13 @@ BenchData parse_bench(const std::string& text, const std::string& file) {
     p.rhs_evals = e.num("rhs_evals", 0);
     p.steps = e.num("steps", 0);
     p.rejected = e.num("rejected", 0);
-    p.repetitions = static_cast<int>(e.num("repetitions", 1));
+    // A count: whole and in range before it becomes an int (1e22 was undefined behaviour,
+    // found by fuzz_bench).
+    const double reps = e.num("repetitions", 1);
+    if (!(reps >= 1 && reps <= 1e6 && reps == std::floor(reps)))
+      throw UsageError("benchmark file " + file + ": " + shown(run) + " has repetitions " + format("%g", reps) +
+                       ", not a whole number from 1 to 1e6");
+    p.repetitions = static_cast<int>(reps);
     r.p = p;
   }
   for (auto& [run, r] : by_run) {

@@ -86,7 +86,7 @@ SolveResult<N> solve_fixed(const Problem<N>& p, const SolverOptions& opt, Steppe
       }
     }
     step_to(n);
-  });
+  }, &res.counters);
   return res;
 }
 
@@ -122,7 +122,7 @@ SolveResult<N> solve_controlled(const Problem<N>& p, const SolverOptions& opt, C
       }
       if (k < n_out) ox[k] = x;
     }
-  });
+  }, &res.counters);
   return res;
 }
 

@@ -153,26 +153,6 @@ SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lm
 
   walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
-    // CVODE cannot start on a piece shorter than its time resolution (a stop time within
-    // rounding of t0 is "behind" it: CV_ILL_INPUT).  Such a piece, under 1e-12 max(1, |a|) s, is
-    // one explicit trapezoid (Heun) step from a to each output and to b: error O(h^3 |d3x/dt3|),
-    // below rounding for any rate under 1e3/s.
-    if (b - a < 1e-12 * std::max(1.0, std::abs(a))) {
-      auto heun = [&](double h) {
-        State<N> f0, y1, f1, y = x;
-        p.rhs(x, f0, a);
-        for (int i = 0; i < N; ++i) y1[i] = x[i] + h * f0[i];
-        p.rhs(y1, f1, a + h);
-        for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * (f0[i] + f1[i]);
-        res.counters.rhs_evals += 2;
-        return y;
-      };
-      for (std::size_t k = 0; k < n_out; ++k) ox[k] = heun(ot[k] - a);
-      x = heun(b - a);
-      ++res.counters.steps_accepted;
-      ++used;
-      return;
-    }
     sunrealtype* yv = N_VGetArrayPointer(s.y);
     for (int i = 0; i < N; ++i) yv[i] = x[i];
     if (!initialised) {
@@ -225,7 +205,7 @@ SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lm
     res.counters.steps_accepted += accepted;
     res.counters.steps_rejected += rejected;
     used += accepted + rejected;
-  });
+  }, &res.counters);
   // Every call of f, CVODE's difference-quotient Jacobians included (they call rhs_fn too).
   res.counters.rhs_evals += u.rhs_evals;
   res.counters.jacobian_evals = u.jac_evals;

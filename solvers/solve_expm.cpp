@@ -286,7 +286,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       k = j;
     }
     for (int i = 0; i < N; ++i) x[i] = xv[i];
-  });
+  }, &res.counters);
   return res;
 }
 

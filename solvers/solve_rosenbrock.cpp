@@ -76,7 +76,7 @@ SolveResult<N> solve_rosenbrock4(const Problem<N>& p, const SolverOptions& opt) 
           ctrl.stepper().calc_state(t, out, x_old, t_old, x_new, t_new);
           for (int i = 0; i < N; ++i) o[i] = out[i];
         });
-  });
+  }, &res.counters);
   return res;
 }
 

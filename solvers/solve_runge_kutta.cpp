@@ -33,7 +33,7 @@ SolveResult<N> solve_dopri5(const Problem<N>& p, const SolverOptions& opt) {
         [&](double t, double t_old, double t_new, State<N>& out) {
           ctrl.stepper().calc_state(t, out, x_old, dxdt_old, t_old, x_new, dxdt_new, t_new);
         });
-  });
+  }, &res.counters);
   return res;
 }
 

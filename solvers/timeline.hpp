@@ -69,10 +69,34 @@ class PieceScope {
   double saved_;
 };
 
+// A piece shorter than 1e-12 max(1, |a|) s lies below the time resolution of a step-size
+// controller (an initial step of (b - a) 1e-3 underflows to 0, and CVODE calls the stop time
+// "behind" t0): it is one explicit trapezoid (Heun) step from a to each output and to b, error
+// O(h^3 |d3x/dt3|), below rounding for any rate under 1e3/s.  Counted in `counters`.
+inline bool short_piece(double a, double b) { return b - a < 1e-12 * std::max(1.0, std::abs(a)); }
+
+template <int N>
+void heun_piece(const Problem<N>& p, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+                State<N>* ox, Counters* counters) {
+  auto heun = [&](double h) {
+    State<N> f0, y1, f1, y;
+    p.rhs(x, f0, a);
+    for (int i = 0; i < N; ++i) y1[i] = x[i] + h * f0[i];
+    p.rhs(y1, f1, a + h);
+    for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * (f0[i] + f1[i]);
+    if (counters) counters->rhs_evals += 2;
+    return y;
+  };
+  for (std::size_t k = 0; k < n_out; ++k) ox[k] = heun(ot[k] - a);
+  x = heun(b - a);
+  if (counters) ++counters->steps_accepted;
+}
+
 // advance(x, a, b, out_t, n_out, out_x): integrate x from a to b (x holds the state at a on
 // entry and at b on return), writing the state at each out_t[i] (a < out_t[i] < b) to out_x[i].
+// Pieces too short for any step control are taken by heun_piece instead (work into `counters`).
 template <int N, class Advance>
-void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& advance) {
+void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& advance, Counters* counters = nullptr) {
   check_problem(p);
   out.assign(p.times.size(), State<N>{});
   if (p.times.empty()) return;
@@ -105,7 +129,8 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
         std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
     {
       const PieceScope piece(t, b);
-      advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
+      if (short_piece(t, b)) heun_piece<N>(p, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
+      else advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
     }
     if (!all_finite<N>(x)) {
       std::ostringstream msg;

@@ -426,8 +426,9 @@ void register_merkin_cases(CaseList& out) {
         if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m2-kinematics: |lat0_deg| must be <= 80");
         auto tr = std::make_shared<const Track>(random_track(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("legs")),
                                                              v.at("lat0_deg") * deg, false, case_ellipsoid(v)));
-        for (double t = 0; t <= v.at("T"); t += v.at("T") / 50)
-          if (std::abs(tr->exact(t)[0]) > 88 * deg)
+        // By index: T/50 may be 0 (T = 5e-324), and t += 0 never ends.
+        for (int i = 0; i <= 50; ++i)
+          if (std::abs(tr->exact(v.at("T") * (i / 50.0))[0]) > 88 * deg)
             throw CaseInputError("m2-kinematics: this manoeuvre comes within 2 deg of a pole, where (2.6) is singular: choose another seed or T");
         return track_run(tr, v.at("T"), static_cast<int>(v.at("n_out")));
       },

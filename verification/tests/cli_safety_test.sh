@@ -163,6 +163,8 @@ check 0 "" -- run r7-worst-case --solver expm --set reversals=1000
 # ---- 14. the step budget fails fast (a hang guard, not a timing check) -------------------------
 check 1 "step limit" -- run m5-gyroframe-merkin --solver dopri5 --atol 0
 check 2 "from 1 to 100000" -- run m1-deflection --solver dopri5 --set n_out=1e6
+# The rerun campaign's one hang: a pole check stepping t += T/50 with T/50 = 0 (T = 5e-324).
+check 0 "" -- run m2-kinematics --solver dopri5 --set T=5e-324
 
 # ---- 15. applicability before any work ---------------------------------------------------------
 check 2 "not applicable" -- sweep monte-carlo --case m2-kinematics --samples 20000

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""The bad-input campaign of issue #11, rerunnable: every case parameter of `gyrobench run` at
+extreme values with several solvers, the ballistic calculator's options at extreme values,
+sweeps, and random argument vectors.  Counts the three classes the issue names:
+
+  * exit 0 with a non-finite number on stdout,
+  * runs over 5 s that end in a failure (exit != 0),
+  * files touched outside a command's own output (every run is made in an empty scratch folder
+    and compared afterwards),
+
+and prints them with the first examples.  Usage: scripts/bad-input-campaign.py build/gyrobench
+[--random N] [--jobs J].  Exits 1 if any class is non-empty.  Needs only Python 3.
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import random
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+
+NONFINITE = re.compile(r"(^|[^a-z_(])[-+]?(inf|nan|infinity)([^a-z_)]|$)", re.I | re.M)
+VALUES = ["nan", "inf", "-inf", "0", "-1", "1e308", "-1e308", "1e-308", "5e-324", "1e10", "0.5"]
+
+
+def snapshot(d):
+    out = []
+    for root, dirs, files in os.walk(d):
+        for f in files + dirs:
+            p = os.path.join(root, f)
+            out.append((os.path.relpath(p, d), os.path.getsize(p) if os.path.isfile(p) else -1))
+    return sorted(out)
+
+
+def one(binary, args):
+    scratch = tempfile.mkdtemp(prefix="gyro-campaign-")
+    try:
+        t0 = time.monotonic()
+        try:
+            p = subprocess.run([binary] + args, cwd=scratch, capture_output=True, timeout=60)
+            rc, out = p.returncode, p.stdout.decode("utf-8", "replace")
+        except subprocess.TimeoutExpired:
+            rc, out = "timeout", ""
+        dt = time.monotonic() - t0
+        touched = snapshot(scratch)
+        return args, rc, dt, bool(NONFINITE.search(out)), touched
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("binary")
+    ap.add_argument("--random", type=int, default=2000)
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    binary = os.path.abspath(a.binary)
+    listing = json.loads(subprocess.run([binary, "list", "--json"], capture_output=True, check=True).stdout)
+    solvers = [s["id"] for s in listing["solvers"]]
+    runs = []
+    for c in listing["cases"]:
+        for p in c["parameters"]:
+            for v in VALUES:
+                for s in ("expm", "dopri5", "rk4", "rosenbrock4"):
+                    runs.append(["run", c["id"], "--solver", s, "--set", f"{p['name']}={v}"])
+        for s in solvers:
+            for opt, v in (("--rtol", "0.999999"), ("--atol", "0"), ("--dt", "1e-16"), ("--dt", "10"), ("--dt", "1e300")):
+                runs.append(["run", c["id"], "--solver", s, opt, v])
+    for opt in ("--s-nu", "--kr-nu2", "--tau-s-min", "--period-min", "--vm", "--sqrt-gR", "--g"):
+        for v in VALUES:
+            base = {"--s-nu": "1.73", "--kr-nu2": "2"}
+            args = ["ballistic"]
+            for k, d in base.items():
+                if not (opt == k or (opt == "--tau-s-min" and k == "--s-nu") or (opt == "--period-min" and k == "--kr-nu2")):
+                    args += [k, d]
+            runs.append(args + [opt, v])
+            runs.append(args + [opt, v, "--json"])
+    for v in VALUES + ["4.5", "1e9"]:
+        runs.append(["sweep", "ballistic-grid", "--points", v])
+        runs.append(["sweep", "monte-carlo", "--case", "r6-schuler", "--samples", v])
+    rng = random.Random(11)
+    words = ["run", "verify", "list", "ballistic", "sweep", "report", "--solver", "--set", "--json", "--csv", "--dt",
+             "--rtol", "--atol", "--case", "--out", "--bench", "--points", "--threads", "--samples", "r3-fixed-base",
+             "m5-gyroframe-merkin", "r7-worst-case", "expm", "dopri5", "k=1e308", "T=0", "nan", "-1", "1e-308", "",
+             "ballistic-grid", "monte-carlo", "--s-nu", "--kr-nu2", "--minimize-b", "2", "--help", "\u00e9", "a\u0001b"]
+    for _ in range(a.random):
+        argv = [rng.choice(words) for _ in range(rng.randint(1, 7))]
+        if "report" in argv or "verify" in argv:  # long runs: keep them to the usage errors
+            argv = [w for w in argv if w not in ("report", "verify")] or ["list"]
+        runs.append(argv)
+    nonfinite, slow_fail, touched, total = [], [], [], 0
+    with cf.ThreadPoolExecutor(a.jobs) as ex:
+        for args, rc, dt, nf, files in ex.map(lambda r: one(binary, r), runs):
+            total += 1
+            if rc == 0 and nf:
+                nonfinite.append(args)
+            if rc != 0 and dt > 5:
+                slow_fail.append((args, rc, round(dt, 1)))
+            allowed = {os.path.basename(args[i + 1]) for i, w in enumerate(args[:-1]) if w in ("--json", "--out")}
+            extra = [f for f, _ in files if f.split(os.sep)[0] not in allowed]
+            if extra:
+                touched.append((args, extra[:3]))
+    print(f"campaign: {total} runs")
+    print(f"  exit 0 with a non-finite number on stdout: {len(nonfinite)} {nonfinite[:5]}")
+    print(f"  over 5 s and then a failure: {len(slow_fail)} {slow_fail[:5]}")
+    print(f"  files touched outside the command's output: {len(touched)} {touched[:5]}")
+    return 1 if nonfinite or slow_fail or touched else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
