@@ -1,7 +1,7 @@
 # m1-deflection: approximation error against the small parameter
-set title "m1-deflection: approximation error against the small parameter" noenhanced
-set xlabel "small parameter" noenhanced
-set ylabel "relative error" noenhanced
+set title 'm1-deflection: approximation error against the small parameter' noenhanced
+set xlabel 'small parameter' noenhanced
+set ylabel 'relative error' noenhanced
 set grid
 set key outside right top noenhanced
 set logscale x
@@ -9,10 +9,10 @@ set format x '10^{%L}'
 set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
-set output "m1-deflection-claims.png"
-plot "m1-deflection-claims.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "first-order (order 1.00)"
+set output 'm1-deflection-claims.png'
+plot 'm1-deflection-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'first-order (order 1.00)'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
-set output "m1-deflection-claims.svg"
-plot "m1-deflection-claims.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "first-order (order 1.00)"
+set output 'm1-deflection-claims.svg'
+plot 'm1-deflection-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'first-order (order 1.00)'
 unset output

@@ -1,30 +1,30 @@
 # m5-gyroframe-merkin: error against time (verify settings)
-set title "m5-gyroframe-merkin: error against time (verify settings)" noenhanced
-set xlabel "t [s]" noenhanced
-set ylabel "max |error| / state scale" noenhanced
+set title 'm5-gyroframe-merkin: error against time (verify settings)' noenhanced
+set xlabel 't [s]' noenhanced
+set ylabel 'max |error| / state scale' noenhanced
 set grid
 set key outside right top noenhanced
 set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
-set output "m5-gyroframe-merkin-error-time.png"
-plot "m5-gyroframe-merkin-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title "rk4", \
-     "m5-gyroframe-merkin-error-time.dat" index 1 using 1:2 with lines lw 1.5 lc 2 dt 1 title "adams_bashforth_moulton", \
-     "m5-gyroframe-merkin-error-time.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "dopri5", \
-     "m5-gyroframe-merkin-error-time.dat" index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title "cash_karp54", \
-     "m5-gyroframe-merkin-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
-     "m5-gyroframe-merkin-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
-     "m5-gyroframe-merkin-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "cvode_adams", \
-     "m5-gyroframe-merkin-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "cvode_bdf"
+set output 'm5-gyroframe-merkin-error-time.png'
+plot 'm5-gyroframe-merkin-error-time.dat' index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title 'rk4', \
+     'm5-gyroframe-merkin-error-time.dat' index 1 using 1:2 with lines lw 1.5 lc 2 dt 1 title 'adams_bashforth_moulton', \
+     'm5-gyroframe-merkin-error-time.dat' index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title 'dopri5', \
+     'm5-gyroframe-merkin-error-time.dat' index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title 'cash_karp54', \
+     'm5-gyroframe-merkin-error-time.dat' index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title 'fehlberg78', \
+     'm5-gyroframe-merkin-error-time.dat' index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title 'bulirsch_stoer', \
+     'm5-gyroframe-merkin-error-time.dat' index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title 'cvode_adams', \
+     'm5-gyroframe-merkin-error-time.dat' index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title 'cvode_bdf'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
-set output "m5-gyroframe-merkin-error-time.svg"
-plot "m5-gyroframe-merkin-error-time.dat" index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title "rk4", \
-     "m5-gyroframe-merkin-error-time.dat" index 1 using 1:2 with lines lw 1.5 lc 2 dt 1 title "adams_bashforth_moulton", \
-     "m5-gyroframe-merkin-error-time.dat" index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title "dopri5", \
-     "m5-gyroframe-merkin-error-time.dat" index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title "cash_karp54", \
-     "m5-gyroframe-merkin-error-time.dat" index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title "fehlberg78", \
-     "m5-gyroframe-merkin-error-time.dat" index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title "bulirsch_stoer", \
-     "m5-gyroframe-merkin-error-time.dat" index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title "cvode_adams", \
-     "m5-gyroframe-merkin-error-time.dat" index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title "cvode_bdf"
+set output 'm5-gyroframe-merkin-error-time.svg'
+plot 'm5-gyroframe-merkin-error-time.dat' index 0 using 1:2 with lines lw 1.5 lc 1 dt 1 title 'rk4', \
+     'm5-gyroframe-merkin-error-time.dat' index 1 using 1:2 with lines lw 1.5 lc 2 dt 1 title 'adams_bashforth_moulton', \
+     'm5-gyroframe-merkin-error-time.dat' index 2 using 1:2 with lines lw 1.5 lc 3 dt 1 title 'dopri5', \
+     'm5-gyroframe-merkin-error-time.dat' index 3 using 1:2 with lines lw 1.5 lc 4 dt 1 title 'cash_karp54', \
+     'm5-gyroframe-merkin-error-time.dat' index 4 using 1:2 with lines lw 1.5 lc 5 dt 1 title 'fehlberg78', \
+     'm5-gyroframe-merkin-error-time.dat' index 5 using 1:2 with lines lw 1.5 lc 6 dt 1 title 'bulirsch_stoer', \
+     'm5-gyroframe-merkin-error-time.dat' index 6 using 1:2 with lines lw 1.5 lc 7 dt 1 title 'cvode_adams', \
+     'm5-gyroframe-merkin-error-time.dat' index 7 using 1:2 with lines lw 1.5 lc 8 dt 1 title 'cvode_bdf'
 unset output

@@ -1,7 +1,7 @@
 # m5-gyroframe-merkin: tolerance proportionality
-set title "m5-gyroframe-merkin: tolerance proportionality" noenhanced
-set xlabel "rtol" noenhanced
-set ylabel "rel linf error" noenhanced
+set title 'm5-gyroframe-merkin: tolerance proportionality' noenhanced
+set xlabel 'rtol' noenhanced
+set ylabel 'rel linf error' noenhanced
 set grid
 set key outside right top noenhanced
 set logscale x
@@ -9,20 +9,20 @@ set format x '10^{%L}'
 set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
-set output "m5-gyroframe-merkin-tolerance.png"
-plot "m5-gyroframe-merkin-tolerance.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "dopri5 (slope 1.11)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "cash_karp54 (slope 0.99)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "fehlberg78 (slope 0.96)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "bulirsch_stoer (slope 1.02)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "cvode_adams (slope 0.80)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "cvode_bdf (slope 0.87)"
+set output 'm5-gyroframe-merkin-tolerance.png'
+plot 'm5-gyroframe-merkin-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.11)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.99)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.96)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.02)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'cvode_adams (slope 0.80)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_bdf (slope 0.87)'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
-set output "m5-gyroframe-merkin-tolerance.svg"
-plot "m5-gyroframe-merkin-tolerance.dat" index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title "dopri5 (slope 1.11)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title "cash_karp54 (slope 0.99)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title "fehlberg78 (slope 0.96)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title "bulirsch_stoer (slope 1.02)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title "cvode_adams (slope 0.80)", \
-     "m5-gyroframe-merkin-tolerance.dat" index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title "cvode_bdf (slope 0.87)"
+set output 'm5-gyroframe-merkin-tolerance.svg'
+plot 'm5-gyroframe-merkin-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.11)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.99)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.96)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.02)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'cvode_adams (slope 0.80)', \
+     'm5-gyroframe-merkin-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_bdf (slope 0.87)'
 unset output
