@@ -29,6 +29,12 @@ if(GYRO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The layers, one way: ode (the problem type) <- reference (the papers' models and closed forms)
+# and ode <- solvers (the integrators); verification uses all three; the CLI sits on top.
+add_library(gyro_ode INTERFACE)
+target_include_directories(gyro_ode INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gyro_ode INTERFACE Eigen3::Eigen)
+
 add_library(gyro_solvers
   solvers/solvers.cpp
   solvers/solve_fixed_step.cpp
@@ -38,7 +44,7 @@ add_library(gyro_solvers
   solvers/solve_expm.cpp)
 # Boost 1.74 uBLAS (used by odeint rosenbrock4) calls std::allocator::construct, removed in C++20.
 target_include_directories(gyro_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gyro_solvers PUBLIC Eigen3::Eigen Boost::headers)
+target_link_libraries(gyro_solvers PUBLIC gyro_ode Boost::headers)
 set_source_files_properties(solvers/solve_rosenbrock.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 # odeint steppers copy their (not yet sized) scratch arrays when a controller is built from a
 # temporary stepper; GCC 12 flags that copy although the arrays are written before use.
@@ -72,7 +78,7 @@ add_library(gyro_reference
   reference/geographic_model.cpp
   reference/ellipsoid.cpp
   reference/gyroframe.cpp)
-target_link_libraries(gyro_reference PUBLIC gyro_solvers)
+target_link_libraries(gyro_reference PUBLIC gyro_ode)
 
 add_library(gyro_verification
   verification/case.cpp

@@ -3,7 +3,7 @@
 #include "args.hpp"
 #include "output.hpp"
 
-#include "../solvers/problem.hpp"
+#include "../solvers/solve_types.hpp"
 #include "../verification/case.hpp"
 
 #include <cerrno>

@@ -81,25 +81,34 @@ Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in,
   auto prec = std::make_shared<PrecessionModel>(p, m);
   const Eigen::Matrix<double, 8, 4> B = forcing_map(in);
   Problem<8> pr;
-  pr.rhs = [prec, B, p, in](const State8& y, State8& dy, double t) {
+  // f and J on the piece that holds `mid` (NaN: the segment that holds t), as for (2.12).
+  auto rhs = [prec, B, p, in](const State8& y, State8& dy, double t, double mid) {
     State4 f, zero{};
-    prec->rhs(zero, f, t);
-    const double w = prec->inputs(t).omega;  // ω enters A; constant within a piece
+    prec->rhs(zero, f, t, mid);
+    const double w = prec->inputs(t, mid).omega;  // ω enters A; constant within a piece
     Eigen::Map<const Eigen::Matrix<double, 8, 1>> yv(y.data());
     Eigen::Map<Eigen::Matrix<double, 8, 1>> dv(dy.data());
     Eigen::Map<const Eigen::Matrix<double, 4, 1>> fv(f.data());
     dv = full_system_matrix(p, in, w) * yv + B * fv;
   };
-  pr.jacobian = [prec, B, p, in](const State8& y, Jacobian<8>& J, double t, State8& dfdt) {
+  auto jac = [prec, B, p, in](const State8& y, Jacobian<8>& J, double t, State8& dfdt, double mid) {
     State4 zero{}, f_t;
     Jacobian<4> J4;
-    prec->jacobian(zero, J4, t, f_t);  // at x = 0 its ∂f/∂t is the forcing's derivative
+    prec->jacobian(zero, J4, t, f_t, mid);  // at x = 0 its ∂f/∂t is the forcing's derivative
     // J4 = A(ω) of (2.12): its (α, β) entry is ω.
     J = full_system_matrix(p, in, J4(ALPHA, BETA));
     Eigen::Map<Eigen::Matrix<double, 8, 1>> d(dfdt.data());
     Eigen::Map<const Eigen::Matrix<double, 4, 1>> fv(f_t.data());
     d = B * fv;  // segment manoeuvres: ω' = 0 inside a piece, so A(ω(t)) has no t-derivative
     (void)y;
+  };
+  constexpr double whole = PrecessionModel::kWholeLine;
+  pr.rhs = [rhs](const State8& y, State8& dy, double t) { rhs(y, dy, t, whole); };
+  pr.jacobian = [jac](const State8& y, Jacobian<8>& J, double t, State8& dfdt) { jac(y, J, t, dfdt, whole); };
+  pr.piece = [rhs, jac](double a, double b) {
+    const double mid = 0.5 * (a + b);
+    return PieceFunctions<8>{[rhs, mid](const State8& y, State8& dy, double t) { rhs(y, dy, t, mid); },
+                             [jac, mid](const State8& y, Jacobian<8>& J, double t, State8& dfdt) { jac(y, J, t, dfdt, mid); }};
   };
   pr.t0 = m->t0();
   pr.breakpoints = m->boundaries();

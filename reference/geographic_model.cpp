@@ -67,17 +67,16 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
                                    const State<4>& x0, std::vector<double> times) {
   auto hist = std::make_shared<const VelocityHistory>(h);
   // Inside a leg the velocity and acceleration are those of the leg that contains the piece
-  // (a stage at a jump instant must not see the next leg): see current_piece_midpoint().
-  auto leg_at = [hist](double t) -> const Leg& {
+  // (a stage at a jump instant must not see the next leg): the leg that holds `u`, a time
+  // inside the piece (the whole-line functions take u = t).
+  auto leg_at = [hist](double u) -> const Leg& {
     const auto& legs = hist->legs();
-    const double mid = current_piece_midpoint();
-    const double u = std::isnan(mid) ? t : mid;
     auto it = std::upper_bound(legs.begin(), legs.end(), u, [](double x, const Leg& l) { return x < l.t_start; });
     return it == legs.begin() ? legs.front() : *(it - 1);
   };
   Problem<4> pr;
-  pr.rhs = [p, leg_at](const State<4>& x, State<4>& dx, double t) {
-    const Leg& l = leg_at(t);
+  auto rhs = [p, leg_at](const State<4>& x, State<4>& dx, double t, double u) {
+    const Leg& l = leg_at(u);
     const double tau = t - l.t_start;
     const cplx v{l.vE + l.aE * tau, l.vN + l.aN * tau}, f{l.aE, l.aN};
     const cplx w{x[0], x[1]}, th{x[2], x[3]};
@@ -92,10 +91,17 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
       0, 0, -p.r, 0,  //
       0, p.k, -p.s, 0,  //
       -p.k, 0, 0, -p.s;
-  pr.jacobian = [A, p, leg_at](const State<4>&, Jacobian<4>& J, double t, State<4>& dfdt) {
+  auto jac = [A, p, leg_at](const State<4>&, Jacobian<4>& J, double, State<4>& dfdt, double u) {
     J = A;
-    const Leg& l = leg_at(t);
+    const Leg& l = leg_at(u);
     dfdt = {-l.aE / p.R, -l.aN / p.R, 0, 0};  // d/dt of −(V_E + i v_N)/R
+  };
+  pr.rhs = [rhs](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, t); };
+  pr.jacobian = [jac](const State<4>& x, Jacobian<4>& J, double t, State<4>& dfdt) { jac(x, J, t, dfdt, t); };
+  pr.piece = [rhs, jac](double a, double b) {
+    const double mid = 0.5 * (a + b);
+    return PieceFunctions<4>{[rhs, mid](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, mid); },
+                             [jac, mid](const State<4>& x, Jacobian<4>& J, double t, State<4>& dfdt) { jac(x, J, t, dfdt, mid); }};
   };
   pr.t0 = h.legs().front().t_start;
   pr.x0 = x0;
@@ -140,12 +146,17 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
 Problem<4> make_geographic_problem(const GeographicParams& p, VelocityFunction vf, const State<4>& x0,
                                    std::vector<double> times, std::vector<double> breakpoints) {
   Problem<4> pr;
-  pr.rhs = [p, vf](const State<4>& x, State<4>& dx, double t) {
-    const auto [v, f] = vf(t);
+  auto rhs = [p, vf](const State<4>& x, State<4>& dx, double t, double mid) {
+    const auto [v, f] = vf(t, mid);
     const cplx w{x[0], x[1]}, th{x[2], x[3]};
     const cplx dw = -I * p.r * th - V_abs(p, v) / p.R;                 // (7.7)
     const cplx dth = -p.s * th - I * p.k * w + I * (p.k / p.g) * f;   // (7.7)
     dx = {dw.real(), dw.imag(), dth.real(), dth.imag()};
+  };
+  pr.rhs = [rhs](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, std::numeric_limits<double>::quiet_NaN()); };
+  pr.piece = [rhs](double a, double b) {
+    const double mid = 0.5 * (a + b);
+    return PieceFunctions<4>{[rhs, mid](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, mid); }, {}};
   };
   pr.lti_absent_reason = "the velocity history is a general function, not constant-coefficient legs";
   pr.x0 = x0;

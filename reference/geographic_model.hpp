@@ -10,7 +10,7 @@
 // and w1 is continuous.  Every solver applies the jump exactly (Problem::jumps).
 #pragma once
 
-#include "../solvers/problem.hpp"
+#include "../ode/problem.hpp"
 #include "ballistic.hpp"
 
 #include <array>
@@ -47,10 +47,11 @@ class VelocityHistory {
 Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHistory& h,
                                    const State<4>& x0, std::vector<double> times);
 
-// (7.7) for a general input: `vf(t)` returns (v_E + i v_N, v_E' + i v_N').  No lti form and
+// (7.7) for a general input: `vf(t, mid)` returns (v_E + i v_N, v_E' + i v_N') at t, for an
+// input with pieces that of the piece holding `mid` (NaN: the one holding t).  No lti form and
 // no Jacobian (expm and rosenbrock4 say "not applicable"); `breakpoints` are the instants
 // where f is not smooth.
-using VelocityFunction = std::function<std::array<cplx, 2>(double)>;
+using VelocityFunction = std::function<std::array<cplx, 2>(double t, double mid)>;
 Problem<4> make_geographic_problem(const GeographicParams& p, VelocityFunction vf, const State<4>& x0,
                                    std::vector<double> times, std::vector<double> breakpoints = {});
 

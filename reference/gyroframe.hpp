@@ -8,7 +8,7 @@
 // expressions, of which (3.4) and (3.7) are the first order in μ.
 #pragma once
 
-#include "../solvers/problem.hpp"
+#include "../ode/problem.hpp"
 #include "ellipsoid.hpp"
 
 #include <functional>

@@ -20,16 +20,13 @@ PrecessionModel::PrecessionModel(VerticalParams p, std::shared_ptr<const Segment
   if (!seg_) throw std::invalid_argument("precession model needs an input history");
 }
 
-InputSample PrecessionModel::inputs(double t) const {
-  if (seg_) {
-    const double mid = current_piece_midpoint();
-    return std::isnan(mid) ? seg_->at(t) : seg_->at(t, mid);
-  }
+InputSample PrecessionModel::inputs(double t, double mid) const {
+  if (seg_) return std::isnan(mid) ? seg_->at(t) : seg_->at(t, mid);
   return in_(t);
 }
 
-void PrecessionModel::rhs(const State4& x, State4& dxdt, double t) const {
-  const InputSample in = inputs(t);
+void PrecessionModel::rhs(const State4& x, State4& dxdt, double t, double mid) const {
+  const InputSample in = inputs(t, mid);
   const double s = p_.s, k = p_.k, r = p_.r, g = p_.g, w = in.omega;
   const double c = p_.U * std::cos(p_.phi);
   const double inv_R = 1.0 / p_.R;  // 0 when R = +inf
@@ -69,8 +66,8 @@ Jacobian<4> system_matrix(const VerticalParams& p, double w) {
   return A;
 }
 
-void PrecessionModel::jacobian(const State4& x, Jacobian<4>& J, double t, State4& dfdt) const {
-  const InputSample in = inputs(t);
+void PrecessionModel::jacobian(const State4& x, Jacobian<4>& J, double t, State4& dfdt, double mid) const {
+  const InputSample in = inputs(t, mid);
   J = system_matrix(p_, in.omega);
   const double k = p_.k, g = p_.g, w = in.omega, wd = in.omega_dot;
   const double c = p_.U * std::cos(p_.phi);
@@ -218,6 +215,13 @@ Problem<4> base_problem(const VerticalParams& p, Inputs in, const State4& x0,
   pr.jacobian = [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt) {
     model->jacobian(x, J, t, dfdt);
   };
+  if (model->piecewise())
+    pr.piece = [model](double a, double b) {
+      const double mid = 0.5 * (a + b);
+      return PieceFunctions<4>{
+          [model, mid](const State4& x, State4& dx, double t) { model->rhs(x, dx, t, mid); },
+          [model, mid](const State4& x, Jacobian<4>& J, double t, State4& dfdt) { model->jacobian(x, J, t, dfdt, mid); }};
+    };
   pr.x0 = x0;
   pr.times = std::move(times);
   pr.t0 = 0.0;

@@ -15,7 +15,9 @@
 // ones) so that each checks the other; both pack the state as (α, β, γ, δ).
 #pragma once
 
-#include "../solvers/problem.hpp"
+#include "../ode/problem.hpp"
+
+#include <limits>
 #include "constants.hpp"
 #include "manoeuvre.hpp"
 
@@ -48,13 +50,16 @@ class PrecessionModel {
   PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs,
                   Form form = Form::real);
 
-  void rhs(const State4& x, State4& dxdt, double t) const;
+  // `mid`: a time inside the piece being integrated; segment manoeuvres take the segment that
+  // holds it (a stage at a boundary must see the segment the piece belongs to).  NaN: the
+  // segment that holds t.
+  void rhs(const State4& x, State4& dxdt, double t, double mid = kWholeLine) const;
   // df/dx and ∂f/∂t (uses v'', ω' and the rolling derivative of the inputs).
-  void jacobian(const State4& x, Jacobian<4>& J, double t, State4& dfdt) const;
+  void jacobian(const State4& x, Jacobian<4>& J, double t, State4& dfdt, double mid = kWholeLine) const;
   const VerticalParams& params() const { return p_; }
-  // The inputs at t (for segment manoeuvres: of the segment that holds the piece a solver is
-  // integrating, current_piece_midpoint(); outside a solve, of the segment that holds t).
-  InputSample inputs(double t) const;
+  InputSample inputs(double t, double mid = kWholeLine) const;
+  bool piecewise() const { return static_cast<bool>(seg_); }
+  static constexpr double kWholeLine = std::numeric_limits<double>::quiet_NaN();
 
  private:
   VerticalParams p_;

@@ -6,7 +6,7 @@
 // odeint's own.
 #pragma once
 
-#include "problem.hpp"
+#include "solve_types.hpp"
 #include "dense_march.hpp"
 #include "timeline.hpp"
 
@@ -18,14 +18,15 @@ namespace gyro::detail {
 
 namespace odeint = boost::numeric::odeint;
 
-// odeint copies systems by value: count through a pointer so that copies share the counter.
+// odeint copies systems by value: count through a pointer so that copies share the counter,
+// and reach the current piece's functions through a pointer the solve sets per piece.
 template <int N>
 struct CountingSystem {
-  const Problem<N>* problem;
+  const PieceFunctions<N>* const* piece;
   long* evals;
   void operator()(const State<N>& x, State<N>& dxdt, double t) const {
     ++*evals;
-    problem->rhs(x, dxdt, t);
+    (*piece)->rhs(x, dxdt, t);
   }
 };
 
@@ -41,7 +42,8 @@ inline bool same_time(double t, double u, double h) {
 template <int N, class Stepper>
 SolveResult<N> solve_fixed(const Problem<N>& p, const SolverOptions& opt, Stepper stepper) {
   SolveResult<N> res;
-  CountingSystem<N> sys{&p, &res.counters.rhs_evals};
+  const PieceFunctions<N>* piece = nullptr;
+  CountingSystem<N> sys{&piece, &res.counters.rhs_evals};
   StepBudget budget(opt.max_steps);
   // The whole march is counted before it starts (in floating point: len/dt may exceed a long),
   // so a step too small is refused at once, not after hours or through an integer overflow.
@@ -55,8 +57,9 @@ SolveResult<N> solve_fixed(const Problem<N>& p, const SolverOptions& opt, Steppe
     }
   }
   odeint::runge_kutta4<State<N>> partial;
-  walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
+  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
+    piece = &f;
     if constexpr (requires { stepper.reset(); }) stepper.reset();
     const double len = b - a;
     long n = std::max(1L, static_cast<long>(std::ceil(len / opt.dt - 1e-9)));
@@ -95,10 +98,12 @@ SolveResult<N> solve_fixed(const Problem<N>& p, const SolverOptions& opt, Steppe
 template <int N, class Controlled>
 SolveResult<N> solve_controlled(const Problem<N>& p, const SolverOptions& opt, Controlled ctrl) {
   SolveResult<N> res;
-  CountingSystem<N> sys{&p, &res.counters.rhs_evals};
+  const PieceFunctions<N>* piece = nullptr;
+  CountingSystem<N> sys{&piece, &res.counters.rhs_evals};
   StepBudget budget(opt.max_steps);
-  walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
+  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
+    piece = &f;
     if constexpr (requires { ctrl.reset(); }) ctrl.reset();
     double t = a;
     double dt = opt.dt_initial > 0 ? opt.dt_initial : (b - a) * 1e-3;

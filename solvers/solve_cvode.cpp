@@ -36,7 +36,7 @@ namespace {
 // non-recoverable status; the driver rethrows it once CVODE has returned.
 template <int N>
 struct UserData {
-  const Problem<N>* p = nullptr;
+  const PieceFunctions<N>* piece = nullptr;  // the current piece's functions
   long rhs_evals = 0;
   long jac_evals = 0;
   std::exception_ptr error;
@@ -52,7 +52,7 @@ int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     State<N> xs, ds;
     const sunrealtype* yv = N_VGetArrayPointer(y);
     for (int i = 0; i < N; ++i) xs[i] = yv[i];
-    u->p->rhs(xs, ds, t);
+    u->piece->rhs(xs, ds, t);
     // A non-finite derivative is the model breaking down, not a step too long: reported as a
     // failure at once (CVODE would otherwise shrink the step towards t forever).
     if (!all_finite<N>(ds)) {
@@ -79,7 +79,7 @@ int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, 
     Jacobian<N> Je;
     const sunrealtype* yv = N_VGetArrayPointer(y);
     for (int i = 0; i < N; ++i) xs[i] = yv[i];
-    u->p->jacobian(xs, Je, t, dfdt);
+    u->piece->jacobian(xs, Je, t, dfdt);
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j) SM_ELEMENT_D(J, i, j) = Je(i, j);
     return 0;
@@ -128,7 +128,6 @@ template <int N>
 SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lmm) {
   SolveResult<N> res;
   UserData<N> u;
-  u.p = &p;
   Sundials s;
   // Set-up failures (out of memory, bad arguments) are usage errors of this file, not of the
   // problem: they are reported as failures all the same, never ignored.
@@ -151,8 +150,9 @@ SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lm
     rejected = netf + ncfn;
   };
 
-  walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
+  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
+    u.piece = &f;
     sunrealtype* yv = N_VGetArrayPointer(s.y);
     for (int i = 0; i < N; ++i) yv[i] = x[i];
     if (!initialised) {
@@ -170,7 +170,7 @@ SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lm
         s.LS = s.A ? SUNLinSol_Dense(s.y, s.A, s.ctx) : nullptr;
         if (!s.LS) throw SolveFailure("SUNLinSol_Dense failed");
         check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver", u);
-        if (p.jacobian) check(CVodeSetJacFn(s.mem, jac_fn<N>), "CVodeSetJacFn", u);
+        if (f.jacobian) check(CVodeSetJacFn(s.mem, jac_fn<N>), "CVodeSetJacFn", u);
       }
       initialised = true;
     } else {

@@ -219,7 +219,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     Eigen::Map<Eigen::Matrix<double, N, 1>>(o.data()) = v;
   };
 
-  walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
+  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>&, State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
     for (int i = 0; i < N; ++i) xv[i] = x[i];
     // t: the time line's time; tau: the time the state is at.  A cached step is reused for a

@@ -23,40 +23,43 @@ SolveResult<N> solve_rosenbrock4(const Problem<N>& p, const SolverOptions& opt) 
     res.message = "the model provides no Jacobian";
     return res;
   }
+  // The current piece's functions, through a pointer the solve sets per piece.
   struct Sys {
-    const Problem<N>* p;
+    const PieceFunctions<N>* const* p;
     long* evals;
     void operator()(const Vec& x, Vec& dxdt, double t) const {
       ++*evals;
       State<N> xs, ds;
       for (int i = 0; i < N; ++i) xs[i] = x[i];
-      p->rhs(xs, ds, t);
+      (*p)->rhs(xs, ds, t);
       // Else the error estimate is NaN, every step is rejected and the step shrinks forever.
       if (!all_finite<N>(ds)) throw SolveFailure(non_finite_rhs_message(t));
       for (int i = 0; i < N; ++i) dxdt[i] = ds[i];
     }
   };
   struct Jac {
-    const Problem<N>* p;
+    const PieceFunctions<N>* const* p;
     long* evals;
     void operator()(const Vec& x, Mat& J, double t, Vec& dfdt) const {
       ++*evals;
       State<N> xs, ds;
       Jacobian<N> Je;
       for (int i = 0; i < N; ++i) xs[i] = x[i];
-      p->jacobian(xs, Je, t, ds);
+      (*p)->jacobian(xs, Je, t, ds);
       for (int i = 0; i < N; ++i) {
         dfdt[i] = ds[i];
         for (int j = 0; j < N; ++j) J(i, j) = Je(i, j);
       }
     }
   };
-  auto system = std::make_pair(Sys{&p, &res.counters.rhs_evals}, Jac{&p, &res.counters.jacobian_evals});
+  const PieceFunctions<N>* piece = nullptr;
+  auto system = std::make_pair(Sys{&piece, &res.counters.rhs_evals}, Jac{&piece, &res.counters.jacobian_evals});
   StepBudget budget(opt.max_steps);
   using Controller = odeint::rosenbrock4_controller<odeint::rosenbrock4<double, rodas_coefficients>>;
   Vec xv(N), x_new(N), x_old(N), out(N);
-  walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
+  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
+    piece = &f;
     Controller ctrl(opt.atol, opt.rtol);  // a fresh controller per piece: no step history
     const double dt0 = opt.dt_initial > 0 ? opt.dt_initial : (b - a) * 1e-3;
     dense_march<N>(

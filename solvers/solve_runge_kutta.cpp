@@ -11,12 +11,14 @@ namespace gyro::detail {
 template <int N>
 SolveResult<N> solve_dopri5(const Problem<N>& p, const SolverOptions& opt) {
   SolveResult<N> res;
-  CountingSystem<N> sys{&p, &res.counters.rhs_evals};
+  const PieceFunctions<N>* piece = nullptr;
+  CountingSystem<N> sys{&piece, &res.counters.rhs_evals};
   StepBudget budget(opt.max_steps);
   auto ctrl = odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<State<N>>());
   State<N> dxdt{}, x_new{}, dxdt_new{}, x_old{}, dxdt_old{};
-  walk_timeline<N>(p, res.states, [&](State<N>& x, double a, double b, const double* ot,
+  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
                                       std::size_t n_out, State<N>* ox) {
+    piece = &f;
     ctrl.reset();
     const double dt0 = opt.dt_initial > 0 ? opt.dt_initial : (b - a) * 1e-3;
     dense_march<N>(

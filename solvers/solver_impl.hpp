@@ -1,7 +1,7 @@
 // Declarations of the individual solver entry points (internal to solvers/).
 #pragma once
 
-#include "problem.hpp"
+#include "solve_types.hpp"
 #include "solvers.hpp"
 
 namespace gyro::detail {

@@ -11,15 +11,6 @@
 
 namespace gyro {
 
-namespace detail {
-double& piece_midpoint_slot() {
-  thread_local double mid = std::numeric_limits<double>::quiet_NaN();
-  return mid;
-}
-}  // namespace detail
-
-double current_piece_midpoint() { return detail::piece_midpoint_slot(); }
-
 const std::vector<SolverInfo>& solver_list() {
   static const std::vector<SolverInfo> list = {
       {"rk4", SolverKind::fixed_step, 4, false, false, false, false,

@@ -1,7 +1,7 @@
 // The solver registry: ids, what each solver needs, its declared order, and one entry point.
 #pragma once
 
-#include "problem.hpp"
+#include "solve_types.hpp"
 
 #include <string>
 #include <string_view>

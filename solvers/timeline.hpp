@@ -8,7 +8,7 @@
 // Convention: an output time equal to a jump time reports the state after the jump.
 #pragma once
 
-#include "problem.hpp"
+#include "solve_types.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -55,20 +55,6 @@ void check_problem(const Problem<N>& p) {
   if (!ok) throw SolverUsageError("output times must be finite, non-decreasing and >= the start time");
 }
 
-// The slot behind current_piece_midpoint() (solvers.cpp), and the scope that sets it for the
-// duration of one piece and restores it after (also on an exception).
-double& piece_midpoint_slot();
-class PieceScope {
- public:
-  PieceScope(double a, double b) : saved_(piece_midpoint_slot()) { piece_midpoint_slot() = 0.5 * (a + b); }
-  ~PieceScope() { piece_midpoint_slot() = saved_; }
-  PieceScope(const PieceScope&) = delete;
-  PieceScope& operator=(const PieceScope&) = delete;
-
- private:
-  double saved_;
-};
-
 // A piece shorter than 1e-12 max(1, |a|) s lies below the time resolution of a step-size
 // controller (an initial step of (b - a) 1e-3 underflows to 0, and CVODE calls the stop time
 // "behind" t0): it is one explicit trapezoid (Heun) step from a to each output and to b, error
@@ -76,13 +62,13 @@ class PieceScope {
 inline bool short_piece(double a, double b) { return b - a < 1e-12 * std::max(1.0, std::abs(a)); }
 
 template <int N>
-void heun_piece(const Problem<N>& p, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+void heun_piece(const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
                 State<N>* ox, Counters* counters) {
   auto heun = [&](double h) {
     State<N> f0, y1, f1, y;
-    p.rhs(x, f0, a);
+    f.rhs(x, f0, a);
     for (int i = 0; i < N; ++i) y1[i] = x[i] + h * f0[i];
-    p.rhs(y1, f1, a + h);
+    f.rhs(y1, f1, a + h);
     for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * (f0[i] + f1[i]);
     if (counters) counters->rhs_evals += 2;
     return y;
@@ -92,8 +78,9 @@ void heun_piece(const Problem<N>& p, State<N>& x, double a, double b, const doub
   if (counters) ++counters->steps_accepted;
 }
 
-// advance(x, a, b, out_t, n_out, out_x): integrate x from a to b (x holds the state at a on
-// entry and at b on return), writing the state at each out_t[i] (a < out_t[i] < b) to out_x[i].
+// advance(f, x, a, b, out_t, n_out, out_x): integrate x from a to b with the piece's functions
+// f (x holds the state at a on entry and at b on return), writing the state at each out_t[i]
+// (a < out_t[i] < b) to out_x[i].
 // Pieces too short for any step control are taken by heun_piece instead (work into `counters`).
 template <int N, class Advance>
 void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& advance, Counters* counters = nullptr) {
@@ -128,9 +115,9 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
     const std::size_t j = static_cast<std::size_t>(
         std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
     {
-      const PieceScope piece(t, b);
-      if (short_piece(t, b)) heun_piece<N>(p, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
-      else advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
+      const PieceFunctions<N> f = piece_functions(p, t, b);
+      if (short_piece(t, b)) heun_piece<N>(f, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
+      else advance(f, x, t, b, p.times.data() + i, j - i, out.data() + i);
     }
     if (!all_finite<N>(x)) {
       std::ostringstream msg;

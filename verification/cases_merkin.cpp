@@ -47,10 +47,8 @@ struct Track {
   std::vector<RhumbLeg> legs;
   std::vector<double> start_phi, start_lam;  // at each leg start (exact)
 
-  // The leg of the piece a solver is integrating (current_piece_midpoint()), else of t.
-  const RhumbLeg& leg_at(double t) const {
-    const double mid = current_piece_midpoint();
-    const double u = std::isnan(mid) ? t : mid;
+  // The leg that holds u (a time inside the piece a solver integrates, or t itself).
+  const RhumbLeg& leg_at(double u) const {
     std::size_t i = 0;
     while (i + 1 < legs.size() && legs[i + 1].t0 <= u) ++i;
     return legs[i];
@@ -130,18 +128,27 @@ Track meridian_transit(double vN) {
 // (2.6) as a Problem on (φ, λ), with its Jacobian.
 Problem<2> kinematics_problem(std::shared_ptr<const Track> tr, std::vector<double> times) {
   Problem<2> pr;
-  pr.rhs = [tr](const State<2>& x, State<2>& dx, double t) {
-    const RhumbLeg& l = tr->leg_at(t);
+  // On the leg that holds u: a time inside the piece being integrated (the whole-line
+  // functions take u = t), so a stage at a leg's end sees that leg.
+  auto rhs = [tr](const State<2>& x, State<2>& dx, double t, double u) {
+    const RhumbLeg& l = tr->leg_at(u);
     const double v = l.v0 + l.a * (t - l.t0);
     dx[0] = v * std::cos(l.chi) / R2(tr->E, x[0]);                        // Merkin (2.6)
     dx[1] = v * std::sin(l.chi) / (R1(tr->E, x[0]) * std::cos(x[0]));    // Merkin (2.6)
   };
-  pr.jacobian = [tr](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) {
-    const RhumbLeg& l = tr->leg_at(t);
+  auto jac = [tr](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt, double u) {
+    const RhumbLeg& l = tr->leg_at(u);
     const double v = l.v0 + l.a * (t - l.t0), r2 = R2(tr->E, x[0]), rc = R1(tr->E, x[0]) * std::cos(x[0]);
     J << -v * std::cos(l.chi) * dR2_dphi(tr->E, x[0]) / (r2 * r2), 0,
         -v * std::sin(l.chi) * dR1cos_dphi(tr->E, x[0]) / (rc * rc), 0;
     dfdt = {l.a * std::cos(l.chi) / r2, l.a * std::sin(l.chi) / rc};
+  };
+  pr.rhs = [rhs](const State<2>& x, State<2>& dx, double t) { rhs(x, dx, t, t); };
+  pr.jacobian = [jac](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) { jac(x, J, t, dfdt, t); };
+  pr.piece = [rhs, jac](double a, double b) {
+    const double mid = 0.5 * (a + b);
+    return PieceFunctions<2>{[rhs, mid](const State<2>& x, State<2>& dx, double t) { rhs(x, dx, t, mid); },
+                             [jac, mid](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) { jac(x, J, t, dfdt, mid); }};
   };
   pr.lti_absent_reason = "(2.6) is nonlinear in the latitude";
   pr.x0 = {tr->phi0, tr->lam0};

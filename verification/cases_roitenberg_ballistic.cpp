@@ -408,7 +408,7 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
     };
     const std::vector<double> times = uniform_times(0, T, 8);
     const Problem<4> pr = make_geographic_problem(
-        s.gp, [=](double t) { return std::array<cplx, 2>{vel(t), f(t)}; }, no_deviation_state(s.gp, v0), times);
+        s.gp, [=](double t, double) { return std::array<cplx, 2>{vel(t), f(t)}; }, no_deviation_state(s.gp, v0), times);
     SolverOptions o;
     o.rtol = 1e-12;
     o.atol = 1e-16;
@@ -457,9 +457,8 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   const State4 x0{2e-4, -1e-4, 3e-4, 1e-4};
   const auto tr = solve<4>("expm", make_problem(p, m, x0, times), SolverOptions{});
   // (7.2)–(7.6): w = w1 e^{iψ}, θ = θ1 e^{iψ}, i v = (v_E + i v_N) e^{iψ}.
-  // The inputs of the piece being integrated at its end points (see current_piece_midpoint()).
-  auto vf = [m](double t) {
-    const double mid = current_piece_midpoint();
+  // The inputs of the piece being integrated, also at its end points (mid: inside the piece).
+  auto vf = [m](double t, double mid) {
     const InputSample in = std::isnan(mid) ? m->at(t) : m->at(t, mid);
     const cplx e = std::exp(cplx{0, -in.psi});
     return std::array<cplx, 2>{cplx{0, 1} * in.v * e, cplx{0, 1} * (in.v_dot + cplx{0, 1} * in.v * in.omega) * e};

@@ -269,35 +269,50 @@ TEST(SolverInterface, ExpmReusedStepsDoNotDrift) {
   }
 }
 
-// Every solver tells the model which piece it integrates: at every call of f (and of the
-// Jacobian), current_piece_midpoint() is the midpoint of a piece [a, b] between restart instants
-// with a <= t <= b — also at t = b, where a Runge–Kutta stage must see the segment that ends
-// there.  Outside a solve it is NaN, also after a solve that failed by an exception.
-TEST(SolverInterface, CurrentPieceSeenByTheModel) {
+// Every solver integrates each piece with that piece's own functions (Problem::piece): every
+// call of f is of the functions of a piece [a, b] between restart instants with a <= t <= b —
+// also at t = b, where a Runge–Kutta stage must see the segment that ends there.  The
+// whole-line rhs is never called when a piece factory exists (it throws here), and the Jacobian
+// comes from the piece too.
+TEST(SolverInterface, EveryPieceUsesItsOwnFunctions) {
   const std::vector<std::pair<double, double>> pieces = {{0, 0.5}, {0.5, 1.0}, {1.0, 1.5}, {1.5, 2.0}};
   for (const auto& info : solver_list()) {
     if (info.kind == SolverKind::exact) continue;  // expm never calls f
     Problem<2> p = oscillator({0.0, 0.4, 1.0, 2.0});
     p.breakpoints = {0.5, 1.5};
     p.jumps.push_back({1.0, {0.0, 0.0}});
-    std::vector<std::pair<double, double>> seen;  // (t, midpoint)
-    p.rhs = [&](const State<2>& x, State<2>& dx, double t) {
-      seen.emplace_back(t, current_piece_midpoint());
-      dx = {x[1], -x[0]};
+    std::vector<std::pair<double, double>> seen;  // (t, midpoint of the piece whose f it was)
+    std::vector<std::pair<double, double>> asked;  // the pieces the solver asked for
+    p.rhs = [](const State<2>&, State<2>&, double) { throw std::logic_error("whole-line rhs called"); };
+    p.jacobian = [](const State<2>&, Jacobian<2>&, double, State<2>&) { throw std::logic_error("whole-line jacobian called"); };
+    p.piece = [&](double a, double b) {
+      asked.emplace_back(a, b);
+      const double mid = 0.5 * (a + b);
+      return PieceFunctions<2>{[&seen, mid](const State<2>& x, State<2>& dx, double t) {
+                                 seen.emplace_back(t, mid);
+                                 dx = {x[1], -x[0]};
+                               },
+                               [&seen, mid](const State<2>&, Jacobian<2>& J, double t, State<2>& dfdt) {
+                                 seen.emplace_back(t, mid);
+                                 J << 0, 1, -1, 0;
+                                 dfdt = {0, 0};
+                               }};
     };
-    ASSERT_EQ(solve<2>(info.id, p, tight()).status, SolveStatus::ok) << info.id;
+    const auto r = solve<2>(info.id, p, tight());
+    ASSERT_EQ(r.status, SolveStatus::ok) << info.id << ": " << r.message;
+    EXPECT_EQ(asked, pieces) << info.id << ": the pieces asked for";
     std::set<double> mids;
     for (const auto& [t, mid] : seen) {
       bool inside = false;
       // Bulirsch–Stoer's substeps sum to b only to rounding (it was seen at b + 2 ulp).
       const double slack = 8 * std::numeric_limits<double>::epsilon() * 2.0;
       for (const auto& [a, b] : pieces) inside |= mid == 0.5 * (a + b) && t >= a - slack && t <= b + slack;
-      EXPECT_TRUE(inside) << info.id << ": f at t = " << t << " saw midpoint " << mid;
+      EXPECT_TRUE(inside) << info.id << ": f at t = " << t << " was the function of the piece around " << mid;
       mids.insert(mid);
     }
-    EXPECT_EQ(mids.size(), pieces.size()) << info.id << ": not every piece was seen";
-    EXPECT_TRUE(std::isnan(current_piece_midpoint())) << info.id;
+    EXPECT_EQ(mids.size(), pieces.size()) << info.id << ": not every piece was integrated with its functions";
   }
+  // An exception thrown by a piece's function ends the solve and reaches the caller.
   Problem<2> p = oscillator({0.0, 1.0});
   p.breakpoints = {0.5};
   p.rhs = [](const State<2>& x, State<2>& dx, double t) {
@@ -305,7 +320,6 @@ TEST(SolverInterface, CurrentPieceSeenByTheModel) {
     dx = {x[1], -x[0]};
   };
   EXPECT_THROW(solve<2>("dopri5", p, tight()), std::domain_error);
-  EXPECT_TRUE(std::isnan(current_piece_midpoint()));
 }
 
 // The models hold no state of a solve, so one Problem solved on two threads at once gives what
@@ -314,9 +328,13 @@ TEST(SolverInterface, OneProblemOnTwoThreads) {
   Problem<2> p = oscillator(std::vector<double>{0.0, 1.0, 2.0, 3.0});
   p.breakpoints = {1.0, 2.0};
   // A forcing that is piecewise constant by piece: wrong pieces would change the result.
-  p.rhs = [](const State<2>& x, State<2>& dx, double) {
-    const double mid = current_piece_midpoint();
-    dx = {x[1], -x[0] + std::floor(mid)};
+  p.piece = [](double a, double b) {
+    const double level = std::floor(0.5 * (a + b));
+    return PieceFunctions<2>{[level](const State<2>& x, State<2>& dx, double) { dx = {x[1], -x[0] + level}; },
+                             [](const State<2>&, Jacobian<2>& J, double, State<2>& dfdt) {
+                               J << 0, 1, -1, 0;
+                               dfdt = {0, 0};
+                             }};
   };
   for (const char* id : {"rk4", "dopri5", "rosenbrock4"}) {
     const auto want = solve<2>(id, p, tight());

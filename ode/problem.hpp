@@ -1,9 +1,12 @@
-// The one interface between a model (a "system", in Boost.Odeint's sense) and the integrators.
+// The ode layer: the one interface between a model (a "system", in Boost.Odeint's sense) and the
+// integrators.  Models (reference/) and solvers (solvers/) both depend on it, and on nothing of
+// each other.
 //
 // A Problem<N> is what a case hands to a solver: an ODE x' = f(x, t) on R^N, an initial state,
 // the output times, and the instants where the right-hand side is not smooth (segment
 // boundaries of a manoeuvre) or where the state jumps.  Optional extras let a solver do more:
 //   * jacobian  — df/dx and df/dt, required by rosenbrock4;
+//   * piece     — for piecewise inputs, the functions of one smooth piece (see PieceFunctions);
 //   * lti       — the same system written as piecewise-constant-coefficient x' = A x + G z,
 //                 z' = F z (an exosystem generating constant, ramp and sinusoidal inputs),
 //                 required by the exact propagator `expm`.
@@ -15,7 +18,6 @@
 #include <array>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,24 @@ using State = std::array<double, N>;
 
 template <int N>
 using Jacobian = Eigen::Matrix<double, N, N>;
+
+// f(x, t) → dxdt.
+template <int N>
+using RhsFunction = std::function<void(const State<N>& x, State<N>& dxdt, double t)>;
+// J = df/dx and dfdt = ∂f/∂t at (x, t).
+template <int N>
+using JacobianFunction = std::function<void(const State<N>& x, Jacobian<N>& J, double t, State<N>& dfdt)>;
+
+// The right-hand side (and Jacobian) of one smooth piece [a, b] of the time line, the piece
+// bound in: a Runge–Kutta stage at t = b must see the segment that ends at b, not the next one
+// (else every segment boundary costs an O(h) error and the method's order drops to 1).  A
+// solver that integrates one piece at a time with these functions keeps its order; no model
+// reads any state of the solve.
+template <int N>
+struct PieceFunctions {
+  RhsFunction<N> rhs;
+  JacobianFunction<N> jacobian;  // empty if the model has none
+};
 
 // One interval [t_begin, t_end] on which the coefficients are constant:
 //   x' = A x + G z,   z' = F z,   z(t_begin) = z0.
@@ -59,9 +79,13 @@ struct Jump {
 template <int N>
 struct Problem {
   using StateType = State<N>;
-  std::function<void(const StateType& x, StateType& dxdt, double t)> rhs;
-  // J = df/dx at (x, t) and dfdt = ∂f/∂t at (x, t).  Empty if the model cannot give them.
-  std::function<void(const StateType& x, Jacobian<N>& J, double t, StateType& dfdt)> jacobian;
+  // f on the whole time line (at a segment boundary, the segment that holds t).
+  RhsFunction<N> rhs;
+  // Empty if the model cannot give it.
+  JacobianFunction<N> jacobian;
+  // Models with piecewise inputs: the functions of the piece [a, b] (see PieceFunctions).
+  // Empty: rhs and jacobian serve every piece (the model is smooth between breakpoints by itself).
+  std::function<PieceFunctions<N>(double a, double b)> piece;
   std::optional<PiecewiseLti<N>> lti;
   // Why `lti` is absent, for the "not applicable" message of the exact propagator.
   std::string lti_absent_reason = "the system has no piecewise-constant-coefficient form";
@@ -73,48 +97,12 @@ struct Problem {
   std::vector<Jump<N>> jumps;       // state increments; every solver restarts there
 };
 
-// The midpoint of the piece [a, b] (between restart instants) that a solver on this thread is
-// integrating, NaN outside a solve.  A model with piecewise inputs evaluates the segment that
-// contains it: a Runge–Kutta stage at t = b must see the segment that ends at b, not the next one
-// (else every segment boundary costs an O(h) error and the method's order drops to 1).  Set by
-// every solver (solvers/timeline.hpp); thread-local, so a model holds no state of the solve and
-// one Problem may be solved on several threads at once.
-double current_piece_midpoint();
-
-struct SolverOptions {
-  double rtol = 1e-10;
-  double atol = 1e-14;
-  double dt = 0.0;          // fixed-step solvers: step size (required > 0)
-  double dt_initial = 0.0;  // adaptive solvers: first trial step; 0 means "choose"
-  // Bound on accepted + rejected steps of one solve: 70x the most any verification run takes
-  // (13,643, rosenbrock4 on r4-rolling), and reached in about a second (~1-2 us a step on the
-  // gyroframe), so a hopeless tolerance fails fast instead of hanging.
-  long max_steps = 1'000'000;
-};
-
-struct Counters {
-  long rhs_evals = 0;
-  long jacobian_evals = 0;
-  long steps_accepted = 0;
-  long steps_rejected = 0;
-  long matrix_exponentials = 0;
-};
-
-enum class SolveStatus { ok, not_applicable, failed };
-
+// The functions a solver uses on the piece [a, b]: the model's own piece functions, else its
+// whole-line ones.
 template <int N>
-struct SolveResult {
-  SolveStatus status = SolveStatus::ok;
-  std::string message;  // reason when not ok
-  std::vector<State<N>> states;  // one per output time
-  Counters counters;
-};
-
-// Thrown for invalid options (bad dt, tolerance out of range): a usage error, not a failure of
-// the method.
-class SolverUsageError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+PieceFunctions<N> piece_functions(const Problem<N>& p, double a, double b) {
+  if (p.piece) return p.piece(a, b);
+  return {p.rhs, p.jacobian};
+}
 
 }  // namespace gyro

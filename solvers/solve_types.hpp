@@ -1,0 +1,49 @@
+// What a solver is asked for and what it returns: options, work counters, the result.  The
+// problem itself is the ode layer's (ode/problem.hpp).
+#pragma once
+
+#include "../ode/problem.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gyro {
+
+struct SolverOptions {
+  double rtol = 1e-10;
+  double atol = 1e-14;
+  double dt = 0.0;          // fixed-step solvers: step size (required > 0)
+  double dt_initial = 0.0;  // adaptive solvers: first trial step; 0 means "choose"
+  // Bound on accepted + rejected steps of one solve: 70x the most any verification run takes
+  // (13,643, rosenbrock4 on r4-rolling), and reached in about a second (~1-2 us a step on the
+  // gyroframe), so a hopeless tolerance fails fast instead of hanging.
+  long max_steps = 1'000'000;
+};
+
+struct Counters {
+  long rhs_evals = 0;
+  long jacobian_evals = 0;
+  long steps_accepted = 0;
+  long steps_rejected = 0;
+  long matrix_exponentials = 0;
+};
+
+enum class SolveStatus { ok, not_applicable, failed };
+
+template <int N>
+struct SolveResult {
+  SolveStatus status = SolveStatus::ok;
+  std::string message;  // reason when not ok
+  std::vector<State<N>> states;  // one per output time
+  Counters counters;
+};
+
+// Thrown for invalid options (bad dt, tolerance out of range): a usage error, not a failure of
+// the method.
+class SolverUsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+}  // namespace gyro

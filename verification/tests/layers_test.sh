@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The layers depend one way (issue #12): every project #include "..." is resolved and its
+# top-level folder checked against what the including folder may use.
+#   ode/           the problem type            -> ode
+#   reference/     the papers (models)         -> reference, ode
+#   solvers/       the integrators             -> solvers, ode
+#   verification/  cases, rules, tests         -> verification, reference, solvers, ode (tests: + cli)
+#   cli/           the command line, report    -> cli, verification, reference, solvers, ode
+#   benchmarks/                                -> benchmarks, verification, reference, solvers, ode
+# Usage: layers_test.sh SOURCE_DIR.  Exits 1 and names each include that crosses a layer.
+set -u
+root=$(cd "$1" && pwd)
+fail=0
+allowed() {  # allowed FROM_LAYER TO_LAYER
+  case "$1:$2" in
+    ode:ode) return 0 ;;
+    reference:reference|reference:ode) return 0 ;;
+    solvers:solvers|solvers:ode) return 0 ;;
+    verification:verification|verification:reference|verification:solvers|verification:ode) return 0 ;;
+    verification/tests:cli) return 0 ;;
+    cli:cli|cli:verification|cli:reference|cli:solvers|cli:ode) return 0 ;;
+    benchmarks:benchmarks|benchmarks:verification|benchmarks:reference|benchmarks:solvers|benchmarks:ode) return 0 ;;
+  esac
+  return 1
+}
+checked=0
+while IFS= read -r file; do
+  rel=${file#"$root"/}
+  from=${rel%%/*}
+  case "$rel" in verification/tests/*|verification/fuzz/*) sub=verification/tests ;; *) sub=$from ;; esac
+  while IFS= read -r inc; do
+    target=$(realpath -m "$(dirname "$file")/$inc")
+    [ -e "$target" ] || target=$(realpath -m "$root/$inc")  # include-path relative (tests, fuzz)
+    [ -e "$target" ] || continue                             # not a project file
+    trel=${target#"$root"/}
+    to=${trel%%/*}
+    checked=$((checked + 1))
+    if ! allowed "$from" "$to" && ! allowed "$sub" "$to"; then
+      echo "FAIL: $rel includes $trel ($from may not depend on $to)"
+      fail=1
+    fi
+  done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
+done < <(find "$root/ode" "$root/reference" "$root/solvers" "$root/verification" "$root/cli" "$root/benchmarks" \
+           -name '*.hpp' -o -name '*.cpp' | sort)
+[ "$checked" -gt 100 ] || { echo "FAIL: only $checked includes checked: the scan is broken"; fail=1; }
+[ $fail = 0 ] && echo "layers: $checked project includes, each within its layer"
+exit $fail
