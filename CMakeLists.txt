@@ -37,6 +37,7 @@ target_link_libraries(gyro_ode INTERFACE Eigen3::Eigen)
 
 add_library(gyro_solvers
   solvers/solvers.cpp
+  solvers/builtin_solvers.cpp
   solvers/solve_fixed_step.cpp
   solvers/solve_runge_kutta.cpp
   solvers/solve_bulirsch_stoer.cpp

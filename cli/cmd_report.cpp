@@ -495,7 +495,9 @@ int cmd_report(Args& args) {
     std::vector<std::string> lti;
     for (const auto& r : reports)
       for (const auto& row : r.rows)
-        if (row.solver == "expm" && row.check == "accuracy" && row.verdict == Verdict::pass) lti.push_back(r.info.id);
+        if (const SolverInfo* si = find_solver(row.solver);
+            si && si->kind == SolverKind::exact && row.check == "accuracy" && row.verdict == Verdict::pass)
+          lti.push_back(r.info.id);
     add_bench_section(d, *bench, tmp, lti);
   }
   d.h(2, "Environment");

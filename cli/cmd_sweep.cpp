@@ -35,7 +35,7 @@ ballistic-grid   the Table 1 / Fig. 9 plane: a grid of about N points over s/nu 
                  and the same by expm on (7.7) after 8 reversals; prints the largest
                  |simulated / (1 - D^8) - formula| / formula and, per s, the kr minimising B.
 monte-carlo      N runs of a case that has a 'seed' parameter, seed = 1..N, with one solver
-                 (default expm; adaptive solvers at rtol 1e-10); prints the distribution of the
+                 (default: the exact propagator, expm; adaptive solvers at rtol 1e-10); prints the distribution of the
                  rel linf error against the case's reference and of the work.
 
 --threads T      worker threads (default: the number of cores); the numbers do not depend on it
@@ -107,7 +107,7 @@ int ballistic_grid(Args& args) {
 }
 
 int monte_carlo(Args& args) {
-  std::string case_id, solver = "expm", json;
+  std::string case_id, solver, json;  // solver: default the first registered exact solver
   long samples = 10000;
   int threads = default_threads();
   while (!args.done()) {
@@ -121,6 +121,12 @@ int monte_carlo(Args& args) {
     else throw UsageError("sweep monte-carlo: unknown option '" + std::string(a) + "'");
   }
   if (case_id.empty()) throw UsageError("sweep monte-carlo: --case ID is required (a case with a 'seed' parameter)");
+  if (solver.empty())
+    for (const auto& si : solver_list())
+      if (si.kind == SolverKind::exact) {
+        solver = si.id;
+        break;
+      }
   const Case* c = find_case(case_id);
   if (!c) throw UsageError("sweep monte-carlo: unknown case '" + printable(case_id) + "'");
   if (!json.empty()) check_output_file(json, "sweep: --json");

@@ -76,7 +76,16 @@ const BenchPoint* cheapest(const std::vector<const BenchPoint*>& pts, double tar
 
 std::string us(double t) { return t >= 1e4 ? format("%.0f", t) : format("%.3g", t); }
 
-bool is_cvode(const std::string& s) { return s.rfind("cvode_", 0) == 0; }
+// By the registry, not by name: the peer library of the comparison, and the exact solvers
+// (left out of "stepping"); a solver this build does not have is neither.
+bool is_cvode(const std::string& s) {
+  const SolverInfo* i = find_solver(s);
+  return i && i->family == "SUNDIALS CVODE";
+}
+bool is_exact(const std::string& s) {
+  const SolverInfo* i = find_solver(s);
+  return i && i->kind == SolverKind::exact;
+}
 
 }  // namespace
 
@@ -260,7 +269,7 @@ void add_bench_section(Doc& d, const BenchData& b, const fs::path& dir, const st
         for (const auto& [t, p] : reach) {
           if (is_cvode(p->solver) && !cv) cv = p;
           if (!is_cvode(p->solver) && !ours) ours = p;
-          if (!is_cvode(p->solver) && p->solver != "expm" && !stepper) stepper = p;
+          if (!is_cvode(p->solver) && !is_exact(p->solver) && !stepper) stepper = p;
         }
         auto cell = [](const BenchPoint* p) { return p ? p->solver + " (" + p->rung + ") " + us(p->cpu_us) + " µs" : std::string("not reached"); };
         auto ratio = [&](const BenchPoint* p) { return p && cv ? format("%.1f", cv->cpu_us / p->cpu_us) : std::string("—"); };

@@ -1,50 +1,69 @@
 #include "solvers.hpp"
 
-#include "solver_impl.hpp"
 #include "timeline.hpp"
 
 #include <boost/numeric/odeint/util/odeint_error.hpp>
 
 #include <cmath>
-#include <limits>
-#include <sstream>
+#include <deque>
+#include <mutex>
 
 namespace gyro {
 
-const std::vector<SolverInfo>& solver_list() {
-  static const std::vector<SolverInfo> list = {
-      {"rk4", SolverKind::fixed_step, 4, false, false, false, false,
-       "classic Runge-Kutta, fixed step (Boost.Odeint runge_kutta4)"},
-      {"adams_bashforth_moulton", SolverKind::fixed_step, 4, false, false, false, false,
-       "4-step Adams-Bashforth-Moulton predictor-corrector, fixed step, RK4 start"},
-      {"dopri5", SolverKind::adaptive, 5, true, false, false, false,
-       "Dormand-Prince 5(4), FSAL, dense output (Boost.Odeint runge_kutta_dopri5)"},
-      {"cash_karp54", SolverKind::adaptive, 5, false, false, false, false,
-       "Cash-Karp 5(4) embedded pair (Boost.Odeint runge_kutta_cash_karp54)"},
-      {"fehlberg78", SolverKind::adaptive, 8, false, false, false, false,
-       "Runge-Kutta-Fehlberg 7(8) embedded pair (Boost.Odeint runge_kutta_fehlberg78)"},
-      {"bulirsch_stoer", SolverKind::adaptive, 0, false, false, false, false,
-       "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)"},
-      {"rosenbrock4", SolverKind::adaptive, 4, true, true, false, true,
-       "Rosenbrock 4(3), L-stable, implicit, dense output (Boost.Odeint rosenbrock4)"},
-      {"expm", SolverKind::exact, 0, false, false, true, false,
-       "exact propagator: Eigen matrix exponential of the augmented (Van Loan) matrix per "
-       "constant-coefficient segment"},
-#ifdef GYRO_HAVE_CVODE
-      // Declared order: the largest of the variable-order family (CVODE picks 1..max itself).
-      {"cvode_adams", SolverKind::adaptive, 12, true, false, false, false,
-       "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, CVODE's "
-       "interpolant for output"},
-      {"cvode_bdf", SolverKind::adaptive, 5, true, false, false, true,
-       "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the model's Jacobian, "
-       "else difference quotients), CVODE's interpolant for output"},
-#endif
-  };
-  return list;
+std::vector<Solver> builtin_solvers();  // builtin_solvers.cpp
+
+namespace {
+
+struct Registry {
+  std::deque<Solver> solvers;  // stable addresses
+  std::vector<SolverInfo> infos;
+};
+
+void add(Registry& r, Solver s) {
+  const std::string& id = s.info.id;
+  bool plain = !id.empty();
+  for (char c : id) plain &= (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  if (!plain) throw SolverUsageError("register_solver: the id '" + id + "' is not [a-z0-9_]+");
+  for (const auto& t : r.solvers)
+    if (t.info.id == id) throw SolverUsageError("register_solver: a solver '" + id + "' is registered already");
+  if (!s.solve2 || !s.solve4 || !s.solve6 || !s.solve8)
+    throw SolverUsageError("register_solver: solver '" + id + "' lacks a solve function for a dimension");
+  r.infos.push_back(s.info);
+  r.solvers.push_back(std::move(s));
 }
 
+Registry& registry() {
+  static Registry r = [] {
+    Registry init;
+    for (auto& s : builtin_solvers()) add(init, std::move(s));
+    return init;
+  }();
+  return r;
+}
+
+const Solver* find(std::string_view id) {
+  for (const auto& s : registry().solvers)
+    if (s.info.id == id) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+template <>
+const SolveFunction<2>& Solver::function<2>() const { return solve2; }
+template <>
+const SolveFunction<4>& Solver::function<4>() const { return solve4; }
+template <>
+const SolveFunction<6>& Solver::function<6>() const { return solve6; }
+template <>
+const SolveFunction<8>& Solver::function<8>() const { return solve8; }
+
+void register_solver(Solver solver) { add(registry(), std::move(solver)); }
+
+const std::vector<SolverInfo>& solver_list() { return registry().infos; }
+
 const SolverInfo* find_solver(std::string_view id) {
-  for (const auto& s : solver_list())
+  for (const auto& s : registry().infos)
     if (s.id == id) return &s;
   return nullptr;
 }
@@ -73,22 +92,24 @@ void check_options(const SolverInfo& info, const SolverOptions& opt) {
 
 template <int N>
 SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const SolverOptions& opt) {
-  const SolverInfo* info = find_solver(id);
-  if (!info) throw SolverUsageError("unknown solver '" + std::string(id) + "'");
-  check_options(*info, opt);
+  const Solver* s = find(id);
+  if (!s) throw SolverUsageError("unknown solver '" + std::string(id) + "'");
+  check_options(s->info, opt);
+  // What any solver needs but lacks is "not applicable", whoever wrote the solver.
+  if (s->info.needs_lti && !problem.lti) {
+    SolveResult<N> r;
+    r.status = SolveStatus::not_applicable;
+    r.message = problem.lti_absent_reason;
+    return r;
+  }
+  if (s->info.needs_jacobian && !problem.jacobian) {
+    SolveResult<N> r;
+    r.status = SolveStatus::not_applicable;
+    r.message = "the model provides no Jacobian";
+    return r;
+  }
   try {
-    if (id == "rk4") return detail::solve_rk4<N>(problem, opt);
-    if (id == "adams_bashforth_moulton") return detail::solve_abm<N>(problem, opt);
-    if (id == "dopri5") return detail::solve_dopri5<N>(problem, opt);
-    if (id == "cash_karp54") return detail::solve_cash_karp54<N>(problem, opt);
-    if (id == "fehlberg78") return detail::solve_fehlberg78<N>(problem, opt);
-    if (id == "bulirsch_stoer") return detail::solve_bulirsch_stoer<N>(problem, opt);
-    if (id == "rosenbrock4") return detail::solve_rosenbrock4<N>(problem, opt);
-    if (id == "expm") return detail::solve_expm<N>(problem, opt);
-#ifdef GYRO_HAVE_CVODE
-    if (id == "cvode_adams") return detail::solve_cvode_adams<N>(problem, opt);
-    if (id == "cvode_bdf") return detail::solve_cvode_bdf<N>(problem, opt);
-#endif
+    return s->template function<N>()(problem, opt);
   } catch (const detail::SolveFailure& e) {
     SolveResult<N> r;
     r.status = SolveStatus::failed;
@@ -100,7 +121,6 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
     r.message = std::string("step size control failed: ") + e.what();
     return r;
   }
-  throw SolverUsageError("solver '" + std::string(id) + "' has no implementation");
 }
 
 #define GYRO_INST(n) \

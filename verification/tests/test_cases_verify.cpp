@@ -34,14 +34,17 @@ TEST_P(CaseSolver, PassesItsRule) {
   const auto rows = verify_solver(GetParam().case_id, *run, *find_solver(GetParam().solver));
   ASSERT_FALSE(rows.empty());
   for (const auto& r : rows) {
-    // "Not applicable" only where the model says why and it is true: expm on Merkin's
-    // nonlinear models, rosenbrock4 on the gyroframe (5.1), whose Jacobian gyrobench does not
-    // derive (an approximate one would cost rosenbrock4 its order silently).  Anything else is
-    // a regression, not an excuse.
+    // "Not applicable" only where the solver needs what the model truly lacks (by the solver's
+    // own description, whatever its id): a piecewise-LTI form on Merkin's nonlinear models, a
+    // Jacobian on the gyroframe (5.1), which gyrobench does not derive (an approximate one would
+    // cost a Rosenbrock method its order silently).  Anything else is a regression, not an excuse.
     if (r.verdict == Verdict::not_applicable) {
       EXPECT_EQ(GetParam().case_id[0], 'm') << r.detail;
-      const bool ok = (r.solver == "expm" && r.detail.find("nonlinear") != std::string::npos) ||
-                      (r.solver == "rosenbrock4" && GetParam().case_id.rfind("m5-", 0) == 0);
+      const SolverInfo* si = find_solver(r.solver);
+      ASSERT_NE(si, nullptr);
+      const bool ok = (si->needs_lti && r.detail.find("nonlinear") != std::string::npos) ||
+                      (si->needs_jacobian && GetParam().case_id.rfind("m5-", 0) == 0 &&
+                       r.detail.find("Jacobian") != std::string::npos);
       EXPECT_TRUE(ok) << r.solver << ": " << r.detail;
     } else {
       EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;

@@ -1,0 +1,85 @@
+// The built-in solvers, registered once: each entry is a solver's description and its solve
+// functions (the implementations are in solve_*.cpp, declared in solver_impl.hpp).  Adding a
+// built-in solver is its own file plus one entry here; a program of its own calls
+// register_solver() instead (examples/own-solver).
+#include "solver_impl.hpp"
+#include "solvers.hpp"
+
+namespace gyro {
+
+namespace {
+
+SolverInfo info(std::string id, SolverKind kind, int order, std::string family, std::string description) {
+  SolverInfo i;
+  i.id = std::move(id);
+  i.kind = kind;
+  i.order = order;
+  i.family = std::move(family);
+  i.description = std::move(description);
+  return i;
+}
+
+SolverInfo dense(SolverInfo i) {
+  i.dense = true;
+  return i;
+}
+
+SolverInfo stiff(SolverInfo i) {
+  i.stiff = true;
+  return i;
+}
+
+}  // namespace
+
+std::vector<Solver> builtin_solvers() {
+  using namespace detail;
+  const std::string odeint = "Boost.Odeint";
+  std::vector<Solver> out;
+  out.push_back(make_solver(info("rk4", SolverKind::fixed_step, 4, odeint,
+                                 "classic Runge-Kutta, fixed step (Boost.Odeint runge_kutta4)"),
+                            GYRO_SOLVE_FUNCTIONS(solve_rk4)));
+  out.push_back(make_solver(info("adams_bashforth_moulton", SolverKind::fixed_step, 4, odeint,
+                                 "4-step Adams-Bashforth-Moulton predictor-corrector, fixed step, RK4 start"),
+                            GYRO_SOLVE_FUNCTIONS(solve_abm)));
+  out.push_back(make_solver(dense(info("dopri5", SolverKind::adaptive, 5, odeint,
+                                       "Dormand-Prince 5(4), FSAL, dense output (Boost.Odeint runge_kutta_dopri5)")),
+                            GYRO_SOLVE_FUNCTIONS(solve_dopri5)));
+  out.push_back(make_solver(info("cash_karp54", SolverKind::adaptive, 5, odeint,
+                                 "Cash-Karp 5(4) embedded pair (Boost.Odeint runge_kutta_cash_karp54)"),
+                            GYRO_SOLVE_FUNCTIONS(solve_cash_karp54)));
+  out.push_back(make_solver(info("fehlberg78", SolverKind::adaptive, 8, odeint,
+                                 "Runge-Kutta-Fehlberg 7(8) embedded pair (Boost.Odeint runge_kutta_fehlberg78)"),
+                            GYRO_SOLVE_FUNCTIONS(solve_fehlberg78)));
+  out.push_back(make_solver(info("bulirsch_stoer", SolverKind::adaptive, 0, odeint,
+                                 "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)"),
+                            GYRO_SOLVE_FUNCTIONS(solve_bulirsch_stoer)));
+  {
+    SolverInfo r = stiff(dense(info("rosenbrock4", SolverKind::adaptive, 4, odeint,
+                                    "Rosenbrock 4(3), L-stable, implicit, dense output (Boost.Odeint rosenbrock4)")));
+    r.needs_jacobian = true;
+    out.push_back(make_solver(r, GYRO_SOLVE_FUNCTIONS(solve_rosenbrock4)));
+  }
+  {
+    SolverInfo e = info("expm", SolverKind::exact, 0, "gyrobench (Eigen)",
+                        "exact propagator: Eigen matrix exponential of the augmented (Van Loan) matrix per "
+                        "constant-coefficient segment");
+    e.needs_lti = true;
+    out.push_back(make_solver(e, GYRO_SOLVE_FUNCTIONS(solve_expm)));
+  }
+#ifdef GYRO_HAVE_CVODE
+  // Declared order: the largest of the variable-order family (CVODE picks 1..max itself).
+  const std::string cvode = "SUNDIALS CVODE";
+  out.push_back(make_solver(dense(info("cvode_adams", SolverKind::adaptive, 12, cvode,
+                                       "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, "
+                                       "CVODE's interpolant for output")),
+                            GYRO_SOLVE_FUNCTIONS(solve_cvode_adams)));
+  out.push_back(make_solver(stiff(dense(info("cvode_bdf", SolverKind::adaptive, 5, cvode,
+                                             "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the "
+                                             "model's Jacobian, else difference quotients), CVODE's interpolant for "
+                                             "output"))),
+                            GYRO_SOLVE_FUNCTIONS(solve_cvode_bdf)));
+#endif
+  return out;
+}
+
+}  // namespace gyro

@@ -1,0 +1,129 @@
+// Solvers are values: a solver written outside the library, registered at run time, is listed,
+// solved with, and verified by the same rules as a built-in one.  The solver here is the
+// explicit midpoint rule (order 2) on walk_timeline's pieces — a method the suite does not have,
+// written against the public problem type only (ode/problem.hpp, solvers/solvers.hpp,
+// solvers/timeline.hpp).  Also: the registry's refusals (bad id, duplicate, missing dimension).
+#include "solvers/solvers.hpp"
+#include "solvers/timeline.hpp"
+#include "verification/case.hpp"
+#include "verification/verify.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace gyro;
+
+namespace {
+
+// x_{n+1} = x_n + h f(x_n + h/2 f(x_n, t_n), t_n + h/2) on each piece cut into n = ceil(len/dt)
+// equal steps; an output between grid points by one step of the remaining length from the
+// grid point before it, on a copy (the march itself is not disturbed).
+template <int N>
+SolveResult<N> solve_midpoint(const Problem<N>& p, const SolverOptions& opt) {
+  SolveResult<N> res;
+  detail::walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b,
+                                               const double* ot, std::size_t n_out, State<N>* ox) {
+    auto step = [&](State<N>& y, double t, double h) {
+      State<N> k1, mid, k2;
+      f.rhs(y, k1, t);
+      for (int j = 0; j < N; ++j) mid[j] = y[j] + 0.5 * h * k1[j];
+      f.rhs(mid, k2, t + 0.5 * h);
+      for (int j = 0; j < N; ++j) y[j] += h * k2[j];
+      res.counters.rhs_evals += 2;
+    };
+    const long n = std::max(1L, static_cast<long>(std::ceil((b - a) / opt.dt - 1e-9)));
+    const double h = (b - a) / static_cast<double>(n);
+    long j = 0;  // grid index of x
+    auto grid = [&](long i) { return i == n ? b : a + static_cast<double>(i) * h; };
+    for (std::size_t k = 0; k <= n_out; ++k) {
+      const double target = k < n_out ? ot[k] : b;
+      const long g = k < n_out ? std::min(n, static_cast<long>(std::floor((target - a) / h))) : n;
+      for (; j < g; ++j) {
+        step(x, grid(j), h);
+        ++res.counters.steps_accepted;
+      }
+      if (k == n_out) break;
+      State<N> y = x;
+      if (target > grid(j)) step(y, grid(j), target - grid(j));
+      ox[k] = y;
+    }
+  }, &res.counters);
+  return res;
+}
+
+SolverInfo midpoint_info(const std::string& id) {
+  SolverInfo i;
+  i.id = id;
+  i.kind = SolverKind::fixed_step;
+  i.order = 2;
+  i.family = "test_registry";
+  i.description = "explicit midpoint rule (a test's own solver)";
+  return i;
+}
+
+}  // namespace
+
+// Registered once, then everything a built-in solver gets: listed, dispatched by id, and the
+// verification rule of its kind (observed order = declared 2 +- 0.15 on the dt ladder) passes,
+// on one segment and on a ten-segment manoeuvre.
+TEST(Registry, OwnSolverRunsLikeABuiltInOne) {
+  register_solver(make_solver(midpoint_info("test_midpoint"), GYRO_SOLVE_FUNCTIONS(solve_midpoint)));
+  const SolverInfo* info = find_solver("test_midpoint");
+  ASSERT_NE(info, nullptr);
+  EXPECT_EQ(info->order, 2);
+  bool listed = false;
+  for (const auto& s : solver_list()) listed |= s.id == "test_midpoint";
+  EXPECT_TRUE(listed);
+  for (const char* case_id : {"r3-fixed-base", "r6-schuler"}) {  // one segment; ten segments
+    const Case* c = find_case(case_id);
+    ASSERT_NE(c, nullptr);
+    auto run = build_case(*c);
+    bool order_checked = false;
+    for (const auto& row : verify_solver(case_id, *run, *info)) {
+      EXPECT_EQ(row.verdict, Verdict::pass) << case_id << " " << row.check << ": " << row.detail;
+      if (row.check == "order") {
+        order_checked = true;
+        ASSERT_TRUE(row.observed.has_value()) << row.detail;
+        EXPECT_NEAR(*row.observed, 2.0, 0.15) << case_id;  // the rule's own tolerance
+      }
+    }
+    EXPECT_TRUE(order_checked) << case_id;
+  }
+}
+
+// Named edge cases of registration: each is refused with a message, and the registry is left as
+// it was.
+TEST(Registry, RefusesBadRegistrations) {
+  const std::size_t before = solver_list().size();
+  EXPECT_THROW(register_solver(make_solver(midpoint_info(""), GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  EXPECT_THROW(register_solver(make_solver(midpoint_info("Bad-Id"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  EXPECT_THROW(register_solver(make_solver(midpoint_info("rk4"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  Solver missing = make_solver(midpoint_info("test_missing"), GYRO_SOLVE_FUNCTIONS(solve_midpoint));
+  missing.solve6 = nullptr;  // no function for the gyroframe's dimension
+  EXPECT_THROW(register_solver(std::move(missing)), SolverUsageError);
+  EXPECT_EQ(solver_list().size(), before);
+}
+
+// What a solver declares it needs is checked by the registry for every solver: a problem
+// without the piecewise-LTI form is "not applicable" to a solver that needs it, before its
+// function runs (the function here would fail the test if called).
+TEST(Registry, NeedsAreCheckedForEverySolver) {
+  SolverInfo i = midpoint_info("test_needs_lti");
+  i.needs_lti = true;
+  auto never = [](const Problem<2>&, const SolverOptions&) -> SolveResult<2> {
+    ADD_FAILURE() << "called on a problem it cannot treat";
+    return {};
+  };
+  register_solver(make_solver(i, never, solve_midpoint<4>, solve_midpoint<6>, solve_midpoint<8>));
+  Problem<2> p;
+  p.rhs = [](const State<2>& x, State<2>& dx, double) { dx = {x[1], -x[0]}; };
+  p.x0 = {1, 0};
+  p.times = {0.0, 1.0};
+  p.lti_absent_reason = "no lti form in this test";
+  SolverOptions o;
+  o.dt = 0.1;
+  const auto r = solve<2>("test_needs_lti", p, o);
+  EXPECT_EQ(r.status, SolveStatus::not_applicable);
+  EXPECT_EQ(r.message, "no lti form in this test");
+}
