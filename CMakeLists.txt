@@ -98,7 +98,8 @@ add_library(gyro_verification
   verification/work_precision.cpp
   verification/json_writer.cpp
   verification/json_reader.cpp
-  verification/text.cpp)
+  verification/text.cpp
+  verification/reference_solvers.cpp)
 target_link_libraries(gyro_verification PUBLIC gyro_reference gyro_solvers)
 
 # The command line as a library (every command but main), so that tests and fuzz targets link

@@ -163,7 +163,15 @@ CaseReport collect(const Case& c, const fs::path& figdir) {
   CaseReport r;
   r.info = c.info();
   r.params = resolve_params(c, {});
-  r.claims = c.claims(r.params);
+  // A case whose claims cannot be evaluated gets a failed row from verify_claims below; its
+  // report section then has no claims, and every other case goes on.
+  try {
+    r.claims = c.claims(r.params);
+  } catch (const CaseInputError&) {
+    throw;
+  } catch (const std::exception&) {
+    r.claims.clear();
+  }
   const std::string id = r.info.id;
   auto draw = [&](const Figure& f, const std::string& caption) {
     const std::string stem = id + "-" + f.name;

@@ -118,6 +118,10 @@ struct ClaimResult {
   std::string computed;
   std::optional<double> rel_diff;
   std::string status;
+  // Solvers of the registry the claim ran and that failed: (id, message).  Left out of the
+  // claim's numbers and reported by verify as failed rows of those solvers (a solver's failure
+  // is its own, never the paper's finding nor an aborted audit).
+  std::vector<std::pair<std::string, std::string>> solver_failures;
 };
 
 // A figure a case contributes to the report beyond the standard ones (the report draws it

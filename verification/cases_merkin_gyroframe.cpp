@@ -3,6 +3,7 @@
 //
 //   m5-gyroframe-merkin      reference α = β = γ = 0, ε from (5.3), φ, λ the exact rhumb line
 //   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
+#include "reference_solvers.hpp"
 #include "text.hpp"
 #include "claim_ladder.hpp"
 #include "merkin_case_common.hpp"
@@ -157,16 +158,16 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   // (5.1) divides the first and third equations by 2B cos ε, so errors in the angles grow by
   // that factor.  The claim holds when every run stays inside its bound.
   double worst_ratio = 0;
-  for (const char* solver : {"dopri5", "cash_karp54", "fehlberg78", "bulirsch_stoer", "rk4"}) {
+  for (const std::string& solver : invariant_panel()) {
     double d = 0;
     for (const auto& [m, lat] : runs) {
       double low = 0;
       if (!merkin_condition_holds(E, G, m, lat * deg, T, &low)) continue;
-      const double drift = merkin_drift(E, G, m, lat * deg, T, solver, 0.0);
+      const double drift = merkin_drift(E, G, m, lat * deg, T, solver.c_str(), 0.0);
       d = std::max(d, drift);
       worst_ratio = std::max(worst_ratio, drift / (1e-8 / low));
     }
-    per += std::string(solver) + format(" %.1e; ", d);
+    per += solver + format(" %.1e; ", d);
     worst = std::max(worst, d);
   }
   ClaimResult c;
@@ -200,9 +201,9 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
     // Stability: a start 1e-4 rad off in α, β, γ; the envelope over T.
     const MotionSpec m = motion_of(v);
     const double phi0 = v.at("lat0_deg") * deg;
-    const double env = merkin_drift(E, G, m, phi0, T, "dopri5", 1e-4);
-    const double env78 = merkin_drift(E, G, m, phi0, T, "fehlberg78", 1e-4);
-    const double env_small = merkin_drift(E, G, m, phi0, T, "fehlberg78", 1e-5);
+    const double env = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::smooth).c_str(), 1e-4);
+    const double env78 = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-4);
+    const double env_small = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-5);
     ClaimResult s;
     s.name = "perturbed-envelope";
     s.statement = "a start 1e-4 rad off the equilibrium stays bounded (the equilibrium of (5.1) with (5.3) is stable)";
@@ -280,7 +281,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       SolverOptions o;
       o.rtol = 1e-12;
       o.atol = 1e-15;
-      const auto r = solve<6>("dopri5", pr, o);
+      const auto r = solve_reference<6>(ReferenceKind::smooth, pr, o);
       double d = 0;
       if (r.status == SolveStatus::ok)
         for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1] - b), std::abs(x[2])});
@@ -303,7 +304,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       SolverOptions o;
       o.rtol = 1e-11;
       o.atol = 1e-14;
-      const auto r = solve<6>("dopri5", make_gyroframe_problem(E, G, sm, x0, times), o);
+      const auto r = solve_reference<6>(ReferenceKind::smooth, make_gyroframe_problem(E, G, sm, x0, times), o);
       double mean = 0;
       if (r.status == SolveStatus::ok)
         for (const auto& x : r.states) mean += std::hypot(x[0], x[1]) / static_cast<double>(r.states.size());

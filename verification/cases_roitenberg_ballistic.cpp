@@ -6,6 +6,7 @@
 //                   a velocity history of jumps); claims: W rising as (1 − D^N) W_m(∞) towards
 //                   (7.37)–(7.38) for several (s, kr), (7.32), (7.36), (7.39), Table 1 and Fig. 9
 //                   recomputed, the minimum of B and the §7 example, §8's C1 > C0.
+#include "reference_solvers.hpp"
 #include "text.hpp"
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
@@ -131,7 +132,7 @@ double simulated_worst(const Setup& s, int N) {
   for (bool end : {false, true}) {
     const VelocityHistory h = worst_history(s, N, T, end);
     const Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), {0.0, T});
-    const auto r = solve<4>("expm", pr, SolverOptions{});
+    const auto r = solve_reference<4>(ReferenceKind::exact, pr);
     if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: expm failed: " + r.message);
     best = std::max(best, std::abs(ballistic_deviation(s.gp, r.states.back(), h.velocity(T))[0]));
   }
@@ -232,7 +233,7 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   for (int i = 0; i <= 4000; ++i) times.push_back(tj + 2 * period * i / 4000);
   std::sort(times.begin(), times.end());
   const Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), times);
-  const auto r = solve<4>("expm", pr, SolverOptions{});
+  const auto r = solve_reference<4>(ReferenceKind::exact, pr);
   if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: expm failed: " + r.message);
   auto W_at = [&](double t) {
     const auto it = std::find(times.begin(), times.end(), t);
@@ -412,7 +413,7 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
     SolverOptions o;
     o.rtol = 1e-12;
     o.atol = 1e-16;
-    const auto r = solve<4>("fehlberg78", pr, o);
+    const auto r = solve_reference<4>(ReferenceKind::tight, pr, o);
     if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: " + r.message);
     double m = 0, e = 0;
     for (std::size_t k = 1; k < times.size(); ++k) {
@@ -455,7 +456,7 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   const double T = 4000;
   const std::vector<double> times = uniform_times(0, T, 80);
   const State4 x0{2e-4, -1e-4, 3e-4, 1e-4};
-  const auto tr = solve<4>("expm", make_problem(p, m, x0, times), SolverOptions{});
+  const auto tr = solve_reference<4>(ReferenceKind::exact, make_problem(p, m, x0, times));
   // (7.2)–(7.6): w = w1 e^{iψ}, θ = θ1 e^{iψ}, i v = (v_E + i v_N) e^{iψ}.
   // The inputs of the piece being integrated, also at its end points (mid: inside the piece).
   auto vf = [m](double t, double mid) {
@@ -469,7 +470,7 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   o.rtol = 1e-12;
   o.atol = 1e-16;
   Problem<4> gp = make_geographic_problem(s.gp, vf, {w0.real(), w0.imag(), th0.real(), th0.imag()}, times, m->boundaries());
-  const auto geo = solve<4>("fehlberg78", gp, o);
+  const auto geo = solve_reference<4>(ReferenceKind::tight, gp, o);
   if (tr.status != SolveStatus::ok || geo.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: track/geographic solve failed");
   double e = 0, mx = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {

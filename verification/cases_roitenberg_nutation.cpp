@@ -4,6 +4,7 @@
 //
 //   r2-nutation   fixed base with the Earth rate; reference: the precession solution (3.4)–(3.7)
 //                 (velocities from (2.12)); truth: the full 8-state system by expm (exact)
+#include "reference_solvers.hpp"
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
 
@@ -53,7 +54,7 @@ Inertia inertia(double mu) { return {mu, mu, mu, mu}; }
 
 std::vector<State<8>> truth(const Setup& s, double mu, const std::vector<double>& times, Start start) {
   const Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, times, start);
-  const auto r = solve<8>("expm", pr, SolverOptions{});
+  const auto r = solve_reference<8>(ReferenceKind::exact, pr);
   if (r.status != SolveStatus::ok) throw std::runtime_error("r2-nutation: expm failed: " + r.message);
   return r.states;
 }

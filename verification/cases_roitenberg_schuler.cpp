@@ -6,6 +6,7 @@
 // residual for any v(t), ω(t) with v continuous — which is what the case measures.
 //
 //   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
+#include "reference_solvers.hpp"
 #include "text.hpp"
 #include "roitenberg_case_common.hpp"
 
@@ -77,7 +78,7 @@ Sweep sweep(const ParamMap& v, double detune, int manoeuvres) {
     // The same start (6.14) for tuned and detuned runs: only the tuning differs.
     const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
     const Problem<4> pr = make_problem(p, m, x0, times);
-    const auto r = solve<4>("expm", pr, SolverOptions{});
+    const auto r = solve_reference<4>(ReferenceKind::exact, pr);
     if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler: expm failed: " + r.message);
     for (std::size_t k = 0; k < times.size(); ++k) {
       const State4 ref = schuler_state(p, m->at(times[k]));
@@ -149,6 +150,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     const std::vector<double> times = uniform_times(0, v.at("T"), 200);
     double worst = 0, scale = 0;
     std::string who;
+    std::vector<std::pair<std::string, std::string>> failures;
     for (int i = 0; i < 5; ++i) {
       const SmoothManoeuvre m = smooth_manoeuvre(static_cast<unsigned>(v.at("seed")) + 77u * static_cast<unsigned>(i), v.at("psi_deg") * deg);
       const State4 x0 = schuler_state(p, m(0.0));
@@ -160,7 +162,10 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
         o.rtol = 1e-10;
         o.atol = 1e-10 * scale;
         const auto r = solve<4>(info.id, pr, o);
-        if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler: " + info.id + ": " + r.message);
+        if (r.status != SolveStatus::ok) {
+          failures.emplace_back(info.id, format("manoeuvre %d: %s", i + 1, r.message.c_str()));
+          continue;
+        }
         for (const auto& x : r.states) {
           const double w = std::hypot(x[ALPHA], x[BETA]);
           if (w > worst) { worst = w; who = info.id; }
@@ -180,6 +185,8 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
     c.computed = format("max |w| = %.1e rad at rtol 1e-10", worst);
     c.status = c.holds ? "confirmed" : "deviates";
+    c.solver_failures = std::move(failures);
+    if (!c.solver_failures.empty()) c.detail += format("; %zu solves failed (not counted)", c.solver_failures.size());
     out.push_back(c);
   }
   {
@@ -228,7 +235,7 @@ std::vector<Figure> schuler_figures(const ParamMap& v) {
   const std::vector<double> times = uniform_times(0, v.at("T"), 400);
   const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
   for (double detune : {1.0, 1.2}) {
-    const auto r = solve<4>("expm", make_problem(schuler_params(v, detune), m, x0, times), SolverOptions{});
+    const auto r = solve_reference<4>(ReferenceKind::exact, make_problem(schuler_params(v, detune), m, x0, times));
     if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler figure: " + r.message);
     Series s;
     s.label = detune == 1.0 ? "kr = g/R (tuned)" : "kr = 1.2 g/R (detuned)";

@@ -65,7 +65,35 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
 
 std::vector<VerifyRow> verify_claims(const Case& c, const ParamMap& overrides) {
   std::vector<VerifyRow> rows;
-  for (const ClaimResult& cl : c.claims(resolve_params(c, overrides))) {
+  std::vector<ClaimResult> claims;
+  try {
+    claims = c.claims(resolve_params(c, overrides));
+  } catch (const CaseInputError&) {
+    throw;  // bad input is the caller's
+  } catch (const std::exception& e) {
+    // A claim that cannot be evaluated (a reference solve broke down) is a failed row of this
+    // case; the audit of every other case goes on.
+    VerifyRow r;
+    r.case_id = c.info().id;
+    r.solver = "claims";
+    r.check = "claims";
+    r.verdict = Verdict::fail;
+    r.rule = "the case's claims evaluate";
+    r.detail = e.what();
+    rows.push_back(std::move(r));
+    return rows;
+  }
+  for (const ClaimResult& cl : claims) {
+    for (const auto& [solver, message] : cl.solver_failures) {
+      VerifyRow f;
+      f.case_id = c.info().id;
+      f.solver = solver;
+      f.check = "claim-solve";
+      f.verdict = Verdict::fail;
+      f.rule = "the solver completes the solves of claim " + cl.name;
+      f.detail = message;
+      rows.push_back(std::move(f));
+    }
     VerifyRow r;
     r.case_id = c.info().id;
     r.solver = cl.name;

@@ -127,3 +127,46 @@ TEST(Registry, NeedsAreCheckedForEverySolver) {
   EXPECT_EQ(r.status, SolveStatus::not_applicable);
   EXPECT_EQ(r.message, "no lti form in this test");
 }
+
+namespace {
+
+// A case whose claims are given: for the audit's handling of solver failures and of claims that
+// cannot be evaluated.
+class GivenClaims : public Case {
+ public:
+  explicit GivenClaims(std::function<std::vector<ClaimResult>()> f) : f_(std::move(f)) {}
+  CaseInfo info() const override { return {"test-given-claims", "claims given by a test", "-", "-", "-", CaseKind::asymptotic, "-"}; }
+  std::vector<ParamSpec> params() const override { return {}; }
+  std::unique_ptr<CaseRun> build(const ParamMap&) const override { return nullptr; }
+  std::vector<ClaimResult> claims(const ParamMap&) const override { return f_(); }
+
+ private:
+  std::function<std::vector<ClaimResult>()> f_;
+};
+
+}  // namespace
+
+// A solver that fails inside a claim is a failed row of that solver; the claim itself keeps its
+// verdict (the paper is not at fault), and a claim that throws is a failed row of its case, not
+// an aborted audit.
+TEST(Registry, SolverFailuresInClaimsAreRowsNotAborts) {
+  GivenClaims with_failure([] {
+    ClaimResult c;
+    c.name = "some-claim";
+    c.holds = true;
+    c.solver_failures = {{"test_midpoint_b", "step limit reached"}};
+    return std::vector<ClaimResult>{c};
+  });
+  const auto rows = verify_claims(with_failure);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].solver, "test_midpoint_b");
+  EXPECT_EQ(rows[0].verdict, Verdict::fail);
+  EXPECT_EQ(rows[0].detail, "step limit reached");
+  EXPECT_EQ(rows[1].check, "claim");
+  EXPECT_EQ(rows[1].verdict, Verdict::pass);
+  GivenClaims throwing([]() -> std::vector<ClaimResult> { throw std::runtime_error("reference solve broke down"); });
+  const auto bad = verify_claims(throwing);
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_EQ(bad[0].verdict, Verdict::fail);
+  EXPECT_EQ(bad[0].detail, "reference solve broke down");
+}

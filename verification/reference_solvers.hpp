@@ -1,0 +1,35 @@
+// The numerical references of the claims, chosen here and only here.  A claim asks for a kind
+// of reference, never for a solver by id, so that registering a solver never changes or breaks
+// the papers' audit; the ids behind each kind are this file's one documented choice.
+//   exact   the exact propagator (expm): the claim's model is piecewise LTI, so the reference
+//           has only rounding error (verify's rule: <= 1e-12 relative).
+//   tight   fehlberg78, the highest-order one-step pair of the built-ins: at rtol 1e-12 its
+//           error stays below 1e-12 relative on these models (verify's adaptive rule at rtol
+//           1e-10, scaled); for nonlinear models and general inputs.
+//   smooth  dopri5: the second, independent method of a claim that compares two.
+// The invariant claim of Merkin's gyroframe runs a panel of methods of different families
+// (explicit pairs of orders 5, 5 and 8, extrapolation, and classic RK4 at a fixed step);
+// invariant_panel() names it.
+#pragma once
+
+#include "../solvers/solvers.hpp"
+
+#include <string>
+#include <vector>
+
+namespace gyro {
+
+enum class ReferenceKind { exact, tight, smooth };
+
+// The id behind a kind of reference (throws std::logic_error if that solver is not registered).
+const std::string& reference_solver(ReferenceKind kind);
+
+template <int N>
+SolveResult<N> solve_reference(ReferenceKind kind, const Problem<N>& problem, const SolverOptions& opt = {}) {
+  return solve<N>(reference_solver(kind), problem, opt);
+}
+
+// The panel of the gyroframe's invariant claim, each with the options the claim gives it.
+const std::vector<std::string>& invariant_panel();
+
+}  // namespace gyro
