@@ -23,17 +23,25 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-if(GYRO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+# Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
+if(PROJECT_IS_TOP_LEVEL)
+  add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 endif()
+include(GNUInstallDirs)
+set(GYRO_INCLUDE_INSTALL ${CMAKE_INSTALL_INCLUDEDIR}/gyrobench)
 
 # The layers, one way: ode (the problem type) <- reference (the papers' models and closed forms)
 # and ode <- solvers (the integrators); verification uses all three; the CLI sits on top.
 add_library(gyro_ode INTERFACE)
-target_include_directories(gyro_ode INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gyro_ode INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)  # <gyrobench/...>
 target_link_libraries(gyro_ode INTERFACE Eigen3::Eigen)
+if(GYRO_SANITIZE)
+  # On the interface: every target of the project, and a program built against an installed
+  # sanitizer build, is instrumented and links the runtime.
+  target_compile_options(gyro_ode INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(gyro_ode INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_library(gyro_solvers
   solvers/solvers.cpp
@@ -44,7 +52,6 @@ add_library(gyro_solvers
   solvers/solve_rosenbrock.cpp
   solvers/solve_expm.cpp)
 # Boost 1.74 uBLAS (used by odeint rosenbrock4) calls std::allocator::construct, removed in C++20.
-target_include_directories(gyro_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gyro_solvers PUBLIC gyro_ode Boost::headers)
 set_source_files_properties(solvers/solve_rosenbrock.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 # odeint steppers copy their (not yet sized) scratch arrays when a controller is built from a
@@ -105,6 +112,7 @@ target_link_libraries(gyro_verification PUBLIC gyro_reference gyro_solvers)
 # The command line as a library (every command but main), so that tests and fuzz targets link
 # its parsers and readers.
 add_library(gyro_cli
+  cli/run.cpp
   cli/args.cpp
   cli/cmd_list.cpp
   cli/cmd_run.cpp
@@ -126,6 +134,32 @@ target_compile_definitions(gyro_cli PRIVATE
   GYRO_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GYRO_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}"
   GYRO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# ---- installed and exported: find_package(gyrobench CONFIG) gives gyro::ode, gyro::solvers,
+# gyro::models, gyro::verify and gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
+# program of its own calls after registering its solvers: examples/own-solver).
+set_target_properties(gyro_ode PROPERTIES EXPORT_NAME ode)
+set_target_properties(gyro_solvers PROPERTIES EXPORT_NAME solvers)
+set_target_properties(gyro_reference PROPERTIES EXPORT_NAME models)
+set_target_properties(gyro_verification PROPERTIES EXPORT_NAME verify)
+set_target_properties(gyro_cli PROPERTIES EXPORT_NAME cli)
+install(TARGETS gyro_ode gyro_solvers gyro_reference gyro_verification gyro_cli gyrobench
+  EXPORT gyrobenchTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir ode solvers reference verification cli)
+  install(DIRECTORY ${dir}/ DESTINATION ${GYRO_INCLUDE_INSTALL}/${dir}
+    FILES_MATCHING PATTERN "*.hpp" PATTERN "tests" EXCLUDE PATTERN "fuzz" EXCLUDE)
+endforeach()
+install(EXPORT gyrobenchTargets NAMESPACE gyro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
+include(CMakePackageConfigHelpers)
+set(GYRO_CONFIG_WITH_CVODE ${SUNDIALS_FOUND})
+configure_package_config_file(cmake/gyrobenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 
 if(GYRO_BUILD_TESTS)
   enable_testing()

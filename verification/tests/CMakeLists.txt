@@ -25,3 +25,6 @@ set_source_files_properties(test_rosenbrock_coefficients.cpp PROPERTIES COMPILE_
 add_test(NAME cli_usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gyrobench>)
 add_test(NAME cli_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_safety_test.sh $<TARGET_FILE:gyrobench>)
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/own_solver_test.sh ${PROJECT_BINARY_DIR}
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
+set_tests_properties(own_solver PROPERTIES TIMEOUT 600)
