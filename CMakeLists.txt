@@ -83,6 +83,8 @@ add_library(gyro_reference
   reference/roitenberg_asymptotics.cpp
   reference/full_model.cpp
   reference/ballistic.cpp
+  reference/worst_case_manoeuvre.cpp
+  reference/roitenberg_table1.cpp
   reference/geographic_model.cpp
   reference/ellipsoid.cpp
   reference/gyroframe.cpp)
@@ -98,6 +100,8 @@ add_library(gyro_verification
   verification/cases_roitenberg_short_manoeuvres.cpp
   verification/cases_roitenberg_nutation.cpp
   verification/cases_roitenberg_ballistic.cpp
+  verification/cases_roitenberg_short_period.cpp
+  verification/ballistic_case.cpp
   verification/cases_merkin.cpp
   verification/cases_merkin_gyroframe.cpp
   verification/metrics.cpp

@@ -7,6 +7,7 @@ const std::vector<std::unique_ptr<Case>>& case_list() {
     CaseList l;
     register_roitenberg_exact_cases(l);
     register_roitenberg_ballistic_cases(l);
+    register_roitenberg_short_period_cases(l);
     register_roitenberg_nutation_cases(l);
     register_merkin_cases(l);
     register_merkin_gyroframe_cases(l);

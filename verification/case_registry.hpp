@@ -13,6 +13,7 @@ void register_roitenberg_schuler_cases(CaseList& out);
 void register_roitenberg_short_manoeuvre_cases(CaseList& out);
 void register_roitenberg_nutation_cases(CaseList& out);
 void register_roitenberg_ballistic_cases(CaseList& out);
+void register_roitenberg_short_period_cases(CaseList& out);
 void register_merkin_cases(CaseList& out);
 void register_merkin_gyroframe_cases(CaseList& out);
 

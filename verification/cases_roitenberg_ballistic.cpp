@@ -1,11 +1,15 @@
 // Roitenberg (1943) §7–§8: the accumulated ballistic deviation and Bulgakov's worst-case
-// manoeuvre, in the geographic axes of (7.7).
+// manoeuvre, in the geographic axes of (7.7): the case, its claims, figures and tables (the
+// mathematics is reference/worst_case_manoeuvre and reference/roitenberg_table1; what r9 shares
+// with it, verification/ballistic_case).
 //
 //   r7-worst-case   full speed v_m on one line, reversing at the instants (7.28) before the
 //                   evaluation time; reference: the Duhamel solution (7.19)/(7.21) (exact for
 //                   a velocity history of jumps); claims: W rising as (1 − D^N) W_m(∞) towards
 //                   (7.37)–(7.38) for several (s, kr), (7.32), (7.36), (7.39), Table 1 and Fig. 9
 //                   recomputed, the minimum of B and the §7 example, §8's C1 > C0.
+#include "ballistic_case.hpp"
+#include "case_registry.hpp"
 #include "reference_solvers.hpp"
 #include "text.hpp"
 #include "claim_ladder.hpp"
@@ -13,6 +17,7 @@
 
 #include "../reference/ballistic.hpp"
 #include "../reference/geographic_model.hpp"
+#include "../reference/roitenberg_table1.hpp"
 
 #include <cstdio>
 #include <algorithm>
@@ -22,153 +27,12 @@
 namespace gyro {
 
 using namespace rcases;
+using namespace ballistic_case;
 
 namespace {
 
-const std::vector<std::string> kGeoNames = {"alpha1", "beta1", "gamma1", "delta1"};
-
-
 // ν from the paper's constants: ν = g / sqrt(gR).
 double paper_nu(double g) { return g / constants::roitenberg_sqrt_gR; }
-
-struct Setup {
-  GeographicParams gp;
-  Ballistic bp;
-  WorstCase wc;
-  double vm, chi;
-  int reversals;
-  double T;
-};
-
-Setup setup(const ParamMap& v) {
-  Setup s;
-  const double g = v.at("g"), R = v.at("R");
-  const double nu = std::sqrt(g / R);
-  if (!(std::isfinite(nu) && nu > 0 && nu * R < 1e150))
-    throw CaseInputError(format("r7-worst-case: g = %g m/s^2 and R = %g m give nu = sqrt(g/R) = %g 1/s: out of range", g, R, nu));
-  // The instrument in units of nu.  Table 1 spans s/nu 0.3-3 and kr/nu^2 1-6; 1e-6..1e6 covers
-  // every instrument (a free period of 5 s to 58 days) and keeps (7.20)-(7.38) finite.
-  for (const char* name : {"s_nu", "kr_nu2", "k_over_r"})
-    if (!(v.at(name) >= 1e-6 && v.at(name) <= 1e6))
-      throw CaseInputError(format("r7-worst-case: %s = %g is outside [1e-6, 1e6]%s", name, v.at(name),
-                                  std::string(name) == "s_nu" && v.at(name) == 0
-                                      ? " (s = 0 gives D = 1 and a deviation that grows without bound, (7.35))"
-                                      : ""));
-  const double sroot = std::sqrt(v.at("kr_nu2")) * nu;  // sqrt(kr)
-  const double ratio = v.at("k_over_r");
-  s.bp = {v.at("s_nu") * nu, sroot * std::sqrt(ratio), sroot / std::sqrt(ratio), g, nu};
-  s.gp = {s.bp.s, s.bp.k, s.bp.r, g, R, v.at("U"), v.at("phi_deg") * deg};
-  try {
-    s.wc = worst_case(s.bp);
-  } catch (const std::domain_error&) {
-    throw CaseInputError("r7-worst-case: needs kr > s^2/4 (an oscillatory vertical; q of (3.6) real)");
-  }
-  s.vm = v.at("vm");
-  s.chi = v.at("chi_deg") * deg;
-  s.reversals = static_cast<int>(v.at("reversals"));
-  const double sigmaN = reversal_sigma(s.wc, s.reversals);
-  const double span = sigmaN + std::numbers::pi / s.wc.q;  // the manoeuvre and half a free period
-  s.T = v.at("T") > 0 ? v.at("T") : span;
-  if (!(s.T > sigmaN))
-    throw CaseInputError("r7-worst-case: T must exceed sigma_N of (7.28) = " + format("%.6g s", sigmaN));
-  // Far beyond the manoeuvre its reversal instants T - sigma_n merge in rounding; 1e6 spans is
-  // decades of decay (D^N) already.
-  if (!(s.T <= 1e6 * span))
-    throw CaseInputError(format("r7-worst-case: T = %g s is more than 1e6 times the manoeuvre's span sigma_N + pi/q = %g s",
-                                s.T, span));
-  return s;
-}
-
-// The first reversal index with σ_n > 0.  (7.28) counts from n = 1, which presumes
-// π − ε − λ > 0; when ε + λ > π (possible for kr < ν²) σ_1 is negative and the sequence starts
-// at n = 2.
-int first_reversal(const WorstCase& w) { return reversal_sigma(w, 1) > 0 ? 1 : 2; }
-
-// The worst-case manoeuvre for evaluation at T: v = ±v_m e^{iχ}, reversing at T − σ_n for
-// N consecutive n from first_reversal, the signs alternating so that every reversal adds to
-// W(T) (conditions 1–4 of §7); optionally one more reversal at T itself.
-VelocityHistory worst_history(const Setup& s, int N, double T, bool end_reversal = false) {
-  // Jump n (at σ_n) contributes −A e^{−sσ_n/2} cos(qσ_n + ε) Δ_n, cos(qσ_n + ε) = cos(nπ − λ)
-  // = (−1)^n cos λ: with Δ_n = 2 v_m (−1)^(n+1) e^{iχ} all terms are +2A v_m cos λ e^{...} e^{iχ}.
-  // The velocity after jump n is then v_m (−1)^(n+1) e^{iχ}, before it its negative.
-  const cplx dir = std::polar(1.0, s.chi);
-  const int n0 = first_reversal(s.wc), n1 = n0 + N - 1;
-  auto after = [&](int n) { return s.vm * (n % 2 ? 1.0 : -1.0) * dir; };
-  std::vector<Leg> legs;
-  auto leg = [&](double t, cplx v) { legs.push_back({t, v.real(), v.imag(), 0, 0}); };
-  leg(0.0, -after(n1));  // before the earliest jump
-  for (int n = n1; n >= n0; --n) leg(T - reversal_sigma(s.wc, n), after(n));
-  if (end_reversal) leg(T, -after(n0));
-  return VelocityHistory(std::move(legs));
-}
-
-// W(t), Θ(t) by the Duhamel solution (7.19): a sum of impulse responses over the jumps.
-std::array<cplx, 2> duhamel(const Setup& s, const VelocityHistory& h, double t) {
-  cplx W = 0, Th = 0;
-  for (const auto& [tj, d] : h.jumps())
-    if (tj <= t) {
-      W += kernel_W(s.bp, t - tj) * d;
-      Th += kernel_Theta(s.bp, t - tj) * d;
-    }
-  return {W, Th};
-}
-
-State4 geographic_state(const Setup& s, const VelocityHistory& h, double t) {
-  const auto wt = duhamel(s, h, t);
-  State4 x = no_deviation_state(s.gp, h.velocity(t));
-  x[0] += wt[0].real();
-  x[1] += wt[0].imag();
-  x[2] += wt[1].real();
-  x[3] += wt[1].imag();
-  return x;
-}
-
-// |W(T)| after the N-reversal manoeuvre, by expm on (7.7); the larger of without and with a
-// final reversal at T (the paper's condition 4 decides between them: "the sign before the
-// first term").
-double simulated_worst(const Setup& s, int N) {
-  const double T = reversal_sigma(s.wc, first_reversal(s.wc) + N - 1) + std::numbers::pi / s.wc.q;
-  double best = 0;
-  for (bool end : {false, true}) {
-    const VelocityHistory h = worst_history(s, N, T, end);
-    const Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), {0.0, T});
-    const auto r = solve_reference<4>(ReferenceKind::exact, pr);
-    if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: expm failed: " + r.message);
-    best = std::max(best, std::abs(ballistic_deviation(s.gp, r.states.back(), h.velocity(T))[0]));
-  }
-  return best;
-}
-
-// ---- Table 1 (s = 1.73ν), as printed --------------------------------------------------------
-// Columns: kr/ν² (misprinted kr/ν), q/ν (3.6), λ (7.23), tg λ, sin ε (7.39), ε, D (7.34),
-// 1/(1 − D), f2 (7.38), f1 (7.38), B (7.38), C1 (8.14), C0 (8.7).
-const std::vector<std::vector<std::string_view>> kTable1 = {
-    {"1.00", "0.520", "1.02", "1.63", "0.86", "2.09", "0.006", "1", "0.95", "1.73", "1.64", "1.64", "1.70"},
-    {"1.15", "0.646", "0.92", "1.31", "0.83", "2.16", "0.016", "1.02", "0.94", "1.62", "1.52", "1.52", "1.48"},
-    {"1.25", "0.721", "0.87", "1.18", "0.83", "2.16", "0.025", "1.03", "0.88", "1.56", "1.38", "1.37", "1.36"},
-    {"1.35", "0.786", "0.82", "1.08", "0.83", "2.16", "0.033", "1.04", "0.84", "1.52", "1.33", "1.23", "1.26"},
-    {"1.45", "0.846", "0.79", "1.01", "0.83", "2.16", "0.040", "1.04", "0.82", "1.49", "1.27", "1.22", "1.17"},
-    {"1.55", "0.905", "0.75", "0.94", "0.84", "2.14", "0.058", "1.06", "0.78", "1.46", "1.20", "1.14", "1.10"},
-    {"1.65", "0.960", "0.72", "0.88", "0.84", "2.14", "0.062", "1.06", "0.77", "1.44", "1.17", "1.11", "1.03"},
-    {"1.75", "1.01", "0.71", "0.85", "0.85", "2.12", "0.069", "1.08", "0.76", "1.43", "1.17", "1.09", "0.97"},
-    {"1.85", "1.06", "0.68", "0.80", "0.86", "2.09", "0.082", "1.09", "0.74", "1.42", "1.14", "1.05", "0.92"},
-    {"2.0", "1.13", "0.65", "0.76", "0.88", "2.06", "0.090", "1.1", "0.72", "1.41", "1.12", "1.02", "0.85"},
-    {"2.2", "1.21", "0.61", "0.70", "0.89", "2.04", "0.110", "1.12", "0.71", "1.42", "1.13", "1.02", "0.77"},
-    {"2.4", "1.29", "0.59", "0.66", "0.91", "1.99", "0.120", "1.14", "0.69", "1.44", "1.13", "0.99", "0.71"},
-    {"2.6", "1.37", "0.55", "0.62", "0.92", "1.97", "0.142", "1.17", "0.68", "1.46", "1.16", "0.99", "0.65"},
-    {"2.8", "1.44", "0.53", "0.59", "0.93", "1.94", "0.157", "1.19", "0.67", "1.50", "1.20", "1.00", "0.61"},
-    {"3.0", "1.51", "0.51", "0.56", "0.94", "1.91", "0.175", "1.21", "0.66", "1.53", "1.22", "1.00", "0.57"},
-};
-const std::vector<std::string> kTable1Columns = {"kr/nu^2", "q/nu", "lambda", "tg lambda", "sin eps", "eps", "D",
-                                                 "1/(1-D)", "f2", "f1", "B", "C1", "C0"};
-
-// The computed row at kr/ν² = x, s/ν = sn (units of ν: set ν = 1, g = 1).
-std::vector<double> table1_row(double x, double sn) {
-  const double root = std::sqrt(x);
-  const Ballistic b{sn, root, root, 1.0, 1.0};
-  const WorstCase w = worst_case(b);
-  return {x, w.q, w.lambda, std::tan(w.lambda), w.sin_eps_739, w.eps, w.D, 1 / (1 - w.D), w.f2, w.f1, w.B, w.C1, w.C0};
-}
 
 // Half a unit of the last printed digit: the printed rounding.
 double rounding_of(std::string_view s) {
@@ -217,9 +81,6 @@ double argmin(const std::function<double(double)>& f, double lo, double hi) {
   }
   return 0.5 * (a + b);
 }
-
-const char* R43 = "Roitenberg (1943) ";
-std::string src(const char* eq) { return std::string(R43) + eq; }
 
 
 // ---- §8: one instantaneous velocity change ---------------------------------------------------
@@ -362,7 +223,6 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
   c.detail = c.computed;
   return c;
 }
-
 
 // ---- (7.19) for smooth f, and (7.2)–(7.6): geographic against track axes -----------------------
 // Composite 5-point Gauss–Legendre on [0, t]: ∫ kernel(t − τ) f(τ) dτ, 4000 panels (error far
@@ -710,73 +570,6 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
   return {f, g};
 }
 
-
-// ---- §9: a short free period, kr ≫ ν² ---------------------------------------------------------
-// (9.4): B1 = (1/(1 − D)) (sqrt(kr)/ν) exp[−(π/2 − λ) tg λ], from (9.1)–(9.2) (a ≈ k/g, b ≈ 0,
-// ε = π/2).  Units of ν.
-double B1_of(double x, double lam) {
-  const double tl = std::tan(lam);
-  const double D = std::exp(-std::numbers::pi * tl);  // (7.34) with s/(2q) = tg λ
-  return std::sqrt(x) / (1 - D) * std::exp(-(std::numbers::pi / 2 - lam) * tl);
-}
-
-std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
-  const double lam = std::asin(0.5 * v.at("s_over_sqrt_kr"));  // sin λ = s/(2 sqrt(kr)) (7.23)
-  const double x0 = v.at("kr_nu2");
-  // (9.3)–(9.4) against (7.38) at fixed λ as ν²/kr shrinks.  Derivation of the order, with
-  // x = kr/ν² and units of ν: A = sqrt((x − 1)² + s²)/q, so cos ε = −(s/x) q/sqrt((x−1)² + s²)
-  // ≈ −sin 2λ/x and ε − π/2 ≈ sin 2λ / x: f2 = f2(9.4)·(1 + 2 sin²λ/x).  f1 = sqrt(x − 2 + 1/x +
-  // 4 sin²λ) = sqrt(x)(1 − cos 2λ/x).  Together B/B1 = 1 + (4 sin²λ − 1)/x + O(1/x²): order 1,
-  // and order 2 at sin λ = 1/2 (s = sqrt(kr)), where the first-order terms cancel.
-  const double first = 4 * std::sin(lam) * std::sin(lam) - 1;
-  out.push_back(ladder_claim(
-      "B1-short-period", "(9.3)-(9.4): B1 replaces B for kr >> nu^2", "(7.38) at the same s, kr",
-      std::abs(first) < 1e-9 ? 2.0 : 1.0, halving(1 / x0),
-      [&](double e) {
-        const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
-        const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
-        return std::abs(B1_of(x, lam) - B) / B;
-      },
-      "nu^2/kr", src("(9.1)-(9.4)")));
-  // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
-  // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
-  out.push_back(ladder_claim(
-      "aperiodic-limit", "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)", "(9.4) evaluated as lambda -> pi/2", 2.0,
-      halving(0.2),
-      [&](double d) {
-        const double b95 = std::sqrt(x0) / std::numbers::e;
-        return std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95) / b95;
-      },
-      "pi/2 - lambda", src("(9.5)-(9.6)")));
-  // (9.7)–(9.8): the one-gyro pendulum, same damping time: (9.8)/(9.6) = e exactly.
-  {
-    const double x = x0, one = 2 * std::sqrt(x), four = 2 * std::sqrt(x) / std::numbers::e;
-    out.push_back(number_claim("ratio-e", src("(9.6)-(9.8)"), "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
-                               "(9.8) over (9.6)", 2.7, one / four, 0.05, "x"));
-    // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
-    out.push_back(ladder_claim(
-        "one-gyro-approx", "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum", "the exact (9.7)", 1.0,
-        halving(1 / x0),
-        [&](double e) {
-          const double s1 = std::sqrt(1 / e);
-          const double exact = (1 + s1 * s1) / s1;
-          return std::abs(s1 - exact) / exact;
-        },
-        "nu^2/kr", src("(9.7)")));
-  }
-  return out;
-}
-// The run of the ballistic cases: (7.7) along the worst-case manoeuvre for evaluation at s.T,
-// from the no-deviation state, against the Duhamel solution (7.19).
-std::unique_ptr<CaseRun> worst_case_run(const Setup& s, int n_out) {
-  const VelocityHistory h = worst_history(s, s.reversals, s.T);
-  Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), uniform_times(0, s.T, n_out));
-  return std::make_unique<ProblemCaseRun<4>>(
-      kGeoNames, std::move(pr), std::nullopt, [s, h](double t) { return geographic_state(s, h, t); },
-      std::sqrt(s.bp.k * s.bp.r) + s.bp.s);
-}
-
 }  // namespace
 
 void register_roitenberg_ballistic_cases(CaseList& out) {
@@ -802,39 +595,7 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
       [](const ParamMap& v) { return worst_case_run(setup(v), static_cast<int>(v.at("n_out"))); },
       worst_case_claims, worst_case_figures, worst_case_tables));
 
-  out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1",
-               "Roitenberg (1943)", "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
-               "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
-               "(9.3)-(9.8) against (7.38) and the limits"},
-      std::vector<ParamSpec>{
-          {"kr_nu2", 36.0, "", "kr / nu^2 (the paper's 10-15 min periods: 36-81)", Domain::positive},
-          {"s_over_sqrt_kr", 1.4, "", "s / sqrt(kr) = 2 sin lambda, in (0, 2)", Domain::positive},
-          {"vm", 15.0, "m/s", "full speed", Domain::positive},
-          {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
-          {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
-      },
-      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-        if (!(v.at("s_over_sqrt_kr") < 2)) throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
-        ParamMap w = {{"s_nu", v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2"))}, {"kr_nu2", v.at("kr_nu2")},
-                      {"k_over_r", 1.0}, {"g", constants::roitenberg_g}, {"R", constants::roitenberg_R},
-                      {"U", constants::roitenberg_U}, {"phi_deg", 45.0}, {"vm", v.at("vm")}, {"chi_deg", 0.0},
-                      {"reversals", 6.0}, {"seed", 1.0}, {"T", v.at("T")}, {"n_out", v.at("n_out")}};
-        return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
-      },
-      short_period_claims));
 }
 
 }  // namespace gyro
 
-#include "ballistic_sim.hpp"
-
-namespace gyro {
-
-WorstCasePoint worst_case_point(double s_nu, double kr_nu2, double vm, int reversals) {
-  const ParamMap v = resolve_params(*find_case("r7-worst-case"), {{"s_nu", s_nu}, {"kr_nu2", kr_nu2}, {"vm", vm}});
-  const Setup s = setup(v);
-  return {s.wc.B, s.wc.D, worst_case_deviation(s.bp, s.vm), simulated_worst(s, reversals)};
-}
-
-}  // namespace gyro

@@ -1,0 +1,105 @@
+// Roitenberg (1943) §9: a short free period, kr >> nu^2.
+//
+//   r9-short-period  the run: the worst-case manoeuvre of §7 at kr >> nu^2 (reference: the
+//                    Duhamel solution (7.19)); the claims: (9.3)-(9.4) against (7.38), the
+//                    aperiodic limit (9.5)-(9.6), the one-gyro pendulum (9.7)-(9.8) and the ratio e.
+#include "ballistic_case.hpp"
+#include "case_registry.hpp"
+#include "claim_ladder.hpp"
+#include "roitenberg_case_common.hpp"
+#include "text.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace gyro {
+
+using namespace rcases;
+using namespace ballistic_case;
+
+namespace {
+
+// ---- §9: a short free period, kr ≫ ν² ---------------------------------------------------------
+// (9.4): B1 = (1/(1 − D)) (sqrt(kr)/ν) exp[−(π/2 − λ) tg λ], from (9.1)–(9.2) (a ≈ k/g, b ≈ 0,
+// ε = π/2).  Units of ν.
+double B1_of(double x, double lam) {
+  const double tl = std::tan(lam);
+  const double D = std::exp(-std::numbers::pi * tl);  // (7.34) with s/(2q) = tg λ
+  return std::sqrt(x) / (1 - D) * std::exp(-(std::numbers::pi / 2 - lam) * tl);
+}
+
+std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  const double lam = std::asin(0.5 * v.at("s_over_sqrt_kr"));  // sin λ = s/(2 sqrt(kr)) (7.23)
+  const double x0 = v.at("kr_nu2");
+  // (9.3)–(9.4) against (7.38) at fixed λ as ν²/kr shrinks.  Derivation of the order, with
+  // x = kr/ν² and units of ν: A = sqrt((x − 1)² + s²)/q, so cos ε = −(s/x) q/sqrt((x−1)² + s²)
+  // ≈ −sin 2λ/x and ε − π/2 ≈ sin 2λ / x: f2 = f2(9.4)·(1 + 2 sin²λ/x).  f1 = sqrt(x − 2 + 1/x +
+  // 4 sin²λ) = sqrt(x)(1 − cos 2λ/x).  Together B/B1 = 1 + (4 sin²λ − 1)/x + O(1/x²): order 1,
+  // and order 2 at sin λ = 1/2 (s = sqrt(kr)), where the first-order terms cancel.
+  const double first = 4 * std::sin(lam) * std::sin(lam) - 1;
+  out.push_back(ladder_claim(
+      "B1-short-period", "(9.3)-(9.4): B1 replaces B for kr >> nu^2", "(7.38) at the same s, kr",
+      std::abs(first) < 1e-9 ? 2.0 : 1.0, halving(1 / x0),
+      [&](double e) {
+        const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
+        const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
+        return std::abs(B1_of(x, lam) - B) / B;
+      },
+      "nu^2/kr", src("(9.1)-(9.4)")));
+  // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
+  // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
+  out.push_back(ladder_claim(
+      "aperiodic-limit", "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)", "(9.4) evaluated as lambda -> pi/2", 2.0,
+      halving(0.2),
+      [&](double d) {
+        const double b95 = std::sqrt(x0) / std::numbers::e;
+        return std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95) / b95;
+      },
+      "pi/2 - lambda", src("(9.5)-(9.6)")));
+  // (9.7)–(9.8): the one-gyro pendulum, same damping time: (9.8)/(9.6) = e exactly.
+  {
+    const double x = x0, one = 2 * std::sqrt(x), four = 2 * std::sqrt(x) / std::numbers::e;
+    out.push_back(number_claim("ratio-e", src("(9.6)-(9.8)"), "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
+                               "(9.8) over (9.6)", 2.7, one / four, 0.05, "x"));
+    // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
+    out.push_back(ladder_claim(
+        "one-gyro-approx", "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum", "the exact (9.7)", 1.0,
+        halving(1 / x0),
+        [&](double e) {
+          const double s1 = std::sqrt(1 / e);
+          const double exact = (1 + s1 * s1) / s1;
+          return std::abs(s1 - exact) / exact;
+        },
+        "nu^2/kr", src("(9.7)")));
+  }
+  return out;
+}
+
+}  // namespace
+
+void register_roitenberg_short_period_cases(CaseList& out) {
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1",
+               "Roitenberg (1943)", "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
+               "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
+               "(9.3)-(9.8) against (7.38) and the limits"},
+      std::vector<ParamSpec>{
+          {"kr_nu2", 36.0, "", "kr / nu^2 (the paper's 10-15 min periods: 36-81)", Domain::positive},
+          {"s_over_sqrt_kr", 1.4, "", "s / sqrt(kr) = 2 sin lambda, in (0, 2)", Domain::positive},
+          {"vm", 15.0, "m/s", "full speed", Domain::positive},
+          {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
+          {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
+      },
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        if (!(v.at("s_over_sqrt_kr") < 2)) throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
+        ParamMap w = {{"s_nu", v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2"))}, {"kr_nu2", v.at("kr_nu2")},
+                      {"k_over_r", 1.0}, {"g", constants::roitenberg_g}, {"R", constants::roitenberg_R},
+                      {"U", constants::roitenberg_U}, {"phi_deg", 45.0}, {"vm", v.at("vm")}, {"chi_deg", 0.0},
+                      {"reversals", 6.0}, {"seed", 1.0}, {"T", v.at("T")}, {"n_out", v.at("n_out")}};
+        return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
+      },
+      short_period_claims));
+}
+
+}  // namespace gyro
