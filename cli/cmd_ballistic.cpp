@@ -86,16 +86,8 @@ Result compute(double s_nu, double kr_nu2, double vm, double sqrt_gR, double g) 
 
 double minimize_b(double s_nu) {
   auto B = [&](double x) { const double rt = std::sqrt(x); return roitenberg::worst_case({s_nu, rt, rt, 1.0, 1.0}).B; };
-  double a = std::max(1.0, 0.25 * s_nu * s_nu) * (1 + 1e-9), b = std::max(50.0, 4 * a);
-  const double gr = (std::sqrt(5.0) - 1) / 2;
-  double c = b - gr * (b - a), d = a + gr * (b - a);
-  while (b - a > 1e-10 * b) {
-    if (B(c) < B(d)) b = d;
-    else a = c;
-    c = b - gr * (b - a);
-    d = a + gr * (b - a);
-  }
-  return 0.5 * (a + b);
+  const double a = std::max(1.0, 0.25 * s_nu * s_nu) * (1 + 1e-9), b = std::max(50.0, 4 * a);
+  return roitenberg::golden_section_min(B, a, b, 1e-10);  // as the §7 claim: kr to 1e-10 nu^2
 }
 
 }  // namespace

@@ -76,6 +76,18 @@ cplx kernel_Theta(const Ballistic& p, double sigma) {
   return cplx{0, 1} * e * (a * std::cos(q * sigma) - (a * p.s + 2 * b * p.k) / (2 * q) * std::sin(q * sigma));
 }
 
+double golden_section_min(const std::function<double(double)>& f, double lo, double hi, double tol) {
+  const double gr = (std::sqrt(5.0) - 1) / 2;
+  double a = lo, b = hi, c = b - gr * (b - a), d = a + gr * (b - a);
+  while (b - a > tol) {
+    if (f(c) < f(d)) b = d;
+    else a = c;
+    c = b - gr * (b - a);
+    d = a + gr * (b - a);
+  }
+  return 0.5 * (a + b);
+}
+
 double reversal_sigma(const WorstCase& w, int n) {
   // (7.28): (nπ − ε − λ)/q = (n − 1)π/q + (π − ε − λ)/q, the second term as t1 (no cancellation).
   return n == 1 ? w.t1 : (n - 1) * std::numbers::pi / w.q + w.t1;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <complex>
+#include <functional>
 
 namespace gyro::roitenberg {
 
@@ -51,6 +52,10 @@ double worst_case_deviation(const Ballistic& p, double vm);
 // kernels of the Duhamel solution (7.19)).  Zero for σ < 0.
 cplx kernel_W(const Ballistic& p, double sigma);
 cplx kernel_Theta(const Ballistic& p, double sigma);
+
+// The minimum of a unimodal f on [lo, hi] by golden-section search, to an interval shorter than
+// tol (the argmin of B over kr: the §7 example's claim and the calculator's --minimize-b).
+double golden_section_min(const std::function<double(double)>& f, double lo, double hi, double tol);
 
 // The reversal instants σ_n = (nπ − ε − λ)/q before the evaluation time (7.28).
 double reversal_sigma(const WorstCase& w, int n);

@@ -69,18 +69,6 @@ TableAudit audit_table1(double sn) {
   return a;
 }
 
-// Golden-section search for the minimum of a unimodal f on [lo, hi].
-double argmin(const std::function<double(double)>& f, double lo, double hi) {
-  const double gr = (std::sqrt(5.0) - 1) / 2;
-  double a = lo, b = hi, c = b - gr * (b - a), d = a + gr * (b - a);
-  while (b - a > 1e-10) {
-    if (f(c) < f(d)) b = d;
-    else a = c;
-    c = b - gr * (b - a);
-    d = a + gr * (b - a);
-  }
-  return 0.5 * (a + b);
-}
 
 
 // ---- §8: one instantaneous velocity change ---------------------------------------------------
@@ -470,7 +458,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
   {
     const double sn = 1.73;
     auto B_of = [&](double x) { return table1_row(x, sn)[10]; };
-    const double xmin = argmin(B_of, 1.0, 4.0);
+    const double xmin = golden_section_min(B_of, 1.0, 4.0, 1e-10);
     const double nu = paper_nu(constants::roitenberg_g);
     out.push_back(number_claim("B-minimum", src("§7 example"), "at s = 1.73 nu, B is least at kr = 2 nu^2",
                                "golden-section search of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
