@@ -18,7 +18,9 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace gyro {
@@ -96,6 +98,21 @@ struct Problem {
   std::vector<double> breakpoints;  // kinks of f in t: every solver restarts there
   std::vector<Jump<N>> jumps;       // state increments; every solver restarts there
 };
+
+// The piece factory of a model written as f(x, t; mid) (and J(x, t; mid)): a time `mid` inside
+// the piece selects its segment, and the factory binds mid = (a + b)/2.  `jac` may be nullptr
+// (the model has no Jacobian).
+template <int N, class Rhs, class Jac>
+std::function<PieceFunctions<N>(double, double)> pieces_by_midpoint(Rhs rhs, Jac jac) {
+  return [rhs, jac](double a, double b) {
+    const double mid = 0.5 * (a + b);
+    PieceFunctions<N> f;
+    f.rhs = [rhs, mid](const State<N>& x, State<N>& dx, double t) { rhs(x, dx, t, mid); };
+    if constexpr (!std::is_same_v<Jac, std::nullptr_t>)
+      f.jacobian = [jac, mid](const State<N>& x, Jacobian<N>& J, double t, State<N>& dfdt) { jac(x, J, t, dfdt, mid); };
+    return f;
+  };
+}
 
 // The functions a solver uses on the piece [a, b]: the model's own piece functions, else its
 // whole-line ones.

@@ -105,11 +105,7 @@ Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in,
   constexpr double whole = PrecessionModel::kWholeLine;
   pr.rhs = [rhs](const State8& y, State8& dy, double t) { rhs(y, dy, t, whole); };
   pr.jacobian = [jac](const State8& y, Jacobian<8>& J, double t, State8& dfdt) { jac(y, J, t, dfdt, whole); };
-  pr.piece = [rhs, jac](double a, double b) {
-    const double mid = 0.5 * (a + b);
-    return PieceFunctions<8>{[rhs, mid](const State8& y, State8& dy, double t) { rhs(y, dy, t, mid); },
-                             [jac, mid](const State8& y, Jacobian<8>& J, double t, State8& dfdt) { jac(y, J, t, dfdt, mid); }};
-  };
+  pr.piece = pieces_by_midpoint<8>(rhs, jac);
   pr.t0 = m->t0();
   pr.breakpoints = m->boundaries();
   pr.times = std::move(times);

@@ -98,11 +98,7 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
   };
   pr.rhs = [rhs](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, t); };
   pr.jacobian = [jac](const State<4>& x, Jacobian<4>& J, double t, State<4>& dfdt) { jac(x, J, t, dfdt, t); };
-  pr.piece = [rhs, jac](double a, double b) {
-    const double mid = 0.5 * (a + b);
-    return PieceFunctions<4>{[rhs, mid](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, mid); },
-                             [jac, mid](const State<4>& x, Jacobian<4>& J, double t, State<4>& dfdt) { jac(x, J, t, dfdt, mid); }};
-  };
+  pr.piece = pieces_by_midpoint<4>(rhs, jac);
   pr.t0 = h.legs().front().t_start;
   pr.x0 = x0;
   pr.times = std::move(times);
@@ -154,10 +150,7 @@ Problem<4> make_geographic_problem(const GeographicParams& p, VelocityFunction v
     dx = {dw.real(), dw.imag(), dth.real(), dth.imag()};
   };
   pr.rhs = [rhs](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, std::numeric_limits<double>::quiet_NaN()); };
-  pr.piece = [rhs](double a, double b) {
-    const double mid = 0.5 * (a + b);
-    return PieceFunctions<4>{[rhs, mid](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, mid); }, {}};
-  };
+  pr.piece = pieces_by_midpoint<4>(rhs, nullptr);
   pr.lti_absent_reason = "the velocity history is a general function, not constant-coefficient legs";
   pr.x0 = x0;
   pr.times = std::move(times);

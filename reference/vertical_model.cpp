@@ -216,12 +216,9 @@ Problem<4> base_problem(const VerticalParams& p, Inputs in, const State4& x0,
     model->jacobian(x, J, t, dfdt);
   };
   if (model->piecewise())
-    pr.piece = [model](double a, double b) {
-      const double mid = 0.5 * (a + b);
-      return PieceFunctions<4>{
-          [model, mid](const State4& x, State4& dx, double t) { model->rhs(x, dx, t, mid); },
-          [model, mid](const State4& x, Jacobian<4>& J, double t, State4& dfdt) { model->jacobian(x, J, t, dfdt, mid); }};
-    };
+    pr.piece = pieces_by_midpoint<4>(
+        [model](const State4& x, State4& dx, double t, double mid) { model->rhs(x, dx, t, mid); },
+        [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt, double mid) { model->jacobian(x, J, t, dfdt, mid); });
   pr.x0 = x0;
   pr.times = std::move(times);
   pr.t0 = 0.0;

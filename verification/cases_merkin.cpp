@@ -145,11 +145,7 @@ Problem<2> kinematics_problem(std::shared_ptr<const Track> tr, std::vector<doubl
   };
   pr.rhs = [rhs](const State<2>& x, State<2>& dx, double t) { rhs(x, dx, t, t); };
   pr.jacobian = [jac](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) { jac(x, J, t, dfdt, t); };
-  pr.piece = [rhs, jac](double a, double b) {
-    const double mid = 0.5 * (a + b);
-    return PieceFunctions<2>{[rhs, mid](const State<2>& x, State<2>& dx, double t) { rhs(x, dx, t, mid); },
-                             [jac, mid](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt) { jac(x, J, t, dfdt, mid); }};
-  };
+  pr.piece = pieces_by_midpoint<2>(rhs, jac);
   pr.lti_absent_reason = "(2.6) is nonlinear in the latitude";
   pr.x0 = {tr->phi0, tr->lam0};
   pr.times = std::move(times);
