@@ -23,23 +23,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A name for a message: printable ASCII kept, every other byte as \xNN (one line, whatever
-// the file holds).
-std::string shown(const std::string& s) {
-  std::string out;
-  for (char c : s.substr(0, 120)) {
-    const auto u = static_cast<unsigned char>(c);
-    out += u >= 0x20 && u < 0x7f ? std::string(1, c) : format("\\x%02X", u);
-  }
-  return s.size() > 120 ? out + "..." : out;
-}
-
 double to_us(double t, const std::string& unit) {
   if (unit == "ns") return t * 1e-3;
   if (unit == "us") return t;
   if (unit == "ms") return t * 1e3;
   if (unit == "s") return t * 1e6;
-  throw UsageError("benchmark file: unknown time unit '" + shown(unit) + "'");
+  throw UsageError("benchmark file: unknown time unit '" + printable(unit) + "'");
 }
 
 // The parts of a benchmark name become file names, figure labels and table cells: only the
@@ -61,7 +50,7 @@ bool split_name(const std::string& run_name, std::string& c, std::string& s, std
   s = run_name.substr(b + 1, e - b - 1);
   r = run_name.substr(e + 1);
   if (!plain_name(c) || !plain_name(s) || !plain_name(r))
-    throw UsageError("benchmark file " + file + ": the benchmark '" + shown(run_name) +
+    throw UsageError("benchmark file " + file + ": the benchmark '" + printable(run_name) +
                      "' has a case, solver or rung that is not a plain name (letters, digits, _ . = + -)");
   return true;
 }
@@ -142,7 +131,7 @@ BenchData parse_bench(const std::string& text, const std::string& file) {
     // The times used (a repetition, or the median) are finite and positive; the other
     // aggregates (stddev 0, CV NaN with one repetition) are not times.
     if ((type != "aggregate" || agg == "median") && !(std::isfinite(raw) && raw > 0))
-      throw UsageError("benchmark file " + file + ": " + shown(run) + " has cpu_time " + format("%g", raw) +
+      throw UsageError("benchmark file " + file + ": " + printable(run) + " has cpu_time " + format("%g", raw) +
                        ", not a positive finite time");
     const double t = to_us(raw, e.str("time_unit", "ns"));
     Runs& r = by_run[run];
@@ -155,7 +144,7 @@ BenchData parse_bench(const std::string& text, const std::string& file) {
       r.times.push_back(t);
     }
     p.knob = e.num("knob", 0);
-    if (!std::isfinite(p.knob)) throw UsageError("benchmark file " + file + ": " + shown(run) + " has a non-finite knob");
+    if (!std::isfinite(p.knob)) throw UsageError("benchmark file " + file + ": " + printable(run) + " has a non-finite knob");
     p.rel_error = e.num("rel_error", NAN);
     p.rhs_evals = e.num("rhs_evals", 0);
     p.steps = e.num("steps", 0);
@@ -164,7 +153,7 @@ BenchData parse_bench(const std::string& text, const std::string& file) {
     // found by fuzz_bench).
     const double reps = e.num("repetitions", 1);
     if (!(reps >= 1 && reps <= 1e6 && reps == std::floor(reps)))
-      throw UsageError("benchmark file " + file + ": " + shown(run) + " has repetitions " + format("%g", reps) +
+      throw UsageError("benchmark file " + file + ": " + printable(run) + " has repetitions " + format("%g", reps) +
                        ", not a whole number from 1 to 1e6");
     p.repetitions = static_cast<int>(reps);
     r.p = p;

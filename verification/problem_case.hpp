@@ -3,9 +3,9 @@
 #pragma once
 
 #include "case.hpp"
+#include "text.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <functional>
 
 namespace gyro {
@@ -14,12 +14,6 @@ inline bool within_range(const std::vector<double>& x) {
   for (double v : x)
     if (!(std::abs(v) <= kMaxStateMagnitude)) return false;
   return true;
-}
-inline std::string magnitude_text() { return "1e150"; }
-inline std::string time_text(double t) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", t);
-  return b;
 }
 
 template <int N>
@@ -81,8 +75,8 @@ class ProblemCaseRun : public CaseRun {
       for (double t : pr->times) {
         ref.states.push_back(reference(t));
         if (!within_range(ref.states.back()))
-          throw CaseInputError("the reference exceeds " + magnitude_text() + " at t = " + time_text(t) +
-                               " s: the case's inputs are out of range");
+          throw CaseInputError(format("the reference exceeds %.0e at t = %.6g s: the case's inputs are out of range",
+                                      kMaxStateMagnitude, t));
       }
       out.reference = std::move(ref);
     }
@@ -92,8 +86,8 @@ class ProblemCaseRun : public CaseRun {
       out.numeric.states.emplace_back(x.begin(), x.end());
       if (!within_range(out.numeric.states.back())) {
         out.status = SolveStatus::failed;
-        out.message = "the solution diverged (|state| above " + magnitude_text() + " or non-finite) by t = " +
-                      time_text(pr->times[i]) + " s";
+        out.message = format("the solution diverged (|state| above %.0e or non-finite) by t = %.6g s",
+                             kMaxStateMagnitude, pr->times[i]);
         out.numeric = {};
         out.reference.reset();
         return out;
