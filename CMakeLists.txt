@@ -28,13 +28,15 @@ if(PROJECT_IS_TOP_LEVEL)
   add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 endif()
 include(GNUInstallDirs)
-set(GYRO_INCLUDE_INSTALL ${CMAKE_INSTALL_INCLUDEDIR}/gyrobench)
 
 # The layers, one way: ode (the problem type) <- reference (the papers' models and closed forms)
 # and ode <- solvers (the integrators); verification uses all three; the CLI sits on top.
 add_library(gyro_ode INTERFACE)
-target_include_directories(gyro_ode INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)  # <gyrobench/...>
+# Public headers live under include/gyrobench/<layer>/ and are included as "gyrobench/<layer>/x.hpp",
+# in the build tree and from an install alike; a header private to one layer stays beside its
+# sources and is included by its bare name.
+target_include_directories(gyro_ode INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gyro_ode INTERFACE Eigen3::Eigen)
 if(GYRO_SANITIZE)
   # On the interface: every target of the project, and a program built against an installed
@@ -152,10 +154,7 @@ install(TARGETS gyro_ode gyro_solvers gyro_reference gyro_verification gyro_cli 
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir ode solvers reference verification cli)
-  install(DIRECTORY ${dir}/ DESTINATION ${GYRO_INCLUDE_INSTALL}/${dir}
-    FILES_MATCHING PATTERN "*.hpp" PATTERN "tests" EXCLUDE PATTERN "fuzz" EXCLUDE)
-endforeach()
+install(DIRECTORY include/gyrobench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT gyrobenchTargets NAMESPACE gyro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 include(CMakePackageConfigHelpers)
 set(GYRO_CONFIG_WITH_CVODE ${SUNDIALS_FOUND})

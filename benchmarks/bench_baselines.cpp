@@ -6,9 +6,9 @@
 //                         with (a) the same model callable and (b) a plain inline functor.
 //
 // The problem is r3-fixed-base (constant inputs, one segment): x' = A x + b.
-#include "reference/vertical_model.hpp"
-#include "solvers/solvers.hpp"
-#include "verification/case.hpp"
+#include "gyrobench/reference/vertical_model.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verification/case.hpp"
 
 #include <benchmark/benchmark.h>
 #include <boost/numeric/odeint.hpp>
@@ -154,8 +154,8 @@ BENCHMARK(BM_dopri5_raw_same_model)->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 // ---- the sweeps at 1 and 2 threads -----------------------------------------------------------
-#include "verification/ballistic_sim.hpp"
-#include "verification/parallel.hpp"
+#include "gyrobench/verification/ballistic_sim.hpp"
+#include "gyrobench/verification/parallel.hpp"
 
 namespace {
 

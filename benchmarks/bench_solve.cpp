@@ -5,7 +5,7 @@
 //
 // Names: wp/<case>/<solver>/<rung>, e.g. wp/r4-rolling/dopri5/rtol=1e-08.  The report reads the
 // JSON of these (`gyrobench report --bench FILE`); see the README for the commands.
-#include "verification/work_precision.hpp"
+#include "gyrobench/verification/work_precision.hpp"
 
 #include <benchmark/benchmark.h>
 

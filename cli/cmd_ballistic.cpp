@@ -4,10 +4,10 @@
 #include "args.hpp"
 #include "output.hpp"
 
-#include "../reference/ballistic.hpp"
-#include "../reference/constants.hpp"
-#include "../verification/json_writer.hpp"
-#include "../verification/text.hpp"
+#include "gyrobench/reference/ballistic.hpp"
+#include "gyrobench/reference/constants.hpp"
+#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/verification/text.hpp"
 
 #include <cmath>
 #include <cstdio>

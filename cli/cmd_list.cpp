@@ -1,8 +1,8 @@
 #include "args.hpp"
 
-#include "../solvers/solvers.hpp"
-#include "../verification/case.hpp"
-#include "../verification/json_writer.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/json_writer.hpp"
 
 #include <algorithm>
 #include <iomanip>

@@ -11,11 +11,11 @@
 #include "report_doc.hpp"
 #include "spawn.hpp"
 
-#include "../solvers/solvers.hpp"
-#include "../verification/case.hpp"
-#include "../verification/json_writer.hpp"
-#include "../verification/text.hpp"
-#include "../verification/verify.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/verification/text.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <Eigen/Core>
 #include <boost/version.hpp>

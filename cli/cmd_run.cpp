@@ -1,12 +1,12 @@
 #include "args.hpp"
 #include "output.hpp"
 
-#include "../solvers/solvers.hpp"
-#include "../verification/case.hpp"
-#include "../verification/json_writer.hpp"
-#include "../verification/metrics.hpp"
-#include "../verification/text.hpp"
-#include "../verification/verify.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/verification/metrics.hpp"
+#include "gyrobench/verification/text.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <cmath>
 #include <cstdio>

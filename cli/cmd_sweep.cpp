@@ -4,12 +4,12 @@
 #include "args.hpp"
 #include "output.hpp"
 
-#include "../verification/ballistic_sim.hpp"
-#include "../verification/case.hpp"
-#include "../verification/json_writer.hpp"
-#include "../verification/metrics.hpp"
-#include "../verification/parallel.hpp"
-#include "../verification/verify.hpp"
+#include "gyrobench/verification/ballistic_sim.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/verification/metrics.hpp"
+#include "gyrobench/verification/parallel.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <unistd.h>
 

@@ -1,10 +1,10 @@
 #include "args.hpp"
 #include "output.hpp"
 
-#include "../solvers/solvers.hpp"
-#include "../verification/case.hpp"
-#include "../verification/json_writer.hpp"
-#include "../verification/verify.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <fnmatch.h>
 #include <unistd.h>

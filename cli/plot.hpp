@@ -3,7 +3,7 @@
 // package with no Python stack, scripts that stay readable beside the data they plot.
 #pragma once
 
-#include "../verification/case.hpp"
+#include "gyrobench/verification/case.hpp"
 
 #include <filesystem>
 #include <string>

@@ -4,9 +4,9 @@
 #include "output.hpp"
 #include "plot.hpp"
 
-#include "../verification/json_reader.hpp"
-#include "../verification/text.hpp"
-#include "../verification/work_precision.hpp"
+#include "gyrobench/verification/json_reader.hpp"
+#include "gyrobench/verification/text.hpp"
+#include "gyrobench/verification/work_precision.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include "report_doc.hpp"
 
-#include "../verification/case.hpp"
+#include "gyrobench/verification/case.hpp"
 
 #include <filesystem>
 #include <string>

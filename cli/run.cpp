@@ -1,11 +1,11 @@
 // The command line: usage, dispatch to the commands, exit codes, the check of stdout.
-#include "run.hpp"
+#include "gyrobench/cli/run.hpp"
 
 #include "args.hpp"
 #include "output.hpp"
 
-#include "../solvers/solve_types.hpp"
-#include "../verification/case.hpp"
+#include "gyrobench/solvers/solve_types.hpp"
+#include "gyrobench/verification/case.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "ballistic.hpp"
+#include "gyrobench/reference/ballistic.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
-#include "ellipsoid.hpp"
+#include "gyrobench/reference/ellipsoid.hpp"
 
-#include "constants.hpp"
+#include "gyrobench/reference/constants.hpp"
 #include "jet.hpp"
 
 #include <cmath>

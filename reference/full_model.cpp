@@ -1,4 +1,4 @@
-#include "full_model.hpp"
+#include "gyrobench/reference/full_model.hpp"
 
 #include <Eigen/Eigenvalues>
 

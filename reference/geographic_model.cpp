@@ -1,4 +1,4 @@
-#include "geographic_model.hpp"
+#include "gyrobench/reference/geographic_model.hpp"
 
 #include <algorithm>
 #include <cmath>

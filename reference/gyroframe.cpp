@@ -1,4 +1,4 @@
-#include "gyroframe.hpp"
+#include "gyrobench/reference/gyroframe.hpp"
 
 #include "jet.hpp"
 

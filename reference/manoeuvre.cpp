@@ -1,4 +1,4 @@
-#include "manoeuvre.hpp"
+#include "gyrobench/reference/manoeuvre.hpp"
 
 #include <algorithm>
 #include <cmath>

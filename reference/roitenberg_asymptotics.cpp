@@ -1,4 +1,4 @@
-#include "roitenberg_asymptotics.hpp"
+#include "gyrobench/reference/roitenberg_asymptotics.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "roitenberg_closed_forms.hpp"
+#include "gyrobench/reference/roitenberg_closed_forms.hpp"
 
 #include <cmath>
 

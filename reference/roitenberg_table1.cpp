@@ -1,6 +1,6 @@
-#include "roitenberg_table1.hpp"
+#include "gyrobench/reference/roitenberg_table1.hpp"
 
-#include "ballistic.hpp"
+#include "gyrobench/reference/ballistic.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "vertical_model.hpp"
+#include "gyrobench/reference/vertical_model.hpp"
 
 #include <cmath>
 #include <complex>

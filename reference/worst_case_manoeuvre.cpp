@@ -1,4 +1,4 @@
-#include "worst_case_manoeuvre.hpp"
+#include "gyrobench/reference/worst_case_manoeuvre.hpp"
 
 #include <cmath>
 #include <numbers>

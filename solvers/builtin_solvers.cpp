@@ -3,7 +3,7 @@
 // built-in solver is its own file plus one entry here; a program of its own calls
 // register_solver() instead (examples/own-solver).
 #include "solver_impl.hpp"
-#include "solvers.hpp"
+#include "gyrobench/solvers/solvers.hpp"
 
 namespace gyro {
 

@@ -3,7 +3,7 @@
 // (it calls std::allocator::construct, removed in C++20), can include it.
 #pragma once
 
-#include "timeline.hpp"
+#include "gyrobench/solvers/timeline.hpp"
 
 #include <algorithm>
 

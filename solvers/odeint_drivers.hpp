@@ -6,9 +6,9 @@
 // odeint's own.
 #pragma once
 
-#include "solve_types.hpp"
+#include "gyrobench/solvers/solve_types.hpp"
 #include "dense_march.hpp"
-#include "timeline.hpp"
+#include "gyrobench/solvers/timeline.hpp"
 
 #include <boost/numeric/odeint.hpp>
 

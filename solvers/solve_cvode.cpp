@@ -13,7 +13,7 @@
 // interpolant (CVodeGetDky after each step, CV_ONE_STEP).  Every return status is checked: a failure becomes
 // SolveStatus::failed with CVODE's message; nothing is printed to stderr.
 #include "solver_impl.hpp"
-#include "timeline.hpp"
+#include "gyrobench/solvers/timeline.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

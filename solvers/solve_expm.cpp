@@ -15,7 +15,7 @@
 // column G D has the norm of A.  The similarity is exact: exp(M~ h) = diag(I, D^-1) exp(M h)
 // diag(I, D).
 #include "solver_impl.hpp"
-#include "timeline.hpp"
+#include "gyrobench/solvers/timeline.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
 

@@ -4,7 +4,7 @@
 #include "dense_march.hpp"
 #include "rodas_coefficients.hpp"
 #include "solver_impl.hpp"
-#include "timeline.hpp"
+#include "gyrobench/solvers/timeline.hpp"
 
 #include <boost/numeric/odeint.hpp>
 

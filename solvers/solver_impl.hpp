@@ -1,8 +1,8 @@
 // Declarations of the individual solver entry points (internal to solvers/).
 #pragma once
 
-#include "solve_types.hpp"
-#include "solvers.hpp"
+#include "gyrobench/solvers/solve_types.hpp"
+#include "gyrobench/solvers/solvers.hpp"
 
 namespace gyro::detail {
 

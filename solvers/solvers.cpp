@@ -1,6 +1,6 @@
-#include "solvers.hpp"
+#include "gyrobench/solvers/solvers.hpp"
 
-#include "timeline.hpp"
+#include "gyrobench/solvers/timeline.hpp"
 
 #include <boost/numeric/odeint/util/odeint_error.hpp>
 

@@ -1,10 +1,10 @@
 #include "ballistic_case.hpp"
 
-#include "ballistic_sim.hpp"
+#include "gyrobench/verification/ballistic_sim.hpp"
 #include "problem_case.hpp"
 #include "reference_solvers.hpp"
 #include "roitenberg_case_common.hpp"
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -2,9 +2,9 @@
 // into a worst-case setup, the run against the Duhamel solution, the simulated worst case.
 #pragma once
 
-#include "case.hpp"
+#include "gyrobench/verification/case.hpp"
 
-#include "../reference/worst_case_manoeuvre.hpp"
+#include "gyrobench/reference/worst_case_manoeuvre.hpp"
 
 #include <memory>
 #include <string>

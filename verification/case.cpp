@@ -1,4 +1,4 @@
-#include "case.hpp"
+#include "gyrobench/verification/case.hpp"
 
 #include <cmath>
 #include <sstream>

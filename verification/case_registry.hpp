@@ -1,7 +1,7 @@
 // Where case files register themselves: one function per file, called once by case_list().
 #pragma once
 
-#include "case.hpp"
+#include "gyrobench/verification/case.hpp"
 
 namespace gyro {
 

@@ -9,13 +9,13 @@
 //   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
 // The runs of m1, m3, m4 are a meridian transit from the equator to 85° (v_E = 0, v_N const):
 // the motion of §4 and a sweep over latitude for the others.
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 #include "claim_ladder.hpp"
 #include "merkin_case_common.hpp"
 #include "problem_case.hpp"
 #include "roitenberg_case_common.hpp"
 
-#include "../reference/ellipsoid.hpp"
+#include "gyrobench/reference/ellipsoid.hpp"
 
 #include <cstdio>
 #include <random>

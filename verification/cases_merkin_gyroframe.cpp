@@ -4,13 +4,13 @@
 //   m5-gyroframe-merkin      reference α = β = γ = 0, ε from (5.3), φ, λ the exact rhumb line
 //   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
 #include "reference_solvers.hpp"
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 #include "claim_ladder.hpp"
 #include "merkin_case_common.hpp"
 #include "problem_case.hpp"
 #include "roitenberg_case_common.hpp"
 
-#include "../reference/gyroframe.hpp"
+#include "gyrobench/reference/gyroframe.hpp"
 
 #include <cstdio>
 

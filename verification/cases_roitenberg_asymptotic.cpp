@@ -2,10 +2,10 @@
 // whose verdict is a measurement against the exact solution of the model.
 //
 //   r4-rolling-fast   (4.4) for m ≫ k, r, s; the §4 example (25″, 13.4′, m/r ≈ 30)
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 #include "roitenberg_case_common.hpp"
 
-#include "../reference/roitenberg_asymptotics.hpp"
+#include "gyrobench/reference/roitenberg_asymptotics.hpp"
 #include "claim_ladder.hpp"
 
 #include <cstdio>

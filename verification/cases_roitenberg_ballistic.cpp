@@ -11,13 +11,13 @@
 #include "ballistic_case.hpp"
 #include "case_registry.hpp"
 #include "reference_solvers.hpp"
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
 
-#include "../reference/ballistic.hpp"
-#include "../reference/geographic_model.hpp"
-#include "../reference/roitenberg_table1.hpp"
+#include "gyrobench/reference/ballistic.hpp"
+#include "gyrobench/reference/geographic_model.hpp"
+#include "gyrobench/reference/roitenberg_table1.hpp"
 
 #include <cstdio>
 #include <algorithm>

@@ -10,7 +10,7 @@
 //   r5-resonance      ω² = kr, s > 0:             (5.37) + free motion
 #include "claims_roitenberg_exact.hpp"
 #include "roitenberg_case_common.hpp"
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 
 #include <cmath>
 #include <functional>

@@ -8,7 +8,7 @@
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
 
-#include "../reference/full_model.hpp"
+#include "gyrobench/reference/full_model.hpp"
 
 #include <cstdio>
 

@@ -7,7 +7,7 @@
 //
 //   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
 #include "reference_solvers.hpp"
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 #include "roitenberg_case_common.hpp"
 
 #include "claim_ladder.hpp"

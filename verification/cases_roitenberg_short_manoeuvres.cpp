@@ -7,7 +7,7 @@
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
 
-#include "../reference/roitenberg_asymptotics.hpp"
+#include "gyrobench/reference/roitenberg_asymptotics.hpp"
 
 namespace gyro {
 

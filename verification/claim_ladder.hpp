@@ -2,8 +2,8 @@
 // parameter, the fitted log–log order beside the expected one.
 #pragma once
 
-#include "case.hpp"
-#include "metrics.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/metrics.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // misprints (with the corrected form), algebraic claims, and verbatim formulas.
 #pragma once
 
-#include "case.hpp"
+#include "gyrobench/verification/case.hpp"
 
 namespace gyro::rcases {
 

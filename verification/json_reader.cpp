@@ -1,4 +1,4 @@
-#include "json_reader.hpp"
+#include "gyrobench/verification/json_reader.hpp"
 
 #include <cmath>
 #include <cstdio>

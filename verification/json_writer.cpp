@@ -1,4 +1,4 @@
-#include "json_writer.hpp"
+#include "gyrobench/verification/json_writer.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,9 @@
 // What the Merkin cases share: the choice of ellipsoid.
 #pragma once
 
-#include "case.hpp"
+#include "gyrobench/verification/case.hpp"
 
-#include "../reference/ellipsoid.hpp"
+#include "gyrobench/reference/ellipsoid.hpp"
 
 namespace gyro {
 

@@ -1,4 +1,4 @@
-#include "metrics.hpp"
+#include "gyrobench/verification/metrics.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,8 +2,8 @@
 // closed-form reference.  Most cases are this.
 #pragma once
 
-#include "case.hpp"
-#include "text.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/text.hpp"
 
 #include <cmath>
 #include <functional>

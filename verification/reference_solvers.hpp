@@ -12,7 +12,7 @@
 // invariant_panel() names it.
 #pragma once
 
-#include "../solvers/solvers.hpp"
+#include "gyrobench/solvers/solvers.hpp"
 
 #include <string>
 #include <vector>

@@ -5,7 +5,7 @@
 #include "case_registry.hpp"
 #include "problem_case.hpp"
 
-#include "../reference/roitenberg_closed_forms.hpp"
+#include "gyrobench/reference/roitenberg_closed_forms.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "text.hpp"
+#include "gyrobench/verification/text.hpp"
 
 #include <cstdarg>
 #include <cstdio>

@@ -1,5 +1,5 @@
-#include "text.hpp"
-#include "verify.hpp"
+#include "gyrobench/verification/text.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "reference_solvers.hpp"
-#include "work_precision.hpp"
+#include "gyrobench/verification/work_precision.hpp"
 
-#include "text.hpp"
-#include "verify.hpp"
+#include "gyrobench/verification/text.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <stdexcept>
 

@@ -7,7 +7,7 @@
 //     escaped ones decode as they are), and the context the --bench reader keeps has none.
 #include "cli/args.hpp"
 #include "cli/report_bench.hpp"
-#include "verification/json_reader.hpp"
+#include "gyrobench/verification/json_reader.hpp"
 
 #include <cmath>
 #include <cstdint>

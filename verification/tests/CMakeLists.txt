@@ -4,6 +4,8 @@ include(GoogleTest)
 function(gyro_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE gyro_verification GTest::gtest_main Threads::Threads)
+  # A test may reach a layer's private header ("solvers/rodas_coefficients.hpp") from the source root.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

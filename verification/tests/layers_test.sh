@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The layers depend one way (issue #12): every project #include "..." is resolved and its
-# top-level folder checked against what the including folder may use.
-#   ode/           the problem type            -> ode
+# layer checked against what the including layer may use.  A public header's layer is its folder
+# under include/gyrobench/; no include goes through ../.
+#   ode            the problem type (headers only, include/gyrobench/ode) -> ode
 #   reference/     the papers (models)         -> reference, ode
 #   solvers/       the integrators             -> solvers, ode
 #   verification/  cases, rules, tests         -> verification, reference, solvers, ode (tests: + cli)
@@ -24,24 +25,35 @@ allowed() {  # allowed FROM_LAYER TO_LAYER
   return 1
 }
 checked=0
+layer_of() {  # layer_of REL_PATH: a public header under include/gyrobench/<layer>/ is of that layer
+  case "$1" in include/gyrobench/*) local r=${1#include/gyrobench/}; echo "${r%%/*}" ;; *) echo "${1%%/*}" ;; esac
+}
 while IFS= read -r file; do
   rel=${file#"$root"/}
-  from=${rel%%/*}
+  from=$(layer_of "$rel")
   case "$rel" in verification/tests/*|verification/fuzz/*) sub=verification/tests ;; *) sub=$from ;; esac
   while IFS= read -r inc; do
+    case "$inc" in *../*|../*)
+      echo "FAIL: $rel includes \"$inc\" (a ../ include: public headers are \"gyrobench/<layer>/...\")"; fail=1; continue ;;
+    esac
     target=$(realpath -m "$(dirname "$file")/$inc")
-    [ -e "$target" ] || target=$(realpath -m "$root/$inc")  # include-path relative (tests, fuzz)
-    [ -e "$target" ] || continue                             # not a project file
+    [ -e "$target" ] || target=$(realpath -m "$root/include/$inc")  # a public header
+    [ -e "$target" ] || target=$(realpath -m "$root/$inc")          # a private one, from tests and fuzz
+    [ -e "$target" ] || continue                                    # not a project file
     trel=${target#"$root"/}
-    to=${trel%%/*}
+    to=$(layer_of "$trel")
     checked=$((checked + 1))
     if ! allowed "$from" "$to" && ! allowed "$sub" "$to"; then
       echo "FAIL: $rel includes $trel ($from may not depend on $to)"
       fail=1
     fi
+    # An installed header can only include installed headers.
+    case "$rel:$trel" in include/*:include/*) ;; include/*:*)
+      echo "FAIL: public header $rel includes $trel, which is not installed"; fail=1 ;;
+    esac
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
-done < <(find "$root/ode" "$root/reference" "$root/solvers" "$root/verification" "$root/cli" "$root/benchmarks" \
+done < <(find "$root/include" "$root/reference" "$root/solvers" "$root/verification" "$root/cli" "$root/benchmarks" \
            -name '*.hpp' -o -name '*.cpp' | sort)
 [ "$checked" -gt 100 ] || { echo "FAIL: only $checked includes checked: the scan is broken"; fail=1; }
-[ $fail = 0 ] && echo "layers: $checked project includes, each within its layer"
+[ $fail = 0 ] && echo "layers: $checked project includes, each within its layer, none through ../"
 exit $fail

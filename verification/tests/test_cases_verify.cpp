@@ -1,7 +1,7 @@
 // Every case × every solver through the verification rules of verify.hpp (the same rules
 // `gyrobench verify` applies): exact propagator to 1e-12, adaptive solvers to 1e-8 at rtol
 // 1e-10 with tolerance proportionality, fixed-step solvers at their declared order ± 0.15.
-#include "verification/verify.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The asymptotic claims, measured.  Each assertion pins the measured behaviour, so a change in
 // the model, the approximation or the truth shows here; a finding stays a finding.
 #include "verification/claim_ladder.hpp"
-#include "verification/verify.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <numbers>
 

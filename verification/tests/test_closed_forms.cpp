@@ -1,7 +1,7 @@
 // The closed forms of Roitenberg §3–§5 checked against each other and against the model:
 // the paper's formula where it is printed verbatim, the general solution used as reference,
 // and the algebraic claims (5.15)–(5.18).  Random parameters (seeded) plus named edge cases.
-#include "reference/roitenberg_closed_forms.hpp"
+#include "gyrobench/reference/roitenberg_closed_forms.hpp"
 
 #include <gtest/gtest.h>
 

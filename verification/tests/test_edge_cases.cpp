@@ -1,6 +1,6 @@
 // Named edge cases, each with the reason it is here.
-#include "reference/roitenberg_closed_forms.hpp"
-#include "verification/verify.hpp"
+#include "gyrobench/reference/roitenberg_closed_forms.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <gtest/gtest.h>
 

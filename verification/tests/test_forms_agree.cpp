@@ -5,7 +5,7 @@
 // last-bit difference between the forms can flip an accept/reject decision (seen on the
 // multi-segment r6-schuler: 8e-13); for them the forms must agree to their accuracy rule,
 // kAdaptiveTol at rtol kAdaptiveRtol.
-#include "verification/verify.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <gtest/gtest.h>
 

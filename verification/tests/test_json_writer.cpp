@@ -1,8 +1,8 @@
 // The JSON other tools read: exact output for a small document, escaping, and the refusal to
 // write NaN.  And the reader of the JSON other tools write (Google Benchmark's result files):
 // what the writer writes reads back the same, malformed input is refused with its position.
-#include "verification/json_reader.hpp"
-#include "verification/json_writer.hpp"
+#include "gyrobench/verification/json_reader.hpp"
+#include "gyrobench/verification/json_writer.hpp"
 
 #include <gtest/gtest.h>
 

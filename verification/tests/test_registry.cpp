@@ -3,10 +3,10 @@
 // explicit midpoint rule (order 2) on walk_timeline's pieces — a method the suite does not have,
 // written against the public problem type only (ode/problem.hpp, solvers/solvers.hpp,
 // solvers/timeline.hpp).  Also: the registry's refusals (bad id, duplicate, missing dimension).
-#include "solvers/solvers.hpp"
-#include "solvers/timeline.hpp"
-#include "verification/case.hpp"
-#include "verification/verify.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/solvers/timeline.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <gtest/gtest.h>
 

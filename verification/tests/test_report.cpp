@@ -1,8 +1,8 @@
 // The committed report is the output of the README's main command on the committed code:
 // every file index.md and index.html reference exists, and every case gyrobench knows appears.
 // (A case added without regenerating reports/ fails here.)
-#include "verification/case.hpp"
-#include "verification/work_precision.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/work_precision.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The solver interface on small problems with known answers: counters, jumps, step budget,
 // option checks, and "not applicable".
-#include "solvers/solvers.hpp"
+#include "gyrobench/solvers/solvers.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,8 +10,8 @@
 // and w1 is continuous.  Every solver applies the jump exactly (Problem::jumps).
 #pragma once
 
-#include "../ode/problem.hpp"
-#include "ballistic.hpp"
+#include "gyrobench/ode/problem.hpp"
+#include "gyrobench/reference/ballistic.hpp"
 
 #include <array>
 #include <functional>

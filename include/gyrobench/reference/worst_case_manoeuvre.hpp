@@ -2,8 +2,8 @@
 // Duhamel solution (7.19) along it — the mathematics of the r7/r9 cases, no integrator.
 #pragma once
 
-#include "ballistic.hpp"
-#include "geographic_model.hpp"
+#include "gyrobench/reference/ballistic.hpp"
+#include "gyrobench/reference/geographic_model.hpp"
 
 #include <array>
 

@@ -8,7 +8,7 @@
 // Convention: an output time equal to a jump time reports the state after the jump.
 #pragma once
 
-#include "solve_types.hpp"
+#include "gyrobench/solvers/solve_types.hpp"
 
 #include <algorithm>
 #include <cmath>

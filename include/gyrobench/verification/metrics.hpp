@@ -1,7 +1,7 @@
 // Error norms of a numerical trajectory against its reference on the output grid.
 #pragma once
 
-#include "case.hpp"
+#include "gyrobench/verification/case.hpp"
 
 #include <vector>
 

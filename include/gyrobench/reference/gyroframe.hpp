@@ -8,8 +8,8 @@
 // expressions, of which (3.4) and (3.7) are the first order in μ.
 #pragma once
 
-#include "../ode/problem.hpp"
-#include "ellipsoid.hpp"
+#include "gyrobench/ode/problem.hpp"
+#include "gyrobench/reference/ellipsoid.hpp"
 
 #include <functional>
 #include <memory>

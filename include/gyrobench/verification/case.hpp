@@ -6,7 +6,7 @@
 // New cases register themselves in case_registry.cpp; they never touch a solver.
 #pragma once
 
-#include "../solvers/solvers.hpp"
+#include "gyrobench/solvers/solvers.hpp"
 
 #include <map>
 #include <memory>

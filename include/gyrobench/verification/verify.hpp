@@ -8,7 +8,7 @@
 //   fixed-step solvers observed order from step halving = declared order ± 0.15
 #pragma once
 
-#include "metrics.hpp"
+#include "gyrobench/verification/metrics.hpp"
 
 #include <optional>
 #include <string>

@@ -5,7 +5,7 @@
 // solver is run, verified and reported like every built-in one.
 #pragma once
 
-#include "solve_types.hpp"
+#include "gyrobench/solvers/solve_types.hpp"
 
 #include <functional>
 #include <string>

@@ -4,7 +4,7 @@
 // refuses other input with ClosedFormDomainError, never returning NaN.
 #pragma once
 
-#include "vertical_model.hpp"
+#include "gyrobench/reference/vertical_model.hpp"
 
 #include <array>
 #include <complex>

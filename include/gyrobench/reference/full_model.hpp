@@ -15,7 +15,7 @@
 // State (α, β, γ, δ, α', β', γ', δ').
 #pragma once
 
-#include "vertical_model.hpp"
+#include "gyrobench/reference/vertical_model.hpp"
 
 namespace gyro::roitenberg {
 

@@ -2,7 +2,7 @@
 // problem itself is the ode layer's (ode/problem.hpp).
 #pragma once
 
-#include "../ode/problem.hpp"
+#include "gyrobench/ode/problem.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -10,8 +10,8 @@
 // the precession approximation) against the exact propagator's solution of the full equations.
 #pragma once
 
-#include "case.hpp"
-#include "metrics.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/metrics.hpp"
 
 #include <string>
 #include <vector>

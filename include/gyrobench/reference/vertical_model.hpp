@@ -15,11 +15,11 @@
 // ones) so that each checks the other; both pack the state as (α, β, γ, δ).
 #pragma once
 
-#include "../ode/problem.hpp"
+#include "gyrobench/ode/problem.hpp"
 
 #include <limits>
-#include "constants.hpp"
-#include "manoeuvre.hpp"
+#include "gyrobench/reference/constants.hpp"
+#include "gyrobench/reference/manoeuvre.hpp"
 
 #include <limits>
 #include <memory>
