@@ -1,7 +1,7 @@
 #include "ballistic_case.hpp"
 
 #include "gyrobench/verification/ballistic_sim.hpp"
-#include "problem_case.hpp"
+#include "gyrobench/verification/problem_case.hpp"
 #include "reference_solvers.hpp"
 #include "roitenberg_case_common.hpp"
 #include "gyrobench/verification/text.hpp"

@@ -1,4 +1,7 @@
-// Where case files register themselves: one function per file, called once by case_list().
+// The built-in case families.  Each family's file defines register_<family>_cases(out), which
+// appends its cases; the family is listed once, in GYRO_BUILTIN_CASE_FAMILIES.  A new case goes
+// into its family's function; a new family is its own file plus one entry in the list (and its
+// line in CMake's source list).  A program of its own calls gyro::register_case() instead.
 #pragma once
 
 #include "gyrobench/verification/case.hpp"
@@ -7,14 +10,14 @@ namespace gyro {
 
 using CaseList = std::vector<std::unique_ptr<Case>>;
 
-void register_roitenberg_exact_cases(CaseList& out);
-void register_roitenberg_asymptotic_cases(CaseList& out);
-void register_roitenberg_schuler_cases(CaseList& out);
-void register_roitenberg_short_manoeuvre_cases(CaseList& out);
-void register_roitenberg_nutation_cases(CaseList& out);
-void register_roitenberg_ballistic_cases(CaseList& out);
-void register_roitenberg_short_period_cases(CaseList& out);
-void register_merkin_cases(CaseList& out);
-void register_merkin_gyroframe_cases(CaseList& out);
+// In the order `gyrobench list` shows them.
+#define GYRO_BUILTIN_CASE_FAMILIES(X)                                                             \
+  X(roitenberg_exact) X(roitenberg_ballistic) X(roitenberg_short_period) X(roitenberg_nutation) \
+  X(merkin) X(merkin_gyroframe) X(roitenberg_short_manoeuvre) X(roitenberg_asymptotic)           \
+  X(roitenberg_schuler)
+
+#define GYRO_DECLARE_CASE_FAMILY(family) void register_##family##_cases(CaseList& out);
+GYRO_BUILTIN_CASE_FAMILIES(GYRO_DECLARE_CASE_FAMILY)
+#undef GYRO_DECLARE_CASE_FAMILY
 
 }  // namespace gyro

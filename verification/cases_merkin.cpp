@@ -10,11 +10,12 @@
 // The runs of m1, m3, m4 are a meridian transit from the equator to 85° (v_E = 0, v_N const):
 // the motion of §4 and a sweep over latitude for the others.
 #include "gyrobench/verification/text.hpp"
+#include "case_registry.hpp"
 #include "claim_ladder.hpp"
 #include "merkin_case_common.hpp"
-#include "problem_case.hpp"
-#include "roitenberg_case_common.hpp"
+#include "gyrobench/verification/problem_case.hpp"
 
+#include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/ellipsoid.hpp"
 
 #include <cstdio>
@@ -26,9 +27,7 @@ namespace {
 
 using namespace merkin;
 using constants::deg;
-using rcases::FunctionCase;
 
-using rcases::check_claim;
 
 const std::vector<std::string> kNames = {"phi", "lambda"};
 

@@ -5,11 +5,12 @@
 //   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
 #include "reference_solvers.hpp"
 #include "gyrobench/verification/text.hpp"
+#include "case_registry.hpp"
 #include "claim_ladder.hpp"
 #include "merkin_case_common.hpp"
-#include "problem_case.hpp"
-#include "roitenberg_case_common.hpp"
+#include "gyrobench/verification/problem_case.hpp"
 
+#include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/gyroframe.hpp"
 
 #include <cstdio>
@@ -20,8 +21,6 @@ namespace {
 
 using namespace merkin;
 using constants::deg;
-using rcases::FunctionCase;
-using rcases::check_claim;
 
 const std::vector<std::string> kNames = {"alpha", "beta", "gamma", "eps", "phi", "lambda"};
 

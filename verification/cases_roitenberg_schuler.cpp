@@ -124,12 +124,12 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
   const Sweep tuned = sweep(v, 1.0, n);
   const Sweep detuned = sweep(v, 1.2, n);
   // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
-  out.push_back(rcases::check_claim(
+  out.push_back(check_claim(
       "pendulum-on-vertical", "Roitenberg (1943) (6.13)",
       "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
       "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)", "w = 0 for any law of motion",
       tuned.max_pendulum, 1e-12, format("max |w| = %.2e rad over %d manoeuvres", tuned.max_pendulum, n)));
-  out.push_back(rcases::check_claim(
+  out.push_back(check_claim(
       "gyros-follow-velocity", "Roitenberg (1943) (6.14)-(6.16)", "(6.14)-(6.16): the gyros follow the absolute velocity",
       "expm, the same 20 manoeuvres", "theta = -(v - iRU cos phi e^{i psi})/(rR)", tuned.max_gyro_dev, 1e-12,
       format("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev)));

@@ -1,5 +1,6 @@
-// Building a ladder claim: the error of an approximation at a sequence of values of its small
-// parameter, the fitted log–log order beside the expected one.
+// Building claims: a ladder claim (the error of an approximation at a sequence of values of its
+// small parameter, the fitted log–log order beside the expected one) and a check claim (a
+// statement confirmed by one computed measure against its bound).
 #pragma once
 
 #include "gyrobench/verification/case.hpp"
@@ -97,6 +98,27 @@ inline std::vector<double> halving(double x0, int n = 5) {
   std::vector<double> v;
   for (int i = 0; i < n; ++i) v.push_back(x0 / std::pow(2.0, i));
   return v;
+}
+
+// A statement the harness confirms by computation (status confirmed, or deviates when not).
+inline ClaimResult check_claim(std::string name, std::string source, std::string statement,
+                               std::string truth, std::string printed, double measured, double bound,
+                               std::string computed) {
+  ClaimResult c;
+  c.name = std::move(name);
+  c.source = std::move(source);
+  c.statement = std::move(statement);
+  c.truth = std::move(truth);
+  c.printed = std::move(printed);
+  c.computed = std::move(computed);
+  c.expected = 0.0;
+  c.observed = measured;
+  c.holds = measured <= bound;
+  c.status = c.holds ? "confirmed" : "deviates";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "measured %.2e (bound %.0e)", measured, bound);
+  c.detail = buf;
+  return c;
 }
 
 }  // namespace gyro

@@ -1,5 +1,7 @@
 #include "claims_roitenberg_exact.hpp"
 
+#include "claim_ladder.hpp"
+
 #include "roitenberg_case_common.hpp"
 
 #include <Eigen/Eigenvalues>

@@ -1,9 +1,8 @@
-// Shared pieces of the Roitenberg cases: parameter lists, the (2.12) run in both forms, and a
-// Case built from functions.
+// Shared pieces of the Roitenberg cases: parameter lists and the (2.12) run in both forms.
 #pragma once
 
 #include "case_registry.hpp"
-#include "problem_case.hpp"
+#include "gyrobench/verification/problem_case.hpp"
 
 #include "gyrobench/reference/roitenberg_closed_forms.hpp"
 
@@ -107,42 +106,6 @@ inline std::shared_ptr<const SegmentManoeuvre> single_segment(const ManoeuvreSeg
 
 inline double base_rate(const VerticalParams& p) { return std::sqrt(p.k * p.r) + p.s; }
 
-class FunctionCase : public Case {
- public:
-  using Builder = std::function<std::unique_ptr<CaseRun>(const ParamMap&)>;
-  using Claims = std::function<std::vector<ClaimResult>(const ParamMap&)>;
-  using Figures = std::function<std::vector<Figure>(const ParamMap&)>;
-  using Tables = std::function<std::vector<Table>(const ParamMap&)>;
-  FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {},
-               Figures figures = {}, Tables tables = {})
-      : info_(std::move(info)),
-        params_(std::move(params)),
-        build_(std::move(build)),
-        claims_(std::move(claims)),
-        figures_(std::move(figures)),
-        tables_(std::move(tables)) {}
-  CaseInfo info() const override { return info_; }
-  std::vector<ParamSpec> params() const override { return params_; }
-  std::unique_ptr<CaseRun> build(const ParamMap& v) const override { return build_(v); }
-  std::vector<ClaimResult> claims(const ParamMap& v) const override {
-    return claims_ ? claims_(v) : std::vector<ClaimResult>{};
-  }
-  std::vector<Figure> figures(const ParamMap& v) const override {
-    return figures_ ? figures_(v) : std::vector<Figure>{};
-  }
-  std::vector<Table> tables(const ParamMap& v) const override {
-    return tables_ ? tables_(v) : std::vector<Table>{};
-  }
-
- private:
-  CaseInfo info_;
-  std::vector<ParamSpec> params_;
-  Builder build_;
-  Claims claims_;
-  Figures figures_;
-  Tables tables_;
-};
-
 inline std::unique_ptr<CaseRun> straight(const ParamMap& v, double speed) {
   const VerticalParams p = vertical(v, true);
   const double psi = v.at("psi_deg") * deg;
@@ -202,27 +165,6 @@ inline ClaimResult erratum_claim(std::string name, std::string source, std::stri
   std::snprintf(buf, sizeof buf, "residual of (2.12): as printed %.2e, corrected %.2e; corrected: ", residual_printed,
                 residual_fixed);
   c.detail = buf + corrected;
-  return c;
-}
-
-// A statement the harness confirms by computation (status confirmed, or deviates when not).
-inline ClaimResult check_claim(std::string name, std::string source, std::string statement,
-                               std::string truth, std::string printed, double measured, double bound,
-                               std::string computed) {
-  ClaimResult c;
-  c.name = std::move(name);
-  c.source = std::move(source);
-  c.statement = std::move(statement);
-  c.truth = std::move(truth);
-  c.printed = std::move(printed);
-  c.computed = std::move(computed);
-  c.expected = 0.0;
-  c.observed = measured;
-  c.holds = measured <= bound;
-  c.status = c.holds ? "confirmed" : "deviates";
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "measured %.2e (bound %.0e)", measured, bound);
-  c.detail = buf;
   return c;
 }
 

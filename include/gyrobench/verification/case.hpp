@@ -3,7 +3,7 @@
 //
 // Case       — the recipe: id, title, equations, kind, parameter list with defaults.
 // CaseRun    — one instance with resolved parameters: runs any solver, evaluates the reference.
-// New cases register themselves in case_registry.cpp; they never touch a solver.
+// Cases are values in a registry (register_case); a case never touches a solver.
 #pragma once
 
 #include "gyrobench/solvers/solvers.hpp"
@@ -166,8 +166,13 @@ class Case {
 ParamMap resolve_params(const Case& c, const ParamMap& overrides);
 std::unique_ptr<CaseRun> build_case(const Case& c, const ParamMap& overrides = {});
 
+// The registry: the built-in cases, then those a program registers.  register_case() throws
+// CaseInputError for an id that is empty or not [a-z0-9-]+, one registered already, two
+// parameters of one name, or a default outside its domain.  Register before listing or
+// running: the references case_list() and find_case() return stay valid until the next one.
+void register_case(std::unique_ptr<Case> c);
 const std::vector<std::unique_ptr<Case>>& case_list();
-const Case* find_case(std::string_view id);
+const Case* find_case(std::string_view id);  // nullptr if unknown
 
 // Uniform output grid t0, t0 + T/n, ..., T.
 std::vector<double> uniform_times(double t0, double T, int n);

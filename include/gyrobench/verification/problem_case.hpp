@@ -1,5 +1,8 @@
-// CaseRun for a case that is one Problem<N> (and optionally its complex-form twin) plus a
-// closed-form reference.  Most cases are this.
+// The two building blocks of most cases, built-in or a program's own (register_case):
+// ProblemCaseRun — a CaseRun that is one Problem<N> (and optionally its complex-form twin) plus
+//                  a closed-form reference;
+// FunctionCase   — a Case made of its description, parameters and a builder function (and
+//                  optionally claims, figures and tables).
 #pragma once
 
 #include "gyrobench/verification/case.hpp"
@@ -102,6 +105,42 @@ class ProblemCaseRun : public CaseRun {
   std::optional<Problem<N>> complex_;
   Reference ref_;
   double rate_;
+};
+
+class FunctionCase : public Case {
+ public:
+  using Builder = std::function<std::unique_ptr<CaseRun>(const ParamMap&)>;
+  using Claims = std::function<std::vector<ClaimResult>(const ParamMap&)>;
+  using Figures = std::function<std::vector<Figure>(const ParamMap&)>;
+  using Tables = std::function<std::vector<Table>(const ParamMap&)>;
+  FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {},
+               Figures figures = {}, Tables tables = {})
+      : info_(std::move(info)),
+        params_(std::move(params)),
+        build_(std::move(build)),
+        claims_(std::move(claims)),
+        figures_(std::move(figures)),
+        tables_(std::move(tables)) {}
+  CaseInfo info() const override { return info_; }
+  std::vector<ParamSpec> params() const override { return params_; }
+  std::unique_ptr<CaseRun> build(const ParamMap& v) const override { return build_(v); }
+  std::vector<ClaimResult> claims(const ParamMap& v) const override {
+    return claims_ ? claims_(v) : std::vector<ClaimResult>{};
+  }
+  std::vector<Figure> figures(const ParamMap& v) const override {
+    return figures_ ? figures_(v) : std::vector<Figure>{};
+  }
+  std::vector<Table> tables(const ParamMap& v) const override {
+    return tables_ ? tables_(v) : std::vector<Table>{};
+  }
+
+ private:
+  CaseInfo info_;
+  std::vector<ParamSpec> params_;
+  Builder build_;
+  Claims claims_;
+  Figures figures_;
+  Tables tables_;
 };
 
 }  // namespace gyro
