@@ -102,10 +102,13 @@ add_library(gyro_verification
   verification/cases_roitenberg_short_manoeuvres.cpp
   verification/cases_roitenberg_nutation.cpp
   verification/cases_roitenberg_ballistic.cpp
+  verification/ballistic_claims.cpp
   verification/cases_roitenberg_short_period.cpp
   verification/ballistic_case.cpp
   verification/cases_merkin.cpp
+  verification/merkin_tracks.cpp
   verification/cases_merkin_gyroframe.cpp
+  verification/cases_merkin_ishlinsky.cpp
   verification/metrics.cpp
   verification/verify.cpp
   verification/work_precision.cpp

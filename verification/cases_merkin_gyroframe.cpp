@@ -1,13 +1,12 @@
-// Merkin (1963) §5: Ishlinsky's gyroframe on the ellipsoidal Earth, (5.1) with the moments
-// (5.3) (Merkin: the true vertical for any motion) and (5.4) (Ishlinsky, made for a sphere).
+// Merkin (1963) §5: Ishlinsky's gyroframe on the ellipsoidal Earth, (5.1) with Merkin's moments
+// (5.3): the true vertical for any motion.  (Ishlinsky's (5.4): cases_merkin_ishlinsky.cpp.)
 //
 //   m5-gyroframe-merkin      reference α = β = γ = 0, ε from (5.3), φ, λ the exact rhumb line
-//   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
 #include "reference_solvers.hpp"
 #include "gyrobench/verification/text.hpp"
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
-#include "merkin_case_common.hpp"
+#include "gyroframe_case.hpp"
 #include "gyrobench/verification/problem_case.hpp"
 
 #include "gyrobench/reference/constants.hpp"
@@ -20,65 +19,8 @@ namespace gyro {
 namespace {
 
 using namespace merkin;
+using namespace gyroframe_case;
 using constants::deg;
-
-const std::vector<std::string> kNames = {"alpha", "beta", "gamma", "eps", "phi", "lambda"};
-
-
-enum class Kind { east = 0, north = 1, curved = 2, accelerating = 3 };
-const char* kKindNames[4] = {"east", "north", "curved", "accelerating"};
-
-// Smooth ship motions.  heading χ clockwise from north; speed v0 + A sin(Ωt) for
-// "accelerating"; heading χ0 + Ωt for "curved".
-struct MotionSpec {
-  Kind kind;
-  double v0, chi0, A, Omega;
-};
-
-ShipMotion ship_motion(const MotionSpec& m) {
-  return [m](double t) {
-    double chi = m.chi0, chid = 0, v = m.v0, vd = 0, vdd = 0;
-    if (m.kind == Kind::east) chi = 90 * deg;
-    if (m.kind == Kind::north) chi = 0;
-    double chidd = 0;
-    if (m.kind == Kind::curved) {  // the heading swings ±A (rad) about χ0 with frequency Ω
-      chi = m.chi0 + m.A * std::sin(m.Omega * t);
-      chid = m.A * m.Omega * std::cos(m.Omega * t);
-      chidd = -m.A * m.Omega * m.Omega * std::sin(m.Omega * t);
-    }
-    if (m.kind == Kind::accelerating) {
-      v = m.v0 + m.A * std::sin(m.Omega * t);
-      vd = m.A * m.Omega * std::cos(m.Omega * t);
-      vdd = -m.A * m.Omega * m.Omega * std::sin(m.Omega * t);
-    }
-    const double s = std::sin(chi), c = std::cos(chi);
-    // v_E = v sin χ, v_N = v cos χ and two derivatives.
-    return ShipVelocity{v * s, v * c, vd * s + v * c * chid, vd * c - v * s * chid,
-                        vdd * s + 2 * vd * c * chid - v * s * chid * chid + v * c * chidd,
-                        vdd * c - 2 * vd * s * chid - v * c * chid * chid - v * s * chidd};
-  };
-}
-
-// The exact latitude and longitude for the rhumb-line motions (east, north, accelerating).
-std::array<double, 2> rhumb(const Ellipsoid& E, const MotionSpec& m, double phi0, double t) {
-  double chi = m.chi0;
-  if (m.kind == Kind::east) chi = 90 * deg;
-  if (m.kind == Kind::north) chi = 0;
-  if (m.kind == Kind::curved) throw std::logic_error("rhumb: the curved motion is not a rhumb line");
-  const double s = m.v0 * t + (m.kind == Kind::accelerating ? m.A * (1 - std::cos(m.Omega * t)) / m.Omega : 0.0);
-  return rhumb_line(E, phi0, 0.0, chi, s);
-}
-
-Gyroframe frame_of(const ParamMap& v, Moments mo, double R_sphere = 0) {
-  return {v.at("B"), v.at("ml"), mo, R_sphere};
-}
-
-MotionSpec motion_of(const ParamMap& v) {
-  const int k = static_cast<int>(v.at("motion"));
-  if (k < 0 || k > 3) throw CaseInputError("motion must be 0 (east), 1 (north), 2 (curved) or 3 (accelerating)");
-  if (static_cast<Kind>(k) == Kind::curved) return {Kind::curved, v.at("v"), v.at("chi_deg") * deg, 10 * deg, 2 * std::numbers::pi / 20000};
-  return {static_cast<Kind>(k), v.at("v"), v.at("chi_deg") * deg, 0.3 * v.at("v"), 2 * std::numbers::pi / 1800};
-}
 
 // ε of (5.3) at a state of the motion; refuses the degenerate cases.
 double merkin_eps(const Ellipsoid& E, const Gyroframe& G, double phi, const ShipVelocity& sv) {
@@ -219,140 +161,6 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   return out;
 }
 
-// ---- Ishlinsky's moments on the true-gravity model -------------------------------------------
-// The stationary equilibrium: γ = 0 and α = 0 by the second and third equations; β and c =
-// 2B cos ε/ml from the first and fourth: c (ω cos β − ω1 sin β) = g sin β,
-// c = R (ω sin β + ω1 cos β), with ω1 = U cos φ, ω = U sin φ at rest.  Solved by bisection.
-double ishlinsky_tilt(const Ellipsoid& E, double phi, double R) {
-  const double w1 = E.U * std::cos(phi), w = E.U * std::sin(phi);
-  auto f = [&](double b) {
-    const double c = R * (w * std::sin(b) + w1 * std::cos(b));
-    return c * (w * std::cos(b) - w1 * std::sin(b)) - E.g * std::sin(b);
-  };
-  // f(0) = R ω1 ω ≥ 0 and f(0.02) < 0: one root in between; at the equator and the pole
-  // (ω ω1 = 0) the root is β = 0 itself.
-  if (!(f(0.0) > 0)) return 0.0;
-  double lo = 0, hi = 0.02;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if ((f(mid) > 0) == (f(lo) > 0)) lo = mid;
-    else hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
-std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
-  const Ellipsoid E = case_ellipsoid(v);
-  double worst = 0;
-  std::string rows;
-  for (double lat = 10; lat <= 80.001; lat += 10) {
-    const double phi = lat * deg, tilt = ishlinsky_tilt(E, phi, R1(E, phi)), nu = deflection_exact(E, phi);
-    worst = std::max(worst, std::abs(tilt - nu) / nu);
-    rows += format("%.0f deg: %.4f' vs %.4f'; ", lat, tilt / constants::arcmin, nu / constants::arcmin);
-  }
-  ClaimResult c;
-  c.name = "pseudo-horizon";
-  c.source = "Merkin (1963) §5, (5.4)";
-  c.statement = "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by about nu of (1.6)";
-  c.truth = "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) against the exact "
-            "deflection, 10-80 deg";
-  c.printed = "tilt ~ nu";
-  c.computed = format("max |tilt - nu| / nu = %.2e", worst);
-  c.expected = 0;
-  c.observed = worst;
-  // Both are the same first-order quantity (R1 U²/2g) sin 2φ; they differ by O(U² R1/g) = 3e-3
-  // relative: a bound of 1e-2.
-  c.holds = worst <= 1e-2;
-  c.status = c.holds ? "confirmed" : "deviates";
-  c.detail = c.computed + "; tilt vs exact nu: " + rows;
-  out.push_back(c);
-  {
-    // The equilibrium found directly must be an equilibrium of the ODE: integrate from it.
-    const double phi = v.at("lat0_deg") * deg, R = R1(E, phi), b = ishlinsky_tilt(E, phi, R);
-    const double cc = R * (E.U * std::sin(phi) * std::sin(b) + E.U * std::cos(phi) * std::cos(b));
-    const Gyroframe G = frame_of(v, Moments::ishlinsky, R);
-    const double ce = cc * G.ml / (2 * G.B);
-    if (std::abs(ce) < 1) {
-      const State<6> x0{0, b, 0, std::acos(ce), phi, 0};
-      const ShipMotion rest = [](double) { return ShipVelocity{0, 0, 0, 0, 0, 0}; };
-      const Problem<6> pr = make_gyroframe_problem(E, G, rest, x0, uniform_times(0, v.at("T"), 100));
-      SolverOptions o;
-      o.rtol = 1e-12;
-      o.atol = 1e-15;
-      const auto r = solve_reference<6>(ReferenceKind::smooth, pr, o);
-      double d = 0;
-      if (r.status == SolveStatus::ok)
-        for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1] - b), std::abs(x[2])});
-      else d = INFINITY;
-      out.push_back(check_claim("equilibrium-holds", "", "the tilted equilibrium is a rest point of (5.1) with (5.4)",
-                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6, format("drift / tilt = %.1e", d / b)));
-    }
-  }
-  {
-    // On a moving ship (east, the case's speed): the mean tilt over the run against ν.
-    const double phi = v.at("lat0_deg") * deg, R = R1(E, phi), b = ishlinsky_tilt(E, phi, R);
-    const Gyroframe G = frame_of(v, Moments::ishlinsky, R);
-    const MotionSpec m{Kind::east, v.at("v"), 0, 0, 1};
-    const ShipMotion sm = ship_motion(m);
-    const double V = v.at("v") + R1(E, phi) * E.U * std::cos(phi);
-    const double ce = G.ml * V / (2 * G.B);  // (5.4): 2B cos ε' = ml V
-    if (std::abs(ce) < 1) {
-      const std::vector<double> times = uniform_times(0, v.at("T"), 400);
-      const State<6> x0{0, b, 0, std::acos(ce), phi, 0};
-      SolverOptions o;
-      o.rtol = 1e-11;
-      o.atol = 1e-14;
-      const auto r = solve_reference<6>(ReferenceKind::smooth, make_gyroframe_problem(E, G, sm, x0, times), o);
-      double mean = 0;
-      if (r.status == SolveStatus::ok)
-        for (const auto& x : r.states) mean += std::hypot(x[0], x[1]) / static_cast<double>(r.states.size());
-      const double nu = deflection_exact(E, phi);
-      ClaimResult mv;
-      mv.name = "pseudo-horizon-moving";
-      mv.statement = "on a ship moving east the frame with (5.4) still shows about the pseudo-horizon";
-      mv.truth = "(5.1) with (5.4) by dopri5 over T from the stationary tilt, mean tilt against nu";
-      mv.expected = nu;
-      mv.observed = mean;
-      mv.holds = std::abs(mean - nu) / nu <= 0.2;  // a mean over a finite run: within 20%
-      mv.detail = format("mean tilt %.4f' against nu %.4f' at v_E = %.3g m/s", mean / constants::arcmin, nu / constants::arcmin, v.at("v"));
-      out.push_back(mv);
-    }
-  }
-  return out;
-}
-
-std::vector<Figure> ishlinsky_figures(const ParamMap& v) {
-  const Ellipsoid E = case_ellipsoid(v);
-  Figure f{"tilt", "Ishlinsky's frame on the ellipsoid: equilibrium tilt against the deflection nu", "latitude [deg]",
-           "angle [arcmin]", false, false, {}};
-  Series a, b, c;
-  a.label = "frame tilt, (5.1) with (5.4), stationary";
-  b.label = "nu, exact";
-  c.label = "nu, (1.6)";
-  for (double lat = 0; lat <= 80.001; lat += 2) {
-    a.x.push_back(lat);
-    a.y.push_back(ishlinsky_tilt(E, lat * deg, R1(E, lat * deg)) / constants::arcmin);
-    b.x.push_back(lat);
-    b.y.push_back(deflection_exact(E, lat * deg) / constants::arcmin);
-    c.x.push_back(lat);
-    c.y.push_back(deflection_16(E, lat * deg) / constants::arcmin);
-  }
-  f.series = {a, b, c};
-  return {f};
-}
-
-std::vector<ParamSpec> frame_params(double B, double ml) {
-  return {{"B", B, "N m s", "momentum of each gyro", Domain::positive},
-          {"ml", ml, "kg m", "pendulosity", Domain::positive},
-          {"lat0_deg", 45.0, "deg", "start latitude", Domain::any},
-          {"v", 10.0, "m/s", "ship speed", Domain::nonnegative},
-          {"chi_deg", 90.0, "deg", "course for the accelerating motion (90: east)", Domain::any},
-          {"motion", 3.0, "", "0 east, 1 north, 2 swinging heading (claims only: no exact latitude), 3 accelerating", Domain::whole, 3},
-          {"T", 10000.0, "s", "end time (about two Schuler periods)", Domain::positive},
-          {"n_out", 200.0, "", "number of output intervals", Domain::count},
-          ellipsoid_param()};
-}
 
 }  // namespace
 
@@ -404,25 +212,6 @@ void register_merkin_gyroframe_cases(CaseList& out) {
         return std::make_unique<ProblemCaseRun<6>>(kNames, std::move(pr), std::nullopt, ref, 1e-2);
       },
       merkin_frame_claims));
-  out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"m5-gyroframe-ishlinsky", "Ishlinsky's moments (5.4) on the ellipsoid: the pseudo-horizon", "Merkin (1963)", "§5",
-               "(5.1), (5.4), (1.6)", CaseKind::asymptotic,
-               "the run: the stationary tilted equilibrium (reference: itself); claims: the tilt against nu"},
-      frame_params(3000.0, 1.0),
-      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-        const Ellipsoid E = case_ellipsoid(v);
-        const double phi = v.at("lat0_deg") * deg;
-        if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m5-gyroframe-ishlinsky: |lat0_deg| must be <= 80");
-        const double R = R1(E, phi), b = ishlinsky_tilt(E, phi, R);
-        const Gyroframe G = frame_of(v, Moments::ishlinsky, R);
-        const double ce = R * E.U * (std::sin(phi) * std::sin(b) + std::cos(phi) * std::cos(b)) * G.ml / (2 * G.B);
-        if (!(std::abs(ce) < 1)) throw CaseInputError("m5-gyroframe-ishlinsky: 2B cos eps' = ml V needs B/ml > V/2: raise B");
-        const State<6> x0{0, b, 0, std::acos(ce), phi, 0};
-        const ShipMotion rest = [](double) { return ShipVelocity{0, 0, 0, 0, 0, 0}; };
-        Problem<6> pr = make_gyroframe_problem(E, G, rest, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
-        return std::make_unique<ProblemCaseRun<6>>(kNames, std::move(pr), std::nullopt, [x0](double) { return x0; }, 5e-3);
-      },
-      ishlinsky_claims, ishlinsky_figures));
 }
 
 }  // namespace gyro
