@@ -54,6 +54,9 @@ int dispatch(std::string_view cmd, gyro::cli::Args& args) {
   } catch (const gyro::SolverUsageError& e) {
     std::cerr << "gyrobench: " << e.what() << '\n';
     return kExitUsage;
+  } catch (const gyro::ProblemError& e) {  // a malformed problem from the input (output times)
+    std::cerr << "gyrobench: " << e.what() << '\n';
+    return kExitUsage;
   } catch (const std::domain_error& e) {  // a closed form refused its input
     std::cerr << "gyrobench: " << e.what() << '\n';
     return kExitUsage;

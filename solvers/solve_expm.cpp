@@ -19,6 +19,7 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -251,31 +252,42 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       // same_step's tolerance at the segment's largest |t|: one interval test per output.
       const double tol = 8 * std::numeric_limits<double>::epsilon() *
                          std::max({std::abs(segs[si].t_begin), std::abs(seg_end), h});
-      std::size_t j = k;  // the run is ot[k+1 .. j]
       // The run's own clock, ot[k] + n h, must stay within tol of each output time: comparing
       // neighbouring spacings alone would let a step h one rounding off the grid's mean spacing
       // drift by an ulp per output (400 outputs at t ~ 2e4 s: 1e-9 s, an error of 3e-12 rad in
       // r6-schuler), so the run ends when the drift reaches tol and a fresh step resynchronises.
       const double t_run = tau;
-      auto next_in_run = [&] {
-        if (j + 1 >= n_out || !(ot[j + 1] <= seg_end)) return false;
-        const double expected = t_run + static_cast<double>(j + 1 - k) * h;
-        return ot[j + 1] >= expected - tol && ot[j + 1] <= expected + tol;
+      // The run's length first, from the times alone (a streaming scan: no state in it), then
+      // the products without a time check between them: the loop the hand-written baseline is.
+      // The run ends before the first output past the segment's end (times are sorted: one
+      // binary search) or at the first time off the run's clock.  The clock test sits in the
+      // product loop: it depends on the times only, so it runs in the shadow of the products'
+      // latency chain, and the times are read once.  As |t - expected| <= tol, one compare: the
+      // two-sided form (t >= expected - tol && t <= expected + tol) costs 1.4x the baseline loop
+      // at 1e5 outputs against 1.05x for this one (GCC 12, same run); the two differ only where
+      // a time sits within rounding of the run's edge (r7-worst-case's expm error 4.17e-15 ->
+      // 3.99e-15).
+      const std::size_t end = static_cast<std::size_t>(std::upper_bound(ot + k + 1, ot + n_out, seg_end) - ot);
+      auto on_clock = [t_run, h, tol, ot, k](std::size_t jj) {
+        return std::abs(ot[jj] - (t_run + static_cast<double>(jj - k) * h)) <= tol;
       };
+      std::size_t j = k;  // the run is ot[k+1 .. j]
       if (last->constant_inputs) {
-        // Local copies: the stores to ox cannot alias them, so x stays in registers, and the
-        // time checks run in the shadow of the product's latency.
+        // Local copies, and the stores element by element: copying through xl.data() would take
+        // xl's address and keep it in memory, and each product would then wait on a
+        // store-to-load forward.
         const Eigen::Matrix<double, N, N> Phi = last->Phi;
         const Eigen::Matrix<double, N, 1> c = last->c;
         Eigen::Matrix<double, N, 1> xl = xv;
-        while (next_in_run()) {
+        while (j + 1 < end && on_clock(j + 1)) {
           xl = Phi * xl + c;
-          std::copy(xl.data(), xl.data() + N, ox[++j].data());
+          State<N>& o = ox[++j];
+          for (int i = 0; i < N; ++i) o[i] = xl[i];
         }
         xv = xl;
         res.counters.steps_accepted += static_cast<long>(j - k);
       } else {
-        while (next_in_run()) {
+        while (j + 1 < end && on_clock(j + 1)) {
           apply(*last);
           store(xv, ox[++j]);
         }

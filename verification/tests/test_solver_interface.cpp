@@ -158,14 +158,17 @@ TEST(SolverInterface, BadOptionsAreUsageErrors) {
   EXPECT_THROW(solve<2>("cash_karp54", p, o), SolverUsageError);
   EXPECT_THROW(solve<2>("euler", p, SolverOptions{}), SolverUsageError);
   Problem<2> bad = oscillator({0.0, 1.0});
-  bad.times = {1.0, 0.5};  // decreasing output times
+  // Output times are checked when they are set (OutputTimes), once, not by every solve: a
+  // decreasing pair, a NaN inside, an infinite end and one step back in the middle (the
+  // vectorised count must see a single bad pair anywhere) are refused at the assignment.
+  for (const std::vector<double>& ts : {std::vector<double>{1.0, 0.5}, std::vector<double>{0.0, NAN, 1.0},
+                                        std::vector<double>{0.0, 0.5, INFINITY}, std::vector<double>{NAN},
+                                        std::vector<double>{0.0, 0.2, 0.1, 0.3, 0.4}})
+    EXPECT_THROW(bad.times = ts, ProblemError) << ts.size();
+  // A start before t0 is the solve's to refuse (t0 may be set after the times).
+  bad.times = {-1.0, 0.5};
+  EXPECT_THROW(solve<2>("expm", bad, SolverOptions{}), SolverUsageError);
   EXPECT_THROW(solve<2>("dopri5", bad, SolverOptions{}), SolverUsageError);
-  // The vectorised order check must also catch a NaN inside, an infinite end, a start before t0.
-  for (const std::vector<double>& ts : {std::vector<double>{0.0, NAN, 1.0}, std::vector<double>{0.0, 0.5, INFINITY},
-                                        std::vector<double>{-1.0, 0.5}, std::vector<double>{0.0, 0.2, 0.1, 0.3, 0.4}}) {
-    bad.times = ts;
-    EXPECT_THROW(solve<2>("expm", bad, SolverOptions{}), SolverUsageError) << ts[1];
-  }
   bad.times = {0.0, 0.5, 0.5, 1.0};  // repeated times are allowed (non-decreasing)
   EXPECT_NO_THROW(solve<2>("expm", bad, SolverOptions{}));
 }

@@ -17,8 +17,11 @@
 
 #include <array>
 #include <functional>
-#include <optional>
+#include <cmath>
 #include <cstddef>
+#include <initializer_list>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -71,6 +74,46 @@ struct PiecewiseLti {
   std::vector<LtiSegment<N>> segments;  // contiguous, sorted, covering [t0, last output]
 };
 
+// A malformed problem (output times not finite and non-decreasing).  One line, for stderr.
+class ProblemError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// The output times of a problem: finite and non-decreasing, checked once, when they are set
+// (construction or assignment throws ProblemError), so that no solve pays a pass over them.
+// Reads as a const std::vector<double>.
+class OutputTimes {
+ public:
+  OutputTimes() = default;
+  OutputTimes(std::vector<double> t) : t_(std::move(t)) { check(); }  // implicit: p.times = v
+  OutputTimes(std::initializer_list<double> t) : t_(t) { check(); }
+  operator const std::vector<double>&() const { return t_; }
+  const std::vector<double>& values() const { return t_; }
+  std::size_t size() const { return t_.size(); }
+  bool empty() const { return t_.empty(); }
+  double front() const { return t_.front(); }
+  double back() const { return t_.back(); }
+  double operator[](std::size_t i) const { return t_[i]; }
+  const double* data() const { return t_.data(); }
+  std::vector<double>::const_iterator begin() const { return t_.begin(); }
+  std::vector<double>::const_iterator end() const { return t_.end(); }
+
+ private:
+  // Non-decreasing with a finite first and last time means every time is finite (a NaN fails
+  // its comparison).  Eigen's vectorised count: GCC leaves the plain loop scalar.
+  void check() const {
+    bool ok = t_.empty() || (std::isfinite(t_.front()) && std::isfinite(t_.back()));
+    if (ok && t_.size() > 1) {
+      const auto n = static_cast<Eigen::Index>(t_.size()) - 1;
+      const Eigen::Map<const Eigen::ArrayXd> prev(t_.data(), n), next(t_.data() + 1, n);
+      ok = (next >= prev).count() == n;
+    }
+    if (!ok) throw ProblemError("output times must be finite and non-decreasing");
+  }
+  std::vector<double> t_;
+};
+
 // An instant where the state jumps by a fixed increment (applied after arriving at t).
 template <int N>
 struct Jump {
@@ -94,7 +137,7 @@ struct Problem {
 
   double t0 = 0.0;
   StateType x0{};
-  std::vector<double> times;        // output times, non-decreasing, each >= t0
+  OutputTimes times;                // output times, finite, non-decreasing (checked when set), each >= t0
   std::vector<double> breakpoints;  // kinks of f in t: every solver restarts there
   std::vector<Jump<N>> jumps;       // state increments; every solver restarts there
 };

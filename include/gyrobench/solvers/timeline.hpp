@@ -41,18 +41,9 @@ template <int N>
 void check_problem(const Problem<N>& p) {
   if (!p.rhs) throw SolverUsageError("problem has no right-hand side");
   if (!std::isfinite(p.t0)) throw SolverUsageError("problem start time is not finite");
-  // Non-decreasing from a finite t0 to a finite last time means every time is finite (a NaN
-  // fails its comparison).  Branch-free so that it vectorises: it runs over every output time of
-  // every solve, and the exact propagator spends only ~6 ns per output otherwise.
-  const auto& ts = p.times;
-  bool ok = ts.empty() || (ts.front() >= p.t0 && std::isfinite(ts.back()));
-  if (ok && ts.size() > 1) {
-    // Eigen's vectorised count (GCC leaves the plain loop scalar): every t[i] >= t[i-1].
-    const auto n = static_cast<Eigen::Index>(ts.size()) - 1;
-    const Eigen::Map<const Eigen::ArrayXd> prev(ts.data(), n), next(ts.data() + 1, n);
-    ok = (next >= prev).count() == n;
-  }
-  if (!ok) throw SolverUsageError("output times must be finite, non-decreasing and >= the start time");
+  // The times themselves were checked when they were set (OutputTimes): finite, non-decreasing.
+  if (!p.times.empty() && !(p.times.front() >= p.t0))
+    throw SolverUsageError("output times must not precede the start time");
 }
 
 // A piece shorter than 1e-12 max(1, |a|) s lies below the time resolution of a step-size
@@ -85,7 +76,8 @@ void heun_piece(const PieceFunctions<N>& f, State<N>& x, double a, double b, con
 template <int N, class Advance>
 void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& advance, Counters* counters = nullptr) {
   check_problem(p);
-  out.assign(p.times.size(), State<N>{});
+  // A fresh, value-initialised vector: one memset, where assign() stores state by state.
+  out = std::vector<State<N>>(p.times.size());
   if (p.times.empty()) return;
   const double t_last = p.times.back();
 
