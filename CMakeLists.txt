@@ -145,7 +145,7 @@ target_compile_definitions(gyro_cli PRIVATE
   GYRO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # ---- installed and exported: find_package(gyrobench CONFIG) gives gyro::ode, gyro::solvers,
-# gyro::models, gyro::verify and gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
+# gyro::models, gyro::verify, gyro::bench (benchmarks/CMakeLists.txt) and gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
 # program of its own calls after registering its solvers: examples/own-solver).
 set_target_properties(gyro_ode PROPERTIES EXPORT_NAME ode)
 set_target_properties(gyro_solvers PROPERTIES EXPORT_NAME solvers)
@@ -161,6 +161,7 @@ install(DIRECTORY include/gyrobench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT gyrobenchTargets NAMESPACE gyro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 include(CMakePackageConfigHelpers)
 set(GYRO_CONFIG_WITH_CVODE ${SUNDIALS_FOUND})
+set(GYRO_CONFIG_WITH_BENCH ${GYRO_BUILD_BENCHMARKS})
 configure_package_config_file(cmake/gyrobenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -1,6 +1,13 @@
-add_executable(gyro_benchmarks bench_main.cpp bench_solve.cpp bench_baselines.cpp)
-target_link_libraries(gyro_benchmarks PRIVATE gyro_verification benchmark::benchmark Threads::Threads)
-# The build, for the JSON context (bench_main.cpp).
-target_compile_definitions(gyro_benchmarks PRIVATE
+# The work-precision benchmarks as a library (gyro::bench, installed: a program with its own
+# solvers times them beside the built-in ones), and gyrobench's benchmark binary on top.
+add_library(gyro_bench work_precision_bench.cpp bench_run.cpp)
+target_link_libraries(gyro_bench PUBLIC gyro_verification benchmark::benchmark Threads::Threads)
+set_target_properties(gyro_bench PROPERTIES EXPORT_NAME bench)
+# The build, for the JSON context (bench_run.cpp).
+target_compile_definitions(gyro_bench PRIVATE
   GYRO_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GYRO_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}")
+install(TARGETS gyro_bench EXPORT gyrobenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+add_executable(gyro_benchmarks bench_main.cpp bench_baselines.cpp)
+target_link_libraries(gyro_benchmarks PRIVATE gyro_bench)

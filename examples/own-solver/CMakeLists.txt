@@ -6,6 +6,7 @@
 #   cmake --install build --prefix /opt/gyrobench                 # in gyrobench's tree
 #   cmake -S examples/own-solver -B own -DCMAKE_PREFIX_PATH=/opt/gyrobench
 #   cmake --build own && own/gyrobench-tsit5 verify --solver tsit5
+#   own/gyrobench-tsit5-bench --benchmark_filter=^wp/ --benchmark_out=wp.json   # its wp/ rows
 cmake_minimum_required(VERSION 3.25)
 project(gyrobench_own_solver LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -17,3 +18,9 @@ find_package(gyrobench CONFIG REQUIRED)
 add_executable(gyrobench-tsit5 main.cpp tsit5.cpp)
 target_link_libraries(gyrobench-tsit5 PRIVATE gyro::cli)
 target_compile_options(gyrobench-tsit5 PRIVATE -Wall -Wextra)
+# Its work-precision rows, if gyrobench was installed with its benchmarks (gyro::bench).
+if(TARGET gyro::bench)
+  add_executable(gyrobench-tsit5-bench bench_main.cpp tsit5.cpp)
+  target_link_libraries(gyrobench-tsit5-bench PRIVATE gyro::bench)
+  target_compile_options(gyrobench-tsit5-bench PRIVATE -Wall -Wextra)
+endif()

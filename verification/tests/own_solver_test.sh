@@ -25,5 +25,20 @@ fail=0
 [ -z "$bad" ] || { echo "FAIL: tsit5 rows not passing:"; echo "$bad"; fail=1; }
 # The tolerance rule of an adaptive solver: the fitted slope of error against rtol >= 0.5.
 printf '%s\n' "$rows" | awk '$3 == "tolerance" && $5 == "slope" { if ($6 < 0.5) { print "FAIL: " $0; bad = 1 } } END { exit bad }' || fail=1
-[ $fail = 0 ] && echo "own solver: $n tsit5 rows pass (installed gyrobench, find_package, register_solver, gyro::cli::run)"
+# Its work-precision rows, by the library's benchmarks (gyro::bench), beside dopri5's: one
+# repetition of the r4-rolling ladder, each rung timed and measured without an error.
+bench=$work/build/gyrobench-tsit5-bench
+wp_rows=0
+if [ -x "$bench" ]; then
+  "$bench" --benchmark_filter='^wp/r4-rolling/(tsit5|dopri5)/' --benchmark_repetitions=1 --benchmark_min_time=0.001 \
+    --benchmark_format=json --benchmark_out="$work/wp.json" >/dev/null 2>"$work/wp.err" ||
+    { echo "FAIL: gyrobench-tsit5-bench exited $?"; tail -3 "$work/wp.err"; fail=1; }
+  wp_rows=$(grep -c '"name": "wp/r4-rolling/tsit5/rtol=' "$work/wp.json")
+  dopri=$(grep -c '"name": "wp/r4-rolling/dopri5/rtol=' "$work/wp.json")
+  [ "$wp_rows" -ge 4 ] && [ "$wp_rows" = "$dopri" ] || { echo "FAIL: $wp_rows tsit5 wp rows against $dopri of dopri5"; fail=1; }
+  ! grep -q '"error_occurred": true' "$work/wp.json" || { echo "FAIL: a wp row reports an error"; fail=1; }
+elif grep -q 'gyro::bench' "$work/install/lib"*/cmake/gyrobench/gyrobenchTargets.cmake 2>/dev/null; then
+  echo "FAIL: gyro::bench is installed but the example built no gyrobench-tsit5-bench"; fail=1
+fi
+[ $fail = 0 ] && echo "own solver: $n tsit5 rows pass, $wp_rows wp rows (installed gyrobench, find_package, register_solver, gyro::cli::run, gyro::bench)"
 exit $fail

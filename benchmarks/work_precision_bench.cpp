@@ -5,6 +5,7 @@
 //
 // Names: wp/<case>/<solver>/<rung>, e.g. wp/r4-rolling/dopri5/rtol=1e-08.  The report reads the
 // JSON of these (`gyrobench report --bench FILE`); see the README for the commands.
+#include "gyrobench/benchmarks/work_precision_bench.hpp"
 #include "gyrobench/verification/work_precision.hpp"
 
 #include <benchmark/benchmark.h>
@@ -46,7 +47,9 @@ void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, Work
   state.counters["knob"] = rung.knob;
 }
 
-const bool registered = [] {
+}  // namespace
+
+void gyro::bench::register_work_precision() {
   for (const WorkCase& wc : work_cases()) {
     Subject subj;
     subj.run = build_case(*find_case(wc.id), wc.params);
@@ -57,7 +60,4 @@ const bool registered = [] {
                                      subj, &s, r, std::make_shared<std::optional<WorkPoint>>())
             ->Unit(benchmark::kMicrosecond);
   }
-  return true;
-}();
-
-}  // namespace
+}
