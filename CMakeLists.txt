@@ -90,7 +90,7 @@ add_library(gyro_reference
   reference/geographic_model.cpp
   reference/ellipsoid.cpp
   reference/gyroframe.cpp)
-target_link_libraries(gyro_reference PUBLIC gyro_ode)
+target_link_libraries(gyro_reference PUBLIC gyro_ode PRIVATE Boost::headers)  # Boost.Math: brent_min
 
 add_library(gyro_verification
   verification/case.cpp

@@ -34,7 +34,7 @@ t1 (8.11), the time of the largest deviation after a short manoeuvre.
   --vm V          full speed, m/s (default 15, the paper's 30 knots)
   --sqrt-gR S     sqrt(gR), m/s (default 7904.46, the paper's)
   --g G           gravity, m/s^2 (default 9.81); nu = g / sqrt(gR)
-  --minimize-b    find the kr/nu^2 that minimises B at the given s (golden section on
+  --minimize-b    find the kr/nu^2 that minimises B at the given s (Brent's method on
                   kr > max(nu^2, s^2/4)) and report that instrument
   --json          the same as one JSON object with these names
 
@@ -87,7 +87,7 @@ Result compute(double s_nu, double kr_nu2, double vm, double sqrt_gR, double g) 
 double minimize_b(double s_nu) {
   auto B = [&](double x) { const double rt = std::sqrt(x); return roitenberg::worst_case({s_nu, rt, rt, 1.0, 1.0}).B; };
   const double a = std::max(1.0, 0.25 * s_nu * s_nu) * (1 + 1e-9), b = std::max(50.0, 4 * a);
-  return roitenberg::golden_section_min(B, a, b, 1e-10);  // as the §7 claim: kr to 1e-10 nu^2
+  return roitenberg::brent_min(B, a, b);  // as the §7 claim
 }
 
 }  // namespace

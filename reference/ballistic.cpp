@@ -1,6 +1,9 @@
 #include "gyrobench/reference/ballistic.hpp"
 
+#include <boost/math/tools/minima.hpp>
+
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -76,16 +79,12 @@ cplx kernel_Theta(const Ballistic& p, double sigma) {
   return cplx{0, 1} * e * (a * std::cos(q * sigma) - (a * p.s + 2 * b * p.k) / (2 * q) * std::sin(q * sigma));
 }
 
-double golden_section_min(const std::function<double(double)>& f, double lo, double hi, double tol) {
-  const double gr = (std::sqrt(5.0) - 1) / 2;
-  double a = lo, b = hi, c = b - gr * (b - a), d = a + gr * (b - a);
-  while (b - a > tol) {
-    if (f(c) < f(d)) b = d;
-    else a = c;
-    c = b - gr * (b - a);
-    d = a + gr * (b - a);
-  }
-  return 0.5 * (a + b);
+double brent_min(const std::function<double(double)>& f, double lo, double hi) {
+  const int bits = std::numeric_limits<double>::digits / 2;
+  std::uintmax_t max_iter = 200;  // Brent needs ~50 here; a cap, so that no f can hang it
+  const auto r = boost::math::tools::brent_find_minima(f, lo, hi, bits, max_iter);
+  if (max_iter >= 200) throw std::domain_error("brent_min: no convergence in 200 iterations");
+  return r.first;
 }
 
 double reversal_sigma(const WorstCase& w, int n) {

@@ -199,10 +199,10 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
   {
     const double sn = 1.73;
     auto B_of = [&](double x) { return table1_row(x, sn)[10]; };
-    const double xmin = golden_section_min(B_of, 1.0, 4.0, 1e-10);
+    const double xmin = brent_min(B_of, 1.0, 4.0);
     const double nu = paper_nu(constants::roitenberg_g);
     out.push_back(number_claim("B-minimum", src("§7 example"), "at s = 1.73 nu, B is least at kr = 2 nu^2",
-                               "golden-section search of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
+                               "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
                                format("B is least at kr = %.4f nu^2 (B = %.4f); printed 2 nu^2 (B = 1.12 in Table 1)", xmin, B_of(xmin))));
     out.push_back(number_claim("sqrt-kr-star", src("§7 example"), "(sqrt(kr))* = 1.41 nu", "sqrt of the minimising kr/nu^2",
                                1.41, std::sqrt(xmin), 0.005, " nu"));

@@ -53,9 +53,11 @@ double worst_case_deviation(const Ballistic& p, double vm);
 cplx kernel_W(const Ballistic& p, double sigma);
 cplx kernel_Theta(const Ballistic& p, double sigma);
 
-// The minimum of a unimodal f on [lo, hi] by golden-section search, to an interval shorter than
-// tol (the argmin of B over kr: the §7 example's claim and the calculator's --minimize-b).
-double golden_section_min(const std::function<double(double)>& f, double lo, double hi, double tol);
+// The argmin of a unimodal f on [lo, hi] by Brent's method (Boost.Math brent_find_minima) to
+// half the digits of a double: near a smooth minimum f changes by only ~(dx)^2, so no search
+// locates it closer than sqrt(epsilon) relative.  The one minimiser of the project: the §7
+// example's claim and the calculator's --minimize-b.
+double brent_min(const std::function<double(double)>& f, double lo, double hi);
 
 // The reversal instants σ_n = (nπ − ε − λ)/q before the evaluation time (7.28).
 double reversal_sigma(const WorstCase& w, int n);
