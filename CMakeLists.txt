@@ -22,6 +22,7 @@ set_property(CACHE GYRO_WITH_CVODE PROPERTY STRINGS AUTO ON OFF)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)  # Debian nlohmann-json3-dev: the results schema in JSON
 
 # Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
 if(PROJECT_IS_TOP_LEVEL)
@@ -92,6 +93,10 @@ add_library(gyro_reference
   reference/gyroframe.cpp)
 target_link_libraries(gyro_reference PUBLIC gyro_ode PRIVATE Boost::headers)  # Boost.Math: brent_min
 
+# The results schema (records and their JSON): what verification stores and the report reads.
+add_library(gyro_results results/json.cpp)
+target_link_libraries(gyro_results PUBLIC gyro_ode PRIVATE nlohmann_json::nlohmann_json)
+
 add_library(gyro_verification
   verification/case.cpp
   verification/case_registry.cpp
@@ -116,7 +121,7 @@ add_library(gyro_verification
   verification/json_reader.cpp
   verification/text.cpp
   verification/reference_solvers.cpp)
-target_link_libraries(gyro_verification PUBLIC gyro_reference gyro_solvers)
+target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers)
 
 # The command line as a library (every command but main), so that tests and fuzz targets link
 # its parsers and readers.
@@ -150,9 +155,10 @@ target_compile_definitions(gyro_cli PRIVATE
 set_target_properties(gyro_ode PROPERTIES EXPORT_NAME ode)
 set_target_properties(gyro_solvers PROPERTIES EXPORT_NAME solvers)
 set_target_properties(gyro_reference PROPERTIES EXPORT_NAME models)
+set_target_properties(gyro_results PROPERTIES EXPORT_NAME results)
 set_target_properties(gyro_verification PROPERTIES EXPORT_NAME verify)
 set_target_properties(gyro_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS gyro_ode gyro_solvers gyro_reference gyro_verification gyro_cli gyrobench
+install(TARGETS gyro_ode gyro_solvers gyro_reference gyro_results gyro_verification gyro_cli gyrobench
   EXPORT gyrobenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

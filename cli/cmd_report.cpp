@@ -13,6 +13,7 @@
 
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/json_writer.hpp"
 #include "gyrobench/verification/text.hpp"
 #include "gyrobench/verification/verify.hpp"
@@ -128,11 +129,22 @@ Environment environment() {
   return e;
 }
 
+// A claim's expected and observed numbers as the tables print them: the orders of a ladder claim,
+// else the printed and the computed value.
+std::optional<double> claim_expected(const ClaimRecord& c) { return c.expected_order ? c.expected_order : c.expected_value; }
+std::optional<double> claim_observed(const ClaimRecord& c) { return c.observed_order ? c.observed_order : c.computed_value; }
+
+// The "observed" column of a solver check: an order or a slope (an accuracy row's measure is
+// its error, in its own columns).
+std::optional<double> row_observed(const VerifyRow& r) {
+  return r.measure == "order" || r.measure == "slope" ? r.measured : std::nullopt;
+}
+
 struct CaseReport {
   CaseInfo info;
   ParamMap params;
-  std::vector<VerifyRow> rows;     // solver rows and claim rows
-  std::vector<ClaimResult> claims;
+  std::vector<VerifyRow> rows;       // solver checks (and failures inside claims)
+  std::vector<ClaimRecord> claims;   // measured once, by verify_claims
   std::vector<std::pair<std::string, std::string>> figures;  // (png relative path, caption)
   std::vector<Table> tables;
 };
@@ -163,15 +175,10 @@ CaseReport collect(const Case& c, const fs::path& figdir) {
   CaseReport r;
   r.info = c.info();
   r.params = resolve_params(c, {});
-  // A case whose claims cannot be evaluated gets a failed row from verify_claims below; its
-  // report section then has no claims, and every other case goes on.
-  try {
-    r.claims = c.claims(r.params);
-  } catch (const CaseInputError&) {
-    throw;
-  } catch (const std::exception&) {
-    r.claims.clear();
-  }
+  // The claims, measured once.  A case whose claims cannot be evaluated gets a failed row and
+  // no claims; every other case goes on.
+  VerifyDocument claims = verify_claims(c);
+  r.claims = std::move(claims.claims);
   const std::string id = r.info.id;
   auto draw = [&](const Figure& f, const std::string& caption) {
     const std::string stem = id + "-" + f.name;
@@ -189,7 +196,7 @@ CaseReport collect(const Case& c, const fs::path& figdir) {
         Series ladder;
         ladder.points = true;
         for (const auto& p : row.ladder) {
-          ladder.x.push_back(p.knob);
+          ladder.x.push_back(p.parameter);
           ladder.y.push_back(p.rel_error);
         }
         Series wp;
@@ -200,11 +207,11 @@ CaseReport collect(const Case& c, const fs::path& figdir) {
           wp.y.push_back(p.rel_error);
         }
         if (row.check == "order") {
-          ladder.label = s.id + " (order " + fmt("%.2f", row.observed.value_or(0)) + ")";
+          ladder.label = s.id + " (order " + fmt("%.2f", row.measured.value_or(0)) + ")";
           conv.series.push_back(ladder);
           work.series.push_back(wp);
         } else if (row.check == "tolerance") {
-          ladder.label = s.id + (row.observed ? " (slope " + fmt("%.2f", *row.observed) + ")" : std::string());
+          ladder.label = s.id + (row.measured ? " (slope " + fmt("%.2f", *row.measured) + ")" : std::string());
           tol.series.push_back(ladder);
           work.series.push_back(wp);
         }
@@ -218,16 +225,16 @@ CaseReport collect(const Case& c, const fs::path& figdir) {
     draw(tol, "Adaptive solvers: error against rtol (atol = rtol x state scale); the legend gives the fitted slope.");
     draw(work, "Work against precision: error against right-hand-side evaluations over the dt and rtol ladders (expm needs none).");
   }
-  for (auto& row : verify_claims(c)) r.rows.push_back(std::move(row));
+  for (auto& row : claims.checks) r.rows.push_back(std::move(row));
   Figure cl{"claims", id + ": approximation error against the small parameter", "small parameter", "relative error", true, true, {}};
   for (const auto& claim : r.claims) {
     if (claim.ladder.size() < 2) continue;
     Series s;
     s.points = true;
-    s.label = claim.name + (claim.observed ? " (order " + fmt("%.2f", *claim.observed) + ")" : std::string());
-    for (const auto& [x, e] : claim.ladder) {
-      s.x.push_back(x);
-      s.y.push_back(e);
+    s.label = claim.claim + (claim.observed_order ? " (order " + fmt("%.2f", *claim.observed_order) + ")" : std::string());
+    for (const auto& p : claim.ladder) {
+      s.x.push_back(p.parameter);
+      s.y.push_back(p.rel_error);
     }
     cl.series.push_back(std::move(s));
   }
@@ -286,15 +293,17 @@ int cmd_report(Args& args) {
   std::map<std::string, int> verdicts, statuses;
   for (const auto& r : reports) {
     for (const auto& row : r.rows) ++verdicts[std::string(verdict_name(row.verdict))];
-    for (const auto& c : r.claims)
+    for (const auto& c : r.claims) {
+      ++verdicts[std::string(verdict_name(c.verdict))];
       if (!c.source.empty()) ++statuses[c.status];
+    }
   }
 
   // ---- CSV -------------------------------------------------------------------------------
   {
     std::ostringstream a, l, c, au;
     a << "case,solver,check,verdict,final_rel,linf_rel,l2_rel,scd,final_abs,linf_abs,l2_abs,rhs_evals,jacobian_evals,steps_accepted,steps_rejected,matrix_exponentials,observed,expected,detail\n";
-    l << "case,solver,check,knob,rel_error,rhs_evals\n";
+    l << "case,solver,check,parameter,rel_error,rhs_evals\n";
     c << "case,claim,verdict,status,source,expected,observed,statement,truth,detail\n";
     au << "paper,source,case,claim,statement,printed,computed,rel_diff,status,detail\n";
     for (const auto& r : reports) {
@@ -309,20 +318,21 @@ int cmd_report(Args& args) {
         else
           a << ",,,,,,,";
         a << ',' << row.counters.rhs_evals << ',' << row.counters.jacobian_evals << ',' << row.counters.steps_accepted
-          << ',' << row.counters.steps_rejected << ',' << row.counters.matrix_exponentials << ',' << opt(row.observed)
+          << ',' << row.counters.steps_rejected << ',' << row.counters.matrix_exponentials << ',' << opt(row_observed(row))
           << ',' << opt(row.expected) << ',' << csv(row.detail) << '\n';
         for (const auto& p : row.ladder)
-          l << row.case_id << ',' << row.solver << ',' << row.check << ',' << fmt("%.6e", p.knob) << ','
+          l << row.case_id << ',' << row.solver << ',' << row.check << ',' << fmt("%.6e", p.parameter) << ','
             << fmt("%.6e", p.rel_error) << ',' << p.rhs_evals << '\n';
       }
       for (const auto& cl : r.claims) {
-        c << r.info.id << ',' << csv(cl.name) << ',' << (cl.holds ? "pass" : "finding") << ',' << csv(cl.status) << ','
-          << csv(cl.source) << ',' << opt(cl.expected) << ',' << opt(cl.observed) << ',' << csv(cl.statement) << ','
-          << csv(cl.truth) << ',' << csv(cl.detail) << '\n';
-        for (const auto& [x, e] : cl.ladder)
-          l << r.info.id << ',' << csv(cl.name) << ",claim," << fmt("%.6e", x) << ',' << fmt("%.6e", e) << ",0\n";
+        c << r.info.id << ',' << csv(cl.claim) << ',' << verdict_name(cl.verdict) << ',' << csv(cl.status) << ','
+          << csv(cl.source) << ',' << opt(claim_expected(cl)) << ',' << opt(claim_observed(cl)) << ','
+          << csv(cl.statement) << ',' << csv(cl.truth) << ',' << csv(cl.detail) << '\n';
+        for (const auto& p : cl.ladder)
+          l << r.info.id << ',' << csv(cl.claim) << ",claim," << fmt("%.6e", p.parameter) << ',' << fmt("%.6e", p.rel_error)
+            << ",0\n";
         if (!cl.source.empty())
-          au << csv(r.info.paper) << ',' << csv(cl.source) << ',' << r.info.id << ',' << csv(cl.name) << ','
+          au << csv(r.info.paper) << ',' << csv(cl.source) << ',' << r.info.id << ',' << csv(cl.claim) << ','
              << csv(cl.statement) << ',' << csv(cl.printed) << ',' << csv(cl.computed) << ',' << opt(cl.rel_diff) << ','
              << cl.status << ',' << csv(cl.detail) << '\n';
       }
@@ -344,72 +354,15 @@ int cmd_report(Args& args) {
     write_file(tmp / "paper_audit.csv", au.str());
   }
 
-  // ---- results.json ----------------------------------------------------------------------
+  // ---- results.json: the results schema, as verify --json writes it ----------------------
   {
-    std::ostringstream o;
-    JsonWriter w(o);
-    w.begin_object();
-    w.key("environment").begin_object();
-    for (const auto& [k, v] : env.items) w.field(k, v);
-    w.end_object();
-    w.key("summary").begin_object();
-    for (const auto& [k, v] : verdicts) w.field(k, static_cast<long>(v));
-    w.key("audit").begin_object();
-    for (const auto& [k, v] : statuses) w.field(k, static_cast<long>(v));
-    w.end_object().end_object();
-    w.key("cases").begin_array();
+    VerifyDocument doc;
+    doc.environment = env.items;
     for (const auto& r : reports) {
-      w.begin_object()
-          .field("id", r.info.id)
-          .field("title", r.info.title)
-          .field("paper", r.info.paper)
-          .field("section", r.info.section)
-          .field("equations", r.info.equations)
-          .field("kind", kind_name(r.info.kind))
-          .field("reference", r.info.reference);
-      w.key("parameters").begin_object();
-      for (const auto& [k, v] : r.params) w.field(k, v);
-      w.end_object();
-      w.key("rows").begin_array();
-      for (const auto& row : r.rows) {
-        if (row.check == "claim") continue;
-        w.begin_object().field("solver", row.solver).field("check", row.check).field("verdict", verdict_name(row.verdict))
-            .field("rule", row.rule).field("detail", row.detail);
-        if (row.observed) w.field("observed", *row.observed);
-        if (row.expected) w.field("expected", *row.expected);
-        if (row.errors)
-          w.key("errors").begin_object().field("final_rel", row.errors->final_rel).field("linf_rel", row.errors->linf_rel)
-              .field("l2_rel", row.errors->l2_rel).field("scd", row.errors->scd).field("scale", row.errors->scale).end_object();
-        w.key("counters").begin_object().field("rhs_evals", row.counters.rhs_evals)
-            .field("steps_accepted", row.counters.steps_accepted).field("steps_rejected", row.counters.steps_rejected)
-            .end_object();
-        w.end_object();
-      }
-      w.end_array();
-      w.key("claims").begin_array();
-      for (const auto& cl : r.claims) {
-        w.begin_object().field("name", cl.name).field("holds", cl.holds).field("statement", cl.statement)
-            .field("truth", cl.truth).field("detail", cl.detail).field("source", cl.source).field("printed", cl.printed)
-            .field("computed", cl.computed).field("status", cl.status);
-        if (cl.expected) w.field("expected", *cl.expected);
-        if (cl.observed) w.field("observed", *cl.observed);
-        if (cl.rel_diff) w.field("rel_diff", *cl.rel_diff);
-        if (!cl.ladder.empty()) {
-          w.key("ladder").begin_array();
-          for (const auto& [x, e] : cl.ladder) w.begin_object().field("parameter", x).field("rel_error", e).end_object();
-          w.end_array();
-        }
-        w.end_object();
-      }
-      w.end_array();
-      w.key("figures").begin_array();
-      for (const auto& f : r.figures) w.value(f.first);
-      w.end_array();
-      w.end_object();
+      doc.checks.insert(doc.checks.end(), r.rows.begin(), r.rows.end());
+      doc.claims.insert(doc.claims.end(), r.claims.begin(), r.claims.end());
     }
-    w.end_array().end_object();
-    o << '\n';
-    write_file(tmp / "results.json", o.str());
+    write_file(tmp / "results.json", verify_document_json(doc));
   }
 
   // ---- the document ----------------------------------------------------------------------
@@ -480,7 +433,7 @@ int cmd_report(Args& args) {
       solver_rows.push_back({row.solver, row.check, std::string(verdict_name(row.verdict)),
                              row.errors ? sci(row.errors->final_rel) : "", row.errors ? sci(row.errors->linf_rel) : "",
                              row.errors ? sci(row.errors->l2_rel) : "", row.errors ? fmt("%.1f", row.errors->scd) : "",
-                             row.observed ? fmt("%.3f", *row.observed) : "", row.expected ? fmt("%.0f", *row.expected) : "",
+                             row_observed(row) ? fmt("%.3f", *row_observed(row)) : "", row.expected ? fmt("%.0f", *row.expected) : "",
                              std::to_string(row.counters.rhs_evals), std::to_string(row.counters.steps_accepted),
                              row.detail});
     }
@@ -488,9 +441,11 @@ int cmd_report(Args& args) {
       d.table({"solver", "check", "verdict", "final rel", "linf rel", "l2 rel", "scd", "observed", "expected",
                "RHS evals", "steps", "measured"},
               solver_rows);
-    for (const auto& c : r.claims)
-      claim_rows.push_back({c.name, c.holds ? "pass" : "finding", c.status, c.expected ? fmt("%.4g", *c.expected) : "",
-                            c.observed ? fmt("%.4g", *c.observed) : "", c.statement, c.detail});
+    for (const auto& c : r.claims) {
+      const auto e = claim_expected(c), o = claim_observed(c);
+      claim_rows.push_back({c.claim, std::string(verdict_name(c.verdict)), c.status, e ? fmt("%.4g", *e) : "",
+                            o ? fmt("%.4g", *o) : "", c.statement, c.detail});
+    }
     if (!claim_rows.empty())
       d.table({"claim", "verdict", "status", "expected", "observed", "statement", "measured"}, claim_rows);
     for (const auto& t : r.tables) {

@@ -3,7 +3,7 @@
 
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/verify.hpp"
 
 #include <fnmatch.h>
@@ -35,7 +35,8 @@ a "finding" (reported with its numbers; it does not fail the run).
 
   --case GLOB     only cases whose id matches (shell pattern, e.g. 'r5-*')
   --solver GLOB   only solvers whose id matches
-  --json FILE     also write every row, with its error norms and ladders, to FILE (checked
+  --json FILE     also write every check and claim to FILE in the results schema
+                  (gyrobench.verify, schema_version 1; the README lists the fields) (checked
                   before the work: a folder or a missing parent folder is refused; written
                   whole, through a temporary file renamed over FILE)
 
@@ -44,56 +45,6 @@ exit codes: 0 every check passed, 1 a check failed, 2 bad usage.
 
 bool matches(const std::string& pattern, const std::string& id) {
   return fnmatch(pattern.c_str(), id.c_str(), 0) == 0;
-}
-
-void write_json(const std::string& path, const std::vector<VerifyRow>& rows) {
-  // The whole document first (JsonWriter refuses a non-finite number before anything is
-  // written), then one atomic write.
-  std::ostringstream os;
-  {
-    JsonWriter w(os);
-    w.begin_object().key("rows").begin_array();
-    for (const auto& r : rows) {
-      w.begin_object()
-          .field("case", r.case_id)
-          .field("solver", r.solver)
-          .field("check", r.check)
-          .field("verdict", verdict_name(r.verdict))
-          .field("rule", r.rule)
-          .field("detail", r.detail);
-      if (r.observed) w.field("observed", *r.observed);
-      if (r.expected) w.field("expected", *r.expected);
-      if (r.errors) {
-        w.key("errors").begin_object()
-            .field("scale", r.errors->scale)
-            .field("final_rel", r.errors->final_rel)
-            .field("linf_rel", r.errors->linf_rel)
-            .field("l2_rel", r.errors->l2_rel)
-            .field("final_abs", r.errors->final_abs)
-            .field("linf_abs", r.errors->linf_abs)
-            .field("l2_abs", r.errors->l2_abs)
-            .field("scd", r.errors->scd)
-            .end_object();
-      }
-      w.key("counters").begin_object()
-          .field("rhs_evals", r.counters.rhs_evals)
-          .field("jacobian_evals", r.counters.jacobian_evals)
-          .field("steps_accepted", r.counters.steps_accepted)
-          .field("steps_rejected", r.counters.steps_rejected)
-          .field("matrix_exponentials", r.counters.matrix_exponentials)
-          .end_object();
-      if (!r.ladder.empty()) {
-        w.key("ladder").begin_array();
-        for (const auto& p : r.ladder)
-          w.begin_object().field("knob", p.knob).field("rel_error", p.rel_error).field("rhs_evals", p.rhs_evals).end_object();
-        w.end_array();
-      }
-      w.end_object();
-    }
-    w.end_array().end_object();
-    os << '\n';
-  }
-  write_output_file(path, os.str());
 }
 
 }  // namespace
@@ -121,32 +72,42 @@ int cmd_verify(Args& args) {
   if (cases.empty()) throw UsageError("verify: no case matches '" + case_glob + "'");
   if (solvers.empty()) throw UsageError("verify: no solver matches '" + solver_glob + "'");
 
-  std::vector<VerifyRow> rows;
+  VerifyDocument doc;
   int passed = 0, failed = 0, na = 0, findings = 0;
   std::printf("%-17s %-24s %-10s %-15s %s\n", "case", "solver", "check", "verdict", "measured");
   std::size_t done = 0;
   const std::size_t total = cases.size() * solvers.size();
   const bool tty = isatty(fileno(stderr));
+  // One line per solver check and per claim (a claim's id in the solver column, check "claim").
+  auto line = [&](const std::string& case_id, const std::string& who, const std::string& check, Verdict v,
+                  const std::string& detail) {
+    if (tty) std::fprintf(stderr, "\r\033[K");
+    std::printf("%-17s %-24s %-10s %-15s %s\n", case_id.c_str(), who.c_str(), check.c_str(),
+                std::string(verdict_name(v)).c_str(), detail.c_str());
+    std::fflush(stdout);
+    switch (v) {
+      case Verdict::pass: ++passed; break;
+      case Verdict::fail: ++failed; break;
+      case Verdict::not_applicable: ++na; break;
+      case Verdict::finding: ++findings; break;
+    }
+  };
   auto emit = [&](std::vector<VerifyRow> batch) {
     for (auto& r : batch) {
-      if (tty) std::fprintf(stderr, "\r\033[K");
-      std::printf("%-17s %-24s %-10s %-15s %s\n", r.case_id.c_str(), r.solver.c_str(), r.check.c_str(),
-                  std::string(verdict_name(r.verdict)).c_str(), r.detail.c_str());
-      std::fflush(stdout);
-      switch (r.verdict) {
-        case Verdict::pass: ++passed; break;
-        case Verdict::fail: ++failed; break;
-        case Verdict::not_applicable: ++na; break;
-        case Verdict::finding: ++findings; break;
-      }
-      rows.push_back(std::move(r));
+      line(r.case_id, r.solver, r.check, r.verdict, r.detail);
+      doc.checks.push_back(std::move(r));
     }
   };
   for (const Case* c : cases) {
     // Asymptotic cases are judged by their claims (the approximation against the exact
     // solution of the model); their reference is the approximation, so no solver rule applies.
     // Invariant cases have an exact reference: solver rows and claims both.
-    emit(verify_claims(*c));  // the printed statements behind the case
+    VerifyDocument claims = verify_claims(*c);  // the printed statements behind the case
+    emit(std::move(claims.checks));
+    for (auto& cl : claims.claims) {
+      line(cl.case_id, cl.claim, "claim", cl.verdict, cl.detail);
+      doc.claims.push_back(std::move(cl));
+    }
     if (c->info().kind == CaseKind::asymptotic) {
       done += solvers.size();
       continue;
@@ -158,7 +119,7 @@ int cmd_verify(Args& args) {
     }
   }
   if (tty) std::fprintf(stderr, "\r\033[K");
-  if (!json_path.empty()) write_json(json_path, rows);
+  if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
   std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings\n", passed, failed, na, findings);
   return failed ? kExitFailed : kExitOk;
 }

@@ -31,6 +31,8 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
   c.statement = std::move(statement);
   c.truth = std::move(truth);
   c.expected = expected;
+  c.ladder_parameter = param_name;
+  c.bound = kClaimOrderTol;
   std::vector<double> xs, ys;
   for (double x : params) {
     const double e = rel_error(x);
@@ -81,6 +83,7 @@ inline ClaimResult number_claim(std::string name, std::string source, std::strin
   c.truth = std::move(truth);
   c.expected = printed;
   c.observed = computed;
+  c.bound = tol;
   c.holds = std::abs(computed - printed) <= tol;
   c.rel_diff = printed != 0 ? (computed - printed) / std::abs(printed) : computed;
   char buf[96];
@@ -113,6 +116,7 @@ inline ClaimResult check_claim(std::string name, std::string source, std::string
   c.computed = std::move(computed);
   c.expected = 0.0;
   c.observed = measured;
+  c.bound = bound;
   c.holds = measured <= bound;
   c.status = c.holds ? "confirmed" : "deviates";
   char buf[96];

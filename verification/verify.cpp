@@ -8,16 +8,6 @@
 
 namespace gyro {
 
-std::string_view verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::pass: return "pass";
-    case Verdict::fail: return "FAIL";
-    case Verdict::not_applicable: return "not applicable";
-    case Verdict::finding: return "finding";
-  }
-  return "?";
-}
-
 double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim) {
   return std::max(100 * rtol, 2 * std::sqrt(static_cast<double>(dim)) * rtol *
                                   static_cast<double>(accepted_steps));
@@ -31,6 +21,16 @@ SolverOptions adaptive_options(double rtol, double scale) {
   // atol in the units of the state: the same relative demand on a state of size `scale`.
   o.atol = rtol * (scale > 0 ? scale : 1.0);
   return o;
+}
+
+// The judged quantity as data (the bound beside the prose of `rule`).  Relative errors, orders
+// and slopes are pure numbers: unit "1".
+void judged(VerifyRow& r, const char* measure, double value, BoundKind kind, double bound) {
+  r.measure = measure;
+  r.measured = value;
+  r.bound_kind = kind;
+  r.bound = bound;
+  r.unit = "1";
 }
 
 VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* check) {
@@ -63,8 +63,34 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
 
 }  // namespace
 
-std::vector<VerifyRow> verify_claims(const Case& c, const ParamMap& overrides) {
-  std::vector<VerifyRow> rows;
+ClaimRecord claim_record(const std::string& case_id, const ClaimResult& cl) {
+  ClaimRecord r;
+  r.case_id = case_id;
+  r.claim = cl.name;
+  r.source = cl.source;
+  r.statement = cl.statement;
+  r.truth = cl.truth;
+  r.printed = cl.printed;
+  r.computed = cl.computed;
+  r.rel_diff = cl.rel_diff;
+  r.status = cl.status;
+  r.verdict = cl.holds ? Verdict::pass : Verdict::finding;
+  r.detail = cl.detail;
+  r.bound = cl.bound;
+  if (!cl.ladder.empty()) {  // a ladder claim: expected and observed are orders
+    r.expected_order = cl.expected;
+    r.observed_order = cl.observed;
+    r.ladder_parameter = cl.ladder_parameter;
+    for (const auto& [x, e] : cl.ladder) r.ladder.push_back({x, e, 0});
+  } else {  // a number: the printed value (or 0 for a residual) and the computed one
+    r.expected_value = cl.expected;
+    r.computed_value = cl.observed;
+  }
+  return r;
+}
+
+VerifyDocument verify_claims(const Case& c, const ParamMap& overrides) {
+  VerifyDocument doc;
   std::vector<ClaimResult> claims;
   try {
     claims = c.claims(resolve_params(c, overrides));
@@ -80,8 +106,8 @@ std::vector<VerifyRow> verify_claims(const Case& c, const ParamMap& overrides) {
     r.verdict = Verdict::fail;
     r.rule = "the case's claims evaluate";
     r.detail = e.what();
-    rows.push_back(std::move(r));
-    return rows;
+    doc.checks.push_back(std::move(r));
+    return doc;
   }
   for (const ClaimResult& cl : claims) {
     for (const auto& [solver, message] : cl.solver_failures) {
@@ -92,21 +118,11 @@ std::vector<VerifyRow> verify_claims(const Case& c, const ParamMap& overrides) {
       f.verdict = Verdict::fail;
       f.rule = "the solver completes the solves of claim " + cl.name;
       f.detail = message;
-      rows.push_back(std::move(f));
+      doc.checks.push_back(std::move(f));
     }
-    VerifyRow r;
-    r.case_id = c.info().id;
-    r.solver = cl.name;
-    r.check = "claim";
-    r.verdict = cl.holds ? Verdict::pass : Verdict::finding;
-    r.rule = cl.statement + " [against: " + cl.truth + "]";
-    r.detail = cl.detail;
-    r.observed = cl.observed;
-    r.expected = cl.expected;
-    for (const auto& [x, e] : cl.ladder) r.ladder.push_back({x, e, 0});
-    rows.push_back(std::move(r));
+    doc.claims.push_back(claim_record(c.info().id, cl));
   }
-  return rows;
+  return doc;
 }
 
 std::vector<double> dt_ladder(const CaseRun& run) {
@@ -133,6 +149,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     r.rule = "rel linf <= " + format("%.0e", kExactTol);
     if (measure(run, s, SolverOptions{}, r, m, c)) {
       r.errors = m;
+      judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol);
       r.verdict = m.linf_rel <= kExactTol ? Verdict::pass : Verdict::fail;
       r.detail = "rel linf " + format("%.2e", m.linf_rel);
     }
@@ -144,6 +161,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     auto judge = [&](VerifyRow& row) {
       const double bound = adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, dim);
       row.errors = m;
+      judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
       row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
       row.detail = "rel linf " + format("%.2e", m.linf_rel) + " (bound " + format("%.1e", bound) + " for " +
                    std::to_string(c.steps_accepted) + " steps)";
@@ -169,6 +187,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     for (double rtol : kRtolLadder) {
       if (!measure(run, s, adaptive_options(rtol, scale), t, m, c, false, &sparse)) break;
       t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals});
+      t.ladder_parameter = "rtol";
       if (m.linf_rel > std::max(prev, kRoundoffFloor)) monotone = false;
       prev = m.linf_rel;
       // A rung informs the slope only if its error is set by the tolerance: above the round-off
@@ -184,14 +203,14 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       // A slope needs three informative rungs; with fewer the solver is far more accurate than
       // asked on most of the ladder, and monotonicity is what is left to check.
       if (xs.size() >= 3) {
-        t.observed = loglog_slope(xs, ys);
-        d << "slope " << format("%.2f", *t.observed) << " over " << xs.size() << " rungs";
+        judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
+        d << "slope " << format("%.2f", *t.measured) << " over " << xs.size() << " rungs";
       } else {
         d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol or at the round-off floor)";
       }
       if (!monotone) d << "; error grew as rtol fell";
       t.detail = d.str();
-      const bool slope_ok = !t.observed || *t.observed >= 0.5;
+      const bool slope_ok = !t.measured || *t.measured >= 0.5;
       t.verdict = monotone && slope_ok ? Verdict::pass : Verdict::fail;
     }
     rows.push_back(t);
@@ -215,6 +234,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       o.dt = dt;
       if (!measure(run, s, o, r, m, c)) break;
       r.ladder.push_back({dt, m.linf_rel, c.rhs_evals});
+      r.ladder_parameter = "dt";
       xs.push_back(dt);
       ys.push_back(std::max(m.linf_rel, 1e-300));
       r.errors = m;
@@ -231,9 +251,9 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         r.detail = "exact to rounding on every rung (largest rel linf " + format("%.2e", *std::max_element(ys.begin(), ys.end())) +
                    "): order not measurable here";
       } else {
-        r.observed = loglog_slope(xs, ys);
-        r.verdict = std::abs(*r.observed - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-        r.detail = "observed order " + format("%.3f", *r.observed) + ", finest rel linf " + format("%.2e", ys.back());
+        judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
+        r.verdict = std::abs(*r.measured - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
+        r.detail = "observed order " + format("%.3f", *r.measured) + ", finest rel linf " + format("%.2e", ys.back());
       }
     }
     rows.push_back(r);

@@ -18,6 +18,8 @@ gyro_test(test_solver_interface)
 gyro_test(test_registry)
 gyro_test(test_case_registry)
 gyro_test(test_json_writer)
+gyro_test(test_results_schema)
+target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
 gyro_test(test_claims)
 gyro_test(test_report)
 target_compile_definitions(test_report PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,9 +5,10 @@
 #   ode            the problem type (headers only, include/gyrobench/ode) -> ode
 #   reference/     the papers (models)         -> reference, ode
 #   solvers/       the integrators             -> solvers, ode
-#   verification/  cases, rules, tests         -> verification, reference, solvers, ode (tests: + cli)
-#   cli/           the command line, report    -> cli, verification, reference, solvers, ode
-#   benchmarks/                                -> benchmarks, verification, reference, solvers, ode
+#   results/       the results schema (data)   -> results, ode
+#   verification/  cases, rules, tests         -> verification, results, reference, solvers, ode (tests: + cli)
+#   cli/           the command line, report    -> cli, verification, results, reference, solvers, ode
+#   benchmarks/                                -> benchmarks, verification, results, reference, solvers, ode
 # Usage: layers_test.sh SOURCE_DIR.  Exits 1 and names each include that crosses a layer.
 set -u
 root=$(cd "$1" && pwd)
@@ -17,10 +18,11 @@ allowed() {  # allowed FROM_LAYER TO_LAYER
     ode:ode) return 0 ;;
     reference:reference|reference:ode) return 0 ;;
     solvers:solvers|solvers:ode) return 0 ;;
-    verification:verification|verification:reference|verification:solvers|verification:ode) return 0 ;;
+    results:results|results:ode) return 0 ;;
+    verification:verification|verification:results|verification:reference|verification:solvers|verification:ode) return 0 ;;
     verification/tests:cli) return 0 ;;
-    cli:cli|cli:verification|cli:reference|cli:solvers|cli:ode) return 0 ;;
-    benchmarks:benchmarks|benchmarks:verification|benchmarks:reference|benchmarks:solvers|benchmarks:ode) return 0 ;;
+    cli:cli|cli:verification|cli:results|cli:reference|cli:solvers|cli:ode) return 0 ;;
+    benchmarks:benchmarks|benchmarks:verification|benchmarks:results|benchmarks:reference|benchmarks:solvers|benchmarks:ode) return 0 ;;
   esac
   return 1
 }
@@ -52,7 +54,7 @@ while IFS= read -r file; do
       echo "FAIL: public header $rel includes $trel, which is not installed"; fail=1 ;;
     esac
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
-done < <(find "$root/include" "$root/reference" "$root/solvers" "$root/verification" "$root/cli" "$root/benchmarks" \
+done < <(find "$root/include" "$root/reference" "$root/solvers" "$root/results" "$root/verification" "$root/cli" "$root/benchmarks" \
            -name '*.hpp' -o -name '*.cpp' | sort)
 [ "$checked" -gt 100 ] || { echo "FAIL: only $checked includes checked: the scan is broken"; fail=1; }
 [ $fail = 0 ] && echo "layers: $checked project includes, each within its layer, none through ../"

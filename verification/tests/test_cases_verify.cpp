@@ -49,15 +49,15 @@ TEST_P(CaseSolver, PassesItsRule) {
     } else {
       EXPECT_EQ(r.verdict, Verdict::pass) << r.check << ": " << r.rule << " — " << r.detail;
     }
-    if (r.check == "order" && r.observed) {
-      EXPECT_NEAR(*r.observed, *r.expected, kOrderTol);
+    if (r.check == "order" && r.measured) {
+      EXPECT_NEAR(*r.measured, *r.expected, kOrderTol);
     }
-    if (r.check == "order" && !r.observed) {
+    if (r.check == "order" && !r.measured) {
       // Order not measurable: every rung must then be at the round-off floor.
       for (const auto& p : r.ladder) EXPECT_LE(p.rel_error, kRoundoffFloor) << r.detail;
     }
-    if (r.check == "tolerance" && r.observed) {
-      EXPECT_GE(*r.observed, 0.5);
+    if (r.check == "tolerance" && r.measured) {
+      EXPECT_GE(*r.measured, 0.5);
     }
   }
 }

@@ -52,10 +52,11 @@ TEST(Claims, RollingExampleNumbers) {
 
 // The claim rows of `gyrobench verify`: a finding is reported as such, not as pass or fail.
 TEST(Claims, VerifyRowsCarryFindings) {
-  const auto rows = verify_claims(*find_case("r4-rolling-fast"));
+  const VerifyDocument doc = verify_claims(*find_case("r4-rolling-fast"));
+  EXPECT_TRUE(doc.checks.empty());  // no solver failed inside a claim
   int findings = 0;
-  for (const auto& r : rows) {
-    EXPECT_EQ(r.check, "claim");
+  for (const auto& r : doc.claims) {
+    EXPECT_EQ(r.case_id, "r4-rolling-fast");
     EXPECT_NE(r.verdict, Verdict::fail);
     findings += r.verdict == Verdict::finding;
   }

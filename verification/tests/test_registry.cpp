@@ -84,8 +84,8 @@ TEST(Registry, OwnSolverRunsLikeABuiltInOne) {
       EXPECT_EQ(row.verdict, Verdict::pass) << case_id << " " << row.check << ": " << row.detail;
       if (row.check == "order") {
         order_checked = true;
-        ASSERT_TRUE(row.observed.has_value()) << row.detail;
-        EXPECT_NEAR(*row.observed, 2.0, 0.15) << case_id;  // the rule's own tolerance
+        ASSERT_TRUE(row.measured.has_value()) << row.detail;
+        EXPECT_NEAR(*row.measured, 2.0, 0.15) << case_id;  // the rule's own tolerance
       }
     }
     EXPECT_TRUE(order_checked) << case_id;
@@ -157,16 +157,19 @@ TEST(Registry, SolverFailuresInClaimsAreRowsNotAborts) {
     c.solver_failures = {{"test_midpoint_b", "step limit reached"}};
     return std::vector<ClaimResult>{c};
   });
-  const auto rows = verify_claims(with_failure);
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].solver, "test_midpoint_b");
-  EXPECT_EQ(rows[0].verdict, Verdict::fail);
-  EXPECT_EQ(rows[0].detail, "step limit reached");
-  EXPECT_EQ(rows[1].check, "claim");
-  EXPECT_EQ(rows[1].verdict, Verdict::pass);
+  const VerifyDocument doc = verify_claims(with_failure);
+  ASSERT_EQ(doc.checks.size(), 1u);
+  EXPECT_EQ(doc.checks[0].solver, "test_midpoint_b");
+  EXPECT_EQ(doc.checks[0].check, "claim-solve");
+  EXPECT_EQ(doc.checks[0].verdict, Verdict::fail);
+  EXPECT_EQ(doc.checks[0].detail, "step limit reached");
+  ASSERT_EQ(doc.claims.size(), 1u);
+  EXPECT_EQ(doc.claims[0].claim, "some-claim");
+  EXPECT_EQ(doc.claims[0].verdict, Verdict::pass);
   GivenClaims throwing([]() -> std::vector<ClaimResult> { throw std::runtime_error("reference solve broke down"); });
-  const auto bad = verify_claims(throwing);
-  ASSERT_EQ(bad.size(), 1u);
-  EXPECT_EQ(bad[0].verdict, Verdict::fail);
-  EXPECT_EQ(bad[0].detail, "reference solve broke down");
+  const VerifyDocument bad = verify_claims(throwing);
+  ASSERT_EQ(bad.checks.size(), 1u);
+  EXPECT_TRUE(bad.claims.empty());
+  EXPECT_EQ(bad.checks[0].verdict, Verdict::fail);
+  EXPECT_EQ(bad.checks[0].detail, "reference solve broke down");
 }

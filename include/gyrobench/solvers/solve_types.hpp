@@ -2,6 +2,7 @@
 // problem itself is the ode layer's (ode/problem.hpp).
 #pragma once
 
+#include "gyrobench/ode/counters.hpp"
 #include "gyrobench/ode/problem.hpp"
 
 #include <stdexcept>
@@ -19,14 +20,6 @@ struct SolverOptions {
   // (13,643, rosenbrock4 on r4-rolling), and reached in about a second (~1-2 us a step on the
   // gyroframe), so a hopeless tolerance fails fast instead of hanging.
   long max_steps = 1'000'000;
-};
-
-struct Counters {
-  long rhs_evals = 0;
-  long jacobian_evals = 0;
-  long steps_accepted = 0;
-  long steps_rejected = 0;
-  long matrix_exponentials = 0;
 };
 
 enum class SolveStatus { ok, not_applicable, failed };

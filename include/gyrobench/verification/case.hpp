@@ -107,6 +107,8 @@ struct ClaimResult {
   std::optional<double> expected;  // expected order, or the printed value
   std::optional<double> observed;  // observed order, or the computed value
   std::vector<std::pair<double, double>> ladder;  // (small parameter, relative error)
+  std::string ladder_parameter;                   // the small parameter's name
+  std::optional<double> bound;  // the judging bound: order tolerance, or |computed - printed|
   bool holds = false;     // false: a finding
   std::string detail;     // the numbers in words
   // For the papers' audit: where the claim is printed, what is printed, what gyrobench

@@ -8,6 +8,7 @@
 //   fixed-step solvers observed order from step halving = declared order ± 0.15
 #pragma once
 
+#include "gyrobench/results/records.hpp"
 #include "gyrobench/verification/metrics.hpp"
 
 #include <optional>
@@ -16,28 +17,7 @@
 
 namespace gyro {
 
-enum class Verdict { pass, fail, not_applicable, finding };
-std::string_view verdict_name(Verdict v);
-
-struct LadderPoint {
-  double knob;       // dt (s) or rtol
-  double rel_error;  // rel l∞ error
-  long rhs_evals;
-};
-
-struct VerifyRow {
-  std::string case_id;
-  std::string solver;
-  std::string check;   // "accuracy", "order", "tolerance", "dense", "complex-form"
-  Verdict verdict = Verdict::pass;
-  std::string rule;    // the criterion, e.g. "rel linf <= 1e-8 at rtol 1e-10"
-  std::string detail;  // the measured value(s) in words, or why not applicable
-  std::optional<ErrorMetrics> errors;
-  Counters counters;
-  std::optional<double> observed;  // order, slope, ...
-  std::optional<double> expected;
-  std::vector<LadderPoint> ladder;
-};
+// Verdict, VerifyRow, LadderPoint and ClaimRecord are the results schema's (results/records.hpp).
 
 // Pass thresholds (relative l∞ errors).
 // expm: the only errors are those of the Padé approximant and of rounding in the ~1e3
@@ -72,9 +52,13 @@ inline constexpr double kFormsTol = 1e-13;
 std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run,
                                      const SolverInfo& solver);
 
-// The claims of an asymptotic or invariant case as rows: check "claim", verdict pass when the
-// claim holds as measured, "finding" when it does not (the numbers say by how much).
-std::vector<VerifyRow> verify_claims(const Case& c, const ParamMap& overrides = {});
+// The claims of a case, measured once: one ClaimRecord per claim (verdict pass when the claim
+// holds as measured, "finding" when it does not: the numbers say by how much), and in `checks`
+// a failed row per solver that failed inside a claim (check "claim-solve") or, when the claims
+// cannot be evaluated at all, one failed row (solver and check "claims").
+VerifyDocument verify_claims(const Case& c, const ParamMap& overrides = {});
+// A case's claim as stored.
+ClaimRecord claim_record(const std::string& case_id, const ClaimResult& c);
 
 // The dt ladder used for fixed-step order checks: c / fastest_rate, c = 0.2, 0.1, 0.05, 0.025.
 std::vector<double> dt_ladder(const CaseRun& run);

@@ -1,0 +1,54 @@
+// The results schema in JSON (nlohmann-json): one to_json/from_json per record type, and the
+// documents with their schema name and version.  Every number stored is finite (a non-finite one
+// is a bug upstream: writing it throws); an optional field that is absent is "not measured".
+//
+//   {"schema": "gyrobench.verify", "schema_version": 1,
+//    "checks": [VerifyRow...], "claims": [ClaimRecord...]}
+//
+// The README's "Results schema" lists every field with its unit.
+#pragma once
+
+#include "gyrobench/results/records.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace gyro {
+
+inline constexpr int kSchemaVersion = 1;
+inline constexpr const char* kVerifySchema = "gyrobench.verify";
+
+// Stored results that cannot be read: one line naming the file and the problem.
+class ResultsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void to_json(nlohmann::ordered_json& j, const Counters& c);
+void from_json(const nlohmann::ordered_json& j, Counters& c);
+void to_json(nlohmann::ordered_json& j, const ErrorMetrics& m);
+void from_json(const nlohmann::ordered_json& j, ErrorMetrics& m);
+void to_json(nlohmann::ordered_json& j, const LadderPoint& p);
+void from_json(const nlohmann::ordered_json& j, LadderPoint& p);
+void to_json(nlohmann::ordered_json& j, const VerifyRow& r);
+void from_json(const nlohmann::ordered_json& j, VerifyRow& r);
+void to_json(nlohmann::ordered_json& j, const ClaimRecord& c);
+void from_json(const nlohmann::ordered_json& j, ClaimRecord& c);
+void to_json(nlohmann::ordered_json& j, const VerifyDocument& d);  // with "schema" and "schema_version"
+void from_json(const nlohmann::ordered_json& j, VerifyDocument& d);  // checks both
+
+Verdict parse_verdict(std::string_view id);        // throws ResultsError for an unknown id
+BoundKind parse_bound_kind(std::string_view id);   // likewise
+
+// The document as text (indented, one trailing newline).
+std::string verify_document_json(const VerifyDocument& d);
+// From text; `name` (the file) heads every error: "NAME: problem".
+VerifyDocument parse_verify_document(std::string_view text, const std::string& name);
+// From a file: unreadable, not JSON, another schema or version, a field of the wrong type — each
+// a ResultsError "FILE: problem".
+VerifyDocument read_verify_document(const std::string& path);
+
+}  // namespace gyro

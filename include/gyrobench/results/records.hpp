@@ -1,0 +1,102 @@
+// The results schema: what gyrobench measures, as data.  One record type per kind of result —
+// a solver check, a claim of a paper, a ladder point — and the document that holds them, the
+// same in every file that stores them (verify --json, the report's results.json).  The JSON form
+// and its version are in results/json.hpp; the README's "Results schema" lists every field.
+//
+// The layer depends on ode/counters.hpp only: a program that reads stored results (the report)
+// links no solver and no model.
+#pragma once
+
+#include "gyrobench/ode/counters.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace gyro {
+
+enum class Verdict { pass, fail, not_applicable, finding };
+std::string_view verdict_name(Verdict v);  // as printed: "pass", "FAIL", "not applicable", "finding"
+std::string_view verdict_id(Verdict v);    // as stored: "pass", "fail", "not_applicable", "finding"
+
+// Error norms of a numerical trajectory against its reference on the output grid.
+struct ErrorMetrics {
+  double scale = 0;      // max |reference| over grid and components (relative errors use it)
+  double final_abs = 0;  // max over components at the last output time
+  double linf_abs = 0;   // max over grid and components
+  double l2_abs = 0;     // RMS over grid and components
+  double final_rel = 0, linf_rel = 0, l2_rel = 0;  // the above over `scale`
+  double scd = 0;        // significant correct digits: −log10(linf_rel), capped at 16
+  std::vector<double> linf_by_component;  // absolute
+};
+
+// One rung of a ladder: the error at one value of the parameter that is varied (a step size, a
+// tolerance, the small parameter of an asymptotic formula).
+struct LadderPoint {
+  double parameter = 0;
+  double rel_error = 0;
+  long rhs_evals = 0;  // 0 where no solve is counted (a claim's ladder)
+};
+
+// How `measured` is judged against `bound`.
+enum class BoundKind {
+  none,       // no numeric bound (not applicable, a failed solve, monotonicity alone)
+  at_most,    // measured <= bound
+  at_least,   // measured >= bound
+  within      // |measured - expected| <= bound
+};
+std::string_view bound_kind_id(BoundKind k);  // "none", "at_most", "at_least", "within"
+
+// One check of one solver on one case.
+struct VerifyRow {
+  std::string case_id;
+  std::string solver;
+  std::string check;   // "accuracy", "order", "tolerance", "dense", "claim-solve", "claims"
+  Verdict verdict = Verdict::pass;
+  std::string rule;    // the criterion in words
+  std::string detail;  // the measured value(s) in words, or why not applicable
+  // The judged quantity: its name ("rel_linf", "order", "slope"), value, unit and bound.
+  std::string measure;
+  std::optional<double> measured;
+  std::optional<double> expected;  // the declared order, for `within`
+  BoundKind bound_kind = BoundKind::none;
+  std::optional<double> bound;
+  std::string unit;                // "1" for a pure number (relative errors and orders)
+  std::string ladder_parameter;    // "dt" (s) or "rtol", when `ladder` is set
+  std::optional<ErrorMetrics> errors;
+  Counters counters;
+  std::vector<LadderPoint> ladder;
+};
+
+// One claim of a paper, measured.
+struct ClaimRecord {
+  std::string case_id;
+  std::string claim;      // short id within the case, e.g. "pendulum-order"
+  std::string source;     // "Roitenberg (1943) (4.4)"
+  std::string statement;  // what the paper claims
+  std::string truth;      // what it is measured against
+  std::string printed, computed;  // the paper's number and gyrobench's, in words with units
+  std::optional<double> rel_diff;
+  // An asymptotic ladder: the observed order of the error beside the expected one.
+  std::optional<double> observed_order, expected_order;
+  std::string ladder_parameter;  // the small parameter's name
+  std::vector<LadderPoint> ladder;
+  // Otherwise the value compared with the printed one (or the residual of a check).
+  std::optional<double> expected_value, computed_value;
+  std::optional<double> bound;  // the judging bound where the claim states one
+  std::string status;   // "confirmed", "approximation", "deviates", "erratum"
+  Verdict verdict = Verdict::pass;  // pass: the claim holds as measured; finding: it does not
+  std::string detail;
+};
+
+// What a verification run stores: its solver checks and the papers' claims, and optionally the
+// environment that produced them (name, value; stored as one JSON object, read back by name).
+struct VerifyDocument {
+  std::vector<std::pair<std::string, std::string>> environment;
+  std::vector<VerifyRow> checks;
+  std::vector<ClaimRecord> claims;
+};
+
+}  // namespace gyro

@@ -1,0 +1,316 @@
+#include "gyrobench/results/json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace gyro {
+
+// ordered_json: fields in the order written (schema first; case and solver before the numbers).
+using json = nlohmann::ordered_json;
+
+namespace {
+
+double finite(const char* key, double v) {
+  if (!std::isfinite(v)) throw std::logic_error(std::string("results: non-finite value for '") + key + "'");
+  return v;
+}
+
+void put(json& j, const char* key, double v) { j[key] = finite(key, v); }
+void put(json& j, const char* key, const std::optional<double>& v) {
+  if (v) j[key] = finite(key, *v);
+}
+void put(json& j, const char* key, const std::string& s) {
+  if (!s.empty()) j[key] = s;
+}
+
+// The value of a field as T, or a ResultsError that names the field ("field 'verdict': type must
+// be string, but is number": nlohmann's message without its tag).
+template <class T>
+T as(const json& v, const char* key) {
+  try {
+    return v.template get<T>();
+  } catch (const ResultsError& e) {
+    throw ResultsError(std::string("field '") + key + "': " + e.what());
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw ResultsError(std::string("field '") + key + "': " + what);
+  }
+}
+
+// Readers: a missing optional field is "not measured"; a present field must have its type.
+template <class T>
+void get(const json& j, const char* key, T& out) {
+  const auto it = j.find(key);
+  if (it != j.end()) out = as<T>(*it, key);
+}
+void get(const json& j, const char* key, std::optional<double>& out) {
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return;
+  if (!it->is_number()) throw ResultsError(std::string("field '") + key + "' must be a number");
+  out = it->get<double>();
+}
+template <class T>
+void require(const json& j, const char* key, T& out) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw ResultsError(std::string("missing field '") + key + "'");
+  out = as<T>(*it, key);
+}
+// An array of records, each error prefixed with its place: "checks[3]: missing field 'case'".
+template <class T>
+void require_array(const json& j, const char* key, std::vector<T>& out) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw ResultsError(std::string("missing field '") + key + "'");
+  if (!it->is_array()) throw ResultsError(std::string("field '") + key + "' must be an array");
+  out.clear();
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const auto& e = (*it)[i];
+    if (!e.is_object()) throw ResultsError(std::string(key) + "[" + std::to_string(i) + "]: not an object");
+    try {
+      out.push_back(e.template get<T>());
+    } catch (const ResultsError& err) {
+      throw ResultsError(std::string(key) + "[" + std::to_string(i) + "]: " + err.what());
+    }
+  }
+}
+
+}  // namespace
+
+std::string_view verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::pass: return "pass";
+    case Verdict::fail: return "FAIL";
+    case Verdict::not_applicable: return "not applicable";
+    case Verdict::finding: return "finding";
+  }
+  return "?";
+}
+
+std::string_view verdict_id(Verdict v) {
+  switch (v) {
+    case Verdict::pass: return "pass";
+    case Verdict::fail: return "fail";
+    case Verdict::not_applicable: return "not_applicable";
+    case Verdict::finding: return "finding";
+  }
+  return "?";
+}
+
+Verdict parse_verdict(std::string_view id) {
+  for (Verdict v : {Verdict::pass, Verdict::fail, Verdict::not_applicable, Verdict::finding})
+    if (verdict_id(v) == id) return v;
+  throw ResultsError("unknown verdict '" + std::string(id) + "'");
+}
+
+std::string_view bound_kind_id(BoundKind k) {
+  switch (k) {
+    case BoundKind::none: return "none";
+    case BoundKind::at_most: return "at_most";
+    case BoundKind::at_least: return "at_least";
+    case BoundKind::within: return "within";
+  }
+  return "?";
+}
+
+BoundKind parse_bound_kind(std::string_view id) {
+  for (BoundKind k : {BoundKind::none, BoundKind::at_most, BoundKind::at_least, BoundKind::within})
+    if (bound_kind_id(k) == id) return k;
+  throw ResultsError("unknown bound kind '" + std::string(id) + "'");
+}
+
+void to_json(json& j, const Counters& c) {
+  j = json{{"rhs_evals", c.rhs_evals},
+           {"jacobian_evals", c.jacobian_evals},
+           {"steps_accepted", c.steps_accepted},
+           {"steps_rejected", c.steps_rejected},
+           {"matrix_exponentials", c.matrix_exponentials}};
+}
+
+void from_json(const json& j, Counters& c) {
+  get(j, "rhs_evals", c.rhs_evals);
+  get(j, "jacobian_evals", c.jacobian_evals);
+  get(j, "steps_accepted", c.steps_accepted);
+  get(j, "steps_rejected", c.steps_rejected);
+  get(j, "matrix_exponentials", c.matrix_exponentials);
+}
+
+void to_json(json& j, const ErrorMetrics& m) {
+  j = json::object();
+  put(j, "scale", m.scale);
+  put(j, "final_abs", m.final_abs);
+  put(j, "linf_abs", m.linf_abs);
+  put(j, "l2_abs", m.l2_abs);
+  put(j, "final_rel", m.final_rel);
+  put(j, "linf_rel", m.linf_rel);
+  put(j, "l2_rel", m.l2_rel);
+  put(j, "scd", m.scd);
+  for (double v : m.linf_by_component) finite("linf_by_component", v);
+  j["linf_by_component"] = m.linf_by_component;
+}
+
+void from_json(const json& j, ErrorMetrics& m) {
+  require(j, "scale", m.scale);
+  require(j, "linf_rel", m.linf_rel);
+  get(j, "final_abs", m.final_abs);
+  get(j, "linf_abs", m.linf_abs);
+  get(j, "l2_abs", m.l2_abs);
+  get(j, "final_rel", m.final_rel);
+  get(j, "l2_rel", m.l2_rel);
+  get(j, "scd", m.scd);
+  get(j, "linf_by_component", m.linf_by_component);
+}
+
+void to_json(json& j, const LadderPoint& p) {
+  j = json::object();
+  put(j, "parameter", p.parameter);
+  put(j, "rel_error", p.rel_error);
+  j["rhs_evals"] = p.rhs_evals;
+}
+
+void from_json(const json& j, LadderPoint& p) {
+  require(j, "parameter", p.parameter);
+  require(j, "rel_error", p.rel_error);
+  get(j, "rhs_evals", p.rhs_evals);
+}
+
+void to_json(json& j, const VerifyRow& r) {
+  j = json{{"case", r.case_id}, {"solver", r.solver}, {"check", r.check}, {"verdict", verdict_id(r.verdict)}};
+  put(j, "rule", r.rule);
+  put(j, "detail", r.detail);
+  put(j, "measure", r.measure);
+  put(j, "measured", r.measured);
+  put(j, "expected", r.expected);
+  j["bound_kind"] = bound_kind_id(r.bound_kind);
+  put(j, "bound", r.bound);
+  put(j, "unit", r.unit);
+  if (r.errors) j["errors"] = *r.errors;
+  j["counters"] = r.counters;
+  if (!r.ladder.empty()) {
+    j["ladder_parameter"] = r.ladder_parameter;
+    j["ladder"] = r.ladder;
+  }
+}
+
+void from_json(const json& j, VerifyRow& r) {
+  require(j, "case", r.case_id);
+  require(j, "solver", r.solver);
+  require(j, "check", r.check);
+  std::string v;
+  require(j, "verdict", v);
+  r.verdict = parse_verdict(v);
+  get(j, "rule", r.rule);
+  get(j, "detail", r.detail);
+  get(j, "measure", r.measure);
+  get(j, "measured", r.measured);
+  get(j, "expected", r.expected);
+  std::string bk = "none";
+  get(j, "bound_kind", bk);
+  r.bound_kind = parse_bound_kind(bk);
+  get(j, "bound", r.bound);
+  get(j, "unit", r.unit);
+  if (j.contains("errors")) r.errors = as<ErrorMetrics>(j.at("errors"), "errors");
+  get(j, "counters", r.counters);
+  get(j, "ladder_parameter", r.ladder_parameter);
+  if (j.contains("ladder")) require_array(j, "ladder", r.ladder);
+}
+
+void to_json(json& j, const ClaimRecord& c) {
+  j = json{{"case", c.case_id}, {"claim", c.claim}, {"verdict", verdict_id(c.verdict)}};
+  put(j, "source", c.source);
+  put(j, "statement", c.statement);
+  put(j, "truth", c.truth);
+  put(j, "printed", c.printed);
+  put(j, "computed", c.computed);
+  put(j, "rel_diff", c.rel_diff);
+  put(j, "observed_order", c.observed_order);
+  put(j, "expected_order", c.expected_order);
+  put(j, "expected_value", c.expected_value);
+  put(j, "computed_value", c.computed_value);
+  put(j, "bound", c.bound);
+  put(j, "status", c.status);
+  put(j, "detail", c.detail);
+  if (!c.ladder.empty()) {
+    j["ladder_parameter"] = c.ladder_parameter;
+    j["ladder"] = c.ladder;
+  }
+}
+
+void from_json(const json& j, ClaimRecord& c) {
+  require(j, "case", c.case_id);
+  require(j, "claim", c.claim);
+  std::string v;
+  require(j, "verdict", v);
+  c.verdict = parse_verdict(v);
+  get(j, "source", c.source);
+  get(j, "statement", c.statement);
+  get(j, "truth", c.truth);
+  get(j, "printed", c.printed);
+  get(j, "computed", c.computed);
+  get(j, "rel_diff", c.rel_diff);
+  get(j, "observed_order", c.observed_order);
+  get(j, "expected_order", c.expected_order);
+  get(j, "expected_value", c.expected_value);
+  get(j, "computed_value", c.computed_value);
+  get(j, "bound", c.bound);
+  get(j, "status", c.status);
+  get(j, "detail", c.detail);
+  get(j, "ladder_parameter", c.ladder_parameter);
+  if (j.contains("ladder")) require_array(j, "ladder", c.ladder);
+}
+
+void to_json(json& j, const VerifyDocument& d) {
+  j = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
+  if (!d.environment.empty()) {
+    json e = json::object();
+    for (const auto& [k, v] : d.environment) e[k] = v;
+    j["environment"] = e;
+  }
+  j["checks"] = d.checks;
+  j["claims"] = d.claims;
+}
+
+void from_json(const json& j, VerifyDocument& d) {
+  if (!j.is_object()) throw ResultsError("not a JSON object");
+  std::string schema;
+  get(j, "schema", schema);
+  if (schema != kVerifySchema)
+    throw ResultsError("schema '" + schema + "', not '" + kVerifySchema + "' (is this gyrobench verify --json output?)");
+  int version = 0;
+  require(j, "schema_version", version);
+  if (version != kSchemaVersion)
+    throw ResultsError("schema_version " + std::to_string(version) + "; this gyrobench reads version " +
+                       std::to_string(kSchemaVersion));
+  if (const auto it = j.find("environment"); it != j.end()) {
+    if (!it->is_object()) throw ResultsError("field 'environment' must be an object of strings");
+    for (const auto& [k, v] : it->items()) d.environment.emplace_back(k, as<std::string>(v, "environment"));
+  }
+  require_array(j, "checks", d.checks);
+  require_array(j, "claims", d.claims);
+}
+
+std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }
+
+VerifyDocument parse_verify_document(std::string_view text, const std::string& name) {
+  try {
+    return json::parse(text.begin(), text.end()).get<VerifyDocument>();
+  } catch (const ResultsError& e) {
+    throw ResultsError(name + ": " + e.what());
+  } catch (const json::exception& e) {
+    // nlohmann's messages are one line ("[json.exception.type_error.302] type must be ...").
+    throw ResultsError(name + ": " + e.what());
+  }
+}
+
+VerifyDocument read_verify_document(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ResultsError(path + ": cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ResultsError(path + ": read error");
+  return parse_verify_document(ss.str(), path);
+}
+
+}  // namespace gyro
