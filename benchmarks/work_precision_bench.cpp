@@ -1,7 +1,8 @@
 // Work against precision: every case of the study (verification/work_precision.hpp) × every
 // solver × every rung of its ladder, timed per solve (the solve alone, at 11 output times).
-// Counters (computed once, outside the timed loop): RHS evaluations, Jacobian evaluations, accepted and rejected steps, matrix
-// exponentials, the achieved relative l∞ error, and the rung's knob (rtol or dt).
+// Counters (computed once, outside the timed loop), in the results schema's vocabulary:
+// rhs_evals, jacobian_evals, steps_accepted, steps_rejected, matrix_exponentials, rel_error (the
+// achieved relative l∞ error) and parameter (the rung's rtol or dt; 0 for exact).
 //
 // Names: wp/<case>/<solver>/<rung>, e.g. wp/r4-rolling/dopri5/rtol=1e-08.  The report reads the
 // JSON of these (`gyrobench report --bench FILE`); see the README for the commands.
@@ -39,12 +40,12 @@ void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, Work
   }
   const Counters& c = first.counters;
   state.counters["rhs_evals"] = static_cast<double>(c.rhs_evals);
-  state.counters["jac_evals"] = static_cast<double>(c.jacobian_evals);
-  state.counters["steps"] = static_cast<double>(c.steps_accepted);
-  state.counters["rejected"] = static_cast<double>(c.steps_rejected);
-  state.counters["expms"] = static_cast<double>(c.matrix_exponentials);
+  state.counters["jacobian_evals"] = static_cast<double>(c.jacobian_evals);
+  state.counters["steps_accepted"] = static_cast<double>(c.steps_accepted);
+  state.counters["steps_rejected"] = static_cast<double>(c.steps_rejected);
+  state.counters["matrix_exponentials"] = static_cast<double>(c.matrix_exponentials);
   state.counters["rel_error"] = first.rel_error;
-  state.counters["knob"] = rung.knob;
+  state.counters["parameter"] = rung.knob;
 }
 
 }  // namespace

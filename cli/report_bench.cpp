@@ -143,12 +143,12 @@ BenchData parse_bench(const std::string& text, const std::string& file) {
     } else {
       r.times.push_back(t);
     }
-    p.knob = e.num("knob", 0);
-    if (!std::isfinite(p.knob)) throw UsageError("benchmark file " + file + ": " + printable(run) + " has a non-finite knob");
+    p.knob = e.num("parameter", 0);
+    if (!std::isfinite(p.knob)) throw UsageError("benchmark file " + file + ": " + printable(run) + " has a non-finite parameter");
     p.rel_error = e.num("rel_error", NAN);
     p.rhs_evals = e.num("rhs_evals", 0);
-    p.steps = e.num("steps", 0);
-    p.rejected = e.num("rejected", 0);
+    p.steps = e.num("steps_accepted", 0);
+    p.rejected = e.num("steps_rejected", 0);
     // A count: whole and in range before it becomes an int (1e22 was undefined behaviour,
     // found by fuzz_bench).
     const double reps = e.num("repetitions", 1);

@@ -52,7 +52,7 @@ check 2 "not a folder" -- report --out /dev/null
 mkdir -p "$work/b3"
 for name in "wp/<touch $work/pwned1/expm/exact" "wp/r3-fixed-base/\`touch $work/pwned2\`/exact" \
             'wp/r3-fixed-base/dopri5/rtol=1e-04\nsystem \"touch PWNED\"'; do
-  printf '{"context": {}, "benchmarks": [{"name": "%s", "run_name": "%s", "run_type": "iteration", "cpu_time": 3.9, "time_unit": "us", "rel_error": 1e-9, "knob": 0}]}\n' \
+  printf '{"context": {}, "benchmarks": [{"name": "%s", "run_name": "%s", "run_type": "iteration", "cpu_time": 3.9, "time_unit": "us", "rel_error": 1e-9, "parameter": 0}]}\n' \
     "$name" "$name" > "$work/b3/bench.json"
   before=$(tree_sum "$work")
   check 2 "not a plain name" -- report --out "$work/b3/rep" --bench "$work/b3/bench.json"
@@ -190,7 +190,7 @@ fi
 check 2 "--case ID is required" -- sweep monte-carlo
 mkdir -p "$work/d18"
 check 2 "is a folder" -- report --out "$work/r18" --bench "$work/d18"
-printf '{"context": {}, "benchmarks": [{"name": "wp/r3-fixed-base/expm/exact", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "iteration", "cpu_time": Infinity, "time_unit": "us", "rel_error": 1e-15, "knob": 0}]}' > "$work/b18.json"
+printf '{"context": {}, "benchmarks": [{"name": "wp/r3-fixed-base/expm/exact", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "iteration", "cpu_time": Infinity, "time_unit": "us", "rel_error": 1e-15, "parameter": 0}]}' > "$work/b18.json"
 check 2 "not a positive finite time" -- report --out "$work/r18" --bench "$work/b18.json"
 check 2 "too long" -- report --out "$work/$(printf 'x%.0s' $(seq 300))"
 [ -e "$work/r18" ] && say "18: a refused report left a folder"

@@ -82,11 +82,11 @@ if "$bin" report --out "$tmpd/rep" 2>/dev/null && [ -f "$tmpd/rep/index.html" ] 
 {"context": {"date": "2026-12-14", "num_cpus": 2},
  "benchmarks": [
   {"name": "wp/r3-fixed-base/expm/exact_median", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "aggregate",
-   "aggregate_name": "median", "repetitions": 3, "cpu_time": 3.9, "time_unit": "us", "rel_error": 1.7e-15, "rhs_evals": 0, "knob": 0},
+   "aggregate_name": "median", "repetitions": 3, "cpu_time": 3.9, "time_unit": "us", "rel_error": 1.7e-15, "rhs_evals": 0, "parameter": 0},
   {"name": "wp/r3-fixed-base/expm/exact_cv", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "aggregate",
    "aggregate_name": "cv", "repetitions": 3, "cpu_time": 0.02, "time_unit": "us", "rel_error": 0, "rhs_evals": NaN},
   {"name": "wp/r3-fixed-base/cvode_adams/rtol=1e-07", "run_name": "wp/r3-fixed-base/cvode_adams/rtol=1e-07",
-   "run_type": "iteration", "repetitions": 1, "cpu_time": 361000, "time_unit": "ns", "rel_error": 6.6e-7, "rhs_evals": 240, "knob": 1e-7},
+   "run_type": "iteration", "repetitions": 1, "cpu_time": 361000, "time_unit": "ns", "rel_error": 6.6e-7, "rhs_evals": 240, "parameter": 1e-7},
   {"name": "BM_phi_loop/240", "run_type": "iteration", "cpu_time": 1.6, "time_unit": "us"}
  ]}
 JSON
