@@ -116,6 +116,7 @@ add_library(gyro_verification
   verification/cases_merkin_ishlinsky.cpp
   verification/metrics.cpp
   verification/verify.cpp
+  verification/verify_run.cpp
   verification/work_precision.cpp
   verification/json_writer.cpp
   verification/json_reader.cpp

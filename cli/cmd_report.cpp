@@ -17,6 +17,7 @@
 #include "gyrobench/verification/json_writer.hpp"
 #include "gyrobench/verification/text.hpp"
 #include "gyrobench/verification/verify.hpp"
+#include "gyrobench/verification/verify_run.hpp"
 
 #include <Eigen/Core>
 #include <boost/version.hpp>
@@ -42,14 +43,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kHelp = R"(usage: gyrobench report --out DIR [--bench FILE]
+const char* kHelp = R"(usage: gyrobench report --out DIR [--from FILE] [--bench FILE]
 
-Runs every case with every applicable solver (the rules of 'gyrobench verify') and every
-claim, and writes DIR/: index.md and a self-contained index.html (figures beside it in
+Renders the results of a verification (every case with every applicable solver under the rules
+of 'gyrobench verify', and every claim) into DIR/: index.md and a self-contained index.html (figures beside it in
 DIR/figures, PNG and SVG, with their data and gnuplot scripts), results.json, accuracy.csv,
 ladders.csv, claims.csv and paper_audit.csv (every printed number and claim of the papers
 that the cases cover, beside what gyrobench computes).  Needs gnuplot (Debian: gnuplot-nox).
 
+  --from FILE    the stored results of 'gyrobench verify --json FILE' (the results schema):
+                 nothing is solved, the report is drawn from them.  Without it the report
+                 runs the verification of every case and solver itself first
   --bench FILE   Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of
                  build/benchmarks/gyro_benchmarks: adds error against CPU time per case, the
                  time-to-accuracy table (targets 1e-6 and 1e-10), gyrobench against CVODE on
@@ -141,91 +145,65 @@ std::optional<double> row_observed(const VerifyRow& r) {
 }
 
 struct CaseReport {
-  CaseInfo info;
-  ParamMap params;
+  CaseRecord info;
   std::vector<VerifyRow> rows;       // solver checks (and failures inside claims)
   std::vector<ClaimRecord> claims;   // measured once, by verify_claims
   std::vector<std::pair<std::string, std::string>> figures;  // (png relative path, caption)
   std::vector<Table> tables;
 };
 
-// The accuracy run of verify (same settings) as relative error against time, per solver.
-Series error_in_time(const CaseRun& run, const SolverInfo& s) {
-  SolverOptions o;
-  const double scale = run.state_scale();
-  o.rtol = kAdaptiveRtol;
-  o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
-  o.dt = dt_ladder(run).back();
-  Series se;
-  se.label = s.id;
-  const RunOutput out = run.run(s.id, o);
-  if (out.status != SolveStatus::ok || !out.reference) return se;
-  for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
-    double e = 0;
-    for (std::size_t k = 0; k < out.numeric.states[i].size(); ++k)
-      e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
-    se.x.push_back(out.numeric.times[i]);
-    // Exact zeros (the start) are drawn at 1e-17, below double rounding, on the log axis.
-    se.y.push_back(std::max(e / (scale > 0 ? scale : 1.0), 1e-17));
-  }
-  return se;
-}
-
-CaseReport collect(const Case& c, const fs::path& figdir) {
+// One case's section from the stored results: its checks and claims, and the figures drawn from
+// them (nothing is solved here).
+CaseReport collect(const CaseRecord& rec, const VerifyDocument& doc, const fs::path& figdir) {
   CaseReport r;
-  r.info = c.info();
-  r.params = resolve_params(c, {});
-  // The claims, measured once.  A case whose claims cannot be evaluated gets a failed row and
-  // no claims; every other case goes on.
-  VerifyDocument claims = verify_claims(c);
-  r.claims = std::move(claims.claims);
-  const std::string id = r.info.id;
+  r.info = rec;
+  const std::string id = rec.id;
+  for (const auto& row : doc.checks)
+    if (row.case_id == id) r.rows.push_back(row);
+  for (const auto& c : doc.claims)
+    if (c.case_id == id) r.claims.push_back(c);
+  // A figure with no series (a selection of solvers without that kind) is left out, not drawn.
   auto draw = [&](const Figure& f, const std::string& caption) {
+    if (f.series.empty()) return;
     const std::string stem = id + "-" + f.name;
     render(f, figdir, stem);
     r.figures.emplace_back("figures/" + stem + ".png", caption);
   };
-  if (r.info.kind != CaseKind::asymptotic) {
-    auto run = c.build(r.params);
+  if (rec.kind != "asymptotic") {
     Figure et{"error-time", id + ": error against time (verify settings)", "t [s]", "max |error| / state scale", false, true, {}};
     Figure conv{"convergence", id + ": fixed-step convergence", "dt [s]", "rel linf error", true, true, {}};
     Figure tol{"tolerance", id + ": tolerance proportionality", "rtol", "rel linf error", true, true, {}};
     Figure work{"work-precision", id + ": work against precision", "RHS evaluations", "rel linf error", true, true, {}};
-    for (const auto& s : solver_list()) {
-      for (auto& row : verify_solver(id, *run, s)) {
-        Series ladder;
-        ladder.points = true;
-        for (const auto& p : row.ladder) {
-          ladder.x.push_back(p.parameter);
-          ladder.y.push_back(p.rel_error);
-        }
-        Series wp;
-        wp.points = true;
-        wp.label = s.id;
-        for (const auto& p : row.ladder) {
-          wp.x.push_back(static_cast<double>(p.rhs_evals));
-          wp.y.push_back(p.rel_error);
-        }
-        if (row.check == "order") {
-          ladder.label = s.id + " (order " + fmt("%.2f", row.measured.value_or(0)) + ")";
-          conv.series.push_back(ladder);
-          work.series.push_back(wp);
-        } else if (row.check == "tolerance") {
-          ladder.label = s.id + (row.measured ? " (slope " + fmt("%.2f", *row.measured) + ")" : std::string());
-          tol.series.push_back(ladder);
-          work.series.push_back(wp);
-        }
-        r.rows.push_back(std::move(row));
+    for (const auto& row : r.rows) {
+      Series ladder;
+      ladder.points = true;
+      for (const auto& p : row.ladder) {
+        ladder.x.push_back(p.parameter);
+        ladder.y.push_back(p.rel_error);
       }
-      Series e = error_in_time(*run, s);
-      if (!e.x.empty()) et.series.push_back(std::move(e));
+      Series wp;
+      wp.points = true;
+      wp.label = row.solver;
+      for (const auto& p : row.ladder) {
+        wp.x.push_back(static_cast<double>(p.rhs_evals));
+        wp.y.push_back(p.rel_error);
+      }
+      if (row.check == "order") {
+        ladder.label = row.solver + " (order " + fmt("%.2f", row.measured.value_or(0)) + ")";
+        conv.series.push_back(ladder);
+        work.series.push_back(wp);
+      } else if (row.check == "tolerance") {
+        ladder.label = row.solver + (row.measured ? " (slope " + fmt("%.2f", *row.measured) + ")" : std::string());
+        tol.series.push_back(ladder);
+        work.series.push_back(wp);
+      }
+      if (!row.history_t.empty()) et.series.push_back(Series{row.solver, row.history_t, row.history_rel_error, false});
     }
     draw(et, "Relative error against time of every solver at the verification settings (expm; adaptive rtol 1e-10; fixed step at the finest rung).");
     draw(conv, "Fixed-step solvers: error against step size; the legend gives the fitted order.");
     draw(tol, "Adaptive solvers: error against rtol (atol = rtol x state scale); the legend gives the fitted slope.");
     draw(work, "Work against precision: error against right-hand-side evaluations over the dt and rtol ladders (expm needs none).");
   }
-  for (auto& row : claims.checks) r.rows.push_back(std::move(row));
   Figure cl{"claims", id + ": approximation error against the small parameter", "small parameter", "relative error", true, true, {}};
   for (const auto& claim : r.claims) {
     if (claim.ladder.size() < 2) continue;
@@ -240,8 +218,8 @@ CaseReport collect(const Case& c, const fs::path& figdir) {
   }
   if (!cl.series.empty())
     draw(cl, "Each ladder claim: the printed approximation's error against the exact solution of the model as its small parameter shrinks; the legend gives the fitted order (three finest rungs).");
-  for (const auto& f : c.figures(r.params)) draw(f, f.title);
-  r.tables = c.tables(r.params);
+  for (const auto& f : rec.figures) draw(f, f.title);
+  r.tables = rec.tables;
   return r;
 }
 
@@ -259,7 +237,7 @@ std::string opt(const std::optional<double>& x) { return x ? fmt("%.6g", *x) : s
 }  // namespace
 
 int cmd_report(Args& args) {
-  std::string out_dir, bench_file;
+  std::string out_dir, bench_file, from_file;
   while (!args.done()) {
     const auto a = args.next();
     if (is_help(a)) {
@@ -268,6 +246,7 @@ int cmd_report(Args& args) {
     }
     if (a == "--out") out_dir = args.option(a);
     else if (a == "--bench") bench_file = args.option(a);
+    else if (a == "--from") from_file = args.option(a);
     else throw UsageError("report: unknown option '" + std::string(a) + "'");
   }
   if (out_dir.empty()) throw UsageError("report: --out DIR is required");
@@ -276,17 +255,42 @@ int cmd_report(Args& args) {
   // Read first: a bad benchmark file is an error before any work, and leaves DIR untouched.
   std::optional<BenchData> bench;
   if (!bench_file.empty()) bench = read_bench(bench_file);
+  // The results: a stored verify document (read whole and checked before DIR is touched), or
+  // this run's verification (the same rules, the cases' figures and tables included).
+  std::optional<VerifyDocument> stored;
+  if (!from_file.empty()) {
+    try {
+      stored = read_verify_document(from_file);
+    } catch (const ResultsError& e) {
+      throw UsageError(std::string("report: --from ") + e.what());
+    }
+    if (stored->cases.empty()) throw UsageError("report: --from " + from_file + ": no cases in it");
+  }
   // Validates DIR (only an empty folder or a report of ours is replaced), cleans up after
   // killed runs, and arms the interrupt cleanup of the temporary folder.
   ReportTarget out(out_dir);
   const fs::path tmp = out.tmp();
 
   const Environment env = environment();
+  VerifyDocument doc;
+  if (stored) {
+    doc = std::move(*stored);
+  } else {
+    std::vector<const Case*> cases;
+    for (const auto& c : case_list()) cases.push_back(c.get());
+    std::vector<const SolverInfo*> solvers;
+    for (const auto& s : solver_list()) solvers.push_back(&s);
+    VerifyCallbacks cb;
+    std::string last;
+    cb.on_progress = [&](const std::string& c, const std::string&, std::size_t, std::size_t) {
+      if (c != last) std::fprintf(stderr, "report: verifying %s\n", (last = c).c_str());
+    };
+    doc = run_verification(cases, solvers, true, cb);
+  }
   std::vector<CaseReport> reports;
-  const auto& cases = case_list();
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    std::fprintf(stderr, "report: [%zu/%zu] %s\n", i + 1, cases.size(), cases[i]->info().id.c_str());
-    reports.push_back(collect(*cases[i], tmp / "figures"));
+  for (std::size_t i = 0; i < doc.cases.size(); ++i) {
+    std::fprintf(stderr, "report: [%zu/%zu] %s\n", i + 1, doc.cases.size(), doc.cases[i].id.c_str());
+    reports.push_back(collect(doc.cases[i], doc, tmp / "figures"));
   }
 
   // ---- tallies -------------------------------------------------------------------------
@@ -356,13 +360,9 @@ int cmd_report(Args& args) {
 
   // ---- results.json: the results schema, as verify --json writes it ----------------------
   {
-    VerifyDocument doc;
-    doc.environment = env.items;
-    for (const auto& r : reports) {
-      doc.checks.insert(doc.checks.end(), r.rows.begin(), r.rows.end());
-      doc.claims.insert(doc.claims.end(), r.claims.begin(), r.claims.end());
-    }
-    write_file(tmp / "results.json", verify_document_json(doc));
+    VerifyDocument stored_doc = doc;
+    stored_doc.environment = env.items;
+    write_file(tmp / "results.json", verify_document_json(stored_doc));
   }
 
   // ---- the document ----------------------------------------------------------------------
@@ -420,10 +420,10 @@ int cmd_report(Args& args) {
   for (const auto& r : reports) {
     d.h(3, r.info.id + " — " + r.info.title);
     d.p(r.info.paper + " " + r.info.section + ", equations " + r.info.equations + "; kind: " +
-        std::string(kind_name(r.info.kind)) + ". Reference: " + r.info.reference + ".");
+        r.info.kind + ". Reference: " + r.info.reference + ".");
     {
       std::string ps = "Parameters: ";
-      for (const auto& [k, v] : r.params) ps += k + " = " + fmt("%.6g", v) + ", ";
+      for (const auto& [k, v] : r.info.parameters) ps += k + " = " + fmt("%.6g", v) + ", ";
       ps.resize(ps.size() - 2);
       d.p(ps + ".");
     }
@@ -458,9 +458,9 @@ int cmd_report(Args& args) {
     std::vector<std::string> lti;
     for (const auto& r : reports)
       for (const auto& row : r.rows)
-        if (const SolverInfo* si = find_solver(row.solver);
-            si && si->kind == SolverKind::exact && row.check == "accuracy" && row.verdict == Verdict::pass)
-          lti.push_back(r.info.id);
+        for (const auto& s : doc.solvers)
+          if (s.id == row.solver && s.kind == "exact" && row.check == "accuracy" && row.verdict == Verdict::pass)
+            lti.push_back(r.info.id);
     add_bench_section(d, *bench, tmp, lti);
   }
   d.h(2, "Environment");

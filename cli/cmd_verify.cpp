@@ -4,6 +4,7 @@
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
 #include "gyrobench/results/json.hpp"
+#include "gyrobench/verification/verify_run.hpp"
 #include "gyrobench/verification/verify.hpp"
 
 #include <fnmatch.h>
@@ -72,11 +73,8 @@ int cmd_verify(Args& args) {
   if (cases.empty()) throw UsageError("verify: no case matches '" + case_glob + "'");
   if (solvers.empty()) throw UsageError("verify: no solver matches '" + solver_glob + "'");
 
-  VerifyDocument doc;
   int passed = 0, failed = 0, na = 0, findings = 0;
   std::printf("%-17s %-24s %-10s %-15s %s\n", "case", "solver", "check", "verdict", "measured");
-  std::size_t done = 0;
-  const std::size_t total = cases.size() * solvers.size();
   const bool tty = isatty(fileno(stderr));
   // One line per solver check and per claim (a claim's id in the solver column, check "claim").
   auto line = [&](const std::string& case_id, const std::string& who, const std::string& check, Verdict v,
@@ -92,32 +90,15 @@ int cmd_verify(Args& args) {
       case Verdict::finding: ++findings; break;
     }
   };
-  auto emit = [&](std::vector<VerifyRow> batch) {
-    for (auto& r : batch) {
-      line(r.case_id, r.solver, r.check, r.verdict, r.detail);
-      doc.checks.push_back(std::move(r));
-    }
-  };
-  for (const Case* c : cases) {
-    // Asymptotic cases are judged by their claims (the approximation against the exact
-    // solution of the model); their reference is the approximation, so no solver rule applies.
-    // Invariant cases have an exact reference: solver rows and claims both.
-    VerifyDocument claims = verify_claims(*c);  // the printed statements behind the case
-    emit(std::move(claims.checks));
-    for (auto& cl : claims.claims) {
-      line(cl.case_id, cl.claim, "claim", cl.verdict, cl.detail);
-      doc.claims.push_back(std::move(cl));
-    }
-    if (c->info().kind == CaseKind::asymptotic) {
-      done += solvers.size();
-      continue;
-    }
-    auto run = build_case(*c);
-    for (const SolverInfo* s : solvers) {
-      if (tty) std::fprintf(stderr, "\r[%zu/%zu] %s × %s ...\033[K", ++done, total, c->info().id.c_str(), s->id.c_str());
-      emit(verify_solver(c->info().id, *run, *s));
-    }
-  }
+  VerifyCallbacks cb;
+  cb.on_check = [&](const VerifyRow& r) { line(r.case_id, r.solver, r.check, r.verdict, r.detail); };
+  cb.on_claim = [&](const ClaimRecord& c) { line(c.case_id, c.claim, "claim", c.verdict, c.detail); };
+  if (tty)
+    cb.on_progress = [&](const std::string& c, const std::string& s, std::size_t done, std::size_t total) {
+      std::fprintf(stderr, "\r[%zu/%zu] %s × %s ...\033[K", done, total, c.c_str(), s.c_str());
+    };
+  // With --json, the cases' own figures and tables too: the file is all a report needs (--from).
+  const VerifyDocument doc = run_verification(cases, solvers, !json_path.empty(), cb);
   if (tty) std::fprintf(stderr, "\r\033[K");
   if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
   std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings\n", passed, failed, na, findings);

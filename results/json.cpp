@@ -192,6 +192,11 @@ void to_json(json& j, const VerifyRow& r) {
     j["ladder_parameter"] = r.ladder_parameter;
     j["ladder"] = r.ladder;
   }
+  if (!r.history_t.empty()) {
+    for (double v : r.history_rel_error) finite("history_rel_error", v);
+    j["history_t"] = r.history_t;
+    j["history_rel_error"] = r.history_rel_error;
+  }
 }
 
 void from_json(const json& j, VerifyRow& r) {
@@ -215,6 +220,9 @@ void from_json(const json& j, VerifyRow& r) {
   get(j, "counters", r.counters);
   get(j, "ladder_parameter", r.ladder_parameter);
   if (j.contains("ladder")) require_array(j, "ladder", r.ladder);
+  get(j, "history_t", r.history_t);
+  get(j, "history_rel_error", r.history_rel_error);
+  if (r.history_t.size() != r.history_rel_error.size()) throw ResultsError("history_t and history_rel_error differ in length");
 }
 
 void to_json(json& j, const ClaimRecord& c) {
@@ -261,6 +269,91 @@ void from_json(const json& j, ClaimRecord& c) {
   if (j.contains("ladder")) require_array(j, "ladder", c.ladder);
 }
 
+void to_json(json& j, const Series& s) {
+  for (double v : s.x) finite("x", v);
+  for (double v : s.y) finite("y", v);
+  j = json{{"label", s.label}, {"points", s.points}, {"x", s.x}, {"y", s.y}};
+}
+
+void from_json(const json& j, Series& s) {
+  get(j, "label", s.label);
+  get(j, "points", s.points);
+  require(j, "x", s.x);
+  require(j, "y", s.y);
+  if (s.x.size() != s.y.size()) throw ResultsError("a series has " + std::to_string(s.x.size()) + " x and " +
+                                                   std::to_string(s.y.size()) + " y values");
+}
+
+void to_json(json& j, const Figure& f) {
+  j = json{{"name", f.name}, {"title", f.title}, {"xlabel", f.xlabel}, {"ylabel", f.ylabel},
+           {"logx", f.logx}, {"logy", f.logy}, {"series", f.series}};
+}
+
+void from_json(const json& j, Figure& f) {
+  require(j, "name", f.name);
+  get(j, "title", f.title);
+  get(j, "xlabel", f.xlabel);
+  get(j, "ylabel", f.ylabel);
+  get(j, "logx", f.logx);
+  get(j, "logy", f.logy);
+  require_array(j, "series", f.series);
+}
+
+void to_json(json& j, const Table& t) {
+  j = json{{"name", t.name}, {"title", t.title}, {"header", t.header}, {"rows", t.rows}};
+}
+
+void from_json(const json& j, Table& t) {
+  require(j, "name", t.name);
+  get(j, "title", t.title);
+  require(j, "header", t.header);
+  require(j, "rows", t.rows);
+}
+
+void to_json(json& j, const CaseRecord& c) {
+  j = json{{"id", c.id}, {"title", c.title}, {"paper", c.paper}, {"section", c.section},
+           {"equations", c.equations}, {"kind", c.kind}, {"reference", c.reference}};
+  json p = json::object();
+  for (const auto& [k, v] : c.parameters) p[k] = finite("parameters", v);
+  j["parameters"] = p;
+  j["figures"] = c.figures;
+  j["tables"] = c.tables;
+}
+
+void from_json(const json& j, CaseRecord& c) {
+  require(j, "id", c.id);
+  get(j, "title", c.title);
+  get(j, "paper", c.paper);
+  get(j, "section", c.section);
+  get(j, "equations", c.equations);
+  require(j, "kind", c.kind);
+  if (c.kind != "exact" && c.kind != "asymptotic" && c.kind != "invariant")
+    throw ResultsError("case " + c.id + ": unknown kind '" + c.kind + "'");
+  get(j, "reference", c.reference);
+  if (const auto it = j.find("parameters"); it != j.end()) {
+    if (!it->is_object()) throw ResultsError("field 'parameters' must be an object of numbers");
+    for (const auto& [k, v] : it->items()) c.parameters.emplace_back(k, as<double>(v, "parameters"));
+  }
+  if (j.contains("figures")) require_array(j, "figures", c.figures);
+  if (j.contains("tables")) require_array(j, "tables", c.tables);
+}
+
+void to_json(json& j, const SolverRecord& s) {
+  j = json{{"id", s.id}, {"kind", s.kind}, {"order", s.order}, {"stiff", s.stiff},
+           {"family", s.family}, {"description", s.description}};
+}
+
+void from_json(const json& j, SolverRecord& s) {
+  require(j, "id", s.id);
+  require(j, "kind", s.kind);
+  if (s.kind != "fixed-step" && s.kind != "adaptive" && s.kind != "exact")
+    throw ResultsError("solver " + s.id + ": unknown kind '" + s.kind + "'");
+  get(j, "order", s.order);
+  get(j, "stiff", s.stiff);
+  get(j, "family", s.family);
+  get(j, "description", s.description);
+}
+
 void to_json(json& j, const VerifyDocument& d) {
   j = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
   if (!d.environment.empty()) {
@@ -268,6 +361,8 @@ void to_json(json& j, const VerifyDocument& d) {
     for (const auto& [k, v] : d.environment) e[k] = v;
     j["environment"] = e;
   }
+  j["solvers"] = d.solvers;
+  j["cases"] = d.cases;
   j["checks"] = d.checks;
   j["claims"] = d.claims;
 }
@@ -287,6 +382,8 @@ void from_json(const json& j, VerifyDocument& d) {
     if (!it->is_object()) throw ResultsError("field 'environment' must be an object of strings");
     for (const auto& [k, v] : it->items()) d.environment.emplace_back(k, as<std::string>(v, "environment"));
   }
+  if (j.contains("solvers")) require_array(j, "solvers", d.solvers);
+  if (j.contains("cases")) require_array(j, "cases", d.cases);
   require_array(j, "checks", d.checks);
   require_array(j, "claims", d.claims);
 }

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job: build; run every case through every solver and every claim, printing the
 # verification table; time the work–precision ladders (Google Benchmark, the wp/ benchmarks,
-# 3 repetitions each); write the report to reports/ (kept intact if anything fails).
+# 3 repetitions each); write the report to reports/ from the stored results of that one
+# verification (verify --json, then report --from: nothing is solved twice; the report is kept
+# intact if anything fails).
 # Exits 1 if a verification check failed (the report is written all the same).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,5 +16,5 @@ echo "main: timing the work-precision ladders (wp/ benchmarks, ~1 min) ..." >&2
 "$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^wp/' --benchmark_repetitions=3 \
   --benchmark_min_time=0.01 --benchmark_report_aggregates_only=true --benchmark_format=console \
   --benchmark_out="$build_dir"/work_precision.json > "$build_dir"/work_precision.txt
-"$build_dir"/gyrobench report --out reports --bench "$build_dir"/work_precision.json
+"$build_dir"/gyrobench report --from "$build_dir"/verify.json --out reports --bench "$build_dir"/work_precision.json
 exit "$rc"

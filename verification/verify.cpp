@@ -42,9 +42,10 @@ VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* 
 }
 
 // Runs and measures; on a solver status other than ok fills the row's verdict.
+// `history`: also store the run's error against time in the row (the accuracy runs).
 bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row,
              ErrorMetrics& m, Counters& c, bool complex_form = false,
-             const std::vector<double>* times = nullptr) {
+             const std::vector<double>* times = nullptr, bool history = false) {
   RunOutput out = run.run(s.id, opt, complex_form, times);
   c = out.counters;
   if (out.status == SolveStatus::not_applicable) {
@@ -58,6 +59,17 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
     return false;
   }
   m = error_metrics(out.numeric, *out.reference, run.state_scale());
+  if (history) {
+    const double scale = run.state_scale() > 0 ? run.state_scale() : 1.0;
+    row.history_t = out.numeric.times;
+    row.history_rel_error.clear();
+    for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
+      double e = 0;
+      for (std::size_t k = 0; k < out.numeric.states[i].size(); ++k)
+        e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
+      row.history_rel_error.push_back(std::max(e / scale, 1e-17));  // exact zeros: below rounding
+    }
+  }
   return true;
 }
 
@@ -147,7 +159,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
   if (s.kind == SolverKind::exact) {
     VerifyRow r = base_row(case_id, s, "accuracy");
     r.rule = "rel linf <= " + format("%.0e", kExactTol);
-    if (measure(run, s, SolverOptions{}, r, m, c)) {
+    if (measure(run, s, SolverOptions{}, r, m, c, false, nullptr, true)) {
       r.errors = m;
       judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol);
       r.verdict = m.linf_rel <= kExactTol ? Verdict::pass : Verdict::fail;
@@ -168,7 +180,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     };
     VerifyRow r = base_row(case_id, s, "accuracy");
     r.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at rtol " + format("%.0e", kAdaptiveRtol);
-    const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c);
+    const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c, false, nullptr, true);
     r.counters = c;
     if (ok) judge(r);
     rows.push_back(r);
@@ -232,7 +244,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     for (double dt : dt_ladder(run)) {
       SolverOptions o;
       o.dt = dt;
-      if (!measure(run, s, o, r, m, c)) break;
+      if (!measure(run, s, o, r, m, c, false, nullptr, true)) break;  // history: the finest rung's
       r.ladder.push_back({dt, m.linf_rel, c.rhs_evals});
       r.ladder_parameter = "dt";
       xs.push_back(dt);

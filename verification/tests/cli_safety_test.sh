@@ -209,5 +209,22 @@ grep -E '^  [a-z0-9-]+(exact|asymptotic|invariant)' "$io/out" && say "20: list r
 check 0 "" -- ballistic --s-nu 1e-300 --kr-nu2 2
 awk 'length($0) > 200 { bad = 1 } END { exit !bad }' "$io/out" && say "20: ballistic printed a line over 200 characters"
 
+# ---- 21. report --from: stored results, read whole before anything is written ------------------
+check 0 "" -- verify --case r3-fixed-base --solver expm --json "$work/v21.json"
+head -c 2000 "$work/v21.json" > "$work/v21-truncated.json"
+sed 's/"schema_version": 1/"schema_version": 7/' "$work/v21.json" > "$work/v21-v7.json"
+sed 's/"verdict": "pass"/"verdict": 3/' "$work/v21.json" > "$work/v21-type.json"
+before=$(tree_sum "$work")
+check 2 "v21-truncated.json: .*parse error" -- report --from "$work/v21-truncated.json" --out "$work/r21"
+check 2 "v21-v7.json: schema_version 7" -- report --from "$work/v21-v7.json" --out "$work/r21"
+check 2 "v21-type.json: checks\[0\]: field 'verdict'" -- report --from "$work/v21-type.json" --out "$work/r21"
+check 2 "cannot be read" -- report --from "$work/none.json" --out "$work/r21"
+[ "$(tree_sum "$work")" = "$before" ] || say "21: a refused --from touched the folder"
+# A good file: the report of that case alone, drawn from the file (its figures among them).
+check 0 "" -- report --from "$work/v21.json" --out "$work/r21"
+grep -q '^### r3-fixed-base' "$work/r21/index.md" || say "21: the report lacks the stored case"
+grep -q '^### r4-rolling' "$work/r21/index.md" && say "21: the report has a case the file does not"
+[ -f "$work/r21/figures/r3-fixed-base-error-time.png" ] || say "21: the error-time figure was not drawn"
+
 [ $fail = 0 ] && echo "cli safety: all checks passed"
 exit $fail

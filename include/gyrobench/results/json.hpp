@@ -2,7 +2,8 @@
 // documents with their schema name and version.  Every number stored is finite (a non-finite one
 // is a bug upstream: writing it throws); an optional field that is absent is "not measured".
 //
-//   {"schema": "gyrobench.verify", "schema_version": 1,
+//   {"schema": "gyrobench.verify", "schema_version": 1, "environment": {...},
+//    "solvers": [SolverRecord...], "cases": [CaseRecord...],
 //    "checks": [VerifyRow...], "claims": [ClaimRecord...]}
 //
 // The README's "Results schema" lists every field with its unit.
@@ -37,6 +38,16 @@ void to_json(nlohmann::ordered_json& j, const VerifyRow& r);
 void from_json(const nlohmann::ordered_json& j, VerifyRow& r);
 void to_json(nlohmann::ordered_json& j, const ClaimRecord& c);
 void from_json(const nlohmann::ordered_json& j, ClaimRecord& c);
+void to_json(nlohmann::ordered_json& j, const Series& s);
+void from_json(const nlohmann::ordered_json& j, Series& s);
+void to_json(nlohmann::ordered_json& j, const Figure& f);
+void from_json(const nlohmann::ordered_json& j, Figure& f);
+void to_json(nlohmann::ordered_json& j, const Table& t);
+void from_json(const nlohmann::ordered_json& j, Table& t);
+void to_json(nlohmann::ordered_json& j, const CaseRecord& c);
+void from_json(const nlohmann::ordered_json& j, CaseRecord& c);
+void to_json(nlohmann::ordered_json& j, const SolverRecord& s);
+void from_json(const nlohmann::ordered_json& j, SolverRecord& s);
 void to_json(nlohmann::ordered_json& j, const VerifyDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, VerifyDocument& d);  // checks both
 

@@ -49,6 +49,48 @@ enum class BoundKind {
 };
 std::string_view bound_kind_id(BoundKind k);  // "none", "at_most", "at_least", "within"
 
+// A figure a case contributes to the report beyond the standard ones (the report draws it; the
+// case only supplies the numbers).
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  bool points = false;  // markers instead of a line
+};
+
+struct Figure {
+  std::string name;  // file stem, unique within the case
+  std::string title, xlabel, ylabel;
+  bool logx = false, logy = false;
+  std::vector<Series> series;
+};
+
+// A table a case contributes to the report (a recomputed table of the paper, say).
+struct Table {
+  std::string name;   // file stem of its CSV
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+// A case as run: its description, the parameters it ran with, and its own figures and tables.
+struct CaseRecord {
+  std::string id, title, paper, section, equations;
+  std::string kind;       // "exact", "asymptotic", "invariant"
+  std::string reference;  // what the reference is, in one line
+  std::vector<std::pair<std::string, double>> parameters;  // by name
+  std::vector<Figure> figures;
+  std::vector<Table> tables;
+};
+
+// A solver as registered when the results were made.
+struct SolverRecord {
+  std::string id;
+  std::string kind;  // "fixed-step", "adaptive", "exact"
+  int order = 0;
+  bool stiff = false;
+  std::string family, description;
+};
+
 // One check of one solver on one case.
 struct VerifyRow {
   std::string case_id;
@@ -68,6 +110,10 @@ struct VerifyRow {
   std::optional<ErrorMetrics> errors;
   Counters counters;
   std::vector<LadderPoint> ladder;
+  // The error against time of the run behind an accuracy check (for a fixed-step solver, the
+  // finest rung of its order ladder): max over components of |error| / scale at each output
+  // time, exact zeros stored as 1e-17 (below double rounding, drawable on a log axis).
+  std::vector<double> history_t, history_rel_error;
 };
 
 // One claim of a paper, measured.
@@ -91,10 +137,12 @@ struct ClaimRecord {
   std::string detail;
 };
 
-// What a verification run stores: its solver checks and the papers' claims, and optionally the
-// environment that produced them (name, value; stored as one JSON object, read back by name).
+// What a verification run stores: the solvers and cases it ran, their checks and the papers'
+// claims, and optionally the environment that produced them (name, value; one JSON object).
 struct VerifyDocument {
   std::vector<std::pair<std::string, std::string>> environment;
+  std::vector<SolverRecord> solvers;  // the registry the checks ran against
+  std::vector<CaseRecord> cases;      // the cases run, in order
   std::vector<VerifyRow> checks;
   std::vector<ClaimRecord> claims;
 };

@@ -6,6 +6,7 @@
 // Cases are values in a registry (register_case); a case never touches a solver.
 #pragma once
 
+#include "gyrobench/results/records.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 
 #include <map>
@@ -126,28 +127,8 @@ struct ClaimResult {
   std::vector<std::pair<std::string, std::string>> solver_failures;
 };
 
-// A figure a case contributes to the report beyond the standard ones (the report draws it
-// with the plotting tool; the case only supplies the numbers).
-struct Series {
-  std::string label;
-  std::vector<double> x, y;
-  bool points = false;  // markers instead of a line
-};
-
-struct Figure {
-  std::string name;  // file stem, unique within the case
-  std::string title, xlabel, ylabel;
-  bool logx = false, logy = false;
-  std::vector<Series> series;
-};
-
-// A table a case contributes to the report (a recomputed table of the paper, say).
-struct Table {
-  std::string name;   // file stem of its CSV
-  std::string title;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
+// Series, Figure and Table (what a case contributes to the report) are the results schema's
+// (results/records.hpp).
 
 class Case {
  public:
