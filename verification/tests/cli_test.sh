@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # The command line's contract: exit codes and one-line messages for bad input, and the JSON
-# field names that other tools read.  Usage: cli_test.sh path/to/gyrobench
+# field names that other tools read.  Usage: cli_test.sh path/to/gyrobench [SECTION]: with
+# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report), that one alone (ctest
+# runs each as its own test, cli.SECTION).
 set -u
 bin=$1
+only=${2:-}
 fail=0
+ran=0
+want() { if [ -z "$only" ] || [ "$only" = "$1" ]; then ran=1; return 0; fi; return 1; }
 expect() {  # expect CODE PATTERN -- args...
   local code=$1 pattern=$2; shift 3
   local out err rc
@@ -12,6 +17,7 @@ expect() {  # expect CODE PATTERN -- args...
   if [ -n "$pattern" ] && ! grep -q -- "$pattern" <<<"$err"; then echo "FAIL: gyrobench $*: stderr '$err' lacks '$pattern'"; fail=1; fi
   if [ "$code" = 2 ] && [ "$(printf '%s\n' "$err" | wc -l)" != 1 ]; then echo "FAIL: gyrobench $*: message is not one line: $err"; fail=1; fi
 }
+if want usage; then
 expect 0 "" -- --help
 expect 0 "" -- list
 expect 0 "" -- run --help
@@ -27,12 +33,16 @@ expect 2 "rtol" -- run r3-fixed-base --solver dopri5 --rtol 5
 expect 2 "dt" -- run r3-fixed-base --solver rk4 --dt -1
 expect 2 "resonant" -- run r5-circulation --solver expm --set s=0 --set omega=0.02
 expect 2 "no case matches" -- verify --case 'zz*'
+fi
+if want run-json; then
 json=$("$bin" run r3-fixed-base --solver expm --json)
 for key in '"case"' '"solver"' '"state_names"' '"times"' '"states"' '"reference"' '"errors"' '"counters"'; do
   grep -q -- "$key" <<<"$json" || { echo "FAIL: run --json lacks $key"; fail=1; }
 done
 grep -qi nan <<<"$json" && { echo "FAIL: NaN in JSON"; fail=1; }
 "$bin" run r3-fixed-base --solver rk4 --csv | head -1 | grep -q '^t,alpha,beta,gamma,delta,ref_alpha' || { echo "FAIL: csv header"; fail=1; }
+fi
+if want ballistic; then
 expect 0 "" -- ballistic --s-nu 1.73 --kr-nu2 2
 expect 0 "" -- ballistic --tau-s-min 48.7333 --minimize-b --json
 expect 0 "" -- ballistic --s-nu 2 --kr-nu2 1
@@ -46,6 +56,8 @@ for key in q_nu lambda tg_lambda sin_eps eps D one_over_1_minus_D f1 f2 B C1 C0 
 done
 # B at the paper's instrument, from the formulas (7.38): 1.1312 (Table 1 prints 1.12)
 grep -q '"B": 1.1311' <<<"$bj" || { echo "FAIL: ballistic B at s = 1.73, kr = 2: $(grep '"B"' <<<"$bj")"; fail=1; }
+fi
+if want sweeps; then
 # Sweeps: the numbers do not depend on the thread count (JSON equal but for "threads").
 sd=$(mktemp -d)
 "$bin" sweep ballistic-grid --points 100 --threads 1 --json "$sd/g1.json" >/dev/null &&
@@ -60,6 +72,8 @@ rm -rf "$sd"
 expect 2 "no 'seed'" -- sweep monte-carlo --case r3-fixed-base --samples 4
 expect 2 "unknown sweep" -- sweep nope
 expect 2 "--threads" -- sweep ballistic-grid --threads 0
+fi
+if want report-refusals; then
 expect 2 "is not a folder" -- report --out /nonexistent-dir/report
 expect 2 "--out DIR is required" -- report
 # A bad benchmark file is bad input: it stops the report before any work, one line, exit 2,
@@ -72,6 +86,8 @@ echo '{"context": {}, "benchmarks": []}' > "$bd/empty.json"
 expect 2 "holds no wp/ benchmark" -- report --out "$bd/rep" --bench "$bd/empty.json"
 [ -e "$bd/rep" ] && { echo "FAIL: report wrote a folder despite a bad --bench file"; fail=1; }
 rm -rf "$bd"
+fi
+if want report; then
 # A report into a fresh folder: written whole, with its figures; a file of the user's put into
 # it stops the next run (it is not the report's to delete); without it a second run replaces it.
 tmpd=$(mktemp -d)
@@ -106,5 +122,7 @@ else
   echo "FAIL: report --out $tmpd/rep did not write a report"; fail=1
 fi
 rm -rf "$tmpd"
-[ $fail = 0 ] && echo "cli: all checks passed"
+fi
+[ $ran = 1 ] || { echo "FAIL: no section '$only'"; fail=1; }
+[ $fail = 0 ] && echo "cli: all checks passed${only:+ ($only)}"
 exit $fail

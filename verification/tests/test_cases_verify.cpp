@@ -15,13 +15,13 @@ struct Pair {
 // So that ctest lists "r3-fixed-base/expm", not the object's bytes.
 void PrintTo(const Pair& p, std::ostream* os) { *os << p.case_id << "/" << p.solver; }
 
-std::vector<Pair> all_pairs() {
+// Every case of one kind × every solver.  (Asymptotic cases have the approximation as
+// reference: they are judged by their claims instead, test_claims.)
+std::vector<Pair> pairs_of(CaseKind kind) {
   std::vector<Pair> v;
-  for (const auto& c : case_list()) {
-    // Asymptotic cases have the approximation as reference: judged by their claims instead.
-    if (c->info().kind == CaseKind::asymptotic) continue;
-    for (const auto& s : solver_list()) v.push_back({c->info().id, s.id});
-  }
+  for (const auto& c : case_list())
+    if (c->info().kind == kind)
+      for (const auto& s : solver_list()) v.push_back({c->info().id, s.id});
   return v;
 }
 
@@ -69,7 +69,9 @@ std::string name(const ::testing::TestParamInfo<Pair>& info) {
   return n;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCases, CaseSolver, ::testing::ValuesIn(all_pairs()), name);
+// One instantiation per case kind, so that ctest labels them (ctest -L exact, -L invariant).
+INSTANTIATE_TEST_SUITE_P(Exact, CaseSolver, ::testing::ValuesIn(pairs_of(CaseKind::exact)), name);
+INSTANTIATE_TEST_SUITE_P(Invariant, CaseSolver, ::testing::ValuesIn(pairs_of(CaseKind::invariant)), name);
 
 // The registry itself: unique ids following r<section>-<slug> / m<section>-<slug>, every case
 // accepts T, and building with defaults works.
