@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(GYRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(GYRO_TSAN "Build with -fsanitize=thread (the threaded sweeps and the report's signal thread)" OFF)
 option(GYRO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GYRO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(GYRO_FUZZ "Build the libFuzzer targets (clang; verification/fuzz)" OFF)
@@ -44,6 +45,13 @@ if(GYRO_SANITIZE)
   # sanitizer build, is instrumented and links the runtime.
   target_compile_options(gyro_ode INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(gyro_ode INTERFACE -fsanitize=address,undefined)
+endif()
+if(GYRO_TSAN)
+  if(GYRO_SANITIZE)
+    message(FATAL_ERROR "GYRO_TSAN and GYRO_SANITIZE cannot be combined (ThreadSanitizer excludes AddressSanitizer)")
+  endif()
+  target_compile_options(gyro_ode INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(gyro_ode INTERFACE -fsanitize=thread)
 endif()
 
 add_library(gyro_solvers

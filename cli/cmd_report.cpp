@@ -386,7 +386,7 @@ int cmd_report(Args& args) {
     if (bench) items.push_back("Work against time (benchmarks)");
     items.push_back("Environment");
     for (const auto& r : reports) items.push_back(r.info.id + " — " + r.info.title);
-    d.list(items);
+    d.contents(items);
   }
   d.h(2, "The papers' errors found");
   d.p("Every printed statement whose status is erratum (a misprint or wrong formula; the corrected form is given) or "
@@ -423,7 +423,7 @@ int cmd_report(Args& args) {
         r.info.kind + ". Reference: " + r.info.reference + ".");
     {
       std::string ps = "Parameters: ";
-      for (const auto& [k, v] : r.info.parameters) ps += k + " = " + fmt("%.6g", v) + ", ";
+      for (const auto& [k, v] : r.info.parameters) ps += "`" + k + "` = " + fmt("%.6g", v) + ", ";  // as --set takes it
       ps.resize(ps.size() - 2);
       d.p(ps + ".");
     }

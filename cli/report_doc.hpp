@@ -1,5 +1,8 @@
 // A small document model rendered twice, to Markdown and to self-contained HTML, so that
-// index.md and index.html say the same thing.
+// index.md and index.html say the same thing.  Text is written as the cases write it (ASCII
+// formulas, `code` in backticks); both renderings show the formulas with Greek letters, √ and
+// superscripts, and HTML shows code spans as <code>.  Headings carry GitHub's anchors, so the
+// contents link in both.
 #pragma once
 
 #include <string>
@@ -16,7 +19,11 @@ struct Block {
   std::vector<std::vector<std::string>> rows;   // table
   std::string src, alt;                         // image (PNG; an SVG of the same stem beside it)
   std::vector<std::string> items;               // list
+  bool links = false;                           // list: each item links to the heading of its text
 };
+
+// The anchor of a heading, as GitHub computes it for Markdown (and index.html uses as its id).
+std::string anchor_of(const std::string& heading);
 
 class Doc {
  public:
@@ -36,6 +43,8 @@ class Doc {
   void table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows);
   void image(std::string src, std::string caption);
   void list(std::vector<std::string> items);
+  // A list of links to the headings of these texts (the contents).
+  void contents(std::vector<std::string> headings);
   std::string markdown() const;
   std::string html(const std::string& title) const;
   // Every file an image block points at (PNG and SVG), relative to the document.

@@ -28,6 +28,8 @@ gyro_test(test_results_schema unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
 gyro_test(test_claims asymptotic)
 gyro_test(test_report unit)
+gyro_test(test_report_doc unit)
+target_link_libraries(test_report_doc PRIVATE gyro_cli)
 target_compile_definitions(test_report PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(test_rosenbrock_coefficients unit)
 # uBLAS (odeint's rosenbrock4) does not compile as C++20 in Boost 1.74.
