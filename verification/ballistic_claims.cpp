@@ -1,4 +1,5 @@
 // Roitenberg (1943) §7–§8: the r7 claims on the model itself (see ballistic_claims.hpp).
+#include "gyrobench/verification/random.hpp"
 #include "ballistic_claims.hpp"
 
 #include "case_registry.hpp"
@@ -87,7 +88,7 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
     const double r = max_deviation(s, h, T) / Wm;
     if (r > best) { best = r; best_kind = kind; }
   };
-  std::uniform_real_distribution<double> u(0, 1);
+  PortableUniform u(0, 1);
   // Bang-bang: full speed, random switching instants and random directions (any direction is
   // admissible, not only a line).
   for (int trial = 0; trial < 60; ++trial) {
@@ -188,7 +189,7 @@ std::array<cplx, 2> duhamel_quadrature(const Ballistic& b, const std::function<c
 
 ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
+  PortableUniform u(0, 1);
   const double period = 2 * std::numbers::pi / s.wc.q, T = 2 * period;
   double worst = 0;
   for (int trial = 0; trial < 4; ++trial) {
@@ -235,7 +236,7 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
 
 ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
+  PortableUniform u(0, 1);
   VerticalParams p;
   p.s = s.bp.s;
   p.k = s.bp.k;

@@ -6,6 +6,7 @@
 // residual for any v(t), ω(t) with v continuous — which is what the case measures.
 //
 //   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
+#include "gyrobench/verification/random.hpp"
 #include "reference_solvers.hpp"
 #include "gyrobench/verification/text.hpp"
 #include "roitenberg_case_common.hpp"
@@ -26,7 +27,7 @@ namespace {
 // as (6.14) needs: a speed jump would need θ to jump).
 SegmentManoeuvre random_manoeuvre(unsigned seed, int n, double T, double psi0) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> dur(200, 2000), turn(-0.02, 0.02), speed(0, 20), u(0, 1);
+  PortableUniform dur(200, 2000), turn(-0.02, 0.02), speed(0, 20), u(0, 1);
   std::vector<ManoeuvreSegment> segs;
   double v = speed(rng);
   const double v0 = v;
@@ -93,7 +94,7 @@ Sweep sweep(const ParamMap& v, double detune, int manoeuvres) {
 // min), the course their exact integral (6.4).  A general callable input: expm does not apply.
 SmoothManoeuvre smooth_manoeuvre(unsigned seed, double psi0) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> per(600, 3600), ph(0, 2 * std::numbers::pi), amp(0.5, 1.0);
+  PortableUniform per(600, 3600), ph(0, 2 * std::numbers::pi), amp(0.5, 1.0);
   struct Term { double a, w, c; };
   std::array<Term, 3> vt, wt;
   for (auto& t : vt) t = {2.0 * amp(rng), 2 * std::numbers::pi / per(rng), ph(rng)};

@@ -1,5 +1,7 @@
 #include "claims_roitenberg_exact.hpp"
 
+#include "gyrobench/verification/random.hpp"
+
 #include "claim_ladder.hpp"
 
 #include "roitenberg_case_common.hpp"
@@ -144,7 +146,7 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
   const double speed = v.at("v"), w = v.at("omega"), kr = p.k * p.r;
   std::vector<ClaimResult> out;
   std::mt19937 rng(515);
-  std::uniform_real_distribution<double> u(0.002, 0.1);
+  PortableUniform u(0.002, 0.1);
   double poly = 0, hur = 0;
   bool s0_zero = true;
   for (int i = 0; i < 50; ++i) {

@@ -1,5 +1,7 @@
 #include "merkin_tracks.hpp"
 
+#include "gyrobench/verification/random.hpp"
+
 #include "gyrobench/reference/constants.hpp"
 #include "gyrobench/verification/problem_case.hpp"
 
@@ -22,7 +24,7 @@ Track random_track(unsigned seed, int n, double phi0, bool to_high_latitude, con
   tr.phi0 = phi0;
   tr.lam0 = 0.3;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
+  PortableUniform u(0, 1);
   double t = 0;
   for (int i = 0; i < n; ++i) {
     RhumbLeg l;

@@ -28,6 +28,7 @@ gyro_test(test_results_schema unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
 gyro_test(test_claims asymptotic)
 gyro_test(test_report unit)
+target_link_libraries(test_report PRIVATE gyro_cli)  # anchor_of: the contents must link
 gyro_test(test_report_doc unit)
 target_link_libraries(test_report_doc PRIVATE gyro_cli)
 target_compile_definitions(test_report PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

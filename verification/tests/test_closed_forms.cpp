@@ -1,6 +1,7 @@
 // The closed forms of Roitenberg §3–§5 checked against each other and against the model:
 // the paper's formula where it is printed verbatim, the general solution used as reference,
 // and the algebraic claims (5.15)–(5.18).  Random parameters (seeded) plus named edge cases.
+#include "gyrobench/verification/random.hpp"
 #include "gyrobench/reference/roitenberg_closed_forms.hpp"
 
 #include <gtest/gtest.h>
@@ -43,7 +44,7 @@ double residual(const PrecessionModel& model, F x, double t) {
 }
 
 VerticalParams random_params(std::mt19937& rng, bool earth) {
-  std::uniform_real_distribution<double> u(0.005, 0.05);
+  PortableUniform u(0.005, 0.05);
   VerticalParams p;
   p.k = u(rng);
   p.r = u(rng);

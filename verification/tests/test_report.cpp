@@ -4,6 +4,8 @@
 #include "gyrobench/verification/case.hpp"
 #include "gyrobench/verification/work_precision.hpp"
 
+#include "cli/report_doc.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,6 +32,18 @@ void expect_references_exist(const fs::path& doc, const std::regex& re) {
   for (std::sregex_iterator it(text.begin(), text.end(), re), end; it != end; ++it) {
     const std::string ref = (*it)[1];
     if (ref.find("://") != std::string::npos) continue;
+    if (ref.front() == '#') {  // a link within the page: a heading must carry that anchor
+      const std::string id = ref.substr(1);
+      bool found = text.find("id=\"" + id + "\"") != std::string::npos;  // HTML
+      std::istringstream lines(text);
+      for (std::string line; !found && std::getline(lines, line);) {  // Markdown, GitHub's anchors
+        const auto hashes = line.find_first_not_of('#');
+        if (hashes > 0 && hashes != std::string::npos && line[hashes] == ' ')
+          found = gyro::cli::anchor_of(line.substr(hashes + 1)) == id;
+      }
+      EXPECT_TRUE(found) << doc.filename() << " links to a missing anchor " << ref;
+      continue;
+    }
     EXPECT_TRUE(fs::exists(kReports / ref)) << doc.filename() << " references missing " << ref;
     ++n;
   }
@@ -67,7 +81,8 @@ TEST(Report, EveryCaseAppears) {
   for (const auto& c : gyro::case_list()) {
     const std::string heading = "### " + c->info().id + " — ";
     EXPECT_NE(md.find(heading), std::string::npos) << c->info().id << " missing from index.md: regenerate reports/";
-    EXPECT_NE(html.find("<h3>" + c->info().id + " — "), std::string::npos) << c->info().id << " missing from index.html";
+    EXPECT_NE(html.find("<h3 id=\"" + c->info().id + "--"), std::string::npos) << c->info().id << " missing from index.html";
+    EXPECT_NE(html.find("<a href=\"#" + c->info().id + "--"), std::string::npos) << c->info().id << " not in the contents";
   }
 }
 
