@@ -6,7 +6,7 @@
 
 #include "gyrobench/verification/ballistic_sim.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/metrics.hpp"
 #include "gyrobench/verification/parallel.hpp"
 #include "gyrobench/verification/verify.hpp"
@@ -92,16 +92,19 @@ int ballistic_grid(Args& args) {
     std::printf("%8.4f %12.4f %10.6f\n", 0.3 + 2.7 * is / (ns - 1), minB[static_cast<std::size_t>(is)].second,
                 minB[static_cast<std::size_t>(is)].first);
   if (!json.empty()) {
-    std::ostringstream o;
-    JsonWriter w(o);
-    w.begin_object().field("sweep", "ballistic-grid").field("points", static_cast<long>(pts.size())).field("threads", threads);
-    w.field("max_rel_deviation", worst).key("grid").begin_array();
-    for (const auto& p : pts)
-      w.begin_object().field("s_nu", p.s).field("kr_nu2", p.kr).field("B", p.w.B).field("D", p.w.D)
-          .field("Wm_formula", p.w.Wm_formula).field("Wm_simulated", p.w.Wm_simulated).end_object();
-    w.end_array().end_object();
-    o << '\n';
-    write_output_file(json, o.str());
+    SweepDocument d;
+    d.sweep = "ballistic-grid";
+    d.threads = threads;
+    d.summary = {{"points", static_cast<double>(pts.size())}, {"max_rel_deviation", worst}};
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const auto& p = pts[i];
+      SweepSample x;
+      x.index = static_cast<long>(i);
+      x.inputs = {{"s_nu", p.s}, {"kr_nu2", p.kr}};
+      x.outputs = {{"B", p.w.B}, {"D", p.w.D}, {"Wm_formula", p.w.Wm_formula}, {"Wm_simulated", p.w.Wm_simulated}};
+      d.samples.push_back(std::move(x));
+    }
+    write_output_file(json, sweep_document_json(d));
   }
   return worst <= 1e-10 ? kExitOk : kExitFailed;
 }
@@ -135,7 +138,7 @@ int monte_carlo(Args& args) {
   if (!has_seed) throw UsageError("sweep monte-carlo: case " + case_id + " has no 'seed' parameter");
   const SolverInfo* s = find_solver(solver);
   if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + solver + "'");
-  struct R { double err = 0; long evals = 0; std::string failure; };
+  struct R { double err = 0; Counters counters; std::string failure; };
   auto sample = [&](std::size_t i) {
     R r;
     auto run = build_case(*c, {{"seed", static_cast<double>(i + 1)}});
@@ -152,7 +155,7 @@ int monte_carlo(Args& args) {
       return r;
     }
     r.err = error_metrics(out.numeric, *out.reference, scale).linf_rel;
-    r.evals = out.counters.rhs_evals + out.counters.matrix_exponentials;
+    r.counters = out.counters;
     return r;
   };
   // Sample 1 on this thread first: a solver that does not apply is bad input, found before any
@@ -169,20 +172,33 @@ int monte_carlo(Args& args) {
     }
   std::vector<double> e;
   double evals = 0;
-  for (const auto& r : res) { e.push_back(r.err); evals += static_cast<double>(r.evals); }
+  for (const auto& r : res) {
+    e.push_back(r.err);
+    evals += static_cast<double>(r.counters.rhs_evals + r.counters.matrix_exponentials);
+  }
   std::sort(e.begin(), e.end());
   std::printf("monte-carlo: %s with %s, %ld samples, %d threads\n", case_id.c_str(), s->id.c_str(), samples, threads);
   std::printf("rel linf error: median %.3e, 99%% %.3e, max %.3e; mean work %.1f evaluations\n", e[e.size() / 2],
               e[std::min(e.size() - 1, e.size() * 99 / 100)], e.back(), evals / static_cast<double>(samples));
   if (!json.empty()) {
-    std::ostringstream o;
-    JsonWriter w(o);
-    w.begin_object().field("sweep", "monte-carlo").field("case", case_id).field("solver", s->id).field("samples", samples)
-        .field("threads", threads).field("max_rel_error", e.back()).key("errors").begin_array();
-    for (const auto& r : res) w.value(r.err);
-    w.end_array().end_object();
-    o << '\n';
-    write_output_file(json, o.str());
+    SweepDocument d;
+    d.sweep = "monte-carlo";
+    d.case_id = case_id;
+    d.solver = s->id;
+    d.threads = threads;
+    d.summary = {{"samples", static_cast<double>(samples)},
+                 {"median_rel_linf", e[e.size() / 2]},
+                 {"p99_rel_linf", e[std::min(e.size() - 1, e.size() * 99 / 100)]},
+                 {"max_rel_linf", e.back()}};
+    for (std::size_t i = 0; i < res.size(); ++i) {
+      SweepSample x;
+      x.index = static_cast<long>(i);
+      x.inputs = {{"seed", static_cast<double>(i + 1)}};
+      x.outputs = {{"rel_linf", res[i].err}};
+      x.counters = res[i].counters;
+      d.samples.push_back(std::move(x));
+    }
+    write_output_file(json, sweep_document_json(d));
   }
   return kExitOk;
 }

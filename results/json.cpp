@@ -79,6 +79,55 @@ void require_array(const json& j, const char* key, std::vector<T>& out) {
 
 }  // namespace
 
+namespace {
+
+json named_values(const std::vector<std::pair<std::string, double>>& v, const char* what) {
+  json o = json::object();
+  for (const auto& [k, x] : v) o[k] = finite(what, x);
+  return o;
+}
+
+void get_named_values(const json& j, const char* key, std::vector<std::pair<std::string, double>>& out) {
+  const auto it = j.find(key);
+  if (it == j.end()) return;
+  if (!it->is_object()) throw ResultsError(std::string("field '") + key + "' must be an object of numbers");
+  for (const auto& [k, v] : it->items()) out.emplace_back(k, as<double>(v, key));
+}
+
+void check_schema(const json& j, const char* want) {
+  if (!j.is_object()) throw ResultsError("not a JSON object");
+  std::string schema;
+  get(j, "schema", schema);
+  if (schema != want) throw ResultsError("schema '" + schema + "', not '" + want + "'");
+  int version = 0;
+  require(j, "schema_version", version);
+  if (version != kSchemaVersion)
+    throw ResultsError("schema_version " + std::to_string(version) + "; this gyrobench reads version " +
+                       std::to_string(kSchemaVersion));
+}
+
+template <class Doc>
+Doc parse_document(std::string_view text, const std::string& name) {
+  try {
+    return json::parse(text.begin(), text.end()).get<Doc>();
+  } catch (const ResultsError& e) {
+    throw ResultsError(name + ": " + e.what());
+  } catch (const json::exception& e) {
+    throw ResultsError(name + ": " + e.what());  // nlohmann's messages are one line
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ResultsError(path + ": cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ResultsError(path + ": read error");
+  return ss.str();
+}
+
+}  // namespace
+
 std::string_view verdict_name(Verdict v) {
   switch (v) {
     case Verdict::pass: return "pass";
@@ -368,16 +417,7 @@ void to_json(json& j, const VerifyDocument& d) {
 }
 
 void from_json(const json& j, VerifyDocument& d) {
-  if (!j.is_object()) throw ResultsError("not a JSON object");
-  std::string schema;
-  get(j, "schema", schema);
-  if (schema != kVerifySchema)
-    throw ResultsError("schema '" + schema + "', not '" + kVerifySchema + "' (is this gyrobench verify --json output?)");
-  int version = 0;
-  require(j, "schema_version", version);
-  if (version != kSchemaVersion)
-    throw ResultsError("schema_version " + std::to_string(version) + "; this gyrobench reads version " +
-                       std::to_string(kSchemaVersion));
+  check_schema(j, kVerifySchema);
   if (const auto it = j.find("environment"); it != j.end()) {
     if (!it->is_object()) throw ResultsError("field 'environment' must be an object of strings");
     for (const auto& [k, v] : it->items()) d.environment.emplace_back(k, as<std::string>(v, "environment"));
@@ -388,26 +428,52 @@ void from_json(const json& j, VerifyDocument& d) {
   require_array(j, "claims", d.claims);
 }
 
+
+void to_json(json& j, const SweepSample& s) {
+  j = json{{"index", s.index}, {"inputs", named_values(s.inputs, "inputs")}, {"outputs", named_values(s.outputs, "outputs")},
+           {"counters", s.counters}};
+  put(j, "failure", s.failure);
+}
+
+void from_json(const json& j, SweepSample& s) {
+  require(j, "index", s.index);
+  get_named_values(j, "inputs", s.inputs);
+  get_named_values(j, "outputs", s.outputs);
+  get(j, "counters", s.counters);
+  get(j, "failure", s.failure);
+}
+
+void to_json(json& j, const SweepDocument& d) {
+  j = json{{"schema", kSweepSchema}, {"schema_version", kSchemaVersion}, {"sweep", d.sweep}};
+  put(j, "case", d.case_id);
+  put(j, "solver", d.solver);
+  j["threads"] = d.threads;
+  j["summary"] = named_values(d.summary, "summary");
+  j["samples"] = d.samples;
+}
+
+void from_json(const json& j, SweepDocument& d) {
+  check_schema(j, kSweepSchema);
+  require(j, "sweep", d.sweep);
+  get(j, "case", d.case_id);
+  get(j, "solver", d.solver);
+  get(j, "threads", d.threads);
+  get_named_values(j, "summary", d.summary);
+  require_array(j, "samples", d.samples);
+}
+
+std::string sweep_document_json(const SweepDocument& d) { return json(d).dump(1) + '\n'; }
+SweepDocument parse_sweep_document(std::string_view text, const std::string& name) {
+  return parse_document<SweepDocument>(text, name);
+}
+SweepDocument read_sweep_document(const std::string& path) { return parse_sweep_document(read_text(path), path); }
+
 std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }
 
 VerifyDocument parse_verify_document(std::string_view text, const std::string& name) {
-  try {
-    return json::parse(text.begin(), text.end()).get<VerifyDocument>();
-  } catch (const ResultsError& e) {
-    throw ResultsError(name + ": " + e.what());
-  } catch (const json::exception& e) {
-    // nlohmann's messages are one line ("[json.exception.type_error.302] type must be ...").
-    throw ResultsError(name + ": " + e.what());
-  }
+  return parse_document<VerifyDocument>(text, name);
 }
 
-VerifyDocument read_verify_document(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ResultsError(path + ": cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ResultsError(path + ": read error");
-  return parse_verify_document(ss.str(), path);
-}
+VerifyDocument read_verify_document(const std::string& path) { return parse_verify_document(read_text(path), path); }
 
 }  // namespace gyro

@@ -212,3 +212,42 @@ TEST(ResultsSchema, VerifyJsonIsTheSchema) {
     }
   }
 }
+
+// Sweeps store the same way: both sweep kinds' --json read back as gyrobench.sweep, one sample
+// per index in order, a verify document is not a sweep.
+TEST(ResultsSchema, SweepJsonIsTheSchema) {
+  const std::string grid = temp_path("grid.json"), mc = temp_path("mc.json");
+  const char* g[] = {"gyrobench", "sweep", "ballistic-grid", "--points", "16", "--threads", "2", "--json", grid.c_str()};
+  const char* m[] = {"gyrobench", "sweep", "monte-carlo", "--case", "r6-schuler", "--samples", "6", "--json", mc.c_str()};
+  testing::internal::CaptureStdout();
+  const int rg = gyro::cli::run(9, const_cast<char**>(g)), rm = gyro::cli::run(9, const_cast<char**>(m));
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(rg, 0);
+  ASSERT_EQ(rm, 0);
+  const SweepDocument dg = read_sweep_document(grid), dm = read_sweep_document(mc);
+  EXPECT_EQ(dg.sweep, "ballistic-grid");
+  EXPECT_EQ(dg.samples.size(), 16u);
+  EXPECT_EQ(dm.sweep, "monte-carlo");
+  EXPECT_EQ(dm.case_id, "r6-schuler");
+  ASSERT_EQ(dm.samples.size(), 6u);
+  for (std::size_t i = 0; i < dm.samples.size(); ++i) {
+    EXPECT_EQ(dm.samples[i].index, static_cast<long>(i));
+    ASSERT_EQ(dm.samples[i].inputs.size(), 1u);
+    EXPECT_EQ(dm.samples[i].inputs[0], (std::pair<std::string, double>{"seed", static_cast<double>(i + 1)}));
+    EXPECT_GT(dm.samples[i].counters.matrix_exponentials, 0);  // expm's work, counted
+  }
+  // Round trip of what was read, to the same text.
+  EXPECT_EQ(parse_sweep_document(sweep_document_json(dm), "again").samples.size(), 6u);
+  // A verify document is not a sweep, and the message says which schema it is.
+  const std::string msg = [&] {
+    try {
+      parse_sweep_document(verify_document_json(sample()), "v.json");
+    } catch (const ResultsError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_EQ(msg, "v.json: schema 'gyrobench.verify', not 'gyrobench.sweep'");
+  fs::remove(grid);
+  fs::remove(mc);
+}

@@ -5,6 +5,8 @@
 //   {"schema": "gyrobench.verify", "schema_version": 1, "environment": {...},
 //    "solvers": [SolverRecord...], "cases": [CaseRecord...],
 //    "checks": [VerifyRow...], "claims": [ClaimRecord...]}
+//   {"schema": "gyrobench.sweep", "schema_version": 1, "sweep": ..., "case": ..., "solver": ...,
+//    "threads": N, "summary": {...}, "samples": [SweepSample...]}
 //
 // The README's "Results schema" lists every field with its unit.
 #pragma once
@@ -21,6 +23,7 @@ namespace gyro {
 
 inline constexpr int kSchemaVersion = 1;
 inline constexpr const char* kVerifySchema = "gyrobench.verify";
+inline constexpr const char* kSweepSchema = "gyrobench.sweep";
 
 // Stored results that cannot be read: one line naming the file and the problem.
 class ResultsError : public std::runtime_error {
@@ -51,6 +54,11 @@ void from_json(const nlohmann::ordered_json& j, SolverRecord& s);
 void to_json(nlohmann::ordered_json& j, const VerifyDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, VerifyDocument& d);  // checks both
 
+void to_json(nlohmann::ordered_json& j, const SweepSample& s);
+void from_json(const nlohmann::ordered_json& j, SweepSample& s);
+void to_json(nlohmann::ordered_json& j, const SweepDocument& d);  // with "schema" and "schema_version"
+void from_json(const nlohmann::ordered_json& j, SweepDocument& d);
+
 Verdict parse_verdict(std::string_view id);        // throws ResultsError for an unknown id
 BoundKind parse_bound_kind(std::string_view id);   // likewise
 
@@ -61,5 +69,10 @@ VerifyDocument parse_verify_document(std::string_view text, const std::string& n
 // From a file: unreadable, not JSON, another schema or version, a field of the wrong type — each
 // a ResultsError "FILE: problem".
 VerifyDocument read_verify_document(const std::string& path);
+
+// The same for a sweep ("gyrobench.sweep").
+std::string sweep_document_json(const SweepDocument& d);
+SweepDocument parse_sweep_document(std::string_view text, const std::string& name);
+SweepDocument read_sweep_document(const std::string& path);
 
 }  // namespace gyro

@@ -147,4 +147,23 @@ struct VerifyDocument {
   std::vector<ClaimRecord> claims;
 };
 
+// One sample of a sweep: its index (the sweep's order, whatever the thread count), the inputs
+// that made it (a seed, a grid point), what it measured, its work, or why it failed.
+struct SweepSample {
+  long index = 0;
+  std::vector<std::pair<std::string, double>> inputs;   // e.g. ("seed", 7), ("s_nu", 1.73)
+  std::vector<std::pair<std::string, double>> outputs;  // e.g. ("rel_linf", 3e-14), ("B", 1.13)
+  Counters counters;
+  std::string failure;  // empty: the sample ran
+};
+
+// What a sweep stores: which sweep, on what, its summary, and every sample.
+struct SweepDocument {
+  std::string sweep;        // "ballistic-grid", "monte-carlo"
+  std::string case_id, solver;  // monte-carlo
+  long threads = 1;         // how it ran (the numbers do not depend on it)
+  std::vector<std::pair<std::string, double>> summary;  // e.g. ("max_rel_linf", ...)
+  std::vector<SweepSample> samples;
+};
+
 }  // namespace gyro
