@@ -3,7 +3,7 @@
 
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/json_writer.hpp"
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/metrics.hpp"
 #include "gyrobench/verification/text.hpp"
 #include "gyrobench/verification/verify.hpp"
@@ -39,15 +39,6 @@ exit codes: 0 ok, 1 the solver failed (step limit, non-finite state), 2 bad usag
 solver not applicable to the case).
 )";
 
-void print_counters(JsonWriter& w, const Counters& c) {
-  w.begin_object()
-      .field("rhs_evals", c.rhs_evals)
-      .field("jacobian_evals", c.jacobian_evals)
-      .field("steps_accepted", c.steps_accepted)
-      .field("steps_rejected", c.steps_rejected)
-      .field("matrix_exponentials", c.matrix_exponentials)
-      .end_object();
-}
 
 }  // namespace
 
@@ -119,42 +110,21 @@ int cmd_run(Args& args) {
   // The whole output is made first and written at once: a document is complete or absent.
   std::ostringstream o;
   if (json) {
-    JsonWriter w(o);
-    w.begin_object().field("case", case_id).field("solver", s->id);
-    w.field("form", complex_form ? "complex" : "real");
-    w.key("parameters").begin_object();
-    for (const auto& [k, v] : values) w.field(k, v);
-    w.end_object();
-    w.key("options").begin_object().field("rtol", opt.rtol).field("atol", opt.atol).field("dt", opt.dt).end_object();
-    w.key("state_names").array(names);
-    w.key("times").array(out.numeric.times);
-    w.key("states").begin_array();
-    for (const auto& x : out.numeric.states) w.array(x);
-    w.end_array();
-    w.key("reference");
-    if (out.reference) {
-      w.begin_array();
-      for (const auto& x : out.reference->states) w.array(x);
-      w.end_array();
-    } else {
-      w.null();
-    }
-    w.key("errors");
-    if (err) {
-      w.begin_object()
-          .field("scale", err->scale)
-          .field("final_abs", err->final_abs).field("linf_abs", err->linf_abs).field("l2_abs", err->l2_abs)
-          .field("final_rel", err->final_rel).field("linf_rel", err->linf_rel).field("l2_rel", err->l2_rel)
-          .field("scd", err->scd);
-      w.key("linf_abs_by_component").array(err->linf_by_component);
-      w.end_object();
-    } else {
-      w.null();
-    }
-    w.key("counters");
-    print_counters(w, out.counters);
-    w.end_object();
-    o << '\n';
+    RunDocument d;
+    d.case_id = case_id;
+    d.solver = s->id;
+    d.form = complex_form ? "complex" : "real";
+    for (const auto& [k, v] : values) d.parameters.emplace_back(k, v);
+    d.rtol = opt.rtol;
+    d.atol = opt.atol;
+    d.dt = opt.dt;
+    d.state_names = names;
+    d.times = out.numeric.times;
+    d.states = out.numeric.states;
+    if (out.reference) d.reference = out.reference->states;
+    d.errors = err;
+    d.counters = out.counters;
+    o << run_document_json(d);
   } else if (csv) {
     o << 't';
     for (const auto& n : names) o << ',' << n;

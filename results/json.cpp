@@ -429,6 +429,54 @@ void from_json(const json& j, VerifyDocument& d) {
 }
 
 
+void to_json(json& j, const RunDocument& d) {
+  j = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion}, {"case", d.case_id}, {"solver", d.solver},
+           {"form", d.form}, {"parameters", named_values(d.parameters, "parameters")}};
+  j["options"] = json{{"rtol", finite("rtol", d.rtol)}, {"atol", finite("atol", d.atol)}, {"dt", finite("dt", d.dt)}};
+  j["state_names"] = d.state_names;
+  for (double t : d.times) finite("times", t);
+  j["times"] = d.times;
+  for (const auto& x : d.states)
+    for (double v : x) finite("states", v);
+  j["states"] = d.states;
+  if (d.reference) {
+    for (const auto& x : *d.reference)
+      for (double v : x) finite("reference", v);
+    j["reference"] = *d.reference;
+  } else {
+    j["reference"] = nullptr;
+  }
+  if (d.errors) j["errors"] = *d.errors;
+  else j["errors"] = nullptr;
+  j["counters"] = d.counters;
+}
+
+void from_json(const json& j, RunDocument& d) {
+  check_schema(j, kRunSchema);
+  require(j, "case", d.case_id);
+  require(j, "solver", d.solver);
+  get(j, "form", d.form);
+  get_named_values(j, "parameters", d.parameters);
+  if (const auto it = j.find("options"); it != j.end()) {
+    get(*it, "rtol", d.rtol);
+    get(*it, "atol", d.atol);
+    get(*it, "dt", d.dt);
+  }
+  require(j, "state_names", d.state_names);
+  require(j, "times", d.times);
+  require(j, "states", d.states);
+  if (d.states.size() != d.times.size()) throw ResultsError("states and times differ in length");
+  if (const auto it = j.find("reference"); it != j.end() && !it->is_null())
+    d.reference = as<std::vector<std::vector<double>>>(*it, "reference");
+  if (const auto it = j.find("errors"); it != j.end() && !it->is_null()) d.errors = as<ErrorMetrics>(*it, "errors");
+  get(j, "counters", d.counters);
+}
+
+std::string run_document_json(const RunDocument& d) { return json(d).dump(1) + '\n'; }
+RunDocument parse_run_document(std::string_view text, const std::string& name) {
+  return parse_document<RunDocument>(text, name);
+}
+
 void to_json(json& j, const SweepSample& s) {
   j = json{{"index", s.index}, {"inputs", named_values(s.inputs, "inputs")}, {"outputs", named_values(s.outputs, "outputs")},
            {"counters", s.counters}};

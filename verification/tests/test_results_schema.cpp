@@ -251,3 +251,21 @@ TEST(ResultsSchema, SweepJsonIsTheSchema) {
   fs::remove(grid);
   fs::remove(mc);
 }
+
+// run --json is the schema's run document: the trajectory beside its reference, one row per time.
+TEST(ResultsSchema, RunJsonIsTheSchema) {
+  const char* argv[] = {"gyrobench", "run", "r3-fixed-base", "--solver", "rk4", "--json"};
+  testing::internal::CaptureStdout();
+  const int rc = gyro::cli::run(6, const_cast<char**>(argv));
+  const std::string text = testing::internal::GetCapturedStdout();
+  ASSERT_EQ(rc, 0);
+  const RunDocument d = parse_run_document(text, "stdout");
+  EXPECT_EQ(d.case_id, "r3-fixed-base");
+  EXPECT_EQ(d.solver, "rk4");
+  EXPECT_EQ(d.state_names.size(), 4u);
+  ASSERT_EQ(d.states.size(), d.times.size());
+  ASSERT_TRUE(d.reference && d.errors);
+  EXPECT_EQ(d.reference->size(), d.times.size());
+  EXPECT_GT(d.dt, 0);  // the step it ran with is stored
+  EXPECT_GT(d.counters.rhs_evals, 0);
+}

@@ -24,6 +24,7 @@ namespace gyro {
 inline constexpr int kSchemaVersion = 1;
 inline constexpr const char* kVerifySchema = "gyrobench.verify";
 inline constexpr const char* kSweepSchema = "gyrobench.sweep";
+inline constexpr const char* kRunSchema = "gyrobench.run";
 
 // Stored results that cannot be read: one line naming the file and the problem.
 class ResultsError : public std::runtime_error {
@@ -54,6 +55,8 @@ void from_json(const nlohmann::ordered_json& j, SolverRecord& s);
 void to_json(nlohmann::ordered_json& j, const VerifyDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, VerifyDocument& d);  // checks both
 
+void to_json(nlohmann::ordered_json& j, const RunDocument& d);  // with "schema" and "schema_version"
+void from_json(const nlohmann::ordered_json& j, RunDocument& d);
 void to_json(nlohmann::ordered_json& j, const SweepSample& s);
 void from_json(const nlohmann::ordered_json& j, SweepSample& s);
 void to_json(nlohmann::ordered_json& j, const SweepDocument& d);  // with "schema" and "schema_version"
@@ -70,7 +73,9 @@ VerifyDocument parse_verify_document(std::string_view text, const std::string& n
 // a ResultsError "FILE: problem".
 VerifyDocument read_verify_document(const std::string& path);
 
-// The same for a sweep ("gyrobench.sweep").
+// The same for a run ("gyrobench.run") and a sweep ("gyrobench.sweep").
+std::string run_document_json(const RunDocument& d);
+RunDocument parse_run_document(std::string_view text, const std::string& name);
 std::string sweep_document_json(const SweepDocument& d);
 SweepDocument parse_sweep_document(std::string_view text, const std::string& name);
 SweepDocument read_sweep_document(const std::string& path);

@@ -147,6 +147,21 @@ struct VerifyDocument {
   std::vector<ClaimRecord> claims;
 };
 
+// One run of one solver on one case (gyrobench run --json): the trajectory at the output times,
+// the reference beside it, the error norms and the work.
+struct RunDocument {
+  std::string case_id, solver;
+  std::string form = "real";  // "real" or "complex": the form of the equations solved
+  std::vector<std::pair<std::string, double>> parameters;  // by name
+  double rtol = 0, atol = 0, dt = 0;                        // the options it ran with
+  std::vector<std::string> state_names;
+  std::vector<double> times;
+  std::vector<std::vector<double>> states;                 // one row per time
+  std::optional<std::vector<std::vector<double>>> reference;  // absent: the case has none
+  std::optional<ErrorMetrics> errors;
+  Counters counters;
+};
+
 // One sample of a sweep: its index (the sweep's order, whatever the thread count), the inputs
 // that made it (a seed, a grid point), what it measured, its work, or why it failed.
 struct SweepSample {
