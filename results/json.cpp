@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace gyro {
 
@@ -171,11 +172,12 @@ BoundKind parse_bound_kind(std::string_view id) {
 }
 
 void to_json(json& j, const Counters& c) {
-  j = json{{"rhs_evals", c.rhs_evals},
+  json o = json{{"rhs_evals", c.rhs_evals},
            {"jacobian_evals", c.jacobian_evals},
            {"steps_accepted", c.steps_accepted},
            {"steps_rejected", c.steps_rejected},
            {"matrix_exponentials", c.matrix_exponentials}};
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, Counters& c) {
@@ -187,17 +189,18 @@ void from_json(const json& j, Counters& c) {
 }
 
 void to_json(json& j, const ErrorMetrics& m) {
-  j = json::object();
-  put(j, "scale", m.scale);
-  put(j, "final_abs", m.final_abs);
-  put(j, "linf_abs", m.linf_abs);
-  put(j, "l2_abs", m.l2_abs);
-  put(j, "final_rel", m.final_rel);
-  put(j, "linf_rel", m.linf_rel);
-  put(j, "l2_rel", m.l2_rel);
-  put(j, "scd", m.scd);
+  json o = json::object();
+  put(o, "scale", m.scale);
+  put(o, "final_abs", m.final_abs);
+  put(o, "linf_abs", m.linf_abs);
+  put(o, "l2_abs", m.l2_abs);
+  put(o, "final_rel", m.final_rel);
+  put(o, "linf_rel", m.linf_rel);
+  put(o, "l2_rel", m.l2_rel);
+  put(o, "scd", m.scd);
   for (double v : m.linf_by_component) finite("linf_by_component", v);
-  j["linf_by_component"] = m.linf_by_component;
+  o["linf_by_component"] = m.linf_by_component;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, ErrorMetrics& m) {
@@ -213,10 +216,11 @@ void from_json(const json& j, ErrorMetrics& m) {
 }
 
 void to_json(json& j, const LadderPoint& p) {
-  j = json::object();
-  put(j, "parameter", p.parameter);
-  put(j, "rel_error", p.rel_error);
-  j["rhs_evals"] = p.rhs_evals;
+  json o = json::object();
+  put(o, "parameter", p.parameter);
+  put(o, "rel_error", p.rel_error);
+  o["rhs_evals"] = p.rhs_evals;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, LadderPoint& p) {
@@ -226,26 +230,27 @@ void from_json(const json& j, LadderPoint& p) {
 }
 
 void to_json(json& j, const VerifyRow& r) {
-  j = json{{"case", r.case_id}, {"solver", r.solver}, {"check", r.check}, {"verdict", verdict_id(r.verdict)}};
-  put(j, "rule", r.rule);
-  put(j, "detail", r.detail);
-  put(j, "measure", r.measure);
-  put(j, "measured", r.measured);
-  put(j, "expected", r.expected);
-  j["bound_kind"] = bound_kind_id(r.bound_kind);
-  put(j, "bound", r.bound);
-  put(j, "unit", r.unit);
-  if (r.errors) j["errors"] = *r.errors;
-  j["counters"] = r.counters;
+  json o = json{{"case", r.case_id}, {"solver", r.solver}, {"check", r.check}, {"verdict", verdict_id(r.verdict)}};
+  put(o, "rule", r.rule);
+  put(o, "detail", r.detail);
+  put(o, "measure", r.measure);
+  put(o, "measured", r.measured);
+  put(o, "expected", r.expected);
+  o["bound_kind"] = bound_kind_id(r.bound_kind);
+  put(o, "bound", r.bound);
+  put(o, "unit", r.unit);
+  if (r.errors) o["errors"] = *r.errors;
+  o["counters"] = r.counters;
   if (!r.ladder.empty()) {
-    j["ladder_parameter"] = r.ladder_parameter;
-    j["ladder"] = r.ladder;
+    o["ladder_parameter"] = r.ladder_parameter;
+    o["ladder"] = r.ladder;
   }
   if (!r.history_t.empty()) {
     for (double v : r.history_rel_error) finite("history_rel_error", v);
-    j["history_t"] = r.history_t;
-    j["history_rel_error"] = r.history_rel_error;
+    o["history_t"] = r.history_t;
+    o["history_rel_error"] = r.history_rel_error;
   }
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, VerifyRow& r) {
@@ -275,24 +280,25 @@ void from_json(const json& j, VerifyRow& r) {
 }
 
 void to_json(json& j, const ClaimRecord& c) {
-  j = json{{"case", c.case_id}, {"claim", c.claim}, {"verdict", verdict_id(c.verdict)}};
-  put(j, "source", c.source);
-  put(j, "statement", c.statement);
-  put(j, "truth", c.truth);
-  put(j, "printed", c.printed);
-  put(j, "computed", c.computed);
-  put(j, "rel_diff", c.rel_diff);
-  put(j, "observed_order", c.observed_order);
-  put(j, "expected_order", c.expected_order);
-  put(j, "expected_value", c.expected_value);
-  put(j, "computed_value", c.computed_value);
-  put(j, "bound", c.bound);
-  put(j, "status", c.status);
-  put(j, "detail", c.detail);
+  json o = json{{"case", c.case_id}, {"claim", c.claim}, {"verdict", verdict_id(c.verdict)}};
+  put(o, "source", c.source);
+  put(o, "statement", c.statement);
+  put(o, "truth", c.truth);
+  put(o, "printed", c.printed);
+  put(o, "computed", c.computed);
+  put(o, "rel_diff", c.rel_diff);
+  put(o, "observed_order", c.observed_order);
+  put(o, "expected_order", c.expected_order);
+  put(o, "expected_value", c.expected_value);
+  put(o, "computed_value", c.computed_value);
+  put(o, "bound", c.bound);
+  put(o, "status", c.status);
+  put(o, "detail", c.detail);
   if (!c.ladder.empty()) {
-    j["ladder_parameter"] = c.ladder_parameter;
-    j["ladder"] = c.ladder;
+    o["ladder_parameter"] = c.ladder_parameter;
+    o["ladder"] = c.ladder;
   }
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, ClaimRecord& c) {
@@ -321,7 +327,8 @@ void from_json(const json& j, ClaimRecord& c) {
 void to_json(json& j, const Series& s) {
   for (double v : s.x) finite("x", v);
   for (double v : s.y) finite("y", v);
-  j = json{{"label", s.label}, {"points", s.points}, {"x", s.x}, {"y", s.y}};
+  json o = json{{"label", s.label}, {"points", s.points}, {"x", s.x}, {"y", s.y}};
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, Series& s) {
@@ -334,8 +341,9 @@ void from_json(const json& j, Series& s) {
 }
 
 void to_json(json& j, const Figure& f) {
-  j = json{{"name", f.name}, {"title", f.title}, {"xlabel", f.xlabel}, {"ylabel", f.ylabel},
+  json o = json{{"name", f.name}, {"title", f.title}, {"xlabel", f.xlabel}, {"ylabel", f.ylabel},
            {"logx", f.logx}, {"logy", f.logy}, {"series", f.series}};
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, Figure& f) {
@@ -349,7 +357,8 @@ void from_json(const json& j, Figure& f) {
 }
 
 void to_json(json& j, const Table& t) {
-  j = json{{"name", t.name}, {"title", t.title}, {"header", t.header}, {"rows", t.rows}};
+  json o = json{{"name", t.name}, {"title", t.title}, {"header", t.header}, {"rows", t.rows}};
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, Table& t) {
@@ -360,13 +369,14 @@ void from_json(const json& j, Table& t) {
 }
 
 void to_json(json& j, const CaseRecord& c) {
-  j = json{{"id", c.id}, {"title", c.title}, {"paper", c.paper}, {"section", c.section},
+  json o = json{{"id", c.id}, {"title", c.title}, {"paper", c.paper}, {"section", c.section},
            {"equations", c.equations}, {"kind", c.kind}, {"reference", c.reference}};
   json p = json::object();
   for (const auto& [k, v] : c.parameters) p[k] = finite("parameters", v);
-  j["parameters"] = p;
-  j["figures"] = c.figures;
-  j["tables"] = c.tables;
+  o["parameters"] = p;
+  o["figures"] = c.figures;
+  o["tables"] = c.tables;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, CaseRecord& c) {
@@ -388,8 +398,9 @@ void from_json(const json& j, CaseRecord& c) {
 }
 
 void to_json(json& j, const SolverRecord& s) {
-  j = json{{"id", s.id}, {"kind", s.kind}, {"order", s.order}, {"stiff", s.stiff},
+  json o = json{{"id", s.id}, {"kind", s.kind}, {"order", s.order}, {"stiff", s.stiff},
            {"family", s.family}, {"description", s.description}};
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, SolverRecord& s) {
@@ -404,16 +415,17 @@ void from_json(const json& j, SolverRecord& s) {
 }
 
 void to_json(json& j, const VerifyDocument& d) {
-  j = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
+  json o = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
   if (!d.environment.empty()) {
     json e = json::object();
     for (const auto& [k, v] : d.environment) e[k] = v;
-    j["environment"] = e;
+    o["environment"] = e;
   }
-  j["solvers"] = d.solvers;
-  j["cases"] = d.cases;
-  j["checks"] = d.checks;
-  j["claims"] = d.claims;
+  o["solvers"] = d.solvers;
+  o["cases"] = d.cases;
+  o["checks"] = d.checks;
+  o["claims"] = d.claims;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, VerifyDocument& d) {
@@ -430,25 +442,26 @@ void from_json(const json& j, VerifyDocument& d) {
 
 
 void to_json(json& j, const RunDocument& d) {
-  j = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion}, {"case", d.case_id}, {"solver", d.solver},
+  json o = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion}, {"case", d.case_id}, {"solver", d.solver},
            {"form", d.form}, {"parameters", named_values(d.parameters, "parameters")}};
-  j["options"] = json{{"rtol", finite("rtol", d.rtol)}, {"atol", finite("atol", d.atol)}, {"dt", finite("dt", d.dt)}};
-  j["state_names"] = d.state_names;
+  o["options"] = json{{"rtol", finite("rtol", d.rtol)}, {"atol", finite("atol", d.atol)}, {"dt", finite("dt", d.dt)}};
+  o["state_names"] = d.state_names;
   for (double t : d.times) finite("times", t);
-  j["times"] = d.times;
+  o["times"] = d.times;
   for (const auto& x : d.states)
     for (double v : x) finite("states", v);
-  j["states"] = d.states;
+  o["states"] = d.states;
   if (d.reference) {
     for (const auto& x : *d.reference)
       for (double v : x) finite("reference", v);
-    j["reference"] = *d.reference;
+    o["reference"] = *d.reference;
   } else {
-    j["reference"] = nullptr;
+    o["reference"] = nullptr;
   }
-  if (d.errors) j["errors"] = *d.errors;
-  else j["errors"] = nullptr;
-  j["counters"] = d.counters;
+  if (d.errors) o["errors"] = *d.errors;
+  else o["errors"] = nullptr;
+  o["counters"] = d.counters;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, RunDocument& d) {
@@ -478,9 +491,10 @@ RunDocument parse_run_document(std::string_view text, const std::string& name) {
 }
 
 void to_json(json& j, const SweepSample& s) {
-  j = json{{"index", s.index}, {"inputs", named_values(s.inputs, "inputs")}, {"outputs", named_values(s.outputs, "outputs")},
+  json o = json{{"index", s.index}, {"inputs", named_values(s.inputs, "inputs")}, {"outputs", named_values(s.outputs, "outputs")},
            {"counters", s.counters}};
-  put(j, "failure", s.failure);
+  put(o, "failure", s.failure);
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, SweepSample& s) {
@@ -492,12 +506,13 @@ void from_json(const json& j, SweepSample& s) {
 }
 
 void to_json(json& j, const SweepDocument& d) {
-  j = json{{"schema", kSweepSchema}, {"schema_version", kSchemaVersion}, {"sweep", d.sweep}};
-  put(j, "case", d.case_id);
-  put(j, "solver", d.solver);
-  j["threads"] = d.threads;
-  j["summary"] = named_values(d.summary, "summary");
-  j["samples"] = d.samples;
+  json o = json{{"schema", kSweepSchema}, {"schema_version", kSchemaVersion}, {"sweep", d.sweep}};
+  put(o, "case", d.case_id);
+  put(o, "solver", d.solver);
+  o["threads"] = d.threads;
+  o["summary"] = named_values(d.summary, "summary");
+  o["samples"] = d.samples;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, SweepDocument& d) {
