@@ -360,9 +360,8 @@ int cmd_report(Args& args) {
 
   // ---- results.json: the results schema, as verify --json writes it ----------------------
   {
-    VerifyDocument stored_doc = doc;
-    stored_doc.environment = env.items;
-    write_file(tmp / "results.json", verify_document_json(stored_doc));
+    doc.environment = env.items;  // this report's build, beside the stored results
+    write_file(tmp / "results.json", verify_document_json(doc));
   }
 
   // ---- the document ----------------------------------------------------------------------

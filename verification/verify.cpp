@@ -60,7 +60,8 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
   }
   m = error_metrics(out.numeric, *out.reference, run.state_scale());
   if (history) {
-    const double scale = run.state_scale() > 0 ? run.state_scale() : 1.0;
+    // The scale error_metrics took (state_scale evaluates the reference at every output time).
+    const double scale = m.scale > 0 ? m.scale : 1.0;
     row.history_t = out.numeric.times;
     row.history_rel_error.clear();
     for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
