@@ -24,6 +24,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # Debian nlohmann-json3-dev: the results schema in JSON
+find_package(fmt 9 REQUIRED)               # Debian libfmt-dev: every number formatted to text
 
 # Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
 if(PROJECT_IS_TOP_LEVEL)
@@ -102,8 +103,18 @@ add_library(gyro_reference
 target_link_libraries(gyro_reference PUBLIC gyro_ode PRIVATE Boost::headers)  # Boost.Math: brent_min
 
 # The results schema (records and their JSON): what verification stores and the report reads.
-add_library(gyro_results results/json.cpp)
+add_library(gyro_results results/json.cpp results/google_benchmark.cpp)
 target_link_libraries(gyro_results PUBLIC gyro_ode PRIVATE nlohmann_json::nlohmann_json)
+
+# The report: stored results in, a report folder out (no solver, no model: results only).
+add_library(gyro_report
+  report/report.cpp
+  report/bench_section.cpp
+  report/document.cpp
+  report/gnuplot.cpp
+  report/spawn.cpp
+  report/report_files.cpp)
+target_link_libraries(gyro_report PUBLIC gyro_results PRIVATE fmt::fmt)
 
 add_library(gyro_verification
   verification/case.cpp
@@ -126,8 +137,6 @@ add_library(gyro_verification
   verification/verify.cpp
   verification/verify_run.cpp
   verification/work_precision.cpp
-  verification/json_writer.cpp
-  verification/json_reader.cpp
   verification/text.cpp
   verification/reference_solvers.cpp)
 target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers)
@@ -143,31 +152,39 @@ add_library(gyro_cli
   cli/cmd_report.cpp
   cli/cmd_ballistic.cpp
   cli/cmd_sweep.cpp
-  cli/report_doc.cpp
-  cli/plot.cpp
-  cli/report_bench.cpp
-  cli/output.cpp
-  cli/spawn.cpp)
-target_link_libraries(gyro_cli PUBLIC gyro_verification Threads::Threads)
+  cli/environment.cpp
+  cli/output.cpp)
+target_link_libraries(gyro_cli PUBLIC gyro_verification gyro_report Threads::Threads PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 add_executable(gyrobench cli/main.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_cli)
-# What the report's environment section says about this build.
+# What the results' environment says about this build: the configuration (configure_file) and
+# the commit (cmake/commit_info.cmake, run at every build; it rewrites its header only when the
+# commit or the tree's state changes).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
-target_compile_definitions(gyro_cli PRIVATE
-  GYRO_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  GYRO_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}"
-  GYRO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set(GYRO_BUILD_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}")
+set(GYRO_BUILD_SUNDIALS "${SUNDIALS_VERSION}")
+configure_file(cmake/build_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/gyrobench_build_config.hpp @ONLY)
+add_custom_target(gyro_commit_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DIN=${CMAKE_CURRENT_SOURCE_DIR}/cmake/commit_info.hpp.in
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/gyrobench_commit.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/commit_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/gyrobench_commit.hpp
+  COMMENT "gyrobench: recording the source commit")
+add_dependencies(gyro_cli gyro_commit_info)
+target_include_directories(gyro_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # ---- installed and exported: find_package(gyrobench CONFIG) gives gyro::ode, gyro::solvers,
-# gyro::models, gyro::verify, gyro::bench (benchmarks/CMakeLists.txt) and gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
+# gyro::models, gyro::results, gyro::report, gyro::verify, gyro::bench (benchmarks/CMakeLists.txt) and gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
 # program of its own calls after registering its solvers: examples/own-solver).
 set_target_properties(gyro_ode PROPERTIES EXPORT_NAME ode)
 set_target_properties(gyro_solvers PROPERTIES EXPORT_NAME solvers)
 set_target_properties(gyro_reference PROPERTIES EXPORT_NAME models)
 set_target_properties(gyro_results PROPERTIES EXPORT_NAME results)
+set_target_properties(gyro_report PROPERTIES EXPORT_NAME report)
 set_target_properties(gyro_verification PROPERTIES EXPORT_NAME verify)
 set_target_properties(gyro_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS gyro_ode gyro_solvers gyro_reference gyro_results gyro_verification gyro_cli gyrobench
+install(TARGETS gyro_ode gyro_solvers gyro_reference gyro_results gyro_report gyro_verification gyro_cli gyrobench
   EXPORT gyrobenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -6,8 +6,9 @@
 
 #include "gyrobench/reference/ballistic.hpp"
 #include "gyrobench/reference/constants.hpp"
-#include "gyrobench/verification/json_writer.hpp"
 #include "gyrobench/verification/text.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -142,20 +143,24 @@ int cmd_ballistic(Args& args) {
   const auto& w = r.w;
   const double Wm_arcmin = r.Wm_rad / constants::arcmin;
   if (json) {
-    std::ostringstream o;  // made whole first: a refused number leaves no half document
-    JsonWriter j(o);
-    j.begin_object().field("s_nu", r.s_nu).field("kr_nu2", r.kr_nu2).field("aperiodic_limit", r.aperiodic);
-    j.field("q_nu", w.q).field("lambda", w.lambda).field("D", w.D).field("B", w.B);
-    // tg λ is infinite at the aperiodic limit: null there.
-    j.key("tg_lambda");
-    if (r.aperiodic) j.null();
-    else j.value(std::tan(w.lambda));
-    j.field("sin_eps", w.sin_eps).field("eps", w.eps).field("one_over_1_minus_D", r.inv_1mD)
-        .field("f1", w.f1).field("f2", w.f2).field("C1", w.C1).field("C0", w.C0).field("t1_s", r.t1_s)
-        .field("sigma1_positive", r.sigma1_positive);
-    j.field("Wm_rad", r.Wm_rad).field("Wm_arcmin", Wm_arcmin).field("vm", vm).field("sqrt_gR", sqrt_gR);
-    j.end_object();
-    o << '\n';
+    // Every number is finite (tg λ, infinite at the aperiodic limit, is null there): a non-finite
+    // one is a bug, refused before anything is printed.
+    nlohmann::ordered_json j = {{"s_nu", r.s_nu}, {"kr_nu2", r.kr_nu2}, {"aperiodic_limit", r.aperiodic},
+                                {"q_nu", w.q}, {"lambda", w.lambda}, {"D", w.D}, {"B", w.B}};
+    j["tg_lambda"] = r.aperiodic ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(std::tan(w.lambda));
+    for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{
+             {"sin_eps", w.sin_eps}, {"eps", w.eps}, {"one_over_1_minus_D", r.inv_1mD}, {"f1", w.f1}, {"f2", w.f2},
+             {"C1", w.C1}, {"C0", w.C0}, {"t1_s", r.t1_s}})
+      j[k] = v;
+    j["sigma1_positive"] = r.sigma1_positive;
+    for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{
+             {"Wm_rad", r.Wm_rad}, {"Wm_arcmin", Wm_arcmin}, {"vm", vm}, {"sqrt_gR", sqrt_gR}})
+      j[k] = v;
+    for (const auto& [k, v] : j.items())
+      if (v.is_number_float() && !std::isfinite(v.get<double>()))
+        throw std::logic_error("ballistic: non-finite " + k);
+    std::ostringstream o;
+    o << j.dump(1) << '\n';
     write_stdout(o.str());
     return kExitOk;
   }

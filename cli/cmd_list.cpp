@@ -2,7 +2,8 @@
 
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/json_writer.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <iomanip>
@@ -48,41 +49,25 @@ int cmd_list(Args& args) {
     else throw UsageError("list: unknown option '" + std::string(a) + "'");
   }
   if (json) {
-    JsonWriter w(std::cout);
-    w.begin_object().key("cases").begin_array();
+    nlohmann::ordered_json cases = nlohmann::ordered_json::array(), solvers = nlohmann::ordered_json::array();
     for (const auto& c : case_list()) {
       const CaseInfo i = c->info();
-      w.begin_object()
-          .field("id", i.id)
-          .field("title", i.title)
-          .field("paper", i.paper)
-          .field("section", i.section)
-          .field("equations", i.equations)
-          .field("kind", kind_name(i.kind))
-          .field("reference", i.reference);
-      w.key("parameters").begin_array();
-      for (const auto& p : c->params())
-      {
-        w.begin_object().field("name", p.name).field("default", p.value).field("unit", p.unit).field("help", p.help)
-            .field("domain", domain_name(p.domain));
-        if (domain_max(p) > 0) w.field("max", domain_max(p));
-        w.end_object();
+      nlohmann::ordered_json params = nlohmann::ordered_json::array();
+      for (const auto& p : c->params()) {
+        nlohmann::ordered_json e = {{"name", p.name}, {"default", p.value}, {"unit", p.unit}, {"help", p.help},
+                                    {"domain", domain_name(p.domain)}};
+        if (domain_max(p) > 0) e["max"] = domain_max(p);
+        params.push_back(std::move(e));
       }
-      w.end_array().end_object();
+      cases.push_back({{"id", i.id}, {"title", i.title}, {"paper", i.paper}, {"section", i.section},
+                       {"equations", i.equations}, {"kind", kind_name(i.kind)}, {"reference", i.reference},
+                       {"parameters", std::move(params)}});
     }
-    w.end_array().key("solvers").begin_array();
     for (const auto& s : solver_list())
-      w.begin_object()
-          .field("id", s.id)
-          .field("kind", kind_name(s.kind))
-          .field("order", s.order)
-          .field("dense", s.dense)
-          .field("needs_jacobian", s.needs_jacobian)
-          .field("needs_lti", s.needs_lti)
-          .field("stiff", s.stiff)
-          .field("description", s.description)
-          .end_object();
-    w.end_array().end_object();
+      solvers.push_back({{"id", s.id}, {"kind", kind_name(s.kind)}, {"order", s.order}, {"dense", s.dense},
+                         {"needs_jacobian", s.needs_jacobian}, {"needs_lti", s.needs_lti}, {"stiff", s.stiff},
+                         {"description", s.description}});
+    std::cout << nlohmann::ordered_json{{"cases", std::move(cases)}, {"solvers", std::move(solvers)}}.dump(1);
     std::cout << '\n';
     return kExitOk;
   }

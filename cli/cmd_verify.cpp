@@ -1,4 +1,5 @@
 #include "args.hpp"
+#include "environment.hpp"
 #include "output.hpp"
 
 #include "gyrobench/solvers/solvers.hpp"
@@ -98,7 +99,8 @@ int cmd_verify(Args& args) {
       std::fprintf(stderr, "\r[%zu/%zu] %s × %s ...\033[K", done, total, c.c_str(), s.c_str());
     };
   // With --json, the cases' own figures and tables too: the file is all a report needs (--from).
-  const VerifyDocument doc = run_verification(cases, solvers, !json_path.empty(), cb);
+  VerifyDocument doc = run_verification(cases, solvers, !json_path.empty(), cb);
+  doc.environment = build_environment();  // what made these numbers, stored beside them
   if (tty) std::fprintf(stderr, "\r\033[K");
   if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
   std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings\n", passed, failed, na, findings);

@@ -27,6 +27,18 @@ void put(json& j, const char* key, const std::string& s) {
   if (!s.empty()) j[key] = s;
 }
 
+}  // namespace
+
+// nlohmann's message without its tag ("[json.exception.parse_error.101] ").
+std::string untagged(const std::exception& e) {
+  std::string what = e.what();
+  if (what.rfind("[json.exception.", 0) == 0)
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+  return what;
+}
+
+namespace {
+
 // The value of a field as T, or a ResultsError that names the field ("field 'verdict': type must
 // be string, but is number": nlohmann's message without its tag).
 template <class T>
@@ -36,9 +48,7 @@ T as(const json& v, const char* key) {
   } catch (const ResultsError& e) {
     throw ResultsError(std::string("field '") + key + "': " + e.what());
   } catch (const json::exception& e) {
-    std::string what = e.what();
-    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw ResultsError(std::string("field '") + key + "': " + what);
+    throw ResultsError(std::string("field '") + key + "': " + untagged(e));
   }
 }
 
@@ -114,7 +124,7 @@ Doc parse_document(std::string_view text, const std::string& name) {
   } catch (const ResultsError& e) {
     throw ResultsError(name + ": " + e.what());
   } catch (const json::exception& e) {
-    throw ResultsError(name + ": " + e.what());  // nlohmann's messages are one line
+    throw ResultsError(name + ": " + untagged(e));  // nlohmann's messages are one line
   }
 }
 
@@ -530,6 +540,53 @@ SweepDocument parse_sweep_document(std::string_view text, const std::string& nam
   return parse_document<SweepDocument>(text, name);
 }
 SweepDocument read_sweep_document(const std::string& path) { return parse_sweep_document(read_text(path), path); }
+
+void to_json(json& j, const BenchRow& r) {
+  json o = json{{"case", r.case_id}, {"solver", r.solver}, {"rung", r.rung}};
+  put(o, "parameter", r.parameter);
+  put(o, "rel_error", r.rel_error);
+  o["counters"] = r.counters;
+  put(o, "cpu_time_us", r.cpu_time_us);
+  put(o, "cv", r.cv);
+  o["repetitions"] = r.repetitions;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+}
+
+void from_json(const json& j, BenchRow& r) {
+  require(j, "case", r.case_id);
+  require(j, "solver", r.solver);
+  require(j, "rung", r.rung);
+  require(j, "parameter", r.parameter);
+  require(j, "rel_error", r.rel_error);
+  require(j, "counters", r.counters);
+  require(j, "cpu_time_us", r.cpu_time_us);
+  get(j, "cv", r.cv);
+  get(j, "repetitions", r.repetitions);
+}
+
+void to_json(json& j, const BenchDocument& d) {
+  json o = json{{"schema", kBenchSchema}, {"schema_version", kSchemaVersion}, {"source", d.source}};
+  json ctx = json::object();
+  for (const auto& [k, v] : d.context) ctx[k] = v;
+  o["context"] = std::move(ctx);
+  o["rows"] = d.rows;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+}
+
+void from_json(const json& j, BenchDocument& d) {
+  check_schema(j, kBenchSchema);
+  get(j, "source", d.source);
+  if (const auto it = j.find("context"); it != j.end()) {
+    if (!it->is_object()) throw ResultsError("field 'context' must be an object of strings");
+    for (const auto& [k, v] : it->items()) d.context.emplace_back(k, as<std::string>(v, "context"));
+  }
+  require_array(j, "rows", d.rows);
+}
+
+std::string bench_document_json(const BenchDocument& d) { return json(d).dump(1) + '\n'; }
+BenchDocument parse_bench_document(std::string_view text, const std::string& name) {
+  return parse_document<BenchDocument>(text, name);
+}
 
 std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }
 

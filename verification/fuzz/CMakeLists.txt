@@ -14,7 +14,5 @@ function(gyro_fuzz name)
 endfunction()
 set(src ${PROJECT_SOURCE_DIR})
 gyro_fuzz(fuzz_args ${src}/cli/args.cpp)
-gyro_fuzz(fuzz_bench ${src}/cli/report_bench.cpp ${src}/cli/args.cpp ${src}/cli/plot.cpp ${src}/cli/output.cpp
-  ${src}/cli/spawn.cpp ${src}/cli/report_doc.cpp ${src}/verification/json_reader.cpp ${src}/verification/text.cpp)
-# The reader asks the solver registry what a benchmark's solver is (exact, the CVODE peer).
-target_link_libraries(fuzz_bench PRIVATE gyro_solvers)
+gyro_fuzz(fuzz_bench ${src}/results/google_benchmark.cpp ${src}/results/json.cpp)
+target_link_libraries(fuzz_bench PRIVATE nlohmann_json::nlohmann_json)

@@ -1,13 +1,12 @@
-// libFuzzer target: the --bench reader (Google Benchmark JSON, cli/report_bench.cpp, on the JSON
-// reader of verification/json_reader.cpp).  Properties checked (abort on violation):
-//   * the reader either refuses the input with a one-line UsageError or returns points whose
-//     case, solver and rung are plain names (they become file names and gnuplot labels) and
-//     whose times are finite and positive;
-//   * every string the JSON reader returns is valid UTF-8 (raw control characters refused;
-//     escaped ones decode as they are), and the context the --bench reader keeps has none.
-#include "cli/args.hpp"
-#include "cli/report_bench.hpp"
-#include "gyrobench/verification/json_reader.hpp"
+// libFuzzer target: the --bench reader (Google Benchmark's JSON into the results schema,
+// results/google_benchmark.cpp, on nlohmann-json with bare NaN/Infinity read as null).
+// Properties checked (abort on violation):
+//   * the reader either refuses the input with a one-line ResultsError or returns rows whose
+//     case, solver and rung are plain names (they become file names and gnuplot labels), whose
+//     times are finite and positive and whose errors are finite;
+//   * every string it returns is valid UTF-8, and the context it keeps has no control character;
+//   * what it returns is written in the schema and read back to the same rows.
+#include "gyrobench/results/json.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -47,16 +46,6 @@ bool valid_utf8(const std::string& s, bool allow_control) {
   return true;
 }
 
-void check_strings(const gyro::JsonValue& v) {
-  using T = gyro::JsonValue::Type;
-  if (v.type == T::string) require(valid_utf8(v.string, true));
-  for (const auto& e : v.array) check_strings(e);
-  for (const auto& m : v.object) {
-    require(valid_utf8(m.first, true));
-    check_strings(m.second);
-  }
-}
-
 bool one_line(const char* s) {
   for (; *s; ++s)
     if (*s == '\n' || *s == '\r') return false;
@@ -68,19 +57,19 @@ bool one_line(const char* s) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    check_strings(gyro::parse_json(text));
-  } catch (const gyro::JsonError& e) {
-    require(one_line(e.what()));
-  }
-  try {
-    const gyro::cli::BenchData b = gyro::cli::parse_bench(text, "fuzz.json");
-    require(!b.points.empty());
-    for (const auto& p : b.points) {
+    const gyro::BenchDocument b = gyro::parse_google_benchmark(text, "fuzz.json");
+    require(!b.rows.empty());
+    for (const auto& p : b.rows) {
       require(plain(p.case_id) && plain(p.solver) && plain(p.rung));
-      require(std::isfinite(p.cpu_us) && p.cpu_us > 0 && std::isfinite(p.rel_error));
+      require(std::isfinite(p.cpu_time_us) && p.cpu_time_us > 0 && std::isfinite(p.rel_error));
+      require(p.repetitions >= 1 && p.counters.rhs_evals >= 0);
     }
     for (const auto& [k, v] : b.context) require(valid_utf8(k, false) && valid_utf8(v, false));
-  } catch (const gyro::cli::UsageError& e) {
+    const gyro::BenchDocument back = gyro::parse_bench_document(gyro::bench_document_json(b), "back");
+    require(back.rows.size() == b.rows.size() && back.context.size() == b.context.size());
+    for (std::size_t i = 0; i < b.rows.size(); ++i)
+      require(back.rows[i].cpu_time_us == b.rows[i].cpu_time_us && back.rows[i].rung == b.rows[i].rung);
+  } catch (const gyro::ResultsError& e) {
     require(one_line(e.what()));
   }
   return 0;

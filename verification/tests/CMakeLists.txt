@@ -23,14 +23,19 @@ gyro_test(test_edge_cases unit)
 gyro_test(test_solver_interface unit)
 gyro_test(test_registry unit)
 gyro_test(test_case_registry unit)
-gyro_test(test_json_writer unit)
 gyro_test(test_results_schema unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
+if(GYRO_BUILD_BENCHMARKS)  # and reads what gyro_benchmarks writes
+  target_compile_definitions(test_results_schema PRIVATE GYRO_BENCH_BIN="$<TARGET_FILE:gyro_benchmarks>")
+  add_dependencies(test_results_schema gyro_benchmarks)
+endif()
 gyro_test(test_claims asymptotic)
 gyro_test(test_report unit)
-target_link_libraries(test_report PRIVATE gyro_cli)  # anchor_of: the contents must link
+target_link_libraries(test_report PRIVATE gyro_report)  # anchor_of: the contents must link
 gyro_test(test_report_doc unit)
-target_link_libraries(test_report_doc PRIVATE gyro_cli)
+target_link_libraries(test_report_doc PRIVATE gyro_report)
+gyro_test(test_report_library unit)
+target_link_libraries(test_report_library PRIVATE gyro_report)
 target_compile_definitions(test_report PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(test_rosenbrock_coefficients unit)
 # uBLAS (odeint's rosenbrock4) does not compile as C++20 in Boost 1.74.

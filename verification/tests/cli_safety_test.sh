@@ -84,7 +84,7 @@ fi
 if want 5; then
 for kr in 1 1.000000000001 0.999999999999 1.000000001; do
   check 0 "" -- ballistic --s-nu 2 --kr-nu2 $kr --json
-  grep -q '"B": 1.99999999\|"B": 2,\|"B": 2.00000000' "$io/out" || say "5: B at s = 2, kr = $kr: $(grep '"B"' "$io/out")"
+  grep -q '"B": 1.99999999\|"B": 2,\|"B": 2.0,\|"B": 2.00000000' "$io/out" || say "5: B at s = 2, kr = $kr: $(grep '"B"' "$io/out")"
 done
 check 0 "" -- ballistic --s-nu 12 --kr-nu2 36 --json
 grep -q '"B": 2.3945' "$io/out" || say "5: B at s = 12, kr = 36: $(grep '"B"' "$io/out")"
@@ -179,7 +179,7 @@ fi
 # ---- 11. text that is not valid UTF-8 or has control bytes: refused ----------------------------
 if want 11; then
 printf '{"context": {"x": "\\ud800\\u0041"}, "benchmarks": []}' > "$work/b11.json"
-check 2 "unpaired high surrogate" -- report --out "$work/r11" --bench "$work/b11.json"
+check 2 "surrogate U+D800..U+DBFF must be followed by U+DC00..U+DFFF" -- report --out "$work/r11" --bench "$work/b11.json"
 printf '{"context": {"x": "a\001b"}, "benchmarks": []}' > "$work/b11.json"
 check 2 "control character" -- report --out "$work/r11" --bench "$work/b11.json"
 printf '{"context": {"x": "a\000b"}, "benchmarks": []}' > "$work/b11.json"

@@ -79,9 +79,9 @@ expect 2 "--out DIR is required" -- report
 # A bad benchmark file is bad input: it stops the report before any work, one line, exit 2,
 # nothing written.
 bd=$(mktemp -d)
-expect 2 "cannot read benchmark file" -- report --out "$bd/rep" --bench "$bd/none.json"
+expect 2 "none.json: cannot be read" -- report --out "$bd/rep" --bench "$bd/none.json"
 echo '{"benchmarks": [' > "$bd/bad.json"
-expect 2 "is not JSON: line 2, column 1: unexpected end" -- report --out "$bd/rep" --bench "$bd/bad.json"
+expect 2 "is not JSON: parse error at line 2, column 1: syntax error while parsing value - unexpected end of input" -- report --out "$bd/rep" --bench "$bd/bad.json"
 echo '{"context": {}, "benchmarks": []}' > "$bd/empty.json"
 expect 2 "holds no wp/ benchmark" -- report --out "$bd/rep" --bench "$bd/empty.json"
 [ -e "$bd/rep" ] && { echo "FAIL: report wrote a folder despite a bad --bench file"; fail=1; }
@@ -98,11 +98,13 @@ if "$bin" report --out "$tmpd/rep" 2>/dev/null && [ -f "$tmpd/rep/index.html" ] 
 {"context": {"date": "2026-12-14", "num_cpus": 2},
  "benchmarks": [
   {"name": "wp/r3-fixed-base/expm/exact_median", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "aggregate",
-   "aggregate_name": "median", "repetitions": 3, "cpu_time": 3.9, "time_unit": "us", "rel_error": 1.7e-15, "rhs_evals": 0, "parameter": 0},
+   "aggregate_name": "median", "repetitions": 3, "cpu_time": 3.9, "time_unit": "us", "rel_error": 1.7e-15, "parameter": 0,
+   "rhs_evals": 0, "jacobian_evals": 0, "steps_accepted": 0, "steps_rejected": 0, "matrix_exponentials": 1},
   {"name": "wp/r3-fixed-base/expm/exact_cv", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "aggregate",
    "aggregate_name": "cv", "repetitions": 3, "cpu_time": 0.02, "time_unit": "us", "rel_error": 0, "rhs_evals": NaN},
   {"name": "wp/r3-fixed-base/cvode_adams/rtol=1e-07", "run_name": "wp/r3-fixed-base/cvode_adams/rtol=1e-07",
-   "run_type": "iteration", "repetitions": 1, "cpu_time": 361000, "time_unit": "ns", "rel_error": 6.6e-7, "rhs_evals": 240, "parameter": 1e-7},
+   "run_type": "iteration", "repetitions": 1, "cpu_time": 361000, "time_unit": "ns", "rel_error": 6.6e-7, "parameter": 1e-7,
+   "rhs_evals": 240, "jacobian_evals": 0, "steps_accepted": 60, "steps_rejected": 2, "matrix_exponentials": 0},
   {"name": "BM_phi_loop/240", "run_type": "iteration", "cpu_time": 1.6, "time_unit": "us"}
  ]}
 JSON

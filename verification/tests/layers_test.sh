@@ -6,8 +6,9 @@
 #   reference/     the papers (models)         -> reference, ode
 #   solvers/       the integrators             -> solvers, ode
 #   results/       the results schema (data)   -> results, ode
-#   verification/  cases, rules, tests         -> verification, results, reference, solvers, ode (tests: + cli)
-#   cli/           the command line, report    -> cli, verification, results, reference, solvers, ode
+#   report/        the report from stored results -> report, results, ode
+#   verification/  cases, rules, tests         -> verification, results, reference, solvers, ode (tests: + cli, report)
+#   cli/           the command line            -> cli, report, verification, results, reference, solvers, ode
 #   benchmarks/                                -> benchmarks, verification, results, reference, solvers, ode
 # Usage: layers_test.sh SOURCE_DIR.  Exits 1 and names each include that crosses a layer.
 set -u
@@ -19,9 +20,10 @@ allowed() {  # allowed FROM_LAYER TO_LAYER
     reference:reference|reference:ode) return 0 ;;
     solvers:solvers|solvers:ode) return 0 ;;
     results:results|results:ode) return 0 ;;
+    report:report|report:results|report:ode) return 0 ;;
     verification:verification|verification:results|verification:reference|verification:solvers|verification:ode) return 0 ;;
-    verification/tests:cli) return 0 ;;
-    cli:cli|cli:verification|cli:results|cli:reference|cli:solvers|cli:ode) return 0 ;;
+    verification/tests:cli|verification/tests:report) return 0 ;;
+    cli:cli|cli:report|cli:verification|cli:results|cli:reference|cli:solvers|cli:ode) return 0 ;;
     benchmarks:benchmarks|benchmarks:verification|benchmarks:results|benchmarks:reference|benchmarks:solvers|benchmarks:ode) return 0 ;;
   esac
   return 1
@@ -54,7 +56,7 @@ while IFS= read -r file; do
       echo "FAIL: public header $rel includes $trel, which is not installed"; fail=1 ;;
     esac
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
-done < <(find "$root/include" "$root/reference" "$root/solvers" "$root/results" "$root/verification" "$root/cli" "$root/benchmarks" \
+done < <(find "$root/include" "$root/reference" "$root/solvers" "$root/results" "$root/report" "$root/verification" "$root/cli" "$root/benchmarks" \
            -name '*.hpp' -o -name '*.cpp' | sort)
 [ "$checked" -gt 100 ] || { echo "FAIL: only $checked includes checked: the scan is broken"; fail=1; }
 [ $fail = 0 ] && echo "layers: $checked project includes, each within its layer, none through ../"

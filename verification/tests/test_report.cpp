@@ -4,7 +4,7 @@
 #include "gyrobench/verification/case.hpp"
 #include "gyrobench/verification/work_precision.hpp"
 
-#include "cli/report_doc.hpp"
+#include "gyrobench/report/document.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +39,7 @@ void expect_references_exist(const fs::path& doc, const std::regex& re) {
       for (std::string line; !found && std::getline(lines, line);) {  // Markdown, GitHub's anchors
         const auto hashes = line.find_first_not_of('#');
         if (hashes > 0 && hashes != std::string::npos && line[hashes] == ' ')
-          found = gyro::cli::anchor_of(line.substr(hashes + 1)) == id;
+          found = gyro::report::anchor_of(line.substr(hashes + 1)) == id;
       }
       EXPECT_TRUE(found) << doc.filename() << " links to a missing anchor " << ref;
       continue;

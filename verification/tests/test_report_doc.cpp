@@ -1,12 +1,12 @@
-// The report's document model (cli/report_doc): formulas written the way the cases write them
+// The report's document model (include/gyrobench/report/document.hpp): formulas written the way the cases write them
 // (ASCII) read as formulas in both renderings; identifiers and code spans stay as typed; the
 // contents link to the headings' anchors, which follow GitHub's rule so that index.md links too.
-#include "cli/report_doc.hpp"
+#include "gyrobench/report/document.hpp"
 
 #include <gtest/gtest.h>
 
-using gyro::cli::anchor_of;
-using gyro::cli::Doc;
+using gyro::report::anchor_of;
+using gyro::report::Doc;
 
 namespace {
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -269,3 +270,80 @@ TEST(ResultsSchema, RunJsonIsTheSchema) {
   EXPECT_GT(d.dt, 0);  // the step it ran with is stored
   EXPECT_GT(d.counters.rhs_evals, 0);
 }
+
+// Google Benchmark's JSON read into the schema: bare NaN read (as Google Benchmark writes an
+// undefined CV), the median aggregate preferred over the repetitions, ns converted to µs, the
+// counters under their schema names; a wp/ run without one of them is refused, naming it.
+TEST(ResultsSchema, GoogleBenchmarkJsonIsReadIntoTheSchema) {
+  const std::string text = R"({"context": {"host_name": "h", "num_cpus": 2},
+ "benchmarks": [
+  {"name": "wp/c/s/rtol=1e-08_median", "run_name": "wp/c/s/rtol=1e-08", "run_type": "aggregate",
+   "aggregate_name": "median", "repetitions": 3, "cpu_time": 2500, "time_unit": "ns", "rel_error": 3e-9,
+   "parameter": 1e-8, "rhs_evals": 120, "jacobian_evals": 0, "steps_accepted": 20, "steps_rejected": 1,
+   "matrix_exponentials": 0},
+  {"name": "wp/c/s/rtol=1e-08_cv", "run_name": "wp/c/s/rtol=1e-08", "run_type": "aggregate",
+   "aggregate_name": "cv", "repetitions": 3, "cpu_time": 0.04, "time_unit": "ns", "rel_error": NaN},
+  {"name": "wp/c/s/rtol=1e-08", "run_name": "wp/c/s/rtol=1e-08", "run_type": "iteration", "repetitions": 3,
+   "cpu_time": 9999, "time_unit": "ns", "rel_error": 3e-9, "parameter": 1e-8, "rhs_evals": 120,
+   "jacobian_evals": 0, "steps_accepted": 20, "steps_rejected": 1, "matrix_exponentials": 0},
+  {"name": "BM_other", "run_type": "iteration", "cpu_time": -nan, "time_unit": "us"}
+ ]})";
+  const gyro::BenchDocument b = gyro::parse_google_benchmark(text, "wp.json");
+  ASSERT_EQ(b.rows.size(), 1u);
+  const gyro::BenchRow& r = b.rows[0];
+  EXPECT_EQ(r.case_id, "c");
+  EXPECT_EQ(r.solver, "s");
+  EXPECT_EQ(r.rung, "rtol=1e-08");
+  EXPECT_EQ(r.cpu_time_us, 2.5);  // the median aggregate, 2500 ns
+  EXPECT_EQ(r.cv, 0.04);
+  EXPECT_EQ(r.repetitions, 3);
+  EXPECT_EQ(r.counters.rhs_evals, 120);
+  EXPECT_EQ(r.counters.steps_rejected, 1);
+  ASSERT_EQ(b.context.size(), 2u);
+  EXPECT_EQ(b.context[1], (std::pair<std::string, std::string>{"num_cpus", "2"}));
+  // In the schema and back.
+  const gyro::BenchDocument back = gyro::parse_bench_document(gyro::bench_document_json(b), "b.json");
+  ASSERT_EQ(back.rows.size(), 1u);
+  EXPECT_EQ(back.rows[0].cpu_time_us, 2.5);
+  EXPECT_EQ(back.rows[0].counters.steps_accepted, 20);
+  // The old vocabulary ("steps" for steps_accepted) is not gyrobench's: refused, naming the counter.
+  std::string old = text;
+  for (std::size_t p; (p = old.find("\"steps_accepted\"")) != std::string::npos;) old.replace(p, 16, "\"steps\"");
+  try {
+    gyro::parse_google_benchmark(old, "old.json");
+    FAIL() << "a wp/ run without steps_accepted was read";
+  } catch (const ResultsError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "old.json: wp/c/s/rtol=1e-08 has no counter 'steps_accepted' (gyro_benchmarks writes it on every wp/ run)");
+  }
+}
+
+#ifdef GYRO_BENCH_BIN
+// What gyro_benchmarks writes is what the reader reads: one fixed-step and the exact solver on
+// one case, one repetition each, every counter present and under its schema name.
+TEST(ResultsSchema, BenchmarkJsonIsTheSchema) {
+  const fs::path out = fs::temp_directory_path() / ("gyro-wp-" + std::to_string(::getpid()) + ".json");
+  const std::string cmd = std::string("'") + GYRO_BENCH_BIN +
+                          "' --benchmark_filter='^wp/r3-fixed-base/(expm|rk4)/' --benchmark_min_time=0.001"
+                          " --benchmark_repetitions=1 --benchmark_format=json --benchmark_out='" + out.string() +
+                          "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const gyro::BenchDocument b = gyro::read_google_benchmark(out.string());
+  fs::remove(out);
+  ASSERT_GE(b.rows.size(), 2u);  // expm's one rung and rk4's ladder
+  bool expm = false;
+  for (const auto& r : b.rows) {
+    EXPECT_EQ(r.case_id, "r3-fixed-base");
+    EXPECT_GT(r.cpu_time_us, 0);
+    if (r.solver == "expm") {
+      expm = true;
+      EXPECT_GT(r.counters.matrix_exponentials, 0);
+      EXPECT_EQ(r.counters.rhs_evals, 0);
+    } else {
+      EXPECT_GT(r.counters.rhs_evals, 0) << r.rung;
+      EXPECT_GT(r.parameter, 0) << r.rung;  // rk4's dt
+    }
+  }
+  EXPECT_TRUE(expm);
+}
+#endif

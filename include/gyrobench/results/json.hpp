@@ -7,6 +7,8 @@
 //    "checks": [VerifyRow...], "claims": [ClaimRecord...]}
 //   {"schema": "gyrobench.sweep", "schema_version": 1, "sweep": ..., "case": ..., "solver": ...,
 //    "threads": N, "summary": {...}, "samples": [SweepSample...]}
+//   {"schema": "gyrobench.bench", "schema_version": 1, "source": FILE, "context": {...},
+//    "rows": [BenchRow...]}
 //
 // The README's "Results schema" lists every field with its unit.
 #pragma once
@@ -25,6 +27,7 @@ inline constexpr int kSchemaVersion = 1;
 inline constexpr const char* kVerifySchema = "gyrobench.verify";
 inline constexpr const char* kSweepSchema = "gyrobench.sweep";
 inline constexpr const char* kRunSchema = "gyrobench.run";
+inline constexpr const char* kBenchSchema = "gyrobench.bench";
 
 // Stored results that cannot be read: one line naming the file and the problem.
 class ResultsError : public std::runtime_error {
@@ -62,6 +65,14 @@ void from_json(const nlohmann::ordered_json& j, SweepSample& s);
 void to_json(nlohmann::ordered_json& j, const SweepDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, SweepDocument& d);
 
+void to_json(nlohmann::ordered_json& j, const BenchRow& r);
+void from_json(const nlohmann::ordered_json& j, BenchRow& r);
+void to_json(nlohmann::ordered_json& j, const BenchDocument& d);  // with "schema" and "schema_version"
+void from_json(const nlohmann::ordered_json& j, BenchDocument& d);
+
+// nlohmann's exception message without its tag ("[json.exception.parse_error.101] ").
+std::string untagged(const std::exception& e);
+
 Verdict parse_verdict(std::string_view id);        // throws ResultsError for an unknown id
 BoundKind parse_bound_kind(std::string_view id);   // likewise
 
@@ -79,5 +90,16 @@ RunDocument parse_run_document(std::string_view text, const std::string& name);
 std::string sweep_document_json(const SweepDocument& d);
 SweepDocument parse_sweep_document(std::string_view text, const std::string& name);
 SweepDocument read_sweep_document(const std::string& path);
+std::string bench_document_json(const BenchDocument& d);
+BenchDocument parse_bench_document(std::string_view text, const std::string& name);
+
+// Google Benchmark's own JSON (--benchmark_out of gyro_benchmarks) read into the schema: the
+// wp/<case>/<solver>/<rung> runs, their median CPU time and CV (Google Benchmark's aggregates
+// when present, else computed from the repetitions), the counters under gyrobench's names.
+// Bare NaN, Infinity and -nan (Google Benchmark writes undefined statistics so) are read.  A
+// file that is not Google Benchmark's, holds no wp/ run, names a part that is not a plain name
+// (letters, digits, _ . = + -), or gives a time or count out of range is a ResultsError.
+BenchDocument parse_google_benchmark(std::string_view text, const std::string& name);
+BenchDocument read_google_benchmark(const std::string& path);
 
 }  // namespace gyro

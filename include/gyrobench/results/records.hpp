@@ -181,4 +181,24 @@ struct SweepDocument {
   std::vector<SweepSample> samples;
 };
 
+// One rung of the work–precision benchmarks (gyro_benchmarks' wp/<case>/<solver>/<rung>): the
+// error it reached, the work of one solve and its CPU time over the repetitions.
+struct BenchRow {
+  std::string case_id, solver, rung;
+  double parameter = 0;   // the rung's rtol, or dt in s (0 for the exact propagator)
+  double rel_error = 0;   // relative linf error at the benchmark's output times
+  Counters counters;      // of one solve
+  double cpu_time_us = 0; // median CPU time per solve, µs
+  double cv = 0;          // its coefficient of variation over the repetitions (0 with one)
+  long repetitions = 1;
+};
+
+// A benchmark run as gyrobench reads it: where it came from, Google Benchmark's context (host,
+// CPUs, library build type, gyrobench's build) and its wp/ rows.
+struct BenchDocument {
+  std::string source;  // the file it was read from
+  std::vector<std::pair<std::string, std::string>> context;
+  std::vector<BenchRow> rows;
+};
+
 }  // namespace gyro

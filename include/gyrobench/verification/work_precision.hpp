@@ -35,9 +35,6 @@ std::vector<WorkCase> work_cases();
 
 std::vector<WorkRung> work_rungs(const CaseRun& run, const SolverInfo& solver);
 
-// The target errors of the time-to-accuracy table.
-inline const std::vector<double> kAccuracyTargets = {1e-6, 1e-10};
-
 struct WorkPoint {
   SolveStatus status = SolveStatus::ok;
   std::string message;

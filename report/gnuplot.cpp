@@ -1,13 +1,14 @@
-#include "plot.hpp"
+#include "gyrobench/report/figures.hpp"
 
-#include "output.hpp"
+#include "report_files.hpp"
 #include "spawn.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
-namespace gyro::cli {
+namespace gyro::report {
 
 namespace {
 
@@ -34,7 +35,7 @@ std::string gnuplot_version() {
   return out;
 }
 
-void render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) {
+void GnuplotRenderer::render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) {
   const auto dat = dir / (stem + ".dat"), gp = dir / (stem + ".gp");
   std::vector<std::size_t> kept(fig.series.size(), 0);
   {
@@ -52,7 +53,7 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
       }
       d << "\n\n";  // gnuplot index separator
     }
-    write_output_file(dat.string(), d.str());
+    write_file(dat, d.str());
   }
   {
     std::ostringstream g;
@@ -82,7 +83,7 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
       g << "set terminal " << term << "\nset output " << quote_gp(stem + ext) << "\n" << plot
         << "\nunset output\n";
     }
-    write_output_file(gp.string(), g.str());
+    write_file(gp, g.str());
   }
   // Run in the figures folder: the script names its data and outputs relative to it, so the
   // committed scripts reproduce the figures from where they stand.  No shell between us and it.
@@ -92,4 +93,4 @@ void render(const Figure& fig, const std::filesystem::path& dir, const std::stri
     throw std::runtime_error("gnuplot failed on " + gp.filename().string() + ": " + out.substr(0, out.find('\n')));
 }
 
-}  // namespace gyro::cli
+}  // namespace gyro::report

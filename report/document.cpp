@@ -1,11 +1,11 @@
-#include "report_doc.hpp"
+#include "gyrobench/report/document.hpp"
 
 #include <cctype>
 #include <regex>
 #include <string_view>
 #include <sstream>
 
-namespace gyro::cli {
+namespace gyro::report {
 
 namespace {
 
@@ -157,17 +157,63 @@ std::string svg_of(const std::string& png) {
 
 }  // namespace
 
-void Doc::table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows) {
+void Doc::table(Table t) {
   Block b;
-    b.kind = Block::table;
-  b.header = std::move(header);
-  b.rows = std::move(rows);
+  b.kind = Block::table;
+  b.table_data = std::move(t);
   blocks_.push_back(std::move(b));
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+std::string csv_table(const Table& t) {
+  std::string o;
+  auto line = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) o += (i ? "," : "") + csv_field(cells[i]);
+    o += '\n';
+  };
+  line(t.header);
+  for (const auto& r : t.rows) line(r);
+  return o;
+}
+
+std::string markdown_table(const Table& t) {
+  std::ostringstream o;
+  o << '|';
+  for (const auto& h : t.header) o << ' ' << md_cell(md(h)) << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < t.header.size(); ++i) o << "---|";
+  o << '\n';
+  for (const auto& r : t.rows) {
+    o << '|';
+    for (const auto& c : r) o << ' ' << md_cell(md(c)) << " |";
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string html_table(const Table& t) {
+  std::ostringstream o;
+  o << "<table>\n<tr>";
+  for (const auto& h : t.header) o << "<th>" << ht(h) << "</th>";
+  o << "</tr>\n";
+  for (const auto& r : t.rows) {
+    o << "<tr>";
+    for (const auto& c : r) o << "<td>" << ht(c) << "</td>";
+    o << "</tr>\n";
+  }
+  o << "</table>\n";
+  return o.str();
 }
 
 void Doc::image(std::string src, std::string caption) {
   Block b;
-    b.kind = Block::image;
+  b.kind = Block::image;
   b.src = std::move(src);
   b.text = std::move(caption);
   blocks_.push_back(std::move(b));
@@ -183,7 +229,7 @@ void Doc::contents(std::vector<std::string> headings) {
 
 void Doc::list(std::vector<std::string> items) {
   Block b;
-    b.kind = Block::list;
+  b.kind = Block::list;
   b.items = std::move(items);
   blocks_.push_back(std::move(b));
 }
@@ -215,19 +261,7 @@ std::string Doc::markdown() const {
         o << "![" << md_cell(md(b.text)) << "](" << b.src << ")  \n*" << md(b.text) << "* ([SVG](" << svg_of(b.src)
           << "))\n\n";
         break;
-      case Block::table:
-        o << '|';
-        for (const auto& h : b.header) o << ' ' << md_cell(md(h)) << " |";
-        o << "\n|";
-        for (std::size_t i = 0; i < b.header.size(); ++i) o << "---|";
-        o << '\n';
-        for (const auto& r : b.rows) {
-          o << '|';
-          for (const auto& c : r) o << ' ' << md_cell(md(c)) << " |";
-          o << '\n';
-        }
-        o << '\n';
-        break;
+      case Block::table: o << markdown_table(b.table_data) << '\n'; break;
     }
   }
   return o.str();
@@ -256,21 +290,11 @@ std::string Doc::html(const std::string& title) const {
         o << "<figure><img src=\"" << esc(b.src) << "\" alt=\"" << esc(pretty_plain(b.text)) << "\"><figcaption>"
           << ht(b.text) << " (<a href=\"" << esc(svg_of(b.src)) << "\">SVG</a>)</figcaption></figure>\n";
         break;
-      case Block::table:
-        o << "<table>\n<tr>";
-        for (const auto& h : b.header) o << "<th>" << ht(h) << "</th>";
-        o << "</tr>\n";
-        for (const auto& r : b.rows) {
-          o << "<tr>";
-          for (const auto& c : r) o << "<td>" << ht(c) << "</td>";
-          o << "</tr>\n";
-        }
-        o << "</table>\n";
-        break;
+      case Block::table: o << html_table(b.table_data); break;
     }
   }
   o << "</body></html>\n";
   return o.str();
 }
 
-}  // namespace gyro::cli
+}  // namespace gyro::report

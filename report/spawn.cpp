@@ -10,7 +10,7 @@
 
 extern char** environ;
 
-namespace gyro::cli {
+namespace gyro::report {
 
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& cwd, std::string* output) {
   if (argv.empty()) return -1;
@@ -60,4 +60,4 @@ int run_program(const std::vector<std::string>& argv, const std::filesystem::pat
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-}  // namespace gyro::cli
+}  // namespace gyro::report

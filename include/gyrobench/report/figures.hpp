@@ -1,0 +1,38 @@
+// How the report draws a figure.  The report decides which figures there are and writes the page
+// that shows them; a FigureRenderer turns one Figure into files.  The default is gnuplot (Debian's
+// gnuplot-nox): a data file and a script per figure, rendered to PNG (pngcairo) and SVG —
+// gnuplot rather than matplotlib: one small Debian package with no Python stack, scripts that
+// stay readable beside the data they plot.  A test gives its own renderer (one that draws
+// nothing, say) to check what the report does without one.
+#pragma once
+
+#include "gyrobench/results/records.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace gyro::report {
+
+class FigureRenderer {
+ public:
+  virtual ~FigureRenderer() = default;
+  // What draws the figures, for the report's environment ("gnuplot 5.4 patchlevel 4").
+  virtual std::string version() const = 0;
+  // Writes dir/<stem>.png and dir/<stem>.svg (and whatever it needs beside them).  Throws
+  // std::runtime_error if it cannot.
+  virtual void render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) = 0;
+};
+
+// The gnuplot version string, or empty if gnuplot is not installed.
+std::string gnuplot_version();
+
+// Writes dir/<stem>.dat and dir/<stem>.gp and runs gnuplot (no shell: labels from input files
+// stay text) to make dir/<stem>.png and dir/<stem>.svg.  Non-positive values are dropped from
+// log axes.
+class GnuplotRenderer : public FigureRenderer {
+ public:
+  std::string version() const override { return gnuplot_version(); }
+  void render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) override;
+};
+
+}  // namespace gyro::report

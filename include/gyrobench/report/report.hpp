@@ -1,0 +1,65 @@
+// The report as a library: stored results in, a report folder out.  Nothing here solves: the
+// input is what `gyrobench verify --json` stored (a VerifyDocument) and, optionally, what the
+// benchmarks measured (a BenchDocument); a program or a test builds the report from results it
+// read or made by hand.
+//
+//   Report r = build_report(results, bench);   // the page, the CSV files, the figures to draw
+//   write_report(r, dir, renderer);            // files into dir/, figures into dir/figures/
+//
+// The page (index.md and index.html, one document rendered twice) holds the papers' errors
+// found, the papers' audit, every case with its checks, claims, tables and figures, the
+// benchmarks' work against time when given, and the environment the results were made in.
+#pragma once
+
+#include "gyrobench/report/document.hpp"
+#include "gyrobench/report/figures.hpp"
+#include "gyrobench/results/records.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gyro::report {
+
+// Stored results the report cannot render as they are (a figure whose series have more x than
+// y values, a name that cannot be a file name, a figure given twice): one line naming the
+// problem.
+class ReportInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlannedFigure {
+  std::string stem;  // file stem under figures/: "<case>-<name>"
+  Figure figure;
+};
+
+struct Report {
+  Doc doc;                                                  // index.md and index.html
+  std::vector<std::pair<std::string, std::string>> files;   // file name → text (CSV, JSON)
+  std::vector<PlannedFigure> figures;                       // drawn into figures/
+};
+
+// The report of these results.  `renderer_version` names what will draw the figures (for the
+// environment table).  Throws ReportInputError for results it cannot render.
+Report build_report(const VerifyDocument& results, const BenchDocument* bench = nullptr,
+                    const std::string& renderer_version = {});
+
+// Called before each figure is drawn: (figures drawn so far, all figures, the stem).
+using FigureProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
+
+// Writes the report into `dir` (an existing folder the caller owns; the command that calls it
+// builds in a temporary folder and moves it into place): index.md, index.html, the files, and
+// every figure through `renderer` into dir/figures.  Throws std::runtime_error if a file cannot
+// be written, a figure cannot be drawn, or a figure the page shows is not there afterwards.
+void write_report(const Report& report, const std::filesystem::path& dir, FigureRenderer& renderer,
+                  const FigureProgress& progress = {});
+
+// A name that may become a file name: letters, digits, - _ . and =, not starting with . or -,
+// at most 96 characters.
+bool is_file_name_part(const std::string& s);
+
+}  // namespace gyro::report

@@ -1,0 +1,19 @@
+// The benchmarks' work against time in the report: the wp/ rows of a BenchDocument turned into
+// error-against-time figures, a time-to-accuracy table per case, the CVODE comparison on the LTI
+// cases, work_time.csv, time_to_accuracy.csv and benchmarks.json (the rows in the schema).
+#pragma once
+
+#include "gyrobench/report/report.hpp"
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace gyro::report {
+
+// `lti_cases`: the cases the exact propagator solves (for the CVODE comparison); `exact` and
+// `cvode`: the solvers of those kinds, from the results' solver records.
+void add_bench_section(Report& out, const BenchDocument& b, const std::vector<std::string>& lti_cases,
+                       const std::set<std::string>& exact, const std::set<std::string>& cvode);
+
+}  // namespace gyro::report

@@ -1,0 +1,342 @@
+// The report from stored results: the page, the CSV files and results.json, the figures to draw.
+// Every number on the page is one the results hold; nothing is solved or re-measured here.
+#include "gyrobench/report/report.hpp"
+
+#include "bench_section.hpp"
+#include "report_files.hpp"
+
+#include "gyrobench/results/json.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace gyro::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// "%.2f" that prints tiny values as 0 (no "-0.00") — orders and slopes in labels.
+std::string f2(double x) { return fmt::format("{:.2f}", std::abs(x) < 5e-3 ? 0.0 : x); }
+std::string sci(double x) { return fmt::format("{:.2e}", x); }
+std::string opt(const std::optional<double>& x) { return x ? fmt::format("{:.6g}", *x) : std::string(); }
+
+// A claim's expected and observed numbers as the tables print them: the orders of a ladder claim,
+// else the printed and the computed value.
+std::optional<double> claim_expected(const ClaimRecord& c) { return c.expected_order ? c.expected_order : c.expected_value; }
+std::optional<double> claim_observed(const ClaimRecord& c) { return c.observed_order ? c.observed_order : c.computed_value; }
+
+// The "observed" column of a solver check: an order or a slope (an accuracy row's measure is
+// its error, in its own columns).
+std::optional<double> row_observed(const VerifyRow& r) {
+  return r.measure == "order" || r.measure == "slope" ? r.measured : std::nullopt;
+}
+
+std::string env_value(const VerifyDocument& d, const std::string& key) {
+  for (const auto& [k, v] : d.environment)
+    if (k == key) return v;
+  return {};
+}
+
+struct CaseSection {
+  const CaseRecord* info = nullptr;
+  std::vector<const VerifyRow*> rows;      // solver checks (and failures inside claims)
+  std::vector<const ClaimRecord*> claims;  // as verify measured them
+  std::vector<std::pair<std::string, std::string>> images;  // (png relative path, caption)
+};
+
+// A stored figure as the report will draw it: its series well formed, its stem a file name.
+void check_figure(const Figure& f, const std::string& stem) {
+  if (!is_file_name_part(stem))
+    throw ReportInputError("figure '" + stem + "': its case id or name cannot be a file name");
+  for (const auto& s : f.series)
+    if (s.x.size() != s.y.size())
+      throw ReportInputError("figure '" + stem + "': series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                             " x values and " + std::to_string(s.y.size()) + " y values");
+}
+
+class Builder {
+ public:
+  Builder(const VerifyDocument& d, Report& r) : doc_(d), out_(r) {}
+
+  // One case's section: its checks and claims, the standard figures drawn from them, and its own.
+  CaseSection section(const CaseRecord& rec) {
+    CaseSection s;
+    s.info = &rec;
+    const std::string& id = rec.id;
+    if (!is_file_name_part(id)) throw ReportInputError("case id '" + id + "' cannot be a file name");
+    for (const auto& row : doc_.checks)
+      if (row.case_id == id) s.rows.push_back(&row);
+    for (const auto& c : doc_.claims)
+      if (c.case_id == id) s.claims.push_back(&c);
+    // A figure with no series (a selection of solvers without that kind) is left out, not drawn.
+    auto draw = [&](const Figure& f, const std::string& caption) {
+      if (f.series.empty()) return;
+      const std::string stem = id + "-" + f.name;
+      check_figure(f, stem);
+      if (!stems_.insert(stem).second) throw ReportInputError("figure '" + stem + "' is given twice");
+      out_.figures.push_back({stem, f});
+      s.images.emplace_back("figures/" + stem + ".png", caption);
+    };
+    if (rec.kind != "asymptotic") {
+      Figure et{"error-time", id + ": error against time (verify settings)", "t [s]", "max |error| / state scale", false, true, {}};
+      Figure conv{"convergence", id + ": fixed-step convergence", "dt [s]", "rel linf error", true, true, {}};
+      Figure tol{"tolerance", id + ": tolerance proportionality", "rtol", "rel linf error", true, true, {}};
+      Figure work{"work-precision", id + ": work against precision", "RHS evaluations", "rel linf error", true, true, {}};
+      for (const VerifyRow* row : s.rows) {
+        Series ladder, wp;
+        ladder.points = wp.points = true;
+        wp.label = row->solver;
+        for (const auto& p : row->ladder) {
+          ladder.x.push_back(p.parameter);
+          ladder.y.push_back(p.rel_error);
+          wp.x.push_back(static_cast<double>(p.rhs_evals));
+          wp.y.push_back(p.rel_error);
+        }
+        if (row->check == "order") {
+          ladder.label = row->solver + " (order " + f2(row->measured.value_or(0)) + ")";
+          conv.series.push_back(ladder);
+          work.series.push_back(wp);
+        } else if (row->check == "tolerance") {
+          ladder.label = row->solver + (row->measured ? " (slope " + f2(*row->measured) + ")" : std::string());
+          tol.series.push_back(ladder);
+          work.series.push_back(wp);
+        }
+        if (!row->history_t.empty()) et.series.push_back(Series{row->solver, row->history_t, row->history_rel_error, false});
+      }
+      draw(et, "Relative error against time of every solver at the verification settings (expm; adaptive rtol 1e-10; fixed step at the finest rung).");
+      draw(conv, "Fixed-step solvers: error against step size; the legend gives the fitted order.");
+      draw(tol, "Adaptive solvers: error against rtol (atol = rtol x state scale); the legend gives the fitted slope.");
+      draw(work, "Work against precision: error against right-hand-side evaluations over the dt and rtol ladders (expm needs none).");
+    }
+    Figure cl{"claims", id + ": approximation error against the small parameter", "small parameter", "relative error", true, true, {}};
+    for (const ClaimRecord* claim : s.claims) {
+      if (claim->ladder.size() < 2) continue;
+      Series se;
+      se.points = true;
+      se.label = claim->claim + (claim->observed_order ? " (order " + f2(*claim->observed_order) + ")" : std::string());
+      for (const auto& p : claim->ladder) {
+        se.x.push_back(p.parameter);
+        se.y.push_back(p.rel_error);
+      }
+      cl.series.push_back(std::move(se));
+    }
+    draw(cl, "Each ladder claim: the printed approximation's error against the exact solution of the model as its small parameter shrinks; the legend gives the fitted order (three finest rungs).");
+    for (const auto& f : rec.figures) draw(f, f.title);
+    for (const auto& t : rec.tables)
+      if (!is_file_name_part(id + "-" + t.name))
+        throw ReportInputError("table '" + t.name + "' of case " + id + ": its name cannot be a file name");
+    return s;
+  }
+
+ private:
+  const VerifyDocument& doc_;
+  Report& out_;
+  std::set<std::string> stems_;
+};
+
+// The CSV files: every check, every ladder point, every claim, the audit, the cases' tables.
+void add_csv(Report& out, const std::vector<CaseSection>& sections) {
+  Table a{"accuracy", "", {"case", "solver", "check", "verdict", "final_rel", "linf_rel", "l2_rel", "scd", "final_abs",
+                           "linf_abs", "l2_abs", "rhs_evals", "jacobian_evals", "steps_accepted", "steps_rejected",
+                           "matrix_exponentials", "observed", "expected", "detail"}, {}};
+  Table l{"ladders", "", {"case", "solver", "check", "parameter", "rel_error", "rhs_evals"}, {}};
+  Table c{"claims", "", {"case", "claim", "verdict", "status", "source", "expected", "observed", "statement", "truth", "detail"}, {}};
+  Table au{"paper_audit", "", {"paper", "source", "case", "claim", "statement", "printed", "computed", "rel_diff", "status", "detail"}, {}};
+  auto e6 = [](double x) { return fmt::format("{:.6e}", x); };
+  for (const auto& s : sections) {
+    for (const VerifyRow* row : s.rows) {
+      if (row->check == "claim") continue;
+      std::vector<std::string> r = {row->case_id, row->solver, row->check, std::string(verdict_name(row->verdict))};
+      if (const auto& e = row->errors)
+        r.insert(r.end(), {e6(e->final_rel), e6(e->linf_rel), e6(e->l2_rel), fmt::format("{:.3f}", e->scd), e6(e->final_abs),
+                           e6(e->linf_abs), e6(e->l2_abs)});
+      else
+        r.insert(r.end(), 7, std::string());
+      const Counters& k = row->counters;
+      r.insert(r.end(), {std::to_string(k.rhs_evals), std::to_string(k.jacobian_evals), std::to_string(k.steps_accepted),
+                         std::to_string(k.steps_rejected), std::to_string(k.matrix_exponentials), opt(row_observed(*row)),
+                         opt(row->expected), row->detail});
+      a.rows.push_back(std::move(r));
+      for (const auto& p : row->ladder)
+        l.rows.push_back({row->case_id, row->solver, row->check, e6(p.parameter), e6(p.rel_error), std::to_string(p.rhs_evals)});
+    }
+    const std::string& id = s.info->id;
+    for (const ClaimRecord* cl : s.claims) {
+      c.rows.push_back({id, cl->claim, std::string(verdict_name(cl->verdict)), cl->status, cl->source,
+                        opt(claim_expected(*cl)), opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
+      for (const auto& p : cl->ladder) l.rows.push_back({id, cl->claim, "claim", e6(p.parameter), e6(p.rel_error), "0"});
+      if (!cl->source.empty())
+        au.rows.push_back({s.info->paper, cl->source, id, cl->claim, cl->statement, cl->printed, cl->computed,
+                           opt(cl->rel_diff), cl->status, cl->detail});
+    }
+  }
+  for (const auto& s : sections)
+    for (const auto& t : s.info->tables) out.files.emplace_back(s.info->id + "-" + t.name + ".csv", csv_table(t));
+  for (const Table* t : {&a, &l, &c, &au}) out.files.emplace_back(t->name + ".csv", csv_table(*t));
+}
+
+}  // namespace
+
+bool is_file_name_part(const std::string& s) {
+  if (s.empty() || s.size() > 96 || s[0] == '.' || s[0] == '-') return false;
+  for (char ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_' && ch != '.' && ch != '=') return false;
+  return true;
+}
+
+Report build_report(const VerifyDocument& results, const BenchDocument* bench, const std::string& renderer_version) {
+  Report out;
+  Builder builder(results, out);
+  std::vector<CaseSection> sections;
+  for (const auto& c : results.cases) sections.push_back(builder.section(c));
+
+  // ---- tallies -------------------------------------------------------------------------
+  std::map<std::string, int> verdicts, statuses;
+  for (const auto& s : sections) {
+    for (const VerifyRow* row : s.rows) ++verdicts[std::string(verdict_name(row->verdict))];
+    for (const ClaimRecord* c : s.claims) {
+      ++verdicts[std::string(verdict_name(c->verdict))];
+      if (!c->source.empty()) ++statuses[c->status];
+    }
+  }
+
+  add_csv(out, sections);
+  // results.json: the results schema, as verify --json wrote it (environment included).
+  out.files.emplace_back("results.json", verify_document_json(results));
+
+  // ---- the document ----------------------------------------------------------------------
+  Doc& d = out.doc;
+  std::string commit = env_value(results, "code commit");
+  if (commit.empty()) commit = "unknown (not recorded in the results)";
+  d.h(1, "gyrobench report");
+  d.p("Generated by `gyrobench report` (the README's main command) from results made on code commit " + commit +
+      ". Every case of Roitenberg (1943) and Merkin (1963) that gyrobench implements, run through every applicable "
+      "solver against its reference, and every printed claim measured against the exact solution of the papers' own "
+      "models. The numbers are also in results.json and the CSV files beside this page.");
+  {
+    std::string s = "Checks: ";
+    for (const auto& [k, v] : verdicts) s += std::to_string(v) + " " + k + ", ";
+    s += "over " + std::to_string(sections.size()) + " cases. Papers' audit: ";
+    for (const auto& [k, v] : statuses) s += std::to_string(v) + " " + k + ", ";
+    s.resize(s.size() - 2);
+    d.p(s + ".");
+  }
+  d.h(2, "Contents");
+  {
+    std::vector<std::string> items = {"The papers' errors found", "The papers audited", "Cases"};
+    if (bench) items.push_back("Work against time (benchmarks)");
+    items.push_back("Environment");
+    for (const auto& s : sections) items.push_back(s.info->id + " — " + s.info->title);
+    d.contents(items);
+  }
+  d.h(2, "The papers' errors found");
+  d.p("Every printed statement whose status is erratum (a misprint or wrong formula; the corrected form is given) or "
+      "deviates (the printed value or approximation does not hold as printed), with the numbers.");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& s : sections)
+      for (const ClaimRecord* c : s.claims)
+        if (!c->source.empty() && (c->status == "erratum" || c->status == "deviates"))
+          rows.push_back({c->source, c->statement, c->printed, c->computed, c->status, c->detail});
+    d.table({"source", "statement", "printed", "gyrobench", "status", "numbers"}, rows);
+  }
+  d.h(2, "The papers audited");
+  d.p("Every number and claim the papers print that the cases cover: printed value, computed value, relative "
+      "difference, status (confirmed; deviates beyond the printed rounding; erratum; approximation, with its measured "
+      "error and order). Also in paper_audit.csv.");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& s : sections)
+      for (const ClaimRecord* c : s.claims)
+        if (!c->source.empty())
+          rows.push_back({c->source, s.info->id, c->statement, c->printed, c->computed, c->rel_diff ? sci(*c->rel_diff) : "", c->status});
+    d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
+  }
+  d.h(2, "Cases");
+  d.p("Pass rules (verification/verify.hpp): expm rel linf <= 1e-12; adaptive rel linf <= max(100 rtol, 2 sqrt(N) rtol "
+      "steps) at rtol 1e-10 (the sum of the local errors over the accepted steps), error falling with rtol over "
+      "1e-4..1e-12 (slope >= 0.5), dense output at 100 points within the same bound; fixed-step observed order "
+      "= declared +- 0.15. Claims: a ladder claim holds when the observed order (three finest rungs) is within 0.2 of "
+      "the expected one; a printed number holds within its printed rounding; a claim that does not hold is a finding.");
+  for (const auto& s : sections) {
+    const CaseRecord& info = *s.info;
+    d.h(3, info.id + " — " + info.title);
+    d.p(info.paper + " " + info.section + ", equations " + info.equations + "; kind: " + info.kind +
+        ". Reference: " + info.reference + ".");
+    if (!info.parameters.empty()) {
+      std::string ps = "Parameters: ";
+      for (const auto& [k, v] : info.parameters) ps += "`" + k + "` = " + fmt::format("{:.6g}", v) + ", ";  // as --set takes it
+      ps.resize(ps.size() - 2);
+      d.p(ps + ".");
+    }
+    std::vector<std::vector<std::string>> solver_rows, claim_rows;
+    for (const VerifyRow* row : s.rows) {
+      if (row->check == "claim") continue;
+      const auto& e = row->errors;
+      const auto o = row_observed(*row);
+      solver_rows.push_back({row->solver, row->check, std::string(verdict_name(row->verdict)),
+                             e ? sci(e->final_rel) : "", e ? sci(e->linf_rel) : "", e ? sci(e->l2_rel) : "",
+                             e ? fmt::format("{:.1f}", e->scd) : "", o ? fmt::format("{:.3f}", *o) : "",
+                             row->expected ? fmt::format("{:.0f}", *row->expected) : "",
+                             std::to_string(row->counters.rhs_evals), std::to_string(row->counters.steps_accepted),
+                             row->detail});
+    }
+    if (!solver_rows.empty())
+      d.table({"solver", "check", "verdict", "final rel", "linf rel", "l2 rel", "scd", "observed", "expected",
+               "RHS evals", "steps", "measured"},
+              solver_rows);
+    for (const ClaimRecord* c : s.claims) {
+      const auto e = claim_expected(*c), o = claim_observed(*c);
+      claim_rows.push_back({c->claim, std::string(verdict_name(c->verdict)), c->status, e ? fmt::format("{:.4g}", *e) : "",
+                            o ? fmt::format("{:.4g}", *o) : "", c->statement, c->detail});
+    }
+    if (!claim_rows.empty())
+      d.table({"claim", "verdict", "status", "expected", "observed", "statement", "measured"}, claim_rows);
+    for (const auto& t : info.tables) {
+      d.p(t.title + " (also " + info.id + "-" + t.name + ".csv)");
+      d.table(t);
+    }
+    for (const auto& [src, cap] : s.images) d.image(src, cap);
+  }
+  if (bench) {
+    // The cases the exact propagator passed on: where the CVODE comparison is made.
+    std::vector<std::string> lti;
+    std::set<std::string> exact, cvode;
+    for (const auto& sr : results.solvers) {
+      if (sr.kind == "exact") exact.insert(sr.id);
+      if (sr.family == "SUNDIALS CVODE") cvode.insert(sr.id);
+    }
+    for (const auto& row : results.checks)
+      if (exact.count(row.solver) && row.check == "accuracy" && row.verdict == Verdict::pass) lti.push_back(row.case_id);
+    add_bench_section(out, *bench, lti, exact, cvode);
+  }
+  d.h(2, "Environment");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& [k, v] : results.environment) rows.push_back({k, v});
+    if (rows.empty()) rows.push_back({"results", "made without a recorded environment"});
+    rows.push_back({"figures drawn by", renderer_version.empty() ? "unknown" : renderer_version});
+    d.table({"item", "value"}, rows);
+  }
+  return out;
+}
+
+void write_report(const Report& report, const fs::path& dir, FigureRenderer& renderer, const FigureProgress& progress) {
+  fs::create_directories(dir / "figures");
+  for (std::size_t i = 0; i < report.figures.size(); ++i) {
+    if (progress) progress(i, report.figures.size(), report.figures[i].stem);
+    renderer.render(report.figures[i].figure, dir / "figures", report.figures[i].stem);
+  }
+  for (const auto& [name, text] : report.files) write_file(dir / name, text);
+  write_file(dir / "index.md", report.doc.markdown());
+  write_file(dir / "index.html", report.doc.html("gyrobench report"));
+  for (const auto& ref : report.doc.references())
+    if (!fs::exists(dir / ref)) throw std::runtime_error("figure " + ref + " is on the page but was not drawn");
+}
+
+}  // namespace gyro::report

@@ -1,0 +1,22 @@
+#include "report_files.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace gyro::report {
+
+void write_file(const std::filesystem::path& path, std::string_view text) {
+  // stdio rather than a stream: fclose reports the error of the last buffered write (ENOSPC).
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
+  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed)
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(wrote ? errno : write_errno));
+}
+
+}  // namespace gyro::report
