@@ -137,9 +137,8 @@ add_library(gyro_verification
   verification/verify.cpp
   verification/verify_run.cpp
   verification/work_precision.cpp
-  verification/text.cpp
   verification/reference_solvers.cpp)
-target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers)
+target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers fmt::fmt)  # fmt: problem_case.hpp formats its messages
 
 # The command line as a library (every command but main), so that tests and fuzz targets link
 # its parsers and readers.

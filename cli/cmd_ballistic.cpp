@@ -6,7 +6,7 @@
 
 #include "gyrobench/reference/ballistic.hpp"
 #include "gyrobench/reference/constants.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -76,12 +76,12 @@ Result compute(double s_nu, double kr_nu2, double vm, double sqrt_gR, double g) 
                            r.w.C0, r.Wm_rad, r.Wm_rad / constants::arcmin, r.t1_s, nu};
   for (double x : values)
     if (!std::isfinite(x))
-      throw UsageError(format("ballistic: s = %.6g nu, kr = %.6g nu^2, v_m = %.6g m/s are outside the range where the "
+      throw UsageError(fmt::format("ballistic: s = {:.6g} nu, kr = {:.6g} nu^2, v_m = {:.6g} m/s are outside the range where the "
                               "formulas (7.20)-(7.38) are finite in double precision", s_nu, kr_nu2, vm));
   // 1/(1 − D) with 1 − D = −expm1(−π tg λ) (7.34): accurate for a small s, 1 at the limit.
   r.inv_1mD = r.aperiodic ? 1.0 : 1 / -std::expm1(-std::numbers::pi * 0.5 * s_nu / r.w.q);
   if (!std::isfinite(r.inv_1mD))
-    throw UsageError(format("ballistic: s = %.6g nu is too small: 1/(1 - D) is not finite in double precision", s_nu));
+    throw UsageError(fmt::format("ballistic: s = {:.6g} nu is too small: 1/(1 - D) is not finite in double precision", s_nu));
   return r;
 }
 
@@ -136,7 +136,7 @@ int cmd_ballistic(Args& args) {
   }
   if (std::isnan(kr_nu2)) throw UsageError("ballistic: --kr-nu2 or --period-min is required");
   if (!std::isfinite(kr_nu2) || !std::isfinite(s_nu))
-    throw UsageError(format("ballistic: the inputs give s = %g nu, kr = %g nu^2: out of range", s_nu, kr_nu2));
+    throw UsageError(fmt::format("ballistic: the inputs give s = {:g} nu, kr = {:g} nu^2: out of range", s_nu, kr_nu2));
   if (!(kr_nu2 > 0)) throw UsageError("ballistic: kr must be > 0");
   if (s_nu == 0) throw UsageError("ballistic: s = 0 gives D = 1 and an unbounded accumulation (1/(1-D)); give s > 0");
   const Result r = compute(s_nu, kr_nu2, vm, sqrt_gR, g);
@@ -165,19 +165,19 @@ int cmd_ballistic(Args& args) {
     return kExitOk;
   }
   std::ostringstream o;
-  o << format("instrument: s = %.6g nu (tau_s = %.6g min), kr = %.6g nu^2 (free period %.6g min)%s\n", r.s_nu,
+  o << fmt::format("instrument: s = {:.6g} nu (tau_s = {:.6g} min), kr = {:.6g} nu^2 (free period {:.6g} min){}\n", r.s_nu,
               2 * std::numbers::pi / (r.s_nu * nu) / 60, r.kr_nu2, 2 * std::numbers::pi / (std::sqrt(r.kr_nu2) * nu) / 60,
               minimize ? "  [kr minimising B]" : "");
   if (r.aperiodic)
     o << "aperiodic limit sqrt(kr) = s/2: q = 0, and every quantity is the q -> 0 limit of its formula\n";
-  o << format("  q/nu       %10.6f   (3.6)\n  lambda     %10.6f   (7.23)\n", w.q, w.lambda);
+  o << fmt::format("  q/nu       {:10.6f}   (3.6)\n  lambda     {:10.6f}   (7.23)\n", w.q, w.lambda);
   if (r.aperiodic) o << "  tg lambda    infinite (q = 0)\n";
-  else o << format("  tg lambda  %10.6g\n", std::tan(w.lambda));
-  o << format("  sin eps    %10.6f   (7.39)\n  eps        %10.6f   (7.20)\n  D          %10.6f   (7.34)\n", w.sin_eps, w.eps, w.D);
-  o << format("  1/(1-D)    %10.6g\n  f2         %10.6f   (7.38)\n  f1         %10.6f   (7.38)\n", r.inv_1mD, w.f2, w.f1);
-  o << format("  B          %10.6g   (7.38)\n  C1         %10.6f   (8.14)\n  C0         %10.6f   (8.7)\n", w.B, w.C1, w.C0);
-  o << format("  t1         %10.6g s (8.11)\n", r.t1_s);
-  o << format("W_m(inf) = 2 B v_m/sqrt(gR) = %.6e rad = %.6g arcmin  (v_m = %.4g m/s, sqrt(gR) = %.6g m/s)  (7.37)\n",
+  else o << fmt::format("  tg lambda  {:10.6g}\n", std::tan(w.lambda));
+  o << fmt::format("  sin eps    {:10.6f}   (7.39)\n  eps        {:10.6f}   (7.20)\n  D          {:10.6f}   (7.34)\n", w.sin_eps, w.eps, w.D);
+  o << fmt::format("  1/(1-D)    {:10.6g}\n  f2         {:10.6f}   (7.38)\n  f1         {:10.6f}   (7.38)\n", r.inv_1mD, w.f2, w.f1);
+  o << fmt::format("  B          {:10.6g}   (7.38)\n  C1         {:10.6f}   (8.14)\n  C0         {:10.6f}   (8.7)\n", w.B, w.C1, w.C0);
+  o << fmt::format("  t1         {:10.6g} s (8.11)\n", r.t1_s);
+  o << fmt::format("W_m(inf) = 2 B v_m/sqrt(gR) = {:.6e} rad = {:.6g} arcmin  (v_m = {:.4g} m/s, sqrt(gR) = {:.6g} m/s)  (7.37)\n",
               r.Wm_rad, Wm_arcmin, vm, sqrt_gR);
   if (!r.sigma1_positive)
     o << "note: sigma_1 = (pi - eps - lambda)/q < 0 here (kr <= nu^2): (7.38) counts a reversal that cannot "

@@ -5,7 +5,7 @@
 #include "gyrobench/verification/case.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/metrics.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "gyrobench/verification/verify.hpp"
 
 #include <cmath>
@@ -84,15 +84,15 @@ int cmd_run(Args& args) {
   auto run = c->build(values);
   const double scale = run->has_reference() ? run->state_scale() : 0.0;
   if (!std::isfinite(scale) || scale > kMaxStateMagnitude)
-    throw UsageError("run: the reference of " + case_id + " reaches " + format("%.3g", scale) +
-                     ": inputs this large are out of range (states must stay below " + format("%.0e", kMaxStateMagnitude) + ")");
+    throw UsageError("run: the reference of " + case_id + " reaches " + fmt::format("{:.3g}", scale) +
+                     ": inputs this large are out of range (states must stay below " + fmt::format("{:.0e}", kMaxStateMagnitude) + ")");
   if (!have_atol) opt.atol = opt.rtol * (scale > 0 ? scale : 1.0);
   if (!have_dt) opt.dt = dt_ladder(*run).back();
   try {
     check_options(*s, opt);
   } catch (const SolverUsageError& e) {
     if (have_atol || s->kind != SolverKind::adaptive || (opt.atol >= 0 && opt.atol < 1)) throw;
-    throw UsageError(format("run: the derived atol = rtol x state scale = %.3g x %.3g = %.3g is outside [0, 1); "
+    throw UsageError(fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is outside [0, 1); "
                             "give --atol, or smaller initial values", opt.rtol, scale, opt.atol));
   }
 
@@ -132,39 +132,39 @@ int cmd_run(Args& args) {
       for (const auto& n : names) o << ",ref_" << n;
     o << '\n';
     for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
-      o << format("%.17g", out.numeric.times[i]);
-      for (double x : out.numeric.states[i]) o << format(",%.17g", x);
+      o << fmt::format("{:.17g}", out.numeric.times[i]);
+      for (double x : out.numeric.states[i]) o << fmt::format(",{:.17g}", x);
       if (out.reference)
-        for (double x : out.reference->states[i]) o << format(",%.17g", x);
+        for (double x : out.reference->states[i]) o << fmt::format(",{:.17g}", x);
       o << '\n';
     }
   } else {
-    o << format("case %s, solver %s (%s form)", case_id.c_str(), s->id.c_str(), complex_form ? "complex" : "real");
-    if (s->kind == SolverKind::adaptive) o << format(", rtol %.3g, atol %.3g", opt.rtol, opt.atol);
-    if (s->kind == SolverKind::fixed_step) o << format(", dt %.6g s", opt.dt);
-    o << format("\n%12s", "t [s]");
-    for (const auto& n : names) o << format(" %15s", n.c_str());
+    o << fmt::format("case {}, solver {} ({} form)", case_id.c_str(), s->id.c_str(), complex_form ? "complex" : "real");
+    if (s->kind == SolverKind::adaptive) o << fmt::format(", rtol {:.3g}, atol {:.3g}", opt.rtol, opt.atol);
+    if (s->kind == SolverKind::fixed_step) o << fmt::format(", dt {:.6g} s", opt.dt);
+    o << fmt::format("\n{:>12}", "t [s]");
+    for (const auto& n : names) o << fmt::format(" {:>15}", n.c_str());
     if (out.reference)
-      for (const auto& n : names) o << format(" %15s", ("ref " + n).c_str());
-    if (out.reference) o << format(" %12s", "max |err|");
+      for (const auto& n : names) o << fmt::format(" {:>15}", ("ref " + n).c_str());
+    if (out.reference) o << fmt::format(" {:>12}", "max |err|");
     o << '\n';
     for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
-      o << format("%12.6g", out.numeric.times[i]);
+      o << fmt::format("{:12.6g}", out.numeric.times[i]);
       double e = 0;
       for (std::size_t k = 0; k < names.size(); ++k) {
-        o << format(" %15.8e", out.numeric.states[i][k]);
+        o << fmt::format(" {:15.8e}", out.numeric.states[i][k]);
         if (out.reference) e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
       }
       if (out.reference)
-        for (double x : out.reference->states[i]) o << format(" %15.8e", x);
-      if (out.reference) o << format(" %12.3e", e);
+        for (double x : out.reference->states[i]) o << fmt::format(" {:15.8e}", x);
+      if (out.reference) o << fmt::format(" {:12.3e}", e);
       o << '\n';
     }
     if (err)
-      o << format("errors (abs, rel to %.3e): final %.3e / %.3e, linf %.3e / %.3e, l2 %.3e / %.3e, scd %.2f\n",
+      o << fmt::format("errors (abs, rel to {:.3e}): final {:.3e} / {:.3e}, linf {:.3e} / {:.3e}, l2 {:.3e} / {:.3e}, scd {:.2f}\n",
                   err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs,
                   err->l2_rel, err->scd);
-    o << format("work: %ld rhs evals, %ld jacobians, %ld steps accepted, %ld rejected, %ld matrix exponentials\n",
+    o << fmt::format("work: {} rhs evals, {} jacobians, {} steps accepted, {} rejected, {} matrix exponentials\n",
                 out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
                 out.counters.steps_rejected, out.counters.matrix_exponentials);
   }

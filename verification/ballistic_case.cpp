@@ -4,7 +4,7 @@
 #include "gyrobench/verification/problem_case.hpp"
 #include "reference_solvers.hpp"
 #include "roitenberg_case_common.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
@@ -19,12 +19,12 @@ Setup setup(const ParamMap& v) {
   const double g = v.at("g"), R = v.at("R");
   const double nu = std::sqrt(g / R);
   if (!(std::isfinite(nu) && nu > 0 && nu * R < 1e150))
-    throw CaseInputError(format("r7-worst-case: g = %g m/s^2 and R = %g m give nu = sqrt(g/R) = %g 1/s: out of range", g, R, nu));
+    throw CaseInputError(fmt::format("r7-worst-case: g = {:g} m/s^2 and R = {:g} m give nu = sqrt(g/R) = {:g} 1/s: out of range", g, R, nu));
   // The instrument in units of nu.  Table 1 spans s/nu 0.3-3 and kr/nu^2 1-6; 1e-6..1e6 covers
   // every instrument (a free period of 5 s to 58 days) and keeps (7.20)-(7.38) finite.
   for (const char* name : {"s_nu", "kr_nu2", "k_over_r"})
     if (!(v.at(name) >= 1e-6 && v.at(name) <= 1e6))
-      throw CaseInputError(format("r7-worst-case: %s = %g is outside [1e-6, 1e6]%s", name, v.at(name),
+      throw CaseInputError(fmt::format("r7-worst-case: {} = {:g} is outside [1e-6, 1e6]{}", name, v.at(name),
                                   std::string(name) == "s_nu" && v.at(name) == 0
                                       ? " (s = 0 gives D = 1 and a deviation that grows without bound, (7.35))"
                                       : ""));
@@ -44,11 +44,11 @@ Setup setup(const ParamMap& v) {
   const double span = sigmaN + std::numbers::pi / s.wc.q;  // the manoeuvre and half a free period
   s.T = v.at("T") > 0 ? v.at("T") : span;
   if (!(s.T > sigmaN))
-    throw CaseInputError("r7-worst-case: T must exceed sigma_N of (7.28) = " + format("%.6g s", sigmaN));
+    throw CaseInputError("r7-worst-case: T must exceed sigma_N of (7.28) = " + fmt::format("{:.6g} s", sigmaN));
   // Far beyond the manoeuvre its reversal instants T - sigma_n merge in rounding; 1e6 spans is
   // decades of decay (D^N) already.
   if (!(s.T <= 1e6 * span))
-    throw CaseInputError(format("r7-worst-case: T = %g s is more than 1e6 times the manoeuvre's span sigma_N + pi/q = %g s",
+    throw CaseInputError(fmt::format("r7-worst-case: T = {:g} s is more than 1e6 times the manoeuvre's span sigma_N + pi/q = {:g} s",
                                 s.T, span));
   return s;
 }

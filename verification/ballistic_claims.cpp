@@ -4,7 +4,7 @@
 
 #include "case_registry.hpp"
 #include "reference_solvers.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
 #include "gyrobench/reference/ballistic.hpp"
@@ -43,12 +43,12 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   const double W0 = W_at(tj), W1 = W_at(tj + t1);
   out.push_back(check_claim("W0-C0", src("(8.5)-(8.7)"), "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
                             "(7.7) by expm, one reversal applied exactly", "C0 = s nu/kr",
-                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12, format("W(0) sqrt(gR)/|dv| = %.10f", W0 / scale)));
+                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12, fmt::format("W(0) sqrt(gR)/|dv| = {:.10f}", W0 / scale)));
   const bool peak = W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
   ClaimResult c = check_claim("Wmax-C1-t1", src("(8.8)-(8.14)"), "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
                               "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%", "C1 of (8.14) at t1 of (8.11)",
                               std::abs(W1 / scale - s.wc.C1) / s.wc.C1, 1e-12,
-                              format("W(t1) sqrt(gR)/|dv| = %.10f at t1 = %.2f s", W1 / scale, t1) + (peak ? ", the maximum" : ", NOT the maximum"));
+                              fmt::format("W(t1) sqrt(gR)/|dv| = {:.10f} at t1 = {:.2f} s", W1 / scale, t1) + (peak ? ", the maximum" : ", NOT the maximum"));
   if (!peak) { c.holds = false; c.status = "deviates"; }
   out.push_back(c);
   // (8.15): W_m(∞) / W(t1) at |Δv| = 2 v_m is 1/(1 − D); W_m(∞) from the worst-case manoeuvre.
@@ -58,7 +58,7 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   const double ratio = simulated_worst(s2, N) / W1;
   out.push_back(check_claim("accumulation-factor", src("(8.15)"), "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
                             "both by expm: the worst-case manoeuvre and one reversal", "1/(1 - D)",
-                            std::abs(ratio * (1 - s.wc.D) - 1), 1e-10, format("ratio %.10f, 1/(1-D) = %.10f", ratio, 1 / (1 - s.wc.D))));
+                            std::abs(ratio * (1 - s.wc.D) - 1), 1e-10, fmt::format("ratio {:.10f}, 1/(1-D) = {:.10f}", ratio, 1 / (1 - s.wc.D))));
   return out;
 }
 
@@ -158,8 +158,8 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
   c.observed = best;
   c.holds = best <= 1 + 1e-12;
   c.status = c.holds ? "confirmed" : "deviates";
-  c.computed = format("largest |W| / W_m(inf) = %.6f", best) + " (" + best_kind + ")" +
-               format("; the optimiser reached %.6f", opt_best);
+  c.computed = fmt::format("largest |W| / W_m(inf) = {:.6f}", best) + " (" + best_kind + ")" +
+               fmt::format("; the optimiser reached {:.6f}", opt_best);
   c.detail = c.computed;
   return c;
 }
@@ -231,7 +231,7 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
   // fehlberg78 at rtol 1e-12 over two free periods: a global error of ~1e-11; 1e-9 bounds it.
   return check_claim("duhamel-smooth", src("(7.19)"), "(7.19) solves (7.16) for arbitrary f(t)",
                      "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature",
-                     "(7.19)", worst, 1e-9, format("max |W, Theta difference| / max |W, Theta| = %.1e", worst));
+                     "(7.19)", worst, 1e-9, fmt::format("max |W, Theta difference| / max |W, Theta| = {:.1e}", worst));
 }
 
 ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
@@ -285,7 +285,7 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   }
   return check_claim("track-geographic", src("(7.2)-(7.8)"), "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
                      "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12",
-                     "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9, format("max difference / max |state| = %.1e", e / mx));
+                     "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9, fmt::format("max difference / max |state| = {:.1e}", e / mx));
 }
 
 }  // namespace gyro::ballistic_case

@@ -9,7 +9,7 @@
 //   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
 // The runs of m1, m3, m4 are a meridian transit from the equator to 85° (v_E = 0, v_N const):
 // the motion of §4 and a sweep over latitude for the others.
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
 #include "merkin_case_common.hpp"
@@ -57,22 +57,22 @@ std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
     }
   }
   const std::string truth = "the inertial position on the rotating ellipsoid differentiated twice (second-order jets), "
-                            "projected on east-north-up; 6 seeded manoeuvres, one to " + format("%.1f deg", dmax_lat / deg);
+                            "projected on east-north-up; 6 seeded manoeuvres, one to " + fmt::format("{:.1f} deg", dmax_lat / deg);
   // Rounding: accelerations ~1e-2 m/s² built from terms ~U²R ~ 3e-2 with R ~ 6e6 m: 1e-12 relative;
   // the bound is 1e-9.
   out.push_back(check_claim("accel-2.9", src("(2.9)"), "(2.9): the inertial acceleration of a point moving on the ellipsoid",
-                            truth, "(2.9)", d29, 1e-9, format("max relative difference %.1e", d29)));
+                            truth, "(2.9)", d29, 1e-9, fmt::format("max relative difference {:.1e}", d29)));
   out.push_back(check_claim("accel-2.8", src("(2.8)"), "(2.8): the same in terms of V (the text drops the capitals)", truth,
-                            "(2.8)", d28, 1e-9, format("max relative difference %.1e", d28)));
+                            "(2.8)", d28, 1e-9, fmt::format("max relative difference {:.1e}", d28)));
   out.push_back(check_claim("accel-2.10", src("(2.10)"), "(2.10): w* = relative + Coriolis acceleration", truth + ", U^2 part removed",
-                            "(2.10)", d210, 1e-9, format("max relative difference %.1e", d210)));
+                            "(2.10)", d210, 1e-9, fmt::format("max relative difference {:.1e}", d210)));
   {
     const Ellipsoid E = merkin_ellipsoid();
     double d = 0;
     for (double phi = 0; phi < 89.5 * deg; phi += deg)
       d = std::max(d, std::abs(dR1cos_dphi(E, phi) + R2(E, phi) * std::sin(phi)) / E.a);
     out.push_back(check_claim("identity-2.4", src("(2.4)"), "(2.4): d(R1 cos phi)/d phi = -R2 sin phi",
-                              "the derivative of (2.3) taken directly, 0-89 deg", "(2.4)", d, 1e-14, format("max difference / a = %.1e", d)));
+                              "the derivative of (2.3) taken directly, 0-89 deg", "(2.4)", d, 1e-14, fmt::format("max difference / a = {:.1e}", d)));
   }
   {
     const Ellipsoid W = wgs84();
@@ -161,7 +161,7 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
         first = false;
       }
     }
-    keep.detail += format(" (the latitude furthest from order %.0f of 10, 40, 70 deg: %.0f deg)", expected, worst_phi);
+    keep.detail += fmt::format(" (the latitude furthest from order {:.0f} of 10, 40, 70 deg: {:.0f} deg)", expected, worst_phi);
     out.push_back(keep);
   }
   {
@@ -183,7 +183,7 @@ std::vector<ClaimResult> deflection_claims(const ParamMap&) {
   }
   ClaimResult c = number_claim("max-deflection", src("§1"), "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
                                "the exact angle between gravity and attraction, 0-90 deg", 6.0, best / constants::arcmin, 0.5, "'",
-                               format("max %.3f' at %.2f deg (exact); (1.6) gives %.3f' at 45 deg", best / constants::arcmin, at / deg,
+                               fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg", best / constants::arcmin, at / deg,
                                    deflection_16(E, 45 * deg) / constants::arcmin));
   c.holds = best / constants::arcmin < 6.0 && best / constants::arcmin > 5.5;  // "almost 6'": below 6', above 5.5'
   c.status = c.holds ? "confirmed" : "deviates";
@@ -242,7 +242,7 @@ std::vector<ClaimResult> force_claims(const ParamMap& v) {
   }
   ClaimResult c = number_claim("ratio-2", src("§4"), "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
                                "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg", 2.0, 0.5 * (lo + hi), 0.5, "",
-                               format("the ratio lies in [%.5f, %.5f] over 5-85 deg", lo, hi) + format(" at v_N = %.3g m/s", v.at("vN")));
+                               fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) + fmt::format(" at v_N = {:.3g} m/s", v.at("vN")));
   c.holds = lo >= 1.5 && hi < 2.5;  // "≈ 2": one significant figure
   c.status = c.holds ? "confirmed" : "deviates";
   return {c};
@@ -253,7 +253,7 @@ std::vector<Figure> force_figures(const ParamMap& v) {
   Figure f{"ratio", "Merkin §4: Q_x / Q'_x against latitude (v_E = 0, v_N const)", "latitude [deg]", "Q_x / Q'_x", false, false, {}};
   for (double vN : {5.0, v.at("vN"), 25.0}) {
     Series s;
-    s.label = format("v_N = %.3g m/s", vN);
+    s.label = fmt::format("v_N = {:.3g} m/s", vN);
     for (double lat = 2; lat <= 88.001; lat += 1) {
       s.x.push_back(lat);
       s.y.push_back(force_ratio(E, lat * deg, vN));

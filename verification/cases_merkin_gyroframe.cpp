@@ -3,7 +3,7 @@
 //
 //   m5-gyroframe-merkin      reference α = β = γ = 0, ε from (5.3), φ, λ the exact rhumb line
 #include "reference_solvers.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
 #include "gyroframe_case.hpp"
@@ -27,10 +27,10 @@ double merkin_eps(const Ellipsoid& E, const Gyroframe& G, double phi, const Ship
   const FrameInputs in = frame_inputs(E, phi, sv);
   const double c = merkin_cos_eps(G, in);
   if (!std::isfinite(c))
-    throw CaseInputError(format("m5-gyroframe-merkin: (5.3)'s ml w*_y/(2B omega) is not finite for B = %g, ml = %g, v = %g: "
+    throw CaseInputError(fmt::format("m5-gyroframe-merkin: (5.3)'s ml w*_y/(2B omega) is not finite for B = {:g}, ml = {:g}, v = {:g}: "
                                 "out of range", G.B, G.ml, std::hypot(sv.vE, sv.vN)));
   if (std::abs(c) >= 0.999)
-    throw CaseInputError(format("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = %.4g: raise B/ml", c));
+    throw CaseInputError(fmt::format("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = {:.4g}: raise B/ml", c));
   if (std::abs(c) < 1e-6)
     throw CaseInputError("m5-gyroframe-merkin: 2B cos eps = ml w*_y/omega ~ 0 (a base at rest, or no horizontal specific force): "
                          "(5.1) degenerates; move the ship");
@@ -90,7 +90,7 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   for (const auto& [m, lat] : runs) {
     double low = 0;
     if (!merkin_condition_holds(E, G, m, lat * deg, T, &low)) {
-      skipped += std::string(kKindNames[static_cast<int>(m.kind)]) + format("(course %.0f deg, %.0f deg, min |cos eps| %.1e) ", m.chi0 / deg, lat, low);
+      skipped += std::string(kKindNames[static_cast<int>(m.kind)]) + fmt::format("(course {:.0f} deg, {:.0f} deg, min |cos eps| {:.1e}) ", m.chi0 / deg, lat, low);
       continue;
     }
     ++used;
@@ -108,7 +108,7 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
       d = std::max(d, drift);
       worst_ratio = std::max(worst_ratio, drift / (1e-8 / low));
     }
-    per += solver + format(" %.1e; ", d);
+    per += solver + fmt::format(" {:.1e}; ", d);
     worst = std::max(worst, d);
   }
   ClaimResult c;
@@ -116,13 +116,13 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   c.source = "Merkin (1963) (5.3)";
   c.statement = "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
   c.truth = "(5.1) integrated from the equilibrium: " + std::to_string(used) +
-            " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + format("%.0f s", T);
+            " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + fmt::format("{:.0f} s", T);
   c.printed = "alpha = beta = gamma = 0";
   c.computed = "max |alpha, beta, gamma| per solver (rtol 1e-10; rk4 dt 5 s): " + per;
   c.expected = 0;
   c.observed = worst;
   c.holds = worst_ratio <= 1;
-  c.computed += format("largest drift / (1e-8 / min|cos eps|) = %.2f", worst_ratio);
+  c.computed += fmt::format("largest drift / (1e-8 / min|cos eps|) = {:.2f}", worst_ratio);
   c.status = c.holds ? "confirmed" : "deviates";
   c.detail = c.computed + (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);
   out.push_back(c);
@@ -152,9 +152,9 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
     s.expected = 1e-4;
     s.observed = env;
     s.holds = env < 1e-2;  // bounded: within 100x of the start over T
-    s.detail = format("envelope max |alpha, beta, gamma| over %.0f s: %.3e rad from 1e-4 (dopri5), ", T, env) +
-               format("%.3e (fehlberg78); %.3e from 1e-5", env78, env_small) +
-               format(": growth x%.1f and x%.1f", env78 / 1e-4, env_small / 1e-5) +
+    s.detail = fmt::format("envelope max |alpha, beta, gamma| over {:.0f} s: {:.3e} rad from 1e-4 (dopri5), ", T, env) +
+               fmt::format("{:.3e} (fehlberg78); {:.3e} from 1e-5", env78, env_small) +
+               fmt::format(": growth x{:.1f} and x{:.1f}", env78 / 1e-4, env_small / 1e-5) +
                (std::abs(env78 / 1e-4 - env_small / 1e-5) < 0.1 * env78 / 1e-4 ? " (linear: a growing mode of the equilibrium)" : " (not linear)");
     out.push_back(s);
   }
@@ -194,12 +194,12 @@ void register_merkin_gyroframe_cases(CaseList& out) {
           for (double t : ts) {
             const double lat = rhumb(E, m, phi0, t)[0];
             if (!(std::abs(lat) <= 80 * deg))
-              throw CaseInputError(format("m5-gyroframe-merkin: the motion reaches latitude %.1f deg at t = %.6g s (beyond "
+              throw CaseInputError(fmt::format("m5-gyroframe-merkin: the motion reaches latitude {:.1f} deg at t = {:.6g} s (beyond "
                                           "80 deg); shorten T", lat / deg, t));
             const double c = merkin_cos_eps(G, frame_inputs(E, lat, sm(t)));
             if (!std::isfinite(c) || std::abs(c) >= 0.999 || std::abs(c) < 1e-6)
-              throw CaseInputError(format("m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = %.6g s "
-                                          "ml w*_y/(2B omega) = %.4g (raise B/ml, or change the motion)", t, c));
+              throw CaseInputError(fmt::format("m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = {:.6g} s "
+                                          "ml w*_y/(2B omega) = {:.4g} (raise B/ml, or change the motion)", t, c));
           }
         }
         Problem<6> pr = make_gyroframe_problem(E, G, sm, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));

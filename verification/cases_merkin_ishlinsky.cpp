@@ -3,7 +3,7 @@
 //
 //   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
 #include "reference_solvers.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
 #include "gyroframe_case.hpp"
@@ -52,7 +52,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   for (double lat = 10; lat <= 80.001; lat += 10) {
     const double phi = lat * deg, tilt = ishlinsky_tilt(E, phi, R1(E, phi)), nu = deflection_exact(E, phi);
     worst = std::max(worst, std::abs(tilt - nu) / nu);
-    rows += format("%.0f deg: %.4f' vs %.4f'; ", lat, tilt / constants::arcmin, nu / constants::arcmin);
+    rows += fmt::format("{:.0f} deg: {:.4f}' vs {:.4f}'; ", lat, tilt / constants::arcmin, nu / constants::arcmin);
   }
   ClaimResult c;
   c.name = "pseudo-horizon";
@@ -61,7 +61,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   c.truth = "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) against the exact "
             "deflection, 10-80 deg";
   c.printed = "tilt ~ nu";
-  c.computed = format("max |tilt - nu| / nu = %.2e", worst);
+  c.computed = fmt::format("max |tilt - nu| / nu = {:.2e}", worst);
   c.expected = 0;
   c.observed = worst;
   // Both are the same first-order quantity (R1 U²/2g) sin 2φ; they differ by O(U² R1/g) = 3e-3
@@ -89,7 +89,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
         for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1] - b), std::abs(x[2])});
       else d = INFINITY;
       out.push_back(check_claim("equilibrium-holds", "", "the tilted equilibrium is a rest point of (5.1) with (5.4)",
-                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6, format("drift / tilt = %.1e", d / b)));
+                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6, fmt::format("drift / tilt = {:.1e}", d / b)));
     }
   }
   {
@@ -118,7 +118,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       mv.expected = nu;
       mv.observed = mean;
       mv.holds = std::abs(mean - nu) / nu <= 0.2;  // a mean over a finite run: within 20%
-      mv.detail = format("mean tilt %.4f' against nu %.4f' at v_E = %.3g m/s", mean / constants::arcmin, nu / constants::arcmin, v.at("v"));
+      mv.detail = fmt::format("mean tilt {:.4f}' against nu {:.4f}' at v_E = {:.3g} m/s", mean / constants::arcmin, nu / constants::arcmin, v.at("v"));
       out.push_back(mv);
     }
   }

@@ -2,7 +2,7 @@
 // whose verdict is a measurement against the exact solution of the model.
 //
 //   r4-rolling-fast   (4.4) for m ≫ k, r, s; the §4 example (25″, 13.4′, m/r ≈ 30)
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "roitenberg_case_common.hpp"
 
 #include "gyrobench/reference/roitenberg_asymptotics.hpp"
@@ -75,11 +75,11 @@ std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
   const std::string ex = "Roitenberg (1943) §4 example";
   out.push_back(number_claim("example-pendulum", ex, "pendulum amplitude alpha = 25\" by (4.4)",
                              "(4.4) at the printed parameters (m = 0.63 1/s)", 25.0, alpha_44, 0.5, "\"",
-                             format("(4.4) gives %.2f\", exact (4.3) %.2f\"; printed 25\" (truncated, not rounded)", alpha_44,
+                             fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (truncated, not rounded)", alpha_44,
                                  alpha_43 / constants::arcsec)));
   out.push_back(number_claim("example-gyro", ex, "gyro amplitude delta = 13.4' by (4.4)",
                              "(4.4) at the printed parameters (m = 0.63 1/s)", 13.4, delta_44, 0.05, "'",
-                             format("(4.4) gives %.3f', exact (4.3) %.3f'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
+                             fmt::format("(4.4) gives {:.3f}', exact (4.3) {:.3f}'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
   // "≈ 30" is one significant figure: within 5 of 30.
   out.push_back(number_claim("ellipse-ratio", "Roitenberg (1943) §4", "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
                              "ratio of the delta and alpha amplitudes of (4.3)", 30.0, delta_43 / alpha_43, 5.0, ""));

@@ -13,7 +13,7 @@
 #include "ballistic_claims.hpp"
 #include "case_registry.hpp"
 #include "reference_solvers.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
 
@@ -64,7 +64,7 @@ TableAudit audit_table1(double sn) {
         ++a.flagged;
         a.flagged_cells.push_back(kTable1Columns[c] + "@" + std::string(printed[0]));
       }
-      row.push_back(std::string(printed[c]) + " / " + format("%.4f", comp[c]) + (bad ? " *" : ""));
+      row.push_back(std::string(printed[c]) + " / " + fmt::format("{:.4f}", comp[c]) + (bad ? " *" : ""));
     }
     a.rows.push_back(std::move(row));
   }
@@ -98,13 +98,13 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
         c.statement = "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)";
         c.truth = "(7.7) by expm for the best manoeuvre of the (7.28) family (reversals at sigma_n > 0, with or without a final one)";
         c.printed = "W_m(inf) of (7.38)";
-        c.computed = format("sigma_1 = %.4g s < 0; best simulated / (7.38) = %.4f", reversal_sigma(s.wc, 1), Wlim / Wm);
+        c.computed = fmt::format("sigma_1 = {:.4g} s < 0; best simulated / (7.38) = {:.4f}", reversal_sigma(s.wc, 1), Wlim / Wm);
         c.expected = 1.0;
         c.observed = Wlim / Wm;
         c.rel_diff = Wlim / Wm - 1;
         c.holds = std::abs(Wlim / Wm - 1) <= 1e-9;
         c.status = c.holds ? "confirmed" : "deviates";
-        c.detail = format("at s = %.3g nu, kr = %.3g nu^2: ", sn, x) + c.computed +
+        c.detail = fmt::format("at s = {:.3g} nu, kr = {:.3g} nu^2: ", sn, x) + c.computed +
                    ": (7.38) counts a reversal at a negative sigma_1 (in the future), so it is not attained by (7.28)";
         out.push_back(c);
         continue;
@@ -122,7 +122,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
       const double Wlim = simulated_worst(s, Nlim);
       const double e = std::abs(Wlim - Wm) / Wm;
       worst_limit = std::max(worst_limit, e);
-      per += format("(s/nu %.3g, kr/nu2 %.3g): ", sn, x) + format("D = %.3g, limit rel err %.1e; ", s.wc.D, e);
+      per += fmt::format("(s/nu {:.3g}, kr/nu2 {:.3g}): ", sn, x) + fmt::format("D = {:.3g}, limit rel err {:.1e}; ", s.wc.D, e);
     }
     ClaimResult c;
     c.name = "worst-case-limit";
@@ -130,7 +130,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     c.statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)";
     c.truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs";
     c.printed = "W_m(inf) of (7.37)-(7.38)";
-    c.computed = format("after N reversals |W| = (1 - D^N) W_m(inf) to %.1e; limit to %.1e", worst_partial, worst_limit);
+    c.computed = fmt::format("after N reversals |W| = (1 - D^N) W_m(inf) to {:.1e}; limit to {:.1e}", worst_partial, worst_limit);
     c.expected = 0;
     c.observed = worst_limit;
     // The exact partial sums are a geometric series: expm must reproduce them to rounding
@@ -163,7 +163,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
                               "(7.20) and (7.23)", "(7.36)", d736, 1e-14, "equal to rounding"));
     out.push_back(check_claim("cos-eps-negative", src("(7.32)"), "(7.32): cos eps < 0",
                               "(7.20), 26 (s, kr) pairs", "cos eps < 0", cmax < 0 ? 0.0 : 1.0, 0.5,
-                              format("largest cos eps %.3f", cmax)));
+                              fmt::format("largest cos eps {:.3f}", cmax)));
   }
   // ---- Table 1 ------------------------------------------------------------------------------
   {
@@ -189,9 +189,9 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     std::string cells;
     for (std::size_t i = 0; i < a.flagged_cells.size() && i < 12; ++i) cells += a.flagged_cells[i] + " ";
     const TableAudit refit = audit_table1(s_fit);
-    c.detail = c.computed + format("; the printed q/nu column fits s = %.3f nu (s^2/4 = %.3f, not 1.73^2/4 = 0.748)", s_fit,
+    c.detail = c.computed + fmt::format("; the printed q/nu column fits s = {:.3f} nu (s^2/4 = {:.3f}, not 1.73^2/4 = 0.748)", s_fit,
                                 s_fit * s_fit / 4) +
-               format("; recomputed with that s, %d of %d cells are still flagged", refit.flagged, refit.cells) +
+               fmt::format("; recomputed with that s, {} of {} cells are still flagged", refit.flagged, refit.cells) +
                "; first flagged at 1.73: " + cells;
     out.push_back(c);
   }
@@ -203,7 +203,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     const double nu = paper_nu(constants::roitenberg_g);
     out.push_back(number_claim("B-minimum", src("§7 example"), "at s = 1.73 nu, B is least at kr = 2 nu^2",
                                "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
-                               format("B is least at kr = %.4f nu^2 (B = %.4f); printed 2 nu^2 (B = 1.12 in Table 1)", xmin, B_of(xmin))));
+                               fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = 1.12 in Table 1)", xmin, B_of(xmin))));
     out.push_back(number_claim("sqrt-kr-star", src("§7 example"), "(sqrt(kr))* = 1.41 nu", "sqrt of the minimising kr/nu^2",
                                1.41, std::sqrt(xmin), 0.005, " nu"));
     const double Tstar = 2 * std::numbers::pi / (std::sqrt(xmin) * nu) / 60;
@@ -214,14 +214,14 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
                                "(7.37) at the minimising kr, sqrt(gR) = 7904.46 m/s", 4.25e-3, Wm, 0.005e-3, " rad"));
     out.push_back(number_claim("Wm-example-arcmin", src("§7 example"), "W_m(inf) = 14.5' at v_m = 15 m/s",
                                "(7.37) at the minimising kr", 14.5, Wm / constants::arcmin, 0.05, "'",
-                               format("%.3f' (%.4e rad); the printed 4.25e-3 rad is itself 14.61'", Wm / constants::arcmin, Wm)));
+                               fmt::format("{:.3f}' ({:.4e} rad); the printed 4.25e-3 rad is itself 14.61'", Wm / constants::arcmin, Wm)));
     out.push_back(number_claim("vs-one-gyro", src("§7 example"), "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller",
                                "25' / W_m(inf)", 2.0, 25.0 / (Wm / constants::arcmin), 0.5, "x",
-                               format("ratio %.3f: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))));
+                               fmt::format("ratio {:.3f}: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))));
     const double taus = 2 * std::numbers::pi / (1.73 * nu);
     out.push_back(number_claim("damping-time", src("§7 example"), "tau_s = 2 pi/s = 48 min 44 s gives s = 1.73 nu",
                                "2 pi/(48 min 44 s)/nu", 1.73, 2 * std::numbers::pi / 2924.0 / nu, 0.005, " nu",
-                               format("s = %.4f nu; conversely 2 pi/(1.73 nu) = %.1f s (48 min 44 s = 2924 s)",
+                               fmt::format("s = {:.4f} nu; conversely 2 pi/(1.73 nu) = {:.1f} s (48 min 44 s = 2924 s)",
                                    2 * std::numbers::pi / 2924.0 / nu, taus)));
     out.push_back(number_claim("inv-sqrt-gR", src("(7.38)"), "1/sqrt(gR) = 1.27e-4 s/m", "1/7904.46", 1.27e-4,
                                1 / constants::roitenberg_sqrt_gR, 0.005e-4, " s/m"));
@@ -236,8 +236,8 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     const auto at = table1_row(1.15, sn);
     out.push_back(number_claim("C1-exceeds-C0", src("§8, Fig. 10"), "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
                                "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]", 1.25, threshold, 0.05, " nu^2",
-                               format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
-                                   "C1 = %.4f > C0 = %.4f (Table 1 prints 1.52 > 1.48 there too)", at[11], at[12])));
+                               fmt::format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
+                                   "C1 = {:.4f} > C0 = {:.4f} (Table 1 prints 1.52 > 1.48 there too)", at[11], at[12])));
   }
   return out;
 }

@@ -10,7 +10,7 @@
 //   r5-resonance      ω² = kr, s > 0:             (5.37) + free motion
 #include "claims_roitenberg_exact.hpp"
 #include "roitenberg_case_common.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 
 #include <cmath>
 #include <functional>
@@ -63,9 +63,9 @@ void register_roitenberg_exact_cases(CaseList& out) {
         {
           const double kr = p.k * p.r, den = (m * m - kr) * (m * m - kr) + m * m * p.s * p.s;
           if (!(kr * kr / den <= 1e4))
-            throw CaseInputError(format("r4-rolling: rolling this close to the free frequency (m^2/kr - 1 = %.3g, s = %g) "
-                                        "leaves the closed form (4.3) + free motion with a rounding error near %.1e "
-                                        "(k^2 r^2/den = %.3g > 1e4): no exact reference",
+            throw CaseInputError(fmt::format("r4-rolling: rolling this close to the free frequency (m^2/kr - 1 = {:.3g}, s = {:g}) "
+                                        "leaves the closed form (4.3) + free motion with a rounding error near {:.1e} "
+                                        "(k^2 r^2/den = {:.3g} > 1e4): no exact reference",
                                         m * m / kr - 1, p.s, 0.07 * 2.2e-16 * kr * kr / den, kr * kr / den));
         }
         ManoeuvreSegment seg;

@@ -8,7 +8,7 @@
 //   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
 #include "gyrobench/verification/random.hpp"
 #include "reference_solvers.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "roitenberg_case_common.hpp"
 
 #include "claim_ladder.hpp"
@@ -129,11 +129,11 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
       "pendulum-on-vertical", "Roitenberg (1943) (6.13)",
       "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
       "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)", "w = 0 for any law of motion",
-      tuned.max_pendulum, 1e-12, format("max |w| = %.2e rad over %d manoeuvres", tuned.max_pendulum, n)));
+      tuned.max_pendulum, 1e-12, fmt::format("max |w| = {:.2e} rad over {} manoeuvres", tuned.max_pendulum, n)));
   out.push_back(check_claim(
       "gyros-follow-velocity", "Roitenberg (1943) (6.14)-(6.16)", "(6.14)-(6.16): the gyros follow the absolute velocity",
       "expm, the same 20 manoeuvres", "theta = -(v - iRU cos phi e^{i psi})/(rR)", tuned.max_gyro_dev, 1e-12,
-      format("max |theta - (6.14)| = %.2e rad", tuned.max_gyro_dev)));
+      fmt::format("max |theta - (6.14)| = {:.2e} rad", tuned.max_gyro_dev)));
   {
     ClaimResult c;
     c.name = "detuned-control";
@@ -142,7 +142,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.observed = detuned.max_pendulum;
     // "Measurably": a million times the tuned bound; the invariant test can fail.
     c.holds = detuned.max_pendulum >= 1e-6;
-    c.detail = format("max |w| = %.2e rad = %.2f arcmin", detuned.max_pendulum, detuned.max_pendulum / constants::arcmin);
+    c.detail = fmt::format("max |w| = {:.2e} rad = {:.2f} arcmin", detuned.max_pendulum, detuned.max_pendulum / constants::arcmin);
     out.push_back(c);
   }
   {
@@ -164,7 +164,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
         o.atol = 1e-10 * scale;
         const auto r = solve<4>(info.id, pr, o);
         if (r.status != SolveStatus::ok) {
-          failures.emplace_back(info.id, format("manoeuvre %d: %s", i + 1, r.message.c_str()));
+          failures.emplace_back(info.id, fmt::format("manoeuvre {}: {}", i + 1, r.message.c_str()));
           continue;
         }
         for (const auto& x : r.states) {
@@ -181,13 +181,13 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.observed = worst;
     // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
     c.holds = worst <= 1e-8 * scale;
-    c.detail = format("max |w| = %.2e rad (%.1e of the gyro scale), worst solver ", worst, worst / scale) + who;
+    c.detail = fmt::format("max |w| = {:.2e} rad ({:.1e} of the gyro scale), worst solver ", worst, worst / scale) + who;
     c.source = "Roitenberg (1943) (6.13)";
     c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
-    c.computed = format("max |w| = %.1e rad at rtol 1e-10", worst);
+    c.computed = fmt::format("max |w| = {:.1e} rad at rtol 1e-10", worst);
     c.status = c.holds ? "confirmed" : "deviates";
     c.solver_failures = std::move(failures);
-    if (!c.solver_failures.empty()) c.detail += format("; %zu solves failed (not counted)", c.solver_failures.size());
+    if (!c.solver_failures.empty()) c.detail += fmt::format("; {} solves failed (not counted)", c.solver_failures.size());
     out.push_back(c);
   }
   {
@@ -202,13 +202,13 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.expected = 1e-4;
     c.observed = acc_printed;
     c.holds = std::abs(acc_printed - 1e-4) <= 0.5e-4;  // printed to one significant figure
-    c.detail = format("with 45 m/s: %.2e g (%.2f')", acc_printed, acc_printed / constants::arcmin) +
-               format("; 30 knots is %.2f m/s", knots_ms) +
-               format(", giving %.2e g (%.2f'): the conversion, not the result, is wrong", acc_knots,
+    c.detail = fmt::format("with 45 m/s: {:.2e} g ({:.2f}')", acc_printed, acc_printed / constants::arcmin) +
+               fmt::format("; 30 knots is {:.2f} m/s", knots_ms) +
+               fmt::format(", giving {:.2e} g ({:.2f}'): the conversion, not the result, is wrong", acc_knots,
                    acc_knots / constants::arcmin);
     c.source = "Roitenberg (1943) §6 footnote";
     c.printed = "30 knots = 45 m/s; 1e-4 g, 0.3'";
-    c.computed = format("30 knots = %.2f m/s; %.2e g", knots_ms, acc_knots) + format(" (%.2f')", acc_knots / constants::arcmin);
+    c.computed = fmt::format("30 knots = {:.2f} m/s; {:.2e} g", knots_ms, acc_knots) + fmt::format(" ({:.2f}')", acc_knots / constants::arcmin);
     c.rel_diff = (acc_printed - 1e-4) / 1e-4;
     c.status = "erratum";
     out.push_back(c);

@@ -7,7 +7,7 @@
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>

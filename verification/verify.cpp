@@ -1,4 +1,4 @@
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "gyrobench/verification/verify.hpp"
 
 #include <algorithm>
@@ -159,12 +159,12 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
 
   if (s.kind == SolverKind::exact) {
     VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= " + format("%.0e", kExactTol);
+    r.rule = "rel linf <= " + fmt::format("{:.0e}", kExactTol);
     if (measure(run, s, SolverOptions{}, r, m, c, false, nullptr, true)) {
       r.errors = m;
       judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol);
       r.verdict = m.linf_rel <= kExactTol ? Verdict::pass : Verdict::fail;
-      r.detail = "rel linf " + format("%.2e", m.linf_rel);
+      r.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel);
     }
     r.counters = c;
     rows.push_back(r);
@@ -176,11 +176,11 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       row.errors = m;
       judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
       row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
-      row.detail = "rel linf " + format("%.2e", m.linf_rel) + " (bound " + format("%.1e", bound) + " for " +
+      row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) + " for " +
                    std::to_string(c.steps_accepted) + " steps)";
     };
     VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at rtol " + format("%.0e", kAdaptiveRtol);
+    r.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
     const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c, false, nullptr, true);
     r.counters = c;
     if (ok) judge(r);
@@ -217,7 +217,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       // asked on most of the ladder, and monotonicity is what is left to check.
       if (xs.size() >= 3) {
         judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
-        d << "slope " << format("%.2f", *t.measured) << " over " << xs.size() << " rungs";
+        d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs";
       } else {
         d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol or at the round-off floor)";
       }
@@ -231,7 +231,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     if (s.dense) {
       // The method's interpolant between steps, at 100 points not on the step grid.
       VerifyRow d = base_row(case_id, s, "dense");
-      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at 100 dense points, rtol " + format("%.0e", kAdaptiveRtol);
+      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at 100 dense points, rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
       const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
       if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) judge(d);
       d.counters = c;
@@ -240,7 +240,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
   } else {
     VerifyRow r = base_row(case_id, s, "order");
     r.expected = s.order;
-    r.rule = "observed order = " + std::to_string(s.order) + " +- " + format("%.2f", kOrderTol);
+    r.rule = "observed order = " + std::to_string(s.order) + " +- " + fmt::format("{:.2f}", kOrderTol);
     std::vector<double> xs, ys;
     for (double dt : dt_ladder(run)) {
       SolverOptions o;
@@ -261,12 +261,12 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         // polynomial right-hand side): no order can be seen, and the check is that the errors
         // stay at the floor.
         r.verdict = Verdict::pass;
-        r.detail = "exact to rounding on every rung (largest rel linf " + format("%.2e", *std::max_element(ys.begin(), ys.end())) +
+        r.detail = "exact to rounding on every rung (largest rel linf " + fmt::format("{:.2e}", *std::max_element(ys.begin(), ys.end())) +
                    "): order not measurable here";
       } else {
         judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
         r.verdict = std::abs(*r.measured - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-        r.detail = "observed order " + format("%.3f", *r.measured) + ", finest rel linf " + format("%.2e", ys.back());
+        r.detail = "observed order " + fmt::format("{:.3f}", *r.measured) + ", finest rel linf " + fmt::format("{:.2e}", ys.back());
       }
     }
     rows.push_back(r);

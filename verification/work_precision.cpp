@@ -1,7 +1,7 @@
 #include "reference_solvers.hpp"
 #include "gyrobench/verification/work_precision.hpp"
 
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 #include "gyrobench/verification/verify.hpp"
 
 #include <stdexcept>
@@ -39,7 +39,7 @@ std::vector<WorkRung> work_rungs(const CaseRun& run, const SolverInfo& solver) {
       for (double dt : dt_ladder(run)) {
         SolverOptions o;
         o.dt = dt;
-        out.push_back({format("dt=%.4g", dt), dt, o});
+        out.push_back({fmt::format("dt={:.4g}", dt), dt, o});
       }
       break;
     case SolverKind::adaptive:
@@ -48,7 +48,7 @@ std::vector<WorkRung> work_rungs(const CaseRun& run, const SolverInfo& solver) {
         SolverOptions o;
         o.rtol = rtol;
         o.atol = rtol * run.state_scale();  // the same relative demand on every component
-        out.push_back({format("rtol=1e-%02d", e), rtol, o});
+        out.push_back({fmt::format("rtol=1e-{:02}", e), rtol, o});
       }
       break;
   }

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/text.hpp"
+#include <fmt/format.h>
 
 #include <cmath>
 #include <functional>
@@ -78,7 +78,7 @@ class ProblemCaseRun : public CaseRun {
       for (double t : pr->times) {
         ref.states.push_back(reference(t));
         if (!within_range(ref.states.back()))
-          throw CaseInputError(format("the reference exceeds %.0e at t = %.6g s: the case's inputs are out of range",
+          throw CaseInputError(fmt::format("the reference exceeds {:.0e} at t = {:.6g} s: the case's inputs are out of range",
                                       kMaxStateMagnitude, t));
       }
       out.reference = std::move(ref);
@@ -89,7 +89,7 @@ class ProblemCaseRun : public CaseRun {
       out.numeric.states.emplace_back(x.begin(), x.end());
       if (!within_range(out.numeric.states.back())) {
         out.status = SolveStatus::failed;
-        out.message = format("the solution diverged (|state| above %.0e or non-finite) by t = %.6g s",
+        out.message = fmt::format("the solution diverged (|state| above {:.0e} or non-finite) by t = {:.6g} s",
                              kMaxStateMagnitude, pr->times[i]);
         out.numeric = {};
         out.reference.reset();
