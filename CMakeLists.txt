@@ -25,6 +25,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # Debian nlohmann-json3-dev: the results schema in JSON
 find_package(fmt 9 REQUIRED)               # Debian libfmt-dev: every number formatted to text
+find_package(CLI11 2 REQUIRED)             # Debian libcli11-dev: the command line
 
 # Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
 if(PROJECT_IS_TOP_LEVEL)
@@ -153,7 +154,7 @@ add_library(gyro_cli
   cli/cmd_sweep.cpp
   cli/environment.cpp
   cli/output.cpp)
-target_link_libraries(gyro_cli PUBLIC gyro_verification gyro_report Threads::Threads PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(gyro_cli PUBLIC gyro_verification gyro_report Threads::Threads PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 add_executable(gyrobench cli/main.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_cli)
 # What the results' environment says about this build: the configuration (configure_file) and

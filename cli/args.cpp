@@ -16,12 +16,25 @@ double parse_number(std::string_view text, std::string_view what) {
 }
 
 long parse_integer(std::string_view text, std::string_view what, long lo, long hi) {
-  const double v = parse_number(text, what);
-  if (v != std::floor(v)) throw UsageError(std::string(what) + ": '" + printable(text) + "' is not a whole number");
-  if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi)))
+  long v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (text.empty() || ec != std::errc() || p != e) {
+    // Say why: a number that is not whole, or not a number at all.
+    double x = 0;
+    auto [q, ec2] = std::from_chars(b, e, x);
+    const bool number = !text.empty() && ec2 == std::errc() && q == e && std::isfinite(x);
+    if (ec == std::errc::result_out_of_range)
+      throw UsageError(std::string(what) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
+                       printable(text) + "'");
+    throw UsageError(std::string(what) + ": '" + printable(text) + "' is not a whole number" +
+                     (number && x == std::floor(x) ? " in decimal digits" : ""));
+  }
+  if (v < lo || v > hi)
     throw UsageError(std::string(what) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
                      printable(text) + "'");
-  return static_cast<long>(v);
+  return v;
 }
 
 std::string printable(std::string_view s) {
@@ -40,13 +53,32 @@ std::string printable(std::string_view s) {
   return s.size() > 200 ? out + "..." : out;
 }
 
-std::string_view Args::option(std::string_view opt) {
-  for (const auto& seen : seen_)
-    if (seen == opt) throw UsageError("option " + printable(opt) + " is given twice");
-  seen_.emplace_back(opt);
-  return value(opt);
+// A validator returns the error text (CLI11 prefixes the option's name), empty when valid.
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        try {
+          (void)parse_number(s, "");
+        } catch (const UsageError& e) {
+          return std::string(e.what()).substr(2);  // without the empty name's ": "
+        }
+        return {};
+      },
+      "");
 }
 
-bool is_help(std::string_view a) { return a == "--help" || a == "-h" || a == "help"; }
+CLI::Validator whole_number(long lo, long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& s) -> std::string {
+        try {
+          (void)parse_integer(s, "", lo, hi);
+        } catch (const UsageError& e) {
+          const std::string m = e.what();
+          return m.rfind(": ", 0) == 0 ? m.substr(2) : m.substr(1);  // " must be in ..." → "must be in ..."
+        }
+        return {};
+      },
+      "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
 
 }  // namespace gyro::cli

@@ -1,10 +1,18 @@
-// Command-line parsing helpers shared by the subcommands.
+// What the commands share: the usage error and exit codes, the number parsers behind the CLI11
+// validators, and each command's registration on the command line (CLI11, Debian libcli11-dev).
+//
+// A command adds its subcommand, with its options bound to its own settings, and returns the
+// action that runs it after parsing: the command line is parsed whole (an unknown option, a
+// missing value, a repeated option, a number that is not one: a usage error, exit 2) before any
+// command starts.
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace gyro::cli {
 
@@ -20,39 +28,25 @@ inline constexpr int kExitUsage = 2;
 
 // Parses a whole string as a finite double; `what` names it in the error.
 double parse_number(std::string_view text, std::string_view what);
-// A whole number in [lo, hi] ("1e6" is one; "4.5" is refused, never truncated).
+// A whole number in [lo, hi], written in decimal digits ("4.5" and "1e6" are refused, never
+// truncated or rounded).
 long parse_integer(std::string_view text, std::string_view what, long lo, long hi);
 // `s` for a one-line message: printable ASCII kept, other bytes as \xNN, at most 200 characters.
 std::string printable(std::string_view s);
 
-// Cursor over argv.
-class Args {
- public:
-  Args(int argc, char** argv, int first) : v_(argv + first, argv + argc) {}
-  bool done() const { return i_ >= v_.size(); }
-  std::string_view peek() const { return v_[i_]; }
-  std::string_view next() { return v_[i_++]; }
-  // The value of option `opt` (the next argument), or UsageError.
-  std::string_view value(std::string_view opt) {
-    if (done()) throw UsageError("option " + std::string(opt) + " needs a value");
-    return next();
-  }
-  // The same for an option that may be given once: a repeat is a UsageError, not "the last wins".
-  std::string_view option(std::string_view opt);
+// CLI11 validators with parse_number's and parse_integer's rules and messages ("--rtol: 'x' is
+// not a finite number"): an option's value is checked as text, then converted by CLI11.
+CLI::Validator finite_number();
+CLI::Validator whole_number(long lo, long hi);
 
- private:
-  std::vector<std::string_view> v_;
-  std::size_t i_ = 0;
-  std::vector<std::string> seen_;  // copies: the caller's option text need not outlive the call
-};
+// What runs a command once the command line is parsed; its exit code.
+using Action = std::function<int()>;
 
-bool is_help(std::string_view a);
-
-int cmd_list(Args& args);
-int cmd_run(Args& args);
-int cmd_verify(Args& args);
-int cmd_report(Args& args);
-int cmd_ballistic(Args& args);
-int cmd_sweep(Args& args);
+Action add_list(CLI::App& app);
+Action add_run(CLI::App& app);
+Action add_verify(CLI::App& app);
+Action add_report(CLI::App& app);
+Action add_ballistic(CLI::App& app);
+Action add_sweep(CLI::App& app);
 
 }  // namespace gyro::cli

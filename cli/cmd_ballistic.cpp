@@ -20,35 +20,6 @@ namespace gyro::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: gyrobench ballistic (--s-nu X | --tau-s-min T) (--kr-nu2 Y | --period-min P)
-                           [--vm V] [--sqrt-gR S] [--g G] [--minimize-b] [--json]
-
-Roitenberg (1943) §7-§8 for one instrument: q/nu (3.6), lambda and tg lambda (7.23),
-sin eps (7.39) and eps (7.20), D (7.34), 1/(1-D), f1 and f2 (7.38), B (7.38), C1 (8.14),
-C0 (8.7), the worst-case deviation W_m(inf) = 2 B v_m/sqrt(gR) (7.37) in rad and arcmin, and
-t1 (8.11), the time of the largest deviation after a short manoeuvre.
-
-  --s-nu X        radial correction s in units of nu (nu^2 = g/R)
-  --tau-s-min T   or the conventional damping time tau_s = 2 pi/s, minutes
-  --kr-nu2 Y      kr in units of nu^2
-  --period-min P  or the undamped free period 2 pi/sqrt(kr), minutes
-  --vm V          full speed, m/s (default 15, the paper's 30 knots)
-  --sqrt-gR S     sqrt(gR), m/s (default 7904.46, the paper's)
-  --g G           gravity, m/s^2 (default 9.81); nu = g / sqrt(gR)
-  --minimize-b    find the kr/nu^2 that minimises B at the given s (Brent's method on
-                  kr > max(nu^2, s^2/4)) and report that instrument
-  --json          the same as one JSON object with these names
-
-Domain: the formulas need an oscillatory vertical, kr >= s^2/4.  At the aperiodic limit
-sqrt(kr) = s/2 (within 1e-12) every quantity is the q -> 0 limit of its formula (lambda = eps =
-pi/2, D = 0, tg lambda infinite; B = ((1 + x)/sqrt(x)) exp(-(x - 1)/(x + 1)) with x = kr/nu^2,
-which tends to the paper's (9.5) sqrt(kr)/(e nu) only for kr >> nu^2); beyond it the command
-refuses.  Inputs for which a result is not finite in double precision are refused (exit 2).  (7.28) presumes sigma_1 = (pi - eps - lambda)/q > 0, true for
-kr > nu^2; otherwise a note says that (7.38) is not attained by the manoeuvre (7.28).
-
-exit codes: 0 ok, 2 bad usage or input outside the domain.
-)";
-
 struct Result {
   double s_nu, kr_nu2;
   bool aperiodic = false;
@@ -91,29 +62,16 @@ double minimize_b(double s_nu) {
   return roitenberg::brent_min(B, a, b);  // as the §7 claim
 }
 
-}  // namespace
-
-int cmd_ballistic(Args& args) {
+struct BallisticSettings {
   double s_nu = NAN, kr_nu2 = NAN, tau = NAN, period = NAN, vm = 15, sqrt_gR = constants::roitenberg_sqrt_gR,
          g = constants::roitenberg_g;
   bool json = false, minimize = false;
-  while (!args.done()) {
-    const auto a = args.next();
-    if (is_help(a)) {
-      std::cout << kHelp;
-      return kExitOk;
-    }
-    if (a == "--s-nu") s_nu = parse_number(args.option(a), "--s-nu");
-    else if (a == "--kr-nu2") kr_nu2 = parse_number(args.option(a), "--kr-nu2");
-    else if (a == "--tau-s-min") tau = parse_number(args.option(a), "--tau-s-min");
-    else if (a == "--period-min") period = parse_number(args.option(a), "--period-min");
-    else if (a == "--vm") vm = parse_number(args.option(a), "--vm");
-    else if (a == "--sqrt-gR") sqrt_gR = parse_number(args.option(a), "--sqrt-gR");
-    else if (a == "--g") g = parse_number(args.option(a), "--g");
-    else if (a == "--json") json = true;
-    else if (a == "--minimize-b") minimize = true;
-    else throw UsageError("ballistic: unknown option '" + std::string(a) + "'");
-  }
+};
+
+int ballistic(BallisticSettings set) {
+  double s_nu = set.s_nu, kr_nu2 = set.kr_nu2;
+  const double tau = set.tau, period = set.period, vm = set.vm, sqrt_gR = set.sqrt_gR, g = set.g;
+  const bool json = set.json, minimize = set.minimize;
   if (!(vm > 0) || !(sqrt_gR > 0) || !(g > 0)) throw UsageError("ballistic: --vm, --sqrt-gR and --g must be > 0");
   const double nu = g / sqrt_gR;
   if (!std::isnan(tau)) {
@@ -184,6 +142,44 @@ int cmd_ballistic(Args& args) {
          "happen, and the manoeuvre (7.28) does not reach it\n";
   write_stdout(o.str());
   return kExitOk;
+}
+
+}  // namespace
+
+Action add_ballistic(CLI::App& app) {
+  auto* cmd = app.add_subcommand("ballistic");
+  cmd->description(
+      "the worst-case ballistic deviation of one instrument (Roitenberg §7-§9)\n\n"
+      "Roitenberg (1943) §7-§8 for one instrument: q/nu (3.6), lambda and tg lambda (7.23),\n"
+      "sin eps (7.39) and eps (7.20), D (7.34), 1/(1-D), f1 and f2 (7.38), B (7.38), C1 (8.14),\n"
+      "C0 (8.7), the worst-case deviation W_m(inf) = 2 B v_m/sqrt(gR) (7.37) in rad and arcmin, and\n"
+      "t1 (8.11), the time of the largest deviation after a short manoeuvre.");
+  auto set = std::make_shared<BallisticSettings>();
+  auto* s = cmd->add_option("--s-nu", set->s_nu, "radial correction s in units of nu (nu^2 = g/R)")->check(finite_number());
+  auto* tau = cmd->add_option("--tau-s-min", set->tau, "or the conventional damping time tau_s = 2 pi/s, minutes")
+                  ->check(finite_number());
+  auto* kr = cmd->add_option("--kr-nu2", set->kr_nu2, "kr in units of nu^2")->check(finite_number());
+  auto* period = cmd->add_option("--period-min", set->period, "or the undamped free period 2 pi/sqrt(kr), minutes")
+                     ->check(finite_number());
+  s->excludes(tau);
+  kr->excludes(period);
+  cmd->add_option("--vm", set->vm, "full speed, m/s (the paper's 30 knots)")->check(finite_number())->capture_default_str();
+  cmd->add_option("--sqrt-gR", set->sqrt_gR, "sqrt(gR), m/s (the paper's)")->check(finite_number())->capture_default_str();
+  cmd->add_option("--g", set->g, "gravity, m/s^2; nu = g / sqrt(gR)")->check(finite_number())->capture_default_str();
+  cmd->add_flag("--minimize-b", set->minimize,
+                "find the kr/nu^2 that minimises B at the given s (Brent's method on kr > max(nu^2, s^2/4)) and "
+                "report that instrument");
+  cmd->add_flag("--json", set->json, "the same as one JSON object with these names");
+  cmd->footer(
+      "Domain: the formulas need an oscillatory vertical, kr >= s^2/4.  At the aperiodic limit\n"
+      "sqrt(kr) = s/2 (within 1e-12) every quantity is the q -> 0 limit of its formula (lambda = eps =\n"
+      "pi/2, D = 0, tg lambda infinite; B = ((1 + x)/sqrt(x)) exp(-(x - 1)/(x + 1)) with x = kr/nu^2,\n"
+      "which tends to the paper's (9.5) sqrt(kr)/(e nu) only for kr >> nu^2); beyond it the command\n"
+      "refuses.  Inputs for which a result is not finite in double precision are refused (exit 2).\n"
+      "(7.28) presumes sigma_1 = (pi - eps - lambda)/q > 0, true for kr > nu^2; otherwise a note says\n"
+      "that (7.38) is not attained by the manoeuvre (7.28).\n\n"
+      "exit codes: 0 ok, 2 bad usage or input outside the domain.");
+  return [set] { return ballistic(*set); };
 }
 
 }  // namespace gyro::cli

@@ -30,24 +30,7 @@ double domain_max(const ParamSpec& p) {
   return 0;
 }
 
-const char* kHelp = R"(usage: gyrobench list [--json]
-
-Lists the cases (id, kind, paper and equations, title) and the solvers (id, kind, declared
-order, what they need).  --json prints the same as one JSON object with "cases" and "solvers".
-)";
-}
-
-int cmd_list(Args& args) {
-  bool json = false;
-  while (!args.done()) {
-    const auto a = args.next();
-    if (is_help(a)) {
-      std::cout << kHelp;
-      return kExitOk;
-    }
-    if (a == "--json") json = true;
-    else throw UsageError("list: unknown option '" + std::string(a) + "'");
-  }
+int list(bool json) {
   if (json) {
     nlohmann::ordered_json cases = nlohmann::ordered_json::array(), solvers = nlohmann::ordered_json::array();
     for (const auto& c : case_list()) {
@@ -90,6 +73,20 @@ int cmd_list(Args& args) {
               << order << std::setw(7) << (s.stiff ? "stiff" : "") << s.description << '\n';
   }
   return kExitOk;
+}
+
+}  // namespace
+
+Action add_list(CLI::App& app) {
+  auto* cmd = app.add_subcommand("list");
+  cmd->description(
+      "list the cases and the solvers\n\n"
+      "Lists the cases (id, kind, paper and equations, title) and the solvers (id, kind, declared\n"
+      "order, what they need).");
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "the same as one JSON object with \"cases\" (each with its parameters: name, "
+                                 "default, unit, domain) and \"solvers\"");
+  return [json] { return list(*json); };
 }
 
 }  // namespace gyro::cli

@@ -20,52 +20,12 @@ namespace gyro::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: gyrobench report --out DIR [--from FILE] [--bench FILE]
-
-Renders the results of a verification (every case with every applicable solver under the rules
-of 'gyrobench verify', and every claim) into DIR/: index.md and a self-contained index.html (figures beside it in
-DIR/figures, PNG and SVG, with their data and gnuplot scripts), results.json, accuracy.csv,
-ladders.csv, claims.csv and paper_audit.csv (every printed number and claim of the papers
-that the cases cover, beside what gyrobench computes).  Needs gnuplot (Debian: gnuplot-nox).
-
-  --from FILE    the stored results of 'gyrobench verify --json FILE' (the results schema):
-                 nothing is solved, the report is drawn from them.  Without it the report
-                 runs the verification of every case and solver itself first
-  --bench FILE   Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of
-                 build/benchmarks/gyro_benchmarks: adds error against CPU time per case, the
-                 time-to-accuracy table (targets 1e-6 and 1e-10), gyrobench against CVODE on
-                 the LTI cases, work_time.csv, time_to_accuracy.csv and benchmarks.json (the
-                 rows in the results schema, gyrobench.bench)
-
-DIR is replaced only if it does not exist, is empty, or is a report of gyrobench's (it holds
-the file .gyrobench-report and nothing a report does not write); a file, a device, a symbolic
-link or any other folder is refused before any work, and a file of yours inside a report
-(notes.txt, say) stops the run until you move it.  The report is built in a temporary folder
-beside DIR and moved into place at the end: an error or an interrupt (Ctrl-C, TERM, HUP)
-removes it and leaves the previous DIR intact; the folder a killed run (KILL) leaves is
-removed by the next report.
-
-exit codes: 0 written (whatever the verdicts: they are in the report), 1 an error while
-writing (disk full, ...), 2 bad usage or bad input (DIR not ours, a bad --from or --bench
-file), 128 + the signal when interrupted.
-)";
-
-}  // namespace
-
-int cmd_report(Args& args) {
+struct ReportSettings {
   std::string out_dir, bench_file, from_file;
-  while (!args.done()) {
-    const auto a = args.next();
-    if (is_help(a)) {
-      std::cout << kHelp;
-      return kExitOk;
-    }
-    if (a == "--out") out_dir = args.option(a);
-    else if (a == "--bench") bench_file = args.option(a);
-    else if (a == "--from") from_file = args.option(a);
-    else throw UsageError("report: unknown option '" + std::string(a) + "'");
-  }
-  if (out_dir.empty()) throw UsageError("report: --out DIR is required");
+};
+
+int report_folder(const ReportSettings& set) {
+  const std::string &out_dir = set.out_dir, &bench_file = set.bench_file, &from_file = set.from_file;
   report::GnuplotRenderer gnuplot;
   const std::string gnuplot_version = gnuplot.version();
   if (gnuplot_version.empty())
@@ -116,6 +76,45 @@ int cmd_report(Args& args) {
   out.commit();
   std::fprintf(stderr, "report: written to %s\n", out.target().string().c_str());
   return kExitOk;
+}
+
+}  // namespace
+
+Action add_report(CLI::App& app) {
+  auto* cmd = app.add_subcommand("report");
+  cmd->description(
+      "write the report folder: tables, figures, the papers' audit\n\n"
+      "Renders the results of a verification (every case with every applicable solver under the\n"
+      "rules of 'gyrobench verify', and every claim) into DIR/: index.md and a self-contained\n"
+      "index.html (figures beside it in DIR/figures, PNG and SVG, with their data and gnuplot\n"
+      "scripts), results.json, accuracy.csv, ladders.csv, claims.csv and paper_audit.csv (every\n"
+      "printed number and claim of the papers that the cases cover, beside what gyrobench\n"
+      "computes).  Needs gnuplot (Debian: gnuplot-nox).");
+  auto set = std::make_shared<ReportSettings>();
+  cmd->add_option("--out", set->out_dir, "the report folder DIR (see below)")->required()->type_name("DIR");
+  cmd->add_option("--from", set->from_file,
+                  "the stored results of 'gyrobench verify --json FILE' (the results schema): nothing is solved, "
+                  "the report is drawn from them.  Without it the report runs the verification of every case and "
+                  "solver itself first")
+      ->type_name("FILE");
+  cmd->add_option("--bench", set->bench_file,
+                  "Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of "
+                  "build/benchmarks/gyro_benchmarks: adds error against CPU time per case, the time-to-accuracy "
+                  "table (targets 1e-6 and 1e-10), gyrobench against CVODE on the LTI cases, work_time.csv, "
+                  "time_to_accuracy.csv and benchmarks.json (the rows in the results schema, gyrobench.bench)")
+      ->type_name("FILE");
+  cmd->footer(
+      "DIR is replaced only if it does not exist, is empty, or is a report of gyrobench's (it holds\n"
+      "the file .gyrobench-report and nothing a report does not write); a file, a device, a symbolic\n"
+      "link or any other folder is refused before any work, and a file of yours inside a report\n"
+      "(notes.txt, say) stops the run until you move it.  The report is built in a temporary folder\n"
+      "beside DIR and moved into place at the end: an error or an interrupt (Ctrl-C, TERM, HUP)\n"
+      "removes it and leaves the previous DIR intact; the folder a killed run (KILL) leaves is\n"
+      "removed by the next report.\n\n"
+      "exit codes: 0 written (whatever the verdicts: they are in the report), 1 an error while\n"
+      "writing (disk full, ...), 2 bad usage or bad input (DIR not ours, a bad --from or --bench\n"
+      "file), 128 + the signal when interrupted.");
+  return [set] { return report_folder(*set); };
 }
 
 }  // namespace gyro::cli

@@ -17,64 +17,28 @@ namespace gyro::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: gyrobench run CASE --solver ID [--set name=value ...] [--rtol X] [--atol X]
-                     [--dt H] [--complex] [--json | --csv]
-
-Runs one case with one solver and prints the trajectory at the case's output times, the
-reference beside it, the error norms and the work counters.
-
-  --solver ID     one of the ids of 'gyrobench list'
-  --set n=v       set a parameter or initial value of the case (SI units; angles *_deg in
-                  degrees); 'gyrobench list --json' lists every case's parameters
-  --rtol X        adaptive solvers: relative tolerance (default 1e-10), in [1e-15, 1)
-  --atol X        adaptive solvers: absolute tolerance, rad (default rtol times the case's
-                  state magnitude)
-  --dt H          fixed-step solvers: step size, s (default 0.025 / the case's fastest rate)
-  --complex       integrate the complex form (6.3)/(7.1) instead of the real form (2.12)
-  --json          JSON: case, solver, state_names, times, states, reference, errors, counters
-  --csv           CSV: t, the states, the reference states
-
-exit codes: 0 ok, 1 the solver failed (step limit, non-finite state), 2 bad usage or input
-(unknown case, solver or parameter, a value that is not a number or is non-physical, a
-solver not applicable to the case).
-)";
-
-
-}  // namespace
-
-int cmd_run(Args& args) {
+struct RunSettings {
   std::string case_id, solver_id;
-  ParamMap sets;
+  std::vector<std::string> sets;
   SolverOptions opt;
-  bool have_atol = false, have_dt = false, json = false, csv = false, complex_form = false;
-  while (!args.done()) {
-    const auto a = args.next();
-    if (is_help(a)) {
-      std::cout << kHelp;
-      return kExitOk;
-    }
-    if (a == "--solver") solver_id = args.option(a);
-    else if (a == "--set") {
-      const std::string_view kv = args.value(a);  // repeatable, one name each
-      const auto eq = kv.find('=');
-      if (eq == std::string_view::npos || eq == 0)
-        throw UsageError("--set expects name=value, got '" + printable(kv) + "'");
-      const std::string name(kv.substr(0, eq));
-      if (sets.count(name)) throw UsageError("--set " + printable(name) + " is given twice");
-      sets[name] = parse_number(kv.substr(eq + 1), "--set " + name);
-    } else if (a == "--rtol") opt.rtol = parse_number(args.option(a), "--rtol");
-    else if (a == "--atol") { opt.atol = parse_number(args.option(a), "--atol"); have_atol = true; }
-    else if (a == "--dt") { opt.dt = parse_number(args.option(a), "--dt"); have_dt = true; }
-    else if (a == "--json") json = true;
-    else if (a == "--csv") csv = true;
-    else if (a == "--complex") complex_form = true;
-    else if (!a.empty() && a[0] == '-') throw UsageError("run: unknown option '" + std::string(a) + "'");
-    else if (case_id.empty()) case_id = a;
-    else throw UsageError("run: unexpected argument '" + std::string(a) + "'");
+  bool json = false, csv = false, complex_form = false;
+  CLI::Option *atol = nullptr, *dt = nullptr;  // given or derived
+};
+
+int run_case(RunSettings& r) {
+  const std::string& case_id = r.case_id;
+  const std::string& solver_id = r.solver_id;
+  SolverOptions& opt = r.opt;
+  const bool have_atol = r.atol->count() > 0, have_dt = r.dt->count() > 0;
+  const bool json = r.json, csv = r.csv, complex_form = r.complex_form;
+  ParamMap sets;
+  for (const std::string& kv : r.sets) {  // repeatable, one name each
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set expects name=value, got '" + printable(kv) + "'");
+    const std::string name = kv.substr(0, eq);
+    if (sets.count(name)) throw UsageError("--set " + printable(name) + " is given twice");
+    sets[name] = parse_number(std::string_view(kv).substr(eq + 1), "--set " + name);
   }
-  if (case_id.empty()) throw UsageError("run: which case? (gyrobench list shows them)");
-  if (solver_id.empty()) throw UsageError("run: --solver ID is required");
-  if (json && csv) throw UsageError("run: choose one of --json and --csv");
   const Case* c = find_case(case_id);
   if (!c) throw UsageError("unknown case '" + case_id + "' (gyrobench list shows them)");
   const SolverInfo* s = find_solver(solver_id);
@@ -170,6 +134,43 @@ int cmd_run(Args& args) {
   }
   write_stdout(o.str());
   return kExitOk;
+}
+
+}  // namespace
+
+Action add_run(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run");
+  cmd->description(
+      "run one case with one solver: trajectory, reference, errors, work counters\n\n"
+      "Runs one case with one solver and prints the trajectory at the case's output times, the\n"
+      "reference beside it, the error norms and the work counters.");
+  auto r = std::make_shared<RunSettings>();
+  cmd->add_option("case", r->case_id, "the case, one of the ids of 'gyrobench list'")->required()->type_name("CASE");
+  cmd->add_option("--solver", r->solver_id, "one of the ids of 'gyrobench list'")->required()->type_name("ID");
+  cmd->add_option("--set", r->sets,
+                  "name=value: set a parameter or initial value of the case (SI units; angles *_deg in degrees); "
+                  "repeatable, one name each; 'gyrobench list --json' lists every case's parameters")
+      ->type_name("NAME=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--rtol", r->opt.rtol, "adaptive solvers: relative tolerance, in [1e-15, 1)")
+      ->check(finite_number())
+      ->capture_default_str();
+  r->atol = cmd->add_option("--atol", r->opt.atol,
+                            "adaptive solvers: absolute tolerance, rad (default rtol times the case's state magnitude)")
+                ->check(finite_number());
+  r->dt = cmd->add_option("--dt", r->opt.dt, "fixed-step solvers: step size, s (default 0.025 / the case's fastest rate)")
+              ->check(finite_number());
+  cmd->add_flag("--complex", r->complex_form, "integrate the complex form (6.3)/(7.1) instead of the real form (2.12)");
+  auto* json = cmd->add_flag("--json", r->json, "JSON in the results schema (gyrobench.run): case, solver, "
+                                                "state_names, times, states, reference, errors, counters");
+  auto* csv = cmd->add_flag("--csv", r->csv, "CSV: t, the states, the reference states");
+  json->excludes(csv);
+  cmd->footer(
+      "exit codes: 0 ok, 1 the solver failed (step limit, non-finite state), 2 bad usage or input\n"
+      "(unknown case, solver or parameter, a value that is not a number or is non-physical, a\n"
+      "solver not applicable to the case).");
+  return [r] { return run_case(*r); };
 }
 
 }  // namespace gyro::cli

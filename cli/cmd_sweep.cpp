@@ -27,42 +27,20 @@ namespace gyro::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: gyrobench sweep ballistic-grid [--points N] [--threads T] [--json FILE]
-       gyrobench sweep monte-carlo --case ID [--samples N] [--solver ID] [--threads T] [--json FILE]
-
-ballistic-grid   the Table 1 / Fig. 9 plane: a grid of about N points over s/nu in [0.3, 3]
-                 and kr/nu^2 in (max(1, s^2/4), 6]; at each the worst-case deviation (7.37)
-                 and the same by expm on (7.7) after 8 reversals; prints the largest
-                 |simulated / (1 - D^8) - formula| / formula and, per s, the kr minimising B.
-monte-carlo      N runs of a case that has a 'seed' parameter, seed = 1..N, with one solver
-                 (default: the exact propagator, expm; adaptive solvers at rtol 1e-10); prints the distribution of the
-                 rel linf error against the case's reference and of the work.
-
---threads T      worker threads (default: the number of cores); the numbers do not depend on it
---json FILE      every point or sample, and the summary, as JSON (written whole; a folder is
-                 refused before the work)
-
-N and T are whole numbers ('4.5' is refused, not truncated); an option given twice is refused.
-A solver that does not apply to the case is refused before any sample runs; a failed sample
-is reported by its index (the first by index, whatever the thread count).
-
-exit codes: 0 ok, 1 a run failed or a write failed, 2 bad usage.
-)";
-
 int default_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
-int ballistic_grid(Args& args) {
+struct SweepSettings {
   long points = 10000;
+  long samples = 10000;
   int threads = default_threads();
   std::string json;
-  while (!args.done()) {
-    const auto a = args.next();
-    if (is_help(a)) { std::cout << kHelp; return kExitOk; }
-    if (a == "--points") points = parse_integer(args.option(a), "sweep: --points", 4, 10'000'000);
-    else if (a == "--threads") threads = static_cast<int>(parse_integer(args.option(a), "sweep: --threads", 1, 256));
-    else if (a == "--json") json = args.option(a);
-    else throw UsageError("sweep ballistic-grid: unknown option '" + std::string(a) + "'");
-  }
+  std::string case_id, solver;  // solver: default the first registered exact solver
+};
+
+int ballistic_grid(const SweepSettings& set) {
+  const long points = set.points;
+  const int threads = set.threads;
+  const std::string& json = set.json;
   if (!json.empty()) check_output_file(json, "sweep: --json");
   const int ns = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(points)))));
   const int nk = static_cast<int>((points + ns - 1) / ns);
@@ -109,21 +87,12 @@ int ballistic_grid(Args& args) {
   return worst <= 1e-10 ? kExitOk : kExitFailed;
 }
 
-int monte_carlo(Args& args) {
-  std::string case_id, solver, json;  // solver: default the first registered exact solver
-  long samples = 10000;
-  int threads = default_threads();
-  while (!args.done()) {
-    const auto a = args.next();
-    if (is_help(a)) { std::cout << kHelp; return kExitOk; }
-    if (a == "--case") case_id = args.option(a);
-    else if (a == "--samples") samples = parse_integer(args.option(a), "sweep: --samples", 1, 10'000'000);
-    else if (a == "--solver") solver = args.option(a);
-    else if (a == "--threads") threads = static_cast<int>(parse_integer(args.option(a), "sweep: --threads", 1, 256));
-    else if (a == "--json") json = args.option(a);
-    else throw UsageError("sweep monte-carlo: unknown option '" + std::string(a) + "'");
-  }
-  if (case_id.empty()) throw UsageError("sweep monte-carlo: --case ID is required (a case with a 'seed' parameter)");
+int monte_carlo(const SweepSettings& set) {
+  const std::string& case_id = set.case_id;
+  std::string solver = set.solver;
+  const std::string& json = set.json;
+  const long samples = set.samples;
+  const int threads = set.threads;
   if (solver.empty())
     for (const auto& si : solver_list())
       if (si.kind == SolverKind::exact) {
@@ -205,13 +174,45 @@ int monte_carlo(Args& args) {
 
 }  // namespace
 
-int cmd_sweep(Args& args) {
-  if (args.done()) throw UsageError("sweep: which sweep? (ballistic-grid or monte-carlo; gyrobench sweep --help)");
-  const auto what = args.next();
-  if (is_help(what)) { std::cout << kHelp; return kExitOk; }
-  if (what == "ballistic-grid") return ballistic_grid(args);
-  if (what == "monte-carlo") return monte_carlo(args);
-  throw UsageError("sweep: unknown sweep '" + std::string(what) + "'");
+Action add_sweep(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sweep");
+  cmd->description(
+      "parallel sweeps: the ballistic grid, a Monte Carlo over a case's seeds\n\n"
+      "Embarrassingly parallel sweeps on a pool of threads; the numbers do not depend on the thread\n"
+      "count.  A failed sample is reported by its index (the first by index, whatever the thread count).");
+  cmd->require_subcommand(1);
+  auto set = std::make_shared<SweepSettings>();
+  auto common = [&](CLI::App* sub) {
+    sub->add_option("--threads", set->threads, "worker threads (default: the number of cores)")
+        ->check(whole_number(1, 256));
+    sub->add_option("--json", set->json,
+                    "every point or sample, and the summary, in the results schema (gyrobench.sweep), written "
+                    "whole; a folder is refused before the work")
+        ->type_name("FILE");
+    sub->footer("exit codes: 0 ok, 1 a run failed or a write failed, 2 bad usage.");
+  };
+  auto* grid = cmd->add_subcommand(
+      "ballistic-grid",
+      "the worst-case deviation (7.37) against expm on (7.7) over the s, kr plane\n\n"
+      "The Table 1 / Fig. 9 plane: a grid of about N points over s/nu in [0.3, 3] and kr/nu^2 in\n"
+      "(max(1, s^2/4), 6]; at each the worst-case deviation (7.37) and the same by expm on (7.7)\n"
+      "after 8 reversals; prints the largest |simulated / (1 - D^8) - formula| / formula and, per s,\n"
+      "the kr minimising B.");
+  grid->add_option("--points", set->points, "grid points")->check(whole_number(4, 10'000'000))->capture_default_str();
+  common(grid);
+  auto* mc = cmd->add_subcommand(
+      "monte-carlo",
+      "N seeded runs of one case with one solver: the distribution of the error and the work\n\n"
+      "N runs of a case that has a 'seed' parameter, seed = 1..N, with one solver (default: the\n"
+      "exact propagator, expm; adaptive solvers at rtol 1e-10); prints the distribution of the\n"
+      "rel linf error against the case's reference and of the work.  A solver that does not apply\n"
+      "to the case is refused before any sample runs.");
+  mc->add_option("--case", set->case_id, "a case with a 'seed' parameter")->required()->type_name("ID");
+  mc->add_option("--samples", set->samples, "runs")->check(whole_number(1, 10'000'000))->capture_default_str();
+  mc->add_option("--solver", set->solver, "one of the ids of 'gyrobench list' (default: the exact propagator)")
+      ->type_name("ID");
+  common(mc);
+  return [set, grid] { return grid->parsed() ? ballistic_grid(*set) : monte_carlo(*set); };
 }
 
 }  // namespace gyro::cli

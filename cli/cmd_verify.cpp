@@ -19,51 +19,16 @@ namespace gyro::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: gyrobench verify [--case GLOB] [--solver GLOB] [--json FILE]
-
-Runs every case (default parameters) with every solver and checks it against the case's
-reference:
-  expm                      rel linf error <= 1e-12
-  adaptive solvers          rel linf error <= max(1e-8, 2 sqrt(N) 1e-10 steps) at rtol 1e-10
-                            (the sum of the local errors); the error falls as rtol falls
-                            over 1e-4..1e-12 (fitted slope); dense output checked at 100
-                            points for dense steppers
-  fixed-step solvers        observed order from step halving = declared order +- 0.15
-A solver that cannot treat a case is listed as "not applicable" with the reason.
-Asymptotic cases are judged by their claims instead: the printed approximation against the
-exact solution of the model on a ladder of the small parameter, the observed order beside the
-expected one, printed numbers beside computed ones.  A claim that does not hold as printed is
-a "finding" (reported with its numbers; it does not fail the run).
-
-  --case GLOB     only cases whose id matches (shell pattern, e.g. 'r5-*')
-  --solver GLOB   only solvers whose id matches
-  --json FILE     also write every check and claim to FILE in the results schema
-                  (gyrobench.verify, schema_version 1; the README lists the fields) (checked
-                  before the work: a folder or a missing parent folder is refused; written
-                  whole, through a temporary file renamed over FILE)
-
-exit codes: 0 every check passed, 1 a check failed, 2 bad usage.
-)";
+struct VerifySettings {
+  std::string case_glob = "*", solver_glob = "*", json_path;
+};
 
 bool matches(const std::string& pattern, const std::string& id) {
   return fnmatch(pattern.c_str(), id.c_str(), 0) == 0;
 }
 
-}  // namespace
-
-int cmd_verify(Args& args) {
-  std::string case_glob = "*", solver_glob = "*", json_path;
-  while (!args.done()) {
-    const auto a = args.next();
-    if (is_help(a)) {
-      std::cout << kHelp;
-      return kExitOk;
-    }
-    if (a == "--case") case_glob = args.option(a);
-    else if (a == "--solver") solver_glob = args.option(a);
-    else if (a == "--json") json_path = args.option(a);
-    else throw UsageError("verify: unknown option '" + std::string(a) + "'");
-  }
+int verify(const VerifySettings& set) {
+  const std::string &case_glob = set.case_glob, &solver_glob = set.solver_glob, &json_path = set.json_path;
   std::vector<const Case*> cases;
   for (const auto& c : case_list())
     if (matches(case_glob, c->info().id)) cases.push_back(c.get());
@@ -105,6 +70,40 @@ int cmd_verify(Args& args) {
   if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
   std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings\n", passed, failed, na, findings);
   return failed ? kExitFailed : kExitOk;
+}
+
+}  // namespace
+
+Action add_verify(CLI::App& app) {
+  auto* cmd = app.add_subcommand("verify");
+  cmd->description(
+      "run every case with every applicable solver against its reference\n\n"
+      "Runs every case (default parameters) with every solver and checks it against the case's\n"
+      "reference:\n"
+      "  expm                      rel linf error <= 1e-12\n"
+      "  adaptive solvers          rel linf error <= max(1e-8, 2 sqrt(N) 1e-10 steps) at rtol 1e-10\n"
+      "                            (the sum of the local errors); the error falls as rtol falls\n"
+      "                            over 1e-4..1e-12 (fitted slope); dense output checked at 100\n"
+      "                            points for dense steppers\n"
+      "  fixed-step solvers        observed order from step halving = declared order +- 0.15\n"
+      "A solver that cannot treat a case is listed as \"not applicable\" with the reason.\n"
+      "Asymptotic cases are judged by their claims instead: the printed approximation against the\n"
+      "exact solution of the model on a ladder of the small parameter, the observed order beside the\n"
+      "expected one, printed numbers beside computed ones.  A claim that does not hold as printed is\n"
+      "a \"finding\" (reported with its numbers; it does not fail the run).");
+  auto set = std::make_shared<VerifySettings>();
+  cmd->add_option("--case", set->case_glob, "only cases whose id matches (shell pattern, e.g. 'r5-*')")
+      ->type_name("GLOB")
+      ->capture_default_str();
+  cmd->add_option("--solver", set->solver_glob, "only solvers whose id matches")->type_name("GLOB")->capture_default_str();
+  cmd->add_option("--json", set->json_path,
+                  "also write every check and claim, the cases' figures and tables and the environment to FILE "
+                  "in the results schema (gyrobench.verify, schema_version 1; the README lists the fields): "
+                  "checked before the work (a folder or a missing parent folder is refused), written whole "
+                  "through a temporary file renamed over FILE")
+      ->type_name("FILE");
+  cmd->footer("exit codes: 0 every check passed, 1 a check failed, 2 bad usage.");
+  return [set] { return verify(*set); };
 }
 
 }  // namespace gyro::cli

@@ -7,44 +7,27 @@
 #include "gyrobench/solvers/solve_types.hpp"
 #include "gyrobench/verification/case.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 
 namespace {
 
-const char* kUsage = R"(usage: gyrobench <command> [options]
+const char* kDescription =
+    "Verify and benchmark ODE integrators on the theory of gyroscopic verticals\n"
+    "(Roitenberg 1943, the four-gyro vertical; Merkin 1963, the Earth's oblateness).";
+const char* kFooter =
+    "'gyrobench <command> --help' describes each command.\n"
+    "exit codes: 0 ok, 1 a verification or a solve failed, 2 bad usage or bad input.";
 
-Verify and benchmark ODE integrators on the theory of gyroscopic verticals
-(Roitenberg 1943, the four-gyro vertical; Merkin 1963, the Earth's oblateness).
-
-commands:
-  list     list the cases and the solvers
-  run      run one case with one solver: trajectory, reference, errors, work counters
-  verify   run every case with every applicable solver against its reference
-  report   write the report folder: tables, figures, the papers' audit
-  ballistic  the worst-case ballistic deviation of one instrument (Roitenberg §7-§9)
-  sweep    parallel sweeps: the ballistic grid, a Monte Carlo over a case's seeds
-
-'gyrobench <command> --help' describes each command.
-exit codes: 0 ok, 1 a verification or a solve failed, 2 bad usage or bad input.
-)";
-
-}  // namespace
-
-namespace {
-
-int dispatch(std::string_view cmd, gyro::cli::Args& args) {
+// Runs the command; every error becomes one line on stderr and its exit code.
+int guarded(const std::function<int()>& action) {
   using namespace gyro::cli;
   try {
-    if (cmd == "list") return cmd_list(args);
-    if (cmd == "run") return cmd_run(args);
-    if (cmd == "verify") return cmd_verify(args);
-    if (cmd == "report") return cmd_report(args);
-    if (cmd == "ballistic") return cmd_ballistic(args);
-    if (cmd == "sweep") return cmd_sweep(args);
-    throw UsageError("unknown command '" + printable(cmd) + "' (try gyrobench --help)");
+    return action();
   } catch (const UsageError& e) {
     std::cerr << "gyrobench: " << e.what() << '\n';
     return kExitUsage;
@@ -69,20 +52,91 @@ int dispatch(std::string_view cmd, gyro::cli::Args& args) {
   }
 }
 
+// The help: a command's summary (its description up to the first blank line) in the list of
+// commands, its whole description in its own help.
+class Help : public CLI::Formatter {
+ public:
+  std::string make_subcommand(const CLI::App* sub) const override {
+    const std::string d = sub->get_description();
+    std::stringstream out;
+    CLI::detail::format_help(out, sub->get_name(), d.substr(0, d.find("\n\n")), column_width_);
+    return out.str();
+  }
+};
+
+// CLI11's message, said the way gyrobench says it elsewhere.
+std::string usage_message(const CLI::ParseError& e, CLI::App& deepest, const std::string& next_word) {
+  std::string m = e.what();
+  if (const auto p = m.find(": At Most 1 required but received "); p != std::string::npos)
+    return m.substr(0, p) + " is given more than once (an option takes one value)";
+  if (m == "A subcommand is required") {
+    std::string names;
+    for (const CLI::App* s : deepest.get_subcommands([](CLI::App*) { return true; }))
+      names += (names.empty() ? "" : " or ") + s->get_name();
+    return "which one? " + names + (next_word.empty() ? std::string() : " ('" + next_word + "' is not one)");
+  }
+  return m;
+}
+
+// "sweep monte-carlo": the subcommands the parser had entered when it stopped.
+std::string command_path(CLI::App& app, CLI::App** deepest) {
+  std::string path;
+  CLI::App* a = &app;
+  for (;;) {
+    const auto subs = a->get_subcommands();
+    if (subs.empty()) break;
+    a = subs.front();
+    path += (path.empty() ? "" : " ") + a->get_name();
+  }
+  *deepest = a;
+  return path;
+}
+
 }  // namespace
 
 namespace gyro::cli {
 
 int run(int argc, char** argv) {
+  CLI::App app(kDescription, "gyrobench");
+  app.formatter(std::make_shared<Help>());  // before the commands: they inherit it
+  app.footer(kFooter);
+  app.require_subcommand(0, 1);
+  std::vector<std::pair<CLI::App*, Action>> commands;
+  for (auto add : {add_list, add_run, add_verify, add_report, add_ballistic, add_sweep}) {
+    Action action = add(app);
+    commands.emplace_back(app.get_subcommands([](CLI::App*) { return true; }).back(), std::move(action));
+  }
+  int rc = kExitOk;
+  const std::string first = argc >= 2 ? argv[1] : "";
+  bool known = first == "--help" || first == "-h" || first == "help";
+  for (const auto& [cmd, action] : commands) known = known || first == cmd->get_name();
   if (argc < 2) {
-    std::cerr << kUsage;
+    std::cerr << app.help();
     return kExitUsage;
   }
-  const std::string_view cmd = argv[1];
-  Args args(argc, argv, 2);
-  int rc = kExitOk;
-  if (is_help(cmd)) std::cout << kUsage;
-  else rc = dispatch(cmd, args);
+  if (!known) {
+    std::cerr << "gyrobench: unknown command '" << printable(first) << "' (try gyrobench --help)\n";
+    return kExitUsage;
+  }
+  try {
+    if (first == "help") throw CLI::CallForHelp();
+    app.parse(argc, argv);
+    for (const auto& [cmd, action] : commands)
+      if (cmd->parsed()) rc = guarded(action);
+    if (!app.get_subcommands().size()) std::cout << app.help();
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();  // the help of the deepest command given
+  } catch (const CLI::ParseError& e) {
+    CLI::App* deepest = nullptr;
+    const std::string where = command_path(app, &deepest);
+    // The word after the commands, for "which one? ... ('nope' is not one)".
+    std::string next;
+    const int depth = where.empty() ? 0 : 1 + static_cast<int>(std::count(where.begin(), where.end(), ' '));
+    if (depth + 1 < argc && argv[depth + 1][0] != '-') next = argv[depth + 1];
+    std::cerr << "gyrobench: " << (where.empty() ? "" : where + ": ") << printable(usage_message(e, *deepest, next))
+              << '\n';
+    return kExitUsage;
+  }
   // Whatever a command printed is checked here: a full disk or a closed pipe on stdout is a
   // failure (exit 1), never a silent exit 0.
   errno = 0;

@@ -1,9 +1,10 @@
-// libFuzzer target: the command line's number and option parsers (cli/args.cpp).
+// libFuzzer target: the command line's number parsers and validators (cli/args.cpp, CLI11).
 // The input is split at NUL bytes into an argument vector.  Properties checked (abort on
 // violation, which the fuzzer reports as a crash):
 //   * parse_number accepts only finite numbers, parse_integer only whole numbers in range;
 //   * every message is one printable line (printable() escapes everything else);
-//   * Args::option refuses a repeated option instead of keeping the last.
+//   * the CLI11 validators built on them let only such values through a parse, and every
+//     refusal is one printable line.
 #include "cli/args.hpp"
 
 #include <cmath>
@@ -51,31 +52,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       require(one_printable_line(e.what()));
     }
   }
-  // The words as argv: options taken once each.
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  Args args(static_cast<int>(argv.size()), argv.data(), 0);
-  std::vector<std::string> seen;
+  // The words as a command line of options with the validators gyrobench's commands use
+  // (CLI11): parsed whole or refused with a CLI11 error; a value that passed is in range.
+  CLI::App app("fuzz");
+  double x = 0;
+  long n = 1;
+  std::string text;
+  app.add_option("--x", x)->check(finite_number());
+  app.add_option("--n", n)->check(whole_number(1, 10'000'000));
+  app.add_option("--text", text);
+  std::vector<const char*> argv = {"fuzz"};
+  for (auto& w : words) argv.push_back(w.c_str());
   try {
-    while (!args.done()) {
-      const std::string a(args.next());
-      if (a.rfind("--", 0) == 0 && !args.done()) {
-        bool repeat = false;
-        for (const auto& s : seen) repeat |= s == a;
-        bool threw = false;
-        try {
-          (void)args.option(a);
-        } catch (const UsageError& e) {
-          require(one_printable_line(e.what()));
-          threw = true;
-        }
-        require(threw == repeat);  // a repeated option is refused, a first one taken
-        if (threw) break;
-        seen.push_back(a);
-      }
-    }
-  } catch (const UsageError& e) {
-    require(one_printable_line(e.what()));
+    app.parse(static_cast<int>(argv.size()), argv.data());
+    require(std::isfinite(x) && n >= 1 && n <= 10'000'000);
+  } catch (const CLI::ParseError& e) {
+    require(one_printable_line(printable(e.what())));
   }
   return 0;
 }

@@ -243,7 +243,7 @@ fi
 
 # ---- 18. usage messages ------------------------------------------------------------------------
 if want 18; then
-check 2 "--case ID is required" -- sweep monte-carlo
+check 2 "sweep monte-carlo: --case is required" -- sweep monte-carlo
 mkdir -p "$work/d18"
 check 2 "is a folder" -- report --out "$work/r18" --bench "$work/d18"
 printf '{"context": {}, "benchmarks": [{"name": "wp/r3-fixed-base/expm/exact", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "iteration", "cpu_time": Infinity, "time_unit": "us", "rel_error": 1e-15, "parameter": 0}]}' > "$work/b18.json"
@@ -259,7 +259,7 @@ check 2 "not a whole number" -- sweep ballistic-grid --points 4.5
 check 2 "not a whole number" -- sweep ballistic-grid --threads 1.5
 check 2 "not a whole number" -- sweep monte-carlo --case r6-schuler --samples 1.5
 check 2 "from 0 to 3" -- run m5-gyroframe-merkin --solver dopri5 --set motion=0.5
-check 2 "given twice" -- run r3-fixed-base --solver rk4 --solver dopri5
+check 2 "--solver is given more than once" -- run r3-fixed-base --solver rk4 --solver dopri5
 check 2 "given twice" -- run r3-fixed-base --solver rk4 --set k=0.02 --set k=0.03
 
 fi

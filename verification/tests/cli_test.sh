@@ -70,12 +70,12 @@ diff <(grep -v '"threads"' "$sd/g1.json") <(grep -v '"threads"' "$sd/g2.json") >
 diff <(grep -v '"threads"' "$sd/m1.json") <(grep -v '"threads"' "$sd/m2.json") >/dev/null || { echo "FAIL: monte-carlo depends on --threads"; fail=1; }
 rm -rf "$sd"
 expect 2 "no 'seed'" -- sweep monte-carlo --case r3-fixed-base --samples 4
-expect 2 "unknown sweep" -- sweep nope
+expect 2 "which one? ballistic-grid or monte-carlo ('nope' is not one)" -- sweep nope
 expect 2 "--threads" -- sweep ballistic-grid --threads 0
 fi
 if want report-refusals; then
 expect 2 "is not a folder" -- report --out /nonexistent-dir/report
-expect 2 "--out DIR is required" -- report
+expect 2 "report: --out is required" -- report
 # A bad benchmark file is bad input: it stops the report before any work, one line, exit 2,
 # nothing written.
 bd=$(mktemp -d)
