@@ -28,8 +28,22 @@ find_package(fmt 9 REQUIRED)               # Debian libfmt-dev: every number for
 find_package(CLI11 2 REQUIRED)             # Debian libcli11-dev: the command line
 
 # Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
+# GYRO_WERROR (CI) makes them errors.
+option(GYRO_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
 if(PROJECT_IS_TOP_LEVEL)
-  add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+  add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wshadow -Wconversion -Wpedantic -Wold-style-cast
+                      -Wnon-virtual-dtor -Woverloaded-virtual)
+  # GCC 12 at -O2/-O3 reports a -Wrestrict overlap of 2^63 bytes inside std::string's
+  # operator+(const char*, std::string&&) (libstdc++'s char_traits::copy, inlined) that cannot
+  # happen: a false positive known across projects built with GCC 12 in C++20; clang, built in
+  # CI beside it with every other warning, does not report it.  Only for GCC 12.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-restrict)
+  endif()
+  if(GYRO_WERROR)
+    add_compile_options(-Werror)
+  endif()
 endif()
 include(GNUInstallDirs)
 

@@ -3,6 +3,8 @@
 #include "report_files.hpp"
 #include "spawn.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -46,9 +48,7 @@ void GnuplotRenderer::render(const Figure& fig, const std::filesystem::path& dir
       for (std::size_t i = 0; i < se.x.size(); ++i) {
         if ((fig.logx && !(se.x[i] > 0)) || (fig.logy && !(se.y[i] > 0))) continue;
         if (!std::isfinite(se.x[i]) || !std::isfinite(se.y[i])) continue;
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.10g %.10g\n", se.x[i], se.y[i]);
-        d << buf;
+        d << fmt::format("{:.10g} {:.10g}\n", se.x[i], se.y[i]);
         ++kept[s];
       }
       d << "\n\n";  // gnuplot index separator

@@ -10,6 +10,8 @@
 
 #include "gyrobench/reference/full_model.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 
 namespace gyro {
@@ -118,14 +120,14 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
       o.rtol = 1e-8;
       o.atol = 1e-8 * scale;
       const auto r = solve<8>(info.id, pr, o);
-      char buf[160];
+      std::string buf;
       if (r.status != SolveStatus::ok) {
-        std::snprintf(buf, sizeof buf, "%s: %s; ", info.id.c_str(), r.message.c_str());
+        buf = fmt::format("{}: {}; ", info.id.c_str(), r.message.c_str());
       } else {
         double e = 0;
         for (std::size_t k = 0; k < times.size(); ++k)
           for (int i = 0; i < 4; ++i) e = std::max(e, std::abs(r.states[k][i] - tr[k][i]));
-        std::snprintf(buf, sizeof buf, "%s %ld steps, %ld f-evals, rel err %.1e; ", info.id.c_str(),
+        buf = fmt::format("{} {} steps, {} f-evals, rel err {:.1e}; ", info.id.c_str(),
                       r.counters.steps_accepted, r.counters.rhs_evals, e / scale);
         if (info.id == "rosenbrock4") {
           ros_steps = r.counters.steps_accepted;
@@ -136,7 +138,7 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
       }
       detail += buf;
     }
-    c.observed = min_explicit > 0 && ros_steps > 0 ? static_cast<double>(min_explicit) / ros_steps : 0.0;
+    c.observed = min_explicit > 0 && ros_steps > 0 ? static_cast<double>(min_explicit) / static_cast<double>(ros_steps) : 0.0;
     c.holds = ros_ok && c.observed && *c.observed > 1;
     c.detail = detail + "fewest explicit steps / rosenbrock4 steps = " + std::to_string(*c.observed);
     out.push_back(c);

@@ -203,12 +203,12 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
     c.expected = 1.0;
     c.observed = exact_max / printed_max;
     c.holds = std::abs(*c.observed - 1.0) <= 0.1;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "exact max |w| / printed = %.3f at sqrt(kr)/omega = %.3g (pi = 3.142)", *c.observed, e);
+    std::string buf;
+    buf = fmt::format("exact max |w| / printed = {:.3f} at sqrt(kr)/omega = {:.3g} (pi = 3.142)", *c.observed, e);
     c.detail = buf;
     c.source = "Roitenberg (1943) (5.28)";
     c.printed = "max |w| = 2 (sqrt(kr)/omega) sqrt(kr) v/g";
-    std::snprintf(buf, sizeof buf, "%.3f times that", *c.observed);
+    buf = fmt::format("{:.3f} times that", *c.observed);
     c.computed = buf;
     c.rel_diff = *c.observed - 1;
     c.status = c.holds ? "confirmed" : "deviates";

@@ -6,6 +6,8 @@
 #include "gyrobench/verification/case.hpp"
 #include "gyrobench/verification/metrics.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -42,7 +44,7 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
       ys.push_back(e);
     }
   }
-  char buf[320];
+  std::string buf;
   if (xs.size() >= 3) {
     // The order is fitted on the three finest rungs, the asymptotic range; the coarse end
     // starts at the paper's parameters, where higher-order terms may still show (the
@@ -50,23 +52,23 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
     const std::vector<double> fx(xs.end() - 3, xs.end()), fy(ys.end() - 3, ys.end());
     c.observed = loglog_slope(fx, fy);
     c.holds = std::abs(*c.observed - expected) <= kClaimOrderTol;
-    std::snprintf(buf, sizeof buf,
-                  "observed order %.3f (expected %.0f; whole ladder %.2f); rel error %.2e at %s = %.3g, %.2e at %.3g",
+    buf = fmt::format(
+                  "observed order {:.3f} (expected {:.0f}; whole ladder {:.2f}); rel error {:.2e} at {} = {:.3g}, {:.2e} at {:.3g}",
                   *c.observed, expected, loglog_slope(xs, ys), c.ladder.front().second, param_name,
                   c.ladder.front().first, c.ladder.back().second, c.ladder.back().first);
   } else {
     c.holds = false;
-    std::snprintf(buf, sizeof buf, "error at the rounding floor on most rungs: no order measurable");
+    buf = fmt::format("error at the rounding floor on most rungs: no order measurable");
   }
   c.detail = buf;
   c.status = c.holds ? "approximation" : "deviates";
-  char pr[96], co[160];
-  std::snprintf(pr, sizeof pr, "approximation, error O((%s)^%.0f)", param_name, expected);
+  std::string pr, co;
+  pr = fmt::format("approximation, error O(({})^{:.0f})", param_name, expected);
   if (c.observed)
-    std::snprintf(co, sizeof co, "order %.2f; rel error %.2e at %s = %.3g", *c.observed, c.ladder.front().second,
+    co = fmt::format("order {:.2f}; rel error {:.2e} at {} = {:.3g}", *c.observed, c.ladder.front().second,
                   param_name, c.ladder.front().first);
   else
-    std::snprintf(co, sizeof co, "no measurable order");
+    co = fmt::format("no measurable order");
   c.printed = pr;
   c.computed = co;
   return c;
@@ -86,10 +88,10 @@ inline ClaimResult number_claim(std::string name, std::string source, std::strin
   c.bound = tol;
   c.holds = std::abs(computed - printed) <= tol;
   c.rel_diff = printed != 0 ? (computed - printed) / std::abs(printed) : computed;
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.6g%s", printed, unit);
+  std::string buf;
+  buf = fmt::format("{:.6g}{}", printed, unit);
   c.printed = buf;
-  std::snprintf(buf, sizeof buf, "%.6g%s", computed, unit);
+  buf = fmt::format("{:.6g}{}", computed, unit);
   c.computed = buf;
   c.status = c.holds ? "confirmed" : "deviates";
   c.detail = detail.empty() ? "printed " + c.printed + ", computed " + c.computed : std::move(detail);
@@ -119,8 +121,8 @@ inline ClaimResult check_claim(std::string name, std::string source, std::string
   c.bound = bound;
   c.holds = measured <= bound;
   c.status = c.holds ? "confirmed" : "deviates";
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "measured %.2e (bound %.0e)", measured, bound);
+  std::string buf;
+  buf = fmt::format("measured {:.2e} (bound {:.0e})", measured, bound);
   c.detail = buf;
   return c;
 }

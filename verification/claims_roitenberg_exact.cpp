@@ -6,6 +6,8 @@
 
 #include "roitenberg_case_common.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 
 #include <random>
@@ -181,9 +183,9 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     c.observed = hur;
     c.holds = false;
     c.status = "deviates";
-    char buf[240];
-    std::snprintf(buf, sizeof buf, "(5.17) = 4 s^2 kr(4 omega^2 + s^2) to %.1e; the factor s^2 is dropped, so for s = 0 the "
-                  "expression is 0 (%s): marginal, not asymptotic, stability", hur, s0_zero ? "exactly, all 50 sets" : "not always");
+    std::string buf;
+    buf = fmt::format("(5.17) = 4 s^2 kr(4 omega^2 + s^2) to {:.1e}; the factor s^2 is dropped, so for s = 0 the "
+                  "expression is 0 ({}): marginal, not asymptotic, stability", hur, s0_zero ? "exactly, all 50 sets" : "not always");
     c.detail = buf;
     out.push_back(c);
   }

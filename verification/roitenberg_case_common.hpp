@@ -6,6 +6,8 @@
 
 #include "gyrobench/reference/roitenberg_closed_forms.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -161,8 +163,8 @@ inline ClaimResult erratum_claim(std::string name, std::string source, std::stri
   const bool misprint = residual_printed > 1e-3 && residual_fixed < 1e-8;
   c.holds = !misprint;
   c.status = misprint ? "erratum" : "confirmed";
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "residual of (2.12): as printed %.2e, corrected %.2e; corrected: ", residual_printed,
+  std::string buf;
+  buf = fmt::format("residual of (2.12): as printed {:.2e}, corrected {:.2e}; corrected: ", residual_printed,
                 residual_fixed);
   c.detail = buf + corrected;
   return c;
