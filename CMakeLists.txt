@@ -41,6 +41,11 @@ if(PROJECT_IS_TOP_LEVEL)
      AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     add_compile_options(-Wno-restrict)
   endif()
+  # clang's -Wconversion also turns on -Wsign-conversion, which GCC's C++ -Wconversion leaves
+  # out; the same set of warnings under both compilers.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-Wno-sign-conversion)
+  endif()
   if(GYRO_WERROR)
     add_compile_options(-Werror)
   endif()

@@ -28,7 +28,8 @@ VerticalParams params() {
 }
 
 std::shared_ptr<const SegmentManoeuvre> fixed_base() {
-  return std::make_shared<const SegmentManoeuvre>(0.0, 0.0, 30 * constants::deg, std::vector<ManoeuvreSegment>{ManoeuvreSegment{}});
+  return std::make_shared<const SegmentManoeuvre>(0.0, 0.0, 30 * constants::deg,
+                                                  std::vector<ManoeuvreSegment>{ManoeuvreSegment{}});
 }
 
 const State4 kX0{1e-3, -5e-4, 2e-4, 0.0};
@@ -137,7 +138,8 @@ void BM_dopri5_raw_same_model(benchmark::State& st) {
   auto sys = [&pr](const State4& x, State4& dx, double t) { pr.rhs(x, dx, t); };
   for (auto _ : st) {
     State4 x = kX0;
-    auto ctrl = boost::numeric::odeint::make_controlled(1e-14, 1e-10, boost::numeric::odeint::runge_kutta_dopri5<State4>());
+    auto ctrl =
+        boost::numeric::odeint::make_controlled(1e-14, 1e-10, boost::numeric::odeint::runge_kutta_dopri5<State4>());
     boost::numeric::odeint::integrate_adaptive(ctrl, sys, x, 0.0, kT, 1.0);
     benchmark::DoNotOptimize(x.data());
   }
@@ -164,11 +166,14 @@ void BM_sweep_ballistic_grid(benchmark::State& st) {
   const int ns = 40, nk = 40;  // 1600 points (each: formulas + an 8-reversal expm run)
   std::vector<double> out(static_cast<std::size_t>(ns * nk));
   for (auto _ : st) {
-    gyro::parallel_for(out.size(), threads, "grid", [&](std::size_t i) {
-      const int is = static_cast<int>(i) / nk, ik = static_cast<int>(i) % nk;
-      const double s = 0.3 + 2.7 * is / (ns - 1), lo = std::max(1.0, 0.25 * s * s) * 1.01;
-      out[i] = gyro::worst_case_point(s, lo + (6.0 - lo) * (ik + 1) / nk, 15.0, 8).Wm_simulated;
-    }, false);
+    gyro::parallel_for(
+        out.size(), threads, "grid",
+        [&](std::size_t i) {
+          const int is = static_cast<int>(i) / nk, ik = static_cast<int>(i) % nk;
+          const double s = 0.3 + 2.7 * is / (ns - 1), lo = std::max(1.0, 0.25 * s * s) * 1.01;
+          out[i] = gyro::worst_case_point(s, lo + (6.0 - lo) * (ik + 1) / nk, 15.0, 8).Wm_simulated;
+        },
+        false);
     benchmark::DoNotOptimize(out.data());
   }
   st.counters["points"] = static_cast<double>(out.size());
@@ -179,11 +184,14 @@ void BM_sweep_monte_carlo(benchmark::State& st) {
   const gyro::Case* c = gyro::find_case("r6-schuler");
   std::vector<double> out(400);
   for (auto _ : st) {
-    gyro::parallel_for(out.size(), threads, "mc", [&](std::size_t i) {
-      auto run = gyro::build_case(*c, {{"seed", static_cast<double>(i + 1)}});
-      const auto r = run->run("expm", gyro::SolverOptions{});
-      out[i] = r.numeric.states.back()[0];
-    }, false);
+    gyro::parallel_for(
+        out.size(), threads, "mc",
+        [&](std::size_t i) {
+          auto run = gyro::build_case(*c, {{"seed", static_cast<double>(i + 1)}});
+          const auto r = run->run("expm", gyro::SolverOptions{});
+          out[i] = r.numeric.states.back()[0];
+        },
+        false);
     benchmark::DoNotOptimize(out.data());
   }
   st.counters["samples"] = static_cast<double>(out.size());

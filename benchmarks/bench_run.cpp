@@ -3,8 +3,8 @@
 #include "gyrobench/benchmarks/work_precision_bench.hpp"
 
 #include <benchmark/benchmark.h>
-#include <boost/version.hpp>
 #include <Eigen/Core>
+#include <boost/version.hpp>
 
 #ifdef GYRO_HAVE_CVODE
 #include <sundials/sundials_config.h>

@@ -57,8 +57,8 @@ void gyro::bench::register_work_precision() {
     if (wc.truth_by_expm) subj.truth = std::make_shared<const Trajectory>(expm_truth(*subj.run));
     for (const auto& s : solver_list())
       for (const WorkRung& r : work_rungs(*subj.run, s))
-        benchmark::RegisterBenchmark(("wp/" + wc.id + "/" + s.id + "/" + r.label).c_str(), bench_rung,
-                                     subj, &s, r, std::make_shared<std::optional<WorkPoint>>())
+        benchmark::RegisterBenchmark(("wp/" + wc.id + "/" + s.id + "/" + r.label).c_str(), bench_rung, subj, &s, r,
+                                     std::make_shared<std::optional<WorkPoint>>())
             ->Unit(benchmark::kMicrosecond);
   }
 }

@@ -26,8 +26,8 @@ long parse_integer(std::string_view text, std::string_view what, long lo, long h
     auto [q, ec2] = std::from_chars(b, e, x);
     const bool number = !text.empty() && ec2 == std::errc() && q == e && std::isfinite(x);
     if (ec == std::errc::result_out_of_range)
-      throw UsageError(std::string(what) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
-                       printable(text) + "'");
+      throw UsageError(std::string(what) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                       "], got '" + printable(text) + "'");
     throw UsageError(std::string(what) + ": '" + printable(text) + "' is not a whole number" +
                      (number && x == std::floor(x) ? " in decimal digits" : ""));
   }

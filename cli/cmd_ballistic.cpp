@@ -6,6 +6,7 @@
 
 #include "gyrobench/reference/ballistic.hpp"
 #include "gyrobench/reference/constants.hpp"
+
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
@@ -43,21 +44,28 @@ Result compute(double s_nu, double kr_nu2, double vm, double sqrt_gR, double g) 
   r.Wm_rad = 2 * r.w.B * vm / sqrt_gR;                                                  // (7.37)
   r.t1_s = r.w.t1 / nu;
   r.sigma1_positive = r.w.t1 > 0;  // σ_1 of (7.28) is t1 of (8.11)
-  const double values[] = {r.w.q, r.w.lambda, r.w.sin_eps, r.w.eps, r.w.D, r.w.f1, r.w.f2, r.w.B, r.w.C1,
-                           r.w.C0, r.Wm_rad, r.Wm_rad / constants::arcmin, r.t1_s, nu};
+  const double values[] = {r.w.q,  r.w.lambda, r.w.sin_eps, r.w.eps, r.w.D,    r.w.f1,
+                           r.w.f2, r.w.B,      r.w.C1,      r.w.C0,  r.Wm_rad, r.Wm_rad / constants::arcmin,
+                           r.t1_s, nu};
   for (double x : values)
     if (!std::isfinite(x))
-      throw UsageError(fmt::format("ballistic: s = {:.6g} nu, kr = {:.6g} nu^2, v_m = {:.6g} m/s are outside the range where the "
-                              "formulas (7.20)-(7.38) are finite in double precision", s_nu, kr_nu2, vm));
+      throw UsageError(
+          fmt::format("ballistic: s = {:.6g} nu, kr = {:.6g} nu^2, v_m = {:.6g} m/s are outside the range where the "
+                      "formulas (7.20)-(7.38) are finite in double precision",
+                      s_nu, kr_nu2, vm));
   // 1/(1 − D) with 1 − D = −expm1(−π tg λ) (7.34): accurate for a small s, 1 at the limit.
   r.inv_1mD = r.aperiodic ? 1.0 : 1 / -std::expm1(-std::numbers::pi * 0.5 * s_nu / r.w.q);
   if (!std::isfinite(r.inv_1mD))
-    throw UsageError(fmt::format("ballistic: s = {:.6g} nu is too small: 1/(1 - D) is not finite in double precision", s_nu));
+    throw UsageError(
+        fmt::format("ballistic: s = {:.6g} nu is too small: 1/(1 - D) is not finite in double precision", s_nu));
   return r;
 }
 
 double minimize_b(double s_nu) {
-  auto B = [&](double x) { const double rt = std::sqrt(x); return roitenberg::worst_case({s_nu, rt, rt, 1.0, 1.0}).B; };
+  auto B = [&](double x) {
+    const double rt = std::sqrt(x);
+    return roitenberg::worst_case({s_nu, rt, rt, 1.0, 1.0}).B;
+  };
   const double a = std::max(1.0, 0.25 * s_nu * s_nu) * (1 + 1e-9), b = std::max(50.0, 4 * a);
   return roitenberg::brent_min(B, a, b);  // as the §7 claim
 }
@@ -104,39 +112,50 @@ int ballistic(BallisticSettings set) {
     // Every number is finite (tg λ, infinite at the aperiodic limit, is null there): a non-finite
     // one is a bug, refused before anything is printed.
     nlohmann::ordered_json j = {{"s_nu", r.s_nu}, {"kr_nu2", r.kr_nu2}, {"aperiodic_limit", r.aperiodic},
-                                {"q_nu", w.q}, {"lambda", w.lambda}, {"D", w.D}, {"B", w.B}};
+                                {"q_nu", w.q},    {"lambda", w.lambda}, {"D", w.D},
+                                {"B", w.B}};
     j["tg_lambda"] = r.aperiodic ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(std::tan(w.lambda));
-    for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{
-             {"sin_eps", w.sin_eps}, {"eps", w.eps}, {"one_over_1_minus_D", r.inv_1mD}, {"f1", w.f1}, {"f2", w.f2},
-             {"C1", w.C1}, {"C0", w.C0}, {"t1_s", r.t1_s}})
+    for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{{"sin_eps", w.sin_eps},
+                                                                                    {"eps", w.eps},
+                                                                                    {"one_over_1_minus_D", r.inv_1mD},
+                                                                                    {"f1", w.f1},
+                                                                                    {"f2", w.f2},
+                                                                                    {"C1", w.C1},
+                                                                                    {"C0", w.C0},
+                                                                                    {"t1_s", r.t1_s}})
       j[k] = v;
     j["sigma1_positive"] = r.sigma1_positive;
     for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{
              {"Wm_rad", r.Wm_rad}, {"Wm_arcmin", Wm_arcmin}, {"vm", vm}, {"sqrt_gR", sqrt_gR}})
       j[k] = v;
     for (const auto& [k, v] : j.items())
-      if (v.is_number_float() && !std::isfinite(v.get<double>()))
-        throw std::logic_error("ballistic: non-finite " + k);
+      if (v.is_number_float() && !std::isfinite(v.get<double>())) throw std::logic_error("ballistic: non-finite " + k);
     std::ostringstream o;
     o << j.dump(1) << '\n';
     write_stdout(o.str());
     return kExitOk;
   }
   std::ostringstream o;
-  o << fmt::format("instrument: s = {:.6g} nu (tau_s = {:.6g} min), kr = {:.6g} nu^2 (free period {:.6g} min){}\n", r.s_nu,
-              2 * std::numbers::pi / (r.s_nu * nu) / 60, r.kr_nu2, 2 * std::numbers::pi / (std::sqrt(r.kr_nu2) * nu) / 60,
-              minimize ? "  [kr minimising B]" : "");
+  o << fmt::format("instrument: s = {:.6g} nu (tau_s = {:.6g} min), kr = {:.6g} nu^2 (free period {:.6g} min){}\n",
+                   r.s_nu, 2 * std::numbers::pi / (r.s_nu * nu) / 60, r.kr_nu2,
+                   2 * std::numbers::pi / (std::sqrt(r.kr_nu2) * nu) / 60, minimize ? "  [kr minimising B]" : "");
   if (r.aperiodic)
     o << "aperiodic limit sqrt(kr) = s/2: q = 0, and every quantity is the q -> 0 limit of its formula\n";
   o << fmt::format("  q/nu       {:10.6f}   (3.6)\n  lambda     {:10.6f}   (7.23)\n", w.q, w.lambda);
-  if (r.aperiodic) o << "  tg lambda    infinite (q = 0)\n";
-  else o << fmt::format("  tg lambda  {:10.6g}\n", std::tan(w.lambda));
-  o << fmt::format("  sin eps    {:10.6f}   (7.39)\n  eps        {:10.6f}   (7.20)\n  D          {:10.6f}   (7.34)\n", w.sin_eps, w.eps, w.D);
-  o << fmt::format("  1/(1-D)    {:10.6g}\n  f2         {:10.6f}   (7.38)\n  f1         {:10.6f}   (7.38)\n", r.inv_1mD, w.f2, w.f1);
-  o << fmt::format("  B          {:10.6g}   (7.38)\n  C1         {:10.6f}   (8.14)\n  C0         {:10.6f}   (8.7)\n", w.B, w.C1, w.C0);
+  if (r.aperiodic)
+    o << "  tg lambda    infinite (q = 0)\n";
+  else
+    o << fmt::format("  tg lambda  {:10.6g}\n", std::tan(w.lambda));
+  o << fmt::format("  sin eps    {:10.6f}   (7.39)\n  eps        {:10.6f}   (7.20)\n  D          {:10.6f}   (7.34)\n",
+                   w.sin_eps, w.eps, w.D);
+  o << fmt::format("  1/(1-D)    {:10.6g}\n  f2         {:10.6f}   (7.38)\n  f1         {:10.6f}   (7.38)\n", r.inv_1mD,
+                   w.f2, w.f1);
+  o << fmt::format("  B          {:10.6g}   (7.38)\n  C1         {:10.6f}   (8.14)\n  C0         {:10.6f}   (8.7)\n",
+                   w.B, w.C1, w.C0);
   o << fmt::format("  t1         {:10.6g} s (8.11)\n", r.t1_s);
-  o << fmt::format("W_m(inf) = 2 B v_m/sqrt(gR) = {:.6e} rad = {:.6g} arcmin  (v_m = {:.4g} m/s, sqrt(gR) = {:.6g} m/s)  (7.37)\n",
-              r.Wm_rad, Wm_arcmin, vm, sqrt_gR);
+  o << fmt::format(
+      "W_m(inf) = 2 B v_m/sqrt(gR) = {:.6e} rad = {:.6g} arcmin  (v_m = {:.4g} m/s, sqrt(gR) = {:.6g} m/s)  (7.37)\n",
+      r.Wm_rad, Wm_arcmin, vm, sqrt_gR);
   if (!r.sigma1_positive)
     o << "note: sigma_1 = (pi - eps - lambda)/q < 0 here (kr <= nu^2): (7.38) counts a reversal that cannot "
          "happen, and the manoeuvre (7.28) does not reach it\n";
@@ -155,7 +174,8 @@ Action add_ballistic(CLI::App& app) {
       "C0 (8.7), the worst-case deviation W_m(inf) = 2 B v_m/sqrt(gR) (7.37) in rad and arcmin, and\n"
       "t1 (8.11), the time of the largest deviation after a short manoeuvre.");
   auto set = std::make_shared<BallisticSettings>();
-  auto* s = cmd->add_option("--s-nu", set->s_nu, "radial correction s in units of nu (nu^2 = g/R)")->check(finite_number());
+  auto* s =
+      cmd->add_option("--s-nu", set->s_nu, "radial correction s in units of nu (nu^2 = g/R)")->check(finite_number());
   auto* tau = cmd->add_option("--tau-s-min", set->tau, "or the conventional damping time tau_s = 2 pi/s, minutes")
                   ->check(finite_number());
   auto* kr = cmd->add_option("--kr-nu2", set->kr_nu2, "kr in units of nu^2")->check(finite_number());
@@ -163,8 +183,12 @@ Action add_ballistic(CLI::App& app) {
                      ->check(finite_number());
   s->excludes(tau);
   kr->excludes(period);
-  cmd->add_option("--vm", set->vm, "full speed, m/s (the paper's 30 knots)")->check(finite_number())->capture_default_str();
-  cmd->add_option("--sqrt-gR", set->sqrt_gR, "sqrt(gR), m/s (the paper's)")->check(finite_number())->capture_default_str();
+  cmd->add_option("--vm", set->vm, "full speed, m/s (the paper's 30 knots)")
+      ->check(finite_number())
+      ->capture_default_str();
+  cmd->add_option("--sqrt-gR", set->sqrt_gR, "sqrt(gR), m/s (the paper's)")
+      ->check(finite_number())
+      ->capture_default_str();
   cmd->add_option("--g", set->g, "gravity, m/s^2; nu = g / sqrt(gR)")->check(finite_number())->capture_default_str();
   cmd->add_flag("--minimize-b", set->minimize,
                 "find the kr/nu^2 that minimises B at the given s (Brent's method on kr > max(nu^2, s^2/4)) and "

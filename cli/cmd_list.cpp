@@ -14,12 +14,18 @@ namespace gyro::cli {
 namespace {
 const char* domain_name(Domain d) {
   switch (d) {
-    case Domain::any: return "any";
-    case Domain::positive: return "positive";
-    case Domain::nonnegative: return "nonnegative";
-    case Domain::count: return "count";
-    case Domain::whole: return "whole";
-    case Domain::flag: return "flag";
+    case Domain::any:
+      return "any";
+    case Domain::positive:
+      return "positive";
+    case Domain::nonnegative:
+      return "nonnegative";
+    case Domain::count:
+      return "count";
+    case Domain::whole:
+      return "whole";
+    case Domain::flag:
+      return "flag";
   }
   return "?";
 }
@@ -37,18 +43,31 @@ int list(bool json) {
       const CaseInfo i = c->info();
       nlohmann::ordered_json params = nlohmann::ordered_json::array();
       for (const auto& p : c->params()) {
-        nlohmann::ordered_json e = {{"name", p.name}, {"default", p.value}, {"unit", p.unit}, {"help", p.help},
+        nlohmann::ordered_json e = {{"name", p.name},
+                                    {"default", p.value},
+                                    {"unit", p.unit},
+                                    {"help", p.help},
                                     {"domain", domain_name(p.domain)}};
         if (domain_max(p) > 0) e["max"] = domain_max(p);
         params.push_back(std::move(e));
       }
-      cases.push_back({{"id", i.id}, {"title", i.title}, {"paper", i.paper}, {"section", i.section},
-                       {"equations", i.equations}, {"kind", kind_name(i.kind)}, {"reference", i.reference},
+      cases.push_back({{"id", i.id},
+                       {"title", i.title},
+                       {"paper", i.paper},
+                       {"section", i.section},
+                       {"equations", i.equations},
+                       {"kind", kind_name(i.kind)},
+                       {"reference", i.reference},
                        {"parameters", std::move(params)}});
     }
     for (const auto& s : solver_list())
-      solvers.push_back({{"id", s.id}, {"kind", kind_name(s.kind)}, {"order", s.order}, {"dense", s.dense},
-                         {"needs_jacobian", s.needs_jacobian}, {"needs_lti", s.needs_lti}, {"stiff", s.stiff},
+      solvers.push_back({{"id", s.id},
+                         {"kind", kind_name(s.kind)},
+                         {"order", s.order},
+                         {"dense", s.dense},
+                         {"needs_jacobian", s.needs_jacobian},
+                         {"needs_lti", s.needs_lti},
+                         {"stiff", s.stiff},
                          {"description", s.description}});
     std::cout << nlohmann::ordered_json{{"cases", std::move(cases)}, {"solvers", std::move(solvers)}}.dump(1);
     std::cout << '\n';
@@ -62,8 +81,8 @@ int list(bool json) {
   std::cout << "cases:\n";
   for (const auto& c : case_list()) {
     const CaseInfo i = c->info();
-    std::cout << "  " << std::left << std::setw(cwi) << i.id << std::setw(11) << kind_name(i.kind)
-              << i.paper << ' ' << i.section << ' ' << i.equations << "\n"
+    std::cout << "  " << std::left << std::setw(cwi) << i.id << std::setw(11) << kind_name(i.kind) << i.paper << ' '
+              << i.section << ' ' << i.equations << "\n"
               << std::string(static_cast<std::size_t>(cwi) + 13, ' ') << i.title << '\n';
   }
   std::cout << "\nsolvers:\n";
@@ -84,8 +103,9 @@ Action add_list(CLI::App& app) {
       "Lists the cases (id, kind, paper and equations, title) and the solvers (id, kind, declared\n"
       "order, what they need).");
   auto json = std::make_shared<bool>(false);
-  cmd->add_flag("--json", *json, "the same as one JSON object with \"cases\" (each with its parameters: name, "
-                                 "default, unit, domain) and \"solvers\"");
+  cmd->add_flag("--json", *json,
+                "the same as one JSON object with \"cases\" (each with its parameters: name, "
+                "default, unit, domain) and \"solvers\"");
   return [json] { return list(*json); };
 }
 

@@ -1,12 +1,13 @@
 #include "args.hpp"
 #include "output.hpp"
 
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/metrics.hpp"
-#include <fmt/format.h>
 #include "gyrobench/verification/verify.hpp"
+
+#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
@@ -49,15 +50,18 @@ int run_case(RunSettings& r) {
   const double scale = run->has_reference() ? run->state_scale() : 0.0;
   if (!std::isfinite(scale) || scale > kMaxStateMagnitude)
     throw UsageError("run: the reference of " + case_id + " reaches " + fmt::format("{:.3g}", scale) +
-                     ": inputs this large are out of range (states must stay below " + fmt::format("{:.0e}", kMaxStateMagnitude) + ")");
+                     ": inputs this large are out of range (states must stay below " +
+                     fmt::format("{:.0e}", kMaxStateMagnitude) + ")");
   if (!have_atol) opt.atol = opt.rtol * (scale > 0 ? scale : 1.0);
   if (!have_dt) opt.dt = dt_ladder(*run).back();
   try {
     check_options(*s, opt);
   } catch (const SolverUsageError& e) {
     if (have_atol || s->kind != SolverKind::adaptive || (opt.atol >= 0 && opt.atol < 1)) throw;
-    throw UsageError(fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is outside [0, 1); "
-                            "give --atol, or smaller initial values", opt.rtol, scale, opt.atol));
+    throw UsageError(
+        fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is outside [0, 1); "
+                    "give --atol, or smaller initial values",
+                    opt.rtol, scale, opt.atol));
   }
 
   RunOutput out = run->run(s->id, opt, complex_form);
@@ -125,12 +129,12 @@ int run_case(RunSettings& r) {
       o << '\n';
     }
     if (err)
-      o << fmt::format("errors (abs, rel to {:.3e}): final {:.3e} / {:.3e}, linf {:.3e} / {:.3e}, l2 {:.3e} / {:.3e}, scd {:.2f}\n",
-                  err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs,
-                  err->l2_rel, err->scd);
+      o << fmt::format(
+          "errors (abs, rel to {:.3e}): final {:.3e} / {:.3e}, linf {:.3e} / {:.3e}, l2 {:.3e} / {:.3e}, scd {:.2f}\n",
+          err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs, err->l2_rel, err->scd);
     o << fmt::format("work: {} rhs evals, {} jacobians, {} steps accepted, {} rejected, {} matrix exponentials\n",
-                out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
-                out.counters.steps_rejected, out.counters.matrix_exponentials);
+                     out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
+                     out.counters.steps_rejected, out.counters.matrix_exponentials);
   }
   write_stdout(o.str());
   return kExitOk;
@@ -159,11 +163,13 @@ Action add_run(CLI::App& app) {
   r->atol = cmd->add_option("--atol", r->opt.atol,
                             "adaptive solvers: absolute tolerance, rad (default rtol times the case's state magnitude)")
                 ->check(finite_number());
-  r->dt = cmd->add_option("--dt", r->opt.dt, "fixed-step solvers: step size, s (default 0.025 / the case's fastest rate)")
-              ->check(finite_number());
+  r->dt =
+      cmd->add_option("--dt", r->opt.dt, "fixed-step solvers: step size, s (default 0.025 / the case's fastest rate)")
+          ->check(finite_number());
   cmd->add_flag("--complex", r->complex_form, "integrate the complex form (6.3)/(7.1) instead of the real form (2.12)");
-  auto* json = cmd->add_flag("--json", r->json, "JSON in the results schema (gyrobench.run): case, solver, "
-                                                "state_names, times, states, reference, errors, counters");
+  auto* json = cmd->add_flag("--json", r->json,
+                             "JSON in the results schema (gyrobench.run): case, solver, "
+                             "state_names, times, states, reference, errors, counters");
   auto* csv = cmd->add_flag("--csv", r->csv, "CSV: t, the states, the reference states");
   json->excludes(csv);
   cmd->footer(

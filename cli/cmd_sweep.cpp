@@ -4,9 +4,9 @@
 #include "args.hpp"
 #include "output.hpp"
 
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/ballistic_sim.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/metrics.hpp"
 #include "gyrobench/verification/parallel.hpp"
 #include "gyrobench/verification/verify.hpp"
@@ -18,9 +18,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <iostream>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 namespace gyro::cli {
@@ -44,7 +44,10 @@ int ballistic_grid(const SweepSettings& set) {
   if (!json.empty()) check_output_file(json, "sweep: --json");
   const int ns = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(points)))));
   const int nk = static_cast<int>((points + ns - 1) / ns);
-  struct Pt { double s, kr; WorstCasePoint w; };
+  struct Pt {
+    double s, kr;
+    WorstCasePoint w;
+  };
   std::vector<Pt> pts(static_cast<std::size_t>(ns) * static_cast<std::size_t>(nk));
   const int N = 8;
   parallel_for(pts.size(), threads, "ballistic-grid", [&](std::size_t i) {
@@ -107,7 +110,11 @@ int monte_carlo(const SweepSettings& set) {
   if (!has_seed) throw UsageError("sweep monte-carlo: case " + case_id + " has no 'seed' parameter");
   const SolverInfo* s = find_solver(solver);
   if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + solver + "'");
-  struct R { double err = 0; Counters counters; std::string failure; };
+  struct R {
+    double err = 0;
+    Counters counters;
+    std::string failure;
+  };
   auto sample = [&](std::size_t i) {
     R r;
     auto run = build_case(*c, {{"seed", static_cast<double>(i + 1)}});
@@ -118,7 +125,8 @@ int monte_carlo(const SweepSettings& set) {
     o.dt = dt_ladder(*run).back();
     const RunOutput out = run->run(s->id, o);
     if (out.status == SolveStatus::not_applicable)
-      throw UsageError("sweep monte-carlo: solver " + s->id + " is not applicable to case " + case_id + ": " + out.message);
+      throw UsageError("sweep monte-carlo: solver " + s->id + " is not applicable to case " + case_id + ": " +
+                       out.message);
     if (out.status != SolveStatus::ok) {
       r.failure = out.message;
       return r;
@@ -200,13 +208,13 @@ Action add_sweep(CLI::App& app) {
       "the kr minimising B.");
   grid->add_option("--points", set->points, "grid points")->check(whole_number(4, 10'000'000))->capture_default_str();
   common(grid);
-  auto* mc = cmd->add_subcommand(
-      "monte-carlo",
-      "N seeded runs of one case with one solver: the distribution of the error and the work\n\n"
-      "N runs of a case that has a 'seed' parameter, seed = 1..N, with one solver (default: the\n"
-      "exact propagator, expm; adaptive solvers at rtol 1e-10); prints the distribution of the\n"
-      "rel linf error against the case's reference and of the work.  A solver that does not apply\n"
-      "to the case is refused before any sample runs.");
+  auto* mc =
+      cmd->add_subcommand("monte-carlo",
+                          "N seeded runs of one case with one solver: the distribution of the error and the work\n\n"
+                          "N runs of a case that has a 'seed' parameter, seed = 1..N, with one solver (default: the\n"
+                          "exact propagator, expm; adaptive solvers at rtol 1e-10); prints the distribution of the\n"
+                          "rel linf error against the case's reference and of the work.  A solver that does not apply\n"
+                          "to the case is refused before any sample runs.");
   mc->add_option("--case", set->case_id, "a case with a 'seed' parameter")->required()->type_name("ID");
   mc->add_option("--samples", set->samples, "runs")->check(whole_number(1, 10'000'000))->capture_default_str();
   mc->add_option("--solver", set->solver, "one of the ids of 'gyrobench list' (default: the exact propagator)")

@@ -2,18 +2,18 @@
 #include "environment.hpp"
 #include "output.hpp"
 
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/results/json.hpp"
-#include "gyrobench/verification/verify_run.hpp"
 #include "gyrobench/verification/verify.hpp"
+#include "gyrobench/verification/verify_run.hpp"
 
 #include <fnmatch.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 
 namespace gyro::cli {
 
@@ -23,9 +23,7 @@ struct VerifySettings {
   std::string case_glob = "*", solver_glob = "*", json_path;
 };
 
-bool matches(const std::string& pattern, const std::string& id) {
-  return fnmatch(pattern.c_str(), id.c_str(), 0) == 0;
-}
+bool matches(const std::string& pattern, const std::string& id) { return fnmatch(pattern.c_str(), id.c_str(), 0) == 0; }
 
 int verify(const VerifySettings& set) {
   const std::string &case_glob = set.case_glob, &solver_glob = set.solver_glob, &json_path = set.json_path;
@@ -50,10 +48,18 @@ int verify(const VerifySettings& set) {
                 std::string(verdict_name(v)).c_str(), detail.c_str());
     std::fflush(stdout);
     switch (v) {
-      case Verdict::pass: ++passed; break;
-      case Verdict::fail: ++failed; break;
-      case Verdict::not_applicable: ++na; break;
-      case Verdict::finding: ++findings; break;
+      case Verdict::pass:
+        ++passed;
+        break;
+      case Verdict::fail:
+        ++failed;
+        break;
+      case Verdict::not_applicable:
+        ++na;
+        break;
+      case Verdict::finding:
+        ++findings;
+        break;
     }
   };
   VerifyCallbacks cb;
@@ -95,7 +101,9 @@ Action add_verify(CLI::App& app) {
   cmd->add_option("--case", set->case_glob, "only cases whose id matches (shell pattern, e.g. 'r5-*')")
       ->type_name("GLOB")
       ->capture_default_str();
-  cmd->add_option("--solver", set->solver_glob, "only solvers whose id matches")->type_name("GLOB")->capture_default_str();
+  cmd->add_option("--solver", set->solver_glob, "only solvers whose id matches")
+      ->type_name("GLOB")
+      ->capture_default_str();
   cmd->add_option("--json", set->json_path,
                   "also write every check and claim, the cases' figures and tables and the environment to FILE "
                   "in the results schema (gyrobench.verify, schema_version 1; the README lists the fields): "

@@ -125,7 +125,8 @@ long temp_folder_pid(const std::string& entry, const std::string& name) {
     if (entry.rfind(prefix, 0) != 0) continue;
     long pid = 0;
     std::size_t i = prefix.size();
-    for (; i < entry.size() && entry[i] >= '0' && entry[i] <= '9' && pid < 100'000'000; ++i) pid = pid * 10 + (entry[i] - '0');
+    for (; i < entry.size() && entry[i] >= '0' && entry[i] <= '9' && pid < 100'000'000; ++i)
+      pid = pid * 10 + (entry[i] - '0');
     return i > prefix.size() ? pid : 0;
   }
   return 0;
@@ -155,8 +156,7 @@ void check_output_file(const std::string& path, std::string_view option) {
   check_length(p, option);
   std::error_code ec;
   const fs::file_status st = fs::status(p, ec);
-  if (fs::is_directory(st))
-    throw UsageError(std::string(option) + ": '" + path + "' is a folder; give a file name");
+  if (fs::is_directory(st)) throw UsageError(std::string(option) + ": '" + path + "' is a folder; give a file name");
   if (fs::exists(st) && !fs::is_regular_file(st) && !fs::is_character_file(st) && !fs::is_fifo(st))
     throw UsageError(std::string(option) + ": '" + path + "' is neither a file nor a device");
   if (!fs::exists(st) && !fs::is_directory(parent_of(p), ec))
@@ -217,11 +217,13 @@ std::string report_target_refusal(const fs::path& dir) {
            "); give a new or empty folder";
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const bool d = it->is_directory(ec) && !it->is_symlink(ec);
-    if (!report_file_name(it->path(), d)) return "holds " + it->path().filename().string() + ", which a report does not write; move it away first";
+    if (!report_file_name(it->path(), d))
+      return "holds " + it->path().filename().string() + ", which a report does not write; move it away first";
     if (d)
       for (fs::directory_iterator f(it->path(), ec); !ec && f != end; f.increment(ec))
         if (!f->is_regular_file(ec) || f->is_symlink(ec) || !figure_file_name(f->path()))
-          return "holds figures/" + f->path().filename().string() + ", which a report does not write; move it away first";
+          return "holds figures/" + f->path().filename().string() +
+                 ", which a report does not write; move it away first";
   }
   if (ec) return "cannot be read: " + ec.message();
   return {};
@@ -249,7 +251,8 @@ ReportTarget::ReportTarget(const std::string& out_dir) {
   if (!fs::create_directories(tmp_ / "figures", ec) || ec)
     throw UsageError("report: cannot create " + tmp_.string() + ": " + ec.message());
   g_building = tmp_;
-  write_output_file((tmp_ / kReportMarker).string(), "This folder was written by gyrobench report; gyrobench report --out may replace it.\n");
+  write_output_file((tmp_ / kReportMarker).string(),
+                    "This folder was written by gyrobench report; gyrobench report --out may replace it.\n");
 }
 
 ReportTarget::~ReportTarget() {

@@ -144,8 +144,8 @@ int run(int argc, char** argv) {
   const int cout_errno = errno;
   if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
     const int e = errno ? errno : cout_errno;
-    std::cerr << "gyrobench: cannot write to standard output" << (e ? std::string(": ") + std::strerror(e) : std::string())
-              << '\n';
+    std::cerr << "gyrobench: cannot write to standard output"
+              << (e ? std::string(": ") + std::strerror(e) : std::string()) << '\n';
     return rc == kExitOk ? kExitFailed : rc;
   }
   return rc;

@@ -21,19 +21,19 @@ WorstCase worst_case(const Ballistic& p) {
     throw std::domain_error("the worst-case analysis (7.20)-(7.38) needs kr >= s^2/4 (q real)");
   WorstCase w;
   const double a = ballistic_a(p), b = ballistic_b(p);
-  w.q = disc > 0 ? std::sqrt(disc) : 0.0;                                // (3.6)
+  w.q = disc > 0 ? std::sqrt(disc) : 0.0;  // (3.6)
   // (7.20) with both sides multiplied by q A > 0: q A = M, 2 q A sin ε = h, A cos ε = −b.
   const double M = std::sqrt(b * b * kr + a * p.r * (a * p.r + b * p.s)), h = 2 * a * p.r + b * p.s;
-  w.A = w.q > 0 ? M / w.q : std::numeric_limits<double>::infinity();     // (7.20)
-  w.sin_eps = h / (2 * M);                                               // (7.20)
-  w.cos_eps = -b * w.q / M;                                              // (7.20), < 0 by (7.32)
+  w.A = w.q > 0 ? M / w.q : std::numeric_limits<double>::infinity();  // (7.20)
+  w.sin_eps = h / (2 * M);                                            // (7.20)
+  w.cos_eps = -b * w.q / M;                                           // (7.20), < 0 by (7.32)
   // ε − π/2 turns (cos ε, sin ε) into (sin ε, −cos ε): δε = atan2(b q, h/2), and ε = π/2 + δε
   // lies in (π/2, 3π/2) for b > 0, as (7.32) requires.
   const double d_eps = std::atan2(b * w.q, 0.5 * h);
   w.eps = std::numbers::pi / 2 + d_eps;
   // (7.39): sin ε = [2(kr/ν² − 1) + s²/kr] / [2 sqrt((1 − kr/ν²)² + s²/ν²)]
-  w.sin_eps_739 = (2 * (kr / nu2 - 1) + p.s * p.s / kr) /
-                  (2 * std::sqrt((1 - kr / nu2) * (1 - kr / nu2) + p.s * p.s / nu2));
+  w.sin_eps_739 =
+      (2 * (kr / nu2 - 1) + p.s * p.s / kr) / (2 * std::sqrt((1 - kr / nu2) * (1 - kr / nu2) + p.s * p.s / nu2));
   w.lambda = std::atan2(p.s / (2 * std::sqrt(kr)), w.q / std::sqrt(kr));  // (7.23), tg λ = s/(2q)
   // (π − ε − λ)/q = (δλ − δε)/q with δλ = π/2 − λ = atan2(q, s/2): no cancellation of nearly
   // equal angles near the aperiodic limit, and as q → 0 (atan2(x q, y)/q → x/y) its limit
@@ -45,15 +45,15 @@ WorstCase worst_case(const Ballistic& p) {
     if (!(h > 0 && p.s > 0)) throw std::domain_error("the aperiodic limit of (7.38) needs s > 0 and 2ar + bs > 0");
     rate = 2 / p.s - 2 * b / h;
   }
-  const double x = std::numbers::pi * p.s / (2 * w.q);                    // π tg λ, +inf at q = 0
-  w.D = std::exp(-x);                                                     // (7.34)
+  const double x = std::numbers::pi * p.s / (2 * w.q);                              // π tg λ, +inf at q = 0
+  w.D = std::exp(-x);                                                               // (7.34)
   w.f1 = std::sqrt((nu2 / kr) * (1 - kr / nu2) * (1 - kr / nu2) + p.s * p.s / kr);  // (7.38)
-  w.f2 = std::exp(-rate * 0.5 * p.s);                      // (7.38): (π − ε − λ) tg λ = rate · s/2
-  w.B = w.f1 * w.f2 / -std::expm1(-x);                     // (7.38), 1 − D kept accurate for small s
+  w.f2 = std::exp(-rate * 0.5 * p.s);   // (7.38): (π − ε − λ) tg λ = rate · s/2
+  w.B = w.f1 * w.f2 / -std::expm1(-x);  // (7.38), 1 − D kept accurate for small s
   w.A_cos_lambda_736 = std::sqrt((nu2 - kr) * (nu2 - kr) / kr + p.s * p.s * nu2 / kr) / p.g;  // (7.36)
-  w.C1 = w.f1 * w.f2;                                                    // (8.14)
-  w.C0 = p.s * p.nu / kr;                                                // (8.7)
-  w.t1 = rate;                                                           // (8.11): (π − (λ + ε))/q
+  w.C1 = w.f1 * w.f2;                                                                         // (8.14)
+  w.C0 = p.s * p.nu / kr;                                                                     // (8.7)
+  w.t1 = rate;  // (8.11): (π − (λ + ε))/q
   return w;
 }
 

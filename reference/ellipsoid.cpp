@@ -52,8 +52,7 @@ double meridian_arc(const Ellipsoid& E, double phi) {
   double sum = 0;
   for (int panel = 0; panel < 2; ++panel) {
     const double lo = phi * panel / 2, hi = phi * (panel + 1) / 2, mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    for (int i = 0; i < 8; ++i)
-      sum += half * kW16[i] * (R2(E, mid - half * kX16[i]) + R2(E, mid + half * kX16[i]));
+    for (int i = 0; i < 8; ++i) sum += half * kW16[i] * (R2(E, mid - half * kX16[i]) + R2(E, mid + half * kX16[i]));
   }
   return sum;
 }
@@ -162,26 +161,26 @@ FirstOrder first_order(const Ellipsoid& E, const Motion& m) {
   const double Vx_star2 = m.vE * m.vE + 2 * r1 * m.vE * E.U * std::cos(m.phi);  // (2.11)
   const double V_star2 = Vx_star2 + Vy * Vy;
   FirstOrder f;
-  f.R1_over_R2 = 1 + mu;                                   // (2.14)
-  f.mu_dot = -2 * mu * Vy / r1 * t;                        // (2.14)
-  f.tan_theta = (1 + mu) * Vy / Vx;                        // (3.2)
-  f.sin_theta = Vy / V * (1 + mu * Vx * Vx / (V * V));     // (3.2)
-  f.cos_theta = Vx / V * (1 - mu * Vy * Vy / (V * V));     // (3.2)
-  f.Vx = V;                                                // (3.3)
-  f.Vy = -mu * Vx * Vy / V;                                // (3.3)
-  f.omega1 = V / r1 * (1 + mu * Vy * Vy / (V * V));        // (3.7)
-  f.w_zeta = -V_star2 / r1 * (1 + mu * Vy * Vy / V_star2); // (2.13)
+  f.R1_over_R2 = 1 + mu;                                    // (2.14)
+  f.mu_dot = -2 * mu * Vy / r1 * t;                         // (2.14)
+  f.tan_theta = (1 + mu) * Vy / Vx;                         // (3.2)
+  f.sin_theta = Vy / V * (1 + mu * Vx * Vx / (V * V));      // (3.2)
+  f.cos_theta = Vx / V * (1 - mu * Vy * Vy / (V * V));      // (3.2)
+  f.Vx = V;                                                 // (3.3)
+  f.Vy = -mu * Vx * Vy / V;                                 // (3.3)
+  f.omega1 = V / r1 * (1 + mu * Vy * Vy / (V * V));         // (3.7)
+  f.w_zeta = -V_star2 / r1 * (1 + mu * Vy * Vy / V_star2);  // (2.13)
   // (3.4) with (3.5): the rates of V = (V_ξ, V_η) along the motion, V_ξ = v_E + R1 U cos φ.
   const double Vx_dot = m.vE_dot + E.U * dR1cos_dphi(E, m.phi) * m.vN / R2(E, m.phi), Vy_dot = m.vN_dot;
   const double V_dot = (Vx * Vx_dot + Vy * Vy_dot) / V;
-  const double th0_dot = (Vx * Vy_dot - Vx_dot * Vy) / (V * V);                    // (3.5)
-  const double wx0 = V_dot - Vy / (r1 * V) * (Vx * Vx - Vx_star2) * t;             // (3.9)
-  const double wy0 = (th0_dot + Vx / r1 * V_star2 / (V * V) * t) * V;              // (3.9)
-  f.w_x = wx0 + mu * Vx * Vy / V * (wy0 / V);                                      // (3.4)
-  f.w_y = wy0 - mu * Vx * Vy / (V * V) * wx0;                                      // (3.4)
+  const double th0_dot = (Vx * Vy_dot - Vx_dot * Vy) / (V * V);         // (3.5)
+  const double wx0 = V_dot - Vy / (r1 * V) * (Vx * Vx - Vx_star2) * t;  // (3.9)
+  const double wy0 = (th0_dot + Vx / r1 * V_star2 / (V * V) * t) * V;   // (3.9)
+  f.w_x = wx0 + mu * Vx * Vy / V * (wy0 / V);                           // (3.4)
+  f.w_y = wy0 - mu * Vx * Vy / (V * V) * wx0;                           // (3.4)
   f.w_x9 = wx0;
   f.w_y9 = wy0;
-  f.w_z9 = -V_star2 / r1;                                                          // (3.9)
+  f.w_z9 = -V_star2 / r1;  // (3.9)
   return f;
 }
 

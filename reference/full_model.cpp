@@ -58,7 +58,8 @@ State8 slow_start(const Jacobian<8>& A, const Eigen::Matrix<double, 8, 1>& Bf, c
   Eigen::EigenSolver<Jacobian<8>> es(A);
   std::array<int, 8> idx;
   std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](int i, int j) { return std::abs(es.eigenvalues()[i]) < std::abs(es.eigenvalues()[j]); });
+  std::sort(idx.begin(), idx.end(),
+            [&](int i, int j) { return std::abs(es.eigenvalues()[i]) < std::abs(es.eigenvalues()[j]); });
   Eigen::Matrix<std::complex<double>, 8, 4> Vs;
   for (int c = 0; c < 4; ++c) Vs.col(c) = es.eigenvectors().col(idx[c]);
   Eigen::Matrix<std::complex<double>, 4, 1> rhs;
@@ -72,9 +73,8 @@ State8 slow_start(const Jacobian<8>& A, const Eigen::Matrix<double, 8, 1>& Bf, c
 
 }  // namespace
 
-Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in,
-                             std::shared_ptr<const SegmentManoeuvre> m, const State4& x0,
-                             std::vector<double> times, Start start) {
+Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in, std::shared_ptr<const SegmentManoeuvre> m,
+                             const State4& x0, std::vector<double> times, Start start) {
   if (!(in.a > 0 && in.b > 0 && in.c1 > 0 && in.c2 > 0))
     throw std::invalid_argument("(2.11): the inertia terms A, B, C1, C2 must be > 0");
   // The precession model supplies f(t) = rhs(0, t) and f'(t) = ∂f/∂t at x = 0.

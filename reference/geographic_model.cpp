@@ -54,7 +54,7 @@ std::vector<std::pair<double, cplx>> VelocityHistory::jumps() const {
 State<4> no_deviation_state(const GeographicParams& p, cplx v) {
   const cplx V = V_abs(p, v);
   const cplx w = -(p.s / (p.k * p.r)) * V / p.R;  // (7.9)
-  const cplx th = I * V / (p.R * p.r);           // (7.9)
+  const cplx th = I * V / (p.R * p.r);            // (7.9)
   return {w.real(), w.imag(), th.real(), th.imag()};
 }
 
@@ -63,8 +63,8 @@ std::array<cplx, 2> ballistic_deviation(const GeographicParams& p, const State<4
   return {cplx{x[0] - star[0], x[1] - star[1]}, cplx{x[2] - star[2], x[3] - star[3]}};  // (7.12)
 }
 
-Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHistory& h,
-                                   const State<4>& x0, std::vector<double> times) {
+Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHistory& h, const State<4>& x0,
+                                   std::vector<double> times) {
   auto hist = std::make_shared<const VelocityHistory>(h);
   // Inside a leg the velocity and acceleration are those of the leg that contains the piece
   // (a stage at a jump instant must not see the next leg): the leg that holds `u`, a time
@@ -87,8 +87,8 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
   };
   Jacobian<4> A;
   // Realified [[0, −ir], [−ik, −s]] on (w, θ).
-  A << 0, 0, 0, p.r,  //
-      0, 0, -p.r, 0,  //
+  A << 0, 0, 0, p.r,    //
+      0, 0, -p.r, 0,    //
       0, p.k, -p.s, 0,  //
       -p.k, 0, 0, -p.s;
   auto jac = [A, p, leg_at](const State<4>&, Jacobian<4>& J, double, State<4>& dfdt, double u) {
@@ -145,11 +145,13 @@ Problem<4> make_geographic_problem(const GeographicParams& p, VelocityFunction v
   auto rhs = [p, vf](const State<4>& x, State<4>& dx, double t, double mid) {
     const auto [v, f] = vf(t, mid);
     const cplx w{x[0], x[1]}, th{x[2], x[3]};
-    const cplx dw = -I * p.r * th - V_abs(p, v) / p.R;                 // (7.7)
-    const cplx dth = -p.s * th - I * p.k * w + I * (p.k / p.g) * f;   // (7.7)
+    const cplx dw = -I * p.r * th - V_abs(p, v) / p.R;               // (7.7)
+    const cplx dth = -p.s * th - I * p.k * w + I * (p.k / p.g) * f;  // (7.7)
     dx = {dw.real(), dw.imag(), dth.real(), dth.imag()};
   };
-  pr.rhs = [rhs](const State<4>& x, State<4>& dx, double t) { rhs(x, dx, t, std::numeric_limits<double>::quiet_NaN()); };
+  pr.rhs = [rhs](const State<4>& x, State<4>& dx, double t) {
+    rhs(x, dx, t, std::numeric_limits<double>::quiet_NaN());
+  };
   pr.piece = pieces_by_midpoint<4>(rhs, nullptr);
   pr.lti_absent_reason = "the velocity history is a general function, not constant-coefficient legs";
   pr.x0 = x0;

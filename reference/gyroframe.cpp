@@ -16,8 +16,8 @@ FrameInputs frame_inputs(const Ellipsoid& E, double phi0, const ShipVelocity& v)
   const Jet s = sin(phi), c = cos(phi), t = s / c;
   const Jet w = 1.0 + (-E.e2) * (s * s);
   const Jet r1 = E.a * pow_m(w, -0.5), r2 = (E.a * (1 - E.e2)) * pow_m(w, -1.5);  // (2.3)
-  const Jet Vx = vE + E.U * (r1 * c), Vy = vN;                                      // (2.5)
-  const Jet th = atan2(r1 * Vy, r2 * Vx);                                            // (3.1)
+  const Jet Vx = vE + E.U * (r1 * c), Vy = vN;                                    // (2.5)
+  const Jet th = atan2(r1 * Vy, r2 * Vx);                                         // (3.1)
   // w* (2.10) as first-order information: values and first derivatives (jets).  Its ξ, η
   // parts need v' as a jet: (v', v'') — the third derivative is not needed for d/dt.
   const Jet vE1{v.vE1, v.vE2, 0}, vN1{v.vN1, v.vN2, 0};
@@ -43,8 +43,8 @@ double merkin_cos_eps(const Gyroframe& G, const FrameInputs& in) {
   return G.ml * in.wy / (2 * G.B * in.omega);  // (5.3) with M'_x = 0
 }
 
-Problem<6> make_gyroframe_problem(const Ellipsoid& E, const Gyroframe& G, ShipMotion motion,
-                                  const State<6>& x0, std::vector<double> times) {
+Problem<6> make_gyroframe_problem(const Ellipsoid& E, const Gyroframe& G, ShipMotion motion, const State<6>& x0,
+                                  std::vector<double> times) {
   if (!(G.B > 0) || !(G.ml > 0)) throw std::invalid_argument("gyroframe: B and ml must be > 0");
   Problem<6> pr;
   pr.rhs = [E, G, motion](const State<6>& x, State<6>& dx, double t) {
@@ -65,7 +65,8 @@ Problem<6> make_gyroframe_problem(const Ellipsoid& E, const Gyroframe& G, ShipMo
     const double g = E.g;
     // Merkin (5.1), right-hand sides
     const double Ra_rhs = G.ml * (-in.wx * sa * cb + in.wy * ca * cb + (g + in.wz) * sb) - Mx;
-    const double Rb_rhs = G.ml * (in.wx * (ca * cg - sa * sb * sg) + in.wy * (sa * cg + ca * sb * sg) - (g + in.wz) * cb * sg) + My;
+    const double Rb_rhs =
+        G.ml * (in.wx * (ca * cg - sa * sb * sg) + in.wy * (sa * cg + ca * sb * sg) - (g + in.wz) * cb * sg) + My;
     // The first and third equations are linear in P = α' + ω and Q = β'.
     const double twoBc = 2 * G.B * ce, twoBs = 2 * G.B * se;
     const double Ra = Ra_rhs / twoBc - in.omega1 * (sa * sg - ca * sb * cg);

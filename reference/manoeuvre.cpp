@@ -6,8 +6,7 @@
 
 namespace gyro {
 
-SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0,
-                                   std::vector<ManoeuvreSegment> segments)
+SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0, std::vector<ManoeuvreSegment> segments)
     : t0_(t0), segs_(std::move(segments)) {
   if (segs_.empty()) throw std::invalid_argument("a manoeuvre needs at least one segment");
   double t = t0, v = v0, psi = psi0;

@@ -13,7 +13,7 @@ std::array<double, 2> short_acceleration_end(double s, double k, double dv, doub
 }
 
 std::array<double, 2> short_acceleration_after_s0(double k, double r, double dv, double g, double tau) {
-  const double q = std::sqrt(k * r);  // (3.6) with s = 0
+  const double q = std::sqrt(k * r);                                                                // (3.6) with s = 0
   return {std::sqrt(r / k) * (k * dv / g) * std::sin(q * tau), -(k * dv / g) * std::cos(q * tau)};  // (5.12)
 }
 

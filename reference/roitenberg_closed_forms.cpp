@@ -16,8 +16,7 @@ Damping damping_regime(double s, double kr) {
 
 double q_of(double s, double kr) {
   const double disc = kr - 0.25 * s * s;
-  if (!(disc > 0))
-    throw ClosedFormDomainError("q = sqrt(kr - s^2/4) of (3.6) needs kr > s^2/4 (under-damped)");
+  if (!(disc > 0)) throw ClosedFormDomainError("q = sqrt(kr - s^2/4) of (3.6) needs kr > s^2/4 (under-damped)");
   return std::sqrt(disc);  // Roitenberg (3.6)
 }
 
@@ -75,8 +74,7 @@ std::array<T, 2> damped_pair(T a0, T d0, double s, double k, double r, double t)
   return {a, d};
 }
 
-template std::array<double, 2> damped_pair<double>(double, double, double, double, double,
-                                                   double);
+template std::array<double, 2> damped_pair<double>(double, double, double, double, double, double);
 template std::array<cd, 2> damped_pair<cd>(cd, cd, double, double, double, double);
 
 namespace {
@@ -109,14 +107,12 @@ State4 plus(const State4& a, const State4& b) {
 
 }  // namespace
 
-State4 fixed_base_solution(const VerticalParams& p, double psi, double v, const State4& x0,
-                           double t) {
+State4 fixed_base_solution(const VerticalParams& p, double psi, double v, const State4& x0, double t) {
   const State4 eq = speed_deviation(p, psi, v);  // (3.7)/(3.8)
   return plus(eq, free_motion(p, minus(x0, eq), t));
 }
 
-std::array<double, 2> rolling_particular(double s, double k, double r, double m, double amp,
-                                         double t) {
+std::array<double, 2> rolling_particular(double s, double k, double r, double m, double amp, double t) {
   const double kr = k * r;
   // (4.3)'s m⁴ + m²(s² − 2kr) + k²r², written (m² − kr)² + m² s² so that it does not cancel
   // near the free frequency (the expanded sum is 0 or negative in rounding at a relative
@@ -130,8 +126,7 @@ std::array<double, 2> rolling_particular(double s, double k, double r, double m,
   return {alpha, delta};
 }
 
-std::array<double, 2> rolling_particular_as_printed(double s, double k, double r, double m,
-                                                    double amp, double t) {
+std::array<double, 2> rolling_particular_as_printed(double s, double k, double r, double m, double amp, double t) {
   const double kr = k * r;
   const double den = (m * m - kr) * (m * m - kr) + m * m * s * s;  // (4.3), as above
   if (!(den > 0)) throw ClosedFormDomainError("(4.3): denominator vanishes (m^2 = kr, s = 0)");
@@ -141,8 +136,8 @@ std::array<double, 2> rolling_particular_as_printed(double s, double k, double r
   return {alpha, delta};
 }
 
-State4 rolling_solution(const VerticalParams& p, double psi, double v, double m, double amp,
-                        const State4& x0, double t) {
+State4 rolling_solution(const VerticalParams& p, double psi, double v, double m, double amp, const State4& x0,
+                        double t) {
   const State4 eq = speed_deviation(p, psi, v);
   auto forced = [&](double tt) {
     State4 f{};
@@ -155,8 +150,7 @@ State4 rolling_solution(const VerticalParams& p, double psi, double v, double m,
   return plus(plus(eq, forced(t)), free_motion(p, dev0, t));
 }
 
-std::array<double, 2> acceleration_from_rest(double s, double k, double r, double j, double g,
-                                             double t) {
+std::array<double, 2> acceleration_from_rest(double s, double k, double r, double j, double g, double t) {
   const double q = q_of(s, k * r);
   const double e = std::exp(-0.5 * s * t);
   // Roitenberg (5.5)
@@ -174,8 +168,7 @@ State4 acceleration_solution(const VerticalParams& p, double j, const State4& x0
 
 std::array<double, 5> characteristic_polynomial(double s, double kr, double w) {
   // Roitenberg (5.15)
-  return {1.0, 2 * s, 2 * (kr + w * w) + s * s, 2 * s * (kr + w * w),
-          (kr - w * w) * (kr - w * w) + w * w * s * s};
+  return {1.0, 2 * s, 2 * (kr + w * w) + s * s, 2 * s * (kr + w * w), (kr - w * w) * (kr - w * w) + w * w * s * s};
 }
 
 double hurwitz_expression(const std::array<double, 5>& a) {
@@ -189,8 +182,7 @@ double hurwitz_closed_form(double s, double kr, double w) {
 State4 circulation_particular(double s, double k, double r, double v, double w, double g) {
   const double kr = k * r;
   const double den = (kr - w * w) * (kr - w * w) + s * s * w * w;  // (5.36)
-  if (!(den > 0))
-    throw ClosedFormDomainError("(5.36): no steady solution at omega^2 = kr with s = 0 (resonance)");
+  if (!(den > 0)) throw ClosedFormDomainError("(5.36): no steady solution at omega^2 = kr with s = 0 (resonance)");
   const double c = v * w / g;  // vω/g (the text prints rω/g in β and γ)
   State4 x{};
   x[ALPHA] = -kr * (kr - w * w) / den * c;
@@ -227,8 +219,7 @@ State4 circulation_from_rest_s0(double k, double r, double v, double w, double g
   return x;
 }
 
-State4 circulation_solution(const VerticalParams& p, double v, double w, const State4& x0,
-                            double t) {
+State4 circulation_solution(const VerticalParams& p, double v, double w, const State4& x0, double t) {
   const State4 xp = circulation_particular(p.s, p.k, p.r, v, w, p.g);  // (5.36)
   const State4 dev = minus(x0, xp);
   const cd w0{dev[ALPHA], dev[BETA]}, th0{dev[GAMMA], dev[DELTA]};

@@ -14,8 +14,7 @@ PrecessionModel::PrecessionModel(VerticalParams p, SmoothManoeuvre inputs, Form 
   if (!in_) throw std::invalid_argument("precession model needs an input history");
 }
 
-PrecessionModel::PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs,
-                                 Form form)
+PrecessionModel::PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs, Form form)
     : p_(p), seg_(std::move(inputs)), form_(form) {
   if (!seg_) throw std::invalid_argument("precession model needs an input history");
 }
@@ -41,8 +40,7 @@ void PrecessionModel::rhs(const State4& x, State4& dxdt, double t, double mid) c
     // Roitenberg (6.3)/(7.1) with the rolling term: w = α + iβ, θ = γ + iδ.
     const cd wv{x[ALPHA], x[BETA]}, th{x[GAMMA], x[DELTA]};
     const cd dw = -I * w * wv - I * r * th - c * std::exp(I * in.psi) - I * in.v * inv_R;
-    const cd dth = -I * w * th - s * th - I * k * wv - (k / g) * (in.v_dot + I * in.v * w) +
-                   I * k * in.roll;
+    const cd dth = -I * w * th - s * th - I * k * wv - (k / g) * (in.v_dot + I * in.v * w) + I * k * in.roll;
     dxdt[ALPHA] = dw.real();
     dxdt[BETA] = dw.imag();
     dxdt[GAMMA] = dth.real();
@@ -121,8 +119,7 @@ Generators generators(double omega, double roll_freq, bool rolling) {
 
 }  // namespace
 
-PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, double t_end,
-                         Form form) {
+PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, double t_end, Form form) {
   PiecewiseLti<4> out;
   const auto& segs = m.segments();
   const double c = p.U * std::cos(p.phi);
@@ -207,18 +204,17 @@ PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, dou
 namespace {
 
 template <class Inputs>
-Problem<4> base_problem(const VerticalParams& p, Inputs in, const State4& x0,
-                        std::vector<double> times, Form form) {
+Problem<4> base_problem(const VerticalParams& p, Inputs in, const State4& x0, std::vector<double> times, Form form) {
   auto model = std::make_shared<PrecessionModel>(p, std::move(in), form);
   Problem<4> pr;
   pr.rhs = [model](const State4& x, State4& dx, double t) { model->rhs(x, dx, t); };
-  pr.jacobian = [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt) {
-    model->jacobian(x, J, t, dfdt);
-  };
+  pr.jacobian = [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt) { model->jacobian(x, J, t, dfdt); };
   if (model->piecewise())
-    pr.piece = pieces_by_midpoint<4>(
-        [model](const State4& x, State4& dx, double t, double mid) { model->rhs(x, dx, t, mid); },
-        [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt, double mid) { model->jacobian(x, J, t, dfdt, mid); });
+    pr.piece =
+        pieces_by_midpoint<4>([model](const State4& x, State4& dx, double t, double mid) { model->rhs(x, dx, t, mid); },
+                              [model](const State4& x, Jacobian<4>& J, double t, State4& dfdt, double mid) {
+                                model->jacobian(x, J, t, dfdt, mid);
+                              });
   pr.x0 = x0;
   pr.times = std::move(times);
   pr.t0 = 0.0;
@@ -227,8 +223,8 @@ Problem<4> base_problem(const VerticalParams& p, Inputs in, const State4& x0,
 
 }  // namespace
 
-Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m,
-                        const State4& x0, std::vector<double> times, Form form) {
+Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m, const State4& x0,
+                        std::vector<double> times, Form form) {
   Problem<4> pr = base_problem(p, m, x0, std::move(times), form);
   pr.t0 = m->t0();
   pr.breakpoints = m->boundaries();
@@ -237,8 +233,8 @@ Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentMa
   return pr;
 }
 
-Problem<4> make_problem(const VerticalParams& p, SmoothManoeuvre m, const State4& x0,
-                        std::vector<double> times, Form form) {
+Problem<4> make_problem(const VerticalParams& p, SmoothManoeuvre m, const State4& x0, std::vector<double> times,
+                        Form form) {
   Problem<4> pr = base_problem(p, std::move(m), x0, std::move(times), form);
   pr.lti_absent_reason = "the manoeuvre is a general smooth input, not constant-coefficient segments";
   return pr;

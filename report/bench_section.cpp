@@ -34,7 +34,8 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
   auto is_cvode = [&](const std::string& s) { return cvode.count(s) > 0; };
   auto is_exact = [&](const std::string& s) { return exact.count(s) > 0; };
   // The comparison needs the peer: a build without CVODE has no row of it, and no comparison.
-  const bool have_cvode = std::any_of(b.rows.begin(), b.rows.end(), [&](const BenchRow& r) { return is_cvode(r.solver); });
+  const bool have_cvode =
+      std::any_of(b.rows.begin(), b.rows.end(), [&](const BenchRow& r) { return is_cvode(r.solver); });
   // case → solver → points
   std::map<std::string, std::map<std::string, std::vector<const BenchRow*>>> by;
   std::vector<std::string> case_order;
@@ -56,16 +57,22 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
       ctx += k + " = " + v + "; ";
   d.p("From Google Benchmark (benchmarks/bench_solve.cpp, the wp/ benchmarks): every case of the work–precision study "
       "× every solver × every rung of its ladder (adaptive rtol 1e-4..1e-12 with atol = rtol × state scale; fixed step "
-      "the order-check dt ladder; expm one rung), timed per solve. Time = median CPU time over " + std::to_string(reps) +
-      " repetition(s) (largest coefficient of variation " + fmt::format("{:.0f}%", 100 * worst_cv) +
-      "); error = relative l-infinity error at 11 output times (n_out = 10: the tolerance, not the output grid, sets the steps; r2-nutation: against expm on the full "
+      "the order-check dt ladder; expm one rung), timed per solve. Time = median CPU time over " +
+      std::to_string(reps) + " repetition(s) (largest coefficient of variation " +
+      fmt::format("{:.0f}%", 100 * worst_cv) +
+      "); error = relative l-infinity error at 11 output times (n_out = 10: the tolerance, not the output grid, sets "
+      "the steps; r2-nutation: against expm on the full "
       "equations). Timings are of one run on a shared machine: compare ratios within this page, not across runs. "
-      "Source: " + b.source + "; context: " + ctx + "data in work_time.csv.");
+      "Source: " +
+      b.source + "; context: " + ctx + "data in work_time.csv.");
 
   // ---- CSV of every point --------------------------------------------------------------------
   {
-    Table t{"work_time", "", {"case", "solver", "rung", "parameter", "rel_error", "cpu_time_us", "cv", "repetitions",
-                              "rhs_evals", "steps_accepted", "steps_rejected"}, {}};
+    Table t{"work_time",
+            "",
+            {"case", "solver", "rung", "parameter", "rel_error", "cpu_time_us", "cv", "repetitions", "rhs_evals",
+             "steps_accepted", "steps_rejected"},
+            {}};
     for (const auto& c : case_order)
       for (const auto& [s, pts] : by[c])
         for (const BenchRow* p : pts)
@@ -78,7 +85,10 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
   }
 
   // ---- time to accuracy --------------------------------------------------------------------
-  Table tcsv{"time_to_accuracy", "", {"case", "target", "solver", "rung", "rel_error", "cpu_time_us", "rhs_evals", "ratio_to_fastest"}, {}};
+  Table tcsv{"time_to_accuracy",
+             "",
+             {"case", "target", "solver", "rung", "rel_error", "cpu_time_us", "rhs_evals", "ratio_to_fastest"},
+             {}};
   std::vector<std::vector<std::string>> winners;
   std::vector<std::vector<std::string>> cvode_rows;
   for (const auto& c : case_order) {
@@ -88,12 +98,15 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
       for (const auto& [s, pts] : by[c]) {
         if (const BenchRow* p = cheapest(pts, target)) reach.emplace_back(p->cpu_time_us, p);
         for (const BenchRow* p : pts)
-          if (p->rel_error <= target && p->counters.rhs_evals > 0 && (!by_rhs || p->counters.rhs_evals < by_rhs->counters.rhs_evals)) by_rhs = p;
+          if (p->rel_error <= target && p->counters.rhs_evals > 0 &&
+              (!by_rhs || p->counters.rhs_evals < by_rhs->counters.rhs_evals))
+            by_rhs = p;
       }
       std::sort(reach.begin(), reach.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       for (const auto& [t, p] : reach)
         tcsv.rows.push_back({c, fmt::format("{:.0e}", target), p->solver, p->rung, fmt::format("{:.3e}", p->rel_error),
-                             fmt::format("{:.6g}", t), count(p->counters.rhs_evals), fmt::format("{:.3f}", t / reach.front().first)});
+                             fmt::format("{:.6g}", t), count(p->counters.rhs_evals),
+                             fmt::format("{:.3f}", t / reach.front().first)});
       std::string order;
       for (std::size_t i = 0; i < reach.size() && i < 4; ++i)
         order += (i ? ", " : "") + reach[i].second->solver + " " + us(reach[i].first) + " µs";
@@ -113,9 +126,14 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
           if (!is_cvode(p->solver) && !ours) ours = p;
           if (!is_cvode(p->solver) && !is_exact(p->solver) && !stepper) stepper = p;
         }
-        auto cell = [](const BenchRow* p) { return p ? p->solver + " (" + p->rung + ") " + us(p->cpu_time_us) + " µs" : std::string("not reached"); };
-        auto ratio = [&](const BenchRow* p) { return p && cv ? fmt::format("{:.1f}", cv->cpu_time_us / p->cpu_time_us) : std::string("—"); };
-        cvode_rows.push_back({c, fmt::format("{:.0e}", target), cell(ours), cell(stepper), cell(cv), ratio(ours), ratio(stepper)});
+        auto cell = [](const BenchRow* p) {
+          return p ? p->solver + " (" + p->rung + ") " + us(p->cpu_time_us) + " µs" : std::string("not reached");
+        };
+        auto ratio = [&](const BenchRow* p) {
+          return p && cv ? fmt::format("{:.1f}", cv->cpu_time_us / p->cpu_time_us) : std::string("—");
+        };
+        cvode_rows.push_back(
+            {c, fmt::format("{:.0e}", target), cell(ours), cell(stepper), cell(cv), ratio(ours), ratio(stepper)});
       }
     }
   }
@@ -132,7 +150,8 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
   {
     std::map<std::string, std::pair<double, double>> sums;
     for (const auto& p : b.rows)
-      if (p.counters.steps_accepted > 0 && std::find(lti_cases.begin(), lti_cases.end(), p.case_id) != lti_cases.end()) {
+      if (p.counters.steps_accepted > 0 &&
+          std::find(lti_cases.begin(), lti_cases.end(), p.case_id) != lti_cases.end()) {
         sums[p.solver].first += p.cpu_time_us;
         sums[p.solver].second += static_cast<double>(p.counters.steps_accepted);
       }
@@ -144,17 +163,23 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
     d.p("The cases the exact propagator solves: the fastest gyrobench solver, and the fastest of its stepping "
         "solvers (expm left out), against the faster of cvode_adams and cvode_bdf, each at its cheapest rung reaching "
         "the target (ratio = CVODE time / gyrobench time; the target for the best solver is >= 10). CPU time "
-        "per accepted step over all rungs of these cases: " + per_step + ".");
-    d.table({"case", "target", "fastest gyrobench solver", "fastest stepping solver", "fastest CVODE",
-             "ratio (best)", "ratio (stepping)"},
+        "per accepted step over all rungs of these cases: " +
+        per_step + ".");
+    d.table({"case", "target", "fastest gyrobench solver", "fastest stepping solver", "fastest CVODE", "ratio (best)",
+             "ratio (stepping)"},
             cvode_rows);
   }
 
   // ---- figures -------------------------------------------------------------------------------
   d.h(3, "Error against time");
   for (const auto& c : case_order) {
-    Figure f{"work-time", c + ": error against CPU time per solve", "median CPU time per solve [us]", "rel linf error",
-             true, true, {}};
+    Figure f{"work-time",
+             c + ": error against CPU time per solve",
+             "median CPU time per solve [us]",
+             "rel linf error",
+             true,
+             true,
+             {}};
     for (const auto& [s, pts] : by[c]) {
       Series se;
       se.label = s;
@@ -173,7 +198,7 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
       if (planned.stem == stem) throw ReportInputError("figure '" + stem + "' is given twice");
     out.figures.push_back({stem, std::move(f)});
     d.image("figures/" + stem + ".png", c + ": relative error against median CPU time per solve, every solver over "
-                                         "its ladder, points in ladder order (lower left is better).");
+                                            "its ladder, points in ladder order (lower left is better).");
   }
 }
 

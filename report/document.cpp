@@ -2,8 +2,8 @@
 
 #include <cctype>
 #include <regex>
-#include <string_view>
 #include <sstream>
+#include <string_view>
 
 namespace gyro::report {
 
@@ -13,10 +13,9 @@ namespace {
 // letter; a digit after it, directly or after _, as a subscript (omega1 -> ω₁, sigma_1 -> σ₁).
 std::string greek_words(const std::string& s) {
   static const std::pair<std::string_view, std::string_view> greek[] = {
-      {"omega", "ω"}, {"Omega", "Ω"}, {"nu", "ν"}, {"pi", "π"}, {"eps", "ε"}, {"epsilon", "ε"},
-      {"lambda", "λ"}, {"mu", "μ"}, {"phi", "φ"}, {"psi", "ψ"}, {"chi", "χ"}, {"alpha", "α"},
-      {"beta", "β"}, {"gamma", "γ"}, {"delta", "δ"}, {"theta", "θ"}, {"sigma", "σ"}, {"tau", "τ"},
-      {"Delta", "Δ"}, {"inf", "∞"}};
+      {"omega", "ω"}, {"Omega", "Ω"}, {"nu", "ν"},    {"pi", "π"},  {"eps", "ε"},   {"epsilon", "ε"}, {"lambda", "λ"},
+      {"mu", "μ"},    {"phi", "φ"},   {"psi", "ψ"},   {"chi", "χ"}, {"alpha", "α"}, {"beta", "β"},    {"gamma", "γ"},
+      {"delta", "δ"}, {"theta", "θ"}, {"sigma", "σ"}, {"tau", "τ"}, {"Delta", "Δ"}, {"inf", "∞"}};
   static const char* const sub[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
   auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
   std::string out;
@@ -64,7 +63,7 @@ std::string pretty_plain(std::string s) {
     r.emplace_back(std::regex(R"(\bsqrt\(([A-Za-z0-9]+)\))"), "√$1");
     r.emplace_back(std::regex(R"(\bsqrt\()"), "√(");
     const std::pair<const char*, const char*> sup[] = {{"\\^-1\\b", "⁻¹"}, {"\\^1\\b", "¹"}, {"\\^2\\b", "²"},
-                                                       {"\\^3\\b", "³"}, {"\\^4\\b", "⁴"}, {"\\^N\\b", "ᴺ"}};
+                                                       {"\\^3\\b", "³"},   {"\\^4\\b", "⁴"}, {"\\^N\\b", "ᴺ"}};
     for (const auto& [a, b] : sup) r.emplace_back(std::regex(a), b);
     r.emplace_back(std::regex("<="), "≤");
     r.emplace_back(std::regex(">="), "≥");
@@ -99,9 +98,12 @@ std::string inline_text(const std::string& s, bool html, std::string (*escape)(c
 std::string md_cell(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '|') o += "\\|";
-    else if (c == '\n') o += ' ';
-    else o += c;
+    if (c == '|')
+      o += "\\|";
+    else if (c == '\n')
+      o += ' ';
+    else
+      o += c;
   }
   return o;
 }
@@ -110,11 +112,20 @@ std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -130,8 +141,10 @@ std::string anchor_of(const std::string& heading) {
   for (std::size_t i = 0; i < text.size();) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c < 0x80) {
-      if (std::isalnum(c) || c == '-' || c == '_') out += static_cast<char>(std::tolower(c));
-      else if (c == ' ') out += '-';
+      if (std::isalnum(c) || c == '-' || c == '_')
+        out += static_cast<char>(std::tolower(c));
+      else if (c == ' ')
+        out += '-';
       ++i;
       continue;
     }
@@ -151,9 +164,7 @@ namespace {
 std::string md(const std::string& s) { return inline_text(s, false, nullptr); }
 std::string ht(const std::string& s) { return inline_text(s, true, esc); }
 
-std::string svg_of(const std::string& png) {
-  return png.size() > 4 ? png.substr(0, png.size() - 4) + ".svg" : png;
-}
+std::string svg_of(const std::string& png) { return png.size() > 4 ? png.substr(0, png.size() - 4) + ".svg" : png; }
 
 }  // namespace
 
@@ -251,17 +262,20 @@ std::string Doc::markdown() const {
       case Block::heading:
         o << std::string(static_cast<std::size_t>(b.level), '#') << ' ' << md(b.text) << "\n\n";
         break;
-      case Block::paragraph: o << md(b.text) << "\n\n"; break;
+      case Block::paragraph:
+        o << md(b.text) << "\n\n";
+        break;
       case Block::list:
-        for (const auto& i : b.items)
-          o << "- " << (b.links ? "[" + md(i) + "](#" + anchor_of(i) + ")" : md(i)) << '\n';
+        for (const auto& i : b.items) o << "- " << (b.links ? "[" + md(i) + "](#" + anchor_of(i) + ")" : md(i)) << '\n';
         o << '\n';
         break;
       case Block::image:
         o << "![" << md_cell(md(b.text)) << "](" << b.src << ")  \n*" << md(b.text) << "* ([SVG](" << svg_of(b.src)
           << "))\n\n";
         break;
-      case Block::table: o << markdown_table(b.table_data) << '\n'; break;
+      case Block::table:
+        o << markdown_table(b.table_data) << '\n';
+        break;
     }
   }
   return o.str();
@@ -279,7 +293,9 @@ std::string Doc::html(const std::string& title) const {
       case Block::heading:
         o << "<h" << b.level << " id=\"" << esc(anchor_of(b.text)) << "\">" << ht(b.text) << "</h" << b.level << ">\n";
         break;
-      case Block::paragraph: o << "<p>" << ht(b.text) << "</p>\n"; break;
+      case Block::paragraph:
+        o << "<p>" << ht(b.text) << "</p>\n";
+        break;
       case Block::list:
         o << "<ul>\n";
         for (const auto& i : b.items)
@@ -290,7 +306,9 @@ std::string Doc::html(const std::string& title) const {
         o << "<figure><img src=\"" << esc(b.src) << "\" alt=\"" << esc(pretty_plain(b.text)) << "\"><figcaption>"
           << ht(b.text) << " (<a href=\"" << esc(svg_of(b.src)) << "\">SVG</a>)</figcaption></figure>\n";
         break;
-      case Block::table: o << html_table(b.table_data); break;
+      case Block::table:
+        o << html_table(b.table_data);
+        break;
     }
   }
   o << "</body></html>\n";

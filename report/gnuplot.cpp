@@ -21,9 +21,12 @@ std::string quote_gp(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) q += ' ';
-    else if (c == '\'') q += "''";
-    else q += c;
+    if (u < 0x20 || u == 0x7f)
+      q += ' ';
+    else if (c == '\'')
+      q += "''";
+    else
+      q += c;
   }
   return q + "'";
 }
@@ -62,8 +65,10 @@ void GnuplotRenderer::render(const Figure& fig, const std::filesystem::path& dir
     g << "set xlabel " << quote_gp(fig.xlabel) << " noenhanced\nset ylabel " << quote_gp(fig.ylabel) << " noenhanced\n";
     g << "set grid\nset key outside right top noenhanced\n";
     if (fig.logx) g << "set logscale x\nset format x '10^{%L}'\n";
-    if (fig.logy) g << "set logscale y\nset format y '10^{%L}'\n";
-    else g << "set format y '%.7g'\n";  // close values stay distinct on a linear axis
+    if (fig.logy)
+      g << "set logscale y\nset format y '10^{%L}'\n";
+    else
+      g << "set format y '%.7g'\n";  // close values stay distinct on a linear axis
     std::string plot = "plot ";
     bool any = false;
     for (std::size_t s = 0; s < fig.series.size(); ++s) {
@@ -73,15 +78,15 @@ void GnuplotRenderer::render(const Figure& fig, const std::filesystem::path& dir
       // look alike.
       const std::string style = " lc " + std::to_string(s % 8 + 1) + " dt " + std::to_string(s / 8 + 1);
       plot += quote_gp(dat.filename().string()) + " index " + std::to_string(s) + " using 1:2 with " +
-              (fig.series[s].points ? "linespoints pt " + std::to_string(s % 12 + 1) + " ps 1.0" : std::string("lines lw 1.5")) +
+              (fig.series[s].points ? "linespoints pt " + std::to_string(s % 12 + 1) + " ps 1.0"
+                                    : std::string("lines lw 1.5")) +
               style + " title " + quote_gp(fig.series[s].label);
       any = true;
     }
     if (!any) plot = "set label 1 'no data on these axes' at graph 0.4, graph 0.5\nplot [0:1][0:1] NaN notitle";
     for (const char* term : {"pngcairo size 960,600 font 'sans,10'", "svg size 960,600 dynamic font 'sans,10'"}) {
       const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";
-      g << "set terminal " << term << "\nset output " << quote_gp(stem + ext) << "\n" << plot
-        << "\nunset output\n";
+      g << "set terminal " << term << "\nset output " << quote_gp(stem + ext) << "\n" << plot << "\nunset output\n";
     }
     write_file(gp, g.str());
   }

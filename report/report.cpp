@@ -27,8 +27,12 @@ std::string opt(const std::optional<double>& x) { return x ? fmt::format("{:.6g}
 
 // A claim's expected and observed numbers as the tables print them: the orders of a ladder claim,
 // else the printed and the computed value.
-std::optional<double> claim_expected(const ClaimRecord& c) { return c.expected_order ? c.expected_order : c.expected_value; }
-std::optional<double> claim_observed(const ClaimRecord& c) { return c.observed_order ? c.observed_order : c.computed_value; }
+std::optional<double> claim_expected(const ClaimRecord& c) {
+  return c.expected_order ? c.expected_order : c.expected_value;
+}
+std::optional<double> claim_observed(const ClaimRecord& c) {
+  return c.observed_order ? c.observed_order : c.computed_value;
+}
 
 // The "observed" column of a solver check: an order or a slope (an accuracy row's measure is
 // its error, in its own columns).
@@ -44,8 +48,8 @@ std::string env_value(const VerifyDocument& d, const std::string& key) {
 
 struct CaseSection {
   const CaseRecord* info = nullptr;
-  std::vector<const VerifyRow*> rows;      // solver checks (and failures inside claims)
-  std::vector<const ClaimRecord*> claims;  // as verify measured them
+  std::vector<const VerifyRow*> rows;                       // solver checks (and failures inside claims)
+  std::vector<const ClaimRecord*> claims;                   // as verify measured them
   std::vector<std::pair<std::string, std::string>> images;  // (png relative path, caption)
 };
 
@@ -83,10 +87,17 @@ class Builder {
       s.images.emplace_back("figures/" + stem + ".png", caption);
     };
     if (rec.kind != "asymptotic") {
-      Figure et{"error-time", id + ": error against time (verify settings)", "t [s]", "max |error| / state scale", false, true, {}};
+      Figure et{"error-time",
+                id + ": error against time (verify settings)",
+                "t [s]",
+                "max |error| / state scale",
+                false,
+                true,
+                {}};
       Figure conv{"convergence", id + ": fixed-step convergence", "dt [s]", "rel linf error", true, true, {}};
       Figure tol{"tolerance", id + ": tolerance proportionality", "rtol", "rel linf error", true, true, {}};
-      Figure work{"work-precision", id + ": work against precision", "RHS evaluations", "rel linf error", true, true, {}};
+      Figure work{
+          "work-precision", id + ": work against precision", "RHS evaluations", "rel linf error", true, true, {}};
       for (const VerifyRow* row : s.rows) {
         Series ladder, wp;
         ladder.points = wp.points = true;
@@ -106,14 +117,25 @@ class Builder {
           tol.series.push_back(ladder);
           work.series.push_back(wp);
         }
-        if (!row->history_t.empty()) et.series.push_back(Series{row->solver, row->history_t, row->history_rel_error, false});
+        if (!row->history_t.empty())
+          et.series.push_back(Series{row->solver, row->history_t, row->history_rel_error, false});
       }
-      draw(et, "Relative error against time of every solver at the verification settings (expm; adaptive rtol 1e-10; fixed step at the finest rung).");
+      draw(et,
+           "Relative error against time of every solver at the verification settings (expm; adaptive rtol 1e-10; fixed "
+           "step at the finest rung).");
       draw(conv, "Fixed-step solvers: error against step size; the legend gives the fitted order.");
       draw(tol, "Adaptive solvers: error against rtol (atol = rtol x state scale); the legend gives the fitted slope.");
-      draw(work, "Work against precision: error against right-hand-side evaluations over the dt and rtol ladders (expm needs none).");
+      draw(work,
+           "Work against precision: error against right-hand-side evaluations over the dt and rtol ladders (expm needs "
+           "none).");
     }
-    Figure cl{"claims", id + ": approximation error against the small parameter", "small parameter", "relative error", true, true, {}};
+    Figure cl{"claims",
+              id + ": approximation error against the small parameter",
+              "small parameter",
+              "relative error",
+              true,
+              true,
+              {}};
     for (const ClaimRecord* claim : s.claims) {
       if (claim->ladder.size() < 2) continue;
       Series se;
@@ -125,7 +147,9 @@ class Builder {
       }
       cl.series.push_back(std::move(se));
     }
-    draw(cl, "Each ladder claim: the printed approximation's error against the exact solution of the model as its small parameter shrinks; the legend gives the fitted order (three finest rungs).");
+    draw(cl,
+         "Each ladder claim: the printed approximation's error against the exact solution of the model as its small "
+         "parameter shrinks; the legend gives the fitted order (three finest rungs).");
     for (const auto& f : rec.figures) draw(f, f.title);
     for (const auto& t : rec.tables)
       if (!is_file_name_part(id + "-" + t.name))
@@ -141,35 +165,47 @@ class Builder {
 
 // The CSV files: every check, every ladder point, every claim, the audit, the cases' tables.
 void add_csv(Report& out, const std::vector<CaseSection>& sections) {
-  Table a{"accuracy", "", {"case", "solver", "check", "verdict", "final_rel", "linf_rel", "l2_rel", "scd", "final_abs",
-                           "linf_abs", "l2_abs", "rhs_evals", "jacobian_evals", "steps_accepted", "steps_rejected",
-                           "matrix_exponentials", "observed", "expected", "detail"}, {}};
+  Table a{"accuracy",
+          "",
+          {"case", "solver", "check", "verdict", "final_rel", "linf_rel", "l2_rel", "scd", "final_abs", "linf_abs",
+           "l2_abs", "rhs_evals", "jacobian_evals", "steps_accepted", "steps_rejected", "matrix_exponentials",
+           "observed", "expected", "detail"},
+          {}};
   Table l{"ladders", "", {"case", "solver", "check", "parameter", "rel_error", "rhs_evals"}, {}};
-  Table c{"claims", "", {"case", "claim", "verdict", "status", "source", "expected", "observed", "statement", "truth", "detail"}, {}};
-  Table au{"paper_audit", "", {"paper", "source", "case", "claim", "statement", "printed", "computed", "rel_diff", "status", "detail"}, {}};
+  Table c{"claims",
+          "",
+          {"case", "claim", "verdict", "status", "source", "expected", "observed", "statement", "truth", "detail"},
+          {}};
+  Table au{"paper_audit",
+           "",
+           {"paper", "source", "case", "claim", "statement", "printed", "computed", "rel_diff", "status", "detail"},
+           {}};
   auto e6 = [](double x) { return fmt::format("{:.6e}", x); };
   for (const auto& s : sections) {
     for (const VerifyRow* row : s.rows) {
       if (row->check == "claim") continue;
       std::vector<std::string> r = {row->case_id, row->solver, row->check, std::string(verdict_name(row->verdict))};
       if (const auto& e = row->errors)
-        r.insert(r.end(), {e6(e->final_rel), e6(e->linf_rel), e6(e->l2_rel), fmt::format("{:.3f}", e->scd), e6(e->final_abs),
-                           e6(e->linf_abs), e6(e->l2_abs)});
+        r.insert(r.end(), {e6(e->final_rel), e6(e->linf_rel), e6(e->l2_rel), fmt::format("{:.3f}", e->scd),
+                           e6(e->final_abs), e6(e->linf_abs), e6(e->l2_abs)});
       else
         r.insert(r.end(), 7, std::string());
       const Counters& k = row->counters;
-      r.insert(r.end(), {std::to_string(k.rhs_evals), std::to_string(k.jacobian_evals), std::to_string(k.steps_accepted),
-                         std::to_string(k.steps_rejected), std::to_string(k.matrix_exponentials), opt(row_observed(*row)),
-                         opt(row->expected), row->detail});
+      r.insert(r.end(),
+               {std::to_string(k.rhs_evals), std::to_string(k.jacobian_evals), std::to_string(k.steps_accepted),
+                std::to_string(k.steps_rejected), std::to_string(k.matrix_exponentials), opt(row_observed(*row)),
+                opt(row->expected), row->detail});
       a.rows.push_back(std::move(r));
       for (const auto& p : row->ladder)
-        l.rows.push_back({row->case_id, row->solver, row->check, e6(p.parameter), e6(p.rel_error), std::to_string(p.rhs_evals)});
+        l.rows.push_back(
+            {row->case_id, row->solver, row->check, e6(p.parameter), e6(p.rel_error), std::to_string(p.rhs_evals)});
     }
     const std::string& id = s.info->id;
     for (const ClaimRecord* cl : s.claims) {
       c.rows.push_back({id, cl->claim, std::string(verdict_name(cl->verdict)), cl->status, cl->source,
                         opt(claim_expected(*cl)), opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
-      for (const auto& p : cl->ladder) l.rows.push_back({id, cl->claim, "claim", e6(p.parameter), e6(p.rel_error), "0"});
+      for (const auto& p : cl->ladder)
+        l.rows.push_back({id, cl->claim, "claim", e6(p.parameter), e6(p.rel_error), "0"});
       if (!cl->source.empty())
         au.rows.push_back({s.info->paper, cl->source, id, cl->claim, cl->statement, cl->printed, cl->computed,
                            opt(cl->rel_diff), cl->status, cl->detail});
@@ -254,7 +290,8 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     for (const auto& s : sections)
       for (const ClaimRecord* c : s.claims)
         if (!c->source.empty())
-          rows.push_back({c->source, s.info->id, c->statement, c->printed, c->computed, c->rel_diff ? sci(*c->rel_diff) : "", c->status});
+          rows.push_back({c->source, s.info->id, c->statement, c->printed, c->computed,
+                          c->rel_diff ? sci(*c->rel_diff) : "", c->status});
     d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
   }
   d.h(2, "Cases");
@@ -270,7 +307,8 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
         ". Reference: " + info.reference + ".");
     if (!info.parameters.empty()) {
       std::string ps = "Parameters: ";
-      for (const auto& [k, v] : info.parameters) ps += "`" + k + "` = " + fmt::format("{:.6g}", v) + ", ";  // as --set takes it
+      for (const auto& [k, v] : info.parameters)
+        ps += "`" + k + "` = " + fmt::format("{:.6g}", v) + ", ";  // as --set takes it
       ps.resize(ps.size() - 2);
       d.p(ps + ".");
     }
@@ -279,12 +317,11 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
       if (row->check == "claim") continue;
       const auto& e = row->errors;
       const auto o = row_observed(*row);
-      solver_rows.push_back({row->solver, row->check, std::string(verdict_name(row->verdict)),
-                             e ? sci(e->final_rel) : "", e ? sci(e->linf_rel) : "", e ? sci(e->l2_rel) : "",
-                             e ? fmt::format("{:.1f}", e->scd) : "", o ? fmt::format("{:.3f}", *o) : "",
-                             row->expected ? fmt::format("{:.0f}", *row->expected) : "",
-                             std::to_string(row->counters.rhs_evals), std::to_string(row->counters.steps_accepted),
-                             row->detail});
+      solver_rows.push_back(
+          {row->solver, row->check, std::string(verdict_name(row->verdict)), e ? sci(e->final_rel) : "",
+           e ? sci(e->linf_rel) : "", e ? sci(e->l2_rel) : "", e ? fmt::format("{:.1f}", e->scd) : "",
+           o ? fmt::format("{:.3f}", *o) : "", row->expected ? fmt::format("{:.0f}", *row->expected) : "",
+           std::to_string(row->counters.rhs_evals), std::to_string(row->counters.steps_accepted), row->detail});
     }
     if (!solver_rows.empty())
       d.table({"solver", "check", "verdict", "final rel", "linf rel", "l2 rel", "scd", "observed", "expected",
@@ -292,8 +329,9 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
               solver_rows);
     for (const ClaimRecord* c : s.claims) {
       const auto e = claim_expected(*c), o = claim_observed(*c);
-      claim_rows.push_back({c->claim, std::string(verdict_name(c->verdict)), c->status, e ? fmt::format("{:.4g}", *e) : "",
-                            o ? fmt::format("{:.4g}", *o) : "", c->statement, c->detail});
+      claim_rows.push_back({c->claim, std::string(verdict_name(c->verdict)), c->status,
+                            e ? fmt::format("{:.4g}", *e) : "", o ? fmt::format("{:.4g}", *o) : "", c->statement,
+                            c->detail});
     }
     if (!claim_rows.empty())
       d.table({"claim", "verdict", "status", "expected", "observed", "statement", "measured"}, claim_rows);
@@ -312,7 +350,8 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
       if (sr.family == "SUNDIALS CVODE") cvode.insert(sr.id);
     }
     for (const auto& row : results.checks)
-      if (exact.count(row.solver) && row.check == "accuracy" && row.verdict == Verdict::pass) lti.push_back(row.case_id);
+      if (exact.count(row.solver) && row.check == "accuracy" && row.verdict == Verdict::pass)
+        lti.push_back(row.case_id);
     add_bench_section(out, *bench, lti, exact, cvode);
   }
   d.h(2, "Environment");

@@ -35,8 +35,10 @@ std::string bare_non_finite_to_null(std::string_view t) {
     const char c = t[i];
     if (in_string) {
       out += c;
-      if (c == '\\' && i + 1 < t.size()) out += t[++i];
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < t.size())
+        out += t[++i];
+      else if (c == '"')
+        in_string = false;
       ++i;
       continue;
     }
@@ -134,7 +136,8 @@ bool split_name(const std::string& run_name, BenchRow& r, const std::string& nam
 // gyrobench's (or was written under another vocabulary: "steps" for steps_accepted, say).
 long count(const json& e, const char* key, double lo, double hi, const std::string& name, const std::string& run) {
   if (!e.contains(key))
-    throw ResultsError(name + ": " + printable(run) + " has no counter '" + key + "' (gyro_benchmarks writes it on every wp/ run)");
+    throw ResultsError(name + ": " + printable(run) + " has no counter '" + key +
+                       "' (gyro_benchmarks writes it on every wp/ run)");
   const double x = num(e, key, lo);
   if (!(x >= lo && x <= hi && x == std::floor(x)))
     throw ResultsError(name + ": " + printable(run) + " has " + key + " " + number_text(x) +
@@ -164,8 +167,10 @@ BenchDocument parse_google_benchmark(std::string_view text, const std::string& n
     return t;
   };
   for (const auto& [k, v] : doc["context"].items())
-    if (v.is_string()) b.context.emplace_back(clean(k), clean(v.get<std::string>()));
-    else if (v.is_number()) b.context.emplace_back(clean(k), number_text(v.get<double>()));
+    if (v.is_string())
+      b.context.emplace_back(clean(k), clean(v.get<std::string>()));
+    else if (v.is_number())
+      b.context.emplace_back(clean(k), number_text(v.get<double>()));
 
   // Per run: Google Benchmark's median and CV aggregates when it computed them, else the median
   // and CV of the individual repetitions (a file written without --benchmark_report_aggregates_only
@@ -200,7 +205,8 @@ BenchDocument parse_google_benchmark(std::string_view text, const std::string& n
       r.times.push_back(to_us(raw, str(e, "time_unit", "ns"), name));
     }
     if (!e.contains("parameter") || !e.contains("rel_error"))
-      throw ResultsError(name + ": " + printable(run) + " has no counter 'parameter' or 'rel_error' (gyro_benchmarks writes both on every wp/ run)");
+      throw ResultsError(name + ": " + printable(run) +
+                         " has no counter 'parameter' or 'rel_error' (gyro_benchmarks writes both on every wp/ run)");
     p.parameter = num(e, "parameter", 0);
     if (!std::isfinite(p.parameter)) throw ResultsError(name + ": " + printable(run) + " has a non-finite parameter");
     p.rel_error = num(e, "rel_error", NAN);

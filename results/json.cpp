@@ -141,20 +141,28 @@ std::string read_text(const std::string& path) {
 
 std::string_view verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::pass: return "pass";
-    case Verdict::fail: return "FAIL";
-    case Verdict::not_applicable: return "not applicable";
-    case Verdict::finding: return "finding";
+    case Verdict::pass:
+      return "pass";
+    case Verdict::fail:
+      return "FAIL";
+    case Verdict::not_applicable:
+      return "not applicable";
+    case Verdict::finding:
+      return "finding";
   }
   return "?";
 }
 
 std::string_view verdict_id(Verdict v) {
   switch (v) {
-    case Verdict::pass: return "pass";
-    case Verdict::fail: return "fail";
-    case Verdict::not_applicable: return "not_applicable";
-    case Verdict::finding: return "finding";
+    case Verdict::pass:
+      return "pass";
+    case Verdict::fail:
+      return "fail";
+    case Verdict::not_applicable:
+      return "not_applicable";
+    case Verdict::finding:
+      return "finding";
   }
   return "?";
 }
@@ -167,10 +175,14 @@ Verdict parse_verdict(std::string_view id) {
 
 std::string_view bound_kind_id(BoundKind k) {
   switch (k) {
-    case BoundKind::none: return "none";
-    case BoundKind::at_most: return "at_most";
-    case BoundKind::at_least: return "at_least";
-    case BoundKind::within: return "within";
+    case BoundKind::none:
+      return "none";
+    case BoundKind::at_most:
+      return "at_most";
+    case BoundKind::at_least:
+      return "at_least";
+    case BoundKind::within:
+      return "within";
   }
   return "?";
 }
@@ -183,10 +195,10 @@ BoundKind parse_bound_kind(std::string_view id) {
 
 void to_json(json& j, const Counters& c) {
   json o = json{{"rhs_evals", c.rhs_evals},
-           {"jacobian_evals", c.jacobian_evals},
-           {"steps_accepted", c.steps_accepted},
-           {"steps_rejected", c.steps_rejected},
-           {"matrix_exponentials", c.matrix_exponentials}};
+                {"jacobian_evals", c.jacobian_evals},
+                {"steps_accepted", c.steps_accepted},
+                {"steps_rejected", c.steps_rejected},
+                {"matrix_exponentials", c.matrix_exponentials}};
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -286,7 +298,8 @@ void from_json(const json& j, VerifyRow& r) {
   if (j.contains("ladder")) require_array(j, "ladder", r.ladder);
   get(j, "history_t", r.history_t);
   get(j, "history_rel_error", r.history_rel_error);
-  if (r.history_t.size() != r.history_rel_error.size()) throw ResultsError("history_t and history_rel_error differ in length");
+  if (r.history_t.size() != r.history_rel_error.size())
+    throw ResultsError("history_t and history_rel_error differ in length");
 }
 
 void to_json(json& j, const ClaimRecord& c) {
@@ -346,13 +359,14 @@ void from_json(const json& j, Series& s) {
   get(j, "points", s.points);
   require(j, "x", s.x);
   require(j, "y", s.y);
-  if (s.x.size() != s.y.size()) throw ResultsError("a series has " + std::to_string(s.x.size()) + " x and " +
-                                                   std::to_string(s.y.size()) + " y values");
+  if (s.x.size() != s.y.size())
+    throw ResultsError("a series has " + std::to_string(s.x.size()) + " x and " + std::to_string(s.y.size()) +
+                       " y values");
 }
 
 void to_json(json& j, const Figure& f) {
   json o = json{{"name", f.name}, {"title", f.title}, {"xlabel", f.xlabel}, {"ylabel", f.ylabel},
-           {"logx", f.logx}, {"logy", f.logy}, {"series", f.series}};
+                {"logx", f.logx}, {"logy", f.logy},   {"series", f.series}};
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -379,8 +393,13 @@ void from_json(const json& j, Table& t) {
 }
 
 void to_json(json& j, const CaseRecord& c) {
-  json o = json{{"id", c.id}, {"title", c.title}, {"paper", c.paper}, {"section", c.section},
-           {"equations", c.equations}, {"kind", c.kind}, {"reference", c.reference}};
+  json o = json{{"id", c.id},
+                {"title", c.title},
+                {"paper", c.paper},
+                {"section", c.section},
+                {"equations", c.equations},
+                {"kind", c.kind},
+                {"reference", c.reference}};
   json p = json::object();
   for (const auto& [k, v] : c.parameters) p[k] = finite("parameters", v);
   o["parameters"] = p;
@@ -408,8 +427,8 @@ void from_json(const json& j, CaseRecord& c) {
 }
 
 void to_json(json& j, const SolverRecord& s) {
-  json o = json{{"id", s.id}, {"kind", s.kind}, {"order", s.order}, {"stiff", s.stiff},
-           {"family", s.family}, {"description", s.description}};
+  json o = json{{"id", s.id},       {"kind", s.kind},     {"order", s.order},
+                {"stiff", s.stiff}, {"family", s.family}, {"description", s.description}};
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -450,10 +469,10 @@ void from_json(const json& j, VerifyDocument& d) {
   require_array(j, "claims", d.claims);
 }
 
-
 void to_json(json& j, const RunDocument& d) {
-  json o = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion}, {"case", d.case_id}, {"solver", d.solver},
-           {"form", d.form}, {"parameters", named_values(d.parameters, "parameters")}};
+  json o = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion},
+                {"case", d.case_id},    {"solver", d.solver},
+                {"form", d.form},       {"parameters", named_values(d.parameters, "parameters")}};
   o["options"] = json{{"rtol", finite("rtol", d.rtol)}, {"atol", finite("atol", d.atol)}, {"dt", finite("dt", d.dt)}};
   o["state_names"] = d.state_names;
   for (double t : d.times) finite("times", t);
@@ -468,8 +487,10 @@ void to_json(json& j, const RunDocument& d) {
   } else {
     o["reference"] = nullptr;
   }
-  if (d.errors) o["errors"] = *d.errors;
-  else o["errors"] = nullptr;
+  if (d.errors)
+    o["errors"] = *d.errors;
+  else
+    o["errors"] = nullptr;
   o["counters"] = d.counters;
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
@@ -501,8 +522,10 @@ RunDocument parse_run_document(std::string_view text, const std::string& name) {
 }
 
 void to_json(json& j, const SweepSample& s) {
-  json o = json{{"index", s.index}, {"inputs", named_values(s.inputs, "inputs")}, {"outputs", named_values(s.outputs, "outputs")},
-           {"counters", s.counters}};
+  json o = json{{"index", s.index},
+                {"inputs", named_values(s.inputs, "inputs")},
+                {"outputs", named_values(s.outputs, "outputs")},
+                {"counters", s.counters}};
   put(o, "failure", s.failure);
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }

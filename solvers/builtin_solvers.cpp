@@ -2,8 +2,8 @@
 // functions (the implementations are in solve_*.cpp, declared in solver_impl.hpp).  Adding a
 // built-in solver is its own file plus one entry here; a program of its own calls
 // register_solver() instead (examples/own-solver).
-#include "solver_impl.hpp"
 #include "gyrobench/solvers/solvers.hpp"
+#include "solver_impl.hpp"
 
 namespace gyro {
 
@@ -35,9 +35,9 @@ std::vector<Solver> builtin_solvers() {
   using namespace detail;
   const std::string odeint = "Boost.Odeint";
   std::vector<Solver> out;
-  out.push_back(make_solver(info("rk4", SolverKind::fixed_step, 4, odeint,
-                                 "classic Runge-Kutta, fixed step (Boost.Odeint runge_kutta4)"),
-                            GYRO_SOLVE_FUNCTIONS(solve_rk4)));
+  out.push_back(make_solver(
+      info("rk4", SolverKind::fixed_step, 4, odeint, "classic Runge-Kutta, fixed step (Boost.Odeint runge_kutta4)"),
+      GYRO_SOLVE_FUNCTIONS(solve_rk4)));
   out.push_back(make_solver(info("adams_bashforth_moulton", SolverKind::fixed_step, 4, odeint,
                                  "4-step Adams-Bashforth-Moulton predictor-corrector, fixed step, RK4 start"),
                             GYRO_SOLVE_FUNCTIONS(solve_abm)));

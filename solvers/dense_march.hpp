@@ -13,9 +13,8 @@ namespace gyro::detail {
 // attempt and reports success; `Interp` evaluates the last accepted step's interpolant.  The
 // step is only ever shortened to end a piece exactly (its end is a kink or a jump).
 template <int N, class Begin, class Attempt, class Interp>
-void dense_march(State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-                 State<N>* ox, double dt, StepBudget& budget, Counters& c, Begin&& begin,
-                 Attempt&& attempt, Interp&& interp) {
+void dense_march(State<N>& x, double a, double b, const double* ot, std::size_t n_out, State<N>* ox, double dt,
+                 StepBudget& budget, Counters& c, Begin&& begin, Attempt&& attempt, Interp&& interp) {
   double t = a;
   std::size_t k = 0;
   begin(x, t);
@@ -36,8 +35,10 @@ void dense_march(State<N>& x, double a, double b, const double* ot, std::size_t 
     dt = clamped ? std::max(dt_try, saved) : dt_try;
     if (!all_finite<N>(x)) throw SolveFailure("the solution became non-finite");
     while (k < n_out && ot[k] <= t) {
-      if (ot[k] == t) ox[k] = x;
-      else interp(ot[k], t_old, t, ox[k]);
+      if (ot[k] == t)
+        ox[k] = x;
+      else
+        interp(ot[k], t_old, t, ox[k]);
       ++k;
     }
   }

@@ -6,8 +6,8 @@
 // odeint's own.
 #pragma once
 
-#include "gyrobench/solvers/solve_types.hpp"
 #include "dense_march.hpp"
+#include "gyrobench/solvers/solve_types.hpp"
 #include "gyrobench/solvers/timeline.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -31,9 +31,7 @@ struct CountingSystem {
 };
 
 // True when t lies on a grid point within rounding of the grid arithmetic.
-inline bool same_time(double t, double u, double h) {
-  return std::abs(t - u) <= 1e-9 * h;
-}
+inline bool same_time(double t, double u, double h) { return std::abs(t - u) <= 1e-9 * h; }
 
 // Fixed step: each piece [a, b] is cut into n = ceil((b - a)/dt) equal steps, so the step
 // actually used is (b - a)/n <= dt.  An output time between grid points is reached by one
@@ -57,39 +55,42 @@ SolveResult<N> solve_fixed(const Problem<N>& p, const SolverOptions& opt, Steppe
     }
   }
   odeint::runge_kutta4<State<N>> partial;
-  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
-                                      std::size_t n_out, State<N>* ox) {
-    piece = &f;
-    if constexpr (requires { stepper.reset(); }) stepper.reset();
-    const double len = b - a;
-    long n = std::max(1L, static_cast<long>(std::ceil(len / opt.dt - 1e-9)));
-    const double h = len / static_cast<double>(n);
-    long j = 0;  // grid index of x
-    std::size_t k = 0;
-    auto grid_t = [&](long idx) { return idx == n ? b : a + static_cast<double>(idx) * h; };
-    auto step_to = [&](long target) {
-      while (j < target) {
-        budget.spend();
-        stepper.do_step(sys, x, grid_t(j), h);
-        ++j;
-        ++res.counters.steps_accepted;
-      }
-    };
-    for (; k < n_out; ++k) {
-      const double t = ot[k];
-      long g = std::min(n, static_cast<long>(std::floor((t - a) / h)));
-      if (g + 1 <= n && same_time(t, grid_t(g + 1), h)) ++g;
-      step_to(g);
-      if (same_time(t, grid_t(g), h)) {
-        ox[k] = x;
-      } else {
-        State<N> y = x;
-        partial.do_step(sys, y, grid_t(g), t - grid_t(g));
-        ox[k] = y;
-      }
-    }
-    step_to(n);
-  }, &res.counters);
+  walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        piece = &f;
+        if constexpr (requires { stepper.reset(); }) stepper.reset();
+        const double len = b - a;
+        long n = std::max(1L, static_cast<long>(std::ceil(len / opt.dt - 1e-9)));
+        const double h = len / static_cast<double>(n);
+        long j = 0;  // grid index of x
+        std::size_t k = 0;
+        auto grid_t = [&](long idx) { return idx == n ? b : a + static_cast<double>(idx) * h; };
+        auto step_to = [&](long target) {
+          while (j < target) {
+            budget.spend();
+            stepper.do_step(sys, x, grid_t(j), h);
+            ++j;
+            ++res.counters.steps_accepted;
+          }
+        };
+        for (; k < n_out; ++k) {
+          const double t = ot[k];
+          long g = std::min(n, static_cast<long>(std::floor((t - a) / h)));
+          if (g + 1 <= n && same_time(t, grid_t(g + 1), h)) ++g;
+          step_to(g);
+          if (same_time(t, grid_t(g), h)) {
+            ox[k] = x;
+          } else {
+            State<N> y = x;
+            partial.do_step(sys, y, grid_t(g), t - grid_t(g));
+            ox[k] = y;
+          }
+        }
+        step_to(n);
+      },
+      &res.counters);
   return res;
 }
 
@@ -101,33 +102,36 @@ SolveResult<N> solve_controlled(const Problem<N>& p, const SolverOptions& opt, C
   const PieceFunctions<N>* piece = nullptr;
   CountingSystem<N> sys{&piece, &res.counters.rhs_evals};
   StepBudget budget(opt.max_steps);
-  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
-                                      std::size_t n_out, State<N>* ox) {
-    piece = &f;
-    if constexpr (requires { ctrl.reset(); }) ctrl.reset();
-    double t = a;
-    double dt = opt.dt_initial > 0 ? opt.dt_initial : (b - a) * 1e-3;
-    for (std::size_t k = 0; k <= n_out; ++k) {
-      const double target = k < n_out ? ot[k] : b;
-      while (t < target) {
-        const double remaining = target - t;
-        const bool clamped = dt >= remaining;
-        const double saved = dt;
-        double dt_try = clamped ? remaining : dt;
-        budget.spend();
-        if (ctrl.try_step(sys, x, t, dt_try) == odeint::success) {
-          ++res.counters.steps_accepted;
-          if (clamped) t = target;  // land exactly, whatever rounding t += dt did
-          dt = clamped ? std::max(dt_try, saved) : dt_try;
-          if (!all_finite<N>(x)) throw SolveFailure("the solution became non-finite");
-        } else {
-          ++res.counters.steps_rejected;
-          dt = dt_try;
+  walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        piece = &f;
+        if constexpr (requires { ctrl.reset(); }) ctrl.reset();
+        double t = a;
+        double dt = opt.dt_initial > 0 ? opt.dt_initial : (b - a) * 1e-3;
+        for (std::size_t k = 0; k <= n_out; ++k) {
+          const double target = k < n_out ? ot[k] : b;
+          while (t < target) {
+            const double remaining = target - t;
+            const bool clamped = dt >= remaining;
+            const double saved = dt;
+            double dt_try = clamped ? remaining : dt;
+            budget.spend();
+            if (ctrl.try_step(sys, x, t, dt_try) == odeint::success) {
+              ++res.counters.steps_accepted;
+              if (clamped) t = target;  // land exactly, whatever rounding t += dt did
+              dt = clamped ? std::max(dt_try, saved) : dt_try;
+              if (!all_finite<N>(x)) throw SolveFailure("the solution became non-finite");
+            } else {
+              ++res.counters.steps_rejected;
+              dt = dt_try;
+            }
+          }
+          if (k < n_out) ox[k] = x;
         }
-      }
-      if (k < n_out) ox[k] = x;
-    }
-  }, &res.counters);
+      },
+      &res.counters);
   return res;
 }
 

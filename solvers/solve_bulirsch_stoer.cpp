@@ -10,8 +10,7 @@ SolveResult<N> solve_bulirsch_stoer(const Problem<N>& p, const SolverOptions& op
   return solve_controlled<N>(p, opt, odeint::bulirsch_stoer<State<N>>(opt.atol, opt.rtol));
 }
 
-#define GYRO_INST(n) \
-  template SolveResult<n> solve_bulirsch_stoer<n>(const Problem<n>&, const SolverOptions&);
+#define GYRO_INST(n) template SolveResult<n> solve_bulirsch_stoer<n>(const Problem<n>&, const SolverOptions&);
 GYRO_FOR_EACH_DIM(GYRO_INST)
 #undef GYRO_INST
 

@@ -12,8 +12,8 @@
 // CVODE never steps across a kink or a jump.  Outputs inside a piece come from CVODE's own
 // interpolant (CVodeGetDky after each step, CV_ONE_STEP).  Every return status is checked: a failure becomes
 // SolveStatus::failed with CVODE's message; nothing is printed to stderr.
-#include "solver_impl.hpp"
 #include "gyrobench/solvers/timeline.hpp"
+#include "solver_impl.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -69,8 +69,7 @@ int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
 }
 
 template <int N>
-int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector,
-           N_Vector, N_Vector) {
+int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
   auto* u = static_cast<UserData<N>*>(user);
   if (u->error) return -1;
   try {
@@ -150,62 +149,65 @@ SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lm
     rejected = netf + ncfn;
   };
 
-  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot,
-                                      std::size_t n_out, State<N>* ox) {
-    u.piece = &f;
-    sunrealtype* yv = N_VGetArrayPointer(s.y);
-    for (int i = 0; i < N; ++i) yv[i] = x[i];
-    if (!initialised) {
-      check(CVodeInit(s.mem, rhs_fn<N>, a, s.y), "CVodeInit", u);
-      check(CVodeSetUserData(s.mem, &u), "CVodeSetUserData", u);
-      check(CVodeSStolerances(s.mem, opt.rtol, opt.atol), "CVodeSStolerances", u);
-      // Warnings that t + h == t are CVODE's business; they would go to stderr.
-      check(CVodeSetMaxHnilWarns(s.mem, -1), "CVodeSetMaxHnilWarns", u);
-      if (lmm == CV_ADAMS) {
-        s.NLS = SUNNonlinSol_FixedPoint(s.y, 0, s.ctx);
-        if (!s.NLS) throw SolveFailure("SUNNonlinSol_FixedPoint failed");
-        check(CVodeSetNonlinearSolver(s.mem, s.NLS), "CVodeSetNonlinearSolver", u);
-      } else {
-        s.A = SUNDenseMatrix(N, N, s.ctx);
-        s.LS = s.A ? SUNLinSol_Dense(s.y, s.A, s.ctx) : nullptr;
-        if (!s.LS) throw SolveFailure("SUNLinSol_Dense failed");
-        check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver", u);
-        if (f.jacobian) check(CVodeSetJacFn(s.mem, jac_fn<N>), "CVodeSetJacFn", u);
-      }
-      initialised = true;
-    } else {
-      check(CVodeReInit(s.mem, a, s.y), "CVodeReInit", u);  // resets CVODE's counters too
-    }
-    if (opt.dt_initial > 0) check(CVodeSetInitStep(s.mem, opt.dt_initial), "CVodeSetInitStep", u);
-    check(CVodeSetStopTime(s.mem, b), "CVodeSetStopTime", u);
-    // The budget is checked after every step below; CVODE's own per-call limit (mxstep) is
-    // lifted, as it would count per CV_ONE_STEP call.
-    check(CVodeSetMaxNumSteps(s.mem, -1), "CVodeSetMaxNumSteps", u);
-    // One step per call, so that a failure the model reported (CVODE may treat a failed f as
-    // a convergence failure and retry with smaller steps) ends the solve at once.
-    sunrealtype t = a;
-    std::size_t k = 0;
-    int flag = CV_SUCCESS;
-    long accepted = 0, rejected = 0;
-    while (flag != CV_TSTOP_RETURN) {
-      flag = CVode(s.mem, b, s.y, &t, CV_ONE_STEP);
-      check(flag, "CVode", u);
-      piece_steps(accepted, rejected);
-      if (used + accepted + rejected > opt.max_steps)
-        throw SolveFailure("step limit reached (" + std::to_string(opt.max_steps) +
-                           " steps): tolerance too demanding");
-      for (; k < n_out && ot[k] <= t; ++k) {
-        check(CVodeGetDky(s.mem, ot[k], 0, s.out), "CVodeGetDky", u);
-        const sunrealtype* ov = N_VGetArrayPointer(s.out);
-        for (int i = 0; i < N; ++i) ox[k][i] = ov[i];
-      }
-    }
-    if (t != b) throw SolveFailure("CVODE did not stop at the piece end");
-    for (int i = 0; i < N; ++i) x[i] = yv[i];
-    res.counters.steps_accepted += accepted;
-    res.counters.steps_rejected += rejected;
-    used += accepted + rejected;
-  }, &res.counters);
+  walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        u.piece = &f;
+        sunrealtype* yv = N_VGetArrayPointer(s.y);
+        for (int i = 0; i < N; ++i) yv[i] = x[i];
+        if (!initialised) {
+          check(CVodeInit(s.mem, rhs_fn<N>, a, s.y), "CVodeInit", u);
+          check(CVodeSetUserData(s.mem, &u), "CVodeSetUserData", u);
+          check(CVodeSStolerances(s.mem, opt.rtol, opt.atol), "CVodeSStolerances", u);
+          // Warnings that t + h == t are CVODE's business; they would go to stderr.
+          check(CVodeSetMaxHnilWarns(s.mem, -1), "CVodeSetMaxHnilWarns", u);
+          if (lmm == CV_ADAMS) {
+            s.NLS = SUNNonlinSol_FixedPoint(s.y, 0, s.ctx);
+            if (!s.NLS) throw SolveFailure("SUNNonlinSol_FixedPoint failed");
+            check(CVodeSetNonlinearSolver(s.mem, s.NLS), "CVodeSetNonlinearSolver", u);
+          } else {
+            s.A = SUNDenseMatrix(N, N, s.ctx);
+            s.LS = s.A ? SUNLinSol_Dense(s.y, s.A, s.ctx) : nullptr;
+            if (!s.LS) throw SolveFailure("SUNLinSol_Dense failed");
+            check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver", u);
+            if (f.jacobian) check(CVodeSetJacFn(s.mem, jac_fn<N>), "CVodeSetJacFn", u);
+          }
+          initialised = true;
+        } else {
+          check(CVodeReInit(s.mem, a, s.y), "CVodeReInit", u);  // resets CVODE's counters too
+        }
+        if (opt.dt_initial > 0) check(CVodeSetInitStep(s.mem, opt.dt_initial), "CVodeSetInitStep", u);
+        check(CVodeSetStopTime(s.mem, b), "CVodeSetStopTime", u);
+        // The budget is checked after every step below; CVODE's own per-call limit (mxstep) is
+        // lifted, as it would count per CV_ONE_STEP call.
+        check(CVodeSetMaxNumSteps(s.mem, -1), "CVodeSetMaxNumSteps", u);
+        // One step per call, so that a failure the model reported (CVODE may treat a failed f as
+        // a convergence failure and retry with smaller steps) ends the solve at once.
+        sunrealtype t = a;
+        std::size_t k = 0;
+        int flag = CV_SUCCESS;
+        long accepted = 0, rejected = 0;
+        while (flag != CV_TSTOP_RETURN) {
+          flag = CVode(s.mem, b, s.y, &t, CV_ONE_STEP);
+          check(flag, "CVode", u);
+          piece_steps(accepted, rejected);
+          if (used + accepted + rejected > opt.max_steps)
+            throw SolveFailure("step limit reached (" + std::to_string(opt.max_steps) +
+                               " steps): tolerance too demanding");
+          for (; k < n_out && ot[k] <= t; ++k) {
+            check(CVodeGetDky(s.mem, ot[k], 0, s.out), "CVodeGetDky", u);
+            const sunrealtype* ov = N_VGetArrayPointer(s.out);
+            for (int i = 0; i < N; ++i) ox[k][i] = ov[i];
+          }
+        }
+        if (t != b) throw SolveFailure("CVODE did not stop at the piece end");
+        for (int i = 0; i < N; ++i) x[i] = yv[i];
+        res.counters.steps_accepted += accepted;
+        res.counters.steps_rejected += rejected;
+        used += accepted + rejected;
+      },
+      &res.counters);
   // Every call of f, CVODE's difference-quotient Jacobians included (they call rhs_fn too).
   res.counters.rhs_evals += u.rhs_evals;
   res.counters.jacobian_evals = u.jac_evals;
@@ -224,7 +226,7 @@ SolveResult<N> solve_cvode_bdf(const Problem<N>& p, const SolverOptions& opt) {
   return solve_cvode<N>(p, opt, CV_BDF);
 }
 
-#define GYRO_INST(n)                                                                       \
+#define GYRO_INST(n)                                                                     \
   template SolveResult<n> solve_cvode_adams<n>(const Problem<n>&, const SolverOptions&); \
   template SolveResult<n> solve_cvode_bdf<n>(const Problem<n>&, const SolverOptions&);
 GYRO_FOR_EACH_DIM(GYRO_INST)

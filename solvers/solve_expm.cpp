@@ -14,8 +14,8 @@
 // shares a scale so that F's rotation block stays a rotation), chosen so that every scaled
 // column G D has the norm of A.  The similarity is exact: exp(M~ h) = diag(I, D^-1) exp(M h)
 // diag(I, D).
-#include "solver_impl.hpp"
 #include "gyrobench/solvers/timeline.hpp"
+#include "solver_impl.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -37,8 +37,8 @@ using GenVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxGenerators, 1>
 template <int N>
 struct StepMatrices {
   double h;
-  Eigen::Matrix<double, N, N> Phi;                                         // x <- Φ x
-  Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxGenerators> Gamma;   //    + Γ z
+  Eigen::Matrix<double, N, N> Phi;                                                               // x <- Φ x
+  Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxGenerators> Gamma;                          //    + Γ z
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGenerators, kMaxGenerators> Psi;  // z <- Ψ z
   // Constant inputs only (Ψ = I: F = 0 on every kept generator): z never changes within the
   // segment, so Γ z is one fixed vector and a step is x <- Φ x + c.
@@ -49,9 +49,9 @@ struct StepMatrices {
 template <int N>
 struct PreparedSegment {
   const LtiSegment<N>* seg = nullptr;
-  Eigen::MatrixXd M;          // scaled augmented matrix, (N+p) x (N+p)
-  std::vector<Eigen::Index> kept;  // generators that drive x
-  Eigen::VectorXd scale;      // D (diagonal), one entry per kept generator
+  Eigen::MatrixXd M;                   // scaled augmented matrix, (N+p) x (N+p)
+  std::vector<Eigen::Index> kept;      // generators that drive x
+  Eigen::VectorXd scale;               // D (diagonal), one entry per kept generator
   std::vector<StepMatrices<N>> cache;  // exponentials, keyed by step length
 };
 
@@ -140,8 +140,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
   const auto& segs = p.lti->segments;
   if (segs.empty()) throw SolverUsageError("lti form has no segments");
   for (std::size_t i = 1; i < segs.size(); ++i)
-    if (segs[i].t_begin != segs[i - 1].t_end)
-      throw SolverUsageError("lti segments must be contiguous");
+    if (segs[i].t_begin != segs[i - 1].t_end) throw SolverUsageError("lti segments must be contiguous");
   const double t_last = p.times.empty() ? p.t0 : p.times.back();
   if (segs.front().t_begin > p.t0 || segs.back().t_end < t_last)
     throw SolverUsageError("lti segments do not cover the output interval");
@@ -220,85 +219,88 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     Eigen::Map<Eigen::Matrix<double, N, 1>>(o.data()) = v;
   };
 
-  walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>&, State<N>& x, double a, double b, const double* ot,
-                                      std::size_t n_out, State<N>* ox) {
-    for (int i = 0; i < N; ++i) xv[i] = x[i];
-    // t: the time line's time; tau: the time the state is at.  A cached step is reused for a
-    // length within rounding of the one wanted (same_step), so the state moves by the cached h,
-    // not by stop - t; aiming every step at stop from tau keeps |tau - t| within that rounding
-    // instead of letting the differences add up over the outputs (they did: 3e-12 rad over 400
-    // outputs of r6-schuler, against 5e-14 with exact steps).
-    double t = a, tau = a;
-    for (std::size_t k = 0; k <= n_out; ++k) {
-      const double target = k < n_out ? ot[k] : b;
-      const StepMatrices<N>* last = nullptr;  // the step that reached target, if one did
-      while (t < target) {
-        if (t >= segs[si].t_end && si + 1 < segs.size()) enter(si + 1, t);
-        const double stop = std::min(target, segs[si].t_end);
-        if (stop <= t) throw SolveFailure("lti segments do not cover the time line");
-        if (stop > tau) {  // else the state is already at stop within rounding
-          last = &step_matrices(stop - tau, stop);
-          apply(*last);
-          tau += last->h;
+  walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>&, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        for (int i = 0; i < N; ++i) xv[i] = x[i];
+        // t: the time line's time; tau: the time the state is at.  A cached step is reused for a
+        // length within rounding of the one wanted (same_step), so the state moves by the cached h,
+        // not by stop - t; aiming every step at stop from tau keeps |tau - t| within that rounding
+        // instead of letting the differences add up over the outputs (they did: 3e-12 rad over 400
+        // outputs of r6-schuler, against 5e-14 with exact steps).
+        double t = a, tau = a;
+        for (std::size_t k = 0; k <= n_out; ++k) {
+          const double target = k < n_out ? ot[k] : b;
+          const StepMatrices<N>* last = nullptr;  // the step that reached target, if one did
+          while (t < target) {
+            if (t >= segs[si].t_end && si + 1 < segs.size()) enter(si + 1, t);
+            const double stop = std::min(target, segs[si].t_end);
+            if (stop <= t) throw SolveFailure("lti segments do not cover the time line");
+            if (stop > tau) {  // else the state is already at stop within rounding
+              last = &step_matrices(stop - tau, stop);
+              apply(*last);
+              tau += last->h;
+            }
+            t = stop;
+          }
+          if (k == n_out) break;
+          store(xv, ox[k]);
+          if (!last) continue;
+          // A run of equally spaced outputs inside the segment (the usual output grid): the same
+          // step for each, without the per-output segment and cache look-ups above.
+          const double seg_end = segs[si].t_end, h = last->h;
+          // same_step's tolerance at the segment's largest |t|: one interval test per output.
+          const double tol =
+              8 * std::numeric_limits<double>::epsilon() * std::max({std::abs(segs[si].t_begin), std::abs(seg_end), h});
+          // The run's own clock, ot[k] + n h, must stay within tol of each output time: comparing
+          // neighbouring spacings alone would let a step h one rounding off the grid's mean spacing
+          // drift by an ulp per output (400 outputs at t ~ 2e4 s: 1e-9 s, an error of 3e-12 rad in
+          // r6-schuler), so the run ends when the drift reaches tol and a fresh step resynchronises.
+          const double t_run = tau;
+          // The run's length first, from the times alone (a streaming scan: no state in it), then
+          // the products without a time check between them: the loop the hand-written baseline is.
+          // The run ends before the first output past the segment's end (times are sorted: one
+          // binary search) or at the first time off the run's clock.  The clock test sits in the
+          // product loop: it depends on the times only, so it runs in the shadow of the products'
+          // latency chain, and the times are read once.  As |t - expected| <= tol, one compare: the
+          // two-sided form (t >= expected - tol && t <= expected + tol) costs 1.4x the baseline loop
+          // at 1e5 outputs against 1.05x for this one (GCC 12, same run); the two differ only where
+          // a time sits within rounding of the run's edge (r7-worst-case's expm error 4.17e-15 ->
+          // 3.99e-15).
+          const std::size_t end = static_cast<std::size_t>(std::upper_bound(ot + k + 1, ot + n_out, seg_end) - ot);
+          auto on_clock = [t_run, h, tol, ot, k](std::size_t jj) {
+            return std::abs(ot[jj] - (t_run + static_cast<double>(jj - k) * h)) <= tol;
+          };
+          std::size_t j = k;  // the run is ot[k+1 .. j]
+          if (last->constant_inputs) {
+            // Local copies, and the stores element by element: copying through xl.data() would take
+            // xl's address and keep it in memory, and each product would then wait on a
+            // store-to-load forward.
+            const Eigen::Matrix<double, N, N> Phi = last->Phi;
+            const Eigen::Matrix<double, N, 1> c = last->c;
+            Eigen::Matrix<double, N, 1> xl = xv;
+            while (j + 1 < end && on_clock(j + 1)) {
+              xl = Phi * xl + c;
+              State<N>& o = ox[++j];
+              for (int i = 0; i < N; ++i) o[i] = xl[i];
+            }
+            xv = xl;
+            res.counters.steps_accepted += static_cast<long>(j - k);
+          } else {
+            while (j + 1 < end && on_clock(j + 1)) {
+              apply(*last);
+              store(xv, ox[++j]);
+            }
+          }
+          if (j == k) continue;
+          t = ot[j];
+          tau = t_run + static_cast<double>(j - k) * h;
+          k = j;
         }
-        t = stop;
-      }
-      if (k == n_out) break;
-      store(xv, ox[k]);
-      if (!last) continue;
-      // A run of equally spaced outputs inside the segment (the usual output grid): the same
-      // step for each, without the per-output segment and cache look-ups above.
-      const double seg_end = segs[si].t_end, h = last->h;
-      // same_step's tolerance at the segment's largest |t|: one interval test per output.
-      const double tol = 8 * std::numeric_limits<double>::epsilon() *
-                         std::max({std::abs(segs[si].t_begin), std::abs(seg_end), h});
-      // The run's own clock, ot[k] + n h, must stay within tol of each output time: comparing
-      // neighbouring spacings alone would let a step h one rounding off the grid's mean spacing
-      // drift by an ulp per output (400 outputs at t ~ 2e4 s: 1e-9 s, an error of 3e-12 rad in
-      // r6-schuler), so the run ends when the drift reaches tol and a fresh step resynchronises.
-      const double t_run = tau;
-      // The run's length first, from the times alone (a streaming scan: no state in it), then
-      // the products without a time check between them: the loop the hand-written baseline is.
-      // The run ends before the first output past the segment's end (times are sorted: one
-      // binary search) or at the first time off the run's clock.  The clock test sits in the
-      // product loop: it depends on the times only, so it runs in the shadow of the products'
-      // latency chain, and the times are read once.  As |t - expected| <= tol, one compare: the
-      // two-sided form (t >= expected - tol && t <= expected + tol) costs 1.4x the baseline loop
-      // at 1e5 outputs against 1.05x for this one (GCC 12, same run); the two differ only where
-      // a time sits within rounding of the run's edge (r7-worst-case's expm error 4.17e-15 ->
-      // 3.99e-15).
-      const std::size_t end = static_cast<std::size_t>(std::upper_bound(ot + k + 1, ot + n_out, seg_end) - ot);
-      auto on_clock = [t_run, h, tol, ot, k](std::size_t jj) {
-        return std::abs(ot[jj] - (t_run + static_cast<double>(jj - k) * h)) <= tol;
-      };
-      std::size_t j = k;  // the run is ot[k+1 .. j]
-      if (last->constant_inputs) {
-        // Local copies, and the stores element by element: copying through xl.data() would take
-        // xl's address and keep it in memory, and each product would then wait on a
-        // store-to-load forward.
-        const Eigen::Matrix<double, N, N> Phi = last->Phi;
-        const Eigen::Matrix<double, N, 1> c = last->c;
-        Eigen::Matrix<double, N, 1> xl = xv;
-        while (j + 1 < end && on_clock(j + 1)) {
-          xl = Phi * xl + c;
-          State<N>& o = ox[++j];
-          for (int i = 0; i < N; ++i) o[i] = xl[i];
-        }
-        xv = xl;
-        res.counters.steps_accepted += static_cast<long>(j - k);
-      } else {
-        while (j + 1 < end && on_clock(j + 1)) {
-          apply(*last);
-          store(xv, ox[++j]);
-        }
-      }
-      if (j == k) continue;
-      t = ot[j];
-      tau = t_run + static_cast<double>(j - k) * h;
-      k = j;
-    }
-    for (int i = 0; i < N; ++i) x[i] = xv[i];
-  }, &res.counters);
+        for (int i = 0; i < N; ++i) x[i] = xv[i];
+      },
+      &res.counters);
   return res;
 }
 

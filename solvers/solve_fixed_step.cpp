@@ -15,7 +15,7 @@ SolveResult<N> solve_abm(const Problem<N>& p, const SolverOptions& opt) {
   return solve_fixed<N>(p, opt, odeint::adams_bashforth_moulton<4, State<N>>());
 }
 
-#define GYRO_INST(n)                                                                  \
+#define GYRO_INST(n)                                                             \
   template SolveResult<n> solve_rk4<n>(const Problem<n>&, const SolverOptions&); \
   template SolveResult<n> solve_abm<n>(const Problem<n>&, const SolverOptions&);
 GYRO_FOR_EACH_DIM(GYRO_INST)

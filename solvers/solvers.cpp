@@ -50,13 +50,21 @@ const Solver* find(std::string_view id) {
 }  // namespace
 
 template <>
-const SolveFunction<2>& Solver::function<2>() const { return solve2; }
+const SolveFunction<2>& Solver::function<2>() const {
+  return solve2;
+}
 template <>
-const SolveFunction<4>& Solver::function<4>() const { return solve4; }
+const SolveFunction<4>& Solver::function<4>() const {
+  return solve4;
+}
 template <>
-const SolveFunction<6>& Solver::function<6>() const { return solve6; }
+const SolveFunction<6>& Solver::function<6>() const {
+  return solve6;
+}
 template <>
-const SolveFunction<8>& Solver::function<8>() const { return solve8; }
+const SolveFunction<8>& Solver::function<8>() const {
+  return solve8;
+}
 
 void register_solver(Solver solver) { add(registry(), std::move(solver)); }
 
@@ -70,9 +78,12 @@ const SolverInfo* find_solver(std::string_view id) {
 
 std::string_view kind_name(SolverKind kind) {
   switch (kind) {
-    case SolverKind::fixed_step: return "fixed-step";
-    case SolverKind::adaptive: return "adaptive";
-    case SolverKind::exact: return "exact";
+    case SolverKind::fixed_step:
+      return "fixed-step";
+    case SolverKind::adaptive:
+      return "adaptive";
+    case SolverKind::exact:
+      return "exact";
   }
   return "?";
 }
@@ -82,8 +93,7 @@ void check_options(const SolverInfo& info, const SolverOptions& opt) {
     throw SolverUsageError("solver " + info.id + " needs a step size --dt > 0");
   if (info.kind == SolverKind::adaptive) {
     // Below 1e-15 the controller asks for more than double precision can give.
-    if (!(opt.rtol >= 1e-15 && opt.rtol < 1))
-      throw SolverUsageError("rtol must lie in [1e-15, 1)");
+    if (!(opt.rtol >= 1e-15 && opt.rtol < 1)) throw SolverUsageError("rtol must lie in [1e-15, 1)");
     if (!(opt.atol >= 0 && opt.atol < 1) || (opt.atol == 0 && opt.rtol == 0))
       throw SolverUsageError("atol must lie in [0, 1)");
   }
@@ -123,8 +133,7 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
   }
 }
 
-#define GYRO_INST(n) \
-  template SolveResult<n> solve<n>(std::string_view, const Problem<n>&, const SolverOptions&);
+#define GYRO_INST(n) template SolveResult<n> solve<n>(std::string_view, const Problem<n>&, const SolverOptions&);
 GYRO_FOR_EACH_DIM(GYRO_INST)
 #undef GYRO_INST
 

@@ -4,6 +4,7 @@
 #include "gyrobench/verification/problem_case.hpp"
 #include "reference_solvers.hpp"
 #include "roitenberg_case_common.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -19,15 +20,16 @@ Setup setup(const ParamMap& v) {
   const double g = v.at("g"), R = v.at("R");
   const double nu = std::sqrt(g / R);
   if (!(std::isfinite(nu) && nu > 0 && nu * R < 1e150))
-    throw CaseInputError(fmt::format("r7-worst-case: g = {:g} m/s^2 and R = {:g} m give nu = sqrt(g/R) = {:g} 1/s: out of range", g, R, nu));
+    throw CaseInputError(fmt::format(
+        "r7-worst-case: g = {:g} m/s^2 and R = {:g} m give nu = sqrt(g/R) = {:g} 1/s: out of range", g, R, nu));
   // The instrument in units of nu.  Table 1 spans s/nu 0.3-3 and kr/nu^2 1-6; 1e-6..1e6 covers
   // every instrument (a free period of 5 s to 58 days) and keeps (7.20)-(7.38) finite.
   for (const char* name : {"s_nu", "kr_nu2", "k_over_r"})
     if (!(v.at(name) >= 1e-6 && v.at(name) <= 1e6))
       throw CaseInputError(fmt::format("r7-worst-case: {} = {:g} is outside [1e-6, 1e6]{}", name, v.at(name),
-                                  std::string(name) == "s_nu" && v.at(name) == 0
-                                      ? " (s = 0 gives D = 1 and a deviation that grows without bound, (7.35))"
-                                      : ""));
+                                       std::string(name) == "s_nu" && v.at(name) == 0
+                                           ? " (s = 0 gives D = 1 and a deviation that grows without bound, (7.35))"
+                                           : ""));
   const double sroot = std::sqrt(v.at("kr_nu2")) * nu;  // sqrt(kr)
   const double ratio = v.at("k_over_r");
   s.bp = {v.at("s_nu") * nu, sroot * std::sqrt(ratio), sroot / std::sqrt(ratio), g, nu};
@@ -48,8 +50,8 @@ Setup setup(const ParamMap& v) {
   // Far beyond the manoeuvre its reversal instants T - sigma_n merge in rounding; 1e6 spans is
   // decades of decay (D^N) already.
   if (!(s.T <= 1e6 * span))
-    throw CaseInputError(fmt::format("r7-worst-case: T = {:g} s is more than 1e6 times the manoeuvre's span sigma_N + pi/q = {:g} s",
-                                s.T, span));
+    throw CaseInputError(fmt::format(
+        "r7-worst-case: T = {:g} s is more than 1e6 times the manoeuvre's span sigma_N + pi/q = {:g} s", s.T, span));
   return s;
 }
 
@@ -73,7 +75,8 @@ double simulated_worst(const Setup& s, int N) {
 // from the no-deviation state, against the Duhamel solution (7.19).
 std::unique_ptr<CaseRun> worst_case_run(const Setup& s, int n_out) {
   const VelocityHistory h = worst_history(s, s.reversals, s.T);
-  Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), uniform_times(0, s.T, n_out));
+  Problem<4> pr =
+      make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), uniform_times(0, s.T, n_out));
   return std::make_unique<ProblemCaseRun<4>>(
       kGeoNames, std::move(pr), std::nullopt, [s, h](double t) { return geographic_state(s, h, t); },
       std::sqrt(s.bp.k * s.bp.r) + s.bp.s);

@@ -1,17 +1,18 @@
 // Roitenberg (1943) §7–§8: the r7 claims on the model itself (see ballistic_claims.hpp).
-#include "gyrobench/verification/random.hpp"
 #include "ballistic_claims.hpp"
+#include "gyrobench/verification/random.hpp"
 
-#include "case_registry.hpp"
-#include "reference_solvers.hpp"
 #include <fmt/format.h>
+#include "case_registry.hpp"
 #include "claim_ladder.hpp"
-#include "roitenberg_case_common.hpp"
 #include "gyrobench/reference/ballistic.hpp"
 #include "gyrobench/reference/geographic_model.hpp"
 #include "gyrobench/reference/roitenberg_table1.hpp"
-#include <cstdio>
+#include "reference_solvers.hpp"
+#include "roitenberg_case_common.hpp"
+
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <string_view>
 
@@ -24,7 +25,8 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   std::vector<ClaimResult> out;
   const cplx dir = std::polar(1.0, s.chi);
   const double tj = 100.0, dv = 2 * s.vm;  // a reversal: |Δv| = 2 v_m (8.3)
-  const VelocityHistory h({{0.0, -s.vm * dir.real(), -s.vm * dir.imag(), 0, 0}, {tj, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}});
+  const VelocityHistory h(
+      {{0.0, -s.vm * dir.real(), -s.vm * dir.imag(), 0, 0}, {tj, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}});
   const double t1 = s.wc.t1, period = 2 * std::numbers::pi / s.wc.q;
   std::vector<double> times = {tj, tj + t1 * (1 - 1e-3), tj + t1, tj + t1 * (1 + 1e-3)};
   for (int i = 0; i <= 4000; ++i) times.push_back(tj + 2 * period * i / 4000);
@@ -34,7 +36,8 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: expm failed: " + r.message);
   auto W_at = [&](double t) {
     const auto it = std::find(times.begin(), times.end(), t);
-    return std::abs(ballistic_deviation(s.gp, r.states[static_cast<std::size_t>(it - times.begin())], h.velocity(t))[0]);
+    return std::abs(
+        ballistic_deviation(s.gp, r.states[static_cast<std::size_t>(it - times.begin())], h.velocity(t))[0]);
   };
   double grid_max = 0;
   for (std::size_t i = 0; i < times.size(); ++i)
@@ -43,22 +46,30 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   const double W0 = W_at(tj), W1 = W_at(tj + t1);
   out.push_back(check_claim("W0-C0", src("(8.5)-(8.7)"), "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
                             "(7.7) by expm, one reversal applied exactly", "C0 = s nu/kr",
-                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12, fmt::format("W(0) sqrt(gR)/|dv| = {:.10f}", W0 / scale)));
-  const bool peak = W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
-  ClaimResult c = check_claim("Wmax-C1-t1", src("(8.8)-(8.14)"), "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
-                              "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%", "C1 of (8.14) at t1 of (8.11)",
-                              std::abs(W1 / scale - s.wc.C1) / s.wc.C1, 1e-12,
-                              fmt::format("W(t1) sqrt(gR)/|dv| = {:.10f} at t1 = {:.2f} s", W1 / scale, t1) + (peak ? ", the maximum" : ", NOT the maximum"));
-  if (!peak) { c.holds = false; c.status = "deviates"; }
+                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12,
+                            fmt::format("W(0) sqrt(gR)/|dv| = {:.10f}", W0 / scale)));
+  const bool peak =
+      W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
+  ClaimResult c = check_claim("Wmax-C1-t1", src("(8.8)-(8.14)"),
+                              "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
+                              "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%",
+                              "C1 of (8.14) at t1 of (8.11)", std::abs(W1 / scale - s.wc.C1) / s.wc.C1, 1e-12,
+                              fmt::format("W(t1) sqrt(gR)/|dv| = {:.10f} at t1 = {:.2f} s", W1 / scale, t1) +
+                                  (peak ? ", the maximum" : ", NOT the maximum"));
+  if (!peak) {
+    c.holds = false;
+    c.status = "deviates";
+  }
   out.push_back(c);
   // (8.15): W_m(∞) / W(t1) at |Δv| = 2 v_m is 1/(1 − D); W_m(∞) from the worst-case manoeuvre.
   Setup s2 = s;
   int N = 1;
   while (std::pow(s.wc.D, N) > 1e-13 && N < 60) ++N;
   const double ratio = simulated_worst(s2, N) / W1;
-  out.push_back(check_claim("accumulation-factor", src("(8.15)"), "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
-                            "both by expm: the worst-case manoeuvre and one reversal", "1/(1 - D)",
-                            std::abs(ratio * (1 - s.wc.D) - 1), 1e-10, fmt::format("ratio {:.10f}, 1/(1-D) = {:.10f}", ratio, 1 / (1 - s.wc.D))));
+  out.push_back(check_claim(
+      "accumulation-factor", src("(8.15)"), "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
+      "both by expm: the worst-case manoeuvre and one reversal", "1/(1 - D)", std::abs(ratio * (1 - s.wc.D) - 1), 1e-10,
+      fmt::format("ratio {:.10f}, 1/(1-D) = {:.10f}", ratio, 1 / (1 - s.wc.D))));
   return out;
 }
 
@@ -86,7 +97,10 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
   std::string best_kind;
   auto consider = [&](const VelocityHistory& h, const char* kind) {
     const double r = max_deviation(s, h, T) / Wm;
-    if (r > best) { best = r; best_kind = kind; }
+    if (r > best) {
+      best = r;
+      best_kind = kind;
+    }
   };
   PortableUniform u(0, 1);
   // Bang-bang: full speed, random switching instants and random directions (any direction is
@@ -140,14 +154,20 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
           const double old = x;
           x = std::clamp(old + d, 1e-6, T - 1e-6);
           const double g = eval(sw);
-          if (g > f) { f = g; improved = true; }
-          else x = old;
+          if (g > f) {
+            f = g;
+            improved = true;
+          } else
+            x = old;
         }
       if (!improved) step *= 0.5;
     }
     opt_best = std::max(opt_best, f / Wm);
   }
-  if (opt_best > best) { best = opt_best; best_kind = "optimised switching"; }
+  if (opt_best > best) {
+    best = opt_best;
+    best_kind = "optimised switching";
+  }
   ClaimResult c;
   c.name = "bound";
   c.source = src("(7.27)-(7.38)");
@@ -171,7 +191,8 @@ namespace {
 
 std::array<cplx, 2> duhamel_quadrature(const Ballistic& b, const std::function<cplx(double)>& f, double t) {
   static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
-  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                              0.2369268850561891};
   const int panels = 4000;
   const double h = t / panels;
   cplx W = 0, Th = 0;
@@ -208,12 +229,17 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
     };
     auto vel = [=](double t) {
       cplx r = v0;
-      for (int j = 0; j < 3; ++j) r += c[j] * (std::exp(cplx{0, wj[j] * t + pj[j]}) - std::exp(cplx{0, pj[j]})) / cplx{0, wj[j]};
+      for (int j = 0; j < 3; ++j)
+        r += c[j] * (std::exp(cplx{0, wj[j] * t + pj[j]}) - std::exp(cplx{0, pj[j]})) / cplx{0, wj[j]};
       return r;
     };
     const std::vector<double> times = uniform_times(0, T, 8);
     const Problem<4> pr = make_geographic_problem(
-        s.gp, [=](double t, double) { return std::array<cplx, 2>{vel(t), f(t)}; }, no_deviation_state(s.gp, v0), times);
+        s.gp,
+        [=](double t, double) {
+          return std::array<cplx, 2>{vel(t), f(t)};
+        },
+        no_deviation_state(s.gp, v0), times);
     SolverOptions o;
     o.rtol = 1e-12;
     o.atol = 1e-16;
@@ -229,9 +255,10 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
     worst = std::max(worst, e / m);
   }
   // fehlberg78 at rtol 1e-12 over two free periods: a global error of ~1e-11; 1e-9 bounds it.
-  return check_claim("duhamel-smooth", src("(7.19)"), "(7.19) solves (7.16) for arbitrary f(t)",
-                     "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature",
-                     "(7.19)", worst, 1e-9, fmt::format("max |W, Theta difference| / max |W, Theta| = {:.1e}", worst));
+  return check_claim(
+      "duhamel-smooth", src("(7.19)"), "(7.19) solves (7.16) for arbitrary f(t)",
+      "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature",
+      "(7.19)", worst, 1e-9, fmt::format("max |W, Theta difference| / max |W, Theta| = {:.1e}", worst));
 }
 
 ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
@@ -273,19 +300,24 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
   SolverOptions o;
   o.rtol = 1e-12;
   o.atol = 1e-16;
-  Problem<4> gp = make_geographic_problem(s.gp, vf, {w0.real(), w0.imag(), th0.real(), th0.imag()}, times, m->boundaries());
+  Problem<4> gp =
+      make_geographic_problem(s.gp, vf, {w0.real(), w0.imag(), th0.real(), th0.imag()}, times, m->boundaries());
   const auto geo = solve_reference<4>(ReferenceKind::tight, gp, o);
-  if (tr.status != SolveStatus::ok || geo.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: track/geographic solve failed");
+  if (tr.status != SolveStatus::ok || geo.status != SolveStatus::ok)
+    throw std::runtime_error("r7-worst-case: track/geographic solve failed");
   double e = 0, mx = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {
     const cplx rot = std::exp(cplx{0, -m->at(times[k]).psi});
     const cplx w1 = cplx{tr.states[k][0], tr.states[k][1]} * rot, th1 = cplx{tr.states[k][2], tr.states[k][3]} * rot;
-    e = std::max({e, std::abs(w1 - cplx{geo.states[k][0], geo.states[k][1]}), std::abs(th1 - cplx{geo.states[k][2], geo.states[k][3]})});
+    e = std::max({e, std::abs(w1 - cplx{geo.states[k][0], geo.states[k][1]}),
+                  std::abs(th1 - cplx{geo.states[k][2], geo.states[k][3]})});
     mx = std::max({mx, std::abs(w1), std::abs(th1)});
   }
-  return check_claim("track-geographic", src("(7.2)-(7.8)"), "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
-                     "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12",
-                     "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9, fmt::format("max difference / max |state| = {:.1e}", e / mx));
+  return check_claim(
+      "track-geographic", src("(7.2)-(7.8)"), "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
+      "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12",
+      "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9,
+      fmt::format("max difference / max |state| = {:.1e}", e / mx));
 }
 
 }  // namespace gyro::ballistic_case

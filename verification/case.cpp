@@ -7,9 +7,12 @@ namespace gyro {
 
 std::string_view kind_name(CaseKind kind) {
   switch (kind) {
-    case CaseKind::exact: return "exact";
-    case CaseKind::asymptotic: return "asymptotic";
-    case CaseKind::invariant: return "invariant";
+    case CaseKind::exact:
+      return "exact";
+    case CaseKind::asymptotic:
+      return "asymptotic";
+    case CaseKind::invariant:
+      return "invariant";
   }
   return "?";
 }
@@ -39,17 +42,21 @@ ParamMap resolve_params(const Case& c, const ParamMap& overrides) {
       msg << ')';
       throw CaseInputError(msg.str());
     }
-    if (!std::isfinite(v))
-      throw CaseInputError("parameter " + name + " must be a finite number");
+    if (!std::isfinite(v)) throw CaseInputError("parameter " + name + " must be a finite number");
     auto bad = [&](const char* what) {
       std::ostringstream msg;
       msg << "parameter " << name << " = " << v << " is non-physical: it must be " << what;
       throw CaseInputError(msg.str());
     };
     switch (spec->domain) {
-      case Domain::any: break;
-      case Domain::positive: if (!(v > 0)) bad("> 0"); break;
-      case Domain::nonnegative: if (!(v >= 0)) bad(">= 0"); break;
+      case Domain::any:
+        break;
+      case Domain::positive:
+        if (!(v > 0)) bad("> 0");
+        break;
+      case Domain::nonnegative:
+        if (!(v >= 0)) bad(">= 0");
+        break;
       case Domain::count:
       case Domain::whole: {
         const double lo = spec->domain == Domain::count ? 1 : 0, hi = spec->max > 0 ? spec->max : kDefaultCountMax;

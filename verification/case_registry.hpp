@@ -11,10 +11,19 @@ namespace gyro {
 using CaseList = std::vector<std::unique_ptr<Case>>;
 
 // In the order `gyrobench list` shows them.
-#define GYRO_BUILTIN_CASE_FAMILIES(X)                                                             \
-  X(roitenberg_exact) X(roitenberg_ballistic) X(roitenberg_short_period) X(roitenberg_nutation) \
-  X(merkin) X(merkin_gyroframe) X(merkin_ishlinsky) X(roitenberg_short_manoeuvre) X(roitenberg_asymptotic)           \
+// clang-format off
+#define GYRO_BUILTIN_CASE_FAMILIES(X) \
+  X(roitenberg_exact)                 \
+  X(roitenberg_ballistic)             \
+  X(roitenberg_short_period)          \
+  X(roitenberg_nutation)              \
+  X(merkin)                           \
+  X(merkin_gyroframe)                 \
+  X(merkin_ishlinsky)                 \
+  X(roitenberg_short_manoeuvre)       \
+  X(roitenberg_asymptotic)            \
   X(roitenberg_schuler)
+// clang-format on
 
 #define GYRO_DECLARE_CASE_FAMILY(family) void register_##family##_cases(CaseList& out);
 GYRO_BUILTIN_CASE_FAMILIES(GYRO_DECLARE_CASE_FAMILY)

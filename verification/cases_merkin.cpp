@@ -9,15 +9,16 @@
 //   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
 // The runs of m1, m3, m4 are a meridian transit from the equator to 85° (v_E = 0, v_N const):
 // the motion of §4 and a sweep over latitude for the others.
-#include <fmt/format.h>
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
+#include "gyrobench/verification/problem_case.hpp"
 #include "merkin_case_common.hpp"
 #include "merkin_tracks.hpp"
-#include "gyrobench/verification/problem_case.hpp"
 
 #include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/ellipsoid.hpp"
+
+#include <fmt/format.h>
 
 #include <cstdio>
 #include <random>
@@ -29,7 +30,6 @@ namespace {
 using namespace merkin;
 using namespace merkin_tracks;
 using constants::deg;
-
 
 const char* M63 = "Merkin (1963) ";
 std::string src(const char* eq) { return std::string(M63) + eq; }
@@ -56,28 +56,34 @@ std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
       d210 = std::max(d210, rel3(accel_star_210(tr.E, m), geo_star));
     }
   }
-  const std::string truth = "the inertial position on the rotating ellipsoid differentiated twice (second-order jets), "
-                            "projected on east-north-up; 6 seeded manoeuvres, one to " + fmt::format("{:.1f} deg", dmax_lat / deg);
+  const std::string truth =
+      "the inertial position on the rotating ellipsoid differentiated twice (second-order jets), "
+      "projected on east-north-up; 6 seeded manoeuvres, one to " +
+      fmt::format("{:.1f} deg", dmax_lat / deg);
   // Rounding: accelerations ~1e-2 m/s² built from terms ~U²R ~ 3e-2 with R ~ 6e6 m: 1e-12 relative;
   // the bound is 1e-9.
-  out.push_back(check_claim("accel-2.9", src("(2.9)"), "(2.9): the inertial acceleration of a point moving on the ellipsoid",
-                            truth, "(2.9)", d29, 1e-9, fmt::format("max relative difference {:.1e}", d29)));
-  out.push_back(check_claim("accel-2.8", src("(2.8)"), "(2.8): the same in terms of V (the text drops the capitals)", truth,
-                            "(2.8)", d28, 1e-9, fmt::format("max relative difference {:.1e}", d28)));
-  out.push_back(check_claim("accel-2.10", src("(2.10)"), "(2.10): w* = relative + Coriolis acceleration", truth + ", U^2 part removed",
-                            "(2.10)", d210, 1e-9, fmt::format("max relative difference {:.1e}", d210)));
+  out.push_back(check_claim("accel-2.9", src("(2.9)"),
+                            "(2.9): the inertial acceleration of a point moving on the ellipsoid", truth, "(2.9)", d29,
+                            1e-9, fmt::format("max relative difference {:.1e}", d29)));
+  out.push_back(check_claim("accel-2.8", src("(2.8)"), "(2.8): the same in terms of V (the text drops the capitals)",
+                            truth, "(2.8)", d28, 1e-9, fmt::format("max relative difference {:.1e}", d28)));
+  out.push_back(check_claim("accel-2.10", src("(2.10)"), "(2.10): w* = relative + Coriolis acceleration",
+                            truth + ", U^2 part removed", "(2.10)", d210, 1e-9,
+                            fmt::format("max relative difference {:.1e}", d210)));
   {
     const Ellipsoid E = merkin_ellipsoid();
     double d = 0;
     for (double phi = 0; phi < 89.5 * deg; phi += deg)
       d = std::max(d, std::abs(dR1cos_dphi(E, phi) + R2(E, phi) * std::sin(phi)) / E.a);
     out.push_back(check_claim("identity-2.4", src("(2.4)"), "(2.4): d(R1 cos phi)/d phi = -R2 sin phi",
-                              "the derivative of (2.3) taken directly, 0-89 deg", "(2.4)", d, 1e-14, fmt::format("max difference / a = {:.1e}", d)));
+                              "the derivative of (2.3) taken directly, 0-89 deg", "(2.4)", d, 1e-14,
+                              fmt::format("max difference / a = {:.1e}", d)));
   }
   {
     const Ellipsoid W = wgs84();
-    out.push_back(number_claim("wgs84-meridian-50", "WGS84 test value (open INS library)", "meridian radius R2 at 50 deg = 6372955.9257 m",
-                               "(2.3) with WGS84", 6372955.9257, R2(W, 50 * deg), 5e-5, " m"));
+    out.push_back(number_claim("wgs84-meridian-50", "WGS84 test value (open INS library)",
+                               "meridian radius R2 at 50 deg = 6372955.9257 m", "(2.3) with WGS84", 6372955.9257,
+                               R2(W, 50 * deg), 5e-5, " m"));
     out.push_back(number_claim("wgs84-prime-vertical-50", "WGS84 test value (open INS library)",
                                "prime-vertical radius R1 at 50 deg = 6390702.0442 m", "(2.3) with WGS84", 6390702.0442,
                                R1(W, 50 * deg), 5e-5, " m"));
@@ -106,21 +112,38 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
     return std::hypot(w[0], w[1]);
   };
   const std::vector<Q> qs = {
-      {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; }, [](const Ellipsoid&, const Motion&) { return 1.0; }},
+      {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; },
+       [](const Ellipsoid&, const Motion&) { return 1.0; }},
       {"mu-dot", "(2.14)", [](const FirstOrder& f) { return f.mu_dot; },
        [](const Ellipsoid& E, const Motion& mm) { return std::abs(2 * mm.vN / R1(E, mm.phi) * std::tan(mm.phi)); }},
       {"tan-theta", "(3.2)", [](const FirstOrder& f) { return f.tan_theta; },
-       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::abs(V[1] / V[0]); }},
-      {"sin-theta", "(3.2)", [](const FirstOrder& f) { return f.sin_theta; }, [](const Ellipsoid&, const Motion&) { return 1.0; }},
-      {"cos-theta", "(3.2)", [](const FirstOrder& f) { return f.cos_theta; }, [](const Ellipsoid&, const Motion&) { return 1.0; }},
+       [&](const Ellipsoid& E, const Motion& mm) {
+         const auto V = Vxy(E, mm);
+         return std::abs(V[1] / V[0]);
+       }},
+      {"sin-theta", "(3.2)", [](const FirstOrder& f) { return f.sin_theta; },
+       [](const Ellipsoid&, const Motion&) { return 1.0; }},
+      {"cos-theta", "(3.2)", [](const FirstOrder& f) { return f.cos_theta; },
+       [](const Ellipsoid&, const Motion&) { return 1.0; }},
       {"V-x", "(3.3)", [](const FirstOrder& f) { return f.Vx; },
-       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::hypot(V[0], V[1]); }},
+       [&](const Ellipsoid& E, const Motion& mm) {
+         const auto V = Vxy(E, mm);
+         return std::hypot(V[0], V[1]);
+       }},
       {"V-y", "(3.3)", [](const FirstOrder& f) { return f.Vy; },
-       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::hypot(V[0], V[1]); }},
+       [&](const Ellipsoid& E, const Motion& mm) {
+         const auto V = Vxy(E, mm);
+         return std::hypot(V[0], V[1]);
+       }},
       {"omega1", "(3.7)", [](const FirstOrder& f) { return f.omega1; },
-       [&](const Ellipsoid& E, const Motion& mm) { const auto V = Vxy(E, mm); return std::hypot(V[0], V[1]) / R1(E, mm.phi); }},
+       [&](const Ellipsoid& E, const Motion& mm) {
+         const auto V = Vxy(E, mm);
+         return std::hypot(V[0], V[1]) / R1(E, mm.phi);
+       }},
       {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; },
-       [](const Ellipsoid& E, const Motion& mm) { return (mm.vE * mm.vE + mm.vN * mm.vN) / R1(E, mm.phi) + 2 * E.U * std::abs(mm.vE); }},
+       [](const Ellipsoid& E, const Motion& mm) {
+         return (mm.vE * mm.vE + mm.vN * mm.vN) / R1(E, mm.phi) + 2 * E.U * std::abs(mm.vE);
+       }},
       {"w-x", "(3.4)", [](const FirstOrder& f) { return f.w_x; }, w_scale},
       {"w-y", "(3.4)", [](const FirstOrder& f) { return f.w_y; }, w_scale},
   };
@@ -161,13 +184,14 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
         first = false;
       }
     }
-    keep.detail += fmt::format(" (the latitude furthest from order {:.0f} of 10, 40, 70 deg: {:.0f} deg)", expected, worst_phi);
+    keep.detail +=
+        fmt::format(" (the latitude furthest from order {:.0f} of 10, 40, 70 deg: {:.0f} deg)", expected, worst_phi);
     out.push_back(keep);
   }
   {
     const double mu_max = E0.e2;  // μ at the equator
-    out.push_back(number_claim("mu-range", src("§3"), "0 <= mu <= 0.00675 (mu = 0 at the pole)", "e^2 of (2.2) with 1/296.3",
-                               0.00675, mu_max, 0.000005, ""));
+    out.push_back(number_claim("mu-range", src("§3"), "0 <= mu <= 0.00675 (mu = 0 at the pole)",
+                               "e^2 of (2.2) with 1/296.3", 0.00675, mu_max, 0.000005, ""));
   }
   return out;
 }
@@ -179,12 +203,16 @@ std::vector<ClaimResult> deflection_claims(const ParamMap&) {
   double best = 0, at = 0;
   for (double phi = 0; phi <= 90 * deg; phi += 0.01 * deg) {
     const double d = deflection_exact(E, phi);
-    if (d > best) { best = d; at = phi; }
+    if (d > best) {
+      best = d;
+      at = phi;
+    }
   }
-  ClaimResult c = number_claim("max-deflection", src("§1"), "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
-                               "the exact angle between gravity and attraction, 0-90 deg", 6.0, best / constants::arcmin, 0.5, "'",
-                               fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg", best / constants::arcmin, at / deg,
-                                   deflection_16(E, 45 * deg) / constants::arcmin));
+  ClaimResult c = number_claim(
+      "max-deflection", src("§1"), "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
+      "the exact angle between gravity and attraction, 0-90 deg", 6.0, best / constants::arcmin, 0.5, "'",
+      fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg", best / constants::arcmin,
+                  at / deg, deflection_16(E, 45 * deg) / constants::arcmin));
   c.holds = best / constants::arcmin < 6.0 && best / constants::arcmin > 5.5;  // "almost 6'": below 6', above 5.5'
   c.status = c.holds ? "confirmed" : "deviates";
   out.push_back(c);
@@ -204,8 +232,13 @@ std::vector<ClaimResult> deflection_claims(const ParamMap&) {
 
 std::vector<Figure> deflection_figures(const ParamMap&) {
   const Ellipsoid E = merkin_ellipsoid();
-  Figure f{"deflection", "Deflection of gravity from attraction against latitude (Merkin ellipsoid)", "latitude [deg]",
-           "nu [arcmin]", false, false, {}};
+  Figure f{"deflection",
+           "Deflection of gravity from attraction against latitude (Merkin ellipsoid)",
+           "latitude [deg]",
+           "nu [arcmin]",
+           false,
+           false,
+           {}};
   Series a, b;
   a.label = "(1.6), first order";
   b.label = "exact: atan2(U^2 R1 sin phi cos phi, g + U^2 R1 cos^2 phi)";
@@ -241,8 +274,10 @@ std::vector<ClaimResult> force_claims(const ParamMap& v) {
     hi = std::max(hi, r);
   }
   ClaimResult c = number_claim("ratio-2", src("§4"), "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
-                               "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg", 2.0, 0.5 * (lo + hi), 0.5, "",
-                               fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) + fmt::format(" at v_N = {:.3g} m/s", v.at("vN")));
+                               "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg", 2.0,
+                               0.5 * (lo + hi), 0.5, "",
+                               fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
+                                   fmt::format(" at v_N = {:.3g} m/s", v.at("vN")));
   c.holds = lo >= 1.5 && hi < 2.5;  // "≈ 2": one significant figure
   c.status = c.holds ? "confirmed" : "deviates";
   return {c};
@@ -250,7 +285,13 @@ std::vector<ClaimResult> force_claims(const ParamMap& v) {
 
 std::vector<Figure> force_figures(const ParamMap& v) {
   const Ellipsoid E = merkin_ellipsoid();
-  Figure f{"ratio", "Merkin §4: Q_x / Q'_x against latitude (v_E = 0, v_N const)", "latitude [deg]", "Q_x / Q'_x", false, false, {}};
+  Figure f{"ratio",
+           "Merkin §4: Q_x / Q'_x against latitude (v_E = 0, v_N const)",
+           "latitude [deg]",
+           "Q_x / Q'_x",
+           false,
+           false,
+           {}};
   for (double vN : {5.0, v.at("vN"), 25.0}) {
     Series s;
     s.label = fmt::format("v_N = {:.3g} m/s", vN);
@@ -279,7 +320,8 @@ std::vector<ParamSpec> meridian_params(double vN = 10.0) {
 
 void register_merkin_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"m2-kinematics", "A ship on the ellipsoid: latitude and longitude from (2.6), accelerations (2.8)-(2.10)",
+      CaseInfo{"m2-kinematics",
+               "A ship on the ellipsoid: latitude and longitude from (2.6), accelerations (2.8)-(2.10)",
                "Merkin (1963)", "§2", "(2.3)-(2.10)", CaseKind::exact,
                "the exact rhumb line per leg (meridian arc inverted by Newton, isometric latitude)"},
       std::vector<ParamSpec>{{"seed", 3.0, "", "seed of the random manoeuvre", Domain::count, 1e9},
@@ -290,12 +332,15 @@ void register_merkin_cases(CaseList& out) {
                              ellipsoid_param()},
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m2-kinematics: |lat0_deg| must be <= 80");
-        auto tr = std::make_shared<const Track>(random_track(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("legs")),
-                                                             v.at("lat0_deg") * deg, false, case_ellipsoid(v)));
+        auto tr = std::make_shared<const Track>(random_track(static_cast<unsigned>(v.at("seed")),
+                                                             static_cast<int>(v.at("legs")), v.at("lat0_deg") * deg,
+                                                             false, case_ellipsoid(v)));
         // By index: T/50 may be 0 (T = 5e-324), and t += 0 never ends.
         for (int i = 0; i <= 50; ++i)
           if (std::abs(tr->exact(v.at("T") * (i / 50.0))[0]) > 88 * deg)
-            throw CaseInputError("m2-kinematics: this manoeuvre comes within 2 deg of a pole, where (2.6) is singular: choose another seed or T");
+            throw CaseInputError(
+                "m2-kinematics: this manoeuvre comes within 2 deg of a pole, where (2.6) is singular: choose another "
+                "seed or T");
         return track_run(tr, v.at("T"), static_cast<int>(v.at("n_out")));
       },
       kinematics_claims));
@@ -303,20 +348,23 @@ void register_merkin_cases(CaseList& out) {
       CaseInfo{"m3-first-order", "First-order expansions in mu = e^2 cos^2 phi", "Merkin (1963)", "§2-§3",
                "(2.11)-(2.14), (3.1)-(3.9)", CaseKind::asymptotic,
                "the run: a meridian transit by (2.6); the claims: each mu-expansion against its exact form"},
-      std::vector<ParamSpec>{{"vE", 5.0, "m/s", "east speed of the motion at which the expansions are measured", Domain::any},
-                             {"vN", 8.0, "m/s", "north speed", Domain::positive},
-                             {"vE_dot", 0.05, "m/s^2", "east acceleration (enters V' and theta0' of (3.4), (3.5))", Domain::any},
-                             {"vN_dot", -0.03, "m/s^2", "north acceleration", Domain::any},
-                             {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
-                             {"n_out", 200.0, "", "number of output intervals", Domain::count}},
+      std::vector<ParamSpec>{
+          {"vE", 5.0, "m/s", "east speed of the motion at which the expansions are measured", Domain::any},
+          {"vN", 8.0, "m/s", "north speed", Domain::positive},
+          {"vE_dot", 0.05, "m/s^2", "east acceleration (enters V' and theta0' of (3.4), (3.5))", Domain::any},
+          {"vN_dot", -0.03, "m/s^2", "north acceleration", Domain::any},
+          {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
+          {"n_out", 200.0, "", "number of output intervals", Domain::count}},
       meridian_run, first_order_claims));
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)", "Merkin (1963)", "§1",
-               "(1.3), (1.6)", CaseKind::asymptotic, "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle"},
+               "(1.3), (1.6)", CaseKind::asymptotic,
+               "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle"},
       meridian_params(), meridian_run, deflection_claims, deflection_figures));
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4", "(4.1)-(4.2)",
-               CaseKind::asymptotic, "the run: the meridian transit of §4 (v_E = 0, v_N const); the claim: the exact ratio"},
+      CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
+               "(4.1)-(4.2)", CaseKind::asymptotic,
+               "the run: the meridian transit of §4 (v_E = 0, v_N const); the claim: the exact ratio"},
       meridian_params(), meridian_run, force_claims, force_figures));
 }
 

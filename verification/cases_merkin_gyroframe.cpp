@@ -2,15 +2,16 @@
 // (5.3): the true vertical for any motion.  (Ishlinsky's (5.4): cases_merkin_ishlinsky.cpp.)
 //
 //   m5-gyroframe-merkin      reference α = β = γ = 0, ε from (5.3), φ, λ the exact rhumb line
-#include "reference_solvers.hpp"
-#include <fmt/format.h>
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
-#include "gyroframe_case.hpp"
 #include "gyrobench/verification/problem_case.hpp"
+#include "gyroframe_case.hpp"
+#include "reference_solvers.hpp"
 
 #include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/gyroframe.hpp"
+
+#include <fmt/format.h>
 
 #include <cstdio>
 
@@ -27,19 +28,24 @@ double merkin_eps(const Ellipsoid& E, const Gyroframe& G, double phi, const Ship
   const FrameInputs in = frame_inputs(E, phi, sv);
   const double c = merkin_cos_eps(G, in);
   if (!std::isfinite(c))
-    throw CaseInputError(fmt::format("m5-gyroframe-merkin: (5.3)'s ml w*_y/(2B omega) is not finite for B = {:g}, ml = {:g}, v = {:g}: "
-                                "out of range", G.B, G.ml, std::hypot(sv.vE, sv.vN)));
+    throw CaseInputError(
+        fmt::format("m5-gyroframe-merkin: (5.3)'s ml w*_y/(2B omega) is not finite for B = {:g}, ml = {:g}, v = {:g}: "
+                    "out of range",
+                    G.B, G.ml, std::hypot(sv.vE, sv.vN)));
   if (std::abs(c) >= 0.999)
-    throw CaseInputError(fmt::format("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = {:.4g}: raise B/ml", c));
+    throw CaseInputError(
+        fmt::format("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = {:.4g}: raise B/ml", c));
   if (std::abs(c) < 1e-6)
-    throw CaseInputError("m5-gyroframe-merkin: 2B cos eps = ml w*_y/omega ~ 0 (a base at rest, or no horizontal specific force): "
-                         "(5.1) degenerates; move the ship");
+    throw CaseInputError(
+        "m5-gyroframe-merkin: 2B cos eps = ml w*_y/omega ~ 0 (a base at rest, or no horizontal specific force): "
+        "(5.1) degenerates; move the ship");
   return std::acos(c);
 }
 
 // (5.3) with M'_x = 0 is realisable only while ml w*_y/(2B ω) stays inside (−1, 1) and away
 // from 0 (where (5.1) divides by cos ε).  Sampled along the motion at its start latitude.
-bool merkin_condition_holds(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m, double phi0, double T, double* worst) {
+bool merkin_condition_holds(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m, double phi0, double T,
+                            double* worst) {
   const ShipMotion sm = ship_motion(m);
   double lo = 1, hi = 0;
   for (int i = 0; i <= 400; ++i) {
@@ -62,7 +68,8 @@ double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m,
   o.atol = 1e-12;
   o.dt = 5.0;
   const auto r = solve<6>(solver, pr, o);
-  if (r.status != SolveStatus::ok) throw std::runtime_error(std::string("m5-gyroframe-merkin: ") + solver + ": " + r.message);
+  if (r.status != SolveStatus::ok)
+    throw std::runtime_error(std::string("m5-gyroframe-merkin: ") + solver + ": " + r.message);
   if (evals) *evals = r.counters.rhs_evals;
   double d = 0;
   for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
@@ -90,7 +97,8 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   for (const auto& [m, lat] : runs) {
     double low = 0;
     if (!merkin_condition_holds(E, G, m, lat * deg, T, &low)) {
-      skipped += std::string(kKindNames[static_cast<int>(m.kind)]) + fmt::format("(course {:.0f} deg, {:.0f} deg, min |cos eps| {:.1e}) ", m.chi0 / deg, lat, low);
+      skipped += std::string(kKindNames[static_cast<int>(m.kind)]) +
+                 fmt::format("(course {:.0f} deg, {:.0f} deg, min |cos eps| {:.1e}) ", m.chi0 / deg, lat, low);
       continue;
     }
     ++used;
@@ -114,7 +122,8 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   ClaimResult c;
   c.name = "true-vertical";
   c.source = "Merkin (1963) (5.3)";
-  c.statement = "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
+  c.statement =
+      "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
   c.truth = "(5.1) integrated from the equilibrium: " + std::to_string(used) +
             " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + fmt::format("{:.0f} s", T);
   c.printed = "alpha = beta = gamma = 0";
@@ -124,7 +133,9 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   c.holds = worst_ratio <= 1;
   c.computed += fmt::format("largest drift / (1e-8 / min|cos eps|) = {:.2f}", worst_ratio);
   c.status = c.holds ? "confirmed" : "deviates";
-  c.detail = c.computed + (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);
+  c.detail =
+      c.computed +
+      (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);
   out.push_back(c);
   {
     ClaimResult d;
@@ -134,8 +145,10 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
     d.expected = static_cast<double>(runs.size());
     d.observed = used;
     d.holds = used == static_cast<int>(runs.size());
-    d.detail = std::to_string(runs.size() - static_cast<std::size_t>(used)) + " of " + std::to_string(runs.size()) +
-               " motions drive cos eps to 0 or past 1, where (5.1) degenerates (M'_x, free in (5.3), must then be used): " + skipped;
+    d.detail =
+        std::to_string(runs.size() - static_cast<std::size_t>(used)) + " of " + std::to_string(runs.size()) +
+        " motions drive cos eps to 0 or past 1, where (5.1) degenerates (M'_x, free in (5.3), must then be used): " +
+        skipped;
     out.push_back(d);
   }
   {
@@ -152,15 +165,16 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
     s.expected = 1e-4;
     s.observed = env;
     s.holds = env < 1e-2;  // bounded: within 100x of the start over T
-    s.detail = fmt::format("envelope max |alpha, beta, gamma| over {:.0f} s: {:.3e} rad from 1e-4 (dopri5), ", T, env) +
-               fmt::format("{:.3e} (fehlberg78); {:.3e} from 1e-5", env78, env_small) +
-               fmt::format(": growth x{:.1f} and x{:.1f}", env78 / 1e-4, env_small / 1e-5) +
-               (std::abs(env78 / 1e-4 - env_small / 1e-5) < 0.1 * env78 / 1e-4 ? " (linear: a growing mode of the equilibrium)" : " (not linear)");
+    s.detail =
+        fmt::format("envelope max |alpha, beta, gamma| over {:.0f} s: {:.3e} rad from 1e-4 (dopri5), ", T, env) +
+        fmt::format("{:.3e} (fehlberg78); {:.3e} from 1e-5", env78, env_small) +
+        fmt::format(": growth x{:.1f} and x{:.1f}", env78 / 1e-4, env_small / 1e-5) +
+        (std::abs(env78 / 1e-4 - env_small / 1e-5) < 0.1 * env78 / 1e-4 ? " (linear: a growing mode of the equilibrium)"
+                                                                        : " (not linear)");
     out.push_back(s);
   }
   return out;
 }
-
 
 }  // namespace
 
@@ -175,9 +189,12 @@ void register_merkin_gyroframe_cases(CaseList& out) {
         const Gyroframe G = frame_of(v, Moments::merkin);
         const MotionSpec m = motion_of(v);
         if (m.kind == Kind::curved)
-          throw CaseInputError("m5-gyroframe-merkin: the run needs a rhumb-line motion (0, 1 or 3) for its exact latitude; "
-                               "the curved motion is covered by the claims");
-        if (!(v.at("v") > 0)) throw CaseInputError("m5-gyroframe-merkin: at rest (5.3) needs cos eps = 0 and (5.1) degenerates: give v > 0");
+          throw CaseInputError(
+              "m5-gyroframe-merkin: the run needs a rhumb-line motion (0, 1 or 3) for its exact latitude; "
+              "the curved motion is covered by the claims");
+        if (!(v.at("v") > 0))
+          throw CaseInputError(
+              "m5-gyroframe-merkin: at rest (5.3) needs cos eps = 0 and (5.1) degenerates: give v > 0");
         if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m5-gyroframe-merkin: |lat0_deg| must be <= 80");
         const double phi0 = v.at("lat0_deg") * deg;
         const ShipMotion sm = ship_motion(m);
@@ -194,15 +211,20 @@ void register_merkin_gyroframe_cases(CaseList& out) {
           for (double t : ts) {
             const double lat = rhumb(E, m, phi0, t)[0];
             if (!(std::abs(lat) <= 80 * deg))
-              throw CaseInputError(fmt::format("m5-gyroframe-merkin: the motion reaches latitude {:.1f} deg at t = {:.6g} s (beyond "
-                                          "80 deg); shorten T", lat / deg, t));
+              throw CaseInputError(
+                  fmt::format("m5-gyroframe-merkin: the motion reaches latitude {:.1f} deg at t = {:.6g} s (beyond "
+                              "80 deg); shorten T",
+                              lat / deg, t));
             const double c = merkin_cos_eps(G, frame_inputs(E, lat, sm(t)));
             if (!std::isfinite(c) || std::abs(c) >= 0.999 || std::abs(c) < 1e-6)
-              throw CaseInputError(fmt::format("m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = {:.6g} s "
-                                          "ml w*_y/(2B omega) = {:.4g} (raise B/ml, or change the motion)", t, c));
+              throw CaseInputError(
+                  fmt::format("m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = {:.6g} s "
+                              "ml w*_y/(2B omega) = {:.4g} (raise B/ml, or change the motion)",
+                              t, c));
           }
         }
-        Problem<6> pr = make_gyroframe_problem(E, G, sm, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
+        Problem<6> pr =
+            make_gyroframe_problem(E, G, sm, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
         auto ref = [E, G, m, phi0, sm](double t) {
           const auto pl = rhumb(E, m, phi0, t);
           return State<6>{0, 0, 0, std::acos(merkin_cos_eps(G, frame_inputs(E, pl[0], sm(t)))), pl[0], pl[1]};

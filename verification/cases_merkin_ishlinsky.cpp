@@ -2,15 +2,16 @@
 // sphere, on the ellipsoidal Earth.
 //
 //   m5-gyroframe-ishlinsky   the pseudo-horizon: tilt against ν of (1.6)
-#include "reference_solvers.hpp"
-#include <fmt/format.h>
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
-#include "gyroframe_case.hpp"
 #include "gyrobench/verification/problem_case.hpp"
+#include "gyroframe_case.hpp"
+#include "reference_solvers.hpp"
 
 #include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/gyroframe.hpp"
+
+#include <fmt/format.h>
 
 #include <cstdio>
 
@@ -38,8 +39,10 @@ double ishlinsky_tilt(const Ellipsoid& E, double phi, double R) {
   double lo = 0, hi = 0.02;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if ((f(mid) > 0) == (f(lo) > 0)) lo = mid;
-    else hi = mid;
+    if ((f(mid) > 0) == (f(lo) > 0))
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -57,9 +60,13 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   ClaimResult c;
   c.name = "pseudo-horizon";
   c.source = "Merkin (1963) §5, (5.4)";
-  c.statement = "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by about nu of (1.6)";
-  c.truth = "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) against the exact "
-            "deflection, 10-80 deg";
+  c.statement =
+      "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by about nu of "
+      "(1.6)";
+  c.truth =
+      "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) against the "
+      "exact "
+      "deflection, 10-80 deg";
   c.printed = "tilt ~ nu";
   c.computed = fmt::format("max |tilt - nu| / nu = {:.2e}", worst);
   c.expected = 0;
@@ -87,9 +94,11 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       double d = 0;
       if (r.status == SolveStatus::ok)
         for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1] - b), std::abs(x[2])});
-      else d = INFINITY;
+      else
+        d = INFINITY;
       out.push_back(check_claim("equilibrium-holds", "", "the tilted equilibrium is a rest point of (5.1) with (5.4)",
-                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6, fmt::format("drift / tilt = {:.1e}", d / b)));
+                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6,
+                                fmt::format("drift / tilt = {:.1e}", d / b)));
     }
   }
   {
@@ -118,7 +127,8 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       mv.expected = nu;
       mv.observed = mean;
       mv.holds = std::abs(mean - nu) / nu <= 0.2;  // a mean over a finite run: within 20%
-      mv.detail = fmt::format("mean tilt {:.4f}' against nu {:.4f}' at v_E = {:.3g} m/s", mean / constants::arcmin, nu / constants::arcmin, v.at("v"));
+      mv.detail = fmt::format("mean tilt {:.4f}' against nu {:.4f}' at v_E = {:.3g} m/s", mean / constants::arcmin,
+                              nu / constants::arcmin, v.at("v"));
       out.push_back(mv);
     }
   }
@@ -127,8 +137,13 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
 
 std::vector<Figure> ishlinsky_figures(const ParamMap& v) {
   const Ellipsoid E = case_ellipsoid(v);
-  Figure f{"tilt", "Ishlinsky's frame on the ellipsoid: equilibrium tilt against the deflection nu", "latitude [deg]",
-           "angle [arcmin]", false, false, {}};
+  Figure f{"tilt",
+           "Ishlinsky's frame on the ellipsoid: equilibrium tilt against the deflection nu",
+           "latitude [deg]",
+           "angle [arcmin]",
+           false,
+           false,
+           {}};
   Series a, b, c;
   a.label = "frame tilt, (5.1) with (5.4), stationary";
   b.label = "nu, exact";
@@ -149,8 +164,8 @@ std::vector<Figure> ishlinsky_figures(const ParamMap& v) {
 
 void register_merkin_ishlinsky_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"m5-gyroframe-ishlinsky", "Ishlinsky's moments (5.4) on the ellipsoid: the pseudo-horizon", "Merkin (1963)", "§5",
-               "(5.1), (5.4), (1.6)", CaseKind::asymptotic,
+      CaseInfo{"m5-gyroframe-ishlinsky", "Ishlinsky's moments (5.4) on the ellipsoid: the pseudo-horizon",
+               "Merkin (1963)", "§5", "(5.1), (5.4), (1.6)", CaseKind::asymptotic,
                "the run: the stationary tilted equilibrium (reference: itself); claims: the tilt against nu"},
       frame_params(3000.0, 1.0),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
@@ -160,11 +175,14 @@ void register_merkin_ishlinsky_cases(CaseList& out) {
         const double R = R1(E, phi), b = ishlinsky_tilt(E, phi, R);
         const Gyroframe G = frame_of(v, Moments::ishlinsky, R);
         const double ce = R * E.U * (std::sin(phi) * std::sin(b) + std::cos(phi) * std::cos(b)) * G.ml / (2 * G.B);
-        if (!(std::abs(ce) < 1)) throw CaseInputError("m5-gyroframe-ishlinsky: 2B cos eps' = ml V needs B/ml > V/2: raise B");
+        if (!(std::abs(ce) < 1))
+          throw CaseInputError("m5-gyroframe-ishlinsky: 2B cos eps' = ml V needs B/ml > V/2: raise B");
         const State<6> x0{0, b, 0, std::acos(ce), phi, 0};
         const ShipMotion rest = [](double) { return ShipVelocity{0, 0, 0, 0, 0, 0}; };
-        Problem<6> pr = make_gyroframe_problem(E, G, rest, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
-        return std::make_unique<ProblemCaseRun<6>>(kNames, std::move(pr), std::nullopt, [x0](double) { return x0; }, 5e-3);
+        Problem<6> pr =
+            make_gyroframe_problem(E, G, rest, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
+        return std::make_unique<ProblemCaseRun<6>>(
+            kNames, std::move(pr), std::nullopt, [x0](double) { return x0; }, 5e-3);
       },
       ishlinsky_claims, ishlinsky_figures));
 }

@@ -2,11 +2,12 @@
 // whose verdict is a measurement against the exact solution of the model.
 //
 //   r4-rolling-fast   (4.4) for m ≫ k, r, s; the §4 example (25″, 13.4′, m/r ≈ 30)
-#include <fmt/format.h>
 #include "roitenberg_case_common.hpp"
 
-#include "gyrobench/reference/roitenberg_asymptotics.hpp"
 #include "claim_ladder.hpp"
+#include "gyrobench/reference/roitenberg_asymptotics.hpp"
+
+#include <fmt/format.h>
 
 #include <cstdio>
 
@@ -16,7 +17,6 @@ using namespace rcases;
 
 namespace {
 
-
 // Relative error of (4.4) against (4.3) over one rolling period, pendulum (α) and gyro (δ)
 // separately: max_t |approx − exact| / max_t |exact|.
 std::array<double, 2> rolling_fast_error(double s, double k, double r, double m, double amp) {
@@ -25,7 +25,7 @@ std::array<double, 2> rolling_fast_error(double s, double k, double r, double m,
   for (int i = 0; i < n; ++i) {
     const double t = 2 * std::numbers::pi / m * i / n;
     const auto ex = rolling_particular(s, k, r, m, amp, t);  // (4.3), corrected
-    const auto ap = rolling_fast(k, r, m, amp, t);            // (4.4)
+    const auto ap = rolling_fast(k, r, m, amp, t);           // (4.4)
     ea = std::max(ea, std::abs(ap[0] - ex[0]));
     ed = std::max(ed, std::abs(ap[1] - ex[1]));
     ma = std::max(ma, std::abs(ex[0]));
@@ -48,8 +48,7 @@ ClaimResult rolling_order(const ParamMap& v, int component, bool with_s) {
       std::string(component == 0 ? "pendulum" : "gyro") + (with_s ? "-order" : "-order-s0"),
       std::string("(4.4) approximates (4.3) for m >> k, r, s: ") + who +
           (with_s ? " (k, r, s scaled together)" : " (s = 0)"),
-      "(4.3) with the corrected coefficient (exact forced response of (4.1))", with_s ? 1.0 : 2.0,
-      halving(k / m),
+      "(4.3) with the corrected coefficient (exact forced response of (4.1))", with_s ? 1.0 : 2.0, halving(k / m),
       [&](double eps) {
         const double lam = eps / (k / m);
         return rolling_fast_error(lam * s, lam * k, lam * r, m, amp)[component];
@@ -73,20 +72,23 @@ std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
     delta_43 = std::max(delta_43, std::abs(ex[1]));
   }
   const std::string ex = "Roitenberg (1943) §4 example";
-  out.push_back(number_claim("example-pendulum", ex, "pendulum amplitude alpha = 25\" by (4.4)",
-                             "(4.4) at the printed parameters (m = 0.63 1/s)", 25.0, alpha_44, 0.5, "\"",
-                             fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (truncated, not rounded)", alpha_44,
-                                 alpha_43 / constants::arcsec)));
-  out.push_back(number_claim("example-gyro", ex, "gyro amplitude delta = 13.4' by (4.4)",
-                             "(4.4) at the printed parameters (m = 0.63 1/s)", 13.4, delta_44, 0.05, "'",
-                             fmt::format("(4.4) gives {:.3f}', exact (4.3) {:.3f}'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
+  out.push_back(
+      number_claim("example-pendulum", ex, "pendulum amplitude alpha = 25\" by (4.4)",
+                   "(4.4) at the printed parameters (m = 0.63 1/s)", 25.0, alpha_44, 0.5, "\"",
+                   fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (truncated, not rounded)",
+                               alpha_44, alpha_43 / constants::arcsec)));
+  out.push_back(number_claim(
+      "example-gyro", ex, "gyro amplitude delta = 13.4' by (4.4)", "(4.4) at the printed parameters (m = 0.63 1/s)",
+      13.4, delta_44, 0.05, "'",
+      fmt::format("(4.4) gives {:.3f}', exact (4.3) {:.3f}'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
   // "≈ 30" is one significant figure: within 5 of 30.
-  out.push_back(number_claim("ellipse-ratio", "Roitenberg (1943) §4", "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
+  out.push_back(number_claim("ellipse-ratio", "Roitenberg (1943) §4",
+                             "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
                              "ratio of the delta and alpha amplitudes of (4.3)", 30.0, delta_43 / alpha_43, 5.0, ""));
   // The example's inputs: sqrt(kr) = 2 pi/T = 0.02 for T = 300 s, m = 2 pi/T1 = 0.63 for
   // T1 = 10 s, and theta/g = 0.123 rad for a wave slope of 7 degrees (tan 7°).
-  out.push_back(number_claim("example-sqrt-kr", ex, "sqrt(kr) = 2 pi/T = 0.02 1/s for T = 300 s", "2 pi / 300",
-                             0.02, 2 * std::numbers::pi / 300, 0.005, " 1/s"));
+  out.push_back(number_claim("example-sqrt-kr", ex, "sqrt(kr) = 2 pi/T = 0.02 1/s for T = 300 s", "2 pi / 300", 0.02,
+                             2 * std::numbers::pi / 300, 0.005, " 1/s"));
   out.push_back(number_claim("example-m", ex, "m = 2 pi/T1 = 0.63 1/s for T1 = 10 s", "2 pi / 10", 0.63,
                              2 * std::numbers::pi / 10, 0.005, " 1/s"));
   out.push_back(number_claim("example-wave-slope", ex, "theta/g = 0.123 rad corresponds to a wave slope of 7 degrees",
@@ -98,14 +100,14 @@ std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
 
 void register_roitenberg_asymptotic_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r4-rolling-fast", "Rolling, fast-wave approximation m >> k, r, s",
-               "Roitenberg (1943)", "§4", "(4.4)", CaseKind::asymptotic,
+      CaseInfo{"r4-rolling-fast", "Rolling, fast-wave approximation m >> k, r, s", "Roitenberg (1943)", "§4", "(4.4)",
+               CaseKind::asymptotic,
                "the approximation (4.4); the truth it is measured against is (4.3) (exact forced "
                "response), the start being (4.3) at t = 0 with U = 0"},
       join(gyro_params(),
-           std::vector<ParamSpec>{
-               {"roll_period", constants::roitenberg_roll_period, "s", "orbital (rolling) period 2 pi/m", Domain::positive},
-               {"roll_amp", constants::roitenberg_roll_amplitude, "rad", "theta/g", Domain::any}},
+           std::vector<ParamSpec>{{"roll_period", constants::roitenberg_roll_period, "s",
+                                   "orbital (rolling) period 2 pi/m", Domain::positive},
+                                  {"roll_amp", constants::roitenberg_roll_amplitude, "rad", "theta/g", Domain::any}},
            time_params(60, 600)),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         VerticalParams p = vertical(v, false);
@@ -117,12 +119,13 @@ void register_roitenberg_asymptotic_cases(CaseList& out) {
         seg.roll_amp = amp;
         const auto ex0 = rolling_particular(p.s, p.k, p.r, m, amp, 0.0);
         const State4 x0{ex0[0], 0, 0, ex0[1]};
-        return vertical_run(p, single_segment(seg, 0.0, 0.0), x0, grid(v),
-                            [=](double t) {
-                              const auto a = rolling_fast(p.k, p.r, m, amp, t);
-                              return State4{a[0], 0, 0, a[1]};
-                            },
-                            base_rate(p) + m);
+        return vertical_run(
+            p, single_segment(seg, 0.0, 0.0), x0, grid(v),
+            [=](double t) {
+              const auto a = rolling_fast(p.k, p.r, m, amp, t);
+              return State4{a[0], 0, 0, a[1]};
+            },
+            base_rate(p) + m);
       },
       rolling_fast_claims));
 }

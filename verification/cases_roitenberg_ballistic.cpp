@@ -12,17 +12,18 @@
 #include "ballistic_case.hpp"
 #include "ballistic_claims.hpp"
 #include "case_registry.hpp"
-#include "reference_solvers.hpp"
-#include <fmt/format.h>
 #include "claim_ladder.hpp"
+#include "reference_solvers.hpp"
 #include "roitenberg_case_common.hpp"
 
 #include "gyrobench/reference/ballistic.hpp"
 #include "gyrobench/reference/geographic_model.hpp"
 #include "gyrobench/reference/roitenberg_table1.hpp"
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <string_view>
 
@@ -71,8 +72,6 @@ TableAudit audit_table1(double sn) {
   return a;
 }
 
-
-
 std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
   const Setup s0 = setup(v);
@@ -96,9 +95,12 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
         c.name = "sigma1-negative";
         c.source = src("(7.28), (7.38)");
         c.statement = "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)";
-        c.truth = "(7.7) by expm for the best manoeuvre of the (7.28) family (reversals at sigma_n > 0, with or without a final one)";
+        c.truth =
+            "(7.7) by expm for the best manoeuvre of the (7.28) family (reversals at sigma_n > 0, with or without a "
+            "final one)";
         c.printed = "W_m(inf) of (7.38)";
-        c.computed = fmt::format("sigma_1 = {:.4g} s < 0; best simulated / (7.38) = {:.4f}", reversal_sigma(s.wc, 1), Wlim / Wm);
+        c.computed =
+            fmt::format("sigma_1 = {:.4g} s < 0; best simulated / (7.38) = {:.4f}", reversal_sigma(s.wc, 1), Wlim / Wm);
         c.expected = 1.0;
         c.observed = Wlim / Wm;
         c.rel_diff = Wlim / Wm - 1;
@@ -122,7 +124,8 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
       const double Wlim = simulated_worst(s, Nlim);
       const double e = std::abs(Wlim - Wm) / Wm;
       worst_limit = std::max(worst_limit, e);
-      per += fmt::format("(s/nu {:.3g}, kr/nu2 {:.3g}): ", sn, x) + fmt::format("D = {:.3g}, limit rel err {:.1e}; ", s.wc.D, e);
+      per += fmt::format("(s/nu {:.3g}, kr/nu2 {:.3g}): ", sn, x) +
+             fmt::format("D = {:.3g}, limit rel err {:.1e}; ", s.wc.D, e);
     }
     ClaimResult c;
     c.name = "worst-case-limit";
@@ -130,7 +133,8 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     c.statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)";
     c.truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs";
     c.printed = "W_m(inf) of (7.37)-(7.38)";
-    c.computed = fmt::format("after N reversals |W| = (1 - D^N) W_m(inf) to {:.1e}; limit to {:.1e}", worst_partial, worst_limit);
+    c.computed = fmt::format("after N reversals |W| = (1 - D^N) W_m(inf) to {:.1e}; limit to {:.1e}", worst_partial,
+                             worst_limit);
     c.expected = 0;
     c.observed = worst_limit;
     // The exact partial sums are a geometric series: expm must reproduce them to rounding
@@ -158,12 +162,12 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
         cmax = std::max(cmax, w.cos_eps);
       }
     out.push_back(check_claim("sin-eps-739", src("(7.39)"), "(7.39): sin eps in terms of kr/nu^2 and s",
-                              "(7.20) with a, b of (7.17), 26 (s, kr) pairs", "(7.39)", d739, 1e-14, "equal to rounding"));
+                              "(7.20) with a, b of (7.17), 26 (s, kr) pairs", "(7.39)", d739, 1e-14,
+                              "equal to rounding"));
     out.push_back(check_claim("A-cos-lambda-736", src("(7.36)"), "(7.36): A cos lambda in terms of kr, s, nu",
                               "(7.20) and (7.23)", "(7.36)", d736, 1e-14, "equal to rounding"));
-    out.push_back(check_claim("cos-eps-negative", src("(7.32)"), "(7.32): cos eps < 0",
-                              "(7.20), 26 (s, kr) pairs", "cos eps < 0", cmax < 0 ? 0.0 : 1.0, 0.5,
-                              fmt::format("largest cos eps {:.3f}", cmax)));
+    out.push_back(check_claim("cos-eps-negative", src("(7.32)"), "(7.32): cos eps < 0", "(7.20), 26 (s, kr) pairs",
+                              "cos eps < 0", cmax < 0 ? 0.0 : 1.0, 0.5, fmt::format("largest cos eps {:.3f}", cmax)));
   }
   // ---- Table 1 ------------------------------------------------------------------------------
   {
@@ -171,7 +175,8 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     ClaimResult c;
     c.name = "table1";
     c.source = src("Table 1");
-    c.statement = "Table 1 (s = 1.73 nu): q/nu, lambda, tg lambda, sin eps, eps, D, 1/(1-D), f2, f1, B, C1, C0 against kr/nu^2";
+    c.statement =
+        "Table 1 (s = 1.73 nu): q/nu, lambda, tg lambda, sin eps, eps, D, 1/(1-D), f2, f1, B, C1, C0 against kr/nu^2";
     c.truth = "the formulas (3.6), (7.23), (7.39), (7.34), (7.38), (8.14), (8.7) at s = 1.73 nu";
     c.printed = "180 cells";
     c.computed = std::to_string(a.flagged) + " of " + std::to_string(a.cells) + " cells beyond the printed rounding";
@@ -189,8 +194,9 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     std::string cells;
     for (std::size_t i = 0; i < a.flagged_cells.size() && i < 12; ++i) cells += a.flagged_cells[i] + " ";
     const TableAudit refit = audit_table1(s_fit);
-    c.detail = c.computed + fmt::format("; the printed q/nu column fits s = {:.3f} nu (s^2/4 = {:.3f}, not 1.73^2/4 = 0.748)", s_fit,
-                                s_fit * s_fit / 4) +
+    c.detail = c.computed +
+               fmt::format("; the printed q/nu column fits s = {:.3f} nu (s^2/4 = {:.3f}, not 1.73^2/4 = 0.748)", s_fit,
+                           s_fit * s_fit / 4) +
                fmt::format("; recomputed with that s, {} of {} cells are still flagged", refit.flagged, refit.cells) +
                "; first flagged at 1.73: " + cells;
     out.push_back(c);
@@ -201,28 +207,32 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     auto B_of = [&](double x) { return table1_row(x, sn)[10]; };
     const double xmin = brent_min(B_of, 1.0, 4.0);
     const double nu = paper_nu(constants::roitenberg_g);
-    out.push_back(number_claim("B-minimum", src("§7 example"), "at s = 1.73 nu, B is least at kr = 2 nu^2",
-                               "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
-                               fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = 1.12 in Table 1)", xmin, B_of(xmin))));
-    out.push_back(number_claim("sqrt-kr-star", src("§7 example"), "(sqrt(kr))* = 1.41 nu", "sqrt of the minimising kr/nu^2",
-                               1.41, std::sqrt(xmin), 0.005, " nu"));
+    out.push_back(
+        number_claim("B-minimum", src("§7 example"), "at s = 1.73 nu, B is least at kr = 2 nu^2",
+                     "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
+                     fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = 1.12 in Table 1)",
+                                 xmin, B_of(xmin))));
+    out.push_back(number_claim("sqrt-kr-star", src("§7 example"), "(sqrt(kr))* = 1.41 nu",
+                               "sqrt of the minimising kr/nu^2", 1.41, std::sqrt(xmin), 0.005, " nu"));
     const double Tstar = 2 * std::numbers::pi / (std::sqrt(xmin) * nu) / 60;
-    out.push_back(number_claim("T-star", src("§7 example"), "T* = 2 pi/(sqrt(kr))* = 60 min", "with nu = g/sqrt(gR)", 60, Tstar,
-                               0.5, " min"));
+    out.push_back(number_claim("T-star", src("§7 example"), "T* = 2 pi/(sqrt(kr))* = 60 min", "with nu = g/sqrt(gR)",
+                               60, Tstar, 0.5, " min"));
     const double Wm = 2 * B_of(xmin) * 15.0 / constants::roitenberg_sqrt_gR;  // (7.37), v_m = 15 m/s
     out.push_back(number_claim("Wm-example-rad", src("§7 example"), "W_m(inf) = 4.25e-3 rad at v_m = 15 m/s",
                                "(7.37) at the minimising kr, sqrt(gR) = 7904.46 m/s", 4.25e-3, Wm, 0.005e-3, " rad"));
-    out.push_back(number_claim("Wm-example-arcmin", src("§7 example"), "W_m(inf) = 14.5' at v_m = 15 m/s",
-                               "(7.37) at the minimising kr", 14.5, Wm / constants::arcmin, 0.05, "'",
-                               fmt::format("{:.3f}' ({:.4e} rad); the printed 4.25e-3 rad is itself 14.61'", Wm / constants::arcmin, Wm)));
-    out.push_back(number_claim("vs-one-gyro", src("§7 example"), "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller",
-                               "25' / W_m(inf)", 2.0, 25.0 / (Wm / constants::arcmin), 0.5, "x",
+    out.push_back(number_claim(
+        "Wm-example-arcmin", src("§7 example"), "W_m(inf) = 14.5' at v_m = 15 m/s", "(7.37) at the minimising kr", 14.5,
+        Wm / constants::arcmin, 0.05, "'",
+        fmt::format("{:.3f}' ({:.4e} rad); the printed 4.25e-3 rad is itself 14.61'", Wm / constants::arcmin, Wm)));
+    out.push_back(number_claim("vs-one-gyro", src("§7 example"),
+                               "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller", "25' / W_m(inf)",
+                               2.0, 25.0 / (Wm / constants::arcmin), 0.5, "x",
                                fmt::format("ratio {:.3f}: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))));
     const double taus = 2 * std::numbers::pi / (1.73 * nu);
     out.push_back(number_claim("damping-time", src("§7 example"), "tau_s = 2 pi/s = 48 min 44 s gives s = 1.73 nu",
                                "2 pi/(48 min 44 s)/nu", 1.73, 2 * std::numbers::pi / 2924.0 / nu, 0.005, " nu",
                                fmt::format("s = {:.4f} nu; conversely 2 pi/(1.73 nu) = {:.1f} s (48 min 44 s = 2924 s)",
-                                   2 * std::numbers::pi / 2924.0 / nu, taus)));
+                                           2 * std::numbers::pi / 2924.0 / nu, taus)));
     out.push_back(number_claim("inv-sqrt-gR", src("(7.38)"), "1/sqrt(gR) = 1.27e-4 s/m", "1/7904.46", 1.27e-4,
                                1 / constants::roitenberg_sqrt_gR, 0.005e-4, " s/m"));
     // §8: C1 > C0 for kr > 1.25 nu^2 (Fig. 10).  §8 works for kr > ν² (λ + ε in the second
@@ -234,10 +244,12 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
       if (r[11] <= r[12]) threshold = x;
     }
     const auto at = table1_row(1.15, sn);
-    out.push_back(number_claim("C1-exceeds-C0", src("§8, Fig. 10"), "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
-                               "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]", 1.25, threshold, 0.05, " nu^2",
-                               fmt::format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
-                                   "C1 = {:.4f} > C0 = {:.4f} (Table 1 prints 1.52 > 1.48 there too)", at[11], at[12])));
+    out.push_back(number_claim(
+        "C1-exceeds-C0", src("§8, Fig. 10"), "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
+        "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]", 1.25, threshold, 0.05, " nu^2",
+        fmt::format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
+                    "C1 = {:.4f} > C0 = {:.4f} (Table 1 prints 1.52 > 1.48 there too)",
+                    at[11], at[12])));
   }
   return out;
 }
@@ -303,8 +315,8 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
 
 void register_roitenberg_ballistic_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r7-worst-case", "Bulgakov's worst-case manoeuvre: accumulated ballistic deviation",
-               "Roitenberg (1943)", "§7-§8", "(7.7)-(7.39), (8.7), (8.11)-(8.15), Table 1", CaseKind::exact,
+      CaseInfo{"r7-worst-case", "Bulgakov's worst-case manoeuvre: accumulated ballistic deviation", "Roitenberg (1943)",
+               "§7-§8", "(7.7)-(7.39), (8.7), (8.11)-(8.15), Table 1", CaseKind::exact,
                "the Duhamel solution (7.19) for the jump history (exact), mapped to w1, theta1 by (7.9), (7.12)"},
       std::vector<ParamSpec>{
           {"s_nu", 1.73, "", "s / nu (nu^2 = g/R); the paper's example 1.73", Domain::nonnegative},
@@ -321,10 +333,8 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
           {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
           {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
       },
-      [](const ParamMap& v) { return worst_case_run(setup(v), static_cast<int>(v.at("n_out"))); },
-      worst_case_claims, worst_case_figures, worst_case_tables));
-
+      [](const ParamMap& v) { return worst_case_run(setup(v), static_cast<int>(v.at("n_out"))); }, worst_case_claims,
+      worst_case_figures, worst_case_tables));
 }
 
 }  // namespace gyro
-

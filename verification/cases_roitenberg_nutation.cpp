@@ -4,8 +4,8 @@
 //
 //   r2-nutation   fixed base with the Earth rate; reference: the precession solution (3.4)–(3.7)
 //                 (velocities from (2.12)); truth: the full 8-state system by expm (exact)
-#include "reference_solvers.hpp"
 #include "claim_ladder.hpp"
+#include "reference_solvers.hpp"
 #include "roitenberg_case_common.hpp"
 
 #include "gyrobench/reference/full_model.hpp"
@@ -20,7 +20,7 @@ using namespace rcases;
 
 namespace {
 
-const std::vector<std::string> kFullNames = {"alpha", "beta", "gamma", "delta",
+const std::vector<std::string> kFullNames = {"alpha",     "beta",     "gamma",     "delta",
                                              "alpha_dot", "beta_dot", "gamma_dot", "delta_dot"};
 
 struct Setup {
@@ -109,7 +109,9 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
     const Problem<8> pr = make_full_problem(s.p, inertia(mu0), s.man, s.x0, times, Start::slow_manifold);
     ClaimResult c;
     c.name = "stiff-work";
-    c.statement = "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes fewer steps than the explicit solvers (CVODE BDF, when built, is listed beside them)";
+    c.statement =
+        "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes "
+        "fewer steps than the explicit solvers (CVODE BDF, when built, is listed beside them)";
     c.truth = truth_text;
     std::string detail;
     long ros_steps = 0, min_explicit = 0;
@@ -127,18 +129,20 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
         double e = 0;
         for (std::size_t k = 0; k < times.size(); ++k)
           for (int i = 0; i < 4; ++i) e = std::max(e, std::abs(r.states[k][i] - tr[k][i]));
-        buf = fmt::format("{} {} steps, {} f-evals, rel err {:.1e}; ", info.id.c_str(),
-                      r.counters.steps_accepted, r.counters.rhs_evals, e / scale);
+        buf = fmt::format("{} {} steps, {} f-evals, rel err {:.1e}; ", info.id.c_str(), r.counters.steps_accepted,
+                          r.counters.rhs_evals, e / scale);
         if (info.id == "rosenbrock4") {
           ros_steps = r.counters.steps_accepted;
           ros_ok = e / scale <= 1e-5;  // 1000× rtol: the global error of a damped stiff solve
         } else if (!info.stiff) {
-          min_explicit = min_explicit == 0 ? r.counters.steps_accepted : std::min(min_explicit, r.counters.steps_accepted);
+          min_explicit =
+              min_explicit == 0 ? r.counters.steps_accepted : std::min(min_explicit, r.counters.steps_accepted);
         }
       }
       detail += buf;
     }
-    c.observed = min_explicit > 0 && ros_steps > 0 ? static_cast<double>(min_explicit) / static_cast<double>(ros_steps) : 0.0;
+    c.observed =
+        min_explicit > 0 && ros_steps > 0 ? static_cast<double>(min_explicit) / static_cast<double>(ros_steps) : 0.0;
     c.holds = ros_ok && c.observed && *c.observed > 1;
     c.detail = detail + "fewest explicit steps / rosenbrock4 steps = " + std::to_string(*c.observed);
     out.push_back(c);
@@ -150,23 +154,26 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
 
 void register_roitenberg_nutation_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r2-nutation", "Full equations with nutation (2.11): the precession limit",
-               "Roitenberg (1943)", "§2", "(2.11)-(2.13)", CaseKind::asymptotic,
+      CaseInfo{"r2-nutation", "Full equations with nutation (2.11): the precession limit", "Roitenberg (1943)", "§2",
+               "(2.11)-(2.13)", CaseKind::asymptotic,
                "the precession solution (3.4)-(3.7) with its (2.12) velocities; truth: (2.11) "
                "by expm"},
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
-           std::vector<ParamSpec>{{"mu", 0.5, "s", "A/2H = B/2H = C1/2H = C2/2H (nutation period ~ 2 pi mu)", Domain::positive},
-                                  {"slow_start", 0, "", "1: start on the slow manifold (no nutation excited: the stiff "
-                                   "setting); 0: with the (2.12) velocities", Domain::flag}},
+           std::vector<ParamSpec>{
+               {"mu", 0.5, "s", "A/2H = B/2H = C1/2H = C2/2H (nutation period ~ 2 pi mu)", Domain::positive},
+               {"slow_start", 0, "",
+                "1: start on the slow manifold (no nutation excited: the stiff "
+                "setting); 0: with the (2.12) velocities",
+                Domain::flag}},
            time_params(1200, 240)),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         const Setup s = setup(v);
         const double mu = v.at("mu");
         const Start start = v.at("slow_start") == 1 ? Start::slow_manifold : Start::precession_velocity;
         Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, grid(v), start);
-        return std::make_unique<ProblemCaseRun<8>>(kFullNames, std::move(pr), std::nullopt,
-                                                   [s](double t) { return precession8(s, t); },
-                                                   1.0 / mu + base_rate(s.p));
+        return std::make_unique<ProblemCaseRun<8>>(
+            kFullNames, std::move(pr), std::nullopt, [s](double t) { return precession8(s, t); },
+            1.0 / mu + base_rate(s.p));
       },
       nutation_claims));
 }

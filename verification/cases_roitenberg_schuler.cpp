@@ -8,10 +8,11 @@
 //   r6-schuler   seeded random segment manoeuvre; reference (6.13)/(6.16)
 #include "gyrobench/verification/random.hpp"
 #include "reference_solvers.hpp"
-#include <fmt/format.h>
 #include "roitenberg_case_common.hpp"
 
 #include "claim_ladder.hpp"
+
+#include <fmt/format.h>
 
 #include <cstdio>
 #include <random>
@@ -84,7 +85,8 @@ Sweep sweep(const ParamMap& v, double detune, int manoeuvres) {
     for (std::size_t k = 0; k < times.size(); ++k) {
       const State4 ref = schuler_state(p, m->at(times[k]));
       out.max_pendulum = std::max(out.max_pendulum, std::hypot(r.states[k][ALPHA], r.states[k][BETA]));
-      out.max_gyro_dev = std::max(out.max_gyro_dev, std::hypot(r.states[k][GAMMA] - ref[GAMMA], r.states[k][DELTA] - ref[DELTA]));
+      out.max_gyro_dev =
+          std::max(out.max_gyro_dev, std::hypot(r.states[k][GAMMA] - ref[GAMMA], r.states[k][DELTA] - ref[DELTA]));
     }
   }
   return out;
@@ -95,7 +97,9 @@ Sweep sweep(const ParamMap& v, double detune, int manoeuvres) {
 SmoothManoeuvre smooth_manoeuvre(unsigned seed, double psi0) {
   std::mt19937 rng(seed);
   PortableUniform per(600, 3600), ph(0, 2 * std::numbers::pi), amp(0.5, 1.0);
-  struct Term { double a, w, c; };
+  struct Term {
+    double a, w, c;
+  };
   std::array<Term, 3> vt, wt;
   for (auto& t : vt) t = {2.0 * amp(rng), 2 * std::numbers::pi / per(rng), ph(rng)};
   for (auto& t : wt) t = {0.004 * amp(rng), 2 * std::numbers::pi / per(rng), ph(rng)};
@@ -118,22 +122,21 @@ SmoothManoeuvre smooth_manoeuvre(unsigned seed, double psi0) {
   };
 }
 
-
 std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
   const int n = 20;
   const Sweep tuned = sweep(v, 1.0, n);
   const Sweep detuned = sweep(v, 1.2, n);
   // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
-  out.push_back(check_claim(
-      "pendulum-on-vertical", "Roitenberg (1943) (6.13)",
-      "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
-      "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)", "w = 0 for any law of motion",
-      tuned.max_pendulum, 1e-12, fmt::format("max |w| = {:.2e} rad over {} manoeuvres", tuned.max_pendulum, n)));
-  out.push_back(check_claim(
-      "gyros-follow-velocity", "Roitenberg (1943) (6.14)-(6.16)", "(6.14)-(6.16): the gyros follow the absolute velocity",
-      "expm, the same 20 manoeuvres", "theta = -(v - iRU cos phi e^{i psi})/(rR)", tuned.max_gyro_dev, 1e-12,
-      fmt::format("max |theta - (6.14)| = {:.2e} rad", tuned.max_gyro_dev)));
+  out.push_back(check_claim("pendulum-on-vertical", "Roitenberg (1943) (6.13)",
+                            "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
+                            "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)",
+                            "w = 0 for any law of motion", tuned.max_pendulum, 1e-12,
+                            fmt::format("max |w| = {:.2e} rad over {} manoeuvres", tuned.max_pendulum, n)));
+  out.push_back(check_claim("gyros-follow-velocity", "Roitenberg (1943) (6.14)-(6.16)",
+                            "(6.14)-(6.16): the gyros follow the absolute velocity", "expm, the same 20 manoeuvres",
+                            "theta = -(v - iRU cos phi e^{i psi})/(rR)", tuned.max_gyro_dev, 1e-12,
+                            fmt::format("max |theta - (6.14)| = {:.2e} rad", tuned.max_gyro_dev)));
   {
     ClaimResult c;
     c.name = "detuned-control";
@@ -142,7 +145,8 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.observed = detuned.max_pendulum;
     // "Measurably": a million times the tuned bound; the invariant test can fail.
     c.holds = detuned.max_pendulum >= 1e-6;
-    c.detail = fmt::format("max |w| = {:.2e} rad = {:.2f} arcmin", detuned.max_pendulum, detuned.max_pendulum / constants::arcmin);
+    c.detail = fmt::format("max |w| = {:.2e} rad = {:.2f} arcmin", detuned.max_pendulum,
+                           detuned.max_pendulum / constants::arcmin);
     out.push_back(c);
   }
   {
@@ -153,7 +157,8 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     std::string who;
     std::vector<std::pair<std::string, std::string>> failures;
     for (int i = 0; i < 5; ++i) {
-      const SmoothManoeuvre m = smooth_manoeuvre(static_cast<unsigned>(v.at("seed")) + 77u * static_cast<unsigned>(i), v.at("psi_deg") * deg);
+      const SmoothManoeuvre m =
+          smooth_manoeuvre(static_cast<unsigned>(v.at("seed")) + 77u * static_cast<unsigned>(i), v.at("psi_deg") * deg);
       const State4 x0 = schuler_state(p, m(0.0));
       const Problem<4> pr = make_problem(p, m, x0, times);
       for (double t : times) scale = std::max(scale, std::abs(schuler_state(p, m(t))[GAMMA]));
@@ -169,7 +174,10 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
         }
         for (const auto& x : r.states) {
           const double w = std::hypot(x[ALPHA], x[BETA]);
-          if (w > worst) { worst = w; who = info.id; }
+          if (w > worst) {
+            worst = w;
+            who = info.id;
+          }
         }
       }
     }
@@ -181,13 +189,15 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.observed = worst;
     // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
     c.holds = worst <= 1e-8 * scale;
-    c.detail = fmt::format("max |w| = {:.2e} rad ({:.1e} of the gyro scale), worst solver ", worst, worst / scale) + who;
+    c.detail =
+        fmt::format("max |w| = {:.2e} rad ({:.1e} of the gyro scale), worst solver ", worst, worst / scale) + who;
     c.source = "Roitenberg (1943) (6.13)";
     c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
     c.computed = fmt::format("max |w| = {:.1e} rad at rtol 1e-10", worst);
     c.status = c.holds ? "confirmed" : "deviates";
     c.solver_failures = std::move(failures);
-    if (!c.solver_failures.empty()) c.detail += fmt::format("; {} solves failed (not counted)", c.solver_failures.size());
+    if (!c.solver_failures.empty())
+      c.detail += fmt::format("; {} solves failed (not counted)", c.solver_failures.size());
     out.push_back(c);
   }
   {
@@ -205,10 +215,11 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.detail = fmt::format("with 45 m/s: {:.2e} g ({:.2f}')", acc_printed, acc_printed / constants::arcmin) +
                fmt::format("; 30 knots is {:.2f} m/s", knots_ms) +
                fmt::format(", giving {:.2e} g ({:.2f}'): the conversion, not the result, is wrong", acc_knots,
-                   acc_knots / constants::arcmin);
+                           acc_knots / constants::arcmin);
     c.source = "Roitenberg (1943) §6 footnote";
     c.printed = "30 knots = 45 m/s; 1e-4 g, 0.3'";
-    c.computed = fmt::format("30 knots = {:.2f} m/s; {:.2e} g", knots_ms, acc_knots) + fmt::format(" ({:.2f}')", acc_knots / constants::arcmin);
+    c.computed = fmt::format("30 knots = {:.2f} m/s; {:.2e} g", knots_ms, acc_knots) +
+                 fmt::format(" ({:.2f}')", acc_knots / constants::arcmin);
     c.rel_diff = (acc_printed - 1e-4) / 1e-4;
     c.status = "erratum";
     out.push_back(c);
@@ -230,9 +241,8 @@ std::vector<Figure> schuler_figures(const ParamMap& v) {
   f.xlabel = "t [s]";
   f.ylabel = "|w| = |alpha + i beta| [rad]";
   f.logy = true;
-  auto m = std::make_shared<const SegmentManoeuvre>(
-      random_manoeuvre(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("segments")), v.at("T"),
-                       v.at("psi_deg") * deg));
+  auto m = std::make_shared<const SegmentManoeuvre>(random_manoeuvre(
+      static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("segments")), v.at("T"), v.at("psi_deg") * deg));
   const std::vector<double> times = uniform_times(0, v.at("T"), 400);
   const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
   for (double detune : {1.0, 1.2}) {
@@ -253,31 +263,31 @@ std::vector<Figure> schuler_figures(const ParamMap& v) {
 }  // namespace
 
 void register_roitenberg_schuler_cases(CaseList& out) {
-  auto params = join(std::vector<ParamSpec>{{"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H; r = g/(kR) (Schuler tuning)", Domain::positive},
-                                            {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive}},
-                     earth_params(),
-                     std::vector<ParamSpec>{{"detune", 1.0, "", "kr = detune * g/R (1: Schuler tuning)", Domain::positive},
-                                            {"seed", 1.0, "", "seed of the random manoeuvre", Domain::count, 1e9},
-                                            {"segments", 10.0, "", "number of manoeuvre segments", Domain::count, 1000}},
-                     time_params(20000, 400));
+  auto params = join(
+      std::vector<ParamSpec>{
+          {"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H; r = g/(kR) (Schuler tuning)", Domain::positive},
+          {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive}},
+      earth_params(),
+      std::vector<ParamSpec>{{"detune", 1.0, "", "kr = detune * g/R (1: Schuler tuning)", Domain::positive},
+                             {"seed", 1.0, "", "seed of the random manoeuvre", Domain::count, 1e9},
+                             {"segments", 10.0, "", "number of manoeuvre segments", Domain::count, 1000}},
+      time_params(20000, 400));
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r6-schuler", "Schuler tuning: the pendulum on the true vertical for any motion",
-               "Roitenberg (1943)", "§6", "(6.6), (6.13)-(6.16)", CaseKind::invariant,
+      CaseInfo{"r6-schuler", "Schuler tuning: the pendulum on the true vertical for any motion", "Roitenberg (1943)",
+               "§6", "(6.6), (6.13)-(6.16)", CaseKind::invariant,
                "(6.13) alpha = beta = 0 and the gyros of (6.16), along a seeded random segment "
                "manoeuvre started from (6.14); exact only for detune = 1"},
       params,
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         const double detune = v.at("detune");
         const VerticalParams p = schuler_params(v, detune);
-        auto m = std::make_shared<const SegmentManoeuvre>(
-            random_manoeuvre(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("segments")),
-                             v.at("T"), v.at("psi_deg") * deg));
+        auto m = std::make_shared<const SegmentManoeuvre>(random_manoeuvre(
+            static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("segments")), v.at("T"), v.at("psi_deg") * deg));
         const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
         double wmax = 0;
         for (const auto& s : m->segments()) wmax = std::max(wmax, std::abs(s.turn_rate));
-        return vertical_run(p, m, x0, grid(v),
-                            [p, m](double t) { return schuler_state(p, m->at(t)); },
-                            std::sqrt(p.k * p.r) + wmax);
+        return vertical_run(
+            p, m, x0, grid(v), [p, m](double t) { return schuler_state(p, m->at(t)); }, std::sqrt(p.k * p.r) + wmax);
       },
       schuler_claims, schuler_figures));
 }

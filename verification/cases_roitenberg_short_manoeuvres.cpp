@@ -45,14 +45,18 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
   const double scale = k * std::abs(dv) / g;  // |γ| at the end: the size of the motion
   const double q = std::sqrt(p.k * p.r - 0.25 * p.s * p.s), q0 = std::sqrt(p.k * p.r);
   const auto qt = halving(q * t1), qt0 = halving(q0 * t1);
-  const std::string truth = "exact (5.5) over the manoeuvre, then free motion (3.4) (both verified against every solver)";
+  const std::string truth =
+      "exact (5.5) over the manoeuvre, then free motion (3.4) (both verified against every solver)";
   std::vector<ClaimResult> out;
   // γ(t1) = −(k/q)(j/g) e^{-st1/2} sin qt1 = −(kΔv/g) e^{-st1/2} sin(qt1)/(qt1): relative
   // error s t1/2 + O(t1²) — order 1 with s > 0, order 2 with s = 0.
   out.push_back(ladder_claim(
-      "end-gamma", "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)", truth,
-      p.s > 0 ? 1.0 : 2.0, qt,
-      [&](double x) { const double tt = x / q; return std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]) / scale; },
+      "end-gamma", "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)", truth, p.s > 0 ? 1.0 : 2.0,
+      qt,
+      [&](double x) {
+        const double tt = x / q;
+        return std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]) / scale;
+      },
       "q t1", "Roitenberg (1943) (5.8)"));
   // β(t1) = (j/g)[1 − f(t1)] with f the free solution from (1, 0): f = 1 − kr t1²/2 + O(t1³),
   // so β(t1) = Δv kr t1/(2g) + ... → 0 with t1: order 1.  (5.8)'s −sΔv/2g is a constant: for
@@ -60,11 +64,17 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
   // first-order term).
   out.push_back(ladder_claim(
       "end-beta", "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)", truth, 1.0, qt,
-      [&](double x) { const double tt = x / q; return std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]) / scale; },
+      [&](double x) {
+        const double tt = x / q;
+        return std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]) / scale;
+      },
       "q t1", "Roitenberg (1943) (5.8)"));
   out.push_back(ladder_claim(
       "end-beta-s0", "(5.9): beta = 0 at the end of a short acceleration (s = 0)", truth, 1.0, qt0,
-      [&](double x) { const double tt = x / q0; return std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]) / scale; },
+      [&](double x) {
+        const double tt = x / q0;
+        return std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]) / scale;
+      },
       "q t1", "Roitenberg (1943) (5.9)"));
   // s = 0: the free oscillation after t1 has β amplitude sqrt(β1² + (r/k)γ1²) =
   // (Δv/(g t1))·2 sin(q t1/2) = (sqrt(kr)Δv/g)(1 − (qt1)²/24 + ...): order 2.
@@ -148,12 +158,14 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
           part == 0 ? 1.0 : 2.0, eps,
           [&, part, circ](double e) {
             const double w = omega_of(e);
-            return max_rel([&](double t) -> std::array<double, 2> {
-              const State4 x = exact(w, t);
-              const auto a = fast_circulation(k, r, vs, w, g, t);
-              const int i = 2 * part;
-              return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
-            }, 2 * std::numbers::pi * circ / std::abs(w));
+            return max_rel(
+                [&](double t) -> std::array<double, 2> {
+                  const State4 x = exact(w, t);
+                  const auto a = fast_circulation(k, r, vs, w, g, t);
+                  const int i = 2 * part;
+                  return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
+                },
+                2 * std::numbers::pi * circ / std::abs(w));
           },
           "sqrt(kr)/omega", "Roitenberg (1943) (5.23)"));
     }
@@ -161,15 +173,18 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
   for (int part : {0, 1}) {
     const std::string who = part == 0 ? "pendulum" : "gyro";
     out.push_back(ladder_claim(
-        who + "-modulus", "(5.28): |" + std::string(part == 0 ? "w" : "theta") + "| = 2|...| |sin(omega t/2)| in a fast circulation",
+        who + "-modulus",
+        "(5.28): |" + std::string(part == 0 ? "w" : "theta") + "| = 2|...| |sin(omega t/2)| in a fast circulation",
         truth, part == 0 ? 1.0 : 2.0, eps,
         [&, part](double e) {
           const double w = omega_of(e);
-          return max_rel([&](double t) -> std::array<double, 2> {
-            const State4 x = exact(w, t);
-            const double m = part == 0 ? std::hypot(x[ALPHA], x[BETA]) : std::hypot(x[GAMMA], x[DELTA]);
-            return {std::abs(fast_circulation_moduli(k, r, vs, w, g, t)[part] - m), m};
-          }, 2 * std::numbers::pi / std::abs(w));
+          return max_rel(
+              [&](double t) -> std::array<double, 2> {
+                const State4 x = exact(w, t);
+                const double m = part == 0 ? std::hypot(x[ALPHA], x[BETA]) : std::hypot(x[GAMMA], x[DELTA]);
+                return {std::abs(fast_circulation_moduli(k, r, vs, w, g, t)[part] - m), m};
+              },
+              2 * std::numbers::pi / std::abs(w));
         },
         "sqrt(kr)/omega", "Roitenberg (1943) (5.28)"));
   }
@@ -180,10 +195,12 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
       "pendulum-vanishes", "(5.29): |w| = 0 for a very fast circulation (against 2kv/g)", truth, 1.0, eps,
       [&](double e) {
         const double w = omega_of(e);
-        return max_rel([&](double t) -> std::array<double, 2> {
-          const State4 x = exact(w, t);
-          return {std::hypot(x[ALPHA], x[BETA]), gscale};
-        }, 2 * std::numbers::pi / std::abs(w));
+        return max_rel(
+            [&](double t) -> std::array<double, 2> {
+              const State4 x = exact(w, t);
+              return {std::hypot(x[ALPHA], x[BETA]), gscale};
+            },
+            2 * std::numbers::pi / std::abs(w));
       },
       "sqrt(kr)/omega", "Roitenberg (1943) (5.29)"));
   {
@@ -225,7 +242,8 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
       "sqrt(kr)/omega", "Roitenberg (1943) (5.30)"));
   // (5.32): at the reversal (ωt = π) β = O(ε)·(sqrt(kr) v/g) and γ = −2kv/g (1 + O(ε²)): order 1.
   out.push_back(ladder_claim(
-      "reversal-state", "(5.32): alpha = beta = delta = 0, gamma = -2kv/g after a fast half circulation", truth, 1.0, eps,
+      "reversal-state", "(5.32): alpha = beta = delta = 0, gamma = -2kv/g after a fast half circulation", truth, 1.0,
+      eps,
       [&](double e) {
         const double w = omega_of(e);
         const State4 x = exact(w, std::numbers::pi / std::abs(w));
@@ -254,8 +272,8 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
 
 void register_roitenberg_short_manoeuvre_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r5-short-acceleration", "A short acceleration: impulse approximation q t1 << 1",
-               "Roitenberg (1943)", "§5a", "(5.6)-(5.13)", CaseKind::asymptotic,
+      CaseInfo{"r5-short-acceleration", "A short acceleration: impulse approximation q t1 << 1", "Roitenberg (1943)",
+               "§5a", "(5.6)-(5.13)", CaseKind::asymptotic,
                "(5.5) during the manoeuvre, then free motion from (5.8) ((5.12) for s = 0); "
                "measured against the exact (5.5) + (3.4)"},
       join(gyro_params(), initial_params(0, 0, 0, 0),
@@ -272,22 +290,22 @@ void register_roitenberg_short_manoeuvre_cases(CaseList& out) {
         acc.duration = t1;
         acc.accel = dv / t1;
         auto man = std::make_shared<const SegmentManoeuvre>(0.0, 0.0, 0.0, std::vector<ManoeuvreSegment>{acc, cruise});
-        return vertical_run(p, man, initial(v), grid(v),
-                            [=](double t) { return short_acc_approx(p, dv, t1, t); }, base_rate(p));
+        return vertical_run(
+            p, man, initial(v), grid(v), [=](double t) { return short_acc_approx(p, dv, t1, t); }, base_rate(p));
       },
       short_acc_claims));
 
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r5-fast-circulation", "A fast circulation, sqrt(kr) << omega, s = 0",
-               "Roitenberg (1943)", "§5b", "(5.21)-(5.34)", CaseKind::asymptotic,
-               "(5.23) from rest; measured against the exact (5.20)"},
-      join(std::vector<ParamSpec>{
-               {"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H (2.13)", Domain::positive},
-               {"r", constants::roitenberg_r, "1/s", "spring stiffness over 2H (2.13)", Domain::positive},
-               {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive},
-               {"v", 10.0, "m/s", "ship speed", Domain::any},
-               {"omega", 0.2, "rad/s", "turn rate (sqrt(kr)/omega is the small parameter)", Domain::any}},
-           time_params(2 * std::numbers::pi / 0.2, 400)),
+      CaseInfo{"r5-fast-circulation", "A fast circulation, sqrt(kr) << omega, s = 0", "Roitenberg (1943)", "§5b",
+               "(5.21)-(5.34)", CaseKind::asymptotic, "(5.23) from rest; measured against the exact (5.20)"},
+      join(
+          std::vector<ParamSpec>{
+              {"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H (2.13)", Domain::positive},
+              {"r", constants::roitenberg_r, "1/s", "spring stiffness over 2H (2.13)", Domain::positive},
+              {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive},
+              {"v", 10.0, "m/s", "ship speed", Domain::any},
+              {"omega", 0.2, "rad/s", "turn rate (sqrt(kr)/omega is the small parameter)", Domain::any}},
+          time_params(2 * std::numbers::pi / 0.2, 400)),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         const VerticalParams p = fast_circ_params(v);
         const double vs = v.at("v"), w = v.at("omega");
@@ -295,12 +313,13 @@ void register_roitenberg_short_manoeuvre_cases(CaseList& out) {
           throw CaseInputError("r5-fast-circulation: needs omega != 0 and omega^2 != kr");
         ManoeuvreSegment seg;
         seg.turn_rate = w;
-        return vertical_run(p, single_segment(seg, vs, 0.0), State4{}, grid(v),
-                            [=](double t) {
-                              const auto a = fast_circulation(p.k, p.r, vs, w, p.g, t);
-                              return State4{a[0], a[1], a[2], a[3]};
-                            },
-                            base_rate(p) + std::abs(w));
+        return vertical_run(
+            p, single_segment(seg, vs, 0.0), State4{}, grid(v),
+            [=](double t) {
+              const auto a = fast_circulation(p.k, p.r, vs, w, p.g, t);
+              return State4{a[0], a[1], a[2], a[3]};
+            },
+            base_rate(p) + std::abs(w));
       },
       fast_circ_claims));
 }

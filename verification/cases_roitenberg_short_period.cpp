@@ -7,6 +7,7 @@
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
 #include "roitenberg_case_common.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -60,7 +61,8 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
   // (9.7)–(9.8): the one-gyro pendulum, same damping time: (9.8)/(9.6) = e exactly.
   {
     const double x = x0, one = 2 * std::sqrt(x), four = 2 * std::sqrt(x) / std::numbers::e;
-    out.push_back(number_claim("ratio-e", src("(9.6)-(9.8)"), "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
+    out.push_back(number_claim("ratio-e", src("(9.6)-(9.8)"),
+                               "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
                                "(9.8) over (9.6)", 2.7, one / four, 0.05, "x"));
     // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
     out.push_back(ladder_claim(
@@ -80,8 +82,8 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
 
 void register_roitenberg_short_period_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1",
-               "Roitenberg (1943)", "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
+      CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1", "Roitenberg (1943)",
+               "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
                "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
                "(9.3)-(9.8) against (7.38) and the limits"},
       std::vector<ParamSpec>{
@@ -92,11 +94,21 @@ void register_roitenberg_short_period_cases(CaseList& out) {
           {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
       },
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-        if (!(v.at("s_over_sqrt_kr") < 2)) throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
-        ParamMap w = {{"s_nu", v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2"))}, {"kr_nu2", v.at("kr_nu2")},
-                      {"k_over_r", 1.0}, {"g", constants::roitenberg_g}, {"R", constants::roitenberg_R},
-                      {"U", constants::roitenberg_U}, {"phi_deg", 45.0}, {"vm", v.at("vm")}, {"chi_deg", 0.0},
-                      {"reversals", 6.0}, {"seed", 1.0}, {"T", v.at("T")}, {"n_out", v.at("n_out")}};
+        if (!(v.at("s_over_sqrt_kr") < 2))
+          throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
+        ParamMap w = {{"s_nu", v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2"))},
+                      {"kr_nu2", v.at("kr_nu2")},
+                      {"k_over_r", 1.0},
+                      {"g", constants::roitenberg_g},
+                      {"R", constants::roitenberg_R},
+                      {"U", constants::roitenberg_U},
+                      {"phi_deg", 45.0},
+                      {"vm", v.at("vm")},
+                      {"chi_deg", 0.0},
+                      {"reversals", 6.0},
+                      {"seed", 1.0},
+                      {"T", v.at("T")},
+                      {"n_out", v.at("n_out")}};
         return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
       },
       short_period_claims));

@@ -23,9 +23,8 @@ inline constexpr double kClaimOrderTol = 0.2;
 // Errors below this carry no order information (double rounding of the truth).
 inline constexpr double kClaimFloor = 1e-13;
 
-inline ClaimResult ladder_claim(std::string name, std::string statement, std::string truth,
-                                double expected, const std::vector<double>& params,
-                                const std::function<double(double)>& rel_error,
+inline ClaimResult ladder_claim(std::string name, std::string statement, std::string truth, double expected,
+                                const std::vector<double>& params, const std::function<double(double)>& rel_error,
                                 const char* param_name, std::string source = {}) {
   ClaimResult c;
   c.source = std::move(source);
@@ -53,9 +52,10 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
     c.observed = loglog_slope(fx, fy);
     c.holds = std::abs(*c.observed - expected) <= kClaimOrderTol;
     buf = fmt::format(
-                  "observed order {:.3f} (expected {:.0f}; whole ladder {:.2f}); rel error {:.2e} at {} = {:.3g}, {:.2e} at {:.3g}",
-                  *c.observed, expected, loglog_slope(xs, ys), c.ladder.front().second, param_name,
-                  c.ladder.front().first, c.ladder.back().second, c.ladder.back().first);
+        "observed order {:.3f} (expected {:.0f}; whole ladder {:.2f}); rel error {:.2e} at {} = {:.3g}, {:.2e} at "
+        "{:.3g}",
+        *c.observed, expected, loglog_slope(xs, ys), c.ladder.front().second, param_name, c.ladder.front().first,
+        c.ladder.back().second, c.ladder.back().first);
   } else {
     c.holds = false;
     buf = fmt::format("error at the rounding floor on most rungs: no order measurable");
@@ -65,8 +65,8 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
   std::string pr, co;
   pr = fmt::format("approximation, error O(({})^{:.0f})", param_name, expected);
   if (c.observed)
-    co = fmt::format("order {:.2f}; rel error {:.2e} at {} = {:.3g}", *c.observed, c.ladder.front().second,
-                  param_name, c.ladder.front().first);
+    co = fmt::format("order {:.2f}; rel error {:.2e} at {} = {:.3g}", *c.observed, c.ladder.front().second, param_name,
+                     c.ladder.front().first);
   else
     co = fmt::format("no measurable order");
   c.printed = pr;
@@ -75,9 +75,9 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
 }
 
 // A printed number against the computed one.  Holds within the printed rounding `tol`.
-inline ClaimResult number_claim(std::string name, std::string source, std::string statement,
-                                std::string truth, double printed, double computed, double tol,
-                                const char* unit, std::string detail = {}) {
+inline ClaimResult number_claim(std::string name, std::string source, std::string statement, std::string truth,
+                                double printed, double computed, double tol, const char* unit,
+                                std::string detail = {}) {
   ClaimResult c;
   c.name = std::move(name);
   c.source = std::move(source);
@@ -106,9 +106,8 @@ inline std::vector<double> halving(double x0, int n = 5) {
 }
 
 // A statement the harness confirms by computation (status confirmed, or deviates when not).
-inline ClaimResult check_claim(std::string name, std::string source, std::string statement,
-                               std::string truth, std::string printed, double measured, double bound,
-                               std::string computed) {
+inline ClaimResult check_claim(std::string name, std::string source, std::string statement, std::string truth,
+                               std::string printed, double measured, double bound, std::string computed) {
   ClaimResult c;
   c.name = std::move(name);
   c.source = std::move(source);

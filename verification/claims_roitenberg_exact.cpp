@@ -54,11 +54,11 @@ std::vector<ClaimResult> claims_fixed_base(const ParamMap& v) {
     };
     auto fixed = [&](double t) { return fixed_base_solution(p, psi, 0, x0, t); };
     if (eq[DELTA] != 0)
-      out.push_back(erratum_claim(
-          "delta-bracket", src("(3.4)"), "(3.4), delta: the speed deviation delta* inside the factor exp(-st/2)",
-          "delta = exp(-st/2)[{...} + delta*]", "delta = exp(-st/2){...} + delta*",
-          max_over(kProbe, [&](double t) { return model_residual(model, printed, t); }),
-          max_over(kProbe, [&](double t) { return model_residual(model, fixed, t); })));
+      out.push_back(erratum_claim("delta-bracket", src("(3.4)"),
+                                  "(3.4), delta: the speed deviation delta* inside the factor exp(-st/2)",
+                                  "delta = exp(-st/2)[{...} + delta*]", "delta = exp(-st/2){...} + delta*",
+                                  max_over(kProbe, [&](double t) { return model_residual(model, printed, t); }),
+                                  max_over(kProbe, [&](double t) { return model_residual(model, fixed, t); })));
   }
   {
     // (3.7): the speed deviations are the model's equilibrium: f(x*) = 0.
@@ -67,9 +67,10 @@ std::vector<ClaimResult> claims_fixed_base(const ParamMap& v) {
     model.rhs(eq, f, 0.0);
     double r = 0;
     for (double x : f) r = std::max(r, std::abs(x));
-    out.push_back(check_claim("speed-deviations", src("(3.7)"), "(3.7): the speed deviations are the equilibrium of (3.2)-(3.3)",
-                              "|f(x*)| / (U cos phi)", "alpha*, beta*, gamma*, delta* of (3.7)",
-                              r / (p.U * std::cos(p.phi) + 1e-300), 1e-14, "f(x*) = 0 to rounding"));
+    out.push_back(check_claim("speed-deviations", src("(3.7)"),
+                              "(3.7): the speed deviations are the equilibrium of (3.2)-(3.3)", "|f(x*)| / (U cos phi)",
+                              "alpha*, beta*, gamma*, delta* of (3.7)", r / (p.U * std::cos(p.phi) + 1e-300), 1e-14,
+                              "f(x*) = 0 to rounding"));
   }
   return out;
 }
@@ -84,8 +85,10 @@ std::vector<ClaimResult> claims_straight_run(const ParamMap& v) {
   double r = 0;
   for (double x : f) r = std::max(r, std::abs(x));
   const double size = p.U * std::cos(p.phi) + std::abs(speed) / p.R;
-  return {check_claim("speed-deviations-run", src("(3.8)"), "(3.8): with straight uniform motion v/R joins U cos phi sin psi in beta*, gamma*",
-                      "|f(x*)| / (U cos phi + v/R)", "beta*, gamma* of (3.8)", r / size, 1e-14, "f(x*) = 0 to rounding")};
+  return {check_claim("speed-deviations-run", src("(3.8)"),
+                      "(3.8): with straight uniform motion v/R joins U cos phi sin psi in beta*, gamma*",
+                      "|f(x*)| / (U cos phi + v/R)", "beta*, gamma* of (3.8)", r / size, 1e-14,
+                      "f(x*) = 0 to rounding")};
 }
 
 std::vector<ClaimResult> claims_rolling(const ParamMap& v) {
@@ -122,7 +125,8 @@ std::vector<ClaimResult> claims_acceleration(const ParamMap& v) {
       const State4 x = acceleration_solution(p, j, State4{}, t);
       d = std::max({d, std::abs(bg[0] - x[BETA]), std::abs(bg[1] - x[GAMMA])});
     }
-    out.push_back(check_claim("formula-5.5", src("(5.5)"), "(5.5): the straight-run response to a constant acceleration from rest",
+    out.push_back(check_claim("formula-5.5", src("(5.5)"),
+                              "(5.5): the straight-run response to a constant acceleration from rest",
                               "the solution of (5.2) (verified against every solver)", "beta, gamma of (5.5)",
                               d / (std::abs(j) / p.g), 1e-13, "equal to rounding"));
     // (5.4) reads α = γ = 0 at t = 0; (5.5) at t = 0 gives β = γ = 0 (α is not in (5.2)).
@@ -169,7 +173,8 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     hur = std::max(hur, std::abs(h - c) / c);
     s0_zero = s0_zero && hurwitz_expression(characteristic_polynomial(0.0, q.k * q.r, ww)) == 0.0;
   }
-  out.push_back(check_claim("characteristic-polynomial", src("(5.15)"), "(5.15) is the characteristic polynomial of (5.14)",
+  out.push_back(check_claim("characteristic-polynomial", src("(5.15)"),
+                            "(5.15) is the characteristic polynomial of (5.14)",
                             "the eigenvalues of the (5.14) matrix, 50 random parameter sets", "(5.15)", poly, 1e-12,
                             "|P(lambda)| at rounding"));
   {
@@ -184,8 +189,10 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     c.holds = false;
     c.status = "deviates";
     std::string buf;
-    buf = fmt::format("(5.17) = 4 s^2 kr(4 omega^2 + s^2) to {:.1e}; the factor s^2 is dropped, so for s = 0 the "
-                  "expression is 0 ({}): marginal, not asymptotic, stability", hur, s0_zero ? "exactly, all 50 sets" : "not always");
+    buf = fmt::format(
+        "(5.17) = 4 s^2 kr(4 omega^2 + s^2) to {:.1e}; the factor s^2 is dropped, so for s = 0 the "
+        "expression is 0 ({}): marginal, not asymptotic, stability",
+        hur, s0_zero ? "exactly, all 50 sets" : "not always");
     c.detail = buf;
     out.push_back(c);
   }
@@ -197,7 +204,8 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     const double scale = std::max({std::abs(xp[ALPHA]), std::abs(xp[GAMMA]), 1e-300});
     double d = 0;
     for (double t : {0.0, 50.0, 400.0, 1100.0}) {
-      const State4 a = circulation_from_rest_s0(p.k, p.r, speed, w, p.g, t), b = circulation_solution(p0, speed, w, State4{}, t);
+      const State4 a = circulation_from_rest_s0(p.k, p.r, speed, w, p.g, t),
+                   b = circulation_solution(p0, speed, w, State4{}, t);
       for (int i = 0; i < 4; ++i) d = std::max(d, std::abs(a[i] - b[i]));
     }
     out.push_back(check_claim("formula-5.20", src("(5.20)"), "(5.20): the circulation response from rest, s = 0",
@@ -219,8 +227,8 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
         return x;
       };
     };
-    out.push_back(erratum_claim("steady-factor", src("(5.36)"), "(5.36): the factor of beta and gamma",
-                                "r omega/g", "v omega/g",
+    out.push_back(erratum_claim("steady-factor", src("(5.36)"), "(5.36): the factor of beta and gamma", "r omega/g",
+                                "v omega/g",
                                 max_over(kProbe, [&](double t) { return model_residual(model, steady(true), t); }),
                                 max_over(kProbe, [&](double t) { return model_residual(model, steady(false), t); })));
   }

@@ -19,7 +19,6 @@ using constants::deg;
 
 inline const std::vector<std::string> kNames = {"alpha", "beta", "gamma", "eps", "phi", "lambda"};
 
-
 enum class Kind { east = 0, north = 1, curved = 2, accelerating = 3 };
 inline const char* const kKindNames[4] = {"east", "north", "curved", "accelerating"};
 
@@ -48,7 +47,10 @@ inline ShipMotion ship_motion(const MotionSpec& m) {
     }
     const double s = std::sin(chi), c = std::cos(chi);
     // v_E = v sin χ, v_N = v cos χ and two derivatives.
-    return ShipVelocity{v * s, v * c, vd * s + v * c * chid, vd * c - v * s * chid,
+    return ShipVelocity{v * s,
+                        v * c,
+                        vd * s + v * c * chid,
+                        vd * c - v * s * chid,
                         vdd * s + 2 * vd * c * chid - v * s * chid * chid + v * c * chidd,
                         vdd * c - 2 * vd * s * chid - v * c * chid * chid - v * s * chidd};
   };
@@ -71,7 +73,8 @@ inline Gyroframe frame_of(const ParamMap& v, Moments mo, double R_sphere = 0) {
 inline MotionSpec motion_of(const ParamMap& v) {
   const int k = static_cast<int>(v.at("motion"));
   if (k < 0 || k > 3) throw CaseInputError("motion must be 0 (east), 1 (north), 2 (curved) or 3 (accelerating)");
-  if (static_cast<Kind>(k) == Kind::curved) return {Kind::curved, v.at("v"), v.at("chi_deg") * deg, 10 * deg, 2 * std::numbers::pi / 20000};
+  if (static_cast<Kind>(k) == Kind::curved)
+    return {Kind::curved, v.at("v"), v.at("chi_deg") * deg, 10 * deg, 2 * std::numbers::pi / 20000};
   return {static_cast<Kind>(k), v.at("v"), v.at("chi_deg") * deg, 0.3 * v.at("v"), 2 * std::numbers::pi / 1800};
 }
 
@@ -81,7 +84,8 @@ inline std::vector<ParamSpec> frame_params(double B, double ml) {
           {"lat0_deg", 45.0, "deg", "start latitude", Domain::any},
           {"v", 10.0, "m/s", "ship speed", Domain::nonnegative},
           {"chi_deg", 90.0, "deg", "course for the accelerating motion (90: east)", Domain::any},
-          {"motion", 3.0, "", "0 east, 1 north, 2 swinging heading (claims only: no exact latitude), 3 accelerating", Domain::whole, 3},
+          {"motion", 3.0, "", "0 east, 1 north, 2 swinging heading (claims only: no exact latitude), 3 accelerating",
+           Domain::whole, 3},
           {"T", 10000.0, "s", "end time (about two Schuler periods)", Domain::positive},
           {"n_out", 200.0, "", "number of output intervals", Domain::count},
           ellipsoid_param()};

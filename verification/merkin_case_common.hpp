@@ -9,8 +9,10 @@ namespace gyro {
 
 // Merkin's own figure of the Earth by default (a = 6378.4 km, 1/296.3), WGS84 on request.
 inline ParamSpec ellipsoid_param() {
-  return {"wgs84", 0.0, "", "1: the WGS84 ellipsoid (a = 6378137 m, 1/298.257223563) instead of Merkin's "
-                            "a = 6378.4 km, 1/296.3", Domain::flag};
+  return {"wgs84", 0.0, "",
+          "1: the WGS84 ellipsoid (a = 6378137 m, 1/298.257223563) instead of Merkin's "
+          "a = 6378.4 km, 1/296.3",
+          Domain::flag};
 }
 
 inline merkin::Ellipsoid case_ellipsoid(const ParamMap& v) {

@@ -37,7 +37,8 @@ Track random_track(unsigned seed, int n, double phi0, bool to_high_latitude, con
       l.chi = 90 * deg;  // one leg due east: a parallel
       l.v0 = 5 + 10 * u(rng);
     } else {
-      do l.chi = 2 * std::numbers::pi * u(rng); while (std::abs(std::cos(l.chi)) < 0.05);
+      do l.chi = 2 * std::numbers::pi * u(rng);
+      while (std::abs(std::cos(l.chi)) < 0.05);
       l.v0 = 3 + 12 * u(rng);
     }
     l.a = (u(rng) - 0.5) * 2 * l.v0 / l.duration * 0.8;  // keeps the speed positive
@@ -66,8 +67,8 @@ Problem<2> kinematics_problem(std::shared_ptr<const Track> tr, std::vector<doubl
   auto rhs = [tr](const State<2>& x, State<2>& dx, double t, double u) {
     const RhumbLeg& l = tr->leg_at(u);
     const double v = l.v0 + l.a * (t - l.t0);
-    dx[0] = v * std::cos(l.chi) / R2(tr->E, x[0]);                        // Merkin (2.6)
-    dx[1] = v * std::sin(l.chi) / (R1(tr->E, x[0]) * std::cos(x[0]));    // Merkin (2.6)
+    dx[0] = v * std::cos(l.chi) / R2(tr->E, x[0]);                     // Merkin (2.6)
+    dx[1] = v * std::sin(l.chi) / (R1(tr->E, x[0]) * std::cos(x[0]));  // Merkin (2.6)
   };
   auto jac = [tr](const State<2>& x, Jacobian<2>& J, double t, State<2>& dfdt, double u) {
     const RhumbLeg& l = tr->leg_at(u);
@@ -96,12 +97,13 @@ std::unique_ptr<CaseRun> track_run(std::shared_ptr<const Track> tr, double T, in
     const double v = std::hypot(m.vE, m.vN), a = std::hypot(m.vE_dot, m.vN_dot);
     rate = std::max(rate, std::abs(std::tan(m.phi)) * std::abs(m.vN) / R2(tr->E, m.phi) + a / std::max(v, 1e-3));
   }
-  return std::make_unique<ProblemCaseRun<2>>(kNames, std::move(pr), std::nullopt,
-                                             [tr](double t) {
-                                               const auto e = tr->exact(t);
-                                               return State<2>{e[0], e[1]};
-                                             },
-                                             rate);
+  return std::make_unique<ProblemCaseRun<2>>(
+      kNames, std::move(pr), std::nullopt,
+      [tr](double t) {
+        const auto e = tr->exact(t);
+        return State<2>{e[0], e[1]};
+      },
+      rate);
 }
 
 }  // namespace gyro::merkin_tracks

@@ -51,7 +51,10 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) 
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!(x[i] > 0) || !(y[i] > 0)) throw std::invalid_argument("loglog_slope: values must be > 0");
     const double lx = std::log10(x[i]), ly = std::log10(y[i]);
-    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
   }
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }

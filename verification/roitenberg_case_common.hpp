@@ -19,7 +19,6 @@ namespace gyro::rcases {
 using namespace roitenberg;
 using constants::deg;
 
-
 inline const std::vector<std::string> kStateNames = {"alpha", "beta", "gamma", "delta"};
 
 inline std::vector<ParamSpec> gyro_params(double s = constants::roitenberg_s) {
@@ -40,8 +39,7 @@ inline std::vector<ParamSpec> earth_params() {
   };
 }
 
-inline std::vector<ParamSpec> initial_params(double a, double b, double c, double d,
-                                      const char* what = "initial") {
+inline std::vector<ParamSpec> initial_params(double a, double b, double c, double d, const char* what = "initial") {
   const std::string w = what;
   return {
       {"alpha0", a, "rad", w + " alpha (pendulum, towards xi)", Domain::any},
@@ -82,23 +80,19 @@ inline VerticalParams vertical(const ParamMap& v, bool with_earth) {
   return p;
 }
 
-inline State4 initial(const ParamMap& v) {
-  return {v.at("alpha0"), v.at("beta0"), v.at("gamma0"), v.at("delta0")};
-}
+inline State4 initial(const ParamMap& v) { return {v.at("alpha0"), v.at("beta0"), v.at("gamma0"), v.at("delta0")}; }
 
 inline std::vector<double> grid(const ParamMap& v) {
   return uniform_times(0.0, v.at("T"), static_cast<int>(v.at("n_out")));
 }
 
 // The case's run: (2.12) for the segment manoeuvre, in both forms, with a closed-form reference.
-inline std::unique_ptr<CaseRun> vertical_run(const VerticalParams& p,
-                                      std::shared_ptr<const SegmentManoeuvre> m, const State4& x0,
-                                      std::vector<double> times,
-                                      std::function<State4(double)> reference, double rate) {
+inline std::unique_ptr<CaseRun> vertical_run(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m,
+                                             const State4& x0, std::vector<double> times,
+                                             std::function<State4(double)> reference, double rate) {
   Problem<4> real = make_problem(p, m, x0, times, Form::real);
   Problem<4> cplx = make_problem(p, m, x0, times, Form::complex);
-  return std::make_unique<ProblemCaseRun<4>>(kStateNames, std::move(real), std::move(cplx),
-                                             std::move(reference), rate);
+  return std::make_unique<ProblemCaseRun<4>>(kStateNames, std::move(real), std::move(cplx), std::move(reference), rate);
 }
 
 // A manoeuvre of one unbounded segment from t = 0 with speed v0 and course psi0.
@@ -113,9 +107,9 @@ inline std::unique_ptr<CaseRun> straight(const ParamMap& v, double speed) {
   const double psi = v.at("psi_deg") * deg;
   auto m = single_segment(ManoeuvreSegment{}, speed, psi);
   const State4 x0 = initial(v);
-  return vertical_run(p, m, x0, grid(v),
-                      [p, psi, speed, x0](double t) { return fixed_base_solution(p, psi, speed, x0, t); },
-                      base_rate(p));
+  return vertical_run(
+      p, m, x0, grid(v), [p, psi, speed, x0](double t) { return fixed_base_solution(p, psi, speed, x0, t); },
+      base_rate(p));
 }
 
 }  // namespace gyro::rcases
@@ -146,9 +140,8 @@ double model_residual(const PrecessionModel& model, F x, double t) {
 
 // A claim that a printed formula is a misprint: `residual_printed` is the residual of (2.12)
 // with the formula as printed, `residual_fixed` with the correction.
-inline ClaimResult erratum_claim(std::string name, std::string source, std::string statement,
-                                 std::string printed, std::string corrected, double residual_printed,
-                                 double residual_fixed) {
+inline ClaimResult erratum_claim(std::string name, std::string source, std::string statement, std::string printed,
+                                 std::string corrected, double residual_printed, double residual_fixed) {
   ClaimResult c;
   c.name = std::move(name);
   c.source = std::move(source);
@@ -165,7 +158,7 @@ inline ClaimResult erratum_claim(std::string name, std::string source, std::stri
   c.status = misprint ? "erratum" : "confirmed";
   std::string buf;
   buf = fmt::format("residual of (2.12): as printed {:.2e}, corrected {:.2e}; corrected: ", residual_printed,
-                residual_fixed);
+                    residual_fixed);
   c.detail = buf + corrected;
   return c;
 }

@@ -1,5 +1,6 @@
-#include <fmt/format.h>
 #include "gyrobench/verification/verify.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +10,7 @@
 namespace gyro {
 
 double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim) {
-  return std::max(100 * rtol, 2 * std::sqrt(static_cast<double>(dim)) * rtol *
-                                  static_cast<double>(accepted_steps));
+  return std::max(100 * rtol, 2 * std::sqrt(static_cast<double>(dim)) * rtol * static_cast<double>(accepted_steps));
 }
 
 namespace {
@@ -43,9 +43,8 @@ VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* 
 
 // Runs and measures; on a solver status other than ok fills the row's verdict.
 // `history`: also store the run's error against time in the row (the accuracy runs).
-bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row,
-             ErrorMetrics& m, Counters& c, bool complex_form = false,
-             const std::vector<double>* times = nullptr, bool history = false) {
+bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
+             Counters& c, bool complex_form = false, const std::vector<double>* times = nullptr, bool history = false) {
   RunOutput out = run.run(s.id, opt, complex_form, times);
   c = out.counters;
   if (out.status == SolveStatus::not_applicable) {
@@ -143,8 +142,7 @@ std::vector<double> dt_ladder(const CaseRun& run) {
   return {0.2 / rate, 0.1 / rate, 0.05 / rate, 0.025 / rate};
 }
 
-std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run,
-                                     const SolverInfo& s) {
+std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
   std::vector<VerifyRow> rows;
   if (!run.has_reference()) {
     VerifyRow r = base_row(case_id, s, "accuracy");
@@ -176,8 +174,8 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       row.errors = m;
       judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
       row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
-      row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) + " for " +
-                   std::to_string(c.steps_accepted) + " steps)";
+      row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) +
+                   " for " + std::to_string(c.steps_accepted) + " steps)";
     };
     VerifyRow r = base_row(case_id, s, "accuracy");
     r.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
@@ -188,8 +186,9 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     if (!ok) return rows;
 
     VerifyRow t = base_row(case_id, s, "tolerance");
-    t.rule = "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
-             "round-off floor); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol";
+    t.rule =
+        "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
+        "round-off floor); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol";
     // Ten output intervals: a solver that must land on every output time would otherwise
     // have its steps set by the output grid at loose tolerances, not by rtol.
     const auto& ts = run.times();
@@ -231,7 +230,8 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     if (s.dense) {
       // The method's interpolant between steps, at 100 points not on the step grid.
       VerifyRow d = base_row(case_id, s, "dense");
-      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at 100 dense points, rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
+      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at 100 dense points, rtol " +
+               fmt::format("{:.0e}", kAdaptiveRtol);
       const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
       if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) judge(d);
       d.counters = c;
@@ -261,12 +261,13 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         // polynomial right-hand side): no order can be seen, and the check is that the errors
         // stay at the floor.
         r.verdict = Verdict::pass;
-        r.detail = "exact to rounding on every rung (largest rel linf " + fmt::format("{:.2e}", *std::max_element(ys.begin(), ys.end())) +
-                   "): order not measurable here";
+        r.detail = "exact to rounding on every rung (largest rel linf " +
+                   fmt::format("{:.2e}", *std::max_element(ys.begin(), ys.end())) + "): order not measurable here";
       } else {
         judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
         r.verdict = std::abs(*r.measured - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-        r.detail = "observed order " + fmt::format("{:.3f}", *r.measured) + ", finest rel linf " + fmt::format("{:.2e}", ys.back());
+        r.detail = "observed order " + fmt::format("{:.3f}", *r.measured) + ", finest rel linf " +
+                   fmt::format("{:.2e}", ys.back());
       }
     }
     rows.push_back(r);

@@ -1,8 +1,9 @@
-#include "reference_solvers.hpp"
 #include "gyrobench/verification/work_precision.hpp"
+#include "reference_solvers.hpp"
+
+#include "gyrobench/verification/verify.hpp"
 
 #include <fmt/format.h>
-#include "gyrobench/verification/verify.hpp"
 
 #include <stdexcept>
 
@@ -61,8 +62,7 @@ Trajectory expm_truth(const CaseRun& run) {
   return std::move(r.numeric);
 }
 
-WorkPoint measure_rung(const CaseRun& run, const SolverInfo& solver, const WorkRung& rung,
-                       const Trajectory* truth) {
+WorkPoint measure_rung(const CaseRun& run, const SolverInfo& solver, const WorkRung& rung, const Trajectory* truth) {
   WorkPoint p;
   RunOutput r = run.run(solver.id, rung.options);
   p.status = r.status;

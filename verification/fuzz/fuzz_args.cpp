@@ -34,8 +34,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<std::string> words(1);
   // At most 16 words: a command line is short, and each refused word costs a throw.
   for (size_t i = 0; i < size && words.size() <= 16; ++i) {
-    if (data[i] == 0) words.emplace_back();
-    else words.back() += static_cast<char>(data[i]);
+    if (data[i] == 0)
+      words.emplace_back();
+    else
+      words.back() += static_cast<char>(data[i]);
   }
   for (const auto& w : words) {
     require(one_printable_line(printable(w)));

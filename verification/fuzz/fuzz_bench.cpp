@@ -22,7 +22,8 @@ void require(bool ok) {
 bool plain(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '=' || c == '+' || c == '-')) return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '=' || c == '+' || c == '-'))
+      return false;
   return true;
 }
 
@@ -30,7 +31,10 @@ bool valid_utf8(const std::string& s, bool allow_control) {
   for (std::size_t i = 0; i < s.size();) {
     const auto b = static_cast<unsigned char>(s[i]);
     if (b < 0x20 && !allow_control) return false;
-    if (b < 0x80) { ++i; continue; }
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
     const int len = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC2 ? 2 : 0;
     if (len == 0 || i + static_cast<std::size_t>(len) > s.size()) return false;
     unsigned cp = b & (len == 2 ? 0x1F : len == 3 ? 0x0F : 0x07);

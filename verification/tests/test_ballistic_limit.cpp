@@ -17,9 +17,7 @@ using namespace gyro::roitenberg;
 
 namespace {
 
-double B_limit(double rho) {
-  return (1 + rho * rho) / rho * std::exp(-(rho * rho - 1) / (rho * rho + 1));
-}
+double B_limit(double rho) { return (1 + rho * rho) / rho * std::exp(-(rho * rho - 1) / (rho * rho + 1)); }
 
 WorstCase at(double s, double kr) {
   const double root = std::sqrt(kr);
@@ -72,6 +70,4 @@ TEST(BallisticLimit, SmallDampingStaysFinite) {
 }
 
 // Below the limit (over-damped, no reversals) the analysis does not apply: refused.
-TEST(BallisticLimit, BeyondTheLimitIsRefused) {
-  EXPECT_THROW(at(2.0, 1.0 - 1e-9), std::domain_error);
-}
+TEST(BallisticLimit, BeyondTheLimitIsRefused) { EXPECT_THROW(at(2.0, 1.0 - 1e-9), std::domain_error); }

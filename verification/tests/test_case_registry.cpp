@@ -45,9 +45,9 @@ CaseInfo oscillator_info(std::string id) {
 }
 
 std::unique_ptr<Case> oscillator_case(std::string id, std::vector<ParamSpec> params = {
-                                          {"omega", 1e-3, "1/s", "angular frequency", Domain::positive},
-                                          {"zeta", 0.1, "", "damping ratio, below 1", Domain::positive},
-                                          {"outputs", 64, "", "output intervals", Domain::count}}) {
+                                                          {"omega", 1e-3, "1/s", "angular frequency", Domain::positive},
+                                                          {"zeta", 0.1, "", "damping ratio, below 1", Domain::positive},
+                                                          {"outputs", 64, "", "output intervals", Domain::count}}) {
   return std::make_unique<FunctionCase>(oscillator_info(std::move(id)), std::move(params), oscillator);
 }
 
@@ -76,7 +76,7 @@ TEST(CaseRegistry, OwnCaseRunsLikeABuiltInOne) {
       }
     }
   EXPECT_GT(passed, static_cast<int>(solver_list().size()));  // accuracy and order/tolerance rows
-  EXPECT_GE(not_applicable, 1);                                // expm at least
+  EXPECT_GE(not_applicable, 1);                               // expm at least
 }
 
 // Named edge cases of registration: each is refused with CaseInputError and the registry is
@@ -84,15 +84,15 @@ TEST(CaseRegistry, OwnCaseRunsLikeABuiltInOne) {
 TEST(CaseRegistry, RefusesBadRegistrations) {
   const std::size_t before = case_list().size();
   EXPECT_THROW(register_case(nullptr), CaseInputError);
-  EXPECT_THROW(register_case(oscillator_case("")), CaseInputError);            // empty id
-  EXPECT_THROW(register_case(oscillator_case("Bad_Id")), CaseInputError);      // not [a-z0-9-]+
-  EXPECT_THROW(register_case(oscillator_case("-leading")), CaseInputError);    // reads as an option
+  EXPECT_THROW(register_case(oscillator_case("")), CaseInputError);               // empty id
+  EXPECT_THROW(register_case(oscillator_case("Bad_Id")), CaseInputError);         // not [a-z0-9-]+
+  EXPECT_THROW(register_case(oscillator_case("-leading")), CaseInputError);       // reads as an option
   EXPECT_THROW(register_case(oscillator_case("r3-fixed-base")), CaseInputError);  // a built-in id
   EXPECT_THROW(register_case(oscillator_case("test-bad-default",
                                              {{"omega", 0.0, "1/s", "zero is not positive", Domain::positive}})),
                CaseInputError);  // a default outside its own domain
   EXPECT_THROW(register_case(oscillator_case("test-twice", {{"omega", 1e-3, "1/s", "", Domain::positive},
-                                                           {"omega", 2e-3, "1/s", "", Domain::positive}})),
+                                                            {"omega", 2e-3, "1/s", "", Domain::positive}})),
                CaseInputError);  // two parameters of one name
   EXPECT_EQ(case_list().size(), before);
 }

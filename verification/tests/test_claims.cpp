@@ -1,7 +1,7 @@
 // The asymptotic claims, measured.  Each assertion pins the measured behaviour, so a change in
 // the model, the approximation or the truth shows here; a finding stays a finding.
-#include "verification/claim_ladder.hpp"
 #include "gyrobench/verification/verify.hpp"
+#include "verification/claim_ladder.hpp"
 
 #include <numbers>
 
@@ -125,10 +125,11 @@ TEST(Claims, NutationLimitAndStiffness) {
 // The misprints behind the exact cases: each printed form fails the model (2.12) by O(1), the
 // corrected one satisfies it to the difference formula's accuracy (1e-8 bound).
 TEST(Claims, ErrataAreConfirmedByTheModel) {
-  const std::vector<std::pair<const char*, const char*>> errata = {
-      {"r3-fixed-base", "delta-bracket"},   {"r4-rolling", "forced-delta-cos"},
-      {"r5-circulation", "steady-factor"},  {"r5-resonance", "resonance-factor"},
-      {"r5-acceleration", "initial-condition"}};
+  const std::vector<std::pair<const char*, const char*>> errata = {{"r3-fixed-base", "delta-bracket"},
+                                                                   {"r4-rolling", "forced-delta-cos"},
+                                                                   {"r5-circulation", "steady-factor"},
+                                                                   {"r5-resonance", "resonance-factor"},
+                                                                   {"r5-acceleration", "initial-condition"}};
   for (const auto& [id, name] : errata) {
     auto m = claims_of(id);
     ASSERT_TRUE(m.count(name)) << id << " " << name;
@@ -166,7 +167,8 @@ TEST(Claims, Ballistic) {
   EXPECT_LE(*m["worst-case-limit"].observed, 1e-9);
   EXPECT_FALSE(m["sigma1-negative"].holds);
   EXPECT_NEAR(*m["sigma1-negative"].observed, 0.9205, 0.001);
-  for (const char* n : {"sin-eps-739", "A-cos-lambda-736", "cos-eps-negative", "damping-time", "inv-sqrt-gR", "vs-one-gyro"})
+  for (const char* n :
+       {"sin-eps-739", "A-cos-lambda-736", "cos-eps-negative", "damping-time", "inv-sqrt-gR", "vs-one-gyro"})
     EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
   EXPECT_FALSE(m["table1"].holds);
   EXPECT_GT(*m["table1"].observed, 100);
@@ -199,7 +201,8 @@ TEST(Claims, ShortPeriod) {
 // μ-expansions at order 2, (1.6) at order 1 with its maximum 5.94' near 45°, Q_x : Q'_x = 2.
 TEST(Claims, Merkin) {
   auto k = claims_of("m2-kinematics");
-  for (const char* n : {"accel-2.9", "accel-2.8", "accel-2.10", "identity-2.4", "wgs84-meridian-50", "wgs84-prime-vertical-50"}) {
+  for (const char* n :
+       {"accel-2.9", "accel-2.8", "accel-2.10", "identity-2.4", "wgs84-meridian-50", "wgs84-prime-vertical-50"}) {
     EXPECT_TRUE(k[n].holds) << n << ": " << k[n].detail;
   }
   EXPECT_LE(*k["accel-2.9"].observed, 1e-12);

@@ -1,8 +1,8 @@
 // The closed forms of Roitenberg §3–§5 checked against each other and against the model:
 // the paper's formula where it is printed verbatim, the general solution used as reference,
 // and the algebraic claims (5.15)–(5.18).  Random parameters (seeded) plus named edge cases.
-#include "gyrobench/verification/random.hpp"
 #include "gyrobench/reference/roitenberg_closed_forms.hpp"
+#include "gyrobench/verification/random.hpp"
 
 #include <gtest/gtest.h>
 
@@ -104,9 +104,9 @@ TEST(ClosedForms, ResonanceIsLimitOf536) {
   for (int trial = 0; trial < 20; ++trial) {
     VerticalParams p = random_params(rng, false);
     const double w = (trial % 2 ? 1 : -1) * std::sqrt(p.k * p.r);
-    EXPECT_LT(rel_diff(circulation_particular(p.s, p.k, p.r, 10, w, p.g),
-                       circulation_resonance(p.s, p.k, p.r, 10, w, p.g)),
-              1e-14);
+    EXPECT_LT(
+        rel_diff(circulation_particular(p.s, p.k, p.r, 10, w, p.g), circulation_resonance(p.s, p.k, p.r, 10, w, p.g)),
+        1e-14);
   }
 }
 
@@ -122,7 +122,8 @@ TEST(ClosedForms, CharacteristicPolynomialHasTheEigenvalues) {
       const std::complex<double> lam = es.eigenvalues()[i];
       const std::complex<double> val = (((a[0] * lam + a[1]) * lam + a[2]) * lam + a[3]) * lam + a[4];
       // |P(λ)| against the size of its terms: rounding of a degree-4 evaluation.
-      const double size = a[4] + std::abs(lam) * (a[3] + std::abs(lam) * (a[2] + std::abs(lam) * (a[1] + std::abs(lam))));
+      const double size =
+          a[4] + std::abs(lam) * (a[3] + std::abs(lam) * (a[2] + std::abs(lam) * (a[1] + std::abs(lam))));
       EXPECT_LT(std::abs(val), 1e-12 * size);
       EXPECT_LT(lam.real(), 0.0) << "(5.18): stable for s > 0";
     }

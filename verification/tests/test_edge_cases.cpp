@@ -26,8 +26,8 @@ void expect_all_pass(const std::vector<VerifyRow>& rows) {
 // Zero initial state with zero input: the solution is identically zero, and a solver that
 // invents motion from nothing (a wrong input term, an uninitialised buffer) shows it exactly.
 TEST(EdgeCases, ZeroStateZeroInputStaysZero) {
-  auto run = build_case(*find_case("r3-fixed-base"),
-                        {{"U", 0}, {"alpha0", 0}, {"beta0", 0}, {"gamma0", 0}, {"delta0", 0}});
+  auto run =
+      build_case(*find_case("r3-fixed-base"), {{"U", 0}, {"alpha0", 0}, {"beta0", 0}, {"gamma0", 0}, {"delta0", 0}});
   for (const auto& s : solver_list()) {
     SolverOptions o;
     o.rtol = 1e-8;
@@ -48,9 +48,7 @@ TEST(EdgeCases, CriticalDamping) { expect_all_pass(verify_all("r3-fixed-base", {
 TEST(EdgeCases, OverDamped) { expect_all_pass(verify_all("r3-fixed-base", {{"s", 0.1}})); }
 
 // Resonance ω² = kr with s > 0, turning the other way: (5.37) with ω < 0.
-TEST(EdgeCases, ResonanceNegativeTurn) {
-  expect_all_pass(verify_all("r5-resonance", {{"omega_sign", -1}}));
-}
+TEST(EdgeCases, ResonanceNegativeTurn) { expect_all_pass(verify_all("r5-resonance", {{"omega_sign", -1}})); }
 
 // Very long horizon for the exact propagator: 1e5 s (~80 free periods) with the undamped
 // circulation (s = 0), whose oscillation never decays, sampled at 1000 outputs.  Rounding in the
@@ -70,11 +68,11 @@ TEST(EdgeCases, ExpmLongHorizon) {
 // Bad input is refused with a one-line CaseInputError, never a NaN downstream.
 TEST(EdgeCases, BadInputRefused) {
   const Case& fb = *find_case("r3-fixed-base");
-  EXPECT_THROW(build_case(fb, {{"k", -0.02}}), CaseInputError);     // non-physical
-  EXPECT_THROW(build_case(fb, {{"T", 0}}), CaseInputError);         // empty interval
-  EXPECT_THROW(build_case(fb, {{"n_out", 2.5}}), CaseInputError);   // not a count
-  EXPECT_THROW(build_case(fb, {{"kk", 1}}), CaseInputError);        // unknown parameter
-  EXPECT_THROW(build_case(fb, {{"s", NAN}}), CaseInputError);       // not a number
+  EXPECT_THROW(build_case(fb, {{"k", -0.02}}), CaseInputError);    // non-physical
+  EXPECT_THROW(build_case(fb, {{"T", 0}}), CaseInputError);        // empty interval
+  EXPECT_THROW(build_case(fb, {{"n_out", 2.5}}), CaseInputError);  // not a count
+  EXPECT_THROW(build_case(fb, {{"kk", 1}}), CaseInputError);       // unknown parameter
+  EXPECT_THROW(build_case(fb, {{"s", NAN}}), CaseInputError);      // not a number
   const Case& nut = *find_case("r2-nutation");
   EXPECT_THROW(build_case(nut, {{"slow_start", 0.5}}), CaseInputError);  // a flag is 0 or 1
   EXPECT_THROW(build_case(nut, {{"slow_start", 2}}), CaseInputError);

@@ -22,33 +22,36 @@ namespace {
 template <int N>
 SolveResult<N> solve_midpoint(const Problem<N>& p, const SolverOptions& opt) {
   SolveResult<N> res;
-  detail::walk_timeline<N>(p, res.states, [&](const PieceFunctions<N>& f, State<N>& x, double a, double b,
-                                               const double* ot, std::size_t n_out, State<N>* ox) {
-    auto step = [&](State<N>& y, double t, double h) {
-      State<N> k1, mid, k2;
-      f.rhs(y, k1, t);
-      for (int j = 0; j < N; ++j) mid[j] = y[j] + 0.5 * h * k1[j];
-      f.rhs(mid, k2, t + 0.5 * h);
-      for (int j = 0; j < N; ++j) y[j] += h * k2[j];
-      res.counters.rhs_evals += 2;
-    };
-    const long n = std::max(1L, static_cast<long>(std::ceil((b - a) / opt.dt - 1e-9)));
-    const double h = (b - a) / static_cast<double>(n);
-    long j = 0;  // grid index of x
-    auto grid = [&](long i) { return i == n ? b : a + static_cast<double>(i) * h; };
-    for (std::size_t k = 0; k <= n_out; ++k) {
-      const double target = k < n_out ? ot[k] : b;
-      const long g = k < n_out ? std::min(n, static_cast<long>(std::floor((target - a) / h))) : n;
-      for (; j < g; ++j) {
-        step(x, grid(j), h);
-        ++res.counters.steps_accepted;
-      }
-      if (k == n_out) break;
-      State<N> y = x;
-      if (target > grid(j)) step(y, grid(j), target - grid(j));
-      ox[k] = y;
-    }
-  }, &res.counters);
+  detail::walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        auto step = [&](State<N>& y, double t, double h) {
+          State<N> k1, mid, k2;
+          f.rhs(y, k1, t);
+          for (int j = 0; j < N; ++j) mid[j] = y[j] + 0.5 * h * k1[j];
+          f.rhs(mid, k2, t + 0.5 * h);
+          for (int j = 0; j < N; ++j) y[j] += h * k2[j];
+          res.counters.rhs_evals += 2;
+        };
+        const long n = std::max(1L, static_cast<long>(std::ceil((b - a) / opt.dt - 1e-9)));
+        const double h = (b - a) / static_cast<double>(n);
+        long j = 0;  // grid index of x
+        auto grid = [&](long i) { return i == n ? b : a + static_cast<double>(i) * h; };
+        for (std::size_t k = 0; k <= n_out; ++k) {
+          const double target = k < n_out ? ot[k] : b;
+          const long g = k < n_out ? std::min(n, static_cast<long>(std::floor((target - a) / h))) : n;
+          for (; j < g; ++j) {
+            step(x, grid(j), h);
+            ++res.counters.steps_accepted;
+          }
+          if (k == n_out) break;
+          State<N> y = x;
+          if (target > grid(j)) step(y, grid(j), target - grid(j));
+          ox[k] = y;
+        }
+      },
+      &res.counters);
   return res;
 }
 
@@ -97,8 +100,10 @@ TEST(Registry, OwnSolverRunsLikeABuiltInOne) {
 TEST(Registry, RefusesBadRegistrations) {
   const std::size_t before = solver_list().size();
   EXPECT_THROW(register_solver(make_solver(midpoint_info(""), GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
-  EXPECT_THROW(register_solver(make_solver(midpoint_info("Bad-Id"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
-  EXPECT_THROW(register_solver(make_solver(midpoint_info("rk4"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  EXPECT_THROW(register_solver(make_solver(midpoint_info("Bad-Id"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))),
+               SolverUsageError);
+  EXPECT_THROW(register_solver(make_solver(midpoint_info("rk4"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))),
+               SolverUsageError);
   Solver missing = make_solver(midpoint_info("test_missing"), GYRO_SOLVE_FUNCTIONS(solve_midpoint));
   missing.solve6 = nullptr;  // no function for the gyroframe's dimension
   EXPECT_THROW(register_solver(std::move(missing)), SolverUsageError);
@@ -135,7 +140,9 @@ namespace {
 class GivenClaims : public Case {
  public:
   explicit GivenClaims(std::function<std::vector<ClaimResult>()> f) : f_(std::move(f)) {}
-  CaseInfo info() const override { return {"test-given-claims", "claims given by a test", "-", "-", "-", CaseKind::asymptotic, "-"}; }
+  CaseInfo info() const override {
+    return {"test-given-claims", "claims given by a test", "-", "-", "-", CaseKind::asymptotic, "-"};
+  }
   std::vector<ParamSpec> params() const override { return {}; }
   std::unique_ptr<CaseRun> build(const ParamMap&) const override { return nullptr; }
   std::vector<ClaimResult> claims(const ParamMap&) const override { return f_(); }

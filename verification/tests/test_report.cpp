@@ -62,7 +62,8 @@ TEST(Report, FilesExist) {
 // one error-against-time figure per case of the study must be there.
 TEST(Report, WorkAgainstTimeFromTheBenchmarks) {
   const std::string md = slurp(kReports / "index.md");
-  EXPECT_NE(md.find("## Work against time (benchmarks)"), std::string::npos) << "regenerate reports/ with the main command";
+  EXPECT_NE(md.find("## Work against time (benchmarks)"), std::string::npos)
+      << "regenerate reports/ with the main command";
   EXPECT_NE(md.find("### Time to accuracy"), std::string::npos);
   for (const auto& wc : gyro::work_cases())
     EXPECT_TRUE(fs::exists(kReports / "figures" / (wc.id + "-work-time.png"))) << wc.id;
@@ -81,8 +82,10 @@ TEST(Report, EveryCaseAppears) {
   for (const auto& c : gyro::case_list()) {
     const std::string heading = "### " + c->info().id + " — ";
     EXPECT_NE(md.find(heading), std::string::npos) << c->info().id << " missing from index.md: regenerate reports/";
-    EXPECT_NE(html.find("<h3 id=\"" + c->info().id + "--"), std::string::npos) << c->info().id << " missing from index.html";
-    EXPECT_NE(html.find("<a href=\"#" + c->info().id + "--"), std::string::npos) << c->info().id << " not in the contents";
+    EXPECT_NE(html.find("<h3 id=\"" + c->info().id + "--"), std::string::npos)
+        << c->info().id << " missing from index.html";
+    EXPECT_NE(html.find("<a href=\"#" + c->info().id + "--"), std::string::npos)
+        << c->info().id << " not in the contents";
   }
 }
 

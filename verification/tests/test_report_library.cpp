@@ -133,7 +133,8 @@ TEST(ReportLibrary, FindingAppearsInErrorsFound) {
 TEST(ReportLibrary, FailedRowAppears) {
   gyro::VerifyDocument d;
   d.cases = {a_case("y-case", "exact")};
-  d.checks = {a_check("y-case", "good_solver", gyro::Verdict::pass), a_check("y-case", "bad_solver", gyro::Verdict::fail)};
+  d.checks = {a_check("y-case", "good_solver", gyro::Verdict::pass),
+              a_check("y-case", "bad_solver", gyro::Verdict::fail)};
   const auto r = build_report(d);
   const std::string md = r.doc.markdown();
   EXPECT_NE(md.find("Checks: 1 FAIL, 1 pass, over 1 cases."), std::string::npos) << md;
@@ -175,7 +176,8 @@ TEST(ReportLibrary, MalformedResultsAreRefused) {
   {  // a series with more x than y values (a truncated or hand-edited file)
     gyro::VerifyDocument d;
     d.cases = {a_case("w-case", "asymptotic")};
-    d.cases[0].figures = {gyro::Figure{"own", "t", "x", "y", false, false, {gyro::Series{"s", {1, 2, 3}, {1, 2}, false}}}};
+    d.cases[0].figures = {
+        gyro::Figure{"own", "t", "x", "y", false, false, {gyro::Series{"s", {1, 2, 3}, {1, 2}, false}}}};
     EXPECT_THROW(build_report(d), gyro::report::ReportInputError);
   }
   // Names that become file names: a path, a hidden name, an empty one.
@@ -246,8 +248,10 @@ TEST(ReportLibrary, BenchmarkSection) {
   EXPECT_NE(md.find("## Work against time (benchmarks)"), std::string::npos);
   EXPECT_NE(md.find("gyrobench against CVODE on the LTI cases"), std::string::npos);
   // 1e-6: expm fastest (10 µs), CVODE 200 µs: ratio 20.0.
-  EXPECT_NE(md.find("| b-case | 1e-06 | expm (rtol=1e-08) 10 µs | rk4 (rtol=1e-08) 40 µs | cvode_bdf (rtol=1e-08) 200 µs | 20.0 | 5.0 |"),
-            std::string::npos) << md;
+  EXPECT_NE(md.find("| b-case | 1e-06 | expm (rtol=1e-08) 10 µs | rk4 (rtol=1e-08) 40 µs | cvode_bdf (rtol=1e-08) 200 "
+                    "µs | 20.0 | 5.0 |"),
+            std::string::npos)
+      << md;
   const std::string wt = file_of(r, "work_time.csv");
   EXPECT_EQ(wt.substr(0, wt.find('\n')),
             "case,solver,rung,parameter,rel_error,cpu_time_us,cv,repetitions,rhs_evals,steps_accepted,steps_rejected");

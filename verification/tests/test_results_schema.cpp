@@ -218,8 +218,10 @@ TEST(ResultsSchema, VerifyJsonIsTheSchema) {
 // per index in order, a verify document is not a sweep.
 TEST(ResultsSchema, SweepJsonIsTheSchema) {
   const std::string grid = temp_path("grid.json"), mc = temp_path("mc.json");
-  const char* g[] = {"gyrobench", "sweep", "ballistic-grid", "--points", "16", "--threads", "2", "--json", grid.c_str()};
-  const char* m[] = {"gyrobench", "sweep", "monte-carlo", "--case", "r6-schuler", "--samples", "6", "--json", mc.c_str()};
+  const char* g[] = {"gyrobench", "sweep", "ballistic-grid", "--points",  "16",
+                     "--threads", "2",     "--json",         grid.c_str()};
+  const char* m[] = {"gyrobench", "sweep", "monte-carlo", "--case",  "r6-schuler",
+                     "--samples", "6",     "--json",      mc.c_str()};
   testing::internal::CaptureStdout();
   const int rg = gyro::cli::run(9, const_cast<char**>(g)), rm = gyro::cli::run(9, const_cast<char**>(m));
   testing::internal::GetCapturedStdout();
@@ -313,8 +315,9 @@ TEST(ResultsSchema, GoogleBenchmarkJsonIsReadIntoTheSchema) {
     gyro::parse_google_benchmark(old, "old.json");
     FAIL() << "a wp/ run without steps_accepted was read";
   } catch (const ResultsError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "old.json: wp/c/s/rtol=1e-08 has no counter 'steps_accepted' (gyro_benchmarks writes it on every wp/ run)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "old.json: wp/c/s/rtol=1e-08 has no counter 'steps_accepted' (gyro_benchmarks writes it on every wp/ run)");
   }
 }
 
@@ -325,8 +328,8 @@ TEST(ResultsSchema, BenchmarkJsonIsTheSchema) {
   const fs::path out = fs::temp_directory_path() / ("gyro-wp-" + std::to_string(::getpid()) + ".json");
   const std::string cmd = std::string("'") + GYRO_BENCH_BIN +
                           "' --benchmark_filter='^wp/r3-fixed-base/(expm|rk4)/' --benchmark_min_time=0.001"
-                          " --benchmark_repetitions=1 --benchmark_format=json --benchmark_out='" + out.string() +
-                          "' >/dev/null 2>&1";
+                          " --benchmark_repetitions=1 --benchmark_format=json --benchmark_out='" +
+                          out.string() + "' >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const gyro::BenchDocument b = gyro::read_google_benchmark(out.string());
   fs::remove(out);

@@ -20,12 +20,11 @@ namespace {
 template <class Coefficients>
 double error_at_2(double h) {
   odeint::rosenbrock4<double, Coefficients> stepper;
-  auto sys = std::make_pair(
-      [](const Vec&, Vec& dx, double t) { dx[0] = std::cos(t); },
-      [](const Vec&, Mat& J, double t, Vec& dfdt) {
-        J(0, 0) = 0;
-        dfdt[0] = -std::sin(t);
-      });
+  auto sys = std::make_pair([](const Vec&, Vec& dx, double t) { dx[0] = std::cos(t); },
+                            [](const Vec&, Mat& J, double t, Vec& dfdt) {
+                              J(0, 0) = 0;
+                              dfdt[0] = -std::sin(t);
+                            });
   Vec x(1);
   x[0] = 0;
   const int n = static_cast<int>(std::lround(2.0 / h));

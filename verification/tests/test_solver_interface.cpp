@@ -113,7 +113,8 @@ TEST(SolverInterface, FixedStepCountBeyondLongIsRefused) {
   Problem<2> p = oscillator({0.0, 1200.0});
   SolverOptions o = tight();
   o.dt = 1e-16;
-  for (const char* id : {"rk4", "adams_bashforth_moulton"}) EXPECT_THROW((void)solve<2>(id, p, o), SolverUsageError) << id;
+  for (const char* id : {"rk4", "adams_bashforth_moulton"})
+    EXPECT_THROW((void)solve<2>(id, p, o), SolverUsageError) << id;
 }
 
 // An exception thrown by the model leaves every solver unchanged, whether the stepper is C++
@@ -129,9 +130,7 @@ TEST(SolverInterface, ModelExceptionsAndNonFiniteStates) {
     if (info.kind == SolverKind::exact) continue;  // expm never calls rhs
     EXPECT_THROW(solve<2>(info.id, p, tight()), std::domain_error) << info.id;
   }
-  p.rhs = [](const State<2>& x, State<2>& dx, double t) {
-    dx = {t > 0.5 ? NAN : x[1], -x[0]};
-  };
+  p.rhs = [](const State<2>& x, State<2>& dx, double t) { dx = {t > 0.5 ? NAN : x[1], -x[0]}; };
   SolverOptions o = tight();
   o.max_steps = 100000;  // ~2000 steps reach t = 0.5; more means creeping up on the bad instant
   for (const auto& info : solver_list()) {
@@ -161,9 +160,9 @@ TEST(SolverInterface, BadOptionsAreUsageErrors) {
   // Output times are checked when they are set (OutputTimes), once, not by every solve: a
   // decreasing pair, a NaN inside, an infinite end and one step back in the middle (the
   // vectorised count must see a single bad pair anywhere) are refused at the assignment.
-  for (const std::vector<double>& ts : {std::vector<double>{1.0, 0.5}, std::vector<double>{0.0, NAN, 1.0},
-                                        std::vector<double>{0.0, 0.5, INFINITY}, std::vector<double>{NAN},
-                                        std::vector<double>{0.0, 0.2, 0.1, 0.3, 0.4}})
+  for (const std::vector<double>& ts :
+       {std::vector<double>{1.0, 0.5}, std::vector<double>{0.0, NAN, 1.0}, std::vector<double>{0.0, 0.5, INFINITY},
+        std::vector<double>{NAN}, std::vector<double>{0.0, 0.2, 0.1, 0.3, 0.4}})
     EXPECT_THROW(bad.times = ts, ProblemError) << ts.size();
   // A start before t0 is the solve's to refuse (t0 may be set after the times).
   bad.times = {-1.0, 0.5};
@@ -203,25 +202,31 @@ TEST(SolverInterface, ExpmExactOnOscillator) {
 // (the general Φ, Γ, Ψ step).  Exact: x = (cos t, −sin t) + particular solution.
 TEST(SolverInterface, ExpmRunsOnIrregularGrids) {
   std::vector<double> ts;
-  for (int i = 0; i <= 40; ++i) ts.push_back(0.05 * i);            // h = 0.05 up to t = 2
-  for (int i = 1; i <= 30; ++i) ts.push_back(2.0 + 0.1 * i);       // h = 0.1 up to 5
-  ts.push_back(5.0);                                               // repeated time
+  for (int i = 0; i <= 40; ++i) ts.push_back(0.05 * i);       // h = 0.05 up to t = 2
+  for (int i = 1; i <= 30; ++i) ts.push_back(2.0 + 0.1 * i);  // h = 0.1 up to 5
+  ts.push_back(5.0);                                          // repeated time
   for (double t : {5.3, 5.31, 6.0, 7.77, 9.0, 9.5, 10.0}) ts.push_back(t);
   // Two segments, [0, 3.33] and [3.33, 10]: the h = 0.1 run crosses the boundary.  Forcing b on
   // the first (constant, x' = A x + (0, 1)), a drive sin(2 τ) on x1' on the second.
   Problem<2> p = oscillator(ts);
   PiecewiseLti<2> lti;
   LtiSegment<2> s1, s2;
-  s1.t_begin = 0; s1.t_end = 3.33;
+  s1.t_begin = 0;
+  s1.t_end = 3.33;
   s1.A << 0, 1, -1, 0;
-  s1.G = Eigen::MatrixXd::Zero(2, 1); s1.G(1, 0) = 1.0;
+  s1.G = Eigen::MatrixXd::Zero(2, 1);
+  s1.G(1, 0) = 1.0;
   s1.F = Eigen::MatrixXd::Zero(1, 1);
   s1.z0 = Eigen::VectorXd::Ones(1);
   s1.scale_group = {0};
   s2 = s1;
-  s2.t_begin = 3.33; s2.t_end = 10.0;
-  s2.G = Eigen::MatrixXd::Zero(2, 2); s2.G(1, 1) = 1.0;          // z = (cos 2τ, sin 2τ)
-  s2.F = Eigen::MatrixXd::Zero(2, 2); s2.F(0, 1) = -2; s2.F(1, 0) = 2;
+  s2.t_begin = 3.33;
+  s2.t_end = 10.0;
+  s2.G = Eigen::MatrixXd::Zero(2, 2);
+  s2.G(1, 1) = 1.0;  // z = (cos 2τ, sin 2τ)
+  s2.F = Eigen::MatrixXd::Zero(2, 2);
+  s2.F(0, 1) = -2;
+  s2.F(1, 0) = 2;
   s2.z0 = Eigen::Vector2d(1.0, 0.0);
   s2.scale_group = {0, 0};
   lti.segments = {s1, s2};
@@ -284,10 +289,12 @@ TEST(SolverInterface, EveryPieceUsesItsOwnFunctions) {
     Problem<2> p = oscillator({0.0, 0.4, 1.0, 2.0});
     p.breakpoints = {0.5, 1.5};
     p.jumps.push_back({1.0, {0.0, 0.0}});
-    std::vector<std::pair<double, double>> seen;  // (t, midpoint of the piece whose f it was)
+    std::vector<std::pair<double, double>> seen;   // (t, midpoint of the piece whose f it was)
     std::vector<std::pair<double, double>> asked;  // the pieces the solver asked for
     p.rhs = [](const State<2>&, State<2>&, double) { throw std::logic_error("whole-line rhs called"); };
-    p.jacobian = [](const State<2>&, Jacobian<2>&, double, State<2>&) { throw std::logic_error("whole-line jacobian called"); };
+    p.jacobian = [](const State<2>&, Jacobian<2>&, double, State<2>&) {
+      throw std::logic_error("whole-line jacobian called");
+    };
     p.piece = [&](double a, double b) {
       asked.emplace_back(a, b);
       const double mid = 0.5 * (a + b);
@@ -333,7 +340,9 @@ TEST(SolverInterface, OneProblemOnTwoThreads) {
   // A forcing that is piecewise constant by piece: wrong pieces would change the result.
   p.piece = [](double a, double b) {
     const double level = std::floor(0.5 * (a + b));
-    return PieceFunctions<2>{[level](const State<2>& x, State<2>& dx, double) { dx = {x[1], -x[0] + level}; },
+    return PieceFunctions<2>{[level](const State<2>& x, State<2>& dx, double) {
+                               dx = {x[1], -x[0] + level};
+                             },
                              [](const State<2>&, Jacobian<2>& J, double, State<2>& dfdt) {
                                J << 0, 1, -1, 0;
                                dfdt = {0, 0};
@@ -362,9 +371,7 @@ TEST(SolverInterface, OneProblemOnTwoThreads) {
 TEST(SolverInterface, StiffFlagMatchesBehaviour) {
   constexpr double lambda = 1e6;
   Problem<2> p;
-  p.rhs = [](const State<2>& x, State<2>& dx, double t) {
-    dx = {-lambda * (x[0] - std::cos(t)) - std::sin(t), 0.0};
-  };
+  p.rhs = [](const State<2>& x, State<2>& dx, double t) { dx = {-lambda * (x[0] - std::cos(t)) - std::sin(t), 0.0}; };
   p.jacobian = [](const State<2>&, Jacobian<2>& J, double t, State<2>& dfdt) {
     J << -lambda, 0, 0, 0;
     dfdt = {-lambda * std::sin(t) - std::cos(t), 0.0};

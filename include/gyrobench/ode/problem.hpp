@@ -16,9 +16,9 @@
 #include <Eigen/Dense>
 
 #include <array>
-#include <functional>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <stdexcept>
@@ -153,6 +153,8 @@ std::function<PieceFunctions<N>(double, double)> pieces_by_midpoint(Rhs rhs, Jac
     f.rhs = [rhs, mid](const State<N>& x, State<N>& dx, double t) { rhs(x, dx, t, mid); };
     if constexpr (!std::is_same_v<Jac, std::nullptr_t>)
       f.jacobian = [jac, mid](const State<N>& x, Jacobian<N>& J, double t, State<N>& dfdt) { jac(x, J, t, dfdt, mid); };
+    else
+      (void)jac;  // no Jacobian: captured for the one lambda both branches share
     return f;
   };
 }

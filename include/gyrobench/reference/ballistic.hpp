@@ -27,19 +27,19 @@ double ballistic_b(const Ballistic& p);
 // The constants of the worst-case analysis, for kr >= s²/4 (under-damped; at the aperiodic limit
 // kr = s²/4, q = 0, each is the limit of its formula as q → 0: λ = ε = π/2, D = 0, A infinite).
 struct WorstCase {
-  double q;        // (3.6)
-  double A;        // (7.20)
+  double q;                      // (3.6)
+  double A;                      // (7.20)
   double sin_eps, cos_eps, eps;  // (7.20); eps in (0, 2π), cos eps < 0 (7.32)
   double sin_eps_739;            // (7.39), the paper's closed form of sin eps
-  double lambda;   // (7.23), first quadrant
-  double D;        // (7.34)
-  double f1;       // (7.38): sqrt((ν²/kr)(1 − kr/ν²)² + s²/kr)
-  double f2;       // (7.38): exp[−(π − ε − λ) tg λ]
-  double B;        // (7.38): f1 f2 / (1 − D)
-  double A_cos_lambda_736;  // (7.36)
-  double C1;       // (8.14): f1 f2
-  double C0;       // (8.7): s ν / kr
-  double t1;       // (8.11): (π − (λ + ε))/q, the time of the maximum after a short manoeuvre
+  double lambda;                 // (7.23), first quadrant
+  double D;                      // (7.34)
+  double f1;                     // (7.38): sqrt((ν²/kr)(1 − kr/ν²)² + s²/kr)
+  double f2;                     // (7.38): exp[−(π − ε − λ) tg λ]
+  double B;                      // (7.38): f1 f2 / (1 − D)
+  double A_cos_lambda_736;       // (7.36)
+  double C1;                     // (8.14): f1 f2
+  double C0;                     // (8.7): s ν / kr
+  double t1;                     // (8.11): (π − (λ + ε))/q, the time of the maximum after a short manoeuvre
 };
 
 // Throws std::domain_error unless kr >= s²/4 (within rounding).

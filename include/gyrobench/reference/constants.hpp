@@ -22,10 +22,10 @@ inline constexpr double roitenberg_schuler_period_min = 84.4;
 
 // Example of §4 (rolling): T = 300 s, k = r = 0.02 1/s, s ≈ 0.01 1/s, rolling period 10 s,
 // ϑ/g = 0.123 (a wave slope of 7°).  Also the default parameters of the §3–§5 cases.
-inline constexpr double roitenberg_k = 0.02;  // 1/s
-inline constexpr double roitenberg_r = 0.02;  // 1/s
-inline constexpr double roitenberg_s = 0.01;  // 1/s
-inline constexpr double roitenberg_roll_period = 10.0;  // s
+inline constexpr double roitenberg_k = 0.02;                // 1/s
+inline constexpr double roitenberg_r = 0.02;                // 1/s
+inline constexpr double roitenberg_s = 0.01;                // 1/s
+inline constexpr double roitenberg_roll_period = 10.0;      // s
 inline constexpr double roitenberg_roll_amplitude = 0.123;  // ϑ/g, rad
 
 // ---- Merkin (1963) -------------------------------------------------------------------

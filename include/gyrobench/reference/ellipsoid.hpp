@@ -22,8 +22,8 @@ Ellipsoid merkin_ellipsoid();
 // WGS84: a = 6378137 m, 1/f = 298.257223563, ω = 7.292115e-5 rad/s.
 Ellipsoid wgs84();
 
-double R1(const Ellipsoid& E, double phi);  // (2.3), prime vertical
-double R2(const Ellipsoid& E, double phi);  // (2.3), meridian
+double R1(const Ellipsoid& E, double phi);           // (2.3), prime vertical
+double R2(const Ellipsoid& E, double phi);           // (2.3), meridian
 double dR1cos_dphi(const Ellipsoid& E, double phi);  // d(R1 cos φ)/dφ, computed directly
 double dR2_dphi(const Ellipsoid& E, double phi);
 
@@ -46,10 +46,10 @@ struct Motion {
 
 using Vec3 = std::array<double, 3>;  // (ξ, η, ζ) = (east, north, up)
 
-Vec3 frame_rate(const Ellipsoid& E, const Motion& m);          // (2.7)
-Vec3 accel_28(const Ellipsoid& E, const Motion& m);            // (2.8), in terms of V
-Vec3 accel_29(const Ellipsoid& E, const Motion& m);            // (2.9), in terms of v, U
-Vec3 accel_star_210(const Ellipsoid& E, const Motion& m);      // (2.10): relative + Coriolis
+Vec3 frame_rate(const Ellipsoid& E, const Motion& m);      // (2.7)
+Vec3 accel_28(const Ellipsoid& E, const Motion& m);        // (2.8), in terms of V
+Vec3 accel_29(const Ellipsoid& E, const Motion& m);        // (2.9), in terms of v, U
+Vec3 accel_star_210(const Ellipsoid& E, const Motion& m);  // (2.10): relative + Coriolis
 
 // Independent of (2.8)–(2.10): the point's inertial position from its geodetic coordinates on
 // the rotating ellipsoid, differentiated twice in t by second-order jets (φ(t), λ(t) from
@@ -65,14 +65,14 @@ double deflection_exact(const Ellipsoid& E, double phi);
 // First-order forms in μ = e² cos²φ (2.12) and their exact counterparts.
 double mu_of(const Ellipsoid& E, double phi);
 struct FirstOrder {
-  double R1_over_R2;   // (2.14): 1 + μ
-  double mu_dot;       // (2.14): −2μ V_η tan φ / R1
+  double R1_over_R2;                       // (2.14): 1 + μ
+  double mu_dot;                           // (2.14): −2μ V_η tan φ / R1
   double tan_theta, sin_theta, cos_theta;  // (3.2)
-  double Vx, Vy;       // (3.3): V, −μ V_ξ V_η / V
-  double omega1;       // (3.7): (V/R1)(1 + μ V_η²/V²)
-  double w_zeta;       // (2.13): −(V*²/R1)(1 + μ V_η²/V*²)
-  double w_x, w_y;     // (3.4): w* on x°, y° to first order in μ (w_z° of (3.4) is w_zeta)
-  double w_x9, w_y9, w_z9;  // (3.9): the same with the μ terms dropped
+  double Vx, Vy;                           // (3.3): V, −μ V_ξ V_η / V
+  double omega1;                           // (3.7): (V/R1)(1 + μ V_η²/V²)
+  double w_zeta;                           // (2.13): −(V*²/R1)(1 + μ V_η²/V*²)
+  double w_x, w_y;                         // (3.4): w* on x°, y° to first order in μ (w_z° of (3.4) is w_zeta)
+  double w_x9, w_y9, w_z9;                 // (3.9): the same with the μ terms dropped
 };
 FirstOrder first_order(const Ellipsoid& E, const Motion& m);
 FirstOrder exact_counterparts(const Ellipsoid& E, const Motion& m);

@@ -35,8 +35,7 @@ Jacobian<8> full_system_matrix(const VerticalParams& p, const Inertia& in, doubl
 enum class Start { precession_velocity, slow_manifold };
 
 // A full Problem: rhs, Jacobian and (segment manoeuvres) the exact lti form.
-Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in,
-                             std::shared_ptr<const SegmentManoeuvre> m, const State4& x0,
-                             std::vector<double> times, Start start = Start::precession_velocity);
+Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in, std::shared_ptr<const SegmentManoeuvre> m,
+                             const State4& x0, std::vector<double> times, Start start = Start::precession_velocity);
 
 }  // namespace gyro::roitenberg

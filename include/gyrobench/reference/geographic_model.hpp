@@ -32,8 +32,8 @@ struct GeographicParams {
 class VelocityHistory {
  public:
   explicit VelocityHistory(std::vector<Leg> legs);  // sorted by t_start, the first at t0
-  cplx velocity(double t) const;       // v_E + i v_N at t (after a jump at t)
-  cplx acceleration(double t) const;   // f = v_E' + i v_N'
+  cplx velocity(double t) const;                    // v_E + i v_N at t (after a jump at t)
+  cplx acceleration(double t) const;                // f = v_E' + i v_N'
   // The jumps Δ(v_E + i v_N) and their instants.
   std::vector<std::pair<double, cplx>> jumps() const;
   const std::vector<Leg>& legs() const { return legs_; }
@@ -44,8 +44,8 @@ class VelocityHistory {
 };
 
 // The Problem of (7.7) for the history, from the state x0 at legs.front().t_start.
-Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHistory& h,
-                                   const State<4>& x0, std::vector<double> times);
+Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHistory& h, const State<4>& x0,
+                                   std::vector<double> times);
 
 // (7.7) for a general input: `vf(t, mid)` returns (v_E + i v_N, v_E' + i v_N') at t, for an
 // input with pieces that of the piece holding `mid` (NaN: the one holding t).  No lti form and

@@ -25,9 +25,9 @@ using ShipMotion = std::function<ShipVelocity(double t)>;
 
 // The inputs of (5.1) at one instant, with the derivatives Merkin's moments need.
 struct FrameInputs {
-  double wx, wy, wz;   // w* on x°, y°, z° (2.10) → (3.4) exactly
-  double wy_dot;       // d w*_y°/dt
-  double omega1;       // (3.7), exact
+  double wx, wy, wz;        // w* on x°, y°, z° (2.10) → (3.4) exactly
+  double wy_dot;            // d w*_y°/dt
+  double omega1;            // (3.7), exact
   double omega, omega_dot;  // (3.7)/(3.8), exact, and its derivative
 };
 FrameInputs frame_inputs(const Ellipsoid& E, double phi, const ShipVelocity& v);
@@ -35,8 +35,8 @@ FrameInputs frame_inputs(const Ellipsoid& E, double phi, const ShipVelocity& v);
 enum class Moments { merkin, ishlinsky };
 
 struct Gyroframe {
-  double B;    // each gyro's momentum, N m s
-  double ml;   // pendulosity, kg m
+  double B;   // each gyro's momentum, N m s
+  double ml;  // pendulosity, kg m
   Moments moments;
   double R_sphere;  // Ishlinsky's (5.4): the radius of the sphere the device is made for
 };
@@ -45,7 +45,7 @@ struct Gyroframe {
 double merkin_cos_eps(const Gyroframe& G, const FrameInputs& in);
 
 // The Problem for (5.1) with the chosen moments from x0 = (α, β, γ, ε, φ, λ).
-Problem<6> make_gyroframe_problem(const Ellipsoid& E, const Gyroframe& G, ShipMotion motion,
-                                  const State<6>& x0, std::vector<double> times);
+Problem<6> make_gyroframe_problem(const Ellipsoid& E, const Gyroframe& G, ShipMotion motion, const State<6>& x0,
+                                  std::vector<double> times);
 
 }  // namespace gyro::merkin

@@ -15,17 +15,17 @@ namespace gyro {
 // Inputs at one instant, with the time derivatives the Jacobian's ∂f/∂t needs.
 struct InputSample {
   double v = 0, v_dot = 0, v_ddot = 0;  // speed along the track, m/s, m/s², m/s³
-  double omega = 0, omega_dot = 0;       // turn rate, rad/s, rad/s²
-  double psi = 0;                        // course, rad (dψ/dt = −ω)
-  double roll = 0, roll_dot = 0;         // (ϑ/g) sin(m t) of (4.1), and its derivative
+  double omega = 0, omega_dot = 0;      // turn rate, rad/s, rad/s²
+  double psi = 0;                       // course, rad (dψ/dt = −ω)
+  double roll = 0, roll_dot = 0;        // (ϑ/g) sin(m t) of (4.1), and its derivative
 };
 
 struct ManoeuvreSegment {
   double duration = std::numeric_limits<double>::infinity();  // s
-  double turn_rate = 0;   // ω, rad/s
-  double accel = 0;       // dv/dt, m/s²
-  double roll_freq = 0;   // m, rad/s
-  double roll_amp = 0;    // ϑ/g, dimensionless
+  double turn_rate = 0;                                       // ω, rad/s
+  double accel = 0;                                           // dv/dt, m/s²
+  double roll_freq = 0;                                       // m, rad/s
+  double roll_amp = 0;                                        // ϑ/g, dimensionless
 };
 
 class SegmentManoeuvre {

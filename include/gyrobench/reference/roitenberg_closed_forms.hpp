@@ -38,28 +38,24 @@ template <class T>
 std::array<T, 2> damped_pair(T a0, T d0, double s, double k, double r, double t);
 
 // (3.4)–(3.8): the fixed-base (v = 0) or straight-uniform-run solution from any initial state.
-State4 fixed_base_solution(const VerticalParams& p, double psi, double v, const State4& x0,
-                           double t);
+State4 fixed_base_solution(const VerticalParams& p, double psi, double v, const State4& x0, double t);
 
 // ---- §4: rolling ----------------------------------------------------------------------------
 
 // (4.3), the forced response of (4.1) to k(ϑ/g) sin mt, with the corrected coefficient of
 // cos mt in δ: (m k² r − m³ k)/Den (the paper prints m k² r − m² k).  Returns (α, δ).
-std::array<double, 2> rolling_particular(double s, double k, double r, double m, double amp,
-                                         double t);
+std::array<double, 2> rolling_particular(double s, double k, double r, double m, double amp, double t);
 // (4.3) exactly as printed, for the audit of the misprint.
-std::array<double, 2> rolling_particular_as_printed(double s, double k, double r, double m,
-                                                    double amp, double t);
+std::array<double, 2> rolling_particular_as_printed(double s, double k, double r, double m, double amp, double t);
 // Full solution of (4.1)–(4.2) from x0: equilibrium (3.7)/(3.8) + (4.3) + free motion (3.4).
-State4 rolling_solution(const VerticalParams& p, double psi, double v, double m, double amp,
-                        const State4& x0, double t);
+State4 rolling_solution(const VerticalParams& p, double psi, double v, double m, double amp, const State4& x0,
+                        double t);
 
 // ---- §5a: straight run with constant acceleration ---------------------------------------
 
 // (5.5): from β = γ = 0 (the intended reading of (5.4)), with U and v/R neglected as in §5.
 // Returns (β, γ).  Requires kr > s²/4.
-std::array<double, 2> acceleration_from_rest(double s, double k, double r, double j, double g,
-                                             double t);
+std::array<double, 2> acceleration_from_rest(double s, double k, double r, double j, double g, double t);
 // Solution of (5.2)–(5.3) from any initial state (the (5.5) response about β* = j/g plus free
 // motion (3.4)); any damping regime.
 State4 acceleration_solution(const VerticalParams& p, double j, const State4& x0, double t);
@@ -85,7 +81,6 @@ State4 circulation_from_rest_s0(double k, double r, double v, double omega, doub
 // Solution of (5.14) from any initial state, any s: (5.36) plus the free motion, which in the
 // frame turning with the ship, w = w~ e^{−iωt}, θ = θ~ e^{−iωt}, is the fixed-base pair (3.4)
 // for (a, d) = (w~, −iθ~).
-State4 circulation_solution(const VerticalParams& p, double v, double omega, const State4& x0,
-                            double t);
+State4 circulation_solution(const VerticalParams& p, double v, double omega, const State4& x0, double t);
 
 }  // namespace gyro::roitenberg

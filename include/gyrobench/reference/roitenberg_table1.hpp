@@ -29,8 +29,7 @@ inline const std::vector<std::vector<std::string_view>> kTable1 = {
     {"3.0", "1.51", "0.51", "0.56", "0.94", "1.91", "0.175", "1.21", "0.66", "1.53", "1.22", "1.00", "0.57"},
 };
 inline const std::vector<std::string> kTable1Columns = {"kr/nu^2", "q/nu", "lambda", "tg lambda", "sin eps", "eps", "D",
-                                                 "1/(1-D)", "f2", "f1", "B", "C1", "C0"};
-
+                                                        "1/(1-D)", "f2",   "f1",     "B",         "C1",      "C0"};
 
 // The computed row at kr/ν² = x, s/ν = sn, in the columns of kTable1 (units of ν).
 std::vector<double> table1_row(double x, double sn);

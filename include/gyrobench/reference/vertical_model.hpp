@@ -47,8 +47,7 @@ enum class Form { real, complex };
 class PrecessionModel {
  public:
   PrecessionModel(VerticalParams p, SmoothManoeuvre inputs, Form form = Form::real);
-  PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs,
-                  Form form = Form::real);
+  PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs, Form form = Form::real);
 
   // `mid`: a time inside the piece being integrated; segment manoeuvres take the segment that
   // holds it (a stage at a boundary must see the segment the piece belongs to).  NaN: the
@@ -74,13 +73,12 @@ Jacobian<4> system_matrix(const VerticalParams& p, double omega);
 // Piecewise-constant-coefficient form of (2.12) for a segment manoeuvre: per segment, A(ω) and
 // the generators (1, τ, cos ωτ, sin ωτ, cos mτ, sin mτ) of the inputs, built from the real or
 // the complex equations.  `t_end` closes the last segment.
-PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, double t_end,
-                         Form form = Form::real);
+PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, double t_end, Form form = Form::real);
 
 // A complete Problem for (2.12): rhs, Jacobian and (for segment manoeuvres) the lti form.
-Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m,
-                        const State4& x0, std::vector<double> times, Form form = Form::real);
-Problem<4> make_problem(const VerticalParams& p, SmoothManoeuvre m, const State4& x0,
+Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m, const State4& x0,
                         std::vector<double> times, Form form = Form::real);
+Problem<4> make_problem(const VerticalParams& p, SmoothManoeuvre m, const State4& x0, std::vector<double> times,
+                        Form form = Form::real);
 
 }  // namespace gyro::roitenberg

@@ -13,10 +13,10 @@ namespace gyro::roitenberg {
 struct WorstCaseSetup {
   GeographicParams gp;
   Ballistic bp;
-  WorstCase wc;   // (7.20)-(7.38) for bp
-  double vm, chi; // full speed, direction of the line of motion (from east)
-  int reversals;  // N
-  double T;       // the evaluation time
+  WorstCase wc;    // (7.20)-(7.38) for bp
+  double vm, chi;  // full speed, direction of the line of motion (from east)
+  int reversals;   // N
+  double T;        // the evaluation time
 };
 
 // The first reversal index with σ_n > 0 (1, or 2 when ε + λ > π, possible for kr < ν²).

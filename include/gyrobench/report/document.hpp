@@ -18,12 +18,12 @@ namespace gyro::report {
 struct Block {
   enum Kind { heading, paragraph, table, image, list };
   Kind kind = paragraph;
-  int level = 1;                                // heading
-  std::string text;                             // heading, paragraph; image caption
-  Table table_data;                             // table (its header and rows)
-  std::string src;                              // image (PNG; an SVG of the same stem beside it)
-  std::vector<std::string> items;               // list
-  bool links = false;                           // list: each item links to the heading of its text
+  int level = 1;                   // heading
+  std::string text;                // heading, paragraph; image caption
+  Table table_data;                // table (its header and rows)
+  std::string src;                 // image (PNG; an SVG of the same stem beside it)
+  std::vector<std::string> items;  // list
+  bool links = false;              // list: each item links to the heading of its text
 };
 
 // The anchor of a heading, as GitHub computes it for Markdown (and index.html uses as its id).

@@ -38,9 +38,9 @@ struct PlannedFigure {
 };
 
 struct Report {
-  Doc doc;                                                  // index.md and index.html
-  std::vector<std::pair<std::string, std::string>> files;   // file name → text (CSV, JSON)
-  std::vector<PlannedFigure> figures;                       // drawn into figures/
+  Doc doc;                                                 // index.md and index.html
+  std::vector<std::pair<std::string, std::string>> files;  // file name → text (CSV, JSON)
+  std::vector<PlannedFigure> figures;                      // drawn into figures/
 };
 
 // The report of these results.  `renderer_version` names what will draw the figures (for the

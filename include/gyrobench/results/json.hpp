@@ -55,7 +55,7 @@ void to_json(nlohmann::ordered_json& j, const CaseRecord& c);
 void from_json(const nlohmann::ordered_json& j, CaseRecord& c);
 void to_json(nlohmann::ordered_json& j, const SolverRecord& s);
 void from_json(const nlohmann::ordered_json& j, SolverRecord& s);
-void to_json(nlohmann::ordered_json& j, const VerifyDocument& d);  // with "schema" and "schema_version"
+void to_json(nlohmann::ordered_json& j, const VerifyDocument& d);    // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, VerifyDocument& d);  // checks both
 
 void to_json(nlohmann::ordered_json& j, const RunDocument& d);  // with "schema" and "schema_version"
@@ -73,8 +73,8 @@ void from_json(const nlohmann::ordered_json& j, BenchDocument& d);
 // nlohmann's exception message without its tag ("[json.exception.parse_error.101] ").
 std::string untagged(const std::exception& e);
 
-Verdict parse_verdict(std::string_view id);        // throws ResultsError for an unknown id
-BoundKind parse_bound_kind(std::string_view id);   // likewise
+Verdict parse_verdict(std::string_view id);       // throws ResultsError for an unknown id
+BoundKind parse_bound_kind(std::string_view id);  // likewise
 
 // The document as text (indented, one trailing newline).
 std::string verify_document_json(const VerifyDocument& d);

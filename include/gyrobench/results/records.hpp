@@ -23,13 +23,13 @@ std::string_view verdict_id(Verdict v);    // as stored: "pass", "fail", "not_ap
 
 // Error norms of a numerical trajectory against its reference on the output grid.
 struct ErrorMetrics {
-  double scale = 0;      // max |reference| over grid and components (relative errors use it)
-  double final_abs = 0;  // max over components at the last output time
-  double linf_abs = 0;   // max over grid and components
-  double l2_abs = 0;     // RMS over grid and components
+  double scale = 0;                                // max |reference| over grid and components (relative errors use it)
+  double final_abs = 0;                            // max over components at the last output time
+  double linf_abs = 0;                             // max over grid and components
+  double l2_abs = 0;                               // RMS over grid and components
   double final_rel = 0, linf_rel = 0, l2_rel = 0;  // the above over `scale`
-  double scd = 0;        // significant correct digits: −log10(linf_rel), capped at 16
-  std::vector<double> linf_by_component;  // absolute
+  double scd = 0;                                  // significant correct digits: −log10(linf_rel), capped at 16
+  std::vector<double> linf_by_component;           // absolute
 };
 
 // One rung of a ladder: the error at one value of the parameter that is varied (a step size, a
@@ -42,10 +42,10 @@ struct LadderPoint {
 
 // How `measured` is judged against `bound`.
 enum class BoundKind {
-  none,       // no numeric bound (not applicable, a failed solve, monotonicity alone)
-  at_most,    // measured <= bound
-  at_least,   // measured >= bound
-  within      // |measured - expected| <= bound
+  none,      // no numeric bound (not applicable, a failed solve, monotonicity alone)
+  at_most,   // measured <= bound
+  at_least,  // measured >= bound
+  within     // |measured - expected| <= bound
 };
 std::string_view bound_kind_id(BoundKind k);  // "none", "at_most", "at_least", "within"
 
@@ -66,7 +66,7 @@ struct Figure {
 
 // A table a case contributes to the report (a recomputed table of the paper, say).
 struct Table {
-  std::string name;   // file stem of its CSV
+  std::string name;  // file stem of its CSV
   std::string title;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
@@ -75,8 +75,8 @@ struct Table {
 // A case as run: its description, the parameters it ran with, and its own figures and tables.
 struct CaseRecord {
   std::string id, title, paper, section, equations;
-  std::string kind;       // "exact", "asymptotic", "invariant"
-  std::string reference;  // what the reference is, in one line
+  std::string kind;                                        // "exact", "asymptotic", "invariant"
+  std::string reference;                                   // what the reference is, in one line
   std::vector<std::pair<std::string, double>> parameters;  // by name
   std::vector<Figure> figures;
   std::vector<Table> tables;
@@ -95,7 +95,7 @@ struct SolverRecord {
 struct VerifyRow {
   std::string case_id;
   std::string solver;
-  std::string check;   // "accuracy", "order", "tolerance", "dense", "claim-solve", "claims"
+  std::string check;  // "accuracy", "order", "tolerance", "dense", "claim-solve", "claims"
   Verdict verdict = Verdict::pass;
   std::string rule;    // the criterion in words
   std::string detail;  // the measured value(s) in words, or why not applicable
@@ -105,8 +105,8 @@ struct VerifyRow {
   std::optional<double> expected;  // the declared order, for `within`
   BoundKind bound_kind = BoundKind::none;
   std::optional<double> bound;
-  std::string unit;                // "1" for a pure number (relative errors and orders)
-  std::string ladder_parameter;    // "dt" (s) or "rtol", when `ladder` is set
+  std::string unit;              // "1" for a pure number (relative errors and orders)
+  std::string ladder_parameter;  // "dt" (s) or "rtol", when `ladder` is set
   std::optional<ErrorMetrics> errors;
   Counters counters;
   std::vector<LadderPoint> ladder;
@@ -119,10 +119,10 @@ struct VerifyRow {
 // One claim of a paper, measured.
 struct ClaimRecord {
   std::string case_id;
-  std::string claim;      // short id within the case, e.g. "pendulum-order"
-  std::string source;     // "Roitenberg (1943) (4.4)"
-  std::string statement;  // what the paper claims
-  std::string truth;      // what it is measured against
+  std::string claim;              // short id within the case, e.g. "pendulum-order"
+  std::string source;             // "Roitenberg (1943) (4.4)"
+  std::string statement;          // what the paper claims
+  std::string truth;              // what it is measured against
   std::string printed, computed;  // the paper's number and gyrobench's, in words with units
   std::optional<double> rel_diff;
   // An asymptotic ladder: the observed order of the error beside the expected one.
@@ -131,8 +131,8 @@ struct ClaimRecord {
   std::vector<LadderPoint> ladder;
   // Otherwise the value compared with the printed one (or the residual of a check).
   std::optional<double> expected_value, computed_value;
-  std::optional<double> bound;  // the judging bound where the claim states one
-  std::string status;   // "confirmed", "approximation", "deviates", "erratum"
+  std::optional<double> bound;      // the judging bound where the claim states one
+  std::string status;               // "confirmed", "approximation", "deviates", "erratum"
   Verdict verdict = Verdict::pass;  // pass: the claim holds as measured; finding: it does not
   std::string detail;
 };
@@ -151,12 +151,12 @@ struct VerifyDocument {
 // the reference beside it, the error norms and the work.
 struct RunDocument {
   std::string case_id, solver;
-  std::string form = "real";  // "real" or "complex": the form of the equations solved
+  std::string form = "real";                               // "real" or "complex": the form of the equations solved
   std::vector<std::pair<std::string, double>> parameters;  // by name
-  double rtol = 0, atol = 0, dt = 0;                        // the options it ran with
+  double rtol = 0, atol = 0, dt = 0;                       // the options it ran with
   std::vector<std::string> state_names;
   std::vector<double> times;
-  std::vector<std::vector<double>> states;                 // one row per time
+  std::vector<std::vector<double>> states;                    // one row per time
   std::optional<std::vector<std::vector<double>>> reference;  // absent: the case has none
   std::optional<ErrorMetrics> errors;
   Counters counters;
@@ -174,9 +174,9 @@ struct SweepSample {
 
 // What a sweep stores: which sweep, on what, its summary, and every sample.
 struct SweepDocument {
-  std::string sweep;        // "ballistic-grid", "monte-carlo"
-  std::string case_id, solver;  // monte-carlo
-  long threads = 1;         // how it ran (the numbers do not depend on it)
+  std::string sweep;                                    // "ballistic-grid", "monte-carlo"
+  std::string case_id, solver;                          // monte-carlo
+  long threads = 1;                                     // how it ran (the numbers do not depend on it)
   std::vector<std::pair<std::string, double>> summary;  // e.g. ("max_rel_linf", ...)
   std::vector<SweepSample> samples;
 };
@@ -185,11 +185,11 @@ struct SweepDocument {
 // error it reached, the work of one solve and its CPU time over the repetitions.
 struct BenchRow {
   std::string case_id, solver, rung;
-  double parameter = 0;   // the rung's rtol, or dt in s (0 for the exact propagator)
-  double rel_error = 0;   // relative linf error at the benchmark's output times
-  Counters counters;      // of one solve
-  double cpu_time_us = 0; // median CPU time per solve, µs
-  double cv = 0;          // its coefficient of variation over the repetitions (0 with one)
+  double parameter = 0;    // the rung's rtol, or dt in s (0 for the exact propagator)
+  double rel_error = 0;    // relative linf error at the benchmark's output times
+  Counters counters;       // of one solve
+  double cpu_time_us = 0;  // median CPU time per solve, µs
+  double cv = 0;           // its coefficient of variation over the repetitions (0 with one)
   long repetitions = 1;
 };
 

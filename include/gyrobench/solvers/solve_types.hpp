@@ -27,7 +27,7 @@ enum class SolveStatus { ok, not_applicable, failed };
 template <int N>
 struct SolveResult {
   SolveStatus status = SolveStatus::ok;
-  std::string message;  // reason when not ok
+  std::string message;           // reason when not ok
   std::vector<State<N>> states;  // one per output time
   Counters counters;
 };

@@ -17,14 +17,14 @@ namespace gyro {
 enum class SolverKind { fixed_step, adaptive, exact };
 
 struct SolverInfo {
-  std::string id;            // [a-z0-9_]+, unique
+  std::string id;  // [a-z0-9_]+, unique
   SolverKind kind = SolverKind::adaptive;
-  int order = 0;             // declared order of the method (0: exact, or variable without a bound)
-  bool dense = false;        // output between steps by the method's own interpolant
+  int order = 0;                // declared order of the method (0: exact, or variable without a bound)
+  bool dense = false;           // output between steps by the method's own interpolant
   bool needs_jacobian = false;  // requires Problem::jacobian
-  bool needs_lti = false;    // requires Problem::lti
-  bool stiff = false;        // implicit, built for stiff problems (A- or A(α)-stable)
-  std::string family;        // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench", ...
+  bool needs_lti = false;       // requires Problem::lti
+  bool stiff = false;           // implicit, built for stiff problems (A- or A(α)-stable)
+  std::string family;           // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench", ...
   std::string description;
 };
 

@@ -108,8 +108,10 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
         std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
     {
       const PieceFunctions<N> f = piece_functions(p, t, b);
-      if (short_piece(t, b)) heun_piece<N>(f, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
-      else advance(f, x, t, b, p.times.data() + i, j - i, out.data() + i);
+      if (short_piece(t, b))
+        heun_piece<N>(f, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
+      else
+        advance(f, x, t, b, p.times.data() + i, j - i, out.data() + i);
     }
     if (!all_finite<N>(x)) {
       std::ostringstream msg;

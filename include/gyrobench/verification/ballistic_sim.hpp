@@ -4,10 +4,10 @@
 namespace gyro {
 
 struct WorstCasePoint {
-  double B;            // (7.38)
-  double D;            // (7.34)
-  double Wm_formula;   // (7.37), rad
-  double Wm_simulated; // |W| after N reversals by expm, rad
+  double B;             // (7.38)
+  double D;             // (7.34)
+  double Wm_formula;    // (7.37), rad
+  double Wm_simulated;  // |W| after N reversals by expm, rad
 };
 
 // Throws CaseInputError outside kr > s²/4.  Thread-safe: every call builds its own problem.

@@ -25,11 +25,11 @@ std::string_view kind_name(CaseKind kind);
 struct CaseInfo {
   std::string id;
   std::string title;
-  std::string paper;       // "Roitenberg (1943)" / "Merkin (1963)"
-  std::string section;     // "§3"
-  std::string equations;   // "(3.4)-(3.8)"
+  std::string paper;      // "Roitenberg (1943)" / "Merkin (1963)"
+  std::string section;    // "§3"
+  std::string equations;  // "(3.4)-(3.8)"
   CaseKind kind = CaseKind::exact;
-  std::string reference;   // what the reference is, in one line
+  std::string reference;  // what the reference is, in one line
 };
 
 // count: a whole number from 1, whole: from 0 (a choice among numbered options), both up to
@@ -102,21 +102,21 @@ class CaseRun {
 // of the small parameter against the exact solution of the model, the fitted order beside the
 // expected one, or a printed number beside the computed one.
 struct ClaimResult {
-  std::string name;       // short id, e.g. "pendulum-order"
-  std::string statement;  // what the paper claims, with the equation
-  std::string truth;      // what the claim is measured against
-  std::optional<double> expected;  // expected order, or the printed value
-  std::optional<double> observed;  // observed order, or the computed value
+  std::string name;                               // short id, e.g. "pendulum-order"
+  std::string statement;                          // what the paper claims, with the equation
+  std::string truth;                              // what the claim is measured against
+  std::optional<double> expected;                 // expected order, or the printed value
+  std::optional<double> observed;                 // observed order, or the computed value
   std::vector<std::pair<double, double>> ladder;  // (small parameter, relative error)
   std::string ladder_parameter;                   // the small parameter's name
-  std::optional<double> bound;  // the judging bound: order tolerance, or |computed - printed|
-  bool holds = false;     // false: a finding
-  std::string detail;     // the numbers in words
+  std::optional<double> bound;                    // the judging bound: order tolerance, or |computed - printed|
+  bool holds = false;                             // false: a finding
+  std::string detail;                             // the numbers in words
   // For the papers' audit: where the claim is printed, what is printed, what gyrobench
   // computes, and the verdict.  Status: "confirmed", "deviates" (beyond the printed
   // rounding), "erratum" (misprint or wrong formula; `detail` gives the corrected form) or
   // "approximation" (an asymptotic formula, with its measured error and order).
-  std::string source;     // "Roitenberg (1943) (4.4)"
+  std::string source;  // "Roitenberg (1943) (4.4)"
   std::string printed;
   std::string computed;
   std::optional<double> rel_diff;

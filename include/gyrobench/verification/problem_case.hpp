@@ -6,6 +6,7 @@
 #pragma once
 
 #include "gyrobench/verification/case.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -24,8 +25,8 @@ class ProblemCaseRun : public CaseRun {
  public:
   using Reference = std::function<State<N>(double)>;
 
-  ProblemCaseRun(std::vector<std::string> names, Problem<N> real, std::optional<Problem<N>> complex,
-                 Reference ref, double fastest_rate)
+  ProblemCaseRun(std::vector<std::string> names, Problem<N> real, std::optional<Problem<N>> complex, Reference ref,
+                 double fastest_rate)
       : names_(std::move(names)),
         real_(std::move(real)),
         complex_(std::move(complex)),
@@ -78,8 +79,9 @@ class ProblemCaseRun : public CaseRun {
       for (double t : pr->times) {
         ref.states.push_back(reference(t));
         if (!within_range(ref.states.back()))
-          throw CaseInputError(fmt::format("the reference exceeds {:.0e} at t = {:.6g} s: the case's inputs are out of range",
-                                      kMaxStateMagnitude, t));
+          throw CaseInputError(
+              fmt::format("the reference exceeds {:.0e} at t = {:.6g} s: the case's inputs are out of range",
+                          kMaxStateMagnitude, t));
       }
       out.reference = std::move(ref);
     }
@@ -90,7 +92,7 @@ class ProblemCaseRun : public CaseRun {
       if (!within_range(out.numeric.states.back())) {
         out.status = SolveStatus::failed;
         out.message = fmt::format("the solution diverged (|state| above {:.0e} or non-finite) by t = {:.6g} s",
-                             kMaxStateMagnitude, pr->times[i]);
+                                  kMaxStateMagnitude, pr->times[i]);
         out.numeric = {};
         out.reference.reset();
         return out;
@@ -113,8 +115,8 @@ class FunctionCase : public Case {
   using Claims = std::function<std::vector<ClaimResult>(const ParamMap&)>;
   using Figures = std::function<std::vector<Figure>(const ParamMap&)>;
   using Tables = std::function<std::vector<Table>(const ParamMap&)>;
-  FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {},
-               Figures figures = {}, Tables tables = {})
+  FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {}, Figures figures = {},
+               Tables tables = {})
       : info_(std::move(info)),
         params_(std::move(params)),
         build_(std::move(build)),
@@ -130,9 +132,7 @@ class FunctionCase : public Case {
   std::vector<Figure> figures(const ParamMap& v) const override {
     return figures_ ? figures_(v) : std::vector<Figure>{};
   }
-  std::vector<Table> tables(const ParamMap& v) const override {
-    return tables_ ? tables_(v) : std::vector<Table>{};
-  }
+  std::vector<Table> tables(const ParamMap& v) const override { return tables_ ? tables_(v) : std::vector<Table>{}; }
 
  private:
   CaseInfo info_;

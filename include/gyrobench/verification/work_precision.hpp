@@ -6,8 +6,9 @@
 //   fixed step   the order-check ladder dt = (0.2, 0.1, 0.05, 0.025) / fastest rate;
 //   exact        one rung.
 // The error of a rung is the relative l∞ error at 11 output times (n_out = 10, so that the
-// tolerance, not the output grid, sets the steps) against the case's reference; for the stiff case (r2-nutation started on the slow manifold, whose reference is
-// the precession approximation) against the exact propagator's solution of the full equations.
+// tolerance, not the output grid, sets the steps) against the case's reference; for the stiff case (r2-nutation started
+// on the slow manifold, whose reference is the precession approximation) against the exact propagator's solution of the
+// full equations.
 #pragma once
 
 #include "gyrobench/verification/case.hpp"
@@ -44,8 +45,7 @@ struct WorkPoint {
 
 // One solve of `run` at `rung`, its error measured as described above.  `truth` is expm's
 // trajectory when the case's error is taken against it (computed once by the caller).
-WorkPoint measure_rung(const CaseRun& run, const SolverInfo& solver, const WorkRung& rung,
-                       const Trajectory* truth);
+WorkPoint measure_rung(const CaseRun& run, const SolverInfo& solver, const WorkRung& rung, const Trajectory* truth);
 
 // expm's trajectory of `run`, for a WorkCase with truth_by_expm; throws if expm cannot solve it.
 Trajectory expm_truth(const CaseRun& run);
