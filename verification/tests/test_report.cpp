@@ -5,6 +5,7 @@
 #include "gyrobench/verification/work_precision.hpp"
 
 #include "gyrobench/report/document.hpp"
+#include "gyrobench/results/json.hpp"
 
 #include <gtest/gtest.h>
 
@@ -53,9 +54,25 @@ void expect_references_exist(const fs::path& doc, const std::regex& re) {
 }  // namespace
 
 TEST(Report, FilesExist) {
-  for (const char* f : {"index.md", "index.html", "results.json", "accuracy.csv", "claims.csv", "ladders.csv",
-                        "paper_audit.csv", "work_time.csv", "time_to_accuracy.csv"})
+  for (const char* f : {"index.md", "index.html", "results.json", "benchmarks.json", "accuracy.csv", "claims.csv",
+                        "ladders.csv", "paper_audit.csv", "work_time.csv", "time_to_accuracy.csv"})
     EXPECT_TRUE(fs::exists(kReports / f)) << f;
+}
+
+// The committed results are in the schema: the verify document (every case, the environment it
+// was made in) and the benchmark rows read back by the schema's own readers.
+TEST(Report, StoredResultsAreTheSchema) {
+  const gyro::VerifyDocument d = gyro::read_verify_document((kReports / "results.json").string());
+  EXPECT_EQ(d.cases.size(), gyro::case_list().size());
+  EXPECT_FALSE(d.checks.empty());
+  EXPECT_FALSE(d.claims.empty());
+  bool commit = false;
+  for (const auto& [k, v] : d.environment) commit = commit || (k == "code commit" && !v.empty());
+  EXPECT_TRUE(commit) << "results.json records no code commit";
+  const gyro::BenchDocument b =
+      gyro::parse_bench_document(slurp(kReports / "benchmarks.json"), (kReports / "benchmarks.json").string());
+  EXPECT_FALSE(b.rows.empty());
+  for (const auto& r : b.rows) EXPECT_GT(r.cpu_time_us, 0) << r.case_id << " " << r.solver << " " << r.rung;
 }
 
 // The main command feeds the benchmarks' work–precision data into the report: the section and
