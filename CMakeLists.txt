@@ -26,6 +26,7 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # Debian nlohmann-json3-dev: the results schema in JSON
 find_package(fmt 9 REQUIRED)               # Debian libfmt-dev: every number formatted to text
 find_package(CLI11 2 REQUIRED)             # Debian libcli11-dev: the command line
+find_package(tomlplusplus 3 REQUIRED)      # Debian libtomlplusplus-dev: case files
 
 # Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
 # GYRO_WERROR (CI) makes them errors.
@@ -139,6 +140,7 @@ target_link_libraries(gyro_report PUBLIC gyro_results PRIVATE fmt::fmt)
 add_library(gyro_verification
   verification/case.cpp
   verification/case_registry.cpp
+  verification/case_file.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp
   verification/cases_roitenberg_asymptotic.cpp
@@ -158,7 +160,8 @@ add_library(gyro_verification
   verification/verify_run.cpp
   verification/work_precision.cpp
   verification/reference_solvers.cpp)
-target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers fmt::fmt)  # fmt: problem_case.hpp formats its messages
+target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers fmt::fmt
+                      PRIVATE tomlplusplus::tomlplusplus)  # fmt: problem_case.hpp formats its messages
 
 # The command line as a library (every command but main), so that tests and fuzz targets link
 # its parsers and readers.

@@ -4,6 +4,7 @@
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/case_file.hpp"
 #include "gyrobench/verification/metrics.hpp"
 #include "gyrobench/verification/verify.hpp"
 
@@ -19,7 +20,7 @@ namespace gyro::cli {
 namespace {
 
 struct RunSettings {
-  std::string case_id, solver_id;
+  std::string case_id, solver_id, case_file;
   std::vector<std::string> sets;
   SolverOptions opt;
   bool json = false, csv = false, complex_form = false;
@@ -27,6 +28,15 @@ struct RunSettings {
 };
 
 int run_case(RunSettings& r) {
+  // A built-in case by id, or a case file's.
+  LoadedCase loaded;
+  if (!r.case_file.empty()) {
+    if (!r.case_id.empty()) throw UsageError("run: give a CASE or --case-file FILE, not both");
+    loaded = load_case_file(r.case_file);
+    r.case_id = loaded.c->info().id;
+  } else if (r.case_id.empty()) {
+    throw UsageError("run: which case? give a CASE (gyrobench list shows them) or --case-file FILE");
+  }
   const std::string& case_id = r.case_id;
   const std::string& solver_id = r.solver_id;
   SolverOptions& opt = r.opt;
@@ -40,7 +50,7 @@ int run_case(RunSettings& r) {
     if (sets.count(name)) throw UsageError("--set " + printable(name) + " is given twice");
     sets[name] = parse_number(std::string_view(kv).substr(eq + 1), "--set " + name);
   }
-  const Case* c = find_case(case_id);
+  const Case* c = loaded.c ? loaded.c.get() : find_case(case_id);
   if (!c) throw UsageError("unknown case '" + case_id + "' (gyrobench list shows them)");
   const SolverInfo* s = find_solver(solver_id);
   if (!s) throw UsageError("unknown solver '" + solver_id + "' (gyrobench list shows them)");
@@ -149,7 +159,11 @@ Action add_run(CLI::App& app) {
       "Runs one case with one solver and prints the trajectory at the case's output times, the\n"
       "reference beside it, the error norms and the work counters.");
   auto r = std::make_shared<RunSettings>();
-  cmd->add_option("case", r->case_id, "the case, one of the ids of 'gyrobench list'")->required()->type_name("CASE");
+  cmd->add_option("case", r->case_id, "the case, one of the ids of 'gyrobench list'")->type_name("CASE");
+  cmd->add_option("--case-file", r->case_file,
+                  "instead of CASE: a case file of your own instrument and manoeuvre (TOML; the README's \"case "
+                  "files\"); its reference is the exact propagator")
+      ->type_name("FILE");
   cmd->add_option("--solver", r->solver_id, "one of the ids of 'gyrobench list'")->required()->type_name("ID");
   cmd->add_option("--set", r->sets,
                   "name=value: set a parameter or initial value of the case (SI units; angles *_deg in degrees); "

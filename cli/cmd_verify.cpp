@@ -5,6 +5,7 @@
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/case_file.hpp"
 #include "gyrobench/verification/verify.hpp"
 #include "gyrobench/verification/verify_run.hpp"
 
@@ -20,7 +21,8 @@ namespace gyro::cli {
 namespace {
 
 struct VerifySettings {
-  std::string case_glob = "*", solver_glob = "*", json_path;
+  std::string case_glob = "*", solver_glob = "*", json_path, case_file;
+  CLI::Option *case_option = nullptr, *solver_option = nullptr;
 };
 
 bool matches(const std::string& pattern, const std::string& id) { return fnmatch(pattern.c_str(), id.c_str(), 0) == 0; }
@@ -28,11 +30,27 @@ bool matches(const std::string& pattern, const std::string& id) { return fnmatch
 int verify(const VerifySettings& set) {
   const std::string &case_glob = set.case_glob, &solver_glob = set.solver_glob, &json_path = set.json_path;
   std::vector<const Case*> cases;
-  for (const auto& c : case_list())
-    if (matches(case_glob, c->info().id)) cases.push_back(c.get());
   std::vector<const SolverInfo*> solvers;
-  for (const auto& s : solver_list())
-    if (matches(solver_glob, s.id)) solvers.push_back(&s);
+  LoadedCase loaded;
+  if (!set.case_file.empty()) {
+    // One case of the user's, with the solvers its file names (unless --solver says otherwise).
+    if (set.case_option->count()) throw UsageError("verify: give --case or --case-file, not both");
+    loaded = load_case_file(set.case_file);
+    cases.push_back(loaded.c.get());
+    if (!loaded.solvers.empty() && !set.solver_option->count()) {
+      for (const auto& id : loaded.solvers) {
+        const SolverInfo* s = find_solver(id);
+        if (!s) throw UsageError("verify: " + set.case_file + ": solvers: unknown solver '" + printable(id) + "'");
+        solvers.push_back(s);
+      }
+    }
+  } else {
+    for (const auto& c : case_list())
+      if (matches(case_glob, c->info().id)) cases.push_back(c.get());
+  }
+  if (solvers.empty())
+    for (const auto& s : solver_list())
+      if (matches(solver_glob, s.id)) solvers.push_back(&s);
   if (!json_path.empty()) check_output_file(json_path, "verify: --json");  // before the work
   if (cases.empty()) throw UsageError("verify: no case matches '" + case_glob + "'");
   if (solvers.empty()) throw UsageError("verify: no solver matches '" + solver_glob + "'");
@@ -98,12 +116,17 @@ Action add_verify(CLI::App& app) {
       "expected one, printed numbers beside computed ones.  A claim that does not hold as printed is\n"
       "a \"finding\" (reported with its numbers; it does not fail the run).");
   auto set = std::make_shared<VerifySettings>();
-  cmd->add_option("--case", set->case_glob, "only cases whose id matches (shell pattern, e.g. 'r5-*')")
-      ->type_name("GLOB")
-      ->capture_default_str();
-  cmd->add_option("--solver", set->solver_glob, "only solvers whose id matches")
-      ->type_name("GLOB")
-      ->capture_default_str();
+  set->case_option =
+      cmd->add_option("--case", set->case_glob, "only cases whose id matches (shell pattern, e.g. 'r5-*')")
+          ->type_name("GLOB")
+          ->capture_default_str();
+  set->solver_option = cmd->add_option("--solver", set->solver_glob, "only solvers whose id matches")
+                           ->type_name("GLOB")
+                           ->capture_default_str();
+  cmd->add_option("--case-file", set->case_file,
+                  "instead of the built-in cases: one case file of your own (TOML; the README's \"case files\"), "
+                  "with the solvers it names (default: every solver; --solver overrides)")
+      ->type_name("FILE");
   cmd->add_option("--json", set->json_path,
                   "also write every check and claim, the cases' figures and tables and the environment to FILE "
                   "in the results schema (gyrobench.verify, schema_version 1; the README lists the fields): "

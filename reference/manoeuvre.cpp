@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace gyro {
@@ -50,6 +51,26 @@ InputSample SegmentManoeuvre::at(double t, double hint) const {
 
 std::vector<double> SegmentManoeuvre::boundaries() const {
   return std::vector<double>(start_.begin() + 1, start_.end());
+}
+
+std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,
+                                                        const std::vector<double>& course) {
+  if (t.size() < 2 || speed.size() != t.size() || course.size() != t.size())
+    throw std::invalid_argument("a track needs at least two samples of time, speed and course");
+  std::vector<ManoeuvreSegment> segs;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    const double dt = t[i + 1] - t[i];
+    if (!(dt > 0)) throw std::invalid_argument("track times must increase");
+    // The short way round: Δψ in [−π, π).
+    const double dpsi = std::remainder(course[i + 1] - course[i], 2 * std::numbers::pi);
+    ManoeuvreSegment s;
+    s.duration = dt;
+    s.accel = (speed[i + 1] - speed[i]) / dt;
+    s.turn_rate = -dpsi / dt;  // Roitenberg (6.4): dψ/dt = −ω
+    segs.push_back(s);
+  }
+  segs.push_back(ManoeuvreSegment{});  // straight on at the last speed
+  return std::make_shared<const SegmentManoeuvre>(t.front(), speed.front(), course.front(), std::move(segs));
 }
 
 }  // namespace gyro

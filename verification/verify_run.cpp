@@ -51,6 +51,17 @@ VerifyDocument run_verification(const std::vector<const Case*>& cases, const std
     auto run = build_case(*c);
     for (const SolverInfo* s : solvers) {
       if (cb.on_progress) cb.on_progress(c->info().id, s->id, ++done, total);
+      if (s->id == c->reference_solver()) {  // the reference is not judged against itself
+        VerifyRow r;
+        r.case_id = c->info().id;
+        r.solver = s->id;
+        r.check = "accuracy";
+        r.verdict = Verdict::not_applicable;
+        r.detail = "it computes this case's reference (" + c->info().reference + ")";
+        if (cb.on_check) cb.on_check(r);
+        doc.checks.push_back(std::move(r));
+        continue;
+      }
       for (auto& r : verify_solver(c->info().id, *run, *s)) {
         if (cb.on_check) cb.on_check(r);
         doc.checks.push_back(std::move(r));

@@ -23,6 +23,8 @@ gyro_test(test_edge_cases unit)
 gyro_test(test_solver_interface unit)
 gyro_test(test_registry unit)
 gyro_test(test_case_registry unit)
+gyro_test(test_case_file unit)
+target_compile_definitions(test_case_file PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(test_results_schema unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
 if(GYRO_BUILD_BENCHMARKS)  # and reads what gyro_benchmarks writes
@@ -43,7 +45,7 @@ set_source_files_properties(test_rosenbrock_coefficients.cpp PROPERTIES COMPILE_
 
 # The command line's contract, one ctest test per section (cli.usage, cli.report, ...), and the
 # bad-input campaign's regression checks, one per item (cli_safety.1 ... cli_safety.21).
-foreach(section usage run-json ballistic sweeps report-refusals report)
+foreach(section usage run-json ballistic sweeps report-refusals report case-file)
   add_test(NAME cli.${section} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gyrobench> ${section})
   set_tests_properties(cli.${section} PROPERTIES LABELS cli)
 endforeach()

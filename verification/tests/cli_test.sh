@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The command line's contract: exit codes and one-line messages for bad input, and the JSON
 # field names that other tools read.  Usage: cli_test.sh path/to/gyrobench [SECTION]: with
-# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report), that one alone (ctest
+# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report, case-file), that one alone (ctest
 # runs each as its own test, cli.SECTION).
 set -u
 bin=$1
@@ -124,6 +124,22 @@ else
   echo "FAIL: report --out $tmpd/rep did not write a report"; fail=1
 fi
 rm -rf "$tmpd"
+fi
+if want case-file; then
+# A user's own case from a file: run and verify through the same commands, the file's errors
+# one line and exit 2, and a case file beside a CASE refused.
+ex=$(dirname "$0")/../../examples/cases
+expect 0 "" -- run --case-file "$ex/r5-circulation.toml" --solver dopri5
+cj=$("$bin" run --case-file "$ex/r5-circulation.toml" --solver rk4 --json)
+grep -q '"case": "r5-circulation-file"' <<<"$cj" || { echo "FAIL: run --case-file --json lacks the file's case id"; fail=1; }
+"$bin" verify --case-file "$ex/r4-rolling.toml" --solver 'rk4' >/dev/null || { echo "FAIL: verify --case-file r4-rolling.toml failed"; fail=1; }
+cf=$(mktemp -d)
+printf '[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[manoeuvre]\nsped = 5\n[output]\nt_end_s = 10\n' > "$cf/typo.toml"
+expect 2 "typo.toml:6:1: unknown key 'sped' in .manoeuvre. (did you mean 'speed'?)" -- verify --case-file "$cf/typo.toml"
+expect 2 "cannot be read" -- run --case-file "$cf/none.toml" --solver dopri5
+expect 2 "not both" -- run r3-fixed-base --case-file "$ex/r4-rolling.toml" --solver dopri5
+expect 2 "which case?" -- run --solver dopri5
+rm -rf "$cf"
 fi
 [ $ran = 1 ] || { echo "FAIL: no section '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli: all checks passed${only:+ ($only)}"

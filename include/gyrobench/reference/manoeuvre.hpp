@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace gyro {
@@ -53,5 +54,14 @@ class SegmentManoeuvre {
 };
 
 using SmoothManoeuvre = std::function<InputSample(double t)>;
+
+// A recorded track as Roitenberg's inputs: samples of time (s), speed (m/s) and course (rad,
+// clockwise from north), speed and course linear between samples — on each interval a constant
+// acceleration and a constant turn rate ω = −Δψ/Δt (6.4), the course change taken the short way
+// round (|Δψ| ≤ π) — and after the last sample a straight run at the last speed.  So the
+// model stays piecewise LTI with polynomial inputs and the exact propagator folds the track in
+// exactly.  Throws std::invalid_argument for fewer than two samples or times not increasing.
+std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,
+                                                        const std::vector<double>& course);
 
 }  // namespace gyro

@@ -16,8 +16,6 @@
 #pragma once
 
 #include "gyrobench/ode/problem.hpp"
-
-#include <limits>
 #include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/manoeuvre.hpp"
 

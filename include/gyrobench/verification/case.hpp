@@ -142,6 +142,9 @@ class Case {
   // Case-specific figures for the report.
   virtual std::vector<Figure> figures(const ParamMap& values) const { return {}; }
   virtual std::vector<Table> tables(const ParamMap& values) const { return {}; }
+  // A solver that computes the reference itself (a case file's expm): verify does not judge it
+  // against itself.  Empty for the built-in cases, whose references are closed forms.
+  virtual std::string reference_solver() const { return {}; }
 };
 
 // Merges overrides into the defaults; throws CaseInputError for an unknown name or a value

@@ -1,0 +1,52 @@
+// A user's own instrument and manoeuvre as a case: a TOML case file (toml++, Debian
+// libtomlplusplus-dev) describing Roitenberg's vertical (2.12), the Earth it runs on, the
+// manoeuvre (segments, or a recorded track in CSV), the initial state and the output times.
+//
+// The model is piecewise LTI with polynomial inputs for any such manoeuvre (speed and course
+// linear between a track's samples), so the exact propagator (expm) is this case's reference:
+// it is not judged against itself, every other solver is judged against it under verify's rules.
+//
+// Every key is documented in the README ("Your own instrument: case files").  Bad input is one
+// line naming the file, the line and column, and the problem: an unknown key (with the nearest
+// valid one), a missing key, a wrong type, a non-physical value, a track that cannot be read.
+#pragma once
+
+#include "gyrobench/verification/case.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gyro {
+
+// A case file (or its track) that cannot be used: exit 2 with this one-line message.
+class CaseFileError : public CaseInputError {
+ public:
+  using CaseInputError::CaseInputError;
+};
+
+struct TrackSample {
+  double t = 0;       // s
+  double speed = 0;   // m/s
+  double course = 0;  // rad, clockwise from north
+};
+
+// A recorded track: a CSV file with a header naming its columns, either t_s, speed, course_deg
+// or t_s, v_north, v_east (m/s; converted to speed and course per sample).  Times strictly
+// increasing, every value finite, at least two rows; `#` starts a comment line.
+std::vector<TrackSample> parse_track_csv(std::string_view text, const std::string& name);
+std::vector<TrackSample> read_track_csv(const std::filesystem::path& file);
+
+struct LoadedCase {
+  std::unique_ptr<Case> c;
+  std::vector<std::string> solvers;  // the file's `solvers` (empty: every solver that applies)
+  std::filesystem::path file;
+};
+
+// `base` resolves the file's relative track path (the case file's folder).
+LoadedCase parse_case_file(std::string_view text, const std::string& name, const std::filesystem::path& base);
+LoadedCase load_case_file(const std::filesystem::path& file);
+
+}  // namespace gyro

@@ -1,0 +1,202 @@
+// Case files (include/gyrobench/verification/case_file.hpp): the shipped examples give the
+// built-in cases' numbers, a recorded track is the segment manoeuvre it describes, and bad
+// input is one line naming the file, the place and the problem.
+#include "gyrobench/verification/case_file.hpp"
+
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/verify_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using gyro::CaseFileError;
+using gyro::load_case_file;
+using gyro::parse_case_file;
+
+namespace {
+
+const fs::path kExamples = fs::path(GYRO_SOURCE_DIR) / "examples" / "cases";
+
+double max_abs_diff(const gyro::Trajectory& a, const gyro::Trajectory& b) {
+  double d = 0;
+  EXPECT_EQ(a.states.size(), b.states.size());
+  for (std::size_t i = 0; i < a.states.size() && i < b.states.size(); ++i)
+    for (std::size_t k = 0; k < a.states[i].size(); ++k) d = std::max(d, std::abs(a.states[i][k] - b.states[i][k]));
+  return d;
+}
+
+// The message of the CaseFileError `text` raises (empty if none).
+std::string refusal(const std::string& text, const fs::path& base = fs::temp_directory_path()) {
+  try {
+    parse_case_file(text, "case.toml", base);
+  } catch (const CaseFileError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+const char* kMinimal = R"(
+[instrument]
+s = 0.01
+k = 0.02
+r = 0.02
+[manoeuvre]
+speed = 5
+[output]
+t_end_s = 100
+intervals = 10
+)";
+
+}  // namespace
+
+// The shipped files re-express built-in cases: the same problem, so every solver's numbers are
+// the built-in case's to the last bit, and the file's reference (expm) is the closed form's to
+// the exact propagator's own bound (verify's 1e-12, relative to the state scale).
+TEST(CaseFile, ExamplesGiveTheBuiltInNumbers) {
+  for (const auto& [file, builtin] :
+       {std::pair{"r4-rolling.toml", "r4-rolling"}, {"r5-circulation.toml", "r5-circulation"}}) {
+    const gyro::LoadedCase f = load_case_file(kExamples / file);
+    const gyro::Case* b = gyro::find_case(builtin);
+    ASSERT_NE(b, nullptr);
+    const auto fr = gyro::build_case(*f.c), br = gyro::build_case(*b);
+    ASSERT_EQ(fr->times(), br->times()) << file;
+    for (const char* solver : {"dopri5", "rk4", "expm"}) {
+      gyro::SolverOptions opt;
+      opt.dt = 0.05;
+      const auto a = fr->run(solver, opt, false), c = br->run(solver, opt, false);
+      ASSERT_EQ(a.status, gyro::SolveStatus::ok) << file << " " << solver;
+      EXPECT_EQ(max_abs_diff(a.numeric, c.numeric), 0.0) << file << " " << solver;  // the same problem
+      // The file's reference is expm: against the closed form within expm's rule.
+      ASSERT_TRUE(a.reference && c.reference);
+      EXPECT_LE(max_abs_diff(*a.reference, *c.reference), 1e-12 * br->state_scale()) << file;
+    }
+  }
+}
+
+// verify on a case file: every solver judged against expm, expm itself not applicable.
+TEST(CaseFile, VerifyJudgesEverySolverButTheReference) {
+  const gyro::LoadedCase f = load_case_file(kExamples / "r5-circulation.toml");
+  std::vector<const gyro::SolverInfo*> solvers;
+  for (const auto& s : gyro::solver_list()) solvers.push_back(&s);
+  const gyro::VerifyDocument d = gyro::run_verification({f.c.get()}, solvers, false, {});
+  int na = 0;
+  for (const auto& r : d.checks) {
+    EXPECT_NE(r.verdict, gyro::Verdict::fail) << r.solver << " " << r.check << ": " << r.detail;
+    if (r.verdict == gyro::Verdict::not_applicable) {
+      ++na;
+      EXPECT_EQ(r.solver, "expm");
+    }
+  }
+  EXPECT_EQ(na, 1);
+}
+
+// A track sampled from a constant-rate turn at constant acceleration is that segment: speed
+// and course linear between samples are exactly its inputs.  Edge cases: a course through
+// north (359° to 1°: the short way, +2°), samples given as north/east velocity.
+TEST(CaseFile, TrackIsTheManoeuvreItSamples) {
+  const fs::path dir = fs::temp_directory_path() / ("gyro-track-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const double omega = 0.01, accel = 0.02, v0 = 5, c0_deg = 350;
+  {
+    std::ofstream t(dir / "turn.csv");
+    t.precision(17);  // the samples as exact as doubles print
+    t << "# a turn to port of 0.01 rad/s (course decreasing) with 0.02 m/s^2\nt_s,speed,course_deg\n";
+    for (int i = 0; i <= 20; ++i) {
+      const double ts = 10.0 * i;
+      double c = c0_deg - omega * ts * 180 / M_PI;
+      c = std::fmod(c + 360, 360);  // wraps through north
+      t << ts << ',' << v0 + accel * ts << ',' << c << '\n';
+    }
+  }
+  const std::string common = "[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[output]\nt_end_s = 200\nintervals = 40\n";
+  const auto track = parse_case_file(common + "[manoeuvre]\ntrack = \"turn.csv\"\n", "t.toml", dir);
+  const auto seg = parse_case_file(common +
+                                       "[manoeuvre]\nspeed = 5\ncourse_deg = 350\n[[manoeuvre.segment]]\n"
+                                       "turn_rate = 0.01\naccel = 0.02\n",
+                                   "s.toml", dir);
+  const auto a = gyro::build_case(*track.c)->run("expm", {}, false);
+  const auto b = gyro::build_case(*seg.c)->run("expm", {}, false);
+  ASSERT_EQ(a.status, gyro::SolveStatus::ok);
+  // The track's rates are the segment's up to rounding (degrees to radians, differences of
+  // samples: ~1e-15 relative) and the track is propagated one exponential per sample instead of
+  // one: the same solution to rounding.  1e-12 of the state scale is expm's own verify bound.
+  const double d = max_abs_diff(a.numeric, b.numeric), scale = gyro::build_case(*seg.c)->state_scale();
+  EXPECT_LE(d, 1e-12 * scale) << d / scale;
+  {
+    std::ofstream t(dir / "ne.csv");
+    t << "t_s,v_north,v_east\n0,0,5\n100,5,0\n";  // east, then north: a 90° turn to port
+  }
+  const auto ne = gyro::read_track_csv(dir / "ne.csv");
+  ASSERT_EQ(ne.size(), 2u);
+  EXPECT_DOUBLE_EQ(ne[0].speed, 5);
+  EXPECT_NEAR(ne[0].course, M_PI / 2, 1e-15);
+  EXPECT_NEAR(ne[1].course, 0, 1e-15);
+  fs::remove_all(dir);
+}
+
+// Bad input: one line with the file, line and column where there is one, and what is wrong.
+TEST(CaseFile, BadInputIsOneLine) {
+  const std::string m = kMinimal;
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = m;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  struct Bad {
+    std::string text, want;
+  };
+  const std::vector<Bad> bad = {
+      {with("s = 0.01", "dampnig_time_min = 40"),
+       "case.toml:3:1: unknown key 'dampnig_time_min' in [instrument] (did you mean 'damping_time_min'?)"},
+      {with("speed = 5", "sped = 5"), "case.toml:7:1: unknown key 'sped' in [manoeuvre] (did you mean 'speed'?)"},
+      {with("[output]\nt_end_s = 100\nintervals = 10\n", ""), "case.toml: the file needs a [output] table"},
+      {with("k = 0.02", ""), "case.toml:2:1: [instrument] needs 'k'"},
+      {with("k = 0.02", "k = \"fast\""), "case.toml:4:5: [instrument].k must be a number"},
+      {with("k = 0.02", "k = -0.02"), "case.toml:4:5: [instrument].k must be > 0 (the pendulosity lP/2H, 1/s)"},
+      {with("r = 0.02", "free_period_min = -84"), "case.toml:5:19: [instrument].free_period_min must be > 0"},
+      {with("r = 0.02", "r = 0.02\nfree_period_min = 84"),
+       "needs exactly one of r, free_period_min and schuler_tuned = true"},
+      {m + "[earth]\nlatitude_deg = 95\n", "case.toml:12:16: [earth].latitude_deg must be in [-90, 90]"},
+      {with("intervals = 10", "intervals = 2.5"), "[output].intervals must be a whole number from 1 to 100000"},
+      {with("t_end_s = 100", "t_end_s = -1"), "[output].t_end_s must be after the manoeuvre's start (0 s)"},
+      {with("[output]", "[output\n"), "case.toml:8:8: "},  // a TOML syntax error, with its place
+      {with("speed = 5", "track = \"nope.csv\""), "nope.csv: cannot be read (track)"},
+      {"solvers = \"dopri5\"\n" + m, "must be an array of solver ids"},
+  };
+  for (const auto& b : bad) {
+    const std::string got = refusal(b.text);
+    EXPECT_NE(got.find(b.want), std::string::npos) << "want '" << b.want << "', got '" << got << "'";
+    EXPECT_EQ(got.find('\n'), std::string::npos) << got;
+  }
+  EXPECT_EQ(refusal(m), "");  // the minimal file itself is fine
+}
+
+// Tracks that cannot be interpolated: each refused with its line.
+TEST(CaseFile, BadTracksAreRefused) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"t_s,speed,course_deg\n0,5,0\n10,5,0\n10,6,0\n",
+       "t.csv:4: time 10 s is not after the previous sample's 10 s (a duplicate time)"},
+      {"t_s,speed,course_deg\n0,5,0\n10,5,0\n5,6,0\n", "t.csv:4: time 5 s is not after the previous sample's 10 s"},
+      {"t_s,speed,course_deg\n0,5,0\n10,nan,0\n", "t.csv:3: field 2 'nan' is not a finite number"},
+      {"t_s,speed,course_deg\n0,5,0\n", "t.csv: 1 sample(s); a track needs at least two"},
+      {"time,speed,course\n0,5,0\n", "t.csv:1: the header must be 't_s,speed,course_deg' or 't_s,v_north,v_east'"},
+      {"t_s,speed,course_deg\n0,5\n", "t.csv:2: 2 fields, expected 3"},
+      {"", "t.csv: no header"},
+  };
+  for (const auto& [text, want] : bad) {
+    std::string got;
+    try {
+      gyro::parse_track_csv(text, "t.csv");
+    } catch (const CaseFileError& e) {
+      got = e.what();
+    }
+    EXPECT_NE(got.find(want), std::string::npos) << "want '" << want << "', got '" << got << "'";
+  }
+}
