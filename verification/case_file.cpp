@@ -397,9 +397,16 @@ LoadedCase parse_case_file(std::string_view text, const std::string& name, const
   const std::vector<double> times = uniform_times(t0, t_end, static_cast<int>(intervals));
   // The fastest rate of the problem, for the fixed-step solvers' dt ladder: the instrument's
   // own plus the fastest forcing (rolling frequency, turn rate) of any segment.
-  double forcing = 0;
-  for (const auto& seg : m->segments()) forcing = std::max(forcing, seg.roll_freq + std::abs(seg.turn_rate));
-  const double rate = std::sqrt(p.k * p.r) + p.s + forcing;
+  // A piece of a few steps is not in the asymptotic range of a fixed-step method (a track's 5 s
+  // samples against dt = 0.2/rate = 4 s), and a multistep method restarts on every piece with
+  // its start-up steps: the ladder's coarsest step is at most a twentieth of the shortest
+  // segment, so that the start-up is a small and shrinking part of every piece.
+  double forcing = 0, shortest = std::numeric_limits<double>::infinity();
+  for (const auto& seg : m->segments()) {
+    forcing = std::max(forcing, seg.roll_freq + std::abs(seg.turn_rate));
+    shortest = std::min(shortest, seg.duration);
+  }
+  const double rate = std::max(std::sqrt(p.k * p.r) + p.s + forcing, std::isfinite(shortest) ? 4.0 / shortest : 0.0);
   auto build = [p, m, x0, times, rate](const ParamMap&) -> std::unique_ptr<CaseRun> {
     Problem<4> real = roitenberg::make_problem(p, m, x0, times, roitenberg::Form::real);
     Problem<4> cplx = roitenberg::make_problem(p, m, x0, times, roitenberg::Form::complex);

@@ -188,12 +188,12 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     VerifyRow t = base_row(case_id, s, "tolerance");
     t.rule =
         "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
-        "round-off floor); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol";
+        "round-off floor); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
+        "and whose work differs from their neighbours'";
     // Ten output intervals: a solver that must land on every output time would otherwise
     // have its steps set by the output grid at loose tolerances, not by rtol.
     const auto& ts = run.times();
     const std::vector<double> sparse = uniform_times(ts.front(), ts.back(), 10);
-    std::vector<double> xs, ys;
     bool monotone = true;
     double prev = INFINITY;
     for (double rtol : kRtolLadder) {
@@ -202,12 +202,20 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       t.ladder_parameter = "rtol";
       if (m.linf_rel > std::max(prev, kRoundoffFloor)) monotone = false;
       prev = m.linf_rel;
-      // A rung informs the slope only if its error is set by the tolerance: above the round-off
-      // floor and within three decades of rtol.  (On a benign problem the error sits far below
-      // every rtol and the steps are set by the piece lengths, not by the controller.)
-      if (m.linf_rel > kRoundoffFloor && m.linf_rel >= 1e-3 * rtol) {
-        xs.push_back(rtol);
-        ys.push_back(m.linf_rel);
+    }
+    // A rung informs the slope only if its error is set by the tolerance: above the round-off
+    // floor, within three decades of rtol, and with work of its own — a rung that took exactly
+    // the right-hand-side evaluations of a neighbour had its steps set by the pieces (a track's
+    // kink every few seconds, the output grid), not by the controller.  (On a benign problem
+    // the error sits far below every rtol for the same reason.)
+    std::vector<double> xs, ys;
+    for (std::size_t i = 0; i < t.ladder.size(); ++i) {
+      const LadderPoint& p = t.ladder[i];
+      const bool own_work = (i == 0 || t.ladder[i - 1].rhs_evals != p.rhs_evals) &&
+                            (i + 1 == t.ladder.size() || t.ladder[i + 1].rhs_evals != p.rhs_evals);
+      if (p.rel_error > kRoundoffFloor && p.rel_error >= 1e-3 * p.parameter && own_work) {
+        xs.push_back(p.parameter);
+        ys.push_back(p.rel_error);
       }
     }
     if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) {
@@ -218,7 +226,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
         d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs";
       } else {
-        d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol or at the round-off floor)";
+        d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or with the steps of a neighbour)";
       }
       if (!monotone) d << "; error grew as rtol fell";
       t.detail = d.str();

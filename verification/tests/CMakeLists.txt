@@ -53,6 +53,13 @@ foreach(item RANGE 1 21)
   add_test(NAME cli_safety.${item} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_safety_test.sh $<TARGET_FILE:gyrobench> ${item})
   set_tests_properties(cli_safety.${item} PROPERTIES LABELS cli)
 endforeach()
+# Every shipped case file verifies with every solver (the recorded tracks: ~200 segments each,
+# 10-20 s in a Release build, so left out of the sanitizer builds).
+if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
+  add_test(NAME examples.cases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples_cases_test.sh $<TARGET_FILE:gyrobench>
+           ${PROJECT_SOURCE_DIR}/examples/cases)
+  set_tests_properties(examples.cases PROPERTIES TIMEOUT 600 LABELS "slow;cli")
+endif()
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit)
 add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/own_solver_test.sh ${PROJECT_BINARY_DIR}
