@@ -226,7 +226,9 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
         d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs";
       } else {
-        d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or with the steps of a neighbour)";
+        d << "only " << xs.size()
+          << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or with the steps of a "
+             "neighbour)";
       }
       if (!monotone) d << "; error grew as rtol fell";
       t.detail = d.str();
