@@ -47,6 +47,13 @@ if(PROJECT_IS_TOP_LEVEL)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     add_compile_options(-Wno-sign-conversion)
   endif()
+  # Under -fsanitize=address,undefined GCC 12 reports "may be used uninitialized" inside
+  # libstdc++'s <regex> (the std::function of its automaton's states, which are initialized):
+  # the instrumentation hides the initialization from the warning's flow analysis.  The
+  # uninstrumented GCC build, which checks the same code, keeps the warning.
+  if(GYRO_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   if(GYRO_WERROR)
     add_compile_options(-Werror)
   endif()
