@@ -148,6 +148,7 @@ add_library(gyro_verification
   verification/case.cpp
   verification/case_registry.cpp
   verification/case_file.cpp
+  verification/case_file_spec.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp
   verification/cases_roitenberg_asymptotic.cpp

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The libFuzzer targets (verification/fuzz): the argument parsers and the --bench reader, built
+# The libFuzzer targets (verification/fuzz): the argument parsers, the --bench reader and the
+# case-file reader, built
 # with clang, AddressSanitizer and UBSan, each run for FUZZ_RUNS executions (default 200000)
 # from its seed corpus (copied to a scratch folder: the committed corpus is not modified).
 # Exits non-zero on a crash, a sanitizer report or a violated property; the input is kept in
@@ -12,10 +13,10 @@ build_dir=${BUILD_DIR:-build-fuzz}
 runs=${FUZZ_RUNS:-200000}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DGYRO_FUZZ=ON -DGYRO_BUILD_TESTS=OFF \
   -DGYRO_BUILD_BENCHMARKS=OFF -DGYRO_WITH_CVODE=OFF >/dev/null
-cmake --build "$build_dir" -j"$(nproc)" --target fuzz_args fuzz_bench
+cmake --build "$build_dir" -j"$(nproc)" --target fuzz_args fuzz_bench fuzz_case_file
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-for t in args bench; do
+for t in args bench case_file; do
   mkdir -p "$scratch/$t"
   cp verification/fuzz/corpus_$t/* "$scratch/$t/"
   echo "fuzz: fuzz_$t, $runs executions" >&2

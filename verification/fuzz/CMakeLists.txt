@@ -16,3 +16,6 @@ set(src ${PROJECT_SOURCE_DIR})
 gyro_fuzz(fuzz_args ${src}/cli/args.cpp)
 gyro_fuzz(fuzz_bench ${src}/results/google_benchmark.cpp ${src}/results/json.cpp)
 target_link_libraries(fuzz_bench PRIVATE nlohmann_json::nlohmann_json)
+# The case-file reader: its TOML and CSV parsing and the track's manoeuvre, no solver.
+gyro_fuzz(fuzz_case_file ${src}/verification/case_file_spec.cpp ${src}/reference/manoeuvre.cpp)
+target_link_libraries(fuzz_case_file PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

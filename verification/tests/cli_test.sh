@@ -114,6 +114,9 @@ JSON
   old_inode=$(stat -c %i "$tmpd/rep/index.md")
   "$bin" report --out "$tmpd/rep" --bench "$tmpd/bench.json" 2>/dev/null
   [ "$(stat -c %i "$tmpd/rep/index.md")" != "$old_inode" ] || { echo "FAIL: report did not replace the old folder"; fail=1; }
+  # A report with its benchmark files is replaced by the next one (benchmarks.json is ours).
+  "$bin" report --out "$tmpd/rep" --bench "$tmpd/bench.json" 2>/dev/null ||
+    { echo "FAIL: report did not replace a report holding its own benchmarks.json"; fail=1; }
   grep -q "r3-fixed-base,1e-06,cvode_adams,rtol=1e-07,6.600e-07,361," "$tmpd/rep/time_to_accuracy.csv" ||
     { echo "FAIL: report --bench: time_to_accuracy.csv lacks the ns-to-us converted CVODE row"; fail=1; }
   grep -q "| r3-fixed-base | 1e-06 | expm (exact) 3.9 µs | not reached | cvode_adams (rtol=1e-07) 361 µs | 92.6 | — |" "$tmpd/rep/index.md" ||

@@ -169,6 +169,10 @@ TEST(CaseFile, BadInputIsOneLine) {
       {with("[output]", "[output\n"), "case.toml:8:8: "},  // a TOML syntax error, with its place
       {with("speed = 5", "track = \"nope.csv\""), "nope.csv: cannot be read (track)"},
       {"solvers = \"dopri5\"\n" + m, "must be an array of solver ids"},
+      // Found by fuzz_case_file: an integer no double holds exactly (toml++ refuses to convert
+      // it; it was an uncaught bad_optional_access), and a raw CR inside toml++'s own message.
+      {m + "[earth]\nlatitude_deg = 4888888888888888885\n", "[earth].latitude_deg must be in [-90, 90]"},
+      {with("k = 0.02", "k = 0.02\nx = tr\r\n"), "saw 'tr\\x0D'"},
   };
   for (const auto& b : bad) {
     const std::string got = refusal(b.text);

@@ -11,6 +11,8 @@
 // valid one), a missing key, a wrong type, a non-physical value, a track that cannot be read.
 #pragma once
 
+#include "gyrobench/reference/manoeuvre.hpp"
+#include "gyrobench/reference/vertical_model.hpp"
 #include "gyrobench/verification/case.hpp"
 
 #include <filesystem>
@@ -39,13 +41,30 @@ struct TrackSample {
 std::vector<TrackSample> parse_track_csv(std::string_view text, const std::string& name);
 std::vector<TrackSample> read_track_csv(const std::filesystem::path& file);
 
+// What a case file says, read and checked (no solver involved): the case's description, the
+// instrument, the manoeuvre, the initial state, the output grid and the solvers it names.
+struct CaseFileSpec {
+  CaseInfo info;
+  roitenberg::VerticalParams instrument;
+  std::shared_ptr<const SegmentManoeuvre> manoeuvre;
+  roitenberg::State4 x0{};
+  double t_end = 0;
+  int intervals = 200;
+  std::vector<std::string> solvers;  // empty: every solver that applies
+};
+
+// `base` resolves the file's relative track path (the case file's folder).
+CaseFileSpec parse_case_spec(std::string_view text, const std::string& name, const std::filesystem::path& base);
+CaseFileSpec load_case_spec(const std::filesystem::path& file);
+
 struct LoadedCase {
   std::unique_ptr<Case> c;
   std::vector<std::string> solvers;  // the file's `solvers` (empty: every solver that applies)
   std::filesystem::path file;
 };
 
-// `base` resolves the file's relative track path (the case file's folder).
+// The spec as a case (its reference the exact propagator), and the two steps at once.
+LoadedCase make_file_case(const CaseFileSpec& spec);
 LoadedCase parse_case_file(std::string_view text, const std::string& name, const std::filesystem::path& base);
 LoadedCase load_case_file(const std::filesystem::path& file);
 

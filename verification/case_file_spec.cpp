@@ -1,0 +1,435 @@
+// Case files, the reading: TOML (toml++) and CSV tracks into a CaseFileSpec (data: no solver is
+// linked here, so the fuzz target reads files without the integrators).  Every key is looked
+// up in a table of the keys that level allows, so a typo is an error naming the key, where it
+// is and the nearest valid key.
+#include "gyrobench/verification/case_file.hpp"
+
+#include "gyrobench/reference/constants.hpp"
+#include "gyrobench/reference/manoeuvre.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace gyro {
+
+namespace fs = std::filesystem;
+using roitenberg::State4;
+using roitenberg::VerticalParams;
+
+namespace {
+
+constexpr double kDeg = constants::deg;
+constexpr double kArcmin = constants::arcmin;
+
+std::string read_file(const fs::path& file, const char* what) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw CaseFileError(file.string() + ": is a folder, not a " + what);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseFileError(file.string() + ": cannot be read (" + what + ")");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw CaseFileError(file.string() + ": read error");
+  return ss.str();
+}
+
+// A message from the file's own bytes (a quoted key, toml++'s "saw 'tr\r'") stays one line:
+// control characters are written as \xNN.
+std::string one_line(std::string_view s) {
+  std::string o;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      o += fmt::format("\\x{:02X}", u);
+    else
+      o += c;
+  }
+  return o;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The keys a table holds, each read through here: an unknown key is an error at its place.
+class Reader {
+ public:
+  Reader(const toml::table& t, std::string name, std::string where, std::vector<std::string> allowed)
+      : t_(t), name_(std::move(name)), where_(std::move(where)), allowed_(std::move(allowed)) {
+    for (auto&& [k, v] : t_) {
+      const std::string key(k.str());
+      if (std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end()) continue;
+      std::string best;
+      std::size_t d = 1000;
+      for (const auto& a : allowed_)
+        if (const std::size_t e = edit_distance(key, a); e < d) d = e, best = a;
+      throw CaseFileError(at(k.source()) + "unknown key '" + key + "' in " + where_ +
+                          (d <= std::max<std::size_t>(2, key.size() / 3) ? " (did you mean '" + best + "'?)"
+                                                                         : " (valid: " + list() + ")"));
+    }
+  }
+
+  bool has(const char* key) const { return t_.contains(key); }
+
+  std::optional<double> number(const char* key) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_number()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a number");
+    // An integer is taken as the nearest double (toml++'s value<double>() refuses one that a
+    // double does not hold exactly, 4888888888888888885 say: found by fuzz_case_file).
+    const double x = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
+    if (!std::isfinite(x)) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be finite");
+    return x;
+  }
+  double number(const char* key, double fallback) const { return number(key).value_or(fallback); }
+  double required(const char* key) const {
+    if (auto x = number(key)) return *x;
+    throw CaseFileError(at(t_.source()) + where_ + " needs '" + key + "'");
+  }
+  std::optional<bool> boolean(const char* key) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_boolean()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be true or false");
+    return n->value<bool>().value();
+  }
+  std::optional<std::string> text(const char* key) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a string");
+    return n->value<std::string>().value();
+  }
+  const toml::node* node(const char* key) const { return t_.get(key); }
+
+  // A check on a value read: `ok` or an error at the key's place.
+  void require(bool ok, const char* key, const std::string& why) const {
+    if (ok) return;
+    const toml::node* n = t_.get(key);
+    throw CaseFileError(at(n ? n->source() : t_.source()) + where_ + "." + key + " " + why);
+  }
+
+  std::string at(const toml::source_region& r) const {
+    return r.begin.line ? fmt::format("{}:{}:{}: ", name_, r.begin.line, r.begin.column) : name_ + ": ";
+  }
+
+ private:
+  std::string list() const {
+    std::string s;
+    for (const auto& a : allowed_) s += (s.empty() ? "" : ", ") + a;
+    return s;
+  }
+  const toml::table& t_;
+  std::string name_, where_;
+  std::vector<std::string> allowed_;
+};
+
+const toml::table* table_at(const toml::table& root, const char* key, const std::string& name, bool required) {
+  const toml::node* n = root.get(key);
+  if (!n) {
+    if (required) throw CaseFileError(name + ": the file needs a [" + std::string(key) + "] table");
+    return nullptr;
+  }
+  if (!n->is_table()) {
+    const auto& r = n->source();
+    throw CaseFileError(
+        fmt::format("{}:{}:{}: '{}' must be a table ([{}])", name, r.begin.line, r.begin.column, key, key));
+  }
+  return n->as_table();
+}
+
+// Roitenberg's vertical (2.12) from its parameters or from the designer's quantities.
+VerticalParams instrument(const toml::table& root, const std::string& name) {
+  const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]",
+                  {"model", "s", "damping_time_min", "k", "r", "free_period_min", "schuler_tuned", "g"});
+  if (auto m = in.text("model")) in.require(*m == "roitenberg-vertical", "model", "must be \"roitenberg-vertical\"");
+  VerticalParams p;
+  p.g = in.number("g", constants::roitenberg_g);
+  in.require(p.g > 0, "g", "must be > 0 (m/s^2)");
+  in.require(!(in.has("s") && in.has("damping_time_min")), "damping_time_min",
+             "and s give the damping twice: give one");
+  if (auto t = in.number("damping_time_min")) {
+    in.require(*t > 0, "damping_time_min", "must be > 0 (tau_s = 2 pi/s, minutes)");
+    p.s = 2 * std::numbers::pi / (*t * 60);
+  } else {
+    p.s = in.required("s");
+    in.require(p.s >= 0, "s", "must be >= 0 (the radial correction S/2H, 1/s)");
+  }
+  p.k = in.required("k");
+  in.require(p.k > 0, "k", "must be > 0 (the pendulosity lP/2H, 1/s)");
+  const int given = in.has("r") + in.has("free_period_min") + in.boolean("schuler_tuned").value_or(false);
+  in.require(given == 1, in.has("r") ? "r" : "free_period_min",
+             "needs exactly one of r, free_period_min and schuler_tuned = true");
+  return p;
+}
+
+// r from whichever of r, free_period_min and schuler_tuned the file gives (needs k, g and R).
+double stiffness(const toml::table& root, const std::string& name, const VerticalParams& p) {
+  const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]",
+                  {"model", "s", "damping_time_min", "k", "r", "free_period_min", "schuler_tuned", "g"});
+  if (auto r = in.number("r")) {
+    in.require(*r > 0, "r", "must be > 0 (the spring stiffness over 2H, 1/s)");
+    return *r;
+  }
+  if (auto T = in.number("free_period_min")) {
+    in.require(*T > 0, "free_period_min", "must be > 0 (the undamped free period 2 pi/sqrt(kr), minutes)");
+    const double root_kr = 2 * std::numbers::pi / (*T * 60);
+    return root_kr * root_kr / p.k;
+  }
+  // Schuler tuning: kr = g/R, the free period 2 pi sqrt(R/g) = 84.4 min.
+  in.require(std::isfinite(p.R), "schuler_tuned", "needs a finite Earth radius ([earth] radius_m)");
+  return p.g / p.R / p.k;
+}
+
+std::vector<ManoeuvreSegment> segments(const toml::node& n, const std::string& name, const Reader& parent) {
+  const toml::array* arr = n.as_array();
+  if (!arr || arr->empty())
+    parent.require(false, "segment", "must be a non-empty array of tables ([[manoeuvre.segment]])");
+  std::vector<ManoeuvreSegment> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::table* t = (*arr)[i].as_table();
+    if (!t) parent.require(false, "segment", "must hold tables ([[manoeuvre.segment]])");
+    const Reader s(*t, name, fmt::format("[[manoeuvre.segment]] {}", i + 1),
+                   {"duration_s", "turn_rate", "turn_rate_deg_s", "accel", "roll_period_s", "roll_amp"});
+    ManoeuvreSegment seg;
+    const bool last = i + 1 == arr->size();
+    if (auto d = s.number("duration_s")) {
+      s.require(*d > 0, "duration_s", "must be > 0 (s)");
+      seg.duration = *d;
+    } else {
+      s.require(last, "duration_s", "is needed on every segment but the last (which runs to the end)");
+    }
+    s.require(!(s.has("turn_rate") && s.has("turn_rate_deg_s")), "turn_rate", "and turn_rate_deg_s: give one");
+    seg.turn_rate = s.has("turn_rate") ? s.required("turn_rate") : s.number("turn_rate_deg_s", 0) * kDeg;
+    seg.accel = s.number("accel", 0);
+    if (auto T = s.number("roll_period_s")) {
+      s.require(*T > 0, "roll_period_s", "must be > 0 (the orbital period 2 pi/m, s)");
+      seg.roll_freq = 2 * std::numbers::pi / *T;
+      seg.roll_amp = s.required("roll_amp");
+    } else {
+      s.require(!s.has("roll_amp"), "roll_amp", "needs roll_period_s");
+    }
+    out.push_back(seg);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<TrackSample> parse_track_csv(std::string_view text, const std::string& name) {
+  std::istringstream in{std::string(text)};
+  std::vector<TrackSample> out;
+  std::string line;
+  int line_no = 0, kind = 0;  // 1: t_s, speed, course_deg; 2: t_s, v_north, v_east
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::string cell;
+    std::istringstream ls(l);
+    while (std::getline(ls, cell, ',')) {
+      const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
+      f.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
+    }
+    return f;
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    const auto f = split(line);
+    if (!kind) {
+      if (f == std::vector<std::string>{"t_s", "speed", "course_deg"})
+        kind = 1;
+      else if (f == std::vector<std::string>{"t_s", "v_north", "v_east"})
+        kind = 2;
+      else
+        throw CaseFileError(
+            fmt::format("{}:{}: the header must be 't_s,speed,course_deg' or 't_s,v_north,v_east'", name, line_no));
+      continue;
+    }
+    if (f.size() != 3) throw CaseFileError(fmt::format("{}:{}: {} fields, expected 3", name, line_no, f.size()));
+    double x[3];
+    for (int i = 0; i < 3; ++i) {
+      const std::string& c = f[static_cast<std::size_t>(i)];
+      char* end = nullptr;
+      x[i] = std::strtod(c.c_str(), &end);
+      if (c.empty() || *end != '\0' || !std::isfinite(x[i]))
+        throw CaseFileError(fmt::format("{}:{}: field {} '{}' is not a finite number", name, line_no, i + 1,
+                                        one_line(c.substr(0, 40))));
+    }
+    TrackSample s;
+    s.t = x[0];
+    if (kind == 1) {
+      s.speed = x[1];
+      s.course = x[2] * kDeg;
+    } else {
+      s.speed = std::hypot(x[1], x[2]);
+      s.course = std::atan2(x[2], x[1]);  // clockwise from north: east is +90°
+    }
+    if (!out.empty() && !(s.t > out.back().t))
+      throw CaseFileError(fmt::format("{}:{}: time {} s is not after the previous sample's {} s{}", name, line_no, s.t,
+                                      out.back().t, s.t == out.back().t ? " (a duplicate time)" : ""));
+    out.push_back(s);
+  }
+  if (!kind) throw CaseFileError(name + ": no header (t_s,speed,course_deg or t_s,v_north,v_east)");
+  if (out.size() < 2)
+    throw CaseFileError(fmt::format("{}: {} sample(s); a track needs at least two", name, out.size()));
+  return out;
+}
+
+std::vector<TrackSample> read_track_csv(const fs::path& file) {
+  return parse_track_csv(read_file(file, "track"), file.string());
+}
+
+namespace {
+
+CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs::path& base);
+
+}  // namespace
+
+CaseFileSpec parse_case_spec(std::string_view text, const std::string& name, const fs::path& base) {
+  try {
+    return parse_spec(text, name, base);
+  } catch (const CaseFileError& e) {
+    throw CaseFileError(one_line(e.what()));
+  }
+}
+
+namespace {
+
+CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs::path& base) {
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    const auto& r = e.source();
+    std::string what(e.description());
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    throw CaseFileError(fmt::format("{}:{}:{}: {}", name, r.begin.line, r.begin.column, what));
+  }
+  const Reader top(root, name, "the file",
+                   {"id", "title", "instrument", "earth", "manoeuvre", "initial", "output", "solvers"});
+  CaseFileSpec out;
+  // ---- the instrument and the Earth ----------------------------------------------------------
+  VerticalParams p = instrument(root, name);
+  double radius = constants::roitenberg_R;
+  bool speed_term = true;
+  p.U = constants::roitenberg_U;
+  p.phi = 0;
+  if (const toml::table* e = table_at(root, "earth", name, false)) {
+    const Reader earth(*e, name, "[earth]", {"latitude_deg", "rate", "radius_m", "speed_term"});
+    const double lat = earth.number("latitude_deg", 0);
+    earth.require(std::abs(lat) <= 90, "latitude_deg", "must be in [-90, 90]");
+    p.phi = lat * kDeg;
+    p.U = earth.number("rate", constants::roitenberg_U);
+    earth.require(p.U >= 0, "rate", "must be >= 0 (the Earth rate U, rad/s)");
+    radius = earth.number("radius_m", constants::roitenberg_R);
+    earth.require(radius > 0, "radius_m", "must be > 0 (m)");
+    speed_term = earth.boolean("speed_term").value_or(true);
+  }
+  p.R = radius;
+  p.r = stiffness(root, name, p);  // Schuler tuning takes the radius even without the speed term
+  // Without the speed term −v/R of (2.12), as §5 drops it.
+  if (!speed_term) p.R = std::numeric_limits<double>::infinity();
+  // ---- the manoeuvre -------------------------------------------------------------------------
+  const Reader man(*table_at(root, "manoeuvre", name, true), name, "[manoeuvre]",
+                   {"speed", "course_deg", "segment", "track"});
+  std::shared_ptr<const SegmentManoeuvre> m;
+  std::string manoeuvre_text;
+  if (auto track = man.text("track")) {
+    man.require(!man.has("segment") && !man.has("speed") && !man.has("course_deg"), "track",
+                "gives the whole manoeuvre: no segment, speed or course_deg beside it");
+    const fs::path tf = fs::path(*track).is_absolute() ? fs::path(*track) : base / *track;
+    const std::vector<TrackSample> samples = read_track_csv(tf);
+    std::vector<double> t, v, c;
+    for (const auto& s : samples) {
+      t.push_back(s.t);
+      v.push_back(s.speed);
+      c.push_back(s.course);
+    }
+    m = track_manoeuvre(t, v, c);
+    manoeuvre_text = fmt::format("the recorded track {} ({} samples over {} s)", *track, samples.size(),
+                                 samples.back().t - samples.front().t);
+  } else {
+    const toml::node* segs = man.node("segment");
+    std::vector<ManoeuvreSegment> list =
+        segs ? segments(*segs, name, man) : std::vector<ManoeuvreSegment>{ManoeuvreSegment{}};
+    const std::size_t n = list.size();
+    m = std::make_shared<const SegmentManoeuvre>(0.0, man.number("speed", 0), man.number("course_deg", 0) * kDeg,
+                                                 std::move(list));
+    manoeuvre_text = fmt::format("{} segment(s)", n);
+  }
+  // ---- initial state, output times, solvers --------------------------------------------------
+  State4 x0{};
+  if (const toml::table* i = table_at(root, "initial", name, false)) {
+    const Reader init(
+        *i, name, "[initial]",
+        {"alpha", "beta", "gamma", "delta", "alpha_arcmin", "beta_arcmin", "gamma_arcmin", "delta_arcmin"});
+    const char* names[] = {"alpha", "beta", "gamma", "delta"};
+    for (int k = 0; k < 4; ++k) {
+      const std::string am = std::string(names[k]) + "_arcmin";
+      init.require(!(init.has(names[k]) && init.has(am.c_str())), names[k], "is given twice (rad and arcmin)");
+      x0[static_cast<std::size_t>(k)] =
+          init.has(am.c_str()) ? init.required(am.c_str()) * kArcmin : init.number(names[k], 0);
+    }
+  }
+  const Reader o(*table_at(root, "output", name, true), name, "[output]", {"t_end_s", "intervals"});
+  const double t0 = m->t0(), t_end = o.required("t_end_s");
+  o.require(t_end > t0, "t_end_s", fmt::format("must be after the manoeuvre's start ({} s)", t0));
+  const double intervals = o.number("intervals", 200);
+  o.require(intervals >= 1 && intervals <= 1e5 && intervals == std::floor(intervals), "intervals",
+            "must be a whole number from 1 to 100000");
+  if (const toml::node* s = root.get("solvers")) {
+    const toml::array* a = s->as_array();
+    if (!a) top.require(false, "solvers", "must be an array of solver ids");
+    for (const auto& e : *a) {
+      if (!e.is_string()) top.require(false, "solvers", "must be an array of solver ids (strings)");
+      out.solvers.push_back(e.value<std::string>().value());
+    }
+  }
+  // ---- the case --------------------------------------------------------------------------------
+  CaseInfo info;
+  info.id = top.text("id").value_or(fs::path(name).stem().string());
+  {
+    bool ok = !info.id.empty() && info.id.size() <= 64 && info.id[0] != '-';
+    for (char ch : info.id) ok = ok && ((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-');
+    top.require(ok, "id", "must be 1 to 64 of a-z, 0-9 and - (not first), as a case id (give id = \"...\")");
+  }
+  info.title = top.text("title").value_or("a case file's instrument and manoeuvre");
+  info.paper = "case file";
+  info.section = name;
+  info.equations = "Roitenberg (1943) (2.12)";
+  info.kind = CaseKind::exact;
+  info.reference = "the exact propagator (expm) on the piecewise-LTI form of (2.12) for " + manoeuvre_text +
+                   "; expm is not judged against itself";
+  out.info = info;
+  out.instrument = p;
+  out.manoeuvre = m;
+  out.x0 = x0;
+  out.t_end = t_end;
+  out.intervals = static_cast<int>(intervals);
+  return out;
+}
+
+}  // namespace
+
+CaseFileSpec load_case_spec(const fs::path& file) {
+  return parse_case_spec(read_file(file, "case file"), file.string(), file.parent_path());
+}
+
+}  // namespace gyro
