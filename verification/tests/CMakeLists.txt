@@ -54,8 +54,9 @@ foreach(item RANGE 1 21)
   set_tests_properties(cli_safety.${item} PROPERTIES LABELS cli)
 endforeach()
 # Every shipped case file verifies with every solver (the recorded tracks: ~200 segments each,
-# 10-20 s in a Release build, so left out of the sanitizer builds).
-if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
+# 10-20 s in a Release build).  The files' numbers, not the compiler, are under test: one
+# build checks them (GCC, no sanitizer), which keeps CI's clang and sanitizer jobs short.
+if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME examples.cases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples_cases_test.sh $<TARGET_FILE:gyrobench>
            ${PROJECT_SOURCE_DIR}/examples/cases)
   set_tests_properties(examples.cases PROPERTIES TIMEOUT 600 LABELS "slow;cli")
