@@ -6,6 +6,8 @@
 // not reach an error), a CV that is not finite is 0 (one repetition has no spread).
 #include "gyrobench/results/json.hpp"
 
+#include "read_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -244,14 +246,7 @@ BenchDocument parse_google_benchmark(std::string_view text, const std::string& n
 }
 
 BenchDocument read_google_benchmark(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ResultsError(path + " is a folder; give the benchmark JSON file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ResultsError(path + ": cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ResultsError(path + ": read error");
-  return parse_google_benchmark(ss.str(), path);
+  return parse_google_benchmark(read_results_file(path), path);
 }
 
 }  // namespace gyro

@@ -1,8 +1,11 @@
 #include "gyrobench/results/json.hpp"
 
+#include "read_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -128,7 +131,11 @@ Doc parse_document(std::string_view text, const std::string& name) {
   }
 }
 
-std::string read_text(const std::string& path) {
+}  // namespace
+
+std::string read_results_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ResultsError(path + " is a folder; give the JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ResultsError(path + ": cannot be read");
   std::ostringstream ss;
@@ -136,8 +143,6 @@ std::string read_text(const std::string& path) {
   if (in.bad()) throw ResultsError(path + ": read error");
   return ss.str();
 }
-
-}  // namespace
 
 std::string_view verdict_name(Verdict v) {
   switch (v) {
@@ -562,7 +567,9 @@ std::string sweep_document_json(const SweepDocument& d) { return json(d).dump(1)
 SweepDocument parse_sweep_document(std::string_view text, const std::string& name) {
   return parse_document<SweepDocument>(text, name);
 }
-SweepDocument read_sweep_document(const std::string& path) { return parse_sweep_document(read_text(path), path); }
+SweepDocument read_sweep_document(const std::string& path) {
+  return parse_sweep_document(read_results_file(path), path);
+}
 
 void to_json(json& j, const BenchRow& r) {
   json o = json{{"case", r.case_id}, {"solver", r.solver}, {"rung", r.rung}};
@@ -617,6 +624,8 @@ VerifyDocument parse_verify_document(std::string_view text, const std::string& n
   return parse_document<VerifyDocument>(text, name);
 }
 
-VerifyDocument read_verify_document(const std::string& path) { return parse_verify_document(read_text(path), path); }
+VerifyDocument read_verify_document(const std::string& path) {
+  return parse_verify_document(read_results_file(path), path);
+}
 
 }  // namespace gyro

@@ -155,10 +155,12 @@ const toml::table* table_at(const toml::table& root, const char* key, const std:
   return n->as_table();
 }
 
+const std::vector<std::string> kInstrumentKeys = {"model",         "s", "damping_time_min", "k", "r", "free_period_min",
+                                                  "schuler_tuned", "g"};
+
 // Roitenberg's vertical (2.12) from its parameters or from the designer's quantities.
 VerticalParams instrument(const toml::table& root, const std::string& name) {
-  const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]",
-                  {"model", "s", "damping_time_min", "k", "r", "free_period_min", "schuler_tuned", "g"});
+  const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]", kInstrumentKeys);
   if (auto m = in.text("model")) in.require(*m == "roitenberg-vertical", "model", "must be \"roitenberg-vertical\"");
   VerticalParams p;
   p.g = in.number("g", constants::roitenberg_g);
@@ -182,8 +184,7 @@ VerticalParams instrument(const toml::table& root, const std::string& name) {
 
 // r from whichever of r, free_period_min and schuler_tuned the file gives (needs k, g and R).
 double stiffness(const toml::table& root, const std::string& name, const VerticalParams& p) {
-  const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]",
-                  {"model", "s", "damping_time_min", "k", "r", "free_period_min", "schuler_tuned", "g"});
+  const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]", kInstrumentKeys);
   if (auto r = in.number("r")) {
     in.require(*r > 0, "r", "must be > 0 (the spring stiffness over 2H, 1/s)");
     return *r;
