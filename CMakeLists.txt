@@ -141,7 +141,8 @@ add_library(gyro_report
   report/document.cpp
   report/gnuplot.cpp
   report/spawn.cpp
-  report/report_files.cpp)
+  report/report_files.cpp
+  report/study_report.cpp)
 target_link_libraries(gyro_report PUBLIC gyro_results PRIVATE fmt::fmt)
 
 add_library(gyro_verification
@@ -149,6 +150,7 @@ add_library(gyro_verification
   verification/case_registry.cpp
   verification/case_file.cpp
   verification/case_file_spec.cpp
+  verification/study.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp
   verification/cases_roitenberg_asymptotic.cpp
@@ -182,6 +184,7 @@ add_library(gyro_cli
   cli/cmd_report.cpp
   cli/cmd_ballistic.cpp
   cli/cmd_sweep.cpp
+  cli/cmd_study.cpp
   cli/environment.cpp
   cli/output.cpp)
 target_link_libraries(gyro_cli PUBLIC gyro_verification gyro_report Threads::Threads PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -48,5 +48,6 @@ Action add_verify(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_ballistic(CLI::App& app);
 Action add_sweep(CLI::App& app);
+Action add_study(CLI::App& app);
 
 }  // namespace gyro::cli

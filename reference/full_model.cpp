@@ -77,6 +77,11 @@ Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in, std::sh
                              const State4& x0, std::vector<double> times, Start start) {
   if (!(in.a > 0 && in.b > 0 && in.c1 > 0 && in.c2 > 0))
     throw std::invalid_argument("(2.11): the inertia terms A, B, C1, C2 must be > 0");
+  // A speed step is an impulse in (2.11)'s forcing: the nutation's response to it is not the
+  // precession's jump of γ, and this model has no jump of its own.
+  if (!m->speed_jumps().empty())
+    throw std::invalid_argument("(2.11): a manoeuvre with an instantaneous speed change is not supported; "
+                                "give the acceleration a duration");
   // The precession model supplies f(t) = rhs(0, t) and f'(t) = ∂f/∂t at x = 0.
   auto prec = std::make_shared<PrecessionModel>(p, m);
   const Eigen::Matrix<double, 8, 4> B = forcing_map(in);

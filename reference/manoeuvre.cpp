@@ -16,6 +16,8 @@ SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0, std::vecto
     if (!(s.duration > 0)) throw std::invalid_argument("manoeuvre segment durations must be > 0");
     if (!std::isfinite(s.duration) && i + 1 != segs_.size())
       throw std::invalid_argument("only the last manoeuvre segment may be unbounded");
+    if (!std::isfinite(s.speed_jump)) throw std::invalid_argument("a manoeuvre's speed jump must be finite");
+    v += s.speed_jump;
     start_.push_back(t);
     v_start_.push_back(v);
     psi_start_.push_back(psi);
@@ -51,6 +53,13 @@ InputSample SegmentManoeuvre::at(double t, double hint) const {
 
 std::vector<double> SegmentManoeuvre::boundaries() const {
   return std::vector<double>(start_.begin() + 1, start_.end());
+}
+
+std::vector<std::pair<double, double>> SegmentManoeuvre::speed_jumps() const {
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < segs_.size(); ++i)
+    if (segs_[i].speed_jump != 0) out.emplace_back(start_[i], segs_[i].speed_jump);
+  return out;
 }
 
 std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,

@@ -228,6 +228,13 @@ Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentMa
   Problem<4> pr = base_problem(p, m, x0, std::move(times), form);
   pr.t0 = m->t0();
   pr.breakpoints = m->boundaries();
+  // Roitenberg (2.12): γ' = … − k v'/g, so a speed step Δv makes γ jump by −k Δv/g (the limit of
+  // (5.6)–(5.9) as the acceleration's duration goes to 0); the other equations see v only, not v'.
+  for (const auto& [t, dv] : m->speed_jumps()) {
+    State4 d{};
+    d[GAMMA] = -p.k * dv / p.g;
+    pr.jumps.push_back({t, d});
+  }
   const double t_end = pr.times.empty() ? pr.t0 : pr.times.back();
   pr.lti = lti_form(p, *m, std::max(t_end, pr.t0), form);
   return pr;

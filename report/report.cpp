@@ -54,15 +54,6 @@ struct CaseSection {
 };
 
 // A stored figure as the report will draw it: its series well formed, its stem a file name.
-void check_figure(const Figure& f, const std::string& stem) {
-  if (!is_file_name_part(stem))
-    throw ReportInputError("figure '" + stem + "': its case id or name cannot be a file name");
-  for (const auto& s : f.series)
-    if (s.x.size() != s.y.size())
-      throw ReportInputError("figure '" + stem + "': series '" + s.label + "' has " + std::to_string(s.x.size()) +
-                             " x values and " + std::to_string(s.y.size()) + " y values");
-}
-
 class Builder {
  public:
   Builder(const VerifyDocument& d, Report& r) : doc_(d), out_(r) {}
@@ -373,7 +364,7 @@ void write_report(const Report& report, const fs::path& dir, FigureRenderer& ren
   }
   for (const auto& [name, text] : report.files) write_file(dir / name, text);
   write_file(dir / "index.md", report.doc.markdown());
-  write_file(dir / "index.html", report.doc.html("gyrobench report"));
+  write_file(dir / "index.html", report.doc.html(report.title));
   for (const auto& ref : report.doc.references())
     if (!fs::exists(dir / ref)) throw std::runtime_error("figure " + ref + " is on the page but was not drawn");
 }

@@ -1,5 +1,7 @@
 #include "report_files.hpp"
 
+#include "gyrobench/report/report.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +19,15 @@ void write_file(const std::filesystem::path& path, std::string_view text) {
   const bool closed = std::fclose(f) == 0;
   if (!wrote || !closed)
     throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(wrote ? errno : write_errno));
+}
+
+void check_figure(const Figure& f, const std::string& stem) {
+  if (!is_file_name_part(stem))
+    throw ReportInputError("figure '" + stem + "': its case id or name cannot be a file name");
+  for (const auto& s : f.series)
+    if (s.x.size() != s.y.size())
+      throw ReportInputError("figure '" + stem + "': series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                             " x values and " + std::to_string(s.y.size()) + " y values");
 }
 
 }  // namespace gyro::report

@@ -95,6 +95,20 @@ void require_array(const json& j, const char* key, std::vector<T>& out) {
 
 namespace {
 
+// The environment a document was made in: an object of strings, absent when empty.
+void put_environment(json& o, const std::vector<std::pair<std::string, std::string>>& env) {
+  if (env.empty()) return;
+  json e = json::object();
+  for (const auto& [k, v] : env) e[k] = v;
+  o["environment"] = e;
+}
+void get_environment(const json& j, std::vector<std::pair<std::string, std::string>>& env) {
+  const auto it = j.find("environment");
+  if (it == j.end()) return;
+  if (!it->is_object()) throw ResultsError("field 'environment' must be an object of strings");
+  for (const auto& [k, v] : it->items()) env.emplace_back(k, as<std::string>(v, "environment"));
+}
+
 json named_values(const std::vector<std::pair<std::string, double>>& v, const char* what) {
   json o = json::object();
   for (const auto& [k, x] : v) o[k] = finite(what, x);
@@ -450,11 +464,7 @@ void from_json(const json& j, SolverRecord& s) {
 
 void to_json(json& j, const VerifyDocument& d) {
   json o = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
-  if (!d.environment.empty()) {
-    json e = json::object();
-    for (const auto& [k, v] : d.environment) e[k] = v;
-    o["environment"] = e;
-  }
+  put_environment(o, d.environment);
   o["solvers"] = d.solvers;
   o["cases"] = d.cases;
   o["checks"] = d.checks;
@@ -464,10 +474,7 @@ void to_json(json& j, const VerifyDocument& d) {
 
 void from_json(const json& j, VerifyDocument& d) {
   check_schema(j, kVerifySchema);
-  if (const auto it = j.find("environment"); it != j.end()) {
-    if (!it->is_object()) throw ResultsError("field 'environment' must be an object of strings");
-    for (const auto& [k, v] : it->items()) d.environment.emplace_back(k, as<std::string>(v, "environment"));
-  }
+  get_environment(j, d.environment);
   if (j.contains("solvers")) require_array(j, "solvers", d.solvers);
   if (j.contains("cases")) require_array(j, "cases", d.cases);
   require_array(j, "checks", d.checks);
@@ -616,6 +623,34 @@ void from_json(const json& j, BenchDocument& d) {
 std::string bench_document_json(const BenchDocument& d) { return json(d).dump(1) + '\n'; }
 BenchDocument parse_bench_document(std::string_view text, const std::string& name) {
   return parse_document<BenchDocument>(text, name);
+}
+
+void to_json(json& j, const StudyDocument& d) {
+  json o = json{{"schema", kStudySchema}, {"schema_version", kSchemaVersion}};
+  put_environment(o, d.environment);
+  o["case"] = d.c;
+  o["summary"] = named_values(d.summary, "summary");
+  o["notes"] = d.notes;
+  json t = json::array();
+  for (double x : d.targets) t.push_back(finite("targets", x));
+  o["targets"] = t;
+  o["rows"] = d.rows;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+}
+
+void from_json(const json& j, StudyDocument& d) {
+  check_schema(j, kStudySchema);
+  get_environment(j, d.environment);
+  require(j, "case", d.c);
+  get_named_values(j, "summary", d.summary);
+  get(j, "notes", d.notes);
+  get(j, "targets", d.targets);
+  require_array(j, "rows", d.rows);
+}
+
+std::string study_document_json(const StudyDocument& d) { return json(d).dump(1) + '\n'; }
+StudyDocument parse_study_document(std::string_view text, const std::string& name) {
+  return parse_document<StudyDocument>(text, name);
 }
 
 std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }

@@ -6,6 +6,7 @@
 
 #include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/manoeuvre.hpp"
+#include "gyrobench/reference/roitenberg_closed_forms.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -208,7 +209,7 @@ std::vector<ManoeuvreSegment> segments(const toml::node& n, const std::string& n
     const toml::table* t = (*arr)[i].as_table();
     if (!t) parent.require(false, "segment", "must hold tables ([[manoeuvre.segment]])");
     const Reader s(*t, name, fmt::format("[[manoeuvre.segment]] {}", i + 1),
-                   {"duration_s", "turn_rate", "turn_rate_deg_s", "accel", "roll_period_s", "roll_amp"});
+                   {"duration_s", "turn_rate", "turn_rate_deg_s", "accel", "roll_period_s", "roll_amp", "speed_jump"});
     ManoeuvreSegment seg;
     const bool last = i + 1 == arr->size();
     if (auto d = s.number("duration_s")) {
@@ -220,6 +221,7 @@ std::vector<ManoeuvreSegment> segments(const toml::node& n, const std::string& n
     s.require(!(s.has("turn_rate") && s.has("turn_rate_deg_s")), "turn_rate", "and turn_rate_deg_s: give one");
     seg.turn_rate = s.has("turn_rate") ? s.required("turn_rate") : s.number("turn_rate_deg_s", 0) * kDeg;
     seg.accel = s.number("accel", 0);
+    seg.speed_jump = s.number("speed_jump", 0);  // at the segment's start: γ jumps by −kΔv/g
     if (auto T = s.number("roll_period_s")) {
       s.require(*T > 0, "roll_period_s", "must be > 0 (the orbital period 2 pi/m, s)");
       seg.roll_freq = 2 * std::numbers::pi / *T;
@@ -380,9 +382,17 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   if (const toml::table* i = table_at(root, "initial", name, false)) {
     const Reader init(
         *i, name, "[initial]",
-        {"alpha", "beta", "gamma", "delta", "alpha_arcmin", "beta_arcmin", "gamma_arcmin", "delta_arcmin"});
+        {"alpha", "beta", "gamma", "delta", "alpha_arcmin", "beta_arcmin", "gamma_arcmin", "delta_arcmin", "settled"});
     const char* names[] = {"alpha", "beta", "gamma", "delta"};
-    for (int k = 0; k < 4; ++k) {
+    if (init.boolean("settled").value_or(false)) {
+      for (const char* k : names)
+        init.require(!init.has(k) && !init.has((std::string(k) + "_arcmin").c_str()), "settled",
+                     "gives the whole initial state: no alpha ... delta beside it");
+      // Settled on a straight run at the start's speed and course: the equilibrium (3.7), (3.8).
+      const InputSample in0 = m->at(m->t0());
+      x0 = roitenberg::speed_deviation(p, in0.psi, in0.v);
+    }
+    for (int k = 0; k < 4 && !init.boolean("settled").value_or(false); ++k) {
       const std::string am = std::string(names[k]) + "_arcmin";
       init.require(!(init.has(names[k]) && init.has(am.c_str())), names[k], "is given twice (rad and arcmin)");
       x0[static_cast<std::size_t>(k)] =
@@ -392,6 +402,18 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   const Reader o(*table_at(root, "output", name, true), name, "[output]", {"t_end_s", "intervals"});
   const double t0 = m->t0(), t_end = o.required("t_end_s");
   o.require(t_end > t0, "t_end_s", fmt::format("must be after the manoeuvre's start ({} s)", t0));
+  // Speed along the track (Roitenberg's v) is a magnitude: a segment or a jump that takes it
+  // below 0 before t_end describes no ship.
+  for (std::size_t i = 0; i < m->segments().size() && m->segment_start(i) < t_end; ++i) {
+    const ManoeuvreSegment& sg = m->segments()[i];
+    const double end = std::min(t_end, m->segment_start(i) + sg.duration);
+    const double v0 = m->speed_at_start(i), v1 = v0 + sg.accel * (end - m->segment_start(i));
+    if (v0 < 0 || v1 < 0)
+      throw CaseFileError(
+          fmt::format("{}: segment {}: the speed becomes negative (v = {:.6g} m/s at its start, {:.6g} at {:.6g} s): "
+                      "the speed along the track must stay >= 0",
+                      name, i + 1, v0, v1, end));
+  }
   const double intervals = o.number("intervals", 200);
   o.require(intervals >= 1 && intervals <= 1e5 && intervals == std::floor(intervals), "intervals",
             "must be a whole number from 1 to 100000");

@@ -36,6 +36,8 @@ gyro_test(test_report unit)
 target_link_libraries(test_report PRIVATE gyro_report)  # anchor_of: the contents must link
 gyro_test(test_report_doc unit)
 target_link_libraries(test_report_doc PRIVATE gyro_report)
+gyro_test(test_study unit)
+target_link_libraries(test_study PRIVATE gyro_report)
 gyro_test(test_report_library unit)
 target_link_libraries(test_report_library PRIVATE gyro_report)
 target_compile_definitions(test_report PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -45,7 +47,7 @@ set_source_files_properties(test_rosenbrock_coefficients.cpp PROPERTIES COMPILE_
 
 # The command line's contract, one ctest test per section (cli.usage, cli.report, ...), and the
 # bad-input campaign's regression checks, one per item (cli_safety.1 ... cli_safety.21).
-foreach(section usage run-json ballistic sweeps report-refusals report case-file)
+foreach(section usage run-json ballistic sweeps report-refusals report case-file study)
   add_test(NAME cli.${section} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gyrobench> ${section})
   set_tests_properties(cli.${section} PROPERTIES LABELS cli)
 endforeach()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The command line's contract: exit codes and one-line messages for bad input, and the JSON
 # field names that other tools read.  Usage: cli_test.sh path/to/gyrobench [SECTION]: with
-# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report, case-file), that one alone (ctest
+# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report, case-file, study), that one alone (ctest
 # runs each as its own test, cli.SECTION).
 set -u
 bin=$1
@@ -143,6 +143,33 @@ expect 2 "cannot be read" -- run --case-file "$cf/none.toml" --solver dopri5
 expect 2 "not both" -- run r3-fixed-base --case-file "$ex/r4-rolling.toml" --solver dopri5
 expect 2 "which case?" -- run --solver dopri5
 rm -rf "$cf"
+fi
+if want study; then
+# gyrobench study: the folder written whole, its figures drawn, its summary in study.json; a bad
+# case file or a folder that is not ours refused before any work, with nothing written.
+ex=$(dirname "$0")/../../examples/cases
+sd=$(mktemp -d)
+if command -v gnuplot >/dev/null; then
+  expect 0 "written to" -- study "$ex/zigzag-20-20.toml" --out "$sd/zz" --solver 'dopri5' --repetitions 1
+  for f in index.md index.html study.json deviations.csv costs.csv cheapest.csv figures/zigzag-20-20-deviations.png \
+           figures/zigzag-20-20-work-precision.png .gyrobench-report; do
+    [ -s "$sd/zz/$f" ] || { echo "FAIL: study: $f missing or empty"; fail=1; }
+  done
+  grep -q '"schema": "gyrobench.study"' "$sd/zz/study.json" || { echo "FAIL: study.json lacks its schema"; fail=1; }
+  grep -q '"W_m_inf_arcmin"' "$sd/zz/study.json" || { echo "FAIL: study.json lacks W_m_inf_arcmin"; fail=1; }
+  # Again over its own folder: replaced (it is ours).
+  expect 0 "written to" -- study "$ex/zigzag-20-20.toml" --out "$sd/zz" --solver 'expm' --repetitions 1
+fi
+mkdir "$sd/mine" && echo keep > "$sd/mine/notes.txt"
+expect 2 "" -- study "$ex/zigzag-20-20.toml" --out "$sd/mine" --solver expm
+[ "$(ls -A "$sd/mine")" = notes.txt ] || { echo "FAIL: study touched a folder that is not ours"; fail=1; }
+printf '[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[manoeuvre]\nspeed = 5\n[output]\nt_end = 10\n' > "$sd/bad.toml"
+expect 2 "bad.toml:8:1: unknown key 't_end' in .output. (did you mean 't_end_s'?)" -- study "$sd/bad.toml" --out "$sd/new"
+[ ! -e "$sd/new" ] || { echo "FAIL: study wrote a folder for a bad case file"; fail=1; }
+expect 2 "no solver matches" -- study "$ex/zigzag-20-20.toml" --out "$sd/new" --solver 'nope*'
+expect 2 "must be in (0, 1)" -- study "$ex/zigzag-20-20.toml" --out "$sd/new" --target 2
+expect 2 "required" -- study --out "$sd/new"
+rm -rf "$sd"
 fi
 [ $ran = 1 ] || { echo "FAIL: no section '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli: all checks passed${only:+ ($only)}"

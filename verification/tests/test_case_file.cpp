@@ -5,11 +5,13 @@
 
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/verify.hpp"
 #include "gyrobench/verification/verify_run.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -141,6 +143,71 @@ TEST(CaseFile, TrackIsTheManoeuvreItSamples) {
   fs::remove_all(dir);
 }
 
+// An instantaneous speed change is the limit of a short acceleration (Roitenberg §5, (5.6)–(5.9)
+// as t1 → 0): with the speed stepping by dv and γ jumping by −k dv/g, the jump case is matched
+// by an acceleration dv/τ over τ, with a difference O(τ) — halving τ halves it (order 1 ± 0.1:
+// the first term of the expansion in τ, measured over τ = 4, 2, 1 s against the free rates
+// sqrt(kr) = 0.02, s = 0.01 1/s, so τ·rate ≤ 0.08 and the next term is ≤ 8% of the first).
+// Every solver applies the jump: dopri5 at rtol 1e-10 agrees with expm within verify's adaptive
+// bound (≤ 1e-8 of the scale at this run's ~100 steps).
+TEST(CaseFile, SpeedJumpIsTheLimitOfAShortAcceleration) {
+  const std::string head =
+      "[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[output]\nt_end_s = 600\nintervals = 60\n"
+      "[manoeuvre]\nspeed = 5\ncourse_deg = 30\n";
+  const fs::path base = fs::temp_directory_path();
+  const auto jump = parse_case_file(head +
+                                        "[[manoeuvre.segment]]\nduration_s = 100\n[[manoeuvre.segment]]\n"
+                                        "speed_jump = 3\nturn_rate_deg_s = 0.5\n",
+                                    "j.toml", base);
+  const auto jr = gyro::build_case(*jump.c);
+  const auto a = jr->run("expm", {}, false);
+  ASSERT_EQ(a.status, gyro::SolveStatus::ok);
+  const double scale = jr->state_scale();
+  std::vector<double> diffs;
+  for (double tau : {4.0, 2.0, 1.0}) {
+    const std::string acc = std::to_string(3.0 / tau);
+    const auto ramp = parse_case_file(head + "[[manoeuvre.segment]]\nduration_s = " + std::to_string(100 - tau) +
+                                          "\n[[manoeuvre.segment]]\nduration_s = " + std::to_string(tau) +
+                                          "\naccel = " + acc + "\n[[manoeuvre.segment]]\nturn_rate_deg_s = 0.5\n",
+                                      "r.toml", base);
+    const auto b = gyro::build_case(*ramp.c)->run("expm", {}, false);
+    ASSERT_EQ(b.status, gyro::SolveStatus::ok);
+    diffs.push_back(max_abs_diff(a.numeric, b.numeric) / scale);
+  }
+  for (std::size_t i = 1; i < diffs.size(); ++i) {
+    const double order = std::log2(diffs[i - 1] / diffs[i]);
+    std::printf("speed jump against a ramp: difference %.3e -> %.3e, order %.3f\n", diffs[i - 1], diffs[i], order);
+    EXPECT_NEAR(order, 1.0, 0.1) << diffs[i - 1] << " -> " << diffs[i];
+  }
+  EXPECT_LT(diffs.back(), 0.05);  // and the difference is small on the state's own scale
+  gyro::SolverOptions o;
+  o.rtol = 1e-10;
+  o.atol = 1e-10 * scale;
+  const auto d = jr->run("dopri5", o, false);
+  ASSERT_EQ(d.status, gyro::SolveStatus::ok);
+  EXPECT_LE(max_abs_diff(a.numeric, d.numeric),
+            gyro::adaptive_error_bound(1e-10, d.counters.steps_accepted, 4) * scale);
+}
+
+// `settled = true` starts on the equilibrium of a straight run (3.7), (3.8): on a straight run
+// nothing moves (every output equals the start to rounding: 1e-12 of the state's scale, expm's
+// own bound), and the start is not zero (the Earth rate and the speed tilt a damped vertical).
+TEST(CaseFile, SettledStartIsTheStraightRunEquilibrium) {
+  const auto c = parse_case_file(
+      "[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[earth]\nlatitude_deg = 60\n[manoeuvre]\nspeed = 8\n"
+      "course_deg = 45\n[initial]\nsettled = true\n[output]\nt_end_s = 900\nintervals = 30\n",
+      "s.toml", fs::temp_directory_path());
+  const auto run = gyro::build_case(*c.c);
+  const auto a = run->run("expm", {}, false);
+  ASSERT_EQ(a.status, gyro::SolveStatus::ok);
+  double start = 0;
+  for (double x : a.numeric.states.front()) start = std::max(start, std::abs(x));
+  EXPECT_GT(start, 1e-4);  // U cos φ / r = 1.8e-3 rad for the gyros
+  gyro::Trajectory first = a.numeric;
+  for (auto& x : first.states) x = a.numeric.states.front();
+  EXPECT_LE(max_abs_diff(a.numeric, first), 1e-12 * run->state_scale());
+}
+
 // Bad input: one line with the file, line and column where there is one, and what is wrong.
 TEST(CaseFile, BadInputIsOneLine) {
   const std::string m = kMinimal;
@@ -169,6 +236,11 @@ TEST(CaseFile, BadInputIsOneLine) {
       {with("[output]", "[output\n"), "case.toml:8:8: "},  // a TOML syntax error, with its place
       {with("speed = 5", "track = \"nope.csv\""), "nope.csv: cannot be read (track)"},
       {"solvers = \"dopri5\"\n" + m, "must be an array of solver ids"},
+      // Speed along the track is a magnitude: a jump or a deceleration below 0 is refused.
+      {m + "[[manoeuvre.segment]]\nduration_s = 10\n[[manoeuvre.segment]]\nspeed_jump = -6\n",
+       "segment 2: the speed becomes negative (v = -1 m/s at its start"},
+      {m + "[[manoeuvre.segment]]\naccel = -0.1\n", "segment 1: the speed becomes negative"},
+      {m + "[initial]\nsettled = true\nalpha = 1e-3\n", "[initial].settled gives the whole initial state"},
       // Found by fuzz_case_file: an integer no double holds exactly (toml++ refuses to convert
       // it; it was an uncaught bad_optional_access), and a raw CR inside toml++'s own message.
       {m + "[earth]\nlatitude_deg = 4888888888888888885\n", "[earth].latitude_deg must be in [-90, 90]"},

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace gyro {
@@ -27,6 +28,9 @@ struct ManoeuvreSegment {
   double accel = 0;                                           // dv/dt, m/s²
   double roll_freq = 0;                                       // m, rad/s
   double roll_amp = 0;                                        // ϑ/g, dimensionless
+  // An instantaneous change of speed at the segment's start, m/s (the limit q t1 → 0 of a short
+  // acceleration, Roitenberg §5): the speed steps, the state jumps (make_problem).
+  double speed_jump = 0;
 };
 
 class SegmentManoeuvre {
@@ -44,6 +48,8 @@ class SegmentManoeuvre {
   const std::vector<ManoeuvreSegment>& segments() const { return segs_; }
   // Interior segment boundaries (the instants where inputs have kinks).
   std::vector<double> boundaries() const;
+  // The instants of the speed jumps and their sizes Δv (m/s), in time order.
+  std::vector<std::pair<double, double>> speed_jumps() const;
   double t0() const { return t0_; }
 
  private:

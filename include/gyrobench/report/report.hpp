@@ -41,12 +41,17 @@ struct Report {
   Doc doc;                                                 // index.md and index.html
   std::vector<std::pair<std::string, std::string>> files;  // file name → text (CSV, JSON)
   std::vector<PlannedFigure> figures;                      // drawn into figures/
+  std::string title = "gyrobench report";                  // index.html's title
 };
 
 // The report of these results.  `renderer_version` names what will draw the figures (for the
 // environment table).  Throws ReportInputError for results it cannot render.
 Report build_report(const VerifyDocument& results, const BenchDocument* bench = nullptr,
                     const std::string& renderer_version = {});
+
+// The study of one case (gyrobench study): its deviations and their largest values, the §7
+// bound beside them, and the cheapest solver to each accuracy target, from a StudyDocument.
+Report build_study_report(const StudyDocument& study, const std::string& renderer_version = {});
 
 // Called before each figure is drawn: (figures drawn so far, all figures, the stem).
 using FigureProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;

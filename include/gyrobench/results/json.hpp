@@ -9,6 +9,8 @@
 //    "threads": N, "summary": {...}, "samples": [SweepSample...]}
 //   {"schema": "gyrobench.bench", "schema_version": 1, "source": FILE, "context": {...},
 //    "rows": [BenchRow...]}
+//   {"schema": "gyrobench.study", "schema_version": 1, "environment": {...}, "case": CaseRecord,
+//    "summary": {...}, "notes": [...], "targets": [...], "rows": [BenchRow...]}
 //
 // The README's "Results schema" lists every field with its unit.
 #pragma once
@@ -28,6 +30,7 @@ inline constexpr const char* kVerifySchema = "gyrobench.verify";
 inline constexpr const char* kSweepSchema = "gyrobench.sweep";
 inline constexpr const char* kRunSchema = "gyrobench.run";
 inline constexpr const char* kBenchSchema = "gyrobench.bench";
+inline constexpr const char* kStudySchema = "gyrobench.study";
 
 // Stored results that cannot be read: one line naming the file and the problem.
 class ResultsError : public std::runtime_error {
@@ -69,6 +72,8 @@ void to_json(nlohmann::ordered_json& j, const BenchRow& r);
 void from_json(const nlohmann::ordered_json& j, BenchRow& r);
 void to_json(nlohmann::ordered_json& j, const BenchDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, BenchDocument& d);
+void to_json(nlohmann::ordered_json& j, const StudyDocument& d);  // with "schema" and "schema_version"
+void from_json(const nlohmann::ordered_json& j, StudyDocument& d);
 
 // nlohmann's exception message without its tag ("[json.exception.parse_error.101] ").
 std::string untagged(const std::exception& e);
@@ -92,6 +97,8 @@ SweepDocument parse_sweep_document(std::string_view text, const std::string& nam
 SweepDocument read_sweep_document(const std::string& path);
 std::string bench_document_json(const BenchDocument& d);
 BenchDocument parse_bench_document(std::string_view text, const std::string& name);
+std::string study_document_json(const StudyDocument& d);
+StudyDocument parse_study_document(std::string_view text, const std::string& name);
 
 // Google Benchmark's own JSON (--benchmark_out of gyro_benchmarks) read into the schema: the
 // wp/<case>/<solver>/<rung> runs, their median CPU time and CV (Google Benchmark's aggregates

@@ -201,4 +201,18 @@ struct BenchDocument {
   std::vector<BenchRow> rows;
 };
 
+// A study of one case (gyrobench study): the case, its deviations against time (the case's
+// figures), the summary of what it measured (named values in the units their names say: _arcmin,
+// _m_s, _s), what each number means or why one is absent (notes), and every solver's work
+// against the error it reached (one row per rung; the cheapest per accuracy target is derived
+// from them by the report).
+struct StudyDocument {
+  std::vector<std::pair<std::string, std::string>> environment;
+  CaseRecord c;
+  std::vector<std::pair<std::string, double>> summary;
+  std::vector<std::string> notes;
+  std::vector<double> targets;  // the accuracy targets the cost rows were searched for
+  std::vector<BenchRow> rows;
+};
+
 }  // namespace gyro
