@@ -150,6 +150,7 @@ add_library(gyro_verification
   verification/case_registry.cpp
   verification/case_file.cpp
   verification/case_file_spec.cpp
+  verification/case_file_gyroframe.cpp
   verification/study.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp

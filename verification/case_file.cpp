@@ -2,6 +2,8 @@
 // vertical (2.12) whose reference is the exact propagator.
 #include "gyrobench/verification/case_file.hpp"
 
+#include "case_file_reader.hpp"
+
 #include "gyrobench/reference/vertical_model.hpp"
 #include "gyrobench/verification/problem_case.hpp"
 #include "reference_solvers.hpp"
@@ -30,6 +32,7 @@ class FileCase : public FunctionCase {
 }  // namespace
 
 LoadedCase make_file_case(const CaseFileSpec& spec) {
+  if (spec.gyroframe) return case_file_detail::make_gyroframe_file_case(spec);
   const VerticalParams p = spec.instrument;
   const auto m = spec.manoeuvre;
   const State4 x0 = spec.x0;

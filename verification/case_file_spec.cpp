@@ -4,6 +4,8 @@
 // is and the nearest valid key.
 #include "gyrobench/verification/case_file.hpp"
 
+#include "case_file_reader.hpp"
+
 #include "gyrobench/reference/constants.hpp"
 #include "gyrobench/reference/manoeuvre.hpp"
 #include "gyrobench/reference/roitenberg_closed_forms.hpp"
@@ -28,133 +30,7 @@ using roitenberg::VerticalParams;
 
 namespace {
 
-constexpr double kDeg = constants::deg;
-constexpr double kArcmin = constants::arcmin;
-
-std::string read_file(const fs::path& file, const char* what) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) throw CaseFileError(file.string() + ": is a folder, not a " + what);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CaseFileError(file.string() + ": cannot be read (" + what + ")");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw CaseFileError(file.string() + ": read error");
-  return ss.str();
-}
-
-// A message from the file's own bytes (a quoted key, toml++'s "saw 'tr\r'") stays one line:
-// control characters are written as \xNN.
-std::string one_line(std::string_view s) {
-  std::string o;
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f)
-      o += fmt::format("\\x{:02X}", u);
-    else
-      o += c;
-  }
-  return o;
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// The keys a table holds, each read through here: an unknown key is an error at its place.
-class Reader {
- public:
-  Reader(const toml::table& t, std::string name, std::string where, std::vector<std::string> allowed)
-      : t_(t), name_(std::move(name)), where_(std::move(where)), allowed_(std::move(allowed)) {
-    for (auto&& [k, v] : t_) {
-      const std::string key(k.str());
-      if (std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end()) continue;
-      std::string best;
-      std::size_t d = 1000;
-      for (const auto& a : allowed_)
-        if (const std::size_t e = edit_distance(key, a); e < d) d = e, best = a;
-      throw CaseFileError(at(k.source()) + "unknown key '" + key + "' in " + where_ +
-                          (d <= std::max<std::size_t>(2, key.size() / 3) ? " (did you mean '" + best + "'?)"
-                                                                         : " (valid: " + list() + ")"));
-    }
-  }
-
-  bool has(const char* key) const { return t_.contains(key); }
-
-  std::optional<double> number(const char* key) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return std::nullopt;
-    if (!n->is_number()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a number");
-    // An integer is taken as the nearest double (toml++'s value<double>() refuses one that a
-    // double does not hold exactly, 4888888888888888885 say: found by fuzz_case_file).
-    const double x = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
-    if (!std::isfinite(x)) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be finite");
-    return x;
-  }
-  double number(const char* key, double fallback) const { return number(key).value_or(fallback); }
-  double required(const char* key) const {
-    if (auto x = number(key)) return *x;
-    throw CaseFileError(at(t_.source()) + where_ + " needs '" + key + "'");
-  }
-  std::optional<bool> boolean(const char* key) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return std::nullopt;
-    if (!n->is_boolean()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be true or false");
-    return n->value<bool>().value();
-  }
-  std::optional<std::string> text(const char* key) const {
-    const toml::node* n = t_.get(key);
-    if (!n) return std::nullopt;
-    if (!n->is_string()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a string");
-    return n->value<std::string>().value();
-  }
-  const toml::node* node(const char* key) const { return t_.get(key); }
-
-  // A check on a value read: `ok` or an error at the key's place.
-  void require(bool ok, const char* key, const std::string& why) const {
-    if (ok) return;
-    const toml::node* n = t_.get(key);
-    throw CaseFileError(at(n ? n->source() : t_.source()) + where_ + "." + key + " " + why);
-  }
-
-  std::string at(const toml::source_region& r) const {
-    return r.begin.line ? fmt::format("{}:{}:{}: ", name_, r.begin.line, r.begin.column) : name_ + ": ";
-  }
-
- private:
-  std::string list() const {
-    std::string s;
-    for (const auto& a : allowed_) s += (s.empty() ? "" : ", ") + a;
-    return s;
-  }
-  const toml::table& t_;
-  std::string name_, where_;
-  std::vector<std::string> allowed_;
-};
-
-const toml::table* table_at(const toml::table& root, const char* key, const std::string& name, bool required) {
-  const toml::node* n = root.get(key);
-  if (!n) {
-    if (required) throw CaseFileError(name + ": the file needs a [" + std::string(key) + "] table");
-    return nullptr;
-  }
-  if (!n->is_table()) {
-    const auto& r = n->source();
-    throw CaseFileError(
-        fmt::format("{}:{}:{}: '{}' must be a table ([{}])", name, r.begin.line, r.begin.column, key, key));
-  }
-  return n->as_table();
-}
+using namespace case_file_detail;
 
 const std::vector<std::string> kInstrumentKeys = {"model",         "s", "damping_time_min", "k", "r", "free_period_min",
                                                   "schuler_tuned", "g"};
@@ -162,7 +38,7 @@ const std::vector<std::string> kInstrumentKeys = {"model",         "s", "damping
 // Roitenberg's vertical (2.12) from its parameters or from the designer's quantities.
 VerticalParams instrument(const toml::table& root, const std::string& name) {
   const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]", kInstrumentKeys);
-  if (auto m = in.text("model")) in.require(*m == "roitenberg-vertical", "model", "must be \"roitenberg-vertical\"");
+  if (auto m = in.text("model")) in.require(*m == "roitenberg-vertical", "model", "must be \"roitenberg-vertical\" or \"gyroframe\"");
   VerticalParams p;
   p.g = in.number("g", constants::roitenberg_g);
   in.require(p.g > 0, "g", "must be > 0 (m/s^2)");
@@ -315,19 +191,9 @@ CaseFileSpec parse_case_spec(std::string_view text, const std::string& name, con
 
 namespace {
 
-CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs::path& base) {
-  toml::table root;
-  try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    const auto& r = e.source();
-    std::string what(e.description());
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw CaseFileError(fmt::format("{}:{}:{}: {}", name, r.begin.line, r.begin.column, what));
-  }
-  const Reader top(root, name, "the file",
-                   {"id", "title", "instrument", "earth", "manoeuvre", "initial", "output", "solvers"});
-  CaseFileSpec out;
+// Roitenberg's vertical: the instrument, the Earth, the manoeuvre and the initial state into
+// `out`; returns what the manoeuvre is, for the case's reference line.
+std::string vertical_part(const toml::table& root, const std::string& name, const fs::path& base, CaseFileSpec& out) {
   // ---- the instrument and the Earth ----------------------------------------------------------
   VerticalParams p = instrument(root, name);
   double radius = constants::roitenberg_R;
@@ -377,7 +243,7 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
                                                  std::move(list));
     manoeuvre_text = fmt::format("{} segment(s)", n);
   }
-  // ---- initial state, output times, solvers --------------------------------------------------
+  // ---- the initial state -----------------------------------------------------------------------
   State4 x0{};
   if (const toml::table* i = table_at(root, "initial", name, false)) {
     const Reader init(
@@ -399,21 +265,51 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
           init.has(am.c_str()) ? init.required(am.c_str()) * kArcmin : init.number(names[k], 0);
     }
   }
-  const Reader o(*table_at(root, "output", name, true), name, "[output]", {"t_end_s", "intervals"});
-  const double t0 = m->t0(), t_end = o.required("t_end_s");
-  o.require(t_end > t0, "t_end_s", fmt::format("must be after the manoeuvre's start ({} s)", t0));
-  // Speed along the track (Roitenberg's v) is a magnitude: a segment or a jump that takes it
-  // below 0 before t_end describes no ship.
-  for (std::size_t i = 0; i < m->segments().size() && m->segment_start(i) < t_end; ++i) {
-    const ManoeuvreSegment& sg = m->segments()[i];
-    const double end = std::min(t_end, m->segment_start(i) + sg.duration);
-    const double v0 = m->speed_at_start(i), v1 = v0 + sg.accel * (end - m->segment_start(i));
+  out.instrument = p;
+  out.manoeuvre = m;
+  out.x0 = x0;
+  return manoeuvre_text;
+}
+
+// Speed along the track (Roitenberg's v) is a magnitude: a segment or a jump that takes it below
+// 0 before t_end describes no ship.
+void check_speed(const SegmentManoeuvre& m, double t_end, const std::string& name) {
+  for (std::size_t i = 0; i < m.segments().size() && m.segment_start(i) < t_end; ++i) {
+    const ManoeuvreSegment& sg = m.segments()[i];
+    const double end = std::min(t_end, m.segment_start(i) + sg.duration);
+    const double v0 = m.speed_at_start(i), v1 = v0 + sg.accel * (end - m.segment_start(i));
     if (v0 < 0 || v1 < 0)
       throw CaseFileError(
           fmt::format("{}: segment {}: the speed becomes negative (v = {:.6g} m/s at its start, {:.6g} at {:.6g} s): "
                       "the speed along the track must stay >= 0",
                       name, i + 1, v0, v1, end));
   }
+}
+
+CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs::path& base) {
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    const auto& r = e.source();
+    std::string what(e.description());
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    throw CaseFileError(fmt::format("{}:{}:{}: {}", name, r.begin.line, r.begin.column, what));
+  }
+  const Reader top(root, name, "the file",
+                   {"id", "title", "instrument", "earth", "manoeuvre", "initial", "output", "solvers"});
+  CaseFileSpec out;
+  // Ishlinsky's gyroframe or Roitenberg's vertical: [instrument] model says which.
+  std::string manoeuvre_text;
+  const toml::node* model = table_at(root, "instrument", name, true)->get("model");
+  if (model && model->value<std::string>() == std::optional<std::string>("gyroframe"))
+    out.gyroframe = parse_gyroframe(root, name);
+  else
+    manoeuvre_text = vertical_part(root, name, base, out);
+  const Reader o(*table_at(root, "output", name, true), name, "[output]", {"t_end_s", "intervals"});
+  const double t0 = out.manoeuvre ? out.manoeuvre->t0() : 0.0, t_end = o.required("t_end_s");
+  o.require(t_end > t0, "t_end_s", fmt::format("must be after the manoeuvre's start ({} s)", t0));
+  if (out.manoeuvre) check_speed(*out.manoeuvre, t_end, name);
   const double intervals = o.number("intervals", 200);
   o.require(intervals >= 1 && intervals <= 1e5 && intervals == std::floor(intervals), "intervals",
             "must be a whole number from 1 to 100000");
@@ -436,14 +332,18 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   info.title = top.text("title").value_or("a case file's instrument and manoeuvre");
   info.paper = "case file";
   info.section = name;
-  info.equations = "Roitenberg (1943) (2.12)";
-  info.kind = CaseKind::exact;
-  info.reference = "the exact propagator (expm) on the piecewise-LTI form of (2.12) for " + manoeuvre_text +
-                   "; expm is not judged against itself";
+  if (out.gyroframe) {
+    info.equations = out.gyroframe->frame.moments == merkin::Moments::merkin ? "Merkin (1963) (5.1), (5.3)"
+                                                                               : "Merkin (1963) (5.1), (5.4)";
+    info.kind = CaseKind::invariant;
+    info.reference = gyroframe_reference_text();
+  } else {
+    info.equations = "Roitenberg (1943) (2.12)";
+    info.kind = CaseKind::exact;
+    info.reference = "the exact propagator (expm) on the piecewise-LTI form of (2.12) for " + manoeuvre_text +
+                     "; expm is not judged against itself";
+  }
   out.info = info;
-  out.instrument = p;
-  out.manoeuvre = m;
-  out.x0 = x0;
   out.t_end = t_end;
   out.intervals = static_cast<int>(intervals);
   return out;

@@ -23,30 +23,6 @@ using namespace merkin;
 using namespace gyroframe_case;
 using constants::deg;
 
-// ---- Ishlinsky's moments on the true-gravity model -------------------------------------------
-// The stationary equilibrium: γ = 0 and α = 0 by the second and third equations; β and c =
-// 2B cos ε/ml from the first and fourth: c (ω cos β − ω1 sin β) = g sin β,
-// c = R (ω sin β + ω1 cos β), with ω1 = U cos φ, ω = U sin φ at rest.  Solved by bisection.
-double ishlinsky_tilt(const Ellipsoid& E, double phi, double R) {
-  const double w1 = E.U * std::cos(phi), w = E.U * std::sin(phi);
-  auto f = [&](double b) {
-    const double c = R * (w * std::sin(b) + w1 * std::cos(b));
-    return c * (w * std::cos(b) - w1 * std::sin(b)) - E.g * std::sin(b);
-  };
-  // f(0) = R ω1 ω ≥ 0 and f(0.02) < 0: one root in between; at the equator and the pole
-  // (ω ω1 = 0) the root is β = 0 itself.
-  if (!(f(0.0) > 0)) return 0.0;
-  double lo = 0, hi = 0.02;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if ((f(mid) > 0) == (f(lo) > 0))
-      lo = mid;
-    else
-      hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
   const Ellipsoid E = case_ellipsoid(v);

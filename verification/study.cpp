@@ -137,6 +137,10 @@ double enclosing_circle_radius(const std::vector<std::array<double, 2>>& points)
 }
 
 StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
+  if (spec.gyroframe)
+    throw CaseInputError(spec.info.section +
+                         ": study covers Roitenberg's vertical (its deviations, section 7's bound, the exact "
+                         "reference); for the gyroframe use verify --case-file and run --case-file");
   const LoadedCase lc = make_file_case(spec);
   const std::unique_ptr<CaseRun> run = build_case(*lc.c);
   const SegmentManoeuvre& m = *spec.manoeuvre;

@@ -152,16 +152,21 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     return rows;
   }
   const double scale = run.state_scale();
+  // A numerical reference is known to u (relative): a solver's measured error may hold u of the
+  // reference's own, so u is added to every bound, and errors within 10 u are at the floor.
+  const double u = run.reference_uncertainty();
+  const double floor = std::max(kRoundoffFloor, 10 * u);
+  const std::string u_text = u > 0 ? fmt::format(" + reference uncertainty {:.1e}", u) : std::string();
   ErrorMetrics m;
   Counters c;
 
   if (s.kind == SolverKind::exact) {
     VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= " + fmt::format("{:.0e}", kExactTol);
+    r.rule = "rel linf <= " + fmt::format("{:.0e}", kExactTol) + u_text;
     if (measure(run, s, SolverOptions{}, r, m, c, false, nullptr, true)) {
       r.errors = m;
-      judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol);
-      r.verdict = m.linf_rel <= kExactTol ? Verdict::pass : Verdict::fail;
+      judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol + u);
+      r.verdict = m.linf_rel <= kExactTol + u ? Verdict::pass : Verdict::fail;
       r.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel);
     }
     r.counters = c;
@@ -170,7 +175,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     const std::size_t dim = run.state_names().size();
     // The bound of kAdaptiveTol for this run's accepted steps.
     auto judge = [&](VerifyRow& row) {
-      const double bound = adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, dim);
+      const double bound = adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, dim) + u;
       row.errors = m;
       judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
       row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
@@ -178,7 +183,8 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
                    " for " + std::to_string(c.steps_accepted) + " steps)";
     };
     VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
+    r.rule =
+        "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + u_text + " at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
     const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c, false, nullptr, true);
     r.counters = c;
     if (ok) judge(r);
@@ -188,7 +194,9 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     VerifyRow t = base_row(case_id, s, "tolerance");
     t.rule =
         "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
-        "round-off floor); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
+        "round-off floor" +
+        (u > 0 ? fmt::format(", here 10 x the reference uncertainty, {:.1e}", floor) : std::string()) +
+        "); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
         "and whose work differs from their neighbours'";
     // Ten output intervals: a solver that must land on every output time would otherwise
     // have its steps set by the output grid at loose tolerances, not by rtol.
@@ -200,7 +208,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       if (!measure(run, s, adaptive_options(rtol, scale), t, m, c, false, &sparse)) break;
       t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals});
       t.ladder_parameter = "rtol";
-      if (m.linf_rel > std::max(prev, kRoundoffFloor)) monotone = false;
+      if (m.linf_rel > std::max(prev, floor)) monotone = false;
       prev = m.linf_rel;
     }
     // A rung informs the slope only if its error is set by the tolerance: above the round-off
@@ -213,7 +221,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       const LadderPoint& p = t.ladder[i];
       const bool own_work = (i == 0 || t.ladder[i - 1].rhs_evals != p.rhs_evals) &&
                             (i + 1 == t.ladder.size() || t.ladder[i + 1].rhs_evals != p.rhs_evals);
-      if (p.rel_error > kRoundoffFloor && p.rel_error >= 1e-3 * p.parameter && own_work) {
+      if (p.rel_error > floor && p.rel_error >= 1e-3 * p.parameter && own_work) {
         xs.push_back(p.parameter);
         ys.push_back(p.rel_error);
       }
@@ -240,7 +248,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     if (s.dense) {
       // The method's interpolant between steps, at 100 points not on the step grid.
       VerifyRow d = base_row(case_id, s, "dense");
-      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps) at 100 dense points, rtol " +
+      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + u_text + " at 100 dense points, rtol " +
                fmt::format("{:.0e}", kAdaptiveRtol);
       const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
       if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) judge(d);
@@ -263,15 +271,30 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       r.errors = m;
       r.counters = c;
     }
-    if (r.verdict != Verdict::fail && r.verdict != Verdict::not_applicable) {
+    // Rungs at the floor (rounding, or a numerical reference's uncertainty) show no order.
+    bool measurable = true;
+    if (u > 0 && r.verdict != Verdict::fail && r.verdict != Verdict::not_applicable) {
+      std::vector<double> fx, fy;
+      for (std::size_t i = 0; i < xs.size(); ++i)
+        if (ys[i] > floor) fx.push_back(xs[i]), fy.push_back(ys[i]);
+      if (fx.size() >= 2) {
+        xs = fx, ys = fy;
+      } else if (fx.size() == 1) {  // one rung above the floor: no slope, and no rung to judge by
+        measurable = false;
+        r.verdict = Verdict::not_applicable;
+        r.detail = fmt::format("order not measurable: one rung above 10 x the reference's uncertainty ({:.1e})", floor);
+      }
+    }
+    if (measurable && r.verdict != Verdict::fail && r.verdict != Verdict::not_applicable) {
       bool all_floor = true;
-      for (double y : ys) all_floor = all_floor && y <= kRoundoffFloor;
+      for (double y : ys) all_floor = all_floor && y <= floor;
       if (all_floor) {
         // The method is exact to rounding at every step size of the ladder (a nearly
         // polynomial right-hand side): no order can be seen, and the check is that the errors
         // stay at the floor.
         r.verdict = Verdict::pass;
-        r.detail = "exact to rounding on every rung (largest rel linf " +
+        r.detail = std::string(u > 0 ? "within 10 x the reference's uncertainty" : "exact to rounding") +
+                   " on every rung (largest rel linf " +
                    fmt::format("{:.2e}", *std::max_element(ys.begin(), ys.end())) + "): order not measurable here";
       } else {
         judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);

@@ -62,8 +62,15 @@ intervals = 10
 // the built-in case's to the last bit, and the file's reference (expm) is the closed form's to
 // the exact propagator's own bound (verify's 1e-12, relative to the state scale).
 TEST(CaseFile, ExamplesGiveTheBuiltInNumbers) {
-  for (const auto& [file, builtin] :
-       {std::pair{"r4-rolling.toml", "r4-rolling"}, {"r5-circulation.toml", "r5-circulation"}}) {
+  // Every exact case of Roitenberg's that the vertical's case files can express; r7-worst-case is
+  // not among them: it runs in geographic axes (7.7) on instantaneous course reversals, and a
+  // case file's manoeuvre is in track axes with speed jumps only.
+  for (const auto& [file, builtin] : {std::pair{"r3-fixed-base.toml", "r3-fixed-base"},
+                                      {"r3-straight-run.toml", "r3-straight-run"},
+                                      {"r4-rolling.toml", "r4-rolling"},
+                                      {"r5-acceleration.toml", "r5-acceleration"},
+                                      {"r5-circulation.toml", "r5-circulation"},
+                                      {"r5-resonance.toml", "r5-resonance"}}) {
     const gyro::LoadedCase f = load_case_file(kExamples / file);
     const gyro::Case* b = gyro::find_case(builtin);
     ASSERT_NE(b, nullptr);
@@ -80,6 +87,77 @@ TEST(CaseFile, ExamplesGiveTheBuiltInNumbers) {
       EXPECT_LE(max_abs_diff(*a.reference, *c.reference), 1e-12 * br->state_scale()) << file;
     }
   }
+}
+
+// Merkin's case as a file: the same problem (every solver's numbers the built-in's to the last
+// bit), and the file's numerical reference (fehlberg78 and bulirsch_stoer at rtol 1e-13) within
+// ten times its own stated uncertainty of the built-in's exact one (α = β = γ = 0, ε of (5.3),
+// the exact rhumb line) — ten: the disagreement of two solvers estimates their error, it does
+// not bound it — plus verify's 1e-12 rounding floor.  The uncertainty itself is small: the two
+// solvers' errors at rtol 1e-13, amplified by the equilibrium's growing mode (x205 over the run,
+// the claim perturbed-envelope), stay below 1e-10 of the state's scale.
+TEST(CaseFile, GyroframeFileGivesTheBuiltInNumbers) {
+  const gyro::LoadedCase f = load_case_file(kExamples / "m5-gyroframe-merkin.toml");
+  const gyro::Case* b = gyro::find_case("m5-gyroframe-merkin");
+  ASSERT_NE(b, nullptr);
+  const auto fr = gyro::build_case(*f.c), br = gyro::build_case(*b);
+  ASSERT_EQ(fr->times(), br->times());
+  const double u = fr->reference_uncertainty(), scale = br->state_scale();
+  EXPECT_GT(u, 0);  // a numerical reference says how well it is known
+  EXPECT_LT(u, 1e-10);
+  EXPECT_EQ(br->reference_uncertainty(), 0);  // the built-in's reference is exact
+  for (const char* solver : {"dopri5", "rk4"}) {
+    gyro::SolverOptions opt;
+    opt.dt = 20;
+    const auto a = fr->run(solver, opt, false), c = br->run(solver, opt, false);
+    ASSERT_EQ(a.status, gyro::SolveStatus::ok) << solver;
+    EXPECT_EQ(max_abs_diff(a.numeric, c.numeric), 0.0) << solver;
+    ASSERT_TRUE(a.reference && c.reference);
+    std::printf("gyroframe file: reference uncertainty %.2e, reference against the exact one %.2e\n", u,
+                max_abs_diff(*a.reference, *c.reference) / scale);
+    EXPECT_LE(max_abs_diff(*a.reference, *c.reference), (10 * u + 1e-12) * scale)
+        << max_abs_diff(*a.reference, *c.reference) / scale << " against u = " << u;
+  }
+  // verify adds the uncertainty to its bound: the accuracy rule of an adaptive solver.
+  const auto rows = gyro::verify_solver("m", *fr, *gyro::find_solver("dopri5"));
+  ASSERT_FALSE(rows.empty());
+  ASSERT_TRUE(rows[0].bound.has_value());
+  EXPECT_DOUBLE_EQ(*rows[0].bound, gyro::adaptive_error_bound(1e-10, rows[0].counters.steps_accepted, 6) + u);
+  EXPECT_NE(rows[0].rule.find("reference uncertainty"), std::string::npos) << rows[0].rule;
+}
+
+// The gyroframe's bad input: each one line, with its place where it has one.
+TEST(CaseFile, BadGyroframeInputIsOneLine) {
+  const std::string m =
+      "[instrument]\nmodel = \"gyroframe\"\nmoments = \"merkin\"\nB = 15.0\nml = 1.0\n[earth]\n"
+      "latitude_deg = 45\n[manoeuvre]\nspeed = 10\ncourse_deg = 90\n[output]\nt_end_s = 3000\nintervals = 30\n";
+  auto sub = [](std::string s, const std::string& from, const std::string& to) {
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  auto with = [&](const std::string& from, const std::string& to) { return sub(m, from, to); };
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {with("moments = \"merkin\"", "moments = \"bulgakov\""), "case.toml:3:11: [instrument].moments must be"},
+      {with("B = 15.0", "B = -1"), "[instrument].B must be > 0"},
+      {with("ml = 1.0", "ml = 1.0\nsphere_radius_m = 6.4e6"), "sphere_radius_m belongs to Ishlinsky's moments"},
+      {with("latitude_deg = 45", "latitude_deg = 85"), "[earth].latitude_deg must be in [-80, 80] for the gyroframe"},
+      {with("course_deg = 90", "course_deg = 90\n[[manoeuvre.segment]]\nduration_s = 10"),
+       "[manoeuvre].segment: the gyroframe takes a smooth motion"},
+      {with("course_deg = 90", "course_deg = 90\nspeed_swing = 12\nspeed_swing_period_s = 600"),
+       "[manoeuvre].speed_swing must be in [0, speed]"},
+      {with("course_deg = 90", "course_deg = 90\nspeed_swing = 2"), "speed_swing needs speed_swing_period_s"},
+      {with("B = 15.0", "B = 0.5"), "need 0 < |cos eps| < 1 along the motion; at t = 0 s"},  // (5.3) asks cos ε > 1
+      {with("speed = 10", "speed = 0"), "the frame degenerates here"},  // at rest (5.3) needs cos ε = 0
+      // Due north from 45° at 10 m/s reaches 80° after about 3.9e5 s.
+      {sub(with("course_deg = 90", "course_deg = 0"), "t_end_s = 3000", "t_end_s = 1e6"),
+       "the motion reaches latitude"},
+  };
+  for (const auto& [text, want] : bad) {
+    const std::string got = refusal(text);
+    EXPECT_NE(got.find(want), std::string::npos) << "want '" << want << "', got '" << got << "'";
+    EXPECT_EQ(got.find('\n'), std::string::npos) << got;
+  }
+  EXPECT_EQ(refusal(m), "");
 }
 
 // verify on a case file: every solver judged against expm, expm itself not applicable.

@@ -87,6 +87,10 @@ class CaseRun {
   virtual bool has_complex_form() const = 0;
   virtual bool has_reference() const = 0;
   virtual std::vector<double> reference(double t) const = 0;
+  // How well the reference is known, relative to state_scale(): 0 for a closed form or the exact
+  // propagator (rounding only); for a numerical reference, the disagreement of two independent
+  // solvers.  verify adds it to every bound and floor: no solver is judged more tightly.
+  virtual double reference_uncertainty() const { return 0; }
   // Solve with `solver`; `times` overrides the output grid (within [t0, last output time]).
   virtual RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form = false,
                         const std::vector<double>* times = nullptr) const = 0;

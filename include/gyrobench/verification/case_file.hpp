@@ -1,22 +1,29 @@
 // A user's own instrument and manoeuvre as a case: a TOML case file (toml++, Debian
 // libtomlplusplus-dev) describing Roitenberg's vertical (2.12), the Earth it runs on, the
-// manoeuvre (segments, or a recorded track in CSV), the initial state and the output times.
+// manoeuvre (segments, or a recorded track in CSV), the initial state and the output times — or
+// Ishlinsky's gyroframe (Merkin (5.1)) on the ellipsoid on a smooth motion.
 //
-// The model is piecewise LTI with polynomial inputs for any such manoeuvre (speed and course
+// The vertical is piecewise LTI with polynomial inputs for any such manoeuvre (speed and course
 // linear between a track's samples), so the exact propagator (expm) is this case's reference:
 // it is not judged against itself, every other solver is judged against it under verify's rules.
+// The gyroframe is nonlinear: its reference is two high-order solvers of different families at a
+// tight tolerance (fehlberg78 and bulirsch_stoer at rtol 1e-13), their largest disagreement the
+// reference's own uncertainty, which verify adds to every bound (no solver is judged more
+// tightly than the reference is known).
 //
 // Every key is documented in the README ("Your own instrument: case files").  Bad input is one
 // line naming the file, the line and column, and the problem: an unknown key (with the nearest
 // valid one), a missing key, a wrong type, a non-physical value, a track that cannot be read.
 #pragma once
 
+#include "gyrobench/reference/gyroframe.hpp"
 #include "gyrobench/reference/manoeuvre.hpp"
 #include "gyrobench/reference/vertical_model.hpp"
 #include "gyrobench/verification/case.hpp"
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,10 +48,27 @@ struct TrackSample {
 std::vector<TrackSample> parse_track_csv(std::string_view text, const std::string& name);
 std::vector<TrackSample> read_track_csv(const std::filesystem::path& file);
 
+// Ishlinsky's gyroframe (Merkin (1963) §5, (5.1)) as a case file gives it: the frame and its
+// moments ((5.3) Merkin's, (5.4) Ishlinsky's), the ellipsoid, the start, and a smooth motion —
+// speed v0 + A sin(2πt/Tv), heading χ0 + C sin(2πt/Tc) (Merkin's moments need v'', so the
+// motion has no corners).  The start is the frame's equilibrium there ((5.3): α = β = γ = 0, ε
+// from 2B cos ε = ml w*_y/ω; (5.4): the stationary tilt and 2B cos ε = ml V) plus the offsets.
+struct GyroframeFileSpec {
+  merkin::Ellipsoid earth{};
+  merkin::Gyroframe frame{};
+  double lat0 = 0, lon0 = 0;                         // rad
+  double speed = 0, course = 0;                      // m/s; rad, clockwise from north
+  double speed_swing = 0, speed_swing_period = 1;    // m/s, s
+  double course_swing = 0, course_swing_period = 1;  // rad, s
+  double d_alpha = 0, d_beta = 0, d_gamma = 0;       // offsets from the equilibrium start, rad
+  std::optional<double> eps0;                        // rad; default: the equilibrium's
+};
+
 // What a case file says, read and checked (no solver involved): the case's description, the
 // instrument, the manoeuvre, the initial state, the output grid and the solvers it names.
 struct CaseFileSpec {
   CaseInfo info;
+  std::optional<GyroframeFileSpec> gyroframe;  // set: the instrument is the gyroframe (the next three unused)
   roitenberg::VerticalParams instrument;
   std::shared_ptr<const SegmentManoeuvre> manoeuvre;
   roitenberg::State4 x0{};

@@ -38,6 +38,9 @@ class ProblemCaseRun : public CaseRun {
   double fastest_rate() const override { return rate_; }
   bool has_complex_form() const override { return complex_.has_value(); }
   bool has_reference() const override { return static_cast<bool>(ref_); }
+  double reference_uncertainty() const override { return uncertainty_; }
+  // A numerical reference's uncertainty (relative to the state's scale), for verify's bounds.
+  void set_reference_uncertainty(double u) { uncertainty_ = u; }
 
   std::vector<double> reference(double t) const override {
     const State<N> x = ref_(t);
@@ -107,6 +110,7 @@ class ProblemCaseRun : public CaseRun {
   std::optional<Problem<N>> complex_;
   Reference ref_;
   double rate_;
+  double uncertainty_ = 0;
 };
 
 class FunctionCase : public Case {
