@@ -151,6 +151,7 @@ add_library(gyro_verification
   verification/case_file.cpp
   verification/case_file_spec.cpp
   verification/case_file_gyroframe.cpp
+  verification/case_file_gyroframe_spec.cpp
   verification/study.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp

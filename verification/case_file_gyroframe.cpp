@@ -1,6 +1,6 @@
-// Case files for Ishlinsky's gyroframe (Merkin (1963) §5): reading the frame, the ellipsoid and a
-// smooth motion, checking that the chosen moments can be realised along the whole motion, and
-// the case, whose reference is two high-order solvers of different families with their
+// Case files for Ishlinsky's gyroframe (Merkin (1963) §5), the case (case_file_gyroframe_spec.cpp
+// reads the file): checking that the chosen moments can be realised along the whole motion, and
+// the case itself, whose reference is two high-order solvers of different families with their
 // disagreement as the reference's uncertainty (case_file.hpp).
 //
 // ODE: (5.1) solved for the rates of α, β, γ, ε, with φ, λ by (2.6); state (α, β, γ, ε, φ, λ).
@@ -20,12 +20,6 @@ namespace gyro::case_file_detail {
 namespace {
 
 using namespace merkin;
-
-// The solvers of the reference: an explicit Runge–Kutta pair of order 8 and Bulirsch–Stoer
-// extrapolation (two families), each at rtol 1e-13 — two decades below verify's tightest rung.
-constexpr const char* kRefA = "fehlberg78";
-constexpr const char* kRefB = "bulirsch_stoer";
-constexpr double kRefRtol = 1e-13;
 
 ShipMotion motion_of(const GyroframeFileSpec& g) {
   return gyroframe_case::swinging_motion(g.speed, g.speed_swing, 2 * std::numbers::pi / g.speed_swing_period, g.course,
@@ -78,87 +72,6 @@ void check_motion(const GyroframeFileSpec& g, double t_end, const std::vector<do
 
 }  // namespace
 
-GyroframeFileSpec parse_gyroframe(const toml::table& root, const std::string& name) {
-  GyroframeFileSpec g;
-  const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]",
-                  {"model", "moments", "B", "ml", "sphere_radius_m"});
-  const std::string mo = in.text("moments").value_or("");
-  in.require(mo == "merkin" || mo == "ishlinsky", "moments",
-             "must be \"merkin\" ((5.3): the true vertical) or \"ishlinsky\" ((5.4), made for a sphere)");
-  g.frame.moments = mo == "merkin" ? Moments::merkin : Moments::ishlinsky;
-  g.frame.B = in.required("B");
-  in.require(g.frame.B > 0, "B", "must be > 0 (each gyro's angular momentum, N m s)");
-  g.frame.ml = in.required("ml");
-  in.require(g.frame.ml > 0, "ml", "must be > 0 (the pendulosity, kg m)");
-  in.require(g.frame.moments == Moments::ishlinsky || !in.has("sphere_radius_m"), "sphere_radius_m",
-             "belongs to Ishlinsky's moments (5.4) only");
-  // ---- the ellipsoid ----------------------------------------------------------------------------
-  const toml::table* et = table_at(root, "earth", name, false);
-  static const toml::table empty;
-  const Reader earth(et ? *et : empty, name, "[earth]", {"ellipsoid", "latitude_deg", "longitude_deg"});
-  const std::string el = earth.text("ellipsoid").value_or("merkin");
-  earth.require(el == "merkin" || el == "wgs84", "ellipsoid",
-                "must be \"merkin\" (a = 6378.4 km, 1/296.3, (2.1)) or \"wgs84\"");
-  g.earth = el == "wgs84" ? wgs84() : merkin_ellipsoid();
-  const double lat = earth.number("latitude_deg", 0);
-  earth.require(std::abs(lat) <= 80, "latitude_deg", "must be in [-80, 80] for the gyroframe");
-  g.lat0 = lat * kDeg;
-  g.lon0 = earth.number("longitude_deg", 0) * kDeg;
-  g.frame.R_sphere = in.number("sphere_radius_m", R1(g.earth, g.lat0));  // (5.4)'s sphere: the local R1
-  in.require(g.frame.R_sphere > 0, "sphere_radius_m", "must be > 0 (m)");
-  // ---- the motion -------------------------------------------------------------------------------
-  const toml::table* mt = table_at(root, "manoeuvre", name, true);
-  for (const char* k : {"segment", "track"})
-    if (const toml::node* n = mt->get(k))
-      throw CaseFileError(
-          fmt::format("{}:{}:{}: [manoeuvre].{}: the gyroframe takes a smooth motion (speed, "
-                      "course_deg and their swings): Merkin's moments (5.3) need v''",
-                      name, n->source().begin.line, n->source().begin.column, k));
-  const Reader man(
-      *mt, name, "[manoeuvre]",
-      {"speed", "course_deg", "speed_swing", "speed_swing_period_s", "course_swing_deg", "course_swing_period_s"});
-  g.speed = man.number("speed", 0);
-  man.require(g.speed >= 0, "speed", "must be >= 0 (m/s)");
-  g.course = man.number("course_deg", 0) * kDeg;
-  g.speed_swing = man.number("speed_swing", 0);
-  man.require(g.speed_swing >= 0 && g.speed_swing <= g.speed, "speed_swing",
-              "must be in [0, speed] (the speed speed + speed_swing sin(2 pi t/T) stays >= 0)");
-  man.require(!man.has("speed_swing_period_s") || man.required("speed_swing_period_s") > 0, "speed_swing_period_s",
-              "must be > 0 (s)");
-  man.require(g.speed_swing == 0 || man.has("speed_swing_period_s"), "speed_swing", "needs speed_swing_period_s");
-  g.speed_swing_period = man.number("speed_swing_period_s", 1);
-  g.course_swing = man.number("course_swing_deg", 0) * kDeg;
-  man.require(!man.has("course_swing_period_s") || man.required("course_swing_period_s") > 0, "course_swing_period_s",
-              "must be > 0 (s)");
-  man.require(g.course_swing == 0 || man.has("course_swing_period_s"), "course_swing_deg",
-              "needs course_swing_period_s");
-  g.course_swing_period = man.number("course_swing_period_s", 1);
-  // ---- the start --------------------------------------------------------------------------------
-  if (const toml::table* it = table_at(root, "initial", name, false)) {
-    const Reader init(*it, name, "[initial]",
-                      {"alpha", "beta", "gamma", "alpha_arcmin", "beta_arcmin", "gamma_arcmin", "eps_deg"});
-    double* d[] = {&g.d_alpha, &g.d_beta, &g.d_gamma};
-    const char* names[] = {"alpha", "beta", "gamma"};
-    for (int k = 0; k < 3; ++k) {
-      const std::string am = std::string(names[k]) + "_arcmin";
-      init.require(!(init.has(names[k]) && init.has(am.c_str())), names[k], "is given twice (rad and arcmin)");
-      *d[k] = init.has(am.c_str()) ? init.required(am.c_str()) * kArcmin : init.number(names[k], 0);
-    }
-    if (auto e = init.number("eps_deg")) {
-      init.require(*e > 0 && *e < 180, "eps_deg", "must be in (0, 180) (the gyros' angle to the frame, deg)");
-      g.eps0 = *e * kDeg;
-    }
-  }
-  return g;
-}
-
-std::string gyroframe_reference_text() {
-  return fmt::format(
-      "{} and {} at rtol {:.0e} (two families), their largest disagreement reported as the reference's "
-      "uncertainty and added to every bound",
-      kRefA, kRefB, kRefRtol);
-}
-
 LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
   const GyroframeFileSpec g = *spec.gyroframe;
   const std::vector<double> times = uniform_times(0, spec.t_end, spec.intervals);
@@ -171,11 +84,10 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
   // Rates for the fixed-step ladder: the frame's own oscillation sqrt(ml g ω1 / (2B |cos ε|))
   // with ω1 ~ U + v/a, the motion's swings, and at least the Schuler frequency sqrt(g/a).
   const double w1 = g.earth.U + (g.speed + g.speed_swing) / g.earth.a;
-  const double rate =
-      std::max({std::sqrt(g.earth.g / g.earth.a),
-                std::sqrt(g.frame.ml * g.earth.g * w1 / (2 * g.frame.B * std::abs(std::cos(eps0)))),
-                g.speed_swing > 0 ? 2 * std::numbers::pi / g.speed_swing_period : 0.0,
-                g.course_swing != 0 ? 2 * std::numbers::pi / g.course_swing_period : 0.0});
+  const double rate = std::max({std::sqrt(g.earth.g / g.earth.a),
+                                std::sqrt(g.frame.ml * g.earth.g * w1 / (2 * g.frame.B * std::abs(std::cos(eps0)))),
+                                g.speed_swing > 0 ? 2 * std::numbers::pi / g.speed_swing_period : 0.0,
+                                g.course_swing != 0 ? 2 * std::numbers::pi / g.course_swing_period : 0.0});
   auto build = [g, m, x0, times, rate](const ParamMap&) -> std::unique_ptr<CaseRun> {
     Problem<6> pr = make_gyroframe_problem(g.earth, g.frame, m, x0, times);
     // The reference at every time verify asks for (the output grid, its 10- and 99-interval

@@ -154,8 +154,20 @@ inline const toml::table* table_at(const toml::table& root, const char* key, con
 // Ishlinsky's gyroframe from the file's [instrument], [earth], [manoeuvre] and [initial]
 // (case_file_gyroframe.cpp).
 GyroframeFileSpec parse_gyroframe(const toml::table& root, const std::string& name);
+// The solvers of the reference: an explicit Runge–Kutta pair of order 8 and Bulirsch–Stoer
+// extrapolation (two families), each at rtol 1e-13 — two decades below verify's tightest rung.
+inline constexpr const char* kRefA = "fehlberg78";
+inline constexpr const char* kRefB = "bulirsch_stoer";
+inline constexpr double kRefRtol = 1e-13;
+
 // The reference of a gyroframe case file, in one line (the case's `reference`).
-std::string gyroframe_reference_text();
+inline std::string gyroframe_reference_text() {
+  return fmt::format(
+      "{} and {} at rtol {:.0e} (two families), their largest disagreement reported as the reference's "
+      "uncertainty and added to every bound",
+      kRefA, kRefB, kRefRtol);
+}
+
 // The spec (with `gyroframe` set) as a case.
 LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec);
 

@@ -38,7 +38,8 @@ const std::vector<std::string> kInstrumentKeys = {"model",         "s", "damping
 // Roitenberg's vertical (2.12) from its parameters or from the designer's quantities.
 VerticalParams instrument(const toml::table& root, const std::string& name) {
   const Reader in(*table_at(root, "instrument", name, true), name, "[instrument]", kInstrumentKeys);
-  if (auto m = in.text("model")) in.require(*m == "roitenberg-vertical", "model", "must be \"roitenberg-vertical\" or \"gyroframe\"");
+  if (auto m = in.text("model"))
+    in.require(*m == "roitenberg-vertical", "model", "must be \"roitenberg-vertical\" or \"gyroframe\"");
   VerticalParams p;
   p.g = in.number("g", constants::roitenberg_g);
   in.require(p.g > 0, "g", "must be > 0 (m/s^2)");
@@ -154,6 +155,9 @@ std::vector<TrackSample> parse_track_csv(std::string_view text, const std::strin
     TrackSample s;
     s.t = x[0];
     if (kind == 1) {
+      if (x[1] < 0)
+        throw CaseFileError(
+            fmt::format("{}:{}: speed {} m/s is negative (a speed along the track is >= 0)", name, line_no, x[1]));
       s.speed = x[1];
       s.course = x[2] * kDeg;
     } else {
@@ -334,7 +338,7 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   info.section = name;
   if (out.gyroframe) {
     info.equations = out.gyroframe->frame.moments == merkin::Moments::merkin ? "Merkin (1963) (5.1), (5.3)"
-                                                                               : "Merkin (1963) (5.1), (5.4)";
+                                                                             : "Merkin (1963) (5.1), (5.4)";
     info.kind = CaseKind::invariant;
     info.reference = gyroframe_reference_text();
   } else {

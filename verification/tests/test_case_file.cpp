@@ -339,6 +339,7 @@ TEST(CaseFile, BadTracksAreRefused) {
        "t.csv:4: time 10 s is not after the previous sample's 10 s (a duplicate time)"},
       {"t_s,speed,course_deg\n0,5,0\n10,5,0\n5,6,0\n", "t.csv:4: time 5 s is not after the previous sample's 10 s"},
       {"t_s,speed,course_deg\n0,5,0\n10,nan,0\n", "t.csv:3: field 2 'nan' is not a finite number"},
+      {"t_s,speed,course_deg\n0,5,0\n10,-3,0\n", "t.csv:3: speed -3 m/s is negative"},
       {"t_s,speed,course_deg\n0,5,0\n", "t.csv: 1 sample(s); a track needs at least two"},
       {"time,speed,course\n0,5,0\n", "t.csv:1: the header must be 't_s,speed,course_deg' or 't_s,v_north,v_east'"},
       {"t_s,speed,course_deg\n0,5\n", "t.csv:2: 2 fields, expected 3"},
