@@ -10,6 +10,9 @@ namespace gyro {
 SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0, std::vector<ManoeuvreSegment> segments)
     : t0_(t0), segs_(std::move(segments)) {
   if (segs_.empty()) throw std::invalid_argument("a manoeuvre needs at least one segment");
+  start_.reserve(segs_.size());
+  v_start_.reserve(segs_.size());
+  psi_start_.reserve(segs_.size());
   double t = t0, v = v0, psi = psi0;
   for (std::size_t i = 0; i < segs_.size(); ++i) {
     const auto& s = segs_[i];
@@ -67,6 +70,7 @@ std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double
   if (t.size() < 2 || speed.size() != t.size() || course.size() != t.size())
     throw std::invalid_argument("a track needs at least two samples of time, speed and course");
   std::vector<ManoeuvreSegment> segs;
+  segs.reserve(t.size());
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
     const double dt = t[i + 1] - t[i];
     if (!(dt > 0)) throw std::invalid_argument("track times must increase");

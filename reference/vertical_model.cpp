@@ -83,8 +83,8 @@ namespace {
 struct Generators {
   int n = 0;
   int one = -1, tau = -1, cw = -1, sw = -1, cm = -1, sm = -1;
-  Eigen::MatrixXd F;
-  Eigen::VectorXd z0;
+  decltype(LtiSegment<4>::F) F;
+  decltype(LtiSegment<4>::z0) z0;
   std::vector<int> group;
 };
 
@@ -100,8 +100,8 @@ Generators generators(double omega, double roll_freq, bool rolling) {
     gen.cm = gen.n++;
     gen.sm = gen.n++;
   }
-  gen.F = Eigen::MatrixXd::Zero(gen.n, gen.n);
-  gen.z0 = Eigen::VectorXd::Zero(gen.n);
+  gen.F.setZero(gen.n, gen.n);
+  gen.z0.setZero(gen.n);
   gen.group.assign(gen.n, 0);
   gen.z0[gen.one] = 1;
   gen.F(gen.tau, gen.one) = 1;  // dτ/dt = 1
@@ -119,15 +119,15 @@ Generators generators(double omega, double roll_freq, bool rolling) {
 
 }  // namespace
 
-PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, double t_end, Form form) {
-  PiecewiseLti<4> out;
+namespace {
+
+LtiSegment<4> lti_segment(const VerticalParams& p, const SegmentManoeuvre& m, std::size_t i, double t_end, Form form) {
   const auto& segs = m.segments();
   const double c = p.U * std::cos(p.phi);
   const double inv_R = 1.0 / p.R;
   const double k = p.k, r = p.r, s = p.s, g = p.g;
-  for (std::size_t i = 0; i < segs.size(); ++i) {
+  {
     const double tb = m.segment_start(i);
-    if (tb >= t_end && i > 0) break;
     const double te = i + 1 < segs.size() ? std::min(m.segment_start(i + 1), t_end) : t_end;
     const auto& sg = segs[i];
     const double w = sg.turn_rate, j = sg.accel;
@@ -140,7 +140,7 @@ PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, dou
     seg.F = gen.F;
     seg.z0 = gen.z0;
     seg.scale_group = gen.group;
-    seg.G = Eigen::MatrixXd::Zero(4, gen.n);
+    seg.G.setZero(4, gen.n);
     // cos ψ and sin ψ over the segment: ψ = ψs − ωτ.
     //   cos ψ = cos ψs cos ωτ + sin ψs sin ωτ,   sin ψ = sin ψs cos ωτ − cos ψs sin ωτ.
     const int cw = gen.cw >= 0 ? gen.cw : gen.one;  // ω = 0: cos ωτ = 1
@@ -196,8 +196,30 @@ PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, dou
         seg.G(DELTA, col) = Gc(1, col).imag();
       }
     }
-    out.segments.push_back(std::move(seg));
+    return seg;
   }
+}
+
+// The segments lti_form holds: those that start before t_end (at least the first).
+std::size_t lti_count(const SegmentManoeuvre& m, double t_end) {
+  std::size_t n = 1;
+  while (n < m.segments().size() && m.segment_start(n) < t_end) ++n;
+  return n;
+}
+
+}  // namespace
+
+PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, double t_end, Form form) {
+  PiecewiseLti<4> out;
+  for (std::size_t i = 0, n = lti_count(m, t_end); i < n; ++i)
+    out.segments.push_back(lti_segment(p, m, i, t_end, form));
+  return out;
+}
+
+PiecewiseLti<4> lti_form(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m, double t_end, Form form) {
+  PiecewiseLti<4> out;
+  out.count = lti_count(*m, t_end);
+  out.segment = [p, m, t_end, form](std::size_t i) { return lti_segment(p, *m, i, t_end, form); };
   return out;
 }
 
@@ -236,7 +258,7 @@ Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentMa
     pr.jumps.push_back({t, d});
   }
   const double t_end = pr.times.empty() ? pr.t0 : pr.times.back();
-  pr.lti = lti_form(p, *m, std::max(t_end, pr.t0), form);
+  pr.lti = lti_form(p, m, std::max(t_end, pr.t0), form);  // segments built as the solver reaches them
   return pr;
 }
 

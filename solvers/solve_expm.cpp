@@ -20,9 +20,9 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
 
 namespace gyro::detail {
@@ -33,6 +33,11 @@ namespace {
 // blocks then live in fixed-capacity storage, with no heap traffic and small-size kernels.
 constexpr int kMaxGenerators = 8;
 using GenVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxGenerators, 1>;
+// The augmented matrix [[A, G D], [0, D^-1 F D]] in fixed-capacity storage: its exponential
+// (once per segment of a recorded track) then allocates nothing — 1.5x faster than MatrixXd's
+// at the 8 x 8 of a turning, accelerating segment.
+template <int N>
+using AugMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N + kMaxGenerators, N + kMaxGenerators>;
 
 template <int N>
 struct StepMatrices {
@@ -49,21 +54,22 @@ struct StepMatrices {
 template <int N>
 struct PreparedSegment {
   const LtiSegment<N>* seg = nullptr;
-  Eigen::MatrixXd M;                   // scaled augmented matrix, (N+p) x (N+p)
+  AugMatrix<N> M;                      // scaled augmented matrix, (N+p) x (N+p)
   std::vector<Eigen::Index> kept;      // generators that drive x
-  Eigen::VectorXd scale;               // D (diagonal), one entry per kept generator
+  GenVector scale;                     // D (diagonal), one entry per kept generator
   std::vector<StepMatrices<N>> cache;  // exponentials, keyed by step length
 };
 
 template <int N>
-PreparedSegment<N> prepare(const LtiSegment<N>& s) {
+void prepare(const LtiSegment<N>& s, PreparedSegment<N>& ps) {
   const Eigen::Index p = s.z0.size();
   if (s.G.rows() != N || s.G.cols() != p || s.F.rows() != p || s.F.cols() != p)
     throw SolverUsageError("lti segment: inconsistent dimensions of G, F, z0");
   if (static_cast<Eigen::Index>(s.scale_group.size()) != p)
     throw SolverUsageError("lti segment: scale_group must have one entry per generator");
-  PreparedSegment<N> ps;
   ps.seg = &s;
+  ps.kept.clear();
+  ps.cache.clear();
   // Keep only the generators that drive x, directly (a non-zero column of G) or through
   // another kept generator (z_i' = F_ij z_j).  An idle ramp would otherwise add its coupling
   // to ||M|| for nothing.
@@ -80,21 +86,30 @@ PreparedSegment<N> prepare(const LtiSegment<N>& s) {
   const Eigen::Index q = static_cast<Eigen::Index>(ps.kept.size());
   if (q > kMaxGenerators) throw SolverUsageError("lti segment: more than 8 input generators");
 
-  // Column balancing: every kept group's columns of G D get the norm of A.
+  // Column balancing: every kept group's columns of G D get the norm of A.  Groups by slot in
+  // small arrays (no allocation: a recorded track prepares 10^6 segments).
   const double a = s.A.cwiseAbs().rowwise().sum().maxCoeff();
   const double target = a > 0 ? a : 1.0;
-  std::map<int, double> group_norm, group_scale;
-  for (Eigen::Index j : ps.kept) {
-    double& g = group_norm[s.scale_group[j]];
-    g = std::max(g, s.G.col(j).cwiseAbs().maxCoeff());
+  std::array<int, kMaxGenerators> ids{};
+  std::array<double, kMaxGenerators> group_norm{}, group_scale{};
+  std::array<int, kMaxGenerators> slot_of{};  // kept generator c -> its group's slot
+  int groups = 0;
+  for (Eigen::Index c = 0; c < q; ++c) {
+    const int id = s.scale_group[ps.kept[c]];
+    int k = 0;
+    while (k < groups && ids[k] != id) ++k;
+    if (k == groups) ids[groups++] = id;
+    slot_of[c] = k;
+    group_norm[k] = std::max(group_norm[k], s.G.col(ps.kept[c]).cwiseAbs().maxCoeff());
   }
-  for (auto& [grp, g] : group_norm) group_scale[grp] = g > 0 ? target / g : 0.0;
+  for (int k = 0; k < groups; ++k) group_scale[k] = group_norm[k] > 0 ? target / group_norm[k] : 0.0;
   // Groups that only feed others (a constant feeding a ramp) take their scale from the
   // coupling: D_i^-1 F_ij D_j must stay <= target, else exp(M h) loses digits to ||F||.
   for (int pass = 0; pass < 4; ++pass)
-    for (Eigen::Index i : ps.kept)
-      for (Eigen::Index j : ps.kept) {
-        const int gi = s.scale_group[i], gj = s.scale_group[j];
+    for (Eigen::Index ci = 0; ci < q; ++ci)
+      for (Eigen::Index cj = 0; cj < q; ++cj) {
+        const Eigen::Index i = ps.kept[ci], j = ps.kept[cj];
+        const int gi = slot_of[ci], gj = slot_of[cj];
         if (gi == gj || s.F(i, j) == 0) continue;
         double& di = group_scale[gi];
         double& dj = group_scale[gj];
@@ -102,21 +117,18 @@ PreparedSegment<N> prepare(const LtiSegment<N>& s) {
         if (di == 0 && dj > 0) di = dj * std::abs(s.F(i, j)) / target;
         if (di > 0 && dj > 0) di = std::max(di, dj * std::abs(s.F(i, j)) / target);
       }
-  ps.scale = Eigen::VectorXd::Ones(q);
+  ps.scale = GenVector::Ones(q);
   for (Eigen::Index c = 0; c < q; ++c) {
-    const double d = group_scale[s.scale_group[ps.kept[c]]];
+    const double d = group_scale[slot_of[c]];
     ps.scale[c] = d > 0 ? d : 1.0;
   }
-  Eigen::MatrixXd G(N, q), F(q, q);
-  for (Eigen::Index c = 0; c < q; ++c) {
-    G.col(c) = s.G.col(ps.kept[c]);
-    for (Eigen::Index r = 0; r < q; ++r) F(r, c) = s.F(ps.kept[r], ps.kept[c]);
-  }
-  ps.M = Eigen::MatrixXd::Zero(N + q, N + q);
+  ps.M = AugMatrix<N>::Zero(N + q, N + q);
   ps.M.topLeftCorner(N, N) = s.A;
-  ps.M.topRightCorner(N, q) = G * ps.scale.asDiagonal();
-  ps.M.bottomRightCorner(q, q) = ps.scale.cwiseInverse().asDiagonal() * F * ps.scale.asDiagonal();
-  return ps;
+  for (Eigen::Index c = 0; c < q; ++c) {
+    ps.M.block(0, N + c, N, 1) = s.G.col(ps.kept[c]) * ps.scale[c];
+    for (Eigen::Index r = 0; r < q; ++r)
+      ps.M(N + r, N + c) = (1.0 / ps.scale[r]) * s.F(ps.kept[r], ps.kept[c]) * ps.scale[c];
+  }
 }
 
 // z~ of the kept generators at the segment start.
@@ -137,29 +149,50 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     res.message = p.lti_absent_reason;
     return res;
   }
-  const auto& segs = p.lti->segments;
-  if (segs.empty()) throw SolverUsageError("lti form has no segments");
-  for (std::size_t i = 1; i < segs.size(); ++i)
-    if (segs[i].t_begin != segs[i - 1].t_end) throw SolverUsageError("lti segments must be contiguous");
+  // Segments are built and prepared one at a time, in order: memory does not grow with their
+  // number.  Consecutive segments with the same coefficients (a track's straight stretch at
+  // constant speed: the same A, G, F and start of the generators) share their exponentials.
+  const PiecewiseLti<N>& lti = *p.lti;
+  const std::size_t nseg = lti.size();
+  if (nseg == 0) throw SolverUsageError("lti form has no segments");
   const double t_last = p.times.empty() ? p.t0 : p.times.back();
-  if (segs.front().t_begin > p.t0 || segs.back().t_end < t_last)
+  if (lti.at(0).t_begin > p.t0 || lti.at(nseg - 1).t_end < t_last)
     throw SolverUsageError("lti segments do not cover the output interval");
 
-  std::vector<PreparedSegment<N>> prepared;
-  prepared.reserve(segs.size());
-  for (const auto& s : segs) prepared.push_back(prepare<N>(s));
-
+  // Two slots, the current segment and the next, prepared in place and swapped: a segment's
+  // matrices are never copied.
+  LtiSegment<N> seg_slot[2];
+  PreparedSegment<N> prep_slot[2];
+  int slot = 0;
   std::size_t si = 0;
-  while (si + 1 < segs.size() && segs[si].t_end <= p.t0) ++si;
+  bool loaded = false;
+  auto load = [&](std::size_t i) {
+    const int nx = loaded ? 1 - slot : 0;
+    LtiSegment<N>& s = seg_slot[nx];
+    s = lti.at(i);
+    if (loaded && s.t_begin != seg_slot[slot].t_end) throw SolverUsageError("lti segments must be contiguous");
+    PreparedSegment<N>& ps = prep_slot[nx];
+    prepare<N>(s, ps);
+    const PreparedSegment<N>& old = prep_slot[slot];
+    if (loaded && ps.M.rows() == old.M.rows() && ps.M == old.M && ps.kept == old.kept && ps.scale == old.scale &&
+        s.z0 == seg_slot[slot].z0)
+      ps.cache.swap(prep_slot[slot].cache);
+    slot = nx;
+    si = i;
+    loaded = true;
+  };
+  load(0);
+  while (si + 1 < nseg && seg_slot[slot].t_end <= p.t0) load(si + 1);
   // z~ at the current time; generators restart at each segment's t_begin.
   GenVector z;
   auto enter = [&](std::size_t i, double t) {
-    si = i;
-    const auto& ps = prepared[si];
+    if (i != si) load(i);
+    const auto& ps = prep_slot[slot];
+    const LtiSegment<N>& cur_seg = seg_slot[slot];
     z = initial_generators<N>(ps);
-    if (t != segs[si].t_begin) {  // started inside the segment: advance the generators
+    if (t != cur_seg.t_begin) {  // started inside the segment: advance the generators
       const Eigen::Index q = z.size();
-      const Eigen::MatrixXd Fh = ps.M.bottomRightCorner(q, q) * (t - segs[si].t_begin);
+      const AugMatrix<N> Fh = ps.M.bottomRightCorner(q, q) * (t - cur_seg.t_begin);
       z = (Fh.exp() * z).eval();
       ++res.counters.matrix_exponentials;
     }
@@ -174,7 +207,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
   };
   // The step matrices of length h on the current segment, from the cache or computed.
   auto step_matrices = [&](double h, double t_ref) -> const StepMatrices<N>& {
-    auto& ps = prepared[si];
+    auto& ps = prep_slot[slot];
     for (const auto& c : ps.cache)
       if (same_step(c.h, h, t_ref)) return c;
     if (ps.cache.size() >= 8) ps.cache.erase(ps.cache.begin());
@@ -188,7 +221,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
           << ", beyond 1e12: too long for one matrix exponential (shorten T or add output times)";
       throw SolverUsageError(msg.str());
     }
-    const Eigen::MatrixXd Ex = (ps.M * h).exp();
+    const AugMatrix<N> Ex = (ps.M * h).exp();
     const Eigen::Index q = z.size();
     StepMatrices<N> sm;
     sm.h = h;
@@ -234,8 +267,8 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
           const double target = k < n_out ? ot[k] : b;
           const StepMatrices<N>* last = nullptr;  // the step that reached target, if one did
           while (t < target) {
-            if (t >= segs[si].t_end && si + 1 < segs.size()) enter(si + 1, t);
-            const double stop = std::min(target, segs[si].t_end);
+            if (t >= seg_slot[slot].t_end && si + 1 < nseg) enter(si + 1, t);
+            const double stop = std::min(target, seg_slot[slot].t_end);
             if (stop <= t) throw SolveFailure("lti segments do not cover the time line");
             if (stop > tau) {  // else the state is already at stop within rounding
               last = &step_matrices(stop - tau, stop);
@@ -249,10 +282,11 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
           if (!last) continue;
           // A run of equally spaced outputs inside the segment (the usual output grid): the same
           // step for each, without the per-output segment and cache look-ups above.
-          const double seg_end = segs[si].t_end, h = last->h;
+          const LtiSegment<N>& cur_seg = seg_slot[slot];
+          const double seg_end = cur_seg.t_end, h = last->h;
           // same_step's tolerance at the segment's largest |t|: one interval test per output.
           const double tol =
-              8 * std::numeric_limits<double>::epsilon() * std::max({std::abs(segs[si].t_begin), std::abs(seg_end), h});
+              8 * std::numeric_limits<double>::epsilon() * std::max({std::abs(cur_seg.t_begin), std::abs(seg_end), h});
           // The run's own clock, ot[k] + n h, must stay within tol of each output time: comparing
           // neighbouring spacings alone would let a step h one rounding off the grid's mean spacing
           // drift by an ulp per output (400 outputs at t ~ 2e4 s: 1e-9 s, an error of 3e-12 rad in

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <mutex>
 
 namespace gyro {
@@ -118,8 +119,14 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
     r.message = "the model provides no Jacobian";
     return r;
   }
+  // The step budget is per solve plus 10 per piece of the time line: a recorded track of 10^6
+  // samples has 10^6 pieces, each at least one step, and is no hopeless tolerance for it.
+  SolverOptions o = opt;
+  const long pieces = static_cast<long>(problem.breakpoints.size() + problem.jumps.size());
+  o.max_steps =
+      opt.max_steps > std::numeric_limits<long>::max() / 2 - 10 * pieces ? opt.max_steps : opt.max_steps + 10 * pieces;
   try {
-    return s->template function<N>()(problem, opt);
+    return s->template function<N>()(problem, o);
   } catch (const detail::SolveFailure& e) {
     SolveResult<N> r;
     r.status = SolveStatus::failed;

@@ -19,8 +19,8 @@ std::string_view kind_name(CaseKind kind) {
 
 double CaseRun::state_scale() const {
   double m = 0;
-  for (double t : times())
-    for (double v : reference(t)) m = std::max(m, std::abs(v));
+  for (const auto& x : reference_at(times()))
+    for (double v : x) m = std::max(m, std::abs(v));
   return m;
 }
 

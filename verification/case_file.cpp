@@ -61,8 +61,18 @@ LoadedCase make_file_case(const CaseFileSpec& spec) {
       if (r.status != SolveStatus::ok) throw CaseInputError("the case file's reference failed: " + r.message);
       return r.states.back();
     };
-    return std::make_unique<ProblemCaseRun<4>>(std::vector<std::string>{"alpha", "beta", "gamma", "delta"},
-                                               std::move(real), std::move(cplx), reference, rate);
+    // At many times: one solve (a huge track's reference at its outputs, not one solve each).
+    auto batch = [real](const std::vector<double>& ts) {
+      Problem<4> at = real;
+      at.times = ts;
+      const SolveResult<4> r = solve_reference(ReferenceKind::exact, at);
+      if (r.status != SolveStatus::ok) throw CaseInputError("the case file's reference failed: " + r.message);
+      return r.states;
+    };
+    auto run = std::make_unique<ProblemCaseRun<4>>(std::vector<std::string>{"alpha", "beta", "gamma", "delta"},
+                                                   std::move(real), std::move(cplx), reference, rate);
+    run->set_batch_reference(batch);
+    return run;
   };
   LoadedCase out;
   out.c = std::make_unique<FileCase>(spec.info, build);

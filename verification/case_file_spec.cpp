@@ -113,8 +113,10 @@ std::vector<ManoeuvreSegment> segments(const toml::node& n, const std::string& n
 
 }  // namespace
 
-std::vector<TrackSample> parse_track_csv(std::string_view text, const std::string& name) {
-  std::istringstream in{std::string(text)};
+namespace {
+
+// A track read line by line from `in` (a file is streamed, never held whole).
+std::vector<TrackSample> parse_track(std::istream& in, const std::string& name) {
   std::vector<TrackSample> out;
   std::string line;
   int line_no = 0, kind = 0;  // 1: t_s, speed, course_deg; 2: t_s, v_north, v_east
@@ -175,8 +177,21 @@ std::vector<TrackSample> parse_track_csv(std::string_view text, const std::strin
   return out;
 }
 
+}  // namespace
+
+std::vector<TrackSample> parse_track_csv(std::string_view text, const std::string& name) {
+  std::istringstream in{std::string(text)};
+  return parse_track(in, name);
+}
+
 std::vector<TrackSample> read_track_csv(const fs::path& file) {
-  return parse_track_csv(read_file(file, "track"), file.string());
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw CaseFileError(file.string() + ": is a folder, not a track");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseFileError(file.string() + ": cannot be read (track)");
+  std::vector<TrackSample> out = parse_track(in, file.string());
+  if (in.bad()) throw CaseFileError(file.string() + ": read error");
+  return out;
 }
 
 namespace {
@@ -228,16 +243,21 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
     man.require(!man.has("segment") && !man.has("speed") && !man.has("course_deg"), "track",
                 "gives the whole manoeuvre: no segment, speed or course_deg beside it");
     const fs::path tf = fs::path(*track).is_absolute() ? fs::path(*track) : base / *track;
-    const std::vector<TrackSample> samples = read_track_csv(tf);
     std::vector<double> t, v, c;
-    for (const auto& s : samples) {
-      t.push_back(s.t);
-      v.push_back(s.speed);
-      c.push_back(s.course);
-    }
+    {
+      const std::vector<TrackSample> samples = read_track_csv(tf);
+      t.reserve(samples.size());
+      v.reserve(samples.size());
+      c.reserve(samples.size());
+      for (const auto& s : samples) {
+        t.push_back(s.t);
+        v.push_back(s.speed);
+        c.push_back(s.course);
+      }
+    }  // the samples freed before the manoeuvre is built: a huge track's peak memory
     m = track_manoeuvre(t, v, c);
-    manoeuvre_text = fmt::format("the recorded track {} ({} samples over {} s)", *track, samples.size(),
-                                 samples.back().t - samples.front().t);
+    manoeuvre_text =
+        fmt::format("the recorded track {} ({} samples over {} s)", *track, t.size(), t.back() - t.front());
   } else {
     const toml::node* segs = man.node("segment");
     std::vector<ManoeuvreSegment> list =

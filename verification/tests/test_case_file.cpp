@@ -3,6 +3,7 @@
 // input is one line naming the file, the place and the problem.
 #include "gyrobench/verification/case_file.hpp"
 
+#include "gyrobench/reference/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
 #include "gyrobench/verification/verify.hpp"
@@ -284,6 +285,39 @@ TEST(CaseFile, SettledStartIsTheStraightRunEquilibrium) {
   gyro::Trajectory first = a.numeric;
   for (auto& x : first.states) x = a.numeric.states.front();
   EXPECT_LE(max_abs_diff(a.numeric, first), 1e-12 * run->state_scale());
+}
+
+// A track's segments are built as the exact propagator reaches them (PiecewiseLti::segment):
+// the same numbers, to the bit, as from the stored segments; and consecutive segments with the
+// same coefficients (a straight run at constant speed, sampled) share one exponential — the
+// counter says how many were computed: one per distinct step length, not one per sample.
+TEST(CaseFile, TrackSegmentsAreBuiltOnDemand) {
+  using namespace gyro::roitenberg;
+  VerticalParams p;
+  p.phi = 60 * M_PI / 180;
+  std::vector<double> t, v, c;
+  for (int i = 0; i <= 400; ++i) {
+    t.push_back(i * 2.0);
+    v.push_back(i < 200 ? 8.0 : 8.0 + 0.01 * (i - 200));                  // a straight run, then accelerating
+    c.push_back((i < 200 ? 30.0 : 30.0 + 0.2 * (i - 200)) * M_PI / 180);  // and turning
+  }
+  const auto m = gyro::track_manoeuvre(t, v, c);
+  const auto times = gyro::uniform_times(0, 800, 40);
+  const gyro::Problem<4> lazy = make_problem(p, m, State4{}, times);
+  ASSERT_TRUE(lazy.lti && lazy.lti->segment);
+  gyro::Problem<4> stored = lazy;
+  stored.lti = lti_form(p, *m, 800.0);
+  ASSERT_FALSE(stored.lti->segment);
+  ASSERT_EQ(stored.lti->size(), lazy.lti->size());
+  const auto a = gyro::solve<4>("expm", lazy, {}), b = gyro::solve<4>("expm", stored, {});
+  ASSERT_EQ(a.status, gyro::SolveStatus::ok);
+  ASSERT_EQ(b.status, gyro::SolveStatus::ok);
+  EXPECT_EQ(a.states, b.states);
+  // The straight half: 200 segments of 2 s with outputs every 20 s inside them; every one of
+  // them alike, so the exponentials of the first (2 s; and of the part up to an output, which
+  // here falls on segment ends) serve all; the turning half: one per segment.
+  EXPECT_LT(a.counters.matrix_exponentials, 200 + 10) << a.counters.matrix_exponentials;
+  EXPECT_GE(a.counters.matrix_exponentials, 200);
 }
 
 // Bad input: one line with the file, line and column where there is one, and what is wrong.

@@ -55,23 +55,35 @@ struct PieceFunctions {
 // One interval [t_begin, t_end] on which the coefficients are constant:
 //   x' = A x + G z,   z' = F z,   z(t_begin) = z0.
 // z holds the input generators (1, t - t_begin, cos Ωτ, sin Ωτ, ...); b(t) = G z(t).
+// At most this many input generators per segment (the models use up to 6): the matrices live in
+// fixed-capacity storage, so building a segment allocates little (a recorded track builds 10^6).
+inline constexpr int kMaxLtiGenerators = 8;
+
 template <int N>
 struct LtiSegment {
   double t_begin = 0.0;
   double t_end = 0.0;
   Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Zero();
-  Eigen::MatrixXd G;   // N x p
-  Eigen::MatrixXd F;   // p x p
-  Eigen::VectorXd z0;  // p
+  Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxLtiGenerators> G;                               // N x p
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLtiGenerators, kMaxLtiGenerators> F;  // p x p
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLtiGenerators, 1> z0;                              // p
   // Generators that share a scale when the propagator balances columns (a cos/sin pair must
   // keep one scale, else the rotation block of F is distorted).  Same size as z0; entries with
   // equal values form one group.
   std::vector<int> scale_group;
 };
 
+// The segments, stored, or built one at a time on demand (a recorded track of 10^6 samples has
+// 10^6 segments: stored, their matrices would take a gigabyte).  A solver walks them in order.
 template <int N>
 struct PiecewiseLti {
   std::vector<LtiSegment<N>> segments;  // contiguous, sorted, covering [t0, last output]
+  // Instead of `segments`: their number and segment i built on demand (same contract).
+  std::size_t count = 0;
+  std::function<LtiSegment<N>(std::size_t)> segment;
+
+  std::size_t size() const { return segment ? count : segments.size(); }
+  LtiSegment<N> at(std::size_t i) const { return segment ? segment(i) : segments.at(i); }
 };
 
 // A malformed problem (output times not finite and non-decreasing).  One line, for stderr.

@@ -72,6 +72,9 @@ Jacobian<4> system_matrix(const VerticalParams& p, double omega);
 // the generators (1, τ, cos ωτ, sin ωτ, cos mτ, sin mτ) of the inputs, built from the real or
 // the complex equations.  `t_end` closes the last segment.
 PiecewiseLti<4> lti_form(const VerticalParams& p, const SegmentManoeuvre& m, double t_end, Form form = Form::real);
+// The same, each segment built when a solver reaches it (memory independent of their number).
+PiecewiseLti<4> lti_form(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m, double t_end,
+                         Form form = Form::real);
 
 // A complete Problem for (2.12): rhs, Jacobian and (for segment manoeuvres) the lti form.
 Problem<4> make_problem(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m, const State4& x0,

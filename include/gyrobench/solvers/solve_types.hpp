@@ -18,7 +18,8 @@ struct SolverOptions {
   double dt_initial = 0.0;  // adaptive solvers: first trial step; 0 means "choose"
   // Bound on accepted + rejected steps of one solve: 70x the most any verification run takes
   // (13,643, rosenbrock4 on r4-rolling), and reached in about a second (~1-2 us a step on the
-  // gyroframe), so a hopeless tolerance fails fast instead of hanging.
+  // gyroframe), so a hopeless tolerance fails fast instead of hanging.  solve() adds 10 per piece
+  // of the problem's time line (breakpoints and jumps): a recorded track's samples are pieces.
   long max_steps = 1'000'000;
 };
 

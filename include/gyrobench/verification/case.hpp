@@ -87,6 +87,14 @@ class CaseRun {
   virtual bool has_complex_form() const = 0;
   virtual bool has_reference() const = 0;
   virtual std::vector<double> reference(double t) const = 0;
+  // The reference at many (sorted) times; by default reference(t) at each.  A run whose reference
+  // is itself a solve (a case file's expm) answers all at once.
+  virtual std::vector<std::vector<double>> reference_at(const std::vector<double>& times) const {
+    std::vector<std::vector<double>> out;
+    out.reserve(times.size());
+    for (double t : times) out.push_back(reference(t));
+    return out;
+  }
   // How well the reference is known, relative to state_scale(): 0 for a closed form or the exact
   // propagator (rounding only); for a numerical reference, the disagreement of two independent
   // solvers.  verify adds it to every bound and floor: no solver is judged more tightly.

@@ -46,6 +46,16 @@ class ProblemCaseRun : public CaseRun {
     const State<N> x = ref_(t);
     return std::vector<double>(x.begin(), x.end());
   }
+  std::vector<std::vector<double>> reference_at(const std::vector<double>& times) const override {
+    if (!batch_) return CaseRun::reference_at(times);
+    std::vector<std::vector<double>> out;
+    out.reserve(times.size());
+    for (const State<N>& x : batch_(times)) out.emplace_back(x.begin(), x.end());
+    return out;
+  }
+  // The reference at many sorted times at once (one solve where the reference is a solve).
+  using BatchReference = std::function<std::vector<State<N>>(const std::vector<double>&)>;
+  void set_batch_reference(BatchReference b) { batch_ = std::move(b); }
 
   SolveStatus solve_only(std::string_view solver, const SolverOptions& opt, Counters* counters) const override {
     const SolveResult<N> r = solve<N>(solver, real_, opt);
@@ -79,13 +89,12 @@ class ProblemCaseRun : public CaseRun {
     if (ref_) {
       Trajectory ref;
       ref.times = pr->times;
-      for (double t : pr->times) {
-        ref.states.push_back(reference(t));
-        if (!within_range(ref.states.back()))
+      ref.states = reference_at(pr->times);
+      for (std::size_t i = 0; i < ref.states.size(); ++i)
+        if (!within_range(ref.states[i]))
           throw CaseInputError(
               fmt::format("the reference exceeds {:.0e} at t = {:.6g} s: the case's inputs are out of range",
-                          kMaxStateMagnitude, t));
-      }
+                          kMaxStateMagnitude, ref.times[i]));
       out.reference = std::move(ref);
     }
     out.numeric.times = pr->times;
@@ -109,6 +118,7 @@ class ProblemCaseRun : public CaseRun {
   Problem<N> real_;
   std::optional<Problem<N>> complex_;
   Reference ref_;
+  BatchReference batch_;
   double rate_;
   double uncertainty_ = 0;
 };

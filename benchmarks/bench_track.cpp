@@ -1,0 +1,127 @@
+// A recorded track of 10^6 samples (1 s apart: speed 8 ± 1 m/s over 30 min, course 45° ± 20°
+// over 10 min ± 5° over 97 s — a ship's log as a case file would give it) under Roitenberg's
+// vertical, 10^3 outputs: the exact propagator against its own per-segment limit and against
+// dopri5, all in one run (ratios from the same run: the machine is shared).
+//
+//   track/expm            the solve: one segment per sample, each with its own coefficients
+//   track/expm_limit      its limit: the 10^6 matrix exponentials alone (the augmented matrix of
+//                         each segment built and exponentiated, nothing else)
+//   track/expm_straight   the same number of samples on a straight run at constant speed: every
+//                         segment's coefficients alike, so consecutive segments share their
+//                         exponential (one computed, 10^6 steps)
+//   track/dopri5          dopri5 at rtol 1e-8 on the same track (the pieces between samples set
+//                         its steps: 10^6 restarts)
+//
+// Counters: s_per_sample (CPU seconds), matrix_exponentials, rhs_evals.  Peak memory is the whole
+// program's (a benchmark cannot separate it): measured by /usr/bin/time -v on
+// `gyrobench run --case-file` with the same track (README, "Your own instrument").
+#include "gyrobench/reference/vertical_model.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verification/case.hpp"
+
+#include <benchmark/benchmark.h>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cmath>
+#include <numbers>
+
+namespace {
+
+using namespace gyro;
+using namespace gyro::roitenberg;
+
+constexpr std::size_t kSamples = 1'000'000;
+constexpr int kOutputs = 1000;
+
+VerticalParams params() {
+  VerticalParams p;
+  p.phi = 60 * constants::deg;
+  return p;
+}
+
+std::shared_ptr<const SegmentManoeuvre> track(bool straight) {
+  std::vector<double> t(kSamples + 1), v(kSamples + 1), c(kSamples + 1);
+  const double pi = std::numbers::pi;
+  for (std::size_t i = 0; i <= kSamples; ++i) {
+    const double ti = static_cast<double>(i);
+    t[i] = ti;
+    v[i] = straight ? 8.0 : 8 + std::sin(2 * pi * ti / 1800);
+    c[i] = straight ? 45 * constants::deg
+                    : (45 + 20 * std::sin(2 * pi * ti / 600) + 5 * std::sin(2 * pi * ti / 97)) * constants::deg;
+  }
+  return track_manoeuvre(t, v, c);
+}
+
+const Problem<4>& problem(bool straight) {
+  static const Problem<4> p[2] = {
+      make_problem(params(), track(false), State4{}, uniform_times(0, static_cast<double>(kSamples), kOutputs)),
+      make_problem(params(), track(true), State4{}, uniform_times(0, static_cast<double>(kSamples), kOutputs))};
+  return p[straight ? 1 : 0];
+}
+
+void report(benchmark::State& st, const Counters& c) {
+  // CPU seconds per sample of the track (Google Benchmark prints it with its unit: "2.6u").
+  st.counters["s_per_sample"] = benchmark::Counter(
+      static_cast<double>(kSamples), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["matrix_exponentials"] = static_cast<double>(c.matrix_exponentials);
+  st.counters["rhs_evals"] = static_cast<double>(c.rhs_evals);
+}
+
+void solve_track(benchmark::State& st, const char* solver, bool straight, double rtol) {
+  const Problem<4>& pr = problem(straight);
+  SolverOptions o;
+  o.rtol = rtol;
+  o.atol = rtol * 1e-3;
+  o.max_steps = 100'000'000;
+  Counters c;
+  for (auto _ : st) {
+    auto r = solve<4>(solver, pr, o);
+    if (r.status != SolveStatus::ok) {
+      st.SkipWithError(r.message.c_str());
+      return;
+    }
+    c = r.counters;
+    benchmark::DoNotOptimize(r.states.data());
+  }
+  report(st, c);
+}
+
+void BM_track_expm(benchmark::State& st) { solve_track(st, "expm", false, 0); }
+void BM_track_expm_straight(benchmark::State& st) { solve_track(st, "expm", true, 0); }
+void BM_track_dopri5(benchmark::State& st) { solve_track(st, "dopri5", false, 1e-8); }
+
+// The limit: each segment's augmented matrix exponentiated, nothing else (no generators'
+// bookkeeping, no state update, no outputs).
+void BM_track_expm_limit(benchmark::State& st) {
+  const Problem<4>& pr = problem(false);
+  Counters c;
+  for (auto _ : st) {
+    double sink = 0;
+    for (std::size_t i = 0; i < pr.lti->size(); ++i) {
+      const LtiSegment<4> s = pr.lti->at(i);
+      const Eigen::Index q = s.z0.size();
+      // The propagator's own storage for it (fixed capacity, no allocation).
+      using Aug = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
+      Aug M = Aug::Zero(4 + q, 4 + q);
+      M.topLeftCorner(4, 4) = s.A;
+      M.topRightCorner(4, q) = s.G;
+      M.bottomRightCorner(q, q) = s.F;
+      const Aug E = (M * (s.t_end - s.t_begin)).exp();
+      sink += E(0, 0);
+    }
+    c.matrix_exponentials = static_cast<long>(pr.lti->size());
+    benchmark::DoNotOptimize(sink);
+  }
+  report(st, c);
+}
+
+}  // namespace
+
+BENCHMARK(BM_track_expm)->Name("track/expm")->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(3);
+BENCHMARK(BM_track_expm_limit)->Name("track/expm_limit")->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(3);
+BENCHMARK(BM_track_expm_straight)
+    ->Name("track/expm_straight")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->Repetitions(3);
+BENCHMARK(BM_track_dopri5)->Name("track/dopri5")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
