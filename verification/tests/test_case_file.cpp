@@ -57,6 +57,12 @@ t_end_s = 100
 intervals = 10
 )";
 
+// `s` with its first `from` replaced by `to` (a bad variant of a good file).
+std::string substituted(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
 }  // namespace
 
 // The shipped files re-express built-in cases: the same problem, so every solver's numbers are
@@ -132,11 +138,7 @@ TEST(CaseFile, BadGyroframeInputIsOneLine) {
   const std::string m =
       "[instrument]\nmodel = \"gyroframe\"\nmoments = \"merkin\"\nB = 15.0\nml = 1.0\n[earth]\n"
       "latitude_deg = 45\n[manoeuvre]\nspeed = 10\ncourse_deg = 90\n[output]\nt_end_s = 3000\nintervals = 30\n";
-  auto sub = [](std::string s, const std::string& from, const std::string& to) {
-    s.replace(s.find(from), from.size(), to);
-    return s;
-  };
-  auto with = [&](const std::string& from, const std::string& to) { return sub(m, from, to); };
+  auto with = [&](const std::string& from, const std::string& to) { return substituted(m, from, to); };
   const std::vector<std::pair<std::string, std::string>> bad = {
       {with("moments = \"merkin\"", "moments = \"bulgakov\""), "case.toml:3:11: [instrument].moments must be"},
       {with("B = 15.0", "B = -1"), "[instrument].B must be > 0"},
@@ -150,7 +152,7 @@ TEST(CaseFile, BadGyroframeInputIsOneLine) {
       {with("B = 15.0", "B = 0.5"), "need 0 < |cos eps| < 1 along the motion; at t = 0 s"},  // (5.3) asks cos ε > 1
       {with("speed = 10", "speed = 0"), "the frame degenerates here"},  // at rest (5.3) needs cos ε = 0
       // Due north from 45° at 10 m/s reaches 80° after about 3.9e5 s.
-      {sub(with("course_deg = 90", "course_deg = 0"), "t_end_s = 3000", "t_end_s = 1e6"),
+      {substituted(with("course_deg = 90", "course_deg = 0"), "t_end_s = 3000", "t_end_s = 1e6"),
        "the motion reaches latitude"},
   };
   for (const auto& [text, want] : bad) {
@@ -323,11 +325,7 @@ TEST(CaseFile, TrackSegmentsAreBuiltOnDemand) {
 // Bad input: one line with the file, line and column where there is one, and what is wrong.
 TEST(CaseFile, BadInputIsOneLine) {
   const std::string m = kMinimal;
-  auto with = [&](const std::string& from, const std::string& to) {
-    std::string s = m;
-    s.replace(s.find(from), from.size(), to);
-    return s;
-  };
+  auto with = [&](const std::string& from, const std::string& to) { return substituted(m, from, to); };
   struct Bad {
     std::string text, want;
   };
