@@ -80,8 +80,9 @@ Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in, std::sh
   // A speed step is an impulse in (2.11)'s forcing: the nutation's response to it is not the
   // precession's jump of γ, and this model has no jump of its own.
   if (!m->speed_jumps().empty())
-    throw std::invalid_argument("(2.11): a manoeuvre with an instantaneous speed change is not supported; "
-                                "give the acceleration a duration");
+    throw std::invalid_argument(
+        "(2.11): a manoeuvre with an instantaneous speed change is not supported; "
+        "give the acceleration a duration");
   // The precession model supplies f(t) = rhs(0, t) and f'(t) = ∂f/∂t at x = 0.
   auto prec = std::make_shared<PrecessionModel>(p, m);
   const Eigen::Matrix<double, 8, 4> B = forcing_map(in);
