@@ -153,6 +153,7 @@ add_library(gyro_verification
   verification/case_file_gyroframe.cpp
   verification/case_file_gyroframe_spec.cpp
   verification/study.cpp
+  verification/monte_carlo.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp
   verification/cases_roitenberg_asymptotic.cpp

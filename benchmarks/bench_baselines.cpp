@@ -9,6 +9,7 @@
 #include "gyrobench/reference/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/monte_carlo.hpp"
 
 #include <benchmark/benchmark.h>
 #include <boost/numeric/odeint.hpp>
@@ -182,14 +183,14 @@ void BM_sweep_ballistic_grid(benchmark::State& st) {
 void BM_sweep_monte_carlo(benchmark::State& st) {
   const int threads = static_cast<int>(st.range(0));
   const gyro::Case* c = gyro::find_case("r6-schuler");
+  const gyro::SolverInfo* s = gyro::find_solver("expm");
   std::vector<double> out(400);
   for (auto _ : st) {
     gyro::parallel_for(
         out.size(), threads, "mc",
         [&](std::size_t i) {
-          auto run = gyro::build_case(*c, {{"seed", static_cast<double>(i + 1)}});
-          const auto r = run->run("expm", gyro::SolverOptions{});
-          out[i] = r.numeric.states.back()[0];
+          // The sweep's own unit of work (cmd_sweep runs this function).
+          out[i] = gyro::monte_carlo_sample(*c, *s, static_cast<long>(i)).rel_linf;
         },
         false);
     benchmark::DoNotOptimize(out.data());

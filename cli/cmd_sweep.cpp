@@ -8,6 +8,7 @@
 #include "gyrobench/verification/ballistic_sim.hpp"
 #include "gyrobench/verification/case.hpp"
 #include "gyrobench/verification/metrics.hpp"
+#include "gyrobench/verification/monte_carlo.hpp"
 #include "gyrobench/verification/parallel.hpp"
 #include "gyrobench/verification/verify.hpp"
 
@@ -110,47 +111,29 @@ int monte_carlo(const SweepSettings& set) {
   if (!has_seed) throw UsageError("sweep monte-carlo: case " + case_id + " has no 'seed' parameter");
   const SolverInfo* s = find_solver(solver);
   if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + solver + "'");
-  struct R {
-    double err = 0;
-    Counters counters;
-    std::string failure;
-  };
   auto sample = [&](std::size_t i) {
-    R r;
-    auto run = build_case(*c, {{"seed", static_cast<double>(i + 1)}});
-    SolverOptions o;
-    const double scale = run->state_scale();
-    o.rtol = kAdaptiveRtol;
-    o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
-    o.dt = dt_ladder(*run).back();
-    const RunOutput out = run->run(s->id, o);
-    if (out.status == SolveStatus::not_applicable)
+    ErrorRun r = monte_carlo_sample(*c, *s, static_cast<long>(i));
+    if (r.status == SolveStatus::not_applicable)
       throw UsageError("sweep monte-carlo: solver " + s->id + " is not applicable to case " + case_id + ": " +
-                       out.message);
-    if (out.status != SolveStatus::ok) {
-      r.failure = out.message;
-      return r;
-    }
-    r.err = error_metrics(out.numeric, *out.reference, scale).linf_rel;
-    r.counters = out.counters;
+                       r.message);
     return r;
   };
   // Sample 1 on this thread first: a solver that does not apply is bad input, found before any
   // other work (applicability depends on the case, not on the seed).
-  std::vector<R> res(static_cast<std::size_t>(samples));
+  std::vector<ErrorRun> res(static_cast<std::size_t>(samples));
   res[0] = sample(0);
   parallel_for(res.size() - 1, threads, "monte-carlo", [&](std::size_t i) { res[i + 1] = sample(i + 1); });
   // The first failed sample by index, whatever the thread count.
   for (std::size_t i = 0; i < res.size(); ++i)
-    if (!res[i].failure.empty()) {
+    if (res[i].status != SolveStatus::ok) {
       std::fprintf(stderr, "gyrobench: sweep monte-carlo: sample %zu (seed %zu) failed: %s\n", i + 1, i + 1,
-                   res[i].failure.c_str());
+                   res[i].message.c_str());
       return kExitFailed;
     }
   std::vector<double> e;
   double evals = 0;
   for (const auto& r : res) {
-    e.push_back(r.err);
+    e.push_back(r.rel_linf);
     evals += static_cast<double>(r.counters.rhs_evals + r.counters.matrix_exponentials);
   }
   std::sort(e.begin(), e.end());
@@ -171,7 +154,7 @@ int monte_carlo(const SweepSettings& set) {
       SweepSample x;
       x.index = static_cast<long>(i);
       x.inputs = {{"seed", static_cast<double>(i + 1)}};
-      x.outputs = {{"rel_linf", res[i].err}};
+      x.outputs = {{"rel_linf", res[i].rel_linf}};
       x.counters = res[i].counters;
       d.samples.push_back(std::move(x));
     }

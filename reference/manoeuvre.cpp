@@ -49,8 +49,10 @@ InputSample SegmentManoeuvre::at(double t, double hint) const {
   in.v_dot = s.accel;
   in.omega = s.turn_rate;
   in.psi = psi_start_[i] - s.turn_rate * tau;
-  in.roll = s.roll_amp * std::sin(s.roll_freq * t);
-  in.roll_dot = s.roll_amp * s.roll_freq * std::cos(s.roll_freq * t);
+  if (s.roll_amp != 0) {  // no rolling: no trigonometry (a reference evaluates this per output)
+    in.roll = s.roll_amp * std::sin(s.roll_freq * t);
+    in.roll_dot = s.roll_amp * s.roll_freq * std::cos(s.roll_freq * t);
+  }
   return in;
 }
 

@@ -1,5 +1,7 @@
 #include "gyrobench/verification/case.hpp"
 
+#include "gyrobench/verification/metrics.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -15,6 +17,22 @@ std::string_view kind_name(CaseKind kind) {
       return "invariant";
   }
   return "?";
+}
+
+ErrorRun CaseRun::run_error(std::string_view solver, const SolverOptions& opt) const {
+  ErrorRun e;
+  const RunOutput out = run(solver, opt, false);
+  e.status = out.status;
+  e.message = out.message;
+  e.counters = out.counters;
+  if (out.status != SolveStatus::ok) return e;
+  if (!out.reference) {
+    e.status = SolveStatus::not_applicable;
+    e.message = "the case has no reference";
+    return e;
+  }
+  e.rel_linf = error_metrics(out.numeric, *out.reference, state_scale()).linf_rel;
+  return e;
 }
 
 double CaseRun::state_scale() const {

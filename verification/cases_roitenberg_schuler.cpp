@@ -58,9 +58,12 @@ VerticalParams schuler_params(const ParamMap& v, double detune) {
 }
 
 // (6.16): γ = −(v + RU cos φ sin ψ)/(rR), δ = (U cos φ cos ψ)/r; pendulum α = β = 0 (6.13).
-State4 schuler_state(const VerticalParams& p, const InputSample& in) {
-  const double c = p.U * std::cos(p.phi);
+// `c` = U cos φ, given by a caller that evaluates the state at many instants.
+State4 schuler_state(const VerticalParams& p, double c, const InputSample& in) {
   return {0.0, 0.0, -(in.v + p.R * c * std::sin(in.psi)) / (p.r * p.R), c * std::cos(in.psi) / p.r};
+}
+State4 schuler_state(const VerticalParams& p, const InputSample& in) {
+  return schuler_state(p, p.U * std::cos(p.phi), in);
 }
 
 struct Sweep {
@@ -287,7 +290,8 @@ void register_roitenberg_schuler_cases(CaseList& out) {
         double wmax = 0;
         for (const auto& s : m->segments()) wmax = std::max(wmax, std::abs(s.turn_rate));
         return vertical_run(
-            p, m, x0, grid(v), [p, m](double t) { return schuler_state(p, m->at(t)); }, std::sqrt(p.k * p.r) + wmax);
+            p, m, x0, grid(v), [p, m, c = p.U * std::cos(p.phi)](double t) { return schuler_state(p, c, m->at(t)); },
+            std::sqrt(p.k * p.r) + wmax);
       },
       schuler_claims, schuler_figures));
 }

@@ -91,7 +91,8 @@ inline std::unique_ptr<CaseRun> vertical_run(const VerticalParams& p, std::share
                                              const State4& x0, std::vector<double> times,
                                              std::function<State4(double)> reference, double rate) {
   Problem<4> real = make_problem(p, m, x0, times, Form::real);
-  Problem<4> cplx = make_problem(p, m, x0, times, Form::complex);
+  // The complex form when a run asks for it (verify's forms check; a sweep's samples never do).
+  ProblemCaseRun<4>::ComplexBuilder cplx = [p, m, x0, times] { return make_problem(p, m, x0, times, Form::complex); };
   return std::make_unique<ProblemCaseRun<4>>(kStateNames, std::move(real), std::move(cplx), std::move(reference), rate);
 }
 

@@ -337,6 +337,9 @@ TEST(CaseFile, BadInputIsOneLine) {
       {with("k = 0.02", ""), "case.toml:2:1: [instrument] needs 'k'"},
       {with("k = 0.02", "k = \"fast\""), "case.toml:4:5: [instrument].k must be a number"},
       {with("k = 0.02", "k = -0.02"), "case.toml:4:5: [instrument].k must be > 0 (the pendulosity lP/2H, 1/s)"},
+      // Damping outside the instrument's range: a negative radial correction, a damping time of 0.
+      {with("s = 0.01", "s = -0.01"), "case.toml:3:5: [instrument].s must be >= 0"},
+      {with("s = 0.01", "damping_time_min = 0"), "[instrument].damping_time_min must be > 0"},
       {with("r = 0.02", "free_period_min = -84"), "case.toml:5:19: [instrument].free_period_min must be > 0"},
       {with("r = 0.02", "r = 0.02\nfree_period_min = 84"),
        "needs exactly one of r, free_period_min and schuler_tuned = true"},

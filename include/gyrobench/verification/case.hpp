@@ -76,6 +76,15 @@ struct RunOutput {
   Counters counters;
 };
 
+// A solve and its relative linf error against the reference at the output grid (relative to
+// state_scale(), as error_metrics gives it), keeping neither trajectory: a sweep's sample.
+struct ErrorRun {
+  SolveStatus status = SolveStatus::ok;
+  std::string message;
+  double rel_linf = 0;
+  Counters counters;
+};
+
 class CaseRun {
  public:
   virtual ~CaseRun() = default;
@@ -106,6 +115,9 @@ class CaseRun {
   // copy of the states into a Trajectory.  Returns the status; `counters` if given.
   virtual SolveStatus solve_only(std::string_view solver, const SolverOptions& opt,
                                  Counters* counters = nullptr) const = 0;
+  // The solve of run() and error_metrics' linf_rel against the reference, without the
+  // trajectories (the same numbers; ProblemCaseRun does it without allocating per output).
+  virtual ErrorRun run_error(std::string_view solver, const SolverOptions& opt) const;
   // max over the output grid and the components of |reference|: the scale of relative errors.
   double state_scale() const;
 };

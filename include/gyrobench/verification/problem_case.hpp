@@ -36,9 +36,20 @@ class ProblemCaseRun : public CaseRun {
   const std::vector<std::string>& state_names() const override { return names_; }
   const std::vector<double>& times() const override { return real_.times; }
   double fastest_rate() const override { return rate_; }
-  bool has_complex_form() const override { return complex_.has_value(); }
+  // The complex form built only when a run asks for it (a sweep's samples never do): the same
+  // problem, without its construction in every sample.
+  using ComplexBuilder = std::function<Problem<N>()>;
+  ProblemCaseRun(std::vector<std::string> names, Problem<N> real, ComplexBuilder complex, Reference ref,
+                 double fastest_rate)
+      : ProblemCaseRun(std::move(names), std::move(real), std::nullopt, std::move(ref), fastest_rate) {
+    complex_builder_ = std::move(complex);
+  }
+
+  bool has_complex_form() const override { return complex_.has_value() || static_cast<bool>(complex_builder_); }
   bool has_reference() const override { return static_cast<bool>(ref_); }
   double reference_uncertainty() const override { return uncertainty_; }
+  // The problem solved (real form): a benchmark's limit rebuilds its arithmetic from it.
+  const Problem<N>& problem() const { return real_; }
   // A numerical reference's uncertainty (relative to the state's scale), for verify's bounds.
   void set_reference_uncertainty(double u) { uncertainty_ = u; }
 
@@ -63,15 +74,57 @@ class ProblemCaseRun : public CaseRun {
     return r.status;
   }
 
+  ErrorRun run_error(std::string_view solver, const SolverOptions& opt) const override {
+    ErrorRun e;
+    const SolveResult<N> r = solve<N>(solver, real_, opt);
+    e.status = r.status;
+    e.message = r.message;
+    e.counters = r.counters;
+    if (r.status != SolveStatus::ok) return e;
+    if (!ref_ && !batch_) {
+      e.status = SolveStatus::not_applicable;
+      e.message = "the case has no reference";
+      return e;
+    }
+    // error_metrics' linf_rel with state_scale() as the scale: max |x - ref| / max |ref| over the
+    // output grid, the same operations in the same order, one reference evaluation per output.
+    const std::vector<double>& ts = real_.times;
+    std::vector<State<N>> refs;
+    if (batch_) refs = batch_(ts);
+    double err = 0, ref_max = 0;
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      const State<N> y = batch_ ? refs[i] : ref_(ts[i]);
+      const State<N>& x = r.states[i];
+      for (int c = 0; c < N; ++c) {
+        if (!(std::abs(x[c]) <= kMaxStateMagnitude)) {
+          e.status = SolveStatus::failed;
+          e.message = fmt::format("the solution diverged (|state| above {:.0e} or non-finite) by t = {:.6g} s",
+                                  kMaxStateMagnitude, ts[i]);
+          return e;
+        }
+        if (!(std::abs(y[c]) <= kMaxStateMagnitude))
+          throw CaseInputError(
+              fmt::format("the reference exceeds {:.0e} at t = {:.6g} s: the case's inputs are out of range",
+                          kMaxStateMagnitude, ts[i]));
+        err = std::max(err, std::abs(x[c] - y[c]));
+        ref_max = std::max(ref_max, std::abs(y[c]));
+      }
+    }
+    e.rel_linf = err / (ref_max > 0 ? ref_max : 1.0);
+    return e;
+  }
+
   RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form,
                 const std::vector<double>* times) const override {
     RunOutput out;
-    if (complex_form && !complex_) {
+    if (complex_form && !has_complex_form()) {
       out.status = SolveStatus::not_applicable;
       out.message = "the case has no complex form";
       return out;
     }
-    const Problem<N>& base = complex_form ? *complex_ : real_;
+    std::optional<Problem<N>> built;
+    if (complex_form && !complex_) built = complex_builder_();
+    const Problem<N>& base = complex_form ? (complex_ ? *complex_ : *built) : real_;
     const Problem<N>* pr = &base;
     Problem<N> custom;
     if (times) {
@@ -117,6 +170,7 @@ class ProblemCaseRun : public CaseRun {
   std::vector<std::string> names_;
   Problem<N> real_;
   std::optional<Problem<N>> complex_;
+  ComplexBuilder complex_builder_;
   Reference ref_;
   BatchReference batch_;
   double rate_;

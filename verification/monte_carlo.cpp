@@ -1,0 +1,21 @@
+#include "gyrobench/verification/monte_carlo.hpp"
+
+#include "gyrobench/verification/verify.hpp"
+
+namespace gyro {
+
+ErrorRun monte_carlo_sample(const Case& c, const SolverInfo& solver, long index) {
+  const auto run = build_case(c, {{"seed", static_cast<double>(index + 1)}});
+  SolverOptions o;
+  if (solver.kind == SolverKind::adaptive) {
+    // atol in the state's units, as verify sets it (the scale costs a pass over the reference,
+    // which only an adaptive solver's options need).
+    const double scale = run->state_scale();
+    o.rtol = kAdaptiveRtol;
+    o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
+  }
+  if (solver.kind == SolverKind::fixed_step) o.dt = dt_ladder(*run).back();
+  return run->run_error(solver.id, o);
+}
+
+}  // namespace gyro
