@@ -6,6 +6,7 @@
 // public headers only
 // (verification/case.hpp, verification/problem_case.hpp).  Also: the registry's refusals.
 #include "gyrobench/verification/case.hpp"
+#include "gyrobench/verification/metrics.hpp"
 #include "gyrobench/verification/problem_case.hpp"
 #include "gyrobench/verification/verify.hpp"
 
@@ -95,4 +96,29 @@ TEST(CaseRegistry, RefusesBadRegistrations) {
                                                             {"omega", 2e-3, "1/s", "", Domain::positive}})),
                CaseInputError);  // two parameters of one name
   EXPECT_EQ(case_list().size(), before);
+}
+
+// run_error (a sweep's sample: no trajectories kept) is run() + error_metrics against
+// state_scale(), to the bit: on a closed-form reference (r6-schuler, two seeds; r4-rolling) and
+// a solved one (a case file's expm batch is covered by the sweep test of the CLI), with an exact,
+// an adaptive and a fixed-step solver.
+TEST(CaseRegistry, RunErrorIsRunAndErrorMetrics) {
+  for (const auto& [id, seed] : {std::pair{"r6-schuler", 3.0}, {"r6-schuler", 17.0}, {"r4-rolling", 0.0}}) {
+    const gyro::Case* c = gyro::find_case(id);
+    ASSERT_NE(c, nullptr);
+    gyro::ParamMap over;
+    if (seed > 0) over["seed"] = seed;
+    const auto run = gyro::build_case(*c, over);
+    for (const char* solver : {"expm", "dopri5", "rk4"}) {
+      gyro::SolverOptions o;
+      o.dt = gyro::dt_ladder(*run).back();
+      const gyro::RunOutput out = run->run(solver, o, false);
+      const gyro::ErrorRun e = run->run_error(solver, o);
+      ASSERT_EQ(out.status, gyro::SolveStatus::ok) << id << " " << solver;
+      ASSERT_EQ(e.status, gyro::SolveStatus::ok) << id << " " << solver;
+      EXPECT_EQ(e.rel_linf, gyro::error_metrics(out.numeric, *out.reference, run->state_scale()).linf_rel)
+          << id << " " << solver;
+      EXPECT_EQ(e.counters.rhs_evals, out.counters.rhs_evals);
+    }
+  }
 }
