@@ -26,11 +26,17 @@ namespace fs = std::filesystem;
 inline constexpr double kDeg = constants::deg;
 inline constexpr double kArcmin = constants::arcmin;
 
-inline std::string read_file(const fs::path& file, const char* what) {
+// The file opened for reading, or a one-line CaseFileError (a folder, a missing file).
+inline std::ifstream open_input(const fs::path& file, const char* what) {
   std::error_code ec;
   if (fs::is_directory(file, ec)) throw CaseFileError(file.string() + ": is a folder, not a " + what);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CaseFileError(file.string() + ": cannot be read (" + what + ")");
+  return in;
+}
+
+inline std::string read_file(const fs::path& file, const char* what) {
+  std::ifstream in = open_input(file, what);
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw CaseFileError(file.string() + ": read error");

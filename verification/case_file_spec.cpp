@@ -185,10 +185,7 @@ std::vector<TrackSample> parse_track_csv(std::string_view text, const std::strin
 }
 
 std::vector<TrackSample> read_track_csv(const fs::path& file) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) throw CaseFileError(file.string() + ": is a folder, not a track");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CaseFileError(file.string() + ": cannot be read (track)");
+  std::ifstream in = open_input(file, "track");
   std::vector<TrackSample> out = parse_track(in, file.string());
   if (in.bad()) throw CaseFileError(file.string() + ": read error");
   return out;

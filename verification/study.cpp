@@ -109,6 +109,28 @@ std::vector<std::array<double, 2>> track_velocities(const SegmentManoeuvre& m, d
 
 void add(StudyDocument& d, const std::string& name, double value) { d.summary.emplace_back(name, value); }
 
+// The convex hull's vertices (Andrew's monotone chain, O(n log n)); collinear points dropped.
+std::vector<std::array<double, 2>> convex_hull(std::vector<std::array<double, 2>> p) {
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  auto cross = [](const std::array<double, 2>& o, const std::array<double, 2>& a, const std::array<double, 2>& b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  };
+  std::vector<std::array<double, 2>> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
 }  // namespace
 
 double enclosing_circle_radius(const std::vector<std::array<double, 2>>& points) {
@@ -195,10 +217,12 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
   // ---- §7: the ballistic deviation and Bulgakov's bound --------------------------------------------
   const std::vector<std::array<double, 2>> vel = track_velocities(m, x.times.back());
   double vmax = 0, dvmax = 0;
-  for (const auto& a : vel) {
-    vmax = std::max(vmax, std::hypot(a[0], a[1]));
-    for (const auto& b : vel) dvmax = std::max(dvmax, std::hypot(a[0] - b[0], a[1] - b[1]));
-  }
+  for (const auto& a : vel) vmax = std::max(vmax, std::hypot(a[0], a[1]));
+  // The largest change is between two vertices of the velocities' convex hull: pairs over the
+  // hull, not over all 33 points per segment (a 10^6-sample track would be 10^15 pairs).
+  const std::vector<std::array<double, 2>> hull = convex_hull(vel);
+  for (const auto& a : hull)
+    for (const auto& b : hull) dvmax = std::max(dvmax, std::hypot(a[0] - b[0], a[1] - b[1]));
   const double vm = enclosing_circle_radius(vel);
   add(doc, "max_speed_m_s", vmax);
   add(doc, "largest_velocity_change_m_s", dvmax);
