@@ -17,6 +17,11 @@ option(GYRO_FUZZ "Build the libFuzzer targets (clang; verification/fuzz)" OFF)
 # libsundials-dev is installed (found by its SUNDIALSConfig.cmake); ON: required; OFF: never.
 set(GYRO_WITH_CVODE AUTO CACHE STRING "Build the SUNDIALS CVODE solvers: AUTO, ON or OFF")
 set_property(CACHE GYRO_WITH_CVODE PROPERTY STRINGS AUTO ON OFF)
+# MPI for `gyrobench sweep` over ranks (mpirun -np N): Debian's Open MPI (libopenmpi-dev,
+# openmpi-bin).  AUTO: used if found; ON: required; OFF: never (a sweep under a launcher with
+# several ranks is then refused).
+set(GYRO_WITH_MPI AUTO CACHE STRING "Build the sweeps over MPI ranks: AUTO, ON or OFF")
+set_property(CACHE GYRO_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
 
 # Every dependency comes from Debian's packages (libeigen3-dev, libboost-dev, libgtest-dev,
 # libbenchmark-dev); nothing is downloaded at build time.
@@ -142,7 +147,8 @@ add_library(gyro_report
   report/gnuplot.cpp
   report/spawn.cpp
   report/report_files.cpp
-  report/study_report.cpp)
+  report/study_report.cpp
+  report/sweep_report.cpp)
 target_link_libraries(gyro_report PUBLIC gyro_results PRIVATE fmt::fmt)
 
 add_library(gyro_verification
@@ -154,6 +160,8 @@ add_library(gyro_verification
   verification/case_file_gyroframe_spec.cpp
   verification/study.cpp
   verification/monte_carlo.cpp
+  verification/sweep.cpp
+  verification/design_sweep.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp
   verification/cases_roitenberg_asymptotic.cpp
@@ -174,7 +182,7 @@ add_library(gyro_verification
   verification/work_precision.cpp
   verification/reference_solvers.cpp)
 target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers fmt::fmt
-                      PRIVATE tomlplusplus::tomlplusplus)  # fmt: problem_case.hpp formats its messages
+                      PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)  # fmt: problem_case.hpp formats its messages
 
 # The command line as a library (every command but main), so that tests and fuzz targets link
 # its parsers and readers.
@@ -187,10 +195,27 @@ add_library(gyro_cli
   cli/cmd_report.cpp
   cli/cmd_ballistic.cpp
   cli/cmd_sweep.cpp
+  cli/sweep_comm.cpp
   cli/cmd_study.cpp
   cli/environment.cpp
   cli/output.cpp)
 target_link_libraries(gyro_cli PUBLIC gyro_verification gyro_report Threads::Threads PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+if(NOT GYRO_WITH_MPI STREQUAL "OFF")
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; not the deprecated C++ bindings
+  if(GYRO_WITH_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "gyrobench: MPI ${MPI_CXX_VERSION} found, sweeps run over ranks under mpirun")
+  target_compile_definitions(gyro_cli PRIVATE GYRO_HAVE_MPI=1)
+  target_link_libraries(gyro_cli PRIVATE MPI::MPI_CXX)
+  find_program(GYRO_MPIEXEC NAMES mpiexec mpirun HINTS ${MPI_HOME} PATHS /usr/bin)
+else()
+  message(STATUS "gyrobench: MPI not used (GYRO_WITH_MPI=${GYRO_WITH_MPI}); install libopenmpi-dev for sweeps over ranks")
+endif()
 add_executable(gyrobench cli/main.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_cli)
 # What the results' environment says about this build: the configuration (configure_file) and
@@ -230,6 +255,7 @@ install(EXPORT gyrobenchTargets NAMESPACE gyro:: DESTINATION ${CMAKE_INSTALL_LIB
 include(CMakePackageConfigHelpers)
 set(GYRO_CONFIG_WITH_CVODE ${SUNDIALS_FOUND})
 set(GYRO_CONFIG_WITH_BENCH ${GYRO_BUILD_BENCHMARKS})
+set(GYRO_CONFIG_WITH_MPI ${MPI_CXX_FOUND})
 configure_package_config_file(cmake/gyrobenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -1,166 +1,351 @@
-// gyrobench sweep: embarrassingly parallel sweeps on a pool of std::threads.  Work is handed
-// out by index from an atomic counter; each result is stored at its index and reduced in index
-// order afterwards, so the numbers do not depend on the thread count.
+// gyrobench sweep: embarrassingly parallel sweeps over ranks (MPI, under mpirun) × threads, on the
+// sweep engine (include/gyrobench/verification/sweep.hpp): samples keyed by index, their
+// distributions combined exactly, so the summary is the same bytes at any scale; with --out, every
+// sample as JSON Lines in per-rank shards, and --resume after a kill.
 #include "args.hpp"
+#include "environment.hpp"
 #include "output.hpp"
+#include "sweep_comm.hpp"
 
+#include "gyrobench/report/report.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/ballistic_sim.hpp"
 #include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/metrics.hpp"
+#include "gyrobench/verification/design_sweep.hpp"
 #include "gyrobench/verification/monte_carlo.hpp"
-#include "gyrobench/verification/parallel.hpp"
+#include "gyrobench/verification/sweep.hpp"
 #include "gyrobench/verification/verify.hpp"
 
-#include <unistd.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
-#include <mutex>
-#include <sstream>
 #include <thread>
 
 namespace gyro::cli {
 
 namespace {
 
-int default_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
-
 struct SweepSettings {
   long points = 10000;
   long samples = 10000;
-  int threads = default_threads();
-  std::string json;
+  long block = 0;   // 0: from the sample count
+  int threads = 0;  // 0: the cores of this node over its ranks
+  std::string json, out;
+  bool resume = false;
   std::string case_id, solver;  // solver: default the first registered exact solver
+  std::string case_file;
+  std::vector<std::string> vary;
 };
 
-int ballistic_grid(const SweepSettings& set) {
-  const long points = set.points;
-  const int threads = set.threads;
-  const std::string& json = set.json;
-  if (!json.empty()) check_output_file(json, "sweep: --json");
-  const int ns = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(points)))));
-  const int nk = static_cast<int>((points + ns - 1) / ns);
-  struct Pt {
-    double s, kr;
-    WorstCasePoint w;
-  };
-  std::vector<Pt> pts(static_cast<std::size_t>(ns) * static_cast<std::size_t>(nk));
-  const int N = 8;
-  parallel_for(pts.size(), threads, "ballistic-grid", [&](std::size_t i) {
-    const int is = static_cast<int>(i) / nk, ik = static_cast<int>(i) % nk;
-    const double s = 0.3 + 2.7 * is / (ns - 1);
-    const double lo = std::max(1.0, 0.25 * s * s) * 1.01, kr = lo + (6.0 - lo) * (ik + 1) / nk;
-    pts[i] = {s, kr, worst_case_point(s, kr, 15.0, N)};
-  });
-  // Reduced in index order: the result does not depend on the thread count.
-  double worst = 0;
-  std::vector<std::pair<double, double>> minB(static_cast<std::size_t>(ns), {INFINITY, 0});
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const auto& p = pts[i];
-    // After N reversals the simulated deviation is exactly (1 − D^N) W_m(∞) (7.35).
-    worst = std::max(worst, std::abs(p.w.Wm_simulated / (1 - std::pow(p.w.D, N)) - p.w.Wm_formula) / p.w.Wm_formula);
-    auto& m = minB[i / static_cast<std::size_t>(nk)];
-    if (p.w.B < m.first) m = {p.w.B, p.kr};
+// What a kind of sweep gives the engine, and how it reads the result.
+struct SweepPlan {
+  std::string kind;
+  SweepJob job;
+  nlohmann::ordered_json settings;  // with the job's sample count and block: sweep.json
+  std::string case_id, solver;
+};
+
+int threads_of(const SweepSettings& set) {
+  if (set.threads > 0) return set.threads;
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return std::max(1, cores / launch_info().local_size);
+}
+
+long block_of(const SweepSettings& set, long samples) {
+  // Blocks are the unit of resume and of the ranks' share; the summary does not depend on them.
+  return set.block > 0 ? set.block : std::clamp(samples / 64, 1L, 1000L);
+}
+
+const SweepStat& stat(const SweepGroup& g, const std::string& name) {
+  for (const auto& s : g.outputs)
+    if (s.name == name) return s;
+  throw std::logic_error("sweep: no output " + name);
+}
+
+// Runs the plan on every rank; rank 0 writes the summary and returns the groups.  The command's
+// own checks (bad input) are done before, on every rank alike.
+std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) {
+  if (!set.json.empty()) check_output_file(set.json, "sweep: --json");
+  auto comm = make_program_comm();
+  const int threads = threads_of(set);
+  plan.settings["samples"] = plan.job.samples;
+  plan.settings["block"] = plan.job.block_size;
+  SweepOutput out;
+  out.dir = set.out;
+  out.resume = set.resume;
+  out.settings = plan.settings.dump(1) + '\n';
+  // Rank 0 prepares the folder; every rank learns whether it could, and stops alike if not.
+  std::string error;
+  if (comm->rank() == 0) try {
+      prepare_sweep_folder(out);
+    } catch (const SweepFolderError& e) {
+      error = e.what();
+    }
+  error = comm->broadcast(error);
+  if (!error.empty()) {
+    if (comm->rank() == 0) throw UsageError("sweep " + plan.kind + ": " + error);
+    return std::nullopt;  // rank 0 says it, once
   }
-  std::printf("ballistic-grid: %zu points (%d s x %d kr), %d threads\n", pts.size(), ns, nk, threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepResult r;
+  try {
+    r = run_sweep(plan.job, threads, *comm, out);
+  } catch (const std::exception& e) {
+    if (comm->size() == 1) throw;
+    std::fprintf(stderr, "gyrobench: sweep %s: rank %d: %s\n", plan.kind.c_str(), comm->rank(), e.what());
+    comm->abort(kExitFailed);
+    throw;
+  }
+  if (comm->rank() != 0) return std::nullopt;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SweepDocument d;
+  d.sweep = plan.kind;
+  d.case_id = plan.case_id;
+  d.solver = plan.solver;
+  d.samples = plan.job.samples;
+  d.groups = std::move(r.groups);
+  std::printf("sweep %s: %ld samples on %d rank%s x %d thread%s in %.3g s%s\n", plan.kind.c_str(),
+               plan.job.samples, comm->size(), comm->size() == 1 ? "" : "s", threads, threads == 1 ? "" : "s", secs,
+               r.resumed_blocks > 0
+                   ? fmt::format(" ({} of {} blocks done before, resumed)", r.resumed_blocks, r.blocks).c_str()
+                   : "");
+  return d;
+}
+
+void store(const SweepDocument& d, const SweepSettings& set) {
+  const std::string text = sweep_document_json(d);
+  if (!set.out.empty()) write_output_file((std::filesystem::path(set.out) / "summary.json").string(), text);
+  if (!set.json.empty()) write_output_file(set.json, text);
+}
+
+// The first failed sample by index, whatever the split; exit 1 after the summary is stored.
+int report_failures(const SweepDocument& d) {
+  long failed = 0, first = -1;
+  std::string why;
+  for (const auto& g : d.groups) {
+    failed += g.failed;
+    if (g.failed > 0 && (first < 0 || g.first_failed < first)) {
+      first = g.first_failed;
+      why = g.first_failure;
+    }
+  }
+  if (failed == 0) return kExitOk;
+  std::fprintf(stderr, "gyrobench: sweep %s: %ld of %ld samples failed; the first, sample %ld: %s\n", d.sweep.c_str(),
+               failed, d.samples, first, why.c_str());
+  return kExitFailed;
+}
+
+int ballistic_grid(const SweepSettings& set) {
+  const int ns = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(set.points)))));
+  const int nk = static_cast<int>((set.points + ns - 1) / ns);
+  const int N = 8;
+  auto s_of = [ns](long is) { return 0.3 + 2.7 * static_cast<double>(is) / (ns - 1); };
+  auto kr_of = [&](long is, long ik) {
+    const double s = s_of(is), lo = std::max(1.0, 0.25 * s * s) * 1.01;
+    return lo + (6.0 - lo) * static_cast<double>(ik + 1) / nk;
+  };
+  SweepPlan plan;
+  plan.kind = "ballistic-grid";
+  plan.settings = {{"sweep", plan.kind}, {"points", set.points}};
+  SweepJob& job = plan.job;
+  job.samples = static_cast<long>(ns) * nk;
+  job.block_size = block_of(set, job.samples);
+  job.outputs = {"B", "D", "Wm_formula", "Wm_simulated", "rel_deviation"};
+  job.group_of = [nk](long i) { return i / nk; };  // one group per s: its row of kr
+  job.group_inputs = [&](long is) { return std::vector<std::pair<std::string, double>>{{"s_nu", s_of(is)}}; };
+  job.sample = [&](long i) {
+    const long is = i / nk, ik = i % nk;
+    const double s = s_of(is), kr = kr_of(is, ik);
+    const WorstCasePoint w = worst_case_point(s, kr, 15.0, N);
+    SweepSample x;
+    x.inputs = {{"s_nu", s}, {"kr_nu2", kr}};
+    // After N reversals the simulated deviation is exactly (1 − D^N) W_m(∞) (7.35).
+    const double dev = std::abs(w.Wm_simulated / (1 - std::pow(w.D, N)) - w.Wm_formula) / w.Wm_formula;
+    x.outputs = {
+        {"B", w.B}, {"D", w.D}, {"Wm_formula", w.Wm_formula}, {"Wm_simulated", w.Wm_simulated}, {"rel_deviation", dev}};
+    return x;
+  };
+  auto doc = execute(plan, set);
+  if (!doc) return kExitOk;
+  double worst = 0;
+  for (const auto& g : doc->groups) worst = std::max(worst, stat(g, "rel_deviation").max);
+  doc->summary = {{"points", static_cast<double>(job.samples)}, {"max_rel_deviation", worst}};
+  store(*doc, set);
+  std::printf("ballistic-grid: %ld points (%d s x %d kr)\n", job.samples, ns, nk);
   std::printf("max |simulated/(1-D^%d) - W_m(inf)| / W_m(inf) = %.3e\n", N, worst);
   std::printf("%8s %12s %10s\n", "s/nu", "argmin kr/nu2", "B min");
-  for (int is = 0; is < ns; is += std::max(1, ns / 10))
-    std::printf("%8.4f %12.4f %10.6f\n", 0.3 + 2.7 * is / (ns - 1), minB[static_cast<std::size_t>(is)].second,
-                minB[static_cast<std::size_t>(is)].first);
-  if (!json.empty()) {
-    SweepDocument d;
-    d.sweep = "ballistic-grid";
-    d.threads = threads;
-    d.summary = {{"points", static_cast<double>(pts.size())}, {"max_rel_deviation", worst}};
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const auto& p = pts[i];
-      SweepSample x;
-      x.index = static_cast<long>(i);
-      x.inputs = {{"s_nu", p.s}, {"kr_nu2", p.kr}};
-      x.outputs = {{"B", p.w.B}, {"D", p.w.D}, {"Wm_formula", p.w.Wm_formula}, {"Wm_simulated", p.w.Wm_simulated}};
-      d.samples.push_back(std::move(x));
-    }
-    write_output_file(json, sweep_document_json(d));
+  for (int is = 0; is < ns; is += std::max(1, ns / 10)) {
+    const SweepStat& b = stat(doc->groups[static_cast<std::size_t>(is)], "B");
+    std::printf("%8.4f %12.4f %10.6f\n", s_of(is), kr_of(is, b.argmin % nk), b.min);
   }
+  if (const int rc = report_failures(*doc); rc != kExitOk) return rc;
   return worst <= 1e-10 ? kExitOk : kExitFailed;
 }
 
 int monte_carlo(const SweepSettings& set) {
-  const std::string& case_id = set.case_id;
   std::string solver = set.solver;
-  const std::string& json = set.json;
-  const long samples = set.samples;
-  const int threads = set.threads;
   if (solver.empty())
     for (const auto& si : solver_list())
       if (si.kind == SolverKind::exact) {
         solver = si.id;
         break;
       }
-  const Case* c = find_case(case_id);
-  if (!c) throw UsageError("sweep monte-carlo: unknown case '" + printable(case_id) + "'");
-  if (!json.empty()) check_output_file(json, "sweep: --json");
+  const Case* c = find_case(set.case_id);
+  if (!c) throw UsageError("sweep monte-carlo: unknown case '" + printable(set.case_id) + "'");
   bool has_seed = false;
   for (const auto& p : c->params()) has_seed |= p.name == "seed";
-  if (!has_seed) throw UsageError("sweep monte-carlo: case " + case_id + " has no 'seed' parameter");
+  if (!has_seed) throw UsageError("sweep monte-carlo: case " + set.case_id + " has no 'seed' parameter");
   const SolverInfo* s = find_solver(solver);
-  if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + solver + "'");
-  auto sample = [&](std::size_t i) {
-    ErrorRun r = monte_carlo_sample(*c, *s, static_cast<long>(i));
-    if (r.status == SolveStatus::not_applicable)
-      throw UsageError("sweep monte-carlo: solver " + s->id + " is not applicable to case " + case_id + ": " +
-                       r.message);
-    return r;
+  if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + printable(solver) + "'");
+  // Sample 0 first, on every rank alike: a solver that does not apply is bad input, found before
+  // any other work (applicability depends on the case, not on the seed).
+  if (const ErrorRun r = monte_carlo_sample(*c, *s, 0); r.status == SolveStatus::not_applicable)
+    throw UsageError("sweep monte-carlo: solver " + s->id + " is not applicable to case " + set.case_id + ": " +
+                     r.message);
+  SweepPlan plan;
+  plan.kind = "monte-carlo";
+  plan.case_id = c->info().id;
+  plan.solver = s->id;
+  plan.settings = {{"sweep", plan.kind}, {"case", plan.case_id}, {"solver", plan.solver}};
+  SweepJob& job = plan.job;
+  job.samples = set.samples;
+  job.block_size = block_of(set, job.samples);
+  job.outputs = {"rel_linf"};
+  job.sample = [&](long i) {
+    const ErrorRun r = monte_carlo_sample(*c, *s, i);
+    SweepSample x;
+    x.inputs = {{"seed", static_cast<double>(i + 1)}};
+    x.counters = r.counters;
+    if (r.status == SolveStatus::ok)
+      x.outputs = {{"rel_linf", r.rel_linf}};
+    else
+      x.failure = r.message.empty() ? std::string("the solve failed") : r.message;
+    return x;
   };
-  // Sample 1 on this thread first: a solver that does not apply is bad input, found before any
-  // other work (applicability depends on the case, not on the seed).
-  std::vector<ErrorRun> res(static_cast<std::size_t>(samples));
-  res[0] = sample(0);
-  parallel_for(res.size() - 1, threads, "monte-carlo", [&](std::size_t i) { res[i + 1] = sample(i + 1); });
-  // The first failed sample by index, whatever the thread count.
-  for (std::size_t i = 0; i < res.size(); ++i)
-    if (res[i].status != SolveStatus::ok) {
-      std::fprintf(stderr, "gyrobench: sweep monte-carlo: sample %zu (seed %zu) failed: %s\n", i + 1, i + 1,
-                   res[i].message.c_str());
-      return kExitFailed;
-    }
-  std::vector<double> e;
-  double evals = 0;
-  for (const auto& r : res) {
-    e.push_back(r.rel_linf);
-    evals += static_cast<double>(r.counters.rhs_evals + r.counters.matrix_exponentials);
+  auto doc = execute(plan, set);
+  if (!doc) return kExitOk;
+  const SweepGroup& g = doc->groups.at(0);
+  const SweepStat& e = stat(g, "rel_linf");
+  const double work =
+      static_cast<double>(g.work.rhs_evals + g.work.matrix_exponentials) / static_cast<double>(g.samples);
+  doc->summary = {{"samples", static_cast<double>(g.samples)},
+                  {"failed", static_cast<double>(g.failed)},
+                  {"mean_work_evaluations", work}};
+  if (e.count > 0) {
+    doc->summary.emplace_back("median_rel_linf_at_most", sweep_quantile_bound(e, 0.5));
+    doc->summary.emplace_back("p99_rel_linf_at_most", sweep_quantile_bound(e, 0.99));
+    doc->summary.emplace_back("max_rel_linf", e.max);
   }
-  std::sort(e.begin(), e.end());
-  std::printf("monte-carlo: %s with %s, %ld samples, %d threads\n", case_id.c_str(), s->id.c_str(), samples, threads);
-  std::printf("rel linf error: median %.3e, 99%% %.3e, max %.3e; mean work %.1f evaluations\n", e[e.size() / 2],
-              e[std::min(e.size() - 1, e.size() * 99 / 100)], e.back(), evals / static_cast<double>(samples));
-  if (!json.empty()) {
-    SweepDocument d;
-    d.sweep = "monte-carlo";
-    d.case_id = case_id;
-    d.solver = s->id;
-    d.threads = threads;
-    d.summary = {{"samples", static_cast<double>(samples)},
-                 {"median_rel_linf", e[e.size() / 2]},
-                 {"p99_rel_linf", e[std::min(e.size() - 1, e.size() * 99 / 100)]},
-                 {"max_rel_linf", e.back()}};
-    for (std::size_t i = 0; i < res.size(); ++i) {
-      SweepSample x;
-      x.index = static_cast<long>(i);
-      x.inputs = {{"seed", static_cast<double>(i + 1)}};
-      x.outputs = {{"rel_linf", res[i].rel_linf}};
-      x.counters = res[i].counters;
-      d.samples.push_back(std::move(x));
-    }
-    write_output_file(json, sweep_document_json(d));
+  store(*doc, set);
+  std::printf("monte-carlo: %s with %s, %ld samples\n", plan.case_id.c_str(), plan.solver.c_str(), job.samples);
+  if (e.count > 0)
+    std::printf(
+        "rel linf error: median <= %.3e, 99%% <= %.3e (bins of 1/50 decade), max %.3e (seed %ld); "
+        "mean work %.1f evaluations\n",
+        sweep_quantile_bound(e, 0.5), sweep_quantile_bound(e, 0.99), e.max, e.argmax + 1, work);
+  return report_failures(*doc);
+}
+
+// A hash of the case file's bytes for sweep.json: a resume must run the same file.
+std::string file_digest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, 64 bits
+  for (char ch; in.get(ch);) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  return fmt::format("fnv1a64:{:016x}", h);
+}
+
+int design(const SweepSettings& set) {
+  std::vector<DesignAxis> axes;
+  for (const auto& v : set.vary) axes.push_back(parse_design_axis(v));
+  const DesignSweep ds = make_design_sweep(set.case_file, axes, set.solver.empty() ? "expm" : set.solver);
+  // The first grid point first, on every rank alike: a solver that does not apply is bad input.
+  if (const SweepSample first = design_sample(ds, 0); !first.failure.empty()) {
+    const LoadedCase lc = make_file_case(ds.points.front());
+    const auto run = build_case(*lc.c);
+    if (run->run(ds.solver->id, sample_options(*run, *ds.solver), false).status == SolveStatus::not_applicable)
+      throw UsageError("sweep case: solver " + ds.solver->id + " is not applicable to " + ds.case_id + ": " +
+                       first.failure);
   }
-  return kExitOk;
+  report::GnuplotRenderer gnuplot;
+  const std::string gnuplot_version = set.out.empty() ? std::string() : gnuplot.version();
+  if (!set.out.empty() && gnuplot_version.empty())
+    throw std::runtime_error("gnuplot is not installed (Debian: apt-get install gnuplot-nox), for the heat map");
+  SweepPlan plan;
+  plan.kind = "case";
+  plan.case_id = ds.case_id;
+  plan.solver = ds.solver->id;
+  plan.settings = {{"sweep", plan.kind},
+                   {"case_file", std::filesystem::absolute(set.case_file).lexically_normal().string()},
+                   {"case_file_digest", file_digest(set.case_file)},
+                   {"solver", plan.solver},
+                   {"vary", set.vary}};
+  SweepJob& job = plan.job;
+  job.samples = ds.samples();
+  job.block_size = set.block > 0 ? set.block : 1;  // a point is a whole solve: blocks of one
+  job.outputs = design_outputs();
+  job.group_of = [&](long i) { return i / ds.samples_per_point; };
+  job.group_inputs = [&](long g) { return design_point_inputs(ds, g); };
+  job.sample = [&](long i) { return design_sample(ds, i); };
+  auto doc = execute(plan, set);
+  if (!doc) return kExitOk;
+  double worst_tilt = 0, worst_ratio = 0;
+  const SweepGroup* best = nullptr;
+  for (const auto& g : doc->groups) {
+    for (const auto& st : g.outputs) {
+      if (st.count == 0) continue;
+      if (st.name == "max_tilt_arcmin") {
+        worst_tilt = std::max(worst_tilt, st.max);
+        if (!best || st.max < stat(*best, "max_tilt_arcmin").max) best = &g;
+      }
+      if (st.name == "max_W_over_W_m_inf") worst_ratio = std::max(worst_ratio, st.max);
+    }
+  }
+  doc->summary = {{"points", static_cast<double>(doc->groups.size())}, {"largest_tilt_arcmin", worst_tilt}};
+  if (worst_ratio > 0) doc->summary.emplace_back("largest_W_over_W_m_inf", worst_ratio);
+  if (best) doc->summary.emplace_back("least_largest_tilt_arcmin", stat(*best, "max_tilt_arcmin").max);
+  store(*doc, set);
+  std::printf("sweep case: %s with %s over %zu grid points\n", ds.case_id.c_str(), ds.solver->id.c_str(),
+              doc->groups.size());
+  std::printf("%-18s %-18s %14s %12s %12s\n", axes[0].key.c_str(), axes.size() == 2 ? axes[1].key.c_str() : "",
+              "max tilt [']", "max |W| [']", "W_m(inf) [']");
+  const std::size_t step = std::max<std::size_t>(1, doc->groups.size() / 24);
+  for (std::size_t k = 0; k < doc->groups.size(); k += step) {
+    const SweepGroup& g = doc->groups[k];
+    auto val = [&](const char* name) {
+      for (const auto& st : g.outputs)
+        if (st.name == name && st.count > 0) return fmt::format("{:.4g}", st.max);
+      return std::string("-");
+    };
+    std::printf("%-18.6g %-18s %14s %12s %12s\n", g.inputs[0].second,
+                g.inputs.size() == 2 ? fmt::format("{:.6g}", g.inputs[1].second).c_str() : "",
+                val("max_tilt_arcmin").c_str(), val("max_W_arcmin").c_str(), val("W_m_inf_arcmin").c_str());
+  }
+  if (best) {
+    std::string at;
+    for (const auto& [k, x] : best->inputs) at += fmt::format("{}{} = {:.6g}", at.empty() ? "" : ", ", k, x);
+    std::printf("least largest tilt: %.4g arcmin at %s\n", stat(*best, "max_tilt_arcmin").max, at.c_str());
+  }
+  if (!set.out.empty()) {
+    const std::vector<report::SweepOutputView> views = {{"max_tilt_arcmin", "largest tilt [arcmin]"},
+                                                        {"max_W_over_W_m_inf", "largest |W| / W_m(inf)"}};
+    std::vector<report::SweepOutputView> shown;
+    for (const auto& v : views)
+      for (const auto& st : doc->groups.front().outputs)
+        if (st.name == v.output && st.count > 0) shown.push_back(v);
+    const report::Report rep = report::build_sweep_report(*doc, shown, gnuplot_version);
+    ReportTarget target((std::filesystem::path(set.out) / "report").string());
+    report::write_report(rep, target.tmp(), gnuplot);
+    target.commit();
+    std::fprintf(stderr, "sweep case: the table and heat maps in %s\n", target.target().string().c_str());
+  }
+  return report_failures(*doc);
 }
 
 }  // namespace
@@ -169,18 +354,35 @@ Action add_sweep(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep");
   cmd->description(
       "parallel sweeps: the ballistic grid, a Monte Carlo over a case's seeds\n\n"
-      "Embarrassingly parallel sweeps on a pool of threads; the numbers do not depend on the thread\n"
-      "count.  A failed sample is reported by its index (the first by index, whatever the thread count).");
+      "Embarrassingly parallel sweeps over threads and, under mpirun (a gyrobench built with MPI),\n"
+      "over ranks.  Samples are keyed by index and their distributions combined exactly, so the\n"
+      "summary is the same bytes for any number of ranks and threads.  A failed sample is a failed\n"
+      "record (the first by index is reported, exit 1); the others still run.");
   cmd->require_subcommand(1);
   auto set = std::make_shared<SweepSettings>();
   auto common = [&](CLI::App* sub) {
-    sub->add_option("--threads", set->threads, "worker threads (default: the number of cores)")
+    sub->add_option("--threads", set->threads, "worker threads per rank (default: this node's cores over its ranks)")
         ->check(whole_number(1, 256));
     sub->add_option("--json", set->json,
-                    "every point or sample, and the summary, in the results schema (gyrobench.sweep), written "
+                    "the summary (the results schema's gyrobench.sweep: every group's distributions), written "
                     "whole; a folder is refused before the work")
         ->type_name("FILE");
-    sub->footer("exit codes: 0 ok, 1 a run failed or a write failed, 2 bad usage.");
+    sub->add_option("--out", set->out,
+                    "a sweep folder: sweep.json (the settings), every sample as JSON Lines in samples-R.jsonl "
+                    "and the done blocks in blocks-R.jsonl (one pair per rank R), summary.json at the end; "
+                    "a new or empty folder, or this sweep's with --resume")
+        ->type_name("DIR");
+    sub->add_flag("--resume", set->resume,
+                  "continue the sweep in --out after a kill: its done blocks are kept, the rest run (with any "
+                  "number of ranks); its settings must be this command's");
+    sub->add_option("--block", set->block,
+                    "samples per block, the unit of resume and of the ranks' shares (default: samples/64, "
+                    "between 1 and 1000); the summary does not depend on it")
+        ->check(whole_number(1, 1'000'000));
+    sub->footer(
+        "exit codes: 0 ok, 1 a sample failed or a write failed, 2 bad usage.\n"
+        "MPI: mpirun -np N gyrobench sweep ... (ranks x --threads); built with " +
+        (mpi_library_version().empty() ? std::string("no MPI (GYRO_WITH_MPI=OFF)") : mpi_library_version()) + ".");
   };
   auto* grid = cmd->add_subcommand(
       "ballistic-grid",
@@ -196,14 +398,38 @@ Action add_sweep(CLI::App& app) {
                           "N seeded runs of one case with one solver: the distribution of the error and the work\n\n"
                           "N runs of a case that has a 'seed' parameter, seed = 1..N, with one solver (default: the\n"
                           "exact propagator, expm; adaptive solvers at rtol 1e-10); prints the distribution of the\n"
-                          "rel linf error against the case's reference and of the work.  A solver that does not apply\n"
-                          "to the case is refused before any sample runs.");
+                          "rel linf error against the case's reference (quantiles as bounds, to a bin of 1/50\n"
+                          "decade) and the mean work.  A solver that does not apply to the case is refused before\n"
+                          "any sample runs.");
   mc->add_option("--case", set->case_id, "a case with a 'seed' parameter")->required()->type_name("ID");
-  mc->add_option("--samples", set->samples, "runs")->check(whole_number(1, 10'000'000))->capture_default_str();
+  mc->add_option("--samples", set->samples, "runs")->check(whole_number(1, 2'000'000'000))->capture_default_str();
   mc->add_option("--solver", set->solver, "one of the ids of 'gyrobench list' (default: the exact propagator)")
       ->type_name("ID");
   common(mc);
-  return [set, grid] { return grid->parsed() ? ballistic_grid(*set) : monte_carlo(*set); };
+  auto* cs = cmd->add_subcommand(
+      "case",
+      "a design sweep: a case file's instrument over a grid of its parameters\n\n"
+      "The case file's Roitenberg vertical with one or two of its [instrument] parameters varied over\n"
+      "a grid (--vary KEY=LO:HI:N, KEY one of s, damping_time_min, k, r, free_period_min; a value\n"
+      "replaces the file's way of giving the same quantity), each point solved on the file's\n"
+      "manoeuvre (a settled start is settled for each point's instrument).  Per point: the largest\n"
+      "tilt |alpha + i beta|, |alpha|, |beta| and section 7's ballistic deviation |W| beside\n"
+      "Bulgakov's W_m(inf) (7.37), in arc minutes.  With --out, the folder also holds report/: the\n"
+      "table (grid.csv) and the heat maps of the plane.");
+  cs->add_option("--case-file", set->case_file, "a case file of Roitenberg's vertical (README: case files)")
+      ->required()
+      ->type_name("FILE");
+  cs->add_option("--vary", set->vary, "KEY=LO:HI:N, once or twice (a line or a plane)")
+      ->required()
+      ->type_name("KEY=LO:HI:N");
+  cs->add_option("--solver", set->solver, "the solver of every point (default: expm, the exact propagator)")
+      ->type_name("ID");
+  common(cs);
+  return [set, grid, mc] {
+    if (set->resume && set->out.empty()) throw UsageError("sweep: --resume needs --out DIR");
+    if (grid->parsed()) return ballistic_grid(*set);
+    return mc->parsed() ? monte_carlo(*set) : design(*set);
+  };
 }
 
 }  // namespace gyro::cli

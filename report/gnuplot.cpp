@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -38,6 +39,68 @@ std::string gnuplot_version() {
   if (run_program({"gnuplot", "--version"}, {}, &out) != 0) return {};
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;
+}
+
+namespace {
+
+// Run in the figures folder: the script names its data and outputs relative to it, so the
+// committed scripts reproduce the figures from where they stand.  No shell between us and it.
+void run_gnuplot(const std::filesystem::path& dir, const std::filesystem::path& gp, const std::string& stem) {
+  std::string out;
+  const int rc = run_program({"gnuplot", gp.filename().string()}, dir, &out);
+  if (rc != 0 || !std::filesystem::exists(dir / (stem + ".png")))
+    throw std::runtime_error("gnuplot failed on " + gp.filename().string() + ": " + out.substr(0, out.find('\n')));
+}
+
+// A heat map: the grid's values as "x y z" rows, a blank line between y rows (gnuplot's grid
+// format), drawn `with image`; the script for both terminals.
+std::string heat_map_script(const Figure& fig, const HeatMap& h, const std::filesystem::path& dat,
+                            const std::string& stem) {
+  if (h.x.empty() || h.y.empty() || h.z.size() != h.x.size() * h.y.size())
+    throw std::runtime_error("heat map " + stem + ": the values do not fill the grid");
+  std::ostringstream d;
+  for (std::size_t iy = 0; iy < h.y.size(); ++iy) {
+    for (std::size_t ix = 0; ix < h.x.size(); ++ix) {
+      const double z = h.z[iy * h.x.size() + ix];
+      d << fmt::format("{:.10g} {:.10g} ", h.x[ix], h.y[iy]) << (std::isfinite(z) ? fmt::format("{:.10g}", z) : "NaN")
+        << '\n';
+    }
+    d << '\n';
+  }
+  write_file(dat, d.str());
+  std::ostringstream g;
+  g << "# " << fig.title << "\n";
+  g << "set title " << quote_gp(fig.title) << " noenhanced\n";
+  g << "set xlabel " << quote_gp(fig.xlabel) << " noenhanced\nset ylabel " << quote_gp(fig.ylabel) << " noenhanced\n";
+  g << "set cblabel " << quote_gp(h.zlabel) << " noenhanced\nset palette rgbformulae 33,13,10\nset tics out\n";
+  // The axes end at the outer cells' edges (a uniform grid: half a spacing beyond the end values).
+  auto range = [&](const char* axis, const std::vector<double>& v) {
+    const double half = v.size() > 1 ? 0.5 * (v.back() - v.front()) / static_cast<double>(v.size() - 1)
+                                     : 0.5 * std::max(std::abs(v.front()), 1e-300);
+    g << fmt::format("set {}range [{:.10g}:{:.10g}]\n", axis, v.front() - half, v.back() + half);
+  };
+  range("x", h.x);
+  range("y", h.y);
+  const std::string plot = "plot " + quote_gp(dat.filename().string()) + " using 1:2:3 with image notitle";
+  for (const char* term : {"pngcairo size 960,720 font 'sans,10'", "svg size 960,720 dynamic font 'sans,10'"}) {
+    const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";
+    g << "set terminal " << term << "\nset output " << quote_gp(stem + ext) << "\n" << plot << "\nunset output\n";
+  }
+  return g.str();
+}
+
+}  // namespace
+
+void FigureRenderer::render_heat_map(const Figure&, const HeatMap&, const std::filesystem::path&,
+                                     const std::string& stem) {
+  throw std::runtime_error("heat map " + stem + ": this renderer draws no heat maps");
+}
+
+void GnuplotRenderer::render_heat_map(const Figure& fig, const HeatMap& heat, const std::filesystem::path& dir,
+                                      const std::string& stem) {
+  const auto dat = dir / (stem + ".dat"), gp = dir / (stem + ".gp");
+  write_file(gp, heat_map_script(fig, heat, dat, stem));
+  run_gnuplot(dir, gp, stem);
 }
 
 void GnuplotRenderer::render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) {
@@ -90,12 +153,7 @@ void GnuplotRenderer::render(const Figure& fig, const std::filesystem::path& dir
     }
     write_file(gp, g.str());
   }
-  // Run in the figures folder: the script names its data and outputs relative to it, so the
-  // committed scripts reproduce the figures from where they stand.  No shell between us and it.
-  std::string out;
-  const int rc = run_program({"gnuplot", gp.filename().string()}, dir, &out);
-  if (rc != 0 || !std::filesystem::exists(dir / (stem + ".png")))
-    throw std::runtime_error("gnuplot failed on " + gp.filename().string() + ": " + out.substr(0, out.find('\n')));
+  run_gnuplot(dir, gp, stem);
 }
 
 }  // namespace gyro::report

@@ -360,7 +360,11 @@ void write_report(const Report& report, const fs::path& dir, FigureRenderer& ren
   fs::create_directories(dir / "figures");
   for (std::size_t i = 0; i < report.figures.size(); ++i) {
     if (progress) progress(i, report.figures.size(), report.figures[i].stem);
-    renderer.render(report.figures[i].figure, dir / "figures", report.figures[i].stem);
+    if (report.figures[i].heat)
+      renderer.render_heat_map(report.figures[i].figure, *report.figures[i].heat, dir / "figures",
+                               report.figures[i].stem);
+    else
+      renderer.render(report.figures[i].figure, dir / "figures", report.figures[i].stem);
   }
   for (const auto& [name, text] : report.files) write_file(dir / name, text);
   write_file(dir / "index.md", report.doc.markdown());

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -534,29 +535,116 @@ RunDocument parse_run_document(std::string_view text, const std::string& name) {
 }
 
 void to_json(json& j, const SweepSample& s) {
-  json o = json{{"index", s.index},
-                {"inputs", named_values(s.inputs, "inputs")},
-                {"outputs", named_values(s.outputs, "outputs")},
-                {"counters", s.counters}};
+  json o = json{{"index", s.index}};
+  if (s.group != 0) o["group"] = s.group;
+  o["inputs"] = named_values(s.inputs, "inputs");
+  o["outputs"] = named_values(s.outputs, "outputs");
+  o["counters"] = s.counters;
   put(o, "failure", s.failure);
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
 void from_json(const json& j, SweepSample& s) {
   require(j, "index", s.index);
+  get(j, "group", s.group);
   get_named_values(j, "inputs", s.inputs);
   get_named_values(j, "outputs", s.outputs);
   get(j, "counters", s.counters);
   get(j, "failure", s.failure);
 }
 
+double sweep_quantile_bound(const SweepStat& s, double q) {
+  if (s.count <= 0) return 0;
+  // The rank of the q-quantile among the count values (1-based, the nearest-rank definition).
+  const long rank = std::max(1L, static_cast<long>(std::ceil(q * static_cast<double>(s.count))));
+  long seen = s.non_positive;
+  if (seen >= rank) return std::min(0.0, s.max);
+  for (const auto& [bin, n] : s.histogram) {
+    seen += n;
+    if (seen >= rank) return std::min(std::pow(10.0, (bin + 1) / 50.0), s.max);
+  }
+  return s.max;
+}
+
+void to_json(json& j, const SweepStat& s) {
+  json o = json{{"name", s.name}, {"count", s.count}};
+  if (s.count > 0) {
+    put(o, "min", s.min);
+    o["argmin"] = s.argmin;
+    put(o, "max", s.max);
+    o["argmax"] = s.argmax;
+    put(o, "p50_at_most", sweep_quantile_bound(s, 0.5));
+    put(o, "p90_at_most", sweep_quantile_bound(s, 0.9));
+    put(o, "p99_at_most", sweep_quantile_bound(s, 0.99));
+  }
+  o["non_positive"] = s.non_positive;
+  json h = json::array();
+  for (const auto& [bin, n] : s.histogram) h.push_back(json::array({bin, n}));
+  o["log10_bins_50"] = std::move(h);
+  j = std::move(o);
+}
+
+void from_json(const json& j, SweepStat& s) {
+  require(j, "name", s.name);
+  require(j, "count", s.count);
+  if (s.count > 0) {
+    require(j, "min", s.min);
+    require(j, "argmin", s.argmin);
+    require(j, "max", s.max);
+    require(j, "argmax", s.argmax);
+  }
+  get(j, "non_positive", s.non_positive);
+  s.histogram.clear();
+  std::vector<std::pair<int, long>> h;
+  get(j, "log10_bins_50", h);
+  for (const auto& [bin, n] : h) s.histogram[bin] += n;
+}
+
+void to_json(json& j, const SweepGroup& g) {
+  json o = json{{"group", g.group}};
+  o["inputs"] = named_values(g.inputs, "inputs");
+  o["samples"] = g.samples;
+  o["failed"] = g.failed;
+  if (g.failed > 0) {
+    o["first_failed"] = g.first_failed;
+    o["first_failure"] = g.first_failure;
+  }
+  o["outputs"] = g.outputs;
+  o["work"] = g.work;
+  j = std::move(o);
+}
+
+void from_json(const json& j, SweepGroup& g) {
+  require(j, "group", g.group);
+  get_named_values(j, "inputs", g.inputs);
+  require(j, "samples", g.samples);
+  require(j, "failed", g.failed);
+  get(j, "first_failed", g.first_failed);
+  get(j, "first_failure", g.first_failure);
+  require_array(j, "outputs", g.outputs);
+  get(j, "work", g.work);
+}
+
+void to_json(json& j, const SweepBlock& b) {
+  j = json{
+      {"block", b.block}, {"first", b.first}, {"count", b.count}, {"samples_end", b.samples_end}, {"groups", b.groups}};
+}
+
+void from_json(const json& j, SweepBlock& b) {
+  require(j, "block", b.block);
+  require(j, "first", b.first);
+  require(j, "count", b.count);
+  require(j, "samples_end", b.samples_end);
+  require_array(j, "groups", b.groups);
+}
+
 void to_json(json& j, const SweepDocument& d) {
   json o = json{{"schema", kSweepSchema}, {"schema_version", kSchemaVersion}, {"sweep", d.sweep}};
   put(o, "case", d.case_id);
   put(o, "solver", d.solver);
-  o["threads"] = d.threads;
-  o["summary"] = named_values(d.summary, "summary");
   o["samples"] = d.samples;
+  o["summary"] = named_values(d.summary, "summary");
+  o["groups"] = d.groups;
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -565,9 +653,9 @@ void from_json(const json& j, SweepDocument& d) {
   require(j, "sweep", d.sweep);
   get(j, "case", d.case_id);
   get(j, "solver", d.solver);
-  get(j, "threads", d.threads);
+  require(j, "samples", d.samples);
   get_named_values(j, "summary", d.summary);
-  require_array(j, "samples", d.samples);
+  require_array(j, "groups", d.groups);
 }
 
 std::string sweep_document_json(const SweepDocument& d) { return json(d).dump(1) + '\n'; }
@@ -576,6 +664,32 @@ SweepDocument parse_sweep_document(std::string_view text, const std::string& nam
 }
 SweepDocument read_sweep_document(const std::string& path) {
   return parse_sweep_document(read_results_file(path), path);
+}
+
+namespace {
+
+template <class T>
+T parse_line(std::string_view line, const std::string& where) {
+  try {
+    const json j = json::parse(line.begin(), line.end());
+    if (!j.is_object()) throw ResultsError("not a JSON object");
+    return j.get<T>();
+  } catch (const ResultsError& e) {
+    throw ResultsError(where + ": " + e.what());
+  } catch (const json::exception& e) {
+    throw ResultsError(where + ": " + untagged(e));
+  }
+}
+
+}  // namespace
+
+std::string sweep_sample_line(const SweepSample& s) { return json(s).dump(); }
+SweepSample parse_sweep_sample_line(std::string_view line, const std::string& where) {
+  return parse_line<SweepSample>(line, where);
+}
+std::string sweep_block_line(const SweepBlock& b) { return json(b).dump(); }
+SweepBlock parse_sweep_block_line(std::string_view line, const std::string& where) {
+  return parse_line<SweepBlock>(line, where);
 }
 
 void to_json(json& j, const BenchRow& r) {

@@ -7,6 +7,8 @@ packages=(cmake make g++ git libeigen3-dev libboost-dev nlohmann-json3-dev libfm
 # MPI, PETSc and hypre (~135 packages, 70 MB, ~320 MB on disk); GYRO_WITH_CVODE=OFF skips it and
 # builds without those two solvers.
 [ "${GYRO_WITH_CVODE:-AUTO}" = OFF ] || packages+=(libsundials-dev)
+# Open MPI, for sweeps over ranks (mpirun -np N gyrobench sweep ...); GYRO_WITH_MPI=OFF skips it.
+[ "${GYRO_WITH_MPI:-AUTO}" = OFF ] || packages+=(libopenmpi-dev openmpi-bin)
 # A clang build (CXX=clang++) needs clang; the fuzz targets also libFuzzer (libclang-rt-14-dev).
 case "${CXX:-}" in clang++*) packages+=(clang) ;; esac
 # Space-separated extra Debian packages a caller needs (scripts/run-fuzz.sh).

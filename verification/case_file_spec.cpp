@@ -209,8 +209,8 @@ namespace {
 
 // Roitenberg's vertical: the instrument, the Earth, the manoeuvre and the initial state into
 // `out`; returns what the manoeuvre is, for the case's reference line.
-std::string vertical_part(const toml::table& root, const std::string& name, const fs::path& base, CaseFileSpec& out) {
-  // ---- the instrument and the Earth ----------------------------------------------------------
+// The instrument and the Earth it runs on: (2.12)'s s, k, r, g, R, U, phi.
+VerticalParams instrument_on_earth(const toml::table& root, const std::string& name) {
   VerticalParams p = instrument(root, name);
   double radius = constants::roitenberg_R;
   bool speed_term = true;
@@ -231,6 +231,15 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
   p.r = stiffness(root, name, p);  // Schuler tuning takes the radius even without the speed term
   // Without the speed term −v/R of (2.12), as §5 drops it.
   if (!speed_term) p.R = std::numeric_limits<double>::infinity();
+  return p;
+}
+
+// [initial] for the instrument p on the manoeuvre m: the given angles, or settled on m's start.
+State4 initial_state(const toml::table& root, const std::string& name, const VerticalParams& p,
+                     const SegmentManoeuvre& m);
+
+std::string vertical_part(const toml::table& root, const std::string& name, const fs::path& base, CaseFileSpec& out) {
+  const VerticalParams p = instrument_on_earth(root, name);
   // ---- the manoeuvre -------------------------------------------------------------------------
   const Reader man(*table_at(root, "manoeuvre", name, true), name, "[manoeuvre]",
                    {"speed", "course_deg", "segment", "track"});
@@ -264,7 +273,14 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
                                                  std::move(list));
     manoeuvre_text = fmt::format("{} segment(s)", n);
   }
-  // ---- the initial state -----------------------------------------------------------------------
+  out.instrument = p;
+  out.manoeuvre = m;
+  out.x0 = initial_state(root, name, p, *m);
+  return manoeuvre_text;
+}
+
+State4 initial_state(const toml::table& root, const std::string& name, const VerticalParams& p,
+                     const SegmentManoeuvre& m) {
   State4 x0{};
   if (const toml::table* i = table_at(root, "initial", name, false)) {
     const Reader init(
@@ -276,7 +292,7 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
         init.require(!init.has(k) && !init.has((std::string(k) + "_arcmin").c_str()), "settled",
                      "gives the whole initial state: no alpha ... delta beside it");
       // Settled on a straight run at the start's speed and course: the equilibrium (3.7), (3.8).
-      const InputSample in0 = m->at(m->t0());
+      const InputSample in0 = m.at(m.t0());
       x0 = roitenberg::speed_deviation(p, in0.psi, in0.v);
     }
     for (int k = 0; k < 4 && !init.boolean("settled").value_or(false); ++k) {
@@ -286,10 +302,7 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
           init.has(am.c_str()) ? init.required(am.c_str()) * kArcmin : init.number(names[k], 0);
     }
   }
-  out.instrument = p;
-  out.manoeuvre = m;
-  out.x0 = x0;
-  return manoeuvre_text;
+  return x0;
 }
 
 // Speed along the track (Roitenberg's v) is a magnitude: a segment or a jump that takes it below
@@ -374,6 +387,56 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
 
 CaseFileSpec load_case_spec(const fs::path& file) {
   return parse_case_spec(read_file(file, "case file"), file.string(), file.parent_path());
+}
+
+}  // namespace gyro
+
+namespace gyro {
+
+const std::vector<std::string>& instrument_keys_to_vary() {
+  static const std::vector<std::string> keys = {"s", "damping_time_min", "k", "r", "free_period_min"};
+  return keys;
+}
+
+CaseFileSpec vary_instrument(const CaseFileSpec& base, std::string_view text, const std::string& name,
+                             const std::vector<std::pair<std::string, double>>& values) {
+  if (base.gyroframe || !base.manoeuvre)
+    throw CaseFileError(name + ": only Roitenberg's vertical's instrument can be varied (not the gyroframe's)");
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw CaseFileError(name + ": " + std::string(e.description()));
+  }
+  toml::table* in = root["instrument"].as_table();
+  if (!in) throw CaseFileError(name + ": no [instrument] table");
+  for (const auto& [key, v] : values) {
+    const auto& keys = instrument_keys_to_vary();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw CaseFileError(
+          fmt::format("{}: [instrument] {} cannot be varied (these can: s, damping_time_min, k, r, "
+                      "free_period_min)",
+                      name, key));
+    // The value replaces the file's way of giving the same quantity.
+    if (key == "s" || key == "damping_time_min") {
+      in->erase("s");
+      in->erase("damping_time_min");
+    }
+    if (key == "r" || key == "free_period_min") {
+      in->erase("r");
+      in->erase("free_period_min");
+      in->erase("schuler_tuned");
+    }
+    in->insert_or_assign(key, v);
+  }
+  CaseFileSpec out = base;
+  try {
+    out.instrument = instrument_on_earth(root, name);
+    out.x0 = initial_state(root, name, out.instrument, *base.manoeuvre);
+  } catch (const CaseFileError& e) {
+    throw CaseFileError(one_line(e.what()));
+  }
+  return out;
 }
 
 }  // namespace gyro

@@ -4,18 +4,22 @@
 
 namespace gyro {
 
-ErrorRun monte_carlo_sample(const Case& c, const SolverInfo& solver, long index) {
-  const auto run = build_case(c, {{"seed", static_cast<double>(index + 1)}});
+SolverOptions sample_options(const CaseRun& run, const SolverInfo& solver) {
   SolverOptions o;
   if (solver.kind == SolverKind::adaptive) {
     // atol in the state's units, as verify sets it (the scale costs a pass over the reference,
     // which only an adaptive solver's options need).
-    const double scale = run->state_scale();
+    const double scale = run.state_scale();
     o.rtol = kAdaptiveRtol;
     o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
   }
-  if (solver.kind == SolverKind::fixed_step) o.dt = dt_ladder(*run).back();
-  return run->run_error(solver.id, o);
+  if (solver.kind == SolverKind::fixed_step) o.dt = dt_ladder(run).back();
+  return o;
+}
+
+ErrorRun monte_carlo_sample(const Case& c, const SolverInfo& solver, long index) {
+  const auto run = build_case(c, {{"seed", static_cast<double>(index + 1)}});
+  return run->run_error(solver.id, sample_options(*run, solver));
 }
 
 }  // namespace gyro

@@ -158,6 +158,75 @@ double enclosing_circle_radius(const std::vector<std::array<double, 2>>& points)
   return c.r;
 }
 
+Deviations deviations_of(const CaseFileSpec& spec, const Trajectory& x, bool series) {
+  if (spec.gyroframe) throw CaseInputError(spec.info.section + ": the deviations are Roitenberg's vertical's");
+  const SegmentManoeuvre& m = *spec.manoeuvre;
+  const roitenberg::VerticalParams& p = spec.instrument;
+  Deviations d;
+  d.alpha = Series{"alpha", {}, {}, false};
+  d.beta = Series{"beta", {}, {}, false};
+  d.W = Series{"|W| (7.12)", {}, {}, false};
+  const std::size_t n = x.times.size();
+  d.t_tilt = x.times.front();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = x.states[i];
+    if (series) {
+      d.alpha.x.push_back(x.times[i]);
+      d.alpha.y.push_back(s[0] / arcmin);
+      d.beta.x.push_back(x.times[i]);
+      d.beta.y.push_back(s[1] / arcmin);
+    }
+    d.max_alpha = std::max(d.max_alpha, std::abs(s[0]));
+    d.max_beta = std::max(d.max_beta, std::abs(s[1]));
+    d.max_gamma = std::max(d.max_gamma, std::abs(s[2]));
+    d.max_delta = std::max(d.max_delta, std::abs(s[3]));
+    if (std::hypot(s[0], s[1]) > d.max_tilt) {
+      d.max_tilt = std::hypot(s[0], s[1]);
+      d.t_tilt = x.times[i];
+    }
+  }
+  // §7: the velocities' circle and Bulgakov's bound over it.
+  const std::vector<std::array<double, 2>> vel = track_velocities(m, x.times.back());
+  for (const auto& a : vel) d.max_speed = std::max(d.max_speed, std::hypot(a[0], a[1]));
+  // The largest change is between two vertices of the velocities' convex hull: pairs over the
+  // hull, not over all 33 points per segment (a 10^6-sample track would be 10^15 pairs).
+  const std::vector<std::array<double, 2>> hull = convex_hull(vel);
+  for (const auto& a : hull)
+    for (const auto& b : hull)
+      d.largest_velocity_change = std::max(d.largest_velocity_change, std::hypot(a[0] - b[0], a[1] - b[1]));
+  d.v_m = enclosing_circle_radius(vel);
+  if (!std::isfinite(p.R)) {
+    d.no_bound = "the case drops the speed term (R infinite): §7's nu^2 = g/R is 0";
+    return d;
+  }
+  const roitenberg::Ballistic bp{p.s, p.k, p.r, p.g, std::sqrt(p.g / p.R)};
+  try {
+    d.W_m_inf = roitenberg::worst_case_deviation(bp, d.v_m);  // (7.37)
+    d.B = roitenberg::worst_case(bp).B;
+  } catch (const std::domain_error& e) {
+    d.no_bound = std::string("the instrument is over-damped (kr < s^2/4), outside (7.20)-(7.38): ") + e.what();
+    return d;
+  }
+  const roitenberg::GeographicParams gp{p.s, p.k, p.r, p.g, p.R, p.U, p.phi};
+  d.t_W = x.times.front();
+  for (std::size_t i = 0; i < n; ++i) {
+    const InputSample in = m.at(x.times[i]);
+    const cplx rot = std::exp(cplx{0, -in.psi});  // (7.2): w1 = w e^{−iψ}, θ1 = θ e^{−iψ}
+    const cplx w1 = cplx{x.states[i][0], x.states[i][1]} * rot, th1 = cplx{x.states[i][2], x.states[i][3]} * rot;
+    const auto WT = roitenberg::ballistic_deviation(gp, {w1.real(), w1.imag(), th1.real(), th1.imag()}, velocity(in));
+    if (series) {
+      d.W.x.push_back(x.times[i]);
+      d.W.y.push_back(std::abs(WT[0]) / arcmin);
+    }
+    if (i == 0) d.start_W = std::max(std::abs(WT[0]), std::abs(WT[1]));
+    if (std::abs(WT[0]) > d.max_W) {
+      d.max_W = std::abs(WT[0]);
+      d.t_W = x.times[i];
+    }
+  }
+  return d;
+}
+
 StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
   if (spec.gyroframe)
     throw CaseInputError(spec.info.section +
@@ -165,7 +234,6 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
                          "reference); for the gyroframe use verify --case-file and run --case-file");
   const LoadedCase lc = make_file_case(spec);
   const std::unique_ptr<CaseRun> run = build_case(*lc.c);
-  const SegmentManoeuvre& m = *spec.manoeuvre;
   const roitenberg::VerticalParams& p = spec.instrument;
   StudyDocument doc;
   {
@@ -182,106 +250,53 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
     if (std::isfinite(p.R)) doc.c.parameters.emplace_back("R", p.R);
   }
   doc.targets = opt.targets;
-  // ---- the deviations, by the exact reference ---------------------------------------------------
+  // ---- the deviations, by the exact reference; §7's W and bound ------------------------------------
   if (opt.progress) opt.progress("the exact solution (expm)");
   const RunOutput ref = run->run("expm", SolverOptions{}, false);
   if (ref.status != SolveStatus::ok) throw std::runtime_error("study: the reference (expm) failed: " + ref.message);
   const Trajectory& x = ref.numeric;
-  const std::size_t n = x.times.size();
-  Series sa{"alpha", {}, {}, false}, sb{"beta", {}, {}, false}, sw{"|W| (7.12)", {}, {}, false};
-  double max_a = 0, max_b = 0, max_g = 0, max_d = 0, max_tilt = 0, t_tilt = x.times.front();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& s = x.states[i];
-    sa.x.push_back(x.times[i]);
-    sa.y.push_back(s[0] / arcmin);
-    sb.x.push_back(x.times[i]);
-    sb.y.push_back(s[1] / arcmin);
-    max_a = std::max(max_a, std::abs(s[0]));
-    max_b = std::max(max_b, std::abs(s[1]));
-    max_g = std::max(max_g, std::abs(s[2]));
-    max_d = std::max(max_d, std::abs(s[3]));
-    if (std::hypot(s[0], s[1]) > max_tilt) {
-      max_tilt = std::hypot(s[0], s[1]);
-      t_tilt = x.times[i];
-    }
-  }
-  add(doc, "max_abs_alpha_arcmin", max_a / arcmin);
-  add(doc, "max_abs_beta_arcmin", max_b / arcmin);
-  add(doc, "max_tilt_arcmin", max_tilt / arcmin);
-  add(doc, "t_max_tilt_s", t_tilt);
-  add(doc, "max_abs_gamma_arcmin", max_g / arcmin);
-  add(doc, "max_abs_delta_arcmin", max_d / arcmin);
+  const Deviations dv = deviations_of(spec, x, true);
+  add(doc, "max_abs_alpha_arcmin", dv.max_alpha / arcmin);
+  add(doc, "max_abs_beta_arcmin", dv.max_beta / arcmin);
+  add(doc, "max_tilt_arcmin", dv.max_tilt / arcmin);
+  add(doc, "t_max_tilt_s", dv.t_tilt);
+  add(doc, "max_abs_gamma_arcmin", dv.max_gamma / arcmin);
+  add(doc, "max_abs_delta_arcmin", dv.max_delta / arcmin);
   doc.notes.push_back(
       "alpha, beta: the pendulum's tilt towards the track's xi and eta axes; gamma, delta: the gyros' rotations "
       "(Roitenberg (2.12)); tilt = |alpha + i beta|.  By the exact propagator at the case's output times.");
-  // ---- §7: the ballistic deviation and Bulgakov's bound --------------------------------------------
-  const std::vector<std::array<double, 2>> vel = track_velocities(m, x.times.back());
-  double vmax = 0, dvmax = 0;
-  for (const auto& a : vel) vmax = std::max(vmax, std::hypot(a[0], a[1]));
-  // The largest change is between two vertices of the velocities' convex hull: pairs over the
-  // hull, not over all 33 points per segment (a 10^6-sample track would be 10^15 pairs).
-  const std::vector<std::array<double, 2>> hull = convex_hull(vel);
-  for (const auto& a : hull)
-    for (const auto& b : hull) dvmax = std::max(dvmax, std::hypot(a[0] - b[0], a[1] - b[1]));
-  const double vm = enclosing_circle_radius(vel);
-  add(doc, "max_speed_m_s", vmax);
-  add(doc, "largest_velocity_change_m_s", dvmax);
-  add(doc, "v_m_m_s", vm);
+  add(doc, "max_speed_m_s", dv.max_speed);
+  add(doc, "largest_velocity_change_m_s", dv.largest_velocity_change);
+  add(doc, "v_m_m_s", dv.v_m);
   Figure fig;
   fig.name = "deviations";
   fig.title = "deviations against time (exact propagator)";
   fig.xlabel = "t, s";
   fig.ylabel = "arc minutes";
-  fig.series = {sa, sb};
-  std::optional<double> wm;
-  std::string why_not;
-  if (!std::isfinite(p.R)) why_not = "the case drops the speed term (R infinite): §7's nu^2 = g/R is 0";
-  const roitenberg::Ballistic bp{p.s, p.k, p.r, p.g, std::sqrt(p.g / p.R)};
-  if (why_not.empty()) {
-    try {
-      wm = roitenberg::worst_case_deviation(bp, vm);  // (7.37)
-    } catch (const std::domain_error& e) {
-      why_not = std::string("the instrument is over-damped (kr < s^2/4), outside (7.20)-(7.38): ") + e.what();
-    }
-  }
-  if (wm) {
-    const roitenberg::GeographicParams gp{p.s, p.k, p.r, p.g, p.R, p.U, p.phi};
-    double max_w = 0, t_w = x.times.front(), w0 = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const InputSample in = m.at(x.times[i]);
-      const cplx rot = std::exp(cplx{0, -in.psi});  // (7.2): w1 = w e^{−iψ}, θ1 = θ e^{−iψ}
-      const cplx w1 = cplx{x.states[i][0], x.states[i][1]} * rot, th1 = cplx{x.states[i][2], x.states[i][3]} * rot;
-      const auto WT = roitenberg::ballistic_deviation(gp, {w1.real(), w1.imag(), th1.real(), th1.imag()}, velocity(in));
-      sw.x.push_back(x.times[i]);
-      sw.y.push_back(std::abs(WT[0]) / arcmin);
-      if (i == 0) w0 = std::max(std::abs(WT[0]), std::abs(WT[1]));
-      if (std::abs(WT[0]) > max_w) {
-        max_w = std::abs(WT[0]);
-        t_w = x.times[i];
-      }
-    }
-    add(doc, "max_W_arcmin", max_w / arcmin);
-    add(doc, "t_max_W_s", t_w);
-    add(doc, "W_m_inf_arcmin", *wm / arcmin);
-    add(doc, "max_W_over_W_m_inf", max_w / *wm);
-    add(doc, "start_W_Theta_arcmin", w0 / arcmin);
-    fig.series.push_back(sw);
-    fig.series.push_back(
-        Series{"W_m(inf) (7.37)", {x.times.front(), x.times.back()}, {*wm / arcmin, *wm / arcmin}, false});
+  fig.series = {dv.alpha, dv.beta};
+  if (dv.W_m_inf) {
+    add(doc, "max_W_arcmin", dv.max_W / arcmin);
+    add(doc, "t_max_W_s", dv.t_W);
+    add(doc, "W_m_inf_arcmin", *dv.W_m_inf / arcmin);
+    add(doc, "max_W_over_W_m_inf", dv.max_W / *dv.W_m_inf);
+    add(doc, "start_W_Theta_arcmin", dv.start_W / arcmin);
+    fig.series.push_back(dv.W);
+    fig.series.push_back(Series{
+        "W_m(inf) (7.37)", {x.times.front(), x.times.back()}, {*dv.W_m_inf / arcmin, *dv.W_m_inf / arcmin}, false});
     doc.notes.push_back(fmt::format(
         "W = w1 - w* (7.9), (7.12): the ballistic deviation, the part of the tilt the manoeuvre's accelerations "
         "cause (w* is the steady deviation of the current velocity).  Bulgakov's bound W_m(inf) = 2 B v_m / sqrt(gR) "
         "(7.37), B of (7.38) = {:.4f}, holds for every velocity history inside a circle of radius v_m from a settled "
         "start; v_m = {:.4g} m/s is the smallest circle holding the track's velocities (the largest velocity change is "
         "{:.4g} m/s, so v_m >= {:.4g}).",
-        roitenberg::worst_case(bp).B, vm, dvmax, 0.5 * dvmax));
-    if (w0 > 1e-6 * *wm)
+        dv.B, dv.v_m, dv.largest_velocity_change, 0.5 * dv.largest_velocity_change));
+    if (dv.start_W > 1e-6 * *dv.W_m_inf)
       doc.notes.push_back(fmt::format(
           "The start is not settled (|W|, |Theta| = {:.3g}' at t0): the free motion from it adds to W and the bound "
           "does not cover it; give [initial] settled = true.",
-          w0 / arcmin));
+          dv.start_W / arcmin));
   } else {
-    doc.notes.push_back("No W_m(inf): " + why_not + ".");
+    doc.notes.push_back("No W_m(inf): " + dv.no_bound + ".");
   }
   doc.c.figures.push_back(std::move(fig));
   // ---- every solver's work against its error -------------------------------------------------------

@@ -24,6 +24,7 @@ gyro_test(test_solver_interface unit)
 gyro_test(test_registry unit)
 gyro_test(test_case_registry unit)
 gyro_test(test_case_file unit)
+gyro_test(test_sweep unit)
 target_compile_definitions(test_case_file PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(test_results_schema unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
@@ -68,3 +69,7 @@ set_tests_properties(layers PROPERTIES LABELS unit)
 add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/own_solver_test.sh ${PROJECT_BINARY_DIR}
   ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
 set_tests_properties(own_solver PROPERTIES TIMEOUT 600 LABELS "slow;install")
+# The sweeps' byte identity over ranks and threads, under mpirun (skipped, exit 77, without MPI).
+add_test(NAME mpi.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.sh $<TARGET_FILE:gyrobench>
+         "$<IF:$<BOOL:${MPI_CXX_FOUND}>,${GYRO_MPIEXEC},none>")
+set_tests_properties(mpi.sweeps PROPERTIES LABELS "mpi;cli" SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -58,19 +58,49 @@ done
 grep -q '"B": 1.1311' <<<"$bj" || { echo "FAIL: ballistic B at s = 1.73, kr = 2: $(grep '"B"' <<<"$bj")"; fail=1; }
 fi
 if want sweeps; then
-# Sweeps: the numbers do not depend on the thread count (JSON equal but for "threads").
+# Sweeps: the summary is the same bytes for any thread count, and so is the set of sample lines
+# in the shards (written in the order blocks finish: compared sorted).
 sd=$(mktemp -d)
 "$bin" sweep ballistic-grid --points 100 --threads 1 --json "$sd/g1.json" >/dev/null &&
 "$bin" sweep ballistic-grid --points 100 --threads 2 --json "$sd/g2.json" >/dev/null ||
   { echo "FAIL: sweep ballistic-grid failed"; fail=1; }
-diff <(grep -v '"threads"' "$sd/g1.json") <(grep -v '"threads"' "$sd/g2.json") >/dev/null || { echo "FAIL: ballistic-grid depends on --threads"; fail=1; }
-"$bin" sweep monte-carlo --case r6-schuler --samples 40 --threads 1 --json "$sd/m1.json" >/dev/null &&
-"$bin" sweep monte-carlo --case r6-schuler --samples 40 --threads 2 --json "$sd/m2.json" >/dev/null ||
+cmp -s "$sd/g1.json" "$sd/g2.json" || { echo "FAIL: ballistic-grid depends on --threads"; fail=1; }
+"$bin" sweep monte-carlo --case r6-schuler --samples 40 --threads 1 --out "$sd/m1" >/dev/null 2>&1 &&
+"$bin" sweep monte-carlo --case r6-schuler --samples 40 --threads 2 --block 3 --out "$sd/m2" >/dev/null 2>&1 ||
   { echo "FAIL: sweep monte-carlo failed"; fail=1; }
-diff <(grep -v '"threads"' "$sd/m1.json") <(grep -v '"threads"' "$sd/m2.json") >/dev/null || { echo "FAIL: monte-carlo depends on --threads"; fail=1; }
+cmp -s "$sd/m1/summary.json" "$sd/m2/summary.json" || { echo "FAIL: monte-carlo depends on --threads or --block"; fail=1; }
+cmp -s <(sort "$sd"/m1/samples-*.jsonl) <(sort "$sd"/m2/samples-*.jsonl) ||
+  { echo "FAIL: monte-carlo's samples depend on --threads or --block"; fail=1; }
+[ "$(cat "$sd"/m1/samples-*.jsonl | wc -l)" = 40 ] || { echo "FAIL: monte-carlo --out: not 40 sample lines"; fail=1; }
+# Resume after a kill: a sweep killed (SIGKILL) after some blocks, resumed, gives the summary and
+# the samples of an uninterrupted run.
+"$bin" sweep monte-carlo --case r6-schuler --samples 20000 --threads 1 --block 100 --out "$sd/k" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 400); do
+  [ "$(cat "$sd"/k/blocks-*.jsonl 2>/dev/null | wc -l)" -ge 10 ] && break
+  sleep 0.05
+done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+done_before=$(cat "$sd"/k/blocks-*.jsonl | wc -l)
+printf '{"index": 99' >>"$sd/k/samples-00000.jsonl"  # a torn line, as a kill mid-write leaves
+[ -e "$sd/k/summary.json" ] && { echo "FAIL: resume test: the sweep finished before the kill (no kill tested)"; fail=1; }
+expect 2 "holds a sweep already" -- sweep monte-carlo --case r6-schuler --samples 20000 --threads 1 --block 100 --out "$sd/k"
+expect 2 "holds another sweep" -- sweep monte-carlo --case r6-schuler --samples 20001 --threads 1 --block 100 --out "$sd/k" --resume
+"$bin" sweep monte-carlo --case r6-schuler --samples 20000 --threads 2 --block 100 --out "$sd/k" --resume >"$sd/k.err" 2>&1 ||
+  { echo "FAIL: sweep --resume failed: $(cat "$sd/k.err")"; fail=1; }
+grep -q "blocks done before, resumed" "$sd/k.err" || { echo "FAIL: --resume did not resume: $(cat "$sd/k.err")"; fail=1; }
+"$bin" sweep monte-carlo --case r6-schuler --samples 20000 --threads 2 --block 100 --out "$sd/k0" >/dev/null 2>&1
+cmp -s "$sd/k/summary.json" "$sd/k0/summary.json" || { echo "FAIL: the resumed sweep's summary differs"; fail=1; }
+cmp -s <(sort "$sd"/k/samples-*.jsonl) <(sort "$sd"/k0/samples-*.jsonl) ||
+  { echo "FAIL: the resumed sweep's samples differ (lost, torn or repeated lines)"; fail=1; }
+echo "sweeps: resumed after a kill at $done_before of 200 blocks"
+mkdir "$sd/foreign" && echo keep >"$sd/foreign/notes.txt"
+expect 2 "not empty and not a gyrobench sweep folder" -- sweep monte-carlo --case r6-schuler --samples 4 --out "$sd/foreign"
+[ "$(cat "$sd/foreign/notes.txt")" = keep ] && [ "$(ls "$sd/foreign")" = notes.txt ] || { echo "FAIL: a foreign folder was touched"; fail=1; }
+expect 2 "--resume needs --out" -- sweep monte-carlo --case r6-schuler --samples 4 --resume
 rm -rf "$sd"
 expect 2 "no 'seed'" -- sweep monte-carlo --case r3-fixed-base --samples 4
-expect 2 "which one? ballistic-grid or monte-carlo ('nope' is not one)" -- sweep nope
+expect 2 "which one? ballistic-grid or monte-carlo or case ('nope' is not one)" -- sweep nope
 expect 2 "--threads" -- sweep ballistic-grid --threads 0
 fi
 if want report-refusals; then

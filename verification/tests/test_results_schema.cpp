@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -214,33 +215,52 @@ TEST(ResultsSchema, VerifyJsonIsTheSchema) {
   }
 }
 
-// Sweeps store the same way: both sweep kinds' --json read back as gyrobench.sweep, one sample
-// per index in order, a verify document is not a sweep.
+// Sweeps store the same way: both sweep kinds' summaries read back as gyrobench.sweep, and the
+// shards' lines as its samples, one per index; a verify document is not a sweep.
 TEST(ResultsSchema, SweepJsonIsTheSchema) {
-  const std::string grid = temp_path("grid.json"), mc = temp_path("mc.json");
+  const std::string grid = temp_path("grid.json"), dir = temp_path("mc-sweep");
+  fs::remove_all(dir);
   const char* g[] = {"gyrobench", "sweep", "ballistic-grid", "--points",  "16",
                      "--threads", "2",     "--json",         grid.c_str()};
-  const char* m[] = {"gyrobench", "sweep", "monte-carlo", "--case",  "r6-schuler",
-                     "--samples", "6",     "--json",      mc.c_str()};
+  const char* m[] = {"gyrobench", "sweep", "monte-carlo", "--case",   "r6-schuler",
+                     "--samples", "6",     "--out",       dir.c_str()};
   testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
   const int rg = gyro::cli::run(9, const_cast<char**>(g)), rm = gyro::cli::run(9, const_cast<char**>(m));
+  testing::internal::GetCapturedStderr();
   testing::internal::GetCapturedStdout();
   ASSERT_EQ(rg, 0);
   ASSERT_EQ(rm, 0);
-  const SweepDocument dg = read_sweep_document(grid), dm = read_sweep_document(mc);
+  const SweepDocument dg = read_sweep_document(grid), dm = read_sweep_document(dir + "/summary.json");
   EXPECT_EQ(dg.sweep, "ballistic-grid");
-  EXPECT_EQ(dg.samples.size(), 16u);
+  EXPECT_EQ(dg.samples, 16);
+  ASSERT_EQ(dg.groups.size(), 4u);  // one per s: a 4 x 4 grid
+  for (const auto& gr : dg.groups) {
+    EXPECT_EQ(gr.samples, 4);
+    ASSERT_EQ(gr.inputs.size(), 1u);
+    EXPECT_EQ(gr.inputs[0].first, "s_nu");
+  }
   EXPECT_EQ(dm.sweep, "monte-carlo");
   EXPECT_EQ(dm.case_id, "r6-schuler");
-  ASSERT_EQ(dm.samples.size(), 6u);
-  for (std::size_t i = 0; i < dm.samples.size(); ++i) {
-    EXPECT_EQ(dm.samples[i].index, static_cast<long>(i));
-    ASSERT_EQ(dm.samples[i].inputs.size(), 1u);
-    EXPECT_EQ(dm.samples[i].inputs[0], (std::pair<std::string, double>{"seed", static_cast<double>(i + 1)}));
-    EXPECT_GT(dm.samples[i].counters.matrix_exponentials, 0);  // expm's work, counted
+  ASSERT_EQ(dm.groups.size(), 1u);
+  EXPECT_EQ(dm.groups[0].samples, 6);
+  EXPECT_GT(dm.groups[0].work.matrix_exponentials, 0);  // expm's work, counted
+  // The shard's lines: every index once, with its seed.
+  std::ifstream shard(dir + "/samples-00000.jsonl");
+  std::vector<bool> seen(6, false);
+  for (std::string line; std::getline(shard, line);) {
+    const SweepSample x = parse_sweep_sample_line(line, "shard");
+    ASSERT_GE(x.index, 0);
+    ASSERT_LT(x.index, 6);
+    EXPECT_FALSE(seen[static_cast<std::size_t>(x.index)]) << x.index;
+    seen[static_cast<std::size_t>(x.index)] = true;
+    ASSERT_EQ(x.inputs.size(), 1u);
+    EXPECT_EQ(x.inputs[0], (std::pair<std::string, double>{"seed", static_cast<double>(x.index + 1)}));
+    EXPECT_GT(x.counters.matrix_exponentials, 0);
   }
+  for (bool b : seen) EXPECT_TRUE(b);
   // Round trip of what was read, to the same text.
-  EXPECT_EQ(parse_sweep_document(sweep_document_json(dm), "again").samples.size(), 6u);
+  EXPECT_EQ(sweep_document_json(parse_sweep_document(sweep_document_json(dm), "again")), sweep_document_json(dm));
   // A verify document is not a sweep, and the message says which schema it is.
   const std::string msg = [&] {
     try {
@@ -252,7 +272,7 @@ TEST(ResultsSchema, SweepJsonIsTheSchema) {
   }();
   EXPECT_EQ(msg, "v.json: schema 'gyrobench.verify', not 'gyrobench.sweep'");
   fs::remove(grid);
-  fs::remove(mc);
+  fs::remove_all(dir);
 }
 
 // run --json is the schema's run document: the trajectory beside its reference, one row per time.

@@ -10,8 +10,16 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace gyro::report {
+
+// A value over a uniform grid (a design sweep's plane), drawn as a heat map: z[iy * x.size() + ix]
+// at (x[ix], y[iy]); NaN where the grid has no value.
+struct HeatMap {
+  std::vector<double> x, y, z;
+  std::string zlabel;
+};
 
 class FigureRenderer {
  public:
@@ -21,6 +29,10 @@ class FigureRenderer {
   // Writes dir/<stem>.png and dir/<stem>.svg (and whatever it needs beside them).  Throws
   // std::runtime_error if it cannot.
   virtual void render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) = 0;
+  // The same for a heat map (fig gives its title and axis labels).  A renderer without heat maps
+  // throws std::runtime_error.
+  virtual void render_heat_map(const Figure& fig, const HeatMap& heat, const std::filesystem::path& dir,
+                               const std::string& stem);
 };
 
 // The gnuplot version string, or empty if gnuplot is not installed.
@@ -33,6 +45,8 @@ class GnuplotRenderer : public FigureRenderer {
  public:
   std::string version() const override { return gnuplot_version(); }
   void render(const Figure& fig, const std::filesystem::path& dir, const std::string& stem) override;
+  void render_heat_map(const Figure& fig, const HeatMap& heat, const std::filesystem::path& dir,
+                       const std::string& stem) override;
 };
 
 }  // namespace gyro::report

@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -33,8 +34,12 @@ class ReportInputError : public std::runtime_error {
 };
 
 struct PlannedFigure {
+  PlannedFigure() = default;
+  PlannedFigure(std::string s, Figure f, std::optional<HeatMap> h = std::nullopt)
+      : stem(std::move(s)), figure(std::move(f)), heat(std::move(h)) {}
   std::string stem;  // file stem under figures/: "<case>-<name>"
   Figure figure;
+  std::optional<HeatMap> heat;  // set: drawn as this heat map (figure gives its title and labels)
 };
 
 struct Report {
@@ -52,6 +57,18 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench = 
 // The study of one case (gyrobench study): its deviations and their largest values, the §7
 // bound beside them, and the cheapest solver to each accuracy target, from a StudyDocument.
 Report build_study_report(const StudyDocument& study, const std::string& renderer_version = {});
+
+// One output of a design sweep as the report shows it: the output's name in the sweep's groups
+// and its label with unit ("largest tilt [arcmin]").
+struct SweepOutputView {
+  std::string output, label;
+};
+
+// A design sweep over 1 or 2 instrument parameters (gyrobench sweep case): a table of every grid
+// point (each view's largest value over the point's samples and its p99 bound) and per view a
+// heat map of the plane (a line over one parameter), from the sweep's summary.
+Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOutputView>& views,
+                          const std::string& renderer_version = {});
 
 // Called before each figure is drawn: (figures drawn so far, all figures, the stem).
 using FigureProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;

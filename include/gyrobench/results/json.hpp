@@ -6,7 +6,9 @@
 //    "solvers": [SolverRecord...], "cases": [CaseRecord...],
 //    "checks": [VerifyRow...], "claims": [ClaimRecord...]}
 //   {"schema": "gyrobench.sweep", "schema_version": 1, "sweep": ..., "case": ..., "solver": ...,
-//    "threads": N, "summary": {...}, "samples": [SweepSample...]}
+//    "samples": N, "summary": {...}, "groups": [SweepGroup...]}
+//   a sweep's shards, JSON Lines: one SweepSample per line (samples-R.jsonl), one SweepBlock per
+//   line (blocks-R.jsonl)
 //   {"schema": "gyrobench.bench", "schema_version": 1, "source": FILE, "context": {...},
 //    "rows": [BenchRow...]}
 //   {"schema": "gyrobench.study", "schema_version": 1, "environment": {...}, "case": CaseRecord,
@@ -65,6 +67,12 @@ void to_json(nlohmann::ordered_json& j, const RunDocument& d);  // with "schema"
 void from_json(const nlohmann::ordered_json& j, RunDocument& d);
 void to_json(nlohmann::ordered_json& j, const SweepSample& s);
 void from_json(const nlohmann::ordered_json& j, SweepSample& s);
+void to_json(nlohmann::ordered_json& j, const SweepStat& s);  // with p50/p90/p99 bounds for readers
+void from_json(const nlohmann::ordered_json& j, SweepStat& s);
+void to_json(nlohmann::ordered_json& j, const SweepGroup& g);
+void from_json(const nlohmann::ordered_json& j, SweepGroup& g);
+void to_json(nlohmann::ordered_json& j, const SweepBlock& b);
+void from_json(const nlohmann::ordered_json& j, SweepBlock& b);
 void to_json(nlohmann::ordered_json& j, const SweepDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, SweepDocument& d);
 
@@ -95,6 +103,15 @@ RunDocument parse_run_document(std::string_view text, const std::string& name);
 std::string sweep_document_json(const SweepDocument& d);
 SweepDocument parse_sweep_document(std::string_view text, const std::string& name);
 SweepDocument read_sweep_document(const std::string& path);
+// One line of a shard, without its newline (compact JSON), and back; a line that cannot be read
+// is a ResultsError naming `where`.
+std::string sweep_sample_line(const SweepSample& s);
+SweepSample parse_sweep_sample_line(std::string_view line, const std::string& where);
+std::string sweep_block_line(const SweepBlock& b);
+SweepBlock parse_sweep_block_line(std::string_view line, const std::string& where);
+// The value below which a fraction q of the stat's values lie, at most: the upper edge of the
+// histogram bin that holds the q-quantile (within 4.7%, a bin's width), capped by the maximum.
+double sweep_quantile_bound(const SweepStat& s, double q);
 std::string bench_document_json(const BenchDocument& d);
 BenchDocument parse_bench_document(std::string_view text, const std::string& name);
 std::string study_document_json(const StudyDocument& d);

@@ -26,6 +26,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace gyro {
@@ -80,6 +81,15 @@ struct CaseFileSpec {
 // `base` resolves the file's relative track path (the case file's folder).
 CaseFileSpec parse_case_spec(std::string_view text, const std::string& name, const std::filesystem::path& base);
 CaseFileSpec load_case_spec(const std::filesystem::path& file);
+
+// A design sweep's grid point: `base` (parsed from `text`) with [instrument] keys set to
+// `values` — each replaces the file's way of giving the same quantity (s or damping_time_min;
+// r, free_period_min or schuler_tuned; k) — the manoeuvre shared, a settled start recomputed for
+// the new instrument.  CaseFileError for a key that cannot vary or a value the file's rules refuse
+// ("[instrument] s: must be >= 0").
+const std::vector<std::string>& instrument_keys_to_vary();
+CaseFileSpec vary_instrument(const CaseFileSpec& base, std::string_view text, const std::string& name,
+                             const std::vector<std::pair<std::string, double>>& values);
 
 struct LoadedCase {
   std::unique_ptr<Case> c;

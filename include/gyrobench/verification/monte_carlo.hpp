@@ -10,6 +10,10 @@
 
 namespace gyro {
 
+// Verify's settings for one solve of `run` by `solver`: adaptive at rtol kAdaptiveRtol with atol =
+// rtol × the state's scale, fixed step at the finest rung of the order ladder, exact as it is.
+SolverOptions sample_options(const CaseRun& run, const SolverInfo& solver);
+
 // Throws CaseInputError if the case has no 'seed' parameter.  A solver that does not apply or
 // fails is the result's status and message.
 ErrorRun monte_carlo_sample(const Case& c, const SolverInfo& solver, long index);

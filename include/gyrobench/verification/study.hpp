@@ -17,6 +17,7 @@
 #include "gyrobench/verification/case_file.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,22 @@ struct StudyOptions {
 
 // The smallest circle holding every point (x, y): its radius (Welzl's algorithm, iterative).
 double enclosing_circle_radius(const std::vector<std::array<double, 2>>& points);
+
+// What the vertical does on the case's manoeuvre, from its solution x at the output times (the
+// exact propagator's): the largest |alpha|, |beta|, |gamma|, |delta| and tilt |alpha + i beta|
+// (rad); the track's velocities (the largest speed and change, v_m: the smallest circle holding
+// them); §7's ballistic deviation W along x and Bulgakov's W_m(inf) (7.37) for v_m, unless the
+// case has no speed term or is over-damped (no_bound says why).  `series`: also alpha, beta and
+// |W| against time, in arc minutes.
+struct Deviations {
+  double max_alpha = 0, max_beta = 0, max_gamma = 0, max_delta = 0, max_tilt = 0, t_tilt = 0;
+  double max_speed = 0, largest_velocity_change = 0, v_m = 0;  // m/s
+  std::optional<double> W_m_inf;                               // rad
+  double B = 0, max_W = 0, t_W = 0, start_W = 0;               // (7.38); rad, s, rad
+  std::string no_bound;
+  Series alpha, beta, W;
+};
+Deviations deviations_of(const CaseFileSpec& spec, const Trajectory& x, bool series);
 
 // Runs the study.  Throws CaseInputError for a case it cannot study (an unknown solver name).
 StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& options = {});

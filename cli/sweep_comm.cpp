@@ -1,0 +1,137 @@
+#include "sweep_comm.hpp"
+
+#include "args.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <string>
+
+#ifdef GYRO_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace gyro::cli {
+
+namespace {
+
+int env_int(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  if (!v || !*v) return fallback;
+  char* end = nullptr;
+  const long x = std::strtol(v, &end, 10);
+  return (*end == 0 && x >= 0 && x < (1L << 30)) ? static_cast<int>(x) : fallback;
+}
+
+class SoloComm : public ProgramComm {
+ public:
+  int rank() const override { return 0; }
+  int size() const override { return 1; }
+  std::vector<std::string> gather(const std::string& text) override { return {text}; }
+  std::string broadcast(const std::string& text) override { return text; }
+  void abort(int) override {}
+};
+
+#ifdef GYRO_HAVE_MPI
+void check(int rc, const char* what) {
+  if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI: {} failed (error {})", what, rc));
+}
+
+// Only the main thread calls MPI (the worker threads never do): MPI_THREAD_FUNNELED.
+class MpiComm : public ProgramComm {
+ public:
+  MpiComm() {
+    int provided = 0;
+    check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+    check(MPI_Comm_rank(MPI_COMM_WORLD, &rank_), "MPI_Comm_rank");
+    check(MPI_Comm_size(MPI_COMM_WORLD, &size_), "MPI_Comm_size");
+  }
+  ~MpiComm() override { MPI_Finalize(); }
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+  std::vector<std::string> gather(const std::string& text) override {
+    const int n = static_cast<int>(text.size());
+    std::vector<int> sizes(rank_ == 0 ? static_cast<std::size_t>(size_) : 0), offsets(sizes.size());
+    check(MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+    std::string all;
+    if (rank_ == 0) {
+      long total = 0;
+      for (std::size_t r = 0; r < sizes.size(); ++r) {
+        offsets[r] = static_cast<int>(total);
+        total += sizes[r];
+      }
+      if (total > (1L << 31) - 1) throw std::runtime_error("MPI: the ranks' summaries exceed 2 GB");
+      all.resize(static_cast<std::size_t>(total));
+    }
+    check(MPI_Gatherv(text.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD),
+          "MPI_Gatherv");
+    std::vector<std::string> out;
+    for (std::size_t r = 0; r < sizes.size(); ++r)
+      out.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(sizes[r])));
+    return out;
+  }
+  std::string broadcast(const std::string& text) override {
+    int n = static_cast<int>(text.size());
+    check(MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    std::string out = rank_ == 0 ? text : std::string(static_cast<std::size_t>(n), '\0');
+    check(MPI_Bcast(out.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    return out;
+  }
+  void abort(int code) override { MPI_Abort(MPI_COMM_WORLD, code); }
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+#endif
+
+}  // namespace
+
+LaunchInfo launch_info() {
+  LaunchInfo l;
+  // Open MPI's mpirun, then the PMI of MPICH's hydra and of srun --mpi=pmi2.  (Not Slurm's own
+  // SLURM_NTASKS: a batch script has it without any launcher.)
+  for (const auto& [size, rank, local] :
+       {std::array<const char*, 3>{"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_LOCAL_SIZE"},
+        std::array<const char*, 3>{"PMI_SIZE", "PMI_RANK", "MPI_LOCALNRANKS"}}) {
+    const int n = env_int(size, 0);
+    if (n < 1) continue;
+    l.launched = true;
+    l.world_size = n;
+    l.world_rank = env_int(rank, 0);
+    l.local_size = std::max(1, env_int(local, n));
+    return l;
+  }
+  // srun --mpi=pmix: the size comes from MPI itself.
+  if (std::getenv("PMIX_RANK")) l.launched = true;
+  return l;
+}
+
+std::unique_ptr<ProgramComm> make_program_comm() {
+  const LaunchInfo l = launch_info();
+#ifdef GYRO_HAVE_MPI
+  if (l.launched) return std::make_unique<MpiComm>();
+#else
+  if (l.launched && l.world_size > 1)
+    throw UsageError(fmt::format(
+        "sweep: started as {} ranks, but this gyrobench is built without MPI (each rank would run the whole "
+        "sweep); build with -DGYRO_WITH_MPI=ON (Debian libopenmpi-dev) or run it once, with --threads",
+        l.world_size));
+#endif
+  return std::make_unique<SoloComm>();
+}
+
+std::string mpi_library_version() {
+#ifdef GYRO_HAVE_MPI
+  char v[MPI_MAX_LIBRARY_VERSION_STRING];
+  int n = 0;
+  if (MPI_Get_library_version(v, &n) != MPI_SUCCESS) return "MPI";
+  std::string s(v, static_cast<std::size_t>(n));
+  return s.substr(0, s.find(','));
+#else
+  return "";
+#endif
+}
+
+}  // namespace gyro::cli

@@ -1,0 +1,96 @@
+// The sweep engine: N samples, keyed by index, run in blocks over ranks × threads, their results
+// combined into per-group distributions that do not depend on the split.
+//
+//   - Samples are keyed by index.  A sample's inputs come from its index alone (a seed, a grid
+//     point), so sample i is the same computation on every rank and thread count.
+//   - The samples are cut into blocks of block_size; rank r runs the blocks b with b % size == r,
+//     its threads take those blocks from a counter.
+//   - Each group's distribution (SweepStat: counts over log10 bins, extremes with the index that
+//     reached them) combines by integer addition and min/max — associative and commutative, so
+//     every split gives the same bits.  No floating sum is formed.
+//   - With an output folder, each rank appends its samples to samples-R.jsonl and, once a block's
+//     samples are written, the block's record to blocks-R.jsonl: a block is done when its record is
+//     there.  --resume reads every rank's block records, skips the done blocks, cuts its own files
+//     back to the last done block (a killed run's tail) and goes on; the ranks may be fewer or more
+//     than the first run's.  Memory per rank is a block per thread plus the groups' distributions,
+//     whatever N is.
+//   - A sample that throws is a failed record with the message, never a lost sweep.
+//
+// MPI is not known here: the ranks talk through SweepComm (SerialComm for one process; the program
+// gives an MPI one when it is built with MPI and runs under mpirun).
+#pragma once
+
+#include "gyrobench/results/records.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gyro {
+
+class SweepComm {
+ public:
+  virtual ~SweepComm() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  // Collective: every rank's text at rank 0, in rank order; an empty vector elsewhere.
+  virtual std::vector<std::string> gather(const std::string& text) = 0;
+  // Collective: rank 0's text on every rank.
+  virtual std::string broadcast(const std::string& text) = 0;
+};
+
+class SerialComm : public SweepComm {
+ public:
+  int rank() const override { return 0; }
+  int size() const override { return 1; }
+  std::vector<std::string> gather(const std::string& text) override { return {text}; }
+  std::string broadcast(const std::string& text) override { return text; }
+};
+
+// A sweep folder that cannot be used (not ours, another sweep's, unreadable shards): one line.
+class SweepFolderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SweepJob {
+  long samples = 0;
+  long block_size = 1000;
+  std::vector<std::string> outputs;  // every name a sample may measure, in order
+  std::function<long(long index)> group_of = [](long) { return 0L; };
+  std::function<std::vector<std::pair<std::string, double>>(long group)> group_inputs;  // optional
+  std::function<SweepSample(long index)> sample;  // its failure, or an exception: a failed record
+};
+
+struct SweepOutput {
+  std::filesystem::path dir;  // empty: no shards (the summary only)
+  std::string settings;       // the sweep's settings as text (sweep.json): a resume must match them
+  bool resume = false;
+};
+
+struct SweepResult {
+  std::vector<SweepGroup> groups;  // rank 0: every group, by group number; empty elsewhere
+  long blocks = 0, resumed_blocks = 0;
+};
+
+// The folder's state as rank 0 leaves it before the work: created or emptied of nothing (a new
+// sweep; its settings written to sweep.json), or holding this sweep (resume).  Throws
+// SweepFolderError if it is a file, is not empty and holds no sweep, holds a sweep without
+// --resume, or holds another sweep's settings.
+void prepare_sweep_folder(const SweepOutput& out);
+
+// Runs the job on this rank with `threads` threads (collective: every rank calls it).  The folder
+// must have been prepared by rank 0 (prepare_sweep_folder) before.  Throws SweepFolderError for
+// shards it cannot read or write.
+SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const SweepOutput& out, bool progress = true);
+
+// The exact combinations the engine uses (exposed for tests): one value into a distribution, and
+// two distributions or groups into one.
+void add_value(SweepStat& s, double v, long index);
+void merge_into(SweepStat& into, const SweepStat& from);
+void merge_into(SweepGroup& into, const SweepGroup& from);
+
+}  // namespace gyro

@@ -1,0 +1,137 @@
+// The design-sweep report (gyrobench sweep case --out DIR): per grid point of the instrument's
+// parameters, the largest deviation over the sweep's manoeuvres, its distribution and the §7
+// bound, as a table and heat maps of the plane — rendered from the sweep's summary (a
+// SweepDocument).  Nothing here solves.
+#include "gyrobench/report/report.hpp"
+
+#include "report_files.hpp"
+
+#include "gyrobench/results/json.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace gyro::report {
+
+namespace {
+
+const SweepStat* stat_of(const SweepGroup& g, const std::string& name) {
+  for (const auto& s : g.outputs)
+    if (s.name == name && s.count > 0) return &s;
+  return nullptr;
+}
+
+std::string num(const SweepStat* s, double v) { return s ? fmt::format("{:.4g}", v) : std::string("-"); }
+
+// The sorted distinct values of a group input: the grid's axis.
+std::vector<double> axis(const SweepDocument& d, std::size_t k) {
+  std::set<double> v;
+  for (const auto& g : d.groups)
+    if (k < g.inputs.size()) v.insert(g.inputs[k].second);
+  return {v.begin(), v.end()};
+}
+
+}  // namespace
+
+Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOutputView>& views,
+                          const std::string& renderer_version) {
+  Report out;
+  out.title = "gyrobench sweep: " + sweep.case_id;
+  Doc& d = out.doc;
+  if (!is_file_name_part(sweep.case_id))
+    throw ReportInputError("case id '" + sweep.case_id + "' cannot be a file name");
+  if (sweep.groups.empty()) throw ReportInputError("the sweep has no groups");
+  const std::size_t nin = sweep.groups.front().inputs.size();
+  if (nin < 1 || nin > 2) throw ReportInputError("a design sweep's grid has 1 or 2 parameters");
+  for (const auto& g : sweep.groups)
+    if (g.inputs.size() != nin) throw ReportInputError("the sweep's groups have different parameters");
+  const std::string xname = sweep.groups.front().inputs[0].first,
+                    yname = nin == 2 ? sweep.groups.front().inputs[1].first : std::string();
+  d.h(1, "Design sweep: " + sweep.case_id);
+  long samples = 0, failed = 0;
+  for (const auto& g : sweep.groups) {
+    samples += g.samples;
+    failed += g.failed;
+  }
+  d.p(
+      fmt::format("Case `{}` solved by `{}` at {} grid point(s) over {}, {} sample(s) in all ({} per point){}.  Each "
+                  "sample is one manoeuvre; a point's value below is its largest over its samples, with the 99% "
+                  "quantile's bound (a histogram bin of 1/50 decade) beside it.",
+                  sweep.case_id, sweep.solver, sweep.groups.size(), nin == 2 ? xname + " x " + yname : xname, samples,
+                  samples / static_cast<long>(sweep.groups.size()),
+                  failed ? fmt::format(", {} failed (see summary.json)", failed) : std::string()));
+  // ---- the table ---------------------------------------------------------------------------------
+  Table t;
+  t.name = "grid";
+  t.header = {xname};
+  if (nin == 2) t.header.push_back(yname);
+  t.header.push_back("samples");
+  t.header.push_back("failed");
+  for (const auto& v : views) {
+    t.header.push_back(v.label + " max");
+    t.header.push_back(v.label + " p99 <=");
+  }
+  for (const auto& g : sweep.groups) {
+    std::vector<std::string> row;
+    for (const auto& [k, x] : g.inputs) row.push_back(fmt::format("{:.6g}", x));
+    row.push_back(std::to_string(g.samples));
+    row.push_back(std::to_string(g.failed));
+    for (const auto& v : views) {
+      const SweepStat* s = stat_of(g, v.output);
+      row.push_back(num(s, s ? s->max : 0));
+      row.push_back(num(s, s ? sweep_quantile_bound(*s, 0.99) : 0));
+    }
+    t.rows.push_back(std::move(row));
+  }
+  // ---- the figures: a heat map of the plane, or a line over one parameter --------------------------
+  const std::vector<double> xs = axis(sweep, 0), ys = nin == 2 ? axis(sweep, 1) : std::vector<double>{0.0};
+  for (const auto& v : views) {
+    Figure f;
+    std::optional<HeatMap> heat;
+    f.name = v.output;
+    f.title = sweep.case_id + ": " + v.label + ", the largest over each point's samples";
+    f.xlabel = xname;
+    if (nin == 2) {
+      HeatMap h;
+      h.x = xs;
+      h.y = ys;
+      h.z.assign(xs.size() * ys.size(), NAN);
+      h.zlabel = v.label;
+      for (const auto& g : sweep.groups) {
+        const auto ix =
+            static_cast<std::size_t>(std::lower_bound(xs.begin(), xs.end(), g.inputs[0].second) - xs.begin());
+        const auto iy =
+            static_cast<std::size_t>(std::lower_bound(ys.begin(), ys.end(), g.inputs[1].second) - ys.begin());
+        if (const SweepStat* s = stat_of(g, v.output)) h.z[iy * xs.size() + ix] = s->max;
+      }
+      f.ylabel = yname;
+      heat = std::move(h);
+    } else {
+      f.ylabel = v.label;
+      Series s{v.label, {}, {}, true};
+      for (const auto& g : sweep.groups)
+        if (const SweepStat* st = stat_of(g, v.output)) {
+          s.x.push_back(g.inputs[0].second);
+          s.y.push_back(st->max);
+        }
+      f.series.push_back(std::move(s));
+    }
+    const std::string stem = sweep.case_id + "-" + f.name;
+    check_figure(f, stem);
+    out.figures.push_back({stem, f, std::move(heat)});
+    d.image("figures/" + stem + ".png", f.title);
+  }
+  d.h(2, "Every grid point");
+  d.table(t);
+  d.h(2, "Environment");
+  d.table({"item", "value"}, {{"figures drawn by", renderer_version.empty() ? "unknown" : renderer_version}});
+  d.p("Files: `grid.csv` (the table above); beside this folder, `summary.json` (the sweep in the results schema, "
+      "gyrobench.sweep: every point's distributions) and the samples' shards.");
+  out.files.emplace_back("grid.csv", csv_table(t));
+  return out;
+}
+
+}  // namespace gyro::report

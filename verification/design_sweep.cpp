@@ -1,0 +1,145 @@
+#include "gyrobench/verification/design_sweep.hpp"
+
+#include "case_file_reader.hpp"
+
+#include "gyrobench/reference/constants.hpp"
+#include "gyrobench/verification/monte_carlo.hpp"
+#include "gyrobench/verification/study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace gyro {
+
+namespace {
+
+double number(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(v))
+    throw CaseInputError(fmt::format("--vary {}: '{}' is not a finite number", what, text));
+  return v;
+}
+
+// The quantity a key gives (two keys of one quantity cannot both vary).
+std::string quantity_of(const std::string& key) {
+  if (key == "s" || key == "damping_time_min") return "the damping (s or damping_time_min)";
+  if (key == "r" || key == "free_period_min") return "the stiffness (r or free_period_min)";
+  return key;
+}
+
+}  // namespace
+
+DesignAxis parse_design_axis(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CaseInputError(fmt::format("--vary '{}': give KEY=LO:HI:N (e.g. s=0.005:0.02:16)", text));
+  DesignAxis a;
+  a.key = text.substr(0, eq);
+  const std::string rest = text.substr(eq + 1);
+  const auto c1 = rest.find(':'), c2 = c1 == std::string::npos ? c1 : rest.find(':', c1 + 1);
+  if (c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
+    throw CaseInputError(fmt::format("--vary '{}': give KEY=LO:HI:N (e.g. s=0.005:0.02:16)", text));
+  a.lo = number(rest.substr(0, c1), a.key);
+  a.hi = number(rest.substr(c1 + 1, c2 - c1 - 1), a.key);
+  const std::string n = rest.substr(c2 + 1);
+  if (n.empty() || n.size() > 5 || !std::all_of(n.begin(), n.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) ||
+      std::stoi(n) < 1 || std::stoi(n) > 10000)
+    throw CaseInputError(fmt::format("--vary {}: N = '{}' must be a whole number from 1 to 10000", a.key, n));
+  a.n = std::stoi(n);
+  if (a.n == 1 && a.hi != a.lo)
+    throw CaseInputError(fmt::format("--vary {}: N = 1 takes one value (LO = HI), not {} to {}", a.key, a.lo, a.hi));
+  if (a.n > 1 && !(a.hi > a.lo)) throw CaseInputError(fmt::format("--vary {}: HI must be above LO", a.key));
+  return a;
+}
+
+DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vector<DesignAxis>& axes,
+                              const std::string& solver_id) {
+  if (axes.empty() || axes.size() > 2)
+    throw CaseInputError("sweep case: give one or two --vary (a line or a plane of the instrument's parameters)");
+  std::set<std::string> quantities;
+  const auto& keys = instrument_keys_to_vary();
+  for (const auto& a : axes) {
+    if (std::find(keys.begin(), keys.end(), a.key) == keys.end())
+      throw CaseInputError(fmt::format(
+          "--vary {}: not a parameter a sweep can vary (these can: s, damping_time_min, k, r, free_period_min)",
+          a.key));
+    if (!quantities.insert(quantity_of(a.key)).second)
+      throw CaseInputError(fmt::format("--vary {}: {} is varied twice", a.key, quantity_of(a.key)));
+  }
+  DesignSweep d;
+  d.file = file.string();
+  d.axes = axes;
+  d.solver = find_solver(solver_id);
+  if (!d.solver) throw CaseInputError("sweep case: unknown solver '" + solver_id + "' (gyrobench list solvers)");
+  const std::string text = case_file_detail::read_file(file, "case file");
+  const CaseFileSpec base = parse_case_spec(text, file.string(), file.parent_path());
+  if (base.gyroframe)
+    throw CaseFileError(file.string() +
+                        ": sweep case varies Roitenberg's vertical's instrument; this file is the gyroframe's");
+  d.case_id = base.info.id;
+  const int n0 = axes[0].n, n1 = axes.size() == 2 ? axes[1].n : 1;
+  if (static_cast<long>(n0) * n1 > 1'000'000) throw CaseInputError("sweep case: more than 10^6 grid points");
+  for (int i = 0; i < n0; ++i)
+    for (int j = 0; j < n1; ++j) {
+      std::vector<std::pair<std::string, double>> v = {{axes[0].key, axes[0].at(i)}};
+      if (axes.size() == 2) v.emplace_back(axes[1].key, axes[1].at(j));
+      try {
+        d.points.push_back(vary_instrument(base, text, file.string(), v));
+      } catch (const CaseFileError& e) {
+        std::string at;
+        for (const auto& [k, x] : v) at += fmt::format("{}{} = {:.6g}", at.empty() ? "" : ", ", k, x);
+        throw CaseFileError(fmt::format("sweep case: at {}: {}", at, e.what()));
+      }
+    }
+  return d;
+}
+
+const std::vector<std::string>& design_outputs() {
+  static const std::vector<std::string> o = {"max_tilt_arcmin", "max_abs_alpha_arcmin", "max_abs_beta_arcmin",
+                                             "max_W_arcmin",    "W_m_inf_arcmin",       "max_W_over_W_m_inf"};
+  return o;
+}
+
+std::vector<std::pair<std::string, double>> design_point_inputs(const DesignSweep& d, long group) {
+  const int n1 = d.axes.size() == 2 ? d.axes[1].n : 1;
+  std::vector<std::pair<std::string, double>> v = {{d.axes[0].key, d.axes[0].at(static_cast<int>(group / n1))}};
+  if (d.axes.size() == 2) v.emplace_back(d.axes[1].key, d.axes[1].at(static_cast<int>(group % n1)));
+  return v;
+}
+
+SweepSample design_sample(const DesignSweep& d, long index) {
+  const long group = index / d.samples_per_point;
+  const CaseFileSpec& spec = d.points.at(static_cast<std::size_t>(group));
+  SweepSample s;
+  s.inputs = design_point_inputs(d, group);
+  const LoadedCase lc = make_file_case(spec);
+  const std::unique_ptr<CaseRun> run = build_case(*lc.c);
+  const RunOutput out = run->run(d.solver->id, sample_options(*run, *d.solver), false);
+  s.counters = out.counters;
+  if (out.status != SolveStatus::ok) {
+    s.failure = out.message.empty() ? std::string("the solve failed") : out.message;
+    return s;
+  }
+  const Deviations dv = deviations_of(spec, out.numeric, false);
+  using constants::arcmin;
+  s.outputs = {{"max_tilt_arcmin", dv.max_tilt / arcmin},
+               {"max_abs_alpha_arcmin", dv.max_alpha / arcmin},
+               {"max_abs_beta_arcmin", dv.max_beta / arcmin}};
+  if (dv.W_m_inf) {
+    s.outputs.emplace_back("max_W_arcmin", dv.max_W / arcmin);
+    s.outputs.emplace_back("W_m_inf_arcmin", *dv.W_m_inf / arcmin);
+    s.outputs.emplace_back("max_W_over_W_m_inf", dv.max_W / *dv.W_m_inf);
+  }
+  return s;
+}
+
+}  // namespace gyro
