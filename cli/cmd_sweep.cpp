@@ -111,11 +111,11 @@ std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) 
   d.solver = plan.solver;
   d.samples = plan.job.samples;
   d.groups = std::move(r.groups);
-  std::printf("sweep %s: %ld samples on %d rank%s x %d thread%s in %.3g s%s\n", plan.kind.c_str(),
-               plan.job.samples, comm->size(), comm->size() == 1 ? "" : "s", threads, threads == 1 ? "" : "s", secs,
-               r.resumed_blocks > 0
-                   ? fmt::format(" ({} of {} blocks done before, resumed)", r.resumed_blocks, r.blocks).c_str()
-                   : "");
+  std::printf("sweep %s: %ld samples on %d rank%s x %d thread%s in %.3g s%s\n", plan.kind.c_str(), plan.job.samples,
+              comm->size(), comm->size() == 1 ? "" : "s", threads, threads == 1 ? "" : "s", secs,
+              r.resumed_blocks > 0
+                  ? fmt::format(" ({} of {} blocks done before, resumed)", r.resumed_blocks, r.blocks).c_str()
+                  : "");
   return d;
 }
 
