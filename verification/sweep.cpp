@@ -304,10 +304,10 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
             }
             s.outputs.clear();
           }
-          for (const auto& [name, v] : s.outputs)
-            add_value(
-                *std::find_if(g.outputs.begin(), g.outputs.end(), [&](const SweepStat& x) { return x.name == name; }),
-                v, i);
+          for (const auto& o : s.outputs)
+            add_value(*std::find_if(g.outputs.begin(), g.outputs.end(),
+                                    [&](const SweepStat& x) { return x.name == o.first; }),
+                      o.second, i);
           g.work.rhs_evals += s.counters.rhs_evals;
           g.work.jacobian_evals += s.counters.jacobian_evals;
           g.work.steps_accepted += s.counters.steps_accepted;

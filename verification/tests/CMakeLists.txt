@@ -64,11 +64,16 @@ if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
            ${PROJECT_SOURCE_DIR}/examples/cases)
   set_tests_properties(examples.cases PROPERTIES TIMEOUT 600 LABELS "slow;cli")
 endif()
-add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(layers PROPERTIES LABELS unit)
-add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/own_solver_test.sh ${PROJECT_BINARY_DIR}
-  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
-set_tests_properties(own_solver PROPERTIES TIMEOUT 600 LABELS "slow;install")
+# The layers (a check of the sources' includes) and the installed package (an install and a
+# program built against it) do not depend on the compiler's instrumentation: the plain build checks
+# them, the sanitizer builds skip them (48 s of CI's ASan job).
+if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
+  add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layers PROPERTIES LABELS unit)
+  add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/own_solver_test.sh ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
+  set_tests_properties(own_solver PROPERTIES TIMEOUT 600 LABELS "slow;install")
+endif()
 # The sweeps' byte identity over ranks and threads, under mpirun (skipped, exit 77, without MPI).
 add_test(NAME mpi.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.sh $<TARGET_FILE:gyrobench>
          "$<IF:$<BOOL:${MPI_CXX_FOUND}>,${GYRO_MPIEXEC},none>")

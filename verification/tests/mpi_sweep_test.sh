@@ -13,8 +13,12 @@ if [ -z "$mpiexec" ] || [ "$mpiexec" = "GYRO_MPIEXEC-NOTFOUND" ] || [ "$mpiexec"
 fi
 # Open MPI refuses to run as root without these; this is the test's business, not the README's.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-# ASan builds: Open MPI's own allocations at exit are not gyrobench's leaks.
+# ASan builds: what Open MPI keeps at exit is not gyrobench's leak.  The suppressions name its
+# libraries, so LeakSanitizer needs whole stacks through them (Open MPI is built without frame
+# pointers: fast_unwind_on_malloc=0) and its components still loaded at exit (no dlclose).
 export LSAN_OPTIONS="suppressions=$(dirname "$0")/lsan-openmpi.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export ASAN_OPTIONS="fast_unwind_on_malloc=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export OMPI_MCA_mca_base_component_disable_dlclose=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
