@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The command line's contract: exit codes and one-line messages for bad input, and the JSON
 # field names that other tools read.  Usage: cli_test.sh path/to/gyrobench [SECTION]: with
-# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report, case-file, study), that one alone (ctest
+# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report, case-file, study, design), that one alone (ctest
 # runs each as its own test, cli.SECTION).
 set -u
 bin=$1
@@ -199,6 +199,40 @@ expect 2 "bad.toml:8:1: unknown key 't_end' in .output. (did you mean 't_end_s'?
 expect 2 "no solver matches" -- study "$ex/zigzag-20-20.toml" --out "$sd/new" --solver 'nope*'
 expect 2 "must be in (0, 1)" -- study "$ex/zigzag-20-20.toml" --out "$sd/new" --target 2
 expect 2 "required" -- study --out "$sd/new"
+rm -rf "$sd"
+fi
+if want design; then
+# gyrobench sweep case: the design sweep over the zig-zag's instrument.  The grid point equal to
+# the file's own instrument (s = 0.01, k = 0.02, r = 0.02: free period 2 pi / sqrt(kr) =
+# 5.2359877559829887 min) gives study's numbers to the printed digits; the report folder holds
+# the table and the heat map; bad axes and a value the file's rules refuse stop it before any
+# work, with nothing written.
+ex=$(dirname "$0")/../../examples/cases
+sd=$(mktemp -d)
+out=$("$bin" sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.01:1 \
+  --vary free_period_min=5.2359877559829887:5.2359877559829887:1 2>&1) || { echo "FAIL: sweep case: $out"; fail=1; }
+grep -Eq "^0\.01 +5\.23599 +32\.1 +33\.11 +89\.47$" <<<"$out" ||
+  { echo "FAIL: sweep case at the file's instrument is not study's 32.1' / 33.11' / 89.47': $out"; fail=1; }
+if command -v gnuplot >/dev/null; then
+  expect 0 "heat maps in" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.004:0.02:3 --vary k=0.01:0.03:3 --out "$sd/d"
+  for f in summary.json sweep.json report/index.html report/grid.csv report/figures/zigzag-20-20-max_tilt_arcmin.png \
+           report/figures/zigzag-20-20-max_W_over_W_m_inf.png; do
+    [ -s "$sd/d/$f" ] || { echo "FAIL: sweep case: $f missing or empty"; fail=1; }
+  done
+  [ "$(tail -n +2 "$sd/d/report/grid.csv" | wc -l)" = 9 ] || { echo "FAIL: sweep case: grid.csv has not 9 points"; fail=1; }
+  # The same sweep again with --resume: every point done, the same summary.
+  cp "$sd/d/summary.json" "$sd/first.json"
+  expect 0 "heat maps in" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.004:0.02:3 --vary k=0.01:0.03:3 --out "$sd/d" --resume
+  cmp -s "$sd/first.json" "$sd/d/summary.json" || { echo "FAIL: sweep case --resume changed the summary"; fail=1; }
+fi
+expect 2 "not a parameter a sweep can vary" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary latitude_deg=0:60:4
+expect 2 "is varied twice" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.02:2 --vary damping_time_min=5:10:2
+expect 2 "give KEY=LO:HI:N" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.02
+expect 2 "HI must be above LO" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.02:0.01:4
+expect 2 "at s = -0.01: " -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=-0.01:0.01:3 --out "$sd/never"
+[ ! -e "$sd/never" ] || { echo "FAIL: sweep case wrote a folder for a refused grid"; fail=1; }
+expect 2 "one or two --vary" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.02:2 --vary k=0.01:0.02:2 --vary r=0.01:0.02:2
+expect 2 "this file is the gyroframe's" -- sweep case --case-file "$ex/voyage-ishlinsky.toml" --vary s=0.01:0.02:2
 rm -rf "$sd"
 fi
 [ $ran = 1 ] || { echo "FAIL: no section '$only'"; fail=1; }
