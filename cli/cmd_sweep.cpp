@@ -377,7 +377,8 @@ Action add_sweep(CLI::App& app) {
                   "number of ranks); its settings must be this command's");
     sub->add_option("--block", set->block,
                     "samples per block, the unit of resume and of the ranks' shares (default: samples/64, "
-                    "between 1 and 1000); the summary does not depend on it")
+                    "between 1 and 1000; 1 for sweep case, whose samples are whole solves); the summary does "
+                    "not depend on it")
         ->check(whole_number(1, 1'000'000));
     sub->footer(
         "exit codes: 0 ok, 1 a sample failed or a write failed, 2 bad usage.\n"

@@ -25,22 +25,13 @@ int env_int(const char* name, int fallback) {
   return (*end == 0 && x >= 0 && x < (1L << 30)) ? static_cast<int>(x) : fallback;
 }
 
-class SoloComm : public ProgramComm {
- public:
-  int rank() const override { return 0; }
-  int size() const override { return 1; }
-  std::vector<std::string> gather(const std::string& text) override { return {text}; }
-  std::string broadcast(const std::string& text) override { return text; }
-  void abort(int) override {}
-};
-
 #ifdef GYRO_HAVE_MPI
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI: {} failed (error {})", what, rc));
 }
 
 // Only the main thread calls MPI (the worker threads never do): MPI_THREAD_FUNNELED.
-class MpiComm : public ProgramComm {
+class MpiComm : public SweepComm {
  public:
   MpiComm() {
     int provided = 0;
@@ -108,7 +99,7 @@ LaunchInfo launch_info() {
   return l;
 }
 
-std::unique_ptr<ProgramComm> make_program_comm() {
+std::unique_ptr<SweepComm> make_program_comm() {
   const LaunchInfo l = launch_info();
 #ifdef GYRO_HAVE_MPI
   if (l.launched) return std::make_unique<MpiComm>();
@@ -119,7 +110,7 @@ std::unique_ptr<ProgramComm> make_program_comm() {
         "sweep); build with -DGYRO_WITH_MPI=ON (Debian libopenmpi-dev) or run it once, with --threads",
         l.world_size));
 #endif
-  return std::make_unique<SoloComm>();
+  return std::make_unique<SerialComm>();
 }
 
 std::string mpi_library_version() {

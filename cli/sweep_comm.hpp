@@ -18,15 +18,9 @@ struct LaunchInfo {
 };
 LaunchInfo launch_info();
 
-class ProgramComm : public SweepComm {
- public:
-  // Stops every rank at once (MPI_Abort), after this rank said why on stderr; alone, returns.
-  virtual void abort(int code) = 0;
-};
-
 // MPI's world under a launcher; one process otherwise.  Throws UsageError if a launcher started
 // several ranks of a gyrobench built without MPI (each would do the whole sweep).
-std::unique_ptr<ProgramComm> make_program_comm();
+std::unique_ptr<SweepComm> make_program_comm();
 
 // "Open MPI 4.1.4" or "" (built without MPI), for messages and --help.
 std::string mpi_library_version();

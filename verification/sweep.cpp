@@ -64,6 +64,14 @@ int shard_rank(const fs::path& p) {
   }
 }
 
+void add_counters(Counters& into, const Counters& c) {
+  into.rhs_evals += c.rhs_evals;
+  into.jacobian_evals += c.jacobian_evals;
+  into.steps_accepted += c.steps_accepted;
+  into.steps_rejected += c.steps_rejected;
+  into.matrix_exponentials += c.matrix_exponentials;
+}
+
 int bin_of(double v) { return static_cast<int>(std::floor(50 * std::log10(v))); }
 
 // An append-only shard, written by one rank (its threads under the engine's lock).
@@ -213,11 +221,7 @@ void merge_into(SweepGroup& into, const SweepGroup& from) {
     }
     merge_into(*it, s);
   }
-  into.work.rhs_evals += from.work.rhs_evals;
-  into.work.jacobian_evals += from.work.jacobian_evals;
-  into.work.steps_accepted += from.work.steps_accepted;
-  into.work.steps_rejected += from.work.steps_rejected;
-  into.work.matrix_exponentials += from.work.matrix_exponentials;
+  add_counters(into.work, from.work);
 }
 
 void prepare_sweep_folder(const SweepOutput& out) {
@@ -308,11 +312,7 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
             add_value(*std::find_if(g.outputs.begin(), g.outputs.end(),
                                     [&](const SweepStat& x) { return x.name == o.first; }),
                       o.second, i);
-          g.work.rhs_evals += s.counters.rhs_evals;
-          g.work.jacobian_evals += s.counters.jacobian_evals;
-          g.work.steps_accepted += s.counters.steps_accepted;
-          g.work.steps_rejected += s.counters.steps_rejected;
-          g.work.matrix_exponentials += s.counters.matrix_exponentials;
+          add_counters(g.work, s.counters);
           if (samples) {
             lines += sweep_sample_line(s);
             lines += '\n';

@@ -40,6 +40,9 @@ class SweepComm {
   virtual std::vector<std::string> gather(const std::string& text) = 0;
   // Collective: rank 0's text on every rank.
   virtual std::string broadcast(const std::string& text) = 0;
+  // Stops every rank at once (a rank that cannot go on while the others wait in a collective);
+  // alone, it returns and the caller's error ends the process.
+  virtual void abort(int /*code*/) {}
 };
 
 class SerialComm : public SweepComm {
