@@ -333,13 +333,7 @@ int design(const SweepSettings& set) {
     std::printf("least largest tilt: %.4g arcmin at %s\n", stat(*best, "max_tilt_arcmin").max, at.c_str());
   }
   if (!set.out.empty()) {
-    const std::vector<report::SweepOutputView> views = {{"max_tilt_arcmin", "largest tilt [arcmin]"},
-                                                        {"max_W_over_W_m_inf", "largest |W| / W_m(inf)"}};
-    std::vector<report::SweepOutputView> shown;
-    for (const auto& v : views)
-      for (const auto& st : doc->groups.front().outputs)
-        if (st.name == v.output && st.count > 0) shown.push_back(v);
-    const report::Report rep = report::build_sweep_report(*doc, shown, gnuplot_version);
+    const report::Report rep = report::build_sweep_report(*doc, report::design_sweep_views(*doc), gnuplot_version);
     ReportTarget target((std::filesystem::path(set.out) / "report").string());
     report::write_report(rep, target.tmp(), gnuplot);
     target.commit();

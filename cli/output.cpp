@@ -110,7 +110,7 @@ bool report_file_name(const fs::path& entry, bool is_dir) {
   const std::string n = entry.filename().string();
   if (is_dir) return n == "figures";
   if (n == kReportMarker || n == "index.md" || n == "index.html" || n == "results.json" || n == "benchmarks.json" ||
-      n == "study.json")
+      n == "study.json" || n == "design_sweep.json")
     return true;
   return entry.extension() == ".csv";
 }

@@ -36,10 +36,20 @@ std::vector<double> axis(const SweepDocument& d, std::size_t k) {
 
 }  // namespace
 
-Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOutputView>& views,
-                          const std::string& renderer_version) {
-  Report out;
-  out.title = "gyrobench sweep: " + sweep.case_id;
+std::vector<SweepOutputView> design_sweep_views(const SweepDocument& sweep) {
+  const std::vector<SweepOutputView> all = {{"max_tilt_arcmin", "largest tilt [arcmin]"},
+                                            {"max_W_over_W_m_inf", "largest |W| / W_m(inf)"}};
+  std::vector<SweepOutputView> shown;
+  for (const auto& v : all) {
+    bool any = false;
+    for (const auto& g : sweep.groups) any = any || stat_of(g, v.output) != nullptr;
+    if (any) shown.push_back(v);
+  }
+  return shown;
+}
+
+void add_sweep_section(Report& out, const SweepDocument& sweep, const std::vector<SweepOutputView>& views, int level,
+                       const std::string& csv_name) {
   Doc& d = out.doc;
   if (!is_file_name_part(sweep.case_id))
     throw ReportInputError("case id '" + sweep.case_id + "' cannot be a file name");
@@ -50,7 +60,7 @@ Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOut
     if (g.inputs.size() != nin) throw ReportInputError("the sweep's groups have different parameters");
   const std::string xname = sweep.groups.front().inputs[0].first,
                     yname = nin == 2 ? sweep.groups.front().inputs[1].first : std::string();
-  d.h(1, "Design sweep: " + sweep.case_id);
+  d.h(level, "Design sweep: " + sweep.case_id);
   long samples = 0, failed = 0;
   for (const auto& g : sweep.groups) {
     samples += g.samples;
@@ -65,7 +75,7 @@ Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOut
                   failed ? fmt::format(", {} failed (see summary.json)", failed) : std::string()));
   // ---- the table ---------------------------------------------------------------------------------
   Table t;
-  t.name = "grid";
+  t.name = csv_name;
   t.header = {xname};
   if (nin == 2) t.header.push_back(yname);
   t.header.push_back("samples");
@@ -121,16 +131,26 @@ Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOut
     }
     const std::string stem = sweep.case_id + "-" + f.name;
     check_figure(f, stem);
+    for (const auto& p : out.figures)
+      if (p.stem == stem) throw ReportInputError("figure '" + stem + "' is given twice");
     out.figures.push_back({stem, f, std::move(heat)});
     d.image("figures/" + stem + ".png", f.title);
   }
-  d.h(2, "Every grid point");
+  d.p("Every grid point (also " + csv_name + ".csv):");
   d.table(t);
+  out.files.emplace_back(csv_name + ".csv", csv_table(t));
+}
+
+Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOutputView>& views,
+                          const std::string& renderer_version) {
+  Report out;
+  out.title = "gyrobench sweep: " + sweep.case_id;
+  add_sweep_section(out, sweep, views, 1, "grid");
+  Doc& d = out.doc;
   d.h(2, "Environment");
   d.table({"item", "value"}, {{"figures drawn by", renderer_version.empty() ? "unknown" : renderer_version}});
-  d.p("Files: `grid.csv` (the table above); beside this folder, `summary.json` (the sweep in the results schema, "
-      "gyrobench.sweep: every point's distributions) and the samples' shards.");
-  out.files.emplace_back("grid.csv", csv_table(t));
+  d.p("Beside this folder: `summary.json` (the sweep in the results schema, gyrobench.sweep: every point's "
+      "distributions) and the samples' shards.");
   return out;
 }
 

@@ -224,6 +224,16 @@ if command -v gnuplot >/dev/null; then
   cp "$sd/d/summary.json" "$sd/first.json"
   expect 0 "heat maps in" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.004:0.02:3 --vary k=0.01:0.03:3 --out "$sd/d" --resume
   cmp -s "$sd/first.json" "$sd/d/summary.json" || { echo "FAIL: sweep case --resume changed the summary"; fail=1; }
+  # The main report shows a design sweep as its own section (report --sweep), from the summary.
+  "$bin" verify --case r3-fixed-base --solver expm --json "$sd/v.json" >/dev/null 2>&1
+  expect 0 "written to" -- report --from "$sd/v.json" --sweep "$sd/d/summary.json" --out "$sd/rep"
+  for f in design_sweep.json zigzag-20-20-design.csv figures/zigzag-20-20-max_tilt_arcmin.png; do
+    [ -s "$sd/rep/$f" ] || { echo "FAIL: report --sweep: $f missing or empty"; fail=1; }
+  done
+  grep -q "Design sweep: zigzag-20-20" "$sd/rep/index.md" || { echo "FAIL: report --sweep: no section"; fail=1; }
+  "$bin" sweep monte-carlo --case r6-schuler --samples 4 --json "$sd/mc.json" >/dev/null
+  expect 2 "give the summary.json of 'gyrobench sweep case'" -- report --from "$sd/v.json" --sweep "$sd/mc.json" --out "$sd/rep2"
+  [ ! -e "$sd/rep2" ] || { echo "FAIL: report --sweep of a Monte Carlo wrote a folder"; fail=1; }
 fi
 expect 2 "not a parameter a sweep can vary" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary latitude_deg=0:60:4
 expect 2 "is varied twice" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.02:2 --vary damping_time_min=5:10:2

@@ -3,6 +3,7 @@
 // input is one line naming the file, the place and the problem.
 #include "gyrobench/verification/case_file.hpp"
 
+#include "gyrobench/reference/roitenberg_closed_forms.hpp"
 #include "gyrobench/reference/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"
@@ -287,6 +288,33 @@ TEST(CaseFile, SettledStartIsTheStraightRunEquilibrium) {
   gyro::Trajectory first = a.numeric;
   for (auto& x : first.states) x = a.numeric.states.front();
   EXPECT_LE(max_abs_diff(a.numeric, first), 1e-12 * run->state_scale());
+}
+
+// A design sweep's grid point (vary_instrument): the varied value replaces the file's way of giving
+// the same quantity (free_period_min replaces r: kr = (2 pi / T)^2), the other keys stay, the
+// manoeuvre is shared, and a settled start is the new instrument's equilibrium (3.7), (3.8) —
+// not the file's.  A value the file's rules refuse is the file's one-line error.
+TEST(CaseFile, VaryInstrumentReplacesTheQuantityAndResettles) {
+  const std::string text =
+      "[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[earth]\nlatitude_deg = 60\n[manoeuvre]\nspeed = 8\n"
+      "course_deg = 45\n[initial]\nsettled = true\n[output]\nt_end_s = 900\nintervals = 30\n";
+  const gyro::CaseFileSpec base = gyro::parse_case_spec(text, "v.toml", fs::temp_directory_path());
+  const gyro::CaseFileSpec v = gyro::vary_instrument(base, text, "v.toml", {{"free_period_min", 10.0}, {"k", 0.03}});
+  const double w = 2 * M_PI / 600;  // the free period's sqrt(kr)
+  EXPECT_NEAR(v.instrument.r * v.instrument.k, w * w, 1e-15 * w * w);
+  EXPECT_EQ(v.instrument.k, 0.03);
+  EXPECT_EQ(v.instrument.s, 0.01);  // not varied: the file's
+  EXPECT_EQ(v.manoeuvre, base.manoeuvre);
+  const auto want = gyro::roitenberg::speed_deviation(v.instrument, 45 * M_PI / 180, 8.0);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(v.x0[i], want[i]) << i;
+  EXPECT_NE(v.x0[2], base.x0[2]);  // the gyros' equilibrium moved with r
+  try {
+    gyro::vary_instrument(base, text, "v.toml", {{"s", -1.0}});
+    ADD_FAILURE() << "s = -1 accepted";
+  } catch (const gyro::CaseFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("s"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  }
 }
 
 // A track's segments are built as the exact propagator reaches them (PiecewiseLti::segment):

@@ -51,8 +51,9 @@ struct Report {
 
 // The report of these results.  `renderer_version` names what will draw the figures (for the
 // environment table).  Throws ReportInputError for results it cannot render.
+// `design`: a design sweep's summary (gyrobench sweep case) shown as its own section.
 Report build_report(const VerifyDocument& results, const BenchDocument* bench = nullptr,
-                    const std::string& renderer_version = {});
+                    const std::string& renderer_version = {}, const SweepDocument* design = nullptr);
 
 // The study of one case (gyrobench study): its deviations and their largest values, the §7
 // bound beside them, and the cheapest solver to each accuracy target, from a StudyDocument.
@@ -69,6 +70,11 @@ struct SweepOutputView {
 // heat map of the plane (a line over one parameter), from the sweep's summary.
 Report build_sweep_report(const SweepDocument& sweep, const std::vector<SweepOutputView>& views,
                           const std::string& renderer_version = {});
+// The views a design sweep's summary has: the largest tilt, and |W| / W_m(inf) where measured.
+std::vector<SweepOutputView> design_sweep_views(const SweepDocument& sweep);
+// The same as a section of another report, its heading at `level`, its table as csv_name.csv.
+void add_sweep_section(Report& out, const SweepDocument& sweep, const std::vector<SweepOutputView>& views, int level,
+                       const std::string& csv_name);
 
 // Called before each figure is drawn: (figures drawn so far, all figures, the stem).
 using FigureProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
