@@ -24,7 +24,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -253,12 +252,23 @@ int monte_carlo(const SweepSettings& set) {
   return report_failures(*doc);
 }
 
-// A hash of the case file's bytes for sweep.json: a resume must run the same file.
-std::string file_digest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, 64 bits
-  for (char ch; in.get(ch);) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
-  return fmt::format("fnv1a64:{:016x}", h);
+// --vary KEY=LO:HI:N: N values from LO to HI (N = 1: LO, with HI = LO).
+DesignAxis parse_design_axis(const std::string& text) {
+  const auto eq = text.find('=');
+  const std::string rest = eq == std::string::npos ? std::string() : text.substr(eq + 1);
+  const auto c1 = rest.find(':'), c2 = c1 == std::string::npos ? c1 : rest.find(':', c1 + 1);
+  if (eq == std::string::npos || eq == 0 || c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
+    throw UsageError("--vary '" + printable(text) + "': give KEY=LO:HI:N (e.g. s=0.005:0.02:16)");
+  DesignAxis a;
+  a.key = text.substr(0, eq);
+  const std::string what = "--vary " + printable(a.key);
+  a.lo = parse_number(rest.substr(0, c1), what);
+  a.hi = parse_number(rest.substr(c1 + 1, c2 - c1 - 1), what);
+  a.n = static_cast<int>(parse_integer(rest.substr(c2 + 1), what + " N", 1, 10000));
+  if (a.n == 1 && a.hi != a.lo)
+    throw UsageError(fmt::format("{}: N = 1 takes one value (LO = HI), not {} to {}", what, a.lo, a.hi));
+  if (a.n > 1 && !(a.hi > a.lo)) throw UsageError(what + ": HI must be above LO");
+  return a;
 }
 
 int design(const SweepSettings& set) {
@@ -283,7 +293,7 @@ int design(const SweepSettings& set) {
   plan.solver = ds.solver->id;
   plan.settings = {{"sweep", plan.kind},
                    {"case_file", std::filesystem::absolute(set.case_file).lexically_normal().string()},
-                   {"case_file_digest", file_digest(set.case_file)},
+                   {"case_file_digest", ds.file_digest},
                    {"solver", plan.solver},
                    {"vary", set.vary}};
   SweepJob& job = plan.job;

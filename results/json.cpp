@@ -666,30 +666,13 @@ SweepDocument read_sweep_document(const std::string& path) {
   return parse_sweep_document(read_results_file(path), path);
 }
 
-namespace {
-
-template <class T>
-T parse_line(std::string_view line, const std::string& where) {
-  try {
-    const json j = json::parse(line.begin(), line.end());
-    if (!j.is_object()) throw ResultsError("not a JSON object");
-    return j.get<T>();
-  } catch (const ResultsError& e) {
-    throw ResultsError(where + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ResultsError(where + ": " + untagged(e));
-  }
-}
-
-}  // namespace
-
 std::string sweep_sample_line(const SweepSample& s) { return json(s).dump(); }
 SweepSample parse_sweep_sample_line(std::string_view line, const std::string& where) {
-  return parse_line<SweepSample>(line, where);
+  return parse_document<SweepSample>(line, where);
 }
 std::string sweep_block_line(const SweepBlock& b) { return json(b).dump(); }
 SweepBlock parse_sweep_block_line(std::string_view line, const std::string& where) {
-  return parse_line<SweepBlock>(line, where);
+  return parse_document<SweepBlock>(line, where);
 }
 
 void to_json(json& j, const BenchRow& r) {

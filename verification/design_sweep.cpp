@@ -10,24 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 namespace gyro {
 
 namespace {
-
-double number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v))
-    throw CaseInputError(fmt::format("--vary {}: '{}' is not a finite number", what, text));
-  return v;
-}
 
 // The quantity a key gives (two keys of one quantity cannot both vary).
 std::string quantity_of(const std::string& key) {
@@ -37,29 +25,6 @@ std::string quantity_of(const std::string& key) {
 }
 
 }  // namespace
-
-DesignAxis parse_design_axis(const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw CaseInputError(fmt::format("--vary '{}': give KEY=LO:HI:N (e.g. s=0.005:0.02:16)", text));
-  DesignAxis a;
-  a.key = text.substr(0, eq);
-  const std::string rest = text.substr(eq + 1);
-  const auto c1 = rest.find(':'), c2 = c1 == std::string::npos ? c1 : rest.find(':', c1 + 1);
-  if (c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
-    throw CaseInputError(fmt::format("--vary '{}': give KEY=LO:HI:N (e.g. s=0.005:0.02:16)", text));
-  a.lo = number(rest.substr(0, c1), a.key);
-  a.hi = number(rest.substr(c1 + 1, c2 - c1 - 1), a.key);
-  const std::string n = rest.substr(c2 + 1);
-  if (n.empty() || n.size() > 5 || !std::all_of(n.begin(), n.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) ||
-      std::stoi(n) < 1 || std::stoi(n) > 10000)
-    throw CaseInputError(fmt::format("--vary {}: N = '{}' must be a whole number from 1 to 10000", a.key, n));
-  a.n = std::stoi(n);
-  if (a.n == 1 && a.hi != a.lo)
-    throw CaseInputError(fmt::format("--vary {}: N = 1 takes one value (LO = HI), not {} to {}", a.key, a.lo, a.hi));
-  if (a.n > 1 && !(a.hi > a.lo)) throw CaseInputError(fmt::format("--vary {}: HI must be above LO", a.key));
-  return a;
-}
 
 DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vector<DesignAxis>& axes,
                               const std::string& solver_id) {
@@ -81,6 +46,9 @@ DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vect
   d.solver = find_solver(solver_id);
   if (!d.solver) throw CaseInputError("sweep case: unknown solver '" + solver_id + "' (gyrobench list solvers)");
   const std::string text = case_file_detail::read_file(file, "case file");
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, 64 bits, of the bytes read
+  for (char ch : text) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+  d.file_digest = fmt::format("fnv1a64:{:016x}", h);
   const CaseFileSpec base = parse_case_spec(text, file.string(), file.parent_path());
   if (base.gyroframe)
     throw CaseFileError(file.string() +

@@ -29,11 +29,9 @@ struct DesignAxis {
   double at(int i) const { return n == 1 ? lo : lo + (hi - lo) * i / (n - 1); }
 };
 
-// Parses "key=lo:hi:n"; CaseInputError with the problem for anything else.
-DesignAxis parse_design_axis(const std::string& text);
-
 struct DesignSweep {
   std::string case_id, file;
+  std::string file_digest;  // "fnv1a64:…" of the case file's bytes as read (a resume must run the same file)
   std::vector<DesignAxis> axes;
   std::vector<CaseFileSpec> points;  // row-major: the last axis fastest
   const SolverInfo* solver = nullptr;
