@@ -21,7 +21,8 @@ namespace gyro::cli {
 namespace {
 
 struct ReportSettings {
-  std::string out_dir, bench_file, from_file, sweep_file;
+  std::string out_dir, bench_file, from_file;
+  std::vector<std::string> sweep_files;
 };
 
 int report_folder(const ReportSettings& set) {
@@ -44,15 +45,17 @@ int report_folder(const ReportSettings& set) {
     throw UsageError(std::string("report: --from ") + e.what());
   }
   if (stored && stored->cases.empty()) throw UsageError("report: --from " + from_file + ": no cases in it");
-  std::optional<SweepDocument> design;
-  try {
-    if (!set.sweep_file.empty()) design = read_sweep_document(set.sweep_file);
-  } catch (const ResultsError& e) {
-    throw UsageError(std::string("report: --sweep ") + e.what());
+  std::vector<SweepDocument> designs;
+  for (const std::string& file : set.sweep_files) {
+    try {
+      designs.push_back(read_sweep_document(file));
+    } catch (const ResultsError& e) {
+      throw UsageError(std::string("report: --sweep ") + e.what());
+    }
+    if (designs.back().sweep != "case")
+      throw UsageError("report: --sweep " + file + ": a '" + designs.back().sweep +
+                       "' sweep; give the summary.json of 'gyrobench sweep case'");
   }
-  if (design && design->sweep != "case")
-    throw UsageError("report: --sweep " + set.sweep_file + ": a '" + design->sweep +
-                     "' sweep; give the summary.json of 'gyrobench sweep case'");
   // Validates DIR (only an empty folder or a report of ours is replaced), cleans up after
   // killed runs, and arms the interrupt cleanup of the temporary folder.
   ReportTarget out(out_dir);
@@ -75,7 +78,7 @@ int report_folder(const ReportSettings& set) {
   }
   report::Report rep;
   try {
-    rep = report::build_report(doc, bench ? &*bench : nullptr, gnuplot_version, design ? &*design : nullptr);
+    rep = report::build_report(doc, bench ? &*bench : nullptr, gnuplot_version, designs);
   } catch (const report::ReportInputError& e) {
     throw UsageError("report: " + (from_file.empty() ? std::string() : from_file + ": ") + e.what());
   }
@@ -106,9 +109,9 @@ Action add_report(CLI::App& app) {
                   "the report is drawn from them.  Without it the report runs the verification of every case and "
                   "solver itself first")
       ->type_name("FILE");
-  cmd->add_option("--sweep", set->sweep_file,
-                  "the summary.json of a design sweep (gyrobench sweep case --out DIR): adds its section, the "
-                  "table of every grid point and the heat maps")
+  cmd->add_option("--sweep", set->sweep_files,
+                  "the summary.json of a design sweep (gyrobench sweep case --out DIR), once per sweep: adds "
+                  "its section, the table of every grid point and the heat maps (one sweep per case)")
       ->type_name("FILE");
   cmd->add_option("--bench", set->bench_file,
                   "Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of "

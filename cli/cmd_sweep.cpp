@@ -41,6 +41,7 @@ struct SweepSettings {
   std::string case_id, solver;  // solver: default the first registered exact solver
   std::string case_file;
   std::vector<std::string> vary;
+  long manoeuvres = 0;  // sweep case --samples: draws of [random_manoeuvre] per point (0: the file's manoeuvre)
 };
 
 // What a kind of sweep gives the engine, and how it reads the result.
@@ -274,10 +275,11 @@ DesignAxis parse_design_axis(const std::string& text) {
 int design(const SweepSettings& set) {
   std::vector<DesignAxis> axes;
   for (const auto& v : set.vary) axes.push_back(parse_design_axis(v));
-  const DesignSweep ds = make_design_sweep(set.case_file, axes, set.solver.empty() ? "expm" : set.solver);
+  const DesignSweep ds =
+      make_design_sweep(set.case_file, axes, set.solver.empty() ? "expm" : set.solver, set.manoeuvres);
   // The first grid point first, on every rank alike: a solver that does not apply is bad input.
   if (const SweepSample first = design_sample(ds, 0); !first.failure.empty()) {
-    const LoadedCase lc = make_file_case(ds.points.front());
+    const LoadedCase lc = make_file_case(design_sample_spec(ds, 0));
     const auto run = build_case(*lc.c);
     if (run->run(ds.solver->id, sample_options(*run, *ds.solver), false).status == SolveStatus::not_applicable)
       throw UsageError("sweep case: solver " + ds.solver->id + " is not applicable to " + ds.case_id + ": " +
@@ -296,9 +298,11 @@ int design(const SweepSettings& set) {
                    {"case_file_digest", ds.file_digest},
                    {"solver", plan.solver},
                    {"vary", set.vary}};
+  if (ds.random) plan.settings["manoeuvres_per_point"] = ds.samples_per_point;
   SweepJob& job = plan.job;
   job.samples = ds.samples();
-  job.block_size = set.block > 0 ? set.block : 1;  // a point is a whole solve: blocks of one
+  // On the file's own manoeuvre a point is one whole solve of a long track: blocks of one.
+  job.block_size = ds.random ? block_of(set, job.samples) : (set.block > 0 ? set.block : 1);
   job.outputs = design_outputs();
   job.group_of = [&](long i) { return i / ds.samples_per_point; };
   job.group_inputs = [&](long g) { return design_point_inputs(ds, g); };
@@ -321,8 +325,11 @@ int design(const SweepSettings& set) {
   if (worst_ratio > 0) doc->summary.emplace_back("largest_W_over_W_m_inf", worst_ratio);
   if (best) doc->summary.emplace_back("least_largest_tilt_arcmin", stat(*best, "max_tilt_arcmin").max);
   store(*doc, set);
-  std::printf("sweep case: %s with %s over %zu grid points\n", ds.case_id.c_str(), ds.solver->id.c_str(),
-              doc->groups.size());
+  std::printf("sweep case: %s with %s over %zu grid points, %s\n", ds.case_id.c_str(), ds.solver->id.c_str(),
+              doc->groups.size(),
+              ds.random
+                  ? fmt::format("{} drawn manoeuvres each (the largest over them below)", ds.samples_per_point).c_str()
+                  : "the file's manoeuvre");
   std::printf("%-18s %-18s %14s %12s %12s\n", axes[0].key.c_str(), axes.size() == 2 ? axes[1].key.c_str() : "",
               "max tilt [']", "max |W| [']", "W_m(inf) [']");
   const std::size_t step = std::max<std::size_t>(1, doc->groups.size() / 24);
@@ -381,7 +388,7 @@ Action add_sweep(CLI::App& app) {
                   "number of ranks); its settings must be this command's");
     sub->add_option("--block", set->block,
                     "samples per block, the unit of resume and of the ranks' shares (default: samples/64, "
-                    "between 1 and 1000; 1 for sweep case, whose samples are whole solves); the summary does "
+                    "between 1 and 1000; 1 for sweep case on the file's own manoeuvre); the summary does "
                     "not depend on it")
         ->check(whole_number(1, 1'000'000));
     sub->footer(
@@ -417,16 +424,22 @@ Action add_sweep(CLI::App& app) {
       "The case file's Roitenberg vertical with one or two of its [instrument] parameters varied over\n"
       "a grid (--vary KEY=LO:HI:N, KEY one of s, damping_time_min, k, r, free_period_min; a value\n"
       "replaces the file's way of giving the same quantity), each point solved on the file's\n"
-      "manoeuvre (a settled start is settled for each point's instrument).  Per point: the largest\n"
-      "tilt |alpha + i beta|, |alpha|, |beta| and section 7's ballistic deviation |W| beside\n"
-      "Bulgakov's W_m(inf) (7.37), in arc minutes.  With --out, the folder also holds report/: the\n"
-      "table (grid.csv) and the heat maps of the plane.");
+      "manoeuvre, or with --samples M on M manoeuvres drawn from its [random_manoeuvre] (the same M\n"
+      "at every point); a settled start is settled for each point's instrument and manoeuvre.  Per\n"
+      "point, the largest over its manoeuvres of: the tilt |alpha + i beta|, |alpha|, |beta| and\n"
+      "section 7's ballistic deviation |W| beside Bulgakov's W_m(inf) (7.37), in arc minutes.  With\n"
+      "--out, the folder also holds report/: the table (grid.csv) and the heat maps of the plane.");
   cs->add_option("--case-file", set->case_file, "a case file of Roitenberg's vertical (README: case files)")
       ->required()
       ->type_name("FILE");
   cs->add_option("--vary", set->vary, "KEY=LO:HI:N, once or twice (a line or a plane)")
       ->required()
       ->type_name("KEY=LO:HI:N");
+  cs->add_option("--samples", set->manoeuvres,
+                 "manoeuvres per grid point, draws 0..M-1 of the case file's [random_manoeuvre] (default: the "
+                 "file's own [manoeuvre], one per point)")
+      ->check(whole_number(1, 100'000'000))
+      ->type_name("M");
   cs->add_option("--solver", set->solver, "the solver of every point (default: expm, the exact propagator)")
       ->type_name("ID");
   common(cs);

@@ -110,8 +110,9 @@ bool report_file_name(const fs::path& entry, bool is_dir) {
   const std::string n = entry.filename().string();
   if (is_dir) return n == "figures";
   if (n == kReportMarker || n == "index.md" || n == "index.html" || n == "results.json" || n == "benchmarks.json" ||
-      n == "study.json" || n == "design_sweep.json")
+      n == "study.json" || n == "design_sweep.json")  // design_sweep.json: a report before the sweeps' names
     return true;
+  if (n.size() > 12 && n.ends_with("-design.json")) return true;  // a design sweep's summary: <case>-design.json
   return entry.extension() == ".csv";
 }
 

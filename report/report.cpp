@@ -217,7 +217,7 @@ bool is_file_name_part(const std::string& s) {
 }
 
 Report build_report(const VerifyDocument& results, const BenchDocument* bench, const std::string& renderer_version,
-                    const SweepDocument* design) {
+                    const std::vector<SweepDocument>& designs) {
   Report out;
   Builder builder(results, out);
   std::vector<CaseSection> sections;
@@ -258,7 +258,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   {
     std::vector<std::string> items = {"The papers' errors found", "The papers audited", "Cases"};
     if (bench) items.push_back("Work against time (benchmarks)");
-    if (design) items.push_back("Design sweep: " + design->case_id);
+    for (const SweepDocument& design : designs) items.push_back("Design sweep: " + design.case_id);
     items.push_back("Environment");
     for (const auto& s : sections) items.push_back(s.info->id + " — " + s.info->title);
     d.contents(items);
@@ -347,12 +347,16 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
         lti.push_back(row.case_id);
     add_bench_section(out, *bench, lti, exact, cvode);
   }
-  if (design) {
-    if (design->sweep != "case")
-      throw ReportInputError("the design sweep is a '" + design->sweep + "' sweep, not 'case'");
-    add_sweep_section(out, *design, design_sweep_views(*design), 2, design->case_id + "-design");
-    d.p("The sweep's summary, every point's distributions in the results schema: design_sweep.json.");
-    out.files.emplace_back("design_sweep.json", sweep_document_json(*design));
+  std::set<std::string> swept;
+  for (const SweepDocument& design : designs) {
+    if (design.sweep != "case")
+      throw ReportInputError("the design sweep is a '" + design.sweep + "' sweep, not 'case'");
+    if (!swept.insert(design.case_id).second)
+      throw ReportInputError("two design sweeps of case '" + design.case_id + "'");
+    const std::string stem = design.case_id + "-design";
+    add_sweep_section(out, design, design_sweep_views(design), 2, stem);
+    d.p("The sweep's summary, every point's distributions in the results schema: " + stem + ".json.");
+    out.files.emplace_back(stem + ".json", sweep_document_json(design));
   }
   d.h(2, "Environment");
   {

@@ -3,7 +3,8 @@
 # verification table; time the work–precision ladders (Google Benchmark, the wp/ benchmarks,
 # 3 repetitions each); write the report to reports/ from the stored results of that one
 # verification (verify --json, then report --from: nothing is solved twice; the report is kept
-# intact if anything fails); with it, the design sweep of the zig-zag example (sweep case).
+# intact if anything fails); with it, two design sweeps (sweep case): the zig-zag example on its
+# recorded track, and random-turns.toml's vertical on 64 manoeuvres drawn from its [random_manoeuvre].
 # Exits 1 if a verification check failed (the report is written all the same).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,13 +17,15 @@ echo "main: timing the work-precision ladders (wp/ benchmarks, ~1 min) ..." >&2
 "$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^wp/' --benchmark_repetitions=3 \
   --benchmark_min_time=0.01 --benchmark_report_aggregates_only=true --benchmark_format=console \
   --benchmark_out="$build_dir"/work_precision.json > "$build_dir"/work_precision.txt
-# The design sweep of the zig-zag's vertical over its damping and free period (16 x 16 points, ~10 s),
+# The design sweeps over the vertical's damping and free period (16 x 16 points, ~10 s and ~3 s), each
 # in a folder of its own made for it.
-echo "main: the design sweep of the zig-zag example ..." >&2
-design=$(mktemp -d "$build_dir"/zigzag-design.XXXXXX)
+echo "main: the design sweeps of the zig-zag and random-turns examples ..." >&2
+design=$(mktemp -d "$build_dir"/design.XXXXXX)
 trap 'rm -rf "$design"' EXIT
 "$build_dir"/gyrobench sweep case --case-file examples/cases/zigzag-20-20.toml --vary s=0.002:0.04:16 \
-  --vary free_period_min=2:12:16 --out "$design" > "$build_dir"/zigzag-design.txt
+  --vary free_period_min=2:12:16 --out "$design"/zigzag > "$build_dir"/zigzag-design.txt
+"$build_dir"/gyrobench sweep case --case-file examples/cases/random-turns.toml --vary s=0.002:0.04:16 \
+  --vary free_period_min=2:12:16 --samples 64 --out "$design"/random-turns > "$build_dir"/random-turns-design.txt
 "$build_dir"/gyrobench report --from "$build_dir"/verify.json --out reports --bench "$build_dir"/work_precision.json \
-  --sweep "$design"/summary.json
+  --sweep "$design"/zigzag/summary.json --sweep "$design"/random-turns/summary.json
 exit "$rc"

@@ -157,6 +157,9 @@ inline const toml::table* table_at(const toml::table& root, const char* key, con
   return n->as_table();
 }
 
+// [random_manoeuvre] (case_file_random.cpp).
+RandomManoeuvreSpec parse_random_manoeuvre(const toml::table& root, const std::string& name);
+
 // Ishlinsky's gyroframe from the file's [instrument], [earth], [manoeuvre] and [initial]
 // (case_file_gyroframe.cpp).
 GyroframeFileSpec parse_gyroframe(const toml::table& root, const std::string& name);

@@ -234,6 +234,12 @@ VerticalParams instrument_on_earth(const toml::table& root, const std::string& n
   return p;
 }
 
+// Settled on a straight run at m's start speed and course: the equilibrium (3.7), (3.8).
+State4 settled_start(const VerticalParams& p, const SegmentManoeuvre& m) {
+  const InputSample in0 = m.at(m.t0());
+  return roitenberg::speed_deviation(p, in0.psi, in0.v);
+}
+
 // [initial] for the instrument p on the manoeuvre m: the given angles, or settled on m's start.
 State4 initial_state(const toml::table& root, const std::string& name, const VerticalParams& p,
                      const SegmentManoeuvre& m);
@@ -276,6 +282,9 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
   out.instrument = p;
   out.manoeuvre = m;
   out.x0 = initial_state(root, name, p, *m);
+  if (const toml::node* i = root.get("initial"); i && i->is_table())
+    out.settled = i->as_table()->get("settled") && i->as_table()->get("settled")->value<bool>() == std::optional(true);
+  if (table_at(root, "random_manoeuvre", name, false)) out.random_manoeuvre = parse_random_manoeuvre(root, name);
   return manoeuvre_text;
 }
 
@@ -291,9 +300,7 @@ State4 initial_state(const toml::table& root, const std::string& name, const Ver
       for (const char* k : names)
         init.require(!init.has(k) && !init.has((std::string(k) + "_arcmin").c_str()), "settled",
                      "gives the whole initial state: no alpha ... delta beside it");
-      // Settled on a straight run at the start's speed and course: the equilibrium (3.7), (3.8).
-      const InputSample in0 = m.at(m.t0());
-      x0 = roitenberg::speed_deviation(p, in0.psi, in0.v);
+      x0 = settled_start(p, m);
     }
     for (int k = 0; k < 4 && !init.boolean("settled").value_or(false); ++k) {
       const std::string am = std::string(names[k]) + "_arcmin";
@@ -330,15 +337,18 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
     std::replace(what.begin(), what.end(), '\n', ' ');
     throw CaseFileError(fmt::format("{}:{}:{}: {}", name, r.begin.line, r.begin.column, what));
   }
-  const Reader top(root, name, "the file",
-                   {"id", "title", "instrument", "earth", "manoeuvre", "initial", "output", "solvers"});
+  const Reader top(
+      root, name, "the file",
+      {"id", "title", "instrument", "earth", "manoeuvre", "random_manoeuvre", "initial", "output", "solvers"});
   CaseFileSpec out;
   // Ishlinsky's gyroframe or Roitenberg's vertical: [instrument] model says which.
   std::string manoeuvre_text;
   const toml::node* model = table_at(root, "instrument", name, true)->get("model");
-  if (model && model->value<std::string>() == std::optional<std::string>("gyroframe"))
+  if (model && model->value<std::string>() == std::optional<std::string>("gyroframe")) {
+    top.require(!top.has("random_manoeuvre"), "random_manoeuvre",
+                "draws manoeuvres for Roitenberg's vertical; the gyroframe moves smoothly ([manoeuvre])");
     out.gyroframe = parse_gyroframe(root, name);
-  else
+  } else
     manoeuvre_text = vertical_part(root, name, base, out);
   const Reader o(*table_at(root, "output", name, true), name, "[output]", {"t_end_s", "intervals"});
   const double t0 = out.manoeuvre ? out.manoeuvre->t0() : 0.0, t_end = o.required("t_end_s");
@@ -436,6 +446,15 @@ CaseFileSpec vary_instrument(const CaseFileSpec& base, std::string_view text, co
   } catch (const CaseFileError& e) {
     throw CaseFileError(one_line(e.what()));
   }
+  return out;
+}
+
+CaseFileSpec with_manoeuvre(const CaseFileSpec& spec, std::shared_ptr<const SegmentManoeuvre> m) {
+  if (spec.gyroframe) throw CaseFileError(spec.info.section + ": the gyroframe's manoeuvre cannot be replaced");
+  CaseFileSpec out = spec;
+  out.manoeuvre = std::move(m);
+  if (out.settled) out.x0 = settled_start(out.instrument, *out.manoeuvre);
+  check_speed(*out.manoeuvre, out.t_end, spec.info.section);
   return out;
 }
 

@@ -27,7 +27,7 @@ std::string quantity_of(const std::string& key) {
 }  // namespace
 
 DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vector<DesignAxis>& axes,
-                              const std::string& solver_id) {
+                              const std::string& solver_id, long manoeuvres) {
   if (axes.empty() || axes.size() > 2)
     throw CaseInputError("sweep case: give one or two --vary (a line or a plane of the instrument's parameters)");
   std::set<std::string> quantities;
@@ -54,8 +54,20 @@ DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vect
     throw CaseFileError(file.string() +
                         ": sweep case varies Roitenberg's vertical's instrument; this file is the gyroframe's");
   d.case_id = base.info.id;
+  if (manoeuvres < 0 || manoeuvres > 100'000'000)
+    throw CaseInputError("sweep case: --samples must be from 1 to 10^8 manoeuvres per point");
+  if (manoeuvres > 0) {
+    if (!base.random_manoeuvre)
+      throw CaseFileError(file.string() +
+                          ": sweep case --samples draws from a [random_manoeuvre] table; this "
+                          "file has none (without --samples the file's own [manoeuvre] runs)");
+    d.random = true;
+    d.samples_per_point = manoeuvres;
+  }
   const int n0 = axes[0].n, n1 = axes.size() == 2 ? axes[1].n : 1;
   if (static_cast<long>(n0) * n1 > 1'000'000) throw CaseInputError("sweep case: more than 10^6 grid points");
+  if (static_cast<double>(n0) * n1 * static_cast<double>(d.samples_per_point) > 2e9)
+    throw CaseInputError("sweep case: more than 2 x 10^9 samples (grid points x --samples)");
   for (int i = 0; i < n0; ++i)
     for (int j = 0; j < n1; ++j) {
       std::vector<std::pair<std::string, double>> v = {{axes[0].key, axes[0].at(i)}};
@@ -84,11 +96,24 @@ std::vector<std::pair<std::string, double>> design_point_inputs(const DesignSwee
   return v;
 }
 
+CaseFileSpec design_sample_spec(const DesignSweep& d, long index) {
+  const CaseFileSpec& point = d.points.at(static_cast<std::size_t>(index / d.samples_per_point));
+  if (!d.random) return point;
+  return with_manoeuvre(point, draw_manoeuvre(*point.random_manoeuvre, index % d.samples_per_point));
+}
+
 SweepSample design_sample(const DesignSweep& d, long index) {
   const long group = index / d.samples_per_point;
-  const CaseFileSpec& spec = d.points.at(static_cast<std::size_t>(group));
   SweepSample s;
   s.inputs = design_point_inputs(d, group);
+  if (d.random) s.inputs.emplace_back("manoeuvre_draw", static_cast<double>(index % d.samples_per_point));
+  CaseFileSpec spec;
+  try {
+    spec = design_sample_spec(d, index);
+  } catch (const CaseFileError& e) {  // a drawn manoeuvre the file's rules refuse is this sample's failure
+    s.failure = e.what();
+    return s;
+  }
   const LoadedCase lc = make_file_case(spec);
   const std::unique_ptr<CaseRun> run = build_case(*lc.c);
   const RunOutput out = run->run(d.solver->id, sample_options(*run, *d.solver), false);

@@ -25,6 +25,7 @@ gyro_test(test_registry unit)
 gyro_test(test_case_registry unit)
 gyro_test(test_case_file unit)
 gyro_test(test_sweep unit)
+gyro_test(test_random_manoeuvre unit)
 target_compile_definitions(test_case_file PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(test_results_schema unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI

@@ -227,10 +227,32 @@ if command -v gnuplot >/dev/null; then
   # The main report shows a design sweep as its own section (report --sweep), from the summary.
   "$bin" verify --case r3-fixed-base --solver expm --json "$sd/v.json" >/dev/null 2>&1
   expect 0 "written to" -- report --from "$sd/v.json" --sweep "$sd/d/summary.json" --out "$sd/rep"
-  for f in design_sweep.json zigzag-20-20-design.csv figures/zigzag-20-20-max_tilt_arcmin.png; do
+  for f in zigzag-20-20-design.json zigzag-20-20-design.csv figures/zigzag-20-20-max_tilt_arcmin.png; do
     [ -s "$sd/rep/$f" ] || { echo "FAIL: report --sweep: $f missing or empty"; fail=1; }
   done
   grep -q "Design sweep: zigzag-20-20" "$sd/rep/index.md" || { echo "FAIL: report --sweep: no section"; fail=1; }
+  # Drawn manoeuvres (--samples M, the file's [random_manoeuvre]): the same bytes on 1 and 2
+  # threads and any block; the report takes both sweeps, each its own section; one case twice
+  # is refused.
+  for t in 1 2; do
+    "$bin" sweep case --case-file "$ex/random-turns.toml" --vary s=0.004:0.02:3 --vary free_period_min=3:9:2 \
+      --samples 7 --threads $t --block $((t * 3)) --out "$sd/rt$t" >"$sd/rt$t.txt" 2>&1 ||
+      { echo "FAIL: sweep case --samples (threads $t): $(cat "$sd/rt$t.txt")"; fail=1; }
+  done
+  cmp -s "$sd/rt1/summary.json" "$sd/rt2/summary.json" || { echo "FAIL: sweep case --samples: threads change the summary"; fail=1; }
+  grep -q "6 grid points, 7 drawn manoeuvres each" "$sd/rt1.txt" || { echo "FAIL: sweep case --samples: $(cat "$sd/rt1.txt")"; fail=1; }
+  [ "$(cat "$sd"/rt1/samples-*.jsonl | wc -l)" = 42 ] || { echo "FAIL: sweep case --samples: not 42 sample lines"; fail=1; }
+  grep -q '"manoeuvre_draw"' "$sd/rt1/samples-00000.jsonl" || { echo "FAIL: sweep case --samples: no draw in the lines"; fail=1; }
+  expect 2 "differs from this command's settings" -- sweep case --case-file "$ex/random-turns.toml" --vary s=0.004:0.02:3 \
+    --vary free_period_min=3:9:2 --samples 8 --out "$sd/rt1" --resume
+  expect 0 "written to" -- report --from "$sd/v.json" --sweep "$sd/d/summary.json" --sweep "$sd/rt1/summary.json" --out "$sd/rep"
+  for f in zigzag-20-20-design.json random-turns-design.json random-turns-design.csv; do
+    [ -s "$sd/rep/$f" ] || { echo "FAIL: report --sweep twice: $f missing or empty"; fail=1; }
+  done
+  grep -q "Design sweep: random-turns" "$sd/rep/index.md" || { echo "FAIL: report --sweep twice: no second section"; fail=1; }
+  expect 2 "two design sweeps of case 'random-turns'" -- report --from "$sd/v.json" --sweep "$sd/rt1/summary.json" \
+    --sweep "$sd/rt2/summary.json" --out "$sd/rep3"
+  [ ! -e "$sd/rep3" ] || { echo "FAIL: report with one case's sweep twice wrote a folder"; fail=1; }
   "$bin" sweep monte-carlo --case r6-schuler --samples 4 --json "$sd/mc.json" >/dev/null
   expect 2 "give the summary.json of 'gyrobench sweep case'" -- report --from "$sd/v.json" --sweep "$sd/mc.json" --out "$sd/rep2"
   [ ! -e "$sd/rep2" ] || { echo "FAIL: report --sweep of a Monte Carlo wrote a folder"; fail=1; }
@@ -242,6 +264,7 @@ expect 2 "HI must be above LO" -- sweep case --case-file "$ex/zigzag-20-20.toml"
 expect 2 "at s = -0.01: " -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=-0.01:0.01:3 --out "$sd/never"
 [ ! -e "$sd/never" ] || { echo "FAIL: sweep case wrote a folder for a refused grid"; fail=1; }
 expect 2 "one or two --vary" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.02:2 --vary k=0.01:0.02:2 --vary r=0.01:0.02:2
+expect 2 "this file has none" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.02:2 --samples 3
 expect 2 "this file is the gyroframe's" -- sweep case --case-file "$ex/voyage-ishlinsky.toml" --vary s=0.01:0.02:2
 rm -rf "$sd"
 fi

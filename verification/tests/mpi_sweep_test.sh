@@ -4,6 +4,7 @@
 # summary.json byte for byte, and the shards' sample lines as a set (each rank writes its own
 # shard, in the order its blocks finish).  Then a sweep killed under mpirun -np 2 resumes on 4
 # ranks to the same bytes.
+# Every kind: the Monte Carlo, the ballistic grid, and a design sweep on drawn manoeuvres.
 # Usage: mpi_sweep_test.sh GYROBENCH MPIEXEC   (exit 77, ctest's skip, when built without MPI)
 set -uo pipefail
 bin=$1 mpiexec=${2:-}
@@ -36,10 +37,13 @@ same() {  # same A B: summary bytes and sample sets
   cmp -s <(cat "$work/$1"/samples-*.jsonl | sort) <(cat "$work/$2"/samples-*.jsonl | sort) ||
     { echo "FAIL: the samples of $2 differ from $1's"; fail=1; }
 }
-for kind in mc grid; do
+cases=$(dirname "$0")/../../examples/cases
+for kind in mc grid design; do
   case $kind in
     mc) args=(monte-carlo --case r6-schuler --samples 600 --block 7) ;;
     grid) args=(ballistic-grid --points 400 --block 9) ;;
+    # The design sweep on drawn manoeuvres (its report folder too: rank 0 writes it).
+    design) args=(case --case-file "$cases/random-turns.toml" --vary s=0.004:0.02:3 --vary k=0.01:0.03:2 --samples 20 --block 3) ;;
   esac
   run "$kind-solo-1" 0 1 -- "${args[@]}"
   for ranks in 1 2 4; do

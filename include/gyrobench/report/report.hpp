@@ -51,9 +51,10 @@ struct Report {
 
 // The report of these results.  `renderer_version` names what will draw the figures (for the
 // environment table).  Throws ReportInputError for results it cannot render.
-// `design`: a design sweep's summary (gyrobench sweep case) shown as its own section.
+// `designs`: design sweeps' summaries (gyrobench sweep case), each shown as its own section and
+// stored as <case>-design.json (two of one case are refused).
 Report build_report(const VerifyDocument& results, const BenchDocument* bench = nullptr,
-                    const std::string& renderer_version = {}, const SweepDocument* design = nullptr);
+                    const std::string& renderer_version = {}, const std::vector<SweepDocument>& designs = {});
 
 // The study of one case (gyrobench study): its deviations and their largest values, the §7
 // bound beside them, and the cheapest solver to each accuracy target, from a StudyDocument.

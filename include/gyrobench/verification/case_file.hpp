@@ -65,6 +65,30 @@ struct GyroframeFileSpec {
   std::optional<double> eps0;                        // rad; default: the equilibrium's
 };
 
+// A distribution of manoeuvres ([random_manoeuvre]), which gyrobench sweep case --samples M
+// draws from in place of the file's [manoeuvre]: `segments` segments, each of a length uniform
+// in `duration` (the last runs to the end), straight with probability `straight_share` and else
+// turning at a rate uniform in `turn_rate`; the start's speed and course uniform in `speed` and
+// `course`, and each segment ending at a speed uniform in `speed`, reached by a constant
+// acceleration (the speed continuous: a drawn manoeuvre has no jumps).  A range with lo = hi is
+// a fixed value.
+struct UniformRange {
+  double lo = 0, hi = 0;
+};
+struct RandomManoeuvreSpec {
+  int segments = 1;
+  UniformRange duration{60, 600};  // s
+  UniformRange turn_rate{0, 0};    // rad/s, positive turning so that dψ/dt = −ω (6.4)
+  double straight_share = 0;
+  UniformRange speed{0, 0};   // m/s
+  UniformRange course{0, 0};  // rad, clockwise from north
+};
+
+// Draw number `draw` (0, 1, …) of the distribution: std::mt19937 seeded with draw + 1 through
+// PortableUniform, in a fixed order (speed, course, then per segment its length, straight or
+// not, turn rate, end speed), so a draw is the same manoeuvre on every standard library.
+std::shared_ptr<const SegmentManoeuvre> draw_manoeuvre(const RandomManoeuvreSpec& r, long draw);
+
 // What a case file says, read and checked (no solver involved): the case's description, the
 // instrument, the manoeuvre, the initial state, the output grid and the solvers it names.
 struct CaseFileSpec {
@@ -73,6 +97,8 @@ struct CaseFileSpec {
   roitenberg::VerticalParams instrument;
   std::shared_ptr<const SegmentManoeuvre> manoeuvre;
   roitenberg::State4 x0{};
+  bool settled = false;  // [initial] settled = true: x0 is the equilibrium (3.7), (3.8) at the manoeuvre's start
+  std::optional<RandomManoeuvreSpec> random_manoeuvre;  // [random_manoeuvre], for sweep case --samples
   double t_end = 0;
   int intervals = 200;
   std::vector<std::string> solvers;  // empty: every solver that applies
@@ -90,6 +116,10 @@ CaseFileSpec load_case_spec(const std::filesystem::path& file);
 const std::vector<std::string>& instrument_keys_to_vary();
 CaseFileSpec vary_instrument(const CaseFileSpec& base, std::string_view text, const std::string& name,
                              const std::vector<std::pair<std::string, double>>& values);
+
+// The spec on another manoeuvre (a drawn one): a settled start settled on m's start, given
+// angles kept.
+CaseFileSpec with_manoeuvre(const CaseFileSpec& spec, std::shared_ptr<const SegmentManoeuvre> m);
 
 struct LoadedCase {
   std::unique_ptr<Case> c;

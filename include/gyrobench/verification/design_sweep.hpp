@@ -5,9 +5,14 @@
 // deviation |W| beside Bulgakov's W_m(inf) (7.37) for the track's velocities (Deviations of
 // study.hpp), in arc minutes.
 //
+// Manoeuvres: the file's own [manoeuvre] (one sample per point), or with `manoeuvres` = M > 0 the
+// first M draws of the file's [random_manoeuvre] (draw_manoeuvre) at every point — the same M
+// manoeuvres at each point (common random numbers), so two designs are compared on the same
+// seas.  A point's distribution is then over its M manoeuvres.
+//
 // Every grid point is built and checked when the sweep is made (a value the file's rules refuse is
 // a CaseFileError naming the point), before any work; samples are keyed by index: sample i is
-// grid point i / samples_per_point.
+// grid point i / samples_per_point on draw i % samples_per_point.
 #pragma once
 
 #include "gyrobench/results/records.hpp"
@@ -36,20 +41,24 @@ struct DesignSweep {
   std::vector<CaseFileSpec> points;  // row-major: the last axis fastest
   const SolverInfo* solver = nullptr;
   long samples_per_point = 1;
+  bool random = false;  // draws of the file's [random_manoeuvre] (else its own [manoeuvre])
   long samples() const { return static_cast<long>(points.size()) * samples_per_point; }
 };
 
 // Reads the case file and builds every grid point.  Throws CaseFileError (the file, a point's
 // value) or CaseInputError (the axes: 1 or 2, no quantity twice, n from 1 to 10000; an unknown
-// solver; a gyroframe file).
+// solver; a gyroframe file; manoeuvres > 0 in a file without [random_manoeuvre]).
 DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vector<DesignAxis>& axes,
-                              const std::string& solver_id);
+                              const std::string& solver_id, long manoeuvres = 0);
 
 // The outputs every sample measures, in order.
 const std::vector<std::string>& design_outputs();
 // The grid point's parameters (the axes' keys and values).
 std::vector<std::pair<std::string, double>> design_point_inputs(const DesignSweep& d, long group);
+// Sample `index`'s grid point on its manoeuvre (the file's, or its draw).
+CaseFileSpec design_sample_spec(const DesignSweep& d, long index);
 // One sample: its grid point solved and its deviations; a failed solve is the sample's failure.
+// On a drawn manoeuvre its inputs add `manoeuvre_draw` (the draw number, from 0).
 SweepSample design_sample(const DesignSweep& d, long index);
 
 }  // namespace gyro
