@@ -40,8 +40,19 @@ std::size_t SegmentManoeuvre::index(double t) const {
 
 InputSample SegmentManoeuvre::at(double t) const { return at(t, t); }
 
-InputSample SegmentManoeuvre::at(double t, double hint) const {
-  const std::size_t i = index(hint);
+InputSample SegmentManoeuvre::at(double t, double hint) const { return at_segment(t, index(hint)); }
+
+void SegmentManoeuvre::at_sorted(const double* t, std::size_t n, InputSample* out) const {
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    // index(t) is the last segment starting at or before t (the first for t before it).
+    if (k == 0 || t[k] < t[k - 1]) j = index(t[k]);
+    while (j + 1 < start_.size() && start_[j + 1] <= t[k]) ++j;
+    out[k] = at_segment(t[k], j);
+  }
+}
+
+InputSample SegmentManoeuvre::at_segment(double t, std::size_t i) const {
   const auto& s = segs_[i];
   const double tau = t - start_[i];
   InputSample in;

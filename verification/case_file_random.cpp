@@ -62,7 +62,7 @@ RandomManoeuvreSpec parse_random_manoeuvre(const toml::table& root, const std::s
 
 std::shared_ptr<const SegmentManoeuvre> draw_manoeuvre(const RandomManoeuvreSpec& r, long draw) {
   if (draw < 0 || draw > 0xfffffffeL) throw CaseInputError("a manoeuvre's draw number must be from 0 to 2^32 - 2");
-  std::mt19937 rng(static_cast<std::mt19937::result_type>(draw + 1));
+  LazyMt19937 rng(static_cast<LazyMt19937::result_type>(draw + 1));  // std::mt19937's words
   const PortableUniform duration(r.duration.lo, r.duration.hi), turn(r.turn_rate.lo, r.turn_rate.hi),
       speed(r.speed.lo, r.speed.hi), course(r.course.lo, r.course.hi), u(0, 1);
   const double v0 = speed(rng), psi0 = course(rng);

@@ -27,7 +27,7 @@ namespace {
 // them straight), speeds steered between 0 and 20 m/s by constant accelerations (v continuous,
 // as (6.14) needs: a speed jump would need θ to jump).
 SegmentManoeuvre random_manoeuvre(unsigned seed, int n, double T, double psi0) {
-  std::mt19937 rng(seed);
+  LazyMt19937 rng(seed);  // std::mt19937's words, without twisting the 540 it never uses
   PortableUniform dur(200, 2000), turn(-0.02, 0.02), speed(0, 20), u(0, 1);
   std::vector<ManoeuvreSegment> segs;
   double v = speed(rng);
@@ -289,9 +289,19 @@ void register_roitenberg_schuler_cases(CaseList& out) {
         const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
         double wmax = 0;
         for (const auto& s : m->segments()) wmax = std::max(wmax, std::abs(s.turn_rate));
+        const double c = p.U * std::cos(p.phi);
+        // The reference at every output in one walk along the segments (the same bits as one
+        // evaluation per output, without a segment search for each: a Monte Carlo sample's share).
+        auto batch = [p, m, c](const std::vector<double>& ts) {
+          std::vector<InputSample> in(ts.size());
+          m->at_sorted(ts.data(), ts.size(), in.data());
+          std::vector<State4> ref(ts.size());
+          for (std::size_t i = 0; i < ts.size(); ++i) ref[i] = schuler_state(p, c, in[i]);
+          return ref;
+        };
         return vertical_run(
-            p, m, x0, grid(v), [p, m, c = p.U * std::cos(p.phi)](double t) { return schuler_state(p, c, m->at(t)); },
-            std::sqrt(p.k * p.r) + wmax);
+            p, m, x0, grid(v), [p, m, c](double t) { return schuler_state(p, c, m->at(t)); },
+            std::sqrt(p.k * p.r) + wmax, batch);
       },
       schuler_claims, schuler_figures));
 }

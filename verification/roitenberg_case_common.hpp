@@ -89,11 +89,15 @@ inline std::vector<double> grid(const ParamMap& v) {
 // The case's run: (2.12) for the segment manoeuvre, in both forms, with a closed-form reference.
 inline std::unique_ptr<CaseRun> vertical_run(const VerticalParams& p, std::shared_ptr<const SegmentManoeuvre> m,
                                              const State4& x0, std::vector<double> times,
-                                             std::function<State4(double)> reference, double rate) {
+                                             std::function<State4(double)> reference, double rate,
+                                             ProblemCaseRun<4>::BatchReference batch = {}) {
   Problem<4> real = make_problem(p, m, x0, times, Form::real);
   // The complex form when a run asks for it (verify's forms check; a sweep's samples never do).
   ProblemCaseRun<4>::ComplexBuilder cplx = [p, m, x0, times] { return make_problem(p, m, x0, times, Form::complex); };
-  return std::make_unique<ProblemCaseRun<4>>(kStateNames, std::move(real), std::move(cplx), std::move(reference), rate);
+  auto run =
+      std::make_unique<ProblemCaseRun<4>>(kStateNames, std::move(real), std::move(cplx), std::move(reference), rate);
+  if (batch) run->set_batch_reference(std::move(batch));
+  return run;
 }
 
 // A manoeuvre of one unbounded segment from t = 0 with speed v0 and course psi0.

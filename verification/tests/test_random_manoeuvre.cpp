@@ -6,14 +6,17 @@
 #include "gyrobench/verification/case_file.hpp"
 #include "gyrobench/verification/design_sweep.hpp"
 #include "gyrobench/verification/monte_carlo.hpp"
+#include "gyrobench/verification/random.hpp"
 #include "gyrobench/verification/study.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <unistd.h>
 
@@ -240,4 +243,39 @@ TEST(RandomManoeuvre, BallisticBoundHoldsOnDraws) {
     EXPECT_LE(W, Wm * (1 + 1e-12)) << "sample " << i;
   }
   fs::remove_all(dir);
+}
+
+// LazyMt19937 is std::mt19937 word for word: seeds 0 (the all-but-zero state), 1, the default
+// 5489, 2^32 - 1 and a draw's; 2000 words cross the points where the twist reads words it has
+// already renewed (227: i + 397 wraps; 623: i + 1 wraps) and three whole blocks of 624.
+TEST(RandomManoeuvre, LazyMtIsStdMt19937) {
+  for (std::uint32_t seed : {0u, 1u, 5489u, 0xffffffffu, 645u}) {
+    std::mt19937 ref(seed);
+    gyro::LazyMt19937 lazy(seed);
+    for (int i = 0; i < 2000; ++i) ASSERT_EQ(lazy(), ref()) << "seed " << seed << ", word " << i;
+  }
+  EXPECT_EQ(gyro::LazyMt19937().operator()(), std::mt19937()());  // the default seed
+}
+
+// at_sorted is at() at every time, to the bit: on a drawn manoeuvre's output grid, at its segment
+// boundaries exactly (where at() takes the later segment), before its start (the first segment
+// extended) and on times out of order (it searches again).
+TEST(Manoeuvre, AtSortedIsAtEverywhere) {
+  const gyro::RandomManoeuvreSpec r = *spec_of(kHead + kRandom).random_manoeuvre;
+  const auto m = gyro::draw_manoeuvre(r, 11);
+  std::vector<double> ts = {-50.0};
+  for (int i = 0; i <= 400; ++i) ts.push_back(3.0 * i);
+  for (std::size_t i = 1; i < m->segments().size(); ++i) ts.push_back(m->segment_start(i));
+  std::sort(ts.begin(), ts.end());
+  ts.push_back(100.0);  // out of order: back inside the first segments
+  ts.push_back(m->segment_start(2));
+  std::vector<gyro::InputSample> got(ts.size());
+  m->at_sorted(ts.data(), ts.size(), got.data());
+  for (std::size_t k = 0; k < ts.size(); ++k) {
+    const gyro::InputSample want = m->at(ts[k]);
+    EXPECT_EQ(got[k].v, want.v) << ts[k];
+    EXPECT_EQ(got[k].psi, want.psi) << ts[k];
+    EXPECT_EQ(got[k].omega, want.omega) << ts[k];
+    EXPECT_EQ(got[k].v_dot, want.v_dot) << ts[k];
+  }
 }

@@ -41,6 +41,9 @@ class SegmentManoeuvre {
   // The inputs of the segment that contains `hint`, extended to time t (t at the segment's
   // end points gives its one-sided limits).
   InputSample at(double t, double hint) const;
+  // at(t[i]) for i < n, the same bits, walking the segments along times in ascending order
+  // instead of searching for each (a reference evaluated at every output: issue #15).
+  void at_sorted(const double* t, std::size_t n, InputSample* out) const;
   // Start of segment i, and speed and course there.
   double segment_start(std::size_t i) const { return start_[i]; }
   double speed_at_start(std::size_t i) const { return v_start_[i]; }
@@ -54,6 +57,7 @@ class SegmentManoeuvre {
 
  private:
   std::size_t index(double t) const;
+  InputSample at_segment(double t, std::size_t i) const;
   double t0_;
   std::vector<ManoeuvreSegment> segs_;
   std::vector<double> start_, v_start_, psi_start_;
