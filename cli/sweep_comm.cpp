@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 #ifdef GYRO_HAVE_MPI
@@ -30,16 +31,48 @@ void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI: {} failed (error {})", what, rc));
 }
 
-// Only the main thread calls MPI (the worker threads never do): MPI_THREAD_FUNNELED.
+// The collectives are called by the main thread, the ticket counter by one worker thread at a
+// time (the engine serialises the draws): MPI_THREAD_SERIALIZED.
 class MpiComm : public SweepComm {
  public:
   MpiComm() {
     int provided = 0;
-    check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+    check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
+    if (provided < MPI_THREAD_SERIALIZED) {
+      MPI_Finalize();
+      throw std::runtime_error(
+          "MPI: this MPI library does not give MPI_THREAD_SERIALIZED (the sweep's threads draw "
+          "blocks from a counter on rank 0)");
+    }
     check(MPI_Comm_rank(MPI_COMM_WORLD, &rank_), "MPI_Comm_rank");
     check(MPI_Comm_size(MPI_COMM_WORLD, &size_), "MPI_Comm_size");
   }
+  // A window left open (an error between open and close) is not freed: that is collective, and
+  // the other ranks are not there; the error path aborts every rank first.
   ~MpiComm() override { MPI_Finalize(); }
+  // The counter: one long in a window on rank 0, read and incremented by MPI_Fetch_and_op
+  // (atomic with respect to every other rank's) under a passive-target lock held by each rank
+  // from open to close.
+  void open_tickets() override {
+    check(MPI_Win_allocate(rank_ == 0 ? static_cast<MPI_Aint>(sizeof(long)) : 0, sizeof(long), MPI_INFO_NULL,
+                           MPI_COMM_WORLD, &counter_, &win_),
+          "MPI_Win_allocate");
+    if (rank_ == 0) *counter_ = 0;
+    check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");  // the counter is 0 before any rank draws
+    check(MPI_Win_lock_all(0, win_), "MPI_Win_lock_all");
+  }
+  long next_ticket() override {
+    const long one = 1;
+    long got = 0;
+    check(MPI_Fetch_and_op(&one, &got, MPI_LONG, 0, 0, MPI_SUM, win_), "MPI_Fetch_and_op");
+    check(MPI_Win_flush(0, win_), "MPI_Win_flush");
+    return got;
+  }
+  void close_tickets() override {
+    check(MPI_Win_unlock_all(win_), "MPI_Win_unlock_all");
+    check(MPI_Win_free(&win_), "MPI_Win_free");  // collective: every rank has drawn its last ticket
+    win_ = MPI_WIN_NULL;
+  }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
   std::vector<std::string> gather(const std::string& text) override {
@@ -74,6 +107,8 @@ class MpiComm : public SweepComm {
 
  private:
   int rank_ = 0, size_ = 1;
+  MPI_Win win_ = MPI_WIN_NULL;
+  long* counter_ = nullptr;
 };
 #endif
 

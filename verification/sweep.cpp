@@ -262,22 +262,27 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
   res.blocks = nblocks;
   Resumed resumed;
   std::unique_ptr<Shard> samples, blocks;
+  if (!out.dir.empty() && out.resume) resumed = read_done_blocks(job, nblocks, out.dir, rank, size);
+  // Collective, with a barrier: every rank has read every block record before any rank writes
+  // one, so all ranks agree on the blocks still to run and each done block is merged once.
+  comm.open_tickets();
   if (!out.dir.empty()) {
-    if (out.resume) resumed = read_done_blocks(job, nblocks, out.dir, rank, size);
     samples = std::make_unique<Shard>(out.dir / shard_name("samples", rank), resumed.keep_samples_bytes);
     blocks = std::make_unique<Shard>(out.dir / shard_name("blocks", rank), resumed.keep_blocks_bytes);
   }
   if (resumed.done.empty()) resumed.done.assign(static_cast<std::size_t>(nblocks), false);
   res.resumed_blocks = resumed.count;
-  std::vector<long> mine;
-  for (long b = rank; b < nblocks; b += size)
-    if (!resumed.done[static_cast<std::size_t>(b)]) mine.push_back(b);
+  // The blocks still to run, the same list on every rank (every rank read every block record);
+  // ticket t is block todo[t].
+  std::vector<long> todo;
+  for (long b = 0; b < nblocks; ++b)
+    if (!resumed.done[static_cast<std::size_t>(b)]) todo.push_back(b);
   std::map<long, SweepGroup> total = std::move(resumed.groups);
   std::mutex m;
-  parallel_for(
-      mine.size(), threads, "sweep",
-      [&](std::size_t k) {
-        const long b = mine[k], first = b * bs, count = std::min(bs, job.samples - first);
+  parallel_drain(
+      static_cast<long>(todo.size()), threads, "sweep", [&] { return comm.next_ticket(); },
+      [&](long k) {
+        const long b = todo[static_cast<std::size_t>(k)], first = b * bs, count = std::min(bs, job.samples - first);
         std::map<long, SweepGroup> groups;
         std::string lines;
         for (long i = first; i < first + count; ++i) {
@@ -331,6 +336,7 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
         for (const auto& [id, g] : groups) merge_into(total[id], g);
       },
       progress && rank == 0);
+  comm.close_tickets();
   // Every rank's groups to rank 0, combined there (exactly: any order gives the same bits).
   std::string mine_text;
   {

@@ -11,34 +11,83 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <barrier>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <set>
 #include <sstream>
+#include <thread>
 
 namespace fs = std::filesystem;
 using namespace gyro;
 
 namespace {
 
-// Rank `rank` of `size`; ranks > 0 leave their text in `box`, rank 0 collects it.
+// Rank `rank` of `size`, the ranks run as threads of this process, as MPI runs them as
+// processes: the collectives meet at a barrier (gather leaves each rank's text in `box` for rank
+// 0), and the ticket counter is one atomic shared by all.  A rank other than 0 stops drawing
+// after a quota that differs from rank to rank, so the blocks are shared out unevenly (as ranks
+// on cores of different speed take them), differently for each rank count.
+struct InProcessWorld {
+  explicit InProcessWorld(int n) : size(n), box(static_cast<std::size_t>(n)), sync(n) {}
+  int size;
+  std::vector<std::string> box;
+  std::barrier<> sync;
+  std::atomic<long> ticket{0};
+};
+
 class InProcessComm : public SweepComm {
  public:
-  InProcessComm(int rank, int size, std::vector<std::string>& box) : rank_(rank), size_(size), box_(box) {}
+  InProcessComm(int rank, InProcessWorld& w) : rank_(rank), w_(w) {}
   int rank() const override { return rank_; }
-  int size() const override { return size_; }
+  int size() const override { return w_.size; }
   std::vector<std::string> gather(const std::string& text) override {
-    box_[static_cast<std::size_t>(rank_)] = text;
-    return rank_ == 0 ? box_ : std::vector<std::string>{};
+    w_.box[static_cast<std::size_t>(rank_)] = text;
+    w_.sync.arrive_and_wait();
+    return rank_ == 0 ? w_.box : std::vector<std::string>{};
   }
   std::string broadcast(const std::string& text) override { return text; }
+  void open_tickets() override {
+    if (rank_ == 0) w_.ticket = 0;
+    w_.sync.arrive_and_wait();
+  }
+  long next_ticket() override {
+    const long quota = rank_ == 0 ? std::numeric_limits<long>::max() : (rank_ * 7 + 3) % 11 + 1;
+    if (drawn_++ >= quota) return std::numeric_limits<long>::max();
+    return w_.ticket++;
+  }
+  void close_tickets() override { w_.sync.arrive_and_wait(); }
 
  private:
-  int rank_, size_;
-  std::vector<std::string>& box_;
+  int rank_;
+  InProcessWorld& w_;
+  long drawn_ = 0;
 };
+
+// The sweep on `ranks` in-process ranks of `threads` threads each: rank 0's result.
+SweepResult run_ranks(const SweepJob& j, int ranks, int threads, const SweepOutput& out = {}) {
+  InProcessWorld w(ranks);
+  std::vector<SweepResult> res(static_cast<std::size_t>(ranks));
+  std::vector<std::string> errors(static_cast<std::size_t>(ranks));
+  std::vector<std::thread> pool;
+  for (int r = 0; r < ranks; ++r)
+    pool.emplace_back([&, r] {
+      InProcessComm c(r, w);
+      try {
+        res[static_cast<std::size_t>(r)] = run_sweep(j, threads, c, out, false);
+      } catch (const std::exception& e) {
+        errors[static_cast<std::size_t>(r)] = e.what();
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (!e.empty()) throw std::runtime_error(e);
+  return res[0];
+}
 
 // A job whose samples span many decades and repeat values (ties for the extremes), with a
 // failing sample every 97 and four groups.
@@ -62,17 +111,10 @@ SweepJob job(long n, long block) {
 }
 
 std::string summary(const SweepJob& j, int ranks, int threads, const SweepOutput& out = {}) {
-  std::vector<std::string> box(static_cast<std::size_t>(ranks));
-  SweepResult r0;
-  for (int r = ranks - 1; r >= 0; --r) {
-    InProcessComm c(r, ranks, box);
-    SweepResult r1 = run_sweep(j, threads, c, out, false);
-    if (r == 0) r0 = std::move(r1);
-  }
   SweepDocument d;
   d.sweep = "test";
   d.samples = j.samples;
-  d.groups = r0.groups;
+  d.groups = run_ranks(j, ranks, threads, out).groups;
   return sweep_document_json(d);
 }
 
@@ -109,9 +151,7 @@ TEST(Sweep, SummaryIsTheSameBitsForAnySplit) {
 // extremes with the lowest index on ties, the non-positive values outside the histogram.
 TEST(Sweep, SummaryCountsEverySampleOnce) {
   const SweepJob j = job(1000, 10);
-  std::vector<std::string> box(1);
-  InProcessComm c(0, 1, box);
-  const SweepResult r = run_sweep(j, 2, c, {}, false);
+  const SweepResult r = run_ranks(j, 1, 2);
   ASSERT_EQ(r.groups.size(), 4u);
   long samples = 0, failed = 0;
   for (const auto& g : r.groups) {
@@ -189,13 +229,7 @@ TEST(Sweep, ShardsHoldEverySampleOnceAndResume) {
   // Resumed on 2 ranks (not the 3 that wrote it).
   ob.resume = true;
   prepare_sweep_folder(ob);
-  std::vector<std::string> box(2);
-  SweepResult r0;
-  for (int r = 1; r >= 0; --r) {
-    InProcessComm c(r, 2, box);
-    SweepResult x = run_sweep(j, 1, c, ob, false);
-    if (r == 0) r0 = std::move(x);
-  }
+  const SweepResult r0 = run_ranks(j, 2, 1, ob);
   EXPECT_GT(r0.resumed_blocks, 0);
   EXPECT_LT(r0.resumed_blocks, r0.blocks);
   SweepDocument d;

@@ -53,4 +53,55 @@ void parallel_for(std::size_t n, int threads, const char* what, Job&& job, bool 
   if (!error.empty()) throw std::runtime_error(error);
 }
 
+// Runs job(t) for every ticket t = next() below n, on `threads` workers that draw tickets until
+// one is n or more: `next` may be shared with other processes (a sweep's ranks draw from one
+// counter), so this process runs some of [0, n), the others the rest.  `next` is called by one
+// worker at a time.  Progress on a terminal shows the highest ticket drawn here, the whole run's
+// progress when every process draws from the one counter.
+template <class Next, class Job>
+void parallel_drain(long n, int threads, const char* what, Next&& next, Job&& job, bool progress = true) {
+  std::mutex m, draw;
+  std::condition_variable finished;
+  std::atomic<long> highest{0};
+  std::atomic<int> running{threads};
+  std::string error;
+  auto worker = [&] {
+    for (;;) {
+      long t;
+      try {
+        std::lock_guard<std::mutex> lock(draw);
+        t = next();
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(m);
+        if (error.empty()) error = e.what();
+        break;
+      }
+      if (t >= n) break;
+      for (long h = highest.load(); t + 1 > h && !highest.compare_exchange_weak(h, t + 1);) {
+      }
+      try {
+        job(t);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(m);
+        if (error.empty()) error = e.what();
+      }
+    }
+    if (--running == 0) {
+      std::lock_guard<std::mutex> lock(m);
+      finished.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  const bool tty = progress && isatty(fileno(stderr));
+  {
+    std::unique_lock<std::mutex> lock(m);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(200), [&] { return running.load() == 0; }))
+      if (tty) std::fprintf(stderr, "\r%s: %ld/%ld\033[K", what, highest.load(), n);
+  }
+  for (auto& th : pool) th.join();
+  if (tty) std::fprintf(stderr, "\r\033[K");
+  if (!error.empty()) throw std::runtime_error(error);
+}
+
 }  // namespace gyro

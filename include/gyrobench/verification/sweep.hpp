@@ -3,8 +3,10 @@
 //
 //   - Samples are keyed by index.  A sample's inputs come from its index alone (a seed, a grid
 //     point), so sample i is the same computation on every rank and thread count.
-//   - The samples are cut into blocks of block_size; rank r runs the blocks b with b % size == r,
-//     its threads take those blocks from a counter.
+//   - The samples are cut into blocks of block_size; the ranks' threads take the blocks still to
+//     run from one counter shared by every rank (SweepComm's tickets: an MPI atomic under MPI), so
+//     a faster core or node takes more of them.  Which rank runs a block changes from run to run;
+//     what it computes, and so the summary, does not.
 //   - Each group's distribution (SweepStat: counts over log10 bins, extremes with the index that
 //     reached them) combines by integer addition and min/max — associative and commutative, so
 //     every split gives the same bits.  No floating sum is formed.
@@ -43,6 +45,12 @@ class SweepComm {
   // Stops every rank at once (a rank that cannot go on while the others wait in a collective);
   // alone, it returns and the caller's error ends the process.
   virtual void abort(int /*code*/) {}
+  // A counter shared by every rank, for the blocks' dynamic share-out: open_tickets (collective)
+  // sets it to 0; next_ticket returns its value and adds 1, atomically over all ranks (called by
+  // one thread of a rank at a time); close_tickets (collective) ends it.
+  virtual void open_tickets() = 0;
+  virtual long next_ticket() = 0;
+  virtual void close_tickets() = 0;
 };
 
 class SerialComm : public SweepComm {
@@ -51,6 +59,12 @@ class SerialComm : public SweepComm {
   int size() const override { return 1; }
   std::vector<std::string> gather(const std::string& text) override { return {text}; }
   std::string broadcast(const std::string& text) override { return text; }
+  void open_tickets() override { ticket_ = 0; }
+  long next_ticket() override { return ticket_++; }
+  void close_tickets() override {}
+
+ private:
+  long ticket_ = 0;
 };
 
 // A sweep folder that cannot be used (not ours, another sweep's, unreadable shards): one line.
