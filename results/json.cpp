@@ -340,6 +340,9 @@ void to_json(json& j, const ClaimRecord& c) {
   if (!c.ladder.empty()) {
     o["ladder_parameter"] = c.ladder_parameter;
     o["ladder"] = c.ladder;
+    put(o, "quantity", c.quantity);
+    put(o, "scale", c.scale);
+    put(o, "order_tolerance", c.order_tolerance);
   }
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
@@ -365,6 +368,9 @@ void from_json(const json& j, ClaimRecord& c) {
   get(j, "detail", c.detail);
   get(j, "ladder_parameter", c.ladder_parameter);
   if (j.contains("ladder")) require_array(j, "ladder", c.ladder);
+  get(j, "quantity", c.quantity);
+  get(j, "scale", c.scale);
+  get(j, "order_tolerance", c.order_tolerance);
 }
 
 void to_json(json& j, const Series& s) {

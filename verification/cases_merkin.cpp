@@ -96,71 +96,38 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
   std::vector<ClaimResult> out;
   const Ellipsoid E0 = merkin_ellipsoid();
   Motion m{0, v.at("vE"), v.at("vN"), v.at("vE_dot"), v.at("vN_dot")};
+  // Each quantity is judged on its own scale, its exact value at the motion and latitude (the
+  // quantity the expansion describes; a larger neighbour's, |V| for V_y or |w*| for w_x, would
+  // hide its error).  Expected order relative to that scale: an expansion that keeps the first
+  // order in mu leaves O(mu^2) of an O(1) quantity — order 2 — but mu-dot is itself O(mu)
+  // ((2.14): -2 mu (V_y/R1) tg phi) and so is V_y ((3.3): -mu V_x V_y/V, the velocity across y°,
+  // which (3.2) turns along the horizontal frame rate: its first-order form is its leading term),
+  // so their O(mu^2) remainders are O(mu) of them: order 1; (3.9) keeps no mu term: order 1.
   struct Q {
     const char* name;
     const char* eq;
     std::function<double(const FirstOrder&)> get;
-    std::function<double(const Ellipsoid&, const Motion&)> scale;  // the μ = 0 size of the quantity
-  };
-  auto Vxy = [](const Ellipsoid& E, const Motion& mm) {
-    const double Vx = mm.vE + R1(E, mm.phi) * E.U * std::cos(mm.phi);
-    return std::array<double, 2>{Vx, mm.vN};
-  };
-  // The size of the horizontal specific force w* (x°, y°): |w*| of (2.10), the μ = 0 scale.
-  const auto w_scale = [](const Ellipsoid& E, const Motion& mm) {
-    const Vec3 w = accel_star_210(E, mm);
-    return std::hypot(w[0], w[1]);
+    double expected;
   };
   const std::vector<Q> qs = {
-      {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; },
-       [](const Ellipsoid&, const Motion&) { return 1.0; }},
-      {"mu-dot", "(2.14)", [](const FirstOrder& f) { return f.mu_dot; },
-       [](const Ellipsoid& E, const Motion& mm) { return std::abs(2 * mm.vN / R1(E, mm.phi) * std::tan(mm.phi)); }},
-      {"tan-theta", "(3.2)", [](const FirstOrder& f) { return f.tan_theta; },
-       [&](const Ellipsoid& E, const Motion& mm) {
-         const auto V = Vxy(E, mm);
-         return std::abs(V[1] / V[0]);
-       }},
-      {"sin-theta", "(3.2)", [](const FirstOrder& f) { return f.sin_theta; },
-       [](const Ellipsoid&, const Motion&) { return 1.0; }},
-      {"cos-theta", "(3.2)", [](const FirstOrder& f) { return f.cos_theta; },
-       [](const Ellipsoid&, const Motion&) { return 1.0; }},
-      {"V-x", "(3.3)", [](const FirstOrder& f) { return f.Vx; },
-       [&](const Ellipsoid& E, const Motion& mm) {
-         const auto V = Vxy(E, mm);
-         return std::hypot(V[0], V[1]);
-       }},
-      {"V-y", "(3.3)", [](const FirstOrder& f) { return f.Vy; },
-       [&](const Ellipsoid& E, const Motion& mm) {
-         const auto V = Vxy(E, mm);
-         return std::hypot(V[0], V[1]);
-       }},
-      {"omega1", "(3.7)", [](const FirstOrder& f) { return f.omega1; },
-       [&](const Ellipsoid& E, const Motion& mm) {
-         const auto V = Vxy(E, mm);
-         return std::hypot(V[0], V[1]) / R1(E, mm.phi);
-       }},
-      {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; },
-       [](const Ellipsoid& E, const Motion& mm) {
-         return (mm.vE * mm.vE + mm.vN * mm.vN) / R1(E, mm.phi) + 2 * E.U * std::abs(mm.vE);
-       }},
-      {"w-x", "(3.4)", [](const FirstOrder& f) { return f.w_x; }, w_scale},
-      {"w-y", "(3.4)", [](const FirstOrder& f) { return f.w_y; }, w_scale},
+      {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; }, 2.0},
+      {"mu-dot", "(2.14)", [](const FirstOrder& f) { return f.mu_dot; }, 1.0},
+      {"tan-theta", "(3.2)", [](const FirstOrder& f) { return f.tan_theta; }, 2.0},
+      {"sin-theta", "(3.2)", [](const FirstOrder& f) { return f.sin_theta; }, 2.0},
+      {"cos-theta", "(3.2)", [](const FirstOrder& f) { return f.cos_theta; }, 2.0},
+      {"V-x", "(3.3)", [](const FirstOrder& f) { return f.Vx; }, 2.0},
+      {"V-y", "(3.3)", [](const FirstOrder& f) { return f.Vy; }, 1.0},
+      {"omega1", "(3.7)", [](const FirstOrder& f) { return f.omega1; }, 2.0},
+      {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; }, 2.0},
+      {"w-x", "(3.4)", [](const FirstOrder& f) { return f.w_x; }, 2.0},
+      {"w-y", "(3.4)", [](const FirstOrder& f) { return f.w_y; }, 2.0},
+      {"w-x-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_x9; }, 1.0},
+      {"w-y-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_y9; }, 1.0},
+      {"w-z-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_z9; }, 1.0},
   };
-  // (3.9) drops the μ terms of (3.4) and (2.13): its remainder is O(μ), expected order 1.
-  const std::vector<Q> qs9 = {
-      {"w-x-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_x9; }, w_scale},
-      {"w-y-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_y9; }, w_scale},
-      {"w-z-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_z9; }, w_scale},
-  };
-  // Each expansion keeps the first order in μ = e² cos²φ: the remainder is O(μ²).  The ladder
-  // scales e² (and so μ) by 1/2 per rung at fixed latitude and motion; expected order 2 (order 1
-  // for (3.9), which keeps none).
-  std::vector<std::pair<const Q*, double>> all;
-  for (const auto& q : qs) all.emplace_back(&q, 2.0);
-  for (const auto& q : qs9) all.emplace_back(&q, 1.0);
-  for (const auto& [qp, expected] : all) {
-    const Q& q = *qp;
+  // The ladder scales e² (and so μ) by 1/2 per rung at fixed latitude and motion.
+  for (const Q& q : qs) {
+    const double expected = q.expected;
     double worst_phi = 0, worst_obs = expected;
     ClaimResult keep;
     bool first = true;
@@ -168,16 +135,23 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
       m.phi = lat * deg;
       ClaimResult c = ladder_claim(
           std::string(q.name),
-          std::string(q.eq) + (expected == 2 ? ": first-order form of " : ": zeroth-order form of ") + q.name +
-              " in mu = e^2 cos^2 phi",
-          "the exact expression on the ellipsoid", expected, halving(mu_of(E0, m.phi)),
+          std::string(q.eq) + (q.eq != std::string("(3.9)") ? ": first-order form of " : ": zeroth-order form of ") +
+              q.name + " in mu = e^2 cos^2 phi",
+          "the exact expression on the ellipsoid", expected, halving(mu_of(E0, m.phi)), q.name,
           [&](double mu) {
             Ellipsoid E = E0;
             E.e2 = mu / (std::cos(m.phi) * std::cos(m.phi));
-            return std::abs(q.get(first_order(E, m)) - q.get(exact_counterparts(E, m))) / q.scale(E, m);
+            const double exact = q.get(exact_counterparts(E, m));
+            if (exact == 0)
+              throw CaseInputError(
+                  fmt::format("m3-first-order: {} is 0 at this motion and latitude {:.0f} deg: its "
+                              "expansion has no scale to be judged on (give another vE, vN)",
+                              q.name, m.phi / deg));
+            return LadderRung{std::abs(q.get(first_order(E, m)) - exact), std::abs(exact)};
           },
           "mu", src(q.eq));
-      if (first || (c.observed && std::abs(*c.observed - expected) > std::abs(worst_obs - expected))) {
+      if (first || (c.observed && std::abs(*c.observed - expected) > std::abs(worst_obs - expected)) ||
+          (!c.holds && keep.holds)) {
         keep = c;
         worst_obs = c.observed.value_or(0);
         worst_phi = lat;
@@ -220,11 +194,13 @@ std::vector<ClaimResult> deflection_claims(const ParamMap&) {
   // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
   out.push_back(ladder_claim(
       "first-order", "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order", "the exact angle", 1.0,
-      halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+      halving(R1(E, 45 * deg) * E.U * E.U / E.g), "nu",
+      // The angle itself: its scale is the exact angle.
       [&](double eps) {
         Ellipsoid F = E;
         F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
-        return std::abs(deflection_16(F, 45 * deg) - deflection_exact(F, 45 * deg)) / deflection_exact(F, 45 * deg);
+        return LadderRung{std::abs(deflection_16(F, 45 * deg) - deflection_exact(F, 45 * deg)),
+                          deflection_exact(F, 45 * deg)};
       },
       "U^2 R1/g", src("(1.6)")));
   return out;

@@ -17,9 +17,10 @@ using namespace rcases;
 
 namespace {
 
-// Relative error of (4.4) against (4.3) over one rolling period, pendulum (α) and gyro (δ)
-// separately: max_t |approx − exact| / max_t |exact|.
-std::array<double, 2> rolling_fast_error(double s, double k, double r, double m, double amp) {
+// The error of (4.4) against (4.3) over one rolling period, pendulum (α) and gyro (δ)
+// separately: max_t |approx − exact|, each on its own scale max_t |exact| (the forced swing's
+// amplitude, what (4.4) describes).
+std::array<LadderRung, 2> rolling_fast_error(double s, double k, double r, double m, double amp) {
   double ea = 0, ed = 0, ma = 0, md = 0;
   const int n = 512;
   for (int i = 0; i < n; ++i) {
@@ -31,7 +32,7 @@ std::array<double, 2> rolling_fast_error(double s, double k, double r, double m,
     ma = std::max(ma, std::abs(ex[0]));
     md = std::max(md, std::abs(ex[1]));
   }
-  return {ea / ma, ed / md};
+  return {LadderRung{ea, ma}, LadderRung{ed, md}};
 }
 
 // The ladder: k, r and s scaled together by λ = 1, 1/2, ..., 1/16 at fixed m, so the small
@@ -49,6 +50,7 @@ ClaimResult rolling_order(const ParamMap& v, int component, bool with_s) {
       std::string("(4.4) approximates (4.3) for m >> k, r, s: ") + who +
           (with_s ? " (k, r, s scaled together)" : " (s = 0)"),
       "(4.3) with the corrected coefficient (exact forced response of (4.1))", with_s ? 1.0 : 2.0, halving(k / m),
+      component == 0 ? "alpha" : "delta",
       [&](double eps) {
         const double lam = eps / (k / m);
         return rolling_fast_error(lam * s, lam * k, lam * r, m, amp)[component];

@@ -63,7 +63,9 @@ std::vector<State<8>> truth(const Setup& s, double mu, const std::vector<double>
 
 // max over the grid of the position error of the precession solution in components [i0, i0+2),
 // over the largest |truth| there.
-double position_error(const Setup& s, double mu, const std::vector<double>& times, int i0, Start start) {
+// The part's largest error over the run, and its scale: the part's own largest coordinate
+// over the run in the full equations (the quantity the limit describes).
+LadderRung position_error(const Setup& s, double mu, const std::vector<double>& times, int i0, Start start) {
   const auto tr = truth(s, mu, times, start);
   double e = 0, m = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {
@@ -73,7 +75,7 @@ double position_error(const Setup& s, double mu, const std::vector<double>& time
       m = std::max(m, std::abs(tr[k][i]));
     }
   }
-  return e / m;
+  return {e, m};
 }
 
 std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
@@ -96,8 +98,9 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
           std::string(names[part]) + (slow ? "-limit-slow-start" : "-limit"),
           std::string("(2.12) is the limit of (2.11) for fast nutation: ") + names[part] +
               (slow ? ", started on the slow manifold" : ", started with the (2.12) velocities"),
-          truth_text, 1.0, eps, [&, i0, start](double e) { return position_error(s, e / n, times, i0, start); },
-          "mu sqrt(kr)", "Roitenberg (1943) (2.11)-(2.12)"));
+          truth_text, 1.0, eps, names[part],
+          [&, i0, start](double e) { return position_error(s, e / n, times, i0, start); }, "mu sqrt(kr)",
+          "Roitenberg (1943) (2.11)-(2.12)"));
     }
   {
     // Work on the stiff problem at the case's μ, started on the slow manifold (no nutation in

@@ -42,7 +42,11 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
   VerticalParams p0 = p;
   p0.s = 0;
   const double dv = v.at("dv"), t1 = v.at("t1"), g = p.g, k = p.k;
-  const double scale = k * std::abs(dv) / g;  // |γ| at the end: the size of the motion
+  // The scales of the two quantities the statements describe, each its own largest value over
+  // the manoeuvre and the free motion after it: γ reaches k|Δv|/g at the end ((5.8): γ(t1) →
+  // −kΔv/g) and decays after it; β is 0 at the end to first order and then swings with the
+  // amplitude sqrt(kr)|Δv|/g of (5.13) (s = 0; with s > 0 the swing only decays from it).
+  const double gamma_scale = k * std::abs(dv) / g, beta_scale = std::sqrt(p.k * p.r) * std::abs(dv) / g;
   const double q = std::sqrt(p.k * p.r - 0.25 * p.s * p.s), q0 = std::sqrt(p.k * p.r);
   const auto qt = halving(q * t1), qt0 = halving(q0 * t1);
   const std::string truth =
@@ -52,10 +56,11 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
   // error s t1/2 + O(t1²) — order 1 with s > 0, order 2 with s = 0.
   out.push_back(ladder_claim(
       "end-gamma", "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)", truth, p.s > 0 ? 1.0 : 2.0,
-      qt,
+      qt, "gamma",
       [&](double x) {
         const double tt = x / q;
-        return std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]) / scale;
+        return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]),
+                          gamma_scale};
       },
       "q t1", "Roitenberg (1943) (5.8)"));
   // β(t1) = (j/g)[1 − f(t1)] with f the free solution from (1, 0): f = 1 − kr t1²/2 + O(t1³),
@@ -63,59 +68,68 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
   // s > 0 its error cannot shrink (it keeps sin qt1 ≈ qt1 but drops e^{-st1/2}'s matching
   // first-order term).
   out.push_back(ladder_claim(
-      "end-beta", "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)", truth, 1.0, qt,
+      "end-beta", "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)", truth, 1.0, qt, "beta",
       [&](double x) {
         const double tt = x / q;
-        return std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]) / scale;
+        return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]),
+                          beta_scale};
       },
       "q t1", "Roitenberg (1943) (5.8)"));
   out.push_back(ladder_claim(
-      "end-beta-s0", "(5.9): beta = 0 at the end of a short acceleration (s = 0)", truth, 1.0, qt0,
+      "end-beta-s0", "(5.9): beta = 0 at the end of a short acceleration (s = 0)", truth, 1.0, qt0, "beta",
       [&](double x) {
         const double tt = x / q0;
-        return std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]) / scale;
+        return LadderRung{std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]), beta_scale};
       },
       "q t1", "Roitenberg (1943) (5.9)"));
   // s = 0: the free oscillation after t1 has β amplitude sqrt(β1² + (r/k)γ1²) =
   // (Δv/(g t1))·2 sin(q t1/2) = (sqrt(kr)Δv/g)(1 − (qt1)²/24 + ...): order 2.
   out.push_back(ladder_claim(
-      "beta-max-s0", "(5.13): beta_max = sqrt(kr) dv/g after a short acceleration (s = 0)", truth, 2.0, qt0,
+      "beta-max-s0", "(5.13): beta_max = sqrt(kr) dv/g after a short acceleration (s = 0)", truth, 2.0, qt0, "beta_max",
+      // The amplitude itself: its scale is (5.13)'s value.
       [&](double x) {
         const double tt = x / q0;
         const State4 e = short_acc_exact(p0, dv, tt, tt);
         const double amp = std::sqrt(e[BETA] * e[BETA] + (p.r / p.k) * e[GAMMA] * e[GAMMA]);
         const double bm = short_acceleration_beta_max(p.k, p.r, dv, g);
-        return std::abs(amp - bm) / bm;
+        return LadderRung{std::abs(amp - bm), bm};
       },
       "q t1", "Roitenberg (1943) (5.13)"));
   // (5.12) over one free period after t1: the exact motion starts with β(t1) = O(qt1) ≠ 0, a
-  // phase offset of O(qt1): order 1.
-  out.push_back(ladder_claim(
-      "after-s0", "(5.12): the free oscillation after a short acceleration (s = 0), one period", truth, 1.0, qt0,
-      [&](double x) {
-        const double tt = x / q0;
-        double e = 0;
-        for (int i = 0; i <= 256; ++i) {
-          const double t = tt + 2 * std::numbers::pi / q0 * i / 256;
-          const State4 a = short_acc_approx(p0, dv, tt, t), b = short_acc_exact(p0, dv, tt, t);
-          e = std::max({e, std::abs(a[BETA] - b[BETA]), std::abs(a[GAMMA] - b[GAMMA])});
-        }
-        return e / scale;
-      },
-      "q t1", "Roitenberg (1943) (5.12)"));
+  // phase offset of O(qt1): order 1 — for β and for γ, each judged on its own scale.
+  for (const int comp : {BETA, GAMMA}) {
+    const bool b = comp == BETA;
+    out.push_back(ladder_claim(
+        b ? "after-s0-beta" : "after-s0-gamma",
+        std::string("(5.12): the free oscillation after a short acceleration (s = 0), one period: ") +
+            (b ? "beta" : "gamma"),
+        truth, 1.0, qt0, b ? "beta" : "gamma",
+        [&, comp, b](double x) {
+          const double tt = x / q0;
+          double e = 0;
+          for (int i = 0; i <= 256; ++i) {
+            const double t = tt + 2 * std::numbers::pi / q0 * i / 256;
+            const State4 a = short_acc_approx(p0, dv, tt, t), ex = short_acc_exact(p0, dv, tt, t);
+            e = std::max(e, std::abs(a[static_cast<std::size_t>(comp)] - ex[static_cast<std::size_t>(comp)]));
+          }
+          return LadderRung{e, b ? beta_scale : gamma_scale};
+        },
+        "q t1", "Roitenberg (1943) (5.12)"));
+  }
   return out;
 }
 
 // ---- fast circulation ----------------------------------------------------------------------
 
-double max_rel(const std::function<std::array<double, 2>(double)>& err_and_size, double T) {
+// The largest error over [0, T] and the largest size: a quantity's error on its own scale.
+LadderRung max_over(const std::function<std::array<double, 2>(double)>& err_and_size, double T) {
   double e = 0, m = 0;
   for (int i = 0; i <= 2048; ++i) {
     const auto es = err_and_size(T * i / 2048);
     e = std::max(e, es[0]);
     m = std::max(m, es[1]);
   }
-  return e / m;
+  return {e, m};
 }
 
 // (5.20)–(5.34) are for s = 0, with U and v/R dropped (§5).
@@ -155,10 +169,10 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
       out.push_back(ladder_claim(
           who + "-" + std::to_string(circ) + "-circ",
           "(5.23): the " + who + " in a fast circulation, over " + std::to_string(circ) + " circulation(s)", truth,
-          part == 0 ? 1.0 : 2.0, eps,
+          part == 0 ? 1.0 : 2.0, eps, part == 0 ? "w" : "theta",
           [&, part, circ](double e) {
             const double w = omega_of(e);
-            return max_rel(
+            return max_over(
                 [&](double t) -> std::array<double, 2> {
                   const State4 x = exact(w, t);
                   const auto a = fast_circulation(k, r, vs, w, g, t);
@@ -175,10 +189,10 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
     out.push_back(ladder_claim(
         who + "-modulus",
         "(5.28): |" + std::string(part == 0 ? "w" : "theta") + "| = 2|...| |sin(omega t/2)| in a fast circulation",
-        truth, part == 0 ? 1.0 : 2.0, eps,
+        truth, part == 0 ? 1.0 : 2.0, eps, part == 0 ? "|w|" : "|theta|",
         [&, part](double e) {
           const double w = omega_of(e);
-          return max_rel(
+          return max_over(
               [&](double t) -> std::array<double, 2> {
                 const State4 x = exact(w, t);
                 const double m = part == 0 ? std::hypot(x[ALPHA], x[BETA]) : std::hypot(x[GAMMA], x[DELTA]);
@@ -188,19 +202,27 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
         },
         "sqrt(kr)/omega", "Roitenberg (1943) (5.28)"));
   }
-  const double gscale = 2 * k * std::abs(vs) / g;  // |θ| at reversal, the size of the motion
-  // (5.29): |w| ≈ 0 for a very fast circulation, measured against the gyro scale 2kv/g: the
-  // exact max |w| over a circulation is ≈ 2πε·sqrt(kr)v/g, so the ratio falls as ε: order 1.
+  // The two parts' scales for the statements that a part is 0 (whose own value is the error):
+  //  the gyros: |θ| reaches 2kv/g at the reversal ((5.32): γ = −2kv/g), their own largest value
+  //    over a circulation;
+  //  the pendulum: the swing the same reversal gives it once the circulation stops, 2 sqrt(kr) v/g
+  //    ((5.34)) — the pendulum's own largest deviation in the manoeuvre the statement is about,
+  //    not the gyros' (the two differ by sqrt(r/k)).
+  const double gyro_scale = 2 * k * std::abs(vs) / g, pendulum_scale = 2 * n * std::abs(vs) / g;
+  // (5.29): |w| ≈ 0 for a very fast circulation: the exact max |w| over a circulation is
+  // ≈ 2πε·sqrt(kr)v/g, π ε of the pendulum's scale: order 1.
   out.push_back(ladder_claim(
-      "pendulum-vanishes", "(5.29): |w| = 0 for a very fast circulation (against 2kv/g)", truth, 1.0, eps,
+      "pendulum-vanishes", "(5.29): |w| = 0 for a very fast circulation", truth, 1.0, eps, "|w|",
       [&](double e) {
         const double w = omega_of(e);
-        return max_rel(
-            [&](double t) -> std::array<double, 2> {
-              const State4 x = exact(w, t);
-              return {std::hypot(x[ALPHA], x[BETA]), gscale};
-            },
-            2 * std::numbers::pi / std::abs(w));
+        return LadderRung{max_over(
+                              [&](double t) -> std::array<double, 2> {
+                                const State4 x = exact(w, t);
+                                return {std::hypot(x[ALPHA], x[BETA]), 0.0};
+                              },
+                              2 * std::numbers::pi / std::abs(w))
+                              .error,
+                          pendulum_scale};
       },
       "sqrt(kr)/omega", "Roitenberg (1943) (5.29)"));
   {
@@ -232,37 +254,53 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
     out.push_back(c);
   }
   // (5.30): back on the same course (ωt = 2π) the exact state is O(ε)·scale (phases 2πε).
-  out.push_back(ladder_claim(
-      "same-course", "(5.30): |w| = |theta| = 0 after a full fast circulation", truth, 1.0, eps,
-      [&](double e) {
-        const double w = omega_of(e);
-        const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w));
-        return std::max(std::hypot(x[ALPHA], x[BETA]), std::hypot(x[GAMMA], x[DELTA])) / gscale;
-      },
-      "sqrt(kr)/omega", "Roitenberg (1943) (5.30)"));
-  // (5.32): at the reversal (ωt = π) β = O(ε)·(sqrt(kr) v/g) and γ = −2kv/g (1 + O(ε²)): order 1.
-  out.push_back(ladder_claim(
-      "reversal-state", "(5.32): alpha = beta = delta = 0, gamma = -2kv/g after a fast half circulation", truth, 1.0,
-      eps,
-      [&](double e) {
-        const double w = omega_of(e);
-        const State4 x = exact(w, std::numbers::pi / std::abs(w));
-        const auto a = reversal_state(k, vs, g);
-        double d = 0;
-        for (int i = 0; i < 4; ++i) d = std::max(d, std::abs(a[i] - x[i]));
-        return d / gscale;
-      },
-      "sqrt(kr)/omega", "Roitenberg (1943) (5.32)"));
+  // Per part, each on its own scale (above): the pendulum's |w| is O(ε) of its scale (phases
+  // 2πε), the gyros' |θ| O(ε²) (the O(ε) terms of (5.20)'s θ cancel over a whole circulation).
+  for (int part : {0, 1}) {
+    const bool pend = part == 0;
+    out.push_back(ladder_claim(
+        pend ? "same-course-pendulum" : "same-course-gyro",
+        std::string("(5.30): ") + (pend ? "|w|" : "|theta|") + " = 0 after a full fast circulation", truth,
+        pend ? 1.0 : 2.0, eps, pend ? "|w|" : "|theta|",
+        [&, pend](double e) {
+          const double w = omega_of(e);
+          const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w));
+          return pend ? LadderRung{std::hypot(x[ALPHA], x[BETA]), pendulum_scale}
+                      : LadderRung{std::hypot(x[GAMMA], x[DELTA]), gyro_scale};
+        },
+        "sqrt(kr)/omega", "Roitenberg (1943) (5.30)"));
+  }
+  // (5.32): at the reversal (ωt = π) β = O(ε)·(sqrt(kr) v/g) and γ = −2kv/g (1 + O(ε²)): order 1
+  // for the pendulum (alpha = beta = 0), order 2 for the gyros (gamma = -2kv/g, delta = 0).
+  for (int part : {0, 1}) {
+    const bool pend = part == 0;
+    out.push_back(ladder_claim(
+        pend ? "reversal-state-pendulum" : "reversal-state-gyro",
+        pend ? "(5.32): alpha = beta = 0 after a fast half circulation"
+             : "(5.32): gamma = -2kv/g, delta = 0 after a fast half circulation",
+        truth, pend ? 1.0 : 2.0, eps, pend ? "w" : "theta",
+        [&, pend](double e) {
+          const double w = omega_of(e);
+          const State4 x = exact(w, std::numbers::pi / std::abs(w));
+          const auto a = reversal_state(k, vs, g);
+          const int i0 = pend ? ALPHA : GAMMA;
+          const double d = std::hypot(a[static_cast<std::size_t>(i0)] - x[static_cast<std::size_t>(i0)],
+                                      a[static_cast<std::size_t>(i0 + 1)] - x[static_cast<std::size_t>(i0 + 1)]);
+          return LadderRung{d, pend ? pendulum_scale : gyro_scale};
+        },
+        "sqrt(kr)/omega", "Roitenberg (1943) (5.32)"));
+  }
   // (5.34): after the reversal, ω = 0 and s = 0: β swings with amplitude
   // sqrt(β1² + (r/k)γ1²); β1 = O(ε) enters squared, γ1's error is O(ε²): order 2.
   out.push_back(ladder_claim(
-      "reversal-beta-max", "(5.34): beta_max = 2 sqrt(kr) v/g after a fast reversal", truth, 2.0, eps,
+      "reversal-beta-max", "(5.34): beta_max = 2 sqrt(kr) v/g after a fast reversal", truth, 2.0, eps, "beta_max",
+      // The amplitude itself: its scale is (5.34)'s value.
       [&](double e) {
         const double w = omega_of(e);
         const State4 x = exact(w, std::numbers::pi / std::abs(w));
         const double amp = std::sqrt(x[BETA] * x[BETA] + (r / k) * x[GAMMA] * x[GAMMA]);
         const double bm = reversal_beta_max(k, r, vs, g);
-        return std::abs(amp - bm) / bm;
+        return LadderRung{std::abs(amp - bm), bm};
       },
       "sqrt(kr)/omega", "Roitenberg (1943) (5.34)"));
   return out;

@@ -41,21 +41,23 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
   const double first = 4 * std::sin(lam) * std::sin(lam) - 1;
   out.push_back(ladder_claim(
       "B1-short-period", "(9.3)-(9.4): B1 replaces B for kr >> nu^2", "(7.38) at the same s, kr",
-      std::abs(first) < 1e-9 ? 2.0 : 1.0, halving(1 / x0),
+      std::abs(first) < 1e-9 ? 2.0 : 1.0, halving(1 / x0), "B",
+      // The quantity is B itself (a single number at each kr): its scale is its exact value (7.38).
       [&](double e) {
         const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
         const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
-        return std::abs(B1_of(x, lam) - B) / B;
+        return LadderRung{std::abs(B1_of(x, lam) - B), B};
       },
       "nu^2/kr", src("(9.1)-(9.4)")));
   // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
   // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
   out.push_back(ladder_claim(
       "aperiodic-limit", "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)", "(9.4) evaluated as lambda -> pi/2", 2.0,
-      halving(0.2),
+      halving(0.2), "B1",
+      // B1 at the limit, (9.5)'s value, is the quantity's scale.
       [&](double d) {
         const double b95 = std::sqrt(x0) / std::numbers::e;
-        return std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95) / b95;
+        return LadderRung{std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95), b95};
       },
       "pi/2 - lambda", src("(9.5)-(9.6)")));
   // (9.7)–(9.8): the one-gyro pendulum, same damping time: (9.8)/(9.6) = e exactly.
@@ -67,11 +69,12 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
     // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
     out.push_back(ladder_claim(
         "one-gyro-approx", "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum", "the exact (9.7)", 1.0,
-        halving(1 / x0),
+        halving(1 / x0), "the one-gyro coefficient",
+        // The coefficient itself: its scale is its exact value.
         [&](double e) {
           const double s1 = std::sqrt(1 / e);
           const double exact = (1 + s1 * s1) / s1;
-          return std::abs(s1 - exact) / exact;
+          return LadderRung{std::abs(s1 - exact), exact};
         },
         "nu^2/kr", src("(9.7)")));
   }

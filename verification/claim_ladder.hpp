@@ -8,9 +8,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <numbers>
+#include <stdexcept>
 #include <string>
 
 namespace gyro {
@@ -23,9 +26,38 @@ inline constexpr double kClaimOrderTol = 0.2;
 // Errors below this carry no order information (double rounding of the truth).
 inline constexpr double kClaimFloor = 1e-13;
 
+// The judging rule for an asymptotic claim (issue #16).  An approximation "with error O(x^p)"
+// has, relative to the quantity it describes, an error c x^p + o(x^p) with a leading
+// coefficient c of order one: the formula is then useful wherever x is small.  So at the finest
+// rung x_f the error relative to the quantity's scale must be at most
+//   bound = min(kClaimSmall, kClaimLeadCoef x_f^p),
+// and the observed order must be p within kClaimOrderTol.  kClaimLeadCoef = 4 pi^2: the claims'
+// coefficients come from phases of up to one period, 2 pi, squared at order 2 (a fast
+// circulation's gyros over one circulation: c = 10.4); a coefficient beyond that means the error
+// reaches the quantity itself before x is small (the same gyros over four circulations: c = 158,
+// an error of 93% at the paper's x = 0.1).  kClaimSmall = 0.1: at the finest rung (the paper's x
+// over 16) the formula is within a tenth of the quantity.  A right order with an error as large
+// as the quantity fails the bound; an error that shrinks at the wrong rate fails the order.
+inline constexpr double kClaimLeadCoef = 4 * std::numbers::pi * std::numbers::pi;
+inline constexpr double kClaimSmall = 0.1;
+
+inline double ladder_error_bound(double finest, double expected_order) {
+  return std::min(kClaimSmall, kClaimLeadCoef * std::pow(finest, expected_order));
+}
+
+// One rung of a ladder: the approximation's absolute error and the scale of the quantity it
+// describes — the quantity's own largest value over the interval the statement is about, as the
+// claim derives it in a comment (never another quantity's: a gyro's scale would hide a
+// pendulum's error).  Both in the quantity's units.
+struct LadderRung {
+  double error = 0, scale = 0;
+};
+
+// A ladder claim about one quantity (a claim about several is one ladder claim per quantity).
 inline ClaimResult ladder_claim(std::string name, std::string statement, std::string truth, double expected,
-                                const std::vector<double>& params, const std::function<double(double)>& rel_error,
-                                const char* param_name, std::string source = {}) {
+                                const std::vector<double>& params, std::string quantity,
+                                const std::function<LadderRung(double)>& rung, const char* param_name,
+                                std::string source = {}) {
   ClaimResult c;
   c.source = std::move(source);
   c.name = std::move(name);
@@ -33,44 +65,55 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
   c.truth = std::move(truth);
   c.expected = expected;
   c.ladder_parameter = param_name;
-  c.bound = kClaimOrderTol;
+  c.quantity = std::move(quantity);
+  c.order_tolerance = kClaimOrderTol;
   std::vector<double> xs, ys;
   for (double x : params) {
-    const double e = rel_error(x);
+    const LadderRung r = rung(x);
+    if (!(r.scale > 0) || !std::isfinite(r.scale))
+      throw std::logic_error(
+          fmt::format("claim {}: the scale of {} at {} = {} is not positive", c.name, c.quantity, param_name, x));
+    const double e = r.error / r.scale;
     c.ladder.push_back({x, e});
+    c.scale = r.scale;  // the finest rung's, kept
     if (e > kClaimFloor) {
       xs.push_back(x);
       ys.push_back(e);
     }
   }
-  std::string buf;
+  const double finest_x = c.ladder.back().first, finest_e = c.ladder.back().second;
+  c.bound = ladder_error_bound(finest_x, expected);
+  const bool small = finest_e <= *c.bound;
+  std::string why;
   if (xs.size() >= 3) {
     // The order is fitted on the three finest rungs, the asymptotic range; the coarse end
     // starts at the paper's parameters, where higher-order terms may still show (the
     // whole-ladder slope is reported beside it).
     const std::vector<double> fx(xs.end() - 3, xs.end()), fy(ys.end() - 3, ys.end());
     c.observed = loglog_slope(fx, fy);
-    c.holds = std::abs(*c.observed - expected) <= kClaimOrderTol;
-    buf = fmt::format(
-        "observed order {:.3f} (expected {:.0f}; whole ladder {:.2f}); rel error {:.2e} at {} = {:.3g}, {:.2e} at "
-        "{:.3g}",
-        *c.observed, expected, loglog_slope(xs, ys), c.ladder.front().second, param_name, c.ladder.front().first,
-        c.ladder.back().second, c.ladder.back().first);
+    const bool order_ok = std::abs(*c.observed - expected) <= kClaimOrderTol;
+    c.holds = order_ok && small;
+    if (!order_ok) why = fmt::format("; the order is not {:.0f}", expected);
+    if (!small)
+      why += fmt::format("; the error is {:.2g} of {} at the finest rung, above the bound {:.2g}", finest_e, c.quantity,
+                         *c.bound);
+    c.detail = fmt::format(
+        "{}: observed order {:.3f} (expected {:.0f}; whole ladder {:.2f}); error relative to {}'s scale {:.3g}: "
+        "{:.2e} at {} = {:.3g}, {:.2e} at {:.3g} (bound {:.2g}){}",
+        c.quantity, *c.observed, expected, loglog_slope(xs, ys), c.quantity, *c.scale, c.ladder.front().second,
+        param_name, c.ladder.front().first, finest_e, finest_x, *c.bound, why);
   } else {
-    c.holds = false;
-    buf = fmt::format("error at the rounding floor on most rungs: no order measurable");
+    // At the rounding floor on most rungs: no order to measure, but an error that small on the
+    // quantity's own scale is the claim holding better than its order says.
+    c.holds = small;
+    c.detail = fmt::format("{}: error at the rounding floor on most rungs, no order measurable; {:.2e} at {} = {:.3g}",
+                           c.quantity, finest_e, param_name, finest_x);
   }
-  c.detail = buf;
   c.status = c.holds ? "approximation" : "deviates";
-  std::string pr, co;
-  pr = fmt::format("approximation, error O(({})^{:.0f})", param_name, expected);
-  if (c.observed)
-    co = fmt::format("order {:.2f}; rel error {:.2e} at {} = {:.3g}", *c.observed, c.ladder.front().second, param_name,
-                     c.ladder.front().first);
-  else
-    co = fmt::format("no measurable order");
-  c.printed = pr;
-  c.computed = co;
+  c.printed = fmt::format("approximation, error O(({})^{:.0f})", param_name, expected);
+  c.computed = c.observed ? fmt::format("order {:.2f}; error {:.2e} of {} at {} = {:.3g}", *c.observed, finest_e,
+                                        c.quantity, param_name, finest_x)
+                          : std::string("no measurable order");
   return c;
 }
 

@@ -94,6 +94,9 @@ ClaimRecord claim_record(const std::string& case_id, const ClaimResult& cl) {
     r.observed_order = cl.observed;
     r.ladder_parameter = cl.ladder_parameter;
     for (const auto& [x, e] : cl.ladder) r.ladder.push_back({x, e, 0});
+    r.quantity = cl.quantity;
+    r.scale = cl.scale;
+    r.order_tolerance = cl.order_tolerance;
   } else {  // a number: the printed value (or 0 for a residual) and the computed one
     r.expected_value = cl.expected;
     r.computed_value = cl.observed;

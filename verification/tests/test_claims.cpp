@@ -3,6 +3,7 @@
 #include "gyrobench/verification/verify.hpp"
 #include "verification/claim_ladder.hpp"
 
+#include <functional>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -19,6 +20,53 @@ std::map<std::string, ClaimResult> claims_of(const char* id) {
 }
 
 }  // namespace
+
+// The judging rule (claim_ladder.hpp): a ladder claim holds when its observed order is the
+// expected one AND its error at the finest rung, on the quantity's own scale, is within
+// min(0.1, 4 pi^2 x^p).  Three made-up claims on the halving ladder 0.1 ... 0.00625:
+//   - an error equal to the quantity at every rung (the formula describes nothing): order 0 and
+//     error 1, fails both;
+//   - the right order with a coefficient of 1000 (err = 1000 x^2 of the quantity: as large as it
+//     down to x = 0.03): the order passes, the bound fails — a right order is no pass;
+//   - err = 0.5 x^2 of the quantity: holds.
+TEST(Claims, JudgingRuleNeedsOrderAndSmallError) {
+  const std::vector<double> xs = halving(0.1);
+  auto claim = [&](std::function<double(double)> rel) {
+    return ladder_claim(
+        "made-up", "a made-up approximation", "its own exact value", 2.0, xs, "q",
+        [rel](double x) {
+          return LadderRung{rel(x) * 3.0, 3.0};
+        },
+        "x");
+  };
+  const ClaimResult same = claim([](double) { return 1.0; });
+  EXPECT_FALSE(same.holds) << same.detail;
+  EXPECT_EQ(same.status, "deviates");
+  ASSERT_TRUE(same.observed);
+  EXPECT_NEAR(*same.observed, 0.0, 1e-12);
+  const ClaimResult big = claim([](double x) { return 1000 * x * x; });
+  ASSERT_TRUE(big.observed);
+  EXPECT_NEAR(*big.observed, 2.0, 1e-9);  // the order alone would pass
+  EXPECT_FALSE(big.holds) << big.detail;
+  EXPECT_NE(big.detail.find("above the bound"), std::string::npos) << big.detail;
+  const ClaimResult good = claim([](double x) { return 0.5 * x * x; });
+  EXPECT_TRUE(good.holds) << good.detail;
+  // What the record carries: the quantity, its scale, the bound (min(0.1, 4 pi^2 0.00625^2)) and
+  // the order tolerance.
+  EXPECT_EQ(good.quantity, "q");
+  EXPECT_EQ(*good.scale, 3.0);
+  EXPECT_DOUBLE_EQ(*good.bound, kClaimLeadCoef * 0.00625 * 0.00625);
+  EXPECT_EQ(*good.order_tolerance, kClaimOrderTol);
+  EXPECT_NEAR(good.ladder.back().second, 0.5 * 0.00625 * 0.00625, 1e-15);
+  // A scale that is not positive is the claim's bug, never a pass.
+  EXPECT_THROW(ladder_claim(
+                   "bad", "", "", 1.0, xs, "q",
+                   [](double) {
+                     return LadderRung{0.0, 0.0};
+                   },
+                   "x"),
+               std::logic_error);
+}
 
 // (4.4): with k, r, s scaled together the error falls like k/m (order 1: the neglected
 // quadrature terms are O(s/m)); with s = 0 like (k/m)² (order 2).  Orders within ±0.2.
@@ -83,7 +131,7 @@ TEST(Claims, SchulerInvariant) {
 // exact β(t1) → 0 with t1, so the error tends to the constant s/2k of the motion's scale.
 TEST(Claims, ShortAcceleration) {
   auto m = claims_of("r5-short-acceleration");
-  for (const char* n : {"end-gamma", "end-beta-s0", "beta-max-s0", "after-s0"}) {
+  for (const char* n : {"end-gamma", "end-beta-s0", "beta-max-s0", "after-s0-beta", "after-s0-gamma"}) {
     EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
     EXPECT_NEAR(*m[n].observed, *m[n].expected, kClaimOrderTol) << n;
   }
@@ -99,12 +147,18 @@ TEST(Claims, ShortAcceleration) {
 // excursion in one circulation is π times the printed one.
 TEST(Claims, FastCirculation) {
   auto m = claims_of("r5-fast-circulation");
-  for (const char* n : {"gyro-1-circ", "gyro-4-circ", "gyro-modulus", "pendulum-vanishes", "same-course",
-                        "reversal-state", "reversal-beta-max"}) {
+  for (const char* n : {"gyro-1-circ", "gyro-modulus", "pendulum-vanishes", "same-course-pendulum", "same-course-gyro",
+                        "reversal-state-pendulum", "reversal-state-gyro", "reversal-beta-max"}) {
     EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
   }
   for (const char* n : {"pendulum-1-circ", "pendulum-4-circ", "pendulum-modulus", "pendulum-max-ratio"})
     EXPECT_FALSE(m[n].holds) << n;
+  // (5.23)'s gyros over four circulations: the order is 2, but the coefficient (158) is past the
+  // rule's 4 pi^2 — the error is 93% of theta at the paper's sqrt(kr)/omega = 0.1.  A finding
+  // since issue #16's rule (before it, the order alone passed it).
+  EXPECT_NEAR(*m["gyro-4-circ"].observed, 2.0, kClaimOrderTol);
+  EXPECT_FALSE(m["gyro-4-circ"].holds) << m["gyro-4-circ"].detail;
+  EXPECT_GT(m["gyro-4-circ"].ladder.front().second, 0.5);
   EXPECT_NEAR(*m["pendulum-1-circ"].observed, 0.0, 0.1);
   EXPECT_NEAR(*m["pendulum-max-ratio"].observed, std::numbers::pi, 0.01);
 }
@@ -207,8 +261,16 @@ TEST(Claims, Merkin) {
   }
   EXPECT_LE(*k["accel-2.9"].observed, 1e-12);
   auto f = claims_of("m3-first-order");
-  for (const char* n : {"R1/R2", "mu-dot", "tan-theta", "sin-theta", "cos-theta", "V-x", "V-y", "omega1", "w-zeta"})
+  // Each on its own scale: order 2 for the O(1) quantities, order 1 for the two that are
+  // themselves O(mu) (mu-dot, V-y), whose first-order forms are their leading terms.
+  for (const char* n : {"R1/R2", "tan-theta", "sin-theta", "cos-theta", "V-x", "omega1", "w-zeta", "w-x", "w-y"}) {
     EXPECT_NEAR(*f[n].observed, 2.0, kClaimOrderTol) << n;
+    EXPECT_TRUE(f[n].holds) << n << ": " << f[n].detail;
+  }
+  for (const char* n : {"mu-dot", "V-y", "w-x-3.9", "w-y-3.9", "w-z-3.9"}) {
+    EXPECT_NEAR(*f[n].observed, 1.0, kClaimOrderTol) << n;
+    EXPECT_TRUE(f[n].holds) << n << ": " << f[n].detail;
+  }
   EXPECT_FALSE(f["mu-range"].holds);  // e² = 0.0067385: the printed 0.00675 is rounded up
   auto d = claims_of("m1-deflection");
   EXPECT_TRUE(d["max-deflection"].holds);

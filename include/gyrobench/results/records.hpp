@@ -130,6 +130,11 @@ struct ClaimRecord {
   std::optional<double> observed_order, expected_order;
   std::string ladder_parameter;  // the small parameter's name
   std::vector<LadderPoint> ladder;
+  // A ladder judges one quantity on its own scale (its largest value over the statement's
+  // interval, at the finest rung); `bound` is the finest rung's bound on the error relative to
+  // it, and the observed order must be within order_tolerance of the expected one.
+  std::string quantity;
+  std::optional<double> scale, order_tolerance;
   // Otherwise the value compared with the printed one (or the residual of a check).
   std::optional<double> expected_value, computed_value;
   std::optional<double> bound;      // the judging bound where the claim states one

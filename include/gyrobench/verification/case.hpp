@@ -133,9 +133,14 @@ struct ClaimResult {
   std::optional<double> observed;                 // observed order, or the computed value
   std::vector<std::pair<double, double>> ladder;  // (small parameter, relative error)
   std::string ladder_parameter;                   // the small parameter's name
-  std::optional<double> bound;                    // the judging bound: order tolerance, or |computed - printed|
-  bool holds = false;                             // false: a finding
-  std::string detail;                             // the numbers in words
+  // A ladder: the quantity judged, its scale at the finest rung (its own largest value over the
+  // statement's interval), and the order tolerance; `bound` is then the finest rung's bound on
+  // the error relative to that scale (claim_ladder.hpp's rule).
+  std::string quantity;
+  std::optional<double> scale, order_tolerance;
+  std::optional<double> bound;  // the judging bound: a ladder's error bound, or |computed - printed|
+  bool holds = false;           // false: a finding
+  std::string detail;           // the numbers in words
   // For the papers' audit: where the claim is printed, what is printed, what gyrobench
   // computes, and the verdict.  Status: "confirmed", "deviates" (beyond the printed
   // rounding), "erratum" (misprint or wrong formula; `detail` gives the corrected form) or
