@@ -163,9 +163,19 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
     out.push_back(keep);
   }
   {
+    // Merkin works to first order in the flattening alpha = 1/296.3 (his premise: (2.11)-(2.14)
+    // keep first-order terms), where e^2 = 2 alpha - alpha^2 is 2 alpha = 0.0067499: the printed
+    // bound is that first-order value (to its digits); the exact e^2 is 0.0067385.
     const double mu_max = E0.e2;  // μ at the equator
-    out.push_back(number_claim("mu-range", src("§3"), "0 <= mu <= 0.00675 (mu = 0 at the pole)",
-                               "e^2 of (2.2) with 1/296.3", 0.00675, mu_max, 0.000005, ""));
+    const double alpha = 1 / 296.3, first = 2 * alpha;
+    ClaimResult c = number_claim(
+        "mu-range", src("§3"), "0 <= mu <= 0.00675 (mu = 0 at the pole)",
+        "e^2 = 2 alpha to first order in the flattening alpha = 1/296.3 (the paper's premise)", 0.00675, first,
+        0.000005, "",
+        fmt::format("to first order in the flattening (the paper's premise) e^2 = 2 alpha = {:.7f}, the printed "
+                    "0.00675; the exact e^2 = 2 alpha - alpha^2 of (2.2) is {:.7f}, {:.2f}% lower",
+                    first, mu_max, 100 * (first - mu_max) / first));
+    out.push_back(c);
   }
   return out;
 }

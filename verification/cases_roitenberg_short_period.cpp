@@ -6,6 +6,7 @@
 #include "ballistic_case.hpp"
 #include "case_registry.hpp"
 #include "claim_ladder.hpp"
+#include "gyrobench/reference/constants.hpp"
 #include "roitenberg_case_common.hpp"
 
 #include <fmt/format.h>
@@ -60,12 +61,63 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
         return LadderRung{std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95), b95};
       },
       "pi/2 - lambda", src("(9.5)-(9.6)")));
-  // (9.7)–(9.8): the one-gyro pendulum, same damping time: (9.8)/(9.6) = e exactly.
+  // (9.6) against the exact (7.38) at the aperiodic limit s = 2 sqrt(kr) (q = 0, where
+  // worst_case takes each constant's limit), as ν²/kr shrinks: B(7.38)/B(9.6) = 1 + (4 sin²λ −
+  // 1)/x + O(1/x²) at λ = π/2 (the expansion above), so (9.6)'s error is 3/x of B: order 1 in
+  // ν²/kr with the derived coefficient 3.  The quantity is B at the limit, its scale its exact
+  // value.
+  auto B_aperiodic = [](double x) {
+    const double root = std::sqrt(x);
+    return worst_case({2 * root, root, root, 1.0, 1.0}).B;
+  };
   {
-    const double x = x0, one = 2 * std::sqrt(x), four = 2 * std::sqrt(x) / std::numbers::e;
-    out.push_back(number_claim("ratio-e", src("(9.6)-(9.8)"),
-                               "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
-                               "(9.8) over (9.6)", 2.7, one / four, 0.05, "x"));
+    ClaimResult c = ladder_claim(
+        "9.6-vs-exact", "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
+        "(7.38) at s = 2 sqrt(kr), q = 0", 1.0, halving(1 / x0), "B",
+        [&](double e) {
+          const double x = 1 / e, B = B_aperiodic(x);
+          return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
+        },
+        "nu^2/kr", src("(9.6)"));
+    // The measured coefficient (the error over nu^2/kr at the finest rung) beside the derived 3,
+    // and (9.6)'s error over the paper's periods, 10-15 min (sqrt(kr) = 6-9 nu: kr/nu^2 = 36-81).
+    const auto& [xf, ef] = c.ladder.back();
+    const double e36 = std::abs(6 / std::numbers::e - B_aperiodic(36)) / B_aperiodic(36),
+                 e81 = std::abs(9 / std::numbers::e - B_aperiodic(81)) / B_aperiodic(81);
+    c.detail += fmt::format(
+        "; coefficient {:.3f} measured (error / (nu^2/kr) at the finest rung), 3 derived; over the paper's periods "
+        "(9.6) is {:.1f}% below (7.38) at kr = 36 nu^2 and {:.1f}% at 81 nu^2",
+        ef / xf, 100 * e36, 100 * e81);
+    out.push_back(c);
+  }
+  // (9.7)–(9.8): the one-gyro pendulum with the same damping time, s1 = sqrt(kr): its worst case
+  // is 2 (ν² + s1²)/(ν s1) v_m/sqrt(gR) (9.7), the four-gyro vertical's 2 B v_m/sqrt(gR) with B
+  // of (7.38) at the aperiodic limit (exact, not (9.6)).  Their ratio is e only in the limit
+  // kr/ν² → ∞ ((9.8) over (9.6) is e by construction): measured from the exact coefficients
+  // over the paper's periods, kr/ν² = 36–81.
+  {
+    auto ratio = [&](double x) { return ((1 + x) / std::sqrt(x)) / B_aperiodic(x); };
+    const double r36 = ratio(36), r81 = ratio(81);
+    const double worst = std::abs(r36 - 2.7) > std::abs(r81 - 2.7) ? r36 : r81;
+    out.push_back(number_claim(
+        "ratio-e", src("(9.6)-(9.8)"), "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
+        "(9.7) over (7.38) at the aperiodic limit, kr/nu^2 = 36-81 (periods 14.1-9.4 min)", 2.7, worst, 0.05, "x",
+        fmt::format("exact coefficients: {:.3f} at kr = 36 nu^2, {:.3f} at 81 nu^2 (e = {:.3f} is the limit as kr/nu^2 "
+                    "-> inf; (9.8)/(9.6) equals it by construction)",
+                    r36, r81, std::numbers::e)));
+  }
+  // The paper's range of periods: "periods of 10-15 min <-> sqrt(kr) = 6 nu - 9 nu" (§9), with
+  // 2 pi/nu = 84.4 min the Schuler period: sqrt(kr)/nu = 84.4 min / T.  Printed to the unit.
+  {
+    const double schuler_min = 2 * std::numbers::pi / std::sqrt(constants::roitenberg_g / constants::roitenberg_R) / 60;
+    out.push_back(number_claim("period-15-min", src("§9"), "a free period of 15 min is sqrt(kr) = 6 nu",
+                               "sqrt(kr)/nu = (2 pi/nu)/T", 6.0, schuler_min / 15, 0.5, " nu"));
+    out.push_back(number_claim(
+        "period-10-min", src("§9"), "a free period of 10 min is sqrt(kr) = 9 nu", "sqrt(kr)/nu = (2 pi/nu)/T", 9.0,
+        schuler_min / 10, 0.5, " nu",
+        fmt::format("10 min is {:.2f} nu; 9 nu is a period of {:.2f} min", schuler_min / 10, schuler_min / 9)));
+  }
+  {
     // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
     out.push_back(ladder_claim(
         "one-gyro-approx", "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum", "the exact (9.7)", 1.0,

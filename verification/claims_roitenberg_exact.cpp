@@ -154,7 +154,7 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
   std::mt19937 rng(515);
   PortableUniform u(0.002, 0.1);
   double poly = 0, hur = 0;
-  bool s0_zero = true;
+  bool s0_zero = true, premise = true, same_sign = true;
   for (int i = 0; i < 50; ++i) {
     VerticalParams q = p;
     q.k = u(rng);
@@ -171,6 +171,10 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     }
     const double h = hurwitz_expression(a), c = hurwitz_closed_form(q.s, q.k * q.r, ww);
     hur = std::max(hur, std::abs(h - c) / c);
+    // The paper's premise for (5.18): every coefficient of (5.15) positive (which needs s > 0).
+    // Under it the printed condition kr(4 omega^2 + s^2) > 0 has the sign of (5.17) itself.
+    for (double coef : a) premise = premise && coef > 0;
+    same_sign = same_sign && ((h > 0) == (q.k * q.r * (4 * ww * ww + q.s * q.s) > 0));
     s0_zero = s0_zero && hurwitz_expression(characteristic_polynomial(0.0, q.k * q.r, ww)) == 0.0;
   }
   out.push_back(check_claim("characteristic-polynomial", src("(5.15)"),
@@ -182,18 +186,22 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     c.name = "hurwitz";
     c.source = src("(5.17)-(5.18)");
     c.statement = "(5.18): the Hurwitz condition is kr(4 omega^2 + s^2) > 0, true for any parameters";
-    c.truth = "(5.17) evaluated on (5.15), 50 random parameter sets";
+    c.truth =
+        "(5.17) evaluated on (5.15), 50 random parameter sets; premise (the paper's): every coefficient of "
+        "(5.15) positive, i.e. s > 0";
     c.printed = "kr(4 omega^2 + s^2) > 0";
-    c.computed = "4 s^2 kr (4 omega^2 + s^2), = 0 for s = 0";
+    c.computed = "(5.17) = 4 s^2 kr (4 omega^2 + s^2): the same sign for s > 0; = 0 for s = 0";
     c.observed = hur;
-    c.holds = false;
-    c.status = "deviates";
-    std::string buf;
-    buf = fmt::format(
-        "(5.17) = 4 s^2 kr(4 omega^2 + s^2) to {:.1e}; the factor s^2 is dropped, so for s = 0 the "
-        "expression is 0 ({}): marginal, not asymptotic, stability",
-        hur, s0_zero ? "exactly, all 50 sets" : "not always");
-    c.detail = buf;
+    c.bound = 1e-12;
+    // Judged under the paper's premise: with every coefficient positive the factor 4 s^2 > 0 can
+    // be dropped, and (5.18) is the condition.  Outside it (s = 0) the expression vanishes.
+    c.holds = premise && same_sign && hur <= 1e-12;
+    c.status = c.holds ? "confirmed" : "deviates";
+    c.detail = fmt::format(
+        "under the paper's premise (every coefficient of (5.15) positive: s > 0, all 50 sets {}), (5.17) = 4 s^2 "
+        "kr(4 omega^2 + s^2) to {:.1e} and has the printed condition's sign on every set; the factor 4 s^2 is "
+        "dropped, so outside the premise, at s = 0, (5.17) is 0 ({}): marginal, not asymptotic, stability",
+        premise ? "do" : "do not", hur, s0_zero ? "exactly, all 50 sets" : "not always");
     out.push_back(c);
   }
   if (w * w != kr) {

@@ -193,7 +193,12 @@ TEST(Claims, ErrataAreConfirmedByTheModel) {
   EXPECT_EQ(claims_of("r5-acceleration")["formula-5.5"].status, "confirmed");
   EXPECT_EQ(claims_of("r5-circulation")["formula-5.20"].status, "confirmed");
   EXPECT_EQ(claims_of("r5-circulation")["characteristic-polynomial"].status, "confirmed");
-  EXPECT_EQ(claims_of("r5-circulation")["hurwitz"].status, "deviates");
+  // (5.18) under the paper's premise (every coefficient of (5.15) positive, s > 0): confirmed
+  // since issue #16; its detail keeps the s = 0 case, outside the premise, where (5.17) is 0.
+  const ClaimResult h = claims_of("r5-circulation")["hurwitz"];
+  EXPECT_EQ(h.status, "confirmed") << h.detail;
+  EXPECT_NE(h.detail.find("premise"), std::string::npos);
+  EXPECT_NE(h.detail.find("at s = 0, (5.17) is 0 (exactly"), std::string::npos) << h.detail;
   EXPECT_EQ(claims_of("r6-schuler")["schuler-period"].status, "confirmed");
 }
 
@@ -246,9 +251,19 @@ TEST(Claims, BallisticSimulations) {
 // kr = 36ν², s = 1.4 sqrt(kr)); the aperiodic limit (9.5) at order 2; the ratio e.
 TEST(Claims, ShortPeriod) {
   auto m = claims_of("r9-short-period");
-  for (const char* n : {"B1-short-period", "aperiodic-limit", "ratio-e", "one-gyro-approx"})
+  for (const char* n : {"B1-short-period", "aperiodic-limit", "9.6-vs-exact", "one-gyro-approx", "period-15-min"})
     EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
   EXPECT_NEAR(m["B1-short-period"].ladder.front().second, 0.96 / 36, 0.002);
+  // (9.6) against the exact (7.38) at the aperiodic limit: error 3 nu^2/kr of B (derived), the
+  // measured coefficient within 2% of it at the finest rung (the O(1/x^2) term: 3/576 of it).
+  const ClaimResult& c96 = m["9.6-vs-exact"];
+  EXPECT_NEAR(c96.ladder.back().second / c96.ladder.back().first, 3.0, 0.06) << c96.detail;
+  // The ratio e from the exact coefficients over the paper's periods is 2.575-2.653, not 2.7:
+  // a finding (e is the limit as kr/nu^2 -> inf); 10 min is 8.44 nu, not 9 nu.
+  EXPECT_FALSE(m["ratio-e"].holds) << m["ratio-e"].detail;
+  EXPECT_NEAR(*m["ratio-e"].observed, 2.575, 0.002);
+  EXPECT_FALSE(m["period-10-min"].holds);
+  EXPECT_NEAR(*m["period-10-min"].observed, 8.44, 0.005);
 }
 
 // Merkin: (2.8)-(2.10) against the twice-differentiated inertial position (to rounding), the
@@ -271,7 +286,11 @@ TEST(Claims, Merkin) {
     EXPECT_NEAR(*f[n].observed, 1.0, kClaimOrderTol) << n;
     EXPECT_TRUE(f[n].holds) << n << ": " << f[n].detail;
   }
-  EXPECT_FALSE(f["mu-range"].holds);  // e² = 0.0067385: the printed 0.00675 is rounded up
+  // 0.00675 is e² to first order in the flattening (2/296.3 = 0.0067499), the paper's premise;
+  // the exact e² = 0.0067385 is in the detail.
+  EXPECT_TRUE(f["mu-range"].holds) << f["mu-range"].detail;
+  EXPECT_NEAR(*f["mu-range"].observed, 2 / 296.3, 1e-15);
+  EXPECT_NE(f["mu-range"].detail.find("0.0067385"), std::string::npos) << f["mu-range"].detail;
   auto d = claims_of("m1-deflection");
   EXPECT_TRUE(d["max-deflection"].holds);
   EXPECT_NEAR(*d["max-deflection"].observed, 5.943, 0.001);
