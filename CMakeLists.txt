@@ -179,6 +179,7 @@ add_library(gyro_verification
   verification/cases_merkin_ishlinsky.cpp
   verification/metrics.cpp
   verification/verify.cpp
+  verification/unmeasured_claims.cpp
   verification/verify_run.cpp
   verification/work_precision.cpp
   verification/reference_solvers.cpp)

@@ -256,7 +256,8 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   }
   d.h(2, "Contents");
   {
-    std::vector<std::string> items = {"The papers' errors found", "The papers audited", "Cases"};
+    std::vector<std::string> items = {"The papers' errors found", "The papers' statements not measured",
+                                      "The papers audited", "Cases"};
     if (bench) items.push_back("Work against time (benchmarks)");
     for (const SweepDocument& design : designs) items.push_back("Design sweep: " + design.case_id);
     items.push_back("Environment");
@@ -273,6 +274,16 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
         if (!c->source.empty() && (c->status == "erratum" || c->status == "deviates"))
           rows.push_back({c->source, c->statement, c->printed, c->computed, c->status, c->detail});
     d.table({"source", "statement", "printed", "gyrobench", "status", "numbers"}, rows);
+  }
+  d.h(2, "The papers' statements not measured");
+  d.p("Statements of the papers that gyrobench does not measure yet, each with the reason (status \"not measured\", "
+      "verdict not applicable; also in paper_audit.csv).");
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& s : sections)
+      for (const ClaimRecord* c : s.claims)
+        if (c->status == "not measured") rows.push_back({c->source, s.info->id, c->statement, c->detail});
+    d.table({"source", "case", "statement", "why not"}, rows);
   }
   d.h(2, "The papers audited");
   d.p("Every number and claim the papers print that the cases cover: printed value, computed value, relative "
@@ -291,8 +302,10 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   d.p("Pass rules (verification/verify.hpp): expm rel linf <= 1e-12; adaptive rel linf <= max(100 rtol, 2 sqrt(N) rtol "
       "steps) at rtol 1e-10 (the sum of the local errors over the accepted steps), error falling with rtol over "
       "1e-4..1e-12 (slope >= 0.5), dense output at 100 points within the same bound; fixed-step observed order "
-      "= declared +- 0.15. Claims: a ladder claim holds when the observed order (three finest rungs) is within 0.2 of "
-      "the expected one; a printed number holds within its printed rounding; a claim that does not hold is a finding.");
+      "= declared +- 0.15. Claims: a ladder claim judges one quantity on its own scale (its largest value over the "
+      "statement's interval) and holds when the observed order (three finest rungs) is within 0.2 of the expected "
+      "one and the error at the finest rung x is at most min(0.1, 4 pi^2 x^p) of that scale; a printed number holds "
+      "within its printed rounding; a claim that does not hold is a finding.");
   for (const auto& s : sections) {
     const CaseRecord& info = *s.info;
     d.h(3, info.id + " — " + info.title);

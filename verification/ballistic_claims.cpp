@@ -73,6 +73,143 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   return out;
 }
 
+// ---- §8: the formulas' own statements -----------------------------------------------------------
+std::vector<ClaimResult> section8_claims(const Setup& s) {
+  std::vector<ClaimResult> out;
+  const Ballistic& bp = s.bp;
+  const WorstCase& wc = s.wc;
+  // (8.1) prints exp(+s t/2); (8.2), (8.4) and the impulse response of (7.16), the kernel of the
+  // Duhamel solution (7.19), decay as exp(-s t/2).  Measured: |kernel_W| against A e^{-st/2}
+  // |cos(qt + eps)| over two free periods (the paper says (8.1) is exact for an instantaneous
+  // manoeuvre), and the printed form's factor at the end.
+  {
+    const double T = 4 * std::numbers::pi / wc.q;
+    double dev = 0, size = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = T * i / 400;
+      const double corrected = wc.A * std::exp(-0.5 * bp.s * t) * std::abs(std::cos(wc.q * t + wc.eps));
+      dev = std::max(dev, std::abs(std::abs(kernel_W(bp, t)) - corrected));
+      size = std::max(size, std::abs(kernel_W(bp, t)));
+    }
+    ClaimResult c;
+    c.name = "8.1-exponent";
+    c.source = src("(8.1)");
+    c.statement = "(8.1): W(t) = -A exp(s t/2) cos(qt + eps) times the velocity change";
+    c.truth = "the impulse response of (7.16) (the kernel of (7.19)) over two free periods";
+    c.printed = "exp(+s t/2)";
+    c.computed = "exp(-s t/2), as (8.2) and (8.4) have it";
+    c.observed = dev / size;
+    c.bound = 1e-12;
+    c.holds = false;
+    c.status = dev / size <= 1e-12 ? "erratum" : "deviates";
+    c.detail = fmt::format(
+        "with exp(-s t/2) the kernel is matched to {:.1e} of its size; the printed exp(+s t/2) is e^(s t) = {:.3g} "
+        "times too large after two free periods",
+        dev / size, std::exp(bp.s * T));
+    out.push_back(c);
+  }
+  // (8.10): sin(lambda + eps) = (kr - nu^2)/(A g sqrt(kr)), cos(lambda + eps) = -(kr + nu^2)/(A g sqrt(kr))
+  // (s/2q), and "for kr > nu^2 the angle lambda + eps lies in the second quadrant" — over the
+  // Table 1 plane s/nu in [0.3, 3], kr/nu^2 from past 1 (and past s^2/4) to 6.
+  {
+    double formula = 0, outside = 0;
+    int points = 0, second = 0;
+    for (int i = 0; i <= 27; ++i)
+      for (int j = 1; j <= 25; ++j) {
+        const double sn = 0.3 + 0.1 * i,
+                     x = std::max(1.0, 0.25 * sn * sn) + (6.0 - std::max(1.0, 0.25 * sn * sn)) * j / 25;
+        if (x <= 0.25 * sn * sn * (1 + 1e-9)) continue;
+        Ballistic b = bp;
+        b.s = sn * bp.nu;
+        b.r = x * bp.nu * bp.nu / b.k;
+        const WorstCase w = worst_case(b);
+        const double kr = b.k * b.r, nu2 = bp.nu * bp.nu, rk = std::sqrt(kr);
+        const double le = w.lambda + w.eps;
+        const double s810 = (kr - nu2) / (w.A * b.g * rk), c810 = -(kr + nu2) / (w.A * b.g * rk) * (b.s / (2 * w.q));
+        formula = std::max({formula, std::abs(std::sin(le) - s810), std::abs(std::cos(le) - c810)});
+        ++points;
+        const bool in_second = std::sin(le) > 0 && std::cos(le) < 0;
+        second += in_second;
+        if (!in_second) outside = std::max(outside, x);
+      }
+    ClaimResult c =
+        check_claim("8.10-second-quadrant", src("(8.10)"),
+                    "(8.10) gives sin and cos of lambda + eps; for kr > nu^2 the angle lies in the second quadrant",
+                    fmt::format("(7.20), (7.23) at {} points of s/nu in [0.3, 3], kr/nu^2 in (1, 6]", points), "(8.10)",
+                    formula, 1e-12,
+                    fmt::format("(8.10) to {:.1e}; lambda + eps in the second quadrant at {} of {} points", formula,
+                                second, points));
+    c.detail = c.computed;
+    c.computed = fmt::format("(8.10) to {:.1e}; second quadrant at {} of {} points", formula, second, points);
+    if (second != points) {
+      c.holds = false;
+      c.status = "deviates";
+    }
+    out.push_back(c);
+  }
+  // (8.12) -> (8.13): "after substituting A cos lambda from (7.37)" — A cos lambda is (7.36)
+  // ((7.37) is W_m(inf) = 2B v_m/sqrt(gR)).  Measured: A cos lambda from (7.20), (7.23) against
+  // (7.36); the reference is the misprint.
+  {
+    const double from_720 = wc.A * std::cos(wc.lambda), d = std::abs(from_720 - wc.A_cos_lambda_736) / from_720;
+    ClaimResult c =
+        check_claim("8.13-reference", src("(8.12)-(8.13)"), "(8.13) follows from (8.12) with A cos lambda from (7.37)",
+                    "A cos lambda of (7.20), (7.23) against (7.36)", "A cos lambda from (7.37)", d, 1e-12, "");
+    c.holds = false;
+    c.status = d <= 1e-12 ? "erratum" : "deviates";
+    c.computed = "A cos lambda from (7.36)";
+    c.detail = fmt::format("A cos lambda = (7.36) to {:.1e}; (7.37) is W_m(inf) = 2B v_m/sqrt(gR): read (7.36)", d);
+    out.push_back(c);
+  }
+  // (8.15): "the accumulation factor 1/(1 - D) is the larger the weaker the radial correction,
+  // i.e. the smaller s": D = exp(-pi s/(2q)), q = sqrt(kr - s^2/4), at fixed kr on 200 values of s
+  // from 0.01 sqrt(kr) to the aperiodic limit 2 sqrt(kr), for kr/nu^2 = 0.5, 2, 6.
+  {
+    int pairs = 0, decreasing = 0;
+    double at_small = 0;
+    for (double x : {0.5, 2.0, 6.0}) {
+      double prev = INFINITY;
+      for (int i = 0; i < 200; ++i) {
+        const double sn = std::sqrt(x) * (0.01 + 1.98 * i / 199.0);  // s/nu up to 1.99 sqrt(kr)/nu
+        Ballistic b = bp;
+        b.s = sn * bp.nu;
+        b.r = x * bp.nu * bp.nu / b.k;
+        const double f = 1 / (1 - worst_case(b).D);
+        if (i == 0 && x == 2.0) at_small = f;
+        if (i > 0) {
+          ++pairs;
+          decreasing += f < prev;
+        }
+        prev = f;
+      }
+    }
+    ClaimResult c = check_claim("accumulation-grows", src("(8.15)"),
+                                "the accumulation factor 1/(1 - D) grows as s falls (weaker radial correction)",
+                                "(7.34) at fixed kr = 0.5, 2, 6 nu^2, 200 values of s each", "grows as s falls",
+                                static_cast<double>(pairs - decreasing), 0.0,
+                                fmt::format("falls with s at {} of {} steps; at s = 0.01 sqrt(kr), kr = 2 nu^2: {:.1f}",
+                                            decreasing, pairs, at_small));
+    c.detail = c.computed;
+    out.push_back(c);
+  }
+  // "exp(pi) = 23.14" (the damping time's definition, §7 example).
+  out.push_back(
+      number_claim("e-pi", src("§7"), "exp(pi) = 23.14", "std::exp(pi)", 23.14, std::exp(std::numbers::pi), 0.005, ""));
+  // Bulgakov's one-gyro pendulum: s = 0.866 nu and tau_s = pi/s = 48 min 44 s.  With 1/nu =
+  // sqrt(R/g) = sqrt(gR)/g: pi/(0.866 nu); the printed s has 3 digits, so tau_s is known to
+  // 0.0005/0.866 of itself (1.7 s), plus the printed second.
+  {
+    const double tau = std::numbers::pi / (0.866 * bp.nu), printed = 48 * 60 + 44;
+    const double tol = tau * 0.0005 / 0.866 + 0.5;
+    out.push_back(number_claim("bulgakov-tau", src("§7"), "Bulgakov's s = 0.866 nu gives tau_s = pi/s = 48 min 44 s",
+                               "pi/(0.866 nu), 1/nu = sqrt(gR)/g", printed, tau, tol, " s",
+                               fmt::format("pi/(0.866 nu) = {:.1f} s = 48 min {:.1f} s; the printed s's rounding "
+                                           "(+-0.0005) moves it by +-{:.1f} s",
+                                           tau, tau - 48 * 60, tau * 0.0005 / 0.866)));
+  }
+  return out;
+}
+
 // ---- the bound: no admissible manoeuvre exceeds W_m(∞) ---------------------------------------
 // max_t |W(t)| by the Duhamel sum (7.19) (verified against every solver in this case) at the
 // legs' ends and on a grid between them.

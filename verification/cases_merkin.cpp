@@ -162,6 +162,31 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
         fmt::format(" (the latitude furthest from order {:.0f} of 10, 40, 70 deg: {:.0f} deg)", expected, worst_phi);
     out.push_back(keep);
   }
+  // (2.13)'s w*_xi = V_xi' - V_xi V_eta tg phi/R1 and w*_eta = V_eta' + V*_xi^2 tg phi/R1 ("to first
+  // order in mu"): with V_xi = v_E + R1 U cos phi, V_xi' = v_E' - U v_N sin phi by (2.4), and
+  // V*_xi^2 of (2.11), both are (2.10) exactly — no mu term is dropped.  Measured against (2.10) at
+  // three latitudes on the ellipsoid itself, relative to |w*| (the horizontal specific force).
+  {
+    double worst = 0;
+    for (double lat : {10.0, 40.0, 70.0}) {
+      Motion mm = m;
+      mm.phi = lat * deg;
+      const double r1 = R1(E0, mm.phi), r2 = R2(E0, mm.phi), t = std::tan(mm.phi);
+      const double Vxi = mm.vE + r1 * E0.U * std::cos(mm.phi), Veta = mm.vN;
+      const double Vxi_dot = mm.vE_dot + E0.U * dR1cos_dphi(E0, mm.phi) * mm.vN / r2;
+      const double Vstar2 = mm.vE * mm.vE + 2 * r1 * mm.vE * E0.U * std::cos(mm.phi);
+      const Vec3 w = accel_star_210(E0, mm);
+      const double size = std::hypot(w[0], w[1]);
+      worst = std::max({worst, std::abs(Vxi_dot - Vxi * Veta * t / r1 - w[0]) / size,
+                        std::abs(mm.vN_dot + Vstar2 * t / r1 - w[1]) / size});
+    }
+    ClaimResult c =
+        check_claim("w-xi-eta-2.13", src("(2.13)"), "(2.13): w*_xi and w*_eta to first order in mu (in terms of V)",
+                    "(2.10) on the ellipsoid at 10, 40, 70 deg", "first order in mu", worst, 1e-12,
+                    fmt::format("equal to (2.10) to {:.1e}: exact, not only to first order", worst));
+    c.detail = c.computed;
+    out.push_back(c);
+  }
   {
     // Merkin works to first order in the flattening alpha = 1/296.3 (his premise: (2.11)-(2.14)
     // keep first-order terms), where e^2 = 2 alpha - alpha^2 is 2 alpha = 0.0067499: the printed
@@ -213,6 +238,22 @@ std::vector<ClaimResult> deflection_claims(const ParamMap&) {
                           deflection_exact(F, 45 * deg)};
       },
       "U^2 R1/g", src("(1.6)")));
+  // §1: an accelerometer in the pseudo-horizontal plane (perpendicular to the attraction F), at
+  // rest on the Earth, reads (1/2) R1 U^2 sin 2 phi.  At rest its specific force is -gravity (g
+  // along the true vertical), so it reads g sin nu with nu the exact angle between gravity and
+  // attraction; the printed reading is g times (1.6)'s nu: first order in U^2 R1/g, as (1.6).
+  out.push_back(ladder_claim(
+      "accelerometer", "§1: at rest an accelerometer in the pseudo-horizontal plane reads (1/2) R1 U^2 sin 2 phi",
+      "g sin nu, nu the exact angle between gravity and attraction", 1.0, halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+      "the reading",
+      // The reading itself: its scale is the exact reading.
+      [&](double eps) {
+        Ellipsoid F = E;
+        F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+        const double exact = F.g * std::sin(deflection_exact(F, 45 * deg));
+        return LadderRung{std::abs(0.5 * R1(F, 45 * deg) * F.U * F.U * std::sin(90 * deg) - exact), exact};
+      },
+      "U^2 R1/g", src("§1")));
   return out;
 }
 

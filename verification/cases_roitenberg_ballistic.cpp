@@ -145,6 +145,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     out.push_back(c);
   }
   for (auto& c : single_change_claims(s0)) out.push_back(std::move(c));
+  for (auto& c : section8_claims(s0)) out.push_back(std::move(c));
   out.push_back(bound_claim(s0, static_cast<unsigned>(v.at("seed"))));
   out.push_back(duhamel_smooth_claim(s0, static_cast<unsigned>(v.at("seed"))));
   out.push_back(track_geographic_claim(s0, static_cast<unsigned>(v.at("seed"))));

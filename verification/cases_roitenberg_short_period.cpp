@@ -106,6 +106,32 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
                     "-> inf; (9.8)/(9.6) equals it by construction)",
                     r36, r81, std::numbers::e)));
   }
+  // "Comparing (9.6) with (9.3), W_m(inf) is least at lambda = pi/2 against lambda < pi/2": at the
+  // case's kr, on 400 values of lambda in (0, pi/2] — with (9.4) (the paper's approximation, where
+  // the statement is made) and with the exact (7.38) at s = 2 sqrt(kr) sin lambda.
+  {
+    const int n = 400;
+    double b_end = 0, b_min = INFINITY, lam_min = 0, e_end = 0, e_min = INFINITY, elam_min = 0;
+    for (int i = 1; i <= n; ++i) {
+      const double l = std::numbers::pi / 2 * i / n, root = std::sqrt(x0);
+      const double b = i == n ? root / std::numbers::e : B1_of(x0, l);  // (9.5) at the limit itself
+      const double ex = worst_case({2 * root * std::sin(l), root, root, 1.0, 1.0}).B;
+      if (b < b_min) b_min = b, lam_min = l;
+      if (ex < e_min) e_min = ex, elam_min = l;
+      if (i == n) b_end = b, e_end = ex;
+    }
+    const double deg = 180 / std::numbers::pi;
+    ClaimResult c = check_claim(
+        "least-at-pi-2", src("(9.3)-(9.6)"),
+        "W_m(inf) is least at lambda = pi/2 (the aperiodic limit), against lambda < pi/2",
+        fmt::format("(9.4) and the exact (7.38) at kr = {:.0f} nu^2 on {} values of lambda in (0, 90] deg", x0, n),
+        "least at lambda = 90 deg", (b_end - b_min) / b_min, 0.0,
+        fmt::format("(9.4): least at lambda = {:.2f} deg (B1 = {:.4f}); exact (7.38): least at {:.2f} deg (B = {:.4f}, "
+                    "{:.4f} at 90 deg)",
+                    lam_min * deg, b_min, elam_min * deg, e_min, e_end));
+    c.detail = c.computed;
+    out.push_back(c);
+  }
   // The paper's range of periods: "periods of 10-15 min <-> sqrt(kr) = 6 nu - 9 nu" (§9), with
   // 2 pi/nu = 84.4 min the Schuler period: sqrt(kr)/nu = 84.4 min / T.  Printed to the unit.
   {

@@ -1,5 +1,7 @@
 #include "gyrobench/verification/verify.hpp"
 
+#include "unmeasured_claims.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -86,7 +88,7 @@ ClaimRecord claim_record(const std::string& case_id, const ClaimResult& cl) {
   r.computed = cl.computed;
   r.rel_diff = cl.rel_diff;
   r.status = cl.status;
-  r.verdict = cl.holds ? Verdict::pass : Verdict::finding;
+  r.verdict = cl.status == kNotMeasured ? Verdict::not_applicable : cl.holds ? Verdict::pass : Verdict::finding;
   r.detail = cl.detail;
   r.bound = cl.bound;
   if (!cl.ladder.empty()) {  // a ladder claim: expected and observed are orders
@@ -109,6 +111,7 @@ VerifyDocument verify_claims(const Case& c, const ParamMap& overrides) {
   std::vector<ClaimResult> claims;
   try {
     claims = c.claims(resolve_params(c, overrides));
+    for (ClaimResult& u : unmeasured_claims(c.info().id)) claims.push_back(std::move(u));
   } catch (const CaseInputError&) {
     throw;  // bad input is the caller's
   } catch (const std::exception& e) {

@@ -315,3 +315,42 @@ TEST(Claims, Gyroframe) {
   EXPECT_TRUE(i["equilibrium-holds"].holds);
   EXPECT_TRUE(i["pseudo-horizon-moving"].holds) << i["pseudo-horizon-moving"].detail;
 }
+
+// Round 2 of the papers (issue #16): §8's formulas, the accumulation factor, e^pi and Bulgakov's
+// damping time; §9's least value at lambda = pi/2; Merkin's accelerometer and (2.13).
+TEST(Claims, PapersRoundTwo) {
+  auto r7 = claims_of("r7-worst-case");
+  // (8.1) prints exp(+st/2): the impulse response is matched by exp(-st/2) to rounding.
+  EXPECT_EQ(r7["8.1-exponent"].status, "erratum") << r7["8.1-exponent"].detail;
+  EXPECT_LE(*r7["8.1-exponent"].observed, 1e-12);
+  EXPECT_EQ(r7["8.13-reference"].status, "erratum");
+  for (const char* n : {"8.10-second-quadrant", "accumulation-grows", "e-pi", "bulgakov-tau"})
+    EXPECT_TRUE(r7[n].holds) << n << ": " << r7[n].detail;
+  EXPECT_LE(*r7["8.10-second-quadrant"].observed, 1e-12);
+  EXPECT_NE(r7["8.10-second-quadrant"].detail.find("700 of 700"), std::string::npos)
+      << r7["8.10-second-quadrant"].detail;
+  auto r9 = claims_of("r9-short-period");
+  EXPECT_TRUE(r9["least-at-pi-2"].holds) << r9["least-at-pi-2"].detail;
+  auto m1 = claims_of("m1-deflection");
+  EXPECT_TRUE(m1["accelerometer"].holds) << m1["accelerometer"].detail;
+  EXPECT_NEAR(*m1["accelerometer"].observed, 1.0, kClaimOrderTol);
+  auto m3 = claims_of("m3-first-order");
+  EXPECT_TRUE(m3["w-xi-eta-2.13"].holds) << m3["w-xi-eta-2.13"].detail;
+}
+
+// The statements not measured are in the audit with their reasons: each names a built-in case,
+// has a reason, and verify reports it as not applicable — never a pass, never a finding.
+TEST(Claims, UnmeasuredStatementsCarryTheirReasons) {
+  int total = 0;
+  for (const auto& c : case_list()) {
+    const VerifyDocument doc = verify_claims(*c);
+    for (const auto& r : doc.claims) {
+      if (r.status != "not measured") continue;
+      ++total;
+      EXPECT_EQ(r.verdict, Verdict::not_applicable) << r.case_id << " " << r.claim;
+      EXPECT_GT(r.detail.size(), 40u) << r.case_id << " " << r.claim;
+      EXPECT_FALSE(r.source.empty()) << r.claim;
+    }
+  }
+  EXPECT_EQ(total, 17);  // the table in unmeasured_claims.cpp: a name with no case would not show here
+}

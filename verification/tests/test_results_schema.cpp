@@ -208,7 +208,12 @@ TEST(ResultsSchema, VerifyJsonIsTheSchema) {
   }
   for (const auto& c : d.claims) {
     EXPECT_FALSE(c.claim.empty());
-    EXPECT_TRUE(c.verdict == Verdict::pass || c.verdict == Verdict::finding) << c.claim;
+    // A claim holds (pass) or is a finding; a statement listed with its reason instead of
+    // measured (status "not measured") is not applicable.
+    if (c.status == "not measured")
+      EXPECT_EQ(c.verdict, Verdict::not_applicable) << c.claim;
+    else
+      EXPECT_TRUE(c.verdict == Verdict::pass || c.verdict == Verdict::finding) << c.claim;
     if (!c.ladder.empty()) {
       EXPECT_TRUE(c.expected_order.has_value()) << c.claim;
     }

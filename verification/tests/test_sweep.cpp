@@ -211,7 +211,9 @@ TEST(Sweep, ShardsHoldEverySampleOnceAndResume) {
   const auto la = sample_lines(a);
   EXPECT_EQ(la.size(), 600u);
   EXPECT_EQ(la, sample_lines(b));
-  // Cut b: drop every rank's last two block records and tear the last lines.
+  // Cut b: drop the last two block records of every rank that has three or more (the share-out
+  // is dynamic: on a busy machine a rank may have run few blocks, or none) and tear the last lines.
+  int cut = 0;
   for (const auto& e : fs::directory_iterator(b)) {
     const std::string n = e.path().filename().string();
     if (n.rfind("blocks-", 0) != 0) continue;
@@ -219,11 +221,13 @@ TEST(Sweep, ShardsHoldEverySampleOnceAndResume) {
     std::vector<std::string> lines;
     for (std::string l; std::getline(in, l);) lines.push_back(l);
     in.close();
-    ASSERT_GE(lines.size(), 3u);
+    if (lines.size() < 3) continue;
+    ++cut;
     std::ofstream out(e.path(), std::ios::trunc);
     for (std::size_t i = 0; i + 2 < lines.size(); ++i) out << lines[i] << '\n';
     out << lines[lines.size() - 2].substr(0, 20);  // torn
   }
+  ASSERT_GE(cut, 1);  // 86 blocks over 3 ranks: one rank ran at least 29
   for (const auto& e : fs::directory_iterator(b))
     if (e.path().filename().string().rfind("samples-", 0) == 0) std::ofstream(e.path(), std::ios::app) << "{\"ind";
   // Resumed on 2 ranks (not the 3 that wrote it).
