@@ -1,5 +1,5 @@
 // A small thread pool for embarrassingly parallel sweeps: job(i) for i in [0, n) on `threads`
-// std::threads that take indices from an atomic counter.  Results are meant to be stored at
+// std::threads that take indices from a counter.  Results are meant to be stored at
 // their index, so that a reduction in index order gives the same numbers whatever the thread
 // count.  The calling thread sleeps while it waits (progress on a terminal every 200 ms).
 #pragma once
@@ -17,41 +17,6 @@
 #include <vector>
 
 namespace gyro {
-
-// Runs job(i) for i in [0, n) on `threads` workers; shows progress on a terminal.
-template <class Job>
-void parallel_for(std::size_t n, int threads, const char* what, Job&& job, bool progress = true) {
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex m;
-  std::condition_variable finished;
-  std::string error;
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      try {
-        job(i);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(m);
-        if (error.empty()) error = e.what();
-      }
-      if (++done == n) {
-        std::lock_guard<std::mutex> lock(m);
-        finished.notify_all();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  const bool tty = progress && isatty(fileno(stderr));
-  {
-    std::unique_lock<std::mutex> lock(m);
-    // Wake at the end, or every 200 ms to show progress on a terminal.
-    while (!finished.wait_for(lock, std::chrono::milliseconds(200), [&] { return done.load() == n; }))
-      if (tty) std::fprintf(stderr, "\r%s: %zu/%zu\033[K", what, done.load(), n);
-  }
-  for (auto& th : pool) th.join();
-  if (tty) std::fprintf(stderr, "\r\033[K");
-  if (!error.empty()) throw std::runtime_error(error);
-}
 
 // Runs job(t) for every ticket t = next() below n, on `threads` workers that draw tickets until
 // one is n or more: `next` may be shared with other processes (a sweep's ranks draw from one
@@ -102,6 +67,16 @@ void parallel_drain(long n, int threads, const char* what, Next&& next, Job&& jo
   for (auto& th : pool) th.join();
   if (tty) std::fprintf(stderr, "\r\033[K");
   if (!error.empty()) throw std::runtime_error(error);
+}
+
+// Runs job(i) for i in [0, n) on `threads` workers that take the indices from a counter;
+// shows progress on a terminal.
+template <class Job>
+void parallel_for(std::size_t n, int threads, const char* what, Job&& job, bool progress = true) {
+  long next = 0;  // drawn under parallel_drain's lock
+  parallel_drain(
+      static_cast<long>(n), threads, what, [&next] { return next++; },
+      [&job](long i) { job(static_cast<std::size_t>(i)); }, progress);
 }
 
 }  // namespace gyro
