@@ -68,8 +68,9 @@ const Unmeasured kUnmeasured[] = {
      "exact (7.38) at q = 0, continuous there since #8)"},
     {"r7-worst-case", "figs-9-10", "Roitenberg (1943) Figs. 9, 10",
      "the curves of B, C1, C0 against kr at s = 1.73 nu as printed",
-     "the scans' figures carry no readable numbers beyond Table 1's, which is recomputed cell by cell (table1); "
-     "digitising the printed curves is not done"},
+     "the key points the text gives are measured: B's minimum at kr = 2 nu^2 (B-minimum), C1 > C0 for kr > 1.25 "
+     "nu^2 (C1-exceeds-C0), and Table 1, the curves' values, cell by cell (table1); the scanned curves carry no "
+     "other readable numbers, so they are not digitised"},
     {"m1-deflection", "schuler-gyrocompass", "Merkin (1963) §1",
      "a gyrocompass with Schuler's period shows beta_r exactly equal to (1.6) on a fixed base",
      "needs a gyrocompass model (the paper cites [16] for it); not in either paper"},
