@@ -10,9 +10,11 @@ set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
 set output 'm1-deflection-claims.png'
-plot 'm1-deflection-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'first-order (order 1.00)'
+plot 'm1-deflection-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'first-order (order 1.00)', \
+     'm1-deflection-claims.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'accelerometer (order 1.00)'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output 'm1-deflection-claims.svg'
-plot 'm1-deflection-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'first-order (order 1.00)'
+plot 'm1-deflection-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'first-order (order 1.00)', \
+     'm1-deflection-claims.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'accelerometer (order 1.00)'
 unset output

@@ -1,0 +1,17 @@
+# random-turns: largest |W| / W_m(inf), the largest over each point's samples
+set title 'random-turns: largest |W| / W_m(inf), the largest over each point''s samples' noenhanced
+set xlabel 's' noenhanced
+set ylabel 'free_period_min' noenhanced
+set cblabel 'largest |W| / W_m(inf)' noenhanced
+set palette rgbformulae 33,13,10
+set tics out
+set xrange [0.0007333333333:0.04126666667]
+set yrange [1.666666667:12.33333333]
+set terminal pngcairo size 960,720 font 'sans,10'
+set output 'random-turns-max_W_over_W_m_inf.png'
+plot 'random-turns-max_W_over_W_m_inf.dat' using 1:2:3 with image notitle
+unset output
+set terminal svg size 960,720 dynamic font 'sans,10'
+set output 'random-turns-max_W_over_W_m_inf.svg'
+plot 'random-turns-max_W_over_W_m_inf.dat' using 1:2:3 with image notitle
+unset output
