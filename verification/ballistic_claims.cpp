@@ -88,8 +88,9 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
     for (int i = 0; i <= 400; ++i) {
       const double t = T * i / 400;
       const double corrected = wc.A * std::exp(-0.5 * bp.s * t) * std::abs(std::cos(wc.q * t + wc.eps));
-      dev = std::max(dev, std::abs(std::abs(kernel_W(bp, t)) - corrected));
-      size = std::max(size, std::abs(kernel_W(bp, t)));
+      const double kernel = std::abs(kernel_W(bp, t));
+      dev = std::max(dev, std::abs(kernel - corrected));
+      size = std::max(size, kernel);
     }
     ClaimResult c;
     c.name = "8.1-exponent";
@@ -116,8 +117,7 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
     int points = 0, second = 0;
     for (int i = 0; i <= 27; ++i)
       for (int j = 1; j <= 25; ++j) {
-        const double sn = 0.3 + 0.1 * i,
-                     x = std::max(1.0, 0.25 * sn * sn) + (6.0 - std::max(1.0, 0.25 * sn * sn)) * j / 25;
+        const double sn = 0.3 + 0.1 * i, lo = std::max(1.0, 0.25 * sn * sn), x = lo + (6.0 - lo) * j / 25;
         if (x <= 0.25 * sn * sn * (1 + 1e-9)) continue;
         Ballistic b = bp;
         b.s = sn * bp.nu;

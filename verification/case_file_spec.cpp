@@ -240,9 +240,10 @@ State4 settled_start(const VerticalParams& p, const SegmentManoeuvre& m) {
   return roitenberg::speed_deviation(p, in0.psi, in0.v);
 }
 
-// [initial] for the instrument p on the manoeuvre m: the given angles, or settled on m's start.
+// [initial] for the instrument p on the manoeuvre m: the given angles, or settled on m's start
+// (`settled` says which).
 State4 initial_state(const toml::table& root, const std::string& name, const VerticalParams& p,
-                     const SegmentManoeuvre& m);
+                     const SegmentManoeuvre& m, bool& settled);
 
 std::string vertical_part(const toml::table& root, const std::string& name, const fs::path& base, CaseFileSpec& out) {
   const VerticalParams p = instrument_on_earth(root, name);
@@ -281,28 +282,28 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
   }
   out.instrument = p;
   out.manoeuvre = m;
-  out.x0 = initial_state(root, name, p, *m);
-  if (const toml::node* i = root.get("initial"); i && i->is_table())
-    out.settled = i->as_table()->get("settled") && i->as_table()->get("settled")->value<bool>() == std::optional(true);
+  out.x0 = initial_state(root, name, p, *m, out.settled);
   if (table_at(root, "random_manoeuvre", name, false)) out.random_manoeuvre = parse_random_manoeuvre(root, name);
   return manoeuvre_text;
 }
 
 State4 initial_state(const toml::table& root, const std::string& name, const VerticalParams& p,
-                     const SegmentManoeuvre& m) {
+                     const SegmentManoeuvre& m, bool& settled) {
   State4 x0{};
+  settled = false;
   if (const toml::table* i = table_at(root, "initial", name, false)) {
     const Reader init(
         *i, name, "[initial]",
         {"alpha", "beta", "gamma", "delta", "alpha_arcmin", "beta_arcmin", "gamma_arcmin", "delta_arcmin", "settled"});
     const char* names[] = {"alpha", "beta", "gamma", "delta"};
-    if (init.boolean("settled").value_or(false)) {
+    settled = init.boolean("settled").value_or(false);
+    if (settled) {
       for (const char* k : names)
         init.require(!init.has(k) && !init.has((std::string(k) + "_arcmin").c_str()), "settled",
                      "gives the whole initial state: no alpha ... delta beside it");
       x0 = settled_start(p, m);
     }
-    for (int k = 0; k < 4 && !init.boolean("settled").value_or(false); ++k) {
+    for (int k = 0; k < 4 && !settled; ++k) {
       const std::string am = std::string(names[k]) + "_arcmin";
       init.require(!(init.has(names[k]) && init.has(am.c_str())), names[k], "is given twice (rad and arcmin)");
       x0[static_cast<std::size_t>(k)] =
@@ -442,7 +443,8 @@ CaseFileSpec vary_instrument(const CaseFileSpec& base, std::string_view text, co
   CaseFileSpec out = base;
   try {
     out.instrument = instrument_on_earth(root, name);
-    out.x0 = initial_state(root, name, out.instrument, *base.manoeuvre);
+    // Given angles do not depend on the instrument; a settled start is settled for the new one.
+    if (base.settled) out.x0 = settled_start(out.instrument, *base.manoeuvre);
   } catch (const CaseFileError& e) {
     throw CaseFileError(one_line(e.what()));
   }

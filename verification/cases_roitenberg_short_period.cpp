@@ -82,8 +82,8 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
     // The measured coefficient (the error over nu^2/kr at the finest rung) beside the derived 3,
     // and (9.6)'s error over the paper's periods, 10-15 min (sqrt(kr) = 6-9 nu: kr/nu^2 = 36-81).
     const auto& [xf, ef] = c.ladder.back();
-    const double e36 = std::abs(6 / std::numbers::e - B_aperiodic(36)) / B_aperiodic(36),
-                 e81 = std::abs(9 / std::numbers::e - B_aperiodic(81)) / B_aperiodic(81);
+    const double b36 = B_aperiodic(36), b81 = B_aperiodic(81);
+    const double e36 = std::abs(6 / std::numbers::e - b36) / b36, e81 = std::abs(9 / std::numbers::e - b81) / b81;
     c.detail += fmt::format(
         "; coefficient {:.3f} measured (error / (nu^2/kr) at the finest rung), 3 derived; over the paper's periods "
         "(9.6) is {:.1f}% below (7.38) at kr = 36 nu^2 and {:.1f}% at 81 nu^2",
