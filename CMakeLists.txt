@@ -162,6 +162,7 @@ add_library(gyro_verification
   verification/study.cpp
   verification/monte_carlo.cpp
   verification/sweep.cpp
+  verification/sweep_folder.cpp
   verification/design_sweep.cpp
   verification/cases_roitenberg_exact.cpp
   verification/claims_roitenberg_exact.cpp

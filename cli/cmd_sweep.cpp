@@ -50,6 +50,7 @@ struct SweepPlan {
   SweepJob job;
   nlohmann::ordered_json settings;  // with the job's sample count and block: sweep.json
   std::string case_id, solver;
+  SweepFolderLock lock;  // rank 0's hold on --out, until the plan's summary is stored
 };
 
 int threads_of(const SweepSettings& set) {
@@ -84,7 +85,7 @@ std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) 
   // Rank 0 prepares the folder; every rank learns whether it could, and stops alike if not.
   std::string error;
   if (comm->rank() == 0) try {
-      prepare_sweep_folder(out);
+      plan.lock = prepare_sweep_folder(out);
     } catch (const SweepFolderError& e) {
       error = e.what();
     }
@@ -104,6 +105,10 @@ std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) 
     throw;
   }
   if (comm->rank() != 0) return std::nullopt;
+  if (r.rejected_records > 0)
+    std::fprintf(stderr,
+                 "gyrobench: sweep %s: --resume: %ld block record%s did not check and ran again (the first: %s)\n",
+                 plan.kind.c_str(), r.rejected_records, r.rejected_records == 1 ? "" : "s", r.first_rejected.c_str());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SweepDocument d;
   d.sweep = plan.kind;

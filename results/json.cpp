@@ -632,15 +632,26 @@ void from_json(const json& j, SweepGroup& g) {
 }
 
 void to_json(json& j, const SweepBlock& b) {
-  j = json{
-      {"block", b.block}, {"first", b.first}, {"count", b.count}, {"samples_end", b.samples_end}, {"groups", b.groups}};
+  j = json{{"block", b.block},
+           {"first", b.first},
+           {"count", b.count},
+           {"samples_begin", b.samples_begin},
+           {"samples_end", b.samples_end},
+           {"samples_digest", b.samples_digest},
+           {"sweep", b.sweep},
+           {"digest", b.digest},
+           {"groups", b.groups}};
 }
 
 void from_json(const json& j, SweepBlock& b) {
   require(j, "block", b.block);
   require(j, "first", b.first);
   require(j, "count", b.count);
+  require(j, "samples_begin", b.samples_begin);
   require(j, "samples_end", b.samples_end);
+  require(j, "samples_digest", b.samples_digest);
+  require(j, "sweep", b.sweep);
+  require(j, "digest", b.digest);
   require_array(j, "groups", b.groups);
 }
 

@@ -2,6 +2,9 @@
 // distributions, shards as JSON Lines and their resume.
 #include "gyrobench/verification/sweep.hpp"
 
+#include "sweep_folder.hpp"
+
+#include "gyrobench/results/digest.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/verification/parallel.hpp"
 
@@ -23,46 +26,9 @@
 namespace gyro {
 
 namespace fs = std::filesystem;
+using namespace sweep_detail;
 
 namespace {
-
-constexpr const char* kSettingsFile = "sweep.json";
-
-std::string shard_name(const char* kind, int rank) { return fmt::format("{}-{:05d}.jsonl", kind, rank); }
-
-// The file's bytes; SweepFolderError if it cannot be read.
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw SweepFolderError(fmt::format("cannot read {}: {}", p.string(), std::strerror(errno)));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_whole(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    o << text;
-    o.flush();
-    if (!o) throw SweepFolderError(fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno)));
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) throw SweepFolderError(fmt::format("cannot write {}: {}", p.string(), ec.message()));
-}
-
-// The rank in a shard's name (blocks-00003.jsonl: 3), or -1.
-int shard_rank(const fs::path& p) {
-  const std::string n = p.filename().string();
-  const auto dash = n.find('-'), dot = n.find('.');
-  if (dash == std::string::npos || dot == std::string::npos || dot <= dash + 1) return -1;
-  try {
-    return std::stoi(n.substr(dash + 1, dot - dash - 1));
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
 
 void add_counters(Counters& into, const Counters& c) {
   into.rhs_evals += c.rhs_evals;
@@ -73,101 +39,6 @@ void add_counters(Counters& into, const Counters& c) {
 }
 
 int bin_of(double v) { return static_cast<int>(std::floor(50 * std::log10(v))); }
-
-// An append-only shard, written by one rank (its threads under the engine's lock).
-class Shard {
- public:
-  Shard(const fs::path& p, long keep_bytes) : path_(p) {
-    // Cut a killed run's tail, then append.
-    if (fs::exists(p)) {
-      std::error_code ec;
-      fs::resize_file(p, static_cast<std::uintmax_t>(keep_bytes), ec);
-      if (ec) throw SweepFolderError(fmt::format("cannot cut {} back to its last block: {}", p.string(), ec.message()));
-    }
-    f_ = std::fopen(p.c_str(), "ab");
-    if (!f_) throw SweepFolderError(fmt::format("cannot open {}: {}", p.string(), std::strerror(errno)));
-    size_ = keep_bytes;
-  }
-  ~Shard() {
-    if (f_) std::fclose(f_);
-  }
-  Shard(const Shard&) = delete;
-  Shard& operator=(const Shard&) = delete;
-  // Appends and flushes; returns the file's length after it.
-  long append(const std::string& text) {
-    if (std::fwrite(text.data(), 1, text.size(), f_) != text.size() || std::fflush(f_) != 0)
-      throw SweepFolderError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(errno)));
-    size_ += static_cast<long>(text.size());
-    return size_;
-  }
-
- private:
-  fs::path path_;
-  std::FILE* f_ = nullptr;
-  long size_ = 0;
-};
-
-// What a folder's block records say: every done block, this rank's share of their groups, and
-// how much of this rank's own shards to keep.
-struct Resumed {
-  std::vector<bool> done;
-  std::map<long, SweepGroup> groups;  // of the done blocks b with b % size == rank
-  long count = 0;
-  long keep_blocks_bytes = 0, keep_samples_bytes = 0;
-};
-
-Resumed read_done_blocks(const SweepJob& job, long nblocks, const fs::path& dir, int rank, int size) {
-  Resumed r;
-  r.done.assign(static_cast<std::size_t>(nblocks), false);
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("blocks-", 0) == 0 && n.size() > 6 && n.substr(n.size() - 6) == ".jsonl") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());  // a fixed order: the first record of a block wins
-  const fs::path own = dir / shard_name("blocks", rank);
-  for (const auto& f : files) {
-    const std::string text = slurp(f);
-    long keep = 0, samples_end = 0, line = 0;
-    for (std::size_t at = 0; at < text.size();) {
-      ++line;
-      const std::size_t nl = text.find('\n', at);
-      if (nl == std::string::npos) break;  // a line cut by a kill: not a record
-      SweepBlock b;
-      try {
-        b = parse_sweep_block_line(std::string_view(text).substr(at, nl - at),
-                                   fmt::format("{} line {}", f.string(), line));
-      } catch (const ResultsError&) {
-        break;  // the tail of a killed run
-      }
-      const long first = b.block * job.block_size;
-      if (b.block < 0 || b.block >= nblocks || b.first != first ||
-          b.count != std::min(job.block_size, job.samples - first))
-        throw SweepFolderError(fmt::format("{}: block {} is not a block of this sweep", f.string(), b.block));
-      at = nl + 1;
-      keep = static_cast<long>(at);
-      samples_end = b.samples_end;
-      if (r.done[static_cast<std::size_t>(b.block)]) continue;
-      r.done[static_cast<std::size_t>(b.block)] = true;
-      ++r.count;
-      if (b.block % size == rank)
-        for (const auto& g : b.groups) merge_into(r.groups[g.group], g);
-    }
-    if (f == own) {
-      r.keep_blocks_bytes = keep;
-      r.keep_samples_bytes = samples_end;
-    } else if (rank == 0 && shard_rank(f) >= size) {
-      // A shard of a rank this run does not have: nobody appends to it, rank 0 cuts its tail (a
-      // cut block's samples would otherwise be there twice once the block runs again).
-      std::error_code ec;
-      fs::resize_file(f, static_cast<std::uintmax_t>(keep), ec);
-      const fs::path sp = dir / shard_name("samples", shard_rank(f));
-      if (!ec && fs::exists(sp)) fs::resize_file(sp, static_cast<std::uintmax_t>(samples_end), ec);
-      if (ec) throw SweepFolderError(fmt::format("cannot cut {} back to its last block: {}", f.string(), ec.message()));
-    }
-  }
-  return r;
-}
 
 }  // namespace
 
@@ -224,51 +95,39 @@ void merge_into(SweepGroup& into, const SweepGroup& from) {
   add_counters(into.work, from.work);
 }
 
-void prepare_sweep_folder(const SweepOutput& out) {
-  if (out.dir.empty()) return;
-  const fs::path& d = out.dir;
-  std::error_code ec;
-  const auto st = fs::symlink_status(d, ec);
-  if (fs::exists(st) && !fs::is_directory(st))
-    throw SweepFolderError(fmt::format("--out {}: not a folder", d.string()));
-  if (!fs::exists(st)) {
-    if (!fs::create_directory(d, ec) || ec)
-      throw SweepFolderError(fmt::format("--out {}: cannot create it: {}", d.string(), ec.message()));
-  }
-  const fs::path settings = d / kSettingsFile;
-  if (fs::exists(settings)) {
-    if (!out.resume)
-      throw SweepFolderError(
-          fmt::format("--out {}: holds a sweep already ({}); --resume continues it, or give another folder", d.string(),
-                      kSettingsFile));
-    if (slurp(settings) != out.settings)
-      throw SweepFolderError(fmt::format(
-          "--out {}: holds another sweep (its {} differs from this command's settings); give another folder",
-          d.string(), kSettingsFile));
-    return;
-  }
-  if (!fs::is_empty(d, ec) || ec)
-    throw SweepFolderError(
-        fmt::format("--out {}: not empty and not a gyrobench sweep folder (no {}); give an empty or new folder",
-                    d.string(), kSettingsFile));
-  write_whole(settings, out.settings);
-}
-
 SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const SweepOutput& out, bool progress) {
-  const int rank = comm.rank(), size = comm.size();
+  const int rank = comm.rank();
   const long bs = std::max(1L, job.block_size);
   const long nblocks = (job.samples + bs - 1) / bs;
   SweepResult res;
   res.blocks = nblocks;
   Resumed resumed;
+  std::unique_ptr<RankLock> rank_lock;
   std::unique_ptr<Shard> samples, blocks;
-  if (!out.dir.empty() && out.resume) resumed = read_done_blocks(job, nblocks, out.dir, rank, size);
-  // Collective, with a barrier: every rank has read every block record before any rank writes
-  // one, so all ranks agree on the blocks still to run and each done block is merged once.
+  const std::string identity = digest_of(out.settings);
+  if (!out.dir.empty()) rank_lock = std::make_unique<RankLock>(out.dir, rank);
+  if (!out.dir.empty() && out.resume) {
+    // Rank 0 checks every record and leaves every shard holding what checks before any rank
+    // opens one; the done blocks reach the other ranks as a string of 0 and 1.
+    std::string done;
+    if (rank == 0) {
+      resumed = check_and_compact(job, nblocks, out.dir, identity);
+      res.rejected_records = resumed.rejected;
+      res.first_rejected = resumed.first_rejected;
+      for (const bool d : resumed.done) done += d ? '1' : '0';
+    }
+    done = comm.broadcast(done);
+    if (rank != 0) {
+      resumed.done.assign(static_cast<std::size_t>(nblocks), false);
+      for (std::size_t b = 0; b < done.size() && b < resumed.done.size(); ++b) resumed.done[b] = done[b] == '1';
+      resumed.count = std::count(done.begin(), done.end(), '1');
+    }
+  }
+  // Collective, with a barrier: every rank knows the done blocks before any rank writes a record.
   comm.open_tickets();
   if (!out.dir.empty()) {
-    samples = std::make_unique<Shard>(out.dir / shard_name("samples", rank), resumed.keep_samples_bytes);
-    blocks = std::make_unique<Shard>(out.dir / shard_name("blocks", rank), resumed.keep_blocks_bytes);
+    samples = std::make_unique<Shard>(out.dir / shard_name("samples", rank));
+    blocks = std::make_unique<Shard>(out.dir / shard_name("blocks", rank));
   }
   if (resumed.done.empty()) resumed.done.assign(static_cast<std::size_t>(nblocks), false);
   res.resumed_blocks = resumed.count;
@@ -329,8 +188,12 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
           rec.block = b;
           rec.first = first;
           rec.count = count;
+          rec.samples_begin = samples->size();
           rec.samples_end = samples->append(lines);
+          rec.samples_digest = digest_of(lines);
+          rec.sweep = identity;
           for (const auto& [id, g] : groups) rec.groups.push_back(g);
+          rec.digest = record_digest(rec);
           blocks->append(sweep_block_line(rec) + '\n');
         }
         for (const auto& [id, g] : groups) merge_into(total[id], g);

@@ -57,6 +57,12 @@ foreach(item RANGE 1 21)
   add_test(NAME cli_safety.${item} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_safety_test.sh $<TARGET_FILE:gyrobench> ${item})
   set_tests_properties(cli_safety.${item} PROPERTIES LABELS cli)
 endforeach()
+# The data-loss campaign's regression checks, one per defect (cli_data.1 ...).
+foreach(item 1 2)
+  add_test(NAME cli_data.${item} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_data_test.sh $<TARGET_FILE:gyrobench>
+           ${PROJECT_SOURCE_DIR} ${item})
+  set_tests_properties(cli_data.${item} PROPERTIES LABELS cli)
+endforeach()
 # Every shipped case file verifies with every solver (the recorded tracks: ~200 segments each,
 # 10-20 s in a Release build).  The files' numbers, not the compiler, are under test: one
 # build checks them (GCC, no sanitizer), which keeps CI's clang and sanitizer jobs short.

@@ -70,5 +70,26 @@ run k 4 1 -- "${args[@]}" --resume
 grep -q "blocks done before, resumed" "$work/k.out" || { echo "FAIL: --resume did not resume: $(cat "$work/k.out")"; fail=1; }
 run k0 0 2 -- "${args[@]}"
 same k0 k
+# A SIGKILLed mpirun can leave its ranks running (Open MPI gives them process groups of their own):
+# a resume beside them is refused while any of them holds the folder, and once they are gone it
+# completes the set, each sample once.
+"$mpiexec" -np 2 "$bin" sweep "${args[@]}" --threads 1 --out "$work/o" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  [ "$(cat "$work"/o/blocks-*.jsonl 2>/dev/null | wc -l)" -ge 10 ] && break
+  sleep 0.05
+done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+refused=0
+for _ in $(seq 1 240); do  # a hang guard of about two minutes while the left ranks run
+  if "$bin" sweep "${args[@]}" --threads 2 --out "$work/o" --resume >"$work/o.out" 2>"$work/o.err"; then break; fi
+  if ! grep -q "in use by another gyrobench sweep\|ranks of an earlier run still write" "$work/o.err"; then
+    echo "FAIL: a resume beside a killed mpirun's ranks: $(cat "$work/o.err")"; fail=1; break
+  fi
+  refused=$((refused + 1))
+  sleep 0.5
+done
+same k0 o
+echo "mpi sweeps: a resume beside a killed mpirun's ranks was refused $refused time(s), then completed the set"
 [ $fail = 0 ] && echo "mpi sweeps: identical bytes on 1, 2 and 4 ranks x 1 and 2 threads; resumed from 2 ranks on 4"
 exit $fail

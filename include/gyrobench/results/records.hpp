@@ -208,12 +208,16 @@ struct SweepGroup {
 };
 
 // A block of a sweep as its shard records it: samples [first, first + count), done, their groups'
-// distributions, and where the block's sample lines end in the rank's sample shard (a block is
-// done when this record is in the block index; samples past the last record's end are a killed
-// run's and are cut on --resume).
+// distributions, and where the block's sample lines lie in the rank's sample shard with their
+// digest.  A block is done when this record is in the block index and checks: its own digest
+// (over the record with `digest` empty), the sweep's identity, and its byte range and digest
+// against the sample shard.  A record that does not check is not done; its block runs again.
 struct SweepBlock {
   long block = 0, first = 0, count = 0;
-  long samples_end = 0;  // byte offset in the sample shard
+  long samples_begin = 0, samples_end = 0;  // byte range [begin, end) in the sample shard
+  std::string samples_digest;               // digest_of those bytes
+  std::string sweep;                        // digest_of the sweep's settings (sweep.json): whose block
+  std::string digest;                       // digest_of the record's line written with this field empty
   std::vector<SweepGroup> groups;
 };
 

@@ -11,11 +11,16 @@
 //     reached them) combines by integer addition and min/max — associative and commutative, so
 //     every split gives the same bits.  No floating sum is formed.
 //   - With an output folder, each rank appends its samples to samples-R.jsonl and, once a block's
-//     samples are written, the block's record to blocks-R.jsonl: a block is done when its record is
-//     there.  --resume reads every rank's block records, skips the done blocks, cuts its own files
-//     back to the last done block (a killed run's tail) and goes on; the ranks may be fewer or more
-//     than the first run's.  Memory per rank is a block per thread plus the groups' distributions,
-//     whatever N is.
+//     samples are written, the block's record to blocks-R.jsonl: its byte range in the sample
+//     shard, the digest of those bytes, the sweep's identity (the digest of its settings, which
+//     name every input file by its digest) and the record's own digest.  A block is done when its
+//     record is there and checks against its shard.  --resume checks every record, keeps the
+//     blocks that check and rewrites the shards to hold them alone (a record that does not check:
+//     its block runs again), so after any kill, cut, deletion or corruption the sample set is
+//     complete and each sample in it once.  The ranks may be fewer or more than the first run's.
+//     Memory per rank is a block per thread plus the groups' distributions, whatever N is.
+//   - One run writes a folder at a time: rank 0 holds sweep.lock for the run and every rank holds
+//     ranks.lock shared; a second run is refused at once, naming the holder.
 //   - A sample that throws is a failed record with the message, never a lost sweep.
 //
 // MPI is not known here: the ranks talk through SweepComm (SerialComm for one process; the program
@@ -91,13 +96,33 @@ struct SweepOutput {
 struct SweepResult {
   std::vector<SweepGroup> groups;  // rank 0: every group, by group number; empty elsewhere
   long blocks = 0, resumed_blocks = 0;
+  long rejected_records = 0;   // rank 0, on --resume: block records that did not check (run again)
+  std::string first_rejected;  // the first of them, where and why
 };
 
-// The folder's state as rank 0 leaves it before the work: created or emptied of nothing (a new
-// sweep; its settings written to sweep.json), or holding this sweep (resume).  Throws
-// SweepFolderError if it is a file, is not empty and holds no sweep, holds a sweep without
-// --resume, or holds another sweep's settings.
-void prepare_sweep_folder(const SweepOutput& out);
+// Rank 0's hold on a sweep folder for the whole run (sweep.lock, exclusive).  Holds nothing when
+// the sweep has no folder.
+class SweepFolderLock {
+ public:
+  SweepFolderLock() = default;
+  explicit SweepFolderLock(int fd) : fd_(fd) {}
+  SweepFolderLock(SweepFolderLock&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+  SweepFolderLock& operator=(SweepFolderLock&& o) noexcept;
+  SweepFolderLock(const SweepFolderLock&) = delete;
+  SweepFolderLock& operator=(const SweepFolderLock&) = delete;
+  ~SweepFolderLock();
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+};
+
+// The folder's state as rank 0 leaves it before the work: created (a new sweep; its settings
+// written to sweep.json), or holding this sweep (resume); locked for this run until the returned
+// lock is dropped.  Throws SweepFolderError if it is a file, is not empty and holds no sweep,
+// holds a sweep without --resume, holds another sweep's settings, or is in use by another run
+// (its rank 0, or ranks an earlier run left running).  Nothing is created in a folder not ours.
+[[nodiscard]] SweepFolderLock prepare_sweep_folder(const SweepOutput& out);
 
 // Runs the job on this rank with `threads` threads (collective: every rank calls it).  The folder
 // must have been prepared by rank 0 (prepare_sweep_folder) before.  Throws SweepFolderError for

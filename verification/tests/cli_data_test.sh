@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Nothing lost, nothing invented: the regression checks of the data-loss campaign, one block per
+# defect it found (ctest runs each as its own test, cli_data.ITEM).  Each asserts exit codes and
+# what is on disk afterwards.  Usage: cli_data_test.sh path/to/gyrobench SOURCE_DIR [ITEM].
+set -u
+bin=$(readlink -f "$1")
+src=$(readlink -f "$2")
+only=${3:-}
+ran=0
+want() { if [ -z "$only" ] || [ "$only" = "$1" ]; then ran=1; return 0; fi; return 1; }
+fail=0
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+io=$root/io
+mkdir -p "$io"
+say() { echo "FAIL: $*"; fail=1; }
+ex=$src/examples/cases
+# expect CODE PATTERN -- args...: the exit code and a one-line stderr holding PATTERN.  The
+# timeout is a hang guard, not a timing assertion.
+expect() {
+  local code=$1 pattern=$2; shift 3
+  local rc
+  timeout 120 "$bin" "$@" >"$io/out" 2>"$io/err"; rc=$?
+  if [ "$rc" != "$code" ]; then say "gyrobench $* exited $rc, expected $code ($(head -c 300 "$io/err"))"; return 1; fi
+  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$io/err"; then say "gyrobench $*: stderr '$(head -c 300 "$io/err")' lacks '$pattern'"; fi
+  return 0
+}
+tree_sum() { (cd "$1" && find . -printf '%p %y %s\n' | sort && find . -type f -exec cat {} + | md5sum) | md5sum; }
+# The sample set of a sweep folder: every line of its sample shards, sorted.
+samples_of() { cat "$1"/samples-*.jsonl 2>/dev/null | sort; }
+wait_for_blocks() {  # wait_for_blocks DIR N: until N block records are there (at most 30 s)
+  for _ in $(seq 1 600); do
+    [ "$(cat "$1"/blocks-*.jsonl 2>/dev/null | wc -l)" -ge "$2" ] && return 0
+    sleep 0.05
+  done
+  return 1
+}
+
+# ---- 1. two writers on one sweep folder: the second refused at once, naming the first ----------
+if want 1; then
+mc=(sweep monte-carlo --case r6-schuler --samples 20000 --block 50)
+d=$root/mc1
+"$bin" "${mc[@]}" --threads 1 --out "$d" >/dev/null 2>&1 &
+first=$!
+wait_for_blocks "$d" 5 || say "1: (setup) the first sweep wrote no blocks"
+expect 2 "in use by another gyrobench sweep (pid $first" -- "${mc[@]}" --threads 1 --out "$d" --resume
+expect 2 "in use by another gyrobench sweep" -- "${mc[@]}" --threads 1 --out "$d"
+kill -9 $first 2>/dev/null; wait $first 2>/dev/null
+[ -e "$d/summary.json" ] && say "1: the first sweep finished before the second was tried (nothing tested)"
+# Two resumes started together (a requeued job beside the one still draining): one runs, the other
+# is refused; after both, one more resume completes the set, each sample once.
+"$bin" "${mc[@]}" --threads 1 --out "$d" --resume >"$io/a.out" 2>"$io/a.err" & a=$!
+"$bin" "${mc[@]}" --threads 1 --out "$d" --resume >"$io/b.out" 2>"$io/b.err" & b=$!
+wait $a; ra=$?; wait $b; rb=$?
+[ "$ra:$rb" = "0:2" ] || [ "$ra:$rb" = "2:0" ] || say "1: two resumes at once exited $ra and $rb (one 0, one 2 expected)"
+cat "$io/a.err" "$io/b.err" | grep -q "in use by another gyrobench sweep" || say "1: the refused resume does not say why"
+expect 0 "" -- "${mc[@]}" --threads 2 --out "$d" --resume
+grep -q "blocks done before, resumed" "$io/out" || say "1: the last resume did not resume: $(cat "$io/out")"
+n=$(samples_of "$d" | wc -l); u=$(samples_of "$d" | sed 's/.*"index": *\([0-9]*\).*/\1/' | sort -u | wc -l)
+[ "$n" = 20000 ] && [ "$u" = 20000 ] || say "1: $n sample lines, $u distinct samples (20000 of each expected)"
+"$bin" "${mc[@]}" --threads 2 --out "$root/mc1-ref" >/dev/null 2>&1
+cmp -s "$d/summary.json" "$root/mc1-ref/summary.json" || say "1: the summary differs from an uninterrupted run's"
+cmp -s <(samples_of "$d") <(samples_of "$root/mc1-ref") || say "1: the samples differ from an uninterrupted run's"
+fi
+
+# ---- 2. a resume checks the shards: cut, padded, deleted, flipped, foreign ---------------------
+if want 2; then
+mc=(sweep monte-carlo --case r6-schuler --samples 3000 --block 30 --threads 2)
+"$bin" "${mc[@]}" --out "$root/ref2" >/dev/null 2>&1 || say "2: (setup) the reference sweep failed"
+"$bin" sweep monte-carlo --case r6-schuler --samples 3000 --block 30 --threads 2 --solver dopri5 --out "$root/other2" >/dev/null 2>&1
+n=0
+for damage in cut delete flip foreign; do
+  n=$((n + 1))
+  d=$root/d2-$damage
+  cp -r "$root/ref2" "$d"
+  rm "$d/summary.json"
+  s=$(ls "$d"/samples-*.jsonl | head -1); b=${s/samples-/blocks-}
+  case $damage in
+    cut) truncate -s $(( $(stat -c %s "$s") / 2 )) "$s" ;;
+    delete) rm "$s" ;;
+    flip) printf 'X' | dd of="$s" bs=1 seek=$(( $(stat -c %s "$s") / 3 )) conv=notrunc 2>/dev/null ;;
+    foreign) o=$(ls "$root/other2"/samples-*.jsonl | head -1); cp "$o" "$s"; cp "${o/samples-/blocks-}" "$b" ;;
+  esac
+  expect 0 "did not check and ran again" -- "${mc[@]}" --out "$d" --resume
+  cmp -s "$d/summary.json" "$root/ref2/summary.json" || say "2: after a $damage shard the summary differs"
+  cmp -s <(samples_of "$d") <(samples_of "$root/ref2") || say "2: after a $damage shard the samples differ"
+  if grep -qaP '\x00' "$d"/samples-*.jsonl; then say "2: a $damage shard was padded with NUL bytes"; fi
+done
+fi
+
+[ $ran = 1 ] || { echo "FAIL: no item '$only'"; fail=1; }
+[ $fail = 0 ] && echo "cli data: all checks passed${only:+ (item $only)}"
+exit $fail
