@@ -156,6 +156,7 @@ add_library(gyro_verification
   verification/case_registry.cpp
   verification/case_file.cpp
   verification/case_file_spec.cpp
+  verification/case_file_input.cpp
   verification/case_file_random.cpp
   verification/case_file_gyroframe.cpp
   verification/case_file_gyroframe_spec.cpp

@@ -298,11 +298,12 @@ int design(const SweepSettings& set) {
   plan.kind = "case";
   plan.case_id = ds.case_id;
   plan.solver = ds.solver->id;
-  plan.settings = {{"sweep", plan.kind},
-                   {"case_file", std::filesystem::absolute(set.case_file).lexically_normal().string()},
-                   {"case_file_digest", ds.file_digest},
-                   {"solver", plan.solver},
-                   {"vary", set.vary}};
+  // The identity of the sweep names every file it reads by its digest: a resume after a track
+  // was edited is another sweep, refused, not a summary of two tracks.
+  nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
+  for (const auto& in : ds.inputs)
+    inputs.push_back({{"file", std::filesystem::absolute(in.file).lexically_normal().string()}, {"digest", in.digest}});
+  plan.settings = {{"sweep", plan.kind}, {"inputs", inputs}, {"solver", plan.solver}, {"vary", set.vary}};
   if (ds.random) plan.settings["manoeuvres_per_point"] = ds.samples_per_point;
   SweepJob& job = plan.job;
   job.samples = ds.samples();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gyrobench/reference/constants.hpp"
+#include "gyrobench/results/digest.hpp"
 #include "gyrobench/verification/case_file.hpp"
 
 #include <fmt/format.h>
@@ -11,10 +12,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <optional>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,22 +30,42 @@ namespace fs = std::filesystem;
 inline constexpr double kDeg = constants::deg;
 inline constexpr double kArcmin = constants::arcmin;
 
-// The file opened for reading, or a one-line CaseFileError (a folder, a missing file).
-inline std::ifstream open_input(const fs::path& file, const char* what) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) throw CaseFileError(file.string() + ": is a folder, not a " + what);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CaseFileError(file.string() + ": cannot be read (" + what + ")");
-  return in;
-}
+// The largest case file read (a case file is a few kilobytes of TOML; the cap keeps a wrong
+// name from filling the memory) and the default largest track ([manoeuvre] track_max_mib raises it:
+// a 10^6-sample track is about 30 MiB).
+inline constexpr std::uintmax_t kCaseFileMaxBytes = std::uintmax_t{16} << 20;
+inline constexpr std::uintmax_t kTrackMaxBytes = std::uintmax_t{1} << 30;
 
-inline std::string read_file(const fs::path& file, const char* what) {
-  std::ifstream in = open_input(file, what);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw CaseFileError(file.string() + ": read error");
-  return ss.str();
-}
+// A regular file, read once through this buffer, which digests the bytes (digest_of) and stops
+// at `max_bytes`.  A folder, a device (/dev/zero), a FIFO (which would block) or a socket is
+// refused when it is opened, a file over the cap before a byte is read: one-line CaseFileErrors
+// naming the file, thrown out of the stream too (give the istream exceptions(badbit)).
+class InputFile : public std::streambuf {
+ public:
+  InputFile(const fs::path& file, const char* what, std::uintmax_t max_bytes, std::string cap_hint = {});
+  ~InputFile() override;
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+  std::string digest() const { return hash_.text(); }
+
+ protected:
+  int_type underflow() override;
+
+ private:
+  CaseFileError too_large() const;
+  int fd_ = -1;
+  std::string name_, what_;
+  std::uintmax_t cap_ = 0, read_ = 0;
+  std::string cap_hint_;
+  Fnv1a64 hash_;
+  char buf_[1 << 16];
+};
+
+// A track read through an InputFile capped at `max_bytes`; `digest` its bytes' digest.
+std::vector<TrackSample> read_track(const fs::path& file, std::uintmax_t max_bytes, std::string& digest);
+
+// The whole file (a case file) and, if asked, the digest of its bytes.
+std::string read_file(const fs::path& file, const char* what, std::string* digest = nullptr);
 
 // A message from the file's own bytes (a quoted key, toml++'s "saw 'tr\r'") stays one line:
 // control characters are written as \xNN.

@@ -185,9 +185,17 @@ std::vector<TrackSample> parse_track_csv(std::string_view text, const std::strin
 }
 
 std::vector<TrackSample> read_track_csv(const fs::path& file) {
-  std::ifstream in = open_input(file, "track");
+  std::string digest;
+  return read_track(file, case_file_detail::kTrackMaxBytes, digest);
+}
+
+std::vector<TrackSample> case_file_detail::read_track(const fs::path& file, std::uintmax_t max_bytes,
+                                                      std::string& digest) {
+  InputFile buf(file, "track", max_bytes, "[manoeuvre] track_max_mib raises it");
+  std::istream in(&buf);
+  in.exceptions(std::ios::badbit);  // the buffer's CaseFileError (a read error, the cap) as it is
   std::vector<TrackSample> out = parse_track(in, file.string());
-  if (in.bad()) throw CaseFileError(file.string() + ": read error");
+  digest = buf.digest();
   return out;
 }
 
@@ -249,16 +257,20 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
   const VerticalParams p = instrument_on_earth(root, name);
   // ---- the manoeuvre -------------------------------------------------------------------------
   const Reader man(*table_at(root, "manoeuvre", name, true), name, "[manoeuvre]",
-                   {"speed", "course_deg", "segment", "track"});
+                   {"speed", "course_deg", "segment", "track", "track_max_mib"});
   std::shared_ptr<const SegmentManoeuvre> m;
   std::string manoeuvre_text;
   if (auto track = man.text("track")) {
     man.require(!man.has("segment") && !man.has("speed") && !man.has("course_deg"), "track",
                 "gives the whole manoeuvre: no segment, speed or course_deg beside it");
     const fs::path tf = fs::path(*track).is_absolute() ? fs::path(*track) : base / *track;
+    const double cap_mib = man.number("track_max_mib", static_cast<double>(kTrackMaxBytes >> 20));
+    man.require(cap_mib >= 1 && cap_mib <= 1 << 20, "track_max_mib", "must be from 1 to 1048576 (MiB)");
     std::vector<double> t, v, c;
     {
-      const std::vector<TrackSample> samples = read_track_csv(tf);
+      std::string digest;
+      const std::vector<TrackSample> samples = read_track(tf, static_cast<std::uintmax_t>(cap_mib * (1 << 20)), digest);
+      out.inputs.push_back({tf.string(), digest});
       t.reserve(samples.size());
       v.reserve(samples.size());
       c.reserve(samples.size());
@@ -272,6 +284,7 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
     manoeuvre_text =
         fmt::format("the recorded track {} ({} samples over {} s)", *track, t.size(), t.back() - t.front());
   } else {
+    man.require(!man.has("track_max_mib"), "track_max_mib", "is the size limit of a track; this manoeuvre has none");
     const toml::node* segs = man.node("segment");
     std::vector<ManoeuvreSegment> list =
         segs ? segments(*segs, name, man) : std::vector<ManoeuvreSegment>{ManoeuvreSegment{}};
@@ -342,6 +355,7 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
       root, name, "the file",
       {"id", "title", "instrument", "earth", "manoeuvre", "random_manoeuvre", "initial", "output", "solvers"});
   CaseFileSpec out;
+  out.inputs.push_back({name, digest_of(text)});
   // Ishlinsky's gyroframe or Roitenberg's vertical: [instrument] model says which.
   std::string manoeuvre_text;
   const toml::node* model = table_at(root, "instrument", name, true)->get("model");

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <set>
 
 namespace gyro {
@@ -46,10 +45,8 @@ DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vect
   d.solver = find_solver(solver_id);
   if (!d.solver) throw CaseInputError("sweep case: unknown solver '" + solver_id + "' (gyrobench list solvers)");
   const std::string text = case_file_detail::read_file(file, "case file");
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, 64 bits, of the bytes read
-  for (char ch : text) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
-  d.file_digest = fmt::format("fnv1a64:{:016x}", h);
   const CaseFileSpec base = parse_case_spec(text, file.string(), file.parent_path());
+  d.inputs = base.inputs;
   if (base.gyroframe)
     throw CaseFileError(file.string() +
                         ": sweep case varies Roitenberg's vertical's instrument; this file is the gyroframe's");

@@ -92,6 +92,26 @@ int shard_rank(const std::string& n, const std::string& kind) {
   return std::stoi(digits);
 }
 
+// Where two settings texts (one key a line) first differ, as "LINE in the folder, LINE here",
+// the enclosing key named for a line of an array of objects (an input file's digest).
+std::string first_difference(const std::string& theirs, const std::string& ours) {
+  std::istringstream a(theirs), b(ours);
+  std::string la, lb, file;
+  auto trim = [](std::string l) {
+    l.erase(0, l.find_first_not_of(' '));
+    if (!l.empty() && l.back() == ',') l.pop_back();
+    return l.size() > 160 ? l.substr(0, 160) + "..." : l;
+  };
+  while (true) {
+    const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
+    if (!ga && !gb) return "the same lines";
+    if (la != lb || ga != gb)
+      return fmt::format("{} in the folder, {} here{}", ga ? trim(la) : "its end", gb ? trim(lb) : "its end",
+                         file.empty() ? "" : " for " + file);
+    if (la.find("\"file\":") != std::string::npos) file = trim(la);
+  }
+}
+
 bool only_lock_files(const fs::path& d) {
   std::error_code ec;
   for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
@@ -139,31 +159,44 @@ SweepFolderLock prepare_sweep_folder(const SweepOutput& out) {
     throw SweepFolderError(
         fmt::format("--out {}: in use by another gyrobench sweep ({}); wait for it to end or stop it", d.string(),
                     holder_of(d / kFolderLock)));
-  {
-    const int ranks = open_lock(d / kRanksLock);
-    const bool free = ::flock(ranks, LOCK_EX | LOCK_NB) == 0;
-    if (free) write_holder(ranks, "", true);
+  const int ranks = open_lock(d / kRanksLock);
+  const bool free = ::flock(ranks, LOCK_EX | LOCK_NB) == 0;
+  if (!free) {
     ::close(ranks);
-    if (!free)
-      throw SweepFolderError(
-          fmt::format("--out {}: ranks of an earlier run still write to it ({}); a killed mpirun can leave its "
-                      "ranks running: wait for them to end or stop them",
-                      d.string(), holder_of(d / kRanksLock)));
+    throw SweepFolderError(
+        fmt::format("--out {}: ranks of an earlier run still write to it ({}); a killed mpirun can leave its "
+                    "ranks running: wait for them to end or stop them",
+                    d.string(), holder_of(d / kRanksLock)));
   }
-  write_holder(lock.fd(), fmt::format("pid {} on {}\n", getpid(), host_name()), true);
+  // The holders' names are written once the folder is known to be this run's: a refused command
+  // leaves the folder as it found it.
+  auto claim = [&] {
+    write_holder(ranks, "", true);
+    ::close(ranks);
+    write_holder(lock.fd(), fmt::format("pid {} on {}\n", getpid(), host_name()), true);
+  };
   // Asked again under the lock: another run may have begun this folder in between.
   if (fs::exists(settings)) {
+    std::string why;
     if (!out.resume)
-      throw SweepFolderError(
-          fmt::format("--out {}: holds a sweep already ({}); --resume continues it, or give another folder", d.string(),
-                      kSettingsFile));
-    if (slurp(settings) != out.settings)
-      throw SweepFolderError(fmt::format(
-          "--out {}: holds another sweep (its {} differs from this command's settings); give another folder",
-          d.string(), kSettingsFile));
+      why = fmt::format("--out {}: holds a sweep already ({}); --resume continues it, or give another folder",
+                        d.string(), kSettingsFile);
+    else if (const std::string theirs = slurp(settings); theirs != out.settings)
+      why = fmt::format(
+          "--out {}: holds another sweep (its {} differs from this command's settings: {}); give another folder",
+          d.string(), kSettingsFile, first_difference(theirs, out.settings));
+    if (!why.empty()) {
+      ::close(ranks);
+      throw SweepFolderError(why);
+    }
+    claim();
     return lock;
   }
-  if (!only_lock_files(d)) throw not_ours();
+  if (!only_lock_files(d)) {
+    ::close(ranks);
+    throw not_ours();
+  }
+  claim();
   write_whole(settings, out.settings);
   return lock;
 }

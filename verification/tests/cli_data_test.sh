@@ -88,6 +88,38 @@ for damage in cut delete flip foreign; do
 done
 fi
 
+# ---- 3. a design sweep's identity covers the files its case file names ------------------------
+if want 3; then
+mkdir -p "$root/c3/tracks"
+cp "$ex/zigzag-20-20.toml" "$root/c3/"
+cp "$ex/tracks/zigzag-20-20.csv" "$root/c3/tracks/"
+dz=(sweep case --case-file "$root/c3/zigzag-20-20.toml" --vary s=0.004:0.02:3 --out "$root/c3/d")
+expect 0 "" -- "${dz[@]}"
+cp "$root/c3/d/summary.json" "$io/summary3"
+# The track edited (one speed changed) before a resume: another sweep, refused, nothing changed.
+awk -F, 'NR == 6 { $2 = $2 + 1 } { print }' OFS=, "$ex/tracks/zigzag-20-20.csv" >"$root/c3/tracks/zigzag-20-20.csv"
+before=$(tree_sum "$root/c3/d")
+expect 2 "holds another sweep.*digest.*zigzag-20-20.csv" -- "${dz[@]}" --resume
+[ "$(tree_sum "$root/c3/d")" = "$before" ] || say "3: a refused resume changed the sweep folder"
+fi
+
+# ---- 12. only regular files are read, and at most their cap -----------------------------------
+if want 12; then
+expect 2 "/dev/zero: is not a regular file" -- run --case-file /dev/zero --solver expm
+mkfifo "$root/fifo.toml"
+expect 2 "fifo.toml: is not a regular file" -- verify --case-file "$root/fifo.toml"
+mkdir -p "$root/c12"
+sed 's|track = "tracks/zigzag-20-20.csv"|track = "/dev/zero"|' "$ex/zigzag-20-20.toml" >"$root/c12/zero.toml"
+expect 2 "/dev/zero: is not a regular file (a device, a pipe or a socket); a track" -- study "$root/c12/zero.toml" --out "$root/c12/s"
+# A track over its cap: refused before it is read; the key raises the cap.
+{ echo "t_s,speed,course_deg"; seq 0 60000 | awk '{ printf "%d,5.000000,10.000000\n", $1 }'; } >"$root/c12/long.csv"
+sed 's|track = "tracks/zigzag-20-20.csv"|track = "long.csv"\ntrack_max_mib = 1|' "$ex/zigzag-20-20.toml" >"$root/c12/long.toml"
+expect 2 "long.csv: larger than 1 MiB, the limit for a track (\[manoeuvre\] track_max_mib raises it)" -- run --case-file "$root/c12/long.toml" --solver expm
+sed -i 's|track_max_mib = 1|track_max_mib = 2|' "$root/c12/long.toml"
+expect 0 "" -- run --case-file "$root/c12/long.toml" --solver expm
+[ -e "$root/c12/s" ] && say "12: a refused study left its folder"
+fi
+
 [ $ran = 1 ] || { echo "FAIL: no item '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli data: all checks passed${only:+ (item $only)}"
 exit $fail

@@ -102,6 +102,12 @@ struct CaseFileSpec {
   double t_end = 0;
   int intervals = 200;
   std::vector<std::string> solvers;  // empty: every solver that applies
+  // Every file read, the case file first, then its track: the path and digest_of its bytes as
+  // read (a sweep's identity names them, so a resume cannot mix two versions of a file).
+  struct Input {
+    std::string file, digest;
+  };
+  std::vector<Input> inputs;
 };
 
 // `base` resolves the file's relative track path (the case file's folder).

@@ -36,7 +36,7 @@ struct DesignAxis {
 
 struct DesignSweep {
   std::string case_id, file;
-  std::string file_digest;  // "fnv1a64:…" of the case file's bytes as read (a resume must run the same file)
+  std::vector<CaseFileSpec::Input> inputs;  // every file read (the case file, its track) with its digest
   std::vector<DesignAxis> axes;
   std::vector<CaseFileSpec> points;  // row-major: the last axis fastest
   const SolverInfo* solver = nullptr;
