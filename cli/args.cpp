@@ -81,4 +81,10 @@ CLI::Validator whole_number(long lo, long hi) {
       "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
+CLI::Validator path_name() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string { return s.empty() ? "an empty name names no file or folder" : std::string(); },
+      "");
+}
+
 }  // namespace gyro::cli

@@ -38,6 +38,8 @@ std::string printable(std::string_view s);
 // not a finite number"): an option's value is checked as text, then converted by CLI11.
 CLI::Validator finite_number();
 CLI::Validator whole_number(long lo, long hi);
+// A file or folder name: refused when empty (`--json ''` would otherwise write nothing, exit 0).
+CLI::Validator path_name();
 
 // What runs a command once the command line is parsed; its exit code.
 using Action = std::function<int()>;

@@ -56,6 +56,10 @@ int report_folder(const ReportSettings& set) {
       throw UsageError("report: --sweep " + file + ": a '" + designs.back().sweep +
                        "' sweep; give the summary.json of 'gyrobench sweep case'");
   }
+  std::vector<std::string> inputs = set.sweep_files;
+  inputs.push_back(bench_file);
+  inputs.push_back(from_file);
+  check_not_an_input(out_dir, "report: --out", inputs, true);
   // Validates DIR (only an empty folder or a report of ours is replaced), cleans up after
   // killed runs, and arms the interrupt cleanup of the temporary folder.
   ReportTarget out(out_dir);
@@ -103,22 +107,28 @@ Action add_report(CLI::App& app) {
       "printed number and claim of the papers that the cases cover, beside what gyrobench\n"
       "computes).  Needs gnuplot (Debian: gnuplot-nox).");
   auto set = std::make_shared<ReportSettings>();
-  cmd->add_option("--out", set->out_dir, "the report folder DIR (see below)")->required()->type_name("DIR");
+  cmd->add_option("--out", set->out_dir, "the report folder DIR (see below)")
+      ->required()
+      ->type_name("DIR")
+      ->check(path_name());
   cmd->add_option("--from", set->from_file,
                   "the stored results of 'gyrobench verify --json FILE' (the results schema): nothing is solved, "
                   "the report is drawn from them.  Without it the report runs the verification of every case and "
                   "solver itself first")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->add_option("--sweep", set->sweep_files,
                   "the summary.json of a design sweep (gyrobench sweep case --out DIR), once per sweep: adds "
                   "its section, the table of every grid point and the heat maps (one sweep per case)")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->add_option("--bench", set->bench_file,
                   "Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of "
                   "build/benchmarks/gyro_benchmarks: adds error against CPU time per case, the time-to-accuracy "
                   "table (targets 1e-6 and 1e-10), gyrobench against CVODE on the LTI cases, work_time.csv, "
                   "time_to_accuracy.csv and benchmarks.json (the rows in the results schema, gyrobench.bench)")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->footer(
       "DIR is replaced only if it does not exist, is empty, or is a report of gyrobench's (it holds\n"
       "the file .gyrobench-report and nothing a report does not write); a file, a device, a symbolic\n"

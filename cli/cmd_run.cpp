@@ -163,7 +163,8 @@ Action add_run(CLI::App& app) {
   cmd->add_option("--case-file", r->case_file,
                   "instead of CASE: a case file of your own instrument and manoeuvre (TOML; the README's \"case "
                   "files\"); its reference is the exact propagator")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->add_option("--solver", r->solver_id, "one of the ids of 'gyrobench list'")->required()->type_name("ID");
   cmd->add_option("--set", r->sets,
                   "name=value: set a parameter or initial value of the case (SI units; angles *_deg in degrees); "

@@ -42,6 +42,9 @@ int study(const StudySettings& set) {
   for (const auto& s : solver_list())
     if (fnmatch(set.solver_glob.c_str(), s.id.c_str(), 0) == 0) opt.solvers.push_back(s.id);
   if (opt.solvers.empty()) throw UsageError("study: no solver matches '" + printable(set.solver_glob) + "'");
+  std::vector<std::string> inputs;
+  for (const auto& in : spec.inputs) inputs.push_back(in.file);
+  check_not_an_input(set.out_dir, "study: --out", inputs, true);
   ReportTarget out(set.out_dir);
   opt.progress = [](const std::string& what) { std::fprintf(stderr, "study: %s\n", what.c_str()); };
   StudyDocument doc = run_study(spec, opt);
@@ -66,10 +69,13 @@ Action add_study(CLI::App& app) {
       "the cheapest solver (CPU time, RHS evaluations) to each --target; study.json (the results\n"
       "schema, gyrobench.study), deviations.csv, costs.csv, cheapest.csv.  Needs gnuplot.");
   auto set = std::make_shared<StudySettings>();
-  cmd->add_option("FILE", set->file, "the case file (TOML; the README's \"case files\")")->required();
+  cmd->add_option("FILE", set->file, "the case file (TOML; the README's \"case files\")")
+      ->required()
+      ->check(path_name());
   cmd->add_option("--out", set->out_dir, "the study folder DIR (replaced only if it is ours, as for 'report')")
       ->required()
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(path_name());
   cmd->add_option("--solver", set->solver_glob, "only solvers whose id matches (shell pattern)")
       ->type_name("GLOB")
       ->capture_default_str();

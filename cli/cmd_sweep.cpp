@@ -50,7 +50,8 @@ struct SweepPlan {
   SweepJob job;
   nlohmann::ordered_json settings;  // with the job's sample count and block: sweep.json
   std::string case_id, solver;
-  SweepFolderLock lock;  // rank 0's hold on --out, until the plan's summary is stored
+  SweepFolderLock lock;             // rank 0's hold on --out, until the plan's summary is stored
+  std::vector<std::string> inputs;  // the files the sweep reads (an output may not be one)
 };
 
 int threads_of(const SweepSettings& set) {
@@ -73,7 +74,20 @@ const SweepStat& stat(const SweepGroup& g, const std::string& name) {
 // Runs the plan on every rank; rank 0 writes the summary and returns the groups.  The command's
 // own checks (bad input) are done before, on every rank alike.
 std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) {
-  if (!set.json.empty()) check_output_file(set.json, "sweep: --json");
+  if (!set.json.empty()) {
+    check_output_file(set.json, "sweep: --json");
+    check_not_an_input(set.json, "sweep: --json", plan.inputs);
+    // The sweep folder is the sweep's own: its settings, shards, locks and summary.
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!set.out.empty() && fs::weakly_canonical(fs::absolute(set.json).parent_path(), ec) ==
+                                fs::weakly_canonical(fs::absolute(set.out), ec))
+      throw UsageError("sweep: --json " + printable(set.json) + " is inside the sweep folder --out " +
+                       printable(set.out) +
+                       ", whose files the sweep writes (summary.json is the summary); give a "
+                       "file outside it");
+  }
+  if (!set.out.empty()) check_not_an_input(set.out, "sweep: --out", plan.inputs, true);
   auto comm = make_program_comm();
   const int threads = threads_of(set);
   plan.settings["samples"] = plan.job.samples;
@@ -305,6 +319,7 @@ int design(const SweepSettings& set) {
     inputs.push_back({{"file", std::filesystem::absolute(in.file).lexically_normal().string()}, {"digest", in.digest}});
   plan.settings = {{"sweep", plan.kind}, {"inputs", inputs}, {"solver", plan.solver}, {"vary", set.vary}};
   if (ds.random) plan.settings["manoeuvres_per_point"] = ds.samples_per_point;
+  for (const auto& in : ds.inputs) plan.inputs.push_back(in.file);
   SweepJob& job = plan.job;
   job.samples = ds.samples();
   // On the file's own manoeuvre a point is one whole solve of a long track: blocks of one.
@@ -382,15 +397,18 @@ Action add_sweep(CLI::App& app) {
         ->check(whole_number(1, 256));
     sub->add_option("--json", set->json,
                     "the summary (the results schema's gyrobench.sweep: every group's distributions), written "
-                    "whole; a folder is refused before the work")
-        ->type_name("FILE");
+                    "whole; a folder, a file the sweep reads or a file inside --out is refused before the work")
+        ->type_name("FILE")
+        ->check(path_name());
     sub->add_option("--out", set->out,
                     "a sweep folder: sweep.json (the settings), every sample as JSON Lines in samples-R.jsonl "
                     "and the done blocks in blocks-R.jsonl (one pair per rank R), summary.json at the end; "
                     "a new or empty folder, or this sweep's with --resume")
-        ->type_name("DIR");
+        ->type_name("DIR")
+        ->check(path_name());
     sub->add_flag("--resume", set->resume,
-                  "continue the sweep in --out after a kill: its done blocks are kept, the rest run (with any "
+                  "continue the sweep in --out after a kill: its done blocks (each record checked against its shard) "
+                  "are kept, the rest run (with any "
                   "number of ranks); its settings must be this command's");
     sub->add_option("--block", set->block,
                     "samples per block, the unit of resume and of the ranks' shares (default: samples/64, "
@@ -437,7 +455,8 @@ Action add_sweep(CLI::App& app) {
       "--out, the folder also holds report/: the table (grid.csv) and the heat maps of the plane.");
   cs->add_option("--case-file", set->case_file, "a case file of Roitenberg's vertical (README: case files)")
       ->required()
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_name());
   cs->add_option("--vary", set->vary, "KEY=LO:HI:N, once or twice (a line or a plane)")
       ->required()
       ->type_name("KEY=LO:HI:N");

@@ -51,7 +51,12 @@ int verify(const VerifySettings& set) {
   if (solvers.empty())
     for (const auto& s : solver_list())
       if (matches(solver_glob, s.id)) solvers.push_back(&s);
-  if (!json_path.empty()) check_output_file(json_path, "verify: --json");  // before the work
+  if (!json_path.empty()) {  // before the work
+    check_output_file(json_path, "verify: --json");
+    std::vector<std::string> inputs;
+    for (const auto& in : loaded.inputs) inputs.push_back(in.file);
+    check_not_an_input(json_path, "verify: --json", inputs);
+  }
   if (cases.empty()) throw UsageError("verify: no case matches '" + case_glob + "'");
   if (solvers.empty()) throw UsageError("verify: no solver matches '" + solver_glob + "'");
 
@@ -126,13 +131,16 @@ Action add_verify(CLI::App& app) {
   cmd->add_option("--case-file", set->case_file,
                   "instead of the built-in cases: one case file of your own (TOML; the README's \"case files\"), "
                   "with the solvers it names (default: every solver; --solver overrides)")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->add_option("--json", set->json_path,
                   "also write every check and claim, the cases' figures and tables and the environment to FILE "
                   "in the results schema (gyrobench.verify, schema_version 1; the README lists the fields): "
-                  "checked before the work (a folder or a missing parent folder is refused), written whole "
+                  "checked before the work (a folder, a missing parent folder or a file the command reads is refused), "
+                  "written whole "
                   "through a temporary file renamed over FILE")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->footer("exit codes: 0 every check passed, 1 a check failed, 2 bad usage.");
   return [set] { return verify(*set); };
 }

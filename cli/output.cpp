@@ -166,6 +166,34 @@ void check_output_file(const std::string& path, std::string_view option) {
     throw UsageError(std::string(option) + ": the folder of '" + path + "' does not exist");
 }
 
+namespace {
+
+bool same_file(const struct stat& a, const struct stat& b) { return a.st_dev == b.st_dev && a.st_ino == b.st_ino; }
+
+}  // namespace
+
+void check_not_an_input(const std::string& path, std::string_view option, const std::vector<std::string>& inputs,
+                        bool folder) {
+  struct stat out {};
+  if (path.empty() || ::stat(path.c_str(), &out) != 0) return;  // nothing there yet: it holds no input
+  for (const auto& input : inputs) {
+    struct stat in {};
+    if (input.empty() || ::stat(input.c_str(), &in) != 0) continue;
+    if (same_file(in, out))
+      throw UsageError(std::string(option) + ": '" + printable(path) + "' is " + printable(input) +
+                       ", which this command reads; give another name");
+    if (!folder) continue;
+    std::error_code ec;
+    for (fs::path p = fs::weakly_canonical(input, ec); !ec && p.has_relative_path();) {
+      p = p.parent_path();
+      struct stat up {};
+      if (::stat(p.c_str(), &up) == 0 && same_file(up, out))
+        throw UsageError(std::string(option) + ": " + printable(path) + " holds " + printable(input) +
+                         ", which this command reads; the folder would be replaced: give another");
+    }
+  }
+}
+
 void write_output_file(const std::string& path, std::string_view content) {
   fs::path p(path);
   std::error_code ec;

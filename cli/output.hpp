@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gyro::cli {
 
@@ -28,6 +29,13 @@ class OutputError : public std::runtime_error {
 // Throws UsageError unless `path` can name an output file: not a folder, its parent a folder,
 // not too long.  `option` names it in the message (e.g. "--json").
 void check_output_file(const std::string& path, std::string_view option);
+
+// Throws UsageError (before any work) when the output `path` is one of `inputs`, or with
+// `folder` (an output folder the command replaces) holds one: compared by identity (device and
+// inode), so a link, a hard link or another spelling of the same file is caught.  A path that
+// does not exist yet is no input.  `option` names it in the message.
+void check_not_an_input(const std::string& path, std::string_view option, const std::vector<std::string>& inputs,
+                        bool folder = false);
 
 // Writes `content` to `path` as a whole (see above).  Throws OutputError on failure; a
 // temporary file is never left behind.

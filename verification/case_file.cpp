@@ -77,6 +77,7 @@ LoadedCase make_file_case(const CaseFileSpec& spec) {
   LoadedCase out;
   out.c = std::make_unique<FileCase>(spec.info, build);
   out.solvers = spec.solvers;
+  out.inputs = spec.inputs;
   return out;
 }
 

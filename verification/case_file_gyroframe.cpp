@@ -135,6 +135,7 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
   LoadedCase out;
   out.c = std::make_unique<FunctionCase>(spec.info, std::vector<ParamSpec>{}, build);
   out.solvers = spec.solvers;
+  out.inputs = spec.inputs;
   return out;
 }
 

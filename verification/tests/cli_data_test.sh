@@ -103,6 +103,44 @@ expect 2 "holds another sweep.*digest.*zigzag-20-20.csv" -- "${dz[@]}" --resume
 [ "$(tree_sum "$root/c3/d")" = "$before" ] || say "3: a refused resume changed the sweep folder"
 fi
 
+# ---- 4. an output never replaces an input -------------------------------------------------------
+if want 4; then
+d=$root/c4
+mkdir -p "$d/tracks"
+cp "$ex/zigzag-20-20.toml" "$d/c.toml"
+cp "$ex/tracks/zigzag-20-20.csv" "$d/tracks/"
+ln -s tracks/zigzag-20-20.csv "$d/track-link.csv"
+ln "$d/c.toml" "$d/hard-link.toml"
+before=$(tree_sum "$d")
+expect 2 "verify: --json: '$d/c.toml' is $d/c.toml, which this command reads" -- verify --case-file "$d/c.toml" --json "$d/c.toml"
+expect 2 "which this command reads" -- verify --case-file "$d/c.toml" --json "$d/track-link.csv"
+expect 2 "which this command reads" -- verify --case-file "$d/c.toml" --json "$d/hard-link.toml"
+expect 2 "which this command reads" -- sweep case --case-file "$d/c.toml" --vary s=0.004:0.02:2 --json "$d/c.toml"
+expect 2 "study: --out: $d holds" -- study "$d/c.toml" --out "$d"
+expect 2 "study: --out: $d/tracks holds" -- study "$d/c.toml" --out "$d/tracks"
+[ "$(tree_sum "$d")" = "$before" ] || say "4: a refused command changed the case file's folder"
+# A sweep's own files are not outputs of --json.
+mc=(sweep monte-carlo --case r6-schuler --samples 40 --block 10)
+expect 0 "" -- "${mc[@]}" --out "$root/mc4"
+before=$(tree_sum "$root/mc4")
+for f in samples-00000.jsonl sweep.json summary.json new.json; do
+  expect 2 "is inside the sweep folder" -- "${mc[@]}" --out "$root/mc4" --resume --json "$root/mc4/$f"
+done
+[ "$(tree_sum "$root/mc4")" = "$before" ] || say "4: a refused --json changed the sweep folder"
+expect 0 "" -- "${mc[@]}" --out "$root/mc4" --resume   # still resumable
+# A report replaces its folder: not the folder of its own inputs.
+expect 0 "" -- verify --case r3-fixed-base --solver expm --json "$root/v4.json"
+expect 0 "" -- report --from "$root/v4.json" --out "$root/r4"
+cp "$root/v4.json" "$root/r4/results.json"
+before=$(tree_sum "$root/r4")
+expect 2 "report: --out: $root/r4 holds $root/r4/results.json" -- report --from "$root/r4/results.json" --out "$root/r4"
+[ "$(tree_sum "$root/r4")" = "$before" ] || say "4: a refused report changed its folder"
+# An empty name is no name.
+expect 2 "an empty name" -- verify --case r3-fixed-base --solver expm --json ''
+expect 2 "an empty name" -- "${mc[@]}" --out ''
+expect 2 "an empty name" -- report --out ''
+fi
+
 # ---- 12. only regular files are read, and at most their cap -----------------------------------
 if want 12; then
 expect 2 "/dev/zero: is not a regular file" -- run --case-file /dev/zero --solver expm

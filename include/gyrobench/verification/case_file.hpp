@@ -131,6 +131,7 @@ struct LoadedCase {
   std::unique_ptr<Case> c;
   std::vector<std::string> solvers;  // the file's `solvers` (empty: every solver that applies)
   std::filesystem::path file;
+  std::vector<CaseFileSpec::Input> inputs;  // the files read (CaseFileSpec::inputs)
 };
 
 // The spec as a case (its reference the exact propagator), and the two steps at once.
