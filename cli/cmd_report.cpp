@@ -130,8 +130,8 @@ Action add_report(CLI::App& app) {
       ->type_name("FILE")
       ->check(path_name());
   cmd->footer(
-      "DIR is replaced only if it does not exist, is empty, or is a report of gyrobench's (it holds\n"
-      "the file .gyrobench-report and nothing a report does not write); a file, a device, a symbolic\n"
+      "DIR is replaced only if it does not exist, is empty, or is a report of gyrobench's (its file\n"
+      ".gyrobench-report lists the files it wrote, and DIR holds no other); a file, a device, a symbolic\n"
       "link or any other folder is refused before any work, and a file of yours inside a report\n"
       "(notes.txt, say) stops the run until you move it.  The report is built in a temporary folder\n"
       "beside DIR and moved into place at the end: an error or an interrupt (Ctrl-C, TERM, HUP)\n"

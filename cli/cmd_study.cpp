@@ -89,7 +89,7 @@ Action add_study(CLI::App& app) {
       ->capture_default_str();
   cmd->footer(
       "DIR is replaced only if it does not exist, is empty, or holds a report or study of gyrobench's\n"
-      "(the file .gyrobench-report and nothing else of yours); it is built beside DIR and moved into\n"
+      "(its .gyrobench-report lists the files it wrote, and it holds no other); it is built beside DIR and moved into\n"
       "place at the end, so an error or an interrupt leaves the previous DIR as it was.\n\n"
       "exit codes: 0 written, 1 an error while writing, 2 bad usage or a bad case file.");
   return [set] { return study(*set); };

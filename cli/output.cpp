@@ -11,9 +11,12 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
+#include <vector>
 
 namespace gyro::cli {
 
@@ -105,20 +108,34 @@ void start_watcher() {
   });
 }
 
-// The names a report writes; anything else in DIR is the user's and stops the report.
-bool report_file_name(const fs::path& entry, bool is_dir) {
-  const std::string n = entry.filename().string();
-  if (is_dir) return n == "figures";
-  if (n == kReportMarker || n == "index.md" || n == "index.html" || n == "results.json" || n == "benchmarks.json" ||
-      n == "study.json" || n == "design_sweep.json")  // design_sweep.json: a report before the sweeps' names
-    return true;
-  if (n.size() > 12 && n.ends_with("-design.json")) return true;  // a design sweep's summary: <case>-design.json
-  return entry.extension() == ".csv";
+// The marker is the folder's manifest: a first line saying what the folder is, then every file the
+// report wrote, one relative path a line.  Regenerating replaces exactly those; anything else in
+// the folder is the user's and stops the report.
+constexpr const char* kMarkerHeader =
+    "This folder was written by gyrobench; gyrobench may replace it. The files it wrote (anything else here "
+    "stops gyrobench from replacing it):";
+
+// The files a previous report's manifest lists, or nullopt when its marker is not a manifest (a
+// report of an older gyrobench, which listed nothing).
+std::optional<std::set<std::string>> manifest_of(const fs::path& dir) {
+  std::ifstream in(dir / kReportMarker);
+  std::string line;
+  if (!std::getline(in, line) || line != kMarkerHeader) return std::nullopt;
+  std::set<std::string> files;
+  while (std::getline(in, line))
+    if (!line.empty()) files.insert(line);
+  return files;
 }
 
-bool figure_file_name(const fs::path& entry) {
-  const std::string e = entry.extension().string();
-  return e == ".png" || e == ".svg" || e == ".dat" || e == ".gp";
+// Every file under `dir`, as relative paths (folders are not listed; a link is a file).
+std::vector<std::string> files_under(const fs::path& dir, std::error_code& ec) {
+  std::vector<std::string> out;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code e2;
+    if (it->is_directory(e2) && !it->is_symlink(e2)) continue;
+    out.push_back(it->path().lexically_relative(dir).generic_string());
+  }
+  return out;
 }
 
 // ".<name>.tmp-<pid>…" or ".<name>.old-<pid>…" → pid, else 0.
@@ -246,16 +263,13 @@ std::string report_target_refusal(const fs::path& dir) {
   if (!fs::exists(dir / kReportMarker, ec))
     return std::string("is not empty and is not a gyrobench report (it has no ") + kReportMarker +
            "); give a new or empty folder";
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const bool d = it->is_directory(ec) && !it->is_symlink(ec);
-    if (!report_file_name(it->path(), d))
-      return "holds " + it->path().filename().string() + ", which a report does not write; move it away first";
-    if (d)
-      for (fs::directory_iterator f(it->path(), ec); !ec && f != end; f.increment(ec))
-        if (!f->is_regular_file(ec) || f->is_symlink(ec) || !figure_file_name(f->path()))
-          return "holds figures/" + f->path().filename().string() +
-                 ", which a report does not write; move it away first";
-  }
+  const auto listed = manifest_of(dir);
+  if (!listed)
+    return std::string("was written by an older gyrobench, which did not list its files in ") + kReportMarker +
+           "; remove it (after saving anything of yours in it) or give a new folder";
+  for (const auto& f : files_under(dir, ec))
+    if (f != kReportMarker && !listed->count(f))
+      return "holds " + printable(f) + ", which the report there did not write; move it away first";
   if (ec) return "cannot be read: " + ec.message();
   return {};
 }
@@ -282,8 +296,7 @@ ReportTarget::ReportTarget(const std::string& out_dir) {
   if (!fs::create_directories(tmp_ / "figures", ec) || ec)
     throw UsageError("report: cannot create " + tmp_.string() + ": " + ec.message());
   g_building = tmp_;
-  write_output_file((tmp_ / kReportMarker).string(),
-                    "This folder was written by gyrobench report; gyrobench report --out may replace it.\n");
+  write_output_file((tmp_ / kReportMarker).string(), std::string(kMarkerHeader) + "\n");
 }
 
 ReportTarget::~ReportTarget() {
@@ -295,6 +308,13 @@ ReportTarget::~ReportTarget() {
 }
 
 void ReportTarget::commit() {
+  // The manifest: every file the report wrote.
+  std::error_code lec;
+  std::string manifest = std::string(kMarkerHeader) + "\n";
+  for (const auto& f : files_under(tmp_, lec))
+    if (f != kReportMarker) manifest += f + "\n";
+  if (lec) throw OutputError("report: cannot list " + tmp_.string() + ": " + lec.message());
+  write_output_file((tmp_ / kReportMarker).string(), manifest);
   // DIR may have changed since the start (the run takes minutes): ask again.
   if (const std::string why = report_target_refusal(target_); !why.empty())
     throw UsageError("report: " + target_.string() + " " + why + " (it changed during the run)");
@@ -314,6 +334,9 @@ void ReportTarget::commit() {
   committed_ = true;
   g_building.clear();
   fs::remove_all(old, ec);
+  if (ec || fs::exists(fs::symlink_status(old, ec)))
+    throw OutputError("report: written to " + target_.string() + ", but the previous one, moved to " + old.string() +
+                      ", could not be removed" + (ec ? ": " + ec.message() : std::string()) + "; remove it by hand");
 }
 
 }  // namespace gyro::cli

@@ -5,8 +5,8 @@
 //     name too long is bad input, exit 2); a regular file is written to a temporary file beside
 //     it and renamed over it, so a reader sees the old or the new document, never half of one;
 //     a device or pipe (/dev/stdout, /dev/full) is written directly and every error reported.
-//   * The report folder (--out DIR): replaced only if it is empty or a report of ours (it holds
-//     the marker file kReportMarker and nothing a report does not write); built beside it in a
+//   * The report folder (--out DIR): replaced only if it is empty or a report of ours (its marker
+//     file kReportMarker lists the files that report wrote, and it holds no other); built beside it in a
 //     temporary folder that an interrupt (INT, TERM, HUP) removes, and that the next run removes
 //     when the process that made it is dead (KILL).
 //   * Standard output: flushed and checked at exit (main.cpp).

@@ -141,6 +141,30 @@ expect 2 "an empty name" -- "${mc[@]}" --out ''
 expect 2 "an empty name" -- report --out ''
 fi
 
+# ---- 5. report folders by manifest: a user's file in one stops the report, whatever its name ----
+if want 5; then
+expect 0 "" -- verify --case r3-fixed-base --solver expm --json "$root/v5.json"
+expect 0 "" -- report --from "$root/v5.json" --out "$root/r5"
+grep -qx "index.md" "$root/r5/.gyrobench-report" || say "5: the manifest does not list index.md"
+grep -qx "figures/r3-fixed-base-error-time.png" "$root/r5/.gyrobench-report" || say "5: the manifest does not list the figures"
+for mine in my_measurements.csv figures/my_plot.png results.json.bak; do
+  echo mine >"$root/r5/$mine"
+  before=$(tree_sum "$root/r5")
+  expect 2 "holds $mine, which the report there did not write" -- report --from "$root/v5.json" --out "$root/r5"
+  [ "$(tree_sum "$root/r5")" = "$before" ] || say "5: report --out changed a folder holding $mine"
+  rm "$root/r5/$mine"
+done
+expect 0 "" -- report --from "$root/v5.json" --out "$root/r5"   # only its own files: replaced
+# A study folder and a design sweep's report/ keep the same rule.
+expect 0 "" -- study "$ex/zigzag-20-20.toml" --out "$root/s5" --solver expm --repetitions 1
+echo mine >"$root/s5/deviations-mine.csv"
+expect 2 "holds deviations-mine.csv" -- study "$ex/zigzag-20-20.toml" --out "$root/s5" --solver expm --repetitions 1
+[ -f "$root/s5/deviations-mine.csv" ] || say "5: study deleted a file of the user's"
+# A report of an older gyrobench (its marker lists no files): refused, not guessed by names.
+echo "This folder was written by gyrobench report; gyrobench report --out may replace it." >"$root/r5/.gyrobench-report"
+expect 2 "written by an older gyrobench" -- report --from "$root/v5.json" --out "$root/r5"
+fi
+
 # ---- 12. only regular files are read, and at most their cap -----------------------------------
 if want 12; then
 expect 2 "/dev/zero: is not a regular file" -- run --case-file /dev/zero --solver expm

@@ -144,7 +144,7 @@ fi
 if want 10; then
 r10=$work/r10
 mkdir -p "$r10/rep"
-echo "gyrobench report marker" > "$r10/rep/.gyrobench-report"
+printf '%s\n%s\n' "This folder was written by gyrobench; gyrobench may replace it. The files it wrote (anything else here stops gyrobench from replacing it):" index.md > "$r10/rep/.gyrobench-report"
 echo "# old report" > "$r10/rep/index.md"
 echo "mine" > "$r10/neighbour.txt"
 before=$(tree_sum "$r10")

@@ -138,7 +138,7 @@ if "$bin" report --out "$tmpd/rep" 2>/dev/null && [ -f "$tmpd/rep/index.html" ] 
   {"name": "BM_phi_loop/240", "run_type": "iteration", "cpu_time": 1.6, "time_unit": "us"}
  ]}
 JSON
-  expect 2 "holds stale-file, which a report does not write" -- report --out "$tmpd/rep" --bench "$tmpd/bench.json"
+  expect 2 "holds stale-file, which the report there did not write" -- report --out "$tmpd/rep" --bench "$tmpd/bench.json"
   [ "$(cat "$tmpd/rep/stale-file")" = stale ] || { echo "FAIL: report touched a file of the user's"; fail=1; }
   rm "$tmpd/rep/stale-file"
   old_inode=$(stat -c %i "$tmpd/rep/index.md")
