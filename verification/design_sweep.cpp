@@ -127,7 +127,7 @@ SweepSample design_sample(const DesignSweep& d, long index) {
   if (dv.W_m_inf) {
     s.outputs.emplace_back("max_W_arcmin", dv.max_W / arcmin);
     s.outputs.emplace_back("W_m_inf_arcmin", *dv.W_m_inf / arcmin);
-    s.outputs.emplace_back("max_W_over_W_m_inf", dv.max_W / *dv.W_m_inf);
+    if (*dv.W_m_inf > 0) s.outputs.emplace_back("max_W_over_W_m_inf", dv.max_W / *dv.W_m_inf);  // v_m = 0: none
   }
   return s;
 }

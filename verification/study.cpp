@@ -278,7 +278,8 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
     add(doc, "max_W_arcmin", dv.max_W / arcmin);
     add(doc, "t_max_W_s", dv.t_W);
     add(doc, "W_m_inf_arcmin", *dv.W_m_inf / arcmin);
-    add(doc, "max_W_over_W_m_inf", dv.max_W / *dv.W_m_inf);
+    // A manoeuvre without a velocity change (v_m = 0): W_m(inf) = 0 and no ratio to it.
+    if (*dv.W_m_inf > 0) add(doc, "max_W_over_W_m_inf", dv.max_W / *dv.W_m_inf);
     add(doc, "start_W_Theta_arcmin", dv.start_W / arcmin);
     fig.series.push_back(dv.W);
     fig.series.push_back(Series{
@@ -290,7 +291,11 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
         "start; v_m = {:.4g} m/s is the smallest circle holding the track's velocities (the largest velocity change is "
         "{:.4g} m/s, so v_m >= {:.4g}).",
         dv.B, dv.v_m, dv.largest_velocity_change, 0.5 * dv.largest_velocity_change));
-    if (dv.start_W > 1e-6 * *dv.W_m_inf)
+    if (*dv.W_m_inf == 0)
+      doc.notes.push_back(
+          "The velocity never changes (v_m = 0): the bound W_m(inf) is 0, and a W other than 0 is the free motion "
+          "of an unsettled start; no ratio W / W_m(inf) is formed.");
+    else if (dv.start_W > 1e-6 * *dv.W_m_inf)
       doc.notes.push_back(fmt::format(
           "The start is not settled (|W|, |Theta| = {:.3g}' at t0): the free motion from it adds to W and the bound "
           "does not cover it; give [initial] settled = true.",

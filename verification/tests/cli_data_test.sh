@@ -165,6 +165,27 @@ echo "This folder was written by gyrobench report; gyrobench report --out may re
 expect 2 "written by an older gyrobench" -- report --from "$root/v5.json" --out "$root/r5"
 fi
 
+# ---- 6. every shipped example gets an answer from study and sweep case --------------------------
+if want 6; then
+for f in "$ex"/*.toml; do
+  n=$(basename "$f" .toml)
+  if grep -q 'model = "gyroframe"' "$f"; then  # the gyroframe: refused by both, with the reason
+    expect 2 "study covers Roitenberg's vertical" -- study "$f" --out "$root/s6-$n" --solver expm --repetitions 1
+    expect 2 "this file is the gyroframe's" -- sweep case --case-file "$f" --vary s=0.004:0.02:2
+    continue
+  fi
+  expect 0 "" -- study "$f" --out "$root/s6-$n" --solver expm --repetitions 1
+  grep -q '"max_tilt_arcmin"' "$root/s6-$n/study.json" || say "6: study of $n has no largest tilt"
+  expect 0 "" -- sweep case --case-file "$f" --vary s=0.004:0.02:2 --json "$root/d6-$n.json"
+done
+# Without a velocity change (a straight run, a fixed base): W_m(inf) = 0, and no ratio to it.
+for n in r3-straight-run r3-fixed-base; do
+  grep -q '"W_m_inf_arcmin": 0.0,' "$root/s6-$n/study.json" || say "6: study of $n: W_m(inf) is not 0"
+  grep -q '"max_W_over_W_m_inf":' "$root/s6-$n/study.json" && say "6: study of $n has a ratio to W_m(inf) = 0"
+  grep -q '"largest_W_over_W_m_inf"' "$root/d6-$n.json" && say "6: the design sweep of $n has a ratio to W_m(inf) = 0"
+done
+fi
+
 # ---- 12. only regular files are read, and at most their cap -----------------------------------
 if want 12; then
 expect 2 "/dev/zero: is not a regular file" -- run --case-file /dev/zero --solver expm
