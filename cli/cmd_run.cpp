@@ -57,6 +57,8 @@ int run_case(RunSettings& r) {
 
   const ParamMap values = resolve_params(*c, sets);
   auto run = c->build(values);
+  if (const std::string why = run->not_applicable_reason(s->id); !why.empty())  // before the reference's work
+    throw UsageError("solver " + s->id + " is not applicable to case " + case_id + ": " + why);
   const double scale = run->has_reference() ? run->state_scale() : 0.0;
   if (!std::isfinite(scale) || scale > kMaxStateMagnitude)
     throw UsageError("run: the reference of " + case_id + " reaches " + fmt::format("{:.3g}", scale) +

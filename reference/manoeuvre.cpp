@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -26,10 +27,23 @@ SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0, std::vecto
     psi_start_.push_back(psi);
     if (std::isfinite(s.duration)) {
       t += s.duration;
-      v += s.accel * s.duration;
+      const double dv = s.accel * s.duration;
+      // A speed brought to 0 (a track's stop, a segment decelerating to rest) may come out as
+      // -1e-17 by rounding: that is 0.  A speed the data take below 0 stays, for the caller to refuse.
+      v = v + dv < 0 && -(v + dv) <= 8 * std::numeric_limits<double>::epsilon() * (std::abs(v) + std::abs(dv)) ? 0.0
+                                                                                                               : v + dv;
       psi -= s.turn_rate * s.duration;  // Roitenberg (6.4): dψ/dt = −ω
     }
   }
+}
+
+SegmentManoeuvre::SegmentManoeuvre(double t0, double psi0, std::vector<ManoeuvreSegment> segments,
+                                   std::vector<double> start_speeds)
+    : SegmentManoeuvre(t0, start_speeds.empty() ? 0.0 : start_speeds.front(), psi0, std::move(segments)) {
+  if (start_speeds.size() != segs_.size()) throw std::invalid_argument("a manoeuvre needs one start speed per segment");
+  for (const auto& s : segs_)
+    if (s.speed_jump != 0) throw std::invalid_argument("a manoeuvre with given start speeds has no speed jumps");
+  v_start_ = std::move(start_speeds);
 }
 
 std::size_t SegmentManoeuvre::index(double t) const {
@@ -96,7 +110,7 @@ std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double
     segs.push_back(s);
   }
   segs.push_back(ManoeuvreSegment{});  // straight on at the last speed
-  return std::make_shared<const SegmentManoeuvre>(t.front(), speed.front(), course.front(), std::move(segs));
+  return std::make_shared<const SegmentManoeuvre>(t.front(), course.front(), std::move(segs), speed);
 }
 
 }  // namespace gyro

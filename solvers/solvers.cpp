@@ -107,16 +107,10 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
   if (!s) throw SolverUsageError("unknown solver '" + std::string(id) + "'");
   check_options(s->info, opt);
   // What any solver needs but lacks is "not applicable", whoever wrote the solver.
-  if (s->info.needs_lti && !problem.lti) {
+  if (std::string why = not_applicable_reason(s->info, problem); !why.empty()) {
     SolveResult<N> r;
     r.status = SolveStatus::not_applicable;
-    r.message = problem.lti_absent_reason;
-    return r;
-  }
-  if (s->info.needs_jacobian && !problem.jacobian) {
-    SolveResult<N> r;
-    r.status = SolveStatus::not_applicable;
-    r.message = "the model provides no Jacobian";
+    r.message = std::move(why);
     return r;
   }
   // The step budget is per solve plus 10 per piece of the time line: a recorded track of 10^6

@@ -13,6 +13,7 @@
 #include "gyrobench/verification/problem_case.hpp"
 
 #include <map>
+#include <mutex>
 #include <numbers>
 
 namespace gyro::case_file_detail {
@@ -46,9 +47,11 @@ void check_motion(const GyroframeFileSpec& g, double t_end, const std::vector<do
   std::sort(ts.begin(), ts.end());
   double t = 0, phi = g.lat0;
   auto dphi = [&](double tt, double p) { return m(tt).vN / R2(g.earth, p); };
+  // Steps of 10 s, or of t_end / 10^5 on a long motion: at most 10^5 steps and one per instant.
+  const double step = std::max(10.0, t_end * 1e-5);
   for (double target : ts) {
     while (t < target) {
-      const double h = std::min(10.0, target - t);
+      const double h = std::min(step, target - t);
       const double k1 = dphi(t, phi), k2 = dphi(t + h / 2, phi + h / 2 * k1), k3 = dphi(t + h / 2, phi + h / 2 * k2),
                    k4 = dphi(t + h, phi + h * k3);
       phi += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
@@ -99,28 +102,40 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
     }
     std::sort(grid.begin(), grid.end());
     grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
-    Problem<6> at = pr;
-    at.times = grid;
     SolverOptions o;
     o.rtol = kRefRtol;
     o.atol = kRefRtol * std::max(1.0, std::abs(x0[3]));
-    const SolveResult<6> a = solve<6>(kRefA, at, o), b = solve<6>(kRefB, at, o);
-    for (const auto* r : {&a, &b})
-      if (r->status != SolveStatus::ok)
-        throw CaseInputError(std::string("the gyroframe's reference (") + (r == &a ? kRefA : kRefB) +
-                             ") failed: " + r->message);
-    auto table = std::make_shared<std::map<double, State<6>>>();
-    double scale = 0, diff = 0;
-    for (std::size_t i = 0; i < grid.size(); ++i) {
-      (*table)[grid[i]] = a.states[i];
-      for (int k = 0; k < 6; ++k) {
-        scale = std::max(scale, std::abs(a.states[i][static_cast<std::size_t>(k)]));
-        diff = std::max(diff,
-                        std::abs(a.states[i][static_cast<std::size_t>(k)] - b.states[i][static_cast<std::size_t>(k)]));
-      }
-    }
-    auto reference = [table, pr, o](double t) {
-      if (auto it = table->find(t); it != table->end()) return it->second;
+    // Computed when first asked, not when the case is built: a solver that does not apply (expm
+    // on this nonlinear case) is said at once, before the two reference solves' work.
+    struct Table {
+      std::once_flag once;
+      std::map<double, State<6>> at;
+      double uncertainty = 0;
+    };
+    auto table = std::make_shared<Table>();
+    auto ensure = [table, pr, grid, o] {
+      std::call_once(table->once, [&] {
+        Problem<6> at = pr;
+        at.times = grid;
+        const SolveResult<6> a = solve<6>(kRefA, at, o), b = solve<6>(kRefB, at, o);
+        for (const auto* r : {&a, &b})
+          if (r->status != SolveStatus::ok)
+            throw CaseInputError(std::string("the gyroframe's reference (") + (r == &a ? kRefA : kRefB) +
+                                 ") failed: " + r->message);
+        double scale = 0, diff = 0;
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+          table->at[grid[i]] = a.states[i];
+          for (std::size_t k = 0; k < 6; ++k) {
+            scale = std::max(scale, std::abs(a.states[i][k]));
+            diff = std::max(diff, std::abs(a.states[i][k] - b.states[i][k]));
+          }
+        }
+        table->uncertainty = scale > 0 ? diff / scale : diff;
+      });
+    };
+    auto reference = [table, ensure, pr, o](double t) {
+      ensure();
+      if (auto it = table->at.find(t); it != table->at.end()) return it->second;
       Problem<6> one = pr;
       one.times = {t};
       const SolveResult<6> r = solve<6>(kRefA, one, o);
@@ -129,7 +144,10 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
     };
     auto run =
         std::make_unique<ProblemCaseRun<6>>(gyroframe_case::kNames, std::move(pr), std::nullopt, reference, rate);
-    run->set_reference_uncertainty(scale > 0 ? diff / scale : diff);
+    run->set_reference_uncertainty(std::function<double()>([table, ensure] {
+      ensure();
+      return table->uncertainty;
+    }));
     return run;
   };
   LoadedCase out;

@@ -14,8 +14,10 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -102,6 +104,8 @@ std::vector<ManoeuvreSegment> segments(const toml::node& n, const std::string& n
     if (auto T = s.number("roll_period_s")) {
       s.require(*T > 0, "roll_period_s", "must be > 0 (the orbital period 2 pi/m, s)");
       seg.roll_freq = 2 * std::numbers::pi / *T;
+      s.require(std::isfinite(seg.roll_freq), "roll_period_s",
+                fmt::format("= {:g} s gives a roll frequency 2 pi / T that is not a finite number", *T));
       seg.roll_amp = s.required("roll_amp");
     } else {
       s.require(!s.has("roll_amp"), "roll_amp", "needs roll_period_s");
@@ -115,9 +119,54 @@ std::vector<ManoeuvreSegment> segments(const toml::node& n, const std::string& n
 
 namespace {
 
+// Samples closer than this are refused: 1 µs (a GPS log is sampled at 1 to 20 Hz), or the
+// timeline's resolution 1e-12 |t| where that is coarser (a piece shorter is below any step
+// control, timeline.hpp): a 90° turn in 1e-15 s would otherwise be lost by every solver alike.
+double kTrackResolution(double t) { return std::max(1e-6, 1e-12 * std::abs(t)); }
+
+// A track given as velocity components, as speed and course per sample, by two rules:
+//  - at rest (v_north = v_east = 0) the course is meaningless: a sample at rest takes the course of
+//    the last moving sample before it (before the first moving one, the first moving one's), so
+//    a stop invents no turn;
+//  - the components are linear between samples, so a direction change over 90° between two
+//    samples (a reversal, say) passes close to rest: two samples are inserted at the instant of
+//    least speed t* ± Δ/2 (Δ a thousandth of the interval), with the interpolated velocities' own
+//    speed and course.  The speed then falls to its least and rises again, and the turn is taken
+//    at that least speed, not at the ends' speed.
+std::vector<TrackSample> from_components(const std::vector<TrackSample>& in,
+                                         const std::vector<std::array<double, 2>>& v) {
+  std::size_t first_moving = 0;
+  while (first_moving < in.size() && in[first_moving].speed == 0) ++first_moving;
+  std::vector<TrackSample> out;
+  out.reserve(in.size());
+  double held = first_moving < in.size() ? in[first_moving].course : 0.0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (i > 0 && in[i - 1].speed > 0 && in[i].speed > 0 && v[i - 1][0] * v[i][0] + v[i - 1][1] * v[i][1] < 0) {
+      const double dn = v[i][0] - v[i - 1][0], de = v[i][1] - v[i - 1][1];
+      // The least speed's place in (0, 1), kept a whole Δ inside so the samples stay in order.
+      const double s = std::clamp(-(v[i - 1][0] * dn + v[i - 1][1] * de) / (dn * dn + de * de), 1e-3, 1 - 1e-3);
+      const double T = in[i].t - in[i - 1].t, half = T * 5e-4;
+      if (half >= kTrackResolution(in[i].t))
+        for (const double ds : {-half / T, half / T}) {
+          const double n = v[i - 1][0] + (s + ds) * dn, e = v[i - 1][1] + (s + ds) * de;
+          const double sp = std::hypot(n, e);
+          out.push_back({in[i - 1].t + (s + ds) * T, sp, sp > 0 ? std::atan2(e, n) : out.back().course});
+        }
+    }
+    TrackSample x = in[i];
+    if (x.speed > 0)
+      held = x.course;
+    else
+      x.course = held;
+    out.push_back(x);
+  }
+  return out;
+}
+
 // A track read line by line from `in` (a file is streamed, never held whole).
 std::vector<TrackSample> parse_track(std::istream& in, const std::string& name) {
   std::vector<TrackSample> out;
+  std::vector<std::array<double, 2>> components;  // v_north, v_east of a component track
   std::string line;
   int line_no = 0, kind = 0;  // 1: t_s, speed, course_deg; 2: t_s, v_north, v_east
   auto split = [](const std::string& l) {
@@ -169,11 +218,18 @@ std::vector<TrackSample> parse_track(std::istream& in, const std::string& name) 
     if (!out.empty() && !(s.t > out.back().t))
       throw CaseFileError(fmt::format("{}:{}: time {} s is not after the previous sample's {} s{}", name, line_no, s.t,
                                       out.back().t, s.t == out.back().t ? " (a duplicate time)" : ""));
+    if (!out.empty() && s.t - out.back().t < kTrackResolution(s.t))
+      throw CaseFileError(fmt::format(
+          "{}:{}: time {:.17g} s is {:.3g} s after the previous sample's, closer than the {:.3g} s a track resolves; "
+          "merge the two samples (a step in speed is a [[manoeuvre.segment]] speed_jump)",
+          name, line_no, s.t, s.t - out.back().t, kTrackResolution(s.t)));
     out.push_back(s);
+    if (kind == 2) components.push_back({x[1], x[2]});
   }
   if (!kind) throw CaseFileError(name + ": no header (t_s,speed,course_deg or t_s,v_north,v_east)");
   if (out.size() < 2)
     throw CaseFileError(fmt::format("{}: {} sample(s); a track needs at least two", name, out.size()));
+  if (kind == 2) return from_components(out, components);
   return out;
 }
 
@@ -332,8 +388,10 @@ void check_speed(const SegmentManoeuvre& m, double t_end, const std::string& nam
   for (std::size_t i = 0; i < m.segments().size() && m.segment_start(i) < t_end; ++i) {
     const ManoeuvreSegment& sg = m.segments()[i];
     const double end = std::min(t_end, m.segment_start(i) + sg.duration);
-    const double v0 = m.speed_at_start(i), v1 = v0 + sg.accel * (end - m.segment_start(i));
-    if (v0 < 0 || v1 < 0)
+    const double v0 = m.speed_at_start(i), dv = sg.accel * (end - m.segment_start(i)), v1 = v0 + dv;
+    // Rounding's -1e-17 at a segment's end is a speed of 0 (the manoeuvre clamps it), not a ship going astern.
+    const double rounding = 8 * std::numeric_limits<double>::epsilon() * (std::abs(v0) + std::abs(dv));
+    if (v0 < 0 || v1 < -rounding)
       throw CaseFileError(
           fmt::format("{}: segment {}: the speed becomes negative (v = {:.6g} m/s at its start, {:.6g} at {:.6g} s): "
                       "the speed along the track must stay >= 0",

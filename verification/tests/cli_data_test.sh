@@ -186,6 +186,87 @@ for n in r3-straight-run r3-fixed-base; do
 done
 fi
 
+# A case file of Roitenberg's vertical on the track TRACK (relative to the file), settled at 60 N.
+track_case() {  # track_case FILE TRACK
+  printf '%s\n' 'id = "t"' 'title = "t"' '[instrument]' 's = 0.01' 'free_period_min = 5' 'k = 0.02' \
+    '[earth]' 'latitude_deg = 60' '[manoeuvre]' "track = \"$2\"" '[initial]' 'settled = true' '[output]' \
+    't_end_s = 600' >"$1"
+}
+# The largest tilt study reports for a case file (exact propagator).
+tilt_of() { "$bin" study "$1" --out "$2" --solver expm --repetitions 1 >/dev/null 2>&1 && grep '"max_tilt_arcmin"' "$2/study.json"; }
+
+# ---- 7. samples closer than the propagator resolves: refused naming file:line, never dropped ---
+if want 7; then
+d=$root/c7
+mkdir -p "$d"
+for gap in 100.000000000000001 100.00000000000001 100.0000001; do
+  printf 't_s,speed,course_deg\n0,5,0\n100,5,0\n%s,5,90\n600,5,90\n' "$gap" >"$d/near.csv"
+  track_case "$d/near.toml" near.csv
+  expect 2 "near.csv:4: time" -- run --case-file "$d/near.toml" --solver expm
+done
+printf 't_s,speed,course_deg\n0,5,0\n100,5,0\n100.00001,5,90\n600,5,90\n' >"$d/near.csv"
+expect 0 "" -- run --case-file "$d/near.toml" --solver expm   # 10 us apart: a real, fast turn
+fi
+
+# ---- 8. component tracks: a stop keeps its neighbours' course; a reversal passes through rest --
+if want 8; then
+d=$root/c8
+mkdir -p "$d"
+printf 't_s,v_north,v_east\n0,0,5\n100,0,5\n200,0,0\n300,0,5\n600,0,5\n' >"$d/comp.csv"
+printf 't_s,speed,course_deg\n0,5,90\n100,5,90\n200,0,90\n300,5,90\n600,5,90\n' >"$d/sc.csv"
+track_case "$d/comp.toml" comp.csv
+track_case "$d/sc.toml" sc.csv
+a=$(tilt_of "$d/comp.toml" "$d/s-comp"); b=$(tilt_of "$d/sc.toml" "$d/s-sc")
+[ -n "$a" ] && [ "$a" = "$b" ] || say "8: a stop written as components ($a) is not the same motion as speed and course ($b)"
+# A reversal 8 -> -8 m/s north in 10 s: the speed falls to rest and rises (largest speed 8, not a
+# turn at 8 m/s); the same reversal written as speed and course through a stop gives nearly the
+# same tilt.
+printf 't_s,v_north,v_east\n0,8,0\n100,8,0\n110,-8,0\n600,-8,0\n' >"$d/rev.csv"
+track_case "$d/rev.toml" rev.csv
+expect 0 "" -- study "$d/rev.toml" --out "$d/s-rev" --solver expm --repetitions 1
+grep -q '"largest_velocity_change_m_s": 16' "$d/s-rev/study.json" || say "8: the reversal's velocity change is not 16 m/s"
+fi
+
+# ---- 9. a roll frequency that is not finite: refused at load ------------------------------------
+if want 9; then
+d=$root/c9
+mkdir -p "$d"
+printf '%s\n' 'id = "r"' 'title = "r"' '[instrument]' 's = 0.01' 'free_period_min = 5' 'k = 0.02' '[manoeuvre]' \
+  'speed = 5' '[[manoeuvre.segment]]' 'duration_s = 100' 'roll_period_s = 1e-308' 'roll_amp = 0.01' '[output]' \
+  't_end_s = 50' >"$d/roll.toml"
+for s in expm dopri5 cvode_bdf rk4; do
+  "$bin" list | grep -q "$s" || continue
+  expect 2 "roll_period_s = 1e-308 s gives a roll frequency 2 pi / T that is not a finite number" -- run --case-file "$d/roll.toml" --solver $s
+done
+fi
+
+# ---- 10. a speed brought exactly to 0 is 0, not negative ----------------------------------------
+if want 10; then
+d=$root/c10
+mkdir -p "$d"
+printf '%s\n' 'id = "dec"' 'title = "dec"' '[instrument]' 's = 0.01' 'free_period_min = 5' 'k = 0.02' '[manoeuvre]' \
+  'speed = 0.3' '[[manoeuvre.segment]]' 'duration_s = 3' 'accel = -0.1' '[[manoeuvre.segment]]' 'duration_s = 100' \
+  '[output]' 't_end_s = 50' >"$d/dec.toml"
+expect 0 "" -- run --case-file "$d/dec.toml" --solver expm
+expect 0 "" -- verify --case-file "$d/dec.toml" --solver dopri5
+# What the data say is still refused: a deceleration past rest.
+sed 's/accel = -0.1/accel = -0.11/' "$d/dec.toml" >"$d/past.toml"
+expect 2 "the speed becomes negative" -- run --case-file "$d/past.toml" --solver expm
+# A track whose speed falls linearly to 0, written with six decimals (a log's rounding).
+printf 't_s,speed,course_deg\n0,5.144444,10\n3791,0.005144,10\n3792,0.000000,10\n4000,0,10\n4100,3,10\n' >"$d/stop.csv"
+track_case "$d/stop.toml" stop.csv
+sed -i 's/t_end_s = 600/t_end_s = 4200/' "$d/stop.toml"
+expect 0 "" -- run --case-file "$d/stop.toml" --solver expm
+fi
+
+# ---- 11. applicability and a work budget before any work ----------------------------------------
+if want 11; then
+sed 's/^t_end_s.*/t_end_s = 1e10/' "$ex/m5-gyroframe-merkin.toml" >"$root/long.toml"
+expect 2 "not applicable" -- run --case-file "$root/long.toml" --solver expm
+sed 's/^t_end_s.*/t_end_s = 1e18/' "$ex/m5-gyroframe-merkin.toml" >"$root/longer.toml"
+expect 2 "" -- run --case-file "$root/longer.toml" --solver expm   # the range check ends (was: t += 10 forever)
+fi
+
 # ---- 12. only regular files are read, and at most their cap -----------------------------------
 if want 12; then
 expect 2 "/dev/zero: is not a regular file" -- run --case-file /dev/zero --solver expm

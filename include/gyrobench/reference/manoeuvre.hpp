@@ -36,6 +36,9 @@ struct ManoeuvreSegment {
 class SegmentManoeuvre {
  public:
   SegmentManoeuvre(double t0, double v0, double psi0, std::vector<ManoeuvreSegment> segments);
+  // With each segment's start speed given (a track's samples), not summed from the accelerations:
+  // a speed the samples bring to 0 is 0, not the -1e-16 that a sum over thousands of segments leaves.
+  SegmentManoeuvre(double t0, double psi0, std::vector<ManoeuvreSegment> segments, std::vector<double> start_speeds);
 
   InputSample at(double t) const;
   // The inputs of the segment that contains `hint`, extended to time t (t at the segment's

@@ -66,6 +66,15 @@ std::string_view kind_name(SolverKind kind);
 // message otherwise (non-positive dt for a fixed-step solver, rtol outside (0, 1), ...).
 void check_options(const SolverInfo& info, const SolverOptions& opt);
 
+// Why the solver cannot treat the problem (it needs an LTI form or a Jacobian the problem lacks),
+// or empty when it can: what solve() returns as not_applicable before any work.
+template <int N>
+std::string not_applicable_reason(const SolverInfo& info, const Problem<N>& problem) {
+  if (info.needs_lti && !problem.lti) return problem.lti_absent_reason;
+  if (info.needs_jacobian && !problem.jacobian) return "the model provides no Jacobian";
+  return {};
+}
+
 // Solve `problem` with solver `id`.  Returns status not_applicable (with the reason) when the
 // solver cannot treat the problem, failed when the integration broke down (step limit,
 // non-finite state).  Throws SolverUsageError for an unknown id or invalid options.

@@ -108,6 +108,9 @@ class CaseRun {
   // propagator (rounding only); for a numerical reference, the disagreement of two independent
   // solvers.  verify adds it to every bound and floor: no solver is judged more tightly.
   virtual double reference_uncertainty() const { return 0; }
+  // Why `solver` cannot treat this run's problem, decided before any work; empty when it can (or
+  // when only a solve can tell).
+  virtual std::string not_applicable_reason(std::string_view /*solver*/) const { return {}; }
   // Solve with `solver`; `times` overrides the output grid (within [t0, last output time]).
   virtual RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form = false,
                         const std::vector<double>* times = nullptr) const = 0;

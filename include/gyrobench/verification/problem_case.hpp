@@ -47,11 +47,17 @@ class ProblemCaseRun : public CaseRun {
 
   bool has_complex_form() const override { return complex_.has_value() || static_cast<bool>(complex_builder_); }
   bool has_reference() const override { return static_cast<bool>(ref_); }
-  double reference_uncertainty() const override { return uncertainty_; }
+  std::string not_applicable_reason(std::string_view solver) const override {
+    const SolverInfo* s = find_solver(solver);
+    return s ? gyro::not_applicable_reason(*s, real_) : std::string();
+  }
+  double reference_uncertainty() const override { return uncertainty_fn_ ? uncertainty_fn_() : uncertainty_; }
   // The problem solved (real form): a benchmark's limit rebuilds its arithmetic from it.
   const Problem<N>& problem() const { return real_; }
   // A numerical reference's uncertainty (relative to the state's scale), for verify's bounds.
   void set_reference_uncertainty(double u) { uncertainty_ = u; }
+  // The same, known only once the reference is computed (a reference computed when first asked).
+  void set_reference_uncertainty(std::function<double()> u) { uncertainty_fn_ = std::move(u); }
 
   std::vector<double> reference(double t) const override {
     const State<N> x = ref_(t);
@@ -175,6 +181,7 @@ class ProblemCaseRun : public CaseRun {
   BatchReference batch_;
   double rate_;
   double uncertainty_ = 0;
+  std::function<double()> uncertainty_fn_;
 };
 
 class FunctionCase : public Case {
