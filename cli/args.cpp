@@ -10,6 +10,9 @@ double parse_number(std::string_view text, std::string_view what) {
   const char* b = text.data();
   const char* e = b + text.size();
   auto [p, ec] = std::from_chars(b, e, v);
+  if (ec == std::errc::result_out_of_range && p == e)
+    throw UsageError(std::string(what) + ": '" + printable(text) +
+                     "' is outside double's range (it would round to 0 or to infinity)");
   if (text.empty() || ec != std::errc() || p != e || !std::isfinite(v))
     throw UsageError(std::string(what) + ": '" + printable(text) + "' is not a finite number");
   return v;

@@ -98,6 +98,12 @@ int ballistic(BallisticSettings set) {
   if (minimize) {
     if (!std::isnan(kr_nu2)) throw UsageError("ballistic: --minimize-b chooses kr itself; drop --kr-nu2/--period-min");
     if (!(s_nu > 0)) throw UsageError("ballistic: --minimize-b needs s > 0 (with s = 0, B has no minimum: D = 1)");
+    // The search runs over kr from the aperiodic limit s^2/4 up: that limit must be a number.
+    if (!(s_nu <= 1e6))
+      throw UsageError(
+          fmt::format("ballistic: --minimize-b: s = {:g} nu is out of range (the search for kr starts "
+                      "at s^2/4; s must be at most 1e6 nu)",
+                      s_nu));
     kr_nu2 = minimize_b(s_nu);
   }
   if (std::isnan(kr_nu2)) throw UsageError("ballistic: --kr-nu2 or --period-min is required");

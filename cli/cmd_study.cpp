@@ -45,7 +45,7 @@ int study(const StudySettings& set) {
   std::vector<std::string> inputs;
   for (const auto& in : spec.inputs) inputs.push_back(in.file);
   check_not_an_input(set.out_dir, "study: --out", inputs, true);
-  ReportTarget out(set.out_dir);
+  ReportTarget out(set.out_dir, "study");
   opt.progress = [](const std::string& what) { std::fprintf(stderr, "study: %s\n", what.c_str()); };
   StudyDocument doc = run_study(spec, opt);
   doc.environment = build_environment();

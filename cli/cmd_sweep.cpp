@@ -372,7 +372,7 @@ int design(const SweepSettings& set) {
   }
   if (!set.out.empty()) {
     const report::Report rep = report::build_sweep_report(*doc, report::design_sweep_views(*doc), gnuplot_version);
-    ReportTarget target((std::filesystem::path(set.out) / "report").string());
+    ReportTarget target((std::filesystem::path(set.out) / "report").string(), "sweep case");
     report::write_report(rep, target.tmp(), gnuplot);
     target.commit();
     std::fprintf(stderr, "sweep case: the table and heat maps in %s\n", target.target().string().c_str());

@@ -154,7 +154,7 @@ long temp_folder_pid(const std::string& entry, const std::string& name) {
 
 // Removes the temporary folders that gyrobench processes which no longer run left beside
 // `target` (a report killed by KILL).  Only folders of that naming pattern that carry the marker.
-void remove_stale_temporaries(const fs::path& target) {
+void remove_stale_temporaries(const fs::path& target, const std::string& who) {
   std::error_code ec;
   const std::string name = target.filename().string();
   for (fs::directory_iterator it(target.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
@@ -164,7 +164,8 @@ void remove_stale_temporaries(const fs::path& target) {
     std::error_code e2;
     if (!it->is_directory(e2) || it->is_symlink(e2) || !fs::exists(it->path() / kReportMarker, e2)) continue;
     fs::remove_all(it->path(), e2);
-    if (!e2) std::fprintf(stderr, "report: removed %s, left by an interrupted run\n", it->path().string().c_str());
+    if (!e2)
+      std::fprintf(stderr, "%s: removed %s, left by an interrupted run\n", who.c_str(), it->path().string().c_str());
   }
 }
 
@@ -274,27 +275,28 @@ std::string report_target_refusal(const fs::path& dir) {
   return {};
 }
 
-ReportTarget::ReportTarget(const std::string& out_dir) {
-  if (out_dir.empty()) throw UsageError("report: --out DIR is required");
+ReportTarget::ReportTarget(const std::string& out_dir, std::string command) : command_(std::move(command)) {
+  const std::string& who = command_;
+  if (out_dir.empty()) throw UsageError(who + ": --out DIR is required");
   fs::path target = fs::absolute(fs::path(out_dir)).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();
   if (target.filename().empty() || target == target.root_path())
-    throw UsageError("report: --out " + out_dir + " names no folder that a report can replace");
-  check_length(target, "report: --out");
+    throw UsageError(who + ": --out " + out_dir + " names no folder that a report can replace");
+  check_length(target, who + ": --out");
   target_ = target;
   std::error_code ec;
   if (!fs::is_directory(target.parent_path(), ec))
-    throw UsageError("report: the parent of --out, " + target.parent_path().string() + ", is not a folder");
+    throw UsageError(who + ": the parent of --out, " + target.parent_path().string() + ", is not a folder");
   if (const std::string why = report_target_refusal(target); !why.empty())
-    throw UsageError("report: --out " + out_dir + " " + why);
-  remove_stale_temporaries(target);
+    throw UsageError(who + ": --out " + out_dir + " " + why);
+  remove_stale_temporaries(target, who);
   tmp_ = target.parent_path() / hidden_name(target, ".tmp-");
-  check_length(tmp_, "report: --out");
+  check_length(tmp_, who + ": --out");
   start_watcher();
   std::lock_guard<std::mutex> lock(g_mutex);
   fs::remove_all(tmp_, ec);
   if (!fs::create_directories(tmp_ / "figures", ec) || ec)
-    throw UsageError("report: cannot create " + tmp_.string() + ": " + ec.message());
+    throw UsageError(who + ": cannot create " + tmp_.string() + ": " + ec.message());
   g_building = tmp_;
   write_output_file((tmp_ / kReportMarker).string(), std::string(kMarkerHeader) + "\n");
 }
@@ -313,30 +315,31 @@ void ReportTarget::commit() {
   std::string manifest = std::string(kMarkerHeader) + "\n";
   for (const auto& f : files_under(tmp_, lec))
     if (f != kReportMarker) manifest += f + "\n";
-  if (lec) throw OutputError("report: cannot list " + tmp_.string() + ": " + lec.message());
+  if (lec) throw OutputError(command_ + ": cannot list " + tmp_.string() + ": " + lec.message());
   write_output_file((tmp_ / kReportMarker).string(), manifest);
   // DIR may have changed since the start (the run takes minutes): ask again.
   if (const std::string why = report_target_refusal(target_); !why.empty())
-    throw UsageError("report: " + target_.string() + " " + why + " (it changed during the run)");
+    throw UsageError(command_ + ": " + target_.string() + " " + why + " (it changed during the run)");
   std::lock_guard<std::mutex> lock(g_mutex);
   const fs::path old = target_.parent_path() / hidden_name(target_, ".old-");
   std::error_code ec;
   if (fs::exists(fs::symlink_status(target_, ec))) {
     fs::rename(target_, old, ec);
-    if (ec) throw OutputError("report: cannot move the previous report aside: " + ec.message());
+    if (ec) throw OutputError(command_ + ": cannot move the previous report aside: " + ec.message());
   }
   fs::rename(tmp_, target_, ec);
   if (ec) {
     std::error_code e2;
     fs::rename(old, target_, e2);  // put the previous report back
-    throw OutputError("report: cannot move the report into place: " + ec.message());
+    throw OutputError(command_ + ": cannot move the report into place: " + ec.message());
   }
   committed_ = true;
   g_building.clear();
   fs::remove_all(old, ec);
   if (ec || fs::exists(fs::symlink_status(old, ec)))
-    throw OutputError("report: written to " + target_.string() + ", but the previous one, moved to " + old.string() +
-                      ", could not be removed" + (ec ? ": " + ec.message() : std::string()) + "; remove it by hand");
+    throw OutputError(command_ + ": written to " + target_.string() + ", but the previous one, moved to " +
+                      old.string() + ", could not be removed" + (ec ? ": " + ec.message() : std::string()) +
+                      "; remove it by hand");
 }
 
 }  // namespace gyro::cli

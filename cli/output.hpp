@@ -53,7 +53,8 @@ class ReportTarget {
   // Validates --out (UsageError with a one-line message if DIR is not ours to replace),
   // removes the stale temporary folders of dead gyrobench processes beside it, creates the
   // temporary folder (with the marker and figures/) and arms the interrupt cleanup.
-  explicit ReportTarget(const std::string& out_dir);
+  // `command` ("report", "study", "sweep case") begins its messages.
+  explicit ReportTarget(const std::string& out_dir, std::string command = "report");
   ~ReportTarget();  // removes the temporary folder unless commit() ran
   ReportTarget(const ReportTarget&) = delete;
   ReportTarget& operator=(const ReportTarget&) = delete;
@@ -66,6 +67,7 @@ class ReportTarget {
 
  private:
   std::filesystem::path target_, tmp_;
+  std::string command_;
   bool committed_ = false;
 };
 

@@ -75,9 +75,28 @@ std::string pretty_plain(std::string s) {
   return greek_words(s);
 }
 
+// Control bytes (ESC, BEL, ... from a case file's title) as visible \xNN: a report carries no
+// terminal escape or invisible byte.  Line breaks and tabs stay.
+std::string visible(const std::string& s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string o;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7f) {
+      o += "\\x";
+      o += hex[u >> 4];
+      o += hex[u & 15];
+    } else {
+      o += c;
+    }
+  }
+  return o;
+}
+
 // `pretty_plain` outside backtick spans; `code` passes through `code` (Markdown) or becomes
 // <code> (HTML, escaped).
-std::string inline_text(const std::string& s, bool html, std::string (*escape)(const std::string&)) {
+std::string inline_text(const std::string& raw, bool html, std::string (*escape)(const std::string&)) {
+  const std::string s = visible(raw);
   std::string out;
   std::size_t i = 0;
   while (i < s.size()) {
@@ -108,9 +127,9 @@ std::string md_cell(const std::string& s) {
   return o;
 }
 
-std::string esc(const std::string& s) {
+std::string esc(const std::string& raw) {
   std::string o;
-  for (char c : s) {
+  for (char c : visible(raw)) {
     switch (c) {
       case '&':
         o += "&amp;";

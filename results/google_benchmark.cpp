@@ -54,7 +54,10 @@ std::string bare_non_finite_to_null(std::string_view t) {
     if (i == 0 || !word_char(t[i - 1]))
       for (std::string_view w : words)
         if (t.substr(i, w.size()) == w && (i + w.size() == t.size() || !word_char(t[i + w.size()]))) {
-          out += "null";
+          // An infinity becomes the string "Infinity" (num reads it back), so a message can say
+          // "inf", not "nan"; a NaN becomes null.
+          const bool infinite = w.find("nf") != std::string_view::npos;
+          out += !infinite ? "null" : (w[0] == '-' ? "\"-Infinity\"" : "\"Infinity\"");
           i += w.size();
           replaced = true;
           break;
@@ -64,7 +67,8 @@ std::string bare_non_finite_to_null(std::string_view t) {
   return out;
 }
 
-// A member as a string or number, `fallback` when absent; null (a bare NaN) is NaN.
+// A member as a string or number, `fallback` when absent; null (a bare NaN) is NaN, the string
+// "Infinity" (a bare one) infinite.
 std::string str(const json& e, const char* key, std::string fallback = {}) {
   const auto it = e.find(key);
   return it != e.end() && it->is_string() ? it->get<std::string>() : fallback;
@@ -73,6 +77,7 @@ double num(const json& e, const char* key, double fallback) {
   const auto it = e.find(key);
   if (it == e.end()) return fallback;
   if (it->is_null()) return NAN;
+  if (it->is_string() && (*it == "Infinity" || *it == "-Infinity")) return *it == "Infinity" ? INFINITY : -INFINITY;
   return it->is_number() ? it->get<double>() : fallback;
 }
 

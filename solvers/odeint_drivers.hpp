@@ -13,6 +13,8 @@
 #include <boost/numeric/odeint.hpp>
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace gyro::detail {
 
@@ -49,8 +51,15 @@ SolveResult<N> solve_fixed(const Problem<N>& p, const SolverOptions& opt, Steppe
     const double steps = (p.times.back() - p.t0) / opt.dt;
     if (!(steps <= static_cast<double>(opt.max_steps))) {
       std::ostringstream msg;
-      msg << "dt = " << opt.dt << " s needs " << steps << " steps over [" << p.t0 << ", " << p.times.back()
-          << "] s, more than the step budget (" << opt.max_steps << "): give a larger --dt";
+      // The count in whole steps (the march ends with a shorter one): 1200 s / 0.0012 s is
+      // 1000000.0000000001 in doubles, 1000001 steps, which "1e+06" would hide.
+      msg << "dt = " << opt.dt << " s needs ";
+      if (steps < 1e15)
+        msg << std::fixed << std::setprecision(0) << std::ceil(steps) << std::defaultfloat << std::setprecision(6);
+      else
+        msg << steps;
+      msg << " steps over [" << p.t0 << ", " << p.times.back() << "] s, more than the step budget (" << opt.max_steps
+          << "): give a larger --dt";
       throw SolverUsageError(msg.str());
     }
   }

@@ -125,6 +125,11 @@ void check(int flag, const char* call, const UserData<N>& u) {
 
 template <int N>
 SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lmm) {
+  // CVODE's error weights are 1 / (rtol |y_i| + atol): atol = 0 divides by 0 wherever a state is 0.
+  if (!(opt.atol > 0))
+    throw SolverUsageError(
+        "CVODE needs atol > 0 (its error weights are 1/(rtol |y| + atol), infinite where a "
+        "state is 0 and atol is 0)");
   SolveResult<N> res;
   UserData<N> u;
   Sundials s;

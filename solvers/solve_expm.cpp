@@ -218,7 +218,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     if (!(norm <= 1e12)) {
       std::ostringstream msg;
       msg << "a step of " << h << " s gives |M h|_1 = " << norm
-          << ", beyond 1e12: too long for one matrix exponential (shorten T or add output times)";
+          << ", beyond 1e12: too long for one matrix exponential (a shorter interval, or more output times)";
       throw SolverUsageError(msg.str());
     }
     const AugMatrix<N> Ex = (ps.M * h).exp();

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -181,6 +182,8 @@ std::vector<TrackSample> parse_track(std::istream& in, const std::string& name) 
   };
   while (std::getline(in, line)) {
     ++line_no;
+    // A UTF-8 byte-order mark (spreadsheets write one) is no part of the header.
+    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
     const auto f = split(line);
     if (!kind) {
@@ -196,11 +199,18 @@ std::vector<TrackSample> parse_track(std::istream& in, const std::string& name) 
     if (f.size() != 3) throw CaseFileError(fmt::format("{}:{}: {} fields, expected 3", name, line_no, f.size()));
     double x[3];
     for (int i = 0; i < 3; ++i) {
+      // Decimal only, the whole cell (a NUL inside it is not the end of the number), in double's
+      // range: the command line's rule (hex floats, "inf", and 1e-400 rounding to 0 are refused).
       const std::string& c = f[static_cast<std::size_t>(i)];
-      char* end = nullptr;
-      x[i] = std::strtod(c.c_str(), &end);
-      if (c.empty() || *end != '\0' || !std::isfinite(x[i]))
-        throw CaseFileError(fmt::format("{}:{}: field {} '{}' is not a finite number", name, line_no, i + 1,
+      const char* b = c.data() + (c.size() > 1 && c[0] == '+' ? 1 : 0);
+      const auto [p, ec] = std::from_chars(b, c.data() + c.size(), x[i]);
+      if (ec == std::errc::result_out_of_range)
+        throw CaseFileError(
+            fmt::format("{}:{}: field {} '{}' is outside double's range (it would round to 0 or "
+                        "to infinity)",
+                        name, line_no, i + 1, one_line(c.substr(0, 40))));
+      if (c.empty() || ec != std::errc() || p != c.data() + c.size() || !std::isfinite(x[i]))
+        throw CaseFileError(fmt::format("{}:{}: field {} '{}' is not a finite decimal number", name, line_no, i + 1,
                                         one_line(c.substr(0, 40))));
     }
     TrackSample s;
@@ -218,6 +228,11 @@ std::vector<TrackSample> parse_track(std::istream& in, const std::string& name) 
     if (!out.empty() && !(s.t > out.back().t))
       throw CaseFileError(fmt::format("{}:{}: time {} s is not after the previous sample's {} s{}", name, line_no, s.t,
                                       out.back().t, s.t == out.back().t ? " (a duplicate time)" : ""));
+    if (!out.empty() && !std::isfinite(s.t - out.back().t))
+      throw CaseFileError(
+          fmt::format("{}:{}: time {:g} s is too far after the previous sample's {:g} s (the "
+                      "interval is beyond double's range)",
+                      name, line_no, s.t, out.back().t));
     if (!out.empty() && s.t - out.back().t < kTrackResolution(s.t))
       throw CaseFileError(fmt::format(
           "{}:{}: time {:.17g} s is {:.3g} s after the previous sample's, closer than the {:.3g} s a track resolves; "
@@ -433,9 +448,14 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   if (const toml::node* s = root.get("solvers")) {
     const toml::array* a = s->as_array();
     if (!a) top.require(false, "solvers", "must be an array of solver ids");
+    top.require(!a->empty(), "solvers",
+                "is empty: name at least one solver, or leave the key out for every solver that applies");
     for (const auto& e : *a) {
       if (!e.is_string()) top.require(false, "solvers", "must be an array of solver ids (strings)");
-      out.solvers.push_back(e.value<std::string>().value());
+      const std::string id = e.value<std::string>().value();
+      top.require(std::find(out.solvers.begin(), out.solvers.end(), id) == out.solvers.end(), "solvers",
+                  "lists '" + one_line(id) + "' twice");
+      out.solvers.push_back(id);
     }
   }
   // ---- the case --------------------------------------------------------------------------------

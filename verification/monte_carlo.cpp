@@ -9,9 +9,7 @@ SolverOptions sample_options(const CaseRun& run, const SolverInfo& solver) {
   if (solver.kind == SolverKind::adaptive) {
     // atol in the state's units, as verify sets it (the scale costs a pass over the reference,
     // which only an adaptive solver's options need).
-    const double scale = run.state_scale();
-    o.rtol = kAdaptiveRtol;
-    o.atol = kAdaptiveRtol * (scale > 0 ? scale : 1.0);
+    o = adaptive_options(kAdaptiveRtol, run.state_scale());
   }
   if (solver.kind == SolverKind::fixed_step) o.dt = dt_ladder(run).back();
   return o;

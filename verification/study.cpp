@@ -7,6 +7,7 @@
 #include "gyrobench/reference/geographic_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/metrics.hpp"
+#include "gyrobench/verification/verify.hpp"
 
 #include <fmt/format.h>
 
@@ -355,8 +356,7 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
       if (adaptive) {
         if (j > 20) break;
         parameter = std::pow(10.0, -3.0 - 0.5 * j);  // 1e-3 … 1e-13 by half decades
-        o.rtol = parameter;
-        o.atol = parameter * (scale > 0 ? scale : 1.0);
+        o = adaptive_options(parameter, scale);
       } else {
         parameter = 0.2 / run->fastest_rate() / std::pow(2.0, j);
         if ((x.times.back() - x.times.front()) / parameter > 4e6) {

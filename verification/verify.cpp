@@ -15,15 +15,19 @@ double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim) {
   return std::max(100 * rtol, 2 * std::sqrt(static_cast<double>(dim)) * rtol * static_cast<double>(accepted_steps));
 }
 
-namespace {
-
 SolverOptions adaptive_options(double rtol, double scale) {
   SolverOptions o;
   o.rtol = rtol;
-  // atol in the units of the state: the same relative demand on a state of size `scale`.
   o.atol = rtol * (scale > 0 ? scale : 1.0);
+  if (!(o.atol < 1))
+    throw CaseInputError(
+        fmt::format("the case's states reach {:.3g}, so the tolerance relative to them (atol = rtol "
+                    "x scale = {:.3g} x {:.3g}) is not below 1: inputs this large are out of range",
+                    scale, rtol, scale));
   return o;
 }
+
+namespace {
 
 // The judged quantity as data (the bound beside the prose of `rule`).  Relative errors, orders
 // and slopes are pure numbers: unit "1".

@@ -284,6 +284,52 @@ expect 0 "" -- run --case-file "$root/c12/long.toml" --solver expm
 [ -e "$root/c12/s" ] && say "12: a refused study left its folder"
 fi
 
+# ---- 13. messages that name the cause; nothing unclear accepted silently ------------------------
+if want 13; then
+d=$root/c13
+mkdir -p "$d"
+printf '\xef\xbb\xbft_s,speed,course_deg\n0,5,0\n100,5,10\n' >"$d/bom.csv"   # a spreadsheet's BOM: read
+track_case "$d/bom.toml" bom.csv
+expect 0 "" -- run --case-file "$d/bom.toml" --solver expm
+for cell in 1e-400 0x64 inf '+nan'; do
+  printf 't_s,speed,course_deg\n0,5,0\n100,%s,10\n' "$cell" >"$d/cell.csv"
+  track_case "$d/cell.toml" cell.csv
+  expect 2 "cell.csv:3: field 2 '$cell' is" -- run --case-file "$d/cell.toml" --solver expm
+done
+expect 2 "outside double's range" -- run r3-fixed-base --solver rk4 --set alpha0=1e-400
+printf 't_s,speed,course_deg\n0,5,0\n100,5\00099,10\n' >"$d/nul.csv"
+track_case "$d/nul.toml" nul.csv
+expect 2 "nul.csv:3: field 2 '5.x0099' is not a finite decimal number" -- run --case-file "$d/nul.toml" --solver expm
+printf 't_s,speed,course_deg\n-1e308,5,0\n1e308,5,10\n' >"$d/span.csv"
+track_case "$d/span.toml" span.csv
+expect 2 "span.csv:3: time 1e+308 s is too far after the previous sample's" -- run --case-file "$d/span.toml" --solver expm
+if "$bin" list | grep -q cvode_bdf; then
+  expect 2 "CVODE needs atol > 0" -- run r3-fixed-base --solver cvode_bdf --atol 0
+fi
+expect 2 "needs 1000001 steps" -- run r3-fixed-base --solver rk4 --dt 0.0012
+expect 2 "ballistic: --minimize-b: s = 1e+300 nu is out of range" -- ballistic --s-nu 1e300 --minimize-b
+mkdir -p "$d/mine" && echo x >"$d/mine/notes.txt"
+expect 2 "^gyrobench: study: --out" -- study "$ex/r3-fixed-base.toml" --out "$d/mine" --solver expm
+printf '{"context": {}, "benchmarks": [{"name": "wp/r3-fixed-base/expm/exact", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "iteration", "cpu_time": Infinity, "time_unit": "us", "rel_error": 1e-15, "parameter": 0}]}' >"$d/b.json"
+expect 2 "has cpu_time inf, not a positive finite time" -- report --out "$d/r" --bench "$d/b.json"
+# A speed the tolerances cannot follow is the input's problem, said as such.
+printf '%s\n' 'id = "fast"' 'title = "fast"' '[instrument]' 's = 0.01' 'free_period_min = 5' 'k = 0.02' \
+  '[manoeuvre]' 'speed = 3e8' '[[manoeuvre.segment]]' 'duration_s = 100' '[output]' 't_end_s = 50' >"$d/fast.toml"
+expect 2 "the case's states reach .* inputs this large are out of range" -- study "$d/fast.toml" --out "$d/sf" --solver dopri5 --repetitions 1
+# solvers = [] and a solver twice: refused, not every solver, not twice.
+cp "$ex/r3-fixed-base.toml" "$d/s.toml"
+printf 'solvers = []\n' | cat - "$d/s.toml" >"$d/empty.toml"
+expect 2 "solvers is empty" -- verify --case-file "$d/empty.toml"
+printf 'solvers = ["expm", "dopri5", "expm"]\n' | cat - "$d/s.toml" >"$d/twice.toml"
+expect 2 "solvers lists 'expm' twice" -- verify --case-file "$d/twice.toml"
+# Control bytes in a title reach no report raw.
+sed 's/^title = "\(.*\)"/title = "\1 \\u001b[31m red \\u0007"/' "$ex/r3-fixed-base.toml" >"$d/esc.toml"
+grep -q 'u001b' "$d/esc.toml" || say "13: (setup) the title has no escape"
+expect 0 "" -- study "$d/esc.toml" --out "$d/se" --solver expm --repetitions 1
+if grep -qaP '[\x1b\x07]' "$d/se/index.md" "$d/se/index.html"; then say "13: a control byte of the title reached the report"; fi
+grep -qa 'x1B\[31m red' "$d/se/index.md" || say "13: the title's escape is not shown as \\x1B"
+fi
+
 [ $ran = 1 ] || { echo "FAIL: no item '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli data: all checks passed${only:+ (item $only)}"
 exit $fail

@@ -37,6 +37,11 @@ inline constexpr double kExactTol = 1e-12;
 inline constexpr double kAdaptiveRtol = 1e-10;
 inline constexpr double kAdaptiveTol = 1e-8;  // the 100 rtol floor
 double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim);
+// An adaptive solver's options at `rtol`, atol = rtol x scale in the state's units (the same
+// relative demand on a state of size `scale`).  Throws CaseInputError, naming the scale, when that
+// atol is not below 1: the states are too large for any tolerance relative to them (a case file's
+// speed of 3e8 m/s, say), which is the input's problem, not the solver's.
+SolverOptions adaptive_options(double rtol, double scale);
 // Observed order must match the declared order within this (as Boost.Odeint's
 // order_of_convergence test); the step ladder is chosen to sit in the asymptotic range.
 inline constexpr double kOrderTol = 0.15;
