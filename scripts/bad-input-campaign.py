@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
-"""The bad-input campaign of issue #11, rerunnable: every case parameter of `gyrobench run` at
-extreme values with several solvers, the ballistic calculator's options at extreme values,
-sweeps, and random argument vectors.  Counts the three classes the issue names:
+"""The bad-input campaign, rerunnable: every case parameter of `gyrobench run` at extreme values
+with several solvers, the ballistic calculator's options at extreme values, sweeps, and random
+argument vectors.  Counts the three classes of the first campaign:
 
   * exit 0 with a non-finite number on stdout,
   * runs over 5 s that end in a failure (exit != 0),
   * files touched outside a command's own output (every run is made in an empty scratch folder
     and compared afterwards),
 
-and prints them with the first examples.  Usage: scripts/bad-input-campaign.py build/gyrobench
-[--random N] [--jobs J].  Exits 1 if any class is non-empty.  Needs only Python 3.
+and the data-loss classes of the second (data_campaign.py beside this file): concurrent writers
+on a sweep folder, damaged shards resumed, inputs named as outputs, near-simultaneous track
+samples, devices and FIFOs as input files — each an "exit-0 loss" when a command exits 0 with
+samples missing or repeated, a wrong summary, or an input overwritten.  Prints each class with its
+first examples.  Usage: scripts/bad-input-campaign.py build/gyrobench [--random N] [--jobs J]
+[--data-rounds R] [--quick] (--quick: the data classes and 200 random argument vectors only, as
+CI runs it).  Exits 1 if any class is non-empty.  Needs only Python 3.
 """
 import argparse
 import concurrent.futures as cf
@@ -20,7 +25,10 @@ import re
 import shutil
 import subprocess
 import tempfile
+import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 NONFINITE = re.compile(r"(^|[^a-z_(])[-+]?(inf|nan|infinity)([^a-z_)]|$)", re.I | re.M)
 VALUES = ["nan", "inf", "-inf", "0", "-1", "1e308", "-1e308", "1e-308", "5e-324", "1e10", "0.5"]
@@ -56,12 +64,20 @@ def main():
     ap.add_argument("binary")
     ap.add_argument("--random", type=int, default=2000)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--data-rounds", type=int, default=4)
+    ap.add_argument("--quick", action="store_true")
     a = ap.parse_args()
     binary = os.path.abspath(a.binary)
+    import data_campaign  # beside this script
+    losses = data_campaign.run_all(binary, a.data_rounds)
+    for name, found in losses.items():
+        print(f"  data: {name}: {len(found)} exit-0 loss(es) {found[:3]}")
+    if a.quick:
+        a.random = min(a.random, 200)
     listing = json.loads(subprocess.run([binary, "list", "--json"], capture_output=True, check=True).stdout)
     solvers = [s["id"] for s in listing["solvers"]]
     runs = []
-    for c in listing["cases"]:
+    for c in ([] if a.quick else listing["cases"]):
         for p in c["parameters"]:
             for v in VALUES:
                 for s in ("expm", "dopri5", "rk4", "rosenbrock4"):
@@ -69,7 +85,7 @@ def main():
         for s in solvers:
             for opt, v in (("--rtol", "0.999999"), ("--atol", "0"), ("--dt", "1e-16"), ("--dt", "10"), ("--dt", "1e300")):
                 runs.append(["run", c["id"], "--solver", s, opt, v])
-    for opt in ("--s-nu", "--kr-nu2", "--tau-s-min", "--period-min", "--vm", "--sqrt-gR", "--g"):
+    for opt in () if a.quick else ("--s-nu", "--kr-nu2", "--tau-s-min", "--period-min", "--vm", "--sqrt-gR", "--g"):
         for v in VALUES:
             base = {"--s-nu": "1.73", "--kr-nu2": "2"}
             args = ["ballistic"]
@@ -107,7 +123,7 @@ def main():
     print(f"  exit 0 with a non-finite number on stdout: {len(nonfinite)} {nonfinite[:5]}")
     print(f"  over 5 s and then a failure: {len(slow_fail)} {slow_fail[:5]}")
     print(f"  files touched outside the command's output: {len(touched)} {touched[:5]}")
-    return 1 if nonfinite or slow_fail or touched else 0
+    return 1 if nonfinite or slow_fail or touched or any(losses.values()) else 0
 
 
 if __name__ == "__main__":

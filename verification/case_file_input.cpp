@@ -6,7 +6,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 
 namespace gyro::case_file_detail {
@@ -61,6 +64,40 @@ std::string read_file(const fs::path& file, const char* what, std::string* diges
   ss << in.rdbuf();
   if (digest) *digest = buf.digest();
   return ss.str();
+}
+
+namespace {
+
+// The literal at a node's place: from its column to the next character that ends a TOML value.
+std::string_view literal_at(std::string_view text, const toml::source_position& at) {
+  std::size_t line = 1, i = 0;
+  while (i < text.size() && line < at.line)
+    if (text[i++] == '\n') ++line;
+  i += at.column > 0 ? at.column - 1 : 0;  // columns count characters: the literal is ASCII
+  if (i >= text.size()) return {};
+  std::size_t j = i;
+  while (j < text.size() && std::string_view(" \t\r\n,]}#").find(text[j]) == std::string_view::npos) ++j;
+  return text.substr(i, j - i);
+}
+
+}  // namespace
+
+void check_float_range(const toml::node& n, std::string_view text, const std::string& name) {
+  if (const toml::table* t = n.as_table()) {
+    for (auto&& [k, v] : *t) check_float_range(v, text, name);
+  } else if (const toml::array* a = n.as_array()) {
+    for (const toml::node& v : *a) check_float_range(v, text, name);
+  } else if (const auto* f = n.as_floating_point()) {
+    const double x = f->get();
+    if (x != 0 && std::isnormal(x)) return;
+    std::string lit(literal_at(text, n.source().begin));
+    lit.erase(std::remove(lit.begin(), lit.end(), '_'), lit.end());  // TOML's digit separators
+    double y = 0;
+    const char* b = lit.data() + (!lit.empty() && lit[0] == '+' ? 1 : 0);
+    if (std::from_chars(b, lit.data() + lit.size(), y).ec == std::errc::result_out_of_range)
+      throw CaseFileError(fmt::format("{}:{}:{}: {} is outside double's range (it would be taken as {})", name,
+                                      n.source().begin.line, n.source().begin.column, one_line(lit), x));
+  }
 }
 
 }  // namespace gyro::case_file_detail

@@ -181,6 +181,11 @@ inline const toml::table* table_at(const toml::table& root, const char* key, con
   return n->as_table();
 }
 
+// Refuses a float written in the file that toml++ took as 0 or a subnormal although it is not:
+// 1e-400 is outside double's range, as a track cell or the command line says (a parameter
+// silently 0 would be another instrument).  `text` is the file as parsed (case_file_input.cpp).
+void check_float_range(const toml::node& root, std::string_view text, const std::string& name);
+
 // [random_manoeuvre] (case_file_random.cpp).
 RandomManoeuvreSpec parse_random_manoeuvre(const toml::table& root, const std::string& name);
 

@@ -424,6 +424,7 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
     std::replace(what.begin(), what.end(), '\n', ' ');
     throw CaseFileError(fmt::format("{}:{}:{}: {}", name, r.begin.line, r.begin.column, what));
   }
+  check_float_range(root, text, name);
   const Reader top(
       root, name, "the file",
       {"id", "title", "instrument", "earth", "manoeuvre", "random_manoeuvre", "initial", "output", "solvers"});

@@ -297,6 +297,8 @@ for cell in 1e-400 0x64 inf '+nan'; do
   expect 2 "cell.csv:3: field 2 '$cell' is" -- run --case-file "$d/cell.toml" --solver expm
 done
 expect 2 "outside double's range" -- run r3-fixed-base --solver rk4 --set alpha0=1e-400
+sed 's/^s = .*/s = 1e-400/' "$ex/r3-fixed-base.toml" >"$d/under.toml"   # was taken as s = 0: no damping
+expect 2 "under.toml:[0-9]*:[0-9]*: 1e-400 is outside double's range" -- run --case-file "$d/under.toml" --solver expm
 printf 't_s,speed,course_deg\n0,5,0\n100,5\00099,10\n' >"$d/nul.csv"
 track_case "$d/nul.toml" nul.csv
 expect 2 "nul.csv:3: field 2 '5.x0099' is not a finite decimal number" -- run --case-file "$d/nul.toml" --solver expm
