@@ -157,6 +157,7 @@ add_library(gyro_verification
   verification/case_file.cpp
   verification/case_file_spec.cpp
   verification/case_file_input.cpp
+  verification/case_file_track.cpp
   verification/case_file_random.cpp
   verification/case_file_gyroframe.cpp
   verification/case_file_gyroframe_spec.cpp

@@ -18,7 +18,8 @@ gyro_fuzz(fuzz_bench ${src}/results/google_benchmark.cpp ${src}/results/json.cpp
 target_link_libraries(fuzz_bench PRIVATE nlohmann_json::nlohmann_json)
 # The case-file reader: its TOML and CSV parsing, the track's manoeuvre and the gyroframe's
 # keys, no solver; and the track reader alone, seeded with the shipped tracks.
-set(case_file_src ${src}/verification/case_file_spec.cpp ${src}/verification/case_file_input.cpp ${src}/verification/case_file_random.cpp
+set(case_file_src ${src}/verification/case_file_spec.cpp ${src}/verification/case_file_input.cpp
+    ${src}/verification/case_file_track.cpp ${src}/verification/case_file_random.cpp
     ${src}/verification/case_file_gyroframe_spec.cpp
     ${src}/reference/manoeuvre.cpp ${src}/reference/roitenberg_closed_forms.cpp ${src}/reference/ellipsoid.cpp)
 gyro_fuzz(fuzz_case_file ${case_file_src})
