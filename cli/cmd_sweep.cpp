@@ -402,7 +402,8 @@ Action add_sweep(CLI::App& app) {
         ->check(path_name());
     sub->add_option("--out", set->out,
                     "a sweep folder: sweep.json (the settings), every sample as JSON Lines in samples-R.jsonl "
-                    "and the done blocks in blocks-R.jsonl (one pair per rank R), summary.json at the end; "
+                    "and the done blocks in blocks-R.jsonl (one pair per rank R), summary.json at the end, "
+                    "sweep.lock and ranks.lock (one run at a time: a second is refused, naming the first); "
                     "a new or empty folder, or this sweep's with --resume")
         ->type_name("DIR")
         ->check(path_name());

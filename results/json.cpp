@@ -151,6 +151,13 @@ Doc parse_document(std::string_view text, const std::string& name) {
 std::string read_results_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ResultsError(path + " is a folder; give the JSON file");
+  // A regular file only (a device such as /dev/zero is read until memory runs out, a FIFO blocks),
+  // and at most 4 GiB: the results of every case with their figures are a few MB.
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw ResultsError(path + ": is not a regular file (a device, a pipe or a socket); give the JSON file");
+  if (std::filesystem::exists(st) && std::filesystem::file_size(path, ec) > (std::uintmax_t{4} << 30))
+    throw ResultsError(path + ": larger than 4 GiB, which no results file of gyrobench is");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ResultsError(path + ": cannot be read");
   std::ostringstream ss;

@@ -282,6 +282,9 @@ expect 2 "long.csv: larger than 1 MiB, the limit for a track (\[manoeuvre\] trac
 sed -i 's|track_max_mib = 1|track_max_mib = 2|' "$root/c12/long.toml"
 expect 0 "" -- run --case-file "$root/c12/long.toml" --solver expm
 [ -e "$root/c12/s" ] && say "12: a refused study left its folder"
+expect 2 "/dev/zero: is not a regular file" -- report --from /dev/zero --out "$root/c12/r"
+mkfifo "$root/c12/fifo.json"
+expect 2 "fifo.json: is not a regular file" -- report --bench "$root/c12/fifo.json" --out "$root/c12/r"
 fi
 
 # ---- 13. messages that name the cause; nothing unclear accepted silently ------------------------

@@ -37,6 +37,12 @@ same() {  # same A B: summary bytes and sample sets
   cmp -s <(cat "$work/$1"/samples-*.jsonl | sort) <(cat "$work/$2"/samples-*.jsonl | sort) ||
     { echo "FAIL: the samples of $2 differ from $1's"; fail=1; }
 }
+wait_blocks() {  # wait_blocks DIR N: until N block records are in DIR (at most 30 s)
+  for _ in $(seq 1 600); do
+    [ "$(cat "$1"/blocks-*.jsonl 2>/dev/null | wc -l)" -ge "$2" ] && return
+    sleep 0.05
+  done
+}
 cases=$(dirname "$0")/../../examples/cases
 for kind in mc grid design; do
   case $kind in
@@ -60,10 +66,7 @@ grep -q "on 4 ranks x 2 threads" "$work/mc-np4-t2.out" || { echo "FAIL: the swee
 args=(monte-carlo --case r6-schuler --samples 20000 --block 100)
 "$mpiexec" -np 2 "$bin" sweep "${args[@]}" --threads 1 --out "$work/k" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  [ "$(cat "$work"/k/blocks-*.jsonl 2>/dev/null | wc -l)" -ge 10 ] && break
-  sleep 0.05
-done
+wait_blocks "$work/k" 10
 kill -9 $pid 2>/dev/null; pkill -9 -f "$work/k" 2>/dev/null; wait $pid 2>/dev/null
 [ -e "$work/k/summary.json" ] && { echo "FAIL: the sweep finished before the kill (no kill tested)"; fail=1; }
 run k 4 1 -- "${args[@]}" --resume
@@ -75,10 +78,7 @@ same k0 k
 # completes the set, each sample once.
 "$mpiexec" -np 2 "$bin" sweep "${args[@]}" --threads 1 --out "$work/o" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  [ "$(cat "$work"/o/blocks-*.jsonl 2>/dev/null | wc -l)" -ge 10 ] && break
-  sleep 0.05
-done
+wait_blocks "$work/o" 10
 kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 refused=0
 for _ in $(seq 1 240); do  # a hang guard of about two minutes while the left ranks run
