@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -135,6 +136,7 @@ std::vector<std::string> files_under(const fs::path& dir, std::error_code& ec) {
     if (it->is_directory(e2) && !it->is_symlink(e2)) continue;
     out.push_back(it->path().lexically_relative(dir).generic_string());
   }
+  std::sort(out.begin(), out.end());  // the manifest the same text for the same files
   return out;
 }
 

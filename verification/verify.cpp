@@ -39,6 +39,50 @@ void judged(VerifyRow& r, const char* measure, double value, BoundKind kind, dou
   r.unit = "1";
 }
 
+// The tolerance rule on a measured ladder (t.ladder; xs, ys its rungs set by the tolerance).  A
+// slope needs three informative rungs.  With fewer, the solver is far more accurate than asked on
+// most of the ladder, and the evidence that it follows rtol at all is its work: it must grow as
+// rtol falls from 1e-4 to 1e-12 (by 1% at least).  The same work at every rtol is a solver that
+// ignores its tolerance — a fail where its error is above what the tightest rung asks (100 rtol,
+// the accuracy rule's floor, or the round-off floor), and "not measurable" (never a pass) where
+// that same work meets even the tightest rung: the case is then exact to rounding for the solver,
+// and only another case can show what it does with rtol.
+void judge_tolerance(VerifyRow& t, const std::vector<double>& xs, const std::vector<double>& ys, bool monotone,
+                     double floor) {
+  std::ostringstream d;
+  const std::string grew = monotone ? "" : "; error grew as rtol fell";
+  if (xs.size() >= 3) {
+    judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
+    d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs" << grew;
+    t.verdict = monotone && *t.measured >= 0.5 ? Verdict::pass : Verdict::fail;
+    t.detail = d.str();
+    return;
+  }
+  const long w0 = t.ladder.front().rhs_evals, w1 = t.ladder.back().rhs_evals;
+  double worst = 0;
+  for (const auto& p : t.ladder) worst = std::max(worst, p.rel_error);
+  const double growth = w0 > 0 ? static_cast<double>(w1) / static_cast<double>(w0) : 1.0;
+  const std::string span = fmt::format("rtol {:.0e} to {:.0e}", t.ladder.front().parameter, t.ladder.back().parameter);
+  if (t.ladder.size() >= 2 && growth >= 1.01) {
+    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
+    d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or "
+      << "with the steps of a neighbour); the work grew " << fmt::format("{:.3g}", growth) << "x (" << w0 << " to "
+      << w1 << " evaluations) over " << span << grew;
+    t.verdict = monotone ? Verdict::pass : Verdict::fail;
+  } else if (worst <= std::max(floor, 100 * t.ladder.back().parameter)) {
+    d << "not measurable on this case: the same work (" << w0 << " evaluations) at every rtol over " << span
+      << " meets even the tightest (error at most " << fmt::format("{:.1e}", worst)
+      << "): the case is exact to rounding for this solver";
+    t.verdict = Verdict::not_applicable;
+  } else {
+    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
+    d << "ignores its tolerance: the same work (" << w0 << " to " << w1 << " evaluations) over " << span
+      << ", error up to " << fmt::format("{:.2e}", worst);
+    t.verdict = Verdict::fail;
+  }
+  t.detail = d.str();
+}
+
 VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* check) {
   VerifyRow r;
   r.case_id = case_id;
@@ -207,7 +251,9 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         "round-off floor" +
         (u > 0 ? fmt::format(", here 10 x the reference uncertainty, {:.1e}", floor) : std::string()) +
         "); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
-        "and whose work differs from their neighbours'";
+        "and whose work differs from their neighbours'; with fewer than 3 such rungs the work must grow "
+        "(by 1% at least) from the first rung to the last — the same work is a solver that ignores its "
+        "tolerance where its error is above 100 x the tightest rtol, not measurable where it is below";
     // Ten output intervals: a solver that must land on every output time would otherwise
     // have its steps set by the output grid at loose tolerances, not by rtol.
     const auto& ts = run.times();
@@ -236,23 +282,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         ys.push_back(p.rel_error);
       }
     }
-    if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) {
-      std::ostringstream d;
-      // A slope needs three informative rungs; with fewer the solver is far more accurate than
-      // asked on most of the ladder, and monotonicity is what is left to check.
-      if (xs.size() >= 3) {
-        judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
-        d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs";
-      } else {
-        d << "only " << xs.size()
-          << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or with the steps of a "
-             "neighbour)";
-      }
-      if (!monotone) d << "; error grew as rtol fell";
-      t.detail = d.str();
-      const bool slope_ok = !t.measured || *t.measured >= 0.5;
-      t.verdict = monotone && slope_ok ? Verdict::pass : Verdict::fail;
-    }
+    if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) judge_tolerance(t, xs, ys, monotone, floor);
     rows.push_back(t);
 
     if (s.dense) {

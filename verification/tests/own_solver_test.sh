@@ -18,7 +18,11 @@ bin=$work/build/gyrobench-tsit5
 "$bin" verify --solver tsit5 >"$work/verify.txt" 2>/dev/null; rc=$?
 rows=$(awk '$2 == "tsit5"' "$work/verify.txt")
 n=$(printf '%s\n' "$rows" | grep -c .)
-bad=$(printf '%s\n' "$rows" | awk '$4 != "pass"')
+# Every row passes, but where a case is exact to rounding for the method (the same work meets
+# every rtol: the tolerance rule is not measurable there); then it must pass that rule elsewhere.
+bad=$(printf '%s\n' "$rows" | awk '$4 != "pass" && !($3 == "tolerance" && /not measurable on this case/)')
+printf '%s\n' "$rows" | awk '$3 == "tolerance" && $4 == "pass"' | grep -q . ||
+  { echo "FAIL: tsit5 passes the tolerance rule on no case"; exit 1; }
 fail=0
 [ $rc = 0 ] || { echo "FAIL: verify --solver tsit5 exited $rc"; fail=1; }
 [ "$n" -ge 20 ] || { echo "FAIL: only $n tsit5 rows"; fail=1; }

@@ -180,3 +180,46 @@ TEST(Registry, SolverFailuresInClaimsAreRowsNotAborts) {
   EXPECT_EQ(bad.checks[0].verdict, Verdict::fail);
   EXPECT_EQ(bad.checks[0].detail, "reference solve broke down");
 }
+
+namespace {
+
+// A solver that calls itself adaptive and ignores rtol and atol: the midpoint rule at a step set
+// by the interval alone (`steps` steps over it), whatever the tolerance asked.
+template <int N, long steps>
+SolveResult<N> solve_blind(const Problem<N>& p, const SolverOptions& opt) {
+  SolverOptions o = opt;
+  o.dt = (p.times.back() - p.t0) / static_cast<double>(steps);
+  return solve_midpoint<N>(p, o);
+}
+
+SolverInfo blind_info(const std::string& id) {
+  SolverInfo i = midpoint_info(id);
+  i.kind = SolverKind::adaptive;
+  i.description = "the midpoint rule at a fixed step, declared adaptive (a wrong solver of a test)";
+  return i;
+}
+
+}  // namespace
+
+// No pass without evidence: a solver declared adaptive that ignores its tolerance (coarse: 400
+// steps over the interval; fine: 40000) fails the tolerance rule — "ignores its tolerance", the
+// same work at every rtol with an error above what the tightest asks — and passes it on no case.
+// (The rule gave "pass — only 0 rung(s) tolerance-limited" to such a solver on every case.)
+TEST(Registry, ToleranceBlindSolverFailsTheToleranceRule) {
+  register_solver(make_solver(blind_info("test_blind_coarse"), solve_blind<2, 400>, solve_blind<4, 400>,
+                              solve_blind<6, 400>, solve_blind<8, 400>));
+  register_solver(make_solver(blind_info("test_blind_fine"), solve_blind<2, 40000>, solve_blind<4, 40000>,
+                              solve_blind<6, 40000>, solve_blind<8, 40000>));
+  for (const char* id : {"test_blind_coarse", "test_blind_fine"}) {
+    int failed = 0;
+    for (const char* case_id : {"r3-fixed-base", "r6-schuler", "m2-kinematics"}) {
+      auto run = build_case(*find_case(case_id));
+      for (const auto& row : verify_solver(case_id, *run, *find_solver(id))) {
+        if (row.check != "tolerance") continue;
+        EXPECT_NE(row.verdict, Verdict::pass) << id << " on " << case_id << ": " << row.detail;
+        if (row.verdict == Verdict::fail && row.detail.find("ignores its tolerance") != std::string::npos) ++failed;
+      }
+    }
+    EXPECT_GE(failed, 1) << id << " failed the tolerance rule on no case";
+  }
+}
