@@ -7,6 +7,8 @@
 //               exclusively (and lets it go at once), so ranks an earlier run left behind (a
 //               SIGKILLed mpirun's: Open MPI puts its ranks in their own process groups) keep
 //               the folder refused until they end.
+// On NFS, Linux emulates flock with POSIX record locks, which lock across nodes (the sweep folder
+// of a cluster run) but not between two opens in one process: ranks are processes, so that holds.
 #include "sweep_folder.hpp"
 
 #include "gyrobench/results/digest.hpp"
