@@ -7,7 +7,6 @@ import filecmp
 import os
 import random
 import shutil
-import stat
 import subprocess
 import tempfile
 import time
@@ -91,7 +90,7 @@ def damaged_shards(binary, root, rng, ref):
         if lines:
             with open(f, "ab") as fh:
                 fh.write(rng.choice(lines))
-    rc, _, err = _run(binary, MC + ["--samples", "3000", "--threads", "2", "--out", d, "--resume"], root)
+    rc, _, _ = _run(binary, MC + ["--samples", "3000", "--threads", "2", "--out", d, "--resume"], root)
     if rc == 0 and not _same_sweep(d, ref):
         return [f"{how} {os.path.basename(f)}: exit 0 and the folder differs from an uninterrupted run"]
     return []

@@ -69,28 +69,27 @@ std::string read_file(const fs::path& file, const char* what, std::string* diges
 namespace {
 
 // The literal at a node's place: from its column to the next character that ends a TOML value.
-std::string_view literal_at(std::string_view text, const toml::source_position& at) {
-  std::size_t line = 1, i = 0;
-  while (i < text.size() && line < at.line)
-    if (text[i++] == '\n') ++line;
-  i += at.column > 0 ? at.column - 1 : 0;  // columns count characters: the literal is ASCII
+// `lines` holds where each line of `text` starts (found once, not per literal).
+std::string_view literal_at(std::string_view text, const std::vector<std::size_t>& lines,
+                            const toml::source_position& at) {
+  if (at.line == 0 || at.line > lines.size()) return {};
+  const std::size_t i = lines[at.line - 1] + (at.column > 0 ? at.column - 1 : 0);  // columns: ASCII here
   if (i >= text.size()) return {};
   std::size_t j = i;
   while (j < text.size() && std::string_view(" \t\r\n,]}#").find(text[j]) == std::string_view::npos) ++j;
   return text.substr(i, j - i);
 }
 
-}  // namespace
-
-void check_float_range(const toml::node& n, std::string_view text, const std::string& name) {
+void check_floats(const toml::node& n, std::string_view text, const std::vector<std::size_t>& lines,
+                  const std::string& name) {
   if (const toml::table* t = n.as_table()) {
-    for (auto&& [k, v] : *t) check_float_range(v, text, name);
+    for (auto&& [k, v] : *t) check_floats(v, text, lines, name);
   } else if (const toml::array* a = n.as_array()) {
-    for (const toml::node& v : *a) check_float_range(v, text, name);
+    for (const toml::node& v : *a) check_floats(v, text, lines, name);
   } else if (const auto* f = n.as_floating_point()) {
     const double x = f->get();
     if (x != 0 && std::isnormal(x)) return;
-    std::string lit(literal_at(text, n.source().begin));
+    std::string lit(literal_at(text, lines, n.source().begin));
     lit.erase(std::remove(lit.begin(), lit.end(), '_'), lit.end());  // TOML's digit separators
     double y = 0;
     const char* b = lit.data() + (!lit.empty() && lit[0] == '+' ? 1 : 0);
@@ -98,6 +97,15 @@ void check_float_range(const toml::node& n, std::string_view text, const std::st
       throw CaseFileError(fmt::format("{}:{}:{}: {} is outside double's range (it would be taken as {})", name,
                                       n.source().begin.line, n.source().begin.column, one_line(lit), x));
   }
+}
+
+}  // namespace
+
+void check_float_range(const toml::node& root, std::string_view text, const std::string& name) {
+  std::vector<std::size_t> lines = {0};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') lines.push_back(i + 1);
+  check_floats(root, text, lines, name);
 }
 
 }  // namespace gyro::case_file_detail

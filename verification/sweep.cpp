@@ -9,23 +9,16 @@
 #include "gyrobench/verification/parallel.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <sstream>
-#include <system_error>
 
 namespace gyro {
 
-namespace fs = std::filesystem;
 using namespace sweep_detail;
 
 namespace {
@@ -182,17 +175,20 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
             lines += '\n';
           }
         }
-        std::lock_guard<std::mutex> lock(m);
+        // What does not depend on the shard's length is made outside the lock.
+        SweepBlock rec;
         if (samples) {
-          SweepBlock rec;
           rec.block = b;
           rec.first = first;
           rec.count = count;
-          rec.samples_begin = samples->size();
-          rec.samples_end = samples->append(lines);
           rec.samples_digest = digest_of(lines);
           rec.sweep = identity;
           for (const auto& [id, g] : groups) rec.groups.push_back(g);
+        }
+        std::lock_guard<std::mutex> lock(m);
+        if (samples) {
+          rec.samples_begin = samples->size();
+          rec.samples_end = samples->append(lines);
           rec.digest = record_digest(rec);
           blocks->append(sweep_block_line(rec) + '\n');
         }

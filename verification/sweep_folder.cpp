@@ -46,8 +46,11 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// ".NAME.tmp" beside p: where a file is built before it is renamed over p.
+fs::path tmp_beside(const fs::path& p) { return p.parent_path() / ("." + p.filename().string() + ".tmp"); }
+
 void write_whole(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.parent_path() / ("." + p.filename().string() + ".tmp");
+  const fs::path tmp = tmp_beside(p);
   {
     std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
     o << text;
@@ -90,7 +93,9 @@ int shard_rank(const std::string& n, const std::string& kind) {
   const std::string prefix = kind + "-";
   if (n.rfind(prefix, 0) != 0 || !n.ends_with(".jsonl")) return -1;
   const std::string digits = n.substr(prefix.size(), n.size() - prefix.size() - 6);
-  if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return -1;
+  if (digits.empty() || digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
   return std::stoi(digits);
 }
 
@@ -161,45 +166,33 @@ SweepFolderLock prepare_sweep_folder(const SweepOutput& out) {
     throw SweepFolderError(
         fmt::format("--out {}: in use by another gyrobench sweep ({}); wait for it to end or stop it", d.string(),
                     holder_of(d / kFolderLock)));
-  const int ranks = open_lock(d / kRanksLock);
-  const bool free = ::flock(ranks, LOCK_EX | LOCK_NB) == 0;
-  if (!free) {
-    ::close(ranks);
+  // Held exclusively only to learn that no earlier run's rank holds it; let go on return, before
+  // this run's ranks take it shared.
+  const SweepFolderLock ranks(open_lock(d / kRanksLock));
+  if (::flock(ranks.fd(), LOCK_EX | LOCK_NB) != 0)
     throw SweepFolderError(
         fmt::format("--out {}: ranks of an earlier run still write to it ({}); a killed mpirun can leave its "
                     "ranks running: wait for them to end or stop them",
                     d.string(), holder_of(d / kRanksLock)));
+  // Asked again under the lock: another run may have begun this folder in between.
+  const bool resuming = fs::exists(settings);
+  if (resuming && !out.resume)
+    throw SweepFolderError(
+        fmt::format("--out {}: holds a sweep already ({}); --resume continues it, or give another folder", d.string(),
+                    kSettingsFile));
+  if (resuming) {
+    if (const std::string theirs = slurp(settings); theirs != out.settings)
+      throw SweepFolderError(fmt::format(
+          "--out {}: holds another sweep (its {} differs from this command's settings: {}); give another folder",
+          d.string(), kSettingsFile, first_difference(theirs, out.settings)));
+  } else if (!only_lock_files(d)) {
+    throw not_ours();
   }
   // The holders' names are written once the folder is known to be this run's: a refused command
   // leaves the folder as it found it.
-  auto claim = [&] {
-    write_holder(ranks, "", true);
-    ::close(ranks);
-    write_holder(lock.fd(), fmt::format("pid {} on {}\n", getpid(), host_name()), true);
-  };
-  // Asked again under the lock: another run may have begun this folder in between.
-  if (fs::exists(settings)) {
-    std::string why;
-    if (!out.resume)
-      why = fmt::format("--out {}: holds a sweep already ({}); --resume continues it, or give another folder",
-                        d.string(), kSettingsFile);
-    else if (const std::string theirs = slurp(settings); theirs != out.settings)
-      why = fmt::format(
-          "--out {}: holds another sweep (its {} differs from this command's settings: {}); give another folder",
-          d.string(), kSettingsFile, first_difference(theirs, out.settings));
-    if (!why.empty()) {
-      ::close(ranks);
-      throw SweepFolderError(why);
-    }
-    claim();
-    return lock;
-  }
-  if (!only_lock_files(d)) {
-    ::close(ranks);
-    throw not_ours();
-  }
-  claim();
-  write_whole(settings, out.settings);
+  write_holder(ranks.fd(), "", true);
+  write_holder(lock.fd(), fmt::format("pid {} on {}\n", getpid(), host_name()), true);
+  if (!resuming) write_whole(settings, out.settings);
   return lock;
 }
 
@@ -208,9 +201,7 @@ namespace sweep_detail {
 std::string shard_name(const char* kind, int rank) { return fmt::format("{}-{:05d}.jsonl", kind, rank); }
 
 RankLock::RankLock(const fs::path& dir, int rank) {
-  fd_ = ::open((dir / kRanksLock).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw SweepFolderError(fmt::format("cannot open {}: {}", (dir / kRanksLock).string(), std::strerror(errno)));
+  fd_ = open_lock(dir / kRanksLock);
   if (::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
     ::close(fd_);
     throw SweepFolderError(fmt::format("{}: another run holds the folder", (dir / kRanksLock).string()));
@@ -248,6 +239,35 @@ std::string record_digest(SweepBlock b) {
 
 namespace {
 
+// The bytes [begin, end) of `in` into `bytes`; false if they could not all be read.
+bool read_range(std::ifstream& in, long begin, long end, std::string& bytes) {
+  bytes.resize(static_cast<std::size_t>(end - begin));
+  in.clear();
+  in.seekg(begin);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return static_cast<bool>(in);
+}
+
+// Why a parsed record is not a done block of this sweep (empty when it is): its own digest, the
+// sweep's identity, its place in the job, its byte range in the sample shard (`ssize` bytes, read
+// from `samples`) and the digest of those bytes, and a block already done.
+std::string record_problem(const SweepBlock& b, const SweepJob& job, long nblocks, const std::string& identity,
+                           std::ifstream& samples, long ssize, const fs::path& spath, const Resumed& r,
+                           std::string& bytes) {
+  const long first = b.block * job.block_size;
+  if (record_digest(b) != b.digest) return "its digest differs from the record (an edited or damaged record)";
+  if (b.sweep != identity) return "a record of another sweep (its identity differs from sweep.json's)";
+  if (b.block < 0 || b.block >= nblocks || b.first != first || b.count != std::min(job.block_size, job.samples - first))
+    return fmt::format("block {} is not a block of this sweep", b.block);
+  if (b.samples_begin < 0 || b.samples_end < b.samples_begin || b.samples_end > ssize)
+    return fmt::format("its samples [{}, {}) lie outside {} ({} bytes)", b.samples_begin, b.samples_end,
+                       spath.filename().string(), ssize);
+  if (!read_range(samples, b.samples_begin, b.samples_end, bytes) || digest_of(bytes) != b.samples_digest)
+    return "its samples differ from the record's digest of them";
+  if (r.done[static_cast<std::size_t>(b.block)]) return fmt::format("block {} is recorded twice", b.block);
+  return {};
+}
+
 // One rank's shard pair as the resume finds it: the records that check, and whether the files
 // are those records and nothing else once their tails are cut (else they are rewritten).
 struct ShardCheck {
@@ -273,30 +293,9 @@ ShardCheck check_shard(const SweepJob& job, long nblocks, const fs::path& bpath,
     SweepBlock b;
     try {
       b = parse_sweep_block_line(line, "record");
+      why = record_problem(b, job, nblocks, identity, samples, ssize, spath, r, bytes);
     } catch (const ResultsError& e) {
       why = fmt::format("not a block record ({})", e.what());
-    }
-    const long first = b.block * job.block_size;
-    if (!why.empty()) {
-    } else if (record_digest(b) != b.digest) {
-      why = "its digest differs from the record (an edited or damaged record)";
-    } else if (b.sweep != identity) {
-      why = "a record of another sweep (its identity differs from sweep.json's)";
-    } else if (b.block < 0 || b.block >= nblocks || b.first != first ||
-               b.count != std::min(job.block_size, job.samples - first)) {
-      why = fmt::format("block {} is not a block of this sweep", b.block);
-    } else if (b.samples_begin < 0 || b.samples_end < b.samples_begin || b.samples_end > ssize) {
-      why = fmt::format("its samples [{}, {}) lie outside {} ({} bytes)", b.samples_begin, b.samples_end,
-                        spath.filename().string(), ssize);
-    } else {
-      bytes.resize(static_cast<std::size_t>(b.samples_end - b.samples_begin));
-      samples.clear();
-      samples.seekg(b.samples_begin);
-      samples.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-      if (!samples || digest_of(bytes) != b.samples_digest)
-        why = "its samples differ from the record's digest of them";
-      else if (r.done[static_cast<std::size_t>(b.block)])
-        why = fmt::format("block {} is recorded twice", b.block);
     }
     if (!why.empty()) {
       if (r.rejected++ == 0) r.first_rejected = fmt::format("{} line {}: {}", bpath.filename().string(), line_no, why);
@@ -316,17 +315,14 @@ ShardCheck check_shard(const SweepJob& job, long nblocks, const fs::path& bpath,
 
 // The shard pair rewritten to hold exactly the good records and their samples, in their order.
 void rewrite_shard(ShardCheck& c, const fs::path& bpath, const fs::path& spath) {
-  const fs::path bt = bpath.parent_path() / ("." + bpath.filename().string() + ".tmp");
-  const fs::path st = spath.parent_path() / ("." + spath.filename().string() + ".tmp");
+  const fs::path bt = tmp_beside(bpath), st = tmp_beside(spath);
   {
     std::ifstream from(spath, std::ios::binary);
     std::ofstream so(st, std::ios::binary | std::ios::trunc), bo(bt, std::ios::binary | std::ios::trunc);
     std::string bytes;
     long at = 0;
     for (auto& b : c.good) {
-      bytes.resize(static_cast<std::size_t>(b.samples_end - b.samples_begin));
-      from.seekg(b.samples_begin);
-      from.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      if (!read_range(from, b.samples_begin, b.samples_end, bytes)) break;
       so << bytes;
       b.samples_begin = at;
       b.samples_end = at += static_cast<long>(bytes.size());
