@@ -8,7 +8,7 @@
 //               the output spacing, to its end) plus the bare x <- Φ x + c loop over the outputs
 //               (fixed-size 4 x 4): the arithmetic no implementation can skip
 //
-// Counter: s_per_sample (CPU seconds per sample).  Issue #15 (P6) asks for sample <= 1.3 x limit.
+// Counter: s_per_sample (CPU seconds per sample).  The target: sample <= 1.3 x limit.
 #include "gyrobench/reference/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verification/case.hpp"

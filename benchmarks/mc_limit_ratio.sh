@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue #15's P6: one Monte Carlo sample of r6-schuler (mc/sample) against its own limit
+# One Monte Carlo sample of r6-schuler (mc/sample) against its own limit
 # (mc/limit: the sample's matrix exponentials alone plus the bare x <- Φ x + c loop over its
 # outputs), as a ratio measured inside each round: both benchmarks in one process, their
 # repetitions randomly interleaved (so a slow spell of this shared machine falls on both), the

@@ -242,7 +242,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       // x <- Φ x + Γ z, z <- Ψ z: fixed-size and fixed-capacity products, no temporaries.  Γ and
       // Ψ have a run-time column count, for which Eigen calls its general gemv kernel (4% of a
       // Monte Carlo sample of r6-schuler); the coefficient-wise lazy product of at most 8 terms
-      // is cheaper and gives the same bits (verify's results unchanged, issue #15).
+      // is cheaper and gives the same bits (verify's results unchanged).
       xn.noalias() = E.Phi * xv;
       xn.noalias() += E.Gamma.lazyProduct(z);
       zn.noalias() = E.Psi.lazyProduct(z);

@@ -26,7 +26,7 @@ inline constexpr double kClaimOrderTol = 0.2;
 // Errors below this carry no order information (double rounding of the truth).
 inline constexpr double kClaimFloor = 1e-13;
 
-// The judging rule for an asymptotic claim (issue #16).  An approximation "with error O(x^p)"
+// The judging rule for an asymptotic claim.  An approximation "with error O(x^p)"
 // has, relative to the quantity it describes, an error c x^p + o(x^p) with a leading
 // coefficient c of order one: the formula is then useful wherever x is small.  So at the finest
 // rung x_f the error relative to the quantity's scale must be at most

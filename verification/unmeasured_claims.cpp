@@ -1,7 +1,7 @@
 // The papers' statements that gyrobench does not measure (yet), each with the reason, as claims
 // of status "not measured" (verdict not applicable): they stand in the audit beside the
 // measured ones, so the list of what the papers say is complete and a reader sees what is not
-// checked and why.  Issue #16's list, read against both papers end to end; a statement that
+// checked and why.  The list was read against both papers end to end; a statement that
 // becomes measurable moves from here into its case's claims.
 #include "unmeasured_claims.hpp"
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Regression tests of the bad-input campaign (issue #11): nothing lost, nothing run, nothing
-# wrong with exit 0.  Each numbered block is the item of the issue it guards.  Every check
+# Regression tests of the first bad-input campaign: nothing lost, nothing run, nothing
+# wrong with exit 0.  Each numbered block is one defect that campaign found.  Every check
 # asserts the exit code, that stdout carries no inf/nan, and (items 1-3, 9, 10) that nothing
 # around the target changed.  Usage: cli_safety_test.sh path/to/gyrobench [ITEM]: with ITEM
 # (a number), that item alone (ctest runs each as its own test, cli_safety.ITEM).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The layers depend one way (issue #12): every project #include "..." is resolved and its
+# The layers depend one way: every project #include "..." is resolved and its
 # layer checked against what the including layer may use.  A public header's layer is its folder
 # under include/gyrobench/; no include goes through ../.
 #   ode            the problem type (headers only, include/gyrobench/ode) -> ode

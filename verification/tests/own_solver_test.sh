@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# gyrobench as a library (issue #12): install this build into a folder of the build tree,
+# gyrobench as a library: install this build into a folder of the build tree,
 # build examples/own-solver against the install with find_package(gyrobench), and verify its
 # Tsit5 by the rules every built-in solver meets.  Usage: own_solver_test.sh BUILD_DIR
 # SOURCE_DIR CXX_COMPILER BUILD_TYPE

@@ -6,7 +6,7 @@
 //   B(limit) = ((1 + ρ²)/ρ) exp(−(ρ² − 1)/(ρ² + 1)),
 // which tends to the paper's (9.5) ρ/e only as ρ → ∞ (relative gap ≈ 3/ρ²).
 // The regression behind it: the calculator used (9.5) at the limit, a jump from B = 2.000 to
-// 0.368 at s = 2ν, kr = ν² (issue #11, item 5).
+// 0.368 at s = 2ν, kr = ν².
 #include "gyrobench/reference/ballistic.hpp"
 
 #include <gtest/gtest.h>

@@ -154,8 +154,8 @@ TEST(Claims, FastCirculation) {
   for (const char* n : {"pendulum-1-circ", "pendulum-4-circ", "pendulum-modulus", "pendulum-max-ratio"})
     EXPECT_FALSE(m[n].holds) << n;
   // (5.23)'s gyros over four circulations: the order is 2, but the coefficient (158) is past the
-  // rule's 4 pi^2 — the error is 93% of theta at the paper's sqrt(kr)/omega = 0.1.  A finding
-  // since issue #16's rule (before it, the order alone passed it).
+  // rule's 4 pi^2 — the error is 93% of theta at the paper's sqrt(kr)/omega = 0.1: a finding (the
+  // order alone would pass it).
   EXPECT_NEAR(*m["gyro-4-circ"].observed, 2.0, kClaimOrderTol);
   EXPECT_FALSE(m["gyro-4-circ"].holds) << m["gyro-4-circ"].detail;
   EXPECT_GT(m["gyro-4-circ"].ladder.front().second, 0.5);
@@ -193,8 +193,8 @@ TEST(Claims, ErrataAreConfirmedByTheModel) {
   EXPECT_EQ(claims_of("r5-acceleration")["formula-5.5"].status, "confirmed");
   EXPECT_EQ(claims_of("r5-circulation")["formula-5.20"].status, "confirmed");
   EXPECT_EQ(claims_of("r5-circulation")["characteristic-polynomial"].status, "confirmed");
-  // (5.18) under the paper's premise (every coefficient of (5.15) positive, s > 0): confirmed
-  // since issue #16; its detail keeps the s = 0 case, outside the premise, where (5.17) is 0.
+  // (5.18) under the paper's premise (every coefficient of (5.15) positive, s > 0): confirmed;
+  // its detail keeps the s = 0 case, outside the premise, where (5.17) is 0.
   const ClaimResult h = claims_of("r5-circulation")["hurwitz"];
   EXPECT_EQ(h.status, "confirmed") << h.detail;
   EXPECT_NE(h.detail.find("premise"), std::string::npos);
@@ -316,7 +316,7 @@ TEST(Claims, Gyroframe) {
   EXPECT_TRUE(i["pseudo-horizon-moving"].holds) << i["pseudo-horizon-moving"].detail;
 }
 
-// Round 2 of the papers (issue #16): §8's formulas, the accumulation factor, e^pi and Bulgakov's
+// The papers' later statements: §8's formulas, the accumulation factor, e^pi and Bulgakov's
 // damping time; §9's least value at lambda = pi/2; Merkin's accelerometer and (2.13).
 TEST(Claims, PapersRoundTwo) {
   auto r7 = claims_of("r7-worst-case");

@@ -45,7 +45,7 @@ class SegmentManoeuvre {
   // end points gives its one-sided limits).
   InputSample at(double t, double hint) const;
   // at(t[i]) for i < n, the same bits, walking the segments along times in ascending order
-  // instead of searching for each (a reference evaluated at every output: issue #15).
+  // instead of searching for each (a reference evaluated at every output).
   void at_sorted(const double* t, std::size_t n, InputSample* out) const;
   // Start of segment i, and speed and course there.
   double segment_start(std::size_t i) const { return start_[i]; }

@@ -14,7 +14,7 @@ namespace gyro {
 // std::mt19937's sequence, word for word, with the state's twist done one word as each is drawn
 // instead of all 624 at the first draw.  A seeded manoeuvre draws about 80 words per sample, so
 // std::mt19937 twists 7 times the words it uses: 4% of a Monte Carlo sample of r6-schuler
-// (perf, issue #15).  Each word is twisted in the same order, from the same words, as
+// (perf).  Each word is twisted in the same order, from the same words, as
 // std::mersenne_twister_engine's in-place twist, so the outputs are the same bits
 // (test_sweep: against std::mt19937 across several state blocks and seeds).
 class LazyMt19937 {
