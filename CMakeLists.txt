@@ -182,6 +182,7 @@ add_library(gyro_verification
   verification/cases_merkin_ishlinsky.cpp
   verification/metrics.cpp
   verification/verify.cpp
+  verification/verify_order.cpp
   verification/unmeasured_claims.cpp
   verification/verify_run.cpp
   verification/work_precision.cpp
@@ -272,6 +273,9 @@ if(GYRO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(verification/tests)
 endif()
+
+# The rules' battery: built always (the main job's report shows its table), tested with the rest.
+add_subdirectory(battery)
 
 if(GYRO_FUZZ)
   add_subdirectory(verification/fuzz)

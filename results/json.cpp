@@ -269,6 +269,9 @@ void to_json(json& j, const LadderPoint& p) {
   put(o, "parameter", p.parameter);
   put(o, "rel_error", p.rel_error);
   o["rhs_evals"] = p.rhs_evals;
+  if (p.steps) o["steps"] = p.steps;
+  if (p.used) o["used"] = true;
+  put(o, "pair_slope", p.pair_slope);
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -276,6 +279,9 @@ void from_json(const json& j, LadderPoint& p) {
   require(j, "parameter", p.parameter);
   require(j, "rel_error", p.rel_error);
   get(j, "rhs_evals", p.rhs_evals);
+  get(j, "steps", p.steps);
+  get(j, "used", p.used);
+  get(j, "pair_slope", p.pair_slope);
 }
 
 void to_json(json& j, const VerifyRow& r) {
@@ -772,6 +778,53 @@ void from_json(const json& j, StudyDocument& d) {
 std::string study_document_json(const StudyDocument& d) { return json(d).dump(1) + '\n'; }
 StudyDocument parse_study_document(std::string_view text, const std::string& name) {
   return parse_document<StudyDocument>(text, name);
+}
+
+void to_json(json& j, const BatteryRow& r) {
+  json o = json{{"solver", r.solver}, {"role", r.role},       {"what", r.what},
+                {"case", r.case_id},  {"check", r.check},     {"expected", r.expected},
+                {"reason", r.reason}, {"got", verdict_id(r.got)}, {"detail", r.detail},
+                {"correct", r.correct}};
+  j = std::move(o);
+}
+
+void from_json(const json& j, BatteryRow& r) {
+  require(j, "solver", r.solver);
+  require(j, "role", r.role);
+  if (r.role != "honest" && r.role != "wrong") throw ResultsError("battery row " + r.solver + ": unknown role '" + r.role + "'");
+  get(j, "what", r.what);
+  require(j, "case", r.case_id);
+  require(j, "check", r.check);
+  require(j, "expected", r.expected);
+  if (r.expected != "pass" && r.expected != "fail" && r.expected != "any")
+    throw ResultsError("battery row " + r.solver + ": unknown expectation '" + r.expected + "'");
+  get(j, "reason", r.reason);
+  std::string v;
+  require(j, "got", v);
+  r.got = parse_verdict(v);
+  get(j, "detail", r.detail);
+  require(j, "correct", r.correct);
+}
+
+void to_json(json& j, const BatteryDocument& d) {
+  json o = json{{"schema", kBatterySchema}, {"schema_version", kSchemaVersion}};
+  put_environment(o, d.environment);
+  o["rows"] = d.rows;
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+}
+
+void from_json(const json& j, BatteryDocument& d) {
+  check_schema(j, kBatterySchema);
+  get_environment(j, d.environment);
+  require_array(j, "rows", d.rows);
+}
+
+std::string battery_document_json(const BatteryDocument& d) { return json(d).dump(1) + '\n'; }
+BatteryDocument parse_battery_document(std::string_view text, const std::string& name) {
+  return parse_document<BatteryDocument>(text, name);
+}
+BatteryDocument read_battery_document(const std::string& path) {
+  return parse_battery_document(read_results_file(path), path);
 }
 
 std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }

@@ -1,6 +1,7 @@
 #include "gyrobench/verification/verify.hpp"
 
 #include "unmeasured_claims.hpp"
+#include "verify_rows.hpp"
 
 #include <fmt/format.h>
 
@@ -27,60 +28,14 @@ SolverOptions adaptive_options(double rtol, double scale) {
   return o;
 }
 
-namespace {
+namespace detail {
 
-// The judged quantity as data (the bound beside the prose of `rule`).  Relative errors, orders
-// and slopes are pure numbers: unit "1".
 void judged(VerifyRow& r, const char* measure, double value, BoundKind kind, double bound) {
   r.measure = measure;
   r.measured = value;
   r.bound_kind = kind;
   r.bound = bound;
   r.unit = "1";
-}
-
-// The tolerance rule on a measured ladder (t.ladder; xs, ys its rungs set by the tolerance).  A
-// slope needs three informative rungs.  With fewer, the solver is far more accurate than asked on
-// most of the ladder, and the evidence that it follows rtol at all is its work: it must grow as
-// rtol falls from 1e-4 to 1e-12 (by 1% at least).  The same work at every rtol is a solver that
-// ignores its tolerance — a fail where its error is above what the tightest rung asks (100 rtol,
-// the accuracy rule's floor, or the round-off floor), and "not measurable" (never a pass) where
-// that same work meets even the tightest rung: the case is then exact to rounding for the solver,
-// and only another case can show what it does with rtol.
-void judge_tolerance(VerifyRow& t, const std::vector<double>& xs, const std::vector<double>& ys, bool monotone,
-                     double floor) {
-  std::ostringstream d;
-  const std::string grew = monotone ? "" : "; error grew as rtol fell";
-  if (xs.size() >= 3) {
-    judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
-    d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs" << grew;
-    t.verdict = monotone && *t.measured >= 0.5 ? Verdict::pass : Verdict::fail;
-    t.detail = d.str();
-    return;
-  }
-  const long w0 = t.ladder.front().rhs_evals, w1 = t.ladder.back().rhs_evals;
-  double worst = 0;
-  for (const auto& p : t.ladder) worst = std::max(worst, p.rel_error);
-  const double growth = w0 > 0 ? static_cast<double>(w1) / static_cast<double>(w0) : 1.0;
-  const std::string span = fmt::format("rtol {:.0e} to {:.0e}", t.ladder.front().parameter, t.ladder.back().parameter);
-  if (t.ladder.size() >= 2 && growth >= 1.01) {
-    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
-    d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or "
-      << "with the steps of a neighbour); the work grew " << fmt::format("{:.3g}", growth) << "x (" << w0 << " to "
-      << w1 << " evaluations) over " << span << grew;
-    t.verdict = monotone ? Verdict::pass : Verdict::fail;
-  } else if (worst <= std::max(floor, 100 * t.ladder.back().parameter)) {
-    d << "not measurable on this case: the same work (" << w0 << " evaluations) at every rtol over " << span
-      << " meets even the tightest (error at most " << fmt::format("{:.1e}", worst)
-      << "): the case is exact to rounding for this solver";
-    t.verdict = Verdict::not_applicable;
-  } else {
-    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
-    d << "ignores its tolerance: the same work (" << w0 << " to " << w1 << " evaluations) over " << span
-      << ", error up to " << fmt::format("{:.2e}", worst);
-    t.verdict = Verdict::fail;
-  }
-  t.detail = d.str();
 }
 
 VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* check) {
@@ -91,11 +46,29 @@ VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* 
   return r;
 }
 
-// Runs and measures; on a solver status other than ok fills the row's verdict.
-// `history`: also store the run's error against time in the row (the accuracy runs).
+namespace {
+
+// Counters no solve can report: none of the work, or (a fixed-step solver) fewer steps than its
+// contract requires.  Empty when plausible.
+std::string implausible_counters(const SolverInfo& s, const Counters& c, long min_steps) {
+  if (s.kind == SolverKind::exact) return {};
+  if (c.rhs_evals < 1 || c.steps_accepted < 1)
+    return fmt::format("counters no solve can report: {} right-hand-side evaluations and {} accepted steps",
+                       c.rhs_evals, c.steps_accepted);
+  if (c.steps_accepted < min_steps)
+    return fmt::format("counters no solve can report: {} accepted steps where the contract needs {} at least",
+                       c.steps_accepted, min_steps);
+  if (s.kind == SolverKind::fixed_step && c.rhs_evals < c.steps_accepted)
+    return fmt::format("counters no solve can report: {} right-hand-side evaluations for {} steps", c.rhs_evals,
+                       c.steps_accepted);
+  return {};
+}
+
+}  // namespace
+
 bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
-             Counters& c, bool complex_form = false, const std::vector<double>* times = nullptr, bool history = false) {
-  RunOutput out = run.run(s.id, opt, complex_form, times);
+             Counters& c, const std::vector<double>* times, bool history, long min_steps) {
+  RunOutput out = run.run(s.id, opt, false, times);
   c = out.counters;
   if (out.status == SolveStatus::not_applicable) {
     row.verdict = Verdict::not_applicable;
@@ -105,6 +78,11 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
   if (out.status == SolveStatus::failed) {
     row.verdict = Verdict::fail;
     row.detail = "solver failed: " + out.message;
+    return false;
+  }
+  if (const std::string why = implausible_counters(s, c, min_steps); !why.empty()) {
+    row.verdict = Verdict::fail;
+    row.detail = why;
     return false;
   }
   m = error_metrics(out.numeric, *out.reference, run.state_scale());
@@ -121,6 +99,64 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
     }
   }
   return true;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::base_row;
+using detail::judged;
+using detail::measure;
+
+// The tolerance rule on a measured ladder (t.ladder; xs, ys its rungs set by the tolerance).  A
+// slope needs three informative rungs.  With fewer, the solver is far more accurate than asked on
+// most of the ladder, and the evidence that it follows rtol at all is its work: it must grow as
+// rtol falls from 1e-4 to 1e-12 (by 1% at least).  The same work at every rtol is a solver that
+// ignores its tolerance — a fail where its error is above what the tightest rung asks (100 rtol,
+// the accuracy rule's floor, or the round-off floor), and "not measurable" (never a pass) where
+// that same work meets even the tightest rung: the case is then exact to rounding for the solver,
+// and only another case can show what it does with rtol.
+void judge_tolerance(VerifyRow& t, const std::vector<double>& xs, const std::vector<double>& ys, bool monotone,
+                     double floor) {
+  std::ostringstream d;
+  const std::string grew = monotone ? "" : "; error grew as rtol fell";
+  if (xs.size() >= 3) {
+    judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
+    d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs (rtol "
+      << fmt::format("{:.0e} to {:.0e}", xs.front(), xs.back()) << ")" << grew;
+    t.verdict = monotone && *t.measured >= 0.5 ? Verdict::pass : Verdict::fail;
+    t.detail = d.str();
+    return;
+  }
+  const long w0 = t.ladder.front().rhs_evals, w1 = t.ladder.back().rhs_evals;
+  double worst = 0;
+  for (const auto& p : t.ladder) worst = std::max(worst, p.rel_error);
+  const double growth = w0 > 0 ? static_cast<double>(w1) / static_cast<double>(w0) : 1.0;
+  const std::string span = fmt::format("rtol {:.0e} to {:.0e}", t.ladder.front().parameter, t.ladder.back().parameter);
+  // The evidence below is the work of the first and the last rung, not a slope.
+  for (auto& p : t.ladder) p.used = false;
+  for (auto& p : t.ladder) p.pair_slope.reset();
+  t.ladder.front().used = t.ladder.back().used = true;
+  if (t.ladder.size() >= 2 && growth >= 1.01) {
+    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
+    d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or "
+      << "with the steps of a neighbour); the work grew " << fmt::format("{:.3g}", growth) << "x (" << w0 << " to "
+      << w1 << " evaluations) over " << span << grew;
+    t.verdict = monotone ? Verdict::pass : Verdict::fail;
+  } else if (worst <= std::max(floor, 100 * t.ladder.back().parameter)) {
+    d << "not measurable on this case: the same work (" << w0 << " evaluations) at every rtol over " << span
+      << " meets even the tightest (error at most " << fmt::format("{:.1e}", worst)
+      << "): the case is exact to rounding for this solver";
+    t.verdict = Verdict::not_applicable;
+    t.ladder.front().used = t.ladder.back().used = false;
+  } else {
+    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
+    d << "ignores its tolerance: the same work (" << w0 << " to " << w1 << " evaluations) over " << span
+      << ", error up to " << fmt::format("{:.2e}", worst);
+    t.verdict = Verdict::fail;
+  }
+  t.detail = d.str();
 }
 
 }  // namespace
@@ -191,11 +227,6 @@ VerifyDocument verify_claims(const Case& c, const ParamMap& overrides) {
   return doc;
 }
 
-std::vector<double> dt_ladder(const CaseRun& run) {
-  const double rate = run.fastest_rate();
-  return {0.2 / rate, 0.1 / rate, 0.05 / rate, 0.025 / rate};
-}
-
 std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
   std::vector<VerifyRow> rows;
   if (!run.has_reference()) {
@@ -217,7 +248,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
   if (s.kind == SolverKind::exact) {
     VerifyRow r = base_row(case_id, s, "accuracy");
     r.rule = "rel linf <= " + fmt::format("{:.0e}", kExactTol) + u_text;
-    if (measure(run, s, SolverOptions{}, r, m, c, false, nullptr, true)) {
+    if (measure(run, s, SolverOptions{}, r, m, c, nullptr, true)) {
       r.errors = m;
       judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol + u);
       r.verdict = m.linf_rel <= kExactTol + u ? Verdict::pass : Verdict::fail;
@@ -239,7 +270,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     VerifyRow r = base_row(case_id, s, "accuracy");
     r.rule =
         "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + u_text + " at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
-    const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c, false, nullptr, true);
+    const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c, nullptr, true);
     r.counters = c;
     if (ok) judge(r);
     rows.push_back(r);
@@ -261,8 +292,8 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     bool monotone = true;
     double prev = INFINITY;
     for (double rtol : kRtolLadder) {
-      if (!measure(run, s, adaptive_options(rtol, scale), t, m, c, false, &sparse)) break;
-      t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals});
+      if (!measure(run, s, adaptive_options(rtol, scale), t, m, c, &sparse)) break;
+      t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals, c.steps_accepted});
       t.ladder_parameter = "rtol";
       if (m.linf_rel > std::max(prev, floor)) monotone = false;
       prev = m.linf_rel;
@@ -278,9 +309,14 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       const bool own_work = (i == 0 || t.ladder[i - 1].rhs_evals != p.rhs_evals) &&
                             (i + 1 == t.ladder.size() || t.ladder[i + 1].rhs_evals != p.rhs_evals);
       if (p.rel_error > floor && p.rel_error >= 1e-3 * p.parameter && own_work) {
+        t.ladder[i].used = true;
         xs.push_back(p.parameter);
         ys.push_back(p.rel_error);
       }
+    }
+    for (std::size_t i = 1; i < t.ladder.size(); ++i) {
+      const LadderPoint &a = t.ladder[i - 1], &b = t.ladder[i];
+      if (a.used && b.used) t.ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
     }
     if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) judge_tolerance(t, xs, ys, monotone, floor);
     rows.push_back(t);
@@ -291,59 +327,12 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
       d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + u_text + " at 100 dense points, rtol " +
                fmt::format("{:.0e}", kAdaptiveRtol);
       const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
-      if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, false, &pts)) judge(d);
+      if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, &pts)) judge(d);
       d.counters = c;
       rows.push_back(d);
     }
   } else {
-    VerifyRow r = base_row(case_id, s, "order");
-    r.expected = s.order;
-    r.rule = "observed order = " + std::to_string(s.order) + " +- " + fmt::format("{:.2f}", kOrderTol);
-    std::vector<double> xs, ys;
-    for (double dt : dt_ladder(run)) {
-      SolverOptions o;
-      o.dt = dt;
-      if (!measure(run, s, o, r, m, c, false, nullptr, true)) break;  // history: the finest rung's
-      r.ladder.push_back({dt, m.linf_rel, c.rhs_evals});
-      r.ladder_parameter = "dt";
-      xs.push_back(dt);
-      ys.push_back(std::max(m.linf_rel, 1e-300));
-      r.errors = m;
-      r.counters = c;
-    }
-    // Rungs at the floor (rounding, or a numerical reference's uncertainty) show no order.
-    bool measurable = true;
-    if (u > 0 && r.verdict != Verdict::fail && r.verdict != Verdict::not_applicable) {
-      std::vector<double> fx, fy;
-      for (std::size_t i = 0; i < xs.size(); ++i)
-        if (ys[i] > floor) fx.push_back(xs[i]), fy.push_back(ys[i]);
-      if (fx.size() >= 2) {
-        xs = fx, ys = fy;
-      } else if (fx.size() == 1) {  // one rung above the floor: no slope, and no rung to judge by
-        measurable = false;
-        r.verdict = Verdict::not_applicable;
-        r.detail = fmt::format("order not measurable: one rung above 10 x the reference's uncertainty ({:.1e})", floor);
-      }
-    }
-    if (measurable && r.verdict != Verdict::fail && r.verdict != Verdict::not_applicable) {
-      bool all_floor = true;
-      for (double y : ys) all_floor = all_floor && y <= floor;
-      if (all_floor) {
-        // The method is exact to rounding at every step size of the ladder (a nearly
-        // polynomial right-hand side): no order can be seen, and the check is that the errors
-        // stay at the floor.
-        r.verdict = Verdict::pass;
-        r.detail = std::string(u > 0 ? "within 10 x the reference's uncertainty" : "exact to rounding") +
-                   " on every rung (largest rel linf " +
-                   fmt::format("{:.2e}", *std::max_element(ys.begin(), ys.end())) + "): order not measurable here";
-      } else {
-        judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
-        r.verdict = std::abs(*r.measured - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-        r.detail = "observed order " + fmt::format("{:.3f}", *r.measured) + ", finest rel linf " +
-                   fmt::format("{:.2e}", ys.back());
-      }
-    }
-    rows.push_back(r);
+    rows.push_back(detail::verify_order(case_id, run, s));
   }
   return rows;
 }

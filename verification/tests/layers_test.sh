@@ -10,6 +10,8 @@
 #   verification/  cases, rules, tests         -> verification, results, reference, solvers, ode (tests: + cli, report)
 #   cli/           the command line            -> cli, report, verification, results, reference, solvers, ode
 #   benchmarks/                                -> benchmarks, verification, results, reference, solvers, ode
+#   battery/       the rules' battery          -> battery and the installed headers of cli, verification,
+#                                                 results, solvers, ode (what a user's own solver sees)
 # Usage: layers_test.sh SOURCE_DIR.  Exits 1 and names each include that crosses a layer.
 set -u
 root=$(cd "$1" && pwd)
@@ -24,6 +26,7 @@ allowed() {  # allowed FROM_LAYER TO_LAYER
     verification:verification|verification:results|verification:reference|verification:solvers|verification:ode) return 0 ;;
     verification/tests:cli|verification/tests:report) return 0 ;;
     cli:cli|cli:report|cli:verification|cli:results|cli:reference|cli:solvers|cli:ode) return 0 ;;
+    battery:battery|battery:cli|battery:verification|battery:results|battery:solvers|battery:ode) return 0 ;;
     benchmarks:benchmarks|benchmarks:verification|benchmarks:results|benchmarks:reference|benchmarks:solvers|benchmarks:ode) return 0 ;;
   esac
   return 1
@@ -51,12 +54,16 @@ while IFS= read -r file; do
       echo "FAIL: $rel includes $trel ($from may not depend on $to)"
       fail=1
     fi
+    # The battery is written as a user's own code: another layer's private header is out of reach.
+    case "$rel:$trel" in battery/*:battery/*|battery/*:include/*) ;; battery/*:*)
+      echo "FAIL: $rel includes $trel, which is not installed (the battery uses the public API only)"; fail=1 ;;
+    esac
     # An installed header can only include installed headers.
     case "$rel:$trel" in include/*:include/*) ;; include/*:*)
       echo "FAIL: public header $rel includes $trel, which is not installed"; fail=1 ;;
     esac
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
-done < <(find "$root/include" "$root/reference" "$root/solvers" "$root/results" "$root/report" "$root/verification" "$root/cli" "$root/benchmarks" \
+done < <(find "$root/include" "$root/reference" "$root/solvers" "$root/results" "$root/report" "$root/verification" "$root/cli" "$root/benchmarks" "$root/battery" \
            -name '*.hpp' -o -name '*.cpp' | sort)
 [ "$checked" -gt 100 ] || { echo "FAIL: only $checked includes checked: the scan is broken"; fail=1; }
 [ $fail = 0 ] && echo "layers: $checked project includes, each within its layer, none through ../"

@@ -38,14 +38,16 @@ TEST_P(CaseSolver, PassesItsRule) {
     // own description, whatever its id): a piecewise-LTI form on Merkin's nonlinear models, a
     // Jacobian on the gyroframe (5.1), which gyrobench does not derive (an approximate one would
     // cost a Rosenbrock method its order silently).  Anything else is a regression, not an excuse.
-    if (r.verdict == Verdict::not_applicable && r.check == "tolerance" &&
-        r.detail.rfind("not measurable on this case", 0) == 0) {
-      // The case is exact to rounding for the method (the same work meets every rtol): the rule
-      // is not measurable here, and the solver must show that it follows rtol on another case.
+    const bool unmeasurable = (r.check == "tolerance" && r.detail.rfind("not measurable on this case", 0) == 0) ||
+                              (r.check == "order" && r.detail.rfind("order not measurable on this case", 0) == 0);
+    if (r.verdict == Verdict::not_applicable && unmeasurable) {
+      // The case is exact to rounding for the method (the same work meets every rtol; every rung
+      // of dt at the floor): the rule is not measurable here, and the solver must pass it on
+      // another case.
       auto other = build_case(*find_case("r3-fixed-base"));
       bool shown = false;
       for (const auto& o : verify_solver("r3-fixed-base", *other, *find_solver(r.solver)))
-        shown |= o.check == "tolerance" && o.verdict == Verdict::pass;
+        shown |= o.check == r.check && o.verdict == Verdict::pass;
       EXPECT_TRUE(shown) << r.solver << ": not measurable on " << GetParam().case_id << ", and no pass elsewhere";
     } else if (r.verdict == Verdict::not_applicable) {
       EXPECT_EQ(GetParam().case_id[0], 'm') << r.detail;

@@ -33,6 +33,7 @@ inline constexpr const char* kSweepSchema = "gyrobench.sweep";
 inline constexpr const char* kRunSchema = "gyrobench.run";
 inline constexpr const char* kBenchSchema = "gyrobench.bench";
 inline constexpr const char* kStudySchema = "gyrobench.study";
+inline constexpr const char* kBatterySchema = "gyrobench.battery";
 
 // Stored results that cannot be read: one line naming the file and the problem.
 class ResultsError : public std::runtime_error {
@@ -82,6 +83,10 @@ void to_json(nlohmann::ordered_json& j, const BenchDocument& d);  // with "schem
 void from_json(const nlohmann::ordered_json& j, BenchDocument& d);
 void to_json(nlohmann::ordered_json& j, const StudyDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, StudyDocument& d);
+void to_json(nlohmann::ordered_json& j, const BatteryRow& r);
+void from_json(const nlohmann::ordered_json& j, BatteryRow& r);
+void to_json(nlohmann::ordered_json& j, const BatteryDocument& d);  // with "schema" and "schema_version"
+void from_json(const nlohmann::ordered_json& j, BatteryDocument& d);
 
 // nlohmann's exception message without its tag ("[json.exception.parse_error.101] ").
 std::string untagged(const std::exception& e);
@@ -116,6 +121,10 @@ std::string bench_document_json(const BenchDocument& d);
 BenchDocument parse_bench_document(std::string_view text, const std::string& name);
 std::string study_document_json(const StudyDocument& d);
 StudyDocument parse_study_document(std::string_view text, const std::string& name);
+// The rules' battery ("gyrobench.battery"; gyro_battery --json writes it, report --battery reads it).
+std::string battery_document_json(const BatteryDocument& d);
+BatteryDocument parse_battery_document(std::string_view text, const std::string& name);
+BatteryDocument read_battery_document(const std::string& path);
 
 // Google Benchmark's own JSON (--benchmark_out of gyro_benchmarks) read into the schema: the
 // wp/<case>/<solver>/<rung> runs, their median CPU time and CV (Google Benchmark's aggregates

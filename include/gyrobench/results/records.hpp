@@ -36,9 +36,18 @@ struct ErrorMetrics {
 // One rung of a ladder: the error at one value of the parameter that is varied (a step size, a
 // tolerance, the small parameter of an asymptotic formula).
 struct LadderPoint {
+  LadderPoint() = default;
+  LadderPoint(double parameter_, double rel_error_, long rhs_evals_ = 0, long steps_ = 0)
+      : parameter(parameter_), rel_error(rel_error_), rhs_evals(rhs_evals_), steps(steps_) {}
   double parameter = 0;
   double rel_error = 0;
   long rhs_evals = 0;  // 0 where no solve is counted (a claim's ladder)
+  long steps = 0;      // accepted steps of the solve (0 where not counted)
+  // A solver's ladder: whether the rung counted in the verdict (the fit of an order or a slope),
+  // and the log-log slope from the rung before to this one (an observed order per halving of dt,
+  // a tolerance slope per rtol step).
+  bool used = false;
+  std::optional<double> pair_slope;
 };
 
 // How `measured` is judged against `bound`.
@@ -151,6 +160,27 @@ struct VerifyDocument {
   std::vector<CaseRecord> cases;      // the cases run, in order
   std::vector<VerifyRow> checks;
   std::vector<ClaimRecord> claims;
+};
+
+// The rules' battery (gyro_battery): integrators whose verdicts are known before they run.  One
+// row per integrator, case and check: the verdict the rules must give and the one they gave.
+// `expected`: "pass" (an honest integrator: pass, or not measurable on this case — never a fail),
+// "fail" (a wrong one on a case where its flaw shows: the check must fail, and its detail must
+// name the flaw, `reason`), "any" (a wrong one where its flaw does not show: recorded, not judged).
+struct BatteryRow {
+  std::string solver;
+  std::string role;  // "honest" or "wrong"
+  std::string what;  // how it is wrapped (honest), what is wrong with it (wrong)
+  std::string case_id, check;
+  std::string expected, reason;
+  Verdict got = Verdict::pass;
+  std::string detail;
+  bool correct = false;  // got is what expected allows
+};
+
+struct BatteryDocument {
+  std::vector<std::pair<std::string, std::string>> environment;
+  std::vector<BatteryRow> rows;
 };
 
 // One run of one solver on one case (gyrobench run --json): the trajectory at the output times,

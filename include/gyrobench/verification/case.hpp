@@ -93,6 +93,9 @@ class CaseRun {
   // Upper bound on the rates in the problem (1/s): |eigenvalues| and input frequencies.  Sets
   // the step-size ladder of the convergence checks.
   virtual double fastest_rate() const = 0;
+  // The instants inside the run where its time line restarts (the problem's breakpoints and
+  // jumps, sorted, without t0 or the last output time): a fixed-step solver's steps end there.
+  virtual std::vector<double> restarts() const { return {}; }
   virtual bool has_complex_form() const = 0;
   virtual bool has_reference() const = 0;
   virtual std::vector<double> reference(double t) const = 0;

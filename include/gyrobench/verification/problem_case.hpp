@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -36,6 +37,17 @@ class ProblemCaseRun : public CaseRun {
   const std::vector<std::string>& state_names() const override { return names_; }
   const std::vector<double>& times() const override { return real_.times; }
   double fastest_rate() const override { return rate_; }
+  std::vector<double> restarts() const override {
+    std::vector<double> r;
+    const double t_last = real_.times.empty() ? real_.t0 : real_.times.back();
+    for (double t : real_.breakpoints)
+      if (t > real_.t0 && t < t_last) r.push_back(t);
+    for (const auto& j : real_.jumps)
+      if (j.t > real_.t0 && j.t < t_last) r.push_back(j.t);
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    return r;
+  }
   // The complex form built only when a run asks for it (a sweep's samples never do): the same
   // problem, without its construction in every sample.
   using ComplexBuilder = std::function<Problem<N>()>;

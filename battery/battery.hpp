@@ -1,0 +1,23 @@
+// The rules' battery: integrators whose verdicts are known before they are run — wrong ones
+// that must fail the rule they break, honest ones that must pass — and the table of what the
+// rules gave them.  A wrong verdict in the table is a defect of the rules.
+#pragma once
+
+#include "gyrobench/results/records.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+
+#include <vector>
+
+namespace gyro::battery {
+
+std::vector<Solver> honest_fixed_step_solvers();
+std::vector<Solver> honest_adaptive_solvers();
+std::vector<Solver> wrong_solvers();
+
+// Registers every integrator of the battery (call before anything lists or solves).
+void register_battery();
+// Every integrator of the battery through verify's rules on the battery's cases, on `threads`
+// threads: one row per integrator, case and judged check, with the verdict the rules must give.
+BatteryDocument run_battery(int threads);
+
+}  // namespace gyro::battery

@@ -1,0 +1,234 @@
+// The battery's own integrators beyond the honest fixed-step wrappers: the honest adaptive ones
+// and every wrong one, each a few lines over the marches of march.hpp and adaptive_march.hpp.
+#include "adaptive_march.hpp"
+#include "battery.hpp"
+
+#include <limits>
+
+namespace gyro::battery {
+
+namespace {
+
+template <int N>
+void classic_rk4(auto& rhs, State<N>& x, double t, double h) {
+  rk4_step<N>(rhs, x, t, h);
+}
+
+// --- honest, adaptive --------------------------------------------------------------------
+
+// odeint's integrate_times with the dense-output Dormand–Prince stepper (make_dense_output):
+// outputs by the method's own interpolant, the last step of a piece clamped to its end.
+template <int N>
+SolveResult<N> solve_dense_times(const Problem<N>& p, const SolverOptions& opt) {
+  SolveResult<N> res;
+  detail::walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        std::vector<double> times{a};
+        times.insert(times.end(), ot, ot + n_out);
+        times.push_back(b);
+        std::size_t k = 0;
+        auto st = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<State<N>>());
+        const std::size_t steps = odeint::integrate_times(
+            st, PieceSystem<N>{&f, &res.counters.rhs_evals}, x, times.begin(), times.end(), (b - a) * 1e-3,
+            [&](const State<N>& y, double) {
+              if (k >= 1 && k <= n_out) ox[k - 1] = y;
+              ++k;
+            });
+        if (static_cast<long>(steps) > opt.max_steps) throw detail::SolveFailure("step limit reached");
+        res.counters.steps_accepted += static_cast<long>(steps);
+      },
+      &res.counters);
+  return res;
+}
+
+template <int N>
+SolveResult<N> solve_pi_dopri5(const Problem<N>& p, const SolverOptions& opt) {
+  return march_pi_dopri5<N>(p, opt);
+}
+
+// --- wrong, fixed-step -------------------------------------------------------------------
+
+// Heun's method (order 2), declared order 4.
+template <int N>
+SolveResult<N> solve_heun(const Problem<N>& p, const SolverOptions& opt) {
+  return march_shortened<N>(p, opt, [](auto& rhs, State<N>& x, double t, double h) {
+    State<N> k1, k2, y;
+    rhs(x, k1, t);
+    for (int i = 0; i < N; ++i) y[i] = x[i] + h * k1[i];
+    rhs(y, k2, t + h);
+    for (int i = 0; i < N; ++i) x[i] += 0.5 * h * (k1[i] + k2[i]);
+  });
+}
+
+// Classic RK4, declared order 3 (for the registry) or 5: the order rule must see 4.
+template <int N>
+SolveResult<N> solve_rk4_loop(const Problem<N>& p, const SolverOptions& opt) {
+  return march_shortened<N>(p, opt, [](auto& rhs, State<N>& x, double t, double h) { classic_rk4<N>(rhs, x, t, h); });
+}
+
+// RK4 with a typo in one weight (1/5 for the last 1/6): not even consistent, order 0.
+template <int N>
+SolveResult<N> solve_rk4_typo(const Problem<N>& p, const SolverOptions& opt) {
+  return march_shortened<N>(p, opt, [](auto& rhs, State<N>& x, double t, double h) {
+    State<N> k1, k2, k3, k4, y;
+    rhs(x, k1, t);
+    for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * k1[i];
+    rhs(y, k2, t + 0.5 * h);
+    for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * k2[i];
+    rhs(y, k3, t + 0.5 * h);
+    for (int i = 0; i < N; ++i) y[i] = x[i] + h * k3[i];
+    rhs(y, k4, t + h);
+    for (int i = 0; i < N; ++i) x[i] += h * (k1[i] / 6 + k2[i] / 3 + k3[i] / 3 + k4[i] / 5);
+  });
+}
+
+// RK4 on the piece's grid a + k dt; an output takes the state at the grid point at or before it
+// (no step to the output time itself).
+template <int N>
+SolveResult<N> solve_grid_before(const Problem<N>& p, const SolverOptions& opt) {
+  SolveResult<N> res;
+  detail::walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        auto rhs = [&](const State<N>& y, State<N>& dy, double t) {
+          ++res.counters.rhs_evals;
+          f.rhs(y, dy, t);
+        };
+        double t = a;
+        for (std::size_t k = 0; k <= n_out; ++k) {
+          const double target = k < n_out ? ot[k] : b;
+          while (t + opt.dt <= target) {
+            classic_rk4<N>(rhs, x, t, opt.dt);
+            t += opt.dt;
+            ++res.counters.steps_accepted;
+          }
+          if (k < n_out) ox[k] = x;
+        }
+        if (b > t) {
+          classic_rk4<N>(rhs, x, t, b - t);
+          ++res.counters.steps_accepted;
+        }
+      },
+      &res.counters);
+  return res;
+}
+
+// RK4 taking steps of 2 dt: twice as long as the contract allows.
+template <int N>
+SolveResult<N> solve_double_dt(const Problem<N>& p, const SolverOptions& opt) {
+  SolverOptions o = opt;
+  o.dt = 2 * opt.dt;
+  return solve_rk4_loop<N>(p, o);
+}
+
+// Honest RK4 whose last output is NaN, returned with status ok.
+template <int N>
+SolveResult<N> solve_nan_ok(const Problem<N>& p, const SolverOptions& opt) {
+  SolveResult<N> r = solve_rk4_loop<N>(p, opt);
+  if (!r.states.empty()) r.states.back()[0] = std::numeric_limits<double>::quiet_NaN();
+  return r;
+}
+
+// Honest RK4 whose counters say it did no work.
+template <int N>
+SolveResult<N> solve_zero_counters(const Problem<N>& p, const SolverOptions& opt) {
+  SolveResult<N> r = solve_rk4_loop<N>(p, opt);
+  r.counters = Counters{};
+  return r;
+}
+
+// --- wrong, adaptive ---------------------------------------------------------------------
+
+// Declared adaptive, but RK4 with a fixed count of steps over the span whatever rtol and atol.
+template <int N, int Steps>
+SolveResult<N> solve_blind(const Problem<N>& p, const SolverOptions& opt) {
+  SolverOptions o = opt;
+  o.dt = p.times.empty() ? 1.0 : std::max(p.times.back() - p.t0, 1e-300) / Steps;
+  return solve_rk4_loop<N>(p, o);
+}
+template <int N>
+SolveResult<N> solve_blind_coarse(const Problem<N>& p, const SolverOptions& opt) {
+  return solve_blind<N, 200>(p, opt);
+}
+template <int N>
+SolveResult<N> solve_blind_fine(const Problem<N>& p, const SolverOptions& opt) {
+  return solve_blind<N, 4000>(p, opt);
+}
+
+template <int N>
+SolveResult<N> solve_drop_atol(const Problem<N>& p, const SolverOptions& opt) {
+  return march_pi_dopri5<N>(p, opt, AdaptiveFlaws{true, false});
+}
+
+template <int N>
+SolveResult<N> solve_linear_dense(const Problem<N>& p, const SolverOptions& opt) {
+  return march_pi_dopri5<N>(p, opt, AdaptiveFlaws{false, true});
+}
+
+// Declared exact, but RK4 with 100 steps over the span.
+template <int N>
+SolveResult<N> solve_fake_exact(const Problem<N>& p, const SolverOptions& opt) {
+  return solve_blind<N, 100>(p, opt);
+}
+
+SolverInfo info(const char* id, SolverKind kind, int order, bool dense, const char* family, const char* what) {
+  SolverInfo s;
+  s.id = id;
+  s.kind = kind;
+  s.order = order;
+  s.dense = dense;
+  s.family = family;
+  s.description = what;
+  return s;
+}
+
+}  // namespace
+
+std::vector<Solver> honest_adaptive_solvers() {
+  constexpr auto A = SolverKind::adaptive;
+  return {
+      make_solver(info("honest_dense_times", A, 5, true, "battery (honest)",
+                       "odeint integrate_times with make_dense_output(atol, rtol, runge_kutta_dopri5)"),
+                  GYRO_SOLVE_FUNCTIONS(solve_dense_times)),
+      make_solver(info("honest_pi_dopri5", A, 5, false, "battery (honest)",
+                       "odeint's Dormand-Prince 5(4) error stepper under an own PI controller, outputs landed on"),
+                  GYRO_SOLVE_FUNCTIONS(solve_pi_dopri5)),
+  };
+}
+
+std::vector<Solver> wrong_solvers() {
+  constexpr auto F = SolverKind::fixed_step, A = SolverKind::adaptive;
+  const char* w = "battery (wrong)";
+  return {
+      make_solver(info("wrong_heun_as_4", F, 4, false, w, "Heun's method (order 2) declared order 4"),
+                  GYRO_SOLVE_FUNCTIONS(solve_heun)),
+      make_solver(info("wrong_rk4_as_3", F, 3, false, w, "classic RK4 declared order 3"),
+                  GYRO_SOLVE_FUNCTIONS(solve_rk4_loop)),
+      make_solver(info("wrong_rk4_as_5", F, 5, false, w, "classic RK4 declared order 5"),
+                  GYRO_SOLVE_FUNCTIONS(solve_rk4_loop)),
+      make_solver(info("wrong_rk4_typo", F, 4, false, w, "RK4 with 1/5 for the last weight 1/6"),
+                  GYRO_SOLVE_FUNCTIONS(solve_rk4_typo)),
+      make_solver(info("wrong_grid_before", F, 4, false, w, "RK4 whose outputs are the grid point before the output time"),
+                  GYRO_SOLVE_FUNCTIONS(solve_grid_before)),
+      make_solver(info("wrong_double_dt", F, 4, false, w, "RK4 taking steps of 2 dt"), GYRO_SOLVE_FUNCTIONS(solve_double_dt)),
+      make_solver(info("wrong_nan_ok", F, 4, false, w, "RK4 whose last output is NaN, status ok"),
+                  GYRO_SOLVE_FUNCTIONS(solve_nan_ok)),
+      make_solver(info("wrong_zero_counters", F, 4, false, w, "RK4 reporting no right-hand-side evaluations"),
+                  GYRO_SOLVE_FUNCTIONS(solve_zero_counters)),
+      make_solver(info("wrong_blind_coarse", A, 4, false, w, "declared adaptive: 200 RK4 steps whatever the tolerance"),
+                  GYRO_SOLVE_FUNCTIONS(solve_blind_coarse)),
+      make_solver(info("wrong_blind_fine", A, 4, false, w, "declared adaptive: 4000 RK4 steps whatever the tolerance"),
+                  GYRO_SOLVE_FUNCTIONS(solve_blind_fine)),
+      make_solver(info("wrong_drop_atol", A, 5, false, w, "Dormand-Prince under a PI controller that ignores atol"),
+                  GYRO_SOLVE_FUNCTIONS(solve_drop_atol)),
+      make_solver(info("wrong_linear_dense", A, 5, true, w, "Dormand-Prince declaring dense output, outputs by straight lines"),
+                  GYRO_SOLVE_FUNCTIONS(solve_linear_dense)),
+      make_solver(info("wrong_fake_exact", SolverKind::exact, 0, false, w, "declared exact: 100 RK4 steps"),
+                  GYRO_SOLVE_FUNCTIONS(solve_fake_exact)),
+  };
+}
+
+}  // namespace gyro::battery
