@@ -142,6 +142,7 @@ target_link_libraries(gyro_results PUBLIC gyro_ode PRIVATE nlohmann_json::nlohma
 # The report: stored results in, a report folder out (no solver, no model: results only).
 add_library(gyro_report
   report/report.cpp
+  report/battery_section.cpp
   report/bench_section.cpp
   report/document.cpp
   report/gnuplot.cpp

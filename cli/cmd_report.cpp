@@ -21,7 +21,7 @@ namespace gyro::cli {
 namespace {
 
 struct ReportSettings {
-  std::string out_dir, bench_file, from_file;
+  std::string out_dir, bench_file, from_file, battery_file;
   std::vector<std::string> sweep_files;
 };
 
@@ -45,6 +45,12 @@ int report_folder(const ReportSettings& set) {
     throw UsageError(std::string("report: --from ") + e.what());
   }
   if (stored && stored->cases.empty()) throw UsageError("report: --from " + from_file + ": no cases in it");
+  std::optional<BatteryDocument> battery;
+  try {
+    if (!set.battery_file.empty()) battery = read_battery_document(set.battery_file);
+  } catch (const ResultsError& e) {
+    throw UsageError(std::string("report: --battery ") + e.what());
+  }
   std::vector<SweepDocument> designs;
   for (const std::string& file : set.sweep_files) {
     try {
@@ -59,6 +65,7 @@ int report_folder(const ReportSettings& set) {
   std::vector<std::string> inputs = set.sweep_files;
   inputs.push_back(bench_file);
   inputs.push_back(from_file);
+  inputs.push_back(set.battery_file);
   check_not_an_input(out_dir, "report: --out", inputs, true);
   // Validates DIR (only an empty folder or a report of ours is replaced), cleans up after
   // killed runs, and arms the interrupt cleanup of the temporary folder.
@@ -82,7 +89,7 @@ int report_folder(const ReportSettings& set) {
   }
   report::Report rep;
   try {
-    rep = report::build_report(doc, bench ? &*bench : nullptr, gnuplot_version, designs);
+    rep = report::build_report(doc, bench ? &*bench : nullptr, gnuplot_version, designs, battery ? &*battery : nullptr);
   } catch (const report::ReportInputError& e) {
     throw UsageError("report: " + (from_file.empty() ? std::string() : from_file + ": ") + e.what());
   }
@@ -122,6 +129,11 @@ Action add_report(CLI::App& app) {
                   "its section, the table of every grid point and the heat maps (one sweep per case)")
       ->type_name("FILE")
       ->check(path_name());
+  cmd->add_option("--battery", set->battery_file,
+                  "the rows of the rules' battery (gyro_battery table --json FILE, schema gyrobench.battery): adds "
+                  "the section 'The rules' battery', battery.csv and battery.json")
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->add_option("--bench", set->bench_file,
                   "Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of "
                   "build/benchmarks/gyro_benchmarks: adds error against CPU time per case, the time-to-accuracy "
@@ -138,8 +150,8 @@ Action add_report(CLI::App& app) {
       "removes it and leaves the previous DIR intact; the folder a killed run (KILL) leaves is\n"
       "removed by the next report.\n\n"
       "exit codes: 0 written (whatever the verdicts: they are in the report), 1 an error while\n"
-      "writing (disk full, ...), 2 bad usage or bad input (DIR not ours, a bad --from or --bench\n"
-      "file), 128 + the signal when interrupted.");
+      "writing (disk full, ...), 2 bad usage or bad input (DIR not ours, a bad --from, --bench or\n"
+      "--battery file), 128 + the signal when interrupted.");
   return [set] { return report_folder(*set); };
 }
 

@@ -217,7 +217,7 @@ bool is_file_name_part(const std::string& s) {
 }
 
 Report build_report(const VerifyDocument& results, const BenchDocument* bench, const std::string& renderer_version,
-                    const std::vector<SweepDocument>& designs) {
+                    const std::vector<SweepDocument>& designs, const BatteryDocument* battery) {
   Report out;
   Builder builder(results, out);
   std::vector<CaseSection> sections;
@@ -258,6 +258,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   {
     std::vector<std::string> items = {"The papers' errors found", "The papers' statements not measured",
                                       "The papers audited", "Cases"};
+    if (battery) items.push_back("The rules' battery");
     if (bench) items.push_back("Work against time (benchmarks)");
     for (const SweepDocument& design : designs) items.push_back("Design sweep: " + design.case_id);
     items.push_back("Environment");
@@ -347,6 +348,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     }
     for (const auto& [src, cap] : s.images) d.image(src, cap);
   }
+  if (battery) add_battery_section(out, *battery, 2);
   if (bench) {
     // The cases the exact propagator passed on: where the CVODE comparison is made.
     std::vector<std::string> lti;

@@ -5,7 +5,9 @@
 # verification (verify --json, then report --from: nothing is solved twice; the report is kept
 # intact if anything fails); with it, two design sweeps (sweep case): the zig-zag example on its
 # recorded track, and random-turns.toml's vertical on 64 manoeuvres drawn from its [random_manoeuvre].
-# Exits 1 if a verification check failed (the report is written all the same).
+# With them, the rules' battery (gyro_battery table: honest and wrong integrators through the rules).
+# Exits 1 if a verification check failed or the battery found a wrong verdict (the report is
+# written all the same).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -13,6 +15,12 @@ build_dir=${BUILD_DIR:-build}
 rc=0
 "$build_dir"/gyrobench verify --json "$build_dir"/verify.json || rc=$?
 [ "$rc" -le 1 ] || exit "$rc"
+# The rules' battery (docs/verification-rules.md): honest and wrong integrators through the rules.
+echo "main: the rules' battery ..." >&2
+brc=0
+"$build_dir"/battery/gyro_battery table --json "$build_dir"/battery.json > "$build_dir"/battery.txt || brc=$?
+[ "$brc" -le 1 ] || exit "$brc"
+[ "$brc" -eq 0 ] || rc=1
 echo "main: timing the work-precision ladders (wp/ benchmarks, ~1 min) ..." >&2
 "$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^wp/' --benchmark_repetitions=3 \
   --benchmark_min_time=0.01 --benchmark_report_aggregates_only=true --benchmark_format=console \
@@ -27,5 +35,6 @@ trap 'rm -rf "$design"' EXIT
 "$build_dir"/gyrobench sweep case --case-file examples/cases/random-turns.toml --vary s=0.002:0.04:16 \
   --vary free_period_min=2:12:16 --samples 64 --out "$design"/random-turns > "$build_dir"/random-turns-design.txt
 "$build_dir"/gyrobench report --from "$build_dir"/verify.json --out reports --bench "$build_dir"/work_precision.json \
-  --sweep "$design"/zigzag/summary.json --sweep "$design"/random-turns/summary.json
+  --sweep "$design"/zigzag/summary.json --sweep "$design"/random-turns/summary.json \
+  --battery "$build_dir"/battery.json
 exit "$rc"

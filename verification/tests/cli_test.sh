@@ -115,6 +115,12 @@ expect 2 "is not JSON: parse error at line 2, column 1: syntax error while parsi
 echo '{"context": {}, "benchmarks": []}' > "$bd/empty.json"
 expect 2 "holds no wp/ benchmark" -- report --out "$bd/rep" --bench "$bd/empty.json"
 [ -e "$bd/rep" ] && { echo "FAIL: report wrote a folder despite a bad --bench file"; fail=1; }
+# A bad battery file likewise: another schema, or a row with an expectation the battery never writes.
+echo '{"schema": "gyrobench.verify", "schema_version": 1, "checks": []}' > "$bd/battery.json"
+expect 2 "report: --battery $bd/battery.json: schema 'gyrobench.verify', not 'gyrobench.battery'" -- report --out "$bd/rep" --battery "$bd/battery.json"
+echo '{"schema": "gyrobench.battery", "schema_version": 1, "rows": [{"solver": "s", "role": "honest", "case": "c", "check": "order", "expected": "maybe", "got": "pass", "correct": true}]}' > "$bd/battery.json"
+expect 2 "unknown expectation 'maybe'" -- report --out "$bd/rep" --battery "$bd/battery.json"
+[ -e "$bd/rep" ] && { echo "FAIL: report wrote a folder despite a bad --battery file"; fail=1; }
 rm -rf "$bd"
 fi
 if want report; then

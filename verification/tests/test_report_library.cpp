@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -273,4 +274,59 @@ TEST(ReportLibrary, EnvironmentFromTheResults) {
   EXPECT_NE(md.find("results made on code commit abc1234."), std::string::npos);
   EXPECT_NE(md.find("| compiler | GNU 12.2.0 |"), std::string::npos);
   EXPECT_NE(md.find("| figures drawn by | gnuplot 5.4 |"), std::string::npos);
+}
+
+namespace {
+
+gyro::BatteryRow battery_row(const std::string& solver, const std::string& role, const std::string& case_id,
+                             const std::string& expected, gyro::Verdict got, bool correct) {
+  gyro::BatteryRow r;
+  r.solver = solver;
+  r.role = role;
+  r.what = "what " + solver + " is";
+  r.case_id = case_id;
+  r.check = "order";
+  r.expected = expected;
+  r.reason = expected == "fail" ? "observed order" : "";
+  r.got = got;
+  r.detail = "observed order 2.011";
+  r.correct = correct;
+  return r;
+}
+
+}  // namespace
+
+// The battery's rows reach the page (a wrong verdict marked as such, the count in the text),
+// battery.csv (every row) and battery.json, which reads back to the same rows.
+TEST(ReportLibrary, BatterySectionShowsEveryVerdictAndMarksTheWrongOnes) {
+  gyro::VerifyDocument results;
+  results.cases.push_back(a_case("r3-fixed-base", "exact"));
+  gyro::BatteryDocument battery;
+  battery.rows = {battery_row("wrong_heun_as_4", "wrong", "r3-fixed-base", "fail", gyro::Verdict::fail, true),
+                  battery_row("wrong_heun_as_4", "wrong", "m2-kinematics", "any", gyro::Verdict::pass, true),
+                  battery_row("honest_loop", "honest", "r3-fixed-base", "pass", gyro::Verdict::fail, false)};
+  const auto rep = build_report(results, nullptr, "test", {}, &battery);
+  const std::string md = rep.doc.markdown();
+  EXPECT_NE(md.find("## The rules' battery"), std::string::npos);
+  EXPECT_NE(md.find("3 rows, 1 verdict not the one the rules must give"), std::string::npos) << md;
+  EXPECT_NE(md.find("FAIL — WRONG VERDICT"), std::string::npos);
+  EXPECT_NE(md.find("pass (not judged)"), std::string::npos);
+  EXPECT_NE(md.find("fail (r3-fixed-base)"), std::string::npos);
+  const std::string* csv = nullptr;
+  const std::string* json = nullptr;
+  for (const auto& [name, text] : rep.files) {
+    if (name == "battery.csv") csv = &text;
+    if (name == "battery.json") json = &text;
+  }
+  ASSERT_TRUE(csv && json);
+  EXPECT_EQ(std::count(csv->begin(), csv->end(), '\n'), 4);  // header and three rows
+  const gyro::BatteryDocument back = gyro::parse_battery_document(*json, "battery.json");
+  ASSERT_EQ(back.rows.size(), 3u);
+  EXPECT_EQ(back.rows[2].got, gyro::Verdict::fail);
+  EXPECT_FALSE(back.rows[2].correct);
+  EXPECT_EQ(back.rows[0].reason, "observed order");
+  // A row whose expectation is not one of the three is refused when read.
+  std::string bad = *json;
+  bad.replace(bad.find("\"any\""), 5, "\"maybe\"");
+  EXPECT_THROW(gyro::parse_battery_document(bad, "battery.json"), gyro::ResultsError);
 }

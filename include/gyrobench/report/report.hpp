@@ -53,8 +53,13 @@ struct Report {
 // environment table).  Throws ReportInputError for results it cannot render.
 // `designs`: design sweeps' summaries (gyrobench sweep case), each shown as its own section and
 // stored as <case>-design.json (two of one case are refused).
+// `battery`: the rules' battery (gyro_battery table --json), shown as its own section.
 Report build_report(const VerifyDocument& results, const BenchDocument* bench = nullptr,
-                    const std::string& renderer_version = {}, const std::vector<SweepDocument>& designs = {});
+                    const std::string& renderer_version = {}, const std::vector<SweepDocument>& designs = {},
+                    const BatteryDocument* battery = nullptr);
+// The battery's section of a report: one row per integrator and check, its verdict on each case
+// (a verdict the rules must not give marked), battery.csv (every row) and battery.json.
+void add_battery_section(Report& out, const BatteryDocument& battery, int level);
 
 // The study of one case (gyrobench study): its deviations and their largest values, the §7
 // bound beside them, and the cheapest solver to each accuracy target, from a StudyDocument.
