@@ -16,24 +16,25 @@ struct AdaptiveFlaws {
 template <int N>
 SolveResult<N> march_pi_dopri5(const Problem<N>& p, const SolverOptions& opt, AdaptiveFlaws flaws = {}) {
   using S = State<N>;
-  SolveResult<N> res;
-  detail::StepBudget budget(opt.max_steps);
-  detail::walk_timeline<N>(
-      p, res.states,
-      [&](const PieceFunctions<N>& f, S& x, double a, double b, const double* ot, std::size_t n_out, S* ox) {
-        const PieceSystem<N> sys{&f, &res.counters.rhs_evals};
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+        const PieceSystem<N>& sys = q.sys;
+        S& x = q.x;
+        const double a = q.a, b = q.b;
+        const double* ot = q.ot;
+        const std::size_t n_out = q.n_out;
+        S* ox = q.ox;
         odeint::runge_kutta_dopri5<S> st;
         S dxdt, xn, dxn, xerr;
         sys(x, dxdt, a);
         double t = a, h = opt.dt_initial > 0 ? opt.dt_initial : (b - a) * 1e-3, err_prev = 1e-4;
         std::size_t k = 0;
-        const std::vector<double> stops = piece_stops(a, b, ot, n_out);
+        const std::vector<double> stops = piece_stops(b, ot, n_out);
         while (t < b) {
           // Land on the next output time (or only on b, when outputs are interpolated).
           const double target = flaws.linear_outputs ? b : stops[k];
           const bool last = h >= target - t;
           const double hs = last ? target - t : h;
-          budget.spend();
+          q.budget.spend();
           st.do_step(sys, x, dxdt, t, xn, dxn, hs, xerr);
           double err = 0;
           for (int i = 0; i < N; ++i) {
@@ -46,11 +47,11 @@ SolveResult<N> march_pi_dopri5(const Problem<N>& p, const SolverOptions& opt, Ad
           const double fac = err == 0 ? 5.0 : 0.9 * std::pow(err, -0.14) * std::pow(err_prev, 0.08);
           const double grow = std::min(5.0, std::max(0.2, fac));
           if (err > 1) {
-            ++res.counters.steps_rejected;
+            ++q.counters.steps_rejected;
             h = hs * std::min(1.0, grow);
             continue;
           }
-          ++res.counters.steps_accepted;
+          ++q.counters.steps_accepted;
           const double t_new = last ? target : t + hs;
           for (; k < n_out && ot[k] <= t_new; ++k) {
             if (!flaws.linear_outputs && ot[k] != t_new) break;
@@ -63,9 +64,7 @@ SolveResult<N> march_pi_dopri5(const Problem<N>& p, const SolverOptions& opt, Ad
           err_prev = std::max(err, 1e-4);
           h = last ? std::max(h, hs * grow) : hs * grow;
         }
-      },
-      &res.counters);
-  return res;
+      });
 }
 
 }  // namespace gyro::battery

@@ -14,27 +14,19 @@ using odeint::runge_kutta4;
 // odeint's integrate_times: steps of dt from each output time, shortened to land on the next.
 template <int N>
 SolveResult<N> solve_integrate_times(const Problem<N>& p, const SolverOptions& opt) {
-  SolveResult<N> res;
-  detail::StepBudget budget(opt.max_steps);
-  detail::walk_timeline<N>(
-      p, res.states,
-      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-          State<N>* ox) {
-        std::vector<double> times{a};
-        times.insert(times.end(), ot, ot + n_out);
-        times.push_back(b);
-        std::size_t k = 0;
-        const std::size_t steps = odeint::integrate_times(
-            runge_kutta4<State<N>>(), PieceSystem<N>{&f, &res.counters.rhs_evals}, x, times.begin(), times.end(),
-            opt.dt, [&](const State<N>& y, double) {
-              if (k >= 1 && k <= n_out) ox[k - 1] = y;
-              ++k;
-            });
-        for (std::size_t s = 0; s < steps; ++s) budget.spend();
-        res.counters.steps_accepted += static_cast<long>(steps);
-      },
-      &res.counters);
-  return res;
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    std::vector<double> times{q.a};
+    times.insert(times.end(), q.ot, q.ot + q.n_out);
+    times.push_back(q.b);
+    std::size_t k = 0;
+    const std::size_t steps = odeint::integrate_times(runge_kutta4<State<N>>(), q.sys, q.x, times.begin(), times.end(),
+                                                      opt.dt, [&](const State<N>& y, double) {
+                                                        if (k >= 1 && k <= q.n_out) q.ox[k - 1] = y;
+                                                        ++k;
+                                                      });
+    for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
+    q.counters.steps_accepted += static_cast<long>(steps);
+  });
 }
 
 // odeint's integrate_const on the piece's own grid a + k dt; an output time between grid points
@@ -42,73 +34,54 @@ SolveResult<N> solve_integrate_times(const Problem<N>& p, const SolverOptions& o
 // step (integrate_const stops at the last grid point before it).
 template <int N>
 SolveResult<N> solve_integrate_const(const Problem<N>& p, const SolverOptions& opt) {
-  SolveResult<N> res;
-  detail::StepBudget budget(opt.max_steps);
-  detail::walk_timeline<N>(
-      p, res.states,
-      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-          State<N>* ox) {
-        const PieceSystem<N> sys{&f, &res.counters.rhs_evals};
-        runge_kutta4<State<N>> rk;
-        long grid = 0;  // x is the state at a + grid dt
-        auto grid_t = [&](long g) { return a + static_cast<double>(g) * opt.dt; };
-        auto advance_to = [&](double t) {  // to the last grid point at or before t
-          const long g = static_cast<long>(std::floor((t - a) / opt.dt));
-          if (g <= grid) return;
-          const std::size_t n = odeint::integrate_const(rk, sys, x, grid_t(grid), grid_t(g), opt.dt);
-          for (std::size_t s = 0; s < n; ++s) budget.spend();
-          res.counters.steps_accepted += static_cast<long>(n);
-          grid += static_cast<long>(n);
-          // integrate_const compares start + n dt with its end: rounding can leave the last
-          // grid step untaken.
-          for (; grid < g; ++grid) {
-            budget.spend();
-            rk.do_step(sys, x, grid_t(grid), opt.dt);
-            ++res.counters.steps_accepted;
-          }
-        };
-        for (std::size_t k = 0; k < n_out; ++k) {
-          advance_to(ot[k]);
-          State<N> y = x;
-          if (ot[k] > grid_t(grid)) rk.do_step(sys, y, grid_t(grid), ot[k] - grid_t(grid));
-          ox[k] = y;
-        }
-        advance_to(b);
-        if (b > grid_t(grid)) {
-          budget.spend();
-          rk.do_step(sys, x, grid_t(grid), b - grid_t(grid));
-          ++res.counters.steps_accepted;
-        }
-      },
-      &res.counters);
-  return res;
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    runge_kutta4<State<N>> rk;
+    long grid = 0;  // x is the state at a + grid dt
+    auto grid_t = [&](long g) { return q.a + static_cast<double>(g) * opt.dt; };
+    auto step = [&](State<N>& y, double t, double h) {
+      q.budget.spend();
+      rk.do_step(q.sys, y, t, h);
+      ++q.counters.steps_accepted;
+    };
+    auto advance_to = [&](double t) {  // to the last grid point at or before t
+      const long g = static_cast<long>(std::floor((t - q.a) / opt.dt));
+      if (g <= grid) return;
+      const std::size_t n = odeint::integrate_const(rk, q.sys, q.x, grid_t(grid), grid_t(g), opt.dt);
+      for (std::size_t s = 0; s < n; ++s) q.budget.spend();
+      q.counters.steps_accepted += static_cast<long>(n);
+      grid += static_cast<long>(n);
+      // integrate_const compares start + n dt with its end: rounding can leave the last grid
+      // step untaken.
+      for (; grid < g; ++grid) step(q.x, grid_t(grid), opt.dt);
+    };
+    for (std::size_t k = 0; k < q.n_out; ++k) {
+      advance_to(q.ot[k]);
+      State<N> y = q.x;
+      if (q.ot[k] > grid_t(grid)) rk.do_step(q.sys, y, grid_t(grid), q.ot[k] - grid_t(grid));
+      q.ox[k] = y;
+    }
+    advance_to(q.b);
+    if (q.b > grid_t(grid)) step(q.x, grid_t(grid), q.b - grid_t(grid));
+  });
 }
 
 // odeint's integrate_n_steps: each interval between stops cut into ceil(L / dt) equal steps.
 template <int N>
 SolveResult<N> solve_integrate_n_steps(const Problem<N>& p, const SolverOptions& opt) {
-  SolveResult<N> res;
-  detail::StepBudget budget(opt.max_steps);
-  detail::walk_timeline<N>(
-      p, res.states,
-      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-          State<N>* ox) {
-        const PieceSystem<N> sys{&f, &res.counters.rhs_evals};
-        const std::vector<double> stops = piece_stops(a, b, ot, n_out);
-        double t = a;
-        for (std::size_t k = 0; k < stops.size(); ++k) {
-          if (stops[k] > t) {
-            const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((stops[k] - t) / opt.dt)));
-            for (std::size_t s = 0; s < n; ++s) budget.spend();
-            odeint::integrate_n_steps(runge_kutta4<State<N>>(), sys, x, t, (stops[k] - t) / static_cast<double>(n), n);
-            res.counters.steps_accepted += static_cast<long>(n);
-            t = stops[k];
-          }
-          if (k < n_out) ox[k] = x;
-        }
-      },
-      &res.counters);
-  return res;
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    const std::vector<double> stops = piece_stops(q.b, q.ot, q.n_out);
+    double t = q.a;
+    for (std::size_t k = 0; k < stops.size(); ++k) {
+      if (stops[k] > t) {
+        const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((stops[k] - t) / opt.dt)));
+        for (std::size_t s = 0; s < n; ++s) q.budget.spend();
+        odeint::integrate_n_steps(runge_kutta4<State<N>>(), q.sys, q.x, t, (stops[k] - t) / static_cast<double>(n), n);
+        q.counters.steps_accepted += static_cast<long>(n);
+        t = stops[k];
+      }
+      if (k < q.n_out) q.ox[k] = q.x;
+    }
+  });
 }
 
 // Kutta's 3/8 rule (order 4) in an own loop: steps of dt, the last shortened to each stop.

@@ -10,7 +10,7 @@ namespace gyro::battery {
 namespace {
 
 template <int N>
-void classic_rk4(auto& rhs, State<N>& x, double t, double h) {
+void classic_rk4(const auto& rhs, State<N>& x, double t, double h) {
   rk4_step<N>(rhs, x, t, h);
 }
 
@@ -20,27 +20,20 @@ void classic_rk4(auto& rhs, State<N>& x, double t, double h) {
 // outputs by the method's own interpolant, the last step of a piece clamped to its end.
 template <int N>
 SolveResult<N> solve_dense_times(const Problem<N>& p, const SolverOptions& opt) {
-  SolveResult<N> res;
-  detail::walk_timeline<N>(
-      p, res.states,
-      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-          State<N>* ox) {
-        std::vector<double> times{a};
-        times.insert(times.end(), ot, ot + n_out);
-        times.push_back(b);
-        std::size_t k = 0;
-        auto st = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<State<N>>());
-        const std::size_t steps = odeint::integrate_times(
-            st, PieceSystem<N>{&f, &res.counters.rhs_evals}, x, times.begin(), times.end(), (b - a) * 1e-3,
-            [&](const State<N>& y, double) {
-              if (k >= 1 && k <= n_out) ox[k - 1] = y;
-              ++k;
-            });
-        if (static_cast<long>(steps) > opt.max_steps) throw detail::SolveFailure("step limit reached");
-        res.counters.steps_accepted += static_cast<long>(steps);
-      },
-      &res.counters);
-  return res;
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    std::vector<double> times{q.a};
+    times.insert(times.end(), q.ot, q.ot + q.n_out);
+    times.push_back(q.b);
+    std::size_t k = 0;
+    auto st = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<State<N>>());
+    const std::size_t steps = odeint::integrate_times(st, q.sys, q.x, times.begin(), times.end(), (q.b - q.a) * 1e-3,
+                                                      [&](const State<N>& y, double) {
+                                                        if (k >= 1 && k <= q.n_out) q.ox[k - 1] = y;
+                                                        ++k;
+                                                      });
+    for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
+    q.counters.steps_accepted += static_cast<long>(steps);
+  });
 }
 
 template <int N>
@@ -71,49 +64,25 @@ SolveResult<N> solve_rk4_loop(const Problem<N>& p, const SolverOptions& opt) {
 // RK4 with a typo in one weight (1/5 for the last 1/6): not even consistent, order 0.
 template <int N>
 SolveResult<N> solve_rk4_typo(const Problem<N>& p, const SolverOptions& opt) {
-  return march_shortened<N>(p, opt, [](auto& rhs, State<N>& x, double t, double h) {
-    State<N> k1, k2, k3, k4, y;
-    rhs(x, k1, t);
-    for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * k1[i];
-    rhs(y, k2, t + 0.5 * h);
-    for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * k2[i];
-    rhs(y, k3, t + 0.5 * h);
-    for (int i = 0; i < N; ++i) y[i] = x[i] + h * k3[i];
-    rhs(y, k4, t + h);
-    for (int i = 0; i < N; ++i) x[i] += h * (k1[i] / 6 + k2[i] / 3 + k3[i] / 3 + k4[i] / 5);
-  });
+  return march_shortened<N>(p, opt, [](auto& rhs, State<N>& x, double t, double h) { rk4_step<N>(rhs, x, t, h, 0.2); });
 }
 
 // RK4 on the piece's grid a + k dt; an output takes the state at the grid point at or before it
 // (no step to the output time itself).
 template <int N>
 SolveResult<N> solve_grid_before(const Problem<N>& p, const SolverOptions& opt) {
-  SolveResult<N> res;
-  detail::walk_timeline<N>(
-      p, res.states,
-      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-          State<N>* ox) {
-        auto rhs = [&](const State<N>& y, State<N>& dy, double t) {
-          ++res.counters.rhs_evals;
-          f.rhs(y, dy, t);
-        };
-        double t = a;
-        for (std::size_t k = 0; k <= n_out; ++k) {
-          const double target = k < n_out ? ot[k] : b;
-          while (t + opt.dt <= target) {
-            classic_rk4<N>(rhs, x, t, opt.dt);
-            t += opt.dt;
-            ++res.counters.steps_accepted;
-          }
-          if (k < n_out) ox[k] = x;
-        }
-        if (b > t) {
-          classic_rk4<N>(rhs, x, t, b - t);
-          ++res.counters.steps_accepted;
-        }
-      },
-      &res.counters);
-  return res;
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    double t = q.a;
+    for (std::size_t k = 0; k <= q.n_out; ++k) {
+      const double target = k < q.n_out ? q.ot[k] : q.b;
+      for (; t + opt.dt <= target; t += opt.dt, ++q.counters.steps_accepted) classic_rk4<N>(q.sys, q.x, t, opt.dt);
+      if (k < q.n_out) q.ox[k] = q.x;
+    }
+    if (q.b > t) {
+      classic_rk4<N>(q.sys, q.x, t, q.b - t);
+      ++q.counters.steps_accepted;
+    }
+  });
 }
 
 // RK4 taking steps of 2 dt: twice as long as the contract allows.

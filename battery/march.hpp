@@ -27,17 +27,48 @@ struct PieceSystem {
   }
 };
 
-// The stops inside one piece [a, b]: its output times, then b.
-inline std::vector<double> piece_stops(double a, double b, const double* ot, std::size_t n_out) {
+// The stops inside one piece: its output times, then its end b.
+inline std::vector<double> piece_stops(double b, const double* ot, std::size_t n_out) {
   std::vector<double> s(ot, ot + n_out);
   s.push_back(b);
-  (void)a;
   return s;
 }
 
-// One classic RK4 step of length h (Kutta 1901), the battery's own.
+// One piece of the time line as the battery's integrators see it: the piece's counted system,
+// the counters, the state (at a on entry, at b on return), [a, b], its outputs ot[0, n_out) and
+// where their states go.
+template <int N>
+struct Piece {
+  PieceSystem<N> sys;
+  Counters& counters;
+  detail::StepBudget& budget;
+  State<N>& x;
+  double a, b;
+  const double* ot;
+  std::size_t n_out;
+  State<N>* ox;
+};
+
+// walk_timeline with a counted system: advance(Piece<N>&) for each piece.
+template <int N, class Advance>
+SolveResult<N> by_pieces(const Problem<N>& p, const SolverOptions& opt, Advance&& advance) {
+  SolveResult<N> res;
+  detail::StepBudget budget(opt.max_steps);
+  detail::walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        Piece<N> piece{PieceSystem<N>{&f, &res.counters.rhs_evals}, res.counters, budget, x, a, b, ot, n_out, ox};
+        advance(piece);
+      },
+      &res.counters);
+  return res;
+}
+
+// One classic RK4 step of length h (Kutta 1901), the battery's own; `w4` is the last weight
+// (1/6; anything else is the battery's RK4 with a typo).
 template <int N, class F>
-void rk4_step(F&& rhs, State<N>& x, double t, double h) {
+void rk4_step(F&& rhs, State<N>& x, double t, double h, double w4 = 1.0 / 6) {
   State<N> k1, k2, k3, k4, y;
   rhs(x, k1, t);
   for (int i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * k1[i];
@@ -46,7 +77,7 @@ void rk4_step(F&& rhs, State<N>& x, double t, double h) {
   rhs(y, k3, t + 0.5 * h);
   for (int i = 0; i < N; ++i) y[i] = x[i] + h * k3[i];
   rhs(y, k4, t + h);
-  for (int i = 0; i < N; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  for (int i = 0; i < N; ++i) x[i] += h * (k1[i] / 6 + k2[i] / 3 + k3[i] / 3 + w4 * k4[i]);
 }
 
 // A fixed-step solver from a one-step rule step(rhs, x, t, h): steps of dt from each stop, the
@@ -54,31 +85,20 @@ void rk4_step(F&& rhs, State<N>& x, double t, double h) {
 // integrate_times places its steps so).
 template <int N, class Step>
 SolveResult<N> march_shortened(const Problem<N>& p, const SolverOptions& opt, Step&& step) {
-  SolveResult<N> res;
-  detail::StepBudget budget(opt.max_steps);
-  detail::walk_timeline<N>(
-      p, res.states,
-      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-          State<N>* ox) {
-        auto rhs = [&](const State<N>& y, State<N>& dy, double t) {
-          ++res.counters.rhs_evals;
-          f.rhs(y, dy, t);
-        };
-        double t = a;
-        const std::vector<double> stops = piece_stops(a, b, ot, n_out);
-        for (std::size_t k = 0; k < stops.size(); ++k) {
-          while (t < stops[k]) {
-            const double h = std::min(opt.dt, stops[k] - t);
-            budget.spend();
-            step(rhs, x, t, h);
-            ++res.counters.steps_accepted;
-            t = h == stops[k] - t ? stops[k] : t + h;
-          }
-          if (k < n_out) ox[k] = x;
-        }
-      },
-      &res.counters);
-  return res;
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    double t = q.a;
+    const std::vector<double> stops = piece_stops(q.b, q.ot, q.n_out);
+    for (std::size_t k = 0; k < stops.size(); ++k) {
+      while (t < stops[k]) {
+        const double h = std::min(opt.dt, stops[k] - t);
+        q.budget.spend();
+        step(q.sys, q.x, t, h);
+        ++q.counters.steps_accepted;
+        t = h == stops[k] - t ? stops[k] : t + h;
+      }
+      if (k < q.n_out) q.ox[k] = q.x;
+    }
+  });
 }
 
 }  // namespace gyro::battery
