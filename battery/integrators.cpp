@@ -3,6 +3,7 @@
 #include "adaptive_march.hpp"
 #include "battery.hpp"
 
+#include <functional>
 #include <limits>
 
 namespace gyro::battery {
@@ -31,6 +32,22 @@ SolveResult<N> solve_dense_times(const Problem<N>& p, const SolverOptions& opt) 
                                                         if (k >= 1 && k <= q.n_out) q.ox[k - 1] = y;
                                                         ++k;
                                                       });
+    for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
+    q.counters.steps_accepted += static_cast<long>(steps);
+  });
+}
+
+// odeint's integrate_adaptive with the same dense-output stepper over each piece: the observer,
+// called at every step's end, fills the outputs the step passed by the stepper's interpolant.
+template <int N>
+SolveResult<N> solve_dense_adaptive(const Problem<N>& p, const SolverOptions& opt) {
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    auto st = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<State<N>>());
+    std::size_t k = 0;
+    const std::size_t steps = odeint::integrate_adaptive(
+        std::ref(st), q.sys, q.x, q.a, q.b, (q.b - q.a) * 1e-3, [&](const State<N>&, double t) {
+          for (; k < q.n_out && q.ot[k] <= t; ++k) st.calc_state(q.ot[k], q.ox[k]);
+        });
     for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
     q.counters.steps_accepted += static_cast<long>(steps);
   });
@@ -162,6 +179,10 @@ std::vector<Solver> honest_adaptive_solvers() {
       make_solver(info("honest_dense_times", A, 5, true, "battery (honest)",
                        "odeint integrate_times with make_dense_output(atol, rtol, runge_kutta_dopri5)"),
                   GYRO_SOLVE_FUNCTIONS(solve_dense_times)),
+      make_solver(info("honest_dense_adaptive", A, 5, true, "battery (honest)",
+                       "odeint integrate_adaptive with make_dense_output(atol, rtol, runge_kutta_dopri5), outputs by "
+                       "calc_state"),
+                  GYRO_SOLVE_FUNCTIONS(solve_dense_adaptive)),
       make_solver(info("honest_pi_dopri5", A, 5, false, "battery (honest)",
                        "odeint's Dormand-Prince 5(4) error stepper under an own PI controller, outputs landed on"),
                   GYRO_SOLVE_FUNCTIONS(solve_pi_dopri5)),
