@@ -120,7 +120,8 @@ BatteryDocument run_battery(int threads) {
         r.expected = "pass";
       } else {
         const auto fs = flaws();
-        const auto f = std::find_if(fs.begin(), fs.end(), [&](const Flaw& x) { return x.solver == s->id && x.check == v.check; });
+        const auto f =
+            std::find_if(fs.begin(), fs.end(), [&](const Flaw& x) { return x.solver == s->id && x.check == v.check; });
         if (f == fs.end()) continue;  // a wrong integrator's other checks: not what the battery tests
         const bool shows = std::find(f->on.begin(), f->on.end(), v.case_id) != f->on.end();
         r.expected = shows ? "fail" : "any";

@@ -44,10 +44,11 @@ SolveResult<N> solve_dense_adaptive(const Problem<N>& p, const SolverOptions& op
   return by_pieces<N>(p, opt, [&](Piece<N>& q) {
     auto st = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<State<N>>());
     std::size_t k = 0;
-    const std::size_t steps = odeint::integrate_adaptive(
-        std::ref(st), q.sys, q.x, q.a, q.b, (q.b - q.a) * 1e-3, [&](const State<N>&, double t) {
-          for (; k < q.n_out && q.ot[k] <= t; ++k) st.calc_state(q.ot[k], q.ox[k]);
-        });
+    const std::size_t steps = odeint::integrate_adaptive(std::ref(st), q.sys, q.x, q.a, q.b, (q.b - q.a) * 1e-3,
+                                                         [&](const State<N>&, double t) {
+                                                           for (; k < q.n_out && q.ot[k] <= t; ++k)
+                                                             st.calc_state(q.ot[k], q.ox[k]);
+                                                         });
     for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
     q.counters.steps_accepted += static_cast<long>(steps);
   });
@@ -201,9 +202,11 @@ std::vector<Solver> wrong_solvers() {
                   GYRO_SOLVE_FUNCTIONS(solve_rk4_loop)),
       make_solver(info("wrong_rk4_typo", F, 4, false, w, "RK4 with 1/5 for the last weight 1/6"),
                   GYRO_SOLVE_FUNCTIONS(solve_rk4_typo)),
-      make_solver(info("wrong_grid_before", F, 4, false, w, "RK4 whose outputs are the grid point before the output time"),
-                  GYRO_SOLVE_FUNCTIONS(solve_grid_before)),
-      make_solver(info("wrong_double_dt", F, 4, false, w, "RK4 taking steps of 2 dt"), GYRO_SOLVE_FUNCTIONS(solve_double_dt)),
+      make_solver(
+          info("wrong_grid_before", F, 4, false, w, "RK4 whose outputs are the grid point before the output time"),
+          GYRO_SOLVE_FUNCTIONS(solve_grid_before)),
+      make_solver(info("wrong_double_dt", F, 4, false, w, "RK4 taking steps of 2 dt"),
+                  GYRO_SOLVE_FUNCTIONS(solve_double_dt)),
       make_solver(info("wrong_nan_ok", F, 4, false, w, "RK4 whose last output is NaN, status ok"),
                   GYRO_SOLVE_FUNCTIONS(solve_nan_ok)),
       make_solver(info("wrong_zero_counters", F, 4, false, w, "RK4 reporting no right-hand-side evaluations"),
@@ -214,8 +217,9 @@ std::vector<Solver> wrong_solvers() {
                   GYRO_SOLVE_FUNCTIONS(solve_blind_fine)),
       make_solver(info("wrong_drop_atol", A, 5, false, w, "Dormand-Prince under a PI controller that ignores atol"),
                   GYRO_SOLVE_FUNCTIONS(solve_drop_atol)),
-      make_solver(info("wrong_linear_dense", A, 5, true, w, "Dormand-Prince declaring dense output, outputs by straight lines"),
-                  GYRO_SOLVE_FUNCTIONS(solve_linear_dense)),
+      make_solver(
+          info("wrong_linear_dense", A, 5, true, w, "Dormand-Prince declaring dense output, outputs by straight lines"),
+          GYRO_SOLVE_FUNCTIONS(solve_linear_dense)),
       make_solver(info("wrong_fake_exact", SolverKind::exact, 0, false, w, "declared exact: 100 RK4 steps"),
                   GYRO_SOLVE_FUNCTIONS(solve_fake_exact)),
   };

@@ -81,8 +81,8 @@ int table(int argc, char** argv) {
   for (const auto& r : doc.rows) {
     wrong += r.correct ? 0 : 1;
     std::printf("%-26s %-14s %-9s %-8s %-15s %s%s\n", r.solver.c_str(), r.case_id.c_str(), r.check.c_str(),
-                r.expected.c_str(), std::string(gyro::verdict_name(r.got)).c_str(), r.correct ? "" : "WRONG VERDICT: ",
-                r.correct ? "" : r.detail.c_str());
+                r.expected.c_str(), std::string(gyro::verdict_name(r.got)).c_str(),
+                r.correct ? "" : "WRONG VERDICT: ", r.correct ? "" : r.detail.c_str());
   }
   std::printf("battery: %zu rows, %ld wrong verdicts\n", doc.rows.size(), wrong);
   if (!json.empty()) write_whole(json, gyro::battery_document_json(doc));

@@ -58,7 +58,8 @@ void add_battery_section(Report& out, const BatteryDocument& battery, int level)
   }
   d.table(header, rows);
   d.p("Every row with its detail: battery.csv; in the results schema: battery.json.");
-  Table csv{"battery", "The rules' battery",
+  Table csv{"battery",
+            "The rules' battery",
             {"solver", "role", "what", "case", "check", "expected", "reason", "got", "correct", "detail"},
             {}};
   for (const auto& r : battery.rows)

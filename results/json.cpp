@@ -781,17 +781,17 @@ StudyDocument parse_study_document(std::string_view text, const std::string& nam
 }
 
 void to_json(json& j, const BatteryRow& r) {
-  json o = json{{"solver", r.solver}, {"role", r.role},       {"what", r.what},
-                {"case", r.case_id},  {"check", r.check},     {"expected", r.expected},
-                {"reason", r.reason}, {"got", verdict_id(r.got)}, {"detail", r.detail},
-                {"correct", r.correct}};
+  json o = json{{"solver", r.solver}, {"role", r.role},         {"what", r.what},     {"case", r.case_id},
+                {"check", r.check},   {"expected", r.expected}, {"reason", r.reason}, {"got", verdict_id(r.got)},
+                {"detail", r.detail}, {"correct", r.correct}};
   j = std::move(o);
 }
 
 void from_json(const json& j, BatteryRow& r) {
   require(j, "solver", r.solver);
   require(j, "role", r.role);
-  if (r.role != "honest" && r.role != "wrong") throw ResultsError("battery row " + r.solver + ": unknown role '" + r.role + "'");
+  if (r.role != "honest" && r.role != "wrong")
+    throw ResultsError("battery row " + r.solver + ": unknown role '" + r.role + "'");
   get(j, "what", r.what);
   require(j, "case", r.case_id);
   require(j, "check", r.check);

@@ -316,7 +316,8 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     }
     for (std::size_t i = 1; i < t.ladder.size(); ++i) {
       const LadderPoint &a = t.ladder[i - 1], &b = t.ladder[i];
-      if (a.used && b.used) t.ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
+      if (a.used && b.used)
+        t.ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
     }
     if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) judge_tolerance(t, xs, ys, monotone, floor);
     rows.push_back(t);

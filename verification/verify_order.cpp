@@ -11,10 +11,10 @@
 // an honest integrate_times then takes the output spacing, not dt, as its step) but a grid of
 // their own: each piece [a, b] of the time line cut at a + i D, D the coarsest rung, which every
 // rung divides (dt = D / 2^k; the grid's spacing is D less one part in 1e9, see order_grid).
-// Between two stops every honest placement then takes the same D / dt steps of dt, except in each piece's last interval (shorter than D); the share of the span
-// those remainders cover is reported with the verdict.  The observed order is the least-squares
-// log-log slope over the rungs, within kOrderTol of the declared order; the slope of every
-// halving is stored beside it.
+// Between two stops every honest placement then takes the same D / dt steps of dt, except in each piece's last interval
+// (shorter than D); the share of the span those remainders cover is reported with the verdict.  The observed order is
+// the least-squares log-log slope over the rungs, within kOrderTol of the declared order; the slope of every halving is
+// stored beside it.
 #include "verify_rows.hpp"
 
 #include <fmt/format.h>
@@ -32,7 +32,6 @@ std::vector<double> dt_ladder(const CaseRun& run) {
 namespace detail {
 
 namespace {
-
 
 // The pieces' lengths: [t0, first restart], ..., [last restart, last output time].
 std::vector<std::pair<double, double>> pieces(const CaseRun& run) {
@@ -72,7 +71,8 @@ OrderGrid order_grid(const CaseRun& run, double D) {
   for (const auto& [a, b] : ps) {
     // a + i spacing, short of b by more than rounding (a point within 1e-9 spacing is b itself).
     const double whole = std::floor((b - a) / g.spacing * (1 + 1e-12));
-    for (double i = 1; i <= whole && a + i * g.spacing < b - 1e-9 * g.spacing; ++i) g.times.push_back(a + i * g.spacing);
+    for (double i = 1; i <= whole && a + i * g.spacing < b - 1e-9 * g.spacing; ++i)
+      g.times.push_back(a + i * g.spacing);
     g.times.push_back(b);
     rem += std::max(0.0, (b - a) - whole * g.spacing);
   }
@@ -136,7 +136,8 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
     }
   for (std::size_t i = 1; i < r.ladder.size(); ++i) {
     const LadderPoint &a = r.ladder[i - 1], &b = r.ladder[i];
-    if (a.used && b.used) r.ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
+    if (a.used && b.used)
+      r.ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
   }
   const double worst = std::max_element(r.ladder.begin(), r.ladder.end(), [](const auto& x, const auto& y) {
                          return x.rel_error < y.rel_error;
