@@ -5,7 +5,7 @@
 // achieved relative l∞ error) and parameter (the rung's rtol or dt; 0 for exact).
 //
 // Names: wp/<case>/<solver>/<rung>, e.g. wp/r4-rolling/dopri5/rtol=1e-08.  The report reads the
-// JSON of these (`gyrobench report --bench FILE`); see the README for the commands.
+// JSON of these (`gyrobench report --bench FILE`); docs/benchmarks-and-sweeps.md gives the commands.
 #include "gyrobench/benchmarks/work_precision_bench.hpp"
 #include "gyrobench/verification/work_precision.hpp"
 

@@ -163,8 +163,8 @@ Action add_run(CLI::App& app) {
   auto r = std::make_shared<RunSettings>();
   cmd->add_option("case", r->case_id, "the case, one of the ids of 'gyrobench list'")->type_name("CASE");
   cmd->add_option("--case-file", r->case_file,
-                  "instead of CASE: a case file of your own instrument and manoeuvre (TOML; the README's \"case "
-                  "files\"); its reference is the exact propagator")
+                  "instead of CASE: a case file of your own instrument and manoeuvre (TOML; docs/case-files.md); its "
+                  "reference is the exact propagator")
       ->type_name("FILE")
       ->check(path_name());
   cmd->add_option("--solver", r->solver_id, "one of the ids of 'gyrobench list'")->required()->type_name("ID");

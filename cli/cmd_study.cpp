@@ -69,7 +69,7 @@ Action add_study(CLI::App& app) {
       "the cheapest solver (CPU time, RHS evaluations) to each --target; study.json (the results\n"
       "schema, gyrobench.study), deviations.csv, costs.csv, cheapest.csv.  Needs gnuplot.");
   auto set = std::make_shared<StudySettings>();
-  cmd->add_option("FILE", set->file, "the case file (TOML; the README's \"case files\")")
+  cmd->add_option("FILE", set->file, "the case file (TOML; docs/case-files.md)")
       ->required()
       ->check(path_name());
   cmd->add_option("--out", set->out_dir, "the study folder DIR (replaced only if it is ours, as for 'report')")

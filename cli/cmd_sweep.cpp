@@ -454,7 +454,7 @@ Action add_sweep(CLI::App& app) {
       "point, the largest over its manoeuvres of: the tilt |alpha + i beta|, |alpha|, |beta| and\n"
       "section 7's ballistic deviation |W| beside Bulgakov's W_m(inf) (7.37), in arc minutes.  With\n"
       "--out, the folder also holds report/: the table (grid.csv) and the heat maps of the plane.");
-  cs->add_option("--case-file", set->case_file, "a case file of Roitenberg's vertical (README: case files)")
+  cs->add_option("--case-file", set->case_file, "a case file of Roitenberg's vertical (docs/case-files.md)")
       ->required()
       ->type_name("FILE")
       ->check(path_name());

@@ -131,13 +131,13 @@ Action add_verify(CLI::App& app) {
                            ->type_name("GLOB")
                            ->capture_default_str();
   cmd->add_option("--case-file", set->case_file,
-                  "instead of the built-in cases: one case file of your own (TOML; the README's \"case files\"), "
+                  "instead of the built-in cases: one case file of your own (TOML; docs/case-files.md), "
                   "with the solvers it names (default: every solver; --solver overrides)")
       ->type_name("FILE")
       ->check(path_name());
   cmd->add_option("--json", set->json_path,
                   "also write every check and claim, the cases' figures and tables and the environment to FILE "
-                  "in the results schema (gyrobench.verify, schema_version 1; the README lists the fields): "
+                  "in the results schema (gyrobench.verify, schema_version 1; docs/results-schema.md lists the fields): "
                   "checked before the work (a folder, a missing parent folder or a file the command reads is refused), "
                   "written whole "
                   "through a temporary file renamed over FILE")

@@ -1,7 +1,7 @@
 // Case files, the [random_manoeuvre] table: a distribution of segment manoeuvres that a design
 // sweep (gyrobench sweep case --samples M) draws from, and the draw itself.  Each range is a
-// number (fixed) or [lo, hi] (uniform); the keys and their checks are the README's ("Design
-// sweeps").
+// number (fixed) or [lo, hi] (uniform); the keys and their checks are in
+// docs/benchmarks-and-sweeps.md ("Design sweeps").
 #include "case_file_reader.hpp"
 
 #include "gyrobench/verification/random.hpp"

@@ -14,7 +14,7 @@
 //   {"schema": "gyrobench.study", "schema_version": 1, "environment": {...}, "case": CaseRecord,
 //    "summary": {...}, "notes": [...], "targets": [...], "rows": [BenchRow...]}
 //
-// The README's "Results schema" lists every field with its unit.
+// docs/results-schema.md lists every field with its unit.
 #pragma once
 
 #include "gyrobench/results/records.hpp"

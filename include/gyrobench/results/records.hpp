@@ -1,7 +1,7 @@
 // The results schema: what gyrobench measures, as data.  One record type per kind of result —
 // a solver check, a claim of a paper, a ladder point — and the document that holds them, the
 // same in every file that stores them (verify --json, the report's results.json).  The JSON form
-// and its version are in results/json.hpp; the README's "Results schema" lists every field.
+// and its version are in results/json.hpp; docs/results-schema.md lists every field.
 //
 // The layer depends on ode/counters.hpp only: a program that reads stored results (the report)
 // links no solver and no model.

@@ -11,7 +11,7 @@
 // reference's own uncertainty, which verify adds to every bound (no solver is judged more
 // tightly than the reference is known).
 //
-// Every key is documented in the README ("Your own instrument: case files").  Bad input is one
+// Every key is documented in docs/case-files.md.  Bad input is one
 // line naming the file, the line and column, and the problem: an unknown key (with the nearest
 // valid one), a missing key, a wrong type, a non-physical value, a track that cannot be read.
 #pragma once
