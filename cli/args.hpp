@@ -8,6 +8,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include "gyrobench/ode/error.hpp"
 
 #include <functional>
 #include <stdexcept>
@@ -17,14 +18,15 @@
 namespace gyro::cli {
 
 // Bad usage or bad input: exit code 2 with this one-line message.
-class UsageError : public std::runtime_error {
+class UsageError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitUsage = 2;
+inline constexpr int kExitInternal = 3;
 
 // Parses a whole string as a finite double; `what` names it in the error.
 double parse_number(std::string_view text, std::string_view what);

@@ -29,8 +29,7 @@ int report_folder(const ReportSettings& set) {
   const std::string &out_dir = set.out_dir, &bench_file = set.bench_file, &from_file = set.from_file;
   report::GnuplotRenderer gnuplot;
   const std::string gnuplot_version = gnuplot.version();
-  if (gnuplot_version.empty())
-    throw std::runtime_error("gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
+  if (gnuplot_version.empty()) throw FailureError("gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
   // Read first: a bad input file is an error before any work, and leaves DIR untouched.
   std::optional<BenchDocument> bench;
   std::optional<VerifyDocument> stored;

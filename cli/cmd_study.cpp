@@ -30,8 +30,7 @@ struct StudySettings {
 int study(const StudySettings& set) {
   report::GnuplotRenderer gnuplot;
   const std::string gnuplot_version = gnuplot.version();
-  if (gnuplot_version.empty())
-    throw std::runtime_error("gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
+  if (gnuplot_version.empty()) throw FailureError("gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
   // The file first: a bad case file is an error before any work, and leaves DIR untouched.
   const CaseFileSpec spec = load_case_spec(set.file);
   StudyOptions opt;
@@ -69,9 +68,7 @@ Action add_study(CLI::App& app) {
       "the cheapest solver (CPU time, RHS evaluations) to each --target; study.json (the results\n"
       "schema, gyrobench.study), deviations.csv, costs.csv, cheapest.csv.  Needs gnuplot.");
   auto set = std::make_shared<StudySettings>();
-  cmd->add_option("FILE", set->file, "the case file (TOML; docs/case-files.md)")
-      ->required()
-      ->check(path_name());
+  cmd->add_option("FILE", set->file, "the case file (TOML; docs/case-files.md)")->required()->check(path_name());
   cmd->add_option("--out", set->out_dir, "the study folder DIR (replaced only if it is ours, as for 'report')")
       ->required()
       ->type_name("DIR")

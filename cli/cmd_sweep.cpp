@@ -307,7 +307,7 @@ int design(const SweepSettings& set) {
   report::GnuplotRenderer gnuplot;
   const std::string gnuplot_version = set.out.empty() ? std::string() : gnuplot.version();
   if (!set.out.empty() && gnuplot_version.empty())
-    throw std::runtime_error("gnuplot is not installed (Debian: apt-get install gnuplot-nox), for the heat map");
+    throw FailureError("gnuplot is not installed (Debian: apt-get install gnuplot-nox), for the heat map");
   SweepPlan plan;
   plan.kind = "case";
   plan.case_id = ds.case_id;

@@ -135,12 +135,13 @@ Action add_verify(CLI::App& app) {
                   "with the solvers it names (default: every solver; --solver overrides)")
       ->type_name("FILE")
       ->check(path_name());
-  cmd->add_option("--json", set->json_path,
-                  "also write every check and claim, the cases' figures and tables and the environment to FILE "
-                  "in the results schema (gyrobench.verify, schema_version 1; docs/results-schema.md lists the fields): "
-                  "checked before the work (a folder, a missing parent folder or a file the command reads is refused), "
-                  "written whole "
-                  "through a temporary file renamed over FILE")
+  cmd->add_option(
+         "--json", set->json_path,
+         "also write every check and claim, the cases' figures and tables and the environment to FILE "
+         "in the results schema (gyrobench.verify, schema_version 1; docs/results-schema.md lists the fields): "
+         "checked before the work (a folder, a missing parent folder or a file the command reads is refused), "
+         "written whole "
+         "through a temporary file renamed over FILE")
       ->type_name("FILE")
       ->check(path_name());
   cmd->footer("exit codes: 0 every check passed, 1 a check failed, 2 bad usage.");

@@ -17,13 +17,14 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include "gyrobench/ode/error.hpp"
 
 namespace gyro::cli {
 
 // A write that failed (disk full, device error): exit code 1 with this one-line message.
-class OutputError : public std::runtime_error {
+class OutputError : public FailureError {
  public:
-  using std::runtime_error::runtime_error;
+  using FailureError::FailureError;
 };
 
 // Throws UsageError unless `path` can name an output file: not a folder, its parent a folder,

@@ -14,6 +14,17 @@
 #include <iostream>
 #include <sstream>
 
+namespace gyro::cli {
+
+int exit_code_of(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e)) return kExitUsage;
+  if (dynamic_cast<const FailureError*>(&e)) return kExitFailed;
+  if (dynamic_cast<const InternalError*>(&e) || dynamic_cast<const std::logic_error*>(&e)) return kExitInternal;
+  return kExitFailed;
+}
+
+}  // namespace gyro::cli
+
 namespace {
 
 const char* kDescription =
@@ -21,34 +32,20 @@ const char* kDescription =
     "(Roitenberg 1943, the four-gyro vertical; Merkin 1963, the Earth's oblateness).";
 const char* kFooter =
     "'gyrobench <command> --help' describes each command.\n"
-    "exit codes: 0 ok, 1 a verification or a solve failed, 2 bad usage or bad input.";
+    "exit codes: 0 ok, 1 a verification, a solve or a write failed, 2 bad usage or bad input,\n"
+    "3 an internal error (gyrobench's own fault: please report it).";
 
-// Runs the command; every error becomes one line on stderr and its exit code.
+// Runs the command; every error becomes one line on stderr and the exit code of its kind.
 int guarded(const std::function<int()>& action) {
-  using namespace gyro::cli;
   try {
     return action();
-  } catch (const UsageError& e) {
-    std::cerr << "gyrobench: " << e.what() << '\n';
-    return kExitUsage;
-  } catch (const gyro::CaseInputError& e) {
-    std::cerr << "gyrobench: " << e.what() << '\n';
-    return kExitUsage;
-  } catch (const gyro::SolverUsageError& e) {
-    std::cerr << "gyrobench: " << e.what() << '\n';
-    return kExitUsage;
-  } catch (const gyro::ProblemError& e) {  // a malformed problem from the input (output times)
-    std::cerr << "gyrobench: " << e.what() << '\n';
-    return kExitUsage;
-  } catch (const std::domain_error& e) {  // a closed form refused its input
-    std::cerr << "gyrobench: " << e.what() << '\n';
-    return kExitUsage;
-  } catch (const OutputError& e) {
-    std::cerr << "gyrobench: " << e.what() << '\n';
-    return kExitFailed;
   } catch (const std::exception& e) {
-    std::cerr << "gyrobench: error: " << e.what() << '\n';
-    return kExitFailed;
+    const int code = gyro::cli::exit_code_of(e);
+    const char* kind = code == gyro::cli::kExitUsage      ? ""
+                       : code == gyro::cli::kExitInternal ? "internal error: "
+                                                          : "error: ";
+    std::cerr << "gyrobench: " << kind << e.what() << '\n';
+    return code;
   }
 }
 

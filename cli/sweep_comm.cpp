@@ -1,4 +1,5 @@
 #include "sweep_comm.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include "args.hpp"
 
@@ -28,7 +29,7 @@ int env_int(const char* name, int fallback) {
 
 #ifdef GYRO_HAVE_MPI
 void check(int rc, const char* what) {
-  if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI: {} failed (error {})", what, rc));
+  if (rc != MPI_SUCCESS) throw FailureError(fmt::format("MPI: {} failed (error {})", what, rc));
 }
 
 // The collectives are called by the main thread, the ticket counter by one worker thread at a
@@ -40,7 +41,7 @@ class MpiComm : public SweepComm {
     check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
     if (provided < MPI_THREAD_SERIALIZED) {
       MPI_Finalize();
-      throw std::runtime_error(
+      throw FailureError(
           "MPI: this MPI library does not give MPI_THREAD_SERIALIZED (the sweep's threads draw "
           "blocks from a counter on rank 0)");
     }
@@ -86,7 +87,7 @@ class MpiComm : public SweepComm {
         offsets[r] = static_cast<int>(total);
         total += sizes[r];
       }
-      if (total > (1L << 31) - 1) throw std::runtime_error("MPI: the ranks' summaries exceed 2 GB");
+      if (total > (1L << 31) - 1) throw FailureError("MPI: the ranks' summaries exceed 2 GB");
       all.resize(static_cast<std::size_t>(total));
     }
     check(MPI_Gatherv(text.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD),

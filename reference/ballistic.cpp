@@ -18,7 +18,7 @@ WorstCase worst_case(const Ballistic& p) {
   const double disc = kr - 0.25 * p.s * p.s;  // q² (3.6)
   // kr = s²/4 within rounding is the aperiodic limit q = 0, taken as the limit of the formulas.
   if (!(disc >= -4 * std::numeric_limits<double>::epsilon() * kr))
-    throw std::domain_error("the worst-case analysis (7.20)-(7.38) needs kr >= s^2/4 (q real)");
+    throw ClosedFormDomainError("the worst-case analysis (7.20)-(7.38) needs kr >= s^2/4 (q real)");
   WorstCase w;
   const double a = ballistic_a(p), b = ballistic_b(p);
   w.q = disc > 0 ? std::sqrt(disc) : 0.0;  // (3.6)
@@ -42,7 +42,7 @@ WorstCase worst_case(const Ballistic& p) {
   if (w.q > 0) {
     rate = (std::atan2(w.q, 0.5 * p.s) - d_eps) / w.q;
   } else {
-    if (!(h > 0 && p.s > 0)) throw std::domain_error("the aperiodic limit of (7.38) needs s > 0 and 2ar + bs > 0");
+    if (!(h > 0 && p.s > 0)) throw ClosedFormDomainError("the aperiodic limit of (7.38) needs s > 0 and 2ar + bs > 0");
     rate = 2 / p.s - 2 * b / h;
   }
   const double x = std::numbers::pi * p.s / (2 * w.q);                              // π tg λ, +inf at q = 0
@@ -83,7 +83,7 @@ double brent_min(const std::function<double(double)>& f, double lo, double hi) {
   const int bits = std::numeric_limits<double>::digits / 2;
   std::uintmax_t max_iter = 200;  // Brent needs ~50 here; a cap, so that no f can hang it
   const auto r = boost::math::tools::brent_find_minima(f, lo, hi, bits, max_iter);
-  if (max_iter >= 200) throw std::domain_error("brent_min: no convergence in 200 iterations");
+  if (max_iter >= 200) throw InternalError("brent_min: no convergence in 200 iterations");
   return r.first;
 }
 

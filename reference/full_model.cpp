@@ -1,4 +1,5 @@
 #include "gyrobench/reference/full_model.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -76,11 +77,11 @@ State8 slow_start(const Jacobian<8>& A, const Eigen::Matrix<double, 8, 1>& Bf, c
 Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in, std::shared_ptr<const SegmentManoeuvre> m,
                              const State4& x0, std::vector<double> times, Start start) {
   if (!(in.a > 0 && in.b > 0 && in.c1 > 0 && in.c2 > 0))
-    throw std::invalid_argument("(2.11): the inertia terms A, B, C1, C2 must be > 0");
+    throw InputError("(2.11): the inertia terms A, B, C1, C2 must be > 0");
   // A speed step is an impulse in (2.11)'s forcing: the nutation's response to it is not the
   // precession's jump of γ, and this model has no jump of its own.
   if (!m->speed_jumps().empty())
-    throw std::invalid_argument(
+    throw InputError(
         "(2.11): a manoeuvre with an instantaneous speed change is not supported; "
         "give the acceleration a duration");
   // The precession model supplies f(t) = rhs(0, t) and f'(t) = ∂f/∂t at x = 0.
@@ -126,7 +127,7 @@ Problem<8> make_full_problem(const VerticalParams& p, const Inertia& in, std::sh
   } else {
     const auto& s0 = m->segments().front();
     if (s0.accel != 0 || s0.turn_rate != 0 || s0.roll_amp != 0)
-      throw std::invalid_argument("(2.11): the slow-manifold start needs constant inputs (fixed base or straight run)");
+      throw InputError("(2.11): the slow-manifold start needs constant inputs (fixed base or straight run)");
     State4 f, zero{};
     PrecessionModel(p, m).rhs(zero, f, pr.t0);
     Eigen::Map<const Eigen::Matrix<double, 4, 1>> fv(f.data());

@@ -1,4 +1,5 @@
 #include "gyrobench/reference/geographic_model.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +17,9 @@ cplx V_abs(const GeographicParams& p, cplx v) {  // V_E + i v_N (7.8)
 }  // namespace
 
 VelocityHistory::VelocityHistory(std::vector<Leg> legs) : legs_(std::move(legs)) {
-  if (legs_.empty()) throw std::invalid_argument("a velocity history needs at least one leg");
+  if (legs_.empty()) throw InputError("a velocity history needs at least one leg");
   for (std::size_t i = 1; i < legs_.size(); ++i)
-    if (!(legs_[i].t_start > legs_[i - 1].t_start))
-      throw std::invalid_argument("velocity legs must start at increasing times");
+    if (!(legs_[i].t_start > legs_[i - 1].t_start)) throw InputError("velocity legs must start at increasing times");
 }
 
 std::size_t VelocityHistory::index(double t) const {

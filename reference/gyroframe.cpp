@@ -1,4 +1,5 @@
 #include "gyrobench/reference/gyroframe.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include "jet.hpp"
 
@@ -45,7 +46,7 @@ double merkin_cos_eps(const Gyroframe& G, const FrameInputs& in) {
 
 Problem<6> make_gyroframe_problem(const Ellipsoid& E, const Gyroframe& G, ShipMotion motion, const State<6>& x0,
                                   std::vector<double> times) {
-  if (!(G.B > 0) || !(G.ml > 0)) throw std::invalid_argument("gyroframe: B and ml must be > 0");
+  if (!(G.B > 0) || !(G.ml > 0)) throw InputError("gyroframe: B and ml must be > 0");
   Problem<6> pr;
   pr.rhs = [E, G, motion](const State<6>& x, State<6>& dx, double t) {
     const double al = x[0], be = x[1], ga = x[2], ep = x[3], phi = x[4];

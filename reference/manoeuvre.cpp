@@ -1,4 +1,5 @@
 #include "gyrobench/reference/manoeuvre.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,17 +11,17 @@ namespace gyro {
 
 SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0, std::vector<ManoeuvreSegment> segments)
     : t0_(t0), segs_(std::move(segments)) {
-  if (segs_.empty()) throw std::invalid_argument("a manoeuvre needs at least one segment");
+  if (segs_.empty()) throw InputError("a manoeuvre needs at least one segment");
   start_.reserve(segs_.size());
   v_start_.reserve(segs_.size());
   psi_start_.reserve(segs_.size());
   double t = t0, v = v0, psi = psi0;
   for (std::size_t i = 0; i < segs_.size(); ++i) {
     const auto& s = segs_[i];
-    if (!(s.duration > 0)) throw std::invalid_argument("manoeuvre segment durations must be > 0");
+    if (!(s.duration > 0)) throw InputError("manoeuvre segment durations must be > 0");
     if (!std::isfinite(s.duration) && i + 1 != segs_.size())
-      throw std::invalid_argument("only the last manoeuvre segment may be unbounded");
-    if (!std::isfinite(s.speed_jump)) throw std::invalid_argument("a manoeuvre's speed jump must be finite");
+      throw InputError("only the last manoeuvre segment may be unbounded");
+    if (!std::isfinite(s.speed_jump)) throw InputError("a manoeuvre's speed jump must be finite");
     v += s.speed_jump;
     start_.push_back(t);
     v_start_.push_back(v);
@@ -40,9 +41,9 @@ SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0, std::vecto
 SegmentManoeuvre::SegmentManoeuvre(double t0, double psi0, std::vector<ManoeuvreSegment> segments,
                                    std::vector<double> start_speeds)
     : SegmentManoeuvre(t0, start_speeds.empty() ? 0.0 : start_speeds.front(), psi0, std::move(segments)) {
-  if (start_speeds.size() != segs_.size()) throw std::invalid_argument("a manoeuvre needs one start speed per segment");
+  if (start_speeds.size() != segs_.size()) throw InputError("a manoeuvre needs one start speed per segment");
   for (const auto& s : segs_)
-    if (s.speed_jump != 0) throw std::invalid_argument("a manoeuvre with given start speeds has no speed jumps");
+    if (s.speed_jump != 0) throw InputError("a manoeuvre with given start speeds has no speed jumps");
   v_start_ = std::move(start_speeds);
 }
 
@@ -95,12 +96,12 @@ std::vector<std::pair<double, double>> SegmentManoeuvre::speed_jumps() const {
 std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,
                                                         const std::vector<double>& course) {
   if (t.size() < 2 || speed.size() != t.size() || course.size() != t.size())
-    throw std::invalid_argument("a track needs at least two samples of time, speed and course");
+    throw InputError("a track needs at least two samples of time, speed and course");
   std::vector<ManoeuvreSegment> segs;
   segs.reserve(t.size());
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
     const double dt = t[i + 1] - t[i];
-    if (!(dt > 0)) throw std::invalid_argument("track times must increase");
+    if (!(dt > 0)) throw InputError("track times must increase");
     // The short way round: Δψ in [−π, π).
     const double dpsi = std::remainder(course[i + 1] - course[i], 2 * std::numbers::pi);
     ManoeuvreSegment s;

@@ -1,4 +1,5 @@
 #include "gyrobench/reference/vertical_model.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include <cmath>
 #include <complex>
@@ -11,12 +12,12 @@ static constexpr cd I{0.0, 1.0};
 
 PrecessionModel::PrecessionModel(VerticalParams p, SmoothManoeuvre inputs, Form form)
     : p_(p), in_(std::move(inputs)), form_(form) {
-  if (!in_) throw std::invalid_argument("precession model needs an input history");
+  if (!in_) throw InputError("precession model needs an input history");
 }
 
 PrecessionModel::PrecessionModel(VerticalParams p, std::shared_ptr<const SegmentManoeuvre> inputs, Form form)
     : p_(p), seg_(std::move(inputs)), form_(form) {
-  if (!seg_) throw std::invalid_argument("precession model needs an input history");
+  if (!seg_) throw InputError("precession model needs an input history");
 }
 
 InputSample PrecessionModel::inputs(double t, double mid) const {

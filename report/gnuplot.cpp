@@ -1,3 +1,4 @@
+#include "gyrobench/ode/error.hpp"
 #include "gyrobench/report/figures.hpp"
 
 #include "report_files.hpp"
@@ -49,7 +50,7 @@ void run_gnuplot(const std::filesystem::path& dir, const std::filesystem::path& 
   std::string out;
   const int rc = run_program({"gnuplot", gp.filename().string()}, dir, &out);
   if (rc != 0 || !std::filesystem::exists(dir / (stem + ".png")))
-    throw std::runtime_error("gnuplot failed on " + gp.filename().string() + ": " + out.substr(0, out.find('\n')));
+    throw FailureError("gnuplot failed on " + gp.filename().string() + ": " + out.substr(0, out.find('\n')));
 }
 
 // A heat map: the grid's values as "x y z" rows, a blank line between y rows (gnuplot's grid
@@ -57,7 +58,7 @@ void run_gnuplot(const std::filesystem::path& dir, const std::filesystem::path& 
 std::string heat_map_script(const Figure& fig, const HeatMap& h, const std::filesystem::path& dat,
                             const std::string& stem) {
   if (h.x.empty() || h.y.empty() || h.z.size() != h.x.size() * h.y.size())
-    throw std::runtime_error("heat map " + stem + ": the values do not fill the grid");
+    throw InternalError("heat map " + stem + ": the values do not fill the grid");
   std::ostringstream d;
   for (std::size_t iy = 0; iy < h.y.size(); ++iy) {
     for (std::size_t ix = 0; ix < h.x.size(); ++ix) {
@@ -93,7 +94,7 @@ std::string heat_map_script(const Figure& fig, const HeatMap& h, const std::file
 
 void FigureRenderer::render_heat_map(const Figure&, const HeatMap&, const std::filesystem::path&,
                                      const std::string& stem) {
-  throw std::runtime_error("heat map " + stem + ": this renderer draws no heat maps");
+  throw InternalError("heat map " + stem + ": this renderer draws no heat maps");
 }
 
 void GnuplotRenderer::render_heat_map(const Figure& fig, const HeatMap& heat, const std::filesystem::path& dir,

@@ -398,7 +398,7 @@ void write_report(const Report& report, const fs::path& dir, FigureRenderer& ren
   write_file(dir / "index.md", report.doc.markdown());
   write_file(dir / "index.html", report.doc.html(report.title));
   for (const auto& ref : report.doc.references())
-    if (!fs::exists(dir / ref)) throw std::runtime_error("figure " + ref + " is on the page but was not drawn");
+    if (!fs::exists(dir / ref)) throw InternalError("figure " + ref + " is on the page but was not drawn");
 }
 
 }  // namespace gyro::report

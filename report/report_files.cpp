@@ -1,4 +1,5 @@
 #include "report_files.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include "gyrobench/report/report.hpp"
 
@@ -13,12 +14,12 @@ namespace gyro::report {
 void write_file(const std::filesystem::path& path, std::string_view text) {
   // stdio rather than a stream: fclose reports the error of the last buffered write (ENOSPC).
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
+  if (!f) throw FailureError("cannot create " + path.string() + ": " + std::strerror(errno));
   const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const int write_errno = errno;
   const bool closed = std::fclose(f) == 0;
   if (!wrote || !closed)
-    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(wrote ? errno : write_errno));
+    throw FailureError("cannot write " + path.string() + ": " + std::strerror(wrote ? errno : write_errno));
 }
 
 void check_figure(const Figure& f, const std::string& stem) {

@@ -36,7 +36,7 @@ Setup setup(const ParamMap& v) {
   s.gp = {s.bp.s, s.bp.k, s.bp.r, g, R, v.at("U"), v.at("phi_deg") * deg};
   try {
     s.wc = worst_case(s.bp);
-  } catch (const std::domain_error&) {
+  } catch (const roitenberg::ClosedFormDomainError&) {
     throw CaseInputError("r7-worst-case: needs kr > s^2/4 (an oscillatory vertical; q of (3.6) real)");
   }
   s.vm = v.at("vm");
@@ -65,7 +65,7 @@ double simulated_worst(const Setup& s, int N) {
     const VelocityHistory h = worst_history(s, N, T, end);
     const Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), {0.0, T});
     const auto r = solve_reference<4>(ReferenceKind::exact, pr);
-    if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: expm failed: " + r.message);
+    if (r.status != SolveStatus::ok) throw FailureError("r7-worst-case: expm failed: " + r.message);
     best = std::max(best, std::abs(ballistic_deviation(s.gp, r.states.back(), h.velocity(T))[0]));
   }
   return best;

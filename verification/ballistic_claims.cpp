@@ -33,7 +33,7 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   std::sort(times.begin(), times.end());
   const Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), times);
   const auto r = solve_reference<4>(ReferenceKind::exact, pr);
-  if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: expm failed: " + r.message);
+  if (r.status != SolveStatus::ok) throw FailureError("r7-worst-case: expm failed: " + r.message);
   auto W_at = [&](double t) {
     const auto it = std::find(times.begin(), times.end(), t);
     return std::abs(
@@ -381,7 +381,7 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
     o.rtol = 1e-12;
     o.atol = 1e-16;
     const auto r = solve_reference<4>(ReferenceKind::tight, pr, o);
-    if (r.status != SolveStatus::ok) throw std::runtime_error("r7-worst-case: " + r.message);
+    if (r.status != SolveStatus::ok) throw FailureError("r7-worst-case: " + r.message);
     double m = 0, e = 0;
     for (std::size_t k = 1; k < times.size(); ++k) {
       const auto num = ballistic_deviation(s.gp, r.states[k], vel(times[k]));
@@ -441,7 +441,7 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
       make_geographic_problem(s.gp, vf, {w0.real(), w0.imag(), th0.real(), th0.imag()}, times, m->boundaries());
   const auto geo = solve_reference<4>(ReferenceKind::tight, gp, o);
   if (tr.status != SolveStatus::ok || geo.status != SolveStatus::ok)
-    throw std::runtime_error("r7-worst-case: track/geographic solve failed");
+    throw FailureError("r7-worst-case: track/geographic solve failed");
   double e = 0, mx = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {
     const cplx rot = std::exp(cplx{0, -m->at(times[k]).psi});

@@ -68,8 +68,7 @@ double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m,
   o.atol = 1e-12;
   o.dt = 5.0;
   const auto r = solve<6>(solver, pr, o);
-  if (r.status != SolveStatus::ok)
-    throw std::runtime_error(std::string("m5-gyroframe-merkin: ") + solver + ": " + r.message);
+  if (r.status != SolveStatus::ok) throw FailureError(std::string("m5-gyroframe-merkin: ") + solver + ": " + r.message);
   if (evals) *evals = r.counters.rhs_evals;
   double d = 0;
   for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});

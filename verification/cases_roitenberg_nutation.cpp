@@ -57,7 +57,7 @@ Inertia inertia(double mu) { return {mu, mu, mu, mu}; }
 std::vector<State<8>> truth(const Setup& s, double mu, const std::vector<double>& times, Start start) {
   const Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, times, start);
   const auto r = solve_reference<8>(ReferenceKind::exact, pr);
-  if (r.status != SolveStatus::ok) throw std::runtime_error("r2-nutation: expm failed: " + r.message);
+  if (r.status != SolveStatus::ok) throw FailureError("r2-nutation: expm failed: " + r.message);
   return r.states;
 }
 

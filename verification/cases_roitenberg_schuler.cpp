@@ -84,7 +84,7 @@ Sweep sweep(const ParamMap& v, double detune, int manoeuvres) {
     const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
     const Problem<4> pr = make_problem(p, m, x0, times);
     const auto r = solve_reference<4>(ReferenceKind::exact, pr);
-    if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler: expm failed: " + r.message);
+    if (r.status != SolveStatus::ok) throw FailureError("r6-schuler: expm failed: " + r.message);
     for (std::size_t k = 0; k < times.size(); ++k) {
       const State4 ref = schuler_state(p, m->at(times[k]));
       out.max_pendulum = std::max(out.max_pendulum, std::hypot(r.states[k][ALPHA], r.states[k][BETA]));
@@ -250,7 +250,7 @@ std::vector<Figure> schuler_figures(const ParamMap& v) {
   const State4 x0 = schuler_state(schuler_params(v, 1.0), m->at(0.0));
   for (double detune : {1.0, 1.2}) {
     const auto r = solve_reference<4>(ReferenceKind::exact, make_problem(schuler_params(v, detune), m, x0, times));
-    if (r.status != SolveStatus::ok) throw std::runtime_error("r6-schuler figure: " + r.message);
+    if (r.status != SolveStatus::ok) throw FailureError("r6-schuler figure: " + r.message);
     Series s;
     s.label = detune == 1.0 ? "kr = g/R (tuned)" : "kr = 1.2 g/R (detuned)";
     for (std::size_t i = 1; i < times.size(); ++i) {

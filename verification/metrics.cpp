@@ -1,4 +1,5 @@
 #include "gyrobench/verification/metrics.hpp"
+#include "gyrobench/ode/error.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,7 +8,7 @@ namespace gyro {
 
 ErrorMetrics error_metrics(const Trajectory& num, const Trajectory& ref, double scale) {
   if (num.states.size() != ref.states.size() || num.states.empty())
-    throw std::invalid_argument("error_metrics: trajectories differ in length or are empty");
+    throw InternalError("error_metrics: trajectories differ in length or are empty");
   ErrorMetrics m;
   const std::size_t nc = ref.states.front().size();
   m.linf_by_component.assign(nc, 0.0);
@@ -17,7 +18,7 @@ ErrorMetrics error_metrics(const Trajectory& num, const Trajectory& ref, double 
     double row_max = 0;
     for (std::size_t c = 0; c < nc; ++c) {
       const double e = std::abs(num.states[i][c] - ref.states[i][c]);
-      if (!std::isfinite(e)) throw std::runtime_error("error_metrics: non-finite error");
+      if (!std::isfinite(e)) throw InternalError("error_metrics: non-finite error");
       ref_max = std::max(ref_max, std::abs(ref.states[i][c]));
       m.linf_by_component[c] = std::max(m.linf_by_component[c], e);
       row_max = std::max(row_max, e);
@@ -45,11 +46,11 @@ ErrorMetrics error_metrics(const Trajectory& num, const Trajectory& ref, double 
 }
 
 double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size() || x.size() < 2) throw std::invalid_argument("loglog_slope: need >= 2 points");
+  if (x.size() != y.size() || x.size() < 2) throw InternalError("loglog_slope: need >= 2 points");
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   const double n = static_cast<double>(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!(x[i] > 0) || !(y[i] > 0)) throw std::invalid_argument("loglog_slope: values must be > 0");
+    if (!(x[i] > 0) || !(y[i] > 0)) throw InternalError("loglog_slope: values must be > 0");
     const double lx = std::log10(x[i]), ly = std::log10(y[i]);
     sx += lx;
     sy += ly;

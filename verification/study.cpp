@@ -52,7 +52,7 @@ Circle circle_of(const std::array<double, 2>& a, const std::array<double, 2>& b,
 
 double cpu_seconds() {
   timespec ts{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) throw std::runtime_error("study: no thread CPU clock");
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) throw FailureError("study: no thread CPU clock");
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
@@ -204,7 +204,7 @@ Deviations deviations_of(const CaseFileSpec& spec, const Trajectory& x, bool ser
   try {
     d.W_m_inf = roitenberg::worst_case_deviation(bp, d.v_m);  // (7.37)
     d.B = roitenberg::worst_case(bp).B;
-  } catch (const std::domain_error& e) {
+  } catch (const roitenberg::ClosedFormDomainError& e) {
     d.no_bound = std::string("the instrument is over-damped (kr < s^2/4), outside (7.20)-(7.38): ") + e.what();
     return d;
   }
@@ -254,7 +254,7 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
   // ---- the deviations, by the exact reference; §7's W and bound ------------------------------------
   if (opt.progress) opt.progress("the exact solution (expm)");
   const RunOutput ref = run->run("expm", SolverOptions{}, false);
-  if (ref.status != SolveStatus::ok) throw std::runtime_error("study: the reference (expm) failed: " + ref.message);
+  if (ref.status != SolveStatus::ok) throw FailureError("study: the reference (expm) failed: " + ref.message);
   const Trajectory& x = ref.numeric;
   const Deviations dv = deviations_of(spec, x, true);
   add(doc, "max_abs_alpha_arcmin", dv.max_alpha / arcmin);

@@ -58,7 +58,7 @@ std::vector<WorkRung> work_rungs(const CaseRun& run, const SolverInfo& solver) {
 
 Trajectory expm_truth(const CaseRun& run) {
   RunOutput r = run.run(reference_solver(ReferenceKind::exact), SolverOptions{});
-  if (r.status != SolveStatus::ok) throw std::runtime_error("expm cannot give the truth: " + r.message);
+  if (r.status != SolveStatus::ok) throw FailureError("expm cannot give the truth: " + r.message);
   return std::move(r.numeric);
 }
 

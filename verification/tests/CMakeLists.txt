@@ -33,6 +33,8 @@ if(GYRO_BUILD_BENCHMARKS)  # and reads what gyro_benchmarks writes
   target_compile_definitions(test_results_schema PRIVATE GYRO_BENCH_BIN="$<TARGET_FILE:gyro_benchmarks>")
   add_dependencies(test_results_schema gyro_benchmarks)
 endif()
+gyro_test(test_errors unit)
+target_link_libraries(test_errors PRIVATE gyro_cli)  # exit_code_of
 gyro_test(test_claims asymptotic)
 gyro_test(test_report unit)
 target_link_libraries(test_report PRIVATE gyro_report)  # anchor_of: the contents must link

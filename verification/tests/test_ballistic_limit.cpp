@@ -70,4 +70,6 @@ TEST(BallisticLimit, SmallDampingStaysFinite) {
 }
 
 // Below the limit (over-damped, no reversals) the analysis does not apply: refused.
-TEST(BallisticLimit, BeyondTheLimitIsRefused) { EXPECT_THROW(at(2.0, 1.0 - 1e-9), std::domain_error); }
+TEST(BallisticLimit, BeyondTheLimitIsRefused) {
+  EXPECT_THROW(at(2.0, 1.0 - 1e-9), gyro::roitenberg::ClosedFormDomainError);
+}

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include "gyrobench/ode/error.hpp"
 
 #include <array>
 #include <cmath>
@@ -87,9 +88,9 @@ struct PiecewiseLti {
 };
 
 // A malformed problem (output times not finite and non-decreasing).  One line, for stderr.
-class ProblemError : public std::invalid_argument {
+class ProblemError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 // The output times of a problem: finite and non-decreasing, checked once, when they are set

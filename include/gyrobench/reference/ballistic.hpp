@@ -9,6 +9,8 @@
 // a, b of (7.17).  The functions here are the paper's closed forms; nothing here integrates.
 #pragma once
 
+#include "gyrobench/reference/domain_error.hpp"
+
 #include <complex>
 #include <functional>
 
@@ -42,7 +44,7 @@ struct WorstCase {
   double t1;                     // (8.11): (π − (λ + ε))/q, the time of the maximum after a short manoeuvre
 };
 
-// Throws std::domain_error unless kr >= s²/4 (within rounding).
+// Throws ClosedFormDomainError unless kr >= s²/4 (within rounding).
 WorstCase worst_case(const Ballistic& p);
 
 // W_m(∞) = 2 B v_m / sqrt(gR)  (7.37), with sqrt(gR) = g/ν.

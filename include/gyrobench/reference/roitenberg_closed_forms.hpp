@@ -4,6 +4,7 @@
 // refuses other input with ClosedFormDomainError, never returning NaN.
 #pragma once
 
+#include "gyrobench/reference/domain_error.hpp"
 #include "gyrobench/reference/vertical_model.hpp"
 
 #include <array>
@@ -11,11 +12,6 @@
 #include <stdexcept>
 
 namespace gyro::roitenberg {
-
-class ClosedFormDomainError : public std::domain_error {
- public:
-  using std::domain_error::domain_error;
-};
 
 // ---- §3: fixed base, straight uniform run ------------------------------------------------
 

@@ -11,6 +11,7 @@
 // benchmarks' work against time when given, and the environment the results were made in.
 #pragma once
 
+#include "gyrobench/ode/error.hpp"
 #include "gyrobench/report/document.hpp"
 #include "gyrobench/report/figures.hpp"
 #include "gyrobench/results/records.hpp"
@@ -28,9 +29,9 @@ namespace gyro::report {
 // Stored results the report cannot render as they are (a figure whose series have more x than
 // y values, a name that cannot be a file name, a figure given twice): one line naming the
 // problem.
-class ReportInputError : public std::runtime_error {
+class ReportInputError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct PlannedFigure {

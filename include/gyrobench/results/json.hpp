@@ -17,6 +17,7 @@
 // docs/results-schema.md lists every field with its unit.
 #pragma once
 
+#include "gyrobench/ode/error.hpp"
 #include "gyrobench/results/records.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -36,9 +37,9 @@ inline constexpr const char* kStudySchema = "gyrobench.study";
 inline constexpr const char* kBatterySchema = "gyrobench.battery";
 
 // Stored results that cannot be read: one line naming the file and the problem.
-class ResultsError : public std::runtime_error {
+class ResultsError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 void to_json(nlohmann::ordered_json& j, const Counters& c);

@@ -35,9 +35,9 @@ struct SolveResult {
 
 // Thrown for invalid options (bad dt, tolerance out of range): a usage error, not a failure of
 // the method.
-class SolverUsageError : public std::invalid_argument {
+class SolverUsageError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 }  // namespace gyro

@@ -8,6 +8,7 @@
 // Convention: an output time equal to a jump time reports the state after the jump.
 #pragma once
 
+#include "gyrobench/ode/error.hpp"
 #include "gyrobench/solvers/solve_types.hpp"
 
 #include <algorithm>
@@ -17,9 +18,9 @@
 namespace gyro::detail {
 
 // Thrown inside a solver when the integration breaks down; turned into SolveStatus::failed.
-class SolveFailure : public std::runtime_error {
+class SolveFailure : public FailureError {
  public:
-  using std::runtime_error::runtime_error;
+  using FailureError::FailureError;
 };
 
 template <int N>

@@ -6,6 +6,7 @@
 // Cases are values in a registry (register_case); a case never touches a solver.
 #pragma once
 
+#include "gyrobench/ode/error.hpp"
 #include "gyrobench/results/records.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 
@@ -53,9 +54,9 @@ using ParamMap = std::map<std::string, double>;
 
 // Bad input to a case: unknown parameter, value outside its domain, a combination the
 // reference cannot treat.  One line, ready for stderr.
-class CaseInputError : public std::invalid_argument {
+class CaseInputError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 // The largest state magnitude a run may reach: beyond it squares overflow and error norms turn

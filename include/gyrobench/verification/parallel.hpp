@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -29,16 +30,16 @@ void parallel_drain(long n, int threads, const char* what, Next&& next, Job&& jo
   std::condition_variable finished;
   std::atomic<long> highest{0};
   std::atomic<int> running{threads};
-  std::string error;
+  std::exception_ptr error;  // the first error caught, rethrown as it was (its type says its exit code)
   auto worker = [&] {
     for (;;) {
       long t;
       try {
         std::lock_guard<std::mutex> lock(draw);
         t = next();
-      } catch (const std::exception& e) {
+      } catch (...) {
         std::lock_guard<std::mutex> lock(m);
-        if (error.empty()) error = e.what();
+        if (!error) error = std::current_exception();
         break;
       }
       if (t >= n) break;
@@ -46,9 +47,9 @@ void parallel_drain(long n, int threads, const char* what, Next&& next, Job&& jo
       }
       try {
         job(t);
-      } catch (const std::exception& e) {
+      } catch (...) {
         std::lock_guard<std::mutex> lock(m);
-        if (error.empty()) error = e.what();
+        if (!error) error = std::current_exception();
       }
     }
     if (--running == 0) {
@@ -66,7 +67,7 @@ void parallel_drain(long n, int threads, const char* what, Next&& next, Job&& jo
   }
   for (auto& th : pool) th.join();
   if (tty) std::fprintf(stderr, "\r\033[K");
-  if (!error.empty()) throw std::runtime_error(error);
+  if (error) std::rethrow_exception(error);
 }
 
 // Runs job(i) for i in [0, n) on `threads` workers that take the indices from a counter;

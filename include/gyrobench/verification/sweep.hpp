@@ -27,6 +27,7 @@
 // gives an MPI one when it is built with MPI and runs under mpirun).
 #pragma once
 
+#include "gyrobench/ode/error.hpp"
 #include "gyrobench/results/records.hpp"
 
 #include <filesystem>
@@ -73,9 +74,9 @@ class SerialComm : public SweepComm {
 };
 
 // A sweep folder that cannot be used (not ours, another sweep's, unreadable shards): one line.
-class SweepFolderError : public std::runtime_error {
+class SweepFolderError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct SweepJob {
