@@ -167,6 +167,7 @@ SolverInfo info(const char* id, SolverKind kind, int order, bool dense, const ch
   s.kind = kind;
   s.order = order;
   s.dense = dense;
+  if (kind == SolverKind::exact) s.order_kind = OrderKind::exact;
   s.family = family;
   s.description = what;
   return s;

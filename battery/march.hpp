@@ -41,7 +41,7 @@ template <int N>
 struct Piece {
   PieceSystem<N> sys;
   Counters& counters;
-  detail::StepBudget& budget;
+  StepBudget& budget;
   State<N>& x;
   double a, b;
   const double* ot;
@@ -53,8 +53,8 @@ struct Piece {
 template <int N, class Advance>
 SolveResult<N> by_pieces(const Problem<N>& p, const SolverOptions& opt, Advance&& advance) {
   SolveResult<N> res;
-  detail::StepBudget budget(opt.max_steps);
-  detail::walk_timeline<N>(
+  StepBudget budget(opt.max_steps);
+  walk_timeline<N>(
       p, res.states,
       [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
           State<N>* ox) {

@@ -64,6 +64,7 @@ int list(bool json) {
       solvers.push_back({{"id", s.id},
                          {"kind", kind_name(s.kind)},
                          {"order", s.order},
+                         {"order_kind", order_kind_name(s.order_kind)},
                          {"dense", s.dense},
                          {"needs_jacobian", s.needs_jacobian},
                          {"needs_lti", s.needs_lti},
@@ -87,8 +88,8 @@ int list(bool json) {
   }
   std::cout << "\nsolvers:\n";
   for (const auto& s : solver_list()) {
-    const std::string order = "order " + (s.order ? std::to_string(s.order) : std::string("-"));
-    std::cout << "  " << std::left << std::setw(swi) << s.id << std::setw(11) << kind_name(s.kind) << std::setw(10)
+    const std::string order = order_text(s);
+    std::cout << "  " << std::left << std::setw(swi) << s.id << std::setw(11) << kind_name(s.kind) << std::setw(11)
               << order << std::setw(7) << (s.stiff ? "stiff" : "") << s.description << '\n';
   }
   return kExitOk;

@@ -466,8 +466,13 @@ void from_json(const json& j, CaseRecord& c) {
 }
 
 void to_json(json& j, const SolverRecord& s) {
-  json o = json{{"id", s.id},       {"kind", s.kind},     {"order", s.order},
-                {"stiff", s.stiff}, {"family", s.family}, {"description", s.description}};
+  json o = json{{"id", s.id},
+                {"kind", s.kind},
+                {"order", s.order},
+                {"order_kind", s.order_kind},
+                {"stiff", s.stiff},
+                {"family", s.family},
+                {"description", s.description}};
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -477,6 +482,12 @@ void from_json(const json& j, SolverRecord& s) {
   if (s.kind != "fixed-step" && s.kind != "adaptive" && s.kind != "exact")
     throw ResultsError("solver " + s.id + ": unknown kind '" + s.kind + "'");
   get(j, "order", s.order);
+  // Absent in results written before it was stored: an exact solver's is exact, an order of 0
+  // was a variable order without a bound, any other a fixed one.
+  s.order_kind = s.kind == "exact" ? "exact" : s.order == 0 ? "variable" : "fixed";
+  get(j, "order_kind", s.order_kind);
+  if (s.order_kind != "fixed" && s.order_kind != "variable" && s.order_kind != "exact")
+    throw ResultsError("solver " + s.id + ": unknown order_kind '" + s.order_kind + "'");
   get(j, "stiff", s.stiff);
   get(j, "family", s.family);
   get(j, "description", s.description);

@@ -29,6 +29,12 @@ SolverInfo stiff(SolverInfo i) {
   return i;
 }
 
+// The method picks its order itself, up to the declared one.
+SolverInfo variable(SolverInfo i) {
+  i.order_kind = OrderKind::variable;
+  return i;
+}
+
 }  // namespace
 
 std::vector<Solver> builtin_solvers() {
@@ -50,9 +56,10 @@ std::vector<Solver> builtin_solvers() {
   out.push_back(make_solver(info("fehlberg78", SolverKind::adaptive, 8, odeint,
                                  "Runge-Kutta-Fehlberg 7(8) embedded pair (Boost.Odeint runge_kutta_fehlberg78)"),
                             GYRO_SOLVE_FUNCTIONS(solve_fehlberg78)));
-  out.push_back(make_solver(info("bulirsch_stoer", SolverKind::adaptive, 0, odeint,
-                                 "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)"),
-                            GYRO_SOLVE_FUNCTIONS(solve_bulirsch_stoer)));
+  out.push_back(
+      make_solver(variable(info("bulirsch_stoer", SolverKind::adaptive, 0, odeint,
+                                "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)")),
+                  GYRO_SOLVE_FUNCTIONS(solve_bulirsch_stoer)));
   {
     SolverInfo r = stiff(dense(info("rosenbrock4", SolverKind::adaptive, 4, odeint,
                                     "Rosenbrock 4(3), L-stable, implicit, dense output (Boost.Odeint rosenbrock4)")));
@@ -64,20 +71,23 @@ std::vector<Solver> builtin_solvers() {
                         "exact propagator: Eigen matrix exponential of the augmented (Van Loan) matrix per "
                         "constant-coefficient segment");
     e.needs_lti = true;
+    e.order_kind = OrderKind::exact;
     out.push_back(make_solver(e, GYRO_SOLVE_FUNCTIONS(solve_expm)));
   }
 #ifdef GYRO_HAVE_CVODE
   // Declared order: the largest of the variable-order family (CVODE picks 1..max itself).
   const std::string cvode = "SUNDIALS CVODE";
-  out.push_back(make_solver(dense(info("cvode_adams", SolverKind::adaptive, 12, cvode,
-                                       "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, "
-                                       "CVODE's interpolant for output")),
-                            GYRO_SOLVE_FUNCTIONS(solve_cvode_adams)));
-  out.push_back(make_solver(stiff(dense(info("cvode_bdf", SolverKind::adaptive, 5, cvode,
-                                             "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the "
-                                             "model's Jacobian, else difference quotients), CVODE's interpolant for "
-                                             "output"))),
-                            GYRO_SOLVE_FUNCTIONS(solve_cvode_bdf)));
+  out.push_back(
+      make_solver(variable(dense(info("cvode_adams", SolverKind::adaptive, 12, cvode,
+                                      "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, "
+                                      "CVODE's interpolant for output"))),
+                  GYRO_SOLVE_FUNCTIONS(solve_cvode_adams)));
+  out.push_back(
+      make_solver(variable(stiff(dense(info("cvode_bdf", SolverKind::adaptive, 5, cvode,
+                                            "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the "
+                                            "model's Jacobian, else difference quotients), CVODE's interpolant for "
+                                            "output")))),
+                  GYRO_SOLVE_FUNCTIONS(solve_cvode_bdf)));
 #endif
   return out;
 }

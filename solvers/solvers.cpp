@@ -1,5 +1,7 @@
 #include "gyrobench/solvers/solvers.hpp"
 
+#include <tuple>
+
 #include "gyrobench/solvers/timeline.hpp"
 
 #include <boost/numeric/odeint/util/odeint_error.hpp>
@@ -27,7 +29,13 @@ void add(Registry& r, Solver s) {
   if (!plain) throw SolverUsageError("register_solver: the id '" + id + "' is not [a-z0-9_]+");
   for (const auto& t : r.solvers)
     if (t.info.id == id) throw SolverUsageError("register_solver: a solver '" + id + "' is registered already");
-  if (!s.solve2 || !s.solve4 || !s.solve6 || !s.solve8)
+  const bool exact = s.info.kind == SolverKind::exact;
+  if (exact != (s.info.order_kind == OrderKind::exact))
+    throw SolverUsageError("register_solver: solver '" + id + "': its order kind is exact exactly when its kind is");
+  if (s.info.kind == SolverKind::fixed_step && (s.info.order_kind != OrderKind::fixed || s.info.order < 1))
+    throw SolverUsageError("register_solver: solver '" + id +
+                           "' is fixed-step: it declares a fixed order of 1 or more (the order rule judges it)");
+  if (!std::apply([](const auto&... f) { return (static_cast<bool>(f) && ...); }, s.functions))
     throw SolverUsageError("register_solver: solver '" + id + "' lacks a solve function for a dimension");
   r.infos.push_back(s.info);
   r.solvers.push_back(std::move(s));
@@ -50,23 +58,6 @@ const Solver* find(std::string_view id) {
 
 }  // namespace
 
-template <>
-const SolveFunction<2>& Solver::function<2>() const {
-  return solve2;
-}
-template <>
-const SolveFunction<4>& Solver::function<4>() const {
-  return solve4;
-}
-template <>
-const SolveFunction<6>& Solver::function<6>() const {
-  return solve6;
-}
-template <>
-const SolveFunction<8>& Solver::function<8>() const {
-  return solve8;
-}
-
 void register_solver(Solver solver) { add(registry(), std::move(solver)); }
 
 const std::vector<SolverInfo>& solver_list() { return registry().infos; }
@@ -75,6 +66,30 @@ const SolverInfo* find_solver(std::string_view id) {
   for (const auto& s : registry().infos)
     if (s.id == id) return &s;
   return nullptr;
+}
+
+std::string_view order_kind_name(OrderKind kind) {
+  switch (kind) {
+    case OrderKind::fixed:
+      return "fixed";
+    case OrderKind::variable:
+      return "variable";
+    case OrderKind::exact:
+      return "exact";
+  }
+  return "fixed";
+}
+
+std::string order_text(const SolverInfo& info) {
+  switch (info.order_kind) {
+    case OrderKind::exact:
+      return "exact";
+    case OrderKind::variable:
+      return info.order > 0 ? "order 1-" + std::to_string(info.order) : std::string("order var.");
+    case OrderKind::fixed:
+      break;
+  }
+  return "order " + std::to_string(info.order);
 }
 
 std::string_view kind_name(SolverKind kind) {
@@ -121,7 +136,7 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
       opt.max_steps > std::numeric_limits<long>::max() / 2 - 10 * pieces ? opt.max_steps : opt.max_steps + 10 * pieces;
   try {
     return s->template function<N>()(problem, o);
-  } catch (const detail::SolveFailure& e) {
+  } catch (const SolveFailure& e) {
     SolveResult<N> r;
     r.status = SolveStatus::failed;
     r.message = e.what();

@@ -23,7 +23,13 @@ CaseRecord case_record(const Case& c, const ParamMap& params, bool figures) {
 }
 
 SolverRecord solver_record(const SolverInfo& s) {
-  return {s.id, std::string(kind_name(s.kind)), s.order, s.stiff, s.family, s.description};
+  return {s.id,
+          std::string(kind_name(s.kind)),
+          s.order,
+          s.stiff,
+          s.family,
+          s.description,
+          std::string(order_kind_name(s.order_kind))};
 }
 
 VerifyDocument run_verification(const std::vector<const Case*>& cases, const std::vector<const SolverInfo*>& solvers,

@@ -40,8 +40,8 @@ template <int N>
 gyro::SolveResult<N> solve_tsit5(const gyro::Problem<N>& p, const gyro::SolverOptions& opt) {
   using S = gyro::State<N>;
   gyro::SolveResult<N> res;
-  gyro::detail::StepBudget budget(opt.max_steps);
-  gyro::detail::walk_timeline<N>(
+  gyro::StepBudget budget(opt.max_steps);
+  gyro::walk_timeline<N>(
       p, res.states,
       [&](const gyro::PieceFunctions<N>& f, S& x, double a, double b, const double* ot, std::size_t n_out, S* ox) {
         auto rhs = [&](const S& y, S& dy, double t) {
@@ -79,7 +79,7 @@ gyro::SolveResult<N> solve_tsit5(const gyro::Problem<N>& p, const gyro::SolverOp
               const double sc = opt.atol + opt.rtol * std::max(std::abs(x[i]), std::abs(xn[i]));
               err = std::max(err, std::abs(e) / sc);
             }
-            if (!std::isfinite(err)) throw gyro::detail::SolveFailure("tsit5: the error estimate is not finite");
+            if (!std::isfinite(err)) throw gyro::SolveFailure("tsit5: the error estimate is not finite");
             const double grow = err == 0 ? 5.0 : std::min(5.0, std::max(0.2, 0.9 * std::pow(err, -0.2)));
             if (err <= 1) {
               x = xn;

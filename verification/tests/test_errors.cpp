@@ -32,7 +32,7 @@ TEST(Errors, InputErrorsExitTwo) {
 // The work's failure: exit 1.
 TEST(Errors, FailuresExitOne) {
   EXPECT_EQ(exit_code_of(gyro::FailureError("x")), 1);
-  EXPECT_EQ(exit_code_of(gyro::detail::SolveFailure("step limit reached")), 1);
+  EXPECT_EQ(exit_code_of(gyro::SolveFailure("step limit reached")), 1);
   // The system's own errors are failures of the work too (a full disk, no memory).
   EXPECT_EQ(
       exit_code_of(std::filesystem::filesystem_error("rename", std::make_error_code(std::errc::no_space_on_device))),

@@ -22,7 +22,7 @@ namespace {
 template <int N>
 SolveResult<N> solve_midpoint(const Problem<N>& p, const SolverOptions& opt) {
   SolveResult<N> res;
-  detail::walk_timeline<N>(
+  walk_timeline<N>(
       p, res.states,
       [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
           State<N>* ox) {
@@ -105,8 +105,24 @@ TEST(Registry, RefusesBadRegistrations) {
   EXPECT_THROW(register_solver(make_solver(midpoint_info("rk4"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))),
                SolverUsageError);
   Solver missing = make_solver(midpoint_info("test_missing"), GYRO_SOLVE_FUNCTIONS(solve_midpoint));
-  missing.solve6 = nullptr;  // no function for the gyroframe's dimension
+  missing.function<6>() = nullptr;  // no function for the gyroframe's dimension
   EXPECT_THROW(register_solver(std::move(missing)), SolverUsageError);
+  // An order that does not fit the kind: a fixed-step solver without an order to judge, a
+  // variable-order fixed-step solver, an exact solver with a fixed order, an adaptive one
+  // declared exact.
+  SolverInfo no_order = midpoint_info("test_no_order");
+  no_order.order = 0;
+  EXPECT_THROW(register_solver(make_solver(no_order, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  SolverInfo variable = midpoint_info("test_variable_fixed");
+  variable.order_kind = OrderKind::variable;
+  EXPECT_THROW(register_solver(make_solver(variable, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  SolverInfo exact_fixed = midpoint_info("test_exact_fixed");
+  exact_fixed.kind = SolverKind::exact;
+  EXPECT_THROW(register_solver(make_solver(exact_fixed, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  SolverInfo adaptive_exact = midpoint_info("test_adaptive_exact");
+  adaptive_exact.kind = SolverKind::adaptive;
+  adaptive_exact.order_kind = OrderKind::exact;
+  EXPECT_THROW(register_solver(make_solver(adaptive_exact, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
   EXPECT_EQ(solver_list().size(), before);
 }
 

@@ -99,6 +99,7 @@ struct SolverRecord {
   int order = 0;
   bool stiff = false;
   std::string family, description;
+  std::string order_kind = "fixed";  // "fixed", "variable" (up to `order`; 0: no bound), "exact"
 };
 
 // One check of one solver on one case.

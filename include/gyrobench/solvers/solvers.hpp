@@ -10,57 +10,84 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 namespace gyro {
 
 enum class SolverKind { fixed_step, adaptive, exact };
 
+// What a solver's declared order means.
+enum class OrderKind {
+  fixed,     // the method has order `order` (a fixed-step method's is what the order rule judges)
+  variable,  // the method chooses its order itself, up to `order` (0: no bound, Bulirsch-Stoer)
+  exact      // no truncation error (an exact propagator): `order` is 0
+};
+
 struct SolverInfo {
   std::string id;  // [a-z0-9_]+, unique
   SolverKind kind = SolverKind::adaptive;
-  int order = 0;                // declared order of the method (0: exact, or variable without a bound)
-  bool dense = false;           // output between steps by the method's own interpolant
-  bool needs_jacobian = false;  // requires Problem::jacobian
-  bool needs_lti = false;       // requires Problem::lti
-  bool stiff = false;           // implicit, built for stiff problems (A- or A(α)-stable)
-  std::string family;           // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench", ...
+  int order = 0;                            // the declared order; what it means is order_kind's
+  OrderKind order_kind = OrderKind::fixed;  // exact exactly when kind is exact
+  bool dense = false;                       // output between steps by the method's own interpolant
+  bool needs_jacobian = false;              // requires Problem::jacobian
+  bool needs_lti = false;                   // requires Problem::lti
+  bool stiff = false;                       // implicit, built for stiff problems (A- or A(α)-stable)
+  std::string family;  // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench", ...
   std::string description;
 };
 
 template <int N>
 using SolveFunction = std::function<SolveResult<N>(const Problem<N>&, const SolverOptions&)>;
 
-// Dimensions the models use; a solver supplies a function for each (add one here for a new model).
+// The state dimensions the models use: a solver supplies a solve function for each.  A new model
+// of another size adds its dimension here, and to the two macros below, which spell the list for
+// the preprocessor (explicit instantiations, the functions of one template).
+template <int... Ns>
+struct Dimensions {
+  using Functions = std::tuple<SolveFunction<Ns>...>;
+};
+using ModelDimensions = Dimensions<2, 4, 6, 8>;
 #define GYRO_FOR_EACH_DIM(X) X(2) X(4) X(6) X(8)
+// The instantiations of a solve function template for every dimension, in ModelDimensions'
+// order: make_solver(info, GYRO_SOLVE_FUNCTIONS(solve_tsit5)).
+#define GYRO_SOLVE_FUNCTIONS(fn) fn<2>, fn<4>, fn<6>, fn<8>
 
 struct Solver {
   SolverInfo info;
-  SolveFunction<2> solve2;
-  SolveFunction<4> solve4;
-  SolveFunction<6> solve6;
-  SolveFunction<8> solve8;
+  ModelDimensions::Functions functions;  // one per dimension
   template <int N>
-  const SolveFunction<N>& function() const;
+  const SolveFunction<N>& function() const {
+    return std::get<SolveFunction<N>>(functions);
+  }
+  template <int N>
+  SolveFunction<N>& function() {
+    return std::get<SolveFunction<N>>(functions);
+  }
 };
 
-// A Solver from its description and one solve function per dimension, usually the four
+// A Solver from its description and one solve function per dimension, usually the
 // instantiations of one function template: make_solver(info, GYRO_SOLVE_FUNCTIONS(solve_tsit5)).
-inline Solver make_solver(SolverInfo info, SolveFunction<2> f2, SolveFunction<4> f4, SolveFunction<6> f6,
-                          SolveFunction<8> f8) {
-  return Solver{std::move(info), std::move(f2), std::move(f4), std::move(f6), std::move(f8)};
+template <class... F>
+Solver make_solver(SolverInfo info, F&&... per_dimension) {
+  static_assert(sizeof...(F) == std::tuple_size_v<ModelDimensions::Functions>, "one solve function per dimension");
+  return Solver{std::move(info), ModelDimensions::Functions(std::forward<F>(per_dimension)...)};
 }
-// The four instantiations of a solve function template, e.g. GYRO_SOLVE_FUNCTIONS(solve_tsit5).
-#define GYRO_SOLVE_FUNCTIONS(fn) fn<2>, fn<4>, fn<6>, fn<8>
 
 // Adds a solver.  Throws SolverUsageError for an id that is empty, not [a-z0-9_]+, or already
-// registered, or for a missing solve function.  Call before listing or solving: the references
+// registered, for a missing solve function, or for an order that does not fit the kind (an exact
+// solver's order kind is exact and no other's is; a fixed-step solver declares a fixed order >= 1,
+// which its order rule judges).  Call before listing or solving: the references
 // solver_list() and find_solver() return stay valid until the next registration.
 void register_solver(Solver solver);
 
 const std::vector<SolverInfo>& solver_list();
 const SolverInfo* find_solver(std::string_view id);  // nullptr if unknown
 std::string_view kind_name(SolverKind kind);
+std::string_view order_kind_name(OrderKind kind);  // "fixed", "variable", "exact"
+// The declared order in words: "order 5", "order 1-12" (variable), "order var." (variable, no
+// bound), "exact".
+std::string order_text(const SolverInfo& info);
 
 // Checks that the options make sense for this solver; throws SolverUsageError with a one-line
 // message otherwise (non-positive dt for a fixed-step solver, rtol outside (0, 1), ...).

@@ -1,4 +1,6 @@
-// The part every solver shares: walk the problem's time line piece by piece.
+// The part every solver shares, the API a solver of your own is written against
+// (docs/extending.md): walk the problem's time line piece by piece (walk_timeline), bound the
+// work of one solve (StepBudget), say that the integration broke down (SolveFailure).
 //
 // A piece is an interval [a, b] between two consecutive restart instants (breakpoints, jumps,
 // the last output time).  Inside a piece the right-hand side is smooth, so a solver integrates
@@ -15,7 +17,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace gyro::detail {
+namespace gyro {
 
 // Thrown inside a solver when the integration breaks down; turned into SolveStatus::failed.
 class SolveFailure : public FailureError {
@@ -47,6 +49,8 @@ void check_problem(const Problem<N>& p) {
     throw SolverUsageError("output times must not precede the start time");
 }
 
+namespace detail {
+
 // A piece shorter than 1e-12 max(1, |a|) s lies below the time resolution of a step-size
 // controller (an initial step of (b - a) 1e-3 underflows to 0, and CVODE calls the stop time
 // "behind" t0): it is one explicit trapezoid (Heun) step from a to each output and to b, error
@@ -69,6 +73,8 @@ void heun_piece(const PieceFunctions<N>& f, State<N>& x, double a, double b, con
   x = heun(b - a);
   if (counters) ++counters->steps_accepted;
 }
+
+}  // namespace detail
 
 // advance(f, x, a, b, out_t, n_out, out_x): integrate x from a to b with the piece's functions
 // f (x holds the state at a on entry and at b on return), writing the state at each out_t[i]
@@ -109,8 +115,8 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
         std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
     {
       const PieceFunctions<N> f = piece_functions(p, t, b);
-      if (short_piece(t, b))
-        heun_piece<N>(f, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
+      if (detail::short_piece(t, b))
+        detail::heun_piece<N>(f, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
       else
         advance(f, x, t, b, p.times.data() + i, j - i, out.data() + i);
     }
@@ -144,4 +150,4 @@ class StepBudget {
   long used_ = 0;
 };
 
-}  // namespace gyro::detail
+}  // namespace gyro
