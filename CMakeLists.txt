@@ -137,7 +137,8 @@ target_link_libraries(gyro_reference PUBLIC gyro_ode PRIVATE Boost::headers)  # 
 
 # The results schema (records and their JSON): what verification stores and the report reads.
 add_library(gyro_results results/json.cpp results/google_benchmark.cpp)
-target_link_libraries(gyro_results PUBLIC gyro_ode PRIVATE nlohmann_json::nlohmann_json)
+# Public: results/json.hpp declares its functions on nlohmann::ordered_json (json_fwd.hpp).
+target_link_libraries(gyro_results PUBLIC gyro_ode nlohmann_json::nlohmann_json)
 
 # The report: stored results in, a report folder out (no solver, no model: results only).
 add_library(gyro_report

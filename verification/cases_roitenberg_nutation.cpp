@@ -119,8 +119,8 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
     std::string detail;
     long ros_steps = 0, min_explicit = 0;
     bool ros_ok = false;
-    for (const auto& info : solver_list()) {
-      if (info.kind != SolverKind::adaptive) continue;
+    for (const std::string& id : adaptive_panel()) {
+      const SolverInfo& info = *find_solver(id);
       SolverOptions o;
       o.rtol = 1e-8;
       o.atol = 1e-8 * scale;
@@ -134,7 +134,7 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
           for (int i = 0; i < 4; ++i) e = std::max(e, std::abs(r.states[k][i] - tr[k][i]));
         buf = fmt::format("{} {} steps, {} f-evals, rel err {:.1e}; ", info.id.c_str(), r.counters.steps_accepted,
                           r.counters.rhs_evals, e / scale);
-        if (info.id == "rosenbrock4") {
+        if (info.id == reference_solver(ReferenceKind::stiff)) {
           ros_steps = r.counters.steps_accepted;
           ros_ok = e / scale <= 1e-5;  // 1000× rtol: the global error of a damped stiff solve
         } else if (!info.stiff) {
@@ -156,7 +156,7 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
 }  // namespace
 
 void register_roitenberg_nutation_cases(CaseList& out) {
-  out.push_back(std::make_unique<FunctionCase>(
+  auto c = std::make_unique<FunctionCase>(
       CaseInfo{"r2-nutation", "Full equations with nutation (2.11): the precession limit", "Roitenberg (1943)", "§2",
                "(2.11)-(2.13)", CaseKind::asymptotic,
                "the precession solution (3.4)-(3.7) with its (2.12) velocities; truth: (2.11) "
@@ -178,7 +178,12 @@ void register_roitenberg_nutation_cases(CaseList& out) {
             kFullNames, std::move(pr), std::nullopt, [s](double t) { return precession8(s, t); },
             1.0 / mu + base_rate(s.p));
       },
-      nutation_claims));
+      nutation_claims);
+  // The stiff case of the work–precision study: started on the slow manifold the solution holds
+  // no nutation, so a stiff solver may step over the fast mode; the case's reference is an
+  // approximation, so the truth is expm's.
+  c->with_work_precision(WorkPrecisionSetup{{{"slow_start", 1.0}}, true});
+  out.push_back(std::move(c));
 }
 
 }  // namespace gyro

@@ -165,8 +165,8 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
       const State4 x0 = schuler_state(p, m(0.0));
       const Problem<4> pr = make_problem(p, m, x0, times);
       for (double t : times) scale = std::max(scale, std::abs(schuler_state(p, m(t))[GAMMA]));
-      for (const auto& info : solver_list()) {
-        if (info.kind != SolverKind::adaptive) continue;
+      for (const std::string& id : adaptive_panel()) {
+        const SolverInfo& info = *find_solver(id);
         SolverOptions o;
         o.rtol = 1e-10;
         o.atol = 1e-10 * scale;

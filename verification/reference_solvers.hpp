@@ -7,6 +7,9 @@
 //           error stays below 1e-12 relative on these models (verify's adaptive rule at rtol
 //           1e-10, scaled); for nonlinear models and general inputs.
 //   smooth  dopri5: the second, independent method of a claim that compares two.
+//   stiff   rosenbrock4: the stiff method a claim about stiffness sets beside the explicit ones.
+// A claim that runs "every adaptive solver" runs adaptive_panel(): the built-in adaptive solvers
+// (CVODE's when built), never the registry as a whole.
 // The invariant claim of Merkin's gyroframe runs a panel of methods of different families
 // (explicit pairs of orders 5, 5 and 8, extrapolation, and classic RK4 at a fixed step);
 // invariant_panel() names it.
@@ -19,7 +22,7 @@
 
 namespace gyro {
 
-enum class ReferenceKind { exact, tight, smooth };
+enum class ReferenceKind { exact, tight, smooth, stiff };
 
 // The id behind a kind of reference (throws std::logic_error if that solver is not registered).
 const std::string& reference_solver(ReferenceKind kind);
@@ -31,5 +34,7 @@ SolveResult<N> solve_reference(ReferenceKind kind, const Problem<N>& problem, co
 
 // The panel of the gyroframe's invariant claim, each with the options the claim gives it.
 const std::vector<std::string>& invariant_panel();
+// The built-in adaptive solvers, in the registry's order (cvode_adams and cvode_bdf when built).
+const std::vector<std::string>& adaptive_panel();
 
 }  // namespace gyro

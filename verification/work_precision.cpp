@@ -13,19 +13,14 @@ std::vector<WorkCase> work_cases() {
   // Ten output intervals, as verify's tolerance ladder: a solver without dense output must land
   // on every output time, and on the cases' own grids (240–600 intervals) its steps would be
   // set by the grid, not by rtol.
-  const ParamMap sparse = {{"n_out", 10.0}};
   std::vector<WorkCase> out;
   for (const auto& c : case_list()) {
-    const auto info = c->info();
-    if (info.kind != CaseKind::asymptotic) {
-      if (build_case(*c)->has_reference()) out.push_back({info.id, false, sparse});
-    } else if (info.id == "r2-nutation") {
-      // Stiff: started on the slow manifold the solution holds no nutation, so a stiff solver
-      // may step over the fast mode; the case's reference is an approximation, hence expm.
-      ParamMap p = sparse;
-      p["slow_start"] = 1.0;
-      out.push_back({info.id, true, p});
-    }
+    const std::optional<WorkPrecisionSetup> w = c->work_precision();
+    if (!w) continue;
+    ParamMap p = w->params;
+    p["n_out"] = 10.0;
+    // A case whose own reference is the truth must have one (a case file's is expm's solve).
+    if (w->truth_by_expm || build_case(*c)->has_reference()) out.push_back({c->info().id, w->truth_by_expm, p});
   }
   return out;
 }

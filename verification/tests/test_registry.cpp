@@ -3,6 +3,7 @@
 // explicit midpoint rule (order 2) on walk_timeline's pieces — a method the suite does not have,
 // written against the public problem type only (ode/problem.hpp, solvers/solvers.hpp,
 // solvers/timeline.hpp).  Also: the registry's refusals (bad id, duplicate, missing dimension).
+#include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/solvers/timeline.hpp"
 #include "gyrobench/verification/case.hpp"
@@ -238,4 +239,22 @@ TEST(Registry, ToleranceBlindSolverFailsTheToleranceRule) {
     }
     EXPECT_GE(failed, 1) << id << " failed the tolerance rule on no case";
   }
+}
+
+// Registering a solver changes no claim of the papers: the claims run the reference solvers
+// and panels of reference_solvers.hpp, never the registry as a whole.  (A claim that ran every
+// adaptive solver of the registry turned r6-schuler's invariant along smooth manoeuvres into a
+// finding as soon as a wrong solver was registered.)
+TEST(Registry, RegisteringASolverChangesNoClaim) {
+  auto audit = [] {
+    std::string all;
+    for (const auto& c : case_list()) all += verify_document_json(verify_claims(*c));
+    return all;
+  };
+  const std::string before = audit();
+  register_solver(make_solver(blind_info("test_blind_audit"), solve_blind<2, 400>, solve_blind<4, 400>,
+                              solve_blind<6, 400>, solve_blind<8, 400>));
+  const std::string after = audit();
+  EXPECT_EQ(before.size(), after.size());
+  EXPECT_TRUE(before == after) << "a registered solver changed the papers' audit";
 }

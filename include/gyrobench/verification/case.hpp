@@ -166,6 +166,13 @@ struct ClaimResult {
 // Series, Figure and Table (what a case contributes to the report) are the results schema's
 // (results/records.hpp).
 
+// A case in the work–precision study: the parameters it runs at beyond its defaults, and whether
+// its errors are measured against the exact propagator's solution instead of its own reference.
+struct WorkPrecisionSetup {
+  ParamMap params;
+  bool truth_by_expm = false;
+};
+
 class Case {
  public:
   virtual ~Case() = default;
@@ -181,6 +188,13 @@ class Case {
   // A solver that computes the reference itself (a case file's expm): verify does not judge it
   // against itself.  Empty for the built-in cases, whose references are closed forms.
   virtual std::string reference_solver() const { return {}; }
+  // How the work–precision study runs the case, or none when it is not one of its cases.  By
+  // default a case that is not asymptotic is one, at its defaults and judged by its reference (an
+  // asymptotic case's reference is an approximation, not a truth).
+  virtual std::optional<WorkPrecisionSetup> work_precision() const {
+    if (info().kind == CaseKind::asymptotic) return std::nullopt;
+    return WorkPrecisionSetup{};
+  }
 };
 
 // Merges overrides into the defaults; throws CaseInputError for an unknown name or a value

@@ -220,8 +220,19 @@ class FunctionCase : public Case {
     return figures_ ? figures_(v) : std::vector<Figure>{};
   }
   std::vector<Table> tables(const ParamMap& v) const override { return tables_ ? tables_(v) : std::vector<Table>{}; }
+  std::optional<WorkPrecisionSetup> work_precision() const override {
+    return work_precision_set_ ? work_precision_ : Case::work_precision();
+  }
+  // The case's own place in the work–precision study (none: not one of its cases).
+  FunctionCase& with_work_precision(std::optional<WorkPrecisionSetup> w) {
+    work_precision_ = std::move(w);
+    work_precision_set_ = true;
+    return *this;
+  }
 
  private:
+  std::optional<WorkPrecisionSetup> work_precision_;
+  bool work_precision_set_ = false;
   CaseInfo info_;
   std::vector<ParamSpec> params_;
   Builder build_;
