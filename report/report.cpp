@@ -193,13 +193,14 @@ void add_csv(Report& out, const std::vector<CaseSection>& sections) {
     }
     const std::string& id = s.info->id;
     for (const ClaimRecord* cl : s.claims) {
-      c.rows.push_back({id, cl->claim, std::string(verdict_name(cl->verdict)), cl->status, cl->source,
-                        opt(claim_expected(*cl)), opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
+      c.rows.push_back({id, cl->claim, std::string(verdict_name(cl->verdict)),
+                        std::string(claim_status_name(cl->status)), cl->source, opt(claim_expected(*cl)),
+                        opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
       for (const auto& p : cl->ladder)
         l.rows.push_back({id, cl->claim, "claim", e6(p.parameter), e6(p.rel_error), "0"});
       if (!cl->source.empty())
         au.rows.push_back({s.info->paper, cl->source, id, cl->claim, cl->statement, cl->printed, cl->computed,
-                           opt(cl->rel_diff), cl->status, cl->detail});
+                           opt(cl->rel_diff), std::string(claim_status_name(cl->status)), cl->detail});
     }
   }
   for (const auto& s : sections)
@@ -229,7 +230,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     for (const VerifyRow* row : s.rows) ++verdicts[std::string(verdict_name(row->verdict))];
     for (const ClaimRecord* c : s.claims) {
       ++verdicts[std::string(verdict_name(c->verdict))];
-      if (!c->source.empty()) ++statuses[c->status];
+      if (!c->source.empty()) ++statuses[std::string(claim_status_name(c->status))];
     }
   }
 
@@ -272,8 +273,9 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     std::vector<std::vector<std::string>> rows;
     for (const auto& s : sections)
       for (const ClaimRecord* c : s.claims)
-        if (!c->source.empty() && (c->status == "erratum" || c->status == "deviates"))
-          rows.push_back({c->source, c->statement, c->printed, c->computed, c->status, c->detail});
+        if (!c->source.empty() && (c->status == ClaimStatus::erratum || c->status == ClaimStatus::deviates))
+          rows.push_back(
+              {c->source, c->statement, c->printed, c->computed, std::string(claim_status_name(c->status)), c->detail});
     d.table({"source", "statement", "printed", "gyrobench", "status", "numbers"}, rows);
   }
   d.h(2, "The papers' statements not measured");
@@ -283,7 +285,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     std::vector<std::vector<std::string>> rows;
     for (const auto& s : sections)
       for (const ClaimRecord* c : s.claims)
-        if (c->status == "not measured") rows.push_back({c->source, s.info->id, c->statement, c->detail});
+        if (c->status == ClaimStatus::not_measured) rows.push_back({c->source, s.info->id, c->statement, c->detail});
     d.table({"source", "case", "statement", "why not"}, rows);
   }
   d.h(2, "The papers audited");
@@ -296,7 +298,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
       for (const ClaimRecord* c : s.claims)
         if (!c->source.empty())
           rows.push_back({c->source, s.info->id, c->statement, c->printed, c->computed,
-                          c->rel_diff ? sci(*c->rel_diff) : "", c->status});
+                          c->rel_diff ? sci(*c->rel_diff) : "", std::string(claim_status_name(c->status))});
     d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
   }
   d.h(2, "Cases");
@@ -336,7 +338,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
               solver_rows);
     for (const ClaimRecord* c : s.claims) {
       const auto e = claim_expected(*c), o = claim_observed(*c);
-      claim_rows.push_back({c->claim, std::string(verdict_name(c->verdict)), c->status,
+      claim_rows.push_back({c->claim, std::string(verdict_name(c->verdict)), std::string(claim_status_name(c->status)),
                             e ? fmt::format("{:.4g}", *e) : "", o ? fmt::format("{:.4g}", *o) : "", c->statement,
                             c->detail});
     }

@@ -194,6 +194,31 @@ std::string_view verdict_id(Verdict v) {
   return "?";
 }
 
+std::string_view claim_status_name(ClaimStatus s) {
+  switch (s) {
+    case ClaimStatus::none:
+      return "";
+    case ClaimStatus::confirmed:
+      return "confirmed";
+    case ClaimStatus::approximation:
+      return "approximation";
+    case ClaimStatus::deviates:
+      return "deviates";
+    case ClaimStatus::erratum:
+      return "erratum";
+    case ClaimStatus::not_measured:
+      return "not measured";
+  }
+  return "";
+}
+
+ClaimStatus parse_claim_status(std::string_view name) {
+  for (ClaimStatus s : {ClaimStatus::none, ClaimStatus::confirmed, ClaimStatus::approximation, ClaimStatus::deviates,
+                        ClaimStatus::erratum, ClaimStatus::not_measured})
+    if (name == claim_status_name(s)) return s;
+  throw ResultsError("unknown claim status '" + std::string(name) + "'");
+}
+
 Verdict parse_verdict(std::string_view id) {
   for (Verdict v : {Verdict::pass, Verdict::fail, Verdict::not_applicable, Verdict::finding})
     if (verdict_id(v) == id) return v;
@@ -348,7 +373,7 @@ void to_json(json& j, const ClaimRecord& c) {
   put(o, "expected_value", c.expected_value);
   put(o, "computed_value", c.computed_value);
   put(o, "bound", c.bound);
-  put(o, "status", c.status);
+  put(o, "status", std::string(claim_status_name(c.status)));
   put(o, "detail", c.detail);
   if (!c.ladder.empty()) {
     o["ladder_parameter"] = c.ladder_parameter;
@@ -377,7 +402,9 @@ void from_json(const json& j, ClaimRecord& c) {
   get(j, "expected_value", c.expected_value);
   get(j, "computed_value", c.computed_value);
   get(j, "bound", c.bound);
-  get(j, "status", c.status);
+  std::string status;
+  get(j, "status", status);
+  c.status = parse_claim_status(status);
   get(j, "detail", c.detail);
   get(j, "ladder_parameter", c.ladder_parameter);
   if (j.contains("ladder")) require_array(j, "ladder", c.ladder);

@@ -58,7 +58,7 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
                                   (peak ? ", the maximum" : ", NOT the maximum"));
   if (!peak) {
     c.holds = false;
-    c.status = "deviates";
+    c.status = ClaimStatus::deviates;
   }
   out.push_back(c);
   // (8.15): W_m(∞) / W(t1) at |Δv| = 2 v_m is 1/(1 − D); W_m(∞) from the worst-case manoeuvre.
@@ -102,7 +102,7 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
     c.observed = dev / size;
     c.bound = 1e-12;
     c.holds = false;
-    c.status = dev / size <= 1e-12 ? "erratum" : "deviates";
+    c.status = dev / size <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
     c.detail = fmt::format(
         "with exp(-s t/2) the kernel is matched to {:.1e} of its size; the printed exp(+s t/2) is e^(s t) = {:.3g} "
         "times too large after two free periods",
@@ -143,7 +143,7 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
     c.computed = fmt::format("(8.10) to {:.1e}; second quadrant at {} of {} points", formula, second, points);
     if (second != points) {
       c.holds = false;
-      c.status = "deviates";
+      c.status = ClaimStatus::deviates;
     }
     out.push_back(c);
   }
@@ -156,7 +156,7 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
         check_claim("8.13-reference", src("(8.12)-(8.13)"), "(8.13) follows from (8.12) with A cos lambda from (7.37)",
                     "A cos lambda of (7.20), (7.23) against (7.36)", "A cos lambda from (7.37)", d, 1e-12, "");
     c.holds = false;
-    c.status = d <= 1e-12 ? "erratum" : "deviates";
+    c.status = d <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
     c.computed = "A cos lambda from (7.36)";
     c.detail = fmt::format("A cos lambda = (7.36) to {:.1e}; (7.37) is W_m(inf) = 2B v_m/sqrt(gR): read (7.36)", d);
     out.push_back(c);
@@ -314,7 +314,7 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
   c.expected = 1.0;
   c.observed = best;
   c.holds = best <= 1 + 1e-12;
-  c.status = c.holds ? "confirmed" : "deviates";
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.computed = fmt::format("largest |W| / W_m(inf) = {:.6f}", best) + " (" + best_kind + ")" +
                fmt::format("; the optimiser reached {:.6f}", opt_best);
   c.detail = c.computed;

@@ -223,7 +223,7 @@ std::vector<ClaimResult> deflection_claims(const ParamMap&) {
       fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg", best / constants::arcmin,
                   at / deg, deflection_16(E, 45 * deg) / constants::arcmin));
   c.holds = best / constants::arcmin < 6.0 && best / constants::arcmin > 5.5;  // "almost 6'": below 6', above 5.5'
-  c.status = c.holds ? "confirmed" : "deviates";
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   out.push_back(c);
   // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
   // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
@@ -306,7 +306,7 @@ std::vector<ClaimResult> force_claims(const ParamMap& v) {
                                fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
                                    fmt::format(" at v_N = {:.3g} m/s", v.at("vN")));
   c.holds = lo >= 1.5 && hi < 2.5;  // "≈ 2": one significant figure
-  c.status = c.holds ? "confirmed" : "deviates";
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   return {c};
 }
 

@@ -131,7 +131,7 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
   c.observed = worst;
   c.holds = worst_ratio <= 1;
   c.computed += fmt::format("largest drift / (1e-8 / min|cos eps|) = {:.2f}", worst_ratio);
-  c.status = c.holds ? "confirmed" : "deviates";
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.detail =
       c.computed +
       (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);

@@ -50,7 +50,7 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
   // Both are the same first-order quantity (R1 U²/2g) sin 2φ; they differ by O(U² R1/g) = 3e-3
   // relative: a bound of 1e-2.
   c.holds = worst <= 1e-2;
-  c.status = c.holds ? "confirmed" : "deviates";
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.detail = c.computed + "; tilt vs exact nu: " + rows;
   out.push_back(c);
   {

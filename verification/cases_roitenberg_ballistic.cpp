@@ -105,7 +105,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
         c.observed = Wlim / Wm;
         c.rel_diff = Wlim / Wm - 1;
         c.holds = std::abs(Wlim / Wm - 1) <= 1e-9;
-        c.status = c.holds ? "confirmed" : "deviates";
+        c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
         c.detail = fmt::format("at s = {:.3g} nu, kr = {:.3g} nu^2: ", sn, x) + c.computed +
                    ": (7.38) counts a reversal at a negative sigma_1 (in the future), so it is not attained by (7.28)";
         out.push_back(c);
@@ -140,7 +140,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     // The exact partial sums are a geometric series: expm must reproduce them to rounding
     // (1e-12); the limit is reached to 1e-9 as the issue asks.
     c.holds = monotone && worst_partial <= 1e-12 && worst_limit <= 1e-9;
-    c.status = c.holds ? "confirmed" : "deviates";
+    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     c.detail = std::string(monotone ? "monotone; " : "NOT monotone; ") + per + c.computed;
     out.push_back(c);
   }
@@ -184,7 +184,7 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     c.expected = 0;
     c.observed = a.flagged;
     c.holds = a.flagged == 0;
-    c.status = c.holds ? "confirmed" : "deviates";
+    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     // Which s the printed q/ν column used: least squares of q² = kr − s²/4 over the rows.
     double num = 0;
     for (const auto& row : kTable1) {

@@ -197,7 +197,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.source = "Roitenberg (1943) (6.13)";
     c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
     c.computed = fmt::format("max |w| = {:.1e} rad at rtol 1e-10", worst);
-    c.status = c.holds ? "confirmed" : "deviates";
+    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     c.solver_failures = std::move(failures);
     if (!c.solver_failures.empty())
       c.detail += fmt::format("; {} solves failed (not counted)", c.solver_failures.size());
@@ -224,7 +224,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     c.computed = fmt::format("30 knots = {:.2f} m/s; {:.2e} g", knots_ms, acc_knots) +
                  fmt::format(" ({:.2f}')", acc_knots / constants::arcmin);
     c.rel_diff = (acc_printed - 1e-4) / 1e-4;
-    c.status = "erratum";
+    c.status = ClaimStatus::erratum;
     out.push_back(c);
   }
   {

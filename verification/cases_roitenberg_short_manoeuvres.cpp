@@ -250,7 +250,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
     buf = fmt::format("{:.3f} times that", *c.observed);
     c.computed = buf;
     c.rel_diff = *c.observed - 1;
-    c.status = c.holds ? "confirmed" : "deviates";
+    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     out.push_back(c);
   }
   // (5.30): back on the same course (ωt = 2π) the exact state is O(ε)·scale (phases 2πε).

@@ -109,7 +109,7 @@ inline ClaimResult ladder_claim(std::string name, std::string statement, std::st
     c.detail = fmt::format("{}: error at the rounding floor on most rungs, no order measurable; {:.2e} at {} = {:.3g}",
                            c.quantity, finest_e, param_name, finest_x);
   }
-  c.status = c.holds ? "approximation" : "deviates";
+  c.status = c.holds ? ClaimStatus::approximation : ClaimStatus::deviates;
   c.printed = fmt::format("approximation, error O(({})^{:.0f})", param_name, expected);
   c.computed = c.observed ? fmt::format("order {:.2f}; error {:.2e} of {} at {} = {:.3g}", *c.observed, finest_e,
                                         c.quantity, param_name, finest_x)
@@ -136,7 +136,7 @@ inline ClaimResult number_claim(std::string name, std::string source, std::strin
   c.printed = buf;
   buf = fmt::format("{:.6g}{}", computed, unit);
   c.computed = buf;
-  c.status = c.holds ? "confirmed" : "deviates";
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.detail = detail.empty() ? "printed " + c.printed + ", computed " + c.computed : std::move(detail);
   return c;
 }
@@ -162,7 +162,7 @@ inline ClaimResult check_claim(std::string name, std::string source, std::string
   c.observed = measured;
   c.bound = bound;
   c.holds = measured <= bound;
-  c.status = c.holds ? "confirmed" : "deviates";
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   std::string buf;
   buf = fmt::format("measured {:.2e} (bound {:.0e})", measured, bound);
   c.detail = buf;

@@ -140,7 +140,7 @@ std::vector<ClaimResult> claims_acceleration(const ParamMap& v) {
     c.computed = "beta = gamma = 0";
     c.observed = std::abs(b0[0]) + std::abs(b0[1]);
     c.holds = false;
-    c.status = "erratum";
+    c.status = ClaimStatus::erratum;
     c.detail = "(5.2) has beta, gamma only; (5.5) at t = 0 gives beta = gamma = 0: read beta = gamma = 0";
     out.push_back(c);
   }
@@ -196,7 +196,7 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     // Judged under the paper's premise: with every coefficient positive the factor 4 s^2 > 0 can
     // be dropped, and (5.18) is the condition.  Outside it (s = 0) the expression vanishes.
     c.holds = premise && same_sign && hur <= 1e-12;
-    c.status = c.holds ? "confirmed" : "deviates";
+    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     c.detail = fmt::format(
         "under the paper's premise (every coefficient of (5.15) positive: s > 0, all 50 sets {}), (5.17) = 4 s^2 "
         "kr(4 omega^2 + s^2) to {:.1e} and has the printed condition's sign on every set; the factor 4 s^2 is "

@@ -160,7 +160,7 @@ inline ClaimResult erratum_claim(std::string name, std::string source, std::stri
   // form satisfies it to the difference formula's accuracy.
   const bool misprint = residual_printed > 1e-3 && residual_fixed < 1e-8;
   c.holds = !misprint;
-  c.status = misprint ? "erratum" : "confirmed";
+  c.status = misprint ? ClaimStatus::erratum : ClaimStatus::confirmed;
   std::string buf;
   buf = fmt::format("residual of (2.12): as printed {:.2e}, corrected {:.2e}; corrected: ", residual_printed,
                     residual_fixed);

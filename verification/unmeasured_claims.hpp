@@ -9,7 +9,7 @@
 namespace gyro {
 
 // A claim's status when it is listed with its reason instead of measured.
-inline constexpr const char* kNotMeasured = "not measured";
+inline constexpr ClaimStatus kNotMeasured = ClaimStatus::not_measured;
 
 // The case's unmeasured statements, as claims of status kNotMeasured (reason in `detail`).
 std::vector<ClaimResult> unmeasured_claims(const std::string& case_id);

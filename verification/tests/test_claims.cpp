@@ -41,7 +41,7 @@ TEST(Claims, JudgingRuleNeedsOrderAndSmallError) {
   };
   const ClaimResult same = claim([](double) { return 1.0; });
   EXPECT_FALSE(same.holds) << same.detail;
-  EXPECT_EQ(same.status, "deviates");
+  EXPECT_EQ(same.status, gyro::ClaimStatus::deviates);
   ASSERT_TRUE(same.observed);
   EXPECT_NEAR(*same.observed, 0.0, 1e-12);
   const ClaimResult big = claim([](double x) { return 1000 * x * x; });
@@ -187,19 +187,19 @@ TEST(Claims, ErrataAreConfirmedByTheModel) {
   for (const auto& [id, name] : errata) {
     auto m = claims_of(id);
     ASSERT_TRUE(m.count(name)) << id << " " << name;
-    EXPECT_EQ(m[name].status, "erratum") << id << " " << name << ": " << m[name].detail;
+    EXPECT_EQ(m[name].status, gyro::ClaimStatus::erratum) << id << " " << name << ": " << m[name].detail;
   }
   // Formulas printed right: confirmed.
-  EXPECT_EQ(claims_of("r5-acceleration")["formula-5.5"].status, "confirmed");
-  EXPECT_EQ(claims_of("r5-circulation")["formula-5.20"].status, "confirmed");
-  EXPECT_EQ(claims_of("r5-circulation")["characteristic-polynomial"].status, "confirmed");
+  EXPECT_EQ(claims_of("r5-acceleration")["formula-5.5"].status, gyro::ClaimStatus::confirmed);
+  EXPECT_EQ(claims_of("r5-circulation")["formula-5.20"].status, gyro::ClaimStatus::confirmed);
+  EXPECT_EQ(claims_of("r5-circulation")["characteristic-polynomial"].status, gyro::ClaimStatus::confirmed);
   // (5.18) under the paper's premise (every coefficient of (5.15) positive, s > 0): confirmed;
   // its detail keeps the s = 0 case, outside the premise, where (5.17) is 0.
   const ClaimResult h = claims_of("r5-circulation")["hurwitz"];
-  EXPECT_EQ(h.status, "confirmed") << h.detail;
+  EXPECT_EQ(h.status, gyro::ClaimStatus::confirmed) << h.detail;
   EXPECT_NE(h.detail.find("premise"), std::string::npos);
   EXPECT_NE(h.detail.find("at s = 0, (5.17) is 0 (exactly"), std::string::npos) << h.detail;
-  EXPECT_EQ(claims_of("r6-schuler")["schuler-period"].status, "confirmed");
+  EXPECT_EQ(claims_of("r6-schuler")["schuler-period"].status, gyro::ClaimStatus::confirmed);
 }
 
 // Every claim with a source carries what the audit table needs.
@@ -209,9 +209,9 @@ TEST(Claims, AuditFieldsPresent) {
       if (cl.source.empty()) continue;  // a measurement of ours, not a printed statement
       EXPECT_FALSE(cl.printed.empty()) << c->info().id << " " << cl.name;
       EXPECT_FALSE(cl.computed.empty()) << c->info().id << " " << cl.name;
-      EXPECT_TRUE(cl.status == "confirmed" || cl.status == "deviates" || cl.status == "erratum" ||
-                  cl.status == "approximation")
-          << c->info().id << " " << cl.name << ": " << cl.status;
+      EXPECT_TRUE(cl.status == gyro::ClaimStatus::confirmed || cl.status == gyro::ClaimStatus::deviates ||
+                  cl.status == gyro::ClaimStatus::erratum || cl.status == gyro::ClaimStatus::approximation)
+          << c->info().id << " " << cl.name << ": " << gyro::claim_status_name(cl.status);
     }
 }
 
@@ -321,9 +321,9 @@ TEST(Claims, Gyroframe) {
 TEST(Claims, PapersRoundTwo) {
   auto r7 = claims_of("r7-worst-case");
   // (8.1) prints exp(+st/2): the impulse response is matched by exp(-st/2) to rounding.
-  EXPECT_EQ(r7["8.1-exponent"].status, "erratum") << r7["8.1-exponent"].detail;
+  EXPECT_EQ(r7["8.1-exponent"].status, gyro::ClaimStatus::erratum) << r7["8.1-exponent"].detail;
   EXPECT_LE(*r7["8.1-exponent"].observed, 1e-12);
-  EXPECT_EQ(r7["8.13-reference"].status, "erratum");
+  EXPECT_EQ(r7["8.13-reference"].status, gyro::ClaimStatus::erratum);
   for (const char* n : {"8.10-second-quadrant", "accumulation-grows", "e-pi", "bulgakov-tau"})
     EXPECT_TRUE(r7[n].holds) << n << ": " << r7[n].detail;
   EXPECT_LE(*r7["8.10-second-quadrant"].observed, 1e-12);
@@ -345,7 +345,7 @@ TEST(Claims, UnmeasuredStatementsCarryTheirReasons) {
   for (const auto& c : case_list()) {
     const VerifyDocument doc = verify_claims(*c);
     for (const auto& r : doc.claims) {
-      if (r.status != "not measured") continue;
+      if (r.status != gyro::ClaimStatus::not_measured) continue;
       ++total;
       EXPECT_EQ(r.verdict, Verdict::not_applicable) << r.case_id << " " << r.claim;
       EXPECT_GT(r.detail.size(), 40u) << r.case_id << " " << r.claim;

@@ -59,7 +59,7 @@ gyro::ClaimRecord a_claim(const std::string& case_id, const std::string& id, con
   c.printed = "23.14";
   c.computed = "23.1407";
   c.rel_diff = 3e-5;
-  c.status = status;
+  c.status = gyro::parse_claim_status(status);
   c.verdict = status == "confirmed" ? gyro::Verdict::pass : gyro::Verdict::finding;
   c.detail = "numbers of " + id;
   return c;

@@ -59,7 +59,7 @@ VerifyDocument sample() {
   c.claim = "B1-order";
   c.source = "Roitenberg (1943) (9.4)";
   c.statement = "B1 = ...";
-  c.status = "approximation";
+  c.status = gyro::ClaimStatus::approximation;
   c.verdict = Verdict::finding;
   c.expected_order = 1;
   c.observed_order = 0.93;
@@ -210,7 +210,7 @@ TEST(ResultsSchema, VerifyJsonIsTheSchema) {
     EXPECT_FALSE(c.claim.empty());
     // A claim holds (pass) or is a finding; a statement listed with its reason instead of
     // measured (status "not measured") is not applicable.
-    if (c.status == "not measured")
+    if (c.status == ClaimStatus::not_measured)
       EXPECT_EQ(c.verdict, Verdict::not_applicable) << c.claim;
     else
       EXPECT_TRUE(c.verdict == Verdict::pass || c.verdict == Verdict::finding) << c.claim;

@@ -92,8 +92,9 @@ void from_json(const nlohmann::ordered_json& j, BatteryDocument& d);
 // nlohmann's exception message without its tag ("[json.exception.parse_error.101] ").
 std::string untagged(const std::exception& e);
 
-Verdict parse_verdict(std::string_view id);       // throws ResultsError for an unknown id
-BoundKind parse_bound_kind(std::string_view id);  // likewise
+Verdict parse_verdict(std::string_view id);             // throws ResultsError for an unknown id
+ClaimStatus parse_claim_status(std::string_view name);  // likewise ("" is none)
+BoundKind parse_bound_kind(std::string_view id);        // likewise
 
 // The document as text (indented, one trailing newline).
 std::string verify_document_json(const VerifyDocument& d);

@@ -22,6 +22,18 @@ enum class Verdict { pass, fail, not_applicable, finding };
 std::string_view verdict_name(Verdict v);  // as printed: "pass", "FAIL", "not applicable", "finding"
 std::string_view verdict_id(Verdict v);    // as stored: "pass", "fail", "not_applicable", "finding"
 
+// What a printed statement of a paper is found to be, in the papers' audit.
+enum class ClaimStatus {
+  none,           // not a statement of the audit (a claim with no source)
+  confirmed,      // holds as printed (within its rounding)
+  approximation,  // an asymptotic formula, with its measured error and order
+  deviates,       // the printed value or approximation does not hold as printed
+  erratum,        // a misprint or a wrong formula (the detail gives the corrected form)
+  not_measured    // not measured yet (the detail gives the reason)
+};
+// As stored and printed: "", "confirmed", "approximation", "deviates", "erratum", "not measured".
+std::string_view claim_status_name(ClaimStatus s);
+
 // Error norms of a numerical trajectory against its reference on the output grid.
 struct ErrorMetrics {
   double scale = 0;                                // max |reference| over grid and components (relative errors use it)
@@ -147,8 +159,8 @@ struct ClaimRecord {
   std::optional<double> scale, order_tolerance;
   // Otherwise the value compared with the printed one (or the residual of a check).
   std::optional<double> expected_value, computed_value;
-  std::optional<double> bound;      // the judging bound where the claim states one
-  std::string status;               // "confirmed", "approximation", "deviates", "erratum"
+  std::optional<double> bound;  // the judging bound where the claim states one
+  ClaimStatus status = ClaimStatus::none;
   Verdict verdict = Verdict::pass;  // pass: the claim holds as measured; finding: it does not
   std::string detail;
 };

@@ -149,14 +149,13 @@ struct ClaimResult {
   bool holds = false;           // false: a finding
   std::string detail;           // the numbers in words
   // For the papers' audit: where the claim is printed, what is printed, what gyrobench
-  // computes, and the verdict.  Status: "confirmed", "deviates" (beyond the printed
-  // rounding), "erratum" (misprint or wrong formula; `detail` gives the corrected form) or
-  // "approximation" (an asymptotic formula, with its measured error and order).
+  // computes, and the verdict; the status says what the statement is found to be (ClaimStatus,
+  // results/records.hpp).
   std::string source;  // "Roitenberg (1943) (4.4)"
   std::string printed;
   std::string computed;
   std::optional<double> rel_diff;
-  std::string status;
+  ClaimStatus status = ClaimStatus::none;
   // Solvers of the registry the claim ran and that failed: (id, message).  Left out of the
   // claim's numbers and reported by verify as failed rows of those solvers (a solver's failure
   // is its own, never the paper's finding nor an aborted audit).
