@@ -38,6 +38,14 @@ void judged(VerifyRow& r, const char* measure, double value, BoundKind kind, dou
   r.unit = "1";
 }
 
+void set_pair_slopes(std::vector<LadderPoint>& ladder) {
+  for (std::size_t i = 1; i < ladder.size(); ++i) {
+    const LadderPoint &a = ladder[i - 1], &b = ladder[i];
+    if (a.used && b.used)
+      ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
+  }
+}
+
 VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* check) {
   VerifyRow r;
   r.case_id = case_id;
@@ -314,11 +322,7 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
         ys.push_back(p.rel_error);
       }
     }
-    for (std::size_t i = 1; i < t.ladder.size(); ++i) {
-      const LadderPoint &a = t.ladder[i - 1], &b = t.ladder[i];
-      if (a.used && b.used)
-        t.ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
-    }
+    detail::set_pair_slopes(t.ladder);
     if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) judge_tolerance(t, xs, ys, monotone, floor);
     rows.push_back(t);
 

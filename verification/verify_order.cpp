@@ -134,11 +134,7 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
       xs.push_back(p.parameter);
       ys.push_back(p.rel_error);
     }
-  for (std::size_t i = 1; i < r.ladder.size(); ++i) {
-    const LadderPoint &a = r.ladder[i - 1], &b = r.ladder[i];
-    if (a.used && b.used)
-      r.ladder[i].pair_slope = std::log(a.rel_error / b.rel_error) / std::log(a.parameter / b.parameter);
-  }
+  set_pair_slopes(r.ladder);
   const double worst = std::max_element(r.ladder.begin(), r.ladder.end(), [](const auto& x, const auto& y) {
                          return x.rel_error < y.rel_error;
                        })->rel_error;

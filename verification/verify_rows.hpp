@@ -22,6 +22,10 @@ VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* 
 bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
              Counters& c, const std::vector<double>* times = nullptr, bool history = false, long min_steps = 1);
 
+// The evidence of a ladder: on each rung used whose rung before is used too, the log-log slope
+// between them (an observed order per halving of dt, a tolerance slope per rtol step).
+void set_pair_slopes(std::vector<LadderPoint>& ladder);
+
 // The order rule of a fixed-step solver (verify_order.cpp).
 VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const SolverInfo& s);
 
