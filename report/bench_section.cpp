@@ -55,7 +55,8 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
   for (const auto& [k, v] : b.context)
     if (k == "date" || k == "host_name" || k == "num_cpus" || k == "library_build_type" || k.rfind("gyro_", 0) == 0)
       ctx += k + " = " + v + "; ";
-  d.p("From Google Benchmark (benchmarks/work_precision_bench.cpp, the wp/ benchmarks): every case of the work–precision study "
+  d.p("From Google Benchmark (benchmarks/work_precision_bench.cpp, the wp/ benchmarks): every case of the "
+      "work–precision study "
       "× every solver × every rung of its ladder (adaptive rtol 1e-4..1e-12 with atol = rtol × state scale; fixed step "
       "the order-check dt ladder; expm one rung), timed per solve. Time = median CPU time over " +
       std::to_string(reps) + " repetition(s) (largest coefficient of variation " +
