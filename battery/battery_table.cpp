@@ -86,8 +86,11 @@ BatteryDocument run_battery(int threads) {
     std::size_t case_index;
   };
   std::vector<Job> jobs;
-  std::vector<std::string> solvers = honest_ids();
-  for (const auto& f : flaws())
+  // Built once: each list constructs every integrator of its kind.
+  const std::vector<std::string> honest = honest_ids();
+  const std::vector<Flaw> fs = flaws();
+  std::vector<std::string> solvers = honest;
+  for (const auto& f : fs)
     if (std::find(solvers.begin(), solvers.end(), f.solver) == solvers.end()) solvers.push_back(f.solver);
   for (const auto& s : solvers)
     for (std::size_t k = 0; k < kCases.size(); ++k) jobs.push_back({s, k});
@@ -97,7 +100,6 @@ BatteryDocument run_battery(int threads) {
     got[i] = verify_solver(kCases[jobs[i].case_index], *runs[jobs[i].case_index], *s);
   });
 
-  const std::vector<std::string> honest = honest_ids();
   BatteryDocument doc;
   doc.environment.emplace_back("cases", [] {
     std::string s;
@@ -119,7 +121,6 @@ BatteryDocument run_battery(int threads) {
       if (is_honest) {
         r.expected = "pass";
       } else {
-        const auto fs = flaws();
         const auto f =
             std::find_if(fs.begin(), fs.end(), [&](const Flaw& x) { return x.solver == s->id && x.check == v.check; });
         if (f == fs.end()) continue;  // a wrong integrator's other checks: not what the battery tests

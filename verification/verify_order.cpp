@@ -52,8 +52,7 @@ struct OrderGrid {
   double remainder_share = 0;  // of the span, in the pieces' last (shorter) intervals
 };
 
-OrderGrid order_grid(const CaseRun& run, double D) {
-  const auto ps = pieces(run);
+OrderGrid order_grid(const CaseRun& run, const std::vector<std::pair<double, double>>& ps, double D) {
   const double span = run.times().back() - run.times().front();
   OrderGrid g;
   // A whole number of the coarsest rung, less one part in 1e9: an interval then holds its
@@ -103,8 +102,8 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   const double u = run.reference_uncertainty();
   const double floor = std::max(kRoundoffFloor, 10 * u);
   const std::vector<double> dts = dt_ladder(run);
-  const OrderGrid grid = order_grid(run, dts.front());
   const auto ps = pieces(run);
+  const OrderGrid grid = order_grid(run, ps, dts.front());
   r.rule = fmt::format(
       "observed order = {} +- {:.2f}: the least-squares log-log slope of the error over dt = D/2^k, k = 0..{}, "
       "on outputs at a + i x {:.4g} s in every piece [a, b] of the time line (whole steps of every rung: any honest "
