@@ -12,7 +12,7 @@ option(GYRO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GYRO_TSAN "Build with -fsanitize=thread (the threaded sweeps and the report's signal thread)" OFF)
 option(GYRO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GYRO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
-option(GYRO_FUZZ "Build the libFuzzer targets (clang; verification/fuzz)" OFF)
+option(GYRO_FUZZ "Build the libFuzzer targets (clang; fuzz/)" OFF)
 # SUNDIALS CVODE as a peer solver (cvode_adams, cvode_bdf).  AUTO: used if Debian's
 # libsundials-dev is installed (found by its SUNDIALSConfig.cmake); ON: required; OFF: never.
 set(GYRO_WITH_CVODE AUTO CACHE STRING "Build the SUNDIALS CVODE solvers: AUTO, ON or OFF")
@@ -65,8 +65,7 @@ if(PROJECT_IS_TOP_LEVEL)
 endif()
 include(GNUInstallDirs)
 
-# The layers, one way: ode (the problem type) <- reference (the papers' models and closed forms)
-# and ode <- solvers (the integrators); verification uses all three; the CLI sits on top.
+# ode: the problem type every layer above shares (headers only).
 add_library(gyro_ode INTERFACE)
 # Public headers live under include/gyrobench/<layer>/ and are included as "gyrobench/<layer>/x.hpp",
 # in the build tree and from an install alike; a header private to one layer stays beside its
@@ -88,22 +87,7 @@ if(GYRO_TSAN)
   target_link_options(gyro_ode INTERFACE -fsanitize=thread)
 endif()
 
-add_library(gyro_solvers
-  solvers/solvers.cpp
-  solvers/builtin_solvers.cpp
-  solvers/solve_fixed_step.cpp
-  solvers/solve_runge_kutta.cpp
-  solvers/solve_bulirsch_stoer.cpp
-  solvers/solve_rosenbrock.cpp
-  solvers/solve_expm.cpp)
-# Boost 1.74 uBLAS (used by odeint rosenbrock4) calls std::allocator::construct, removed in C++20.
-target_link_libraries(gyro_solvers PUBLIC gyro_ode Boost::headers)
-set_source_files_properties(solvers/solve_rosenbrock.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
-# odeint steppers copy their (not yet sized) scratch arrays when a controller is built from a
-# temporary stepper; GCC 12 flags that copy although the arrays are written before use.
-target_compile_options(gyro_solvers PRIVATE -Wno-uninitialized
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-
+# Optional dependencies, found here once: SUNDIALS CVODE (solvers/) and MPI (cli/).
 if(NOT GYRO_WITH_CVODE STREQUAL "OFF")
   if(GYRO_WITH_CVODE STREQUAL "ON")
     find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
@@ -111,103 +95,6 @@ if(NOT GYRO_WITH_CVODE STREQUAL "OFF")
     find_package(SUNDIALS 6 QUIET COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
   endif()
 endif()
-if(SUNDIALS_FOUND)
-  message(STATUS "gyrobench: SUNDIALS ${SUNDIALS_VERSION} found, building cvode_adams and cvode_bdf")
-  target_sources(gyro_solvers PRIVATE solvers/solve_cvode.cpp)
-  target_compile_definitions(gyro_solvers PUBLIC GYRO_HAVE_CVODE=1)
-  target_link_libraries(gyro_solvers PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
-    SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
-else()
-  message(STATUS "gyrobench: SUNDIALS CVODE not used (GYRO_WITH_CVODE=${GYRO_WITH_CVODE}); install libsundials-dev for cvode_adams and cvode_bdf")
-endif()
-
-add_library(gyro_reference
-  reference/manoeuvre.cpp
-  reference/vertical_model.cpp
-  reference/roitenberg_closed_forms.cpp
-  reference/roitenberg_asymptotics.cpp
-  reference/full_model.cpp
-  reference/ballistic.cpp
-  reference/worst_case_manoeuvre.cpp
-  reference/roitenberg_table1.cpp
-  reference/geographic_model.cpp
-  reference/ellipsoid.cpp
-  reference/gyroframe.cpp)
-target_link_libraries(gyro_reference PUBLIC gyro_ode PRIVATE Boost::headers)  # Boost.Math: brent_min
-
-# The results schema (records and their JSON): what verification stores and the report reads.
-add_library(gyro_results results/json.cpp results/google_benchmark.cpp)
-# Public: results/json.hpp declares its functions on nlohmann::ordered_json (json_fwd.hpp).
-target_link_libraries(gyro_results PUBLIC gyro_ode nlohmann_json::nlohmann_json)
-
-# The report: stored results in, a report folder out (no solver, no model: results only).
-add_library(gyro_report
-  report/report.cpp
-  report/battery_section.cpp
-  report/bench_section.cpp
-  report/document.cpp
-  report/gnuplot.cpp
-  report/spawn.cpp
-  report/report_files.cpp
-  report/study_report.cpp
-  report/sweep_report.cpp)
-target_link_libraries(gyro_report PUBLIC gyro_results PRIVATE fmt::fmt)
-
-add_library(gyro_verification
-  verification/case.cpp
-  verification/case_registry.cpp
-  verification/case_file.cpp
-  verification/case_file_spec.cpp
-  verification/case_file_input.cpp
-  verification/case_file_track.cpp
-  verification/case_file_random.cpp
-  verification/case_file_gyroframe.cpp
-  verification/case_file_gyroframe_spec.cpp
-  verification/study.cpp
-  verification/monte_carlo.cpp
-  verification/sweep.cpp
-  verification/sweep_folder.cpp
-  verification/design_sweep.cpp
-  verification/cases_roitenberg_exact.cpp
-  verification/claims_roitenberg_exact.cpp
-  verification/cases_roitenberg_asymptotic.cpp
-  verification/cases_roitenberg_schuler.cpp
-  verification/cases_roitenberg_short_manoeuvres.cpp
-  verification/cases_roitenberg_nutation.cpp
-  verification/cases_roitenberg_ballistic.cpp
-  verification/ballistic_claims.cpp
-  verification/cases_roitenberg_short_period.cpp
-  verification/ballistic_case.cpp
-  verification/cases_merkin.cpp
-  verification/merkin_tracks.cpp
-  verification/cases_merkin_gyroframe.cpp
-  verification/cases_merkin_ishlinsky.cpp
-  verification/metrics.cpp
-  verification/verify.cpp
-  verification/verify_order.cpp
-  verification/unmeasured_claims.cpp
-  verification/verify_run.cpp
-  verification/work_precision.cpp
-  verification/reference_solvers.cpp)
-target_link_libraries(gyro_verification PUBLIC gyro_results gyro_reference gyro_solvers fmt::fmt
-                      PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)  # fmt: problem_case.hpp formats its messages
-
-# The command line as a library (every command but main), so that tests and fuzz targets link
-# its parsers and readers.
-add_library(gyro_cli
-  cli/run.cpp
-  cli/args.cpp
-  cli/cmd_list.cpp
-  cli/cmd_run.cpp
-  cli/cmd_verify.cpp
-  cli/cmd_report.cpp
-  cli/cmd_ballistic.cpp
-  cli/cmd_sweep.cpp
-  cli/sweep_comm.cpp
-  cli/cmd_study.cpp
-  cli/environment.cpp
-  cli/output.cpp)
-target_link_libraries(gyro_cli PUBLIC gyro_verification gyro_report Threads::Threads PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 if(NOT GYRO_WITH_MPI STREQUAL "OFF")
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; not the deprecated C++ bindings
   if(GYRO_WITH_MPI STREQUAL "ON")
@@ -217,43 +104,32 @@ if(NOT GYRO_WITH_MPI STREQUAL "OFF")
   endif()
 endif()
 if(MPI_CXX_FOUND)
-  message(STATUS "gyrobench: MPI ${MPI_CXX_VERSION} found, sweeps run over ranks under mpirun")
-  target_compile_definitions(gyro_cli PRIVATE GYRO_HAVE_MPI=1)
-  target_link_libraries(gyro_cli PRIVATE MPI::MPI_CXX)
   find_program(GYRO_MPIEXEC NAMES mpiexec mpirun HINTS ${MPI_HOME} PATHS /usr/bin)
-else()
-  message(STATUS "gyrobench: MPI not used (GYRO_WITH_MPI=${GYRO_WITH_MPI}); install libopenmpi-dev for sweeps over ranks")
 endif()
-add_executable(gyrobench cli/main.cpp)
-target_link_libraries(gyrobench PRIVATE gyro_cli)
-# What the results' environment says about this build: the configuration (configure_file) and
-# the commit (cmake/commit_info.cmake, run at every build; it rewrites its header only when the
-# commit or the tree's state changes).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
-set(GYRO_BUILD_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}")
-set(GYRO_BUILD_SUNDIALS "${SUNDIALS_VERSION}")
-configure_file(cmake/build_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/gyrobench_build_config.hpp @ONLY)
-add_custom_target(gyro_commit_info
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
-          -DIN=${CMAKE_CURRENT_SOURCE_DIR}/cmake/commit_info.hpp.in
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/gyrobench_commit.hpp
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/commit_info.cmake
-  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/gyrobench_commit.hpp
-  COMMENT "gyrobench: recording the source commit")
-add_dependencies(gyro_cli gyro_commit_info)
-target_include_directories(gyro_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-# ---- installed and exported: find_package(gyrobench CONFIG) gives gyro::ode, gyro::solvers,
-# gyro::models, gyro::results, gyro::report, gyro::verify, gyro::bench (benchmarks/CMakeLists.txt) and gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
-# program of its own calls after registering its solvers: examples/own-solver).
+# The layers: one folder and one target each, each folder's CMakeLists.txt declaring what its
+# target depends on, in the order they build on one another (docs/extending.md, Layout; the
+# `layers` test checks the sources' includes against it).
+add_subdirectory(solvers)   # gyro_solvers: the integrators                               -> ode
+add_subdirectory(models)    # gyro_models: the papers' models and closed forms            -> ode
+add_subdirectory(results)   # gyro_results: the results schema and its JSON               -> ode
+add_subdirectory(report)    # gyro_report: the report from stored results                 -> results
+add_subdirectory(verify)    # gyro_verify: cases as values, the rules, the reference solvers -> models, solvers, results
+add_subdirectory(cases)     # gyro_cases_roitenberg, gyro_cases_merkin, gyro_cases (the registry) -> verify
+add_subdirectory(casefile)  # gyro_casefile: a user's instrument and voyage              -> cases_merkin, verify
+add_subdirectory(sweeps)    # gyro_sweeps: sweeps, Monte Carlo, study, work-precision     -> casefile, cases
+add_subdirectory(cli)       # gyro_cli and the gyrobench program: the command line       -> sweeps, report
+
+# ---- installed and exported: find_package(gyrobench CONFIG) gives one target per layer (each
+# folder's CMakeLists.txt names it): gyro::ode, gyro::solvers, gyro::models, gyro::results,
+# gyro::report, gyro::verify, gyro::cases (with gyro::cases_roitenberg, gyro::cases_merkin),
+# gyro::casefile, gyro::sweeps, gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
+# program of its own calls after registering its solvers: examples/own-solver) and gyro::bench
+# (benchmarks/CMakeLists.txt).
 set_target_properties(gyro_ode PROPERTIES EXPORT_NAME ode)
-set_target_properties(gyro_solvers PROPERTIES EXPORT_NAME solvers)
-set_target_properties(gyro_reference PROPERTIES EXPORT_NAME models)
-set_target_properties(gyro_results PROPERTIES EXPORT_NAME results)
-set_target_properties(gyro_report PROPERTIES EXPORT_NAME report)
-set_target_properties(gyro_verification PROPERTIES EXPORT_NAME verify)
-set_target_properties(gyro_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS gyro_ode gyro_solvers gyro_reference gyro_results gyro_report gyro_verification gyro_cli gyrobench
+install(TARGETS gyro_ode gyro_solvers gyro_models gyro_results gyro_report gyro_verify gyro_cases_roitenberg
+  gyro_cases_merkin gyro_cases gyro_casefile gyro_sweeps gyro_cli gyrobench
   EXPORT gyrobenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -273,14 +149,14 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfig.cmake ${CMAKE_CURRENT_
 if(GYRO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  add_subdirectory(verification/tests)
+  add_subdirectory(tests)
 endif()
 
 # The rules' battery: built always (the main job's report shows its table), tested with the rest.
 add_subdirectory(battery)
 
 if(GYRO_FUZZ)
-  add_subdirectory(verification/fuzz)
+  add_subdirectory(fuzz)
 endif()
 
 if(GYRO_BUILD_BENCHMARKS)

@@ -2,9 +2,10 @@
 // cases chosen for what they exercise, each verdict compared with the one the rules must give.
 #include "battery.hpp"
 
-#include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/parallel.hpp"
-#include "gyrobench/verification/verify.hpp"
+#include "gyrobench/cases/registry.hpp"
+#include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/parallel.hpp"
+#include "gyrobench/verify/verify.hpp"
 
 #include <algorithm>
 #include <memory>

@@ -1,7 +1,7 @@
 # The work-precision benchmarks as a library (gyro::bench, installed: a program with its own
 # solvers times them beside the built-in ones), and gyrobench's benchmark binary on top.
 add_library(gyro_bench work_precision_bench.cpp bench_run.cpp)
-target_link_libraries(gyro_bench PUBLIC gyro_verification benchmark::benchmark Threads::Threads)
+target_link_libraries(gyro_bench PUBLIC gyro_sweeps benchmark::benchmark Threads::Threads)
 set_target_properties(gyro_bench PROPERTIES EXPORT_NAME bench)
 # The build, for the JSON context (bench_run.cpp).
 target_compile_definitions(gyro_bench PRIVATE

@@ -6,10 +6,11 @@
 //                         with (a) the same model callable and (b) a plain inline functor.
 //
 // The problem is r3-fixed-base (constant inputs, one segment): x' = A x + b.
-#include "gyrobench/reference/vertical_model.hpp"
+#include "gyrobench/cases/registry.hpp"
+#include "gyrobench/models/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/monte_carlo.hpp"
+#include "gyrobench/sweeps/monte_carlo.hpp"
+#include "gyrobench/verify/case.hpp"
 
 #include <benchmark/benchmark.h>
 #include <boost/numeric/odeint.hpp>
@@ -157,8 +158,8 @@ BENCHMARK(BM_dopri5_raw_same_model)->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 // ---- the sweeps at 1 and 2 threads -----------------------------------------------------------
-#include "gyrobench/verification/ballistic_sim.hpp"
-#include "gyrobench/verification/parallel.hpp"
+#include "gyrobench/cases/roitenberg/ballistic_sim.hpp"
+#include "gyrobench/verify/parallel.hpp"
 
 namespace {
 

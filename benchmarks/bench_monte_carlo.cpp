@@ -9,11 +9,12 @@
 //               (fixed-size 4 x 4): the arithmetic no implementation can skip
 //
 // Counter: s_per_sample (CPU seconds per sample).  The target: sample <= 1.3 x limit.
-#include "gyrobench/reference/vertical_model.hpp"
+#include "gyrobench/cases/registry.hpp"
+#include "gyrobench/models/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/monte_carlo.hpp"
-#include "gyrobench/verification/problem_case.hpp"
+#include "gyrobench/sweeps/monte_carlo.hpp"
+#include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/problem_case.hpp"
 
 #include <benchmark/benchmark.h>
 #include <unsupported/Eigen/MatrixFunctions>

@@ -15,9 +15,9 @@
 // Counters: s_per_sample (CPU seconds), matrix_exponentials, rhs_evals.  Peak memory is the whole
 // program's (a benchmark cannot separate it): measured by /usr/bin/time -v on
 // `gyrobench run --case-file` with the same track (docs/case-files.md).
-#include "gyrobench/reference/vertical_model.hpp"
+#include "gyrobench/models/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verify/case.hpp"
 
 #include <benchmark/benchmark.h>
 #include <unsupported/Eigen/MatrixFunctions>

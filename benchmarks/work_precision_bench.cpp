@@ -1,4 +1,4 @@
-// Work against precision: every case of the study (verification/work_precision.hpp) × every
+// Work against precision: every case of the study (gyrobench/sweeps/work_precision.hpp) × every
 // solver × every rung of its ladder, timed per solve (the solve alone, at 11 output times).
 // Counters (computed once, outside the timed loop), in the results schema's vocabulary:
 // rhs_evals, jacobian_evals, steps_accepted, steps_rejected, matrix_exponentials, rel_error (the
@@ -7,7 +7,8 @@
 // Names: wp/<case>/<solver>/<rung>, e.g. wp/r4-rolling/dopri5/rtol=1e-08.  The report reads the
 // JSON of these (`gyrobench report --bench FILE`); docs/benchmarks-and-sweeps.md gives the commands.
 #include "gyrobench/benchmarks/work_precision_bench.hpp"
-#include "gyrobench/verification/work_precision.hpp"
+#include "gyrobench/cases/registry.hpp"
+#include "gyrobench/sweeps/work_precision.hpp"
 
 #include <benchmark/benchmark.h>
 

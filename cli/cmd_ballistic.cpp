@@ -4,8 +4,8 @@
 #include "args.hpp"
 #include "output.hpp"
 
-#include "gyrobench/reference/ballistic.hpp"
-#include "gyrobench/reference/constants.hpp"
+#include "gyrobench/models/ballistic.hpp"
+#include "gyrobench/models/constants.hpp"
 
 #include <fmt/format.h>
 

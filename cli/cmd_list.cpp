@@ -1,7 +1,8 @@
 #include "args.hpp"
 
+#include "gyrobench/cases/registry.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verify/case.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -6,11 +6,12 @@
 #include "environment.hpp"
 #include "output.hpp"
 
+#include "gyrobench/cases/registry.hpp"
 #include "gyrobench/report/report.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/verify_run.hpp"
+#include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/verify_run.hpp"
 
 #include <cstdio>
 #include <iostream>

@@ -1,12 +1,13 @@
 #include "args.hpp"
 #include "output.hpp"
 
+#include "gyrobench/casefile/case_file.hpp"
+#include "gyrobench/cases/registry.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/case_file.hpp"
-#include "gyrobench/verification/metrics.hpp"
-#include "gyrobench/verification/verify.hpp"
+#include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/metrics.hpp"
+#include "gyrobench/verify/verify.hpp"
 
 #include <fmt/format.h>
 

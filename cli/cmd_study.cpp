@@ -1,16 +1,16 @@
 // gyrobench study FILE --out DIR: a short report of one case file — its deviations against time,
 // their largest values, Roitenberg §7's worst-case bound beside them, and the cheapest solver to
-// each accuracy target (include/gyrobench/verification/study.hpp computes, the report library
+// each accuracy target (include/gyrobench/sweeps/study.hpp computes, the report library
 // renders).  The folder is handled as `report` handles its own: replaced only if it is ours,
 // built beside it and moved into place at the end.
 #include "args.hpp"
 #include "environment.hpp"
 #include "output.hpp"
 
+#include "gyrobench/casefile/case_file.hpp"
 #include "gyrobench/report/report.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case_file.hpp"
-#include "gyrobench/verification/study.hpp"
+#include "gyrobench/sweeps/study.hpp"
 
 #include <fmt/format.h>
 #include <fnmatch.h>

@@ -1,5 +1,5 @@
 // gyrobench sweep: embarrassingly parallel sweeps over ranks (MPI, under mpirun) × threads, on the
-// sweep engine (include/gyrobench/verification/sweep.hpp): samples keyed by index, their
+// sweep engine (include/gyrobench/sweeps/sweep.hpp): samples keyed by index, their
 // distributions combined exactly, so the summary is the same bytes at any scale; with --out, every
 // sample as JSON Lines in per-rank shards, and --resume after a kill.
 #include "args.hpp"
@@ -7,14 +7,15 @@
 #include "output.hpp"
 #include "sweep_comm.hpp"
 
+#include "gyrobench/cases/registry.hpp"
+#include "gyrobench/cases/roitenberg/ballistic_sim.hpp"
 #include "gyrobench/report/report.hpp"
 #include "gyrobench/results/json.hpp"
-#include "gyrobench/verification/ballistic_sim.hpp"
-#include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/design_sweep.hpp"
-#include "gyrobench/verification/monte_carlo.hpp"
-#include "gyrobench/verification/sweep.hpp"
-#include "gyrobench/verification/verify.hpp"
+#include "gyrobench/sweeps/design_sweep.hpp"
+#include "gyrobench/sweeps/monte_carlo.hpp"
+#include "gyrobench/sweeps/sweep.hpp"
+#include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/verify.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -2,12 +2,13 @@
 #include "environment.hpp"
 #include "output.hpp"
 
+#include "gyrobench/casefile/case_file.hpp"
+#include "gyrobench/cases/registry.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
-#include "gyrobench/verification/case.hpp"
-#include "gyrobench/verification/case_file.hpp"
-#include "gyrobench/verification/verify.hpp"
-#include "gyrobench/verification/verify_run.hpp"
+#include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/verify.hpp"
+#include "gyrobench/verify/verify_run.hpp"
 
 #include <fnmatch.h>
 #include <unistd.h>

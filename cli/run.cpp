@@ -5,7 +5,7 @@
 #include "output.hpp"
 
 #include "gyrobench/solvers/solve_types.hpp"
-#include "gyrobench/verification/case.hpp"
+#include "gyrobench/verify/case.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -4,7 +4,7 @@
 // other command, and a sweep started by hand, never touches it.
 #pragma once
 
-#include "gyrobench/verification/sweep.hpp"
+#include "gyrobench/sweeps/sweep.hpp"
 
 #include <memory>
 #include <string>

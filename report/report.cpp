@@ -302,7 +302,8 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
   }
   d.h(2, "Cases");
-  d.p("Pass rules (verification/verify.hpp): expm rel linf <= 1e-12; adaptive rel linf <= max(100 rtol, 2 sqrt(N) rtol "
+  d.p("Pass rules (docs/verification-rules.md): expm rel linf <= 1e-12; adaptive rel linf <= max(100 rtol, 2 sqrt(N) "
+      "rtol "
       "steps) at rtol 1e-10 (the sum of the local errors over the accepted steps), error falling with rtol over "
       "1e-4..1e-12 (slope >= 0.5), dense output at 100 points within the same bound; fixed-step observed order "
       "= declared +- 0.15. Claims: a ladder claim judges one quantity on its own scale (its largest value over the "

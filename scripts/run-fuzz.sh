@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The libFuzzer targets (verification/fuzz): the argument parsers, the --bench reader, the
+# The libFuzzer targets (fuzz/): the argument parsers, the --bench reader, the
 # case-file reader and the track reader, built
 # with clang, AddressSanitizer and UBSan, each run for FUZZ_RUNS executions (default 200000;
 # FUZZ_RUNS_<target> for one target)
@@ -19,7 +19,7 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 for t in args bench case_file track; do
   mkdir -p "$scratch/$t"
-  cp verification/fuzz/corpus_$t/* "$scratch/$t/"
+  cp fuzz/corpus_$t/* "$scratch/$t/"
   # FUZZ_RUNS_<target> (FUZZ_RUNS_args, ..._bench, ..._case_file, ..._track) overrides FUZZ_RUNS.
   var="FUZZ_RUNS_$t"
   n=${!var:-$runs}
@@ -27,7 +27,7 @@ for t in args bench case_file track; do
   # A command line is short: 256 bytes.  A benchmark file: 4096.
   len=4096; [ $t = args ] && len=256
   rc=0
-  (cd "$build_dir" && "./verification/fuzz/fuzz_$t" -runs="$n" -max_len=$len "$scratch/$t") >"$scratch/$t.log" 2>&1 || rc=$?
+  (cd "$build_dir" && "./fuzz/fuzz_$t" -runs="$n" -max_len=$len "$scratch/$t") >"$scratch/$t.log" 2>&1 || rc=$?
   if [ $rc != 0 ]; then tail -40 "$scratch/$t.log" >&2; exit $rc; fi
   grep '^Done' "$scratch/$t.log" >&2
 done

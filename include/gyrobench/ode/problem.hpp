@@ -1,5 +1,5 @@
 // The ode layer: the one interface between a model (a "system", in Boost.Odeint's sense) and the
-// integrators.  Models (reference/) and solvers (solvers/) both depend on it, and on nothing of
+// integrators.  Models (models/) and solvers (solvers/) both depend on it, and on nothing of
 // each other.
 //
 // A Problem<N> is what a case hands to a solver: an ODE x' = f(x, t) on R^N, an initial state,

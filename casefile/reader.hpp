@@ -1,0 +1,212 @@
+// What the case-file readers share (spec.cpp for the file and Roitenberg's vertical,
+// gyroframe.cpp for Ishlinsky's gyroframe): reading a file, one-line messages, and the
+// Reader that refuses an unknown key at its place with the nearest valid one.
+#pragma once
+
+#include "gyrobench/casefile/case_file.hpp"
+#include "gyrobench/models/constants.hpp"
+#include "gyrobench/results/digest.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <istream>
+#include <optional>
+#include <sstream>
+#include <streambuf>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gyro::case_file_detail {
+
+namespace fs = std::filesystem;
+
+inline constexpr double kDeg = constants::deg;
+inline constexpr double kArcmin = constants::arcmin;
+
+// The largest case file read (a case file is a few kilobytes of TOML; the cap keeps a wrong
+// name from filling the memory) and the default largest track ([manoeuvre] track_max_mib raises it:
+// a 10^6-sample track is about 30 MiB).
+inline constexpr std::uintmax_t kCaseFileMaxBytes = std::uintmax_t{16} << 20;
+inline constexpr std::uintmax_t kTrackMaxBytes = std::uintmax_t{1} << 30;
+
+// A regular file, read once through this buffer, which digests the bytes (digest_of) and stops
+// at `max_bytes`.  A folder, a device (/dev/zero), a FIFO (which would block) or a socket is
+// refused when it is opened, a file over the cap before a byte is read: one-line CaseFileErrors
+// naming the file, thrown out of the stream too (give the istream exceptions(badbit)).
+class InputFile : public std::streambuf {
+ public:
+  InputFile(const fs::path& file, const char* what, std::uintmax_t max_bytes, std::string cap_hint = {});
+  ~InputFile() override;
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+  std::string digest() const { return hash_.text(); }
+
+ protected:
+  int_type underflow() override;
+
+ private:
+  CaseFileError too_large() const;
+  int fd_ = -1;
+  std::string name_, what_;
+  std::uintmax_t cap_ = 0, read_ = 0;
+  std::string cap_hint_;
+  Fnv1a64 hash_;
+  char buf_[1 << 16];
+};
+
+// A track read through an InputFile capped at `max_bytes`; `digest` its bytes' digest.
+std::vector<TrackSample> read_track(const fs::path& file, std::uintmax_t max_bytes, std::string& digest);
+
+// The whole file (a case file) and, if asked, the digest of its bytes.
+std::string read_file(const fs::path& file, const char* what, std::string* digest = nullptr);
+
+// A message from the file's own bytes (a quoted key, toml++'s "saw 'tr\r'") stays one line:
+// control characters are written as \xNN.
+inline std::string one_line(std::string_view s) {
+  std::string o;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      o += fmt::format("\\x{:02X}", u);
+    else
+      o += c;
+  }
+  return o;
+}
+
+inline std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The keys a table holds, each read through here: an unknown key is an error at its place.
+class Reader {
+ public:
+  Reader(const toml::table& t, std::string name, std::string where, std::vector<std::string> allowed)
+      : t_(t), name_(std::move(name)), where_(std::move(where)), allowed_(std::move(allowed)) {
+    for (auto&& [k, v] : t_) {
+      const std::string key(k.str());
+      if (std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end()) continue;
+      std::string best;
+      std::size_t d = 1000;
+      for (const auto& a : allowed_)
+        if (const std::size_t e = edit_distance(key, a); e < d) d = e, best = a;
+      throw CaseFileError(at(k.source()) + "unknown key '" + key + "' in " + where_ +
+                          (d <= std::max<std::size_t>(2, key.size() / 3) ? " (did you mean '" + best + "'?)"
+                                                                         : " (valid: " + list() + ")"));
+    }
+  }
+
+  bool has(const char* key) const { return t_.contains(key); }
+
+  std::optional<double> number(const char* key) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_number()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a number");
+    // An integer is taken as the nearest double (toml++'s value<double>() refuses one that a
+    // double does not hold exactly, 4888888888888888885 say: found by fuzz_case_file).
+    const double x = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
+    if (!std::isfinite(x)) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be finite");
+    return x;
+  }
+  double number(const char* key, double fallback) const { return number(key).value_or(fallback); }
+  double required(const char* key) const {
+    if (auto x = number(key)) return *x;
+    throw CaseFileError(at(t_.source()) + where_ + " needs '" + key + "'");
+  }
+  std::optional<bool> boolean(const char* key) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_boolean()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be true or false");
+    return n->value<bool>().value();
+  }
+  std::optional<std::string> text(const char* key) const {
+    const toml::node* n = t_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a string");
+    return n->value<std::string>().value();
+  }
+  const toml::node* node(const char* key) const { return t_.get(key); }
+
+  // A check on a value read: `ok` or an error at the key's place.
+  void require(bool ok, const char* key, const std::string& why) const {
+    if (ok) return;
+    const toml::node* n = t_.get(key);
+    throw CaseFileError(at(n ? n->source() : t_.source()) + where_ + "." + key + " " + why);
+  }
+
+  std::string at(const toml::source_region& r) const {
+    return r.begin.line ? fmt::format("{}:{}:{}: ", name_, r.begin.line, r.begin.column) : name_ + ": ";
+  }
+
+ private:
+  std::string list() const {
+    std::string s;
+    for (const auto& a : allowed_) s += (s.empty() ? "" : ", ") + a;
+    return s;
+  }
+  const toml::table& t_;
+  std::string name_, where_;
+  std::vector<std::string> allowed_;
+};
+
+inline const toml::table* table_at(const toml::table& root, const char* key, const std::string& name, bool required) {
+  const toml::node* n = root.get(key);
+  if (!n) {
+    if (required) throw CaseFileError(name + ": the file needs a [" + std::string(key) + "] table");
+    return nullptr;
+  }
+  if (!n->is_table()) {
+    const auto& r = n->source();
+    throw CaseFileError(
+        fmt::format("{}:{}:{}: '{}' must be a table ([{}])", name, r.begin.line, r.begin.column, key, key));
+  }
+  return n->as_table();
+}
+
+// Refuses a float written in the file that toml++ took as 0 or a subnormal although it is not:
+// 1e-400 is outside double's range, as a track cell or the command line says (a parameter
+// silently 0 would be another instrument).  `text` is the file as parsed (input.cpp).
+void check_float_range(const toml::node& root, std::string_view text, const std::string& name);
+
+// [random_manoeuvre] (random.cpp).
+RandomManoeuvreSpec parse_random_manoeuvre(const toml::table& root, const std::string& name);
+
+// Ishlinsky's gyroframe from the file's [instrument], [earth], [manoeuvre] and [initial]
+// (gyroframe.cpp).
+GyroframeFileSpec parse_gyroframe(const toml::table& root, const std::string& name);
+// The solvers of the reference: an explicit Runge–Kutta pair of order 8 and Bulirsch–Stoer
+// extrapolation (two families), each at rtol 1e-13 — two decades below verify's tightest rung.
+inline constexpr const char* kRefA = "fehlberg78";
+inline constexpr const char* kRefB = "bulirsch_stoer";
+inline constexpr double kRefRtol = 1e-13;
+
+// The reference of a gyroframe case file, in one line (the case's `reference`).
+inline std::string gyroframe_reference_text() {
+  return fmt::format(
+      "{} and {} at rtol {:.0e} (two families), their largest disagreement reported as the reference's "
+      "uncertainty and added to every bound",
+      kRefA, kRefB, kRefRtol);
+}
+
+// The spec (with `gyroframe` set) as a case.
+LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec);
+
+}  // namespace gyro::case_file_detail

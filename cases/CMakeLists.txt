@@ -1,0 +1,27 @@
+# The papers' cases and claims, one target a paper, and the registry that lists them.
+# Roitenberg (1943): gyrobench/cases/roitenberg.hpp declares its families.
+add_library(gyro_cases_roitenberg
+  roitenberg/exact.cpp
+  roitenberg/exact_claims.cpp
+  roitenberg/asymptotic.cpp
+  roitenberg/schuler.cpp
+  roitenberg/short_manoeuvres.cpp
+  roitenberg/nutation.cpp
+  roitenberg/ballistic.cpp
+  roitenberg/ballistic_case.cpp
+  roitenberg/ballistic_claims.cpp
+  roitenberg/short_period.cpp)
+target_link_libraries(gyro_cases_roitenberg PUBLIC gyro_verify)
+set_target_properties(gyro_cases_roitenberg PROPERTIES EXPORT_NAME cases_roitenberg)
+# Merkin (1963): gyrobench/cases/merkin.hpp.
+add_library(gyro_cases_merkin
+  merkin/oblateness.cpp
+  merkin/tracks.cpp
+  merkin/gyroframe.cpp
+  merkin/ishlinsky.cpp)
+target_link_libraries(gyro_cases_merkin PUBLIC gyro_verify)
+set_target_properties(gyro_cases_merkin PROPERTIES EXPORT_NAME cases_merkin)
+# The registry: both papers' cases in `gyrobench list` order, then a program's own.
+add_library(gyro_cases registry.cpp)
+target_link_libraries(gyro_cases PUBLIC gyro_cases_roitenberg gyro_cases_merkin)
+set_target_properties(gyro_cases PROPERTIES EXPORT_NAME cases)

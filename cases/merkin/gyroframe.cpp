@@ -1,0 +1,253 @@
+// Merkin (1963) §5: Ishlinsky's gyroframe on the ellipsoidal Earth, (5.1) with Merkin's moments
+// (5.3): the true vertical for any motion.  (Ishlinsky's (5.4): ishlinsky.cpp.)
+//
+//   m5-gyroframe-merkin      reference α = β = γ = 0, ε from (5.3), φ, λ the exact rhumb line
+#include "gyrobench/cases/merkin.hpp"
+#include "gyrobench/cases/merkin/gyroframe_case.hpp"
+#include "gyrobench/verify/claim_ladder.hpp"
+#include "gyrobench/verify/problem_case.hpp"
+#include "gyrobench/verify/reference_solvers.hpp"
+
+#include "gyrobench/models/constants.hpp"
+#include "gyrobench/models/gyroframe.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+namespace gyro {
+
+namespace {
+
+using namespace merkin;
+using namespace gyroframe_case;
+using constants::deg;
+
+// ε of (5.3) at a state of the motion; refuses the degenerate cases.
+double merkin_eps(const Ellipsoid& E, const Gyroframe& G, double phi, const ShipVelocity& sv) {
+  const FrameInputs in = frame_inputs(E, phi, sv);
+  const double c = merkin_cos_eps(G, in);
+  if (!std::isfinite(c))
+    throw CaseInputError(
+        fmt::format("m5-gyroframe-merkin: (5.3)'s ml w*_y/(2B omega) is not finite for B = {:g}, ml = {:g}, v = {:g}: "
+                    "out of range",
+                    G.B, G.ml, std::hypot(sv.vE, sv.vN)));
+  if (std::abs(c) >= 0.999)
+    throw CaseInputError(
+        fmt::format("m5-gyroframe-merkin: (5.3) needs |cos eps| < 1; here ml w*_y/(2B omega) = {:.4g}: raise B/ml", c));
+  if (std::abs(c) < 1e-6)
+    throw CaseInputError(
+        "m5-gyroframe-merkin: 2B cos eps = ml w*_y/omega ~ 0 (a base at rest, or no horizontal specific force): "
+        "(5.1) degenerates; move the ship");
+  return std::acos(c);
+}
+
+// (5.3) with M'_x = 0 is realisable only while ml w*_y/(2B ω) stays inside (−1, 1) and away
+// from 0 (where (5.1) divides by cos ε).  Sampled along the motion at its start latitude.
+bool merkin_condition_holds(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m, double phi0, double T,
+                            double* worst) {
+  const ShipMotion sm = ship_motion(m);
+  double lo = 1, hi = 0;
+  for (int i = 0; i <= 400; ++i) {
+    const double c = std::abs(merkin_cos_eps(G, frame_inputs(E, phi0, sm(T * i / 400))));
+    lo = std::min(lo, c);
+    hi = std::max(hi, c);
+  }
+  if (worst) *worst = lo;
+  return lo > 1e-3 && hi < 0.999;
+}
+
+// Max |α|, |β|, |γ| along a run of Merkin's frame (start on the equilibrium + `pert`).
+double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m, double phi0, double T,
+                    const char* solver, double pert, long* evals = nullptr) {
+  const ShipMotion sm = ship_motion(m);
+  const State<6> x0{pert, pert, pert, merkin_eps(E, G, phi0, sm(0)), phi0, 0.0};
+  const Problem<6> pr = make_gyroframe_problem(E, G, sm, x0, uniform_times(0, T, 200));
+  SolverOptions o;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.dt = 5.0;
+  const auto r = solve<6>(solver, pr, o);
+  if (r.status != SolveStatus::ok) throw FailureError(std::string("m5-gyroframe-merkin: ") + solver + ": " + r.message);
+  if (evals) *evals = r.counters.rhs_evals;
+  double d = 0;
+  for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
+  return d;
+}
+
+std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  const Ellipsoid E = case_ellipsoid(v);
+  const Gyroframe G = frame_of(v, Moments::merkin);
+  const double T = v.at("T");
+  std::string per, skipped;
+  double worst = 0;
+  // East-going motions keep the transverse specific force w*_y of one sign; a course with a
+  // north component and a varying speed, or a swinging heading, drives ml w*_y/ω through 0.
+  std::vector<std::pair<MotionSpec, double>> runs;
+  for (double lat : {10.0, 40.0, 75.0}) {
+    runs.push_back({{Kind::east, v.at("v"), 0, 0, 1}, lat});
+    runs.push_back({{Kind::north, v.at("v"), 0, 0, 1}, lat});
+    runs.push_back({{Kind::curved, v.at("v"), 90 * deg, 10 * deg, 2 * std::numbers::pi / 20000}, lat});
+    runs.push_back({{Kind::accelerating, v.at("v"), 90 * deg, 0.3 * v.at("v"), 2 * std::numbers::pi / 1800}, lat});
+    runs.push_back({{Kind::accelerating, v.at("v"), 35 * deg, 0.3 * v.at("v"), 2 * std::numbers::pi / 1800}, lat});
+  }
+  int used = 0;
+  for (const auto& [m, lat] : runs) {
+    double low = 0;
+    if (!merkin_condition_holds(E, G, m, lat * deg, T, &low)) {
+      skipped += std::string(kKindNames[static_cast<int>(m.kind)]) +
+                 fmt::format("(course {:.0f} deg, {:.0f} deg, min |cos eps| {:.1e}) ", m.chi0 / deg, lat, low);
+      continue;
+    }
+    ++used;
+  }
+  // The bound per run: the adaptive rule's 1e-8 at rtol 1e-10, amplified by 1/min|cos ε| —
+  // (5.1) divides the first and third equations by 2B cos ε, so errors in the angles grow by
+  // that factor.  The claim holds when every run stays inside its bound.
+  double worst_ratio = 0;
+  for (const std::string& solver : invariant_panel()) {
+    double d = 0;
+    for (const auto& [m, lat] : runs) {
+      double low = 0;
+      if (!merkin_condition_holds(E, G, m, lat * deg, T, &low)) continue;
+      const double drift = merkin_drift(E, G, m, lat * deg, T, solver.c_str(), 0.0);
+      d = std::max(d, drift);
+      worst_ratio = std::max(worst_ratio, drift / (1e-8 / low));
+    }
+    per += solver + fmt::format(" {:.1e}; ", d);
+    worst = std::max(worst, d);
+  }
+  ClaimResult c;
+  c.name = "true-vertical";
+  c.source = "Merkin (1963) (5.3)";
+  c.statement =
+      "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
+  c.truth = "(5.1) integrated from the equilibrium: " + std::to_string(used) +
+            " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + fmt::format("{:.0f} s", T);
+  c.printed = "alpha = beta = gamma = 0";
+  c.computed = "max |alpha, beta, gamma| per solver (rtol 1e-10; rk4 dt 5 s): " + per;
+  c.expected = 0;
+  c.observed = worst;
+  c.holds = worst_ratio <= 1;
+  c.computed += fmt::format("largest drift / (1e-8 / min|cos eps|) = {:.2f}", worst_ratio);
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  c.detail =
+      c.computed +
+      (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);
+  out.push_back(c);
+  {
+    ClaimResult d;
+    d.name = "realisable";
+    d.statement = "(5.3) with M'_x = 0 can be met for any motion (2B cos eps = ml w*_y/omega)";
+    d.truth = "ml w*_y/(2B omega) sampled along " + std::to_string(runs.size()) + " motions";
+    d.expected = static_cast<double>(runs.size());
+    d.observed = used;
+    d.holds = used == static_cast<int>(runs.size());
+    d.detail =
+        std::to_string(runs.size() - static_cast<std::size_t>(used)) + " of " + std::to_string(runs.size()) +
+        " motions drive cos eps to 0 or past 1, where (5.1) degenerates (M'_x, free in (5.3), must then be used): " +
+        skipped;
+    out.push_back(d);
+  }
+  {
+    // Stability: a start 1e-4 rad off in α, β, γ; the envelope over T.
+    const MotionSpec m = motion_of(v);
+    const double phi0 = v.at("lat0_deg") * deg;
+    const double env = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::smooth).c_str(), 1e-4);
+    const double env78 = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-4);
+    const double env_small = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-5);
+    ClaimResult s;
+    s.name = "perturbed-envelope";
+    s.statement = "a start 1e-4 rad off the equilibrium stays bounded (the equilibrium of (5.1) with (5.3) is stable)";
+    s.truth = "(5.1) by dopri5 and fehlberg78 at rtol 1e-10 over T, starts 1e-4 and 1e-5 rad off in alpha, beta, gamma";
+    s.expected = 1e-4;
+    s.observed = env;
+    s.holds = env < 1e-2;  // bounded: within 100x of the start over T
+    s.detail =
+        fmt::format("envelope max |alpha, beta, gamma| over {:.0f} s: {:.3e} rad from 1e-4 (dopri5), ", T, env) +
+        fmt::format("{:.3e} (fehlberg78); {:.3e} from 1e-5", env78, env_small) +
+        fmt::format(": growth x{:.1f} and x{:.1f}", env78 / 1e-4, env_small / 1e-5) +
+        (std::abs(env78 / 1e-4 - env_small / 1e-5) < 0.1 * env78 / 1e-4 ? " (linear: a growing mode of the equilibrium)"
+                                                                        : " (not linear)");
+    out.push_back(s);
+  }
+  return out;
+}
+
+// What the paper states of m5-gyroframe-merkin and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> m5_gyroframe_merkin_unmeasured() {
+  return {
+      {"reduction-5.2-5.4", "Merkin (1963) (5.2)-(5.4)",
+       "the reduction of (5.1) at alpha = beta = gamma = 0 to (5.2), its solution (5.3), and Ishlinsky's (5.4) as the "
+       "sphere's case",
+       "(5.3) and (5.4) are measured as moments that hold the frame (m5-gyroframe-*: the true vertical kept, the "
+       "pseudo-horizon shown); the algebra of the reduction is not"},
+  };
+}
+
+}  // namespace
+
+void register_merkin_gyroframe_cases(CaseList& out) {
+  out.push_back(with_unmeasured(
+      std::make_unique<FunctionCase>(
+          CaseInfo{"m5-gyroframe-merkin",
+                   "Ishlinsky's gyroframe with Merkin's moments: the true vertical for any motion", "Merkin (1963)",
+                   "§5", "(5.1)-(5.3)", CaseKind::invariant,
+                   "alpha = beta = gamma = 0, eps from (5.3) along the motion, phi and lambda the exact rhumb line"},
+          frame_params(15.0, 1.0),
+          [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+            const Ellipsoid E = case_ellipsoid(v);
+            const Gyroframe G = frame_of(v, Moments::merkin);
+            const MotionSpec m = motion_of(v);
+            if (m.kind == Kind::curved)
+              throw CaseInputError(
+                  "m5-gyroframe-merkin: the run needs a rhumb-line motion (0, 1 or 3) for its exact latitude; "
+                  "the curved motion is covered by the claims");
+            if (!(v.at("v") > 0))
+              throw CaseInputError(
+                  "m5-gyroframe-merkin: at rest (5.3) needs cos eps = 0 and (5.1) degenerates: give v > 0");
+            if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m5-gyroframe-merkin: |lat0_deg| must be <= 80");
+            const double phi0 = v.at("lat0_deg") * deg;
+            const ShipMotion sm = ship_motion(m);
+            const State<6> x0{0, 0, 0, merkin_eps(E, G, phi0, sm(0)), phi0, 0};
+            // (5.3) must hold along the whole motion, not only at the start: where ml w*_y/(2B omega)
+            // leaves (-1, 1) or reaches 0 the frame equations (5.1) degenerate and a solver only
+            // creeps on until its step budget.  Checked on the exact latitude at 1000 instants (and
+            // at every output time), so a bad input is refused before any work.
+            {
+              const double T = v.at("T");
+              std::vector<double> ts = uniform_times(0, T, 1000);
+              const std::vector<double> outs = uniform_times(0, T, static_cast<int>(v.at("n_out")));
+              ts.insert(ts.end(), outs.begin(), outs.end());
+              for (double t : ts) {
+                const double lat = rhumb(E, m, phi0, t)[0];
+                if (!(std::abs(lat) <= 80 * deg))
+                  throw CaseInputError(
+                      fmt::format("m5-gyroframe-merkin: the motion reaches latitude {:.1f} deg at t = {:.6g} s (beyond "
+                                  "80 deg); shorten T",
+                                  lat / deg, t));
+                const double c = merkin_cos_eps(G, frame_inputs(E, lat, sm(t)));
+                if (!std::isfinite(c) || std::abs(c) >= 0.999 || std::abs(c) < 1e-6)
+                  throw CaseInputError(fmt::format(
+                      "m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = {:.6g} s "
+                      "ml w*_y/(2B omega) = {:.4g} (raise B/ml, or change the motion)",
+                      t, c));
+              }
+            }
+            Problem<6> pr =
+                make_gyroframe_problem(E, G, sm, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
+            auto ref = [E, G, m, phi0, sm](double t) {
+              const auto pl = rhumb(E, m, phi0, t);
+              return State<6>{0, 0, 0, std::acos(merkin_cos_eps(G, frame_inputs(E, pl[0], sm(t)))), pl[0], pl[1]};
+            };
+            // Rates: the frame's own oscillation sqrt(ml g omega1/(2B cos eps)) ~ 5e-3 and the
+            // motion's 3.5e-3 1/s; 1e-2 keeps the step ladder in the asymptotic range.
+            return std::make_unique<ProblemCaseRun<6>>(kNames, std::move(pr), std::nullopt, ref, 1e-2);
+          },
+          merkin_frame_claims),
+      m5_gyroframe_merkin_unmeasured()));
+}
+
+}  // namespace gyro

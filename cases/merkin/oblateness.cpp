@@ -1,0 +1,436 @@
+// Merkin (1963) §1–§4: the ellipsoidal Earth.
+//
+//   m2-kinematics    (2.6) along seeded piecewise rhumb-line manoeuvres (one to 85°); reference:
+//                    the exact rhumb line (meridian arc and isometric latitude); claims: (2.8),
+//                    (2.9), (2.10) against the second derivative of the inertial position
+//                    (independent of them), (2.4), (2.7), the WGS84 radii
+//   m3-first-order   the μ-expansions (2.13), (2.14), (3.2), (3.3), (3.7): error O(μ²)
+//   m1-deflection    (1.6) against the exact angle between gravity and attraction
+//   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
+// The runs of m1, m3, m4 are a meridian transit from the equator to 85° (v_E = 0, v_N const):
+// the motion of §4 and a sweep over latitude for the others.
+#include "gyrobench/cases/merkin.hpp"
+#include "gyrobench/cases/merkin/case_common.hpp"
+#include "gyrobench/verify/claim_ladder.hpp"
+#include "gyrobench/verify/problem_case.hpp"
+#include "tracks.hpp"
+
+#include "gyrobench/models/constants.hpp"
+#include "gyrobench/models/ellipsoid.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <random>
+
+namespace gyro {
+
+namespace {
+
+using namespace merkin;
+using namespace merkin_tracks;
+using constants::deg;
+
+const char* M63 = "Merkin (1963) ";
+std::string src(const char* eq) { return std::string(M63) + eq; }
+
+double rel3(const Vec3& a, const Vec3& b) {
+  const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), m = std::hypot(b[0], b[1], b[2]);
+  return d / m;
+}
+
+std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  double d29 = 0, d28 = 0, d210 = 0, dmax_lat = 0;
+  for (int k = 0; k < 6; ++k) {
+    const bool high = k == 5;
+    const Track tr = random_track(static_cast<unsigned>(v.at("seed")) + 31u * static_cast<unsigned>(k), 5,
+                                  high ? 60 * deg : (k * 12.0 - 20) * deg, high, case_ellipsoid(v));
+    const double T = 5 * 3000;
+    for (int i = 0; i <= 200; ++i) {
+      const Motion m = tr.motion(T * i / 200);
+      dmax_lat = std::max(dmax_lat, std::abs(m.phi));
+      const Vec3 geo = accel_geometric(tr.E, m, true), geo_star = accel_geometric(tr.E, m, false);
+      d29 = std::max(d29, rel3(accel_29(tr.E, m), geo));
+      d28 = std::max(d28, rel3(accel_28(tr.E, m), geo));
+      d210 = std::max(d210, rel3(accel_star_210(tr.E, m), geo_star));
+    }
+  }
+  const std::string truth =
+      "the inertial position on the rotating ellipsoid differentiated twice (second-order jets), "
+      "projected on east-north-up; 6 seeded manoeuvres, one to " +
+      fmt::format("{:.1f} deg", dmax_lat / deg);
+  // Rounding: accelerations ~1e-2 m/s² built from terms ~U²R ~ 3e-2 with R ~ 6e6 m: 1e-12 relative;
+  // the issue's bound is 1e-9.
+  out.push_back(check_claim("accel-2.9", src("(2.9)"),
+                            "(2.9): the inertial acceleration of a point moving on the ellipsoid", truth, "(2.9)", d29,
+                            1e-9, fmt::format("max relative difference {:.1e}", d29)));
+  out.push_back(check_claim("accel-2.8", src("(2.8)"), "(2.8): the same in terms of V (the text drops the capitals)",
+                            truth, "(2.8)", d28, 1e-9, fmt::format("max relative difference {:.1e}", d28)));
+  out.push_back(check_claim("accel-2.10", src("(2.10)"), "(2.10): w* = relative + Coriolis acceleration",
+                            truth + ", U^2 part removed", "(2.10)", d210, 1e-9,
+                            fmt::format("max relative difference {:.1e}", d210)));
+  {
+    const Ellipsoid E = merkin_ellipsoid();
+    double d = 0;
+    for (double phi = 0; phi < 89.5 * deg; phi += deg)
+      d = std::max(d, std::abs(dR1cos_dphi(E, phi) + R2(E, phi) * std::sin(phi)) / E.a);
+    out.push_back(check_claim("identity-2.4", src("(2.4)"), "(2.4): d(R1 cos phi)/d phi = -R2 sin phi",
+                              "the derivative of (2.3) taken directly, 0-89 deg", "(2.4)", d, 1e-14,
+                              fmt::format("max difference / a = {:.1e}", d)));
+  }
+  {
+    const Ellipsoid W = wgs84();
+    out.push_back(number_claim("wgs84-meridian-50", "WGS84 test value (open INS library)",
+                               "meridian radius R2 at 50 deg = 6372955.9257 m", "(2.3) with WGS84", 6372955.9257,
+                               R2(W, 50 * deg), 5e-5, " m"));
+    out.push_back(number_claim("wgs84-prime-vertical-50", "WGS84 test value (open INS library)",
+                               "prime-vertical radius R1 at 50 deg = 6390702.0442 m", "(2.3) with WGS84", 6390702.0442,
+                               R1(W, 50 * deg), 5e-5, " m"));
+  }
+  return out;
+}
+
+// ---- m3: first-order expansions --------------------------------------------------------------
+std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  const Ellipsoid E0 = merkin_ellipsoid();
+  Motion m{0, v.at("vE"), v.at("vN"), v.at("vE_dot"), v.at("vN_dot")};
+  // Each quantity is judged on its own scale, its exact value at the motion and latitude (the
+  // quantity the expansion describes; a larger neighbour's, |V| for V_y or |w*| for w_x, would
+  // hide its error).  Expected order relative to that scale: an expansion that keeps the first
+  // order in mu leaves O(mu^2) of an O(1) quantity — order 2 — but mu-dot is itself O(mu)
+  // ((2.14): -2 mu (V_y/R1) tg phi) and so is V_y ((3.3): -mu V_x V_y/V, the velocity across y°,
+  // which (3.2) turns along the horizontal frame rate: its first-order form is its leading term),
+  // so their O(mu^2) remainders are O(mu) of them: order 1; (3.9) keeps no mu term: order 1.
+  struct Q {
+    const char* name;
+    const char* eq;
+    std::function<double(const FirstOrder&)> get;
+    double expected;
+  };
+  const std::vector<Q> qs = {
+      {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; }, 2.0},
+      {"mu-dot", "(2.14)", [](const FirstOrder& f) { return f.mu_dot; }, 1.0},
+      {"tan-theta", "(3.2)", [](const FirstOrder& f) { return f.tan_theta; }, 2.0},
+      {"sin-theta", "(3.2)", [](const FirstOrder& f) { return f.sin_theta; }, 2.0},
+      {"cos-theta", "(3.2)", [](const FirstOrder& f) { return f.cos_theta; }, 2.0},
+      {"V-x", "(3.3)", [](const FirstOrder& f) { return f.Vx; }, 2.0},
+      {"V-y", "(3.3)", [](const FirstOrder& f) { return f.Vy; }, 1.0},
+      {"omega1", "(3.7)", [](const FirstOrder& f) { return f.omega1; }, 2.0},
+      {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; }, 2.0},
+      {"w-x", "(3.4)", [](const FirstOrder& f) { return f.w_x; }, 2.0},
+      {"w-y", "(3.4)", [](const FirstOrder& f) { return f.w_y; }, 2.0},
+      {"w-x-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_x9; }, 1.0},
+      {"w-y-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_y9; }, 1.0},
+      {"w-z-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_z9; }, 1.0},
+  };
+  // The ladder scales e² (and so μ) by 1/2 per rung at fixed latitude and motion.
+  for (const Q& q : qs) {
+    const double expected = q.expected;
+    double worst_phi = 0, worst_obs = expected;
+    ClaimResult keep;
+    bool first = true;
+    for (double lat : {10.0, 40.0, 70.0}) {
+      m.phi = lat * deg;
+      ClaimResult c = ladder_claim(
+          std::string(q.name),
+          std::string(q.eq) + (q.eq != std::string("(3.9)") ? ": first-order form of " : ": zeroth-order form of ") +
+              q.name + " in mu = e^2 cos^2 phi",
+          "the exact expression on the ellipsoid", expected, halving(mu_of(E0, m.phi)), q.name,
+          [&](double mu) {
+            Ellipsoid E = E0;
+            E.e2 = mu / (std::cos(m.phi) * std::cos(m.phi));
+            const double exact = q.get(exact_counterparts(E, m));
+            if (exact == 0)
+              throw CaseInputError(
+                  fmt::format("m3-first-order: {} is 0 at this motion and latitude {:.0f} deg: its "
+                              "expansion has no scale to be judged on (give another vE, vN)",
+                              q.name, m.phi / deg));
+            return LadderRung{std::abs(q.get(first_order(E, m)) - exact), std::abs(exact)};
+          },
+          "mu", src(q.eq));
+      if (first || (c.observed && std::abs(*c.observed - expected) > std::abs(worst_obs - expected)) ||
+          (!c.holds && keep.holds)) {
+        keep = c;
+        worst_obs = c.observed.value_or(0);
+        worst_phi = lat;
+        first = false;
+      }
+    }
+    keep.detail +=
+        fmt::format(" (the latitude furthest from order {:.0f} of 10, 40, 70 deg: {:.0f} deg)", expected, worst_phi);
+    out.push_back(keep);
+  }
+  // (2.13)'s w*_xi = V_xi' - V_xi V_eta tg phi/R1 and w*_eta = V_eta' + V*_xi^2 tg phi/R1 ("to first
+  // order in mu"): with V_xi = v_E + R1 U cos phi, V_xi' = v_E' - U v_N sin phi by (2.4), and
+  // V*_xi^2 of (2.11), both are (2.10) exactly — no mu term is dropped.  Measured against (2.10) at
+  // three latitudes on the ellipsoid itself, relative to |w*| (the horizontal specific force).
+  {
+    double worst = 0;
+    for (double lat : {10.0, 40.0, 70.0}) {
+      Motion mm = m;
+      mm.phi = lat * deg;
+      const double r1 = R1(E0, mm.phi), r2 = R2(E0, mm.phi), t = std::tan(mm.phi);
+      const double Vxi = mm.vE + r1 * E0.U * std::cos(mm.phi), Veta = mm.vN;
+      const double Vxi_dot = mm.vE_dot + E0.U * dR1cos_dphi(E0, mm.phi) * mm.vN / r2;
+      const double Vstar2 = mm.vE * mm.vE + 2 * r1 * mm.vE * E0.U * std::cos(mm.phi);
+      const Vec3 w = accel_star_210(E0, mm);
+      const double size = std::hypot(w[0], w[1]);
+      worst = std::max({worst, std::abs(Vxi_dot - Vxi * Veta * t / r1 - w[0]) / size,
+                        std::abs(mm.vN_dot + Vstar2 * t / r1 - w[1]) / size});
+    }
+    ClaimResult c =
+        check_claim("w-xi-eta-2.13", src("(2.13)"), "(2.13): w*_xi and w*_eta to first order in mu (in terms of V)",
+                    "(2.10) on the ellipsoid at 10, 40, 70 deg", "first order in mu", worst, 1e-12,
+                    fmt::format("equal to (2.10) to {:.1e}: exact, not only to first order", worst));
+    c.detail = c.computed;
+    out.push_back(c);
+  }
+  {
+    // Merkin works to first order in the flattening alpha = 1/296.3 (his premise: (2.11)-(2.14)
+    // keep first-order terms), where e^2 = 2 alpha - alpha^2 is 2 alpha = 0.0067499: the printed
+    // bound is that first-order value (to its digits); the exact e^2 is 0.0067385.
+    const double mu_max = E0.e2;  // μ at the equator
+    const double alpha = 1 / 296.3, first = 2 * alpha;
+    ClaimResult c = number_claim(
+        "mu-range", src("§3"), "0 <= mu <= 0.00675 (mu = 0 at the pole)",
+        "e^2 = 2 alpha to first order in the flattening alpha = 1/296.3 (the paper's premise)", 0.00675, first,
+        0.000005, "",
+        fmt::format("to first order in the flattening (the paper's premise) e^2 = 2 alpha = {:.7f}, the printed "
+                    "0.00675; the exact e^2 = 2 alpha - alpha^2 of (2.2) is {:.7f}, {:.2f}% lower",
+                    first, mu_max, 100 * (first - mu_max) / first));
+    out.push_back(c);
+  }
+  return out;
+}
+
+// ---- m1: deflection of gravity from attraction ----------------------------------------------
+std::vector<ClaimResult> deflection_claims(const ParamMap&) {
+  std::vector<ClaimResult> out;
+  const Ellipsoid E = merkin_ellipsoid();
+  double best = 0, at = 0;
+  for (double phi = 0; phi <= 90 * deg; phi += 0.01 * deg) {
+    const double d = deflection_exact(E, phi);
+    if (d > best) {
+      best = d;
+      at = phi;
+    }
+  }
+  ClaimResult c = number_claim(
+      "max-deflection", src("§1"), "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
+      "the exact angle between gravity and attraction, 0-90 deg", 6.0, best / constants::arcmin, 0.5, "'",
+      fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg", best / constants::arcmin,
+                  at / deg, deflection_16(E, 45 * deg) / constants::arcmin));
+  c.holds = best / constants::arcmin < 6.0 && best / constants::arcmin > 5.5;  // "almost 6'": below 6', above 5.5'
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  out.push_back(c);
+  // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
+  // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
+  out.push_back(ladder_claim(
+      "first-order", "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order", "the exact angle", 1.0,
+      halving(R1(E, 45 * deg) * E.U * E.U / E.g), "nu",
+      // The angle itself: its scale is the exact angle.
+      [&](double eps) {
+        Ellipsoid F = E;
+        F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+        return LadderRung{std::abs(deflection_16(F, 45 * deg) - deflection_exact(F, 45 * deg)),
+                          deflection_exact(F, 45 * deg)};
+      },
+      "U^2 R1/g", src("(1.6)")));
+  // §1: an accelerometer in the pseudo-horizontal plane (perpendicular to the attraction F), at
+  // rest on the Earth, reads (1/2) R1 U^2 sin 2 phi.  At rest its specific force is -gravity (g
+  // along the true vertical), so it reads g sin nu with nu the exact angle between gravity and
+  // attraction; the printed reading is g times (1.6)'s nu: first order in U^2 R1/g, as (1.6).
+  out.push_back(ladder_claim(
+      "accelerometer", "§1: at rest an accelerometer in the pseudo-horizontal plane reads (1/2) R1 U^2 sin 2 phi",
+      "g sin nu, nu the exact angle between gravity and attraction", 1.0, halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+      "the reading",
+      // The reading itself: its scale is the exact reading.
+      [&](double eps) {
+        Ellipsoid F = E;
+        F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+        const double exact = F.g * std::sin(deflection_exact(F, 45 * deg));
+        return LadderRung{std::abs(0.5 * R1(F, 45 * deg) * F.U * F.U * std::sin(90 * deg) - exact), exact};
+      },
+      "U^2 R1/g", src("§1")));
+  return out;
+}
+
+std::vector<Figure> deflection_figures(const ParamMap&) {
+  const Ellipsoid E = merkin_ellipsoid();
+  Figure f{"deflection",
+           "Deflection of gravity from attraction against latitude (Merkin ellipsoid)",
+           "latitude [deg]",
+           "nu [arcmin]",
+           false,
+           false,
+           {}};
+  Series a, b;
+  a.label = "(1.6), first order";
+  b.label = "exact: atan2(U^2 R1 sin phi cos phi, g + U^2 R1 cos^2 phi)";
+  for (double lat = 0; lat <= 90.001; lat += 0.5) {
+    a.x.push_back(lat);
+    a.y.push_back(deflection_16(E, lat * deg) / constants::arcmin);
+    b.x.push_back(lat);
+    b.y.push_back(deflection_exact(E, lat * deg) / constants::arcmin);
+  }
+  f.series = {a, b};
+  return {f};
+}
+
+// ---- m4: Q_x : Q'_x ----------------------------------------------------------------------------
+// Exact: Q_x° = −m w*·x̂°, x̂° along (cos ϑ, sin ϑ) with tan ϑ = R1 V_η/(R2 V_ξ) (3.1); Q'_x° =
+// −m dV/dt with V = |(V_ξ, V_η)|, dV_ξ/dt = −U sin φ v_N (2.4), dV_η/dt = v_N' = 0.
+double force_ratio(const Ellipsoid& E, double phi, double vN) {
+  const Motion m{phi, 0.0, vN, 0.0, 0.0};
+  const Vec3 w = accel_star_210(E, m);
+  const double th = std::atan2(R1(E, phi) * vN, R2(E, phi) * R1(E, phi) * E.U * std::cos(phi));
+  const double wx = w[0] * std::cos(th) + w[1] * std::sin(th);
+  const double Vx = R1(E, phi) * E.U * std::cos(phi), V = std::hypot(Vx, vN);
+  const double Vdot = Vx * (-E.U * std::sin(phi) * vN) / V;
+  return wx / Vdot;
+}
+
+std::vector<ClaimResult> force_claims(const ParamMap& v) {
+  const Ellipsoid E = merkin_ellipsoid();
+  double lo = 1e9, hi = -1e9;
+  for (double lat = 5; lat <= 85.001; lat += 1) {
+    const double r = force_ratio(E, lat * deg, v.at("vN"));
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  ClaimResult c = number_claim("ratio-2", src("§4"), "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
+                               "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg", 2.0,
+                               0.5 * (lo + hi), 0.5, "",
+                               fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
+                                   fmt::format(" at v_N = {:.3g} m/s", v.at("vN")));
+  c.holds = lo >= 1.5 && hi < 2.5;  // "≈ 2": one significant figure
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  return {c};
+}
+
+std::vector<Figure> force_figures(const ParamMap& v) {
+  const Ellipsoid E = merkin_ellipsoid();
+  Figure f{"ratio",
+           "Merkin §4: Q_x / Q'_x against latitude (v_E = 0, v_N const)",
+           "latitude [deg]",
+           "Q_x / Q'_x",
+           false,
+           false,
+           {}};
+  for (double vN : {5.0, v.at("vN"), 25.0}) {
+    Series s;
+    s.label = fmt::format("v_N = {:.3g} m/s", vN);
+    for (double lat = 2; lat <= 88.001; lat += 1) {
+      s.x.push_back(lat);
+      s.y.push_back(force_ratio(E, lat * deg, vN));
+    }
+    f.series.push_back(s);
+  }
+  return {f};
+}
+
+std::unique_ptr<CaseRun> meridian_run(const ParamMap& v) {
+  auto tr = std::make_shared<const Track>(meridian_transit(v.at("vN")));
+  const double T = meridian_arc(tr->E, 85 * deg) / v.at("vN");
+  return track_run(tr, std::min(v.at("T") > 0 ? v.at("T") : T, T), static_cast<int>(v.at("n_out")));
+}
+
+std::vector<ParamSpec> meridian_params(double vN = 10.0) {
+  return {{"vN", vN, "m/s", "northward speed of the meridian transit", Domain::positive},
+          {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
+          {"n_out", 200.0, "", "number of output intervals", Domain::count}};
+}
+
+// What the paper states of m1-deflection and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> m1_deflection_unmeasured() {
+  return {
+      {"schuler-gyrocompass", "Merkin (1963) §1",
+       "a gyrocompass with Schuler's period shows beta_r exactly equal to (1.6) on a fixed base",
+       "needs a gyrocompass model (the paper cites [16] for it); not in either paper"},
+  };
+}
+
+// What the paper states of m3-first-order and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> m3_first_order_unmeasured() {
+  return {
+      {"omega-3.7", "Merkin (1963) (3.7)",
+       "omega = omega0 + mu (theta0' - 2 (V_eta^2/V^2) omega0) to first order in mu",
+       "needs the exact theta' along the motion (the derivative of (3.1) through phi(t)); omega1 of (3.7) is measured "
+       "(omega1)"},
+      {"omega-x-3.6", "Merkin (1963) (3.6)", "omega_e about x° is 0",
+       "it holds by the choice of y° along the frame rate's horizontal part ((3.1)); it is used, not re-derived"},
+  };
+}
+
+// What the paper states of m4-force-ratio and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> m4_force_ratio_unmeasured() {
+  return {
+      {"50-knots", "Merkin (1963) §4", "for v <= 50 knots, V^2/R1 << g and Q_z differs little from Q'_z",
+       "Q_x : Q'_x = 2 is measured (ratio-2); the vertical components' ratio is not yet a claim"},
+  };
+}
+
+}  // namespace
+
+void register_merkin_cases(CaseList& out) {
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m2-kinematics",
+               "A ship on the ellipsoid: latitude and longitude from (2.6), accelerations (2.8)-(2.10)",
+               "Merkin (1963)", "§2", "(2.3)-(2.10)", CaseKind::exact,
+               "the exact rhumb line per leg (meridian arc inverted by Newton, isometric latitude)"},
+      std::vector<ParamSpec>{{"seed", 3.0, "", "seed of the random manoeuvre", Domain::count, 1e9},
+                             {"legs", 5.0, "", "number of rhumb-line legs", Domain::count, 1000},
+                             {"lat0_deg", 30.0, "deg", "start latitude", Domain::any},
+                             {"T", 20000.0, "s", "end time", Domain::positive},
+                             {"n_out", 200.0, "", "number of output intervals", Domain::count},
+                             ellipsoid_param()},
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m2-kinematics: |lat0_deg| must be <= 80");
+        auto tr = std::make_shared<const Track>(random_track(static_cast<unsigned>(v.at("seed")),
+                                                             static_cast<int>(v.at("legs")), v.at("lat0_deg") * deg,
+                                                             false, case_ellipsoid(v)));
+        // By index: T/50 may be 0 (T = 5e-324), and t += 0 never ends.
+        for (int i = 0; i <= 50; ++i)
+          if (std::abs(tr->exact(v.at("T") * (i / 50.0))[0]) > 88 * deg)
+            throw CaseInputError(
+                "m2-kinematics: this manoeuvre comes within 2 deg of a pole, where (2.6) is singular: choose another "
+                "seed or T");
+        return track_run(tr, v.at("T"), static_cast<int>(v.at("n_out")));
+      },
+      kinematics_claims));
+  out.push_back(with_unmeasured(
+      std::make_unique<FunctionCase>(
+          CaseInfo{"m3-first-order", "First-order expansions in mu = e^2 cos^2 phi", "Merkin (1963)", "§2-§3",
+                   "(2.11)-(2.14), (3.1)-(3.9)", CaseKind::asymptotic,
+                   "the run: a meridian transit by (2.6); the claims: each mu-expansion against its exact form"},
+          std::vector<ParamSpec>{
+              {"vE", 5.0, "m/s", "east speed of the motion at which the expansions are measured", Domain::any},
+              {"vN", 8.0, "m/s", "north speed", Domain::positive},
+              {"vE_dot", 0.05, "m/s^2", "east acceleration (enters V' and theta0' of (3.4), (3.5))", Domain::any},
+              {"vN_dot", -0.03, "m/s^2", "north acceleration", Domain::any},
+              {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
+              {"n_out", 200.0, "", "number of output intervals", Domain::count}},
+          meridian_run, first_order_claims),
+      m3_first_order_unmeasured()));
+  out.push_back(
+      with_unmeasured(std::make_unique<FunctionCase>(
+                          CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)",
+                                   "Merkin (1963)", "§1", "(1.3), (1.6)", CaseKind::asymptotic,
+                                   "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle"},
+                          meridian_params(), meridian_run, deflection_claims, deflection_figures),
+                      m1_deflection_unmeasured()));
+  out.push_back(with_unmeasured(
+      std::make_unique<FunctionCase>(
+          CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
+                   "(4.1)-(4.2)", CaseKind::asymptotic,
+                   "the run: the meridian transit of §4 (v_E = 0, v_N const); the claim: the exact ratio"},
+          meridian_params(), meridian_run, force_claims, force_figures),
+      m4_force_ratio_unmeasured()));
+}
+
+}  // namespace gyro

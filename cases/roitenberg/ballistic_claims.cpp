@@ -1,0 +1,460 @@
+// Roitenberg (1943) §7–§8: the r7 claims on the model itself (see ballistic_claims.hpp).
+#include "ballistic_claims.hpp"
+#include "gyrobench/verify/random.hpp"
+
+#include <fmt/format.h>
+#include "case_common.hpp"
+#include "gyrobench/cases/roitenberg.hpp"
+#include "gyrobench/models/ballistic.hpp"
+#include "gyrobench/models/geographic_model.hpp"
+#include "gyrobench/models/roitenberg_table1.hpp"
+#include "gyrobench/verify/claim_ladder.hpp"
+#include "gyrobench/verify/reference_solvers.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <string_view>
+
+namespace gyro::ballistic_case {
+
+using namespace rcases;
+
+// ---- §8: one instantaneous velocity change ---------------------------------------------------
+std::vector<ClaimResult> single_change_claims(const Setup& s) {
+  std::vector<ClaimResult> out;
+  const cplx dir = std::polar(1.0, s.chi);
+  const double tj = 100.0, dv = 2 * s.vm;  // a reversal: |Δv| = 2 v_m (8.3)
+  const VelocityHistory h(
+      {{0.0, -s.vm * dir.real(), -s.vm * dir.imag(), 0, 0}, {tj, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}});
+  const double t1 = s.wc.t1, period = 2 * std::numbers::pi / s.wc.q;
+  std::vector<double> times = {tj, tj + t1 * (1 - 1e-3), tj + t1, tj + t1 * (1 + 1e-3)};
+  for (int i = 0; i <= 4000; ++i) times.push_back(tj + 2 * period * i / 4000);
+  std::sort(times.begin(), times.end());
+  const Problem<4> pr = make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), times);
+  const auto r = solve_reference<4>(ReferenceKind::exact, pr);
+  if (r.status != SolveStatus::ok) throw FailureError("r7-worst-case: expm failed: " + r.message);
+  auto W_at = [&](double t) {
+    const auto it = std::find(times.begin(), times.end(), t);
+    return std::abs(
+        ballistic_deviation(s.gp, r.states[static_cast<std::size_t>(it - times.begin())], h.velocity(t))[0]);
+  };
+  double grid_max = 0;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    grid_max = std::max(grid_max, std::abs(ballistic_deviation(s.gp, r.states[i], h.velocity(times[i]))[0]));
+  const double scale = dv * s.bp.nu / s.bp.g;  // |Δv| / sqrt(gR)
+  const double W0 = W_at(tj), W1 = W_at(tj + t1);
+  out.push_back(check_claim("W0-C0", src("(8.5)-(8.7)"), "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
+                            "(7.7) by expm, one reversal applied exactly", "C0 = s nu/kr",
+                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12,
+                            fmt::format("W(0) sqrt(gR)/|dv| = {:.10f}", W0 / scale)));
+  const bool peak =
+      W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
+  ClaimResult c = check_claim("Wmax-C1-t1", src("(8.8)-(8.14)"),
+                              "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
+                              "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%",
+                              "C1 of (8.14) at t1 of (8.11)", std::abs(W1 / scale - s.wc.C1) / s.wc.C1, 1e-12,
+                              fmt::format("W(t1) sqrt(gR)/|dv| = {:.10f} at t1 = {:.2f} s", W1 / scale, t1) +
+                                  (peak ? ", the maximum" : ", NOT the maximum"));
+  if (!peak) {
+    c.holds = false;
+    c.status = ClaimStatus::deviates;
+  }
+  out.push_back(c);
+  // (8.15): W_m(∞) / W(t1) at |Δv| = 2 v_m is 1/(1 − D); W_m(∞) from the worst-case manoeuvre.
+  Setup s2 = s;
+  int N = 1;
+  while (std::pow(s.wc.D, N) > 1e-13 && N < 60) ++N;
+  const double ratio = simulated_worst(s2, N) / W1;
+  out.push_back(check_claim(
+      "accumulation-factor", src("(8.15)"), "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
+      "both by expm: the worst-case manoeuvre and one reversal", "1/(1 - D)", std::abs(ratio * (1 - s.wc.D) - 1), 1e-10,
+      fmt::format("ratio {:.10f}, 1/(1-D) = {:.10f}", ratio, 1 / (1 - s.wc.D))));
+  return out;
+}
+
+// ---- §8: the formulas' own statements -----------------------------------------------------------
+std::vector<ClaimResult> section8_claims(const Setup& s) {
+  std::vector<ClaimResult> out;
+  const Ballistic& bp = s.bp;
+  const WorstCase& wc = s.wc;
+  // (8.1) prints exp(+s t/2); (8.2), (8.4) and the impulse response of (7.16), the kernel of the
+  // Duhamel solution (7.19), decay as exp(-s t/2).  Measured: |kernel_W| against A e^{-st/2}
+  // |cos(qt + eps)| over two free periods (the paper says (8.1) is exact for an instantaneous
+  // manoeuvre), and the printed form's factor at the end.
+  {
+    const double T = 4 * std::numbers::pi / wc.q;
+    double dev = 0, size = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = T * i / 400;
+      const double corrected = wc.A * std::exp(-0.5 * bp.s * t) * std::abs(std::cos(wc.q * t + wc.eps));
+      const double kernel = std::abs(kernel_W(bp, t));
+      dev = std::max(dev, std::abs(kernel - corrected));
+      size = std::max(size, kernel);
+    }
+    ClaimResult c;
+    c.name = "8.1-exponent";
+    c.source = src("(8.1)");
+    c.statement = "(8.1): W(t) = -A exp(s t/2) cos(qt + eps) times the velocity change";
+    c.truth = "the impulse response of (7.16) (the kernel of (7.19)) over two free periods";
+    c.printed = "exp(+s t/2)";
+    c.computed = "exp(-s t/2), as (8.2) and (8.4) have it";
+    c.observed = dev / size;
+    c.bound = 1e-12;
+    c.holds = false;
+    c.status = dev / size <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
+    c.detail = fmt::format(
+        "with exp(-s t/2) the kernel is matched to {:.1e} of its size; the printed exp(+s t/2) is e^(s t) = {:.3g} "
+        "times too large after two free periods",
+        dev / size, std::exp(bp.s * T));
+    out.push_back(c);
+  }
+  // (8.10): sin(lambda + eps) = (kr - nu^2)/(A g sqrt(kr)), cos(lambda + eps) = -(kr + nu^2)/(A g sqrt(kr))
+  // (s/2q), and "for kr > nu^2 the angle lambda + eps lies in the second quadrant" — over the
+  // Table 1 plane s/nu in [0.3, 3], kr/nu^2 from past 1 (and past s^2/4) to 6.
+  {
+    double formula = 0, outside = 0;
+    int points = 0, second = 0;
+    for (int i = 0; i <= 27; ++i)
+      for (int j = 1; j <= 25; ++j) {
+        const double sn = 0.3 + 0.1 * i, lo = std::max(1.0, 0.25 * sn * sn), x = lo + (6.0 - lo) * j / 25;
+        if (x <= 0.25 * sn * sn * (1 + 1e-9)) continue;
+        Ballistic b = bp;
+        b.s = sn * bp.nu;
+        b.r = x * bp.nu * bp.nu / b.k;
+        const WorstCase w = worst_case(b);
+        const double kr = b.k * b.r, nu2 = bp.nu * bp.nu, rk = std::sqrt(kr);
+        const double le = w.lambda + w.eps;
+        const double s810 = (kr - nu2) / (w.A * b.g * rk), c810 = -(kr + nu2) / (w.A * b.g * rk) * (b.s / (2 * w.q));
+        formula = std::max({formula, std::abs(std::sin(le) - s810), std::abs(std::cos(le) - c810)});
+        ++points;
+        const bool in_second = std::sin(le) > 0 && std::cos(le) < 0;
+        second += in_second;
+        if (!in_second) outside = std::max(outside, x);
+      }
+    ClaimResult c =
+        check_claim("8.10-second-quadrant", src("(8.10)"),
+                    "(8.10) gives sin and cos of lambda + eps; for kr > nu^2 the angle lies in the second quadrant",
+                    fmt::format("(7.20), (7.23) at {} points of s/nu in [0.3, 3], kr/nu^2 in (1, 6]", points), "(8.10)",
+                    formula, 1e-12,
+                    fmt::format("(8.10) to {:.1e}; lambda + eps in the second quadrant at {} of {} points", formula,
+                                second, points));
+    c.detail = c.computed;
+    c.computed = fmt::format("(8.10) to {:.1e}; second quadrant at {} of {} points", formula, second, points);
+    if (second != points) {
+      c.holds = false;
+      c.status = ClaimStatus::deviates;
+    }
+    out.push_back(c);
+  }
+  // (8.12) -> (8.13): "after substituting A cos lambda from (7.37)" — A cos lambda is (7.36)
+  // ((7.37) is W_m(inf) = 2B v_m/sqrt(gR)).  Measured: A cos lambda from (7.20), (7.23) against
+  // (7.36); the reference is the misprint.
+  {
+    const double from_720 = wc.A * std::cos(wc.lambda), d = std::abs(from_720 - wc.A_cos_lambda_736) / from_720;
+    ClaimResult c =
+        check_claim("8.13-reference", src("(8.12)-(8.13)"), "(8.13) follows from (8.12) with A cos lambda from (7.37)",
+                    "A cos lambda of (7.20), (7.23) against (7.36)", "A cos lambda from (7.37)", d, 1e-12, "");
+    c.holds = false;
+    c.status = d <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
+    c.computed = "A cos lambda from (7.36)";
+    c.detail = fmt::format("A cos lambda = (7.36) to {:.1e}; (7.37) is W_m(inf) = 2B v_m/sqrt(gR): read (7.36)", d);
+    out.push_back(c);
+  }
+  // (8.15): "the accumulation factor 1/(1 - D) is the larger the weaker the radial correction,
+  // i.e. the smaller s": D = exp(-pi s/(2q)), q = sqrt(kr - s^2/4), at fixed kr on 200 values of s
+  // from 0.01 sqrt(kr) to the aperiodic limit 2 sqrt(kr), for kr/nu^2 = 0.5, 2, 6.
+  {
+    int pairs = 0, decreasing = 0;
+    double at_small = 0;
+    for (double x : {0.5, 2.0, 6.0}) {
+      double prev = INFINITY;
+      for (int i = 0; i < 200; ++i) {
+        const double sn = std::sqrt(x) * (0.01 + 1.98 * i / 199.0);  // s/nu up to 1.99 sqrt(kr)/nu
+        Ballistic b = bp;
+        b.s = sn * bp.nu;
+        b.r = x * bp.nu * bp.nu / b.k;
+        const double f = 1 / (1 - worst_case(b).D);
+        if (i == 0 && x == 2.0) at_small = f;
+        if (i > 0) {
+          ++pairs;
+          decreasing += f < prev;
+        }
+        prev = f;
+      }
+    }
+    ClaimResult c = check_claim("accumulation-grows", src("(8.15)"),
+                                "the accumulation factor 1/(1 - D) grows as s falls (weaker radial correction)",
+                                "(7.34) at fixed kr = 0.5, 2, 6 nu^2, 200 values of s each", "grows as s falls",
+                                static_cast<double>(pairs - decreasing), 0.0,
+                                fmt::format("falls with s at {} of {} steps; at s = 0.01 sqrt(kr), kr = 2 nu^2: {:.1f}",
+                                            decreasing, pairs, at_small));
+    c.detail = c.computed;
+    out.push_back(c);
+  }
+  // "exp(pi) = 23.14" (the damping time's definition, §7 example).
+  out.push_back(
+      number_claim("e-pi", src("§7"), "exp(pi) = 23.14", "std::exp(pi)", 23.14, std::exp(std::numbers::pi), 0.005, ""));
+  // Bulgakov's one-gyro pendulum: s = 0.866 nu and tau_s = pi/s = 48 min 44 s.  With 1/nu =
+  // sqrt(R/g) = sqrt(gR)/g: pi/(0.866 nu); the printed s has 3 digits, so tau_s is known to
+  // 0.0005/0.866 of itself (1.7 s), plus the printed second.
+  {
+    const double tau = std::numbers::pi / (0.866 * bp.nu), printed = 48 * 60 + 44;
+    const double tol = tau * 0.0005 / 0.866 + 0.5;
+    out.push_back(number_claim("bulgakov-tau", src("§7"), "Bulgakov's s = 0.866 nu gives tau_s = pi/s = 48 min 44 s",
+                               "pi/(0.866 nu), 1/nu = sqrt(gR)/g", printed, tau, tol, " s",
+                               fmt::format("pi/(0.866 nu) = {:.1f} s = 48 min {:.1f} s; the printed s's rounding "
+                                           "(+-0.0005) moves it by +-{:.1f} s",
+                                           tau, tau - 48 * 60, tau * 0.0005 / 0.866)));
+  }
+  return out;
+}
+
+// ---- the bound: no admissible manoeuvre exceeds W_m(∞) ---------------------------------------
+// max_t |W(t)| by the Duhamel sum (7.19) (verified against every solver in this case) at the
+// legs' ends and on a grid between them.
+namespace {
+
+double max_deviation(const Setup& s, const VelocityHistory& h, double T) {
+  double m = 0;
+  std::vector<double> ts;
+  for (const auto& l : h.legs()) ts.push_back(l.t_start);
+  for (int i = 0; i <= 200; ++i) ts.push_back(T * i / 200);
+  for (double t : ts) m = std::max(m, std::abs(duhamel(s, h, t)[0]));
+  return m;
+}
+
+}  // namespace
+
+ClaimResult bound_claim(const Setup& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  const double half = std::numbers::pi / s.wc.q, Wm = worst_case_deviation(s.bp, s.vm);
+  const double T = 12 * half;
+  double best = 0;
+  std::string best_kind;
+  auto consider = [&](const VelocityHistory& h, const char* kind) {
+    const double r = max_deviation(s, h, T) / Wm;
+    if (r > best) {
+      best = r;
+      best_kind = kind;
+    }
+  };
+  PortableUniform u(0, 1);
+  // Bang-bang: full speed, random switching instants and random directions (any direction is
+  // admissible, not only a line).
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Leg> legs;
+    double t = 0;
+    while (t < T) {
+      const cplx v = std::polar(s.vm, 2 * std::numbers::pi * u(rng));
+      legs.push_back({t, v.real(), v.imag(), 0, 0});
+      t += half * (0.2 + 1.6 * u(rng));
+    }
+    consider(VelocityHistory(legs), "random bang-bang");
+  }
+  // Smooth: speed and heading varying smoothly (sampled every 30 s, a fortieth of a free
+  // period), |v| <= v_m.
+  for (int trial = 0; trial < 20; ++trial) {
+    const double w1 = (0.5 + u(rng)) / half, w2 = (0.5 + u(rng)) / half, p1 = 6 * u(rng), p2 = 6 * u(rng);
+    std::vector<Leg> legs;
+    for (double t = 0; t < T; t += 30) {
+      const cplx v = std::polar(s.vm * (0.6 + 0.4 * std::sin(w2 * t + p2)), 3 * std::sin(w1 * t + p1));
+      legs.push_back({t, v.real(), v.imag(), 0, 0});
+    }
+    consider(VelocityHistory(legs), "smooth random");
+  }
+  // A local optimiser over the switching instants of an 8-switch bang-bang on one line,
+  // maximising |W(T)|, from random starts: it should approach W_m(∞) from below.
+  const cplx dir = std::polar(1.0, s.chi);
+  auto eval = [&](const std::vector<double>& sw) {
+    std::vector<double> ts = sw;
+    std::sort(ts.begin(), ts.end());
+    std::vector<Leg> legs{{0.0, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}};
+    double sign = 1;
+    for (double t : ts) {
+      if (!(t > legs.back().t_start) || !(t < T)) continue;
+      sign = -sign;
+      legs.push_back({t, sign * s.vm * dir.real(), sign * s.vm * dir.imag(), 0, 0});
+    }
+    const VelocityHistory h(legs);
+    return std::abs(duhamel(s, h, T)[0]);
+  };
+  double opt_best = 0;
+  for (int start = 0; start < 4; ++start) {
+    std::vector<double> sw(8);
+    for (auto& x : sw) x = T * u(rng);
+    double f = eval(sw), step = half;
+    while (step > 1e-2) {
+      bool improved = false;
+      for (auto& x : sw)
+        for (double d : {step, -step}) {
+          const double old = x;
+          x = std::clamp(old + d, 1e-6, T - 1e-6);
+          const double g = eval(sw);
+          if (g > f) {
+            f = g;
+            improved = true;
+          } else
+            x = old;
+        }
+      if (!improved) step *= 0.5;
+    }
+    opt_best = std::max(opt_best, f / Wm);
+  }
+  if (opt_best > best) {
+    best = opt_best;
+    best_kind = "optimised switching";
+  }
+  ClaimResult c;
+  c.name = "bound";
+  c.source = src("(7.27)-(7.38)");
+  c.statement = "no admissible manoeuvre (|v_E + i v_N| <= v_m) exceeds W_m(inf)";
+  c.truth = "max_t |W| by (7.19) over 60 random bang-bang, 20 smooth random and 4 optimised 8-switch manoeuvres";
+  c.printed = "|W| <= W_m(inf)";
+  c.expected = 1.0;
+  c.observed = best;
+  c.holds = best <= 1 + 1e-12;
+  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  c.computed = fmt::format("largest |W| / W_m(inf) = {:.6f}", best) + " (" + best_kind + ")" +
+               fmt::format("; the optimiser reached {:.6f}", opt_best);
+  c.detail = c.computed;
+  return c;
+}
+
+// ---- (7.19) for smooth f, and (7.2)–(7.6): geographic against track axes -----------------------
+// Composite 5-point Gauss–Legendre on [0, t]: ∫ kernel(t − τ) f(τ) dτ, 4000 panels (error far
+// below the integrator's 1e-12).
+namespace {
+
+std::array<cplx, 2> duhamel_quadrature(const Ballistic& b, const std::function<cplx(double)>& f, double t) {
+  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                              0.2369268850561891};
+  const int panels = 4000;
+  const double h = t / panels;
+  cplx W = 0, Th = 0;
+  for (int i = 0; i < panels; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const double tau = h * (i + 0.5 + 0.5 * x[j]);
+      const cplx fv = f(tau);
+      W += 0.5 * h * w[j] * kernel_W(b, t - tau) * fv;
+      Th += 0.5 * h * w[j] * kernel_Theta(b, t - tau) * fv;
+    }
+  return {W, Th};
+}
+
+}  // namespace
+
+ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  PortableUniform u(0, 1);
+  const double period = 2 * std::numbers::pi / s.wc.q, T = 2 * period;
+  double worst = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    // f = Σ c_j e^{i(w_j t + p_j)}: v = v0 + Σ c_j (e^{i(w_j t + p_j)} − e^{i p_j}) / (i w_j).
+    std::array<double, 3> c, wj, pj;
+    for (int j = 0; j < 3; ++j) {
+      c[j] = 2e-3 * (0.5 + u(rng));
+      wj[j] = (0.3 + 3 * u(rng)) * s.wc.q;
+      pj[j] = 2 * std::numbers::pi * u(rng);
+    }
+    const cplx v0 = std::polar(s.vm, 2 * std::numbers::pi * u(rng));
+    auto f = [=](double t) {
+      cplx r = 0;
+      for (int j = 0; j < 3; ++j) r += c[j] * std::exp(cplx{0, wj[j] * t + pj[j]});
+      return r;
+    };
+    auto vel = [=](double t) {
+      cplx r = v0;
+      for (int j = 0; j < 3; ++j)
+        r += c[j] * (std::exp(cplx{0, wj[j] * t + pj[j]}) - std::exp(cplx{0, pj[j]})) / cplx{0, wj[j]};
+      return r;
+    };
+    const std::vector<double> times = uniform_times(0, T, 8);
+    const Problem<4> pr = make_geographic_problem(
+        s.gp,
+        [=](double t, double) {
+          return std::array<cplx, 2>{vel(t), f(t)};
+        },
+        no_deviation_state(s.gp, v0), times);
+    SolverOptions o;
+    o.rtol = 1e-12;
+    o.atol = 1e-16;
+    const auto r = solve_reference<4>(ReferenceKind::tight, pr, o);
+    if (r.status != SolveStatus::ok) throw FailureError("r7-worst-case: " + r.message);
+    double m = 0, e = 0;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      const auto num = ballistic_deviation(s.gp, r.states[k], vel(times[k]));
+      const auto quad = duhamel_quadrature(s.bp, f, times[k]);
+      m = std::max({m, std::abs(quad[0]), std::abs(quad[1])});
+      e = std::max({e, std::abs(num[0] - quad[0]), std::abs(num[1] - quad[1])});
+    }
+    worst = std::max(worst, e / m);
+  }
+  // fehlberg78 at rtol 1e-12 over two free periods: a global error of ~1e-11; 1e-9 bounds it.
+  return check_claim(
+      "duhamel-smooth", src("(7.19)"), "(7.19) solves (7.16) for arbitrary f(t)",
+      "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature",
+      "(7.19)", worst, 1e-9, fmt::format("max |W, Theta difference| / max |W, Theta| = {:.1e}", worst));
+}
+
+ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  PortableUniform u(0, 1);
+  VerticalParams p;
+  p.s = s.bp.s;
+  p.k = s.bp.k;
+  p.r = s.bp.r;
+  p.g = s.gp.g;
+  p.R = s.gp.R;
+  p.U = s.gp.U;
+  p.phi = s.gp.phi;
+  std::vector<ManoeuvreSegment> segs;
+  double v = 5 + 10 * u(rng);
+  for (int i = 0; i < 6; ++i) {
+    ManoeuvreSegment sg;
+    sg.duration = i < 5 ? 200 + 600 * u(rng) : INFINITY;
+    sg.turn_rate = u(rng) < 0.3 ? 0.0 : 0.01 * (2 * u(rng) - 1);
+    const double target = 2 + 16 * u(rng);
+    sg.accel = std::isfinite(sg.duration) ? (target - v) / sg.duration : 0.0;
+    if (std::isfinite(sg.duration)) v = target;
+    segs.push_back(sg);
+  }
+  auto m = std::make_shared<const SegmentManoeuvre>(0.0, 5 + 10 * u(rng), 2 * std::numbers::pi * u(rng), segs);
+  const double T = 4000;
+  const std::vector<double> times = uniform_times(0, T, 80);
+  const State4 x0{2e-4, -1e-4, 3e-4, 1e-4};
+  const auto tr = solve_reference<4>(ReferenceKind::exact, make_problem(p, m, x0, times));
+  // (7.2)–(7.6): w = w1 e^{iψ}, θ = θ1 e^{iψ}, i v = (v_E + i v_N) e^{iψ}.
+  // The inputs of the piece being integrated, also at its end points (mid: inside the piece).
+  auto vf = [m](double t, double mid) {
+    const InputSample in = std::isnan(mid) ? m->at(t) : m->at(t, mid);
+    const cplx e = std::exp(cplx{0, -in.psi});
+    return std::array<cplx, 2>{cplx{0, 1} * in.v * e, cplx{0, 1} * (in.v_dot + cplx{0, 1} * in.v * in.omega) * e};
+  };
+  const cplx e0 = std::exp(cplx{0, -m->at(0).psi});
+  const cplx w0 = cplx{x0[0], x0[1]} * e0, th0 = cplx{x0[2], x0[3]} * e0;
+  SolverOptions o;
+  o.rtol = 1e-12;
+  o.atol = 1e-16;
+  Problem<4> gp =
+      make_geographic_problem(s.gp, vf, {w0.real(), w0.imag(), th0.real(), th0.imag()}, times, m->boundaries());
+  const auto geo = solve_reference<4>(ReferenceKind::tight, gp, o);
+  if (tr.status != SolveStatus::ok || geo.status != SolveStatus::ok)
+    throw FailureError("r7-worst-case: track/geographic solve failed");
+  double e = 0, mx = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const cplx rot = std::exp(cplx{0, -m->at(times[k]).psi});
+    const cplx w1 = cplx{tr.states[k][0], tr.states[k][1]} * rot, th1 = cplx{tr.states[k][2], tr.states[k][3]} * rot;
+    e = std::max({e, std::abs(w1 - cplx{geo.states[k][0], geo.states[k][1]}),
+                  std::abs(th1 - cplx{geo.states[k][2], geo.states[k][3]})});
+    mx = std::max({mx, std::abs(w1), std::abs(th1)});
+  }
+  return check_claim(
+      "track-geographic", src("(7.2)-(7.8)"), "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
+      "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12",
+      "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9,
+      fmt::format("max difference / max |state| = {:.1e}", e / mx));
+}
+
+}  // namespace gyro::ballistic_case

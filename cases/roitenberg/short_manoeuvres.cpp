@@ -1,0 +1,382 @@
+// Roitenberg (1943) §5: the approximations for short and fast manoeuvres, measured against the
+// exact solution of (2.12) (the closed forms (5.5), (3.4), (5.20), verified against every
+// solver in the exact cases).
+//
+//   r5-short-acceleration   (5.6)–(5.13), small parameter q·t1
+//   r5-fast-circulation     (5.21)–(5.34), small parameter sqrt(kr)/ω
+#include "case_common.hpp"
+#include "gyrobench/verify/claim_ladder.hpp"
+
+#include "gyrobench/models/roitenberg_asymptotics.hpp"
+
+namespace gyro {
+
+using namespace rcases;
+
+namespace {
+
+// ---- short acceleration ------------------------------------------------------------------
+
+// Exact: (5.5) during the manoeuvre [0, t1] (any damping: the general form), then free motion
+// (3.4)–(3.5) from the state at t1 (U and v/R dropped as in §5).
+State4 short_acc_exact(const VerticalParams& p, double dv, double t1, double t) {
+  const double j = dv / t1;
+  if (t <= t1) return acceleration_solution(p, j, State4{}, t);
+  return fixed_base_solution(p, 0.0, 0.0, acceleration_solution(p, j, State4{}, t1), t - t1);
+}
+
+// The paper's picture: (5.5) during the manoeuvre; from t1 on, the free motion from (5.8)
+// ((5.12) for s = 0).
+State4 short_acc_approx(const VerticalParams& p, double dv, double t1, double t) {
+  if (t <= t1) return acceleration_solution(p, dv / t1, State4{}, t);
+  const auto e = short_acceleration_end(p.s, p.k, dv, p.g);
+  if (p.s == 0) {
+    const auto bg = short_acceleration_after_s0(p.k, p.r, dv, p.g, t - t1);
+    return {0, bg[0], bg[1], 0};
+  }
+  return fixed_base_solution(p, 0.0, 0.0, State4{0, e[0], e[1], 0}, t - t1);
+}
+
+std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
+  const VerticalParams p = vertical(v, false);
+  VerticalParams p0 = p;
+  p0.s = 0;
+  const double dv = v.at("dv"), t1 = v.at("t1"), g = p.g, k = p.k;
+  // The scales of the two quantities the statements describe, each its own largest value over
+  // the manoeuvre and the free motion after it: γ reaches k|Δv|/g at the end ((5.8): γ(t1) →
+  // −kΔv/g) and decays after it; β is 0 at the end to first order and then swings with the
+  // amplitude sqrt(kr)|Δv|/g of (5.13) (s = 0; with s > 0 the swing only decays from it).
+  const double gamma_scale = k * std::abs(dv) / g, beta_scale = std::sqrt(p.k * p.r) * std::abs(dv) / g;
+  const double q = std::sqrt(p.k * p.r - 0.25 * p.s * p.s), q0 = std::sqrt(p.k * p.r);
+  const auto qt = halving(q * t1), qt0 = halving(q0 * t1);
+  const std::string truth =
+      "exact (5.5) over the manoeuvre, then free motion (3.4) (both verified against every solver)";
+  std::vector<ClaimResult> out;
+  // γ(t1) = −(k/q)(j/g) e^{-st1/2} sin qt1 = −(kΔv/g) e^{-st1/2} sin(qt1)/(qt1): relative
+  // error s t1/2 + O(t1²) — order 1 with s > 0, order 2 with s = 0.
+  out.push_back(ladder_claim(
+      "end-gamma", "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)", truth, p.s > 0 ? 1.0 : 2.0,
+      qt, "gamma",
+      [&](double x) {
+        const double tt = x / q;
+        return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]),
+                          gamma_scale};
+      },
+      "q t1", "Roitenberg (1943) (5.8)"));
+  // β(t1) = (j/g)[1 − f(t1)] with f the free solution from (1, 0): f = 1 − kr t1²/2 + O(t1³),
+  // so β(t1) = Δv kr t1/(2g) + ... → 0 with t1: order 1.  (5.8)'s −sΔv/2g is a constant: for
+  // s > 0 its error cannot shrink (it keeps sin qt1 ≈ qt1 but drops e^{-st1/2}'s matching
+  // first-order term).
+  out.push_back(ladder_claim(
+      "end-beta", "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)", truth, 1.0, qt, "beta",
+      [&](double x) {
+        const double tt = x / q;
+        return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]),
+                          beta_scale};
+      },
+      "q t1", "Roitenberg (1943) (5.8)"));
+  out.push_back(ladder_claim(
+      "end-beta-s0", "(5.9): beta = 0 at the end of a short acceleration (s = 0)", truth, 1.0, qt0, "beta",
+      [&](double x) {
+        const double tt = x / q0;
+        return LadderRung{std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]), beta_scale};
+      },
+      "q t1", "Roitenberg (1943) (5.9)"));
+  // s = 0: the free oscillation after t1 has β amplitude sqrt(β1² + (r/k)γ1²) =
+  // (Δv/(g t1))·2 sin(q t1/2) = (sqrt(kr)Δv/g)(1 − (qt1)²/24 + ...): order 2.
+  out.push_back(ladder_claim(
+      "beta-max-s0", "(5.13): beta_max = sqrt(kr) dv/g after a short acceleration (s = 0)", truth, 2.0, qt0, "beta_max",
+      // The amplitude itself: its scale is (5.13)'s value.
+      [&](double x) {
+        const double tt = x / q0;
+        const State4 e = short_acc_exact(p0, dv, tt, tt);
+        const double amp = std::sqrt(e[BETA] * e[BETA] + (p.r / p.k) * e[GAMMA] * e[GAMMA]);
+        const double bm = short_acceleration_beta_max(p.k, p.r, dv, g);
+        return LadderRung{std::abs(amp - bm), bm};
+      },
+      "q t1", "Roitenberg (1943) (5.13)"));
+  // (5.12) over one free period after t1: the exact motion starts with β(t1) = O(qt1) ≠ 0, a
+  // phase offset of O(qt1): order 1 — for β and for γ, each judged on its own scale.
+  for (const int comp : {BETA, GAMMA}) {
+    const bool b = comp == BETA;
+    out.push_back(ladder_claim(
+        b ? "after-s0-beta" : "after-s0-gamma",
+        std::string("(5.12): the free oscillation after a short acceleration (s = 0), one period: ") +
+            (b ? "beta" : "gamma"),
+        truth, 1.0, qt0, b ? "beta" : "gamma",
+        [&, comp, b](double x) {
+          const double tt = x / q0;
+          double e = 0;
+          for (int i = 0; i <= 256; ++i) {
+            const double t = tt + 2 * std::numbers::pi / q0 * i / 256;
+            const State4 a = short_acc_approx(p0, dv, tt, t), ex = short_acc_exact(p0, dv, tt, t);
+            e = std::max(e, std::abs(a[static_cast<std::size_t>(comp)] - ex[static_cast<std::size_t>(comp)]));
+          }
+          return LadderRung{e, b ? beta_scale : gamma_scale};
+        },
+        "q t1", "Roitenberg (1943) (5.12)"));
+  }
+  return out;
+}
+
+// ---- fast circulation ----------------------------------------------------------------------
+
+// The largest error over [0, T] and the largest size: a quantity's error on its own scale.
+LadderRung max_over(const std::function<std::array<double, 2>(double)>& err_and_size, double T) {
+  double e = 0, m = 0;
+  for (int i = 0; i <= 2048; ++i) {
+    const auto es = err_and_size(T * i / 2048);
+    e = std::max(e, es[0]);
+    m = std::max(m, es[1]);
+  }
+  return {e, m};
+}
+
+// (5.20)–(5.34) are for s = 0, with U and v/R dropped (§5).
+VerticalParams fast_circ_params(const ParamMap& v) {
+  VerticalParams p;
+  p.k = v.at("k");
+  p.r = v.at("r");
+  p.g = v.at("g");
+  p.s = 0;
+  p.U = 0;
+  p.R = std::numeric_limits<double>::infinity();
+  return p;
+}
+
+std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
+  const VerticalParams p = fast_circ_params(v);
+  const double k = p.k, r = p.r, g = p.g, vs = v.at("v"), w0 = v.at("omega"), n = std::sqrt(k * r);
+  std::vector<double> eps = halving(n / std::abs(w0));
+  const double sign = w0 < 0 ? -1 : 1;
+  auto omega_of = [&](double e) { return sign * n / e; };
+  const std::string truth = "exact (5.20) (verified against every solver in r5-circulation)";
+  auto exact = [&](double w, double t) { return circulation_from_rest_s0(k, r, vs, w, g, t); };
+  std::vector<ClaimResult> out;
+  // Expected orders, from (5.20) with ε = sqrt(kr)/ω ≪ 1 and nt ≤ 2πNε over N circulations
+  // (n = sqrt(kr), c = vω/g):
+  //  gyros:    γ = (kc/ω)[cos ωt cos nt + ε sin ωt sin nt] + kωc/(kr − ω²) + O(ε²); (5.22) keeps
+  //            cos ωt only, an error (kc/ω)[cos ωt (cos nt − 1) + ε sin ωt sin nt] = O(ε²)
+  //            relative: order 2.
+  //  pendulum: the two terms of (5.20) have coefficients ±ε/2 and nearly cancel:
+  //            β = −εc cos ωt sin nt + O(ε²c), a slow secular swing at the free frequency,
+  //            while (5.23) gives β = O(ε²c) sin ωt — the leading behaviour is the difference
+  //            (5.22) discards.  Expected order 1 is what a consistent approximation would give;
+  //            the measurement decides.
+  for (int circ : {1, 4})
+    for (int part : {0, 1}) {
+      const std::string who = part == 0 ? "pendulum" : "gyro";
+      out.push_back(ladder_claim(
+          who + "-" + std::to_string(circ) + "-circ",
+          "(5.23): the " + who + " in a fast circulation, over " + std::to_string(circ) + " circulation(s)", truth,
+          part == 0 ? 1.0 : 2.0, eps, part == 0 ? "w" : "theta",
+          [&, part, circ](double e) {
+            const double w = omega_of(e);
+            return max_over(
+                [&](double t) -> std::array<double, 2> {
+                  const State4 x = exact(w, t);
+                  const auto a = fast_circulation(k, r, vs, w, g, t);
+                  const int i = 2 * part;
+                  return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
+                },
+                2 * std::numbers::pi * circ / std::abs(w));
+          },
+          "sqrt(kr)/omega", "Roitenberg (1943) (5.23)"));
+    }
+  // (5.28): the moduli of (5.23) with kr − ω² ≈ −ω² (a further O(ε²)): orders as (5.23).
+  for (int part : {0, 1}) {
+    const std::string who = part == 0 ? "pendulum" : "gyro";
+    out.push_back(ladder_claim(
+        who + "-modulus",
+        "(5.28): |" + std::string(part == 0 ? "w" : "theta") + "| = 2|...| |sin(omega t/2)| in a fast circulation",
+        truth, part == 0 ? 1.0 : 2.0, eps, part == 0 ? "|w|" : "|theta|",
+        [&, part](double e) {
+          const double w = omega_of(e);
+          return max_over(
+              [&](double t) -> std::array<double, 2> {
+                const State4 x = exact(w, t);
+                const double m = part == 0 ? std::hypot(x[ALPHA], x[BETA]) : std::hypot(x[GAMMA], x[DELTA]);
+                return {std::abs(fast_circulation_moduli(k, r, vs, w, g, t)[part] - m), m};
+              },
+              2 * std::numbers::pi / std::abs(w));
+        },
+        "sqrt(kr)/omega", "Roitenberg (1943) (5.28)"));
+  }
+  // The two parts' scales for the statements that a part is 0 (whose own value is the error):
+  //  the gyros: |θ| reaches 2kv/g at the reversal ((5.32): γ = −2kv/g), their own largest value
+  //    over a circulation;
+  //  the pendulum: the swing the same reversal gives it once the circulation stops, 2 sqrt(kr) v/g
+  //    ((5.34)) — the pendulum's own largest deviation in the manoeuvre the statement is about,
+  //    not the gyros' (the two differ by sqrt(r/k)).
+  const double gyro_scale = 2 * k * std::abs(vs) / g, pendulum_scale = 2 * n * std::abs(vs) / g;
+  // (5.29): |w| ≈ 0 for a very fast circulation: the exact max |w| over a circulation is
+  // ≈ 2πε·sqrt(kr)v/g, π ε of the pendulum's scale: order 1.
+  out.push_back(ladder_claim(
+      "pendulum-vanishes", "(5.29): |w| = 0 for a very fast circulation", truth, 1.0, eps, "|w|",
+      [&](double e) {
+        const double w = omega_of(e);
+        return LadderRung{max_over(
+                              [&](double t) -> std::array<double, 2> {
+                                const State4 x = exact(w, t);
+                                return {std::hypot(x[ALPHA], x[BETA]), 0.0};
+                              },
+                              2 * std::numbers::pi / std::abs(w))
+                              .error,
+                          pendulum_scale};
+      },
+      "sqrt(kr)/omega", "Roitenberg (1943) (5.29)"));
+  {
+    // The size of the pendulum's excursion in one circulation, exact against (5.28)'s maximum
+    // 2 ε sqrt(kr) v/g, at the finest rung.
+    const double e = eps.back(), w = omega_of(e);
+    double exact_max = 0;
+    for (int i = 0; i <= 4096; ++i) {
+      const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w) * i / 4096);
+      exact_max = std::max(exact_max, std::hypot(x[ALPHA], x[BETA]));
+    }
+    const double printed_max = fast_circulation_moduli(k, r, vs, w, g, std::numbers::pi / std::abs(w))[0];
+    ClaimResult c;
+    c.name = "pendulum-max-ratio";
+    c.statement = "(5.28): the pendulum's largest deviation in a fast circulation is 2 (sqrt(kr)/omega) sqrt(kr) v/g";
+    c.truth = truth;
+    c.expected = 1.0;
+    c.observed = exact_max / printed_max;
+    c.holds = std::abs(*c.observed - 1.0) <= 0.1;
+    std::string buf;
+    buf = fmt::format("exact max |w| / printed = {:.3f} at sqrt(kr)/omega = {:.3g} (pi = 3.142)", *c.observed, e);
+    c.detail = buf;
+    c.source = "Roitenberg (1943) (5.28)";
+    c.printed = "max |w| = 2 (sqrt(kr)/omega) sqrt(kr) v/g";
+    buf = fmt::format("{:.3f} times that", *c.observed);
+    c.computed = buf;
+    c.rel_diff = *c.observed - 1;
+    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    out.push_back(c);
+  }
+  // (5.30): back on the same course (ωt = 2π) the exact state is O(ε)·scale (phases 2πε).
+  // Per part, each on its own scale (above): the pendulum's |w| is O(ε) of its scale (phases
+  // 2πε), the gyros' |θ| O(ε²) (the O(ε) terms of (5.20)'s θ cancel over a whole circulation).
+  for (int part : {0, 1}) {
+    const bool pend = part == 0;
+    out.push_back(ladder_claim(
+        pend ? "same-course-pendulum" : "same-course-gyro",
+        std::string("(5.30): ") + (pend ? "|w|" : "|theta|") + " = 0 after a full fast circulation", truth,
+        pend ? 1.0 : 2.0, eps, pend ? "|w|" : "|theta|",
+        [&, pend](double e) {
+          const double w = omega_of(e);
+          const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w));
+          return pend ? LadderRung{std::hypot(x[ALPHA], x[BETA]), pendulum_scale}
+                      : LadderRung{std::hypot(x[GAMMA], x[DELTA]), gyro_scale};
+        },
+        "sqrt(kr)/omega", "Roitenberg (1943) (5.30)"));
+  }
+  // (5.32): at the reversal (ωt = π) β = O(ε)·(sqrt(kr) v/g) and γ = −2kv/g (1 + O(ε²)): order 1
+  // for the pendulum (alpha = beta = 0), order 2 for the gyros (gamma = -2kv/g, delta = 0).
+  for (int part : {0, 1}) {
+    const bool pend = part == 0;
+    out.push_back(ladder_claim(
+        pend ? "reversal-state-pendulum" : "reversal-state-gyro",
+        pend ? "(5.32): alpha = beta = 0 after a fast half circulation"
+             : "(5.32): gamma = -2kv/g, delta = 0 after a fast half circulation",
+        truth, pend ? 1.0 : 2.0, eps, pend ? "w" : "theta",
+        [&, pend](double e) {
+          const double w = omega_of(e);
+          const State4 x = exact(w, std::numbers::pi / std::abs(w));
+          const auto a = reversal_state(k, vs, g);
+          const int i0 = pend ? ALPHA : GAMMA;
+          const double d = std::hypot(a[static_cast<std::size_t>(i0)] - x[static_cast<std::size_t>(i0)],
+                                      a[static_cast<std::size_t>(i0 + 1)] - x[static_cast<std::size_t>(i0 + 1)]);
+          return LadderRung{d, pend ? pendulum_scale : gyro_scale};
+        },
+        "sqrt(kr)/omega", "Roitenberg (1943) (5.32)"));
+  }
+  // (5.34): after the reversal, ω = 0 and s = 0: β swings with amplitude
+  // sqrt(β1² + (r/k)γ1²); β1 = O(ε) enters squared, γ1's error is O(ε²): order 2.
+  out.push_back(ladder_claim(
+      "reversal-beta-max", "(5.34): beta_max = 2 sqrt(kr) v/g after a fast reversal", truth, 2.0, eps, "beta_max",
+      // The amplitude itself: its scale is (5.34)'s value.
+      [&](double e) {
+        const double w = omega_of(e);
+        const State4 x = exact(w, std::numbers::pi / std::abs(w));
+        const double amp = std::sqrt(x[BETA] * x[BETA] + (r / k) * x[GAMMA] * x[GAMMA]);
+        const double bm = reversal_beta_max(k, r, vs, g);
+        return LadderRung{std::abs(amp - bm), bm};
+      },
+      "sqrt(kr)/omega", "Roitenberg (1943) (5.34)"));
+  return out;
+}
+
+// What the paper states of r5-fast-circulation and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> r5_fast_circulation_unmeasured() {
+  return {
+      {"max-at-180", "Roitenberg (1943) (5.27)",
+       "the largest deviation in a circulation is at omega t = 180 deg and it vanishes at 360 deg",
+       "measured through the states at those instants: reversal-state-* (180 deg: gamma = -2kv/g) and same-course-* "
+       "(360 deg: w, theta -> 0), each on its own scale; the argmax itself is not fitted"},
+      {"law-5.33", "Roitenberg (1943) (5.33)",
+       "after a fast reversal beta = 2 (sqrt(kr) v/g) sin qt, gamma = -2 (kv/g) cos qt",
+       "its amplitude is measured (reversal-beta-max, (5.34)); the time law needs the free motion from the exact "
+       "reversal state, not yet written as a claim"},
+  };
+}
+
+}  // namespace
+
+void register_roitenberg_short_manoeuvre_cases(CaseList& out) {
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"r5-short-acceleration", "A short acceleration: impulse approximation q t1 << 1", "Roitenberg (1943)",
+               "§5a", "(5.6)-(5.13)", CaseKind::asymptotic,
+               "(5.5) during the manoeuvre, then free motion from (5.8) ((5.12) for s = 0); "
+               "measured against the exact (5.5) + (3.4)"},
+      join(gyro_params(), initial_params(0, 0, 0, 0),
+           std::vector<ParamSpec>{{"dv", 5.0, "m/s", "speed change of the manoeuvre", Domain::any},
+                                  {"t1", 60.0, "s", "duration of the manoeuvre", Domain::positive}},
+           time_params(1200, 480)),
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        const VerticalParams p = vertical(v, false);
+        const double dv = v.at("dv"), t1 = v.at("t1");
+        if (!(t1 < v.at("T"))) throw CaseInputError("r5-short-acceleration: t1 must be shorter than T");
+        if (damping_regime(p.s, p.k * p.r) != Damping::under)
+          throw CaseInputError("r5-short-acceleration: (5.5) needs kr > s^2/4");
+        ManoeuvreSegment acc, cruise;
+        acc.duration = t1;
+        acc.accel = dv / t1;
+        auto man = std::make_shared<const SegmentManoeuvre>(0.0, 0.0, 0.0, std::vector<ManoeuvreSegment>{acc, cruise});
+        return vertical_run(
+            p, man, initial(v), grid(v), [=](double t) { return short_acc_approx(p, dv, t1, t); }, base_rate(p));
+      },
+      short_acc_claims));
+
+  out.push_back(with_unmeasured(
+      std::make_unique<FunctionCase>(
+          CaseInfo{"r5-fast-circulation", "A fast circulation, sqrt(kr) << omega, s = 0", "Roitenberg (1943)", "§5b",
+                   "(5.21)-(5.34)", CaseKind::asymptotic, "(5.23) from rest; measured against the exact (5.20)"},
+          join(
+              std::vector<ParamSpec>{
+                  {"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H (2.13)", Domain::positive},
+                  {"r", constants::roitenberg_r, "1/s", "spring stiffness over 2H (2.13)", Domain::positive},
+                  {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive},
+                  {"v", 10.0, "m/s", "ship speed", Domain::any},
+                  {"omega", 0.2, "rad/s", "turn rate (sqrt(kr)/omega is the small parameter)", Domain::any}},
+              time_params(2 * std::numbers::pi / 0.2, 400)),
+          [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+            const VerticalParams p = fast_circ_params(v);
+            const double vs = v.at("v"), w = v.at("omega");
+            if (std::abs(w * w - p.k * p.r) <= 1e-12 * p.k * p.r || w == 0)
+              throw CaseInputError("r5-fast-circulation: needs omega != 0 and omega^2 != kr");
+            ManoeuvreSegment seg;
+            seg.turn_rate = w;
+            return vertical_run(
+                p, single_segment(seg, vs, 0.0), State4{}, grid(v),
+                [=](double t) {
+                  const auto a = fast_circulation(p.k, p.r, vs, w, p.g, t);
+                  return State4{a[0], a[1], a[2], a[3]};
+                },
+                base_rate(p) + std::abs(w));
+          },
+          fast_circ_claims),
+      r5_fast_circulation_unmeasured()));
+}
+
+}  // namespace gyro

@@ -1,0 +1,214 @@
+// Roitenberg (1943) §9: a short free period, kr >> nu^2.
+//
+//   r9-short-period  the run: the worst-case manoeuvre of §7 at kr >> nu^2 (reference: the
+//                    Duhamel solution (7.19)); the claims: (9.3)-(9.4) against (7.38), the
+//                    aperiodic limit (9.5)-(9.6), the one-gyro pendulum (9.7)-(9.8) and the ratio e.
+#include "ballistic_case.hpp"
+#include "case_common.hpp"
+#include "gyrobench/cases/roitenberg.hpp"
+#include "gyrobench/models/constants.hpp"
+#include "gyrobench/verify/claim_ladder.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace gyro {
+
+using namespace rcases;
+using namespace ballistic_case;
+
+namespace {
+
+// ---- §9: a short free period, kr ≫ ν² ---------------------------------------------------------
+// (9.4): B1 = (1/(1 − D)) (sqrt(kr)/ν) exp[−(π/2 − λ) tg λ], from (9.1)–(9.2) (a ≈ k/g, b ≈ 0,
+// ε = π/2).  Units of ν.
+double B1_of(double x, double lam) {
+  const double tl = std::tan(lam);
+  const double D = std::exp(-std::numbers::pi * tl);  // (7.34) with s/(2q) = tg λ
+  return std::sqrt(x) / (1 - D) * std::exp(-(std::numbers::pi / 2 - lam) * tl);
+}
+
+std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
+  std::vector<ClaimResult> out;
+  const double lam = std::asin(0.5 * v.at("s_over_sqrt_kr"));  // sin λ = s/(2 sqrt(kr)) (7.23)
+  const double x0 = v.at("kr_nu2");
+  // (9.3)–(9.4) against (7.38) at fixed λ as ν²/kr shrinks.  Derivation of the order, with
+  // x = kr/ν² and units of ν: A = sqrt((x − 1)² + s²)/q, so cos ε = −(s/x) q/sqrt((x−1)² + s²)
+  // ≈ −sin 2λ/x and ε − π/2 ≈ sin 2λ / x: f2 = f2(9.4)·(1 + 2 sin²λ/x).  f1 = sqrt(x − 2 + 1/x +
+  // 4 sin²λ) = sqrt(x)(1 − cos 2λ/x).  Together B/B1 = 1 + (4 sin²λ − 1)/x + O(1/x²): order 1,
+  // and order 2 at sin λ = 1/2 (s = sqrt(kr)), where the first-order terms cancel.
+  const double first = 4 * std::sin(lam) * std::sin(lam) - 1;
+  out.push_back(ladder_claim(
+      "B1-short-period", "(9.3)-(9.4): B1 replaces B for kr >> nu^2", "(7.38) at the same s, kr",
+      std::abs(first) < 1e-9 ? 2.0 : 1.0, halving(1 / x0), "B",
+      // The quantity is B itself (a single number at each kr): its scale is its exact value (7.38).
+      [&](double e) {
+        const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
+        const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
+        return LadderRung{std::abs(B1_of(x, lam) - B), B};
+      },
+      "nu^2/kr", src("(9.1)-(9.4)")));
+  // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
+  // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
+  out.push_back(ladder_claim(
+      "aperiodic-limit", "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)", "(9.4) evaluated as lambda -> pi/2", 2.0,
+      halving(0.2), "B1",
+      // B1 at the limit, (9.5)'s value, is the quantity's scale.
+      [&](double d) {
+        const double b95 = std::sqrt(x0) / std::numbers::e;
+        return LadderRung{std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95), b95};
+      },
+      "pi/2 - lambda", src("(9.5)-(9.6)")));
+  // (9.6) against the exact (7.38) at the aperiodic limit s = 2 sqrt(kr) (q = 0, where
+  // worst_case takes each constant's limit), as ν²/kr shrinks: B(7.38)/B(9.6) = 1 + (4 sin²λ −
+  // 1)/x + O(1/x²) at λ = π/2 (the expansion above), so (9.6)'s error is 3/x of B: order 1 in
+  // ν²/kr with the derived coefficient 3.  The quantity is B at the limit, its scale its exact
+  // value.
+  auto B_aperiodic = [](double x) {
+    const double root = std::sqrt(x);
+    return worst_case({2 * root, root, root, 1.0, 1.0}).B;
+  };
+  {
+    ClaimResult c = ladder_claim(
+        "9.6-vs-exact", "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
+        "(7.38) at s = 2 sqrt(kr), q = 0", 1.0, halving(1 / x0), "B",
+        [&](double e) {
+          const double x = 1 / e, B = B_aperiodic(x);
+          return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
+        },
+        "nu^2/kr", src("(9.6)"));
+    // The measured coefficient (the error over nu^2/kr at the finest rung) beside the derived 3,
+    // and (9.6)'s error over the paper's periods, 10-15 min (sqrt(kr) = 6-9 nu: kr/nu^2 = 36-81).
+    const auto& [xf, ef] = c.ladder.back();
+    const double b36 = B_aperiodic(36), b81 = B_aperiodic(81);
+    const double e36 = std::abs(6 / std::numbers::e - b36) / b36, e81 = std::abs(9 / std::numbers::e - b81) / b81;
+    c.detail += fmt::format(
+        "; coefficient {:.3f} measured (error / (nu^2/kr) at the finest rung), 3 derived; over the paper's periods "
+        "(9.6) is {:.1f}% below (7.38) at kr = 36 nu^2 and {:.1f}% at 81 nu^2",
+        ef / xf, 100 * e36, 100 * e81);
+    out.push_back(c);
+  }
+  // (9.7)–(9.8): the one-gyro pendulum with the same damping time, s1 = sqrt(kr): its worst case
+  // is 2 (ν² + s1²)/(ν s1) v_m/sqrt(gR) (9.7), the four-gyro vertical's 2 B v_m/sqrt(gR) with B
+  // of (7.38) at the aperiodic limit (exact, not (9.6)).  Their ratio is e only in the limit
+  // kr/ν² → ∞ ((9.8) over (9.6) is e by construction): measured from the exact coefficients
+  // over the paper's periods, kr/ν² = 36–81.
+  {
+    auto ratio = [&](double x) { return ((1 + x) / std::sqrt(x)) / B_aperiodic(x); };
+    const double r36 = ratio(36), r81 = ratio(81);
+    const double worst = std::abs(r36 - 2.7) > std::abs(r81 - 2.7) ? r36 : r81;
+    out.push_back(number_claim(
+        "ratio-e", src("(9.6)-(9.8)"), "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
+        "(9.7) over (7.38) at the aperiodic limit, kr/nu^2 = 36-81 (periods 14.1-9.4 min)", 2.7, worst, 0.05, "x",
+        fmt::format("exact coefficients: {:.3f} at kr = 36 nu^2, {:.3f} at 81 nu^2 (e = {:.3f} is the limit as kr/nu^2 "
+                    "-> inf; (9.8)/(9.6) equals it by construction)",
+                    r36, r81, std::numbers::e)));
+  }
+  // "Comparing (9.6) with (9.3), W_m(inf) is least at lambda = pi/2 against lambda < pi/2": at the
+  // case's kr, on 400 values of lambda in (0, pi/2] — with (9.4) (the paper's approximation, where
+  // the statement is made) and with the exact (7.38) at s = 2 sqrt(kr) sin lambda.
+  {
+    const int n = 400;
+    double b_end = 0, b_min = INFINITY, lam_min = 0, e_end = 0, e_min = INFINITY, elam_min = 0;
+    for (int i = 1; i <= n; ++i) {
+      const double l = std::numbers::pi / 2 * i / n, root = std::sqrt(x0);
+      const double b = i == n ? root / std::numbers::e : B1_of(x0, l);  // (9.5) at the limit itself
+      const double ex = worst_case({2 * root * std::sin(l), root, root, 1.0, 1.0}).B;
+      if (b < b_min) b_min = b, lam_min = l;
+      if (ex < e_min) e_min = ex, elam_min = l;
+      if (i == n) b_end = b, e_end = ex;
+    }
+    const double deg = 180 / std::numbers::pi;
+    ClaimResult c = check_claim(
+        "least-at-pi-2", src("(9.3)-(9.6)"),
+        "W_m(inf) is least at lambda = pi/2 (the aperiodic limit), against lambda < pi/2",
+        fmt::format("(9.4) and the exact (7.38) at kr = {:.0f} nu^2 on {} values of lambda in (0, 90] deg", x0, n),
+        "least at lambda = 90 deg", (b_end - b_min) / b_min, 0.0,
+        fmt::format("(9.4): least at lambda = {:.2f} deg (B1 = {:.4f}); exact (7.38): least at {:.2f} deg (B = {:.4f}, "
+                    "{:.4f} at 90 deg)",
+                    lam_min * deg, b_min, elam_min * deg, e_min, e_end));
+    c.detail = c.computed;
+    out.push_back(c);
+  }
+  // The paper's range of periods: "periods of 10-15 min <-> sqrt(kr) = 6 nu - 9 nu" (§9), with
+  // 2 pi/nu = 84.4 min the Schuler period: sqrt(kr)/nu = 84.4 min / T.  Printed to the unit.
+  {
+    const double schuler_min = 2 * std::numbers::pi / std::sqrt(constants::roitenberg_g / constants::roitenberg_R) / 60;
+    out.push_back(number_claim("period-15-min", src("§9"), "a free period of 15 min is sqrt(kr) = 6 nu",
+                               "sqrt(kr)/nu = (2 pi/nu)/T", 6.0, schuler_min / 15, 0.5, " nu"));
+    out.push_back(number_claim(
+        "period-10-min", src("§9"), "a free period of 10 min is sqrt(kr) = 9 nu", "sqrt(kr)/nu = (2 pi/nu)/T", 9.0,
+        schuler_min / 10, 0.5, " nu",
+        fmt::format("10 min is {:.2f} nu; 9 nu is a period of {:.2f} min", schuler_min / 10, schuler_min / 9)));
+  }
+  {
+    // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
+    out.push_back(ladder_claim(
+        "one-gyro-approx", "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum", "the exact (9.7)", 1.0,
+        halving(1 / x0), "the one-gyro coefficient",
+        // The coefficient itself: its scale is its exact value.
+        [&](double e) {
+          const double s1 = std::sqrt(1 / e);
+          const double exact = (1 + s1 * s1) / s1;
+          return LadderRung{std::abs(s1 - exact), exact};
+        },
+        "nu^2/kr", src("(9.7)")));
+  }
+  return out;
+}
+
+// What the paper states of r9-short-period and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> r9_short_period_unmeasured() {
+  return {
+      {"bulgakov-2.058", "Roitenberg (1943) §9",
+       "for a one-gyro pendulum with s > 2.058 nu the aperiodic gyro is the best (Bulgakov)",
+       "quoted from Bulgakov's book (p. 75); no one-gyro model in the paper"},
+      {"9.3-as-q-to-0", "Roitenberg (1943) (9.3)",
+       "(9.3) stays valid for arbitrarily small q, down to the aperiodic limit",
+       "measured through its consequences: aperiodic-limit ((9.4) -> (9.5)) and 9.6-vs-exact ((9.6) against the exact "
+       "(7.38) at q = 0, continuous there since #8)"},
+  };
+}
+
+}  // namespace
+
+void register_roitenberg_short_period_cases(CaseList& out) {
+  out.push_back(with_unmeasured(
+      std::make_unique<FunctionCase>(
+          CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1", "Roitenberg (1943)",
+                   "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
+                   "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
+                   "(9.3)-(9.8) against (7.38) and the limits"},
+          std::vector<ParamSpec>{
+              {"kr_nu2", 36.0, "", "kr / nu^2 (the paper's 10-15 min periods: 36-81)", Domain::positive},
+              {"s_over_sqrt_kr", 1.4, "", "s / sqrt(kr) = 2 sin lambda, in (0, 2)", Domain::positive},
+              {"vm", 15.0, "m/s", "full speed", Domain::positive},
+              {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
+              {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
+          },
+          [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+            if (!(v.at("s_over_sqrt_kr") < 2))
+              throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
+            ParamMap w = {{"s_nu", v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2"))},
+                          {"kr_nu2", v.at("kr_nu2")},
+                          {"k_over_r", 1.0},
+                          {"g", constants::roitenberg_g},
+                          {"R", constants::roitenberg_R},
+                          {"U", constants::roitenberg_U},
+                          {"phi_deg", 45.0},
+                          {"vm", v.at("vm")},
+                          {"chi_deg", 0.0},
+                          {"reversals", 6.0},
+                          {"seed", 1.0},
+                          {"T", v.at("T")},
+                          {"n_out", v.at("n_out")}};
+            return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
+          },
+          short_period_claims),
+      r9_short_period_unmeasured()));
+}
+
+}  // namespace gyro

@@ -1,0 +1,42 @@
+# The command line as a library (every command but main), so that tests, the battery and a
+# program with its own solvers link its parsers and commands; and the gyrobench program.
+add_library(gyro_cli
+  run.cpp
+  args.cpp
+  cmd_list.cpp
+  cmd_run.cpp
+  cmd_verify.cpp
+  cmd_report.cpp
+  cmd_ballistic.cpp
+  cmd_sweep.cpp
+  sweep_comm.cpp
+  cmd_study.cpp
+  environment.cpp
+  output.cpp)
+target_link_libraries(gyro_cli PUBLIC gyro_sweeps gyro_report Threads::Threads
+                      PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+set_target_properties(gyro_cli PROPERTIES EXPORT_NAME cli)
+if(MPI_CXX_FOUND)
+  message(STATUS "gyrobench: MPI ${MPI_CXX_VERSION} found, sweeps run over ranks under mpirun")
+  target_compile_definitions(gyro_cli PRIVATE GYRO_HAVE_MPI=1)
+  target_link_libraries(gyro_cli PRIVATE MPI::MPI_CXX)
+else()
+  message(STATUS "gyrobench: MPI not used (GYRO_WITH_MPI=${GYRO_WITH_MPI}); install libopenmpi-dev for sweeps over ranks")
+endif()
+add_executable(gyrobench main.cpp)
+target_link_libraries(gyrobench PRIVATE gyro_cli)
+# What the results' environment says about this build: the configuration (configure_file) and
+# the commit (cmake/commit_info.cmake, run at every build; it rewrites its header only when the
+# commit or the tree's state changes).
+set(GYRO_BUILD_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}")
+set(GYRO_BUILD_SUNDIALS "${SUNDIALS_VERSION}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/build_config.hpp.in ${PROJECT_BINARY_DIR}/generated/gyrobench_build_config.hpp @ONLY)
+add_custom_target(gyro_commit_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DIN=${PROJECT_SOURCE_DIR}/cmake/commit_info.hpp.in
+          -DOUT=${PROJECT_BINARY_DIR}/generated/gyrobench_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/commit_info.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/gyrobench_commit.hpp
+  COMMENT "gyrobench: recording the source commit")
+add_dependencies(gyro_cli gyro_commit_info)
+target_include_directories(gyro_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)

@@ -1,0 +1,117 @@
+#include "gyrobench/models/manoeuvre.hpp"
+#include "gyrobench/ode/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace gyro {
+
+SegmentManoeuvre::SegmentManoeuvre(double t0, double v0, double psi0, std::vector<ManoeuvreSegment> segments)
+    : t0_(t0), segs_(std::move(segments)) {
+  if (segs_.empty()) throw InputError("a manoeuvre needs at least one segment");
+  start_.reserve(segs_.size());
+  v_start_.reserve(segs_.size());
+  psi_start_.reserve(segs_.size());
+  double t = t0, v = v0, psi = psi0;
+  for (std::size_t i = 0; i < segs_.size(); ++i) {
+    const auto& s = segs_[i];
+    if (!(s.duration > 0)) throw InputError("manoeuvre segment durations must be > 0");
+    if (!std::isfinite(s.duration) && i + 1 != segs_.size())
+      throw InputError("only the last manoeuvre segment may be unbounded");
+    if (!std::isfinite(s.speed_jump)) throw InputError("a manoeuvre's speed jump must be finite");
+    v += s.speed_jump;
+    start_.push_back(t);
+    v_start_.push_back(v);
+    psi_start_.push_back(psi);
+    if (std::isfinite(s.duration)) {
+      t += s.duration;
+      const double dv = s.accel * s.duration;
+      // A speed brought to 0 (a track's stop, a segment decelerating to rest) may come out as
+      // -1e-17 by rounding: that is 0.  A speed the data take below 0 stays, for the caller to refuse.
+      v = v + dv < 0 && -(v + dv) <= 8 * std::numeric_limits<double>::epsilon() * (std::abs(v) + std::abs(dv)) ? 0.0
+                                                                                                               : v + dv;
+      psi -= s.turn_rate * s.duration;  // Roitenberg (6.4): dψ/dt = −ω
+    }
+  }
+}
+
+SegmentManoeuvre::SegmentManoeuvre(double t0, double psi0, std::vector<ManoeuvreSegment> segments,
+                                   std::vector<double> start_speeds)
+    : SegmentManoeuvre(t0, start_speeds.empty() ? 0.0 : start_speeds.front(), psi0, std::move(segments)) {
+  if (start_speeds.size() != segs_.size()) throw InputError("a manoeuvre needs one start speed per segment");
+  for (const auto& s : segs_)
+    if (s.speed_jump != 0) throw InputError("a manoeuvre with given start speeds has no speed jumps");
+  v_start_ = std::move(start_speeds);
+}
+
+std::size_t SegmentManoeuvre::index(double t) const {
+  // The last segment extends to +∞ and the first to −∞.
+  auto it = std::upper_bound(start_.begin(), start_.end(), t);
+  return it == start_.begin() ? 0 : static_cast<std::size_t>(it - start_.begin()) - 1;
+}
+
+InputSample SegmentManoeuvre::at(double t) const { return at(t, t); }
+
+InputSample SegmentManoeuvre::at(double t, double hint) const { return at_segment(t, index(hint)); }
+
+void SegmentManoeuvre::at_sorted(const double* t, std::size_t n, InputSample* out) const {
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    // index(t) is the last segment starting at or before t (the first for t before it).
+    if (k == 0 || t[k] < t[k - 1]) j = index(t[k]);
+    while (j + 1 < start_.size() && start_[j + 1] <= t[k]) ++j;
+    out[k] = at_segment(t[k], j);
+  }
+}
+
+InputSample SegmentManoeuvre::at_segment(double t, std::size_t i) const {
+  const auto& s = segs_[i];
+  const double tau = t - start_[i];
+  InputSample in;
+  in.v = v_start_[i] + s.accel * tau;
+  in.v_dot = s.accel;
+  in.omega = s.turn_rate;
+  in.psi = psi_start_[i] - s.turn_rate * tau;
+  if (s.roll_amp != 0) {  // no rolling: no trigonometry (a reference evaluates this per output)
+    in.roll = s.roll_amp * std::sin(s.roll_freq * t);
+    in.roll_dot = s.roll_amp * s.roll_freq * std::cos(s.roll_freq * t);
+  }
+  return in;
+}
+
+std::vector<double> SegmentManoeuvre::boundaries() const {
+  return std::vector<double>(start_.begin() + 1, start_.end());
+}
+
+std::vector<std::pair<double, double>> SegmentManoeuvre::speed_jumps() const {
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < segs_.size(); ++i)
+    if (segs_[i].speed_jump != 0) out.emplace_back(start_[i], segs_[i].speed_jump);
+  return out;
+}
+
+std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,
+                                                        const std::vector<double>& course) {
+  if (t.size() < 2 || speed.size() != t.size() || course.size() != t.size())
+    throw InputError("a track needs at least two samples of time, speed and course");
+  std::vector<ManoeuvreSegment> segs;
+  segs.reserve(t.size());
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    const double dt = t[i + 1] - t[i];
+    if (!(dt > 0)) throw InputError("track times must increase");
+    // The short way round: Δψ in [−π, π).
+    const double dpsi = std::remainder(course[i + 1] - course[i], 2 * std::numbers::pi);
+    ManoeuvreSegment s;
+    s.duration = dt;
+    s.accel = (speed[i + 1] - speed[i]) / dt;
+    s.turn_rate = -dpsi / dt;  // Roitenberg (6.4): dψ/dt = −ω
+    segs.push_back(s);
+  }
+  segs.push_back(ManoeuvreSegment{});  // straight on at the last speed
+  return std::make_shared<const SegmentManoeuvre>(t.front(), course.front(), std::move(segs), speed);
+}
+
+}  // namespace gyro

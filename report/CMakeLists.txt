@@ -1,0 +1,13 @@
+# The report: stored results in, a report folder out (no solver, no model: results only).
+add_library(gyro_report
+  report.cpp
+  battery_section.cpp
+  bench_section.cpp
+  document.cpp
+  gnuplot.cpp
+  spawn.cpp
+  report_files.cpp
+  study_report.cpp
+  sweep_report.cpp)
+target_link_libraries(gyro_report PUBLIC gyro_results PRIVATE fmt::fmt)
+set_target_properties(gyro_report PROPERTIES EXPORT_NAME report)

@@ -1,0 +1,91 @@
+include(GoogleTest)
+
+# The tests mirror the layers: tests/<layer>/ holds the suites of that layer (models, solvers,
+# results, report, verify, cases, casefile, sweeps, cli).  Each suite is its own executable so
+# that ctest runs them in parallel (-j2).  Labels select subsets: ctest -L exact | asymptotic |
+# invariant | unit | cli | slow.
+function(gyro_test layer name label)
+  add_executable(${name} ${layer}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE gyro_sweeps GTest::gtest_main Threads::Threads)
+  # A test may reach a layer's private header ("solvers/rodas_coefficients.hpp") from the source root.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  if(NOT label STREQUAL "by-kind")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  endif()
+endfunction()
+
+gyro_test(models test_closed_forms exact)
+gyro_test(models test_ballistic_limit exact)
+gyro_test(verify test_cases_verify by-kind)
+gtest_discover_tests(test_cases_verify DISCOVERY_TIMEOUT 60 TEST_FILTER "Exact/*" PROPERTIES LABELS exact)
+gtest_discover_tests(test_cases_verify DISCOVERY_TIMEOUT 60 TEST_FILTER "Invariant/*" PROPERTIES LABELS invariant)
+gtest_discover_tests(test_cases_verify DISCOVERY_TIMEOUT 60 TEST_FILTER "-Exact/*:Invariant/*" PROPERTIES LABELS unit)
+gyro_test(verify test_forms_agree exact)
+gyro_test(verify test_edge_cases unit)
+gyro_test(solvers test_solver_interface unit)
+gyro_test(verify test_registry unit)
+gyro_test(cases test_case_registry unit)
+gyro_test(casefile test_case_file unit)
+gyro_test(sweeps test_sweep unit)
+gyro_test(sweeps test_random_manoeuvre unit)
+target_compile_definitions(test_case_file PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gyro_test(results test_results_schema unit)
+target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
+if(GYRO_BUILD_BENCHMARKS)  # and reads what gyro_benchmarks writes
+  target_compile_definitions(test_results_schema PRIVATE GYRO_BENCH_BIN="$<TARGET_FILE:gyro_benchmarks>")
+  add_dependencies(test_results_schema gyro_benchmarks)
+endif()
+gyro_test(cli test_errors unit)
+target_link_libraries(test_errors PRIVATE gyro_cli)  # exit_code_of
+gyro_test(cases test_claims asymptotic)
+gyro_test(report test_report unit)
+target_link_libraries(test_report PRIVATE gyro_report)  # anchor_of: the contents must link
+gyro_test(report test_report_doc unit)
+target_link_libraries(test_report_doc PRIVATE gyro_report)
+gyro_test(sweeps test_study unit)
+target_link_libraries(test_study PRIVATE gyro_report)
+gyro_test(report test_report_library unit)
+target_link_libraries(test_report_library PRIVATE gyro_report)
+target_compile_definitions(test_report PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gyro_test(solvers test_rosenbrock_coefficients unit)
+# uBLAS (odeint's rosenbrock4) does not compile as C++20 in Boost 1.74.
+set_source_files_properties(solvers/test_rosenbrock_coefficients.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+
+# The command line's contract, one ctest test per section (cli.usage, cli.report, ...), and the
+# bad-input campaign's regression checks, one per item (cli_safety.1 ... cli_safety.21).
+foreach(section usage run-json ballistic sweeps report-refusals report case-file study design)
+  add_test(NAME cli.${section} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gyrobench> ${section})
+  set_tests_properties(cli.${section} PROPERTIES LABELS cli)
+endforeach()
+foreach(item RANGE 1 21)
+  add_test(NAME cli_safety.${item} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_safety_test.sh $<TARGET_FILE:gyrobench> ${item})
+  set_tests_properties(cli_safety.${item} PROPERTIES LABELS cli)
+endforeach()
+# The data-loss campaign's regression checks, one per defect (cli_data.1 ...).
+foreach(item RANGE 1 13)
+  add_test(NAME cli_data.${item} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_data_test.sh $<TARGET_FILE:gyrobench>
+           ${PROJECT_SOURCE_DIR} ${item})
+  set_tests_properties(cli_data.${item} PROPERTIES LABELS cli)
+endforeach()
+# Every shipped case file verifies with every solver (the recorded tracks: ~200 segments each,
+# 10-20 s in a Release build).  The files' numbers, not the compiler, are under test: one
+# build checks them (GCC, no sanitizer), which keeps CI's clang and sanitizer jobs short.
+if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME examples.cases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/examples_cases_test.sh $<TARGET_FILE:gyrobench>
+           ${PROJECT_SOURCE_DIR}/examples/cases)
+  set_tests_properties(examples.cases PROPERTIES TIMEOUT 600 LABELS "slow;cli")
+endif()
+# The layers (a check of the sources' includes) and the installed package (an install and a
+# program built against it) do not depend on the compiler's instrumentation: the plain build checks
+# them, the sanitizer builds skip them (48 s of CI's ASan job).
+if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
+  add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layers PROPERTIES LABELS unit)
+  add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/own_solver_test.sh ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
+  set_tests_properties(own_solver PROPERTIES TIMEOUT 600 LABELS "slow;install")
+endif()
+# The sweeps' byte identity over ranks and threads, under mpirun (skipped, exit 77, without MPI).
+add_test(NAME mpi.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_test.sh $<TARGET_FILE:gyrobench>
+         "$<IF:$<BOOL:${MPI_CXX_FOUND}>,${GYRO_MPIEXEC},none>")
+set_tests_properties(mpi.sweeps PROPERTIES LABELS "mpi;cli" SKIP_RETURN_CODE 77 TIMEOUT 600)
