@@ -47,6 +47,9 @@ if(PROJECT_IS_TOP_LEVEL)
      AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     add_compile_options(-Wno-restrict)
   endif()
+  # Records are built with named fields (ClaimRecord{.claim = ..., .verdict = ...}): the fields
+  # left out keep their defaults by design, which -Wextra's -Wmissing-field-initializers flags.
+  add_compile_options(-Wno-missing-field-initializers)
   # clang's -Wconversion also turns on -Wsign-conversion, which GCC's C++ -Wconversion leaves
   # out; the same set of warnings under both compilers.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

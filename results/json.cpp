@@ -382,6 +382,11 @@ void to_json(json& j, const ClaimRecord& c) {
     put(o, "scale", c.scale);
     put(o, "order_tolerance", c.order_tolerance);
   }
+  if (!c.solver_failures.empty()) {
+    json f = json::array();
+    for (const auto& s : c.solver_failures) f.push_back(json{{"solver", s.solver}, {"message", s.message}});
+    o["solver_failures"] = std::move(f);
+  }
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -411,6 +416,16 @@ void from_json(const json& j, ClaimRecord& c) {
   get(j, "quantity", c.quantity);
   get(j, "scale", c.scale);
   get(j, "order_tolerance", c.order_tolerance);
+  if (j.contains("solver_failures")) {
+    const json& f = j.at("solver_failures");
+    if (!f.is_array()) throw ResultsError("solver_failures must be an array");
+    for (const json& e : f) {
+      ClaimSolverFailure s;
+      require(e, "solver", s.solver);
+      require(e, "message", s.message);
+      c.solver_failures.push_back(std::move(s));
+    }
+  }
 }
 
 void to_json(json& j, const Series& s) {

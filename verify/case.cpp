@@ -97,16 +97,16 @@ ParamMap resolve_params(const std::string& case_id, const std::vector<ParamSpec>
   return values;
 }
 
-ClaimResult not_measured_claim(const UnmeasuredStatement& u) {
-  ClaimResult c;
-  c.name = u.name;
+ClaimRecord not_measured_claim(const UnmeasuredStatement& u) {
+  ClaimRecord c;
+  c.claim = u.name;
   c.source = u.source;
   c.statement = u.statement;
   c.truth = "not measured";
   c.printed = u.statement;
   c.computed = "not measured";
   c.status = ClaimStatus::not_measured;
-  c.holds = true;  // not a finding: verify reports it as not applicable
+  c.verdict = Verdict::not_applicable;
   c.detail = u.reason;
   return c;
 }

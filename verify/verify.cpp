@@ -168,40 +168,9 @@ void judge_tolerance(VerifyRow& t, const std::vector<double>& xs, const std::vec
 
 }  // namespace
 
-ClaimRecord claim_record(const std::string& case_id, const ClaimResult& cl) {
-  ClaimRecord r;
-  r.case_id = case_id;
-  r.claim = cl.name;
-  r.source = cl.source;
-  r.statement = cl.statement;
-  r.truth = cl.truth;
-  r.printed = cl.printed;
-  r.computed = cl.computed;
-  r.rel_diff = cl.rel_diff;
-  r.status = cl.status;
-  r.verdict = cl.status == ClaimStatus::not_measured ? Verdict::not_applicable
-              : cl.holds                             ? Verdict::pass
-                                                     : Verdict::finding;
-  r.detail = cl.detail;
-  r.bound = cl.bound;
-  if (!cl.ladder.empty()) {  // a ladder claim: expected and observed are orders
-    r.expected_order = cl.expected;
-    r.observed_order = cl.observed;
-    r.ladder_parameter = cl.ladder_parameter;
-    for (const auto& [x, e] : cl.ladder) r.ladder.push_back({x, e, 0});
-    r.quantity = cl.quantity;
-    r.scale = cl.scale;
-    r.order_tolerance = cl.order_tolerance;
-  } else {  // a number: the printed value (or 0 for a residual) and the computed one
-    r.expected_value = cl.expected;
-    r.computed_value = cl.observed;
-  }
-  return r;
-}
-
 VerifyDocument verify_claims(const Case& c, const ParamMap& overrides) {
   VerifyDocument doc;
-  std::vector<ClaimResult> claims;
+  std::vector<ClaimRecord> claims;
   try {
     claims = c.claims(resolve_params(c, overrides));
     for (const UnmeasuredStatement& u : c.unmeasured()) claims.push_back(not_measured_claim(u));
@@ -220,18 +189,19 @@ VerifyDocument verify_claims(const Case& c, const ParamMap& overrides) {
     doc.checks.push_back(std::move(r));
     return doc;
   }
-  for (const ClaimResult& cl : claims) {
-    for (const auto& [solver, message] : cl.solver_failures) {
+  for (ClaimRecord& cl : claims) {
+    cl.case_id = c.info().id;
+    for (const ClaimSolverFailure& s : cl.solver_failures) {
       VerifyRow f;
       f.case_id = c.info().id;
-      f.solver = solver;
+      f.solver = s.solver;
       f.check = "claim-solve";
       f.verdict = Verdict::fail;
-      f.rule = "the solver completes the solves of claim " + cl.name;
-      f.detail = message;
+      f.rule = "the solver completes the solves of claim " + cl.claim;
+      f.detail = s.message;
       doc.checks.push_back(std::move(f));
     }
-    doc.claims.push_back(claim_record(c.info().id, cl));
+    doc.claims.push_back(std::move(cl));
   }
   return doc;
 }

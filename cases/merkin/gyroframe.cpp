@@ -75,8 +75,8 @@ double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m,
   return d;
 }
 
-std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   const Ellipsoid E = case_ellipsoid(v);
   const Gyroframe G = frame_of(v, Moments::merkin);
   const double T = v.at("T");
@@ -118,8 +118,8 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
     per += solver + fmt::format(" {:.1e}; ", d);
     worst = std::max(worst, d);
   }
-  ClaimResult c;
-  c.name = "true-vertical";
+  ClaimRecord c;
+  c.claim = "true-vertical";
   c.source = "Merkin (1963) (5.3)";
   c.statement =
       "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
@@ -127,23 +127,23 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
             " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + fmt::format("{:.0f} s", T);
   c.printed = "alpha = beta = gamma = 0";
   c.computed = "max |alpha, beta, gamma| per solver (rtol 1e-10; rk4 dt 5 s): " + per;
-  c.expected = 0;
-  c.observed = worst;
-  c.holds = worst_ratio <= 1;
+  c.expected_value = 0;
+  c.computed_value = worst;
+  c.verdict = claim_verdict(worst_ratio <= 1);
   c.computed += fmt::format("largest drift / (1e-8 / min|cos eps|) = {:.2f}", worst_ratio);
-  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.detail =
       c.computed +
       (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);
   out.push_back(c);
   {
-    ClaimResult d;
-    d.name = "realisable";
+    ClaimRecord d;
+    d.claim = "realisable";
     d.statement = "(5.3) with M'_x = 0 can be met for any motion (2B cos eps = ml w*_y/omega)";
     d.truth = "ml w*_y/(2B omega) sampled along " + std::to_string(runs.size()) + " motions";
-    d.expected = static_cast<double>(runs.size());
-    d.observed = used;
-    d.holds = used == static_cast<int>(runs.size());
+    d.expected_value = static_cast<double>(runs.size());
+    d.computed_value = used;
+    d.verdict = claim_verdict(used == static_cast<int>(runs.size()));
     d.detail =
         std::to_string(runs.size() - static_cast<std::size_t>(used)) + " of " + std::to_string(runs.size()) +
         " motions drive cos eps to 0 or past 1, where (5.1) degenerates (M'_x, free in (5.3), must then be used): " +
@@ -157,13 +157,13 @@ std::vector<ClaimResult> merkin_frame_claims(const ParamMap& v) {
     const double env = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::smooth).c_str(), 1e-4);
     const double env78 = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-4);
     const double env_small = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-5);
-    ClaimResult s;
-    s.name = "perturbed-envelope";
+    ClaimRecord s;
+    s.claim = "perturbed-envelope";
     s.statement = "a start 1e-4 rad off the equilibrium stays bounded (the equilibrium of (5.1) with (5.3) is stable)";
     s.truth = "(5.1) by dopri5 and fehlberg78 at rtol 1e-10 over T, starts 1e-4 and 1e-5 rad off in alpha, beta, gamma";
-    s.expected = 1e-4;
-    s.observed = env;
-    s.holds = env < 1e-2;  // bounded: within 100x of the start over T
+    s.expected_value = 1e-4;
+    s.computed_value = env;
+    s.verdict = claim_verdict(env < 1e-2);  // bounded: within 100x of the start over T
     s.detail =
         fmt::format("envelope max |alpha, beta, gamma| over {:.0f} s: {:.3e} rad from 1e-4 (dopri5), ", T, env) +
         fmt::format("{:.3e} (fehlberg78); {:.3e} from 1e-5", env78, env_small) +

@@ -23,8 +23,8 @@ using namespace merkin;
 using namespace gyroframe_case;
 using constants::deg;
 
-std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> ishlinsky_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   const Ellipsoid E = case_ellipsoid(v);
   double worst = 0;
   std::string rows;
@@ -33,8 +33,8 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
     worst = std::max(worst, std::abs(tilt - nu) / nu);
     rows += fmt::format("{:.0f} deg: {:.4f}' vs {:.4f}'; ", lat, tilt / constants::arcmin, nu / constants::arcmin);
   }
-  ClaimResult c;
-  c.name = "pseudo-horizon";
+  ClaimRecord c;
+  c.claim = "pseudo-horizon";
   c.source = "Merkin (1963) §5, (5.4)";
   c.statement =
       "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by about nu of "
@@ -45,12 +45,13 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       "deflection, 10-80 deg";
   c.printed = "tilt ~ nu";
   c.computed = fmt::format("max |tilt - nu| / nu = {:.2e}", worst);
-  c.expected = 0;
-  c.observed = worst;
+  c.expected_value = 0;
+  c.computed_value = worst;
   // Both are the same first-order quantity (R1 U²/2g) sin 2φ; they differ by O(U² R1/g) = 3e-3
   // relative: a bound of 1e-2.
-  c.holds = worst <= 1e-2;
-  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  const bool holds = worst <= 1e-2;
+  c.verdict = claim_verdict(holds);
+  c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.detail = c.computed + "; tilt vs exact nu: " + rows;
   out.push_back(c);
   {
@@ -72,9 +73,12 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
         for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1] - b), std::abs(x[2])});
       else
         d = INFINITY;
-      out.push_back(check_claim("equilibrium-holds", "", "the tilted equilibrium is a rest point of (5.1) with (5.4)",
-                                "dopri5 at rtol 1e-12 from it, over T", "", d / b, 1e-6,
-                                fmt::format("drift / tilt = {:.1e}", d / b)));
+      out.push_back(check_claim(
+          {.claim = "equilibrium-holds",
+           .source = "",
+           .statement = "the tilted equilibrium is a rest point of (5.1) with (5.4)",
+           .truth = "dopri5 at rtol 1e-12 from it, over T"},
+          {.printed = "", .measured = d / b, .bound = 1e-6, .computed = fmt::format("drift / tilt = {:.1e}", d / b)}));
     }
   }
   {
@@ -96,13 +100,13 @@ std::vector<ClaimResult> ishlinsky_claims(const ParamMap& v) {
       if (r.status == SolveStatus::ok)
         for (const auto& x : r.states) mean += std::hypot(x[0], x[1]) / static_cast<double>(r.states.size());
       const double nu = deflection_exact(E, phi);
-      ClaimResult mv;
-      mv.name = "pseudo-horizon-moving";
+      ClaimRecord mv;
+      mv.claim = "pseudo-horizon-moving";
       mv.statement = "on a ship moving east the frame with (5.4) still shows about the pseudo-horizon";
       mv.truth = "(5.1) with (5.4) by dopri5 over T from the stationary tilt, mean tilt against nu";
-      mv.expected = nu;
-      mv.observed = mean;
-      mv.holds = std::abs(mean - nu) / nu <= 0.2;  // a mean over a finite run: within 20%
+      mv.expected_value = nu;
+      mv.computed_value = mean;
+      mv.verdict = claim_verdict(std::abs(mean - nu) / nu <= 0.2);  // a mean over a finite run: within 20%
       mv.detail = fmt::format("mean tilt {:.4f}' against nu {:.4f}' at v_E = {:.3g} m/s", mean / constants::arcmin,
                               nu / constants::arcmin, v.at("v"));
       out.push_back(mv);

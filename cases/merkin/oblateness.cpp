@@ -39,8 +39,8 @@ double rel3(const Vec3& a, const Vec3& b) {
   return d / m;
 }
 
-std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   double d29 = 0, d28 = 0, d210 = 0, dmax_lat = 0;
   for (int k = 0; k < 6; ++k) {
     const bool high = k == 5;
@@ -62,38 +62,65 @@ std::vector<ClaimResult> kinematics_claims(const ParamMap& v) {
       fmt::format("{:.1f} deg", dmax_lat / deg);
   // Rounding: accelerations ~1e-2 m/s² built from terms ~U²R ~ 3e-2 with R ~ 6e6 m: 1e-12 relative;
   // the bound is 1e-9.
-  out.push_back(check_claim("accel-2.9", src("(2.9)"),
-                            "(2.9): the inertial acceleration of a point moving on the ellipsoid", truth, "(2.9)", d29,
-                            1e-9, fmt::format("max relative difference {:.1e}", d29)));
-  out.push_back(check_claim("accel-2.8", src("(2.8)"), "(2.8): the same in terms of V (the text drops the capitals)",
-                            truth, "(2.8)", d28, 1e-9, fmt::format("max relative difference {:.1e}", d28)));
-  out.push_back(check_claim("accel-2.10", src("(2.10)"), "(2.10): w* = relative + Coriolis acceleration",
-                            truth + ", U^2 part removed", "(2.10)", d210, 1e-9,
-                            fmt::format("max relative difference {:.1e}", d210)));
+  out.push_back(check_claim({.claim = "accel-2.9",
+                             .source = src("(2.9)"),
+                             .statement = "(2.9): the inertial acceleration of a point moving on the ellipsoid",
+                             .truth = truth},
+                            {.printed = "(2.9)",
+                             .measured = d29,
+                             .bound = 1e-9,
+                             .computed = fmt::format("max relative difference {:.1e}", d29)}));
+  out.push_back(check_claim({.claim = "accel-2.8",
+                             .source = src("(2.8)"),
+                             .statement = "(2.8): the same in terms of V (the text drops the capitals)",
+                             .truth = truth},
+                            {.printed = "(2.8)",
+                             .measured = d28,
+                             .bound = 1e-9,
+                             .computed = fmt::format("max relative difference {:.1e}", d28)}));
+  out.push_back(check_claim({.claim = "accel-2.10",
+                             .source = src("(2.10)"),
+                             .statement = "(2.10): w* = relative + Coriolis acceleration",
+                             .truth = truth + ", U^2 part removed"},
+                            {.printed = "(2.10)",
+                             .measured = d210,
+                             .bound = 1e-9,
+                             .computed = fmt::format("max relative difference {:.1e}", d210)}));
   {
     const Ellipsoid E = merkin_ellipsoid();
     double d = 0;
     for (double phi = 0; phi < 89.5 * deg; phi += deg)
       d = std::max(d, std::abs(dR1cos_dphi(E, phi) + R2(E, phi) * std::sin(phi)) / E.a);
-    out.push_back(check_claim("identity-2.4", src("(2.4)"), "(2.4): d(R1 cos phi)/d phi = -R2 sin phi",
-                              "the derivative of (2.3) taken directly, 0-89 deg", "(2.4)", d, 1e-14,
-                              fmt::format("max difference / a = {:.1e}", d)));
+    out.push_back(check_claim({.claim = "identity-2.4",
+                               .source = src("(2.4)"),
+                               .statement = "(2.4): d(R1 cos phi)/d phi = -R2 sin phi",
+                               .truth = "the derivative of (2.3) taken directly, 0-89 deg"},
+                              {.printed = "(2.4)",
+                               .measured = d,
+                               .bound = 1e-14,
+                               .computed = fmt::format("max difference / a = {:.1e}", d)}));
   }
   {
     const Ellipsoid W = wgs84();
-    out.push_back(number_claim("wgs84-meridian-50", "WGS84 test value (open INS library)",
-                               "meridian radius R2 at 50 deg = 6372955.9257 m", "(2.3) with WGS84", 6372955.9257,
-                               R2(W, 50 * deg), 5e-5, " m"));
-    out.push_back(number_claim("wgs84-prime-vertical-50", "WGS84 test value (open INS library)",
-                               "prime-vertical radius R1 at 50 deg = 6390702.0442 m", "(2.3) with WGS84", 6390702.0442,
-                               R1(W, 50 * deg), 5e-5, " m"));
+    out.push_back(
+        number_claim({.claim = "wgs84-meridian-50",
+                      .source = "WGS84 test value (open INS library)",
+                      .statement = "meridian radius R2 at 50 deg = 6372955.9257 m",
+                      .truth = "(2.3) with WGS84"},
+                     {.printed = 6372955.9257, .computed = R2(W, 50 * deg), .tolerance = 5e-5, .unit = " m"}));
+    out.push_back(
+        number_claim({.claim = "wgs84-prime-vertical-50",
+                      .source = "WGS84 test value (open INS library)",
+                      .statement = "prime-vertical radius R1 at 50 deg = 6390702.0442 m",
+                      .truth = "(2.3) with WGS84"},
+                     {.printed = 6390702.0442, .computed = R1(W, 50 * deg), .tolerance = 5e-5, .unit = " m"}));
   }
   return out;
 }
 
 // ---- m3: first-order expansions --------------------------------------------------------------
-std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   const Ellipsoid E0 = merkin_ellipsoid();
   Motion m{0, v.at("vE"), v.at("vN"), v.at("vE_dot"), v.at("vN_dot")};
   // Each quantity is judged on its own scale, its exact value at the motion and latitude (the
@@ -129,31 +156,36 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
   for (const Q& q : qs) {
     const double expected = q.expected;
     double worst_phi = 0, worst_obs = expected;
-    ClaimResult keep;
+    ClaimRecord keep;
     bool first = true;
     for (double lat : {10.0, 40.0, 70.0}) {
       m.phi = lat * deg;
-      ClaimResult c = ladder_claim(
-          std::string(q.name),
-          std::string(q.eq) + (q.eq != std::string("(3.9)") ? ": first-order form of " : ": zeroth-order form of ") +
-              q.name + " in mu = e^2 cos^2 phi",
-          "the exact expression on the ellipsoid", expected, halving(mu_of(E0, m.phi)), q.name,
-          [&](double mu) {
-            Ellipsoid E = E0;
-            E.e2 = mu / (std::cos(m.phi) * std::cos(m.phi));
-            const double exact = q.get(exact_counterparts(E, m));
-            if (exact == 0)
-              throw CaseInputError(
-                  fmt::format("m3-first-order: {} is 0 at this motion and latitude {:.0f} deg: its "
-                              "expansion has no scale to be judged on (give another vE, vN)",
-                              q.name, m.phi / deg));
-            return LadderRung{std::abs(q.get(first_order(E, m)) - exact), std::abs(exact)};
-          },
-          "mu", src(q.eq));
-      if (first || (c.observed && std::abs(*c.observed - expected) > std::abs(worst_obs - expected)) ||
-          (!c.holds && keep.holds)) {
+      ClaimRecord c = ladder_claim(
+          {.claim = std::string(q.name),
+           .source = src(q.eq),
+           .statement = std::string(q.eq) +
+                        (q.eq != std::string("(3.9)") ? ": first-order form of " : ": zeroth-order form of ") + q.name +
+                        " in mu = e^2 cos^2 phi",
+           .truth = "the exact expression on the ellipsoid"},
+          {.quantity = q.name,
+           .parameter = "mu",
+           .expected_order = expected,
+           .rungs = halving(mu_of(E0, m.phi)),
+           .rung = [&](double mu) {
+             Ellipsoid E = E0;
+             E.e2 = mu / (std::cos(m.phi) * std::cos(m.phi));
+             const double exact = q.get(exact_counterparts(E, m));
+             if (exact == 0)
+               throw CaseInputError(
+                   fmt::format("m3-first-order: {} is 0 at this motion and latitude {:.0f} deg: its "
+                               "expansion has no scale to be judged on (give another vE, vN)",
+                               q.name, m.phi / deg));
+             return LadderRung{std::abs(q.get(first_order(E, m)) - exact), std::abs(exact)};
+           }});
+      if (first || (c.observed_order && std::abs(*c.observed_order - expected) > std::abs(worst_obs - expected)) ||
+          (!claim_holds(c) && claim_holds(keep))) {
         keep = c;
-        worst_obs = c.observed.value_or(0);
+        worst_obs = c.observed_order.value_or(0);
         worst_phi = lat;
         first = false;
       }
@@ -180,10 +212,15 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
       worst = std::max({worst, std::abs(Vxi_dot - Vxi * Veta * t / r1 - w[0]) / size,
                         std::abs(mm.vN_dot + Vstar2 * t / r1 - w[1]) / size});
     }
-    ClaimResult c =
-        check_claim("w-xi-eta-2.13", src("(2.13)"), "(2.13): w*_xi and w*_eta to first order in mu (in terms of V)",
-                    "(2.10) on the ellipsoid at 10, 40, 70 deg", "first order in mu", worst, 1e-12,
-                    fmt::format("equal to (2.10) to {:.1e}: exact, not only to first order", worst));
+    ClaimRecord c =
+        check_claim({.claim = "w-xi-eta-2.13",
+                     .source = src("(2.13)"),
+                     .statement = "(2.13): w*_xi and w*_eta to first order in mu (in terms of V)",
+                     .truth = "(2.10) on the ellipsoid at 10, 40, 70 deg"},
+                    {.printed = "first order in mu",
+                     .measured = worst,
+                     .bound = 1e-12,
+                     .computed = fmt::format("equal to (2.10) to {:.1e}: exact, not only to first order", worst)});
     c.detail = c.computed;
     out.push_back(c);
   }
@@ -193,21 +230,27 @@ std::vector<ClaimResult> first_order_claims(const ParamMap& v) {
     // bound is that first-order value (to its digits); the exact e^2 is 0.0067385.
     const double mu_max = E0.e2;  // μ at the equator
     const double alpha = 1 / 296.3, first = 2 * alpha;
-    ClaimResult c = number_claim(
-        "mu-range", src("§3"), "0 <= mu <= 0.00675 (mu = 0 at the pole)",
-        "e^2 = 2 alpha to first order in the flattening alpha = 1/296.3 (the paper's premise)", 0.00675, first,
-        0.000005, "",
-        fmt::format("to first order in the flattening (the paper's premise) e^2 = 2 alpha = {:.7f}, the printed "
-                    "0.00675; the exact e^2 = 2 alpha - alpha^2 of (2.2) is {:.7f}, {:.2f}% lower",
-                    first, mu_max, 100 * (first - mu_max) / first));
+    ClaimRecord c =
+        number_claim({.claim = "mu-range",
+                      .source = src("§3"),
+                      .statement = "0 <= mu <= 0.00675 (mu = 0 at the pole)",
+                      .truth = "e^2 = 2 alpha to first order in the flattening alpha = 1/296.3 (the paper's premise)"},
+                     {.printed = 0.00675,
+                      .computed = first,
+                      .tolerance = 0.000005,
+                      .unit = "",
+                      .detail = fmt::format(
+                          "to first order in the flattening (the paper's premise) e^2 = 2 alpha = {:.7f}, the printed "
+                          "0.00675; the exact e^2 = 2 alpha - alpha^2 of (2.2) is {:.7f}, {:.2f}% lower",
+                          first, mu_max, 100 * (first - mu_max) / first)});
     out.push_back(c);
   }
   return out;
 }
 
 // ---- m1: deflection of gravity from attraction ----------------------------------------------
-std::vector<ClaimResult> deflection_claims(const ParamMap&) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
+  std::vector<ClaimRecord> out;
   const Ellipsoid E = merkin_ellipsoid();
   double best = 0, at = 0;
   for (double phi = 0; phi <= 90 * deg; phi += 0.01 * deg) {
@@ -217,43 +260,58 @@ std::vector<ClaimResult> deflection_claims(const ParamMap&) {
       at = phi;
     }
   }
-  ClaimResult c = number_claim(
-      "max-deflection", src("§1"), "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
-      "the exact angle between gravity and attraction, 0-90 deg", 6.0, best / constants::arcmin, 0.5, "'",
-      fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg", best / constants::arcmin,
-                  at / deg, deflection_16(E, 45 * deg) / constants::arcmin));
-  c.holds = best / constants::arcmin < 6.0 && best / constants::arcmin > 5.5;  // "almost 6'": below 6', above 5.5'
-  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  ClaimRecord c = number_claim(
+      {.claim = "max-deflection",
+       .source = src("§1"),
+       .statement = "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
+       .truth = "the exact angle between gravity and attraction, 0-90 deg"},
+      {.printed = 6.0,
+       .computed = best / constants::arcmin,
+       .tolerance = 0.5,
+       .unit = "'",
+       .detail = fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg",
+                             best / constants::arcmin, at / deg, deflection_16(E, 45 * deg) / constants::arcmin)});
+  c.verdict = claim_verdict(best / constants::arcmin < 6.0 &&
+                            best / constants::arcmin > 5.5);  // "almost 6'": below 6', above 5.5'
+  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
   out.push_back(c);
   // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
   // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
-  out.push_back(ladder_claim(
-      "first-order", "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order", "the exact angle", 1.0,
-      halving(R1(E, 45 * deg) * E.U * E.U / E.g), "nu",
-      // The angle itself: its scale is the exact angle.
-      [&](double eps) {
-        Ellipsoid F = E;
-        F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
-        return LadderRung{std::abs(deflection_16(F, 45 * deg) - deflection_exact(F, 45 * deg)),
-                          deflection_exact(F, 45 * deg)};
-      },
-      "U^2 R1/g", src("(1.6)")));
+  out.push_back(ladder_claim({.claim = "first-order",
+                              .source = src("(1.6)"),
+                              .statement = "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order",
+                              .truth = "the exact angle"},
+                             {.quantity = "nu",
+                              .parameter = "U^2 R1/g",
+                              .expected_order = 1.0,
+                              .rungs = halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+                              .rung =  // The angle itself: its scale is the exact angle.
+                              [&](double eps) {
+                                Ellipsoid F = E;
+                                F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+                                return LadderRung{std::abs(deflection_16(F, 45 * deg) - deflection_exact(F, 45 * deg)),
+                                                  deflection_exact(F, 45 * deg)};
+                              }}));
   // §1: an accelerometer in the pseudo-horizontal plane (perpendicular to the attraction F), at
   // rest on the Earth, reads (1/2) R1 U^2 sin 2 phi.  At rest its specific force is -gravity (g
   // along the true vertical), so it reads g sin nu with nu the exact angle between gravity and
   // attraction; the printed reading is g times (1.6)'s nu: first order in U^2 R1/g, as (1.6).
   out.push_back(ladder_claim(
-      "accelerometer", "§1: at rest an accelerometer in the pseudo-horizontal plane reads (1/2) R1 U^2 sin 2 phi",
-      "g sin nu, nu the exact angle between gravity and attraction", 1.0, halving(R1(E, 45 * deg) * E.U * E.U / E.g),
-      "the reading",
-      // The reading itself: its scale is the exact reading.
-      [&](double eps) {
-        Ellipsoid F = E;
-        F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
-        const double exact = F.g * std::sin(deflection_exact(F, 45 * deg));
-        return LadderRung{std::abs(0.5 * R1(F, 45 * deg) * F.U * F.U * std::sin(90 * deg) - exact), exact};
-      },
-      "U^2 R1/g", src("§1")));
+      {.claim = "accelerometer",
+       .source = src("§1"),
+       .statement = "§1: at rest an accelerometer in the pseudo-horizontal plane reads (1/2) R1 U^2 sin 2 phi",
+       .truth = "g sin nu, nu the exact angle between gravity and attraction"},
+      {.quantity = "the reading",
+       .parameter = "U^2 R1/g",
+       .expected_order = 1.0,
+       .rungs = halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+       .rung =  // The reading itself: its scale is the exact reading.
+       [&](double eps) {
+         Ellipsoid F = E;
+         F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+         const double exact = F.g * std::sin(deflection_exact(F, 45 * deg));
+         return LadderRung{std::abs(0.5 * R1(F, 45 * deg) * F.U * F.U * std::sin(90 * deg) - exact), exact};
+       }}));
   return out;
 }
 
@@ -292,7 +350,7 @@ double force_ratio(const Ellipsoid& E, double phi, double vN) {
   return wx / Vdot;
 }
 
-std::vector<ClaimResult> force_claims(const ParamMap& v) {
+std::vector<ClaimRecord> force_claims(const ParamMap& v) {
   const Ellipsoid E = merkin_ellipsoid();
   double lo = 1e9, hi = -1e9;
   for (double lat = 5; lat <= 85.001; lat += 1) {
@@ -300,13 +358,18 @@ std::vector<ClaimResult> force_claims(const ParamMap& v) {
     lo = std::min(lo, r);
     hi = std::max(hi, r);
   }
-  ClaimResult c = number_claim("ratio-2", src("§4"), "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
-                               "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg", 2.0,
-                               0.5 * (lo + hi), 0.5, "",
-                               fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
-                                   fmt::format(" at v_N = {:.3g} m/s", v.at("vN")));
-  c.holds = lo >= 1.5 && hi < 2.5;  // "≈ 2": one significant figure
-  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  ClaimRecord c = number_claim({.claim = "ratio-2",
+                                .source = src("§4"),
+                                .statement = "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
+                                .truth = "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg"},
+                               {.printed = 2.0,
+                                .computed = 0.5 * (lo + hi),
+                                .tolerance = 0.5,
+                                .unit = "",
+                                .detail = fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
+                                          fmt::format(" at v_N = {:.3g} m/s", v.at("vN"))});
+  c.verdict = claim_verdict(lo >= 1.5 && hi < 2.5);  // "≈ 2": one significant figure
+  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
   return {c};
 }
 

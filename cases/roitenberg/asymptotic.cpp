@@ -37,7 +37,7 @@ std::array<LadderRung, 2> rolling_fast_error(double s, double k, double r, doubl
 
 // The ladder: k, r and s scaled together by λ = 1, 1/2, ..., 1/16 at fixed m, so the small
 // parameter k/m halves at each rung.
-ClaimResult rolling_order(const ParamMap& v, int component, bool with_s) {
+ClaimRecord rolling_order(const ParamMap& v, int component, bool with_s) {
   const double m = 2 * std::numbers::pi / v.at("roll_period"), amp = v.at("roll_amp");
   const double k = v.at("k"), r = v.at("r"), s = with_s ? v.at("s") : 0.0;
   const char* who = component == 0 ? "pendulum alpha" : "gyro delta";
@@ -45,21 +45,23 @@ ClaimResult rolling_order(const ParamMap& v, int component, bool with_s) {
   // −(m s kr/Den)(ϑ/g) cos mt in α and (m² s k/Den)(ϑ/g) sin mt in δ: relative size s/m = O(ε).
   // With s = 0 only the in-phase corrections remain: α's coefficient is −(kr/m²)(1 + kr/m² +
   // O(ε⁴)), δ's −(k/m)(1 + kr/m² + ...): relative O(kr/m²) = O(ε²).
-  return ladder_claim(
-      std::string(component == 0 ? "pendulum" : "gyro") + (with_s ? "-order" : "-order-s0"),
-      std::string("(4.4) approximates (4.3) for m >> k, r, s: ") + who +
-          (with_s ? " (k, r, s scaled together)" : " (s = 0)"),
-      "(4.3) with the corrected coefficient (exact forced response of (4.1))", with_s ? 1.0 : 2.0, halving(k / m),
-      component == 0 ? "alpha" : "delta",
-      [&](double eps) {
-        const double lam = eps / (k / m);
-        return rolling_fast_error(lam * s, lam * k, lam * r, m, amp)[component];
-      },
-      "k/m", "Roitenberg (1943) (4.4)");
+  return ladder_claim({.claim = std::string(component == 0 ? "pendulum" : "gyro") + (with_s ? "-order" : "-order-s0"),
+                       .source = "Roitenberg (1943) (4.4)",
+                       .statement = std::string("(4.4) approximates (4.3) for m >> k, r, s: ") + who +
+                                    (with_s ? " (k, r, s scaled together)" : " (s = 0)"),
+                       .truth = "(4.3) with the corrected coefficient (exact forced response of (4.1))"},
+                      {.quantity = component == 0 ? "alpha" : "delta",
+                       .parameter = "k/m",
+                       .expected_order = with_s ? 1.0 : 2.0,
+                       .rungs = halving(k / m),
+                       .rung = [&](double eps) {
+                         const double lam = eps / (k / m);
+                         return rolling_fast_error(lam * s, lam * k, lam * r, m, amp)[component];
+                       }});
 }
 
-std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   for (int comp : {0, 1})
     for (bool with_s : {true, false}) out.push_back(rolling_order(v, comp, with_s));
   // The printed example: T = 300 s, k = r = 0.02, s = 0.01, m = 0.63 (2π/10 rounded, as the
@@ -74,27 +76,50 @@ std::vector<ClaimResult> rolling_fast_claims(const ParamMap& v) {
     delta_43 = std::max(delta_43, std::abs(ex[1]));
   }
   const std::string ex = "Roitenberg (1943) §4 example";
-  out.push_back(
-      number_claim("example-pendulum", ex, "pendulum amplitude alpha = 25\" by (4.4)",
-                   "(4.4) at the printed parameters (m = 0.63 1/s)", 25.0, alpha_44, 0.5, "\"",
-                   fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (truncated, not rounded)",
-                               alpha_44, alpha_43 / constants::arcsec)));
   out.push_back(number_claim(
-      "example-gyro", ex, "gyro amplitude delta = 13.4' by (4.4)", "(4.4) at the printed parameters (m = 0.63 1/s)",
-      13.4, delta_44, 0.05, "'",
-      fmt::format("(4.4) gives {:.3f}', exact (4.3) {:.3f}'; printed 13.4'", delta_44, delta_43 / constants::arcmin)));
+      {.claim = "example-pendulum",
+       .source = ex,
+       .statement = "pendulum amplitude alpha = 25\" by (4.4)",
+       .truth = "(4.4) at the printed parameters (m = 0.63 1/s)"},
+      {.printed = 25.0,
+       .computed = alpha_44,
+       .tolerance = 0.5,
+       .unit = "\"",
+       .detail = fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (truncated, not rounded)",
+                             alpha_44, alpha_43 / constants::arcsec)}));
+  out.push_back(number_claim({.claim = "example-gyro",
+                              .source = ex,
+                              .statement = "gyro amplitude delta = 13.4' by (4.4)",
+                              .truth = "(4.4) at the printed parameters (m = 0.63 1/s)"},
+                             {.printed = 13.4,
+                              .computed = delta_44,
+                              .tolerance = 0.05,
+                              .unit = "'",
+                              .detail = fmt::format("(4.4) gives {:.3f}', exact (4.3) {:.3f}'; printed 13.4'", delta_44,
+                                                    delta_43 / constants::arcmin)}));
   // "≈ 30" is one significant figure: within 5 of 30.
-  out.push_back(number_claim("ellipse-ratio", "Roitenberg (1943) §4",
-                             "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
-                             "ratio of the delta and alpha amplitudes of (4.3)", 30.0, delta_43 / alpha_43, 5.0, ""));
+  out.push_back(number_claim({.claim = "ellipse-ratio",
+                              .source = "Roitenberg (1943) §4",
+                              .statement = "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
+                              .truth = "ratio of the delta and alpha amplitudes of (4.3)"},
+                             {.printed = 30.0, .computed = delta_43 / alpha_43, .tolerance = 5.0, .unit = ""}));
   // The example's inputs: sqrt(kr) = 2 pi/T = 0.02 for T = 300 s, m = 2 pi/T1 = 0.63 for
   // T1 = 10 s, and theta/g = 0.123 rad for a wave slope of 7 degrees (tan 7°).
-  out.push_back(number_claim("example-sqrt-kr", ex, "sqrt(kr) = 2 pi/T = 0.02 1/s for T = 300 s", "2 pi / 300", 0.02,
-                             2 * std::numbers::pi / 300, 0.005, " 1/s"));
-  out.push_back(number_claim("example-m", ex, "m = 2 pi/T1 = 0.63 1/s for T1 = 10 s", "2 pi / 10", 0.63,
-                             2 * std::numbers::pi / 10, 0.005, " 1/s"));
-  out.push_back(number_claim("example-wave-slope", ex, "theta/g = 0.123 rad corresponds to a wave slope of 7 degrees",
-                             "tan 7 deg", 0.123, std::tan(7 * constants::deg), 0.0005, ""));
+  out.push_back(
+      number_claim({.claim = "example-sqrt-kr",
+                    .source = ex,
+                    .statement = "sqrt(kr) = 2 pi/T = 0.02 1/s for T = 300 s",
+                    .truth = "2 pi / 300"},
+                   {.printed = 0.02, .computed = 2 * std::numbers::pi / 300, .tolerance = 0.005, .unit = " 1/s"}));
+  out.push_back(number_claim(
+      {.claim = "example-m", .source = ex, .statement = "m = 2 pi/T1 = 0.63 1/s for T1 = 10 s", .truth = "2 pi / 10"},
+      {.printed = 0.63, .computed = 2 * std::numbers::pi / 10, .tolerance = 0.005, .unit = " 1/s"}));
+  out.push_back(
+      number_claim({.claim = "example-wave-slope",
+                    .source = ex,
+                    .statement = "theta/g = 0.123 rad corresponds to a wave slope of 7 degrees",
+                    .truth = "tan 7 deg"},
+                   {.printed = 0.123, .computed = std::tan(7 * constants::deg), .tolerance = 0.0005, .unit = ""}));
   return out;
 }
 

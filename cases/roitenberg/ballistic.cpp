@@ -72,8 +72,8 @@ TableAudit audit_table1(double sn) {
   return a;
 }
 
-std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   const Setup s0 = setup(v);
   // ---- convergence of the worst case to (7.37), several (s, kr) -----------------------
   {
@@ -91,8 +91,8 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
       if (first_reversal(s.wc) != 1) {
         // Outside the analysis' tacit domain: report, do not fold into the check.
         const double Wm = worst_case_deviation(s.bp, s.vm), Wlim = simulated_worst(s, 60);
-        ClaimResult c;
-        c.name = "sigma1-negative";
+        ClaimRecord c;
+        c.claim = "sigma1-negative";
         c.source = src("(7.28), (7.38)");
         c.statement = "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)";
         c.truth =
@@ -101,11 +101,12 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
         c.printed = "W_m(inf) of (7.38)";
         c.computed =
             fmt::format("sigma_1 = {:.4g} s < 0; best simulated / (7.38) = {:.4f}", reversal_sigma(s.wc, 1), Wlim / Wm);
-        c.expected = 1.0;
-        c.observed = Wlim / Wm;
+        c.expected_value = 1.0;
+        c.computed_value = Wlim / Wm;
         c.rel_diff = Wlim / Wm - 1;
-        c.holds = std::abs(Wlim / Wm - 1) <= 1e-9;
-        c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+        const bool holds = std::abs(Wlim / Wm - 1) <= 1e-9;
+        c.verdict = claim_verdict(holds);
+        c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
         c.detail = fmt::format("at s = {:.3g} nu, kr = {:.3g} nu^2: ", sn, x) + c.computed +
                    ": (7.38) counts a reversal at a negative sigma_1 (in the future), so it is not attained by (7.28)";
         out.push_back(c);
@@ -127,20 +128,21 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
       per += fmt::format("(s/nu {:.3g}, kr/nu2 {:.3g}): ", sn, x) +
              fmt::format("D = {:.3g}, limit rel err {:.1e}; ", s.wc.D, e);
     }
-    ClaimResult c;
-    c.name = "worst-case-limit";
+    ClaimRecord c;
+    c.claim = "worst-case-limit";
     c.source = src("(7.29)-(7.38)");
     c.statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)";
     c.truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs";
     c.printed = "W_m(inf) of (7.37)-(7.38)";
     c.computed = fmt::format("after N reversals |W| = (1 - D^N) W_m(inf) to {:.1e}; limit to {:.1e}", worst_partial,
                              worst_limit);
-    c.expected = 0;
-    c.observed = worst_limit;
+    c.expected_value = 0;
+    c.computed_value = worst_limit;
     // The exact partial sums are a geometric series: expm must reproduce them to rounding
     // (1e-12); the limit is reached to 1e-9 as the issue asks.
-    c.holds = monotone && worst_partial <= 1e-12 && worst_limit <= 1e-9;
-    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    const bool holds = monotone && worst_partial <= 1e-12 && worst_limit <= 1e-9;
+    c.verdict = claim_verdict(holds);
+    c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     c.detail = std::string(monotone ? "monotone; " : "NOT monotone; ") + per + c.computed;
     out.push_back(c);
   }
@@ -162,29 +164,43 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
         d736 = std::max(d736, std::abs(w.A_cos_lambda_736 - w.A * std::cos(w.lambda)) / (w.A * std::cos(w.lambda)));
         cmax = std::max(cmax, w.cos_eps);
       }
-    out.push_back(check_claim("sin-eps-739", src("(7.39)"), "(7.39): sin eps in terms of kr/nu^2 and s",
-                              "(7.20) with a, b of (7.17), 26 (s, kr) pairs", "(7.39)", d739, 1e-14,
-                              "equal to rounding"));
-    out.push_back(check_claim("A-cos-lambda-736", src("(7.36)"), "(7.36): A cos lambda in terms of kr, s, nu",
-                              "(7.20) and (7.23)", "(7.36)", d736, 1e-14, "equal to rounding"));
-    out.push_back(check_claim("cos-eps-negative", src("(7.32)"), "(7.32): cos eps < 0", "(7.20), 26 (s, kr) pairs",
-                              "cos eps < 0", cmax < 0 ? 0.0 : 1.0, 0.5, fmt::format("largest cos eps {:.3f}", cmax)));
+    out.push_back(
+        check_claim({.claim = "sin-eps-739",
+                     .source = src("(7.39)"),
+                     .statement = "(7.39): sin eps in terms of kr/nu^2 and s",
+                     .truth = "(7.20) with a, b of (7.17), 26 (s, kr) pairs"},
+                    {.printed = "(7.39)", .measured = d739, .bound = 1e-14, .computed = "equal to rounding"}));
+    out.push_back(
+        check_claim({.claim = "A-cos-lambda-736",
+                     .source = src("(7.36)"),
+                     .statement = "(7.36): A cos lambda in terms of kr, s, nu",
+                     .truth = "(7.20) and (7.23)"},
+                    {.printed = "(7.36)", .measured = d736, .bound = 1e-14, .computed = "equal to rounding"}));
+    out.push_back(check_claim({.claim = "cos-eps-negative",
+                               .source = src("(7.32)"),
+                               .statement = "(7.32): cos eps < 0",
+                               .truth = "(7.20), 26 (s, kr) pairs"},
+                              {.printed = "cos eps < 0",
+                               .measured = cmax < 0 ? 0.0 : 1.0,
+                               .bound = 0.5,
+                               .computed = fmt::format("largest cos eps {:.3f}", cmax)}));
   }
   // ---- Table 1 ------------------------------------------------------------------------------
   {
     const TableAudit a = audit_table1(1.73);
-    ClaimResult c;
-    c.name = "table1";
+    ClaimRecord c;
+    c.claim = "table1";
     c.source = src("Table 1");
     c.statement =
         "Table 1 (s = 1.73 nu): q/nu, lambda, tg lambda, sin eps, eps, D, 1/(1-D), f2, f1, B, C1, C0 against kr/nu^2";
     c.truth = "the formulas (3.6), (7.23), (7.39), (7.34), (7.38), (8.14), (8.7) at s = 1.73 nu";
     c.printed = "180 cells";
     c.computed = std::to_string(a.flagged) + " of " + std::to_string(a.cells) + " cells beyond the printed rounding";
-    c.expected = 0;
-    c.observed = a.flagged;
-    c.holds = a.flagged == 0;
-    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    c.expected_value = 0;
+    c.computed_value = a.flagged;
+    const bool holds = a.flagged == 0;
+    c.verdict = claim_verdict(holds);
+    c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     // Which s the printed q/ν column used: least squares of q² = kr − s²/4 over the rows.
     double num = 0;
     for (const auto& row : kTable1) {
@@ -208,34 +224,72 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     auto B_of = [&](double x) { return table1_row(x, sn)[10]; };
     const double xmin = brent_min(B_of, 1.0, 4.0);
     const double nu = paper_nu(constants::roitenberg_g);
-    out.push_back(
-        number_claim("B-minimum", src("§7 example"), "at s = 1.73 nu, B is least at kr = 2 nu^2",
-                     "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]", 2.0, xmin, 0.05, " nu^2",
-                     fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = 1.12 in Table 1)",
-                                 xmin, B_of(xmin))));
-    out.push_back(number_claim("sqrt-kr-star", src("§7 example"), "(sqrt(kr))* = 1.41 nu",
-                               "sqrt of the minimising kr/nu^2", 1.41, std::sqrt(xmin), 0.005, " nu"));
-    const double Tstar = 2 * std::numbers::pi / (std::sqrt(xmin) * nu) / 60;
-    out.push_back(number_claim("T-star", src("§7 example"), "T* = 2 pi/(sqrt(kr))* = 60 min", "with nu = g/sqrt(gR)",
-                               60, Tstar, 0.5, " min"));
-    const double Wm = 2 * B_of(xmin) * 15.0 / constants::roitenberg_sqrt_gR;  // (7.37), v_m = 15 m/s
-    out.push_back(number_claim("Wm-example-rad", src("§7 example"), "W_m(inf) = 4.25e-3 rad at v_m = 15 m/s",
-                               "(7.37) at the minimising kr, sqrt(gR) = 7904.46 m/s", 4.25e-3, Wm, 0.005e-3, " rad"));
     out.push_back(number_claim(
-        "Wm-example-arcmin", src("§7 example"), "W_m(inf) = 14.5' at v_m = 15 m/s", "(7.37) at the minimising kr", 14.5,
-        Wm / constants::arcmin, 0.05, "'",
-        fmt::format("{:.3f}' ({:.4e} rad); the printed 4.25e-3 rad is itself 14.61'", Wm / constants::arcmin, Wm)));
-    out.push_back(number_claim("vs-one-gyro", src("§7 example"),
-                               "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller", "25' / W_m(inf)",
-                               2.0, 25.0 / (Wm / constants::arcmin), 0.5, "x",
-                               fmt::format("ratio {:.3f}: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))));
+        {.claim = "B-minimum",
+         .source = src("§7 example"),
+         .statement = "at s = 1.73 nu, B is least at kr = 2 nu^2",
+         .truth = "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]"},
+        {.printed = 2.0,
+         .computed = xmin,
+         .tolerance = 0.05,
+         .unit = " nu^2",
+         .detail = fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = 1.12 in Table 1)",
+                               xmin, B_of(xmin))}));
+    out.push_back(number_claim({.claim = "sqrt-kr-star",
+                                .source = src("§7 example"),
+                                .statement = "(sqrt(kr))* = 1.41 nu",
+                                .truth = "sqrt of the minimising kr/nu^2"},
+                               {.printed = 1.41, .computed = std::sqrt(xmin), .tolerance = 0.005, .unit = " nu"}));
+    const double Tstar = 2 * std::numbers::pi / (std::sqrt(xmin) * nu) / 60;
+    out.push_back(number_claim({.claim = "T-star",
+                                .source = src("§7 example"),
+                                .statement = "T* = 2 pi/(sqrt(kr))* = 60 min",
+                                .truth = "with nu = g/sqrt(gR)"},
+                               {.printed = 60, .computed = Tstar, .tolerance = 0.5, .unit = " min"}));
+    const double Wm = 2 * B_of(xmin) * 15.0 / constants::roitenberg_sqrt_gR;  // (7.37), v_m = 15 m/s
+    out.push_back(number_claim({.claim = "Wm-example-rad",
+                                .source = src("§7 example"),
+                                .statement = "W_m(inf) = 4.25e-3 rad at v_m = 15 m/s",
+                                .truth = "(7.37) at the minimising kr, sqrt(gR) = 7904.46 m/s"},
+                               {.printed = 4.25e-3, .computed = Wm, .tolerance = 0.005e-3, .unit = " rad"}));
+    out.push_back(number_claim({.claim = "Wm-example-arcmin",
+                                .source = src("§7 example"),
+                                .statement = "W_m(inf) = 14.5' at v_m = 15 m/s",
+                                .truth = "(7.37) at the minimising kr"},
+                               {.printed = 14.5,
+                                .computed = Wm / constants::arcmin,
+                                .tolerance = 0.05,
+                                .unit = "'",
+                                .detail = fmt::format("{:.3f}' ({:.4e} rad); the printed 4.25e-3 rad is itself 14.61'",
+                                                      Wm / constants::arcmin, Wm)}));
+    out.push_back(number_claim(
+        {.claim = "vs-one-gyro",
+         .source = src("§7 example"),
+         .statement = "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller",
+         .truth = "25' / W_m(inf)"},
+        {.printed = 2.0,
+         .computed = 25.0 / (Wm / constants::arcmin),
+         .tolerance = 0.5,
+         .unit = "x",
+         .detail = fmt::format("ratio {:.3f}: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))}));
     const double taus = 2 * std::numbers::pi / (1.73 * nu);
-    out.push_back(number_claim("damping-time", src("§7 example"), "tau_s = 2 pi/s = 48 min 44 s gives s = 1.73 nu",
-                               "2 pi/(48 min 44 s)/nu", 1.73, 2 * std::numbers::pi / 2924.0 / nu, 0.005, " nu",
-                               fmt::format("s = {:.4f} nu; conversely 2 pi/(1.73 nu) = {:.1f} s (48 min 44 s = 2924 s)",
-                                           2 * std::numbers::pi / 2924.0 / nu, taus)));
-    out.push_back(number_claim("inv-sqrt-gR", src("(7.38)"), "1/sqrt(gR) = 1.27e-4 s/m", "1/7904.46", 1.27e-4,
-                               1 / constants::roitenberg_sqrt_gR, 0.005e-4, " s/m"));
+    out.push_back(number_claim(
+        {.claim = "damping-time",
+         .source = src("§7 example"),
+         .statement = "tau_s = 2 pi/s = 48 min 44 s gives s = 1.73 nu",
+         .truth = "2 pi/(48 min 44 s)/nu"},
+        {.printed = 1.73,
+         .computed = 2 * std::numbers::pi / 2924.0 / nu,
+         .tolerance = 0.005,
+         .unit = " nu",
+         .detail = fmt::format("s = {:.4f} nu; conversely 2 pi/(1.73 nu) = {:.1f} s (48 min 44 s = 2924 s)",
+                               2 * std::numbers::pi / 2924.0 / nu, taus)}));
+    out.push_back(number_claim(
+        {.claim = "inv-sqrt-gR",
+         .source = src("(7.38)"),
+         .statement = "1/sqrt(gR) = 1.27e-4 s/m",
+         .truth = "1/7904.46"},
+        {.printed = 1.27e-4, .computed = 1 / constants::roitenberg_sqrt_gR, .tolerance = 0.005e-4, .unit = " s/m"}));
     // §8: C1 > C0 for kr > 1.25 nu^2 (Fig. 10).  §8 works for kr > ν² (λ + ε in the second
     // quadrant); at kr = ν² exactly π − ε − λ = 0, f2 = 1 and C1 = C0.  Scan (ν², 3ν²] for the
     // last kr where C1 <= C0: the threshold above which C1 > C0.
@@ -246,11 +300,17 @@ std::vector<ClaimResult> worst_case_claims(const ParamMap& v) {
     }
     const auto at = table1_row(1.15, sn);
     out.push_back(number_claim(
-        "C1-exceeds-C0", src("§8, Fig. 10"), "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
-        "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]", 1.25, threshold, 0.05, " nu^2",
-        fmt::format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
-                    "C1 = {:.4f} > C0 = {:.4f} (Table 1 prints 1.52 > 1.48 there too)",
-                    at[11], at[12])));
+        {.claim = "C1-exceeds-C0",
+         .source = src("§8, Fig. 10"),
+         .statement = "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
+         .truth = "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]"},
+        {.printed = 1.25,
+         .computed = threshold,
+         .tolerance = 0.05,
+         .unit = " nu^2",
+         .detail = fmt::format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
+                               "C1 = {:.4f} > C0 = {:.4f} (Table 1 prints 1.52 > 1.48 there too)",
+                               at[11], at[12])}));
   }
   return out;
 }

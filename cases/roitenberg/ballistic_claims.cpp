@@ -21,8 +21,8 @@ namespace gyro::ballistic_case {
 using namespace rcases;
 
 // ---- §8: one instantaneous velocity change ---------------------------------------------------
-std::vector<ClaimResult> single_change_claims(const Setup& s) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> single_change_claims(const Setup& s) {
+  std::vector<ClaimRecord> out;
   const cplx dir = std::polar(1.0, s.chi);
   const double tj = 100.0, dv = 2 * s.vm;  // a reversal: |Δv| = 2 v_m (8.3)
   const VelocityHistory h(
@@ -44,20 +44,28 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
     grid_max = std::max(grid_max, std::abs(ballistic_deviation(s.gp, r.states[i], h.velocity(times[i]))[0]));
   const double scale = dv * s.bp.nu / s.bp.g;  // |Δv| / sqrt(gR)
   const double W0 = W_at(tj), W1 = W_at(tj + t1);
-  out.push_back(check_claim("W0-C0", src("(8.5)-(8.7)"), "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
-                            "(7.7) by expm, one reversal applied exactly", "C0 = s nu/kr",
-                            std::abs(W0 / scale - s.wc.C0) / s.wc.C0, 1e-12,
-                            fmt::format("W(0) sqrt(gR)/|dv| = {:.10f}", W0 / scale)));
+  out.push_back(check_claim({.claim = "W0-C0",
+                             .source = src("(8.5)-(8.7)"),
+                             .statement = "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
+                             .truth = "(7.7) by expm, one reversal applied exactly"},
+                            {.printed = "C0 = s nu/kr",
+                             .measured = std::abs(W0 / scale - s.wc.C0) / s.wc.C0,
+                             .bound = 1e-12,
+                             .computed = fmt::format("W(0) sqrt(gR)/|dv| = {:.10f}", W0 / scale)}));
   const bool peak =
       W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
-  ClaimResult c = check_claim("Wmax-C1-t1", src("(8.8)-(8.14)"),
-                              "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
-                              "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%",
-                              "C1 of (8.14) at t1 of (8.11)", std::abs(W1 / scale - s.wc.C1) / s.wc.C1, 1e-12,
-                              fmt::format("W(t1) sqrt(gR)/|dv| = {:.10f} at t1 = {:.2f} s", W1 / scale, t1) +
-                                  (peak ? ", the maximum" : ", NOT the maximum"));
+  ClaimRecord c =
+      check_claim({.claim = "Wmax-C1-t1",
+                   .source = src("(8.8)-(8.14)"),
+                   .statement = "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
+                   .truth = "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%"},
+                  {.printed = "C1 of (8.14) at t1 of (8.11)",
+                   .measured = std::abs(W1 / scale - s.wc.C1) / s.wc.C1,
+                   .bound = 1e-12,
+                   .computed = fmt::format("W(t1) sqrt(gR)/|dv| = {:.10f} at t1 = {:.2f} s", W1 / scale, t1) +
+                               (peak ? ", the maximum" : ", NOT the maximum")});
   if (!peak) {
-    c.holds = false;
+    c.verdict = claim_verdict(false);
     c.status = ClaimStatus::deviates;
   }
   out.push_back(c);
@@ -66,16 +74,20 @@ std::vector<ClaimResult> single_change_claims(const Setup& s) {
   int N = 1;
   while (std::pow(s.wc.D, N) > 1e-13 && N < 60) ++N;
   const double ratio = simulated_worst(s2, N) / W1;
-  out.push_back(check_claim(
-      "accumulation-factor", src("(8.15)"), "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
-      "both by expm: the worst-case manoeuvre and one reversal", "1/(1 - D)", std::abs(ratio * (1 - s.wc.D) - 1), 1e-10,
-      fmt::format("ratio {:.10f}, 1/(1-D) = {:.10f}", ratio, 1 / (1 - s.wc.D))));
+  out.push_back(check_claim({.claim = "accumulation-factor",
+                             .source = src("(8.15)"),
+                             .statement = "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
+                             .truth = "both by expm: the worst-case manoeuvre and one reversal"},
+                            {.printed = "1/(1 - D)",
+                             .measured = std::abs(ratio * (1 - s.wc.D) - 1),
+                             .bound = 1e-10,
+                             .computed = fmt::format("ratio {:.10f}, 1/(1-D) = {:.10f}", ratio, 1 / (1 - s.wc.D))}));
   return out;
 }
 
 // ---- §8: the formulas' own statements -----------------------------------------------------------
-std::vector<ClaimResult> section8_claims(const Setup& s) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> section8_claims(const Setup& s) {
+  std::vector<ClaimRecord> out;
   const Ballistic& bp = s.bp;
   const WorstCase& wc = s.wc;
   // (8.1) prints exp(+s t/2); (8.2), (8.4) and the impulse response of (7.16), the kernel of the
@@ -92,16 +104,16 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
       dev = std::max(dev, std::abs(kernel - corrected));
       size = std::max(size, kernel);
     }
-    ClaimResult c;
-    c.name = "8.1-exponent";
+    ClaimRecord c;
+    c.claim = "8.1-exponent";
     c.source = src("(8.1)");
     c.statement = "(8.1): W(t) = -A exp(s t/2) cos(qt + eps) times the velocity change";
     c.truth = "the impulse response of (7.16) (the kernel of (7.19)) over two free periods";
     c.printed = "exp(+s t/2)";
     c.computed = "exp(-s t/2), as (8.2) and (8.4) have it";
-    c.observed = dev / size;
+    c.computed_value = dev / size;
     c.bound = 1e-12;
-    c.holds = false;
+    c.verdict = claim_verdict(false);
     c.status = dev / size <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
     c.detail = fmt::format(
         "with exp(-s t/2) the kernel is matched to {:.1e} of its size; the printed exp(+s t/2) is e^(s t) = {:.3g} "
@@ -132,17 +144,20 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
         second += in_second;
         if (!in_second) outside = std::max(outside, x);
       }
-    ClaimResult c =
-        check_claim("8.10-second-quadrant", src("(8.10)"),
-                    "(8.10) gives sin and cos of lambda + eps; for kr > nu^2 the angle lies in the second quadrant",
-                    fmt::format("(7.20), (7.23) at {} points of s/nu in [0.3, 3], kr/nu^2 in (1, 6]", points), "(8.10)",
-                    formula, 1e-12,
-                    fmt::format("(8.10) to {:.1e}; lambda + eps in the second quadrant at {} of {} points", formula,
-                                second, points));
+    ClaimRecord c = check_claim(
+        {.claim = "8.10-second-quadrant",
+         .source = src("(8.10)"),
+         .statement = "(8.10) gives sin and cos of lambda + eps; for kr > nu^2 the angle lies in the second quadrant",
+         .truth = fmt::format("(7.20), (7.23) at {} points of s/nu in [0.3, 3], kr/nu^2 in (1, 6]", points)},
+        {.printed = "(8.10)",
+         .measured = formula,
+         .bound = 1e-12,
+         .computed = fmt::format("(8.10) to {:.1e}; lambda + eps in the second quadrant at {} of {} points", formula,
+                                 second, points)});
     c.detail = c.computed;
     c.computed = fmt::format("(8.10) to {:.1e}; second quadrant at {} of {} points", formula, second, points);
     if (second != points) {
-      c.holds = false;
+      c.verdict = claim_verdict(false);
       c.status = ClaimStatus::deviates;
     }
     out.push_back(c);
@@ -152,10 +167,12 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
   // (7.36); the reference is the misprint.
   {
     const double from_720 = wc.A * std::cos(wc.lambda), d = std::abs(from_720 - wc.A_cos_lambda_736) / from_720;
-    ClaimResult c =
-        check_claim("8.13-reference", src("(8.12)-(8.13)"), "(8.13) follows from (8.12) with A cos lambda from (7.37)",
-                    "A cos lambda of (7.20), (7.23) against (7.36)", "A cos lambda from (7.37)", d, 1e-12, "");
-    c.holds = false;
+    ClaimRecord c = check_claim({.claim = "8.13-reference",
+                                 .source = src("(8.12)-(8.13)"),
+                                 .statement = "(8.13) follows from (8.12) with A cos lambda from (7.37)",
+                                 .truth = "A cos lambda of (7.20), (7.23) against (7.36)"},
+                                {.printed = "A cos lambda from (7.37)", .measured = d, .bound = 1e-12, .computed = ""});
+    c.verdict = claim_verdict(false);
     c.status = d <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
     c.computed = "A cos lambda from (7.36)";
     c.detail = fmt::format("A cos lambda = (7.36) to {:.1e}; (7.37) is W_m(inf) = 2B v_m/sqrt(gR): read (7.36)", d);
@@ -183,29 +200,41 @@ std::vector<ClaimResult> section8_claims(const Setup& s) {
         prev = f;
       }
     }
-    ClaimResult c = check_claim("accumulation-grows", src("(8.15)"),
-                                "the accumulation factor 1/(1 - D) grows as s falls (weaker radial correction)",
-                                "(7.34) at fixed kr = 0.5, 2, 6 nu^2, 200 values of s each", "grows as s falls",
-                                static_cast<double>(pairs - decreasing), 0.0,
-                                fmt::format("falls with s at {} of {} steps; at s = 0.01 sqrt(kr), kr = 2 nu^2: {:.1f}",
-                                            decreasing, pairs, at_small));
+    ClaimRecord c = check_claim(
+        {.claim = "accumulation-grows",
+         .source = src("(8.15)"),
+         .statement = "the accumulation factor 1/(1 - D) grows as s falls (weaker radial correction)",
+         .truth = "(7.34) at fixed kr = 0.5, 2, 6 nu^2, 200 values of s each"},
+        {.printed = "grows as s falls",
+         .measured = static_cast<double>(pairs - decreasing),
+         .bound = 0.0,
+         .computed = fmt::format("falls with s at {} of {} steps; at s = 0.01 sqrt(kr), kr = 2 nu^2: {:.1f}",
+                                 decreasing, pairs, at_small)});
     c.detail = c.computed;
     out.push_back(c);
   }
   // "exp(pi) = 23.14" (the damping time's definition, §7 example).
   out.push_back(
-      number_claim("e-pi", src("§7"), "exp(pi) = 23.14", "std::exp(pi)", 23.14, std::exp(std::numbers::pi), 0.005, ""));
+      number_claim({.claim = "e-pi", .source = src("§7"), .statement = "exp(pi) = 23.14", .truth = "std::exp(pi)"},
+                   {.printed = 23.14, .computed = std::exp(std::numbers::pi), .tolerance = 0.005, .unit = ""}));
   // Bulgakov's one-gyro pendulum: s = 0.866 nu and tau_s = pi/s = 48 min 44 s.  With 1/nu =
   // sqrt(R/g) = sqrt(gR)/g: pi/(0.866 nu); the printed s has 3 digits, so tau_s is known to
   // 0.0005/0.866 of itself (1.7 s), plus the printed second.
   {
     const double tau = std::numbers::pi / (0.866 * bp.nu), printed = 48 * 60 + 44;
     const double tol = tau * 0.0005 / 0.866 + 0.5;
-    out.push_back(number_claim("bulgakov-tau", src("§7"), "Bulgakov's s = 0.866 nu gives tau_s = pi/s = 48 min 44 s",
-                               "pi/(0.866 nu), 1/nu = sqrt(gR)/g", printed, tau, tol, " s",
-                               fmt::format("pi/(0.866 nu) = {:.1f} s = 48 min {:.1f} s; the printed s's rounding "
-                                           "(+-0.0005) moves it by +-{:.1f} s",
-                                           tau, tau - 48 * 60, tau * 0.0005 / 0.866)));
+    out.push_back(
+        number_claim({.claim = "bulgakov-tau",
+                      .source = src("§7"),
+                      .statement = "Bulgakov's s = 0.866 nu gives tau_s = pi/s = 48 min 44 s",
+                      .truth = "pi/(0.866 nu), 1/nu = sqrt(gR)/g"},
+                     {.printed = printed,
+                      .computed = tau,
+                      .tolerance = tol,
+                      .unit = " s",
+                      .detail = fmt::format("pi/(0.866 nu) = {:.1f} s = 48 min {:.1f} s; the printed s's rounding "
+                                            "(+-0.0005) moves it by +-{:.1f} s",
+                                            tau, tau - 48 * 60, tau * 0.0005 / 0.866)}));
   }
   return out;
 }
@@ -226,7 +255,7 @@ double max_deviation(const Setup& s, const VelocityHistory& h, double T) {
 
 }  // namespace
 
-ClaimResult bound_claim(const Setup& s, unsigned seed) {
+ClaimRecord bound_claim(const Setup& s, unsigned seed) {
   std::mt19937 rng(seed);
   const double half = std::numbers::pi / s.wc.q, Wm = worst_case_deviation(s.bp, s.vm);
   const double T = 12 * half;
@@ -305,16 +334,17 @@ ClaimResult bound_claim(const Setup& s, unsigned seed) {
     best = opt_best;
     best_kind = "optimised switching";
   }
-  ClaimResult c;
-  c.name = "bound";
+  ClaimRecord c;
+  c.claim = "bound";
   c.source = src("(7.27)-(7.38)");
   c.statement = "no admissible manoeuvre (|v_E + i v_N| <= v_m) exceeds W_m(inf)";
   c.truth = "max_t |W| by (7.19) over 60 random bang-bang, 20 smooth random and 4 optimised 8-switch manoeuvres";
   c.printed = "|W| <= W_m(inf)";
-  c.expected = 1.0;
-  c.observed = best;
-  c.holds = best <= 1 + 1e-12;
-  c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  c.expected_value = 1.0;
+  c.computed_value = best;
+  const bool holds = best <= 1 + 1e-12;
+  c.verdict = claim_verdict(holds);
+  c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.computed = fmt::format("largest |W| / W_m(inf) = {:.6f}", best) + " (" + best_kind + ")" +
                fmt::format("; the optimiser reached {:.6f}", opt_best);
   c.detail = c.computed;
@@ -345,7 +375,7 @@ std::array<cplx, 2> duhamel_quadrature(const Ballistic& b, const std::function<c
 
 }  // namespace
 
-ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
+ClaimRecord duhamel_smooth_claim(const Setup& s, unsigned seed) {
   std::mt19937 rng(seed);
   PortableUniform u(0, 1);
   const double period = 2 * std::numbers::pi / s.wc.q, T = 2 * period;
@@ -393,12 +423,18 @@ ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed) {
   }
   // fehlberg78 at rtol 1e-12 over two free periods: a global error of ~1e-11; 1e-9 bounds it.
   return check_claim(
-      "duhamel-smooth", src("(7.19)"), "(7.19) solves (7.16) for arbitrary f(t)",
-      "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature",
-      "(7.19)", worst, 1e-9, fmt::format("max |W, Theta difference| / max |W, Theta| = {:.1e}", worst));
+      {.claim = "duhamel-smooth",
+       .source = src("(7.19)"),
+       .statement = "(7.19) solves (7.16) for arbitrary f(t)",
+       .truth =
+           "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature"},
+      {.printed = "(7.19)",
+       .measured = worst,
+       .bound = 1e-9,
+       .computed = fmt::format("max |W, Theta difference| / max |W, Theta| = {:.1e}", worst)});
 }
 
-ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
+ClaimRecord track_geographic_claim(const Setup& s, unsigned seed) {
   std::mt19937 rng(seed);
   PortableUniform u(0, 1);
   VerticalParams p;
@@ -451,10 +487,14 @@ ClaimResult track_geographic_claim(const Setup& s, unsigned seed) {
     mx = std::max({mx, std::abs(w1), std::abs(th1)});
   }
   return check_claim(
-      "track-geographic", src("(7.2)-(7.8)"), "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
-      "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12",
-      "w = w1 e^{i psi}, theta = theta1 e^{i psi}", e / mx, 1e-9,
-      fmt::format("max difference / max |state| = {:.1e}", e / mx));
+      {.claim = "track-geographic",
+       .source = src("(7.2)-(7.8)"),
+       .statement = "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
+       .truth = "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12"},
+      {.printed = "w = w1 e^{i psi}, theta = theta1 e^{i psi}",
+       .measured = e / mx,
+       .bound = 1e-9,
+       .computed = fmt::format("max difference / max |state| = {:.1e}", e / mx)});
 }
 
 }  // namespace gyro::ballistic_case

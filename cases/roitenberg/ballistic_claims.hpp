@@ -12,16 +12,16 @@
 namespace gyro::ballistic_case {
 
 // §8: one instantaneous velocity change: (8.1)–(8.4), C1 > C0.
-std::vector<ClaimResult> single_change_claims(const Setup& s);
+std::vector<ClaimRecord> single_change_claims(const Setup& s);
 // §8's statements on the formulas themselves: (8.1)'s exponent, (8.10) and its quadrant,
 // (8.12)-(8.13)'s substitution, the accumulation factor against s; e^pi and Bulgakov's damping
 // time (the §7 example).
-std::vector<ClaimResult> section8_claims(const Setup& s);
+std::vector<ClaimRecord> section8_claims(const Setup& s);
 // No admissible manoeuvre (|v| <= v_m, random reversals) exceeds W_m(∞).
-ClaimResult bound_claim(const Setup& s, unsigned seed);
+ClaimRecord bound_claim(const Setup& s, unsigned seed);
 // (7.19) for a smooth velocity history, by quadrature against the numerical solution.
-ClaimResult duhamel_smooth_claim(const Setup& s, unsigned seed);
+ClaimRecord duhamel_smooth_claim(const Setup& s, unsigned seed);
 // (7.2)–(7.6): the deviations in geographic and in track axes are one motion.
-ClaimResult track_geographic_claim(const Setup& s, unsigned seed);
+ClaimRecord track_geographic_claim(const Setup& s, unsigned seed);
 
 }  // namespace gyro::ballistic_case

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "gyrobench/cases/roitenberg.hpp"
+#include "gyrobench/verify/claim_ladder.hpp"
 #include "gyrobench/verify/problem_case.hpp"
 
 #include "gyrobench/models/roitenberg_closed_forms.hpp"
@@ -143,28 +144,28 @@ double model_residual(const PrecessionModel& model, F x, double t) {
   return m > 0 ? d / m : d;
 }
 
-// A claim that a printed formula is a misprint: `residual_printed` is the residual of (2.12)
-// with the formula as printed, `residual_fixed` with the correction.
-inline ClaimResult erratum_claim(std::string name, std::string source, std::string statement, std::string printed,
-                                 std::string corrected, double residual_printed, double residual_fixed) {
-  ClaimResult c;
-  c.name = std::move(name);
-  c.source = std::move(source);
-  c.statement = std::move(statement);
-  c.truth = "the residual of the model (2.12) along the formula";
-  c.printed = std::move(printed);
-  c.computed = corrected;
-  c.expected = 0.0;
-  c.observed = residual_printed;
+// A printed formula against its correction: each one's residual of (2.12) along it.
+struct Erratum {
+  std::string printed, corrected;  // the formula as printed and as corrected
+  double residual_printed = 0, residual_fixed = 0;
+};
+
+// A claim that a printed formula is a misprint (the text's truth is the model's residual).
+inline ClaimRecord erratum_claim(ClaimText text, Erratum e) {
+  text.truth = "the residual of the model (2.12) along the formula";
+  ClaimRecord c = claim_of(std::move(text));
+  c.printed = std::move(e.printed);
+  c.computed = e.corrected;
+  c.expected_value = 0.0;
+  c.computed_value = e.residual_printed;
   // The misprint is confirmed when the printed form fails the model by O(1) and the corrected
   // form satisfies it to the difference formula's accuracy.
-  const bool misprint = residual_printed > 1e-3 && residual_fixed < 1e-8;
-  c.holds = !misprint;
+  const bool misprint = e.residual_printed > 1e-3 && e.residual_fixed < 1e-8;
+  c.verdict = claim_verdict(!misprint);
   c.status = misprint ? ClaimStatus::erratum : ClaimStatus::confirmed;
-  std::string buf;
-  buf = fmt::format("residual of (2.12): as printed {:.2e}, corrected {:.2e}; corrected: ", residual_printed,
-                    residual_fixed);
-  c.detail = buf + corrected;
+  c.detail = fmt::format("residual of (2.12): as printed {:.2e}, corrected {:.2e}; corrected: ", e.residual_printed,
+                         e.residual_fixed) +
+             e.corrected;
   return c;
 }
 

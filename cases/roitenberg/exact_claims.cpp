@@ -34,12 +34,12 @@ const std::vector<double> kProbe = {5.0, 37.0, 120.0, 333.0};  // times for resi
 
 }  // namespace
 
-std::vector<ClaimResult> claims_fixed_base(const ParamMap& v) {
+std::vector<ClaimRecord> claims_fixed_base(const ParamMap& v) {
   const VerticalParams p = vertical(v, true);
   const double psi = v.at("psi_deg") * deg;
   const State4 x0 = initial(v);
   const PrecessionModel model = model_for(p, ManoeuvreSegment{}, 0.0, psi);
-  std::vector<ClaimResult> out;
+  std::vector<ClaimRecord> out;
   if (damping_regime(p.s, p.k * p.r) == Damping::under) {
     // (3.4) for δ as read: δ = e^{-st/2}[{(δ0−δ*) cos qt − (...) sin qt} + δ*], the speed
     // deviation inside the decaying factor; the solution has it outside.
@@ -54,11 +54,14 @@ std::vector<ClaimResult> claims_fixed_base(const ParamMap& v) {
     };
     auto fixed = [&](double t) { return fixed_base_solution(p, psi, 0, x0, t); };
     if (eq[DELTA] != 0)
-      out.push_back(erratum_claim("delta-bracket", src("(3.4)"),
-                                  "(3.4), delta: the speed deviation delta* inside the factor exp(-st/2)",
-                                  "delta = exp(-st/2)[{...} + delta*]", "delta = exp(-st/2){...} + delta*",
-                                  max_over(kProbe, [&](double t) { return model_residual(model, printed, t); }),
-                                  max_over(kProbe, [&](double t) { return model_residual(model, fixed, t); })));
+      out.push_back(erratum_claim(
+          {.claim = "delta-bracket",
+           .source = src("(3.4)"),
+           .statement = "(3.4), delta: the speed deviation delta* inside the factor exp(-st/2)"},
+          {.printed = "delta = exp(-st/2)[{...} + delta*]",
+           .corrected = "delta = exp(-st/2){...} + delta*",
+           .residual_printed = max_over(kProbe, [&](double t) { return model_residual(model, printed, t); }),
+           .residual_fixed = max_over(kProbe, [&](double t) { return model_residual(model, fixed, t); })}));
   }
   {
     // (3.7): the speed deviations are the model's equilibrium: f(x*) = 0.
@@ -67,15 +70,19 @@ std::vector<ClaimResult> claims_fixed_base(const ParamMap& v) {
     model.rhs(eq, f, 0.0);
     double r = 0;
     for (double x : f) r = std::max(r, std::abs(x));
-    out.push_back(check_claim("speed-deviations", src("(3.7)"),
-                              "(3.7): the speed deviations are the equilibrium of (3.2)-(3.3)", "|f(x*)| / (U cos phi)",
-                              "alpha*, beta*, gamma*, delta* of (3.7)", r / (p.U * std::cos(p.phi) + 1e-300), 1e-14,
-                              "f(x*) = 0 to rounding"));
+    out.push_back(check_claim({.claim = "speed-deviations",
+                               .source = src("(3.7)"),
+                               .statement = "(3.7): the speed deviations are the equilibrium of (3.2)-(3.3)",
+                               .truth = "|f(x*)| / (U cos phi)"},
+                              {.printed = "alpha*, beta*, gamma*, delta* of (3.7)",
+                               .measured = r / (p.U * std::cos(p.phi) + 1e-300),
+                               .bound = 1e-14,
+                               .computed = "f(x*) = 0 to rounding"}));
   }
   return out;
 }
 
-std::vector<ClaimResult> claims_straight_run(const ParamMap& v) {
+std::vector<ClaimRecord> claims_straight_run(const ParamMap& v) {
   const VerticalParams p = vertical(v, true);
   const double psi = v.at("psi_deg") * deg, speed = v.at("v");
   const PrecessionModel model = model_for(p, ManoeuvreSegment{}, speed, psi);
@@ -85,13 +92,17 @@ std::vector<ClaimResult> claims_straight_run(const ParamMap& v) {
   double r = 0;
   for (double x : f) r = std::max(r, std::abs(x));
   const double size = p.U * std::cos(p.phi) + std::abs(speed) / p.R;
-  return {check_claim("speed-deviations-run", src("(3.8)"),
-                      "(3.8): with straight uniform motion v/R joins U cos phi sin psi in beta*, gamma*",
-                      "|f(x*)| / (U cos phi + v/R)", "beta*, gamma* of (3.8)", r / size, 1e-14,
-                      "f(x*) = 0 to rounding")};
+  return {check_claim({.claim = "speed-deviations-run",
+                       .source = src("(3.8)"),
+                       .statement = "(3.8): with straight uniform motion v/R joins U cos phi sin psi in beta*, gamma*",
+                       .truth = "|f(x*)| / (U cos phi + v/R)"},
+                      {.printed = "beta*, gamma* of (3.8)",
+                       .measured = r / size,
+                       .bound = 1e-14,
+                       .computed = "f(x*) = 0 to rounding"})};
 }
 
-std::vector<ClaimResult> claims_rolling(const ParamMap& v) {
+std::vector<ClaimRecord> claims_rolling(const ParamMap& v) {
   VerticalParams p = vertical(v, true);
   p.U = 0;  // the particular solution (4.3) answers the rolling term alone
   const double m = 2 * std::numbers::pi / v.at("roll_period"), amp = v.at("roll_amp");
@@ -107,16 +118,18 @@ std::vector<ClaimResult> claims_rolling(const ParamMap& v) {
     };
   };
   const std::vector<double> ts = {0.3, 1.7, 4.1, 8.8};
-  return {erratum_claim("forced-delta-cos", src("(4.3)"), "(4.3): the coefficient of cos mt in delta",
-                        "(m k^2 r - m^2 k)/Den", "(m k^2 r - m^3 k)/Den",
-                        max_over(ts, [&](double t) { return model_residual(model, as(true), t); }),
-                        max_over(ts, [&](double t) { return model_residual(model, as(false), t); }))};
+  return {erratum_claim(
+      {.claim = "forced-delta-cos", .source = src("(4.3)"), .statement = "(4.3): the coefficient of cos mt in delta"},
+      {.printed = "(m k^2 r - m^2 k)/Den",
+       .corrected = "(m k^2 r - m^3 k)/Den",
+       .residual_printed = max_over(ts, [&](double t) { return model_residual(model, as(true), t); }),
+       .residual_fixed = max_over(ts, [&](double t) { return model_residual(model, as(false), t); })})};
 }
 
-std::vector<ClaimResult> claims_acceleration(const ParamMap& v) {
+std::vector<ClaimRecord> claims_acceleration(const ParamMap& v) {
   const VerticalParams p = vertical(v, false);
   const double j = v.at("j");
-  std::vector<ClaimResult> out;
+  std::vector<ClaimRecord> out;
   if (damping_regime(p.s, p.k * p.r) == Damping::under) {
     // (5.5) verbatim against the model's solution from rest (β = γ = 0).
     double d = 0;
@@ -125,21 +138,25 @@ std::vector<ClaimResult> claims_acceleration(const ParamMap& v) {
       const State4 x = acceleration_solution(p, j, State4{}, t);
       d = std::max({d, std::abs(bg[0] - x[BETA]), std::abs(bg[1] - x[GAMMA])});
     }
-    out.push_back(check_claim("formula-5.5", src("(5.5)"),
-                              "(5.5): the straight-run response to a constant acceleration from rest",
-                              "the solution of (5.2) (verified against every solver)", "beta, gamma of (5.5)",
-                              d / (std::abs(j) / p.g), 1e-13, "equal to rounding"));
+    out.push_back(check_claim({.claim = "formula-5.5",
+                               .source = src("(5.5)"),
+                               .statement = "(5.5): the straight-run response to a constant acceleration from rest",
+                               .truth = "the solution of (5.2) (verified against every solver)"},
+                              {.printed = "beta, gamma of (5.5)",
+                               .measured = d / (std::abs(j) / p.g),
+                               .bound = 1e-13,
+                               .computed = "equal to rounding"}));
     // (5.4) reads α = γ = 0 at t = 0; (5.5) at t = 0 gives β = γ = 0 (α is not in (5.2)).
     const auto b0 = acceleration_from_rest(p.s, p.k, p.r, j, p.g, 0.0);
-    ClaimResult c;
-    c.name = "initial-condition";
+    ClaimRecord c;
+    c.claim = "initial-condition";
     c.source = src("(5.4)");
     c.statement = "(5.4): the initial condition of (5.5) is alpha = gamma = 0";
     c.truth = "(5.5) at t = 0";
     c.printed = "alpha = gamma = 0";
     c.computed = "beta = gamma = 0";
-    c.observed = std::abs(b0[0]) + std::abs(b0[1]);
-    c.holds = false;
+    c.computed_value = std::abs(b0[0]) + std::abs(b0[1]);
+    c.verdict = claim_verdict(false);
     c.status = ClaimStatus::erratum;
     c.detail = "(5.2) has beta, gamma only; (5.5) at t = 0 gives beta = gamma = 0: read beta = gamma = 0";
     out.push_back(c);
@@ -147,10 +164,10 @@ std::vector<ClaimResult> claims_acceleration(const ParamMap& v) {
   return out;
 }
 
-std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
+std::vector<ClaimRecord> claims_circulation(const ParamMap& v) {
   const VerticalParams p = vertical(v, false);
   const double speed = v.at("v"), w = v.at("omega"), kr = p.k * p.r;
-  std::vector<ClaimResult> out;
+  std::vector<ClaimRecord> out;
   std::mt19937 rng(515);
   PortableUniform u(0.002, 0.1);
   double poly = 0, hur = 0;
@@ -177,13 +194,15 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
     same_sign = same_sign && ((h > 0) == (q.k * q.r * (4 * ww * ww + q.s * q.s) > 0));
     s0_zero = s0_zero && hurwitz_expression(characteristic_polynomial(0.0, q.k * q.r, ww)) == 0.0;
   }
-  out.push_back(check_claim("characteristic-polynomial", src("(5.15)"),
-                            "(5.15) is the characteristic polynomial of (5.14)",
-                            "the eigenvalues of the (5.14) matrix, 50 random parameter sets", "(5.15)", poly, 1e-12,
-                            "|P(lambda)| at rounding"));
+  out.push_back(
+      check_claim({.claim = "characteristic-polynomial",
+                   .source = src("(5.15)"),
+                   .statement = "(5.15) is the characteristic polynomial of (5.14)",
+                   .truth = "the eigenvalues of the (5.14) matrix, 50 random parameter sets"},
+                  {.printed = "(5.15)", .measured = poly, .bound = 1e-12, .computed = "|P(lambda)| at rounding"}));
   {
-    ClaimResult c;
-    c.name = "hurwitz";
+    ClaimRecord c;
+    c.claim = "hurwitz";
     c.source = src("(5.17)-(5.18)");
     c.statement = "(5.18): the Hurwitz condition is kr(4 omega^2 + s^2) > 0, true for any parameters";
     c.truth =
@@ -191,12 +210,13 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
         "(5.15) positive, i.e. s > 0";
     c.printed = "kr(4 omega^2 + s^2) > 0";
     c.computed = "(5.17) = 4 s^2 kr (4 omega^2 + s^2): the same sign for s > 0; = 0 for s = 0";
-    c.observed = hur;
+    c.computed_value = hur;
     c.bound = 1e-12;
     // Judged under the paper's premise: with every coefficient positive the factor 4 s^2 > 0 can
     // be dropped, and (5.18) is the condition.  Outside it (s = 0) the expression vanishes.
-    c.holds = premise && same_sign && hur <= 1e-12;
-    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    const bool holds = premise && same_sign && hur <= 1e-12;
+    c.verdict = claim_verdict(holds);
+    c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     c.detail = fmt::format(
         "under the paper's premise (every coefficient of (5.15) positive: s > 0, all 50 sets {}), (5.17) = 4 s^2 "
         "kr(4 omega^2 + s^2) to {:.1e} and has the printed condition's sign on every set; the factor 4 s^2 is "
@@ -216,9 +236,12 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
                    b = circulation_solution(p0, speed, w, State4{}, t);
       for (int i = 0; i < 4; ++i) d = std::max(d, std::abs(a[i] - b[i]));
     }
-    out.push_back(check_claim("formula-5.20", src("(5.20)"), "(5.20): the circulation response from rest, s = 0",
-                              "the solution of (5.14) (verified against every solver)", "(5.20)", d / scale, 1e-11,
-                              "equal to rounding"));
+    out.push_back(
+        check_claim({.claim = "formula-5.20",
+                     .source = src("(5.20)"),
+                     .statement = "(5.20): the circulation response from rest, s = 0",
+                     .truth = "the solution of (5.14) (verified against every solver)"},
+                    {.printed = "(5.20)", .measured = d / scale, .bound = 1e-11, .computed = "equal to rounding"}));
   }
   if ((kr - w * w) * (kr - w * w) + p.s * p.s * w * w > 0 && p.s > 0) {
     // (5.36) as printed has rω/g in β and γ: dimensionally 1/m, not rad.
@@ -235,15 +258,17 @@ std::vector<ClaimResult> claims_circulation(const ParamMap& v) {
         return x;
       };
     };
-    out.push_back(erratum_claim("steady-factor", src("(5.36)"), "(5.36): the factor of beta and gamma", "r omega/g",
-                                "v omega/g",
-                                max_over(kProbe, [&](double t) { return model_residual(model, steady(true), t); }),
-                                max_over(kProbe, [&](double t) { return model_residual(model, steady(false), t); })));
+    out.push_back(erratum_claim(
+        {.claim = "steady-factor", .source = src("(5.36)"), .statement = "(5.36): the factor of beta and gamma"},
+        {.printed = "r omega/g",
+         .corrected = "v omega/g",
+         .residual_printed = max_over(kProbe, [&](double t) { return model_residual(model, steady(true), t); }),
+         .residual_fixed = max_over(kProbe, [&](double t) { return model_residual(model, steady(false), t); })}));
   }
   return out;
 }
 
-std::vector<ClaimResult> claims_resonance(const ParamMap& v) {
+std::vector<ClaimRecord> claims_resonance(const ParamMap& v) {
   const VerticalParams p = vertical(v, false);
   if (!(p.s > 0)) return {};
   const double speed = v.at("v"), w = v.at("omega_sign") * std::sqrt(p.k * p.r);
@@ -257,10 +282,12 @@ std::vector<ClaimResult> claims_resonance(const ParamMap& v) {
       return x;
     };
   };
-  return {erratum_claim("resonance-factor", src("(5.37)"), "(5.37): the factor of delta at resonance",
-                        "-(k/s) r omega/g", "-(k/s) v omega/g",
-                        max_over(kProbe, [&](double t) { return model_residual(model, steady(true), t); }),
-                        max_over(kProbe, [&](double t) { return model_residual(model, steady(false), t); }))};
+  return {erratum_claim(
+      {.claim = "resonance-factor", .source = src("(5.37)"), .statement = "(5.37): the factor of delta at resonance"},
+      {.printed = "-(k/s) r omega/g",
+       .corrected = "-(k/s) v omega/g",
+       .residual_printed = max_over(kProbe, [&](double t) { return model_residual(model, steady(true), t); }),
+       .residual_fixed = max_over(kProbe, [&](double t) { return model_residual(model, steady(false), t); })})};
 }
 
 }  // namespace gyro::rcases

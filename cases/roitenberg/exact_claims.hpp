@@ -6,11 +6,11 @@
 
 namespace gyro::rcases {
 
-std::vector<ClaimResult> claims_fixed_base(const ParamMap& v);
-std::vector<ClaimResult> claims_straight_run(const ParamMap& v);
-std::vector<ClaimResult> claims_rolling(const ParamMap& v);
-std::vector<ClaimResult> claims_acceleration(const ParamMap& v);
-std::vector<ClaimResult> claims_circulation(const ParamMap& v);
-std::vector<ClaimResult> claims_resonance(const ParamMap& v);
+std::vector<ClaimRecord> claims_fixed_base(const ParamMap& v);
+std::vector<ClaimRecord> claims_straight_run(const ParamMap& v);
+std::vector<ClaimRecord> claims_rolling(const ParamMap& v);
+std::vector<ClaimRecord> claims_acceleration(const ParamMap& v);
+std::vector<ClaimRecord> claims_circulation(const ParamMap& v);
+std::vector<ClaimRecord> claims_resonance(const ParamMap& v);
 
 }  // namespace gyro::rcases

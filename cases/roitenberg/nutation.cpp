@@ -78,14 +78,14 @@ LadderRung position_error(const Setup& s, double mu, const std::vector<double>& 
   return {e, m};
 }
 
-std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
+std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
   const Setup s = setup(v);
   const double n = std::sqrt(s.p.k * s.p.r), mu0 = v.at("mu");
   const std::vector<double> times = grid(v);
   std::vector<double> eps;
   for (double mu : halving(mu0)) eps.push_back(mu * n);
   const std::string truth_text = "the full equations (2.11), 8 states, by expm (exact for constant coefficients)";
-  std::vector<ClaimResult> out;
+  std::vector<ClaimRecord> out;
   // Singular perturbation: x' = u, μ u' = F(x, u) with F = 0 the precession equations.  The
   // slow manifold is u = f_prec(x) + O(μ); the slow motion differs from (2.12) by O(μ) per unit
   // of slow time, and the start on the precession velocities leaves an O(μ) nutation: order 1.
@@ -94,13 +94,17 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
     for (int part : {0, 1}) {
       const int i0 = part == 0 ? ALPHA : GAMMA;  // (α, β) and (γ, δ) are adjacent in the state
       const bool slow = start == Start::slow_manifold;
-      out.push_back(ladder_claim(
-          std::string(names[part]) + (slow ? "-limit-slow-start" : "-limit"),
-          std::string("(2.12) is the limit of (2.11) for fast nutation: ") + names[part] +
-              (slow ? ", started on the slow manifold" : ", started with the (2.12) velocities"),
-          truth_text, 1.0, eps, names[part],
-          [&, i0, start](double e) { return position_error(s, e / n, times, i0, start); }, "mu sqrt(kr)",
-          "Roitenberg (1943) (2.11)-(2.12)"));
+      out.push_back(
+          ladder_claim({.claim = std::string(names[part]) + (slow ? "-limit-slow-start" : "-limit"),
+                        .source = "Roitenberg (1943) (2.11)-(2.12)",
+                        .statement = std::string("(2.12) is the limit of (2.11) for fast nutation: ") + names[part] +
+                                     (slow ? ", started on the slow manifold" : ", started with the (2.12) velocities"),
+                        .truth = truth_text},
+                       {.quantity = names[part],
+                        .parameter = "mu sqrt(kr)",
+                        .expected_order = 1.0,
+                        .rungs = eps,
+                        .rung = [&, i0, start](double e) { return position_error(s, e / n, times, i0, start); }}));
     }
   {
     // Work on the stiff problem at the case's μ, started on the slow manifold (no nutation in
@@ -110,8 +114,8 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
     for (const auto& y : tr)
       for (int i = 0; i < 4; ++i) scale = std::max(scale, std::abs(y[i]));
     const Problem<8> pr = make_full_problem(s.p, inertia(mu0), s.man, s.x0, times, Start::slow_manifold);
-    ClaimResult c;
-    c.name = "stiff-work";
+    ClaimRecord c;
+    c.claim = "stiff-work";
     c.statement =
         "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes "
         "fewer steps than the explicit solvers (CVODE BDF, when built, is listed beside them)";
@@ -144,10 +148,10 @@ std::vector<ClaimResult> nutation_claims(const ParamMap& v) {
       }
       detail += buf;
     }
-    c.observed =
+    c.computed_value =
         min_explicit > 0 && ros_steps > 0 ? static_cast<double>(min_explicit) / static_cast<double>(ros_steps) : 0.0;
-    c.holds = ros_ok && c.observed && *c.observed > 1;
-    c.detail = detail + "fewest explicit steps / rosenbrock4 steps = " + std::to_string(*c.observed);
+    c.verdict = claim_verdict(ros_ok && c.computed_value && *c.computed_value > 1);
+    c.detail = detail + "fewest explicit steps / rosenbrock4 steps = " + std::to_string(*c.computed_value);
     out.push_back(c);
   }
   return out;

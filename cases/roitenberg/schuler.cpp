@@ -125,29 +125,37 @@ SmoothManoeuvre smooth_manoeuvre(unsigned seed, double psi0) {
   };
 }
 
-std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   const int n = 20;
   const Sweep tuned = sweep(v, 1.0, n);
   const Sweep detuned = sweep(v, 1.2, n);
   // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
-  out.push_back(check_claim("pendulum-on-vertical", "Roitenberg (1943) (6.13)",
-                            "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
-                            "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)",
-                            "w = 0 for any law of motion", tuned.max_pendulum, 1e-12,
-                            fmt::format("max |w| = {:.2e} rad over {} manoeuvres", tuned.max_pendulum, n)));
-  out.push_back(check_claim("gyros-follow-velocity", "Roitenberg (1943) (6.14)-(6.16)",
-                            "(6.14)-(6.16): the gyros follow the absolute velocity", "expm, the same 20 manoeuvres",
-                            "theta = -(v - iRU cos phi e^{i psi})/(rR)", tuned.max_gyro_dev, 1e-12,
-                            fmt::format("max |theta - (6.14)| = {:.2e} rad", tuned.max_gyro_dev)));
+  out.push_back(
+      check_claim({.claim = "pendulum-on-vertical",
+                   .source = "Roitenberg (1943) (6.13)",
+                   .statement = "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
+                   .truth = "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)"},
+                  {.printed = "w = 0 for any law of motion",
+                   .measured = tuned.max_pendulum,
+                   .bound = 1e-12,
+                   .computed = fmt::format("max |w| = {:.2e} rad over {} manoeuvres", tuned.max_pendulum, n)}));
+  out.push_back(check_claim({.claim = "gyros-follow-velocity",
+                             .source = "Roitenberg (1943) (6.14)-(6.16)",
+                             .statement = "(6.14)-(6.16): the gyros follow the absolute velocity",
+                             .truth = "expm, the same 20 manoeuvres"},
+                            {.printed = "theta = -(v - iRU cos phi e^{i psi})/(rR)",
+                             .measured = tuned.max_gyro_dev,
+                             .bound = 1e-12,
+                             .computed = fmt::format("max |theta - (6.14)| = {:.2e} rad", tuned.max_gyro_dev)}));
   {
-    ClaimResult c;
-    c.name = "detuned-control";
+    ClaimRecord c;
+    c.claim = "detuned-control";
     c.statement = "control: detuned by 20% (kr = 1.2 g/R) the same manoeuvres move the pendulum";
     c.truth = "expm, the same 20 manoeuvres and starts";
-    c.observed = detuned.max_pendulum;
+    c.computed_value = detuned.max_pendulum;
     // "Measurably": a million times the tuned bound; the invariant test can fail.
-    c.holds = detuned.max_pendulum >= 1e-6;
+    c.verdict = claim_verdict(detuned.max_pendulum >= 1e-6);
     c.detail = fmt::format("max |w| = {:.2e} rad = {:.2f} arcmin", detuned.max_pendulum,
                            detuned.max_pendulum / constants::arcmin);
     out.push_back(c);
@@ -158,7 +166,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     const std::vector<double> times = uniform_times(0, v.at("T"), 200);
     double worst = 0, scale = 0;
     std::string who;
-    std::vector<std::pair<std::string, std::string>> failures;
+    std::vector<ClaimSolverFailure> failures;
     for (int i = 0; i < 5; ++i) {
       const SmoothManoeuvre m =
           smooth_manoeuvre(static_cast<unsigned>(v.at("seed")) + 77u * static_cast<unsigned>(i), v.at("psi_deg") * deg);
@@ -172,7 +180,7 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
         o.atol = 1e-10 * scale;
         const auto r = solve<4>(info.id, pr, o);
         if (r.status != SolveStatus::ok) {
-          failures.emplace_back(info.id, fmt::format("manoeuvre {}: {}", i + 1, r.message.c_str()));
+          failures.push_back({info.id, fmt::format("manoeuvre {}: {}", i + 1, r.message.c_str())});
           continue;
         }
         for (const auto& x : r.states) {
@@ -184,20 +192,20 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
         }
       }
     }
-    ClaimResult c;
-    c.name = "pendulum-on-vertical-smooth";
+    ClaimRecord c;
+    c.claim = "pendulum-on-vertical-smooth";
     c.statement = "(6.13) along smooth manoeuvres (speed and turn rate sums of sinusoids), every adaptive solver";
     c.truth = "the adaptive solvers at rtol 1e-10, atol 1e-10 x the gyro scale, 5 seeded manoeuvres";
-    c.expected = 0.0;
-    c.observed = worst;
+    c.expected_value = 0.0;
+    c.computed_value = worst;
     // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
-    c.holds = worst <= 1e-8 * scale;
+    c.verdict = claim_verdict(worst <= 1e-8 * scale);
     c.detail =
         fmt::format("max |w| = {:.2e} rad ({:.1e} of the gyro scale), worst solver ", worst, worst / scale) + who;
     c.source = "Roitenberg (1943) (6.13)";
     c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
     c.computed = fmt::format("max |w| = {:.1e} rad at rtol 1e-10", worst);
-    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
     c.solver_failures = std::move(failures);
     if (!c.solver_failures.empty())
       c.detail += fmt::format("; {} solves failed (not counted)", c.solver_failures.size());
@@ -208,13 +216,13 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
     const double U = constants::roitenberg_U, g = constants::roitenberg_g;
     const double printed_ms = 45.0, knots_ms = 30 * constants::knot;
     const double acc_printed = printed_ms * U / g, acc_knots = knots_ms * U / g;
-    ClaimResult c;
-    c.name = "footnote-30-knots";
+    ClaimRecord c;
+    c.claim = "footnote-30-knots";
     c.statement = "§6 footnote: v_N = 30 knots = 45 m/s gives 1e-4 g, a plumb deflection of 0.3'";
     c.truth = "v_N U sin(phi)/g at sin(phi) = 1, U = 7.3e-5 1/s";
-    c.expected = 1e-4;
-    c.observed = acc_printed;
-    c.holds = std::abs(acc_printed - 1e-4) <= 0.5e-4;  // printed to one significant figure
+    c.expected_value = 1e-4;
+    c.computed_value = acc_printed;
+    c.verdict = claim_verdict(std::abs(acc_printed - 1e-4) <= 0.5e-4);  // printed to one significant figure
     c.detail = fmt::format("with 45 m/s: {:.2e} g ({:.2f}')", acc_printed, acc_printed / constants::arcmin) +
                fmt::format("; 30 knots is {:.2f} m/s", knots_ms) +
                fmt::format(", giving {:.2e} g ({:.2f}'): the conversion, not the result, is wrong", acc_knots,
@@ -230,8 +238,11 @@ std::vector<ClaimResult> schuler_claims(const ParamMap& v) {
   {
     // §6: the Schuler period T = 2π sqrt(R/g) = 84.4 min with the paper's sqrt(gR) and g.
     const double T = 2 * std::numbers::pi * constants::roitenberg_R / constants::roitenberg_sqrt_gR / 60;
-    out.push_back(number_claim("schuler-period", "Roitenberg (1943) §6", "the Schuler period is T = 84.4 min",
-                               "2 pi sqrt(R/g), sqrt(gR) = 7904.46 m/s, g = 9.81 m/s^2", 84.4, T, 0.05, " min"));
+    out.push_back(number_claim({.claim = "schuler-period",
+                                .source = "Roitenberg (1943) §6",
+                                .statement = "the Schuler period is T = 84.4 min",
+                                .truth = "2 pi sqrt(R/g), sqrt(gR) = 7904.46 m/s, g = 9.81 m/s^2"},
+                               {.printed = 84.4, .computed = T, .tolerance = 0.05, .unit = " min"}));
   }
   return out;
 }

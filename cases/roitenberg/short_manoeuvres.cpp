@@ -37,7 +37,7 @@ State4 short_acc_approx(const VerticalParams& p, double dv, double t1, double t)
   return fixed_base_solution(p, 0.0, 0.0, State4{0, e[0], e[1], 0}, t - t1);
 }
 
-std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
+std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
   const VerticalParams p = vertical(v, false);
   VerticalParams p0 = p;
   p0.s = 0;
@@ -51,70 +51,88 @@ std::vector<ClaimResult> short_acc_claims(const ParamMap& v) {
   const auto qt = halving(q * t1), qt0 = halving(q0 * t1);
   const std::string truth =
       "exact (5.5) over the manoeuvre, then free motion (3.4) (both verified against every solver)";
-  std::vector<ClaimResult> out;
+  std::vector<ClaimRecord> out;
   // γ(t1) = −(k/q)(j/g) e^{-st1/2} sin qt1 = −(kΔv/g) e^{-st1/2} sin(qt1)/(qt1): relative
   // error s t1/2 + O(t1²) — order 1 with s > 0, order 2 with s = 0.
   out.push_back(ladder_claim(
-      "end-gamma", "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)", truth, p.s > 0 ? 1.0 : 2.0,
-      qt, "gamma",
-      [&](double x) {
-        const double tt = x / q;
-        return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]),
-                          gamma_scale};
-      },
-      "q t1", "Roitenberg (1943) (5.8)"));
+      {.claim = "end-gamma",
+       .source = "Roitenberg (1943) (5.8)",
+       .statement = "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)",
+       .truth = truth},
+      {.quantity = "gamma",
+       .parameter = "q t1",
+       .expected_order = p.s > 0 ? 1.0 : 2.0,
+       .rungs = qt,
+       .rung = [&](double x) {
+         const double tt = x / q;
+         return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[1] - short_acc_exact(p, dv, tt, tt)[GAMMA]),
+                           gamma_scale};
+       }}));
   // β(t1) = (j/g)[1 − f(t1)] with f the free solution from (1, 0): f = 1 − kr t1²/2 + O(t1³),
   // so β(t1) = Δv kr t1/(2g) + ... → 0 with t1: order 1.  (5.8)'s −sΔv/2g is a constant: for
   // s > 0 its error cannot shrink (it keeps sin qt1 ≈ qt1 but drops e^{-st1/2}'s matching
   // first-order term).
   out.push_back(ladder_claim(
-      "end-beta", "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)", truth, 1.0, qt, "beta",
-      [&](double x) {
-        const double tt = x / q;
-        return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]),
-                          beta_scale};
-      },
-      "q t1", "Roitenberg (1943) (5.8)"));
+      {.claim = "end-beta",
+       .source = "Roitenberg (1943) (5.8)",
+       .statement = "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)",
+       .truth = truth},
+      {.quantity = "beta", .parameter = "q t1", .expected_order = 1.0, .rungs = qt, .rung = [&](double x) {
+         const double tt = x / q;
+         return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]),
+                           beta_scale};
+       }}));
   out.push_back(ladder_claim(
-      "end-beta-s0", "(5.9): beta = 0 at the end of a short acceleration (s = 0)", truth, 1.0, qt0, "beta",
-      [&](double x) {
-        const double tt = x / q0;
-        return LadderRung{std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]), beta_scale};
-      },
-      "q t1", "Roitenberg (1943) (5.9)"));
+      {.claim = "end-beta-s0",
+       .source = "Roitenberg (1943) (5.9)",
+       .statement = "(5.9): beta = 0 at the end of a short acceleration (s = 0)",
+       .truth = truth},
+      {.quantity = "beta", .parameter = "q t1", .expected_order = 1.0, .rungs = qt0, .rung = [&](double x) {
+         const double tt = x / q0;
+         return LadderRung{std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]), beta_scale};
+       }}));
   // s = 0: the free oscillation after t1 has β amplitude sqrt(β1² + (r/k)γ1²) =
   // (Δv/(g t1))·2 sin(q t1/2) = (sqrt(kr)Δv/g)(1 − (qt1)²/24 + ...): order 2.
-  out.push_back(ladder_claim(
-      "beta-max-s0", "(5.13): beta_max = sqrt(kr) dv/g after a short acceleration (s = 0)", truth, 2.0, qt0, "beta_max",
-      // The amplitude itself: its scale is (5.13)'s value.
-      [&](double x) {
-        const double tt = x / q0;
-        const State4 e = short_acc_exact(p0, dv, tt, tt);
-        const double amp = std::sqrt(e[BETA] * e[BETA] + (p.r / p.k) * e[GAMMA] * e[GAMMA]);
-        const double bm = short_acceleration_beta_max(p.k, p.r, dv, g);
-        return LadderRung{std::abs(amp - bm), bm};
-      },
-      "q t1", "Roitenberg (1943) (5.13)"));
+  out.push_back(ladder_claim({.claim = "beta-max-s0",
+                              .source = "Roitenberg (1943) (5.13)",
+                              .statement = "(5.13): beta_max = sqrt(kr) dv/g after a short acceleration (s = 0)",
+                              .truth = truth},
+                             {.quantity = "beta_max",
+                              .parameter = "q t1",
+                              .expected_order = 2.0,
+                              .rungs = qt0,
+                              .rung =  // The amplitude itself: its scale is (5.13)'s value.
+                              [&](double x) {
+                                const double tt = x / q0;
+                                const State4 e = short_acc_exact(p0, dv, tt, tt);
+                                const double amp = std::sqrt(e[BETA] * e[BETA] + (p.r / p.k) * e[GAMMA] * e[GAMMA]);
+                                const double bm = short_acceleration_beta_max(p.k, p.r, dv, g);
+                                return LadderRung{std::abs(amp - bm), bm};
+                              }}));
   // (5.12) over one free period after t1: the exact motion starts with β(t1) = O(qt1) ≠ 0, a
   // phase offset of O(qt1): order 1 — for β and for γ, each judged on its own scale.
   for (const int comp : {BETA, GAMMA}) {
     const bool b = comp == BETA;
     out.push_back(ladder_claim(
-        b ? "after-s0-beta" : "after-s0-gamma",
-        std::string("(5.12): the free oscillation after a short acceleration (s = 0), one period: ") +
-            (b ? "beta" : "gamma"),
-        truth, 1.0, qt0, b ? "beta" : "gamma",
-        [&, comp, b](double x) {
-          const double tt = x / q0;
-          double e = 0;
-          for (int i = 0; i <= 256; ++i) {
-            const double t = tt + 2 * std::numbers::pi / q0 * i / 256;
-            const State4 a = short_acc_approx(p0, dv, tt, t), ex = short_acc_exact(p0, dv, tt, t);
-            e = std::max(e, std::abs(a[static_cast<std::size_t>(comp)] - ex[static_cast<std::size_t>(comp)]));
-          }
-          return LadderRung{e, b ? beta_scale : gamma_scale};
-        },
-        "q t1", "Roitenberg (1943) (5.12)"));
+        {.claim = b ? "after-s0-beta" : "after-s0-gamma",
+         .source = "Roitenberg (1943) (5.12)",
+         .statement = std::string("(5.12): the free oscillation after a short acceleration (s = 0), one period: ") +
+                      (b ? "beta" : "gamma"),
+         .truth = truth},
+        {.quantity = b ? "beta" : "gamma",
+         .parameter = "q t1",
+         .expected_order = 1.0,
+         .rungs = qt0,
+         .rung = [&, comp, b](double x) {
+           const double tt = x / q0;
+           double e = 0;
+           for (int i = 0; i <= 256; ++i) {
+             const double t = tt + 2 * std::numbers::pi / q0 * i / 256;
+             const State4 a = short_acc_approx(p0, dv, tt, t), ex = short_acc_exact(p0, dv, tt, t);
+             e = std::max(e, std::abs(a[static_cast<std::size_t>(comp)] - ex[static_cast<std::size_t>(comp)]));
+           }
+           return LadderRung{e, b ? beta_scale : gamma_scale};
+         }}));
   }
   return out;
 }
@@ -144,7 +162,7 @@ VerticalParams fast_circ_params(const ParamMap& v) {
   return p;
 }
 
-std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
+std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
   const VerticalParams p = fast_circ_params(v);
   const double k = p.k, r = p.r, g = p.g, vs = v.at("v"), w0 = v.at("omega"), n = std::sqrt(k * r);
   std::vector<double> eps = halving(n / std::abs(w0));
@@ -152,7 +170,7 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
   auto omega_of = [&](double e) { return sign * n / e; };
   const std::string truth = "exact (5.20) (verified against every solver in r5-circulation)";
   auto exact = [&](double w, double t) { return circulation_from_rest_s0(k, r, vs, w, g, t); };
-  std::vector<ClaimResult> out;
+  std::vector<ClaimRecord> out;
   // Expected orders, from (5.20) with ε = sqrt(kr)/ω ≪ 1 and nt ≤ 2πNε over N circulations
   // (n = sqrt(kr), c = vω/g):
   //  gyros:    γ = (kc/ω)[cos ωt cos nt + ε sin ωt sin nt] + kωc/(kr − ω²) + O(ε²); (5.22) keeps
@@ -167,40 +185,50 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
     for (int part : {0, 1}) {
       const std::string who = part == 0 ? "pendulum" : "gyro";
       out.push_back(ladder_claim(
-          who + "-" + std::to_string(circ) + "-circ",
-          "(5.23): the " + who + " in a fast circulation, over " + std::to_string(circ) + " circulation(s)", truth,
-          part == 0 ? 1.0 : 2.0, eps, part == 0 ? "w" : "theta",
-          [&, part, circ](double e) {
-            const double w = omega_of(e);
-            return max_over(
-                [&](double t) -> std::array<double, 2> {
-                  const State4 x = exact(w, t);
-                  const auto a = fast_circulation(k, r, vs, w, g, t);
-                  const int i = 2 * part;
-                  return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
-                },
-                2 * std::numbers::pi * circ / std::abs(w));
-          },
-          "sqrt(kr)/omega", "Roitenberg (1943) (5.23)"));
+          {.claim = who + "-" + std::to_string(circ) + "-circ",
+           .source = "Roitenberg (1943) (5.23)",
+           .statement =
+               "(5.23): the " + who + " in a fast circulation, over " + std::to_string(circ) + " circulation(s)",
+           .truth = truth},
+          {.quantity = part == 0 ? "w" : "theta",
+           .parameter = "sqrt(kr)/omega",
+           .expected_order = part == 0 ? 1.0 : 2.0,
+           .rungs = eps,
+           .rung = [&, part, circ](double e) {
+             const double w = omega_of(e);
+             return max_over(
+                 [&](double t) -> std::array<double, 2> {
+                   const State4 x = exact(w, t);
+                   const auto a = fast_circulation(k, r, vs, w, g, t);
+                   const int i = 2 * part;
+                   return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
+                 },
+                 2 * std::numbers::pi * circ / std::abs(w));
+           }}));
     }
   // (5.28): the moduli of (5.23) with kr − ω² ≈ −ω² (a further O(ε²)): orders as (5.23).
   for (int part : {0, 1}) {
     const std::string who = part == 0 ? "pendulum" : "gyro";
-    out.push_back(ladder_claim(
-        who + "-modulus",
-        "(5.28): |" + std::string(part == 0 ? "w" : "theta") + "| = 2|...| |sin(omega t/2)| in a fast circulation",
-        truth, part == 0 ? 1.0 : 2.0, eps, part == 0 ? "|w|" : "|theta|",
-        [&, part](double e) {
-          const double w = omega_of(e);
-          return max_over(
-              [&](double t) -> std::array<double, 2> {
-                const State4 x = exact(w, t);
-                const double m = part == 0 ? std::hypot(x[ALPHA], x[BETA]) : std::hypot(x[GAMMA], x[DELTA]);
-                return {std::abs(fast_circulation_moduli(k, r, vs, w, g, t)[part] - m), m};
-              },
-              2 * std::numbers::pi / std::abs(w));
-        },
-        "sqrt(kr)/omega", "Roitenberg (1943) (5.28)"));
+    out.push_back(ladder_claim({.claim = who + "-modulus",
+                                .source = "Roitenberg (1943) (5.28)",
+                                .statement = "(5.28): |" + std::string(part == 0 ? "w" : "theta") +
+                                             "| = 2|...| |sin(omega t/2)| in a fast circulation",
+                                .truth = truth},
+                               {.quantity = part == 0 ? "|w|" : "|theta|",
+                                .parameter = "sqrt(kr)/omega",
+                                .expected_order = part == 0 ? 1.0 : 2.0,
+                                .rungs = eps,
+                                .rung = [&, part](double e) {
+                                  const double w = omega_of(e);
+                                  return max_over(
+                                      [&](double t) -> std::array<double, 2> {
+                                        const State4 x = exact(w, t);
+                                        const double m =
+                                            part == 0 ? std::hypot(x[ALPHA], x[BETA]) : std::hypot(x[GAMMA], x[DELTA]);
+                                        return {std::abs(fast_circulation_moduli(k, r, vs, w, g, t)[part] - m), m};
+                                      },
+                                      2 * std::numbers::pi / std::abs(w));
+                                }}));
   }
   // The two parts' scales for the statements that a part is 0 (whose own value is the error):
   //  the gyros: |θ| reaches 2kv/g at the reversal ((5.32): γ = −2kv/g), their own largest value
@@ -212,19 +240,21 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
   // (5.29): |w| ≈ 0 for a very fast circulation: the exact max |w| over a circulation is
   // ≈ 2πε·sqrt(kr)v/g, π ε of the pendulum's scale: order 1.
   out.push_back(ladder_claim(
-      "pendulum-vanishes", "(5.29): |w| = 0 for a very fast circulation", truth, 1.0, eps, "|w|",
-      [&](double e) {
-        const double w = omega_of(e);
-        return LadderRung{max_over(
-                              [&](double t) -> std::array<double, 2> {
-                                const State4 x = exact(w, t);
-                                return {std::hypot(x[ALPHA], x[BETA]), 0.0};
-                              },
-                              2 * std::numbers::pi / std::abs(w))
-                              .error,
-                          pendulum_scale};
-      },
-      "sqrt(kr)/omega", "Roitenberg (1943) (5.29)"));
+      {.claim = "pendulum-vanishes",
+       .source = "Roitenberg (1943) (5.29)",
+       .statement = "(5.29): |w| = 0 for a very fast circulation",
+       .truth = truth},
+      {.quantity = "|w|", .parameter = "sqrt(kr)/omega", .expected_order = 1.0, .rungs = eps, .rung = [&](double e) {
+         const double w = omega_of(e);
+         return LadderRung{max_over(
+                               [&](double t) -> std::array<double, 2> {
+                                 const State4 x = exact(w, t);
+                                 return {std::hypot(x[ALPHA], x[BETA]), 0.0};
+                               },
+                               2 * std::numbers::pi / std::abs(w))
+                               .error,
+                           pendulum_scale};
+       }}));
   {
     // The size of the pendulum's excursion in one circulation, exact against (5.28)'s maximum
     // 2 ε sqrt(kr) v/g, at the finest rung.
@@ -235,22 +265,22 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
       exact_max = std::max(exact_max, std::hypot(x[ALPHA], x[BETA]));
     }
     const double printed_max = fast_circulation_moduli(k, r, vs, w, g, std::numbers::pi / std::abs(w))[0];
-    ClaimResult c;
-    c.name = "pendulum-max-ratio";
+    ClaimRecord c;
+    c.claim = "pendulum-max-ratio";
     c.statement = "(5.28): the pendulum's largest deviation in a fast circulation is 2 (sqrt(kr)/omega) sqrt(kr) v/g";
     c.truth = truth;
-    c.expected = 1.0;
-    c.observed = exact_max / printed_max;
-    c.holds = std::abs(*c.observed - 1.0) <= 0.1;
+    c.expected_value = 1.0;
+    c.computed_value = exact_max / printed_max;
+    c.verdict = claim_verdict(std::abs(*c.computed_value - 1.0) <= 0.1);
     std::string buf;
-    buf = fmt::format("exact max |w| / printed = {:.3f} at sqrt(kr)/omega = {:.3g} (pi = 3.142)", *c.observed, e);
+    buf = fmt::format("exact max |w| / printed = {:.3f} at sqrt(kr)/omega = {:.3g} (pi = 3.142)", *c.computed_value, e);
     c.detail = buf;
     c.source = "Roitenberg (1943) (5.28)";
     c.printed = "max |w| = 2 (sqrt(kr)/omega) sqrt(kr) v/g";
-    buf = fmt::format("{:.3f} times that", *c.observed);
+    buf = fmt::format("{:.3f} times that", *c.computed_value);
     c.computed = buf;
-    c.rel_diff = *c.observed - 1;
-    c.status = c.holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    c.rel_diff = *c.computed_value - 1;
+    c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
     out.push_back(c);
   }
   // (5.30): back on the same course (ωt = 2π) the exact state is O(ε)·scale (phases 2πε).
@@ -259,50 +289,63 @@ std::vector<ClaimResult> fast_circ_claims(const ParamMap& v) {
   for (int part : {0, 1}) {
     const bool pend = part == 0;
     out.push_back(ladder_claim(
-        pend ? "same-course-pendulum" : "same-course-gyro",
-        std::string("(5.30): ") + (pend ? "|w|" : "|theta|") + " = 0 after a full fast circulation", truth,
-        pend ? 1.0 : 2.0, eps, pend ? "|w|" : "|theta|",
-        [&, pend](double e) {
-          const double w = omega_of(e);
-          const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w));
-          return pend ? LadderRung{std::hypot(x[ALPHA], x[BETA]), pendulum_scale}
-                      : LadderRung{std::hypot(x[GAMMA], x[DELTA]), gyro_scale};
-        },
-        "sqrt(kr)/omega", "Roitenberg (1943) (5.30)"));
+        {.claim = pend ? "same-course-pendulum" : "same-course-gyro",
+         .source = "Roitenberg (1943) (5.30)",
+         .statement = std::string("(5.30): ") + (pend ? "|w|" : "|theta|") + " = 0 after a full fast circulation",
+         .truth = truth},
+        {.quantity = pend ? "|w|" : "|theta|",
+         .parameter = "sqrt(kr)/omega",
+         .expected_order = pend ? 1.0 : 2.0,
+         .rungs = eps,
+         .rung = [&, pend](double e) {
+           const double w = omega_of(e);
+           const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w));
+           return pend ? LadderRung{std::hypot(x[ALPHA], x[BETA]), pendulum_scale}
+                       : LadderRung{std::hypot(x[GAMMA], x[DELTA]), gyro_scale};
+         }}));
   }
   // (5.32): at the reversal (ωt = π) β = O(ε)·(sqrt(kr) v/g) and γ = −2kv/g (1 + O(ε²)): order 1
   // for the pendulum (alpha = beta = 0), order 2 for the gyros (gamma = -2kv/g, delta = 0).
   for (int part : {0, 1}) {
     const bool pend = part == 0;
-    out.push_back(ladder_claim(
-        pend ? "reversal-state-pendulum" : "reversal-state-gyro",
-        pend ? "(5.32): alpha = beta = 0 after a fast half circulation"
-             : "(5.32): gamma = -2kv/g, delta = 0 after a fast half circulation",
-        truth, pend ? 1.0 : 2.0, eps, pend ? "w" : "theta",
-        [&, pend](double e) {
-          const double w = omega_of(e);
-          const State4 x = exact(w, std::numbers::pi / std::abs(w));
-          const auto a = reversal_state(k, vs, g);
-          const int i0 = pend ? ALPHA : GAMMA;
-          const double d = std::hypot(a[static_cast<std::size_t>(i0)] - x[static_cast<std::size_t>(i0)],
+    out.push_back(ladder_claim({.claim = pend ? "reversal-state-pendulum" : "reversal-state-gyro",
+                                .source = "Roitenberg (1943) (5.32)",
+                                .statement = pend ? "(5.32): alpha = beta = 0 after a fast half circulation"
+                                                  : "(5.32): gamma = -2kv/g, delta = 0 after a fast half circulation",
+                                .truth = truth},
+                               {.quantity = pend ? "w" : "theta",
+                                .parameter = "sqrt(kr)/omega",
+                                .expected_order = pend ? 1.0 : 2.0,
+                                .rungs = eps,
+                                .rung = [&, pend](double e) {
+                                  const double w = omega_of(e);
+                                  const State4 x = exact(w, std::numbers::pi / std::abs(w));
+                                  const auto a = reversal_state(k, vs, g);
+                                  const int i0 = pend ? ALPHA : GAMMA;
+                                  const double d = std::hypot(
+                                      a[static_cast<std::size_t>(i0)] - x[static_cast<std::size_t>(i0)],
                                       a[static_cast<std::size_t>(i0 + 1)] - x[static_cast<std::size_t>(i0 + 1)]);
-          return LadderRung{d, pend ? pendulum_scale : gyro_scale};
-        },
-        "sqrt(kr)/omega", "Roitenberg (1943) (5.32)"));
+                                  return LadderRung{d, pend ? pendulum_scale : gyro_scale};
+                                }}));
   }
   // (5.34): after the reversal, ω = 0 and s = 0: β swings with amplitude
   // sqrt(β1² + (r/k)γ1²); β1 = O(ε) enters squared, γ1's error is O(ε²): order 2.
-  out.push_back(ladder_claim(
-      "reversal-beta-max", "(5.34): beta_max = 2 sqrt(kr) v/g after a fast reversal", truth, 2.0, eps, "beta_max",
-      // The amplitude itself: its scale is (5.34)'s value.
-      [&](double e) {
-        const double w = omega_of(e);
-        const State4 x = exact(w, std::numbers::pi / std::abs(w));
-        const double amp = std::sqrt(x[BETA] * x[BETA] + (r / k) * x[GAMMA] * x[GAMMA]);
-        const double bm = reversal_beta_max(k, r, vs, g);
-        return LadderRung{std::abs(amp - bm), bm};
-      },
-      "sqrt(kr)/omega", "Roitenberg (1943) (5.34)"));
+  out.push_back(ladder_claim({.claim = "reversal-beta-max",
+                              .source = "Roitenberg (1943) (5.34)",
+                              .statement = "(5.34): beta_max = 2 sqrt(kr) v/g after a fast reversal",
+                              .truth = truth},
+                             {.quantity = "beta_max",
+                              .parameter = "sqrt(kr)/omega",
+                              .expected_order = 2.0,
+                              .rungs = eps,
+                              .rung =  // The amplitude itself: its scale is (5.34)'s value.
+                              [&](double e) {
+                                const double w = omega_of(e);
+                                const State4 x = exact(w, std::numbers::pi / std::abs(w));
+                                const double amp = std::sqrt(x[BETA] * x[BETA] + (r / k) * x[GAMMA] * x[GAMMA]);
+                                const double bm = reversal_beta_max(k, r, vs, g);
+                                return LadderRung{std::abs(amp - bm), bm};
+                              }}));
   return out;
 }
 

@@ -30,8 +30,8 @@ double B1_of(double x, double lam) {
   return std::sqrt(x) / (1 - D) * std::exp(-(std::numbers::pi / 2 - lam) * tl);
 }
 
-std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
-  std::vector<ClaimResult> out;
+std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
+  std::vector<ClaimRecord> out;
   const double lam = std::asin(0.5 * v.at("s_over_sqrt_kr"));  // sin λ = s/(2 sqrt(kr)) (7.23)
   const double x0 = v.at("kr_nu2");
   // (9.3)–(9.4) against (7.38) at fixed λ as ν²/kr shrinks.  Derivation of the order, with
@@ -41,26 +41,35 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
   // and order 2 at sin λ = 1/2 (s = sqrt(kr)), where the first-order terms cancel.
   const double first = 4 * std::sin(lam) * std::sin(lam) - 1;
   out.push_back(ladder_claim(
-      "B1-short-period", "(9.3)-(9.4): B1 replaces B for kr >> nu^2", "(7.38) at the same s, kr",
-      std::abs(first) < 1e-9 ? 2.0 : 1.0, halving(1 / x0), "B",
-      // The quantity is B itself (a single number at each kr): its scale is its exact value (7.38).
-      [&](double e) {
-        const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
-        const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
-        return LadderRung{std::abs(B1_of(x, lam) - B), B};
-      },
-      "nu^2/kr", src("(9.1)-(9.4)")));
+      {.claim = "B1-short-period",
+       .source = src("(9.1)-(9.4)"),
+       .statement = "(9.3)-(9.4): B1 replaces B for kr >> nu^2",
+       .truth = "(7.38) at the same s, kr"},
+      {.quantity = "B",
+       .parameter = "nu^2/kr",
+       .expected_order = std::abs(first) < 1e-9 ? 2.0 : 1.0,
+       .rungs = halving(1 / x0),
+       .rung =  // The quantity is B itself (a single number at each kr): its scale is its exact value (7.38).
+       [&](double e) {
+         const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
+         const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
+         return LadderRung{std::abs(B1_of(x, lam) - B), B};
+       }}));
   // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
   // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
-  out.push_back(ladder_claim(
-      "aperiodic-limit", "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)", "(9.4) evaluated as lambda -> pi/2", 2.0,
-      halving(0.2), "B1",
-      // B1 at the limit, (9.5)'s value, is the quantity's scale.
-      [&](double d) {
-        const double b95 = std::sqrt(x0) / std::numbers::e;
-        return LadderRung{std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95), b95};
-      },
-      "pi/2 - lambda", src("(9.5)-(9.6)")));
+  out.push_back(ladder_claim({.claim = "aperiodic-limit",
+                              .source = src("(9.5)-(9.6)"),
+                              .statement = "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)",
+                              .truth = "(9.4) evaluated as lambda -> pi/2"},
+                             {.quantity = "B1",
+                              .parameter = "pi/2 - lambda",
+                              .expected_order = 2.0,
+                              .rungs = halving(0.2),
+                              .rung =  // B1 at the limit, (9.5)'s value, is the quantity's scale.
+                              [&](double d) {
+                                const double b95 = std::sqrt(x0) / std::numbers::e;
+                                return LadderRung{std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95), b95};
+                              }}));
   // (9.6) against the exact (7.38) at the aperiodic limit s = 2 sqrt(kr) (q = 0, where
   // worst_case takes each constant's limit), as ν²/kr shrinks: B(7.38)/B(9.6) = 1 + (4 sin²λ −
   // 1)/x + O(1/x²) at λ = π/2 (the expansion above), so (9.6)'s error is 3/x of B: order 1 in
@@ -71,17 +80,22 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
     return worst_case({2 * root, root, root, 1.0, 1.0}).B;
   };
   {
-    ClaimResult c = ladder_claim(
-        "9.6-vs-exact", "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
-        "(7.38) at s = 2 sqrt(kr), q = 0", 1.0, halving(1 / x0), "B",
-        [&](double e) {
-          const double x = 1 / e, B = B_aperiodic(x);
-          return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
-        },
-        "nu^2/kr", src("(9.6)"));
+    ClaimRecord c = ladder_claim(
+        {.claim = "9.6-vs-exact",
+         .source = src("(9.6)"),
+         .statement = "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
+         .truth = "(7.38) at s = 2 sqrt(kr), q = 0"},
+        {.quantity = "B",
+         .parameter = "nu^2/kr",
+         .expected_order = 1.0,
+         .rungs = halving(1 / x0),
+         .rung = [&](double e) {
+           const double x = 1 / e, B = B_aperiodic(x);
+           return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
+         }});
     // The measured coefficient (the error over nu^2/kr at the finest rung) beside the derived 3,
     // and (9.6)'s error over the paper's periods, 10-15 min (sqrt(kr) = 6-9 nu: kr/nu^2 = 36-81).
-    const auto& [xf, ef] = c.ladder.back();
+    const double xf = c.ladder.back().parameter, ef = c.ladder.back().rel_error;
     const double b36 = B_aperiodic(36), b81 = B_aperiodic(81);
     const double e36 = std::abs(6 / std::numbers::e - b36) / b36, e81 = std::abs(9 / std::numbers::e - b81) / b81;
     c.detail += fmt::format(
@@ -100,11 +114,18 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
     const double r36 = ratio(36), r81 = ratio(81);
     const double worst = std::abs(r36 - 2.7) > std::abs(r81 - 2.7) ? r36 : r81;
     out.push_back(number_claim(
-        "ratio-e", src("(9.6)-(9.8)"), "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
-        "(9.7) over (7.38) at the aperiodic limit, kr/nu^2 = 36-81 (periods 14.1-9.4 min)", 2.7, worst, 0.05, "x",
-        fmt::format("exact coefficients: {:.3f} at kr = 36 nu^2, {:.3f} at 81 nu^2 (e = {:.3f} is the limit as kr/nu^2 "
-                    "-> inf; (9.8)/(9.6) equals it by construction)",
-                    r36, r81, std::numbers::e)));
+        {.claim = "ratio-e",
+         .source = src("(9.6)-(9.8)"),
+         .statement = "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
+         .truth = "(9.7) over (7.38) at the aperiodic limit, kr/nu^2 = 36-81 (periods 14.1-9.4 min)"},
+        {.printed = 2.7,
+         .computed = worst,
+         .tolerance = 0.05,
+         .unit = "x",
+         .detail = fmt::format(
+             "exact coefficients: {:.3f} at kr = 36 nu^2, {:.3f} at 81 nu^2 (e = {:.3f} is the limit as kr/nu^2 "
+             "-> inf; (9.8)/(9.6) equals it by construction)",
+             r36, r81, std::numbers::e)}));
   }
   // "Comparing (9.6) with (9.3), W_m(inf) is least at lambda = pi/2 against lambda < pi/2": at the
   // case's kr, on 400 values of lambda in (0, pi/2] — with (9.4) (the paper's approximation, where
@@ -121,14 +142,19 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
       if (i == n) b_end = b, e_end = ex;
     }
     const double deg = 180 / std::numbers::pi;
-    ClaimResult c = check_claim(
-        "least-at-pi-2", src("(9.3)-(9.6)"),
-        "W_m(inf) is least at lambda = pi/2 (the aperiodic limit), against lambda < pi/2",
-        fmt::format("(9.4) and the exact (7.38) at kr = {:.0f} nu^2 on {} values of lambda in (0, 90] deg", x0, n),
-        "least at lambda = 90 deg", (b_end - b_min) / b_min, 0.0,
-        fmt::format("(9.4): least at lambda = {:.2f} deg (B1 = {:.4f}); exact (7.38): least at {:.2f} deg (B = {:.4f}, "
-                    "{:.4f} at 90 deg)",
-                    lam_min * deg, b_min, elam_min * deg, e_min, e_end));
+    ClaimRecord c = check_claim(
+        {.claim = "least-at-pi-2",
+         .source = src("(9.3)-(9.6)"),
+         .statement = "W_m(inf) is least at lambda = pi/2 (the aperiodic limit), against lambda < pi/2",
+         .truth = fmt::format("(9.4) and the exact (7.38) at kr = {:.0f} nu^2 on {} values of lambda in (0, 90] deg",
+                              x0, n)},
+        {.printed = "least at lambda = 90 deg",
+         .measured = (b_end - b_min) / b_min,
+         .bound = 0.0,
+         .computed = fmt::format(
+             "(9.4): least at lambda = {:.2f} deg (B1 = {:.4f}); exact (7.38): least at {:.2f} deg (B = {:.4f}, "
+             "{:.4f} at 90 deg)",
+             lam_min * deg, b_min, elam_min * deg, e_min, e_end)});
     c.detail = c.computed;
     out.push_back(c);
   }
@@ -136,25 +162,38 @@ std::vector<ClaimResult> short_period_claims(const ParamMap& v) {
   // 2 pi/nu = 84.4 min the Schuler period: sqrt(kr)/nu = 84.4 min / T.  Printed to the unit.
   {
     const double schuler_min = 2 * std::numbers::pi / std::sqrt(constants::roitenberg_g / constants::roitenberg_R) / 60;
-    out.push_back(number_claim("period-15-min", src("§9"), "a free period of 15 min is sqrt(kr) = 6 nu",
-                               "sqrt(kr)/nu = (2 pi/nu)/T", 6.0, schuler_min / 15, 0.5, " nu"));
-    out.push_back(number_claim(
-        "period-10-min", src("§9"), "a free period of 10 min is sqrt(kr) = 9 nu", "sqrt(kr)/nu = (2 pi/nu)/T", 9.0,
-        schuler_min / 10, 0.5, " nu",
-        fmt::format("10 min is {:.2f} nu; 9 nu is a period of {:.2f} min", schuler_min / 10, schuler_min / 9)));
+    out.push_back(number_claim({.claim = "period-15-min",
+                                .source = src("§9"),
+                                .statement = "a free period of 15 min is sqrt(kr) = 6 nu",
+                                .truth = "sqrt(kr)/nu = (2 pi/nu)/T"},
+                               {.printed = 6.0, .computed = schuler_min / 15, .tolerance = 0.5, .unit = " nu"}));
+    out.push_back(number_claim({.claim = "period-10-min",
+                                .source = src("§9"),
+                                .statement = "a free period of 10 min is sqrt(kr) = 9 nu",
+                                .truth = "sqrt(kr)/nu = (2 pi/nu)/T"},
+                               {.printed = 9.0,
+                                .computed = schuler_min / 10,
+                                .tolerance = 0.5,
+                                .unit = " nu",
+                                .detail = fmt::format("10 min is {:.2f} nu; 9 nu is a period of {:.2f} min",
+                                                      schuler_min / 10, schuler_min / 9)}));
   }
   {
     // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
-    out.push_back(ladder_claim(
-        "one-gyro-approx", "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum", "the exact (9.7)", 1.0,
-        halving(1 / x0), "the one-gyro coefficient",
-        // The coefficient itself: its scale is its exact value.
-        [&](double e) {
-          const double s1 = std::sqrt(1 / e);
-          const double exact = (1 + s1 * s1) / s1;
-          return LadderRung{std::abs(s1 - exact), exact};
-        },
-        "nu^2/kr", src("(9.7)")));
+    out.push_back(ladder_claim({.claim = "one-gyro-approx",
+                                .source = src("(9.7)"),
+                                .statement = "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum",
+                                .truth = "the exact (9.7)"},
+                               {.quantity = "the one-gyro coefficient",
+                                .parameter = "nu^2/kr",
+                                .expected_order = 1.0,
+                                .rungs = halving(1 / x0),
+                                .rung =  // The coefficient itself: its scale is its exact value.
+                                [&](double e) {
+                                  const double s1 = std::sqrt(1 / e);
+                                  const double exact = (1 + s1 * s1) / s1;
+                                  return LadderRung{std::abs(s1 - exact), exact};
+                                }}));
   }
   return out;
 }

@@ -13,10 +13,15 @@ using namespace gyro;
 
 namespace {
 
-std::map<std::string, ClaimResult> claims_of(const char* id) {
+// What a claim measured: the observed order of a ladder claim, the computed value of the others
+// (and the expected order or the printed value beside it).
+std::optional<double> observed(const ClaimRecord& c) { return c.ladder.empty() ? c.computed_value : c.observed_order; }
+std::optional<double> expected(const ClaimRecord& c) { return c.ladder.empty() ? c.expected_value : c.expected_order; }
+
+std::map<std::string, ClaimRecord> claims_of(const char* id) {
   const Case* c = find_case(id);
-  std::map<std::string, ClaimResult> m;
-  for (auto& cl : c->claims(resolve_params(*c, {}))) m[cl.name] = cl;
+  std::map<std::string, ClaimRecord> m;
+  for (auto& cl : c->claims(resolve_params(*c, {}))) m[cl.claim] = cl;
   return m;
 }
 
@@ -34,38 +39,39 @@ TEST(Claims, JudgingRuleNeedsOrderAndSmallError) {
   const std::vector<double> xs = halving(0.1);
   auto claim = [&](std::function<double(double)> rel) {
     return ladder_claim(
-        "made-up", "a made-up approximation", "its own exact value", 2.0, xs, "q",
-        [rel](double x) {
-          return LadderRung{rel(x) * 3.0, 3.0};
-        },
-        "x");
+        {.claim = "made-up", .statement = "a made-up approximation", .truth = "its own exact value"},
+        {.quantity = "q", .parameter = "x", .expected_order = 2.0, .rungs = xs, .rung = [rel](double x) {
+           return LadderRung{rel(x) * 3.0, 3.0};
+         }});
   };
-  const ClaimResult same = claim([](double) { return 1.0; });
-  EXPECT_FALSE(same.holds) << same.detail;
+  const ClaimRecord same = claim([](double) { return 1.0; });
+  EXPECT_FALSE(claim_holds(same)) << same.detail;
   EXPECT_EQ(same.status, gyro::ClaimStatus::deviates);
-  ASSERT_TRUE(same.observed);
-  EXPECT_NEAR(*same.observed, 0.0, 1e-12);
-  const ClaimResult big = claim([](double x) { return 1000 * x * x; });
-  ASSERT_TRUE(big.observed);
-  EXPECT_NEAR(*big.observed, 2.0, 1e-9);  // the order alone would pass
-  EXPECT_FALSE(big.holds) << big.detail;
+  ASSERT_TRUE(observed(same));
+  EXPECT_NEAR(*observed(same), 0.0, 1e-12);
+  const ClaimRecord big = claim([](double x) { return 1000 * x * x; });
+  ASSERT_TRUE(observed(big));
+  EXPECT_NEAR(*observed(big), 2.0, 1e-9);  // the order alone would pass
+  EXPECT_FALSE(claim_holds(big)) << big.detail;
   EXPECT_NE(big.detail.find("above the bound"), std::string::npos) << big.detail;
-  const ClaimResult good = claim([](double x) { return 0.5 * x * x; });
-  EXPECT_TRUE(good.holds) << good.detail;
+  const ClaimRecord good = claim([](double x) { return 0.5 * x * x; });
+  EXPECT_TRUE(claim_holds(good)) << good.detail;
   // What the record carries: the quantity, its scale, the bound (min(0.1, 4 pi^2 0.00625^2)) and
   // the order tolerance.
   EXPECT_EQ(good.quantity, "q");
   EXPECT_EQ(*good.scale, 3.0);
   EXPECT_DOUBLE_EQ(*good.bound, kClaimLeadCoef * 0.00625 * 0.00625);
   EXPECT_EQ(*good.order_tolerance, kClaimOrderTol);
-  EXPECT_NEAR(good.ladder.back().second, 0.5 * 0.00625 * 0.00625, 1e-15);
+  EXPECT_NEAR(good.ladder.back().rel_error, 0.5 * 0.00625 * 0.00625, 1e-15);
   // A scale that is not positive is the claim's bug, never a pass.
-  EXPECT_THROW(ladder_claim(
-                   "bad", "", "", 1.0, xs, "q",
-                   [](double) {
-                     return LadderRung{0.0, 0.0};
-                   },
-                   "x"),
+  EXPECT_THROW(ladder_claim({.claim = "bad", .statement = "", .truth = ""}, {.quantity = "q",
+                                                                             .parameter = "x",
+                                                                             .expected_order = 1.0,
+                                                                             .rungs = xs,
+                                                                             .rung =
+                                                                                 [](double) {
+                                                                                   return LadderRung{0.0, 0.0};
+                                                                                 }}),
                std::logic_error);
 }
 
@@ -75,28 +81,28 @@ TEST(Claims, RollingFastOrders) {
   auto m = claims_of("r4-rolling-fast");
   for (const char* name : {"pendulum-order", "gyro-order", "pendulum-order-s0", "gyro-order-s0"}) {
     ASSERT_TRUE(m.count(name)) << name;
-    const ClaimResult& c = m[name];
-    ASSERT_TRUE(c.observed && c.expected);
-    EXPECT_NEAR(*c.observed, *c.expected, 0.2) << name << ": " << c.detail;
-    EXPECT_TRUE(c.holds) << name;
+    const ClaimRecord& c = m[name];
+    ASSERT_TRUE(observed(c) && expected(c));
+    EXPECT_NEAR(*observed(c), *expected(c), 0.2) << name << ": " << c.detail;
+    EXPECT_TRUE(claim_holds(c)) << name;
     ASSERT_EQ(c.ladder.size(), 5u);
-    for (std::size_t i = 1; i < c.ladder.size(); ++i) EXPECT_LT(c.ladder[i].second, c.ladder[i - 1].second);
+    for (std::size_t i = 1; i < c.ladder.size(); ++i) EXPECT_LT(c.ladder[i].rel_error, c.ladder[i - 1].rel_error);
   }
   // At the paper's parameters (k/m = 0.032) the relative error is a few per cent: the
   // dropped damping term s/m = 0.016 dominates.
-  EXPECT_NEAR(m["pendulum-order"].ladder.front().second, 0.016, 0.004);
+  EXPECT_NEAR(m["pendulum-order"].ladder.front().rel_error, 0.016, 0.004);
 }
 
 // The §4 example.  13.4' holds; 25" does not: (4.4) with the printed m = 0.63 gives 25.57",
 // (4.3) 25.59" — the printed value is truncated, 0.57" beyond its rounding.  A finding.
 TEST(Claims, RollingExampleNumbers) {
   auto m = claims_of("r4-rolling-fast");
-  EXPECT_TRUE(m["example-gyro"].holds) << m["example-gyro"].detail;
-  EXPECT_NEAR(*m["example-gyro"].observed, 13.424, 0.001);
-  EXPECT_FALSE(m["example-pendulum"].holds) << m["example-pendulum"].detail;
-  EXPECT_NEAR(*m["example-pendulum"].observed, 25.569, 0.001);
-  EXPECT_TRUE(m["ellipse-ratio"].holds);
-  EXPECT_NEAR(*m["ellipse-ratio"].observed, 31.5, 0.05);
+  EXPECT_TRUE(claim_holds(m["example-gyro"])) << m["example-gyro"].detail;
+  EXPECT_NEAR(*observed(m["example-gyro"]), 13.424, 0.001);
+  EXPECT_FALSE(claim_holds(m["example-pendulum"])) << m["example-pendulum"].detail;
+  EXPECT_NEAR(*observed(m["example-pendulum"]), 25.569, 0.001);
+  EXPECT_TRUE(claim_holds(m["ellipse-ratio"]));
+  EXPECT_NEAR(*observed(m["ellipse-ratio"]), 31.5, 0.05);
 }
 
 // The claim rows of `gyrobench verify`: a finding is reported as such, not as pass or fail.
@@ -117,14 +123,14 @@ TEST(Claims, VerifyRowsCarryFindings) {
 // 1e-4 g ↔ 0.3' is right, with 45 m/s it would be 3.4e-4 g).
 TEST(Claims, SchulerInvariant) {
   auto m = claims_of("r6-schuler");
-  EXPECT_TRUE(m["pendulum-on-vertical"].holds) << m["pendulum-on-vertical"].detail;
-  EXPECT_LE(*m["pendulum-on-vertical"].observed, 1e-12);
-  EXPECT_TRUE(m["gyros-follow-velocity"].holds) << m["gyros-follow-velocity"].detail;
-  EXPECT_TRUE(m["detuned-control"].holds);
-  EXPECT_GE(*m["detuned-control"].observed, 1e-6);  // the test of the invariant can fail
-  EXPECT_TRUE(m["pendulum-on-vertical-smooth"].holds) << m["pendulum-on-vertical-smooth"].detail;
-  EXPECT_FALSE(m["footnote-30-knots"].holds);
-  EXPECT_NEAR(*m["footnote-30-knots"].observed, 45 * 7.3e-5 / 9.81, 1e-9);
+  EXPECT_TRUE(claim_holds(m["pendulum-on-vertical"])) << m["pendulum-on-vertical"].detail;
+  EXPECT_LE(*observed(m["pendulum-on-vertical"]), 1e-12);
+  EXPECT_TRUE(claim_holds(m["gyros-follow-velocity"])) << m["gyros-follow-velocity"].detail;
+  EXPECT_TRUE(claim_holds(m["detuned-control"]));
+  EXPECT_GE(*observed(m["detuned-control"]), 1e-6);  // the test of the invariant can fail
+  EXPECT_TRUE(claim_holds(m["pendulum-on-vertical-smooth"])) << m["pendulum-on-vertical-smooth"].detail;
+  EXPECT_FALSE(claim_holds(m["footnote-30-knots"]));
+  EXPECT_NEAR(*observed(m["footnote-30-knots"]), 45 * 7.3e-5 / 9.81, 1e-9);
 }
 
 // §5a, short acceleration.  γ(t1) of (5.8) converges (order 1 with s > 0), β_max (5.13) at
@@ -133,13 +139,13 @@ TEST(Claims, SchulerInvariant) {
 TEST(Claims, ShortAcceleration) {
   auto m = claims_of("r5-short-acceleration");
   for (const char* n : {"end-gamma", "end-beta-s0", "beta-max-s0", "after-s0-beta", "after-s0-gamma"}) {
-    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
-    EXPECT_NEAR(*m[n].observed, *m[n].expected, kClaimOrderTol) << n;
+    EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
+    EXPECT_NEAR(*observed(m[n]), *expected(m[n]), kClaimOrderTol) << n;
   }
-  EXPECT_FALSE(m["end-beta"].holds);
-  EXPECT_LT(*m["end-beta"].observed, 0.5);
+  EXPECT_FALSE(claim_holds(m["end-beta"]));
+  EXPECT_LT(*observed(m["end-beta"]), 0.5);
   const double s = 0.01, k = 0.02;  // the case's defaults
-  EXPECT_NEAR(m["end-beta"].ladder.back().second, s / (2 * k), 0.05);
+  EXPECT_NEAR(m["end-beta"].ladder.back().rel_error, s / (2 * k), 0.05);
 }
 
 // §5b, fast circulation.  Gyros: (5.23) and (5.28) converge at order 2; (5.29), (5.30),
@@ -150,18 +156,18 @@ TEST(Claims, FastCirculation) {
   auto m = claims_of("r5-fast-circulation");
   for (const char* n : {"gyro-1-circ", "gyro-modulus", "pendulum-vanishes", "same-course-pendulum", "same-course-gyro",
                         "reversal-state-pendulum", "reversal-state-gyro", "reversal-beta-max"}) {
-    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+    EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
   }
   for (const char* n : {"pendulum-1-circ", "pendulum-4-circ", "pendulum-modulus", "pendulum-max-ratio"})
-    EXPECT_FALSE(m[n].holds) << n;
+    EXPECT_FALSE(claim_holds(m[n])) << n;
   // (5.23)'s gyros over four circulations: the order is 2, but the coefficient (158) is past the
   // rule's 4 pi^2 — the error is 93% of theta at the paper's sqrt(kr)/omega = 0.1: a finding (the
   // order alone would pass it).
-  EXPECT_NEAR(*m["gyro-4-circ"].observed, 2.0, kClaimOrderTol);
-  EXPECT_FALSE(m["gyro-4-circ"].holds) << m["gyro-4-circ"].detail;
-  EXPECT_GT(m["gyro-4-circ"].ladder.front().second, 0.5);
-  EXPECT_NEAR(*m["pendulum-1-circ"].observed, 0.0, 0.1);
-  EXPECT_NEAR(*m["pendulum-max-ratio"].observed, std::numbers::pi, 0.01);
+  EXPECT_NEAR(*observed(m["gyro-4-circ"]), 2.0, kClaimOrderTol);
+  EXPECT_FALSE(claim_holds(m["gyro-4-circ"])) << m["gyro-4-circ"].detail;
+  EXPECT_GT(m["gyro-4-circ"].ladder.front().rel_error, 0.5);
+  EXPECT_NEAR(*observed(m["pendulum-1-circ"]), 0.0, 0.1);
+  EXPECT_NEAR(*observed(m["pendulum-max-ratio"]), std::numbers::pi, 0.01);
 }
 
 // (2.11) → (2.12): the precession solution is the limit of the full equations at order 1 in
@@ -170,11 +176,11 @@ TEST(Claims, FastCirculation) {
 TEST(Claims, NutationLimitAndStiffness) {
   auto m = claims_of("r2-nutation");
   for (const char* n : {"pendulum-limit", "gyros-limit", "pendulum-limit-slow-start", "gyros-limit-slow-start"}) {
-    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
-    EXPECT_NEAR(*m[n].observed, 1.0, kClaimOrderTol) << n;
+    EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
+    EXPECT_NEAR(*observed(m[n]), 1.0, kClaimOrderTol) << n;
   }
-  EXPECT_TRUE(m["stiff-work"].holds) << m["stiff-work"].detail;
-  EXPECT_GT(*m["stiff-work"].observed, 2.0) << m["stiff-work"].detail;
+  EXPECT_TRUE(claim_holds(m["stiff-work"])) << m["stiff-work"].detail;
+  EXPECT_GT(*observed(m["stiff-work"]), 2.0) << m["stiff-work"].detail;
 }
 
 // The misprints behind the exact cases: each printed form fails the model (2.12) by O(1), the
@@ -196,7 +202,7 @@ TEST(Claims, ErrataAreConfirmedByTheModel) {
   EXPECT_EQ(claims_of("r5-circulation")["characteristic-polynomial"].status, gyro::ClaimStatus::confirmed);
   // (5.18) under the paper's premise (every coefficient of (5.15) positive, s > 0): confirmed;
   // its detail keeps the s = 0 case, outside the premise, where (5.17) is 0.
-  const ClaimResult h = claims_of("r5-circulation")["hurwitz"];
+  const ClaimRecord h = claims_of("r5-circulation")["hurwitz"];
   EXPECT_EQ(h.status, gyro::ClaimStatus::confirmed) << h.detail;
   EXPECT_NE(h.detail.find("premise"), std::string::npos);
   EXPECT_NE(h.detail.find("at s = 0, (5.17) is 0 (exactly"), std::string::npos) << h.detail;
@@ -208,11 +214,11 @@ TEST(Claims, AuditFieldsPresent) {
   for (const auto& c : case_list())
     for (const auto& cl : c->claims(resolve_params(*c, {}))) {
       if (cl.source.empty()) continue;  // a measurement of ours, not a printed statement
-      EXPECT_FALSE(cl.printed.empty()) << c->info().id << " " << cl.name;
-      EXPECT_FALSE(cl.computed.empty()) << c->info().id << " " << cl.name;
+      EXPECT_FALSE(cl.printed.empty()) << c->info().id << " " << cl.claim;
+      EXPECT_FALSE(cl.computed.empty()) << c->info().id << " " << cl.claim;
       EXPECT_TRUE(cl.status == gyro::ClaimStatus::confirmed || cl.status == gyro::ClaimStatus::deviates ||
                   cl.status == gyro::ClaimStatus::erratum || cl.status == gyro::ClaimStatus::approximation)
-          << c->info().id << " " << cl.name << ": " << gyro::claim_status_name(cl.status);
+          << c->info().id << " " << cl.claim << ": " << gyro::claim_status_name(cl.status);
     }
 }
 
@@ -223,29 +229,29 @@ TEST(Claims, AuditFieldsPresent) {
 // 2ν²; C1 > C0 from kr = ν² on, not 1.25ν²; the printed 14.5' is not the printed 4.25e-3 rad.
 TEST(Claims, Ballistic) {
   auto m = claims_of("r7-worst-case");
-  EXPECT_TRUE(m["worst-case-limit"].holds) << m["worst-case-limit"].detail;
-  EXPECT_LE(*m["worst-case-limit"].observed, 1e-9);
-  EXPECT_FALSE(m["sigma1-negative"].holds);
-  EXPECT_NEAR(*m["sigma1-negative"].observed, 0.9205, 0.001);
+  EXPECT_TRUE(claim_holds(m["worst-case-limit"])) << m["worst-case-limit"].detail;
+  EXPECT_LE(*observed(m["worst-case-limit"]), 1e-9);
+  EXPECT_FALSE(claim_holds(m["sigma1-negative"]));
+  EXPECT_NEAR(*observed(m["sigma1-negative"]), 0.9205, 0.001);
   for (const char* n :
        {"sin-eps-739", "A-cos-lambda-736", "cos-eps-negative", "damping-time", "inv-sqrt-gR", "vs-one-gyro"})
-    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
-  EXPECT_FALSE(m["table1"].holds);
-  EXPECT_GT(*m["table1"].observed, 100);
-  EXPECT_NEAR(*m["B-minimum"].observed, 2.204, 0.002);
-  EXPECT_NEAR(*m["C1-exceeds-C0"].observed, 1.0, 0.001);
-  EXPECT_FALSE(m["Wm-example-arcmin"].holds);
-  EXPECT_NEAR(*m["Wm-example-arcmin"].observed, 14.644, 0.002);
+    EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
+  EXPECT_FALSE(claim_holds(m["table1"]));
+  EXPECT_GT(*observed(m["table1"]), 100);
+  EXPECT_NEAR(*observed(m["B-minimum"]), 2.204, 0.002);
+  EXPECT_NEAR(*observed(m["C1-exceeds-C0"]), 1.0, 0.001);
+  EXPECT_FALSE(claim_holds(m["Wm-example-arcmin"]));
+  EXPECT_NEAR(*observed(m["Wm-example-arcmin"]), 14.644, 0.002);
 }
 
 // §8 by simulation, the bound, (7.19) for smooth f, and track against geographic axes.
 TEST(Claims, BallisticSimulations) {
   auto m = claims_of("r7-worst-case");
   for (const char* n : {"W0-C0", "Wmax-C1-t1", "accumulation-factor", "bound", "duhamel-smooth", "track-geographic"})
-    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
+    EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
   // The optimiser approaches the bound from below.
-  EXPECT_GT(*m["bound"].observed, 0.99);
-  EXPECT_LE(*m["bound"].observed, 1 + 1e-12);
+  EXPECT_GT(*observed(m["bound"]), 0.99);
+  EXPECT_LE(*observed(m["bound"]), 1 + 1e-12);
 }
 
 // §9: B1 of (9.4) against (7.38) at order 1 (the derived (4 sin²λ − 1) ν²/kr: 2.67e-2 at
@@ -253,18 +259,18 @@ TEST(Claims, BallisticSimulations) {
 TEST(Claims, ShortPeriod) {
   auto m = claims_of("r9-short-period");
   for (const char* n : {"B1-short-period", "aperiodic-limit", "9.6-vs-exact", "one-gyro-approx", "period-15-min"})
-    EXPECT_TRUE(m[n].holds) << n << ": " << m[n].detail;
-  EXPECT_NEAR(m["B1-short-period"].ladder.front().second, 0.96 / 36, 0.002);
+    EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
+  EXPECT_NEAR(m["B1-short-period"].ladder.front().rel_error, 0.96 / 36, 0.002);
   // (9.6) against the exact (7.38) at the aperiodic limit: error 3 nu^2/kr of B (derived), the
   // measured coefficient within 2% of it at the finest rung (the O(1/x^2) term: 3/576 of it).
-  const ClaimResult& c96 = m["9.6-vs-exact"];
-  EXPECT_NEAR(c96.ladder.back().second / c96.ladder.back().first, 3.0, 0.06) << c96.detail;
+  const ClaimRecord& c96 = m["9.6-vs-exact"];
+  EXPECT_NEAR(c96.ladder.back().rel_error / c96.ladder.back().parameter, 3.0, 0.06) << c96.detail;
   // The ratio e from the exact coefficients over the paper's periods is 2.575-2.653, not 2.7:
   // a finding (e is the limit as kr/nu^2 -> inf); 10 min is 8.44 nu, not 9 nu.
-  EXPECT_FALSE(m["ratio-e"].holds) << m["ratio-e"].detail;
-  EXPECT_NEAR(*m["ratio-e"].observed, 2.575, 0.002);
-  EXPECT_FALSE(m["period-10-min"].holds);
-  EXPECT_NEAR(*m["period-10-min"].observed, 8.44, 0.005);
+  EXPECT_FALSE(claim_holds(m["ratio-e"])) << m["ratio-e"].detail;
+  EXPECT_NEAR(*observed(m["ratio-e"]), 2.575, 0.002);
+  EXPECT_FALSE(claim_holds(m["period-10-min"]));
+  EXPECT_NEAR(*observed(m["period-10-min"]), 8.44, 0.005);
 }
 
 // Merkin: (2.8)-(2.10) against the twice-differentiated inertial position (to rounding), the
@@ -273,32 +279,32 @@ TEST(Claims, Merkin) {
   auto k = claims_of("m2-kinematics");
   for (const char* n :
        {"accel-2.9", "accel-2.8", "accel-2.10", "identity-2.4", "wgs84-meridian-50", "wgs84-prime-vertical-50"}) {
-    EXPECT_TRUE(k[n].holds) << n << ": " << k[n].detail;
+    EXPECT_TRUE(claim_holds(k[n])) << n << ": " << k[n].detail;
   }
-  EXPECT_LE(*k["accel-2.9"].observed, 1e-12);
+  EXPECT_LE(*observed(k["accel-2.9"]), 1e-12);
   auto f = claims_of("m3-first-order");
   // Each on its own scale: order 2 for the O(1) quantities, order 1 for the two that are
   // themselves O(mu) (mu-dot, V-y), whose first-order forms are their leading terms.
   for (const char* n : {"R1/R2", "tan-theta", "sin-theta", "cos-theta", "V-x", "omega1", "w-zeta", "w-x", "w-y"}) {
-    EXPECT_NEAR(*f[n].observed, 2.0, kClaimOrderTol) << n;
-    EXPECT_TRUE(f[n].holds) << n << ": " << f[n].detail;
+    EXPECT_NEAR(*observed(f[n]), 2.0, kClaimOrderTol) << n;
+    EXPECT_TRUE(claim_holds(f[n])) << n << ": " << f[n].detail;
   }
   for (const char* n : {"mu-dot", "V-y", "w-x-3.9", "w-y-3.9", "w-z-3.9"}) {
-    EXPECT_NEAR(*f[n].observed, 1.0, kClaimOrderTol) << n;
-    EXPECT_TRUE(f[n].holds) << n << ": " << f[n].detail;
+    EXPECT_NEAR(*observed(f[n]), 1.0, kClaimOrderTol) << n;
+    EXPECT_TRUE(claim_holds(f[n])) << n << ": " << f[n].detail;
   }
   // 0.00675 is e² to first order in the flattening (2/296.3 = 0.0067499), the paper's premise;
   // the exact e² = 0.0067385 is in the detail.
-  EXPECT_TRUE(f["mu-range"].holds) << f["mu-range"].detail;
-  EXPECT_NEAR(*f["mu-range"].observed, 2 / 296.3, 1e-15);
+  EXPECT_TRUE(claim_holds(f["mu-range"])) << f["mu-range"].detail;
+  EXPECT_NEAR(*observed(f["mu-range"]), 2 / 296.3, 1e-15);
   EXPECT_NE(f["mu-range"].detail.find("0.0067385"), std::string::npos) << f["mu-range"].detail;
   auto d = claims_of("m1-deflection");
-  EXPECT_TRUE(d["max-deflection"].holds);
-  EXPECT_NEAR(*d["max-deflection"].observed, 5.943, 0.001);
-  EXPECT_NEAR(*d["first-order"].observed, 1.0, kClaimOrderTol);
+  EXPECT_TRUE(claim_holds(d["max-deflection"]));
+  EXPECT_NEAR(*observed(d["max-deflection"]), 5.943, 0.001);
+  EXPECT_NEAR(*observed(d["first-order"]), 1.0, kClaimOrderTol);
   auto q = claims_of("m4-force-ratio");
-  EXPECT_TRUE(q["ratio-2"].holds);
-  EXPECT_NEAR(*q["ratio-2"].observed, 2.0, 1e-4);
+  EXPECT_TRUE(claim_holds(q["ratio-2"]));
+  EXPECT_NEAR(*observed(q["ratio-2"]), 2.0, 1e-4);
 }
 
 // Merkin §5: with (5.3) the frame keeps the true vertical to the solvers' tolerance (drift
@@ -307,14 +313,14 @@ TEST(Claims, Merkin) {
 // moments show the pseudo-horizon: tilt = nu to 3.4e-3 relative, 10-80 deg.
 TEST(Claims, Gyroframe) {
   auto m = claims_of("m5-gyroframe-merkin");
-  EXPECT_TRUE(m["true-vertical"].holds) << m["true-vertical"].detail;
-  EXPECT_FALSE(m["realisable"].holds);
-  EXPECT_FALSE(m["perturbed-envelope"].holds) << m["perturbed-envelope"].detail;
+  EXPECT_TRUE(claim_holds(m["true-vertical"])) << m["true-vertical"].detail;
+  EXPECT_FALSE(claim_holds(m["realisable"]));
+  EXPECT_FALSE(claim_holds(m["perturbed-envelope"])) << m["perturbed-envelope"].detail;
   auto i = claims_of("m5-gyroframe-ishlinsky");
-  EXPECT_TRUE(i["pseudo-horizon"].holds) << i["pseudo-horizon"].detail;
-  EXPECT_LE(*i["pseudo-horizon"].observed, 1e-2);
-  EXPECT_TRUE(i["equilibrium-holds"].holds);
-  EXPECT_TRUE(i["pseudo-horizon-moving"].holds) << i["pseudo-horizon-moving"].detail;
+  EXPECT_TRUE(claim_holds(i["pseudo-horizon"])) << i["pseudo-horizon"].detail;
+  EXPECT_LE(*observed(i["pseudo-horizon"]), 1e-2);
+  EXPECT_TRUE(claim_holds(i["equilibrium-holds"]));
+  EXPECT_TRUE(claim_holds(i["pseudo-horizon-moving"])) << i["pseudo-horizon-moving"].detail;
 }
 
 // The papers' later statements: §8's formulas, the accumulation factor, e^pi and Bulgakov's
@@ -323,20 +329,20 @@ TEST(Claims, PapersRoundTwo) {
   auto r7 = claims_of("r7-worst-case");
   // (8.1) prints exp(+st/2): the impulse response is matched by exp(-st/2) to rounding.
   EXPECT_EQ(r7["8.1-exponent"].status, gyro::ClaimStatus::erratum) << r7["8.1-exponent"].detail;
-  EXPECT_LE(*r7["8.1-exponent"].observed, 1e-12);
+  EXPECT_LE(*observed(r7["8.1-exponent"]), 1e-12);
   EXPECT_EQ(r7["8.13-reference"].status, gyro::ClaimStatus::erratum);
   for (const char* n : {"8.10-second-quadrant", "accumulation-grows", "e-pi", "bulgakov-tau"})
-    EXPECT_TRUE(r7[n].holds) << n << ": " << r7[n].detail;
-  EXPECT_LE(*r7["8.10-second-quadrant"].observed, 1e-12);
+    EXPECT_TRUE(claim_holds(r7[n])) << n << ": " << r7[n].detail;
+  EXPECT_LE(*observed(r7["8.10-second-quadrant"]), 1e-12);
   EXPECT_NE(r7["8.10-second-quadrant"].detail.find("700 of 700"), std::string::npos)
       << r7["8.10-second-quadrant"].detail;
   auto r9 = claims_of("r9-short-period");
-  EXPECT_TRUE(r9["least-at-pi-2"].holds) << r9["least-at-pi-2"].detail;
+  EXPECT_TRUE(claim_holds(r9["least-at-pi-2"])) << r9["least-at-pi-2"].detail;
   auto m1 = claims_of("m1-deflection");
-  EXPECT_TRUE(m1["accelerometer"].holds) << m1["accelerometer"].detail;
-  EXPECT_NEAR(*m1["accelerometer"].observed, 1.0, kClaimOrderTol);
+  EXPECT_TRUE(claim_holds(m1["accelerometer"])) << m1["accelerometer"].detail;
+  EXPECT_NEAR(*observed(m1["accelerometer"]), 1.0, kClaimOrderTol);
   auto m3 = claims_of("m3-first-order");
-  EXPECT_TRUE(m3["w-xi-eta-2.13"].holds) << m3["w-xi-eta-2.13"].detail;
+  EXPECT_TRUE(claim_holds(m3["w-xi-eta-2.13"])) << m3["w-xi-eta-2.13"].detail;
 }
 
 // The statements not measured are in the audit with their reasons: each names a built-in case,

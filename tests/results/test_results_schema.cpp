@@ -74,6 +74,9 @@ VerifyDocument sample() {
   v.expected_value = 60;
   v.computed_value = 56.831;
   v.verdict = Verdict::finding;
+  // A solver of the claim's panel that failed: stored with the claim (and, by verify, as a
+  // failed row of that solver).
+  v.solver_failures = {{"dopri5", "manoeuvre 3: step limit reached"}};
   d.claims.push_back(v);
   return d;
 }
@@ -142,6 +145,11 @@ TEST(ResultsSchema, RoundTripIsExact) {
   EXPECT_FALSE(e.claims[0].expected_value.has_value());
   EXPECT_EQ(e.claims[1].computed_value, 56.831);
   EXPECT_FALSE(e.claims[1].observed_order.has_value());
+  EXPECT_TRUE(e.claims[0].solver_failures.empty());  // none stored, none read
+  ASSERT_EQ(e.claims[1].solver_failures.size(), 1u);
+  EXPECT_EQ(e.claims[1].solver_failures[0].solver, "dopri5");
+  EXPECT_EQ(e.claims[1].solver_failures[0].message, "manoeuvre 3: step limit reached");
+  EXPECT_EQ(verify_document_json(d).find("solver_failures"), verify_document_json(d).rfind("solver_failures"));
   EXPECT_EQ(e.environment.size(), 2u);
   // The same text again: writing is deterministic.
   EXPECT_EQ(verify_document_json(e), text);

@@ -157,16 +157,16 @@ namespace {
 // cannot be evaluated.
 class GivenClaims : public Case {
  public:
-  explicit GivenClaims(std::function<std::vector<ClaimResult>()> f) : f_(std::move(f)) {}
+  explicit GivenClaims(std::function<std::vector<ClaimRecord>()> f) : f_(std::move(f)) {}
   CaseInfo info() const override {
     return {"test-given-claims", "claims given by a test", "-", "-", "-", CaseKind::asymptotic, "-"};
   }
   std::vector<ParamSpec> params() const override { return {}; }
   std::unique_ptr<CaseRun> build(const ParamMap&) const override { return nullptr; }
-  std::vector<ClaimResult> claims(const ParamMap&) const override { return f_(); }
+  std::vector<ClaimRecord> claims(const ParamMap&) const override { return f_(); }
 
  private:
-  std::function<std::vector<ClaimResult>()> f_;
+  std::function<std::vector<ClaimRecord>()> f_;
 };
 
 }  // namespace
@@ -176,11 +176,9 @@ class GivenClaims : public Case {
 // an aborted audit.
 TEST(Registry, SolverFailuresInClaimsAreRowsNotAborts) {
   GivenClaims with_failure([] {
-    ClaimResult c;
-    c.name = "some-claim";
-    c.holds = true;
-    c.solver_failures = {{"test_midpoint_b", "step limit reached"}};
-    return std::vector<ClaimResult>{c};
+    return std::vector<ClaimRecord>{{.claim = "some-claim",
+                                     .verdict = Verdict::pass,
+                                     .solver_failures = {{"test_midpoint_b", "step limit reached"}}}};
   });
   const VerifyDocument doc = verify_claims(with_failure);
   ASSERT_EQ(doc.checks.size(), 1u);
@@ -191,7 +189,7 @@ TEST(Registry, SolverFailuresInClaimsAreRowsNotAborts) {
   ASSERT_EQ(doc.claims.size(), 1u);
   EXPECT_EQ(doc.claims[0].claim, "some-claim");
   EXPECT_EQ(doc.claims[0].verdict, Verdict::pass);
-  GivenClaims throwing([]() -> std::vector<ClaimResult> { throw std::runtime_error("reference solve broke down"); });
+  GivenClaims throwing([]() -> std::vector<ClaimRecord> { throw std::runtime_error("reference solve broke down"); });
   const VerifyDocument bad = verify_claims(throwing);
   ASSERT_EQ(bad.checks.size(), 1u);
   EXPECT_TRUE(bad.claims.empty());

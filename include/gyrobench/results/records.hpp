@@ -139,7 +139,15 @@ struct VerifyRow {
   std::vector<double> history_t, history_rel_error;
 };
 
-// One claim of a paper, measured.
+// A solver of a claim's panel whose solve failed: left out of the claim's numbers, reported by
+// verify as a failed row of that solver (its failure is its own, never the paper's finding).
+struct ClaimSolverFailure {
+  std::string solver, message;
+};
+
+// One claim of a paper, measured: what a case's claims() return (case_id set by verify) and what
+// the results store.  Its verdict: pass where the claim holds as measured, finding where it does
+// not, not applicable where the statement is listed unmeasured.
 struct ClaimRecord {
   std::string case_id;
   std::string claim;              // short id within the case, e.g. "pendulum-order"
@@ -163,7 +171,13 @@ struct ClaimRecord {
   ClaimStatus status = ClaimStatus::none;
   Verdict verdict = Verdict::pass;  // pass: the claim holds as measured; finding: it does not
   std::string detail;
+  std::vector<ClaimSolverFailure> solver_failures;  // stored only where there are some
 };
+
+// The verdict of a measured claim that holds or not.
+inline Verdict claim_verdict(bool holds) { return holds ? Verdict::pass : Verdict::finding; }
+// Whether a claim holds (a statement listed unmeasured is no finding either).
+inline bool claim_holds(const ClaimRecord& c) { return c.verdict != Verdict::finding; }
 
 // What a verification run stores: the solvers and cases it ran, their checks and the papers'
 // claims, and optionally the environment that produced them (name, value; one JSON object).

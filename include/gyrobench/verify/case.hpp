@@ -129,38 +129,8 @@ class CaseRun {
   double state_scale() const;
 };
 
-// One measured claim of an asymptotic or invariant case: the approximation's error on a ladder
-// of the small parameter against the exact solution of the model, the fitted order beside the
-// expected one, or a printed number beside the computed one.
-struct ClaimResult {
-  std::string name;                               // short id, e.g. "pendulum-order"
-  std::string statement;                          // what the paper claims, with the equation
-  std::string truth;                              // what the claim is measured against
-  std::optional<double> expected;                 // expected order, or the printed value
-  std::optional<double> observed;                 // observed order, or the computed value
-  std::vector<std::pair<double, double>> ladder;  // (small parameter, relative error)
-  std::string ladder_parameter;                   // the small parameter's name
-  // A ladder: the quantity judged, its scale at the finest rung (its own largest value over the
-  // statement's interval), and the order tolerance; `bound` is then the finest rung's bound on
-  // the error relative to that scale (claim_ladder.hpp's rule).
-  std::string quantity;
-  std::optional<double> scale, order_tolerance;
-  std::optional<double> bound;  // the judging bound: a ladder's error bound, or |computed - printed|
-  bool holds = false;           // false: a finding
-  std::string detail;           // the numbers in words
-  // For the papers' audit: where the claim is printed, what is printed, what gyrobench
-  // computes, and the verdict; the status says what the statement is found to be (ClaimStatus,
-  // results/records.hpp).
-  std::string source;  // "Roitenberg (1943) (4.4)"
-  std::string printed;
-  std::string computed;
-  std::optional<double> rel_diff;
-  ClaimStatus status = ClaimStatus::none;
-  // Solvers of the registry the claim ran and that failed: (id, message).  Left out of the
-  // claim's numbers and reported by verify as failed rows of those solvers (a solver's failure
-  // is its own, never the paper's finding nor an aborted audit).
-  std::vector<std::pair<std::string, std::string>> solver_failures;
-};
+// A case's claims are the results schema's ClaimRecord (results/records.hpp), built in
+// gyrobench/verify/claim_ladder.hpp by the rule each is judged by.
 
 // A statement of the paper that gyrobench does not measure, with the reason.  The audit lists it
 // beside the measured claims as a claim of status "not measured" (not_measured_claim), so the
@@ -175,7 +145,7 @@ struct UnmeasuredStatement {
 
 // The claim an unmeasured statement stands as in the audit: status not measured, the reason in
 // `detail`, not a finding.
-ClaimResult not_measured_claim(const UnmeasuredStatement& u);
+ClaimRecord not_measured_claim(const UnmeasuredStatement& u);
 
 // Series, Figure and Table (what a case contributes to the report) are the results schema's
 // (results/records.hpp).
@@ -195,7 +165,7 @@ class Case {
   // `values` holds every parameter (defaults merged in, domains checked by resolve_params).
   virtual std::unique_ptr<CaseRun> build(const ParamMap& values) const = 0;
   // Asymptotic and invariant cases: their claims, measured at the given parameters.
-  virtual std::vector<ClaimResult> claims(const ParamMap& values) const { return {}; }
+  virtual std::vector<ClaimRecord> claims(const ParamMap& values) const { return {}; }
   // What the paper states of the case that gyrobench does not measure.
   virtual std::vector<UnmeasuredStatement> unmeasured() const { return {}; }
   // Case-specific figures for the report.

@@ -199,7 +199,7 @@ class ProblemCaseRun : public CaseRun {
 class FunctionCase : public Case {
  public:
   using Builder = std::function<std::unique_ptr<CaseRun>(const ParamMap&)>;
-  using Claims = std::function<std::vector<ClaimResult>(const ParamMap&)>;
+  using Claims = std::function<std::vector<ClaimRecord>(const ParamMap&)>;
   using Figures = std::function<std::vector<Figure>(const ParamMap&)>;
   using Tables = std::function<std::vector<Table>(const ParamMap&)>;
   FunctionCase(CaseInfo info, std::vector<ParamSpec> params, Builder build, Claims claims = {}, Figures figures = {},
@@ -213,8 +213,8 @@ class FunctionCase : public Case {
   CaseInfo info() const override { return info_; }
   std::vector<ParamSpec> params() const override { return params_; }
   std::unique_ptr<CaseRun> build(const ParamMap& v) const override { return build_(v); }
-  std::vector<ClaimResult> claims(const ParamMap& v) const override {
-    return claims_ ? claims_(v) : std::vector<ClaimResult>{};
+  std::vector<ClaimRecord> claims(const ParamMap& v) const override {
+    return claims_ ? claims_(v) : std::vector<ClaimRecord>{};
   }
   std::vector<Figure> figures(const ParamMap& v) const override {
     return figures_ ? figures_(v) : std::vector<Figure>{};

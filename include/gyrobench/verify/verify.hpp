@@ -61,8 +61,6 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
 // a failed row per solver that failed inside a claim (check "claim-solve") or, when the claims
 // cannot be evaluated at all, one failed row (solver and check "claims").
 VerifyDocument verify_claims(const Case& c, const ParamMap& overrides = {});
-// A case's claim as stored.
-ClaimRecord claim_record(const std::string& case_id, const ClaimResult& c);
 
 // The dt ladder used for fixed-step order checks: c / fastest_rate, c = 0.2, 0.1, 0.05, 0.025.
 std::vector<double> dt_ladder(const CaseRun& run);
