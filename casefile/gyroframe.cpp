@@ -117,11 +117,11 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
       std::call_once(table->once, [&] {
         Problem<6> at = pr;
         at.times = grid;
-        const SolveResult<6> a = solve<6>(kRefA, at, o), b = solve<6>(kRefB, at, o);
+        const SolveResult<6> a = solve_reference<6>(kRefA, at, o), b = solve_reference<6>(kRefB, at, o);
         for (const auto* r : {&a, &b})
           if (r->status != SolveStatus::ok)
-            throw CaseInputError(std::string("the gyroframe's reference (") + (r == &a ? kRefA : kRefB) +
-                                 ") failed: " + r->message);
+            throw CaseInputError(std::string("the gyroframe's reference (") +
+                                 reference_solver(r == &a ? kRefA : kRefB) + ") failed: " + r->message);
         double scale = 0, diff = 0;
         for (std::size_t i = 0; i < grid.size(); ++i) {
           table->at[grid[i]] = a.states[i];
@@ -138,7 +138,7 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
       if (auto it = table->at.find(t); it != table->at.end()) return it->second;
       Problem<6> one = pr;
       one.times = {t};
-      const SolveResult<6> r = solve<6>(kRefA, one, o);
+      const SolveResult<6> r = solve_reference<6>(kRefA, one, o);
       if (r.status != SolveStatus::ok) throw CaseInputError("the gyroframe's reference failed: " + r.message);
       return r.states.back();
     };

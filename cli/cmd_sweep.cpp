@@ -15,6 +15,7 @@
 #include "gyrobench/sweeps/monte_carlo.hpp"
 #include "gyrobench/sweeps/sweep.hpp"
 #include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/reference_solvers.hpp"
 #include "gyrobench/verify/verify.hpp"
 
 #include <fmt/format.h>
@@ -295,8 +296,8 @@ DesignAxis parse_design_axis(const std::string& text) {
 int design(const SweepSettings& set) {
   std::vector<DesignAxis> axes;
   for (const auto& v : set.vary) axes.push_back(parse_design_axis(v));
-  const DesignSweep ds =
-      make_design_sweep(set.case_file, axes, set.solver.empty() ? "expm" : set.solver, set.manoeuvres);
+  const DesignSweep ds = make_design_sweep(
+      set.case_file, axes, set.solver.empty() ? reference_solver(ReferenceKind::exact) : set.solver, set.manoeuvres);
   // The first grid point first, on every rank alike: a solver that does not apply is bad input.
   if (const SweepSample first = design_sample(ds, 0); !first.failure.empty()) {
     const LoadedCase lc = make_file_case(design_sample_spec(ds, 0));

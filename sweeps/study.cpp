@@ -7,6 +7,7 @@
 #include "gyrobench/models/geographic_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verify/metrics.hpp"
+#include "gyrobench/verify/reference_solvers.hpp"
 #include "gyrobench/verify/verify.hpp"
 
 #include <fmt/format.h>
@@ -252,9 +253,10 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
   }
   doc.targets = opt.targets;
   // ---- the deviations, by the exact reference; §7's W and bound ------------------------------------
-  if (opt.progress) opt.progress("the exact solution (expm)");
-  const RunOutput ref = run->run("expm", SolverOptions{}, false);
-  if (ref.status != SolveStatus::ok) throw FailureError("study: the reference (expm) failed: " + ref.message);
+  const std::string& exact = reference_solver(ReferenceKind::exact);
+  if (opt.progress) opt.progress("the exact solution (" + exact + ")");
+  const RunOutput ref = run->run(exact, SolverOptions{}, false);
+  if (ref.status != SolveStatus::ok) throw FailureError("study: the reference (" + exact + ") failed: " + ref.message);
   const Trajectory& x = ref.numeric;
   const Deviations dv = deviations_of(spec, x, true);
   add(doc, "max_abs_alpha_arcmin", dv.max_alpha / arcmin);

@@ -5,11 +5,13 @@
 namespace gyro {
 
 const std::string& reference_solver(ReferenceKind kind) {
-  static const std::string exact = "expm", tight = "fehlberg78", smooth = "dopri5", stiff = "rosenbrock4";
-  const std::string& id = kind == ReferenceKind::exact   ? exact
-                          : kind == ReferenceKind::tight ? tight
-                          : kind == ReferenceKind::stiff ? stiff
-                                                         : smooth;
+  static const std::string exact = "expm", tight = "fehlberg78", extrapolation = "bulirsch_stoer", smooth = "dopri5",
+                           stiff = "rosenbrock4";
+  const std::string& id = kind == ReferenceKind::exact           ? exact
+                          : kind == ReferenceKind::tight         ? tight
+                          : kind == ReferenceKind::extrapolation ? extrapolation
+                          : kind == ReferenceKind::stiff         ? stiff
+                                                                 : smooth;
   if (!find_solver(id)) throw std::logic_error("reference solver '" + id + "' is not registered");
   return id;
 }

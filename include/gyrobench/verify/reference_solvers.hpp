@@ -6,6 +6,8 @@
 //   tight   fehlberg78, the highest-order one-step pair of the built-ins: at rtol 1e-12 its
 //           error stays below 1e-12 relative on these models (verify's adaptive rule at rtol
 //           1e-10, scaled); for nonlinear models and general inputs.
+//   extrapolation  bulirsch_stoer: the second family beside `tight` where a reference is the
+//           agreement of two (a gyroframe case file's); Bulirsch–Stoer extrapolation.
 //   smooth  dopri5: the second, independent method of a claim that compares two.
 //   stiff   rosenbrock4: the stiff method a claim about stiffness sets beside the explicit ones.
 // A claim that runs "every adaptive solver" runs adaptive_panel(): the built-in adaptive solvers
@@ -22,7 +24,7 @@
 
 namespace gyro {
 
-enum class ReferenceKind { exact, tight, smooth, stiff };
+enum class ReferenceKind { exact, tight, extrapolation, smooth, stiff };
 
 // The id behind a kind of reference (throws std::logic_error if that solver is not registered).
 const std::string& reference_solver(ReferenceKind kind);
