@@ -14,7 +14,8 @@ function(gyro_fuzz name)
 endfunction()
 set(src ${PROJECT_SOURCE_DIR})
 gyro_fuzz(fuzz_args ${src}/cli/args.cpp)
-gyro_fuzz(fuzz_bench ${src}/results/google_benchmark.cpp ${src}/results/json.cpp)
+gyro_fuzz(fuzz_bench ${src}/results/google_benchmark.cpp ${src}/results/json.cpp ${src}/results/json_documents.cpp
+  ${src}/results/names.cpp)
 target_link_libraries(fuzz_bench PRIVATE nlohmann_json::nlohmann_json)
 # The case-file reader: its TOML and CSV parsing, the track's manoeuvre and the gyroframe's
 # keys, no solver; and the track reader alone, seeded with the shipped tracks.
