@@ -9,6 +9,7 @@ add_library(gyro_cli
   cmd_report.cpp
   cmd_ballistic.cpp
   cmd_sweep.cpp
+  sweep_run.cpp
   sweep_comm.cpp
   cmd_study.cpp
   environment.cpp
