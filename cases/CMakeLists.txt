@@ -10,12 +10,14 @@ add_library(gyro_cases_roitenberg
   roitenberg/ballistic.cpp
   roitenberg/ballistic_case.cpp
   roitenberg/ballistic_claims.cpp
+  roitenberg/section8_claims.cpp
   roitenberg/short_period.cpp)
 target_link_libraries(gyro_cases_roitenberg PUBLIC gyro_verify)
 set_target_properties(gyro_cases_roitenberg PROPERTIES EXPORT_NAME cases_roitenberg)
 # Merkin (1963): gyrobench/cases/merkin.hpp.
 add_library(gyro_cases_merkin
-  merkin/oblateness.cpp
+  merkin/kinematics.cpp
+  merkin/gravity.cpp
   merkin/tracks.cpp
   merkin/gyroframe.cpp
   merkin/ishlinsky.cpp)

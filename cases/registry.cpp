@@ -47,7 +47,8 @@ Registry& registry() {
     register_roitenberg_ballistic_cases(builtin);
     register_roitenberg_short_period_cases(builtin);
     register_roitenberg_nutation_cases(builtin);
-    register_merkin_cases(builtin);
+    register_merkin_kinematics_cases(builtin);
+    register_merkin_gravity_cases(builtin);
     register_merkin_gyroframe_cases(builtin);
     register_merkin_ishlinsky_cases(builtin);
     register_roitenberg_short_manoeuvre_cases(builtin);

@@ -106,4 +106,16 @@ std::unique_ptr<CaseRun> track_run(std::shared_ptr<const Track> tr, double T, in
       rate);
 }
 
+std::unique_ptr<CaseRun> meridian_run(const ParamMap& v) {
+  auto tr = std::make_shared<const Track>(meridian_transit(v.at("vN")));
+  const double T = meridian_arc(tr->E, 85 * deg) / v.at("vN");
+  return track_run(tr, std::min(v.at("T") > 0 ? v.at("T") : T, T), static_cast<int>(v.at("n_out")));
+}
+
+std::vector<ParamSpec> meridian_params(double vN) {
+  return {{"vN", vN, "m/s", "northward speed of the meridian transit", Domain::positive},
+          {"T", 0.0, "s", "end time (0: the transit to 85 deg)", Domain::nonnegative},
+          {"n_out", 200.0, "", "number of output intervals", Domain::count}};
+}
+
 }  // namespace gyro::merkin_tracks

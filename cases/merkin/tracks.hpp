@@ -72,4 +72,9 @@ Problem<2> kinematics_problem(std::shared_ptr<const Track> tr, std::vector<doubl
 // The case's run along the track: (2.6) with the exact rhumb line as reference.
 std::unique_ptr<CaseRun> track_run(std::shared_ptr<const Track> tr, double T, int n_out);
 
+// The meridian transit as a case's run: from the equator to 85 deg at v_N (the parameter vN),
+// to T or the transit's end, n_out outputs; and those three parameters.
+std::unique_ptr<CaseRun> meridian_run(const ParamMap& v);
+std::vector<ParamSpec> meridian_params(double vN = 10.0);
+
 }  // namespace gyro::merkin_tracks

@@ -1,0 +1,216 @@
+// Merkin (1963) §1 and §4: gravity on the ellipsoidal Earth.
+//
+//   m1-deflection    (1.6) against the exact angle between gravity and attraction
+//   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
+// Both run the meridian transit from the equator to 85° (v_E = 0, v_N const; tracks.hpp): the
+// motion of §4, and a sweep over latitude for (1.6).
+#include "gyrobench/cases/merkin.hpp"
+#include "gyrobench/cases/merkin/case_common.hpp"
+#include "gyrobench/verify/claim_ladder.hpp"
+#include "gyrobench/verify/problem_case.hpp"
+#include "tracks.hpp"
+
+#include "gyrobench/models/constants.hpp"
+#include "gyrobench/models/ellipsoid.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <random>
+
+namespace gyro {
+
+namespace {
+
+using namespace merkin;
+using namespace merkin_tracks;
+using constants::deg;
+
+const char* M63 = "Merkin (1963) ";
+std::string src(const char* eq) { return std::string(M63) + eq; }
+
+// ---- m1: deflection of gravity from attraction ----------------------------------------------
+std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
+  std::vector<ClaimRecord> out;
+  const Ellipsoid E = merkin_ellipsoid();
+  double best = 0, at = 0;
+  for (double phi = 0; phi <= 90 * deg; phi += 0.01 * deg) {
+    const double d = deflection_exact(E, phi);
+    if (d > best) {
+      best = d;
+      at = phi;
+    }
+  }
+  ClaimRecord c = number_claim(
+      {.claim = "max-deflection",
+       .source = src("§1"),
+       .statement = "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
+       .truth = "the exact angle between gravity and attraction, 0-90 deg"},
+      {.printed = 6.0,
+       .computed = best / constants::arcmin,
+       .tolerance = 0.5,
+       .unit = "'",
+       .detail = fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg",
+                             best / constants::arcmin, at / deg, deflection_16(E, 45 * deg) / constants::arcmin)});
+  c.verdict = claim_verdict(best / constants::arcmin < 6.0 &&
+                            best / constants::arcmin > 5.5);  // "almost 6'": below 6', above 5.5'
+  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  out.push_back(c);
+  // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
+  // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
+  out.push_back(ladder_claim({.claim = "first-order",
+                              .source = src("(1.6)"),
+                              .statement = "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order",
+                              .truth = "the exact angle"},
+                             {.quantity = "nu",
+                              .parameter = "U^2 R1/g",
+                              .expected_order = 1.0,
+                              .rungs = halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+                              .rung =  // The angle itself: its scale is the exact angle.
+                              [&](double eps) {
+                                Ellipsoid F = E;
+                                F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+                                return LadderRung{std::abs(deflection_16(F, 45 * deg) - deflection_exact(F, 45 * deg)),
+                                                  deflection_exact(F, 45 * deg)};
+                              }}));
+  // §1: an accelerometer in the pseudo-horizontal plane (perpendicular to the attraction F), at
+  // rest on the Earth, reads (1/2) R1 U^2 sin 2 phi.  At rest its specific force is -gravity (g
+  // along the true vertical), so it reads g sin nu with nu the exact angle between gravity and
+  // attraction; the printed reading is g times (1.6)'s nu: first order in U^2 R1/g, as (1.6).
+  out.push_back(ladder_claim(
+      {.claim = "accelerometer",
+       .source = src("§1"),
+       .statement = "§1: at rest an accelerometer in the pseudo-horizontal plane reads (1/2) R1 U^2 sin 2 phi",
+       .truth = "g sin nu, nu the exact angle between gravity and attraction"},
+      {.quantity = "the reading",
+       .parameter = "U^2 R1/g",
+       .expected_order = 1.0,
+       .rungs = halving(R1(E, 45 * deg) * E.U * E.U / E.g),
+       .rung =  // The reading itself: its scale is the exact reading.
+       [&](double eps) {
+         Ellipsoid F = E;
+         F.U = std::sqrt(eps * E.g / R1(E, 45 * deg));
+         const double exact = F.g * std::sin(deflection_exact(F, 45 * deg));
+         return LadderRung{std::abs(0.5 * R1(F, 45 * deg) * F.U * F.U * std::sin(90 * deg) - exact), exact};
+       }}));
+  return out;
+}
+
+std::vector<Figure> deflection_figures(const ParamMap&) {
+  const Ellipsoid E = merkin_ellipsoid();
+  Figure f{"deflection",
+           "Deflection of gravity from attraction against latitude (Merkin ellipsoid)",
+           "latitude [deg]",
+           "nu [arcmin]",
+           false,
+           false,
+           {}};
+  Series a, b;
+  a.label = "(1.6), first order";
+  b.label = "exact: atan2(U^2 R1 sin phi cos phi, g + U^2 R1 cos^2 phi)";
+  for (double lat = 0; lat <= 90.001; lat += 0.5) {
+    a.x.push_back(lat);
+    a.y.push_back(deflection_16(E, lat * deg) / constants::arcmin);
+    b.x.push_back(lat);
+    b.y.push_back(deflection_exact(E, lat * deg) / constants::arcmin);
+  }
+  f.series = {a, b};
+  return {f};
+}
+
+// ---- m4: Q_x : Q'_x ----------------------------------------------------------------------------
+// Exact: Q_x° = −m w*·x̂°, x̂° along (cos ϑ, sin ϑ) with tan ϑ = R1 V_η/(R2 V_ξ) (3.1); Q'_x° =
+// −m dV/dt with V = |(V_ξ, V_η)|, dV_ξ/dt = −U sin φ v_N (2.4), dV_η/dt = v_N' = 0.
+double force_ratio(const Ellipsoid& E, double phi, double vN) {
+  const Motion m{phi, 0.0, vN, 0.0, 0.0};
+  const Vec3 w = accel_star_210(E, m);
+  const double th = std::atan2(R1(E, phi) * vN, R2(E, phi) * R1(E, phi) * E.U * std::cos(phi));
+  const double wx = w[0] * std::cos(th) + w[1] * std::sin(th);
+  const double Vx = R1(E, phi) * E.U * std::cos(phi), V = std::hypot(Vx, vN);
+  const double Vdot = Vx * (-E.U * std::sin(phi) * vN) / V;
+  return wx / Vdot;
+}
+
+std::vector<ClaimRecord> force_claims(const ParamMap& v) {
+  const Ellipsoid E = merkin_ellipsoid();
+  double lo = 1e9, hi = -1e9;
+  for (double lat = 5; lat <= 85.001; lat += 1) {
+    const double r = force_ratio(E, lat * deg, v.at("vN"));
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  ClaimRecord c = number_claim({.claim = "ratio-2",
+                                .source = src("§4"),
+                                .statement = "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
+                                .truth = "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg"},
+                               {.printed = 2.0,
+                                .computed = 0.5 * (lo + hi),
+                                .tolerance = 0.5,
+                                .unit = "",
+                                .detail = fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
+                                          fmt::format(" at v_N = {:.3g} m/s", v.at("vN"))});
+  c.verdict = claim_verdict(lo >= 1.5 && hi < 2.5);  // "≈ 2": one significant figure
+  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  return {c};
+}
+
+std::vector<Figure> force_figures(const ParamMap& v) {
+  const Ellipsoid E = merkin_ellipsoid();
+  Figure f{"ratio",
+           "Merkin §4: Q_x / Q'_x against latitude (v_E = 0, v_N const)",
+           "latitude [deg]",
+           "Q_x / Q'_x",
+           false,
+           false,
+           {}};
+  for (double vN : {5.0, v.at("vN"), 25.0}) {
+    Series s;
+    s.label = fmt::format("v_N = {:.3g} m/s", vN);
+    for (double lat = 2; lat <= 88.001; lat += 1) {
+      s.x.push_back(lat);
+      s.y.push_back(force_ratio(E, lat * deg, vN));
+    }
+    f.series.push_back(s);
+  }
+  return {f};
+}
+
+// What the paper states of m1-deflection and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> m1_deflection_unmeasured() {
+  return {
+      {"schuler-gyrocompass", "Merkin (1963) §1",
+       "a gyrocompass with Schuler's period shows beta_r exactly equal to (1.6) on a fixed base",
+       "needs a gyrocompass model (the paper cites [16] for it); not in either paper"},
+  };
+}
+
+// What the paper states of m4-force-ratio and gyrobench does not measure, each with the
+// reason: the audit lists them beside the measured claims (status "not measured").
+std::vector<UnmeasuredStatement> m4_force_ratio_unmeasured() {
+  return {
+      {"50-knots", "Merkin (1963) §4", "for v <= 50 knots, V^2/R1 << g and Q_z differs little from Q'_z",
+       "Q_x : Q'_x = 2 is measured (ratio-2); the vertical components' ratio is not yet a claim"},
+  };
+}
+
+}  // namespace
+
+void register_merkin_gravity_cases(CaseList& out) {
+  out.push_back(
+      with_unmeasured(std::make_unique<FunctionCase>(
+                          CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)",
+                                   "Merkin (1963)", "§1", "(1.3), (1.6)", CaseKind::asymptotic,
+                                   "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle"},
+                          meridian_params(), meridian_run, deflection_claims, deflection_figures),
+                      m1_deflection_unmeasured()));
+  out.push_back(with_unmeasured(
+      std::make_unique<FunctionCase>(
+          CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
+                   "(4.1)-(4.2)", CaseKind::asymptotic,
+                   "the run: the meridian transit of §4 (v_E = 0, v_N const); the claim: the exact ratio"},
+          meridian_params(), meridian_run, force_claims, force_figures),
+      m4_force_ratio_unmeasured()));
+}
+
+}  // namespace gyro
