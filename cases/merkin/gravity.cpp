@@ -26,8 +26,7 @@ using namespace merkin;
 using namespace merkin_tracks;
 using constants::deg;
 
-const char* M63 = "Merkin (1963) ";
-std::string src(const char* eq) { return std::string(M63) + eq; }
+std::string src(const char* eq) { return merkin_source(eq); }
 
 // ---- m1: deflection of gravity from attraction ----------------------------------------------
 std::vector<ClaimRecord> deflection_claims(const ParamMap&) {

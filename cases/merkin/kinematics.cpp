@@ -29,8 +29,7 @@ using namespace merkin;
 using namespace merkin_tracks;
 using constants::deg;
 
-const char* M63 = "Merkin (1963) ";
-std::string src(const char* eq) { return std::string(M63) + eq; }
+std::string src(const char* eq) { return merkin_source(eq); }
 
 double rel3(const Vec3& a, const Vec3& b) {
   const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), m = std::hypot(b[0], b[1], b[2]);

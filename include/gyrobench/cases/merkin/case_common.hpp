@@ -1,9 +1,11 @@
-// What the Merkin cases share: the choice of ellipsoid.
+// What the Merkin cases share: the choice of ellipsoid, the source of a claim.
 #pragma once
 
 #include "gyrobench/verify/case.hpp"
 
 #include "gyrobench/models/ellipsoid.hpp"
+
+#include <string>
 
 namespace gyro {
 
@@ -19,5 +21,8 @@ inline merkin::Ellipsoid case_ellipsoid(const ParamMap& v) {
   const auto it = v.find("wgs84");
   return it != v.end() && it->second == 1 ? merkin::wgs84() : merkin::merkin_ellipsoid();
 }
+
+// "Merkin (1963) " + eq, for a claim's source.
+inline std::string merkin_source(const char* eq) { return std::string("Merkin (1963) ") + eq; }
 
 }  // namespace gyro
