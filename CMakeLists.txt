@@ -111,6 +111,14 @@ if(MPI_CXX_FOUND)
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
 
+# The fuzz build (scripts/run-fuzz.sh, clang): every library the fuzz targets link is built with
+# the fuzzer's coverage and the sanitizers, so that a fuzz target exercises the library's own
+# code, not a copy of its sources.
+if(GYRO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+endif()
+
 # The layers: one folder and one target each, each folder's CMakeLists.txt declaring what its
 # target depends on, in the order they build on one another (docs/extending.md, Layout; the
 # `layers` test checks the sources' includes against it).
@@ -127,12 +135,12 @@ add_subdirectory(cli)       # gyro_cli and the gyrobench program: the command li
 # ---- installed and exported: find_package(gyrobench CONFIG) gives one target per layer (each
 # folder's CMakeLists.txt names it): gyro::ode, gyro::solvers, gyro::models, gyro::results,
 # gyro::report, gyro::verify, gyro::cases (with gyro::cases_roitenberg, gyro::cases_merkin),
-# gyro::casefile, gyro::sweeps, gyro::cli (the command line, whose gyro::cli::run(argc, argv) a
+# gyro::casefile (with gyro::casefile_reader), gyro::sweeps, gyro::cli (with gyro::cli_args; the command line, whose gyro::cli::run(argc, argv) a
 # program of its own calls after registering its solvers: examples/own-solver) and gyro::bench
 # (benchmarks/CMakeLists.txt).
 set_target_properties(gyro_ode PROPERTIES EXPORT_NAME ode)
 install(TARGETS gyro_ode gyro_solvers gyro_models gyro_results gyro_report gyro_verify gyro_cases_roitenberg
-  gyro_cases_merkin gyro_cases gyro_casefile gyro_sweeps gyro_cli gyrobench
+  gyro_cases_merkin gyro_cases gyro_casefile_reader gyro_casefile gyro_sweeps gyro_cli_args gyro_cli gyrobench
   EXPORT gyrobenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -11,6 +11,7 @@
 #include "reader.hpp"
 
 #include "gyrobench/verify/problem_case.hpp"
+#include "gyrobench/verify/reference_solvers.hpp"
 
 #include <map>
 #include <mutex>
@@ -21,6 +22,21 @@ namespace gyro::case_file_detail {
 namespace {
 
 using namespace merkin;
+
+// The solvers of the reference (gyrobench/verify/reference_solvers.hpp): an explicit
+// Runge–Kutta pair of order 8 and Bulirsch–Stoer extrapolation (two families), each at rtol
+// 1e-13 — two decades below verify's tightest rung.
+inline constexpr ReferenceKind kRefA = ReferenceKind::tight;
+inline constexpr ReferenceKind kRefB = ReferenceKind::extrapolation;
+inline constexpr double kRefRtol = 1e-13;
+
+// The reference of a gyroframe case file, in one line (the case's `reference`).
+inline std::string gyroframe_reference_text() {
+  return fmt::format(
+      "{} and {} at rtol {:.0e} (two families), their largest disagreement reported as the reference's "
+      "uncertainty and added to every bound",
+      reference_solver(kRefA), reference_solver(kRefB), kRefRtol);
+}
 
 ShipMotion motion_of(const GyroframeFileSpec& g) {
   return gyroframe_case::swinging_motion(g.speed, g.speed_swing, 2 * std::numbers::pi / g.speed_swing_period, g.course,
@@ -151,7 +167,9 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
     return run;
   };
   LoadedCase out;
-  out.c = std::make_unique<FunctionCase>(spec.info, std::vector<ParamSpec>{}, build);
+  CaseInfo info = spec.info;
+  info.reference = gyroframe_reference_text();
+  out.c = std::make_unique<FunctionCase>(info, std::vector<ParamSpec>{}, build);
   out.solvers = spec.solvers;
   out.inputs = spec.inputs;
   return out;

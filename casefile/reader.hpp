@@ -6,7 +6,6 @@
 #include "gyrobench/casefile/case_file.hpp"
 #include "gyrobench/models/constants.hpp"
 #include "gyrobench/results/digest.hpp"
-#include "gyrobench/verify/reference_solvers.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -193,21 +192,6 @@ RandomManoeuvreSpec parse_random_manoeuvre(const toml::table& root, const std::s
 // Ishlinsky's gyroframe from the file's [instrument], [earth], [manoeuvre] and [initial]
 // (gyroframe.cpp).
 GyroframeFileSpec parse_gyroframe(const toml::table& root, const std::string& name);
-// The solvers of the reference (gyrobench/verify/reference_solvers.hpp): an explicit
-// Runge–Kutta pair of order 8 and Bulirsch–Stoer extrapolation (two families), each at rtol
-// 1e-13 — two decades below verify's tightest rung.
-inline constexpr ReferenceKind kRefA = ReferenceKind::tight;
-inline constexpr ReferenceKind kRefB = ReferenceKind::extrapolation;
-inline constexpr double kRefRtol = 1e-13;
-
-// The reference of a gyroframe case file, in one line (the case's `reference`).
-inline std::string gyroframe_reference_text() {
-  return fmt::format(
-      "{} and {} at rtol {:.0e} (two families), their largest disagreement reported as the reference's "
-      "uncertainty and added to every bound",
-      reference_solver(kRefA), reference_solver(kRefB), kRefRtol);
-}
-
 // The spec (with `gyroframe` set) as a case.
 LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec);
 

@@ -320,7 +320,7 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
     info.equations = out.gyroframe->frame.moments == merkin::Moments::merkin ? "Merkin (1963) (5.1), (5.3)"
                                                                              : "Merkin (1963) (5.1), (5.4)";
     info.kind = CaseKind::invariant;
-    info.reference = gyroframe_reference_text();
+    // The reference's text: the case's (gyroframe.cpp), which names its solvers.
   } else {
     info.equations = "Roitenberg (1943) (2.12)";
     info.kind = CaseKind::exact;

@@ -1,8 +1,12 @@
+# The command line's parsers and validators of numbers, counts and names (args.hpp: CLI11
+# validators, no command), a target of their own for the fuzz target that exercises them.
+add_library(gyro_cli_args args.cpp)
+target_link_libraries(gyro_cli_args PUBLIC gyro_ode CLI11::CLI11)
+set_target_properties(gyro_cli_args PROPERTIES EXPORT_NAME cli_args)
 # The command line as a library (every command but main), so that tests, the battery and a
 # program with its own solvers link its parsers and commands; and the gyrobench program.
 add_library(gyro_cli
   run.cpp
-  args.cpp
   cmd_list.cpp
   cmd_run.cpp
   cmd_verify.cpp
@@ -15,7 +19,7 @@ add_library(gyro_cli
   environment.cpp
   output.cpp)
 target_link_libraries(gyro_cli PUBLIC gyro_sweeps gyro_report Threads::Threads
-                      PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+                      PRIVATE gyro_cli_args CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 set_target_properties(gyro_cli PROPERTIES EXPORT_NAME cli)
 if(MPI_CXX_FOUND)
   message(STATUS "gyrobench: MPI ${MPI_CXX_VERSION} found, sweeps run over ranks under mpirun")
@@ -26,6 +30,8 @@ else()
 endif()
 add_executable(gyrobench main.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_cli)
+# At the top of the build folder, where the README, the scripts and the docs run it (build/gyrobench).
+set_target_properties(gyrobench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # What the results' environment says about this build: the configuration (configure_file) and
 # the commit (cmake/commit_info.cmake, run at every build; it rewrites its header only when the
 # commit or the tree's state changes).
