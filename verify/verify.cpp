@@ -206,6 +206,129 @@ VerifyDocument verify_claims(const Case& c, const ParamMap& overrides) {
   return doc;
 }
 
+namespace {
+
+// What every rule of one solver on one case shares: the run, its scale, and the reference's own
+// uncertainty u (relative).  A solver's measured error may hold u of the reference's own, so u
+// is added to every bound, and errors within 10 u are at the floor.
+struct Judging {
+  const std::string& case_id;
+  const CaseRun& run;
+  const SolverInfo& s;
+  double scale, u, floor;
+  std::string u_text;
+};
+
+Judging judging(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
+  const double u = run.reference_uncertainty();
+  return {case_id,
+          run,
+          s,
+          run.state_scale(),
+          u,
+          std::max(kRoundoffFloor, 10 * u),
+          u > 0 ? fmt::format(" + reference uncertainty {:.1e}", u) : std::string()};
+}
+
+VerifyRow exact_accuracy(const Judging& j) {
+  ErrorMetrics m;
+  Counters c;
+  VerifyRow r = base_row(j.case_id, j.s, "accuracy");
+  r.rule = "rel linf <= " + fmt::format("{:.0e}", kExactTol) + j.u_text;
+  if (measure(j.run, j.s, SolverOptions{}, r, m, c, nullptr, true)) {
+    r.errors = m;
+    judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol + j.u);
+    r.verdict = m.linf_rel <= kExactTol + j.u ? Verdict::pass : Verdict::fail;
+    r.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel);
+  }
+  r.counters = c;
+  return r;
+}
+
+// An adaptive solver's error at kAdaptiveRtol against the bound for the steps it accepted.
+void judge_adaptive(const Judging& j, VerifyRow& row, const ErrorMetrics& m, const Counters& c) {
+  const double bound = adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, j.run.state_names().size()) + j.u;
+  row.errors = m;
+  judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
+  row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
+  row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) + " for " +
+               std::to_string(c.steps_accepted) + " steps)";
+}
+
+// The tolerance rule: the error falls with rtol over kRtolLadder.
+VerifyRow adaptive_tolerance(const Judging& j) {
+  ErrorMetrics m;
+  Counters c;
+  VerifyRow t = base_row(j.case_id, j.s, "tolerance");
+  t.rule =
+      "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
+      "round-off floor" +
+      (j.u > 0 ? fmt::format(", here 10 x the reference uncertainty, {:.1e}", j.floor) : std::string()) +
+      "); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
+      "and whose work differs from their neighbours'; with fewer than 3 such rungs the work must grow "
+      "(by 1% at least) from the first rung to the last — the same work is a solver that ignores its "
+      "tolerance where its error is above 100 x the tightest rtol, not measurable where it is below";
+  // Ten output intervals: a solver that must land on every output time would otherwise
+  // have its steps set by the output grid at loose tolerances, not by rtol.
+  const auto& ts = j.run.times();
+  const std::vector<double> sparse = uniform_times(ts.front(), ts.back(), 10);
+  bool monotone = true;
+  double prev = INFINITY;
+  for (double rtol : kRtolLadder) {
+    if (!measure(j.run, j.s, adaptive_options(rtol, j.scale), t, m, c, &sparse)) break;
+    t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals, c.steps_accepted});
+    t.ladder_parameter = "rtol";
+    if (m.linf_rel > std::max(prev, j.floor)) monotone = false;
+    prev = m.linf_rel;
+  }
+  // A rung informs the slope only if its error is set by the tolerance: above the round-off
+  // floor, within three decades of rtol, and with work of its own — a rung that took exactly
+  // the right-hand-side evaluations of a neighbour had its steps set by the pieces (a track's
+  // kink every few seconds, the output grid), not by the controller.  (On a benign problem
+  // the error sits far below every rtol for the same reason.)
+  std::vector<double> xs, ys;
+  for (std::size_t i = 0; i < t.ladder.size(); ++i) {
+    const LadderPoint& p = t.ladder[i];
+    const bool own_work = (i == 0 || t.ladder[i - 1].rhs_evals != p.rhs_evals) &&
+                          (i + 1 == t.ladder.size() || t.ladder[i + 1].rhs_evals != p.rhs_evals);
+    if (p.rel_error > j.floor && p.rel_error >= 1e-3 * p.parameter && own_work) {
+      t.ladder[i].used = true;
+      xs.push_back(p.parameter);
+      ys.push_back(p.rel_error);
+    }
+  }
+  detail::set_pair_slopes(t.ladder);
+  if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) judge_tolerance(t, xs, ys, monotone, j.floor);
+  return t;
+}
+
+// An adaptive solver's rows: accuracy at kAdaptiveRtol, then (when that ran) the tolerance rule
+// and, for a dense method, its interpolant between steps at 100 points not on the step grid.
+void adaptive_rows(const Judging& j, std::vector<VerifyRow>& rows) {
+  ErrorMetrics m;
+  Counters c;
+  VerifyRow r = base_row(j.case_id, j.s, "accuracy");
+  r.rule =
+      "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + j.u_text + " at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
+  const bool ok = measure(j.run, j.s, adaptive_options(kAdaptiveRtol, j.scale), r, m, c, nullptr, true);
+  r.counters = c;
+  if (ok) judge_adaptive(j, r, m, c);
+  rows.push_back(r);
+  if (!ok) return;
+  rows.push_back(adaptive_tolerance(j));
+  if (!j.s.dense) return;
+  VerifyRow d = base_row(j.case_id, j.s, "dense");
+  d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + j.u_text + " at 100 dense points, rtol " +
+           fmt::format("{:.0e}", kAdaptiveRtol);
+  const auto& ts = j.run.times();
+  const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
+  if (measure(j.run, j.s, adaptive_options(kAdaptiveRtol, j.scale), d, m, c, &pts)) judge_adaptive(j, d, m, c);
+  d.counters = c;
+  rows.push_back(d);
+}
+
+}  // namespace
+
 std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
   std::vector<VerifyRow> rows;
   if (!run.has_reference()) {
@@ -215,101 +338,13 @@ std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& 
     rows.push_back(r);
     return rows;
   }
-  const double scale = run.state_scale();
-  // A numerical reference is known to u (relative): a solver's measured error may hold u of the
-  // reference's own, so u is added to every bound, and errors within 10 u are at the floor.
-  const double u = run.reference_uncertainty();
-  const double floor = std::max(kRoundoffFloor, 10 * u);
-  const std::string u_text = u > 0 ? fmt::format(" + reference uncertainty {:.1e}", u) : std::string();
-  ErrorMetrics m;
-  Counters c;
-
-  if (s.kind == SolverKind::exact) {
-    VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule = "rel linf <= " + fmt::format("{:.0e}", kExactTol) + u_text;
-    if (measure(run, s, SolverOptions{}, r, m, c, nullptr, true)) {
-      r.errors = m;
-      judged(r, "rel_linf", m.linf_rel, BoundKind::at_most, kExactTol + u);
-      r.verdict = m.linf_rel <= kExactTol + u ? Verdict::pass : Verdict::fail;
-      r.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel);
-    }
-    r.counters = c;
-    rows.push_back(r);
-  } else if (s.kind == SolverKind::adaptive) {
-    const std::size_t dim = run.state_names().size();
-    // The bound of kAdaptiveTol for this run's accepted steps.
-    auto judge = [&](VerifyRow& row) {
-      const double bound = adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, dim) + u;
-      row.errors = m;
-      judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
-      row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
-      row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) +
-                   " for " + std::to_string(c.steps_accepted) + " steps)";
-    };
-    VerifyRow r = base_row(case_id, s, "accuracy");
-    r.rule =
-        "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + u_text + " at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
-    const bool ok = measure(run, s, adaptive_options(kAdaptiveRtol, scale), r, m, c, nullptr, true);
-    r.counters = c;
-    if (ok) judge(r);
-    rows.push_back(r);
-    if (!ok) return rows;
-
-    VerifyRow t = base_row(case_id, s, "tolerance");
-    t.rule =
-        "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
-        "round-off floor" +
-        (u > 0 ? fmt::format(", here 10 x the reference uncertainty, {:.1e}", floor) : std::string()) +
-        "); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
-        "and whose work differs from their neighbours'; with fewer than 3 such rungs the work must grow "
-        "(by 1% at least) from the first rung to the last — the same work is a solver that ignores its "
-        "tolerance where its error is above 100 x the tightest rtol, not measurable where it is below";
-    // Ten output intervals: a solver that must land on every output time would otherwise
-    // have its steps set by the output grid at loose tolerances, not by rtol.
-    const auto& ts = run.times();
-    const std::vector<double> sparse = uniform_times(ts.front(), ts.back(), 10);
-    bool monotone = true;
-    double prev = INFINITY;
-    for (double rtol : kRtolLadder) {
-      if (!measure(run, s, adaptive_options(rtol, scale), t, m, c, &sparse)) break;
-      t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals, c.steps_accepted});
-      t.ladder_parameter = "rtol";
-      if (m.linf_rel > std::max(prev, floor)) monotone = false;
-      prev = m.linf_rel;
-    }
-    // A rung informs the slope only if its error is set by the tolerance: above the round-off
-    // floor, within three decades of rtol, and with work of its own — a rung that took exactly
-    // the right-hand-side evaluations of a neighbour had its steps set by the pieces (a track's
-    // kink every few seconds, the output grid), not by the controller.  (On a benign problem
-    // the error sits far below every rtol for the same reason.)
-    std::vector<double> xs, ys;
-    for (std::size_t i = 0; i < t.ladder.size(); ++i) {
-      const LadderPoint& p = t.ladder[i];
-      const bool own_work = (i == 0 || t.ladder[i - 1].rhs_evals != p.rhs_evals) &&
-                            (i + 1 == t.ladder.size() || t.ladder[i + 1].rhs_evals != p.rhs_evals);
-      if (p.rel_error > floor && p.rel_error >= 1e-3 * p.parameter && own_work) {
-        t.ladder[i].used = true;
-        xs.push_back(p.parameter);
-        ys.push_back(p.rel_error);
-      }
-    }
-    detail::set_pair_slopes(t.ladder);
-    if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) judge_tolerance(t, xs, ys, monotone, floor);
-    rows.push_back(t);
-
-    if (s.dense) {
-      // The method's interpolant between steps, at 100 points not on the step grid.
-      VerifyRow d = base_row(case_id, s, "dense");
-      d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + u_text + " at 100 dense points, rtol " +
-               fmt::format("{:.0e}", kAdaptiveRtol);
-      const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
-      if (measure(run, s, adaptive_options(kAdaptiveRtol, scale), d, m, c, &pts)) judge(d);
-      d.counters = c;
-      rows.push_back(d);
-    }
-  } else {
+  const Judging j = judging(case_id, run, s);
+  if (s.kind == SolverKind::exact)
+    rows.push_back(exact_accuracy(j));
+  else if (s.kind == SolverKind::adaptive)
+    adaptive_rows(j, rows);
+  else
     rows.push_back(detail::verify_order(case_id, run, s));
-  }
   return rows;
 }
 
