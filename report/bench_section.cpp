@@ -26,30 +26,28 @@ const BenchRow* cheapest(const std::vector<const BenchRow*>& pts, double target)
 std::string us(double t) { return t >= 1e4 ? fmt::format("{:.0f}", t) : fmt::format("{:.3g}", t); }
 std::string count(long n) { return std::to_string(n); }
 
-}  // namespace
-
-void add_bench_section(Report& out, const BenchDocument& b, const std::vector<std::string>& lti_cases,
-                       const std::set<std::string>& exact, const std::set<std::string>& cvode) {
-  Doc& d = out.doc;
-  auto is_cvode = [&](const std::string& s) { return cvode.count(s) > 0; };
-  auto is_exact = [&](const std::string& s) { return exact.count(s) > 0; };
-  // The comparison needs the peer: a build without CVODE has no row of it, and no comparison.
-  const bool have_cvode =
-      std::any_of(b.rows.begin(), b.rows.end(), [&](const BenchRow& r) { return is_cvode(r.solver); });
-  // case → solver → points
-  std::map<std::string, std::map<std::string, std::vector<const BenchRow*>>> by;
+// The benchmark rows by case and solver, in the order of the document.
+struct Rows {
+  std::map<std::string, std::map<std::string, std::vector<const BenchRow*>>> by;  // case → solver → points
   std::vector<std::string> case_order;
+};
+
+Rows rows_of(const BenchDocument& b) {
+  Rows r;
   for (const auto& p : b.rows) {
-    if (!by.count(p.case_id)) case_order.push_back(p.case_id);
-    by[p.case_id][p.solver].push_back(&p);
+    if (!r.by.count(p.case_id)) r.case_order.push_back(p.case_id);
+    r.by[p.case_id][p.solver].push_back(&p);
   }
+  return r;
+}
+
+void intro(Doc& d, const BenchDocument& b) {
   long reps = 0;
   double worst_cv = 0;
   for (const auto& p : b.rows) {
     reps = std::max(reps, p.repetitions);
     worst_cv = std::max(worst_cv, p.cv);
   }
-
   d.h(2, "Work against time (benchmarks)");
   std::string ctx;
   for (const auto& [k, v] : b.context)
@@ -66,37 +64,73 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
       "equations). Timings are of one run on a shared machine: compare ratios within this page, not across runs. "
       "Source: " +
       b.source + "; context: " + ctx + "data in work_time.csv.");
+}
 
-  // ---- CSV of every point --------------------------------------------------------------------
-  {
-    Table t{"work_time",
-            "",
-            {"case", "solver", "rung", "parameter", "rel_error", "cpu_time_us", "cv", "repetitions", "rhs_evals",
-             "steps_accepted", "steps_rejected"},
-            {}};
-    for (const auto& c : case_order)
-      for (const auto& [s, pts] : by[c])
-        for (const BenchRow* p : pts)
-          t.rows.push_back({c, s, p->rung, fmt::format("{:.6e}", p->parameter), fmt::format("{:.6e}", p->rel_error),
-                            fmt::format("{:.6g}", p->cpu_time_us), fmt::format("{:.4f}", p->cv), count(p->repetitions),
-                            count(p->counters.rhs_evals), count(p->counters.steps_accepted),
-                            count(p->counters.steps_rejected)});
-    out.files.emplace_back("work_time.csv", csv_table(t));
-    out.files.emplace_back("benchmarks.json", bench_document_json(b));
+// work_time.csv: every point; benchmarks.json: the rows in the schema.
+void point_files(Report& out, const BenchDocument& b, Rows& r) {
+  Table t{"work_time",
+          "",
+          {"case", "solver", "rung", "parameter", "rel_error", "cpu_time_us", "cv", "repetitions", "rhs_evals",
+           "steps_accepted", "steps_rejected"},
+          {}};
+  for (const auto& c : r.case_order)
+    for (const auto& [s, pts] : r.by[c])
+      for (const BenchRow* p : pts)
+        t.rows.push_back({c, s, p->rung, fmt::format("{:.6e}", p->parameter), fmt::format("{:.6e}", p->rel_error),
+                          fmt::format("{:.6g}", p->cpu_time_us), fmt::format("{:.4f}", p->cv), count(p->repetitions),
+                          count(p->counters.rhs_evals), count(p->counters.steps_accepted),
+                          count(p->counters.steps_rejected)});
+  out.files.emplace_back("work_time.csv", csv_table(t));
+  out.files.emplace_back("benchmarks.json", bench_document_json(b));
+}
+
+// The solvers the time-to-accuracy tables compare, by kind.
+struct Kinds {
+  const std::vector<std::string>& lti_cases;
+  const std::set<std::string>& exact;
+  const std::set<std::string>& cvode;
+  bool have_cvode;  // a build without CVODE has no row of it, and no comparison
+  bool is_cvode(const std::string& s) const { return cvode.count(s) > 0; }
+  bool is_exact(const std::string& s) const { return exact.count(s) > 0; }
+  bool lti(const std::string& c) const { return std::find(lti_cases.begin(), lti_cases.end(), c) != lti_cases.end(); }
+};
+
+// One row of the CVODE comparison; `reach` sorted by time, so the first of each kind is the
+// fastest of that kind.
+std::vector<std::string> cvode_row(const Kinds& k, const std::string& c, double target,
+                                   const std::vector<std::pair<double, const BenchRow*>>& reach) {
+  const BenchRow *ours = nullptr, *stepper = nullptr, *cv = nullptr;
+  for (const auto& [t, p] : reach) {
+    if (k.is_cvode(p->solver) && !cv) cv = p;
+    if (!k.is_cvode(p->solver) && !ours) ours = p;
+    if (!k.is_cvode(p->solver) && !k.is_exact(p->solver) && !stepper) stepper = p;
   }
+  auto cell = [](const BenchRow* p) {
+    return p ? p->solver + " (" + p->rung + ") " + us(p->cpu_time_us) + " µs" : std::string("not reached");
+  };
+  auto ratio = [&](const BenchRow* p) {
+    return p && cv ? fmt::format("{:.1f}", cv->cpu_time_us / p->cpu_time_us) : std::string("—");
+  };
+  return {c, fmt::format("{:.0e}", target), cell(ours), cell(stepper), cell(cv), ratio(ours), ratio(stepper)};
+}
 
-  // ---- time to accuracy --------------------------------------------------------------------
-  Table tcsv{"time_to_accuracy",
-             "",
-             {"case", "target", "solver", "rung", "rel_error", "cpu_time_us", "rhs_evals", "ratio_to_fastest"},
-             {}};
-  std::vector<std::vector<std::string>> winners;
-  std::vector<std::vector<std::string>> cvode_rows;
-  for (const auto& c : case_order) {
+struct TimeToAccuracy {
+  Table csv{"time_to_accuracy",
+            "",
+            {"case", "target", "solver", "rung", "rel_error", "cpu_time_us", "rhs_evals", "ratio_to_fastest"},
+            {}};
+  std::vector<std::vector<std::string>> winners, cvode_rows;
+};
+
+// For each case and target: each solver's cheapest rung reaching it, the fastest four, the
+// fewest RHS evaluations, the solvers that never reach it; and the CVODE comparison.
+TimeToAccuracy time_to_accuracy(Rows& r, const Kinds& k) {
+  TimeToAccuracy out;
+  for (const auto& c : r.case_order) {
     for (double target : kAccuracyTargets) {
       std::vector<std::pair<double, const BenchRow*>> reach;  // (time, point) per solver
       const BenchRow* by_rhs = nullptr;
-      for (const auto& [s, pts] : by[c]) {
+      for (const auto& [s, pts] : r.by[c]) {
         if (const BenchRow* p = cheapest(pts, target)) reach.emplace_back(p->cpu_time_us, p);
         for (const BenchRow* p : pts)
           if (p->rel_error <= target && p->counters.rhs_evals > 0 &&
@@ -105,75 +139,45 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
       }
       std::sort(reach.begin(), reach.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       for (const auto& [t, p] : reach)
-        tcsv.rows.push_back({c, fmt::format("{:.0e}", target), p->solver, p->rung, fmt::format("{:.3e}", p->rel_error),
-                             fmt::format("{:.6g}", t), count(p->counters.rhs_evals),
-                             fmt::format("{:.3f}", t / reach.front().first)});
+        out.csv.rows.push_back({c, fmt::format("{:.0e}", target), p->solver, p->rung,
+                                fmt::format("{:.3e}", p->rel_error), fmt::format("{:.6g}", t),
+                                count(p->counters.rhs_evals), fmt::format("{:.3f}", t / reach.front().first)});
       std::string order;
       for (std::size_t i = 0; i < reach.size() && i < 4; ++i)
         order += (i ? ", " : "") + reach[i].second->solver + " " + us(reach[i].first) + " µs";
       if (reach.size() > 4) order += ", …";
       std::string missing;
-      for (const auto& [s, pts] : by[c])
+      for (const auto& [s, pts] : r.by[c])
         if (!cheapest(pts, target)) missing += (missing.empty() ? "" : ", ") + s;
-      winners.push_back({c, fmt::format("{:.0e}", target), reach.empty() ? "—" : reach.front().second->solver,
-                         reach.empty() ? "" : reach.front().second->rung, order,
-                         by_rhs ? by_rhs->solver + " (" + count(by_rhs->counters.rhs_evals) + ")" : "—",
-                         missing.empty() ? "" : missing});
-      if (have_cvode && std::find(lti_cases.begin(), lti_cases.end(), c) != lti_cases.end()) {
-        // reach is sorted by time: the first of each kind is the fastest of that kind.
-        const BenchRow *ours = nullptr, *stepper = nullptr, *cv = nullptr;
-        for (const auto& [t, p] : reach) {
-          if (is_cvode(p->solver) && !cv) cv = p;
-          if (!is_cvode(p->solver) && !ours) ours = p;
-          if (!is_cvode(p->solver) && !is_exact(p->solver) && !stepper) stepper = p;
-        }
-        auto cell = [](const BenchRow* p) {
-          return p ? p->solver + " (" + p->rung + ") " + us(p->cpu_time_us) + " µs" : std::string("not reached");
-        };
-        auto ratio = [&](const BenchRow* p) {
-          return p && cv ? fmt::format("{:.1f}", cv->cpu_time_us / p->cpu_time_us) : std::string("—");
-        };
-        cvode_rows.push_back(
-            {c, fmt::format("{:.0e}", target), cell(ours), cell(stepper), cell(cv), ratio(ours), ratio(stepper)});
-      }
+      out.winners.push_back({c, fmt::format("{:.0e}", target), reach.empty() ? "—" : reach.front().second->solver,
+                             reach.empty() ? "" : reach.front().second->rung, order,
+                             by_rhs ? by_rhs->solver + " (" + count(by_rhs->counters.rhs_evals) + ")" : "—",
+                             missing.empty() ? "" : missing});
+      if (k.have_cvode && k.lti(c)) out.cvode_rows.push_back(cvode_row(k, c, target, reach));
     }
   }
-  out.files.emplace_back("time_to_accuracy.csv", csv_table(tcsv));
-  d.h(3, "Time to accuracy");
-  d.p("For each target error, each solver's cheapest rung that reaches it (least median CPU time); the fastest four "
-      "in order, the fewest RHS evaluations (expm needs none and is left out of that column), and the solvers whose "
-      "ladder never reaches the target. All rows per solver in time_to_accuracy.csv.");
-  d.table({"case", "target", "fastest", "its rung", "fastest four (median CPU time per solve)", "fewest RHS evals",
-           "not reached by"},
-          winners);
-  // Σ time / Σ accepted steps per solver over the LTI cases: what one step costs.
-  std::string per_step;
-  {
-    std::map<std::string, std::pair<double, double>> sums;
-    for (const auto& p : b.rows)
-      if (p.counters.steps_accepted > 0 &&
-          std::find(lti_cases.begin(), lti_cases.end(), p.case_id) != lti_cases.end()) {
-        sums[p.solver].first += p.cpu_time_us;
-        sums[p.solver].second += static_cast<double>(p.counters.steps_accepted);
-      }
-    for (const auto& [solver, ts] : sums)
-      per_step += (per_step.empty() ? "" : ", ") + solver + " " + fmt::format("{:.2f}", ts.first / ts.second) + " µs";
-  }
-  if (!cvode_rows.empty()) {
-    d.h(3, "gyrobench against CVODE on the LTI cases");
-    d.p("The cases the exact propagator solves: the fastest gyrobench solver, and the fastest of its stepping "
-        "solvers (expm left out), against the faster of cvode_adams and cvode_bdf, each at its cheapest rung reaching "
-        "the target (ratio = CVODE time / gyrobench time; the target for the best solver is >= 10). CPU time "
-        "per accepted step over all rungs of these cases: " +
-        per_step + ".");
-    d.table({"case", "target", "fastest gyrobench solver", "fastest stepping solver", "fastest CVODE", "ratio (best)",
-             "ratio (stepping)"},
-            cvode_rows);
-  }
+  return out;
+}
 
-  // ---- figures -------------------------------------------------------------------------------
+// Σ time / Σ accepted steps per solver over the LTI cases: what one step costs.
+std::string time_per_step(const BenchDocument& b, const Kinds& k) {
+  std::string per_step;
+  std::map<std::string, std::pair<double, double>> sums;
+  for (const auto& p : b.rows)
+    if (p.counters.steps_accepted > 0 && k.lti(p.case_id)) {
+      sums[p.solver].first += p.cpu_time_us;
+      sums[p.solver].second += static_cast<double>(p.counters.steps_accepted);
+    }
+  for (const auto& [solver, ts] : sums)
+    per_step += (per_step.empty() ? "" : ", ") + solver + " " + fmt::format("{:.2f}", ts.first / ts.second) + " µs";
+  return per_step;
+}
+
+// One figure per case: every solver's error against its time, in ladder order.
+void work_time_figures(Report& out, Rows& r) {
+  Doc& d = out.doc;
   d.h(3, "Error against time");
-  for (const auto& c : case_order) {
+  for (const auto& c : r.case_order) {
     Figure f{"work-time",
              c + ": error against CPU time per solve",
              "median CPU time per solve [us]",
@@ -181,7 +185,7 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
              true,
              true,
              {}};
-    for (const auto& [s, pts] : by[c]) {
+    for (const auto& [s, pts] : r.by[c]) {
       Series se;
       se.label = s;
       se.points = true;
@@ -201,6 +205,39 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
     d.image("figures/" + stem + ".png", c + ": relative error against median CPU time per solve, every solver over "
                                             "its ladder, points in ladder order (lower left is better).");
   }
+}
+
+}  // namespace
+
+void add_bench_section(Report& out, const BenchDocument& b, const std::vector<std::string>& lti_cases,
+                       const std::set<std::string>& exact, const std::set<std::string>& cvode) {
+  Doc& d = out.doc;
+  Kinds k{lti_cases, exact, cvode, false};
+  k.have_cvode = std::any_of(b.rows.begin(), b.rows.end(), [&](const BenchRow& r) { return k.is_cvode(r.solver); });
+  Rows r = rows_of(b);
+  intro(d, b);
+  point_files(out, b, r);
+  TimeToAccuracy t = time_to_accuracy(r, k);
+  out.files.emplace_back("time_to_accuracy.csv", csv_table(t.csv));
+  d.h(3, "Time to accuracy");
+  d.p("For each target error, each solver's cheapest rung that reaches it (least median CPU time); the fastest four "
+      "in order, the fewest RHS evaluations (expm needs none and is left out of that column), and the solvers whose "
+      "ladder never reaches the target. All rows per solver in time_to_accuracy.csv.");
+  d.table({"case", "target", "fastest", "its rung", "fastest four (median CPU time per solve)", "fewest RHS evals",
+           "not reached by"},
+          t.winners);
+  if (!t.cvode_rows.empty()) {
+    d.h(3, "gyrobench against CVODE on the LTI cases");
+    d.p("The cases the exact propagator solves: the fastest gyrobench solver, and the fastest of its stepping "
+        "solvers (expm left out), against the faster of cvode_adams and cvode_bdf, each at its cheapest rung reaching "
+        "the target (ratio = CVODE time / gyrobench time; the target for the best solver is >= 10). CPU time "
+        "per accepted step over all rungs of these cases: " +
+        time_per_step(b, k) + ".");
+    d.table({"case", "target", "fastest gyrobench solver", "fastest stepping solver", "fastest CVODE", "ratio (best)",
+             "ratio (stepping)"},
+            t.cvode_rows);
+  }
+  work_time_figures(out, r);
 }
 
 }  // namespace gyro::report
