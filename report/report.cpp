@@ -217,14 +217,10 @@ bool is_file_name_part(const std::string& s) {
   return true;
 }
 
-Report build_report(const VerifyDocument& results, const BenchDocument* bench, const std::string& renderer_version,
-                    const std::vector<SweepDocument>& designs, const BatteryDocument* battery) {
-  Report out;
-  Builder builder(results, out);
-  std::vector<CaseSection> sections;
-  for (const auto& c : results.cases) sections.push_back(builder.section(c));
+namespace {
 
-  // ---- tallies -------------------------------------------------------------------------
+// The page's opening: where the results come from, and the tally of verdicts and statuses.
+void opening(Doc& d, const VerifyDocument& results, const std::vector<CaseSection>& sections) {
   std::map<std::string, int> verdicts, statuses;
   for (const auto& s : sections) {
     for (const VerifyRow* row : s.rows) ++verdicts[std::string(verdict_name(row->verdict))];
@@ -234,12 +230,6 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     }
   }
 
-  add_csv(out, sections);
-  // results.json: the results schema, as verify --json wrote it (environment included).
-  out.files.emplace_back("results.json", verify_document_json(results));
-
-  // ---- the document ----------------------------------------------------------------------
-  Doc& d = out.doc;
   std::string commit = env_value(results, "code commit");
   if (commit.empty()) commit = "unknown (not recorded in the results)";
   d.h(1, "gyrobench report");
@@ -255,6 +245,10 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     s.resize(s.size() - 2);
     d.p(s + ".");
   }
+}
+
+void contents(Doc& d, const std::vector<CaseSection>& sections, bool battery, bool bench,
+              const std::vector<SweepDocument>& designs) {
   d.h(2, "Contents");
   {
     std::vector<std::string> items = {"The papers' errors found", "The papers' statements not measured",
@@ -266,6 +260,10 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     for (const auto& s : sections) items.push_back(s.info->id + " — " + s.info->title);
     d.contents(items);
   }
+}
+
+// The papers' audit: the errors found, the statements not measured, every statement audited.
+void audit(Doc& d, const std::vector<CaseSection>& sections) {
   d.h(2, "The papers' errors found");
   d.p("Every printed statement whose status is erratum (a misprint or wrong formula; the corrected form is given) or "
       "deviates (the printed value or approximation does not hold as printed), with the numbers.");
@@ -301,6 +299,10 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
                           c->rel_diff ? sci(*c->rel_diff) : "", std::string(claim_status_name(c->status))});
     d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
   }
+}
+
+// One section per case: its solvers' checks, its claims, its tables and figures.
+void case_sections(Doc& d, const std::vector<CaseSection>& sections) {
   d.h(2, "Cases");
   d.p("Pass rules (docs/verification-rules.md): expm rel linf <= 1e-12; adaptive rel linf <= max(100 rtol, 2 sqrt(N) "
       "rtol "
@@ -351,20 +353,23 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     }
     for (const auto& [src, cap] : s.images) d.image(src, cap);
   }
-  if (battery) add_battery_section(out, *battery, 2);
-  if (bench) {
-    // The cases the exact propagator passed on: where the CVODE comparison is made.
-    std::vector<std::string> lti;
-    std::set<std::string> exact, cvode;
-    for (const auto& sr : results.solvers) {
-      if (sr.kind == "exact") exact.insert(sr.id);
-      if (sr.family == "SUNDIALS CVODE") cvode.insert(sr.id);
-    }
-    for (const auto& row : results.checks)
-      if (exact.count(row.solver) && row.check == "accuracy" && row.verdict == Verdict::pass)
-        lti.push_back(row.case_id);
-    add_bench_section(out, *bench, lti, exact, cvode);
+}
+
+// The benchmarks, with the cases the exact propagator passed on: where the CVODE comparison is made.
+void bench_part(Report& out, const VerifyDocument& results, const BenchDocument& bench) {
+  std::vector<std::string> lti;
+  std::set<std::string> exact, cvode;
+  for (const auto& sr : results.solvers) {
+    if (sr.kind == "exact") exact.insert(sr.id);
+    if (sr.family == "SUNDIALS CVODE") cvode.insert(sr.id);
   }
+  for (const auto& row : results.checks)
+    if (exact.count(row.solver) && row.check == "accuracy" && row.verdict == Verdict::pass) lti.push_back(row.case_id);
+  add_bench_section(out, bench, lti, exact, cvode);
+}
+
+void design_parts(Report& out, const std::vector<SweepDocument>& designs) {
+  Doc& d = out.doc;
   std::set<std::string> swept;
   for (const SweepDocument& design : designs) {
     if (design.sweep != "case")
@@ -376,6 +381,9 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     d.p("The sweep's summary, every point's distributions in the results schema: " + stem + ".json.");
     out.files.emplace_back(stem + ".json", sweep_document_json(design));
   }
+}
+
+void environment(Doc& d, const VerifyDocument& results, const std::string& renderer_version) {
   d.h(2, "Environment");
   {
     std::vector<std::vector<std::string>> rows;
@@ -384,6 +392,28 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
     rows.push_back({"figures drawn by", renderer_version.empty() ? "unknown" : renderer_version});
     d.table({"item", "value"}, rows);
   }
+}
+
+}  // namespace
+
+Report build_report(const VerifyDocument& results, const BenchDocument* bench, const std::string& renderer_version,
+                    const std::vector<SweepDocument>& designs, const BatteryDocument* battery) {
+  Report out;
+  Builder builder(results, out);
+  std::vector<CaseSection> sections;
+  for (const auto& c : results.cases) sections.push_back(builder.section(c));
+  add_csv(out, sections);
+  // results.json: the results schema, as verify --json wrote it (environment included).
+  out.files.emplace_back("results.json", verify_document_json(results));
+  Doc& d = out.doc;
+  opening(d, results, sections);
+  contents(d, sections, battery != nullptr, bench != nullptr, designs);
+  audit(d, sections);
+  case_sections(d, sections);
+  if (battery) add_battery_section(out, *battery, 2);
+  if (bench) bench_part(out, results, *bench);
+  design_parts(out, designs);
+  environment(d, results, renderer_version);
   return out;
 }
 
