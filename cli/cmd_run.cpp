@@ -28,6 +28,120 @@ struct RunSettings {
   CLI::Option *atol = nullptr, *dt = nullptr;  // given or derived
 };
 
+// --set NAME=VALUE, repeatable, one name each.
+ParamMap parse_sets(const std::vector<std::string>& given) {
+  ParamMap sets;
+  for (const std::string& kv : given) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set expects name=value, got '" + printable(kv) + "'");
+    const std::string name = kv.substr(0, eq);
+    if (sets.count(name)) throw UsageError("--set " + printable(name) + " is given twice");
+    sets[name] = parse_number(std::string_view(kv).substr(eq + 1), "--set " + name);
+  }
+  return sets;
+}
+
+// The options not given derived from the case (atol from its state scale, dt from its fastest
+// rate), and checked for the solver.
+void derive_options(RunSettings& r, const SolverInfo& s, const CaseRun& run, double scale) {
+  SolverOptions& opt = r.opt;
+  const bool have_atol = r.atol->count() > 0, have_dt = r.dt->count() > 0;
+  if (!have_atol) opt.atol = opt.rtol * (scale > 0 ? scale : 1.0);
+  if (!have_dt) opt.dt = dt_ladder(run).back();
+  try {
+    check_options(s, opt);
+  } catch (const SolverUsageError& e) {
+    if (have_atol || s.kind != SolverKind::adaptive || (opt.atol >= 0 && opt.atol < 1)) throw;
+    throw UsageError(
+        fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is outside [0, 1); "
+                    "give --atol, or smaller initial values",
+                    opt.rtol, scale, opt.atol));
+  }
+}
+
+// What one run printed: the solve, its errors, what it ran with.
+struct Printed {
+  const RunSettings& r;
+  const SolverInfo& s;
+  const ParamMap& values;
+  const std::vector<std::string>& names;
+  const RunOutput& out;
+  const std::optional<ErrorMetrics>& err;
+};
+
+std::string json_text(const Printed& p) {
+  RunDocument d;
+  d.case_id = p.r.case_id;
+  d.solver = p.s.id;
+  d.form = p.r.complex_form ? "complex" : "real";
+  for (const auto& [k, v] : p.values) d.parameters.emplace_back(k, v);
+  d.rtol = p.r.opt.rtol;
+  d.atol = p.r.opt.atol;
+  d.dt = p.r.opt.dt;
+  d.state_names = p.names;
+  d.times = p.out.numeric.times;
+  d.states = p.out.numeric.states;
+  if (p.out.reference) d.reference = p.out.reference->states;
+  d.errors = p.err;
+  d.counters = p.out.counters;
+  return run_document_json(d);
+}
+
+std::string csv_text(const Printed& p) {
+  const RunOutput& out = p.out;
+  std::ostringstream o;
+  o << 't';
+  for (const auto& n : p.names) o << ',' << n;
+  if (out.reference)
+    for (const auto& n : p.names) o << ",ref_" << n;
+  o << '\n';
+  for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
+    o << fmt::format("{:.17g}", out.numeric.times[i]);
+    for (double x : out.numeric.states[i]) o << fmt::format(",{:.17g}", x);
+    if (out.reference)
+      for (double x : out.reference->states[i]) o << fmt::format(",{:.17g}", x);
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string table_text(const Printed& p) {
+  const RunOutput& out = p.out;
+  const SolverOptions& opt = p.r.opt;
+  const auto& names = p.names;
+  std::ostringstream o;
+  o << fmt::format("case {}, solver {} ({} form)", p.r.case_id.c_str(), p.s.id.c_str(),
+                   p.r.complex_form ? "complex" : "real");
+  if (p.s.kind == SolverKind::adaptive) o << fmt::format(", rtol {:.3g}, atol {:.3g}", opt.rtol, opt.atol);
+  if (p.s.kind == SolverKind::fixed_step) o << fmt::format(", dt {:.6g} s", opt.dt);
+  o << fmt::format("\n{:>12}", "t [s]");
+  for (const auto& n : names) o << fmt::format(" {:>15}", n.c_str());
+  if (out.reference)
+    for (const auto& n : names) o << fmt::format(" {:>15}", ("ref " + n).c_str());
+  if (out.reference) o << fmt::format(" {:>12}", "max |err|");
+  o << '\n';
+  for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
+    o << fmt::format("{:12.6g}", out.numeric.times[i]);
+    double e = 0;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      o << fmt::format(" {:15.8e}", out.numeric.states[i][k]);
+      if (out.reference) e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
+    }
+    if (out.reference)
+      for (double x : out.reference->states[i]) o << fmt::format(" {:15.8e}", x);
+    if (out.reference) o << fmt::format(" {:12.3e}", e);
+    o << '\n';
+  }
+  if (const auto& err = p.err)
+    o << fmt::format(
+        "errors (abs, rel to {:.3e}): final {:.3e} / {:.3e}, linf {:.3e} / {:.3e}, l2 {:.3e} / {:.3e}, scd {:.2f}\n",
+        err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs, err->l2_rel, err->scd);
+  o << fmt::format("work: {} rhs evals, {} jacobians, {} steps accepted, {} rejected, {} matrix exponentials\n",
+                   out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
+                   out.counters.steps_rejected, out.counters.matrix_exponentials);
+  return o.str();
+}
+
 int run_case(RunSettings& r) {
   // A built-in case by id, or a case file's.
   LoadedCase loaded;
@@ -39,22 +153,11 @@ int run_case(RunSettings& r) {
     throw UsageError("run: which case? give a CASE (gyrobench list shows them) or --case-file FILE");
   }
   const std::string& case_id = r.case_id;
-  const std::string& solver_id = r.solver_id;
-  SolverOptions& opt = r.opt;
-  const bool have_atol = r.atol->count() > 0, have_dt = r.dt->count() > 0;
-  const bool json = r.json, csv = r.csv, complex_form = r.complex_form;
-  ParamMap sets;
-  for (const std::string& kv : r.sets) {  // repeatable, one name each
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--set expects name=value, got '" + printable(kv) + "'");
-    const std::string name = kv.substr(0, eq);
-    if (sets.count(name)) throw UsageError("--set " + printable(name) + " is given twice");
-    sets[name] = parse_number(std::string_view(kv).substr(eq + 1), "--set " + name);
-  }
+  const ParamMap sets = parse_sets(r.sets);
   const Case* c = loaded.c ? loaded.c.get() : find_case(case_id);
   if (!c) throw UsageError("unknown case '" + case_id + "' (gyrobench list shows them)");
-  const SolverInfo* s = find_solver(solver_id);
-  if (!s) throw UsageError("unknown solver '" + solver_id + "' (gyrobench list shows them)");
+  const SolverInfo* s = find_solver(r.solver_id);
+  if (!s) throw UsageError("unknown solver '" + r.solver_id + "' (gyrobench list shows them)");
 
   const ParamMap values = resolve_params(*c, sets);
   auto run = c->build(values);
@@ -65,19 +168,9 @@ int run_case(RunSettings& r) {
     throw UsageError("run: the reference of " + case_id + " reaches " + fmt::format("{:.3g}", scale) +
                      ": inputs this large are out of range (states must stay below " +
                      fmt::format("{:.0e}", kMaxStateMagnitude) + ")");
-  if (!have_atol) opt.atol = opt.rtol * (scale > 0 ? scale : 1.0);
-  if (!have_dt) opt.dt = dt_ladder(*run).back();
-  try {
-    check_options(*s, opt);
-  } catch (const SolverUsageError& e) {
-    if (have_atol || s->kind != SolverKind::adaptive || (opt.atol >= 0 && opt.atol < 1)) throw;
-    throw UsageError(
-        fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is outside [0, 1); "
-                    "give --atol, or smaller initial values",
-                    opt.rtol, scale, opt.atol));
-  }
+  derive_options(r, *s, *run, scale);
 
-  RunOutput out = run->run(s->id, opt, complex_form);
+  const RunOutput out = run->run(s->id, r.opt, r.complex_form);
   if (out.status == SolveStatus::not_applicable)
     throw UsageError("solver " + s->id + " is not applicable to case " + case_id + ": " + out.message);
   if (out.status == SolveStatus::failed) {
@@ -86,70 +179,9 @@ int run_case(RunSettings& r) {
   }
   std::optional<ErrorMetrics> err;
   if (out.reference) err = error_metrics(out.numeric, *out.reference, scale);
-  const auto& names = run->state_names();
-
   // The whole output is made first and written at once: a document is complete or absent.
-  std::ostringstream o;
-  if (json) {
-    RunDocument d;
-    d.case_id = case_id;
-    d.solver = s->id;
-    d.form = complex_form ? "complex" : "real";
-    for (const auto& [k, v] : values) d.parameters.emplace_back(k, v);
-    d.rtol = opt.rtol;
-    d.atol = opt.atol;
-    d.dt = opt.dt;
-    d.state_names = names;
-    d.times = out.numeric.times;
-    d.states = out.numeric.states;
-    if (out.reference) d.reference = out.reference->states;
-    d.errors = err;
-    d.counters = out.counters;
-    o << run_document_json(d);
-  } else if (csv) {
-    o << 't';
-    for (const auto& n : names) o << ',' << n;
-    if (out.reference)
-      for (const auto& n : names) o << ",ref_" << n;
-    o << '\n';
-    for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
-      o << fmt::format("{:.17g}", out.numeric.times[i]);
-      for (double x : out.numeric.states[i]) o << fmt::format(",{:.17g}", x);
-      if (out.reference)
-        for (double x : out.reference->states[i]) o << fmt::format(",{:.17g}", x);
-      o << '\n';
-    }
-  } else {
-    o << fmt::format("case {}, solver {} ({} form)", case_id.c_str(), s->id.c_str(), complex_form ? "complex" : "real");
-    if (s->kind == SolverKind::adaptive) o << fmt::format(", rtol {:.3g}, atol {:.3g}", opt.rtol, opt.atol);
-    if (s->kind == SolverKind::fixed_step) o << fmt::format(", dt {:.6g} s", opt.dt);
-    o << fmt::format("\n{:>12}", "t [s]");
-    for (const auto& n : names) o << fmt::format(" {:>15}", n.c_str());
-    if (out.reference)
-      for (const auto& n : names) o << fmt::format(" {:>15}", ("ref " + n).c_str());
-    if (out.reference) o << fmt::format(" {:>12}", "max |err|");
-    o << '\n';
-    for (std::size_t i = 0; i < out.numeric.times.size(); ++i) {
-      o << fmt::format("{:12.6g}", out.numeric.times[i]);
-      double e = 0;
-      for (std::size_t k = 0; k < names.size(); ++k) {
-        o << fmt::format(" {:15.8e}", out.numeric.states[i][k]);
-        if (out.reference) e = std::max(e, std::abs(out.numeric.states[i][k] - out.reference->states[i][k]));
-      }
-      if (out.reference)
-        for (double x : out.reference->states[i]) o << fmt::format(" {:15.8e}", x);
-      if (out.reference) o << fmt::format(" {:12.3e}", e);
-      o << '\n';
-    }
-    if (err)
-      o << fmt::format(
-          "errors (abs, rel to {:.3e}): final {:.3e} / {:.3e}, linf {:.3e} / {:.3e}, l2 {:.3e} / {:.3e}, scd {:.2f}\n",
-          err->scale, err->final_abs, err->final_rel, err->linf_abs, err->linf_rel, err->l2_abs, err->l2_rel, err->scd);
-    o << fmt::format("work: {} rhs evals, {} jacobians, {} steps accepted, {} rejected, {} matrix exponentials\n",
-                     out.counters.rhs_evals, out.counters.jacobian_evals, out.counters.steps_accepted,
-                     out.counters.steps_rejected, out.counters.matrix_exponentials);
-  }
-  write_stdout(o.str());
+  const Printed p{r, *s, values, run->state_names(), out, err};
+  write_stdout(r.json ? json_text(p) : r.csv ? csv_text(p) : table_text(p));
   return kExitOk;
 }
 
