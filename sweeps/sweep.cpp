@@ -88,6 +88,97 @@ void merge_into(SweepGroup& into, const SweepGroup& from) {
   add_counters(into.work, from.work);
 }
 
+namespace {
+
+// The done blocks of a resumed sweep, the same on every rank.  Rank 0 checks every record and
+// leaves every shard holding what checks before any rank opens one; the done blocks reach the
+// other ranks as a string of 0 and 1.
+Resumed resumed_blocks(const SweepJob& job, long nblocks, const SweepOutput& out, const std::string& identity,
+                       SweepComm& comm, SweepResult& res) {
+  Resumed resumed;
+  std::string done;
+  if (comm.rank() == 0) {
+    resumed = check_and_compact(job, nblocks, out.dir, identity);
+    res.rejected_records = resumed.rejected;
+    res.first_rejected = resumed.first_rejected;
+    for (const bool d : resumed.done) done += d ? '1' : '0';
+  }
+  done = comm.broadcast(done);
+  if (comm.rank() != 0) {
+    resumed.done.assign(static_cast<std::size_t>(nblocks), false);
+    for (std::size_t b = 0; b < done.size() && b < resumed.done.size(); ++b) resumed.done[b] = done[b] == '1';
+    resumed.count = std::count(done.begin(), done.end(), '1');
+  }
+  return resumed;
+}
+
+// Sample i; its failure set where the job threw, or gave an output that is not finite or not
+// one of the sweep's.
+SweepSample checked_sample(const SweepJob& job, long i) {
+  SweepSample s;
+  try {
+    s = job.sample(i);
+  } catch (const std::exception& e) {
+    s = SweepSample{};
+    s.failure = e.what();
+  }
+  s.index = i;
+  s.group = job.group_of(i);
+  for (const auto& [name, v] : s.outputs)
+    if (s.failure.empty() && !std::isfinite(v)) s.failure = fmt::format("output {} is not finite", name);
+  if (s.failure.empty())
+    for (const auto& o : s.outputs)
+      if (std::find(job.outputs.begin(), job.outputs.end(), o.first) == job.outputs.end())
+        s.failure = fmt::format("output {} is not one of the sweep's", o.first);
+  return s;
+}
+
+// A sample into its group's distributions: a failed one counted (the first kept), its outputs
+// dropped.
+void tally(std::map<long, SweepGroup>& groups, const SweepJob& job, SweepSample& s) {
+  SweepGroup& g = groups[s.group];
+  g.group = s.group;
+  if (g.outputs.empty())
+    for (const auto& name : job.outputs) g.outputs.push_back(SweepStat{name, 0, 0, 0, -1, -1, 0, {}});
+  ++g.samples;
+  if (!s.failure.empty()) {
+    if (g.failed++ == 0) {
+      g.first_failed = s.index;
+      g.first_failure = s.failure;
+    }
+    s.outputs.clear();
+  }
+  for (const auto& o : s.outputs)
+    add_value(*std::find_if(g.outputs.begin(), g.outputs.end(), [&](const SweepStat& x) { return x.name == o.first; }),
+              o.second, s.index);
+  add_counters(g.work, s.counters);
+}
+
+// Every rank's groups to rank 0, combined there (exactly: any order gives the same bits), into
+// res.groups on rank 0.
+void combine(const SweepJob& job, std::map<long, SweepGroup>& total, SweepComm& comm, SweepResult& res) {
+  std::string mine_text;
+  {
+    std::vector<SweepGroup> v;
+    for (auto& [id, g] : total) v.push_back(std::move(g));
+    SweepDocument d;
+    d.groups = std::move(v);
+    mine_text = sweep_document_json(d);
+  }
+  const std::vector<std::string> all = comm.gather(mine_text);
+  if (comm.rank() != 0) return;
+  std::map<long, SweepGroup> merged;
+  for (std::size_t r = 0; r < all.size(); ++r)
+    for (const auto& g : parse_sweep_document(all[r], fmt::format("rank {}'s groups", r)).groups)
+      merge_into(merged[g.group], g);
+  for (auto& [id, g] : merged) {
+    if (job.group_inputs) g.inputs = job.group_inputs(id);
+    res.groups.push_back(std::move(g));
+  }
+}
+
+}  // namespace
+
 SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const SweepOutput& out, bool progress) {
   const int rank = comm.rank();
   const long bs = std::max(1L, job.block_size);
@@ -99,23 +190,7 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
   std::unique_ptr<Shard> samples, blocks;
   const std::string identity = digest_of(out.settings);
   if (!out.dir.empty()) rank_lock = std::make_unique<RankLock>(out.dir, rank);
-  if (!out.dir.empty() && out.resume) {
-    // Rank 0 checks every record and leaves every shard holding what checks before any rank
-    // opens one; the done blocks reach the other ranks as a string of 0 and 1.
-    std::string done;
-    if (rank == 0) {
-      resumed = check_and_compact(job, nblocks, out.dir, identity);
-      res.rejected_records = resumed.rejected;
-      res.first_rejected = resumed.first_rejected;
-      for (const bool d : resumed.done) done += d ? '1' : '0';
-    }
-    done = comm.broadcast(done);
-    if (rank != 0) {
-      resumed.done.assign(static_cast<std::size_t>(nblocks), false);
-      for (std::size_t b = 0; b < done.size() && b < resumed.done.size(); ++b) resumed.done[b] = done[b] == '1';
-      resumed.count = std::count(done.begin(), done.end(), '1');
-    }
-  }
+  if (!out.dir.empty() && out.resume) resumed = resumed_blocks(job, nblocks, out, identity, comm, res);
   // Collective, with a barrier: every rank knows the done blocks before any rank writes a record.
   comm.open_tickets();
   if (!out.dir.empty()) {
@@ -138,38 +213,8 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
         std::map<long, SweepGroup> groups;
         std::string lines;
         for (long i = first; i < first + count; ++i) {
-          SweepSample s;
-          try {
-            s = job.sample(i);
-          } catch (const std::exception& e) {
-            s = SweepSample{};
-            s.failure = e.what();
-          }
-          s.index = i;
-          s.group = job.group_of(i);
-          for (const auto& [name, v] : s.outputs)
-            if (s.failure.empty() && !std::isfinite(v)) s.failure = fmt::format("output {} is not finite", name);
-          if (s.failure.empty())
-            for (const auto& o : s.outputs)
-              if (std::find(job.outputs.begin(), job.outputs.end(), o.first) == job.outputs.end())
-                s.failure = fmt::format("output {} is not one of the sweep's", o.first);
-          SweepGroup& g = groups[s.group];
-          g.group = s.group;
-          if (g.outputs.empty())
-            for (const auto& name : job.outputs) g.outputs.push_back(SweepStat{name, 0, 0, 0, -1, -1, 0, {}});
-          ++g.samples;
-          if (!s.failure.empty()) {
-            if (g.failed++ == 0) {
-              g.first_failed = i;
-              g.first_failure = s.failure;
-            }
-            s.outputs.clear();
-          }
-          for (const auto& o : s.outputs)
-            add_value(*std::find_if(g.outputs.begin(), g.outputs.end(),
-                                    [&](const SweepStat& x) { return x.name == o.first; }),
-                      o.second, i);
-          add_counters(g.work, s.counters);
+          SweepSample s = checked_sample(job, i);
+          tally(groups, job, s);
           if (samples) {
             lines += sweep_sample_line(s);
             lines += '\n';
@@ -196,25 +241,7 @@ SweepResult run_sweep(const SweepJob& job, int threads, SweepComm& comm, const S
       },
       progress && rank == 0);
   comm.close_tickets();
-  // Every rank's groups to rank 0, combined there (exactly: any order gives the same bits).
-  std::string mine_text;
-  {
-    std::vector<SweepGroup> v;
-    for (auto& [id, g] : total) v.push_back(std::move(g));
-    SweepDocument d;
-    d.groups = std::move(v);
-    mine_text = sweep_document_json(d);
-  }
-  const std::vector<std::string> all = comm.gather(mine_text);
-  if (rank != 0) return res;
-  std::map<long, SweepGroup> merged;
-  for (std::size_t r = 0; r < all.size(); ++r)
-    for (const auto& g : parse_sweep_document(all[r], fmt::format("rank {}'s groups", r)).groups)
-      merge_into(merged[g.group], g);
-  for (auto& [id, g] : merged) {
-    if (job.group_inputs) g.inputs = job.group_inputs(id);
-    res.groups.push_back(std::move(g));
-  }
+  combine(job, total, comm, res);
   return res;
 }
 
