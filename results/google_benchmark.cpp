@@ -152,6 +152,96 @@ long count(const json& e, const char* key, double lo, double hi, const std::stri
   return static_cast<long>(x);
 }
 
+// The context goes into the page as text: control characters become spaces.
+std::string clean(std::string t) {
+  for (char& c : t)
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  return t;
+}
+
+std::vector<std::pair<std::string, std::string>> context_of(const json& doc) {
+  std::vector<std::pair<std::string, std::string>> context;
+  for (const auto& [k, v] : doc["context"].items())
+    if (v.is_string())
+      context.emplace_back(clean(k), clean(v.get<std::string>()));
+    else if (v.is_number())
+      context.emplace_back(clean(k), number_text(v.get<double>()));
+  return context;
+}
+
+// Per run: Google Benchmark's median and CV aggregates when it computed them, else the median
+// and CV of the individual repetitions (a file written without --benchmark_report_aggregates_only
+// has both; one written without repetitions has a single run).
+struct Runs {
+  BenchRow row;
+  bool have_row = false;
+  std::optional<double> median, cv;
+  std::vector<double> times;
+};
+
+// A run's counters: the rung (parameter), the error it reached and the work of one solve.
+void read_counters(const json& e, BenchRow& p, const std::string& name, const std::string& run) {
+  if (!e.contains("parameter") || !e.contains("rel_error"))
+    throw ResultsError(name + ": " + printable(run) +
+                       " has no counter 'parameter' or 'rel_error' (gyro_benchmarks writes both on every wp/ run)");
+  p.parameter = num(e, "parameter", 0);
+  if (!std::isfinite(p.parameter)) throw ResultsError(name + ": " + printable(run) + " has a non-finite parameter");
+  p.rel_error = num(e, "rel_error", NAN);
+  p.counters.rhs_evals = count(e, "rhs_evals", 0, 1e15, name, run);
+  p.counters.jacobian_evals = count(e, "jacobian_evals", 0, 1e15, name, run);
+  p.counters.steps_accepted = count(e, "steps_accepted", 0, 1e15, name, run);
+  p.counters.steps_rejected = count(e, "steps_rejected", 0, 1e15, name, run);
+  p.counters.matrix_exponentials = count(e, "matrix_exponentials", 0, 1e15, name, run);
+  p.repetitions = e.contains("repetitions") ? count(e, "repetitions", 1, 1e6, name, run) : 1;
+}
+
+// One entry of "benchmarks" into its run: a repetition's time, or the median or CV aggregate.
+void read_entry(const json& e, std::map<std::string, Runs>& by_run, const std::string& name) {
+  BenchRow p;
+  const std::string run = str(e, "run_name", str(e, "name"));
+  if (!split_name(run, p, name)) return;
+  if (e.contains("error_occurred")) return;  // skipped: the solver does not apply
+  const std::string type = str(e, "run_type", "iteration"), agg = str(e, "aggregate_name");
+  const double raw = num(e, "cpu_time", NAN);
+  // The times used (a repetition, or the median) are finite and positive; the other
+  // aggregates (stddev 0, CV NaN with one repetition) are not times.
+  if ((type != "aggregate" || agg == "median") && !(std::isfinite(raw) && raw > 0))
+    throw ResultsError(name + ": " + printable(run) + " has cpu_time " + number_text(raw) +
+                       ", not a positive finite time");
+  Runs& r = by_run[run];
+  if (type == "aggregate") {
+    // The CV aggregate is a ratio, written with the time unit but not scaled by it.
+    if (agg == "cv") r.cv = num(e, "cpu_time", 0);
+    if (agg != "median") return;
+    r.median = to_us(raw, str(e, "time_unit", "ns"), name);
+  } else {
+    r.times.push_back(to_us(raw, str(e, "time_unit", "ns"), name));
+  }
+  read_counters(e, p, name, run);
+  r.row = p;
+  r.have_row = true;
+}
+
+// A run's row: its median time and CV, from the aggregates or from the repetitions.
+BenchRow row_of(const Runs& r) {
+  BenchRow p = r.row;
+  if (r.median) {
+    p.cpu_time_us = *r.median;
+    p.cv = r.cv && std::isfinite(*r.cv) ? *r.cv : 0;
+  } else if (!r.times.empty()) {
+    std::vector<double> t = r.times;
+    std::sort(t.begin(), t.end());
+    const std::size_t n = t.size();
+    p.cpu_time_us = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+    double mean = 0, var = 0;
+    for (double x : t) mean += x / static_cast<double>(n);
+    for (double x : t) var += (x - mean) * (x - mean) / static_cast<double>(n > 1 ? n - 1 : 1);
+    p.cv = mean > 0 ? std::sqrt(var) / mean : 0;
+    p.repetitions = static_cast<long>(n);
+  }
+  return p;
+}
+
 }  // namespace
 
 BenchDocument parse_google_benchmark(std::string_view text, const std::string& name) {
@@ -167,82 +257,13 @@ BenchDocument parse_google_benchmark(std::string_view text, const std::string& n
     throw ResultsError(name + " is not Google Benchmark's JSON (--benchmark_out)");
   BenchDocument b;
   b.source = name;
-  // The context goes into the page as text: control characters become spaces.
-  auto clean = [](std::string t) {
-    for (char& c : t)
-      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
-    return t;
-  };
-  for (const auto& [k, v] : doc["context"].items())
-    if (v.is_string())
-      b.context.emplace_back(clean(k), clean(v.get<std::string>()));
-    else if (v.is_number())
-      b.context.emplace_back(clean(k), number_text(v.get<double>()));
-
-  // Per run: Google Benchmark's median and CV aggregates when it computed them, else the median
-  // and CV of the individual repetitions (a file written without --benchmark_report_aggregates_only
-  // has both; one written without repetitions has a single run).
-  struct Runs {
-    BenchRow row;
-    bool have_row = false;
-    std::optional<double> median, cv;
-    std::vector<double> times;
-  };
+  b.context = context_of(doc);
   std::map<std::string, Runs> by_run;
-  for (const json& e : *benches) {
-    if (!e.is_object()) continue;
-    BenchRow p;
-    const std::string run = str(e, "run_name", str(e, "name"));
-    if (!split_name(run, p, name)) continue;
-    if (e.contains("error_occurred")) continue;  // skipped: the solver does not apply
-    const std::string type = str(e, "run_type", "iteration"), agg = str(e, "aggregate_name");
-    const double raw = num(e, "cpu_time", NAN);
-    // The times used (a repetition, or the median) are finite and positive; the other
-    // aggregates (stddev 0, CV NaN with one repetition) are not times.
-    if ((type != "aggregate" || agg == "median") && !(std::isfinite(raw) && raw > 0))
-      throw ResultsError(name + ": " + printable(run) + " has cpu_time " + number_text(raw) +
-                         ", not a positive finite time");
-    Runs& r = by_run[run];
-    if (type == "aggregate") {
-      // The CV aggregate is a ratio, written with the time unit but not scaled by it.
-      if (agg == "cv") r.cv = num(e, "cpu_time", 0);
-      if (agg != "median") continue;
-      r.median = to_us(raw, str(e, "time_unit", "ns"), name);
-    } else {
-      r.times.push_back(to_us(raw, str(e, "time_unit", "ns"), name));
-    }
-    if (!e.contains("parameter") || !e.contains("rel_error"))
-      throw ResultsError(name + ": " + printable(run) +
-                         " has no counter 'parameter' or 'rel_error' (gyro_benchmarks writes both on every wp/ run)");
-    p.parameter = num(e, "parameter", 0);
-    if (!std::isfinite(p.parameter)) throw ResultsError(name + ": " + printable(run) + " has a non-finite parameter");
-    p.rel_error = num(e, "rel_error", NAN);
-    p.counters.rhs_evals = count(e, "rhs_evals", 0, 1e15, name, run);
-    p.counters.jacobian_evals = count(e, "jacobian_evals", 0, 1e15, name, run);
-    p.counters.steps_accepted = count(e, "steps_accepted", 0, 1e15, name, run);
-    p.counters.steps_rejected = count(e, "steps_rejected", 0, 1e15, name, run);
-    p.counters.matrix_exponentials = count(e, "matrix_exponentials", 0, 1e15, name, run);
-    p.repetitions = e.contains("repetitions") ? count(e, "repetitions", 1, 1e6, name, run) : 1;
-    r.row = p;
-    r.have_row = true;
-  }
-  for (auto& [run, r] : by_run) {
+  for (const json& e : *benches)
+    if (e.is_object()) read_entry(e, by_run, name);
+  for (const auto& [run, r] : by_run) {
     if (!r.have_row) continue;
-    BenchRow p = r.row;
-    if (r.median) {
-      p.cpu_time_us = *r.median;
-      p.cv = r.cv && std::isfinite(*r.cv) ? *r.cv : 0;
-    } else if (!r.times.empty()) {
-      std::vector<double> t = r.times;
-      std::sort(t.begin(), t.end());
-      const std::size_t n = t.size();
-      p.cpu_time_us = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
-      double mean = 0, var = 0;
-      for (double x : t) mean += x / static_cast<double>(n);
-      for (double x : t) var += (x - mean) * (x - mean) / static_cast<double>(n > 1 ? n - 1 : 1);
-      p.cv = mean > 0 ? std::sqrt(var) / mean : 0;
-      p.repetitions = static_cast<long>(n);
-    }
+    BenchRow p = row_of(r);
     if (std::isfinite(p.rel_error) && p.cpu_time_us > 0) b.rows.push_back(std::move(p));
   }
   if (b.rows.empty())
