@@ -48,9 +48,10 @@ std::vector<SweepOutputView> design_sweep_views(const SweepDocument& sweep) {
   return shown;
 }
 
-void add_sweep_section(Report& out, const SweepDocument& sweep, const std::vector<SweepOutputView>& views, int level,
-                       const std::string& csv_name) {
-  Doc& d = out.doc;
+namespace {
+
+// The grid's parameters: one or two, the same in every group.
+std::vector<std::string> grid_parameters(const SweepDocument& sweep) {
   if (!is_file_name_part(sweep.case_id))
     throw ReportInputError("case id '" + sweep.case_id + "' cannot be a file name");
   if (sweep.groups.empty()) throw ReportInputError("the sweep has no groups");
@@ -58,26 +59,18 @@ void add_sweep_section(Report& out, const SweepDocument& sweep, const std::vecto
   if (nin < 1 || nin > 2) throw ReportInputError("a design sweep's grid has 1 or 2 parameters");
   for (const auto& g : sweep.groups)
     if (g.inputs.size() != nin) throw ReportInputError("the sweep's groups have different parameters");
-  const std::string xname = sweep.groups.front().inputs[0].first,
-                    yname = nin == 2 ? sweep.groups.front().inputs[1].first : std::string();
-  d.h(level, "Design sweep: " + sweep.case_id);
-  long samples = 0, failed = 0;
-  for (const auto& g : sweep.groups) {
-    samples += g.samples;
-    failed += g.failed;
-  }
-  d.p(
-      fmt::format("Case `{}` solved by `{}` at {} grid point(s) over {}, {} sample(s) in all ({} per point){}.  Each "
-                  "sample is one manoeuvre; a point's value below is its largest over its samples, with the 99% "
-                  "quantile's bound (a histogram bin of 1/50 decade) beside it.",
-                  sweep.case_id, sweep.solver, sweep.groups.size(), nin == 2 ? xname + " x " + yname : xname, samples,
-                  samples / static_cast<long>(sweep.groups.size()),
-                  failed ? fmt::format(", {} failed (see summary.json)", failed) : std::string()));
-  // ---- the table ---------------------------------------------------------------------------------
+  std::vector<std::string> names;
+  for (const auto& [k, x] : sweep.groups.front().inputs) names.push_back(k);
+  return names;
+}
+
+// Every grid point: its parameters, samples, failures, and each output's largest value and 99%
+// quantile bound.
+Table grid_table(const SweepDocument& sweep, const std::vector<SweepOutputView>& views,
+                 const std::vector<std::string>& params, const std::string& csv_name) {
   Table t;
   t.name = csv_name;
-  t.header = {xname};
-  if (nin == 2) t.header.push_back(yname);
+  t.header = params;
   t.header.push_back("samples");
   t.header.push_back("failed");
   for (const auto& v : views) {
@@ -96,46 +89,71 @@ void add_sweep_section(Report& out, const SweepDocument& sweep, const std::vecto
     }
     t.rows.push_back(std::move(row));
   }
-  // ---- the figures: a heat map of the plane, or a line over one parameter --------------------------
-  const std::vector<double> xs = axis(sweep, 0), ys = nin == 2 ? axis(sweep, 1) : std::vector<double>{0.0};
-  for (const auto& v : views) {
-    Figure f;
-    std::optional<HeatMap> heat;
-    f.name = v.output;
-    f.title = sweep.case_id + ": " + v.label + ", the largest over each point's samples";
-    f.xlabel = xname;
-    if (nin == 2) {
-      HeatMap h;
-      h.x = xs;
-      h.y = ys;
-      h.z.assign(xs.size() * ys.size(), NAN);
-      h.zlabel = v.label;
-      for (const auto& g : sweep.groups) {
-        const auto ix =
-            static_cast<std::size_t>(std::lower_bound(xs.begin(), xs.end(), g.inputs[0].second) - xs.begin());
-        const auto iy =
-            static_cast<std::size_t>(std::lower_bound(ys.begin(), ys.end(), g.inputs[1].second) - ys.begin());
-        if (const SweepStat* s = stat_of(g, v.output)) h.z[iy * xs.size() + ix] = s->max;
-      }
-      f.ylabel = yname;
-      heat = std::move(h);
-    } else {
-      f.ylabel = v.label;
-      Series s{v.label, {}, {}, true};
-      for (const auto& g : sweep.groups)
-        if (const SweepStat* st = stat_of(g, v.output)) {
-          s.x.push_back(g.inputs[0].second);
-          s.y.push_back(st->max);
-        }
-      f.series.push_back(std::move(s));
+  return t;
+}
+
+// One output over the grid: a heat map of the plane, or a line over one parameter.
+void grid_figure(Report& out, const SweepDocument& sweep, const SweepOutputView& v,
+                 const std::vector<std::string>& params) {
+  const bool plane = params.size() == 2;
+  const std::vector<double> xs = axis(sweep, 0), ys = plane ? axis(sweep, 1) : std::vector<double>{0.0};
+  Figure f;
+  std::optional<HeatMap> heat;
+  f.name = v.output;
+  f.title = sweep.case_id + ": " + v.label + ", the largest over each point's samples";
+  f.xlabel = params[0];
+  if (plane) {
+    HeatMap h;
+    h.x = xs;
+    h.y = ys;
+    h.z.assign(xs.size() * ys.size(), NAN);
+    h.zlabel = v.label;
+    for (const auto& g : sweep.groups) {
+      const auto ix = static_cast<std::size_t>(std::lower_bound(xs.begin(), xs.end(), g.inputs[0].second) - xs.begin());
+      const auto iy = static_cast<std::size_t>(std::lower_bound(ys.begin(), ys.end(), g.inputs[1].second) - ys.begin());
+      if (const SweepStat* s = stat_of(g, v.output)) h.z[iy * xs.size() + ix] = s->max;
     }
-    const std::string stem = sweep.case_id + "-" + f.name;
-    check_figure(f, stem);
-    for (const auto& p : out.figures)
-      if (p.stem == stem) throw ReportInputError("figure '" + stem + "' is given twice");
-    out.figures.push_back({stem, f, std::move(heat)});
-    d.image("figures/" + stem + ".png", f.title);
+    f.ylabel = params[1];
+    heat = std::move(h);
+  } else {
+    f.ylabel = v.label;
+    Series s{v.label, {}, {}, true};
+    for (const auto& g : sweep.groups)
+      if (const SweepStat* st = stat_of(g, v.output)) {
+        s.x.push_back(g.inputs[0].second);
+        s.y.push_back(st->max);
+      }
+    f.series.push_back(std::move(s));
   }
+  const std::string stem = sweep.case_id + "-" + f.name;
+  check_figure(f, stem);
+  for (const auto& p : out.figures)
+    if (p.stem == stem) throw ReportInputError("figure '" + stem + "' is given twice");
+  out.figures.push_back({stem, f, std::move(heat)});
+  out.doc.image("figures/" + stem + ".png", f.title);
+}
+
+}  // namespace
+
+void add_sweep_section(Report& out, const SweepDocument& sweep, const std::vector<SweepOutputView>& views, int level,
+                       const std::string& csv_name) {
+  Doc& d = out.doc;
+  const std::vector<std::string> params = grid_parameters(sweep);
+  const std::string grid = params.size() == 2 ? params[0] + " x " + params[1] : params[0];
+  d.h(level, "Design sweep: " + sweep.case_id);
+  long samples = 0, failed = 0;
+  for (const auto& g : sweep.groups) {
+    samples += g.samples;
+    failed += g.failed;
+  }
+  d.p(fmt::format(
+      "Case `{}` solved by `{}` at {} grid point(s) over {}, {} sample(s) in all ({} per point){}.  Each "
+      "sample is one manoeuvre; a point's value below is its largest over its samples, with the 99% "
+      "quantile's bound (a histogram bin of 1/50 decade) beside it.",
+      sweep.case_id, sweep.solver, sweep.groups.size(), grid, samples, samples / static_cast<long>(sweep.groups.size()),
+      failed ? fmt::format(", {} failed (see summary.json)", failed) : std::string()));
+  const Table t = grid_table(sweep, views, params, csv_name);
+  for (const auto& v : views) grid_figure(out, sweep, v, params);
   d.p("Every grid point (also " + csv_name + ".csv):");
   d.table(t);
   out.files.emplace_back(csv_name + ".csv", csv_table(t));
