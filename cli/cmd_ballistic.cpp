@@ -76,10 +76,12 @@ struct BallisticSettings {
   bool json = false, minimize = false;
 };
 
-int ballistic(BallisticSettings set) {
-  double s_nu = set.s_nu, kr_nu2 = set.kr_nu2;
+// The instrument's s/nu and kr/nu^2 from the options (--tau-s-min and --period-min converted,
+// --minimize-b's kr found), each checked: UsageError for what the formulas cannot take.
+void resolve_instrument(BallisticSettings& set) {
+  double &s_nu = set.s_nu, &kr_nu2 = set.kr_nu2;
   const double tau = set.tau, period = set.period, vm = set.vm, sqrt_gR = set.sqrt_gR, g = set.g;
-  const bool json = set.json, minimize = set.minimize;
+  const bool minimize = set.minimize;
   if (!(vm > 0) || !(sqrt_gR > 0) || !(g > 0)) throw UsageError("ballistic: --vm, --sqrt-gR and --g must be > 0");
   const double nu = g / sqrt_gR;
   if (!std::isnan(tau)) {
@@ -111,36 +113,40 @@ int ballistic(BallisticSettings set) {
     throw UsageError(fmt::format("ballistic: the inputs give s = {:g} nu, kr = {:g} nu^2: out of range", s_nu, kr_nu2));
   if (!(kr_nu2 > 0)) throw UsageError("ballistic: kr must be > 0");
   if (s_nu == 0) throw UsageError("ballistic: s = 0 gives D = 1 and an unbounded accumulation (1/(1-D)); give s > 0");
-  const Result r = compute(s_nu, kr_nu2, vm, sqrt_gR, g);
+}
+
+std::string json_text(const Result& r, double vm, double sqrt_gR) {
   const auto& w = r.w;
   const double Wm_arcmin = r.Wm_rad / constants::arcmin;
-  if (json) {
-    // Every number is finite (tg λ, infinite at the aperiodic limit, is null there): a non-finite
-    // one is a bug, refused before anything is printed.
-    nlohmann::ordered_json j = {{"s_nu", r.s_nu}, {"kr_nu2", r.kr_nu2}, {"aperiodic_limit", r.aperiodic},
-                                {"q_nu", w.q},    {"lambda", w.lambda}, {"D", w.D},
-                                {"B", w.B}};
-    j["tg_lambda"] = r.aperiodic ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(std::tan(w.lambda));
-    for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{{"sin_eps", w.sin_eps},
-                                                                                    {"eps", w.eps},
-                                                                                    {"one_over_1_minus_D", r.inv_1mD},
-                                                                                    {"f1", w.f1},
-                                                                                    {"f2", w.f2},
-                                                                                    {"C1", w.C1},
-                                                                                    {"C0", w.C0},
-                                                                                    {"t1_s", r.t1_s}})
-      j[k] = v;
-    j["sigma1_positive"] = r.sigma1_positive;
-    for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{
-             {"Wm_rad", r.Wm_rad}, {"Wm_arcmin", Wm_arcmin}, {"vm", vm}, {"sqrt_gR", sqrt_gR}})
-      j[k] = v;
-    for (const auto& [k, v] : j.items())
-      if (v.is_number_float() && !std::isfinite(v.get<double>())) throw std::logic_error("ballistic: non-finite " + k);
-    std::ostringstream o;
-    o << j.dump(1) << '\n';
-    write_stdout(o.str());
-    return kExitOk;
-  }
+  // Every number is finite (tg λ, infinite at the aperiodic limit, is null there): a non-finite
+  // one is a bug, refused before anything is printed.
+  nlohmann::ordered_json j = {{"s_nu", r.s_nu}, {"kr_nu2", r.kr_nu2}, {"aperiodic_limit", r.aperiodic},
+                              {"q_nu", w.q},    {"lambda", w.lambda}, {"D", w.D},
+                              {"B", w.B}};
+  j["tg_lambda"] = r.aperiodic ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(std::tan(w.lambda));
+  for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{{"sin_eps", w.sin_eps},
+                                                                                  {"eps", w.eps},
+                                                                                  {"one_over_1_minus_D", r.inv_1mD},
+                                                                                  {"f1", w.f1},
+                                                                                  {"f2", w.f2},
+                                                                                  {"C1", w.C1},
+                                                                                  {"C0", w.C0},
+                                                                                  {"t1_s", r.t1_s}})
+    j[k] = v;
+  j["sigma1_positive"] = r.sigma1_positive;
+  for (const auto& [k, v] : std::initializer_list<std::pair<const char*, double>>{
+           {"Wm_rad", r.Wm_rad}, {"Wm_arcmin", Wm_arcmin}, {"vm", vm}, {"sqrt_gR", sqrt_gR}})
+    j[k] = v;
+  for (const auto& [k, v] : j.items())
+    if (v.is_number_float() && !std::isfinite(v.get<double>())) throw std::logic_error("ballistic: non-finite " + k);
+  std::ostringstream o;
+  o << j.dump(1) << '\n';
+  return o.str();
+}
+
+std::string table_text(const Result& r, double vm, double sqrt_gR, double nu, bool minimize) {
+  const auto& w = r.w;
+  const double Wm_arcmin = r.Wm_rad / constants::arcmin;
   std::ostringstream o;
   o << fmt::format("instrument: s = {:.6g} nu (tau_s = {:.6g} min), kr = {:.6g} nu^2 (free period {:.6g} min){}\n",
                    r.s_nu, 2 * std::numbers::pi / (r.s_nu * nu) / 60, r.kr_nu2,
@@ -165,7 +171,14 @@ int ballistic(BallisticSettings set) {
   if (!r.sigma1_positive)
     o << "note: sigma_1 = (pi - eps - lambda)/q < 0 here (kr <= nu^2): (7.38) counts a reversal that cannot "
          "happen, and the manoeuvre (7.28) does not reach it\n";
-  write_stdout(o.str());
+  return o.str();
+}
+
+int ballistic(BallisticSettings set) {
+  resolve_instrument(set);
+  const Result r = compute(set.s_nu, set.kr_nu2, set.vm, set.sqrt_gR, set.g);
+  write_stdout(set.json ? json_text(r, set.vm, set.sqrt_gR)
+                        : table_text(r, set.vm, set.sqrt_gR, set.g / set.sqrt_gR, set.minimize));
   return kExitOk;
 }
 
