@@ -91,6 +91,87 @@ void check_motion(const GyroframeFileSpec& g, double t_end, const std::vector<do
 
 }  // namespace
 
+namespace {
+
+// Rates for the fixed-step ladder: the frame's own oscillation sqrt(ml g ω1 / (2B |cos ε|))
+// with ω1 ~ U + v/a, the motion's swings, and at least the Schuler frequency sqrt(g/a).
+double fastest_rate(const GyroframeFileSpec& g, double eps0) {
+  const double w1 = g.earth.U + (g.speed + g.speed_swing) / g.earth.a;
+  return std::max({std::sqrt(g.earth.g / g.earth.a),
+                   std::sqrt(g.frame.ml * g.earth.g * w1 / (2 * g.frame.B * std::abs(std::cos(eps0)))),
+                   g.speed_swing > 0 ? 2 * std::numbers::pi / g.speed_swing_period : 0.0,
+                   g.course_swing != 0 ? 2 * std::numbers::pi / g.course_swing_period : 0.0});
+}
+
+// The times the reference is computed at by both solvers: every time verify asks for (the
+// output grid, its 10- and 99-interval grids).
+std::vector<double> reference_grid(const std::vector<double>& times) {
+  std::vector<double> grid = times;
+  for (int n : {10, 99}) {
+    const std::vector<double> extra = uniform_times(times.front(), times.back(), n);
+    grid.insert(grid.end(), extra.begin(), extra.end());
+  }
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  return grid;
+}
+
+// The run: (5.1) along the motion, its reference by both solvers on the reference grid (by the
+// first alone elsewhere, from the start), their disagreement the reference's uncertainty.
+std::unique_ptr<CaseRun> gyroframe_run(const GyroframeFileSpec& g, const ShipMotion& m, const State<6>& x0,
+                                       const std::vector<double>& times, double rate) {
+  Problem<6> pr = make_gyroframe_problem(g.earth, g.frame, m, x0, times);
+  const std::vector<double> grid = reference_grid(times);
+  SolverOptions o;
+  o.rtol = kRefRtol;
+  o.atol = kRefRtol * std::max(1.0, std::abs(x0[3]));
+  // Computed when first asked, not when the case is built: a solver that does not apply (expm
+  // on this nonlinear case) is said at once, before the two reference solves' work.
+  struct Table {
+    std::once_flag once;
+    std::map<double, State<6>> at;
+    double uncertainty = 0;
+  };
+  auto table = std::make_shared<Table>();
+  auto ensure = [table, pr, grid, o] {
+    std::call_once(table->once, [&] {
+      Problem<6> at = pr;
+      at.times = grid;
+      const SolveResult<6> a = solve_reference<6>(kRefA, at, o), b = solve_reference<6>(kRefB, at, o);
+      for (const auto* r : {&a, &b})
+        if (r->status != SolveStatus::ok)
+          throw CaseInputError(std::string("the gyroframe's reference (") + reference_solver(r == &a ? kRefA : kRefB) +
+                               ") failed: " + r->message);
+      double scale = 0, diff = 0;
+      for (std::size_t i = 0; i < grid.size(); ++i) {
+        table->at[grid[i]] = a.states[i];
+        for (std::size_t k = 0; k < 6; ++k) {
+          scale = std::max(scale, std::abs(a.states[i][k]));
+          diff = std::max(diff, std::abs(a.states[i][k] - b.states[i][k]));
+        }
+      }
+      table->uncertainty = scale > 0 ? diff / scale : diff;
+    });
+  };
+  auto reference = [table, ensure, pr, o](double t) {
+    ensure();
+    if (auto it = table->at.find(t); it != table->at.end()) return it->second;
+    Problem<6> one = pr;
+    one.times = {t};
+    const SolveResult<6> r = solve_reference<6>(kRefA, one, o);
+    if (r.status != SolveStatus::ok) throw CaseInputError("the gyroframe's reference failed: " + r.message);
+    return r.states.back();
+  };
+  auto run = std::make_unique<ProblemCaseRun<6>>(gyroframe_case::kNames, std::move(pr), std::nullopt, reference, rate);
+  run->set_reference_uncertainty(std::function<double()>([table, ensure] {
+    ensure();
+    return table->uncertainty;
+  }));
+  return run;
+}
+
+}  // namespace
+
 LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
   const GyroframeFileSpec g = *spec.gyroframe;
   const std::vector<double> times = uniform_times(0, spec.t_end, spec.intervals);
@@ -100,72 +181,8 @@ LoadedCase make_gyroframe_file_case(const CaseFileSpec& spec) {
   if (g.frame.moments == Moments::ishlinsky) beta0 = gyroframe_case::ishlinsky_tilt(g.earth, g.lat0, g.frame.R_sphere);
   eps0 = g.eps0 ? *g.eps0 : std::acos(cos_eps(g, g.lat0, m(0)));
   const State<6> x0{g.d_alpha, beta0 + g.d_beta, g.d_gamma, eps0, g.lat0, g.lon0};
-  // Rates for the fixed-step ladder: the frame's own oscillation sqrt(ml g ω1 / (2B |cos ε|))
-  // with ω1 ~ U + v/a, the motion's swings, and at least the Schuler frequency sqrt(g/a).
-  const double w1 = g.earth.U + (g.speed + g.speed_swing) / g.earth.a;
-  const double rate = std::max({std::sqrt(g.earth.g / g.earth.a),
-                                std::sqrt(g.frame.ml * g.earth.g * w1 / (2 * g.frame.B * std::abs(std::cos(eps0)))),
-                                g.speed_swing > 0 ? 2 * std::numbers::pi / g.speed_swing_period : 0.0,
-                                g.course_swing != 0 ? 2 * std::numbers::pi / g.course_swing_period : 0.0});
-  auto build = [g, m, x0, times, rate](const ParamMap&) -> std::unique_ptr<CaseRun> {
-    Problem<6> pr = make_gyroframe_problem(g.earth, g.frame, m, x0, times);
-    // The reference at every time verify asks for (the output grid, its 10- and 99-interval
-    // grids), by both solvers; elsewhere by the first alone, from the start.
-    std::vector<double> grid = times;
-    for (int n : {10, 99}) {
-      const std::vector<double> extra = uniform_times(times.front(), times.back(), n);
-      grid.insert(grid.end(), extra.begin(), extra.end());
-    }
-    std::sort(grid.begin(), grid.end());
-    grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
-    SolverOptions o;
-    o.rtol = kRefRtol;
-    o.atol = kRefRtol * std::max(1.0, std::abs(x0[3]));
-    // Computed when first asked, not when the case is built: a solver that does not apply (expm
-    // on this nonlinear case) is said at once, before the two reference solves' work.
-    struct Table {
-      std::once_flag once;
-      std::map<double, State<6>> at;
-      double uncertainty = 0;
-    };
-    auto table = std::make_shared<Table>();
-    auto ensure = [table, pr, grid, o] {
-      std::call_once(table->once, [&] {
-        Problem<6> at = pr;
-        at.times = grid;
-        const SolveResult<6> a = solve_reference<6>(kRefA, at, o), b = solve_reference<6>(kRefB, at, o);
-        for (const auto* r : {&a, &b})
-          if (r->status != SolveStatus::ok)
-            throw CaseInputError(std::string("the gyroframe's reference (") +
-                                 reference_solver(r == &a ? kRefA : kRefB) + ") failed: " + r->message);
-        double scale = 0, diff = 0;
-        for (std::size_t i = 0; i < grid.size(); ++i) {
-          table->at[grid[i]] = a.states[i];
-          for (std::size_t k = 0; k < 6; ++k) {
-            scale = std::max(scale, std::abs(a.states[i][k]));
-            diff = std::max(diff, std::abs(a.states[i][k] - b.states[i][k]));
-          }
-        }
-        table->uncertainty = scale > 0 ? diff / scale : diff;
-      });
-    };
-    auto reference = [table, ensure, pr, o](double t) {
-      ensure();
-      if (auto it = table->at.find(t); it != table->at.end()) return it->second;
-      Problem<6> one = pr;
-      one.times = {t};
-      const SolveResult<6> r = solve_reference<6>(kRefA, one, o);
-      if (r.status != SolveStatus::ok) throw CaseInputError("the gyroframe's reference failed: " + r.message);
-      return r.states.back();
-    };
-    auto run =
-        std::make_unique<ProblemCaseRun<6>>(gyroframe_case::kNames, std::move(pr), std::nullopt, reference, rate);
-    run->set_reference_uncertainty(std::function<double()>([table, ensure] {
-      ensure();
-      return table->uncertainty;
-    }));
-    return run;
-  };
+  const double rate = fastest_rate(g, eps0);
+  auto build = [g, m, x0, times, rate](const ParamMap&) { return gyroframe_run(g, m, x0, times, rate); };
   LoadedCase out;
   CaseInfo info = spec.info;
   info.reference = gyroframe_reference_text();
