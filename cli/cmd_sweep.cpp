@@ -166,12 +166,8 @@ DesignAxis parse_design_axis(const std::string& text) {
   return a;
 }
 
-int design(const SweepSettings& set) {
-  std::vector<DesignAxis> axes;
-  for (const auto& v : set.vary) axes.push_back(parse_design_axis(v));
-  const DesignSweep ds = make_design_sweep(
-      set.case_file, axes, set.solver.empty() ? reference_solver(ReferenceKind::exact) : set.solver, set.manoeuvres);
-  // The first grid point first, on every rank alike: a solver that does not apply is bad input.
+// The first grid point first, on every rank alike: a solver that does not apply is bad input.
+void check_first_point(const DesignSweep& ds) {
   if (const SweepSample first = design_sample(ds, 0); !first.failure.empty()) {
     const LoadedCase lc = make_file_case(design_sample_spec(ds, 0));
     const auto run = build_case(*lc.c);
@@ -179,11 +175,10 @@ int design(const SweepSettings& set) {
       throw UsageError("sweep case: solver " + ds.solver->id + " is not applicable to " + ds.case_id + ": " +
                        first.failure);
   }
-  report::GnuplotRenderer gnuplot;
-  const std::string gnuplot_version = set.out.empty() ? std::string() : gnuplot.version();
-  if (!set.out.empty() && gnuplot_version.empty())
-    throw FailureError("gnuplot is not installed (Debian: apt-get install gnuplot-nox), for the heat map");
-  SweepPlan plan;
+}
+
+// The engine's plan of a design sweep; its job reads `ds`, which must outlive it.
+void design_plan(const DesignSweep& ds, const SweepSettings& set, SweepPlan& plan) {
   plan.kind = "case";
   plan.case_id = ds.case_id;
   plan.solver = ds.solver->id;
@@ -200,14 +195,17 @@ int design(const SweepSettings& set) {
   // On the file's own manoeuvre a point is one whole solve of a long track: blocks of one.
   job.block_size = ds.random ? block_of(set, job.samples) : (set.block > 0 ? set.block : 1);
   job.outputs = design_outputs();
-  job.group_of = [&](long i) { return i / ds.samples_per_point; };
-  job.group_inputs = [&](long g) { return design_point_inputs(ds, g); };
-  job.sample = [&](long i) { return design_sample(ds, i); };
-  auto doc = execute(plan, set);
-  if (!doc) return kExitOk;
+  job.group_of = [&ds](long i) { return i / ds.samples_per_point; };
+  job.group_inputs = [&ds](long g) { return design_point_inputs(ds, g); };
+  job.sample = [&ds](long i) { return design_sample(ds, i); };
+}
+
+// The summary's figures (points, the largest tilt and |W| / W_m(inf)); the point of the least
+// largest tilt, or none.
+const SweepGroup* summarize(SweepDocument& doc) {
   double worst_tilt = 0, worst_ratio = 0;
   const SweepGroup* best = nullptr;
-  for (const auto& g : doc->groups) {
+  for (const auto& g : doc.groups) {
     for (const auto& st : g.outputs) {
       if (st.count == 0) continue;
       if (st.name == "max_tilt_arcmin") {
@@ -217,20 +215,24 @@ int design(const SweepSettings& set) {
       if (st.name == "max_W_over_W_m_inf") worst_ratio = std::max(worst_ratio, st.max);
     }
   }
-  doc->summary = {{"points", static_cast<double>(doc->groups.size())}, {"largest_tilt_arcmin", worst_tilt}};
-  if (worst_ratio > 0) doc->summary.emplace_back("largest_W_over_W_m_inf", worst_ratio);
-  if (best) doc->summary.emplace_back("least_largest_tilt_arcmin", stat(*best, "max_tilt_arcmin").max);
-  store(*doc, set);
-  std::printf("sweep case: %s with %s over %zu grid points, %s\n", ds.case_id.c_str(), ds.solver->id.c_str(),
-              doc->groups.size(),
-              ds.random
-                  ? fmt::format("{} drawn manoeuvres each (the largest over them below)", ds.samples_per_point).c_str()
-                  : "the file's manoeuvre");
+  doc.summary = {{"points", static_cast<double>(doc.groups.size())}, {"largest_tilt_arcmin", worst_tilt}};
+  if (worst_ratio > 0) doc.summary.emplace_back("largest_W_over_W_m_inf", worst_ratio);
+  if (best) doc.summary.emplace_back("least_largest_tilt_arcmin", stat(*best, "max_tilt_arcmin").max);
+  return best;
+}
+
+// At most 24 of the points on stdout, and the best one.
+void print_points(const DesignSweep& ds, const std::vector<DesignAxis>& axes, const SweepDocument& doc,
+                  const SweepGroup* best) {
+  std::printf(
+      "sweep case: %s with %s over %zu grid points, %s\n", ds.case_id.c_str(), ds.solver->id.c_str(), doc.groups.size(),
+      ds.random ? fmt::format("{} drawn manoeuvres each (the largest over them below)", ds.samples_per_point).c_str()
+                : "the file's manoeuvre");
   std::printf("%-18s %-18s %14s %12s %12s\n", axes[0].key.c_str(), axes.size() == 2 ? axes[1].key.c_str() : "",
               "max tilt [']", "max |W| [']", "W_m(inf) [']");
-  const std::size_t step = std::max<std::size_t>(1, doc->groups.size() / 24);
-  for (std::size_t k = 0; k < doc->groups.size(); k += step) {
-    const SweepGroup& g = doc->groups[k];
+  const std::size_t step = std::max<std::size_t>(1, doc.groups.size() / 24);
+  for (std::size_t k = 0; k < doc.groups.size(); k += step) {
+    const SweepGroup& g = doc.groups[k];
     auto val = [&](const char* name) {
       for (const auto& st : g.outputs)
         if (st.name == name && st.count > 0) return fmt::format("{:.4g}", st.max);
@@ -245,6 +247,25 @@ int design(const SweepSettings& set) {
     for (const auto& [k, x] : best->inputs) at += fmt::format("{}{} = {:.6g}", at.empty() ? "" : ", ", k, x);
     std::printf("least largest tilt: %.4g arcmin at %s\n", stat(*best, "max_tilt_arcmin").max, at.c_str());
   }
+}
+
+int design(const SweepSettings& set) {
+  std::vector<DesignAxis> axes;
+  for (const auto& v : set.vary) axes.push_back(parse_design_axis(v));
+  const DesignSweep ds = make_design_sweep(
+      set.case_file, axes, set.solver.empty() ? reference_solver(ReferenceKind::exact) : set.solver, set.manoeuvres);
+  check_first_point(ds);
+  report::GnuplotRenderer gnuplot;
+  const std::string gnuplot_version = set.out.empty() ? std::string() : gnuplot.version();
+  if (!set.out.empty() && gnuplot_version.empty())
+    throw FailureError("gnuplot is not installed (Debian: apt-get install gnuplot-nox), for the heat map");
+  SweepPlan plan;
+  design_plan(ds, set, plan);
+  auto doc = execute(plan, set);
+  if (!doc) return kExitOk;
+  const SweepGroup* best = summarize(*doc);
+  store(*doc, set);
+  print_points(ds, axes, *doc, best);
   if (!set.out.empty()) {
     const report::Report rep = report::build_sweep_report(*doc, report::design_sweep_views(*doc), gnuplot_version);
     ReportTarget target((std::filesystem::path(set.out) / "report").string(), "sweep case");
