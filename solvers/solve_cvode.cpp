@@ -123,6 +123,67 @@ void check(int flag, const char* call, const UserData<N>& u) {
   throw SolveFailure(msg);
 }
 
+// CVODE's counters for the current piece (CVodeReInit zeroes them).
+template <int N>
+void piece_steps(const Sundials& s, const UserData<N>& u, long& accepted, long& rejected) {
+  long netf = 0, ncfn = 0;
+  check(CVodeGetNumSteps(s.mem, &accepted), "CVodeGetNumSteps", u);
+  check(CVodeGetNumErrTestFails(s.mem, &netf), "CVodeGetNumErrTestFails", u);
+  check(CVodeGetNumNonlinSolvConvFails(s.mem, &ncfn), "CVodeGetNumNonlinSolvConvFails", u);
+  rejected = netf + ncfn;
+}
+
+// The first piece: CVODE set up at a with its tolerances and its nonlinear solver (fixed point
+// for Adams, Newton with a dense linear solver for BDF, the model's Jacobian where it has one).
+template <int N>
+void init_cvode(Sundials& s, UserData<N>& u, const PieceFunctions<N>& f, const SolverOptions& opt, int lmm, double a) {
+  check(CVodeInit(s.mem, rhs_fn<N>, a, s.y), "CVodeInit", u);
+  check(CVodeSetUserData(s.mem, &u), "CVodeSetUserData", u);
+  check(CVodeSStolerances(s.mem, opt.rtol, opt.atol), "CVodeSStolerances", u);
+  // Warnings that t + h == t are CVODE's business; they would go to stderr.
+  check(CVodeSetMaxHnilWarns(s.mem, -1), "CVodeSetMaxHnilWarns", u);
+  if (lmm == CV_ADAMS) {
+    s.NLS = SUNNonlinSol_FixedPoint(s.y, 0, s.ctx);
+    if (!s.NLS) throw SolveFailure("SUNNonlinSol_FixedPoint failed");
+    check(CVodeSetNonlinearSolver(s.mem, s.NLS), "CVodeSetNonlinearSolver", u);
+  } else {
+    s.A = SUNDenseMatrix(N, N, s.ctx);
+    s.LS = s.A ? SUNLinSol_Dense(s.y, s.A, s.ctx) : nullptr;
+    if (!s.LS) throw SolveFailure("SUNLinSol_Dense failed");
+    check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver", u);
+    if (f.jacobian) check(CVodeSetJacFn(s.mem, jac_fn<N>), "CVodeSetJacFn", u);
+  }
+}
+
+// One piece [a, b] step by step, the outputs in it from CVODE's interpolant; `used` steps of the
+// budget spent before it.  One step per call, so that a failure the model reported (CVODE may
+// treat a failed f as a convergence failure and retry with smaller steps) ends the solve at once.
+template <int N>
+void march_piece(Sundials& s, UserData<N>& u, const SolverOptions& opt, double a, double b, const double* ot,
+                 std::size_t n_out, State<N>* ox, long used, long& accepted, long& rejected) {
+  if (opt.dt_initial > 0) check(CVodeSetInitStep(s.mem, opt.dt_initial), "CVodeSetInitStep", u);
+  check(CVodeSetStopTime(s.mem, b), "CVodeSetStopTime", u);
+  // The budget is checked after every step below; CVODE's own per-call limit (mxstep) is
+  // lifted, as it would count per CV_ONE_STEP call.
+  check(CVodeSetMaxNumSteps(s.mem, -1), "CVodeSetMaxNumSteps", u);
+  sunrealtype t = a;
+  std::size_t k = 0;
+  int flag = CV_SUCCESS;
+  while (flag != CV_TSTOP_RETURN) {
+    flag = CVode(s.mem, b, s.y, &t, CV_ONE_STEP);
+    check(flag, "CVode", u);
+    piece_steps<N>(s, u, accepted, rejected);
+    if (used + accepted + rejected > opt.max_steps)
+      throw SolveFailure("step limit reached (" + std::to_string(opt.max_steps) + " steps): tolerance too demanding");
+    for (; k < n_out && ot[k] <= t; ++k) {
+      check(CVodeGetDky(s.mem, ot[k], 0, s.out), "CVodeGetDky", u);
+      const sunrealtype* ov = N_VGetArrayPointer(s.out);
+      for (int i = 0; i < N; ++i) ox[k][i] = ov[i];
+    }
+  }
+  if (t != b) throw SolveFailure("CVODE did not stop at the piece end");
+}
+
 template <int N>
 SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lmm) {
   // CVODE's error weights are 1 / (rtol |y_i| + atol): atol = 0 divides by 0 wherever a state is 0.
@@ -145,15 +206,6 @@ SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lm
 
   bool initialised = false;
   long used = 0;  // accepted + rejected steps over the pieces done
-  // CVODE's counters for the current piece (CVodeReInit zeroes them).
-  auto piece_steps = [&](long& accepted, long& rejected) {
-    long netf = 0, ncfn = 0;
-    check(CVodeGetNumSteps(s.mem, &accepted), "CVodeGetNumSteps", u);
-    check(CVodeGetNumErrTestFails(s.mem, &netf), "CVodeGetNumErrTestFails", u);
-    check(CVodeGetNumNonlinSolvConvFails(s.mem, &ncfn), "CVodeGetNumNonlinSolvConvFails", u);
-    rejected = netf + ncfn;
-  };
-
   walk_timeline<N>(
       p, res.states,
       [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
@@ -162,51 +214,13 @@ SolveResult<N> solve_cvode(const Problem<N>& p, const SolverOptions& opt, int lm
         sunrealtype* yv = N_VGetArrayPointer(s.y);
         for (int i = 0; i < N; ++i) yv[i] = x[i];
         if (!initialised) {
-          check(CVodeInit(s.mem, rhs_fn<N>, a, s.y), "CVodeInit", u);
-          check(CVodeSetUserData(s.mem, &u), "CVodeSetUserData", u);
-          check(CVodeSStolerances(s.mem, opt.rtol, opt.atol), "CVodeSStolerances", u);
-          // Warnings that t + h == t are CVODE's business; they would go to stderr.
-          check(CVodeSetMaxHnilWarns(s.mem, -1), "CVodeSetMaxHnilWarns", u);
-          if (lmm == CV_ADAMS) {
-            s.NLS = SUNNonlinSol_FixedPoint(s.y, 0, s.ctx);
-            if (!s.NLS) throw SolveFailure("SUNNonlinSol_FixedPoint failed");
-            check(CVodeSetNonlinearSolver(s.mem, s.NLS), "CVodeSetNonlinearSolver", u);
-          } else {
-            s.A = SUNDenseMatrix(N, N, s.ctx);
-            s.LS = s.A ? SUNLinSol_Dense(s.y, s.A, s.ctx) : nullptr;
-            if (!s.LS) throw SolveFailure("SUNLinSol_Dense failed");
-            check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver", u);
-            if (f.jacobian) check(CVodeSetJacFn(s.mem, jac_fn<N>), "CVodeSetJacFn", u);
-          }
+          init_cvode<N>(s, u, f, opt, lmm, a);
           initialised = true;
         } else {
           check(CVodeReInit(s.mem, a, s.y), "CVodeReInit", u);  // resets CVODE's counters too
         }
-        if (opt.dt_initial > 0) check(CVodeSetInitStep(s.mem, opt.dt_initial), "CVodeSetInitStep", u);
-        check(CVodeSetStopTime(s.mem, b), "CVodeSetStopTime", u);
-        // The budget is checked after every step below; CVODE's own per-call limit (mxstep) is
-        // lifted, as it would count per CV_ONE_STEP call.
-        check(CVodeSetMaxNumSteps(s.mem, -1), "CVodeSetMaxNumSteps", u);
-        // One step per call, so that a failure the model reported (CVODE may treat a failed f as
-        // a convergence failure and retry with smaller steps) ends the solve at once.
-        sunrealtype t = a;
-        std::size_t k = 0;
-        int flag = CV_SUCCESS;
         long accepted = 0, rejected = 0;
-        while (flag != CV_TSTOP_RETURN) {
-          flag = CVode(s.mem, b, s.y, &t, CV_ONE_STEP);
-          check(flag, "CVode", u);
-          piece_steps(accepted, rejected);
-          if (used + accepted + rejected > opt.max_steps)
-            throw SolveFailure("step limit reached (" + std::to_string(opt.max_steps) +
-                               " steps): tolerance too demanding");
-          for (; k < n_out && ot[k] <= t; ++k) {
-            check(CVodeGetDky(s.mem, ot[k], 0, s.out), "CVodeGetDky", u);
-            const sunrealtype* ov = N_VGetArrayPointer(s.out);
-            for (int i = 0; i < N; ++i) ox[k][i] = ov[i];
-          }
-        }
-        if (t != b) throw SolveFailure("CVODE did not stop at the piece end");
+        march_piece<N>(s, u, opt, a, b, ot, n_out, ox, used, accepted, rejected);
         for (int i = 0; i < N; ++i) x[i] = yv[i];
         res.counters.steps_accepted += accepted;
         res.counters.steps_rejected += rejected;
