@@ -25,15 +25,6 @@ std::string f2(double x) { return fmt::format("{:.2f}", std::abs(x) < 5e-3 ? 0.0
 std::string sci(double x) { return fmt::format("{:.2e}", x); }
 std::string opt(const std::optional<double>& x) { return x ? fmt::format("{:.6g}", *x) : std::string(); }
 
-// A claim's expected and observed numbers as the tables print them: the orders of a ladder claim,
-// else the printed and the computed value.
-std::optional<double> claim_expected(const ClaimRecord& c) {
-  return c.expected_order ? c.expected_order : c.expected_value;
-}
-std::optional<double> claim_observed(const ClaimRecord& c) {
-  return c.observed_order ? c.observed_order : c.computed_value;
-}
-
 // The "observed" column of a solver check: an order or a slope (an accuracy row's measure is
 // its error, in its own columns).
 std::optional<double> row_observed(const VerifyRow& r) {

@@ -13,10 +13,9 @@ using namespace gyro;
 
 namespace {
 
-// What a claim measured: the observed order of a ladder claim, the computed value of the others
-// (and the expected order or the printed value beside it).
-std::optional<double> observed(const ClaimRecord& c) { return c.ladder.empty() ? c.computed_value : c.observed_order; }
-std::optional<double> expected(const ClaimRecord& c) { return c.ladder.empty() ? c.expected_value : c.expected_order; }
+// What a claim measured, and what it expected (results/records.hpp).
+std::optional<double> observed(const ClaimRecord& c) { return claim_observed(c); }
+std::optional<double> expected(const ClaimRecord& c) { return claim_expected(c); }
 
 std::map<std::string, ClaimRecord> claims_of(const char* id) {
   const Case* c = find_case(id);

@@ -176,6 +176,14 @@ struct ClaimRecord {
 
 // The verdict of a measured claim that holds or not.
 inline Verdict claim_verdict(bool holds) { return holds ? Verdict::pass : Verdict::finding; }
+// A claim's expected and observed numbers: the orders of a ladder claim, else the printed and the
+// computed value.
+inline std::optional<double> claim_expected(const ClaimRecord& c) {
+  return c.expected_order ? c.expected_order : c.expected_value;
+}
+inline std::optional<double> claim_observed(const ClaimRecord& c) {
+  return c.observed_order ? c.observed_order : c.computed_value;
+}
 // Whether a claim holds (a statement listed unmeasured is no finding either).
 inline bool claim_holds(const ClaimRecord& c) { return c.verdict != Verdict::finding; }
 
