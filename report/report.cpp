@@ -154,10 +154,11 @@ void add_csv(Report& out, const std::vector<CaseSection>& sections) {
            "observed", "expected", "detail"},
           {}};
   Table l{"ladders", "", {"case", "solver", "check", "parameter", "rel_error", "rhs_evals"}, {}};
-  Table c{"claims",
-          "",
-          {"case", "claim", "verdict", "status", "source", "expected", "observed", "statement", "truth", "detail"},
-          {}};
+  Table c{
+      "claims",
+      "",
+      {"case", "claim", "verdict", "status", "rule", "source", "expected", "observed", "statement", "truth", "detail"},
+      {}};
   Table au{"paper_audit",
            "",
            {"paper", "source", "case", "claim", "statement", "printed", "computed", "rel_diff", "status", "detail"},
@@ -185,8 +186,8 @@ void add_csv(Report& out, const std::vector<CaseSection>& sections) {
     const std::string& id = s.info->id;
     for (const ClaimRecord* cl : s.claims) {
       c.rows.push_back({id, cl->claim, std::string(verdict_name(cl->verdict)),
-                        std::string(claim_status_name(cl->status)), cl->source, opt(claim_expected(*cl)),
-                        opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
+                        std::string(claim_status_name(cl->status)), std::string(claim_rule_id(cl->rule)), cl->source,
+                        opt(claim_expected(*cl)), opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
       for (const auto& p : cl->ladder)
         l.rows.push_back({id, cl->claim, "claim", e6(p.parameter), e6(p.rel_error), "0"});
       if (!cl->source.empty())
@@ -299,10 +300,13 @@ void case_sections(Doc& d, const std::vector<CaseSection>& sections) {
       "rtol "
       "steps) at rtol 1e-10 (the sum of the local errors over the accepted steps), error falling with rtol over "
       "1e-4..1e-12 (slope >= 0.5), dense output at 100 points within the same bound; fixed-step observed order "
-      "= declared +- 0.15. Claims: a ladder claim judges one quantity on its own scale (its largest value over the "
-      "statement's interval) and holds when the observed order (three finest rungs) is within 0.2 of the expected "
-      "one and the error at the finest rung x is at most min(0.1, 4 pi^2 x^p) of that scale; a printed number holds "
-      "within its printed rounding; a claim that does not hold is a finding.");
+      "= declared +- 0.15. Claims, each by its rule (column 'rule'): a ladder claim judges one quantity on its own "
+      "scale (its largest value over the statement's interval) and holds when the observed order (three finest "
+      "rungs) is within 0.2 of the expected one and the error at the finest rung x is at most min(0.1, (2 pi N)^2 "
+      "x^p) of that scale, N the periods of the interval; a derived limit also has its leading coefficient "
+      "measured against the derived one; a printed number holds within its printed precision (to its last digit; "
+      "'about' and 'almost' to one significant digit); a worked example is evaluated at the point the paper names; "
+      "a claim that does not hold is a finding.");
   for (const auto& s : sections) {
     const CaseRecord& info = *s.info;
     d.h(3, info.id + " — " + info.title);
@@ -333,11 +337,11 @@ void case_sections(Doc& d, const std::vector<CaseSection>& sections) {
     for (const ClaimRecord* c : s.claims) {
       const auto e = claim_expected(*c), o = claim_observed(*c);
       claim_rows.push_back({c->claim, std::string(verdict_name(c->verdict)), std::string(claim_status_name(c->status)),
-                            e ? fmt::format("{:.4g}", *e) : "", o ? fmt::format("{:.4g}", *o) : "", c->statement,
-                            c->detail});
+                            std::string(claim_rule_id(c->rule)), e ? fmt::format("{:.4g}", *e) : "",
+                            o ? fmt::format("{:.4g}", *o) : "", c->statement, c->detail});
     }
     if (!claim_rows.empty())
-      d.table({"claim", "verdict", "status", "expected", "observed", "statement", "measured"}, claim_rows);
+      d.table({"claim", "verdict", "status", "rule", "expected", "observed", "statement", "measured"}, claim_rows);
     for (const auto& t : info.tables) {
       d.p(t.title + " (also " + info.id + "-" + t.name + ".csv)");
       d.table(t);

@@ -170,11 +170,13 @@ void to_json(json& j, const ClaimRecord& c) {
   put(o, "computed_value", c.computed_value);
   put(o, "bound", c.bound);
   put(o, "status", std::string(claim_status_name(c.status)));
+  put(o, "rule", std::string(claim_rule_id(c.rule)));
   put(o, "detail", c.detail);
   if (!c.ladder.empty()) {
     o["ladder_parameter"] = c.ladder_parameter;
     o["ladder"] = c.ladder;
     put(o, "quantity", c.quantity);
+    put(o, "interval", c.interval);
     put(o, "scale", c.scale);
     put(o, "order_tolerance", c.order_tolerance);
   }
@@ -206,10 +208,14 @@ void from_json(const json& j, ClaimRecord& c) {
   std::string status;
   get(j, "status", status);
   c.status = parse_claim_status(status);
+  std::string rule;
+  get(j, "rule", rule);
+  c.rule = parse_claim_rule(rule);
   get(j, "detail", c.detail);
   get(j, "ladder_parameter", c.ladder_parameter);
   if (j.contains("ladder")) require_array(j, "ladder", c.ladder);
   get(j, "quantity", c.quantity);
+  get(j, "interval", c.interval);
   get(j, "scale", c.scale);
   get(j, "order_tolerance", c.order_tolerance);
   if (j.contains("solver_failures")) {

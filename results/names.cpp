@@ -57,6 +57,38 @@ ClaimStatus parse_claim_status(std::string_view name) {
   throw ResultsError("unknown claim status '" + std::string(name) + "'");
 }
 
+std::string_view claim_rule_id(ClaimRule r) {
+  switch (r) {
+    case ClaimRule::none:
+      return "";
+    case ClaimRule::ladder:
+      return "ladder";
+    case ClaimRule::printed_number:
+      return "printed-number";
+    case ClaimRule::derived_limit:
+      return "derived-limit";
+    case ClaimRule::worked_example:
+      return "worked-example";
+    case ClaimRule::residual:
+      return "residual";
+    case ClaimRule::erratum:
+      return "erratum";
+    case ClaimRule::unmeasured:
+      return "unmeasured";
+    case ClaimRule::observation:
+      return "observation";
+  }
+  return "";
+}
+
+ClaimRule parse_claim_rule(std::string_view id) {
+  for (ClaimRule r : {ClaimRule::none, ClaimRule::ladder, ClaimRule::printed_number, ClaimRule::derived_limit,
+                      ClaimRule::worked_example, ClaimRule::residual, ClaimRule::erratum, ClaimRule::unmeasured,
+                      ClaimRule::observation})
+    if (claim_rule_id(r) == id) return r;
+  throw ResultsError("unknown claim rule '" + std::string(id) + "'");
+}
+
 Verdict parse_verdict(std::string_view id) {
   for (Verdict v : {Verdict::pass, Verdict::fail, Verdict::not_applicable, Verdict::finding})
     if (verdict_id(v) == id) return v;

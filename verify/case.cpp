@@ -106,6 +106,7 @@ ClaimRecord not_measured_claim(const UnmeasuredStatement& u) {
   c.printed = u.statement;
   c.computed = "not measured";
   c.status = ClaimStatus::not_measured;
+  c.rule = ClaimRule::unmeasured;
   c.verdict = Verdict::not_applicable;
   c.detail = u.reason;
   return c;

@@ -45,15 +45,12 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
        .source = src("§1"),
        .statement = "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
        .truth = "the exact angle between gravity and attraction, 0-90 deg"},
-      {.printed = 6.0,
+      {.printed = "6",
        .computed = best / constants::arcmin,
-       .tolerance = 0.5,
+       .reading = Reading::almost,
        .unit = "'",
        .detail = fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg",
                              best / constants::arcmin, at / deg, deflection_16(E, 45 * deg) / constants::arcmin)});
-  c.verdict = claim_verdict(best / constants::arcmin < 6.0 &&
-                            best / constants::arcmin > 5.5);  // "almost 6'": below 6', above 5.5'
-  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
   out.push_back(c);
   // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
   // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
@@ -62,6 +59,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
                               .statement = "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order",
                               .truth = "the exact angle"},
                              {.quantity = "nu",
+                              .interval = "latitude 45 deg",
                               .parameter = "U^2 R1/g",
                               .expected_order = 1.0,
                               .rungs = halving(R1(E, 45 * deg) * E.U * E.U / E.g),
@@ -82,6 +80,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
        .statement = "§1: at rest an accelerometer in the pseudo-horizontal plane reads (1/2) R1 U^2 sin 2 phi",
        .truth = "g sin nu, nu the exact angle between gravity and attraction"},
       {.quantity = "the reading",
+       .interval = "latitude 45 deg",
        .parameter = "U^2 R1/g",
        .expected_order = 1.0,
        .rungs = halving(R1(E, 45 * deg) * E.U * E.U / E.g),
@@ -142,14 +141,12 @@ std::vector<ClaimRecord> force_claims(const ParamMap& v) {
                                 .source = src("§4"),
                                 .statement = "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
                                 .truth = "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg"},
-                               {.printed = 2.0,
-                                .computed = 0.5 * (lo + hi),
-                                .tolerance = 0.5,
+                               {.printed = "2",
+                                .computed = std::abs(lo - 2) > std::abs(hi - 2) ? lo : hi,  // the worse end
+                                .reading = Reading::about,
                                 .unit = "",
                                 .detail = fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
                                           fmt::format(" at v_N = {:.3g} m/s", v.at("vN"))});
-  c.verdict = claim_verdict(lo >= 1.5 && hi < 2.5);  // "≈ 2": one significant figure
-  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
   return {c};
 }
 

@@ -120,6 +120,7 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
   }
   ClaimRecord c;
   c.claim = "true-vertical";
+  c.rule = ClaimRule::residual;
   c.source = "Merkin (1963) (5.3)";
   c.statement =
       "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
@@ -139,6 +140,7 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
   {
     ClaimRecord d;
     d.claim = "realisable";
+    d.rule = ClaimRule::observation;
     d.statement = "(5.3) with M'_x = 0 can be met for any motion (2B cos eps = ml w*_y/omega)";
     d.truth = "ml w*_y/(2B omega) sampled along " + std::to_string(runs.size()) + " motions";
     d.expected_value = static_cast<double>(runs.size());
@@ -159,6 +161,7 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
     const double env_small = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-5);
     ClaimRecord s;
     s.claim = "perturbed-envelope";
+    s.rule = ClaimRule::observation;
     s.statement = "a start 1e-4 rad off the equilibrium stays bounded (the equilibrium of (5.1) with (5.3) is stable)";
     s.truth = "(5.1) by dopri5 and fehlberg78 at rtol 1e-10 over T, starts 1e-4 and 1e-5 rad off in alpha, beta, gamma";
     s.expected_value = 1e-4;

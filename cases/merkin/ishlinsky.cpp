@@ -35,6 +35,7 @@ std::vector<ClaimRecord> ishlinsky_claims(const ParamMap& v) {
   }
   ClaimRecord c;
   c.claim = "pseudo-horizon";
+  c.rule = ClaimRule::residual;
   c.source = "Merkin (1963) §5, (5.4)";
   c.statement =
       "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by about nu of "
@@ -102,6 +103,7 @@ std::vector<ClaimRecord> ishlinsky_claims(const ParamMap& v) {
       const double nu = deflection_exact(E, phi);
       ClaimRecord mv;
       mv.claim = "pseudo-horizon-moving";
+      mv.rule = ClaimRule::observation;
       mv.statement = "on a ship moving east the frame with (5.4) still shows about the pseudo-horizon";
       mv.truth = "(5.1) with (5.4) by dopri5 over T from the stationary tilt, mean tilt against nu";
       mv.expected_value = nu;

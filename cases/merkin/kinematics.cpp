@@ -99,18 +99,16 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
   }
   {
     const Ellipsoid W = wgs84();
-    out.push_back(
-        number_claim({.claim = "wgs84-meridian-50",
-                      .source = "WGS84 test value (open INS library)",
-                      .statement = "meridian radius R2 at 50 deg = 6372955.9257 m",
-                      .truth = "(2.3) with WGS84"},
-                     {.printed = 6372955.9257, .computed = R2(W, 50 * deg), .tolerance = 5e-5, .unit = " m"}));
-    out.push_back(
-        number_claim({.claim = "wgs84-prime-vertical-50",
-                      .source = "WGS84 test value (open INS library)",
-                      .statement = "prime-vertical radius R1 at 50 deg = 6390702.0442 m",
-                      .truth = "(2.3) with WGS84"},
-                     {.printed = 6390702.0442, .computed = R1(W, 50 * deg), .tolerance = 5e-5, .unit = " m"}));
+    out.push_back(number_claim({.claim = "wgs84-meridian-50",
+                                .source = "WGS84 test value (open INS library)",
+                                .statement = "meridian radius R2 at 50 deg = 6372955.9257 m",
+                                .truth = "(2.3) with WGS84"},
+                               {.printed = "6372955.9257", .computed = R2(W, 50 * deg), .unit = " m"}));
+    out.push_back(number_claim({.claim = "wgs84-prime-vertical-50",
+                                .source = "WGS84 test value (open INS library)",
+                                .statement = "prime-vertical radius R1 at 50 deg = 6390702.0442 m",
+                                .truth = "(2.3) with WGS84"},
+                               {.printed = "6390702.0442", .computed = R1(W, 50 * deg), .unit = " m"}));
   }
   return out;
 }
@@ -165,6 +163,7 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
                         " in mu = e^2 cos^2 phi",
            .truth = "the exact expression on the ellipsoid"},
           {.quantity = q.name,
+           .interval = fmt::format("latitude {:.0f} deg", lat),
            .parameter = "mu",
            .expected_order = expected,
            .rungs = halving(mu_of(E0, m.phi)),
@@ -232,9 +231,8 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
                       .source = src("§3"),
                       .statement = "0 <= mu <= 0.00675 (mu = 0 at the pole)",
                       .truth = "e^2 = 2 alpha to first order in the flattening alpha = 1/296.3 (the paper's premise)"},
-                     {.printed = 0.00675,
+                     {.printed = "0.00675",
                       .computed = first,
-                      .tolerance = 0.000005,
                       .unit = "",
                       .detail = fmt::format(
                           "to first order in the flattening (the paper's premise) e^2 = 2 alpha = {:.7f}, the printed "

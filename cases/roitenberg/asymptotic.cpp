@@ -51,6 +51,7 @@ ClaimRecord rolling_order(const ParamMap& v, int component, bool with_s) {
                                     (with_s ? " (k, r, s scaled together)" : " (s = 0)"),
                        .truth = "(4.3) with the corrected coefficient (exact forced response of (4.1))"},
                       {.quantity = component == 0 ? "alpha" : "delta",
+                       .interval = "one rolling period",
                        .parameter = "k/m",
                        .expected_order = with_s ? 1.0 : 2.0,
                        .rungs = halving(k / m),
@@ -81,9 +82,8 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
        .source = ex,
        .statement = "pendulum amplitude alpha = 25\" by (4.4)",
        .truth = "(4.4) at the printed parameters (m = 0.63 1/s)"},
-      {.printed = 25.0,
+      {.printed = "25",
        .computed = alpha_44,
-       .tolerance = 0.5,
        .unit = "\"",
        .detail = fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (truncated, not rounded)",
                              alpha_44, alpha_43 / constants::arcsec)}));
@@ -91,35 +91,33 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
                               .source = ex,
                               .statement = "gyro amplitude delta = 13.4' by (4.4)",
                               .truth = "(4.4) at the printed parameters (m = 0.63 1/s)"},
-                             {.printed = 13.4,
+                             {.printed = "13.4",
                               .computed = delta_44,
-                              .tolerance = 0.05,
                               .unit = "'",
                               .detail = fmt::format("(4.4) gives {:.3f}', exact (4.3) {:.3f}'; printed 13.4'", delta_44,
                                                     delta_43 / constants::arcmin)}));
-  // "≈ 30" is one significant figure: within 5 of 30.
-  out.push_back(number_claim({.claim = "ellipse-ratio",
-                              .source = "Roitenberg (1943) §4",
-                              .statement = "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
-                              .truth = "ratio of the delta and alpha amplitudes of (4.3)"},
-                             {.printed = 30.0, .computed = delta_43 / alpha_43, .tolerance = 5.0, .unit = ""}));
+  // "m/r ~ 30": read 'about', one significant digit.
+  out.push_back(
+      number_claim({.claim = "ellipse-ratio",
+                    .source = "Roitenberg (1943) §4",
+                    .statement = "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
+                    .truth = "ratio of the delta and alpha amplitudes of (4.3)"},
+                   {.printed = "30", .computed = delta_43 / alpha_43, .reading = Reading::about, .unit = ""}));
   // The example's inputs: sqrt(kr) = 2 pi/T = 0.02 for T = 300 s, m = 2 pi/T1 = 0.63 for
   // T1 = 10 s, and theta/g = 0.123 rad for a wave slope of 7 degrees (tan 7°).
-  out.push_back(
-      number_claim({.claim = "example-sqrt-kr",
-                    .source = ex,
-                    .statement = "sqrt(kr) = 2 pi/T = 0.02 1/s for T = 300 s",
-                    .truth = "2 pi / 300"},
-                   {.printed = 0.02, .computed = 2 * std::numbers::pi / 300, .tolerance = 0.005, .unit = " 1/s"}));
+  out.push_back(number_claim({.claim = "example-sqrt-kr",
+                              .source = ex,
+                              .statement = "sqrt(kr) = 2 pi/T = 0.02 1/s for T = 300 s",
+                              .truth = "2 pi / 300"},
+                             {.printed = "0.02", .computed = 2 * std::numbers::pi / 300, .unit = " 1/s"}));
   out.push_back(number_claim(
       {.claim = "example-m", .source = ex, .statement = "m = 2 pi/T1 = 0.63 1/s for T1 = 10 s", .truth = "2 pi / 10"},
-      {.printed = 0.63, .computed = 2 * std::numbers::pi / 10, .tolerance = 0.005, .unit = " 1/s"}));
-  out.push_back(
-      number_claim({.claim = "example-wave-slope",
-                    .source = ex,
-                    .statement = "theta/g = 0.123 rad corresponds to a wave slope of 7 degrees",
-                    .truth = "tan 7 deg"},
-                   {.printed = 0.123, .computed = std::tan(7 * constants::deg), .tolerance = 0.0005, .unit = ""}));
+      {.printed = "0.63", .computed = 2 * std::numbers::pi / 10, .unit = " 1/s"}));
+  out.push_back(number_claim({.claim = "example-wave-slope",
+                              .source = ex,
+                              .statement = "theta/g = 0.123 rad corresponds to a wave slope of 7 degrees",
+                              .truth = "tan 7 deg"},
+                             {.printed = "0.123", .computed = std::tan(7 * constants::deg), .unit = ""}));
   return out;
 }
 

@@ -93,6 +93,7 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
         const double Wm = worst_case_deviation(s.bp, s.vm), Wlim = simulated_worst(s, 60);
         ClaimRecord c;
         c.claim = "sigma1-negative";
+        c.rule = ClaimRule::residual;
         c.source = src("(7.28), (7.38)");
         c.statement = "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)";
         c.truth =
@@ -130,6 +131,7 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
     }
     ClaimRecord c;
     c.claim = "worst-case-limit";
+    c.rule = ClaimRule::residual;
     c.source = src("(7.29)-(7.38)");
     c.statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)";
     c.truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs";
@@ -190,6 +192,7 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
     const TableAudit a = audit_table1(1.73);
     ClaimRecord c;
     c.claim = "table1";
+    c.rule = ClaimRule::printed_number;
     c.source = src("Table 1");
     c.statement =
         "Table 1 (s = 1.73 nu): q/nu, lambda, tg lambda, sin eps, eps, D, 1/(1-D), f2, f1, B, C1, C0 against kr/nu^2";
@@ -224,72 +227,93 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
     auto B_of = [&](double x) { return table1_row(x, sn)[10]; };
     const double xmin = brent_min(B_of, 1.0, 4.0);
     const double nu = paper_nu(constants::roitenberg_g);
+    // Rule (b): "B is least at kr = 2 nu^2" names the minimiser to its printed digit.
     out.push_back(number_claim(
         {.claim = "B-minimum",
          .source = src("§7 example"),
          .statement = "at s = 1.73 nu, B is least at kr = 2 nu^2",
          .truth = "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]"},
-        {.printed = 2.0,
+        {.printed = "2",
          .computed = xmin,
-         .tolerance = 0.05,
          .unit = " nu^2",
-         .detail = fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = 1.12 in Table 1)",
-                               xmin, B_of(xmin))}));
-    out.push_back(number_claim({.claim = "sqrt-kr-star",
-                                .source = src("§7 example"),
-                                .statement = "(sqrt(kr))* = 1.41 nu",
-                                .truth = "sqrt of the minimising kr/nu^2"},
-                               {.printed = 1.41, .computed = std::sqrt(xmin), .tolerance = 0.005, .unit = " nu"}));
-    const double Tstar = 2 * std::numbers::pi / (std::sqrt(xmin) * nu) / 60;
-    out.push_back(number_claim({.claim = "T-star",
-                                .source = src("§7 example"),
-                                .statement = "T* = 2 pi/(sqrt(kr))* = 60 min",
-                                .truth = "with nu = g/sqrt(gR)"},
-                               {.printed = 60, .computed = Tstar, .tolerance = 0.5, .unit = " min"}));
-    const double Wm = 2 * B_of(xmin) * 15.0 / constants::roitenberg_sqrt_gR;  // (7.37), v_m = 15 m/s
-    out.push_back(number_claim({.claim = "Wm-example-rad",
-                                .source = src("§7 example"),
-                                .statement = "W_m(inf) = 4.25e-3 rad at v_m = 15 m/s",
-                                .truth = "(7.37) at the minimising kr, sqrt(gR) = 7904.46 m/s"},
-                               {.printed = 4.25e-3, .computed = Wm, .tolerance = 0.005e-3, .unit = " rad"}));
-    out.push_back(number_claim({.claim = "Wm-example-arcmin",
-                                .source = src("§7 example"),
-                                .statement = "W_m(inf) = 14.5' at v_m = 15 m/s",
-                                .truth = "(7.37) at the minimising kr"},
-                               {.printed = 14.5,
-                                .computed = Wm / constants::arcmin,
-                                .tolerance = 0.05,
-                                .unit = "'",
-                                .detail = fmt::format("{:.3f}' ({:.4e} rad); the printed 4.25e-3 rad is itself 14.61'",
-                                                      Wm / constants::arcmin, Wm)}));
-    out.push_back(number_claim(
-        {.claim = "vs-one-gyro",
+         .detail = fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = {:.4f} there, 1.12 in "
+                               "Table 1)",
+                               xmin, B_of(xmin), B_of(2.0))}));
+    // Rule (d): the example's chain is evaluated at the point the paper names, kr = 2 nu^2, and
+    // beside it at the minimiser the harness finds.
+    const std::string named = "kr = 2 nu^2", found = fmt::format("minimiser kr = {:.4f} nu^2", xmin);
+    auto Tstar_at = [&](double x) { return 2 * std::numbers::pi / (std::sqrt(x) * nu) / 60; };
+    auto Wm_at = [&](double x) { return 2 * B_of(x) * 15.0 / constants::roitenberg_sqrt_gR; };  // (7.37), v_m = 15 m/s
+    out.push_back(example_claim({.claim = "sqrt-kr-star",
+                                 .source = src("§7 example"),
+                                 .statement = "(sqrt(kr))* = 1.41 nu",
+                                 .truth = "sqrt of kr/nu^2"},
+                                {.number = {.printed = "1.41", .computed = std::sqrt(2.0), .unit = " nu"},
+                                 .named_point = named,
+                                 .found_point = found,
+                                 .at_found = std::sqrt(xmin)}));
+    out.push_back(example_claim({.claim = "T-star",
+                                 .source = src("§7 example"),
+                                 .statement = "T* = 2 pi/(sqrt(kr))* = 60 min",
+                                 .truth = "with nu = g/sqrt(gR)"},
+                                {.number = {.printed = "60", .computed = Tstar_at(2.0), .unit = " min"},
+                                 .named_point = named,
+                                 .found_point = found,
+                                 .at_found = Tstar_at(xmin)}));
+    const double Wm = Wm_at(2.0), Wm_table = 2 * 1.12 * 15.0 / constants::roitenberg_sqrt_gR;
+    out.push_back(example_claim(
+        {.claim = "Wm-example-rad",
          .source = src("§7 example"),
-         .statement = "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller",
-         .truth = "25' / W_m(inf)"},
-        {.printed = 2.0,
-         .computed = 25.0 / (Wm / constants::arcmin),
-         .tolerance = 0.5,
-         .unit = "x",
-         .detail = fmt::format("ratio {:.3f}: 'almost 2' holds loosely", 25.0 / (Wm / constants::arcmin))}));
+         .statement = "W_m(inf) = 4.25e-3 rad at v_m = 15 m/s",
+         .truth = "(7.37) with B of (7.38), sqrt(gR) = 7904.46 m/s"},
+        {.number = {.printed = "4.25e-3",
+                    .computed = Wm,
+                    .unit = " rad",
+                    .detail = fmt::format("computed {:.5e} rad; with Table 1's B = 1.12, (7.37) gives {:.5e} rad", Wm,
+                                          Wm_table)},
+         .named_point = named,
+         .found_point = found,
+         .at_found = Wm_at(xmin)}));
+    out.push_back(
+        example_claim({.claim = "Wm-example-arcmin",
+                       .source = src("§7 example"),
+                       .statement = "W_m(inf) = 14.5' at v_m = 15 m/s",
+                       .truth = "(7.37) with B of (7.38)"},
+                      {.number = {.printed = "14.5",
+                                  .computed = Wm / constants::arcmin,
+                                  .unit = "'",
+                                  .detail = fmt::format("computed {:.3f}'; the printed 4.25e-3 rad is itself {:.2f}'",
+                                                        Wm / constants::arcmin, 4.25e-3 / constants::arcmin)},
+                       .named_point = named,
+                       .found_point = found,
+                       .at_found = Wm_at(xmin) / constants::arcmin}));
+    out.push_back(example_claim({.claim = "vs-one-gyro",
+                                 .source = src("§7 example"),
+                                 .statement = "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller",
+                                 .truth = "25' / W_m(inf)"},
+                                {.number = {.printed = "2",
+                                            .computed = 25.0 / (Wm / constants::arcmin),
+                                            .reading = Reading::almost,
+                                            .unit = "x"},
+                                 .named_point = named,
+                                 .found_point = found,
+                                 .at_found = 25.0 / (Wm_at(xmin) / constants::arcmin)}));
     const double taus = 2 * std::numbers::pi / (1.73 * nu);
     out.push_back(number_claim(
         {.claim = "damping-time",
          .source = src("§7 example"),
          .statement = "tau_s = 2 pi/s = 48 min 44 s gives s = 1.73 nu",
          .truth = "2 pi/(48 min 44 s)/nu"},
-        {.printed = 1.73,
+        {.printed = "1.73",
          .computed = 2 * std::numbers::pi / 2924.0 / nu,
-         .tolerance = 0.005,
          .unit = " nu",
          .detail = fmt::format("s = {:.4f} nu; conversely 2 pi/(1.73 nu) = {:.1f} s (48 min 44 s = 2924 s)",
                                2 * std::numbers::pi / 2924.0 / nu, taus)}));
-    out.push_back(number_claim(
-        {.claim = "inv-sqrt-gR",
-         .source = src("(7.38)"),
-         .statement = "1/sqrt(gR) = 1.27e-4 s/m",
-         .truth = "1/7904.46"},
-        {.printed = 1.27e-4, .computed = 1 / constants::roitenberg_sqrt_gR, .tolerance = 0.005e-4, .unit = " s/m"}));
+    out.push_back(number_claim({.claim = "inv-sqrt-gR",
+                                .source = src("(7.38)"),
+                                .statement = "1/sqrt(gR) = 1.27e-4 s/m",
+                                .truth = "1/7904.46"},
+                               {.printed = "1.27e-4", .computed = 1 / constants::roitenberg_sqrt_gR, .unit = " s/m"}));
     // §8: C1 > C0 for kr > 1.25 nu^2 (Fig. 10).  §8 works for kr > ν² (λ + ε in the second
     // quadrant); at kr = ν² exactly π − ε − λ = 0, f2 = 1 and C1 = C0.  Scan (ν², 3ν²] for the
     // last kr where C1 <= C0: the threshold above which C1 > C0.
@@ -304,9 +328,8 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
          .source = src("§8, Fig. 10"),
          .statement = "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
          .truth = "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]"},
-        {.printed = 1.25,
+        {.printed = "1.25",
          .computed = threshold,
-         .tolerance = 0.05,
          .unit = " nu^2",
          .detail = fmt::format("C1 > C0 on all of (nu^2, 3 nu^2]; at kr = nu^2, C1 = C0 (f2 = 1); e.g. kr = 1.15 nu^2: "
                                "C1 = {:.4f} > C0 = {:.4f} (Table 1 prints 1.52 > 1.48 there too)",

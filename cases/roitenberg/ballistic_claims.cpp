@@ -117,6 +117,7 @@ ClaimRecord bound_claim(const Setup& s, unsigned seed) {
   }
   ClaimRecord c;
   c.claim = "bound";
+  c.rule = ClaimRule::residual;
   c.source = src("(7.27)-(7.38)");
   c.statement = "no admissible manoeuvre (|v_E + i v_N| <= v_m) exceeds W_m(inf)";
   c.truth = "max_t |W| by (7.19) over 60 random bang-bang, 20 smooth random and 4 optimised 8-switch manoeuvres";

@@ -162,6 +162,7 @@ inline ClaimRecord erratum_claim(ClaimText text, Erratum e) {
   // form satisfies it to the difference formula's accuracy.
   const bool misprint = e.residual_printed > 1e-3 && e.residual_fixed < 1e-8;
   c.verdict = claim_verdict(!misprint);
+  c.rule = ClaimRule::erratum;
   c.status = misprint ? ClaimStatus::erratum : ClaimStatus::confirmed;
   c.detail = fmt::format("residual of (2.12): as printed {:.2e}, corrected {:.2e}; corrected: ", e.residual_printed,
                          e.residual_fixed) +

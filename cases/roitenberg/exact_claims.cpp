@@ -150,6 +150,7 @@ std::vector<ClaimRecord> claims_acceleration(const ParamMap& v) {
     const auto b0 = acceleration_from_rest(p.s, p.k, p.r, j, p.g, 0.0);
     ClaimRecord c;
     c.claim = "initial-condition";
+    c.rule = ClaimRule::erratum;
     c.source = src("(5.4)");
     c.statement = "(5.4): the initial condition of (5.5) is alpha = gamma = 0";
     c.truth = "(5.5) at t = 0";
@@ -203,6 +204,7 @@ std::vector<ClaimRecord> claims_circulation(const ParamMap& v) {
   {
     ClaimRecord c;
     c.claim = "hurwitz";
+    c.rule = ClaimRule::residual;
     c.source = src("(5.17)-(5.18)");
     c.statement = "(5.18): the Hurwitz condition is kr(4 omega^2 + s^2) > 0, true for any parameters";
     c.truth =

@@ -101,6 +101,7 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
                                      (slow ? ", started on the slow manifold" : ", started with the (2.12) velocities"),
                         .truth = truth_text},
                        {.quantity = names[part],
+                        .interval = "the case's output grid",
                         .parameter = "mu sqrt(kr)",
                         .expected_order = 1.0,
                         .rungs = eps,
@@ -116,6 +117,7 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
     const Problem<8> pr = make_full_problem(s.p, inertia(mu0), s.man, s.x0, times, Start::slow_manifold);
     ClaimRecord c;
     c.claim = "stiff-work";
+    c.rule = ClaimRule::observation;
     c.statement =
         "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes "
         "fewer steps than the explicit solvers (CVODE BDF, when built, is listed beside them)";

@@ -151,6 +151,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
   {
     ClaimRecord c;
     c.claim = "detuned-control";
+    c.rule = ClaimRule::observation;
     c.statement = "control: detuned by 20% (kr = 1.2 g/R) the same manoeuvres move the pendulum";
     c.truth = "expm, the same 20 manoeuvres and starts";
     c.computed_value = detuned.max_pendulum;
@@ -194,6 +195,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
     }
     ClaimRecord c;
     c.claim = "pendulum-on-vertical-smooth";
+    c.rule = ClaimRule::residual;
     c.statement = "(6.13) along smooth manoeuvres (speed and turn rate sums of sinusoids), every adaptive solver";
     c.truth = "the adaptive solvers at rtol 1e-10, atol 1e-10 x the gyro scale, 5 seeded manoeuvres";
     c.expected_value = 0.0;
@@ -218,6 +220,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
     const double acc_printed = printed_ms * U / g, acc_knots = knots_ms * U / g;
     ClaimRecord c;
     c.claim = "footnote-30-knots";
+    c.rule = ClaimRule::erratum;
     c.statement = "§6 footnote: v_N = 30 knots = 45 m/s gives 1e-4 g, a plumb deflection of 0.3'";
     c.truth = "v_N U sin(phi)/g at sin(phi) = 1, U = 7.3e-5 1/s";
     c.expected_value = 1e-4;
@@ -242,7 +245,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
                                 .source = "Roitenberg (1943) §6",
                                 .statement = "the Schuler period is T = 84.4 min",
                                 .truth = "2 pi sqrt(R/g), sqrt(gR) = 7904.46 m/s, g = 9.81 m/s^2"},
-                               {.printed = 84.4, .computed = T, .tolerance = 0.05, .unit = " min"}));
+                               {.printed = "84.4", .computed = T, .unit = " min"}));
   }
   return out;
 }

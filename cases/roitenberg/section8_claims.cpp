@@ -107,6 +107,7 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
     }
     ClaimRecord c;
     c.claim = "8.1-exponent";
+    c.rule = ClaimRule::erratum;
     c.source = src("(8.1)");
     c.statement = "(8.1): W(t) = -A exp(s t/2) cos(qt + eps) times the velocity change";
     c.truth = "the impulse response of (7.16) (the kernel of (7.19)) over two free periods";
@@ -217,21 +218,21 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
   // "exp(pi) = 23.14" (the damping time's definition, §7 example).
   out.push_back(
       number_claim({.claim = "e-pi", .source = src("§7"), .statement = "exp(pi) = 23.14", .truth = "std::exp(pi)"},
-                   {.printed = 23.14, .computed = std::exp(std::numbers::pi), .tolerance = 0.005, .unit = ""}));
+                   {.printed = "23.14", .computed = std::exp(std::numbers::pi), .unit = ""}));
   // Bulgakov's one-gyro pendulum: s = 0.866 nu and tau_s = pi/s = 48 min 44 s.  With 1/nu =
   // sqrt(R/g) = sqrt(gR)/g: pi/(0.866 nu); the printed s has 3 digits, so tau_s is known to
   // 0.0005/0.866 of itself (1.7 s), plus the printed second.
   {
     const double tau = std::numbers::pi / (0.866 * bp.nu), printed = 48 * 60 + 44;
-    const double tol = tau * 0.0005 / 0.866 + 0.5;
+    const double spread = tau * printed_precision("0.866", Reading::as_printed) / 0.866;
     out.push_back(
         number_claim({.claim = "bulgakov-tau",
                       .source = src("§7"),
                       .statement = "Bulgakov's s = 0.866 nu gives tau_s = pi/s = 48 min 44 s",
                       .truth = "pi/(0.866 nu), 1/nu = sqrt(gR)/g"},
-                     {.printed = printed,
+                     {.printed = fmt::format("{:.0f}", printed),
                       .computed = tau,
-                      .tolerance = tol,
+                      .propagated = spread,
                       .unit = " s",
                       .detail = fmt::format("pi/(0.866 nu) = {:.1f} s = 48 min {:.1f} s; the printed s's rounding "
                                             "(+-0.0005) moves it by +-{:.1f} s",

@@ -60,6 +60,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
        .statement = "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)",
        .truth = truth},
       {.quantity = "gamma",
+       .interval = "the manoeuvre and the free motion after it",
        .parameter = "q t1",
        .expected_order = p.s > 0 ? 1.0 : 2.0,
        .rungs = qt,
@@ -77,20 +78,29 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
        .source = "Roitenberg (1943) (5.8)",
        .statement = "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)",
        .truth = truth},
-      {.quantity = "beta", .parameter = "q t1", .expected_order = 1.0, .rungs = qt, .rung = [&](double x) {
+      {.quantity = "beta",
+       .interval = "the manoeuvre and the free motion after it",
+       .parameter = "q t1",
+       .expected_order = 1.0,
+       .rungs = qt,
+       .rung = [&](double x) {
          const double tt = x / q;
          return LadderRung{std::abs(short_acceleration_end(p.s, k, dv, g)[0] - short_acc_exact(p, dv, tt, tt)[BETA]),
                            beta_scale};
        }}));
-  out.push_back(ladder_claim(
-      {.claim = "end-beta-s0",
-       .source = "Roitenberg (1943) (5.9)",
-       .statement = "(5.9): beta = 0 at the end of a short acceleration (s = 0)",
-       .truth = truth},
-      {.quantity = "beta", .parameter = "q t1", .expected_order = 1.0, .rungs = qt0, .rung = [&](double x) {
-         const double tt = x / q0;
-         return LadderRung{std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]), beta_scale};
-       }}));
+  out.push_back(ladder_claim({.claim = "end-beta-s0",
+                              .source = "Roitenberg (1943) (5.9)",
+                              .statement = "(5.9): beta = 0 at the end of a short acceleration (s = 0)",
+                              .truth = truth},
+                             {.quantity = "beta",
+                              .interval = "the manoeuvre and the free motion after it",
+                              .parameter = "q t1",
+                              .expected_order = 1.0,
+                              .rungs = qt0,
+                              .rung = [&](double x) {
+                                const double tt = x / q0;
+                                return LadderRung{std::abs(short_acc_exact(p0, dv, tt, tt)[BETA]), beta_scale};
+                              }}));
   // s = 0: the free oscillation after t1 has β amplitude sqrt(β1² + (r/k)γ1²) =
   // (Δv/(g t1))·2 sin(q t1/2) = (sqrt(kr)Δv/g)(1 − (qt1)²/24 + ...): order 2.
   out.push_back(ladder_claim({.claim = "beta-max-s0",
@@ -98,6 +108,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
                               .statement = "(5.13): beta_max = sqrt(kr) dv/g after a short acceleration (s = 0)",
                               .truth = truth},
                              {.quantity = "beta_max",
+                              .interval = "the free motion after the manoeuvre",
                               .parameter = "q t1",
                               .expected_order = 2.0,
                               .rungs = qt0,
@@ -120,6 +131,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
                       (b ? "beta" : "gamma"),
          .truth = truth},
         {.quantity = b ? "beta" : "gamma",
+         .interval = "the manoeuvre and one free period after it",
          .parameter = "q t1",
          .expected_order = 1.0,
          .rungs = qt0,
@@ -138,17 +150,6 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
 }
 
 // ---- fast circulation ----------------------------------------------------------------------
-
-// The largest error over [0, T] and the largest size: a quantity's error on its own scale.
-LadderRung max_over(const std::function<std::array<double, 2>(double)>& err_and_size, double T) {
-  double e = 0, m = 0;
-  for (int i = 0; i <= 2048; ++i) {
-    const auto es = err_and_size(T * i / 2048);
-    e = std::max(e, es[0]);
-    m = std::max(m, es[1]);
-  }
-  return {e, m};
-}
 
 // (5.20)–(5.34) are for s = 0, with U and v/R dropped (§5).
 VerticalParams fast_circ_params(const ParamMap& v) {
@@ -191,20 +192,25 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
                "(5.23): the " + who + " in a fast circulation, over " + std::to_string(circ) + " circulation(s)",
            .truth = truth},
           {.quantity = part == 0 ? "w" : "theta",
+           .interval = circ == 1 ? "one circulation" : std::to_string(circ) + " circulations",
            .parameter = "sqrt(kr)/omega",
            .expected_order = part == 0 ? 1.0 : 2.0,
            .rungs = eps,
-           .rung = [&, part, circ](double e) {
-             const double w = omega_of(e);
-             return max_over(
-                 [&](double t) -> std::array<double, 2> {
-                   const State4 x = exact(w, t);
-                   const auto a = fast_circulation(k, r, vs, w, g, t);
-                   const int i = 2 * part;
-                   return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
-                 },
-                 2 * std::numbers::pi * circ / std::abs(w));
-           }}));
+           .rung =
+               [&, part, circ](double e) {
+                 const double w = omega_of(e);
+                 return max_over(
+                     [&](double t) -> std::array<double, 2> {
+                       const State4 x = exact(w, t);
+                       const auto a = fast_circulation(k, r, vs, w, g, t);
+                       const int i = 2 * part;
+                       return {std::hypot(a[i] - x[i], a[i + 1] - x[i + 1]), std::hypot(x[i], x[i + 1])};
+                     },
+                     2 * std::numbers::pi * circ / std::abs(w));
+               },
+           // The error is a phase drift (the free frequency sqrt(kr) beside omega) that
+           // accumulates over the circulations: rule (a)'s bound grows with their number.
+           .periods = static_cast<double>(circ)}));
     }
   // (5.28): the moduli of (5.23) with kr − ω² ≈ −ω² (a further O(ε²)): orders as (5.23).
   for (int part : {0, 1}) {
@@ -215,6 +221,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
                                              "| = 2|...| |sin(omega t/2)| in a fast circulation",
                                 .truth = truth},
                                {.quantity = part == 0 ? "|w|" : "|theta|",
+                                .interval = "one circulation",
                                 .parameter = "sqrt(kr)/omega",
                                 .expected_order = part == 0 ? 1.0 : 2.0,
                                 .rungs = eps,
@@ -230,57 +237,79 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
                                       2 * std::numbers::pi / std::abs(w));
                                 }}));
   }
-  // The two parts' scales for the statements that a part is 0 (whose own value is the error):
-  //  the gyros: |θ| reaches 2kv/g at the reversal ((5.32): γ = −2kv/g), their own largest value
-  //    over a circulation;
-  //  the pendulum: the swing the same reversal gives it once the circulation stops, 2 sqrt(kr) v/g
-  //    ((5.34)) — the pendulum's own largest deviation in the manoeuvre the statement is about,
-  //    not the gyros' (the two differ by sqrt(r/k)).
+  // A statement that a part is 0 (whose own value is the error) is judged on that part's scale
+  // over the manoeuvre and the free motion it leaves (s = 0: the pairs (alpha, delta) and
+  // (beta, gamma) swing with amplitudes sqrt(alpha^2 + (r/k) delta^2), sqrt(beta^2 + (r/k) gamma^2),
+  // so the pendulum's after-swing is at most sqrt(|w|^2 + (r/k)|theta|^2) from the end state):
+  //  the gyros: |theta| reaches 2kv/g at the reversal ((5.32): gamma = -2kv/g), their own largest
+  //    value over a circulation;
+  //  the pendulum after a reversal: the swing 2 sqrt(kr) v/g it is left with ((5.34)), its own
+  //    largest deviation over the half circulation and the motion after it (not the gyros': the
+  //    two differ by sqrt(r/k));
+  //  the pendulum after a full circulation: its own largest |w| over the circulation, or the
+  //    after-swing if larger — computed, since the motion after is not (5.34)'s.
   const double gyro_scale = 2 * k * std::abs(vs) / g, pendulum_scale = 2 * n * std::abs(vs) / g;
-  // (5.29): |w| ≈ 0 for a very fast circulation: the exact max |w| over a circulation is
-  // ≈ 2πε·sqrt(kr)v/g, π ε of the pendulum's scale: order 1.
-  out.push_back(ladder_claim(
-      {.claim = "pendulum-vanishes",
-       .source = "Roitenberg (1943) (5.29)",
-       .statement = "(5.29): |w| = 0 for a very fast circulation",
-       .truth = truth},
-      {.quantity = "|w|", .parameter = "sqrt(kr)/omega", .expected_order = 1.0, .rungs = eps, .rung = [&](double e) {
-         const double w = omega_of(e);
-         return LadderRung{max_over(
-                               [&](double t) -> std::array<double, 2> {
-                                 const State4 x = exact(w, t);
-                                 return {std::hypot(x[ALPHA], x[BETA]), 0.0};
-                               },
-                               2 * std::numbers::pi / std::abs(w))
-                               .error,
-                           pendulum_scale};
-       }}));
+  auto after_swing = [&](const State4& x) {
+    return std::sqrt(x[ALPHA] * x[ALPHA] + x[BETA] * x[BETA] + (r / k) * (x[GAMMA] * x[GAMMA] + x[DELTA] * x[DELTA]));
+  };
+  // (5.29): |w| = 0 for a very fast circulation, on the swing a reversal at the same speed
+  // leaves the pendulum (5.34): the exact max |w| over a circulation is about 2 pi eps sqrt(kr)v/g,
+  // pi eps of that scale: order 1.
+  out.push_back(
+      ladder_claim({.claim = "pendulum-vanishes",
+                    .source = "Roitenberg (1943) (5.29)",
+                    .statement = "(5.29): |w| = 0 for a very fast circulation",
+                    .truth = truth},
+                   {.quantity = "|w|",
+                    .interval = "one circulation, on the pendulum's swing after a reversal at the same speed (5.34)",
+                    .parameter = "sqrt(kr)/omega",
+                    .expected_order = 1.0,
+                    .rungs = eps,
+                    .rung = [&](double e) {
+                      const double w = omega_of(e);
+                      return LadderRung{max_over(
+                                            [&](double t) -> std::array<double, 2> {
+                                              const State4 x = exact(w, t);
+                                              return {std::hypot(x[ALPHA], x[BETA]), 0.0};
+                                            },
+                                            2 * std::numbers::pi / std::abs(w))
+                                            .error,
+                                        pendulum_scale};
+                    }}));
+  // (5.28)'s largest pendulum deviation in a circulation, 2 eps sqrt(kr) v/g at omega t = 180 deg,
+  // against the exact largest |w| over the circulation: the quantity is that maximum, its scale
+  // its exact value.  Expected order 1, as (5.23) from which it comes.
   {
-    // The size of the pendulum's excursion in one circulation, exact against (5.28)'s maximum
-    // 2 ε sqrt(kr) v/g, at the finest rung.
-    const double e = eps.back(), w = omega_of(e);
-    double exact_max = 0;
-    for (int i = 0; i <= 4096; ++i) {
-      const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w) * i / 4096);
-      exact_max = std::max(exact_max, std::hypot(x[ALPHA], x[BETA]));
-    }
-    const double printed_max = fast_circulation_moduli(k, r, vs, w, g, std::numbers::pi / std::abs(w))[0];
-    ClaimRecord c;
-    c.claim = "pendulum-max-ratio";
-    c.statement = "(5.28): the pendulum's largest deviation in a fast circulation is 2 (sqrt(kr)/omega) sqrt(kr) v/g";
-    c.truth = truth;
-    c.expected_value = 1.0;
-    c.computed_value = exact_max / printed_max;
-    c.verdict = claim_verdict(std::abs(*c.computed_value - 1.0) <= 0.1);
-    std::string buf;
-    buf = fmt::format("exact max |w| / printed = {:.3f} at sqrt(kr)/omega = {:.3g} (pi = 3.142)", *c.computed_value, e);
-    c.detail = buf;
-    c.source = "Roitenberg (1943) (5.28)";
-    c.printed = "max |w| = 2 (sqrt(kr)/omega) sqrt(kr) v/g";
-    buf = fmt::format("{:.3f} times that", *c.computed_value);
-    c.computed = buf;
-    c.rel_diff = *c.computed_value - 1;
-    c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    auto exact_max = [&](double w) {
+      return max_over(
+                 [&](double t) -> std::array<double, 2> {
+                   const State4 x = exact(w, t);
+                   return {0.0, std::hypot(x[ALPHA], x[BETA])};
+                 },
+                 2 * std::numbers::pi / std::abs(w), 4096)
+          .scale;
+    };
+    auto printed_max = [&](double w) {
+      return fast_circulation_moduli(k, r, vs, w, g, std::numbers::pi / std::abs(w))[0];
+    };
+    ClaimRecord c = ladder_claim(
+        {.claim = "pendulum-max-ratio",
+         .source = "Roitenberg (1943) (5.28)",
+         .statement =
+             "(5.28): the pendulum's largest deviation in a fast circulation is 2 (sqrt(kr)/omega) sqrt(kr) v/g",
+         .truth = truth},
+        {.quantity = "max |w|",
+         .interval = "one circulation",
+         .parameter = "sqrt(kr)/omega",
+         .expected_order = 1.0,
+         .rungs = eps,
+         .rung = [&](double e) {
+           const double w = omega_of(e), m = exact_max(w);
+           return LadderRung{std::abs(m - printed_max(w)), m};
+         }});
+    const double wf = omega_of(eps.back());
+    c.detail += fmt::format("; exact max |w| / printed = {:.3f} at sqrt(kr)/omega = {:.3g} (pi = 3.142)",
+                            exact_max(wf) / printed_max(wf), eps.back());
     out.push_back(c);
   }
   // (5.30): back on the same course (ωt = 2π) the exact state is O(ε)·scale (phases 2πε).
@@ -294,14 +323,21 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
          .statement = std::string("(5.30): ") + (pend ? "|w|" : "|theta|") + " = 0 after a full fast circulation",
          .truth = truth},
         {.quantity = pend ? "|w|" : "|theta|",
+         .interval = "the circulation and the free motion after it",
          .parameter = "sqrt(kr)/omega",
          .expected_order = pend ? 1.0 : 2.0,
          .rungs = eps,
          .rung = [&, pend](double e) {
-           const double w = omega_of(e);
-           const State4 x = exact(w, 2 * std::numbers::pi / std::abs(w));
-           return pend ? LadderRung{std::hypot(x[ALPHA], x[BETA]), pendulum_scale}
-                       : LadderRung{std::hypot(x[GAMMA], x[DELTA]), gyro_scale};
+           const double w = omega_of(e), T = 2 * std::numbers::pi / std::abs(w);
+           const State4 x = exact(w, T);
+           if (!pend) return LadderRung{std::hypot(x[GAMMA], x[DELTA]), gyro_scale};
+           const LadderRung own = max_over(
+               [&](double t) -> std::array<double, 2> {
+                 const State4 y = exact(w, t);
+                 return {0.0, std::hypot(y[ALPHA], y[BETA])};
+               },
+               T);
+           return LadderRung{std::hypot(x[ALPHA], x[BETA]), std::max(own.scale, after_swing(x))};
          }}));
   }
   // (5.32): at the reversal (ωt = π) β = O(ε)·(sqrt(kr) v/g) and γ = −2kv/g (1 + O(ε²)): order 1
@@ -314,6 +350,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
                                                   : "(5.32): gamma = -2kv/g, delta = 0 after a fast half circulation",
                                 .truth = truth},
                                {.quantity = pend ? "w" : "theta",
+                                .interval = "the half circulation and the free motion after it",
                                 .parameter = "sqrt(kr)/omega",
                                 .expected_order = pend ? 1.0 : 2.0,
                                 .rungs = eps,
@@ -335,6 +372,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
                               .statement = "(5.34): beta_max = 2 sqrt(kr) v/g after a fast reversal",
                               .truth = truth},
                              {.quantity = "beta_max",
+                              .interval = "the free motion after the reversal",
                               .parameter = "sqrt(kr)/omega",
                               .expected_order = 2.0,
                               .rungs = eps,

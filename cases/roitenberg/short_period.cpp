@@ -46,6 +46,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
        .statement = "(9.3)-(9.4): B1 replaces B for kr >> nu^2",
        .truth = "(7.38) at the same s, kr"},
       {.quantity = "B",
+       .interval = "the limit t -> inf (one number)",
        .parameter = "nu^2/kr",
        .expected_order = std::abs(first) < 1e-9 ? 2.0 : 1.0,
        .rungs = halving(1 / x0),
@@ -54,7 +55,9 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
          const double x = 1 / e, root = std::sqrt(x), sn = 2 * root * std::sin(lam);
          const double B = worst_case({sn, root, root, 1.0, 1.0}).B;
          return LadderRung{std::abs(B1_of(x, lam) - B), B};
-       }}));
+       },
+       // Rule (c): the expansion above gives the leading coefficient |4 sin^2 lambda - 1|.
+       .next_term = std::abs(first) < 1e-9 ? std::optional<double>() : std::abs(first)}));
   // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
   // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
   out.push_back(ladder_claim({.claim = "aperiodic-limit",
@@ -62,6 +65,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
                               .statement = "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)",
                               .truth = "(9.4) evaluated as lambda -> pi/2"},
                              {.quantity = "B1",
+                              .interval = "the limit t -> inf (one number)",
                               .parameter = "pi/2 - lambda",
                               .expected_order = 2.0,
                               .rungs = halving(0.2),
@@ -69,7 +73,9 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
                               [&](double d) {
                                 const double b95 = std::sqrt(x0) / std::numbers::e;
                                 return LadderRung{std::abs(B1_of(x0, std::numbers::pi / 2 - d) - b95), b95};
-                              }}));
+                              },
+                              // Rule (c): exp(-delta cot delta) = e^-1 (1 + delta^2/3 + ...).
+                              .next_term = 1.0 / 3}));
   // (9.6) against the exact (7.38) at the aperiodic limit s = 2 sqrt(kr) (q = 0, where
   // worst_case takes each constant's limit), as ν²/kr shrinks: B(7.38)/B(9.6) = 1 + (4 sin²λ −
   // 1)/x + O(1/x²) at λ = π/2 (the expansion above), so (9.6)'s error is 3/x of B: order 1 in
@@ -79,53 +85,51 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
     const double root = std::sqrt(x);
     return worst_case({2 * root, root, root, 1.0, 1.0}).B;
   };
-  {
-    ClaimRecord c = ladder_claim(
-        {.claim = "9.6-vs-exact",
-         .source = src("(9.6)"),
-         .statement = "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
-         .truth = "(7.38) at s = 2 sqrt(kr), q = 0"},
-        {.quantity = "B",
-         .parameter = "nu^2/kr",
-         .expected_order = 1.0,
-         .rungs = halving(1 / x0),
-         .rung = [&](double e) {
-           const double x = 1 / e, B = B_aperiodic(x);
-           return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
-         }});
-    // The measured coefficient (the error over nu^2/kr at the finest rung) beside the derived 3,
-    // and (9.6)'s error over the paper's periods, 10-15 min (sqrt(kr) = 6-9 nu: kr/nu^2 = 36-81).
-    const double xf = c.ladder.back().parameter, ef = c.ladder.back().rel_error;
-    const double b36 = B_aperiodic(36), b81 = B_aperiodic(81);
-    const double e36 = std::abs(6 / std::numbers::e - b36) / b36, e81 = std::abs(9 / std::numbers::e - b81) / b81;
-    c.detail += fmt::format(
-        "; coefficient {:.3f} measured (error / (nu^2/kr) at the finest rung), 3 derived; over the paper's periods "
-        "(9.6) is {:.1f}% below (7.38) at kr = 36 nu^2 and {:.1f}% at 81 nu^2",
-        ef / xf, 100 * e36, 100 * e81);
-    out.push_back(c);
-  }
-  // (9.7)–(9.8): the one-gyro pendulum with the same damping time, s1 = sqrt(kr): its worst case
-  // is 2 (ν² + s1²)/(ν s1) v_m/sqrt(gR) (9.7), the four-gyro vertical's 2 B v_m/sqrt(gR) with B
-  // of (7.38) at the aperiodic limit (exact, not (9.6)).  Their ratio is e only in the limit
-  // kr/ν² → ∞ ((9.8) over (9.6) is e by construction): measured from the exact coefficients
-  // over the paper's periods, kr/ν² = 36–81.
+  out.push_back(ladder_claim(
+      {.claim = "9.6-vs-exact",
+       .source = src("(9.6)"),
+       .statement = "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
+       .truth = "(7.38) at s = 2 sqrt(kr), q = 0"},
+      {.quantity = "B",
+       .interval = "the limit t -> inf (one number)",
+       .parameter = "nu^2/kr",
+       .expected_order = 1.0,
+       .rungs = halving(1 / x0),
+       .rung =
+           [&](double e) {
+             const double x = 1 / e, B = B_aperiodic(x);
+             return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
+           },
+       .next_term = 3.0}));
+  // (9.7)-(9.8): the one-gyro pendulum with the same damping time, s1 = sqrt(kr): its worst case
+  // is 2 (nu^2 + s1^2)/(nu s1) v_m/sqrt(gR) (9.7), the four-gyro vertical's 2 B v_m/sqrt(gR) with
+  // B of (7.38) at the aperiodic limit (exact, not (9.6)).  Their ratio is e only as kr/nu^2 -> inf
+  // ((9.8) over (9.6) is e by construction): a derived limit, rule (c).  With B = (sqrt(x)/e)(1 +
+  // 3/x + ...) (above) and (9.7)'s (1 + x)/sqrt(x) = sqrt(x)(1 + 1/x), the ratio is
+  // e (1 - 2/x + O(1/x^2)): its error relative to itself has the leading coefficient 2.
   {
     auto ratio = [&](double x) { return ((1 + x) / std::sqrt(x)) / B_aperiodic(x); };
-    const double r36 = ratio(36), r81 = ratio(81);
-    const double worst = std::abs(r36 - 2.7) > std::abs(r81 - 2.7) ? r36 : r81;
-    out.push_back(number_claim(
-        {.claim = "ratio-e",
-         .source = src("(9.6)-(9.8)"),
-         .statement = "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
-         .truth = "(9.7) over (7.38) at the aperiodic limit, kr/nu^2 = 36-81 (periods 14.1-9.4 min)"},
-        {.printed = 2.7,
-         .computed = worst,
-         .tolerance = 0.05,
-         .unit = "x",
-         .detail = fmt::format(
-             "exact coefficients: {:.3f} at kr = 36 nu^2, {:.3f} at 81 nu^2 (e = {:.3f} is the limit as kr/nu^2 "
-             "-> inf; (9.8)/(9.6) equals it by construction)",
-             r36, r81, std::numbers::e)}));
+    ClaimRecord c =
+        ladder_claim({.claim = "ratio-e",
+                      .source = src("(9.6)-(9.8)"),
+                      .statement = "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
+                      .truth = "(9.7) over (7.38) at the aperiodic limit"},
+                     {.quantity = "the ratio",
+                      .interval = "the limit t -> inf (one number)",
+                      .parameter = "nu^2/kr",
+                      .expected_order = 1.0,
+                      .rungs = halving(1 / x0),
+                      .rung =
+                          [&](double e) {
+                            const double x = 1 / e, q = ratio(x);
+                            return LadderRung{std::abs(q - std::numbers::e), q};
+                          },
+                      .next_term = 2.0});
+    c.detail += fmt::format(
+        "; over the paper's periods the ratio is {:.3f} at kr = 36 nu^2, {:.3f} at 81 nu^2; "
+        "e = {:.4f} printed as 2.7",
+        ratio(36), ratio(81), std::numbers::e);
+    out.push_back(c);
   }
   // "Comparing (9.6) with (9.3), W_m(inf) is least at lambda = pi/2 against lambda < pi/2": at the
   // case's kr, on 400 values of lambda in (0, pi/2] — with (9.4) (the paper's approximation, where
@@ -158,25 +162,27 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
     c.detail = c.computed;
     out.push_back(c);
   }
-  // The paper's range of periods: "periods of 10-15 min <-> sqrt(kr) = 6 nu - 9 nu" (§9), with
-  // 2 pi/nu = 84.4 min the Schuler period: sqrt(kr)/nu = 84.4 min / T.  Printed to the unit.
+  // The paper's range of periods: "periods of the order of 10-15 min, which corresponds to
+  // sqrt(kr) from 6 nu to 9 nu" (§9), with 2 pi/nu = 84.4 min the Schuler period:
+  // sqrt(kr)/nu = 84.4 min / T.  One statement, one verdict: both ends, each by rule (b) (the
+  // printed 6 and 9 to their last digit), the worse one deciding.
   {
     const double schuler_min = 2 * std::numbers::pi / std::sqrt(constants::roitenberg_g / constants::roitenberg_R) / 60;
-    out.push_back(number_claim({.claim = "period-15-min",
-                                .source = src("§9"),
-                                .statement = "a free period of 15 min is sqrt(kr) = 6 nu",
-                                .truth = "sqrt(kr)/nu = (2 pi/nu)/T"},
-                               {.printed = 6.0, .computed = schuler_min / 15, .tolerance = 0.5, .unit = " nu"}));
-    out.push_back(number_claim({.claim = "period-10-min",
-                                .source = src("§9"),
-                                .statement = "a free period of 10 min is sqrt(kr) = 9 nu",
-                                .truth = "sqrt(kr)/nu = (2 pi/nu)/T"},
-                               {.printed = 9.0,
-                                .computed = schuler_min / 10,
-                                .tolerance = 0.5,
-                                .unit = " nu",
-                                .detail = fmt::format("10 min is {:.2f} nu; 9 nu is a period of {:.2f} min",
-                                                      schuler_min / 10, schuler_min / 9)}));
+    const double at15 = schuler_min / 15, at10 = schuler_min / 10;
+    const double tol = printed_precision("9", Reading::as_printed);
+    const bool worse_is_10 = std::abs(at10 - 9) - tol > std::abs(at15 - 6) - tol;
+    out.push_back(number_claim(
+        {.claim = "periods-10-15-min",
+         .source = src("§9"),
+         .statement = "periods of 10-15 min correspond to sqrt(kr) = 6 nu to 9 nu",
+         .truth = "sqrt(kr)/nu = (2 pi/nu)/T at both ends; the worse end judged"},
+        {.printed = worse_is_10 ? "9" : "6",
+         .computed = worse_is_10 ? at10 : at15,
+         .unit = " nu",
+         .detail = fmt::format("15 min is {:.3f} nu (printed 6), 10 min is {:.3f} nu (printed 9): both "
+                               "{:.2f}% below, the ratio 90 min/84.4 min of taking 2 pi/nu as 90 min; 6 nu and "
+                               "9 nu are periods of {:.2f} and {:.2f} min",
+                               at15, at10, 100 * (at15 / 6 - 1), schuler_min / 6, schuler_min / 9)}));
   }
   {
     // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
@@ -185,6 +191,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
                                 .statement = "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum",
                                 .truth = "the exact (9.7)"},
                                {.quantity = "the one-gyro coefficient",
+                                .interval = "the limit t -> inf (one number)",
                                 .parameter = "nu^2/kr",
                                 .expected_order = 1.0,
                                 .rungs = halving(1 / x0),
@@ -193,7 +200,9 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
                                   const double s1 = std::sqrt(1 / e);
                                   const double exact = (1 + s1 * s1) / s1;
                                   return LadderRung{std::abs(s1 - exact), exact};
-                                }}));
+                                },
+                                // Rule (c): 1 - s1^2/(1 + s1^2) = nu^2/(nu^2 + kr), coefficient 1.
+                                .next_term = 1.0}));
   }
   return out;
 }

@@ -37,11 +37,15 @@ std::map<std::string, ClaimRecord> claims_of(const char* id) {
 TEST(Claims, JudgingRuleNeedsOrderAndSmallError) {
   const std::vector<double> xs = halving(0.1);
   auto claim = [&](std::function<double(double)> rel) {
-    return ladder_claim(
-        {.claim = "made-up", .statement = "a made-up approximation", .truth = "its own exact value"},
-        {.quantity = "q", .parameter = "x", .expected_order = 2.0, .rungs = xs, .rung = [rel](double x) {
-           return LadderRung{rel(x) * 3.0, 3.0};
-         }});
+    return ladder_claim({.claim = "made-up", .statement = "a made-up approximation", .truth = "its own exact value"},
+                        {.quantity = "q",
+                         .interval = "its interval",
+                         .parameter = "x",
+                         .expected_order = 2.0,
+                         .rungs = xs,
+                         .rung = [rel](double x) {
+                           return LadderRung{rel(x) * 3.0, 3.0};
+                         }});
   };
   const ClaimRecord same = claim([](double) { return 1.0; });
   EXPECT_FALSE(claim_holds(same)) << same.detail;
@@ -59,11 +63,12 @@ TEST(Claims, JudgingRuleNeedsOrderAndSmallError) {
   // the order tolerance.
   EXPECT_EQ(good.quantity, "q");
   EXPECT_EQ(*good.scale, 3.0);
-  EXPECT_DOUBLE_EQ(*good.bound, kClaimLeadCoef * 0.00625 * 0.00625);
+  EXPECT_DOUBLE_EQ(*good.bound, 4 * std::numbers::pi * std::numbers::pi * 0.00625 * 0.00625);
   EXPECT_EQ(*good.order_tolerance, kClaimOrderTol);
   EXPECT_NEAR(good.ladder.back().rel_error, 0.5 * 0.00625 * 0.00625, 1e-15);
   // A scale that is not positive is the claim's bug, never a pass.
   EXPECT_THROW(ladder_claim({.claim = "bad", .statement = "", .truth = ""}, {.quantity = "q",
+                                                                             .interval = "its interval",
                                                                              .parameter = "x",
                                                                              .expected_order = 1.0,
                                                                              .rungs = xs,
@@ -147,26 +152,28 @@ TEST(Claims, ShortAcceleration) {
   EXPECT_NEAR(m["end-beta"].ladder.back().rel_error, s / (2 * k), 0.05);
 }
 
-// §5b, fast circulation.  Gyros: (5.23) and (5.28) converge at order 2; (5.29), (5.30),
-// (5.32) at order 1; (5.34) at order 2.  Pendulum: (5.23)/(5.28) do not converge at all (the
-// exact motion is a slow swing at the free frequency that (5.22) discards); its largest
-// excursion in one circulation is π times the printed one.
+// §5b, fast circulation.  Gyros: (5.23) and (5.28) converge at order 2, (5.30) and (5.32) too;
+// (5.34) at order 2.  Pendulum: (5.29) and (5.32) at order 1 on the swing a reversal leaves it;
+// (5.23)/(5.28) do not converge at all (the exact motion is a slow swing at the free frequency
+// that (5.22) discards), its largest excursion in one circulation is π times the printed one,
+// and after a full circulation it keeps that excursion (5.30), on its own scale.
 TEST(Claims, FastCirculation) {
   auto m = claims_of("r5-fast-circulation");
-  for (const char* n : {"gyro-1-circ", "gyro-modulus", "pendulum-vanishes", "same-course-pendulum", "same-course-gyro",
+  for (const char* n : {"gyro-1-circ", "gyro-4-circ", "gyro-modulus", "pendulum-vanishes", "same-course-gyro",
                         "reversal-state-pendulum", "reversal-state-gyro", "reversal-beta-max"}) {
     EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
   }
-  for (const char* n : {"pendulum-1-circ", "pendulum-4-circ", "pendulum-modulus", "pendulum-max-ratio"})
+  for (const char* n :
+       {"pendulum-1-circ", "pendulum-4-circ", "pendulum-modulus", "pendulum-max-ratio", "same-course-pendulum"})
     EXPECT_FALSE(claim_holds(m[n])) << n;
-  // (5.23)'s gyros over four circulations: the order is 2, but the coefficient (158) is past the
-  // rule's 4 pi^2 — the error is 93% of theta at the paper's sqrt(kr)/omega = 0.1: a finding (the
-  // order alone would pass it).
+  // (5.23)'s gyros over four circulations: order 2 with the coefficient 158 = (8 pi)^2/4, the
+  // phase drift of four circulations, within the rule's (2 pi N)^2 for N = 4.
   EXPECT_NEAR(*observed(m["gyro-4-circ"]), 2.0, kClaimOrderTol);
-  EXPECT_FALSE(claim_holds(m["gyro-4-circ"])) << m["gyro-4-circ"].detail;
-  EXPECT_GT(m["gyro-4-circ"].ladder.front().rel_error, 0.5);
+  const ClaimRecord& g4 = m["gyro-4-circ"];
+  EXPECT_NEAR(g4.ladder.back().rel_error / std::pow(g4.ladder.back().parameter, 2), 158, 2) << g4.detail;
   EXPECT_NEAR(*observed(m["pendulum-1-circ"]), 0.0, 0.1);
-  EXPECT_NEAR(*observed(m["pendulum-max-ratio"]), std::numbers::pi, 0.01);
+  // The largest excursion: the error tends to 1 - 1/pi of it (the exact one is pi times (5.28)'s).
+  EXPECT_NEAR(m["pendulum-max-ratio"].ladder.back().rel_error, 1 - 1 / std::numbers::pi, 0.01);
 }
 
 // (2.11) → (2.12): the precession solution is the limit of the full equations at order 1 in
@@ -239,8 +246,11 @@ TEST(Claims, Ballistic) {
   EXPECT_GT(*observed(m["table1"]), 100);
   EXPECT_NEAR(*observed(m["B-minimum"]), 2.204, 0.002);
   EXPECT_NEAR(*observed(m["C1-exceeds-C0"]), 1.0, 0.001);
+  // Evaluated at the kr = 2 nu^2 the example names (rule (d)): 14.76', against 14.644' at the
+  // minimiser (in the detail).
   EXPECT_FALSE(claim_holds(m["Wm-example-arcmin"]));
-  EXPECT_NEAR(*observed(m["Wm-example-arcmin"]), 14.644, 0.002);
+  EXPECT_NEAR(*observed(m["Wm-example-arcmin"]), 14.759, 0.002);
+  EXPECT_NE(m["Wm-example-arcmin"].detail.find("14.644"), std::string::npos);
 }
 
 // §8 by simulation, the bound, (7.19) for smooth f, and track against geographic axes.
@@ -257,19 +267,18 @@ TEST(Claims, BallisticSimulations) {
 // kr = 36ν², s = 1.4 sqrt(kr)); the aperiodic limit (9.5) at order 2; the ratio e.
 TEST(Claims, ShortPeriod) {
   auto m = claims_of("r9-short-period");
-  for (const char* n : {"B1-short-period", "aperiodic-limit", "9.6-vs-exact", "one-gyro-approx", "period-15-min"})
+  for (const char* n : {"B1-short-period", "aperiodic-limit", "9.6-vs-exact", "one-gyro-approx", "ratio-e"})
     EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
   EXPECT_NEAR(m["B1-short-period"].ladder.front().rel_error, 0.96 / 36, 0.002);
   // (9.6) against the exact (7.38) at the aperiodic limit: error 3 nu^2/kr of B (derived), the
   // measured coefficient within 2% of it at the finest rung (the O(1/x^2) term: 3/576 of it).
   const ClaimRecord& c96 = m["9.6-vs-exact"];
   EXPECT_NEAR(c96.ladder.back().rel_error / c96.ladder.back().parameter, 3.0, 0.06) << c96.detail;
-  // The ratio e from the exact coefficients over the paper's periods is 2.575-2.653, not 2.7:
-  // a finding (e is the limit as kr/nu^2 -> inf); 10 min is 8.44 nu, not 9 nu.
-  EXPECT_FALSE(claim_holds(m["ratio-e"])) << m["ratio-e"].detail;
-  EXPECT_NEAR(*observed(m["ratio-e"]), 2.575, 0.002);
-  EXPECT_FALSE(claim_holds(m["period-10-min"]));
-  EXPECT_NEAR(*observed(m["period-10-min"]), 8.44, 0.005);
+  // The ratio e: 2.575 at kr = 36 nu^2 is e (1 - 2 nu^2/kr), the derivation's next term with its
+  // coefficient 2 (rule (c)): an approximation; 10 min is 8.44 nu, not 9 nu.
+  EXPECT_NEAR(m["ratio-e"].ladder.front().rel_error, std::numbers::e / 2.575 - 1, 0.001);  // relative to the ratio
+  EXPECT_FALSE(claim_holds(m["periods-10-15-min"]));
+  EXPECT_NEAR(*observed(m["periods-10-15-min"]), 8.44, 0.005);
 }
 
 // Merkin: (2.8)-(2.10) against the twice-differentiated inertial position (to rounding), the

@@ -94,6 +94,7 @@ std::string untagged(const std::exception& e);
 
 Verdict parse_verdict(std::string_view id);             // throws ResultsError for an unknown id
 ClaimStatus parse_claim_status(std::string_view name);  // likewise ("" is none)
+ClaimRule parse_claim_rule(std::string_view id);        // likewise ("" is none)
 BoundKind parse_bound_kind(std::string_view id);        // likewise
 
 // The document as text (indented, one trailing newline).

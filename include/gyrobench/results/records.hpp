@@ -34,6 +34,23 @@ enum class ClaimStatus {
 // As stored and printed: "", "confirmed", "approximation", "deviates", "erratum", "not measured".
 std::string_view claim_status_name(ClaimStatus s);
 
+// The written rule a claim's verdict follows (docs/verification-rules.md, "The papers' claims"),
+// set by the builder that applied it.
+enum class ClaimRule {
+  none,            // judged by a case's own code (no written rule yet)
+  ladder,          // (a) an asymptotic formula: order and bound over the statement's interval
+  printed_number,  // (b) a printed number within its printed precision
+  derived_limit,   // (c) a derived limit: its error is the derivation's next term, coefficient measured
+  worked_example,  // (d) a worked example at the point the paper names (and the harness's beside it)
+  residual,        // an exact statement: its residual within a bound derived from rounding
+  erratum,         // a printed formula or number against its corrected form
+  unmeasured,      // listed with the reason it is not measured
+  observation      // the harness's own measurement beside the papers (no source): a control or a finding
+};
+// As stored: "", "ladder", "printed-number", "derived-limit", "worked-example", "residual",
+// "erratum", "unmeasured", "observation".
+std::string_view claim_rule_id(ClaimRule r);
+
 // Error norms of a numerical trajectory against its reference on the output grid.
 struct ErrorMetrics {
   double scale = 0;                                // max |reference| over grid and components (relative errors use it)
@@ -164,11 +181,13 @@ struct ClaimRecord {
   // interval, at the finest rung); `bound` is the finest rung's bound on the error relative to
   // it, and the observed order must be within order_tolerance of the expected one.
   std::string quantity;
+  std::string interval;  // the statement's own interval, over which the scale is taken
   std::optional<double> scale, order_tolerance;
   // Otherwise the value compared with the printed one (or the residual of a check).
   std::optional<double> expected_value, computed_value;
   std::optional<double> bound;  // the judging bound where the claim states one
   ClaimStatus status = ClaimStatus::none;
+  ClaimRule rule = ClaimRule::none;
   Verdict verdict = Verdict::pass;  // pass: the claim holds as measured; finding: it does not
   std::string detail;
   std::vector<ClaimSolverFailure> solver_failures;  // stored only where there are some

@@ -9,12 +9,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace gyro {
 
@@ -26,32 +29,53 @@ inline constexpr double kClaimOrderTol = 0.2;
 // Errors below this carry no order information (double rounding of the truth).
 inline constexpr double kClaimFloor = 1e-13;
 
-// The judging rule for an asymptotic claim.  An approximation "with error O(x^p)"
-// has, relative to the quantity it describes, an error c x^p + o(x^p) with a leading
-// coefficient c of order one: the formula is then useful wherever x is small.  So at the finest
-// rung x_f the error relative to the quantity's scale must be at most
-//   bound = min(kClaimSmall, kClaimLeadCoef x_f^p),
-// and the observed order must be p within kClaimOrderTol.  kClaimLeadCoef = 4 pi^2: the claims'
-// coefficients come from phases of up to one period, 2 pi, squared at order 2 (a fast
-// circulation's gyros over one circulation: c = 10.4); a coefficient beyond that means the error
-// reaches the quantity itself before x is small (the same gyros over four circulations: c = 158,
-// an error of 93% at the paper's x = 0.1).  kClaimSmall = 0.1: at the finest rung (the paper's x
-// over 16) the formula is within a tenth of the quantity.  A right order with an error as large
-// as the quantity fails the bound; an error that shrinks at the wrong rate fails the order.
-inline constexpr double kClaimLeadCoef = 4 * std::numbers::pi * std::numbers::pi;
+// Rule (a), an asymptotic claim.  An approximation "with error O(x^p)" has, relative to the
+// quantity it describes, an error c x^p + o(x^p) with a leading coefficient c that the derivation
+// bounds: the formula is then useful wherever x is small.  So at the finest rung x_f the error
+// relative to the quantity's scale must be at most
+//   bound = min(kClaimSmall, (2 pi N)^2 x_f^p),
+// and the observed order must be p within kClaimOrderTol.  (2 pi N)^2: the claims' coefficients
+// come from phases that accumulate over the statement's interval, 2 pi per period, squared at
+// order 2, for N periods (a fast circulation's gyros over one circulation: c = 10.4 against
+// (2 pi)^2 = 39.5; over four, c = 158 = (8 pi)^2/4 against (8 pi)^2 = 632).  A coefficient
+// beyond that means the error reaches the quantity itself before x is small.  kClaimSmall = 0.1:
+// at the finest rung (the paper's x over 16) the formula is within a tenth of the quantity.  A
+// right order with an error as large as the quantity fails the bound; an error that shrinks at
+// the wrong rate fails the order.
 inline constexpr double kClaimSmall = 0.1;
 
-inline double ladder_error_bound(double finest, double expected_order) {
-  return std::min(kClaimSmall, kClaimLeadCoef * std::pow(finest, expected_order));
+inline double ladder_error_bound(double finest, double expected_order, double periods = 1) {
+  const double phase = 2 * std::numbers::pi * periods;
+  return std::min(kClaimSmall, phase * phase * std::pow(finest, expected_order));
+}
+
+// Rule (c), a derived limit: the derivation gives the error's leading term c x^p, so the
+// measured coefficient e(x_f)/x_f^p at the finest rung must equal the derived c within twice its
+// change over the last halving (the next term, c' x, moves it by c' x_f over that halving and
+// leaves c' x_f to go; twice covers the terms after it on these ladders, whose successive
+// changes fall by half), plus 1e-9 of c for rounding.
+inline double coefficient_tolerance(double finest_coefficient, double previous_coefficient, double derived) {
+  return 2 * std::abs(finest_coefficient - previous_coefficient) + 1e-9 * std::abs(derived);
 }
 
 // One rung of a ladder: the approximation's absolute error and the scale of the quantity it
-// describes — the quantity's own largest value over the interval the statement is about, as the
-// claim derives it in a comment (never another quantity's: a gyro's scale would hide a
-// pendulum's error).  Both in the quantity's units.
+// describes — the quantity's own largest value over the statement's interval (never another
+// quantity's: a gyro's scale would hide a pendulum's error).  Both in the quantity's units.
 struct LadderRung {
   double error = 0, scale = 0;
 };
+
+// The largest error over [0, T] and the largest size, sampled at n + 1 points: a quantity's error
+// on its own scale over the interval [0, T].
+inline LadderRung max_over(const std::function<std::array<double, 2>(double)>& err_and_size, double T, int n = 2048) {
+  double e = 0, m = 0;
+  for (int i = 0; i <= n; ++i) {
+    const auto es = err_and_size(T * i / n);
+    e = std::max(e, es[0]);
+    m = std::max(m, es[1]);
+  }
+  return {e, m};
+}
 
 // What a claim says, where the paper says it, and what gyrobench measures it against: the text
 // every claim carries, given by name (ladder_claim({.claim = "...", .source = ..., ...}, ...)).
@@ -64,13 +88,16 @@ struct ClaimText {
 
 // The ladder of an asymptotic claim about one quantity (a claim about several is one ladder
 // claim per quantity): the small parameter's values, coarse to fine, and at each the error and
-// the quantity's scale.
+// the quantity's scale over the statement's interval.
 struct Ladder {
-  std::string quantity;        // the quantity judged
+  std::string quantity;        // the quantity judged (required)
+  std::string interval;        // the statement's own interval, where the scale is taken (required)
   const char* parameter = "";  // the small parameter's name
   double expected_order = 0;
   std::vector<double> rungs;
   std::function<LadderRung(double)> rung;
+  double periods = 1;                    // N: the periods of the interval over which the error's phase accumulates
+  std::optional<double> next_term = {};  // rule (c): the derived leading coefficient c of c x^p
 };
 
 inline ClaimRecord claim_of(ClaimText text) {
@@ -82,15 +109,38 @@ inline ClaimRecord claim_of(ClaimText text) {
   return c;
 }
 
-// An asymptotic claim judged by the rule above (ladder_error_bound and kClaimOrderTol).
+namespace detail {
+
+// Rule (c)'s coefficient: measured at the finest rung against the derived one, with its
+// tolerance; appended to the claim's detail.  Returns whether it holds.
+inline bool judge_coefficient(ClaimRecord& c, double derived) {
+  const std::size_t n = c.ladder.size();
+  if (n < 2) throw std::logic_error("claim " + c.claim + ": a derived limit needs two rungs");
+  const double p = *c.expected_order;
+  auto coef = [&](std::size_t i) { return c.ladder[i].rel_error / std::pow(c.ladder[i].parameter, p); };
+  const double cf = coef(n - 1), tol = coefficient_tolerance(cf, coef(n - 2), derived);
+  const bool ok = std::abs(cf - derived) <= tol;
+  c.detail += fmt::format("; leading coefficient {:.4f} measured, {:.4g} derived (within {:.2g}: {})", cf, derived, tol,
+                          ok ? "the derivation's next term" : "not the derivation's term");
+  return ok;
+}
+
+}  // namespace detail
+
+// An asymptotic claim judged by rule (a) (ladder_error_bound and kClaimOrderTol), and by rule
+// (c) where the derivation gives the leading coefficient.
 inline ClaimRecord ladder_claim(ClaimText text, const Ladder& l) {
   ClaimRecord c = claim_of(std::move(text));
+  if (l.quantity.empty() || l.interval.empty())
+    throw std::logic_error("claim " + c.claim + ": a ladder claim names its quantity and its interval");
   const double expected = l.expected_order;
   const char* param_name = l.parameter;
   c.expected_order = expected;
   c.ladder_parameter = param_name;
   c.quantity = l.quantity;
+  c.interval = l.interval;
   c.order_tolerance = kClaimOrderTol;
+  c.rule = l.next_term ? ClaimRule::derived_limit : ClaimRule::ladder;
   std::vector<double> xs, ys;
   for (double x : l.rungs) {
     const LadderRung r = l.rung(x);
@@ -106,10 +156,11 @@ inline ClaimRecord ladder_claim(ClaimText text, const Ladder& l) {
     }
   }
   const double finest_x = c.ladder.back().parameter, finest_e = c.ladder.back().rel_error;
-  c.bound = ladder_error_bound(finest_x, expected);
+  c.bound = ladder_error_bound(finest_x, expected, l.periods);
   const bool small = finest_e <= *c.bound;
   bool holds = false;
   std::string why;
+  const std::string over = l.periods != 1 ? fmt::format(", {:g} periods", l.periods) : std::string();
   if (xs.size() >= 3) {
     // The order is fitted on the three finest rungs, the asymptotic range; the coarse end
     // starts at the paper's parameters, where higher-order terms may still show (the
@@ -123,10 +174,11 @@ inline ClaimRecord ladder_claim(ClaimText text, const Ladder& l) {
       why += fmt::format("; the error is {:.2g} of {} at the finest rung, above the bound {:.2g}", finest_e, c.quantity,
                          *c.bound);
     c.detail = fmt::format(
-        "{}: observed order {:.3f} (expected {:.0f}; whole ladder {:.2f}); error relative to {}'s scale {:.3g}: "
+        "{}: observed order {:.3f} (expected {:.0f}; whole ladder {:.2f}); error relative to {}'s scale {:.3g} over "
+        "{}{}: "
         "{:.2e} at {} = {:.3g}, {:.2e} at {:.3g} (bound {:.2g}){}",
-        c.quantity, *c.observed_order, expected, loglog_slope(xs, ys), c.quantity, *c.scale, c.ladder.front().rel_error,
-        param_name, c.ladder.front().parameter, finest_e, finest_x, *c.bound, why);
+        c.quantity, *c.observed_order, expected, loglog_slope(xs, ys), c.quantity, *c.scale, c.interval, over,
+        c.ladder.front().rel_error, param_name, c.ladder.front().parameter, finest_e, finest_x, *c.bound, why);
   } else {
     // At the rounding floor on most rungs: no order to measure, but an error that small on the
     // quantity's own scale is the claim holding better than its order says.
@@ -134,6 +186,7 @@ inline ClaimRecord ladder_claim(ClaimText text, const Ladder& l) {
     c.detail = fmt::format("{}: error at the rounding floor on most rungs, no order measurable; {:.2e} at {} = {:.3g}",
                            c.quantity, finest_e, param_name, finest_x);
   }
+  if (l.next_term) holds = detail::judge_coefficient(c, *l.next_term) && holds;
   c.verdict = claim_verdict(holds);
   c.status = holds ? ClaimStatus::approximation : ClaimStatus::deviates;
   c.printed = fmt::format("approximation, error O(({})^{:.0f})", param_name, expected);
@@ -143,25 +196,90 @@ inline ClaimRecord ladder_claim(ClaimText text, const Ladder& l) {
   return c;
 }
 
-// A printed number against the computed one.  Holds within the printed rounding `tolerance`.
+// Rule (b): how a printed number is read.  `as_printed` ("= 14.5'"): to half a unit of its last
+// printed digit (14.5: 0.05; 60: 0.5; 4.25e-3: 0.5e-5).  `about` ("~ 30", "of the order of",
+// "approximately"): to one significant digit, half a unit of its leading digit (30: 5; 2: 0.5).
+// `almost` ("almost 6'"): as `about`, and not above the printed number.
+enum class Reading { as_printed, about, almost };
+
+// The precision of a printed number by rule (b), from its text: half a unit of the last printed
+// digit, or of the leading digit for `about` and `almost`.  Throws on text that is not a number.
+inline double printed_precision(std::string_view text, Reading reading) {
+  const std::string t(text);
+  std::size_t used = 0;
+  const double value = std::stod(t, &used);
+  if (used != t.size() || !std::isfinite(value)) throw std::invalid_argument("not a printed number: '" + t + "'");
+  if (reading != Reading::as_printed)
+    return value == 0 ? 0.5 : 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(value))));
+  const std::size_t e = t.find_first_of("eE");
+  const std::string mantissa = t.substr(0, e);
+  const int exponent = e == std::string::npos ? 0 : std::stoi(t.substr(e + 1));
+  const std::size_t dot = mantissa.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  return 0.5 * std::pow(10.0, exponent - decimals);
+}
+
+// A printed number against the computed one, judged by rule (b): within the printed precision,
+// plus what the computed value inherits from printed inputs (`propagated`: their own precision
+// carried through, derived where the claim is built).
 struct PrintedNumber {
-  double printed = 0, computed = 0, tolerance = 0;
+  std::string printed;  // as the paper prints it: "14.5", "4.25e-3", "30"
+  double computed = 0;
+  Reading reading = Reading::as_printed;
+  double propagated = 0;
   const char* unit = "";
   std::string detail = {};  // empty: "printed X, computed Y"
 };
 
+inline std::string_view reading_words(Reading r) {
+  switch (r) {
+    case Reading::as_printed:
+      return "to its last printed digit";
+    case Reading::about:
+      return "'about': to one significant digit";
+    case Reading::almost:
+      return "'almost': to one significant digit, not above it";
+  }
+  return "";
+}
+
 inline ClaimRecord number_claim(ClaimText text, PrintedNumber n) {
   ClaimRecord c = claim_of(std::move(text));
-  c.expected_value = n.printed;
+  const double printed = std::stod(n.printed);
+  const double tolerance = printed_precision(n.printed, n.reading) + n.propagated;
+  c.rule = ClaimRule::printed_number;
+  c.expected_value = printed;
   c.computed_value = n.computed;
-  c.bound = n.tolerance;
-  const bool holds = std::abs(n.computed - n.printed) <= n.tolerance;
+  c.bound = tolerance;
+  const bool holds =
+      std::abs(n.computed - printed) <= tolerance && (n.reading != Reading::almost || n.computed <= printed);
   c.verdict = claim_verdict(holds);
-  c.rel_diff = n.printed != 0 ? (n.computed - n.printed) / std::abs(n.printed) : n.computed;
-  c.printed = fmt::format("{:.6g}{}", n.printed, n.unit);
+  c.rel_diff = printed != 0 ? (n.computed - printed) / std::abs(printed) : n.computed;
+  c.printed = n.printed + n.unit;
   c.computed = fmt::format("{:.6g}{}", n.computed, n.unit);
   c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.detail = n.detail.empty() ? "printed " + c.printed + ", computed " + c.computed : std::move(n.detail);
+  c.detail += fmt::format(" (read {}: +-{:.3g})", reading_words(n.reading), tolerance);
+  return c;
+}
+
+// Rule (d): a worked example is evaluated at the point the paper names; where the harness finds
+// another (the true minimiser, say), the value there is shown beside it.  The verdict is the
+// named point's, by rule (b).
+struct WorkedExample {
+  PrintedNumber number;     // computed at the named point
+  std::string named_point;  // "kr = 2 nu^2"
+  std::string found_point;  // empty when the same
+  double at_found = 0;
+};
+
+inline ClaimRecord example_claim(ClaimText text, WorkedExample w) {
+  const std::string unit = w.number.unit;
+  ClaimRecord c = number_claim(std::move(text), std::move(w.number));
+  c.rule = ClaimRule::worked_example;
+  c.detail = "at the named " + w.named_point + ": " + c.detail;
+  if (!w.found_point.empty())
+    c.detail += fmt::format("; at the harness's {}: {:.6g}{}", w.found_point, w.at_found, unit);
   return c;
 }
 
@@ -187,6 +305,7 @@ inline ClaimRecord check_claim(ClaimText text, Check k) {
   c.expected_value = 0.0;
   c.computed_value = k.measured;
   c.bound = k.bound;
+  c.rule = ClaimRule::residual;
   const bool holds = k.measured <= k.bound;
   c.verdict = claim_verdict(holds);
   c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
