@@ -23,7 +23,8 @@ add_library(gyro_cases_merkin
   merkin/ishlinsky.cpp)
 target_link_libraries(gyro_cases_merkin PUBLIC gyro_verify)
 set_target_properties(gyro_cases_merkin PROPERTIES EXPORT_NAME cases_merkin)
-# The registry: both papers' cases in `gyrobench list` order, then a program's own.
-add_library(gyro_cases registry.cpp)
+# The registry: both papers' cases in `gyrobench list` order, then a program's own; and the
+# papers' numbered equations with their account.
+add_library(gyro_cases registry.cpp equations.cpp equation_list.cpp)
 target_link_libraries(gyro_cases PUBLIC gyro_cases_roitenberg gyro_cases_merkin)
 set_target_properties(gyro_cases PROPERTIES EXPORT_NAME cases)

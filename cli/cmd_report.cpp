@@ -6,6 +6,7 @@
 #include "environment.hpp"
 #include "output.hpp"
 
+#include "gyrobench/cases/equations.hpp"
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/report/report.hpp"
 #include "gyrobench/results/json.hpp"
@@ -85,6 +86,7 @@ int report_folder(const ReportSettings& set) {
       if (c != last) std::fprintf(stderr, "report: verifying %s\n", (last = c).c_str());
     };
     doc = run_verification(cases, solvers, true, cb);
+    doc.equations = account_equations(doc.claims, doc.cases);
     doc.environment = build_environment();
   }
   report::Report rep;
@@ -110,9 +112,10 @@ Action add_report(CLI::App& app) {
       "Renders the results of a verification (every case with every applicable solver under the\n"
       "rules of 'gyrobench verify', and every claim) into DIR/: index.md and a self-contained\n"
       "index.html (figures beside it in DIR/figures, PNG and SVG, with their data and gnuplot\n"
-      "scripts), results.json, accuracy.csv, ladders.csv, claims.csv and paper_audit.csv (every\n"
+      "scripts), results.json, accuracy.csv, ladders.csv, claims.csv, paper_audit.csv (every\n"
       "printed number and claim of the papers that the cases cover, beside what gyrobench\n"
-      "computes).  Needs gnuplot (Debian: gnuplot-nox).");
+      "computes) and equations.csv (every numbered equation of the papers with the claims that\n"
+      "check it or the reason it has none).  Needs gnuplot (Debian: gnuplot-nox).");
   auto set = std::make_shared<ReportSettings>();
   cmd->add_option("--out", set->out_dir, "the report folder DIR (see below)")
       ->required()

@@ -3,6 +3,7 @@
 #include "output.hpp"
 
 #include "gyrobench/casefile/case_file.hpp"
+#include "gyrobench/cases/equations.hpp"
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
@@ -97,6 +98,18 @@ int verify(const VerifySettings& set) {
   VerifyDocument doc = run_verification(cases, solvers, !json_path.empty(), cb);
   doc.environment = build_environment();  // what made these numbers, stored beside them
   if (tty) std::fprintf(stderr, "\r\033[K");
+  // Every built-in case ran: every numbered equation of the papers must be accounted for.
+  if (set.case_file.empty() && cases.size() == case_list().size()) {
+    doc.equations = account_equations(doc.claims, doc.cases);
+    int accounted = 0;
+    for (const EquationRecord& e : doc.equations)
+      if (e.problem.empty())
+        ++accounted;
+      else
+        line(e.paper.substr(0, e.paper.find(' ')), e.equation, "equation", Verdict::fail, e.problem);
+    std::printf("equations: %d of %zu numbered equations accounted for (the report's equations.csv)\n", accounted,
+                doc.equations.size());
+  }
   if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
   std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings\n", passed, failed, na, findings);
   return failed ? kExitFailed : kExitOk;

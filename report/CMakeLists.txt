@@ -4,6 +4,7 @@ add_library(gyro_report
   battery_section.cpp
   bench_section.cpp
   document.cpp
+  equations_section.cpp
   gnuplot.cpp
   spawn.cpp
   report_files.cpp

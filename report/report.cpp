@@ -3,6 +3,7 @@
 #include "gyrobench/report/report.hpp"
 
 #include "bench_section.hpp"
+#include "equations_section.hpp"
 #include "report_files.hpp"
 
 #include "gyrobench/results/json.hpp"
@@ -239,12 +240,14 @@ void opening(Doc& d, const VerifyDocument& results, const std::vector<CaseSectio
   }
 }
 
-void contents(Doc& d, const std::vector<CaseSection>& sections, bool battery, bool bench,
+void contents(Doc& d, const std::vector<CaseSection>& sections, bool equations, bool battery, bool bench,
               const std::vector<SweepDocument>& designs) {
   d.h(2, "Contents");
   {
     std::vector<std::string> items = {"The papers' errors found", "The papers' statements not measured",
-                                      "The papers audited", "Cases"};
+                                      "The papers audited"};
+    if (equations) items.push_back("The papers' equations");
+    items.push_back("Cases");
     if (battery) items.push_back("The rules' battery");
     if (bench) items.push_back("Work against time (benchmarks)");
     for (const SweepDocument& design : designs) items.push_back("Design sweep: " + design.case_id);
@@ -402,8 +405,9 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   out.files.emplace_back("results.json", verify_document_json(results));
   Doc& d = out.doc;
   opening(d, results, sections);
-  contents(d, sections, battery != nullptr, bench != nullptr, designs);
+  contents(d, sections, !results.equations.empty(), battery != nullptr, bench != nullptr, designs);
   audit(d, sections);
+  add_equations_section(out, results);
   case_sections(d, sections);
   if (battery) add_battery_section(out, *battery, 2);
   if (bench) bench_part(out, results, *bench);

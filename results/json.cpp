@@ -337,6 +337,24 @@ void from_json(const json& j, SolverRecord& s) {
   get(j, "description", s.description);
 }
 
+void to_json(json& j, const EquationRecord& e) {
+  json o = json{
+      {"paper", e.paper}, {"equation", e.equation}, {"section", e.section}, {"claims", e.claims}, {"cases", e.cases}};
+  put(o, "reason", e.reason);
+  put(o, "problem", e.problem);
+  j = std::move(o);
+}
+
+void from_json(const json& j, EquationRecord& e) {
+  require(j, "paper", e.paper);
+  require(j, "equation", e.equation);
+  require(j, "section", e.section);
+  require(j, "claims", e.claims);
+  require(j, "cases", e.cases);
+  get(j, "reason", e.reason);
+  get(j, "problem", e.problem);
+}
+
 void to_json(json& j, const VerifyDocument& d) {
   json o = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
   put_environment(o, d.environment);
@@ -344,6 +362,7 @@ void to_json(json& j, const VerifyDocument& d) {
   o["cases"] = d.cases;
   o["checks"] = d.checks;
   o["claims"] = d.claims;
+  if (!d.equations.empty()) o["equations"] = d.equations;
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -354,6 +373,7 @@ void from_json(const json& j, VerifyDocument& d) {
   if (j.contains("cases")) require_array(j, "cases", d.cases);
   require_array(j, "checks", d.checks);
   require_array(j, "claims", d.claims);
+  if (j.contains("equations")) require_array(j, "equations", d.equations);
 }
 
 std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }

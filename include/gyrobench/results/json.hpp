@@ -51,6 +51,8 @@ void from_json(const nlohmann::ordered_json& j, LadderPoint& p);
 void to_json(nlohmann::ordered_json& j, const VerifyRow& r);
 void from_json(const nlohmann::ordered_json& j, VerifyRow& r);
 void to_json(nlohmann::ordered_json& j, const ClaimRecord& c);
+void to_json(nlohmann::ordered_json& j, const EquationRecord& e);
+void from_json(const nlohmann::ordered_json& j, EquationRecord& e);
 void from_json(const nlohmann::ordered_json& j, ClaimRecord& c);
 void to_json(nlohmann::ordered_json& j, const Series& s);
 void from_json(const nlohmann::ordered_json& j, Series& s);

@@ -206,6 +206,17 @@ inline std::optional<double> claim_observed(const ClaimRecord& c) {
 // Whether a claim holds (a statement listed unmeasured is no finding either).
 inline bool claim_holds(const ClaimRecord& c) { return c.verdict != Verdict::finding; }
 
+// One numbered equation of a paper, accounted for: the claims whose source cites it ("case/claim",
+// "case/claim (not measured)" for a statement listed with the reason it is not measured),
+// the cases whose equations cite it, and the reason it has where no claim checks it.  `problem`
+// says what is wrong with the account (empty: none): an equation with neither a claim nor a reason,
+// or a reason left beside a claim that now checks it.
+struct EquationRecord {
+  std::string paper, equation, section;  // "Roitenberg (1943)", "(5.30)", "§5"
+  std::vector<std::string> claims, cases;
+  std::string reason, problem;
+};
+
 // What a verification run stores: the solvers and cases it ran, their checks and the papers'
 // claims, and optionally the environment that produced them (name, value; one JSON object).
 struct VerifyDocument {
@@ -214,6 +225,7 @@ struct VerifyDocument {
   std::vector<CaseRecord> cases;      // the cases run, in order
   std::vector<VerifyRow> checks;
   std::vector<ClaimRecord> claims;
+  std::vector<EquationRecord> equations;  // every numbered equation, when every built-in case ran
 };
 
 // The rules' battery (gyro_battery): integrators whose verdicts are known before they run.  One

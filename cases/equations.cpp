@@ -1,0 +1,69 @@
+// The account of the papers' numbered equations: each one's claims, cases and reason.
+#include "gyrobench/cases/equations.hpp"
+
+#include <fmt/format.h>
+
+#include <regex>
+
+namespace gyro {
+
+std::vector<std::string> cited_equations(const std::string& source) {
+  static const std::regex one(R"(\((\d+)\.(\d+)\)(\s*-\s*\((\d+)\.(\d+)\))?)");
+  std::vector<std::string> out;
+  for (auto it = std::sregex_iterator(source.begin(), source.end(), one); it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    const int sec = std::stoi(m[1]), first = std::stoi(m[2]);
+    int last = first;
+    // A range within one section; one across sections ("(2.11)-(3.2)") names its ends only.
+    if (m[3].matched && std::stoi(m[4]) == sec) last = std::stoi(m[5]);
+    for (int i = first; i <= last; ++i) out.push_back(fmt::format("({}.{})", sec, i));
+    if (m[3].matched && std::stoi(m[4]) != sec) out.push_back(fmt::format("({}.{})", m[4].str(), m[5].str()));
+  }
+  return out;
+}
+
+namespace {
+
+// "Roitenberg (1943) (5.30)" cites Roitenberg's equations; a source of no paper cites none.
+bool of_paper(const std::string& text, const std::string& paper) { return text.rfind(paper, 0) == 0; }
+
+std::string section_of(const std::string& equation) {  // "(5.30)" -> "§5"
+  return "§" + equation.substr(1, equation.find('.') - 1);
+}
+
+}  // namespace
+
+std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& claims,
+                                              const std::vector<CaseRecord>& cases) {
+  std::vector<EquationRecord> out;
+  for (const EquationEntry& e : equation_inventory()) {
+    EquationRecord r{e.paper, e.equation, section_of(e.equation), {}, {}, e.reason, {}};
+    bool measured = false;  // a claim checks it (a statement listed unmeasured carries a reason only)
+    for (const ClaimRecord& c : claims) {
+      if (!of_paper(c.source, r.paper)) continue;
+      for (const auto& q : cited_equations(c.source.substr(r.paper.size())))
+        if (q == r.equation) {
+          const bool unmeasured = c.status == ClaimStatus::not_measured;
+          r.claims.push_back(c.case_id + "/" + c.claim + (unmeasured ? " (not measured)" : ""));
+          measured = measured || !unmeasured;
+          break;
+        }
+    }
+    for (const CaseRecord& c : cases) {
+      if (c.paper != r.paper) continue;
+      for (const auto& q : cited_equations(c.equations))
+        if (q == r.equation) {
+          r.cases.push_back(c.id);
+          break;
+        }
+    }
+    if (r.claims.empty() && r.reason.empty())
+      r.problem = "no claim checks it and it has no reason";
+    else if (measured && !r.reason.empty())
+      r.problem = "a claim checks it (" + r.claims.front() + "): its reason is left over";
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace gyro

@@ -1,0 +1,31 @@
+// Every numbered equation of the two papers, and its account: which claims check it, which
+// cases are built on it, or the reason it has none (cases/equation_list.cpp holds the inventory,
+// scripts/scan-equations.py checks it against the papers' text).
+#pragma once
+
+#include "gyrobench/results/records.hpp"
+
+#include <string>
+#include <vector>
+
+namespace gyro {
+
+struct EquationEntry {
+  const char* paper;     // "Roitenberg (1943)"
+  const char* equation;  // "(5.30)"
+  const char* reason;    // why no claim checks it ("" where a claim does)
+};
+
+// The inventory, in the papers' order.
+const std::vector<EquationEntry>& equation_inventory();
+
+// The equations a source cites, as "(N.M)": single ones and ranges "(7.29)-(7.38)" (within one
+// section), in the text's order.  "Roitenberg (1943) (6.5), (6.7), (6.9)-(6.11)" gives five.
+std::vector<std::string> cited_equations(const std::string& source);
+
+// Every equation of the inventory with the claims (of `claims`, by their source) and the cases
+// (by their equations) that cite it, and its problem where the account is wrong.
+std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& claims,
+                                              const std::vector<CaseRecord>& cases);
+
+}  // namespace gyro

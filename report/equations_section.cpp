@@ -1,0 +1,60 @@
+// The papers' numbered equations: how many each paper's sections have, how many a claim checks,
+// how many carry a reason instead, and any left unaccounted.
+#include "equations_section.hpp"
+
+#include "gyrobench/report/document.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <numeric>
+
+namespace gyro::report {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& v) {
+  return std::accumulate(v.begin(), v.end(), std::string(),
+                         [](std::string a, const std::string& b) { return a.empty() ? b : a + " " + b; });
+}
+
+}  // namespace
+
+void add_equations_section(Report& out, const VerifyDocument& results) {
+  if (results.equations.empty()) return;
+  Table csv{"equations", "", {"paper", "equation", "section", "claims", "cases", "reason", "problem"}, {}};
+  // Per paper and section: equations, checked by a claim, with a reason, with a problem.
+  std::map<std::pair<std::string, std::string>, std::array<int, 4>> tally;
+  std::vector<std::vector<std::string>> problems;
+  for (const EquationRecord& e : results.equations) {
+    csv.rows.push_back({e.paper, e.equation, e.section, joined(e.claims), joined(e.cases), e.reason, e.problem});
+    auto& t = tally[{e.paper, e.section}];
+    ++t[0];
+    const bool checked = std::any_of(e.claims.begin(), e.claims.end(), [](const std::string& c) {
+      return c.find(" (not measured)") == std::string::npos;
+    });
+    t[1] += checked;
+    t[2] += !checked && e.problem.empty();
+    t[3] += !e.problem.empty();
+    if (!e.problem.empty()) problems.push_back({e.paper, e.equation, e.problem});
+  }
+  Doc& d = out.doc;
+  d.h(2, "The papers' equations");
+  d.p(
+      fmt::format("Every numbered equation of both papers ({} in all, listed from the papers' text by "
+                  "scripts/scan-equations.py), with the claims that check it or the reason it has none: a definition, "
+                  "a case's model or reference checked by every solver, a step measured through the result it leads "
+                  "to. verify fails when an equation has neither. One row an equation in equations.csv.",
+                  results.equations.size()));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [key, t] : tally)
+    rows.push_back({key.first, key.second, std::to_string(t[0]), std::to_string(t[1]), std::to_string(t[2]),
+                    std::to_string(t[3])});
+  d.table({"paper", "section", "equations", "checked by a claim", "a reason instead", "unaccounted"}, rows);
+  if (!problems.empty()) d.table({"paper", "equation", "problem"}, problems);
+  out.files.emplace_back("equations.csv", csv_table(csv));
+}
+
+}  // namespace gyro::report

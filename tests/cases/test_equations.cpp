@@ -1,0 +1,86 @@
+// The account of the papers' numbered equations (cases/equations.cpp): every equation of the
+// inventory has a claim that checks it or a reason, and the account finds an equation left
+// without either, or a reason left over beside a claim.
+#include "gyrobench/cases/equations.hpp"
+#include "gyrobench/cases/registry.hpp"
+#include "gyrobench/verify/case.hpp"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+using namespace gyro;
+
+// Sources cite single equations, lists and ranges within a section.
+TEST(Equations, CitedEquations) {
+  EXPECT_EQ(cited_equations("Roitenberg (1943) (6.5), (6.7), (6.9)-(6.11)"),
+            (std::vector<std::string>{"(6.5)", "(6.7)", "(6.9)", "(6.10)", "(6.11)"}));
+  EXPECT_EQ(cited_equations("(7.29) - (7.38)").size(), 10u);
+  EXPECT_TRUE(cited_equations("Roitenberg (1943) §7 example").empty());  // a section is no equation
+  // A range across sections names its two ends only (nothing between them is implied).
+  EXPECT_EQ(cited_equations("(2.11)-(3.2)"), (std::vector<std::string>{"(2.11)", "(3.2)"}));
+}
+
+// The inventory: each equation once, 140 of Roitenberg's and 36 of Merkin's (the numbered
+// displays scripts/scan-equations.py finds in the papers' text).
+TEST(Equations, Inventory) {
+  std::set<std::pair<std::string, std::string>> seen;
+  int roitenberg = 0, merkin = 0;
+  for (const EquationEntry& e : equation_inventory()) {
+    EXPECT_TRUE(seen.insert({e.paper, e.equation}).second) << e.paper << " " << e.equation;
+    roitenberg += std::string(e.paper) == "Roitenberg (1943)";
+    merkin += std::string(e.paper) == "Merkin (1963)";
+  }
+  EXPECT_EQ(roitenberg, 140);
+  EXPECT_EQ(merkin, 36);
+}
+
+// With every case's claims, every equation is accounted for (what verify enforces).
+TEST(Equations, EveryEquationAccounted) {
+  std::vector<ClaimRecord> claims;
+  std::vector<CaseRecord> cases;
+  for (const auto& c : case_list()) {
+    const ParamMap p = resolve_params(*c, {});
+    for (ClaimRecord cl : c->claims(p)) {
+      cl.case_id = c->info().id;
+      claims.push_back(std::move(cl));
+    }
+    for (const auto& u : c->unmeasured()) {
+      ClaimRecord cl = not_measured_claim(u);
+      cl.case_id = c->info().id;
+      claims.push_back(std::move(cl));
+    }
+    CaseRecord r;
+    r.id = c->info().id;
+    r.paper = c->info().paper;
+    r.equations = c->info().equations;
+    cases.push_back(std::move(r));
+  }
+  int problems = 0;
+  for (const EquationRecord& e : account_equations(claims, cases)) {
+    problems += !e.problem.empty();
+    EXPECT_TRUE(e.problem.empty()) << e.paper << " " << e.equation << ": " << e.problem;
+  }
+  EXPECT_EQ(problems, 0);
+}
+
+// Without claims, exactly the equations that rely on a claim are reported; a claim citing an
+// equation that still has a reason reports the reason as left over.
+TEST(Equations, AccountFindsTheGaps) {
+  std::size_t without_reason = 0;
+  for (const EquationEntry& e : equation_inventory()) without_reason += std::string(e.reason).empty();
+  std::size_t found = 0;
+  for (const EquationRecord& e : account_equations({}, {})) found += !e.problem.empty();
+  EXPECT_EQ(found, without_reason);
+  EXPECT_GT(found, 100u);  // most equations are checked by claims
+  ClaimRecord c;
+  c.case_id = "r3-fixed-base";
+  c.claim = "made-up";
+  c.source = "Roitenberg (1943) (3.6)";  // (3.6) carries a reason in the inventory
+  c.status = ClaimStatus::confirmed;
+  bool left_over = false;
+  for (const EquationRecord& e : account_equations({c}, {}))
+    if (e.paper == "Roitenberg (1943)" && e.equation == "(3.6)")
+      left_over = e.problem.find("left over") != std::string::npos;
+  EXPECT_TRUE(left_over);
+}
