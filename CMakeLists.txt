@@ -32,6 +32,16 @@ find_package(nlohmann_json 3.10 REQUIRED)  # Debian nlohmann-json3-dev: the resu
 find_package(fmt 9 REQUIRED)               # Debian libfmt-dev: every number formatted to text
 find_package(CLI11 2 REQUIRED)             # Debian libcli11-dev: the command line
 find_package(tomlplusplus 3 REQUIRED)      # Debian libtomlplusplus-dev: case files
+# Debian libgeographiclib-dev: GeographicLib, Merkin's second reference (cases/merkin).  Its
+# Debian package ships no CMake config, so the header and the library are found directly.
+find_path(GYRO_GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/Config.h)
+find_library(GYRO_GEOGRAPHICLIB_LIBRARY GeographicLib)
+if(NOT GYRO_GEOGRAPHICLIB_INCLUDE_DIR OR NOT GYRO_GEOGRAPHICLIB_LIBRARY)
+  message(FATAL_ERROR "GeographicLib not found: apt-get install libgeographiclib-dev (scripts/install-deps.sh)")
+endif()
+file(STRINGS "${GYRO_GEOGRAPHICLIB_INCLUDE_DIR}/GeographicLib/Config.h" _gyro_geographiclib_version
+     REGEX "GEOGRAPHICLIB_VERSION_STRING")
+string(REGEX REPLACE ".*\"(.*)\".*" "\\1" GYRO_BUILD_GEOGRAPHICLIB "${_gyro_geographiclib_version}")
 
 # Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
 # GYRO_WERROR (CI) makes them errors.

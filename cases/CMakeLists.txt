@@ -20,8 +20,12 @@ add_library(gyro_cases_merkin
   merkin/gravity.cpp
   merkin/tracks.cpp
   merkin/gyroframe.cpp
-  merkin/ishlinsky.cpp)
+  merkin/ishlinsky.cpp
+  merkin/geographiclib_reference.cpp)
 target_link_libraries(gyro_cases_merkin PUBLIC gyro_verify)
+# GeographicLib, Merkin's second reference (found in the top-level CMakeLists.txt).
+target_include_directories(gyro_cases_merkin SYSTEM PRIVATE ${GYRO_GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(gyro_cases_merkin PRIVATE ${GYRO_GEOGRAPHICLIB_LIBRARY})
 set_target_properties(gyro_cases_merkin PROPERTIES EXPORT_NAME cases_merkin)
 # The registry: both papers' cases in `gyrobench list` order, then a program's own; and the
 # papers' numbered equations with their account.

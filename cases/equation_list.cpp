@@ -200,9 +200,7 @@ const std::vector<EquationEntry>& equation_inventory() {
       {"Roitenberg (1943)", "(9.8)", ""},
       {"Merkin (1963)", "(1.1)", "the definition of gravity's force Q on a moving point, used by §4's ratio (ratio-2)"},
       {"Merkin (1963)", "(1.2)", "Newton's law in the inertial frame: the premise of (1.3)"},
-      {"Merkin (1963)", "(1.3)",
-       "the attraction is gravity plus the centripetal term: the exact angle m1-deflection measures (1.6) against is "
-       "computed from it"},
+      {"Merkin (1963)", "(1.3)", ""},
       {"Merkin (1963)", "(1.4)", "the definition w* = w_r + w_c, measured as (2.10) (accel-2.10)"},
       {"Merkin (1963)", "(1.5)", "the decomposition of the absolute acceleration, measured as (2.9) (accel-2.9)"},
       {"Merkin (1963)", "(1.6)", ""},
@@ -210,15 +208,12 @@ const std::vector<EquationEntry>& equation_inventory() {
        "Merkin's ellipsoid (a = 6378.4 km, alpha = 1/296.3): the constants header, used by every Merkin case"},
       {"Merkin (1963)", "(2.2)",
        "e^2 = 2 alpha - alpha^2 (the constants header); mu-range measures the first-order e^2 = 2 alpha"},
-      {"Merkin (1963)", "(2.3)",
-       "R1 and R2, checked against WGS84's published values (wgs84-meridian-50, wgs84-prime-vertical-50) and through "
-       "(2.4)"},
+      {"Merkin (1963)", "(2.3)", ""},
       {"Merkin (1963)", "(2.4)", ""},
       {"Merkin (1963)", "(2.5)",
        "the inertial velocity: measured through (2.8)-(2.9) against the twice-differentiated position (accel-2.8, "
        "accel-2.9)"},
-      {"Merkin (1963)", "(2.6)",
-       "the latitude and longitude rates m2-kinematics integrates: every solver's accuracy check"},
+      {"Merkin (1963)", "(2.6)", ""},
       {"Merkin (1963)", "(2.7)",
        "the frame's rates: measured through (2.8) (accel-2.8) against the differentiated position"},
       {"Merkin (1963)", "(2.8)", ""},

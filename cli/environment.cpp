@@ -39,6 +39,7 @@ std::vector<std::pair<std::string, std::string>> build_environment() {
   add("nlohmann-json", GYRO_BUILD_NLOHMANN_JSON);
   add("fmt", GYRO_BUILD_FMT);
   add("CLI11", GYRO_BUILD_CLI11);
+  add("GeographicLib (Merkin's second reference)", GYRO_BUILD_GEOGRAPHICLIB);
   const std::string cpu = cpu_model();
   add("CPU", (cpu.empty() ? std::string("unknown") : cpu) + ", " + std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) +
                  " cores online");

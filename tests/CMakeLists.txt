@@ -40,6 +40,8 @@ target_link_libraries(test_errors PRIVATE gyro_cli)  # exit_code_of
 gyro_test(cases test_claims asymptotic)
 gyro_test(cases test_claim_rules asymptotic)
 gyro_test(cases test_equations asymptotic)
+gyro_test(cases test_geographiclib exact)
+target_include_directories(test_geographiclib PRIVATE ${PROJECT_SOURCE_DIR}/cases/merkin)  # tracks.hpp
 gyro_test(report test_report unit)
 target_link_libraries(test_report PRIVATE gyro_report)  # anchor_of: the contents must link
 gyro_test(report test_report_doc unit)

@@ -4,6 +4,7 @@
 //   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
 // Both run the meridian transit from the equator to 85° (v_E = 0, v_N const; tracks.hpp): the
 // motion of §4, and a sweep over latitude for (1.6).
+#include "geographiclib_reference.hpp"
 #include "gyrobench/cases/merkin.hpp"
 #include "gyrobench/cases/merkin/case_common.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"
@@ -52,6 +53,34 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
        .detail = fmt::format("max {:.3f}' at {:.2f} deg (exact); (1.6) gives {:.3f}' at 45 deg",
                              best / constants::arcmin, at / deg, deflection_16(E, 45 * deg) / constants::arcmin)});
   out.push_back(c);
+  // GeographicLib's normal gravity, the second reference of (1.3)'s angle: on Merkin's ellipsoid
+  // (with WGS84's mass constant and rate: Merkin prints neither) and on WGS84.
+  {
+    namespace gl = merkin_geographiclib;
+    const auto m = gl::normal_gravity_deflection(E, gl::wgs84_GM());
+    const auto w = gl::normal_gravity_deflection(wgs84(), gl::wgs84_GM());
+    const double worst = std::max(m.residual, w.residual);
+    // The angle between two vectors of ~9.8 m/s^2 that differ by the centrifugal term (3.4e-2): the
+    // cross product's components each carry a rounding of 1.1e-16 of |gamma||Gamma|, so the angle
+    // is known to a few 1e-16 rad, absolute (relative to the angle it is 1e-12 at 1 deg, where the
+    // angle is 1e-4 rad); 1e-14 rad allows 45 roundings.
+    ClaimRecord c = check_claim(
+        {.claim = "deflection-geographiclib",
+         .source = src("(1.3)"),
+         .statement = "(1.3): the attraction is gravity plus the centrifugal term m w_e: the angle between them",
+         .truth = gl::version() +
+                  ": NormalGravity's U (gravity) against V0 (attraction) on the surface, 1-89 deg, Merkin's "
+                  "ellipsoid and WGS84; (1.3)'s exact angle with g the normal gravity there"},
+        {.printed = "(1.3)",
+         .measured = worst,
+         .bound = 1e-14,
+         .computed =
+             fmt::format("max difference {:.1e} rad; GeographicLib's largest angle {:.3f}' at {:.2f} "
+                         "deg (Merkin's ellipsoid), {:.3f}' at {:.2f} deg (WGS84)",
+                         worst, m.largest / constants::arcmin, m.at / deg, w.largest / constants::arcmin, w.at / deg)});
+    c.detail += "; " + c.computed;
+    out.push_back(c);
+  }
   // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
   // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
   out.push_back(ladder_claim({.claim = "first-order",

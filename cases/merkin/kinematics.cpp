@@ -7,6 +7,7 @@
 //   m3-first-order   the μ-expansions (2.13), (2.14), (3.2), (3.3), (3.7): error O(μ²)
 // The run of m3 is a meridian transit from the equator to 85° (tracks.hpp); §1 and §4 are
 // gravity.cpp.
+#include "geographiclib_reference.hpp"
 #include "gyrobench/cases/merkin.hpp"
 #include "gyrobench/cases/merkin/case_common.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"
@@ -109,6 +110,38 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
                                 .statement = "prime-vertical radius R1 at 50 deg = 6390702.0442 m",
                                 .truth = "(2.3) with WGS84"},
                                {.printed = "6390702.0442", .computed = R1(W, 50 * deg), .unit = " m"}));
+  }
+  // GeographicLib, the second reference of the ellipsoid: (2.3)'s radii on Merkin's ellipsoid and
+  // on WGS84, and the closed form of (2.6) along the case's voyage against its rhumb lines.
+  {
+    namespace gl = merkin_geographiclib;
+    const double radii = std::max(gl::radii_residual(merkin_ellipsoid()), gl::radii_residual(wgs84()));
+    // Both evaluate a/sqrt(1 - e^2 sin^2 phi) and its 3/2 power, GeographicLib from f rather than
+    // e^2: a few roundings of 1.1e-16 each, and the 3/2 power triples one: 1e-14 allows 45.
+    out.push_back(
+        check_claim({.claim = "radii-geographiclib",
+                     .source = src("(2.3)"),
+                     .statement = "(2.3): R1 (prime vertical) and R2 (meridian) of the ellipsoid",
+                     .truth = gl::version() + ": Ellipsoid's TransverseCurvatureRadius and MeridionalCurvatureRadius, "
+                                              "Merkin's ellipsoid and WGS84, 0-89.5 deg"},
+                    {.printed = "(2.3)",
+                     .measured = radii,
+                     .bound = 1e-14,
+                     .computed = fmt::format("max relative difference {:.1e}", radii)}));
+    const Track tr = random_track(static_cast<unsigned>(v.at("seed")), static_cast<int>(v.at("legs")),
+                                  v.at("lat0_deg") * deg, false, case_ellipsoid(v));
+    const double T = v.at("T"), worst = gl::rhumb_residual_m(tr, T, 400);
+    // Both to rounding: positions of ~6.4e6 m carry 1e-9 m per rounding; the meridian arc (32-node
+    // Gauss-Legendre) and its Newton inverse add some tens: 1e-6 m is a thousand roundings.
+    out.push_back(check_claim(
+        {.claim = "rates-geographiclib",
+         .source = src("(2.6)"),
+         .statement = "(2.6): phi' = v_N/R2, lambda' = v_E/(R1 cos phi) along a voyage",
+         .truth = gl::version() + ": Rhumb (exact) leg by leg along the case's voyage, against the closed form"},
+        {.printed = "(2.6)",
+         .measured = worst,
+         .bound = 1e-6,
+         .computed = fmt::format("max distance {:.1e} m over {:.0f} s", worst, T)}));
   }
   return out;
 }
