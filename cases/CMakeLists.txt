@@ -6,6 +6,7 @@ add_library(gyro_cases_roitenberg
   roitenberg/asymptotic.cpp
   roitenberg/schuler.cpp
   roitenberg/short_manoeuvres.cpp
+  roitenberg/fast_circulation.cpp
   roitenberg/nutation.cpp
   roitenberg/ballistic.cpp
   roitenberg/ballistic_case.cpp

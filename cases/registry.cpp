@@ -52,6 +52,7 @@ Registry& registry() {
     register_merkin_gyroframe_cases(builtin);
     register_merkin_ishlinsky_cases(builtin);
     register_roitenberg_short_manoeuvre_cases(builtin);
+    register_roitenberg_fast_circulation_cases(builtin);
     register_roitenberg_asymptotic_cases(builtin);
     register_roitenberg_schuler_cases(builtin);
     for (auto& c : builtin) add(init, std::move(c));

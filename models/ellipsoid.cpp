@@ -181,6 +181,8 @@ FirstOrder first_order(const Ellipsoid& E, const Motion& m) {
   f.w_x9 = wx0;
   f.w_y9 = wy0;
   f.w_z9 = -V_star2 / r1;  // (3.9)
+  const double omega0 = th0_dot + Vx / r1 * t;                          // (3.8)
+  f.omega = omega0 + mu * (th0_dot - 2 * Vy * Vy / (V * V) * omega0);  // (3.7)
   return f;
 }
 
@@ -205,6 +207,16 @@ FirstOrder exact_counterparts(const Ellipsoid& E, const Motion& m) {
   f.w_x9 = f.w_x;
   f.w_y9 = f.w_y;
   f.w_z9 = f.w_zeta;
+  // The frame's rate about the vertical: the rate of ξηζ, u_ζ = (V_ξ/R1) tan φ (2.7), plus the
+  // turn θ' of x° within the horizon.  θ' by jets: θ(t) of (3.1) with φ' = v_N/R2 (2.6) and the
+  // velocities' rates (only first derivatives enter θ', so the jets' second parts stay 0).
+  {
+    const Jet phi{m.phi, m.vN / r2, 0}, vE{m.vE, m.vE_dot, 0}, vN{m.vN, m.vN_dot, 0};
+    const Jet q = 1.0 + (-E.e2) * (sin(phi) * sin(phi));
+    const Jet jr1 = E.a * inv(sqrt(q)), jr2 = (E.a * (1 - E.e2)) * pow_m(q, -1.5);
+    const Jet theta = atan2(jr1 * vN, jr2 * (vE + E.U * (jr1 * cos(phi))));
+    f.omega = theta.d + Vx / r1 * std::tan(m.phi);
+  }
   return f;
 }
 

@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstdio>
 #include <random>
 
@@ -158,6 +159,72 @@ double force_ratio(const Ellipsoid& E, double phi, double vN) {
   return wx / Vdot;
 }
 
+// §4: "at comparatively small speeds (e.g. v <= 50 knots) v^2/R1 < V^2/R1 << g", over every
+// course at 50 knots and latitudes 0-85 deg (V of (2.5): V_xi = v_E + R1 U cos phi, V_eta = v_N).
+// "<<" read as below a tenth (one order of magnitude; verification-rules.md, rule (b)).
+std::array<ClaimRecord, 3> small_speeds_claims(const Ellipsoid& E) {
+  const double v = 50 * constants::knot;
+  double largest = 0, fails_above = 90, qz = 0;
+  int points = 0, fails = 0;
+  for (int lat = 0; lat <= 85; ++lat)
+    for (int course = 0; course < 360; ++course, ++points) {
+      const double phi = lat * deg, chi = course * deg, r1 = R1(E, phi);
+      const double Vxi = v * std::sin(chi) + r1 * E.U * std::cos(phi), Veta = v * std::cos(chi);
+      const double V2 = Vxi * Vxi + Veta * Veta;
+      largest = std::max(largest, V2 / (r1 * E.g));
+      // Q_z = -m (g + w*_z) (4.1) against Q'_z = -(F - m V^2/R1) (4.2), F the attraction
+      // P + m w_e of (1.3), per unit mass and over g.
+      const double s = std::sin(phi), c = std::cos(phi), u2 = E.U * E.U * r1;
+      const double F = std::hypot(E.g + u2 * c * c, u2 * s * c);
+      const Vec3 w = accel_star_210(E, Motion{phi, v * std::sin(chi), v * std::cos(chi), 0.0, 0.0});
+      qz = std::max(qz, std::abs((E.g + w[2]) - (F - V2 / r1)) / E.g);
+      if (!(v * v < V2)) {
+        ++fails;
+        fails_above = std::min(fails_above, static_cast<double>(lat));
+      }
+    }
+  ClaimRecord much = check_claim({.claim = "50-knots-much-less",
+                                  .source = src("§4"),
+                                  .statement = "V^2/R1 << g at comparatively small speeds (v <= 50 knots)",
+                                  .truth = "V of (2.5) over every course at 50 knots, 0-85 deg"},
+                                 {.printed = "V^2/R1 << g",
+                                  .measured = largest,
+                                  .bound = 0.1,
+                                  .computed = fmt::format("largest V^2/(R1 g) = {:.2e}", largest)});
+  much.rule = ClaimRule::printed_number;
+  much.detail = much.computed + " (<< read as below a tenth)";
+  // v^2 < V^2 is (v_E + c)^2 + v_N^2 > v_E^2 + v_N^2, c = R1 U cos phi: it fails on a westward
+  // course with |v_E| > c/2, which at 50 knots happens where R1 U cos phi < 2 v.
+  double limit = 80 * deg;  // the latitude where R1 U cos phi = 2v, by fixed-point iteration
+  for (int i = 0; i < 20; ++i) limit = std::acos(2 * v / (R1(E, limit) * E.U));
+  limit /= deg;
+  ClaimRecord below = check_claim(
+      {.claim = "50-knots-v-below-V",
+       .source = src("§4"),
+       .statement = "v^2/R1 < V^2/R1 at comparatively small speeds (v <= 50 knots)",
+       .truth = "V of (2.5) over every course at 50 knots, 0-85 deg"},
+      {.printed = "v^2/R1 < V^2/R1",
+       .measured = static_cast<double>(fails),
+       .bound = 0,
+       .computed = fails ? fmt::format("fails at {} of {} (latitude, course) points, from {:.0f} deg on westward "
+                                       "courses (|v_E| > R1 U cos phi/2: above about {:.1f} deg at 50 knots)",
+                                       fails, points, fails_above, limit)
+                         : fmt::format("holds at all {} points", points)});
+  below.detail = below.computed;
+  ClaimRecord vertical = check_claim(
+      {.claim = "50-knots-Qz",
+       .source = src("(4.1)-(4.2)"),
+       .statement = "Q_z of (4.1) differs little from Q'_z of (4.2) at comparatively small speeds (v <= 50 knots)",
+       .truth = "(4.1) with w* of (2.10), (4.2) with F of (1.3), every course at 50 knots, 0-85 deg"},
+      {.printed = "Q_z ~ Q'_z",
+       .measured = qz,
+       .bound = 0.1,
+       .computed = fmt::format("largest |Q_z - Q'_z| / mg = {:.2e}", qz)});
+  vertical.rule = ClaimRule::printed_number;
+  vertical.detail = vertical.computed + " (differs little read as below a tenth)";
+  return {much, below, vertical};
+}
+
 std::vector<ClaimRecord> force_claims(const ParamMap& v) {
   const Ellipsoid E = merkin_ellipsoid();
   double lo = 1e9, hi = -1e9;
@@ -176,7 +243,8 @@ std::vector<ClaimRecord> force_claims(const ParamMap& v) {
                                 .unit = "",
                                 .detail = fmt::format("the ratio lies in [{:.5f}, {:.5f}] over 5-85 deg", lo, hi) +
                                           fmt::format(" at v_N = {:.3g} m/s", v.at("vN"))});
-  return {c};
+  const auto small = small_speeds_claims(E);
+  return {c, small[0], small[1], small[2]};
 }
 
 std::vector<Figure> force_figures(const ParamMap& v) {
@@ -210,15 +278,6 @@ std::vector<UnmeasuredStatement> m1_deflection_unmeasured() {
   };
 }
 
-// What the paper states of m4-force-ratio and gyrobench does not measure, each with the
-// reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> m4_force_ratio_unmeasured() {
-  return {
-      {"50-knots", "Merkin (1963) §4", "for v <= 50 knots, V^2/R1 << g and Q_z differs little from Q'_z",
-       "Q_x : Q'_x = 2 is measured (ratio-2); the vertical components' ratio is not yet a claim"},
-  };
-}
-
 }  // namespace
 
 void register_merkin_gravity_cases(CaseList& out) {
@@ -229,13 +288,12 @@ void register_merkin_gravity_cases(CaseList& out) {
                                    "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle"},
                           meridian_params(), meridian_run, deflection_claims, deflection_figures),
                       m1_deflection_unmeasured()));
-  out.push_back(with_unmeasured(
-      std::make_unique<FunctionCase>(
-          CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
-                   "(4.1)-(4.2)", CaseKind::asymptotic,
-                   "the run: the meridian transit of §4 (v_E = 0, v_N const); the claim: the exact ratio"},
-          meridian_params(), meridian_run, force_claims, force_figures),
-      m4_force_ratio_unmeasured()));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
+               "(4.1)-(4.2)", CaseKind::asymptotic,
+               "the run: the meridian transit of §4 (v_E = 0, v_N const); the claims: the exact ratio, and the "
+               "components at 50 knots"},
+      meridian_params(), meridian_run, force_claims, force_figures));
 }
 
 }  // namespace gyro

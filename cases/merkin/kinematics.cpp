@@ -173,6 +173,7 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
       {"V-x", "(3.3)", [](const FirstOrder& f) { return f.Vx; }, 2.0},
       {"V-y", "(3.3)", [](const FirstOrder& f) { return f.Vy; }, 1.0},
       {"omega1", "(3.7)", [](const FirstOrder& f) { return f.omega1; }, 2.0},
+      {"omega", "(3.7)", [](const FirstOrder& f) { return f.omega; }, 2.0},
       {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; }, 2.0},
       {"w-x", "(3.4)", [](const FirstOrder& f) { return f.w_x; }, 2.0},
       {"w-y", "(3.4)", [](const FirstOrder& f) { return f.w_y; }, 2.0},
@@ -280,10 +281,6 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
 // reason: the audit lists them beside the measured claims (status "not measured").
 std::vector<UnmeasuredStatement> m3_first_order_unmeasured() {
   return {
-      {"omega-3.7", "Merkin (1963) (3.7)",
-       "omega = omega0 + mu (theta0' - 2 (V_eta^2/V^2) omega0) to first order in mu",
-       "needs the exact theta' along the motion (the derivative of (3.1) through phi(t)); omega1 of (3.7) is measured "
-       "(omega1)"},
       {"omega-x-3.6", "Merkin (1963) (3.6)", "omega_e about x° is 0",
        "it holds by the choice of y° along the frame rate's horizontal part ((3.1)); it is used, not re-derived"},
   };

@@ -153,6 +153,7 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
   out.push_back(bound_claim(s0, static_cast<unsigned>(v.at("seed"))));
   out.push_back(duhamel_smooth_claim(s0, static_cast<unsigned>(v.at("seed"))));
   out.push_back(track_geographic_claim(s0, static_cast<unsigned>(v.at("seed"))));
+  out.push_back(equilibrium_715_claim(s0, static_cast<unsigned>(v.at("seed"))));
   // ---- the closed forms behind B --------------------------------------------------------
   {
     double d739 = 0, d736 = 0, cmax = -1;
@@ -399,10 +400,6 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
 // reason: the audit lists them beside the measured claims (status "not measured").
 std::vector<UnmeasuredStatement> r7_worst_case_unmeasured() {
   return {
-      {"equilibrium-7.15", "Roitenberg (1943) (7.15)",
-       "with s = 0 and Schuler tuning, w* = 0 and theta* = i(V_E + iV_N)/(rR)",
-       "the §6 result in geographic axes; r6-schuler measures it in track axes, and track-geographic shows the two "
-       "axes carry one motion; (7.15) itself is not evaluated"},
       {"finite-duration-8.1", "Roitenberg (1943) (8.1)-(8.4)",
        "(8.1)-(8.4) for a manoeuvre of finite duration (the exponential and cosine frozen over it)",
        "measured for the instantaneous limit only (W0-C0, Wmax-C1-t1, 8.1-exponent); the error of freezing the kernel "

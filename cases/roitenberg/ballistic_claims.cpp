@@ -279,4 +279,57 @@ ClaimRecord track_geographic_claim(const Setup& s, unsigned seed) {
        .computed = fmt::format("max difference / max |state| = {:.1e}", e / mx)});
 }
 
+// (7.15): with s = 0 and Schuler tuning kr = nu^2 (7.13) the speed deviations (7.9) become
+// w* = 0, theta* = i (V_E + i v_N)/(rR), and the vertical stays there for any motion: (7.14)'s
+// right sides vanish.  Measured on (7.7) itself (k = r = nu), from that state, along a seeded
+// history of accelerating legs and instantaneous velocity changes (where theta1 jumps by
+// i (k/g) dv = i dv/(rR) at kr = g/R, as theta* does), by expm.
+ClaimRecord equilibrium_715_claim(const Setup& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Leg> legs;
+  double t = 0;
+  for (int i = 0; i < 8; ++i, t += 300 + 900 * u(rng))
+    legs.push_back({t, 15 * (2 * u(rng) - 1), 15 * (2 * u(rng) - 1), 0.01 * (2 * u(rng) - 1), 0.01 * (2 * u(rng) - 1)});
+  const VelocityHistory h(legs);
+  const std::vector<double> times = uniform_times(0, t, 200);
+  // The largest departure from (7.15)'s state over the history, over |theta*|, with k = r =
+  // tuning * nu (tuning 1: Schuler); and how far (7.9) at s = 0 is from (7.15) as printed.
+  auto departure = [&](double tuning, double* printed_gap) {
+    GeographicParams p = s.gp;
+    p.s = 0;
+    p.k = p.r = tuning * std::sqrt(p.g / p.R);  // kr = tuning^2 nu^2 (7.13)
+    const auto sol = solve_reference<4>(ReferenceKind::exact,
+                                        make_geographic_problem(p, h, no_deviation_state(p, h.velocity(0)), times));
+    if (sol.status != SolveStatus::ok) throw FailureError("r7-worst-case: (7.15)'s solve failed: " + sol.message);
+    double dev = 0, scale = 0, gap = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const State<4> eq = no_deviation_state(p, h.velocity(times[k]));
+      // (7.15) as printed: w* = 0, theta* = i (V_E + i v_N)/(rR), V_E = v_E + R U cos phi.
+      const cplx th = cplx{0, 1} * (h.velocity(times[k]) + p.R * p.U * std::cos(p.phi)) / (p.r * p.R);
+      gap = std::max({gap, std::abs(eq[0]), std::abs(eq[1]), std::abs(cplx{eq[2], eq[3]} - th)});
+      for (int i = 0; i < 4; ++i) dev = std::max(dev, std::abs(sol.states[k][i] - eq[i]));
+      scale = std::max(scale, std::abs(th));
+    }
+    if (printed_gap) *printed_gap = gap / scale;
+    return dev / scale;
+  };
+  double gap = 0;
+  const double dev = departure(1.0, &gap), detuned = departure(1.1, nullptr);
+  // expm is exact to rounding on these pieces (1e-12 of the state, its own accuracy rule).
+  ClaimRecord c = check_claim(
+      {.claim = "equilibrium-7.15",
+       .source = src("(7.15)"),
+       .statement = "with s = 0 and Schuler tuning, w* = 0 and theta* = i(V_E + iV_N)/(rR), kept for any motion",
+       .truth = "(7.7) by expm from that state, 8 seeded legs with accelerations and velocity jumps"},
+      {.printed = "w* = 0, theta* = i(V_E + iV_N)/(rR)",
+       .measured = std::max(dev, gap),
+       .bound = 1e-12,
+       .computed = fmt::format("max |state - (7.15)| / |theta*| = {:.1e} over {:.0f} s; (7.9) at s = 0 against "
+                               "(7.15): {:.1e}; control at kr = 1.21 nu^2: {:.1e}",
+                               dev, t, gap, detuned)});
+  c.detail = c.computed + fmt::format(" (bound {:.0e})", *c.bound);
+  return c;
+}
+
 }  // namespace gyro::ballistic_case

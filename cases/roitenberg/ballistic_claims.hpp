@@ -23,5 +23,7 @@ ClaimRecord bound_claim(const Setup& s, unsigned seed);
 ClaimRecord duhamel_smooth_claim(const Setup& s, unsigned seed);
 // (7.2)–(7.6): the deviations in geographic and in track axes are one motion.
 ClaimRecord track_geographic_claim(const Setup& s, unsigned seed);
+// (7.15): at s = 0 with Schuler tuning the vertical stays at (w*, theta*) for any motion.
+ClaimRecord equilibrium_715_claim(const Setup& s, unsigned seed);
 
 }  // namespace gyro::ballistic_case

@@ -70,6 +70,7 @@ struct FirstOrder {
   double tan_theta, sin_theta, cos_theta;  // (3.2)
   double Vx, Vy;                           // (3.3): V, −μ V_ξ V_η / V
   double omega1;                           // (3.7): (V/R1)(1 + μ V_η²/V²)
+  double omega;                            // (3.7): ω0 + μ(θ0' − 2 (V_η²/V²) ω0), ω0 of (3.8)
   double w_zeta;                           // (2.13): −(V*²/R1)(1 + μ V_η²/V*²)
   double w_x, w_y;                         // (3.4): w* on x°, y° to first order in μ (w_z° of (3.4) is w_zeta)
   double w_x9, w_y9, w_z9;                 // (3.9): the same with the μ terms dropped
