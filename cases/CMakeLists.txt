@@ -5,6 +5,7 @@ add_library(gyro_cases_roitenberg
   roitenberg/exact_claims.cpp
   roitenberg/asymptotic.cpp
   roitenberg/schuler.cpp
+  roitenberg/schuler_forms.cpp
   roitenberg/short_manoeuvres.cpp
   roitenberg/fast_circulation.cpp
   roitenberg/nutation.cpp

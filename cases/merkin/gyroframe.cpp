@@ -186,7 +186,8 @@ std::vector<UnmeasuredStatement> m5_gyroframe_merkin_unmeasured() {
        "the reduction of (5.1) at alpha = beta = gamma = 0 to (5.2), its solution (5.3), and Ishlinsky's (5.4) as the "
        "sphere's case",
        "(5.3) and (5.4) are measured as moments that hold the frame (m5-gyroframe-*: the true vertical kept, the "
-       "pseudo-horizon shown); the algebra of the reduction is not"},
+       "pseudo-horizon shown); the algebra of the reduction is not: (5.1)'s residual at alpha = beta = gamma = 0 "
+       "with (5.2)'s moments, at random motions, would measure it"},
   };
 }
 

@@ -274,17 +274,34 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
                           first, mu_max, 100 * (first - mu_max) / first)});
     out.push_back(c);
   }
+  {
+    // (3.6): the frame's rate has no x° component: the rate of xi eta zeta (2.7) on x°, turned by
+    // the exact theta of (3.1) from east towards north, over latitudes and the case's motion.
+    // Terms of |u| ~ 1e-6 rad/s: a few roundings of 1e-22; 1e-14 of |u| allows hundreds.
+    double worst = 0;
+    for (int lat = -80; lat <= 80; lat += 5) {
+      Motion q = m;
+      q.phi = lat * deg;
+      const Vec3 u = frame_rate(E0, q);
+      const double Vx = q.vE + R1(E0, q.phi) * E0.U * std::cos(q.phi);
+      const double th = std::atan2(R1(E0, q.phi) * q.vN, R2(E0, q.phi) * Vx);
+      worst = std::max(worst, std::abs(u[0] * std::cos(th) + u[1] * std::sin(th)) / std::hypot(u[0], u[1]));
+    }
+    out.push_back(check_claim({.claim = "omega-x-3.6",
+                               .source = src("(3.6)"),
+                               .statement = "(3.6): the frame x°y°z° turns about y° and z° only: omega_e on x° is 0",
+                               .truth = "(2.7)'s rate projected on x° of (3.1), -80..80 deg at the case's motion"},
+                              {.printed = "omega_ex° = 0",
+                               .measured = worst,
+                               .bound = 1e-14,
+                               .computed = fmt::format("largest |omega_e . x°| / |horizontal rate| = {:.1e}", worst)}));
+  }
   return out;
 }
 
 // What the paper states of m3-first-order and gyrobench does not measure, each with the
 // reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> m3_first_order_unmeasured() {
-  return {
-      {"omega-x-3.6", "Merkin (1963) (3.6)", "omega_e about x° is 0",
-       "it holds by the choice of y° along the frame rate's horizontal part ((3.1)); it is used, not re-derived"},
-  };
-}
+std::vector<UnmeasuredStatement> m3_first_order_unmeasured() { return {}; }
 
 }  // namespace
 

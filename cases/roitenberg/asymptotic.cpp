@@ -127,8 +127,8 @@ std::vector<UnmeasuredStatement> r4_rolling_fast_unmeasured() {
   return {
       {"one-gyro-13.4", "Roitenberg (1943) §4",
        "an ordinary one-gyro pendulum with a vertical gyro swings by 13.4' on the same rolling",
-       "needs a one-gyro pendulum model, which the paper does not give (it cites Bulgakov's book); the four-gyro "
-       "vertical's 13.4' (delta) is measured (example-gyro)"},
+       "needs a one-gyro gyropendulum model (Bulgakov's book), which the paper does not give; that model on the same "
+       "rolling would measure it; the four-gyro vertical's 13.4' (delta) is measured (example-gyro)"},
   };
 }
 

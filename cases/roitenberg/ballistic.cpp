@@ -400,18 +400,14 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
 // reason: the audit lists them beside the measured claims (status "not measured").
 std::vector<UnmeasuredStatement> r7_worst_case_unmeasured() {
   return {
-      {"finite-duration-8.1", "Roitenberg (1943) (8.1)-(8.4)",
-       "(8.1)-(8.4) for a manoeuvre of finite duration (the exponential and cosine frozen over it)",
-       "measured for the instantaneous limit only (W0-C0, Wmax-C1-t1, 8.1-exponent); the error of freezing the kernel "
-       "over a manoeuvre of length t1 (order q t1) is not yet a ladder"},
       {"bulgakov-k-1.118", "Roitenberg (1943) §7",
        "Bulgakov's one-gyro pendulum: k = 1.118 nu minimises its accumulated deviation at s = 0.866 nu, 25'",
        "a one-gyro pendulum result quoted from Bulgakov's book (p. 82): no one-gyro model in the paper (bulgakov-tau "
-       "checks the quoted damping time)"},
+       "checks the quoted damping time); a one-gyro gyropendulum model (Bulgakov's, its k and s) would measure it"},
       {"figs-9-10", "Roitenberg (1943) Figs. 9, 10", "the curves of B, C1, C0 against kr at s = 1.73 nu as printed",
        "the key points the text gives are measured: B's minimum at kr = 2 nu^2 (B-minimum), C1 > C0 for kr > 1.25 nu^2 "
        "(C1-exceeds-C0), and Table 1, the curves' values, cell by cell (table1); the scanned curves carry no other "
-       "readable numbers, so they are not digitised"},
+       "readable numbers, so they are not digitised; a digitisation of the scanned curves would measure the rest"},
   };
 }
 

@@ -169,8 +169,9 @@ std::vector<UnmeasuredStatement> r2_nutation_unmeasured() {
        "needs a multibody model of the four gyroscopes and the pendulum, which neither paper gives"},
       {"springs-2.13", "Roitenberg (1943) (2.13)",
        "R1/2H = R2/H = r: the two springs' constants give both precession equations the same r",
-       "R1 and R2 appear only inside the derivation (2.1)-(2.10); the model starts at (2.12) with r one parameter, so "
-       "the relation cannot be measured without that derivation"},
+       "gyrobench's full model (2.11) has one spring r for both gyro pairs; a full model with R1/2H on delta and R2/2H "
+       "on gamma would measure it: as printed (R2/H = r) gamma's spring is r/2 and the limit of (2.11) is not (2.12), "
+       "so the printed R2/H reads as R2/2H (dividing (2.11) by 2H gives R2/2H)"},
   };
 }
 

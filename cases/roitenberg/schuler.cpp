@@ -9,6 +9,7 @@
 #include "case_common.hpp"
 #include "gyrobench/verify/random.hpp"
 #include "gyrobench/verify/reference_solvers.hpp"
+#include "schuler_forms.hpp"
 
 #include "gyrobench/verify/claim_ladder.hpp"
 
@@ -247,6 +248,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
                                 .truth = "2 pi sqrt(R/g), sqrt(gR) = 7904.46 m/s, g = 9.81 m/s^2"},
                                {.printed = "84.4", .computed = T, .unit = " min"}));
   }
+  for (auto& c : schuler_form_claims(static_cast<unsigned>(v.at("seed")), 50)) out.push_back(std::move(c));
   return out;
 }
 
@@ -279,15 +281,7 @@ std::vector<Figure> schuler_figures(const ParamMap& v) {
 
 // What the paper states of r6-schuler and gyrobench does not measure, each with the
 // reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> r6_schuler_unmeasured() {
-  return {
-      {"forms-6.5-6.13", "Roitenberg (1943) (6.5), (6.7), (6.9)-(6.11), (6.13)",
-       "the second-order forms (6.5)/(6.7) of (6.3), the relations (6.9)-(6.11) for v1 = iRU cos phi e^(i psi), and "
-       "the form of (6.13)",
-       "their consequence, (6.13)-(6.16) (the pendulum on the vertical, the gyros following V), is measured on 20 "
-       "random and 5 smooth manoeuvres (pendulum-on-vertical, gyros-follow-velocity); the intermediate forms are not"},
-  };
-}
+std::vector<UnmeasuredStatement> r6_schuler_unmeasured() { return {}; }
 
 }  // namespace
 

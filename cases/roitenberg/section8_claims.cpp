@@ -86,9 +86,58 @@ std::vector<ClaimRecord> single_change_claims(const Setup& s) {
   return out;
 }
 
+// (8.1): over a manoeuvre of finite duration t1 the kernel of (7.21) is frozen at the manoeuvre's
+// start, which makes the response that of an instantaneous change at that start.  Measured on
+// (7.7) by expm: a reversal (|dv| = 2 v_m) by a uniform acceleration over t1 against the same
+// reversal made at once at its start, over one free period after the longest manoeuvre of the
+// ladder (a window the same for every rung), on the deviation's own largest value there.  Freezing at the start, not
+// the middle, leaves the kernel's change (t1/2) K' in the error: order 1 in q t1.
+ClaimRecord finite_duration_claim(const Setup& s) {
+  const cplx dir = std::polar(1.0, s.chi);
+  // "A few minutes" (§8): t1 = 300 s at the coarse end of the ladder.
+  const double tj = 100.0, q = s.wc.q, period = 2 * std::numbers::pi / q, t1_max = 300.0;
+  auto deviation = [&](const VelocityHistory& h, const std::vector<double>& times) {
+    const auto r = solve_reference<4>(ReferenceKind::exact,
+                                      make_geographic_problem(s.gp, h, no_deviation_state(s.gp, h.velocity(0)), times));
+    if (r.status != SolveStatus::ok) throw FailureError("r7-worst-case: expm failed: " + r.message);
+    std::vector<cplx> W;
+    for (std::size_t i = 0; i < times.size(); ++i)
+      W.push_back(ballistic_deviation(s.gp, r.states[i], h.velocity(times[i]))[0]);
+    return W;
+  };
+  const Leg before{0.0, -s.vm * dir.real(), -s.vm * dir.imag(), 0, 0};
+  const VelocityHistory at_once({before, {tj, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}});
+  return ladder_claim({.claim = "finite-duration-8.1",
+                       .source = src("(8.1)-(8.4)"),
+                       .statement = "(8.1): over a short manoeuvre the exponential and cosine of (7.21) are frozen",
+                       .truth = "(7.7) by expm: the reversal by a uniform acceleration over t1"},
+                      {.quantity = "W",
+                       .interval = "one free period after the longest manoeuvre (t1 = 300 s)",
+                       .parameter = "q t1",
+                       .expected_order = 1.0,
+                       .rungs = halving(q * t1_max),
+                       .rung = [&](double x) {
+                         const double t1 = x / q;
+                         const VelocityHistory finite(
+                             {before,
+                              {tj, before.vE, before.vN, 2 * s.vm * dir.real() / t1, 2 * s.vm * dir.imag() / t1},
+                              {tj + t1, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}});
+                         std::vector<double> times;
+                         for (int i = 0; i <= 400; ++i) times.push_back(tj + t1_max + period * i / 400);
+                         const auto exact = deviation(finite, times), frozen = deviation(at_once, times);
+                         double e = 0, m = 0;
+                         for (std::size_t i = 0; i < times.size(); ++i) {
+                           e = std::max(e, std::abs(frozen[i] - exact[i]));
+                           m = std::max(m, std::abs(exact[i]));
+                         }
+                         return LadderRung{e, m};
+                       }});
+}
+
 // ---- §8: the formulas' own statements -----------------------------------------------------------
 std::vector<ClaimRecord> section8_claims(const Setup& s) {
   std::vector<ClaimRecord> out;
+  out.push_back(finite_duration_claim(s));
   const Ballistic& bp = s.bp;
   const WorstCase& wc = s.wc;
   // (8.1) prints exp(+s t/2); (8.2), (8.4) and the impulse response of (7.16), the kernel of the

@@ -30,6 +30,58 @@ double B1_of(double x, double lam) {
   return std::sqrt(x) / (1 - D) * std::exp(-(std::numbers::pi / 2 - lam) * tl);
 }
 
+// The case's worst-case setting at s/nu = s_nu, kr/nu^2 = x.
+ParamMap worst_case_params(const ParamMap& v, double x, double s_nu) {
+  return {{"s_nu", s_nu},
+          {"kr_nu2", x},
+          {"k_over_r", 1.0},
+          {"g", constants::roitenberg_g},
+          {"R", constants::roitenberg_R},
+          {"U", constants::roitenberg_U},
+          {"phi_deg", 45.0},
+          {"vm", v.at("vm")},
+          {"chi_deg", 0.0},
+          {"reversals", 6.0},
+          {"seed", 1.0},
+          {"T", v.at("T")},
+          {"n_out", v.at("n_out")}};
+}
+
+// "For arbitrarily small q the reasoning that gives (7.35) holds, and so does (9.3)": the worst
+// case by simulation — (7.7) by expm along the (7.28) manoeuvre, enough reversals for D^N < 1e-12
+// — against (7.38), as q -> 0 (pi/2 - lambda halving from 0.2 at the case's kr).  The limit is
+// reached to 1e-9 as for worst-case-limit (the partial sums are exact to rounding).
+ClaimRecord small_q_claim(const ParamMap& v) {
+  const double x = v.at("kr_nu2");
+  double worst = 0;
+  std::string per;
+  for (double d : halving(0.2)) {
+    // s = 2 sqrt(kr) sin lambda (7.23)
+    const Setup s = setup(worst_case_params(v, x, 2 * std::sin(std::numbers::pi / 2 - d) * std::sqrt(x)));
+    if (first_reversal(s.wc) != 1)
+      throw CaseInputError(
+          fmt::format("r9-short-period: at pi/2 - lambda = {:.3g} the first reversal is not at "
+                      "sigma_1 > 0",
+                      d));
+    int N = 1;
+    while (std::pow(s.wc.D, N) > 1e-12 && N < 60) ++N;
+    const double Wm = worst_case_deviation(s.bp, s.vm), e = std::abs(simulated_worst(s, N) - Wm) / Wm;
+    worst = std::max(worst, e);
+    per += fmt::format("{}{:.3g}: {:.1e}", per.empty() ? "" : ", ", d, e);
+  }
+  ClaimRecord c = check_claim(
+      {.claim = "9.3-as-q-to-0",
+       .source = src("(9.3)"),
+       .statement = "(9.3) stays valid for arbitrarily small q, down to the aperiodic limit",
+       .truth = fmt::format("(7.7) by expm along the worst-case manoeuvre (7.28) at kr = {:.0f} nu^2, as q -> 0", x)},
+      {.printed = "W_m(inf) = 2 B v_m/sqrt(gR) as q -> 0",
+       .measured = worst,
+       .bound = 1e-9,
+       .computed = fmt::format("largest |simulated / (7.38) - 1| = {:.1e}", worst)});
+  c.detail = "simulated / (7.38) - 1 at pi/2 - lambda = " + per + fmt::format(" (bound {:.0e})", *c.bound);
+  return c;
+}
+
 std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   std::vector<ClaimRecord> out;
   const double lam = std::asin(0.5 * v.at("s_over_sqrt_kr"));  // sin λ = s/(2 sqrt(kr)) (7.23)
@@ -204,6 +256,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
                                 // Rule (c): 1 - s1^2/(1 + s1^2) = nu^2/(nu^2 + kr), coefficient 1.
                                 .next_term = 1.0}));
   }
+  out.push_back(small_q_claim(v));
   return out;
 }
 
@@ -213,11 +266,8 @@ std::vector<UnmeasuredStatement> r9_short_period_unmeasured() {
   return {
       {"bulgakov-2.058", "Roitenberg (1943) §9",
        "for a one-gyro pendulum with s > 2.058 nu the aperiodic gyro is the best (Bulgakov)",
-       "quoted from Bulgakov's book (p. 75); no one-gyro model in the paper"},
-      {"9.3-as-q-to-0", "Roitenberg (1943) (9.3)",
-       "(9.3) stays valid for arbitrarily small q, down to the aperiodic limit",
-       "measured through its consequences: aperiodic-limit ((9.4) -> (9.5)) and 9.6-vs-exact ((9.6) against the exact "
-       "(7.38) at q = 0, continuous there since #8)"},
+       "quoted from Bulgakov's book (p. 75); no one-gyro model in the paper; a one-gyro gyropendulum model "
+       "(Bulgakov's) would measure it"},
   };
 }
 
@@ -240,19 +290,7 @@ void register_roitenberg_short_period_cases(CaseList& out) {
           [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
             if (!(v.at("s_over_sqrt_kr") < 2))
               throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
-            ParamMap w = {{"s_nu", v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2"))},
-                          {"kr_nu2", v.at("kr_nu2")},
-                          {"k_over_r", 1.0},
-                          {"g", constants::roitenberg_g},
-                          {"R", constants::roitenberg_R},
-                          {"U", constants::roitenberg_U},
-                          {"phi_deg", 45.0},
-                          {"vm", v.at("vm")},
-                          {"chi_deg", 0.0},
-                          {"reversals", 6.0},
-                          {"seed", 1.0},
-                          {"T", v.at("T")},
-                          {"n_out", v.at("n_out")}};
+            const ParamMap w = worst_case_params(v, v.at("kr_nu2"), v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2")));
             return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
           },
           short_period_claims),
