@@ -118,34 +118,34 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
     per += solver + fmt::format(" {:.1e}; ", d);
     worst = std::max(worst, d);
   }
-  ClaimRecord c;
-  c.claim = "true-vertical";
-  c.rule = ClaimRule::residual;
-  c.source = "Merkin (1963) (5.3)";
-  c.statement =
-      "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) for any motion";
-  c.truth = "(5.1) integrated from the equilibrium: " + std::to_string(used) +
-            " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + fmt::format("{:.0f} s", T);
-  c.printed = "alpha = beta = gamma = 0";
-  c.computed = "max |alpha, beta, gamma| per solver (rtol 1e-10; rk4 dt 5 s): " + per;
-  c.expected_value = 0;
-  c.computed_value = worst;
-  c.verdict = claim_verdict(worst_ratio <= 1);
-  c.computed += fmt::format("largest drift / (1e-8 / min|cos eps|) = {:.2f}", worst_ratio);
-  c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  // Judged on the drift over its expected size: 1e-8 rad (the solvers' rtol 1e-10 over the run) per
+  // unit of 1/min|cos eps|, where (5.1) divides by 2B cos eps.
+  ClaimRecord c = check_claim(
+      {.claim = "true-vertical",
+       .source = "Merkin (1963) (5.3)",
+       .statement = "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) "
+                    "for any motion",
+       .truth =
+           "(5.1) integrated from the equilibrium: " + std::to_string(used) +
+           " runs (east, north, swinging heading, accelerating) at 10, 40, 75 deg, T = " + fmt::format("{:.0f} s", T)},
+      {.printed = "alpha = beta = gamma = 0",
+       .measured = worst_ratio,
+       .bound = 1.0,
+       .computed = "max |alpha, beta, gamma| per solver (rtol 1e-10; rk4 dt 5 s): " + per +
+                   fmt::format("largest drift / (1e-8 / min|cos eps|) = {:.2f}", worst_ratio)});
   c.detail =
       c.computed +
       (skipped.empty() ? std::string() : "; not realisable with M'_x = 0 (cos eps leaves (1e-3, 0.999)): " + skipped);
   out.push_back(c);
   {
-    ClaimRecord d;
-    d.claim = "realisable";
-    d.rule = ClaimRule::observation;
-    d.statement = "(5.3) with M'_x = 0 can be met for any motion (2B cos eps = ml w*_y/omega)";
-    d.truth = "ml w*_y/(2B omega) sampled along " + std::to_string(runs.size()) + " motions";
-    d.expected_value = static_cast<double>(runs.size());
-    d.computed_value = used;
-    d.verdict = claim_verdict(used == static_cast<int>(runs.size()));
+    ClaimRecord d =
+        observation_claim({.claim = "realisable",
+                           .statement = "(5.3) with M'_x = 0 can be met for any motion (2B cos eps = ml w*_y/omega)",
+                           .truth = "ml w*_y/(2B omega) sampled along " + std::to_string(runs.size()) + " motions"},
+                          {.measured = static_cast<double>(runs.size()) - used,
+                           .bound = 0,
+                           .computed = std::to_string(runs.size() - static_cast<std::size_t>(used)) + " of " +
+                                       std::to_string(runs.size()) + " motions not realisable"});
     d.detail =
         std::to_string(runs.size() - static_cast<std::size_t>(used)) + " of " + std::to_string(runs.size()) +
         " motions drive cos eps to 0 or past 1, where (5.1) degenerates (M'_x, free in (5.3), must then be used): " +
@@ -153,20 +153,20 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
     out.push_back(d);
   }
   {
-    // Stability: a start 1e-4 rad off in α, β, γ; the envelope over T.
+    // Stability: a start 1e-4 rad off in alpha, beta, gamma; the envelope over T.
     const MotionSpec m = motion_of(v);
     const double phi0 = v.at("lat0_deg") * deg;
     const double env = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::smooth).c_str(), 1e-4);
     const double env78 = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-4);
     const double env_small = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-5);
-    ClaimRecord s;
-    s.claim = "perturbed-envelope";
-    s.rule = ClaimRule::observation;
-    s.statement = "a start 1e-4 rad off the equilibrium stays bounded (the equilibrium of (5.1) with (5.3) is stable)";
-    s.truth = "(5.1) by dopri5 and fehlberg78 at rtol 1e-10 over T, starts 1e-4 and 1e-5 rad off in alpha, beta, gamma";
-    s.expected_value = 1e-4;
-    s.computed_value = env;
-    s.verdict = claim_verdict(env < 1e-2);  // bounded: within 100x of the start over T
+    // Bounded: within 100x of the start over T.
+    ClaimRecord s = observation_claim(
+        {.claim = "perturbed-envelope",
+         .statement =
+             "a start 1e-4 rad off the equilibrium stays bounded (the equilibrium of (5.1) with (5.3) is stable)",
+         .truth =
+             "(5.1) by dopri5 and fehlberg78 at rtol 1e-10 over T, starts 1e-4 and 1e-5 rad off in alpha, beta, gamma"},
+        {.measured = env, .bound = 1e-2, .computed = fmt::format("envelope {:.3e} rad from 1e-4", env)});
     s.detail =
         fmt::format("envelope max |alpha, beta, gamma| over {:.0f} s: {:.3e} rad from 1e-4 (dopri5), ", T, env) +
         fmt::format("{:.3e} (fehlberg78); {:.3e} from 1e-5", env78, env_small) +

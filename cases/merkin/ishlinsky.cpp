@@ -33,26 +33,19 @@ std::vector<ClaimRecord> ishlinsky_claims(const ParamMap& v) {
     worst = std::max(worst, std::abs(tilt - nu) / nu);
     rows += fmt::format("{:.0f} deg: {:.4f}' vs {:.4f}'; ", lat, tilt / constants::arcmin, nu / constants::arcmin);
   }
-  ClaimRecord c;
-  c.claim = "pseudo-horizon";
-  c.rule = ClaimRule::residual;
-  c.source = "Merkin (1963) §5, (5.4)";
-  c.statement =
-      "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by about nu of "
-      "(1.6)";
-  c.truth =
-      "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) against the "
-      "exact "
-      "deflection, 10-80 deg";
-  c.printed = "tilt ~ nu";
-  c.computed = fmt::format("max |tilt - nu| / nu = {:.2e}", worst);
-  c.expected_value = 0;
-  c.computed_value = worst;
-  // Both are the same first-order quantity (R1 U²/2g) sin 2φ; they differ by O(U² R1/g) = 3e-3
-  // relative: a bound of 1e-2.
-  const bool holds = worst <= 1e-2;
-  c.verdict = claim_verdict(holds);
-  c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+  // Both are the same first-order quantity (R1 U^2/2g) sin 2 phi; they differ by O(U^2 R1/g) =
+  // 3e-3 relative: a bound of 1e-2.
+  ClaimRecord c = check_claim(
+      {.claim = "pseudo-horizon",
+       .source = "Merkin (1963) §5, (5.4)",
+       .statement = "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by "
+                    "about nu of (1.6)",
+       .truth = "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) "
+                "against the exact deflection, 10-80 deg"},
+      {.printed = "tilt ~ nu",
+       .measured = worst,
+       .bound = 1e-2,
+       .computed = fmt::format("max |tilt - nu| / nu = {:.2e}", worst)});
   c.detail = c.computed + "; tilt vs exact nu: " + rows;
   out.push_back(c);
   {
@@ -101,14 +94,15 @@ std::vector<ClaimRecord> ishlinsky_claims(const ParamMap& v) {
       if (r.status == SolveStatus::ok)
         for (const auto& x : r.states) mean += std::hypot(x[0], x[1]) / static_cast<double>(r.states.size());
       const double nu = deflection_exact(E, phi);
-      ClaimRecord mv;
-      mv.claim = "pseudo-horizon-moving";
-      mv.rule = ClaimRule::observation;
-      mv.statement = "on a ship moving east the frame with (5.4) still shows about the pseudo-horizon";
-      mv.truth = "(5.1) with (5.4) by dopri5 over T from the stationary tilt, mean tilt against nu";
-      mv.expected_value = nu;
-      mv.computed_value = mean;
-      mv.verdict = claim_verdict(std::abs(mean - nu) / nu <= 0.2);  // a mean over a finite run: within 20%
+      // A mean over a finite run: within 20%.
+      ClaimRecord mv = observation_claim(
+          {.claim = "pseudo-horizon-moving",
+           .statement = "on a ship moving east the frame with (5.4) still shows about the pseudo-horizon",
+           .truth = "(5.1) with (5.4) by dopri5 over T from the stationary tilt, mean tilt against nu"},
+          {.measured = std::abs(mean - nu) / nu,
+           .bound = 0.2,
+           .computed =
+               fmt::format("mean tilt {:.4f}' against nu {:.4f}'", mean / constants::arcmin, nu / constants::arcmin)});
       mv.detail = fmt::format("mean tilt {:.4f}' against nu {:.4f}' at v_E = {:.3g} m/s", mean / constants::arcmin,
                               nu / constants::arcmin, v.at("v"));
       out.push_back(mv);

@@ -37,13 +37,6 @@ namespace {
 // ν from the paper's constants: ν = g / sqrt(gR).
 double paper_nu(double g) { return g / constants::roitenberg_sqrt_gR; }
 
-// Half a unit of the last printed digit: the printed rounding.
-double rounding_of(std::string_view s) {
-  const auto dot = s.find('.');
-  const int decimals = dot == std::string_view::npos ? 0 : static_cast<int>(s.size() - dot - 1);
-  return 0.5 * std::pow(10.0, -decimals);
-}
-
 struct TableAudit {
   int cells = 0, flagged = 0;
   std::vector<std::string> flagged_cells;
@@ -58,8 +51,8 @@ TableAudit audit_table1(double sn) {
     std::vector<std::string> row{std::string(printed[0])};
     for (std::size_t c = 1; c < printed.size(); ++c) {
       const double pv = std::stod(std::string(printed[c]));
-      // Rounding plus a relative 1e-9 so that exact ties are not flagged by the last bit.
-      const bool bad = std::abs(comp[c] - pv) > rounding_of(printed[c]) * (1 + 1e-9);
+      // Rule (b) for each cell, plus a relative 1e-9 so that exact ties are not flagged by the last bit.
+      const bool bad = std::abs(comp[c] - pv) > printed_precision(printed[c], Reading::as_printed) * (1 + 1e-9);
       ++a.cells;
       if (bad) {
         ++a.flagged;
@@ -91,23 +84,18 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
       if (first_reversal(s.wc) != 1) {
         // Outside the analysis' tacit domain: report, do not fold into the check.
         const double Wm = worst_case_deviation(s.bp, s.vm), Wlim = simulated_worst(s, 60);
-        ClaimRecord c;
-        c.claim = "sigma1-negative";
-        c.rule = ClaimRule::residual;
-        c.source = src("(7.28), (7.38)");
-        c.statement = "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)";
-        c.truth =
-            "(7.7) by expm for the best manoeuvre of the (7.28) family (reversals at sigma_n > 0, with or without a "
-            "final one)";
-        c.printed = "W_m(inf) of (7.38)";
-        c.computed =
-            fmt::format("sigma_1 = {:.4g} s < 0; best simulated / (7.38) = {:.4f}", reversal_sigma(s.wc, 1), Wlim / Wm);
-        c.expected_value = 1.0;
-        c.computed_value = Wlim / Wm;
-        c.rel_diff = Wlim / Wm - 1;
-        const bool holds = std::abs(Wlim / Wm - 1) <= 1e-9;
-        c.verdict = claim_verdict(holds);
-        c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+        ClaimRecord c = check_claim(
+            {.claim = "sigma1-negative",
+             .source = src("(7.28), (7.38)"),
+             .statement =
+                 "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)",
+             .truth = "(7.7) by expm for the best manoeuvre of the (7.28) family (reversals at sigma_n > 0, with or "
+                      "without a final one)"},
+            {.printed = "W_m(inf) of (7.38)",
+             .measured = std::abs(Wlim / Wm - 1),
+             .bound = 1e-9,  // the limit to 1e-9, as worst-case-limit
+             .computed = fmt::format("sigma_1 = {:.4g} s < 0; best simulated / (7.38) = {:.4f}",
+                                     reversal_sigma(s.wc, 1), Wlim / Wm)});
         c.detail = fmt::format("at s = {:.3g} nu, kr = {:.3g} nu^2: ", sn, x) + c.computed +
                    ": (7.38) counts a reversal at a negative sigma_1 (in the future), so it is not attained by (7.28)";
         out.push_back(c);
@@ -129,22 +117,19 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
       per += fmt::format("(s/nu {:.3g}, kr/nu2 {:.3g}): ", sn, x) +
              fmt::format("D = {:.3g}, limit rel err {:.1e}; ", s.wc.D, e);
     }
-    ClaimRecord c;
-    c.claim = "worst-case-limit";
-    c.rule = ClaimRule::residual;
-    c.source = src("(7.29)-(7.38)");
-    c.statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)";
-    c.truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs";
-    c.printed = "W_m(inf) of (7.37)-(7.38)";
-    c.computed = fmt::format("after N reversals |W| = (1 - D^N) W_m(inf) to {:.1e}; limit to {:.1e}", worst_partial,
-                             worst_limit);
-    c.expected_value = 0;
-    c.computed_value = worst_limit;
     // The exact partial sums are a geometric series: expm must reproduce them to rounding
-    // (1e-12); the limit is reached to 1e-9 as the issue asks.
-    const bool holds = monotone && worst_partial <= 1e-12 && worst_limit <= 1e-9;
-    c.verdict = claim_verdict(holds);
-    c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    // (1e-12), or the limit counts as not reached; it is reached to 1e-9 as the issue asks.  Not
+    // monotone counts as a failure too.
+    ClaimRecord c =
+        check_claim({.claim = "worst-case-limit",
+                     .source = src("(7.29)-(7.38)"),
+                     .statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)",
+                     .truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs"},
+                    {.printed = "W_m(inf) of (7.37)-(7.38)",
+                     .measured = monotone && worst_partial <= 1e-12 ? worst_limit : INFINITY,
+                     .bound = 1e-9,
+                     .computed = fmt::format("after N reversals |W| = (1 - D^N) W_m(inf) to {:.1e}; limit to {:.1e}",
+                                             worst_partial, worst_limit)});
     c.detail = std::string(monotone ? "monotone; " : "NOT monotone; ") + per + c.computed;
     out.push_back(c);
   }
@@ -191,20 +176,19 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
   // ---- Table 1 ------------------------------------------------------------------------------
   {
     const TableAudit a = audit_table1(1.73);
-    ClaimRecord c;
-    c.claim = "table1";
+    // Rule (b) on each of the 180 cells; the claim holds when none is beyond its printed precision.
+    ClaimRecord c = check_claim(
+        {.claim = "table1",
+         .source = src("Table 1"),
+         .statement = "Table 1 (s = 1.73 nu): q/nu, lambda, tg lambda, sin eps, eps, D, 1/(1-D), f2, f1, B, C1, C0 "
+                      "against kr/nu^2",
+         .truth = "the formulas (3.6), (7.23), (7.39), (7.34), (7.38), (8.14), (8.7) at s = 1.73 nu"},
+        {.printed = "180 cells",
+         .measured = static_cast<double>(a.flagged),
+         .bound = 0,
+         .computed =
+             std::to_string(a.flagged) + " of " + std::to_string(a.cells) + " cells beyond the printed rounding"});
     c.rule = ClaimRule::printed_number;
-    c.source = src("Table 1");
-    c.statement =
-        "Table 1 (s = 1.73 nu): q/nu, lambda, tg lambda, sin eps, eps, D, 1/(1-D), f2, f1, B, C1, C0 against kr/nu^2";
-    c.truth = "the formulas (3.6), (7.23), (7.39), (7.34), (7.38), (8.14), (8.7) at s = 1.73 nu";
-    c.printed = "180 cells";
-    c.computed = std::to_string(a.flagged) + " of " + std::to_string(a.cells) + " cells beyond the printed rounding";
-    c.expected_value = 0;
-    c.computed_value = a.flagged;
-    const bool holds = a.flagged == 0;
-    c.verdict = claim_verdict(holds);
-    c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
     // Which s the printed q/ν column used: least squares of q² = kr − s²/4 over the rows.
     double num = 0;
     for (const auto& row : kTable1) {

@@ -115,20 +115,17 @@ ClaimRecord bound_claim(const Setup& s, unsigned seed) {
     best = opt_best;
     best_kind = "optimised switching";
   }
-  ClaimRecord c;
-  c.claim = "bound";
-  c.rule = ClaimRule::residual;
-  c.source = src("(7.27)-(7.38)");
-  c.statement = "no admissible manoeuvre (|v_E + i v_N| <= v_m) exceeds W_m(inf)";
-  c.truth = "max_t |W| by (7.19) over 60 random bang-bang, 20 smooth random and 4 optimised 8-switch manoeuvres";
-  c.printed = "|W| <= W_m(inf)";
-  c.expected_value = 1.0;
-  c.computed_value = best;
-  const bool holds = best <= 1 + 1e-12;
-  c.verdict = claim_verdict(holds);
-  c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
-  c.computed = fmt::format("largest |W| / W_m(inf) = {:.6f}", best) + " (" + best_kind + ")" +
-               fmt::format("; the optimiser reached {:.6f}", opt_best);
+  // The optimiser approaches the bound from below; above it by more than rounding is a finding.
+  ClaimRecord c = check_claim(
+      {.claim = "bound",
+       .source = src("(7.27)-(7.38)"),
+       .statement = "no admissible manoeuvre (|v_E + i v_N| <= v_m) exceeds W_m(inf)",
+       .truth = "max_t |W| by (7.19) over 60 random bang-bang, 20 smooth random and 4 optimised 8-switch manoeuvres"},
+      {.printed = "|W| <= W_m(inf)",
+       .measured = best,
+       .bound = 1 + 1e-12,
+       .computed = fmt::format("largest |W| / W_m(inf) = {:.6f}", best) + " (" + best_kind + ")" +
+                   fmt::format("; the optimiser reached {:.6f}", opt_best)});
   c.detail = c.computed;
   return c;
 }

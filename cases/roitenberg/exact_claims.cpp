@@ -148,17 +148,16 @@ std::vector<ClaimRecord> claims_acceleration(const ParamMap& v) {
                                .computed = "equal to rounding"}));
     // (5.4) reads α = γ = 0 at t = 0; (5.5) at t = 0 gives β = γ = 0 (α is not in (5.2)).
     const auto b0 = acceleration_from_rest(p.s, p.k, p.r, j, p.g, 0.0);
-    ClaimRecord c;
-    c.claim = "initial-condition";
-    c.rule = ClaimRule::erratum;
-    c.source = src("(5.4)");
-    c.statement = "(5.4): the initial condition of (5.5) is alpha = gamma = 0";
+    // As a condition on (5.2) the printed alpha = gamma = 0 leaves beta(0) free (alpha is not one of
+    // its unknowns): no residual can be formed, counted O(1); the corrected beta = gamma = 0 is (5.5)'s.
+    ClaimRecord c = erratum_claim({.claim = "initial-condition",
+                                   .source = src("(5.4)"),
+                                   .statement = "(5.4): the initial condition of (5.5) is alpha = gamma = 0"},
+                                  {.printed = "alpha = gamma = 0",
+                                   .corrected = "beta = gamma = 0",
+                                   .residual_printed = 1.0,
+                                   .residual_fixed = std::abs(b0[0]) + std::abs(b0[1])});
     c.truth = "(5.5) at t = 0";
-    c.printed = "alpha = gamma = 0";
-    c.computed = "beta = gamma = 0";
-    c.computed_value = std::abs(b0[0]) + std::abs(b0[1]);
-    c.verdict = claim_verdict(false);
-    c.status = ClaimStatus::erratum;
     c.detail = "(5.2) has beta, gamma only; (5.5) at t = 0 gives beta = gamma = 0: read beta = gamma = 0";
     out.push_back(c);
   }
@@ -202,23 +201,18 @@ std::vector<ClaimRecord> claims_circulation(const ParamMap& v) {
                    .truth = "the eigenvalues of the (5.14) matrix, 50 random parameter sets"},
                   {.printed = "(5.15)", .measured = poly, .bound = 1e-12, .computed = "|P(lambda)| at rounding"}));
   {
-    ClaimRecord c;
-    c.claim = "hurwitz";
-    c.rule = ClaimRule::residual;
-    c.source = src("(5.17)-(5.18)");
-    c.statement = "(5.18): the Hurwitz condition is kr(4 omega^2 + s^2) > 0, true for any parameters";
-    c.truth =
-        "(5.17) evaluated on (5.15), 50 random parameter sets; premise (the paper's): every coefficient of "
-        "(5.15) positive, i.e. s > 0";
-    c.printed = "kr(4 omega^2 + s^2) > 0";
-    c.computed = "(5.17) = 4 s^2 kr (4 omega^2 + s^2): the same sign for s > 0; = 0 for s = 0";
-    c.computed_value = hur;
-    c.bound = 1e-12;
     // Judged under the paper's premise: with every coefficient positive the factor 4 s^2 > 0 can
     // be dropped, and (5.18) is the condition.  Outside it (s = 0) the expression vanishes.
-    const bool holds = premise && same_sign && hur <= 1e-12;
-    c.verdict = claim_verdict(holds);
-    c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
+    ClaimRecord c = check_claim(
+        {.claim = "hurwitz",
+         .source = src("(5.17)-(5.18)"),
+         .statement = "(5.18): the Hurwitz condition is kr(4 omega^2 + s^2) > 0, true for any parameters",
+         .truth = "(5.17) evaluated on (5.15), 50 random parameter sets; premise (the paper's): every coefficient of "
+                  "(5.15) positive, i.e. s > 0"},
+        {.printed = "kr(4 omega^2 + s^2) > 0",
+         .measured = premise && same_sign ? hur : INFINITY,
+         .bound = 1e-12,
+         .computed = "(5.17) = 4 s^2 kr (4 omega^2 + s^2): the same sign for s > 0; = 0 for s = 0"});
     c.detail = fmt::format(
         "under the paper's premise (every coefficient of (5.15) positive: s > 0, all 50 sets {}), (5.17) = 4 s^2 "
         "kr(4 omega^2 + s^2) to {:.1e} and has the printed condition's sign on every set; the factor 4 s^2 is "

@@ -115,13 +115,6 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
     for (const auto& y : tr)
       for (int i = 0; i < 4; ++i) scale = std::max(scale, std::abs(y[i]));
     const Problem<8> pr = make_full_problem(s.p, inertia(mu0), s.man, s.x0, times, Start::slow_manifold);
-    ClaimRecord c;
-    c.claim = "stiff-work";
-    c.rule = ClaimRule::observation;
-    c.statement =
-        "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, rosenbrock4 takes "
-        "fewer steps than the explicit solvers (CVODE BDF, when built, is listed beside them)";
-    c.truth = truth_text;
     std::string detail;
     long ros_steps = 0, min_explicit = 0;
     bool ros_ok = false;
@@ -150,10 +143,21 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
       }
       detail += buf;
     }
-    c.computed_value =
+    const double ratio =
         min_explicit > 0 && ros_steps > 0 ? static_cast<double>(min_explicit) / static_cast<double>(ros_steps) : 0.0;
-    c.verdict = claim_verdict(ros_ok && c.computed_value && *c.computed_value > 1);
-    c.detail = detail + "fewest explicit steps / rosenbrock4 steps = " + std::to_string(*c.computed_value);
+    // More steps for the explicit solvers than for rosenbrock4 (the ratio above 1), with rosenbrock4
+    // accurate; an inaccurate rosenbrock4 counts as no ratio.
+    ClaimRecord c = observation_claim(
+        {.claim = "stiff-work",
+         .statement = "the full equations are stiff (nutation 1/mu >> sqrt(kr)): started on the slow manifold, "
+                      "rosenbrock4 takes fewer steps than the explicit solvers (CVODE BDF, when built, is listed "
+                      "beside them)",
+         .truth = truth_text},
+        {.measured = ros_ok ? ratio : 0.0,
+         .bound = 1.0,
+         .computed = fmt::format("fewest explicit steps / rosenbrock4 steps = {:.4f}", ratio),
+         .at_least = true});
+    c.detail = detail + c.computed;
     out.push_back(c);
   }
   return out;

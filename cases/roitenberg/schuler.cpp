@@ -150,16 +150,17 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
                              .bound = 1e-12,
                              .computed = fmt::format("max |theta - (6.14)| = {:.2e} rad", tuned.max_gyro_dev)}));
   {
-    ClaimRecord c;
-    c.claim = "detuned-control";
-    c.rule = ClaimRule::observation;
-    c.statement = "control: detuned by 20% (kr = 1.2 g/R) the same manoeuvres move the pendulum";
-    c.truth = "expm, the same 20 manoeuvres and starts";
-    c.computed_value = detuned.max_pendulum;
     // "Measurably": a million times the tuned bound; the invariant test can fail.
-    c.verdict = claim_verdict(detuned.max_pendulum >= 1e-6);
-    c.detail = fmt::format("max |w| = {:.2e} rad = {:.2f} arcmin", detuned.max_pendulum,
-                           detuned.max_pendulum / constants::arcmin);
+    ClaimRecord c =
+        observation_claim({.claim = "detuned-control",
+                           .statement = "control: detuned by 20% (kr = 1.2 g/R) the same manoeuvres move the pendulum",
+                           .truth = "expm, the same 20 manoeuvres and starts"},
+                          {.measured = detuned.max_pendulum,
+                           .bound = 1e-6,
+                           .computed = fmt::format("max |w| = {:.2e} rad = {:.2f} arcmin", detuned.max_pendulum,
+                                                   detuned.max_pendulum / constants::arcmin),
+                           .at_least = true});
+    c.detail = c.computed;
     out.push_back(c);
   }
   {
@@ -194,21 +195,18 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
         }
       }
     }
-    ClaimRecord c;
-    c.claim = "pendulum-on-vertical-smooth";
-    c.rule = ClaimRule::residual;
-    c.statement = "(6.13) along smooth manoeuvres (speed and turn rate sums of sinusoids), every adaptive solver";
-    c.truth = "the adaptive solvers at rtol 1e-10, atol 1e-10 x the gyro scale, 5 seeded manoeuvres";
-    c.expected_value = 0.0;
-    c.computed_value = worst;
     // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
-    c.verdict = claim_verdict(worst <= 1e-8 * scale);
+    ClaimRecord c = check_claim(
+        {.claim = "pendulum-on-vertical-smooth",
+         .source = "Roitenberg (1943) (6.13)",
+         .statement = "(6.13) along smooth manoeuvres (speed and turn rate sums of sinusoids), every adaptive solver",
+         .truth = "the adaptive solvers at rtol 1e-10, atol 1e-10 x the gyro scale, 5 seeded manoeuvres"},
+        {.printed = "w = 0 for any law of motion (smooth manoeuvres)",
+         .measured = worst / scale,
+         .bound = 1e-8,
+         .computed = fmt::format("max |w| = {:.1e} rad at rtol 1e-10", worst)});
     c.detail =
         fmt::format("max |w| = {:.2e} rad ({:.1e} of the gyro scale), worst solver ", worst, worst / scale) + who;
-    c.source = "Roitenberg (1943) (6.13)";
-    c.printed = "w = 0 for any law of motion (smooth manoeuvres)";
-    c.computed = fmt::format("max |w| = {:.1e} rad at rtol 1e-10", worst);
-    c.status = claim_holds(c) ? ClaimStatus::confirmed : ClaimStatus::deviates;
     c.solver_failures = std::move(failures);
     if (!c.solver_failures.empty())
       c.detail += fmt::format("; {} solves failed (not counted)", c.solver_failures.size());
@@ -219,24 +217,25 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
     const double U = constants::roitenberg_U, g = constants::roitenberg_g;
     const double printed_ms = 45.0, knots_ms = 30 * constants::knot;
     const double acc_printed = printed_ms * U / g, acc_knots = knots_ms * U / g;
-    ClaimRecord c;
-    c.claim = "footnote-30-knots";
-    c.rule = ClaimRule::erratum;
-    c.statement = "§6 footnote: v_N = 30 knots = 45 m/s gives 1e-4 g, a plumb deflection of 0.3'";
-    c.truth = "v_N U sin(phi)/g at sin(phi) = 1, U = 7.3e-5 1/s";
-    c.expected_value = 1e-4;
-    c.computed_value = acc_printed;
-    c.verdict = claim_verdict(std::abs(acc_printed - 1e-4) <= 0.5e-4);  // printed to one significant figure
-    c.detail = fmt::format("with 45 m/s: {:.2e} g ({:.2f}')", acc_printed, acc_printed / constants::arcmin) +
-               fmt::format("; 30 knots is {:.2f} m/s", knots_ms) +
-               fmt::format(", giving {:.2e} g ({:.2f}'): the conversion, not the result, is wrong", acc_knots,
-                           acc_knots / constants::arcmin);
-    c.source = "Roitenberg (1943) §6 footnote";
+    // The printed 1e-4 g by rule (b) against the acceleration with the printed 45 m/s.
+    ClaimRecord c = number_claim(
+        {.claim = "footnote-30-knots",
+         .source = "Roitenberg (1943) §6 footnote",
+         .statement = "§6 footnote: v_N = 30 knots = 45 m/s gives 1e-4 g, a plumb deflection of 0.3'",
+         .truth = "v_N U sin(phi)/g at sin(phi) = 1, U = 7.3e-5 1/s, with the printed 45 m/s"},
+        {.printed = "1e-4",
+         .computed = acc_printed,
+         .unit = " g",
+         .detail = fmt::format("with 45 m/s: {:.2e} g ({:.2f}')", acc_printed, acc_printed / constants::arcmin) +
+                   fmt::format("; 30 knots is {:.2f} m/s", knots_ms) +
+                   fmt::format(", giving {:.2e} g ({:.2f}'): the conversion, not the result, is wrong (15 m/s read "
+                               "as 45?)",
+                               acc_knots, acc_knots / constants::arcmin)});
     c.printed = "30 knots = 45 m/s; 1e-4 g, 0.3'";
     c.computed = fmt::format("30 knots = {:.2f} m/s; {:.2e} g", knots_ms, acc_knots) +
                  fmt::format(" ({:.2f}')", acc_knots / constants::arcmin);
-    c.rel_diff = (acc_printed - 1e-4) / 1e-4;
-    c.status = ClaimStatus::erratum;
+    // The verdict is rule (b)'s; the status says what is wrong: the printed conversion.
+    if (!claim_holds(c)) c.status = ClaimStatus::erratum;
     out.push_back(c);
   }
   {

@@ -61,14 +61,10 @@ std::vector<ClaimRecord> single_change_claims(const Setup& s) {
                    .statement = "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
                    .truth = "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%"},
                   {.printed = "C1 of (8.14) at t1 of (8.11)",
-                   .measured = std::abs(W1 / scale - s.wc.C1) / s.wc.C1,
+                   .measured = peak ? std::abs(W1 / scale - s.wc.C1) / s.wc.C1 : INFINITY,  // t1 must be the peak
                    .bound = 1e-12,
                    .computed = fmt::format("W(t1) sqrt(gR)/|dv| = {:.10f} at t1 = {:.2f} s", W1 / scale, t1) +
                                (peak ? ", the maximum" : ", NOT the maximum")});
-  if (!peak) {
-    c.verdict = claim_verdict(false);
-    c.status = ClaimStatus::deviates;
-  }
   out.push_back(c);
   // (8.15): W_m(∞) / W(t1) at |Δv| = 2 v_m is 1/(1 − D); W_m(∞) from the worst-case manoeuvre.
   Setup s2 = s;
@@ -154,18 +150,21 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
       dev = std::max(dev, std::abs(kernel - corrected));
       size = std::max(size, kernel);
     }
-    ClaimRecord c;
-    c.claim = "8.1-exponent";
-    c.rule = ClaimRule::erratum;
-    c.source = src("(8.1)");
-    c.statement = "(8.1): W(t) = -A exp(s t/2) cos(qt + eps) times the velocity change";
+    // The printed exp(+s t/2) against the kernel, over the same two free periods.
+    double printed_dev = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = T * i / 400;
+      const double printed = wc.A * std::exp(0.5 * bp.s * t) * std::abs(std::cos(wc.q * t + wc.eps));
+      printed_dev = std::max(printed_dev, std::abs(printed - std::abs(kernel_W(bp, t))));
+    }
+    ClaimRecord c = erratum_claim({.claim = "8.1-exponent",
+                                   .source = src("(8.1)"),
+                                   .statement = "(8.1): W(t) = -A exp(s t/2) cos(qt + eps) times the velocity change"},
+                                  {.printed = "exp(+s t/2)",
+                                   .corrected = "exp(-s t/2), as (8.2) and (8.4) have it",
+                                   .residual_printed = printed_dev / size,
+                                   .residual_fixed = dev / size});
     c.truth = "the impulse response of (7.16) (the kernel of (7.19)) over two free periods";
-    c.printed = "exp(+s t/2)";
-    c.computed = "exp(-s t/2), as (8.2) and (8.4) have it";
-    c.computed_value = dev / size;
-    c.bound = 1e-12;
-    c.verdict = claim_verdict(false);
-    c.status = dev / size <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
     c.detail = fmt::format(
         "with exp(-s t/2) the kernel is matched to {:.1e} of its size; the printed exp(+s t/2) is e^(s t) = {:.3g} "
         "times too large after two free periods",
@@ -201,16 +200,12 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
          .statement = "(8.10) gives sin and cos of lambda + eps; for kr > nu^2 the angle lies in the second quadrant",
          .truth = fmt::format("(7.20), (7.23) at {} points of s/nu in [0.3, 3], kr/nu^2 in (1, 6]", points)},
         {.printed = "(8.10)",
-         .measured = formula,
+         .measured = second == points ? formula : INFINITY,  // a point outside the second quadrant fails
          .bound = 1e-12,
          .computed = fmt::format("(8.10) to {:.1e}; lambda + eps in the second quadrant at {} of {} points", formula,
                                  second, points)});
     c.detail = c.computed;
     c.computed = fmt::format("(8.10) to {:.1e}; second quadrant at {} of {} points", formula, second, points);
-    if (second != points) {
-      c.verdict = claim_verdict(false);
-      c.status = ClaimStatus::deviates;
-    }
     out.push_back(c);
   }
   // (8.12) -> (8.13): "after substituting A cos lambda from (7.37)" — A cos lambda is (7.36)
@@ -218,14 +213,15 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
   // (7.36); the reference is the misprint.
   {
     const double from_720 = wc.A * std::cos(wc.lambda), d = std::abs(from_720 - wc.A_cos_lambda_736) / from_720;
-    ClaimRecord c = check_claim({.claim = "8.13-reference",
-                                 .source = src("(8.12)-(8.13)"),
-                                 .statement = "(8.13) follows from (8.12) with A cos lambda from (7.37)",
-                                 .truth = "A cos lambda of (7.20), (7.23) against (7.36)"},
-                                {.printed = "A cos lambda from (7.37)", .measured = d, .bound = 1e-12, .computed = ""});
-    c.verdict = claim_verdict(false);
-    c.status = d <= 1e-12 ? ClaimStatus::erratum : ClaimStatus::deviates;
-    c.computed = "A cos lambda from (7.36)";
+    // The cited (7.37) is another quantity (W_m(inf), not A cos lambda): its residual is O(1).
+    ClaimRecord c = erratum_claim({.claim = "8.13-reference",
+                                   .source = src("(8.12)-(8.13)"),
+                                   .statement = "(8.13) follows from (8.12) with A cos lambda from (7.37)"},
+                                  {.printed = "A cos lambda from (7.37)",
+                                   .corrected = "A cos lambda from (7.36)",
+                                   .residual_printed = 1.0,
+                                   .residual_fixed = d});
+    c.truth = "A cos lambda of (7.20), (7.23) against (7.36)";
     c.detail = fmt::format("A cos lambda = (7.36) to {:.1e}; (7.37) is W_m(inf) = 2B v_m/sqrt(gR): read (7.36)", d);
     out.push_back(c);
   }

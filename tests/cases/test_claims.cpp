@@ -238,7 +238,7 @@ TEST(Claims, Ballistic) {
   EXPECT_TRUE(claim_holds(m["worst-case-limit"])) << m["worst-case-limit"].detail;
   EXPECT_LE(*observed(m["worst-case-limit"]), 1e-9);
   EXPECT_FALSE(claim_holds(m["sigma1-negative"]));
-  EXPECT_NEAR(*observed(m["sigma1-negative"]), 0.9205, 0.001);
+  EXPECT_NEAR(*observed(m["sigma1-negative"]), 1 - 0.9205, 0.001);  // best simulated / (7.38) = 0.9205
   for (const char* n :
        {"sin-eps-739", "A-cos-lambda-736", "cos-eps-negative", "damping-time", "inv-sqrt-gR", "vs-one-gyro"})
     EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
@@ -337,7 +337,8 @@ TEST(Claims, PapersRoundTwo) {
   auto r7 = claims_of("r7-worst-case");
   // (8.1) prints exp(+st/2): the impulse response is matched by exp(-st/2) to rounding.
   EXPECT_EQ(r7["8.1-exponent"].status, gyro::ClaimStatus::erratum) << r7["8.1-exponent"].detail;
-  EXPECT_LE(*observed(r7["8.1-exponent"]), 1e-12);
+  EXPECT_GT(*observed(r7["8.1-exponent"]), 1e3);  // as printed, against the kernel
+  EXPECT_NE(r7["8.1-exponent"].detail.find("matched to 4.2e-16"), std::string::npos) << r7["8.1-exponent"].detail;
   EXPECT_EQ(r7["8.13-reference"].status, gyro::ClaimStatus::erratum);
   for (const char* n : {"8.10-second-quadrant", "accumulation-grows", "e-pi", "bulgakov-tau"})
     EXPECT_TRUE(claim_holds(r7[n])) << n << ": " << r7[n].detail;

@@ -291,11 +291,13 @@ inline std::vector<double> halving(double x0, int n = 5) {
 }
 
 // A statement the harness confirms by computation: a measure of how far it fails (a residual,
-// 0 where it holds exactly) within its bound.
+// 0 where it holds exactly) within its bound — or, for a control that shows a test can fail
+// (`at_least`), a measure that must reach its bound.
 struct Check {
   std::string printed;  // what the paper prints, in words
   double measured = 0, bound = 0;
   std::string computed;  // what gyrobench computes, in words
+  bool at_least = false;
 };
 
 inline ClaimRecord check_claim(ClaimText text, Check k) {
@@ -306,10 +308,19 @@ inline ClaimRecord check_claim(ClaimText text, Check k) {
   c.computed_value = k.measured;
   c.bound = k.bound;
   c.rule = ClaimRule::residual;
-  const bool holds = k.measured <= k.bound;
+  const bool holds = k.at_least ? k.measured >= k.bound : k.measured <= k.bound;
   c.verdict = claim_verdict(holds);
   c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
-  c.detail = fmt::format("measured {:.2e} (bound {:.0e})", k.measured, k.bound);
+  c.detail = fmt::format("measured {:.2e} ({} {:.0e})", k.measured, k.at_least ? "at least" : "bound", k.bound);
+  return c;
+}
+
+// The harness's own measurement beside the papers (no source, no status): a control that shows a
+// claim's test can fail, or a property of the model the papers do not state.  Judged as a check.
+inline ClaimRecord observation_claim(ClaimText text, Check k) {
+  ClaimRecord c = check_claim(std::move(text), std::move(k));
+  c.rule = ClaimRule::observation;
+  c.status = ClaimStatus::none;
   return c;
 }
 
