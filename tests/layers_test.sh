@@ -94,5 +94,11 @@ while IFS= read -r dir; do
 done < <(find "$root/include" "$root/models" "$root/solvers" "$root/results" "$root/report" "$root/verify" \
            "$root/cases" "$root/casefile" "$root/sweeps" "$root/cli" "$root/benchmarks" "$root/battery" \
            "$root/tests" "$root/fuzz" -type d)
+# A claim's verdict comes from the builder of its written rule (verify/claim_ladder.hpp and the
+# erratum builder in cases/roitenberg/case_common.hpp), never from a case's own code.
+while IFS= read -r hit; do
+  echo "FAIL: ${hit#"$root"/} sets a claim's verdict itself (build it with the rule's builder)"; fail=1
+done < <(grep -rn --include='*.cpp' --include='*.hpp' -E '\.verdict[[:space:]]*=[^=]' "$root/cases" |
+           grep -v '^'"$root"'/cases/roitenberg/case_common.hpp:')
 [ $fail = 0 ] && echo "layers: $checked project includes, each within its layer, none through ../"
 exit $fail
