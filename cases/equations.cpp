@@ -63,6 +63,21 @@ std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& cl
       r.problem = "a claim checks it (" + r.claims.front() + "): its reason is left over";
     out.push_back(std::move(r));
   }
+  // The text's statements: each claim of a paper whose source cites no numbered equation.
+  for (const ClaimRecord& c : claims)
+    for (const std::string paper : {"Roitenberg (1943)", "Merkin (1963)"}) {
+      if (!of_paper(c.source, paper) || !cited_equations(c.source).empty()) continue;
+      std::string where = c.source.substr(paper.size());
+      where.erase(0, where.find_first_not_of(' '));
+      const std::size_t sec = where.find("§");
+      const std::string section =
+          sec == std::string::npos ? where : where.substr(sec, where.find_first_of(" ,", sec) - sec);
+      const bool unmeasured = c.status == ClaimStatus::not_measured;
+      EquationRecord r{paper, where, section, {c.case_id + "/" + c.claim + (unmeasured ? " (not measured)" : "")},
+                       {},    {},    {}};
+      r.text = true;
+      out.push_back(std::move(r));
+    }
   return out;
 }
 

@@ -101,14 +101,18 @@ int verify(const VerifySettings& set) {
   // Every built-in case ran: every numbered equation of the papers must be accounted for.
   if (set.case_file.empty() && cases.size() == case_list().size()) {
     doc.equations = account_equations(doc.claims, doc.cases);
-    int accounted = 0;
-    for (const EquationRecord& e : doc.equations)
+    int accounted = 0, numbered = 0, text = 0;
+    for (const EquationRecord& e : doc.equations) {
+      (e.text ? text : numbered) += 1;
       if (e.problem.empty())
-        ++accounted;
+        accounted += !e.text;
       else
         line(e.paper.substr(0, e.paper.find(' ')), e.equation, "equation", Verdict::fail, e.problem);
-    std::printf("equations: %d of %zu numbered equations accounted for (the report's equations.csv)\n", accounted,
-                doc.equations.size());
+    }
+    std::printf(
+        "equations: %d of %d numbered equations accounted for, and %d statements of the text between them "
+        "(the report's equations.csv)\n",
+        accounted, numbered, text);
   }
   if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
   std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings\n", passed, failed, na, findings);

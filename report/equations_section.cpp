@@ -24,12 +24,18 @@ std::string joined(const std::vector<std::string>& v) {
 
 void add_equations_section(Report& out, const VerifyDocument& results) {
   if (results.equations.empty()) return;
-  Table csv{"equations", "", {"paper", "equation", "section", "claims", "cases", "reason", "problem"}, {}};
+  Table csv{"equations", "", {"paper", "equation", "section", "kind", "claims", "cases", "reason", "problem"}, {}};
   // Per paper and section: equations, checked by a claim, with a reason, with a problem.
   std::map<std::pair<std::string, std::string>, std::array<int, 4>> tally;
   std::vector<std::vector<std::string>> problems;
+  int text_rows = 0;
   for (const EquationRecord& e : results.equations) {
-    csv.rows.push_back({e.paper, e.equation, e.section, joined(e.claims), joined(e.cases), e.reason, e.problem});
+    csv.rows.push_back({e.paper, e.equation, e.section, e.text ? "text" : "numbered", joined(e.claims), joined(e.cases),
+                        e.reason, e.problem});
+    if (e.text) {
+      ++text_rows;
+      continue;
+    }
     auto& t = tally[{e.paper, e.section}];
     ++t[0];
     const bool checked = std::any_of(e.claims.begin(), e.claims.end(), [](const std::string& c) {
@@ -46,8 +52,10 @@ void add_equations_section(Report& out, const VerifyDocument& results) {
       fmt::format("Every numbered equation of both papers ({} in all, listed from the papers' text by "
                   "scripts/scan-equations.py), with the claims that check it or the reason it has none: a definition, "
                   "a case's model or reference checked by every solver, a step measured through the result it leads "
-                  "to. verify fails when an equation has neither. One row an equation in equations.csv.",
-                  results.equations.size()));
+                  "to. verify fails when an equation has neither. One row an equation in equations.csv, and one for "
+                  "each of the {} claims on the text between the equations (kind text: where a maximum occurs, "
+                  "which equation a step cites, a printed number).",
+                  results.equations.size() - static_cast<std::size_t>(text_rows), text_rows));
   std::vector<std::vector<std::string>> rows;
   for (const auto& [key, t] : tally)
     rows.push_back({key.first, key.second, std::to_string(t[0]), std::to_string(t[1]), std::to_string(t[2]),

@@ -340,6 +340,7 @@ void from_json(const json& j, SolverRecord& s) {
 void to_json(json& j, const EquationRecord& e) {
   json o = json{
       {"paper", e.paper}, {"equation", e.equation}, {"section", e.section}, {"claims", e.claims}, {"cases", e.cases}};
+  if (e.text) o["text"] = true;
   put(o, "reason", e.reason);
   put(o, "problem", e.problem);
   j = std::move(o);
@@ -349,6 +350,7 @@ void from_json(const json& j, EquationRecord& e) {
   require(j, "paper", e.paper);
   require(j, "equation", e.equation);
   require(j, "section", e.section);
+  get(j, "text", e.text);
   require(j, "claims", e.claims);
   require(j, "cases", e.cases);
   get(j, "reason", e.reason);

@@ -8,6 +8,8 @@
 
 #include "gyrobench/models/roitenberg_asymptotics.hpp"
 
+#include <functional>
+
 namespace gyro {
 
 using namespace rcases;
@@ -252,6 +254,17 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
   return out;
 }
 
+// Where f has its largest value in [lo, hi] (one maximum there), by golden-section search to 1e-13.
+double argmax(const std::function<double(double)>& f, double lo, double hi) {
+  const double gr = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 200 && hi - lo > 1e-13; ++i) {
+    const double a = hi - gr * (hi - lo), b = lo + gr * (hi - lo);
+    const bool right = f(a) < f(b);  // the maximum lies in [a, hi]
+    (right ? lo : hi) = right ? a : b;
+  }
+  return 0.5 * (lo + hi);
+}
+
 // The instants and the motion after them: where in a circulation the deviation is largest
 // ((5.27)'s "at omega t = 180 deg"), and the free motion after a fast reversal (5.33).
 std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
@@ -282,16 +295,36 @@ std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
                         const State4 x = exact(w, phase / aw);
                         return std::hypot(x[GAMMA], x[DELTA]);
                       };
-                      // Golden section on [pi/2, 3pi/2], where |theta| has one maximum for small eps.
-                      double lo = std::numbers::pi / 2, hi = 1.5 * std::numbers::pi;
-                      const double gr = (std::sqrt(5.0) - 1) / 2;
-                      for (int i = 0; i < 200 && hi - lo > 1e-13; ++i) {
-                        const double a = hi - gr * (hi - lo), b = lo + gr * (hi - lo);
-                        const bool right = modulus(a) < modulus(b);  // the maximum lies in [a, hi]
-                        (right ? lo : hi) = right ? a : b;
-                      }
-                      return LadderRung{std::abs(0.5 * (lo + hi) - std::numbers::pi), std::numbers::pi};
+                      // On [pi/2, 3pi/2], where |theta| has one maximum for small eps.
+                      const double at = argmax(modulus, std::numbers::pi / 2, 1.5 * std::numbers::pi);
+                      return LadderRung{std::abs(at - std::numbers::pi), std::numbers::pi};
                     }}));
+  // "The pendulum's largest deviation comes t = pi/(2q) after the manoeuvre, a quarter of the free
+  // period" (before (5.34)): the exact free motion from the exact reversal state has beta = beta1
+  // cos qt - (r/q) gamma1 sin qt, whose maximum is moved from qt = pi/2 by atan(beta1 q/(r gamma1)),
+  // beta1 = O(eps) of its scale: order 1, on the scale pi/2 of the phase.
+  {
+    VerticalParams pf = p;
+    pf.s = 0;
+    out.push_back(ladder_claim(
+        {.claim = "max-quarter-period",
+         .source = "Roitenberg (1943) (5.33)-(5.34)",
+         .statement = "after a fast reversal the pendulum's largest deviation comes t = pi/(2q) later",
+         .truth = truth + " to the reversal, then the free motion (3.4)-(3.5) at s = 0"},
+        {.quantity = "q t at the largest |beta|",
+         .interval = "half a free period after the reversal",
+         .parameter = "sqrt(kr)/omega",
+         .expected_order = 1.0,
+         .rungs = eps,
+         .rung = [&](double e) {
+           const double w = omega_of(e);
+           const State4 x1 = exact(w, std::numbers::pi / std::abs(w));
+           auto beta = [&](double phase) { return std::abs(fixed_base_solution(pf, 0.0, 0.0, x1, phase / n)[BETA]); };
+           // One maximum of |beta| in (0, pi) for small eps.
+           const double at = argmax(beta, 0.1, std::numbers::pi - 0.1);
+           return LadderRung{std::abs(at - std::numbers::pi / 2), std::numbers::pi / 2};
+         }}));
+  }
   // (5.33): the free motion (s = 0, omega = 0) from the exact state at the reversal, against
   // (5.33) over one free period, each of beta and gamma on its own scale (2 sqrt(kr) v/g and 2kv/g,
   // their amplitudes).  The reversal state's errors, O(eps) in beta (reversal-state-pendulum) and

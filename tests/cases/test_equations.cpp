@@ -84,3 +84,22 @@ TEST(Equations, AccountFindsTheGaps) {
       left_over = e.problem.find("left over") != std::string::npos;
   EXPECT_TRUE(left_over);
 }
+
+// A claim on the text between the equations (its source cites none) is a row of its own.
+TEST(Equations, TextStatementsHaveRows) {
+  ClaimRecord c;
+  c.case_id = "r7-worst-case";
+  c.claim = "made-up";
+  c.source = "Roitenberg (1943) §7 example";
+  c.status = ClaimStatus::confirmed;
+  int rows = 0;
+  for (const EquationRecord& e : account_equations({c}, {}))
+    if (e.text) {
+      ++rows;
+      EXPECT_EQ(e.equation, "§7 example");
+      EXPECT_EQ(e.section, "§7");
+      EXPECT_EQ(e.claims, std::vector<std::string>{"r7-worst-case/made-up"});
+      EXPECT_TRUE(e.problem.empty());
+    }
+  EXPECT_EQ(rows, 1);
+}

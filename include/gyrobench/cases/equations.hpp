@@ -24,7 +24,8 @@ const std::vector<EquationEntry>& equation_inventory();
 std::vector<std::string> cited_equations(const std::string& source);
 
 // Every equation of the inventory with the claims (of `claims`, by their source) and the cases
-// (by their equations) that cite it, and its problem where the account is wrong.
+// (by their equations) that cite it, and its problem where the account is wrong; then a row
+// (`text`) for each claim on the text between the equations (a source that cites none).
 std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& claims,
                                               const std::vector<CaseRecord>& cases);
 

@@ -211,10 +211,14 @@ inline bool claim_holds(const ClaimRecord& c) { return c.verdict != Verdict::fin
 // the cases whose equations cite it, and the reason it has where no claim checks it.  `problem`
 // says what is wrong with the account (empty: none): an equation with neither a claim nor a reason,
 // or a reason left beside a claim that now checks it.
+// A statement of the text between the equations (when a maximum occurs, which equation a step
+// cites, a printed number) that a claim checks is a row too: `text` true, `equation` its place in
+// the paper ("§7 example", "Table 1").
 struct EquationRecord {
   std::string paper, equation, section;  // "Roitenberg (1943)", "(5.30)", "§5"
   std::vector<std::string> claims, cases;
   std::string reason, problem;
+  bool text = false;
 };
 
 // What a verification run stores: the solvers and cases it ran, their checks and the papers'
