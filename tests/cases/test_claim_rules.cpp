@@ -3,6 +3,7 @@
 // claims of the papers that the rules moved.
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"
+#include "tests/cases/claims_of.hpp"
 
 #include <cmath>
 #include <map>
@@ -13,13 +14,6 @@
 using namespace gyro;
 
 namespace {
-
-std::map<std::string, ClaimRecord> claims_of(const char* id) {
-  const Case* c = find_case(id);
-  std::map<std::string, ClaimRecord> m;
-  for (auto& cl : c->claims(resolve_params(*c, {}))) m[cl.claim] = cl;
-  return m;
-}
 
 // A made-up ladder on x = 0.1 ... 0.00625 whose relative error is rel(x).
 ClaimRecord made_up(std::function<double(double)> rel, double order, double periods = 1,

@@ -3,6 +3,7 @@
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"
 #include "gyrobench/verify/verify.hpp"
+#include "tests/cases/claims_of.hpp"
 
 #include <functional>
 #include <numbers>
@@ -16,13 +17,6 @@ namespace {
 // What a claim measured, and what it expected (results/records.hpp).
 std::optional<double> observed(const ClaimRecord& c) { return claim_observed(c); }
 std::optional<double> expected(const ClaimRecord& c) { return claim_expected(c); }
-
-std::map<std::string, ClaimRecord> claims_of(const char* id) {
-  const Case* c = find_case(id);
-  std::map<std::string, ClaimRecord> m;
-  for (auto& cl : c->claims(resolve_params(*c, {}))) m[cl.claim] = cl;
-  return m;
-}
 
 }  // namespace
 

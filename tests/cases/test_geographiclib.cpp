@@ -4,6 +4,7 @@
 #include "cases/merkin/geographiclib_reference.hpp"
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/models/constants.hpp"
+#include "tests/cases/claims_of.hpp"
 
 #include <map>
 
@@ -13,13 +14,6 @@ using namespace gyro;
 namespace gl = gyro::merkin_geographiclib;
 
 namespace {
-
-std::map<std::string, ClaimRecord> claims_of(const char* id) {
-  const Case* c = find_case(id);
-  std::map<std::string, ClaimRecord> m;
-  for (auto& cl : c->claims(resolve_params(*c, {}))) m[cl.claim] = cl;
-  return m;
-}
 
 // Merkin's ellipsoid with e^2 = 2f: R1 and R2 off by about f^2/2 = 5.7e-6 of themselves.
 merkin::Ellipsoid first_order_e2() {
