@@ -13,12 +13,14 @@ set output 'r9-short-period-claims.png'
 plot 'r9-short-period-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'B1-short-period (order 1.00)', \
      'r9-short-period-claims.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'aperiodic-limit (order 2.00)', \
      'r9-short-period-claims.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title '9.6-vs-exact (order 0.99)', \
-     'r9-short-period-claims.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'one-gyro-approx (order 1.00)'
+     'r9-short-period-claims.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'ratio-e (order 1.00)', \
+     'r9-short-period-claims.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'one-gyro-approx (order 1.00)'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output 'r9-short-period-claims.svg'
 plot 'r9-short-period-claims.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'B1-short-period (order 1.00)', \
      'r9-short-period-claims.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'aperiodic-limit (order 2.00)', \
      'r9-short-period-claims.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title '9.6-vs-exact (order 0.99)', \
-     'r9-short-period-claims.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'one-gyro-approx (order 1.00)'
+     'r9-short-period-claims.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'ratio-e (order 1.00)', \
+     'r9-short-period-claims.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'one-gyro-approx (order 1.00)'
 unset output
