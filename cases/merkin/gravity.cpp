@@ -65,7 +65,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
     // cross product's components each carry a rounding of 1.1e-16 of |gamma||Gamma|, so the angle
     // is known to a few 1e-16 rad, absolute (relative to the angle it is 1e-12 at 1 deg, where the
     // angle is 1e-4 rad); 1e-14 rad allows 45 roundings.
-    ClaimRecord c = check_claim(
+    ClaimRecord g = check_claim(
         {.claim = "deflection-geographiclib",
          .source = src("(1.3)"),
          .statement = "(1.3): the attraction is gravity plus the centrifugal term m w_e: the angle between them",
@@ -79,8 +79,8 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
              fmt::format("max difference {:.1e} rad; GeographicLib's largest angle {:.3f}' at {:.2f} "
                          "deg (Merkin's ellipsoid), {:.3f}' at {:.2f} deg (WGS84)",
                          worst, m.largest / constants::arcmin, m.at / deg, w.largest / constants::arcmin, w.at / deg)});
-    c.detail += "; " + c.computed;
-    out.push_back(c);
+    g.detail += "; " + g.computed;
+    out.push_back(g);
   }
   // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
   // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
