@@ -180,8 +180,8 @@ FirstOrder first_order(const Ellipsoid& E, const Motion& m) {
   f.w_y = wy0 - mu * Vx * Vy / (V * V) * wx0;                           // (3.4)
   f.w_x9 = wx0;
   f.w_y9 = wy0;
-  f.w_z9 = -V_star2 / r1;  // (3.9)
-  const double omega0 = th0_dot + Vx / r1 * t;                          // (3.8)
+  f.w_z9 = -V_star2 / r1;                                              // (3.9)
+  const double omega0 = th0_dot + Vx / r1 * t;                         // (3.8)
   f.omega = omega0 + mu * (th0_dot - 2 * Vy * Vy / (V * V) * omega0);  // (3.7)
   return f;
 }

@@ -6,13 +6,13 @@
 
 namespace gyro {
 
-void register_roitenberg_exact_cases(CaseList& out);            // §3-§5 closed forms (exact.cpp)
-void register_roitenberg_ballistic_cases(CaseList& out);        // §7-§8 (ballistic.cpp)
-void register_roitenberg_short_period_cases(CaseList& out);     // §9 (short_period.cpp)
-void register_roitenberg_nutation_cases(CaseList& out);         // (2.11) against (2.12) (nutation.cpp)
-void register_roitenberg_short_manoeuvre_cases(CaseList& out);  // §5a short acceleration (short_manoeuvres.cpp)
+void register_roitenberg_exact_cases(CaseList& out);             // §3-§5 closed forms (exact.cpp)
+void register_roitenberg_ballistic_cases(CaseList& out);         // §7-§8 (ballistic.cpp)
+void register_roitenberg_short_period_cases(CaseList& out);      // §9 (short_period.cpp)
+void register_roitenberg_nutation_cases(CaseList& out);          // (2.11) against (2.12) (nutation.cpp)
+void register_roitenberg_short_manoeuvre_cases(CaseList& out);   // §5a short acceleration (short_manoeuvres.cpp)
 void register_roitenberg_fast_circulation_cases(CaseList& out);  // §5b fast circulation (fast_circulation.cpp)
-void register_roitenberg_asymptotic_cases(CaseList& out);       // §4 fast rolling (asymptotic.cpp)
-void register_roitenberg_schuler_cases(CaseList& out);          // §6 (schuler.cpp)
+void register_roitenberg_asymptotic_cases(CaseList& out);        // §4 fast rolling (asymptotic.cpp)
+void register_roitenberg_schuler_cases(CaseList& out);           // §6 (schuler.cpp)
 
 }  // namespace gyro
