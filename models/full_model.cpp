@@ -39,7 +39,7 @@ Jacobian<8> full_system_matrix(const VerticalParams& p, const Inertia& in, doubl
   A(db, dg) = 1.0 / in.b;
   // c2 γ'' = −ωα − rγ − β'
   A(dg, ALPHA) = -w / in.c2;
-  A(dg, GAMMA) = -p.r / in.c2;
+  A(dg, GAMMA) = -p.r * in.gamma_spring / in.c2;
   A(dg, db) = -1.0 / in.c2;
   // c1 δ'' = −ωβ − rδ + α'
   A(dd, BETA) = -w / in.c1;

@@ -52,10 +52,11 @@ State8 precession8(const Setup& s, double t) {
   return y;
 }
 
-Inertia inertia(double mu) { return {mu, mu, mu, mu}; }
+Inertia inertia(double mu, double gamma_spring = 1.0) { return {mu, mu, mu, mu, gamma_spring}; }
 
-std::vector<State<8>> truth(const Setup& s, double mu, const std::vector<double>& times, Start start) {
-  const Problem<8> pr = make_full_problem(s.p, inertia(mu), s.man, s.x0, times, start);
+std::vector<State<8>> truth(const Setup& s, double mu, const std::vector<double>& times, Start start,
+                            double gamma_spring = 1.0) {
+  const Problem<8> pr = make_full_problem(s.p, inertia(mu, gamma_spring), s.man, s.x0, times, start);
   const auto r = solve_reference<8>(ReferenceKind::exact, pr);
   if (r.status != SolveStatus::ok) throw FailureError("r2-nutation: expm failed: " + r.message);
   return r.states;
@@ -65,8 +66,9 @@ std::vector<State<8>> truth(const Setup& s, double mu, const std::vector<double>
 // over the largest |truth| there.
 // The part's largest error over the run, and its scale: the part's own largest coordinate
 // over the run in the full equations (the quantity the limit describes).
-LadderRung position_error(const Setup& s, double mu, const std::vector<double>& times, int i0, Start start) {
-  const auto tr = truth(s, mu, times, start);
+LadderRung position_error(const Setup& s, double mu, const std::vector<double>& times, int i0, Start start,
+                          double gamma_spring = 1.0) {
+  const auto tr = truth(s, mu, times, start, gamma_spring);
   double e = 0, m = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {
     const State8 ap = precession8(s, times[k]);
@@ -107,6 +109,22 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
                         .rungs = eps,
                         .rung = [&, i0, start](double e) { return position_error(s, e / n, times, i0, start); }}));
     }
+  // (2.13): R1/2H = R2/H = r.  Dividing (2.11) by 2H gives the gamma equation the spring R2/2H,
+  // which the printed R2/H = r makes r/2: then (2.11)'s limit is not (2.12) (whose beta equation
+  // has r gamma), and the error of (2.12) against it stays O(1) as mu -> 0 — where with R2/2H = r
+  // it falls at order 1 (gyros-limit-slow-start).  Ladder (a) on the gyros, as printed.
+  out.push_back(ladder_claim(
+      {.claim = "springs-2.13",
+       .source = "Roitenberg (1943) (2.13)",
+       .statement = "(2.13): R1/2H = R2/H = r, with which (2.12) is the limit of (2.11)",
+       .truth = truth_text + ", with the gamma equation's spring R2/2H = r/2 (R2/H = r as printed)"},
+      {.quantity = "gyros",
+       .interval = "the case's output grid",
+       .parameter = "mu sqrt(kr)",
+       .expected_order = 1.0,
+       .rungs = eps,
+       .rung = [&](double e) { return position_error(s, e / n, times, GAMMA, Start::slow_manifold, 0.5); }}));
+  out.back().detail += "; with R2/2H = r (the division by 2H) the limit holds: gyros-limit-slow-start";
   {
     // Work on the stiff problem at the case's μ, started on the slow manifold (no nutation in
     // the solution, so a stiff solver may step over it): each solver at rtol 1e-8 against expm.
@@ -171,11 +189,6 @@ std::vector<UnmeasuredStatement> r2_nutation_unmeasured() {
        "the full equations (2.11) of the four gyros on the pendulum, derived from (2.1)-(2.10)",
        "(2.11) is checked only through its limit (2.12) (claims *-limit): an independent check of its inertia terms "
        "needs a multibody model of the four gyroscopes and the pendulum, which neither paper gives"},
-      {"springs-2.13", "Roitenberg (1943) (2.13)",
-       "R1/2H = R2/H = r: the two springs' constants give both precession equations the same r",
-       "gyrobench's full model (2.11) has one spring r for both gyro pairs; a full model with R1/2H on delta and R2/2H "
-       "on gamma would measure it: as printed (R2/H = r) gamma's spring is r/2 and the limit of (2.11) is not (2.12), "
-       "so the printed R2/H reads as R2/2H (dividing (2.11) by 2H gives R2/2H)"},
   };
 }
 

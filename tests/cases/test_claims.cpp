@@ -362,5 +362,5 @@ TEST(Claims, UnmeasuredStatementsCarryTheirReasons) {
       EXPECT_FALSE(r.source.empty()) << r.claim;
     }
   }
-  EXPECT_EQ(total, 8);  // the unmeasured statements the cases carry (Case::unmeasured)
+  EXPECT_EQ(total, 7);  // the unmeasured statements the cases carry (Case::unmeasured)
 }

@@ -23,6 +23,9 @@ using State8 = State<8>;
 
 struct Inertia {
   double a, b, c1, c2;  // A/2H, B/2H, C1/2H, C2/2H, s
+  // The gamma equation's spring R2/2H in units of r (the delta equation's R1/2H is r): 1 as (2.12)
+  // needs; (2.13) as printed, R2/H = r, makes it 1/2.
+  double gamma_spring = 1.0;
 };
 
 // The coefficient matrix of the first-order form at turn rate ω.
