@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace gyro {
@@ -133,6 +134,17 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   // 1)/x + O(1/x²) at λ = π/2 (the expansion above), so (9.6)'s error is 3/x of B: order 1 in
   // ν²/kr with the derived coefficient 3.  The quantity is B at the limit, its scale its exact
   // value.
+  // The rule (c) ladders in nu^2/kr: a derived limit's error against the exact number (its scale),
+  // order 1 with the derived leading coefficient `next`.
+  auto in_nu2_over_kr = [&](std::string quantity, std::function<LadderRung(double)> rung, double next) {
+    return Ladder{.quantity = std::move(quantity),
+                  .interval = "the limit t -> inf (one number)",
+                  .parameter = "nu^2/kr",
+                  .expected_order = 1.0,
+                  .rungs = halving(1 / x0),
+                  .rung = std::move(rung),
+                  .next_term = next};
+  };
   auto B_aperiodic = [](double x) {
     const double root = std::sqrt(x);
     return worst_case({2 * root, root, root, 1.0, 1.0}).B;
@@ -142,17 +154,13 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
        .source = src("(9.6)"),
        .statement = "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
        .truth = "(7.38) at s = 2 sqrt(kr), q = 0"},
-      {.quantity = "B",
-       .interval = "the limit t -> inf (one number)",
-       .parameter = "nu^2/kr",
-       .expected_order = 1.0,
-       .rungs = halving(1 / x0),
-       .rung =
-           [&](double e) {
-             const double x = 1 / e, B = B_aperiodic(x);
-             return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
-           },
-       .next_term = 3.0}));
+      in_nu2_over_kr(
+          "B",
+          [&](double e) {
+            const double x = 1 / e, B = B_aperiodic(x);
+            return LadderRung{std::abs(std::sqrt(x) / std::numbers::e - B), B};
+          },
+          3.0)));
   // (9.7)-(9.8): the one-gyro pendulum with the same damping time, s1 = sqrt(kr): its worst case
   // is 2 (nu^2 + s1^2)/(nu s1) v_m/sqrt(gR) (9.7), the four-gyro vertical's 2 B v_m/sqrt(gR) with
   // B of (7.38) at the aperiodic limit (exact, not (9.6)).  Their ratio is e only as kr/nu^2 -> inf
@@ -166,17 +174,13 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
                       .source = src("(9.6)-(9.8)"),
                       .statement = "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
                       .truth = "(9.7) over (7.38) at the aperiodic limit"},
-                     {.quantity = "the ratio",
-                      .interval = "the limit t -> inf (one number)",
-                      .parameter = "nu^2/kr",
-                      .expected_order = 1.0,
-                      .rungs = halving(1 / x0),
-                      .rung =
-                          [&](double e) {
-                            const double x = 1 / e, q = ratio(x);
-                            return LadderRung{std::abs(q - std::numbers::e), q};
-                          },
-                      .next_term = 2.0});
+                     in_nu2_over_kr(
+                         "the ratio",
+                         [&](double e) {
+                           const double x = 1 / e, q = ratio(x);
+                           return LadderRung{std::abs(q - std::numbers::e), q};
+                         },
+                         2.0));
     c.detail += fmt::format(
         "; over the paper's periods the ratio is {:.3f} at kr = 36 nu^2, {:.3f} at 81 nu^2; "
         "e = {:.4f} printed as 2.7",
@@ -242,19 +246,16 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
                                 .source = src("(9.7)"),
                                 .statement = "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum",
                                 .truth = "the exact (9.7)"},
-                               {.quantity = "the one-gyro coefficient",
-                                .interval = "the limit t -> inf (one number)",
-                                .parameter = "nu^2/kr",
-                                .expected_order = 1.0,
-                                .rungs = halving(1 / x0),
-                                .rung =  // The coefficient itself: its scale is its exact value.
-                                [&](double e) {
-                                  const double s1 = std::sqrt(1 / e);
-                                  const double exact = (1 + s1 * s1) / s1;
-                                  return LadderRung{std::abs(s1 - exact), exact};
-                                },
-                                // Rule (c): 1 - s1^2/(1 + s1^2) = nu^2/(nu^2 + kr), coefficient 1.
-                                .next_term = 1.0}));
+                               // The coefficient itself: its scale is its exact value.  Rule (c):
+                               // 1 - s1^2/(1 + s1^2) = nu^2/(nu^2 + kr), coefficient 1.
+                               in_nu2_over_kr(
+                                   "the one-gyro coefficient",
+                                   [&](double e) {
+                                     const double s1 = std::sqrt(1 / e);
+                                     const double exact = (1 + s1 * s1) / s1;
+                                     return LadderRung{std::abs(s1 - exact), exact};
+                                   },
+                                   1.0)));
   }
   out.push_back(small_q_claim(v));
   return out;
