@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <regex>
 
 namespace gyro {
@@ -35,28 +36,26 @@ std::string section_of(const std::string& equation) {  // "(5.30)" -> "§5"
 
 std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& claims,
                                               const std::vector<CaseRecord>& cases) {
+  // Each source's citations parsed once, not once an equation.
+  std::vector<std::vector<std::string>> claim_cites, case_cites;
+  for (const ClaimRecord& c : claims) claim_cites.push_back(cited_equations(c.source));
+  for (const CaseRecord& c : cases) case_cites.push_back(cited_equations(c.equations));
+  auto cites = [](const std::vector<std::string>& v, const std::string& eq) {
+    return std::find(v.begin(), v.end(), eq) != v.end();
+  };
   std::vector<EquationRecord> out;
   for (const EquationEntry& e : equation_inventory()) {
     EquationRecord r{e.paper, e.equation, section_of(e.equation), {}, {}, e.reason, {}};
     bool measured = false;  // a claim checks it (a statement listed unmeasured carries a reason only)
-    for (const ClaimRecord& c : claims) {
-      if (!of_paper(c.source, r.paper)) continue;
-      for (const auto& q : cited_equations(c.source.substr(r.paper.size())))
-        if (q == r.equation) {
-          const bool unmeasured = c.status == ClaimStatus::not_measured;
-          r.claims.push_back(c.case_id + "/" + c.claim + (unmeasured ? " (not measured)" : ""));
-          measured = measured || !unmeasured;
-          break;
-        }
+    for (std::size_t i = 0; i < claims.size(); ++i) {
+      const ClaimRecord& c = claims[i];
+      if (!of_paper(c.source, r.paper) || !cites(claim_cites[i], r.equation)) continue;
+      const bool unmeasured = c.status == ClaimStatus::not_measured;
+      r.claims.push_back(c.case_id + "/" + c.claim + (unmeasured ? " (not measured)" : ""));
+      measured = measured || !unmeasured;
     }
-    for (const CaseRecord& c : cases) {
-      if (c.paper != r.paper) continue;
-      for (const auto& q : cited_equations(c.equations))
-        if (q == r.equation) {
-          r.cases.push_back(c.id);
-          break;
-        }
-    }
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      if (cases[i].paper == r.paper && cites(case_cites[i], r.equation)) r.cases.push_back(cases[i].id);
     if (r.claims.empty() && r.reason.empty())
       r.problem = "no claim checks it and it has no reason";
     else if (measured && !r.reason.empty())
@@ -64,9 +63,10 @@ std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& cl
     out.push_back(std::move(r));
   }
   // The text's statements: each claim of a paper whose source cites no numbered equation.
-  for (const ClaimRecord& c : claims)
+  for (std::size_t i = 0; i < claims.size(); ++i)
     for (const std::string paper : {"Roitenberg (1943)", "Merkin (1963)"}) {
-      if (!of_paper(c.source, paper) || !cited_equations(c.source).empty()) continue;
+      const ClaimRecord& c = claims[i];
+      if (!of_paper(c.source, paper) || !claim_cites[i].empty()) continue;
       std::string where = c.source.substr(paper.size());
       where.erase(0, where.find_first_not_of(' '));
       const std::size_t sec = where.find("§");
