@@ -42,6 +42,7 @@ endif()
 file(STRINGS "${GYRO_GEOGRAPHICLIB_INCLUDE_DIR}/GeographicLib/Config.h" _gyro_geographiclib_version
      REGEX "GEOGRAPHICLIB_VERSION_STRING")
 string(REGEX REPLACE ".*\"(.*)\".*" "\\1" GYRO_BUILD_GEOGRAPHICLIB "${_gyro_geographiclib_version}")
+find_package(pugixml 1.11 REQUIRED)        # Debian libpugixml-dev: GPX tracks (tracks/)
 
 # Warnings for gyrobench's own build only: nothing leaks into a project that adds this one.
 # GYRO_WERROR (CI) makes them errors.
@@ -138,6 +139,7 @@ add_subdirectory(results)   # gyro_results: the results schema and its JSON     
 add_subdirectory(report)    # gyro_report: the report from stored results                 -> results
 add_subdirectory(verify)    # gyro_verify: cases as values, the rules, the reference solvers -> models, solvers, results
 add_subdirectory(cases)     # gyro_cases_roitenberg, gyro_cases_merkin, gyro_cases (the registry) -> verify
+add_subdirectory(tracks)    # gyro_tracks: voyage logs (NMEA 0183, GPX, CSV) as samples   -> results, ode
 add_subdirectory(casefile)  # gyro_casefile: a user's instrument and voyage              -> cases_merkin, verify
 add_subdirectory(sweeps)    # gyro_sweeps: sweeps, Monte Carlo, study, work-precision     -> casefile, cases
 add_subdirectory(cli)       # gyro_cli and the gyrobench program: the command line       -> sweeps, report
@@ -145,12 +147,12 @@ add_subdirectory(cli)       # gyro_cli and the gyrobench program: the command li
 # ---- installed and exported: find_package(gyrobench CONFIG) gives one target per layer (each
 # folder's CMakeLists.txt names it): gyro::ode, gyro::solvers, gyro::models, gyro::results,
 # gyro::report, gyro::verify, gyro::cases (with gyro::cases_roitenberg, gyro::cases_merkin),
-# gyro::casefile (with gyro::casefile_reader), gyro::sweeps, gyro::cli (with gyro::cli_args; the command line, whose gyro::cli::run(argc, argv) a
+# gyro::tracks, gyro::casefile (with gyro::casefile_reader), gyro::sweeps, gyro::cli (with gyro::cli_args; the command line, whose gyro::cli::run(argc, argv) a
 # program of its own calls after registering its solvers: examples/own-solver) and gyro::bench
 # (benchmarks/CMakeLists.txt).
 set_target_properties(gyro_ode PROPERTIES EXPORT_NAME ode)
 install(TARGETS gyro_ode gyro_solvers gyro_models gyro_results gyro_report gyro_verify gyro_cases_roitenberg
-  gyro_cases_merkin gyro_cases gyro_casefile_reader gyro_casefile gyro_sweeps gyro_cli_args gyro_cli gyrobench
+  gyro_cases_merkin gyro_cases gyro_tracks gyro_casefile_reader gyro_casefile gyro_sweeps gyro_cli_args gyro_cli gyrobench
   EXPORT gyrobenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

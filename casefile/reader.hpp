@@ -6,6 +6,7 @@
 #include "gyrobench/casefile/case_file.hpp"
 #include "gyrobench/models/constants.hpp"
 #include "gyrobench/results/digest.hpp"
+#include "gyrobench/tracks/track.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -16,9 +17,9 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <sstream>
-#include <streambuf>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,33 +37,18 @@ inline constexpr double kArcmin = constants::arcmin;
 inline constexpr std::uintmax_t kCaseFileMaxBytes = std::uintmax_t{16} << 20;
 inline constexpr std::uintmax_t kTrackMaxBytes = std::uintmax_t{1} << 30;
 
-// A regular file, read once through this buffer, which digests the bytes (digest_of) and stops
-// at `max_bytes`.  A folder, a device (/dev/zero), a FIFO (which would block) or a socket is
-// refused when it is opened, a file over the cap before a byte is read: one-line CaseFileErrors
-// naming the file, thrown out of the stream too (give the istream exceptions(badbit)).
-class InputFile : public std::streambuf {
- public:
-  InputFile(const fs::path& file, const char* what, std::uintmax_t max_bytes, std::string cap_hint = {});
-  ~InputFile() override;
-  InputFile(const InputFile&) = delete;
-  InputFile& operator=(const InputFile&) = delete;
-  std::string digest() const { return hash_.text(); }
-
- protected:
-  int_type underflow() override;
-
- private:
-  CaseFileError too_large() const;
-  int fd_ = -1;
-  std::string name_, what_;
-  std::uintmax_t cap_ = 0, read_ = 0;
-  std::string cap_hint_;
-  Fnv1a64 hash_;
-  char buf_[1 << 16];
+// A case file's recorded track ([manoeuvre] track, track.cpp): the manoeuvre, what it is in one
+// line (with the clock time of t = 0), the reader's summary, and the latitude at t = 0 when the
+// log's latitudes are used (`use_log_latitude`: [earth] latitude_deg is not given).
+struct TrackPart {
+  std::shared_ptr<const SegmentManoeuvre> m;
+  std::string text;
+  tracks::Summary summary;
+  std::optional<double> start_latitude;  // rad
 };
-
-// A track read through an InputFile capped at `max_bytes`; `digest` its bytes' digest.
-std::vector<TrackSample> read_track(const fs::path& file, std::uintmax_t max_bytes, std::string& digest);
+class Reader;
+TrackPart read_track_part(const toml::table& root, const Reader& man, const std::string& name, const fs::path& base,
+                          bool use_log_latitude, CaseFileSpec& out);
 
 // The whole file (a case file) and, if asked, the digest of its bytes.
 std::string read_file(const fs::path& file, const char* what, std::string* digest = nullptr);

@@ -170,38 +170,34 @@ State4 settled_start(const VerticalParams& p, const SegmentManoeuvre& m) {
 State4 initial_state(const toml::table& root, const std::string& name, const VerticalParams& p,
                      const SegmentManoeuvre& m, bool& settled);
 
-std::string vertical_part(const toml::table& root, const std::string& name, const fs::path& base, CaseFileSpec& out) {
-  const VerticalParams p = instrument_on_earth(root, name);
+// The keys of [manoeuvre] that only a recorded track has.
+constexpr const char* kTrackKeys[] = {"track_max_mib", "track_format", "hold_course_below_speed", "max_gap_s", "gaps"};
+
+bool latitude_given(const toml::table& root) {
+  const toml::node* e = root.get("earth");
+  return e && e->is_table() && e->as_table()->contains("latitude_deg");
+}
+
+std::string vertical_part(const toml::table& root, const std::string& name, const fs::path& base, CaseFileSpec& out,
+                          const Reader& top) {
+  VerticalParams p = instrument_on_earth(root, name);
   // ---- the manoeuvre -------------------------------------------------------------------------
   const Reader man(*table_at(root, "manoeuvre", name, true), name, "[manoeuvre]",
-                   {"speed", "course_deg", "segment", "track", "track_max_mib"});
+                   {"speed", "course_deg", "segment", "track", "track_max_mib", "track_format",
+                    "hold_course_below_speed", "max_gap_s", "gaps"});
   std::shared_ptr<const SegmentManoeuvre> m;
   std::string manoeuvre_text;
-  if (auto track = man.text("track")) {
+  if (man.text("track")) {
     man.require(!man.has("segment") && !man.has("speed") && !man.has("course_deg"), "track",
                 "gives the whole manoeuvre: no segment, speed or course_deg beside it");
-    const fs::path tf = fs::path(*track).is_absolute() ? fs::path(*track) : base / *track;
-    const double cap_mib = man.number("track_max_mib", static_cast<double>(kTrackMaxBytes >> 20));
-    man.require(cap_mib >= 1 && cap_mib <= 1 << 20, "track_max_mib", "must be from 1 to 1048576 (MiB)");
-    std::vector<double> t, v, c;
-    {
-      std::string digest;
-      const std::vector<TrackSample> samples = read_track(tf, static_cast<std::uintmax_t>(cap_mib * (1 << 20)), digest);
-      out.inputs.push_back({tf.string(), digest});
-      t.reserve(samples.size());
-      v.reserve(samples.size());
-      c.reserve(samples.size());
-      for (const auto& s : samples) {
-        t.push_back(s.t);
-        v.push_back(s.speed);
-        c.push_back(s.course);
-      }
-    }  // the samples freed before the manoeuvre is built: a huge track's peak memory
-    m = track_manoeuvre(t, v, c);
-    manoeuvre_text =
-        fmt::format("the recorded track {} ({} samples over {} s)", *track, t.size(), t.back() - t.front());
+    TrackPart part = read_track_part(root, man, name, base, !latitude_given(root), out);
+    m = std::move(part.m);
+    manoeuvre_text = std::move(part.text);
+    if (part.start_latitude) p.phi = *part.start_latitude;  // the settled start's and the report's latitude
   } else {
-    man.require(!man.has("track_max_mib"), "track_max_mib", "is the size limit of a track; this manoeuvre has none");
+    for (const char* k : kTrackKeys)
+      man.require(!man.has(k), k, "is a key of a recorded track; this manoeuvre has none");
+    top.require(!top.has("track"), "track", "maps a recorded track's columns; this manoeuvre has no track");
     const toml::node* segs = man.node("segment");
     std::vector<ManoeuvreSegment> list =
         segs ? segments(*segs, name, man) : std::vector<ManoeuvreSegment>{ManoeuvreSegment{}};
@@ -273,7 +269,7 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   check_float_range(root, text, name);
   const Reader top(
       root, name, "the file",
-      {"id", "title", "instrument", "earth", "manoeuvre", "random_manoeuvre", "initial", "output", "solvers"});
+      {"id", "title", "instrument", "earth", "manoeuvre", "track", "random_manoeuvre", "initial", "output", "solvers"});
   CaseFileSpec out;
   out.inputs.push_back({name, digest_of(text)});
   // Ishlinsky's gyroframe or Roitenberg's vertical: [instrument] model says which.
@@ -282,9 +278,10 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   if (model && model->value<std::string>() == std::optional<std::string>("gyroframe")) {
     top.require(!top.has("random_manoeuvre"), "random_manoeuvre",
                 "draws manoeuvres for Roitenberg's vertical; the gyroframe moves smoothly ([manoeuvre])");
+    top.require(!top.has("track"), "track", "maps a recorded track's columns; the gyroframe moves smoothly");
     out.gyroframe = parse_gyroframe(root, name);
   } else
-    manoeuvre_text = vertical_part(root, name, base, out);
+    manoeuvre_text = vertical_part(root, name, base, out, top);
   const Reader o(*table_at(root, "output", name, true), name, "[output]", {"t_end_s", "intervals"});
   const double t0 = out.manoeuvre ? out.manoeuvre->t0() : 0.0, t_end = o.required("t_end_s");
   o.require(t_end > t0, "t_end_s", fmt::format("must be after the manoeuvre's start ({} s)", t0));

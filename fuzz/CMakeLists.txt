@@ -16,4 +16,6 @@ endfunction()
 gyro_fuzz(fuzz_args gyro_cli_args)            # the argument parsers and validators
 gyro_fuzz(fuzz_bench gyro_results)            # Google Benchmark's JSON and the schema's round trip
 gyro_fuzz(fuzz_case_file gyro_casefile_reader)  # the case-file reader: TOML, the track, the gyroframe's keys
-gyro_fuzz(fuzz_track gyro_casefile_reader)      # the recorded-track reader alone
+gyro_fuzz(fuzz_track gyro_casefile_reader)      # the CSV track reader (and track_manoeuvre)
+gyro_fuzz(fuzz_nmea gyro_casefile_reader)       # the NMEA 0183 track reader
+gyro_fuzz(fuzz_gpx gyro_casefile_reader)        # the GPX track reader

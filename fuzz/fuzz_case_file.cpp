@@ -74,15 +74,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const gyro::CaseFileError& e) {
     require(one_line(e.what()));
   }
-  try {
-    const auto track = gyro::parse_track_csv(text, "fuzz.csv");
-    require(track.size() >= 2);
-    for (std::size_t i = 0; i < track.size(); ++i) {
-      require(std::isfinite(track[i].t) && std::isfinite(track[i].speed) && std::isfinite(track[i].course));
-      if (i) require(track[i].t > track[i - 1].t);
-    }
-  } catch (const gyro::CaseFileError& e) {
-    require(one_line(e.what()));
-  }
   return 0;
 }

@@ -75,6 +75,7 @@ InputSample SegmentManoeuvre::at_segment(double t, std::size_t i) const {
   in.v_dot = s.accel;
   in.omega = s.turn_rate;
   in.psi = psi_start_[i] - s.turn_rate * tau;
+  in.latitude = s.latitude;
   if (s.roll_amp != 0) {  // no rolling: no trigonometry (a reference evaluates this per output)
     in.roll = s.roll_amp * std::sin(s.roll_freq * t);
     in.roll_dot = s.roll_amp * s.roll_freq * std::cos(s.roll_freq * t);
@@ -94,9 +95,11 @@ std::vector<std::pair<double, double>> SegmentManoeuvre::speed_jumps() const {
 }
 
 std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,
-                                                        const std::vector<double>& course) {
-  if (t.size() < 2 || speed.size() != t.size() || course.size() != t.size())
-    throw InputError("a track needs at least two samples of time, speed and course");
+                                                        const std::vector<double>& course,
+                                                        const std::vector<double>& latitude) {
+  if (t.size() < 2 || speed.size() != t.size() || course.size() != t.size() ||
+      (!latitude.empty() && latitude.size() != t.size()))
+    throw InputError("a track needs at least two samples of time, speed and course (and latitude, if any)");
   std::vector<ManoeuvreSegment> segs;
   segs.reserve(t.size());
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
@@ -108,9 +111,14 @@ std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double
     s.duration = dt;
     s.accel = (speed[i + 1] - speed[i]) / dt;
     s.turn_rate = -dpsi / dt;  // Roitenberg (6.4): dψ/dt = −ω
+    if (!latitude.empty()) {
+      const double a = latitude[i], b = latitude[i + 1];
+      s.latitude = std::isnan(a) ? b : std::isnan(b) ? a : 0.5 * (a + b);
+    }
     segs.push_back(s);
   }
   segs.push_back(ManoeuvreSegment{});  // straight on at the last speed
+  if (!latitude.empty()) segs.back().latitude = latitude.back();
   return std::make_shared<const SegmentManoeuvre>(t.front(), course.front(), std::move(segs), speed);
 }
 

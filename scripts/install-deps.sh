@@ -2,7 +2,7 @@
 # Installs the Debian packages gyrobench builds with, if any is missing.  Nothing is
 # downloaded at build time; everything comes from Debian's archive through apt-get.
 set -euo pipefail
-packages=(cmake make g++ git libeigen3-dev libboost-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev gnuplot-nox libgeographiclib-dev)
+packages=(cmake make g++ git libeigen3-dev libboost-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev gnuplot-nox libgeographiclib-dev libpugixml-dev)
 # SUNDIALS CVODE, the peer solver (cvode_adams, cvode_bdf).  Debian's libsundials-dev pulls in
 # MPI, PETSc and hypre (~135 packages, 70 MB, ~320 MB on disk); GYRO_WITH_CVODE=OFF skips it and
 # builds without those two solvers.

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # The tests mirror the layers: tests/<layer>/ holds the suites of that layer (models, solvers,
-# results, report, verify, cases, casefile, sweeps, cli).  Each suite is its own executable so
+# results, report, verify, cases, tracks, casefile, sweeps, cli).  Each suite is its own executable so
 # that ctest runs them in parallel (-j2).  Labels select subsets: ctest -L exact | asymptotic |
 # invariant | unit | cli | slow.
 function(gyro_test layer name label)
@@ -26,6 +26,7 @@ gyro_test(solvers test_solver_interface unit)
 gyro_test(verify test_registry unit)
 gyro_test(cases test_case_registry unit)
 gyro_test(casefile test_case_file unit)
+gyro_test(tracks test_track_csv unit)
 gyro_test(sweeps test_sweep unit)
 gyro_test(sweeps test_random_manoeuvre unit)
 target_compile_definitions(test_case_file PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

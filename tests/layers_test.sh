@@ -12,7 +12,8 @@
 #   cases/roitenberg/ Roitenberg's cases and claims                 -> verify and below
 #   cases/merkin/     Merkin's cases and claims                     -> verify and below
 #   cases/            the registry of both papers' cases            -> cases/roitenberg, cases/merkin
-#   casefile/         a user's case file                            -> cases/merkin, verify and below
+#   tracks/           voyage logs (NMEA 0183, GPX, CSV) as samples  -> results
+#   casefile/         a user's case file                            -> tracks, cases/merkin, verify and below
 #   sweeps/           sweeps, Monte Carlo, study, work-precision    -> casefile, cases
 #   cli/              the command line                              -> sweeps, report
 #   benchmarks/       Google Benchmark                              -> sweeps
@@ -31,9 +32,10 @@ below() {  # below LAYER: the layers LAYER may include, itself among them
     verify) echo "verify models solvers results ode" ;;
     cases/roitenberg|cases/merkin) echo "$1 $(below verify)" ;;
     cases) echo "cases cases/roitenberg cases/merkin $(below verify)" ;;
-    casefile) echo "casefile cases/merkin $(below verify)" ;;
-    sweeps) echo "sweeps casefile $(below cases)" ;;
-    cli) echo "cli report sweeps casefile $(below cases)" ;;
+    tracks) echo "tracks results ode" ;;
+    casefile) echo "casefile tracks cases/merkin $(below verify)" ;;
+    sweeps) echo "sweeps casefile tracks $(below cases)" ;;
+    cli) echo "cli report sweeps casefile tracks $(below cases)" ;;
     benchmarks) echo "benchmarks $(below sweeps)" ;;
     battery) echo "battery $(below cli)" ;;
     tests|fuzz) echo "tests fuzz $(below cli) benchmarks battery" ;;
@@ -84,7 +86,7 @@ while IFS= read -r file; do
     esac
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
 done < <(find "$root/include" "$root/models" "$root/solvers" "$root/results" "$root/report" "$root/verify" \
-           "$root/cases" "$root/casefile" "$root/sweeps" "$root/cli" "$root/benchmarks" "$root/battery" \
+           "$root/cases" "$root/tracks" "$root/casefile" "$root/sweeps" "$root/cli" "$root/benchmarks" "$root/battery" \
            "$root/tests" "$root/fuzz" \( -name '*.hpp' -o -name '*.cpp' \) | sort)
 [ "$checked" -gt 100 ] || { echo "FAIL: only $checked includes checked: the scan is broken"; fail=1; }
 # One room per concern, each of a size a reader can hold: no folder of more than 20 sources.
@@ -92,7 +94,7 @@ while IFS= read -r dir; do
   n=$(find "$dir" -maxdepth 1 \( -name '*.cpp' -o -name '*.hpp' \) | wc -l)
   [ "$n" -le 20 ] || { echo "FAIL: ${dir#"$root"/} holds $n sources (at most 20: split the concern)"; fail=1; }
 done < <(find "$root/include" "$root/models" "$root/solvers" "$root/results" "$root/report" "$root/verify" \
-           "$root/cases" "$root/casefile" "$root/sweeps" "$root/cli" "$root/benchmarks" "$root/battery" \
+           "$root/cases" "$root/tracks" "$root/casefile" "$root/sweeps" "$root/cli" "$root/benchmarks" "$root/battery" \
            "$root/tests" "$root/fuzz" -type d)
 # A claim's verdict comes from the builder of its written rule (verify/claim_ladder.hpp and the
 # erratum builder in cases/roitenberg/case_common.hpp), never from a case's own code.

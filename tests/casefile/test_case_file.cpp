@@ -7,6 +7,7 @@
 #include "gyrobench/models/roitenberg_closed_forms.hpp"
 #include "gyrobench/models/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/tracks/track.hpp"
 #include "gyrobench/verify/case.hpp"
 #include "gyrobench/verify/verify.hpp"
 #include "gyrobench/verify/verify_run.hpp"
@@ -220,7 +221,9 @@ TEST(CaseFile, TrackIsTheManoeuvreItSamples) {
     std::ofstream t(dir / "ne.csv");
     t << "t_s,v_north,v_east\n0,0,5\n100,5,0\n";  // east, then north: a 90° turn to port
   }
-  const auto ne = gyro::read_track_csv(dir / "ne.csv");
+  gyro::tracks::Options linear;
+  linear.gaps = gyro::tracks::GapRule::linear;  // 100 s between the samples: not a gap here
+  const auto ne = gyro::tracks::read_track(dir / "ne.csv", linear).samples;
   ASSERT_EQ(ne.size(), 2u);
   EXPECT_DOUBLE_EQ(ne[0].speed, 5);
   EXPECT_NEAR(ne[0].course, M_PI / 2, 1e-15);
@@ -396,65 +399,4 @@ TEST(CaseFile, BadInputIsOneLine) {
     EXPECT_EQ(got.find('\n'), std::string::npos) << got;
   }
   EXPECT_EQ(refusal(m), "");  // the minimal file itself is fine
-}
-
-// Tracks that cannot be interpolated: each refused with its line.
-TEST(CaseFile, BadTracksAreRefused) {
-  const std::vector<std::pair<std::string, std::string>> bad = {
-      {"t_s,speed,course_deg\n0,5,0\n10,5,0\n10,6,0\n",
-       "t.csv:4: time 10 s is not after the previous sample's 10 s (a duplicate time)"},
-      {"t_s,speed,course_deg\n0,5,0\n10,5,0\n5,6,0\n", "t.csv:4: time 5 s is not after the previous sample's 10 s"},
-      {"t_s,speed,course_deg\n0,5,0\n10,nan,0\n", "t.csv:3: field 2 'nan' is not a finite decimal number"},
-      {"t_s,speed,course_deg\n0,5,0\n10,-3,0\n", "t.csv:3: speed -3 m/s is negative"},
-      {"t_s,speed,course_deg\n0,5,0\n", "t.csv: 1 sample(s); a track needs at least two"},
-      {"time,speed,course\n0,5,0\n", "t.csv:1: the header must be 't_s,speed,course_deg' or 't_s,v_north,v_east'"},
-      {"t_s,speed,course_deg\n0,5\n", "t.csv:2: 2 fields, expected 3"},
-      {"", "t.csv: no header"},
-      // Why each is here: a hex float and a cell cut by a NUL were read as numbers (strtod), a
-      // number below double's range as 0, samples 1 ulp apart reached the propagator as a piece
-      // no solver resolves, and a span beyond double's range as an unbounded segment.
-      {"t_s,speed,course_deg\n0,5,0\n0x10,6,0\n", "t.csv:3: field 1 '0x10' is not a finite decimal number"},
-      {std::string("t_s,speed,course_deg\n0,5,0\n10,5\0"
-                   "9,0\n",
-                   36),
-       "t.csv:3: field 2 '5\\x009'"},
-      {"t_s,speed,course_deg\n0,5,0\n10,1e-400,0\n", "t.csv:3: field 2 '1e-400' is outside double's range"},
-      {"t_s,speed,course_deg\n0,5,0\n100,5,0\n100.00000000000001,5,0\n", "closer than the 1e-06 s a track resolves"},
-      {"t_s,speed,course_deg\n-1e308,5,0\n1e308,5,0\n", "t.csv:3: time 1e+308 s is too far after"},
-  };
-  for (const auto& [text, want] : bad) {
-    std::string got;
-    try {
-      gyro::parse_track_csv(text, "t.csv");
-    } catch (const CaseFileError& e) {
-      got = e.what();
-    }
-    EXPECT_NE(got.find(want), std::string::npos) << "want '" << want << "', got '" << got << "'";
-  }
-}
-
-// Component tracks: a sample at rest keeps the course of the moving sample before it (so a stop
-// is no turn), and a reversal passes through its least speed (two samples inserted at 5 s +- 5 ms
-// of the 0-10 s interval, speed 0.008 m/s, courses 0 and 180 deg) instead of a turn at 8 m/s.
-TEST(CaseFile, ComponentTracksStopAndReverseWithoutInventedTurns) {
-  const auto stop = gyro::parse_track_csv("t_s,v_north,v_east\n0,0,5\n10,0,0\n20,0,5\n", "t.csv");
-  ASSERT_EQ(stop.size(), 3u);
-  EXPECT_EQ(stop[1].speed, 0);
-  EXPECT_EQ(stop[1].course, stop[0].course);  // was atan2(0, 0) = 0: north, two 90-degree turns
-  const auto leading = gyro::parse_track_csv("t_s,v_north,v_east\n0,0,0\n10,0,5\n", "t.csv");
-  EXPECT_EQ(leading[0].course, leading[1].course);  // before any motion: the first moving course
-  const auto rev = gyro::parse_track_csv("t_s,v_north,v_east\n0,8,0\n10,-8,0\n", "t.csv");
-  ASSERT_EQ(rev.size(), 4u);
-  EXPECT_NEAR(rev[1].t, 4.995, 1e-12);
-  EXPECT_NEAR(rev[2].t, 5.005, 1e-12);
-  EXPECT_NEAR(rev[1].speed, 0.008, 1e-12);  // |8 - 16 (0.4995)| = 0.008
-  EXPECT_NEAR(rev[2].speed, 0.008, 1e-12);
-  EXPECT_EQ(rev[1].course, 0);
-  EXPECT_NEAR(std::abs(rev[2].course), std::numbers::pi, 1e-15);
-}
-
-// A spreadsheet's UTF-8 byte-order mark before the header is no part of it.
-TEST(CaseFile, TrackHeaderAfterAByteOrderMark) {
-  const auto t = gyro::parse_track_csv("\xEF\xBB\xBFt_s,speed,course_deg\n0,5,0\n10,5,0\n", "t.csv");
-  EXPECT_EQ(t.size(), 2u);
 }

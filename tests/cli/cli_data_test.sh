@@ -186,10 +186,11 @@ for n in r3-straight-run r3-fixed-base; do
 done
 fi
 
-# A case file of Roitenberg's vertical on the track TRACK (relative to the file), settled at 60 N.
+# A case file of Roitenberg's vertical on the track TRACK (relative to the file), settled at 60 N;
+# its samples are far apart (100 s and more), interpolated linearly across (not refused as gaps).
 track_case() {  # track_case FILE TRACK
   printf '%s\n' 'id = "t"' 'title = "t"' '[instrument]' 's = 0.01' 'free_period_min = 5' 'k = 0.02' \
-    '[earth]' 'latitude_deg = 60' '[manoeuvre]' "track = \"$2\"" '[initial]' 'settled = true' '[output]' \
+    '[earth]' 'latitude_deg = 60' '[manoeuvre]' "track = \"$2\"" 'gaps = "linear"' '[initial]' 'settled = true' '[output]' \
     't_end_s = 600' >"$1"
 }
 # The largest tilt study reports for a case file (exact propagator).

@@ -1,7 +1,7 @@
 // A user's own instrument and manoeuvre as a case: a TOML case file (toml++, Debian
 // libtomlplusplus-dev) describing Roitenberg's vertical (2.12), the Earth it runs on, the
-// manoeuvre (segments, or a recorded track in CSV), the initial state and the output times — or
-// Ishlinsky's gyroframe (Merkin (5.1)) on the ellipsoid on a smooth motion.
+// manoeuvre (segments, or a recorded track: NMEA 0183, GPX or CSV, gyrobench/tracks), the initial state and the output
+// times — or Ishlinsky's gyroframe (Merkin (5.1)) on the ellipsoid on a smooth motion.
 //
 // The vertical is piecewise LTI with polynomial inputs for any such manoeuvre (speed and course
 // linear between a track's samples), so the exact propagator (expm) is this case's reference:
@@ -36,18 +36,6 @@ class CaseFileError : public CaseInputError {
  public:
   using CaseInputError::CaseInputError;
 };
-
-struct TrackSample {
-  double t = 0;       // s
-  double speed = 0;   // m/s
-  double course = 0;  // rad, clockwise from north
-};
-
-// A recorded track: a CSV file with a header naming its columns, either t_s, speed, course_deg
-// or t_s, v_north, v_east (m/s; converted to speed and course per sample).  Times strictly
-// increasing, every value finite, at least two rows; `#` starts a comment line.
-std::vector<TrackSample> parse_track_csv(std::string_view text, const std::string& name);
-std::vector<TrackSample> read_track_csv(const std::filesystem::path& file);
 
 // Ishlinsky's gyroframe (Merkin (1963) §5, (5.1)) as a case file gives it: the frame and its
 // moments ((5.3) Merkin's, (5.4) Ishlinsky's), the ellipsoid, the start, and a smooth motion —

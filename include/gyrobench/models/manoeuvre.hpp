@@ -16,10 +16,11 @@ namespace gyro {
 
 // Inputs at one instant, with the time derivatives the Jacobian's ∂f/∂t needs.
 struct InputSample {
-  double v = 0, v_dot = 0, v_ddot = 0;  // speed along the track, m/s, m/s², m/s³
-  double omega = 0, omega_dot = 0;      // turn rate, rad/s, rad/s²
-  double psi = 0;                       // course, rad (dψ/dt = −ω)
-  double roll = 0, roll_dot = 0;        // (ϑ/g) sin(m t) of (4.1), and its derivative
+  double v = 0, v_dot = 0, v_ddot = 0;                         // speed along the track, m/s, m/s², m/s³
+  double omega = 0, omega_dot = 0;                             // turn rate, rad/s, rad/s²
+  double psi = 0;                                              // course, rad (dψ/dt = −ω)
+  double roll = 0, roll_dot = 0;                               // (ϑ/g) sin(m t) of (4.1), and its derivative
+  double latitude = std::numeric_limits<double>::quiet_NaN();  // rad, the segment's; NaN: the instrument's
 };
 
 struct ManoeuvreSegment {
@@ -31,6 +32,9 @@ struct ManoeuvreSegment {
   // An instantaneous change of speed at the segment's start, m/s (the limit q t1 → 0 of a short
   // acceleration, Roitenberg §5): the speed steps, the state jumps (make_problem).
   double speed_jump = 0;
+  // The latitude of the Earth-rate term c = U cos φ over this segment, rad (a recorded voyage's,
+  // held constant over the segment so that it stays LTI); NaN: the instrument's φ.
+  double latitude = std::numeric_limits<double>::quiet_NaN();
 };
 
 class SegmentManoeuvre {
@@ -73,8 +77,11 @@ using SmoothManoeuvre = std::function<InputSample(double t)>;
 // acceleration and a constant turn rate ω = −Δψ/Δt (6.4), the course change taken the short way
 // round (|Δψ| ≤ π) — and after the last sample a straight run at the last speed.  So the
 // model stays piecewise LTI with polynomial inputs and the exact propagator folds the track in
-// exactly.  Throws std::invalid_argument for fewer than two samples or times not increasing.
+// exactly.  With `latitude` (rad per sample, NaN where unknown; empty: none) each segment's
+// Earth-rate latitude is the mean of its ends' (the one known where only one is), the run after
+// the last sample the last's.  Throws InputError for fewer than two samples or times not increasing.
 std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,
-                                                        const std::vector<double>& course);
+                                                        const std::vector<double>& course,
+                                                        const std::vector<double>& latitude = {});
 
 }  // namespace gyro

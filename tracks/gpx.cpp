@@ -1,0 +1,116 @@
+// Tracks in GPX 1.1 (Topografix, https://www.topografix.com/GPX/1/1/; 1.0 reads the same):
+// gpx/trk/trkseg/trkpt with lat, lon (degrees, WGS84) and time (ISO 8601), parsed by pugixml
+// (Debian libpugixml-dev).  The log holds positions, the model velocities: each interval between
+// consecutive points becomes one sample at its midpoint in time, its speed the geodesic distance
+// on WGS84 over the interval's duration and its course the geodesic's azimuth at its midpoint,
+// both from GeographicLib (Karney 2013, "Algorithms for geodesics", J. Geodesy 87: accurate to
+// 15 nm), the latitude the geodesic's midpoint's.  The trkpts of every trkseg and trk are one
+// sequence in document order; a point at the previous one's time is dropped (counted).
+#include "rules.hpp"
+
+#include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/GeodesicLine.hpp>
+#include <pugixml.hpp>
+
+#include <cstring>
+
+namespace gyro::tracks::detail {
+
+namespace {
+
+// An element's name without its namespace prefix (gpx:trkpt is trkpt).
+std::string_view local(const pugi::xml_node& n) {
+  const std::string_view s = n.name();
+  const auto c = s.rfind(':');
+  return c == std::string_view::npos ? s : s.substr(c + 1);
+}
+
+// The line of a byte offset, counted on from the last one asked (offsets come in document order).
+class Lines {
+ public:
+  explicit Lines(const std::string& text) : text_(text) {}
+  std::size_t at(std::ptrdiff_t offset) {
+    if (offset < 0) return 0;
+    const auto o = std::min(static_cast<std::size_t>(offset), text_.size());
+    if (o < pos_) pos_ = 0, line_ = 1;
+    for (; pos_ < o; ++pos_) line_ += text_[pos_] == '\n';
+    return line_;
+  }
+
+ private:
+  const std::string& text_;
+  std::size_t pos_ = 0, line_ = 1;
+};
+
+struct Point {
+  double lat, lon, t;
+  std::size_t line;
+};
+
+}  // namespace
+
+void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
+  const std::string text = in.rest();
+  pugi::xml_document doc;
+  const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size());
+  Lines lines(text);
+  if (!res) rules.fail(lines.at(res.offset), fmt::format("not well-formed XML: {}", res.description()));
+  const pugi::xml_node root = doc.document_element();
+  if (local(root) != "gpx")
+    rules.fail(lines.at(root.offset_debug()), fmt::format("the root element is <{}>, not <gpx>", shown(root.name())));
+  rules.set_clock([](double t) { return iso_utc(t); });
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  std::optional<Point> prev;
+  std::size_t points = 0;
+  for (const pugi::xml_node trk : root.children()) {
+    if (local(trk) != "trk") continue;
+    for (const pugi::xml_node seg : trk.children()) {
+      if (local(seg) != "trkseg") continue;
+      for (const pugi::xml_node pt : seg.children()) {
+        if (local(pt) != "trkpt") continue;
+        const std::size_t line = lines.at(pt.offset_debug());
+        const auto lat = decimal(pt.attribute("lat").value()), lon = decimal(pt.attribute("lon").value());
+        if (!lat || !lon || std::abs(*lat) > 90 || std::abs(*lon) > 180)
+          rules.fail(line, fmt::format("<trkpt> needs lat in [-90, 90] and lon in [-180, 180] (degrees): lat='{}' "
+                                       "lon='{}'",
+                                       shown(pt.attribute("lat").value()), shown(pt.attribute("lon").value())));
+        pugi::xml_node time;
+        for (const pugi::xml_node c : pt.children())
+          if (local(c) == "time") time = c;
+        if (!time) rules.fail(line, "<trkpt> has no <time> (a velocity needs the times of the positions)");
+        const auto t = parse_iso8601(time.text().get());
+        if (!t) rules.fail(line, fmt::format("<time>{}</time> is not an ISO 8601 time", shown(time.text().get())));
+        ++points;
+        const Point p{*lat, *lon, *t, line};
+        if (prev && p.t == prev->t) {
+          ++sum.dropped["point at the previous point's time"];
+          continue;
+        }
+        if (prev && p.t < prev->t)
+          rules.fail(line, fmt::format("time {} goes back before the previous point's {} (a track is in time order)",
+                                       iso_utc(p.t), iso_utc(prev->t)));
+        if (prev) {
+          const GeographicLib::GeodesicLine g = wgs84.InverseLine(prev->lat, prev->lon, p.lat, p.lon);
+          const double s12 = g.Distance(), dt = p.t - prev->t;
+          double mlat = 0, mlon = 0, mazi = 0;
+          g.Position(0.5 * s12, mlat, mlon, mazi);
+          RawSample s;
+          s.t = 0.5 * (prev->t + p.t);
+          s.speed = s12 / dt;
+          s.course = s12 > 0 ? mazi * kDegree : kNaN;  // no displacement: no course
+          s.latitude = mlat * kDegree;
+          s.line = line;
+          if (sum.clock_start.empty()) sum.clock_start = iso_utc(s.t);
+          rules.add(s);
+        }
+        prev = p;
+      }
+    }
+  }
+  if (points < 3)
+    rules.fail(
+        0, fmt::format("{} <trkpt> with a time; a track of velocities needs at least three (two intervals)", points));
+  rules.set_clock({});
+}
+
+}  // namespace gyro::tracks::detail

@@ -1,0 +1,291 @@
+// Tracks in NMEA 0183 (NMEA 0183 v4.11; the sentence formats as in the standard's RMC, VTG, GGA,
+// GLL and ZDA): the velocity over ground from RMC (SOG in knots, COG true) and VTG (COG true, SOG
+// in knots or else km/h), the time from RMC, ZDA, GGA and GLL, the date from RMC and ZDA, the
+// latitude from RMC, GGA and GLL.  Any talker (GP, GN, GL, GA, II, IN, ...); the checksum, the
+// XOR of the bytes between '$' and '*', is verified.  A sentence with a bad or no checksum, no
+// fix (status V, mode N, GGA quality 0), an empty or malformed field it needs, or a velocity
+// before the first time is dropped and counted by reason; another sentence is skipped and
+// counted by type.  One sample per distinct time (the last velocity given for it), streamed:
+// the reader holds one line and one pending sample, whatever the log's length.
+#include "rules.hpp"
+
+#include <array>
+#include <charconv>
+#include <cstring>
+
+namespace gyro::tracks::detail {
+
+namespace {
+
+constexpr double kHalfDay = 43200;
+
+// One more of `key`, without building a string when the key is there (most lines).
+void count(std::map<std::string, std::size_t, std::less<>>& m, std::string_view key) {
+  const auto it = m.find(key);
+  if (it != m.end())
+    ++it->second;
+  else
+    m.emplace(std::string(key), 1);
+}
+
+struct Fields {
+  std::array<std::string_view, 24> f;
+  std::size_t n = 0;
+  std::string_view operator[](std::size_t i) const { return i < n ? f[i] : std::string_view(); }
+};
+
+void split(std::string_view body, Fields& out) {
+  out.n = 0;
+  for (;;) {
+    const void* c = std::memchr(body.data(), ',', body.size());
+    const std::size_t k = c ? static_cast<std::size_t>(static_cast<const char*>(c) - body.data()) : body.size();
+    if (out.n < out.f.size()) out.f[out.n++] = body.substr(0, k);
+    if (!c) return;
+    body.remove_prefix(k + 1);
+  }
+}
+
+std::optional<double> num(std::string_view s) {
+  if (s.empty()) return std::nullopt;
+  double x = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+int hex(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+// hhmmss or hhmmss.sss as seconds of the day.
+std::optional<double> time_of_day(std::string_view s) {
+  if (s.size() < 6) return std::nullopt;
+  for (int i = 0; i < 6; ++i)
+    if (s[static_cast<std::size_t>(i)] < '0' || s[static_cast<std::size_t>(i)] > '9') return std::nullopt;
+  const int h = (s[0] - '0') * 10 + (s[1] - '0'), m = (s[2] - '0') * 10 + (s[3] - '0');
+  double sec = (s[4] - '0') * 10 + (s[5] - '0');
+  if (s.size() > 6) {
+    if (s[6] != '.') return std::nullopt;
+    if (s.size() > 7) {
+      const auto f = num(s.substr(4));
+      if (!f) return std::nullopt;
+      sec = *f;
+    }
+  }
+  if (h > 23 || m > 59 || !(sec < 61)) return std::nullopt;
+  return h * 3600.0 + m * 60.0 + sec;
+}
+
+// ddmm.mmm (latitude) with its hemisphere N or S, as radians.
+std::optional<double> latitude(std::string_view v, std::string_view hemi) {
+  const auto x = num(v);
+  if (!x || !(*x >= 0) || (hemi != "N" && hemi != "S")) return std::nullopt;
+  const double deg = std::floor(*x / 100), min = *x - 100 * deg;
+  if (min >= 60 || deg + min / 60 > 90) return std::nullopt;
+  return (hemi == "S" ? -1 : 1) * (deg + min / 60) * kDegree;
+}
+
+// The log's clock: the day of each time, counted from the first time's day.  A date (RMC, ZDA)
+// fixes the day; a time-only sentence (GGA, GLL) stays on the current day unless its time of day
+// is half a day before the last one's (midnight passed: the next day) or half a day after it (a
+// sentence from before midnight read after a date sentence of the new day: the day before, not
+// the next day's same hour).
+struct Clock {
+  bool started = false;
+  long day = 0;                   // day index of the last time
+  std::optional<long> base;       // the date of day index 0, days since 1970-01-01
+  double last_tod = 0, last = 0;  // the last time of day, and day * 86400 + it
+
+  // The time on the log's clock, or nullopt if it goes backwards.
+  std::optional<double> at(double tod, std::optional<long> date) {
+    if (!started) {
+      started = true;
+      if (date) base = *date;
+      last_tod = tod;
+      return last = tod;
+    }
+    long d = day;
+    if (tod < last_tod - kHalfDay)
+      ++d;
+    else if (tod > last_tod + kHalfDay)
+      --d;
+    if (date) {
+      if (!base) base = *date - d;
+      d = *date - *base;
+    }
+    const double t = static_cast<double>(d) * 86400 + tod;
+    if (t < last) return std::nullopt;
+    day = d;
+    last_tod = tod;
+    return last = t;
+  }
+  std::string text(double t) const {
+    if (base) return iso_utc(static_cast<double>(*base) * 86400 + t);
+    const double day_s = std::floor(t / 86400), tod = t - 86400 * day_s;
+    const auto whole = static_cast<long>(tod);
+    return fmt::format("{:02d}:{:02d}:{:09.6f}{}", whole / 3600, whole / 60 % 60,
+                       tod - static_cast<double>(whole / 60 * 60),
+                       day_s != 0 ? fmt::format(" (day +{:g})", day_s) : "");
+  }
+};
+
+class NmeaReader {
+ public:
+  NmeaReader(const Options& o, Rules& rules, Summary& sum) : o_(o), rules_(rules), sum_(sum) {}
+  void line(std::string_view l, std::size_t no);
+  void finish() {
+    flush();
+    if (!clock_.started || !first_)
+      rules_.fail(
+          0, "no usable sentence (a velocity from RMC or VTG, with a time from RMC, ZDA, GGA or GLL)" + dropped_text());
+    sum_.clock_start =
+        clock_.base ? clock_.text(*first_) : clock_.text(*first_) + " (a time of day: the log has no date)";
+  }
+  const Clock& clock() const { return clock_; }
+
+ private:
+  void drop(std::string_view why) { count(sum_.dropped, why); }
+  bool on_time(std::string_view tod_text, std::optional<long> date, std::size_t no);
+  void velocity(double speed, double course, std::size_t no);
+  void flush();
+  std::string dropped_text() const {
+    std::string s;
+    for (const auto& [k, v] : sum_.dropped) s += fmt::format("{}{} {}", s.empty() ? "; dropped: " : ", ", v, k);
+    return s;
+  }
+  const Options& o_;
+  Rules& rules_;
+  Summary& sum_;
+  Clock clock_;
+  Fields f_;
+  double now_ = 0;  // the current time on the clock
+  bool have_velocity_ = false;
+  RawSample pending_{};
+  double lat_ = kNaN;
+  std::optional<double> first_;
+};
+
+bool NmeaReader::on_time(std::string_view tod_text, std::optional<long> date, std::size_t no) {
+  const auto tod = time_of_day(tod_text);
+  if (!tod) {
+    drop(tod_text.empty() ? "empty field" : "malformed field");
+    return false;
+  }
+  const auto t = clock_.at(*tod, date);
+  if (!t)
+    rules_.fail(no, fmt::format("time {} goes back before the previous sentence's {} (a log is in time order)",
+                                clock_.text(static_cast<double>(clock_.day) * 86400 + *tod), clock_.text(clock_.last)));
+  if (*t != now_) flush();
+  now_ = *t;
+  return true;
+}
+
+void NmeaReader::velocity(double speed, double course, std::size_t no) {
+  pending_.t = now_;
+  pending_.speed = speed;
+  pending_.course = course;
+  pending_.line = no;
+  have_velocity_ = true;
+}
+
+void NmeaReader::flush() {
+  if (!have_velocity_) return;
+  pending_.latitude = lat_;
+  if (!first_) first_ = pending_.t;
+  have_velocity_ = false;
+  rules_.add(pending_);
+}
+
+void NmeaReader::line(std::string_view l, std::size_t no) {
+  const std::size_t start = l.find_first_of("$!");
+  if (start == std::string_view::npos) {
+    if (l.find_first_not_of(" \t") != std::string_view::npos) count(sum_.skipped, "not a sentence");
+    return;
+  }
+  if (l[start] == '!') {  // encapsulated (AIS): not the ship's own velocity
+    count(sum_.skipped, "encapsulated (!)");
+    return;
+  }
+  const std::size_t star = l.find('*', start);
+  if (star == std::string_view::npos) return drop("no checksum");
+  unsigned char x = 0;
+  for (std::size_t i = start + 1; i < star; ++i) x = static_cast<unsigned char>(x ^ static_cast<unsigned char>(l[i]));
+  const int h1 = star + 1 < l.size() ? hex(l[star + 1]) : -1, h2 = star + 2 < l.size() ? hex(l[star + 2]) : -1;
+  if (h1 < 0 || h2 < 0 || l.find_first_not_of(" \t", star + 3) != std::string_view::npos) return drop("no checksum");
+  if (h1 * 16 + h2 != x) return drop("bad checksum");
+  split(l.substr(start + 1, star - start - 1), f_);
+  const std::string_view addr = f_[0];
+  const std::string_view type = addr.size() == 5 && addr[0] != 'P' ? addr.substr(2) : std::string_view();
+  if (type == "RMC") {
+    // RMC: time, status, lat, N/S, lon, E/W, SOG (kn), COG (true), date ddmmyy, var, E/W, mode.
+    if (f_[2] == "V" || f_[12] == "N") return drop("no fix (status V or mode N)");
+    const std::string_view d = f_[9];
+    if (f_[1].empty() || f_[2].empty() || f_[7].empty() || d.empty()) return drop("empty field");
+    const auto sog = num(f_[7]);
+    const auto cog = f_[8].empty() ? std::optional<double>(kNaN) : num(f_[8]);
+    if (!sog || !cog || !(*sog >= 0) || d.size() != 6 || d.find_first_not_of("0123456789") != std::string_view::npos)
+      return drop("malformed field");
+    const unsigned day = static_cast<unsigned>((d[0] - '0') * 10 + d[1] - '0'),
+                   mon = static_cast<unsigned>((d[2] - '0') * 10 + d[3] - '0');
+    const long yy = (d[4] - '0') * 10 + d[5] - '0';
+    if (day < 1 || day > 31 || mon < 1 || mon > 12) return drop("malformed field");
+    // A course is meaningless at rest: an empty COG is held below the hold speed, else dropped.
+    if (std::isnan(*cog) && !(*sog * kKnot < o_.hold_course_below_speed)) return drop("empty field");
+    if (!on_time(f_[1], days_from_civil(yy < 80 ? 2000 + yy : 1900 + yy, mon, day), no)) return;
+    if (const auto lat = latitude(f_[3], f_[4])) lat_ = *lat;
+    velocity(*sog * kKnot, *cog * kDegree, no);
+  } else if (type == "VTG") {
+    // VTG: COG true, T, COG magnetic, M, SOG (kn), N, SOG (km/h), K, mode.
+    if (f_[9] == "N") return drop("no fix (status V or mode N)");
+    const bool kn = !f_[5].empty();
+    if (!kn && f_[7].empty()) return drop("empty field");
+    const auto sog = num(kn ? f_[5] : f_[7]);
+    const auto cog = f_[1].empty() ? std::optional<double>(kNaN) : num(f_[1]);
+    if (!sog || !cog || !(*sog >= 0)) return drop("malformed field");
+    const double v = *sog * (kn ? kKnot : kKmh);
+    if (std::isnan(*cog) && !(v < o_.hold_course_below_speed)) return drop("empty field");
+    if (!clock_.started) return drop("before the first time");
+    velocity(v, *cog * kDegree, no);
+  } else if (type == "GGA") {
+    // GGA: time, lat, N/S, lon, E/W, quality (0: no fix), ...
+    if (f_[6] == "0") return drop("no fix (status V or mode N)");
+    if (f_[1].empty()) return drop("empty field");
+    if (!on_time(f_[1], std::nullopt, no)) return;
+    if (const auto lat = latitude(f_[2], f_[3])) lat_ = *lat;
+  } else if (type == "GLL") {
+    // GLL: lat, N/S, lon, E/W, time, status, mode.
+    if (f_[6] == "V" || f_[7] == "N") return drop("no fix (status V or mode N)");
+    if (f_[5].empty()) return drop("empty field");
+    if (!on_time(f_[5], std::nullopt, no)) return;
+    if (const auto lat = latitude(f_[1], f_[2])) lat_ = *lat;
+  } else if (type == "ZDA") {
+    // ZDA: time, day, month, year, zone hours, zone minutes (the time is UTC).
+    if (f_[1].empty() || f_[2].empty() || f_[3].empty() || f_[4].empty()) return drop("empty field");
+    const auto dd = num(f_[2]), mm = num(f_[3]), yyyy = num(f_[4]);
+    if (!dd || !mm || !yyyy || *dd < 1 || *dd > 31 || *mm < 1 || *mm > 12 || *yyyy < 1980 || *yyyy > 9999 ||
+        *dd != std::floor(*dd) || *mm != std::floor(*mm) || *yyyy != std::floor(*yyyy))
+      return drop("malformed field");
+    on_time(f_[1], days_from_civil(static_cast<long>(*yyyy), static_cast<unsigned>(*mm), static_cast<unsigned>(*dd)),
+            no);
+  } else if (type == "HDT" && f_[1].empty()) {
+    drop("empty field");  // a heading sensor with nothing to say
+  } else {
+    count(sum_.skipped, type.empty() ? addr.substr(0, 8) : type);
+  }
+}
+
+}  // namespace
+
+void read_nmea(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
+  NmeaReader r(o, rules, sum);
+  rules.set_clock([&r](double t) { return r.clock().text(t); });
+  std::string_view line;
+  while (in.next(line)) r.line(line, in.line_no());
+  r.finish();
+  rules.set_clock({});
+}
+
+}  // namespace gyro::tracks::detail

@@ -1,0 +1,180 @@
+// The lines of a log, its clock and its numbers (rules.hpp).
+#include "rules.hpp"
+
+#include <charconv>
+#include <cstring>
+
+namespace gyro::tracks::detail {
+
+namespace {
+constexpr std::size_t kBlock = std::size_t{1} << 20;  // a read of 1 MiB: few system calls, bounded memory
+}
+
+LineSource::LineSource(std::string_view text, std::string name) : name_(std::move(name)), text_(text), eof_(true) {}
+
+LineSource::LineSource(const std::filesystem::path& file, std::uintmax_t max_bytes)
+    : name_(file.string()),
+      file_(std::make_unique<InputFile>(file, "track", max_bytes, "[manoeuvre] track_max_mib raises it")),
+      buf_(kBlock) {}
+
+std::string LineSource::digest() const { return file_ ? file_->digest() : digest_of(text_); }
+
+bool LineSource::refill() {
+  if (eof_) return false;
+  const std::size_t n = file_->read_some(buf_.data(), buf_.size());
+  if (n == 0) {
+    eof_ = true;
+    return false;
+  }
+  text_ = std::string_view(buf_.data(), n);
+  return true;
+}
+
+bool LineSource::next(std::string_view& line) {
+  carry_.clear();
+  for (;;) {
+    if (const void* nl = std::memchr(text_.data(), '\n', text_.size())) {
+      const std::size_t n = static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data());
+      if (carry_.empty()) {
+        line = text_.substr(0, n);
+      } else {
+        carry_.append(text_.data(), n);
+        line = carry_;
+      }
+      text_.remove_prefix(n + 1);
+      break;
+    }
+    carry_.append(text_.data(), text_.size());
+    text_ = {};
+    if (!refill()) {
+      if (carry_.empty()) return false;
+      line = carry_;
+      break;
+    }
+  }
+  ++line_no_;
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  return true;
+}
+
+std::string LineSource::rest() {
+  std::string out(text_);
+  text_ = {};
+  while (refill()) {
+    out.append(text_.data(), text_.size());
+    text_ = {};
+  }
+  return out;
+}
+
+long days_from_civil(long y, unsigned m, unsigned d) {
+  y -= m <= 2;
+  const long era = (y >= 0 ? y : y - 399) / 400;
+  const auto yoe = static_cast<unsigned>(y - era * 400);
+  const unsigned doy = (153 * (m > 2 ? m - 3 : m + 9) + 2) / 5 + d - 1;
+  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  return era * 146097 + static_cast<long>(doe) - 719468;
+}
+
+std::string iso_utc(double unix_s) {
+  const double day_s = std::floor(unix_s / 86400);
+  long z = static_cast<long>(day_s) + 719468;
+  const long era = (z >= 0 ? z : z - 146096) / 146097;
+  const auto doe = static_cast<unsigned>(z - era * 146097);
+  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+  const unsigned mp = (5 * doy + 2) / 153;
+  const unsigned d = doy - (153 * mp + 2) / 5 + 1, m = mp < 10 ? mp + 3 : mp - 9;
+  const long y = static_cast<long>(yoe) + era * 400 + (m <= 2);
+  const double sod = unix_s - day_s * 86400;
+  const auto us = static_cast<long long>(std::llround(sod * 1e6));
+  const long long whole = us / 1000000, frac = us % 1000000;
+  std::string out =
+      fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}", y, m, d, whole / 3600, whole / 60 % 60, whole % 60);
+  if (frac) {
+    std::string f = fmt::format(".{:06d}", frac);
+    while (f.back() == '0') f.pop_back();
+    out += f;
+  }
+  return out + "Z";
+}
+
+namespace {
+
+// `n` digits at s[i], as a number; advances i.
+std::optional<int> digits(std::string_view s, std::size_t& i, int n) {
+  int v = 0;
+  for (int k = 0; k < n; ++k, ++i) {
+    if (i >= s.size() || s[i] < '0' || s[i] > '9') return std::nullopt;
+    v = v * 10 + (s[i] - '0');
+  }
+  return v;
+}
+
+}  // namespace
+
+std::optional<double> parse_iso8601(std::string_view s) {
+  std::size_t i = 0;
+  const auto y = digits(s, i, 4);
+  if (!y || i >= s.size() || s[i++] != '-') return std::nullopt;
+  const auto mo = digits(s, i, 2);
+  if (!mo || i >= s.size() || s[i++] != '-') return std::nullopt;
+  const auto d = digits(s, i, 2);
+  if (!d || i >= s.size() || (s[i] != 'T' && s[i] != ' ')) return std::nullopt;
+  ++i;
+  const auto h = digits(s, i, 2);
+  if (!h || i >= s.size() || s[i++] != ':') return std::nullopt;
+  const auto mi = digits(s, i, 2);
+  if (!mi || i >= s.size() || s[i++] != ':') return std::nullopt;
+  const auto se = digits(s, i, 2);
+  if (!se) return std::nullopt;
+  double frac = 0;
+  if (i < s.size() && (s[i] == '.' || s[i] == ',')) {
+    // The fraction read as one decimal number ("0.25"), correctly rounded, not summed digit by digit.
+    std::string f = "0.";
+    for (++i; i < s.size() && s[i] >= '0' && s[i] <= '9' && f.size() < 24; ++i) f += s[i];
+    if (f.size() == 2 || (i < s.size() && s[i] >= '0' && s[i] <= '9')) return std::nullopt;
+    std::from_chars(f.data(), f.data() + f.size(), frac);
+  }
+  static constexpr unsigned kDays[] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  if (*mo < 1 || *mo > 12 || *d < 1 || static_cast<unsigned>(*d) > kDays[*mo - 1] || *h > 23 || *mi > 59 || *se > 60)
+    return std::nullopt;
+  double zone = 0;
+  if (i < s.size() && s[i] == 'Z') {
+    ++i;
+  } else if (i < s.size() && (s[i] == '+' || s[i] == '-')) {
+    const int sign = s[i++] == '+' ? 1 : -1;
+    const auto zh = digits(s, i, 2);
+    if (!zh) return std::nullopt;
+    if (i < s.size() && s[i] == ':') ++i;
+    const auto zm = digits(s, i, 2);
+    if (!zm || *zh > 23 || *zm > 59) return std::nullopt;
+    zone = sign * (*zh * 3600.0 + *zm * 60.0);
+  }
+  if (i != s.size()) return std::nullopt;
+  const long days = days_from_civil(*y, static_cast<unsigned>(*mo), static_cast<unsigned>(*d));
+  return static_cast<double>(days) * 86400 + *h * 3600.0 + *mi * 60.0 + *se + frac - zone;
+}
+
+std::optional<double> decimal(std::string_view c) {
+  if (c.empty()) return std::nullopt;
+  const char* b = c.data() + (c.size() > 1 && c[0] == '+' ? 1 : 0);
+  double x = 0;
+  const auto [p, ec] = std::from_chars(b, c.data() + c.size(), x);
+  if (ec != std::errc() || p != c.data() + c.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+std::string shown(std::string_view s) {
+  std::string o;
+  for (char c : s.substr(0, 40)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      o += fmt::format("\\x{:02X}", u);
+    else
+      o += c;
+  }
+  return o;
+}
+
+}  // namespace gyro::tracks::detail

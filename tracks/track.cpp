@@ -1,0 +1,125 @@
+// The track readers' entry points and the summary's text (track.hpp).
+#include "rules.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <numbers>
+
+namespace gyro::tracks {
+
+using namespace detail;
+
+std::optional<Format> parse_format(std::string_view text) {
+  if (text == "csv") return Format::csv;
+  if (text == "nmea0183") return Format::nmea0183;
+  if (text == "gpx") return Format::gpx;
+  return std::nullopt;
+}
+
+const char* format_id(Format f) {
+  switch (f) {
+    case Format::csv:
+      return "csv";
+    case Format::nmea0183:
+      return "nmea0183";
+    case Format::gpx:
+      return "gpx";
+  }
+  return "csv";
+}
+
+std::optional<Format> format_of_name(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".csv") return Format::csv;
+  if (ext == ".nmea" || ext == ".log" || ext == ".txt") return Format::nmea0183;
+  if (ext == ".gpx") return Format::gpx;
+  return std::nullopt;
+}
+
+std::optional<SpeedUnit> parse_speed_unit(std::string_view text) {
+  if (text == "m/s") return SpeedUnit::mps;
+  if (text == "kn") return SpeedUnit::knots;
+  if (text == "km/h") return SpeedUnit::kmh;
+  return std::nullopt;
+}
+
+namespace {
+
+Summary read(LineSource& in, const Options& o, const SampleSink& sink) {
+  const std::optional<Format> f = o.format ? o.format : format_of_name(in.name());
+  if (!f)
+    throw TrackError(in.name() +
+                     ": the track's format is not known from its name (.csv; .nmea, .log or .txt for NMEA 0183; "
+                     ".gpx): give [manoeuvre] track_format = \"csv\", \"nmea0183\" or \"gpx\"");
+  if (o.columns && *f != Format::csv)
+    throw TrackError(in.name() + ": a [track] column map is for a CSV track, not " + format_id(*f));
+  Summary sum;
+  sum.file = in.name();
+  sum.format = format_id(*f);
+  Rules rules(o, in.name(), sum, sink);
+  switch (*f) {
+    case Format::csv:
+      read_csv(in, o, rules, sum);
+      break;
+    case Format::nmea0183:
+      read_nmea(in, o, rules, sum);
+      break;
+    case Format::gpx:
+      read_gpx(in, o, rules, sum);
+      break;
+  }
+  rules.finish();
+  sum.lines = in.line_no();
+  sum.digest = in.digest();
+  return sum;
+}
+
+}  // namespace
+
+Summary read_track(const std::filesystem::path& file, const Options& options, const SampleSink& sink) {
+  LineSource in(file, options.max_bytes);
+  return read(in, options, sink);
+}
+
+Track read_track(const std::filesystem::path& file, const Options& options) {
+  Track t;
+  t.summary = read_track(file, options, [&t](const Sample& s) { t.samples.push_back(s); });
+  return t;
+}
+
+Track parse_track(std::string_view text, const std::string& name, const Options& options) {
+  LineSource in(text, name);
+  Track t;
+  t.summary = read(in, options, [&t](const Sample& s) { t.samples.push_back(s); });
+  return t;
+}
+
+std::string summary_text(const Summary& s) {
+  constexpr double deg = 180 / std::numbers::pi;
+  std::string o = fmt::format("track      {} ({}, {} lines)\n", s.file, s.format, s.lines);
+  o += fmt::format("samples    {} over {:.1f} s ({:.2f} h){}\n", s.samples, s.span_s, s.span_s / 3600,
+                   s.inserted ? fmt::format(", {} of them inserted by the rules", s.inserted) : "");
+  o += fmt::format("t = 0      {}\n",
+                   s.clock_start.empty() ? "at the log's first sample (no clock in the log)" : s.clock_start);
+  o += fmt::format("stops      {} ({:.1f} s stopped, the longest {:.1f} s)\n", s.stops, s.stopped_s, s.longest_stop_s);
+  o += fmt::format("gaps       {} (the longest interval {:.3g} s, from t = {:.1f} s)\n", s.gaps, s.longest_interval_s,
+                   s.longest_interval_at_s);
+  if (s.has_latitude) o += fmt::format("latitude   {:.4f} to {:.4f} deg\n", s.latitude_min * deg, s.latitude_max * deg);
+  o +=
+      fmt::format("turn rate  at most {:.3g} deg/s (from t = {:.1f} s)\n", s.max_turn_rate * deg, s.max_turn_rate_at_s);
+  o += fmt::format("accel      at most {:.3g} m/s^2 (from t = {:.1f} s){}\n", s.max_accel, s.max_accel_at_s,
+                   s.implausible ? fmt::format(": IMPLAUSIBLE, above 0.5 g = {:.3g} m/s^2", kImplausibleAccel) : "");
+  auto list = [](const auto& m) {
+    std::string l;
+    std::size_t n = 0;
+    for (const auto& [k, v] : m) l += fmt::format("{}{} {}", l.empty() ? "" : ", ", v, k), n += v;
+    return n ? fmt::format("{} ({})", n, l) : std::string("0");
+  };
+  o += "dropped    " + list(s.dropped) + "\n";
+  if (!s.skipped.empty()) o += "skipped    " + list(s.skipped) + "\n";
+  return o;
+}
+
+}  // namespace gyro::tracks
