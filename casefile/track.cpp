@@ -79,6 +79,7 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
     throw CaseFileError(e.what());
   }
   out.inputs.push_back({tf.string(), part.summary.digest});
+  out.track = CaseFileSpec::Track{tf, o, part.summary};
   if (part.summary.has_latitude && use_log_latitude) {
     // Before the log's first position, its first latitude.
     const auto first = std::find_if(lat.begin(), lat.end(), [](double x) { return !std::isnan(x); });

@@ -16,6 +16,7 @@ add_library(gyro_cli
   sweep_run.cpp
   sweep_comm.cpp
   cmd_study.cpp
+  cmd_track.cpp
   environment.cpp
   output.cpp)
 target_link_libraries(gyro_cli PUBLIC gyro_sweeps gyro_report Threads::Threads

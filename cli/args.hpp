@@ -53,5 +53,6 @@ Action add_report(CLI::App& app);
 Action add_ballistic(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_study(CLI::App& app);
+Action add_track(CLI::App& app);
 
 }  // namespace gyro::cli

@@ -99,7 +99,7 @@ int run(int argc, char** argv) {
   app.footer(kFooter);
   app.require_subcommand(0, 1);
   std::vector<std::pair<CLI::App*, Action>> commands;
-  for (auto add : {add_list, add_run, add_verify, add_report, add_ballistic, add_sweep, add_study}) {
+  for (auto add : {add_list, add_run, add_verify, add_report, add_ballistic, add_sweep, add_study, add_track}) {
     Action action = add(app);
     commands.emplace_back(app.get_subcommands([](CLI::App*) { return true; }).back(), std::move(action));
   }

@@ -12,6 +12,7 @@
 #include <GeographicLib/GeodesicLine.hpp>
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <cstring>
 
 namespace gyro::tracks::detail {
@@ -54,6 +55,8 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size());
   Lines lines(text);
+  sum.lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
+              (text.empty() || text.back() == '\n' ? 0 : 1);
   if (!res) rules.fail(lines.at(res.offset), fmt::format("not well-formed XML: {}", res.description()));
   const pugi::xml_node root = doc.document_element();
   if (local(root) != "gpx")

@@ -98,6 +98,7 @@ struct Clock {
   long day = 0;                   // day index of the last time
   std::optional<long> base;       // the date of day index 0, days since 1970-01-01
   double last_tod = 0, last = 0;  // the last time of day, and day * 86400 + it
+  double refused = 0;             // the time `at` last computed (the one it refused, if it did)
 
   // The time on the log's clock, or nullopt if it goes backwards.
   std::optional<double> at(double tod, std::optional<long> date) {
@@ -117,6 +118,7 @@ struct Clock {
       d = *date - *base;
     }
     const double t = static_cast<double>(d) * 86400 + tod;
+    refused = t;
     if (t < last) return std::nullopt;
     day = d;
     last_tod = tod;
@@ -177,7 +179,7 @@ bool NmeaReader::on_time(std::string_view tod_text, std::optional<long> date, st
   const auto t = clock_.at(*tod, date);
   if (!t)
     rules_.fail(no, fmt::format("time {} goes back before the previous sentence's {} (a log is in time order)",
-                                clock_.text(static_cast<double>(clock_.day) * 86400 + *tod), clock_.text(clock_.last)));
+                                clock_.text(clock_.refused), clock_.text(clock_.last)));
   if (*t != now_) flush();
   now_ = *t;
   return true;

@@ -71,7 +71,7 @@ Summary read(LineSource& in, const Options& o, const SampleSink& sink) {
       break;
   }
   rules.finish();
-  sum.lines = in.line_no();
+  sum.lines = std::max(sum.lines, in.line_no());  // GPX counts its own (its parser takes the whole text)
   sum.digest = in.digest();
   return sum;
 }

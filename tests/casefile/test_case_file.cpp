@@ -400,3 +400,42 @@ TEST(CaseFile, BadInputIsOneLine) {
   }
   EXPECT_EQ(refusal(m), "");  // the minimal file itself is fine
 }
+
+// A log's latitudes drive the Earth-rate term segment by segment unless [earth] latitude_deg is
+// given: a log held at 60° N gives the bits of the same track at latitude_deg = 60 (the segment's
+// latitude is the mean of two equal values, so c = U cos φ is the same double), a log sailing north
+// from 60° to 70° another, and the [earth] latitude, where given, wins over the log's.
+TEST(CaseFile, TheLogsLatitudeDrivesTheEarthRateTerm) {
+  const fs::path dir = fs::temp_directory_path() / ("gyro-lat-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    std::ofstream a(dir / "held.csv"), b(dir / "north.csv"), c(dir / "plain.csv");
+    a << "t,v,c,lat\n";
+    b << "t,v,c,lat\n";
+    c << "t_s,speed,course_deg\n";
+    for (int i = 0; i <= 20; ++i) {
+      a << 30 * i << ',' << 8 << ',' << 10 * i << ",60\n";
+      b << 30 * i << ',' << 8 << ',' << 10 * i << ',' << 60 + 0.5 * i << '\n';
+      c << 30 * i << ',' << 8 << ',' << 10 * i << '\n';
+    }
+  }
+  const std::string common =
+      "[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[output]\nt_end_s = 600\nintervals = 60\n"
+      "[track]\ntime = \"t\"\nspeed = \"v\"\ncourse = \"c\"\nlatitude = \"lat\"\n";
+  auto run = [&](const std::string& text) {
+    const auto c = parse_case_file(text, "t.toml", dir);
+    const auto r = gyro::build_case(*c.c)->run("expm", {}, false);
+    EXPECT_EQ(r.status, gyro::SolveStatus::ok);
+    return r.numeric;
+  };
+  const auto held = run(common + "[manoeuvre]\ntrack = \"held.csv\"\n");
+  const auto north = run(common + "[manoeuvre]\ntrack = \"north.csv\"\n");
+  const std::string plain = "[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[output]\nt_end_s = 600\nintervals = 60\n";
+  const auto at60 = run(plain + "[earth]\nlatitude_deg = 60\n[manoeuvre]\ntrack = \"plain.csv\"\n");
+  EXPECT_EQ(max_abs_diff(held, at60), 0);
+  EXPECT_GT(max_abs_diff(north, at60), 0);
+  // Given, the [earth] latitude wins over the log's: the northbound log at latitude_deg = 60 is at60.
+  const auto given = run(common + "[earth]\nlatitude_deg = 60\n[manoeuvre]\ntrack = \"north.csv\"\n");
+  EXPECT_EQ(max_abs_diff(given, at60), 0);
+  fs::remove_all(dir);
+}

@@ -19,6 +19,7 @@
 #include "gyrobench/models/gyroframe.hpp"
 #include "gyrobench/models/manoeuvre.hpp"
 #include "gyrobench/models/vertical_model.hpp"
+#include "gyrobench/tracks/track.hpp"
 #include "gyrobench/verify/case.hpp"
 
 #include <filesystem>
@@ -96,6 +97,13 @@ struct CaseFileSpec {
     std::string file, digest;
   };
   std::vector<Input> inputs;
+  // A recorded track ([manoeuvre] track): the file, the rules it was read by, what was read.
+  struct Track {
+    std::filesystem::path file;
+    tracks::Options options;
+    tracks::Summary summary;
+  };
+  std::optional<Track> track;
 };
 
 // A case file's text, whole; CaseFileError naming the file for a folder, an unreadable file or
