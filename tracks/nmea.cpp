@@ -11,6 +11,7 @@
 
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 
 namespace gyro::tracks::detail {
@@ -34,15 +35,22 @@ struct Fields {
   std::string_view operator[](std::size_t i) const { return i < n ? f[i] : std::string_view(); }
 };
 
-void split(std::string_view body, Fields& out) {
+// The fields of `body` (between '$' and '*') and the XOR of its bytes, in one pass.
+unsigned split(std::string_view body, Fields& out) {
   out.n = 0;
-  for (;;) {
-    const void* c = std::memchr(body.data(), ',', body.size());
-    const std::size_t k = c ? static_cast<std::size_t>(static_cast<const char*>(c) - body.data()) : body.size();
-    if (out.n < out.f.size()) out.f[out.n++] = body.substr(0, k);
-    if (!c) return;
-    body.remove_prefix(k + 1);
+  unsigned x = 0;
+  std::size_t from = 0;
+  const char* p = body.data();
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    const char c = p[i];
+    x ^= static_cast<unsigned char>(c);
+    if (c == ',') {
+      if (out.n < out.f.size()) out.f[out.n++] = body.substr(from, i - from);
+      from = i + 1;
+    }
   }
+  if (out.n < out.f.size()) out.f[out.n++] = body.substr(from);
+  return x;
 }
 
 std::optional<double> num(std::string_view s) {
@@ -60,21 +68,16 @@ int hex(char c) {
   return -1;
 }
 
-// hhmmss or hhmmss.sss as seconds of the day.
+// hhmmss or hhmmss.sss as seconds of the day.  The seconds are (ss·10^n + fraction)/10^n, one
+// division of two exact integers, so correctly rounded: the double from_chars would give.
 std::optional<double> time_of_day(std::string_view s) {
-  if (s.size() < 6) return std::nullopt;
-  for (int i = 0; i < 6; ++i)
-    if (s[static_cast<std::size_t>(i)] < '0' || s[static_cast<std::size_t>(i)] > '9') return std::nullopt;
+  if (s.size() < 6 || (s.size() > 6 && s[6] != '.') || s.size() > 16) return std::nullopt;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (i != 6 && (s[i] < '0' || s[i] > '9')) return std::nullopt;
   const int h = (s[0] - '0') * 10 + (s[1] - '0'), m = (s[2] - '0') * 10 + (s[3] - '0');
-  double sec = (s[4] - '0') * 10 + (s[5] - '0');
-  if (s.size() > 6) {
-    if (s[6] != '.') return std::nullopt;
-    if (s.size() > 7) {
-      const auto f = num(s.substr(4));
-      if (!f) return std::nullopt;
-      sec = *f;
-    }
-  }
+  std::uint64_t num = static_cast<std::uint64_t>((s[4] - '0') * 10 + (s[5] - '0')), den = 1;
+  for (std::size_t i = 7; i < s.size(); ++i) num = num * 10 + static_cast<std::uint64_t>(s[i] - '0'), den *= 10;
+  const double sec = static_cast<double>(num) / static_cast<double>(den);
   if (h > 23 || m > 59 || !(sec < 61)) return std::nullopt;
   return h * 3600.0 + m * 60.0 + sec;
 }
@@ -213,12 +216,10 @@ void NmeaReader::line(std::string_view l, std::size_t no) {
   }
   const std::size_t star = l.find('*', start);
   if (star == std::string_view::npos) return drop("no checksum");
-  unsigned char x = 0;
-  for (std::size_t i = start + 1; i < star; ++i) x = static_cast<unsigned char>(x ^ static_cast<unsigned char>(l[i]));
+  const unsigned x = split(l.substr(start + 1, star - start - 1), f_);
   const int h1 = star + 1 < l.size() ? hex(l[star + 1]) : -1, h2 = star + 2 < l.size() ? hex(l[star + 2]) : -1;
   if (h1 < 0 || h2 < 0 || l.find_first_not_of(" \t", star + 3) != std::string_view::npos) return drop("no checksum");
-  if (h1 * 16 + h2 != x) return drop("bad checksum");
-  split(l.substr(start + 1, star - start - 1), f_);
+  if (static_cast<unsigned>(h1 * 16 + h2) != x) return drop("bad checksum");
   const std::string_view addr = f_[0];
   const std::string_view type = addr.size() == 5 && addr[0] != 'P' ? addr.substr(2) : std::string_view();
   if (type == "RMC") {

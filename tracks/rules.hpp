@@ -40,7 +40,8 @@ class LineSource {
  private:
   bool refill();
   std::string name_;
-  std::string_view text_;  // memory: the text; file: the unread part of buf_
+  std::string_view text_;   // memory: the unread text; file: the unread part of buf_
+  std::string_view whole_;  // memory: the whole text (its digest)
   std::unique_ptr<InputFile> file_;
   std::vector<char> buf_;
   std::size_t line_no_ = 0;

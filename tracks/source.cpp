@@ -10,14 +10,15 @@ namespace {
 constexpr std::size_t kBlock = std::size_t{1} << 20;  // a read of 1 MiB: few system calls, bounded memory
 }
 
-LineSource::LineSource(std::string_view text, std::string name) : name_(std::move(name)), text_(text), eof_(true) {}
+LineSource::LineSource(std::string_view text, std::string name)
+    : name_(std::move(name)), text_(text), whole_(text), eof_(true) {}
 
 LineSource::LineSource(const std::filesystem::path& file, std::uintmax_t max_bytes)
     : name_(file.string()),
       file_(std::make_unique<InputFile>(file, "track", max_bytes, "[manoeuvre] track_max_mib raises it")),
       buf_(kBlock) {}
 
-std::string LineSource::digest() const { return file_ ? file_->digest() : digest_of(text_); }
+std::string LineSource::digest() const { return file_ ? file_->digest() : words_digest_of(whole_); }
 
 bool LineSource::refill() {
   if (eof_) return false;

@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -195,4 +199,24 @@ TEST(TrackCsv, TimesCountFromTheFirstSample) {
   const auto s = samples("t_s,speed,course_deg\n100,5,0\n110,5,10\n", "t.csv");
   EXPECT_EQ(s[0].t, 0);
   EXPECT_EQ(s[1].t, 10);
+}
+
+// A track's digest is of its bytes, however they were read: a file of 2.3 MiB read in blocks of
+// 1 MiB (a word of the digest split across blocks) has the digest of its text read whole, and one
+// changed byte changes it.
+TEST(TrackCsv, TheDigestIsOfTheBytesHoweverRead) {
+  std::string text = "t_s,speed,course_deg\n";
+  for (int i = 0; i < 120000; ++i) text += std::to_string(i) + ",5.0000001,12.0000001\n";
+  const auto dir = std::filesystem::temp_directory_path() / ("gyro-digest-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "t.csv") << text; }
+  Options o;
+  const auto file = gyro::tracks::read_track(dir / "t.csv", o);
+  const auto memory = gyro::tracks::parse_track(text, "t.csv", o);
+  EXPECT_GT(text.size(), std::size_t{2} << 20);
+  EXPECT_EQ(file.summary.digest, memory.summary.digest);
+  EXPECT_EQ(file.summary.digest.rfind("fnv1a64w:", 0), 0u);
+  text[text.find("5.0000001", text.size() / 2) + 8] = '2';  // one speed's last digit
+  EXPECT_NE(gyro::tracks::parse_track(text, "t.csv", o).summary.digest, memory.summary.digest);
+  std::filesystem::remove_all(dir);
 }

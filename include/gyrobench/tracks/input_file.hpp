@@ -1,7 +1,7 @@
 // A user's file, read once: regular files only (a folder, a device such as /dev/zero, a FIFO,
 // which would block, or a socket is refused when it is opened), up to a size cap (a file over
 // it is refused before a byte is read, and one that grows past it while read), the bytes
-// digested on the way (digest_of, results/digest.hpp), so a sweep can name the version it read.
+// digested on the way (Fnv1a64Words, results/digest.hpp), so a sweep can name the version it read.
 // Every refusal is a one-line TrackError naming the file; give an istream over it
 // exceptions(badbit) to have it thrown through the stream as it is.
 #pragma once
@@ -37,7 +37,7 @@ class InputFile : public std::streambuf {
   std::string name_, what_;
   std::uintmax_t cap_ = 0, read_ = 0;
   std::string cap_hint_;
-  Fnv1a64 hash_;
+  Fnv1a64Words hash_;
   char buf_[1 << 16];
 };
 
