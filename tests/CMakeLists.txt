@@ -62,7 +62,7 @@ set_source_files_properties(solvers/test_rosenbrock_coefficients.cpp PROPERTIES 
 
 # The command line's contract, one ctest test per section (cli.usage, cli.report, ...), and the
 # bad-input campaign's regression checks, one per item (cli_safety.1 ... cli_safety.21).
-foreach(section usage run-json ballistic sweeps report-refusals report case-file study design)
+foreach(section usage run-json ballistic sweeps report-refusals report case-file study design track)
   add_test(NAME cli.${section} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gyrobench> ${section})
   set_tests_properties(cli.${section} PROPERTIES LABELS cli)
 endforeach()

@@ -34,7 +34,8 @@ bool LineSource::refill() {
 bool LineSource::next(std::string_view& line) {
   carry_.clear();
   for (;;) {
-    if (const void* nl = std::memchr(text_.data(), '\n', text_.size())) {
+    // An empty view may have no data at all (memchr's pointer must not be null).
+    if (const void* nl = text_.empty() ? nullptr : std::memchr(text_.data(), '\n', text_.size())) {
       const std::size_t n = static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data());
       if (carry_.empty()) {
         line = text_.substr(0, n);
@@ -45,7 +46,7 @@ bool LineSource::next(std::string_view& line) {
       text_.remove_prefix(n + 1);
       break;
     }
-    carry_.append(text_.data(), text_.size());
+    if (!text_.empty()) carry_.append(text_.data(), text_.size());
     text_ = {};
     if (!refill()) {
       if (carry_.empty()) return false;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The command line's contract: exit codes and one-line messages for bad input, and the JSON
 # field names that other tools read.  Usage: cli_test.sh path/to/gyrobench [SECTION]: with
-# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report, case-file, study, design), that one alone (ctest
+# SECTION (usage, run-json, ballistic, sweeps, report-refusals, report, case-file, study, design, track), that one alone (ctest
 # runs each as its own test, cli.SECTION).
 set -u
 bin=$1
@@ -273,6 +273,36 @@ expect 2 "one or two --vary" -- sweep case --case-file "$ex/zigzag-20-20.toml" -
 expect 2 "this file has none" -- sweep case --case-file "$ex/zigzag-20-20.toml" --vary s=0.01:0.02:2 --samples 3
 expect 2 "this file is the gyroframe's" -- sweep case --case-file "$ex/voyage-ishlinsky.toml" --vary s=0.01:0.02:2
 rm -rf "$sd"
+fi
+if want track; then
+# gyrobench track: the summary of a log and of a case file's track; --csv gives samples that read
+# back as the same track (17 digits: the same speeds, and courses to the last bit of a degree);
+# every refusal one line, exit 2.
+ex=$(cd "$(dirname "$0")/../../examples/cases" && pwd)
+td=$(mktemp -d)
+out=$("$bin" track "$ex/tracks/voyage.nmea") || { echo "FAIL: track voyage.nmea exited $?"; fail=1; }
+for want_line in "samples    1800 over 1800.0 s" "t = 0      2026-12-18T23:48:00Z" "stops      1 " \
+                 "dropped    165 (1 bad checksum, 164 empty field)" "skipped    258 (258 GSV)"; do
+  grep -qF -- "$want_line" <<<"$out" || { echo "FAIL: track voyage.nmea: no '$want_line' in: $out"; fail=1; }
+done
+"$bin" track "$ex/voyage-nmea.toml" --csv >"$td/samples.csv" 2>"$td/summary.txt" || { echo "FAIL: track --csv"; fail=1; }
+[ "$(head -1 "$td/samples.csv")" = "t_s,speed,course_deg,latitude_deg" ] || { echo "FAIL: track --csv header: $(head -1 "$td/samples.csv")"; fail=1; }
+[ "$(wc -l <"$td/samples.csv")" = 1801 ] || { echo "FAIL: track --csv: $(wc -l <"$td/samples.csv") lines, expected 1801"; fail=1; }
+grep -q "^samples    1800 " "$td/summary.txt" || { echo "FAIL: track --csv: the summary is not on stderr"; fail=1; }
+cut -d, -f1-3 "$td/samples.csv" | sed '1s/.*/t_s,speed,course_deg/' >"$td/back.csv"
+"$bin" track "$td/back.csv" --csv 2>/dev/null | tail -n +2 >"$td/again.csv"
+cut -d, -f1-3 "$td/samples.csv" | tail -n +2 | cmp -s - "$td/again.csv" || { echo "FAIL: track --csv does not read back as itself"; fail=1; }
+expect 2 "has no .manoeuvre. track" -- track "$ex/r4-rolling.toml"
+expect 2 "the options are for a log given directly" -- track "$ex/voyage-nmea.toml" --gaps linear
+cp "$ex/tracks/voyage.nmea" "$td/voyage.xyz"
+expect 2 "is not known from its name" -- track "$td/voyage.xyz"
+expect 0 "" -- track "$td/voyage.xyz" --format nmea0183
+printf 't_s,speed,course_deg\n0,5,0\n100,5,0\n' >"$td/gap.csv"
+expect 2 "gap.csv:3: a gap in the log" -- track "$td/gap.csv"
+expect 0 "" -- track "$td/gap.csv" --gaps linear
+expect 2 "--format must be" -- track "$td/gap.csv" --format kml
+expect 2 "cannot be read" -- track "$td/none.nmea"
+rm -rf "$td"
 fi
 [ $ran = 1 ] || { echo "FAIL: no section '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli: all checks passed${only:+ ($only)}"
