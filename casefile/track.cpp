@@ -12,7 +12,7 @@ namespace {
 
 tracks::CsvColumns columns(const toml::table& t, const std::string& name) {
   const Reader r(t, name, "[track]",
-                 {"time", "speed", "speed_unit", "course", "v_north", "v_east", "latitude", "delimiter"});
+                 {"time", "speed", "speed_unit", "course", "v_north", "v_east", "latitude", "longitude", "delimiter"});
   tracks::CsvColumns c;
   c.time = r.text("time").value_or("t_s");
   c.speed = r.text("speed").value_or("");
@@ -20,6 +20,7 @@ tracks::CsvColumns columns(const toml::table& t, const std::string& name) {
   c.v_north = r.text("v_north").value_or("");
   c.v_east = r.text("v_east").value_or("");
   c.latitude = r.text("latitude").value_or("");
+  c.longitude = r.text("longitude").value_or("");
   const bool polar = !c.speed.empty() || !c.course.empty(), cartesian = !c.v_north.empty() || !c.v_east.empty();
   r.require(polar != cartesian, polar ? "v_north" : "speed",
             "names the velocity's columns one way: speed and course, or v_north and v_east");

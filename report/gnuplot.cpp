@@ -73,7 +73,26 @@ std::string heat_map_script(const Figure& fig, const HeatMap& h, const std::file
   g << "# " << fig.title << "\n";
   g << "set title " << quote_gp(fig.title) << " noenhanced\n";
   g << "set xlabel " << quote_gp(fig.xlabel) << " noenhanced\nset ylabel " << quote_gp(fig.ylabel) << " noenhanced\n";
-  g << "set cblabel " << quote_gp(h.zlabel) << " noenhanced\nset palette rgbformulae 33,13,10\nset tics out\n";
+  // Viridis (matplotlib's default map, van der Walt and Smith 2015), sampled at nine points:
+  // perceptually uniform and monotone in lightness, so equal steps of the value look equal and
+  // the map reads in grey; a rainbow's bands invent edges and wash out its middle.
+  g << "set cblabel " << quote_gp(h.zlabel) << " noenhanced\n"
+    << "set palette defined (0 '#440154', 1 '#472c7a', 2 '#3b518b', 3 '#2c718e', 4 '#21908d', 5 '#27ad81', "
+       "6 '#5cc863', 7 '#aadc32', 8 '#fde725')\nset tics out\n";
+  // Values over a decade or more, all positive: a log colour scale, so that the region of
+  // interest (the smallest values) is not one colour.
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const double z : h.z)
+    if (std::isfinite(z)) lo = std::min(lo, z), hi = std::max(hi, z);
+  if (lo > 0 && hi >= 10 * lo) {
+    // Labels at 1, 2, 5 times the powers of ten in range (gnuplot's own give one a decade).
+    std::string tics;
+    for (double p = std::pow(10, std::floor(std::log10(lo))); p <= hi; p *= 10)
+      for (const double m : {1.0, 2.0, 5.0})
+        if (m * p >= lo && m * p <= hi) tics += (tics.empty() ? "" : ", ") + fmt::format("{:g}", m * p);
+    g << "set logscale cb\nset format cb '%g'\n";
+    if (!tics.empty()) g << "set cbtics (" << tics << ")\n";
+  }
   // The axes end at the outer cells' edges (a uniform grid: half a spacing beyond the end values).
   auto range = [&](const char* axis, const std::vector<double>& v) {
     const double half = v.size() > 1 ? 0.5 * (v.back() - v.front()) / static_cast<double>(v.size() - 1)

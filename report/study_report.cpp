@@ -74,17 +74,28 @@ Report build_study_report(const StudyDocument& study, const std::string& rendere
     for (const auto& [k, v] : study.c.parameters) rows.push_back({k, fmt::format("{:.6g}", v)});
     d.table({"parameter", "value"}, rows);
   }
-  // ---- deviations -----------------------------------------------------------------------------
+  // ---- the track, the deviations ------------------------------------------------------------------
+  // A figure of the case's, drawn where its section is: the track's (track-*) under the track.
+  auto draw = [&](bool track_part) {
+    for (const Figure& f : study.c.figures) {
+      if (f.series.empty() || (f.name.rfind("track-", 0) == 0) != track_part) continue;
+      const std::string stem = id + "-" + f.name;
+      check_figure(f, stem);
+      for (const auto& p : out.figures)
+        if (p.stem == stem) throw ReportInputError("figure '" + stem + "' is given twice");
+      out.figures.push_back({stem, f});
+      d.image("figures/" + stem + ".png", f.title);
+    }
+  };
+  for (const Table& t : study.c.tables)
+    if (t.name == "track") {
+      d.h(2, "The recorded track");
+      d.p("What the log was read as, by the rules of docs/tracks.md (the summary `gyrobench track` prints):");
+      d.table(t.header, t.rows);
+      draw(true);
+    }
   d.h(2, "Deviations");
-  for (const Figure& f : study.c.figures) {
-    if (f.series.empty()) continue;
-    const std::string stem = id + "-" + f.name;
-    check_figure(f, stem);
-    for (const auto& p : out.figures)
-      if (p.stem == stem) throw ReportInputError("figure '" + stem + "' is given twice");
-    out.figures.push_back({stem, f});
-    d.image("figures/" + stem + ".png", f.title);
-  }
+  draw(false);
   d.table({"quantity", "largest", "at t [s]"},
           {{"tilt |alpha + i beta| [arcmin]", num(value_of(study, "max_tilt_arcmin")),
             num(value_of(study, "t_max_tilt_s"), "{:.6g}")},

@@ -92,6 +92,21 @@ Table grid_table(const SweepDocument& sweep, const std::vector<SweepOutputView>&
   return t;
 }
 
+// An instrument key with its unit, for an axis: the case file's keys name their unit by suffix
+// (damping_time_min, free_period_min), s, k and r are rates (docs/case-files.md).
+std::string axis_label(const std::string& key) {
+  auto ends = [&](const char* suffix) {
+    const std::string x(suffix);
+    return key.size() > x.size() && key.compare(key.size() - x.size(), x.size(), x) == 0;
+  };
+  if (ends("_min")) return key + ", min";
+  if (ends("_deg")) return key + ", deg";
+  if (ends("_m_s")) return key + ", m/s";
+  if (ends("_s")) return key + ", s";
+  if (key == "s" || key == "k" || key == "r") return key + ", 1/s";
+  return key;
+}
+
 // One output over the grid: a heat map of the plane, or a line over one parameter.
 void grid_figure(Report& out, const SweepDocument& sweep, const SweepOutputView& v,
                  const std::vector<std::string>& params) {
@@ -101,7 +116,7 @@ void grid_figure(Report& out, const SweepDocument& sweep, const SweepOutputView&
   std::optional<HeatMap> heat;
   f.name = v.output;
   f.title = sweep.case_id + ": " + v.label + ", the largest over each point's samples";
-  f.xlabel = params[0];
+  f.xlabel = axis_label(params[0]);
   if (plane) {
     HeatMap h;
     h.x = xs;
@@ -113,7 +128,7 @@ void grid_figure(Report& out, const SweepDocument& sweep, const SweepOutputView&
       const auto iy = static_cast<std::size_t>(std::lower_bound(ys.begin(), ys.end(), g.inputs[1].second) - ys.begin());
       if (const SweepStat* s = stat_of(g, v.output)) h.z[iy * xs.size() + ix] = s->max;
     }
-    f.ylabel = params[1];
+    f.ylabel = axis_label(params[1]);
     heat = std::move(h);
   } else {
     f.ylabel = v.label;

@@ -307,6 +307,7 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
     doc.notes.push_back("No W_m(inf): " + dv.no_bound + ".");
   }
   doc.c.figures.push_back(std::move(fig));
+  add_track_to_study(spec, doc);
   // ---- every solver's work against its error -------------------------------------------------------
   const double scale = run->state_scale();
   const double target_min = *std::min_element(opt.targets.begin(), opt.targets.end());

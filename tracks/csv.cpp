@@ -64,7 +64,7 @@ double number(const Rules& rules, std::size_t line, std::size_t field, const std
 }
 
 struct Layout {
-  std::size_t time = 0, a = 1, b = 2, lat = SIZE_MAX;  // a, b: speed and course, or v_north and v_east
+  std::size_t time = 0, a = 1, b = 2, lat = SIZE_MAX, lon = SIZE_MAX;  // a, b: speed and course, or v_north and v_east
   bool components = false;
   double unit = 1;  // m/s per unit of the speed cells
   std::size_t fields = 3;
@@ -88,6 +88,7 @@ Layout layout_of(const Rules& rules, std::size_t line, const std::vector<std::st
   l.a = l.components ? index(m.v_north, "v_north") : index(m.speed, "speed");
   l.b = l.components ? index(m.v_east, "v_east") : index(m.course, "course");
   if (!m.latitude.empty()) l.lat = index(m.latitude, "latitude");
+  if (!m.longitude.empty()) l.lon = index(m.longitude, "longitude");
   l.unit = m.speed_unit == SpeedUnit::knots ? kKnot : m.speed_unit == SpeedUnit::kmh ? kKmh : 1.0;
   return l;
 }
@@ -154,6 +155,12 @@ void read_csv(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
       const double lat = number(rules, in.line_no(), l.lat, f[l.lat]);
       if (!(std::abs(lat) <= 90)) rules.fail(in.line_no(), fmt::format("latitude {} deg is past a pole", lat));
       s.latitude = lat * kDegree;
+    }
+    if (l.lon != SIZE_MAX) {
+      const double lon = number(rules, in.line_no(), l.lon, f[l.lon]);
+      if (!(std::abs(lon) <= 180))
+        rules.fail(in.line_no(), fmt::format("longitude {} deg is outside [-180, 180]", lon));
+      s.longitude = lon * kDegree;
     }
     rules.add(s);
   }

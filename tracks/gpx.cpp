@@ -102,6 +102,7 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
           s.speed = s12 / dt;
           s.course = s12 > 0 ? mazi * kDegree : kNaN;  // no displacement: no course
           s.latitude = mlat * kDegree;
+          s.longitude = mlon * kDegree;
           s.line = line;
           if (sum.clock_start.empty()) sum.clock_start = iso_utc(s.t);
           rules.add(s);

@@ -82,14 +82,27 @@ std::optional<double> time_of_day(std::string_view s) {
   return h * 3600.0 + m * 60.0 + sec;
 }
 
-// ddmm.mmm (latitude) with its hemisphere N or S, as radians.
-std::optional<double> latitude(std::string_view v, std::string_view hemi) {
+// ddmm.mmm (latitude, hemisphere N or S) or dddmm.mmm (longitude, E or W) as radians.
+std::optional<double> angle(std::string_view v, std::string_view hemi, bool lon) {
   const auto x = num(v);
-  if (!x || !(*x >= 0) || (hemi != "N" && hemi != "S")) return std::nullopt;
+  const char* plus = lon ? "E" : "N";
+  const char* minus = lon ? "W" : "S";
+  if (!x || !(*x >= 0) || (hemi != plus && hemi != minus)) return std::nullopt;
   const double deg = std::floor(*x / 100), min = *x - 100 * deg;
-  if (min >= 60 || deg + min / 60 > 90) return std::nullopt;
-  return (hemi == "S" ? -1 : 1) * (deg + min / 60) * kDegree;
+  if (min >= 60 || deg + min / 60 > (lon ? 180 : 90)) return std::nullopt;
+  return (hemi == minus ? -1 : 1) * (deg + min / 60) * kDegree;
 }
+
+// The latest position's fields, kept as text and parsed once per sample (not per sentence).
+struct Position {
+  std::string lat, ns, lon, ew;
+  bool fresh = false;
+  void set(std::string_view a, std::string_view b, std::string_view c, std::string_view d) {
+    if (a.empty() || c.empty()) return;
+    lat.assign(a), ns.assign(b), lon.assign(c), ew.assign(d);
+    fresh = true;
+  }
+};
 
 // The log's clock: the day of each time, counted from the first time's day.  A date (RMC, ZDA)
 // fixes the day; a time-only sentence (GGA, GLL) stays on the current day unless its time of day
@@ -169,7 +182,8 @@ class NmeaReader {
   double now_ = 0;  // the current time on the clock
   bool have_velocity_ = false;
   RawSample pending_{};
-  double lat_ = kNaN;
+  Position pos_;
+  double lat_ = kNaN, lon_ = kNaN;
   std::optional<double> first_;
 };
 
@@ -198,7 +212,13 @@ void NmeaReader::velocity(double speed, double course, std::size_t no) {
 
 void NmeaReader::flush() {
   if (!have_velocity_) return;
+  if (pos_.fresh) {
+    pos_.fresh = false;
+    const auto la = angle(pos_.lat, pos_.ns, false), lo = angle(pos_.lon, pos_.ew, true);
+    if (la && lo) lat_ = *la, lon_ = *lo;
+  }
   pending_.latitude = lat_;
+  pending_.longitude = lon_;
   if (!first_) first_ = pending_.t;
   have_velocity_ = false;
   rules_.add(pending_);
@@ -238,7 +258,7 @@ void NmeaReader::line(std::string_view l, std::size_t no) {
     // A course is meaningless at rest: an empty COG is held below the hold speed, else dropped.
     if (std::isnan(*cog) && !(*sog * kKnot < o_.hold_course_below_speed)) return drop("empty field");
     if (!on_time(f_[1], days_from_civil(yy < 80 ? 2000 + yy : 1900 + yy, mon, day), no)) return;
-    if (const auto lat = latitude(f_[3], f_[4])) lat_ = *lat;
+    pos_.set(f_[3], f_[4], f_[5], f_[6]);
     velocity(*sog * kKnot, *cog * kDegree, no);
   } else if (type == "VTG") {
     // VTG: COG true, T, COG magnetic, M, SOG (kn), N, SOG (km/h), K, mode.
@@ -257,13 +277,13 @@ void NmeaReader::line(std::string_view l, std::size_t no) {
     if (f_[6] == "0") return drop("no fix (status V or mode N)");
     if (f_[1].empty()) return drop("empty field");
     if (!on_time(f_[1], std::nullopt, no)) return;
-    if (const auto lat = latitude(f_[2], f_[3])) lat_ = *lat;
+    pos_.set(f_[2], f_[3], f_[4], f_[5]);
   } else if (type == "GLL") {
     // GLL: lat, N/S, lon, E/W, time, status, mode.
     if (f_[6] == "V" || f_[7] == "N") return drop("no fix (status V or mode N)");
     if (f_[5].empty()) return drop("empty field");
     if (!on_time(f_[5], std::nullopt, no)) return;
-    if (const auto lat = latitude(f_[1], f_[2])) lat_ = *lat;
+    pos_.set(f_[1], f_[2], f_[3], f_[4]);
   } else if (type == "ZDA") {
     // ZDA: time, day, month, year, zone hours, zone minutes (the time is UTC).
     if (f_[1].empty() || f_[2].empty() || f_[3].empty() || f_[4].empty()) return drop("empty field");

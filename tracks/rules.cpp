@@ -71,6 +71,7 @@ void Rules::add(const RawSample& raw) {
   Sample s;
   s.t = t;
   s.latitude = raw.latitude;
+  s.longitude = raw.longitude;
   if (std::isnan(raw.speed)) {
     s.speed = std::hypot(raw.v_north, raw.v_east);
     s.course = s.speed > 0 ? std::atan2(raw.v_east, raw.v_north) : kNaN;  // clockwise from north: east is +90°
@@ -88,7 +89,9 @@ void Rules::add(const RawSample& raw) {
       if (half >= resolution(t))
         for (const double dx : {-half / T, half / T}) {
           const double n = p.v_north + (x + dx) * dn, e = p.v_east + (x + dx) * de;
-          Sample in{tp + (x + dx) * T, std::hypot(n, e), kNaN, std::isnan(raw.latitude) ? p.latitude : raw.latitude};
+          const bool here = !std::isnan(raw.latitude);
+          Sample in{tp + (x + dx) * T, std::hypot(n, e), kNaN, here ? raw.latitude : p.latitude,
+                    here ? raw.longitude : p.longitude};
           if (in.speed > 0) in.course = std::atan2(e, n);
           ++sum_.inserted;
           emit(in);

@@ -53,9 +53,9 @@ class LineSource {
 // or velocity components.  NaN course: not given (held by the rules).
 struct RawSample {
   double t = 0;
-  double speed = kNaN, course = kNaN;    // m/s, rad
-  double v_north = kNaN, v_east = kNaN;  // m/s (components: speed is NaN)
-  double latitude = kNaN;                // rad
+  double speed = kNaN, course = kNaN;        // m/s, rad
+  double v_north = kNaN, v_east = kNaN;      // m/s (components: speed is NaN)
+  double latitude = kNaN, longitude = kNaN;  // rad
   std::size_t line = 0;
 };
 

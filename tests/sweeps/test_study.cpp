@@ -8,8 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <random>
 
 namespace fs = std::filesystem;
@@ -131,4 +137,50 @@ TEST(Study, OverDampedHasNoBound) {
   bool said = false;
   for (const auto& n : d.notes) said = said || n.find("over-damped") != std::string::npos;
   EXPECT_TRUE(said);
+}
+
+// A study of a recorded track shows what was read: the summary as the table "track" (the same
+// facts gyrobench track prints) and the speed, the course and, for a log with positions, the path
+// as figures; a manoeuvre of segments has none of them.
+TEST(Study, ARecordedTrackIsShownAsRead) {
+  const fs::path dir = fs::temp_directory_path() / ("gyro-study-track-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    std::ofstream t(dir / "log.nmea");
+    for (int s = 0; s <= 60; ++s) {
+      const std::string body =
+          fmt::format("GPRMC,1200{:02d},A,6000.{:03d},N,00500.000,E,10.0,0.0,181226,,,A", s, 3 * s);
+      unsigned x = 0;
+      for (char c : body) x ^= static_cast<unsigned char>(c);
+      t << fmt::format("${}*{:02X}\n", body, x);
+    }
+  }
+  const auto spec = gyro::parse_case_spec(
+      "id = \"log\"\n[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[manoeuvre]\ntrack = \"log.nmea\"\n[output]\n"
+      "t_end_s = 60\nintervals = 12\n",
+      "log.toml", dir);
+  gyro::StudyOptions opt;
+  opt.solvers = {"expm"};
+  opt.repetitions = 1;
+  opt.min_batch_seconds = 1e-4;
+  const gyro::StudyDocument d = gyro::run_study(spec, opt);
+  const gyro::Table* track = nullptr;
+  for (const auto& t : d.c.tables)
+    if (t.name == "track") track = &t;
+  ASSERT_NE(track, nullptr);
+  std::map<std::string, std::string> rows;
+  for (const auto& r : track->rows) rows[r[0]] = r[1];
+  EXPECT_EQ(rows["samples"].rfind("61 over 60.0 s", 0), 0u) << rows["samples"];
+  EXPECT_EQ(rows["t = 0"], "2026-12-18T12:00:00Z");
+  std::vector<std::string> names;
+  for (const auto& f : d.c.figures) names.push_back(f.name);
+  for (const char* want : {"deviations", "track-speed", "track-course", "track-path"})
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+  const auto plain = gyro::run_study(
+      gyro::parse_case_spec("id = \"p\"\n[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[manoeuvre]\nspeed = 5\n[output]\n"
+                            "t_end_s = 60\nintervals = 12\n",
+                            "p.toml", dir),
+      opt);
+  EXPECT_TRUE(plain.c.tables.empty());
+  fs::remove_all(dir);
 }

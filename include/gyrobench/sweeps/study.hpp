@@ -52,5 +52,9 @@ Deviations deviations_of(const CaseFileSpec& spec, const Trajectory& x, bool ser
 
 // Runs the study.  Throws CaseInputError for a case it cannot study (an unknown solver name).
 StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& options = {});
+// A recorded track's part of a study (study_track.cpp): the summary of what was read as the table
+// "track", the speed and the course against time (figures track-speed, track-course), and the
+// path (track-path) where the log has positions.  Nothing for a manoeuvre of segments.
+void add_track_to_study(const CaseFileSpec& spec, StudyDocument& doc);
 
 }  // namespace gyro

@@ -42,10 +42,10 @@ std::optional<SpeedUnit> parse_speed_unit(std::string_view text);  // "m/s", "kn
 // The columns of a CSV ([track] in a case file).  Without a map the two shipped headers are
 // read: t_s,speed,course_deg and t_s,v_north,v_east (m/s, s, degrees).
 struct CsvColumns {
-  std::string time;             // column name; seconds, or ISO 8601 timestamps (told per cell)
-  std::string speed, course;    // speed in speed_unit, course over ground in degrees true
-  std::string v_north, v_east;  // or velocity components in speed_unit
-  std::string latitude;         // optional: degrees north
+  std::string time;                 // column name; seconds, or ISO 8601 timestamps (told per cell)
+  std::string speed, course;        // speed in speed_unit, course over ground in degrees true
+  std::string v_north, v_east;      // or velocity components in speed_unit
+  std::string latitude, longitude;  // optional: degrees north, east
   SpeedUnit speed_unit = SpeedUnit::mps;
   char delimiter = ',';
 };
@@ -62,10 +62,11 @@ struct Options {
 };
 
 struct Sample {
-  double t = 0;                                                // s from the log's first sample
-  double speed = 0;                                            // m/s, >= 0
-  double course = 0;                                           // rad, clockwise from true north
-  double latitude = std::numeric_limits<double>::quiet_NaN();  // rad; NaN where the log has none
+  double t = 0;                                                 // s from the log's first sample
+  double speed = 0;                                             // m/s, >= 0
+  double course = 0;                                            // rad, clockwise from true north
+  double latitude = std::numeric_limits<double>::quiet_NaN();   // rad; NaN where the log has none
+  double longitude = std::numeric_limits<double>::quiet_NaN();  // rad, east; NaN where the log has none
 };
 
 // What was read, as `gyrobench track` prints it.
