@@ -439,3 +439,46 @@ TEST(CaseFile, TheLogsLatitudeDrivesTheEarthRateTerm) {
   EXPECT_EQ(max_abs_diff(given, at60), 0);
   fs::remove_all(dir);
 }
+
+// The keys of a recorded track, each refusal one line at its place: a format, a hold speed, a gap
+// rule or limit out of its domain, a column map that names its velocity wrongly or a unit or
+// delimiter that is none, a track's keys without a track, a map for a track that is not CSV.
+TEST(CaseFile, TrackKeysAreChecked) {
+  const fs::path dir = fs::temp_directory_path() / ("gyro-track-keys-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "t.csv") << "t_s,speed,course_deg\n0,5,0\n10,5,10\n";
+  std::ofstream(dir / "e.csv") << "time;sog;cog\n0;5;0\n10;5;10\n";
+  std::ofstream(dir / "t.nmea") << "$GPGSV,1,1,01,05,45,120,40*4D\n";
+  const std::string head = "[instrument]\ns = 0.01\nk = 0.02\nr = 0.02\n[output]\nt_end_s = 10\n[manoeuvre]\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"track = \"t.csv\"\ntrack_format = \"kml\"\n",
+       "case.toml:9:16: [manoeuvre].track_format must be \"csv\", \"nmea0183\" or \"gpx\""},
+      {"track = \"t.csv\"\nhold_course_below_speed = -1\n", "[manoeuvre].hold_course_below_speed must be >= 0"},
+      {"track = \"t.csv\"\nmax_gap_s = 0\n", "[manoeuvre].max_gap_s must be > 0 (s)"},
+      {"track = \"t.csv\"\ngaps = \"skip\"\n", "[manoeuvre].gaps must be \"refuse\", \"straight\" or \"linear\""},
+      {"speed = 5\ngaps = \"linear\"\n", "[manoeuvre].gaps is a key of a recorded track; this manoeuvre has none"},
+      {"speed = 5\n[track]\ntime = \"t\"\n", "maps a recorded track's columns; this manoeuvre has no track"},
+      {"track = \"e.csv\"\n[track]\ntime = \"time\"\nspeed = \"sog\"\n", "[track].course needs its pair"},
+      {"track = \"e.csv\"\n[track]\ntime = \"time\"\nspeed = \"sog\"\ncourse = \"cog\"\nv_north = \"n\"\n",
+       "names the velocity's columns one way"},
+      {"track = \"e.csv\"\n[track]\ntime = \"time\"\nspeed = \"sog\"\ncourse = \"cog\"\nspeed_unit = \"mph\"\n",
+       "[track].speed_unit must be \"m/s\", \"kn\" or \"km/h\""},
+      {"track = \"e.csv\"\n[track]\ntime = \"time\"\nspeed = \"sog\"\ncourse = \"cog\"\ndelimiter = \";;\"\n",
+       "[track].delimiter must be one character"},
+      {"track = \"e.csv\"\n[track]\ntime = \"time\"\nspeed = \"sog\"\ncourse = \"cog\"\n",
+       "e.csv:1: no column 'time'"},  // the default delimiter is ','
+      {"track = \"t.nmea\"\n[track]\ntime = \"t\"\nspeed = \"v\"\ncourse = \"c\"\n",
+       "t.nmea: a [track] column map is for a CSV track, not nmea0183"},
+      {"track = \"t.nmea\"\n", "t.nmea: no usable sentence"},
+  };
+  for (const auto& [text, want] : bad) {
+    const std::string got = refusal(head + text, dir);
+    EXPECT_NE(got.find(want), std::string::npos) << "want '" << want << "', got '" << got << "'";
+    EXPECT_EQ(got.find('\n'), std::string::npos) << got;
+  }
+  EXPECT_EQ(refusal(head + "track = \"e.csv\"\n[track]\ntime = \"time\"\nspeed = \"sog\"\ncourse = \"cog\"\n"
+                           "delimiter = \";\"\nspeed_unit = \"kn\"\n",
+                    dir),
+            "");
+  fs::remove_all(dir);
+}
