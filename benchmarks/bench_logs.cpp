@@ -1,7 +1,7 @@
 // The voyage-log readers' rates (gyrobench/tracks), each from a file written once per run:
 //
 //   logs/nmea     a chartplotter's NMEA 0183 log of 10^6 sentences — every second an RMC, a GGA
-//                 and a VTG, and a GSV (skipped) — 250 000 s at 1 Hz, 71 MB, read from the file
+//                 and a VTG, and a GSV (skipped) — 250 000 s at 1 Hz, 64 MB, read from the file
 //                 (the page cache: after the first iteration the disk is not timed) to samples:
 //                 counters sentences_per_s and samples.  The reader streams: its memory is one
 //                 1 MiB block and one pending sample, whatever the file's length.
