@@ -1,10 +1,13 @@
 # random-turns: largest |W| / W_m(inf), the largest over each point's samples
 set title 'random-turns: largest |W| / W_m(inf), the largest over each point''s samples' noenhanced
-set xlabel 's' noenhanced
-set ylabel 'free_period_min' noenhanced
+set xlabel 's, 1/s' noenhanced
+set ylabel 'free_period_min, min' noenhanced
 set cblabel 'largest |W| / W_m(inf)' noenhanced
-set palette rgbformulae 33,13,10
+set palette defined (0 '#440154', 1 '#472c7a', 2 '#3b518b', 3 '#2c718e', 4 '#21908d', 5 '#27ad81', 6 '#5cc863', 7 '#aadc32', 8 '#fde725')
 set tics out
+set logscale cb
+set format cb '%g'
+set cbtics (0.05, 0.1, 0.2, 0.5)
 set xrange [0.0007333333333:0.04126666667]
 set yrange [1.666666667:12.33333333]
 set terminal pngcairo size 960,720 font 'sans,10'
