@@ -53,20 +53,6 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
 // The whole file (a case file) and, if asked, the digest of its bytes.
 std::string read_file(const fs::path& file, const char* what, std::string* digest = nullptr);
 
-// A message from the file's own bytes (a quoted key, toml++'s "saw 'tr\r'") stays one line:
-// control characters are written as \xNN.
-inline std::string one_line(std::string_view s) {
-  std::string o;
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f)
-      o += fmt::format("\\x{:02X}", u);
-    else
-      o += c;
-  }
-  return o;
-}
-
 inline std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;

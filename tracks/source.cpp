@@ -167,16 +167,6 @@ std::optional<double> decimal(std::string_view c) {
   return x;
 }
 
-std::string shown(std::string_view s) {
-  std::string o;
-  for (char c : s.substr(0, 40)) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f)
-      o += fmt::format("\\x{:02X}", u);
-    else
-      o += c;
-  }
-  return o;
-}
+std::string shown(std::string_view s) { return one_line(s.substr(0, 40)); }
 
 }  // namespace gyro::tracks::detail

@@ -10,7 +10,10 @@
 // the same types.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 namespace gyro {
 
@@ -33,5 +36,22 @@ class InternalError : public Error {
  public:
   using Error::Error;
 };
+
+// Bytes from a user's file quoted in a message keep it one line: control characters (a CR, a
+// NUL, a tab) are written as \xNN.
+inline std::string one_line(std::string_view s) {
+  std::string o;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", u);
+      o += buf;
+    } else {
+      o += c;
+    }
+  }
+  return o;
+}
 
 }  // namespace gyro
