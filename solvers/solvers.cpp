@@ -128,12 +128,8 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
     r.message = std::move(why);
     return r;
   }
-  // The step budget is per solve plus 10 per piece of the time line: a recorded track of 10^6
-  // samples has 10^6 pieces, each at least one step, and is no hopeless tolerance for it.
   SolverOptions o = opt;
-  const long pieces = static_cast<long>(problem.breakpoints.size() + problem.jumps.size());
-  o.max_steps =
-      opt.max_steps > std::numeric_limits<long>::max() / 2 - 10 * pieces ? opt.max_steps : opt.max_steps + 10 * pieces;
+  o.max_steps = step_budget(opt.max_steps, static_cast<long>(problem.breakpoints.size() + problem.jumps.size()));
   try {
     return s->template function<N>()(problem, o);
   } catch (const SolveFailure& e) {

@@ -83,6 +83,10 @@ if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME examples.cases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/examples_cases_test.sh $<TARGET_FILE:gyrobench>
            ${PROJECT_SOURCE_DIR}/examples/cases)
   set_tests_properties(examples.cases PROPERTIES TIMEOUT 600 LABELS "slow;cli")
+  # Long recorded tracks (a 4-hour log with every solver, about 15 s; a 10^6-sample track's
+  # fixed-step ladder): the same build only, for the same reason.
+  add_test(NAME long_tracks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/long_tracks_test.sh $<TARGET_FILE:gyrobench>)
+  set_tests_properties(long_tracks PROPERTIES TIMEOUT 600 LABELS "slow;cli")
 endif()
 # The layers (a check of the sources' includes) and the installed package (an install and a
 # program built against it) do not depend on the compiler's instrumentation: the plain build checks

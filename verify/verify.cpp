@@ -75,7 +75,16 @@ std::string implausible_counters(const SolverInfo& s, const Counters& c, long mi
 
 bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
              Counters& c, const std::vector<double>* times, bool history, long min_steps) {
-  RunOutput out = run.run(s.id, opt, false, times);
+  RunOutput out;
+  try {
+    out = run.run(s.id, opt, false, times);
+  } catch (const InputError& e) {
+    // What this solver was asked cannot be done on this case (a step over the budget, say): its
+    // row says so, and the other solvers' verdicts go on.
+    row.verdict = Verdict::not_applicable;
+    row.detail = std::string("not run: ") + e.what();
+    return false;
+  }
   c = out.counters;
   if (out.status == SolveStatus::not_applicable) {
     row.verdict = Verdict::not_applicable;
@@ -261,8 +270,8 @@ VerifyRow adaptive_tolerance(const Judging& j) {
   Counters c;
   VerifyRow t = base_row(j.case_id, j.s, "tolerance");
   t.rule =
-      "error falls with rtol over 1e-4..1e-12: each rung <= previous (or at the 1e-12 "
-      "round-off floor" +
+      "error falls with rtol over 1e-4..1e-12: each rung <= previous + the 1e-12 "
+      "round-off floor (a difference below it is rounding" +
       (j.u > 0 ? fmt::format(", here 10 x the reference uncertainty, {:.1e}", j.floor) : std::string()) +
       "); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
       "and whose work differs from their neighbours'; with fewer than 3 such rungs the work must grow "
@@ -278,7 +287,10 @@ VerifyRow adaptive_tolerance(const Judging& j) {
     if (!measure(j.run, j.s, adaptive_options(rtol, j.scale), t, m, c, &sparse)) break;
     t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals, c.steps_accepted});
     t.ladder_parameter = "rtol";
-    if (m.linf_rel > std::max(prev, j.floor)) monotone = false;
+    // Growth below the floor is rounding, not growth: two runs a few steps apart accumulate
+    // different rounding (a 4-hour log: rosenbrock4 2.59932e-11 at rtol 1e-8, 2.59938e-11 at 1e-10
+    // with two steps more).
+    if (m.linf_rel > prev + j.floor) monotone = false;
     prev = m.linf_rel;
   }
   // A rung informs the slope only if its error is set by the tolerance: above the round-off

@@ -112,7 +112,16 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   r.ladder_parameter = "dt";
   ErrorMetrics m;
   Counters c;
+  // A rung whose steps exceed the budget is not run (a long recorded track): the ladder keeps the
+  // rungs that fit, and says which it skipped and why.
+  const long budget = step_budget(SolverOptions{}.max_steps, static_cast<long>(run.restarts().size()));
+  std::string skipped;
   for (double dt : dts) {
+    if (const long need = contract_steps(ps, dt); need > budget) {
+      skipped +=
+          fmt::format("{}dt = {:.4g} s ({:.3g} steps)", skipped.empty() ? "" : ", ", dt, static_cast<double>(need));
+      continue;
+    }
     SolverOptions o;
     o.dt = dt;
     if (!measure(run, s, o, r, m, c, &grid.times, true, contract_steps(ps, dt))) break;  // history: the finest rung's
@@ -120,7 +129,17 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
     r.errors = m;
     r.counters = c;
   }
-  if (r.verdict == Verdict::fail || r.verdict == Verdict::not_applicable) return r;
+  if (!skipped.empty())
+    skipped = fmt::format("; not run, over the step budget of {:.3g} steps: {}", static_cast<double>(budget), skipped);
+  if (r.verdict == Verdict::fail || r.verdict == Verdict::not_applicable) {
+    r.detail += skipped;
+    return r;
+  }
+  if (r.ladder.empty()) {
+    r.verdict = Verdict::not_applicable;
+    r.detail = "order not measurable on this case: no rung of the ladder fits the step budget" + skipped;
+    return r;
+  }
   // Rungs within 10 x a numerical reference's uncertainty show no order.  Against a closed form
   // (u = 0) every rung counts unless all are at the round-off floor: rk4 keeps its power law down
   // to 6e-14 (zigzag-20-20), below the 1e-12 that the floor allows for rounding.
@@ -143,6 +162,7 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
     r.detail = fmt::format(
         "order not measurable on this case: {} of {} rungs above the floor {:.1e} ({}; largest rel linf {:.2e})",
         xs.size(), r.ladder.size(), floor, u > 0 ? "10 x the reference's uncertainty" : "rounding", worst);
+    r.detail += skipped;
     return r;
   }
   judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
@@ -152,6 +172,7 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   if (grid.remainder_share > 1e-9)
     r.detail += fmt::format("; the pieces' last intervals, where placements differ, cover {:.1f}% of the span",
                             100 * grid.remainder_share);
+  r.detail += skipped;
   return r;
 }
 

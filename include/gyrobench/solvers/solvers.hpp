@@ -8,6 +8,7 @@
 #include "gyrobench/solvers/solve_types.hpp"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -100,6 +101,13 @@ std::string not_applicable_reason(const SolverInfo& info, const Problem<N>& prob
   if (info.needs_lti && !problem.lti) return problem.lti_absent_reason;
   if (info.needs_jacobian && !problem.jacobian) return "the model provides no Jacobian";
   return {};
+}
+
+// The steps a solve may take: max_steps per solve plus 10 per piece of the time line (`pieces`:
+// its breakpoints and jumps), so that a recorded track of 10^6 samples, each piece at least one
+// step, is no hopeless tolerance.  Saturates instead of overflowing.
+inline long step_budget(long max_steps, long pieces) {
+  return max_steps > std::numeric_limits<long>::max() / 2 - 10 * pieces ? max_steps : max_steps + 10 * pieces;
 }
 
 // Solve `problem` with solver `id`.  Returns status not_applicable (with the reason) when the
