@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 namespace gyro::cli {
 
@@ -19,7 +20,7 @@ namespace {
 
 struct TrackSettings {
   std::string file, format, gaps;
-  double hold = -1, max_gap = -1;
+  std::optional<double> hold, max_gap;
   bool csv = false;
 };
 
@@ -32,7 +33,7 @@ int track(const TrackSettings& set) {
   std::filesystem::path file = set.file;
   tracks::Options o;
   if (is_case_file(set.file)) {
-    if (!set.format.empty() || !set.gaps.empty() || set.hold >= 0 || set.max_gap >= 0)
+    if (!set.format.empty() || !set.gaps.empty() || set.hold || set.max_gap)
       throw UsageError(
           "track: a case file's track is read by the file's own rules ([manoeuvre] track_format, "
           "gaps, max_gap_s, hold_course_below_speed); the options are for a log given directly");
@@ -45,10 +46,13 @@ int track(const TrackSettings& set) {
       o.format = tracks::parse_format(set.format);
       if (!o.format) throw UsageError("track: --format must be csv, nmea0183 or gpx");
     }
-    if (set.hold >= 0) o.hold_course_below_speed = set.hold;
-    if (set.max_gap >= 0) {
-      if (!(set.max_gap > 0)) throw UsageError("track: --max-gap-s must be > 0");
-      o.max_gap_s = set.max_gap;
+    if (set.hold) {
+      if (!(*set.hold >= 0)) throw UsageError("track: --hold-course-below-speed must be >= 0 (m/s)");
+      o.hold_course_below_speed = *set.hold;
+    }
+    if (set.max_gap) {
+      if (!(*set.max_gap > 0)) throw UsageError("track: --max-gap-s must be > 0 (s)");
+      o.max_gap_s = *set.max_gap;
     }
     if (!set.gaps.empty()) {
       if (set.gaps != "refuse" && set.gaps != "straight" && set.gaps != "linear")
@@ -101,8 +105,10 @@ Action add_track(CLI::App& app) {
       ->type_name("FORMAT");
   cmd->add_option("--hold-course-below-speed", set->hold, "m/s: below it the course is held (default 0.2; 0: as given)")
       ->type_name("V")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-gap-s", set->max_gap, "s: a longer interval is a gap (default 60)")->type_name("S");
+      ->check(finite_number());
+  cmd->add_option("--max-gap-s", set->max_gap, "s: a longer interval is a gap (default 60)")
+      ->type_name("S")
+      ->check(finite_number());
   cmd->add_option("--gaps", set->gaps, "a gap is refused (default), held straight, or linear")->type_name("RULE");
   return [set] { return track(*set); };
 }

@@ -301,6 +301,10 @@ printf 't_s,speed,course_deg\n0,5,0\n100,5,0\n' >"$td/gap.csv"
 expect 2 "gap.csv:3: a gap in the log" -- track "$td/gap.csv"
 expect 0 "" -- track "$td/gap.csv" --gaps linear
 expect 2 "--format must be" -- track "$td/gap.csv" --format kml
+expect 2 "not a finite number" -- track "$td/gap.csv" --max-gap-s nan
+expect 2 "not a finite number" -- track "$td/gap.csv" --hold-course-below-speed inf
+expect 2 "--max-gap-s must be > 0" -- track "$td/gap.csv" --max-gap-s 0
+expect 2 "--hold-course-below-speed must be >= 0" -- track "$td/gap.csv" --hold-course-below-speed -1
 expect 2 "cannot be read" -- track "$td/none.nmea"
 rm -rf "$td"
 fi
