@@ -158,7 +158,9 @@ def run_all(binary, rounds):
     src = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     cases = os.path.join(src, "examples", "cases")
     case_text = "\n".join(['id = "c"', 'title = "c"', "[instrument]", "s = 0.01", "free_period_min = 5",
-                           "k = 0.02", "[manoeuvre]", 'track = "TRACK"', "[output]", "t_end_s = 600", ""])
+                           "k = 0.02", "[manoeuvre]", 'track = "TRACK"',
+                           # samples 100 s and more apart: interpolated, not refused as gaps
+                           'gaps = "linear"', "[output]", "t_end_s = 600", ""])
     root = tempfile.mkdtemp(prefix="gyro-data-campaign-")
     try:
         ref = _reference(binary, root, 3000)
