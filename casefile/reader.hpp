@@ -32,18 +32,16 @@ inline constexpr double kDeg = constants::deg;
 inline constexpr double kArcmin = constants::arcmin;
 
 // The largest case file read (a case file is a few kilobytes of TOML; the cap keeps a wrong
-// name from filling the memory) and the default largest track ([manoeuvre] track_max_mib raises it:
-// a 10^6-sample track is about 30 MiB).
+// name from filling the memory).  A track's default cap is the readers' (tracks::Options).
 inline constexpr std::uintmax_t kCaseFileMaxBytes = std::uintmax_t{16} << 20;
-inline constexpr std::uintmax_t kTrackMaxBytes = std::uintmax_t{1} << 30;
 
 // A case file's recorded track ([manoeuvre] track, track.cpp): the manoeuvre, what it is in one
-// line (with the clock time of t = 0), the reader's summary, and the latitude at t = 0 when the
-// log's latitudes are used (`use_log_latitude`: [earth] latitude_deg is not given).
+// line (with the clock time of t = 0), and the latitude at t = 0 when the log's latitudes are
+// used (`use_log_latitude`: [earth] latitude_deg is not given); the file, its rules and the
+// reader's summary go to `out.track`.
 struct TrackPart {
   std::shared_ptr<const SegmentManoeuvre> m;
   std::string text;
-  tracks::Summary summary;
   std::optional<double> start_latitude;  // rad
 };
 class Reader;

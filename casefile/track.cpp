@@ -48,7 +48,7 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
   const std::string file = *man.text("track");
   const fs::path tf = fs::path(file).is_absolute() ? fs::path(file) : base / file;
   tracks::Options o;
-  const double cap_mib = man.number("track_max_mib", static_cast<double>(kTrackMaxBytes >> 20));
+  const double cap_mib = man.number("track_max_mib", static_cast<double>(o.max_bytes >> 20));
   man.require(cap_mib >= 1 && cap_mib <= 1 << 20, "track_max_mib", "must be from 1 to 1048576 (MiB)");
   o.max_bytes = static_cast<std::uintmax_t>(cap_mib * (1 << 20));
   if (auto f = man.text("track_format")) {
@@ -69,8 +69,9 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
   if (const toml::table* t = table_at(root, "track", name, false)) o.columns = columns(*t, name);
   TrackPart part;
   std::vector<double> t, v, c, lat;
+  tracks::Summary sum;
   try {
-    part.summary = tracks::read_track(tf, o, [&](const tracks::Sample& s) {
+    sum = tracks::read_track(tf, o, [&](const tracks::Sample& s) {
       t.push_back(s.t);
       v.push_back(s.speed);
       c.push_back(s.course);
@@ -79,9 +80,8 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
   } catch (const tracks::TrackError& e) {
     throw CaseFileError(e.what());
   }
-  out.inputs.push_back({tf.string(), part.summary.digest});
-  out.track = CaseFileSpec::Track{tf, o, part.summary};
-  if (part.summary.has_latitude && use_log_latitude) {
+  out.inputs.push_back({tf.string(), sum.digest});
+  if (sum.has_latitude && use_log_latitude) {
     // Before the log's first position, its first latitude.
     const auto first = std::find_if(lat.begin(), lat.end(), [](double x) { return !std::isnan(x); });
     std::fill(lat.begin(), first, *first);
@@ -90,9 +90,9 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
     lat.clear();
   }
   part.m = track_manoeuvre(t, v, c, lat);
-  part.text = fmt::format("the recorded track {} ({}, {} samples over {} s{})", file, part.summary.format, t.size(),
-                          t.back() - t.front(),
-                          part.summary.clock_start.empty() ? "" : ", t = 0 at " + part.summary.clock_start);
+  part.text = fmt::format("the recorded track {} ({}, {} samples over {} s{})", file, sum.format, t.size(),
+                          t.back() - t.front(), sum.clock_start.empty() ? "" : ", t = 0 at " + sum.clock_start);
+  out.track = CaseFileSpec::Track{tf, o, std::move(sum)};
   return part;
 }
 

@@ -39,6 +39,11 @@ int track(const TrackSettings& set) {
           "gaps, max_gap_s, hold_course_below_speed); the options are for a log given directly");
     const CaseFileSpec spec = load_case_spec(set.file);
     if (!spec.track) throw UsageError("track: " + printable(set.file) + " has no [manoeuvre] track");
+    if (!set.csv) {  // loading the case read the track once already: its summary is the answer
+      std::fputs(tracks::summary_text(spec.track->summary).c_str(), stdout);
+      if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw FailureError("track: writing to stdout failed");
+      return kExitOk;
+    }
     file = spec.track->file;
     o = spec.track->options;
   } else {

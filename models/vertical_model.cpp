@@ -28,8 +28,8 @@ InputSample PrecessionModel::inputs(double t, double mid) const {
 void PrecessionModel::rhs(const State4& x, State4& dxdt, double t, double mid) const {
   const InputSample in = inputs(t, mid);
   const double s = p_.s, k = p_.k, r = p_.r, g = p_.g, w = in.omega;
-  const double c = p_.U * std::cos(std::isnan(in.latitude) ? p_.phi : in.latitude);  // a voyage's own latitude
-  const double inv_R = 1.0 / p_.R;                                                   // 0 when R = +inf
+  const double c = earth_rate_term(p_, in.latitude);
+  const double inv_R = 1.0 / p_.R;  // 0 when R = +inf
   if (form_ == Form::real) {
     const double a = x[ALPHA], b = x[BETA], gm = x[GAMMA], d = x[DELTA];
     // Roitenberg (2.12), each line solved for the derivative; rolling term of (4.1).
@@ -69,7 +69,7 @@ void PrecessionModel::jacobian(const State4& x, Jacobian<4>& J, double t, State4
   const InputSample in = inputs(t, mid);
   J = system_matrix(p_, in.omega);
   const double k = p_.k, g = p_.g, w = in.omega, wd = in.omega_dot;
-  const double c = p_.U * std::cos(std::isnan(in.latitude) ? p_.phi : in.latitude);  // a voyage's own latitude
+  const double c = earth_rate_term(p_, in.latitude);
   const double inv_R = 1.0 / p_.R;
   // ∂f/∂t = A'(t) x + b'(t), with ψ' = −ω (6.4).  Same in both forms: they are one system.
   dfdt[ALPHA] = wd * x[BETA] - c * w * std::sin(in.psi);
@@ -130,7 +130,7 @@ LtiSegment<4> lti_segment(const VerticalParams& p, const SegmentManoeuvre& m, st
     const double tb = m.segment_start(i);
     const double te = i + 1 < segs.size() ? std::min(m.segment_start(i + 1), t_end) : t_end;
     const auto& sg = segs[i];
-    const double c = p.U * std::cos(std::isnan(sg.latitude) ? p.phi : sg.latitude);  // a voyage's own latitude
+    const double c = earth_rate_term(p, sg.latitude);
     const double w = sg.turn_rate, j = sg.accel;
     const double vs = m.speed_at_start(i), ps = m.course_at_start(i);
     const bool rolling = sg.roll_amp != 0 && sg.roll_freq != 0;

@@ -19,6 +19,7 @@
 #include "gyrobench/models/manoeuvre.hpp"
 #include "gyrobench/ode/problem.hpp"
 
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -38,6 +39,11 @@ struct VerticalParams {
   // and of the ship's own speed is not considered").
   double R = constants::roitenberg_R;
 };
+
+// c = U cos φ of (2.12) at a voyage's own latitude (a segment's; NaN: the instrument's φ).
+inline double earth_rate_term(const VerticalParams& p, double latitude) {
+  return p.U * std::cos(std::isnan(latitude) ? p.phi : latitude);
+}
 
 enum class Form { real, complex };
 

@@ -53,12 +53,12 @@ struct CsvColumns {
 // What the rules shared by every format do with the samples a reader gives.
 enum class GapRule { refuse, straight, linear };
 struct Options {
-  std::optional<Format> format;          // default: by the file's extension
-  std::optional<CsvColumns> columns;     // a CSV's column map (default: the shipped headers)
-  double hold_course_below_speed = 0.2;  // m/s: below it the course is held (0: linear as given)
-  double max_gap_s = 60;                 // an interval longer is a gap
-  GapRule gaps = GapRule::refuse;        // refuse a gap; hold the velocity through it; or linear
-  std::uintmax_t max_bytes = std::uintmax_t{1} << 30;
+  std::optional<Format> format;                        // default: by the file's extension
+  std::optional<CsvColumns> columns;                   // a CSV's column map (default: the shipped headers)
+  double hold_course_below_speed = 0.2;                // m/s: below it the course is held (0: linear as given)
+  double max_gap_s = 60;                               // an interval longer is a gap
+  GapRule gaps = GapRule::refuse;                      // refuse a gap; hold the velocity through it; or linear
+  std::uintmax_t max_bytes = std::uintmax_t{1} << 30;  // 1 GiB ([manoeuvre] track_max_mib; 10^6 samples ~ 30 MiB)
 };
 
 struct Sample {
