@@ -14,6 +14,11 @@
 // shares a scale so that F's rotation block stays a rotation), chosen so that every scaled
 // column G D has the norm of A.  The similarity is exact: exp(M~ h) = diag(I, D^-1) exp(M h)
 // diag(I, D).
+//
+// Where the segment is two complex equations with constant, ramp and rotating inputs (the
+// vertical's real and complex forms), the step's Φ, Γ, Ψ come in closed form instead
+// (gyrobench/solvers/closed_form_step.hpp): no augmented matrix, no Padé, no balancing.
+#include "gyrobench/solvers/closed_form_step.hpp"
 #include "gyrobench/solvers/timeline.hpp"
 #include "solver_impl.hpp"
 
@@ -31,7 +36,7 @@ namespace {
 
 // At most this many input generators after pruning (the models use up to 6): the stepping
 // blocks then live in fixed-capacity storage, with no heap traffic and small-size kernels.
-constexpr int kMaxGenerators = 8;
+constexpr int kMaxGenerators = kMaxLtiGenerators;
 using GenVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxGenerators, 1>;
 // The augmented matrix [[A, G D], [0, D^-1 F D]] in fixed-capacity storage: its exponential
 // (once per segment of a recorded track) then allocates nothing — 1.5x faster than MatrixXd's
@@ -58,6 +63,8 @@ struct PreparedSegment {
   std::vector<Eigen::Index> kept;      // generators that drive x
   GenVector scale;                     // D (diagonal), one entry per kept generator
   std::vector<StepMatrices<N>> cache;  // exponentials, keyed by step length
+  bool closed = false;                 // the closed form applies: cf holds it, M is unused
+  ClosedFormSegment cf;
 };
 
 template <int N>
@@ -70,6 +77,15 @@ void prepare(const LtiSegment<N>& s, PreparedSegment<N>& ps) {
   ps.seg = &s;
   ps.kept.clear();
   ps.cache.clear();
+  ps.closed = false;
+  if constexpr (N == 4) {
+    if (closed_form(s, ps.cf)) {  // every generator kept, unscaled
+      ps.closed = true;
+      for (Eigen::Index j = 0; j < p; ++j) ps.kept.push_back(j);
+      ps.scale = GenVector::Ones(p);
+      return;
+    }
+  }
   // Keep only the generators that drive x, directly (a non-zero column of G) or through
   // another kept generator (z_i' = F_ij z_j).  An idle ramp would otherwise add its coupling
   // to ||M|| for nothing.
@@ -173,9 +189,10 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     if (loaded && s.t_begin != seg_slot[slot].t_end) throw SolverUsageError("lti segments must be contiguous");
     PreparedSegment<N>& ps = prep_slot[nx];
     prepare<N>(s, ps);
-    const PreparedSegment<N>& old = prep_slot[slot];
-    if (loaded && ps.M.rows() == old.M.rows() && ps.M == old.M && ps.kept == old.kept && ps.scale == old.scale &&
-        s.z0 == seg_slot[slot].z0)
+    // The same coefficients give the same exponentials (M and the closed form are functions of them).
+    const LtiSegment<N>& o = seg_slot[slot];
+    if (loaded && s.A == o.A && s.G.cols() == o.G.cols() && s.G == o.G && s.F == o.F && s.z0 == o.z0 &&
+        s.scale_group == o.scale_group)
       ps.cache.swap(prep_slot[slot].cache);
     slot = nx;
     si = i;
@@ -192,8 +209,14 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     z = initial_generators<N>(ps);
     if (t != cur_seg.t_begin) {  // started inside the segment: advance the generators
       const Eigen::Index q = z.size();
-      const AugMatrix<N> Fh = ps.M.bottomRightCorner(q, q) * (t - cur_seg.t_begin);
-      z = (Fh.exp() * z).eval();
+      if (ps.closed) {
+        ClosedFormPsi Psi;
+        closed_form_generators(ps.cf, t - cur_seg.t_begin, Psi);
+        z = (Psi * z).eval();
+      } else {
+        const AugMatrix<N> Fh = ps.M.bottomRightCorner(q, q) * (t - cur_seg.t_begin);
+        z = (Fh.exp() * z).eval();
+      }
       ++res.counters.matrix_exponentials;
     }
   };
@@ -214,21 +237,26 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     // Eigen scales M h by 2^-s with s ~ log2 |M h|_1 and squares back: beyond |M h|_1 ~ 1e12
     // (40 squarings) the result is no longer the exponential (at 1e300 it is garbage), so such a
     // step is refused, never returned.
-    const double norm = (ps.M * h).cwiseAbs().colwise().sum().maxCoeff();
+    const double norm = ps.closed ? ps.cf.norm * h : (ps.M * h).cwiseAbs().colwise().sum().maxCoeff();
     if (!(norm <= 1e12)) {
       std::ostringstream msg;
       msg << "a step of " << h << " s gives |M h|_1 = " << norm
           << ", beyond 1e12: too long for one matrix exponential (a shorter interval, or more output times)";
       throw SolverUsageError(msg.str());
     }
-    const AugMatrix<N> Ex = (ps.M * h).exp();
     const Eigen::Index q = z.size();
     StepMatrices<N> sm;
     sm.h = h;
-    sm.Phi = Ex.topLeftCorner(N, N);
-    sm.Gamma = Ex.topRightCorner(N, q);
-    sm.Psi = Ex.bottomRightCorner(q, q);
-    sm.constant_inputs = ps.M.bottomRightCorner(q, q).isZero(0.0);
+    if constexpr (N == 4) {
+      if (ps.closed) closed_form_step(ps.cf, h, sm.Phi, sm.Gamma, sm.Psi);
+    }
+    if (!ps.closed) {
+      const AugMatrix<N> Ex = (ps.M * h).exp();
+      sm.Phi = Ex.topLeftCorner(N, N);
+      sm.Gamma = Ex.topRightCorner(N, q);
+      sm.Psi = Ex.bottomRightCorner(q, q);
+    }
+    sm.constant_inputs = ps.closed ? ps.cf.constant_inputs : ps.M.bottomRightCorner(q, q).isZero(0.0);
     if (sm.constant_inputs) sm.c = sm.Gamma * z;
     ps.cache.push_back(std::move(sm));
     ++res.counters.matrix_exponentials;

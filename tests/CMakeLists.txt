@@ -23,6 +23,7 @@ gtest_discover_tests(test_cases_verify DISCOVERY_TIMEOUT 60 TEST_FILTER "-Exact/
 gyro_test(verify test_forms_agree exact)
 gyro_test(verify test_edge_cases unit)
 gyro_test(solvers test_solver_interface unit)
+gyro_test(solvers test_closed_form_step unit)
 gyro_test(verify test_registry unit)
 gyro_test(cases test_case_registry unit)
 gyro_test(casefile test_case_file unit)

@@ -1,0 +1,216 @@
+// The closed-form step of a segment that is two complex equations (see the header for the
+// formulas, their sources and their accuracy).
+#include "gyrobench/solvers/closed_form_step.hpp"
+
+#include <cmath>
+
+namespace gyro {
+
+namespace {
+
+using cd = std::complex<double>;
+using Elem = AlgebraElement;
+
+// (a I + b N)(c I + e N) with N² = d I.
+inline Elem mul(const Elem& x, const Elem& y, cd d) { return {x.a * y.a + x.b * y.b * d, x.a * y.b + x.b * y.a}; }
+
+// 1/n!, n = 0..24.
+constexpr std::array<double, 25> kInvFactorial = [] {
+  std::array<double, 25> f{};
+  double v = 1;
+  for (int n = 0; n < 25; ++n) {
+    if (n > 0) v /= n;
+    f[static_cast<std::size_t>(n)] = v;
+  }
+  return f;
+}();
+
+// (g_c ∓ i g_s)/2 and its N0 image, for a rotation pair's two exponentials.
+struct Half {
+  Eigen::Vector2cd v, Nv;
+};
+
+inline Eigen::Vector2cd apply(const Elem& e, double h_scale, const Eigen::Vector2cd& g, const Eigen::Vector2cd& Ng) {
+  return e.a * g + (e.b * h_scale) * Ng;  // (a I + b N) g with N = h N0
+}
+
+inline void realify_into(const Eigen::Vector2cd& u, ClosedFormGamma& G, int col) {
+  G(0, col) += u[0].real();
+  G(1, col) += u[0].imag();
+  G(2, col) += u[1].real();
+  G(3, col) += u[1].imag();
+}
+
+}  // namespace
+
+PhiFunctions phi_functions(cd mu, cd d) {
+  const double r = std::abs(mu) + std::sqrt(std::abs(d));
+  int s = 0;
+  if (r > 0.5) s = std::ilogb(r) + 2;  // r 2^-s <= 1/2
+  const double f = std::ldexp(1.0, -s);
+  const Elem z{mu * f, cd(f)};
+  const double rs = r * f;
+  // Terms of φ2 = Σ z^n/(n+2)! until rs^n/(n+2)! < 1e-17 (at rs = 1/2: 14 terms).
+  int K = 0;
+  for (double term = 0.5; term >= 1e-17 && K < 22; term *= rs / (K + 2)) ++K;
+  Elem p2{cd(kInvFactorial[static_cast<std::size_t>(K + 2)]), cd(0)};
+  for (int n = K - 1; n >= 0; --n) {
+    p2 = mul(p2, z, d);
+    p2.a += kInvFactorial[static_cast<std::size_t>(n + 2)];
+  }
+  Elem p1 = mul(z, p2, d);
+  p1.a += 1.0;
+  Elem p0 = mul(z, p1, d);
+  p0.a += 1.0;
+  for (int i = 0; i < s; ++i) {
+    Elem n2 = mul(p0, p2, d);
+    n2 = {0.25 * (n2.a + p1.a + p2.a), 0.25 * (n2.b + p1.b + p2.b)};
+    Elem n1 = mul(Elem{p0.a + 1.0, p0.b}, p1, d);
+    n1 = {0.5 * n1.a, 0.5 * n1.b};
+    p0 = mul(p0, p0, d);
+    p1 = n1;
+    p2 = n2;
+  }
+  return {p0, p1, p2};
+}
+
+bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
+  const auto& A = s.A;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      if (A(2 * a, 2 * b) != A(2 * a + 1, 2 * b + 1) || A(2 * a, 2 * b + 1) != -A(2 * a + 1, 2 * b)) return false;
+  const Eigen::Index p = s.z0.size();
+  if (s.G.rows() != 4 || s.G.cols() != p || s.F.rows() != p || s.F.cols() != p || p > kMaxLtiGenerators) return false;
+  Eigen::Matrix2cd C;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) C(a, b) = cd(A(2 * a, 2 * b), A(2 * a + 1, 2 * b));
+  c.half_trace = 0.5 * C.trace();
+  c.N0 = C;
+  c.N0(0, 0) -= c.half_trace;
+  c.N0(1, 1) -= c.half_trace;
+  // N0² = (n00² + n01 n10) I, n00 = −n11: no cancellation between the diagonal and the trace.
+  c.d0 = c.N0(0, 0) * c.N0(0, 0) + c.N0(0, 1) * c.N0(1, 0);
+  c.p = static_cast<int>(p);
+  c.constant_inputs = true;
+  // Each row of F: zero (a constant), or one entry (a ramp of a constant, or half a rotation pair).
+  auto only_entry = [&](Eigen::Index i) -> Eigen::Index {
+    Eigen::Index j = -1;
+    for (Eigen::Index k = 0; k < p; ++k)
+      if (s.F(i, k) != 0) {
+        if (j >= 0) return -2;
+        j = k;
+      }
+    return j;
+  };
+  for (Eigen::Index i = 0; i < p; ++i) {
+    auto& g = c.gen[static_cast<std::size_t>(i)];
+    g.g = Eigen::Vector2cd(cd(s.G(0, i), s.G(1, i)), cd(s.G(2, i), s.G(3, i)));
+    g.Ng = c.N0 * g.g;
+    const Eigen::Index j = only_entry(i);
+    if (j == -1) {
+      g.kind = ClosedFormSegment::Kind::constant;
+      continue;
+    }
+    c.constant_inputs = false;
+    if (j < 0 || j == i) return false;
+    const Eigen::Index back = only_entry(j);
+    g.partner = static_cast<int>(j);
+    if (back == -1) {
+      g.kind = ClosedFormSegment::Kind::ramp;
+      g.slope = s.F(i, j);
+    } else if (back == i && s.F(j, i) == -s.F(i, j)) {
+      // z_i' = F(i,j) z_j, z_j' = −F(i,j) z_i: with i the cosine, W = F(j, i).
+      g.kind = i < j ? ClosedFormSegment::Kind::rotation_cos : ClosedFormSegment::Kind::rotation_sin;
+      g.W = i < j ? s.F(j, i) : s.F(i, j);
+    } else {
+      return false;
+    }
+  }
+  c.norm = A.cwiseAbs().colwise().sum().maxCoeff() + (p > 0 ? s.F.cwiseAbs().colwise().sum().maxCoeff() : 0.0);
+  return true;
+}
+
+void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi) {
+  Psi.setZero(c.p, c.p);
+  for (int i = 0; i < c.p; ++i) {
+    const auto& g = c.gen[static_cast<std::size_t>(i)];
+    switch (g.kind) {
+      case ClosedFormSegment::Kind::constant:
+        Psi(i, i) = 1;
+        break;
+      case ClosedFormSegment::Kind::ramp:
+        Psi(i, i) = 1;
+        Psi(i, g.partner) = g.slope * h;
+        break;
+      case ClosedFormSegment::Kind::rotation_cos: {
+        // z_c(h) = z_c cos Wh − z_s sin Wh, z_s(h) = z_s cos Wh + z_c sin Wh.
+        const double cw = std::cos(g.W * h), sw = std::sin(g.W * h);
+        Psi(i, i) = cw;
+        Psi(i, g.partner) = -sw;
+        Psi(g.partner, i) = sw;
+        Psi(g.partner, g.partner) = cw;
+        break;
+      }
+      case ClosedFormSegment::Kind::rotation_sin:
+        break;
+    }
+  }
+}
+
+void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi, ClosedFormGamma& Gamma,
+                      ClosedFormPsi& Psi) {
+  const cd d = c.d0 * (h * h);  // (N0 h)² = d I
+  const PhiFunctions f = phi_functions(c.half_trace * h, d);
+  // Φ = e^{Ch} = a I + b h N0, realified.
+  Eigen::Matrix2cd E = (f.phi0.b * h) * c.N0;
+  E(0, 0) += f.phi0.a;
+  E(1, 1) += f.phi0.a;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      Phi(2 * a, 2 * b) = E(a, b).real();
+      Phi(2 * a, 2 * b + 1) = -E(a, b).imag();
+      Phi(2 * a + 1, 2 * b) = E(a, b).imag();
+      Phi(2 * a + 1, 2 * b + 1) = E(a, b).real();
+    }
+  Gamma.setZero(4, c.p);
+  closed_form_generators(c, h, Psi);
+  const Elem hphi1{h * f.phi1.a, h * f.phi1.b};
+  const Elem h2phi2{h * h * f.phi2.a, h * h * f.phi2.b};
+  const cd I(0, 1);
+  for (int i = 0; i < c.p; ++i) {
+    const auto& g = c.gen[static_cast<std::size_t>(i)];
+    switch (g.kind) {
+      case ClosedFormSegment::Kind::constant:
+        realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, i);
+        break;
+      case ClosedFormSegment::Kind::ramp:
+        realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, i);
+        realify_into(g.slope * apply(h2phi2, h, g.g, g.Ng), Gamma, g.partner);
+        break;
+      case ClosedFormSegment::Kind::rotation_cos: {
+        // g_c z_c + g_s z_s = e^{iWτ} Z (g_c − i g_s)/2 + e^{−iWτ} Z̄ (g_c + i g_s)/2, Z = z_c + i z_s:
+        // the column of z_c is P⁺ + P⁻, that of z_s is i (P⁺ − P⁻).
+        const auto& gs = c.gen[static_cast<std::size_t>(g.partner)];
+        const Half hp{0.5 * (g.g - I * gs.g), 0.5 * (g.Ng - I * gs.Ng)};
+        const Half hm{0.5 * (g.g + I * gs.g), 0.5 * (g.Ng + I * gs.Ng)};
+        Eigen::Vector2cd Pp = Eigen::Vector2cd::Zero(), Pm = Eigen::Vector2cd::Zero();
+        const cd e = std::polar(1.0, g.W * h);
+        if (!hp.v.isZero(0.0)) {
+          const PhiFunctions fp = phi_functions((c.half_trace - I * g.W) * h, d);
+          Pp = (e * h) * apply(fp.phi1, h, hp.v, hp.Nv);
+        }
+        if (!hm.v.isZero(0.0)) {
+          const PhiFunctions fm = phi_functions((c.half_trace + I * g.W) * h, d);
+          Pm = (std::conj(e) * h) * apply(fm.phi1, h, hm.v, hm.Nv);
+        }
+        realify_into(Pp + Pm, Gamma, i);
+        realify_into(I * (Pp - Pm), Gamma, g.partner);
+        break;
+      }
+      case ClosedFormSegment::Kind::rotation_sin:
+        break;
+    }
+  }
+}
+
+}  // namespace gyro
