@@ -9,5 +9,8 @@ target_compile_definitions(gyro_bench PRIVATE
   GYRO_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}")
 install(TARGETS gyro_bench EXPORT gyrobenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-add_executable(gyro_benchmarks bench_main.cpp bench_baselines.cpp bench_track.cpp bench_monte_carlo.cpp bench_logs.cpp)
+add_executable(gyro_benchmarks bench_main.cpp bench_baselines.cpp bench_track.cpp bench_monte_carlo.cpp bench_logs.cpp
+  bench_recorded.cpp expm_limit.cpp)
+# The recorded examples' case files (bench_recorded.cpp) are read from the source tree.
+target_compile_definitions(gyro_benchmarks PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(gyro_benchmarks PRIVATE gyro_bench)

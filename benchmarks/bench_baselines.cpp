@@ -1,11 +1,13 @@
 // Baselines in the same binary as the wrapped solvers, so that ratios come from one run:
 //
-//   expm output stepping  against a hand-written x <- Φ x + c loop on fixed-size Eigen types
-//                         (the same one matrix exponential, the same number of outputs);
+//   expm output stepping  against its limit (expm_limit.hpp): the closed-form step and a bare
+//                         x <- Φ x + c loop on fixed-size Eigen types, the same outputs;
 //   wrapped odeint        (gyrobench's solve<4>) against raw Boost.Odeint on std::array<double, 4>
 //                         with (a) the same model callable and (b) a plain inline functor.
 //
 // The problem is r3-fixed-base (constant inputs, one segment): x' = A x + b.
+#include "expm_limit.hpp"
+
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/models/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
@@ -37,43 +39,19 @@ std::shared_ptr<const SegmentManoeuvre> fixed_base() {
 const State4 kX0{1e-3, -5e-4, 2e-4, 0.0};
 
 // ---- expm output stepping ---------------------------------------------------------------------
+// The solve against its limit (expm_limit.hpp: the closed-form step for each step length, then
+// the bare x <- Φ x + c loop over the outputs), timed in pairs in the same iterations.
 void BM_expm_solve(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const Problem<4> pr = make_problem(params(), fixed_base(), kX0, uniform_times(0, kT, n));
-  for (auto _ : st) {
-    auto r = solve<4>("expm", pr, SolverOptions{});
-    benchmark::DoNotOptimize(r.states.data());
-  }
-  st.counters["outputs"] = n;
-}
-
-// The hand-written limit: one exponential of the augmented matrix [[A, b], [0, 0]] h, then
-// x <- Φ x + c for every output.
-void BM_phi_loop(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0));
-  const VerticalParams p = params();
-  const Eigen::Matrix4d A = system_matrix(p, 0.0);
-  const double c = p.U * std::cos(p.phi), psi = 30 * constants::deg;
-  Eigen::Vector4d b;
-  b << -c * std::cos(psi), -c * std::sin(psi) - 0.0, 0.0, 0.0;  // (2.12) at v = ω = 0
-  const double h = kT / n;
-  for (auto _ : st) {
-    // The result is allocated per solve, as the solver's is: the same memory traffic.
-    std::vector<std::array<double, 4>> out(static_cast<std::size_t>(n) + 1);
-    Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero();
-    M.topLeftCorner<4, 4>() = A * h;
-    M.topRightCorner<4, 1>() = b * h;
-    const Eigen::Matrix<double, 5, 5> E = M.exp();
-    const Eigen::Matrix4d Phi = E.topLeftCorner<4, 4>();
-    const Eigen::Vector4d cc = E.topRightCorner<4, 1>();
-    Eigen::Vector4d x(kX0[0], kX0[1], kX0[2], kX0[3]);
-    out[0] = kX0;
-    for (int i = 1; i <= n; ++i) {
-      x = Phi * x + cc;
-      out[static_cast<std::size_t>(i)] = {x[0], x[1], x[2], x[3]};
-    }
-    benchmark::DoNotOptimize(out.data());
-  }
+  const bench::ExpmLimit limit = bench::expm_limit(pr);
+  bench::timed_against_limit(
+      st,
+      [&] {
+        auto r = solve<4>("expm", pr, SolverOptions{});
+        benchmark::DoNotOptimize(r.states.data());
+      },
+      [&] { benchmark::DoNotOptimize(bench::run_limit(limit)); });
   st.counters["outputs"] = n;
 }
 
@@ -147,8 +125,7 @@ void BM_dopri5_raw_same_model(benchmark::State& st) {
   }
 }
 
-BENCHMARK(BM_expm_solve)->Arg(240)->Arg(100000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_phi_loop)->Arg(240)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_expm_solve)->Arg(240)->Arg(100000)->UseManualTime()->Iterations(30)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_rk4_wrapped)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_rk4_raw_same_model)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_rk4_raw_plain)->Unit(benchmark::kMicrosecond);

@@ -3,9 +3,8 @@
 // vertical, 10^3 outputs: the exact propagator against its own per-segment limit and against
 // dopri5, all in one run (ratios from the same run: the machine is shared).
 //
-//   track/expm            the solve: one segment per sample, each with its own coefficients
-//   track/expm_limit      its limit: the 10^6 matrix exponentials alone (the augmented matrix of
-//                         each segment built and exponentiated, nothing else)
+//   track/expm            the solve: one segment per sample, each with its own coefficients,
+//                         beside its limit (expm_limit.hpp: counters limit_us, ratio_to_limit)
 //   track/expm_straight   the same number of samples on a straight run at constant speed: every
 //                         segment's coefficients alike, so consecutive segments share their
 //                         exponential (one computed, 10^6 steps)
@@ -15,12 +14,13 @@
 // Counters: s_per_sample (CPU seconds), matrix_exponentials, rhs_evals.  Peak memory is the whole
 // program's (a benchmark cannot separate it): measured by /usr/bin/time -v on
 // `gyrobench run --case-file` with the same track (docs/case-files.md).
+#include "expm_limit.hpp"
+
 #include "gyrobench/models/vertical_model.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verify/case.hpp"
 
 #include <benchmark/benchmark.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <numbers>
@@ -86,39 +86,29 @@ void solve_track(benchmark::State& st, const char* solver, bool straight, double
   report(st, c);
 }
 
-void BM_track_expm(benchmark::State& st) { solve_track(st, "expm", false, 0); }
 void BM_track_expm_straight(benchmark::State& st) { solve_track(st, "expm", true, 0); }
 void BM_track_dopri5(benchmark::State& st) { solve_track(st, "dopri5", false, 1e-8); }
 
-// The limit: each segment's augmented matrix exponentiated, nothing else (no generators'
-// bookkeeping, no state update, no outputs).
-void BM_track_expm_limit(benchmark::State& st) {
+// The solve against its limit (expm_limit.hpp): each segment built and read as two complex
+// equations, its closed-form steps, and the bare loop over the outputs, timed in pairs.
+void BM_track_expm(benchmark::State& st) {
   const Problem<4>& pr = problem(false);
+  static const bench::ExpmLimit limit = bench::expm_limit(pr);
   Counters c;
-  for (auto _ : st) {
-    double sink = 0;
-    for (std::size_t i = 0; i < pr.lti->size(); ++i) {
-      const LtiSegment<4> s = pr.lti->at(i);
-      const Eigen::Index q = s.z0.size();
-      // The propagator's own storage for it (fixed capacity, no allocation).
-      using Aug = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
-      Aug M = Aug::Zero(4 + q, 4 + q);
-      M.topLeftCorner(4, 4) = s.A;
-      M.topRightCorner(4, q) = s.G;
-      M.bottomRightCorner(q, q) = s.F;
-      const Aug E = (M * (s.t_end - s.t_begin)).exp();
-      sink += E(0, 0);
-    }
-    c.matrix_exponentials = static_cast<long>(pr.lti->size());
-    benchmark::DoNotOptimize(sink);
-  }
+  bench::timed_against_limit(
+      st,
+      [&] {
+        auto r = solve<4>("expm", pr, SolverOptions{});
+        c = r.counters;
+        benchmark::DoNotOptimize(r.states.data());
+      },
+      [&] { benchmark::DoNotOptimize(bench::run_limit(limit)); });
   report(st, c);
 }
 
 }  // namespace
 
-BENCHMARK(BM_track_expm)->Name("track/expm")->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(3);
-BENCHMARK(BM_track_expm_limit)->Name("track/expm_limit")->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(3);
+BENCHMARK(BM_track_expm)->Name("track/expm")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_track_expm_straight)
     ->Name("track/expm_straight")
     ->Unit(benchmark::kMillisecond)

@@ -86,7 +86,7 @@ struct Generators {
   int one = -1, tau = -1, cw = -1, sw = -1, cm = -1, sm = -1;
   decltype(LtiSegment<4>::F) F;
   decltype(LtiSegment<4>::z0) z0;
-  std::vector<int> group;
+  std::array<int, kMaxLtiGenerators> group{};
 };
 
 Generators generators(double omega, double roll_freq, bool rolling) {
@@ -103,7 +103,6 @@ Generators generators(double omega, double roll_freq, bool rolling) {
   }
   gen.F.setZero(gen.n, gen.n);
   gen.z0.setZero(gen.n);
-  gen.group.assign(gen.n, 0);
   gen.z0[gen.one] = 1;
   gen.F(gen.tau, gen.one) = 1;  // dτ/dt = 1
   gen.group[gen.tau] = 1;

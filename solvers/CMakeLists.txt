@@ -26,3 +26,7 @@ if(SUNDIALS_FOUND)
 else()
   message(STATUS "gyrobench: SUNDIALS CVODE not used (GYRO_WITH_CVODE=${GYRO_WITH_CVODE}); install libsundials-dev for cvode_adams and cvode_bdf")
 endif()
+# The closed-form step's complex products without C99 Annex G's recovery of infinities from NaN
+# results (a test and a library call per product): its values are finite, the step's norm
+# below 1e12 (solve_expm.cpp refuses longer steps).
+set_source_files_properties(closed_form_step.cpp PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")

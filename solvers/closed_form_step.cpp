@@ -25,11 +25,6 @@ constexpr std::array<double, 25> kInvFactorial = [] {
   return f;
 }();
 
-// (g_c ∓ i g_s)/2 and its N0 image, for a rotation pair's two exponentials.
-struct Half {
-  Eigen::Vector2cd v, Nv;
-};
-
 inline Eigen::Vector2cd apply(const Elem& e, double h_scale, const Eigen::Vector2cd& g, const Eigen::Vector2cd& Ng) {
   return e.a * g + (e.b * h_scale) * Ng;  // (a I + b N) g with N = h N0
 }
@@ -44,7 +39,8 @@ inline void realify_into(const Eigen::Vector2cd& u, ClosedFormGamma& G, int col)
 }  // namespace
 
 PhiFunctions phi_functions(cd mu, cd d) {
-  const double r = std::abs(mu) + std::sqrt(std::abs(d));
+  // |μ| + |d|^½ without hypot's care for overflow (the step's norm is below 1e12 here).
+  const double r = std::sqrt(std::norm(mu)) + std::sqrt(std::sqrt(std::norm(d)));
   int s = 0;
   if (r > 0.5) s = std::ilogb(r) + 2;  // r 2^-s <= 1/2
   const double f = std::ldexp(1.0, -s);
@@ -53,10 +49,13 @@ PhiFunctions phi_functions(cd mu, cd d) {
   // Terms of φ2 = Σ z^n/(n+2)! until rs^n/(n+2)! < 1e-17 (at rs = 1/2: 14 terms).
   int K = 0;
   for (double term = 0.5; term >= 1e-17 && K < 22; term *= rs / (K + 2)) ++K;
+  // Horner in the algebra; z's N-part f is real, so a product by z is three complex products.
+  const cd fd = f * d;
   Elem p2{cd(kInvFactorial[static_cast<std::size_t>(K + 2)]), cd(0)};
   for (int n = K - 1; n >= 0; --n) {
-    p2 = mul(p2, z, d);
-    p2.a += kInvFactorial[static_cast<std::size_t>(n + 2)];
+    const cd a = p2.a * z.a + p2.b * fd + kInvFactorial[static_cast<std::size_t>(n + 2)];
+    p2.b = f * p2.a + p2.b * z.a;
+    p2.a = a;
   }
   Elem p1 = mul(z, p2, d);
   p1.a += 1.0;
@@ -91,7 +90,6 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
   // N0² = (n00² + n01 n10) I, n00 = −n11: no cancellation between the diagonal and the trace.
   c.d0 = c.N0(0, 0) * c.N0(0, 0) + c.N0(0, 1) * c.N0(1, 0);
   c.p = static_cast<int>(p);
-  c.constant_inputs = true;
   // Each row of F: zero (a constant), or one entry (a ramp of a constant, or half a rotation pair).
   auto only_entry = [&](Eigen::Index i) -> Eigen::Index {
     Eigen::Index j = -1;
@@ -107,11 +105,11 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
     g.g = Eigen::Vector2cd(cd(s.G(0, i), s.G(1, i)), cd(s.G(2, i), s.G(3, i)));
     g.Ng = c.N0 * g.g;
     const Eigen::Index j = only_entry(i);
+    g.partner = -1;
     if (j == -1) {
       g.kind = ClosedFormSegment::Kind::constant;
       continue;
     }
-    c.constant_inputs = false;
     if (j < 0 || j == i) return false;
     const Eigen::Index back = only_entry(j);
     g.partner = static_cast<int>(j);
@@ -124,6 +122,31 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
       g.W = i < j ? s.F(j, i) : s.F(i, j);
     } else {
       return false;
+    }
+  }
+  // A generator is used when its column of G is not zero or a used one reads it (a ramp its
+  // constant, a rotation its other half); the inputs are constant when every used one is.
+  std::array<bool, kMaxLtiGenerators> used{};
+  for (Eigen::Index i = 0; i < p; ++i) used[static_cast<std::size_t>(i)] = !s.G.col(i).isZero(0.0);
+  for (int pass = 0; pass < 2; ++pass)
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const auto& g = c.gen[static_cast<std::size_t>(i)];
+      if (used[static_cast<std::size_t>(i)] && g.partner >= 0) used[static_cast<std::size_t>(g.partner)] = true;
+    }
+  c.constant_inputs = true;
+  const cd I(0, 1);
+  for (Eigen::Index i = 0; i < p; ++i) {
+    auto& g = c.gen[static_cast<std::size_t>(i)];
+    g.used = used[static_cast<std::size_t>(i)];
+    if (g.used && g.kind != ClosedFormSegment::Kind::constant) c.constant_inputs = false;
+    if (g.kind == ClosedFormSegment::Kind::rotation_cos) {
+      const auto& gs = c.gen[static_cast<std::size_t>(g.partner)];
+      g.plus = 0.5 * (g.g - I * gs.g);
+      g.Nplus = 0.5 * (g.Ng - I * gs.Ng);
+      g.minus = 0.5 * (g.g + I * gs.g);
+      g.Nminus = 0.5 * (g.Ng + I * gs.Ng);
+      g.has_plus = !g.plus.isZero(0.0);
+      g.has_minus = !g.minus.isZero(0.0);
     }
   }
   c.norm = A.cwiseAbs().colwise().sum().maxCoeff() + (p > 0 ? s.F.cwiseAbs().colwise().sum().maxCoeff() : 0.0);
@@ -158,9 +181,9 @@ void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi&
 }
 
 void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi, ClosedFormGamma& Gamma,
-                      ClosedFormPsi& Psi) {
+                      ClosedFormPsi& Psi, PhiCache& cache) {
   const cd d = c.d0 * (h * h);  // (N0 h)² = d I
-  const PhiFunctions f = phi_functions(c.half_trace * h, d);
+  const PhiFunctions f = cache.get(c.half_trace * h, d);
   // Φ = e^{Ch} = a I + b h N0, realified.
   Eigen::Matrix2cd E = (f.phi0.b * h) * c.N0;
   E(0, 0) += f.phi0.a;
@@ -179,6 +202,7 @@ void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi
   const cd I(0, 1);
   for (int i = 0; i < c.p; ++i) {
     const auto& g = c.gen[static_cast<std::size_t>(i)];
+    if (!g.used) continue;  // its column of Γ is zero
     switch (g.kind) {
       case ClosedFormSegment::Kind::constant:
         realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, i);
@@ -190,18 +214,15 @@ void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi
       case ClosedFormSegment::Kind::rotation_cos: {
         // g_c z_c + g_s z_s = e^{iWτ} Z (g_c − i g_s)/2 + e^{−iWτ} Z̄ (g_c + i g_s)/2, Z = z_c + i z_s:
         // the column of z_c is P⁺ + P⁻, that of z_s is i (P⁺ − P⁻).
-        const auto& gs = c.gen[static_cast<std::size_t>(g.partner)];
-        const Half hp{0.5 * (g.g - I * gs.g), 0.5 * (g.Ng - I * gs.Ng)};
-        const Half hm{0.5 * (g.g + I * gs.g), 0.5 * (g.Ng + I * gs.Ng)};
         Eigen::Vector2cd Pp = Eigen::Vector2cd::Zero(), Pm = Eigen::Vector2cd::Zero();
-        const cd e = std::polar(1.0, g.W * h);
-        if (!hp.v.isZero(0.0)) {
-          const PhiFunctions fp = phi_functions((c.half_trace - I * g.W) * h, d);
-          Pp = (e * h) * apply(fp.phi1, h, hp.v, hp.Nv);
+        const cd e(Psi(i, i), Psi(g.partner, i));  // e^{iWh}, from Ψ's rotation
+        if (g.has_plus) {
+          const AlgebraElement f1 = cache.get((c.half_trace - I * g.W) * h, d).phi1;
+          Pp = (e * h) * apply(f1, h, g.plus, g.Nplus);
         }
-        if (!hm.v.isZero(0.0)) {
-          const PhiFunctions fm = phi_functions((c.half_trace + I * g.W) * h, d);
-          Pm = (std::conj(e) * h) * apply(fm.phi1, h, hm.v, hm.Nv);
+        if (g.has_minus) {
+          const AlgebraElement f1 = cache.get((c.half_trace + I * g.W) * h, d).phi1;
+          Pm = (std::conj(e) * h) * apply(f1, h, g.minus, g.Nminus);
         }
         realify_into(Pp + Pm, Gamma, i);
         realify_into(I * (Pp - Pm), Gamma, g.partner);

@@ -72,8 +72,6 @@ void prepare(const LtiSegment<N>& s, PreparedSegment<N>& ps) {
   const Eigen::Index p = s.z0.size();
   if (s.G.rows() != N || s.G.cols() != p || s.F.rows() != p || s.F.cols() != p)
     throw SolverUsageError("lti segment: inconsistent dimensions of G, F, z0");
-  if (static_cast<Eigen::Index>(s.scale_group.size()) != p)
-    throw SolverUsageError("lti segment: scale_group must have one entry per generator");
   ps.seg = &s;
   ps.kept.clear();
   ps.cache.clear();
@@ -224,6 +222,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
 
   Eigen::Matrix<double, N, 1> xv, xn;
   GenVector zn;
+  PhiCache phi_cache;  // the closed form's functions, shared by segments with the same (μ, d)
   // Two step lengths are "the same" within the rounding of the times they are differences of.
   auto same_step = [](double h1, double h2, double t_ref) {
     return std::abs(h1 - h2) <= 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_ref), h1);
@@ -248,7 +247,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     StepMatrices<N> sm;
     sm.h = h;
     if constexpr (N == 4) {
-      if (ps.closed) closed_form_step(ps.cf, h, sm.Phi, sm.Gamma, sm.Psi);
+      if (ps.closed) closed_form_step(ps.cf, h, sm.Phi, sm.Gamma, sm.Psi, phi_cache);
     }
     if (!ps.closed) {
       const AugMatrix<N> Ex = (ps.M * h).exp();
@@ -285,8 +284,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
 
   walk_timeline<N>(
       p, res.states,
-      [&](const PieceFunctions<N>&, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
-          State<N>* ox) {
+      [&](State<N>& x, double a, double b, const double* ot, std::size_t n_out, State<N>* ox) {
         for (int i = 0; i < N; ++i) xv[i] = x[i];
         // t: the time line's time; tau: the time the state is at.  A cached step is reused for a
         // length within rounding of the one wanted (same_step), so the state moves by the cached h,

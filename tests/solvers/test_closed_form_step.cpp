@@ -39,7 +39,8 @@ Agreement compare(const LtiSegment<4>& s, double h) {
   Eigen::Matrix4d Phi;
   ClosedFormGamma Gamma;
   ClosedFormPsi Psi;
-  closed_form_step(c, h, Phi, Gamma, Psi);
+  PhiCache cache;
+  closed_form_step(c, h, Phi, Gamma, Psi, cache);
   const Eigen::Index p = s.z0.size();
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(4 + p, 4 + p);
   M.topLeftCorner(4, 4) = s.A * h;
@@ -154,7 +155,8 @@ TEST(ClosedFormStep, NamedEdgeCases) {
   Eigen::Matrix4d Phi;
   ClosedFormGamma Gamma;
   ClosedFormPsi Psi;
-  closed_form_step(c, 0.0, Phi, Gamma, Psi);
+  PhiCache cache;
+  closed_form_step(c, 0.0, Phi, Gamma, Psi, cache);
   EXPECT_EQ(Phi, Eigen::Matrix4d::Identity());
   EXPECT_TRUE(Gamma.isZero(0.0));
   EXPECT_EQ(Psi, ClosedFormPsi::Identity(6, 6));

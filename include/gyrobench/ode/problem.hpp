@@ -69,9 +69,10 @@ struct LtiSegment {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLtiGenerators, kMaxLtiGenerators> F;  // p x p
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLtiGenerators, 1> z0;                              // p
   // Generators that share a scale when the propagator balances columns (a cos/sin pair must
-  // keep one scale, else the rotation block of F is distorted).  Same size as z0; entries with
-  // equal values form one group.
-  std::vector<int> scale_group;
+  // keep one scale, else the rotation block of F is distorted).  The first z0.size() entries
+  // count; entries with equal values form one group.  Fixed-size: building a segment allocates
+  // nothing.
+  std::array<int, kMaxLtiGenerators> scale_group{};
 };
 
 // The segments, stored, or built one at a time on demand (a recorded track of 10^6 samples has

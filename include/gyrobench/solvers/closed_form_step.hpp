@@ -47,7 +47,12 @@ struct ClosedFormSegment {
     int partner = -1;        // ramp: its constant; rotation: the other of the pair
     double slope = 0;        // ramp: z_i' = slope · z_partner
     double W = 0;            // rotation: the pair's angular frequency
+    bool used = true;        // its column of G is not zero, or a used generator reads it
     Eigen::Vector2cd g, Ng;  // the column of G as two complex numbers, and N0 g
+    // A rotation's cosine: its two exponentials' vectors (g_c ∓ i g_s)/2 and their N0 images,
+    // and whether each is non-zero (the vertical's Earth-rate term has one of the two).
+    Eigen::Vector2cd plus, Nplus, minus, Nminus;
+    bool has_plus = false, has_minus = false;
   };
   Eigen::Matrix2cd N0;          // C − (tr C / 2) I
   cd half_trace = 0, d0 = 0;    // tr C / 2; N0² = d0 I
@@ -64,12 +69,6 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& out);
 using ClosedFormGamma = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxLtiGenerators>;
 using ClosedFormPsi = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLtiGenerators, kMaxLtiGenerators>;
 
-// The step of length h >= 0: x(τ + h) = Φ x(τ) + Γ z(τ), z(τ + h) = Ψ z(τ).
-void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi, ClosedFormGamma& Gamma,
-                      ClosedFormPsi& Psi);
-// Ψ alone (the generators' advance, for a start inside a segment).
-void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi);
-
 // φ0, φ1, φ2 of Y = μ I + N with N² = d I, each as a I + b N.
 struct AlgebraElement {
   std::complex<double> a, b;
@@ -78,5 +77,36 @@ struct PhiFunctions {
   AlgebraElement phi0, phi1, phi2;
 };
 PhiFunctions phi_functions(std::complex<double> mu, std::complex<double> d);
+
+// The last few (μ, d) and their functions.  Segments of one track share them where their
+// matrices differ only by the turn rate's −iω I (the zig-zag's) or not at all (a steady turn),
+// so a solve keeps one; a hit returns the bits a fresh evaluation would.
+class PhiCache {
+ public:
+  const PhiFunctions& get(std::complex<double> mu, std::complex<double> d) {
+    for (const Entry& e : entries_)
+      if (e.used && e.mu == mu && e.d == d) return e.f;
+    Entry& e = entries_[next_];
+    next_ = (next_ + 1) % entries_.size();
+    e = {mu, d, phi_functions(mu, d), true};
+    return e.f;
+  }
+
+ private:
+  struct Entry {
+    std::complex<double> mu, d;
+    PhiFunctions f;
+    bool used = false;
+  };
+  std::array<Entry, 4> entries_{};
+  std::size_t next_ = 0;
+};
+
+// The step of length h >= 0: x(τ + h) = Φ x(τ) + Γ z(τ), z(τ + h) = Ψ z(τ).  The functions
+// are taken from `cache` where it holds them.
+void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi, ClosedFormGamma& Gamma,
+                      ClosedFormPsi& Psi, PhiCache& cache);
+// Ψ alone (the generators' advance, for a start inside a segment).
+void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi);
 
 }  // namespace gyro

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace gyro {
 
@@ -78,7 +79,9 @@ void heun_piece(const PieceFunctions<N>& f, State<N>& x, double a, double b, con
 
 // advance(f, x, a, b, out_t, n_out, out_x): integrate x from a to b with the piece's functions
 // f (x holds the state at a on entry and at b on return), writing the state at each out_t[i]
-// (a < out_t[i] < b) to out_x[i].
+// (a < out_t[i] < b) to out_x[i].  An advance without the f parameter (a solver that reads the
+// problem's other forms, as expm its lti) is called so, and no piece's functions are built for
+// it: on a recorded track that is a closure per sample.
 // Pieces too short for any step control are taken by heun_piece instead (work into `counters`).
 template <int N, class Advance>
 void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& advance, Counters* counters = nullptr) {
@@ -113,12 +116,14 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
     // The outputs before b (times are sorted): ot[i, j).
     const std::size_t j = static_cast<std::size_t>(
         std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
-    {
-      const PieceFunctions<N> f = piece_functions(p, t, b);
-      if (detail::short_piece(t, b))
-        detail::heun_piece<N>(f, x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
-      else
-        advance(f, x, t, b, p.times.data() + i, j - i, out.data() + i);
+    constexpr bool without_functions =
+        std::is_invocable_v<Advance&, State<N>&, double, double, const double*, std::size_t, State<N>*>;
+    if (detail::short_piece(t, b)) {
+      detail::heun_piece<N>(piece_functions(p, t, b), x, t, b, p.times.data() + i, j - i, out.data() + i, counters);
+    } else if constexpr (without_functions) {
+      advance(x, t, b, p.times.data() + i, j - i, out.data() + i);
+    } else {
+      advance(piece_functions(p, t, b), x, t, b, p.times.data() + i, j - i, out.data() + i);
     }
     if (!all_finite<N>(x)) {
       std::ostringstream msg;
