@@ -25,11 +25,15 @@ constexpr std::array<double, 25> kInvFactorial = [] {
   return f;
 }();
 
-inline Eigen::Vector2cd apply(const Elem& e, double h_scale, const Eigen::Vector2cd& g, const Eigen::Vector2cd& Ng) {
-  return e.a * g + (e.b * h_scale) * Ng;  // (a I + b N) g with N = h N0
+using C2 = ClosedFormSegment::C2;
+
+// (a I + b N) v with N = h N0, given N0 v.
+inline C2 apply(const Elem& e, double h, const C2& v, const C2& Nv) {
+  const cd bh = e.b * h;
+  return {e.a * v[0] + bh * Nv[0], e.a * v[1] + bh * Nv[1]};
 }
 
-inline void realify_into(const Eigen::Vector2cd& u, ClosedFormGamma& G, int col) {
+inline void realify_into(const C2& u, ClosedFormGamma& G, int col) {
   G(0, col) += u[0].real();
   G(1, col) += u[0].imag();
   G(2, col) += u[1].real();
@@ -80,15 +84,13 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
       if (A(2 * a, 2 * b) != A(2 * a + 1, 2 * b + 1) || A(2 * a, 2 * b + 1) != -A(2 * a + 1, 2 * b)) return false;
   const Eigen::Index p = s.z0.size();
   if (s.G.rows() != 4 || s.G.cols() != p || s.F.rows() != p || s.F.cols() != p || p > kMaxLtiGenerators) return false;
-  Eigen::Matrix2cd C;
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) C(a, b) = cd(A(2 * a, 2 * b), A(2 * a + 1, 2 * b));
-  c.half_trace = 0.5 * C.trace();
-  c.N0 = C;
-  c.N0(0, 0) -= c.half_trace;
-  c.N0(1, 1) -= c.half_trace;
+  auto C = [&A](int a, int b) { return cd(A(2 * a, 2 * b), A(2 * a + 1, 2 * b)); };  // the complex entries
+  c.half_trace = 0.5 * (C(0, 0) + C(1, 1));
+  c.n00 = 0.5 * (C(0, 0) - C(1, 1));
+  c.n01 = C(0, 1);
+  c.n10 = C(1, 0);
   // N0² = (n00² + n01 n10) I, n00 = −n11: no cancellation between the diagonal and the trace.
-  c.d0 = c.N0(0, 0) * c.N0(0, 0) + c.N0(0, 1) * c.N0(1, 0);
+  c.d0 = c.n00 * c.n00 + c.n01 * c.n10;
   c.p = static_cast<int>(p);
   // Each row of F: zero (a constant), or one entry (a ramp of a constant, or half a rotation pair).
   auto only_entry = [&](Eigen::Index i) -> Eigen::Index {
@@ -102,8 +104,8 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
   };
   for (Eigen::Index i = 0; i < p; ++i) {
     auto& g = c.gen[static_cast<std::size_t>(i)];
-    g.g = Eigen::Vector2cd(cd(s.G(0, i), s.G(1, i)), cd(s.G(2, i), s.G(3, i)));
-    g.Ng = c.N0 * g.g;
+    g.g = {cd(s.G(0, i), s.G(1, i)), cd(s.G(2, i), s.G(3, i))};
+    g.Ng = {c.n00 * g.g[0] + c.n01 * g.g[1], c.n10 * g.g[0] - c.n00 * g.g[1]};
     const Eigen::Index j = only_entry(i);
     g.partner = -1;
     if (j == -1) {
@@ -141,19 +143,21 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
     if (g.used && g.kind != ClosedFormSegment::Kind::constant) c.constant_inputs = false;
     if (g.kind == ClosedFormSegment::Kind::rotation_cos) {
       const auto& gs = c.gen[static_cast<std::size_t>(g.partner)];
-      g.plus = 0.5 * (g.g - I * gs.g);
-      g.Nplus = 0.5 * (g.Ng - I * gs.Ng);
-      g.minus = 0.5 * (g.g + I * gs.g);
-      g.Nminus = 0.5 * (g.Ng + I * gs.Ng);
-      g.has_plus = !g.plus.isZero(0.0);
-      g.has_minus = !g.minus.isZero(0.0);
+      for (std::size_t k = 0; k < 2; ++k) {
+        g.plus[k] = 0.5 * (g.g[k] - I * gs.g[k]);
+        g.Nplus[k] = 0.5 * (g.Ng[k] - I * gs.Ng[k]);
+        g.minus[k] = 0.5 * (g.g[k] + I * gs.g[k]);
+        g.Nminus[k] = 0.5 * (g.Ng[k] + I * gs.Ng[k]);
+      }
+      g.has_plus = g.plus[0] != 0.0 || g.plus[1] != 0.0;
+      g.has_minus = g.minus[0] != 0.0 || g.minus[1] != 0.0;
     }
   }
   c.norm = A.cwiseAbs().colwise().sum().maxCoeff() + (p > 0 ? s.F.cwiseAbs().colwise().sum().maxCoeff() : 0.0);
   return true;
 }
 
-void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi) {
+void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi, PhiCache& cache) {
   Psi.setZero(c.p, c.p);
   for (int i = 0; i < c.p; ++i) {
     const auto& g = c.gen[static_cast<std::size_t>(i)];
@@ -167,7 +171,8 @@ void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi&
         break;
       case ClosedFormSegment::Kind::rotation_cos: {
         // z_c(h) = z_c cos Wh − z_s sin Wh, z_s(h) = z_s cos Wh + z_c sin Wh.
-        const double cw = std::cos(g.W * h), sw = std::sin(g.W * h);
+        const cd e = cache.cis(g.W * h);
+        const double cw = e.real(), sw = e.imag();
         Psi(i, i) = cw;
         Psi(i, g.partner) = -sw;
         Psi(g.partner, i) = sw;
@@ -185,18 +190,18 @@ void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi
   const cd d = c.d0 * (h * h);  // (N0 h)² = d I
   const PhiFunctions f = cache.get(c.half_trace * h, d);
   // Φ = e^{Ch} = a I + b h N0, realified.
-  Eigen::Matrix2cd E = (f.phi0.b * h) * c.N0;
-  E(0, 0) += f.phi0.a;
-  E(1, 1) += f.phi0.a;
+  const cd bh = f.phi0.b * h;
+  const std::array<cd, 4> E{f.phi0.a + bh * c.n00, bh * c.n01, bh * c.n10, f.phi0.a - bh * c.n00};
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b) {
-      Phi(2 * a, 2 * b) = E(a, b).real();
-      Phi(2 * a, 2 * b + 1) = -E(a, b).imag();
-      Phi(2 * a + 1, 2 * b) = E(a, b).imag();
-      Phi(2 * a + 1, 2 * b + 1) = E(a, b).real();
+      const cd e = E[static_cast<std::size_t>(2 * a + b)];
+      Phi(2 * a, 2 * b) = e.real();
+      Phi(2 * a, 2 * b + 1) = -e.imag();
+      Phi(2 * a + 1, 2 * b) = e.imag();
+      Phi(2 * a + 1, 2 * b + 1) = e.real();
     }
   Gamma.setZero(4, c.p);
-  closed_form_generators(c, h, Psi);
+  closed_form_generators(c, h, Psi, cache);
   const Elem hphi1{h * f.phi1.a, h * f.phi1.b};
   const Elem h2phi2{h * h * f.phi2.a, h * h * f.phi2.b};
   const cd I(0, 1);
@@ -207,25 +212,29 @@ void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi
       case ClosedFormSegment::Kind::constant:
         realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, i);
         break;
-      case ClosedFormSegment::Kind::ramp:
+      case ClosedFormSegment::Kind::ramp: {
         realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, i);
-        realify_into(g.slope * apply(h2phi2, h, g.g, g.Ng), Gamma, g.partner);
+        const C2 u = apply(h2phi2, h, g.g, g.Ng);
+        realify_into({g.slope * u[0], g.slope * u[1]}, Gamma, g.partner);
         break;
+      }
       case ClosedFormSegment::Kind::rotation_cos: {
         // g_c z_c + g_s z_s = e^{iWτ} Z (g_c − i g_s)/2 + e^{−iWτ} Z̄ (g_c + i g_s)/2, Z = z_c + i z_s:
         // the column of z_c is P⁺ + P⁻, that of z_s is i (P⁺ − P⁻).
-        Eigen::Vector2cd Pp = Eigen::Vector2cd::Zero(), Pm = Eigen::Vector2cd::Zero();
+        C2 Pp{}, Pm{};
         const cd e(Psi(i, i), Psi(g.partner, i));  // e^{iWh}, from Ψ's rotation
         if (g.has_plus) {
           const AlgebraElement f1 = cache.get((c.half_trace - I * g.W) * h, d).phi1;
-          Pp = (e * h) * apply(f1, h, g.plus, g.Nplus);
+          const C2 u = apply(f1, h, g.plus, g.Nplus);
+          Pp = {(e * h) * u[0], (e * h) * u[1]};
         }
         if (g.has_minus) {
           const AlgebraElement f1 = cache.get((c.half_trace + I * g.W) * h, d).phi1;
-          Pm = (std::conj(e) * h) * apply(f1, h, g.minus, g.Nminus);
+          const C2 u = apply(f1, h, g.minus, g.Nminus);
+          Pm = {(std::conj(e) * h) * u[0], (std::conj(e) * h) * u[1]};
         }
-        realify_into(Pp + Pm, Gamma, i);
-        realify_into(I * (Pp - Pm), Gamma, g.partner);
+        realify_into({Pp[0] + Pm[0], Pp[1] + Pm[1]}, Gamma, i);
+        realify_into({I * (Pp[0] - Pm[0]), I * (Pp[1] - Pm[1])}, Gamma, g.partner);
         break;
       }
       case ClosedFormSegment::Kind::rotation_sin:

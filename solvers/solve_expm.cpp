@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace gyro::detail {
@@ -145,6 +146,26 @@ void prepare(const LtiSegment<N>& s, PreparedSegment<N>& ps) {
   }
 }
 
+// What a solve builds before its first step, kept by the thread between solves.
+template <int N>
+struct Workspace {
+  LtiSegment<N> seg_slot[2];
+  PreparedSegment<N> prep_slot[2];
+  bool busy = false;
+};
+
+// Marks a workspace in use for the lifetime of a solve, exceptions included.
+class BusyFlag {
+ public:
+  explicit BusyFlag(bool& b) : b_(b) { b_ = true; }
+  ~BusyFlag() { b_ = false; }
+  BusyFlag(const BusyFlag&) = delete;
+  BusyFlag& operator=(const BusyFlag&) = delete;
+
+ private:
+  bool& b_;
+};
+
 // z~ of the kept generators at the segment start.
 template <int N>
 GenVector initial_generators(const PreparedSegment<N>& ps) {
@@ -170,13 +191,17 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
   const std::size_t nseg = lti.size();
   if (nseg == 0) throw SolverUsageError("lti form has no segments");
   const double t_last = p.times.empty() ? p.t0 : p.times.back();
-  if (lti.at(0).t_begin > p.t0 || lti.at(nseg - 1).t_end < t_last)
-    throw SolverUsageError("lti segments do not cover the output interval");
 
   // Two slots, the current segment and the next, prepared in place and swapped: a segment's
-  // matrices are never copied.
-  LtiSegment<N> seg_slot[2];
-  PreparedSegment<N> prep_slot[2];
+  // matrices are never copied.  They live in the thread's workspace, kept from one solve to the
+  // next with the capacity of their buffers: a solve of few outputs pays no allocation for them
+  // (a nested solve on the same thread, should a segment's builder run one, gets its own).
+  thread_local Workspace<N> shared;
+  std::unique_ptr<Workspace<N>> own;
+  Workspace<N>& ws = shared.busy ? *(own = std::make_unique<Workspace<N>>()) : shared;
+  const BusyFlag busy(ws.busy);
+  LtiSegment<N>(&seg_slot)[2] = ws.seg_slot;
+  PreparedSegment<N>(&prep_slot)[2] = ws.prep_slot;
   int slot = 0;
   std::size_t si = 0;
   bool loaded = false;
@@ -197,6 +222,8 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     loaded = true;
   };
   load(0);
+  if (seg_slot[slot].t_begin > p.t0 || (nseg == 1 ? seg_slot[slot].t_end : lti.at(nseg - 1).t_end) < t_last)
+    throw SolverUsageError("lti segments do not cover the output interval");
   while (si + 1 < nseg && seg_slot[slot].t_end <= p.t0) load(si + 1);
   // z~ at the current time; generators restart at each segment's t_begin.
   GenVector z;
@@ -209,7 +236,8 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       const Eigen::Index q = z.size();
       if (ps.closed) {
         ClosedFormPsi Psi;
-        closed_form_generators(ps.cf, t - cur_seg.t_begin, Psi);
+        PhiCache once;
+        closed_form_generators(ps.cf, t - cur_seg.t_begin, Psi, once);
         z = (Psi * z).eval();
       } else {
         const AugMatrix<N> Fh = ps.M.bottomRightCorner(q, q) * (t - cur_seg.t_begin);
@@ -244,7 +272,7 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
       throw SolverUsageError(msg.str());
     }
     const Eigen::Index q = z.size();
-    StepMatrices<N> sm;
+    StepMatrices<N>& sm = ps.cache.emplace_back();  // computed in place: no copy of its blocks
     sm.h = h;
     if constexpr (N == 4) {
       if (ps.closed) closed_form_step(ps.cf, h, sm.Phi, sm.Gamma, sm.Psi, phi_cache);
@@ -257,9 +285,8 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     }
     sm.constant_inputs = ps.closed ? ps.cf.constant_inputs : ps.M.bottomRightCorner(q, q).isZero(0.0);
     if (sm.constant_inputs) sm.c = sm.Gamma * z;
-    ps.cache.push_back(std::move(sm));
     ++res.counters.matrix_exponentials;
-    return ps.cache.back();
+    return sm;
   };
   auto apply = [&](const StepMatrices<N>& E) {
     if (E.constant_inputs) {

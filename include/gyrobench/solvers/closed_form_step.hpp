@@ -39,26 +39,29 @@
 namespace gyro {
 
 // A segment recognised as two complex equations; built once per segment by closed_form.
+// Plain std::complex arrays, not Eigen's complex vectors: Eigen's packets of a complex written
+// as two halves stall on store forwarding (a third of the step's time, perf).
 struct ClosedFormSegment {
   using cd = std::complex<double>;
+  using C2 = std::array<cd, 2>;
   enum class Kind : unsigned char { constant, ramp, rotation_cos, rotation_sin };
   struct Generator {
     Kind kind = Kind::constant;
-    int partner = -1;        // ramp: its constant; rotation: the other of the pair
-    double slope = 0;        // ramp: z_i' = slope · z_partner
-    double W = 0;            // rotation: the pair's angular frequency
-    bool used = true;        // its column of G is not zero, or a used generator reads it
-    Eigen::Vector2cd g, Ng;  // the column of G as two complex numbers, and N0 g
+    int partner = -1;  // ramp: its constant; rotation: the other of the pair
+    double slope = 0;  // ramp: z_i' = slope · z_partner
+    double W = 0;      // rotation: the pair's angular frequency
+    bool used = true;  // its column of G is not zero, or a used generator reads it
+    C2 g{}, Ng{};      // the column of G as two complex numbers, and N0 g
     // A rotation's cosine: its two exponentials' vectors (g_c ∓ i g_s)/2 and their N0 images,
     // and whether each is non-zero (the vertical's Earth-rate term has one of the two).
-    Eigen::Vector2cd plus, Nplus, minus, Nminus;
+    C2 plus{}, Nplus{}, minus{}, Nminus{};
     bool has_plus = false, has_minus = false;
   };
-  Eigen::Matrix2cd N0;          // C − (tr C / 2) I
-  cd half_trace = 0, d0 = 0;    // tr C / 2; N0² = d0 I
-  int p = 0;                    // generators
-  bool constant_inputs = true;  // every generator constant: Ψ = I
-  double norm = 0;              // ||A||_1 + ||F||_1: a step's ||M h||_1 is at most norm · h
+  cd n00 = 0, n01 = 0, n10 = 0;  // N0 = C − (tr C / 2) I = [[n00, n01], [n10, −n00]]
+  cd half_trace = 0, d0 = 0;     // tr C / 2; N0² = d0 I
+  int p = 0;                     // generators
+  bool constant_inputs = true;   // every generator constant: Ψ = I
+  double norm = 0;               // ||A||_1 + ||F||_1: a step's ||M h||_1 is at most norm · h
   std::array<Generator, kMaxLtiGenerators> gen;
 };
 
@@ -91,6 +94,15 @@ class PhiCache {
     e = {mu, d, phi_functions(mu, d), true};
     return e.f;
   }
+  // (cos x, sin x), kept the same way (a steady turn's steps repeat their angle W h).
+  std::complex<double> cis(double x) {
+    for (const Angle& a : angles_)
+      if (a.used && a.x == x) return a.cis;
+    Angle& a = angles_[next_angle_];
+    next_angle_ = (next_angle_ + 1) % angles_.size();
+    a = {x, std::complex<double>(std::cos(x), std::sin(x)), true};
+    return a.cis;
+  }
 
  private:
   struct Entry {
@@ -98,8 +110,14 @@ class PhiCache {
     PhiFunctions f;
     bool used = false;
   };
-  std::array<Entry, 4> entries_{};
-  std::size_t next_ = 0;
+  struct Angle {
+    double x = 0;
+    std::complex<double> cis;
+    bool used = false;
+  };
+  std::array<Entry, 8> entries_{};
+  std::array<Angle, 8> angles_{};
+  std::size_t next_ = 0, next_angle_ = 0;
 };
 
 // The step of length h >= 0: x(τ + h) = Φ x(τ) + Γ z(τ), z(τ + h) = Ψ z(τ).  The functions
@@ -107,6 +125,6 @@ class PhiCache {
 void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi, ClosedFormGamma& Gamma,
                       ClosedFormPsi& Psi, PhiCache& cache);
 // Ψ alone (the generators' advance, for a start inside a segment).
-void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi);
+void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi, PhiCache& cache);
 
 }  // namespace gyro
