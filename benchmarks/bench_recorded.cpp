@@ -15,6 +15,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -44,7 +45,14 @@ const Recorded& recorded(const std::string& name) {
 }
 
 void BM_recorded_expm(benchmark::State& st, const std::string& name) {
-  const Recorded& r = recorded(name);
+  const Recorded* found = nullptr;
+  try {
+    found = &recorded(name);
+  } catch (const std::exception& e) {  // a binary moved away from its source tree
+    st.SkipWithError(e.what());
+    return;
+  }
+  const Recorded& r = *found;
   Counters c;
   if (r.run->solve_only("expm", SolverOptions{}, &c) != SolveStatus::ok) {
     st.SkipWithError("expm failed on the case");

@@ -9,6 +9,7 @@
 #include "gyrobench/benchmarks/work_precision_bench.hpp"
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/sweeps/work_precision.hpp"
+#include "gyrobench/verify/reference_solvers.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -51,15 +52,36 @@ void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, Work
 
 }  // namespace
 
+namespace {
+
+void register_subject(const std::string& id, const Subject& subj) {
+  for (const auto& s : solver_list())
+    for (const WorkRung& r : work_rungs(*subj.run, s))
+      benchmark::RegisterBenchmark(("wp/" + id + "/" + s.id + "/" + r.label).c_str(), bench_rung, subj, &s, r,
+                                   std::make_shared<std::optional<WorkPoint>>())
+          ->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+
 void gyro::bench::register_work_precision() {
   for (const WorkCase& wc : work_cases()) {
     Subject subj;
     subj.run = build_case(*find_case(wc.id), wc.params);
     if (wc.truth_by_expm) subj.truth = std::make_shared<const Trajectory>(expm_truth(*subj.run));
-    for (const auto& s : solver_list())
-      for (const WorkRung& r : work_rungs(*subj.run, s))
-        benchmark::RegisterBenchmark(("wp/" + wc.id + "/" + s.id + "/" + r.label).c_str(), bench_rung, subj, &s, r,
-                                     std::make_shared<std::optional<WorkPoint>>())
-            ->Unit(benchmark::kMicrosecond);
+    register_subject(wc.id, subj);
   }
+}
+
+void gyro::bench::register_work_precision(const std::string& id, std::shared_ptr<const CaseRun> run) {
+  Subject subj;
+  subj.run = std::move(run);
+  // A case whose reference is the exact propagator itself measures every solver against the
+  // same propagator on the complex form (7.1), an independent assembly of the exact solution
+  // (as study does): expm's own error is then its rounding, not 0.
+  if (subj.run->has_complex_form()) {
+    RunOutput c = subj.run->run(reference_solver(ReferenceKind::exact), SolverOptions{}, true);
+    if (c.status == SolveStatus::ok) subj.truth = std::make_shared<const Trajectory>(std::move(c.numeric));
+  }
+  register_subject(id, subj);
 }

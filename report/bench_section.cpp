@@ -209,6 +209,47 @@ void work_time_figures(Report& out, Rows& r) {
 
 }  // namespace
 
+// Per case and target: the exact propagator's time against the cheapest other solver reaching the
+// target, the ratio measured in the same run.
+void exact_against_cheapest(Doc& d, Rows& r, const Kinds& k) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : r.case_order)
+    for (double target : kAccuracyTargets) {
+      const BenchRow *exact = nullptr, *other = nullptr;
+      for (const auto& [s, pts] : r.by[c]) {
+        const BenchRow* p = cheapest(pts, target);
+        if (!p) continue;
+        const BenchRow*& slot = k.is_exact(s) ? exact : other;
+        if (!slot || p->cpu_time_us < slot->cpu_time_us) slot = p;
+      }
+      if (!exact || !other) continue;
+      rows.push_back({c, fmt::format("{:.0e}", target), us(exact->cpu_time_us) + " µs",
+                      other->solver + " (" + other->rung + ") " + us(other->cpu_time_us) + " µs",
+                      fmt::format("{:.2f}", exact->cpu_time_us / other->cpu_time_us)});
+    }
+  if (rows.empty()) return;
+  d.h(3, "The exact propagator against the cheapest other solver");
+  d.p("Each case the exact propagator solves, at each target: its median CPU time per solve against the cheapest "
+      "rung of any other solver reaching the target, and their ratio (below 1: expm is the cheaper). The recorded "
+      "examples zigzag-20-20 and turning-circle are solved at their own output grids.");
+  d.table({"case", "target", "expm", "cheapest other solver", "ratio"}, rows);
+}
+
+// The runs timed in pairs against their limit (benchmarks/expm_limit.hpp).
+void limit_table(Doc& d, const BenchDocument& b) {
+  std::vector<std::vector<std::string>> rows;
+  for (const LimitRow& l : b.limits)
+    rows.push_back({l.name, us(l.cpu_time_us), us(l.limit_us), fmt::format("{:.2f}", l.ratio)});
+  d.h(3, "The exact propagator against its limit");
+  d.p("Each benchmark beside its limit, timed in pairs in the same iterations (benchmarks/expm_limit.hpp): each "
+      "segment's coefficients built and read as two complex equations, the closed-form step for every step length "
+      "the propagator takes on it, and one bare x ← Φx + c product per output. The limit does less than any solve "
+      "(no input generators carried); the ratio is the median over the iterations of the paired ratios. "
+      "BM_expm_solve/N: r3-fixed-base at N outputs; rec/: the recorded examples as study times them; track/expm: "
+      "10⁶ one-second samples; mc/sample: one Monte Carlo sample of r6-schuler (case built, solved, its error).");
+  d.table({"benchmark", "solve (µs)", "limit (µs)", "ratio to the limit"}, rows);
+}
+
 void add_bench_section(Report& out, const BenchDocument& b, const std::vector<std::string>& lti_cases,
                        const std::set<std::string>& exact, const std::set<std::string>& cvode) {
   Doc& d = out.doc;
@@ -237,6 +278,8 @@ void add_bench_section(Report& out, const BenchDocument& b, const std::vector<st
              "ratio (stepping)"},
             t.cvode_rows);
   }
+  exact_against_cheapest(d, r, k);
+  if (!b.limits.empty()) limit_table(d, b);
   work_time_figures(out, r);
 }
 

@@ -195,11 +195,40 @@ void read_counters(const json& e, BenchRow& p, const std::string& name, const st
   p.repetitions = e.contains("repetitions") ? count(e, "repetitions", 1, 1e6, name, run) : 1;
 }
 
+// A run timed against its limit (counters limit_us and ratio_to_limit): its median aggregate, or
+// its first repetition when there are no aggregates.  The name without Google Benchmark's
+// suffixes ("/iterations:30/manual_time").
+void read_limit(const json& e, const std::string& run, std::map<std::string, std::pair<LimitRow, bool>>& limits,
+                const std::string& name) {
+  const std::string type = str(e, "run_type", "iteration"), agg = str(e, "aggregate_name");
+  const bool median = type == "aggregate";
+  if (median && agg != "median") return;
+  LimitRow r;
+  r.name = run.substr(0, run.find("/iterations:"));
+  if (r.name.empty() || r.name.size() > 80 ||
+      r.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/.=+-") !=
+          std::string::npos)
+    throw ResultsError(name + ": the benchmark '" + printable(run) + "' has a name that is not plain");
+  const double t = num(e, "real_time", NAN);  // the solve's own time (manual time)
+  r.limit_us = num(e, "limit_us", NAN);
+  r.ratio = num(e, "ratio_to_limit", NAN);
+  if (!(std::isfinite(t) && t > 0 && std::isfinite(r.limit_us) && r.limit_us > 0 && std::isfinite(r.ratio) &&
+        r.ratio > 0))
+    throw ResultsError(name + ": " + printable(run) + " has a time, limit_us or ratio_to_limit that is not positive");
+  r.cpu_time_us = to_us(t, str(e, "time_unit", "ns"), name);
+  auto it = limits.find(run);
+  if (it == limits.end() || (median && !it->second.second)) limits[run] = {r, median};
+}
+
 // One entry of "benchmarks" into its run: a repetition's time, or the median or CV aggregate.
-void read_entry(const json& e, std::map<std::string, Runs>& by_run, const std::string& name) {
+void read_entry(const json& e, std::map<std::string, Runs>& by_run,
+                std::map<std::string, std::pair<LimitRow, bool>>& limits, const std::string& name) {
   BenchRow p;
   const std::string run = str(e, "run_name", str(e, "name"));
-  if (!split_name(run, p, name)) return;
+  if (!split_name(run, p, name)) {
+    if (e.contains("ratio_to_limit") && !e.contains("error_occurred")) read_limit(e, run, limits, name);
+    return;
+  }
   if (e.contains("error_occurred")) return;  // skipped: the solver does not apply
   const std::string type = str(e, "run_type", "iteration"), agg = str(e, "aggregate_name");
   const double raw = num(e, "cpu_time", NAN);
@@ -259,8 +288,10 @@ BenchDocument parse_google_benchmark(std::string_view text, const std::string& n
   b.source = name;
   b.context = context_of(doc);
   std::map<std::string, Runs> by_run;
+  std::map<std::string, std::pair<LimitRow, bool>> limits;  // by run: the row, and whether a median
   for (const json& e : *benches)
-    if (e.is_object()) read_entry(e, by_run, name);
+    if (e.is_object()) read_entry(e, by_run, limits, name);
+  for (auto& [run, l] : limits) b.limits.push_back(std::move(l.first));
   for (const auto& [run, r] : by_run) {
     if (!r.have_row) continue;
     BenchRow p = row_of(r);

@@ -241,12 +241,28 @@ void from_json(const json& j, BenchRow& r) {
   get(j, "repetitions", r.repetitions);
 }
 
+void to_json(json& j, const LimitRow& r) {
+  json o = json{{"name", r.name}};
+  put(o, "cpu_time_us", r.cpu_time_us);
+  put(o, "limit_us", r.limit_us);
+  put(o, "ratio_to_limit", r.ratio);
+  j = std::move(o);
+}
+
+void from_json(const json& j, LimitRow& r) {
+  require(j, "name", r.name);
+  require(j, "cpu_time_us", r.cpu_time_us);
+  require(j, "limit_us", r.limit_us);
+  require(j, "ratio_to_limit", r.ratio);
+}
+
 void to_json(json& j, const BenchDocument& d) {
   json o = json{{"schema", kBenchSchema}, {"schema_version", kSchemaVersion}, {"source", d.source}};
   json ctx = json::object();
   for (const auto& [k, v] : d.context) ctx[k] = v;
   o["context"] = std::move(ctx);
   o["rows"] = d.rows;
+  o["limits"] = d.limits;
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -258,6 +274,7 @@ void from_json(const json& j, BenchDocument& d) {
     for (const auto& [k, v] : it->items()) d.context.emplace_back(k, as<std::string>(v, "context"));
   }
   require_array(j, "rows", d.rows);
+  if (j.contains("limits")) require_array(j, "limits", d.limits);
 }
 
 std::string bench_document_json(const BenchDocument& d) { return json(d).dump(1) + '\n'; }

@@ -21,8 +21,9 @@ brc=0
 "$build_dir"/battery/gyro_battery table --json "$build_dir"/battery.json > "$build_dir"/battery.txt || brc=$?
 [ "$brc" -le 1 ] || exit "$brc"
 [ "$brc" -eq 0 ] || rc=1
-echo "main: timing the work-precision ladders (wp/ benchmarks, ~1 min) ..." >&2
-"$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^wp/' --benchmark_repetitions=3 \
+echo "main: timing the work-precision ladders and expm against its limit (wp/ and the limit benchmarks, ~2 min) ..." >&2
+"$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^(wp/|rec/|BM_expm_solve/|mc/sample|track/expm/)' \
+  --benchmark_repetitions=3 \
   --benchmark_min_time=0.01 --benchmark_report_aggregates_only=true --benchmark_format=console \
   --benchmark_out="$build_dir"/work_precision.json > "$build_dir"/work_precision.txt
 # The design sweeps over the vertical's damping and free period (16 x 16 points, ~10 s and ~3 s), each

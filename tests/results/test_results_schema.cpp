@@ -354,13 +354,56 @@ TEST(ResultsSchema, GoogleBenchmarkJsonIsReadIntoTheSchema) {
   }
 }
 
+// A run timed against its limit (counters limit_us and ratio_to_limit): its median aggregate
+// read, with the solve's own (manual) time, and Google Benchmark's suffixes taken off its name;
+// without aggregates its first repetition; a non-positive ratio refused.
+TEST(ResultsSchema, RunsAgainstTheirLimitAreRead) {
+  const std::string row = R"({"context": {}, "benchmarks": [
+  {"name": "wp/c/s/exact", "run_name": "wp/c/s/exact", "run_type": "iteration", "cpu_time": 10, "time_unit": "us",
+   "rel_error": 1e-16, "parameter": 0, "rhs_evals": 0, "jacobian_evals": 0, "steps_accepted": 5,
+   "steps_rejected": 0, "matrix_exponentials": 2},
+  {"name": "rec/x/expm/iterations:30/manual_time", "run_name": "rec/x/expm/iterations:30/manual_time",
+   "run_type": "iteration", "real_time": 80, "cpu_time": 900, "time_unit": "us", "limit_us": 60,
+   "ratio_to_limit": RATIO},
+  {"name": "rec/x/expm/iterations:30/manual_time", "run_name": "rec/x/expm/iterations:30/manual_time",
+   "run_type": "iteration", "real_time": 99, "cpu_time": 900, "time_unit": "us", "limit_us": 61,
+   "ratio_to_limit": 1.5}AGGREGATE
+ ]})";
+  auto with = [&](const std::string& ratio, const std::string& aggregate) {
+    std::string t = row;
+    t.replace(t.find("RATIO"), 5, ratio);
+    t.replace(t.find("AGGREGATE"), 9, aggregate);
+    return t;
+  };
+  gyro::BenchDocument b = gyro::parse_google_benchmark(with("1.25", ""), "wp.json");
+  ASSERT_EQ(b.limits.size(), 1u);
+  EXPECT_EQ(b.limits[0].name, "rec/x/expm");
+  EXPECT_EQ(b.limits[0].cpu_time_us, 80);  // the first repetition, its manual time
+  EXPECT_EQ(b.limits[0].limit_us, 60);
+  EXPECT_EQ(b.limits[0].ratio, 1.25);
+  b = gyro::parse_google_benchmark(with("1.25", R"(, {"name": "rec/x/expm/iterations:30/manual_time_median", "run_name":
+      "rec/x/expm/iterations:30/manual_time", "run_type": "aggregate", "aggregate_name": "median",
+      "real_time": 85000, "cpu_time": 1, "time_unit": "ns", "limit_us": 62, "ratio_to_limit": 1.3})"),
+                                   "wp.json");
+  ASSERT_EQ(b.limits.size(), 1u);
+  EXPECT_EQ(b.limits[0].cpu_time_us, 85);  // the median, in µs
+  EXPECT_EQ(b.limits[0].ratio, 1.3);
+  const gyro::BenchDocument back = gyro::parse_bench_document(gyro::bench_document_json(b), "b.json");
+  ASSERT_EQ(back.limits.size(), 1u);
+  EXPECT_EQ(back.limits[0].limit_us, 62);
+  EXPECT_THROW(gyro::parse_google_benchmark(with("-1", ""), "wp.json"), gyro::ResultsError);
+  EXPECT_THROW(gyro::parse_google_benchmark(with("NaN", ""), "wp.json"), gyro::ResultsError);
+}
+
 #ifdef GYRO_BENCH_BIN
 // What gyro_benchmarks writes is what the reader reads: one fixed-step and the exact solver on
-// one case, one repetition each, every counter present and under its schema name.
+// one case, one repetition each, every counter present and under its schema name; and a run
+// timed against its limit, with its ratio.
 TEST(ResultsSchema, BenchmarkJsonIsTheSchema) {
   const fs::path out = fs::temp_directory_path() / ("gyro-wp-" + std::to_string(::getpid()) + ".json");
   const std::string cmd = std::string("'") + GYRO_BENCH_BIN +
-                          "' --benchmark_filter='^wp/r3-fixed-base/(expm|rk4)/' --benchmark_min_time=0.001"
+                          "' --benchmark_filter='^(wp/r3-fixed-base/(expm|rk4)/|BM_expm_solve/240)'"
+                          " --benchmark_min_time=0.001"
                           " --benchmark_repetitions=1 --benchmark_format=json --benchmark_out='" +
                           out.string() + "' >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -381,5 +424,9 @@ TEST(ResultsSchema, BenchmarkJsonIsTheSchema) {
     }
   }
   EXPECT_TRUE(expm);
+  ASSERT_EQ(b.limits.size(), 1u);
+  EXPECT_EQ(b.limits[0].name, "BM_expm_solve/240");
+  EXPECT_GT(b.limits[0].ratio, 0);
+  EXPECT_GT(b.limits[0].limit_us, 0);
 }
 #endif

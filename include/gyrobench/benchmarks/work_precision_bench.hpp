@@ -6,12 +6,21 @@
 // by `gyrobench report --bench FILE`.
 #pragma once
 
+#include "gyrobench/verify/case.hpp"
+
+#include <memory>
+#include <string>
+
 namespace gyro::bench {
 
 // Registers wp/<case>/<solver>/<rung> for every case of the work-precision study, every solver
 // registered so far and every rung of its ladder.  Call once, after the program's own
 // register_solver() calls.
 void register_work_precision();
+// The same for one case of the program's own (a case file's, say) as `id`, at its own output
+// times: its error at every output, against the exact propagator on the case's complex form
+// where it has one, else against its reference.
+void register_work_precision(const std::string& id, std::shared_ptr<const CaseRun> run);
 
 // Google Benchmark's main, with the build recorded in the JSON context (gyro_build_type,
 // gyro_cxx_flags, gyro_compiler, gyro_boost, gyro_eigen, gyro_sundials).  Returns the exit code

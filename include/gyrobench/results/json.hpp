@@ -10,7 +10,7 @@
 //   a sweep's shards, JSON Lines: one SweepSample per line (samples-R.jsonl), one SweepBlock per
 //   line (blocks-R.jsonl)
 //   {"schema": "gyrobench.bench", "schema_version": 1, "source": FILE, "context": {...},
-//    "rows": [BenchRow...]}
+//    "rows": [BenchRow...], "limits": [LimitRow...]}
 //   {"schema": "gyrobench.study", "schema_version": 1, "environment": {...}, "case": CaseRecord,
 //    "summary": {...}, "notes": [...], "targets": [...], "rows": [BenchRow...]}
 //
@@ -82,6 +82,8 @@ void from_json(const nlohmann::ordered_json& j, SweepDocument& d);
 
 void to_json(nlohmann::ordered_json& j, const BenchRow& r);
 void from_json(const nlohmann::ordered_json& j, BenchRow& r);
+void to_json(nlohmann::ordered_json& j, const LimitRow& r);
+void from_json(const nlohmann::ordered_json& j, LimitRow& r);
 void to_json(nlohmann::ordered_json& j, const BenchDocument& d);  // with "schema" and "schema_version"
 void from_json(const nlohmann::ordered_json& j, BenchDocument& d);
 void to_json(nlohmann::ordered_json& j, const StudyDocument& d);  // with "schema" and "schema_version"

@@ -343,12 +343,22 @@ struct BenchRow {
   long repetitions = 1;
 };
 
+// A benchmark timed in pairs against its limit (benchmarks/expm_limit.hpp): its name, the
+// solve's and the limit's time per call, and the median of the paired ratios.
+struct LimitRow {
+  std::string name;        // "rec/zigzag-20-20/expm", "BM_expm_solve/240"
+  double cpu_time_us = 0;  // the solve, µs per call
+  double limit_us = 0;     // the limit, µs per call
+  double ratio = 0;        // median over the iterations of solve / limit, each pair timed together
+};
+
 // A benchmark run as gyrobench reads it: where it came from, Google Benchmark's context (host,
-// CPUs, library build type, gyrobench's build) and its wp/ rows.
+// CPUs, library build type, gyrobench's build), its wp/ rows and its runs against a limit.
 struct BenchDocument {
   std::string source;  // the file it was read from
   std::vector<std::pair<std::string, std::string>> context;
   std::vector<BenchRow> rows;
+  std::vector<LimitRow> limits;
 };
 
 // A study of one case (gyrobench study): the case, its deviations against time (the case's
