@@ -136,10 +136,12 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
       if (used[static_cast<std::size_t>(i)] && g.partner >= 0) used[static_cast<std::size_t>(g.partner)] = true;
     }
   c.constant_inputs = true;
+  c.q = 0;
   const cd I(0, 1);
   for (Eigen::Index i = 0; i < p; ++i) {
     auto& g = c.gen[static_cast<std::size_t>(i)];
     g.used = used[static_cast<std::size_t>(i)];
+    g.index = g.used ? c.q++ : -1;
     if (g.used && g.kind != ClosedFormSegment::Kind::constant) c.constant_inputs = false;
     if (g.kind == ClosedFormSegment::Kind::rotation_cos) {
       const auto& gs = c.gen[static_cast<std::size_t>(g.partner)];
@@ -158,25 +160,26 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
 }
 
 void closed_form_generators(const ClosedFormSegment& c, double h, ClosedFormPsi& Psi, PhiCache& cache) {
-  Psi.setZero(c.p, c.p);
+  Psi.setZero(c.q, c.q);
   for (int i = 0; i < c.p; ++i) {
     const auto& g = c.gen[static_cast<std::size_t>(i)];
+    if (!g.used) continue;
+    const int r = g.index, o = g.partner >= 0 ? c.gen[static_cast<std::size_t>(g.partner)].index : -1;
     switch (g.kind) {
       case ClosedFormSegment::Kind::constant:
-        Psi(i, i) = 1;
+        Psi(r, r) = 1;
         break;
       case ClosedFormSegment::Kind::ramp:
-        Psi(i, i) = 1;
-        Psi(i, g.partner) = g.slope * h;
+        Psi(r, r) = 1;
+        Psi(r, o) = g.slope * h;
         break;
       case ClosedFormSegment::Kind::rotation_cos: {
         // z_c(h) = z_c cos Wh − z_s sin Wh, z_s(h) = z_s cos Wh + z_c sin Wh.
         const cd e = cache.cis(g.W * h);
-        const double cw = e.real(), sw = e.imag();
-        Psi(i, i) = cw;
-        Psi(i, g.partner) = -sw;
-        Psi(g.partner, i) = sw;
-        Psi(g.partner, g.partner) = cw;
+        Psi(r, r) = e.real();
+        Psi(r, o) = -e.imag();
+        Psi(o, r) = e.imag();
+        Psi(o, o) = e.real();
         break;
       }
       case ClosedFormSegment::Kind::rotation_sin:
@@ -200,29 +203,30 @@ void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi
       Phi(2 * a + 1, 2 * b) = e.imag();
       Phi(2 * a + 1, 2 * b + 1) = e.real();
     }
-  Gamma.setZero(4, c.p);
+  Gamma.setZero(4, c.q);
   closed_form_generators(c, h, Psi, cache);
   const Elem hphi1{h * f.phi1.a, h * f.phi1.b};
   const Elem h2phi2{h * h * f.phi2.a, h * h * f.phi2.b};
   const cd I(0, 1);
   for (int i = 0; i < c.p; ++i) {
     const auto& g = c.gen[static_cast<std::size_t>(i)];
-    if (!g.used) continue;  // its column of Γ is zero
+    if (!g.used) continue;  // no column: it drives nothing
+    const int r = g.index, o = g.partner >= 0 ? c.gen[static_cast<std::size_t>(g.partner)].index : -1;
     switch (g.kind) {
       case ClosedFormSegment::Kind::constant:
-        realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, i);
+        realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, r);
         break;
       case ClosedFormSegment::Kind::ramp: {
-        realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, i);
+        realify_into(apply(hphi1, h, g.g, g.Ng), Gamma, r);
         const C2 u = apply(h2phi2, h, g.g, g.Ng);
-        realify_into({g.slope * u[0], g.slope * u[1]}, Gamma, g.partner);
+        realify_into({g.slope * u[0], g.slope * u[1]}, Gamma, o);
         break;
       }
       case ClosedFormSegment::Kind::rotation_cos: {
         // g_c z_c + g_s z_s = e^{iWτ} Z (g_c − i g_s)/2 + e^{−iWτ} Z̄ (g_c + i g_s)/2, Z = z_c + i z_s:
         // the column of z_c is P⁺ + P⁻, that of z_s is i (P⁺ − P⁻).
         C2 Pp{}, Pm{};
-        const cd e(Psi(i, i), Psi(g.partner, i));  // e^{iWh}, from Ψ's rotation
+        const cd e(Psi(r, r), Psi(o, r));  // e^{iWh}, from Ψ's rotation
         if (g.has_plus) {
           const AlgebraElement f1 = cache.get((c.half_trace - I * g.W) * h, d).phi1;
           const C2 u = apply(f1, h, g.plus, g.Nplus);
@@ -233,8 +237,8 @@ void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi
           const C2 u = apply(f1, h, g.minus, g.Nminus);
           Pm = {(std::conj(e) * h) * u[0], (std::conj(e) * h) * u[1]};
         }
-        realify_into({Pp[0] + Pm[0], Pp[1] + Pm[1]}, Gamma, i);
-        realify_into({I * (Pp[0] - Pm[0]), I * (Pp[1] - Pm[1])}, Gamma, g.partner);
+        realify_into({Pp[0] + Pm[0], Pp[1] + Pm[1]}, Gamma, r);
+        realify_into({I * (Pp[0] - Pm[0]), I * (Pp[1] - Pm[1])}, Gamma, o);
         break;
       }
       case ClosedFormSegment::Kind::rotation_sin:

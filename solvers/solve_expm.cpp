@@ -78,10 +78,11 @@ void prepare(const LtiSegment<N>& s, PreparedSegment<N>& ps) {
   ps.cache.clear();
   ps.closed = false;
   if constexpr (N == 4) {
-    if (closed_form(s, ps.cf)) {  // every generator kept, unscaled
+    if (closed_form(s, ps.cf)) {  // the used generators kept, unscaled
       ps.closed = true;
-      for (Eigen::Index j = 0; j < p; ++j) ps.kept.push_back(j);
-      ps.scale = GenVector::Ones(p);
+      for (Eigen::Index j = 0; j < p; ++j)
+        if (ps.cf.gen[static_cast<std::size_t>(j)].used) ps.kept.push_back(j);
+      ps.scale = GenVector::Ones(ps.cf.q);
       return;
     }
   }
@@ -208,7 +209,8 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
   auto load = [&](std::size_t i) {
     const int nx = loaded ? 1 - slot : 0;
     LtiSegment<N>& s = seg_slot[nx];
-    s = lti.at(i);
+    s.~LtiSegment<N>();
+    ::new (static_cast<void*>(&s)) LtiSegment<N>(lti.at(i));  // built in the slot, not copied into it
     if (loaded && s.t_begin != seg_slot[slot].t_end) throw SolverUsageError("lti segments must be contiguous");
     PreparedSegment<N>& ps = prep_slot[nx];
     prepare<N>(s, ps);

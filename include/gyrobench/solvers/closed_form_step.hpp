@@ -51,6 +51,7 @@ struct ClosedFormSegment {
     double slope = 0;  // ramp: z_i' = slope · z_partner
     double W = 0;      // rotation: the pair's angular frequency
     bool used = true;  // its column of G is not zero, or a used generator reads it
+    int index = -1;    // a used one's row and column in Γ and Ψ (used ones in order)
     C2 g{}, Ng{};      // the column of G as two complex numbers, and N0 g
     // A rotation's cosine: its two exponentials' vectors (g_c ∓ i g_s)/2 and their N0 images,
     // and whether each is non-zero (the vertical's Earth-rate term has one of the two).
@@ -59,7 +60,8 @@ struct ClosedFormSegment {
   };
   cd n00 = 0, n01 = 0, n10 = 0;  // N0 = C − (tr C / 2) I = [[n00, n01], [n10, −n00]]
   cd half_trace = 0, d0 = 0;     // tr C / 2; N0² = d0 I
-  int p = 0;                     // generators
+  int p = 0;  // generators
+  int q = 0;  // the used generators: Γ and Ψ have their columns only
   bool constant_inputs = true;   // every generator constant: Ψ = I
   double norm = 0;               // ||A||_1 + ||F||_1: a step's ||M h||_1 is at most norm · h
   std::array<Generator, kMaxLtiGenerators> gen;
@@ -120,7 +122,8 @@ class PhiCache {
   std::size_t next_ = 0, next_angle_ = 0;
 };
 
-// The step of length h >= 0: x(τ + h) = Φ x(τ) + Γ z(τ), z(τ + h) = Ψ z(τ).  The functions
+// The step of length h >= 0: x(τ + h) = Φ x(τ) + Γ z(τ), z(τ + h) = Ψ z(τ), z the used
+// generators in their order (Generator::index; an unused one drives nothing).  The functions
 // are taken from `cache` where it holds them.
 void closed_form_step(const ClosedFormSegment& c, double h, Eigen::Matrix4d& Phi, ClosedFormGamma& Gamma,
                       ClosedFormPsi& Psi, PhiCache& cache);
