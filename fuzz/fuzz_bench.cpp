@@ -27,6 +27,14 @@ bool plain(const std::string& s) {
   return true;
 }
 
+// A benchmark's name: plain parts separated by '/'.
+bool plain_path(const std::string& s) {
+  if (s.empty() || s.size() > 80) return false;
+  for (char c : s)
+    if (c != '/' && !plain(std::string(1, c))) return false;
+  return true;
+}
+
 bool valid_utf8(const std::string& s, bool allow_control) {
   for (std::size_t i = 0; i < s.size();) {
     const auto b = static_cast<unsigned char>(s[i]);
@@ -69,8 +77,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       require(p.repetitions >= 1 && p.counters.rhs_evals >= 0);
     }
     for (const auto& [k, v] : b.context) require(valid_utf8(k, false) && valid_utf8(v, false));
+    for (const auto& l : b.limits)
+      require(plain_path(l.name) && l.cpu_time_us > 0 && l.limit_us > 0 && l.ratio > 0 && std::isfinite(l.ratio));
     const gyro::BenchDocument back = gyro::parse_bench_document(gyro::bench_document_json(b), "back");
-    require(back.rows.size() == b.rows.size() && back.context.size() == b.context.size());
+    require(back.rows.size() == b.rows.size() && back.context.size() == b.context.size() &&
+            back.limits.size() == b.limits.size());
     for (std::size_t i = 0; i < b.rows.size(); ++i)
       require(back.rows[i].cpu_time_us == b.rows[i].cpu_time_us && back.rows[i].rung == b.rows[i].rung);
   } catch (const gyro::ResultsError& e) {

@@ -61,7 +61,9 @@ void intro(Doc& d, const BenchDocument& b) {
       fmt::format("{:.0f}%", 100 * worst_cv) +
       "); error = relative l-infinity error at 11 output times (n_out = 10: the tolerance, not the output grid, sets "
       "the steps; r2-nutation: against expm on the full "
-      "equations). Timings are of one run on a shared machine: compare ratios within this page, not across runs. "
+      "equations; the recorded examples zigzag-20-20 and turning-circle at their own output grids, against expm on "
+      "the complex form). Timings are of one run on a shared machine: compare ratios within this page, not across "
+      "runs. "
       "Source: " +
       b.source + "; context: " + ctx + "data in work_time.csv.");
 }

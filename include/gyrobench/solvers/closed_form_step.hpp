@@ -60,8 +60,8 @@ struct ClosedFormSegment {
   };
   cd n00 = 0, n01 = 0, n10 = 0;  // N0 = C − (tr C / 2) I = [[n00, n01], [n10, −n00]]
   cd half_trace = 0, d0 = 0;     // tr C / 2; N0² = d0 I
-  int p = 0;  // generators
-  int q = 0;  // the used generators: Γ and Ψ have their columns only
+  int p = 0;                     // generators
+  int q = 0;                     // the used generators: Γ and Ψ have their columns only
   bool constant_inputs = true;   // every generator constant: Ψ = I
   double norm = 0;               // ||A||_1 + ||F||_1: a step's ||M h||_1 is at most norm · h
   std::array<Generator, kMaxLtiGenerators> gen;
