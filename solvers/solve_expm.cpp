@@ -210,7 +210,12 @@ SolveResult<N> solve_expm(const Problem<N>& p, const SolverOptions& /*opt*/) {
     const int nx = loaded ? 1 - slot : 0;
     LtiSegment<N>& s = seg_slot[nx];
     s.~LtiSegment<N>();
-    ::new (static_cast<void*>(&s)) LtiSegment<N>(lti.at(i));  // built in the slot, not copied into it
+    try {
+      ::new (static_cast<void*>(&s)) LtiSegment<N>(lti.at(i));  // built in the slot, not copied into it
+    } catch (...) {  // the builder threw: the slot holds a segment again before the error goes on
+      ::new (static_cast<void*>(&s)) LtiSegment<N>();
+      throw;
+    }
     if (loaded && s.t_begin != seg_slot[slot].t_end) throw SolverUsageError("lti segments must be contiguous");
     PreparedSegment<N>& ps = prep_slot[nx];
     prepare<N>(s, ps);

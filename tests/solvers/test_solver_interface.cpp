@@ -263,6 +263,53 @@ TEST(SolverInterface, ExpmRunsOnIrregularGrids) {
 // ~eps |A h| = eps t for the step from 0 to 2e4, plus ~400 products' rounding: 10 eps t +
 // 400 eps.  Before the state kept its own clock the differences added up: 2.9e-10, 525 of the
 // 804 checks failed.
+// expm keeps its segment slots per thread between solves.  A segment builder that itself runs
+// expm (a nested solve on the same thread) and one that throws must leave every solve's result
+// what a solve alone gives: the nested one gets slots of its own, and a throw frees the slots.
+TEST(SolverInterface, ExpmWorkspaceSurvivesNestingAndThrows) {
+  std::vector<double> ts;
+  for (int i = 0; i <= 60; ++i) ts.push_back(0.1 * i);
+  const Problem<2> p = oscillator(ts);
+  // Two segments: the free oscillator on [0, 3], forced (x2' = −x1 + 1) on [3, 6].
+  auto segment = [&p](std::size_t i) {
+    LtiSegment<2> s = p.lti->segments[0];
+    s.t_begin = i == 0 ? 0.0 : 3.0;
+    s.t_end = i == 0 ? 3.0 : 6.0;
+    if (i == 1) s.G(1, 0) = 1.0;
+    return s;
+  };
+  Problem<2> plain = p;
+  PiecewiseLti<2> two;
+  two.count = 2;
+  two.segment = segment;
+  plain.lti = two;
+  const SolveResult<2> alone = solve<2>("expm", plain, SolverOptions{});
+  ASSERT_EQ(alone.status, SolveStatus::ok) << alone.message;
+  // The same segments, each built after a whole inner solve of another problem (p, one segment
+  // over [0, 6]): were the slots shared, the inner solve would overwrite the outer's current
+  // segment (its end, its matrices) and the outer would run past its boundary unforced.
+  Problem<2> nested = plain;
+  nested.lti->segment = [&p, segment](std::size_t i) {
+    const SolveResult<2> inner = solve<2>("expm", p, SolverOptions{});
+    if (inner.status != SolveStatus::ok) throw std::runtime_error("inner solve failed");
+    return segment(i);
+  };
+  const SolveResult<2> outer = solve<2>("expm", nested, SolverOptions{});
+  ASSERT_EQ(outer.status, SolveStatus::ok) << outer.message;
+  EXPECT_EQ(outer.states, alone.states);
+  // A builder that throws on its second segment: the error is the solve's, and the next solve
+  // on this thread gives the bits of the first.
+  Problem<2> throwing = plain;
+  throwing.lti->segment = [segment](std::size_t i) {
+    if (i == 1) throw std::runtime_error("no second segment");
+    return segment(i);
+  };
+  EXPECT_THROW(solve<2>("expm", throwing, SolverOptions{}), std::runtime_error);
+  const SolveResult<2> again = solve<2>("expm", plain, SolverOptions{});
+  ASSERT_EQ(again.status, SolveStatus::ok);
+  EXPECT_EQ(again.states, alone.states);
+}
+
 TEST(SolverInterface, ExpmReusedStepsDoNotDrift) {
   std::vector<double> ts = {0.0};
   const double t0 = 2e4, span = 400 * 0.3;
