@@ -27,6 +27,8 @@ else()
   message(STATUS "gyrobench: SUNDIALS CVODE not used (GYRO_WITH_CVODE=${GYRO_WITH_CVODE}); install libsundials-dev for cvode_adams and cvode_bdf")
 endif()
 # The closed-form step's complex products without C99 Annex G's recovery of infinities from NaN
-# results (a test and a library call per product): its values are finite, the step's norm
-# below 1e12 (solve_expm.cpp refuses longer steps).
-set_source_files_properties(closed_form_step.cpp PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
+# results (a test and a library call per product; the step 2x faster under GCC): its values are
+# finite, the step's norm below 1e12 (solve_expm.cpp refuses longer steps), and for finite
+# values the products are the same bits.  Clang 14 has no such flag; its build (CI's sanitizer
+# build) keeps Annex G.
+set_source_files_properties(closed_form_step.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fcx-limited-range>")
