@@ -68,8 +68,9 @@ std::vector<Solver> builtin_solvers() {
   }
   {
     SolverInfo e = info("expm", SolverKind::exact, 0, "gyrobench (Eigen)",
-                        "exact propagator: Eigen matrix exponential of the augmented (Van Loan) matrix per "
-                        "constant-coefficient segment");
+                        "exact propagator per constant-coefficient segment: the closed-form step of two complex "
+                        "equations (phi-functions of the 2x2 matrix), else Eigen's exponential of the augmented "
+                        "(Van Loan) matrix");
     e.needs_lti = true;
     e.order_kind = OrderKind::exact;
     out.push_back(make_solver(e, GYRO_SOLVE_FUNCTIONS(solve_expm)));
