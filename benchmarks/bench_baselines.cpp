@@ -44,14 +44,7 @@ const State4 kX0{1e-3, -5e-4, 2e-4, 0.0};
 void BM_expm_solve(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const Problem<4> pr = make_problem(params(), fixed_base(), kX0, uniform_times(0, kT, n));
-  const bench::ExpmLimit limit = bench::expm_limit(pr);
-  bench::timed_against_limit(
-      st,
-      [&] {
-        auto r = solve<4>("expm", pr, SolverOptions{});
-        benchmark::DoNotOptimize(r.states.data());
-      },
-      [&] { benchmark::DoNotOptimize(bench::run_limit(limit)); });
+  bench::expm_against_limit(st, pr, bench::expm_limit(pr));
   st.counters["outputs"] = n;
 }
 

@@ -94,16 +94,7 @@ void BM_track_dopri5(benchmark::State& st) { solve_track(st, "dopri5", false, 1e
 void BM_track_expm(benchmark::State& st) {
   const Problem<4>& pr = problem(false);
   static const bench::ExpmLimit limit = bench::expm_limit(pr);
-  Counters c;
-  bench::timed_against_limit(
-      st,
-      [&] {
-        auto r = solve<4>("expm", pr, SolverOptions{});
-        c = r.counters;
-        benchmark::DoNotOptimize(r.states.data());
-      },
-      [&] { benchmark::DoNotOptimize(bench::run_limit(limit)); });
-  report(st, c);
+  report(st, bench::expm_against_limit(st, pr, limit));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "expm_limit.hpp"
 
 #include "gyrobench/solvers/closed_form_step.hpp"
+#include "gyrobench/solvers/solvers.hpp"
 
 #include <algorithm>
 #include <array>
@@ -102,6 +103,19 @@ void timed_against_limit(benchmark::State& st, const std::function<void()>& solv
   };
   st.counters["limit_us"] = median(limits) * 1e6;
   st.counters["ratio_to_limit"] = median(ratios);
+}
+
+Counters expm_against_limit(benchmark::State& st, const Problem<4>& p, const ExpmLimit& limit) {
+  Counters c;
+  timed_against_limit(
+      st,
+      [&] {
+        auto r = solve<4>("expm", p, SolverOptions{});
+        c = r.counters;
+        benchmark::DoNotOptimize(r.states.data());
+      },
+      [&] { benchmark::DoNotOptimize(run_limit(limit)); });
+  return c;
 }
 
 }  // namespace gyro::bench

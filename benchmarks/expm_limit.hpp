@@ -14,6 +14,7 @@
 // shared machine falls on both halves of a pair.
 #pragma once
 
+#include "gyrobench/ode/counters.hpp"
 #include "gyrobench/ode/problem.hpp"
 
 #include <benchmark/benchmark.h>
@@ -40,5 +41,8 @@ double run_limit(const ExpmLimit& w);
 double thread_cpu_seconds();
 
 void timed_against_limit(benchmark::State& st, const std::function<void()>& solve, const std::function<void()>& limit);
+
+// expm on `p` timed against `limit` (expm_limit(p)); the counters of its last solve.
+Counters expm_against_limit(benchmark::State& st, const Problem<4>& p, const ExpmLimit& limit);
 
 }  // namespace gyro::bench

@@ -128,19 +128,17 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
   }
   // A generator is used when its column of G is not zero or a used one reads it (a ramp its
   // constant, a rotation its other half); the inputs are constant when every used one is.
-  std::array<bool, kMaxLtiGenerators> used{};
-  for (Eigen::Index i = 0; i < p; ++i) used[static_cast<std::size_t>(i)] = !s.G.col(i).isZero(0.0);
-  for (int pass = 0; pass < 2; ++pass)
+  for (Eigen::Index i = 0; i < p; ++i) c.gen[static_cast<std::size_t>(i)].used = !s.G.col(i).isZero(0.0);
+  for (int pass = 0; pass < 2; ++pass)  // a read is at most two deep: a ramp's constant, a rotation's half
     for (Eigen::Index i = 0; i < p; ++i) {
       const auto& g = c.gen[static_cast<std::size_t>(i)];
-      if (used[static_cast<std::size_t>(i)] && g.partner >= 0) used[static_cast<std::size_t>(g.partner)] = true;
+      if (g.used && g.partner >= 0) c.gen[static_cast<std::size_t>(g.partner)].used = true;
     }
   c.constant_inputs = true;
   c.q = 0;
   const cd I(0, 1);
   for (Eigen::Index i = 0; i < p; ++i) {
     auto& g = c.gen[static_cast<std::size_t>(i)];
-    g.used = used[static_cast<std::size_t>(i)];
     g.index = g.used ? c.q++ : -1;
     if (g.used && g.kind != ClosedFormSegment::Kind::constant) c.constant_inputs = false;
     if (g.kind == ClosedFormSegment::Kind::rotation_cos) {

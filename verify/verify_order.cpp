@@ -117,14 +117,15 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   const long budget = step_budget(SolverOptions{}.max_steps, static_cast<long>(run.restarts().size()));
   std::string skipped;
   for (double dt : dts) {
-    if (const long need = contract_steps(ps, dt); need > budget) {
+    const long need = contract_steps(ps, dt);
+    if (need > budget) {
       skipped +=
           fmt::format("{}dt = {:.4g} s ({:.3g} steps)", skipped.empty() ? "" : ", ", dt, static_cast<double>(need));
       continue;
     }
     SolverOptions o;
     o.dt = dt;
-    if (!measure(run, s, o, r, m, c, &grid.times, true, contract_steps(ps, dt))) break;  // history: the finest rung's
+    if (!measure(run, s, o, r, m, c, &grid.times, true, need)) break;  // history: the finest rung's
     r.ladder.emplace_back(dt, m.linf_rel, c.rhs_evals, c.steps_accepted);
     r.errors = m;
     r.counters = c;

@@ -34,7 +34,9 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <cmath>
 #include <complex>
+#include <cstddef>
 
 namespace gyro {
 
@@ -83,43 +85,46 @@ struct PhiFunctions {
 };
 PhiFunctions phi_functions(std::complex<double> mu, std::complex<double> d);
 
-// The last few (μ, d) and their functions.  Segments of one track share them where their
-// matrices differ only by the turn rate's −iω I (the zig-zag's) or not at all (a steady turn),
-// so a solve keeps one; a hit returns the bits a fresh evaluation would.
-class PhiCache {
+// The last few keys and their values, replaced in turn: a lookup of a handful of compares.
+template <class Key, class Value, std::size_t Size = 8>
+class RecentValues {
  public:
-  const PhiFunctions& get(std::complex<double> mu, std::complex<double> d) {
+  template <class Compute>
+  const Value& get(const Key& key, Compute&& compute) {
     for (const Entry& e : entries_)
-      if (e.used && e.mu == mu && e.d == d) return e.f;
+      if (e.used && e.key == key) return e.value;
     Entry& e = entries_[next_];
-    next_ = (next_ + 1) % entries_.size();
-    e = {mu, d, phi_functions(mu, d), true};
-    return e.f;
-  }
-  // (cos x, sin x), kept the same way (a steady turn's steps repeat their angle W h).
-  std::complex<double> cis(double x) {
-    for (const Angle& a : angles_)
-      if (a.used && a.x == x) return a.cis;
-    Angle& a = angles_[next_angle_];
-    next_angle_ = (next_angle_ + 1) % angles_.size();
-    a = {x, std::complex<double>(std::cos(x), std::sin(x)), true};
-    return a.cis;
+    next_ = (next_ + 1) % Size;
+    e = {key, compute(), true};
+    return e.value;
   }
 
  private:
   struct Entry {
-    std::complex<double> mu, d;
-    PhiFunctions f;
+    Key key{};
+    Value value{};
     bool used = false;
   };
-  struct Angle {
-    double x = 0;
-    std::complex<double> cis;
-    bool used = false;
-  };
-  std::array<Entry, 8> entries_{};
-  std::array<Angle, 8> angles_{};
-  std::size_t next_ = 0, next_angle_ = 0;
+  std::array<Entry, Size> entries_{};
+  std::size_t next_ = 0;
+};
+
+// The φ-functions of the last few (μ, d), and cos/sin of the last few angles.  Segments of one
+// track share them where their matrices differ only by the turn rate's −iω I (the zig-zag's) or
+// not at all (a steady turn, whose steps also repeat their angle W h), so a solve keeps one; a
+// hit returns the bits a fresh evaluation would.
+class PhiCache {
+ public:
+  const PhiFunctions& get(std::complex<double> mu, std::complex<double> d) {
+    return phi_.get({mu, d}, [&] { return phi_functions(mu, d); });
+  }
+  std::complex<double> cis(double x) {
+    return cis_.get(x, [x] { return std::complex<double>(std::cos(x), std::sin(x)); });
+  }
+
+ private:
+  RecentValues<std::array<std::complex<double>, 2>, PhiFunctions> phi_;
+  RecentValues<double, std::complex<double>> cis_;
 };
 
 // The step of length h >= 0: x(τ + h) = Φ x(τ) + Γ z(τ), z(τ + h) = Ψ z(τ), z the used
