@@ -3,6 +3,7 @@
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/listing.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,64 +14,12 @@
 namespace gyro::cli {
 
 namespace {
-const char* domain_name(Domain d) {
-  switch (d) {
-    case Domain::any:
-      return "any";
-    case Domain::positive:
-      return "positive";
-    case Domain::nonnegative:
-      return "nonnegative";
-    case Domain::count:
-      return "count";
-    case Domain::whole:
-      return "whole";
-    case Domain::flag:
-      return "flag";
-  }
-  return "?";
-}
-
-double domain_max(const ParamSpec& p) {
-  if (p.domain == Domain::flag) return 1;
-  if (p.domain == Domain::count || p.domain == Domain::whole) return p.max > 0 ? p.max : kDefaultCountMax;
-  return 0;
-}
 
 int list(bool json) {
   if (json) {
     nlohmann::ordered_json cases = nlohmann::ordered_json::array(), solvers = nlohmann::ordered_json::array();
-    for (const auto& c : case_list()) {
-      const CaseInfo i = c->info();
-      nlohmann::ordered_json params = nlohmann::ordered_json::array();
-      for (const auto& p : c->params()) {
-        nlohmann::ordered_json e = {{"name", p.name},
-                                    {"default", p.value},
-                                    {"unit", p.unit},
-                                    {"help", p.help},
-                                    {"domain", domain_name(p.domain)}};
-        if (domain_max(p) > 0) e["max"] = domain_max(p);
-        params.push_back(std::move(e));
-      }
-      cases.push_back({{"id", i.id},
-                       {"title", i.title},
-                       {"paper", i.paper},
-                       {"section", i.section},
-                       {"equations", i.equations},
-                       {"kind", kind_name(i.kind)},
-                       {"reference", i.reference},
-                       {"parameters", std::move(params)}});
-    }
-    for (const auto& s : solver_list())
-      solvers.push_back({{"id", s.id},
-                         {"kind", kind_name(s.kind)},
-                         {"order", s.order},
-                         {"order_kind", order_kind_name(s.order_kind)},
-                         {"dense", s.dense},
-                         {"needs_jacobian", s.needs_jacobian},
-                         {"needs_lti", s.needs_lti},
-                         {"stiff", s.stiff},
-                         {"description", s.description}});
+    for (const auto& c : case_list()) cases.push_back(case_listing(*c));
+    for (const auto& s : solver_list()) solvers.push_back(solver_listing(s));
     std::cout << nlohmann::ordered_json{{"cases", std::move(cases)}, {"solvers", std::move(solvers)}}.dump(1);
     std::cout << '\n';
     return kExitOk;

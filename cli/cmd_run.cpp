@@ -7,6 +7,7 @@
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verify/case.hpp"
 #include "gyrobench/verify/metrics.hpp"
+#include "gyrobench/verify/run_case.hpp"
 #include "gyrobench/verify/verify.hpp"
 
 #include <fmt/format.h>
@@ -41,50 +42,21 @@ ParamMap parse_sets(const std::vector<std::string>& given) {
   return sets;
 }
 
-// The options not given derived from the case (atol from its state scale, dt from its fastest
-// rate), and checked for the solver.
-void derive_options(RunSettings& r, const SolverInfo& s, const CaseRun& run, double scale) {
-  SolverOptions& opt = r.opt;
-  const bool have_atol = r.atol->count() > 0, have_dt = r.dt->count() > 0;
-  if (!have_atol) opt.atol = opt.rtol * (scale > 0 ? scale : 1.0);
-  if (!have_dt) opt.dt = dt_ladder(run).back();
-  try {
-    check_options(s, opt);
-  } catch (const SolverUsageError& e) {
-    if (have_atol || s.kind != SolverKind::adaptive || (opt.atol >= 0 && opt.atol < 1)) throw;
-    throw UsageError(
-        fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is outside [0, 1); "
-                    "give --atol, or smaller initial values",
-                    opt.rtol, scale, opt.atol));
-  }
-}
-
 // What one run printed: the solve, its errors, what it ran with.
 struct Printed {
   const RunSettings& r;
   const SolverInfo& s;
   const ParamMap& values;
+  const CaseRun& run;
+  const RunRequest& request;
+  const CaseRunResult& result;
   const std::vector<std::string>& names;
   const RunOutput& out;
   const std::optional<ErrorMetrics>& err;
 };
 
 std::string json_text(const Printed& p) {
-  RunDocument d;
-  d.case_id = p.r.case_id;
-  d.solver = p.s.id;
-  d.form = p.r.complex_form ? "complex" : "real";
-  for (const auto& [k, v] : p.values) d.parameters.emplace_back(k, v);
-  d.rtol = p.r.opt.rtol;
-  d.atol = p.r.opt.atol;
-  d.dt = p.r.opt.dt;
-  d.state_names = p.names;
-  d.times = p.out.numeric.times;
-  d.states = p.out.numeric.states;
-  if (p.out.reference) d.reference = p.out.reference->states;
-  d.errors = p.err;
-  d.counters = p.out.counters;
-  return run_document_json(d);
+  return run_document_json(run_document(p.r.case_id, p.s, p.values, p.run, p.request, p.result));
 }
 
 std::string csv_text(const Printed& p) {
@@ -161,26 +133,20 @@ int run_case(RunSettings& r) {
 
   const ParamMap values = resolve_params(*c, sets);
   auto run = c->build(values);
-  if (const std::string why = run->not_applicable_reason(s->id); !why.empty())  // before the reference's work
-    throw UsageError("solver " + s->id + " is not applicable to case " + case_id + ": " + why);
-  const double scale = run->has_reference() ? run->state_scale() : 0.0;
-  if (!std::isfinite(scale) || scale > kMaxStateMagnitude)
-    throw UsageError("run: the reference of " + case_id + " reaches " + fmt::format("{:.3g}", scale) +
-                     ": inputs this large are out of range (states must stay below " +
-                     fmt::format("{:.0e}", kMaxStateMagnitude) + ")");
-  derive_options(r, *s, *run, scale);
-
-  const RunOutput out = run->run(s->id, r.opt, r.complex_form);
-  if (out.status == SolveStatus::not_applicable)
-    throw UsageError("solver " + s->id + " is not applicable to case " + case_id + ": " + out.message);
+  RunRequest request;
+  request.rtol = r.opt.rtol;
+  if (r.atol->count() > 0) request.atol = r.opt.atol;
+  if (r.dt->count() > 0) request.dt = r.opt.dt;
+  request.complex_form = r.complex_form;
+  const CaseRunResult result = run_case(case_id, *run, *s, request);
+  r.opt = result.options;
+  const RunOutput& out = result.out;
   if (out.status == SolveStatus::failed) {
     std::cerr << "gyrobench: solver " << s->id << " failed on " << case_id << ": " << out.message << '\n';
     return kExitFailed;
   }
-  std::optional<ErrorMetrics> err;
-  if (out.reference) err = error_metrics(out.numeric, *out.reference, scale);
   // The whole output is made first and written at once: a document is complete or absent.
-  const Printed p{r, *s, values, run->state_names(), out, err};
+  const Printed p{r, *s, values, *run, request, result, run->state_names(), out, result.errors};
   write_stdout(r.json ? json_text(p) : r.csv ? csv_text(p) : table_text(p));
   return kExitOk;
 }

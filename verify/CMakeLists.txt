@@ -8,6 +8,8 @@ add_library(gyro_verify
   verify.cpp
   verify_order.cpp
   verify_run.cpp
+  run_case.cpp
+  listing.cpp
   reference_solvers.cpp)
 # fmt: problem_case.hpp formats its messages.
 target_link_libraries(gyro_verify PUBLIC gyro_results gyro_models gyro_solvers fmt::fmt)
