@@ -22,6 +22,12 @@ set_property(CACHE GYRO_WITH_CVODE PROPERTY STRINGS AUTO ON OFF)
 # several ranks is then refused).
 set(GYRO_WITH_MPI AUTO CACHE STRING "Build the sweeps over MPI ranks: AUTO, ON or OFF")
 set_property(CACHE GYRO_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
+# The Python module `gyrobench` (python/): pybind11 (Debian pybind11-dev) on Debian's Python 3
+# (python3-dev), NumPy (python3-numpy) for its arrays, pytest (python3-pytest) for its tests.
+# AUTO: built if all are found; ON: required; OFF: never.  Not under the sanitizers: a Python
+# interpreter does not load their runtimes.
+set(GYRO_WITH_PYTHON AUTO CACHE STRING "Build the Python module: AUTO, ON or OFF")
+set_property(CACHE GYRO_WITH_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 # Every dependency comes from Debian's packages (libeigen3-dev, libboost-dev, libgtest-dev,
 # libbenchmark-dev); nothing is downloaded at build time.
@@ -120,6 +126,7 @@ endif()
 if(MPI_CXX_FOUND)
   find_program(GYRO_MPIEXEC NAMES mpiexec mpirun HINTS ${MPI_HOME} PATHS /usr/bin)
 endif()
+include(cmake/python.cmake)  # sets GYRO_PYTHON when the module is built
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
 
 # The fuzz build (scripts/run-fuzz.sh, clang): every library the fuzz targets link is built with
@@ -128,6 +135,10 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" GYRO_BUILD_TYPE_UPPER)
 if(GYRO_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
+endif()
+
+if(GYRO_BUILD_TESTS)
+  enable_testing()  # before the layers: python/ adds its pytest suites
 endif()
 
 # The layers: one folder and one target each, each folder's CMakeLists.txt declaring what its
@@ -143,6 +154,9 @@ add_subdirectory(tracks)    # gyro_tracks: voyage logs (NMEA 0183, GPX, CSV) as 
 add_subdirectory(casefile)  # gyro_casefile: a user's instrument and voyage              -> cases_merkin, verify
 add_subdirectory(sweeps)    # gyro_sweeps: sweeps, Monte Carlo, study, work-precision     -> casefile, cases
 add_subdirectory(cli)       # gyro_cli and the gyrobench program: the command line       -> sweeps, report
+if(GYRO_PYTHON)
+  add_subdirectory(python)  # the Python module gyrobench                                  -> sweeps
+endif()
 
 # ---- installed and exported: find_package(gyrobench CONFIG) gives one target per layer (each
 # folder's CMakeLists.txt names it): gyro::ode, gyro::solvers, gyro::models, gyro::results,
@@ -170,7 +184,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfig.cmake ${CMAKE_CURRENT_
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 
 if(GYRO_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

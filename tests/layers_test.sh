@@ -16,6 +16,7 @@
 #   casefile/         a user's case file                            -> tracks, cases/merkin, verify and below
 #   sweeps/           sweeps, Monte Carlo, study, work-precision    -> casefile, cases
 #   cli/              the command line                              -> sweeps, report
+#   python/           the Python module                             -> sweeps
 #   benchmarks/       Google Benchmark                              -> sweeps
 #   battery/          the rules' battery                            -> the installed headers of cli and below
 #   tests/, fuzz/     may use every layer, private headers too (from the source root)
@@ -36,6 +37,7 @@ below() {  # below LAYER: the layers LAYER may include, itself among them
     casefile) echo "casefile tracks cases/merkin $(below verify)" ;;
     sweeps) echo "sweeps casefile tracks $(below cases)" ;;
     cli) echo "cli report sweeps casefile tracks $(below cases)" ;;
+    python) echo "python $(below sweeps)" ;;
     benchmarks) echo "benchmarks $(below sweeps)" ;;
     battery) echo "battery $(below cli)" ;;
     tests|fuzz) echo "tests fuzz $(below cli) benchmarks battery" ;;
@@ -86,7 +88,7 @@ while IFS= read -r file; do
     esac
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
 done < <(find "$root/include" "$root/models" "$root/solvers" "$root/results" "$root/report" "$root/verify" \
-           "$root/cases" "$root/tracks" "$root/casefile" "$root/sweeps" "$root/cli" "$root/benchmarks" "$root/battery" \
+           "$root/cases" "$root/tracks" "$root/casefile" "$root/sweeps" "$root/cli" "$root/python" "$root/benchmarks" "$root/battery" \
            "$root/tests" "$root/fuzz" \( -name '*.hpp' -o -name '*.cpp' \) | sort)
 [ "$checked" -gt 100 ] || { echo "FAIL: only $checked includes checked: the scan is broken"; fail=1; }
 # One room per concern, each of a size a reader can hold: no folder of more than 20 sources.
@@ -94,7 +96,7 @@ while IFS= read -r dir; do
   n=$(find "$dir" -maxdepth 1 \( -name '*.cpp' -o -name '*.hpp' \) | wc -l)
   [ "$n" -le 20 ] || { echo "FAIL: ${dir#"$root"/} holds $n sources (at most 20: split the concern)"; fail=1; }
 done < <(find "$root/include" "$root/models" "$root/solvers" "$root/results" "$root/report" "$root/verify" \
-           "$root/cases" "$root/tracks" "$root/casefile" "$root/sweeps" "$root/cli" "$root/benchmarks" "$root/battery" \
+           "$root/cases" "$root/tracks" "$root/casefile" "$root/sweeps" "$root/cli" "$root/python" "$root/benchmarks" "$root/battery" \
            "$root/tests" "$root/fuzz" -type d)
 # A claim's verdict comes from the builder of its written rule (verify/claim_ladder.hpp and the
 # erratum builder in cases/roitenberg/case_common.hpp), never from a case's own code.

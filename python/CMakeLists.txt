@@ -1,0 +1,37 @@
+# The Python module `gyrobench` (pybind11): the cases, their references, the runs and the rules,
+# over the public API (docs/python.md).  Built into build/python (PYTHONPATH=build/python) beside
+# its stub gyrobench.pyi; `cmake --install` puts both into GYRO_PYTHON_INSTALL_DIR.
+# NO_EXTRAS: no link-time optimisation (its serial LTRANS note is a warning the build must not print)
+# and no stripping.
+pybind11_add_module(gyro_python NO_EXTRAS module.cpp convert.cpp py_case.cpp py_solver.cpp)
+target_link_libraries(gyro_python PRIVATE gyro_sweeps fmt::fmt nlohmann_json::nlohmann_json)
+set_target_properties(gyro_python PROPERTIES OUTPUT_NAME gyrobench LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+configure_file(gyrobench.pyi ${PROJECT_BINARY_DIR}/python/gyrobench.pyi COPYONLY)
+
+# Debian's interpreters read /usr/local/lib/python3.X/dist-packages (a prefix's dist-packages);
+# others site-packages.
+if(Python3_SITEARCH MATCHES "dist-packages")
+  set(_gyro_site dist-packages)
+else()
+  set(_gyro_site site-packages)
+endif()
+set(GYRO_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_gyro_site}"
+    CACHE STRING "Where cmake --install puts the Python module (relative: under the install prefix)")
+install(TARGETS gyro_python LIBRARY DESTINATION ${GYRO_PYTHON_INSTALL_DIR})
+install(FILES gyrobench.pyi DESTINATION ${GYRO_PYTHON_INSTALL_DIR})
+
+# The pytest suites, one ctest test each (label python).  No cache or bytecode is written into
+# the source tree.
+if(GYRO_BUILD_TESTS)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _gyro_pytest ERROR_QUIET)
+  if(NOT _gyro_pytest EQUAL 0)
+    message(FATAL_ERROR "gyrobench: the Python module's tests need pytest for ${Python3_EXECUTABLE} "
+                        "(apt-get install python3-pytest), or GYRO_WITH_PYTHON=OFF")
+  endif()
+  foreach(suite cases run verify_solver errors)
+    add_test(NAME python.${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;GYRO_BIN=$<TARGET_FILE:gyrobench>;GYRO_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

@@ -1,0 +1,177 @@
+// The Python module gyrobench: the cases (gyrobench.Case), the solvers, one run, verify, and a
+// Python integrator judged by the rules (verify_solver).  Every function is the command line's
+// own, called through the public API; long work releases the GIL.
+#include "convert.hpp"
+#include "py_case.hpp"
+#include "py_solver.hpp"
+
+#include "gyrobench/cases/registry.hpp"
+#include "gyrobench/results/json.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/verify/listing.hpp"
+#include "gyrobench/verify/run_case.hpp"
+#include "gyrobench/verify/verify_run.hpp"
+
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <optional>
+
+namespace gyro::python {
+
+using namespace pybind11::literals;
+
+namespace {
+
+PyCase case_arg(const py::object& c) {
+  return py::isinstance<py::str>(c) ? make_case(c.cast<std::string>(), {}) : c.cast<PyCase>();
+}
+
+const SolverInfo& solver_arg(const std::string& id) {
+  const SolverInfo* s = is_python_solver(id) ? nullptr : find_solver(id);
+  if (!s) throw InputError("unknown solver '" + one_line(id) + "' (gyrobench.list_solvers() lists them)");
+  return *s;
+}
+
+RunRequest request_of(std::optional<double> rtol, std::optional<double> atol, std::optional<double> dt,
+                      bool complex_form) {
+  RunRequest r;
+  if (rtol) r.rtol = *rtol;
+  r.atol = atol;
+  r.dt = dt;
+  r.complex_form = complex_form;
+  return r;
+}
+
+py::dict run_py(const py::object& c, const std::string& solver, std::optional<double> rtol, std::optional<double> atol,
+                std::optional<double> dt, bool complex_form) {
+  const PyCase pc = case_arg(c);
+  const SolverInfo& s = solver_arg(solver);
+  const RunRequest req = request_of(rtol, atol, dt, complex_form);
+  CaseRunResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = run_case(pc.id(), *pc.run, s, req);
+  }
+  if (r.out.status == SolveStatus::failed)
+    throw FailureError("solver " + s.id + " failed on " + pc.id() + ": " + r.out.message);
+  // The schema's document without its arrays, which go to NumPy directly.
+  Trajectory numeric = std::move(r.out.numeric);
+  std::optional<Trajectory> reference = std::move(r.out.reference);
+  r.out.reference.reset();
+  nlohmann::ordered_json j;
+  to_json(j, run_document(pc.id(), s, pc.values, *pc.run, req, r));
+  py::dict d = to_python(j);
+  const std::size_t n = pc.run->state_names().size();
+  d["times"] = vector_array(numeric.times);
+  d["states"] = rows_array(numeric.states, n);
+  d["reference"] = reference ? py::object(rows_array(reference->states, n)) : py::object(py::none());
+  return d;
+}
+
+py::dict verify_py(const py::object& c, const py::object& solver) {
+  std::vector<const Case*> cases;
+  std::optional<PyCase> one;
+  if (c.is_none()) {
+    for (const auto& k : case_list()) cases.push_back(k.get());
+  } else {
+    one = case_arg(c);
+    cases.push_back(one->c);
+  }
+  std::vector<const SolverInfo*> solvers;
+  if (solver.is_none()) {
+    for (const SolverInfo& s : solver_list())
+      if (!is_python_solver(s.id)) solvers.push_back(&s);
+  } else {
+    solvers.push_back(&solver_arg(solver.cast<std::string>()));
+  }
+  VerifyDocument doc;
+  {
+    py::gil_scoped_release unlocked;
+    doc = run_verification(cases, solvers, false);
+  }
+  nlohmann::ordered_json j;
+  to_json(j, doc);
+  return to_python(j);
+}
+
+// The C++ side of the run benchmark (benchmarks/python/bench_run.py): `repeats` runs as run()
+// makes them, without the conversion to Python, timed on this thread's CPU clock, in seconds
+// per run.
+double cpp_run_seconds(const py::object& c, const std::string& solver, int repeats) {
+  const PyCase pc = case_arg(c);
+  const SolverInfo& s = solver_arg(solver);
+  const RunRequest req;
+  py::gil_scoped_release unlocked;
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  for (int i = 0; i < repeats; ++i) {
+    const CaseRunResult r = run_case(pc.id(), *pc.run, s, req);
+    const RunDocument d = run_document(pc.id(), s, pc.values, *pc.run, req, r);
+    if (d.times.empty()) throw InternalError("an empty run");
+  }
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  return (static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t1.tv_nsec - t0.tv_nsec)) /
+         std::max(1, repeats);
+}
+
+}  // namespace
+
+}  // namespace gyro::python
+
+PYBIND11_MODULE(gyrobench, m) {
+  using namespace gyro;
+  using namespace gyro::python;
+  m.doc() = R"(gyrobench: the cases of Roitenberg (1943) and Merkin (1963) as ODE problems with references,
+every solver of gyrobench, and the rules that judge an integrator, from Python.
+
+  gyrobench.list_cases(), gyrobench.list_solvers()  what there is
+  gyrobench.Case(id, **parameters)                   a case: rhs, jacobian, x0, times, reference
+  gyrobench.run(case, solver)                        one solve, as `gyrobench run --json`
+  gyrobench.verify(case, solver)                     the rules and the claims, as `gyrobench verify --json`
+  gyrobench.verify_solver(case, solve, name, ...)    your own integrator under the same rules
+
+docs/python.md is the reference.)";
+  register_exceptions(m);
+  bind_case(m);
+  bind_solver(m);
+  m.def(
+      "list_cases",
+      [] {
+        py::list l;
+        for (const auto& c : case_list()) l.append(to_python(case_listing(*c)));
+        return l;
+      },
+      R"(The built-in cases, as `gyrobench list --json` gives them: dicts of id, title, paper, section,
+equations, kind, reference and parameters (each: name, default, unit, help, domain, and max
+for a bounded domain).)");
+  m.def(
+      "list_solvers",
+      [] {
+        py::list l;
+        for (const auto& s : solver_list())
+          if (!is_python_solver(s.id)) l.append(to_python(solver_listing(s)));
+        return l;
+      },
+      R"(The solvers, as `gyrobench list --json` gives them: dicts of id, kind ('fixed-step',
+'adaptive', 'exact'), order, order_kind, dense, needs_jacobian, needs_lti, stiff, description.)");
+  m.def("run", &run_py, "case"_a, "solver"_a, "rtol"_a = py::none(), "atol"_a = py::none(), "dt"_a = py::none(),
+        "complex_form"_a = false,
+        R"(Solve a case with a solver, as `gyrobench run CASE --solver ID --json` does.
+
+case: a Case or a built-in case id.  rtol (default 1e-10) and atol (default rtol x the case's
+state scale) for an adaptive solver, dt (default 0.025 / the case's fastest rate) for a
+fixed-step one.  complex_form: integrate the complex form (6.3)/(7.1) instead of (2.12).
+Returns the results schema's run document as a dict: case, solver, form, parameters, rtol,
+atol, dt, state_names, times (array), states (array, one row per time), reference (array, or
+None), errors (final, l-inf, l2 and scd, absolute and relative), counters.  ValueError for
+bad input (a solver not applicable to the case, options out of range); RuntimeError when the
+solve fails.  The GIL is released while it runs.)");
+  m.def("verify", &verify_py, "case"_a = py::none(), "solver"_a = py::none(),
+        R"(The rules and the claims, as `gyrobench verify --json` does: every case (or `case`, a Case
+or an id) with every solver (or `solver`, an id).  Returns the results schema's verify
+document as a dict: schema, cases, solvers, checks (one row per case, solver and rule, with its
+verdict and numbers), claims.  The whole run takes minutes; the GIL is released.)");
+  m.def("_cpp_run_seconds", &cpp_run_seconds, "case"_a, "solver"_a, "repeats"_a,
+        "CPU seconds per run of the C++ run that run() wraps, at its default options (for the benchmark).");
+}

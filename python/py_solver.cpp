@@ -1,0 +1,228 @@
+#include "py_solver.hpp"
+
+#include "gyrobench/results/json.hpp"
+#include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/solvers/timeline.hpp"
+#include "gyrobench/verify/verify.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <memory>
+#include <set>
+
+namespace gyro::python {
+
+using namespace pybind11::literals;
+
+namespace {
+
+// The Python functions bound to their names while verify_solver runs them, and the names
+// registered so far (a name keeps its kind and order).  Touched only with the GIL held.
+std::map<std::string, py::object>& bound() {
+  static auto* m = new std::map<std::string, py::object>;  // never destroyed: outlives the interpreter
+  return *m;
+}
+std::map<std::string, SolverInfo>& registered() {
+  static std::map<std::string, SolverInfo> m;
+  return m;
+}
+
+// The piece's right-hand side as a Python function; it refuses calls once the piece is done (a
+// solver that kept it would read a piece that no longer exists).
+template <int N>
+struct PieceRhs {
+  PieceFunctions<N> f;
+  long evals = 0;
+  bool live = true;
+};
+
+template <int N>
+py::cpp_function rhs_function(std::shared_ptr<PieceRhs<N>> piece) {
+  return py::cpp_function(
+      [piece](double t, const py::handle& y) {
+        if (!piece->live) throw FailureError("rhs called after its piece was solved");
+        const std::vector<double> v = float_vector(y, "rhs: x", N);
+        State<N> x{}, dx{};
+        std::copy(v.begin(), v.end(), x.begin());
+        piece->f.rhs(x, dx, t);
+        ++piece->evals;
+        return vector_array(std::vector<double>(dx.begin(), dx.end()));
+      },
+      "t"_a, "x"_a);
+}
+
+// The counters a solve returned: steps_accepted, steps_rejected, jacobian_evals (each optional,
+// whole numbers >= 0); rhs_evals is gyrobench's own count.
+void read_counters(const py::handle& h, const std::string& id, Counters& c) {
+  if (h.is_none()) return;
+  if (!py::isinstance<py::dict>(h)) throw SolveFailure(id + ": solve's counters must be a dict");
+  for (const auto& [k, v] : h.cast<py::dict>()) {
+    const std::string name = py::str(k);
+    long* slot = name == "steps_accepted"   ? &c.steps_accepted
+                 : name == "steps_rejected" ? &c.steps_rejected
+                 : name == "jacobian_evals" ? &c.jacobian_evals
+                 : name == "rhs_evals"      ? nullptr
+                                            : nullptr;
+    if (name == "rhs_evals") continue;  // counted by gyrobench, whatever the solver says
+    if (!slot)
+      throw SolveFailure(id + ": unknown counter '" + one_line(name) +
+                         "' (steps_accepted, steps_rejected, jacobian_evals; rhs_evals is counted by gyrobench)");
+    if (!py::isinstance<py::int_>(v) || v.cast<long>() < 0)
+      throw SolveFailure(id + ": counter " + name + " must be a whole number >= 0");
+    *slot += v.cast<long>();
+  }
+}
+
+template <int N>
+void python_piece(const std::string& id, const py::object& solve, const SolverOptions& opt, const PieceFunctions<N>& f,
+                  State<N>& x, double a, double b, const double* ot, std::size_t n_out, State<N>* ox, Counters& c) {
+  auto piece = std::make_shared<PieceRhs<N>>(PieceRhs<N>{f});
+  py::array_t<double> t_eval(static_cast<py::ssize_t>(n_out + 1));
+  std::copy(ot, ot + n_out, t_eval.mutable_data());
+  t_eval.mutable_data()[n_out] = b;
+  py::object out;
+  try {
+    out = solve(rhs_function<N>(piece), py::make_tuple(a, b), vector_array(std::vector<double>(x.begin(), x.end())),
+                t_eval, "rtol"_a = opt.rtol, "atol"_a = opt.atol, "dt"_a = opt.dt);
+  } catch (py::error_already_set& e) {
+    piece->live = false;
+    if (e.matches(PyExc_KeyboardInterrupt) || e.matches(PyExc_SystemExit)) throw;
+    throw SolveFailure(fmt::format("{}: solve raised {}", id, one_line(e.what())));
+  }
+  piece->live = false;
+  c.rhs_evals += piece->evals;
+  if (!py::isinstance<py::tuple>(out) || py::len(out) != 2)
+    throw SolveFailure(id + ": solve must return (states, counters)");
+  const auto states = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(out[py::int_(0)]);
+  if (!states || states.ndim() != 2 || states.shape(0) != static_cast<py::ssize_t>(n_out + 1) || states.shape(1) != N)
+    throw SolveFailure(fmt::format(
+        "{}: solve returned states of shape {}; expected (len(t_eval), N) = ({}, {}) (SciPy's sol.y is the transpose)",
+        id,
+        states ? py::str(py::object(out[py::int_(0)]).attr("shape")).cast<std::string>()
+               : std::string("(not an array)"),
+        n_out + 1, N));
+  const double* s = states.data();
+  for (std::size_t k = 0; k < n_out; ++k) std::copy(s + k * N, s + (k + 1) * N, ox[k].begin());
+  std::copy(s + n_out * N, s + (n_out + 1) * N, x.begin());
+  read_counters(out[py::int_(1)], id, c);
+}
+
+template <int N>
+SolveResult<N> solve_python(const std::string& id, const Problem<N>& p, const SolverOptions& opt) {
+  SolveResult<N> res;
+  py::gil_scoped_acquire gil;
+  const auto it = bound().find(id);
+  if (it == bound().end()) throw SolveFailure(id + ": a Python solver runs only inside gyrobench.verify_solver");
+  const py::object solve = it->second;
+  walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) { python_piece<N>(id, solve, opt, f, x, a, b, ot, n_out, ox, res.counters); },
+      &res.counters);
+  return res;
+}
+
+template <int N>
+SolveFunction<N> python_function(const std::string& id) {
+  return [id](const Problem<N>& p, const SolverOptions& opt) { return solve_python<N>(id, p, opt); };
+}
+
+SolverInfo python_info(const std::string& name, const std::string& kind, int order) {
+  SolverInfo s;
+  s.id = name;
+  if (kind == "adaptive") {
+    s.kind = SolverKind::adaptive;
+  } else if (kind == "fixed_step" || kind == "fixed-step") {
+    s.kind = SolverKind::fixed_step;
+  } else {
+    throw InputError("verify_solver: kind must be 'adaptive' or 'fixed_step', got '" + one_line(kind) + "'");
+  }
+  if (order < 0 || (s.kind == SolverKind::fixed_step && order < 1))
+    throw InputError(fmt::format("verify_solver: order must be {}, got {}",
+                                 s.kind == SolverKind::fixed_step ? ">= 1 for a fixed-step solver" : ">= 0", order));
+  s.order = order;
+  // An adaptive method's order is not judged (its tolerance slope is); 0 says none was declared.
+  s.order_kind = order > 0 ? OrderKind::fixed : OrderKind::variable;
+  s.family = "Python";
+  s.description = "a Python integrator (gyrobench.verify_solver)";
+  return s;
+}
+
+// The name registered (once) with this kind and order, else ValueError.
+const SolverInfo& ensure_registered(const std::string& name, const std::string& kind, int order) {
+  SolverInfo want = python_info(name, kind, order);
+  if (const auto it = registered().find(name); it != registered().end()) {
+    if (it->second.kind != want.kind || it->second.order != want.order)
+      throw InputError(
+          fmt::format("verify_solver: '{}' was scored as {} of order {} before; a name keeps its kind "
+                      "and order (choose another name)",
+                      name, kind_name(it->second.kind), it->second.order));
+  } else {
+    if (find_solver(name))
+      throw InputError("verify_solver: '" + one_line(name) + "' is a built-in solver's name (choose another)");
+    register_solver(make_solver(want, python_function<2>(name), python_function<4>(name), python_function<6>(name),
+                                python_function<8>(name)));
+    registered().emplace(name, want);
+  }
+  return *find_solver(name);
+}
+
+py::list verify_python(const PyCase& pc, const py::object& solve, const std::string& name, const std::string& kind,
+                       int order) {
+  if (!PyCallable_Check(solve.ptr())) throw InputError("verify_solver: solve must be callable");
+  if (pc.c->info().kind == CaseKind::asymptotic)
+    throw InputError("verify_solver: case " + pc.id() +
+                     " is asymptotic: it is judged by its claims only (its reference is the approximation)");
+  const SolverInfo& info = ensure_registered(name, kind, order);
+  struct Binding {  // the function bound for this call only
+    std::string name;
+    explicit Binding(std::string n, const py::object& f) : name(std::move(n)) { bound()[name] = f; }
+    ~Binding() { bound().erase(name); }
+  } binding(name, solve);
+  std::vector<VerifyRow> rows;
+  {
+    py::gil_scoped_release unlocked;
+    rows = verify_solver(pc.id(), *pc.run, info);
+  }
+  py::list out;
+  for (const VerifyRow& r : rows) {
+    nlohmann::ordered_json j;
+    to_json(j, r);
+    out.append(to_python(j));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool is_python_solver(const std::string& id) { return registered().count(id) > 0; }
+
+void bind_solver(py::module_& m) {
+  m.def(
+      "verify_solver",
+      [](const py::object& c, const py::object& solve, const std::string& name, const std::string& kind, int order) {
+        const PyCase pc = py::isinstance<py::str>(c) ? make_case(c.cast<std::string>(), {}) : c.cast<PyCase>();
+        return verify_python(pc, solve, name, kind, order);
+      },
+      "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0,
+      R"(Judge a Python integrator on a case by the rules every built-in solver is judged by.
+
+solve(rhs, t_span, x0, t_eval, rtol=..., atol=..., dt=...) -> (states, counters) integrates
+rhs(t, x) (SciPy's fun(t, y)) from x0 at t_span[0] to t_span[1] and returns the states at
+t_eval (len(t_eval) x N; t_eval ends at t_span[1]) and a dict of counters (steps_accepted,
+steps_rejected, jacobian_evals; any may be left out).  gyrobench calls it once per smooth piece
+of the case's time line (Case.segments), applies the jumps between pieces, and counts the rhs
+evaluations itself.  An exception raised by solve, or states that are not finite, is a failed
+solve, judged so.
+
+case: a Case or a built-in case id.  name: [a-z0-9_]+, not a built-in solver's; a name keeps the
+kind and order it was first scored with.  kind: 'adaptive' (judged on accuracy at rtol 1e-10 and
+the slope of its error over rtol 1e-4 ... 1e-12) or 'fixed_step' (its observed order on a step
+ladder against `order`, >= 1, and its accuracy); an adaptive solver's order, 0 when not
+given, is only reported.  Returns the rows `gyrobench verify` prints, as
+dicts of the results schema (case, solver, check, verdict, value, threshold, detail, ladder ...).
+ValueError for an asymptotic case (judged by its claims only), a bad name, kind or order.)");
+}
+
+}  // namespace gyro::python

@@ -1,0 +1,22 @@
+// A Python integrator as a gyrobench solver: registered under the name its user gives, judged
+// by verify_solver under the same rules as every built-in solver.
+//
+// The solver walks the problem's time line as every built-in one does (walk_timeline): on each
+// smooth piece [a, b] it calls the Python function once,
+//     states, counters = solve(rhs, (a, b), x0, t_eval, rtol=..., atol=..., dt=...)
+// with rhs(t, x) that piece's right-hand side (SciPy's fun(t, y)), x0 the state at a, and t_eval
+// the outputs inside the piece followed by b; `states` is len(t_eval) x N.  The rhs evaluations
+// are counted by gyrobench, the steps taken from `counters`.
+#pragma once
+
+#include "py_case.hpp"
+
+namespace gyro::python {
+
+void bind_solver(py::module_& m);
+
+// Whether `id` is a Python solver (list_solvers and verify leave them out: they exist only while
+// verify_solver runs them).
+bool is_python_solver(const std::string& id);
+
+}  // namespace gyro::python

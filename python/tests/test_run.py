@@ -1,0 +1,53 @@
+# gyrobench.run against `gyrobench run --json`: the same document, arrays to the bit.
+import numpy as np
+import pytest
+
+import gyrobench
+
+
+def _same_document(py, cli):
+    assert list(py.keys()) == list(cli.keys())
+    for key, value in cli.items():
+        if key in ("times", "states", "reference"):
+            assert np.array_equal(py[key], np.array(value)), key
+        else:
+            assert py[key] == value, key
+
+
+# One solver of each kind (exact, fixed-step, adaptive one-step, multistep, implicit with a
+# Jacobian), on a closed-form case and an invariant one.
+@pytest.mark.parametrize("case_id", ["r3-fixed-base", "r6-schuler"])
+@pytest.mark.parametrize("solver", ["expm", "rk4", "dopri5", "adams_bashforth_moulton", "rosenbrock4"])
+def test_run_is_the_clis(cli_json, case_id, solver):
+    _same_document(gyrobench.run(case_id, solver), cli_json("run", case_id, "--solver", solver, "--json"))
+
+
+def test_options_are_the_clis(cli_json):
+    py = gyrobench.run(gyrobench.Case("r4-rolling"), "dopri5", rtol=1e-6, atol=1e-9)
+    _same_document(py, cli_json("run", "r4-rolling", "--solver", "dopri5", "--rtol", "1e-6", "--atol", "1e-9", "--json"))
+    py = gyrobench.run("r4-rolling", "rk4", dt=0.5)
+    _same_document(py, cli_json("run", "r4-rolling", "--solver", "rk4", "--dt", "0.5", "--json"))
+
+
+def test_complex_form_is_the_clis(cli_json):
+    _same_document(gyrobench.run("r3-fixed-base", "dopri5", complex_form=True),
+                   cli_json("run", "r3-fixed-base", "--solver", "dopri5", "--complex", "--json"))
+
+
+def test_case_file_run_is_the_clis(cli_json, source_dir):
+    path = source_dir / "examples/cases/turning-circle.toml"
+    _same_document(gyrobench.run(gyrobench.Case.from_file(path), "expm"),
+                   cli_json("run", "--case-file", str(path), "--solver", "expm", "--json"))
+
+
+def test_verify_is_the_clis(cli, tmp_path):
+    out = tmp_path / "v.json"
+    code, _, err = cli("verify", "--case", "r3-fixed-base", "--solver", "dopri5", "--json", str(out))
+    assert code == 0, err
+    import json
+
+    cli_doc = json.loads(out.read_text())
+    py_doc = gyrobench.verify("r3-fixed-base", "dopri5")
+    assert py_doc["checks"] == cli_doc["checks"]
+    assert py_doc["claims"] == cli_doc["claims"]
+    assert py_doc["solvers"] == cli_doc["solvers"]
