@@ -23,7 +23,7 @@ namespace gyro::cli {
 namespace {
 
 struct ReportSettings {
-  std::string out_dir, bench_file, from_file, battery_file;
+  std::string out_dir, bench_file, from_file, battery_file, scores_file;
   std::vector<std::string> sweep_files;
 };
 
@@ -52,6 +52,12 @@ int report_folder(const ReportSettings& set) {
   } catch (const ResultsError& e) {
     throw UsageError(std::string("report: --battery ") + e.what());
   }
+  std::optional<ScoresDocument> scores;
+  try {
+    if (!set.scores_file.empty()) scores = read_scores_document(set.scores_file);
+  } catch (const ResultsError& e) {
+    throw UsageError(std::string("report: --scores ") + e.what());
+  }
   std::vector<SweepDocument> designs;
   for (const std::string& file : set.sweep_files) {
     try {
@@ -67,6 +73,7 @@ int report_folder(const ReportSettings& set) {
   inputs.push_back(bench_file);
   inputs.push_back(from_file);
   inputs.push_back(set.battery_file);
+  inputs.push_back(set.scores_file);
   check_not_an_input(out_dir, "report: --out", inputs, true);
   // Validates DIR (only an empty folder or a report of ours is replaced), cleans up after
   // killed runs, and arms the interrupt cleanup of the temporary folder.
@@ -91,7 +98,8 @@ int report_folder(const ReportSettings& set) {
   }
   report::Report rep;
   try {
-    rep = report::build_report(doc, bench ? &*bench : nullptr, gnuplot_version, designs, battery ? &*battery : nullptr);
+    rep = report::build_report(doc, bench ? &*bench : nullptr, gnuplot_version, designs, battery ? &*battery : nullptr,
+                               scores ? &*scores : nullptr);
   } catch (const report::ReportInputError& e) {
     throw UsageError("report: " + (from_file.empty() ? std::string() : from_file + ": ") + e.what());
   }
@@ -137,6 +145,12 @@ Action add_report(CLI::App& app) {
                   "the section 'The rules' battery', battery.csv and battery.json")
       ->type_name("FILE")
       ->check(path_name());
+  cmd->add_option("--scores", set->scores_file,
+                  "integrators from outside scored under the rules (benchmarks/python/score_scipy.py --out FILE, "
+                  "schema gyrobench.scores): adds their section (SciPy under the same rules: verdicts, work beside "
+                  "gyrobench's solvers at equal error), scores_checks.csv, scores_work.csv and scores.json")
+      ->type_name("FILE")
+      ->check(path_name());
   cmd->add_option("--bench", set->bench_file,
                   "Google Benchmark's JSON (--benchmark_out) of the wp/ benchmarks of "
                   "build/benchmarks/gyro_benchmarks: adds error against CPU time per case, the time-to-accuracy "
@@ -153,8 +167,8 @@ Action add_report(CLI::App& app) {
       "removes it and leaves the previous DIR intact; the folder a killed run (KILL) leaves is\n"
       "removed by the next report.\n\n"
       "exit codes: 0 written (whatever the verdicts: they are in the report), 1 an error while\n"
-      "writing (disk full, ...), 2 bad usage or bad input (DIR not ours, a bad --from, --bench or\n"
-      "--battery file), 128 + the signal when interrupted.");
+      "writing (disk full, ...), 2 bad usage or bad input (DIR not ours, a bad --from, --bench,\n"
+      "--battery or --scores file), 128 + the signal when interrupted.");
   return [set] { return report_folder(*set); };
 }
 

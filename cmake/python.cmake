@@ -36,3 +36,7 @@ else()
     endif()
   endif()
 endif()
+if(NOT GYRO_PYTHON)
+  # No launcher left from an earlier configuration: the main command takes it as the module's.
+  file(REMOVE ${PROJECT_BINARY_DIR}/gyrobench-python)
+endif()

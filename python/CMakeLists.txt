@@ -28,10 +28,28 @@ if(GYRO_BUILD_TESTS)
     message(FATAL_ERROR "gyrobench: the Python module's tests need pytest for ${Python3_EXECUTABLE} "
                         "(apt-get install python3-pytest), or GYRO_WITH_PYTHON=OFF")
   endif()
-  foreach(suite cases run verify_solver errors)
+  set(_gyro_suites cases run verify_solver errors)
+  # SciPy scored under the rules (benchmarks/python/score_scipy.py): tested where SciPy is.
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import scipy" RESULT_VARIABLE _gyro_scipy ERROR_QUIET)
+  if(_gyro_scipy EQUAL 0)
+    list(APPEND _gyro_suites score_scipy)
+  else()
+    message(STATUS "gyrobench: no SciPy for ${Python3_EXECUTABLE} (apt-get install python3-scipy): python.score_scipy is not built")
+  endif()
+  foreach(suite ${_gyro_suites})
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES LABELS python
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;GYRO_BIN=$<TARGET_FILE:gyrobench>;GYRO_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()
+
+# build/gyrobench-python: the interpreter the module was built for, with the module on its path
+# (the main command runs benchmarks/python/ with it; `build/gyrobench-python` alone is a prompt).
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/gyrobench-python CONTENT
+"#!/bin/sh
+# The Python the gyrobench module was built for, with build/python on its path.
+PYTHONPATH=\"${PROJECT_BINARY_DIR}/python\${PYTHONPATH:+:\$PYTHONPATH}\" exec \"${Python3_EXECUTABLE}\" \"\$@\"
+" @ONLY)
+file(CHMOD ${PROJECT_BINARY_DIR}/gyrobench-python PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+     GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

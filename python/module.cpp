@@ -43,11 +43,8 @@ RunRequest request_of(std::optional<double> rtol, std::optional<double> atol, st
   return r;
 }
 
-py::dict run_py(const py::object& c, const std::string& solver, std::optional<double> rtol, std::optional<double> atol,
-                std::optional<double> dt, bool complex_form) {
-  const PyCase pc = case_arg(c);
-  const SolverInfo& s = solver_arg(solver);
-  const RunRequest req = request_of(rtol, atol, dt, complex_form);
+// One run as run_case makes it, as the results schema's run document with its arrays in NumPy.
+py::dict run_document_py(const PyCase& pc, const SolverInfo& s, const RunRequest& req) {
   CaseRunResult r;
   {
     py::gil_scoped_release unlocked;
@@ -67,6 +64,18 @@ py::dict run_py(const py::object& c, const std::string& solver, std::optional<do
   d["states"] = rows_array(numeric.states, n);
   d["reference"] = reference ? py::object(rows_array(reference->states, n)) : py::object(py::none());
   return d;
+}
+
+py::dict run_py(const py::object& c, const std::string& solver, std::optional<double> rtol, std::optional<double> atol,
+                std::optional<double> dt, bool complex_form) {
+  return run_document_py(case_arg(c), solver_arg(solver), request_of(rtol, atol, dt, complex_form));
+}
+
+py::dict run_solver_py(const py::object& c, const py::object& solve, const std::string& name, const std::string& kind,
+                       int order, std::optional<double> rtol, std::optional<double> atol, std::optional<double> dt) {
+  const PyCase pc = case_arg(c);
+  const BoundSolver bound(solve, name, kind, order, "run_solver");
+  return run_document_py(pc, bound.info(), request_of(rtol, atol, dt, false));
 }
 
 py::dict verify_py(const py::object& c, const py::object& solver) {
@@ -95,24 +104,39 @@ py::dict verify_py(const py::object& c, const py::object& solver) {
   return to_python(j);
 }
 
-// The C++ side of the run benchmark (benchmarks/python/bench_run.py): `repeats` runs as run()
-// makes them, without the conversion to Python, timed on this thread's CPU clock, in seconds
-// per run.
-double cpp_run_seconds(const py::object& c, const std::string& solver, int repeats) {
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The C++ side of the benchmarks (benchmarks/python/): CPU seconds per call, on this thread's
+// clock, of `repeats` runs as run() makes them (run_case: the solve, the reference, the error
+// norms) without the document and its conversion to Python ("run"), or of the solve alone at
+// the options run() derives ("solve").
+double cpp_seconds(const py::object& c, const std::string& solver, const std::string& what, int repeats,
+                   std::optional<double> rtol, std::optional<double> dt) {
   const PyCase pc = case_arg(c);
   const SolverInfo& s = solver_arg(solver);
-  const RunRequest req;
+  const RunRequest req = request_of(rtol, std::nullopt, dt, false);
+  if (what != "run" && what != "solve") throw InputError("_cpp_seconds: what is 'run' or 'solve'");
   py::gil_scoped_release unlocked;
-  timespec t0{}, t1{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  const SolverOptions opt = run_case(pc.id(), *pc.run, s, req).options;
+  const double t0 = thread_cpu_seconds();
   for (int i = 0; i < repeats; ++i) {
-    const CaseRunResult r = run_case(pc.id(), *pc.run, s, req);
-    const RunDocument d = run_document(pc.id(), s, pc.values, *pc.run, req, r);
-    if (d.times.empty()) throw InternalError("an empty run");
+    if (what == "run") {
+      if (run_case(pc.id(), *pc.run, s, req).out.numeric.times.empty()) throw InternalError("an empty run");
+    } else if (pc.run->solve_only(s.id, opt) != SolveStatus::ok) {
+      throw FailureError("solver " + s.id + " failed on " + pc.id());
+    }
   }
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
-  return (static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t1.tv_nsec - t0.tv_nsec)) /
-         std::max(1, repeats);
+  return (thread_cpu_seconds() - t0) / std::max(1, repeats);
+}
+
+// A scores document from Python's JSON text, checked and written by the results schema's own
+// writer: the document the report reads is the schema's, whoever assembled it.
+std::string scores_json(const std::string& text) {
+  return scores_document_json(parse_scores_document(text, "the scores document"));
 }
 
 }  // namespace
@@ -172,6 +196,16 @@ solve fails.  The GIL is released while it runs.)");
 or an id) with every solver (or `solver`, an id).  Returns the results schema's verify
 document as a dict: schema, cases, solvers, checks (one row per case, solver and rule, with its
 verdict and numbers), claims.  The whole run takes minutes; the GIL is released.)");
-  m.def("_cpp_run_seconds", &cpp_run_seconds, "case"_a, "solver"_a, "repeats"_a,
-        "CPU seconds per run of the C++ run that run() wraps, at its default options (for the benchmark).");
+  m.def("run_solver", &run_solver_py, "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0,
+        "rtol"_a = py::none(), "atol"_a = py::none(), "dt"_a = py::none(),
+        R"(Run a Python integrator on a case as run() runs a built-in solver: the same options derived,
+the same document (errors against the reference, counters).  solve, name, kind and order as
+verify_solver's.  ValueError for bad input, RuntimeError when the solve fails.)");
+  m.def("scores_json", &scores_json, "text"_a,
+        R"(The results schema's scores document ("gyrobench.scores": environment, solvers, checks, work)
+from JSON text, checked and written by gyrobench's own writer; ValueError naming what is wrong.
+benchmarks/python/score_scipy.py writes the report's SciPy section with it.)");
+  m.def("_cpp_seconds", &cpp_seconds, "case"_a, "solver"_a, "what"_a, "repeats"_a, "rtol"_a = py::none(),
+        "dt"_a = py::none(),
+        "CPU seconds per call of the C++ run ('run': what run() wraps) or solve ('solve'), for the benchmarks.");
 }

@@ -128,7 +128,7 @@ SolveFunction<N> python_function(const std::string& id) {
   return [id](const Problem<N>& p, const SolverOptions& opt) { return solve_python<N>(id, p, opt); };
 }
 
-SolverInfo python_info(const std::string& name, const std::string& kind, int order) {
+SolverInfo python_info(const std::string& name, const std::string& kind, int order, const std::string& who) {
   SolverInfo s;
   s.id = name;
   if (kind == "adaptive") {
@@ -136,10 +136,10 @@ SolverInfo python_info(const std::string& name, const std::string& kind, int ord
   } else if (kind == "fixed_step" || kind == "fixed-step") {
     s.kind = SolverKind::fixed_step;
   } else {
-    throw InputError("verify_solver: kind must be 'adaptive' or 'fixed_step', got '" + one_line(kind) + "'");
+    throw InputError(who + ": kind must be 'adaptive' or 'fixed_step', got '" + one_line(kind) + "'");
   }
   if (order < 0 || (s.kind == SolverKind::fixed_step && order < 1))
-    throw InputError(fmt::format("verify_solver: order must be {}, got {}",
+    throw InputError(fmt::format("{}: order must be {}, got {}", who,
                                  s.kind == SolverKind::fixed_step ? ">= 1 for a fixed-step solver" : ">= 0", order));
   s.order = order;
   // An adaptive method's order is not judged (its tolerance slope is); 0 says none was declared.
@@ -150,8 +150,9 @@ SolverInfo python_info(const std::string& name, const std::string& kind, int ord
 }
 
 // The name registered (once) with this kind and order, else ValueError.
-const SolverInfo& ensure_registered(const std::string& name, const std::string& kind, int order) {
-  SolverInfo want = python_info(name, kind, order);
+const SolverInfo& ensure_registered(const std::string& name, const std::string& kind, int order,
+                                    const std::string& who) {
+  SolverInfo want = python_info(name, kind, order, who);
   if (const auto it = registered().find(name); it != registered().end()) {
     if (it->second.kind != want.kind || it->second.order != want.order)
       throw InputError(
@@ -160,7 +161,7 @@ const SolverInfo& ensure_registered(const std::string& name, const std::string& 
                       name, kind_name(it->second.kind), it->second.order));
   } else {
     if (find_solver(name))
-      throw InputError("verify_solver: '" + one_line(name) + "' is a built-in solver's name (choose another)");
+      throw InputError(who + ": '" + one_line(name) + "' is a built-in solver's name (choose another)");
     register_solver(make_solver(want, python_function<2>(name), python_function<4>(name), python_function<6>(name),
                                 python_function<8>(name)));
     registered().emplace(name, want);
@@ -170,20 +171,14 @@ const SolverInfo& ensure_registered(const std::string& name, const std::string& 
 
 py::list verify_python(const PyCase& pc, const py::object& solve, const std::string& name, const std::string& kind,
                        int order) {
-  if (!PyCallable_Check(solve.ptr())) throw InputError("verify_solver: solve must be callable");
   if (pc.c->info().kind == CaseKind::asymptotic)
     throw InputError("verify_solver: case " + pc.id() +
                      " is asymptotic: it is judged by its claims only (its reference is the approximation)");
-  const SolverInfo& info = ensure_registered(name, kind, order);
-  struct Binding {  // the function bound for this call only
-    std::string name;
-    explicit Binding(std::string n, const py::object& f) : name(std::move(n)) { bound()[name] = f; }
-    ~Binding() { bound().erase(name); }
-  } binding(name, solve);
+  const BoundSolver bound_solver(solve, name, kind, order, "verify_solver");
   std::vector<VerifyRow> rows;
   {
     py::gil_scoped_release unlocked;
-    rows = verify_solver(pc.id(), *pc.run, info);
+    rows = verify_solver(pc.id(), *pc.run, bound_solver.info());
   }
   py::list out;
   for (const VerifyRow& r : rows) {
@@ -197,6 +192,17 @@ py::list verify_python(const PyCase& pc, const py::object& solve, const std::str
 }  // namespace
 
 bool is_python_solver(const std::string& id) { return registered().count(id) > 0; }
+
+BoundSolver::BoundSolver(const py::object& solve, const std::string& name, const std::string& kind, int order,
+                         const char* who) {
+  if (!PyCallable_Check(solve.ptr())) throw InputError(std::string(who) + ": solve must be callable");
+  info_ = ensure_registered(name, kind, order, who);
+  if (bound().count(name))
+    throw InputError(std::string(who) + ": '" + name + "' is running already (a solve that calls itself?)");
+  bound()[name] = solve;
+}
+
+BoundSolver::~BoundSolver() { bound().erase(info_.id); }
 
 void bind_solver(py::module_& m) {
   m.def(

@@ -11,9 +11,26 @@
 
 #include "py_case.hpp"
 
+#include "gyrobench/solvers/solvers.hpp"
+
 namespace gyro::python {
 
 void bind_solver(py::module_& m);
+
+// A Python function bound to `name` while this object lives: the registered solver `info()` (a
+// name is registered once and keeps its kind and order) runs it.  ValueError (`who` naming the
+// function called) for a bad name, kind or order, or a `solve` that is not callable.
+class BoundSolver {
+ public:
+  BoundSolver(const py::object& solve, const std::string& name, const std::string& kind, int order, const char* who);
+  ~BoundSolver();
+  BoundSolver(const BoundSolver&) = delete;
+  BoundSolver& operator=(const BoundSolver&) = delete;
+  const SolverInfo& info() const { return info_; }
+
+ private:
+  SolverInfo info_;  // a copy: the registry's may move at the next registration
+};
 
 // Whether `id` is a Python solver (list_solvers and verify leave them out: they exist only while
 // verify_solver runs them).

@@ -2,6 +2,7 @@
 add_library(gyro_report
   report.cpp
   battery_section.cpp
+  scores_section.cpp
   bench_section.cpp
   document.cpp
   equations_section.cpp

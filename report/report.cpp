@@ -241,7 +241,7 @@ void opening(Doc& d, const VerifyDocument& results, const std::vector<CaseSectio
 }
 
 void contents(Doc& d, const std::vector<CaseSection>& sections, bool equations, bool battery, bool bench,
-              const std::vector<SweepDocument>& designs) {
+              const std::vector<SweepDocument>& designs, const ScoresDocument* scores) {
   d.h(2, "Contents");
   {
     std::vector<std::string> items = {"The papers' errors found", "The papers' statements not measured",
@@ -249,6 +249,7 @@ void contents(Doc& d, const std::vector<CaseSection>& sections, bool equations, 
     if (equations) items.push_back("The papers' equations");
     items.push_back("Cases");
     if (battery) items.push_back("The rules' battery");
+    if (scores) items.push_back(scores_section_title(*scores));
     if (bench) items.push_back("Work against time (benchmarks)");
     for (const SweepDocument& design : designs) items.push_back("Design sweep: " + design.case_id);
     items.push_back("Environment");
@@ -395,7 +396,8 @@ void environment(Doc& d, const VerifyDocument& results, const std::string& rende
 }  // namespace
 
 Report build_report(const VerifyDocument& results, const BenchDocument* bench, const std::string& renderer_version,
-                    const std::vector<SweepDocument>& designs, const BatteryDocument* battery) {
+                    const std::vector<SweepDocument>& designs, const BatteryDocument* battery,
+                    const ScoresDocument* scores) {
   Report out;
   Builder builder(results, out);
   std::vector<CaseSection> sections;
@@ -405,11 +407,12 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   out.files.emplace_back("results.json", verify_document_json(results));
   Doc& d = out.doc;
   opening(d, results, sections);
-  contents(d, sections, !results.equations.empty(), battery != nullptr, bench != nullptr, designs);
+  contents(d, sections, !results.equations.empty(), battery != nullptr, bench != nullptr, designs, scores);
   audit(d, sections);
   add_equations_section(out, results);
   case_sections(d, sections);
   if (battery) add_battery_section(out, *battery, 2);
+  if (scores) add_scores_section(out, *scores, 2);
   if (bench) bench_part(out, results, *bench);
   design_parts(out, designs);
   environment(d, results, renderer_version);

@@ -5,7 +5,9 @@
 # verification (verify --json, then report --from: nothing is solved twice; the report is kept
 # intact if anything fails); with it, two design sweeps (sweep case): the zig-zag example on its
 # recorded track, and random-turns.toml's vertical on 64 manoeuvres drawn from its [random_manoeuvre].
-# With them, the rules' battery (gyro_battery table: honest and wrong integrators through the rules).
+# With them, the rules' battery (gyro_battery table: honest and wrong integrators through the rules),
+# and, where the Python module and SciPy are built and installed, SciPy's solve_ivp methods under
+# the same rules and timed beside gyrobench's solvers (benchmarks/python/score_scipy.py, ~2 min).
 # Exits 1 if a verification check failed or the battery found a wrong verdict (the report is
 # written all the same).
 set -euo pipefail
@@ -21,6 +23,14 @@ brc=0
 "$build_dir"/battery/gyro_battery table --json "$build_dir"/battery.json > "$build_dir"/battery.txt || brc=$?
 [ "$brc" -le 1 ] || exit "$brc"
 [ "$brc" -eq 0 ] || rc=1
+scores=()
+if [ -x "$build_dir"/gyrobench-python ] && "$build_dir"/gyrobench-python -c "import gyrobench, scipy" 2>/dev/null; then
+  echo "main: SciPy's solve_ivp methods under the rules, and their work beside gyrobench's (~2 min) ..." >&2
+  "$build_dir"/gyrobench-python benchmarks/python/score_scipy.py --out "$build_dir"/scores.json
+  scores=(--scores "$build_dir"/scores.json)
+else
+  echo "main: no Python module with SciPy in this build: the report has no SciPy section" >&2
+fi
 echo "main: timing the work-precision ladders and expm against its limit (wp/ and the limit benchmarks, ~2 min) ..." >&2
 "$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^(wp/|rec/|BM_expm_solve/|mc/sample|track/expm/)' \
   --benchmark_repetitions=3 \
@@ -37,5 +47,5 @@ trap 'rm -rf "$design"' EXIT
   --vary free_period_min=2:12:16 --samples 64 --out "$design"/random-turns > "$build_dir"/random-turns-design.txt
 "$build_dir"/gyrobench report --from "$build_dir"/verify.json --out reports --bench "$build_dir"/work_precision.json \
   --sweep "$design"/zigzag/summary.json --sweep "$design"/random-turns/summary.json \
-  --battery "$build_dir"/battery.json
+  --battery "$build_dir"/battery.json "${scores[@]}"
 exit "$rc"

@@ -51,3 +51,18 @@ def test_verify_is_the_clis(cli, tmp_path):
     assert py_doc["checks"] == cli_doc["checks"]
     assert py_doc["claims"] == cli_doc["claims"]
     assert py_doc["solvers"] == cli_doc["solvers"]
+
+
+def test_run_solver_is_run_for_a_python_solve():
+    # The NumPy RK4 at the step of Boost.Odeint's rk4: the same document, the same rhs count (4 a
+    # step), states equal to rounding (the sums are the same up to their order: 1e-12 of the
+    # state's scale is 10^4 eps over 240 steps).
+    from conftest import rk4_solve
+
+    ours = gyrobench.run("r3-fixed-base", "rk4", dt=2.5)
+    py = gyrobench.run_solver("r3-fixed-base", rk4_solve(), "np_rk4_run", kind="fixed_step", order=4, dt=2.5)
+    assert list(py.keys()) == list(ours.keys())
+    assert py["solver"] == "np_rk4_run" and py["options"] == ours["options"]
+    assert py["counters"]["rhs_evals"] == ours["counters"]["rhs_evals"]
+    scale = np.max(np.abs(ours["reference"]))
+    assert np.max(np.abs(py["states"] - ours["states"])) <= 1e-12 * scale

@@ -55,9 +55,17 @@ struct Report {
 // `designs`: design sweeps' summaries (gyrobench sweep case), each shown as its own section and
 // stored as <case>-design.json (two of one case are refused).
 // `battery`: the rules' battery (gyro_battery table --json), shown as its own section.
+// `scores`: integrators from outside scored under the rules (benchmarks/python/score_scipy.py),
+// shown as its own section.
 Report build_report(const VerifyDocument& results, const BenchDocument* bench = nullptr,
                     const std::string& renderer_version = {}, const std::vector<SweepDocument>& designs = {},
-                    const BatteryDocument* battery = nullptr);
+                    const BatteryDocument* battery = nullptr, const ScoresDocument* scores = nullptr);
+// The scores' section: each scored solver's verdict on each case (the failed checks with their
+// details), its cheapest rung to each accuracy target beside gyrobench's cheapest, timed in the
+// same run, and scores_checks.csv, scores_work.csv, scores.json.  Its title names the scored
+// solvers' families ("SciPy under the same rules").
+void add_scores_section(Report& out, const ScoresDocument& scores, int level);
+std::string scores_section_title(const ScoresDocument& scores);
 // The battery's section of a report: one row per integrator and check, its verdict on each case
 // (a verdict the rules must not give marked), battery.csv (every row) and battery.json.
 void add_battery_section(Report& out, const BatteryDocument& battery, int level);

@@ -35,6 +35,7 @@ inline constexpr const char* kRunSchema = "gyrobench.run";
 inline constexpr const char* kBenchSchema = "gyrobench.bench";
 inline constexpr const char* kStudySchema = "gyrobench.study";
 inline constexpr const char* kBatterySchema = "gyrobench.battery";
+inline constexpr const char* kScoresSchema = "gyrobench.scores";
 
 // Stored results that cannot be read: one line naming the file and the problem.
 class ResultsError : public InputError {
@@ -132,6 +133,13 @@ StudyDocument parse_study_document(std::string_view text, const std::string& nam
 std::string battery_document_json(const BatteryDocument& d);
 BatteryDocument parse_battery_document(std::string_view text, const std::string& name);
 BatteryDocument read_battery_document(const std::string& path);
+// Integrators from outside scored under the rules ("gyrobench.scores"; the Python module writes
+// it for benchmarks/python/score_scipy.py, report --scores reads it).
+void to_json(nlohmann::ordered_json& j, const ScoresDocument& d);  // with "schema" and "schema_version"
+void from_json(const nlohmann::ordered_json& j, ScoresDocument& d);
+std::string scores_document_json(const ScoresDocument& d);
+ScoresDocument parse_scores_document(std::string_view text, const std::string& name);
+ScoresDocument read_scores_document(const std::string& path);
 
 // Google Benchmark's own JSON (--benchmark_out of gyro_benchmarks) read into the schema: the
 // wp/<case>/<solver>/<rung> runs, their median CPU time and CV (Google Benchmark's aggregates

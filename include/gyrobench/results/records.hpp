@@ -361,6 +361,18 @@ struct BenchDocument {
   std::vector<LimitRow> limits;
 };
 
+// Integrators from outside gyrobench scored under its rules (benchmarks/python/score_scipy.py:
+// SciPy's solve_ivp methods through the Python module's verify_solver): what they ran in (the
+// Python, NumPy and SciPy versions), the solvers (the scored ones, and gyrobench's own timed
+// beside them in the same run; `family` tells them apart), the scored ones' checks (verify's
+// rows), and every solver's work against the error it reached (one BenchRow per rung).
+struct ScoresDocument {
+  std::vector<std::pair<std::string, std::string>> environment;
+  std::vector<SolverRecord> solvers;
+  std::vector<VerifyRow> checks;
+  std::vector<BenchRow> work;
+};
+
 // A study of one case (gyrobench study): the case, its deviations against time (the case's
 // figures), the summary of what it measured (named values in the units their names say: _arcmin,
 // _m_s, _s), what each number means or why one is absent (notes), and every solver's work
