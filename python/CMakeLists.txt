@@ -36,6 +36,9 @@ if(GYRO_BUILD_TESTS)
   else()
     message(STATUS "gyrobench: no SciPy for ${Python3_EXECUTABLE} (apt-get install python3-scipy): python.score_scipy is not built")
   endif()
+  add_test(NAME python.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR}
+           ${Python3_EXECUTABLE} ${CMAKE_INSTALL_PREFIX} ${GYRO_PYTHON_INSTALL_DIR})
+  set_tests_properties(python.install PROPERTIES LABELS "python;install")
   foreach(suite ${_gyro_suites})
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)

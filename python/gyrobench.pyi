@@ -55,6 +55,17 @@ def run(
     complex_form: bool = False,
 ) -> dict[str, Any]: ...
 def verify(case: Union[Case, str, None] = None, solver: Optional[str] = None) -> dict[str, Any]: ...
+def run_solver(
+    case: Union[Case, str],
+    solve: Solve,
+    name: str,
+    kind: str = "adaptive",
+    order: int = 0,
+    rtol: Optional[float] = None,
+    atol: Optional[float] = None,
+    dt: Optional[float] = None,
+) -> dict[str, Any]: ...
+def scores_json(text: str) -> str: ...
 def verify_solver(
     case: Union[Case, str], solve: Solve, name: str, kind: str = "adaptive", order: int = 0
 ) -> list[dict[str, Any]]: ...

@@ -5,6 +5,7 @@
 #include "py_case.hpp"
 #include "py_solver.hpp"
 
+#include "gyrobench/cases/equations.hpp"
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
@@ -79,13 +80,13 @@ py::dict run_solver_py(const py::object& c, const py::object& solve, const std::
 }
 
 py::dict verify_py(const py::object& c, const py::object& solver) {
-  std::vector<const Case*> cases;
+  std::vector<CaseAt> cases;
   std::optional<PyCase> one;
   if (c.is_none()) {
-    for (const auto& k : case_list()) cases.push_back(k.get());
+    for (const auto& k : case_list()) cases.push_back({k.get(), {}});
   } else {
     one = case_arg(c);
-    cases.push_back(one->c);
+    cases.push_back({one->c, one->values});
   }
   std::vector<const SolverInfo*> solvers;
   if (solver.is_none()) {
@@ -98,6 +99,8 @@ py::dict verify_py(const py::object& c, const py::object& solver) {
   {
     py::gil_scoped_release unlocked;
     doc = run_verification(cases, solvers, false);
+    // Every built-in case ran: every numbered equation of the papers accounted for, as verify does.
+    if (c.is_none()) doc.equations = account_equations(doc.claims, doc.cases);
   }
   nlohmann::ordered_json j;
   to_json(j, doc);
@@ -186,16 +189,19 @@ for a bounded domain).)");
 case: a Case or a built-in case id.  rtol (default 1e-10) and atol (default rtol x the case's
 state scale) for an adaptive solver, dt (default 0.025 / the case's fastest rate) for a
 fixed-step one.  complex_form: integrate the complex form (6.3)/(7.1) instead of (2.12).
-Returns the results schema's run document as a dict: case, solver, form, parameters, rtol,
-atol, dt, state_names, times (array), states (array, one row per time), reference (array, or
-None), errors (final, l-inf, l2 and scd, absolute and relative), counters.  ValueError for
+Returns the results schema's run document as a dict: schema, case, solver, form, parameters,
+options (the rtol, atol and dt it ran with), state_names, times (array), states (array, one row
+per time), reference (array, or None), errors (final, l-inf, l2 and scd, absolute and relative,
+with the scale they are relative to), counters.  ValueError for
 bad input (a solver not applicable to the case, options out of range); RuntimeError when the
 solve fails.  The GIL is released while it runs.)");
   m.def("verify", &verify_py, "case"_a = py::none(), "solver"_a = py::none(),
-        R"(The rules and the claims, as `gyrobench verify --json` does: every case (or `case`, a Case
-or an id) with every solver (or `solver`, an id).  Returns the results schema's verify
-document as a dict: schema, cases, solvers, checks (one row per case, solver and rule, with its
-verdict and numbers), claims.  The whole run takes minutes; the GIL is released.)");
+        R"(The rules and the claims, as `gyrobench verify --json` does: every built-in case (or `case`,
+a Case at its parameters, or an id) with every solver (or `solver`, an id).  Returns the results
+schema's verify document as a dict: schema, cases, solvers, checks (one row per case, solver and
+rule, with its verdict and numbers), claims, and with every case the papers' equations
+accounted for; without the cases' figures and the build environment the command line adds.
+The GIL is released while it runs.)");
   m.def("run_solver", &run_solver_py, "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0,
         "rtol"_a = py::none(), "atol"_a = py::none(), "dt"_a = py::none(),
         R"(Run a Python integrator on a case as run() runs a built-in solver: the same options derived,

@@ -138,7 +138,8 @@ or parameter, a value outside its domain, a case file that cannot be used.)")
           "path"_a,
           "Case.from_file(path, **parameters): the case of a TOML case file; its reference is the exact propagator.")
       .def_property_readonly("id", &PyCase::id, "The case's id.")
-      .def_property_readonly("title", [](const PyCase& pc) { return pc.c->info().title; })
+      .def_property_readonly(
+          "title", [](const PyCase& pc) { return pc.c->info().title; }, "The case's title, one line.")
       .def_property_readonly(
           "kind", [](const PyCase& pc) { return std::string(kind_name(pc.c->info().kind)); },
           "'exact', 'asymptotic' or 'invariant': asymptotic cases are judged by their claims only.")
@@ -147,7 +148,9 @@ or parameter, a value outside its domain, a case file that cannot be used.)")
       .def_property_readonly(
           "parameters", [](const PyCase& pc) { return pc.values; },
           "Every parameter as the case runs at it (defaults merged in), by name.")
-      .def_property_readonly("state_names", [](const PyCase& pc) { return pc.run->state_names(); })
+      .def_property_readonly(
+          "state_names", [](const PyCase& pc) { return pc.run->state_names(); },
+          "The names of the state's components, in the order of x0, rhs and the states' columns.")
       .def_property_readonly("t0", &t0_of, "The start time, s.")
       .def_property_readonly(
           "t_end", [](const PyCase& pc) { return pc.run->times().empty() ? 0.0 : pc.run->times().back(); },
@@ -175,7 +178,9 @@ or parameter, a value outside its domain, a case file that cannot be used.)")
           R"(The time line's break points: t0, every instant where the right-hand side has a corner or the
 state jumps, and t_end.  Between two consecutive ones the right-hand side is smooth; a solver
 restarts at each, as verify_solver does for a Python solver.)")
-      .def_property_readonly("has_reference", [](const PyCase& pc) { return pc.run->has_reference(); })
+      .def_property_readonly(
+          "has_reference", [](const PyCase& pc) { return pc.run->has_reference(); },
+          "Whether the case has a reference (reference() raises ValueError where it has none).")
       .def_property_readonly(
           "fastest_rate", [](const PyCase& pc) { return pc.run->fastest_rate(); },
           "An upper bound on the problem's rates, 1/s (it sets the fixed-step ladder).")

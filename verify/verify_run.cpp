@@ -34,14 +34,21 @@ SolverRecord solver_record(const SolverInfo& s) {
 
 VerifyDocument run_verification(const std::vector<const Case*>& cases, const std::vector<const SolverInfo*>& solvers,
                                 bool figures, const VerifyCallbacks& cb) {
+  std::vector<CaseAt> at;
+  for (const Case* c : cases) at.push_back({c, {}});
+  return run_verification(at, solvers, figures, cb);
+}
+
+VerifyDocument run_verification(const std::vector<CaseAt>& cases, const std::vector<const SolverInfo*>& solvers,
+                                bool figures, const VerifyCallbacks& cb) {
   VerifyDocument doc;
   for (const SolverInfo* s : solvers) doc.solvers.push_back(solver_record(*s));
   std::size_t done = 0;
   const std::size_t total = cases.size() * solvers.size();
-  for (const Case* c : cases) {
-    const ParamMap params = resolve_params(*c, {});
+  for (const auto& [c, overrides] : cases) {
+    const ParamMap params = resolve_params(*c, overrides);
     doc.cases.push_back(case_record(*c, params, figures));
-    VerifyDocument claims = verify_claims(*c);  // the printed statements behind the case
+    VerifyDocument claims = verify_claims(*c, overrides);  // the printed statements behind the case
     for (auto& r : claims.checks) {
       if (cb.on_check) cb.on_check(r);
       doc.checks.push_back(std::move(r));
@@ -54,7 +61,7 @@ VerifyDocument run_verification(const std::vector<const Case*>& cases, const std
       done += solvers.size();
       continue;
     }
-    auto run = build_case(*c);
+    auto run = build_case(*c, overrides);
     for (const SolverInfo* s : solvers) {
       if (cb.on_progress) cb.on_progress(c->info().id, s->id, ++done, total);
       if (s->id == c->reference_solver()) {  // the reference is not judged against itself

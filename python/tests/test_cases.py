@@ -93,3 +93,16 @@ def test_jacobian_is_rhs_derivative():
         dx[j] = 1e-3
         col = (c.rhs(10.0, x + dx) - c.rhs(10.0, x - dx)) / 2e-3
         assert np.max(np.abs(col - J[:, j])) <= 1e-12 * max(1.0, np.max(np.abs(J)))
+
+
+def test_stub_names_every_public_name(source_dir):
+    # gyrobench.pyi is what editors complete: every public function and Case member is in it.
+    import ast
+
+    tree = ast.parse((source_dir / "python/gyrobench.pyi").read_text())
+    top = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    module = {n for n in dir(gyrobench) if not n.startswith("_")}
+    assert module == top
+    case = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "Case")
+    members = {n.name for n in case.body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
+    assert {n for n in dir(gyrobench.Case) if not n.startswith("_")} == members

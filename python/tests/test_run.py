@@ -41,16 +41,26 @@ def test_case_file_run_is_the_clis(cli_json, source_dir):
 
 
 def test_verify_is_the_clis(cli, tmp_path):
-    out = tmp_path / "v.json"
-    code, _, err = cli("verify", "--case", "r3-fixed-base", "--solver", "dopri5", "--json", str(out))
-    assert code == 0, err
+    # The whole verification, every case with every solver: the same checks, claims and the
+    # papers' equations accounted for, to the last digit of every number (about a second each).
     import json
 
+    out = tmp_path / "v.json"
+    code, _, err = cli("verify", "--json", str(out))
+    assert code == 0, err
     cli_doc = json.loads(out.read_text())
-    py_doc = gyrobench.verify("r3-fixed-base", "dopri5")
-    assert py_doc["checks"] == cli_doc["checks"]
-    assert py_doc["claims"] == cli_doc["claims"]
-    assert py_doc["solvers"] == cli_doc["solvers"]
+    py_doc = gyrobench.verify()
+    for key in ("checks", "claims", "equations", "solvers"):
+        assert py_doc[key] == cli_doc[key], key
+
+
+def test_verify_takes_a_cases_parameters():
+    # A Case at parameters of its own is verified at them, not at its defaults.
+    at = gyrobench.verify(gyrobench.Case("r3-fixed-base", s=0.05), "dopri5")
+    default = gyrobench.verify("r3-fixed-base", "dopri5")
+    assert at["cases"][0]["parameters"]["s"] == 0.05
+    assert default["cases"][0]["parameters"]["s"] == 0.01
+    assert [r["detail"] for r in at["checks"]] != [r["detail"] for r in default["checks"]]
 
 
 def test_run_solver_is_run_for_a_python_solve():
