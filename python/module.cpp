@@ -24,9 +24,20 @@ using namespace pybind11::literals;
 
 namespace {
 
-PyCase case_arg(const py::object& c) {
-  return py::isinstance<py::str>(c) ? make_case(c.cast<std::string>(), {}) : c.cast<PyCase>();
-}
+// A Case argument: the caller's own (not copied), or one built from an id.
+struct CaseArg {
+  std::optional<PyCase> built;
+  const PyCase* p = nullptr;
+  explicit CaseArg(const py::object& c) {
+    if (py::isinstance<py::str>(c)) {
+      built = make_case(c.cast<std::string>(), {});
+      p = &*built;
+    } else {
+      p = &c.cast<const PyCase&>();
+    }
+  }
+  const PyCase& operator*() const { return *p; }
+};
 
 const SolverInfo& solver_arg(const std::string& id) {
   const SolverInfo* s = is_python_solver(id) ? nullptr : find_solver(id);
@@ -69,24 +80,24 @@ py::dict run_document_py(const PyCase& pc, const SolverInfo& s, const RunRequest
 
 py::dict run_py(const py::object& c, const std::string& solver, std::optional<double> rtol, std::optional<double> atol,
                 std::optional<double> dt, bool complex_form) {
-  return run_document_py(case_arg(c), solver_arg(solver), request_of(rtol, atol, dt, complex_form));
+  return run_document_py(*CaseArg(c), solver_arg(solver), request_of(rtol, atol, dt, complex_form));
 }
 
 py::dict run_solver_py(const py::object& c, const py::object& solve, const std::string& name, const std::string& kind,
                        int order, std::optional<double> rtol, std::optional<double> atol, std::optional<double> dt) {
-  const PyCase pc = case_arg(c);
+  const CaseArg arg(c);
+  const PyCase& pc = *arg;
   const BoundSolver bound(solve, name, kind, order, "run_solver");
   return run_document_py(pc, bound.info(), request_of(rtol, atol, dt, false));
 }
 
 py::dict verify_py(const py::object& c, const py::object& solver) {
   std::vector<CaseAt> cases;
-  std::optional<PyCase> one;
   if (c.is_none()) {
     for (const auto& k : case_list()) cases.push_back({k.get(), {}});
   } else {
-    one = case_arg(c);
-    cases.push_back({one->c, one->values});
+    const CaseArg arg(c);
+    cases.push_back({(*arg).c, (*arg).values});
   }
   std::vector<const SolverInfo*> solvers;
   if (solver.is_none()) {
@@ -119,7 +130,8 @@ double thread_cpu_seconds() {
 // the options run() derives ("solve").
 double cpp_seconds(const py::object& c, const std::string& solver, const std::string& what, int repeats,
                    std::optional<double> rtol, std::optional<double> dt) {
-  const PyCase pc = case_arg(c);
+  const CaseArg arg(c);
+  const PyCase& pc = *arg;
   const SolverInfo& s = solver_arg(solver);
   const RunRequest req = request_of(rtol, std::nullopt, dt, false);
   if (what != "run" && what != "solve") throw InputError("_cpp_seconds: what is 'run' or 'solve'");

@@ -10,18 +10,14 @@
 
 namespace gyro::report {
 
-namespace {
-
-// The target errors of the time-to-accuracy table.
-constexpr double kAccuracyTargets[] = {1e-6, 1e-10};
-
-// The cheapest rung (least median CPU time) of one solver reaching `target`.
-const BenchRow* cheapest(const std::vector<const BenchRow*>& pts, double target) {
+const BenchRow* cheapest(const std::vector<const BenchRow*>& rows, double target) {
   const BenchRow* best = nullptr;
-  for (const BenchRow* p : pts)
+  for (const BenchRow* p : rows)
     if (p->rel_error <= target && (!best || p->cpu_time_us < best->cpu_time_us)) best = p;
   return best;
 }
+
+namespace {
 
 std::string us(double t) { return t >= 1e4 ? fmt::format("{:.0f}", t) : fmt::format("{:.3g}", t); }
 std::string count(long n) { return std::to_string(n); }

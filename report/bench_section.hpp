@@ -11,6 +11,12 @@
 
 namespace gyro::report {
 
+// The target errors of the time-to-accuracy tables (the benchmarks' and the scores').
+inline constexpr double kAccuracyTargets[] = {1e-6, 1e-10};
+
+// The cheapest rung (least median CPU time) among `rows` reaching `target`, or nullptr.
+const BenchRow* cheapest(const std::vector<const BenchRow*>& rows, double target);
+
 // `lti_cases`: the cases the exact propagator solves (for the CVODE comparison); `exact` and
 // `cvode`: the solvers of those kinds, from the results' solver records.
 void add_bench_section(Report& out, const BenchDocument& b, const std::vector<std::string>& lti_cases,

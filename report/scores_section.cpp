@@ -1,5 +1,7 @@
 // Integrators from outside gyrobench under its rules, in the report: their verdicts on every case
 // and their work beside gyrobench's own solvers at equal achieved error, from a scores document.
+#include "bench_section.hpp"
+
 #include "gyrobench/report/report.hpp"
 #include "gyrobench/results/json.hpp"
 
@@ -14,17 +16,6 @@
 namespace gyro::report {
 
 namespace {
-
-// The target errors of the work table: those of the benchmarks' time-to-accuracy table.
-constexpr double kScoreTargets[] = {1e-6, 1e-10};
-
-// The cheapest rung (least median CPU time) among `rows` reaching `target`.
-const BenchRow* cheapest(const std::vector<const BenchRow*>& rows, double target) {
-  const BenchRow* best = nullptr;
-  for (const BenchRow* r : rows)
-    if (r->rel_error <= target && (!best || r->cpu_time_us < best->cpu_time_us)) best = r;
-  return best;
-}
 
 // A CPU time in µs, ms or s, three significant digits.
 std::string duration(double us) {
@@ -121,7 +112,7 @@ void work_table(Doc& d, const ScoresDocument& s, const Scored& k) {
   for (const auto& id : k.scored) header.push_back("`" + id + "`");
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : k.cases)
-    for (double target : kScoreTargets) {
+    for (double target : kAccuracyTargets) {
       const BenchRow* best = cheapest_of(by[c], k, target, false);
       const BenchRow* stepper = cheapest_of(by[c], k, target, true);
       std::vector<std::string> row = {c, fmt::format("{:.0e}", target), named(best), named(stepper)};

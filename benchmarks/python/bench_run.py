@@ -16,9 +16,8 @@ import statistics
 import sys
 import time
 
-import numpy as np
-
 import gyrobench
+from numpy_rk4 import rk4_solve
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(os.path.dirname(HERE))
@@ -52,26 +51,17 @@ def run_ratio(case, rounds):
 
 
 class TimedRk4:
+    """The NumPy RK4, its own CPU time summed over its calls."""
+
     def __init__(self):
         self.seconds = 0.0
+        self.solve = rk4_solve()
 
-    def __call__(self, rhs, t_span, x0, t_eval, rtol=None, atol=None, dt=None):
+    def __call__(self, *args, **options):
         start = time.process_time()
-        t, x = t_span[0], np.array(x0, dtype=float)
-        out, steps = [], 0
-        for target in t_eval:
-            while t < target:
-                h = min(dt, target - t)
-                k1 = rhs(t, x)
-                k2 = rhs(t + h / 2, x + h / 2 * k1)
-                k3 = rhs(t + h / 2, x + h / 2 * k2)
-                k4 = rhs(t + h, x + h * k3)
-                x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-                t = target if h >= target - t else t + h
-                steps += 1
-            out.append(x.copy())
+        out = self.solve(*args, **options)
         self.seconds += time.process_time() - start
-        return np.array(out), {"steps_accepted": steps}
+        return out
 
 
 def verify_overhead(case, rounds):

@@ -5,8 +5,8 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
 
-import numpy as np
 import pytest
 
 
@@ -15,6 +15,11 @@ def _env(name):
     if not value:
         raise RuntimeError(f"{name} is not set (ctest sets it; see python/CMakeLists.txt)")
     return value
+
+
+# The NumPy RK4 the suites score (rk4_solve), shared with benchmarks/python/bench_run.py.
+sys.path.insert(0, str(pathlib.Path(_env("GYRO_SOURCE_DIR")) / "benchmarks" / "python"))
+from numpy_rk4 import rk4_solve  # noqa: E402,F401
 
 
 @pytest.fixture(scope="session")
@@ -46,28 +51,3 @@ def cli_json(cli):
         return json.loads(out)
 
     return run
-
-
-def rk4_solve(weights=(1 / 6, 1 / 3, 1 / 3, 1 / 6)):
-    """The classical explicit RK4 in NumPy, written to verify_solver's solve() contract: fixed
-    step dt, shortened to land on each t_eval.  `weights` other than the classical ones make a
-    wrong method."""
-    b1, b2, b3, b4 = weights
-
-    def solve(rhs, t_span, x0, t_eval, rtol=None, atol=None, dt=None):
-        t, x = t_span[0], np.array(x0, dtype=float)
-        out, steps = [], 0
-        for target in t_eval:
-            while t < target:
-                h = min(dt, target - t)
-                k1 = rhs(t, x)
-                k2 = rhs(t + h / 2, x + h / 2 * k1)
-                k3 = rhs(t + h / 2, x + h / 2 * k2)
-                k4 = rhs(t + h, x + h * k3)
-                x = x + h * (b1 * k1 + b2 * k2 + b3 * k3 + b4 * k4)
-                t = target if h >= target - t else t + h
-                steps += 1
-            out.append(x.copy())
-        return np.array(out), {"steps_accepted": steps}
-
-    return solve
