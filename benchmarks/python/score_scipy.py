@@ -29,6 +29,7 @@ import os
 import platform
 import statistics
 import sys
+import tempfile
 import time
 
 METHODS = ["RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA"]
@@ -209,10 +210,15 @@ def main():
             if applicable(case, s):
                 doc["work"].extend(gyrobench_rungs(case, s, rtols, a.repetitions))
     text = gyrobench.scores_json(json.dumps(doc))
-    tmp = a.out + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, a.out)
+    # Whole or not at all: a temporary file of our own beside FILE, renamed over it.
+    fd, tmp = tempfile.mkstemp(prefix=".score_scipy.", dir=out_dir)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, a.out)
+    except BaseException:
+        os.unlink(tmp)
+        raise
     failed = sum(1 for r in doc["checks"] if r["verdict"] == "fail")
     print(f"score_scipy: {len(doc['checks'])} checks ({failed} failed), {len(doc['work'])} work rows -> {a.out}", file=sys.stderr)
 
