@@ -9,13 +9,14 @@
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
+#include "gyrobench/sweeps/timing.hpp"
 #include "gyrobench/verify/listing.hpp"
 #include "gyrobench/verify/run_case.hpp"
 #include "gyrobench/verify/verify_run.hpp"
 
 #include <pybind11/stl.h>
 
-#include <chrono>
+#include <functional>
 #include <optional>
 
 namespace gyro::python {
@@ -23,21 +24,6 @@ namespace gyro::python {
 using namespace pybind11::literals;
 
 namespace {
-
-// A Case argument: the caller's own (not copied), or one built from an id.
-struct CaseArg {
-  std::optional<PyCase> built;
-  const PyCase* p = nullptr;
-  explicit CaseArg(const py::object& c) {
-    if (py::isinstance<py::str>(c)) {
-      built = make_case(c.cast<std::string>(), {});
-      p = &*built;
-    } else {
-      p = &c.cast<const PyCase&>();
-    }
-  }
-  const PyCase& operator*() const { return *p; }
-};
 
 const SolverInfo& solver_arg(const std::string& id) {
   const SolverInfo* s = is_python_solver(id) ? nullptr : find_solver(id);
@@ -118,34 +104,33 @@ py::dict verify_py(const py::object& c, const py::object& solver) {
   return to_python(j);
 }
 
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// The C++ side of the benchmarks (benchmarks/python/): CPU seconds per call, on this thread's
-// clock, of `repeats` runs as run() makes them (run_case: the solve, the reference, the error
+// The C++ side of the benchmarks (benchmarks/python/): the median CPU time per call (time_calls,
+// the study's timing) of a run as run() makes it (run_case: the solve, the reference, the error
 // norms) without the document and its conversion to Python ("run"), or of the solve alone at
 // the options run() derives ("solve").
-double cpp_seconds(const py::object& c, const std::string& solver, const std::string& what, int repeats,
-                   std::optional<double> rtol, std::optional<double> dt) {
+py::dict cpp_seconds(const py::object& c, const std::string& solver, const std::string& what, int repetitions,
+                     std::optional<double> rtol, std::optional<double> dt, double min_batch_seconds) {
   const CaseArg arg(c);
   const PyCase& pc = *arg;
   const SolverInfo& s = solver_arg(solver);
   const RunRequest req = request_of(rtol, std::nullopt, dt, false);
   if (what != "run" && what != "solve") throw InputError("_cpp_seconds: what is 'run' or 'solve'");
-  py::gil_scoped_release unlocked;
-  const SolverOptions opt = run_case(pc.id(), *pc.run, s, req).options;
-  const double t0 = thread_cpu_seconds();
-  for (int i = 0; i < repeats; ++i) {
-    if (what == "run") {
-      if (run_case(pc.id(), *pc.run, s, req).out.numeric.times.empty()) throw InternalError("an empty run");
-    } else if (pc.run->solve_only(s.id, opt) != SolveStatus::ok) {
-      throw FailureError("solver " + s.id + " failed on " + pc.id());
-    }
+  Timing t;
+  {
+    py::gil_scoped_release unlocked;
+    const SolverOptions opt = run_case(pc.id(), *pc.run, s, req).options;
+    const auto call =
+        what == "run" ? std::function<void()>([&] { run_case(pc.id(), *pc.run, s, req); }) : std::function<void()>([&] {
+          if (pc.run->solve_only(s.id, opt) != SolveStatus::ok)
+            throw FailureError("solver " + s.id + " failed on " + pc.id());
+        });
+    t = time_calls(call, repetitions, min_batch_seconds);
   }
-  return (thread_cpu_seconds() - t0) / std::max(1, repeats);
+  py::dict d;
+  d["us"] = t.us;
+  d["cv"] = t.cv;
+  d["repetitions"] = t.repetitions;
+  return d;
 }
 
 // A scores document from Python's JSON text, checked and written by the results schema's own
@@ -223,7 +208,8 @@ verify_solver's.  ValueError for bad input, RuntimeError when the solve fails.)"
         R"(The results schema's scores document ("gyrobench.scores": environment, solvers, checks, work)
 from JSON text, checked and written by gyrobench's own writer; ValueError naming what is wrong.
 benchmarks/python/score_scipy.py writes the report's SciPy section with it.)");
-  m.def("_cpp_seconds", &cpp_seconds, "case"_a, "solver"_a, "what"_a, "repeats"_a, "rtol"_a = py::none(),
-        "dt"_a = py::none(),
-        "CPU seconds per call of the C++ run ('run': what run() wraps) or solve ('solve'), for the benchmarks.");
+  m.def("_cpp_seconds", &cpp_seconds, "case"_a, "solver"_a, "what"_a, "repetitions"_a, "rtol"_a = py::none(),
+        "dt"_a = py::none(), "min_batch_seconds"_a = 0.02,
+        "The median CPU time per call, {us, cv, repetitions}, of the C++ run ('run': what run() wraps) or solve "
+        "('solve') over timed batches of at least min_batch_seconds, for the benchmarks.");
 }

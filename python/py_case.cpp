@@ -214,6 +214,11 @@ restarts at each, as verify_solver does for a Python solver.)")
             });
           },
           "t"_a, "x"_a, "df/dx at (t, x) as an N x N array; ValueError when the case gives none.")
+      .def(
+          "not_applicable_reason",
+          [](const PyCase& pc, const std::string& solver) { return pc.run->not_applicable_reason(solver); }, "solver"_a,
+          "Why `solver` cannot treat this case (it needs a form or a Jacobian the case lacks), decided before any "
+          "work; '' when it can, or when only a solve can tell.")
       .def("reference", &reference_of, "times"_a = py::none(),
            R"(The reference (the closed form, or the exact propagator for a case file) at `times`
 (default: the case's output times), non-decreasing within [t0, t_end]: an array of

@@ -7,6 +7,7 @@
 #include "gyrobench/verify/case.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace gyro::python {
@@ -25,6 +26,22 @@ struct PyCase {
 // A Case from an id and parameters (ValueError for an unknown id or parameter).
 PyCase make_case(const std::string& id, const ParamMap& params);
 PyCase case_from_file(const std::string& path, const ParamMap& params);
+
+// A Case argument of a function: the caller's own Case (read in place, not copied), or the
+// built-in case of that id at its defaults.
+struct CaseArg {
+  std::optional<PyCase> built;
+  const PyCase* p = nullptr;
+  explicit CaseArg(const py::object& c) {
+    if (py::isinstance<py::str>(c)) {
+      built = make_case(c.cast<std::string>(), {});
+      p = &*built;
+    } else {
+      p = &c.cast<const PyCase&>();
+    }
+  }
+  const PyCase& operator*() const { return *p; }
+};
 
 // Parameters from Python keyword arguments: every value a real number.
 ParamMap params_of(const py::kwargs& kw);

@@ -59,12 +59,11 @@ void read_counters(const py::handle& h, const std::string& id, Counters& c) {
   if (!py::isinstance<py::dict>(h)) throw SolveFailure(id + ": solve's counters must be a dict");
   for (const auto& [k, v] : h.cast<py::dict>()) {
     const std::string name = py::str(k);
+    if (name == "rhs_evals") continue;  // counted by gyrobench, whatever the solver says
     long* slot = name == "steps_accepted"   ? &c.steps_accepted
                  : name == "steps_rejected" ? &c.steps_rejected
                  : name == "jacobian_evals" ? &c.jacobian_evals
-                 : name == "rhs_evals"      ? nullptr
                                             : nullptr;
-    if (name == "rhs_evals") continue;  // counted by gyrobench, whatever the solver says
     if (!slot)
       throw SolveFailure(id + ": unknown counter '" + one_line(name) +
                          "' (steps_accepted, steps_rejected, jacobian_evals; rhs_evals is counted by gyrobench)");
@@ -208,8 +207,7 @@ void bind_solver(py::module_& m) {
   m.def(
       "verify_solver",
       [](const py::object& c, const py::object& solve, const std::string& name, const std::string& kind, int order) {
-        const PyCase pc = py::isinstance<py::str>(c) ? make_case(c.cast<std::string>(), {}) : c.cast<PyCase>();
-        return verify_python(pc, solve, name, kind, order);
+        return verify_python(*CaseArg(c), solve, name, kind, order);
       },
       "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0,
       R"(Judge a Python integrator on a case by the rules every built-in solver is judged by.

@@ -8,6 +8,7 @@ add_library(gyro_sweeps
   monte_carlo.cpp
   study.cpp
   study_track.cpp
-  work_precision.cpp)
+  work_precision.cpp
+  timing.cpp)
 target_link_libraries(gyro_sweeps PUBLIC gyro_casefile gyro_cases)
 set_target_properties(gyro_sweeps PROPERTIES EXPORT_NAME sweeps)

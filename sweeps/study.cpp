@@ -1,6 +1,7 @@
 // gyrobench study: one case file's deviations, the §7 bound beside them, and every solver's work
 // against the error it reaches (see study.hpp).
 #include "gyrobench/sweeps/study.hpp"
+#include "gyrobench/sweeps/timing.hpp"
 
 #include "gyrobench/models/ballistic.hpp"
 #include "gyrobench/models/constants.hpp"
@@ -51,43 +52,9 @@ Circle circle_of(const std::array<double, 2>& a, const std::array<double, 2>& b,
   return {a[0] + ux, a[1] + uy, std::hypot(ux, uy)};
 }
 
-double cpu_seconds() {
-  timespec ts{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) throw FailureError("study: no thread CPU clock");
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct Timing {
-  double us = 0, cv = 0;
-  long repetitions = 0;
-};
-
-// Median CPU time of one solve over `repetitions` batches, each long enough (min_batch_seconds)
-// for the thread clock's resolution not to matter.
+// Median CPU time of one solve (time_calls, at the study's batches and repetitions).
 Timing time_solves(const CaseRun& run, const std::string& solver, const SolverOptions& o, const StudyOptions& opt) {
-  long n = 1;
-  for (;;) {
-    const double t0 = cpu_seconds();
-    for (long i = 0; i < n; ++i) run.solve_only(solver, o, nullptr);
-    if (cpu_seconds() - t0 >= opt.min_batch_seconds || n >= (1L << 20)) break;
-    n *= 2;
-  }
-  std::vector<double> per;
-  for (int r = 0; r < std::max(1, opt.repetitions); ++r) {
-    const double t0 = cpu_seconds();
-    for (long i = 0; i < n; ++i) run.solve_only(solver, o, nullptr);
-    per.push_back((cpu_seconds() - t0) / static_cast<double>(n) * 1e6);
-  }
-  std::vector<double> sorted = per;
-  std::sort(sorted.begin(), sorted.end());
-  Timing t;
-  t.us = sorted[sorted.size() / 2];
-  double mean = 0, var = 0;
-  for (double x : per) mean += x / static_cast<double>(per.size());
-  for (double x : per) var += (x - mean) * (x - mean) / static_cast<double>(per.size());
-  t.cv = mean > 0 ? std::sqrt(var) / mean : 0;
-  t.repetitions = static_cast<long>(per.size());
-  return t;
+  return time_calls([&] { run.solve_only(solver, o, nullptr); }, opt.repetitions, opt.min_batch_seconds);
 }
 
 // The velocity v_E + i v_N of Roitenberg's track inputs: i v e^{−iψ} (7.2)–(7.6).

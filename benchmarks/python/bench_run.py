@@ -38,11 +38,12 @@ def python_seconds(case, solver, calls):
 
 
 def run_ratio(case, rounds):
-    once = gyrobench._cpp_seconds(case, "expm", "run", 1)
+    # Python's batches as long as the C++ side's (time_calls: at least 50 ms).
+    once = gyrobench._cpp_seconds(case, "expm", "run", 1, min_batch_seconds=0.0)["us"] * 1e-6
     calls = max(1, int(0.05 / max(once, 1e-7)))
     ratios, py, cpp = [], [], []
     for _ in range(rounds):
-        c = gyrobench._cpp_seconds(case, "expm", "run", calls)
+        c = gyrobench._cpp_seconds(case, "expm", "run", 1, min_batch_seconds=0.05)["us"] * 1e-6
         p = python_seconds(case, "expm", calls)
         cpp.append(c)
         py.append(p)

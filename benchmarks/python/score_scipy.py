@@ -16,7 +16,7 @@ on each smooth piece of the case's time line, the states read from its dense out
 sol.t and the Jacobians from sol.njev.  Radau, BDF and LSODA estimate their Jacobian by finite
 differences (the solve contract passes no Jacobian); those evaluations are counted with the rest.
 CPU time: time.process_time() around solve_ivp for SciPy, the thread's CPU clock around the C++
-solve for gyrobench (gyrobench._cpp_seconds), each the median of --repetitions.
+solve for gyrobench (gyrobench._cpp_seconds, the study's timing), each the median of --repetitions.
 
   score_scipy.py --out FILE [--cases ID,ID] [--methods RK45,...] [--repetitions N] [--quick]
 
@@ -82,7 +82,7 @@ class ScipySolve:
         return states, {"steps_accepted": len(sol.t) - 1, "jacobian_evals": int(sol.njev)}
 
 
-def bench_row(case, solver, rung, parameter, doc, seconds, reps):
+def bench_row(case, solver, rung, parameter, doc, timing):
     return {
         "case": case,
         "solver": solver,
@@ -90,10 +90,16 @@ def bench_row(case, solver, rung, parameter, doc, seconds, reps):
         "parameter": parameter,
         "rel_error": doc["errors"]["linf_rel"],
         "counters": doc["counters"],
-        "cpu_time_us": statistics.median(seconds) * 1e6,
-        "cv": statistics.pstdev(seconds) / statistics.mean(seconds) if len(seconds) > 1 and statistics.mean(seconds) > 0 else 0.0,
-        "repetitions": reps,
+        "cpu_time_us": timing["us"],
+        "cv": timing["cv"],
+        "repetitions": timing["repetitions"],
     }
+
+
+def median_timing(seconds):
+    mean = statistics.mean(seconds)
+    return {"us": statistics.median(seconds) * 1e6, "cv": statistics.pstdev(seconds) / mean if mean > 0 else 0.0,
+            "repetitions": len(seconds)}
 
 
 def scipy_rungs(case, method, rtols, reps):
@@ -110,42 +116,31 @@ def scipy_rungs(case, method, rtols, reps):
             solve.seconds = 0.0
             gyrobench.run_solver(case, solve, solver_id(method), rtol=rtol)
             seconds.append(solve.seconds)
-        rows.append(bench_row(case.id, solver_id(method), f"rtol={rtol:.0e}", rtol, doc, seconds, len(seconds)))
+        rows.append(bench_row(case.id, solver_id(method), f"rtol={rtol:.0e}", rtol, doc, median_timing(seconds)))
         if doc["errors"]["linf_rel"] <= min(TARGETS):
             break
     return rows
-
-
-def cpp_seconds(case, solver, reps, rtol=None):
-    # Calls enough to last ~20 ms per timing, so that the clock's resolution does not show.
-    once = gyrobench._cpp_seconds(case, solver, "solve", 1, rtol=rtol)
-    calls = max(1, int(0.02 / max(once, 1e-7)))
-    return [gyrobench._cpp_seconds(case, solver, "solve", calls, rtol=rtol) for _ in range(reps)]
 
 
 def gyrobench_rungs(case, solver, rtols, reps):
+    """The solver's ladder (one rung for the exact propagator), each rung timed by the study's
+    timing (gyrobench._cpp_seconds: batches of at least 20 ms, the median of `reps`)."""
+    if case.not_applicable_reason(solver["id"]):
+        return []
+    exact = solver["kind"] == "exact"
     rows = []
-    if solver["kind"] == "exact":
-        doc = gyrobench.run(case, solver["id"])
-        return [bench_row(case.id, solver["id"], "exact", 0.0, doc, cpp_seconds(case, solver["id"], reps), reps)]
-    for rtol in rtols:
+    for rtol in [None] if exact else rtols:
+        rung, parameter = ("exact", 0.0) if exact else (f"rtol={rtol:.0e}", rtol)
         try:
             doc = gyrobench.run(case, solver["id"], rtol=rtol)
         except (RuntimeError, ValueError) as e:
-            print(f"  {solver['id']} on {case.id} at rtol {rtol:.0e}: {e}", file=sys.stderr)
+            print(f"  {solver['id']} on {case.id} at {rung}: {e}", file=sys.stderr)
             continue
-        rows.append(bench_row(case.id, solver["id"], f"rtol={rtol:.0e}", rtol, doc, cpp_seconds(case, solver["id"], reps, rtol), reps))
+        timing = gyrobench._cpp_seconds(case, solver["id"], "solve", reps, rtol=rtol)
+        rows.append(bench_row(case.id, solver["id"], rung, parameter, doc, timing))
         if doc["errors"]["linf_rel"] <= min(TARGETS):
             break
     return rows
-
-
-def applicable(case, solver):
-    try:
-        gyrobench.run(case, solver["id"], rtol=1e-4)
-        return True
-    except ValueError:  # not applicable (expm on a nonlinear case)
-        return False
 
 
 def main():
@@ -207,8 +202,7 @@ def main():
             doc["checks"].extend(gyrobench.verify_solver(case, ScipySolve(m), solver_id(m), kind="adaptive"))
             doc["work"].extend(scipy_rungs(case, m, rtols, a.repetitions))
         for s in ours:
-            if applicable(case, s):
-                doc["work"].extend(gyrobench_rungs(case, s, rtols, a.repetitions))
+            doc["work"].extend(gyrobench_rungs(case, s, rtols, a.repetitions))
     text = gyrobench.scores_json(json.dumps(doc))
     # Whole or not at all: a temporary file of our own beside FILE, renamed over it.
     fd, tmp = tempfile.mkstemp(prefix=".score_scipy.", dir=out_dir)
