@@ -197,7 +197,9 @@ BoundSolver::BoundSolver(const py::object& solve, const std::string& name, const
   if (!PyCallable_Check(solve.ptr())) throw InputError(std::string(who) + ": solve must be callable");
   info_ = ensure_registered(name, kind, order, who);
   if (bound().count(name))
-    throw InputError(std::string(who) + ": '" + name + "' is running already (a solve that calls itself?)");
+    throw InputError(std::string(who) + ": '" + name +
+                     "' is running already (in another thread, or a solve that calls itself): "
+                     "one name, one solve at a time");
   bound()[name] = solve;
 }
 

@@ -29,7 +29,7 @@ class BoundSolver {
   const SolverInfo& info() const { return info_; }
 
  private:
-  SolverInfo info_;  // a copy: the registry's may move at the next registration
+  SolverInfo info_;
 };
 
 // Whether `id` is a Python solver (list_solvers and verify leave them out: they exist only while

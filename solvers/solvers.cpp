@@ -10,6 +10,7 @@
 #include <deque>
 #include <limits>
 #include <mutex>
+#include <shared_mutex>
 
 namespace gyro {
 
@@ -17,9 +18,12 @@ std::vector<Solver> builtin_solvers();  // builtin_solvers.cpp
 
 namespace {
 
+// Appended to, never reordered or erased: deques keep every element where it is.  The mutex
+// orders a registration against every lookup, in whatever thread.
 struct Registry {
-  std::deque<Solver> solvers;  // stable addresses
-  std::vector<SolverInfo> infos;
+  std::shared_mutex mutex;
+  std::deque<Solver> solvers;
+  std::deque<SolverInfo> infos;
 };
 
 void add(Registry& r, Solver s) {
@@ -42,28 +46,44 @@ void add(Registry& r, Solver s) {
 }
 
 Registry& registry() {
-  static Registry r = [] {
-    Registry init;
-    for (auto& s : builtin_solvers()) add(init, std::move(s));
-    return init;
+  static Registry r;
+  static const bool filled = [] {
+    for (auto& s : builtin_solvers()) add(r, std::move(s));
+    return true;
   }();
+  (void)filled;
   return r;
 }
 
 const Solver* find(std::string_view id) {
-  for (const auto& s : registry().solvers)
+  Registry& r = registry();
+  std::shared_lock lock(r.mutex);
+  for (const auto& s : r.solvers)
     if (s.info.id == id) return &s;
   return nullptr;
 }
 
 }  // namespace
 
-void register_solver(Solver solver) { add(registry(), std::move(solver)); }
+void register_solver(Solver solver) {
+  Registry& r = registry();
+  std::unique_lock lock(r.mutex);
+  add(r, std::move(solver));
+}
 
-const std::vector<SolverInfo>& solver_list() { return registry().infos; }
+SolverList solver_list() {
+  Registry& r = registry();
+  std::shared_lock lock(r.mutex);
+  std::vector<const SolverInfo*> l;
+  l.reserve(r.infos.size());
+  for (const auto& s : r.infos) l.push_back(&s);
+  return SolverList(std::move(l));
+}
 
 const SolverInfo* find_solver(std::string_view id) {
-  for (const auto& s : registry().infos)
+  Registry& r = registry();
+  std::shared_lock lock(r.mutex);
+  for (const auto& s : r.infos)
     if (s.id == id) return &s;
   return nullptr;
 }

@@ -7,7 +7,9 @@
 
 #include "gyrobench/solvers/solve_types.hpp"
 
+#include <cstddef>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -78,11 +80,47 @@ Solver make_solver(SolverInfo info, F&&... per_dimension) {
 // Adds a solver.  Throws SolverUsageError for an id that is empty, not [a-z0-9_]+, or already
 // registered, for a missing solve function, or for an order that does not fit the kind (an exact
 // solver's order kind is exact and no other's is; a fixed-step solver declares a fixed order >= 1,
-// which its order rule judges).  Call before listing or solving: the references
-// solver_list() and find_solver() return stay valid until the next registration.
+// which its order rule judges).  The registry only grows, and safely under threads: a
+// registration moves no solver, so every reference solver_list() and find_solver() return stays
+// valid for the program's life, and a solve in one thread may run while another registers.
 void register_solver(Solver solver);
 
-const std::vector<SolverInfo>& solver_list();
+// The solvers registered when it was called, in registration order: a copy of the list (the
+// registry may grow meanwhile), whose elements are the registry's own SolverInfo.
+class SolverList {
+ public:
+  // Walks the list's pointers, yielding each SolverInfo.
+  class const_iterator {
+   public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = SolverInfo;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const SolverInfo*;
+    using reference = const SolverInfo&;
+    explicit const_iterator(std::vector<const SolverInfo*>::const_iterator it) : it_(it) {}
+    reference operator*() const { return **it_; }
+    pointer operator->() const { return *it_; }
+    const_iterator& operator++() {
+      ++it_;
+      return *this;
+    }
+    bool operator==(const const_iterator& o) const { return it_ == o.it_; }
+    bool operator!=(const const_iterator& o) const { return it_ != o.it_; }
+
+   private:
+    std::vector<const SolverInfo*>::const_iterator it_;
+  };
+  explicit SolverList(std::vector<const SolverInfo*> infos) : infos_(std::move(infos)) {}
+  const_iterator begin() const { return const_iterator(infos_.begin()); }
+  const_iterator end() const { return const_iterator(infos_.end()); }
+  std::size_t size() const { return infos_.size(); }
+  bool empty() const { return infos_.empty(); }
+  const SolverInfo& operator[](std::size_t i) const { return *infos_[i]; }
+
+ private:
+  std::vector<const SolverInfo*> infos_;
+};
+SolverList solver_list();
 const SolverInfo* find_solver(std::string_view id);  // nullptr if unknown
 std::string_view kind_name(SolverKind kind);
 std::string_view order_kind_name(OrderKind kind);  // "fixed", "variable", "exact"
