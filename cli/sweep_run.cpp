@@ -6,6 +6,7 @@
 #include "sweep_comm.hpp"
 
 #include "gyrobench/results/json.hpp"
+#include "gyrobench/results/owned_file.hpp"
 #include "gyrobench/sweeps/sweep.hpp"
 
 #include <fmt/format.h>
@@ -101,7 +102,7 @@ std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) 
 
 void store(const SweepDocument& d, const SweepSettings& set) {
   const std::string text = sweep_document_json(d);
-  if (!set.out.empty()) write_output_file((std::filesystem::path(set.out) / "summary.json").string(), text);
+  if (!set.out.empty()) write_owned_file(std::filesystem::path(set.out) / "summary.json", text);
   if (!set.json.empty()) write_output_file(set.json, text);
 }
 

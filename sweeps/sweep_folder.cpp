@@ -13,6 +13,7 @@
 
 #include "gyrobench/results/digest.hpp"
 #include "gyrobench/results/json.hpp"
+#include "gyrobench/results/owned_file.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -49,19 +51,6 @@ std::string slurp(const fs::path& p) {
 // ".NAME.tmp" beside p: where a file is built before it is renamed over p.
 fs::path tmp_beside(const fs::path& p) { return p.parent_path() / ("." + p.filename().string() + ".tmp"); }
 
-void write_whole(const fs::path& p, const std::string& text) {
-  const fs::path tmp = tmp_beside(p);
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    o << text;
-    o.flush();
-    if (!o) throw SweepFolderError(fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno)));
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) throw SweepFolderError(fmt::format("cannot write {}: {}", p.string(), ec.message()));
-}
-
 std::string host_name() {
   char h[256] = {};
   if (gethostname(h, sizeof h - 1) != 0) return "?";
@@ -77,11 +66,7 @@ std::string holder_of(const fs::path& lock) {
   return text.empty() ? std::string("a process that has not said who it is") : text;
 }
 
-int open_lock(const fs::path& p) {
-  const int fd = ::open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw SweepFolderError(fmt::format("cannot open {}: {}", p.string(), std::strerror(errno)));
-  return fd;
-}
+int open_lock(const fs::path& p) { return open_owned_file(p, OwnedOpen::lock); }
 
 void write_holder(int fd, const std::string& text, bool replace) {
   if (replace && ::ftruncate(fd, 0) != 0) return;  // the holder's name is a courtesy, not the lock
@@ -159,8 +144,11 @@ SweepFolderLock prepare_sweep_folder(const SweepOutput& out) {
         fmt::format("--out {}: not empty and not a gyrobench sweep folder (no {}); give an empty or new folder",
                     d.string(), kSettingsFile));
   };
-  // Nothing is created in a folder that is not ours.
+  // Nothing is created in a folder that is not ours, and nothing of ours is a link: a sweep
+  // writes no file through one (each open also refuses it, should one appear later).
   if (!fs::exists(settings) && !only_lock_files(d)) throw not_ours();
+  for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_symlink(ec)) check_owned_file(it->path());
   SweepFolderLock lock(open_lock(d / kFolderLock));
   if (::flock(lock.fd(), LOCK_EX | LOCK_NB) != 0)
     throw SweepFolderError(
@@ -192,7 +180,7 @@ SweepFolderLock prepare_sweep_folder(const SweepOutput& out) {
   // leaves the folder as it found it.
   write_holder(ranks.fd(), "", true);
   write_holder(lock.fd(), fmt::format("pid {} on {}\n", getpid(), host_name()), true);
-  if (!resuming) write_whole(settings, out.settings);
+  if (!resuming) write_owned_file(settings, out.settings);
   return lock;
 }
 
@@ -214,8 +202,12 @@ RankLock::~RankLock() {
 }
 
 Shard::Shard(const fs::path& p) : path_(p) {
-  f_ = std::fopen(p.c_str(), "ab");
-  if (!f_) throw SweepFolderError(fmt::format("cannot open {}: {}", p.string(), std::strerror(errno)));
+  const int fd = open_owned_file(p, OwnedOpen::append);
+  f_ = ::fdopen(fd, "ab");
+  if (!f_) {
+    ::close(fd);
+    throw SweepFolderError(fmt::format("cannot open {}: {}", p.string(), std::strerror(errno)));
+  }
   std::error_code ec;
   size_ = static_cast<long>(fs::file_size(p, ec));
   if (ec) throw SweepFolderError(fmt::format("cannot read {}: {}", p.string(), ec.message()));
@@ -238,6 +230,36 @@ std::string record_digest(SweepBlock b) {
 }
 
 namespace {
+
+// A new file of the folder (open_owned_file's create) written through stdio: `so << text`,
+// then close(), false if any write failed.
+class OwnedStream {
+ public:
+  explicit OwnedStream(const fs::path& p) {
+    const int fd = open_owned_file(p, OwnedOpen::create);
+    f_ = ::fdopen(fd, "wb");
+    if (!f_) ::close(fd);
+    ok_ = f_ != nullptr;
+  }
+  ~OwnedStream() {
+    if (f_) std::fclose(f_);
+  }
+  OwnedStream(const OwnedStream&) = delete;
+  OwnedStream& operator=(const OwnedStream&) = delete;
+  OwnedStream& operator<<(std::string_view text) {
+    ok_ = ok_ && std::fwrite(text.data(), 1, text.size(), f_) == text.size();
+    return *this;
+  }
+  OwnedStream& operator<<(char c) { return *this << std::string_view(&c, 1); }
+  bool close() {
+    if (f_) ok_ = std::fclose(std::exchange(f_, nullptr)) == 0 && ok_;
+    return ok_;
+  }
+
+ private:
+  std::FILE* f_ = nullptr;
+  bool ok_ = false;
+};
 
 // The bytes [begin, end) of `in` into `bytes`; false if they could not all be read.
 bool read_range(std::ifstream& in, long begin, long end, std::string& bytes) {
@@ -318,7 +340,7 @@ void rewrite_shard(ShardCheck& c, const fs::path& bpath, const fs::path& spath) 
   const fs::path bt = tmp_beside(bpath), st = tmp_beside(spath);
   {
     std::ifstream from(spath, std::ios::binary);
-    std::ofstream so(st, std::ios::binary | std::ios::trunc), bo(bt, std::ios::binary | std::ios::trunc);
+    OwnedStream so(st), bo(bt);
     std::string bytes;
     long at = 0;
     for (auto& b : c.good) {
@@ -329,9 +351,7 @@ void rewrite_shard(ShardCheck& c, const fs::path& bpath, const fs::path& spath) 
       b.digest = record_digest(b);
       bo << sweep_block_line(b) << '\n';
     }
-    so.flush();
-    bo.flush();
-    if ((!c.good.empty() && !from) || !so || !bo)
+    if ((!c.good.empty() && !from) || !so.close() || !bo.close())
       throw SweepFolderError(fmt::format("cannot rewrite {}: {}", bpath.string(), std::strerror(errno)));
   }
   std::error_code ec;
@@ -358,6 +378,8 @@ Resumed check_and_compact(const SweepJob& job, long nblocks, const fs::path& dir
   ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
   for (const int k : ranks) {  // in rank order: the first record of a block wins
     const fs::path bpath = dir / shard_name("blocks", k), spath = dir / shard_name("samples", k);
+    check_owned_file(bpath);  // a shard that is a link is not read as this folder's
+    check_owned_file(spath);
     ShardCheck c = check_shard(job, nblocks, bpath, spath, identity, r);
     std::error_code ec;
     if (c.in_place) {  // cut the tails a kill left; never grown: both lengths were checked above

@@ -37,6 +37,7 @@ gyro_test(sweeps test_sweep unit)
 gyro_test(sweeps test_random_manoeuvre unit)
 target_compile_definitions(test_case_file PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(results test_results_schema unit)
+gyro_test(results test_owned_file unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
 if(GYRO_BUILD_BENCHMARKS)  # and reads what gyro_benchmarks writes
   target_compile_definitions(test_results_schema PRIVATE GYRO_BENCH_BIN="$<TARGET_FILE:gyro_benchmarks>")
@@ -75,7 +76,7 @@ foreach(item RANGE 1 21)
   set_tests_properties(cli_safety.${item} PROPERTIES LABELS cli)
 endforeach()
 # The data-loss campaign's regression checks, one per defect (cli_data.1 ...).
-foreach(item RANGE 1 13)
+foreach(item RANGE 1 14)
   add_test(NAME cli_data.${item} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_data_test.sh $<TARGET_FILE:gyrobench>
            ${PROJECT_SOURCE_DIR} ${item})
   set_tests_properties(cli_data.${item} PROPERTIES LABELS cli)

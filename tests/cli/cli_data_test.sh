@@ -336,6 +336,33 @@ if grep -qaP '[\x1b\x07]' "$d/se/index.md" "$d/se/index.html"; then say "13: a c
 grep -qa 'x1B\[31m red' "$d/se/index.md" || say "13: the title's escape is not shown as \\x1B"
 fi
 
+# ---- 14. no file of a sweep folder opened through a link ------------------------------------------
+# A link planted in a sweep folder, under the name of each file a sweep makes there (its two
+# locks, its settings, its shards, its summary), is refused naming it, before any work; the file
+# it points to is not touched, and a dangling one's target is not created.
+if want 14; then
+d=$root/l14
+mkdir -p "$d"
+echo "mine" >"$d/victim"
+for name in sweep.lock ranks.lock; do
+  mkdir -p "$d/new-$name" && ln -s "$d/victim" "$d/new-$name/$name"
+  expect 2 "new-$name/$name is a symbolic link" -- sweep ballistic-grid --points 16 --out "$d/new-$name"
+  mkdir -p "$d/dangling-$name" && ln -s "$d/nowhere-$name" "$d/dangling-$name/$name"
+  expect 2 "dangling-$name/$name is a symbolic link" -- sweep ballistic-grid --points 16 --out "$d/dangling-$name"
+  [ -e "$d/nowhere-$name" ] && say "14: a dangling $name created its target"
+done
+# A whole sweep, then each of its files replaced by a link and the sweep resumed.
+expect 0 "" -- sweep ballistic-grid --points 16 --block 4 --out "$d/done"
+for name in sweep.lock ranks.lock sweep.json summary.json blocks-00000.jsonl samples-00000.jsonl; do
+  [ -f "$d/done/$name" ] || { say "14: the sweep made no $name"; continue; }
+  rm -rf "$d/res" && cp -r "$d/done" "$d/res"
+  cp "$d/res/$name" "$d/victim" && ln -sf "$d/victim" "$d/res/$name"
+  before=$(md5sum <"$d/victim")
+  expect 2 "res/$name is a symbolic link" -- sweep ballistic-grid --points 16 --block 4 --out "$d/res" --resume
+  [ "$(md5sum <"$d/victim")" = "$before" ] || say "14: resuming with $name a link changed its target"
+done
+fi
+
 [ $ran = 1 ] || { echo "FAIL: no item '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli data: all checks passed${only:+ (item $only)}"
 exit $fail
