@@ -28,7 +28,7 @@ if(GYRO_BUILD_TESTS)
     message(FATAL_ERROR "gyrobench: the Python module's tests need pytest for ${Python3_EXECUTABLE} "
                         "(apt-get install python3-pytest), or GYRO_WITH_PYTHON=OFF")
   endif()
-  set(_gyro_suites cases run verify_solver errors threads)
+  set(_gyro_suites cases run verify_solver errors threads signals numbers)
   # SciPy scored under the rules (benchmarks/python/score_scipy.py): tested where SciPy is.
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import scipy" RESULT_VARIABLE _gyro_scipy ERROR_QUIET)
   if(_gyro_scipy EQUAL 0)

@@ -73,6 +73,94 @@ std::vector<double> float_vector(const py::handle& h, const std::string& what, l
   return v;
 }
 
+std::string type_name(const py::handle& v) { return py::str(py::type::of(v).attr("__name__")).cast<std::string>(); }
+
+namespace {
+
+// A 0-d NumPy array as its scalar; anything else as it is.
+py::object scalar_of(const py::handle& v) {
+  if (py::isinstance<py::array>(v)) {
+    const auto a = py::reinterpret_borrow<py::array>(v);
+    if (a.ndim() != 0) return py::none();
+    return a.attr("item")();
+  }
+  return py::reinterpret_borrow<py::object>(v);
+}
+
+[[noreturn]] void not_a(const py::handle& v, const std::string& what, const char* expected) {
+  const bool array = py::isinstance<py::array>(v);
+  throw py::type_error(
+      fmt::format("{}: expected {}, got {}{}", what, expected, type_name(v),
+                  array ? fmt::format(" of shape {}", py::str(v.attr("shape")).cast<std::string>()) : std::string()));
+}
+
+std::string repr_of(const py::handle& v) {
+  std::string r = py::repr(v).cast<std::string>();
+  return r.size() > 60 ? r.substr(0, 57) + "..." : r;
+}
+
+}  // namespace
+
+double real_arg(const py::handle& v, const std::string& what) {
+  const py::object x = scalar_of(v);
+  PyObject* o = x.ptr();
+  if (x.is_none() || PyBool_Check(o) || PyUnicode_Check(o) || PyBytes_Check(o) ||
+      !(PyFloat_Check(o) || PyIndex_Check(o) || PyNumber_Check(o)) || PyComplex_Check(o))
+    not_a(v, what, "a real number");
+  const double d = PyFloat_AsDouble(o);
+  if (d == -1.0 && PyErr_Occurred()) {
+    const bool overflow = PyErr_ExceptionMatches(PyExc_OverflowError);
+    PyErr_Clear();
+    if (overflow) throw InputError(fmt::format("{}: {} is outside double's range", what, repr_of(v)));
+    not_a(v, what, "a real number");
+  }
+  return d;
+}
+
+std::optional<double> optional_real(const py::handle& v, const std::string& what) {
+  if (v.is_none()) return std::nullopt;
+  return real_arg(v, what);
+}
+
+long whole_arg(const py::handle& v, const std::string& what, long lo, long hi) {
+  const py::object x = scalar_of(v);
+  PyObject* o = x.ptr();
+  if (x.is_none() || PyBool_Check(o) || !PyIndex_Check(o)) not_a(v, what, "a whole number (int)");
+  int overflow = 0;
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(o));
+  if (!index) throw py::error_already_set();
+  const long long n = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow != 0 || n < lo || n > hi)
+    throw InputError(fmt::format("{}: expected a whole number from {} to {}, got {}", what, lo, hi, repr_of(v)));
+  return static_cast<long>(n);
+}
+
+std::string str_arg(const py::handle& v, const std::string& what) {
+  if (!py::isinstance<py::str>(v)) not_a(v, what, "a str");
+  return v.cast<std::string>();
+}
+
+namespace {
+
+// Python's signal handlers, run where the work was interrupted; the error they set stays set
+// while the work unwinds and is raised when the call returns.
+void check_signals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw Interrupted{};
+}
+
+bool on_main_thread() {
+  static const py::object main_ident = py::module_::import("threading").attr("main_thread")().attr("ident");
+  return py::module_::import("threading").attr("get_ident")().equal(main_ident);
+}
+
+}  // namespace
+
+ReleasedGil::ReleasedGil()
+    : check_(on_main_thread()
+                 ? std::optional<ScopedInterruptCheck>(std::in_place, &check_signals, std::chrono::milliseconds(50))
+                 : std::nullopt) {}
+
 void register_exceptions(py::module_& m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -83,6 +171,8 @@ void register_exceptions(py::module_& m) {
       PyErr_SetString(PyExc_RuntimeError, e.what());
     } catch (const InternalError& e) {
       PyErr_SetString(PyExc_RuntimeError, (std::string("internal error: ") + e.what()).c_str());
+    } catch (const Interrupted&) {
+      if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
     }
   });
   (void)m;

@@ -25,18 +25,19 @@ using namespace pybind11::literals;
 
 namespace {
 
-const SolverInfo& solver_arg(const std::string& id) {
+const SolverInfo& solver_arg(const py::handle& arg) {
+  const std::string id = str_arg(arg, "solver");
   const SolverInfo* s = is_python_solver(id) ? nullptr : find_solver(id);
   if (!s) throw InputError("unknown solver '" + one_line(id) + "' (gyrobench.list_solvers() lists them)");
   return *s;
 }
 
-RunRequest request_of(std::optional<double> rtol, std::optional<double> atol, std::optional<double> dt,
-                      bool complex_form) {
+// The run's options from their keyword arguments, each a real number or None.
+RunRequest request_of(const py::handle& rtol, const py::handle& atol, const py::handle& dt, bool complex_form) {
   RunRequest r;
-  if (rtol) r.rtol = *rtol;
-  r.atol = atol;
-  r.dt = dt;
+  if (const auto v = optional_real(rtol, "rtol")) r.rtol = *v;
+  r.atol = optional_real(atol, "atol");
+  r.dt = optional_real(dt, "dt");
   r.complex_form = complex_form;
   return r;
 }
@@ -45,7 +46,7 @@ RunRequest request_of(std::optional<double> rtol, std::optional<double> atol, st
 py::dict run_document_py(const PyCase& pc, const SolverInfo& s, const RunRequest& req) {
   CaseRunResult r;
   {
-    py::gil_scoped_release unlocked;
+    const ReleasedGil unlocked;
     r = run_case(pc.id(), *pc.run, s, req);
   }
   if (r.out.status == SolveStatus::failed)
@@ -64,17 +65,18 @@ py::dict run_document_py(const PyCase& pc, const SolverInfo& s, const RunRequest
   return d;
 }
 
-py::dict run_py(const py::object& c, const std::string& solver, std::optional<double> rtol, std::optional<double> atol,
-                std::optional<double> dt, bool complex_form) {
+py::dict run_py(const py::object& c, const py::object& solver, const py::object& rtol, const py::object& atol,
+                const py::object& dt, bool complex_form) {
   return run_document_py(*CaseArg(c), solver_arg(solver), request_of(rtol, atol, dt, complex_form));
 }
 
-py::dict run_solver_py(const py::object& c, const py::object& solve, const std::string& name, const std::string& kind,
-                       int order, std::optional<double> rtol, std::optional<double> atol, std::optional<double> dt) {
+py::dict run_solver_py(const py::object& c, const py::object& solve, const py::object& name, const py::object& kind,
+                       const py::object& order, const py::object& rtol, const py::object& atol, const py::object& dt) {
   const CaseArg arg(c);
   const PyCase& pc = *arg;
+  const RunRequest req = request_of(rtol, atol, dt, false);
   const BoundSolver bound(solve, name, kind, order, "run_solver");
-  return run_document_py(pc, bound.info(), request_of(rtol, atol, dt, false));
+  return run_document_py(pc, bound.info(), req);
 }
 
 py::dict verify_py(const py::object& c, const py::object& solver) {
@@ -90,11 +92,11 @@ py::dict verify_py(const py::object& c, const py::object& solver) {
     for (const SolverInfo& s : solver_list())
       if (!is_python_solver(s.id)) solvers.push_back(&s);
   } else {
-    solvers.push_back(&solver_arg(solver.cast<std::string>()));
+    solvers.push_back(&solver_arg(solver));
   }
   VerifyDocument doc;
   {
-    py::gil_scoped_release unlocked;
+    const ReleasedGil unlocked;
     doc = run_verification(cases, solvers, false);
     // Every built-in case ran: every numbered equation of the papers accounted for, as verify does.
     if (c.is_none()) doc.equations = account_equations(doc.claims, doc.cases);
@@ -108,16 +110,19 @@ py::dict verify_py(const py::object& c, const py::object& solver) {
 // the study's timing) of a run as run() makes it (run_case: the solve, the reference, the error
 // norms) without the document and its conversion to Python ("run"), or of the solve alone at
 // the options run() derives ("solve").
-py::dict cpp_seconds(const py::object& c, const std::string& solver, const std::string& what, int repetitions,
-                     std::optional<double> rtol, std::optional<double> dt, double min_batch_seconds) {
+py::dict cpp_seconds(const py::object& c, const py::object& solver, const std::string& what, const py::object& reps,
+                     const py::object& rtol, const py::object& dt, const py::object& min_batch) {
   const CaseArg arg(c);
   const PyCase& pc = *arg;
   const SolverInfo& s = solver_arg(solver);
-  const RunRequest req = request_of(rtol, std::nullopt, dt, false);
+  const RunRequest req = request_of(rtol, py::none(), dt, false);
   if (what != "run" && what != "solve") throw InputError("_cpp_seconds: what is 'run' or 'solve'");
+  const int repetitions = static_cast<int>(whole_arg(reps, "repetitions", 1, 1000));
+  const double min_batch_seconds = real_arg(min_batch, "min_batch_seconds");
+  check_timing(repetitions, min_batch_seconds);
   Timing t;
   {
-    py::gil_scoped_release unlocked;
+    const ReleasedGil unlocked;
     const SolverOptions opt = run_case(pc.id(), *pc.run, s, req).options;
     const auto call =
         what == "run" ? std::function<void()>([&] { run_case(pc.id(), *pc.run, s, req); }) : std::function<void()>([&] {

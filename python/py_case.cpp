@@ -61,7 +61,7 @@ py::array_t<double> view_of(const std::vector<double>& v, const py::object& owne
 
 PyCase finish(PyCase pc) {
   pc.id_ = pc.c->info().id;
-  py::gil_scoped_release unlocked;  // a case file's reference, a nonlinear case's: real work
+  const ReleasedGil unlocked;  // a case file's reference, a nonlinear case's: real work
   pc.run = pc.c->build(pc.values);
   return pc;
 }
@@ -82,7 +82,7 @@ py::array_t<double> reference_of(const PyCase& pc, const py::object& times) {
     throw InputError(fmt::format("reference: times must lie within the case's interval [t0, {:g}] s", own.back()));
   std::vector<std::vector<double>> rows;
   {
-    py::gil_scoped_release unlocked;
+    const ReleasedGil unlocked;
     rows = pc.run->reference_at(t);
   }
   return rows_array(rows, pc.run->state_names().size());
@@ -94,10 +94,7 @@ ParamMap params_of(const py::kwargs& kw) {
   ParamMap m;
   for (const auto& [k, v] : kw) {
     const std::string name = py::str(k);
-    if (!py::isinstance<py::float_>(v) && !py::isinstance<py::int_>(v))
-      throw InputError(fmt::format("parameter {}: expected a number, got {}", name,
-                                   py::str(py::type::of(v).attr("__name__")).cast<std::string>()));
-    m[name] = v.cast<double>();
+    m[name] = real_arg(v, "parameter " + name);
   }
   return m;
 }
@@ -128,8 +125,9 @@ Case(id, **parameters) takes a built-in case (gyrobench.list_cases() lists the i
 parameter's default, unit and domain); Case.from_file(path, **parameters) a TOML case file
 (docs/case-files.md).  ValueError, with the command line's one-line message, for an unknown id
 or parameter, a value outside its domain, a case file that cannot be used.)")
-      .def(py::init([](const std::string& id, const py::kwargs& kw) { return make_case(id, params_of(kw)); }), "id"_a,
-           "Case(id, **parameters): the built-in case `id`, parameters by name (SI units; *_deg in degrees).")
+      .def(py::init(
+               [](const py::object& id, const py::kwargs& kw) { return make_case(str_arg(id, "id"), params_of(kw)); }),
+           "id"_a, "Case(id, **parameters): the built-in case `id`, parameters by name (SI units; *_deg in degrees).")
       .def_static(
           "from_file",
           [](const std::filesystem::path& path, const py::kwargs& kw) {
@@ -186,7 +184,8 @@ restarts at each, as verify_solver does for a Python solver.)")
           "An upper bound on the problem's rates, 1/s (it sets the fixed-step ladder).")
       .def(
           "rhs",
-          [](const PyCase& pc, double t, const py::handle& x) {
+          [](const PyCase& pc, const py::handle& t_arg, const py::handle& x) {
+            const double t = real_arg(t_arg, "rhs: t");
             return with_problem(pc, [&](const auto& p) -> py::object {
               constexpr int N = dim_of<decltype(p)>();
               const State<N> s = state_of<N>(x, "rhs: x");
@@ -198,7 +197,8 @@ restarts at each, as verify_solver does for a Python solver.)")
           "t"_a, "x"_a, R"(dx/dt at (t, x), SciPy's fun(t, y) order.  At a break point, the segment that holds t.)")
       .def(
           "jacobian",
-          [](const PyCase& pc, double t, const py::handle& x) {
+          [](const PyCase& pc, const py::handle& t_arg, const py::handle& x) {
+            const double t = real_arg(t_arg, "jacobian: t");
             return with_problem(pc, [&](const auto& p) -> py::object {
               constexpr int N = dim_of<decltype(p)>();
               if (!p.jacobian) throw InputError("case " + pc.id() + " gives no Jacobian");
@@ -216,7 +216,10 @@ restarts at each, as verify_solver does for a Python solver.)")
           "t"_a, "x"_a, "df/dx at (t, x) as an N x N array; ValueError when the case gives none.")
       .def(
           "not_applicable_reason",
-          [](const PyCase& pc, const std::string& solver) { return pc.run->not_applicable_reason(solver); }, "solver"_a,
+          [](const PyCase& pc, const py::handle& solver) {
+            return pc.run->not_applicable_reason(str_arg(solver, "solver"));
+          },
+          "solver"_a,
           "Why `solver` cannot treat this case (it needs a form or a Jacobian the case lacks), decided before any "
           "work; '' when it can, or when only a solve can tell.")
       .def("reference", &reference_of, "times"_a = py::none(),

@@ -36,8 +36,10 @@ struct CaseArg {
     if (py::isinstance<py::str>(c)) {
       built = make_case(c.cast<std::string>(), {});
       p = &*built;
-    } else {
+    } else if (py::isinstance<PyCase>(c)) {
       p = &c.cast<const PyCase&>();
+    } else {
+      throw py::type_error("case: expected a gyrobench.Case or a case id (str), got " + type_name(c));
     }
   }
   const PyCase& operator*() const { return *p; }

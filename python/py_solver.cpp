@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -67,9 +69,14 @@ void read_counters(const py::handle& h, const std::string& id, Counters& c) {
     if (!slot)
       throw SolveFailure(id + ": unknown counter '" + one_line(name) +
                          "' (steps_accepted, steps_rejected, jacobian_evals; rhs_evals is counted by gyrobench)");
-    if (!py::isinstance<py::int_>(v) || v.cast<long>() < 0)
-      throw SolveFailure(id + ": counter " + name + " must be a whole number >= 0");
-    *slot += v.cast<long>();
+    // Any whole number Python or NumPy makes (a step count summed by NumPy is an int64).
+    try {
+      *slot += whole_arg(v, id + ": counter " + name, 0, std::numeric_limits<long>::max() / 2);
+    } catch (const py::type_error& e) {
+      throw SolveFailure(e.what());
+    } catch (const InputError& e) {
+      throw SolveFailure(e.what());
+    }
   }
 }
 
@@ -127,8 +134,12 @@ SolveFunction<N> python_function(const std::string& id) {
   return [id](const Problem<N>& p, const SolverOptions& opt) { return solve_python<N>(id, p, opt); };
 }
 
-SolverInfo python_info(const std::string& name, const std::string& kind, int order, const std::string& who) {
+SolverInfo python_info(const std::string& name, const std::string& kind, long order, const std::string& who) {
   SolverInfo s;
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+  if (!plain) throw InputError(who + ": name '" + one_line(name) + "' is not [a-z0-9_]+");
   s.id = name;
   if (kind == "adaptive") {
     s.kind = SolverKind::adaptive;
@@ -140,7 +151,7 @@ SolverInfo python_info(const std::string& name, const std::string& kind, int ord
   if (order < 0 || (s.kind == SolverKind::fixed_step && order < 1))
     throw InputError(fmt::format("{}: order must be {}, got {}", who,
                                  s.kind == SolverKind::fixed_step ? ">= 1 for a fixed-step solver" : ">= 0", order));
-  s.order = order;
+  s.order = static_cast<int>(order);
   // An adaptive method's order is not judged (its tolerance slope is); 0 says none was declared.
   s.order_kind = order > 0 ? OrderKind::fixed : OrderKind::variable;
   s.family = "Python";
@@ -149,15 +160,15 @@ SolverInfo python_info(const std::string& name, const std::string& kind, int ord
 }
 
 // The name registered (once) with this kind and order, else ValueError.
-const SolverInfo& ensure_registered(const std::string& name, const std::string& kind, int order,
+const SolverInfo& ensure_registered(const std::string& name, const std::string& kind, long order,
                                     const std::string& who) {
   SolverInfo want = python_info(name, kind, order, who);
   if (const auto it = registered().find(name); it != registered().end()) {
     if (it->second.kind != want.kind || it->second.order != want.order)
       throw InputError(
-          fmt::format("verify_solver: '{}' was scored as {} of order {} before; a name keeps its kind "
+          fmt::format("{}: '{}' was scored as {} of order {} before; a name keeps its kind "
                       "and order (choose another name)",
-                      name, kind_name(it->second.kind), it->second.order));
+                      who, name, kind_name(it->second.kind), it->second.order));
   } else {
     if (find_solver(name))
       throw InputError(who + ": '" + one_line(name) + "' is a built-in solver's name (choose another)");
@@ -168,15 +179,15 @@ const SolverInfo& ensure_registered(const std::string& name, const std::string& 
   return *find_solver(name);
 }
 
-py::list verify_python(const PyCase& pc, const py::object& solve, const std::string& name, const std::string& kind,
-                       int order) {
+py::list verify_python(const PyCase& pc, const py::object& solve, const py::handle& name, const py::handle& kind,
+                       const py::handle& order) {
   if (pc.c->info().kind == CaseKind::asymptotic)
     throw InputError("verify_solver: case " + pc.id() +
                      " is asymptotic: it is judged by its claims only (its reference is the approximation)");
   const BoundSolver bound_solver(solve, name, kind, order, "verify_solver");
   std::vector<VerifyRow> rows;
   {
-    py::gil_scoped_release unlocked;
+    const ReleasedGil unlocked;
     rows = verify_solver(pc.id(), *pc.run, bound_solver.info());
   }
   py::list out;
@@ -192,10 +203,12 @@ py::list verify_python(const PyCase& pc, const py::object& solve, const std::str
 
 bool is_python_solver(const std::string& id) { return registered().count(id) > 0; }
 
-BoundSolver::BoundSolver(const py::object& solve, const std::string& name, const std::string& kind, int order,
-                         const char* who) {
-  if (!PyCallable_Check(solve.ptr())) throw InputError(std::string(who) + ": solve must be callable");
-  info_ = ensure_registered(name, kind, order, who);
+BoundSolver::BoundSolver(const py::object& solve, const py::handle& name_arg, const py::handle& kind,
+                         const py::handle& order, const char* who) {
+  const std::string w(who);
+  const std::string name = str_arg(name_arg, w + ": name");
+  if (!PyCallable_Check(solve.ptr())) throw py::type_error(w + ": solve: expected a callable, got " + type_name(solve));
+  info_ = ensure_registered(name, str_arg(kind, w + ": kind"), whole_arg(order, w + ": order", 0, 100), w);
   if (bound().count(name))
     throw InputError(std::string(who) + ": '" + name +
                      "' is running already (in another thread, or a solve that calls itself): "
@@ -208,9 +221,8 @@ BoundSolver::~BoundSolver() { bound().erase(info_.id); }
 void bind_solver(py::module_& m) {
   m.def(
       "verify_solver",
-      [](const py::object& c, const py::object& solve, const std::string& name, const std::string& kind, int order) {
-        return verify_python(*CaseArg(c), solve, name, kind, order);
-      },
+      [](const py::object& c, const py::object& solve, const py::object& name, const py::object& kind,
+         const py::object& order) { return verify_python(*CaseArg(c), solve, name, kind, order); },
       "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0,
       R"(Judge a Python integrator on a case by the rules every built-in solver is judged by.
 

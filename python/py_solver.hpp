@@ -22,7 +22,8 @@ void bind_solver(py::module_& m);
 // function called) for a bad name, kind or order, or a `solve` that is not callable.
 class BoundSolver {
  public:
-  BoundSolver(const py::object& solve, const std::string& name, const std::string& kind, int order, const char* who);
+  BoundSolver(const py::object& solve, const py::handle& name, const py::handle& kind, const py::handle& order,
+              const char* who);
   ~BoundSolver();
   BoundSolver(const BoundSolver&) = delete;
   BoundSolver& operator=(const BoundSolver&) = delete;

@@ -1,5 +1,7 @@
 #include "gyrobench/verify/verify.hpp"
 
+#include "gyrobench/ode/interrupt.hpp"
+
 #include "verify_rows.hpp"
 
 #include <fmt/format.h>
@@ -284,6 +286,7 @@ VerifyRow adaptive_tolerance(const Judging& j) {
   bool monotone = true;
   double prev = INFINITY;
   for (double rtol : kRtolLadder) {
+    interruption_point_now();
     if (!measure(j.run, j.s, adaptive_options(rtol, j.scale), t, m, c, &sparse)) break;
     t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals, c.steps_accepted});
     t.ladder_parameter = "rtol";

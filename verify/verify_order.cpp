@@ -15,6 +15,7 @@
 // (shorter than D); the share of the span those remainders cover is reported with the verdict.  The observed order is
 // the least-squares log-log slope over the rungs, within kOrderTol of the declared order; the slope of every halving is
 // stored beside it.
+#include "gyrobench/ode/interrupt.hpp"
 #include "verify_rows.hpp"
 
 #include <fmt/format.h>
@@ -117,6 +118,7 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   const long budget = step_budget(SolverOptions{}.max_steps, static_cast<long>(run.restarts().size()));
   std::string skipped;
   for (double dt : dts) {
+    interruption_point_now();
     const long need = contract_steps(ps, dt);
     if (need > budget) {
       skipped +=

@@ -1,5 +1,6 @@
 #include "gyrobench/verify/verify_run.hpp"
 
+#include "gyrobench/ode/interrupt.hpp"
 #include "gyrobench/verify/verify.hpp"
 
 namespace gyro {
@@ -63,6 +64,7 @@ VerifyDocument run_verification(const std::vector<CaseAt>& cases, const std::vec
     }
     auto run = build_case(*c, overrides);
     for (const SolverInfo* s : solvers) {
+      interruption_point_now();
       if (cb.on_progress) cb.on_progress(c->info().id, s->id, ++done, total);
       if (s->id == c->reference_solver()) {  // the reference is not judged against itself
         VerifyRow r;

@@ -52,7 +52,6 @@ def test_option_errors_are_the_clis(cli):
     "call, match",
     [
         (lambda: gyrobench.Case("no-such-case"), "unknown case 'no-such-case'"),
-        (lambda: gyrobench.Case("r3-fixed-base", s="fast"), "parameter s: expected a number, got str"),
         (lambda: gyrobench.run("r3-fixed-base", "no_such_solver"), "unknown solver 'no_such_solver'"),
         (lambda: gyrobench.Case("r3-fixed-base").rhs(0.0, [1.0, 2.0]), "rhs: x: expected 4 numbers, got 2"),
         (lambda: gyrobench.Case("r3-fixed-base").rhs(0.0, [1.0, 2.0, np.nan, 0.0]), "rhs: x: entry 2 is not finite"),
@@ -64,10 +63,9 @@ def test_option_errors_are_the_clis(cli):
         (lambda: gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "rk4", kind="fixed_step", order=4),
          "built-in solver's name"),
         (lambda: gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "Bad-Name", kind="fixed_step", order=4),
-         "not \\[a-z0-9_\\]\\+"),
+         "verify_solver: name 'Bad-Name' is not \\[a-z0-9_\\]\\+"),
         (lambda: gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "x2", kind="stiff", order=4), "kind must be"),
         (lambda: gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "x3", kind="fixed_step"), "order must be >= 1"),
-        (lambda: gyrobench.verify_solver("r3-fixed-base", 42, "x4", kind="fixed_step", order=4), "callable"),
     ],
 )
 def test_bad_input_raises_value_error(call, match):

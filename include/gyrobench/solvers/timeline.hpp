@@ -11,6 +11,7 @@
 #pragma once
 
 #include "gyrobench/ode/error.hpp"
+#include "gyrobench/ode/interrupt.hpp"
 #include "gyrobench/solvers/solve_types.hpp"
 
 #include <algorithm>
@@ -113,6 +114,7 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
   while (i < p.times.size() && p.times[i] == t) out[i++] = x;
 
   for (double b : stops) {
+    interruption_point_now();
     // The outputs before b (times are sorted): ot[i, j).
     const std::size_t j = static_cast<std::size_t>(
         std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
@@ -143,6 +145,7 @@ class StepBudget {
  public:
   explicit StepBudget(long max_steps) : max_(max_steps) {}
   void spend() {
+    interruption_point();
     if (++used_ > max_) {
       std::ostringstream msg;
       msg << "step limit reached (" << max_ << " steps): tolerance or step size too demanding";

@@ -14,9 +14,13 @@ struct Timing {
   long repetitions = 0;   // timed batches
 };
 
+// InputError unless min_batch_seconds lies in (0, 10] and repetitions in [1, 1000].
+void check_timing(int repetitions, double min_batch_seconds);
+
 // Median CPU time of one call of `f` over `repetitions` batches (at least 1), each of as many
 // calls (doubling from 1, at most 2^20) as last at least `min_batch_seconds`, so that the
-// clock's resolution does not matter.
+// clock's resolution does not matter.  check_timing's InputError first; an interruption point
+// after each batch.
 Timing time_calls(const std::function<void()>& f, int repetitions, double min_batch_seconds);
 
 }  // namespace gyro
