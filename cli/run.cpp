@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 namespace gyro::cli {
@@ -39,6 +40,10 @@ const char* kFooter =
 int guarded(const std::function<int()>& action) {
   try {
     return action();
+  } catch (const std::bad_alloc&) {
+    // Where no reader named the file it was reading (track.cpp does): the machine's memory.
+    std::cerr << "gyrobench: error: out of memory\n";
+    return gyro::cli::kExitFailed;
   } catch (const std::exception& e) {
     const int code = gyro::cli::exit_code_of(e);
     const char* kind = code == gyro::cli::kExitUsage      ? ""

@@ -13,7 +13,11 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
+#include <new>
 
 namespace gyro::tracks::detail {
 
@@ -48,15 +52,65 @@ struct Point {
   std::size_t line;
 };
 
+// pugixml's allocations counted against what the file's cap leaves once the text is held: its
+// copy of the text and its nodes (about five times the text of a GPX of trkpts) are held with
+// the text, so the cap bounds the whole.  A parse over it gets no memory (pugixml's
+// status_out_of_memory) and says so.  The functions are pugixml's, set once for the process;
+// a thread with no budget (none is parsing) allocates as malloc does.
+struct ParseBudget {
+  std::size_t left;
+  bool over = false;
+};
+thread_local ParseBudget* t_budget = nullptr;
+
+void* budget_allocate(std::size_t n) {
+  if (ParseBudget* b = t_budget) {
+    if (n > b->left) {
+      b->over = true;
+      return nullptr;
+    }
+    b->left -= n;
+  }
+  return std::malloc(n);
+}
+
+void budget_deallocate(void* p) { std::free(p); }
+
+class BudgetScope {
+ public:
+  explicit BudgetScope(ParseBudget* b) {
+    static std::once_flag once;
+    std::call_once(once, [] { pugi::set_memory_management_functions(budget_allocate, budget_deallocate); });
+    t_budget = b;
+  }
+  ~BudgetScope() { t_budget = nullptr; }
+  BudgetScope(const BudgetScope&) = delete;
+  BudgetScope& operator=(const BudgetScope&) = delete;
+};
+
 }  // namespace
 
 void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
   const std::string text = in.rest();
+  const std::uintmax_t cap = in.max_bytes();
+  ParseBudget budget{cap > text.size() ? static_cast<std::size_t>(std::min<std::uintmax_t>(cap - text.size(), SIZE_MAX))
+                                       : std::size_t{0}};
   pugi::xml_document doc;
-  const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size());
+  pugi::xml_parse_result res;
+  {
+    const BudgetScope scope(&budget);
+    res = doc.load_buffer(text.data(), text.size());
+  }
   Lines lines(text);
   sum.lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
               (text.empty() || text.back() == '\n' ? 0 : 1);
+  if (res.status == pugi::status_out_of_memory) {
+    if (!budget.over) throw std::bad_alloc();  // the machine's memory, not the cap (track.cpp says which file)
+    rules.fail(0, fmt::format("its parse would hold more than the track's cap of {:g} MiB: {:.3g} MiB of text and its "
+                              "XML nodes, for a GPX about five times the text ([manoeuvre] track_max_mib raises the "
+                              "cap)",
+                              static_cast<double>(cap) / (1 << 20), static_cast<double>(text.size()) / (1 << 20)));
+  }
   if (!res) rules.fail(lines.at(res.offset), fmt::format("not well-formed XML: {}", res.description()));
   const pugi::xml_node root = doc.document_element();
   if (local(root) != "gpx")

@@ -36,6 +36,11 @@ class LineSource {
   std::string digest() const;
   // The whole input (GPX: its parser needs the document): the text, or the file's bytes.
   std::string rest();
+  // The file's size cap (what a reader may hold of it, its parse included); none for a text.
+  std::uintmax_t max_bytes() const { return max_bytes_; }
+  // The longest line next() returns: a longer one is refused at its line number (a text log's
+  // lines are under 200 bytes; a file with no newline is not one).
+  static constexpr std::size_t kMaxLine = std::size_t{1} << 20;
 
  private:
   bool refill();
@@ -45,6 +50,7 @@ class LineSource {
   std::unique_ptr<InputFile> file_;
   std::vector<char> buf_;
   std::size_t line_no_ = 0;
+  std::uintmax_t max_bytes_ = UINTMAX_MAX;
   bool eof_ = false;
   std::string carry_;  // a line longer than the block
 };

@@ -16,7 +16,8 @@ LineSource::LineSource(std::string_view text, std::string name)
 LineSource::LineSource(const std::filesystem::path& file, std::uintmax_t max_bytes)
     : name_(file.string()),
       file_(std::make_unique<InputFile>(file, "track", max_bytes, "[manoeuvre] track_max_mib raises it")),
-      buf_(kBlock) {}
+      buf_(kBlock),
+      max_bytes_(max_bytes) {}
 
 std::string LineSource::digest() const { return file_ ? file_->digest() : words_digest_of(whole_); }
 
@@ -46,7 +47,14 @@ bool LineSource::next(std::string_view& line) {
       text_.remove_prefix(n + 1);
       break;
     }
-    if (!text_.empty()) carry_.append(text_.data(), text_.size());
+    if (!text_.empty()) {
+      if (carry_.size() + text_.size() > kMaxLine)
+        throw TrackError(
+            fmt::format("{}:{}: a line longer than {} MiB (no newline in its first {} bytes): not a text "
+                        "log, or not one of lines",
+                        name_, line_no_ + 1, kMaxLine >> 20, kMaxLine));
+      carry_.append(text_.data(), text_.size());
+    }
     text_ = {};
     if (!refill()) {
       if (carry_.empty()) return false;

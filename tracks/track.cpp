@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <new>
 #include <numbers>
 
 namespace gyro::tracks {
@@ -79,8 +80,13 @@ Summary read(LineSource& in, const Options& o, const SampleSink& sink) {
 }  // namespace
 
 Summary read_track(const std::filesystem::path& file, const Options& options, const SampleSink& sink) {
-  LineSource in(file, options.max_bytes);
-  return read(in, options, sink);
+  try {
+    LineSource in(file, options.max_bytes);
+    return read(in, options, sink);
+  } catch (const std::bad_alloc&) {
+    // The machine's memory ran out, not the input's fault: a failure (exit 1) naming the file.
+    throw FailureError("out of memory reading " + file.string());
+  }
 }
 
 Track read_track(const std::filesystem::path& file, const Options& options) {

@@ -363,6 +363,52 @@ for name in sweep.lock ranks.lock sweep.json summary.json blocks-00000.jsonl sam
 done
 fi
 
+# ---- 15. memory bounded by what a reader holds ---------------------------------------------------
+# A GPX is parsed whole: its text and its nodes (about six times the file) count against the
+# track's cap, so a 0.458 MiB GPX is refused under a cap of 1 MiB and read under 4.  A line
+# without a newline is refused at its line number past 1 MiB, not held whole.  Memory that runs
+# out (a virtual-memory limit below what the parse needs) is exit 1 naming the file.
+if want 15; then
+d=$root/m15
+mkdir -p "$d"
+python3 - "$d" <<'PY'
+import sys
+d = sys.argv[1]
+def gpx(name, n):  # n points 0.2 s apart
+    with open(d + "/" + name, "w") as f:
+        f.write('<?xml version="1.0"?>\n<gpx version="1.1" creator="t"><trk><trkseg>\n')
+        for i in range(n):
+            t = 0.2 * i
+            f.write('<trkpt lat="%.7f" lon="5.0"><time>2026-12-18T%02d:%02d:%06.3fZ</time></trkpt>\n'
+                    % (60 + i * 1e-6, int(t) // 3600, int(t) // 60 % 60, t % 60))
+        f.write("</trkseg></trk></gpx>\n")
+gpx("g.gpx", 6000)
+gpx("oom.gpx", 130000)
+with open(d + "/long.csv", "w") as f:
+    f.write("t_s,speed,course_deg\n0,5,0\n" + "1" * (2 << 20) + "\n")
+with open(d + "/long.nmea", "w") as f:
+    f.write("$GPRMC," + "9" * (2 << 20) + "\n")
+PY
+for cap in 1 4; do
+  track_case "$d/g$cap.toml" g.gpx
+  sed -i "s/^gaps = .*/&\ntrack_max_mib = $cap/; s/^t_end_s = .*/t_end_s = 1000/" "$d/g$cap.toml"
+done
+expect 2 "g.gpx: its parse would hold more than the track's cap of 1 MiB: 0.458 MiB of text" -- run --case-file "$d/g1.toml" --solver expm
+expect 0 "" -- run --case-file "$d/g4.toml" --solver expm
+track_case "$d/long.toml" long.csv
+expect 2 "long.csv:3: a line longer than 1 MiB" -- run --case-file "$d/long.toml" --solver expm
+expect 2 "long.nmea:1: a line longer than 1 MiB" -- track "$d/long.nmea"
+# AddressSanitizer reserves terabytes of address space, so a virtual-memory limit stops its
+# runtime before main: this check runs in the builds without it.
+if ! nm "$bin" 2>/dev/null | grep -q __asan_init; then
+  # 30 MB of address space: the program needs under 20, the parse of this 10 MB GPX about 60.
+  (ulimit -v 30000; exec "$bin" track "$d/oom.gpx") >"$io/out" 2>"$io/err"
+  rc=$?
+  [ $rc = 1 ] && grep -q "^gyrobench: error: out of memory reading .*oom.gpx$" "$io/err" ||
+    say "15: out of memory: exit $rc, $(head -c 300 "$io/err")"
+fi
+fi
+
 [ $ran = 1 ] || { echo "FAIL: no item '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli data: all checks passed${only:+ (item $only)}"
 exit $fail
