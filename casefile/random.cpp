@@ -45,7 +45,9 @@ RandomManoeuvreSpec parse_random_manoeuvre(const toml::table& root, const std::s
   in.require(n >= 1 && n <= 10000 && n == std::floor(n), "segments", "must be a whole number from 1 to 10000");
   r.segments = static_cast<int>(n);
   if (auto d = range(in, "duration_s")) r.duration = *d;
-  in.require(r.duration.lo > 0, "duration_s", "must be > 0 (s)");
+  in.require(r.duration.lo >= kMinSpanS, "duration_s",
+             fmt::format("must be [lo, hi] with lo at least {:g} s (the time line's resolution), got lo = {}",
+                         kMinSpanS, r.duration.lo));
   in.require(!(in.has("turn_rate") && in.has("turn_rate_deg_s")), "turn_rate", "and turn_rate_deg_s: give one");
   if (auto w = range(in, "turn_rate")) r.turn_rate = *w;
   if (auto w = range(in, "turn_rate_deg_s")) r.turn_rate = {w->lo * kDeg, w->hi * kDeg};

@@ -33,6 +33,10 @@ inline constexpr double kArcmin = constants::arcmin;
 
 // The largest case file read (a case file is a few kilobytes of TOML; the cap keeps a wrong
 // name from filling the memory).  A track's default cap is the readers' (tracks::Options).
+// The shortest span of time a case file's time line resolves (a segment's duration, the step
+// between two output times): a microsecond, far below the instruments' seconds-to-hours rates
+// and far above the ~1e-12 s at which a solver's pieces stop being resolved at t ~ hours.
+inline constexpr double kMinSpanS = 1e-6;
 inline constexpr std::uintmax_t kCaseFileMaxBytes = std::uintmax_t{16} << 20;
 
 // A case file's recorded track ([manoeuvre] track, track.cpp): the manoeuvre, what it is in one
@@ -89,11 +93,11 @@ class Reader {
   std::optional<double> number(const char* key) const {
     const toml::node* n = t_.get(key);
     if (!n) return std::nullopt;
-    if (!n->is_number()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a number");
+    if (!n->is_number()) throw CaseFileError(at(n->source()) + key_name(key) + " must be a number");
     // An integer is taken as the nearest double (toml++'s value<double>() refuses one that a
     // double does not hold exactly, 4888888888888888885 say: found by fuzz_case_file).
     const double x = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
-    if (!std::isfinite(x)) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be finite");
+    if (!std::isfinite(x)) throw CaseFileError(at(n->source()) + key_name(key) + " must be finite");
     return x;
   }
   double number(const char* key, double fallback) const { return number(key).value_or(fallback); }
@@ -104,13 +108,13 @@ class Reader {
   std::optional<bool> boolean(const char* key) const {
     const toml::node* n = t_.get(key);
     if (!n) return std::nullopt;
-    if (!n->is_boolean()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be true or false");
+    if (!n->is_boolean()) throw CaseFileError(at(n->source()) + key_name(key) + " must be true or false");
     return n->value<bool>().value();
   }
   std::optional<std::string> text(const char* key) const {
     const toml::node* n = t_.get(key);
     if (!n) return std::nullopt;
-    if (!n->is_string()) throw CaseFileError(at(n->source()) + where_ + "." + key + " must be a string");
+    if (!n->is_string()) throw CaseFileError(at(n->source()) + key_name(key) + " must be a string");
     return n->value<std::string>().value();
   }
   const toml::node* node(const char* key) const { return t_.get(key); }
@@ -119,8 +123,12 @@ class Reader {
   void require(bool ok, const char* key, const std::string& why) const {
     if (ok) return;
     const toml::node* n = t_.get(key);
-    throw CaseFileError(at(n ? n->source() : t_.source()) + where_ + "." + key + " " + why);
+    throw CaseFileError(at(n ? n->source() : t_.source()) + key_name(key) + " " + why);
   }
+
+  // A key as the file writes it: "[output].t_end_s" in a table, "solvers" at the top (where is
+  // "the file").
+  std::string key_name(const char* key) const { return where_ == "the file" ? std::string(key) : where_ + "." + key; }
 
   std::string at(const toml::source_region& r) const {
     return r.begin.line ? fmt::format("{}:{}:{}: ", name_, r.begin.line, r.begin.column) : name_ + ": ";

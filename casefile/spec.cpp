@@ -9,6 +9,7 @@
 #include "gyrobench/models/constants.hpp"
 #include "gyrobench/models/manoeuvre.hpp"
 #include "gyrobench/models/roitenberg_closed_forms.hpp"
+#include "gyrobench/tracks/track.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -91,7 +92,8 @@ std::vector<ManoeuvreSegment> segments(const toml::node& n, const std::string& n
     ManoeuvreSegment seg;
     const bool last = i + 1 == arr->size();
     if (auto d = s.number("duration_s")) {
-      s.require(*d > 0, "duration_s", "must be > 0 (s)");
+      s.require(*d >= kMinSpanS, "duration_s",
+                fmt::format("must be at least {:g} s (the time line's resolution), got {}", kMinSpanS, *d));
       seg.duration = *d;
     } else {
       s.require(last, "duration_s", "is needed on every segment but the last (which runs to the end)");
@@ -256,11 +258,29 @@ void check_speed(const SegmentManoeuvre& m, double t_end, const std::string& nam
   }
 }
 
+// A file that is not TOML but a voyage log (by its name, or its first character: '$' or '!' of an
+// NMEA sentence, '<' of XML): said so, with how a case file names one, instead of TOML's complaint.
+std::string track_instead(std::string_view text, const std::string& name) {
+  std::optional<tracks::Format> f = tracks::format_of_name(name);
+  const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  if (!f && first != std::string_view::npos) {
+    if (text[first] == '$' || text[first] == '!') f = tracks::Format::nmea0183;
+    if (text[first] == '<') f = tracks::Format::gpx;
+  }
+  if (!f) return {};
+  const std::string file = fs::path(name).filename().string();
+  return fmt::format(
+      "{}: is a voyage log ({}), not a case file: a case file (TOML, docs/case-files.md) names it as [manoeuvre] "
+      "track = \"{}\", and `gyrobench track {}` reads it alone",
+      name, tracks::format_id(*f), one_line(file), one_line(file));
+}
+
 CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs::path& base) {
   toml::table root;
   try {
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
+    if (const std::string log = track_instead(text, name); !log.empty()) throw CaseFileError(log);
     const auto& r = e.source();
     std::string what(e.description());
     std::replace(what.begin(), what.end(), '\n', ' ');
@@ -289,6 +309,10 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   const double intervals = o.number("intervals", 200);
   o.require(intervals >= 1 && intervals <= 1e5 && intervals == std::floor(intervals), "intervals",
             "must be a whole number from 1 to 100000");
+  o.require((t_end - t0) / intervals >= kMinSpanS, "t_end_s",
+            fmt::format("= {} s gives {} intervals of {:.3g} s from the start at {} s; the outputs must be at least "
+                        "{:g} s apart (a later t_end_s or fewer intervals)",
+                        t_end, intervals, (t_end - t0) / intervals, t0, kMinSpanS));
   if (const toml::node* s = root.get("solvers")) {
     const toml::array* a = s->as_array();
     if (!a) top.require(false, "solvers", "must be an array of solver ids");

@@ -34,6 +34,11 @@ tracks::CsvColumns columns(const toml::table& t, const std::string& name) {
     c.speed_unit = *unit;
   }
   if (auto d = r.text("delimiter")) {
+    // The reader splits bytes: a character of several UTF-8 bytes ("§") cannot be one.
+    r.require(d->empty() || static_cast<unsigned char>((*d)[0]) < 0x80, "delimiter",
+              fmt::format("= \"{}\" is a character of {} bytes in UTF-8; the delimiter is one ASCII character "
+                          "(\",\", \";\", \"\\t\", \"|\", ...)",
+                          one_line(*d), d->size()));
     r.require(d->size() == 1 && *d != "\"" && *d != "\n" && *d != "\r", "delimiter",
               "must be one character (\",\", \";\", \"\\t\", ...), not a quote or a line end");
     c.delimiter = (*d)[0];

@@ -47,6 +47,7 @@ int track(const TrackSettings& set) {
     file = spec.track->file;
     o = spec.track->options;
   } else {
+    o.names = tracks::OptionNames::for_command_line();
     if (!set.format.empty()) {
       o.format = tracks::parse_format(set.format);
       if (!o.format) throw UsageError("track: --format must be csv, nmea0183 or gpx");

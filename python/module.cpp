@@ -39,6 +39,7 @@ RunRequest request_of(const py::handle& rtol, const py::handle& atol, const py::
   r.atol = optional_real(atol, "atol");
   r.dt = optional_real(dt, "dt");
   r.complex_form = complex_form;
+  r.option_prefix = "";
   return r;
 }
 

@@ -122,7 +122,7 @@ void bind_case(py::module_& m) {
   py::class_<PyCase>(m, "Case", R"(One case at given parameters: a model and claim of the papers, or a case file's.
 
 Case(id, **parameters) takes a built-in case (gyrobench.list_cases() lists the ids and each
-parameter's default, unit and domain); Case.from_file(path, **parameters) a TOML case file
+parameter's default, unit and domain); Case.from_file(path) a TOML case file (whose values are its keys: it has no parameters)
 (docs/case-files.md).  ValueError, with the command line's one-line message, for an unknown id
 or parameter, a value outside its domain, a case file that cannot be used.)")
       .def(py::init(
@@ -134,7 +134,8 @@ or parameter, a value outside its domain, a case file that cannot be used.)")
             return case_from_file(path.string(), params_of(kw));
           },
           "path"_a,
-          "Case.from_file(path, **parameters): the case of a TOML case file; its reference is the exact propagator.")
+          "Case.from_file(path): the case of a TOML case file (its values are its keys; it has no parameters); its "
+          "reference is the exact propagator.")
       .def_property_readonly("id", &PyCase::id, "The case's id.")
       .def_property_readonly(
           "title", [](const PyCase& pc) { return pc.c->info().title; }, "The case's title, one line.")

@@ -187,6 +187,9 @@ void read_counters(const json& e, BenchRow& p, const std::string& name, const st
   p.parameter = num(e, "parameter", 0);
   if (!std::isfinite(p.parameter)) throw ResultsError(name + ": " + printable(run) + " has a non-finite parameter");
   p.rel_error = num(e, "rel_error", NAN);
+  if (p.rel_error < 0)  // NaN (a failed solve's) is kept out of the tables below, not refused
+    throw ResultsError(name + ": " + printable(run) + " has rel_error " + nlohmann::json(p.rel_error).dump() +
+                       "; a relative error is >= 0 (or NaN for a failed solve)");
   p.counters.rhs_evals = count(e, "rhs_evals", 0, 1e15, name, run);
   p.counters.jacobian_evals = count(e, "jacobian_evals", 0, 1e15, name, run);
   p.counters.steps_accepted = count(e, "steps_accepted", 0, 1e15, name, run);

@@ -126,7 +126,7 @@ std::string_view kind_name(SolverKind kind) {
 
 void check_options(const SolverInfo& info, const SolverOptions& opt) {
   if (info.kind == SolverKind::fixed_step && !(opt.dt > 0 && std::isfinite(opt.dt)))
-    throw SolverUsageError("solver " + info.id + " needs a step size --dt > 0");
+    throw SolverUsageError("solver " + info.id + " needs a step size dt > 0");
   if (info.kind == SolverKind::adaptive) {
     // Below 1e-15 the controller asks for more than double precision can give.
     if (!(opt.rtol >= 1e-15 && opt.rtol < 1)) throw SolverUsageError("rtol must lie in [1e-15, 1)");

@@ -76,7 +76,7 @@ foreach(item RANGE 1 21)
   set_tests_properties(cli_safety.${item} PROPERTIES LABELS cli)
 endforeach()
 # The data-loss campaign's regression checks, one per defect (cli_data.1 ...).
-foreach(item RANGE 1 15)
+foreach(item RANGE 1 16)
   add_test(NAME cli_data.${item} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_data_test.sh $<TARGET_FILE:gyrobench>
            ${PROJECT_SOURCE_DIR} ${item})
   set_tests_properties(cli_data.${item} PROPERTIES LABELS cli)

@@ -104,6 +104,8 @@ void read_csv(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
   std::string_view line;
   while (in.next(line)) {
     if (in.line_no() == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    if (in.line_no() == 1)
+      if (const std::string why = first_line_problem(line, false); !why.empty()) rules.fail(1, why);
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos || line[first] == '#') continue;
     split(line, delim, f);

@@ -107,9 +107,9 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
   if (res.status == pugi::status_out_of_memory) {
     if (!budget.over) throw std::bad_alloc();  // the machine's memory, not the cap (track.cpp says which file)
     rules.fail(0, fmt::format("its parse would hold more than the track's cap of {:g} MiB: {:.3g} MiB of text and its "
-                              "XML nodes, for a GPX about five times the text ([manoeuvre] track_max_mib raises the "
-                              "cap)",
-                              static_cast<double>(cap) / (1 << 20), static_cast<double>(text.size()) / (1 << 20)));
+                              "XML nodes, for a GPX about five times the text{}",
+                              static_cast<double>(cap) / (1 << 20), static_cast<double>(text.size()) / (1 << 20),
+                              in.cap_setting().empty() ? std::string() : " (" + in.cap_setting() + " raises the cap)"));
   }
   if (!res) rules.fail(lines.at(res.offset), fmt::format("not well-formed XML: {}", res.description()));
   const pugi::xml_node root = doc.document_element();
@@ -165,9 +165,22 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
       }
     }
   }
-  if (points < 3)
+  if (points < 3) {
+    // Routes and waypoints are planned positions, not recorded ones: said when they are all there is.
+    std::size_t planned = 0;
+    for (const pugi::xml_node n : root.children())
+      if (local(n) == "wpt") {
+        ++planned;
+      } else if (local(n) == "rte") {
+        for (const pugi::xml_node p : n.children()) planned += local(p) == "rtept";
+      }
     rules.fail(
-        0, fmt::format("{} <trkpt> with a time; a track of velocities needs at least three (two intervals)", points));
+        0, fmt::format("{} <trkpt> with a time; a track of velocities needs at least three (two intervals){}", points,
+                       planned ? fmt::format("; its {} <rtept> and <wpt> are not read (a route's and "
+                                             "waypoints' positions are planned, not recorded)",
+                                             planned)
+                               : std::string()));
+  }
   rules.set_clock({});
 }
 

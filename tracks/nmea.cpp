@@ -306,7 +306,11 @@ void read_nmea(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
   NmeaReader r(o, rules, sum);
   rules.set_clock([&r](double t) { return r.clock().text(t); });
   std::string_view line;
-  while (in.next(line)) r.line(line, in.line_no());
+  while (in.next(line)) {
+    if (in.line_no() == 1)
+      if (const std::string why = first_line_problem(line, true); !why.empty()) rules.fail(1, why);
+    r.line(line, in.line_no());
+  }
   r.finish();
   rules.set_clock({});
 }

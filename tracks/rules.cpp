@@ -54,10 +54,11 @@ void Rules::add(const RawSample& raw) {
     if (t - tp > o_.max_gap_s) {
       ++sum_.gaps;
       if (o_.gaps == GapRule::refuse)
-        fail(raw.line, fmt::format("a gap in the log: no sample from {} to {} ({:g} s, longer than max_gap_s = {:g} "
-                                   "s); [manoeuvre] max_gap_s raises the limit, gaps = \"straight\" holds the "
-                                   "velocity through it, gaps = \"linear\" interpolates across it",
-                                   clock(prev_raw_.t), clock(raw.t), t - tp, o_.max_gap_s));
+        fail(raw.line, fmt::format("a gap in the log: no sample from {} to {} ({:g} s, longer than {:g} s, the "
+                                   "limit); {} raises the limit, {} holds the velocity through it, {} "
+                                   "interpolates across it",
+                                   clock(prev_raw_.t), clock(raw.t), t - tp, o_.max_gap_s, o_.names.max_gap_s,
+                                   o_.names.gaps_straight, o_.names.gaps_linear));
       if (o_.gaps == GapRule::straight) {
         // The velocity held until a second before the next sample (a GPS's own interval), then
         // linear to it: the gap is a straight run at the last speed.

@@ -29,7 +29,8 @@ inline constexpr double kKmh = 1000.0 / 3600.0;          // m/s
 class LineSource {
  public:
   LineSource(std::string_view text, std::string name);
-  LineSource(const std::filesystem::path& file, std::uintmax_t max_bytes);
+  // `cap_setting`: the front end's name of the setting that raises the cap (empty: none).
+  LineSource(const std::filesystem::path& file, std::uintmax_t max_bytes, const std::string& cap_setting);
   bool next(std::string_view& line);
   std::size_t line_no() const { return line_no_; }
   const std::string& name() const { return name_; }
@@ -38,6 +39,7 @@ class LineSource {
   std::string rest();
   // The file's size cap (what a reader may hold of it, its parse included); none for a text.
   std::uintmax_t max_bytes() const { return max_bytes_; }
+  const std::string& cap_setting() const { return cap_setting_; }
   // The longest line next() returns: a longer one is refused at its line number (a text log's
   // lines are under 200 bytes; a file with no newline is not one).
   static constexpr std::size_t kMaxLine = std::size_t{1} << 20;
@@ -51,6 +53,7 @@ class LineSource {
   std::vector<char> buf_;
   std::size_t line_no_ = 0;
   std::uintmax_t max_bytes_ = UINTMAX_MAX;
+  std::string cap_setting_;
   bool eof_ = false;
   std::string carry_;  // a line longer than the block
 };
@@ -117,5 +120,10 @@ void read_gpx(LineSource& in, const Options& o, Rules& rules, Summary& sum);
 
 // A text from the file made one line for a message (control bytes as \xNN, at most 40 chars).
 std::string shown(std::string_view s);
+// Why a log's first line says the file is not text gyrobench reads (UTF-16, as Excel's "Unicode
+// text" saves; NUL bytes; lines ended by CR alone, as classic Mac OS ends them, which make the
+// whole file one line), or empty.  `sentences`: an NMEA log's, where binary noise may come first
+// and only a CR before a sentence's '$' or '!' says how its lines end.
+std::string first_line_problem(std::string_view line, bool sentences);
 
 }  // namespace gyro::tracks::detail

@@ -13,11 +13,13 @@ constexpr std::size_t kBlock = std::size_t{1} << 20;  // a read of 1 MiB: few sy
 LineSource::LineSource(std::string_view text, std::string name)
     : name_(std::move(name)), text_(text), whole_(text), eof_(true) {}
 
-LineSource::LineSource(const std::filesystem::path& file, std::uintmax_t max_bytes)
+LineSource::LineSource(const std::filesystem::path& file, std::uintmax_t max_bytes, const std::string& cap_setting)
     : name_(file.string()),
-      file_(std::make_unique<InputFile>(file, "track", max_bytes, "[manoeuvre] track_max_mib raises it")),
+      file_(std::make_unique<InputFile>(file, "track", max_bytes,
+                                        cap_setting.empty() ? std::string() : cap_setting + " raises it")),
       buf_(kBlock),
-      max_bytes_(max_bytes) {}
+      max_bytes_(max_bytes),
+      cap_setting_(cap_setting) {}
 
 std::string LineSource::digest() const { return file_ ? file_->digest() : words_digest_of(whole_); }
 
@@ -75,6 +77,24 @@ std::string LineSource::rest() {
     text_ = {};
   }
   return out;
+}
+
+std::string first_line_problem(std::string_view line, bool sentences) {
+  if (line.starts_with("\xFF\xFE") || line.starts_with("\xFE\xFF"))
+    return "the file is UTF-16 text (its byte-order mark is that of Excel's \"Unicode text\"); save it as UTF-8 "
+           "(Excel: \"CSV UTF-8\")";
+  // A receiver's log may open with binary noise (a power-up's bytes, a binary protocol's
+  // frames), NULs and CRs among them: there only CRs that end sentences say how lines end.
+  if (sentences)
+    return line.find("\r$") != std::string_view::npos || line.find("\r!") != std::string_view::npos
+               ? "the sentences end in CR alone, so the file reads as one line; end them in CR LF (NMEA 0183) or LF"
+               : std::string();
+  if (line.find('\0') != std::string_view::npos)
+    return "the first line has NUL bytes: UTF-16 or UTF-32 text without a byte-order mark, or not text; save it as "
+           "UTF-8";
+  if (const auto cr = line.find('\r'); cr != std::string_view::npos && cr + 1 < line.size())
+    return "the lines end in CR alone (classic Mac OS), so the file reads as one line; end them in LF or CR LF";
+  return {};
 }
 
 long days_from_civil(long y, unsigned m, unsigned d) {

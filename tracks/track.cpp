@@ -53,7 +53,8 @@ Summary read(LineSource& in, const Options& o, const SampleSink& sink) {
   if (!f)
     throw TrackError(in.name() +
                      ": the track's format is not known from its name (.csv; .nmea, .log or .txt for NMEA 0183; "
-                     ".gpx): give [manoeuvre] track_format = \"csv\", \"nmea0183\" or \"gpx\"");
+                     ".gpx): give " +
+                     o.names.format);
   if (o.columns && *f != Format::csv)
     throw TrackError(in.name() + ": a [track] column map is for a CSV track, not " + format_id(*f));
   Summary sum;
@@ -81,7 +82,7 @@ Summary read(LineSource& in, const Options& o, const SampleSink& sink) {
 
 Summary read_track(const std::filesystem::path& file, const Options& options, const SampleSink& sink) {
   try {
-    LineSource in(file, options.max_bytes);
+    LineSource in(file, options.max_bytes, options.names.max_bytes);
     return read(in, options, sink);
   } catch (const std::bad_alloc&) {
     // The machine's memory ran out, not the input's fault: a failure (exit 1) naming the file.

@@ -56,6 +56,9 @@ ParamMap resolve_params(const std::string& case_id, const std::vector<ParamSpec>
     const ParamSpec* spec = nullptr;
     for (const auto& p : specs)
       if (p.name == name) spec = &p;
+    if (!spec && specs.empty())
+      throw CaseInputError("case " + case_id + " has no parameters, so none named '" + name +
+                           "' (a case file's values are the keys in the file: change them there)");
     if (!spec) {
       std::ostringstream msg;
       msg << "case " << case_id << " has no parameter '" << name << "' (it accepts:";

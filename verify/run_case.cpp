@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 namespace gyro {
 
@@ -24,9 +25,16 @@ SolverOptions derive_options(const RunRequest& req, const SolverInfo& s, const C
     if (req.atol || s.kind != SolverKind::adaptive || (opt.atol >= 0 && opt.atol < 1)) throw;
     throw SolverUsageError(
         fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is outside [0, 1); "
-                    "give --atol, or smaller initial values",
-                    opt.rtol, scale, opt.atol));
+                    "give {}atol, or smaller initial values",
+                    opt.rtol, scale, opt.atol, req.option_prefix));
   }
+  // A subnormal tolerance asks for more than doubles hold near zero; CVODE's error weights
+  // 1/atol overflow and it reports a convergence failure instead.
+  if (!req.atol && s.kind == SolverKind::adaptive && opt.atol > 0 && opt.atol < std::numeric_limits<double>::min())
+    throw SolverUsageError(
+        fmt::format("run: the derived atol = rtol x state scale = {:.3g} x {:.3g} = {:.3g} is below the smallest "
+                    "normal double ({:.3g}); give {}atol, or larger initial values",
+                    opt.rtol, scale, opt.atol, std::numeric_limits<double>::min(), req.option_prefix));
   return opt;
 }
 

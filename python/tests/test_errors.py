@@ -1,5 +1,8 @@
 # Bad input raises ValueError with the command line's one-line message (its stderr without the
 # "gyrobench: " prefix); a failed solve raises RuntimeError.
+import os
+import pathlib
+
 import numpy as np
 import pytest
 
@@ -52,6 +55,12 @@ def test_option_errors_are_the_clis(cli):
     "call, match",
     [
         (lambda: gyrobench.Case("no-such-case"), "unknown case 'no-such-case'"),
+        # A case file's values are its keys (was "has no parameter 's' (it accepts:)", an empty list).
+        (lambda: gyrobench.Case.from_file(pathlib.Path(os.environ["GYRO_SOURCE_DIR"]) / "examples/cases/r3-fixed-base.toml",
+                                          s=0.1), "has no parameters, so none named 's'"),
+        # The option as Python spells it (was "give --atol").
+        (lambda: gyrobench.run(gyrobench.Case("r3-fixed-base", alpha0=1e-299, beta0=0, gamma0=0, U=0), "dopri5"),
+         "is below the smallest normal double \\(.*\\); give atol, or larger"),
         (lambda: gyrobench.run("r3-fixed-base", "no_such_solver"), "unknown solver 'no_such_solver'"),
         (lambda: gyrobench.Case("r3-fixed-base").rhs(0.0, [1.0, 2.0]), "rhs: x: expected 4 numbers, got 2"),
         (lambda: gyrobench.Case("r3-fixed-base").rhs(0.0, [1.0, 2.0, np.nan, 0.0]), "rhs: x: entry 2 is not finite"),

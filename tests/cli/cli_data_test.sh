@@ -409,6 +409,60 @@ if ! nm "$bin" 2>/dev/null | grep -q __asan_init; then
 fi
 fi
 
+# ---- 16. every message names its cause, in the words of the front end used -----------------------
+if want 16; then
+d=$root/w16
+mkdir -p "$d"
+# Spans the time line cannot resolve: refused naming the key (were "lti segments do not cover the
+# time line", an internal error, and 242 rows with 2 distinct times, exit 0).
+sed 's/^duration_s = \[60, 300\]/duration_s = [1e-300, 1e-300]/' "$ex/random-turns.toml" >"$d/tiny.toml"
+expect 2 "tiny.toml:[0-9]*:[0-9]*: \[random_manoeuvre\].duration_s must be \[lo, hi\] with lo at least 1e-06 s" -- \
+  sweep case --case-file "$d/tiny.toml" --vary s=0.002:0.04:2 --samples 2
+sed 's/^t_end_s = .*/t_end_s = 5e-324/' "$ex/r3-fixed-base.toml" >"$d/tend.toml"
+expect 2 "tend.toml:[0-9]*:[0-9]*: \[output\].t_end_s = 5e-324 s gives 240 intervals" -- run --case-file "$d/tend.toml" --solver expm
+# A benchmark row with a negative error (was accepted).
+printf '{"context": {}, "benchmarks": [{"name": "wp/r3-fixed-base/expm/exact", "run_name": "wp/r3-fixed-base/expm/exact", "run_type": "iteration", "cpu_time": 3, "time_unit": "us", "rel_error": -1, "parameter": 0}]}' >"$d/neg.json"
+expect 2 "has rel_error -1.0; a relative error is >= 0" -- report --out "$d/r" --bench "$d/neg.json"
+# A case file's case has no parameters (was "has no parameter 's' (it accepts:)").
+expect 2 "has no parameters, so none named 's' (a case file's values are the keys in the file" -- \
+  run --case-file "$ex/r3-fixed-base.toml" --solver expm --set s=0.1
+# Text gyrobench does not read, said as such (were a garbled header and the whole file as one line).
+printf 't_s,speed,course_deg\n0,5,0\n100,5,10\n' | iconv -t UTF-16 >"$d/u16.csv"
+expect 2 "u16.csv:1: the file is UTF-16 text" -- track "$d/u16.csv"
+printf 't_s,speed,course_deg\n0,5,0\n100,5,10\n' | iconv -t UTF-16LE >"$d/u16le.csv"
+expect 2 "u16le.csv:1: the first line has NUL bytes" -- track "$d/u16le.csv"
+printf 't_s,speed,course_deg\r0,5,0\r100,5,10\r' >"$d/cr.csv"
+expect 2 "cr.csv:1: the lines end in CR alone" -- track "$d/cr.csv"
+printf '$GPRMC,000000,A,6000.000,N,00500.000,E,12.0,45.0,181226,,,A*6B\r$GPRMC,000001,A,6000.000,N,00500.000,E,12.0,45.0,181226,,,A*6A\r' >"$d/cr.nmea"
+expect 2 "cr.nmea:1: the sentences end in CR alone" -- track "$d/cr.nmea"
+# Routes and waypoints are not a track (was "0 <trkpt> with a time" alone).
+printf '<?xml version="1.0"?>\n<gpx version="1.1" creator="t"><rte><rtept lat="60" lon="5"/><rtept lat="60.1" lon="5"/></rte><wpt lat="1" lon="1"/></gpx>\n' >"$d/rte.gpx"
+expect 2 "its 3 <rtept> and <wpt> are not read" -- track "$d/rte.gpx"
+# gyrobench track names its own options (was [manoeuvre] max_gap_s and track_format).
+printf 't_s,speed,course_deg\n0,5,0\n100,5,10\n200,5,10\n' >"$d/gap.csv"
+expect 2 "; --max-gap-s raises the limit, --gaps straight holds the velocity through it, --gaps linear" -- track "$d/gap.csv"
+cp "$d/gap.csv" "$d/gap.dat"
+expect 2 "give --format csv, nmea0183 or gpx" -- track "$d/gap.dat"
+track_case "$d/gap.toml" gap.csv
+sed -i '/^gaps = /d' "$d/gap.toml"
+expect 2 "; \[manoeuvre\] max_gap_s raises the limit, gaps = \"straight\"" -- run --case-file "$d/gap.toml" --solver expm
+# A derived atol below the smallest normal double (reached CVODE as CV_CONV_FAILURE).
+expect 2 "the derived atol = rtol x state scale = 1e-10 x 1e-299 = 1e-309 is below the smallest normal double" -- \
+  run r3-fixed-base --solver dopri5 --rtol 1e-10 --set alpha0=1e-299 --set beta0=0 --set gamma0=0 --set U=0
+# A log given as the case file (was TOML's "expected keys, tables, whitespace or comments").
+for f in gap.csv rte.gpx cr.nmea; do
+  expect 2 "$f: is a voyage log (.*), not a case file: a case file (TOML, docs/case-files.md) names it as \[manoeuvre\] track = \"$f\"" -- \
+    run --case-file "$d/$f" --solver expm
+done
+# A delimiter of two UTF-8 bytes (was "must be one character"); a top-level key by its own name (was "the file.solvers").
+track_case "$d/delim.toml" gap.csv
+printf '%s\n' '[track]' 'time = "t_s"' 'speed = "speed"' 'course = "course_deg"' 'delimiter = "§"' >>"$d/delim.toml"
+expect 2 '\[track\].delimiter = "§" is a character of 2 bytes in UTF-8; the delimiter is one ASCII character' -- \
+  run --case-file "$d/delim.toml" --solver expm
+{ echo 'solvers = 3'; cat "$ex/r3-fixed-base.toml"; } >"$d/solvers.toml"
+expect 2 "solvers.toml:1:11: solvers must be an array of solver ids" -- run --case-file "$d/solvers.toml" --solver expm
+fi
+
 [ $ran = 1 ] || { echo "FAIL: no item '$only'"; fail=1; }
 [ $fail = 0 ] && echo "cli data: all checks passed${only:+ (item $only)}"
 exit $fail

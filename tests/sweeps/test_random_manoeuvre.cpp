@@ -74,7 +74,10 @@ TEST(RandomManoeuvre, BadTablesAreRefused) {
       {"[random_manoeuvre]\nsegments = 0\n", "segments must be a whole number"},
       {"[random_manoeuvre]\nsegments = 2.5\n", "segments must be a whole number"},
       {"[random_manoeuvre]\nsegments = 2\nduration_s = [300, 60]\n", "lo <= hi"},
-      {"[random_manoeuvre]\nsegments = 2\nduration_s = [0, 60]\n", "duration_s must be > 0"},
+      {"[random_manoeuvre]\nsegments = 2\nduration_s = [0, 60]\n",
+       "duration_s must be [lo, hi] with lo at least 1e-06 s"},
+      // Spans the time line does not resolve (were "lti segments do not cover the time line").
+      {"[random_manoeuvre]\nsegments = 2\nduration_s = [1e-300, 1e-300]\n", "got lo = 1e-300"},
       {"[random_manoeuvre]\nsegments = 2\nduration_s = [1, 2, 3]\n", "two numbers"},
       {"[random_manoeuvre]\nsegments = 2\nduration_s = [1, \"x\"]\n", "two numbers"},
       {"[random_manoeuvre]\nsegments = 2\nspeed = [-1, 3]\n", "speed must be >= 0"},

@@ -145,7 +145,7 @@ TEST(TrackCsv, AStopHoldsTheCourseAndIsCounted) {
 TEST(TrackCsv, GapsAreRefusedHeldOrInterpolated) {
   const std::string text = "t_s,speed,course_deg\n0,5,0\n10,5,0\n130,6,90\n140,6,90\n";
   EXPECT_EQ(refusal(text, Options{}),
-            "t.csv:4: a gap in the log: no sample from 10 s to 130 s (120 s, longer than max_gap_s = 60 s); "
+            "t.csv:4: a gap in the log: no sample from 10 s to 130 s (120 s, longer than 60 s, the limit); "
             "[manoeuvre] max_gap_s raises the limit, gaps = \"straight\" holds the velocity through it, gaps = "
             "\"linear\" interpolates across it");
   Options straight;

@@ -52,6 +52,17 @@ struct CsvColumns {
 
 // What the rules shared by every format do with the samples a reader gives.
 enum class GapRule { refuse, straight, linear };
+// How the front end that reads the track spells the settings a message tells the user to change:
+// a case file's keys by default, `gyrobench track`'s options on the command line (for_command_line).
+struct OptionNames {
+  std::string max_gap_s = "[manoeuvre] max_gap_s";
+  std::string gaps_straight = "gaps = \"straight\"", gaps_linear = "gaps = \"linear\"";
+  std::string format = "[manoeuvre] track_format = \"csv\", \"nmea0183\" or \"gpx\"";
+  std::string max_bytes = "[manoeuvre] track_max_mib";  // empty: the front end has no such setting
+  static OptionNames for_command_line() {
+    return {"--max-gap-s", "--gaps straight", "--gaps linear", "--format csv, nmea0183 or gpx", ""};
+  }
+};
 struct Options {
   std::optional<Format> format;                        // default: by the file's extension
   std::optional<CsvColumns> columns;                   // a CSV's column map (default: the shipped headers)
@@ -59,6 +70,7 @@ struct Options {
   double max_gap_s = 60;                               // an interval longer is a gap
   GapRule gaps = GapRule::refuse;                      // refuse a gap; hold the velocity through it; or linear
   std::uintmax_t max_bytes = std::uintmax_t{1} << 30;  // 1 GiB ([manoeuvre] track_max_mib; 10^6 samples ~ 30 MiB)
+  OptionNames names;
 };
 
 struct Sample {

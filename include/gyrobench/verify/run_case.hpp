@@ -17,6 +17,9 @@ struct RunRequest {
   double rtol = 1e-10;
   std::optional<double> atol, dt;
   bool complex_form = false;
+  // How the front end spells an option in a message that asks for one: "--atol" on the command
+  // line, "atol" for a keyword argument in Python.
+  std::string option_prefix = "--";
 };
 
 struct CaseRunResult {
