@@ -77,13 +77,16 @@ std::string type_name(const py::handle& v) { return py::str(py::type::of(v).attr
 
 namespace {
 
-// A 0-d NumPy array as its scalar; anything else as it is.
+// A 0-d NumPy array or a NumPy scalar as Python's own value (item(): np.bool_ becomes a bool,
+// np.int64 an int, np.float32 the float it holds exactly); anything else as it is.
 py::object scalar_of(const py::handle& v) {
   if (py::isinstance<py::array>(v)) {
     const auto a = py::reinterpret_borrow<py::array>(v);
     if (a.ndim() != 0) return py::none();
     return a.attr("item")();
   }
+  static const py::object generic = py::module_::import("numpy").attr("generic");
+  if (py::isinstance(v, generic)) return v.attr("item")();
   return py::reinterpret_borrow<py::object>(v);
 }
 

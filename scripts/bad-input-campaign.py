@@ -11,7 +11,9 @@ argument vectors.  Counts the three classes of the first campaign:
 and the data-loss classes of the second (data_campaign.py beside this file): concurrent writers
 on a sweep folder, damaged shards resumed, inputs named as outputs, near-simultaneous track
 samples, devices and FIFOs as input files — each an "exit-0 loss" when a command exits 0 with
-samples missing or repeated, a wrong summary, or an input overwritten.  Prints each class with its
+samples missing or repeated, a wrong summary, or an input overwritten; and the third's
+(hostile_campaign.py): links planted in a sweep folder, over-long lines and over-cap GPX parses,
+and the Python module under threads, SIGINT and NumPy's numbers.  Prints each class with its
 first examples.  Usage: scripts/bad-input-campaign.py build/gyrobench [--random N] [--jobs J]
 [--data-rounds R] [--quick] (--quick: the data classes and 200 random argument vectors only, as
 CI runs it).  Exits 1 if any class is non-empty.  Needs only Python 3.
@@ -69,9 +71,14 @@ def main():
     a = ap.parse_args()
     binary = os.path.abspath(a.binary)
     import data_campaign  # beside this script
+    import hostile_campaign  # beside this script
     losses = data_campaign.run_all(binary, a.data_rounds)
     for name, found in losses.items():
         print(f"  data: {name}: {len(found)} exit-0 loss(es) {found[:3]}")
+    hostile = hostile_campaign.run_all(binary, a.data_rounds)
+    for name, found in hostile.items():
+        print(f"  hostile: {name}: {len(found)} finding(s) {found[:3]}")
+    losses.update(hostile)
     if a.quick:
         a.random = min(a.random, 200)
     listing = json.loads(subprocess.run([binary, "list", "--json"], capture_output=True, check=True).stdout)
