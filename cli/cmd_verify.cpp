@@ -68,11 +68,14 @@ int verify(const VerifySettings& set) {
   // One line per solver check and per claim (a claim's id in the solver column, check "claim").
   auto line = [&](const std::string& case_id, const std::string& who, const std::string& check, Verdict v,
                   const std::string& detail) {
+    if (v == Verdict::not_judged)  // a rule that set no verdict: gyrobench's own error, not a row
+      throw InternalError("the check " + case_id + " / " + who + " / " + check + " was never judged");
     if (tty) std::fprintf(stderr, "\r\033[K");
     std::printf("%-17s %-24s %-10s %-15s %s\n", case_id.c_str(), who.c_str(), check.c_str(),
                 std::string(verdict_name(v)).c_str(), detail.c_str());
     std::fflush(stdout);
     switch (v) {
+      case Verdict::not_judged:  // refused above
       case Verdict::pass:
         ++passed;
         break;

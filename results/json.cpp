@@ -106,6 +106,8 @@ void from_json(const json& j, LadderPoint& p) {
 }
 
 void to_json(json& j, const VerifyRow& r) {
+  if (r.verdict == Verdict::not_judged)
+    throw InternalError("the check " + r.case_id + " / " + r.solver + " / " + r.check + " was never judged");
   json o = json{{"case", r.case_id}, {"solver", r.solver}, {"check", r.check}, {"verdict", verdict_id(r.verdict)}};
   put(o, "rule", r.rule);
   put(o, "detail", r.detail);
@@ -157,6 +159,8 @@ void from_json(const json& j, VerifyRow& r) {
 }
 
 void to_json(json& j, const ClaimRecord& c) {
+  if (c.verdict == Verdict::not_judged)
+    throw InternalError("the claim " + c.case_id + " / " + c.claim + " was never judged");
   json o = json{{"case", c.case_id}, {"claim", c.claim}, {"verdict", verdict_id(c.verdict)}};
   put(o, "source", c.source);
   put(o, "statement", c.statement);

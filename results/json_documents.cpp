@@ -311,6 +311,8 @@ StudyDocument parse_study_document(std::string_view text, const std::string& nam
 }
 
 void to_json(json& j, const BatteryRow& r) {
+  if (r.got == Verdict::not_judged)
+    throw InternalError("the battery's row " + r.solver + " / " + r.case_id + " / " + r.check + " was never judged");
   json o = json{{"solver", r.solver}, {"role", r.role},         {"what", r.what},     {"case", r.case_id},
                 {"check", r.check},   {"expected", r.expected}, {"reason", r.reason}, {"got", verdict_id(r.got)},
                 {"detail", r.detail}, {"correct", r.correct}};

@@ -6,6 +6,8 @@ namespace gyro {
 
 std::string_view verdict_name(Verdict v) {
   switch (v) {
+    case Verdict::not_judged:
+      return "NOT JUDGED";
     case Verdict::pass:
       return "pass";
     case Verdict::fail:
@@ -20,6 +22,8 @@ std::string_view verdict_name(Verdict v) {
 
 std::string_view verdict_id(Verdict v) {
   switch (v) {
+    case Verdict::not_judged:
+      return "not_judged";
     case Verdict::pass:
       return "pass";
     case Verdict::fail:

@@ -6,6 +6,8 @@
 #include "gyrobench/cli/run.hpp"
 #include "gyrobench/results/json.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -156,6 +158,29 @@ TEST(ResultsSchema, RoundTripIsExact) {
 }
 
 // A non-finite number is a bug upstream: writing refuses it rather than storing null.
+// Fail closed: a record no rule judged is not_judged, and no writer stores it as anything (a
+// default of pass let a rule that forgot its verdict pass); nor does a reader take the id.
+TEST(ResultsSchema, UnjudgedRecordsAreRefused) {
+  gyro::VerifyRow row;
+  row.case_id = "c";
+  row.solver = "s";
+  row.check = "accuracy";
+  EXPECT_EQ(row.verdict, gyro::Verdict::not_judged);
+  nlohmann::ordered_json j;
+  EXPECT_THROW(gyro::to_json(j, row), gyro::InternalError);
+  gyro::ClaimRecord claim;
+  EXPECT_EQ(claim.verdict, gyro::Verdict::not_judged);
+  EXPECT_THROW(gyro::to_json(j, claim), gyro::InternalError);
+  gyro::BatteryRow battery;
+  EXPECT_EQ(battery.got, gyro::Verdict::not_judged);
+  gyro::BatteryDocument doc;
+  doc.rows.push_back(battery);
+  EXPECT_THROW(gyro::battery_document_json(doc), gyro::InternalError);
+  EXPECT_THROW(gyro::parse_verdict("not_judged"), gyro::ResultsError);
+  row.verdict = gyro::Verdict::pass;  // judged: written
+  EXPECT_NO_THROW(gyro::to_json(j, row));
+}
+
 TEST(ResultsSchema, NonFiniteIsNotWritten) {
   VerifyDocument d = sample();
   d.checks[0].measured = NAN;

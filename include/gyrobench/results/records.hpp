@@ -18,9 +18,12 @@
 
 namespace gyro {
 
-enum class Verdict { pass, fail, not_applicable, finding };
+// not_judged is what a record holds until a rule sets its verdict: the writers refuse it (a row
+// nobody judged is gyrobench's own error, never a pass), and no stored document holds it.
+enum class Verdict { not_judged, pass, fail, not_applicable, finding };
 std::string_view verdict_name(Verdict v);  // as printed: "pass", "FAIL", "not applicable", "finding"
 std::string_view verdict_id(Verdict v);    // as stored: "pass", "fail", "not_applicable", "finding"
+// parse_verdict (json.hpp) takes the four stored ids, never "not_judged".
 
 // What a printed statement of a paper is found to be, in the papers' audit.
 enum class ClaimStatus {
@@ -136,7 +139,7 @@ struct VerifyRow {
   std::string case_id;
   std::string solver;
   std::string check;  // "accuracy", "order", "tolerance", "dense", "claim-solve", "claims"
-  Verdict verdict = Verdict::pass;
+  Verdict verdict = Verdict::not_judged;
   std::string rule;    // the criterion in words
   std::string detail;  // the measured value(s) in words, or why not applicable
   // The judged quantity: its name ("rel_linf", "order", "slope"), value, unit and bound.
@@ -188,7 +191,7 @@ struct ClaimRecord {
   std::optional<double> bound;  // the judging bound where the claim states one
   ClaimStatus status = ClaimStatus::none;
   ClaimRule rule = ClaimRule::none;
-  Verdict verdict = Verdict::pass;  // pass: the claim holds as measured; finding: it does not
+  Verdict verdict = Verdict::not_judged;  // pass: the claim holds as measured; finding: it does not
   std::string detail;
   std::vector<ClaimSolverFailure> solver_failures;  // stored only where there are some
 };
@@ -243,7 +246,7 @@ struct BatteryRow {
   std::string what;  // how it is wrapped (honest), what is wrong with it (wrong)
   std::string case_id, check;
   std::string expected, reason;
-  Verdict got = Verdict::pass;
+  Verdict got = Verdict::not_judged;
   std::string detail;
   bool correct = false;  // got is what expected allows
 };
