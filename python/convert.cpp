@@ -1,4 +1,5 @@
 #include "convert.hpp"
+#include "py_solver.hpp"
 
 #include "gyrobench/ode/error.hpp"
 
@@ -169,6 +170,8 @@ void register_exceptions(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const SolveContractError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const FailureError& e) {
       PyErr_SetString(PyExc_RuntimeError, e.what());

@@ -54,10 +54,16 @@ py::cpp_function rhs_function(std::shared_ptr<PieceRhs<N>> piece) {
       "t"_a, "x"_a);
 }
 
-// The counters a solve returned: steps_accepted, steps_rejected, jacobian_evals (each optional,
-// whole numbers >= 0); rhs_evals is gyrobench's own count.
+// The counters a solve returned: steps_accepted (required: the rules judge the error against the
+// work), steps_rejected and jacobian_evals (optional), whole numbers >= 0; rhs_evals is
+// gyrobench's own count.  Counters without the steps are the caller's slip, not a numerical
+// failure: ValueError (SolveContractError) naming what to return, not a verdict.
 void read_counters(const py::handle& h, const std::string& id, Counters& c) {
-  if (h.is_none()) return;
+  if (h.is_none() || (py::isinstance<py::dict>(h) && !h.cast<py::dict>().contains("steps_accepted")))
+    throw SolveContractError(
+        id +
+        ": solve's counters need 'steps_accepted', the steps it took ({'steps_accepted': n}; "
+        "'steps_rejected' and 'jacobian_evals' where it has them; rhs_evals is counted by gyrobench)");
   if (!py::isinstance<py::dict>(h)) throw SolveFailure(id + ": solve's counters must be a dict");
   for (const auto& [k, v] : h.cast<py::dict>()) {
     const std::string name = py::str(k);
@@ -228,8 +234,9 @@ void bind_solver(py::module_& m) {
 
 solve(rhs, t_span, x0, t_eval, rtol=..., atol=..., dt=...) -> (states, counters) integrates
 rhs(t, x) (SciPy's fun(t, y)) from x0 at t_span[0] to t_span[1] and returns the states at
-t_eval (len(t_eval) x N; t_eval ends at t_span[1]) and a dict of counters (steps_accepted,
-steps_rejected, jacobian_evals; any may be left out).  gyrobench calls it once per smooth piece
+t_eval (len(t_eval) x N; t_eval ends at t_span[1]) and a dict of counters: steps_accepted (the
+steps taken, required: the rules judge the error against the work; ValueError without it) and,
+where it has them, steps_rejected and jacobian_evals.  gyrobench calls it once per smooth piece
 of the case's time line (Case.segments), applies the jumps between pieces, and counts the rhs
 evaluations itself.  An exception raised by solve, or states that are not finite, is a failed
 solve, judged so.

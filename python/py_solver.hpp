@@ -17,6 +17,13 @@ namespace gyro::python {
 
 void bind_solver(py::module_& m);
 
+// A Python solve that broke verify_solver's contract (returned no steps_accepted): the caller's
+// usage error, raised as ValueError from the call, not judged as a failed solve.
+class SolveContractError : public Error {
+ public:
+  using Error::Error;
+};
+
 // A Python function bound to `name` while this object lives: the registered solver `info()` (a
 // name is registered once and keeps its kind and order) runs it.  ValueError (`who` naming the
 // function called) for a bad name, kind or order, or a `solve` that is not callable.

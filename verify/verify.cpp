@@ -57,8 +57,10 @@ VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* 
 
 namespace {
 
-// Counters no solve can report: none of the work, or (a fixed-step solver) fewer steps than its
-// contract requires.  Empty when plausible.
+// Counters no solve can report: none of the work, fewer steps than a fixed-step contract
+// requires, or more accepted steps than right-hand-side evaluations (every method that is not
+// exact evaluates f at least once a step: a claimed step it did not take would widen the
+// accuracy bound, which grows with the steps).  Empty when plausible.
 std::string implausible_counters(const SolverInfo& s, const Counters& c, long min_steps) {
   if (s.kind == SolverKind::exact) return {};
   if (c.rhs_evals < 1 || c.steps_accepted < 1)
@@ -67,7 +69,7 @@ std::string implausible_counters(const SolverInfo& s, const Counters& c, long mi
   if (c.steps_accepted < min_steps)
     return fmt::format("counters no solve can report: {} accepted steps where the contract needs {} at least",
                        c.steps_accepted, min_steps);
-  if (s.kind == SolverKind::fixed_step && c.rhs_evals < c.steps_accepted)
+  if (c.rhs_evals < c.steps_accepted)
     return fmt::format("counters no solve can report: {} right-hand-side evaluations for {} steps", c.rhs_evals,
                        c.steps_accepted);
   return {};

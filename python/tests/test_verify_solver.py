@@ -90,3 +90,34 @@ def test_python_solvers_stay_out_of_the_listings():
     assert "np_rk4_listed" not in [s["id"] for s in gyrobench.list_solvers()]
     with pytest.raises(ValueError, match="unknown solver 'np_rk4_listed'"):
         gyrobench.run("r3-fixed-base", "np_rk4_listed")
+
+
+def test_counters_without_steps_say_what_to_return():
+    # A usage slip, not a numerical failure: ValueError naming the counter to return (was a row
+    # "order FAIL: counters no solve can report").
+    fixed = rk4_solve()
+
+    def solve(rhs, t_span, x0, t_eval, **options):
+        states, counters = fixed(rhs, t_span, x0, t_eval, dt=options["dt"])
+        return states, {"rhs_evals": 4 * counters["steps_accepted"]}
+
+    with pytest.raises(ValueError, match="solve's counters need 'steps_accepted', the steps it took"):
+        gyrobench.verify_solver("r3-fixed-base", solve, "no_steps", kind="fixed_step", order=4)
+
+
+def test_steps_claimed_but_not_taken_fail():
+    # 2,000 Euler steps a piece that claim 2^40 accepted steps: the accuracy bound grows with the
+    # steps, so a claim it cannot back must fail (it passed accuracy at an error of 7e-3).
+    def euler(rhs, t_span, x0, t_eval, **options):
+        grid = np.linspace(t_span[0], t_span[1], 2001)
+        x, out, k = np.array(x0, dtype=float), [], 0
+        for t in t_eval:
+            while k < 2000 and grid[k + 1] <= t:
+                x = x + (grid[k + 1] - grid[k]) * rhs(grid[k], x)
+                k += 1
+            out.append(x + (t - grid[k]) * rhs(grid[k], x))
+        return np.array(out), {"steps_accepted": 2 ** 40}
+
+    rows = gyrobench.verify_solver("r3-fixed-base", euler, "claims_steps", kind="adaptive")
+    acc = [r for r in rows if r["check"] == "accuracy"]
+    assert acc and acc[0]["verdict"] == "fail" and "counters no solve can report" in acc[0]["detail"], acc
