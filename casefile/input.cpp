@@ -3,6 +3,7 @@
 #include "reader.hpp"
 
 #include "gyrobench/tracks/input_file.hpp"
+#include "gyrobench/tracks/track.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -63,6 +64,21 @@ void check_float_range(const toml::node& root, std::string_view text, const std:
   for (std::size_t i = 0; i < text.size(); ++i)
     if (text[i] == '\n') lines.push_back(i + 1);
   check_floats(root, text, lines, name);
+}
+
+std::string track_instead(std::string_view text, const std::string& name) {
+  std::optional<tracks::Format> f = tracks::format_of_name(name);
+  const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  if (!f && first != std::string_view::npos) {
+    if (text[first] == '$' || text[first] == '!') f = tracks::Format::nmea0183;
+    if (text[first] == '<') f = tracks::Format::gpx;
+  }
+  if (!f) return {};
+  const std::string file = fs::path(name).filename().string();
+  return fmt::format(
+      "{}: is a voyage log ({}), not a case file: a case file (TOML, docs/case-files.md) names it as [manoeuvre] "
+      "track = \"{}\", and `gyrobench track {}` reads it alone",
+      name, tracks::format_id(*f), one_line(file), one_line(file));
 }
 
 }  // namespace gyro::case_file_detail

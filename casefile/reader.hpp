@@ -54,6 +54,10 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
 
 // The whole file (a case file) and, if asked, the digest of its bytes.
 std::string read_file(const fs::path& file, const char* what, std::string* digest = nullptr);
+// Why a file given as a case file is a voyage log instead (by its name, or its first character:
+// '$' or '!' of an NMEA sentence, '<' of XML), with how a case file names one; empty when it is
+// not one.
+std::string track_instead(std::string_view text, const std::string& name);
 
 inline std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);

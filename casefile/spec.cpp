@@ -9,7 +9,6 @@
 #include "gyrobench/models/constants.hpp"
 #include "gyrobench/models/manoeuvre.hpp"
 #include "gyrobench/models/roitenberg_closed_forms.hpp"
-#include "gyrobench/tracks/track.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -256,23 +255,6 @@ void check_speed(const SegmentManoeuvre& m, double t_end, const std::string& nam
                       "the speed along the track must stay >= 0",
                       name, i + 1, v0, v1, end));
   }
-}
-
-// A file that is not TOML but a voyage log (by its name, or its first character: '$' or '!' of an
-// NMEA sentence, '<' of XML): said so, with how a case file names one, instead of TOML's complaint.
-std::string track_instead(std::string_view text, const std::string& name) {
-  std::optional<tracks::Format> f = tracks::format_of_name(name);
-  const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-  if (!f && first != std::string_view::npos) {
-    if (text[first] == '$' || text[first] == '!') f = tracks::Format::nmea0183;
-    if (text[first] == '<') f = tracks::Format::gpx;
-  }
-  if (!f) return {};
-  const std::string file = fs::path(name).filename().string();
-  return fmt::format(
-      "{}: is a voyage log ({}), not a case file: a case file (TOML, docs/case-files.md) names it as [manoeuvre] "
-      "track = \"{}\", and `gyrobench track {}` reads it alone",
-      name, tracks::format_id(*f), one_line(file), one_line(file));
 }
 
 CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs::path& base) {

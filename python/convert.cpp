@@ -154,8 +154,9 @@ void check_signals() {
 }
 
 bool on_main_thread() {
-  static const py::object main_ident = py::module_::import("threading").attr("main_thread")().attr("ident");
-  return py::module_::import("threading").attr("get_ident")().equal(main_ident);
+  static const unsigned long main_ident =
+      py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+  return PyThread_get_thread_ident() == main_ident;
 }
 
 }  // namespace

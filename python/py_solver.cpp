@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <limits>
 #include <map>
 #include <memory>
@@ -142,10 +141,7 @@ SolveFunction<N> python_function(const std::string& id) {
 
 SolverInfo python_info(const std::string& name, const std::string& kind, long order, const std::string& who) {
   SolverInfo s;
-  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-  });
-  if (!plain) throw InputError(who + ": name '" + one_line(name) + "' is not [a-z0-9_]+");
+  if (!is_solver_id(name)) throw InputError(who + ": name '" + one_line(name) + "' is not [a-z0-9_]+");
   s.id = name;
   if (kind == "adaptive") {
     s.kind = SolverKind::adaptive;
@@ -216,7 +212,7 @@ BoundSolver::BoundSolver(const py::object& solve, const py::handle& name_arg, co
   if (!PyCallable_Check(solve.ptr())) throw py::type_error(w + ": solve: expected a callable, got " + type_name(solve));
   info_ = ensure_registered(name, str_arg(kind, w + ": kind"), whole_arg(order, w + ": order", 0, 100), w);
   if (bound().count(name))
-    throw InputError(std::string(who) + ": '" + name +
+    throw InputError(w + ": '" + name +
                      "' is running already (in another thread, or a solve that calls itself): "
                      "one name, one solve at a time");
   bound()[name] = solve;

@@ -8,7 +8,6 @@
   sigint DIR              a 4-hour voyage's case built in DIR, "ready" printed, then verify():
                           prints "interrupted" at KeyboardInterrupt, "finished" if it ran to its end.
 """
-import math
 import os
 import random
 import sys
@@ -19,6 +18,7 @@ import numpy as np
 import gyrobench
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "benchmarks", "python"))
+from four_hour_voyage import write_four_hour_case  # noqa: E402
 from numpy_rk4 import rk4_solve  # noqa: E402
 
 CASE = "r3-fixed-base"
@@ -87,25 +87,8 @@ def numbers(rounds):
                 finding("numbers", f"{name}: {type(e).__name__}: {e}")
 
 
-def _nmea(body):
-    x = 0
-    for ch in body:
-        x ^= ord(ch)
-    return "$%s*%02X\n" % (body, x)
-
-
 def sigint(folder):
-    with open(os.path.join(folder, "4h.nmea"), "w") as f:
-        for s in range(14400):
-            v = 12 + 2 * math.sin(2 * math.pi * s / 1800)
-            c = (45 + 20 * math.sin(2 * math.pi * s / 600)) % 360
-            t = "%02d%02d%02d" % (s // 3600, s // 60 % 60, s % 60)
-            f.write(_nmea("GNRMC,%s,A,6000.000,N,00500.000,E,%.3f,%.2f,181226,,,A" % (t, v, c)))
-    with open(os.path.join(folder, "4h.toml"), "w") as f:
-        f.write("\n".join(['id = "long"', "[instrument]", "s = 0.01", "k = 0.02", "r = 0.02", "[earth]",
-                           "latitude_deg = 60", "[manoeuvre]", 'track = "4h.nmea"', "[initial]", "settled = true",
-                           "[output]", "t_end_s = 14399", "intervals = 480", ""]))
-    case = gyrobench.Case.from_file(os.path.join(folder, "4h.toml"))
+    case = gyrobench.Case.from_file(write_four_hour_case(folder))
     print("ready", flush=True)
     try:
         gyrobench.verify(case)

@@ -28,9 +28,7 @@ struct Registry {
 
 void add(Registry& r, Solver s) {
   const std::string& id = s.info.id;
-  bool plain = !id.empty();
-  for (char c : id) plain &= (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-  if (!plain) throw SolverUsageError("register_solver: the id '" + id + "' is not [a-z0-9_]+");
+  if (!is_solver_id(id)) throw SolverUsageError("register_solver: the id '" + id + "' is not [a-z0-9_]+");
   for (const auto& t : r.solvers)
     if (t.info.id == id) throw SolverUsageError("register_solver: a solver '" + id + "' is registered already");
   const bool exact = s.info.kind == SolverKind::exact;
@@ -64,6 +62,12 @@ const Solver* find(std::string_view id) {
 }
 
 }  // namespace
+
+bool is_solver_id(std::string_view id) {
+  bool plain = !id.empty();
+  for (char c : id) plain &= (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  return plain;
+}
 
 void register_solver(Solver solver) {
   Registry& r = registry();

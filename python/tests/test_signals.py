@@ -4,7 +4,6 @@
 # Python runs its handler only once the call has returned, so the exception alone proves
 # nothing: what is asserted is that the interrupted call ended in less than half the time of
 # the whole call, measured in the same test (here about 0.5 s against 5 s, a margin of 5).
-import math
 import os
 import signal
 import threading
@@ -13,30 +12,12 @@ import time
 import pytest
 
 import gyrobench
-
-
-def _nmea(body):
-    x = 0
-    for ch in body:
-        x ^= ord(ch)
-    return "$%s*%02X\n" % (body, x)
+from four_hour_voyage import write_four_hour_case  # benchmarks/python, on the path by conftest
 
 
 @pytest.fixture(scope="module")
 def four_hour_case(tmp_path_factory):
-    # 14 400 RMC sentences at 1 Hz: a sailing voyage of speed 12 +- 2 kn and course 45 +- 20 deg.
-    d = tmp_path_factory.mktemp("voyage")
-    with open(d / "4h.nmea", "w") as f:
-        for s in range(14400):
-            v = 12 + 2 * math.sin(2 * math.pi * s / 1800)
-            c = (45 + 20 * math.sin(2 * math.pi * s / 600)) % 360
-            t = "%02d%02d%02d" % (s // 3600, s // 60 % 60, s % 60)
-            f.write(_nmea("GNRMC,%s,A,6000.000,N,00500.000,E,%.3f,%.2f,181226,,,A" % (t, v, c)))
-    (d / "4h.toml").write_text("\n".join([
-        'id = "long"', "[instrument]", "s = 0.01", "k = 0.02", "r = 0.02", "[earth]", "latitude_deg = 60",
-        "[manoeuvre]", 'track = "4h.nmea"', "[initial]", "settled = true", "[output]", "t_end_s = 14399",
-        "intervals = 480", ""]))
-    return gyrobench.Case.from_file(d / "4h.toml")
+    return gyrobench.Case.from_file(write_four_hour_case(str(tmp_path_factory.mktemp("voyage"))))
 
 
 def _interrupt_after(seconds):

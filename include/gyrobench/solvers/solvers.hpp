@@ -77,6 +77,9 @@ Solver make_solver(SolverInfo info, F&&... per_dimension) {
   return Solver{std::move(info), ModelDimensions::Functions(std::forward<F>(per_dimension)...)};
 }
 
+// Whether `id` can name a solver: [a-z0-9_]+.
+bool is_solver_id(std::string_view id);
+
 // Adds a solver.  Throws SolverUsageError for an id that is empty, not [a-z0-9_]+, or already
 // registered, for a missing solve function, or for an order that does not fit the kind (an exact
 // solver's order kind is exact and no other's is; a fixed-step solver declares a fixed order >= 1,
