@@ -1,10 +1,16 @@
 # The rules' battery (battery.hpp): integrators with known verdicts, built only on the public
 # API a user's own solver sees (gyro_cli, i.e. the installed headers), and the program that
 # runs them through the rules.
-add_executable(gyro_battery main.cpp battery_table.cpp honest_fixed_step.cpp integrators.cpp)
+add_executable(gyro_battery main.cpp battery_table.cpp honest_fixed_step.cpp integrators.cpp odeint_steppers.cpp)
 target_link_libraries(gyro_battery PRIVATE gyro_cli fmt::fmt)
 # As in gyro_solvers: odeint's steppers copy their not yet sized scratch arrays (GCC 12 flags it).
 target_compile_options(gyro_battery PRIVATE -Wno-uninitialized $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# ARKODE's ERK tables, where SUNDIALS was found (the same Debian package as CVODE).
+if(SUNDIALS_FOUND AND TARGET SUNDIALS::arkode)
+  target_sources(gyro_battery PRIVATE arkode_erk.cpp)
+  target_link_libraries(gyro_battery PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial)
+  target_compile_definitions(gyro_battery PRIVATE GYRO_BATTERY_ARKODE=1)
+endif()
 if(GYRO_BUILD_TESTS)
   # Every verdict of the battery is the one the rules must give (well under a minute).
   add_test(NAME battery COMMAND gyro_battery table --threads 2)

@@ -13,6 +13,11 @@ namespace gyro::battery {
 std::vector<Solver> honest_fixed_step_solvers();
 std::vector<Solver> honest_adaptive_solvers();
 std::vector<Solver> wrong_solvers();
+// Boost.Odeint's stepper set, each wrapped as a user would (odeint_steppers.cpp): all honest.
+std::vector<Solver> odeint_stepper_solvers();
+// What the rules found on one of those, not yet known to be the library's or the rules' (empty
+// for the others): recorded in the battery, judged by neither.
+std::string odeint_finding(const std::string& id);
 
 // Registers every integrator of the battery (call before anything lists or solves).
 void register_battery();

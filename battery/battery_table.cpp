@@ -2,6 +2,10 @@
 // cases chosen for what they exercise, each verdict compared with the one the rules must give.
 #include "battery.hpp"
 
+#ifdef GYRO_BATTERY_ARKODE
+#include "arkode_erk.hpp"
+#endif
+
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/verify/case.hpp"
 #include "gyrobench/verify/parallel.hpp"
@@ -9,6 +13,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <set>
 #include <thread>
 
 namespace gyro::battery {
@@ -29,9 +34,17 @@ struct Flaw {
   std::string solver, check;
   std::vector<std::string> on;
   std::string reason;
+  // A library's defect whose size on each case is not known before it runs: the check must fail
+  // on one case of `on` at least (each row's verdict recorded, none required alone).
+  bool somewhere = false;
+  // Whether the rules must catch it; a defect below what they resolve is recorded and counted as
+  // missed (the calibration says so), not hidden.
+  bool required = true;
 };
 
 const std::vector<std::string> kOrderCases = {"r3-fixed-base", "r4-rolling", "r6-schuler", "r7-worst-case"};
+// Where an adaptive pair's lost order shows in its accuracy at rtol 1e-10.
+const std::vector<std::string> kAdaptiveFlawCases = {"r3-fixed-base", "r4-rolling", "r6-schuler", "r7-worst-case"};
 
 std::vector<Flaw> flaws() {
   return {
@@ -52,12 +65,49 @@ std::vector<Flaw> flaws() {
   };
 }
 
+// The field's libraries' integrators: each honest, or wrong with the flaw its library's defect
+// predicts (the order rule for a fixed step, the accuracy rule for an adaptive one).
+std::vector<Solver> library_solvers(std::vector<std::string>* honest, std::vector<Flaw>* flaws) {
+  std::vector<Solver> out = odeint_stepper_solvers();
+  if (honest)
+    for (const Solver& s : out)
+      if (odeint_finding(s.info.id).empty()) honest->push_back(s.info.id);
+#ifdef GYRO_BATTERY_ARKODE
+  for (ErkEntry& e : arkode_erk_integrators()) {
+    if (honest && !e.defective) honest->push_back(e.solver.info.id);
+    if (flaws && e.defective) {
+      const bool fixed = e.solver.info.kind == SolverKind::fixed_step;
+      // Required where the rules can resolve the loss: two orders or more, or a fixed step whose
+      // order falls to 6 or below (the order rule's ladder has three rungs above rounding there).
+      // One order lost by a pair moves its error by about h x rate, inside the spread of honest
+      // pairs (ARK4(3)6 under the reuse leaves 0.4 of the bound, honest pairs up to 0.55), and an
+      // order-8 method's ladder reaches rounding before 7 and 8 part: recorded, counted as missed.
+      const bool required = e.order - e.reused_order >= 2 || (fixed && e.reused_order <= 6);
+      flaws->push_back({e.solver.info.id, fixed ? "order" : "accuracy", fixed ? kOrderCases : kAdaptiveFlawCases,
+                        fixed ? "observed order" : "rel linf", true, required});
+    }
+    out.push_back(std::move(e.solver));
+  }
+#else
+  (void)honest;
+  (void)flaws;
+#endif
+  return out;
+}
+
+std::vector<Flaw> all_flaws() {
+  std::vector<Flaw> fs = flaws();
+  library_solvers(nullptr, &fs);
+  return fs;
+}
+
 // The honest integrators (the built-in expm among them: the exact rule's honest solver).
 std::vector<std::string> honest_ids() {
   std::vector<std::string> ids;
   for (const auto& s : honest_fixed_step_solvers()) ids.push_back(s.info.id);
   for (const auto& s : honest_adaptive_solvers()) ids.push_back(s.info.id);
   ids.push_back("expm");
+  library_solvers(&ids, nullptr);
   return ids;
 }
 
@@ -67,11 +117,44 @@ bool allowed(const BatteryRow& r) {
   return true;
 }
 
+// The calibration in numbers: honest configurations and their libraries, the false failures,
+// the defects caught and missed, the findings — what the report and the note quote.
+void add_calibration(BatteryDocument& doc) {
+  std::set<std::string> honest, libraries, false_fail, wrong, caught, findings;
+  for (const BatteryRow& r : doc.rows) {
+    const SolverInfo* s = find_solver(r.solver);
+    if (r.role == "honest") {
+      honest.insert(r.solver);
+      if (s) libraries.insert(s->family);
+      if (r.got == Verdict::fail) false_fail.insert(r.solver);
+    } else if (r.role == "wrong") {
+      wrong.insert(r.solver);
+      // The flaw's own words, after a "fails on one case at least: " or "not required ...: ".
+      const std::size_t colon = r.reason.rfind(": ");
+      const std::string words = colon == std::string::npos ? r.reason : r.reason.substr(colon + 2);
+      if (r.got == Verdict::fail && !words.empty() && r.detail.find(words) != std::string::npos)
+        caught.insert(r.solver);
+    } else {
+      findings.insert(r.solver);
+    }
+  }
+  std::string missed;
+  for (const auto& w : wrong)
+    if (!caught.count(w)) missed += (missed.empty() ? "" : ", ") + w;
+  std::string libs;
+  for (const auto& l : libraries) libs += (libs.empty() ? "" : "; ") + l;
+  doc.environment.emplace_back("honest configurations", std::to_string(honest.size()) + " (" + libs + ")");
+  doc.environment.emplace_back("false failures", std::to_string(false_fail.size()));
+  doc.environment.emplace_back("defects caught", std::to_string(caught.size()) + " of " + std::to_string(wrong.size()));
+  doc.environment.emplace_back("defects missed", missed.empty() ? "none" : missed);
+  doc.environment.emplace_back("findings", std::to_string(findings.size()));
+}
+
 }  // namespace
 
 void register_battery() {
   for (auto* list : {+[] { return honest_fixed_step_solvers(); }, +[] { return honest_adaptive_solvers(); },
-                     +[] { return wrong_solvers(); }})
+                     +[] { return wrong_solvers(); }, +[] { return library_solvers(nullptr, nullptr); }})
     for (auto& s : list()) register_solver(std::move(s));
 }
 
@@ -89,10 +172,12 @@ BatteryDocument run_battery(int threads) {
   std::vector<Job> jobs;
   // Built once: each list constructs every integrator of its kind.
   const std::vector<std::string> honest = honest_ids();
-  const std::vector<Flaw> fs = flaws();
+  const std::vector<Flaw> fs = all_flaws();
   std::vector<std::string> solvers = honest;
   for (const auto& f : fs)
     if (std::find(solvers.begin(), solvers.end(), f.solver) == solvers.end()) solvers.push_back(f.solver);
+  for (const Solver& s : odeint_stepper_solvers())
+    if (!odeint_finding(s.info.id).empty()) solvers.push_back(s.info.id);
   for (const auto& s : solvers)
     for (std::size_t k = 0; k < kCases.size(); ++k) jobs.push_back({s, k});
   std::vector<std::vector<VerifyRow>> got(jobs.size());
@@ -110,28 +195,48 @@ BatteryDocument run_battery(int threads) {
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const SolverInfo* s = find_solver(jobs[i].solver);
     const bool is_honest = std::find(honest.begin(), honest.end(), s->id) != honest.end();
+    const std::string finding = odeint_finding(s->id);
     for (const VerifyRow& v : got[i]) {
       BatteryRow r;
       r.solver = s->id;
-      r.role = is_honest ? "honest" : "wrong";
+      r.role = is_honest ? "honest" : finding.empty() ? "wrong" : "finding";
       r.what = s->description;
       r.case_id = v.case_id;
       r.check = v.check;
       r.got = v.verdict;
       r.detail = v.detail;
-      if (is_honest) {
+      if (!finding.empty()) {
+        r.expected = "any";
+        r.reason = finding;
+      } else if (is_honest) {
         r.expected = "pass";
       } else {
         const auto f =
             std::find_if(fs.begin(), fs.end(), [&](const Flaw& x) { return x.solver == s->id && x.check == v.check; });
         if (f == fs.end()) continue;  // a wrong integrator's other checks: not what the battery tests
         const bool shows = std::find(f->on.begin(), f->on.end(), v.case_id) != f->on.end();
-        r.expected = shows ? "fail" : "any";
+        r.expected = shows && !f->somewhere ? "fail" : "any";
         if (shows) r.reason = f->reason;
+        if (shows && f->somewhere)
+          r.reason = (f->required ? "fails on one case at least: " : "not required (one order lost): ") + f->reason;
       }
       r.correct = allowed(r);
       doc.rows.push_back(std::move(r));
     }
+  }
+  // A defect judged somewhere must fail on one of its cases at least.
+  for (const Flaw& f : fs) {
+    if (!f.somewhere || !f.required) continue;
+    const auto caught = [&](const BatteryRow& o) {
+      return o.solver == f.solver && o.check == f.check && o.got == Verdict::fail &&
+             o.detail.find(f.reason) != std::string::npos;
+    };
+    if (std::any_of(doc.rows.begin(), doc.rows.end(), caught)) continue;
+    for (auto& r : doc.rows)
+      if (r.solver == f.solver && r.check == f.check && !r.reason.empty()) {
+        r.correct = false;
+        r.detail += " (the defect fails this check on no case of the battery: missed)";
+      }
   }
   // An honest integrator must pass each of its checks somewhere: "not measurable" on every case
   // would be a rule that never judged it.
@@ -145,6 +250,7 @@ BatteryDocument run_battery(int threads) {
       r.detail += " (and not measurable on every case of the battery: the rule never judged it)";
     }
   }
+  add_calibration(doc);
   return doc;
 }
 

@@ -168,6 +168,8 @@ SolverInfo info(const char* id, SolverKind kind, int order, bool dense, const ch
   s.order = order;
   s.dense = dense;
   if (kind == SolverKind::exact) s.order_kind = OrderKind::exact;
+  // Every adaptive integrator here carries the higher-order solution of a pair, or none at all.
+  if (kind == SolverKind::adaptive) s.method_class = MethodClass::one_step;
   s.family = family;
   s.description = what;
   return s;

@@ -84,6 +84,8 @@ int table(int argc, char** argv) {
                 r.expected.c_str(), std::string(gyro::verdict_name(r.got)).c_str(),
                 r.correct ? "" : "WRONG VERDICT: ", r.correct ? "" : r.detail.c_str());
   }
+  for (const auto& [k, v] : doc.environment)
+    if (k != "cases") std::printf("calibration: %s: %s\n", k.c_str(), v.c_str());
   std::printf("battery: %zu rows, %ld wrong verdicts\n", doc.rows.size(), wrong);
   if (!json.empty()) write_whole(json, gyro::battery_document_json(doc));
   return wrong ? 1 : 0;

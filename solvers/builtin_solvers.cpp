@@ -29,6 +29,12 @@ SolverInfo stiff(SolverInfo i) {
   return i;
 }
 
+// An embedded pair carrying its higher-order solution, or an extrapolation method (MethodClass).
+SolverInfo one_step(SolverInfo i) {
+  i.method_class = MethodClass::one_step;
+  return i;
+}
+
 // The method picks its order itself, up to the declared one.
 SolverInfo variable(SolverInfo i) {
   i.order_kind = OrderKind::variable;
@@ -47,22 +53,25 @@ std::vector<Solver> builtin_solvers() {
   out.push_back(make_solver(info("adams_bashforth_moulton", SolverKind::fixed_step, 4, odeint,
                                  "4-step Adams-Bashforth-Moulton predictor-corrector, fixed step, RK4 start"),
                             GYRO_SOLVE_FUNCTIONS(solve_abm)));
-  out.push_back(make_solver(dense(info("dopri5", SolverKind::adaptive, 5, odeint,
-                                       "Dormand-Prince 5(4), FSAL, dense output (Boost.Odeint runge_kutta_dopri5)")),
-                            GYRO_SOLVE_FUNCTIONS(solve_dopri5)));
-  out.push_back(make_solver(info("cash_karp54", SolverKind::adaptive, 5, odeint,
-                                 "Cash-Karp 5(4) embedded pair (Boost.Odeint runge_kutta_cash_karp54)"),
-                            GYRO_SOLVE_FUNCTIONS(solve_cash_karp54)));
-  out.push_back(make_solver(info("fehlberg78", SolverKind::adaptive, 8, odeint,
-                                 "Runge-Kutta-Fehlberg 7(8) embedded pair (Boost.Odeint runge_kutta_fehlberg78)"),
-                            GYRO_SOLVE_FUNCTIONS(solve_fehlberg78)));
   out.push_back(
-      make_solver(variable(info("bulirsch_stoer", SolverKind::adaptive, 0, odeint,
-                                "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)")),
-                  GYRO_SOLVE_FUNCTIONS(solve_bulirsch_stoer)));
+      make_solver(one_step(dense(info("dopri5", SolverKind::adaptive, 5, odeint,
+                                      "Dormand-Prince 5(4), FSAL, dense output (Boost.Odeint runge_kutta_dopri5)"))),
+                  GYRO_SOLVE_FUNCTIONS(solve_dopri5)));
+  out.push_back(make_solver(one_step(info("cash_karp54", SolverKind::adaptive, 5, odeint,
+                                          "Cash-Karp 5(4) embedded pair (Boost.Odeint runge_kutta_cash_karp54)")),
+                            GYRO_SOLVE_FUNCTIONS(solve_cash_karp54)));
+  out.push_back(
+      make_solver(one_step(info("fehlberg78", SolverKind::adaptive, 8, odeint,
+                                "Runge-Kutta-Fehlberg 7(8) embedded pair (Boost.Odeint runge_kutta_fehlberg78)")),
+                  GYRO_SOLVE_FUNCTIONS(solve_fehlberg78)));
+  out.push_back(make_solver(
+      one_step(variable(info("bulirsch_stoer", SolverKind::adaptive, 0, odeint,
+                             "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)"))),
+      GYRO_SOLVE_FUNCTIONS(solve_bulirsch_stoer)));
   {
-    SolverInfo r = stiff(dense(info("rosenbrock4", SolverKind::adaptive, 4, odeint,
-                                    "Rosenbrock 4(3), L-stable, implicit, dense output (Boost.Odeint rosenbrock4)")));
+    SolverInfo r =
+        one_step(stiff(dense(info("rosenbrock4", SolverKind::adaptive, 4, odeint,
+                                  "Rosenbrock 4(3), L-stable, implicit, dense output (Boost.Odeint rosenbrock4)"))));
     r.needs_jacobian = true;
     out.push_back(make_solver(r, GYRO_SOLVE_FUNCTIONS(solve_rosenbrock4)));
   }

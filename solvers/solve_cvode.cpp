@@ -174,7 +174,8 @@ void march_piece(Sundials& s, UserData<N>& u, const SolverOptions& opt, double a
     check(flag, "CVode", u);
     piece_steps<N>(s, u, accepted, rejected);
     if (used + accepted + rejected > opt.max_steps)
-      throw SolveFailure("step limit reached (" + std::to_string(opt.max_steps) + " steps): tolerance too demanding");
+      throw SolveFailure(std::string(kStepLimitReached) + " (" + std::to_string(opt.max_steps) +
+                         " steps): tolerance too demanding");
     for (; k < n_out && ot[k] <= t; ++k) {
       check(CVodeGetDky(s.mem, ot[k], 0, s.out), "CVodeGetDky", u);
       const sunrealtype* ov = N_VGetArrayPointer(s.out);

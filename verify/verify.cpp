@@ -17,6 +17,10 @@ double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim) {
   return std::max(100 * rtol, 2 * std::sqrt(static_cast<double>(dim)) * rtol * static_cast<double>(accepted_steps));
 }
 
+double one_step_error_bound(double rtol, double rate_times_span, std::size_t dim) {
+  return std::max(100 * rtol, 2 * std::sqrt(static_cast<double>(dim)) * rtol * rate_times_span);
+}
+
 SolverOptions adaptive_options(double rtol, double scale) {
   SolverOptions o;
   o.rtol = rtol;
@@ -129,56 +133,6 @@ using detail::base_row;
 using detail::judged;
 using detail::measure;
 
-// The tolerance rule on a measured ladder (t.ladder; xs, ys its rungs set by the tolerance).  A
-// slope needs three informative rungs.  With fewer, the solver is far more accurate than asked on
-// most of the ladder, and the evidence that it follows rtol at all is its work: it must grow as
-// rtol falls from 1e-4 to 1e-12 (by 1% at least).  The same work at every rtol is a solver that
-// ignores its tolerance — a fail where its error is above what the tightest rung asks (100 rtol,
-// the accuracy rule's floor, or the round-off floor), and "not measurable" (never a pass) where
-// that same work meets even the tightest rung: the case is then exact to rounding for the solver,
-// and only another case can show what it does with rtol.
-void judge_tolerance(VerifyRow& t, const std::vector<double>& xs, const std::vector<double>& ys, bool monotone,
-                     double floor) {
-  std::ostringstream d;
-  const std::string grew = monotone ? "" : "; error grew as rtol fell";
-  if (xs.size() >= 3) {
-    judged(t, "slope", loglog_slope(xs, ys), BoundKind::at_least, 0.5);
-    d << "slope " << fmt::format("{:.2f}", *t.measured) << " over " << xs.size() << " rungs (rtol "
-      << fmt::format("{:.0e} to {:.0e}", xs.front(), xs.back()) << ")" << grew;
-    t.verdict = monotone && *t.measured >= 0.5 ? Verdict::pass : Verdict::fail;
-    t.detail = d.str();
-    return;
-  }
-  const long w0 = t.ladder.front().rhs_evals, w1 = t.ladder.back().rhs_evals;
-  double worst = 0;
-  for (const auto& p : t.ladder) worst = std::max(worst, p.rel_error);
-  const double growth = w0 > 0 ? static_cast<double>(w1) / static_cast<double>(w0) : 1.0;
-  const std::string span = fmt::format("rtol {:.0e} to {:.0e}", t.ladder.front().parameter, t.ladder.back().parameter);
-  // The evidence below is the work of the first and the last rung, not a slope.
-  for (auto& p : t.ladder) p.used = false;
-  for (auto& p : t.ladder) p.pair_slope.reset();
-  t.ladder.front().used = t.ladder.back().used = true;
-  if (t.ladder.size() >= 2 && growth >= 1.01) {
-    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
-    d << "only " << xs.size() << " rung(s) tolerance-limited (the others far below rtol, at the round-off floor, or "
-      << "with the steps of a neighbour); the work grew " << fmt::format("{:.3g}", growth) << "x (" << w0 << " to "
-      << w1 << " evaluations) over " << span << grew;
-    t.verdict = monotone ? Verdict::pass : Verdict::fail;
-  } else if (worst <= std::max(floor, 100 * t.ladder.back().parameter)) {
-    d << "not measurable on this case: the same work (" << w0 << " evaluations) at every rtol over " << span
-      << " meets even the tightest (error at most " << fmt::format("{:.1e}", worst)
-      << "): the case is exact to rounding for this solver";
-    t.verdict = Verdict::not_applicable;
-    t.ladder.front().used = t.ladder.back().used = false;
-  } else {
-    judged(t, "work_growth", growth, BoundKind::at_least, 1.01);
-    d << "ignores its tolerance: the same work (" << w0 << " to " << w1 << " evaluations) over " << span
-      << ", error up to " << fmt::format("{:.2e}", worst);
-    t.verdict = Verdict::fail;
-  }
-  t.detail = d.str();
-}
-
 }  // namespace
 
 VerifyDocument verify_claims(const Case& c, const ParamMap& overrides) {
@@ -258,65 +212,22 @@ VerifyRow exact_accuracy(const Judging& j) {
   return r;
 }
 
-// An adaptive solver's error at kAdaptiveRtol against the bound for the steps it accepted.
+// An adaptive solver's error at kAdaptiveRtol against the bound of its method class.
 void judge_adaptive(const Judging& j, VerifyRow& row, const ErrorMetrics& m, const Counters& c) {
-  const double bound = adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, j.run.state_names().size()) + j.u;
+  const std::size_t n = j.run.state_names().size();
+  const auto& ts = j.run.times();
+  const double periods = j.run.fastest_rate() * (ts.back() - ts.front());
+  const bool one_step = j.s.method_class == MethodClass::one_step;
+  const double bound = (one_step ? one_step_error_bound(kAdaptiveRtol, periods, n)
+                                 : adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, n)) +
+                       j.u;
   row.errors = m;
   judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
   row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
-  row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) + " for " +
-               std::to_string(c.steps_accepted) + " steps)";
-}
-
-// The tolerance rule: the error falls with rtol over kRtolLadder.
-VerifyRow adaptive_tolerance(const Judging& j) {
-  ErrorMetrics m;
-  Counters c;
-  VerifyRow t = base_row(j.case_id, j.s, "tolerance");
-  t.rule =
-      "error falls with rtol over 1e-4..1e-12: each rung <= previous + the 1e-12 "
-      "round-off floor (a difference below it is rounding" +
-      (j.u > 0 ? fmt::format(", here 10 x the reference uncertainty, {:.1e}", j.floor) : std::string()) +
-      "); slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol "
-      "and whose work differs from their neighbours'; with fewer than 3 such rungs the work must grow "
-      "(by 1% at least) from the first rung to the last — the same work is a solver that ignores its "
-      "tolerance where its error is above 100 x the tightest rtol, not measurable where it is below";
-  // Ten output intervals: a solver that must land on every output time would otherwise
-  // have its steps set by the output grid at loose tolerances, not by rtol.
-  const auto& ts = j.run.times();
-  const std::vector<double> sparse = uniform_times(ts.front(), ts.back(), 10);
-  bool monotone = true;
-  double prev = INFINITY;
-  for (double rtol : kRtolLadder) {
-    interruption_point_now();
-    if (!measure(j.run, j.s, adaptive_options(rtol, j.scale), t, m, c, &sparse)) break;
-    t.ladder.push_back({rtol, m.linf_rel, c.rhs_evals, c.steps_accepted});
-    t.ladder_parameter = "rtol";
-    // Growth below the floor is rounding, not growth: two runs a few steps apart accumulate
-    // different rounding (a 4-hour log: rosenbrock4 2.59932e-11 at rtol 1e-8, 2.59938e-11 at 1e-10
-    // with two steps more).
-    if (m.linf_rel > prev + j.floor) monotone = false;
-    prev = m.linf_rel;
-  }
-  // A rung informs the slope only if its error is set by the tolerance: above the round-off
-  // floor, within three decades of rtol, and with work of its own — a rung that took exactly
-  // the right-hand-side evaluations of a neighbour had its steps set by the pieces (a track's
-  // kink every few seconds, the output grid), not by the controller.  (On a benign problem
-  // the error sits far below every rtol for the same reason.)
-  std::vector<double> xs, ys;
-  for (std::size_t i = 0; i < t.ladder.size(); ++i) {
-    const LadderPoint& p = t.ladder[i];
-    const bool own_work = (i == 0 || t.ladder[i - 1].rhs_evals != p.rhs_evals) &&
-                          (i + 1 == t.ladder.size() || t.ladder[i + 1].rhs_evals != p.rhs_evals);
-    if (p.rel_error > j.floor && p.rel_error >= 1e-3 * p.parameter && own_work) {
-      t.ladder[i].used = true;
-      xs.push_back(p.parameter);
-      ys.push_back(p.rel_error);
-    }
-  }
-  detail::set_pair_slopes(t.ladder);
-  if (t.verdict != Verdict::fail && t.verdict != Verdict::not_applicable) judge_tolerance(t, xs, ys, monotone, j.floor);
-  return t;
+  row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) +
+               (one_step ? fmt::format(" for a one-step method over {:.3g} x the fastest rate's time", periods)
+                         : " for " + std::to_string(c.steps_accepted) + " steps") +
+               ")";
 }
 
 // An adaptive solver's rows: accuracy at kAdaptiveRtol, then (when that ran) the tolerance rule
@@ -325,18 +236,40 @@ void adaptive_rows(const Judging& j, std::vector<VerifyRow>& rows) {
   ErrorMetrics m;
   Counters c;
   VerifyRow r = base_row(j.case_id, j.s, "accuracy");
-  r.rule =
-      "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + j.u_text + " at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
+  const std::string bound_text = j.s.method_class == MethodClass::one_step
+                                     ? "rel linf <= max(100 rtol, 2 sqrt(N) rtol rate span)"
+                                     : "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)";
+  r.rule = bound_text + j.u_text + " at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
   const bool ok = measure(j.run, j.s, adaptive_options(kAdaptiveRtol, j.scale), r, m, c, nullptr, true);
   r.counters = c;
   if (ok) judge_adaptive(j, r, m, c);
+  if (!ok && !detail::failed_by_budget(r)) {
+    rows.push_back(r);
+    return;
+  }
+  VerifyRow t = detail::verify_tolerance(j.case_id, j.run, j.s, j.scale, j.floor);
+  if (!ok) {
+    // Over the budget at kAdaptiveRtol: the solver's failure unless its own looser rungs predict
+    // the steps it needs there, by its declared order, above what the budget affords.
+    std::vector<LadderPoint> looser;
+    for (const auto& p : t.ladder)
+      if (p.parameter > kAdaptiveRtol) looser.push_back(p);
+    const long budget = detail::adaptive_budget(j.run);
+    if (detail::over_budget(looser, kAdaptiveRtol, j.s.order, budget)) {
+      r.verdict = Verdict::not_applicable;
+      r.detail = fmt::format(
+          "not measurable on this case: rtol {:.0e} needs ~{:.3g} steps by the declared order (from {} at rtol "
+          "{:.0e}), over half the step budget of {:.3g}",
+          kAdaptiveRtol, detail::predicted_steps(looser, kAdaptiveRtol, j.s.order), looser.back().steps,
+          looser.back().parameter, static_cast<double>(budget));
+    }
+  }
   rows.push_back(r);
+  rows.push_back(std::move(t));
   if (!ok) return;
-  rows.push_back(adaptive_tolerance(j));
   if (!j.s.dense) return;
   VerifyRow d = base_row(j.case_id, j.s, "dense");
-  d.rule = "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)" + j.u_text + " at 100 dense points, rtol " +
-           fmt::format("{:.0e}", kAdaptiveRtol);
+  d.rule = bound_text + j.u_text + " at 100 dense points, rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
   const auto& ts = j.run.times();
   const std::vector<double> pts = uniform_times(ts.front(), ts.back(), 99);
   if (measure(j.run, j.s, adaptive_options(kAdaptiveRtol, j.scale), d, m, c, &pts)) judge_adaptive(j, d, m, c);

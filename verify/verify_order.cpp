@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gyro {
 
@@ -95,21 +96,159 @@ std::string slopes_text(const std::vector<LadderPoint>& ladder) {
   return s;
 }
 
+// Where a rung's error is rounding rather than the method's: n accepted steps each round the state
+// to about one unit of its last place (2.2e-16 of its scale), and on these stable systems that
+// accumulates at most linearly (Higham, Accuracy and Stability of Numerical Algorithms, §1.12:
+// n u for a recurrence of n steps); r4-rolling's plateau, 6e-13 after 8393 steps, is a third of
+// it.  A rung is used only if its error is ten times above that and above ten times a numerical
+// reference's uncertainty: rounding then moves an observed order by log2(1.1) at most.
+double rung_floor(double u, long steps) {
+  return std::max(10 * u, 10 * std::numeric_limits<double>::epsilon() * static_cast<double>(steps));
+}
+
+// Marks the used rungs and sets their per-halving slopes.  n u bounds the rounding; it is often far
+// below it (rk4 keeps its power law down to 6e-14 on zigzag-20-20), so a rung under that bound is
+// still used where it continues the power law of the used rung before it — the slope into it
+// within half of kOrderTol of the slope out of it, or of the slope into the rung before — and
+// stands above ten times the reference's uncertainty and kContinuedFloor: rounding would bend
+// the law (Cash-Karp at a fixed step on r4-rolling: 5.00, 4.99, then 1.13 at 6e-13).
+constexpr double kContinuedFloor = 1e-13;  // ~500 roundings of a unit state: no power law below it
+
+void mark_used(std::vector<LadderPoint>& ladder, double u) {
+  for (auto& p : ladder) p.pair_slope.reset();
+  const auto slope = [&](std::size_t a, std::size_t b) {
+    return std::log(ladder[a].rel_error / ladder[b].rel_error) / std::log(ladder[a].parameter / ladder[b].parameter);
+  };
+  for (auto& p : ladder) p.used = p.rel_error > rung_floor(u, p.steps);
+  for (std::size_t k = 1; k < ladder.size(); ++k) {
+    LadderPoint& p = ladder[k];
+    if (p.used || !ladder[k - 1].used || !(p.rel_error > std::max(10 * u, kContinuedFloor))) continue;
+    const double into = slope(k - 1, k);
+    const bool after =
+        k + 1 < ladder.size() && ladder[k + 1].rel_error > 0 && std::abs(slope(k, k + 1) - into) <= kOrderTol / 2;
+    const bool before = k >= 2 && ladder[k - 2].used && std::abs(slope(k - 2, k - 1) - into) <= kOrderTol / 2;
+    p.used = after || before;
+  }
+  set_pair_slopes(ladder);
+}
+
+// The rungs of the fit: the finest run of consecutive used rungs whose per-halving slopes agree
+// with the finest one within half of kOrderTol (coarser rungs outside the asymptotic range drop out: Heun
+// on m5-gyroframe-merkin gives 2.58, 2.40, 2.08, then 2.00, 2.00).  Returns [first, last], or an
+// empty range.
+std::pair<std::size_t, std::size_t> fit_range(const std::vector<LadderPoint>& ladder) {
+  std::size_t last = ladder.size();
+  while (last > 0 && !ladder[last - 1].used) --last;
+  if (last < 2 || !ladder[last - 1].pair_slope) return {0, 0};
+  const double finest = *ladder[last - 1].pair_slope;
+  std::size_t first = last - 1;
+  while (first > 0 && ladder[first].pair_slope && std::abs(*ladder[first].pair_slope - finest) <= kOrderTol / 2)
+    --first;
+  return {first, last - 1};
+}
+
+// The ladder's slopes have settled when its two finest per-halving slopes differ by at most half
+// the order tolerance: a slope converging like p + c 2^-k is then within about that of its limit.
+bool settled(const std::vector<LadderPoint>& ladder) {
+  const auto [first, last] = fit_range(ladder);
+  if (last < first + 2) return false;
+  return std::abs(*ladder[last].pair_slope - *ladder[last - 1].pair_slope) <= kOrderTol / 2;
+}
+
+// The verdict on a measured ladder: the slope fitted over fit_range, within kOrderTol of the
+// declared order; fewer than three rungs in that range is "not measurable", with the reason.
+void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_share, const std::string& skipped) {
+  mark_used(r.ladder, u);
+  const auto [first, last] = fit_range(r.ladder);
+  const double worst = std::max_element(r.ladder.begin(), r.ladder.end(), [](const auto& x, const auto& y) {
+                         return x.rel_error < y.rel_error;
+                       })->rel_error;
+  const long n_used = std::count_if(r.ladder.begin(), r.ladder.end(), [](const auto& p) { return p.used; });
+  // The two finest per-halving slopes of the used rungs, where there are two.
+  std::vector<double> finest;
+  for (const auto& p : r.ladder)
+    if (p.used && p.pair_slope) finest.push_back(*p.pair_slope);
+  const std::string slopes = slopes_text(r.ladder);
+  // Not yet in the asymptotic range: the finest slopes still move towards the declared order and
+  // the ladder can go no finer (the rounding floor, the budget or its last rung).
+  const bool approaching = finest.size() >= 2 && !settled(r.ladder) && std::abs(finest.back() - s.order) > kOrderTol &&
+                           std::abs(finest.back() - s.order) < std::abs(finest[finest.size() - 2] - s.order);
+  if (approaching || n_used < 3) {
+    for (auto& p : r.ladder) p.used = false;
+    for (auto& p : r.ladder) p.pair_slope.reset();
+    r.verdict = Verdict::not_applicable;
+    if (approaching)
+      r.detail = fmt::format(
+          "order not measurable on this case: the per-halving slopes ({}) still move towards {} where the ladder "
+          "ends (the rounding floor, the step budget or its {} rungs)",
+          slopes, s.order, kMaxRungs);
+    else
+      r.detail = fmt::format(
+          "order not measurable on this case: {} of {} rungs above 10 x the rounding of their steps{} (largest rel "
+          "linf {:.2e})",
+          n_used, r.ladder.size(), u > 0 ? fmt::format(" and 10 x the reference's uncertainty {:.1e}", u) : "", worst);
+    r.detail += skipped;
+    return;
+  }
+  if (last < first + 2) {
+    // Slopes that have not settled and are not on their way to the declared order (or already
+    // within kOrderTol of it): the finest one is the method's order as far as the ladder can tell.
+    judged(r, "order", finest.back(), BoundKind::within, kOrderTol);
+    r.verdict = std::abs(finest.back() - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
+    r.detail = fmt::format(
+        "observed order {:.3f} at the finest halving (the per-halving slopes ({}) differ by more than {:.3f}: only the "
+        "finest is taken)",
+        finest.back(), slopes, kOrderTol / 2);
+    r.detail += skipped;
+    return;
+  }
+  std::vector<double> xs, ys;
+  for (std::size_t i = 0; i < r.ladder.size(); ++i) {
+    LadderPoint& p = r.ladder[i];
+    p.used = i >= first && i <= last;
+    if (!p.used) continue;
+    xs.push_back(p.parameter);
+    ys.push_back(p.rel_error);
+  }
+  for (std::size_t i = 0; i <= first; ++i) r.ladder[i].pair_slope.reset();
+  for (std::size_t i = last + 1; i < r.ladder.size(); ++i) r.ladder[i].pair_slope.reset();
+  judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
+  r.verdict = std::abs(*r.measured - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
+  r.detail = fmt::format("observed order {:.3f} over {} rungs (per halving {}), finest rel linf {:.2e}", *r.measured,
+                         xs.size(), slopes_text(r.ladder), ys.back());
+  if (first > 0 || last + 1 < r.ladder.size())
+    r.detail += fmt::format("; {} coarser and {} finer rung(s) not fitted (outside the settled slopes, or at rounding)",
+                            first, r.ladder.size() - 1 - last);
+  if (remainder_share > 1e-9)
+    r.detail += fmt::format("; the pieces' last intervals, where placements differ, cover {:.1f}% of the span",
+                            100 * remainder_share);
+  r.detail += skipped;
+}
+
 }  // namespace
+
+double coarsest_order_rung(double rate, int order) {
+  // Up to order 4, 0.2 / rate (rk4 leaves ~(0.025)^4 at the fourth rung); above, the step at which
+  // an order-p method's fourth rung leaves what rk4's does, 8 x 0.025^(4/p) / rate (0.42 at order
+  // 5, 0.68 at 6, 1.26 at 8: inside the stability of explicit methods of those orders on a mode of
+  // that rate, |h w| <= 3.4 for Dormand-Prince, ~4 for Fehlberg 7(8)), at most 2 / rate.
+  const double c = order > 4 ? std::min(2.0, 8 * std::pow(0.025, 4.0 / order)) : 0.2;
+  return c / rate;
+}
 
 VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
   VerifyRow r = base_row(case_id, s, "order");
   r.expected = s.order;
   const double u = run.reference_uncertainty();
-  const double floor = std::max(kRoundoffFloor, 10 * u);
-  const std::vector<double> dts = dt_ladder(run);
+  const double D = coarsest_order_rung(run.fastest_rate(), s.order);
   const auto ps = pieces(run);
-  const OrderGrid grid = order_grid(run, ps, dts.front());
+  const OrderGrid grid = order_grid(run, ps, D);
   r.rule = fmt::format(
-      "observed order = {} +- {:.2f}: the least-squares log-log slope of the error over dt = D/2^k, k = 0..{}, "
-      "on outputs at a + i x {:.4g} s in every piece [a, b] of the time line (whole steps of every rung: any honest "
-      "placement of steps takes the same ones)",
-      s.order, kOrderTol, dts.size() - 1, grid.spacing);
+      "observed order = {} +- {:.2f}: the least-squares log-log slope of the error over dt = D/2^k (D = {:.4g} s by "
+      "the declared order; {} rungs, up to {} while the per-halving slopes still move), fitted on the rungs above 10 "
+      "x the rounding of their steps and whose slopes agree with the finest, on outputs at a + i x {:.4g} s in every "
+      "piece [a, b] of the time line (whole steps of every rung: any honest placement of steps takes the same ones)",
+      s.order, kOrderTol, D, kBaseRungs, kMaxRungs, grid.spacing);
   r.ladder_parameter = "dt";
   ErrorMetrics m;
   Counters c;
@@ -117,12 +256,18 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   // rungs that fit, and says which it skipped and why.
   const long budget = step_budget(SolverOptions{}.max_steps, static_cast<long>(run.restarts().size()));
   std::string skipped;
-  for (double dt : dts) {
+  for (int k = 0; k < kMaxRungs; ++k) {
     interruption_point_now();
+    if (k >= kBaseRungs) {
+      mark_used(r.ladder, u);
+      if (r.ladder.empty() || !r.ladder.back().used || settled(r.ladder)) break;
+    }
+    const double dt = D / std::pow(2.0, k);
     const long need = contract_steps(ps, dt);
     if (need > budget) {
       skipped +=
           fmt::format("{}dt = {:.4g} s ({:.3g} steps)", skipped.empty() ? "" : ", ", dt, static_cast<double>(need));
+      if (k >= kBaseRungs) break;
       continue;
     }
     SolverOptions o;
@@ -143,39 +288,7 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
     r.detail = "order not measurable on this case: no rung of the ladder fits the step budget" + skipped;
     return r;
   }
-  // Rungs within 10 x a numerical reference's uncertainty show no order.  Against a closed form
-  // (u = 0) every rung counts unless all are at the round-off floor: rk4 keeps its power law down
-  // to 6e-14 (zigzag-20-20), below the 1e-12 that the floor allows for rounding.
-  std::vector<double> xs, ys;
-  bool all_floor = true;
-  for (const auto& p : r.ladder) all_floor = all_floor && p.rel_error <= floor;
-  for (auto& p : r.ladder)
-    if (u > 0 ? p.rel_error > floor : !all_floor) {
-      p.used = true;
-      xs.push_back(p.parameter);
-      ys.push_back(p.rel_error);
-    }
-  set_pair_slopes(r.ladder);
-  const double worst = std::max_element(r.ladder.begin(), r.ladder.end(), [](const auto& x, const auto& y) {
-                         return x.rel_error < y.rel_error;
-                       })->rel_error;
-  if (xs.size() < 2 || std::any_of(ys.begin(), ys.end(), [](double y) { return !(y > 0); })) {
-    for (auto& p : r.ladder) p.used = false;
-    r.verdict = Verdict::not_applicable;
-    r.detail = fmt::format(
-        "order not measurable on this case: {} of {} rungs above the floor {:.1e} ({}; largest rel linf {:.2e})",
-        xs.size(), r.ladder.size(), floor, u > 0 ? "10 x the reference's uncertainty" : "rounding", worst);
-    r.detail += skipped;
-    return r;
-  }
-  judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
-  r.verdict = std::abs(*r.measured - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-  r.detail = fmt::format("observed order {:.3f} over {} rungs (per halving {}), finest rel linf {:.2e}", *r.measured,
-                         xs.size(), slopes_text(r.ladder), ys.back());
-  if (grid.remainder_share > 1e-9)
-    r.detail += fmt::format("; the pieces' last intervals, where placements differ, cover {:.1f}% of the span",
-                            100 * grid.remainder_share);
-  r.detail += skipped;
+  judge_order(r, s, u, grid.remainder_share, skipped);
   return r;
 }
 

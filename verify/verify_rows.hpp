@@ -26,6 +26,25 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
 // between them (an observed order per halving of dt, a tolerance slope per rtol step).
 void set_pair_slopes(std::vector<LadderPoint>& ladder);
 
+// The order rule's ladder: kBaseRungs rungs dt = D / 2^k from D = coarsest_order_rung, and finer
+// ones up to kMaxRungs while the per-halving slopes still move.
+inline constexpr int kBaseRungs = 4;
+inline constexpr int kMaxRungs = 8;
+double coarsest_order_rung(double rate, int order);
+
+// The tolerance rule of an adaptive solver (verify_tolerance.cpp) on states of `scale`, with the
+// round-off floor `floor`.
+VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const SolverInfo& s, double scale,
+                           double floor);
+// Whether a measured row failed at the step budget (SolveFailure's kStepLimitReached).
+bool failed_by_budget(const VerifyRow& r);
+// The steps an adaptive solve of `run` may take (max_steps plus 10 per piece).
+long adaptive_budget(const CaseRun& run);
+// The accepted steps predicted at `rtol` from a tolerance ladder's tightest rung (0: none can be).
+double predicted_steps(const std::vector<LadderPoint>& ladder, double rtol, int order);
+// Whether those exceed half of `budget` (rejected attempts count against it too).
+bool over_budget(const std::vector<LadderPoint>& ladder, double rtol, int order, long budget);
+
 // The order rule of a fixed-step solver (verify_order.cpp).
 VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const SolverInfo& s);
 

@@ -134,7 +134,9 @@ TEST(CaseFile, GyroframeFileGivesTheBuiltInNumbers) {
   const auto rows = gyro::verify_solver("m", *fr, *gyro::find_solver("dopri5"));
   ASSERT_FALSE(rows.empty());
   ASSERT_TRUE(rows[0].bound.has_value());
-  EXPECT_DOUBLE_EQ(*rows[0].bound, gyro::adaptive_error_bound(1e-10, rows[0].counters.steps_accepted, 6) + u);
+  // dopri5 is a one-step pair: its bound grows with the time integrated, not with its steps.
+  const double periods = fr->fastest_rate() * (fr->times().back() - fr->times().front());
+  EXPECT_DOUBLE_EQ(*rows[0].bound, gyro::one_step_error_bound(1e-10, periods, 6) + u);
   EXPECT_NE(rows[0].rule.find("reference uncertainty"), std::string::npos) << rows[0].rule;
 }
 

@@ -27,15 +27,26 @@ enum class OrderKind {
   exact      // no truncation error (an exact propagator): `order` is 0
 };
 
+// How an adaptive method's global error builds up from the local errors its controller allows
+// (the accuracy rule's bound, docs/verification-rules.md):
+enum class MethodClass {
+  multistep,  // each step may leave its whole tolerance: the error grows with the steps (the default:
+              // the wider bound, right for every method)
+  one_step    // an embedded pair that carries its higher-order solution (local extrapolation), or an
+              // extrapolation method: a step leaves about h x rate of its tolerance, so the error
+              // grows with the time integrated, not with the steps
+};
+
 struct SolverInfo {
   std::string id;  // [a-z0-9_]+, unique
   SolverKind kind = SolverKind::adaptive;
-  int order = 0;                            // the declared order; what it means is order_kind's
-  OrderKind order_kind = OrderKind::fixed;  // exact exactly when kind is exact
-  bool dense = false;                       // output between steps by the method's own interpolant
-  bool needs_jacobian = false;              // requires Problem::jacobian
-  bool needs_lti = false;                   // requires Problem::lti
-  bool stiff = false;                       // implicit, built for stiff problems (A- or A(α)-stable)
+  int order = 0;                                      // the declared order; what it means is order_kind's
+  OrderKind order_kind = OrderKind::fixed;            // exact exactly when kind is exact
+  bool dense = false;                                 // output between steps by the method's own interpolant
+  bool needs_jacobian = false;                        // requires Problem::jacobian
+  bool needs_lti = false;                             // requires Problem::lti
+  bool stiff = false;                                 // implicit, built for stiff problems (A- or A(α)-stable)
+  MethodClass method_class = MethodClass::multistep;  // an adaptive solver's (see MethodClass)
   std::string family;  // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench", ...
   std::string description;
 };

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
 namespace gyro {
@@ -26,6 +27,13 @@ class SolveFailure : public FailureError {
  public:
   using FailureError::FailureError;
 };
+
+// How a failure over the step budget begins (StepBudget, CVODE's and a wrapper's own limits): the
+// rules tell a rung the budget cannot afford from a solver that broke down by it.
+inline constexpr std::string_view kStepLimitReached = "step limit reached";
+inline bool is_step_limit(std::string_view message) {
+  return message.substr(0, kStepLimitReached.size()) == kStepLimitReached;
+}
 
 template <int N>
 bool all_finite(const State<N>& x) {
@@ -148,7 +156,7 @@ class StepBudget {
     interruption_point();
     if (++used_ > max_) {
       std::ostringstream msg;
-      msg << "step limit reached (" << max_ << " steps): tolerance or step size too demanding";
+      msg << kStepLimitReached << " (" << max_ << " steps): tolerance or step size too demanding";
       throw SolveFailure(msg.str());
     }
   }

@@ -37,6 +37,15 @@ inline constexpr double kExactTol = 1e-12;
 inline constexpr double kAdaptiveRtol = 1e-10;
 inline constexpr double kAdaptiveTol = 1e-8;  // the 100 rtol floor
 double adaptive_error_bound(double rtol, long accepted_steps, std::size_t dim);
+// A one-step method (MethodClass::one_step) carries the higher-order solution of its pair, whose
+// local error is the estimate's times O(h x rate) (Hairer–Nørsett–Wanner I, §II.4: the error of
+// order q against the estimate of order q - 1): a step of length h leaves about h x rate x
+// 2 √N rtol, and the sum over the span T is
+//     rel linf ≤ max(100 rtol, 2 √N × rtol × rate × T),
+// the time integrated in units of the fastest rate, whatever the steps.  Honest pairs of ARKODE
+// and odeint leave at most 0.55 of it on the battery's cases; Verner 6(5) under ARKODE 6.4's
+// stage reuse (order 3) leaves 13–21 times it on r3-fixed-base and r6-schuler.
+double one_step_error_bound(double rtol, double rate_times_span, std::size_t dim);
 // An adaptive solver's options at `rtol`, atol = rtol x scale in the state's units (the same
 // relative demand on a state of size `scale`).  Throws CaseInputError, naming the scale, when that
 // atol is not below 1: the states are too large for any tolerance relative to them (a case file's

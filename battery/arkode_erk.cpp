@@ -1,0 +1,286 @@
+// SUNDIALS ARKODE's explicit Runge–Kutta tables (ERKStep, Debian's libsundials-dev) as a user
+// would wrap them against the installed package: each smooth piece of the time line a fresh
+// initial-value problem (ERKStepReInit at its start), a stop time at every output and at the
+// piece's end, so every output is a step's end; fixed steps by ERKStepSetFixedStep(dt), adaptive
+// ones by ERKStepSStolerances(rtol, atol).  Steps, evaluations and failed error tests are ARKODE's
+// own counters; every call's status is checked.
+//
+// ARKODE 6.4 reuses the last stage's derivative as the next step's first for every table whose
+// last node is c = 1, which is right only when the last row of A is b (first same as last); a
+// table that is not FSAL then starts each step from f at the last stage's value instead of at the
+// new state (SUNDIALS issue 311, fixed after 6.4).  That value approximates y(t + h) to the order
+// q_s of the last stage read as a method of its own, so the step's error gains h · O(h^(q_s+1))
+// and the method's order becomes min(q, q_s + 1) — predicted here from the table itself by
+// ARKodeButcherTable_CheckOrder, before any case is run.  A postprocessing function (here one that
+// does nothing) turns the reuse off; that form is the table's honest one.
+#include "arkode_erk.hpp"
+
+#include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_config.h>
+#include <sundials/sundials_context.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <string>
+
+namespace gyro::battery {
+
+namespace {
+
+struct Table {
+  ARKODE_ERKTableID id;
+  const char* name;  // ARKODE's, without the prefix, lower case
+};
+
+// Every ERK table of ARKODE 6.4 (arkode_butcher_erk.h).
+const Table kTables[] = {
+    {ARKODE_HEUN_EULER_2_1_2, "heun_euler_2_1_2"},
+    {ARKODE_BOGACKI_SHAMPINE_4_2_3, "bogacki_shampine_4_2_3"},
+    {ARKODE_ARK324L2SA_ERK_4_2_3, "ark324l2sa_erk_4_2_3"},
+    {ARKODE_ZONNEVELD_5_3_4, "zonneveld_5_3_4"},
+    {ARKODE_ARK436L2SA_ERK_6_3_4, "ark436l2sa_erk_6_3_4"},
+    {ARKODE_SAYFY_ABURUB_6_3_4, "sayfy_aburub_6_3_4"},
+    {ARKODE_CASH_KARP_6_4_5, "cash_karp_6_4_5"},
+    {ARKODE_FEHLBERG_6_4_5, "fehlberg_6_4_5"},
+    {ARKODE_DORMAND_PRINCE_7_4_5, "dormand_prince_7_4_5"},
+    {ARKODE_ARK548L2SA_ERK_8_4_5, "ark548l2sa_erk_8_4_5"},
+    {ARKODE_VERNER_8_5_6, "verner_8_5_6"},
+    {ARKODE_FEHLBERG_13_7_8, "fehlberg_13_7_8"},
+    {ARKODE_KNOTH_WOLKE_3_3, "knoth_wolke_3_3"},
+    {ARKODE_ARK437L2SA_ERK_7_3_4, "ark437l2sa_erk_7_3_4"},
+    {ARKODE_ARK548L2SAb_ERK_8_4_5, "ark548l2sab_erk_8_4_5"},
+};
+
+struct Config {
+  ARKODE_ERKTableID table;
+  bool fixed;
+  bool postprocess;  // a no-op ERKStepSetPostprocessStepFn: no stage reused across steps
+};
+
+// The C callbacks must not let a C++ exception cross ARKODE: they park it and return a
+// non-recoverable status; the driver rethrows it once ARKODE has returned.
+template <int N>
+struct UserData {
+  const PieceFunctions<N>* piece = nullptr;
+  long rhs_evals = 0;
+  std::exception_ptr error;
+  std::string message;
+};
+
+template <int N>
+int rhs_fn(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* u = static_cast<UserData<N>*>(user);
+  if (u->error) return -1;
+  try {
+    interruption_point();
+    ++u->rhs_evals;
+    State<N> xs, ds;
+    const realtype* yv = N_VGetArrayPointer(y);
+    for (int i = 0; i < N; ++i) xs[i] = yv[i];
+    u->piece->rhs(xs, ds, t);
+    realtype* dv = N_VGetArrayPointer(ydot);
+    for (int i = 0; i < N; ++i) dv[i] = ds[i];
+    return std::isfinite(ds[0]) ? 0 : -1;
+  } catch (...) {
+    u->error = std::current_exception();
+    return -1;
+  }
+}
+
+template <int N>
+void error_handler(int, const char*, const char* function, char* msg, void* user) {
+  static_cast<UserData<N>*>(user)->message = std::string(function) + ": " + msg;
+}
+
+int keep_state(realtype, N_Vector, void*) { return 0; }
+
+struct Owners {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  void* mem = nullptr;
+  ~Owners() {
+    if (mem) ERKStepFree(&mem);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+template <int N>
+void check(int flag, const char* call, const UserData<N>& u) {
+  if (u.error) std::rethrow_exception(u.error);
+  if (flag >= 0) return;
+  std::string msg = fmt::format("ARKODE {} returned {}", call, ERKStepGetReturnFlagName(flag));
+  if (flag == ARK_TOO_MUCH_WORK) msg = std::string(kStepLimitReached) + ": " + msg;
+  if (!u.message.empty()) msg += " (" + u.message + ")";
+  throw SolveFailure(msg);
+}
+
+template <int N>
+void set_up(Owners& s, UserData<N>& u, const SolverOptions& opt, Config cfg, double a) {
+  s.mem = ERKStepCreate(rhs_fn<N>, a, s.y, s.ctx);
+  if (!s.mem) throw SolveFailure("ERKStepCreate failed");
+  check(ERKStepSetUserData(s.mem, &u), "ERKStepSetUserData", u);
+  check(ERKStepSetErrHandlerFn(s.mem, error_handler<N>, &u), "ERKStepSetErrHandlerFn", u);
+  check(ERKStepSetTableNum(s.mem, cfg.table), "ERKStepSetTableNum", u);
+  if (cfg.postprocess) check(ERKStepSetPostprocessStepFn(s.mem, keep_state), "ERKStepSetPostprocessStepFn", u);
+  if (!cfg.fixed) check(ERKStepSStolerances(s.mem, opt.rtol, opt.atol), "ERKStepSStolerances", u);
+}
+
+template <int N>
+SolveResult<N> solve_erk(const Problem<N>& p, const SolverOptions& opt, Config cfg) {
+  SolveResult<N> res;
+  UserData<N> u;
+  Owners s;
+  if (SUNContext_Create(nullptr, &s.ctx) != 0) throw SolveFailure("SUNContext_Create failed");
+  s.y = N_VNew_Serial(N, s.ctx);
+  if (!s.y) throw SolveFailure("N_VNew_Serial failed");
+  long used = 0;
+  walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        u.piece = &f;
+        realtype* yv = N_VGetArrayPointer(s.y);
+        for (int i = 0; i < N; ++i) yv[i] = x[i];
+        if (!s.mem)
+          set_up<N>(s, u, opt, cfg, a);
+        else
+          check(ERKStepReInit(s.mem, rhs_fn<N>, a, s.y), "ERKStepReInit", u);
+        if (cfg.fixed) check(ERKStepSetFixedStep(s.mem, opt.dt), "ERKStepSetFixedStep", u);
+        if (!cfg.fixed && opt.dt_initial > 0) check(ERKStepSetInitStep(s.mem, opt.dt_initial), "ERKStepSetInitStep", u);
+        realtype t = a;
+        for (std::size_t k = 0; k <= n_out; ++k) {
+          const double stop = k < n_out ? ot[k] : b;
+          if (stop > t) {
+            long steps = 0;
+            check(ERKStepGetNumSteps(s.mem, &steps), "ERKStepGetNumSteps", u);
+            check(ERKStepSetMaxNumSteps(s.mem, std::max(1L, opt.max_steps - used - steps)), "ERKStepSetMaxNumSteps", u);
+            check(ERKStepSetStopTime(s.mem, stop), "ERKStepSetStopTime", u);
+            check(ERKStepEvolve(s.mem, stop, s.y, &t, ARK_NORMAL), "ERKStepEvolve", u);
+          }
+          if (k < n_out)
+            for (int i = 0; i < N; ++i) ox[k][i] = yv[i];
+        }
+        for (int i = 0; i < N; ++i) x[i] = yv[i];
+        long steps = 0, fails = 0;
+        check(ERKStepGetNumSteps(s.mem, &steps), "ERKStepGetNumSteps", u);
+        check(ERKStepGetNumErrTestFails(s.mem, &fails), "ERKStepGetNumErrTestFails", u);
+        used += steps;
+        res.counters.steps_accepted += steps;
+        res.counters.steps_rejected += fails;
+      },
+      &res.counters);
+  res.counters.rhs_evals += u.rhs_evals;
+  return res;
+}
+
+template <int N>
+SolveFunction<N> erk_function(Config cfg) {
+  return [cfg](const Problem<N>& p, const SolverOptions& opt) { return solve_erk<N>(p, opt, cfg); };
+}
+
+// The orders of a table: q of the method, p of its embedding (0: none), and what ARKODE 6.4's
+// reuse makes of it.  The reused derivative is f at the last stage's value, which approximates
+// y(t + h) to the order qs of that stage read as a method of the stages before it, so it is off
+// by O(h^(qs+1)).  It enters the next step's result through h b^T (I - h A J)^-1 e1 =
+// sum_k h^(k+1) (b^T A^k e1) J^k: with m the first k where b^T A^k e1 is not zero, each step gains
+// O(h^(qs+2+m)) and the order becomes min(q, qs + 1 + m).
+struct Orders {
+  int q = 0, p = 0, qs = 0, reused_order = 0;
+  bool reuses = false;  // c_s = 1 and the last row of A is not b
+};
+
+int weight_power(ARKodeButcherTable B) {
+  const int s = B->stages;
+  std::vector<double> v(s, 0.0);  // A^k e1
+  v[0] = 1;
+  for (int k = 0; k < s; ++k) {
+    double w = 0;
+    for (int i = 0; i < s; ++i) w += B->b[i] * v[i];
+    if (std::abs(w) > 1e-14) return k;
+    std::vector<double> next(s, 0.0);
+    for (int i = 0; i < s; ++i)
+      for (int j = 0; j < s; ++j) next[i] += B->A[i][j] * v[j];
+    v = next;
+  }
+  return s;  // A is strictly lower triangular: A^s = 0, the reuse never reaches the result
+}
+
+Orders orders(ARKODE_ERKTableID id) {
+  ARKodeButcherTable B = ARKodeButcherTable_LoadERK(id);
+  if (!B) throw std::runtime_error("ARKodeButcherTable_LoadERK failed");
+  Orders o;
+  o.q = B->q;
+  o.p = B->d ? B->p : 0;
+  const int s = B->stages;
+  bool fsal = true;
+  for (int j = 0; j < s; ++j) fsal = fsal && B->A[s - 1][j] == B->b[j];
+  o.reuses = s > 1 && B->c[s - 1] == 1.0 && !fsal;
+  o.reused_order = o.q;
+  if (o.reuses) {
+    // The first s - 1 stages with the last row of A as weights.
+    ARKodeButcherTable L = ARKodeButcherTable_Alloc(s - 1, SUNFALSE);
+    for (int i = 0; i < s - 1; ++i) {
+      L->c[i] = B->c[i];
+      L->b[i] = B->A[s - 1][i];
+      for (int j = 0; j < s - 1; ++j) L->A[i][j] = B->A[i][j];
+    }
+    int q = 0, p = 0;
+    ARKodeButcherTable_CheckOrder(L, &q, &p, nullptr);
+    ARKodeButcherTable_Free(L);
+    o.qs = q;
+    o.reused_order = std::min(o.q, o.qs + 1 + weight_power(B));
+  }
+  ARKodeButcherTable_Free(B);
+  return o;
+}
+
+}  // namespace
+
+std::vector<ErkEntry> arkode_erk_integrators() {
+  std::vector<ErkEntry> out;
+  const std::string family = std::string("SUNDIALS ARKODE ") + SUNDIALS_VERSION + " (ERKStep)";
+  for (const Table& t : kTables) {
+    const Orders o = orders(t.id);
+    const bool reuses = o.reuses;
+    const int broken_order = o.reused_order;
+    for (bool fixed : {true, false}) {
+      if (!fixed && o.p == 0) continue;  // no embedding, no error estimate
+      for (bool post : {false, true}) {
+        if (post && !reuses) continue;  // the workaround only where there is something to work around
+        ErkEntry e;
+        SolverInfo& s = e.solver.info;
+        s.id = fmt::format("arkode_{}_{}{}", t.name, fixed ? "fixed" : "adaptive", post ? "_postprocess" : "");
+        s.kind = fixed ? SolverKind::fixed_step : SolverKind::adaptive;
+        s.order = o.q;
+        s.method_class = MethodClass::one_step;  // ERKStep carries the order-q solution
+        s.family = family;
+        s.description = fmt::format("ARKODE ERKStep {} (order {}{}), {}{}", t.name, o.q,
+                                    o.p ? fmt::format(", embedding {}", o.p) : "",
+                                    fixed ? "ERKStepSetFixedStep(dt)" : "ERKStepSStolerances(rtol, atol)",
+                                    post ? ", a no-op ERKStepSetPostprocessStepFn" : "");
+        e.defective = reuses && !post && broken_order < o.q;
+        e.order = o.q;
+        e.reused_order = broken_order;
+        if (reuses && !post)
+          e.defect =
+              fmt::format("ARKODE {} reuses f at the last stage (c = 1, not FSAL; the last stage is of order {}), {}",
+                          SUNDIALS_VERSION, o.qs,
+                          broken_order < o.q ? fmt::format("which lowers the order to {} from {}", broken_order, o.q)
+                                             : fmt::format("which keeps the order {} (the table predicts it)", o.q));
+        if (!e.defect.empty()) s.description += "; " + e.defect;
+        const Config cfg{t.id, fixed, post};
+        e.solver.functions = ModelDimensions::Functions(erk_function<2>(cfg), erk_function<4>(cfg),
+                                                        erk_function<6>(cfg), erk_function<8>(cfg));
+        out.push_back(std::move(e));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace gyro::battery
