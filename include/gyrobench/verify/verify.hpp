@@ -5,7 +5,8 @@
 //   adaptive solvers   rel l∞ error <= max(1e-8, 2√N × 1e-10 × steps) at rtol = 1e-10 (the sum of
 //                      the local errors, see kAdaptiveTol); the error falls as rtol falls over
 //                      1e-4 ... 1e-12 (fitted log-log slope reported)
-//   fixed-step solvers observed order from step halving = declared order ± 0.15
+//   fixed-step solvers observed order from step halving = declared order ± 0.15, on a ladder
+//                      chosen from the declared order (verify_order.cpp)
 #pragma once
 
 #include "gyrobench/results/records.hpp"
