@@ -45,12 +45,14 @@ void add_battery_section(Report& out, const BatteryDocument& battery, int level)
   for (const auto& key : keys) {
     const auto& per_case = by_key[key];
     const BatteryRow& first = *per_case.begin()->second;
-    std::string expected = first.role == "honest" ? "pass" : "fail: " + first.reason;
+    std::string expected = first.role == "honest"    ? "pass"
+                           : first.role == "finding" ? "recorded: " + first.reason
+                                                     : "fail: " + first.reason;
     if (first.role == "wrong") {
       std::string on;
       for (const auto& c : cases)
         if (per_case.count(c) && per_case.at(c)->expected == "fail") on += (on.empty() ? "" : ", ") + c;
-      expected = "fail (" + (on.empty() ? std::string("nowhere") : on) + ")";
+      expected = on.empty() ? first.reason : "fail (" + on + ")";
     }
     std::vector<std::string> row = {"`" + first.solver + "`", first.role, first.what, first.check, expected};
     for (const auto& c : cases) row.push_back(per_case.count(c) ? cell(*per_case.at(c)) : "");

@@ -322,7 +322,8 @@ void to_json(json& j, const BatteryRow& r) {
 void from_json(const json& j, BatteryRow& r) {
   require(j, "solver", r.solver);
   require(j, "role", r.role);
-  if (r.role != "honest" && r.role != "wrong")
+  // "finding": an integrator the rules flag whose cause is not yet known, judged by neither role.
+  if (r.role != "honest" && r.role != "wrong" && r.role != "finding")
     throw ResultsError("battery row " + r.solver + ": unknown role '" + r.role + "'");
   get(j, "what", r.what);
   require(j, "case", r.case_id);
