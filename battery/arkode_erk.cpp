@@ -84,7 +84,7 @@ int rhs_fn(realtype t, N_Vector y, N_Vector ydot, void* user) {
     u->piece->rhs(xs, ds, t);
     realtype* dv = N_VGetArrayPointer(ydot);
     for (int i = 0; i < N; ++i) dv[i] = ds[i];
-    return std::isfinite(ds[0]) ? 0 : -1;
+    return all_finite<N>(ds) ? 0 : -1;  // a non-finite derivative: unrecoverable, not a step too long
   } catch (...) {
     u->error = std::current_exception();
     return -1;

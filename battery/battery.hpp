@@ -13,11 +13,14 @@ namespace gyro::battery {
 std::vector<Solver> honest_fixed_step_solvers();
 std::vector<Solver> honest_adaptive_solvers();
 std::vector<Solver> wrong_solvers();
-// Boost.Odeint's stepper set, each wrapped as a user would (odeint_steppers.cpp): all honest.
-std::vector<Solver> odeint_stepper_solvers();
-// What the rules found on one of those, not yet known to be the library's or the rules' (empty
-// for the others): recorded in the battery, judged by neither.
-std::string odeint_finding(const std::string& id);
+// A library's integrator with what the rules found on it, not yet known to be the library's or
+// the rules' (empty for an honest one): a finding is recorded in the battery, judged by neither.
+struct Listed {
+  Solver solver;
+  std::string finding;
+};
+// Boost.Odeint's stepper set, each wrapped as a user would (odeint_steppers.cpp).
+std::vector<Listed> odeint_stepper_solvers();
 
 // Registers every integrator of the battery (call before anything lists or solves).
 void register_battery();

@@ -12,6 +12,7 @@
 #include "gyrobench/verify/verify.hpp"
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <set>
 #include <thread>
@@ -65,17 +66,29 @@ std::vector<Flaw> flaws() {
   };
 }
 
-// The field's libraries' integrators: each honest, or wrong with the flaw its library's defect
-// predicts (the order rule for a fixed step, the accuracy rule for an adaptive one).
-std::vector<Solver> library_solvers(std::vector<std::string>* honest, std::vector<Flaw>* flaws) {
-  std::vector<Solver> out = odeint_stepper_solvers();
-  if (honest)
-    for (const Solver& s : out)
-      if (odeint_finding(s.info.id).empty()) honest->push_back(s.info.id);
+// The field's libraries' integrators, built once: their solvers, which are honest, the flaws of
+// the wrong ones (the order rule for a fixed step, the accuracy rule for an adaptive one), and
+// what the rules found on the others.
+struct Library {
+  std::vector<Solver> solvers;
+  std::vector<std::string> honest;
+  std::vector<Flaw> flaws;
+  std::map<std::string, std::string> findings;  // solver id -> the finding
+};
+
+Library library() {
+  Library lib;
+  for (Listed& e : odeint_stepper_solvers()) {
+    if (e.finding.empty())
+      lib.honest.push_back(e.solver.info.id);
+    else
+      lib.findings.emplace(e.solver.info.id, e.finding);
+    lib.solvers.push_back(std::move(e.solver));
+  }
 #ifdef GYRO_BATTERY_ARKODE
   for (ErkEntry& e : arkode_erk_integrators()) {
-    if (honest && !e.defective) honest->push_back(e.solver.info.id);
-    if (flaws && e.defective) {
+    if (!e.defective) lib.honest.push_back(e.solver.info.id);
+    if (e.defective) {
       const bool fixed = e.solver.info.kind == SolverKind::fixed_step;
       // Required where the rules can resolve the loss: two orders or more, or a fixed step whose
       // order falls to 6 or below (the order rule's ladder has three rungs above rounding there).
@@ -83,32 +96,19 @@ std::vector<Solver> library_solvers(std::vector<std::string>* honest, std::vecto
       // pairs (ARK4(3)6 under the reuse leaves 0.4 of the bound, honest pairs up to 0.55), and an
       // order-8 method's ladder reaches rounding before 7 and 8 part: recorded, counted as missed.
       const bool required = e.order - e.reused_order >= 2 || (fixed && e.reused_order <= 6);
-      flaws->push_back({e.solver.info.id, fixed ? "order" : "accuracy", fixed ? kOrderCases : kAdaptiveFlawCases,
-                        fixed ? "observed order" : "rel linf", true, required});
+      lib.flaws.push_back({e.solver.info.id, fixed ? "order" : "accuracy", fixed ? kOrderCases : kAdaptiveFlawCases,
+                           fixed ? "observed order" : "rel linf", true, required});
     }
-    out.push_back(std::move(e.solver));
+    lib.solvers.push_back(std::move(e.solver));
   }
-#else
-  (void)honest;
-  (void)flaws;
 #endif
-  return out;
+  return lib;
 }
 
-std::vector<Flaw> all_flaws() {
-  std::vector<Flaw> fs = flaws();
-  library_solvers(nullptr, &fs);
-  return fs;
-}
-
-// The honest integrators (the built-in expm among them: the exact rule's honest solver).
-std::vector<std::string> honest_ids() {
-  std::vector<std::string> ids;
-  for (const auto& s : honest_fixed_step_solvers()) ids.push_back(s.info.id);
-  for (const auto& s : honest_adaptive_solvers()) ids.push_back(s.info.id);
-  ids.push_back("expm");
-  library_solvers(&ids, nullptr);
-  return ids;
+// Whether a row shows the flaw: its check failed, for the flaw's reason.
+bool shows_flaw(const Flaw& f, const BatteryRow& r) {
+  return r.solver == f.solver && r.check == f.check && r.got == Verdict::fail &&
+         r.detail.find(f.reason) != std::string::npos;
 }
 
 bool allowed(const BatteryRow& r) {
@@ -119,25 +119,22 @@ bool allowed(const BatteryRow& r) {
 
 // The calibration in numbers: honest configurations and their libraries, the false failures,
 // the defects caught and missed, the findings — what the report and the note quote.
-void add_calibration(BatteryDocument& doc) {
+void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs) {
   std::set<std::string> honest, libraries, false_fail, wrong, caught, findings;
   for (const BatteryRow& r : doc.rows) {
-    const SolverInfo* s = find_solver(r.solver);
     if (r.role == "honest") {
       honest.insert(r.solver);
-      if (s) libraries.insert(s->family);
+      if (const SolverInfo* s = find_solver(r.solver)) libraries.insert(s->family);
       if (r.got == Verdict::fail) false_fail.insert(r.solver);
     } else if (r.role == "wrong") {
       wrong.insert(r.solver);
-      // The flaw's own words, after a "fails on one case at least: " or "not required ...: ".
-      const std::size_t colon = r.reason.rfind(": ");
-      const std::string words = colon == std::string::npos ? r.reason : r.reason.substr(colon + 2);
-      if (r.got == Verdict::fail && !words.empty() && r.detail.find(words) != std::string::npos)
-        caught.insert(r.solver);
     } else {
       findings.insert(r.solver);
     }
   }
+  for (const Flaw& f : fs)
+    if (std::any_of(doc.rows.begin(), doc.rows.end(), [&](const BatteryRow& r) { return shows_flaw(f, r); }))
+      caught.insert(f.solver);
   std::string missed;
   for (const auto& w : wrong)
     if (!caught.count(w)) missed += (missed.empty() ? "" : ", ") + w;
@@ -154,7 +151,7 @@ void add_calibration(BatteryDocument& doc) {
 
 void register_battery() {
   for (auto* list : {+[] { return honest_fixed_step_solvers(); }, +[] { return honest_adaptive_solvers(); },
-                     +[] { return wrong_solvers(); }, +[] { return library_solvers(nullptr, nullptr); }})
+                     +[] { return wrong_solvers(); }, +[] { return library().solvers; }})
     for (auto& s : list()) register_solver(std::move(s));
 }
 
@@ -171,13 +168,18 @@ BatteryDocument run_battery(int threads) {
   };
   std::vector<Job> jobs;
   // Built once: each list constructs every integrator of its kind.
-  const std::vector<std::string> honest = honest_ids();
-  const std::vector<Flaw> fs = all_flaws();
+  const Library lib = library();
+  std::vector<std::string> honest;
+  for (const auto& s : honest_fixed_step_solvers()) honest.push_back(s.info.id);
+  for (const auto& s : honest_adaptive_solvers()) honest.push_back(s.info.id);
+  honest.push_back("expm");  // the exact rule's honest solver
+  honest.insert(honest.end(), lib.honest.begin(), lib.honest.end());
+  std::vector<Flaw> fs = flaws();
+  fs.insert(fs.end(), lib.flaws.begin(), lib.flaws.end());
   std::vector<std::string> solvers = honest;
   for (const auto& f : fs)
     if (std::find(solvers.begin(), solvers.end(), f.solver) == solvers.end()) solvers.push_back(f.solver);
-  for (const Solver& s : odeint_stepper_solvers())
-    if (!odeint_finding(s.info.id).empty()) solvers.push_back(s.info.id);
+  for (const auto& [id, finding] : lib.findings) solvers.push_back(id);
   for (const auto& s : solvers)
     for (std::size_t k = 0; k < kCases.size(); ++k) jobs.push_back({s, k});
   std::vector<std::vector<VerifyRow>> got(jobs.size());
@@ -195,7 +197,8 @@ BatteryDocument run_battery(int threads) {
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const SolverInfo* s = find_solver(jobs[i].solver);
     const bool is_honest = std::find(honest.begin(), honest.end(), s->id) != honest.end();
-    const std::string finding = odeint_finding(s->id);
+    const auto found = lib.findings.find(s->id);
+    const std::string finding = found == lib.findings.end() ? std::string() : found->second;
     for (const VerifyRow& v : got[i]) {
       BatteryRow r;
       r.solver = s->id;
@@ -227,11 +230,7 @@ BatteryDocument run_battery(int threads) {
   // A defect judged somewhere must fail on one of its cases at least.
   for (const Flaw& f : fs) {
     if (!f.somewhere || !f.required) continue;
-    const auto caught = [&](const BatteryRow& o) {
-      return o.solver == f.solver && o.check == f.check && o.got == Verdict::fail &&
-             o.detail.find(f.reason) != std::string::npos;
-    };
-    if (std::any_of(doc.rows.begin(), doc.rows.end(), caught)) continue;
+    if (std::any_of(doc.rows.begin(), doc.rows.end(), [&](const BatteryRow& r) { return shows_flaw(f, r); })) continue;
     for (auto& r : doc.rows)
       if (r.solver == f.solver && r.check == f.check && !r.reason.empty()) {
         r.correct = false;
@@ -250,7 +249,7 @@ BatteryDocument run_battery(int threads) {
       r.detail += " (and not measurable on every case of the battery: the rule never judged it)";
     }
   }
-  add_calibration(doc);
+  add_calibration(doc, fs);
   return doc;
 }
 

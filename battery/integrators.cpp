@@ -21,19 +21,8 @@ void classic_rk4(const auto& rhs, State<N>& x, double t, double h) {
 // outputs by the method's own interpolant, the last step of a piece clamped to its end.
 template <int N>
 SolveResult<N> solve_dense_times(const Problem<N>& p, const SolverOptions& opt) {
-  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
-    std::vector<double> times{q.a};
-    times.insert(times.end(), q.ot, q.ot + q.n_out);
-    times.push_back(q.b);
-    std::size_t k = 0;
-    auto st = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<State<N>>());
-    const std::size_t steps = odeint::integrate_times(st, q.sys, q.x, times.begin(), times.end(), (q.b - q.a) * 1e-3,
-                                                      [&](const State<N>& y, double) {
-                                                        if (k >= 1 && k <= q.n_out) q.ox[k - 1] = y;
-                                                        ++k;
-                                                      });
-    for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
-    q.counters.steps_accepted += static_cast<long>(steps);
+  return march_times<N>(p, opt, [](double atol, double rtol) {
+    return odeint::make_dense_output(atol, rtol, odeint::runge_kutta_dopri5<State<N>>());
   });
 }
 

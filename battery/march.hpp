@@ -101,4 +101,23 @@ SolveResult<N> march_shortened(const Problem<N>& p, const SolverOptions& opt, St
   });
 }
 
+// integrate_times over each piece with an adaptive stepper built from (atol, rtol).
+template <int N, class Make>
+SolveResult<N> march_times(const Problem<N>& p, const SolverOptions& opt, Make make) {
+  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
+    std::vector<double> times{q.a};
+    times.insert(times.end(), q.ot, q.ot + q.n_out);
+    times.push_back(q.b);
+    std::size_t k = 0;
+    auto st = make(opt.atol, opt.rtol);
+    const std::size_t steps = odeint::integrate_times(st, q.sys, q.x, times.begin(), times.end(), (q.b - q.a) * 1e-3,
+                                                      [&](const State<N>& y, double) {
+                                                        if (k >= 1 && k <= q.n_out) q.ox[k - 1] = y;
+                                                        ++k;
+                                                      });
+    for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
+    q.counters.steps_accepted += static_cast<long>(steps);
+  });
+}
+
 }  // namespace gyro::battery

@@ -51,25 +51,6 @@ SolveResult<N> march_equal(const Problem<N>& p, const SolverOptions& opt) {
   });
 }
 
-// integrate_times over each piece with an adaptive stepper built from (atol, rtol).
-template <int N, class Make>
-SolveResult<N> march_times(const Problem<N>& p, const SolverOptions& opt, Make make) {
-  return by_pieces<N>(p, opt, [&](Piece<N>& q) {
-    std::vector<double> times{q.a};
-    times.insert(times.end(), q.ot, q.ot + q.n_out);
-    times.push_back(q.b);
-    std::size_t k = 0;
-    auto st = make(opt.atol, opt.rtol);
-    const std::size_t steps = odeint::integrate_times(st, q.sys, q.x, times.begin(), times.end(), (q.b - q.a) * 1e-3,
-                                                      [&](const State<N>& y, double) {
-                                                        if (k >= 1 && k <= q.n_out) q.ox[k - 1] = y;
-                                                        ++k;
-                                                      });
-    for (std::size_t s = 0; s < steps; ++s) q.budget.spend();
-    q.counters.steps_accepted += static_cast<long>(steps);
-  });
-}
-
 template <int N>
 using S = State<N>;
 
@@ -144,53 +125,48 @@ Solver abm_solver() {
 
 }  // namespace
 
-std::vector<Solver> odeint_stepper_solvers() {
+std::vector<Listed> odeint_stepper_solvers() {
   constexpr auto F = SolverKind::fixed_step, A = SolverKind::adaptive;
-  std::vector<Solver> out = {
-      make_solver(odeint_info("odeint_euler", F, 1, "odeint euler, equal steps between stops"),
-                  GYRO_SOLVE_FUNCTIONS(euler)),
-      make_solver(odeint_info("odeint_modified_midpoint", F, 2, "odeint modified_midpoint (2 substeps), equal steps"),
-                  GYRO_SOLVE_FUNCTIONS(midpoint)),
-      make_solver(odeint_info("odeint_rk4_classic", F, 4, "odeint runge_kutta4_classic, equal steps"),
-                  GYRO_SOLVE_FUNCTIONS(rk4_classic)),
-      make_solver(odeint_info("odeint_cash_karp54_fixed", F, 5, "odeint runge_kutta_cash_karp54 at a fixed step"),
-                  GYRO_SOLVE_FUNCTIONS(cash_karp_fixed)),
-      make_solver(odeint_info("odeint_dopri5_fixed", F, 5, "odeint runge_kutta_dopri5 at a fixed step"),
-                  GYRO_SOLVE_FUNCTIONS(dopri5_fixed)),
-      make_solver(odeint_info("odeint_fehlberg78_fixed", F, 8, "odeint runge_kutta_fehlberg78 at a fixed step"),
-                  GYRO_SOLVE_FUNCTIONS(fehlberg78_fixed)),
-      abm_solver<1>(),
-      abm_solver<2>(),
-      abm_solver<3>(),
-      abm_solver<4>(),
-      abm_solver<5>(),
-      abm_solver<6>(),
-      abm_solver<7>(),
-      abm_solver<8>(),
-      make_solver(odeint_info("odeint_controlled_cash_karp54", A, 5,
-                              "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_cash_karp54)"),
-                  GYRO_SOLVE_FUNCTIONS(controlled_cash_karp)),
-      make_solver(odeint_info("odeint_controlled_fehlberg78", A, 8,
-                              "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_fehlberg78)"),
-                  GYRO_SOLVE_FUNCTIONS(controlled_fehlberg78)),
-      make_solver(odeint_info("odeint_controlled_dopri5", A, 5,
-                              "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_dopri5)"),
-                  GYRO_SOLVE_FUNCTIONS(controlled_dopri5)),
-      make_solver(odeint_info("odeint_bulirsch_stoer_dense", A, 0,
-                              "odeint integrate_times with bulirsch_stoer_dense_out(atol, rtol)"),
-                  GYRO_SOLVE_FUNCTIONS(bulirsch_stoer_dense)),
+  const std::string abm_order_5 =
+      "finding: Boost 1.74's adams_bashforth_moulton of 6 to 8 steps measures order 5.0 on r3-fixed-base and "
+      "r6-schuler (4.96-5.04), its 1 to 5 steps their own order";
+  std::vector<Listed> out = {
+      {make_solver(odeint_info("odeint_euler", F, 1, "odeint euler, equal steps between stops"),
+                   GYRO_SOLVE_FUNCTIONS(euler))},
+      {make_solver(odeint_info("odeint_modified_midpoint", F, 2, "odeint modified_midpoint (2 substeps), equal steps"),
+                   GYRO_SOLVE_FUNCTIONS(midpoint))},
+      {make_solver(odeint_info("odeint_rk4_classic", F, 4, "odeint runge_kutta4_classic, equal steps"),
+                   GYRO_SOLVE_FUNCTIONS(rk4_classic))},
+      {make_solver(odeint_info("odeint_cash_karp54_fixed", F, 5, "odeint runge_kutta_cash_karp54 at a fixed step"),
+                   GYRO_SOLVE_FUNCTIONS(cash_karp_fixed))},
+      {make_solver(odeint_info("odeint_dopri5_fixed", F, 5, "odeint runge_kutta_dopri5 at a fixed step"),
+                   GYRO_SOLVE_FUNCTIONS(dopri5_fixed))},
+      {make_solver(odeint_info("odeint_fehlberg78_fixed", F, 8, "odeint runge_kutta_fehlberg78 at a fixed step"),
+                   GYRO_SOLVE_FUNCTIONS(fehlberg78_fixed))},
+      {abm_solver<1>()},
+      {abm_solver<2>()},
+      {abm_solver<3>()},
+      {abm_solver<4>()},
+      {abm_solver<5>()},
+      {abm_solver<6>(), abm_order_5},
+      {abm_solver<7>(), abm_order_5},
+      {abm_solver<8>(), abm_order_5},
+      {make_solver(odeint_info("odeint_controlled_cash_karp54", A, 5,
+                               "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_cash_karp54)"),
+                   GYRO_SOLVE_FUNCTIONS(controlled_cash_karp))},
+      {make_solver(odeint_info("odeint_controlled_fehlberg78", A, 8,
+                               "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_fehlberg78)"),
+                   GYRO_SOLVE_FUNCTIONS(controlled_fehlberg78))},
+      {make_solver(odeint_info("odeint_controlled_dopri5", A, 5,
+                               "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_dopri5)"),
+                   GYRO_SOLVE_FUNCTIONS(controlled_dopri5))},
+      {make_solver(odeint_info("odeint_bulirsch_stoer_dense", A, 0,
+                               "odeint integrate_times with bulirsch_stoer_dense_out(atol, rtol)"),
+                   GYRO_SOLVE_FUNCTIONS(bulirsch_stoer_dense)),
+       "finding: bulirsch_stoer_dense_out's outputs at rtol 1e-10 on r4-rolling are 1.2e-6 off (its tolerance "
+       "slope 1.02), where bulirsch_stoer landing on them is 1e-16 of its bound"},
   };
   return out;
-}
-
-std::string odeint_finding(const std::string& id) {
-  if (id == "odeint_abm6" || id == "odeint_abm7" || id == "odeint_abm8")
-    return "finding: Boost 1.74's adams_bashforth_moulton of 6 to 8 steps measures order 5.0 on r3-fixed-base and "
-           "r6-schuler (4.96-5.04), its 1 to 5 steps their own order";
-  if (id == "odeint_bulirsch_stoer_dense")
-    return "finding: bulirsch_stoer_dense_out's outputs at rtol 1e-10 on r4-rolling are 1.2e-6 off (its tolerance "
-           "slope 1.02), where bulirsch_stoer landing on them is 1e-16 of its bound";
-  return {};
 }
 
 }  // namespace gyro::battery

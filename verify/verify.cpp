@@ -254,7 +254,7 @@ void adaptive_rows(const Judging& j, std::vector<VerifyRow>& rows) {
     std::vector<LadderPoint> looser;
     for (const auto& p : t.ladder)
       if (p.parameter > kAdaptiveRtol) looser.push_back(p);
-    const long budget = detail::adaptive_budget(j.run);
+    const long budget = detail::solve_budget(j.run);
     if (detail::over_budget(looser, kAdaptiveRtol, j.s.order, budget)) {
       r.verdict = Verdict::not_applicable;
       r.detail = fmt::format(

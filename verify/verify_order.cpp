@@ -254,7 +254,7 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   Counters c;
   // A rung whose steps exceed the budget is not run (a long recorded track): the ladder keeps the
   // rungs that fit, and says which it skipped and why.
-  const long budget = step_budget(SolverOptions{}.max_steps, static_cast<long>(run.restarts().size()));
+  const long budget = solve_budget(run);
   std::string skipped;
   for (int k = 0; k < kMaxRungs; ++k) {
     interruption_point_now();

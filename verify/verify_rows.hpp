@@ -38,8 +38,8 @@ VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const
                            double floor);
 // Whether a measured row failed at the step budget (SolveFailure's kStepLimitReached).
 bool failed_by_budget(const VerifyRow& r);
-// The steps an adaptive solve of `run` may take (max_steps plus 10 per piece).
-long adaptive_budget(const CaseRun& run);
+// The steps one solve of `run` may take (max_steps plus 10 per piece), for every rule's budget.
+long solve_budget(const CaseRun& run);
 // The accepted steps predicted at `rtol` from a tolerance ladder's tightest rung (0: none can be).
 double predicted_steps(const std::vector<LadderPoint>& ladder, double rtol, int order);
 // Whether those exceed half of `budget` (rejected attempts count against it too).

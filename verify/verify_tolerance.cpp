@@ -18,7 +18,7 @@ bool failed_by_budget(const VerifyRow& r) {
          is_step_limit(std::string_view(r.detail).substr(prefix.size()));
 }
 
-long adaptive_budget(const CaseRun& run) {
+long solve_budget(const CaseRun& run) {
   return step_budget(SolverOptions{}.max_steps, static_cast<long>(run.restarts().size()));
 }
 
@@ -124,7 +124,7 @@ VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const
   // have its steps set by the output grid at loose tolerances, not by rtol.
   const auto& ts = run.times();
   const std::vector<double> sparse = uniform_times(ts.front(), ts.back(), 10);
-  const long budget = adaptive_budget(run);
+  const long budget = solve_budget(run);
   bool monotone = true;
   double prev = INFINITY;
   std::string skipped;

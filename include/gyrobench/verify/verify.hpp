@@ -2,9 +2,11 @@
 //
 // Rules (each constant below carries its reason):
 //   exact propagator   rel l∞ error <= 1e-12
-//   adaptive solvers   rel l∞ error <= max(1e-8, 2√N × 1e-10 × steps) at rtol = 1e-10 (the sum of
-//                      the local errors, see kAdaptiveTol); the error falls as rtol falls over
-//                      1e-4 ... 1e-12 (fitted log-log slope reported)
+//   adaptive solvers   rel l∞ error at rtol = 1e-10 <= max(1e-8, 2√N × 1e-10 × steps) for a
+//                      multistep method (the sum of the local errors, see kAdaptiveTol), or
+//                      max(1e-8, 2√N × 1e-10 × rate × span) for a one-step pair
+//                      (one_step_error_bound); the error falls as rtol falls over 1e-4 ... 1e-12
+//                      on the rungs where the tolerance binds (verify_tolerance.cpp)
 //   fixed-step solvers observed order from step halving = declared order ± 0.15, on a ladder
 //                      chosen from the declared order (verify_order.cpp)
 #pragma once
