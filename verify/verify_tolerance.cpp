@@ -29,7 +29,7 @@ double predicted_steps(const std::vector<LadderPoint>& ladder, double rtol, int 
   // a variable-order one's by the growth between its last two rungs.
   double exponent = order > 0 ? 1.0 / order : 0;
   if (order <= 0 && ladder.size() >= 2 && ladder[ladder.size() - 2].steps > 0)
-    exponent = std::log(static_cast<double>(b.steps) / ladder[ladder.size() - 2].steps) /
+    exponent = std::log(static_cast<double>(b.steps) / static_cast<double>(ladder[ladder.size() - 2].steps)) /
                std::log(ladder[ladder.size() - 2].parameter / b.parameter);
   if (!(exponent > 0)) return 0;
   return static_cast<double>(b.steps) * std::pow(b.parameter / rtol, exponent);
