@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace gyro {
@@ -41,6 +42,10 @@ void judged(VerifyRow& r, const char* measure, double value, BoundKind kind, dou
   r.bound_kind = kind;
   r.bound = bound;
   r.unit = "1";
+}
+
+double rung_floor(double u, long steps) {
+  return std::max(10 * u, 10 * std::numeric_limits<double>::epsilon() * static_cast<double>(steps));
 }
 
 void set_pair_slopes(std::vector<LadderPoint>& ladder) {
@@ -247,7 +252,7 @@ void adaptive_rows(const Judging& j, std::vector<VerifyRow>& rows) {
     rows.push_back(r);
     return;
   }
-  VerifyRow t = detail::verify_tolerance(j.case_id, j.run, j.s, j.scale, j.floor);
+  VerifyRow t = detail::verify_tolerance(j.case_id, j.run, j.s, j.scale, j.u);
   if (!ok) {
     // Over the budget at kAdaptiveRtol: the solver's failure unless its own looser rungs predict
     // the steps it needs there, by its declared order, above what the budget affords.

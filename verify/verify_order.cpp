@@ -96,23 +96,12 @@ std::string slopes_text(const std::vector<LadderPoint>& ladder) {
   return s;
 }
 
-// Where a rung's error is rounding rather than the method's: n accepted steps each round the state
-// to about one unit of its last place (2.2e-16 of its scale), and on these stable systems that
-// accumulates at most linearly (Higham, Accuracy and Stability of Numerical Algorithms, §1.12:
-// n u for a recurrence of n steps); r4-rolling's plateau, 6e-13 after 8393 steps, is a third of
-// it.  A rung is used only if its error is ten times above that and above ten times a numerical
-// reference's uncertainty: rounding then moves an observed order by log2(1.1) at most.
-double rung_floor(double u, long steps) {
-  return std::max(10 * u, 10 * std::numeric_limits<double>::epsilon() * static_cast<double>(steps));
-}
-
 // Marks the used rungs and sets their per-halving slopes.  n u bounds the rounding; it is often far
 // below it (rk4 keeps its power law down to 6e-14 on zigzag-20-20), so a rung under that bound is
 // still used where it continues the power law of the used rung before it — the slope into it
 // within half of kOrderTol of the slope out of it, or of the slope into the rung before — and
 // stands above ten times the reference's uncertainty and kContinuedFloor: rounding would bend
 // the law (Cash-Karp at a fixed step on r4-rolling: 5.00, 4.99, then 1.13 at 6e-13).
-constexpr double kContinuedFloor = 1e-13;  // ~500 roundings of a unit state: no power law below it
 
 void mark_used(std::vector<LadderPoint>& ladder, double u) {
   for (auto& p : ladder) p.pair_slope.reset();

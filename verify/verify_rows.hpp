@@ -26,16 +26,25 @@ bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, 
 // between them (an observed order per halving of dt, a tolerance slope per rtol step).
 void set_pair_slopes(std::vector<LadderPoint>& ladder);
 
+// Where a rung's error is rounding rather than the method's: n accepted steps each round the state
+// to about one unit of its last place (2.2e-16 of its scale), and on these stable systems that
+// accumulates at most linearly (Higham, Accuracy and Stability of Numerical Algorithms, §1.12:
+// n u for a recurrence of n steps); r4-rolling's plateau, 6e-13 after 8393 steps, is a third of
+// it.  A rung is used only if its error is ten times above that and above ten times a numerical
+// reference's uncertainty u: rounding then moves an observed order by log2(1.1) at most.
+double rung_floor(double u, long steps);
+// ~500 roundings of a unit state: no power law below it, whatever the count of steps.
+inline constexpr double kContinuedFloor = 1e-13;
+
 // The order rule's ladder: kBaseRungs rungs dt = D / 2^k from D = coarsest_order_rung, and finer
 // ones up to kMaxRungs while the per-halving slopes still move.
 inline constexpr int kBaseRungs = 4;
 inline constexpr int kMaxRungs = 8;
 double coarsest_order_rung(double rate, int order);
 
-// The tolerance rule of an adaptive solver (verify_tolerance.cpp) on states of `scale`, with the
-// round-off floor `floor`.
-VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const SolverInfo& s, double scale,
-                           double floor);
+// The tolerance rule of an adaptive solver (verify_tolerance.cpp) on states of `scale`, whose
+// reference has the relative uncertainty `u`.
+VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const SolverInfo& s, double scale, double u);
 // Whether a measured row failed at the step budget (SolveFailure's kStepLimitReached).
 bool failed_by_budget(const VerifyRow& r);
 // The steps one solve of `run` may take (max_steps plus 10 per piece), for every rule's budget.

@@ -42,6 +42,11 @@ bool over_budget(const std::vector<LadderPoint>& ladder, double rtol, int order,
 }
 
 namespace {
+// A rung binds only if its error is above what the next rung asks (the ladder steps rtol by 100):
+// an error the next rtol already accepts was set by something other than its own tolerance.
+// SciPy's Radau on m2-kinematics gives 2.0e-9, 1.0e-9 and 1.8e-9 at rtol 1e-4, 1e-6 and 1e-8 (the
+// first two a thousandth of rtol and more), then 2.1e-11 and 2.8e-13: slope 0.95 over the last three.
+constexpr double kBindingWindow = 1e-2;
 
 // The tolerance rule on a measured ladder (t.ladder; xs, ys its rungs set by the tolerance).  A
 // slope needs three informative rungs.  With fewer, the solver is far more accurate than asked on
@@ -107,14 +112,20 @@ void judge_tolerance(VerifyRow& t, const std::vector<double>& xs, const std::vec
 }  // namespace
 
 VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const SolverInfo& s, double scale,
-                           double floor) {
+                           double u) {
+  // The case's floor: where no rung's steps are counted yet, its rounding of ~500 steps or ten times
+  // its reference's uncertainty.
+  const double floor = std::max(kContinuedFloor, 10 * u);
+  // A rung's own floor: the rounding of its steps (rung_floor, as for the order rule).
+  const auto floor_of = [&](const LadderPoint& p) { return std::max(floor, rung_floor(u, p.steps)); };
   ErrorMetrics m;
   Counters c;
   VerifyRow t = base_row(case_id, s, "tolerance");
   t.rule = fmt::format(
       "error falls with rtol over 1e-4..1e-12: no rung above the one before by more than its own rtol and the "
-      "round-off floor {:.1e}; slope >= 0.5 fitted over the rungs whose error is within 1e-3 of rtol, above the "
-      "floor, and whose work grew (by 1%) from the looser rung's; with fewer than 3 such rungs the work must grow (by "
+      "round-off floor (max({:.1e}, 10 eps steps)); slope >= 0.5 fitted over the rungs whose error is above 1e-2 "
+      "rtol (what the next rung asks), above that floor, and whose work grew (by 1%) from the looser rung's; with "
+      "fewer than 3 such rungs the work must grow (by "
       "1%) "
       "or the error fall (by 10x) from the first rung to the last — neither is a solver that ignores its tolerance "
       "where its error is above 100 x the tightest rtol, not measurable where it is below; a rung whose steps, "
@@ -142,7 +153,7 @@ VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const
     // losing it: the zig-zag's 5 s pieces cap a pair's steps, and its error moves from 2.9e-7 at
     // rtol 1e-4 to 5.3e-7 at 1e-6, both inside what each rtol allows; two runs a few steps apart
     // round differently (a 4-hour log: rosenbrock4 2.59932e-11 at rtol 1e-8, 2.59938e-11 at 1e-10).
-    if (m.linf_rel > prev + std::max(floor, rtol)) monotone = false;
+    if (m.linf_rel > prev + std::max(floor_of(t.ladder.back()), rtol)) monotone = false;
     prev = m.linf_rel;
   }
   const std::string skip_text =
@@ -150,7 +161,7 @@ VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const
                       : fmt::format("; not run, over half the step budget of {:.3g} steps by the declared order: {}",
                                     static_cast<double>(budget), skipped);
   // A rung informs the slope only if its error is set by the tolerance: above the round-off
-  // floor, within three decades of rtol, and with work the tolerance chose — more (by 1%) than the
+  // floor of its steps, above what the next rung's rtol asks, and with work the tolerance chose — more (by 1%) than the
   // looser rung's, or, for the loosest, less than the next one's.  Where the work stays put the
   // steps are set by the pieces (a track's kink every few seconds) or the outputs, not by the
   // controller: ARKODE's ARK3(2) on m2-kinematics takes 115, 111 and 107 evaluations at rtol 1e-4,
@@ -162,7 +173,7 @@ VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const
   for (std::size_t i = 0; i < t.ladder.size(); ++i) {
     const LadderPoint& p = t.ladder[i];
     const bool chosen = i > 0 ? grew_from(i - 1, i) : t.ladder.size() > 1 && grew_from(0, 1);
-    if (p.rel_error > floor && p.rel_error >= 1e-3 * p.parameter && chosen) {
+    if (p.rel_error > floor_of(p) && p.rel_error >= kBindingWindow * p.parameter && chosen) {
       t.ladder[i].used = true;
       xs.push_back(p.parameter);
       ys.push_back(p.rel_error);
@@ -174,7 +185,7 @@ VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const
       t.verdict = Verdict::not_applicable;
       t.detail = "not measurable on this case: no rung fits the step budget";
     } else {
-      judge_tolerance(t, xs, ys, monotone, floor);
+      judge_tolerance(t, xs, ys, monotone, floor_of(t.ladder.front()));
     }
   }
   t.detail += skip_text;
