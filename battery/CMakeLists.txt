@@ -12,7 +12,8 @@ if(SUNDIALS_FOUND AND TARGET SUNDIALS::arkode)
   target_compile_definitions(gyro_battery PRIVATE GYRO_BATTERY_ARKODE=1)
 endif()
 if(GYRO_BUILD_TESTS)
-  # Every verdict of the battery is the one the rules must give (well under a minute).
+  # Every verdict of the battery is the one the rules must give (well under a minute); its
+  # calibration line, counted apart from the verdicts, must say no honest configuration failed.
   add_test(NAME battery COMMAND gyro_battery table --threads 2)
-  set_tests_properties(battery PROPERTIES LABELS unit)
+  set_tests_properties(battery PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "calibration: false failures: [1-9]")
 endif()

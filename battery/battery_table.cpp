@@ -120,31 +120,53 @@ bool allowed(const BatteryRow& r) {
 // The calibration in numbers: honest configurations and their libraries, the false failures,
 // the defects caught and missed, the findings — what the report and the note quote.
 void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs) {
-  std::set<std::string> honest, libraries, false_fail, wrong, caught, findings;
+  struct Tally {
+    std::set<std::string> honest, false_fail, wrong, caught, findings;
+  };
+  std::map<std::string, Tally> by_library;  // by the solver's family: a library, or the battery's own
+  Tally all;
+  const auto library_of = [](const std::string& id) {
+    const SolverInfo* s = find_solver(id);
+    return s ? s->family : std::string("unregistered");
+  };
   for (const BatteryRow& r : doc.rows) {
+    Tally& t = by_library[library_of(r.solver)];
     if (r.role == "honest") {
-      honest.insert(r.solver);
-      if (const SolverInfo* s = find_solver(r.solver)) libraries.insert(s->family);
-      if (r.got == Verdict::fail) false_fail.insert(r.solver);
+      for (Tally* x : {&t, &all}) x->honest.insert(r.solver);
+      if (r.got == Verdict::fail)
+        for (Tally* x : {&t, &all}) x->false_fail.insert(r.solver);
     } else if (r.role == "wrong") {
-      wrong.insert(r.solver);
+      for (Tally* x : {&t, &all}) x->wrong.insert(r.solver);
     } else {
-      findings.insert(r.solver);
+      for (Tally* x : {&t, &all}) x->findings.insert(r.solver);
     }
   }
   for (const Flaw& f : fs)
     if (std::any_of(doc.rows.begin(), doc.rows.end(), [&](const BatteryRow& r) { return shows_flaw(f, r); }))
-      caught.insert(f.solver);
-  std::string missed;
-  for (const auto& w : wrong)
-    if (!caught.count(w)) missed += (missed.empty() ? "" : ", ") + w;
-  std::string libs;
-  for (const auto& l : libraries) libs += (libs.empty() ? "" : "; ") + l;
-  doc.environment.emplace_back("honest configurations", std::to_string(honest.size()) + " (" + libs + ")");
-  doc.environment.emplace_back("false failures", std::to_string(false_fail.size()));
-  doc.environment.emplace_back("defects caught", std::to_string(caught.size()) + " of " + std::to_string(wrong.size()));
-  doc.environment.emplace_back("defects missed", missed.empty() ? "none" : missed);
-  doc.environment.emplace_back("findings", std::to_string(findings.size()));
+      for (Tally* x : {&by_library[library_of(f.solver)], &all}) x->caught.insert(f.solver);
+  const auto missed = [](const Tally& t) {
+    std::string m;
+    for (const auto& w : t.wrong)
+      if (!t.caught.count(w)) m += (m.empty() ? "" : ", ") + w;
+    return m;
+  };
+  doc.environment.emplace_back("honest configurations", std::to_string(all.honest.size()) + " in " +
+                                                            std::to_string(by_library.size()) + " families");
+  doc.environment.emplace_back("false failures", std::to_string(all.false_fail.size()));
+  doc.environment.emplace_back("defects caught",
+                               std::to_string(all.caught.size()) + " of " + std::to_string(all.wrong.size()));
+  doc.environment.emplace_back("defects missed", missed(all).empty() ? "none" : missed(all));
+  doc.environment.emplace_back("findings", std::to_string(all.findings.size()));
+  for (const auto& [family, t] : by_library) {
+    std::string v;
+    if (!t.honest.empty())
+      v = std::to_string(t.honest.size()) + " honest, " + std::to_string(t.false_fail.size()) + " false failures";
+    if (!t.wrong.empty())
+      v += (v.empty() ? "" : "; ") + std::to_string(t.caught.size()) + " of " + std::to_string(t.wrong.size()) +
+           " defects caught" + (missed(t).empty() ? "" : " (missed: " + missed(t) + ")");
+    if (!t.findings.empty()) v += "; " + std::to_string(t.findings.size()) + " findings";
+    doc.environment.emplace_back("family " + family, v);
+  }
 }
 
 }  // namespace

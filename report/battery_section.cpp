@@ -18,6 +18,53 @@ std::string cell(const BatteryRow& r) {
   return s;
 }
 
+// Calibration: what the battery counted (its document's environment, beside the cases it ran), then
+// every wrong integrator with the checks and cases it failed on and the first failure's numbers.
+void add_calibration(Doc& d, const BatteryDocument& battery) {
+  std::vector<std::vector<std::string>> cal;
+  for (const auto& [k, v] : battery.environment)
+    if (k != "cases") cal.push_back({k, v});
+  if (!cal.empty()) {
+    d.p("Calibration: the honest configurations and their false failures, the defects caught and missed, by family "
+        "(a library, or the battery's own integrators).");
+    d.table({"", "count"}, cal);
+  }
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const BatteryRow*>> of;  // wrong solver -> its rows
+  for (const auto& r : battery.rows) {
+    if (r.role != "wrong") continue;
+    if (!of.count(r.solver)) order.push_back(r.solver);
+    of[r.solver].push_back(&r);
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& id : order) {
+    std::vector<std::string> checks;
+    std::map<std::string, std::string> cases;  // check -> the cases it failed on
+    const BatteryRow *first = nullptr, *reason = nullptr;
+    for (const BatteryRow* r : of[id]) {
+      if (!reason && !r->reason.empty()) reason = r;
+      if (r->got != Verdict::fail) continue;
+      if (!first) first = r;
+      if (!cases.count(r->check)) checks.push_back(r->check);
+      cases[r->check] += (cases[r->check].empty() ? "" : ", ") + r->case_id;
+    }
+    if (!first) {
+      if (reason)
+        rows.push_back({"`" + id + "`", "missed: " + reason->reason, reason->case_id, reason->detail});
+      else
+        rows.push_back({"`" + id + "`", "missed", "", ""});
+      continue;
+    }
+    std::string where;
+    for (const auto& c : checks) where += (where.empty() ? "" : "; ") + c + " on " + cases[c];
+    rows.push_back({"`" + id + "`", where, first->case_id, first->detail});
+  }
+  if (!rows.empty()) {
+    d.p("The defects, each with the checks that caught it (or missed), and the numbers of the first:");
+    d.table({"integrator", "failed", "first case", "its detail"}, rows);
+  }
+}
+
 }  // namespace
 
 void add_battery_section(Report& out, const BatteryDocument& battery, int level) {
@@ -59,6 +106,7 @@ void add_battery_section(Report& out, const BatteryDocument& battery, int level)
     rows.push_back(std::move(row));
   }
   d.table(header, rows);
+  add_calibration(d, battery);
   d.p("Every row with its detail: battery.csv; in the results schema: battery.json.");
   Table csv{"battery",
             "The rules' battery",

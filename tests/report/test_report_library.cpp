@@ -330,3 +330,26 @@ TEST(ReportLibrary, BatterySectionShowsEveryVerdictAndMarksTheWrongOnes) {
   bad.replace(bad.find("\"any\""), 5, "\"maybe\"");
   EXPECT_THROW(gyro::parse_battery_document(bad, "battery.json"), gyro::ResultsError);
 }
+
+// The calibration reaches the page as the battery counted it, and every defect is listed with the
+// checks and cases it failed on — or as missed, with the rule's reason and the numbers it left.
+TEST(ReportLibrary, BatterySectionListsTheCalibrationAndEveryDefect) {
+  gyro::VerifyDocument results;
+  results.cases.push_back(a_case("r3-fixed-base", "exact"));
+  gyro::BatteryDocument battery;
+  battery.environment = {{"cases", "r3-fixed-base, m2-kinematics"}, {"false failures", "0"}};
+  battery.rows = {battery_row("wrong_heun_as_4", "wrong", "r3-fixed-base", "fail", gyro::Verdict::fail, true),
+                  battery_row("wrong_heun_as_4", "wrong", "m2-kinematics", "fail", gyro::Verdict::fail, true),
+                  battery_row("lib_one_order", "wrong", "r3-fixed-base", "any", gyro::Verdict::pass, true)};
+  battery.rows[2].reason = "not required (one order lost): observed order";
+  battery.rows[2].detail = "observed order 6.99";
+  const std::string md = build_report(results, nullptr, "test", {}, &battery).doc.markdown();
+  EXPECT_NE(md.find("| false failures | 0 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| cases |"), std::string::npos);  // the cases are the table's columns already
+  EXPECT_NE(md.find("| `wrong_heun_as_4` | order on r3-fixed-base, m2-kinematics | r3-fixed-base | observed order "
+                    "2.011 |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| `lib_one_order` | missed: not required (one order lost): observed order | r3-fixed-base | "
+                    "observed order 6.99 |"),
+            std::string::npos);
+}
