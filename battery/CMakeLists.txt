@@ -12,8 +12,12 @@ if(SUNDIALS_FOUND AND TARGET SUNDIALS::arkode)
   target_compile_definitions(gyro_battery PRIVATE GYRO_BATTERY_ARKODE=1)
 endif()
 if(GYRO_BUILD_TESTS)
-  # Every verdict of the battery is the one the rules must give (well under a minute); its
-  # calibration line, counted apart from the verdicts, must say no honest configuration failed.
-  add_test(NAME battery COMMAND gyro_battery table --threads 2)
-  set_tests_properties(battery PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "calibration: false failures: [1-9]")
+  # Every verdict of the battery is the one the rules must give, on its five cases and on four
+  # hours of a chartplotter log (under a minute); its calibration lines, counted apart from the
+  # verdicts, must say no honest configuration failed, in all and on the log.
+  add_test(NAME battery COMMAND gyro_battery table --threads 2 --case-file
+                                ${PROJECT_SOURCE_DIR}/examples/cases/chartplotter-4h.toml)
+  set_tests_properties(
+    battery PROPERTIES LABELS "unit;slow" TIMEOUT 600 FAIL_REGULAR_EXPRESSION
+                       "calibration: false failures: [1-9];calibration: case file [^:]*: [0-9]+ honest, [1-9]")
 endif()

@@ -6,6 +6,7 @@
 #include "gyrobench/results/records.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 
+#include <filesystem>
 #include <vector>
 
 namespace gyro::battery {
@@ -24,8 +25,10 @@ std::vector<Listed> odeint_stepper_solvers();
 
 // Registers every integrator of the battery (call before anything lists or solves).
 void register_battery();
-// Every integrator of the battery through verify's rules on the battery's cases, on `threads`
-// threads: one row per integrator, case and judged check, with the verdict the rules must give.
-BatteryDocument run_battery(int threads);
+// Every integrator of the battery through verify's rules on the battery's cases and the case files
+// given (a recorded voyage: honest integrators must pass there too; the defects' verdicts there
+// are recorded), on `threads` threads: one row per integrator, case and judged check, with the
+// verdict the rules must give.
+BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files = {});
 
 }  // namespace gyro::battery

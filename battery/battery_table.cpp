@@ -6,6 +6,7 @@
 #include "arkode_erk.hpp"
 #endif
 
+#include "gyrobench/casefile/case_file.hpp"
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/verify/case.hpp"
 #include "gyrobench/verify/parallel.hpp"
@@ -105,10 +106,10 @@ Library library() {
   return lib;
 }
 
-// Whether a row shows the flaw: its check failed, for the flaw's reason.
+// Whether a row shows the flaw: its check failed on one of the flaw's cases, for the flaw's reason.
 bool shows_flaw(const Flaw& f, const BatteryRow& r) {
   return r.solver == f.solver && r.check == f.check && r.got == Verdict::fail &&
-         r.detail.find(f.reason) != std::string::npos;
+         std::find(f.on.begin(), f.on.end(), r.case_id) != f.on.end() && r.detail.find(f.reason) != std::string::npos;
 }
 
 bool allowed(const BatteryRow& r) {
@@ -119,7 +120,7 @@ bool allowed(const BatteryRow& r) {
 
 // The calibration in numbers: honest configurations and their libraries, the false failures,
 // the defects caught and missed, the findings — what the report and the note quote.
-void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs) {
+void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const std::vector<std::string>& file_ids) {
   struct Tally {
     std::set<std::string> honest, false_fail, wrong, caught, findings;
   };
@@ -167,6 +168,21 @@ void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs) {
     if (!t.findings.empty()) v += "; " + std::to_string(t.findings.size()) + " findings";
     doc.environment.emplace_back("family " + family, v);
   }
+  // A user's case file (a recorded voyage): no defect is required to show there, so what it adds
+  // is the honest configurations judged on it and the defects that fail a check there anyway.
+  for (const auto& id : file_ids) {
+    std::set<std::string> honest, false_fail, failing;
+    for (const BatteryRow& r : doc.rows) {
+      if (r.case_id != id) continue;
+      if (r.role == "honest") honest.insert(r.solver);
+      if (r.role == "honest" && r.got == Verdict::fail) false_fail.insert(r.solver);
+      if (r.role == "wrong" && r.got == Verdict::fail) failing.insert(r.solver);
+    }
+    doc.environment.emplace_back("case file " + id, std::to_string(honest.size()) + " honest, " +
+                                                        std::to_string(false_fail.size()) + " false failures; " +
+                                                        std::to_string(failing.size()) + " of " +
+                                                        std::to_string(all.wrong.size()) + " defects fail there");
+  }
 }
 
 }  // namespace
@@ -177,12 +193,22 @@ void register_battery() {
     for (auto& s : list()) register_solver(std::move(s));
 }
 
-BatteryDocument run_battery(int threads) {
+BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files) {
   std::vector<std::unique_ptr<CaseRun>> runs;
+  std::vector<std::string> case_ids = kCases, file_ids;
   for (const auto& id : kCases) {
     const Case* c = find_case(id);
     if (!c) throw std::runtime_error("the battery's case " + id + " is not registered");
     runs.push_back(build_case(*c));
+  }
+  for (const auto& f : case_files) {
+    const LoadedCase loaded = load_case_file(f);
+    const std::string id = loaded.c->info().id;
+    if (std::find(case_ids.begin(), case_ids.end(), id) != case_ids.end())
+      throw CaseFileError(f.string() + ": the case id '" + id + "' is the battery's already");
+    case_ids.push_back(id);
+    file_ids.push_back(id);
+    runs.push_back(build_case(*loaded.c));
   }
   struct Job {
     std::string solver;
@@ -203,17 +229,17 @@ BatteryDocument run_battery(int threads) {
     if (std::find(solvers.begin(), solvers.end(), f.solver) == solvers.end()) solvers.push_back(f.solver);
   for (const auto& [id, finding] : lib.findings) solvers.push_back(id);
   for (const auto& s : solvers)
-    for (std::size_t k = 0; k < kCases.size(); ++k) jobs.push_back({s, k});
+    for (std::size_t k = 0; k < case_ids.size(); ++k) jobs.push_back({s, k});
   std::vector<std::vector<VerifyRow>> got(jobs.size());
   parallel_for(jobs.size(), threads, "battery", [&](std::size_t i) {
     const SolverInfo* s = find_solver(jobs[i].solver);
-    got[i] = verify_solver(kCases[jobs[i].case_index], *runs[jobs[i].case_index], *s);
+    got[i] = verify_solver(case_ids[jobs[i].case_index], *runs[jobs[i].case_index], *s);
   });
 
   BatteryDocument doc;
-  doc.environment.emplace_back("cases", [] {
+  doc.environment.emplace_back("cases", [&] {
     std::string s;
-    for (const auto& c : kCases) s += (s.empty() ? "" : ", ") + c;
+    for (const auto& c : case_ids) s += (s.empty() ? "" : ", ") + c;
     return s;
   }());
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -238,7 +264,16 @@ BatteryDocument run_battery(int threads) {
       } else {
         const auto f =
             std::find_if(fs.begin(), fs.end(), [&](const Flaw& x) { return x.solver == s->id && x.check == v.check; });
-        if (f == fs.end()) continue;  // a wrong integrator's other checks: not what the battery tests
+        const bool on_file = std::find(file_ids.begin(), file_ids.end(), v.case_id) != file_ids.end();
+        // A wrong integrator's other checks are not what the battery tests, except on a case file,
+        // where every check it fails is recorded.
+        if (f == fs.end() && !on_file) continue;
+        if (f == fs.end()) {
+          r.expected = "any";
+          r.correct = true;
+          doc.rows.push_back(std::move(r));
+          continue;
+        }
         const bool shows = std::find(f->on.begin(), f->on.end(), v.case_id) != f->on.end();
         r.expected = shows && !f->somewhere ? "fail" : "any";
         if (shows) r.reason = f->reason;
@@ -271,7 +306,7 @@ BatteryDocument run_battery(int threads) {
       r.detail += " (and not measurable on every case of the battery: the rule never judged it)";
     }
   }
-  add_calibration(doc, fs);
+  add_calibration(doc, fs, file_ids);
   return doc;
 }
 

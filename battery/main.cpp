@@ -1,6 +1,7 @@
 // gyro_battery: the rules' battery.
 //
-//   gyro_battery table [--json FILE] [--threads N]   every integrator of the battery through the
+//   gyro_battery table [--json FILE] [--threads N] [--case-file F ...]
+//                                                    every integrator of the battery through the
 //                                                    rules; exit 1 if any verdict is not the
 //                                                    one the rules must give
 //   gyro_battery <gyrobench command> ...             gyrobench's command line with the battery's
@@ -10,6 +11,7 @@
 
 #include "gyrobench/cli/run.hpp"
 #include "gyrobench/results/json.hpp"
+#include "gyrobench/verify/case.hpp"
 
 #include <fmt/format.h>
 
@@ -19,11 +21,12 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
 const char* kUsage =
-    "usage: gyro_battery table [--json FILE] [--threads N]\n"
+    "usage: gyro_battery table [--json FILE] [--threads N] [--case-file FILE ...]\n"
     "       gyro_battery <gyrobench command> [options]   (gyrobench with the battery's integrators)\n"
     "\n"
     "table: runs every integrator of the rules' battery (honest wrappers of odeint and own loops,\n"
@@ -31,7 +34,10 @@ const char* kUsage =
     "one line per integrator, case and check with the verdict expected and the one given, and\n"
     "exits 1 if any verdict is not the one the rules must give (0 otherwise, 2 for bad usage).\n"
     "  --json FILE   also write the rows (schema gyrobench.battery) to FILE (written whole)\n"
-    "  --threads N   worker threads (default: the machine's cores)\n";
+    "  --threads N   worker threads (default: the machine's cores)\n"
+    "  --case-file FILE  also judge every integrator on the case of FILE (docs/case-files.md; a recorded\n"
+    "                voyage): an honest one must pass there too, a wrong one's verdicts are recorded;\n"
+    "                repeatable\n";
 
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "gyro_battery: %s\n%s", what.c_str(), kUsage);
@@ -55,6 +61,7 @@ void write_whole(const std::string& path, const std::string& text) {
 
 int table(int argc, char** argv) {
   std::string json;
+  std::vector<std::filesystem::path> case_files;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -62,10 +69,13 @@ int table(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if ((a == "--json" || a == "--threads") && i + 1 >= argc) return usage_error(a + " needs a value");
+    if ((a == "--json" || a == "--threads" || a == "--case-file") && i + 1 >= argc)
+      return usage_error(a + " needs a value");
     if (a == "--json") {
       json = argv[++i];
       if (std::filesystem::is_directory(json)) return usage_error("--json " + json + " is a folder");
+    } else if (a == "--case-file") {
+      case_files.emplace_back(argv[++i]);
     } else if (a == "--threads") {
       const std::string v = argv[++i];
       if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 4 || std::stoi(v) < 1)
@@ -75,7 +85,7 @@ int table(int argc, char** argv) {
       return usage_error("unknown option " + a);
     }
   }
-  const gyro::BatteryDocument doc = gyro::battery::run_battery(threads);
+  const gyro::BatteryDocument doc = gyro::battery::run_battery(threads, case_files);
   long wrong = 0;
   std::printf("%-26s %-14s %-9s %-8s %-15s %s\n", "solver", "case", "check", "expected", "got", "");
   for (const auto& r : doc.rows) {
@@ -98,6 +108,9 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "table") == 0) {
     try {
       return table(argc, argv);
+    } catch (const gyro::InputError& e) {  // a case file the user gave: bad input, not the battery's failure
+      std::fprintf(stderr, "gyro_battery: %s\n", e.what());
+      return 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "gyro_battery: %s\n", e.what());
       return 1;

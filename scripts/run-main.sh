@@ -20,7 +20,8 @@ rc=0
 # The rules' battery (docs/verification-rules.md): honest and wrong integrators through the rules.
 echo "main: the rules' battery ..." >&2
 brc=0
-"$build_dir"/battery/gyro_battery table --json "$build_dir"/battery.json > "$build_dir"/battery.txt || brc=$?
+"$build_dir"/battery/gyro_battery table --json "$build_dir"/battery.json \
+  --case-file examples/cases/chartplotter-4h.toml > "$build_dir"/battery.txt || brc=$?
 [ "$brc" -le 1 ] || exit "$brc"
 [ "$brc" -eq 0 ] || rc=1
 scores=()
