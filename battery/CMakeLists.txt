@@ -7,7 +7,7 @@ target_link_libraries(gyro_battery PRIVATE gyro_cli fmt::fmt)
 target_compile_options(gyro_battery PRIVATE -Wno-uninitialized $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 # ARKODE's ERK tables, where SUNDIALS was found (the same Debian package as CVODE).
 if(SUNDIALS_FOUND AND TARGET SUNDIALS::arkode)
-  target_sources(gyro_battery PRIVATE arkode_erk.cpp)
+  target_sources(gyro_battery PRIVATE arkode_erk.cpp arkode_dirk.cpp)
   target_link_libraries(gyro_battery PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial)
   target_compile_definitions(gyro_battery PRIVATE GYRO_BATTERY_ARKODE=1)
 endif()

@@ -13,12 +13,11 @@
 // and the method's order becomes min(q, q_s + 1) — predicted here from the table itself by
 // ARKodeButcherTable_CheckOrder, before any case is run.  A postprocessing function (here one that
 // does nothing) turns the reuse off; that form is the table's honest one.
-#include "arkode_erk.hpp"
+#include "arkode.hpp"
+
+#include "arkode_common.hpp"
 
 #include <arkode/arkode_erkstep.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
-#include <sundials/sundials_context.h>
 
 #include <fmt/format.h>
 
@@ -61,42 +60,11 @@ struct Config {
   bool postprocess;  // a no-op ERKStepSetPostprocessStepFn: no stage reused across steps
 };
 
-// The C callbacks must not let a C++ exception cross ARKODE: they park it and return a
-// non-recoverable status; the driver rethrows it once ARKODE has returned.
-template <int N>
-struct UserData {
-  const PieceFunctions<N>* piece = nullptr;
-  long rhs_evals = 0;
-  std::exception_ptr error;
-  std::string message;
-};
-
-template <int N>
-int rhs_fn(realtype t, N_Vector y, N_Vector ydot, void* user) {
-  auto* u = static_cast<UserData<N>*>(user);
-  if (u->error) return -1;
-  try {
-    interruption_point();
-    ++u->rhs_evals;
-    State<N> xs, ds;
-    const realtype* yv = N_VGetArrayPointer(y);
-    for (int i = 0; i < N; ++i) xs[i] = yv[i];
-    u->piece->rhs(xs, ds, t);
-    realtype* dv = N_VGetArrayPointer(ydot);
-    for (int i = 0; i < N; ++i) dv[i] = ds[i];
-    return all_finite<N>(ds) ? 0 : -1;  // a non-finite derivative: unrecoverable, not a step too long
-  } catch (...) {
-    u->error = std::current_exception();
-    return -1;
-  }
-}
-
-template <int N>
-void error_handler(int, const char*, const char* function, char* msg, void* user) {
-  static_cast<UserData<N>*>(user)->message = std::string(function) + ": " + msg;
-}
-
-int keep_state(realtype, N_Vector, void*) { return 0; }
+using arkode::keep_state;
+using arkode::Orders;
+using arkode::rhs_fn;
+using arkode::table_orders;
+using arkode::UserData;
 
 struct Owners {
   SUNContext ctx = nullptr;
@@ -111,12 +79,7 @@ struct Owners {
 
 template <int N>
 void check(int flag, const char* call, const UserData<N>& u) {
-  if (u.error) std::rethrow_exception(u.error);
-  if (flag >= 0) return;
-  std::string msg = fmt::format("ARKODE {} returned {}", call, ERKStepGetReturnFlagName(flag));
-  if (flag == ARK_TOO_MUCH_WORK) msg = std::string(kStepLimitReached) + ": " + msg;
-  if (!u.message.empty()) msg += " (" + u.message + ")";
-  throw SolveFailure(msg);
+  arkode::check(flag, call, u, ERKStepGetReturnFlagName, ARK_TOO_MUCH_WORK);
 }
 
 template <int N>
@@ -124,7 +87,7 @@ void set_up(Owners& s, UserData<N>& u, const SolverOptions& opt, Config cfg, dou
   s.mem = ERKStepCreate(rhs_fn<N>, a, s.y, s.ctx);
   if (!s.mem) throw SolveFailure("ERKStepCreate failed");
   check(ERKStepSetUserData(s.mem, &u), "ERKStepSetUserData", u);
-  check(ERKStepSetErrHandlerFn(s.mem, error_handler<N>, &u), "ERKStepSetErrHandlerFn", u);
+  check(ERKStepSetErrHandlerFn(s.mem, arkode::error_handler<N>, &u), "ERKStepSetErrHandlerFn", u);
   check(ERKStepSetTableNum(s.mem, cfg.table), "ERKStepSetTableNum", u);
   if (cfg.postprocess) check(ERKStepSetPostprocessStepFn(s.mem, keep_state), "ERKStepSetPostprocessStepFn", u);
   if (!cfg.fixed) check(ERKStepSStolerances(s.mem, opt.rtol, opt.atol), "ERKStepSStolerances", u);
@@ -183,66 +146,18 @@ SolveFunction<N> erk_function(Config cfg) {
   return [cfg](const Problem<N>& p, const SolverOptions& opt) { return solve_erk<N>(p, opt, cfg); };
 }
 
-// The orders of a table: q of the method, p of its embedding (0: none), and what ARKODE 6.4's
-// reuse makes of it.  The reused derivative is f at the last stage's value, which approximates
-// y(t + h) to the order qs of that stage read as a method of the stages before it, so it is off
-// by O(h^(qs+1)).  It enters the next step's result through h b^T (I - h A J)^-1 e1 =
-// sum_k h^(k+1) (b^T A^k e1) J^k: with m the first k where b^T A^k e1 is not zero, each step gains
-// O(h^(qs+2+m)) and the order becomes min(q, qs + 1 + m).
-struct Orders {
-  int q = 0, p = 0, qs = 0, reused_order = 0;
-  bool reuses = false;  // c_s = 1 and the last row of A is not b
-};
-
-int weight_power(ARKodeButcherTable B) {
-  const int s = B->stages;
-  std::vector<double> v(s, 0.0);  // A^k e1
-  v[0] = 1;
-  for (int k = 0; k < s; ++k) {
-    double w = 0;
-    for (int i = 0; i < s; ++i) w += B->b[i] * v[i];
-    if (std::abs(w) > 1e-14) return k;
-    std::vector<double> next(s, 0.0);
-    for (int i = 0; i < s; ++i)
-      for (int j = 0; j < s; ++j) next[i] += B->A[i][j] * v[j];
-    v = next;
-  }
-  return s;  // A is strictly lower triangular: A^s = 0, the reuse never reaches the result
-}
-
 Orders orders(ARKODE_ERKTableID id) {
   ARKodeButcherTable B = ARKodeButcherTable_LoadERK(id);
   if (!B) throw std::runtime_error("ARKodeButcherTable_LoadERK failed");
-  Orders o;
-  o.q = B->q;
-  o.p = B->d ? B->p : 0;
-  const int s = B->stages;
-  bool fsal = true;
-  for (int j = 0; j < s; ++j) fsal = fsal && B->A[s - 1][j] == B->b[j];
-  o.reuses = s > 1 && B->c[s - 1] == 1.0 && !fsal;
-  o.reused_order = o.q;
-  if (o.reuses) {
-    // The first s - 1 stages with the last row of A as weights.
-    ARKodeButcherTable L = ARKodeButcherTable_Alloc(s - 1, SUNFALSE);
-    for (int i = 0; i < s - 1; ++i) {
-      L->c[i] = B->c[i];
-      L->b[i] = B->A[s - 1][i];
-      for (int j = 0; j < s - 1; ++j) L->A[i][j] = B->A[i][j];
-    }
-    int q = 0, p = 0;
-    ARKodeButcherTable_CheckOrder(L, &q, &p, nullptr);
-    ARKodeButcherTable_Free(L);
-    o.qs = q;
-    o.reused_order = std::min(o.q, o.qs + 1 + weight_power(B));
-  }
+  const Orders o = table_orders(B);
   ARKodeButcherTable_Free(B);
   return o;
 }
 
 }  // namespace
 
-std::vector<ErkEntry> arkode_erk_integrators() {
-  std::vector<ErkEntry> out;
+std::vector<ArkodeEntry> arkode_erk_integrators() {
+  std::vector<ArkodeEntry> out;
   const std::string family = std::string("SUNDIALS ARKODE ") + SUNDIALS_VERSION + " (ERKStep)";
   for (const Table& t : kTables) {
     const Orders o = orders(t.id);
@@ -252,7 +167,7 @@ std::vector<ErkEntry> arkode_erk_integrators() {
       if (!fixed && o.p == 0) continue;  // no embedding, no error estimate
       for (bool post : {false, true}) {
         if (post && !reuses) continue;  // the workaround only where there is something to work around
-        ErkEntry e;
+        ArkodeEntry e;
         SolverInfo& s = e.solver.info;
         s.id = fmt::format("arkode_{}_{}{}", t.name, fixed ? "fixed" : "adaptive", post ? "_postprocess" : "");
         s.kind = fixed ? SolverKind::fixed_step : SolverKind::adaptive;

@@ -3,7 +3,7 @@
 #include "battery.hpp"
 
 #ifdef GYRO_BATTERY_ARKODE
-#include "arkode_erk.hpp"
+#include "arkode.hpp"
 #endif
 
 #include "gyrobench/casefile/case_file.hpp"
@@ -87,8 +87,13 @@ Library library() {
     lib.solvers.push_back(std::move(e.solver));
   }
 #ifdef GYRO_BATTERY_ARKODE
-  for (ErkEntry& e : arkode_erk_integrators()) {
-    if (!e.defective) lib.honest.push_back(e.solver.info.id);
+  std::vector<ArkodeEntry> arkode = arkode_erk_integrators();
+  for (ArkodeEntry& e : arkode_dirk_integrators()) arkode.push_back(std::move(e));
+  for (ArkodeEntry& e : arkode) {
+    if (!e.finding.empty())
+      lib.findings.emplace(e.solver.info.id, e.finding);
+    else if (!e.defective)
+      lib.honest.push_back(e.solver.info.id);
     if (e.defective) {
       const bool fixed = e.solver.info.kind == SolverKind::fixed_step;
       // Required where the rules can resolve the loss: two orders or more, or a fixed step whose

@@ -72,11 +72,12 @@ py::dict run_py(const py::object& c, const py::object& solver, const py::object&
 }
 
 py::dict run_solver_py(const py::object& c, const py::object& solve, const py::object& name, const py::object& kind,
-                       const py::object& order, const py::object& rtol, const py::object& atol, const py::object& dt) {
+                       const py::object& order, const py::object& rtol, const py::object& atol, const py::object& dt,
+                       const py::object& method_class) {
   const CaseArg arg(c);
   const PyCase& pc = *arg;
   const RunRequest req = request_of(rtol, atol, dt, false);
-  const BoundSolver bound(solve, name, kind, order, "run_solver");
+  const BoundSolver bound(solve, name, kind, order, "run_solver", method_class);
   return run_document_py(pc, bound.info(), req);
 }
 
@@ -206,10 +207,10 @@ rule, with its verdict and numbers), claims, and with every case the papers' equ
 accounted for; without the cases' figures and the build environment the command line adds.
 The GIL is released while it runs.)");
   m.def("run_solver", &run_solver_py, "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0,
-        "rtol"_a = py::none(), "atol"_a = py::none(), "dt"_a = py::none(),
+        "rtol"_a = py::none(), "atol"_a = py::none(), "dt"_a = py::none(), "method_class"_a = "multistep",
         R"(Run a Python integrator on a case as run() runs a built-in solver: the same options derived,
-the same document (errors against the reference, counters).  solve, name, kind and order as
-verify_solver's.  ValueError for bad input, RuntimeError when the solve fails.)");
+the same document (errors against the reference, counters).  solve, name, kind, order and
+method_class as verify_solver's.  ValueError for bad input, RuntimeError when the solve fails.)");
   m.def("scores_json", &scores_json, "text"_a,
         R"(The results schema's scores document ("gyrobench.scores": environment, solvers, checks, work)
 from JSON text, checked and written by gyrobench's own writer; ValueError naming what is wrong.

@@ -139,7 +139,8 @@ SolveFunction<N> python_function(const std::string& id) {
   return [id](const Problem<N>& p, const SolverOptions& opt) { return solve_python<N>(id, p, opt); };
 }
 
-SolverInfo python_info(const std::string& name, const std::string& kind, long order, const std::string& who) {
+SolverInfo python_info(const std::string& name, const std::string& kind, long order, const std::string& method_class,
+                       const std::string& who) {
   SolverInfo s;
   if (!is_solver_id(name)) throw InputError(who + ": name '" + one_line(name) + "' is not [a-z0-9_]+");
   s.id = name;
@@ -153,6 +154,10 @@ SolverInfo python_info(const std::string& name, const std::string& kind, long or
   if (order < 0 || (s.kind == SolverKind::fixed_step && order < 1))
     throw InputError(fmt::format("{}: order must be {}, got {}", who,
                                  s.kind == SolverKind::fixed_step ? ">= 1 for a fixed-step solver" : ">= 0", order));
+  if (method_class == "one_step")
+    s.method_class = MethodClass::one_step;
+  else if (method_class != "multistep")
+    throw InputError(who + ": method_class must be 'multistep' or 'one_step', got '" + one_line(method_class) + "'");
   s.order = static_cast<int>(order);
   // An adaptive method's order is not judged (its tolerance slope is); 0 says none was declared.
   s.order_kind = order > 0 ? OrderKind::fixed : OrderKind::variable;
@@ -163,14 +168,15 @@ SolverInfo python_info(const std::string& name, const std::string& kind, long or
 
 // The name registered (once) with this kind and order, else ValueError.
 const SolverInfo& ensure_registered(const std::string& name, const std::string& kind, long order,
-                                    const std::string& who) {
-  SolverInfo want = python_info(name, kind, order, who);
+                                    const std::string& method_class, const std::string& who) {
+  SolverInfo want = python_info(name, kind, order, method_class, who);
   if (const auto it = registered().find(name); it != registered().end()) {
-    if (it->second.kind != want.kind || it->second.order != want.order)
+    if (it->second.kind != want.kind || it->second.order != want.order || it->second.method_class != want.method_class)
       throw InputError(
-          fmt::format("{}: '{}' was scored as {} of order {} before; a name keeps its kind "
-                      "and order (choose another name)",
-                      who, name, kind_name(it->second.kind), it->second.order));
+          fmt::format("{}: '{}' was scored as {} of order {} ({}) before; a name keeps its kind, order "
+                      "and method class (choose another name)",
+                      who, name, kind_name(it->second.kind), it->second.order,
+                      it->second.method_class == MethodClass::one_step ? "one_step" : "multistep"));
   } else {
     if (find_solver(name))
       throw InputError(who + ": '" + one_line(name) + "' is a built-in solver's name (choose another)");
@@ -182,11 +188,11 @@ const SolverInfo& ensure_registered(const std::string& name, const std::string& 
 }
 
 py::list verify_python(const PyCase& pc, const py::object& solve, const py::handle& name, const py::handle& kind,
-                       const py::handle& order) {
+                       const py::handle& order, const py::handle& method_class) {
   if (pc.c->info().kind == CaseKind::asymptotic)
     throw InputError("verify_solver: case " + pc.id() +
                      " is asymptotic: it is judged by its claims only (its reference is the approximation)");
-  const BoundSolver bound_solver(solve, name, kind, order, "verify_solver");
+  const BoundSolver bound_solver(solve, name, kind, order, "verify_solver", method_class);
   std::vector<VerifyRow> rows;
   {
     const ReleasedGil unlocked;
@@ -206,11 +212,12 @@ py::list verify_python(const PyCase& pc, const py::object& solve, const py::hand
 bool is_python_solver(const std::string& id) { return registered().count(id) > 0; }
 
 BoundSolver::BoundSolver(const py::object& solve, const py::handle& name_arg, const py::handle& kind,
-                         const py::handle& order, const char* who) {
+                         const py::handle& order, const char* who, const py::handle& method_class) {
   const std::string w(who);
   const std::string name = str_arg(name_arg, w + ": name");
   if (!PyCallable_Check(solve.ptr())) throw py::type_error(w + ": solve: expected a callable, got " + type_name(solve));
-  info_ = ensure_registered(name, str_arg(kind, w + ": kind"), whole_arg(order, w + ": order", 0, 100), w);
+  const std::string cls = method_class.is_none() ? "multistep" : str_arg(method_class, w + ": method_class");
+  info_ = ensure_registered(name, str_arg(kind, w + ": kind"), whole_arg(order, w + ": order", 0, 100), cls, w);
   if (bound().count(name))
     throw InputError(w + ": '" + name +
                      "' is running already (in another thread, or a solve that calls itself): "
@@ -224,8 +231,9 @@ void bind_solver(py::module_& m) {
   m.def(
       "verify_solver",
       [](const py::object& c, const py::object& solve, const py::object& name, const py::object& kind,
-         const py::object& order) { return verify_python(*CaseArg(c), solve, name, kind, order); },
-      "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0,
+         const py::object& order,
+         const py::object& method_class) { return verify_python(*CaseArg(c), solve, name, kind, order, method_class); },
+      "case"_a, "solve"_a, "name"_a, "kind"_a = "adaptive", "order"_a = 0, "method_class"_a = "multistep",
       R"(Judge a Python integrator on a case by the rules every built-in solver is judged by.
 
 solve(rhs, t_span, x0, t_eval, rtol=..., atol=..., dt=...) -> (states, counters) integrates
@@ -241,9 +249,13 @@ case: a Case or a built-in case id.  name: [a-z0-9_]+, not a built-in solver's; 
 kind and order it was first scored with.  kind: 'adaptive' (judged on accuracy at rtol 1e-10 and
 the slope of its error over rtol 1e-4 ... 1e-12) or 'fixed_step' (its observed order on a step
 ladder against `order`, >= 1, and its accuracy); an adaptive solver's order, 0 when not
-given, is only reported.  Returns the rows `gyrobench verify` prints, as
-dicts of the results schema (case, solver, check, verdict, value, threshold, detail, ladder ...).
-ValueError for an asymptotic case (judged by its claims only), a bad name, kind or order.)");
+given, is only reported.  method_class: how an adaptive solver's error builds up, which sets its
+accuracy bound (docs/verification-rules.md): 'multistep' (the default, the wider bound: each step
+may leave its whole tolerance) or 'one_step' (a pair that carries its higher-order solution, like
+RK45 and DOP853: a step leaves about h x rate of it).  Returns the rows `gyrobench verify` prints, as
+dicts of the results schema (case, solver, check, verdict, measured, bound, detail, ladder ...).
+ValueError for an asymptotic case (judged by its claims only), a bad name, kind, order or
+method_class.)");
 }
 
 }  // namespace gyro::python

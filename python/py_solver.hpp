@@ -29,8 +29,9 @@ class SolveContractError : public Error {
 // function called) for a bad name, kind or order, or a `solve` that is not callable.
 class BoundSolver {
  public:
+  // method_class: "multistep" or "one_step" (None: multistep, the wider bound).
   BoundSolver(const py::object& solve, const py::handle& name, const py::handle& kind, const py::handle& order,
-              const char* who);
+              const char* who, const py::handle& method_class = py::none());
   ~BoundSolver();
   BoundSolver(const BoundSolver&) = delete;
   BoundSolver& operator=(const BoundSolver&) = delete;

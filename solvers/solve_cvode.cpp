@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <string>
@@ -118,7 +119,10 @@ template <int N>
 void check(int flag, const char* call, const UserData<N>& u) {
   if (u.error) std::rethrow_exception(u.error);
   if (flag >= 0) return;
-  std::string msg = std::string("CVODE ") + call + " returned " + CVodeGetReturnFlagName(flag);
+  // CVodeGetReturnFlagName's string is the caller's to free (SUNDIALS' CVODE guide, §4.5.10).
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string msg = std::string("CVODE ") + call + " returned " + (name ? name : "an unknown flag");
+  std::free(name);
   if (!u.last_message.empty()) msg += " (" + u.last_message + ")";
   throw SolveFailure(msg);
 }

@@ -33,6 +33,12 @@ import tempfile
 import time
 
 METHODS = ["RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA"]
+# How each method's error builds up, which sets its accuracy bound (docs/verification-rules.md):
+# the explicit pairs advance their higher-order solution (local extrapolation; SciPy's RK23, RK45
+# and DOP853 docs) and Radau IIA its order-5 collocation solution against a lower-order
+# estimate: 'one_step'.  BDF and LSODA are multistep methods.
+METHOD_CLASS = {"RK23": "one_step", "RK45": "one_step", "DOP853": "one_step", "Radau": "one_step",
+                "BDF": "multistep", "LSODA": "multistep"}
 # The rtol ladder of the work rows (the achieved errors, not the rtols, are what is compared),
 # walked from loose to tight and left once a rung reaches the tightest target: a tighter rung
 # costs more and reaches no other target.
@@ -107,14 +113,14 @@ def scipy_rungs(case, method, rtols, reps):
     for rtol in rtols:
         solve = ScipySolve(method)
         try:
-            doc = gyrobench.run_solver(case, solve, solver_id(method), rtol=rtol)
+            doc = gyrobench.run_solver(case, solve, solver_id(method), rtol=rtol, method_class=METHOD_CLASS[method])
         except (RuntimeError, ValueError) as e:
             print(f"  {solver_id(method)} on {case.id} at rtol {rtol:.0e}: {e}", file=sys.stderr)
             continue
         seconds = [solve.seconds]
         while len(seconds) < reps and seconds[0] < LONG_RUNG_S:
             solve.seconds = 0.0
-            gyrobench.run_solver(case, solve, solver_id(method), rtol=rtol)
+            gyrobench.run_solver(case, solve, solver_id(method), rtol=rtol, method_class=METHOD_CLASS[method])
             seconds.append(solve.seconds)
         rows.append(bench_row(case.id, solver_id(method), f"rtol={rtol:.0e}", rtol, doc, median_timing(seconds)))
         if doc["errors"]["linf_rel"] <= min(TARGETS):
@@ -199,7 +205,8 @@ def main():
         case = gyrobench.Case(cid)
         print(f"score_scipy: [{n}/{len(case_ids)}] {cid} ...", file=sys.stderr, flush=True)
         for m in methods:
-            doc["checks"].extend(gyrobench.verify_solver(case, ScipySolve(m), solver_id(m), kind="adaptive"))
+            doc["checks"].extend(gyrobench.verify_solver(case, ScipySolve(m), solver_id(m), kind="adaptive",
+                                                         method_class=METHOD_CLASS[m]))
             doc["work"].extend(scipy_rungs(case, m, rtols, a.repetitions))
         for s in ours:
             doc["work"].extend(gyrobench_rungs(case, s, rtols, a.repetitions))

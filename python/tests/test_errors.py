@@ -75,6 +75,8 @@ def test_option_errors_are_the_clis(cli):
          "verify_solver: name 'Bad-Name' is not \\[a-z0-9_\\]\\+"),
         (lambda: gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "x2", kind="stiff", order=4), "kind must be"),
         (lambda: gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "x3", kind="fixed_step"), "order must be >= 1"),
+        (lambda: gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "x4", method_class="pair"),
+         "method_class must be 'multistep' or 'one_step', got 'pair'"),
     ],
 )
 def test_bad_input_raises_value_error(call, match):
@@ -84,8 +86,11 @@ def test_bad_input_raises_value_error(call, match):
 
 def test_a_name_keeps_its_kind_and_order():
     gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=4)
-    with pytest.raises(ValueError, match="a name keeps its kind and order"):
+    with pytest.raises(ValueError, match="a name keeps its kind, order and method class"):
         gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=3)
+    with pytest.raises(ValueError, match="a name keeps its kind, order and method class"):
+        gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=4,
+                                method_class="one_step")
 
 
 def test_a_failed_solve_raises_runtime_error(cli):

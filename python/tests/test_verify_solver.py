@@ -36,6 +36,23 @@ def test_wrong_rk4_fails_its_order():
     assert rows["order"]["verdict"] == "fail", rows["order"]["detail"]
 
 
+def test_method_class_sets_the_accuracy_bound():
+    # The same solve judged in each class: a one-step pair's bound counts the time integrated (in
+    # units of the fastest rate), a multistep method's the accepted steps, so 2,000 RK4 steps a
+    # piece get the wider bound as 'multistep' (the default) and the narrower as 'one_step'.
+    fixed = rk4_solve()
+
+    def solve(rhs, t_span, x0, t_eval, rtol=None, atol=None, dt=None):
+        return fixed(rhs, t_span, x0, t_eval, dt=(t_span[1] - t_span[0]) / 2000)
+
+    multi = _rows(gyrobench.verify_solver("r3-fixed-base", solve, "cls_multi", kind="adaptive"))["accuracy"]
+    one = _rows(gyrobench.verify_solver("r3-fixed-base", solve, "cls_one", kind="adaptive",
+                                        method_class="one_step"))["accuracy"]
+    assert "steps)" in multi["detail"], multi["detail"]
+    assert "one-step method" in one["detail"], one["detail"]
+    assert one["bound"] < multi["bound"], (one["detail"], multi["detail"])
+
+
 def test_adaptive_that_ignores_its_tolerance_fails():
     # A fixed step dressed as adaptive: the error does not follow rtol.
     fixed = rk4_solve()

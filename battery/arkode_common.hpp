@@ -1,0 +1,160 @@
+// What the battery's ARKODE wrappers share (arkode_erk.cpp, arkode_dirk.cpp), written against the
+// installed SUNDIALS only: the user data the C callbacks see, the right-hand side and Jacobian
+// callbacks, the error handler, the no-op postprocessing function, and the status check.
+#pragma once
+
+#include "march.hpp"
+
+#include <cstdio>  // before arkode_butcher.h, which uses FILE
+
+#include <arkode/arkode_butcher.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_config.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_matrix.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace gyro::battery::arkode {
+
+inline const std::string kVersion = SUNDIALS_VERSION;
+
+// The C callbacks must not let a C++ exception cross ARKODE: they park it and return a
+// non-recoverable status; the driver rethrows it once ARKODE has returned.
+template <int N>
+struct UserData {
+  const PieceFunctions<N>* piece = nullptr;
+  long rhs_evals = 0, jac_evals = 0;
+  std::exception_ptr error;
+  std::string message;
+};
+
+template <int N>
+int rhs_fn(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* u = static_cast<UserData<N>*>(user);
+  if (u->error) return -1;
+  try {
+    interruption_point();
+    ++u->rhs_evals;
+    State<N> xs, ds;
+    const realtype* yv = N_VGetArrayPointer(y);
+    for (int i = 0; i < N; ++i) xs[i] = yv[i];
+    u->piece->rhs(xs, ds, t);
+    realtype* dv = N_VGetArrayPointer(ydot);
+    for (int i = 0; i < N; ++i) dv[i] = ds[i];
+    return all_finite<N>(ds) ? 0 : -1;  // a non-finite derivative: unrecoverable, not a step too long
+  } catch (...) {
+    u->error = std::current_exception();
+    return -1;
+  }
+}
+
+// The model's df/dx into ARKODE's dense matrix (ARKLsJacFn).
+template <int N>
+int jac_fn(realtype t, N_Vector y, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* u = static_cast<UserData<N>*>(user);
+  if (u->error) return -1;
+  try {
+    ++u->jac_evals;
+    State<N> xs, dfdt;
+    const realtype* yv = N_VGetArrayPointer(y);
+    for (int i = 0; i < N; ++i) xs[i] = yv[i];
+    Jacobian<N> Je;
+    u->piece->jacobian(xs, Je, t, dfdt);
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) SM_ELEMENT_D(J, i, j) = Je(i, j);
+    return Je.allFinite() ? 0 : -1;
+  } catch (...) {
+    u->error = std::current_exception();
+    return -1;
+  }
+}
+
+template <int N>
+void error_handler(int, const char*, const char* function, char* msg, void* user) {
+  static_cast<UserData<N>*>(user)->message = std::string(function) + ": " + msg;
+}
+
+// A postprocessing function that leaves the step's state as it is: registering it turns ARKODE
+// 6.4's reuse of the last stage's derivative off.
+inline int keep_state(realtype, N_Vector, void*) { return 0; }
+
+// A failed call as SolveFailure (its flag's name, ARKODE's message), a parked exception rethrown;
+// running out of steps says kStepLimitReached, as every solver of the project does.
+template <int N, class FlagName>
+void check(int flag, const char* call, const UserData<N>& u, FlagName flag_name, int too_much_work) {
+  if (u.error) std::rethrow_exception(u.error);
+  if (flag >= 0) return;
+  // The flag's name is the caller's to free (SUNDIALS' ARKODE guide, on *GetReturnFlagName).
+  char* name = flag_name(flag);
+  std::string msg = fmt::format("ARKODE {} returned {}", call, name ? name : "an unknown flag");
+  std::free(name);
+  if (flag == too_much_work) msg = std::string(kStepLimitReached) + ": " + msg;
+  if (!u.message.empty()) msg += " (" + u.message + ")";
+  throw SolveFailure(msg);
+}
+
+// The orders of a table: q of the method, p of its embedding (0: none), and what ARKODE 6.4's
+// reuse makes of it.  The reused derivative is f at the last stage's value, which approximates
+// y(t + h) to the order qs of that stage read as a method of the stages before it, so it is off
+// by O(h^(qs+1)).  It enters the next step's result through h b^T (I - h A J)^-1 e1 =
+// sum_k h^(k+1) (b^T A^k e1) J^k: with m the first k where b^T A^k e1 is not zero, each step gains
+// O(h^(qs+2+m)) and the order becomes min(q, qs + 1 + m).
+struct Orders {
+  int q = 0, p = 0, qs = 0, reused_order = 0;
+  bool reuses = false;  // c_s = 1 and the last row of A is not b
+};
+
+inline int weight_power(ARKodeButcherTable B) {
+  const int s = B->stages;
+  std::vector<double> v(s, 0.0);  // A^k e1
+  v[0] = 1;
+  for (int k = 0; k < s; ++k) {
+    double w = 0;
+    for (int i = 0; i < s; ++i) w += B->b[i] * v[i];
+    if (std::abs(w) > 1e-14) return k;
+    std::vector<double> next(s, 0.0);
+    for (int i = 0; i < s; ++i)
+      for (int j = 0; j < s; ++j) next[i] += B->A[i][j] * v[j];
+    v = next;
+  }
+  return s;  // A is strictly lower triangular: A^s = 0, the reuse never reaches the result
+}
+
+inline Orders table_orders(ARKodeButcherTable B) {
+  Orders o;
+  o.q = B->q;
+  o.p = B->d ? B->p : 0;
+  const int s = B->stages;
+  bool fsal = true;
+  for (int j = 0; j < s; ++j) fsal = fsal && B->A[s - 1][j] == B->b[j];
+  o.reuses = s > 1 && B->c[s - 1] == 1.0 && !fsal;
+  o.reused_order = o.q;
+  if (o.reuses) {
+    // The last stage's value as a method of its own: the stages before it (and, for an implicit
+    // table, itself: its diagonal entry) with the last row of A as weights.
+    const int n = B->A[s - 1][s - 1] != 0.0 ? s : s - 1;
+    ARKodeButcherTable L = ARKodeButcherTable_Alloc(n, SUNFALSE);
+    for (int i = 0; i < n; ++i) {
+      L->c[i] = B->c[i];
+      L->b[i] = B->A[s - 1][i];
+      for (int j = 0; j < n; ++j) L->A[i][j] = B->A[i][j];
+    }
+    int q = 0, p = 0;
+    ARKodeButcherTable_CheckOrder(L, &q, &p, nullptr);
+    ARKodeButcherTable_Free(L);
+    o.qs = q;
+    o.reused_order = std::min(o.q, o.qs + 1 + weight_power(B));
+  }
+  return o;
+}
+
+}  // namespace gyro::battery::arkode

@@ -1,0 +1,228 @@
+// SUNDIALS ARKODE's diagonally implicit Runge–Kutta tables (ARKStep, fully implicit: fe = NULL)
+// as a user would wrap them against the installed package: each smooth piece a fresh problem
+// (ARKStepReInit at its start), a stop time at every output and at the piece's end; the stages'
+// Newton systems solved by SUNDIALS' dense direct solver with the model's Jacobian
+// (ARKStepSetJacFn) where it has one, ARKODE's difference quotients where it has not.  A problem
+// that declares its piecewise-linear form (Problem::lti: x' = A x + G z) is linear in x, and says
+// so (ARKStepSetLinear: one Newton iteration, exact with the exact Jacobian), so a fixed step
+// measures the table and not the nonlinear solver's tolerance; elsewhere the Newton iterations
+// stop at ARKODE's test against rtol (at a fixed step, 1e-13).  Steps, failed error tests and
+// Jacobian evaluations are ARKODE's counters; right-hand-side evaluations are counted here
+// (difference-quotient Jacobians included); every call's status is checked.
+#include "arkode.hpp"
+
+#include "arkode_common.hpp"
+
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_butcher_dirk.h>
+#include <sunlinsol/sunlinsol_dense.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <string>
+
+namespace gyro::battery {
+
+namespace {
+
+using arkode::UserData;
+
+struct Table {
+  ARKODE_DIRKTableID id;
+  const char* name;             // ARKODE's, without the prefix, lower case
+  const char* fixed_finding{};  // what the rules found on its fixed-step form, if they flag it
+};
+
+// Every DIRK table of ARKODE 6.4 (arkode_butcher_dirk.h).
+const Table kTables[] = {
+    // Order 2 on the linear test equation too (b^T A^2 e = 0, not 1/6), yet 2.985 on m2-kinematics
+    // (2.0 on the other cases): that case's structure cancels its leading error term.
+    {ARKODE_SDIRK_2_1_2, "sdirk_2_1_2",
+     "order 2.985 on m2-kinematics, 2.0 on the other cases: the case cancels "
+     "its leading error term (superconvergence), not a wrong order"},
+    {ARKODE_BILLINGTON_3_3_2, "billington_3_3_2"},
+    {ARKODE_TRBDF2_3_3_2, "trbdf2_3_3_2"},
+    {ARKODE_KVAERNO_4_2_3, "kvaerno_4_2_3"},
+    {ARKODE_ARK324L2SA_DIRK_4_2_3, "ark324l2sa_dirk_4_2_3"},
+    {ARKODE_CASH_5_2_4, "cash_5_2_4"},
+    {ARKODE_CASH_5_3_4, "cash_5_3_4"},
+    {ARKODE_SDIRK_5_3_4, "sdirk_5_3_4"},
+    {ARKODE_KVAERNO_5_3_4, "kvaerno_5_3_4"},
+    {ARKODE_ARK436L2SA_DIRK_6_3_4, "ark436l2sa_dirk_6_3_4"},
+    {ARKODE_KVAERNO_7_4_5, "kvaerno_7_4_5"},
+    {ARKODE_ARK548L2SA_DIRK_8_4_5, "ark548l2sa_dirk_8_4_5"},
+    {ARKODE_ARK437L2SA_DIRK_7_3_4, "ark437l2sa_dirk_7_3_4"},
+    {ARKODE_ARK548L2SAb_DIRK_8_4_5, "ark548l2sab_dirk_8_4_5"},
+    {ARKODE_ESDIRK324L2SA_4_2_3, "esdirk324l2sa_4_2_3"},
+    {ARKODE_ESDIRK325L2SA_5_2_3, "esdirk325l2sa_5_2_3"},
+    {ARKODE_ESDIRK32I5L2SA_5_2_3, "esdirk32i5l2sa_5_2_3"},
+    {ARKODE_ESDIRK436L2SA_6_3_4, "esdirk436l2sa_6_3_4"},
+    {ARKODE_ESDIRK43I6L2SA_6_3_4, "esdirk43i6l2sa_6_3_4"},
+    {ARKODE_QESDIRK436L2SA_6_3_4, "qesdirk436l2sa_6_3_4"},
+    // Its order-5 linear error term nearly vanishes (5! b^T A^4 e - 1 = -0.022): on r4-rolling the
+    // error is the next term's down to rounding, slopes 4.99, 4.96.
+    {ARKODE_ESDIRK437L2SA_7_3_4, "esdirk437l2sa_7_3_4",
+     "order 4.97 on r4-rolling: its leading linear error constant is 2.2% of the usual (5! b^T A^4 e - 1 = -0.022), "
+     "so the next order shows down to rounding; 4 where the forcing's terms dominate"},
+    {ARKODE_ESDIRK547L2SA_7_4_5, "esdirk547l2sa_7_4_5"},
+    {ARKODE_ESDIRK547L2SA2_7_4_5, "esdirk547l2sa2_7_4_5"},
+};
+
+struct Config {
+  ARKODE_DIRKTableID table;
+  bool fixed;
+  bool postprocess;  // a no-op ARKStepSetPostprocessStepFn: no stage reused across steps
+};
+
+template <int N>
+void check(int flag, const char* call, const UserData<N>& u) {
+  arkode::check(flag, call, u, ARKStepGetReturnFlagName, ARK_TOO_MUCH_WORK);
+}
+
+template <int N>
+struct Owners {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver ls = nullptr;
+  void* mem = nullptr;
+  ~Owners() {
+    if (mem) ARKStepFree(&mem);
+    if (ls) SUNLinSolFree(ls);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+template <int N>
+void set_up(Owners<N>& s, UserData<N>& u, const SolverOptions& opt, Config cfg, double a, bool linear, bool jac) {
+  s.mem = ARKStepCreate(nullptr, arkode::rhs_fn<N>, a, s.y, s.ctx);
+  if (!s.mem) throw SolveFailure("ARKStepCreate failed");
+  check(ARKStepSetUserData(s.mem, &u), "ARKStepSetUserData", u);
+  check(ARKStepSetErrHandlerFn(s.mem, arkode::error_handler<N>, &u), "ARKStepSetErrHandlerFn", u);
+  check(ARKStepSetTableNum(s.mem, cfg.table, ARKODE_ERK_NONE), "ARKStepSetTableNum", u);
+  s.A = SUNDenseMatrix(N, N, s.ctx);
+  s.ls = SUNLinSol_Dense(s.y, s.A, s.ctx);
+  if (!s.A || !s.ls) throw SolveFailure("SUNDenseMatrix or SUNLinSol_Dense failed");
+  check(ARKStepSetLinearSolver(s.mem, s.ls, s.A), "ARKStepSetLinearSolver", u);
+  if (jac) check(ARKStepSetJacFn(s.mem, arkode::jac_fn<N>), "ARKStepSetJacFn", u);
+  if (linear) check(ARKStepSetLinear(s.mem, SUNTRUE), "ARKStepSetLinear", u);
+  if (cfg.postprocess) check(ARKStepSetPostprocessStepFn(s.mem, arkode::keep_state), "ARKStepSetPostprocessStepFn", u);
+  // At a fixed step the tolerances only stop the Newton iterations (of a nonlinear problem).
+  check(cfg.fixed ? ARKStepSStolerances(s.mem, 1e-13, 1e-13) : ARKStepSStolerances(s.mem, opt.rtol, opt.atol),
+        "ARKStepSStolerances", u);
+}
+
+template <int N>
+SolveResult<N> solve_dirk(const Problem<N>& p, const SolverOptions& opt, Config cfg) {
+  SolveResult<N> res;
+  UserData<N> u;
+  Owners<N> s;
+  if (SUNContext_Create(nullptr, &s.ctx) != 0) throw SolveFailure("SUNContext_Create failed");
+  s.y = N_VNew_Serial(N, s.ctx);
+  if (!s.y) throw SolveFailure("N_VNew_Serial failed");
+  const bool linear = p.lti.has_value();
+  long used = 0;
+  walk_timeline<N>(
+      p, res.states,
+      [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
+          State<N>* ox) {
+        u.piece = &f;
+        realtype* yv = N_VGetArrayPointer(s.y);
+        for (int i = 0; i < N; ++i) yv[i] = x[i];
+        if (!s.mem)
+          set_up<N>(s, u, opt, cfg, a, linear, static_cast<bool>(f.jacobian));
+        else
+          check(ARKStepReInit(s.mem, nullptr, arkode::rhs_fn<N>, a, s.y), "ARKStepReInit", u);
+        if (cfg.fixed) check(ARKStepSetFixedStep(s.mem, opt.dt), "ARKStepSetFixedStep", u);
+        if (!cfg.fixed && opt.dt_initial > 0) check(ARKStepSetInitStep(s.mem, opt.dt_initial), "ARKStepSetInitStep", u);
+        realtype t = a;
+        for (std::size_t k = 0; k <= n_out; ++k) {
+          const double stop = k < n_out ? ot[k] : b;
+          if (stop > t) {
+            long steps = 0;
+            check(ARKStepGetNumSteps(s.mem, &steps), "ARKStepGetNumSteps", u);
+            check(ARKStepSetMaxNumSteps(s.mem, std::max(1L, opt.max_steps - used - steps)), "ARKStepSetMaxNumSteps", u);
+            check(ARKStepSetStopTime(s.mem, stop), "ARKStepSetStopTime", u);
+            check(ARKStepEvolve(s.mem, stop, s.y, &t, ARK_NORMAL), "ARKStepEvolve", u);
+          }
+          if (k < n_out)
+            for (int i = 0; i < N; ++i) ox[k][i] = yv[i];
+        }
+        for (int i = 0; i < N; ++i) x[i] = yv[i];
+        long steps = 0, fails = 0;
+        check(ARKStepGetNumSteps(s.mem, &steps), "ARKStepGetNumSteps", u);
+        check(ARKStepGetNumErrTestFails(s.mem, &fails), "ARKStepGetNumErrTestFails", u);
+        used += steps;
+        res.counters.steps_accepted += steps;
+        res.counters.steps_rejected += fails;
+      },
+      &res.counters);
+  res.counters.rhs_evals += u.rhs_evals;
+  res.counters.jacobian_evals += u.jac_evals;
+  return res;
+}
+
+template <int N>
+SolveFunction<N> dirk_function(Config cfg) {
+  return [cfg](const Problem<N>& p, const SolverOptions& opt) { return solve_dirk<N>(p, opt, cfg); };
+}
+
+arkode::Orders orders(ARKODE_DIRKTableID id) {
+  ARKodeButcherTable B = ARKodeButcherTable_LoadDIRK(id);
+  if (!B) throw std::runtime_error("ARKodeButcherTable_LoadDIRK failed");
+  const arkode::Orders o = arkode::table_orders(B);
+  ARKodeButcherTable_Free(B);
+  return o;
+}
+
+}  // namespace
+
+std::vector<ArkodeEntry> arkode_dirk_integrators() {
+  std::vector<ArkodeEntry> out;
+  const std::string family = "SUNDIALS ARKODE " + arkode::kVersion + " (ARKStep DIRK)";
+  for (const Table& t : kTables) {
+    const arkode::Orders o = orders(t.id);
+    for (bool fixed : {true, false}) {
+      if (!fixed && o.p == 0) continue;  // no embedding, no error estimate
+      for (bool post : {false, true}) {
+        if (post && !o.reuses) continue;  // the workaround only where there is something to work around
+        ArkodeEntry e;
+        SolverInfo& s = e.solver.info;
+        s.id = fmt::format("arkode_{}_{}{}", t.name, fixed ? "fixed" : "adaptive", post ? "_postprocess" : "");
+        s.kind = fixed ? SolverKind::fixed_step : SolverKind::adaptive;
+        s.order = o.q;
+        // A pair that carries its higher-order solution leaves h x rate of its tolerance a step; one
+        // whose embedding is the higher order (Billington, TR-BDF2: order 2, embedding 3) estimates
+        // the error of what it carries, and each step may leave its whole tolerance.
+        s.method_class = o.p < o.q ? MethodClass::one_step : MethodClass::multistep;
+        s.family = family;
+        s.description = fmt::format("ARKODE ARKStep DIRK {} (order {}{}), implicit, dense Newton, {}{}", t.name, o.q,
+                                    o.p ? fmt::format(", embedding {}", o.p) : "",
+                                    fixed ? "ARKStepSetFixedStep(dt)" : "ARKStepSStolerances(rtol, atol)",
+                                    post ? ", a no-op ARKStepSetPostprocessStepFn" : "");
+        e.order = o.q;
+        e.reused_order = o.reused_order;
+        e.defective = o.reuses && !post && o.reused_order < o.q;
+        if (fixed && t.fixed_finding) e.finding = t.fixed_finding;
+        if (o.reuses && !post) {
+          e.defect = fmt::format(
+              "ARKODE {} reuses f at the last stage (c = 1, not stiffly accurate; the last stage is of order {}), {}",
+              arkode::kVersion, o.qs,
+              e.defective ? fmt::format("which lowers the order to {} from {}", o.reused_order, o.q)
+                          : fmt::format("which keeps the order {} (the table predicts it)", o.q));
+          s.description += "; " + e.defect;
+        }
+        const Config cfg{t.id, fixed, post};
+        e.solver.functions = ModelDimensions::Functions(dirk_function<2>(cfg), dirk_function<4>(cfg),
+                                                        dirk_function<6>(cfg), dirk_function<8>(cfg));
+        out.push_back(std::move(e));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace gyro::battery
