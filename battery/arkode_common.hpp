@@ -7,6 +7,7 @@
 
 #include <cstdio>  // before arkode_butcher.h, which uses FILE
 
+#include <arkode/arkode.h>
 #include <arkode/arkode_butcher.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_config.h>
@@ -100,6 +101,60 @@ void check(int flag, const char* call, const UserData<N>& u, FlagName flag_name,
   if (flag == too_much_work) msg = std::string(kStepLimitReached) + ": " + msg;
   if (!u.message.empty()) msg += " (" + u.message + ")";
   throw SolveFailure(msg);
+}
+
+// The step module's calls the piece driver makes: ERKStep's or ARKStep's, whose signatures agree.
+struct StepCalls {
+  const char* module;  // "ERKStep", "ARKStep": the prefix of each call's name in a message
+  int (*set_fixed_step)(void*, realtype);
+  int (*set_init_step)(void*, realtype);
+  int (*get_num_steps)(void*, long*);
+  int (*set_max_num_steps)(void*, long);
+  int (*set_stop_time)(void*, realtype);
+  int (*evolve)(void*, realtype, N_Vector, realtype*, int);
+  int (*get_num_err_test_fails)(void*, long*);
+  char* (*flag_name)(long);
+};
+
+template <int N>
+void check(int flag, const char* call, const UserData<N>& u, const StepCalls& api) {
+  if (flag < 0 || u.error) check(flag, (std::string(api.module) + call).c_str(), u, api.flag_name, ARK_TOO_MUCH_WORK);
+}
+
+// One smooth piece [a, b] of the time line as a user drives ARKODE over it: the state into `y`,
+// `start(a)` (the module created, or re-initialised at a), a fixed step or a first step, a stop
+// time at every output and at b; then the state back into x and the piece's steps and failed
+// error tests into the counters.  `used`: the steps of the pieces before, against max_steps.
+template <int N, class Start>
+void march_piece(const StepCalls& api, void* const& mem, N_Vector y, UserData<N>& u, const SolverOptions& opt,
+                 bool fixed, Start&& start, const PieceFunctions<N>& f, State<N>& x, double a, double b,
+                 const double* ot, std::size_t n_out, State<N>* ox, long& used, Counters& counters) {
+  u.piece = &f;
+  realtype* yv = N_VGetArrayPointer(y);
+  for (int i = 0; i < N; ++i) yv[i] = x[i];
+  start(a);
+  if (fixed) check(api.set_fixed_step(mem, opt.dt), "SetFixedStep", u, api);
+  if (!fixed && opt.dt_initial > 0) check(api.set_init_step(mem, opt.dt_initial), "SetInitStep", u, api);
+  realtype t = a;
+  for (std::size_t k = 0; k <= n_out; ++k) {
+    const double stop = k < n_out ? ot[k] : b;
+    if (stop > t) {
+      long steps = 0;
+      check(api.get_num_steps(mem, &steps), "GetNumSteps", u, api);
+      check(api.set_max_num_steps(mem, std::max(1L, opt.max_steps - used - steps)), "SetMaxNumSteps", u, api);
+      check(api.set_stop_time(mem, stop), "SetStopTime", u, api);
+      check(api.evolve(mem, stop, y, &t, ARK_NORMAL), "Evolve", u, api);
+    }
+    if (k < n_out)
+      for (int i = 0; i < N; ++i) ox[k][i] = yv[i];
+  }
+  for (int i = 0; i < N; ++i) x[i] = yv[i];
+  long steps = 0, fails = 0;
+  check(api.get_num_steps(mem, &steps), "GetNumSteps", u, api);
+  check(api.get_num_err_test_fails(mem, &fails), "GetNumErrTestFails", u, api);
+  used += steps;
+  counters.steps_accepted += steps;
+  counters.steps_rejected += fails;
 }
 
 // The orders of a table: q of the method, p of its embedding (0: none), and what ARKODE 6.4's

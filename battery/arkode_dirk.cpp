@@ -125,39 +125,21 @@ SolveResult<N> solve_dirk(const Problem<N>& p, const SolverOptions& opt, Config 
   if (!s.y) throw SolveFailure("N_VNew_Serial failed");
   const bool linear = p.lti.has_value();
   long used = 0;
+  const arkode::StepCalls api{"ARKStep",          ARKStepSetFixedStep,       ARKStepSetInitStep,
+                              ARKStepGetNumSteps, ARKStepSetMaxNumSteps,     ARKStepSetStopTime,
+                              ARKStepEvolve,      ARKStepGetNumErrTestFails, ARKStepGetReturnFlagName};
   walk_timeline<N>(
       p, res.states,
       [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
           State<N>* ox) {
-        u.piece = &f;
-        realtype* yv = N_VGetArrayPointer(s.y);
-        for (int i = 0; i < N; ++i) yv[i] = x[i];
-        if (!s.mem)
-          set_up<N>(s, u, opt, cfg, a, linear, static_cast<bool>(f.jacobian));
-        else
-          check(ARKStepReInit(s.mem, nullptr, arkode::rhs_fn<N>, a, s.y), "ARKStepReInit", u);
-        if (cfg.fixed) check(ARKStepSetFixedStep(s.mem, opt.dt), "ARKStepSetFixedStep", u);
-        if (!cfg.fixed && opt.dt_initial > 0) check(ARKStepSetInitStep(s.mem, opt.dt_initial), "ARKStepSetInitStep", u);
-        realtype t = a;
-        for (std::size_t k = 0; k <= n_out; ++k) {
-          const double stop = k < n_out ? ot[k] : b;
-          if (stop > t) {
-            long steps = 0;
-            check(ARKStepGetNumSteps(s.mem, &steps), "ARKStepGetNumSteps", u);
-            check(ARKStepSetMaxNumSteps(s.mem, std::max(1L, opt.max_steps - used - steps)), "ARKStepSetMaxNumSteps", u);
-            check(ARKStepSetStopTime(s.mem, stop), "ARKStepSetStopTime", u);
-            check(ARKStepEvolve(s.mem, stop, s.y, &t, ARK_NORMAL), "ARKStepEvolve", u);
-          }
-          if (k < n_out)
-            for (int i = 0; i < N; ++i) ox[k][i] = yv[i];
-        }
-        for (int i = 0; i < N; ++i) x[i] = yv[i];
-        long steps = 0, fails = 0;
-        check(ARKStepGetNumSteps(s.mem, &steps), "ARKStepGetNumSteps", u);
-        check(ARKStepGetNumErrTestFails(s.mem, &fails), "ARKStepGetNumErrTestFails", u);
-        used += steps;
-        res.counters.steps_accepted += steps;
-        res.counters.steps_rejected += fails;
+        const auto start = [&](double t0) {
+          if (!s.mem)
+            set_up<N>(s, u, opt, cfg, t0, linear, static_cast<bool>(f.jacobian));
+          else
+            check(ARKStepReInit(s.mem, nullptr, arkode::rhs_fn<N>, t0, s.y), "ARKStepReInit", u);
+        };
+        arkode::march_piece<N>(api, s.mem, s.y, u, opt, cfg.fixed, start, f, x, a, b, ot, n_out, ox, used,
+                               res.counters);
       },
       &res.counters);
   res.counters.rhs_evals += u.rhs_evals;

@@ -102,39 +102,21 @@ SolveResult<N> solve_erk(const Problem<N>& p, const SolverOptions& opt, Config c
   s.y = N_VNew_Serial(N, s.ctx);
   if (!s.y) throw SolveFailure("N_VNew_Serial failed");
   long used = 0;
+  const arkode::StepCalls api{"ERKStep",          ERKStepSetFixedStep,       ERKStepSetInitStep,
+                              ERKStepGetNumSteps, ERKStepSetMaxNumSteps,     ERKStepSetStopTime,
+                              ERKStepEvolve,      ERKStepGetNumErrTestFails, ERKStepGetReturnFlagName};
+  const auto start = [&](double a) {
+    if (!s.mem)
+      set_up<N>(s, u, opt, cfg, a);
+    else
+      check(ERKStepReInit(s.mem, rhs_fn<N>, a, s.y), "ERKStepReInit", u);
+  };
   walk_timeline<N>(
       p, res.states,
       [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
           State<N>* ox) {
-        u.piece = &f;
-        realtype* yv = N_VGetArrayPointer(s.y);
-        for (int i = 0; i < N; ++i) yv[i] = x[i];
-        if (!s.mem)
-          set_up<N>(s, u, opt, cfg, a);
-        else
-          check(ERKStepReInit(s.mem, rhs_fn<N>, a, s.y), "ERKStepReInit", u);
-        if (cfg.fixed) check(ERKStepSetFixedStep(s.mem, opt.dt), "ERKStepSetFixedStep", u);
-        if (!cfg.fixed && opt.dt_initial > 0) check(ERKStepSetInitStep(s.mem, opt.dt_initial), "ERKStepSetInitStep", u);
-        realtype t = a;
-        for (std::size_t k = 0; k <= n_out; ++k) {
-          const double stop = k < n_out ? ot[k] : b;
-          if (stop > t) {
-            long steps = 0;
-            check(ERKStepGetNumSteps(s.mem, &steps), "ERKStepGetNumSteps", u);
-            check(ERKStepSetMaxNumSteps(s.mem, std::max(1L, opt.max_steps - used - steps)), "ERKStepSetMaxNumSteps", u);
-            check(ERKStepSetStopTime(s.mem, stop), "ERKStepSetStopTime", u);
-            check(ERKStepEvolve(s.mem, stop, s.y, &t, ARK_NORMAL), "ERKStepEvolve", u);
-          }
-          if (k < n_out)
-            for (int i = 0; i < N; ++i) ox[k][i] = yv[i];
-        }
-        for (int i = 0; i < N; ++i) x[i] = yv[i];
-        long steps = 0, fails = 0;
-        check(ERKStepGetNumSteps(s.mem, &steps), "ERKStepGetNumSteps", u);
-        check(ERKStepGetNumErrTestFails(s.mem, &fails), "ERKStepGetNumErrTestFails", u);
-        used += steps;
-        res.counters.steps_accepted += steps;
-        res.counters.steps_rejected += fails;
+        arkode::march_piece<N>(api, s.mem, s.y, u, opt, cfg.fixed, start, f, x, a, b, ot, n_out, ox, used,
+                               res.counters);
       },
       &res.counters);
   res.counters.rhs_evals += u.rhs_evals;
