@@ -19,5 +19,5 @@ if(GYRO_BUILD_TESTS)
                                 ${PROJECT_SOURCE_DIR}/examples/cases/chartplotter-4h.toml)
   set_tests_properties(
     battery PROPERTIES LABELS "unit;slow" TIMEOUT 600 FAIL_REGULAR_EXPRESSION
-                       "calibration: false failures: [1-9];calibration: case file [^:]*: [0-9]+ honest, [1-9]")
+                       "calibration: false failures: [1-9];calibration: beyond the five: [^:]*: [0-9]+ honest, [1-9]")
 endif()

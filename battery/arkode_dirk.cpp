@@ -6,7 +6,7 @@
 // that declares its piecewise-linear form (Problem::lti: x' = A x + G z) is linear in x, and says
 // so (ARKStepSetLinear: one Newton iteration, exact with the exact Jacobian), so a fixed step
 // measures the table and not the nonlinear solver's tolerance; elsewhere the Newton iterations
-// stop at ARKODE's test against rtol (at a fixed step, 1e-13).  Steps, failed error tests and
+// stop at ARKODE's test against rtol (at a fixed step, 1e-13, with up to 20 of them).  Steps, failed error tests and
 // Jacobian evaluations are ARKODE's counters; right-hand-side evaluations are counted here
 // (difference-quotient Jacobians included); every call's status is checked.
 #include "arkode.hpp"
@@ -110,9 +110,13 @@ void set_up(Owners<N>& s, UserData<N>& u, const SolverOptions& opt, Config cfg, 
   if (jac) check(ARKStepSetJacFn(s.mem, arkode::jac_fn<N>), "ARKStepSetJacFn", u);
   if (linear) check(ARKStepSetLinear(s.mem, SUNTRUE), "ARKStepSetLinear", u);
   if (cfg.postprocess) check(ARKStepSetPostprocessStepFn(s.mem, arkode::keep_state), "ARKStepSetPostprocessStepFn", u);
-  // At a fixed step the tolerances only stop the Newton iterations (of a nonlinear problem).
+  // At a fixed step the tolerances only stop the Newton iterations (of a nonlinear problem), and
+  // ARKODE cannot shrink the step when they fail to converge: it is given 20 iterations, not 3
+  // (with 3, Kvaerno 4(2)3 fails on m5-gyroframe-merkin at t = 17.4 s and h = 20 s; with 20 it
+  // measures order 3.00).
   check(cfg.fixed ? ARKStepSStolerances(s.mem, 1e-13, 1e-13) : ARKStepSStolerances(s.mem, opt.rtol, opt.atol),
         "ARKStepSStolerances", u);
+  if (cfg.fixed) check(ARKStepSetMaxNonlinIters(s.mem, 20), "ARKStepSetMaxNonlinIters", u);
 }
 
 template <int N>

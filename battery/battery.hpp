@@ -7,6 +7,7 @@
 #include "gyrobench/solvers/solvers.hpp"
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace gyro::battery {
@@ -29,6 +30,9 @@ void register_battery();
 // given (a recorded voyage: honest integrators must pass there too; the defects' verdicts there
 // are recorded), on `threads` threads: one row per integrator, case and judged check, with the
 // verdict the rules must give.
-BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files = {});
+// `more_cases`: built-in case ids judged the same way (an asymptotic one is skipped: it is judged
+// by its claims only).
+BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files = {},
+                            const std::vector<std::string>& more_cases = {});
 
 }  // namespace gyro::battery

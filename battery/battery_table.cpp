@@ -173,8 +173,9 @@ void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const st
     if (!t.findings.empty()) v += "; " + std::to_string(t.findings.size()) + " findings";
     doc.environment.emplace_back("family " + family, v);
   }
-  // A user's case file (a recorded voyage): no defect is required to show there, so what it adds
-  // is the honest configurations judged on it and the defects that fail a check there anyway.
+  // A case beyond the five (a user's case file, a recorded voyage, another built-in case): no defect
+  // is required to show there, so what it adds is the honest configurations judged on it and the
+  // defects that fail a check there anyway.
   for (const auto& id : file_ids) {
     std::set<std::string> honest, false_fail, failing;
     for (const BatteryRow& r : doc.rows) {
@@ -183,10 +184,10 @@ void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const st
       if (r.role == "honest" && r.got == Verdict::fail) false_fail.insert(r.solver);
       if (r.role == "wrong" && r.got == Verdict::fail) failing.insert(r.solver);
     }
-    doc.environment.emplace_back("case file " + id, std::to_string(honest.size()) + " honest, " +
-                                                        std::to_string(false_fail.size()) + " false failures; " +
-                                                        std::to_string(failing.size()) + " of " +
-                                                        std::to_string(all.wrong.size()) + " defects fail there");
+    doc.environment.emplace_back("beyond the five: " + id,
+                                 std::to_string(honest.size()) + " honest, " + std::to_string(false_fail.size()) +
+                                     " false failures; " + std::to_string(failing.size()) + " of " +
+                                     std::to_string(all.wrong.size()) + " defects fail there");
   }
 }
 
@@ -198,12 +199,23 @@ void register_battery() {
     for (auto& s : list()) register_solver(std::move(s));
 }
 
-BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files) {
+BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files,
+                            const std::vector<std::string>& more_cases) {
   std::vector<std::unique_ptr<CaseRun>> runs;
   std::vector<std::string> case_ids = kCases, file_ids;
   for (const auto& id : kCases) {
     const Case* c = find_case(id);
     if (!c) throw std::runtime_error("the battery's case " + id + " is not registered");
+    runs.push_back(build_case(*c));
+  }
+  // Built-in cases beyond the five: judged as a case file is (honest integrators must pass).
+  for (const auto& id : more_cases) {
+    if (std::find(case_ids.begin(), case_ids.end(), id) != case_ids.end()) continue;
+    const Case* c = find_case(id);
+    if (!c) throw CaseInputError("no built-in case '" + id + "'");
+    if (c->info().kind == CaseKind::asymptotic) continue;  // judged by its claims only
+    case_ids.push_back(id);
+    file_ids.push_back(id);
     runs.push_back(build_case(*c));
   }
   for (const auto& f : case_files) {

@@ -9,11 +9,14 @@
 //                                                    wrong_heun_as_4, list, run, ...)
 #include "battery.hpp"
 
+#include "gyrobench/cases/registry.hpp"
 #include "gyrobench/cli/run.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/verify/case.hpp"
 
 #include <fmt/format.h>
+
+#include <fnmatch.h>
 
 #include <cstdio>
 #include <cstring>
@@ -26,7 +29,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: gyro_battery table [--json FILE] [--threads N] [--case-file FILE ...]\n"
+    "usage: gyro_battery table [--json FILE] [--threads N] [--case GLOB ...] [--case-file FILE ...]\n"
     "       gyro_battery <gyrobench command> [options]   (gyrobench with the battery's integrators)\n"
     "\n"
     "table: runs every integrator of the rules' battery (honest wrappers of odeint and own loops,\n"
@@ -35,6 +38,8 @@ const char* kUsage =
     "exits 1 if any verdict is not the one the rules must give (0 otherwise, 2 for bad usage).\n"
     "  --json FILE   also write the rows (schema gyrobench.battery) to FILE (written whole)\n"
     "  --threads N   worker threads (default: the machine's cores)\n"
+    "  --case GLOB   also judge every integrator on the built-in cases GLOB matches (not the\n"
+    "                asymptotic ones, judged by their claims only), as on a case file; repeatable\n"
     "  --case-file FILE  also judge every integrator on the case of FILE (docs/case-files.md; a recorded\n"
     "                voyage): an honest one must pass there too, a wrong one's verdicts are recorded;\n"
     "                repeatable\n";
@@ -62,6 +67,7 @@ void write_whole(const std::string& path, const std::string& text) {
 int table(int argc, char** argv) {
   std::string json;
   std::vector<std::filesystem::path> case_files;
+  std::vector<std::string> more_cases;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -69,11 +75,20 @@ int table(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if ((a == "--json" || a == "--threads" || a == "--case-file") && i + 1 >= argc)
+    if ((a == "--json" || a == "--threads" || a == "--case-file" || a == "--case") && i + 1 >= argc)
       return usage_error(a + " needs a value");
     if (a == "--json") {
       json = argv[++i];
       if (std::filesystem::is_directory(json)) return usage_error("--json " + json + " is a folder");
+    } else if (a == "--case") {
+      const std::string glob = argv[++i];
+      bool any = false;
+      for (const auto& c : gyro::case_list())
+        if (fnmatch(glob.c_str(), c->info().id.c_str(), 0) == 0) {
+          more_cases.push_back(c->info().id);
+          any = true;
+        }
+      if (!any) return usage_error("--case " + glob + ": no built-in case matches (gyro_battery list shows them)");
     } else if (a == "--case-file") {
       case_files.emplace_back(argv[++i]);
     } else if (a == "--threads") {
@@ -85,7 +100,7 @@ int table(int argc, char** argv) {
       return usage_error("unknown option " + a);
     }
   }
-  const gyro::BatteryDocument doc = gyro::battery::run_battery(threads, case_files);
+  const gyro::BatteryDocument doc = gyro::battery::run_battery(threads, case_files, more_cases);
   long wrong = 0;
   std::printf("%-26s %-14s %-9s %-8s %-15s %s\n", "solver", "case", "check", "expected", "got", "");
   for (const auto& r : doc.rows) {
