@@ -13,7 +13,7 @@ set output 'r3-fixed-base-tolerance.png'
 plot 'r3-fixed-base-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.01)', \
      'r3-fixed-base-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 1.02)', \
      'r3-fixed-base-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.99)', \
-     'r3-fixed-base-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.17)', \
+     'r3-fixed-base-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.16)', \
      'r3-fixed-base-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 0.99)', \
      'r3-fixed-base-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.96)', \
      'r3-fixed-base-tolerance.dat' index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title 'cvode_bdf (slope 0.81)'
@@ -23,7 +23,7 @@ set output 'r3-fixed-base-tolerance.svg'
 plot 'r3-fixed-base-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.01)', \
      'r3-fixed-base-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 1.02)', \
      'r3-fixed-base-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.99)', \
-     'r3-fixed-base-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.17)', \
+     'r3-fixed-base-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.16)', \
      'r3-fixed-base-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 0.99)', \
      'r3-fixed-base-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.96)', \
      'r3-fixed-base-tolerance.dat' index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title 'cvode_bdf (slope 0.81)'

@@ -10,8 +10,8 @@ set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
 set output 'r4-rolling-tolerance.png'
-plot 'r4-rolling-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.09)', \
-     'r4-rolling-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.96)', \
+plot 'r4-rolling-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.12)', \
+     'r4-rolling-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.93)', \
      'r4-rolling-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.08)', \
      'r4-rolling-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.03)', \
      'r4-rolling-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 1.01)', \
@@ -20,8 +20,8 @@ plot 'r4-rolling-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 l
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output 'r4-rolling-tolerance.svg'
-plot 'r4-rolling-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.09)', \
-     'r4-rolling-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.96)', \
+plot 'r4-rolling-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.12)', \
+     'r4-rolling-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.93)', \
      'r4-rolling-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.08)', \
      'r4-rolling-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.03)', \
      'r4-rolling-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 1.01)', \

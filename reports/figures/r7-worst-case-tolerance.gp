@@ -11,8 +11,8 @@ set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
 set output 'r7-worst-case-tolerance.png'
 plot 'r7-worst-case-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 0.99)', \
-     'r7-worst-case-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.99)', \
-     'r7-worst-case-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.00)', \
+     'r7-worst-case-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 1.00)', \
+     'r7-worst-case-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.99)', \
      'r7-worst-case-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.15)', \
      'r7-worst-case-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 0.95)', \
      'r7-worst-case-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.91)', \
@@ -21,8 +21,8 @@ unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output 'r7-worst-case-tolerance.svg'
 plot 'r7-worst-case-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 0.99)', \
-     'r7-worst-case-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 0.99)', \
-     'r7-worst-case-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.00)', \
+     'r7-worst-case-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 1.00)', \
+     'r7-worst-case-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.99)', \
      'r7-worst-case-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.15)', \
      'r7-worst-case-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 0.95)', \
      'r7-worst-case-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.91)', \
