@@ -18,6 +18,6 @@ if(GYRO_BUILD_TESTS)
   add_test(NAME battery COMMAND gyro_battery table --threads 2 --case-file
                                 ${PROJECT_SOURCE_DIR}/examples/cases/chartplotter-4h.toml)
   set_tests_properties(
-    battery PROPERTIES LABELS "unit;slow" TIMEOUT 600 FAIL_REGULAR_EXPRESSION
+    battery PROPERTIES LABELS "unit;slow;battery" TIMEOUT 600 FAIL_REGULAR_EXPRESSION
                        "calibration: false failures: [1-9];calibration: beyond the five: [^:]*: [0-9]+ honest, [1-9]")
 endif()

@@ -3,6 +3,7 @@
 // callbacks, the error handler, the no-op postprocessing function, and the status check.
 #pragma once
 
+#include "arkode.hpp"
 #include "march.hpp"
 
 #include <cstdio>  // before arkode_butcher.h, which uses FILE
@@ -210,6 +211,54 @@ inline Orders table_orders(ARKodeButcherTable B) {
     o.reused_order = std::min(o.q, o.qs + 1 + weight_power(B));
   }
   return o;
+}
+
+// The forms of a table the battery wraps: fixed-step, adaptive where it has an embedding, each
+// also with the stage reuse turned off (a no-op postprocessing function) where ARKODE reuses one.
+// `fn(fixed, post)` for each.
+template <class Fn>
+void for_each_form(const Orders& o, Fn&& fn) {
+  for (bool fixed : {true, false}) {
+    if (!fixed && o.p == 0) continue;  // no embedding, no error estimate
+    for (bool post : {false, true})
+      if (!post || o.reuses) fn(fixed, post);  // the workaround only where there is something to work around
+  }
+}
+
+// One form's entry, without its solve functions: its id, kind, declared order, method class,
+// family and description, and what ARKODE's reuse does to it.  `module`: "ERKStep" or "ARKStep";
+// `what`: the method's kind in the description ("ERKStep", "ARKStep DIRK"), `how` what follows its
+// orders there ("", "implicit, dense Newton, ");
+// `last_row`: what the last row of A fails to be for the reuse to be right ("FSAL", "stiffly
+// accurate").
+inline ArkodeEntry arkode_entry(const std::string& name, const Orders& o, bool fixed, bool post,
+                                const std::string& family, const char* what, const char* how, const char* module,
+                                const char* last_row) {
+  ArkodeEntry e;
+  SolverInfo& s = e.solver.info;
+  s.id = fmt::format("arkode_{}_{}{}", name, fixed ? "fixed" : "adaptive", post ? "_postprocess" : "");
+  s.kind = fixed ? SolverKind::fixed_step : SolverKind::adaptive;
+  s.order = o.q;
+  // A pair that carries its higher-order solution leaves h x rate of its tolerance a step; one
+  // whose embedding is the higher order (Billington, TR-BDF2: order 2, embedding 3) estimates the
+  // error of what it carries, and each step may leave its whole tolerance.
+  s.method_class = o.p < o.q ? MethodClass::one_step : MethodClass::multistep;
+  s.family = family;
+  s.description = fmt::format(
+      "ARKODE {} {} (order {}{}), {}{}{}", what, name, o.q, o.p ? fmt::format(", embedding {}", o.p) : "", how,
+      fixed ? fmt::format("{}SetFixedStep(dt)", module) : fmt::format("{}SStolerances(rtol, atol)", module),
+      post ? fmt::format(", a no-op {}SetPostprocessStepFn", module) : "");
+  e.order = o.q;
+  e.reused_order = o.reused_order;
+  e.defective = o.reuses && !post && o.reused_order < o.q;
+  if (o.reuses && !post) {
+    e.defect = fmt::format("ARKODE {} reuses f at the last stage (c = 1, not {}; the last stage is of order {}), {}",
+                           kVersion, last_row, o.qs,
+                           e.defective ? fmt::format("which lowers the order to {} from {}", o.reused_order, o.q)
+                                       : fmt::format("which keeps the order {} (the table predicts it)", o.q));
+    s.description += "; " + e.defect;
+  }
+  return e;
 }
 
 }  // namespace gyro::battery::arkode

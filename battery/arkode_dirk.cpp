@@ -171,42 +171,15 @@ std::vector<ArkodeEntry> arkode_dirk_integrators() {
   const std::string family = "SUNDIALS ARKODE " + arkode::kVersion + " (ARKStep DIRK)";
   for (const Table& t : kTables) {
     const arkode::Orders o = orders(t.id);
-    for (bool fixed : {true, false}) {
-      if (!fixed && o.p == 0) continue;  // no embedding, no error estimate
-      for (bool post : {false, true}) {
-        if (post && !o.reuses) continue;  // the workaround only where there is something to work around
-        ArkodeEntry e;
-        SolverInfo& s = e.solver.info;
-        s.id = fmt::format("arkode_{}_{}{}", t.name, fixed ? "fixed" : "adaptive", post ? "_postprocess" : "");
-        s.kind = fixed ? SolverKind::fixed_step : SolverKind::adaptive;
-        s.order = o.q;
-        // A pair that carries its higher-order solution leaves h x rate of its tolerance a step; one
-        // whose embedding is the higher order (Billington, TR-BDF2: order 2, embedding 3) estimates
-        // the error of what it carries, and each step may leave its whole tolerance.
-        s.method_class = o.p < o.q ? MethodClass::one_step : MethodClass::multistep;
-        s.family = family;
-        s.description = fmt::format("ARKODE ARKStep DIRK {} (order {}{}), implicit, dense Newton, {}{}", t.name, o.q,
-                                    o.p ? fmt::format(", embedding {}", o.p) : "",
-                                    fixed ? "ARKStepSetFixedStep(dt)" : "ARKStepSStolerances(rtol, atol)",
-                                    post ? ", a no-op ARKStepSetPostprocessStepFn" : "");
-        e.order = o.q;
-        e.reused_order = o.reused_order;
-        e.defective = o.reuses && !post && o.reused_order < o.q;
-        if (fixed && t.fixed_finding) e.finding = t.fixed_finding;
-        if (o.reuses && !post) {
-          e.defect = fmt::format(
-              "ARKODE {} reuses f at the last stage (c = 1, not stiffly accurate; the last stage is of order {}), {}",
-              arkode::kVersion, o.qs,
-              e.defective ? fmt::format("which lowers the order to {} from {}", o.reused_order, o.q)
-                          : fmt::format("which keeps the order {} (the table predicts it)", o.q));
-          s.description += "; " + e.defect;
-        }
-        const Config cfg{t.id, fixed, post};
-        e.solver.functions = ModelDimensions::Functions(dirk_function<2>(cfg), dirk_function<4>(cfg),
-                                                        dirk_function<6>(cfg), dirk_function<8>(cfg));
-        out.push_back(std::move(e));
-      }
-    }
+    arkode::for_each_form(o, [&](bool fixed, bool post) {
+      ArkodeEntry e = arkode::arkode_entry(t.name, o, fixed, post, family, "ARKStep DIRK", "implicit, dense Newton, ",
+                                           "ARKStep", "stiffly accurate");
+      if (fixed && t.fixed_finding) e.finding = t.fixed_finding;
+      const Config cfg{t.id, fixed, post};
+      e.solver.functions = ModelDimensions::Functions(dirk_function<2>(cfg), dirk_function<4>(cfg),
+                                                      dirk_function<6>(cfg), dirk_function<8>(cfg));
+      out.push_back(std::move(e));
+    });
   }
   return out;
 }

@@ -140,42 +140,16 @@ Orders orders(ARKODE_ERKTableID id) {
 
 std::vector<ArkodeEntry> arkode_erk_integrators() {
   std::vector<ArkodeEntry> out;
-  const std::string family = std::string("SUNDIALS ARKODE ") + SUNDIALS_VERSION + " (ERKStep)";
+  const std::string family = "SUNDIALS ARKODE " + arkode::kVersion + " (ERKStep)";
   for (const Table& t : kTables) {
     const Orders o = orders(t.id);
-    const bool reuses = o.reuses;
-    const int broken_order = o.reused_order;
-    for (bool fixed : {true, false}) {
-      if (!fixed && o.p == 0) continue;  // no embedding, no error estimate
-      for (bool post : {false, true}) {
-        if (post && !reuses) continue;  // the workaround only where there is something to work around
-        ArkodeEntry e;
-        SolverInfo& s = e.solver.info;
-        s.id = fmt::format("arkode_{}_{}{}", t.name, fixed ? "fixed" : "adaptive", post ? "_postprocess" : "");
-        s.kind = fixed ? SolverKind::fixed_step : SolverKind::adaptive;
-        s.order = o.q;
-        s.method_class = MethodClass::one_step;  // ERKStep carries the order-q solution
-        s.family = family;
-        s.description = fmt::format("ARKODE ERKStep {} (order {}{}), {}{}", t.name, o.q,
-                                    o.p ? fmt::format(", embedding {}", o.p) : "",
-                                    fixed ? "ERKStepSetFixedStep(dt)" : "ERKStepSStolerances(rtol, atol)",
-                                    post ? ", a no-op ERKStepSetPostprocessStepFn" : "");
-        e.defective = reuses && !post && broken_order < o.q;
-        e.order = o.q;
-        e.reused_order = broken_order;
-        if (reuses && !post)
-          e.defect =
-              fmt::format("ARKODE {} reuses f at the last stage (c = 1, not FSAL; the last stage is of order {}), {}",
-                          SUNDIALS_VERSION, o.qs,
-                          broken_order < o.q ? fmt::format("which lowers the order to {} from {}", broken_order, o.q)
-                                             : fmt::format("which keeps the order {} (the table predicts it)", o.q));
-        if (!e.defect.empty()) s.description += "; " + e.defect;
-        const Config cfg{t.id, fixed, post};
-        e.solver.functions = ModelDimensions::Functions(erk_function<2>(cfg), erk_function<4>(cfg),
-                                                        erk_function<6>(cfg), erk_function<8>(cfg));
-        out.push_back(std::move(e));
-      }
-    }
+    arkode::for_each_form(o, [&](bool fixed, bool post) {
+      ArkodeEntry e = arkode::arkode_entry(t.name, o, fixed, post, family, "ERKStep", "", "ERKStep", "FSAL");
+      const Config cfg{t.id, fixed, post};
+      e.solver.functions = ModelDimensions::Functions(erk_function<2>(cfg), erk_function<4>(cfg), erk_function<6>(cfg),
+                                                      erk_function<8>(cfg));
+      out.push_back(std::move(e));
+    });
   }
   return out;
 }

@@ -125,7 +125,7 @@ bool allowed(const BatteryRow& r) {
 
 // The calibration in numbers: honest configurations and their libraries, the false failures,
 // the defects caught and missed, the findings — what the report and the note quote.
-void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const std::vector<std::string>& file_ids) {
+void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const std::vector<std::string>& added_ids) {
   struct Tally {
     std::set<std::string> honest, false_fail, wrong, caught, findings;
   };
@@ -176,7 +176,7 @@ void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const st
   // A case beyond the five (a user's case file, a recorded voyage, another built-in case): no defect
   // is required to show there, so what it adds is the honest configurations judged on it and the
   // defects that fail a check there anyway.
-  for (const auto& id : file_ids) {
+  for (const auto& id : added_ids) {
     std::set<std::string> honest, false_fail, failing;
     for (const BatteryRow& r : doc.rows) {
       if (r.case_id != id) continue;
@@ -202,7 +202,7 @@ void register_battery() {
 BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files,
                             const std::vector<std::string>& more_cases) {
   std::vector<std::unique_ptr<CaseRun>> runs;
-  std::vector<std::string> case_ids = kCases, file_ids;
+  std::vector<std::string> case_ids = kCases, added_ids;
   for (const auto& id : kCases) {
     const Case* c = find_case(id);
     if (!c) throw std::runtime_error("the battery's case " + id + " is not registered");
@@ -215,7 +215,7 @@ BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path
     if (!c) throw CaseInputError("no built-in case '" + id + "'");
     if (c->info().kind == CaseKind::asymptotic) continue;  // judged by its claims only
     case_ids.push_back(id);
-    file_ids.push_back(id);
+    added_ids.push_back(id);
     runs.push_back(build_case(*c));
   }
   for (const auto& f : case_files) {
@@ -224,7 +224,7 @@ BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path
     if (std::find(case_ids.begin(), case_ids.end(), id) != case_ids.end())
       throw CaseFileError(f.string() + ": the case id '" + id + "' is the battery's already");
     case_ids.push_back(id);
-    file_ids.push_back(id);
+    added_ids.push_back(id);
     runs.push_back(build_case(*loaded.c));
   }
   struct Job {
@@ -281,10 +281,10 @@ BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path
       } else {
         const auto f =
             std::find_if(fs.begin(), fs.end(), [&](const Flaw& x) { return x.solver == s->id && x.check == v.check; });
-        const bool on_file = std::find(file_ids.begin(), file_ids.end(), v.case_id) != file_ids.end();
+        const bool on_added = std::find(added_ids.begin(), added_ids.end(), v.case_id) != added_ids.end();
         // A wrong integrator's other checks are not what the battery tests, except on a case file,
         // where every check it fails is recorded.
-        if (f == fs.end() && !on_file) continue;
+        if (f == fs.end() && !on_added) continue;
         if (f == fs.end()) {
           r.expected = "any";
           r.correct = true;
@@ -323,7 +323,7 @@ BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path
       r.detail += " (and not measurable on every case of the battery: the rule never judged it)";
     }
   }
-  add_calibration(doc, fs, file_ids);
+  add_calibration(doc, fs, added_ids);
   return doc;
 }
 
