@@ -20,8 +20,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <exception>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -167,7 +169,62 @@ void march_piece(const StepCalls& api, void* const& mem, N_Vector y, UserData<N>
 struct Orders {
   int q = 0, p = 0, qs = 0, reused_order = 0;
   bool reuses = false;  // c_s = 1 and the last row of A is not b
+  // How far the coefficients miss the first conditions of every order: the largest of
+  // |sum b - 1|, |b.c - 1/2| and |A e - c| (a row sum against its node), in double precision.
+  double residual = 0;
+  // The local error over the estimate per unit of h x rate on the linear models every case is:
+  // |R(z) - e^z| / (|z| |R(z) - R_d(z)|), R and R_d the stability functions of the method and of its
+  // embedding, the largest over |z| = 0.1 (h x rate on the battery's cases: 0.04 to 0.15) towards
+  // an oscillation, a damped oscillation and a decay; 0 without an embedding.  At small z it is
+  // |C_q| / |C_p|, the leading error constants' ratio, and stays finite where an embedding's
+  // leading constant vanishes.
+  double error_ratio = 0;
 };
+
+// A table printed to fewer digits than a double holds: its residual is above this (every table of
+// ARKODE 6.4 holds the conditions to 4.7e-15 or to 1.0e-12 and worse, nothing between), and the
+// method is consistent only to that residual: below an error of about the residual times the
+// span's rate its error stops falling.
+inline constexpr double kTruncatedTable = 1e-13;
+
+// R(z) = 1 + z w^T (I - z A)^-1 e for the weights w (b: the method, d: its embedding), A lower
+// triangular (explicit or diagonally implicit): forward substitution.
+inline std::complex<double> stability(ARKodeButcherTable B, const double* w, std::complex<double> z) {
+  const int s = B->stages;
+  std::vector<std::complex<double>> k(s);  // the stage values Y = e + z A Y of y' = lambda y, y(0) = 1
+  std::complex<double> r = 1;
+  for (int i = 0; i < s; ++i) {
+    std::complex<double> sum = 1;
+    for (int j = 0; j < i; ++j) sum += z * B->A[i][j] * k[j];
+    k[i] = sum / (1.0 - z * B->A[i][i]);
+    r += z * w[i] * k[i];
+  }
+  return r;
+}
+
+inline double table_error_ratio(ARKodeButcherTable B) {
+  if (!B->d) return 0;
+  double worst = 0;
+  for (const std::complex<double> z :
+       {std::complex<double>(0, 0.1), std::polar(0.1, 0.75 * std::numbers::pi), {-0.1, 0}}) {
+    const std::complex<double> rq = stability(B, B->b, z), rp = stability(B, B->d, z);
+    worst = std::max(worst, std::abs(rq - std::exp(z)) / (std::abs(z) * std::abs(rq - rp)));
+  }
+  return worst;
+}
+
+inline double table_residual(ARKodeButcherTable B) {
+  const int s = B->stages;
+  double sum_b = 0, b_c = 0, worst_row = 0;
+  for (int i = 0; i < s; ++i) {
+    sum_b += B->b[i];
+    b_c += B->b[i] * B->c[i];
+    double row = 0;
+    for (int j = 0; j < s; ++j) row += B->A[i][j];
+    worst_row = std::max(worst_row, std::abs(row - B->c[i]));
+  }
+  return std::max({std::abs(sum_b - 1), std::abs(b_c - 0.5), worst_row});
+}
 
 inline int weight_power(ARKodeButcherTable B) {
   const int s = B->stages;
@@ -194,6 +251,8 @@ inline Orders table_orders(ARKodeButcherTable B) {
   for (int j = 0; j < s; ++j) fsal = fsal && B->A[s - 1][j] == B->b[j];
   o.reuses = s > 1 && B->c[s - 1] == 1.0 && !fsal;
   o.reused_order = o.q;
+  o.residual = table_residual(B);
+  o.error_ratio = table_error_ratio(B);
   if (o.reuses) {
     // The last stage's value as a method of its own: the stages before it (and, for an implicit
     // table, itself: its diagonal entry) with the last row of A as weights.
@@ -243,6 +302,7 @@ inline ArkodeEntry arkode_entry(const std::string& name, const Orders& o, bool f
   // whose embedding is the higher order (Billington, TR-BDF2: order 2, embedding 3) estimates the
   // error of what it carries, and each step may leave its whole tolerance.
   s.method_class = o.p < o.q ? MethodClass::one_step : MethodClass::multistep;
+  if (!fixed && s.method_class == MethodClass::one_step) s.error_ratio = o.error_ratio;
   s.family = family;
   s.description = fmt::format(
       "ARKODE {} {} (order {}{}), {}{}{}", what, name, o.q, o.p ? fmt::format(", embedding {}", o.p) : "", how,
@@ -251,6 +311,11 @@ inline ArkodeEntry arkode_entry(const std::string& name, const Orders& o, bool f
   e.order = o.q;
   e.reused_order = o.reused_order;
   e.defective = o.reuses && !post && o.reused_order < o.q;
+  if (o.residual > kTruncatedTable)
+    e.finding = fmt::format(
+        "finding: ARKODE {}'s {} coefficients hold the conditions of order 1 and 2 to {:.1e} only (printed to about "
+        "12 digits): the method is consistent to that, and its error stops falling near it times the span's rate",
+        kVersion, name, o.residual);
   if (o.reuses && !post) {
     e.defect = fmt::format("ARKODE {} reuses f at the last stage (c = 1, not {}; the last stage is of order {}), {}",
                            kVersion, last_row, o.qs,

@@ -117,6 +117,12 @@ void set_up(Owners<N>& s, UserData<N>& u, const SolverOptions& opt, Config cfg, 
   check(cfg.fixed ? ARKStepSStolerances(s.mem, 1e-13, 1e-13) : ARKStepSStolerances(s.mem, opt.rtol, opt.atol),
         "ARKStepSStolerances", u);
   if (cfg.fixed) check(ARKStepSetMaxNonlinIters(s.mem, 20), "ARKStepSetMaxNonlinIters", u);
+  // Adaptive: the stage equations solved to 1e-3 of the local tolerance, not ARKODE's default 0.1.
+  // What the Newton iterations leave, the embedded estimate does not see, and at 0.1 it is most of
+  // the error (ESDIRK 3(2)5 on voyage-ishlinsky, difference-quotient Jacobian: 3.8e-6 at rtol 1e-10,
+  // 3.6e-7 at 0.01, 2.0e-9 at 1e-3); at 1e-3 it is below what a pair leaves a step, h x rate of its
+  // tolerance, on every case of the battery (h x rate >= 0.04).
+  if (!cfg.fixed) check(ARKStepSetNonlinConvCoef(s.mem, 1e-3), "ARKStepSetNonlinConvCoef", u);
 }
 
 template <int N>
@@ -174,7 +180,7 @@ std::vector<ArkodeEntry> arkode_dirk_integrators() {
     arkode::for_each_form(o, [&](bool fixed, bool post) {
       ArkodeEntry e = arkode::arkode_entry(t.name, o, fixed, post, family, "ARKStep DIRK", "implicit, dense Newton, ",
                                            "ARKStep", "stiffly accurate");
-      if (fixed && t.fixed_finding) e.finding = t.fixed_finding;
+      if (fixed && t.fixed_finding) e.finding += (e.finding.empty() ? "" : "; ") + std::string(t.fixed_finding);
       const Config cfg{t.id, fixed, post};
       e.solver.functions = ModelDimensions::Functions(dirk_function<2>(cfg), dirk_function<4>(cfg),
                                                       dirk_function<6>(cfg), dirk_function<8>(cfg));

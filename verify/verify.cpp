@@ -223,14 +223,16 @@ void judge_adaptive(const Judging& j, VerifyRow& row, const ErrorMetrics& m, con
   const auto& ts = j.run.times();
   const double periods = j.run.fastest_rate() * (ts.back() - ts.front());
   const bool one_step = j.s.method_class == MethodClass::one_step;
-  const double bound = (one_step ? one_step_error_bound(kAdaptiveRtol, periods, n)
+  const double ratio = std::max(1.0, j.s.error_ratio);
+  const double bound = (one_step ? one_step_error_bound(kAdaptiveRtol, periods * ratio, n)
                                  : adaptive_error_bound(kAdaptiveRtol, c.steps_accepted, n)) +
                        j.u;
   row.errors = m;
   judged(row, "rel_linf", m.linf_rel, BoundKind::at_most, bound);
   row.verdict = m.linf_rel <= bound ? Verdict::pass : Verdict::fail;
   row.detail = "rel linf " + fmt::format("{:.2e}", m.linf_rel) + " (bound " + fmt::format("{:.1e}", bound) +
-               (one_step ? fmt::format(" for a one-step method over {:.3g} x the fastest rate's time", periods)
+               (one_step ? fmt::format(" for a one-step method over {:.3g} x the fastest rate's time{}", periods,
+                                       ratio > 1 ? fmt::format(", x its error ratio {:.3g}", ratio) : "")
                          : " for " + std::to_string(c.steps_accepted) + " steps") +
                ")";
 }
@@ -242,7 +244,7 @@ void adaptive_rows(const Judging& j, std::vector<VerifyRow>& rows) {
   Counters c;
   VerifyRow r = base_row(j.case_id, j.s, "accuracy");
   const std::string bound_text = j.s.method_class == MethodClass::one_step
-                                     ? "rel linf <= max(100 rtol, 2 sqrt(N) rtol rate span)"
+                                     ? "rel linf <= max(100 rtol, 2 sqrt(N) rtol rate span max(1, error ratio))"
                                      : "rel linf <= max(100 rtol, 2 sqrt(N) rtol steps)";
   r.rule = bound_text + j.u_text + " at rtol " + fmt::format("{:.0e}", kAdaptiveRtol);
   const bool ok = measure(j.run, j.s, adaptive_options(kAdaptiveRtol, j.scale), r, m, c, nullptr, true);

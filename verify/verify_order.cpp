@@ -54,6 +54,33 @@ struct OrderGrid {
   double remainder_share = 0;  // of the span, in the pieces' last (shorter) intervals
 };
 
+// The length nearly all of the span's pieces share (a track's sample interval), or 0 where no
+// length covers 90% of the span: pieces within one part in 1e9 of each other count as one length.
+double common_piece_length(const std::vector<std::pair<double, double>>& ps, double span) {
+  std::vector<double> lengths;
+  for (const auto& [a, b] : ps) lengths.push_back(b - a);
+  std::sort(lengths.begin(), lengths.end());
+  double best = 0, best_cover = 0;
+  for (std::size_t i = 0; i < lengths.size();) {
+    std::size_t j = i;
+    double cover = 0;
+    while (j < lengths.size() && lengths[j] - lengths[i] <= 1e-9 * lengths[i]) cover += lengths[j++];
+    if (cover > best_cover) best = lengths[i], best_cover = cover;
+    i = j;
+  }
+  return best_cover >= 0.9 * span ? best : 0;
+}
+
+// The coarsest rung: `D0` by the declared order, made a whole fraction of the pieces' common
+// length where they share one (a track's samples): each piece then holds whole steps of every
+// rung, and no remainder interval, where honest placements of steps differ, mixes into the fit
+// (odeint's abm5 on turning-circle's 5 s pieces: 4.83, 4.72, 4.78 with 16% of the span in
+// remainders, 5.00, 5.00, 4.99 without).
+double coarsest_rung(const std::vector<std::pair<double, double>>& ps, double span, double D0) {
+  const double L = common_piece_length(ps, span);
+  return L > 0 ? L / std::ceil(L / D0 * (1 - 1e-12)) : D0;
+}
+
 OrderGrid order_grid(const CaseRun& run, const std::vector<std::pair<double, double>>& ps, double D) {
   const double span = run.times().back() - run.times().front();
   OrderGrid g;
@@ -66,7 +93,17 @@ OrderGrid order_grid(const CaseRun& run, const std::vector<std::pair<double, dou
   // would only add the rounding of a reference propagated from output to output (an expm
   // reference over 3781 outputs instead of 451 holds 3e-14 where rk4's finest rung is 2e-14).
   const double most = std::max<double>(10, static_cast<double>(run.times().size()));
-  g.spacing = D * std::max(1.0, std::ceil(span / D / most)) * (1 - 1e-9);
+  double m = std::max(1.0, std::ceil(span / D / most));
+  // Where the pieces share a length of n rungs D, the fewest whole D that divide it and reach m:
+  // their remainder is then nothing.
+  const double L = common_piece_length(ps, span);
+  const double n = L > 0 ? std::round(L / D) : 0;
+  if (n >= 1 && std::abs(n * D - L) <= 1e-9 * L) {
+    double k = m;
+    while (k < n && std::fmod(n, k) != 0) ++k;
+    m = std::min(k, n);
+  }
+  g.spacing = D * m * (1 - 1e-9);
   g.times.push_back(run.times().front());
   double rem = 0;
   for (const auto& [a, b] : ps) {
@@ -75,7 +112,9 @@ OrderGrid order_grid(const CaseRun& run, const std::vector<std::pair<double, dou
     for (double i = 1; i <= whole && a + i * g.spacing < b - 1e-9 * g.spacing; ++i)
       g.times.push_back(a + i * g.spacing);
     g.times.push_back(b);
-    rem += std::max(0.0, (b - a) - whole * g.spacing);
+    // A remainder of the spacing's margin alone (a piece of whole spacings) is no remainder.
+    const double tail = (b - a) - whole * g.spacing;
+    if (tail > 1e-8 * (b - a)) rem += tail;
   }
   g.times.erase(std::unique(g.times.begin(), g.times.end()), g.times.end());
   g.remainder_share = span > 0 ? rem / span : 0;
@@ -144,6 +183,27 @@ bool settled(const std::vector<LadderPoint>& ladder) {
   return std::abs(*ladder[last].pair_slope - *ladder[last - 1].pair_slope) <= kOrderTol / 2;
 }
 
+// The per-halving slopes of the used rungs, coarsest first.
+std::vector<double> used_slopes(const std::vector<LadderPoint>& ladder) {
+  std::vector<double> v;
+  for (const auto& p : ladder)
+    if (p.used && p.pair_slope) v.push_back(*p.pair_slope);
+  return v;
+}
+
+// Still on the way to the declared order p: the finest per-halving slope outside kOrderTol of p,
+// on the same side as the one before and nearer p by kApproachStep at least (a tenth of the
+// tolerance), more than the slopes' scatter where they have settled (r4-rolling's rk4: 4.00,
+// 4.00, 3.99).  Settled slopes can still be on their way: QESDIRK 4(3)6's 4.43, 4.38 on
+// m5-gyroframe-merkin-file, whose finer rungs are at the case's floor.
+constexpr double kApproachStep = kOrderTol / 10;
+bool approaching(const std::vector<LadderPoint>& ladder, int p) {
+  const std::vector<double> v = used_slopes(ladder);
+  if (v.size() < 2) return false;
+  const double last = v.back() - p, prev = v[v.size() - 2] - p;
+  return std::abs(last) > kOrderTol && last * prev > 0 && std::abs(prev) - std::abs(last) >= kApproachStep;
+}
+
 // The verdict on a measured ladder: the slope fitted over fit_range, within kOrderTol of the
 // declared order; fewer than three rungs in that range is "not measurable", with the reason.
 void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_share, const std::string& skipped) {
@@ -153,20 +213,16 @@ void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_s
                          return x.rel_error < y.rel_error;
                        })->rel_error;
   const long n_used = std::count_if(r.ladder.begin(), r.ladder.end(), [](const auto& p) { return p.used; });
-  // The two finest per-halving slopes of the used rungs, where there are two.
-  std::vector<double> finest;
-  for (const auto& p : r.ladder)
-    if (p.used && p.pair_slope) finest.push_back(*p.pair_slope);
+  const std::vector<double> finest = used_slopes(r.ladder);
   const std::string slopes = slopes_text(r.ladder);
   // Not yet in the asymptotic range: the finest slopes still move towards the declared order and
   // the ladder can go no finer (the rounding floor, the budget or its last rung).
-  const bool approaching = finest.size() >= 2 && !settled(r.ladder) && std::abs(finest.back() - s.order) > kOrderTol &&
-                           std::abs(finest.back() - s.order) < std::abs(finest[finest.size() - 2] - s.order);
-  if (approaching || n_used < 3) {
+  const bool still_moving = approaching(r.ladder, s.order);
+  if (still_moving || n_used < 3) {
     for (auto& p : r.ladder) p.used = false;
     for (auto& p : r.ladder) p.pair_slope.reset();
     r.verdict = Verdict::not_applicable;
-    if (approaching)
+    if (still_moving)
       r.detail = fmt::format(
           "order not measurable on this case: the per-halving slopes ({}) still move towards {} where the ladder "
           "ends (the rounding floor, the step budget or its {} rungs)",
@@ -180,14 +236,34 @@ void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_s
     return;
   }
   if (last < first + 2) {
-    // Slopes that have not settled and are not on their way to the declared order (or already
-    // within kOrderTol of it): the finest one is the method's order as far as the ladder can tell.
-    judged(r, "order", finest.back(), BoundKind::within, kOrderTol);
-    r.verdict = std::abs(finest.back() - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-    r.detail = fmt::format(
-        "observed order {:.3f} at the finest halving (the per-halving slopes ({}) differ by more than {:.3f}: only the "
-        "finest is taken)",
-        finest.back(), slopes, kOrderTol / 2);
+    // Slopes that have not settled where the ladder ends: the finest one within kOrderTol of the
+    // declared order is the method's order as far as the ladder can tell; outside it, scattered
+    // slopes show no asymptotic range to judge (odeint's abm5 on r7-worst-case, restarted at every
+    // piece: 4.57, 4.74, 4.65, then 4.98 into the rounding), and the order is not measurable.
+    // Where every slope is farther from p than the tolerance and the slopes' own spread, no
+    // scatter explains the distance: the order is not p (Heun declared 4 on m2-kinematics: 2.87, 2.76).
+    const auto [lo, hi] = std::minmax_element(finest.begin(), finest.end());
+    double nearest = INFINITY;
+    for (double x : finest) nearest = std::min(nearest, std::abs(x - s.order));
+    const bool excluded = nearest > kOrderTol + (*hi - *lo);
+    if (std::abs(finest.back() - s.order) <= kOrderTol || excluded) {
+      judged(r, "order", finest.back(), BoundKind::within, kOrderTol);
+      r.verdict = excluded ? Verdict::fail : Verdict::pass;
+      r.detail = fmt::format(
+          "observed order {:.3f} at the finest halving (the per-halving slopes ({}) differ by more than {:.3f}: only "
+          "the finest is taken{})",
+          finest.back(), slopes, kOrderTol / 2,
+          excluded ? fmt::format("; each is farther from {} than {:.2f} plus their spread", s.order, kOrderTol) : "");
+    } else {
+      for (auto& p : r.ladder) p.used = false;
+      for (auto& p : r.ladder) p.pair_slope.reset();
+      r.verdict = Verdict::not_applicable;
+      r.detail = fmt::format(
+          "order not measurable on this case: the per-halving slopes ({}) scatter by more than {:.3f} down to where "
+          "the "
+          "ladder ends (the rounding floor, the step budget or its {} rungs): no asymptotic range",
+          slopes, kOrderTol / 2, kMaxRungs);
+    }
     r.detail += skipped;
     return;
   }
@@ -201,10 +277,32 @@ void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_s
   }
   for (std::size_t i = 0; i <= first; ++i) r.ladder[i].pair_slope.reset();
   for (std::size_t i = last + 1; i < r.ladder.size(); ++i) r.ladder[i].pair_slope.reset();
-  judged(r, "order", loglog_slope(xs, ys), BoundKind::within, kOrderTol);
-  r.verdict = std::abs(*r.measured - s.order) <= kOrderTol ? Verdict::pass : Verdict::fail;
-  r.detail = fmt::format("observed order {:.3f} over {} rungs (per halving {}), finest rel linf {:.2e}", *r.measured,
-                         xs.size(), slopes_text(r.ladder), ys.back());
+  // Slopes that come nearer p at every halving of the range are still converging: the finest
+  // halving is the nearest the asymptotic range, the fit would weigh in the coarser rungs
+  // (Kvaerno 5(3)4 on m5-gyroframe-merkin: 4.18, 4.12, fitted 4.153).
+  bool converging = last >= first + 2;
+  for (std::size_t i = first + 2; i <= last && converging; ++i)
+    converging = std::abs(*r.ladder[i].pair_slope - s.order) < std::abs(*r.ladder[i - 1].pair_slope - s.order);
+  const double fitted = loglog_slope(xs, ys);
+  // The fitted slopes' spread is the measurement's own scatter (at most kOrderTol, by fit_range):
+  // half of it is how well the order is known (ESDIRK 4(3)I6 on m5-gyroframe-merkin-file: 4.24,
+  // 4.14, 4.17 down to the case's floor, fitted 4.182 +- 0.05).
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    lo = std::min(lo, *r.ladder[i].pair_slope);
+    hi = std::max(hi, *r.ladder[i].pair_slope);
+  }
+  const double tol = kOrderTol + (hi - lo) / 2;
+  judged(r, "order", converging ? *r.ladder[last].pair_slope : fitted, BoundKind::within, tol);
+  r.verdict = std::abs(*r.measured - s.order) <= tol ? Verdict::pass : Verdict::fail;
+  r.detail = converging ? fmt::format(
+                              "observed order {:.3f} at the finest halving, the per-halving slopes ({}) nearer {} at "
+                              "each (fitted over the {} rungs: {:.3f}), finest rel linf {:.2e}",
+                              *r.measured, slopes_text(r.ladder), s.order, xs.size(), fitted, ys.back())
+                        : fmt::format("observed order {:.3f} over {} rungs (per halving {}), finest rel linf {:.2e}",
+                                      *r.measured, xs.size(), slopes_text(r.ladder), ys.back());
+  if (hi > lo + 1e-3)
+    r.detail += fmt::format("; within {:.3f} of {}: {:.2f} plus half the slopes' spread", tol, s.order, kOrderTol);
   if (first > 0 || last + 1 < r.ladder.size())
     r.detail += fmt::format("; {} coarser and {} finer rung(s) not fitted (outside the settled slopes, or at rounding)",
                             first, r.ladder.size() - 1 - last);
@@ -229,8 +327,9 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   VerifyRow r = base_row(case_id, s, "order");
   r.expected = s.order;
   const double u = run.reference_uncertainty();
-  const double D = coarsest_order_rung(run.fastest_rate(), s.order);
   const auto ps = pieces(run);
+  const double D =
+      coarsest_rung(ps, run.times().back() - run.times().front(), coarsest_order_rung(run.fastest_rate(), s.order));
   const OrderGrid grid = order_grid(run, ps, D);
   r.rule = fmt::format(
       "observed order = {} +- {:.2f}: the least-squares log-log slope of the error over dt = D/2^k (D = {:.4g} s by "
@@ -249,7 +348,7 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
     interruption_point_now();
     if (k >= kBaseRungs) {
       mark_used(r.ladder, u);
-      if (r.ladder.empty() || !r.ladder.back().used || settled(r.ladder)) break;
+      if (r.ladder.empty() || !r.ladder.back().used || (settled(r.ladder) && !approaching(r.ladder, s.order))) break;
     }
     const double dt = D / std::pow(2.0, k);
     const long need = contract_steps(ps, dt);

@@ -164,13 +164,23 @@ VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const
                       : fmt::format("; not run, over half the step budget of {:.3g} steps by the declared order: {}",
                                     static_cast<double>(budget), skipped);
   // A rung informs the slope only if its error is set by the tolerance: above the round-off
-  // floor of its steps, above what the next rung's rtol asks, and with work the tolerance chose — more (by 1%) than the
-  // looser rung's, or, for the loosest, less than the next one's.  Where the work stays put the
-  // steps are set by the pieces (a track's kink every few seconds) or the outputs, not by the
-  // controller: ARKODE's ARK3(2) on m2-kinematics takes 115, 111 and 107 evaluations at rtol 1e-4,
-  // 1e-6 and 1e-8, its error 6.8e-9, 8.2e-9 and 5.8e-9 set by the ten output intervals.
+  // floor of its steps, above what the next rung's rtol asks, and responding to the tolerance
+  // against its neighbour (the looser rung; for the loosest, the next one) — its work by the
+  // square root of what the declared order q predicts, a factor (rtol ratio)^(1/(2(q+1))) (1.58
+  // for q = 4 over a ratio of 100), or its error by the square root of the rtol ratio.  Where
+  // neither moves that much the steps are set by the pieces (a track's kink every few seconds) or
+  // the outputs, not by the controller: ARKODE's ARK3(2) on m2-kinematics takes 115, 111 and 107
+  // evaluations at rtol 1e-4, 1e-6 and 1e-8, its error 6.8e-9, 8.2e-9 and 5.8e-9 set by the ten
+  // output intervals; TR-BDF2 on voyage-nmea's 2-3 s samples 47,517 and 52,427 at 1e-4 and 1e-6
+  // (order 2 predicts 4.6 times more), its error 2.3e-5 and 1.1e-5.
+  // No declared bound on the order (Bulirsch–Stoer's variable order): as for order 16, whose work
+  // grows by 1.14 over a ratio of 100, about what an extrapolation column of that order takes.
+  const int q = s.order > 0 ? s.order : 16;
   const auto grew_from = [&](std::size_t a, std::size_t b) {
-    return static_cast<double>(t.ladder[b].rhs_evals) >= 1.01 * static_cast<double>(t.ladder[a].rhs_evals);
+    const double ratio = t.ladder[a].parameter / t.ladder[b].parameter;
+    const LadderPoint &pa = t.ladder[a], &pb = t.ladder[b];
+    return static_cast<double>(pb.rhs_evals) >= std::pow(ratio, 0.5 / (q + 1)) * static_cast<double>(pa.rhs_evals) ||
+           pa.rel_error >= std::sqrt(ratio) * pb.rel_error;
   };
   std::vector<double> xs, ys;
   for (std::size_t i = 0; i < t.ladder.size(); ++i) {

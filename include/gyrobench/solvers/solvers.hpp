@@ -47,6 +47,11 @@ struct SolverInfo {
   bool needs_lti = false;                             // requires Problem::lti
   bool stiff = false;                                 // implicit, built for stiff problems (A- or A(α)-stable)
   MethodClass method_class = MethodClass::multistep;  // an adaptive solver's (see MethodClass)
+  // A one-step pair's local error over its estimate, per unit of h x rate: |C_q| / |C_p|, the
+  // leading linear error constants of the solution it carries and of its embedding (Hairer–
+  // Nørsett–Wanner I, §II.4).  The accuracy rule's bound grows by it where it is above 1 (ARKODE's
+  // ARK4(3)7 explicit table: 5.7); 1 where the solver does not say.
+  double error_ratio = 1.0;
   std::string family;  // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench", ...
   std::string description;
 };
