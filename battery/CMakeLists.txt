@@ -20,4 +20,18 @@ if(GYRO_BUILD_TESTS)
   set_tests_properties(
     battery PROPERTIES LABELS "unit;slow;battery" TIMEOUT 600 FAIL_REGULAR_EXPRESSION
                        "calibration: false failures: [1-9];calibration: beyond the five: [^:]*: [0-9]+ honest, [1-9]")
+  # And on every other built-in case and example case file (the log is the test above's): about
+  # three minutes on two cores, so not under the sanitizers, whose builds run the test above.
+  if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
+    file(GLOB example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/cases/*.toml)
+    list(FILTER example_cases EXCLUDE REGEX "chartplotter-4h\\.toml$")
+    set(case_file_args)
+    foreach(f IN LISTS example_cases)
+      list(APPEND case_file_args --case-file ${f})
+    endforeach()
+    add_test(NAME battery.wide COMMAND gyro_battery table --threads 2 --case "*" ${case_file_args})
+    set_tests_properties(
+      battery.wide PROPERTIES LABELS "slow;battery" TIMEOUT 900 FAIL_REGULAR_EXPRESSION
+                              "calibration: false failures: [1-9];calibration: beyond the five: [^:]*: [0-9]+ honest, [1-9]")
+  endif()
 endif()

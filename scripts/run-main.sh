@@ -18,10 +18,12 @@ rc=0
 "$build_dir"/gyrobench verify --json "$build_dir"/verify.json || rc=$?
 [ "$rc" -le 1 ] || exit "$rc"
 # The rules' battery (docs/verification-rules.md): honest and wrong integrators through the rules.
-echo "main: the rules' battery ..." >&2
+echo "main: the rules' battery, on every built-in case and every example case file (~4 min) ..." >&2
 brc=0
-"$build_dir"/battery/gyro_battery table --json "$build_dir"/battery.json \
-  --case-file examples/cases/chartplotter-4h.toml > "$build_dir"/battery.txt || brc=$?
+case_files=()
+for f in examples/cases/*.toml; do case_files+=(--case-file "$f"); done
+"$build_dir"/battery/gyro_battery table --json "$build_dir"/battery.json --case '*' "${case_files[@]}" \
+  > "$build_dir"/battery.txt || brc=$?
 [ "$brc" -le 1 ] || exit "$brc"
 [ "$brc" -eq 0 ] || rc=1
 scores=()

@@ -192,16 +192,26 @@ std::vector<double> used_slopes(const std::vector<LadderPoint>& ladder) {
 }
 
 // Still on the way to the declared order p: the finest per-halving slope outside kOrderTol of p,
-// on the same side as the one before and nearer p by kApproachStep at least (a tenth of the
-// tolerance), more than the slopes' scatter where they have settled (r4-rolling's rk4: 4.00,
-// 4.00, 3.99).  Settled slopes can still be on their way: QESDIRK 4(3)6's 4.43, 4.38 on
-// m5-gyroframe-merkin-file, whose finer rungs are at the case's floor.
+// on the same side as the ones before, and nearer p than the one before by half the tolerance
+// (slopes that have not settled), or by kApproachStep (a tenth of the tolerance, more than the
+// slopes' scatter where they have settled: r4-rolling's rk4 gives 4.00, 4.00, 3.99) at each of
+// the last two halvings.  Settled slopes can still be on their way: QESDIRK 4(3)6's 4.60, 4.44,
+// 4.40 on m5-gyroframe-merkin-file, whose finer rungs are at the case's floor; one small step
+// alone is not enough (ARK3(2)4 under ARKODE's stage reuse, declared 3, on the chartplotter log:
+// 1.97, 1.99).
 constexpr double kApproachStep = kOrderTol / 10;
-bool approaching(const std::vector<LadderPoint>& ladder, int p) {
+// `confirmed` false: one small step is enough, to decide that the ladder goes on (a finer rung costs
+// only time, a verdict on too few rungs a wrong one).
+bool approaching(const std::vector<LadderPoint>& ladder, int p, bool confirmed = true) {
   const std::vector<double> v = used_slopes(ladder);
-  if (v.size() < 2) return false;
-  const double last = v.back() - p, prev = v[v.size() - 2] - p;
-  return std::abs(last) > kOrderTol && last * prev > 0 && std::abs(prev) - std::abs(last) >= kApproachStep;
+  const std::size_t n = v.size();
+  if (n < 2) return false;
+  const auto d = [&](std::size_t i) { return std::abs(v[i] - p); };
+  const bool same_side = (v[n - 1] - p) * (v[n - 2] - p) > 0 && (n < 3 || (v[n - 2] - p) * (v[n - 3] - p) > 0);
+  if (!(d(n - 1) > kOrderTol) || !same_side) return false;
+  if (d(n - 2) - d(n - 1) > kOrderTol / 2) return true;
+  if (!confirmed) return d(n - 2) - d(n - 1) >= kApproachStep;
+  return n >= 3 && d(n - 2) - d(n - 1) >= kApproachStep && d(n - 3) - d(n - 2) >= kApproachStep;
 }
 
 // The verdict on a measured ladder: the slope fitted over fit_range, within kOrderTol of the
@@ -240,12 +250,19 @@ void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_s
     // declared order is the method's order as far as the ladder can tell; outside it, scattered
     // slopes show no asymptotic range to judge (odeint's abm5 on r7-worst-case, restarted at every
     // piece: 4.57, 4.74, 4.65, then 4.98 into the rounding), and the order is not measurable.
-    // Where every slope is farther from p than the tolerance and the slopes' own spread, no
-    // scatter explains the distance: the order is not p (Heun declared 4 on m2-kinematics: 2.87, 2.76).
-    const auto [lo, hi] = std::minmax_element(finest.begin(), finest.end());
+    // Over the three finest slopes (coarser ones may be far from the asymptotic range): where
+    // each is farther from p than the tolerance and their spread, no scatter explains the
+    // distance (Heun declared 4 on m2-kinematics: 2.87, 2.76); where each is farther from p than
+    // the one before, they leave it (ARK4(3)6 under ARKODE's stage reuse on r4-rolling: 3.88,
+    // 3.78, 3.63).  Either way the order is not p.
+    const std::vector<double> last3(finest.end() - std::min<std::ptrdiff_t>(3, std::ssize(finest)), finest.end());
+    const auto [lo, hi] = std::minmax_element(last3.begin(), last3.end());
     double nearest = INFINITY;
-    for (double x : finest) nearest = std::min(nearest, std::abs(x - s.order));
-    const bool excluded = nearest > kOrderTol + (*hi - *lo);
+    for (double x : last3) nearest = std::min(nearest, std::abs(x - s.order));
+    bool receding = last3.size() == 3;
+    for (std::size_t i = 1; i < last3.size(); ++i)
+      receding = receding && std::abs(last3[i] - s.order) > std::abs(last3[i - 1] - s.order);
+    const bool excluded = nearest > kOrderTol + (*hi - *lo) || receding;
     if (std::abs(finest.back() - s.order) <= kOrderTol || excluded) {
       judged(r, "order", finest.back(), BoundKind::within, kOrderTol);
       r.verdict = excluded ? Verdict::fail : Verdict::pass;
@@ -253,7 +270,10 @@ void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_s
           "observed order {:.3f} at the finest halving (the per-halving slopes ({}) differ by more than {:.3f}: only "
           "the finest is taken{})",
           finest.back(), slopes, kOrderTol / 2,
-          excluded ? fmt::format("; each is farther from {} than {:.2f} plus their spread", s.order, kOrderTol) : "");
+          !excluded ? ""
+          : receding
+              ? fmt::format("; the finest three move away from {}", s.order)
+              : fmt::format("; the finest are each farther from {} than {:.2f} plus their spread", s.order, kOrderTol));
     } else {
       for (auto& p : r.ladder) p.used = false;
       for (auto& p : r.ladder) p.pair_slope.reset();
@@ -348,7 +368,8 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
     interruption_point_now();
     if (k >= kBaseRungs) {
       mark_used(r.ladder, u);
-      if (r.ladder.empty() || !r.ladder.back().used || (settled(r.ladder) && !approaching(r.ladder, s.order))) break;
+      if (r.ladder.empty() || !r.ladder.back().used || (settled(r.ladder) && !approaching(r.ladder, s.order, false)))
+        break;
     }
     const double dt = D / std::pow(2.0, k);
     const long need = contract_steps(ps, dt);
