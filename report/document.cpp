@@ -304,7 +304,8 @@ std::string Doc::html(const std::string& title) const {
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << esc(title) << "</title>\n"
     << "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.4}"
-       "table{border-collapse:collapse;margin:1em 0;font-size:90%}td,th{border:1px solid #bbb;padding:3px 6px;"
+       "table{border-collapse:collapse;margin:1em "
+       "0;font-size:90%;display:block;overflow-x:auto;max-width:100%}td,th{border:1px solid #bbb;padding:3px 6px;"
        "vertical-align:top}th{background:#eee}img{max-width:100%;border:1px solid #ddd}"
        "figure{margin:1em 0}figcaption{font-style:italic}code{background:#f4f4f4}</style>\n</head><body>\n";
   for (const auto& b : blocks_) {
