@@ -14,7 +14,7 @@ plot 'm2-kinematics-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.
      'm2-kinematics-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54', \
      'm2-kinematics-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78', \
      'm2-kinematics-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.27)', \
-     'm2-kinematics-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 0.99)', \
+     'm2-kinematics-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 2.48)', \
      'm2-kinematics-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.95)', \
      'm2-kinematics-tolerance.dat' index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title 'cvode_bdf (slope 0.91)'
 unset output
@@ -24,7 +24,7 @@ plot 'm2-kinematics-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.
      'm2-kinematics-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54', \
      'm2-kinematics-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78', \
      'm2-kinematics-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.27)', \
-     'm2-kinematics-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 0.99)', \
+     'm2-kinematics-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 2.48)', \
      'm2-kinematics-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.95)', \
      'm2-kinematics-tolerance.dat' index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title 'cvode_bdf (slope 0.91)'
 unset output

@@ -10,11 +10,11 @@ set logscale y
 set format y '10^{%L}'
 set terminal pngcairo size 960,600 font 'sans,10'
 set output 'r5-resonance-convergence.png'
-plot 'r5-resonance-convergence.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'rk4 (order 4.01)', \
-     'r5-resonance-convergence.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'adams_bashforth_moulton (order 4.04)'
+plot 'r5-resonance-convergence.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'rk4 (order 4.00)', \
+     'r5-resonance-convergence.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'adams_bashforth_moulton (order 4.01)'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output 'r5-resonance-convergence.svg'
-plot 'r5-resonance-convergence.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'rk4 (order 4.01)', \
-     'r5-resonance-convergence.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'adams_bashforth_moulton (order 4.04)'
+plot 'r5-resonance-convergence.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'rk4 (order 4.00)', \
+     'r5-resonance-convergence.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'adams_bashforth_moulton (order 4.01)'
 unset output

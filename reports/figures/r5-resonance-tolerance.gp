@@ -12,7 +12,7 @@ set terminal pngcairo size 960,600 font 'sans,10'
 set output 'r5-resonance-tolerance.png'
 plot 'r5-resonance-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.04)', \
      'r5-resonance-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 1.03)', \
-     'r5-resonance-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.00)', \
+     'r5-resonance-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.99)', \
      'r5-resonance-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.03)', \
      'r5-resonance-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 1.00)', \
      'r5-resonance-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.87)', \
@@ -22,7 +22,7 @@ set terminal svg size 960,600 dynamic font 'sans,10'
 set output 'r5-resonance-tolerance.svg'
 plot 'r5-resonance-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 lc 1 dt 1 title 'dopri5 (slope 1.04)', \
      'r5-resonance-tolerance.dat' index 1 using 1:2 with linespoints pt 2 ps 1.0 lc 2 dt 1 title 'cash_karp54 (slope 1.03)', \
-     'r5-resonance-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.00)', \
+     'r5-resonance-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 0.99)', \
      'r5-resonance-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.03)', \
      'r5-resonance-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 1.00)', \
      'r5-resonance-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.87)', \

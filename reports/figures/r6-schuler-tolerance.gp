@@ -15,7 +15,7 @@ plot 'r6-schuler-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 l
      'r6-schuler-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.03)', \
      'r6-schuler-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.06)', \
      'r6-schuler-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 1.00)', \
-     'r6-schuler-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.89)', \
+     'r6-schuler-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.87)', \
      'r6-schuler-tolerance.dat' index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title 'cvode_bdf (slope 0.85)'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
@@ -25,6 +25,6 @@ plot 'r6-schuler-tolerance.dat' index 0 using 1:2 with linespoints pt 1 ps 1.0 l
      'r6-schuler-tolerance.dat' index 2 using 1:2 with linespoints pt 3 ps 1.0 lc 3 dt 1 title 'fehlberg78 (slope 1.03)', \
      'r6-schuler-tolerance.dat' index 3 using 1:2 with linespoints pt 4 ps 1.0 lc 4 dt 1 title 'bulirsch_stoer (slope 1.06)', \
      'r6-schuler-tolerance.dat' index 4 using 1:2 with linespoints pt 5 ps 1.0 lc 5 dt 1 title 'rosenbrock4 (slope 1.00)', \
-     'r6-schuler-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.89)', \
+     'r6-schuler-tolerance.dat' index 5 using 1:2 with linespoints pt 6 ps 1.0 lc 6 dt 1 title 'cvode_adams (slope 0.87)', \
      'r6-schuler-tolerance.dat' index 6 using 1:2 with linespoints pt 7 ps 1.0 lc 7 dt 1 title 'cvode_bdf (slope 0.85)'
 unset output
