@@ -225,7 +225,7 @@ void NmeaReader::flush() {
 }
 
 void NmeaReader::line(std::string_view l, std::size_t no) {
-  const std::size_t start = l.find_first_of("$!");
+  std::size_t start = l.find_first_of("$!");
   if (start == std::string_view::npos) {
     if (l.find_first_not_of(" \t") != std::string_view::npos) count(sum_.skipped, "not a sentence");
     return;
@@ -234,11 +234,16 @@ void NmeaReader::line(std::string_view l, std::size_t no) {
     count(sum_.skipped, "encapsulated (!)");
     return;
   }
+  // A doubled '$' opens the sentence at the last one (ST's Teseo LIV4F writes "$$GNRMC"; gpsd
+  // reads it so): the checksum covers what follows it.
+  while (start + 1 < l.size() && l[start + 1] == '$') ++start;
   const std::size_t star = l.find('*', start);
   if (star == std::string_view::npos) return drop("no checksum");
   const unsigned x = split(l.substr(start + 1, star - start - 1), f_);
   const int h1 = star + 1 < l.size() ? hex(l[star + 1]) : -1, h2 = star + 2 < l.size() ? hex(l[star + 2]) : -1;
-  if (h1 < 0 || h2 < 0 || l.find_first_not_of(" \t", star + 3) != std::string_view::npos) return drop("no checksum");
+  // After the checksum only blanks, and the CRs of a line ended CR CR LF (Telit's PLS83-W): the
+  // line source takes one CR off, the other is still there.
+  if (h1 < 0 || h2 < 0 || l.find_first_not_of(" \t\r", star + 3) != std::string_view::npos) return drop("no checksum");
   if (static_cast<unsigned>(h1 * 16 + h2) != x) return drop("bad checksum");
   const std::string_view addr = f_[0];
   const std::string_view type = addr.size() == 5 && addr[0] != 'P' ? addr.substr(2) : std::string_view();

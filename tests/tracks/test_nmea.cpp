@@ -115,6 +115,27 @@ TEST(Nmea, ChecksumZeroIsValid) {
   EXPECT_TRUE(t.summary.dropped.empty());
 }
 
+// Framing the field's receivers use, every checksum right: lines ended CR CR LF (Telit PLS83-W
+// in gpsd's test/daemon suite), a doubled '$' (ST Teseo LIV4F), and for contrast a CR inside the
+// checksum's digits, which is no checksum.
+TEST(Nmea, CrCrLfAndDoubledDollarAreRead) {
+  std::string crcrlf = rmc("120000", 10, "10") + rmc("120001", 10, "11");
+  for (std::size_t i = crcrlf.find('\n'); i != std::string::npos; i = crcrlf.find('\n', i + 3))
+    crcrlf.insert(i, "\r\r");
+  const auto a = read(crcrlf);
+  EXPECT_EQ(a.samples.size(), 2u);
+  EXPECT_TRUE(a.summary.dropped.empty());
+  const auto b = read("$" + rmc("120000", 10, "10") + "$$" + rmc("120001", 10, "11"));
+  ASSERT_EQ(b.samples.size(), 2u);
+  EXPECT_EQ(b.samples[1].course, 11 * kDeg);
+  EXPECT_TRUE(b.summary.dropped.empty());
+  std::string split = rmc("120001", 10, "11");
+  split.insert(split.size() - 2, "\r");  // "*4\r5": the checksum's second digit after a CR
+  const auto c = read(rmc("120000", 10, "10") + split + rmc("120002", 10, "12"));
+  EXPECT_EQ(c.samples.size(), 2u);
+  EXPECT_EQ(c.summary.dropped.at("no checksum"), 1u);
+}
+
 // Midnight: the date from RMC or ZDA where present; a time-only GGA or GLL after 23:59:59 is the
 // next day; without any date the clock still rolls over.  A time-only sentence at 23:59:59 read
 // after a date sentence of the new day must not jump a day ahead (23:59:59 of the new day, a
