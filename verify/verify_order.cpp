@@ -76,12 +76,10 @@ double common_piece_length(const std::vector<std::pair<double, double>>& ps, dou
 // rung, and no remainder interval, where honest placements of steps differ, mixes into the fit
 // (odeint's abm5 on turning-circle's 5 s pieces: 4.83, 4.72, 4.78 with 16% of the span in
 // remainders, 5.00, 5.00, 4.99 without).
-double coarsest_rung(const std::vector<std::pair<double, double>>& ps, double span, double D0) {
-  const double L = common_piece_length(ps, span);
-  return L > 0 ? L / std::ceil(L / D0 * (1 - 1e-12)) : D0;
-}
+double coarsest_rung(double L, double D0) { return L > 0 ? L / std::ceil(L / D0 * (1 - 1e-12)) : D0; }
 
-OrderGrid order_grid(const CaseRun& run, const std::vector<std::pair<double, double>>& ps, double D) {
+// L: the pieces' common length (common_piece_length), 0 where they share none.
+OrderGrid order_grid(const CaseRun& run, const std::vector<std::pair<double, double>>& ps, double D, double L) {
   const double span = run.times().back() - run.times().front();
   OrderGrid g;
   // A whole number of the coarsest rung, less one part in 1e9: an interval then holds its
@@ -96,7 +94,6 @@ OrderGrid order_grid(const CaseRun& run, const std::vector<std::pair<double, dou
   double m = std::max(1.0, std::ceil(span / D / most));
   // Where the pieces share a length of n rungs D, the fewest whole D that divide it and reach m:
   // their remainder is then nothing.
-  const double L = common_piece_length(ps, span);
   const double n = L > 0 ? std::round(L / D) : 0;
   if (n >= 1 && std::abs(n * D - L) <= 1e-9 * L) {
     double k = m;
@@ -348,9 +345,9 @@ VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Sol
   r.expected = s.order;
   const double u = run.reference_uncertainty();
   const auto ps = pieces(run);
-  const double D =
-      coarsest_rung(ps, run.times().back() - run.times().front(), coarsest_order_rung(run.fastest_rate(), s.order));
-  const OrderGrid grid = order_grid(run, ps, D);
+  const double L = common_piece_length(ps, run.times().back() - run.times().front());
+  const double D = coarsest_rung(L, coarsest_order_rung(run.fastest_rate(), s.order));
+  const OrderGrid grid = order_grid(run, ps, D, L);
   r.rule = fmt::format(
       "observed order = {} +- {:.2f}: the least-squares log-log slope of the error over dt = D/2^k (D = {:.4g} s by "
       "the declared order; {} rungs, up to {} while the per-halving slopes still move), fitted on the rungs above 10 "
