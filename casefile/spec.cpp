@@ -172,7 +172,8 @@ State4 initial_state(const toml::table& root, const std::string& name, const Ver
                      const SegmentManoeuvre& m, bool& settled);
 
 // The keys of [manoeuvre] that only a recorded track has.
-constexpr const char* kTrackKeys[] = {"track_max_mib", "track_format", "hold_course_below_speed", "max_gap_s", "gaps"};
+constexpr const char* kTrackKeys[] = {"track_max_mib", "track_format",      "hold_course_below_speed", "max_gap_s",
+                                      "gaps",          "track_time_source", "track_vtg_epoch"};
 
 bool latitude_given(const toml::table& root) {
   const toml::node* e = root.get("earth");
@@ -185,7 +186,7 @@ std::string vertical_part(const toml::table& root, const std::string& name, cons
   // ---- the manoeuvre -------------------------------------------------------------------------
   const Reader man(*table_at(root, "manoeuvre", name, true), name, "[manoeuvre]",
                    {"speed", "course_deg", "segment", "track", "track_max_mib", "track_format",
-                    "hold_course_below_speed", "max_gap_s", "gaps"});
+                    "hold_course_below_speed", "max_gap_s", "gaps", "track_time_source", "track_vtg_epoch"});
   std::shared_ptr<const SegmentManoeuvre> m;
   std::string manoeuvre_text;
   if (man.text("track")) {

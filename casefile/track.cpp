@@ -71,6 +71,15 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
              : *g == "linear" ? tracks::GapRule::linear
                               : tracks::GapRule::refuse;
   }
+  if (auto ts = man.text("track_time_source")) {
+    o.time_source = tracks::parse_time_sentence(*ts);
+    man.require(o.time_source.has_value(), "track_time_source",
+                "must be \"RMC\", \"GGA\", \"GNS\", \"GLL\" or \"ZDA\"");
+  }
+  if (auto ve = man.text("track_vtg_epoch")) {
+    man.require(*ve == "previous" || *ve == "next", "track_vtg_epoch", "must be \"previous\" or \"next\"");
+    o.vtg_opens_epoch = *ve == "next";
+  }
   if (const toml::table* t = table_at(root, "track", name, false)) o.columns = columns(*t, name);
   TrackPart part;
   std::vector<double> t, v, c, lat;

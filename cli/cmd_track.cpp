@@ -19,7 +19,7 @@ namespace gyro::cli {
 namespace {
 
 struct TrackSettings {
-  std::string file, format, gaps;
+  std::string file, format, gaps, time_source, vtg_epoch;
   std::optional<double> hold, max_gap;
   bool csv = false;
 };
@@ -33,10 +33,12 @@ int track(const TrackSettings& set) {
   std::filesystem::path file = set.file;
   tracks::Options o;
   if (is_case_file(set.file)) {
-    if (!set.format.empty() || !set.gaps.empty() || set.hold || set.max_gap)
+    if (!set.format.empty() || !set.gaps.empty() || set.hold || set.max_gap || !set.time_source.empty() ||
+        !set.vtg_epoch.empty())
       throw UsageError(
           "track: a case file's track is read by the file's own rules ([manoeuvre] track_format, "
-          "gaps, max_gap_s, hold_course_below_speed); the options are for a log given directly");
+          "gaps, max_gap_s, hold_course_below_speed, track_time_source, track_vtg_epoch); the options are for a log "
+          "given directly");
     const CaseFileSpec spec = load_case_spec(set.file);
     if (!spec.track) throw UsageError("track: " + printable(set.file) + " has no [manoeuvre] track");
     if (!set.csv) {  // loading the case read the track once already: its summary is the answer
@@ -51,6 +53,15 @@ int track(const TrackSettings& set) {
     if (!set.format.empty()) {
       o.format = tracks::parse_format(set.format);
       if (!o.format) throw UsageError("track: --format must be csv, nmea0183 or gpx");
+    }
+    if (!set.time_source.empty()) {
+      o.time_source = tracks::parse_time_sentence(set.time_source);
+      if (!o.time_source) throw UsageError("track: --time-source must be RMC, GGA, GNS, GLL or ZDA");
+    }
+    if (!set.vtg_epoch.empty()) {
+      if (set.vtg_epoch != "previous" && set.vtg_epoch != "next")
+        throw UsageError("track: --vtg-epoch must be previous or next");
+      o.vtg_opens_epoch = set.vtg_epoch == "next";
     }
     if (set.hold) {
       if (!(*set.hold >= 0)) throw UsageError("track: --hold-course-below-speed must be >= 0 (m/s)");
@@ -85,6 +96,8 @@ int track(const TrackSettings& set) {
     buf += '\n';
     std::fputs(buf.c_str(), stdout);
   };
+  // With --csv the log is read twice, first to check it: a log refused at a line prints no sample.
+  if (set.csv) tracks::read_track(file, o, tracks::SampleSink{});
   const tracks::Summary sum = tracks::read_track(file, o, sink);
   std::fputs(tracks::summary_text(sum).c_str(), set.csv ? stderr : stdout);
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw FailureError("track: writing to stdout failed");
@@ -102,7 +115,9 @@ Action add_track(CLI::App& app) {
       "the clock time of t = 0, the stops (below the hold speed), the gaps, the sentences dropped by\n"
       "reason and skipped by type, the latitudes, the largest turn rate and acceleration (above\n"
       "0.5 g: flagged implausible).  With --csv the samples go to stdout as t_s,speed,course_deg\n"
-      "(m/s, degrees; latitude_deg when the log has positions) and the summary to stderr.\n"
+      "(m/s, degrees; latitude_deg when the log has positions) and the summary to stderr; a log\n"
+      "refused at a line prints no sample.  An NMEA log's summary names its clock's sentence and\n"
+      "the sentences whose times disagree with it.\n"
       "docs/tracks.md states every rule.");
   auto set = std::make_shared<TrackSettings>();
   cmd->add_option("FILE", set->file, "the log or the case file")->required()->check(path_name());
@@ -116,6 +131,14 @@ Action add_track(CLI::App& app) {
       ->type_name("S")
       ->check(finite_number());
   cmd->add_option("--gaps", set->gaps, "a gap is refused (default), held straight, or linear")->type_name("RULE");
+  cmd->add_option("--time-source", set->time_source,
+                  "NMEA: the sentence whose times are the clock: RMC, GGA, GNS, GLL or ZDA (default: the first of "
+                  "these the log has)")
+      ->type_name("SENTENCE");
+  cmd->add_option("--vtg-epoch", set->vtg_epoch,
+                  "NMEA: a VTG between two epochs' times is the epoch's before it (previous, default, as gpsd) "
+                  "or after it (next: a receiver that sends VTG first)")
+      ->type_name("WHICH");
   return [set] { return track(*set); };
 }
 

@@ -30,6 +30,7 @@ gyro_test(cases test_case_registry unit)
 gyro_test(casefile test_case_file unit)
 gyro_test(tracks test_track_csv unit)
 gyro_test(tracks test_nmea unit)
+gyro_test(tracks test_nmea_clock unit)
 gyro_test(tracks test_gpx unit)
 gyro_test(tracks test_voyage_formats unit)
 target_compile_definitions(test_voyage_formats PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -92,6 +93,24 @@ if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # fixed-step ladder): the same build only, for the same reason.
   add_test(NAME long_tracks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/long_tracks_test.sh $<TARGET_FILE:gyrobench>)
   set_tests_properties(long_tracks PROPERTIES TIMEOUT 600 LABELS "slow;cli")
+endif()
+# gpsd's regression logs (tracks/gpsd/logs: BSD-2-Clause, its README gives the source): each read
+# as gpsd reads it, sample by sample against gpsd's TPVs, or refused for the reason
+# tracks/gpsd/expected.txt gives.  With GYRO_GPSD_TEST_DAEMON set to a gpsd checkout's
+# test/daemon, tracks.gpsd_suite compares every log of the suite the same way.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tracks.gpsd COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/compare_gpsd.py
+           $<TARGET_FILE:gyrobench> ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/logs
+           --expect ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/expected.txt)
+  set_tests_properties(tracks.gpsd PROPERTIES LABELS "cli")
+  if(GYRO_GPSD_TEST_DAEMON)
+    add_test(NAME tracks.gpsd_suite COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/compare_gpsd.py
+             $<TARGET_FILE:gyrobench> ${GYRO_GPSD_TEST_DAEMON} --expect ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/expected.txt)
+    set_tests_properties(tracks.gpsd_suite PROPERTIES LABELS "cli")
+  endif()
+else()
+  message(STATUS "gyrobench: no python3: tracks.gpsd (gpsd's logs) is not built")
 endif()
 # The layers (a check of the sources' includes) and the installed package (an install and a
 # program built against it) do not depend on the compiler's instrumentation: the plain build checks

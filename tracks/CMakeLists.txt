@@ -7,6 +7,8 @@ add_library(gyro_tracks
   rules.cpp
   csv.cpp
   nmea.cpp
+  nmea_sentence.cpp
+  nmea_clock.cpp
   gpx.cpp
   track.cpp)
 target_link_libraries(gyro_tracks PUBLIC gyro_ode fmt::fmt PRIVATE pugixml::pugixml ${GYRO_GEOGRAPHICLIB_LIBRARY})

@@ -1,24 +1,20 @@
 // Tracks in NMEA 0183 (NMEA 0183 v4.11; the sentence formats as in the standard's RMC, VTG, GGA,
-// GLL and ZDA): the velocity over ground from RMC (SOG in knots, COG true) and VTG (COG true, SOG
-// in knots or else km/h), the time from RMC, ZDA, GGA and GLL, the date from RMC and ZDA, the
-// latitude from RMC, GGA and GLL.  Any talker (GP, GN, GL, GA, II, IN, ...); the checksum, the
-// XOR of the bytes between '$' and '*', is verified.  A sentence with a bad or no checksum, no
-// fix (status V, mode N, GGA quality 0), an empty or malformed field it needs, or a velocity
-// before the first time is dropped and counted by reason; another sentence is skipped and
-// counted by type.  One sample per distinct time (the last velocity given for it), streamed:
-// the reader holds one line and one pending sample, whatever the log's length.
+// GNS, GLL and ZDA): the velocity over ground from RMC (SOG in knots, COG true) and VTG (COG
+// true, SOG in knots or else km/h), the time from RMC, GGA, GNS, GLL and ZDA (one of them the
+// log's clock, nmea_clock.hpp), the date from RMC and ZDA, the latitude from RMC, GGA, GNS and
+// GLL.  Any talker (GP, GN, GL, GA, II, IN, ...); the checksum, the XOR of the bytes between
+// '$' and '*', is verified.  A sentence with a bad or no checksum, no fix (status V, mode N, GGA
+// quality 0), a mode that is not a measurement (E estimated, M manual, S simulator), an empty or
+// malformed field it needs, or a velocity before the first time is dropped and counted by
+// reason; another sentence is skipped and counted by type.  One sample per epoch, streamed: the
+// reader holds one line and one pending sample, whatever the log's length.
+#include "nmea_clock.hpp"
+#include "nmea_sentence.hpp"
 #include "rules.hpp"
-
-#include <array>
-#include <charconv>
-#include <cstdint>
-#include <cstring>
 
 namespace gyro::tracks::detail {
 
 namespace {
-
-constexpr double kHalfDay = 43200;
 
 // One more of `key`, without building a string when the key is there (most lines).
 void count(std::map<std::string, std::size_t, std::less<>>& m, std::string_view key) {
@@ -27,70 +23,6 @@ void count(std::map<std::string, std::size_t, std::less<>>& m, std::string_view 
     ++it->second;
   else
     m.emplace(std::string(key), 1);
-}
-
-struct Fields {
-  std::array<std::string_view, 24> f;
-  std::size_t n = 0;
-  std::string_view operator[](std::size_t i) const { return i < n ? f[i] : std::string_view(); }
-};
-
-// The fields of `body` (between '$' and '*') and the XOR of its bytes, in one pass.
-unsigned split(std::string_view body, Fields& out) {
-  out.n = 0;
-  unsigned x = 0;
-  std::size_t from = 0;
-  const char* p = body.data();
-  for (std::size_t i = 0; i < body.size(); ++i) {
-    const char c = p[i];
-    x ^= static_cast<unsigned char>(c);
-    if (c == ',') {
-      if (out.n < out.f.size()) out.f[out.n++] = body.substr(from, i - from);
-      from = i + 1;
-    }
-  }
-  if (out.n < out.f.size()) out.f[out.n++] = body.substr(from);
-  return x;
-}
-
-std::optional<double> num(std::string_view s) {
-  if (s.empty()) return std::nullopt;
-  double x = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(x)) return std::nullopt;
-  return x;
-}
-
-int hex(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  return -1;
-}
-
-// hhmmss or hhmmss.sss as seconds of the day.  The seconds are (ss·10^n + fraction)/10^n, one
-// division of two exact integers, so correctly rounded: the double from_chars would give.
-std::optional<double> time_of_day(std::string_view s) {
-  if (s.size() < 6 || (s.size() > 6 && s[6] != '.') || s.size() > 16) return std::nullopt;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (i != 6 && (s[i] < '0' || s[i] > '9')) return std::nullopt;
-  const int h = (s[0] - '0') * 10 + (s[1] - '0'), m = (s[2] - '0') * 10 + (s[3] - '0');
-  std::uint64_t num = static_cast<std::uint64_t>((s[4] - '0') * 10 + (s[5] - '0')), den = 1;
-  for (std::size_t i = 7; i < s.size(); ++i) num = num * 10 + static_cast<std::uint64_t>(s[i] - '0'), den *= 10;
-  const double sec = static_cast<double>(num) / static_cast<double>(den);
-  if (h > 23 || m > 59 || !(sec < 61)) return std::nullopt;
-  return h * 3600.0 + m * 60.0 + sec;
-}
-
-// ddmm.mmm (latitude, hemisphere N or S) or dddmm.mmm (longitude, E or W) as radians.
-std::optional<double> angle(std::string_view v, std::string_view hemi, bool lon) {
-  const auto x = num(v);
-  const char* plus = lon ? "E" : "N";
-  const char* minus = lon ? "W" : "S";
-  if (!x || !(*x >= 0) || (hemi != plus && hemi != minus)) return std::nullopt;
-  const double deg = std::floor(*x / 100), min = *x - 100 * deg;
-  if (min >= 60 || deg + min / 60 > (lon ? 180 : 90)) return std::nullopt;
-  return (hemi == minus ? -1 : 1) * (deg + min / 60) * kDegree;
 }
 
 // The latest position's fields, kept as text and parsed once per sample (not per sentence).
@@ -104,71 +36,28 @@ struct Position {
   }
 };
 
-// The log's clock: the day of each time, counted from the first time's day.  A date (RMC, ZDA)
-// fixes the day; a time-only sentence (GGA, GLL) stays on the current day unless its time of day
-// is half a day before the last one's (midnight passed: the next day) or half a day after it (a
-// sentence from before midnight read after a date sentence of the new day: the day before, not
-// the next day's same hour).
-struct Clock {
-  bool started = false;
-  long day = 0;                   // day index of the last time
-  std::optional<long> base;       // the date of day index 0, days since 1970-01-01
-  double last_tod = 0, last = 0;  // the last time of day, and day * 86400 + it
-  double refused = 0;             // the time `at` last computed (the one it refused, if it did)
+// A mode indicator (NMEA 2.3 and later) that is not a measurement: E estimated (dead
+// reckoning), M manual input, S simulator.  N (no fix) is counted as no fix.
+bool not_measured(std::string_view mode) { return mode == "E" || mode == "M" || mode == "S"; }
 
-  // The time on the log's clock, or nullopt if it goes backwards.
-  std::optional<double> at(double tod, std::optional<long> date) {
-    if (!started) {
-      started = true;
-      if (date) base = *date;
-      last_tod = tod;
-      return last = tod;
-    }
-    long d = day;
-    if (tod < last_tod - kHalfDay)
-      ++d;
-    else if (tod > last_tod + kHalfDay)
-      --d;
-    if (date) {
-      if (!base) base = *date - d;
-      d = *date - *base;
-    }
-    const double t = static_cast<double>(d) * 86400 + tod;
-    refused = t;
-    if (t < last) return std::nullopt;
-    day = d;
-    last_tod = tod;
-    return last = t;
-  }
-  std::string text(double t) const {
-    if (base) return iso_utc(static_cast<double>(*base) * 86400 + t);
-    const double day_s = std::floor(t / 86400), tod = t - 86400 * day_s;
-    const auto whole = static_cast<long>(tod);
-    return fmt::format("{:02d}:{:02d}:{:09.6f}{}", whole / 3600, whole / 60 % 60,
-                       tod - static_cast<double>(whole / 60 * 60),
-                       day_s != 0 ? fmt::format(" (day +{:g})", day_s) : "");
-  }
-};
+constexpr const char* kNotMeasured = "not measured (mode E, M or S)";
+constexpr const char* kNoFix = "no fix (status V or mode N)";
 
 class NmeaReader {
  public:
-  NmeaReader(const Options& o, Rules& rules, Summary& sum) : o_(o), rules_(rules), sum_(sum) {}
+  NmeaReader(const Options& o, Rules& rules, Summary& sum) : o_(o), rules_(rules), sum_(sum), choice_(o.time_source) {}
   void line(std::string_view l, std::size_t no);
-  void finish() {
-    flush();
-    if (!clock_.started || !first_)
-      rules_.fail(
-          0, "no usable sentence (a velocity from RMC or VTG, with a time from RMC, ZDA, GGA or GLL)" + dropped_text());
-    sum_.clock_start =
-        clock_.base ? clock_.text(*first_) : clock_.text(*first_) + " (a time of day: the log has no date)";
-  }
+  void finish();
   const Clock& clock() const { return clock_; }
 
  private:
   void drop(std::string_view why) { count(sum_.dropped, why); }
-  bool on_time(std::string_view tod_text, std::optional<long> date, std::size_t no);
-  void velocity(double speed, double course, std::size_t no);
+  bool on_time(TimeSentence s, std::string_view tod_text, std::optional<long> date, std::size_t no);
+  void velocity(double speed, double course, bool own_fix, std::size_t no);
   void flush();
+  void rmc(std::size_t no);
+  void vtg(std::size_t no);
+  void zda(std::size_t no);
   std::string dropped_text() const {
     std::string s;
     for (const auto& [k, v] : sum_.dropped) s += fmt::format("{}{} {}", s.empty() ? "; dropped: " : ", ", v, k);
@@ -178,36 +67,96 @@ class NmeaReader {
   Rules& rules_;
   Summary& sum_;
   Clock clock_;
+  ClockChoice choice_;
   Fields f_;
-  double now_ = 0;  // the current time on the clock
-  bool have_velocity_ = false;
+  double now_ = 0;  // the current epoch's time on the clock
+  bool epoch_started_ = false;
+  bool have_velocity_ = false, pending_own_fix_ = false;
+  bool vtg_since_time_ = false, vtg_between_ = false;  // a VTG since the last time; one between two epochs
+  std::optional<RawSample> vtg_next_;                  // vtg_opens_epoch: a VTG for the next epoch
   RawSample pending_{};
   Position pos_;
   double lat_ = kNaN, lon_ = kNaN;
   std::optional<double> first_;
 };
 
-bool NmeaReader::on_time(std::string_view tod_text, std::optional<long> date, std::size_t no) {
+void NmeaReader::finish() {
+  flush();
+  if (!clock_.started || !first_)
+    rules_.fail(0, "no usable sentence (a velocity from RMC or VTG, with a time from RMC, GGA, GNS, GLL or ZDA" +
+                       std::string(o_.time_source ? fmt::format("; the clock is {}'s, as {} says",
+                                                                time_sentence_id(*o_.time_source), o_.names.time_source)
+                                                  : "") +
+                       ")" + dropped_text());
+  sum_.clock_start =
+      clock_.base ? clock_.text(*first_) : clock_.text(*first_) + " (a time of day: the log has no date)";
+  sum_.time_source = time_sentence_id(*choice_.chosen());
+  sum_.late_dates = clock_.late_dates;
+  sum_.vtg_opens_epoch = o_.vtg_opens_epoch;
+  choice_.finish(sum_);
+}
+
+// A time from a sentence of kind `s`.  The clock's sentence starts a new epoch when its time
+// moves; another's is compared with the epoch's time and gives the date if the clock has none.
+bool NmeaReader::on_time(TimeSentence s, std::string_view tod_text, std::optional<long> date, std::size_t no) {
   const auto tod = time_of_day(tod_text);
   if (!tod) {
     drop(tod_text.empty() ? "empty field" : "malformed field");
     return false;
   }
-  const auto t = clock_.at(*tod, date);
+  // A VTG followed by a time of a new epoch lay between two epochs: which one it belongs to the
+  // log cannot say (a receiver may send it last in its epoch or first).
+  if (vtg_since_time_ && clock_.started && std::abs(std::remainder(*tod - clock_.last_tod, 86400.0)) > kEpochTolerance)
+    vtg_between_ = true;
+  vtg_since_time_ = false;
+  const auto before = choice_.chosen();
+  if (!choice_.is_clock(s)) {
+    choice_.other(s, *tod, sum_);
+    if (date) clock_.learn_date(*tod, *date);
+    return true;
+  }
+  if (before && before != choice_.chosen() && !first_) {
+    // A better clock before the first sample (a ZDA, then the GGA of its epoch): it starts anew.
+    if (have_velocity_) drop("before the first time");
+    have_velocity_ = false;
+    const auto base = clock_.base;
+    clock_ = Clock{};
+    clock_.base = base;
+    epoch_started_ = false;
+  }
+  auto t = clock_.at(*tod, date);
+  if (!t && have_velocity_ && clock_.last - clock_.refused < kClockStep) {
+    have_velocity_ = false;  // the epoch the clock stepped back from
+    drop("an epoch the clock then stepped back from");
+    clock_.step_back();
+    t = clock_.last;
+  }
   if (!t)
-    rules_.fail(no, fmt::format("time {} goes back before the previous sentence's {} (a log is in time order)",
+    rules_.fail(no, fmt::format("time {} goes back before the previous epoch's {} (a log is in time order)",
                                 clock_.text(clock_.refused), clock_.text(clock_.last)));
-  if (*t != now_) flush();
+  if (*t != now_ || !epoch_started_) {
+    flush();
+    choice_.epoch(clock_.last_tod, sum_);
+    epoch_started_ = true;
+    now_ = *t;
+    if (vtg_next_) velocity(vtg_next_->speed, vtg_next_->course, false, vtg_next_->line), vtg_next_.reset();
+  }
   now_ = *t;
   return true;
 }
 
-void NmeaReader::velocity(double speed, double course, std::size_t no) {
+// A velocity for the current epoch.  An RMC's is its own fix's: a VTG in the same epoch does not
+// replace it (a VTG that opens the next epoch before its RMC would give this one the next
+// epoch's velocity).
+void NmeaReader::velocity(double speed, double course, bool own_fix, std::size_t no) {
+  if (!clock_.started) return drop("before the first time");
+  if (have_velocity_ && pending_own_fix_ && !own_fix) return;
   pending_.t = now_;
   pending_.speed = speed;
   pending_.course = course;
   pending_.line = no;
   have_velocity_ = true;
+  pending_own_fix_ = own_fix;
 }
 
 void NmeaReader::flush() {
@@ -220,84 +169,109 @@ void NmeaReader::flush() {
   pending_.latitude = lat_;
   pending_.longitude = lon_;
   if (!first_) first_ = pending_.t;
+  if (std::isnan(pending_.course)) ++sum_.course_not_given;
+  if (!pending_own_fix_) ++sum_.vtg_velocities, sum_.vtg_between_epochs += vtg_between_ ? 1 : 0;
+  vtg_between_ = false;
   have_velocity_ = false;
   rules_.add(pending_);
 }
 
+// RMC: time, status, lat, N/S, lon, E/W, SOG (kn), COG (true), date ddmmyy, var, E/W, mode.  An
+// empty COG is a receiver's "no course" (it blanks it at rest): the course is held.
+void NmeaReader::rmc(std::size_t no) {
+  if (f_[2] == "V" || f_[12] == "N") return drop(kNoFix);
+  if (not_measured(f_[12])) return drop(kNotMeasured);
+  const std::string_view d = f_[9];
+  if (f_[1].empty() || f_[2].empty() || f_[7].empty() || d.empty()) return drop("empty field");
+  const auto sog = num(f_[7]);
+  const auto cog = f_[8].empty() ? std::optional<double>(kNaN) : num(f_[8]);
+  if (!sog || !cog || !(*sog >= 0) || d.size() != 6 || d.find_first_not_of("0123456789") != std::string_view::npos)
+    return drop("malformed field");
+  const long yy = (d[4] - '0') * 10 + d[5] - '0';
+  const auto date =
+      civil_date(yy < 80 ? 2000 + yy : 1900 + yy, (d[2] - '0') * 10 + d[3] - '0', (d[0] - '0') * 10 + d[1] - '0');
+  if (!date) return drop("malformed field");
+  if (!on_time(TimeSentence::rmc, f_[1], date, no)) return;
+  pos_.set(f_[3], f_[4], f_[5], f_[6]);
+  velocity(*sog * kKnot, *cog * kDegree, choice_.chosen() == TimeSentence::rmc, no);
+}
+
+// VTG: COG true, T, COG magnetic, M, SOG (kn), N, SOG (km/h), K, mode.
+void NmeaReader::vtg(std::size_t no) {
+  if (f_[9] == "N") return drop(kNoFix);
+  if (not_measured(f_[9])) return drop(kNotMeasured);
+  const bool kn = !f_[5].empty();
+  if (!kn && f_[7].empty()) return drop("empty field");
+  const auto sog = num(kn ? f_[5] : f_[7]);
+  const auto cog = f_[1].empty() ? std::optional<double>(kNaN) : num(f_[1]);
+  if (!sog || !cog || !(*sog >= 0)) return drop("malformed field");
+  const double v = *sog * (kn ? kKnot : kKmh), c = *cog * kDegree;
+  vtg_since_time_ = true;
+  if (!o_.vtg_opens_epoch) return velocity(v, c, false, no);
+  vtg_next_ = RawSample{};
+  vtg_next_->speed = v, vtg_next_->course = c, vtg_next_->line = no;
+}
+
+// ZDA: time, day, month, year, zone hours, zone minutes (the time is UTC).  A ZDA with the time
+// alone (instruments that send the time of day, not the date) is a time of day.
+void NmeaReader::zda(std::size_t no) {
+  if (f_[1].empty()) return drop("empty field");
+  std::optional<long> date;
+  if (!f_[2].empty() || !f_[3].empty() || !f_[4].empty()) {
+    const auto dd = num(f_[2]), mm = num(f_[3]), yyyy = num(f_[4]);
+    if (!dd || !mm || !yyyy || *yyyy < 1980 || *yyyy > 9999 || *dd != std::floor(*dd) || *mm != std::floor(*mm) ||
+        *yyyy != std::floor(*yyyy))
+      return drop("malformed field");
+    date = civil_date(static_cast<long>(*yyyy), static_cast<long>(*mm), static_cast<long>(*dd));
+    if (!date) return drop("malformed field");
+  }
+  on_time(TimeSentence::zda, f_[1], date, no);
+}
+
 void NmeaReader::line(std::string_view l, std::size_t no) {
-  std::size_t start = l.find_first_of("$!");
-  if (start == std::string_view::npos) {
-    if (l.find_first_not_of(" \t") != std::string_view::npos) count(sum_.skipped, "not a sentence");
+  if (!l.empty() && l[0] == '#') {  // a comment, as gpsd's logs open with their receiver's description
+    count(sum_.skipped, "comment (#)");
     return;
   }
-  if (l[start] == '!') {  // encapsulated (AIS): not the ship's own velocity
+  const Frame fr = frame(l);
+  if (fr.start == std::string_view::npos) {
+    if (l.find_first_not_of(" \t\r") != std::string_view::npos) count(sum_.skipped, "not a sentence");
+    return;
+  }
+  if (l[fr.start] == '!') {  // encapsulated (AIS): not the ship's own velocity
     count(sum_.skipped, "encapsulated (!)");
     return;
   }
-  // A doubled '$' opens the sentence at the last one (ST's Teseo LIV4F writes "$$GNRMC"; gpsd
-  // reads it so): the checksum covers what follows it.
-  while (start + 1 < l.size() && l[start + 1] == '$') ++start;
-  const std::size_t star = l.find('*', start);
-  if (star == std::string_view::npos) return drop("no checksum");
-  const unsigned x = split(l.substr(start + 1, star - start - 1), f_);
-  const int h1 = star + 1 < l.size() ? hex(l[star + 1]) : -1, h2 = star + 2 < l.size() ? hex(l[star + 2]) : -1;
-  // After the checksum only blanks, and the CRs of a line ended CR CR LF (Telit's PLS83-W): the
-  // line source takes one CR off, the other is still there.
-  if (h1 < 0 || h2 < 0 || l.find_first_not_of(" \t\r", star + 3) != std::string_view::npos) return drop("no checksum");
-  if (static_cast<unsigned>(h1 * 16 + h2) != x) return drop("bad checksum");
+  if (fr.star == std::string_view::npos) return drop("no checksum");
+  const unsigned x = split(l.substr(fr.start + 1, fr.star - fr.start - 1), f_);
+  if (static_cast<unsigned>(hex(l[fr.star + 1]) * 16 + hex(l[fr.star + 2])) != x) return drop("bad checksum");
   const std::string_view addr = f_[0];
   const std::string_view type = addr.size() == 5 && addr[0] != 'P' ? addr.substr(2) : std::string_view();
   if (type == "RMC") {
-    // RMC: time, status, lat, N/S, lon, E/W, SOG (kn), COG (true), date ddmmyy, var, E/W, mode.
-    if (f_[2] == "V" || f_[12] == "N") return drop("no fix (status V or mode N)");
-    const std::string_view d = f_[9];
-    if (f_[1].empty() || f_[2].empty() || f_[7].empty() || d.empty()) return drop("empty field");
-    const auto sog = num(f_[7]);
-    const auto cog = f_[8].empty() ? std::optional<double>(kNaN) : num(f_[8]);
-    if (!sog || !cog || !(*sog >= 0) || d.size() != 6 || d.find_first_not_of("0123456789") != std::string_view::npos)
-      return drop("malformed field");
-    const unsigned day = static_cast<unsigned>((d[0] - '0') * 10 + d[1] - '0'),
-                   mon = static_cast<unsigned>((d[2] - '0') * 10 + d[3] - '0');
-    const long yy = (d[4] - '0') * 10 + d[5] - '0';
-    if (day < 1 || day > 31 || mon < 1 || mon > 12) return drop("malformed field");
-    // A course is meaningless at rest: an empty COG is held below the hold speed, else dropped.
-    if (std::isnan(*cog) && !(*sog * kKnot < o_.hold_course_below_speed)) return drop("empty field");
-    if (!on_time(f_[1], days_from_civil(yy < 80 ? 2000 + yy : 1900 + yy, mon, day), no)) return;
-    pos_.set(f_[3], f_[4], f_[5], f_[6]);
-    velocity(*sog * kKnot, *cog * kDegree, no);
+    rmc(no);
   } else if (type == "VTG") {
-    // VTG: COG true, T, COG magnetic, M, SOG (kn), N, SOG (km/h), K, mode.
-    if (f_[9] == "N") return drop("no fix (status V or mode N)");
-    const bool kn = !f_[5].empty();
-    if (!kn && f_[7].empty()) return drop("empty field");
-    const auto sog = num(kn ? f_[5] : f_[7]);
-    const auto cog = f_[1].empty() ? std::optional<double>(kNaN) : num(f_[1]);
-    if (!sog || !cog || !(*sog >= 0)) return drop("malformed field");
-    const double v = *sog * (kn ? kKnot : kKmh);
-    if (std::isnan(*cog) && !(v < o_.hold_course_below_speed)) return drop("empty field");
-    if (!clock_.started) return drop("before the first time");
-    velocity(v, *cog * kDegree, no);
+    vtg(no);
   } else if (type == "GGA") {
-    // GGA: time, lat, N/S, lon, E/W, quality (0: no fix), ...
-    if (f_[6] == "0") return drop("no fix (status V or mode N)");
+    // GGA: time, lat, N/S, lon, E/W, quality (0 no fix; 6 estimated, 7 manual, 8 simulator), ...
+    if (f_[6] == "0") return drop(kNoFix);
+    if (f_[6] == "6" || f_[6] == "7" || f_[6] == "8") return drop(kNotMeasured);
     if (f_[1].empty()) return drop("empty field");
-    if (!on_time(f_[1], std::nullopt, no)) return;
-    pos_.set(f_[2], f_[3], f_[4], f_[5]);
+    if (on_time(TimeSentence::gga, f_[1], std::nullopt, no)) pos_.set(f_[2], f_[3], f_[4], f_[5]);
+  } else if (type == "GNS") {
+    // GNS: time, lat, N/S, lon, E/W, mode (one letter a constellation: all N is no fix), ...
+    const std::string_view mode = f_[6];
+    if (mode.empty() || mode.find_first_not_of('N') == std::string_view::npos) return drop(kNoFix);
+    if (mode.find_first_not_of("EMS") == std::string_view::npos) return drop(kNotMeasured);
+    if (f_[1].empty()) return drop("empty field");
+    if (on_time(TimeSentence::gns, f_[1], std::nullopt, no)) pos_.set(f_[2], f_[3], f_[4], f_[5]);
   } else if (type == "GLL") {
     // GLL: lat, N/S, lon, E/W, time, status, mode.
-    if (f_[6] == "V" || f_[7] == "N") return drop("no fix (status V or mode N)");
+    if (f_[6] == "V" || f_[7] == "N") return drop(kNoFix);
+    if (not_measured(f_[7])) return drop(kNotMeasured);
     if (f_[5].empty()) return drop("empty field");
-    if (!on_time(f_[5], std::nullopt, no)) return;
-    pos_.set(f_[1], f_[2], f_[3], f_[4]);
+    if (on_time(TimeSentence::gll, f_[5], std::nullopt, no)) pos_.set(f_[1], f_[2], f_[3], f_[4]);
   } else if (type == "ZDA") {
-    // ZDA: time, day, month, year, zone hours, zone minutes (the time is UTC).
-    if (f_[1].empty() || f_[2].empty() || f_[3].empty() || f_[4].empty()) return drop("empty field");
-    const auto dd = num(f_[2]), mm = num(f_[3]), yyyy = num(f_[4]);
-    if (!dd || !mm || !yyyy || *dd < 1 || *dd > 31 || *mm < 1 || *mm > 12 || *yyyy < 1980 || *yyyy > 9999 ||
-        *dd != std::floor(*dd) || *mm != std::floor(*mm) || *yyyy != std::floor(*yyyy))
-      return drop("malformed field");
-    on_time(f_[1], days_from_civil(static_cast<long>(*yyyy), static_cast<unsigned>(*mm), static_cast<unsigned>(*dd)),
-            no);
+    zda(no);
   } else if (type == "HDT" && f_[1].empty()) {
     drop("empty field");  // a heading sensor with nothing to say
   } else {

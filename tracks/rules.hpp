@@ -104,10 +104,13 @@ class Rules {
 
 // Days since 1970-01-01 of a proleptic Gregorian date (Hinnant's days_from_civil).
 long days_from_civil(long y, unsigned m, unsigned d);
+// The same of a date that exists (month 1 to 12, day 1 to the month's length in year y: not 31
+// April, 29 February only in a leap year), or nullopt.
+std::optional<long> civil_date(long y, long m, long d);
 // "YYYY-MM-DDThh:mm:ss.sssZ" of Unix seconds (to the microsecond, trailing zeros dropped).
 std::string iso_utc(double unix_s);
-// ISO 8601 date and time ("2026-12-18T00:46:46.25Z", "+01:00", "-0500", a space for the T;
-// no zone: UTC) as Unix seconds; nullopt if `text` is not one.
+// ISO 8601 date and time ("2026-12-18T00:46:46.25Z", "+01:00", "-0500", "+01"; a space or RFC 3339's "t" for the T, "z"
+// for Z; no zone: UTC) as Unix seconds; nullopt if `text` is not one.
 std::optional<double> parse_iso8601(std::string_view text);
 // A decimal number, the whole text (no hex, no inf), or nullopt.
 std::optional<double> decimal(std::string_view text);

@@ -106,6 +106,14 @@ long days_from_civil(long y, unsigned m, unsigned d) {
   return era * 146097 + static_cast<long>(doe) - 719468;
 }
 
+std::optional<long> civil_date(long y, long m, long d) {
+  static constexpr long kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  if (m < 1 || m > 12 || d < 1) return std::nullopt;
+  const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+  if (d > kDays[m - 1] + (m == 2 && leap ? 1 : 0)) return std::nullopt;
+  return days_from_civil(y, static_cast<unsigned>(m), static_cast<unsigned>(d));
+}
+
 std::string iso_utc(double unix_s) {
   const double day_s = std::floor(unix_s / 86400);
   long z = static_cast<long>(day_s) + 719468;
@@ -150,7 +158,7 @@ std::optional<double> parse_iso8601(std::string_view s) {
   const auto mo = digits(s, i, 2);
   if (!mo || i >= s.size() || s[i++] != '-') return std::nullopt;
   const auto d = digits(s, i, 2);
-  if (!d || i >= s.size() || (s[i] != 'T' && s[i] != ' ')) return std::nullopt;
+  if (!d || i >= s.size() || (s[i] != 'T' && s[i] != 't' && s[i] != ' ')) return std::nullopt;
   ++i;
   const auto h = digits(s, i, 2);
   if (!h || i >= s.size() || s[i++] != ':') return std::nullopt;
@@ -166,24 +174,26 @@ std::optional<double> parse_iso8601(std::string_view s) {
     if (f.size() == 2 || (i < s.size() && s[i] >= '0' && s[i] <= '9')) return std::nullopt;
     std::from_chars(f.data(), f.data() + f.size(), frac);
   }
-  static constexpr unsigned kDays[] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  if (*mo < 1 || *mo > 12 || *d < 1 || static_cast<unsigned>(*d) > kDays[*mo - 1] || *h > 23 || *mi > 59 || *se > 60)
-    return std::nullopt;
+  const auto days = civil_date(*y, *mo, *d);
+  if (!days || *h > 23 || *mi > 59 || *se > 60) return std::nullopt;
   double zone = 0;
-  if (i < s.size() && s[i] == 'Z') {
+  if (i < s.size() && (s[i] == 'Z' || s[i] == 'z')) {
     ++i;
   } else if (i < s.size() && (s[i] == '+' || s[i] == '-')) {
+    // ±hh:mm, ±hhmm or ±hh (ISO 8601 allows the hours alone).
     const int sign = s[i++] == '+' ? 1 : -1;
     const auto zh = digits(s, i, 2);
     if (!zh) return std::nullopt;
-    if (i < s.size() && s[i] == ':') ++i;
-    const auto zm = digits(s, i, 2);
+    std::optional<int> zm = 0;
+    if (i < s.size()) {
+      if (s[i] == ':') ++i;
+      zm = digits(s, i, 2);
+    }
     if (!zm || *zh > 23 || *zm > 59) return std::nullopt;
     zone = sign * (*zh * 3600.0 + *zm * 60.0);
   }
   if (i != s.size()) return std::nullopt;
-  const long days = days_from_civil(*y, static_cast<unsigned>(*mo), static_cast<unsigned>(*d));
-  return static_cast<double>(days) * 86400 + *h * 3600.0 + *mi * 60.0 + *se + frac - zone;
+  return static_cast<double>(*days) * 86400 + *h * 3600.0 + *mi * 60.0 + *se + frac - zone;
 }
 
 std::optional<double> decimal(std::string_view c) {

@@ -110,7 +110,24 @@ std::string summary_text(const Summary& s) {
                    s.inserted ? fmt::format(", {} of them inserted by the rules", s.inserted) : "");
   o += fmt::format("t = 0      {}\n",
                    s.clock_start.empty() ? "at the log's first sample (no clock in the log)" : s.clock_start);
+  if (!s.time_source.empty()) {
+    std::string others;
+    for (const auto& [k, d] : s.clock_disagreements)
+      others += fmt::format("{}{} differs in {} sentence(s), by up to {:.3g} s", others.empty() ? "" : "; ", k,
+                            d.sentences, d.largest_s);
+    if (s.late_dates)
+      others += fmt::format("{}{} date(s) rolled late at midnight", others.empty() ? "" : "; ", s.late_dates);
+    o += fmt::format("clock      {} times{}\n", s.time_source, others.empty() ? "" : " (" + others + ")");
+  }
   o += fmt::format("stops      {} ({:.1f} s stopped, the longest {:.1f} s)\n", s.stops, s.stopped_s, s.longest_stop_s);
+  if (s.vtg_between_epochs)
+    o += fmt::format(
+        "VTG        {} of the {} samples a VTG timed lay between two epochs' times: timed by the epoch {} (a "
+        "receiver may send VTG last in its epoch or first; the log cannot say which: --vtg-epoch, "
+        "[manoeuvre] track_vtg_epoch)\n",
+        s.vtg_between_epochs, s.vtg_velocities, s.vtg_opens_epoch ? "after" : "before");
+  if (s.course_not_given)
+    o += fmt::format("no course  {} sample(s) without a course (the course held)\n", s.course_not_given);
   o += fmt::format("gaps       {} (the longest interval {:.3g} s, from t = {:.1f} s)\n", s.gaps, s.longest_interval_s,
                    s.longest_interval_at_s);
   if (s.has_latitude) o += fmt::format("latitude   {:.4f} to {:.4f} deg\n", s.latitude_min * deg, s.latitude_max * deg);

@@ -45,31 +45,60 @@ constexpr double kDeg = std::numbers::pi / 180;
 
 }  // namespace
 
-// RMC's speed in knots and course true, from any talker, times with and without fractions; VTG's
-// velocity replaces the RMC's at the same time (one sample per time, the last velocity given);
-// t counts from the first sample and the clock time of t = 0 is kept.
-TEST(Nmea, VelocitiesFromRmcAndVtgOneSamplePerTime) {
+// RMC's speed in knots and course true, from any talker, times with and without fractions; a VTG
+// in an RMC's epoch does not replace the RMC's own fix (one sample per epoch); in a log whose
+// clock is GGA the VTG is the velocity, in km/h when it has no knots; t counts from the first
+// sample and the clock time of t = 0 is kept.
+TEST(Nmea, VelocitiesFromRmcAndVtgOneSamplePerEpoch) {
   const std::string log = rmc("004646", 10, "45.5", "181226", "GN") + rmc("004647.25", 10, "46", "181226", "GL") +
                           nmea("IIVTG,47.0,T,,M,12.0,N,22.2,K,A") + rmc("004648.5", 10, "47", "181226", "GA") +
-                          nmea("INVTG,48.0,T,,M,,N,36.0,K,A") + rmc("004649", 10, "48", "181226", "II");
+                          rmc("004649", 10, "48", "181226", "II");
   const auto t = read(log);
   ASSERT_EQ(t.samples.size(), 4u);
   EXPECT_EQ(t.samples[0].t, 0);
   EXPECT_EQ(t.samples[1].t, 1.25);
-  EXPECT_EQ(t.samples[1].speed, 12.0 * kKnot);  // the VTG after the RMC at 00:46:47.25
-  EXPECT_EQ(t.samples[1].course, 47.0 * kDeg);
-  EXPECT_EQ(t.samples[2].speed, 36.0 * (1000.0 / 3600.0));  // no knots: km/h
+  EXPECT_EQ(t.samples[1].speed, 10.0 * kKnot);  // the RMC's, not the VTG's after it
+  EXPECT_EQ(t.samples[1].course, 46.0 * kDeg);
   EXPECT_EQ(t.samples[0].course, 45.5 * kDeg);
   EXPECT_EQ(t.samples[3].t, 3);
   EXPECT_NEAR(t.samples[0].latitude, 60 * kDeg, 1e-15);
   EXPECT_EQ(t.summary.clock_start, "2026-12-18T00:46:46Z");
+  EXPECT_EQ(t.summary.time_source, "RMC");
   EXPECT_TRUE(t.summary.dropped.empty());
+  const auto g = read(nmea("GPGGA,004646,6000.0,N,00500.0,E,1,08,,,M,,M,,") + nmea("INVTG,48.0,T,,M,,N,36.0,K,A") +
+                      nmea("GPGGA,004647,6000.0,N,00500.0,E,1,08,,,M,,M,,") + nmea("INVTG,49.0,T,,M,,N,36.0,K,A"));
+  ASSERT_EQ(g.samples.size(), 2u);
+  EXPECT_EQ(g.summary.time_source, "GGA");
+  EXPECT_EQ(g.samples[0].speed, 36.0 * (1000.0 / 3600.0));  // no knots: km/h
+  EXPECT_EQ(g.samples[1].course, 49.0 * kDeg);
+}
+
+// A receiver whose epoch opens with VTG (VTG, then the RMC and GGA of the same fix): each sample
+// has its own fix's velocity.  Timed by the sentence before it, each VTG would give the previous
+// epoch the next one's velocity; the speeds differ from epoch to epoch so that would show.
+TEST(Nmea, EachVelocityIsTimedByItsOwnEpoch) {
+  std::string log;
+  for (int s = 0; s < 5; ++s) {
+    const double kn = 10 + s;
+    log += nmea(fmt::format("GNVTG,{},T,,M,{},N,,K,A", 40 + s, kn)) +
+           rmc(fmt::format("1200{:02d}", s), kn, fmt::format("{}", 40 + s)) +
+           nmea(fmt::format("GPGGA,1200{:02d},6000.0,N,00500.0,E,1,08,,,M,,M,,", s));
+  }
+  const auto t = read(log);
+  ASSERT_EQ(t.samples.size(), 5u);
+  for (int s = 0; s < 5; ++s) {
+    EXPECT_EQ(t.samples[s].t, s);
+    EXPECT_EQ(t.samples[s].speed, (10 + s) * kKnot) << "epoch " << s;
+    EXPECT_EQ(t.samples[s].course, (40 + s) * kDeg) << "epoch " << s;
+  }
+  EXPECT_TRUE(t.summary.clock_disagreements.empty());
 }
 
 // Every reason a sentence is dropped, one sentence each between two good RMCs, and the unknown
 // sentences skipped by type.  Why each: a receiver without a fix says so in three ways (status V,
-// mode N, GGA quality 0); a heading sensor and a stopped receiver leave fields empty; a wire
-// corrupts bytes; a log cut at its start begins with a VTG before any time.
+// mode N, GGA quality 0); a simulator, dead reckoning or a position typed in is no measurement;
+// a heading sensor leaves fields empty; a wire corrupts bytes (and a date that does not exist is
+// one); a log cut at its start begins with a VTG before any time.
 TEST(Nmea, EveryDroppedSentenceIsCountedByItsReason) {
   const std::string log = nmea("GPVTG,10.0,T,,M,5.0,N,,K,A") +                           // before the first time
                           rmc("120000", 10, "10") +                                      // good
@@ -78,9 +107,12 @@ TEST(Nmea, EveryDroppedSentenceIsCountedByItsReason) {
                           nmea("GPGLL,6000.0,N,00500.0,E,120001,V,N") +                  // no fix: status V
                           nmea("GPVTG,10.0,T,,M,5.0,N,,K,N") +                           // no fix: mode N
                           "$IIHDT,,T*0C\n" +                                             // empty field
-                          nmea("GPVTG,,T,,M,5.0,N,,K,A") +                               // empty COG while moving
-                          nmea("GPZDA,120001,,,,00,00") +                                // ZDA without a date
+                          nmea("GPRMC,120001,A,6000.0,N,00500.0,E,,10,181226,,,A") +     // empty SOG
                           nmea("GPRMC,120001,A,6000.0,N,00500.0,E,abc,10,181226,,,A") +  // malformed SOG
+                          rmc("120001", 10, "10", "310226") +                            // 31 February
+                          nmea("GPRMC,120001,A,6000.0,N,00500.0,E,10,10,181226,,,S") +   // mode S: a simulator
+                          nmea("GPVTG,10.0,T,,M,5.0,N,,K,E") +                           // mode E: dead reckoning
+                          nmea("GPGGA,120001,6000.0,N,00500.0,E,7,00,,,M,,M,,") +        // quality 7: manual
                           "$GPRMC,120001,A,6000.0,N,00500.0,E,10,10,181226,,,A*00\n" +   // bad checksum
                           "$GPRMC,120001,A,6000.0,N,00500.0,E,10,10,181226,,,A\n" +      // no checksum
                           nmea("GPGSV,1,1,01,05,45,120,40") + nmea("PGRME,1.0,M,2.0,M,3.0,M") + rmc("120002", 10, "10");
@@ -89,11 +121,12 @@ TEST(Nmea, EveryDroppedSentenceIsCountedByItsReason) {
   const auto& d = t.summary.dropped;
   EXPECT_EQ(d.at("before the first time"), 1u);
   EXPECT_EQ(d.at("no fix (status V or mode N)"), 4u);
-  EXPECT_EQ(d.at("empty field"), 3u);
-  EXPECT_EQ(d.at("malformed field"), 1u);
+  EXPECT_EQ(d.at("empty field"), 2u);
+  EXPECT_EQ(d.at("malformed field"), 2u);
+  EXPECT_EQ(d.at("not measured (mode E, M or S)"), 3u);
   EXPECT_EQ(d.at("bad checksum"), 1u);
   EXPECT_EQ(d.at("no checksum"), 1u);
-  EXPECT_EQ(d.size(), 6u);
+  EXPECT_EQ(d.size(), 7u);
   EXPECT_EQ(t.summary.skipped.at("GSV"), 1u);
   EXPECT_EQ(t.summary.skipped.at("PGRME"), 1u);
 }
@@ -142,15 +175,18 @@ TEST(Nmea, CrCrLfAndDoubledDollarAreRead) {
 // known failure of parsers that join the last date with the time): it is before the previous
 // time, and refused naming its line.
 TEST(Nmea, MidnightRollsOverWithAndWithoutDates) {
-  const std::string with_dates = rmc("235959", 10, "10", "181226") +
+  const std::string with_dates = rmc("235958", 10, "10", "181226") + rmc("235959", 10, "10", "181226") +
                                  nmea("GPGGA,000000,6000.0,N,00500.0,E,1,08,,,M,,M,,") +
                                  nmea("GPVTG,10.0,T,,M,10.0,N,,K,A") + nmea("GPGLL,6000.0,N,00500.0,E,000001,A,A") +
                                  rmc("000002", 10, "10", "191226");
   const auto a = read(with_dates);
-  ASSERT_EQ(a.samples.size(), 3u);
-  EXPECT_EQ(a.samples[1].t, 1);
-  EXPECT_EQ(a.samples[2].t, 3);
-  EXPECT_EQ(a.summary.clock_start, "2026-12-18T23:59:59Z");
+  ASSERT_EQ(a.samples.size(), 3u);  // the clock is RMC's: the VTG is its 23:59:59 epoch's
+  EXPECT_EQ(a.samples[2].t, 4);
+  // The RMCs of 00:00:00 and 00:00:01 are missing: the GGA's and the GLL's times, one sentence
+  // each between two RMC times, may be a lost RMC's epoch or a skewed clock; they are counted.
+  EXPECT_EQ(a.summary.clock_disagreements.at("GGA").sentences, 1u);
+  EXPECT_EQ(a.summary.clock_disagreements.at("GLL").largest_s, 1);
+  EXPECT_EQ(a.summary.clock_start, "2026-12-18T23:59:58Z");
   const std::string no_dates =
       nmea("GPGGA,235959,6000.0,N,00500.0,E,1,08,,,M,,M,,") + nmea("GPVTG,10.0,T,,M,10.0,N,,K,A") +
       nmea("GPGGA,000001,6000.0,N,00500.0,E,1,08,,,M,,M,,") + nmea("GPVTG,10.0,T,,M,10.0,N,,K,A");
@@ -158,21 +194,23 @@ TEST(Nmea, MidnightRollsOverWithAndWithoutDates) {
   ASSERT_EQ(b.samples.size(), 2u);
   EXPECT_EQ(b.samples[1].t, 2);
   EXPECT_EQ(b.summary.clock_start, "23:59:59.000000 (a time of day: the log has no date)");
-  const std::string late = rmc("235958", 10, "10", "181226") + nmea("GPZDA,000000,19,12,2026,00,00") +
-                           nmea("GPGGA,235959,6000.0,N,00500.0,E,1,08,,,M,,M,,");
-  EXPECT_EQ(refusal(late),
-            "log.nmea:3: time 2026-12-18T23:59:59Z goes back before the previous sentence's "
-            "2026-12-19T00:00:00Z (a log is in time order)");
+  // A receiver that rolls its date one sentence late: 00:00:00 still dated the 18th is the 19th.
+  const auto late =
+      read(rmc("235959", 10, "10", "181226") + rmc("000000", 10, "10", "181226") + rmc("000001", 10, "10", "191226"));
+  ASSERT_EQ(late.samples.size(), 3u);
+  EXPECT_EQ(late.samples[1].t, 1);
+  EXPECT_EQ(late.samples[2].t, 2);
+  EXPECT_EQ(late.summary.late_dates, 1u);
 }
 
 // The refusals: a time going backwards names its line; a log with nothing usable says what it
 // needed and what was dropped.
 TEST(Nmea, RefusalsNameTheLine) {
   EXPECT_EQ(refusal(rmc("120010", 10, "10") + rmc("120005", 10, "10")),
-            "log.nmea:2: time 2026-12-18T12:00:05Z goes back before the previous sentence's 2026-12-18T12:00:10Z "
+            "log.nmea:2: time 2026-12-18T12:00:05Z goes back before the previous epoch's 2026-12-18T12:00:10Z "
             "(a log is in time order)");
   EXPECT_EQ(refusal("$IIHDT,,T*0C\n" + nmea("GPGSV,1,1,01,05,45,120,40")),
-            "log.nmea: no usable sentence (a velocity from RMC or VTG, with a time from RMC, ZDA, GGA or GLL); "
+            "log.nmea: no usable sentence (a velocity from RMC or VTG, with a time from RMC, GGA, GNS, GLL or ZDA); "
             "dropped: 1 empty field");
   EXPECT_EQ(refusal(rmc("120000", 10, "10")), "log.nmea: 1 sample(s); a track needs at least two");
 }

@@ -50,6 +50,14 @@ struct CsvColumns {
   char delimiter = ',';
 };
 
+// The NMEA sentences that carry a time, in the order an NMEA log's clock prefers them
+// (docs/tracks.md): RMC (the velocity's own fix, with its date), GGA and GNS (a fix), GLL (a
+// position), ZDA (a time alone).
+enum class TimeSentence { rmc, gga, gns, gll, zda };
+// "RMC", "GGA", "GNS", "GLL", "ZDA"; nullopt for any other text.
+std::optional<TimeSentence> parse_time_sentence(std::string_view text);
+const char* time_sentence_id(TimeSentence s);
+
 // What the rules shared by every format do with the samples a reader gives.
 enum class GapRule { refuse, straight, linear };
 // How the front end that reads the track spells the settings a message tells the user to change:
@@ -58,17 +66,27 @@ struct OptionNames {
   std::string max_gap_s = "[manoeuvre] max_gap_s";
   std::string gaps_straight = "gaps = \"straight\"", gaps_linear = "gaps = \"linear\"";
   std::string format = "[manoeuvre] track_format = \"csv\", \"nmea0183\" or \"gpx\"";
+  std::string time_source = "[manoeuvre] track_time_source";
+  std::string vtg_epoch = "[manoeuvre] track_vtg_epoch = \"next\"";
   std::string max_bytes = "[manoeuvre] track_max_mib";  // empty: the front end has no such setting
   static OptionNames for_command_line() {
-    return {"--max-gap-s", "--gaps straight", "--gaps linear", "--format csv, nmea0183 or gpx", ""};
+    return {"--max-gap-s",
+            "--gaps straight",
+            "--gaps linear",
+            "--format csv, nmea0183 or gpx",
+            "--time-source",
+            "--vtg-epoch next",
+            ""};
   }
 };
 struct Options {
-  std::optional<Format> format;                        // default: by the file's extension
-  std::optional<CsvColumns> columns;                   // a CSV's column map (default: the shipped headers)
-  double hold_course_below_speed = 0.2;                // m/s: below it the course is held (0: linear as given)
-  double max_gap_s = 60;                               // an interval longer is a gap
-  GapRule gaps = GapRule::refuse;                      // refuse a gap; hold the velocity through it; or linear
+  std::optional<Format> format;             // default: by the file's extension
+  std::optional<CsvColumns> columns;        // a CSV's column map (default: the shipped headers)
+  double hold_course_below_speed = 0.2;     // m/s: below it the course is held (0: linear as given)
+  double max_gap_s = 60;                    // an interval longer is a gap
+  GapRule gaps = GapRule::refuse;           // refuse a gap; hold the velocity through it; or linear
+  std::optional<TimeSentence> time_source;  // NMEA: the clock's sentence (default: by the rule)
+  bool vtg_opens_epoch = false;             // NMEA: a VTG between epochs is the next one's (default: the one before)
   std::uintmax_t max_bytes = std::uintmax_t{1} << 30;  // 1 GiB ([manoeuvre] track_max_mib; 10^6 samples ~ 30 MiB)
   OptionNames names;
 };
@@ -97,6 +115,17 @@ struct Summary {
   double max_turn_rate = 0, max_turn_rate_at_s = 0;         // rad/s between samples
   double max_accel = 0, max_accel_at_s = 0;                 // m/s², along the track and across it
   bool implausible = false;                                 // max_accel above 0.5 g
+  std::string time_source;                                  // NMEA: the clock's sentence ("RMC", ...), else empty
+  struct Disagreement {
+    std::size_t sentences = 0;  // sentences whose time differs from their epoch's clock time
+    double largest_s = 0;       // by at most this much
+  };
+  std::map<std::string, Disagreement, std::less<>> clock_disagreements;  // by sentence (NMEA)
+  std::size_t late_dates = 0;        // NMEA dates one day behind just after midnight, taken as the next day
+  std::size_t course_not_given = 0;  // samples whose course the receiver left empty (held)
+  std::size_t vtg_velocities = 0,
+              vtg_between_epochs = 0;  // NMEA: samples a VTG timed; of them between two epochs' times
+  bool vtg_opens_epoch = false;        // such a VTG was timed by the next epoch
   bool has_latitude = false;
   double latitude_min = 0, latitude_max = 0;  // rad
   std::string digest;                         // of the file's bytes
