@@ -13,9 +13,10 @@ namespace gyro::tracks::detail {
 
 namespace {
 
-// The fields of a line, split at `delim` outside double quotes ("a,b" is one field, "" a quote),
-// each trimmed of spaces, tabs and a '\r'.
-void split(std::string_view line, char delim, std::vector<std::string>& out) {
+// The fields of a record, split at `delim` outside double quotes ("a,b" is one field, "" a quote),
+// each trimmed of spaces, tabs and a '\r'.  True if it ends inside quotes: RFC 4180's quoted cell
+// holding a line break, whose record goes on on the next line.
+bool split(std::string_view line, char delim, std::vector<std::string>& out) {
   out.clear();
   std::string cell;
   bool quoted_cell = false, in_quotes = false;
@@ -47,6 +48,7 @@ void split(std::string_view line, char delim, std::vector<std::string>& out) {
     }
   }
   finish();
+  return in_quotes;
 }
 
 // A cell as a number: the whole cell a decimal, finite, in double's range (a NUL inside it is
@@ -101,6 +103,7 @@ void read_csv(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
   std::optional<Layout> layout;
   std::optional<bool> iso;  // the time column holds ISO 8601 timestamps (told by its first cell)
   std::vector<std::string> f;
+  std::string record;  // a record over several lines (a quoted line break)
   std::string_view line;
   while (in.next(line)) {
     if (in.line_no() == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
@@ -108,26 +111,35 @@ void read_csv(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
       if (const std::string why = first_line_problem(line, false); !why.empty()) rules.fail(1, why);
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos || line[first] == '#') continue;
-    split(line, delim, f);
+    const std::size_t no = in.line_no();
+    if (split(line, delim, f)) {
+      record.assign(line);
+      std::string_view more;
+      do {
+        if (!in.next(more)) rules.fail(no, "a quoted cell is not closed before the end of the file");
+        record += '\n';
+        record.append(more);
+      } while (split(record, delim, f));
+    }
     if (!layout) {
       if (map) {
-        layout = layout_of(rules, in.line_no(), f, *map);
+        layout = layout_of(rules, no, f, *map);
       } else if (f == std::vector<std::string>{"t_s", "speed", "course_deg"}) {
         layout = Layout{};
       } else if (f == std::vector<std::string>{"t_s", "v_north", "v_east"}) {
         layout = Layout{};
         layout->components = true;
       } else {
-        rules.fail(in.line_no(),
+        rules.fail(no,
                    "the header must be 't_s,speed,course_deg' or 't_s,v_north,v_east' (other columns: a [track] "
                    "table names them)");
       }
       continue;
     }
     const Layout& l = *layout;
-    if (f.size() != l.fields) rules.fail(in.line_no(), fmt::format("{} fields, expected {}", f.size(), l.fields));
+    if (f.size() != l.fields) rules.fail(no, fmt::format("{} fields, expected {}", f.size(), l.fields));
     RawSample s;
-    s.line = in.line_no();
+    s.line = no;
     const std::string& tc = f[l.time];
     if (!iso) {
       iso = map && parse_iso8601(tc).has_value();
@@ -136,32 +148,34 @@ void read_csv(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
     if (*iso) {
       const auto t = parse_iso8601(tc);
       if (!t)
-        rules.fail(in.line_no(),
+        rules.fail(no,
                    fmt::format("field {} '{}' is not an ISO 8601 time (the first row's is)", l.time + 1, shown(tc)));
       s.t = *t;
       if (sum.clock_start.empty()) sum.clock_start = iso_utc(s.t);
     } else {
-      s.t = number(rules, in.line_no(), l.time, tc);
+      s.t = number(rules, no, l.time, tc);
     }
-    const double a = number(rules, in.line_no(), l.a, f[l.a]) * l.unit;
-    const double b = number(rules, in.line_no(), l.b, f[l.b]);
+    const double a = number(rules, no, l.a, f[l.a]) * l.unit;
+    // An empty course is a receiver's "no course" (at rest): held, as NMEA's empty COG.
+    const bool no_course = !l.components && f[l.b].empty();
+    const double b = no_course ? kNaN : number(rules, no, l.b, f[l.b]);
     if (l.components) {
       s.v_north = a;
       s.v_east = b * l.unit;
     } else {
-      if (a < 0) rules.fail(in.line_no(), fmt::format("speed {} m/s is negative (a speed over ground is >= 0)", a));
+      if (a < 0) rules.fail(no, fmt::format("speed {} m/s is negative (a speed over ground is >= 0)", a));
       s.speed = a;
       s.course = b * kDegree;
+      if (no_course) ++sum.course_not_given;
     }
     if (l.lat != SIZE_MAX) {
-      const double lat = number(rules, in.line_no(), l.lat, f[l.lat]);
-      if (!(std::abs(lat) <= 90)) rules.fail(in.line_no(), fmt::format("latitude {} deg is past a pole", lat));
+      const double lat = number(rules, no, l.lat, f[l.lat]);
+      if (!(std::abs(lat) <= 90)) rules.fail(no, fmt::format("latitude {} deg is past a pole", lat));
       s.latitude = lat * kDegree;
     }
     if (l.lon != SIZE_MAX) {
-      const double lon = number(rules, in.line_no(), l.lon, f[l.lon]);
-      if (!(std::abs(lon) <= 180))
-        rules.fail(in.line_no(), fmt::format("longitude {} deg is outside [-180, 180]", lon));
+      const double lon = number(rules, no, l.lon, f[l.lon]);
+      if (!(std::abs(lon) <= 180)) rules.fail(no, fmt::format("longitude {} deg is outside [-180, 180]", lon));
       s.longitude = lon * kDegree;
     }
     rules.add(s);

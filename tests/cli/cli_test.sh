@@ -281,7 +281,7 @@ if want track; then
 ex=$(cd "$(dirname "$0")/../../examples/cases" && pwd)
 td=$(mktemp -d)
 out=$("$bin" track "$ex/tracks/voyage.nmea") || { echo "FAIL: track voyage.nmea exited $?"; fail=1; }
-for want_line in "samples    1800 over 1800.0 s" "t = 0      2026-12-18T23:48:00Z" "stops      1 " \
+for want_line in "samples    1800 over 1800.0 s" "t = 0      2026-12-18T23:48:00Z" "stops      1 " "clock      RMC times" \
                  "dropped    165 (1 bad checksum, 164 empty field)" "skipped    258 (258 GSV)"; do
   grep -qF -- "$want_line" <<<"$out" || { echo "FAIL: track voyage.nmea: no '$want_line' in: $out"; fail=1; }
 done
@@ -306,6 +306,12 @@ expect 2 "not a finite number" -- track "$td/gap.csv" --hold-course-below-speed 
 expect 2 "--max-gap-s must be > 0" -- track "$td/gap.csv" --max-gap-s 0
 expect 2 "--hold-course-below-speed must be >= 0" -- track "$td/gap.csv" --hold-course-below-speed -1
 expect 2 "cannot be read" -- track "$td/none.nmea"
+# A log refused at a line prints no sample (the CSV is never left partial on stdout).
+"$bin" track "$td/gap.csv" --csv >"$td/partial.csv" 2>/dev/null && { echo "FAIL: track --csv of a gap exited 0"; fail=1; }
+[ ! -s "$td/partial.csv" ] || { echo "FAIL: track --csv left $(wc -l <"$td/partial.csv") lines on stdout at a refusal"; fail=1; }
+expect 2 "--time-source must be" -- track "$td/gap.csv" --time-source GSV
+expect 2 "--vtg-epoch must be" -- track "$td/gap.csv" --vtg-epoch later
+expect 2 "the options are for a log given directly" -- track "$ex/voyage-nmea.toml" --time-source RMC
 rm -rf "$td"
 fi
 [ $ran = 1 ] || { echo "FAIL: no section '$only'"; fail=1; }

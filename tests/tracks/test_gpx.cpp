@@ -95,3 +95,36 @@ TEST(Gpx, RefusalsNameTheLine) {
             "walk.gpx: 2 <trkpt> with a time; a track of velocities needs at least three (two intervals)");
   EXPECT_EQ(refusal(gpx(a + b + c)), "");
 }
+
+// A new <trkseg> is a break (reception lost): a walk along the equator at 1 m/s, then a 31 s
+// break over which the positions move 500 m, then the walk again.  Joined, the break would be
+// one sample of 16.1 m/s; as a break it is no sample, counted, and the gap rule joins the
+// samples either side (refused past max_gap_s).  A <trk> without times, a route and a waypoint
+// are skipped and counted; ISO 8601's hours-only zone and RFC 3339's lower-case t and z are times.
+TEST(Gpx, SegmentsAreBreaksAndUntimedTracksAreSkipped) {
+  const double step = 1 / (kA * kDeg);  // degrees of longitude for 1 m on the equator
+  std::string a, b;
+  for (int s = 0; s < 4; ++s) a += pt(0, 10 + s * step, fmt::format("2026-12-18T12:00:0{}Z", s));
+  for (int s = 0; s < 4; ++s) b += pt(0, 10 + (503 + s) * step, fmt::format("2026-12-18t12:00:{}z", 34 + s));
+  const std::string text =
+      "<?xml version=\"1.0\"?>\n<gpx version=\"1.1\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n"
+      "<wpt lat=\"0\" lon=\"10\"/><rte><rtept lat=\"0\" lon=\"10\"/></rte>\n"
+      "<trk><trkseg><trkpt lat=\"1\" lon=\"1\"/><trkpt lat=\"1\" lon=\"2\"/></trkseg></trk>\n<trk><trkseg>" +
+      a + "</trkseg><trkseg>" + b + "</trkseg></trk>\n</gpx>\n";
+  gyro::tracks::Options o;
+  const auto t = gyro::tracks::parse_track(text, "walk.gpx", o);
+  ASSERT_EQ(t.samples.size(), 6u);
+  for (const auto& s : t.samples) EXPECT_NEAR(s.speed, 1, 1e-9) << s.t;
+  EXPECT_EQ(t.samples[3].t, 34);  // 12:00:34.5 after 12:00:00.5: no sample in the break
+  EXPECT_EQ(t.summary.dropped.at("interval across a <trkseg> break"), 1u);
+  EXPECT_EQ(t.summary.skipped.at("<trk> without times"), 1u);
+  EXPECT_EQ(t.summary.skipped.at("<rte> (planned, not recorded)"), 1u);
+  EXPECT_EQ(t.summary.skipped.at("<wpt> (planned, not recorded)"), 1u);
+  o.max_gap_s = 30;
+  EXPECT_THROW(gyro::tracks::parse_track(text, "walk.gpx", o), gyro::tracks::TrackError);
+  const auto z =
+      gyro::tracks::parse_track(gpx(pt(0, 10, "2026-12-18T13:00:00+01") + pt(0, 10.001, "2026-12-18T12:00:01Z") +
+                                    pt(0, 10.002, "2026-12-18T12:00:02Z")),
+                                "walk.gpx", gyro::tracks::Options{});
+  EXPECT_EQ(z.samples[1].t, 1);
+}

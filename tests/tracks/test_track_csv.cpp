@@ -194,6 +194,28 @@ TEST(TrackCsv, AColumnMapReadsAnExport) {
             "'timestamp', 'lat'");
 }
 
+// RFC 4180 in full: a quoted cell may hold a line break (a spreadsheet's note typed over two
+// lines), and the record goes on on the next line; an error after it names the record's first
+// line.  An empty course is a receiver's "no course" at rest: held, counted, as NMEA's empty COG.
+TEST(TrackCsv, AQuotedLineBreakAndAnEmptyCourse) {
+  Options o = linear;
+  gyro::tracks::CsvColumns c;
+  c.time = "t";
+  c.speed = "sog";
+  c.course = "cog";
+  o.columns = c;
+  const std::string text = "t,note,sog,cog\n0,\"moored,\nwaiting\",0.01,\n1,,2,90\n2,\"two\nlines\",2,91\n";
+  const auto t = gyro::tracks::parse_track(text, "export.csv", o);
+  ASSERT_EQ(t.samples.size(), 3u);
+  EXPECT_EQ(t.samples[0].course, 90 * (std::numbers::pi / 180));  // held back to the first course
+  EXPECT_EQ(t.samples[2].t, 2);
+  EXPECT_EQ(t.summary.course_not_given, 1u);
+  EXPECT_EQ(refusal(text + "3,\"open,2,92\n", o, "export.csv"),
+            "export.csv:7: a quoted cell is not closed before the end of the file");
+  EXPECT_EQ(refusal("t,note,sog,cog\n0,\"a\nb\",x,1\n", o, "export.csv"),
+            "export.csv:2: field 3 'x' is not a finite decimal number");
+}
+
 // The shipped CSV's times count from its first sample too: a log starting at 100 s starts at 0.
 TEST(TrackCsv, TimesCountFromTheFirstSample) {
   const auto s = samples("t_s,speed,course_deg\n100,5,0\n110,5,10\n", "t.csv");
