@@ -55,6 +55,7 @@ class NmeaReader {
   bool on_time(TimeSentence s, std::string_view tod_text, std::optional<long> date, std::size_t no);
   void velocity(double speed, double course, bool own_fix, std::size_t no);
   void flush();
+  void update_position();
   void rmc(std::size_t no);
   void vtg(std::size_t no);
   void zda(std::size_t no);
@@ -76,7 +77,8 @@ class NmeaReader {
   std::optional<RawSample> vtg_next_;                  // vtg_opens_epoch: a VTG for the next epoch
   RawSample pending_{};
   Position pos_;
-  double lat_ = kNaN, lon_ = kNaN;
+  double lat_ = kNaN, lon_ = kNaN;  // the pending sample's position
+  bool pos_final_ = false;          // it is final: a later epoch's position came before the flush
   std::optional<double> first_;
 };
 
@@ -111,6 +113,12 @@ bool NmeaReader::on_time(TimeSentence s, std::string_view tod_text, std::optiona
   vtg_since_time_ = false;
   const auto before = choice_.chosen();
   if (!choice_.is_clock(s)) {
+    // A time of another epoch (the next one's, its clock sentence lost or still to come): the
+    // pending sample keeps the position it has, not this sentence's.
+    if (have_velocity_ && !pos_final_ && std::abs(std::remainder(*tod - clock_.last_tod, 86400.0)) > kEpochTolerance) {
+      update_position();
+      pos_final_ = true;
+    }
     choice_.other(s, *tod, sum_);
     if (date) clock_.learn_date(*tod, *date);
     return true;
@@ -159,13 +167,17 @@ void NmeaReader::velocity(double speed, double course, bool own_fix, std::size_t
   pending_own_fix_ = own_fix;
 }
 
+void NmeaReader::update_position() {
+  if (!pos_.fresh) return;
+  pos_.fresh = false;
+  const auto la = angle(pos_.lat, pos_.ns, false), lo = angle(pos_.lon, pos_.ew, true);
+  if (la && lo) lat_ = *la, lon_ = *lo;
+}
+
 void NmeaReader::flush() {
   if (!have_velocity_) return;
-  if (pos_.fresh) {
-    pos_.fresh = false;
-    const auto la = angle(pos_.lat, pos_.ns, false), lo = angle(pos_.lon, pos_.ew, true);
-    if (la && lo) lat_ = *la, lon_ = *lo;
-  }
+  if (!pos_final_) update_position();
+  pos_final_ = false;
   pending_.latitude = lat_;
   pending_.longitude = lon_;
   if (!first_) first_ = pending_.t;

@@ -145,3 +145,18 @@ TEST(NmeaClock, AnEmptyCourseIsHeldWithTheHoldOff) {
   EXPECT_EQ(t.summary.course_not_given, 1u);
   EXPECT_TRUE(t.summary.dropped.empty());
 }
+
+// An epoch whose RMC was lost (a bad checksum) still sends its GGA: that GGA's time is the next
+// epoch's, so its position is not the pending sample's (which keeps its own GGA's latitude), and
+// it is no disagreement (the GGA comes twice between the two RMC times).
+TEST(NmeaClock, ALostClockSentenceLeavesThePositionsWhereTheyBelong) {
+  const auto g = [](const std::string& time, const std::string& lat) {
+    return nmea(fmt::format("GPGGA,{},{},N,00500.0,E,1,08,,,M,,M,,", time, lat));
+  };
+  const auto t = read(rmc("120000", 5, "10") + g("120000", "6000.0") + "$GPRMC,120001,bad*00\n" +
+                      g("120001", "6030.0") + rmc("120002", 5, "10") + g("120002", "6100.0"));
+  ASSERT_EQ(t.samples.size(), 2u);
+  EXPECT_NEAR(t.samples[0].latitude, 60.0 * kDeg, 1e-15);
+  EXPECT_NEAR(t.samples[1].latitude, 61.0 * kDeg, 1e-15);
+  EXPECT_TRUE(t.summary.clock_disagreements.empty());
+}
