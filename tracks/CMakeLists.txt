@@ -10,6 +10,7 @@ add_library(gyro_tracks
   nmea_sentence.cpp
   nmea_clock.cpp
   gpx.cpp
+  positions.cpp
   track.cpp)
 target_link_libraries(gyro_tracks PUBLIC gyro_ode fmt::fmt PRIVATE pugixml::pugixml ${GYRO_GEOGRAPHICLIB_LIBRARY})
 target_include_directories(gyro_tracks SYSTEM PRIVATE ${GYRO_GEOGRAPHICLIB_INCLUDE_DIR})

@@ -8,10 +8,9 @@
 // sequence in document order, a new trkseg a break (reception lost: the interval across it is no
 // sample); a point at the previous one's time is dropped (counted); a trk without times, a route
 // and a waypoint are skipped (counted).
+#include "positions.hpp"
 #include "rules.hpp"
 
-#include <GeographicLib/Geodesic.hpp>
-#include <GeographicLib/GeodesicLine.hpp>
 #include <pugixml.hpp>
 
 #include <algorithm>
@@ -49,11 +48,6 @@ class Lines {
   std::size_t pos_ = 0, line_ = 1;
 };
 
-struct Point {
-  double lat, lon, t;
-  std::size_t line;
-};
-
 // pugixml's allocations counted against what the file's cap leaves once the text is held: its
 // copy of the text and its nodes (about five times the text of a GPX of trkpts) are held with
 // the text, so the cap bounds the whole.  A parse over it gets no memory (pugixml's
@@ -89,60 +83,6 @@ class BudgetScope {
   BudgetScope(const BudgetScope&) = delete;
   BudgetScope& operator=(const BudgetScope&) = delete;
 };
-
-// The intervals between consecutive points of a segment, each one sample at its midpoint in
-// time: its speed the geodesic distance over the duration, its course the azimuth at the
-// geodesic's midpoint.  A new segment means reception was lost (GPX 1.1: "If GPS reception was
-// lost, or the GPS receiver was turned off, start a new Track Segment"): the interval across the
-// break is no velocity, and the samples either side are joined by the gap rule.
-class Intervals {
- public:
-  Intervals(Rules& rules, Summary& sum) : rules_(rules), sum_(sum) {}
-  void segment() {
-    if (have_prev_) broken_ = true;
-  }
-  void point(const Point& p);
-  std::size_t points() const { return points_; }
-
- private:
-  Rules& rules_;
-  Summary& sum_;
-  const GeographicLib::Geodesic& wgs84_ = GeographicLib::Geodesic::WGS84();
-  Point prev_{};
-  bool have_prev_ = false, broken_ = false;
-  std::size_t points_ = 0;
-};
-
-void Intervals::point(const Point& p) {
-  ++points_;
-  if (have_prev_ && p.t == prev_.t) {
-    ++sum_.dropped["point at the previous point's time"];
-    return;
-  }
-  if (have_prev_ && p.t < prev_.t)
-    rules_.fail(p.line, fmt::format("time {} goes back before the previous point's {} (a track is in time order)",
-                                    iso_utc(p.t), iso_utc(prev_.t)));
-  if (have_prev_ && !broken_) {
-    const GeographicLib::GeodesicLine g = wgs84_.InverseLine(prev_.lat, prev_.lon, p.lat, p.lon);
-    const double s12 = g.Distance(), dt = p.t - prev_.t;
-    double mlat = 0, mlon = 0, mazi = 0;
-    g.Position(0.5 * s12, mlat, mlon, mazi);
-    RawSample s;
-    s.t = 0.5 * (prev_.t + p.t);
-    s.speed = s12 / dt;
-    s.course = s12 > 0 ? mazi * kDegree : kNaN;  // no displacement: no course
-    s.latitude = mlat * kDegree;
-    s.longitude = mlon * kDegree;
-    s.line = p.line;
-    if (sum_.clock_start.empty()) sum_.clock_start = iso_utc(s.t);
-    rules_.add(s);
-  } else if (broken_) {
-    ++sum_.dropped["interval across a <trkseg> break"];
-    broken_ = false;
-  }
-  prev_ = p;
-  have_prev_ = true;
-}
 
 // Whether any of a <trk>'s points has a <time>.
 bool timed(const pugi::xml_node& trk) {
@@ -183,7 +123,7 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
   if (local(root) != "gpx")
     rules.fail(lines.at(root.offset_debug()), fmt::format("the root element is <{}>, not <gpx>", shown(root.name())));
   rules.set_clock([](double t) { return iso_utc(t); });
-  Intervals iv(rules, sum);
+  PositionIntervals iv(rules, sum);
   for (const pugi::xml_node trk : root.children()) {
     if (local(trk) == "rte" || local(trk) == "wpt")
       ++sum.skipped[fmt::format("<{}> (planned, not recorded)", local(trk))];
@@ -209,11 +149,12 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
         if (!time) rules.fail(line, "<trkpt> has no <time> (a velocity needs the times of the positions)");
         const auto t = parse_iso8601(time.text().get());
         if (!t) rules.fail(line, fmt::format("<time>{}</time> is not an ISO 8601 time", shown(time.text().get())));
-        iv.point({*lat, *lon, *t, line});
+        iv.point(*lat, *lon, *t, line);
       }
     }
   }
   const std::size_t points = iv.points();
+  if (iv.first_sample()) sum.clock_start = iso_utc(*iv.first_sample());
   if (points < 3) {
     // Routes and waypoints are planned positions, not recorded ones: said when they are all there is.
     std::size_t planned = 0;

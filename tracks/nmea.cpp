@@ -10,6 +10,7 @@
 // reader holds one line and one pending sample, whatever the log's length.
 #include "nmea_clock.hpp"
 #include "nmea_sentence.hpp"
+#include "positions.hpp"
 #include "rules.hpp"
 
 namespace gyro::tracks::detail {
@@ -45,7 +46,8 @@ constexpr const char* kNoFix = "no fix (status V or mode N)";
 
 class NmeaReader {
  public:
-  NmeaReader(const Options& o, Rules& rules, Summary& sum) : o_(o), rules_(rules), sum_(sum), choice_(o.time_source) {}
+  NmeaReader(const Options& o, Rules& rules, Summary& sum)
+      : o_(o), rules_(rules), sum_(sum), choice_(o.time_source), intervals_(rules, sum) {}
   void line(std::string_view l, std::size_t no);
   void finish();
   const Clock& clock() const { return clock_; }
@@ -55,6 +57,8 @@ class NmeaReader {
   bool on_time(TimeSentence s, std::string_view tod_text, std::optional<long> date, std::size_t no);
   void velocity(double speed, double course, bool own_fix, std::size_t no);
   void flush();
+  void close_epoch();
+  void from_positions();
   void update_position();
   void rmc(std::size_t no);
   void vtg(std::size_t no);
@@ -79,11 +83,24 @@ class NmeaReader {
   Position pos_;
   double lat_ = kNaN, lon_ = kNaN;  // the pending sample's position
   bool pos_final_ = false;          // it is final: a later epoch's position came before the flush
+  // A log of positions: the intervals between its epochs' positions, and the first epochs held.
+  static constexpr std::size_t kEarlyEpochs = 10;
+  struct Early {
+    double lat, lon, t;  // degrees, s
+    std::size_t line;
+  };
+  PositionIntervals intervals_;
+  std::array<Early, kEarlyEpochs> early_{};
+  std::size_t n_early_ = 0, line_no_ = 0;
+  bool any_velocity_ = false, from_positions_ = false;
   std::optional<double> first_;
 };
 
 void NmeaReader::finish() {
+  close_epoch();
   flush();
+  if (!any_velocity_ && !from_positions_ && n_early_ >= 3) from_positions();  // a short log of positions
+  if (from_positions_) first_ = intervals_.first_sample();
   if (!clock_.started || !first_)
     rules_.fail(0, "no usable sentence (a velocity from RMC or VTG, with a time from RMC, GGA, GNS, GLL or ZDA" +
                        std::string(o_.time_source ? fmt::format("; the clock is {}'s, as {} says",
@@ -143,6 +160,7 @@ bool NmeaReader::on_time(TimeSentence s, std::string_view tod_text, std::optiona
     rules_.fail(no, fmt::format("time {} goes back before the previous epoch's {} (a log is in time order)",
                                 clock_.text(clock_.refused), clock_.text(clock_.last)));
   if (*t != now_ || !epoch_started_) {
+    close_epoch();
     flush();
     choice_.epoch(clock_.last_tod, sum_);
     epoch_started_ = true;
@@ -158,6 +176,7 @@ bool NmeaReader::on_time(TimeSentence s, std::string_view tod_text, std::optiona
 // epoch's velocity).
 void NmeaReader::velocity(double speed, double course, bool own_fix, std::size_t no) {
   if (!clock_.started) return drop("before the first time");
+  if (from_positions_) return drop("a velocity in a log read by its positions");
   if (have_velocity_ && pending_own_fix_ && !own_fix) return;
   pending_.t = now_;
   pending_.speed = speed;
@@ -165,6 +184,31 @@ void NmeaReader::velocity(double speed, double course, bool own_fix, std::size_t
   pending_.line = no;
   have_velocity_ = true;
   pending_own_fix_ = own_fix;
+}
+
+// The epoch ending: a log with positions and no velocity (GGA, GLL or GNS alone) is read by its
+// positions, as a GPX is: known after kEarlyEpochs epochs with a position and no velocity, which
+// are held until then (a log whose velocities start later is read by them).
+void NmeaReader::close_epoch() {
+  if (have_velocity_) {
+    any_velocity_ = true;
+    n_early_ = 0;
+  }
+  if (have_velocity_ || any_velocity_ || !epoch_started_ || !pos_.fresh) return;
+  update_position();
+  if (std::isnan(lat_)) return;
+  const Early e{lat_ / kDegree, lon_ / kDegree, now_, line_no_};
+  if (from_positions_) return intervals_.point(e.lat, e.lon, e.t, e.line);
+  early_[n_early_++] = e;
+  if (n_early_ == early_.size()) from_positions();
+}
+
+void NmeaReader::from_positions() {
+  from_positions_ = true;
+  sum_.velocities_from_positions = true;
+  for (std::size_t i = 0; i < n_early_; ++i)
+    intervals_.point(early_[i].lat, early_[i].lon, early_[i].t, early_[i].line);
+  n_early_ = 0;
 }
 
 void NmeaReader::update_position() {
@@ -241,6 +285,7 @@ void NmeaReader::zda(std::size_t no) {
 }
 
 void NmeaReader::line(std::string_view l, std::size_t no) {
+  line_no_ = no;
   if (!l.empty() && l[0] == '#') {  // a comment, as gpsd's logs open with their receiver's description
     count(sum_.skipped, "comment (#)");
     return;

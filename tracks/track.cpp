@@ -120,6 +120,8 @@ std::string summary_text(const Summary& s) {
     o += fmt::format("clock      {} times{}\n", s.time_source, others.empty() ? "" : " (" + others + ")");
   }
   o += fmt::format("stops      {} ({:.1f} s stopped, the longest {:.1f} s)\n", s.stops, s.stopped_s, s.longest_stop_s);
+  if (s.velocities_from_positions)
+    o += "velocity   from positions: the log has no RMC or VTG (geodesics between its epochs' positions, as for GPX)\n";
   if (s.vtg_between_epochs)
     o += fmt::format(
         "VTG        {} of the {} samples a VTG timed lay between two epochs' times: timed by the epoch {} (a "

@@ -160,3 +160,34 @@ TEST(NmeaClock, ALostClockSentenceLeavesThePositionsWhereTheyBelong) {
   EXPECT_NEAR(t.samples[1].latitude, 61.0 * kDeg, 1e-15);
   EXPECT_TRUE(t.summary.clock_disagreements.empty());
 }
+
+// A log with positions and no velocity (GGA alone, as a Mobile Robots MR-350P sends it): read by
+// its positions, as a GPX is, each interval a sample at its midpoint.  Along the equator eastwards
+// 0.001° a second the geodesic is the equator: speed a·Δλ (WGS84's a), course 90°.  Fewer than
+// ten epochs are held until the log is known to have no velocity; a velocity within them (an
+// RMC from the fourth epoch) makes it a log of velocities.
+TEST(NmeaClock, PositionsWithoutVelocityAreDifferentiated) {
+  const auto gga_at = [](int s) {
+    return nmea(fmt::format("GPGGA,{},0000.000,N,{:09.5f},E,1,08,,,M,,M,,", hms(s), 500 + 0.06 * s));
+  };
+  std::string log;
+  for (int s = 0; s < 12; ++s) log += gga_at(s);
+  const auto t = read(log);
+  ASSERT_EQ(t.samples.size(), 11u);
+  EXPECT_TRUE(t.summary.velocities_from_positions);
+  const double a = 6378137.0, v = a * 0.001 * kDeg;
+  for (const auto& s : t.samples) {
+    EXPECT_NEAR(s.speed, v, 1e-9 * v) << s.t;
+    EXPECT_NEAR(s.course, 90 * kDeg, 1e-12) << s.t;
+  }
+  EXPECT_EQ(t.summary.clock_start, "12:00:00.500000 (a time of day: the log has no date)");
+  std::string short_log;
+  for (int s = 0; s < 4; ++s) short_log += gga_at(s);
+  EXPECT_EQ(read(short_log).samples.size(), 3u);
+  std::string mixed;
+  for (int s = 0; s < 8; ++s) mixed += gga_at(s) + (s >= 3 ? rmc(hms(s), 5, "10") : "");
+  const auto m = read(mixed);
+  EXPECT_FALSE(m.summary.velocities_from_positions);
+  EXPECT_EQ(m.samples.size(), 5u);
+  EXPECT_EQ(m.samples[0].speed, 5 * kKnot);
+}

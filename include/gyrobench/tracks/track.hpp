@@ -124,8 +124,9 @@ struct Summary {
   std::size_t late_dates = 0;        // NMEA dates one day behind just after midnight, taken as the next day
   std::size_t course_not_given = 0;  // samples whose course the receiver left empty (held)
   std::size_t vtg_velocities = 0,
-              vtg_between_epochs = 0;  // NMEA: samples a VTG timed; of them between two epochs' times
-  bool vtg_opens_epoch = false;        // such a VTG was timed by the next epoch
+              vtg_between_epochs = 0;      // NMEA: samples a VTG timed; of them between two epochs' times
+  bool vtg_opens_epoch = false;            // such a VTG was timed by the next epoch
+  bool velocities_from_positions = false;  // NMEA without RMC or VTG: geodesics between its epochs' positions
   bool has_latitude = false;
   double latitude_min = 0, latitude_max = 0;  // rad
   std::string digest;                         // of the file's bytes
