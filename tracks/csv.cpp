@@ -101,6 +101,7 @@ void read_csv(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
   const CsvColumns* map = o.columns ? &*o.columns : nullptr;
   const char delim = map ? map->delimiter : ',';
   std::optional<Layout> layout;
+  IsoTimes iso_times;
   std::optional<bool> iso;  // the time column holds ISO 8601 timestamps (told by its first cell)
   std::vector<std::string> f;
   std::string record;  // a record over several lines (a quoted line break)
@@ -143,10 +144,14 @@ void read_csv(LineSource& in, const Options& o, Rules& rules, Summary& sum) {
     const std::string& tc = f[l.time];
     if (!iso) {
       iso = map && parse_iso8601(tc).has_value();
+      // A date that does not exist (31 February) or a time past 23:59:60 is no number either.
+      if (!*iso && map && tc.size() >= 10 && tc[4] == '-' && tc[7] == '-')
+        rules.fail(no,
+                   fmt::format("field {} '{}' is not an ISO 8601 time (no such date or time)", l.time + 1, shown(tc)));
       if (*iso) rules.set_clock([](double t) { return iso_utc(t); });
     }
     if (*iso) {
-      const auto t = parse_iso8601(tc);
+      const auto t = iso_times.at(tc);
       if (!t)
         rules.fail(no,
                    fmt::format("field {} '{}' is not an ISO 8601 time (the first row's is)", l.time + 1, shown(tc)));

@@ -124,6 +124,7 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
     rules.fail(lines.at(root.offset_debug()), fmt::format("the root element is <{}>, not <gpx>", shown(root.name())));
   rules.set_clock([](double t) { return iso_utc(t); });
   PositionIntervals iv(rules, sum);
+  IsoTimes iso_times;
   for (const pugi::xml_node trk : root.children()) {
     if (local(trk) == "rte" || local(trk) == "wpt")
       ++sum.skipped[fmt::format("<{}> (planned, not recorded)", local(trk))];
@@ -147,7 +148,7 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
         for (const pugi::xml_node c : pt.children())
           if (local(c) == "time") time = c;
         if (!time) rules.fail(line, "<trkpt> has no <time> (a velocity needs the times of the positions)");
-        const auto t = parse_iso8601(time.text().get());
+        const auto t = iso_times.at(time.text().get());
         if (!t) rules.fail(line, fmt::format("<time>{}</time> is not an ISO 8601 time", shown(time.text().get())));
         iv.point(*lat, *lon, *t, line);
       }

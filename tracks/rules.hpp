@@ -111,7 +111,18 @@ std::optional<long> civil_date(long y, long m, long d);
 std::string iso_utc(double unix_s);
 // ISO 8601 date and time ("2026-12-18T00:46:46.25Z", "+01:00", "-0500", "+01"; a space or RFC 3339's "t" for the T, "z"
 // for Z; no zone: UTC) as Unix seconds; nullopt if `text` is not one.
-std::optional<double> parse_iso8601(std::string_view text);
+std::optional<double> parse_iso8601(std::string_view text, bool* leap_second = nullptr);
+
+// The times of a log of ISO 8601 timestamps, leap seconds counted: 23:59:60 is the second after
+// 23:59:59, and every time after it one second later than its Unix time (which has no leap
+// seconds: 23:59:60 and the next 00:00:00 are the same Unix time).
+class IsoTimes {
+ public:
+  std::optional<double> at(std::string_view text);
+
+ private:
+  std::vector<double> leap_ends_;  // the Unix times at which the log's leap seconds end
+};
 // A decimal number, the whole text (no hex, no inf), or nullopt.
 std::optional<double> decimal(std::string_view text);
 

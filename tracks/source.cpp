@@ -151,7 +151,7 @@ std::optional<int> digits(std::string_view s, std::size_t& i, int n) {
 
 }  // namespace
 
-std::optional<double> parse_iso8601(std::string_view s) {
+std::optional<double> parse_iso8601(std::string_view s, bool* leap_second) {
   std::size_t i = 0;
   const auto y = digits(s, i, 4);
   if (!y || i >= s.size() || s[i++] != '-') return std::nullopt;
@@ -193,7 +193,19 @@ std::optional<double> parse_iso8601(std::string_view s) {
     zone = sign * (*zh * 3600.0 + *zm * 60.0);
   }
   if (i != s.size()) return std::nullopt;
+  if (leap_second) *leap_second = *se == 60;
   return static_cast<double>(*days) * 86400 + *h * 3600.0 + *mi * 60.0 + *se + frac - zone;
+}
+
+std::optional<double> IsoTimes::at(std::string_view text) {
+  bool leap = false;
+  const auto u = parse_iso8601(text, &leap);
+  if (!u) return std::nullopt;
+  const double second = std::floor(*u);  // a leap second's: the Unix time at which it ends
+  if (leap && (leap_ends_.empty() || leap_ends_.back() != second)) leap_ends_.push_back(second);
+  double later = 0;
+  for (const double end : leap_ends_) later += leap ? (end < second ? 1 : 0) : (end <= *u ? 1 : 0);
+  return *u + later;
 }
 
 std::optional<double> decimal(std::string_view c) {

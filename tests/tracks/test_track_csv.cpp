@@ -242,3 +242,24 @@ TEST(TrackCsv, TheDigestIsOfTheBytesHoweverRead) {
   EXPECT_NE(gyro::tracks::parse_track(text, "t.csv", o).summary.digest, memory.summary.digest);
   std::filesystem::remove_all(dir);
 }
+
+// A leap second (2016-12-31T23:59:60Z, the last one UTC had) is the second after 23:59:59, and
+// the times after it run on: four rows a second apart are t = 0, 1, 2, 3 (Unix time has no leap
+// second, so 23:59:60 and 00:00:00 would be one time, refused as a duplicate).  RFC 3339's
+// lower-case t and z and ISO 8601's hours-only offset are times.
+TEST(TrackCsv, ALeapSecondIsASecond) {
+  Options o = linear;
+  gyro::tracks::CsvColumns c;
+  c.time = "time";
+  c.speed = "sog";
+  c.course = "cog";
+  o.columns = c;
+  const auto t = gyro::tracks::parse_track(
+      "time,sog,cog\n2016-12-31T23:59:59Z,5,10\n2016-12-31T23:59:60Z,5,10\n2017-01-01t00:00:00z,5,10\n"
+      "2017-01-01T01:00:01+01,5,10\n",
+      "leap.csv", o);
+  ASSERT_EQ(t.samples.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(t.samples[i].t, static_cast<double>(i));
+  EXPECT_EQ(refusal("time,sog,cog\n2027-02-29T00:00:00Z,5,10\n2027-02-29T00:00:01Z,5,10\n", o, "leap.csv"),
+            "leap.csv:2: field 1 '2027-02-29T00:00:00Z' is not an ISO 8601 time (no such date or time)");
+}
