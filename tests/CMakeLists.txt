@@ -104,13 +104,18 @@ if(Python3_Interpreter_FOUND)
            $<TARGET_FILE:gyrobench> ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/logs
            --expect ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/expected.txt)
   set_tests_properties(tracks.gpsd PROPERTIES LABELS "cli")
+  # gpxpy's GPX test files (tracks/gpxpy: Apache-2.0, its README gives the source): the same
+  # intervals and speeds as gpxpy reads them.
+  add_test(NAME tracks.gpxpy COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpxpy/compare_gpxpy.py
+           $<TARGET_FILE:gyrobench> ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpxpy)
+  set_tests_properties(tracks.gpxpy PROPERTIES LABELS "cli")
   if(GYRO_GPSD_TEST_DAEMON)
     add_test(NAME tracks.gpsd_suite COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/compare_gpsd.py
              $<TARGET_FILE:gyrobench> ${GYRO_GPSD_TEST_DAEMON} --expect ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/expected.txt)
     set_tests_properties(tracks.gpsd_suite PROPERTIES LABELS "cli")
   endif()
 else()
-  message(STATUS "gyrobench: no python3: tracks.gpsd (gpsd's logs) is not built")
+  message(STATUS "gyrobench: no python3: tracks.gpsd and tracks.gpxpy (gpsd's logs, gpxpy's files) are not built")
 endif()
 # The layers (a check of the sources' includes) and the installed package (an install and a
 # program built against it) do not depend on the compiler's instrumentation: the plain build checks

@@ -6,8 +6,8 @@
 // both from GeographicLib (Karney 2013, "Algorithms for geodesics", J. Geodesy 87: accurate to
 // 15 nm), the latitude the geodesic's midpoint's.  The trkpts of every trkseg and trk are one
 // sequence in document order, a new trkseg a break (reception lost: the interval across it is no
-// sample); a point at the previous one's time is dropped (counted); a trk without times, a route
-// and a waypoint are skipped (counted).
+// sample); a point at the previous one's time is dropped (counted); a trkseg without times, a
+// route and a waypoint are skipped (counted).
 #include "positions.hpp"
 #include "rules.hpp"
 
@@ -84,14 +84,12 @@ class BudgetScope {
   BudgetScope& operator=(const BudgetScope&) = delete;
 };
 
-// Whether any of a <trk>'s points has a <time>.
-bool timed(const pugi::xml_node& trk) {
-  for (const pugi::xml_node seg : trk.children())
-    if (local(seg) == "trkseg")
-      for (const pugi::xml_node pt : seg.children())
-        if (local(pt) == "trkpt")
-          for (const pugi::xml_node c : pt.children())
-            if (local(c) == "time") return true;
+// Whether any of a <trkseg>'s points has a <time>.
+bool timed(const pugi::xml_node& seg) {
+  for (const pugi::xml_node pt : seg.children())
+    if (local(pt) == "trkpt")
+      for (const pugi::xml_node c : pt.children())
+        if (local(c) == "time") return true;
   return false;
 }
 
@@ -129,12 +127,12 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
     if (local(trk) == "rte" || local(trk) == "wpt")
       ++sum.skipped[fmt::format("<{}> (planned, not recorded)", local(trk))];
     if (local(trk) != "trk") continue;
-    if (!timed(trk)) {  // a track without times (a drawn or exported route): no velocities in it
-      ++sum.skipped["<trk> without times"];
-      continue;
-    }
     for (const pugi::xml_node seg : trk.children()) {
       if (local(seg) != "trkseg") continue;
+      if (!timed(seg)) {  // a segment without times (drawn, or exported as a route): no velocities in it
+        ++sum.skipped["<trkseg> without times"];
+        continue;
+      }
       iv.segment();
       for (const pugi::xml_node pt : seg.children()) {
         if (local(pt) != "trkpt") continue;
@@ -147,7 +145,10 @@ void read_gpx(LineSource& in, const Options&, Rules& rules, Summary& sum) {
         pugi::xml_node time;
         for (const pugi::xml_node c : pt.children())
           if (local(c) == "time") time = c;
-        if (!time) rules.fail(line, "<trkpt> has no <time> (a velocity needs the times of the positions)");
+        if (!time)
+          rules.fail(line,
+                     "<trkpt> has no <time>, though other points of its <trkseg> have (a velocity needs the times "
+                     "of the positions)");
         const auto t = iso_times.at(time.text().get());
         if (!t) rules.fail(line, fmt::format("<time>{}</time> is not an ISO 8601 time", shown(time.text().get())));
         iv.point(*lat, *lon, *t, line);

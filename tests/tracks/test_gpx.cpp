@@ -83,7 +83,8 @@ TEST(Gpx, RefusalsNameTheLine) {
   EXPECT_EQ(refusal("<gpx><trk>\n<trkseg>\n</trk></gpx>"), "walk.gpx:3: not well-formed XML: Start-end tags mismatch");
   EXPECT_EQ(refusal("<kml/>"), "walk.gpx:1: the root element is <kml>, not <gpx>");
   EXPECT_EQ(refusal(gpx(a + b + "<trkpt lat=\"0\" lon=\"10\"></trkpt>\n")),
-            "walk.gpx:6: <trkpt> has no <time> (a velocity needs the times of the positions)");
+            "walk.gpx:6: <trkpt> has no <time>, though other points of its <trkseg> have (a velocity needs the "
+            "times of the positions)");
   EXPECT_EQ(refusal(gpx(a + b + pt(91, 10, "2026-12-18T12:00:02Z"))),
             "walk.gpx:6: <trkpt> needs lat in [-90, 90] and lon in [-180, 180] (degrees): lat='91' lon='10'");
   EXPECT_EQ(refusal(gpx(a + b + pt(0, 10, "18/12/2026 12:00"))),
@@ -99,7 +100,7 @@ TEST(Gpx, RefusalsNameTheLine) {
 // A new <trkseg> is a break (reception lost): a walk along the equator at 1 m/s, then a 31 s
 // break over which the positions move 500 m, then the walk again.  Joined, the break would be
 // one sample of 16.1 m/s; as a break it is no sample, counted, and the gap rule joins the
-// samples either side (refused past max_gap_s).  A <trk> without times, a route and a waypoint
+// samples either side (refused past max_gap_s).  A <trkseg> without times, a route and a waypoint
 // are skipped and counted; ISO 8601's hours-only zone and RFC 3339's lower-case t and z are times.
 TEST(Gpx, SegmentsAreBreaksAndUntimedTracksAreSkipped) {
   const double step = 1 / (kA * kDeg);  // degrees of longitude for 1 m on the equator
@@ -117,7 +118,7 @@ TEST(Gpx, SegmentsAreBreaksAndUntimedTracksAreSkipped) {
   for (const auto& s : t.samples) EXPECT_NEAR(s.speed, 1, 1e-9) << s.t;
   EXPECT_EQ(t.samples[3].t, 34);  // 12:00:34.5 after 12:00:00.5: no sample in the break
   EXPECT_EQ(t.summary.dropped.at("interval across a <trkseg> break"), 1u);
-  EXPECT_EQ(t.summary.skipped.at("<trk> without times"), 1u);
+  EXPECT_EQ(t.summary.skipped.at("<trkseg> without times"), 1u);
   EXPECT_EQ(t.summary.skipped.at("<rte> (planned, not recorded)"), 1u);
   EXPECT_EQ(t.summary.skipped.at("<wpt> (planned, not recorded)"), 1u);
   o.max_gap_s = 30;
