@@ -20,11 +20,12 @@ inline void require(bool ok) {
   if (!ok) std::abort();
 }
 
-inline int check(const uint8_t* data, size_t size, const char* name) {
+inline int check(const uint8_t* data, size_t size, const char* name,
+                 const gyro::tracks::Options& options = gyro::tracks::Options{}) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   gyro::tracks::Track track;
   try {
-    track = gyro::tracks::parse_track(text, name, gyro::tracks::Options{});
+    track = gyro::tracks::parse_track(text, name, options);
   } catch (const gyro::tracks::TrackError& e) {
     for (const char* c = e.what(); *c; ++c) require(*c != '\n' && *c != '\r');
     return 0;

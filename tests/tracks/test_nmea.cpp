@@ -2,7 +2,7 @@
 // sentence is dropped (each counted once here), the clock across midnight, and every refusal
 // with its line.  The sentences are built here with their checksums (the XOR of the bytes
 // between '$' and '*'), so a test changes one thing at a time.
-#include "gyrobench/tracks/track.hpp"
+#include "nmea_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,20 +16,11 @@ namespace {
 
 using gyro::tracks::Options;
 
-std::string nmea(const std::string& body) {
-  unsigned x = 0;
-  for (char c : body) x ^= static_cast<unsigned char>(c);
-  return fmt::format("${}*{:02X}\n", body, x);
-}
-
-std::string rmc(const std::string& time, double sog_kn, const std::string& cog, const std::string& date = "181226",
-                const std::string& talker = "GP", const std::string& status = "A") {
-  return nmea(fmt::format("{}RMC,{},{},6000.000,N,00500.000,E,{},{},{},,,A", talker, time, status, sog_kn, cog, date));
-}
-
-gyro::tracks::Track read(const std::string& text, const Options& o = Options{}) {
-  return gyro::tracks::parse_track(text, "log.nmea", o);
-}
+using nmea_text::kDeg;
+using nmea_text::kKnot;
+using nmea_text::nmea;
+using nmea_text::read;
+using nmea_text::rmc;
 
 std::string refusal(const std::string& text) {
   try {
@@ -39,9 +30,6 @@ std::string refusal(const std::string& text) {
   }
   return "";
 }
-
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = std::numbers::pi / 180;
 
 }  // namespace
 

@@ -3,7 +3,7 @@
 // disagree, the receivers whose one epoch carries times milliseconds apart or whose clock steps
 // back, and the bytes a receiver puts before a sentence.  The sentences are built here with
 // their checksums, each scenario one receiver's habit as gpsd's test/daemon logs show it.
-#include "gyrobench/tracks/track.hpp"
+#include "nmea_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,28 +16,18 @@ namespace {
 
 using gyro::tracks::Options;
 
-std::string nmea(const std::string& body) {
-  unsigned x = 0;
-  for (char c : body) x ^= static_cast<unsigned char>(c);
-  return fmt::format("${}*{:02X}\n", body, x);
-}
+using nmea_text::kDeg;
+using nmea_text::kKnot;
+using nmea_text::nmea;
+using nmea_text::read;
+using nmea_text::rmc;
 
-std::string rmc(const std::string& time, double sog_kn, const std::string& cog) {
-  return nmea(fmt::format("GPRMC,{},A,6000.000,N,00500.000,E,{},{},181226,,,A", time, sog_kn, cog));
-}
 std::string gga(const std::string& time) {
   return nmea(fmt::format("GPGGA,{},6000.0,N,00500.0,E,1,08,,,M,,M,,", time));
 }
 std::string gll(const std::string& time) { return nmea(fmt::format("GPGLL,6000.0,N,00500.0,E,{},A,A", time)); }
 std::string vtg(double kn, double cog) { return nmea(fmt::format("IIVTG,{},T,,M,{},N,,K,A", cog, kn)); }
 std::string hms(int s) { return fmt::format("{:02d}{:02d}{:02d}", 12 + s / 3600, s / 60 % 60, s % 60); }
-
-gyro::tracks::Track read(const std::string& text, const Options& o = Options{}) {
-  return gyro::tracks::parse_track(text, "log.nmea", o);
-}
-
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = std::numbers::pi / 180;
 
 }  // namespace
 

@@ -45,6 +45,17 @@ const Options linear = [] {
   return o;
 }();
 
+// `linear` with a column map: time, speed and course in the named columns, degrees and m/s.
+Options mapped(const std::string& time, const std::string& speed, const std::string& course) {
+  Options o = linear;
+  gyro::tracks::CsvColumns c;
+  c.time = time;
+  c.speed = speed;
+  c.course = course;
+  o.columns = c;
+  return o;
+}
+
 }  // namespace
 
 // Tracks that cannot be interpolated: each refused with its line.
@@ -198,12 +209,7 @@ TEST(TrackCsv, AColumnMapReadsAnExport) {
 // lines), and the record goes on on the next line; an error after it names the record's first
 // line.  An empty course is a receiver's "no course" at rest: held, counted, as NMEA's empty COG.
 TEST(TrackCsv, AQuotedLineBreakAndAnEmptyCourse) {
-  Options o = linear;
-  gyro::tracks::CsvColumns c;
-  c.time = "t";
-  c.speed = "sog";
-  c.course = "cog";
-  o.columns = c;
+  const Options o = mapped("t", "sog", "cog");
   const std::string text = "t,note,sog,cog\n0,\"moored,\nwaiting\",0.01,\n1,,2,90\n2,\"two\nlines\",2,91\n";
   const auto t = gyro::tracks::parse_track(text, "export.csv", o);
   ASSERT_EQ(t.samples.size(), 3u);
@@ -248,12 +254,7 @@ TEST(TrackCsv, TheDigestIsOfTheBytesHoweverRead) {
 // second, so 23:59:60 and 00:00:00 would be one time, refused as a duplicate).  RFC 3339's
 // lower-case t and z and ISO 8601's hours-only offset are times.
 TEST(TrackCsv, ALeapSecondIsASecond) {
-  Options o = linear;
-  gyro::tracks::CsvColumns c;
-  c.time = "time";
-  c.speed = "sog";
-  c.course = "cog";
-  o.columns = c;
+  const Options o = mapped("time", "sog", "cog");
   const auto t = gyro::tracks::parse_track(
       "time,sog,cog\n2016-12-31T23:59:59Z,5,10\n2016-12-31T23:59:60Z,5,10\n2017-01-01t00:00:00z,5,10\n"
       "2017-01-01T01:00:01+01,5,10\n",

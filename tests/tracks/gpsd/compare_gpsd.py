@@ -57,26 +57,8 @@ def expected_tpvs(log):
     return out
 
 
-def write_tpv_csv(log):
-    rows = []
-    for line in log.with_name(log.name + ".chk").read_text(errors="replace").splitlines():
-        if '"TPV"' not in line:
-            continue
-        try:
-            o = json.loads(line)
-        except ValueError:
-            continue
-        if o.get("class") == "TPV" and "time" in o and "speed" in o:
-            row = f"{o['time']},{o['speed']},{'' if o.get('track') is None else o['track']}"
-            if row not in rows:
-                rows.append(row)
-    log.with_suffix(".tpv.csv").write_text("time,speed_mps,track_deg\n" + "\n".join(rows) + "\n")
-
-
-def gpsd_tpvs(chk):
-    """{time: [(speed, track), ...]} of the TPV reports with a time and a speed (gpsd may report
-    one time more than once: a cycle's sentences each complete the fix)."""
-    out = {}
+def tpv_reports(chk):
+    """The TPV reports of a .chk (one JSON object a line) that have a time and a speed."""
     for line in chk.read_text(errors="replace").splitlines():
         if '"TPV"' not in line:
             continue
@@ -84,8 +66,24 @@ def gpsd_tpvs(chk):
             o = json.loads(line)
         except ValueError:
             continue
-        if o.get("class") != "TPV" or "time" not in o or "speed" not in o:
-            continue
+        if o.get("class") == "TPV" and "time" in o and "speed" in o:
+            yield o
+
+
+def write_tpv_csv(log):
+    rows = []
+    for o in tpv_reports(log.with_name(log.name + ".chk")):
+        row = f"{o['time']},{o['speed']},{'' if o.get('track') is None else o['track']}"
+        if row not in rows:
+            rows.append(row)
+    log.with_suffix(".tpv.csv").write_text("time,speed_mps,track_deg\n" + "\n".join(rows) + "\n")
+
+
+def gpsd_tpvs(chk):
+    """{time: [(speed, track), ...]} of the TPV reports with a time and a speed (gpsd may report
+    one time more than once: a cycle's sentences each complete the fix)."""
+    out = {}
+    for o in tpv_reports(chk):
         out.setdefault(round(iso(o["time"]), 3), []).append((o["speed"], o.get("track")))
     return out
 
