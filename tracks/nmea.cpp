@@ -275,8 +275,9 @@ void NmeaReader::zda(std::size_t no) {
   std::optional<long> date;
   if (!f_[2].empty() || !f_[3].empty() || !f_[4].empty()) {
     const auto dd = num(f_[2]), mm = num(f_[3]), yyyy = num(f_[4]);
-    if (!dd || !mm || !yyyy || *yyyy < 1980 || *yyyy > 9999 || *dd != std::floor(*dd) || *mm != std::floor(*mm) ||
-        *yyyy != std::floor(*yyyy))
+    // In range before the casts (a day of 1e123 is no long); civil_date then checks the month's length.
+    if (!dd || !mm || !yyyy || !(*yyyy >= 1980 && *yyyy <= 9999) || !(*dd >= 1 && *dd <= 31) ||
+        !(*mm >= 1 && *mm <= 12) || *dd != std::floor(*dd) || *mm != std::floor(*mm) || *yyyy != std::floor(*yyyy))
       return drop("malformed field");
     date = civil_date(static_cast<long>(*yyyy), static_cast<long>(*mm), static_cast<long>(*dd));
     if (!date) return drop("malformed field");

@@ -98,6 +98,7 @@ TEST(Nmea, EveryDroppedSentenceIsCountedByItsReason) {
                           nmea("GPRMC,120001,A,6000.0,N,00500.0,E,,10,181226,,,A") +     // empty SOG
                           nmea("GPRMC,120001,A,6000.0,N,00500.0,E,abc,10,181226,,,A") +  // malformed SOG
                           rmc("120001", 10, "10", "310226") +                            // 31 February
+                          nmea("GPZDA,120001,1e123,12,2026,00,00") +                     // a day past long's range
                           nmea("GPRMC,120001,A,6000.0,N,00500.0,E,10,10,181226,,,S") +   // mode S: a simulator
                           nmea("GPVTG,10.0,T,,M,5.0,N,,K,E") +                           // mode E: dead reckoning
                           nmea("GPGGA,120001,6000.0,N,00500.0,E,7,00,,,M,,M,,") +        // quality 7: manual
@@ -110,7 +111,7 @@ TEST(Nmea, EveryDroppedSentenceIsCountedByItsReason) {
   EXPECT_EQ(d.at("before the first time"), 1u);
   EXPECT_EQ(d.at("no fix (status V or mode N)"), 4u);
   EXPECT_EQ(d.at("empty field"), 2u);
-  EXPECT_EQ(d.at("malformed field"), 2u);
+  EXPECT_EQ(d.at("malformed field"), 3u);
   EXPECT_EQ(d.at("not measured (mode E, M or S)"), 3u);
   EXPECT_EQ(d.at("bad checksum"), 1u);
   EXPECT_EQ(d.at("no checksum"), 1u);
