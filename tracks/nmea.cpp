@@ -235,7 +235,7 @@ void NmeaReader::flush() {
 // RMC: time, status, lat, N/S, lon, E/W, SOG (kn), COG (true), date ddmmyy, var, E/W, mode.  An
 // empty COG is a receiver's "no course" (it blanks it at rest): the course is held.
 void NmeaReader::rmc(std::size_t no) {
-  if (f_[2] == "V" || f_[12] == "N") return drop(kNoFix);
+  if (f_[2] != "A" || f_[12] == "N") return drop(kNoFix);  // status A: valid; V (or anything else): not
   if (not_measured(f_[12])) return drop(kNotMeasured);
   const std::string_view d = f_[9];
   if (f_[1].empty() || f_[2].empty() || f_[7].empty() || d.empty()) return drop("empty field");
@@ -324,7 +324,7 @@ void NmeaReader::line(std::string_view l, std::size_t no) {
     if (on_time(TimeSentence::gns, f_[1], std::nullopt, no)) pos_.set(f_[2], f_[3], f_[4], f_[5]);
   } else if (type == "GLL") {
     // GLL: lat, N/S, lon, E/W, time, status, mode.
-    if (f_[6] == "V" || f_[7] == "N") return drop(kNoFix);
+    if (f_[6] != "A" || f_[7] == "N") return drop(kNoFix);  // status A: valid (Magellan writes N,V: not)
     if (not_measured(f_[7])) return drop(kNotMeasured);
     if (f_[5].empty()) return drop("empty field");
     if (on_time(TimeSentence::gll, f_[5], std::nullopt, no)) pos_.set(f_[1], f_[2], f_[3], f_[4]);

@@ -93,6 +93,7 @@ TEST(Nmea, EveryDroppedSentenceIsCountedByItsReason) {
                           rmc("120001", 10, "10", "181226", "GP", "V") +                 // no fix: status V
                           nmea("GPGGA,120001,6000.0,N,00500.0,E,0,00,,,M,,M,,") +        // no fix: quality 0
                           nmea("GPGLL,6000.0,N,00500.0,E,120001,V,N") +                  // no fix: status V
+                          nmea("GPGLL,6000.0,N,00500.0,E,120001,N,V") +                  // no fix: Magellan's N
                           nmea("GPVTG,10.0,T,,M,5.0,N,,K,N") +                           // no fix: mode N
                           "$IIHDT,,T*0C\n" +                                             // empty field
                           nmea("GPRMC,120001,A,6000.0,N,00500.0,E,,10,181226,,,A") +     // empty SOG
@@ -109,7 +110,7 @@ TEST(Nmea, EveryDroppedSentenceIsCountedByItsReason) {
   EXPECT_EQ(t.samples.size(), 2u);
   const auto& d = t.summary.dropped;
   EXPECT_EQ(d.at("before the first time"), 1u);
-  EXPECT_EQ(d.at("no fix (status V or mode N)"), 4u);
+  EXPECT_EQ(d.at("no fix (status V or mode N)"), 5u);
   EXPECT_EQ(d.at("empty field"), 2u);
   EXPECT_EQ(d.at("malformed field"), 3u);
   EXPECT_EQ(d.at("not measured (mode E, M or S)"), 3u);
