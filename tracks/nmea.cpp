@@ -125,14 +125,14 @@ bool NmeaReader::on_time(TimeSentence s, std::string_view tod_text, std::optiona
   }
   // A VTG followed by a time of a new epoch lay between two epochs: which one it belongs to the
   // log cannot say (a receiver may send it last in its epoch or first).
-  if (vtg_since_time_ && clock_.started && std::abs(std::remainder(*tod - clock_.last_tod, 86400.0)) > kEpochTolerance)
+  if (vtg_since_time_ && clock_.started && std::abs(tod_difference(*tod, clock_.last_tod)) > kEpochTolerance)
     vtg_between_ = true;
   vtg_since_time_ = false;
   const auto before = choice_.chosen();
   if (!choice_.is_clock(s)) {
     // A time of another epoch (the next one's, its clock sentence lost or still to come): the
     // pending sample keeps the position it has, not this sentence's.
-    if (have_velocity_ && !pos_final_ && std::abs(std::remainder(*tod - clock_.last_tod, 86400.0)) > kEpochTolerance) {
+    if (have_velocity_ && !pos_final_ && std::abs(tod_difference(*tod, clock_.last_tod)) > kEpochTolerance) {
       update_position();
       pos_final_ = true;
     }
@@ -296,12 +296,26 @@ void NmeaReader::line(std::string_view l, std::size_t no) {
     if (l.find_first_not_of(" \t\r") != std::string_view::npos) count(sum_.skipped, "not a sentence");
     return;
   }
-  if (l[fr.start] == '!') {  // encapsulated (AIS): not the ship's own velocity
+  if (fr.star == std::string_view::npos) {
+    if (l[fr.start] == '!') return count(sum_.skipped, "encapsulated (!)");
+    return drop("no checksum");
+  }
+  std::size_t start = fr.start, restart = 0;
+  unsigned x = split(l.substr(start + 1, fr.star - start - 1), f_, restart);
+  if (restart) {  // a later '$' or '!' (a doubled "$$", binary noise): the sentence starts at the last
+    const std::size_t later = start + restart;
+    const Frame again = frame(l.substr(later));
+    if (again.start != 0) {  // no address after it: not a sentence after all
+      count(sum_.skipped, "not a sentence");
+      return;
+    }
+    start = later;
+    x = split(l.substr(start + 1, fr.star - start - 1), f_, restart);
+  }
+  if (l[start] == '!') {  // encapsulated (AIS): not the ship's own velocity
     count(sum_.skipped, "encapsulated (!)");
     return;
   }
-  if (fr.star == std::string_view::npos) return drop("no checksum");
-  const unsigned x = split(l.substr(fr.start + 1, fr.star - fr.start - 1), f_);
   if (static_cast<unsigned>(hex(l[fr.star + 1]) * 16 + hex(l[fr.star + 2])) != x) return drop("bad checksum");
   const std::string_view addr = f_[0];
   const std::string_view type = addr.size() == 5 && addr[0] != 'P' ? addr.substr(2) : std::string_view();

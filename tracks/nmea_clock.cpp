@@ -91,7 +91,7 @@ void ClockChoice::resolve(std::size_t s, std::optional<double> next, Summary& su
   for (std::size_t k = 0; k < n_waiting_[s]; ++k) {
     const double tod = waiting_[s][k];
     const auto gap = [tod](std::optional<double> c) {
-      return c ? std::remainder(tod - *c, 86400.0) : std::numeric_limits<double>::infinity();
+      return c ? tod_difference(tod, *c) : std::numeric_limits<double>::infinity();
     };
     const double before = gap(clock_tod_), after = gap(next);
     const double d = std::min(std::abs(before), std::abs(after));
@@ -113,7 +113,8 @@ void ClockChoice::other(TimeSentence s, double tod, Summary& sum) {
 }
 
 void ClockChoice::epoch(double tod, Summary& sum) {
-  for (std::size_t s = 0; s < waiting_.size(); ++s) resolve(s, tod, sum);
+  for (std::size_t s = 0; s < waiting_.size(); ++s)
+    if (n_waiting_[s]) resolve(s, tod, sum);
   clock_tod_ = tod;
 }
 

@@ -21,6 +21,13 @@ inline constexpr double kEpochTolerance = 0.010;  // s
 // going back further is refused: the log is not in time order.
 inline constexpr double kClockStep = 1.0;  // s
 
+// a − b for two times of day, the short way round midnight, in [−43200, 43200] (s): what
+// std::remainder(a − b, 86400) gives, without its cost (the reader calls it a few times a sentence).
+inline double tod_difference(double a, double b) {
+  const double d = a - b;
+  return d > 43200 ? d - 86400 : d < -43200 ? d + 86400 : d;
+}
+
 // The day of each time, counted from the first time's day.  A date fixes the day; a time of day
 // alone stays on the current day unless it is half a day before the last one's (midnight
 // passed: the next day) or half a day after it (a sentence from before midnight read after a

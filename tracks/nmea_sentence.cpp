@@ -3,6 +3,7 @@
 
 #include "rules.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -17,35 +18,48 @@ bool address_at(std::string_view l, std::size_t i) {
   while (j < l.size() && ((l[j] >= 'A' && l[j] <= 'Z') || (l[j] >= '0' && l[j] <= '9'))) ++j;
   return j - i - 1 >= 2 && j < l.size() && l[j] == ',';
 }
+
+// The last '$' or '!' at or before `from` that an address follows, or npos.  A loop, not
+// find_last_of: that calls memchr once a character (a third of the reader's time).
+std::size_t last_start(std::string_view l, std::size_t from) {
+  for (std::size_t i = std::min(from + 1, l.size()); i-- > 0;)
+    if ((l[i] == '$' || l[i] == '!') && address_at(l, i)) return i;
+  return std::string_view::npos;
+}
+
 }  // namespace
 
 Frame frame(std::string_view l) {
   Frame f;
-  const std::size_t end = l.find_last_not_of(" \t\r");
-  if (end == std::string_view::npos) return f;
-  if (end >= 3 && l[end - 2] == '*' && hex(l[end - 1]) >= 0 && hex(l[end]) >= 0) {
-    f.star = end - 2;
-    const std::size_t s = l.find_last_of("$!", f.star);
-    if (s != std::string_view::npos && address_at(l, s)) f.start = s;
+  std::size_t end = l.size();
+  while (end > 0 && (l[end - 1] == ' ' || l[end - 1] == '\t' || l[end - 1] == '\r')) --end;
+  if (end == 0) return f;
+  if (end >= 4 && l[end - 3] == '*' && hex(l[end - 2]) >= 0 && hex(l[end - 1]) >= 0) {
+    f.star = end - 3;
+    // The first '$' or '!' (split finds a later one); if no address follows it, the last.
+    std::size_t i = 0;
+    while (i < f.star && l[i] != '$' && l[i] != '!') ++i;
+    if (i == f.star) return f;
+    f.start = address_at(l, i) ? i : last_start(l, f.star);
     return f;
   }
   // No checksum at the end: the last start of a sentence, if any, is one without a checksum.
-  std::size_t s = l.find_last_of("$!");
-  while (s != std::string_view::npos && !address_at(l, s))
-    s = s == 0 ? std::string_view::npos : l.find_last_of("$!", s - 1);
-  f.start = s;
+  f.start = last_start(l, end - 1);
   return f;
 }
 
 // The fields of `body` (between '$' and '*') and the XOR of its bytes, in one pass.
-unsigned split(std::string_view body, Fields& out) {
+unsigned split(std::string_view body, Fields& out, std::size_t& restart) {
   out.n = 0;
+  restart = 0;
   unsigned x = 0;
   std::size_t from = 0;
   const char* p = body.data();
   for (std::size_t i = 0; i < body.size(); ++i) {
     const char c = p[i];
     x ^= static_cast<unsigned char>(c);
+    if (c > ',') continue;  // letters, digits, '.', '-': the most of a sentence ('!' '$' ',' are below)
+    if (c == '$' || c == '!') restart = i + 1;
     if (c == ',') {
       if (out.n < out.f.size()) out.f[out.n++] = body.substr(from, i - from);
       from = i + 1;

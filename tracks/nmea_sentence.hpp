@@ -20,13 +20,16 @@ struct Fields {
 // follow) and starts at the last '$' or '!' before that '*' that an address follows (two or
 // more letters or digits, then ','), so binary noise, a doubled '$' and a tag block before it
 // are passed over.  start npos: no sentence (noise); star npos: a sentence without a checksum.
+// With a checksum, start is the first '$' or '!': split() finds a later one in the same pass
+// as the fields (a line that is one sentence, most lines, is read once).
 struct Frame {
   std::size_t start = std::string_view::npos, star = std::string_view::npos;
 };
 Frame frame(std::string_view line);
 
-// The fields of `body` (between '$' and '*') into `out`, and the XOR of its bytes.
-unsigned split(std::string_view body, Fields& out);
+// The fields of `body` (between '$' and '*') into `out`, and the XOR of its bytes; `restart` the
+// position after the last '$' or '!' in it (0: none), where the sentence really starts.
+unsigned split(std::string_view body, Fields& out, std::size_t& restart);
 // A hexadecimal digit's value, or -1.
 int hex(char c);
 // A whole decimal number (no sign but its own, no hex, no inf), or nullopt.
