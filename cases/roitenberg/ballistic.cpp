@@ -212,18 +212,21 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
     auto B_of = [&](double x) { return table1_row(x, sn)[10]; };
     const double xmin = brent_min(B_of, 1.0, 4.0);
     const double nu = paper_nu(constants::roitenberg_g);
-    // Rule (b): "B is least at kr = 2 nu^2" names the minimiser to its printed digit.
+    // Rule (b), one sentence one precision: "B is least at kr = 2 nu^2, (sqrt(kr))* = 1.41 nu"
+    // names the minimiser to the 1.41's digit: kr* = 1.41^2 nu^2 within 2 * 1.41 * 0.005.
+    const double kr_precision = 2 * 1.41 * printed_precision("1.41", Reading::as_printed);
     out.push_back(number_claim(
         {.claim = "B-minimum",
          .source = src("§7 example"),
-         .statement = "at s = 1.73 nu, B is least at kr = 2 nu^2",
+         .statement = "at s = 1.73 nu, B is least at kr = 2 nu^2, (sqrt(kr))* = 1.41 nu",
          .truth = "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]"},
         {.printed = "2",
          .computed = xmin,
          .unit = " nu^2",
-         .detail = fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}); printed 2 nu^2 (B = {:.4f} there, 1.12 in "
-                               "Table 1)",
-                               xmin, B_of(xmin), B_of(2.0))}));
+         .detail = fmt::format("B is least at kr = {:.4f} nu^2 (B = {:.4f}), sqrt(kr) = {:.4f} nu; printed 2 nu^2 (B "
+                               "= {:.4f} there, 1.12 in Table 1) and 1.41 nu, which fixes kr* to +-{:.3f} nu^2",
+                               xmin, B_of(xmin), std::sqrt(xmin), B_of(2.0), kr_precision),
+         .sentence_precision = kr_precision}));
     // Rule (d): the example's chain is evaluated at the point the paper names, kr = 2 nu^2, and
     // beside it at the minimiser the harness finds.
     const std::string named = "kr = 2 nu^2", found = fmt::format("minimiser kr = {:.4f} nu^2", xmin);

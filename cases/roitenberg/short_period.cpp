@@ -220,25 +220,32 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   }
   // The paper's range of periods: "periods of the order of 10-15 min, which corresponds to
   // sqrt(kr) from 6 nu to 9 nu" (§9), with 2 pi/nu = 84.4 min the Schuler period:
-  // sqrt(kr)/nu = 84.4 min / T.  One statement, one verdict: both ends, each by rule (b) (the
-  // printed 6 and 9 to their last digit), the worse one deciding.
+  // sqrt(kr)/nu = 84.4 min / T.  "Of the order of" (порядка) reads the periods to one
+  // significant digit (10 and 15: +-5 min), and that spread carries to sqrt(kr)/nu as
+  // 84.4 min * 5 min / T^2 (rule (b): a computed value inherits its printed inputs' rounding).
+  // One statement, one verdict: both ends, the worse one deciding.
   {
     const double schuler_min = 2 * std::numbers::pi / std::sqrt(constants::roitenberg_g / constants::roitenberg_R) / 60;
     const double at15 = schuler_min / 15, at10 = schuler_min / 10;
     const double tol = printed_precision("9", Reading::as_printed);
-    const bool worse_is_10 = std::abs(at10 - 9) - tol > std::abs(at15 - 6) - tol;
+    const double spread15 = schuler_min * printed_precision("15", Reading::about) / (15.0 * 15.0);
+    const double spread10 = schuler_min * printed_precision("10", Reading::about) / (10.0 * 10.0);
+    const bool worse_is_10 = std::abs(at10 - 9) - tol - spread10 > std::abs(at15 - 6) - tol - spread15;
     out.push_back(number_claim(
         {.claim = "periods-10-15-min",
          .source = src("§9"),
-         .statement = "periods of 10-15 min correspond to sqrt(kr) = 6 nu to 9 nu",
+         .statement = "periods of the order of 10-15 min correspond to sqrt(kr) = 6 nu to 9 nu",
          .truth = "sqrt(kr)/nu = (2 pi/nu)/T at both ends; the worse end judged"},
         {.printed = worse_is_10 ? "9" : "6",
          .computed = worse_is_10 ? at10 : at15,
+         .propagated = worse_is_10 ? spread10 : spread15,
          .unit = " nu",
-         .detail = fmt::format("15 min is {:.3f} nu (printed 6), 10 min is {:.3f} nu (printed 9): both "
-                               "{:.2f}% below, the ratio 90 min/84.4 min of taking 2 pi/nu as 90 min; 6 nu and "
-                               "9 nu are periods of {:.2f} and {:.2f} min",
-                               at15, at10, 100 * (at15 / 6 - 1), schuler_min / 6, schuler_min / 9)}));
+         .detail =
+             fmt::format("15 min is {:.3f} nu (printed 6), 10 min is {:.3f} nu (printed 9): both "
+                         "{:.2f}% below, the ratio 90 min/84.4 min of taking 2 pi/nu as 90 min; 6 nu and "
+                         "9 nu are periods of {:.2f} and {:.2f} min; 'of the order of' 10 and 15 min (+-5 "
+                         "min) moves sqrt(kr) by +-{:.2f} nu at 10 min and +-{:.2f} nu at 15 min",
+                         at15, at10, 100 * (at15 / 6 - 1), schuler_min / 6, schuler_min / 9, spread10, spread15)}));
   }
   {
     // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.

@@ -238,6 +238,8 @@ TEST(Claims, Ballistic) {
     EXPECT_TRUE(claim_holds(m[n])) << n << ": " << m[n].detail;
   EXPECT_FALSE(claim_holds(m["table1"]));
   EXPECT_GT(*observed(m["table1"]), 100);
+  // "kr = 2 nu^2, (sqrt(kr))* = 1.41 nu": the sentence fixes kr* to 2.00 +- 0.014; it is 2.2044.
+  EXPECT_FALSE(claim_holds(m["B-minimum"])) << m["B-minimum"].detail;
   EXPECT_NEAR(*observed(m["B-minimum"]), 2.204, 0.002);
   EXPECT_NEAR(*observed(m["C1-exceeds-C0"]), 1.0, 0.001);
   // Evaluated at the kr = 2 nu^2 the example names (rule (d)): 14.76', against 14.644' at the
@@ -269,10 +271,13 @@ TEST(Claims, ShortPeriod) {
   const ClaimRecord& c96 = m["9.6-vs-exact"];
   EXPECT_NEAR(c96.ladder.back().rel_error / c96.ladder.back().parameter, 3.0, 0.06) << c96.detail;
   // The ratio e: 2.575 at kr = 36 nu^2 is e (1 - 2 nu^2/kr), the derivation's next term with its
-  // coefficient 2 (rule (c)): an approximation; 10 min is 8.44 nu, not 9 nu.
+  // coefficient 2 (rule (c)): an approximation.
   EXPECT_NEAR(m["ratio-e"].ladder.front().rel_error, std::numbers::e / 2.575 - 1, 0.001);  // relative to the ratio
-  EXPECT_FALSE(claim_holds(m["periods-10-15-min"]));
-  EXPECT_NEAR(*observed(m["periods-10-15-min"]), 8.44, 0.005);
+  // "Periods of the order of 10-15 min" (+-5 min) correspond to 6-9 nu: 8.44 nu at 10 min is
+  // within 0.5 + 4.2 nu of 9 (read to the 9's digit alone, it was not), 5.63 nu at 15 min
+  // within 0.5 + 1.9 nu of 6, the end nearer its bound, judged.
+  EXPECT_TRUE(claim_holds(m["periods-10-15-min"])) << m["periods-10-15-min"].detail;
+  EXPECT_NEAR(*observed(m["periods-10-15-min"]), 5.625, 0.001);
 }
 
 // Merkin: (2.8)-(2.10) against the twice-differentiated inertial position (to rounding), the

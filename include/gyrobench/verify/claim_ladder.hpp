@@ -229,6 +229,10 @@ struct PrintedNumber {
   double propagated = 0;
   const char* unit = "";
   std::string detail = {};  // empty: "printed X, computed Y"
+  // > 0: the finest precision the statement's sentence prints for this number, which it is read
+  // to instead of its own digits (one sentence, one precision: "B is least at kr = 2 nu^2,
+  // (sqrt(kr))* = 1.41 nu" fixes kr* to 2 * 1.41 * 0.005 = 0.014, not to the 2's 0.5).
+  double sentence_precision = 0;
 };
 
 inline std::string_view reading_words(Reading r) {
@@ -246,7 +250,8 @@ inline std::string_view reading_words(Reading r) {
 inline ClaimRecord number_claim(ClaimText text, PrintedNumber n) {
   ClaimRecord c = claim_of(std::move(text));
   const double printed = std::stod(n.printed);
-  const double tolerance = printed_precision(n.printed, n.reading) + n.propagated;
+  const double own = n.sentence_precision > 0 ? n.sentence_precision : printed_precision(n.printed, n.reading);
+  const double tolerance = own + n.propagated;
   c.rule = ClaimRule::printed_number;
   c.expected_value = printed;
   c.computed_value = n.computed;
@@ -259,7 +264,10 @@ inline ClaimRecord number_claim(ClaimText text, PrintedNumber n) {
   c.computed = fmt::format("{:.6g}{}", n.computed, n.unit);
   c.status = holds ? ClaimStatus::confirmed : ClaimStatus::deviates;
   c.detail = n.detail.empty() ? "printed " + c.printed + ", computed " + c.computed : std::move(n.detail);
-  c.detail += fmt::format(" (read {}: +-{:.3g})", reading_words(n.reading), tolerance);
+  c.detail += fmt::format(
+      " (read {}: +-{:.3g})",
+      n.sentence_precision > 0 ? std::string_view("to the finest digit its sentence prints") : reading_words(n.reading),
+      tolerance);
   return c;
 }
 
