@@ -218,7 +218,11 @@ void opening(Doc& d, const VerifyDocument& results, const std::vector<CaseSectio
   for (const auto& s : sections) {
     for (const VerifyRow* row : s.rows) ++verdicts[std::string(verdict_name(row->verdict))];
     for (const ClaimRecord* c : s.claims) {
-      ++verdicts[std::string(verdict_name(c->verdict))];
+      // A claim with no source is the harness's own observation, not a paper's statement: a
+      // finding of it is no finding about the papers, and is counted apart.
+      const bool observation = c->source.empty() && c->verdict == Verdict::finding;
+      ++verdicts[observation ? std::string("observation (no paper's statement)")
+                             : std::string(verdict_name(c->verdict))];
       if (!c->source.empty()) ++statuses[std::string(claim_status_name(c->status))];
     }
   }

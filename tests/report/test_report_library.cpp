@@ -129,6 +129,20 @@ TEST(ReportLibrary, FindingAppearsInErrorsFound) {
   EXPECT_NE(file_of(r, "claims.csv").find("x-case,right-one,pass,confirmed"), std::string::npos);
 }
 
+// The tally counts a finding about a paper's statement apart from one about the harness's own
+// observation (a claim with no source: no paper states it), so "findings" means the papers'.
+TEST(ReportLibrary, ObservationsAreNotCountedAsThePapersFindings) {
+  gyro::VerifyDocument d;
+  d.cases = {a_case("x-case", "asymptotic")};
+  auto own = a_claim("x-case", "own-observation", "deviates");
+  own.source.clear();
+  own.status = gyro::ClaimStatus::none;
+  d.claims = {a_claim("x-case", "wrong-one", "deviates"), own};
+  const std::string md = build_report(d).doc.markdown();
+  EXPECT_NE(md.find("Checks: 1 finding, 1 observation (no paper's statement), over 1 cases."), std::string::npos)
+      << md.substr(0, 600);
+}
+
 // A failed check reaches the tally, the case's table and accuracy.csv: a failure is never lost
 // between the stored results and the page.
 TEST(ReportLibrary, FailedRowAppears) {
