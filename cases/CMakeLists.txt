@@ -12,6 +12,7 @@ add_library(gyro_cases_roitenberg
   roitenberg/ballistic.cpp
   roitenberg/ballistic_case.cpp
   roitenberg/ballistic_claims.cpp
+  roitenberg/section7_example.cpp
   roitenberg/section8_claims.cpp
   roitenberg/short_period.cpp)
 target_link_libraries(gyro_cases_roitenberg PUBLIC gyro_verify)

@@ -1,6 +1,7 @@
 # The report: stored results in, a report folder out (no solver, no model: results only).
 add_library(gyro_report
   report.cpp
+  csv_files.cpp
   battery_section.cpp
   scores_section.cpp
   bench_section.cpp

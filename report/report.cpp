@@ -3,6 +3,7 @@
 #include "gyrobench/report/report.hpp"
 
 #include "bench_section.hpp"
+#include "case_section.hpp"
 #include "equations_section.hpp"
 #include "report_files.hpp"
 
@@ -24,26 +25,12 @@ namespace {
 // "%.2f" that prints tiny values as 0 (no "-0.00") — orders and slopes in labels.
 std::string f2(double x) { return fmt::format("{:.2f}", std::abs(x) < 5e-3 ? 0.0 : x); }
 std::string sci(double x) { return fmt::format("{:.2e}", x); }
-std::string opt(const std::optional<double>& x) { return x ? fmt::format("{:.6g}", *x) : std::string(); }
-
-// The "observed" column of a solver check: an order or a slope (an accuracy row's measure is
-// its error, in its own columns).
-std::optional<double> row_observed(const VerifyRow& r) {
-  return r.measure == "order" || r.measure == "slope" ? r.measured : std::nullopt;
-}
 
 std::string env_value(const VerifyDocument& d, const std::string& key) {
   for (const auto& [k, v] : d.environment)
     if (k == key) return v;
   return {};
 }
-
-struct CaseSection {
-  const CaseRecord* info = nullptr;
-  std::vector<const VerifyRow*> rows;                       // solver checks (and failures inside claims)
-  std::vector<const ClaimRecord*> claims;                   // as verify measured them
-  std::vector<std::pair<std::string, std::string>> images;  // (png relative path, caption)
-};
 
 // A stored figure as the report will draw it: its series well formed, its stem a file name.
 class Builder {
@@ -145,61 +132,6 @@ class Builder {
   Report& out_;
   std::set<std::string> stems_;
 };
-
-// The CSV files: every check, every ladder point, every claim, the audit, the cases' tables.
-void add_csv(Report& out, const std::vector<CaseSection>& sections) {
-  Table a{"accuracy",
-          "",
-          {"case", "solver", "check", "verdict", "final_rel", "linf_rel", "l2_rel", "scd", "final_abs", "linf_abs",
-           "l2_abs", "rhs_evals", "jacobian_evals", "steps_accepted", "steps_rejected", "matrix_exponentials",
-           "observed", "expected", "detail"},
-          {}};
-  Table l{"ladders", "", {"case", "solver", "check", "parameter", "rel_error", "rhs_evals"}, {}};
-  Table c{
-      "claims",
-      "",
-      {"case", "claim", "verdict", "status", "rule", "source", "expected", "observed", "statement", "truth", "detail"},
-      {}};
-  Table au{"paper_audit",
-           "",
-           {"paper", "source", "case", "claim", "statement", "printed", "computed", "rel_diff", "status", "detail"},
-           {}};
-  auto e6 = [](double x) { return fmt::format("{:.6e}", x); };
-  for (const auto& s : sections) {
-    for (const VerifyRow* row : s.rows) {
-      if (row->check == "claim") continue;
-      std::vector<std::string> r = {row->case_id, row->solver, row->check, std::string(verdict_name(row->verdict))};
-      if (const auto& e = row->errors)
-        r.insert(r.end(), {e6(e->final_rel), e6(e->linf_rel), e6(e->l2_rel), fmt::format("{:.3f}", e->scd),
-                           e6(e->final_abs), e6(e->linf_abs), e6(e->l2_abs)});
-      else
-        r.insert(r.end(), 7, std::string());
-      const Counters& k = row->counters;
-      r.insert(r.end(),
-               {std::to_string(k.rhs_evals), std::to_string(k.jacobian_evals), std::to_string(k.steps_accepted),
-                std::to_string(k.steps_rejected), std::to_string(k.matrix_exponentials), opt(row_observed(*row)),
-                opt(row->expected), row->detail});
-      a.rows.push_back(std::move(r));
-      for (const auto& p : row->ladder)
-        l.rows.push_back(
-            {row->case_id, row->solver, row->check, e6(p.parameter), e6(p.rel_error), std::to_string(p.rhs_evals)});
-    }
-    const std::string& id = s.info->id;
-    for (const ClaimRecord* cl : s.claims) {
-      c.rows.push_back({id, cl->claim, std::string(verdict_name(cl->verdict)),
-                        std::string(claim_status_name(cl->status)), std::string(claim_rule_id(cl->rule)), cl->source,
-                        opt(claim_expected(*cl)), opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
-      for (const auto& p : cl->ladder)
-        l.rows.push_back({id, cl->claim, "claim", e6(p.parameter), e6(p.rel_error), "0"});
-      if (!cl->source.empty())
-        au.rows.push_back({s.info->paper, cl->source, id, cl->claim, cl->statement, cl->printed, cl->computed,
-                           opt(cl->rel_diff), std::string(claim_status_name(cl->status)), cl->detail});
-    }
-  }
-  for (const auto& s : sections)
-    for (const auto& t : s.info->tables) out.files.emplace_back(s.info->id + "-" + t.name + ".csv", csv_table(t));
-  for (const Table* t : {&a, &l, &c, &au}) out.files.emplace_back(t->name + ".csv", csv_table(*t));
-}
 
 }  // namespace
 

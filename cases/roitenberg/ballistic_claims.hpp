@@ -17,6 +17,8 @@ std::vector<ClaimRecord> single_change_claims(const Setup& s);
 // (8.12)-(8.13)'s substitution, the accumulation factor against s; e^pi and Bulgakov's damping
 // time (the §7 example).
 std::vector<ClaimRecord> section8_claims(const Setup& s);
+// §7's worked example at s = 1.73 nu and §8's C1 > C0 (section7_example.cpp).
+std::vector<ClaimRecord> section7_example_claims();
 // No admissible manoeuvre (|v| <= v_m, random reversals) exceeds W_m(∞).
 ClaimRecord bound_claim(const Setup& s, unsigned seed);
 // (7.19) for a smooth velocity history, by quadrature against the numerical solution.
