@@ -11,6 +11,7 @@
 #include "gyrobench/verify/verify.hpp"
 #include "gyrobench/verify/verify_run.hpp"
 
+#include <fmt/format.h>
 #include <fnmatch.h>
 #include <unistd.h>
 
@@ -62,7 +63,7 @@ int verify(const VerifySettings& set) {
   if (cases.empty()) throw UsageError("verify: no case matches '" + case_glob + "'");
   if (solvers.empty()) throw UsageError("verify: no solver matches '" + solver_glob + "'");
 
-  int passed = 0, failed = 0, na = 0, findings = 0;
+  int passed = 0, failed = 0, na = 0, findings = 0, observations = 0;
   std::printf("%-17s %-24s %-10s %-15s %s\n", "case", "solver", "check", "verdict", "measured");
   const bool tty = isatty(fileno(stderr));
   // One line per solver check and per claim (a claim's id in the solver column, check "claim").
@@ -92,7 +93,12 @@ int verify(const VerifySettings& set) {
   };
   VerifyCallbacks cb;
   cb.on_check = [&](const VerifyRow& r) { line(r.case_id, r.solver, r.check, r.verdict, r.detail); };
-  cb.on_claim = [&](const ClaimRecord& c) { line(c.case_id, c.claim, "claim", c.verdict, c.detail); };
+  cb.on_claim = [&](const ClaimRecord& c) {
+    line(c.case_id, c.claim, "claim", c.verdict, c.detail);
+    // A claim with no source is the harness's own observation, not a paper's statement: its
+    // finding is counted apart from the papers' (the report's tally does the same).
+    if (c.verdict == Verdict::finding && c.source.empty()) --findings, ++observations;
+  };
   if (tty)
     cb.on_progress = [&](const std::string& c, const std::string& s, std::size_t done, std::size_t total) {
       std::fprintf(stderr, "\r[%zu/%zu] %s × %s ...\033[K", done, total, c.c_str(), s.c_str());
@@ -118,7 +124,9 @@ int verify(const VerifySettings& set) {
         accounted, numbered, text);
   }
   if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
-  std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings\n", passed, failed, na, findings);
+  const std::string own = observations ? fmt::format(", {} observations (no paper's statement)", observations) : "";
+  std::printf("verify: %d checks passed, %d failed, %d not applicable, %d findings%s\n", passed, failed, na, findings,
+              own.c_str());
   return failed ? kExitFailed : kExitOk;
 }
 

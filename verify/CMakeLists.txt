@@ -7,6 +7,7 @@ add_library(gyro_verify
   metrics.cpp
   verify.cpp
   verify_order.cpp
+  order_grid.cpp
   verify_tolerance.cpp
   verify_run.cpp
   run_case.cpp

@@ -2,6 +2,7 @@
 // one test per rule, on made-up claims whose verdict is known before they run and on the
 // claims of the papers that the rules moved.
 #include "gyrobench/cases/registry.hpp"
+#include "gyrobench/models/constants.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"
 #include "tests/cases/claims_of.hpp"
 
@@ -106,16 +107,37 @@ TEST(ClaimRules, PrintedPrecision) {
   EXPECT_TRUE(claim_holds(number_claim({.claim = "c"}, {.printed = "6", .computed = 6.1, .reading = Reading::about})));
 }
 
-// Rule (b): one statement, one verdict.  §9's "10-15 min correspond to 6-9 nu" is one claim; both
-// ends are 6.25% low (2 pi/nu taken as 90 min), and 10 min is 8.44 nu, not 9 to its digit.
+// Rule (b): one statement, one verdict.  §9's "periods of the order of 10-15 min correspond to
+// 6-9 nu" is one claim; both ends are 6.25% low (2 pi/nu taken as 90 min).  "Of the order of"
+// reads the periods to one significant digit (+-5 min), a spread carried to sqrt(kr) as
+// 84.4 min * 5 min / T^2: the end nearer its bound, 15 min (5.63 nu within 0.5 + 1.88 of 6), is
+// judged, and holds.  Read to the 9's digit alone, 10 min's 8.44 nu did not.
 TEST(ClaimRules, OneStatementOneVerdict) {
   auto m = claims_of("r9-short-period");
   EXPECT_EQ(m.count("period-15-min") + m.count("period-10-min"), 0u);
   ASSERT_TRUE(m.count("periods-10-15-min"));
   const ClaimRecord& c = m["periods-10-15-min"];
-  EXPECT_FALSE(claim_holds(c)) << c.detail;
-  EXPECT_NEAR(*c.computed_value, 8.438, 0.001);
-  EXPECT_EQ(*c.bound, 0.5);
+  EXPECT_TRUE(claim_holds(c)) << c.detail;
+  EXPECT_NEAR(*c.computed_value, 5.625, 0.001);
+  // Schuler's period 2 pi sqrt(R/g) in minutes, with the paper's sqrt(gR) and g.
+  const double schuler_min =
+      2 * std::numbers::pi * std::sqrt(gyro::constants::roitenberg_R / gyro::constants::roitenberg_g) / 60;
+  EXPECT_NEAR(*c.bound, 0.5 + schuler_min * 5 / 225, 1e-12);
+}
+
+// Rule (b): one sentence, one precision.  A number is read to the finest digit its sentence
+// prints for it: "kr = 2 nu^2, (sqrt(kr))* = 1.41 nu" fixes kr* to 2 * 1.41 * 0.005; the 2 alone
+// would allow 0.5.  B's true minimiser 2.2044 passes the one and not the other.
+TEST(ClaimRules, OneSentenceOnePrecision) {
+  EXPECT_TRUE(claim_holds(number_claim({.claim = "coarse"}, {.printed = "2", .computed = 2.2044})));
+  const ClaimRecord fine =
+      number_claim({.claim = "fine"}, {.printed = "2", .computed = 2.2044, .sentence_precision = 2 * 1.41 * 0.005});
+  EXPECT_FALSE(claim_holds(fine)) << fine.detail;
+  EXPECT_NEAR(*fine.bound, 0.0141, 1e-12);
+  auto m = claims_of("r7-worst-case");
+  ASSERT_TRUE(m.count("B-minimum"));
+  EXPECT_FALSE(claim_holds(m["B-minimum"])) << m["B-minimum"].detail;
+  EXPECT_NEAR(*m["B-minimum"].bound, 0.0141, 1e-12);
 }
 
 // Rule (c): a derived limit passes when its error is the derivation's next term with the derived
