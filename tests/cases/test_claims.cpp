@@ -149,8 +149,9 @@ TEST(Claims, ShortAcceleration) {
 // §5b, fast circulation.  Gyros: (5.23) and (5.28) converge at order 2, (5.30) and (5.32) too;
 // (5.34) at order 2.  Pendulum: (5.29) and (5.32) at order 1 on the swing a reversal leaves it;
 // (5.23)/(5.28) do not converge at all (the exact motion is a slow swing at the free frequency
-// that (5.22) discards), its largest excursion in one circulation is π times the printed one,
-// and after a full circulation it keeps that excursion (5.30), on its own scale.
+// that (5.22) discards), its largest excursion in one circulation is π times the printed one and
+// comes near ωt = 360°, not at the 180° of (5.27), and after a full circulation it keeps that
+// excursion (5.30), on its own scale.
 TEST(Claims, FastCirculation) {
   auto m = claims_of("r5-fast-circulation");
   for (const char* n : {"gyro-1-circ", "gyro-4-circ", "gyro-modulus", "pendulum-vanishes", "same-course-gyro",
@@ -168,6 +169,14 @@ TEST(Claims, FastCirculation) {
   EXPECT_NEAR(*observed(m["pendulum-1-circ"]), 0.0, 0.1);
   // The largest excursion: the error tends to 1 - 1/pi of it (the exact one is pi times (5.28)'s).
   EXPECT_NEAR(m["pendulum-max-ratio"].ladder.back().rel_error, 1 - 1 / std::numbers::pi, 0.01);
+  // "The largest deviations are at omega t = 180 deg": the gyros' is (order 2); the pendulum's is
+  // near 360 deg, and nearer it as sqrt(kr)/omega shrinks (327 deg at 0.1, 358 deg at 0.00625):
+  // its distance from 180 deg tends to pi, not to 0.
+  EXPECT_TRUE(claim_holds(m["max-at-180"])) << m["max-at-180"].detail;
+  const ClaimRecord& p180 = m["max-at-180-pendulum"];
+  EXPECT_FALSE(claim_holds(p180)) << p180.detail;
+  EXPECT_NEAR(p180.ladder.front().rel_error, (327.27 - 180) / 180, 0.002) << p180.detail;
+  EXPECT_NEAR(p180.ladder.back().rel_error, (357.76 - 180) / 180, 0.002) << p180.detail;
 }
 
 // (2.11) → (2.12): the precession solution is the limit of the full equations at order 1 in
