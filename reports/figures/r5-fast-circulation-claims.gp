@@ -24,9 +24,10 @@ plot 'r5-fast-circulation-claims.dat' index 0 using 1:2 with linespoints pt 1 ps
      'r5-fast-circulation-claims.dat' index 11 using 1:2 with linespoints pt 12 ps 1.0 lc 4 dt 2 title 'reversal-state-gyro (order 2.00)', \
      'r5-fast-circulation-claims.dat' index 12 using 1:2 with linespoints pt 1 ps 1.0 lc 5 dt 2 title 'reversal-beta-max (order 2.00)', \
      'r5-fast-circulation-claims.dat' index 13 using 1:2 with linespoints pt 2 ps 1.0 lc 6 dt 2 title 'max-at-180 (order 2.00)', \
-     'r5-fast-circulation-claims.dat' index 14 using 1:2 with linespoints pt 3 ps 1.0 lc 7 dt 2 title 'max-quarter-period (order 1.00)', \
-     'r5-fast-circulation-claims.dat' index 15 using 1:2 with linespoints pt 4 ps 1.0 lc 8 dt 2 title 'law-5.33-beta (order 1.00)', \
-     'r5-fast-circulation-claims.dat' index 16 using 1:2 with linespoints pt 5 ps 1.0 lc 1 dt 3 title 'law-5.33-gamma (order 1.00)'
+     'r5-fast-circulation-claims.dat' index 14 using 1:2 with linespoints pt 3 ps 1.0 lc 7 dt 2 title 'max-at-180-pendulum (order -0.03)', \
+     'r5-fast-circulation-claims.dat' index 15 using 1:2 with linespoints pt 4 ps 1.0 lc 8 dt 2 title 'max-quarter-period (order 1.00)', \
+     'r5-fast-circulation-claims.dat' index 16 using 1:2 with linespoints pt 5 ps 1.0 lc 1 dt 3 title 'law-5.33-beta (order 1.00)', \
+     'r5-fast-circulation-claims.dat' index 17 using 1:2 with linespoints pt 6 ps 1.0 lc 2 dt 3 title 'law-5.33-gamma (order 1.00)'
 unset output
 set terminal svg size 960,600 dynamic font 'sans,10'
 set output 'r5-fast-circulation-claims.svg'
@@ -44,7 +45,8 @@ plot 'r5-fast-circulation-claims.dat' index 0 using 1:2 with linespoints pt 1 ps
      'r5-fast-circulation-claims.dat' index 11 using 1:2 with linespoints pt 12 ps 1.0 lc 4 dt 2 title 'reversal-state-gyro (order 2.00)', \
      'r5-fast-circulation-claims.dat' index 12 using 1:2 with linespoints pt 1 ps 1.0 lc 5 dt 2 title 'reversal-beta-max (order 2.00)', \
      'r5-fast-circulation-claims.dat' index 13 using 1:2 with linespoints pt 2 ps 1.0 lc 6 dt 2 title 'max-at-180 (order 2.00)', \
-     'r5-fast-circulation-claims.dat' index 14 using 1:2 with linespoints pt 3 ps 1.0 lc 7 dt 2 title 'max-quarter-period (order 1.00)', \
-     'r5-fast-circulation-claims.dat' index 15 using 1:2 with linespoints pt 4 ps 1.0 lc 8 dt 2 title 'law-5.33-beta (order 1.00)', \
-     'r5-fast-circulation-claims.dat' index 16 using 1:2 with linespoints pt 5 ps 1.0 lc 1 dt 3 title 'law-5.33-gamma (order 1.00)'
+     'r5-fast-circulation-claims.dat' index 14 using 1:2 with linespoints pt 3 ps 1.0 lc 7 dt 2 title 'max-at-180-pendulum (order -0.03)', \
+     'r5-fast-circulation-claims.dat' index 15 using 1:2 with linespoints pt 4 ps 1.0 lc 8 dt 2 title 'max-quarter-period (order 1.00)', \
+     'r5-fast-circulation-claims.dat' index 16 using 1:2 with linespoints pt 5 ps 1.0 lc 1 dt 3 title 'law-5.33-beta (order 1.00)', \
+     'r5-fast-circulation-claims.dat' index 17 using 1:2 with linespoints pt 6 ps 1.0 lc 2 dt 3 title 'law-5.33-gamma (order 1.00)'
 unset output
