@@ -275,57 +275,52 @@ std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
   auto exact = [&](double w, double t) { return circulation_from_rest_s0(k, r, vs, w, g, t); };
   const std::string truth = "exact (5.20) (verified against every solver in r5-circulation)";
   std::vector<ClaimRecord> out;
-  // (5.27): the gyros' deviation |theta| is largest at omega t = 180 deg.  The exact |theta| is 2(kv/g)|sin(omega t/2)|
-  // times 1 + O(eps^2) terms that vary with omega t (from (5.20): the O(eps) terms cancel in the modulus), so its
-  // maximum moves by O(eps^2) from pi: order 2, on the scale pi of the phase.
-  out.push_back(
-      ladder_claim({.claim = "max-at-180",
-                    .source = "Roitenberg (1943) (5.27)",
-                    .statement = "the largest deviation in a circulation is at omega t = 180 deg (the reversal)",
-                    .truth = truth + ", its largest |theta| by golden-section search"},
-                   {.quantity = "omega t at the largest |theta|",
-                    .interval = "one circulation",
-                    .parameter = "sqrt(kr)/omega",
-                    .expected_order = 2.0,
-                    .rungs = eps,
-                    .rung = [&](double e) {
-                      const double w = omega_of(e), aw = std::abs(w);
-                      auto modulus = [&](double phase) {
-                        const State4 x = exact(w, phase / aw);
-                        return std::hypot(x[GAMMA], x[DELTA]);
-                      };
-                      // On [pi/2, 3pi/2], where |theta| has one maximum for small eps.
-                      const double at = argmax(modulus, std::numbers::pi / 2, 1.5 * std::numbers::pi);
-                      return LadderRung{std::abs(at - std::numbers::pi), std::numbers::pi};
-                    }}));
-  // The same sentence of (5.27) speaks of both deviations ("the largest deviations are at omega t =
-  // 180 deg"), and (5.27) gives |w| the same |sin(omega t/2)|: measured on the pendulum too.  The
-  // exact |w| is largest near omega t = 360 deg (327 deg at sqrt(kr)/omega = 0.1, 358 deg at
-  // 0.00625): its maximum is found on a grid over the whole circulation, then refined.
-  out.push_back(
-      ladder_claim({.claim = "max-at-180-pendulum",
-                    .source = "Roitenberg (1943) (5.27)",
-                    .statement = "the largest deviation in a circulation is at omega t = 180 deg: the pendulum's",
-                    .truth = truth + ", its largest |w| on a grid of 4096 over the circulation, then golden-section"},
-                   {.quantity = "omega t at the largest |w|",
-                    .interval = "one circulation",
-                    .parameter = "sqrt(kr)/omega",
-                    .expected_order = 2.0,
-                    .rungs = eps,
-                    .rung = [&](double e) {
-                      const double w = omega_of(e), aw = std::abs(w);
-                      auto modulus = [&](double phase) {
-                        const State4 x = exact(w, phase / aw);
-                        return std::hypot(x[ALPHA], x[BETA]);
-                      };
-                      constexpr int kGrid = 4096;
-                      const double h = 2 * std::numbers::pi / kGrid;
-                      int best = 1;
-                      for (int i = 2; i <= kGrid; ++i)
-                        if (modulus(i * h) > modulus(best * h)) best = i;
-                      const double at = argmax(modulus, (best - 1) * h, std::min(2 * std::numbers::pi, (best + 1) * h));
-                      return LadderRung{std::abs(at - std::numbers::pi), std::numbers::pi};
-                    }}));
+  // (5.27): "the largest deviations are at omega t = 180 deg", one claim per deviation the sentence
+  // speaks of: `modulus` the deviation's size in the exact state, `search` where in the phase its
+  // maximum is found.
+  auto largest_at_180 = [&](const char* id, const char* whose, const char* quantity, const std::string& how,
+                            std::function<double(const State4&)> modulus,
+                            std::function<double(const std::function<double(double)>&)> search) {
+    return ladder_claim(
+        {.claim = id,
+         .source = "Roitenberg (1943) (5.27)",
+         .statement = std::string("the largest deviation in a circulation is at omega t = 180 deg") + whose,
+         .truth = truth + ", its largest " + how},
+        {.quantity = quantity,
+         .interval = "one circulation",
+         .parameter = "sqrt(kr)/omega",
+         .expected_order = 2.0,
+         .rungs = eps,
+         .rung = [&, modulus, search](double e) {
+           const double w = omega_of(e), aw = std::abs(w);
+           const double at = search([&](double phase) { return modulus(exact(w, phase / aw)); });
+           return LadderRung{std::abs(at - std::numbers::pi), std::numbers::pi};
+         }});
+  };
+  // The gyros': the exact |theta| is 2(kv/g)|sin(omega t/2)| times 1 + O(eps^2) terms that vary
+  // with omega t (from (5.20): the O(eps) terms cancel in the modulus), so its maximum moves by
+  // O(eps^2) from pi: order 2, on the scale pi of the phase.  Searched on [pi/2, 3pi/2], where
+  // |theta| has one maximum for small eps.
+  out.push_back(largest_at_180(
+      "max-at-180", " (the reversal)", "omega t at the largest |theta|", "|theta| by golden-section search",
+      [](const State4& x) { return std::hypot(x[GAMMA], x[DELTA]); },
+      [](const std::function<double(double)>& f) { return argmax(f, std::numbers::pi / 2, 1.5 * std::numbers::pi); }));
+  // The pendulum's: (5.27) gives |w| the same |sin(omega t/2)|, but the exact |w| is largest near
+  // omega t = 360 deg (327 deg at sqrt(kr)/omega = 0.1, 358 deg at 0.00625): its maximum is found
+  // on a grid over the whole circulation, then refined.
+  out.push_back(largest_at_180(
+      "max-at-180-pendulum", ": the pendulum's", "omega t at the largest |w|",
+      "|w| on a grid of 4096 over the circulation, then golden-section",
+      [](const State4& x) { return std::hypot(x[ALPHA], x[BETA]); },
+      [](const std::function<double(double)>& f) {
+        constexpr int kGrid = 4096;
+        const double h = 2 * std::numbers::pi / kGrid;
+        int best = 1;
+        double top = f(h);
+        for (int i = 2; i <= kGrid; ++i)
+          if (const double y = f(i * h); y > top) best = i, top = y;
+        return argmax(f, (best - 1) * h, std::min(2 * std::numbers::pi, (best + 1) * h));
+      }));
   // "The pendulum's largest deviation comes t = pi/(2q) after the manoeuvre, a quarter of the free
   // period" (before (5.34)): the exact free motion from the exact reversal state has beta = beta1
   // cos qt - (r/q) gamma1 sin qt, whose maximum is moved from qt = pi/2 by atan(beta1 q/(r gamma1)),
