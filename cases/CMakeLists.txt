@@ -9,6 +9,7 @@ add_library(gyro_cases_roitenberg
   roitenberg/short_manoeuvres.cpp
   roitenberg/fast_circulation.cpp
   roitenberg/nutation.cpp
+  roitenberg/derivation.cpp
   roitenberg/ballistic.cpp
   roitenberg/ballistic_case.cpp
   roitenberg/ballistic_claims.cpp

@@ -6,6 +6,7 @@ add_library(gyro_models
   roitenberg_closed_forms.cpp
   roitenberg_asymptotics.cpp
   full_model.cpp
+  four_gyro_multibody.cpp
   ballistic.cpp
   worst_case_manoeuvre.cpp
   roitenberg_table1.cpp

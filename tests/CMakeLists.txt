@@ -16,6 +16,7 @@ endfunction()
 
 gyro_test(models test_closed_forms exact)
 gyro_test(models test_ballistic_limit exact)
+gyro_test(models test_four_gyro_multibody exact)
 gyro_test(verify test_cases_verify by-kind)
 gtest_discover_tests(test_cases_verify DISCOVERY_TIMEOUT 60 TEST_FILTER "Exact/*" PROPERTIES LABELS exact)
 gtest_discover_tests(test_cases_verify DISCOVERY_TIMEOUT 60 TEST_FILTER "Invariant/*" PROPERTIES LABELS invariant)

@@ -148,11 +148,12 @@ double model_residual(const PrecessionModel& model, F x, double t) {
 struct Erratum {
   std::string printed, corrected;  // the formula as printed and as corrected
   double residual_printed = 0, residual_fixed = 0;
+  std::string what = {};  // what the residual measures, where it is not (2.12)'s
 };
 
 // A claim that a printed formula is a misprint (the text's truth is the model's residual).
 inline ClaimRecord erratum_claim(ClaimText text, Erratum e) {
-  text.truth = "the residual of the model (2.12) along the formula";
+  if (text.truth.empty()) text.truth = "the residual of the model (2.12) along the formula";
   ClaimRecord c = claim_of(std::move(text));
   c.printed = std::move(e.printed);
   c.computed = e.corrected;
@@ -164,10 +165,16 @@ inline ClaimRecord erratum_claim(ClaimText text, Erratum e) {
   c.verdict = claim_verdict(!misprint);
   c.rule = ClaimRule::erratum;
   c.status = misprint ? ClaimStatus::erratum : ClaimStatus::confirmed;
-  c.detail = fmt::format("residual of (2.12): as printed {:.2e}, corrected {:.2e}; corrected: ", e.residual_printed,
+  c.detail = fmt::format("residual{}: as printed {:.2e}, corrected {:.2e}; corrected: ",
+                         e.what.empty() ? std::string(" of (2.12)") : " (" + e.what + ")", e.residual_printed,
                          e.residual_fixed) +
              e.corrected;
   return c;
 }
+
+// §2 from its first equations (derivation.cpp), claims of r2-nutation: (2.5)–(2.10) and (2.3)
+// step by step, and (2.1)'s substitution, inertias and (2.11) against a multibody model.
+std::vector<ClaimRecord> section2_step_claims(const ParamMap& v);
+std::vector<ClaimRecord> section2_model_claims(const ParamMap& v);
 
 }  // namespace gyro::rcases

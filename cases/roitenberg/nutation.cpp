@@ -178,18 +178,9 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
     c.detail = detail + c.computed;
     out.push_back(c);
   }
+  for (auto part : {section2_step_claims, section2_model_claims})
+    for (ClaimRecord& c : part(v)) out.push_back(std::move(c));
   return out;
-}
-
-// What the paper states of r2-nutation and gyrobench does not measure, each with the
-// reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> r2_nutation_unmeasured() {
-  return {
-      {"derivation-2.1-2.11", "Roitenberg (1943) (2.1)-(2.11)",
-       "the full equations (2.11) of the four gyros on the pendulum, derived from (2.1)-(2.10)",
-       "(2.11) is checked only through its limit (2.12) (claims *-limit): an independent check of its inertia terms "
-       "needs a multibody model of the four gyroscopes and the pendulum, which neither paper gives"},
-  };
 }
 
 }  // namespace
@@ -222,7 +213,6 @@ void register_roitenberg_nutation_cases(CaseList& out) {
   // no nutation, so a stiff solver may step over the fast mode; the case's reference is an
   // approximation, so the truth is expm's.
   c->with_work_precision(WorkPrecisionSetup{{{"slow_start", 1.0}}, true});
-  c->with_unmeasured(r2_nutation_unmeasured());
   out.push_back(std::move(c));
 }
 

@@ -10,7 +10,8 @@
 // −U cos φ sin ψ − v/R, −k v'/g, −k v ω/g + k (ϑ/g) sin mt).  As in (2.12), U sin φ is dropped
 // beside ω, so that the inertia is the only difference: a, b, c1, c2 → 0 gives (2.12) back.
 // (2.1)–(2.4) and (2.13) of the text disagree on which of C1, C2 and R1, R2 belong to γ and δ;
-// (2.11) is followed here, with R1/2H = R2/2H = r.
+// (2.11) is followed here, with R1/2H = R2/2H = r.  `a` is the inertia of α's rotation, about the
+// outer axis η (y' to first order): the text's B, which (2.1) calls A (r2-nutation's inertias-2.1).
 //
 // State (α, β, γ, δ, α', β', γ', δ').
 #pragma once
