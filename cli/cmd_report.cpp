@@ -94,6 +94,7 @@ int report_folder(const ReportSettings& set) {
     };
     doc = run_verification(cases, solvers, true, cb);
     doc.equations = account_equations(doc.claims, doc.cases);
+    doc.cross_references = account_cross_references();
     doc.environment = build_environment();
   }
   report::Report rep;
@@ -122,8 +123,10 @@ Action add_report(CLI::App& app) {
       "index.html (figures beside it in DIR/figures, PNG and SVG, with their data and gnuplot\n"
       "scripts), results.json, accuracy.csv, ladders.csv, claims.csv, paper_audit.csv (every\n"
       "printed number and claim of the papers that the cases cover, beside what gyrobench\n"
-      "computes) and equations.csv (every numbered equation of the papers with the claims that\n"
-      "check it or the reason it has none).  Needs gnuplot (Debian: gnuplot-nox).");
+      "computes), equations.csv (every numbered equation of the papers with the claims that\n"
+      "check it or the reason it has none) and cross_references.csv (every reference of the\n"
+      "papers' text to an equation, section, figure or table, with its verdict).  Needs gnuplot\n"
+      "(Debian: gnuplot-nox).");
   auto set = std::make_shared<ReportSettings>();
   cmd->add_option("--out", set->out_dir, "the report folder DIR (see below)")
       ->required()

@@ -107,7 +107,8 @@ int verify(const VerifySettings& set) {
   VerifyDocument doc = run_verification(cases, solvers, !json_path.empty(), cb);
   doc.environment = build_environment();  // what made these numbers, stored beside them
   if (tty) std::fprintf(stderr, "\r\033[K");
-  // Every built-in case ran: every numbered equation of the papers must be accounted for.
+  // Every built-in case ran: every numbered equation of the papers must be accounted for, and
+  // every cross-reference of their text judged.
   if (set.case_file.empty() && cases.size() == case_list().size()) {
     doc.equations = account_equations(doc.claims, doc.cases);
     int accounted = 0, numbered = 0, text = 0;
@@ -122,6 +123,14 @@ int verify(const VerifySettings& set) {
         "equations: %d of %d numbered equations accounted for, and %d statements of the text between them "
         "(the report's equations.csv)\n",
         accounted, numbered, text);
+    doc.cross_references = account_cross_references();
+    int wrong = 0;
+    for (const CrossReferenceRecord& r : doc.cross_references) {
+      wrong += r.verdict == "wrong";
+      if (!r.problem.empty()) line(r.paper.substr(0, r.paper.find(' ')), r.id, "reference", Verdict::fail, r.problem);
+    }
+    std::printf("cross-references: %zu of both papers, %d wrong (the report's cross_references.csv)\n",
+                doc.cross_references.size(), wrong);
   }
   if (!json_path.empty()) write_output_file(json_path, verify_document_json(doc));
   const std::string own = observations ? fmt::format(", {} observations (no paper's statement)", observations) : "";

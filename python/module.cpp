@@ -101,7 +101,10 @@ py::dict verify_py(const py::object& c, const py::object& solver) {
     const ReleasedGil unlocked;
     doc = run_verification(cases, solvers, false);
     // Every built-in case ran: every numbered equation of the papers accounted for, as verify does.
-    if (c.is_none()) doc.equations = account_equations(doc.claims, doc.cases);
+    if (c.is_none()) {
+      doc.equations = account_equations(doc.claims, doc.cases);
+      doc.cross_references = account_cross_references();
+    }
   }
   nlohmann::ordered_json j;
   to_json(j, doc);

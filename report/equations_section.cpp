@@ -1,5 +1,5 @@
 // The papers' numbered equations: how many each paper's sections have, how many a claim checks,
-// how many carry a reason instead, and any left unaccounted.
+// how many carry a reason instead, and any left unaccounted; and the papers' cross-references.
 #include "equations_section.hpp"
 
 #include "gyrobench/report/document.hpp"
@@ -63,6 +63,42 @@ void add_equations_section(Report& out, const VerifyDocument& results) {
   d.table({"paper", "section", "equations", "checked by a claim", "a reason instead", "unaccounted"}, rows);
   if (!problems.empty()) d.table({"paper", "equation", "problem"}, problems);
   out.files.emplace_back("equations.csv", csv_table(csv));
+}
+
+void add_cross_references_section(Report& out, const VerifyDocument& results) {
+  if (results.cross_references.empty()) return;
+  Table csv{"cross_references",
+            "",
+            {"paper", "id", "section", "reference", "verdict", "should_be", "use", "context", "problem"},
+            {}};
+  std::map<std::pair<std::string, std::string>, std::array<int, 3>> tally;  // references, right, wrong
+  std::vector<std::vector<std::string>> wrong, problems;
+  for (const CrossReferenceRecord& r : results.cross_references) {
+    csv.rows.push_back({r.paper, r.id, r.section, r.reference, r.verdict, r.should_be, r.use, r.context, r.problem});
+    auto& t = tally[{r.paper, r.section}];
+    ++t[0];
+    t[1] += r.verdict == "right";
+    t[2] += r.verdict == "wrong";
+    if (r.verdict == "wrong") wrong.push_back({r.paper, r.section, r.reference, r.should_be, r.use});
+    if (!r.problem.empty()) problems.push_back({r.paper, r.id, r.problem});
+  }
+  Doc& d = out.doc;
+  d.h(2, "The papers' cross-references");
+  d.p(fmt::format(
+      "Every reference the text of either paper makes to a numbered equation, a section, a figure or a table ({} in "
+      "all; scripts/scan-references.py lists them from the papers' text and checks that cases/cross_references.tsv "
+      "has one row for each), with what the sentence uses it for and a verdict: right, or wrong with the reference "
+      "it should have been.  A figure's drawing is not in the machine-read text: its reference is judged by the "
+      "figure's place and the text around it.  verify fails on a row without a verdict.  One row a reference in "
+      "cross_references.csv.",
+      results.cross_references.size()));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [key, t] : tally)
+    rows.push_back({key.first, key.second, std::to_string(t[0]), std::to_string(t[1]), std::to_string(t[2])});
+  d.table({"paper", "section", "references", "right", "wrong"}, rows);
+  if (!wrong.empty()) d.table({"paper", "section", "printed", "should be", "why"}, wrong);
+  if (!problems.empty()) d.table({"paper", "id", "problem"}, problems);
+  out.files.emplace_back("cross_references.csv", csv_table(csv));
 }
 
 }  // namespace gyro::report

@@ -176,13 +176,14 @@ void opening(Doc& d, const VerifyDocument& results, const std::vector<CaseSectio
   }
 }
 
-void contents(Doc& d, const std::vector<CaseSection>& sections, bool equations, bool battery, bool bench,
-              const std::vector<SweepDocument>& designs, const ScoresDocument* scores) {
+void contents(Doc& d, const std::vector<CaseSection>& sections, bool equations, bool cross_references, bool battery,
+              bool bench, const std::vector<SweepDocument>& designs, const ScoresDocument* scores) {
   d.h(2, "Contents");
   {
     std::vector<std::string> items = {"The papers' errors found", "The papers' statements not measured",
                                       "The papers audited"};
     if (equations) items.push_back("The papers' equations");
+    if (cross_references) items.push_back("The papers' cross-references");
     items.push_back("Cases");
     if (battery) items.push_back("The rules' battery");
     if (scores) items.push_back(scores_section_title(*scores));
@@ -343,9 +344,11 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   out.files.emplace_back("results.json", verify_document_json(results));
   Doc& d = out.doc;
   opening(d, results, sections);
-  contents(d, sections, !results.equations.empty(), battery != nullptr, bench != nullptr, designs, scores);
+  contents(d, sections, !results.equations.empty(), !results.cross_references.empty(), battery != nullptr,
+           bench != nullptr, designs, scores);
   audit(d, sections);
   add_equations_section(out, results);
+  add_cross_references_section(out, results);
   case_sections(d, sections);
   if (battery) add_battery_section(out, *battery, 2);
   if (scores) add_scores_section(out, *scores, 2);

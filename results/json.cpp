@@ -361,6 +361,26 @@ void from_json(const json& j, EquationRecord& e) {
   get(j, "problem", e.problem);
 }
 
+void to_json(json& j, const CrossReferenceRecord& r) {
+  json o = json{{"paper", r.paper},     {"id", r.id},   {"section", r.section}, {"reference", r.reference},
+                {"verdict", r.verdict}, {"use", r.use}, {"context", r.context}};
+  put(o, "should_be", r.should_be);
+  put(o, "problem", r.problem);
+  j = std::move(o);
+}
+
+void from_json(const json& j, CrossReferenceRecord& r) {
+  require(j, "paper", r.paper);
+  require(j, "id", r.id);
+  require(j, "section", r.section);
+  require(j, "reference", r.reference);
+  require(j, "verdict", r.verdict);
+  require(j, "use", r.use);
+  require(j, "context", r.context);
+  get(j, "should_be", r.should_be);
+  get(j, "problem", r.problem);
+}
+
 void to_json(json& j, const VerifyDocument& d) {
   json o = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
   put_environment(o, d.environment);
@@ -369,6 +389,7 @@ void to_json(json& j, const VerifyDocument& d) {
   o["checks"] = d.checks;
   o["claims"] = d.claims;
   if (!d.equations.empty()) o["equations"] = d.equations;
+  if (!d.cross_references.empty()) o["cross_references"] = d.cross_references;
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -380,6 +401,7 @@ void from_json(const json& j, VerifyDocument& d) {
   require_array(j, "checks", d.checks);
   require_array(j, "claims", d.claims);
   if (j.contains("equations")) require_array(j, "equations", d.equations);
+  if (j.contains("cross_references")) require_array(j, "cross_references", d.cross_references);
 }
 
 std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }

@@ -115,6 +115,26 @@ if(Python3_Interpreter_FOUND)
              $<TARGET_FILE:gyrobench> ${GYRO_GPSD_TEST_DAEMON} --expect ${CMAKE_CURRENT_SOURCE_DIR}/tracks/gpsd/expected.txt)
     set_tests_properties(tracks.gpsd_suite PROPERTIES LABELS "cli")
   endif()
+  # The papers' machine-read text (GYRO_PAPERS: its folder, 000_*.txt Roitenberg's, 001_*.txt
+  # Merkin's; ../shared/seeds beside the checkout where it is there): the inventories of numbered
+  # equations and of cross-references hold each one of the text and nothing else.
+  set(GYRO_PAPERS "" CACHE PATH "folder of the papers' machine-read text (000_*.txt Roitenberg, 001_*.txt Merkin)")
+  set(papers ${GYRO_PAPERS})
+  if(NOT papers AND EXISTS ${PROJECT_SOURCE_DIR}/../shared/seeds)
+    set(papers ${PROJECT_SOURCE_DIR}/../shared/seeds)
+  endif()
+  file(GLOB roitenberg_text ${papers}/000_*.txt)
+  file(GLOB merkin_text ${papers}/001_*.txt)
+  if(papers AND roitenberg_text AND merkin_text)
+    add_test(NAME papers.equations COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scan-equations.py
+             --check ${PROJECT_SOURCE_DIR}/cases/equation_list.cpp ${roitenberg_text} ${merkin_text})
+    add_test(NAME papers.cross_references COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scan-references.py
+             --check ${PROJECT_SOURCE_DIR}/cases/cross_references.tsv ${roitenberg_text} ${merkin_text})
+    set_tests_properties(papers.equations papers.cross_references PROPERTIES LABELS "unit")
+  else()
+    message(STATUS "gyrobench: the papers' text is not here (GYRO_PAPERS): papers.equations and "
+                   "papers.cross_references are not built")
+  endif()
 else()
   message(STATUS "gyrobench: no python3: tracks.gpsd and tracks.gpxpy (gpsd's logs, gpxpy's files) are not built")
 endif()

@@ -5,6 +5,7 @@
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/verify/case.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -102,4 +103,40 @@ TEST(Equations, TextStatementsHaveRows) {
       EXPECT_TRUE(e.problem.empty());
     }
   EXPECT_EQ(rows, 1);
+}
+
+// The cross-references compiled in: one row each, every row with its verdict (what verify
+// enforces); the wrong ones carry the reference they should have been.  (7.37)#2 is the one the
+// claim r8-short-manoeuvre/8.13-reference measures: both must say (7.36).
+TEST(CrossReferences, TableHasAVerdictForEach) {
+  const auto rows = account_cross_references();
+  int wrong = 0;
+  for (const CrossReferenceRecord& r : rows) {
+    EXPECT_TRUE(r.problem.empty()) << r.paper << " " << r.id << ": " << r.problem;
+    wrong += r.verdict == "wrong";
+  }
+  EXPECT_EQ(rows.size(), 208u);  // scripts/scan-references.py on the two papers
+  EXPECT_EQ(wrong, 5);
+  const auto it = std::find_if(rows.begin(), rows.end(), [](const CrossReferenceRecord& r) {
+    return r.paper == "Roitenberg (1943)" && r.id == "(7.37)#2";
+  });
+  ASSERT_NE(it, rows.end());
+  EXPECT_EQ(it->verdict, "wrong");
+  EXPECT_EQ(it->should_be, "(7.36)");
+}
+
+// Each way a row can be unusable is named: the check can fail.
+TEST(CrossReferences, BadRowsHaveProblems) {
+  const std::string header = "paper\tid\tsection\treference\tverdict\tshould_be\tuse\tcontext\n";
+  auto problem = [&](const std::string& row) { return parse_cross_references(header + row).at(0).problem; };
+  EXPECT_EQ(problem("P\t(1.1)#1\t§1\t(1.1)\tright\t\tsubstituted\tctx\n"), "");
+  EXPECT_NE(problem("P\t(1.1)#1\t§1\t(1.1)\t\t\tsubstituted\tctx\n"), "");            // no verdict
+  EXPECT_NE(problem("P\t(1.1)#1\t§1\t(1.1)\twrong\t\tsubstituted\tctx\n"), "");       // no correction
+  EXPECT_NE(problem("P\t(1.1)#1\t§1\t(1.1)\tright\t(1.2)\tsubstituted\tctx\n"), "");  // a right one corrected
+  EXPECT_NE(problem("P\t(1.1)#1\t§1\t(1.1)\tright\t\t\tctx\n"), "");                  // no use
+  EXPECT_NE(problem("P\t(1.1)#1\t§1\tright\n"), "");                                  // fields missing
+  const auto twice = parse_cross_references(header + "P\t(1.1)#1\t§1\t(1.1)\tright\t\tu\tc\n" +
+                                            "P\t(1.1)#1\t§1\t(1.1)\tright\t\tu\tc\n");
+  EXPECT_EQ(twice.at(0).problem, "");
+  EXPECT_NE(twice.at(1).problem, "");  // a second row for one reference
 }

@@ -6,6 +6,7 @@
 #include "gyrobench/results/records.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gyro {
@@ -28,5 +29,14 @@ std::vector<std::string> cited_equations(const std::string& source);
 // (`text`) for each claim on the text between the equations (a source that cites none).
 std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& claims,
                                               const std::vector<CaseRecord>& cases);
+
+// The papers' cross-references: every reference the text makes to a numbered equation, a section,
+// a figure or a table, with its use and verdict (cases/cross_references.tsv, compiled in;
+// scripts/scan-references.py lists the references from the papers' text and checks the table has
+// one row for each).  A row's `problem` says what is wrong with it; verify fails on one.
+std::vector<CrossReferenceRecord> account_cross_references();
+// The same from a table's text (header row, then paper, id, section, reference, verdict,
+// should_be, use, context separated by tabs; '#' lines are comments).
+std::vector<CrossReferenceRecord> parse_cross_references(std::string_view text);
 
 }  // namespace gyro

@@ -4,7 +4,8 @@
 //
 //   {"schema": "gyrobench.verify", "schema_version": 1, "environment": {...},
 //    "solvers": [SolverRecord...], "cases": [CaseRecord...],
-//    "checks": [VerifyRow...], "claims": [ClaimRecord...]}
+//    "checks": [VerifyRow...], "claims": [ClaimRecord...], and when every built-in case ran
+//    "equations": [EquationRecord...], "cross_references": [CrossReferenceRecord...]}
 //   {"schema": "gyrobench.sweep", "schema_version": 1, "sweep": ..., "case": ..., "solver": ...,
 //    "samples": N, "summary": {...}, "groups": [SweepGroup...]}
 //   a sweep's shards, JSON Lines: one SweepSample per line (samples-R.jsonl), one SweepBlock per
@@ -54,6 +55,8 @@ void from_json(const nlohmann::ordered_json& j, VerifyRow& r);
 void to_json(nlohmann::ordered_json& j, const ClaimRecord& c);
 void to_json(nlohmann::ordered_json& j, const EquationRecord& e);
 void from_json(const nlohmann::ordered_json& j, EquationRecord& e);
+void to_json(nlohmann::ordered_json& j, const CrossReferenceRecord& r);
+void from_json(const nlohmann::ordered_json& j, CrossReferenceRecord& r);
 void from_json(const nlohmann::ordered_json& j, ClaimRecord& c);
 void to_json(nlohmann::ordered_json& j, const Series& s);
 void from_json(const nlohmann::ordered_json& j, Series& s);

@@ -224,6 +224,17 @@ struct EquationRecord {
   bool text = false;
 };
 
+// One reference the text makes to a numbered equation, a section ("п. 6") or a figure or table
+// ("фиг. 8", "табл. 1"): where it stands, its id ("(7.37)#2": the second reference to (7.37) in
+// the paper), the paper's words around it, what the sentence uses it for, and the verdict —
+// "right", or "wrong" with the reference it should have been (`should_be`).  `problem` says what
+// is wrong with the row itself (empty: none): no verdict, a wrong one without its correction.
+struct CrossReferenceRecord {
+  std::string paper, id, section, reference;  // "Roitenberg (1943)", "(7.37)#2", "§8", "(7.37)"
+  std::string verdict, should_be, use, context;
+  std::string problem;
+};
+
 // What a verification run stores: the solvers and cases it ran, their checks and the papers'
 // claims, and optionally the environment that produced them (name, value; one JSON object).
 struct VerifyDocument {
@@ -232,7 +243,8 @@ struct VerifyDocument {
   std::vector<CaseRecord> cases;      // the cases run, in order
   std::vector<VerifyRow> checks;
   std::vector<ClaimRecord> claims;
-  std::vector<EquationRecord> equations;  // every numbered equation, when every built-in case ran
+  std::vector<EquationRecord> equations;               // every numbered equation, when every built-in case ran
+  std::vector<CrossReferenceRecord> cross_references;  // the papers' references, likewise
 };
 
 // The rules' battery (gyro_battery): integrators whose verdicts are known before they run.  One
