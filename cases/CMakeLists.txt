@@ -10,13 +10,16 @@ add_library(gyro_cases_roitenberg
   roitenberg/fast_circulation.cpp
   roitenberg/nutation.cpp
   roitenberg/derivation.cpp
-  roitenberg/ballistic.cpp
-  roitenberg/ballistic_case.cpp
-  roitenberg/ballistic_claims.cpp
-  roitenberg/section7_example.cpp
-  roitenberg/section8_claims.cpp
-  roitenberg/short_period.cpp)
+  roitenberg/ballistic/ballistic.cpp
+  roitenberg/ballistic/ballistic_case.cpp
+  roitenberg/ballistic/ballistic_claims.cpp
+  roitenberg/ballistic/section7_example.cpp
+  roitenberg/ballistic/section8_claims.cpp
+  roitenberg/ballistic/short_period.cpp)
 target_link_libraries(gyro_cases_roitenberg PUBLIC gyro_verify)
+# §7-§9's ballistic deviations are their own folder (roitenberg/ballistic/); they reach the
+# family's shared header as "cases/roitenberg/case_common.hpp", from the source root.
+target_include_directories(gyro_cases_roitenberg PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(gyro_cases_roitenberg PROPERTIES EXPORT_NAME cases_roitenberg)
 # Merkin (1963): gyrobench/cases/merkin.hpp.
 add_library(gyro_cases_merkin

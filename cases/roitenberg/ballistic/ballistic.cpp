@@ -11,7 +11,7 @@
 //                   that check the model itself: ballistic_claims.cpp).
 #include "ballistic_case.hpp"
 #include "ballistic_claims.hpp"
-#include "case_common.hpp"
+#include "cases/roitenberg/case_common.hpp"
 #include "gyrobench/cases/roitenberg.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"
 #include "gyrobench/verify/reference_solvers.hpp"

@@ -4,7 +4,7 @@
 // constants it prints, and the threshold above which C1 (8.14) exceeds C0 (8.7) (Fig. 10).
 #include "ballistic_case.hpp"
 #include "ballistic_claims.hpp"
-#include "case_common.hpp"
+#include "cases/roitenberg/case_common.hpp"
 #include "gyrobench/models/ballistic.hpp"
 #include "gyrobench/models/constants.hpp"
 #include "gyrobench/models/roitenberg_table1.hpp"

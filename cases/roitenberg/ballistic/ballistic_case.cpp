@@ -1,6 +1,6 @@
 #include "ballistic_case.hpp"
 
-#include "case_common.hpp"
+#include "cases/roitenberg/case_common.hpp"
 #include "gyrobench/cases/roitenberg/ballistic_sim.hpp"
 #include "gyrobench/verify/problem_case.hpp"
 #include "gyrobench/verify/reference_solvers.hpp"

@@ -4,7 +4,7 @@
 //                    Duhamel solution (7.19)); the claims: (9.3)-(9.4) against (7.38), the
 //                    aperiodic limit (9.5)-(9.6), the one-gyro pendulum (9.7)-(9.8) and the ratio e.
 #include "ballistic_case.hpp"
-#include "case_common.hpp"
+#include "cases/roitenberg/case_common.hpp"
 #include "gyrobench/cases/roitenberg.hpp"
 #include "gyrobench/models/constants.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"

@@ -3,7 +3,7 @@
 #include "gyrobench/verify/random.hpp"
 
 #include <fmt/format.h>
-#include "case_common.hpp"
+#include "cases/roitenberg/case_common.hpp"
 #include "gyrobench/cases/roitenberg.hpp"
 #include "gyrobench/models/ballistic.hpp"
 #include "gyrobench/models/geographic_model.hpp"
