@@ -324,10 +324,12 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
     info.equations = out.gyroframe->frame.moments == merkin::Moments::merkin ? "Merkin (1963) (5.1), (5.3)"
                                                                              : "Merkin (1963) (5.1), (5.4)";
     info.kind = CaseKind::invariant;
+    info.system = "a case file's gyro-horizon-compass on the ellipsoid (Merkin (1963) §5)";
     // The reference's text: the case's (gyroframe.cpp), which names its solvers.
   } else {
     info.equations = "Roitenberg (1943) (2.12)";
     info.kind = CaseKind::exact;
+    info.system = "a case file's four-gyro vertical: the precession equations (2.12)";
     info.reference = "the exact propagator (expm) on the piecewise-LTI form of (2.12) for " + manoeuvre_text +
                      "; expm is not judged against itself";
   }

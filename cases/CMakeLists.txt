@@ -10,6 +10,7 @@ add_library(gyro_cases_roitenberg
   roitenberg/fast_circulation.cpp
   roitenberg/nutation.cpp
   roitenberg/derivation.cpp
+  roitenberg/one_gyro.cpp
   roitenberg/ballistic/ballistic.cpp
   roitenberg/ballistic/ballistic_case.cpp
   roitenberg/ballistic/ballistic_claims.cpp

@@ -55,6 +55,7 @@ Registry& registry() {
     register_roitenberg_fast_circulation_cases(builtin);
     register_roitenberg_asymptotic_cases(builtin);
     register_roitenberg_schuler_cases(builtin);
+    register_roitenberg_one_gyro_cases(builtin);
     for (auto& c : builtin) add(init, std::move(c));
     return init;
   }();

@@ -7,6 +7,7 @@ add_library(gyro_models
   roitenberg_asymptotics.cpp
   full_model.cpp
   four_gyro_multibody.cpp
+  one_gyro_pendulum.cpp
   ballistic.cpp
   worst_case_manoeuvre.cpp
   roitenberg_table1.cpp

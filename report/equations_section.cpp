@@ -65,6 +65,43 @@ void add_equations_section(Report& out, const VerifyDocument& results) {
   out.files.emplace_back("equations.csv", csv_table(csv));
 }
 
+void add_systems_section(Report& out, const VerifyDocument& results) {
+  // The systems in the order their first case comes, each with its cases and their claims.
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const CaseRecord*>> cases;
+  for (const CaseRecord& c : results.cases) {
+    if (c.system.empty()) continue;
+    if (!cases.count(c.system)) order.push_back(c.system);
+    cases[c.system].push_back(&c);
+  }
+  if (order.empty()) return;
+  std::map<std::string, std::array<int, 2>> claims;  // case -> claims measured, findings
+  for (const ClaimRecord& c : results.claims) {
+    if (c.verdict == Verdict::not_applicable) continue;
+    ++claims[c.case_id][0];
+    claims[c.case_id][1] += c.verdict == Verdict::finding && !c.source.empty();
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const std::string& s : order) {
+    std::string ids, where;
+    int measured = 0, findings = 0;
+    for (const CaseRecord* c : cases[s]) {
+      ids += (ids.empty() ? "" : ", ") + c->id;
+      where += (where.empty() ? "" : "; ") + c->paper + " " + c->section + " " + c->equations;
+      measured += claims[c->id][0];
+      findings += claims[c->id][1];
+    }
+    rows.push_back({s, ids, where, std::to_string(measured), std::to_string(findings)});
+  }
+  Doc& d = out.doc;
+  d.h(2, "The papers' systems");
+  d.p("Every system the papers write the equations of, or compare with, and the cases built on it: the model each "
+      "case integrates is that system's, and its claims are the papers' statements about it.  A system the papers "
+      "name without a case here (the gyrocompass of Schuler's period, Merkin §1) has its statement under \"The "
+      "papers' statements not measured\", with the reason.");
+  d.table({"system", "cases", "where in the papers", "claims measured", "findings"}, rows);
+}
+
 void add_cross_references_section(Report& out, const VerifyDocument& results) {
   if (results.cross_references.empty()) return;
   Table csv{"cross_references",

@@ -182,6 +182,9 @@ void contents(Doc& d, const std::vector<CaseSection>& sections, bool equations, 
   {
     std::vector<std::string> items = {"The papers' errors found", "The papers' statements not measured",
                                       "The papers audited"};
+    const bool systems = std::any_of(sections.begin(), sections.end(),
+                                     [](const CaseSection& s) { return s.info != nullptr && !s.info->system.empty(); });
+    if (systems) items.push_back("The papers' systems");
     if (equations) items.push_back("The papers' equations");
     if (cross_references) items.push_back("The papers' cross-references");
     items.push_back("Cases");
@@ -347,6 +350,7 @@ Report build_report(const VerifyDocument& results, const BenchDocument* bench, c
   contents(d, sections, !results.equations.empty(), !results.cross_references.empty(), battery != nullptr,
            bench != nullptr, designs, scores);
   audit(d, sections);
+  add_systems_section(out, results);
   add_equations_section(out, results);
   add_cross_references_section(out, results);
   case_sections(d, sections);

@@ -287,6 +287,7 @@ void to_json(json& j, const CaseRecord& c) {
                 {"equations", c.equations},
                 {"kind", c.kind},
                 {"reference", c.reference}};
+  put(o, "system", c.system);
   json p = json::object();
   for (const auto& [k, v] : c.parameters) p[k] = finite("parameters", v);
   o["parameters"] = p;
@@ -305,6 +306,7 @@ void from_json(const json& j, CaseRecord& c) {
   if (c.kind != "exact" && c.kind != "asymptotic" && c.kind != "invariant")
     throw ResultsError("case " + c.id + ": unknown kind '" + c.kind + "'");
   get(j, "reference", c.reference);
+  get(j, "system", c.system);
   if (const auto it = j.find("parameters"); it != j.end()) {
     if (!it->is_object()) throw ResultsError("field 'parameters' must be an object of numbers");
     for (const auto& [k, v] : it->items()) c.parameters.emplace_back(k, as<double>(v, "parameters"));

@@ -46,6 +46,7 @@ nlohmann::ordered_json case_listing(const Case& c) {
           {"equations", i.equations},
           {"kind", kind_name(i.kind)},
           {"reference", i.reference},
+          {"system", i.system},
           {"parameters", std::move(params)}};
 }
 

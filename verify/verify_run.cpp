@@ -15,6 +15,7 @@ CaseRecord case_record(const Case& c, const ParamMap& params, bool figures) {
   r.equations = info.equations;
   r.kind = std::string(kind_name(info.kind));
   r.reference = info.reference;
+  r.system = info.system;
   for (const auto& [k, v] : params) r.parameters.emplace_back(k, v);
   if (figures) {
     r.figures = c.figures(params);

@@ -281,18 +281,19 @@ std::vector<UnmeasuredStatement> m1_deflection_unmeasured() {
 }  // namespace
 
 void register_merkin_gravity_cases(CaseList& out) {
-  out.push_back(
-      with_unmeasured(std::make_unique<FunctionCase>(
-                          CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)",
-                                   "Merkin (1963)", "§1", "(1.3), (1.6)", CaseKind::asymptotic,
-                                   "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle"},
-                          meridian_params(), meridian_run, deflection_claims, deflection_figures),
-                      m1_deflection_unmeasured()));
+  out.push_back(with_unmeasured(
+      std::make_unique<FunctionCase>(
+          CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)", "Merkin (1963)",
+                   "§1", "(1.3), (1.6)", CaseKind::asymptotic,
+                   "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle", kSystemEllipsoid},
+          meridian_params(), meridian_run, deflection_claims, deflection_figures),
+      m1_deflection_unmeasured()));
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
                "(4.1)-(4.2)", CaseKind::asymptotic,
                "the run: the meridian transit of §4 (v_E = 0, v_N const); the claims: the exact ratio, and the "
-               "components at 50 knots"},
+               "components at 50 knots",
+               kSystemEllipsoid},
       meridian_params(), meridian_run, force_claims, force_figures));
 }
 

@@ -199,7 +199,8 @@ void register_merkin_gyroframe_cases(CaseList& out) {
           CaseInfo{"m5-gyroframe-merkin",
                    "Ishlinsky's gyroframe with Merkin's moments: the true vertical for any motion", "Merkin (1963)",
                    "§5", "(5.1)-(5.3)", CaseKind::invariant,
-                   "alpha = beta = gamma = 0, eps from (5.3) along the motion, phi and lambda the exact rhumb line"},
+                   "alpha = beta = gamma = 0, eps from (5.3) along the motion, phi and lambda the exact rhumb line",
+                   kSystemMerkin},
           frame_params(15.0, 1.0),
           [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
             const Ellipsoid E = case_ellipsoid(v);

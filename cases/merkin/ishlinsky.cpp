@@ -142,7 +142,8 @@ void register_merkin_ishlinsky_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m5-gyroframe-ishlinsky", "Ishlinsky's moments (5.4) on the ellipsoid: the pseudo-horizon",
                "Merkin (1963)", "§5", "(5.1), (5.4), (1.6)", CaseKind::asymptotic,
-               "the run: the stationary tilted equilibrium (reference: itself); claims: the tilt against nu"},
+               "the run: the stationary tilted equilibrium (reference: itself); claims: the tilt against nu",
+               kSystemIshlinsky},
       frame_params(3000.0, 1.0),
       [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
         const Ellipsoid E = case_ellipsoid(v);

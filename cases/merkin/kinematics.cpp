@@ -310,7 +310,7 @@ void register_merkin_kinematics_cases(CaseList& out) {
       CaseInfo{"m2-kinematics",
                "A ship on the ellipsoid: latitude and longitude from (2.6), accelerations (2.8)-(2.10)",
                "Merkin (1963)", "§2", "(2.3)-(2.10)", CaseKind::exact,
-               "the exact rhumb line per leg (meridian arc inverted by Newton, isometric latitude)"},
+               "the exact rhumb line per leg (meridian arc inverted by Newton, isometric latitude)", kSystemEllipsoid},
       std::vector<ParamSpec>{{"seed", 3.0, "", "seed of the random manoeuvre", Domain::count, 1e9},
                              {"legs", 5.0, "", "number of rhumb-line legs", Domain::count, 1000},
                              {"lat0_deg", 30.0, "deg", "start latitude", Domain::any},
@@ -335,7 +335,8 @@ void register_merkin_kinematics_cases(CaseList& out) {
       std::make_unique<FunctionCase>(
           CaseInfo{"m3-first-order", "First-order expansions in mu = e^2 cos^2 phi", "Merkin (1963)", "§2-§3",
                    "(2.11)-(2.14), (3.1)-(3.9)", CaseKind::asymptotic,
-                   "the run: a meridian transit by (2.6); the claims: each mu-expansion against its exact form"},
+                   "the run: a meridian transit by (2.6); the claims: each mu-expansion against its exact form",
+                   kSystemEllipsoid},
           std::vector<ParamSpec>{
               {"vE", 5.0, "m/s", "east speed of the motion at which the expansions are measured", Domain::any},
               {"vN", 8.0, "m/s", "north speed", Domain::positive},

@@ -121,52 +121,39 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
   return out;
 }
 
-// What the paper states of r4-rolling-fast and gyrobench does not measure, each with the
-// reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> r4_rolling_fast_unmeasured() {
-  return {
-      {"one-gyro-13.4", "Roitenberg (1943) §4",
-       "an ordinary one-gyro pendulum with a vertical gyro swings by 13.4' on the same rolling",
-       "needs a one-gyro gyropendulum model (Bulgakov's book), which the paper does not give; that model on the same "
-       "rolling would measure it; the four-gyro vertical's 13.4' (delta) is measured (example-gyro)"},
-  };
-}
-
 }  // namespace
 
 void register_roitenberg_asymptotic_cases(CaseList& out) {
-  out.push_back(with_unmeasured(
-      std::make_unique<FunctionCase>(
-          CaseInfo{"r4-rolling-fast", "Rolling, fast-wave approximation m >> k, r, s", "Roitenberg (1943)", "§4",
-                   "(4.4)", CaseKind::asymptotic,
-                   "the approximation (4.4); the truth it is measured against is (4.3) (exact forced "
-                   "response), the start being (4.3) at t = 0 with U = 0"},
-          join(
-              gyro_params(),
-              std::vector<ParamSpec>{{"roll_period", constants::roitenberg_roll_period, "s",
-                                      "orbital (rolling) period 2 pi/m", Domain::positive},
-                                     {"roll_amp", constants::roitenberg_roll_amplitude, "rad", "theta/g", Domain::any}},
-              time_params(60, 600)),
-          [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-            VerticalParams p = vertical(v, false);
-            const double m = 2 * std::numbers::pi / v.at("roll_period"), amp = v.at("roll_amp");
-            if (p.s == 0 && std::abs(m * m - p.k * p.r) <= 1e-12 * p.k * p.r)
-              throw CaseInputError("r4-rolling-fast: m^2 = kr with s = 0 is resonant; (4.3) does not exist");
-            ManoeuvreSegment seg;
-            seg.roll_freq = m;
-            seg.roll_amp = amp;
-            const auto ex0 = rolling_particular(p.s, p.k, p.r, m, amp, 0.0);
-            const State4 x0{ex0[0], 0, 0, ex0[1]};
-            return vertical_run(
-                p, single_segment(seg, 0.0, 0.0), x0, grid(v),
-                [=](double t) {
-                  const auto a = rolling_fast(p.k, p.r, m, amp, t);
-                  return State4{a[0], 0, 0, a[1]};
-                },
-                base_rate(p) + m);
-          },
-          rolling_fast_claims),
-      r4_rolling_fast_unmeasured()));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"r4-rolling-fast", "Rolling, fast-wave approximation m >> k, r, s", "Roitenberg (1943)", "§4", "(4.4)",
+               CaseKind::asymptotic,
+               "the approximation (4.4); the truth it is measured against is (4.3) (exact forced "
+               "response), the start being (4.3) at t = 0 with U = 0",
+               kSystemPrecession},
+      join(gyro_params(),
+           std::vector<ParamSpec>{{"roll_period", constants::roitenberg_roll_period, "s",
+                                   "orbital (rolling) period 2 pi/m", Domain::positive},
+                                  {"roll_amp", constants::roitenberg_roll_amplitude, "rad", "theta/g", Domain::any}},
+           time_params(60, 600)),
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        VerticalParams p = vertical(v, false);
+        const double m = 2 * std::numbers::pi / v.at("roll_period"), amp = v.at("roll_amp");
+        if (p.s == 0 && std::abs(m * m - p.k * p.r) <= 1e-12 * p.k * p.r)
+          throw CaseInputError("r4-rolling-fast: m^2 = kr with s = 0 is resonant; (4.3) does not exist");
+        ManoeuvreSegment seg;
+        seg.roll_freq = m;
+        seg.roll_amp = amp;
+        const auto ex0 = rolling_particular(p.s, p.k, p.r, m, amp, 0.0);
+        const State4 x0{ex0[0], 0, 0, ex0[1]};
+        return vertical_run(
+            p, single_segment(seg, 0.0, 0.0), x0, grid(v),
+            [=](double t) {
+              const auto a = rolling_fast(p.k, p.r, m, amp, t);
+              return State4{a[0], 0, 0, a[1]};
+            },
+            base_rate(p) + m);
+      },
+      rolling_fast_claims));
 }
 
 }  // namespace gyro

@@ -26,13 +26,15 @@ void register_roitenberg_exact_cases(CaseList& out) {
       CaseInfo{"r3-fixed-base", "Gyro vertical on a fixed base: two decoupled damped oscillators", "Roitenberg (1943)",
                "§3", "(3.2)-(3.7)", CaseKind::exact,
                "closed form (3.4)-(3.5) about the speed deviations (3.7); critically and "
-               "over-damped forms of the same solution where kr <= s^2/4"},
+               "over-damped forms of the same solution where kr <= s^2/4",
+               kSystemPrecession},
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0), time_params(1200, 240)),
       [](const ParamMap& v) { return straight(v, 0.0); }, claims_fixed_base));
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r3-straight-run", "Straight uniform run: the speed deviations (3.8)", "Roitenberg (1943)", "§3",
-               "(3.4)-(3.5), (3.8)", CaseKind::exact, "closed form (3.4)-(3.5) about the speed deviations (3.8)"},
+               "(3.4)-(3.5), (3.8)", CaseKind::exact, "closed form (3.4)-(3.5) about the speed deviations (3.8)",
+               kSystemPrecession},
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
            std::vector<ParamSpec>{{"v", 10.0, "m/s", "ship speed", Domain::any}}, time_params(1200, 240)),
       [](const ParamMap& v) { return straight(v, v.at("v")); }, claims_straight_run));
@@ -41,7 +43,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
       CaseInfo{"r4-rolling", "Rolling: forced oscillation by the orbital motion of the ship", "Roitenberg (1943)", "§4",
                "(4.1)-(4.3)", CaseKind::exact,
                "(4.3) with the corrected cos mt coefficient of delta, plus the free motion (3.4) "
-               "about (3.7)/(3.8)"},
+               "about (3.7)/(3.8)",
+               kSystemPrecession},
       join(gyro_params(), earth_params(), initial_params(0, 0, 0, 0),
            std::vector<ParamSpec>{{"v", 0.0, "m/s", "ship speed", Domain::any},
                                   {"roll_period", constants::roitenberg_roll_period, "s",
@@ -85,7 +88,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
       CaseInfo{"r5-acceleration", "Straight run with constant acceleration", "Roitenberg (1943)", "§5a", "(5.1)-(5.5)",
                CaseKind::exact,
                "(5.5) about beta* = j/g plus the free motion (3.4) for a non-zero start; U and "
-               "v/R dropped as in §5"},
+               "v/R dropped as in §5",
+               kSystemPrecession},
       join(gyro_params(), initial_params(0, 0, 0, 0),
            std::vector<ParamSpec>{{"j", 0.05, "m/s^2", "acceleration dv/dt", Domain::any},
                                   {"v0", 0.0, "m/s", "speed at t = 0", Domain::any}},
@@ -106,7 +110,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
       CaseInfo{"r5-circulation", "Steady circulation (constant speed and turn rate)", "Roitenberg (1943)", "§5b",
                "(5.14), (5.19)-(5.20), (5.36)", CaseKind::exact,
                "the steady solution (5.36) plus the free motion in the turning frame; equals "
-               "(5.20) for s = 0 from rest; U and v/R dropped as in §5"},
+               "(5.20) for s = 0 from rest; U and v/R dropped as in §5",
+               kSystemPrecession},
       join(gyro_params(), initial_params(0, 0, 0, 0),
            std::vector<ParamSpec>{{"v", 10.0, "m/s", "ship speed", Domain::any},
                                   {"omega", 0.05, "rad/s", "turn rate", Domain::any}},
@@ -132,7 +137,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
       CaseInfo{"r5-resonance", "Circulation at the free frequency, omega^2 = kr, with s > 0", "Roitenberg (1943)",
                "§5b", "(5.35)-(5.37)", CaseKind::exact,
                "(5.37), the finite value of (5.36) at resonance, plus the free motion of a start "
-               "offset from it"},
+               "offset from it",
+               kSystemPrecession},
       join(gyro_params(), initial_params(1e-4, 0, 0, 0, "offset from (5.37) of the initial"),
            std::vector<ParamSpec>{{"v", 10.0, "m/s", "ship speed", Domain::any},
                                   {"omega_sign", 1.0, "", "+1 or -1: omega = sign * sqrt(kr)", Domain::any}},

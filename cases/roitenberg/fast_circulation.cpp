@@ -391,7 +391,8 @@ std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
 void register_roitenberg_fast_circulation_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-fast-circulation", "A fast circulation, sqrt(kr) << omega, s = 0", "Roitenberg (1943)", "§5b",
-               "(5.21)-(5.34)", CaseKind::asymptotic, "(5.23) from rest; measured against the exact (5.20)"},
+               "(5.21)-(5.34)", CaseKind::asymptotic, "(5.23) from rest; measured against the exact (5.20)",
+               kSystemPrecession},
       join(
           std::vector<ParamSpec>{
               {"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H (2.13)", Domain::positive},

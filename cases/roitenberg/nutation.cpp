@@ -190,7 +190,8 @@ void register_roitenberg_nutation_cases(CaseList& out) {
       CaseInfo{"r2-nutation", "Full equations with nutation (2.11): the precession limit", "Roitenberg (1943)", "§2",
                "(2.11)-(2.13)", CaseKind::asymptotic,
                "the precession solution (3.4)-(3.7) with its (2.12) velocities; truth: (2.11) "
-               "by expm"},
+               "by expm",
+               kSystemFull},
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
            std::vector<ParamSpec>{
                {"mu", 0.5, "s", "A/2H = B/2H = C1/2H = C2/2H (nutation period ~ 2 pi mu)", Domain::positive},

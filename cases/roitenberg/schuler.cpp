@@ -299,7 +299,8 @@ void register_roitenberg_schuler_cases(CaseList& out) {
           CaseInfo{"r6-schuler", "Schuler tuning: the pendulum on the true vertical for any motion",
                    "Roitenberg (1943)", "§6", "(6.6), (6.13)-(6.16)", CaseKind::invariant,
                    "(6.13) alpha = beta = 0 and the gyros of (6.16), along a seeded random segment "
-                   "manoeuvre started from (6.14); exact only for detune = 1"},
+                   "manoeuvre started from (6.14); exact only for detune = 1",
+                   kSystemPrecession},
           params,
           [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
             const double detune = v.at("detune");

@@ -155,7 +155,8 @@ void register_roitenberg_short_manoeuvre_cases(CaseList& out) {
       CaseInfo{"r5-short-acceleration", "A short acceleration: impulse approximation q t1 << 1", "Roitenberg (1943)",
                "§5a", "(5.6)-(5.13)", CaseKind::asymptotic,
                "(5.5) during the manoeuvre, then free motion from (5.8) ((5.12) for s = 0); "
-               "measured against the exact (5.5) + (3.4)"},
+               "measured against the exact (5.5) + (3.4)",
+               kSystemPrecession},
       join(gyro_params(), initial_params(0, 0, 0, 0),
            std::vector<ParamSpec>{{"dv", 5.0, "m/s", "speed change of the manoeuvre", Domain::any},
                                   {"t1", 60.0, "s", "duration of the manoeuvre", Domain::positive}},

@@ -376,5 +376,5 @@ TEST(Claims, UnmeasuredStatementsCarryTheirReasons) {
       EXPECT_FALSE(r.source.empty()) << r.claim;
     }
   }
-  EXPECT_EQ(total, 6);  // the unmeasured statements the cases carry (Case::unmeasured)
+  EXPECT_EQ(total, 3);  // the unmeasured statements the cases carry (Case::unmeasured)
 }

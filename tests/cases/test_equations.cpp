@@ -140,3 +140,14 @@ TEST(CrossReferences, BadRowsHaveProblems) {
   EXPECT_EQ(twice.at(0).problem, "");
   EXPECT_NE(twice.at(1).problem, "");  // a second row for one reference
 }
+
+// Every built-in case names the system its model is of (the report's "The papers' systems"):
+// a case registered without one would drop out of that table.
+TEST(Systems, EveryBuiltInCaseNamesItsSystem) {
+  std::set<std::string> systems;
+  for (const auto& c : case_list()) {
+    EXPECT_FALSE(c->info().system.empty()) << c->info().id;
+    systems.insert(c->info().system);
+  }
+  EXPECT_EQ(systems.size(), 6u);  // four-gyro (2.12) and (2.11), one-gyro, the ellipsoid, Ishlinsky's, Merkin's frame
+}

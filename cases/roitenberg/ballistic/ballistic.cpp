@@ -268,10 +268,6 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
 // reason: the audit lists them beside the measured claims (status "not measured").
 std::vector<UnmeasuredStatement> r7_worst_case_unmeasured() {
   return {
-      {"bulgakov-k-1.118", "Roitenberg (1943) §7",
-       "Bulgakov's one-gyro pendulum: k = 1.118 nu minimises its accumulated deviation at s = 0.866 nu, 25'",
-       "a one-gyro pendulum result quoted from Bulgakov's book (p. 82): no one-gyro model in the paper (bulgakov-tau "
-       "checks the quoted damping time); a one-gyro gyropendulum model (Bulgakov's, its k and s) would measure it"},
       {"figs-9-10", "Roitenberg (1943) Figs. 9, 10", "the curves of B, C1, C0 against kr at s = 1.73 nu as printed",
        "the key points the text gives are measured: B's minimum at kr = 2 nu^2 (B-minimum), C1 > C0 for kr > 1.25 nu^2 "
        "(C1-exceeds-C0), and Table 1, the curves' values, cell by cell (table1); the scanned curves carry no other "
@@ -286,7 +282,8 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
       std::make_unique<FunctionCase>(
           CaseInfo{"r7-worst-case", "Bulgakov's worst-case manoeuvre: accumulated ballistic deviation",
                    "Roitenberg (1943)", "§7-§8", "(7.7)-(7.39), (8.7), (8.11)-(8.15), Table 1", CaseKind::exact,
-                   "the Duhamel solution (7.19) for the jump history (exact), mapped to w1, theta1 by (7.9), (7.12)"},
+                   "the Duhamel solution (7.19) for the jump history (exact), mapped to w1, theta1 by (7.9), (7.12)",
+                   kSystemPrecession},
           worst_case_params(),
           [](const ParamMap& v) { return worst_case_run(setup(v), static_cast<int>(v.at("n_out"))); },
           worst_case_claims, worst_case_figures, worst_case_tables),

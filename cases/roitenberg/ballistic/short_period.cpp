@@ -268,41 +268,29 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   return out;
 }
 
-// What the paper states of r9-short-period and gyrobench does not measure, each with the
-// reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> r9_short_period_unmeasured() {
-  return {
-      {"bulgakov-2.058", "Roitenberg (1943) §9",
-       "for a one-gyro pendulum with s > 2.058 nu the aperiodic gyro is the best (Bulgakov)",
-       "quoted from Bulgakov's book (p. 75); no one-gyro model in the paper; a one-gyro gyropendulum model "
-       "(Bulgakov's) would measure it"},
-  };
-}
-
 }  // namespace
 
 void register_roitenberg_short_period_cases(CaseList& out) {
-  out.push_back(with_unmeasured(
-      std::make_unique<FunctionCase>(
-          CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1", "Roitenberg (1943)",
-                   "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
-                   "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
-                   "(9.3)-(9.8) against (7.38) and the limits"},
-          std::vector<ParamSpec>{
-              {"kr_nu2", 36.0, "", "kr / nu^2 (the paper's 10-15 min periods: 36-81)", Domain::positive},
-              {"s_over_sqrt_kr", 1.4, "", "s / sqrt(kr) = 2 sin lambda, in (0, 2)", Domain::positive},
-              {"vm", 15.0, "m/s", "full speed", Domain::positive},
-              {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
-              {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
-          },
-          [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-            if (!(v.at("s_over_sqrt_kr") < 2))
-              throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
-            const ParamMap w = worst_case_params(v, v.at("kr_nu2"), v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2")));
-            return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
-          },
-          short_period_claims),
-      r9_short_period_unmeasured()));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1", "Roitenberg (1943)",
+               "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
+               "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
+               "(9.3)-(9.8) against (7.38) and the limits",
+               kSystemPrecession},
+      std::vector<ParamSpec>{
+          {"kr_nu2", 36.0, "", "kr / nu^2 (the paper's 10-15 min periods: 36-81)", Domain::positive},
+          {"s_over_sqrt_kr", 1.4, "", "s / sqrt(kr) = 2 sin lambda, in (0, 2)", Domain::positive},
+          {"vm", 15.0, "m/s", "full speed", Domain::positive},
+          {"T", 0.0, "s", "evaluation time (0: sigma_N + half a free period)", Domain::nonnegative},
+          {"n_out", 400.0, "", "number of output intervals on [0, T]", Domain::count},
+      },
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        if (!(v.at("s_over_sqrt_kr") < 2))
+          throw CaseInputError("r9-short-period: s/sqrt(kr) must be < 2 (oscillatory)");
+        const ParamMap w = worst_case_params(v, v.at("kr_nu2"), v.at("s_over_sqrt_kr") * std::sqrt(v.at("kr_nu2")));
+        return worst_case_run(setup(w), static_cast<int>(v.at("n_out")));
+      },
+      short_period_claims));
 }
 
 }  // namespace gyro

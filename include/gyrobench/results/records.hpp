@@ -119,6 +119,7 @@ struct CaseRecord {
   std::string id, title, paper, section, equations;
   std::string kind;                                        // "exact", "asymptotic", "invariant"
   std::string reference;                                   // what the reference is, in one line
+  std::string system;                                      // the system its model is of
   std::vector<std::pair<std::string, double>> parameters;  // by name
   std::vector<Figure> figures;
   std::vector<Table> tables;

@@ -31,6 +31,9 @@ struct CaseInfo {
   std::string equations;  // "(3.4)-(3.8)"
   CaseKind kind = CaseKind::exact;
   std::string reference;  // what the reference is, in one line
+  // The system the case's model is of, as the report groups them ("the four-gyro vertical:
+  // precession equations (2.12)"); every built-in case names one.
+  std::string system = {};
 };
 
 // count: a whole number from 1, whole: from 0 (a choice among numbered options), both up to
