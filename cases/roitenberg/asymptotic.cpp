@@ -77,6 +77,11 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
     delta_43 = std::max(delta_43, std::abs(ex[1]));
   }
   const std::string ex = "Roitenberg (1943) §4 example";
+  // The example's inputs that it rounds from stated data carry half their last digit (rule (b), as
+  // bulgakov-tau's s): m = 0.63 from T1 = 10 s (+-0.005), theta/g = 0.123 from 7 deg (+-0.0005); the
+  // instrument's chosen k = r = 0.02 and s = 0.01 are exact.  alpha ~ (theta/g)/m^2, delta ~
+  // (theta/g)/m.
+  const double dm = 0.005 / m, damp = 0.0005 / amp;
   out.push_back(number_claim(
       {.claim = "example-pendulum",
        .source = ex,
@@ -84,15 +89,17 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
        .truth = "(4.4) at the printed parameters (m = 0.63 1/s)"},
       {.printed = "25",
        .computed = alpha_44,
+       .propagated = alpha_44 * (2 * dm + damp),
        .unit = "\"",
-       .detail = fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (truncated, not rounded)",
-                             alpha_44, alpha_43 / constants::arcsec)}));
+       .detail = fmt::format("(4.4) gives {:.2f}\", exact (4.3) {:.2f}\"; printed 25\" (the 25.6 truncated)", alpha_44,
+                             alpha_43 / constants::arcsec)}));
   out.push_back(number_claim({.claim = "example-gyro",
                               .source = ex,
                               .statement = "gyro amplitude delta = 13.4' by (4.4)",
                               .truth = "(4.4) at the printed parameters (m = 0.63 1/s)"},
                              {.printed = "13.4",
                               .computed = delta_44,
+                              .propagated = delta_44 * (dm + damp),
                               .unit = "'",
                               .detail = fmt::format("(4.4) gives {:.3f}', exact (4.3) {:.3f}'; printed 13.4'", delta_44,
                                                     delta_43 / constants::arcmin)}));

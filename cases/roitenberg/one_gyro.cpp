@@ -49,6 +49,9 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
                 "m = 0.63, theta/g = 0.123, s = 0"},
       {.printed = "13.4",
        .computed = amp,
+       // The example's rounded inputs, as r4-rolling-fast's example-gyro carries them: m = 0.63
+       // (+-0.005), theta/g = 0.123 (+-0.0005); the amplitude ~ (theta/g)/m.
+       .propagated = amp * (0.005 / v.at("m") + 0.0005 / v.at("theta_over_g")),
        .unit = "'",
        .detail = fmt::format("largest tilt {:.4f}' (k/m theta/g = {:.4f}', the four-gyro's delta of (4.4)); "
                              "with m = 2 pi/10 rather than the printed 0.63: {:.4f}'",
@@ -146,7 +149,8 @@ void register_roitenberg_one_gyro_cases(CaseList& out) {
       CaseInfo{"r4-one-gyro", "Bulgakov's one-gyro gyropendulum on rolling, and its ballistic deviations",
                "Roitenberg (1943)", "§4, §7, §9", "(9.7)", CaseKind::exact,
                "the closed form of the gyropendulum on rolling (steady tilt, two counter-rotating forced parts, free "
-               "decay)", kSystemOneGyro},
+               "decay)",
+               kSystemOneGyro},
       join(std::vector<ParamSpec>{{"s", 0.01, "1/s", "radial correction S/H", Domain::nonnegative},
                                   {"k", constants::roitenberg_k, "1/s", "pendulosity lP/H", Domain::positive},
                                   {"g", constants::roitenberg_g, "m/s^2", "gravity", Domain::positive},

@@ -91,29 +91,33 @@ TEST(Claims, RollingFastOrders) {
   EXPECT_NEAR(m["pendulum-order"].ladder.front().rel_error, 0.016, 0.004);
 }
 
-// The §4 example.  13.4' holds; 25" does not: (4.4) with the printed m = 0.63 gives 25.57",
-// (4.3) 25.59" — the printed value is truncated, 0.57" beyond its rounding.  A finding.
+// The §4 example.  13.4' holds; so does 25", read with its rounded inputs: (4.4) with the printed
+// m = 0.63 gives 25.57" (truncated to 25), 0.57" from it, inside the 0.5" of its last digit plus
+// the 0.51" that m = 0.63 (+-0.005, alpha ~ 1/m^2) and theta/g = 0.123 (+-0.0005) carry into it.
+// Without that spread it would be a finding: the tolerance is the rule's, not the claim's.
 TEST(Claims, RollingExampleNumbers) {
   auto m = claims_of("r4-rolling-fast");
   EXPECT_TRUE(claim_holds(m["example-gyro"])) << m["example-gyro"].detail;
   EXPECT_NEAR(*observed(m["example-gyro"]), 13.424, 0.001);
-  EXPECT_FALSE(claim_holds(m["example-pendulum"])) << m["example-pendulum"].detail;
+  EXPECT_TRUE(claim_holds(m["example-pendulum"])) << m["example-pendulum"].detail;
   EXPECT_NEAR(*observed(m["example-pendulum"]), 25.569, 0.001);
+  EXPECT_NEAR(*m["example-pendulum"].bound, 0.5 + 25.569 * (2 * 0.005 / 0.63 + 0.0005 / 0.123), 1e-3);
   EXPECT_TRUE(claim_holds(m["ellipse-ratio"]));
   EXPECT_NEAR(*observed(m["ellipse-ratio"]), 31.5, 0.05);
 }
 
-// The claim rows of `gyrobench verify`: a finding is reported as such, not as pass or fail.
+// The claim rows of `gyrobench verify`: a finding is reported as such, not as pass or fail
+// (r4-one-gyro: Bulgakov's k* and 25' and the "almost 2 times" are its three findings).
 TEST(Claims, VerifyRowsCarryFindings) {
-  const VerifyDocument doc = verify_claims(*find_case("r4-rolling-fast"));
+  const VerifyDocument doc = verify_claims(*find_case("r4-one-gyro"));
   EXPECT_TRUE(doc.checks.empty());  // no solver failed inside a claim
   int findings = 0;
   for (const auto& r : doc.claims) {
-    EXPECT_EQ(r.case_id, "r4-rolling-fast");
+    EXPECT_EQ(r.case_id, "r4-one-gyro");
     EXPECT_NE(r.verdict, Verdict::fail);
     findings += r.verdict == Verdict::finding;
   }
-  EXPECT_EQ(findings, 1);
+  EXPECT_EQ(findings, 3);
 }
 
 // §6: the Schuler invariant over 20 seeded random manoeuvres (expm), the detuned control, and

@@ -33,12 +33,14 @@ inline constexpr double kClaimFloor = 1e-13;
 // quantity it describes, an error c x^p + o(x^p) with a leading coefficient c that the derivation
 // bounds: the formula is then useful wherever x is small.  So at the finest rung x_f the error
 // relative to the quantity's scale must be at most
-//   bound = min(kClaimSmall, (2 pi N)^2 x_f^p),
-// and the observed order must be p within kClaimOrderTol.  (2 pi N)^2: the claims' coefficients
-// come from phases that accumulate over the statement's interval, 2 pi per period, squared at
-// order 2, for N periods (a fast circulation's gyros over one circulation: c = 10.4 against
-// (2 pi)^2 = 39.5; over four, c = 158 = (8 pi)^2/4 against (8 pi)^2 = 632).  A coefficient
-// beyond that means the error reaches the quantity itself before x is small.  kClaimSmall = 0.1:
+//   bound = min(kClaimSmall, (2 pi N)^2 x_f^p)   for every order p,
+// and the observed order must be p within kClaimOrderTol.  (2 pi N)^2, the square of the phase
+// the statement's N periods span: an error in amplitude (c_a) and frequency (c_w) gives c = c_a +
+// 2 pi N c_w at order 1 and about (2 pi N)^2 c_w^2/2 at order 2 (a fast circulation's gyros over
+// one circulation: c = 10.4 against (2 pi)^2 = 39.5; over four, c = 158 = (8 pi)^2/4 against
+// (8 pi)^2 = 632); the one allowance admits first-order coefficients up to 2 pi N each
+// (docs/verification-rules.md, rule (a)).  A coefficient beyond it means the error reaches the
+// quantity itself before x is small.  kClaimSmall = 0.1:
 // at the finest rung (the paper's x over 16) the formula is within a tenth of the quantity.  A
 // right order with an error as large as the quantity fails the bound; an error that shrinks at
 // the wrong rate fails the order.
