@@ -8,6 +8,7 @@ add_library(gyro_models
   full_model.cpp
   four_gyro_multibody.cpp
   one_gyro_pendulum.cpp
+  gyrocompass.cpp
   ballistic.cpp
   worst_case_manoeuvre.cpp
   roitenberg_table1.cpp

@@ -268,26 +268,14 @@ std::vector<Figure> force_figures(const ParamMap& v) {
   return {f};
 }
 
-// What the paper states of m1-deflection and gyrobench does not measure, each with the
-// reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> m1_deflection_unmeasured() {
-  return {
-      {"schuler-gyrocompass", "Merkin (1963) §1",
-       "a gyrocompass with Schuler's period shows beta_r exactly equal to (1.6) on a fixed base",
-       "needs a gyrocompass model (the paper cites [16] for it); not in either paper"},
-  };
-}
-
 }  // namespace
 
 void register_merkin_gravity_cases(CaseList& out) {
-  out.push_back(with_unmeasured(
-      std::make_unique<FunctionCase>(
-          CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)", "Merkin (1963)",
-                   "§1", "(1.3), (1.6)", CaseKind::asymptotic,
-                   "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle", kSystemEllipsoid},
-          meridian_params(), meridian_run, deflection_claims, deflection_figures),
-      m1_deflection_unmeasured()));
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)", "Merkin (1963)", "§1",
+               "(1.3), (1.6)", CaseKind::asymptotic,
+               "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle", kSystemEllipsoid},
+      meridian_params(), meridian_run, deflection_claims, deflection_figures));
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
                "(4.1)-(4.2)", CaseKind::asymptotic,
