@@ -3,7 +3,7 @@
 //   m2-kinematics    (2.6) along seeded piecewise rhumb-line manoeuvres (one to 85°); reference:
 //                    the exact rhumb line (meridian arc and isometric latitude); claims: (2.8),
 //                    (2.9), (2.10) against the second derivative of the inertial position
-//                    (independent of them), (2.4), (2.7), the WGS84 radii
+//                    (independent of them), (2.4), (2.7), the WGS84 radii, and (3.10) on a sphere
 //   m3-first-order   the μ-expansions (2.13), (2.14), (3.2), (3.3), (3.7): error O(μ²)
 // The run of m3 is a meridian transit from the equator to 85° (tracks.hpp); §1 and §4 are
 // gravity.cpp.
@@ -35,6 +35,42 @@ std::string src(const char* eq) { return merkin_source(eq); }
 double rel3(const Vec3& a, const Vec3& b) {
   const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), m = std::hypot(b[0], b[1], b[2]);
   return d / m;
+}
+
+// (3.10): on a sphere the absolute acceleration along x° (the absolute velocity V), y° and z° is
+// V', omega0 V (3.8) and −V²/R exactly.  Against the second derivative of the inertial position
+// on the sphere (e² = 0), along seeded manoeuvres, each projected on x° = V/|V|.
+ClaimRecord sphere_claim(const ParamMap& v) {
+  const Ellipsoid E0 = case_ellipsoid(v);
+  const Ellipsoid S{E0.a, 0.0, 0.0, E0.U, E0.g};
+  const double R = S.a;
+  double worst = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Track tr = random_track(static_cast<unsigned>(v.at("seed")) + 17u * static_cast<unsigned>(k), 5,
+                                  (k * 20.0 - 30) * deg, false, S);
+    for (int i = 0; i <= 200; ++i) {
+      const Motion m = tr.motion(15000.0 * i / 200);
+      const double Vx = m.vE + R * S.U * std::cos(m.phi), Vy = m.vN, V = std::hypot(Vx, Vy);
+      const double phi_dot = m.vN / R, Vx_dot = m.vE_dot - R * S.U * std::sin(m.phi) * phi_dot, Vy_dot = m.vN_dot;
+      const double theta0_dot = (Vx * Vy_dot - Vx_dot * Vy) / (V * V);        // (3.5)
+      const double omega0 = theta0_dot + Vx / R * std::tan(m.phi);            // (3.8)
+      const Vec3 w{(Vx * Vx_dot + Vy * Vy_dot) / V, omega0 * V, -V * V / R};  // (3.10)
+      const Vec3 g = accel_geometric(S, m, true);
+      const Vec3 proj{(g[0] * Vx + g[1] * Vy) / V, (-g[0] * Vy + g[1] * Vx) / V, g[2]};
+      worst = std::max(worst, rel3(w, proj));
+    }
+  }
+  // Accelerations ~V²/R ~ 3e-2 m/s² from positions ~6e6 m by second-order jets: ~1e-12 relative.
+  return check_claim({.claim = "sphere-3.10",
+                      .source = src("(3.10)"),
+                      .statement = "(3.10): on a spherical Earth the full acceleration is V' along x°, omega0 V "
+                                   "along y°, -V^2/R along z°, exactly",
+                      .truth = "the inertial position on the rotating sphere (e^2 = 0) differentiated twice, "
+                               "projected on x° along the absolute velocity; 4 seeded manoeuvres"},
+                     {.printed = "(3.10)",
+                      .measured = worst,
+                      .bound = 1e-9,
+                      .computed = fmt::format("max relative difference {:.1e}", worst)});
 }
 
 std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
@@ -143,6 +179,7 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
          .bound = 1e-6,
          .computed = fmt::format("max distance {:.1e} m over {:.0f} s", worst, T)}));
   }
+  out.push_back(sphere_claim(v));
   return out;
 }
 
