@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <random>
 
 namespace gyro {
 
@@ -73,6 +74,66 @@ double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m,
   double d = 0;
   for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
   return d;
+}
+
+// (5.1) at alpha = beta = gamma = 0 with the moments (5.3) (M'_x = 0): the model's rates of alpha,
+// beta, gamma vanish and its rate of eps is d/dt of (5.3)'s eps — the reduction (5.1) -> (5.2) ->
+// (5.3), at random instants of random motions (latitude, velocity and its two derivatives).
+ClaimRecord reduction_claim(const Ellipsoid& E, const Gyroframe& G) {
+  std::mt19937 gen(5u);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double angles = 0, eps_rate = 0;
+  int used = 0;
+  for (int tries = 0; used < 64 && tries < 10000; ++tries) {
+    const double phi = 80 * deg * u(gen);
+    const ShipVelocity sv{15 * u(gen), 15 * u(gen), 0.1 * u(gen), 0.1 * u(gen), 1e-3 * u(gen), 1e-3 * u(gen)};
+    const FrameInputs in = frame_inputs(E, phi, sv);
+    const double c = merkin_cos_eps(G, in);
+    if (!(std::abs(c) > 1e-2 && std::abs(c) < 0.99)) continue;  // (5.3) realisable, (5.1) not degenerate
+    ++used;
+    const double eps = std::acos(c);
+    const Problem<6> pr = make_gyroframe_problem(E, G, [sv](double) { return sv; }, {0, 0, 0, eps, phi, 0}, {0.0});
+    State<6> dx;
+    pr.rhs({0, 0, 0, eps, phi, 0}, dx, 0.0);
+    angles = std::max({angles, std::abs(dx[0]) / std::abs(in.omega), std::abs(dx[1]) / std::abs(in.omega),
+                       std::abs(dx[2]) / std::abs(in.omega)});
+    // (5.3): cos eps = ml w*_y / (2B omega), so d(cos eps)/dt = ml (w*_y' omega - w*_y omega') / (2B omega^2).
+    const double dcos = G.ml * (in.wy_dot * in.omega - in.wy * in.omega_dot) / (2 * G.B * in.omega * in.omega);
+    const double want = -dcos / std::sin(eps);
+    eps_rate = std::max(eps_rate, std::abs(dx[3] - want) / std::max(std::abs(want), std::abs(in.omega)));
+  }
+  // (5.4) from (5.3), as the text gets it: w* replaced by the sphere's full acceleration (3.10)
+  // (w_x = V', w_y = omega0 V) and omega1 = V/R, omega = omega0.  Then (5.3) gives M'_y = d/dt(ml V)
+  // - ml V' = 0, 2B cos eps = ml V and N = -2B (V/R) sin eps = -4B^2 sin eps cos eps/(R ml): each
+  // evaluated at random V, V', omega0, omega0', against (5.4) (the first by its d/dt written out).
+  double sphere = 0;
+  for (int n = 0; n < 64; ++n) {
+    const double V = 300 + 200 * u(gen), V_dot = 0.1 * u(gen), w0 = 1e-4 * (1.5 + u(gen)), w0_dot = 1e-8 * u(gen);
+    const double R = E.a, wy = w0 * V, wy_dot = w0_dot * V + w0 * V_dot, eps = 0.75 + 0.6 * u(gen);
+    const double My = G.ml * (wy_dot * w0 - wy * w0_dot) / (w0 * w0) - G.ml * V_dot;  // (5.3), M'_x = 0
+    const double B = G.ml * wy / w0 / (2 * std::cos(eps));                            // (5.3): 2B cos eps
+    const double N53 = -2 * B * (V / R) * std::sin(eps);                              // (5.3): -2B omega1 sin eps
+    const double N54 = -4 * B * B * std::sin(eps) * std::cos(eps) / (R * G.ml);       // (5.4)
+    sphere = std::max({sphere, std::abs(My) / (G.ml * (std::abs(V_dot) + std::abs(wy))),
+                       std::abs(2 * B * std::cos(eps) - G.ml * V) / (G.ml * V), std::abs(N53 - N54) / std::abs(N54)});
+  }
+  const double worst = std::max({angles, eps_rate, sphere});
+  // Rates built from terms ~omega by a few dozen operations and one division by 2B cos eps
+  // (|cos eps| >= 1e-2): 1e-12 of omega allows 1e-16 times 1e4.
+  return check_claim({.claim = "reduction-5.2-5.4",
+                      .source = "Merkin (1963) (5.2)-(5.4)",
+                      .statement = "(5.1) at alpha = beta = gamma = 0 reduces to (5.2), solved by (5.3): with its "
+                                   "moments the angles stay still and eps follows (5.3); with the sphere's (3.10) "
+                                   "(5.3) gives Ishlinsky's (5.4)",
+                      .truth = "the model of (5.1) solved for the rates, at 64 random instants of random motions "
+                               "(latitude within 80 deg, speeds 15 m/s, their two derivatives); (5.3)'s moments "
+                               "evaluated with (3.10) at 64 random V, V', omega0, omega0', eps against (5.4)"},
+                     {.printed = "(5.2)-(5.3)",
+                      .measured = worst,
+                      .bound = 1e-12,
+                      .computed = fmt::format("angle rates {:.1e} of omega; eps rate against d/dt (5.3) {:.1e}; "
+                                              "on a sphere with (5.4): {:.1e}",
+                                              angles, eps_rate, sphere)});
 }
 
 std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
@@ -175,84 +236,69 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
                                                                         : " (not linear)");
     out.push_back(s);
   }
+  out.push_back(reduction_claim(E, G));
   return out;
-}
-
-// What the paper states of m5-gyroframe-merkin and gyrobench does not measure, each with the
-// reason: the audit lists them beside the measured claims (status "not measured").
-std::vector<UnmeasuredStatement> m5_gyroframe_merkin_unmeasured() {
-  return {
-      {"reduction-5.2-5.4", "Merkin (1963) (5.2)-(5.4)",
-       "the reduction of (5.1) at alpha = beta = gamma = 0 to (5.2), its solution (5.3), and Ishlinsky's (5.4) as the "
-       "sphere's case",
-       "(5.3) and (5.4) are measured as moments that hold the frame (m5-gyroframe-*: the true vertical kept, the "
-       "pseudo-horizon shown); the algebra of the reduction is not: (5.1)'s residual at alpha = beta = gamma = 0 "
-       "with (5.2)'s moments, at random motions, would measure it"},
-  };
 }
 
 }  // namespace
 
 void register_merkin_gyroframe_cases(CaseList& out) {
-  out.push_back(with_unmeasured(
-      std::make_unique<FunctionCase>(
-          CaseInfo{"m5-gyroframe-merkin",
-                   "Ishlinsky's gyroframe with Merkin's moments: the true vertical for any motion", "Merkin (1963)",
-                   "§5", "(5.1)-(5.3)", CaseKind::invariant,
-                   "alpha = beta = gamma = 0, eps from (5.3) along the motion, phi and lambda the exact rhumb line",
-                   kSystemMerkin},
-          frame_params(15.0, 1.0),
-          [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
-            const Ellipsoid E = case_ellipsoid(v);
-            const Gyroframe G = frame_of(v, Moments::merkin);
-            const MotionSpec m = motion_of(v);
-            if (m.kind == Kind::curved)
+  out.push_back(std::make_unique<FunctionCase>(
+      CaseInfo{"m5-gyroframe-merkin", "Ishlinsky's gyroframe with Merkin's moments: the true vertical for any motion",
+               "Merkin (1963)", "§5", "(5.1)-(5.3)", CaseKind::invariant,
+               "alpha = beta = gamma = 0, eps from (5.3) along the motion, phi and lambda the exact rhumb line",
+               kSystemMerkin},
+      frame_params(15.0, 1.0),
+      [](const ParamMap& v) -> std::unique_ptr<CaseRun> {
+        const Ellipsoid E = case_ellipsoid(v);
+        const Gyroframe G = frame_of(v, Moments::merkin);
+        const MotionSpec m = motion_of(v);
+        if (m.kind == Kind::curved)
+          throw CaseInputError(
+              "m5-gyroframe-merkin: the run needs a rhumb-line motion (0, 1 or 3) for its exact latitude; "
+              "the curved motion is covered by the claims");
+        if (!(v.at("v") > 0))
+          throw CaseInputError(
+              "m5-gyroframe-merkin: at rest (5.3) needs cos eps = 0 and (5.1) degenerates: give v > 0");
+        if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m5-gyroframe-merkin: |lat0_deg| must be <= 80");
+        const double phi0 = v.at("lat0_deg") * deg;
+        const ShipMotion sm = ship_motion(m);
+        const State<6> x0{0, 0, 0, merkin_eps(E, G, phi0, sm(0)), phi0, 0};
+        // (5.3) must hold along the whole motion, not only at the start: where ml w*_y/(2B omega)
+        // leaves (-1, 1) or reaches 0 the frame equations (5.1) degenerate and a solver only
+        // creeps on until its step budget.  Checked on the exact latitude at 1000 instants (and
+        // at every output time), so a bad input is refused before any work.
+        {
+          const double T = v.at("T");
+          std::vector<double> ts = uniform_times(0, T, 1000);
+          const std::vector<double> outs = uniform_times(0, T, static_cast<int>(v.at("n_out")));
+          ts.insert(ts.end(), outs.begin(), outs.end());
+          for (double t : ts) {
+            const double lat = rhumb(E, m, phi0, t)[0];
+            if (!(std::abs(lat) <= 80 * deg))
               throw CaseInputError(
-                  "m5-gyroframe-merkin: the run needs a rhumb-line motion (0, 1 or 3) for its exact latitude; "
-                  "the curved motion is covered by the claims");
-            if (!(v.at("v") > 0))
+                  fmt::format("m5-gyroframe-merkin: the motion reaches latitude {:.1f} deg at t = {:.6g} s (beyond "
+                              "80 deg); shorten T",
+                              lat / deg, t));
+            const double c = merkin_cos_eps(G, frame_inputs(E, lat, sm(t)));
+            if (!std::isfinite(c) || std::abs(c) >= 0.999 || std::abs(c) < 1e-6)
               throw CaseInputError(
-                  "m5-gyroframe-merkin: at rest (5.3) needs cos eps = 0 and (5.1) degenerates: give v > 0");
-            if (std::abs(v.at("lat0_deg")) > 80) throw CaseInputError("m5-gyroframe-merkin: |lat0_deg| must be <= 80");
-            const double phi0 = v.at("lat0_deg") * deg;
-            const ShipMotion sm = ship_motion(m);
-            const State<6> x0{0, 0, 0, merkin_eps(E, G, phi0, sm(0)), phi0, 0};
-            // (5.3) must hold along the whole motion, not only at the start: where ml w*_y/(2B omega)
-            // leaves (-1, 1) or reaches 0 the frame equations (5.1) degenerate and a solver only
-            // creeps on until its step budget.  Checked on the exact latitude at 1000 instants (and
-            // at every output time), so a bad input is refused before any work.
-            {
-              const double T = v.at("T");
-              std::vector<double> ts = uniform_times(0, T, 1000);
-              const std::vector<double> outs = uniform_times(0, T, static_cast<int>(v.at("n_out")));
-              ts.insert(ts.end(), outs.begin(), outs.end());
-              for (double t : ts) {
-                const double lat = rhumb(E, m, phi0, t)[0];
-                if (!(std::abs(lat) <= 80 * deg))
-                  throw CaseInputError(
-                      fmt::format("m5-gyroframe-merkin: the motion reaches latitude {:.1f} deg at t = {:.6g} s (beyond "
-                                  "80 deg); shorten T",
-                                  lat / deg, t));
-                const double c = merkin_cos_eps(G, frame_inputs(E, lat, sm(t)));
-                if (!std::isfinite(c) || std::abs(c) >= 0.999 || std::abs(c) < 1e-6)
-                  throw CaseInputError(fmt::format(
-                      "m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = {:.6g} s "
-                      "ml w*_y/(2B omega) = {:.4g} (raise B/ml, or change the motion)",
-                      t, c));
-              }
-            }
-            Problem<6> pr =
-                make_gyroframe_problem(E, G, sm, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
-            auto ref = [E, G, m, phi0, sm](double t) {
-              const auto pl = rhumb(E, m, phi0, t);
-              return State<6>{0, 0, 0, std::acos(merkin_cos_eps(G, frame_inputs(E, pl[0], sm(t)))), pl[0], pl[1]};
-            };
-            // Rates: the frame's own oscillation sqrt(ml g omega1/(2B cos eps)) ~ 5e-3 and the
-            // motion's 3.5e-3 1/s; 1e-2 keeps the step ladder in the asymptotic range.
-            return std::make_unique<ProblemCaseRun<6>>(kNames, std::move(pr), std::nullopt, ref, 1e-2);
-          },
-          merkin_frame_claims),
-      m5_gyroframe_merkin_unmeasured()));
+                  fmt::format("m5-gyroframe-merkin: (5.3) needs 0 < |cos eps| < 1 along the motion; at t = {:.6g} s "
+                              "ml w*_y/(2B omega) = {:.4g} (raise B/ml, or change the motion)",
+                              t, c));
+          }
+        }
+        Problem<6> pr =
+            make_gyroframe_problem(E, G, sm, x0, uniform_times(0, v.at("T"), static_cast<int>(v.at("n_out"))));
+        auto ref = [E, G, m, phi0, sm](double t) {
+          const auto pl = rhumb(E, m, phi0, t);
+          return State<6>{0, 0, 0, std::acos(merkin_cos_eps(G, frame_inputs(E, pl[0], sm(t)))), pl[0], pl[1]};
+        };
+        // Rates: the frame's own oscillation sqrt(ml g omega1/(2B cos eps)) ~ 5e-3 and the
+        // motion's 3.5e-3 1/s; 1e-2 keeps the step ladder in the asymptotic range.
+        return std::make_unique<ProblemCaseRun<6>>(kNames, std::move(pr), std::nullopt, ref, 1e-2);
+      },
+      merkin_frame_claims));
 }
 
 }  // namespace gyro

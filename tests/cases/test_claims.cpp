@@ -380,5 +380,5 @@ TEST(Claims, UnmeasuredStatementsCarryTheirReasons) {
       EXPECT_FALSE(r.source.empty()) << r.claim;
     }
   }
-  EXPECT_EQ(total, 2);  // the unmeasured statements the cases carry (Case::unmeasured)
+  EXPECT_EQ(total, 1);  // the unmeasured statements the cases carry (Case::unmeasured)
 }
