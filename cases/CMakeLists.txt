@@ -29,7 +29,6 @@ add_library(gyro_cases_merkin
   merkin/tracks.cpp
   merkin/gyroframe.cpp
   merkin/ishlinsky.cpp
-  merkin/gyrocompass.cpp
   merkin/geographiclib_reference.cpp)
 target_link_libraries(gyro_cases_merkin PUBLIC gyro_verify)
 # GeographicLib, Merkin's second reference (found in the top-level CMakeLists.txt).

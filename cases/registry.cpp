@@ -51,7 +51,6 @@ Registry& registry() {
     register_merkin_gravity_cases(builtin);
     register_merkin_gyroframe_cases(builtin);
     register_merkin_ishlinsky_cases(builtin);
-    register_merkin_gyrocompass_cases(builtin);
     register_roitenberg_short_manoeuvre_cases(builtin);
     register_roitenberg_fast_circulation_cases(builtin);
     register_roitenberg_asymptotic_cases(builtin);

@@ -97,8 +97,9 @@ void add_systems_section(Report& out, const VerifyDocument& results) {
   d.h(2, "The papers' systems");
   d.p("Every system the papers write the equations of, or compare with, and the cases built on it: the model each "
       "case integrates is that system's, and its claims are the papers' statements about it.  The systems the papers "
-      "only compare with (Bulgakov's one-gyro gyropendulum, the gyrocompass of Schuler's period) are derived here "
-      "the way the papers derive theirs; a statement no case measures is under \"The papers' statements not "
+      "only compare with (Bulgakov's one-gyro gyropendulum; the gyrocompass of Schuler's period, whose "
+      "equilibrium m1-deflection's claims measure) are derived here the way the papers derive theirs; a statement no "
+      "case measures is under \"The papers' statements not "
       "measured\", with the reason.");
   d.table({"system", "cases", "where in the papers", "claims measured", "findings"}, rows);
 }

@@ -1,6 +1,7 @@
 // Merkin (1963) §1 and §4: gravity on the ellipsoidal Earth.
 //
-//   m1-deflection    (1.6) against the exact angle between gravity and attraction
+//   m1-deflection    (1.6) against the exact angle between gravity and attraction; the gyrocompass
+//                    of Schuler's period (models/gyrocompass.hpp): its equilibrium tilt against (1.6)
 //   m4-force-ratio   §4: Q_x : Q'_x ≈ 2 for v_E = 0, v_N = const
 // Both run the meridian transit from the equator to 85° (v_E = 0, v_N const; tracks.hpp): the
 // motion of §4, and a sweep over latitude for (1.6).
@@ -13,6 +14,7 @@
 
 #include "gyrobench/models/constants.hpp"
 #include "gyrobench/models/ellipsoid.hpp"
+#include "gyrobench/models/gyrocompass.hpp"
 
 #include <fmt/format.h>
 
@@ -30,8 +32,54 @@ using constants::deg;
 
 std::string src(const char* eq) { return merkin_source(eq); }
 
+// ---- m1: the gyrocompass of Schuler's period (models/gyrocompass.hpp), its tilt against (1.6) ---
+namespace gc = gyrocompass;
+
+gc::Params tuned(const Ellipsoid& E, double phi, bool approximate = false) {
+  return {.U = E.U, .phi = phi, .lP_over_H = gc::schuler_pendulosity(E.U, phi, E.g, R1(E, phi), approximate)};
+}
+
+std::vector<ClaimRecord> gyrocompass_claims(const ParamMap& v) {
+  const Ellipsoid E = case_ellipsoid(v);
+  // The equilibrium tilt beta* against (1.6) at 5, 10, ..., 85 deg.  Both are R1 U^2 sin phi
+  // cos phi / g in exact arithmetic, reached by different roundings (K's sum, the division):
+  // a few units of 1e-16.
+  double worst = 0, approx_least = 1;
+  for (int d = 5; d <= 85; d += 5) {
+    const double phi = d * deg, nu = deflection_16(E, phi);
+    worst = std::max(worst, std::abs(gc::equilibrium(tuned(E, phi))[1] - nu) / nu);
+    if (d <= 60) approx_least = std::min(approx_least, std::abs(gc::equilibrium(tuned(E, phi, true))[1] - nu) / nu);
+  }
+  const std::string truth =
+      "the pendulous gyrocompass's equilibrium tilt beta* = U sin phi / K (Resal's theorem, linear), "
+      "tuned to omega^2 = g/R1 on its own frequency, 5-85 deg";
+  std::vector<ClaimRecord> out;
+  out.push_back(check_claim({.claim = "schuler-gyrocompass",
+                             .source = merkin_source("§1, (1.6)"),
+                             .statement = "a gyrocompass with Schuler's period shows beta_r on a fixed base exactly "
+                                          "equal to the right side of (1.6), R1 U^2 sin 2phi / 2g",
+                             .truth = truth},
+                            {.printed = "exactly (1.6)",
+                             .measured = worst,
+                             .bound = 1e-14,
+                             .computed = fmt::format("max relative difference {:.1e}", worst)}));
+  // The control: tuned on lP/H alone (omega^2 = lP U cos phi / H = g/R1, the U cos phi in K left
+  // out), beta* = (1.6) / (1 + R1 U^2 cos^2 phi / g): 3.4e-3 cos^2 phi off, at least 8.6e-4 to 60
+  // deg, so the check above can fail.
+  out.push_back(observation_claim(
+      {.claim = "schuler-gyrocompass-approximate-tuning",
+       .statement = "tuned on lP/H alone (Schuler's period without the U cos phi in K), beta* differs from (1.6) "
+                    "by R1 U^2 cos^2 phi / g relative",
+       .truth = truth + ", the approximate tuning, 5-60 deg"},
+      {.measured = approx_least,
+       .bound = 1e-4,
+       .computed = fmt::format("least relative difference {:.2e}", approx_least),
+       .at_least = true}));
+  return out;
+}
+
 // ---- m1: deflection of gravity from attraction ----------------------------------------------
-std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
+std::vector<ClaimRecord> deflection_claims(const ParamMap& v) {
   std::vector<ClaimRecord> out;
   const Ellipsoid E = merkin_ellipsoid();
   double best = 0, at = 0;
@@ -121,6 +169,8 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap&) {
          const double exact = F.g * std::sin(deflection_exact(F, 45 * deg));
          return LadderRung{std::abs(0.5 * R1(F, 45 * deg) * F.U * F.U * std::sin(90 * deg) - exact), exact};
        }}));
+  // §1: "for a gyrocompass of Schuler's period beta_r on a fixed base is exactly (1.6)".
+  for (ClaimRecord& c : gyrocompass_claims(v)) out.push_back(std::move(c));
   return out;
 }
 

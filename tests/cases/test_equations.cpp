@@ -149,6 +149,6 @@ TEST(Systems, EveryBuiltInCaseNamesItsSystem) {
     EXPECT_FALSE(c->info().system.empty()) << c->info().id;
     systems.insert(c->info().system);
   }
-  // four-gyro (2.12) and (2.11), one-gyro, the ellipsoid, the gyrocompass, Ishlinsky's, Merkin's frame
-  EXPECT_EQ(systems.size(), 7u);
+  // four-gyro (2.12) and (2.11), one-gyro, the ellipsoid, Ishlinsky's, Merkin's frame
+  EXPECT_EQ(systems.size(), 6u);
 }
