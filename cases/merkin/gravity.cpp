@@ -170,7 +170,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap& v) {
          return LadderRung{std::abs(0.5 * R1(F, 45 * deg) * F.U * F.U * std::sin(90 * deg) - exact), exact};
        }}));
   // §1: "for a gyrocompass of Schuler's period beta_r on a fixed base is exactly (1.6)".
-  for (ClaimRecord& c : gyrocompass_claims(v)) out.push_back(std::move(c));
+  for (ClaimRecord& claim : gyrocompass_claims(v)) out.push_back(std::move(claim));
   return out;
 }
 
