@@ -294,7 +294,7 @@ inline ArkodeEntry arkode_entry(const std::string& name, const Orders& o, bool f
                                 const std::string& family, const char* what, const char* how, const char* module,
                                 const char* last_row) {
   ArkodeEntry e;
-  SolverInfo& s = e.solver.info;
+  SolverInfo& s = e.solver;
   s.id = fmt::format("arkode_{}_{}{}", name, fixed ? "fixed" : "adaptive", post ? "_postprocess" : "");
   s.kind = fixed ? SolverKind::fixed_step : SolverKind::adaptive;
   s.order = o.q;

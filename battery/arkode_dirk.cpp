@@ -157,11 +157,6 @@ SolveResult<N> solve_dirk(const Problem<N>& p, const SolverOptions& opt, Config 
   return res;
 }
 
-template <int N>
-SolveFunction<N> dirk_function(Config cfg) {
-  return [cfg](const Problem<N>& p, const SolverOptions& opt) { return solve_dirk<N>(p, opt, cfg); };
-}
-
 arkode::Orders orders(ARKODE_DIRKTableID id) {
   ARKodeButcherTable B = ARKodeButcherTable_LoadDIRK(id);
   if (!B) throw std::runtime_error("ARKodeButcherTable_LoadDIRK failed");
@@ -182,8 +177,8 @@ std::vector<ArkodeEntry> arkode_dirk_integrators() {
                                            "ARKStep", "stiffly accurate");
       if (fixed && t.fixed_finding) e.finding += (e.finding.empty() ? "" : "; ") + std::string(t.fixed_finding);
       const Config cfg{t.id, fixed, post};
-      e.solver.functions = ModelDimensions::Functions(dirk_function<2>(cfg), dirk_function<4>(cfg),
-                                                      dirk_function<6>(cfg), dirk_function<8>(cfg));
+      e.solver =
+          make_solver(e.solver, [cfg](const auto& p, const SolverOptions& opt) { return solve_dirk(p, opt, cfg); });
       out.push_back(std::move(e));
     });
   }

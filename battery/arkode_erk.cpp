@@ -123,11 +123,6 @@ SolveResult<N> solve_erk(const Problem<N>& p, const SolverOptions& opt, Config c
   return res;
 }
 
-template <int N>
-SolveFunction<N> erk_function(Config cfg) {
-  return [cfg](const Problem<N>& p, const SolverOptions& opt) { return solve_erk<N>(p, opt, cfg); };
-}
-
 Orders orders(ARKODE_ERKTableID id) {
   ARKodeButcherTable B = ARKodeButcherTable_LoadERK(id);
   if (!B) throw std::runtime_error("ARKodeButcherTable_LoadERK failed");
@@ -146,8 +141,8 @@ std::vector<ArkodeEntry> arkode_erk_integrators() {
     arkode::for_each_form(o, [&](bool fixed, bool post) {
       ArkodeEntry e = arkode::arkode_entry(t.name, o, fixed, post, family, "ERKStep", "", "ERKStep", "FSAL");
       const Config cfg{t.id, fixed, post};
-      e.solver.functions = ModelDimensions::Functions(erk_function<2>(cfg), erk_function<4>(cfg), erk_function<6>(cfg),
-                                                      erk_function<8>(cfg));
+      e.solver =
+          make_solver(e.solver, [cfg](const auto& p, const SolverOptions& opt) { return solve_erk(p, opt, cfg); });
       out.push_back(std::move(e));
     });
   }

@@ -10,6 +10,7 @@
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/verify/case.hpp"
 #include "gyrobench/verify/parallel.hpp"
+#include "gyrobench/verify/reference_solvers.hpp"
 #include "gyrobench/verify/verify.hpp"
 
 #include <algorithm>
@@ -22,99 +23,50 @@ namespace gyro::battery {
 
 namespace {
 
-// The cases, each there for a reason:
-//   r3-fixed-base  one smooth piece, outputs every 5 s, finer than the coarsest step (6.7 s);
-//   r4-rolling     forced oscillation, the fastest rate of the five;
-//   r6-schuler     nine restarts, states identically zero for long stretches (atol matters);
-//   r7-worst-case  restarts and jumps, pieces of 293 s to 2263 s;
-//   m2-kinematics  exact to rounding for every order-4 method: the rules' "not measurable" path.
-const std::vector<std::string> kCases = {"r3-fixed-base", "r4-rolling", "r6-schuler", "r7-worst-case", "m2-kinematics"};
-
-// What a wrong integrator must show: `check` fails on each case of `on`, its detail naming
-// `reason`; on the other cases its verdicts are recorded, not judged.
-struct Flaw {
-  std::string solver, check;
-  std::vector<std::string> on;
-  std::string reason;
-  // A library's defect whose size on each case is not known before it runs: the check must fail
-  // on one case of `on` at least (each row's verdict recorded, none required alone).
-  bool somewhere = false;
-  // Whether the rules must catch it; a defect below what they resolve is recorded and counted as
-  // missed (the calibration says so), not hidden.
-  bool required = true;
-};
-
-const std::vector<std::string> kOrderCases = {"r3-fixed-base", "r4-rolling", "r6-schuler", "r7-worst-case"};
-// Where an adaptive pair's lost order shows in its accuracy at rtol 1e-10.
-const std::vector<std::string> kAdaptiveFlawCases = {"r3-fixed-base", "r4-rolling", "r6-schuler", "r7-worst-case"};
-
-std::vector<Flaw> flaws() {
-  return {
-      {"wrong_heun_as_4", "order", kCases, "observed order"},
-      {"wrong_rk4_as_3", "order", kOrderCases, "observed order"},
-      {"wrong_rk4_as_5", "order", kOrderCases, "observed order"},
-      {"wrong_rk4_typo", "order", kCases, "observed order"},
-      {"wrong_grid_before", "order", kCases, "observed order"},
-      {"wrong_double_dt", "order", kCases, "where the contract needs"},
-      {"wrong_nan_ok", "order", kCases, "non-finite"},
-      {"wrong_zero_counters", "order", kCases, "0 right-hand-side evaluations"},
-      {"wrong_blind_coarse", "accuracy", {"r3-fixed-base", "r4-rolling", "r6-schuler"}, "rel linf"},
-      {"wrong_blind_coarse", "tolerance", kOrderCases, "ignores its tolerance"},
-      {"wrong_blind_fine", "tolerance", {"r4-rolling", "r6-schuler"}, "ignores its tolerance"},
-      {"wrong_drop_atol", "accuracy", {"r6-schuler"}, "step limit"},
-      {"wrong_linear_dense", "dense", kCases, "rel linf"},
-      {"wrong_fake_exact", "accuracy", kOrderCases, "rel linf"},
-  };
-}
-
-// The field's libraries' integrators, built once: their solvers, which are honest, the flaws of
-// the wrong ones (the order rule for a fixed step, the accuracy rule for an adaptive one), and
-// what the rules found on the others.
-struct Library {
-  std::vector<Solver> solvers;
-  std::vector<std::string> honest;
-  std::vector<Flaw> flaws;
-  std::map<std::string, std::string> findings;  // solver id -> the finding
-};
-
-Library library() {
-  Library lib;
+// The libraries' integrators: Boost.Odeint's steppers as a user wraps them, and ARKODE's tables
+// (the order rule for a fixed step, the accuracy rule for an adaptive one shows a defective one).
+void add_libraries(std::vector<Integrator>& honest, std::vector<Integrator>& wrong, std::vector<Integrator>& found) {
   for (Listed& e : odeint_stepper_solvers()) {
     if (e.finding.empty())
-      lib.honest.push_back(e.solver.info.id);
+      honest.push_back({std::move(e.solver), Role::honest, {}, {}});
     else
-      lib.findings.emplace(e.solver.info.id, e.finding);
-    lib.solvers.push_back(std::move(e.solver));
+      found.push_back({std::move(e.solver), Role::finding, {}, std::move(e.finding)});
   }
 #ifdef GYRO_BATTERY_ARKODE
   std::vector<ArkodeEntry> arkode = arkode_erk_integrators();
   for (ArkodeEntry& e : arkode_dirk_integrators()) arkode.push_back(std::move(e));
   for (ArkodeEntry& e : arkode) {
-    if (!e.finding.empty())
-      lib.findings.emplace(e.solver.info.id, e.finding);
-    else if (!e.defective)
-      lib.honest.push_back(e.solver.info.id);
-    if (e.defective) {
-      const bool fixed = e.solver.info.kind == SolverKind::fixed_step;
+    if (!e.finding.empty()) {
+      found.push_back({std::move(e.solver), Role::finding, {}, std::move(e.finding)});
+    } else if (!e.defective) {
+      honest.push_back({std::move(e.solver), Role::honest, {}, {}});
+    } else {
+      const bool fixed = e.solver.kind == SolverKind::fixed_step;
       // Required where the rules can resolve the loss: two orders or more, or a fixed step whose
       // order falls to 6 or below (the order rule's ladder has three rungs above rounding there).
       // One order lost by a pair moves its error by about h x rate, inside the spread of honest
       // pairs (ARK4(3)6 under the reuse leaves 0.4 of the bound, honest pairs up to 0.55), and an
       // order-8 method's ladder reaches rounding before 7 and 8 part: recorded, counted as missed.
       const bool required = e.order - e.reused_order >= 2 || (fixed && e.reused_order <= 6);
-      lib.flaws.push_back({e.solver.info.id, fixed ? "order" : "accuracy", fixed ? kOrderCases : kAdaptiveFlawCases,
-                           fixed ? "observed order" : "rel linf", true, required});
+      wrong.push_back({std::move(e.solver),
+                       Role::wrong,
+                       {{fixed ? "order" : "accuracy", fixed ? kOrderCases : kAdaptiveFlawCases,
+                         fixed ? "observed order" : "rel linf", true, required}},
+                       {}});
     }
-    lib.solvers.push_back(std::move(e.solver));
   }
 #endif
-  return lib;
 }
 
-// Whether a row shows the flaw: its check failed on one of the flaw's cases, for the flaw's reason.
+// Whether a row of the flaw's integrator shows the flaw: its check failed on one of the flaw's
+// cases, for the flaw's reason.
 bool shows_flaw(const Flaw& f, const BatteryRow& r) {
-  return r.solver == f.solver && r.check == f.check && r.got == Verdict::fail &&
-         std::find(f.on.begin(), f.on.end(), r.case_id) != f.on.end() && r.detail.find(f.reason) != std::string::npos;
+  return r.check == f.check && r.got == Verdict::fail && std::find(f.on.begin(), f.on.end(), r.case_id) != f.on.end() &&
+         r.detail.find(f.reason) != std::string::npos;
+}
+
+bool shows_somewhere(const Flaw& f, const std::vector<BatteryRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(), [&](const BatteryRow& r) { return shows_flaw(f, r); });
 }
 
 bool allowed(const BatteryRow& r) {
@@ -124,32 +76,33 @@ bool allowed(const BatteryRow& r) {
 }
 
 // The calibration in numbers: honest configurations and their libraries, the false failures,
-// the defects caught and missed, the findings — what the report and the note quote.
-void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const std::vector<std::string>& added_ids) {
+// the defects caught and missed, the findings — what the report and the note quote.  rows[i]
+// are integrators[i]'s.
+void add_calibration(BatteryDocument& doc, const std::vector<Integrator>& integrators,
+                     const std::vector<std::vector<BatteryRow>>& rows, const std::vector<std::string>& added_ids) {
   struct Tally {
     std::set<std::string> honest, false_fail, wrong, caught, findings;
   };
   std::map<std::string, Tally> by_library;  // by the solver's family: a library, or the battery's own
   Tally all;
-  const auto library_of = [](const std::string& id) {
-    const SolverInfo* s = find_solver(id);
-    return s ? s->family : std::string("unregistered");
-  };
-  for (const BatteryRow& r : doc.rows) {
-    Tally& t = by_library[library_of(r.solver)];
-    if (r.role == "honest") {
-      for (Tally* x : {&t, &all}) x->honest.insert(r.solver);
-      if (r.got == Verdict::fail)
-        for (Tally* x : {&t, &all}) x->false_fail.insert(r.solver);
-    } else if (r.role == "wrong") {
-      for (Tally* x : {&t, &all}) x->wrong.insert(r.solver);
-    } else {
-      for (Tally* x : {&t, &all}) x->findings.insert(r.solver);
+  for (std::size_t i = 0; i < integrators.size(); ++i) {
+    const Integrator& g = integrators[i];
+    Tally& t = by_library[g.solver.family];
+    for (const BatteryRow& r : rows[i]) {
+      if (r.role == "honest") {
+        for (Tally* x : {&t, &all}) x->honest.insert(r.solver);
+        if (r.got == Verdict::fail)
+          for (Tally* x : {&t, &all}) x->false_fail.insert(r.solver);
+      } else if (r.role == "wrong") {
+        for (Tally* x : {&t, &all}) x->wrong.insert(r.solver);
+      } else {
+        for (Tally* x : {&t, &all}) x->findings.insert(r.solver);
+      }
     }
+    for (const Flaw& f : g.flaws)
+      if (shows_somewhere(f, rows[i]))
+        for (Tally* x : {&t, &all}) x->caught.insert(g.solver.id);
   }
-  for (const Flaw& f : fs)
-    if (std::any_of(doc.rows.begin(), doc.rows.end(), [&](const BatteryRow& r) { return shows_flaw(f, r); }))
-      for (Tally* x : {&by_library[library_of(f.solver)], &all}) x->caught.insert(f.solver);
   const auto missed = [](const Tally& t) {
     std::string m;
     for (const auto& w : t.wrong)
@@ -193,10 +146,28 @@ void add_calibration(BatteryDocument& doc, const std::vector<Flaw>& fs, const st
 
 }  // namespace
 
+std::vector<Integrator> battery_integrators() {
+  std::vector<Integrator> honest, wrong, found;
+  for (auto* list : {+[] { return honest_fixed_step_solvers(); }, +[] { return honest_adaptive_solvers(); }})
+    for (Solver& s : list()) honest.push_back({std::move(s), Role::honest, {}, {}});
+  honest.push_back({reference_solver(ReferenceKind::exact), Role::honest, {}, {}});  // the exact rule's honest solver
+  wrong = wrong_integrators();
+  add_libraries(honest, wrong, found);
+  std::sort(found.begin(), found.end(),
+            [](const Integrator& a, const Integrator& b) { return a.solver.id < b.solver.id; });
+  std::vector<Integrator> all = std::move(honest);
+  for (auto* part : {&wrong, &found})
+    for (Integrator& g : *part) all.push_back(std::move(g));
+  return all;
+}
+
 void register_battery() {
-  for (auto* list : {+[] { return honest_fixed_step_solvers(); }, +[] { return honest_adaptive_solvers(); },
-                     +[] { return wrong_solvers(); }, +[] { return library().solvers; }})
-    for (auto& s : list()) register_solver(std::move(s));
+  const auto built_in = [](const Solver& s) {
+    const auto& b = builtin_solvers();
+    return std::any_of(b.begin(), b.end(), [&](const Solver* x) { return x->id == s.id; });
+  };
+  for (Integrator& g : battery_integrators())
+    if (!built_in(g.solver)) register_solver(std::move(g.solver));
 }
 
 BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files,
@@ -228,29 +199,16 @@ BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path
     runs.push_back(build_case(*loaded.c));
   }
   struct Job {
-    std::string solver;
-    std::size_t case_index;
+    std::size_t integrator, case_index;
   };
+  const std::vector<Integrator> integrators = battery_integrators();
   std::vector<Job> jobs;
-  // Built once: each list constructs every integrator of its kind.
-  const Library lib = library();
-  std::vector<std::string> honest;
-  for (const auto& s : honest_fixed_step_solvers()) honest.push_back(s.info.id);
-  for (const auto& s : honest_adaptive_solvers()) honest.push_back(s.info.id);
-  honest.push_back("expm");  // the exact rule's honest solver
-  honest.insert(honest.end(), lib.honest.begin(), lib.honest.end());
-  std::vector<Flaw> fs = flaws();
-  fs.insert(fs.end(), lib.flaws.begin(), lib.flaws.end());
-  std::vector<std::string> solvers = honest;
-  for (const auto& f : fs)
-    if (std::find(solvers.begin(), solvers.end(), f.solver) == solvers.end()) solvers.push_back(f.solver);
-  for (const auto& [id, finding] : lib.findings) solvers.push_back(id);
-  for (const auto& s : solvers)
-    for (std::size_t k = 0; k < case_ids.size(); ++k) jobs.push_back({s, k});
+  for (std::size_t g = 0; g < integrators.size(); ++g)
+    for (std::size_t k = 0; k < case_ids.size(); ++k) jobs.push_back({g, k});
   std::vector<std::vector<VerifyRow>> got(jobs.size());
   parallel_for(jobs.size(), threads, "battery", [&](std::size_t i) {
-    const SolverInfo* s = find_solver(jobs[i].solver);
-    got[i] = verify_solver(case_ids[jobs[i].case_index], *runs[jobs[i].case_index], *s);
+    got[i] =
+        verify_solver(case_ids[jobs[i].case_index], *runs[jobs[i].case_index], integrators[jobs[i].integrator].solver);
   });
 
   BatteryDocument doc;
@@ -259,36 +217,33 @@ BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path
     for (const auto& c : case_ids) s += (s.empty() ? "" : ", ") + c;
     return s;
   }());
+  std::vector<std::vector<BatteryRow>> rows(integrators.size());
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const SolverInfo* s = find_solver(jobs[i].solver);
-    const bool is_honest = std::find(honest.begin(), honest.end(), s->id) != honest.end();
-    const auto found = lib.findings.find(s->id);
-    const std::string finding = found == lib.findings.end() ? std::string() : found->second;
+    const Integrator& g = integrators[jobs[i].integrator];
     for (const VerifyRow& v : got[i]) {
       BatteryRow r;
-      r.solver = s->id;
-      r.role = is_honest ? "honest" : finding.empty() ? "wrong" : "finding";
-      r.what = s->description;
+      r.solver = g.solver.id;
+      r.role = g.role == Role::honest ? "honest" : g.role == Role::wrong ? "wrong" : "finding";
+      r.what = g.solver.description;
       r.case_id = v.case_id;
       r.check = v.check;
       r.got = v.verdict;
       r.detail = v.detail;
-      if (!finding.empty()) {
+      if (g.role == Role::finding) {
         r.expected = "any";
-        r.reason = finding;
-      } else if (is_honest) {
+        r.reason = g.finding;
+      } else if (g.role == Role::honest) {
         r.expected = "pass";
       } else {
-        const auto f =
-            std::find_if(fs.begin(), fs.end(), [&](const Flaw& x) { return x.solver == s->id && x.check == v.check; });
+        const auto f = std::find_if(g.flaws.begin(), g.flaws.end(), [&](const Flaw& x) { return x.check == v.check; });
         const bool on_added = std::find(added_ids.begin(), added_ids.end(), v.case_id) != added_ids.end();
         // A wrong integrator's other checks are not what the battery tests, except on a case file,
         // where every check it fails is recorded.
-        if (f == fs.end() && !on_added) continue;
-        if (f == fs.end()) {
+        if (f == g.flaws.end() && !on_added) continue;
+        if (f == g.flaws.end()) {
           r.expected = "any";
           r.correct = true;
-          doc.rows.push_back(std::move(r));
+          rows[jobs[i].integrator].push_back(std::move(r));
           continue;
         }
         const bool shows = std::find(f->on.begin(), f->on.end(), v.case_id) != f->on.end();
@@ -298,32 +253,34 @@ BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path
           r.reason = (f->required ? "fails on one case at least: " : "not required (one order lost): ") + f->reason;
       }
       r.correct = allowed(r);
-      doc.rows.push_back(std::move(r));
+      rows[jobs[i].integrator].push_back(std::move(r));
     }
   }
-  // A defect judged somewhere must fail on one of its cases at least.
-  for (const Flaw& f : fs) {
-    if (!f.somewhere || !f.required) continue;
-    if (std::any_of(doc.rows.begin(), doc.rows.end(), [&](const BatteryRow& r) { return shows_flaw(f, r); })) continue;
-    for (auto& r : doc.rows)
-      if (r.solver == f.solver && r.check == f.check && !r.reason.empty()) {
+  for (std::size_t g = 0; g < integrators.size(); ++g) {
+    std::vector<BatteryRow>& own = rows[g];
+    // A defect judged somewhere must fail on one of its cases at least.
+    for (const Flaw& f : integrators[g].flaws) {
+      if (!f.somewhere || !f.required || shows_somewhere(f, own)) continue;
+      for (auto& r : own)
+        if (r.check == f.check && !r.reason.empty()) {
+          r.correct = false;
+          r.detail += " (the defect fails this check on no case of the battery: missed)";
+        }
+    }
+    // An honest integrator must pass each of its checks somewhere: "not measurable" on every case
+    // would be a rule that never judged it.
+    for (auto& r : own) {
+      if (r.role != "honest" || r.got != Verdict::not_applicable) continue;
+      const bool passes = std::any_of(
+          own.begin(), own.end(), [&](const BatteryRow& o) { return o.check == r.check && o.got == Verdict::pass; });
+      if (!passes) {
         r.correct = false;
-        r.detail += " (the defect fails this check on no case of the battery: missed)";
+        r.detail += " (and not measurable on every case of the battery: the rule never judged it)";
       }
-  }
-  // An honest integrator must pass each of its checks somewhere: "not measurable" on every case
-  // would be a rule that never judged it.
-  for (auto& r : doc.rows) {
-    if (r.role != "honest" || r.got != Verdict::not_applicable) continue;
-    const bool passes = std::any_of(doc.rows.begin(), doc.rows.end(), [&](const BatteryRow& o) {
-      return o.solver == r.solver && o.check == r.check && o.got == Verdict::pass;
-    });
-    if (!passes) {
-      r.correct = false;
-      r.detail += " (and not measurable on every case of the battery: the rule never judged it)";
     }
   }
-  add_calibration(doc, fs, added_ids);
+  for (const auto& own : rows) doc.rows.insert(doc.rows.end(), own.begin(), own.end());
+  add_calibration(doc, integrators, rows, added_ids);
   return doc;
 }
 

@@ -116,17 +116,17 @@ std::vector<Solver> honest_fixed_step_solvers() {
   return {
       make_solver(fixed("honest_integrate_times", 4,
                         "odeint integrate_times with runge_kutta4: steps of dt, shortened to land on each output"),
-                  GYRO_SOLVE_FUNCTIONS(solve_integrate_times)),
+                  [](const auto& p, const SolverOptions& o) { return solve_integrate_times(p, o); }),
       make_solver(fixed("honest_integrate_const", 4,
                         "odeint integrate_const with runge_kutta4 on the piece's grid a + k dt, outputs on a copy, a "
                         "shortened last step"),
-                  GYRO_SOLVE_FUNCTIONS(solve_integrate_const)),
+                  [](const auto& p, const SolverOptions& o) { return solve_integrate_const(p, o); }),
       make_solver(fixed("honest_integrate_n_steps", 4,
                         "odeint integrate_n_steps with runge_kutta4: ceil(L/dt) equal steps between stops"),
-                  GYRO_SOLVE_FUNCTIONS(solve_integrate_n_steps)),
+                  [](const auto& p, const SolverOptions& o) { return solve_integrate_n_steps(p, o); }),
       make_solver(fixed("honest_kutta38_loop", 4,
                         "Kutta's 3/8 rule in an own loop: steps of dt, the last shortened to each stop"),
-                  GYRO_SOLVE_FUNCTIONS(solve_kutta38_loop)),
+                  [](const auto& p, const SolverOptions& o) { return solve_kutta38_loop(p, o); }),
   };
 }
 

@@ -171,49 +171,69 @@ std::vector<Solver> honest_adaptive_solvers() {
   return {
       make_solver(info("honest_dense_times", A, 5, true, "battery (honest)",
                        "odeint integrate_times with make_dense_output(atol, rtol, runge_kutta_dopri5)"),
-                  GYRO_SOLVE_FUNCTIONS(solve_dense_times)),
+                  [](const auto& p, const SolverOptions& o) { return solve_dense_times(p, o); }),
       make_solver(info("honest_dense_adaptive", A, 5, true, "battery (honest)",
                        "odeint integrate_adaptive with make_dense_output(atol, rtol, runge_kutta_dopri5), outputs by "
                        "calc_state"),
-                  GYRO_SOLVE_FUNCTIONS(solve_dense_adaptive)),
+                  [](const auto& p, const SolverOptions& o) { return solve_dense_adaptive(p, o); }),
       make_solver(info("honest_pi_dopri5", A, 5, false, "battery (honest)",
                        "odeint's Dormand-Prince 5(4) error stepper under an own PI controller, outputs landed on"),
-                  GYRO_SOLVE_FUNCTIONS(solve_pi_dopri5)),
+                  [](const auto& p, const SolverOptions& o) { return solve_pi_dopri5(p, o); }),
   };
 }
 
-std::vector<Solver> wrong_solvers() {
+std::vector<Integrator> wrong_integrators() {
   constexpr auto F = SolverKind::fixed_step, A = SolverKind::adaptive;
   const char* w = "battery (wrong)";
+  const auto wrong = [](Solver s, std::vector<Flaw> f) {
+    return Integrator{std::move(s), Role::wrong, std::move(f), {}};
+  };
   return {
-      make_solver(info("wrong_heun_as_4", F, 4, false, w, "Heun's method (order 2) declared order 4"),
-                  GYRO_SOLVE_FUNCTIONS(solve_heun)),
-      make_solver(info("wrong_rk4_as_3", F, 3, false, w, "classic RK4 declared order 3"),
-                  GYRO_SOLVE_FUNCTIONS(solve_rk4_loop)),
-      make_solver(info("wrong_rk4_as_5", F, 5, false, w, "classic RK4 declared order 5"),
-                  GYRO_SOLVE_FUNCTIONS(solve_rk4_loop)),
-      make_solver(info("wrong_rk4_typo", F, 4, false, w, "RK4 with 1/5 for the last weight 1/6"),
-                  GYRO_SOLVE_FUNCTIONS(solve_rk4_typo)),
-      make_solver(
-          info("wrong_grid_before", F, 4, false, w, "RK4 whose outputs are the grid point before the output time"),
-          GYRO_SOLVE_FUNCTIONS(solve_grid_before)),
-      make_solver(info("wrong_double_dt", F, 4, false, w, "RK4 taking steps of 2 dt"),
-                  GYRO_SOLVE_FUNCTIONS(solve_double_dt)),
-      make_solver(info("wrong_nan_ok", F, 4, false, w, "RK4 whose last output is NaN, status ok"),
-                  GYRO_SOLVE_FUNCTIONS(solve_nan_ok)),
-      make_solver(info("wrong_zero_counters", F, 4, false, w, "RK4 reporting no right-hand-side evaluations"),
-                  GYRO_SOLVE_FUNCTIONS(solve_zero_counters)),
-      make_solver(info("wrong_blind_coarse", A, 4, false, w, "declared adaptive: 200 RK4 steps whatever the tolerance"),
-                  GYRO_SOLVE_FUNCTIONS(solve_blind_coarse)),
-      make_solver(info("wrong_blind_fine", A, 4, false, w, "declared adaptive: 4000 RK4 steps whatever the tolerance"),
-                  GYRO_SOLVE_FUNCTIONS(solve_blind_fine)),
-      make_solver(info("wrong_drop_atol", A, 5, false, w, "Dormand-Prince under a PI controller that ignores atol"),
-                  GYRO_SOLVE_FUNCTIONS(solve_drop_atol)),
-      make_solver(
-          info("wrong_linear_dense", A, 5, true, w, "Dormand-Prince declaring dense output, outputs by straight lines"),
-          GYRO_SOLVE_FUNCTIONS(solve_linear_dense)),
-      make_solver(info("wrong_fake_exact", SolverKind::exact, 0, false, w, "declared exact: 100 RK4 steps"),
-                  GYRO_SOLVE_FUNCTIONS(solve_fake_exact)),
+      wrong(make_solver(info("wrong_heun_as_4", F, 4, false, w, "Heun's method (order 2) declared order 4"),
+                        [](const auto& p, const SolverOptions& o) { return solve_heun(p, o); }),
+            {{"order", kCases, "observed order"}}),
+      wrong(make_solver(info("wrong_rk4_as_3", F, 3, false, w, "classic RK4 declared order 3"),
+                        [](const auto& p, const SolverOptions& o) { return solve_rk4_loop(p, o); }),
+            {{"order", kOrderCases, "observed order"}}),
+      wrong(make_solver(info("wrong_rk4_as_5", F, 5, false, w, "classic RK4 declared order 5"),
+                        [](const auto& p, const SolverOptions& o) { return solve_rk4_loop(p, o); }),
+            {{"order", kOrderCases, "observed order"}}),
+      wrong(make_solver(info("wrong_rk4_typo", F, 4, false, w, "RK4 with 1/5 for the last weight 1/6"),
+                        [](const auto& p, const SolverOptions& o) { return solve_rk4_typo(p, o); }),
+            {{"order", kCases, "observed order"}}),
+      wrong(make_solver(info("wrong_grid_before", F, 4, false, w,
+                             "RK4 whose outputs are the grid point before the output time"),
+                        [](const auto& p, const SolverOptions& o) { return solve_grid_before(p, o); }),
+            {{"order", kCases, "observed order"}}),
+      wrong(make_solver(info("wrong_double_dt", F, 4, false, w, "RK4 taking steps of 2 dt"),
+                        [](const auto& p, const SolverOptions& o) { return solve_double_dt(p, o); }),
+            {{"order", kCases, "where the contract needs"}}),
+      wrong(make_solver(info("wrong_nan_ok", F, 4, false, w, "RK4 whose last output is NaN, status ok"),
+                        [](const auto& p, const SolverOptions& o) { return solve_nan_ok(p, o); }),
+            {{"order", kCases, "non-finite"}}),
+      wrong(make_solver(info("wrong_zero_counters", F, 4, false, w, "RK4 reporting no right-hand-side evaluations"),
+                        [](const auto& p, const SolverOptions& o) { return solve_zero_counters(p, o); }),
+            {{"order", kCases, "0 right-hand-side evaluations"}}),
+      wrong(make_solver(
+                info("wrong_blind_coarse", A, 4, false, w, "declared adaptive: 200 RK4 steps whatever the tolerance"),
+                [](const auto& p, const SolverOptions& o) { return solve_blind_coarse(p, o); }),
+            {{"accuracy", {"r3-fixed-base", "r4-rolling", "r6-schuler"}, "rel linf"},
+             {"tolerance", kOrderCases, "ignores its tolerance"}}),
+      wrong(make_solver(
+                info("wrong_blind_fine", A, 4, false, w, "declared adaptive: 4000 RK4 steps whatever the tolerance"),
+                [](const auto& p, const SolverOptions& o) { return solve_blind_fine(p, o); }),
+            {{"tolerance", {"r4-rolling", "r6-schuler"}, "ignores its tolerance"}}),
+      wrong(
+          make_solver(info("wrong_drop_atol", A, 5, false, w, "Dormand-Prince under a PI controller that ignores atol"),
+                      [](const auto& p, const SolverOptions& o) { return solve_drop_atol(p, o); }),
+          {{"accuracy", {"r6-schuler"}, "step limit"}}),
+      wrong(make_solver(info("wrong_linear_dense", A, 5, true, w,
+                             "Dormand-Prince declaring dense output, outputs by straight lines"),
+                        [](const auto& p, const SolverOptions& o) { return solve_linear_dense(p, o); }),
+            {{"dense", kCases, "rel linf"}}),
+      wrong(make_solver(info("wrong_fake_exact", SolverKind::exact, 0, false, w, "declared exact: 100 RK4 steps"),
+                        [](const auto& p, const SolverOptions& o) { return solve_fake_exact(p, o); }),
+            {{"accuracy", kOrderCases, "rel linf"}}),
   };
 }
 

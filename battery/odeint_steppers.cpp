@@ -120,7 +120,7 @@ Solver abm_solver() {
                                  fmt::format("odeint adams_bashforth_moulton<{}> (its extrapolation start), equal "
                                              "steps between stops, reset where the step changes",
                                              Steps)),
-                     abm<Steps, 2>, abm<Steps, 4>, abm<Steps, 6>, abm<Steps, 8>);
+                     [](const auto& p, const SolverOptions& o) { return abm<Steps>(p, o); });
 }
 
 }  // namespace
@@ -132,17 +132,17 @@ std::vector<Listed> odeint_stepper_solvers() {
       "r6-schuler (4.96-5.04), its 1 to 5 steps their own order";
   std::vector<Listed> out = {
       {make_solver(odeint_info("odeint_euler", F, 1, "odeint euler, equal steps between stops"),
-                   GYRO_SOLVE_FUNCTIONS(euler))},
+                   [](const auto& p, const SolverOptions& o) { return euler(p, o); })},
       {make_solver(odeint_info("odeint_modified_midpoint", F, 2, "odeint modified_midpoint (2 substeps), equal steps"),
-                   GYRO_SOLVE_FUNCTIONS(midpoint))},
+                   [](const auto& p, const SolverOptions& o) { return midpoint(p, o); })},
       {make_solver(odeint_info("odeint_rk4_classic", F, 4, "odeint runge_kutta4_classic, equal steps"),
-                   GYRO_SOLVE_FUNCTIONS(rk4_classic))},
+                   [](const auto& p, const SolverOptions& o) { return rk4_classic(p, o); })},
       {make_solver(odeint_info("odeint_cash_karp54_fixed", F, 5, "odeint runge_kutta_cash_karp54 at a fixed step"),
-                   GYRO_SOLVE_FUNCTIONS(cash_karp_fixed))},
+                   [](const auto& p, const SolverOptions& o) { return cash_karp_fixed(p, o); })},
       {make_solver(odeint_info("odeint_dopri5_fixed", F, 5, "odeint runge_kutta_dopri5 at a fixed step"),
-                   GYRO_SOLVE_FUNCTIONS(dopri5_fixed))},
+                   [](const auto& p, const SolverOptions& o) { return dopri5_fixed(p, o); })},
       {make_solver(odeint_info("odeint_fehlberg78_fixed", F, 8, "odeint runge_kutta_fehlberg78 at a fixed step"),
-                   GYRO_SOLVE_FUNCTIONS(fehlberg78_fixed))},
+                   [](const auto& p, const SolverOptions& o) { return fehlberg78_fixed(p, o); })},
       {abm_solver<1>()},
       {abm_solver<2>()},
       {abm_solver<3>()},
@@ -153,16 +153,16 @@ std::vector<Listed> odeint_stepper_solvers() {
       {abm_solver<8>(), abm_order_5},
       {make_solver(odeint_info("odeint_controlled_cash_karp54", A, 5,
                                "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_cash_karp54)"),
-                   GYRO_SOLVE_FUNCTIONS(controlled_cash_karp))},
+                   [](const auto& p, const SolverOptions& o) { return controlled_cash_karp(p, o); })},
       {make_solver(odeint_info("odeint_controlled_fehlberg78", A, 8,
                                "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_fehlberg78)"),
-                   GYRO_SOLVE_FUNCTIONS(controlled_fehlberg78))},
+                   [](const auto& p, const SolverOptions& o) { return controlled_fehlberg78(p, o); })},
       {make_solver(odeint_info("odeint_controlled_dopri5", A, 5,
                                "odeint integrate_times with make_controlled(atol, rtol, runge_kutta_dopri5)"),
-                   GYRO_SOLVE_FUNCTIONS(controlled_dopri5))},
+                   [](const auto& p, const SolverOptions& o) { return controlled_dopri5(p, o); })},
       {make_solver(odeint_info("odeint_bulirsch_stoer_dense", A, 0,
                                "odeint integrate_times with bulirsch_stoer_dense_out(atol, rtol)"),
-                   GYRO_SOLVE_FUNCTIONS(bulirsch_stoer_dense)),
+                   [](const auto& p, const SolverOptions& o) { return bulirsch_stoer_dense(p, o); }),
        "finding: bulirsch_stoer_dense_out's outputs at rtol 1e-10 on r4-rolling are 1.2e-6 off (its tolerance "
        "slope 1.02), where bulirsch_stoer landing on them is 1e-16 of its bound"},
   };

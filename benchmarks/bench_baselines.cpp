@@ -55,8 +55,9 @@ void BM_rk4_wrapped(benchmark::State& st) {
   const Problem<4> pr = make_problem(params(), fixed_base(), kX0, {0.0, kT});
   SolverOptions o;
   o.dt = kDt;
+  const Solver& rk4 = get_solver("rk4");
   for (auto _ : st) {
-    auto r = solve<4>("rk4", pr, o);
+    auto r = solve<4>(rk4, pr, o);
     benchmark::DoNotOptimize(r.states.data());
   }
 }
@@ -100,8 +101,9 @@ void BM_dopri5_wrapped(benchmark::State& st) {
   o.rtol = 1e-10;
   o.atol = 1e-14;
   o.dt_initial = 1.0;
+  const Solver& dopri5 = get_solver("dopri5");
   for (auto _ : st) {
-    auto r = solve<4>("dopri5", pr, o);
+    auto r = solve<4>(dopri5, pr, o);
     benchmark::DoNotOptimize(r.states.data());
   }
 }
@@ -154,7 +156,7 @@ void BM_sweep_ballistic_grid(benchmark::State& st) {
 void BM_sweep_monte_carlo(benchmark::State& st) {
   const int threads = static_cast<int>(st.range(0));
   const gyro::Case* c = gyro::find_case("r6-schuler");
-  const gyro::SolverInfo* s = gyro::find_solver("expm");
+  const gyro::Solver* s = gyro::find_solver("expm");
   std::vector<double> out(400);
   for (auto _ : st) {
     gyro::parallel_for(

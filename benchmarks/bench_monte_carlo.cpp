@@ -54,7 +54,7 @@ const LimitWork& limit_work() {
 
 void BM_mc_sample(benchmark::State& st) {
   const Case* c = find_case("r6-schuler");
-  const SolverInfo* s = find_solver("expm");
+  const Solver* s = find_solver("expm");
   const LimitWork& w = limit_work();
   bench::timed_against_limit(
       st,

@@ -53,13 +53,14 @@ void BM_recorded_expm(benchmark::State& st, const std::string& name) {
     return;
   }
   const Recorded& r = *found;
+  const Solver& expm = get_solver("expm");
   Counters c;
-  if (r.run->solve_only("expm", SolverOptions{}, &c) != SolveStatus::ok) {
+  if (r.run->solve_only(expm, SolverOptions{}, &c) != SolveStatus::ok) {
     st.SkipWithError("expm failed on the case");
     return;
   }
   bench::timed_against_limit(
-      st, [&] { benchmark::DoNotOptimize(r.run->solve_only("expm", SolverOptions{}, nullptr)); },
+      st, [&] { benchmark::DoNotOptimize(r.run->solve_only(expm, SolverOptions{}, nullptr)); },
       [&] { benchmark::DoNotOptimize(bench::run_limit(r.limit)); });
   st.counters["matrix_exponentials"] = static_cast<double>(c.matrix_exponentials);
 }

@@ -67,7 +67,8 @@ void report(benchmark::State& st, const Counters& c) {
   st.counters["rhs_evals"] = static_cast<double>(c.rhs_evals);
 }
 
-void solve_track(benchmark::State& st, const char* solver, bool straight, double rtol) {
+void solve_track(benchmark::State& st, const char* id, bool straight, double rtol) {
+  const Solver& solver = get_solver(id);
   const Problem<4>& pr = problem(straight);
   SolverOptions o;
   o.rtol = rtol;

@@ -107,10 +107,11 @@ void timed_against_limit(benchmark::State& st, const std::function<void()>& solv
 
 Counters expm_against_limit(benchmark::State& st, const Problem<4>& p, const ExpmLimit& limit) {
   Counters c;
+  const Solver& expm = get_solver("expm");
   timed_against_limit(
       st,
       [&] {
-        auto r = solve<4>("expm", p, SolverOptions{});
+        auto r = solve<4>(expm, p, SolverOptions{});
         c = r.counters;
         benchmark::DoNotOptimize(r.states.data());
       },

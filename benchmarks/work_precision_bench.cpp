@@ -27,7 +27,7 @@ struct Subject {
 
 // Google Benchmark calls the function several times per repetition (to size the iteration
 // count): the untimed measurement is made once per benchmark and kept.
-void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, WorkRung rung,
+void bench_rung(benchmark::State& state, Subject subj, const Solver* s, WorkRung rung,
                 std::shared_ptr<std::optional<WorkPoint>> measured) {
   if (!*measured) *measured = measure_rung(*subj.run, *s, rung, subj.truth.get());
   const WorkPoint& first = **measured;
@@ -37,7 +37,7 @@ void bench_rung(benchmark::State& state, Subject subj, const SolverInfo* s, Work
   }
   // The solve alone: no reference evaluation, no conversion of the result (CaseRun::solve_only).
   for (auto _ : state) {
-    SolveStatus st = subj.run->solve_only(s->id, rung.options);
+    SolveStatus st = subj.run->solve_only(*s, rung.options);
     benchmark::DoNotOptimize(st);
   }
   const Counters& c = first.counters;

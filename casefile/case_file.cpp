@@ -26,7 +26,7 @@ namespace {
 class FileCase : public FunctionCase {
  public:
   FileCase(CaseInfo info, Builder build) : FunctionCase(std::move(info), {}, std::move(build)) {}
-  std::string reference_solver() const override { return gyro::reference_solver(ReferenceKind::exact); }
+  const Solver* reference_solver() const override { return &gyro::reference_solver(ReferenceKind::exact); }
 };
 
 }  // namespace

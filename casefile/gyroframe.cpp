@@ -35,7 +35,7 @@ inline std::string gyroframe_reference_text() {
   return fmt::format(
       "{} and {} at rtol {:.0e} (two families), their largest disagreement reported as the reference's "
       "uncertainty and added to every bound",
-      reference_solver(kRefA), reference_solver(kRefB), kRefRtol);
+      reference_solver(kRefA).id, reference_solver(kRefB).id, kRefRtol);
 }
 
 ShipMotion motion_of(const GyroframeFileSpec& g) {
@@ -140,8 +140,8 @@ std::unique_ptr<CaseRun> gyroframe_run(const GyroframeFileSpec& g, const ShipMot
       const SolveResult<6> a = solve_reference<6>(kRefA, at, o), b = solve_reference<6>(kRefB, at, o);
       for (const auto* r : {&a, &b})
         if (r->status != SolveStatus::ok)
-          throw CaseInputError(std::string("the gyroframe's reference (") + reference_solver(r == &a ? kRefA : kRefB) +
-                               ") failed: " + r->message);
+          throw CaseInputError(std::string("the gyroframe's reference (") +
+                               reference_solver(r == &a ? kRefA : kRefB).id + ") failed: " + r->message);
       double scale = 0, diff = 0;
       for (std::size_t i = 0; i < grid.size(); ++i) {
         table->at[grid[i]] = a.states[i];

@@ -85,7 +85,7 @@ int report_folder(const ReportSettings& set) {
   } else {
     std::vector<const Case*> cases;
     for (const auto& c : case_list()) cases.push_back(c.get());
-    std::vector<const SolverInfo*> solvers;
+    std::vector<const Solver*> solvers;
     for (const auto& s : solver_list()) solvers.push_back(&s);
     VerifyCallbacks cb;
     std::string last;

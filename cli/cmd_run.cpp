@@ -128,7 +128,7 @@ int run_case(RunSettings& r) {
   const ParamMap sets = parse_sets(r.sets);
   const Case* c = loaded.c ? loaded.c.get() : find_case(case_id);
   if (!c) throw UsageError("unknown case '" + case_id + "' (gyrobench list shows them)");
-  const SolverInfo* s = find_solver(r.solver_id);
+  const Solver* s = find_solver(r.solver_id);
   if (!s) throw UsageError("unknown solver '" + r.solver_id + "' (gyrobench list shows them)");
 
   const ParamMap values = resolve_params(*c, sets);

@@ -39,7 +39,7 @@ int study(const StudySettings& set) {
     if (!(t > 0 && t < 1)) throw UsageError(fmt::format("study: --target {} must be in (0, 1)", t));
   opt.repetitions = static_cast<int>(set.repetitions);
   for (const auto& s : solver_list())
-    if (fnmatch(set.solver_glob.c_str(), s.id.c_str(), 0) == 0) opt.solvers.push_back(s.id);
+    if (fnmatch(set.solver_glob.c_str(), s.id.c_str(), 0) == 0) opt.solvers.push_back(&s);
   if (opt.solvers.empty()) throw UsageError("study: no solver matches '" + printable(set.solver_glob) + "'");
   std::vector<std::string> inputs;
   for (const auto& in : spec.inputs) inputs.push_back(in.file);

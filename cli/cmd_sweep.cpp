@@ -96,7 +96,7 @@ int monte_carlo(const SweepSettings& set) {
   bool has_seed = false;
   for (const auto& p : c->params()) has_seed |= p.name == "seed";
   if (!has_seed) throw UsageError("sweep monte-carlo: case " + set.case_id + " has no 'seed' parameter");
-  const SolverInfo* s = find_solver(solver);
+  const Solver* s = find_solver(solver);
   if (!s) throw UsageError("sweep monte-carlo: unknown solver '" + printable(solver) + "'");
   // Sample 0 first, on every rank alike: a solver that does not apply is bad input, found before
   // any other work (applicability depends on the case, not on the seed).
@@ -171,7 +171,7 @@ void check_first_point(const DesignSweep& ds) {
   if (const SweepSample first = design_sample(ds, 0); !first.failure.empty()) {
     const LoadedCase lc = make_file_case(design_sample_spec(ds, 0));
     const auto run = build_case(*lc.c);
-    if (run->run(ds.solver->id, sample_options(*run, *ds.solver), false).status == SolveStatus::not_applicable)
+    if (run->run(*ds.solver, sample_options(*run, *ds.solver), false).status == SolveStatus::not_applicable)
       throw UsageError("sweep case: solver " + ds.solver->id + " is not applicable to " + ds.case_id + ": " +
                        first.failure);
   }
@@ -252,8 +252,9 @@ void print_points(const DesignSweep& ds, const std::vector<DesignAxis>& axes, co
 int design(const SweepSettings& set) {
   std::vector<DesignAxis> axes;
   for (const auto& v : set.vary) axes.push_back(parse_design_axis(v));
-  const DesignSweep ds = make_design_sweep(
-      set.case_file, axes, set.solver.empty() ? reference_solver(ReferenceKind::exact) : set.solver, set.manoeuvres);
+  const Solver* solver = set.solver.empty() ? &reference_solver(ReferenceKind::exact) : find_solver(set.solver);
+  if (!solver) throw UsageError("sweep case: unknown solver '" + printable(set.solver) + "' (gyrobench list solvers)");
+  const DesignSweep ds = make_design_sweep(set.case_file, axes, *solver, set.manoeuvres);
   check_first_point(ds);
   report::GnuplotRenderer gnuplot;
   const std::string gnuplot_version = set.out.empty() ? std::string() : gnuplot.version();

@@ -33,7 +33,7 @@ bool matches(const std::string& pattern, const std::string& id) { return fnmatch
 int verify(const VerifySettings& set) {
   const std::string &case_glob = set.case_glob, &solver_glob = set.solver_glob, &json_path = set.json_path;
   std::vector<const Case*> cases;
-  std::vector<const SolverInfo*> solvers;
+  std::vector<const Solver*> solvers;
   LoadedCase loaded;
   if (!set.case_file.empty()) {
     // One case of the user's, with the solvers its file names (unless --solver says otherwise).
@@ -42,7 +42,7 @@ int verify(const VerifySettings& set) {
     cases.push_back(loaded.c.get());
     if (!loaded.solvers.empty() && !set.solver_option->count()) {
       for (const auto& id : loaded.solvers) {
-        const SolverInfo* s = find_solver(id);
+        const Solver* s = find_solver(id);
         if (!s) throw UsageError("verify: " + set.case_file + ": solvers: unknown solver '" + printable(id) + "'");
         solvers.push_back(s);
       }

@@ -25,9 +25,9 @@ using namespace pybind11::literals;
 
 namespace {
 
-const SolverInfo& solver_arg(const py::handle& arg) {
+const Solver& solver_arg(const py::handle& arg) {
   const std::string id = str_arg(arg, "solver");
-  const SolverInfo* s = is_python_solver(id) ? nullptr : find_solver(id);
+  const Solver* s = find_solver(id);
   if (!s) throw InputError("unknown solver '" + one_line(id) + "' (gyrobench.list_solvers() lists them)");
   return *s;
 }
@@ -44,7 +44,7 @@ RunRequest request_of(const py::handle& rtol, const py::handle& atol, const py::
 }
 
 // One run as run_case makes it, as the results schema's run document with its arrays in NumPy.
-py::dict run_document_py(const PyCase& pc, const SolverInfo& s, const RunRequest& req) {
+py::dict run_document_py(const PyCase& pc, const Solver& s, const RunRequest& req) {
   CaseRunResult r;
   {
     const ReleasedGil unlocked;
@@ -77,8 +77,8 @@ py::dict run_solver_py(const py::object& c, const py::object& solve, const py::o
   const CaseArg arg(c);
   const PyCase& pc = *arg;
   const RunRequest req = request_of(rtol, atol, dt, false);
-  const BoundSolver bound(solve, name, kind, order, "run_solver", method_class);
-  return run_document_py(pc, bound.info(), req);
+  const PythonSolver python(solve, name, kind, order, "run_solver", method_class);
+  return run_document_py(pc, python.solver(), req);
 }
 
 py::dict verify_py(const py::object& c, const py::object& solver) {
@@ -89,10 +89,9 @@ py::dict verify_py(const py::object& c, const py::object& solver) {
     const CaseArg arg(c);
     cases.push_back({(*arg).c, (*arg).values});
   }
-  std::vector<const SolverInfo*> solvers;
+  std::vector<const Solver*> solvers;
   if (solver.is_none()) {
-    for (const SolverInfo& s : solver_list())
-      if (!is_python_solver(s.id)) solvers.push_back(&s);
+    for (const Solver& s : solver_list()) solvers.push_back(&s);
   } else {
     solvers.push_back(&solver_arg(solver));
   }
@@ -119,7 +118,7 @@ py::dict cpp_seconds(const py::object& c, const py::object& solver, const std::s
                      const py::object& rtol, const py::object& dt, const py::object& min_batch) {
   const CaseArg arg(c);
   const PyCase& pc = *arg;
-  const SolverInfo& s = solver_arg(solver);
+  const Solver& s = solver_arg(solver);
   const RunRequest req = request_of(rtol, py::none(), dt, false);
   if (what != "run" && what != "solve") throw InputError("_cpp_seconds: what is 'run' or 'solve'");
   const int repetitions = static_cast<int>(whole_arg(reps, "repetitions", 1, 1000));
@@ -131,7 +130,7 @@ py::dict cpp_seconds(const py::object& c, const py::object& solver, const std::s
     const SolverOptions opt = run_case(pc.id(), *pc.run, s, req).options;
     const auto call =
         what == "run" ? std::function<void()>([&] { run_case(pc.id(), *pc.run, s, req); }) : std::function<void()>([&] {
-          if (pc.run->solve_only(s.id, opt) != SolveStatus::ok)
+          if (pc.run->solve_only(s, opt) != SolveStatus::ok)
             throw FailureError("solver " + s.id + " failed on " + pc.id());
         });
     t = time_calls(call, repetitions, min_batch_seconds);
@@ -183,8 +182,7 @@ for a bounded domain).)");
       "list_solvers",
       [] {
         py::list l;
-        for (const auto& s : solver_list())
-          if (!is_python_solver(s.id)) l.append(to_python(solver_listing(s)));
+        for (const auto& s : solver_list()) l.append(to_python(solver_listing(s)));
         return l;
       },
       R"(The solvers, as `gyrobench list --json` gives them: dicts of id, kind ('fixed-step',

@@ -218,7 +218,10 @@ restarts at each, as verify_solver does for a Python solver.)")
       .def(
           "not_applicable_reason",
           [](const PyCase& pc, const py::handle& solver) {
-            return pc.run->not_applicable_reason(str_arg(solver, "solver"));
+            const std::string id = str_arg(solver, "solver");
+            const Solver* s = find_solver(id);
+            if (!s) throw InputError("unknown solver '" + one_line(id) + "' (gyrobench.list_solvers() lists them)");
+            return pc.run->not_applicable_reason(*s);
           },
           "solver"_a,
           "Why `solver` cannot treat this case (it needs a form or a Jacobian the case lacks), decided before any "

@@ -8,26 +8,13 @@
 #include <fmt/format.h>
 
 #include <limits>
-#include <map>
 #include <memory>
-#include <set>
 
 namespace gyro::python {
 
 using namespace pybind11::literals;
 
 namespace {
-
-// The Python functions bound to their names while verify_solver runs them, and the names
-// registered so far (a name keeps its kind and order).  Touched only with the GIL held.
-std::map<std::string, py::object>& bound() {
-  static auto* m = new std::map<std::string, py::object>;  // never destroyed: outlives the interpreter
-  return *m;
-}
-std::map<std::string, SolverInfo>& registered() {
-  static std::map<std::string, SolverInfo> m;
-  return m;
-}
 
 // The piece's right-hand side as a Python function; it refuses calls once the piece is done (a
 // solver that kept it would read a piece that no longer exists).
@@ -120,23 +107,16 @@ void python_piece(const std::string& id, const py::object& solve, const SolverOp
 }
 
 template <int N>
-SolveResult<N> solve_python(const std::string& id, const Problem<N>& p, const SolverOptions& opt) {
+SolveResult<N> solve_python(const std::string& id, const py::object& solve, const Problem<N>& p,
+                            const SolverOptions& opt) {
   SolveResult<N> res;
   py::gil_scoped_acquire gil;
-  const auto it = bound().find(id);
-  if (it == bound().end()) throw SolveFailure(id + ": a Python solver runs only inside gyrobench.verify_solver");
-  const py::object solve = it->second;
   walk_timeline<N>(
       p, res.states,
       [&](const PieceFunctions<N>& f, State<N>& x, double a, double b, const double* ot, std::size_t n_out,
           State<N>* ox) { python_piece<N>(id, solve, opt, f, x, a, b, ot, n_out, ox, res.counters); },
       &res.counters);
   return res;
-}
-
-template <int N>
-SolveFunction<N> python_function(const std::string& id) {
-  return [id](const Problem<N>& p, const SolverOptions& opt) { return solve_python<N>(id, p, opt); };
 }
 
 SolverInfo python_info(const std::string& name, const std::string& kind, long order, const std::string& method_class,
@@ -166,37 +146,16 @@ SolverInfo python_info(const std::string& name, const std::string& kind, long or
   return s;
 }
 
-// The name registered (once) with this kind and order, else ValueError.
-const SolverInfo& ensure_registered(const std::string& name, const std::string& kind, long order,
-                                    const std::string& method_class, const std::string& who) {
-  SolverInfo want = python_info(name, kind, order, method_class, who);
-  if (const auto it = registered().find(name); it != registered().end()) {
-    if (it->second.kind != want.kind || it->second.order != want.order || it->second.method_class != want.method_class)
-      throw InputError(
-          fmt::format("{}: '{}' was scored as {} of order {} ({}) before; a name keeps its kind, order "
-                      "and method class (choose another name)",
-                      who, name, kind_name(it->second.kind), it->second.order,
-                      it->second.method_class == MethodClass::one_step ? "one_step" : "multistep"));
-  } else {
-    if (find_solver(name))
-      throw InputError(who + ": '" + one_line(name) + "' is a built-in solver's name (choose another)");
-    register_solver(make_solver(want, python_function<2>(name), python_function<4>(name), python_function<6>(name),
-                                python_function<8>(name)));
-    registered().emplace(name, want);
-  }
-  return *find_solver(name);
-}
-
 py::list verify_python(const PyCase& pc, const py::object& solve, const py::handle& name, const py::handle& kind,
                        const py::handle& order, const py::handle& method_class) {
   if (pc.c->info().kind == CaseKind::asymptotic)
     throw InputError("verify_solver: case " + pc.id() +
                      " is asymptotic: it is judged by its claims only (its reference is the approximation)");
-  const BoundSolver bound_solver(solve, name, kind, order, "verify_solver", method_class);
+  const PythonSolver python(solve, name, kind, order, "verify_solver", method_class);
   std::vector<VerifyRow> rows;
   {
     const ReleasedGil unlocked;
-    rows = verify_solver(pc.id(), *pc.run, bound_solver.info());
+    rows = verify_solver(pc.id(), *pc.run, python.solver());
   }
   py::list out;
   for (const VerifyRow& r : rows) {
@@ -209,23 +168,21 @@ py::list verify_python(const PyCase& pc, const py::object& solve, const py::hand
 
 }  // namespace
 
-bool is_python_solver(const std::string& id) { return registered().count(id) > 0; }
-
-BoundSolver::BoundSolver(const py::object& solve, const py::handle& name_arg, const py::handle& kind,
-                         const py::handle& order, const char* who, const py::handle& method_class) {
+PythonSolver::PythonSolver(const py::object& solve, const py::handle& name_arg, const py::handle& kind,
+                           const py::handle& order, const char* who, const py::handle& method_class)
+    : solve_(solve) {
   const std::string w(who);
   const std::string name = str_arg(name_arg, w + ": name");
   if (!PyCallable_Check(solve.ptr())) throw py::type_error(w + ": solve: expected a callable, got " + type_name(solve));
   const std::string cls = method_class.is_none() ? "multistep" : str_arg(method_class, w + ": method_class");
-  info_ = ensure_registered(name, str_arg(kind, w + ": kind"), whole_arg(order, w + ": order", 0, 100), cls, w);
-  if (bound().count(name))
-    throw InputError(w + ": '" + name +
-                     "' is running already (in another thread, or a solve that calls itself): "
-                     "one name, one solve at a time");
-  bound()[name] = solve;
+  SolverInfo info = python_info(name, str_arg(kind, w + ": kind"), whole_arg(order, w + ": order", 0, 100), cls, w);
+  for (const Solver* b : builtin_solvers())
+    if (b->id == name) throw InputError(w + ": '" + one_line(name) + "' is a built-in solver's name (choose another)");
+  const py::object* fn = &solve_;
+  const std::string id = info.id;
+  solver_ = make_solver(std::move(info),
+                        [fn, id](const auto& p, const SolverOptions& o) { return solve_python(id, *fn, p, o); });
 }
-
-BoundSolver::~BoundSolver() { bound().erase(info_.id); }
 
 void bind_solver(py::module_& m) {
   m.def(
@@ -245,8 +202,8 @@ of the case's time line (Case.segments), applies the jumps between pieces, and c
 evaluations itself.  An exception raised by solve, or states that are not finite, is a failed
 solve, judged so.
 
-case: a Case or a built-in case id.  name: [a-z0-9_]+, not a built-in solver's; a name keeps the
-kind and order it was first scored with.  kind: 'adaptive' (judged on accuracy at rtol 1e-10 and
+case: a Case or a built-in case id.  name: [a-z0-9_]+, not a built-in solver's: the rows' solver
+(nothing is registered: two calls may use one name, each its own function).  kind: 'adaptive' (judged on accuracy at rtol 1e-10 and
 the slope of its error over rtol 1e-4 ... 1e-12) or 'fixed_step' (its observed order on a step
 ladder against `order`, >= 1, and its accuracy); an adaptive solver's order, 0 when not
 given, is only reported.  method_class: how an adaptive solver's error builds up, which sets its

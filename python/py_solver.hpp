@@ -1,4 +1,4 @@
-// A Python integrator as a gyrobench solver: registered under the name its user gives, judged
+// A Python integrator as a gyrobench solver: a Solver value under the name its user gives, judged
 // by verify_solver under the same rules as every built-in solver.
 //
 // The solver walks the problem's time line as every built-in one does (walk_timeline): on each
@@ -24,25 +24,23 @@ class SolveContractError : public Error {
   using Error::Error;
 };
 
-// A Python function bound to `name` while this object lives: the registered solver `info()` (a
-// name is registered once and keeps its kind and order) runs it.  ValueError (`who` naming the
-// function called) for a bad name, kind or order, or a `solve` that is not callable.
-class BoundSolver {
+// A Python function as a Solver value for the length of one call (verify_solver, run_solver):
+// never registered, so nothing outlives the call and another thread's call under the same name
+// runs its own function.  ValueError (`who` naming the function called) for a bad name (not
+// [a-z0-9_]+, or a built-in solver's), kind or order, or a `solve` that is not callable.  Made
+// and destroyed with the GIL held; its solver may run in any thread (each solve takes the GIL).
+class PythonSolver {
  public:
   // method_class: "multistep" or "one_step" (None: multistep, the wider bound).
-  BoundSolver(const py::object& solve, const py::handle& name, const py::handle& kind, const py::handle& order,
-              const char* who, const py::handle& method_class = py::none());
-  ~BoundSolver();
-  BoundSolver(const BoundSolver&) = delete;
-  BoundSolver& operator=(const BoundSolver&) = delete;
-  const SolverInfo& info() const { return info_; }
+  PythonSolver(const py::object& solve, const py::handle& name, const py::handle& kind, const py::handle& order,
+               const char* who, const py::handle& method_class = py::none());
+  PythonSolver(const PythonSolver&) = delete;
+  PythonSolver& operator=(const PythonSolver&) = delete;
+  const Solver& solver() const { return solver_; }
 
  private:
-  SolverInfo info_;
+  py::object solve_;  // what solver_'s functions call, by this object's address
+  Solver solver_;
 };
-
-// Whether `id` is a Python solver (list_solvers and verify leave them out: they exist only while
-// verify_solver runs them).
-bool is_python_solver(const std::string& id);
 
 }  // namespace gyro::python

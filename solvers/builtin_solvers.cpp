@@ -43,37 +43,37 @@ SolverInfo variable(SolverInfo i) {
 
 }  // namespace
 
-std::vector<Solver> builtin_solvers() {
+std::vector<Solver> make_builtin_solvers() {
   using namespace detail;
   const std::string odeint = "Boost.Odeint";
   std::vector<Solver> out;
   out.push_back(make_solver(
       info("rk4", SolverKind::fixed_step, 4, odeint, "classic Runge-Kutta, fixed step (Boost.Odeint runge_kutta4)"),
-      GYRO_SOLVE_FUNCTIONS(solve_rk4)));
+      [](const auto& p, const SolverOptions& o) { return solve_rk4(p, o); }));
   out.push_back(make_solver(info("adams_bashforth_moulton", SolverKind::fixed_step, 4, odeint,
                                  "4-step Adams-Bashforth-Moulton predictor-corrector, fixed step, RK4 start"),
-                            GYRO_SOLVE_FUNCTIONS(solve_abm)));
+                            [](const auto& p, const SolverOptions& o) { return solve_abm(p, o); }));
   out.push_back(
       make_solver(one_step(dense(info("dopri5", SolverKind::adaptive, 5, odeint,
                                       "Dormand-Prince 5(4), FSAL, dense output (Boost.Odeint runge_kutta_dopri5)"))),
-                  GYRO_SOLVE_FUNCTIONS(solve_dopri5)));
+                  [](const auto& p, const SolverOptions& o) { return solve_dopri5(p, o); }));
   out.push_back(make_solver(one_step(info("cash_karp54", SolverKind::adaptive, 5, odeint,
                                           "Cash-Karp 5(4) embedded pair (Boost.Odeint runge_kutta_cash_karp54)")),
-                            GYRO_SOLVE_FUNCTIONS(solve_cash_karp54)));
+                            [](const auto& p, const SolverOptions& o) { return solve_cash_karp54(p, o); }));
   out.push_back(
       make_solver(one_step(info("fehlberg78", SolverKind::adaptive, 8, odeint,
                                 "Runge-Kutta-Fehlberg 7(8) embedded pair (Boost.Odeint runge_kutta_fehlberg78)")),
-                  GYRO_SOLVE_FUNCTIONS(solve_fehlberg78)));
+                  [](const auto& p, const SolverOptions& o) { return solve_fehlberg78(p, o); }));
   out.push_back(make_solver(
       one_step(variable(info("bulirsch_stoer", SolverKind::adaptive, 0, odeint,
                              "Bulirsch-Stoer extrapolation, variable order (Boost.Odeint bulirsch_stoer)"))),
-      GYRO_SOLVE_FUNCTIONS(solve_bulirsch_stoer)));
+      [](const auto& p, const SolverOptions& o) { return solve_bulirsch_stoer(p, o); }));
   {
     SolverInfo r =
         one_step(stiff(dense(info("rosenbrock4", SolverKind::adaptive, 4, odeint,
                                   "Rosenbrock 4(3), L-stable, implicit, dense output (Boost.Odeint rosenbrock4)"))));
     r.needs_jacobian = true;
-    out.push_back(make_solver(r, GYRO_SOLVE_FUNCTIONS(solve_rosenbrock4)));
+    out.push_back(make_solver(r, [](const auto& p, const SolverOptions& o) { return solve_rosenbrock4(p, o); }));
   }
   {
     SolverInfo e = info("expm", SolverKind::exact, 0, "gyrobench (Eigen)",
@@ -82,7 +82,7 @@ std::vector<Solver> builtin_solvers() {
                         "(Van Loan) matrix");
     e.needs_lti = true;
     e.order_kind = OrderKind::exact;
-    out.push_back(make_solver(e, GYRO_SOLVE_FUNCTIONS(solve_expm)));
+    out.push_back(make_solver(e, [](const auto& p, const SolverOptions& o) { return solve_expm(p, o); }));
   }
 #ifdef GYRO_HAVE_CVODE
   // Declared order: the largest of the variable-order family (CVODE picks 1..max itself).
@@ -91,13 +91,13 @@ std::vector<Solver> builtin_solvers() {
       make_solver(variable(dense(info("cvode_adams", SolverKind::adaptive, 12, cvode,
                                       "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, "
                                       "CVODE's interpolant for output"))),
-                  GYRO_SOLVE_FUNCTIONS(solve_cvode_adams)));
+                  [](const auto& p, const SolverOptions& o) { return solve_cvode_adams(p, o); }));
   out.push_back(
       make_solver(variable(stiff(dense(info("cvode_bdf", SolverKind::adaptive, 5, cvode,
                                             "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the "
                                             "model's Jacobian, else difference quotients), CVODE's interpolant for "
                                             "output")))),
-                  GYRO_SOLVE_FUNCTIONS(solve_cvode_bdf)));
+                  [](const auto& p, const SolverOptions& o) { return solve_cvode_bdf(p, o); }));
 #endif
   return out;
 }

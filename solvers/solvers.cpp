@@ -6,62 +6,60 @@
 
 #include <boost/numeric/odeint/util/odeint_error.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <mutex>
-#include <shared_mutex>
 
 namespace gyro {
 
-std::vector<Solver> builtin_solvers();  // builtin_solvers.cpp
+std::vector<Solver> make_builtin_solvers();  // builtin_solvers.cpp
 
 namespace {
 
-// Appended to, never reordered or erased: deques keep every element where it is.  The mutex
-// orders a registration against every lookup, in whatever thread.
+// Filled with the built-in solvers on first use, appended to by register_solver until the first
+// lookup closes it, never changed after: a lookup that sees `closed` reads it without the lock
+// (the release store publishes every append made before it).  A deque: an append moves no
+// solver, so the built-ins' addresses (builtin_solvers) hold while a program registers its own.
 struct Registry {
-  std::shared_mutex mutex;
+  std::mutex mutex;
+  std::atomic<bool> closed{false};
   std::deque<Solver> solvers;
-  std::deque<SolverInfo> infos;
+  std::vector<const Solver*> builtins;
 };
 
 void add(Registry& r, Solver s) {
-  const std::string& id = s.info.id;
-  if (!is_solver_id(id)) throw SolverUsageError("register_solver: the id '" + id + "' is not [a-z0-9_]+");
+  check_solver(s);
   for (const auto& t : r.solvers)
-    if (t.info.id == id) throw SolverUsageError("register_solver: a solver '" + id + "' is registered already");
-  const bool exact = s.info.kind == SolverKind::exact;
-  if (exact != (s.info.order_kind == OrderKind::exact))
-    throw SolverUsageError("register_solver: solver '" + id + "': its order kind is exact exactly when its kind is");
-  if (s.info.kind == SolverKind::fixed_step && (s.info.order_kind != OrderKind::fixed || s.info.order < 1))
-    throw SolverUsageError("register_solver: solver '" + id +
-                           "' is fixed-step: it declares a fixed order of 1 or more (the order rule judges it)");
-  if (!std::apply([](const auto&... f) { return (static_cast<bool>(f) && ...); }, s.functions))
-    throw SolverUsageError("register_solver: solver '" + id + "' lacks a solve function for a dimension");
-  r.infos.push_back(s.info);
+    if (t.id == s.id) throw SolverUsageError("register_solver: a solver '" + s.id + "' is registered already");
   r.solvers.push_back(std::move(s));
 }
 
 Registry& registry() {
   static Registry r;
   static const bool filled = [] {
-    for (auto& s : builtin_solvers()) add(r, std::move(s));
+    for (Solver& s : make_builtin_solvers()) add(r, std::move(s));
+    for (const Solver& s : r.solvers) r.builtins.push_back(&s);
     return true;
   }();
   (void)filled;
   return r;
 }
 
-const Solver* find(std::string_view id) {
+// The catalogue, closed from now on.
+const std::deque<Solver>& closed_registry() {
   Registry& r = registry();
-  std::shared_lock lock(r.mutex);
-  for (const auto& s : r.solvers)
-    if (s.info.id == id) return &s;
-  return nullptr;
+  if (!r.closed.load(std::memory_order_acquire)) {
+    std::lock_guard lock(r.mutex);
+    r.closed.store(true, std::memory_order_release);
+  }
+  return r.solvers;
 }
 
 }  // namespace
+
+const std::vector<const Solver*>& builtin_solvers() { return registry().builtins; }
 
 bool is_solver_id(std::string_view id) {
   bool plain = !id.empty();
@@ -69,27 +67,48 @@ bool is_solver_id(std::string_view id) {
   return plain;
 }
 
+void check_solver(const SolverInfo& info, bool has_every_function) {
+  const std::string& id = info.id;
+  if (!is_solver_id(id)) throw SolverUsageError("solver id '" + id + "' is not [a-z0-9_]+");
+  const bool exact = info.kind == SolverKind::exact;
+  if (exact != (info.order_kind == OrderKind::exact))
+    throw SolverUsageError("solver '" + id + "': its order kind is exact exactly when its kind is");
+  if (info.kind == SolverKind::fixed_step && (info.order_kind != OrderKind::fixed || info.order < 1))
+    throw SolverUsageError("solver '" + id +
+                           "' is fixed-step: it declares a fixed order of 1 or more (the order rule judges it)");
+  if (!has_every_function) throw SolverUsageError("solver '" + id + "' lacks a solve function for a dimension");
+}
+
+void check_solver(const Solver& s) {
+  check_solver(s, std::apply([](const auto&... f) { return (static_cast<bool>(f) && ...); }, s.functions));
+}
+
 void register_solver(Solver solver) {
   Registry& r = registry();
-  std::unique_lock lock(r.mutex);
-  add(r, std::move(solver));
+  std::lock_guard lock(r.mutex);
+  if (r.closed.load(std::memory_order_relaxed))
+    throw SolverUsageError("register_solver: '" + solver.id +
+                           "' comes too late: solvers are registered before the first lookup or listing");
+  try {
+    add(r, std::move(solver));
+  } catch (const SolverUsageError& e) {
+    const std::string what = e.what();
+    throw SolverUsageError(what.rfind("register_solver", 0) == 0 ? what : "register_solver: " + what);
+  }
 }
 
-SolverList solver_list() {
-  Registry& r = registry();
-  std::shared_lock lock(r.mutex);
-  std::vector<const SolverInfo*> l;
-  l.reserve(r.infos.size());
-  for (const auto& s : r.infos) l.push_back(&s);
-  return SolverList(std::move(l));
-}
+const std::deque<Solver>& solver_list() { return closed_registry(); }
 
-const SolverInfo* find_solver(std::string_view id) {
-  Registry& r = registry();
-  std::shared_lock lock(r.mutex);
-  for (const auto& s : r.infos)
+const Solver* find_solver(std::string_view id) {
+  for (const auto& s : closed_registry())
     if (s.id == id) return &s;
   return nullptr;
+}
+
+const Solver& get_solver(std::string_view id) {
+  const Solver* s = find_solver(id);
+  if (!s) throw SolverUsageError("unknown solver '" + std::string(id) + "'");
+  return *s;
 }
 
 std::string_view order_kind_name(OrderKind kind) {
@@ -141,12 +160,11 @@ void check_options(const SolverInfo& info, const SolverOptions& opt) {
 }
 
 template <int N>
-SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const SolverOptions& opt) {
-  const Solver* s = find(id);
-  if (!s) throw SolverUsageError("unknown solver '" + std::string(id) + "'");
-  check_options(s->info, opt);
+SolveResult<N> solve(const Solver& s, const Problem<N>& problem, const SolverOptions& opt) {
+  if (!s.template function<N>()) check_solver(s);  // names what is missing
+  check_options(s, opt);
   // What any solver needs but lacks is "not applicable", whoever wrote the solver.
-  if (std::string why = not_applicable_reason(s->info, problem); !why.empty()) {
+  if (std::string why = not_applicable_reason(s, problem); !why.empty()) {
     SolveResult<N> r;
     r.status = SolveStatus::not_applicable;
     r.message = std::move(why);
@@ -155,7 +173,7 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
   SolverOptions o = opt;
   o.max_steps = step_budget(opt.max_steps, static_cast<long>(problem.breakpoints.size() + problem.jumps.size()));
   try {
-    return s->template function<N>()(problem, o);
+    return s.template function<N>()(problem, o);
   } catch (const SolveFailure& e) {
     SolveResult<N> r;
     r.status = SolveStatus::failed;
@@ -169,7 +187,7 @@ SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const Solve
   }
 }
 
-#define GYRO_INST(n) template SolveResult<n> solve<n>(std::string_view, const Problem<n>&, const SolverOptions&);
+#define GYRO_INST(n) template SolveResult<n> solve<n>(const Solver&, const Problem<n>&, const SolverOptions&);
 GYRO_FOR_EACH_DIM(GYRO_INST)
 #undef GYRO_INST
 

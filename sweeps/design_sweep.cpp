@@ -24,7 +24,7 @@ std::string quantity_of(const std::string& key) {
 }  // namespace
 
 DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vector<DesignAxis>& axes,
-                              const std::string& solver_id, long manoeuvres) {
+                              const Solver& solver, long manoeuvres) {
   if (axes.empty() || axes.size() > 2)
     throw CaseInputError("sweep case: give one or two --vary (a line or a plane of the instrument's parameters)");
   std::set<std::string> quantities;
@@ -40,8 +40,7 @@ DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vect
   DesignSweep d;
   d.file = file.string();
   d.axes = axes;
-  d.solver = find_solver(solver_id);
-  if (!d.solver) throw CaseInputError("sweep case: unknown solver '" + solver_id + "' (gyrobench list solvers)");
+  d.solver = &solver;
   const std::string text = read_case_file_text(file);
   const CaseFileSpec base = parse_case_spec(text, file.string(), file.parent_path());
   d.inputs = base.inputs;
@@ -111,7 +110,7 @@ SweepSample design_sample(const DesignSweep& d, long index) {
   }
   const LoadedCase lc = make_file_case(spec);
   const std::unique_ptr<CaseRun> run = build_case(*lc.c);
-  const RunOutput out = run->run(d.solver->id, sample_options(*run, *d.solver), false);
+  const RunOutput out = run->run(*d.solver, sample_options(*run, *d.solver), false);
   s.counters = out.counters;
   if (out.status != SolveStatus::ok) {
     s.failure = out.message.empty() ? std::string("the solve failed") : out.message;

@@ -15,9 +15,9 @@ SolverOptions sample_options(const CaseRun& run, const SolverInfo& solver) {
   return o;
 }
 
-ErrorRun monte_carlo_sample(const Case& c, const SolverInfo& solver, long index) {
+ErrorRun monte_carlo_sample(const Case& c, const Solver& solver, long index) {
   const auto run = build_case(c, {{"seed", static_cast<double>(index + 1)}});
-  return run->run_error(solver.id, sample_options(*run, solver));
+  return run->run_error(solver, sample_options(*run, solver));
 }
 
 }  // namespace gyro

@@ -53,7 +53,7 @@ Circle circle_of(const std::array<double, 2>& a, const std::array<double, 2>& b,
 }
 
 // Median CPU time of one solve (time_calls, at the study's batches and repetitions).
-Timing time_solves(const CaseRun& run, const std::string& solver, const SolverOptions& o, const StudyOptions& opt) {
+Timing time_solves(const CaseRun& run, const Solver& solver, const SolverOptions& o, const StudyOptions& opt) {
   return time_calls([&] { run.solve_only(solver, o, nullptr); }, opt.repetitions, opt.min_batch_seconds);
 }
 
@@ -220,10 +220,11 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
   }
   doc.targets = opt.targets;
   // ---- the deviations, by the exact reference; §7's W and bound ------------------------------------
-  const std::string& exact = reference_solver(ReferenceKind::exact);
-  if (opt.progress) opt.progress("the exact solution (" + exact + ")");
+  const Solver& exact = reference_solver(ReferenceKind::exact);
+  if (opt.progress) opt.progress("the exact solution (" + exact.id + ")");
   const RunOutput ref = run->run(exact, SolverOptions{}, false);
-  if (ref.status != SolveStatus::ok) throw FailureError("study: the reference (" + exact + ") failed: " + ref.message);
+  if (ref.status != SolveStatus::ok)
+    throw FailureError("study: the reference (" + exact.id + ") failed: " + ref.message);
   const Trajectory& x = ref.numeric;
   const Deviations dv = deviations_of(spec, x, true);
   add(doc, "max_abs_alpha_arcmin", dv.max_alpha / arcmin);
@@ -278,17 +279,8 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
   // ---- every solver's work against its error -------------------------------------------------------
   const double scale = run->state_scale();
   const double target_min = *std::min_element(opt.targets.begin(), opt.targets.end());
-  std::vector<const SolverInfo*> solvers;
-  if (opt.solvers.empty()) {
-    for (const auto& s : solver_list()) solvers.push_back(&s);
-  } else {
-    for (const auto& id : opt.solvers) {
-      const SolverInfo* s = find_solver(id);
-      if (!s) throw CaseInputError("study: unknown solver '" + id + "' (gyrobench list solvers)");
-      solvers.push_back(s);
-    }
-  }
-  auto row_of = [&](const SolverInfo& s, std::string rung, double parameter, double err, const Counters& c,
+  const std::vector<const Solver*>& solvers = opt.solvers;
+  auto row_of = [&](const Solver& s, std::string rung, double parameter, double err, const Counters& c,
                     const SolverOptions& o) {
     BenchRow r;
     r.case_id = doc.c.id;
@@ -297,18 +289,18 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
     r.parameter = parameter;
     r.rel_error = err;
     r.counters = c;
-    const Timing t = time_solves(*run, s.id, o, opt);
+    const Timing t = time_solves(*run, s, o, opt);
     r.cpu_time_us = t.us;
     r.cv = t.cv;
     r.repetitions = t.repetitions;
     doc.rows.push_back(std::move(r));
   };
-  for (const SolverInfo* s : solvers) {
+  for (const Solver* s : solvers) {
     if (opt.progress) opt.progress(s->id);
     if (s->kind == SolverKind::exact) {
       // The reference itself: its error is its rounding, measured against the same propagator
       // built from the complex form (7.1) — an independent assembly of the exact solution.
-      const RunOutput c = run->run(s->id, SolverOptions{}, true);
+      const RunOutput c = run->run(*s, SolverOptions{}, true);
       if (c.status != SolveStatus::ok) {
         doc.notes.push_back(s->id + ": " + c.message);
         continue;
@@ -335,7 +327,7 @@ StudyDocument run_study(const CaseFileSpec& spec, const StudyOptions& opt) {
         }
         o.dt = parameter;
       }
-      const RunOutput out = run->run(s->id, o, false);
+      const RunOutput out = run->run(*s, o, false);
       if (out.status == SolveStatus::not_applicable) {
         stopped = "not applicable: " + out.message;
         break;

@@ -58,9 +58,9 @@ Trajectory expm_truth(const CaseRun& run) {
   return std::move(r.numeric);
 }
 
-WorkPoint measure_rung(const CaseRun& run, const SolverInfo& solver, const WorkRung& rung, const Trajectory* truth) {
+WorkPoint measure_rung(const CaseRun& run, const Solver& solver, const WorkRung& rung, const Trajectory* truth) {
   WorkPoint p;
-  RunOutput r = run.run(solver.id, rung.options);
+  RunOutput r = run.run(solver, rung.options);
   p.status = r.status;
   p.message = r.message;
   p.counters = r.counters;

@@ -19,7 +19,7 @@ std::string_view kind_name(CaseKind kind) {
   return "?";
 }
 
-ErrorRun CaseRun::run_error(std::string_view solver, const SolverOptions& opt) const {
+ErrorRun CaseRun::run_error(const Solver& solver, const SolverOptions& opt) const {
   ErrorRun e;
   const RunOutput out = run(solver, opt, false);
   e.status = out.status;

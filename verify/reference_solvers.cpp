@@ -1,32 +1,55 @@
 #include "gyrobench/verify/reference_solvers.hpp"
 
 #include <stdexcept>
+#include <string_view>
 
 namespace gyro {
 
-const std::string& reference_solver(ReferenceKind kind) {
-  static const std::string exact = "expm", tight = "fehlberg78", extrapolation = "bulirsch_stoer", smooth = "dopri5",
-                           stiff = "rosenbrock4";
-  const std::string& id = kind == ReferenceKind::exact           ? exact
-                          : kind == ReferenceKind::tight         ? tight
-                          : kind == ReferenceKind::extrapolation ? extrapolation
-                          : kind == ReferenceKind::stiff         ? stiff
-                                                                 : smooth;
-  if (!find_solver(id)) throw std::logic_error("reference solver '" + id + "' is not registered");
-  return id;
+namespace {
+
+const Solver* builtin(std::string_view id) {
+  for (const Solver* s : builtin_solvers())
+    if (s->id == id) return s;
+  return nullptr;
 }
 
-const std::vector<std::string>& invariant_panel() {
-  static const std::vector<std::string> panel = {"dopri5", "cash_karp54", "fehlberg78", "bulirsch_stoer", "rk4"};
+const Solver& required(std::string_view id) {
+  const Solver* s = builtin(id);
+  if (!s) throw std::logic_error("reference solver '" + std::string(id) + "' is not built in");
+  return *s;
+}
+
+}  // namespace
+
+const Solver& reference_solver(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::exact:
+      return required("expm");
+    case ReferenceKind::tight:
+      return required("fehlberg78");
+    case ReferenceKind::extrapolation:
+      return required("bulirsch_stoer");
+    case ReferenceKind::stiff:
+      return required("rosenbrock4");
+    case ReferenceKind::smooth:
+      break;
+  }
+  return required("dopri5");
+}
+
+const std::vector<const Solver*>& invariant_panel() {
+  static const std::vector<const Solver*> panel = {&required("dopri5"), &required("cash_karp54"),
+                                                   &required("fehlberg78"), &required("bulirsch_stoer"),
+                                                   &required("rk4")};
   return panel;
 }
 
-const std::vector<std::string>& adaptive_panel() {
-  static const std::vector<std::string> panel = [] {
-    std::vector<std::string> p;
+const std::vector<const Solver*>& adaptive_panel() {
+  static const std::vector<const Solver*> panel = [] {
+    std::vector<const Solver*> p;
     for (const char* id :
          {"dopri5", "cash_karp54", "fehlberg78", "bulirsch_stoer", "rosenbrock4", "cvode_adams", "cvode_bdf"})
-      if (find_solver(id)) p.push_back(id);
+      if (const Solver* s = builtin(id)) p.push_back(s);
     return p;
   }();
   return panel;

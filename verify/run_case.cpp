@@ -14,7 +14,7 @@ namespace {
 
 // The options not given derived from the case (atol from its state scale, dt from its fastest
 // rate), and checked for the solver.
-SolverOptions derive_options(const RunRequest& req, const SolverInfo& s, const CaseRun& run, double scale) {
+SolverOptions derive_options(const RunRequest& req, const Solver& s, const CaseRun& run, double scale) {
   SolverOptions opt;
   opt.rtol = req.rtol;
   opt.atol = req.atol ? *req.atol : opt.rtol * (scale > 0 ? scale : 1.0);
@@ -40,8 +40,8 @@ SolverOptions derive_options(const RunRequest& req, const SolverInfo& s, const C
 
 }  // namespace
 
-CaseRunResult run_case(const std::string& case_id, const CaseRun& run, const SolverInfo& s, const RunRequest& req) {
-  if (const std::string why = run.not_applicable_reason(s.id); !why.empty())  // before the reference's work
+CaseRunResult run_case(const std::string& case_id, const CaseRun& run, const Solver& s, const RunRequest& req) {
+  if (const std::string why = run.not_applicable_reason(s); !why.empty())  // before the reference's work
     throw CaseInputError("solver " + s.id + " is not applicable to case " + case_id + ": " + why);
   const double scale = run.has_reference() ? run.state_scale() : 0.0;
   if (!std::isfinite(scale) || scale > kMaxStateMagnitude)
@@ -50,7 +50,7 @@ CaseRunResult run_case(const std::string& case_id, const CaseRun& run, const Sol
                          fmt::format("{:.0e}", kMaxStateMagnitude) + ")");
   CaseRunResult r;
   r.options = derive_options(req, s, run, scale);
-  r.out = run.run(s.id, r.options, req.complex_form);
+  r.out = run.run(s, r.options, req.complex_form);
   if (r.out.status == SolveStatus::not_applicable)
     throw CaseInputError("solver " + s.id + " is not applicable to case " + case_id + ": " + r.out.message);
   if (r.out.status == SolveStatus::ok && r.out.reference)

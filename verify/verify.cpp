@@ -56,7 +56,7 @@ void set_pair_slopes(std::vector<LadderPoint>& ladder) {
   }
 }
 
-VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* check) {
+VerifyRow base_row(const std::string& case_id, const Solver& s, const char* check) {
   VerifyRow r;
   r.case_id = case_id;
   r.solver = s.id;
@@ -70,7 +70,7 @@ namespace {
 // requires, or more accepted steps than right-hand-side evaluations (every method that is not
 // exact evaluates f at least once a step: a claimed step it did not take would widen the
 // accuracy bound, which grows with the steps).  Empty when plausible.
-std::string implausible_counters(const SolverInfo& s, const Counters& c, long min_steps) {
+std::string implausible_counters(const Solver& s, const Counters& c, long min_steps) {
   if (s.kind == SolverKind::exact) return {};
   if (c.rhs_evals < 1 || c.steps_accepted < 1)
     return fmt::format("counters no solve can report: {} right-hand-side evaluations and {} accepted steps",
@@ -86,11 +86,11 @@ std::string implausible_counters(const SolverInfo& s, const Counters& c, long mi
 
 }  // namespace
 
-bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
+bool measure(const CaseRun& run, const Solver& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
              Counters& c, const std::vector<double>* times, bool history, long min_steps) {
   RunOutput out;
   try {
-    out = run.run(s.id, opt, false, times);
+    out = run.run(s, opt, false, times);
   } catch (const InputError& e) {
     // What this solver was asked cannot be done on this case (a step over the budget, say): its
     // row says so, and the other solvers' verdicts go on.
@@ -186,12 +186,12 @@ namespace {
 struct Judging {
   const std::string& case_id;
   const CaseRun& run;
-  const SolverInfo& s;
+  const Solver& s;
   double scale, u, floor;
   std::string u_text;
 };
 
-Judging judging(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
+Judging judging(const std::string& case_id, const CaseRun& run, const Solver& s) {
   const double u = run.reference_uncertainty();
   return {case_id,
           run,
@@ -286,7 +286,7 @@ void adaptive_rows(const Judging& j, std::vector<VerifyRow>& rows) {
 
 }  // namespace
 
-std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
+std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run, const Solver& s) {
   std::vector<VerifyRow> rows;
   if (!run.has_reference()) {
     VerifyRow r = base_row(case_id, s, "accuracy");

@@ -131,7 +131,7 @@ bool approaching(const std::vector<LadderPoint>& ladder, int p, bool confirmed =
 
 // The verdict on a measured ladder: the slope fitted over fit_range, within kOrderTol of the
 // declared order; fewer than three rungs in that range is "not measurable", with the reason.
-void judge_order(VerifyRow& r, const SolverInfo& s, double u, double remainder_share, const std::string& skipped) {
+void judge_order(VerifyRow& r, const Solver& s, double u, double remainder_share, const std::string& skipped) {
   mark_used(r.ladder, u);
   const auto [first, last] = fit_range(r.ladder);
   const double worst = std::max_element(r.ladder.begin(), r.ladder.end(), [](const auto& x, const auto& y) {
@@ -258,7 +258,7 @@ double coarsest_order_rung(double rate, int order) {
   return c / rate;
 }
 
-VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const SolverInfo& s) {
+VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Solver& s) {
   VerifyRow r = base_row(case_id, s, "order");
   r.expected = s.order;
   const double u = run.reference_uncertainty();

@@ -13,13 +13,13 @@ namespace gyro::detail {
 // and slopes are pure numbers: unit "1".
 void judged(VerifyRow& r, const char* measure, double value, BoundKind kind, double bound);
 
-VerifyRow base_row(const std::string& case_id, const SolverInfo& s, const char* check);
+VerifyRow base_row(const std::string& case_id, const Solver& s, const char* check);
 
 // Runs and measures; on a solver status other than ok, or counters no honest solve can report,
 // fills the row's verdict and returns false.  `times` overrides the output grid; `history`: also
 // store the run's error against time in the row.  `min_steps`: the fewest accepted steps the
 // solve can have taken (a fixed-step solver's, by its contract).
-bool measure(const CaseRun& run, const SolverInfo& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
+bool measure(const CaseRun& run, const Solver& s, const SolverOptions& opt, VerifyRow& row, ErrorMetrics& m,
              Counters& c, const std::vector<double>* times = nullptr, bool history = false, long min_steps = 1);
 
 // The evidence of a ladder: on each rung used whose rung before is used too, the log-log slope
@@ -44,7 +44,7 @@ double coarsest_order_rung(double rate, int order);
 
 // The tolerance rule of an adaptive solver (verify_tolerance.cpp) on states of `scale`, whose
 // reference has the relative uncertainty `u`.
-VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const SolverInfo& s, double scale, double u);
+VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const Solver& s, double scale, double u);
 // Whether a measured row failed at the step budget (SolveFailure's kStepLimitReached).
 bool failed_by_budget(const VerifyRow& r);
 // The steps one solve of `run` may take (max_steps plus 10 per piece), for every rule's budget.
@@ -55,6 +55,6 @@ double predicted_steps(const std::vector<LadderPoint>& ladder, double rtol, int 
 bool over_budget(const std::vector<LadderPoint>& ladder, double rtol, int order, long budget);
 
 // The order rule of a fixed-step solver (verify_order.cpp).
-VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const SolverInfo& s);
+VerifyRow verify_order(const std::string& case_id, const CaseRun& run, const Solver& s);
 
 }  // namespace gyro::detail

@@ -34,17 +34,17 @@ SolverRecord solver_record(const SolverInfo& s) {
           std::string(order_kind_name(s.order_kind))};
 }
 
-VerifyDocument run_verification(const std::vector<const Case*>& cases, const std::vector<const SolverInfo*>& solvers,
+VerifyDocument run_verification(const std::vector<const Case*>& cases, const std::vector<const Solver*>& solvers,
                                 bool figures, const VerifyCallbacks& cb) {
   std::vector<CaseAt> at;
   for (const Case* c : cases) at.push_back({c, {}});
   return run_verification(at, solvers, figures, cb);
 }
 
-VerifyDocument run_verification(const std::vector<CaseAt>& cases, const std::vector<const SolverInfo*>& solvers,
+VerifyDocument run_verification(const std::vector<CaseAt>& cases, const std::vector<const Solver*>& solvers,
                                 bool figures, const VerifyCallbacks& cb) {
   VerifyDocument doc;
-  for (const SolverInfo* s : solvers) doc.solvers.push_back(solver_record(*s));
+  for (const Solver* s : solvers) doc.solvers.push_back(solver_record(*s));
   std::size_t done = 0;
   const std::size_t total = cases.size() * solvers.size();
   for (const auto& [c, overrides] : cases) {
@@ -64,10 +64,10 @@ VerifyDocument run_verification(const std::vector<CaseAt>& cases, const std::vec
       continue;
     }
     auto run = build_case(*c, overrides);
-    for (const SolverInfo* s : solvers) {
+    for (const Solver* s : solvers) {
       interruption_point_now();
       if (cb.on_progress) cb.on_progress(c->info().id, s->id, ++done, total);
-      if (s->id == c->reference_solver()) {  // the reference is not judged against itself
+      if (s == c->reference_solver()) {  // the reference is not judged against itself
         VerifyRow r;
         r.case_id = c->info().id;
         r.solver = s->id;

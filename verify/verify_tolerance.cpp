@@ -111,8 +111,7 @@ void judge_tolerance(VerifyRow& t, const std::vector<double>& xs, const std::vec
 
 }  // namespace
 
-VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const SolverInfo& s, double scale,
-                           double u) {
+VerifyRow verify_tolerance(const std::string& case_id, const CaseRun& run, const Solver& s, double scale, double u) {
   // The case's floor: where no rung's steps are counted yet, its rounding of ~500 steps or ten times
   // its reference's uncertainty.
   const double floor = std::max(kContinuedFloor, 10 * u);

@@ -60,7 +60,7 @@ bool merkin_condition_holds(const Ellipsoid& E, const Gyroframe& G, const Motion
 
 // Max |α|, |β|, |γ| along a run of Merkin's frame (start on the equilibrium + `pert`).
 double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m, double phi0, double T,
-                    const char* solver, double pert, long* evals = nullptr) {
+                    const Solver& solver, double pert, long* evals = nullptr) {
   const ShipMotion sm = ship_motion(m);
   const State<6> x0{pert, pert, pert, merkin_eps(E, G, phi0, sm(0)), phi0, 0.0};
   const Problem<6> pr = make_gyroframe_problem(E, G, sm, x0, uniform_times(0, T, 200));
@@ -69,7 +69,7 @@ double merkin_drift(const Ellipsoid& E, const Gyroframe& G, const MotionSpec& m,
   o.atol = 1e-12;
   o.dt = 5.0;
   const auto r = solve<6>(solver, pr, o);
-  if (r.status != SolveStatus::ok) throw FailureError(std::string("m5-gyroframe-merkin: ") + solver + ": " + r.message);
+  if (r.status != SolveStatus::ok) throw FailureError("m5-gyroframe-merkin: " + solver.id + ": " + r.message);
   if (evals) *evals = r.counters.rhs_evals;
   double d = 0;
   for (const auto& x : r.states) d = std::max({d, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
@@ -167,16 +167,17 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
   // (5.1) divides the first and third equations by 2B cos ε, so errors in the angles grow by
   // that factor.  The claim holds when every run stays inside its bound.
   double worst_ratio = 0;
-  for (const std::string& solver : invariant_panel()) {
+  for (const Solver* panel_solver : invariant_panel()) {
+    const Solver& solver = *panel_solver;
     double d = 0;
     for (const auto& [m, lat] : runs) {
       double low = 0;
       if (!merkin_condition_holds(E, G, m, lat * deg, T, &low)) continue;
-      const double drift = merkin_drift(E, G, m, lat * deg, T, solver.c_str(), 0.0);
+      const double drift = merkin_drift(E, G, m, lat * deg, T, solver, 0.0);
       d = std::max(d, drift);
       worst_ratio = std::max(worst_ratio, drift / (1e-8 / low));
     }
-    per += solver + fmt::format(" {:.1e}; ", d);
+    per += solver.id + fmt::format(" {:.1e}; ", d);
     worst = std::max(worst, d);
   }
   // Judged on the drift over its expected size: 1e-8 rad (the solvers' rtol 1e-10 over the run) per
@@ -217,9 +218,9 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
     // Stability: a start 1e-4 rad off in alpha, beta, gamma; the envelope over T.
     const MotionSpec m = motion_of(v);
     const double phi0 = v.at("lat0_deg") * deg;
-    const double env = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::smooth).c_str(), 1e-4);
-    const double env78 = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-4);
-    const double env_small = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight).c_str(), 1e-5);
+    const double env = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::smooth), 1e-4);
+    const double env78 = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight), 1e-4);
+    const double env_small = merkin_drift(E, G, m, phi0, T, reference_solver(ReferenceKind::tight), 1e-5);
     // Bounded: within 100x of the start over T.
     ClaimRecord s = observation_claim(
         {.claim = "perturbed-envelope",

@@ -136,12 +136,12 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
     std::string detail;
     long ros_steps = 0, min_explicit = 0;
     bool ros_ok = false;
-    for (const std::string& id : adaptive_panel()) {
-      const SolverInfo& info = *find_solver(id);
+    for (const Solver* solver : adaptive_panel()) {
+      const Solver& info = *solver;
       SolverOptions o;
       o.rtol = 1e-8;
       o.atol = 1e-8 * scale;
-      const auto r = solve<8>(info.id, pr, o);
+      const auto r = solve<8>(info, pr, o);
       std::string buf;
       if (r.status != SolveStatus::ok) {
         buf = fmt::format("{}: {}; ", info.id.c_str(), r.message.c_str());
@@ -151,7 +151,7 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
           for (int i = 0; i < 4; ++i) e = std::max(e, std::abs(r.states[k][i] - tr[k][i]));
         buf = fmt::format("{} {} steps, {} f-evals, rel err {:.1e}; ", info.id.c_str(), r.counters.steps_accepted,
                           r.counters.rhs_evals, e / scale);
-        if (info.id == reference_solver(ReferenceKind::stiff)) {
+        if (solver == &reference_solver(ReferenceKind::stiff)) {
           ros_steps = r.counters.steps_accepted;
           ros_ok = e / scale <= 1e-5;  // 1000× rtol: the global error of a damped stiff solve
         } else if (!info.stiff) {

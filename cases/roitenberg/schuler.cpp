@@ -176,12 +176,12 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
       const State4 x0 = schuler_state(p, m(0.0));
       const Problem<4> pr = make_problem(p, m, x0, times);
       for (double t : times) scale = std::max(scale, std::abs(schuler_state(p, m(t))[GAMMA]));
-      for (const std::string& id : adaptive_panel()) {
-        const SolverInfo& info = *find_solver(id);
+      for (const Solver* solver : adaptive_panel()) {
+        const Solver& info = *solver;
         SolverOptions o;
         o.rtol = 1e-10;
         o.atol = 1e-10 * scale;
-        const auto r = solve<4>(info.id, pr, o);
+        const auto r = solve<4>(info, pr, o);
         if (r.status != SolveStatus::ok) {
           failures.push_back({info.id, fmt::format("manoeuvre {}: {}", i + 1, r.message.c_str())});
           continue;

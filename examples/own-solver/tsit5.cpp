@@ -109,7 +109,7 @@ gyro::Solver make_tsit5_solver() {
   info.order = 5;
   info.family = "examples/own-solver";
   info.description = "Tsitouras 5(4) pair, FSAL, output times hit exactly (an out-of-tree solver: examples/own-solver)";
-  return gyro::make_solver(info, GYRO_SOLVE_FUNCTIONS(solve_tsit5));
+  return gyro::make_solver(info, [](const auto& p, const gyro::SolverOptions& o) { return solve_tsit5(p, o); });
 }
 
 }  // namespace own

@@ -84,13 +84,14 @@ def test_bad_input_raises_value_error(call, match):
         call()
 
 
-def test_a_name_keeps_its_kind_and_order():
-    gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=4)
-    with pytest.raises(ValueError, match="a name keeps its kind, order and method class"):
-        gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=3)
-    with pytest.raises(ValueError, match="a name keeps its kind, order and method class"):
-        gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=4,
-                                method_class="one_step")
+def test_a_name_is_a_label_not_a_registration():
+    # Nothing is registered: the same name may be judged again with another kind or order, and
+    # each call is judged by its own declaration (RK4 declared order 3 fails the order rule).
+    rows4 = gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=4)
+    rows3 = gyrobench.verify_solver("r3-fixed-base", rk4_solve(), "kept", kind="fixed_step", order=3)
+    assert {r["check"]: r["verdict"] for r in rows4}["order"] == "pass"
+    assert {r["check"]: r["verdict"] for r in rows3}["order"] == "fail"
+    assert "kept" not in [s["id"] for s in gyrobench.list_solvers()]
 
 
 def test_a_failed_solve_raises_runtime_error(cli):

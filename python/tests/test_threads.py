@@ -1,15 +1,15 @@
 # The module under threads: run, verify and verify_solver with a new name each time, from several
-# Python threads at once.  Every call releases the GIL while it works, and a verify_solver
-# registers its name while the others read the registry; each result must equal the one the
+# Python threads at once.  Every call releases the GIL while it works, and a verify_solver's
+# integrator is a value of that call alone, never registered; each result must equal the one the
 # same call gives alone.  Run by ctest (python.threads), and by CI under ThreadSanitizer
-# (python/tests/tsan_threads.sh), where a race in the module or the registry stops the run.
+# (python/tests/tsan_threads.sh), where a race in the module or the catalogue stops the run.
 import threading
 
 import gyrobench
 from conftest import rk4_solve
 
 CASE = "r3-fixed-base"
-ROUNDS = 12  # per thread: 4 threads x 12 rounds = 48 calls, 24 of them registering a new name
+ROUNDS = 12  # per thread: 4 threads x 12 rounds = 48 calls, 12 of them verify_solver with a new name
 THREADS = 4
 
 
@@ -51,13 +51,14 @@ def test_concurrent_calls_give_the_single_threaded_results():
     for t in threads:
         t.join()
     assert not failures, failures[:3]
-    # Every name registered meanwhile is a Python solver: none reached the listings.
+    # No Python solver reached the listings.
     assert not [s for s in gyrobench.list_solvers() if s["id"].startswith("thread_rk4_")]
 
 
-def test_one_name_in_two_threads_at_once_is_refused_not_shared():
-    # A name is bound to one solve while it runs: a second call with the same name while the
-    # first runs is refused with its reason, and the first's result is unharmed.
+def test_one_name_in_two_threads_at_once_runs_each_its_own_function():
+    # A name is a label: a second call with the same name while the first runs is judged with its
+    # own function (RK4 declared order 3: the order rule fails it), and the first's result (RK4
+    # declared order 4: passes) is unharmed.
     entered, release = threading.Event(), threading.Event()
     fixed = rk4_solve()
     first = {}
@@ -74,11 +75,9 @@ def test_one_name_in_two_threads_at_once_is_refused_not_shared():
     t.start()
     assert entered.wait(10)
     try:
-        gyrobench.verify_solver(CASE, rk4_solve(), "busy_name", kind="fixed_step", order=4)
-        refused = ""
-    except ValueError as e:
-        refused = str(e)
-    release.set()
-    t.join()
-    assert "is running already" in refused
+        second = gyrobench.verify_solver(CASE, rk4_solve(), "busy_name", kind="fixed_step", order=3)
+    finally:
+        release.set()
+        t.join()
+    assert {r["check"]: r["verdict"] for r in second}["order"] == "fail"
     assert {r["check"]: r["verdict"] for r in first["rows"]}["order"] == "pass"

@@ -91,7 +91,7 @@ TEST(CaseFile, ExamplesGiveTheBuiltInNumbers) {
     for (const char* solver : {"dopri5", "rk4", "expm"}) {
       gyro::SolverOptions opt;
       opt.dt = 0.05;
-      const auto a = fr->run(solver, opt, false), c = br->run(solver, opt, false);
+      const auto a = fr->run(gyro::get_solver(solver), opt, false), c = br->run(gyro::get_solver(solver), opt, false);
       ASSERT_EQ(a.status, gyro::SolveStatus::ok) << file << " " << solver;
       EXPECT_EQ(max_abs_diff(a.numeric, c.numeric), 0.0) << file << " " << solver;  // the same problem
       // The file's reference is expm: against the closed form within expm's rule.
@@ -121,7 +121,7 @@ TEST(CaseFile, GyroframeFileGivesTheBuiltInNumbers) {
   for (const char* solver : {"dopri5", "rk4"}) {
     gyro::SolverOptions opt;
     opt.dt = 20;
-    const auto a = fr->run(solver, opt, false), c = br->run(solver, opt, false);
+    const auto a = fr->run(gyro::get_solver(solver), opt, false), c = br->run(gyro::get_solver(solver), opt, false);
     ASSERT_EQ(a.status, gyro::SolveStatus::ok) << solver;
     EXPECT_EQ(max_abs_diff(a.numeric, c.numeric), 0.0) << solver;
     ASSERT_TRUE(a.reference && c.reference);
@@ -173,7 +173,7 @@ TEST(CaseFile, BadGyroframeInputIsOneLine) {
 // verify on a case file: every solver judged against expm, expm itself not applicable.
 TEST(CaseFile, VerifyJudgesEverySolverButTheReference) {
   const gyro::LoadedCase f = load_case_file(kExamples / "r5-circulation.toml");
-  std::vector<const gyro::SolverInfo*> solvers;
+  std::vector<const gyro::Solver*> solvers;
   for (const auto& s : gyro::solver_list()) solvers.push_back(&s);
   const gyro::VerifyDocument d = gyro::run_verification({f.c.get()}, solvers, false, {});
   int na = 0;
@@ -211,8 +211,8 @@ TEST(CaseFile, TrackIsTheManoeuvreItSamples) {
                                        "[manoeuvre]\nspeed = 5\ncourse_deg = 350\n[[manoeuvre.segment]]\n"
                                        "turn_rate = 0.01\naccel = 0.02\n",
                                    "s.toml", dir);
-  const auto a = gyro::build_case(*track.c)->run("expm", {}, false);
-  const auto b = gyro::build_case(*seg.c)->run("expm", {}, false);
+  const auto a = gyro::build_case(*track.c)->run(gyro::get_solver("expm"), {}, false);
+  const auto b = gyro::build_case(*seg.c)->run(gyro::get_solver("expm"), {}, false);
   ASSERT_EQ(a.status, gyro::SolveStatus::ok);
   // The track's rates are the segment's up to rounding (degrees to radians, differences of
   // samples: ~1e-15 relative) and the track is propagated one exponential per sample instead of
@@ -250,7 +250,7 @@ TEST(CaseFile, SpeedJumpIsTheLimitOfAShortAcceleration) {
                                         "speed_jump = 3\nturn_rate_deg_s = 0.5\n",
                                     "j.toml", base);
   const auto jr = gyro::build_case(*jump.c);
-  const auto a = jr->run("expm", {}, false);
+  const auto a = jr->run(gyro::get_solver("expm"), {}, false);
   ASSERT_EQ(a.status, gyro::SolveStatus::ok);
   const double scale = jr->state_scale();
   std::vector<double> diffs;
@@ -260,7 +260,7 @@ TEST(CaseFile, SpeedJumpIsTheLimitOfAShortAcceleration) {
                                           "\n[[manoeuvre.segment]]\nduration_s = " + std::to_string(tau) +
                                           "\naccel = " + acc + "\n[[manoeuvre.segment]]\nturn_rate_deg_s = 0.5\n",
                                       "r.toml", base);
-    const auto b = gyro::build_case(*ramp.c)->run("expm", {}, false);
+    const auto b = gyro::build_case(*ramp.c)->run(gyro::get_solver("expm"), {}, false);
     ASSERT_EQ(b.status, gyro::SolveStatus::ok);
     diffs.push_back(max_abs_diff(a.numeric, b.numeric) / scale);
   }
@@ -273,7 +273,7 @@ TEST(CaseFile, SpeedJumpIsTheLimitOfAShortAcceleration) {
   gyro::SolverOptions o;
   o.rtol = 1e-10;
   o.atol = 1e-10 * scale;
-  const auto d = jr->run("dopri5", o, false);
+  const auto d = jr->run(gyro::get_solver("dopri5"), o, false);
   ASSERT_EQ(d.status, gyro::SolveStatus::ok);
   EXPECT_LE(max_abs_diff(a.numeric, d.numeric),
             gyro::adaptive_error_bound(1e-10, d.counters.steps_accepted, 4) * scale);
@@ -288,7 +288,7 @@ TEST(CaseFile, SettledStartIsTheStraightRunEquilibrium) {
       "course_deg = 45\n[initial]\nsettled = true\n[output]\nt_end_s = 900\nintervals = 30\n",
       "s.toml", fs::temp_directory_path());
   const auto run = gyro::build_case(*c.c);
-  const auto a = run->run("expm", {}, false);
+  const auto a = run->run(gyro::get_solver("expm"), {}, false);
   ASSERT_EQ(a.status, gyro::SolveStatus::ok);
   double start = 0;
   for (double x : a.numeric.states.front()) start = std::max(start, std::abs(x));
@@ -347,7 +347,8 @@ TEST(CaseFile, TrackSegmentsAreBuiltOnDemand) {
   stored.lti = lti_form(p, *m, 800.0);
   ASSERT_FALSE(stored.lti->segment);
   ASSERT_EQ(stored.lti->size(), lazy.lti->size());
-  const auto a = gyro::solve<4>("expm", lazy, {}), b = gyro::solve<4>("expm", stored, {});
+  const auto a = gyro::solve<4>(gyro::get_solver("expm"), lazy, {}),
+             b = gyro::solve<4>(gyro::get_solver("expm"), stored, {});
   ASSERT_EQ(a.status, gyro::SolveStatus::ok);
   ASSERT_EQ(b.status, gyro::SolveStatus::ok);
   EXPECT_EQ(a.states, b.states);
@@ -426,7 +427,7 @@ TEST(CaseFile, TheLogsLatitudeDrivesTheEarthRateTerm) {
       "[track]\ntime = \"t\"\nspeed = \"v\"\ncourse = \"c\"\nlatitude = \"lat\"\n";
   auto run = [&](const std::string& text) {
     const auto c = parse_case_file(text, "t.toml", dir);
-    const auto r = gyro::build_case(*c.c)->run("expm", {}, false);
+    const auto r = gyro::build_case(*c.c)->run(gyro::get_solver("expm"), {}, false);
     EXPECT_EQ(r.status, gyro::SolveStatus::ok);
     return r.numeric;
   };

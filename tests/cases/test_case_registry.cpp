@@ -113,8 +113,8 @@ TEST(CaseRegistry, RunErrorIsRunAndErrorMetrics) {
     for (const char* solver : {"expm", "dopri5", "rk4"}) {
       gyro::SolverOptions o;
       o.dt = gyro::dt_ladder(*run).back();
-      const gyro::RunOutput out = run->run(solver, o, false);
-      const gyro::ErrorRun e = run->run_error(solver, o);
+      const gyro::RunOutput out = run->run(gyro::get_solver(solver), o, false);
+      const gyro::ErrorRun e = run->run_error(gyro::get_solver(solver), o);
       ASSERT_EQ(out.status, gyro::SolveStatus::ok) << id << " " << solver;
       ASSERT_EQ(e.status, gyro::SolveStatus::ok) << id << " " << solver;
       EXPECT_EQ(e.rel_linf, gyro::error_metrics(out.numeric, *out.reference, run->state_scale()).linf_rel)

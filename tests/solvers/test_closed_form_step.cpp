@@ -229,8 +229,8 @@ TEST(ClosedFormStep, SolveAgreesWithTheGeneralPath) {
   ClosedFormSegment cf;
   ASSERT_TRUE(closed_form(fast.lti->at(0), cf));
   ASSERT_FALSE(closed_form(general.lti->at(0), cf));
-  const SolveResult<4> a = solve<4>("expm", fast, SolverOptions{});
-  const SolveResult<4> b = solve<4>("expm", general, SolverOptions{});
+  const SolveResult<4> a = solve<4>(get_solver("expm"), fast, SolverOptions{});
+  const SolveResult<4> b = solve<4>(get_solver("expm"), general, SolverOptions{});
   ASSERT_EQ(a.status, SolveStatus::ok) << a.message;
   ASSERT_EQ(b.status, SolveStatus::ok) << b.message;
   ASSERT_EQ(a.states.size(), b.states.size());

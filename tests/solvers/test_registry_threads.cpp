@@ -1,12 +1,12 @@
-// The solver registry under threads: one thread registers new solvers while others look solvers
-// up, list them and solve with them.  A registration moves nothing another thread holds, so every
-// solve gives the bits of the same solve made alone, and every SolverInfo taken before a
-// registration still reads the same afterwards.  Run under ThreadSanitizer by CI (.ci/run): a
-// registry without its lock reports a race here; one whose infos live in a std::vector
-// reallocates under the readers (a use after free under AddressSanitizer).
+// Solver values under threads: every thread solves with the catalogue's solvers and with values
+// of its own, never registered, while the others do the same.  Nothing is shared but the closed
+// catalogue, which no thread writes, so every solve gives the bits of the same solve made alone.
+// Run under ThreadSanitizer by CI (.ci/run): a catalogue read while it could still change, or
+// state a solve shares, reports a race here.
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verify/case.hpp"
+#include "gyrobench/verify/verify.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +19,8 @@ using namespace gyro;
 
 namespace {
 
-// Explicit Euler with the problem's own step, a solver the registrations copy under new names:
-// what it computes does not matter here, only that it is registered while others read.
+// Explicit Euler with the problem's own step, a solver each thread makes a value of under a name
+// of its own: what it computes does not matter here, only that no two threads share anything.
 template <int N>
 SolveResult<N> solve_euler(const Problem<N>& p, const SolverOptions& opt) {
   SolveResult<N> r;
@@ -40,27 +40,28 @@ SolveResult<N> solve_euler(const Problem<N>& p, const SolverOptions& opt) {
   return r;
 }
 
-SolverInfo euler_info(const std::string& id) {
+Solver euler(const std::string& id) {
   SolverInfo i;
   i.id = id;
   i.kind = SolverKind::fixed_step;
   i.order = 1;
   i.family = "test_registry_threads";
   i.description = "explicit Euler (a test's own solver)";
-  return i;
+  return make_solver(i, [](const auto& p, const SolverOptions& o) { return solve_euler(p, o); });
 }
 
-std::vector<std::vector<double>> rows_of(const CaseRun& run, const std::string& solver, const SolverOptions& opt) {
+std::vector<std::vector<double>> rows_of(const CaseRun& run, const Solver& solver, const SolverOptions& opt) {
   const auto out = run.run(solver, opt);
-  EXPECT_EQ(out.status, SolveStatus::ok) << solver << ": " << out.message;
+  EXPECT_EQ(out.status, SolveStatus::ok) << solver.id << ": " << out.message;
   return out.numeric.states;
 }
 
 }  // namespace
 
-// 200 registrations against three readers: dopri5 and rk4 solved and listed meanwhile.  The
-// readers' results equal the single-threaded ones bit for bit (the same solve, the same inputs).
-TEST(RegistryThreads, RegistrationsMoveNothingReadersHold) {
+// Four threads, 50 rounds each: dopri5 and rk4 from the catalogue, looked up and listed in every
+// round, and a new Euler value per round, solved and verified.  Every result equals the
+// single-threaded one bit for bit (the same solve, the same inputs).
+TEST(RegistryThreads, SolverValuesShareNothing) {
   const Case* c = find_case("r3-fixed-base");
   ASSERT_NE(c, nullptr);
   const auto run = build_case(*c);
@@ -69,41 +70,32 @@ TEST(RegistryThreads, RegistrationsMoveNothingReadersHold) {
   adaptive.atol = 1e-10;
   SolverOptions fixed;
   fixed.dt = 0.5;
-  const auto want_dopri = rows_of(*run, "dopri5", adaptive);
-  const auto want_rk4 = rows_of(*run, "rk4", fixed);
-  const SolverInfo* rk4 = find_solver("rk4");  // taken before any registration, read after
-  ASSERT_NE(rk4, nullptr);
-  const std::string rk4_description = rk4->description;
-
-  constexpr int registrations = 200;
-  std::atomic<bool> done{false};
-  std::atomic<int> mismatches{0}, lookups{0};
-  auto reader = [&](const std::string& solver, const SolverOptions& opt, const std::vector<std::vector<double>>& want) {
-    while (!done.load()) {
-      if (rows_of(*run, solver, opt) != want) ++mismatches;
+  const auto want_dopri = rows_of(*run, get_solver("dopri5"), adaptive);
+  const auto want_rk4 = rows_of(*run, get_solver("rk4"), fixed);
+  const auto want_euler = rows_of(*run, euler("test_euler"), fixed);
+  const auto want_rows = verify_solver("r3-fixed-base", *run, euler("test_euler"));
+  const Solver* rk4 = find_solver("rk4");
+  std::atomic<int> mismatches{0};
+  auto worker = [&](int w) {
+    for (int k = 0; k < 50; ++k) {
+      if (rows_of(*run, get_solver("dopri5"), adaptive) != want_dopri) ++mismatches;
+      if (rows_of(*run, *find_solver("rk4"), fixed) != want_rk4) ++mismatches;
+      const Solver own = euler("test_euler");  // one name in every thread: values, not entries
+      if (rows_of(*run, own, fixed) != want_euler) ++mismatches;
+      if (k % 10 == w % 10) {
+        const auto rows = verify_solver("r3-fixed-base", *run, own);
+        if (rows.size() != want_rows.size()) ++mismatches;
+        for (std::size_t i = 0; i < rows.size() && i < want_rows.size(); ++i)
+          if (rows[i].verdict != want_rows[i].verdict || rows[i].detail != want_rows[i].detail) ++mismatches;
+      }
       std::size_t listed = 0;
-      for (const SolverInfo& s : solver_list()) listed += s.id.empty() ? 0 : 1;  // reads every entry
-      if (listed == 0 || !find_solver(solver)) ++mismatches;
-      ++lookups;
+      for (const Solver& s : solver_list()) listed += s.id.empty() ? 0 : 1;  // reads every entry
+      if (listed != solver_list().size() || find_solver("rk4") != rk4) ++mismatches;
     }
   };
-  std::thread a(reader, "dopri5", adaptive, want_dopri), b(reader, "rk4", fixed, want_rk4),
-      d(reader, "dopri5", adaptive, want_dopri);
-  for (int k = 0; k < registrations; ++k)
-    register_solver(make_solver(euler_info("test_threads_" + std::to_string(k)), GYRO_SOLVE_FUNCTIONS(solve_euler)));
-  // Let each reader finish at least one round after the last registration.
-  const int seen = lookups.load();
-  while (lookups.load() < seen + 3) std::this_thread::yield();
-  done = true;
-  a.join();
-  b.join();
-  d.join();
+  std::vector<std::thread> threads;
+  for (int w = 0; w < 4; ++w) threads.emplace_back(worker, w);
+  for (auto& t : threads) t.join();
   EXPECT_EQ(mismatches.load(), 0);
-  EXPECT_EQ(rk4, find_solver("rk4"));  // the same object: nothing moved
-  EXPECT_EQ(rk4->description, rk4_description);
-  for (int k = 0; k < registrations; k += 37) {
-    const std::string id = "test_threads_" + std::to_string(k);
-    ASSERT_NE(find_solver(id), nullptr) << id;
-    EXPECT_EQ(rows_of(*run, id, fixed).size(), want_rk4.size()) << id;
-  }
+  EXPECT_EQ(find_solver("test_euler"), nullptr);  // no value reached the catalogue
 }

@@ -53,7 +53,7 @@ TEST(SolverInterface, Rk4CountsFourEvaluationsPerStep) {
   Problem<2> p = oscillator({0.0, 0.5, 1.0});
   SolverOptions o;
   o.dt = 0.01;
-  const auto r = solve<2>("rk4", p, o);
+  const auto r = solve<2>(get_solver("rk4"), p, o);
   ASSERT_EQ(r.status, SolveStatus::ok);
   EXPECT_EQ(r.counters.steps_accepted, 100);
   EXPECT_EQ(r.counters.rhs_evals, 400);
@@ -72,7 +72,7 @@ TEST(SolverInterface, JumpsAppliedByEverySolver) {
     return {after[0] * std::cos(u) + after[1] * std::sin(u), -after[0] * std::sin(u) + after[1] * std::cos(u)};
   };
   for (const auto& info : solver_list()) {
-    const auto r = solve<2>(info.id, p, tight());
+    const auto r = solve<2>(info, p, tight());
     ASSERT_EQ(r.status, SolveStatus::ok) << info.id << ": " << r.message;
     for (std::size_t i = 0; i < p.times.size(); ++i) {
       const State<2> e = exact(p.times[i]);
@@ -94,14 +94,14 @@ TEST(SolverInterface, StepBudgetStopsTheSolve) {
     if (info.kind == SolverKind::exact) continue;  // expm takes no steps to speak of
     if (info.kind == SolverKind::fixed_step) {
       try {
-        (void)solve<2>(info.id, p, o);
+        (void)solve<2>(info, p, o);
         ADD_FAILURE() << info.id << " accepted a step count beyond its budget";
       } catch (const SolverUsageError& e) {
         EXPECT_NE(std::string(e.what()).find("step budget"), std::string::npos) << info.id << ": " << e.what();
       }
       continue;
     }
-    const auto r = solve<2>(info.id, p, o);
+    const auto r = solve<2>(info, p, o);
     EXPECT_EQ(r.status, SolveStatus::failed) << info.id;
     EXPECT_NE(r.message.find("step limit"), std::string::npos) << info.id << ": " << r.message;
   }
@@ -114,7 +114,7 @@ TEST(SolverInterface, FixedStepCountBeyondLongIsRefused) {
   SolverOptions o = tight();
   o.dt = 1e-16;
   for (const char* id : {"rk4", "adams_bashforth_moulton"})
-    EXPECT_THROW((void)solve<2>(id, p, o), SolverUsageError) << id;
+    EXPECT_THROW((void)solve<2>(get_solver(id), p, o), SolverUsageError) << id;
 }
 
 // An exception thrown by the model leaves every solver unchanged, whether the stepper is C++
@@ -128,14 +128,14 @@ TEST(SolverInterface, ModelExceptionsAndNonFiniteStates) {
   };
   for (const auto& info : solver_list()) {
     if (info.kind == SolverKind::exact) continue;  // expm never calls rhs
-    EXPECT_THROW(solve<2>(info.id, p, tight()), std::domain_error) << info.id;
+    EXPECT_THROW(solve<2>(info, p, tight()), std::domain_error) << info.id;
   }
   p.rhs = [](const State<2>& x, State<2>& dx, double t) { dx = {t > 0.5 ? NAN : x[1], -x[0]}; };
   SolverOptions o = tight();
   o.max_steps = 100000;  // ~2000 steps reach t = 0.5; more means creeping up on the bad instant
   for (const auto& info : solver_list()) {
     if (info.kind == SolverKind::exact) continue;
-    const auto r = solve<2>(info.id, p, o);
+    const auto r = solve<2>(info, p, o);
     EXPECT_EQ(r.status, SolveStatus::failed) << info.id;
     // Named as non-finite, not as a step limit: a controller that shrinks its step towards
     // t = 0.5 without end (NaN error estimates) would hit the budget instead.
@@ -148,14 +148,14 @@ TEST(SolverInterface, BadOptionsAreUsageErrors) {
   Problem<2> p = oscillator({0.0, 1.0});
   SolverOptions o;
   o.dt = 0;
-  EXPECT_THROW(solve<2>("rk4", p, o), SolverUsageError);
+  EXPECT_THROW(solve<2>(get_solver("rk4"), p, o), SolverUsageError);
   o.dt = -1;
-  EXPECT_THROW(solve<2>("adams_bashforth_moulton", p, o), SolverUsageError);
+  EXPECT_THROW(solve<2>(get_solver("adams_bashforth_moulton"), p, o), SolverUsageError);
   o.rtol = 0;
-  EXPECT_THROW(solve<2>("dopri5", p, o), SolverUsageError);
+  EXPECT_THROW(solve<2>(get_solver("dopri5"), p, o), SolverUsageError);
   o.rtol = 2;
-  EXPECT_THROW(solve<2>("cash_karp54", p, o), SolverUsageError);
-  EXPECT_THROW(solve<2>("euler", p, SolverOptions{}), SolverUsageError);
+  EXPECT_THROW(solve<2>(get_solver("cash_karp54"), p, o), SolverUsageError);
+  EXPECT_THROW(solve<2>(get_solver("euler"), p, SolverOptions{}), SolverUsageError);
   Problem<2> bad = oscillator({0.0, 1.0});
   // Output times are checked when they are set (OutputTimes), once, not by every solve: a
   // decreasing pair, a NaN inside, an infinite end and one step back in the middle (the
@@ -166,10 +166,10 @@ TEST(SolverInterface, BadOptionsAreUsageErrors) {
     EXPECT_THROW(bad.times = ts, ProblemError) << ts.size();
   // A start before t0 is the solve's to refuse (t0 may be set after the times).
   bad.times = {-1.0, 0.5};
-  EXPECT_THROW(solve<2>("expm", bad, SolverOptions{}), SolverUsageError);
-  EXPECT_THROW(solve<2>("dopri5", bad, SolverOptions{}), SolverUsageError);
+  EXPECT_THROW(solve<2>(get_solver("expm"), bad, SolverOptions{}), SolverUsageError);
+  EXPECT_THROW(solve<2>(get_solver("dopri5"), bad, SolverOptions{}), SolverUsageError);
   bad.times = {0.0, 0.5, 0.5, 1.0};  // repeated times are allowed (non-decreasing)
-  EXPECT_NO_THROW(solve<2>("expm", bad, SolverOptions{}));
+  EXPECT_NO_THROW(solve<2>(get_solver("expm"), bad, SolverOptions{}));
 }
 
 // Without an lti form the exact propagator says so; without a Jacobian, rosenbrock4 does.
@@ -177,18 +177,18 @@ TEST(SolverInterface, NotApplicableIsReported) {
   Problem<2> p = oscillator({0.0, 1.0});
   p.lti.reset();
   p.lti_absent_reason = "nonlinear model";
-  auto r = solve<2>("expm", p, SolverOptions{});
+  auto r = solve<2>(get_solver("expm"), p, SolverOptions{});
   EXPECT_EQ(r.status, SolveStatus::not_applicable);
   EXPECT_EQ(r.message, "nonlinear model");
   p.jacobian = nullptr;
-  r = solve<2>("rosenbrock4", p, SolverOptions{});
+  r = solve<2>(get_solver("rosenbrock4"), p, SolverOptions{});
   EXPECT_EQ(r.status, SolveStatus::not_applicable);
 }
 
 // The exact propagator on the oscillator: 1e-14 at t = 1, output times off any grid.
 TEST(SolverInterface, ExpmExactOnOscillator) {
   Problem<2> p = oscillator({0.0, 0.1, 0.37, 1.0});
-  const auto r = solve<2>("expm", p, SolverOptions{});
+  const auto r = solve<2>(get_solver("expm"), p, SolverOptions{});
   ASSERT_EQ(r.status, SolveStatus::ok);
   for (std::size_t i = 0; i < p.times.size(); ++i) {
     EXPECT_NEAR(r.states[i][0], std::cos(p.times[i]), 1e-15);
@@ -232,7 +232,7 @@ TEST(SolverInterface, ExpmRunsOnIrregularGrids) {
   lti.segments = {s1, s2};
   p.lti = lti;
   p.x0 = {0.5, 0.2};
-  const auto r = solve<2>("expm", p, SolverOptions{});
+  const auto r = solve<2>(get_solver("expm"), p, SolverOptions{});
   ASSERT_EQ(r.status, SolveStatus::ok) << r.message;
   // Exact, from x0 = (0.5, 0.2).  Segment 1, x1'' + x1 = 1: x1 = 1 + (x1₀ − 1) cos t + x2₀ sin t.
   // Segment 2 from (a, b) at 3.33, x1'' + x1 = sin 2u (u = t − 3.33), particular −sin(2u)/3:
@@ -283,18 +283,18 @@ TEST(SolverInterface, ExpmWorkspaceSurvivesNestingAndThrows) {
   two.count = 2;
   two.segment = segment;
   plain.lti = two;
-  const SolveResult<2> alone = solve<2>("expm", plain, SolverOptions{});
+  const SolveResult<2> alone = solve<2>(get_solver("expm"), plain, SolverOptions{});
   ASSERT_EQ(alone.status, SolveStatus::ok) << alone.message;
   // The same segments, each built after a whole inner solve of another problem (p, one segment
   // over [0, 6]): were the slots shared, the inner solve would overwrite the outer's current
   // segment (its end, its matrices) and the outer would run past its boundary unforced.
   Problem<2> nested = plain;
   nested.lti->segment = [&p, segment](std::size_t i) {
-    const SolveResult<2> inner = solve<2>("expm", p, SolverOptions{});
+    const SolveResult<2> inner = solve<2>(get_solver("expm"), p, SolverOptions{});
     if (inner.status != SolveStatus::ok) throw std::runtime_error("inner solve failed");
     return segment(i);
   };
-  const SolveResult<2> outer = solve<2>("expm", nested, SolverOptions{});
+  const SolveResult<2> outer = solve<2>(get_solver("expm"), nested, SolverOptions{});
   ASSERT_EQ(outer.status, SolveStatus::ok) << outer.message;
   EXPECT_EQ(outer.states, alone.states);
   // A builder that throws on its second segment: the error is the solve's, and the next solve
@@ -304,8 +304,8 @@ TEST(SolverInterface, ExpmWorkspaceSurvivesNestingAndThrows) {
     if (i == 1) throw std::runtime_error("no second segment");
     return segment(i);
   };
-  EXPECT_THROW(solve<2>("expm", throwing, SolverOptions{}), std::runtime_error);
-  const SolveResult<2> again = solve<2>("expm", plain, SolverOptions{});
+  EXPECT_THROW(solve<2>(get_solver("expm"), throwing, SolverOptions{}), std::runtime_error);
+  const SolveResult<2> again = solve<2>(get_solver("expm"), plain, SolverOptions{});
   ASSERT_EQ(again.status, SolveStatus::ok);
   EXPECT_EQ(again.states, alone.states);
 }
@@ -315,7 +315,7 @@ TEST(SolverInterface, ExpmReusedStepsDoNotDrift) {
   const double t0 = 2e4, span = 400 * 0.3;
   for (int k = 0; k <= 400; ++k) ts.push_back(t0 + span * (static_cast<double>(k) / 400));
   const Problem<2> p = oscillator(ts);
-  const auto r = solve<2>("expm", p, SolverOptions{});
+  const auto r = solve<2>(get_solver("expm"), p, SolverOptions{});
   ASSERT_EQ(r.status, SolveStatus::ok) << r.message;
   const double bound = 10 * 2.2e-16 * (t0 + span) + 400 * 2.2e-16;  // |x'| = 1
   for (std::size_t i = 0; i < ts.size(); ++i) {
@@ -355,7 +355,7 @@ TEST(SolverInterface, EveryPieceUsesItsOwnFunctions) {
                                  dfdt = {0, 0};
                                }};
     };
-    const auto r = solve<2>(info.id, p, tight());
+    const auto r = solve<2>(info, p, tight());
     ASSERT_EQ(r.status, SolveStatus::ok) << info.id << ": " << r.message;
     EXPECT_EQ(asked, pieces) << info.id << ": the pieces asked for";
     std::set<double> mids;
@@ -376,7 +376,7 @@ TEST(SolverInterface, EveryPieceUsesItsOwnFunctions) {
     if (t > 0.6) throw std::domain_error("stop");
     dx = {x[1], -x[0]};
   };
-  EXPECT_THROW(solve<2>("dopri5", p, tight()), std::domain_error);
+  EXPECT_THROW(solve<2>(get_solver("dopri5"), p, tight()), std::domain_error);
 }
 
 // The models hold no state of a solve, so one Problem solved on two threads at once gives what
@@ -396,12 +396,12 @@ TEST(SolverInterface, OneProblemOnTwoThreads) {
                              }};
   };
   for (const char* id : {"rk4", "dopri5", "rosenbrock4"}) {
-    const auto want = solve<2>(id, p, tight());
+    const auto want = solve<2>(get_solver(id), p, tight());
     ASSERT_EQ(want.status, SolveStatus::ok) << id;
     std::atomic<int> mismatches{0};
     auto work = [&] {
       for (int i = 0; i < 50; ++i)
-        if (solve<2>(id, p, tight()).states != want.states) ++mismatches;
+        if (solve<2>(get_solver(id), p, tight()).states != want.states) ++mismatches;
     };
     std::thread t1(work), t2(work);
     t1.join();
@@ -435,7 +435,7 @@ TEST(SolverInterface, StiffFlagMatchesBehaviour) {
     if (!with_jacobian) q.jacobian = nullptr;
     for (const auto& info : solver_list()) {
       if (info.kind != SolverKind::adaptive) continue;
-      const auto r = solve<2>(info.id, q, o);
+      const auto r = solve<2>(info, q, o);
       if (info.needs_jacobian && !with_jacobian) {
         EXPECT_EQ(r.status, SolveStatus::not_applicable) << info.id;
       } else if (info.stiff) {

@@ -178,8 +178,8 @@ TEST(RandomManoeuvre, DesignSampleIsTheDrawnManoeuvreAsACaseFile) {
   const fs::path file = dir / "r.toml";
   std::ofstream(file) << kHead << kRandom;
   const long M = 5;
-  const gyro::DesignSweep d =
-      gyro::make_design_sweep(file, {{"s", 0.005, 0.02, 3}, {"free_period_min", 4, 10, 2}}, "expm", M);
+  const gyro::DesignSweep d = gyro::make_design_sweep(file, {{"s", 0.005, 0.02, 3}, {"free_period_min", 4, 10, 2}},
+                                                      gyro::get_solver("expm"), M);
   EXPECT_EQ(d.samples(), 3 * 2 * M);
   const gyro::SolverInfo* expm = gyro::find_solver("expm");
   ASSERT_NE(expm, nullptr);
@@ -205,7 +205,7 @@ TEST(RandomManoeuvre, DesignSampleIsTheDrawnManoeuvreAsACaseFile) {
     const gyro::CaseFileSpec own = spec_of(text);
     const gyro::LoadedCase lc = gyro::make_file_case(own);
     const auto run = gyro::build_case(*lc.c);
-    const gyro::RunOutput out = run->run("expm", gyro::sample_options(*run, *expm), false);
+    const gyro::RunOutput out = run->run(gyro::get_solver("expm"), gyro::sample_options(*run, *expm), false);
     ASSERT_EQ(out.status, gyro::SolveStatus::ok) << out.message;
     const gyro::Deviations dv = gyro::deviations_of(own, out.numeric, false);
     ASSERT_GE(got.outputs.size(), 3u);
@@ -221,7 +221,8 @@ TEST(RandomManoeuvre, DesignSampleIsTheDrawnManoeuvreAsACaseFile) {
   }
   // Without [random_manoeuvre], --samples is refused.
   std::ofstream(dir / "plain.toml") << kHead;
-  EXPECT_THROW(gyro::make_design_sweep(dir / "plain.toml", {{"s", 0.005, 0.02, 3}}, "expm", 4), CaseFileError);
+  EXPECT_THROW(gyro::make_design_sweep(dir / "plain.toml", {{"s", 0.005, 0.02, 3}}, gyro::get_solver("expm"), 4),
+               CaseFileError);
   fs::remove_all(dir);
 }
 
@@ -233,7 +234,8 @@ TEST(RandomManoeuvre, BallisticBoundHoldsOnDraws) {
   fs::create_directories(dir);
   std::ofstream(dir / "r.toml") << kHead << kRandom;
   const long M = 40;
-  const gyro::DesignSweep d = gyro::make_design_sweep(dir / "r.toml", {{"s", 0.005, 0.015, 2}}, "expm", M);
+  const gyro::DesignSweep d =
+      gyro::make_design_sweep(dir / "r.toml", {{"s", 0.005, 0.015, 2}}, gyro::get_solver("expm"), M);
   for (long i = 0; i < d.samples(); ++i) {
     const gyro::SweepSample s = gyro::design_sample(d, i);
     ASSERT_TRUE(s.failure.empty()) << s.failure;

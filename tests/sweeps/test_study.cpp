@@ -93,7 +93,7 @@ TEST(Study, ShortManoeuvreStaysInsideTheBound) {
       "[initial]\nsettled = true\n[output]\nt_end_s = 600\nintervals = 120\n",
       "s.toml", fs::temp_directory_path());
   gyro::StudyOptions opt;
-  opt.solvers = {"dopri5", "rk4", "expm"};
+  opt.solvers = {&gyro::get_solver("dopri5"), &gyro::get_solver("rk4"), &gyro::get_solver("expm")};
   opt.repetitions = 1;
   opt.min_batch_seconds = 1e-4;
   const gyro::StudyDocument d = gyro::run_study(spec, opt);
@@ -129,7 +129,7 @@ TEST(Study, OverDampedHasNoBound) {
       "duration_s = 60\nturn_rate_deg_s = 1.5\n[[manoeuvre.segment]]\n[output]\nt_end_s = 300\nintervals = 30\n",
       "o.toml", fs::temp_directory_path());
   gyro::StudyOptions opt;
-  opt.solvers = {"expm"};
+  opt.solvers = {&gyro::get_solver("expm")};
   opt.repetitions = 1;
   opt.min_batch_seconds = 1e-4;
   const gyro::StudyDocument d = gyro::run_study(spec, opt);
@@ -160,7 +160,7 @@ TEST(Study, ARecordedTrackIsShownAsRead) {
       "t_end_s = 60\nintervals = 12\n",
       "log.toml", dir);
   gyro::StudyOptions opt;
-  opt.solvers = {"expm"};
+  opt.solvers = {&gyro::get_solver("expm")};
   opt.repetitions = 1;
   opt.min_batch_seconds = 1e-4;
   const gyro::StudyDocument d = gyro::run_study(spec, opt);

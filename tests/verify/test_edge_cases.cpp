@@ -34,7 +34,7 @@ TEST(EdgeCases, ZeroStateZeroInputStaysZero) {
     o.rtol = 1e-8;
     o.atol = 1e-12;
     o.dt = 5;
-    const RunOutput out = run->run(s.id, o);
+    const RunOutput out = run->run(s, o);
     ASSERT_EQ(out.status, SolveStatus::ok) << s.id;
     for (const auto& x : out.numeric.states)
       for (double v : x) EXPECT_EQ(v, 0.0) << s.id;
@@ -111,7 +111,7 @@ TEST(EdgeCases, SmoothInputRunsExceptOnExpm) {
   SolverOptions o;
   o.rtol = 1e-10;
   o.atol = 1e-14;
-  const auto r = solve<4>("dopri5", pr, o);
+  const auto r = solve<4>(get_solver("dopri5"), pr, o);
   ASSERT_EQ(r.status, SolveStatus::ok);
   const State4 xp = circulation_particular(p.s, p.k, p.r, v, w, p.g);
   const double scale = std::max(std::abs(xp[ALPHA]), std::abs(xp[GAMMA]));
@@ -119,7 +119,7 @@ TEST(EdgeCases, SmoothInputRunsExceptOnExpm) {
     const State4 ref = circulation_solution(p, v, w, State4{}, times[i]);
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(r.states[i][k], ref[k], 1e-8 * scale);  // adaptive rule
   }
-  const auto e = solve<4>("expm", pr, o);
+  const auto e = solve<4>(get_solver("expm"), pr, o);
   EXPECT_EQ(e.status, SolveStatus::not_applicable);
   EXPECT_NE(e.message.find("smooth"), std::string::npos) << e.message;
 }

@@ -23,8 +23,8 @@ TEST(Forms, RealAndComplexAgreeOnEveryCase) {
       o.rtol = kAdaptiveRtol;
       o.atol = 1e-10 * scale;
       o.dt = dt_ladder(*run).back();
-      const RunOutput a = run->run(s.id, o, false);
-      const RunOutput b = run->run(s.id, o, true);
+      const RunOutput a = run->run(s, o, false);
+      const RunOutput b = run->run(s, o, true);
       ASSERT_EQ(a.status, SolveStatus::ok) << c->info().id << " " << s.id << ": " << a.message;
       ASSERT_EQ(b.status, SolveStatus::ok) << c->info().id << " " << s.id << ": " << b.message;
       double d = 0;

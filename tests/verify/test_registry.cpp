@@ -1,8 +1,10 @@
-// Solvers are values: a solver written outside the library, registered at run time, is listed,
-// solved with, and verified by the same rules as a built-in one.  The solver here is the
-// explicit midpoint rule (order 2) on walk_timeline's pieces — a method the suite does not have,
-// written against the public problem type only (ode/problem.hpp, solvers/solvers.hpp,
-// solvers/timeline.hpp).  Also: the registry's refusals (bad id, duplicate, missing dimension).
+// Solvers are values: a solver written outside the library is solved with and verified by the
+// same rules as a built-in one without being registered, and once registered (before the first
+// lookup) it is listed and found by id like them.  The solver here is the explicit midpoint rule
+// (order 2) on walk_timeline's pieces — a method the suite does not have, written against the
+// public problem type only (ode/problem.hpp, solvers/solvers.hpp, solvers/timeline.hpp).  Also:
+// check_solver's refusals (bad id, missing dimension, an order that does not fit the kind) and
+// the catalogue's (a duplicate id; a registration after the first lookup).
 #include "gyrobench/cases/registry.hpp"
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/solvers/solvers.hpp"
@@ -67,25 +69,36 @@ SolverInfo midpoint_info(const std::string& id) {
   return i;
 }
 
+Solver midpoint(SolverInfo info) {
+  return make_solver(std::move(info), [](const auto& p, const SolverOptions& o) { return solve_midpoint(p, o); });
+}
+
+// Registered before main, as a program registers its own solver before any work; the refusal of
+// a duplicate id can only be seen then too (after the first lookup every registration is refused).
+const bool kRegistered = (register_solver(midpoint(midpoint_info("test_midpoint"))), true);
+const std::string kDuplicateRefusal = [] {
+  try {
+    register_solver(midpoint(midpoint_info("rk4")));
+  } catch (const SolverUsageError& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}();
+
 }  // namespace
 
-// Registered once, then everything a built-in solver gets: listed, dispatched by id, and the
-// verification rule of its kind (observed order = declared 2 +- 0.15 on the dt ladder) passes,
-// on one segment and on a ten-segment manoeuvre.
+// A value, never registered, gets everything a built-in solver gets: the verification rule of
+// its kind (observed order = declared 2 +- 0.15 on the dt ladder) passes, on one segment and on
+// a ten-segment manoeuvre.
 TEST(Registry, OwnSolverRunsLikeABuiltInOne) {
-  register_solver(make_solver(midpoint_info("test_midpoint"), GYRO_SOLVE_FUNCTIONS(solve_midpoint)));
-  const SolverInfo* info = find_solver("test_midpoint");
-  ASSERT_NE(info, nullptr);
-  EXPECT_EQ(info->order, 2);
-  bool listed = false;
-  for (const auto& s : solver_list()) listed |= s.id == "test_midpoint";
-  EXPECT_TRUE(listed);
+  const Solver own = midpoint(midpoint_info("test_midpoint_value"));
+  EXPECT_EQ(find_solver("test_midpoint_value"), nullptr);        // a value: not in the catalogue
   for (const char* case_id : {"r3-fixed-base", "r6-schuler"}) {  // one segment; ten segments
     const Case* c = find_case(case_id);
     ASSERT_NE(c, nullptr);
     auto run = build_case(*c);
     bool order_checked = false;
-    for (const auto& row : verify_solver(case_id, *run, *info)) {
+    for (const auto& row : verify_solver(case_id, *run, own)) {
       EXPECT_EQ(row.verdict, Verdict::pass) << case_id << " " << row.check << ": " << row.detail;
       if (row.check == "order") {
         order_checked = true;
@@ -97,48 +110,72 @@ TEST(Registry, OwnSolverRunsLikeABuiltInOne) {
   }
 }
 
-// Named edge cases of registration: each is refused with a message, and the registry is left as
+// Registered before the first lookup: listed after the built-ins and found by id, the same
+// object each time.
+TEST(Registry, ARegisteredSolverIsListedAndFound) {
+  ASSERT_TRUE(kRegistered);
+  const Solver* s = find_solver("test_midpoint");
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->order, 2);
+  EXPECT_EQ(s, find_solver("test_midpoint"));
+  // After the built-ins, in registration order (this file's two, in their order of definition).
+  ASSERT_EQ(solver_list().size(), builtin_solvers().size() + 2);
+  EXPECT_EQ(&solver_list()[builtin_solvers().size()], s);
+  EXPECT_EQ(builtin_solvers().front(), &solver_list().front());  // the built-ins are the catalogue's first
+}
+
+// Named edge cases: each is refused with a message naming the solver, and the catalogue is left as
 // it was.
-TEST(Registry, RefusesBadRegistrations) {
+TEST(Registry, RefusesBadSolversAndLateRegistrations) {
+  EXPECT_NE(kDuplicateRefusal.find("registered already"), std::string::npos) << kDuplicateRefusal;
   const std::size_t before = solver_list().size();
-  EXPECT_THROW(register_solver(make_solver(midpoint_info(""), GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
-  EXPECT_THROW(register_solver(make_solver(midpoint_info("Bad-Id"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))),
-               SolverUsageError);
-  EXPECT_THROW(register_solver(make_solver(midpoint_info("rk4"), GYRO_SOLVE_FUNCTIONS(solve_midpoint))),
-               SolverUsageError);
-  Solver missing = make_solver(midpoint_info("test_missing"), GYRO_SOLVE_FUNCTIONS(solve_midpoint));
+  EXPECT_THROW(check_solver(midpoint(midpoint_info(""))), SolverUsageError);
+  EXPECT_THROW(check_solver(midpoint(midpoint_info("Bad-Id"))), SolverUsageError);
+  Solver missing = midpoint(midpoint_info("test_missing"));
   missing.function<6>() = nullptr;  // no function for the gyroframe's dimension
-  EXPECT_THROW(register_solver(std::move(missing)), SolverUsageError);
+  EXPECT_THROW(check_solver(missing), SolverUsageError);
+  // solve() names what is missing instead of calling an empty function.
+  Problem<6> p6;
+  p6.times = {0.0};
+  EXPECT_THROW((void)solve<6>(missing, p6, SolverOptions{}), SolverUsageError);
   // An order that does not fit the kind: a fixed-step solver without an order to judge, a
   // variable-order fixed-step solver, an exact solver with a fixed order, an adaptive one
   // declared exact.
   SolverInfo no_order = midpoint_info("test_no_order");
   no_order.order = 0;
-  EXPECT_THROW(register_solver(make_solver(no_order, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  EXPECT_THROW(check_solver(midpoint(no_order)), SolverUsageError);
   SolverInfo variable = midpoint_info("test_variable_fixed");
   variable.order_kind = OrderKind::variable;
-  EXPECT_THROW(register_solver(make_solver(variable, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  EXPECT_THROW(check_solver(midpoint(variable)), SolverUsageError);
   SolverInfo exact_fixed = midpoint_info("test_exact_fixed");
   exact_fixed.kind = SolverKind::exact;
-  EXPECT_THROW(register_solver(make_solver(exact_fixed, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  EXPECT_THROW(check_solver(midpoint(exact_fixed)), SolverUsageError);
   SolverInfo adaptive_exact = midpoint_info("test_adaptive_exact");
   adaptive_exact.kind = SolverKind::adaptive;
   adaptive_exact.order_kind = OrderKind::exact;
-  EXPECT_THROW(register_solver(make_solver(adaptive_exact, GYRO_SOLVE_FUNCTIONS(solve_midpoint))), SolverUsageError);
+  EXPECT_THROW(check_solver(midpoint(adaptive_exact)), SolverUsageError);
+  // The catalogue was read above: a registration now is refused, whatever the solver.
+  try {
+    register_solver(midpoint(midpoint_info("test_late")));
+    ADD_FAILURE() << "a registration after the first lookup was accepted";
+  } catch (const SolverUsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("too late"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(find_solver("test_late"), nullptr);
   EXPECT_EQ(solver_list().size(), before);
 }
 
-// What a solver declares it needs is checked by the registry for every solver: a problem
-// without the piecewise-LTI form is "not applicable" to a solver that needs it, before its
-// function runs (the function here would fail the test if called).
+// What a solver declares it needs is checked by solve() for every solver: a problem without the
+// piecewise-LTI form is "not applicable" to a solver that needs it, before its function runs
+// (the function here would fail the test if called).
 TEST(Registry, NeedsAreCheckedForEverySolver) {
   SolverInfo i = midpoint_info("test_needs_lti");
   i.needs_lti = true;
-  auto never = [](const Problem<2>&, const SolverOptions&) -> SolveResult<2> {
+  Solver s = midpoint(i);
+  s.function<2>() = [](const Problem<2>&, const SolverOptions&) -> SolveResult<2> {
     ADD_FAILURE() << "called on a problem it cannot treat";
     return {};
   };
-  register_solver(make_solver(i, never, solve_midpoint<4>, solve_midpoint<6>, solve_midpoint<8>));
   Problem<2> p;
   p.rhs = [](const State<2>& x, State<2>& dx, double) { dx = {x[1], -x[0]}; };
   p.x0 = {1, 0};
@@ -146,7 +183,7 @@ TEST(Registry, NeedsAreCheckedForEverySolver) {
   p.lti_absent_reason = "no lti form in this test";
   SolverOptions o;
   o.dt = 0.1;
-  const auto r = solve<2>("test_needs_lti", p, o);
+  const auto r = solve<2>(s, p, o);
   EXPECT_EQ(r.status, SolveStatus::not_applicable);
   EXPECT_EQ(r.message, "no lti form in this test");
 }
@@ -201,7 +238,7 @@ namespace {
 
 // A solver that calls itself adaptive and ignores rtol and atol: the midpoint rule at a step set
 // by the interval alone (`steps` steps over it), whatever the tolerance asked.
-template <int N, long steps>
+template <long steps, int N>
 SolveResult<N> solve_blind(const Problem<N>& p, const SolverOptions& opt) {
   SolverOptions o = opt;
   o.dt = (p.times.back() - p.t0) / static_cast<double>(steps);
@@ -215,6 +252,11 @@ SolverInfo blind_info(const std::string& id) {
   return i;
 }
 
+const bool kBlindRegistered =
+    (register_solver(make_solver(blind_info("test_blind_audit"),
+                                 [](const auto& p, const SolverOptions& o) { return solve_blind<400>(p, o); })),
+     true);
+
 }  // namespace
 
 // No pass without evidence: a solver declared adaptive that ignores its tolerance (coarse: 400
@@ -222,15 +264,16 @@ SolverInfo blind_info(const std::string& id) {
 // same work at every rtol with an error above what the tightest asks — and passes it on no case.
 // (The rule gave "pass — only 0 rung(s) tolerance-limited" to such a solver on every case.)
 TEST(Registry, ToleranceBlindSolverFailsTheToleranceRule) {
-  register_solver(make_solver(blind_info("test_blind_coarse"), solve_blind<2, 400>, solve_blind<4, 400>,
-                              solve_blind<6, 400>, solve_blind<8, 400>));
-  register_solver(make_solver(blind_info("test_blind_fine"), solve_blind<2, 40000>, solve_blind<4, 40000>,
-                              solve_blind<6, 40000>, solve_blind<8, 40000>));
-  for (const char* id : {"test_blind_coarse", "test_blind_fine"}) {
+  const Solver coarse = make_solver(blind_info("test_blind_coarse"),
+                                    [](const auto& p, const SolverOptions& o) { return solve_blind<400>(p, o); });
+  const Solver fine = make_solver(blind_info("test_blind_fine"),
+                                  [](const auto& p, const SolverOptions& o) { return solve_blind<40000>(p, o); });
+  for (const Solver* blind : {&coarse, &fine}) {
+    const std::string& id = blind->id;
     int failed = 0;
     for (const char* case_id : {"r3-fixed-base", "r6-schuler", "m2-kinematics"}) {
       auto run = build_case(*find_case(case_id));
-      for (const auto& row : verify_solver(case_id, *run, *find_solver(id))) {
+      for (const auto& row : verify_solver(case_id, *run, *blind)) {
         if (row.check != "tolerance") continue;
         EXPECT_NE(row.verdict, Verdict::pass) << id << " on " << case_id << ": " << row.detail;
         if (row.verdict == Verdict::fail && row.detail.find("ignores its tolerance") != std::string::npos) ++failed;
@@ -245,15 +288,14 @@ TEST(Registry, ToleranceBlindSolverFailsTheToleranceRule) {
 // adaptive solver of the registry turned r6-schuler's invariant along smooth manoeuvres into a
 // finding as soon as a wrong solver was registered.)
 TEST(Registry, RegisteringASolverChangesNoClaim) {
-  auto audit = [] {
-    std::string all;
-    for (const auto& c : case_list()) all += verify_document_json(verify_claims(*c));
-    return all;
-  };
-  const std::string before = audit();
-  register_solver(make_solver(blind_info("test_blind_audit"), solve_blind<2, 400>, solve_blind<4, 400>,
-                              solve_blind<6, 400>, solve_blind<8, 400>));
-  const std::string after = audit();
-  EXPECT_EQ(before.size(), after.size());
-  EXPECT_TRUE(before == after) << "a registered solver changed the papers' audit";
+  // A wrong adaptive solver in the catalogue, as a program would register it (before main: the
+  // catalogue closes at its first lookup).  The claims that run several solvers name each in
+  // their details: had any of them run the catalogue's, this one's id would be in the audit.
+  ASSERT_TRUE(kBlindRegistered);
+  ASSERT_NE(find_solver("test_blind_audit"), nullptr);
+  std::string all;
+  for (const auto& c : case_list()) all += verify_document_json(verify_claims(*c));
+  EXPECT_EQ(all.find("test_blind_audit"), std::string::npos) << "a registered solver reached the papers' audit";
+  EXPECT_EQ(all.find("test_midpoint"), std::string::npos) << "a registered solver reached the papers' audit";
+  EXPECT_NE(all.find("fehlberg78"), std::string::npos);  // the audit does name the solvers it ran
 }

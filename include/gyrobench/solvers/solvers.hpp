@@ -1,13 +1,14 @@
-// The solver registry: solvers are values.  A Solver is its description (SolverInfo: id, kind,
-// declared order, what it needs) and one solve function per problem dimension the models use.
-// The built-in solvers are listed once (builtin_solvers.cpp); a program that brings its own
-// integrator calls register_solver() before it lists or solves anything, and from then on its
-// solver is run, verified and reported like every built-in one.
+// Solvers are values.  A Solver is its description (SolverInfo: id, kind, declared order, what it
+// needs) and one solve function per problem dimension the models use; solve() runs one.  The
+// built-in solvers are listed once (builtin_solvers.cpp) in a catalogue by id for the front ends;
+// a program's own integrator is a Solver value like them, verified and reported like every
+// built-in one whether or not it is registered (register_solver, examples/own-solver).
 #pragma once
 
 #include "gyrobench/solvers/solve_types.hpp"
 
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -60,20 +61,33 @@ template <int N>
 using SolveFunction = std::function<SolveResult<N>(const Problem<N>&, const SolverOptions&)>;
 
 // The state dimensions the models use: a solver supplies a solve function for each.  A new model
-// of another size adds its dimension here, and to the two macros below, which spell the list for
-// the preprocessor (explicit instantiations, the functions of one template).
+// of another size adds its dimension here and to GYRO_FOR_EACH_DIM, which spells the list for the
+// preprocessor (the explicit instantiations of a solve function template); the static_assert
+// below holds the two together.
 template <int... Ns>
 struct Dimensions {
   using Functions = std::tuple<SolveFunction<Ns>...>;
+  static constexpr int list[] = {Ns...};
 };
 using ModelDimensions = Dimensions<2, 4, 6, 8>;
 #define GYRO_FOR_EACH_DIM(X) X(2) X(4) X(6) X(8)
-// The instantiations of a solve function template for every dimension, in ModelDimensions'
-// order: make_solver(info, GYRO_SOLVE_FUNCTIONS(solve_tsit5)).
-#define GYRO_SOLVE_FUNCTIONS(fn) fn<2>, fn<4>, fn<6>, fn<8>
+namespace detail {
+#define GYRO_DIM_ITEM(n) n,
+inline constexpr int kDimensionsSpelled[] = {GYRO_FOR_EACH_DIM(GYRO_DIM_ITEM)};
+#undef GYRO_DIM_ITEM
+constexpr bool same_dimensions() {
+  if (std::size(kDimensionsSpelled) != std::size(ModelDimensions::list)) return false;
+  for (std::size_t i = 0; i < std::size(kDimensionsSpelled); ++i)
+    if (kDimensionsSpelled[i] != ModelDimensions::list[i]) return false;
+  return true;
+}
+static_assert(same_dimensions(), "GYRO_FOR_EACH_DIM must list ModelDimensions");
+}  // namespace detail
 
-struct Solver {
-  SolverInfo info;
+// A solver: its description (the SolverInfo it is) and one solve function per dimension.  A
+// value: the rules, the cases and the sweeps take it as `const Solver&`; nothing needs it to be
+// registered (the registry below is the front ends' catalogue of solvers by id).
+struct Solver : SolverInfo {
   ModelDimensions::Functions functions;  // one per dimension
   template <int N>
   const SolveFunction<N>& function() const {
@@ -85,62 +99,52 @@ struct Solver {
   }
 };
 
-// A Solver from its description and one solve function per dimension, usually the
-// instantiations of one function template: make_solver(info, GYRO_SOLVE_FUNCTIONS(solve_tsit5)).
-template <class... F>
-Solver make_solver(SolverInfo info, F&&... per_dimension) {
-  static_assert(sizeof...(F) == std::tuple_size_v<ModelDimensions::Functions>, "one solve function per dimension");
-  return Solver{std::move(info), ModelDimensions::Functions(std::forward<F>(per_dimension)...)};
+namespace detail {
+template <class Method, int... Ns>
+ModelDimensions::Functions functions_of(const Method& method, Dimensions<Ns...>) {
+  return ModelDimensions::Functions(SolveFunction<Ns>(method)...);
+}
+}  // namespace detail
+
+// A Solver from its description and one method for every dimension: a callable
+// `method(const Problem<N>&, const SolverOptions&) -> SolveResult<N>` for each N of
+// ModelDimensions, such as a generic lambda around a function template:
+//     make_solver(info, [](const auto& p, const SolverOptions& o) { return solve_tsit5(p, o); })
+template <class Method>
+Solver make_solver(SolverInfo info, const Method& method) {
+  Solver s;
+  static_cast<SolverInfo&>(s) = std::move(info);
+  s.functions = detail::functions_of(method, ModelDimensions{});
+  return s;
 }
 
 // Whether `id` can name a solver: [a-z0-9_]+.
 bool is_solver_id(std::string_view id);
 
-// Adds a solver.  Throws SolverUsageError for an id that is empty, not [a-z0-9_]+, or already
-// registered, for a missing solve function, or for an order that does not fit the kind (an exact
-// solver's order kind is exact and no other's is; a fixed-step solver declares a fixed order >= 1,
-// which its order rule judges).  The registry only grows, and safely under threads: a
-// registration moves no solver, so every reference solver_list() and find_solver() return stays
-// valid for the program's life, and a solve in one thread may run while another registers.
+// Throws SolverUsageError, naming the solver, for an id that is not [a-z0-9_]+, a missing solve
+// function, or an order that does not fit the kind (an exact solver's order kind is exact and no
+// other's is; a fixed-step solver declares a fixed order >= 1, which its order rule judges).
+// verify_solver() checks it of the solver it judges, register_solver() of the one it adds, and
+// solve() that the solver has the function for the problem's dimension.
+void check_solver(const SolverInfo& info, bool has_every_function);
+void check_solver(const Solver& solver);
+
+// The catalogue of solvers by id, for the front ends (the command line, the Python module's
+// `run`, a program of its own): the built-in solvers, then those a program registers.  A program
+// registers its own before it lists or looks up any: the first lookup closes the catalogue, and
+// from then on it never changes, so every reference it hands out stays valid for the program's
+// life and threads may read it without a lock.  register_solver throws SolverUsageError after
+// that, for a solver check_solver refuses, and for an id registered already.
 void register_solver(Solver solver);
-
-// The solvers registered when it was called, in registration order: a copy of the list (the
-// registry may grow meanwhile), whose elements are the registry's own SolverInfo.
-class SolverList {
- public:
-  // Walks the list's pointers, yielding each SolverInfo.
-  class const_iterator {
-   public:
-    using iterator_category = std::forward_iterator_tag;
-    using value_type = SolverInfo;
-    using difference_type = std::ptrdiff_t;
-    using pointer = const SolverInfo*;
-    using reference = const SolverInfo&;
-    explicit const_iterator(std::vector<const SolverInfo*>::const_iterator it) : it_(it) {}
-    reference operator*() const { return **it_; }
-    pointer operator->() const { return *it_; }
-    const_iterator& operator++() {
-      ++it_;
-      return *this;
-    }
-    bool operator==(const const_iterator& o) const { return it_ == o.it_; }
-    bool operator!=(const const_iterator& o) const { return it_ != o.it_; }
-
-   private:
-    std::vector<const SolverInfo*>::const_iterator it_;
-  };
-  explicit SolverList(std::vector<const SolverInfo*> infos) : infos_(std::move(infos)) {}
-  const_iterator begin() const { return const_iterator(infos_.begin()); }
-  const_iterator end() const { return const_iterator(infos_.end()); }
-  std::size_t size() const { return infos_.size(); }
-  bool empty() const { return infos_.empty(); }
-  const SolverInfo& operator[](std::size_t i) const { return *infos_[i]; }
-
- private:
-  std::vector<const SolverInfo*> infos_;
-};
-SolverList solver_list();
-const SolverInfo* find_solver(std::string_view id);  // nullptr if unknown
+const std::deque<Solver>& solver_list();
+// The solvers gyrobench ships, in their listing's order: the catalogue's first entries (these
+// addresses), and what the references of the papers' claims are chosen from
+// (verify/reference_solvers.hpp) whatever a program registers.  Reading it does not close the
+// catalogue.
+const std::vector<const Solver*>& builtin_solvers();
+const Solver* find_solver(std::string_view id);  // nullptr if unknown
+// The same for an id that must be known (a test's, an example's): SolverUsageError if unknown.
+const Solver& get_solver(std::string_view id);
 std::string_view kind_name(SolverKind kind);
 std::string_view order_kind_name(OrderKind kind);  // "fixed", "variable", "exact"
 // The declared order in words: "order 5", "order 1-12" (variable), "order var." (variable, no
@@ -167,10 +171,11 @@ inline long step_budget(long max_steps, long pieces) {
   return max_steps > std::numeric_limits<long>::max() / 2 - 10 * pieces ? max_steps : max_steps + 10 * pieces;
 }
 
-// Solve `problem` with solver `id`.  Returns status not_applicable (with the reason) when the
+// Solve `problem` with `solver`.  Returns status not_applicable (with the reason) when the
 // solver cannot treat the problem, failed when the integration broke down (step limit,
-// non-finite state).  Throws SolverUsageError for an unknown id or invalid options.
+// non-finite state, a SolveFailure or odeint's step-size error from the solver).  Throws
+// SolverUsageError for a solver check_solver refuses or options outside its range.
 template <int N>
-SolveResult<N> solve(std::string_view id, const Problem<N>& problem, const SolverOptions& opt);
+SolveResult<N> solve(const Solver& solver, const Problem<N>& problem, const SolverOptions& opt);
 
 }  // namespace gyro

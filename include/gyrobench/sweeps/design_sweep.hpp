@@ -39,17 +39,17 @@ struct DesignSweep {
   std::vector<CaseFileSpec::Input> inputs;  // every file read (the case file, its track) with its digest
   std::vector<DesignAxis> axes;
   std::vector<CaseFileSpec> points;  // row-major: the last axis fastest
-  const SolverInfo* solver = nullptr;
+  const Solver* solver = nullptr;
   long samples_per_point = 1;
   bool random = false;  // draws of the file's [random_manoeuvre] (else its own [manoeuvre])
   long samples() const { return static_cast<long>(points.size()) * samples_per_point; }
 };
 
 // Reads the case file and builds every grid point.  Throws CaseFileError (the file, a point's
-// value) or CaseInputError (the axes: 1 or 2, no quantity twice, n from 1 to 10000; an unknown
-// solver; a gyroframe file; manoeuvres > 0 in a file without [random_manoeuvre]).
+// value) or CaseInputError (the axes: 1 or 2, no quantity twice, n from 1 to 10000; a gyroframe
+// file; manoeuvres > 0 in a file without [random_manoeuvre]).  `solver` outlives the sweep.
 DesignSweep make_design_sweep(const std::filesystem::path& file, const std::vector<DesignAxis>& axes,
-                              const std::string& solver_id, long manoeuvres = 0);
+                              const Solver& solver, long manoeuvres = 0);
 
 // The outputs every sample measures, in order.
 const std::vector<std::string>& design_outputs();

@@ -16,6 +16,6 @@ SolverOptions sample_options(const CaseRun& run, const SolverInfo& solver);
 
 // Throws CaseInputError if the case has no 'seed' parameter.  A solver that does not apply or
 // fails is the result's status and message.
-ErrorRun monte_carlo_sample(const Case& c, const SolverInfo& solver, long index);
+ErrorRun monte_carlo_sample(const Case& c, const Solver& solver, long index);
 
 }  // namespace gyro

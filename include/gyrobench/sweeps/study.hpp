@@ -25,7 +25,7 @@ namespace gyro {
 
 struct StudyOptions {
   std::vector<double> targets = {1e-6, 1e-10};  // relative linf error to reach
-  std::vector<std::string> solvers;             // empty: every registered solver
+  std::vector<const Solver*> solvers;           // the solvers studied (none: the study has no work rows)
   int repetitions = 5;                          // timed batches per rung (the median is kept)
   double min_batch_seconds = 2e-3;              // a timed batch is at least this much CPU time
   std::function<void(const std::string&)> progress;

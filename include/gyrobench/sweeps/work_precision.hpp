@@ -45,7 +45,7 @@ struct WorkPoint {
 
 // One solve of `run` at `rung`, its error measured as described above.  `truth` is expm's
 // trajectory when the case's error is taken against it (computed once by the caller).
-WorkPoint measure_rung(const CaseRun& run, const SolverInfo& solver, const WorkRung& rung, const Trajectory* truth);
+WorkPoint measure_rung(const CaseRun& run, const Solver& solver, const WorkRung& rung, const Trajectory* truth);
 
 // expm's trajectory of `run`, for a WorkCase with truth_by_expm; throws if expm cannot solve it.
 Trajectory expm_truth(const CaseRun& run);

@@ -117,17 +117,17 @@ class CaseRun {
   virtual double reference_uncertainty() const { return 0; }
   // Why `solver` cannot treat this run's problem, decided before any work; empty when it can (or
   // when only a solve can tell).
-  virtual std::string not_applicable_reason(std::string_view /*solver*/) const { return {}; }
+  virtual std::string not_applicable_reason(const SolverInfo& /*solver*/) const { return {}; }
   // Solve with `solver`; `times` overrides the output grid (within [t0, last output time]).
-  virtual RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form = false,
+  virtual RunOutput run(const Solver& solver, const SolverOptions& opt, bool complex_form = false,
                         const std::vector<double>* times = nullptr) const = 0;
   // The solve alone, as a benchmark times it: the case's own output grid, no reference, no
   // copy of the states into a Trajectory.  Returns the status; `counters` if given.
-  virtual SolveStatus solve_only(std::string_view solver, const SolverOptions& opt,
+  virtual SolveStatus solve_only(const Solver& solver, const SolverOptions& opt,
                                  Counters* counters = nullptr) const = 0;
   // The solve of run() and error_metrics' linf_rel against the reference, without the
   // trajectories (the same numbers; ProblemCaseRun does it without allocating per output).
-  virtual ErrorRun run_error(std::string_view solver, const SolverOptions& opt) const;
+  virtual ErrorRun run_error(const Solver& solver, const SolverOptions& opt) const;
   // max over the output grid and the components of |reference|: the scale of relative errors.
   double state_scale() const;
 };
@@ -175,8 +175,8 @@ class Case {
   virtual std::vector<Figure> figures(const ParamMap& values) const { return {}; }
   virtual std::vector<Table> tables(const ParamMap& values) const { return {}; }
   // A solver that computes the reference itself (a case file's expm): verify does not judge it
-  // against itself.  Empty for the built-in cases, whose references are closed forms.
-  virtual std::string reference_solver() const { return {}; }
+  // against itself.  None for the built-in cases, whose references are closed forms.
+  virtual const Solver* reference_solver() const { return nullptr; }
   // How the work–precision study runs the case, or none when it is not one of its cases.  By
   // default a case that is not asymptotic is one, at its defaults and judged by its reference (an
   // asymptotic case's reference is an approximation, not a truth).

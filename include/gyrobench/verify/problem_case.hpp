@@ -59,9 +59,8 @@ class ProblemCaseRun : public CaseRun {
 
   bool has_complex_form() const override { return complex_.has_value() || static_cast<bool>(complex_builder_); }
   bool has_reference() const override { return static_cast<bool>(ref_); }
-  std::string not_applicable_reason(std::string_view solver) const override {
-    const SolverInfo* s = find_solver(solver);
-    return s ? gyro::not_applicable_reason(*s, real_) : std::string();
+  std::string not_applicable_reason(const SolverInfo& solver) const override {
+    return gyro::not_applicable_reason(solver, real_);
   }
   double reference_uncertainty() const override { return uncertainty_fn_ ? uncertainty_fn_() : uncertainty_; }
   // The problem solved (real form): a benchmark's limit rebuilds its arithmetic from it.
@@ -86,13 +85,13 @@ class ProblemCaseRun : public CaseRun {
   using BatchReference = std::function<std::vector<State<N>>(const std::vector<double>&)>;
   void set_batch_reference(BatchReference b) { batch_ = std::move(b); }
 
-  SolveStatus solve_only(std::string_view solver, const SolverOptions& opt, Counters* counters) const override {
+  SolveStatus solve_only(const Solver& solver, const SolverOptions& opt, Counters* counters) const override {
     const SolveResult<N> r = solve<N>(solver, real_, opt);
     if (counters) *counters = r.counters;
     return r.status;
   }
 
-  ErrorRun run_error(std::string_view solver, const SolverOptions& opt) const override {
+  ErrorRun run_error(const Solver& solver, const SolverOptions& opt) const override {
     ErrorRun e;
     const SolveResult<N> r = solve<N>(solver, real_, opt);
     e.status = r.status;
@@ -132,7 +131,7 @@ class ProblemCaseRun : public CaseRun {
     return e;
   }
 
-  RunOutput run(std::string_view solver, const SolverOptions& opt, bool complex_form,
+  RunOutput run(const Solver& solver, const SolverOptions& opt, bool complex_form,
                 const std::vector<double>* times) const override {
     RunOutput out;
     if (complex_form && !has_complex_form()) {

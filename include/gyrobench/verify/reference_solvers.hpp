@@ -26,8 +26,9 @@ namespace gyro {
 
 enum class ReferenceKind { exact, tight, extrapolation, smooth, stiff };
 
-// The id behind a kind of reference (throws std::logic_error if that solver is not registered).
-const std::string& reference_solver(ReferenceKind kind);
+// The built-in solver behind a kind of reference (builtin_solvers(): the catalogue a program
+// registers its own solvers in is neither read nor closed).
+const Solver& reference_solver(ReferenceKind kind);
 
 template <int N>
 SolveResult<N> solve_reference(ReferenceKind kind, const Problem<N>& problem, const SolverOptions& opt = {}) {
@@ -35,8 +36,8 @@ SolveResult<N> solve_reference(ReferenceKind kind, const Problem<N>& problem, co
 }
 
 // The panel of the gyroframe's invariant claim, each with the options the claim gives it.
-const std::vector<std::string>& invariant_panel();
-// The built-in adaptive solvers, in the registry's order (cvode_adams and cvode_bdf when built).
-const std::vector<std::string>& adaptive_panel();
+const std::vector<const Solver*>& invariant_panel();
+// The built-in adaptive solvers, in their listing's order (cvode_adams and cvode_bdf when built).
+const std::vector<const Solver*>& adaptive_panel();
 
 }  // namespace gyro

@@ -31,8 +31,7 @@ struct CaseRunResult {
 // Throws CaseInputError (or SolverUsageError for options outside the solver's range) with the
 // command line's one-line message: a solver not applicable to the case, a reference out of
 // range, a derived atol outside [0, 1).
-CaseRunResult run_case(const std::string& case_id, const CaseRun& run, const SolverInfo& solver,
-                       const RunRequest& request);
+CaseRunResult run_case(const std::string& case_id, const CaseRun& run, const Solver& solver, const RunRequest& request);
 
 // The run in the results schema ("gyrobench.run"): what `gyrobench run --json` writes.
 RunDocument run_document(const std::string& case_id, const SolverInfo& solver, const ParamMap& values,

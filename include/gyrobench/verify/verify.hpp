@@ -70,7 +70,7 @@ inline constexpr double kRoundoffFloor = 1e-12;
 // Complex and real forms are the same system computed two ways: they must agree to rounding.
 inline constexpr double kFormsTol = 1e-13;
 
-std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run, const SolverInfo& solver);
+std::vector<VerifyRow> verify_solver(const std::string& case_id, const CaseRun& run, const Solver& solver);
 
 // The claims of a case, measured once: one ClaimRecord per claim (verdict pass when the claim
 // holds as measured, "finding" when it does not: the numbers say by how much), and in `checks`

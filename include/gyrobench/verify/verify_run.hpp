@@ -23,14 +23,14 @@ struct VerifyCallbacks {
 // Asymptotic cases are judged by their claims only (their reference is the approximation, so
 // no solver rule applies); exact and invariant cases by every solver and their claims.
 // `figures`: also each case's own figures and tables (the report's), at its default parameters.
-VerifyDocument run_verification(const std::vector<const Case*>& cases, const std::vector<const SolverInfo*>& solvers,
+VerifyDocument run_verification(const std::vector<const Case*>& cases, const std::vector<const Solver*>& solvers,
                                 bool figures, const VerifyCallbacks& callbacks = {});
 // The same with each case at parameters of its own (overrides of its defaults).
 struct CaseAt {
   const Case* c = nullptr;
   ParamMap params;
 };
-VerifyDocument run_verification(const std::vector<CaseAt>& cases, const std::vector<const SolverInfo*>& solvers,
+VerifyDocument run_verification(const std::vector<CaseAt>& cases, const std::vector<const Solver*>& solvers,
                                 bool figures, const VerifyCallbacks& callbacks = {});
 
 CaseRecord case_record(const Case& c, const ParamMap& params, bool figures);
