@@ -133,6 +133,10 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
     s.G(1, 1) = bw1.imag();
     s.G(2, 0) = bth0.real();
     s.G(3, 0) = bth0.imag();
+    // (7.7) is two complex equations, realified in the pairing (w, θ): its generators 1 and τ.
+    ComplexLtiSegment cs = paired(s);
+    set_ramp(cs, 1, 0, 1.0);
+    s.complex = cs;
     lti.segments.push_back(std::move(s));
   }
   pr.lti = std::move(lti);

@@ -196,6 +196,13 @@ LtiSegment<4> lti_segment(const VerticalParams& p, const SegmentManoeuvre& m, st
         seg.G(DELTA, col) = Gc(1, col).imag();
       }
     }
+    // Both forms are (6.3) realified in the pairing (α + iβ, γ + iδ): (2.12) by its equations'
+    // pairs, (6.3)/(7.1) by construction.  The generators' kinds are those generators() couples.
+    ComplexLtiSegment cs = paired(seg);
+    set_ramp(cs, gen.tau, gen.one, 1.0);
+    if (gen.cw >= 0) set_rotation(cs, gen.cw, gen.sw, w);
+    if (gen.cm >= 0) set_rotation(cs, gen.cm, gen.sm, sg.roll_freq);
+    seg.complex = cs;
     return seg;
   }
 }

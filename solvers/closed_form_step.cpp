@@ -78,57 +78,39 @@ PhiFunctions phi_functions(cd mu, cd d) {
 }
 
 bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
-  const auto& A = s.A;
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      if (A(2 * a, 2 * b) != A(2 * a + 1, 2 * b + 1) || A(2 * a, 2 * b + 1) != -A(2 * a + 1, 2 * b)) return false;
+  if (!s.complex) return false;
+  const ComplexLtiSegment& cs = *s.complex;
   const Eigen::Index p = s.z0.size();
-  if (s.G.rows() != 4 || s.G.cols() != p || s.F.rows() != p || s.F.cols() != p || p > kMaxLtiGenerators) return false;
-  auto C = [&A](int a, int b) { return cd(A(2 * a, 2 * b), A(2 * a + 1, 2 * b)); };  // the complex entries
-  c.half_trace = 0.5 * (C(0, 0) + C(1, 1));
-  c.n00 = 0.5 * (C(0, 0) - C(1, 1));
-  c.n01 = C(0, 1);
-  c.n10 = C(1, 0);
+  if (cs.p != p || s.G.rows() != 4 || s.G.cols() != p || s.F.rows() != p || s.F.cols() != p || p > kMaxLtiGenerators)
+    return false;
+  const auto& C = cs.C;
+  c.half_trace = 0.5 * (C[0][0] + C[1][1]);
+  c.n00 = 0.5 * (C[0][0] - C[1][1]);
+  c.n01 = C[0][1];
+  c.n10 = C[1][0];
   // N0² = (n00² + n01 n10) I, n00 = −n11: no cancellation between the diagonal and the trace.
   c.d0 = c.n00 * c.n00 + c.n01 * c.n10;
   c.p = static_cast<int>(p);
-  // Each row of F: zero (a constant), or one entry (a ramp of a constant, or half a rotation pair).
-  auto only_entry = [&](Eigen::Index i) -> Eigen::Index {
-    Eigen::Index j = -1;
-    for (Eigen::Index k = 0; k < p; ++k)
-      if (s.F(i, k) != 0) {
-        if (j >= 0) return -2;
-        j = k;
-      }
-    return j;
-  };
+  using Kind = ComplexLtiSegment::Kind;
   for (Eigen::Index i = 0; i < p; ++i) {
+    const auto& in = cs.gen[static_cast<std::size_t>(i)];
     auto& g = c.gen[static_cast<std::size_t>(i)];
-    g.g = {cd(s.G(0, i), s.G(1, i)), cd(s.G(2, i), s.G(3, i))};
+    g.g = in.column;
     g.Ng = {c.n00 * g.g[0] + c.n01 * g.g[1], c.n10 * g.g[0] - c.n00 * g.g[1]};
-    const Eigen::Index j = only_entry(i);
-    g.partner = -1;
-    if (j == -1) {
-      g.kind = ClosedFormSegment::Kind::constant;
-      continue;
-    }
-    if (j < 0 || j == i) return false;
-    const Eigen::Index back = only_entry(j);
-    g.partner = static_cast<int>(j);
-    if (back == -1) {
-      g.kind = ClosedFormSegment::Kind::ramp;
-      g.slope = s.F(i, j);
-    } else if (back == i && s.F(j, i) == -s.F(i, j)) {
-      // z_i' = F(i,j) z_j, z_j' = −F(i,j) z_i: with i the cosine, W = F(j, i).
-      g.kind = i < j ? ClosedFormSegment::Kind::rotation_cos : ClosedFormSegment::Kind::rotation_sin;
-      g.W = i < j ? s.F(j, i) : s.F(i, j);
-    } else {
-      return false;
-    }
+    g.partner = in.kind == Kind::constant ? -1 : in.partner;
+    g.slope = in.kind == Kind::ramp ? in.rate : 0.0;
+    g.W = in.kind == Kind::rotation_cos || in.kind == Kind::rotation_sin ? in.rate : 0.0;
+    g.kind = in.kind == Kind::constant       ? ClosedFormSegment::Kind::constant
+             : in.kind == Kind::ramp         ? ClosedFormSegment::Kind::ramp
+             : in.kind == Kind::rotation_cos ? ClosedFormSegment::Kind::rotation_cos
+                                             : ClosedFormSegment::Kind::rotation_sin;
   }
-  // A generator is used when its column of G is not zero or a used one reads it (a ramp its
-  // constant, a rotation its other half); the inputs are constant when every used one is.
-  for (Eigen::Index i = 0; i < p; ++i) c.gen[static_cast<std::size_t>(i)].used = !s.G.col(i).isZero(0.0);
+  // A generator is used when its column is not zero or a used one reads it (a ramp its constant,
+  // a rotation its other half); the inputs are constant when every used one is.
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const auto& col = cs.gen[static_cast<std::size_t>(i)].column;
+    c.gen[static_cast<std::size_t>(i)].used = col[0] != 0.0 || col[1] != 0.0;
+  }
   for (int pass = 0; pass < 2; ++pass)  // a read is at most two deep: a ramp's constant, a rotation's half
     for (Eigen::Index i = 0; i < p; ++i) {
       const auto& g = c.gen[static_cast<std::size_t>(i)];
@@ -153,7 +135,7 @@ bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& c) {
       g.has_minus = g.minus[0] != 0.0 || g.minus[1] != 0.0;
     }
   }
-  c.norm = A.cwiseAbs().colwise().sum().maxCoeff() + (p > 0 ? s.F.cwiseAbs().colwise().sum().maxCoeff() : 0.0);
+  c.norm = s.A.cwiseAbs().colwise().sum().maxCoeff() + (p > 0 ? s.F.cwiseAbs().colwise().sum().maxCoeff() : 0.0);
   return true;
 }
 

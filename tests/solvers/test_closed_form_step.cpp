@@ -96,6 +96,12 @@ LtiSegment<4> segment(const Eigen::Matrix4d& A, const Eigen::Matrix<double, 4, 6
   s.z0.setZero(6);
   s.z0 << 1, 0, 1, 0, 1, 0;
   s.scale_group = {0, 1, 2, 2, 3, 3};
+  // Stated as the vertical's model states it: the pairing of its entries, the generators' kinds.
+  ComplexLtiSegment c = paired(s);
+  set_ramp(c, 1, 0, 1.0);
+  set_rotation(c, 2, 3, W1);
+  set_rotation(c, 4, 5, W2);
+  s.complex = c;
   return s;
 }
 
@@ -162,7 +168,7 @@ TEST(ClosedFormStep, NamedEdgeCases) {
   EXPECT_EQ(Psi, ClosedFormPsi::Identity(6, 6));
 }
 
-TEST(ClosedFormStep, RecognisesOnlyItsForm) {
+TEST(ClosedFormStep, TakesOnlyAStatedForm) {
   roitenberg::VerticalParams p;
   Eigen::Matrix<double, 4, 6> G;
   G.setOnes();
@@ -170,32 +176,36 @@ TEST(ClosedFormStep, RecognisesOnlyItsForm) {
   const LtiSegment<4> s = segment(roitenberg::system_matrix(p, 0.03), G, 0.03, 0.5);
   EXPECT_TRUE(closed_form(s, c));
   EXPECT_FALSE(c.constant_inputs);
-  // The same system in the state order (α, γ, β, δ): no longer two complex equations in the
-  // pairing (x0 + i x1, x2 + i x3).
-  LtiSegment<4> permuted = s;
-  Eigen::PermutationMatrix<4> P;
-  P.indices() << 0, 2, 1, 3;
-  permuted.A = P * s.A * P.transpose();
-  permuted.G = P * s.G;
-  EXPECT_FALSE(closed_form(permuted, c));
-  // A generator that grows (z' = z): not a constant, ramp or rotation.
-  LtiSegment<4> growing = s;
-  growing.F(0, 0) = 1;
-  EXPECT_FALSE(closed_form(growing, c));
-  // A rotation whose two halves disagree (z_c' = −W z_s, z_s' = 2W z_c): not a rotation.
-  LtiSegment<4> skew = s;
-  skew.F(3, 2) *= 2;
-  EXPECT_FALSE(closed_form(skew, c));
+  // The typed form realifies to the very segment it was paired from: A, G, F, z0 and the groups.
+  const LtiSegment<4> back = realified(*s.complex);
+  EXPECT_EQ(back.A, s.A);
+  EXPECT_EQ(back.G, s.G);
+  EXPECT_EQ(back.F, s.F);
+  EXPECT_EQ(back.z0, s.z0);
+  EXPECT_EQ(back.scale_group, s.scale_group);
+  // The same real matrices without the model's word: the general path, whatever they look like.
+  LtiSegment<4> unstated = s;
+  unstated.complex.reset();
+  EXPECT_FALSE(closed_form(unstated, c));
+  // A complex form whose generator count disagrees with the real segment's: refused, not read.
+  LtiSegment<4> inconsistent = s;
+  inconsistent.complex->p = 5;
+  EXPECT_FALSE(closed_form(inconsistent, c));
+  // A partner out of range cannot be realified.
+  ComplexLtiSegment bad = *s.complex;
+  bad.gen[1].partner = 7;
+  EXPECT_THROW((void)realified(bad), std::invalid_argument);
   // Constants alone: Ψ = I.
   LtiSegment<4> constant = s;
   constant.F.setZero();
+  for (auto& g : constant.complex->gen) g.kind = ComplexLtiSegment::Kind::constant;
   ASSERT_TRUE(closed_form(constant, c));
   EXPECT_TRUE(c.constant_inputs);
 }
 
 // The whole solve: a turning, accelerating, rolling-free recorded track through expm's closed
 // form, against the same problem with its state stored as (α, γ, β, δ), which is no longer two
-// complex equations in the pairing the closed form reads and so goes the general path
+// complex equations in the pairing (x0 + i x1, x2 + i x3), has no complex form and so goes the general path
 // (balanced Van Loan exponential).  Both are exact to rounding; over 300 s of 1 s segments the
 // roundings of 300 steps add up, so the bound is 300 · 64 eps of the state's scale.
 TEST(ClosedFormStep, SolveAgreesWithTheGeneralPath) {
@@ -218,6 +228,7 @@ TEST(ClosedFormStep, SolveAgreesWithTheGeneralPath) {
     LtiSegment<4> s = lti.at(i);
     s.A = P * s.A * P.transpose();
     s.G = P * s.G;
+    s.complex.reset();  // in the order (α, γ, β, δ) it is no longer two complex equations
     return s;
   };
   auto permute = [&](const State<4>& x) {

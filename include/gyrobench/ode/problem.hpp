@@ -9,7 +9,8 @@
 //   * piece     — for piecewise inputs, the functions of one smooth piece (see PieceFunctions);
 //   * lti       — the same system written as piecewise-constant-coefficient x' = A x + G z,
 //                 z' = F z (an exosystem generating constant, ramp and sinusoidal inputs),
-//                 required by the exact propagator `expm`.
+//                 required by the exact propagator `expm`; a segment of two complex equations
+//                 says so with its typed complex form (ComplexLtiSegment).
 // Solvers know nothing about gyroscopes; models know nothing about steppers.
 #pragma once
 
@@ -18,6 +19,7 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <cstddef>
 #include <functional>
 #include <initializer_list>
@@ -60,6 +62,31 @@ struct PieceFunctions {
 // fixed-capacity storage, so building a segment allocates little (a recorded track builds 10^6).
 inline constexpr int kMaxLtiGenerators = 8;
 
+// A segment of two complex equations, as a model whose system is complex states it (the vertical's
+// (2.12) in the pairing (α + iβ, γ + iδ), and (6.3)/(7.1)/(7.7) as written):
+//   u' = C u + Σ_j g_j z_j,   u = (x0 + i x1, x2 + i x3),
+// with the generators z by kind: a constant (z' = 0), a ramp of a constant (z_j' = rate ·
+// z_partner), or a rotation pair (z_cos' = −W z_sin, z_sin' = W z_cos, W the pair's rate).  The
+// real segment it is, x' = A x + G z, z' = F z, is realified() below; the exact propagator
+// steps this form in closed form (solvers/closed_form_step.cpp).
+struct ComplexLtiSegment {
+  using cd = std::complex<double>;
+  enum class Kind : unsigned char { constant, ramp, rotation_cos, rotation_sin };
+  struct Generator {
+    Kind kind = Kind::constant;
+    int partner = -1;            // ramp: the constant it integrates; rotation: the pair's other half
+    double rate = 0;             // ramp: its slope; rotation: W (the same in both halves)
+    double z0 = 0;               // the generator at t_begin
+    int scale_group = 0;         // LtiSegment::scale_group's
+    std::array<cd, 2> column{};  // its column of G, as (x0 + i x1, x2 + i x3)
+  };
+  double t_begin = 0.0;
+  double t_end = 0.0;
+  std::array<std::array<cd, 2>, 2> C{};  // C[row][column]
+  int p = 0;                             // generators
+  std::array<Generator, kMaxLtiGenerators> gen{};
+};
+
 template <int N>
 struct LtiSegment {
   double t_begin = 0.0;
@@ -73,7 +100,50 @@ struct LtiSegment {
   // count; entries with equal values form one group.  Fixed-size: building a segment allocates
   // nothing.
   std::array<int, kMaxLtiGenerators> scale_group{};
+  // N = 4 only: the same segment as two complex equations, when the model states it so (the
+  // real members above are then its realification); the exact propagator takes its closed form.
+  std::optional<ComplexLtiSegment> complex;
 };
+
+// The real segment of two complex equations: A realifies C (a + ib ↦ [[a, −b], [b, a]]), G's
+// columns are the generators' columns (Re, Im of each equation), F their kinds' couplings; the
+// complex form is kept in it.  Throws std::invalid_argument for more than kMaxLtiGenerators
+// generators or a partner out of range.
+inline LtiSegment<4> realified(const ComplexLtiSegment& c) {
+  using Kind = ComplexLtiSegment::Kind;
+  if (c.p < 0 || c.p > kMaxLtiGenerators) throw std::invalid_argument("complex lti segment: bad generator count");
+  LtiSegment<4> s;
+  s.t_begin = c.t_begin;
+  s.t_end = c.t_end;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const std::complex<double> e = c.C[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+      s.A(2 * a, 2 * b) = e.real();
+      s.A(2 * a, 2 * b + 1) = -e.imag();
+      s.A(2 * a + 1, 2 * b) = e.imag();
+      s.A(2 * a + 1, 2 * b + 1) = e.real();
+    }
+  s.G.setZero(4, c.p);
+  s.F.setZero(c.p, c.p);
+  s.z0.setZero(c.p);
+  for (int j = 0; j < c.p; ++j) {
+    const auto& g = c.gen[static_cast<std::size_t>(j)];
+    for (int r = 0; r < 2; ++r) {
+      s.G(2 * r, j) = g.column[static_cast<std::size_t>(r)].real();
+      s.G(2 * r + 1, j) = g.column[static_cast<std::size_t>(r)].imag();
+    }
+    s.z0[j] = g.z0;
+    s.scale_group[static_cast<std::size_t>(j)] = g.scale_group;
+    if (g.kind == Kind::constant) continue;
+    if (g.partner < 0 || g.partner >= c.p || g.partner == j)
+      throw std::invalid_argument("complex lti segment: a generator's partner is out of range");
+    if (g.kind == Kind::ramp) s.F(j, g.partner) = g.rate;
+    if (g.kind == Kind::rotation_cos) s.F(j, g.partner) = -g.rate;  // (cos Wτ)' = −W sin Wτ
+    if (g.kind == Kind::rotation_sin) s.F(j, g.partner) = g.rate;   // (sin Wτ)' = W cos Wτ
+  }
+  s.complex = c;
+  return s;
+}
 
 // The segments, stored, or built one at a time on demand (a recorded track of 10^6 samples has
 // 10^6 segments: stored, their matrices would take a gigabyte).  A solver walks them in order.
@@ -87,6 +157,45 @@ struct PiecewiseLti {
   std::size_t size() const { return segment ? count : segments.size(); }
   LtiSegment<N> at(std::size_t i) const { return segment ? segment(i) : segments.at(i); }
 };
+
+// The complex form of a real segment whose model builds it as two complex equations realified
+// in the pairing (x0 + i x1, x2 + i x3): C and the generators' columns are its entries paired,
+// z0 and the scale groups copied, every generator a constant until the model names its kind
+// (set_ramp, set_rotation), as its F couples them.
+inline ComplexLtiSegment paired(const LtiSegment<4>& s) {
+  ComplexLtiSegment c;
+  c.t_begin = s.t_begin;
+  c.t_end = s.t_end;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      c.C[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = {s.A(2 * a, 2 * b), s.A(2 * a + 1, 2 * b)};
+  c.p = static_cast<int>(s.z0.size());
+  if (c.p > kMaxLtiGenerators || s.G.cols() != c.p)
+    throw std::invalid_argument("lti segment: inconsistent generator count");
+  for (int j = 0; j < c.p; ++j) {
+    auto& g = c.gen[static_cast<std::size_t>(j)];
+    g.column = {std::complex<double>(s.G(0, j), s.G(1, j)), std::complex<double>(s.G(2, j), s.G(3, j))};
+    g.z0 = s.z0[j];
+    g.scale_group = s.scale_group[static_cast<std::size_t>(j)];
+  }
+  return c;
+}
+// Generator j a ramp of the constant `of` (z_j' = rate · z_of).
+inline void set_ramp(ComplexLtiSegment& c, int j, int of, double rate) {
+  c.gen[static_cast<std::size_t>(j)].kind = ComplexLtiSegment::Kind::ramp;
+  c.gen[static_cast<std::size_t>(j)].partner = of;
+  c.gen[static_cast<std::size_t>(j)].rate = rate;
+}
+// Generators cos_j, sin_j a rotation pair of rate W (z_cos' = −W z_sin, z_sin' = W z_cos).
+inline void set_rotation(ComplexLtiSegment& c, int cos_j, int sin_j, double W) {
+  auto& gc = c.gen[static_cast<std::size_t>(cos_j)];
+  auto& gs = c.gen[static_cast<std::size_t>(sin_j)];
+  gc.kind = ComplexLtiSegment::Kind::rotation_cos;
+  gs.kind = ComplexLtiSegment::Kind::rotation_sin;
+  gc.partner = sin_j;
+  gs.partner = cos_j;
+  gc.rate = gs.rate = W;
+}
 
 // A malformed problem (output times not finite and non-decreasing).  One line, for stderr.
 class ProblemError : public InputError {

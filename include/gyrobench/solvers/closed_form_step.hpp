@@ -1,9 +1,9 @@
 // The exact step of a segment that is two complex equations, in closed form.
 //
-// A segment x' = A x + G z, z' = F z on R^4 (gyrobench/ode/problem.hpp) whose A is the
-// realification of a complex 2 x 2 matrix C, in the pairing u = (x0 + i x1, x2 + i x3), and
-// whose generators are constants, ramps of constants and rotation pairs (z_c' = −W z_s,
-// z_s' = W z_c), is
+// A segment x' = A x + G z, z' = F z on R^4 (gyrobench/ode/problem.hpp) that its model states as
+// two complex equations (ComplexLtiSegment: A the realification of a complex 2 x 2 matrix C, in
+// the pairing u = (x0 + i x1, x2 + i x3), its generators constants, ramps of constants and
+// rotation pairs, z_c' = −W z_s, z_s' = W z_c) is
 //   u' = C u + Σ_λ e^{λτ} (p_λ + q_λ τ),   λ ∈ {0, ±iW},
 // and its step of length h is, with φ0 = exp, φ1(Y) = Σ Y^n/(n+1)!, φ2(Y) = Σ Y^n/(n+2)!
 // (Hochbruck & Ostermann, "Exponential integrators", Acta Numerica 19, 2010, eq. (2.10)):
@@ -69,8 +69,10 @@ struct ClosedFormSegment {
   std::array<Generator, kMaxLtiGenerators> gen;
 };
 
-// True, and `out` filled, when `s` has the form above; false (out unspecified) otherwise, and
-// for a segment whose sizes disagree (the general path names the error).
+// True, and `out` filled, when `s` carries its complex form (LtiSegment::complex, stated by the
+// model); false (out unspecified) when it does not, and for a segment whose sizes disagree (the
+// general path names the error).  Nothing is inferred from the real matrices: the complex form
+// is the model's word, and a segment without it takes the general path.
 bool closed_form(const LtiSegment<4>& s, ClosedFormSegment& out);
 
 using ClosedFormGamma = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxLtiGenerators>;
