@@ -304,6 +304,7 @@ inline ArkodeEntry arkode_entry(const std::string& name, const Orders& o, bool f
   s.method_class = o.p < o.q ? MethodClass::one_step : MethodClass::multistep;
   if (!fixed && s.method_class == MethodClass::one_step) s.error_ratio = o.error_ratio;
   s.family = family;
+  s.origin = SolverOrigin::third_party;
   s.description = fmt::format(
       "ARKODE {} {} (order {}{}), {}{}{}", what, name, o.q, o.p ? fmt::format(", embedding {}", o.p) : "", how,
       fixed ? fmt::format("{}SetFixedStep(dt)", module) : fmt::format("{}SStolerances(rtol, atol)", module),

@@ -186,7 +186,8 @@ for a bounded domain).)");
         return l;
       },
       R"(The solvers, as `gyrobench list --json` gives them: dicts of id, kind ('fixed-step',
-'adaptive', 'exact'), order, order_kind, dense, needs_jacobian, needs_lti, stiff, description.)");
+'adaptive', 'exact'), order, order_kind, dense, needs_jacobian, needs_lti, stiff, family (its library), origin
+('built-in'), description.)");
   m.def("run", &run_py, "case"_a, "solver"_a, "rtol"_a = py::none(), "atol"_a = py::none(), "dt"_a = py::none(),
         "complex_form"_a = false,
         R"(Solve a case with a solver, as `gyrobench run CASE --solver ID --json` does.

@@ -142,6 +142,7 @@ SolverInfo python_info(const std::string& name, const std::string& kind, long or
   // An adaptive method's order is not judged (its tolerance slope is); 0 says none was declared.
   s.order_kind = order > 0 ? OrderKind::fixed : OrderKind::variable;
   s.family = "Python";
+  s.origin = SolverOrigin::user;
   s.description = "a Python integrator (gyrobench.verify_solver)";
   return s;
 }

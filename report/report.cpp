@@ -300,7 +300,7 @@ void bench_part(Report& out, const VerifyDocument& results, const BenchDocument&
   std::set<std::string> exact, cvode;
   for (const auto& sr : results.solvers) {
     if (sr.kind == "exact") exact.insert(sr.id);
-    if (sr.family == "SUNDIALS CVODE") cvode.insert(sr.id);
+    if (sr.peer) cvode.insert(sr.id);
   }
   for (const auto& row : results.checks)
     if (exact.count(row.solver) && row.check == "accuracy" && row.verdict == Verdict::pass) lti.push_back(row.case_id);

@@ -41,9 +41,10 @@ struct Scored {
 Scored scored_of(const ScoresDocument& s) {
   Scored o;
   for (const auto& r : s.solvers) {
-    (r.family == "gyrobench" ? o.ours : o.scored).push_back(r.id);
-    if (r.family == "gyrobench" && r.kind == "adaptive") o.adaptive.insert(r.id);
-    if (r.family != "gyrobench") o.families.insert(r.family);
+    const bool ours = r.origin == "built-in";
+    (ours ? o.ours : o.scored).push_back(r.id);
+    if (ours && r.kind == "adaptive") o.adaptive.insert(r.id);
+    if (!ours) o.families.insert(r.family);
   }
   auto add_case = [&](const std::string& c) {
     if (std::find(o.cases.begin(), o.cases.end(), c) == o.cases.end()) o.cases.push_back(c);
@@ -175,7 +176,7 @@ void add_scores_section(Report& out, const ScoresDocument& scores, int level) {
 std::string scores_section_title(const ScoresDocument& scores) {
   std::set<std::string> families;
   for (const auto& r : scores.solvers)
-    if (r.family != "gyrobench") families.insert(r.family.substr(0, r.family.find(' ')));
+    if (r.origin != "built-in") families.insert(r.family.substr(0, r.family.find(' ')));
   std::string f;
   for (const auto& x : families) f += (f.empty() ? "" : ", ") + x;
   return (f.empty() ? std::string("Integrators from outside") : f) + " under the same rules";

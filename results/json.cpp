@@ -322,7 +322,9 @@ void to_json(json& j, const SolverRecord& s) {
                 {"order_kind", s.order_kind},
                 {"stiff", s.stiff},
                 {"family", s.family},
-                {"description", s.description}};
+                {"description", s.description},
+                {"origin", s.origin},
+                {"peer", s.peer}};
   j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
 }
 
@@ -341,6 +343,11 @@ void from_json(const json& j, SolverRecord& s) {
   get(j, "stiff", s.stiff);
   get(j, "family", s.family);
   get(j, "description", s.description);
+  // Absent in results written before it was stored: those held the built-in solvers only.
+  get(j, "origin", s.origin);
+  if (s.origin != "built-in" && s.origin != "third-party" && s.origin != "user")
+    throw ResultsError("solver " + s.id + ": unknown origin '" + s.origin + "'");
+  get(j, "peer", s.peer);
 }
 
 void to_json(json& j, const EquationRecord& e) {

@@ -16,6 +16,7 @@ SolverInfo info(std::string id, SolverKind kind, int order, std::string family, 
   i.order = order;
   i.family = std::move(family);
   i.description = std::move(description);
+  i.origin = SolverOrigin::built_in;
   return i;
 }
 
@@ -87,17 +88,22 @@ std::vector<Solver> make_builtin_solvers() {
 #ifdef GYRO_HAVE_CVODE
   // Declared order: the largest of the variable-order family (CVODE picks 1..max itself).
   const std::string cvode = "SUNDIALS CVODE";
+  // The peer the report's work comparison sets the others against.
+  const auto peer = [](SolverInfo i) {
+    i.peer = true;
+    return i;
+  };
   out.push_back(
-      make_solver(variable(dense(info("cvode_adams", SolverKind::adaptive, 12, cvode,
-                                      "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, "
-                                      "CVODE's interpolant for output"))),
+      make_solver(peer(variable(dense(info("cvode_adams", SolverKind::adaptive, 12, cvode,
+                                           "SUNDIALS CVODE Adams-Moulton, variable order 1-12, fixed-point iteration, "
+                                           "CVODE's interpolant for output")))),
                   [](const auto& p, const SolverOptions& o) { return solve_cvode_adams(p, o); }));
-  out.push_back(
-      make_solver(variable(stiff(dense(info("cvode_bdf", SolverKind::adaptive, 5, cvode,
-                                            "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the "
-                                            "model's Jacobian, else difference quotients), CVODE's interpolant for "
-                                            "output")))),
-                  [](const auto& p, const SolverOptions& o) { return solve_cvode_bdf(p, o); }));
+  out.push_back(make_solver(
+      peer(variable(stiff(dense(info("cvode_bdf", SolverKind::adaptive, 5, cvode,
+                                     "SUNDIALS CVODE BDF, variable order 1-5, Newton with dense LU (the "
+                                     "model's Jacobian, else difference quotients), CVODE's interpolant for "
+                                     "output"))))),
+      [](const auto& p, const SolverOptions& o) { return solve_cvode_bdf(p, o); }));
 #endif
   return out;
 }

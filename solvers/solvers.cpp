@@ -135,6 +135,18 @@ std::string order_text(const SolverInfo& info) {
   return "order " + std::to_string(info.order);
 }
 
+std::string_view origin_name(SolverOrigin origin) {
+  switch (origin) {
+    case SolverOrigin::built_in:
+      return "built-in";
+    case SolverOrigin::third_party:
+      return "third-party";
+    case SolverOrigin::user:
+      break;
+  }
+  return "user";
+}
+
 std::string_view kind_name(SolverKind kind) {
   switch (kind) {
     case SolverKind::fixed_step:

@@ -59,6 +59,8 @@ nlohmann::ordered_json solver_listing(const SolverInfo& s) {
           {"needs_jacobian", s.needs_jacobian},
           {"needs_lti", s.needs_lti},
           {"stiff", s.stiff},
+          {"family", s.family},
+          {"origin", origin_name(s.origin)},
           {"description", s.description}};
 }
 

@@ -31,7 +31,9 @@ SolverRecord solver_record(const SolverInfo& s) {
           s.stiff,
           s.family,
           s.description,
-          std::string(order_kind_name(s.order_kind))};
+          std::string(order_kind_name(s.order_kind)),
+          std::string(origin_name(s.origin)),
+          s.peer};
 }
 
 VerifyDocument run_verification(const std::vector<const Case*>& cases, const std::vector<const Solver*>& solvers,

@@ -195,11 +195,12 @@ def main():
         doc["solvers"].append({
             "id": solver_id(m), "kind": "adaptive", "order": 0, "order_kind": "variable", "stiff": m in ("Radau", "BDF", "LSODA"),
             "family": f"SciPy {scipy.__version__}", "description": f"scipy.integrate.solve_ivp(method='{m}')",
+            "origin": "third-party",
         })
     for s in ours:
         doc["solvers"].append({
             "id": s["id"], "kind": s["kind"], "order": s["order"], "order_kind": s["order_kind"], "stiff": s["stiff"],
-            "family": "gyrobench", "description": s["description"],
+            "family": s["family"], "description": s["description"], "origin": s["origin"],
         })
     for n, cid in enumerate(case_ids, 1):
         case = gyrobench.Case(cid)

@@ -23,7 +23,9 @@ def test_score_scipy_writes_the_schemas_document(source_dir, tmp_path):
     assert doc["environment"]["scipy"] == scipy.__version__
     ids = {s["id"]: s for s in doc["solvers"]}
     assert ids["scipy_rk45"]["family"] == f"SciPy {scipy.__version__}"
-    assert ids["dopri5"]["family"] == "gyrobench"
+    assert ids["scipy_rk45"]["origin"] == "third-party"
+    assert ids["dopri5"]["family"] == "Boost.Odeint"
+    assert ids["dopri5"]["origin"] == "built-in"
     # RK45 and BDF keep their tolerance on the fixed-base vertical (measured: slopes 1.00 and
     # 0.82 over rtol 1e-4..1e-12, accuracy 2.1e-10 and 4.9e-9 within their step bounds).
     checks = {(r["solver"], r["check"]): r["verdict"] for r in doc["checks"]}

@@ -238,9 +238,10 @@ TEST(ReportLibrary, OneTableThreeRenderings) {
 TEST(ReportLibrary, BenchmarkSection) {
   gyro::VerifyDocument d;
   d.cases = {a_case("b-case", "exact")};
-  d.solvers = {gyro::SolverRecord{"expm", "exact", 0, false, "Eigen", ""},
-               gyro::SolverRecord{"rk4", "fixed-step", 4, false, "Boost.Odeint", ""},
-               gyro::SolverRecord{"cvode_bdf", "adaptive", 5, true, "SUNDIALS CVODE", ""}};
+  d.solvers = {
+      gyro::SolverRecord{"expm", "exact", 0, false, "Eigen", ""},
+      gyro::SolverRecord{"rk4", "fixed-step", 4, false, "Boost.Odeint", ""},
+      gyro::SolverRecord{"cvode_bdf", "adaptive", 5, true, "SUNDIALS CVODE", "", "variable", "built-in", true}};
   d.checks = {a_check("b-case", "expm", gyro::Verdict::pass)};
   gyro::BenchDocument b;
   b.source = "wp.json";

@@ -12,12 +12,14 @@
 
 namespace {
 
+// A scored solver (its library outside gyrobench) or one of gyrobench's own, by its origin.
 gyro::SolverRecord solver(const std::string& id, const std::string& family) {
   gyro::SolverRecord s;
   s.id = id;
   s.kind = "adaptive";
   s.order_kind = "variable";
   s.family = family;
+  s.origin = family.rfind("SciPy", 0) == 0 ? "third-party" : "built-in";
   return s;
 }
 
@@ -51,8 +53,8 @@ gyro::ScoresDocument scores() {
   s.environment = {
       {"python", "3.11.2"}, {"numpy", "1.24.2"}, {"scipy", "1.10.1"}, {"host", "h"}, {"rtol_ladder", "1e-04, 1e-08"},
       {"repetitions", "3"}};
-  s.solvers = {solver("scipy_rk45", "SciPy 1.10.1"), solver("scipy_bdf", "SciPy 1.10.1"), solver("dopri5", "gyrobench"),
-               solver("expm", "gyrobench")};
+  s.solvers = {solver("scipy_rk45", "SciPy 1.10.1"), solver("scipy_bdf", "SciPy 1.10.1"),
+               solver("dopri5", "Boost.Odeint"), solver("expm", "gyrobench (Eigen)")};
   s.solvers.back().kind = "exact";
   s.solvers.back().order_kind = "exact";
   s.checks = {check("scipy_rk45", "accuracy", gyro::Verdict::pass, "rel linf 2e-10"),
@@ -108,6 +110,6 @@ TEST(ScoresSection, ReaderRefusesRowsOfUndescribedSolvers) {
   s.checks.push_back(check("lsoda", "accuracy", gyro::Verdict::pass, ""));
   EXPECT_THROW(gyro::parse_scores_document(gyro::scores_document_json(s), "s.json"), gyro::ResultsError);
   s = scores();
-  s.solvers.push_back(solver("dopri5", "gyrobench"));
+  s.solvers.push_back(solver("dopri5", "Boost.Odeint"));
   EXPECT_THROW(gyro::parse_scores_document(gyro::scores_document_json(s), "s.json"), gyro::ResultsError);
 }

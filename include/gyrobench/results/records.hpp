@@ -133,6 +133,8 @@ struct SolverRecord {
   bool stiff = false;
   std::string family, description;
   std::string order_kind = "fixed";  // "fixed", "variable" (up to `order`; 0: no bound), "exact"
+  std::string origin = "built-in";   // "built-in", "third-party", "user" (SolverOrigin)
+  bool peer = false;                 // the report's work comparison sets the others against it
 };
 
 // One check of one solver on one case.

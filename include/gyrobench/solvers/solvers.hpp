@@ -38,6 +38,14 @@ enum class MethodClass {
               // grows with the time integrated, not with the steps
 };
 
+// Where a solver comes from: what the report groups it by, never read from its library's name.
+enum class SolverOrigin {
+  built_in,     // shipped with gyrobench: its own code (expm) or a library it wraps (Boost.Odeint, CVODE)
+  third_party,  // another library's integrator judged from outside (SciPy's solve_ivp, the battery's ARKODE)
+  user          // a program's or a Python user's own (the default for a SolverInfo a program fills in)
+};
+std::string_view origin_name(SolverOrigin origin);  // "built-in", "third-party", "user"
+
 struct SolverInfo {
   std::string id;  // [a-z0-9_]+, unique
   SolverKind kind = SolverKind::adaptive;
@@ -53,8 +61,12 @@ struct SolverInfo {
   // Nørsett–Wanner I, §II.4).  The accuracy rule's bound grows by it where it is above 1 (ARKODE's
   // ARK4(3)7 explicit table: 5.7); 1 where the solver does not say.
   double error_ratio = 1.0;
-  std::string family;  // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench", ...
+  std::string family;  // the library it comes from: "Boost.Odeint", "SUNDIALS CVODE", "gyrobench (Eigen)", ...
   std::string description;
+  SolverOrigin origin = SolverOrigin::user;
+  // Another library's reference implementation that the report's work comparison sets the others
+  // against (CVODE's two methods).
+  bool peer = false;
 };
 
 template <int N>
