@@ -37,12 +37,16 @@ target_link_libraries(gyro_cases_merkin PRIVATE ${GYRO_GEOGRAPHICLIB_LIBRARY})
 set_target_properties(gyro_cases_merkin PROPERTIES EXPORT_NAME cases_merkin)
 # The registry: both papers' cases in `gyrobench list` order, then a program's own; and the
 # papers' numbered equations with their account.
-# The papers' cross-references, a data file (scripts/scan-references.py checks it against the
-# papers' text), compiled in as text: a change to it reconfigures.
+# The papers' numbered equations and cross-references, two data files (scripts/scan-equations.py
+# and scripts/scan-references.py check them against the papers' text), compiled in as text: a
+# change to either reconfigures.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cross_references.tsv)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cross_references.tsv GYRO_CROSS_REFERENCES)
 configure_file(cross_references_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/cross_references_table.cpp @ONLY)
-add_library(gyro_cases registry.cpp equations.cpp equation_list.cpp cross_references.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/cross_references_table.cpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/equations.tsv)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/equations.tsv GYRO_EQUATIONS)
+configure_file(equations_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/equations_table.cpp @ONLY)
+add_library(gyro_cases registry.cpp equations.cpp cross_references.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/cross_references_table.cpp ${CMAKE_CURRENT_BINARY_DIR}/equations_table.cpp)
 target_link_libraries(gyro_cases PUBLIC gyro_cases_roitenberg gyro_cases_merkin)
 set_target_properties(gyro_cases PROPERTIES EXPORT_NAME cases)

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <regex>
+#include <set>
+#include <string_view>
 
 namespace gyro {
 
@@ -21,6 +23,50 @@ std::vector<std::string> cited_equations(const std::string& source) {
     if (m[3].matched && std::stoi(m[4]) != sec) out.push_back(fmt::format("({}.{})", m[4].str(), m[5].str()));
   }
   return out;
+}
+
+extern const std::string_view kEquationTable;
+
+std::vector<EquationEntry> parse_equation_inventory(std::string_view text) {
+  static const std::regex numbered(R"(\(\d+\.\d+\))");
+  std::vector<EquationEntry> out;
+  std::set<std::pair<std::string, std::string>> seen;
+  bool header = true;
+  int line_no = 0;
+  while (!text.empty()) {
+    const std::size_t nl = text.find('\n');
+    const std::string_view line = text.substr(0, nl);
+    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
+    ++line_no;
+    if (line.empty() || line.front() == '#') continue;
+    if (header) {  // paper, equation, reason
+      header = false;
+      continue;
+    }
+    std::vector<std::string> f;
+    for (std::size_t start = 0;;) {
+      const std::size_t tab = line.find('\t', start);
+      f.emplace_back(line.substr(start, tab == std::string_view::npos ? std::string_view::npos : tab - start));
+      if (tab == std::string_view::npos) break;
+      start = tab + 1;
+    }
+    EquationEntry e{f[0], f.size() > 1 ? f[1] : std::string(), f.size() > 2 ? f[2] : std::string(), {}};
+    if (f.size() != 3)
+      e.problem = fmt::format("line {}: {} fields, not 3", line_no, f.size());
+    else if (e.paper != "Roitenberg (1943)" && e.paper != "Merkin (1963)")
+      e.problem = fmt::format("line {}: '{}' is neither paper", line_no, e.paper);
+    else if (!std::regex_match(e.equation, numbered))
+      e.problem = fmt::format("line {}: '{}' is not an equation number (N.M)", line_no, e.equation);
+    else if (!seen.insert({e.paper, e.equation}).second)
+      e.problem = fmt::format("line {}: a second row for {}", line_no, e.equation);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+const std::vector<EquationEntry>& equation_inventory() {
+  static const std::vector<EquationEntry> rows = parse_equation_inventory(kEquationTable);
+  return rows;
 }
 
 namespace {
@@ -45,7 +91,11 @@ std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& cl
   };
   std::vector<EquationRecord> out;
   for (const EquationEntry& e : equation_inventory()) {
-    EquationRecord r{e.paper, e.equation, section_of(e.equation), {}, {}, e.reason, {}};
+    EquationRecord r{e.paper, e.equation, section_of(e.equation), {}, {}, e.reason, e.problem};
+    if (!e.problem.empty()) {  // a row of the table that is not an equation: reported, not accounted
+      out.push_back(std::move(r));
+      continue;
+    }
     bool measured = false;  // a claim checks it (a statement listed unmeasured carries a reason only)
     for (std::size_t i = 0; i < claims.size(); ++i) {
       const ClaimRecord& c = claims[i];

@@ -3,11 +3,12 @@
 every display ending in "(N.M)$$", in order of first appearance.
 
   scripts/scan-equations.py ROITENBERG.txt MERKIN.txt           prints "paper<TAB>equation" rows
-  scripts/scan-equations.py --check cases/equation_list.cpp R M  exits 1 unless the inventory in
-                                                                 the C++ file lists exactly these
+  scripts/scan-equations.py --check cases/equations.tsv R M  exits 1 unless the inventory (the
+                                                             table gyrobench compiles in) lists
+                                                             exactly these, in this order
 
-The inventory (cases/equation_list.cpp) is built from this scan; the reasons beside each
-equation are written there by hand."""
+The inventory (cases/equations.tsv: paper, equation, reason, separated by tabs) is built from
+this scan; the reasons beside each equation are written there by hand."""
 import re
 import sys
 
@@ -35,8 +36,13 @@ def main(argv):
         for p, e in rows:
             print(f"{p}\t({e})")
         return 0
+    listed = []
     with open(check, encoding="utf-8") as f:
-        listed = re.findall(r'\{"(Roitenberg \(1943\)|Merkin \(1963\))", "\((\d+\.\d+)\)"', f.read())
+        lines = [line.rstrip("\n") for line in f if line.strip() and not line.startswith("#")]
+    for line in lines[1:]:  # after the header row
+        paper, equation = (line.split("\t") + ["", ""])[:2]
+        m = re.fullmatch(r"\((\d+\.\d+)\)", equation)
+        listed.append((paper, m.group(1) if m else equation))
     if listed != rows:
         missing = [r for r in rows if r not in listed]
         extra = [r for r in listed if r not in rows]

@@ -129,7 +129,7 @@ if(Python3_Interpreter_FOUND)
   file(GLOB merkin_text ${papers}/001_*.txt)
   if(papers AND roitenberg_text AND merkin_text)
     add_test(NAME papers.equations COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scan-equations.py
-             --check ${PROJECT_SOURCE_DIR}/cases/equation_list.cpp ${roitenberg_text} ${merkin_text})
+             --check ${PROJECT_SOURCE_DIR}/cases/equations.tsv ${roitenberg_text} ${merkin_text})
     add_test(NAME papers.cross_references COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scan-references.py
              --check ${PROJECT_SOURCE_DIR}/cases/cross_references.tsv ${roitenberg_text} ${merkin_text})
     set_tests_properties(papers.equations papers.cross_references PROPERTIES LABELS "unit")

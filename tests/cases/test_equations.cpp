@@ -36,6 +36,24 @@ TEST(Equations, Inventory) {
   EXPECT_EQ(merkin, 36);
 }
 
+// Each way a row of the inventory can be unusable is named, and the account reports it as the
+// equation's problem (verify fails on it): the table is data, and a slip in it must show.
+TEST(Equations, BadInventoryRowsHaveProblems) {
+  const std::string header = "# a comment\npaper\tequation\treason\n";
+  auto problem = [&](const std::string& row) { return parse_equation_inventory(header + row).at(0).problem; };
+  EXPECT_EQ(problem("Roitenberg (1943)\t(2.1)\t\n"), "");
+  EXPECT_EQ(problem("Merkin (1963)\t(5.4)\ta definition\n"), "");
+  EXPECT_NE(problem("Roitenberg (1943)\t(2.1)\n"), "");            // a field missing
+  EXPECT_NE(problem("Roitenberg (1943)\t(2.1)\tr\textra\n"), "");  // one too many
+  EXPECT_NE(problem("Roitenberg 1943\t(2.1)\t\n"), "");            // not a paper's name
+  EXPECT_NE(problem("Merkin (1963)\t5.4\t\n"), "");                // not "(N.M)"
+  const auto twice = parse_equation_inventory(header + "Merkin (1963)\t(1.1)\t\nMerkin (1963)\t(1.1)\t\n");
+  ASSERT_EQ(twice.size(), 2u);
+  EXPECT_EQ(twice[0].problem, "");
+  EXPECT_NE(twice[1].problem, "");                                             // a second row for one equation
+  EXPECT_TRUE(parse_equation_inventory("paper\tequation\treason\n").empty());  // the header alone
+}
+
 // With every case's claims, every equation is accounted for (what verify enforces).
 TEST(Equations, EveryEquationAccounted) {
   std::vector<ClaimRecord> claims;

@@ -1,6 +1,6 @@
 // Every numbered equation of the two papers, and its account: which claims check it, which
-// cases are built on it, or the reason it has none (cases/equation_list.cpp holds the inventory,
-// scripts/scan-equations.py checks it against the papers' text).
+// cases are built on it, or the reason it has none (the inventory is the table cases/equations.tsv,
+// compiled in; scripts/scan-equations.py checks the same table against the papers' text).
 #pragma once
 
 #include "gyrobench/results/records.hpp"
@@ -12,13 +12,18 @@
 namespace gyro {
 
 struct EquationEntry {
-  const char* paper;     // "Roitenberg (1943)"
-  const char* equation;  // "(5.30)"
-  const char* reason;    // why no claim checks it ("" where a claim does)
+  std::string paper;     // "Roitenberg (1943)"
+  std::string equation;  // "(5.30)"
+  std::string reason;    // why no claim checks it ("" where a claim does)
+  std::string problem;   // what is wrong with its row of the table (empty: nothing)
 };
 
-// The inventory, in the papers' order.
+// The inventory, in the papers' order (cases/equations.tsv).
 const std::vector<EquationEntry>& equation_inventory();
+// The same from a table's text (the header row paper, equation, reason, then one row an equation,
+// separated by tabs; '#' lines are comments).  A row that is not an equation "(N.M)" of one of the
+// two papers, has other than three fields, or repeats one is kept with its problem.
+std::vector<EquationEntry> parse_equation_inventory(std::string_view text);
 
 // The equations a source cites, as "(N.M)": single ones and ranges "(7.29)-(7.38)" (within one
 // section), in the text's order.  "Roitenberg (1943) (6.5), (6.7), (6.9)-(6.11)" gives five.
