@@ -8,7 +8,8 @@ add_library(gyro_solvers
   solve_bulirsch_stoer.cpp
   solve_rosenbrock.cpp
   solve_expm.cpp
-  closed_form_step.cpp)
+  closed_form_step.cpp
+  expm_limit.cpp)
 target_link_libraries(gyro_solvers PUBLIC gyro_ode Boost::headers)
 set_target_properties(gyro_solvers PROPERTIES EXPORT_NAME solvers)
 # Boost 1.74 uBLAS (used by odeint rosenbrock4) calls std::allocator::construct, removed in C++20.

@@ -1,6 +1,6 @@
 // The closed-form step of a segment that is two complex equations (see the header for the
 // formulas, their sources and their accuracy).
-#include "gyrobench/solvers/closed_form_step.hpp"
+#include "closed_form_step.hpp"
 
 #include <cmath>
 

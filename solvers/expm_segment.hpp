@@ -8,11 +8,11 @@
 // cos/sin pair shares a scale so that F's rotation block stays a rotation), chosen so that every
 // scaled column G D has the norm of A.  The similarity is exact: exp(M~ h) = diag(I, D^-1)
 // exp(M h) diag(I, D).  A segment of two complex equations takes the closed form instead
-// (gyrobench/solvers/closed_form_step.hpp): no augmented matrix, no balancing.
+// (solvers/closed_form_step.hpp): no augmented matrix, no balancing.
 #pragma once
 
+#include "closed_form_step.hpp"
 #include "gyrobench/ode/problem.hpp"
-#include "gyrobench/solvers/closed_form_step.hpp"
 #include "solver_impl.hpp"
 
 #include <algorithm>

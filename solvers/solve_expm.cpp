@@ -12,10 +12,10 @@
 //
 // Where the segment is two complex equations with constant, ramp and rotating inputs (the
 // vertical's real and complex forms), the step's Φ, Γ, Ψ come in closed form instead
-// (gyrobench/solvers/closed_form_step.hpp): no augmented matrix, no Padé, no balancing.
+// (solvers/closed_form_step.hpp): no augmented matrix, no Padé, no balancing.
 #include "expm_segment.hpp"
 
-#include "gyrobench/solvers/closed_form_step.hpp"
+#include "closed_form_step.hpp"
 #include "gyrobench/solvers/timeline.hpp"
 #include "solver_impl.hpp"
 

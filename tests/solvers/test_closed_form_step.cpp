@@ -1,4 +1,4 @@
-// The closed-form step of two complex equations (gyrobench/solvers/closed_form_step.hpp)
+// The closed-form step of two complex equations (solvers/closed_form_step.hpp)
 // against the Van Loan exponential of the same segment, exp([[A h, G h], [0, F h]]) by Eigen's
 // scaled Padé (the general path's kernel), on random segments and named edge cases.
 //
@@ -9,9 +9,9 @@
 // coefficient anywhere (a sign, a factor 1/2, a missing φ2) is off by O(1).
 #include "gyrobench/models/manoeuvre.hpp"
 #include "gyrobench/models/vertical_model.hpp"
-#include "gyrobench/solvers/closed_form_step.hpp"
 #include "gyrobench/solvers/solvers.hpp"
 #include "gyrobench/verify/case.hpp"
+#include "solvers/closed_form_step.hpp"
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
