@@ -82,30 +82,22 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
   }
   if (const toml::table* t = table_at(root, "track", name, false)) o.columns = columns(*t, name);
   TrackPart part;
-  std::vector<double> t, v, c, lat;
+  // The samples go straight into the manoeuvre's segments: the voyage is held once.
+  TrackManoeuvreBuilder m;
   tracks::Summary sum;
   try {
-    sum = tracks::read_track(tf, o, [&](const tracks::Sample& s) {
-      t.push_back(s.t);
-      v.push_back(s.speed);
-      c.push_back(s.course);
-      lat.push_back(s.latitude);
-    });
+    sum = tracks::read_track(tf, o, [&](const tracks::Sample& s) { m.add(s.t, s.speed, s.course, s.latitude); });
   } catch (const tracks::TrackError& e) {
     throw CaseFileError(e.what());
   }
   out.inputs.push_back({tf.string(), sum.digest});
-  if (sum.has_latitude && use_log_latitude) {
-    // Before the log's first position, its first latitude.
-    const auto first = std::find_if(lat.begin(), lat.end(), [](double x) { return !std::isnan(x); });
-    std::fill(lat.begin(), first, *first);
-    part.start_latitude = lat.front();
-  } else {
-    lat.clear();
-  }
-  part.m = track_manoeuvre(t, v, c, lat);
-  part.text = fmt::format("the recorded track {} ({}, {} samples over {} s{})", file, sum.format, t.size(),
-                          t.back() - t.front(), sum.clock_start.empty() ? "" : ", t = 0 at " + sum.clock_start);
+  const bool latitude = sum.has_latitude && use_log_latitude;
+  if (latitude) part.start_latitude = m.first_latitude();  // before the log's first position, its first latitude
+  const std::size_t samples = m.samples();
+  const double span = m.last_time() - m.first_time();
+  part.m = m.finish(latitude ? TrackLatitude::recorded_from_start : TrackLatitude::none);
+  part.text = fmt::format("the recorded track {} ({}, {} samples over {} s{})", file, sum.format, samples, span,
+                          sum.clock_start.empty() ? "" : ", t = 0 at " + sum.clock_start);
   out.track = CaseFileSpec::Track{tf, o, std::move(sum)};
   return part;
 }

@@ -94,32 +94,59 @@ std::vector<std::pair<double, double>> SegmentManoeuvre::speed_jumps() const {
   return out;
 }
 
+void TrackManoeuvreBuilder::add(double t, double speed, double course, double latitude) {
+  if (n_ == 0) {
+    t0_ = t;
+    psi0_ = course;
+  } else {
+    const double dt = t - t_;
+    if (!(dt > 0)) throw InputError("track times must increase");
+    // The short way round: Δψ in [−π, π).
+    const double dpsi = std::remainder(course - psi_, 2 * std::numbers::pi);
+    ManoeuvreSegment seg;
+    seg.duration = dt;
+    seg.accel = (speed - v_) / dt;
+    seg.turn_rate = -dpsi / dt;  // Roitenberg (6.4): dψ/dt = −ω
+    // The mean of its ends' latitudes, the one known where only one is.  Where neither is, it
+    // can only be before the first known one, which it takes at finish().
+    const double a = lat_, b = latitude;
+    seg.latitude = std::isnan(a) ? b : std::isnan(b) ? a : 0.5 * (a + b);
+    if (std::isnan(first_latitude_) && std::isnan(seg.latitude)) ++leading_unknown_;
+    segs_.push_back(seg);
+    speeds_.push_back(v_);
+  }
+  if (std::isnan(first_latitude_) && !std::isnan(latitude)) first_latitude_ = latitude;
+  t_ = t;
+  v_ = speed;
+  psi_ = course;
+  lat_ = latitude;
+  ++n_;
+}
+
+std::shared_ptr<const SegmentManoeuvre> TrackManoeuvreBuilder::finish(TrackLatitude latitude) {
+  if (n_ < 2) throw InputError("a track needs at least two samples of time, speed and course (and latitude, if any)");
+  ManoeuvreSegment last;  // straight on at the last speed
+  last.latitude = lat_;
+  segs_.push_back(last);
+  speeds_.push_back(v_);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (latitude == TrackLatitude::none)
+    for (ManoeuvreSegment& s : segs_) s.latitude = nan;
+  if (latitude == TrackLatitude::recorded_from_start)
+    for (std::size_t i = 0; i < leading_unknown_; ++i) segs_[i].latitude = first_latitude_;
+  return std::make_shared<const SegmentManoeuvre>(t0_, psi0_, std::move(segs_), std::move(speeds_));
+}
+
 std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double>& t, const std::vector<double>& speed,
                                                         const std::vector<double>& course,
                                                         const std::vector<double>& latitude) {
   if (t.size() < 2 || speed.size() != t.size() || course.size() != t.size() ||
       (!latitude.empty() && latitude.size() != t.size()))
     throw InputError("a track needs at least two samples of time, speed and course (and latitude, if any)");
-  std::vector<ManoeuvreSegment> segs;
-  segs.reserve(t.size());
-  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    const double dt = t[i + 1] - t[i];
-    if (!(dt > 0)) throw InputError("track times must increase");
-    // The short way round: Δψ in [−π, π).
-    const double dpsi = std::remainder(course[i + 1] - course[i], 2 * std::numbers::pi);
-    ManoeuvreSegment s;
-    s.duration = dt;
-    s.accel = (speed[i + 1] - speed[i]) / dt;
-    s.turn_rate = -dpsi / dt;  // Roitenberg (6.4): dψ/dt = −ω
-    if (!latitude.empty()) {
-      const double a = latitude[i], b = latitude[i + 1];
-      s.latitude = std::isnan(a) ? b : std::isnan(b) ? a : 0.5 * (a + b);
-    }
-    segs.push_back(s);
-  }
-  segs.push_back(ManoeuvreSegment{});  // straight on at the last speed
-  if (!latitude.empty()) segs.back().latitude = latitude.back();
-  return std::make_shared<const SegmentManoeuvre>(t.front(), course.front(), std::move(segs), speed);
+  TrackManoeuvreBuilder b;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    b.add(t[i], speed[i], course[i], latitude.empty() ? std::numeric_limits<double>::quiet_NaN() : latitude[i]);
+  return b.finish(latitude.empty() ? TrackLatitude::none : TrackLatitude::recorded);
 }
 
 }  // namespace gyro

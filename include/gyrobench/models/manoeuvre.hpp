@@ -84,4 +84,34 @@ std::shared_ptr<const SegmentManoeuvre> track_manoeuvre(const std::vector<double
                                                         const std::vector<double>& course,
                                                         const std::vector<double>& latitude = {});
 
+// The same manoeuvre built as the samples arrive (a reader's callback): each sample becomes the
+// segment from the one before it at once, so a voyage is held once, as its segments and start
+// speeds, never as the samples too.  track_manoeuvre is add() for each sample, then finish().
+// What finish() makes of the samples' latitudes.
+enum class TrackLatitude {
+  none,                // every segment the instrument's latitude (NaN)
+  recorded,            // each segment's from its ends', as track_manoeuvre takes them
+  recorded_from_start  // the same, and the segments before the first known one take it (a log
+                       // whose first positions come after its first velocities)
+};
+class TrackManoeuvreBuilder {
+ public:
+  // Throws InputError for a time that does not increase.
+  void add(double t, double speed, double course, double latitude = std::numeric_limits<double>::quiet_NaN());
+  std::size_t samples() const { return n_; }
+  double first_time() const { return t0_; }
+  double last_time() const { return t_; }
+  double first_latitude() const { return first_latitude_; }  // NaN: none known
+  // Throws InputError for fewer than two samples.  The builder is spent after it.
+  std::shared_ptr<const SegmentManoeuvre> finish(TrackLatitude latitude);
+
+ private:
+  std::vector<ManoeuvreSegment> segs_;
+  std::vector<double> speeds_;  // the speed at each segment's start
+  std::size_t n_ = 0;
+  double t0_ = 0, psi0_ = 0, t_ = 0, v_ = 0, psi_ = 0, lat_ = std::numeric_limits<double>::quiet_NaN();
+  double first_latitude_ = std::numeric_limits<double>::quiet_NaN();
+  std::size_t leading_unknown_ = 0;  // segments before the first known latitude
+};
+
 }  // namespace gyro
