@@ -58,7 +58,7 @@ TrackPart read_track_part(const toml::table& root, const Reader& man, const std:
   o.max_bytes = static_cast<std::uintmax_t>(cap_mib * (1 << 20));
   if (auto f = man.text("track_format")) {
     o.format = tracks::parse_format(*f);
-    man.require(o.format.has_value(), "track_format", "must be \"csv\", \"nmea0183\" or \"gpx\"");
+    man.require(o.format.has_value(), "track_format", "must be " + tracks::format_choices(true));
   }
   o.hold_course_below_speed = man.number("hold_course_below_speed", o.hold_course_below_speed);
   man.require(o.hold_course_below_speed >= 0, "hold_course_below_speed", "must be >= 0 (m/s; 0 turns it off)");

@@ -52,7 +52,7 @@ int track(const TrackSettings& set) {
     o.names = tracks::OptionNames::for_command_line();
     if (!set.format.empty()) {
       o.format = tracks::parse_format(set.format);
-      if (!o.format) throw UsageError("track: --format must be csv, nmea0183 or gpx");
+      if (!o.format) throw UsageError("track: --format must be " + tracks::format_choices(false));
     }
     if (!set.time_source.empty()) {
       o.time_source = tracks::parse_time_sentence(set.time_source);
@@ -122,7 +122,8 @@ Action add_track(CLI::App& app) {
   auto set = std::make_shared<TrackSettings>();
   cmd->add_option("FILE", set->file, "the log or the case file")->required()->check(path_name());
   cmd->add_flag("--csv", set->csv, "the samples as CSV on stdout (the summary on stderr)");
-  cmd->add_option("--format", set->format, "a log's format when its name does not tell: csv, nmea0183 or gpx")
+  cmd->add_option("--format", set->format,
+                  "a log's format when its name does not tell: " + tracks::format_choices(false))
       ->type_name("FORMAT");
   cmd->add_option("--hold-course-below-speed", set->hold, "m/s: below it the course is held (default 0.2; 0: as given)")
       ->type_name("V")

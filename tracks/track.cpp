@@ -2,40 +2,81 @@
 #include "rules.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <new>
 #include <numbers>
+#include <vector>
 
 namespace gyro::tracks {
 
 using namespace detail;
 
+namespace {
+
+// Every format, once: its id, the name's extensions that select it, how the messages describe
+// them, and its reader.  A new format is its reader (tracks/<format>.cpp) and a row here.
+using Reader = void (*)(LineSource&, const Options&, Rules&, Summary&);
+struct FormatRow {
+  Format format;
+  const char* id;
+  const char* name;                       // as the messages name it
+  std::array<const char*, 3> extensions;  // lower case, unused ones null
+  Reader read;
+};
+constexpr std::array<FormatRow, 3> kFormats = {{
+    {Format::csv, "csv", "CSV", {".csv", nullptr, nullptr}, &read_csv},
+    {Format::nmea0183, "nmea0183", "NMEA 0183", {".nmea", ".log", ".txt"}, &read_nmea},
+    {Format::gpx, "gpx", "GPX", {".gpx", nullptr, nullptr}, &read_gpx},
+}};
+
+const FormatRow& row_of(Format f) {
+  for (const FormatRow& r : kFormats)
+    if (r.format == f) return r;
+  return kFormats.front();
+}
+
+}  // namespace
+
 std::optional<Format> parse_format(std::string_view text) {
-  if (text == "csv") return Format::csv;
-  if (text == "nmea0183") return Format::nmea0183;
-  if (text == "gpx") return Format::gpx;
+  for (const FormatRow& r : kFormats)
+    if (text == r.id) return r.format;
   return std::nullopt;
 }
 
-const char* format_id(Format f) {
-  switch (f) {
-    case Format::csv:
-      return "csv";
-    case Format::nmea0183:
-      return "nmea0183";
-    case Format::gpx:
-      return "gpx";
+const char* format_id(Format f) { return row_of(f).id; }
+
+std::string format_choices(bool quoted) {
+  std::string out;
+  for (std::size_t i = 0; i < kFormats.size(); ++i) {
+    out += i == 0 ? "" : i + 1 == kFormats.size() ? " or " : ", ";
+    out += quoted ? "\"" + std::string(kFormats[i].id) + "\"" : std::string(kFormats[i].id);
   }
-  return "csv";
+  return out;
+}
+
+// "(.csv for CSV; .nmea, .log or .txt for NMEA 0183; .gpx for GPX)".
+std::string extension_choices() {
+  std::string out = "(";
+  for (std::size_t i = 0; i < kFormats.size(); ++i) {
+    std::vector<const char*> e;
+    for (const char* x : kFormats[i].extensions)
+      if (x) e.push_back(x);
+    out += i == 0 ? "" : "; ";
+    for (std::size_t k = 0; k < e.size(); ++k)
+      out += (k == 0 ? "" : k + 1 == e.size() ? " or " : ", ") + std::string(e[k]);
+    out += std::string(" for ") + kFormats[i].name;
+  }
+  return out + ")";
 }
 
 std::optional<Format> format_of_name(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".csv") return Format::csv;
-  if (ext == ".nmea" || ext == ".log" || ext == ".txt") return Format::nmea0183;
-  if (ext == ".gpx") return Format::gpx;
+  for (const FormatRow& r : kFormats)
+    for (const char* e : r.extensions)
+      if (e && ext == e) return r.format;
   return std::nullopt;
 }
 
@@ -51,9 +92,7 @@ namespace {
 Summary read(LineSource& in, const Options& o, const SampleSink& sink) {
   const std::optional<Format> f = o.format ? o.format : format_of_name(in.name());
   if (!f)
-    throw TrackError(in.name() +
-                     ": the track's format is not known from its name (.csv; .nmea, .log or .txt for NMEA 0183; "
-                     ".gpx): give " +
+    throw TrackError(in.name() + ": the track's format is not known from its name " + extension_choices() + ": give " +
                      o.names.format);
   if (o.columns && *f != Format::csv)
     throw TrackError(in.name() + ": a [track] column map is for a CSV track, not " + format_id(*f));
@@ -61,17 +100,7 @@ Summary read(LineSource& in, const Options& o, const SampleSink& sink) {
   sum.file = in.name();
   sum.format = format_id(*f);
   Rules rules(o, in.name(), sum, sink);
-  switch (*f) {
-    case Format::csv:
-      read_csv(in, o, rules, sum);
-      break;
-    case Format::nmea0183:
-      read_nmea(in, o, rules, sum);
-      break;
-    case Format::gpx:
-      read_gpx(in, o, rules, sum);
-      break;
-  }
+  row_of(*f).read(in, o, rules, sum);
   rules.finish();
   sum.lines = std::max(sum.lines, in.line_no());  // GPX counts its own (its parser takes the whole text)
   sum.digest = in.digest();

@@ -33,6 +33,8 @@ enum class Format { csv, nmea0183, gpx };
 // "csv", "nmea0183", "gpx"; nullopt for any other text.
 std::optional<Format> parse_format(std::string_view text);
 const char* format_id(Format f);
+// The ids for a message: "csv, nmea0183 or gpx" (quoted: "\"csv\", \"nmea0183\" or \"gpx\"").
+std::string format_choices(bool quoted);
 // By the name's extension (case-insensitive): .csv; .nmea, .log, .txt; .gpx.  nullopt: unknown.
 std::optional<Format> format_of_name(const std::filesystem::path& file);
 
@@ -65,7 +67,7 @@ enum class GapRule { refuse, straight, linear };
 struct OptionNames {
   std::string max_gap_s = "[manoeuvre] max_gap_s";
   std::string gaps_straight = "gaps = \"straight\"", gaps_linear = "gaps = \"linear\"";
-  std::string format = "[manoeuvre] track_format = \"csv\", \"nmea0183\" or \"gpx\"";
+  std::string format = "[manoeuvre] track_format = " + format_choices(true);
   std::string time_source = "[manoeuvre] track_time_source";
   std::string vtg_epoch = "[manoeuvre] track_vtg_epoch = \"next\"";
   std::string max_bytes = "[manoeuvre] track_max_mib";  // empty: the front end has no such setting
@@ -73,7 +75,7 @@ struct OptionNames {
     return {"--max-gap-s",
             "--gaps straight",
             "--gaps linear",
-            "--format csv, nmea0183 or gpx",
+            "--format " + format_choices(false),
             "--time-source",
             "--vtg-epoch next",
             ""};

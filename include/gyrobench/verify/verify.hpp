@@ -24,9 +24,11 @@ namespace gyro {
 // Verdict, VerifyRow, LadderPoint and ClaimRecord are the results schema's (results/records.hpp).
 
 // Pass thresholds (relative l∞ errors).
-// expm: the only errors are those of the Padé approximant and of rounding in the ~1e3
-// matrix-vector products of an output grid: both O(1e-15) relative per step.  1e-12 leaves
-// three decades for the accumulation over long grids, and still catches any modelling slip.
+// expm: the only errors are those of the step's matrix functions — the closed form's series and
+// doublings on a segment of two complex equations, Eigen's scaled Padé approximant on any other
+// (solvers/closed_form_step.hpp, solvers/expm_segment.hpp) — and of rounding in the ~1e3
+// matrix-vector products of an output grid: all O(1e-15) relative per step.  1e-12 leaves three
+// decades for the accumulation over long grids, and still catches any modelling slip.
 inline constexpr double kExactTol = 1e-12;
 // Adaptive at rtol 1e-10 (atol = rtol × state scale): every solver holds the local error of
 // each step to about rtol × (scale + |x|) ≤ 2 rtol × scale per component (odeint in the max norm;
