@@ -2,6 +2,8 @@
 // CMake), one row a reference, each row checked for a verdict the reader can use.
 #include "gyrobench/cases/equations.hpp"
 
+#include "tsv_rows.hpp"
+
 #include <fmt/format.h>
 
 #include <set>
@@ -11,17 +13,6 @@ namespace gyro {
 extern const std::string_view kCrossReferenceTable;
 
 namespace {
-
-std::vector<std::string> fields(std::string_view line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t tab = line.find('\t', start);
-    out.emplace_back(line.substr(start, tab == std::string_view::npos ? std::string_view::npos : tab - start));
-    if (tab == std::string_view::npos) return out;
-    start = tab + 1;
-  }
-}
 
 std::string row_problem(const CrossReferenceRecord& r) {
   if (r.verdict != "right" && r.verdict != "wrong") return "verdict '" + r.verdict + "' is neither right nor wrong";
@@ -36,31 +27,20 @@ std::string row_problem(const CrossReferenceRecord& r) {
 std::vector<CrossReferenceRecord> parse_cross_references(std::string_view text) {
   std::vector<CrossReferenceRecord> out;
   std::set<std::pair<std::string, std::string>> seen;
-  bool header = true;
-  int line_no = 0;
-  while (!text.empty()) {
-    const std::size_t nl = text.find('\n');
-    const std::string_view line = text.substr(0, nl);
-    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
-    ++line_no;
-    if (line.empty() || line.front() == '#') continue;
-    if (header) {  // paper, id, section, reference, verdict, should_be, use, context
-      header = false;
-      continue;
-    }
-    const std::vector<std::string> f = fields(line);
+  // paper, id, section, reference, verdict, should_be, use, context
+  detail::for_each_tsv_row(text, [&](int line_no, const std::vector<std::string>& f) {
     CrossReferenceRecord r;
     if (f.size() != 8) {
       r.paper = f[0];
       r.problem = fmt::format("line {}: {} fields, not 8", line_no, f.size());
       out.push_back(std::move(r));
-      continue;
+      return;
     }
     r = {f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], {}};
     r.problem = row_problem(r);
     if (!seen.insert({r.paper, r.id}).second) r.problem = "a second row for " + r.id;
     out.push_back(std::move(r));
-  }
+  });
   return out;
 }
 

@@ -1,6 +1,8 @@
 // The account of the papers' numbered equations: each one's claims, cases and reason.
 #include "gyrobench/cases/equations.hpp"
 
+#include "tsv_rows.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,25 +33,7 @@ std::vector<EquationEntry> parse_equation_inventory(std::string_view text) {
   static const std::regex numbered(R"(\(\d+\.\d+\))");
   std::vector<EquationEntry> out;
   std::set<std::pair<std::string, std::string>> seen;
-  bool header = true;
-  int line_no = 0;
-  while (!text.empty()) {
-    const std::size_t nl = text.find('\n');
-    const std::string_view line = text.substr(0, nl);
-    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
-    ++line_no;
-    if (line.empty() || line.front() == '#') continue;
-    if (header) {  // paper, equation, reason
-      header = false;
-      continue;
-    }
-    std::vector<std::string> f;
-    for (std::size_t start = 0;;) {
-      const std::size_t tab = line.find('\t', start);
-      f.emplace_back(line.substr(start, tab == std::string_view::npos ? std::string_view::npos : tab - start));
-      if (tab == std::string_view::npos) break;
-      start = tab + 1;
-    }
+  detail::for_each_tsv_row(text, [&](int line_no, const std::vector<std::string>& f) {  // paper, equation, reason
     EquationEntry e{f[0], f.size() > 1 ? f[1] : std::string(), f.size() > 2 ? f[2] : std::string(), {}};
     if (f.size() != 3)
       e.problem = fmt::format("line {}: {} fields, not 3", line_no, f.size());
@@ -60,7 +44,7 @@ std::vector<EquationEntry> parse_equation_inventory(std::string_view text) {
     else if (!seen.insert({e.paper, e.equation}).second)
       e.problem = fmt::format("line {}: a second row for {}", line_no, e.equation);
     out.push_back(std::move(e));
-  }
+  });
   return out;
 }
 
