@@ -2,6 +2,7 @@
 
 #include "json_fields.hpp"
 #include "read_file.hpp"
+#include "record_fields.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <type_traits>
 #include <utility>
 
 namespace gyro {
@@ -41,354 +44,252 @@ std::string read_results_file(const std::string& path) {
   return ss.str();
 }
 
-void to_json(json& j, const Counters& c) {
-  json o = json{{"rhs_evals", c.rhs_evals},
-                {"jacobian_evals", c.jacobian_evals},
-                {"steps_accepted", c.steps_accepted},
-                {"steps_rejected", c.steps_rejected},
-                {"matrix_exponentials", c.matrix_exponentials}};
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+// Each record's fields, once (record_fields.hpp): to_json and from_json below are its two visitors.
+// `Self` is the record, const for the writer.
+constexpr auto R = Presence::required, A = Presence::always, S = Presence::when_set;
+
+template <class Self, class V>
+void fields(Self& c, V& v) requires std::is_same_v<std::remove_const_t<Self>, Counters> {
+  v("rhs_evals", c.rhs_evals, A);
+  v("jacobian_evals", c.jacobian_evals, A);
+  v("steps_accepted", c.steps_accepted, A);
+  v("steps_rejected", c.steps_rejected, A);
+  v("matrix_exponentials", c.matrix_exponentials, A);
 }
 
-void from_json(const json& j, Counters& c) {
-  get(j, "rhs_evals", c.rhs_evals);
-  get(j, "jacobian_evals", c.jacobian_evals);
-  get(j, "steps_accepted", c.steps_accepted);
-  get(j, "steps_rejected", c.steps_rejected);
-  get(j, "matrix_exponentials", c.matrix_exponentials);
+template <class Self, class V>
+void fields(Self& m, V& v) requires std::is_same_v<std::remove_const_t<Self>, ErrorMetrics> {
+  v("scale", m.scale, R);
+  v("final_abs", m.final_abs, A);
+  v("linf_abs", m.linf_abs, A);
+  v("l2_abs", m.l2_abs, A);
+  v("final_rel", m.final_rel, A);
+  v("linf_rel", m.linf_rel, R);
+  v("l2_rel", m.l2_rel, A);
+  v("scd", m.scd, A);
+  v("linf_by_component", m.linf_by_component, A);
 }
 
-void to_json(json& j, const ErrorMetrics& m) {
-  json o = json::object();
-  put(o, "scale", m.scale);
-  put(o, "final_abs", m.final_abs);
-  put(o, "linf_abs", m.linf_abs);
-  put(o, "l2_abs", m.l2_abs);
-  put(o, "final_rel", m.final_rel);
-  put(o, "linf_rel", m.linf_rel);
-  put(o, "l2_rel", m.l2_rel);
-  put(o, "scd", m.scd);
-  for (double v : m.linf_by_component) finite("linf_by_component", v);
-  o["linf_by_component"] = m.linf_by_component;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& p, V& v) requires std::is_same_v<std::remove_const_t<Self>, LadderPoint> {
+  v("parameter", p.parameter, R);
+  v("rel_error", p.rel_error, R);
+  v("rhs_evals", p.rhs_evals, A);
+  v("steps", p.steps, S);
+  v("used", p.used, S);
+  v("pair_slope", p.pair_slope, S);
 }
 
-void from_json(const json& j, ErrorMetrics& m) {
-  require(j, "scale", m.scale);
-  require(j, "linf_rel", m.linf_rel);
-  get(j, "final_abs", m.final_abs);
-  get(j, "linf_abs", m.linf_abs);
-  get(j, "l2_abs", m.l2_abs);
-  get(j, "final_rel", m.final_rel);
-  get(j, "l2_rel", m.l2_rel);
-  get(j, "scd", m.scd);
-  get(j, "linf_by_component", m.linf_by_component);
+template <class Self, class V>
+void fields(Self& r, V& v) requires std::is_same_v<std::remove_const_t<Self>, VerifyRow> {
+  v("case", r.case_id, R);
+  v("solver", r.solver, R);
+  v("check", r.check, R);
+  v.enumerated("verdict", r.verdict, verdict_id, parse_verdict, R);
+  v("rule", r.rule, S);
+  v("detail", r.detail, S);
+  v("measure", r.measure, S);
+  v("measured", r.measured, S);
+  v("expected", r.expected, S);
+  v.enumerated("bound_kind", r.bound_kind, bound_kind_id, parse_bound_kind, A, "none");
+  v("bound", r.bound, S);
+  v("unit", r.unit, S);
+  v("errors", r.errors, S);
+  v("counters", r.counters, A);
+  v.group(!r.ladder.empty(), [&] {
+    v("ladder_parameter", r.ladder_parameter, A);
+    v("ladder", r.ladder, A);
+  });
+  v.group(!r.history_t.empty(), [&] {
+    v("history_t", r.history_t, A);
+    v("history_rel_error", r.history_rel_error, A);
+  });
+  v.on_read(r, [](auto& row) {
+    if (row.history_t.size() != row.history_rel_error.size())
+      throw ResultsError("history_t and history_rel_error differ in length");
+  });
 }
 
-void to_json(json& j, const LadderPoint& p) {
-  json o = json::object();
-  put(o, "parameter", p.parameter);
-  put(o, "rel_error", p.rel_error);
-  o["rhs_evals"] = p.rhs_evals;
-  if (p.steps) o["steps"] = p.steps;
-  if (p.used) o["used"] = true;
-  put(o, "pair_slope", p.pair_slope);
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& f, V& v) requires std::is_same_v<std::remove_const_t<Self>, ClaimSolverFailure> {
+  v("solver", f.solver, R);
+  v("message", f.message, R);
 }
 
-void from_json(const json& j, LadderPoint& p) {
-  require(j, "parameter", p.parameter);
-  require(j, "rel_error", p.rel_error);
-  get(j, "rhs_evals", p.rhs_evals);
-  get(j, "steps", p.steps);
-  get(j, "used", p.used);
-  get(j, "pair_slope", p.pair_slope);
+std::string_view status_id(ClaimStatus s) { return claim_status_name(s); }
+std::string_view rule_id(ClaimRule r) { return claim_rule_id(r); }
+
+template <class Self, class V>
+void fields(Self& c, V& v) requires std::is_same_v<std::remove_const_t<Self>, ClaimRecord> {
+  v("case", c.case_id, R);
+  v("claim", c.claim, R);
+  v.enumerated("verdict", c.verdict, verdict_id, parse_verdict, R);
+  v("source", c.source, S);
+  v("statement", c.statement, S);
+  v("truth", c.truth, S);
+  v("printed", c.printed, S);
+  v("computed", c.computed, S);
+  v("rel_diff", c.rel_diff, S);
+  v("observed_order", c.observed_order, S);
+  v("expected_order", c.expected_order, S);
+  v("expected_value", c.expected_value, S);
+  v("computed_value", c.computed_value, S);
+  v("bound", c.bound, S);
+  v.enumerated("status", c.status, status_id, parse_claim_status, S);
+  v.enumerated("rule", c.rule, rule_id, parse_claim_rule, S);
+  v("detail", c.detail, S);
+  v.group(!c.ladder.empty(), [&] {
+    v("ladder_parameter", c.ladder_parameter, A);
+    v("ladder", c.ladder, A);
+    v("quantity", c.quantity, S);
+    v("interval", c.interval, S);
+    v("scale", c.scale, S);
+    v("order_tolerance", c.order_tolerance, S);
+  });
+  v("solver_failures", c.solver_failures, S);
 }
 
+template <class Self, class V>
+void fields(Self& s, V& v) requires std::is_same_v<std::remove_const_t<Self>, Series> {
+  v("label", s.label, A);
+  v("points", s.points, A);
+  v("x", s.x, R);
+  v("y", s.y, R);
+  v.on_read(s, [](auto& series) {
+    if (series.x.size() != series.y.size())
+      throw ResultsError("a series has " + std::to_string(series.x.size()) + " x and " +
+                         std::to_string(series.y.size()) + " y values");
+  });
+}
+
+template <class Self, class V>
+void fields(Self& f, V& v) requires std::is_same_v<std::remove_const_t<Self>, Figure> {
+  v("name", f.name, R);
+  v("title", f.title, A);
+  v("xlabel", f.xlabel, A);
+  v("ylabel", f.ylabel, A);
+  v("logx", f.logx, A);
+  v("logy", f.logy, A);
+  v("series", f.series, R);
+}
+
+template <class Self, class V>
+void fields(Self& t, V& v) requires std::is_same_v<std::remove_const_t<Self>, Table> {
+  v("name", t.name, R);
+  v("title", t.title, A);
+  v("header", t.header, R);
+  v("rows", t.rows, R);
+}
+
+template <class Self, class V>
+void fields(Self& c, V& v) requires std::is_same_v<std::remove_const_t<Self>, CaseRecord> {
+  v("id", c.id, R);
+  v("title", c.title, A);
+  v("paper", c.paper, A);
+  v("section", c.section, A);
+  v("equations", c.equations, A);
+  v("kind", c.kind, R);
+  v.on_read(c, [](auto& rec) {
+    if (rec.kind != "exact" && rec.kind != "asymptotic" && rec.kind != "invariant")
+      throw ResultsError("case " + rec.id + ": unknown kind '" + rec.kind + "'");
+  });
+  v("reference", c.reference, A);
+  v("system", c.system, S);
+  v("parameters", c.parameters, A);
+  v("figures", c.figures, A);
+  v("tables", c.tables, A);
+}
+
+template <class Self, class V>
+void fields(Self& s, V& v) requires std::is_same_v<std::remove_const_t<Self>, SolverRecord> {
+  v("id", s.id, R);
+  v("kind", s.kind, R);
+  v.on_read(s, [](auto& rec) {
+    if (rec.kind != "fixed-step" && rec.kind != "adaptive" && rec.kind != "exact")
+      throw ResultsError("solver " + rec.id + ": unknown kind '" + rec.kind + "'");
+  });
+  v("order", s.order, A);
+  // Absent in results written before it was stored: an exact solver's is exact, an order of 0
+  // was a variable order without a bound, any other a fixed one.
+  v.on_read(s, [](auto& rec) {
+    rec.order_kind = rec.kind == "exact" ? "exact" : rec.order == 0 ? "variable" : "fixed";
+  });
+  v("order_kind", s.order_kind, A);
+  v.on_read(s, [](auto& rec) {
+    if (rec.order_kind != "fixed" && rec.order_kind != "variable" && rec.order_kind != "exact")
+      throw ResultsError("solver " + rec.id + ": unknown order_kind '" + rec.order_kind + "'");
+  });
+  v("stiff", s.stiff, A);
+  v("family", s.family, A);
+  v("description", s.description, A);
+  // Absent in results written before it was stored: those held the built-in solvers only.
+  v("origin", s.origin, A);
+  v.on_read(s, [](auto& rec) {
+    if (rec.origin != "built-in" && rec.origin != "third-party" && rec.origin != "user")
+      throw ResultsError("solver " + rec.id + ": unknown origin '" + rec.origin + "'");
+  });
+  v("peer", s.peer, A);
+}
+
+template <class Self, class V>
+void fields(Self& e, V& v) requires std::is_same_v<std::remove_const_t<Self>, EquationRecord> {
+  v("paper", e.paper, R);
+  v("equation", e.equation, R);
+  v("section", e.section, R);
+  v("claims", e.claims, R);
+  v("cases", e.cases, R);
+  v("text", e.text, S);
+  v("reason", e.reason, S);
+  v("problem", e.problem, S);
+}
+
+template <class Self, class V>
+void fields(Self& r, V& v) requires std::is_same_v<std::remove_const_t<Self>, CrossReferenceRecord> {
+  v("paper", r.paper, R);
+  v("id", r.id, R);
+  v("section", r.section, R);
+  v("reference", r.reference, R);
+  v("verdict", r.verdict, R);
+  v("use", r.use, R);
+  v("context", r.context, R);
+  v("should_be", r.should_be, S);
+  v("problem", r.problem, S);
+}
+
+void to_json(json& j, const ClaimSolverFailure& f) { write_fields(j, f); }
+void from_json(const json& j, ClaimSolverFailure& f) { read_fields(j, f); }
+void to_json(json& j, const Counters& c) { write_fields(j, c); }
+void from_json(const json& j, Counters& c) { read_fields(j, c); }
+void to_json(json& j, const ErrorMetrics& m) { write_fields(j, m); }
+void from_json(const json& j, ErrorMetrics& m) { read_fields(j, m); }
+void to_json(json& j, const LadderPoint& p) { write_fields(j, p); }
+void from_json(const json& j, LadderPoint& p) { read_fields(j, p); }
 void to_json(json& j, const VerifyRow& r) {
   if (r.verdict == Verdict::not_judged)
     throw InternalError("the check " + r.case_id + " / " + r.solver + " / " + r.check + " was never judged");
-  json o = json{{"case", r.case_id}, {"solver", r.solver}, {"check", r.check}, {"verdict", verdict_id(r.verdict)}};
-  put(o, "rule", r.rule);
-  put(o, "detail", r.detail);
-  put(o, "measure", r.measure);
-  put(o, "measured", r.measured);
-  put(o, "expected", r.expected);
-  o["bound_kind"] = bound_kind_id(r.bound_kind);
-  put(o, "bound", r.bound);
-  put(o, "unit", r.unit);
-  if (r.errors) o["errors"] = *r.errors;
-  o["counters"] = r.counters;
-  if (!r.ladder.empty()) {
-    o["ladder_parameter"] = r.ladder_parameter;
-    o["ladder"] = r.ladder;
-  }
-  if (!r.history_t.empty()) {
-    for (double v : r.history_rel_error) finite("history_rel_error", v);
-    o["history_t"] = r.history_t;
-    o["history_rel_error"] = r.history_rel_error;
-  }
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+  write_fields(j, r);
 }
-
-void from_json(const json& j, VerifyRow& r) {
-  require(j, "case", r.case_id);
-  require(j, "solver", r.solver);
-  require(j, "check", r.check);
-  std::string v;
-  require(j, "verdict", v);
-  r.verdict = parse_verdict(v);
-  get(j, "rule", r.rule);
-  get(j, "detail", r.detail);
-  get(j, "measure", r.measure);
-  get(j, "measured", r.measured);
-  get(j, "expected", r.expected);
-  std::string bk = "none";
-  get(j, "bound_kind", bk);
-  r.bound_kind = parse_bound_kind(bk);
-  get(j, "bound", r.bound);
-  get(j, "unit", r.unit);
-  if (j.contains("errors")) r.errors = as<ErrorMetrics>(j.at("errors"), "errors");
-  get(j, "counters", r.counters);
-  get(j, "ladder_parameter", r.ladder_parameter);
-  if (j.contains("ladder")) require_array(j, "ladder", r.ladder);
-  get(j, "history_t", r.history_t);
-  get(j, "history_rel_error", r.history_rel_error);
-  if (r.history_t.size() != r.history_rel_error.size())
-    throw ResultsError("history_t and history_rel_error differ in length");
-}
-
+void from_json(const json& j, VerifyRow& r) { read_fields(j, r); }
 void to_json(json& j, const ClaimRecord& c) {
   if (c.verdict == Verdict::not_judged)
     throw InternalError("the claim " + c.case_id + " / " + c.claim + " was never judged");
-  json o = json{{"case", c.case_id}, {"claim", c.claim}, {"verdict", verdict_id(c.verdict)}};
-  put(o, "source", c.source);
-  put(o, "statement", c.statement);
-  put(o, "truth", c.truth);
-  put(o, "printed", c.printed);
-  put(o, "computed", c.computed);
-  put(o, "rel_diff", c.rel_diff);
-  put(o, "observed_order", c.observed_order);
-  put(o, "expected_order", c.expected_order);
-  put(o, "expected_value", c.expected_value);
-  put(o, "computed_value", c.computed_value);
-  put(o, "bound", c.bound);
-  put(o, "status", std::string(claim_status_name(c.status)));
-  put(o, "rule", std::string(claim_rule_id(c.rule)));
-  put(o, "detail", c.detail);
-  if (!c.ladder.empty()) {
-    o["ladder_parameter"] = c.ladder_parameter;
-    o["ladder"] = c.ladder;
-    put(o, "quantity", c.quantity);
-    put(o, "interval", c.interval);
-    put(o, "scale", c.scale);
-    put(o, "order_tolerance", c.order_tolerance);
-  }
-  if (!c.solver_failures.empty()) {
-    json f = json::array();
-    for (const auto& s : c.solver_failures) f.push_back(json{{"solver", s.solver}, {"message", s.message}});
-    o["solver_failures"] = std::move(f);
-  }
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+  write_fields(j, c);
 }
-
-void from_json(const json& j, ClaimRecord& c) {
-  require(j, "case", c.case_id);
-  require(j, "claim", c.claim);
-  std::string v;
-  require(j, "verdict", v);
-  c.verdict = parse_verdict(v);
-  get(j, "source", c.source);
-  get(j, "statement", c.statement);
-  get(j, "truth", c.truth);
-  get(j, "printed", c.printed);
-  get(j, "computed", c.computed);
-  get(j, "rel_diff", c.rel_diff);
-  get(j, "observed_order", c.observed_order);
-  get(j, "expected_order", c.expected_order);
-  get(j, "expected_value", c.expected_value);
-  get(j, "computed_value", c.computed_value);
-  get(j, "bound", c.bound);
-  std::string status;
-  get(j, "status", status);
-  c.status = parse_claim_status(status);
-  std::string rule;
-  get(j, "rule", rule);
-  c.rule = parse_claim_rule(rule);
-  get(j, "detail", c.detail);
-  get(j, "ladder_parameter", c.ladder_parameter);
-  if (j.contains("ladder")) require_array(j, "ladder", c.ladder);
-  get(j, "quantity", c.quantity);
-  get(j, "interval", c.interval);
-  get(j, "scale", c.scale);
-  get(j, "order_tolerance", c.order_tolerance);
-  if (j.contains("solver_failures")) {
-    const json& f = j.at("solver_failures");
-    if (!f.is_array()) throw ResultsError("solver_failures must be an array");
-    for (const json& e : f) {
-      ClaimSolverFailure s;
-      require(e, "solver", s.solver);
-      require(e, "message", s.message);
-      c.solver_failures.push_back(std::move(s));
-    }
-  }
-}
-
-void to_json(json& j, const Series& s) {
-  for (double v : s.x) finite("x", v);
-  for (double v : s.y) finite("y", v);
-  json o = json{{"label", s.label}, {"points", s.points}, {"x", s.x}, {"y", s.y}};
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
-}
-
-void from_json(const json& j, Series& s) {
-  get(j, "label", s.label);
-  get(j, "points", s.points);
-  require(j, "x", s.x);
-  require(j, "y", s.y);
-  if (s.x.size() != s.y.size())
-    throw ResultsError("a series has " + std::to_string(s.x.size()) + " x and " + std::to_string(s.y.size()) +
-                       " y values");
-}
-
-void to_json(json& j, const Figure& f) {
-  json o = json{{"name", f.name}, {"title", f.title}, {"xlabel", f.xlabel}, {"ylabel", f.ylabel},
-                {"logx", f.logx}, {"logy", f.logy},   {"series", f.series}};
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
-}
-
-void from_json(const json& j, Figure& f) {
-  require(j, "name", f.name);
-  get(j, "title", f.title);
-  get(j, "xlabel", f.xlabel);
-  get(j, "ylabel", f.ylabel);
-  get(j, "logx", f.logx);
-  get(j, "logy", f.logy);
-  require_array(j, "series", f.series);
-}
-
-void to_json(json& j, const Table& t) {
-  json o = json{{"name", t.name}, {"title", t.title}, {"header", t.header}, {"rows", t.rows}};
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
-}
-
-void from_json(const json& j, Table& t) {
-  require(j, "name", t.name);
-  get(j, "title", t.title);
-  require(j, "header", t.header);
-  require(j, "rows", t.rows);
-}
-
-void to_json(json& j, const CaseRecord& c) {
-  json o = json{{"id", c.id},
-                {"title", c.title},
-                {"paper", c.paper},
-                {"section", c.section},
-                {"equations", c.equations},
-                {"kind", c.kind},
-                {"reference", c.reference}};
-  put(o, "system", c.system);
-  json p = json::object();
-  for (const auto& [k, v] : c.parameters) p[k] = finite("parameters", v);
-  o["parameters"] = p;
-  o["figures"] = c.figures;
-  o["tables"] = c.tables;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
-}
-
-void from_json(const json& j, CaseRecord& c) {
-  require(j, "id", c.id);
-  get(j, "title", c.title);
-  get(j, "paper", c.paper);
-  get(j, "section", c.section);
-  get(j, "equations", c.equations);
-  require(j, "kind", c.kind);
-  if (c.kind != "exact" && c.kind != "asymptotic" && c.kind != "invariant")
-    throw ResultsError("case " + c.id + ": unknown kind '" + c.kind + "'");
-  get(j, "reference", c.reference);
-  get(j, "system", c.system);
-  if (const auto it = j.find("parameters"); it != j.end()) {
-    if (!it->is_object()) throw ResultsError("field 'parameters' must be an object of numbers");
-    for (const auto& [k, v] : it->items()) c.parameters.emplace_back(k, as<double>(v, "parameters"));
-  }
-  if (j.contains("figures")) require_array(j, "figures", c.figures);
-  if (j.contains("tables")) require_array(j, "tables", c.tables);
-}
-
-void to_json(json& j, const SolverRecord& s) {
-  json o = json{{"id", s.id},
-                {"kind", s.kind},
-                {"order", s.order},
-                {"order_kind", s.order_kind},
-                {"stiff", s.stiff},
-                {"family", s.family},
-                {"description", s.description},
-                {"origin", s.origin},
-                {"peer", s.peer}};
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
-}
-
-void from_json(const json& j, SolverRecord& s) {
-  require(j, "id", s.id);
-  require(j, "kind", s.kind);
-  if (s.kind != "fixed-step" && s.kind != "adaptive" && s.kind != "exact")
-    throw ResultsError("solver " + s.id + ": unknown kind '" + s.kind + "'");
-  get(j, "order", s.order);
-  // Absent in results written before it was stored: an exact solver's is exact, an order of 0
-  // was a variable order without a bound, any other a fixed one.
-  s.order_kind = s.kind == "exact" ? "exact" : s.order == 0 ? "variable" : "fixed";
-  get(j, "order_kind", s.order_kind);
-  if (s.order_kind != "fixed" && s.order_kind != "variable" && s.order_kind != "exact")
-    throw ResultsError("solver " + s.id + ": unknown order_kind '" + s.order_kind + "'");
-  get(j, "stiff", s.stiff);
-  get(j, "family", s.family);
-  get(j, "description", s.description);
-  // Absent in results written before it was stored: those held the built-in solvers only.
-  get(j, "origin", s.origin);
-  if (s.origin != "built-in" && s.origin != "third-party" && s.origin != "user")
-    throw ResultsError("solver " + s.id + ": unknown origin '" + s.origin + "'");
-  get(j, "peer", s.peer);
-}
-
-void to_json(json& j, const EquationRecord& e) {
-  json o = json{
-      {"paper", e.paper}, {"equation", e.equation}, {"section", e.section}, {"claims", e.claims}, {"cases", e.cases}};
-  if (e.text) o["text"] = true;
-  put(o, "reason", e.reason);
-  put(o, "problem", e.problem);
-  j = std::move(o);
-}
-
-void from_json(const json& j, EquationRecord& e) {
-  require(j, "paper", e.paper);
-  require(j, "equation", e.equation);
-  require(j, "section", e.section);
-  get(j, "text", e.text);
-  require(j, "claims", e.claims);
-  require(j, "cases", e.cases);
-  get(j, "reason", e.reason);
-  get(j, "problem", e.problem);
-}
-
-void to_json(json& j, const CrossReferenceRecord& r) {
-  json o = json{{"paper", r.paper},     {"id", r.id},   {"section", r.section}, {"reference", r.reference},
-                {"verdict", r.verdict}, {"use", r.use}, {"context", r.context}};
-  put(o, "should_be", r.should_be);
-  put(o, "problem", r.problem);
-  j = std::move(o);
-}
-
-void from_json(const json& j, CrossReferenceRecord& r) {
-  require(j, "paper", r.paper);
-  require(j, "id", r.id);
-  require(j, "section", r.section);
-  require(j, "reference", r.reference);
-  require(j, "verdict", r.verdict);
-  require(j, "use", r.use);
-  require(j, "context", r.context);
-  get(j, "should_be", r.should_be);
-  get(j, "problem", r.problem);
-}
+void from_json(const json& j, ClaimRecord& c) { read_fields(j, c); }
+void to_json(json& j, const Series& s) { write_fields(j, s); }
+void from_json(const json& j, Series& s) { read_fields(j, s); }
+void to_json(json& j, const Figure& f) { write_fields(j, f); }
+void from_json(const json& j, Figure& f) { read_fields(j, f); }
+void to_json(json& j, const Table& t) { write_fields(j, t); }
+void from_json(const json& j, Table& t) { read_fields(j, t); }
+void to_json(json& j, const CaseRecord& c) { write_fields(j, c); }
+void from_json(const json& j, CaseRecord& c) { read_fields(j, c); }
+void to_json(json& j, const SolverRecord& s) { write_fields(j, s); }
+void from_json(const json& j, SolverRecord& s) { read_fields(j, s); }
+void to_json(json& j, const EquationRecord& e) { write_fields(j, e); }
+void from_json(const json& j, EquationRecord& e) { read_fields(j, e); }
+void to_json(json& j, const CrossReferenceRecord& r) { write_fields(j, r); }
+void from_json(const json& j, CrossReferenceRecord& r) { read_fields(j, r); }
 
 void to_json(json& j, const VerifyDocument& d) {
   json o = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};

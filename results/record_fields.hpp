@@ -1,0 +1,163 @@
+// A record's JSON fields, declared once (private to the results layer): each record type has one
+// `fields(record, visitor)` that names every field in the order it is written, how it is present
+// and, for an enumeration, its codec; the writer and the reader are two visitors of it.
+//
+//   required  always written; the reader fails without it
+//   always    always written; a reader takes it where present (older documents lack it)
+//   when_set  written only when set (a non-empty string or array, a true flag, a non-zero count,
+//             an optional with a value); a reader takes it where present
+//
+// A group (visitor.group(condition, ...)) is written only where its condition holds and always
+// read field by field; a reader-only step (visitor.on_read(record, f)) sets a default that depends
+// on fields read before it, or checks the record once it is read.
+#pragma once
+
+#include "json_fields.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace gyro::json_fields {
+
+enum class Presence { required, always, when_set };
+
+template <class T>
+struct is_vector : std::false_type {};
+template <class T, class A>
+struct is_vector<std::vector<T, A>> : std::true_type {};
+
+template <class T>
+struct is_optional : std::false_type {};
+template <class T>
+struct is_optional<std::optional<T>> : std::true_type {};
+
+template <class T>
+bool is_set(const T& v) {
+  if constexpr (std::is_same_v<T, bool>)
+    return v;
+  else if constexpr (std::is_arithmetic_v<T>)
+    return v != 0;
+  else if constexpr (is_optional<T>::value)
+    return v.has_value();
+  else if constexpr (requires { v.empty(); })
+    return !v.empty();
+  else
+    return true;  // a record: always set
+}
+
+// Arrays of records are read as require_array reads them: each error names its place.
+template <class T>
+constexpr bool is_record_array() {
+  if constexpr (is_vector<T>::value)
+    return std::is_class_v<typename T::value_type> && !std::is_same_v<typename T::value_type, std::string> &&
+           !is_vector<typename T::value_type>::value;
+  else
+    return false;
+}
+
+class FieldWriter {
+ public:
+  explicit FieldWriter(json& o) : o_(o) {}
+  template <class T>
+  void operator()(const char* key, const T& v, Presence p) {
+    if (p == Presence::when_set && !is_set(v)) return;
+    if constexpr (std::is_same_v<T, double>) {
+      o_[key] = finite(key, v);
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      if (v) o_[key] = finite(key, *v);
+    } else if constexpr (is_optional<T>::value) {
+      if (v) o_[key] = *v;
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      for (double x : v) finite(key, x);
+      o_[key] = v;
+    } else if constexpr (std::is_same_v<T, std::vector<std::pair<std::string, double>>>) {
+      o_[key] = named_values(v, key);  // an object of numbers, by name
+    } else {
+      o_[key] = v;
+    }
+  }
+  // An enumeration as its id (when_set: left out where the id is empty); absent_id is the reader's.
+  template <class E, class ToId, class Parse>
+  void enumerated(const char* key, const E& v, ToId to_id, Parse, Presence p, const char* /*absent_id*/ = "") {
+    const std::string id(to_id(v));
+    if (p != Presence::when_set || !id.empty()) o_[key] = id;
+  }
+  template <class F>
+  void group(bool condition, F&& f) {
+    if (condition) f();
+  }
+  // Reader-only: `f(record)` is a generic lambda, never instantiated for the writer.
+  template <class R, class F>
+  void on_read(const R&, F&&) {}
+
+ private:
+  json& o_;
+};
+
+class FieldReader {
+ public:
+  explicit FieldReader(const json& j) : j_(j) {}
+  template <class T>
+  void operator()(const char* key, T& v, Presence p) {
+    if constexpr (std::is_same_v<T, std::vector<std::pair<std::string, double>>>) {
+      get_named_values(j_, key, v);
+    } else if constexpr (is_record_array<T>()) {
+      if (p == Presence::required || j_.contains(key)) require_array(j_, key, v);
+    } else if constexpr (is_optional<T>::value && !std::is_same_v<T, std::optional<double>>) {
+      // An optional record: read where present, its errors naming the field.
+      if (p == Presence::required || j_.contains(key)) v = as<typename T::value_type>(j_.at(key), key);
+    } else if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string> && !is_vector<T>::value &&
+                         !std::is_same_v<T, std::optional<double>>) {
+      // A record: read where present, its errors naming the field.
+      if (p == Presence::required || j_.contains(key)) v = as<T>(j_.at(key), key);
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      get(j_, key, v);  // a number or absent (null reads as absent)
+      if (p == Presence::required && !v) throw ResultsError(std::string("missing field '") + key + "'");
+    } else if (p == Presence::required) {
+      require(j_, key, v);
+    } else {
+      get(j_, key, v);
+    }
+  }
+  template <class E, class ToId, class Parse>
+  void enumerated(const char* key, E& v, ToId, Parse parse, Presence p, const char* absent_id = "") {
+    std::string id = absent_id;
+    if (p == Presence::required)
+      require(j_, key, id);
+    else
+      get(j_, key, id);
+    v = parse(id);
+  }
+  template <class F>
+  void group(bool, F&& f) {
+    f();
+  }
+  template <class R, class F>
+  void on_read(R& r, F&& f) {
+    f(r);
+  }
+
+ private:
+  const json& j_;
+};
+
+// to_json and from_json of a record from its one fields() declaration.
+template <class R>
+void write_fields(json& j, const R& r) {
+  json o = json::object();
+  FieldWriter w(o);
+  fields(r, w);
+  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+}
+
+template <class R>
+void read_fields(const json& j, R& r) {
+  FieldReader rd(j);
+  fields(r, rd);
+}
+
+}  // namespace gyro::json_fields
