@@ -4,15 +4,21 @@
 
 #include "json_fields.hpp"
 #include "read_file.hpp"
+#include "record_fields.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 namespace gyro {
 
 using namespace json_fields;
+
+// The records' fields, once each (record_fields.hpp); the documents around them, with their
+// schema headers, are written by hand below.
+constexpr auto R = Presence::required, A = Presence::always, S = Presence::when_set;
 
 void to_json(json& j, const RunDocument& d) {
   json o = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion},
@@ -66,24 +72,18 @@ RunDocument parse_run_document(std::string_view text, const std::string& name) {
   return parse_document<RunDocument>(text, name);
 }
 
-void to_json(json& j, const SweepSample& s) {
-  json o = json{{"index", s.index}};
-  if (s.group != 0) o["group"] = s.group;
-  o["inputs"] = named_values(s.inputs, "inputs");
-  o["outputs"] = named_values(s.outputs, "outputs");
-  o["counters"] = s.counters;
-  put(o, "failure", s.failure);
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& s, V& v) requires std::is_same_v<std::remove_const_t<Self>, SweepSample> {
+  v("index", s.index, R);
+  v("group", s.group, S);
+  v("inputs", s.inputs, A);
+  v("outputs", s.outputs, A);
+  v("counters", s.counters, A);
+  v("failure", s.failure, S);
 }
 
-void from_json(const json& j, SweepSample& s) {
-  require(j, "index", s.index);
-  get(j, "group", s.group);
-  get_named_values(j, "inputs", s.inputs);
-  get_named_values(j, "outputs", s.outputs);
-  get(j, "counters", s.counters);
-  get(j, "failure", s.failure);
-}
+void to_json(json& j, const SweepSample& s) { write_fields(j, s); }
+void from_json(const json& j, SweepSample& s) { read_fields(j, s); }
 
 double sweep_quantile_bound(const SweepStat& s, double q) {
   if (s.count <= 0) return 0;
@@ -132,54 +132,38 @@ void from_json(const json& j, SweepStat& s) {
   for (const auto& [bin, n] : h) s.histogram[bin] += n;
 }
 
-void to_json(json& j, const SweepGroup& g) {
-  json o = json{{"group", g.group}};
-  o["inputs"] = named_values(g.inputs, "inputs");
-  o["samples"] = g.samples;
-  o["failed"] = g.failed;
-  if (g.failed > 0) {
-    o["first_failed"] = g.first_failed;
-    o["first_failure"] = g.first_failure;
-  }
-  o["outputs"] = g.outputs;
-  o["work"] = g.work;
-  j = std::move(o);
+template <class Self, class V>
+void fields(Self& g, V& v) requires std::is_same_v<std::remove_const_t<Self>, SweepGroup> {
+  v("group", g.group, R);
+  v("inputs", g.inputs, A);
+  v("samples", g.samples, R);
+  v("failed", g.failed, R);
+  v.group(g.failed > 0, [&] {
+    v("first_failed", g.first_failed, A);
+    v("first_failure", g.first_failure, A);
+  });
+  v("outputs", g.outputs, R);
+  v("work", g.work, A);
 }
 
-void from_json(const json& j, SweepGroup& g) {
-  require(j, "group", g.group);
-  get_named_values(j, "inputs", g.inputs);
-  require(j, "samples", g.samples);
-  require(j, "failed", g.failed);
-  get(j, "first_failed", g.first_failed);
-  get(j, "first_failure", g.first_failure);
-  require_array(j, "outputs", g.outputs);
-  get(j, "work", g.work);
+void to_json(json& j, const SweepGroup& g) { write_fields(j, g); }
+void from_json(const json& j, SweepGroup& g) { read_fields(j, g); }
+
+template <class Self, class V>
+void fields(Self& b, V& v) requires std::is_same_v<std::remove_const_t<Self>, SweepBlock> {
+  v("block", b.block, R);
+  v("first", b.first, R);
+  v("count", b.count, R);
+  v("samples_begin", b.samples_begin, R);
+  v("samples_end", b.samples_end, R);
+  v("samples_digest", b.samples_digest, R);
+  v("sweep", b.sweep, R);
+  v("digest", b.digest, R);
+  v("groups", b.groups, R);
 }
 
-void to_json(json& j, const SweepBlock& b) {
-  j = json{{"block", b.block},
-           {"first", b.first},
-           {"count", b.count},
-           {"samples_begin", b.samples_begin},
-           {"samples_end", b.samples_end},
-           {"samples_digest", b.samples_digest},
-           {"sweep", b.sweep},
-           {"digest", b.digest},
-           {"groups", b.groups}};
-}
-
-void from_json(const json& j, SweepBlock& b) {
-  require(j, "block", b.block);
-  require(j, "first", b.first);
-  require(j, "count", b.count);
-  require(j, "samples_begin", b.samples_begin);
-  require(j, "samples_end", b.samples_end);
-  require(j, "samples_digest", b.samples_digest);
-  require(j, "sweep", b.sweep);
-  require(j, "digest", b.digest);
-  require_array(j, "groups", b.groups);
-}
+void to_json(json& j, const SweepBlock& b) { write_fields(j, b); }
+void from_json(const json& j, SweepBlock& b) { read_fields(j, b); }
 
 void to_json(json& j, const SweepDocument& d) {
   json o = json{{"schema", kSweepSchema}, {"schema_version", kSchemaVersion}, {"sweep", d.sweep}};
@@ -218,43 +202,32 @@ SweepBlock parse_sweep_block_line(std::string_view line, const std::string& wher
   return parse_document<SweepBlock>(line, where);
 }
 
-void to_json(json& j, const BenchRow& r) {
-  json o = json{{"case", r.case_id}, {"solver", r.solver}, {"rung", r.rung}};
-  put(o, "parameter", r.parameter);
-  put(o, "rel_error", r.rel_error);
-  o["counters"] = r.counters;
-  put(o, "cpu_time_us", r.cpu_time_us);
-  put(o, "cv", r.cv);
-  o["repetitions"] = r.repetitions;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& r, V& v) requires std::is_same_v<std::remove_const_t<Self>, BenchRow> {
+  v("case", r.case_id, R);
+  v("solver", r.solver, R);
+  v("rung", r.rung, R);
+  v("parameter", r.parameter, R);
+  v("rel_error", r.rel_error, R);
+  v("counters", r.counters, R);
+  v("cpu_time_us", r.cpu_time_us, R);
+  v("cv", r.cv, A);
+  v("repetitions", r.repetitions, A);
 }
 
-void from_json(const json& j, BenchRow& r) {
-  require(j, "case", r.case_id);
-  require(j, "solver", r.solver);
-  require(j, "rung", r.rung);
-  require(j, "parameter", r.parameter);
-  require(j, "rel_error", r.rel_error);
-  require(j, "counters", r.counters);
-  require(j, "cpu_time_us", r.cpu_time_us);
-  get(j, "cv", r.cv);
-  get(j, "repetitions", r.repetitions);
+void to_json(json& j, const BenchRow& r) { write_fields(j, r); }
+void from_json(const json& j, BenchRow& r) { read_fields(j, r); }
+
+template <class Self, class V>
+void fields(Self& r, V& v) requires std::is_same_v<std::remove_const_t<Self>, LimitRow> {
+  v("name", r.name, R);
+  v("cpu_time_us", r.cpu_time_us, R);
+  v("limit_us", r.limit_us, R);
+  v("ratio_to_limit", r.ratio, R);
 }
 
-void to_json(json& j, const LimitRow& r) {
-  json o = json{{"name", r.name}};
-  put(o, "cpu_time_us", r.cpu_time_us);
-  put(o, "limit_us", r.limit_us);
-  put(o, "ratio_to_limit", r.ratio);
-  j = std::move(o);
-}
-
-void from_json(const json& j, LimitRow& r) {
-  require(j, "name", r.name);
-  require(j, "cpu_time_us", r.cpu_time_us);
-  require(j, "limit_us", r.limit_us);
-  require(j, "ratio_to_limit", r.ratio);
-}
+void to_json(json& j, const LimitRow& r) { write_fields(j, r); }
+void from_json(const json& j, LimitRow& r) { read_fields(j, r); }
 
 void to_json(json& j, const BenchDocument& d) {
   json o = json{{"schema", kBenchSchema}, {"schema_version", kSchemaVersion}, {"source", d.source}};
@@ -310,34 +283,35 @@ StudyDocument parse_study_document(std::string_view text, const std::string& nam
   return parse_document<StudyDocument>(text, name);
 }
 
+template <class Self, class V>
+void fields(Self& r, V& v) requires std::is_same_v<std::remove_const_t<Self>, BatteryRow> {
+  v("solver", r.solver, R);
+  v("role", r.role, R);
+  // "finding": an integrator the rules flag whose cause is not yet known, judged by neither role.
+  v.on_read(r, [](auto& row) {
+    if (row.role != "honest" && row.role != "wrong" && row.role != "finding")
+      throw ResultsError("battery row " + row.solver + ": unknown role '" + row.role + "'");
+  });
+  v("what", r.what, A);
+  v("case", r.case_id, R);
+  v("check", r.check, R);
+  v("expected", r.expected, R);
+  v.on_read(r, [](auto& row) {
+    if (row.expected != "pass" && row.expected != "fail" && row.expected != "any")
+      throw ResultsError("battery row " + row.solver + ": unknown expectation '" + row.expected + "'");
+  });
+  v("reason", r.reason, A);
+  v.enumerated("got", r.got, verdict_id, parse_verdict, R);
+  v("detail", r.detail, A);
+  v("correct", r.correct, R);
+}
+
 void to_json(json& j, const BatteryRow& r) {
   if (r.got == Verdict::not_judged)
     throw InternalError("the battery's row " + r.solver + " / " + r.case_id + " / " + r.check + " was never judged");
-  json o = json{{"solver", r.solver}, {"role", r.role},         {"what", r.what},     {"case", r.case_id},
-                {"check", r.check},   {"expected", r.expected}, {"reason", r.reason}, {"got", verdict_id(r.got)},
-                {"detail", r.detail}, {"correct", r.correct}};
-  j = std::move(o);
+  write_fields(j, r);
 }
-
-void from_json(const json& j, BatteryRow& r) {
-  require(j, "solver", r.solver);
-  require(j, "role", r.role);
-  // "finding": an integrator the rules flag whose cause is not yet known, judged by neither role.
-  if (r.role != "honest" && r.role != "wrong" && r.role != "finding")
-    throw ResultsError("battery row " + r.solver + ": unknown role '" + r.role + "'");
-  get(j, "what", r.what);
-  require(j, "case", r.case_id);
-  require(j, "check", r.check);
-  require(j, "expected", r.expected);
-  if (r.expected != "pass" && r.expected != "fail" && r.expected != "any")
-    throw ResultsError("battery row " + r.solver + ": unknown expectation '" + r.expected + "'");
-  get(j, "reason", r.reason);
-  std::string v;
-  require(j, "got", v);
-  r.got = parse_verdict(v);
-  get(j, "detail", r.detail);
-  require(j, "correct", r.correct);
-}
+void from_json(const json& j, BatteryRow& r) { read_fields(j, r); }
 
 void to_json(json& j, const BatteryDocument& d) {
   json o = json{{"schema", kBatterySchema}, {"schema_version", kSchemaVersion}};
