@@ -291,28 +291,20 @@ void from_json(const json& j, EquationRecord& e) { read_fields(j, e); }
 void to_json(json& j, const CrossReferenceRecord& r) { write_fields(j, r); }
 void from_json(const json& j, CrossReferenceRecord& r) { read_fields(j, r); }
 
-void to_json(json& j, const VerifyDocument& d) {
-  json o = json{{"schema", kVerifySchema}, {"schema_version", kSchemaVersion}};
-  put_environment(o, d.environment);
-  o["solvers"] = d.solvers;
-  o["cases"] = d.cases;
-  o["checks"] = d.checks;
-  o["claims"] = d.claims;
-  if (!d.equations.empty()) o["equations"] = d.equations;
-  if (!d.cross_references.empty()) o["cross_references"] = d.cross_references;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& d, V& v) requires std::is_same_v<std::remove_const_t<Self>, VerifyDocument> {
+  v.schema(kVerifySchema);
+  v.strings("environment", d.environment, S);
+  v("solvers", d.solvers, A);
+  v("cases", d.cases, A);
+  v("checks", d.checks, R);
+  v("claims", d.claims, R);
+  v("equations", d.equations, S);
+  v("cross_references", d.cross_references, S);
 }
 
-void from_json(const json& j, VerifyDocument& d) {
-  check_schema(j, kVerifySchema);
-  get_environment(j, d.environment);
-  if (j.contains("solvers")) require_array(j, "solvers", d.solvers);
-  if (j.contains("cases")) require_array(j, "cases", d.cases);
-  require_array(j, "checks", d.checks);
-  require_array(j, "claims", d.claims);
-  if (j.contains("equations")) require_array(j, "equations", d.equations);
-  if (j.contains("cross_references")) require_array(j, "cross_references", d.cross_references);
-}
+void to_json(json& j, const VerifyDocument& d) { write_fields(j, d); }
+void from_json(const json& j, VerifyDocument& d) { read_fields(j, d); }
 
 std::string verify_document_json(const VerifyDocument& d) { return json(d).dump(1) + '\n'; }
 

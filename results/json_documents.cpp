@@ -165,25 +165,19 @@ void fields(Self& b, V& v) requires std::is_same_v<std::remove_const_t<Self>, Sw
 void to_json(json& j, const SweepBlock& b) { write_fields(j, b); }
 void from_json(const json& j, SweepBlock& b) { read_fields(j, b); }
 
-void to_json(json& j, const SweepDocument& d) {
-  json o = json{{"schema", kSweepSchema}, {"schema_version", kSchemaVersion}, {"sweep", d.sweep}};
-  put(o, "case", d.case_id);
-  put(o, "solver", d.solver);
-  o["samples"] = d.samples;
-  o["summary"] = named_values(d.summary, "summary");
-  o["groups"] = d.groups;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& d, V& v) requires std::is_same_v<std::remove_const_t<Self>, SweepDocument> {
+  v.schema(kSweepSchema);
+  v("sweep", d.sweep, R);
+  v("case", d.case_id, S);
+  v("solver", d.solver, S);
+  v("samples", d.samples, R);
+  v("summary", d.summary, A);
+  v("groups", d.groups, R);
 }
 
-void from_json(const json& j, SweepDocument& d) {
-  check_schema(j, kSweepSchema);
-  require(j, "sweep", d.sweep);
-  get(j, "case", d.case_id);
-  get(j, "solver", d.solver);
-  require(j, "samples", d.samples);
-  get_named_values(j, "summary", d.summary);
-  require_array(j, "groups", d.groups);
-}
+void to_json(json& j, const SweepDocument& d) { write_fields(j, d); }
+void from_json(const json& j, SweepDocument& d) { read_fields(j, d); }
 
 std::string sweep_document_json(const SweepDocument& d) { return json(d).dump(1) + '\n'; }
 SweepDocument parse_sweep_document(std::string_view text, const std::string& name) {
@@ -229,54 +223,36 @@ void fields(Self& r, V& v) requires std::is_same_v<std::remove_const_t<Self>, Li
 void to_json(json& j, const LimitRow& r) { write_fields(j, r); }
 void from_json(const json& j, LimitRow& r) { read_fields(j, r); }
 
-void to_json(json& j, const BenchDocument& d) {
-  json o = json{{"schema", kBenchSchema}, {"schema_version", kSchemaVersion}, {"source", d.source}};
-  json ctx = json::object();
-  for (const auto& [k, v] : d.context) ctx[k] = v;
-  o["context"] = std::move(ctx);
-  o["rows"] = d.rows;
-  o["limits"] = d.limits;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& d, V& v) requires std::is_same_v<std::remove_const_t<Self>, BenchDocument> {
+  v.schema(kBenchSchema);
+  v("source", d.source, A);
+  v.strings("context", d.context, A);
+  v("rows", d.rows, R);
+  v("limits", d.limits, A);
 }
 
-void from_json(const json& j, BenchDocument& d) {
-  check_schema(j, kBenchSchema);
-  get(j, "source", d.source);
-  if (const auto it = j.find("context"); it != j.end()) {
-    if (!it->is_object()) throw ResultsError("field 'context' must be an object of strings");
-    for (const auto& [k, v] : it->items()) d.context.emplace_back(k, as<std::string>(v, "context"));
-  }
-  require_array(j, "rows", d.rows);
-  if (j.contains("limits")) require_array(j, "limits", d.limits);
-}
+void to_json(json& j, const BenchDocument& d) { write_fields(j, d); }
+void from_json(const json& j, BenchDocument& d) { read_fields(j, d); }
 
 std::string bench_document_json(const BenchDocument& d) { return json(d).dump(1) + '\n'; }
 BenchDocument parse_bench_document(std::string_view text, const std::string& name) {
   return parse_document<BenchDocument>(text, name);
 }
 
-void to_json(json& j, const StudyDocument& d) {
-  json o = json{{"schema", kStudySchema}, {"schema_version", kSchemaVersion}};
-  put_environment(o, d.environment);
-  o["case"] = d.c;
-  o["summary"] = named_values(d.summary, "summary");
-  o["notes"] = d.notes;
-  json t = json::array();
-  for (double x : d.targets) t.push_back(finite("targets", x));
-  o["targets"] = t;
-  o["rows"] = d.rows;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& d, V& v) requires std::is_same_v<std::remove_const_t<Self>, StudyDocument> {
+  v.schema(kStudySchema);
+  v.strings("environment", d.environment, S);
+  v("case", d.c, R);
+  v("summary", d.summary, A);
+  v("notes", d.notes, A);
+  v("targets", d.targets, A);
+  v("rows", d.rows, R);
 }
 
-void from_json(const json& j, StudyDocument& d) {
-  check_schema(j, kStudySchema);
-  get_environment(j, d.environment);
-  require(j, "case", d.c);
-  get_named_values(j, "summary", d.summary);
-  get(j, "notes", d.notes);
-  get(j, "targets", d.targets);
-  require_array(j, "rows", d.rows);
-}
+void to_json(json& j, const StudyDocument& d) { write_fields(j, d); }
+void from_json(const json& j, StudyDocument& d) { read_fields(j, d); }
 
 std::string study_document_json(const StudyDocument& d) { return json(d).dump(1) + '\n'; }
 StudyDocument parse_study_document(std::string_view text, const std::string& name) {
@@ -313,18 +289,15 @@ void to_json(json& j, const BatteryRow& r) {
 }
 void from_json(const json& j, BatteryRow& r) { read_fields(j, r); }
 
-void to_json(json& j, const BatteryDocument& d) {
-  json o = json{{"schema", kBatterySchema}, {"schema_version", kSchemaVersion}};
-  put_environment(o, d.environment);
-  o["rows"] = d.rows;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& d, V& v) requires std::is_same_v<std::remove_const_t<Self>, BatteryDocument> {
+  v.schema(kBatterySchema);
+  v.strings("environment", d.environment, S);
+  v("rows", d.rows, R);
 }
 
-void from_json(const json& j, BatteryDocument& d) {
-  check_schema(j, kBatterySchema);
-  get_environment(j, d.environment);
-  require_array(j, "rows", d.rows);
-}
+void to_json(json& j, const BatteryDocument& d) { write_fields(j, d); }
+void from_json(const json& j, BatteryDocument& d) { read_fields(j, d); }
 
 std::string battery_document_json(const BatteryDocument& d) { return json(d).dump(1) + '\n'; }
 BatteryDocument parse_battery_document(std::string_view text, const std::string& name) {

@@ -90,6 +90,19 @@ class FieldWriter {
   void group(bool condition, F&& f) {
     if (condition) f();
   }
+  // A document's header: its schema and the schema's version.
+  void schema(const char* id) {
+    o_["schema"] = id;
+    o_["schema_version"] = kSchemaVersion;
+  }
+  // Name-value pairs of strings as an object (a document's environment, a benchmark's context);
+  // when_set leaves an empty one out.
+  void strings(const char* key, const std::vector<std::pair<std::string, std::string>>& kv, Presence p) {
+    if (p == Presence::when_set && kv.empty()) return;
+    json e = json::object();
+    for (const auto& [k, x] : kv) e[k] = x;
+    o_[key] = std::move(e);
+  }
   // Reader-only: `f(record)` is a generic lambda, never instantiated for the writer.
   template <class R, class F>
   void on_read(const R&, F&&) {}
@@ -109,11 +122,11 @@ class FieldReader {
       if (p == Presence::required || j_.contains(key)) require_array(j_, key, v);
     } else if constexpr (is_optional<T>::value && !std::is_same_v<T, std::optional<double>>) {
       // An optional record: read where present, its errors naming the field.
-      if (p == Presence::required || j_.contains(key)) v = as<typename T::value_type>(j_.at(key), key);
+      if (const auto it = find(key, p); it != j_.end()) v = as<typename T::value_type>(*it, key);
     } else if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string> && !is_vector<T>::value &&
                          !std::is_same_v<T, std::optional<double>>) {
       // A record: read where present, its errors naming the field.
-      if (p == Presence::required || j_.contains(key)) v = as<T>(j_.at(key), key);
+      if (const auto it = find(key, p); it != j_.end()) v = as<T>(*it, key);
     } else if constexpr (std::is_same_v<T, std::optional<double>>) {
       get(j_, key, v);  // a number or absent (null reads as absent)
       if (p == Presence::required && !v) throw ResultsError(std::string("missing field '") + key + "'");
@@ -136,12 +149,28 @@ class FieldReader {
   void group(bool, F&& f) {
     f();
   }
+  void schema(const char* id) { check_schema(j_, id); }
+  void strings(const char* key, std::vector<std::pair<std::string, std::string>>& kv, Presence p) {
+    const auto it = j_.find(key);
+    if (it == j_.end()) {
+      if (p == Presence::required) throw ResultsError(std::string("missing field '") + key + "'");
+      return;
+    }
+    if (!it->is_object()) throw ResultsError(std::string("field '") + key + "' must be an object of strings");
+    for (const auto& [k, x] : it->items()) kv.emplace_back(k, as<std::string>(x, key));
+  }
   template <class R, class F>
   void on_read(R& r, F&& f) {
     f(r);
   }
 
  private:
+  // The field, or end() where it is absent and may be; a required one absent is an error.
+  json::const_iterator find(const char* key, Presence p) const {
+    const auto it = j_.find(key);
+    if (it == j_.end() && p == Presence::required) throw ResultsError(std::string("missing field '") + key + "'");
+    return it;
+  }
   const json& j_;
 };
 
