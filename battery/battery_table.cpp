@@ -162,12 +162,8 @@ std::vector<Integrator> battery_integrators() {
 }
 
 void register_battery() {
-  const auto built_in = [](const Solver& s) {
-    const auto& b = builtin_solvers();
-    return std::any_of(b.begin(), b.end(), [&](const Solver* x) { return x->id == s.id; });
-  };
   for (Integrator& g : battery_integrators())
-    if (!built_in(g.solver)) register_solver(std::move(g.solver));
+    if (!find_builtin(g.solver.id)) register_solver(std::move(g.solver));
 }
 
 BatteryDocument run_battery(int threads, const std::vector<std::filesystem::path>& case_files,

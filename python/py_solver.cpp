@@ -177,8 +177,8 @@ PythonSolver::PythonSolver(const py::object& solve, const py::handle& name_arg, 
   if (!PyCallable_Check(solve.ptr())) throw py::type_error(w + ": solve: expected a callable, got " + type_name(solve));
   const std::string cls = method_class.is_none() ? "multistep" : str_arg(method_class, w + ": method_class");
   SolverInfo info = python_info(name, str_arg(kind, w + ": kind"), whole_arg(order, w + ": order", 0, 100), cls, w);
-  for (const Solver* b : builtin_solvers())
-    if (b->id == name) throw InputError(w + ": '" + one_line(name) + "' is a built-in solver's name (choose another)");
+  if (find_builtin(name))
+    throw InputError(w + ": '" + one_line(name) + "' is a built-in solver's name (choose another)");
   const py::object* fn = &solve_;
   const std::string id = info.id;
   solver_ = make_solver(std::move(info),

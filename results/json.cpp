@@ -46,7 +46,6 @@ std::string read_results_file(const std::string& path) {
 
 // Each record's fields, once (record_fields.hpp): to_json and from_json below are its two visitors.
 // `Self` is the record, const for the writer.
-constexpr auto R = Presence::required, A = Presence::always, S = Presence::when_set;
 
 template <class Self, class V>
 void fields(Self& c, V& v) requires std::is_same_v<std::remove_const_t<Self>, Counters> {

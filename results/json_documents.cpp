@@ -18,7 +18,6 @@ using namespace json_fields;
 
 // The records' fields, once each (record_fields.hpp); the documents around them, with their
 // schema headers, are written by hand below.
-constexpr auto R = Presence::required, A = Presence::always, S = Presence::when_set;
 
 void to_json(json& j, const RunDocument& d) {
   json o = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion},

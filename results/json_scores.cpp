@@ -14,8 +14,6 @@ namespace gyro {
 
 using namespace json_fields;
 
-constexpr auto R = Presence::required, S = Presence::when_set;
-
 template <class Self, class V>
 void fields(Self& d, V& v) requires std::is_same_v<std::remove_const_t<Self>, ScoresDocument> {
   v.schema(kScoresSchema);

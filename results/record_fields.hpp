@@ -24,6 +24,8 @@
 namespace gyro::json_fields {
 
 enum class Presence { required, always, when_set };
+// The short names the records' fields() declarations use.
+inline constexpr Presence R = Presence::required, A = Presence::always, S = Presence::when_set;
 
 template <class T>
 struct is_vector : std::false_type {};

@@ -61,6 +61,12 @@ const std::deque<Solver>& closed_registry() {
 
 const std::vector<const Solver*>& builtin_solvers() { return registry().builtins; }
 
+const Solver* find_builtin(std::string_view id) {
+  for (const Solver* s : builtin_solvers())
+    if (s->id == id) return s;
+  return nullptr;
+}
+
 bool is_solver_id(std::string_view id) {
   bool plain = !id.empty();
   for (char c : id) plain &= (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';

@@ -7,14 +7,8 @@ namespace gyro {
 
 namespace {
 
-const Solver* builtin(std::string_view id) {
-  for (const Solver* s : builtin_solvers())
-    if (s->id == id) return s;
-  return nullptr;
-}
-
 const Solver& required(std::string_view id) {
-  const Solver* s = builtin(id);
+  const Solver* s = find_builtin(id);
   if (!s) throw std::logic_error("reference solver '" + std::string(id) + "' is not built in");
   return *s;
 }
@@ -49,7 +43,7 @@ const std::vector<const Solver*>& adaptive_panel() {
     std::vector<const Solver*> p;
     for (const char* id :
          {"dopri5", "cash_karp54", "fehlberg78", "bulirsch_stoer", "rosenbrock4", "cvode_adams", "cvode_bdf"})
-      if (const Solver* s = builtin(id)) p.push_back(s);
+      if (const Solver* s = find_builtin(id)) p.push_back(s);
     return p;
   }();
   return panel;

@@ -154,7 +154,8 @@ const std::deque<Solver>& solver_list();
 // (verify/reference_solvers.hpp) whatever a program registers.  Reading it does not close the
 // catalogue.
 const std::vector<const Solver*>& builtin_solvers();
-const Solver* find_solver(std::string_view id);  // nullptr if unknown
+const Solver* find_builtin(std::string_view id);  // one of builtin_solvers(), or nullptr
+const Solver* find_solver(std::string_view id);   // nullptr if unknown
 // The same for an id that must be known (a test's, an example's): SolverUsageError if unknown.
 const Solver& get_solver(std::string_view id);
 std::string_view kind_name(SolverKind kind);
