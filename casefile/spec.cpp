@@ -321,13 +321,13 @@ CaseFileSpec parse_spec(std::string_view text, const std::string& name, const fs
   info.paper = "case file";
   info.section = name;
   if (out.gyroframe) {
-    info.equations = out.gyroframe->frame.moments == merkin::Moments::merkin ? "Merkin (1963) (5.1), (5.3)"
-                                                                             : "Merkin (1963) (5.1), (5.4)";
+    info.equations =
+        merkin_1963({cite::eq(5, 1), cite::eq(5, out.gyroframe->frame.moments == merkin::Moments::merkin ? 3 : 4)});
     info.kind = CaseKind::invariant;
     info.system = "a case file's gyro-horizon-compass on the ellipsoid (Merkin (1963) §5)";
     // The reference's text: the case's (gyroframe.cpp), which names its solvers.
   } else {
-    info.equations = "Roitenberg (1943) (2.12)";
+    info.equations = roitenberg_1943({cite::eq(2, 12)});
     info.kind = CaseKind::exact;
     info.system = "a case file's four-gyro vertical: the precession equations (2.12)";
     info.reference = "the exact propagator (expm) on the piecewise-LTI form of (2.12) for " + manoeuvre_text +

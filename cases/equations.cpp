@@ -6,31 +6,31 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <regex>
+#include <optional>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 
 namespace gyro {
 
-std::vector<std::string> cited_equations(const std::string& source) {
-  static const std::regex one(R"(\((\d+)\.(\d+)\)(\s*-\s*\((\d+)\.(\d+)\))?)");
-  std::vector<std::string> out;
-  for (auto it = std::sregex_iterator(source.begin(), source.end(), one); it != std::sregex_iterator(); ++it) {
-    const std::smatch& m = *it;
-    const int sec = std::stoi(m[1]), first = std::stoi(m[2]);
-    int last = first;
-    // A range within one section; one across sections ("(2.11)-(3.2)") names its ends only.
-    if (m[3].matched && std::stoi(m[4]) == sec) last = std::stoi(m[5]);
-    for (int i = first; i <= last; ++i) out.push_back(fmt::format("({}.{})", sec, i));
-    if (m[3].matched && std::stoi(m[4]) != sec) out.push_back(fmt::format("({}.{})", m[4].str(), m[5].str()));
-  }
-  return out;
-}
-
 extern const std::string_view kEquationTable;
 
+namespace {
+
+// "(5.30)" and nothing else: one equation, as a source cites it.
+std::optional<EquationNumber> one_equation(const std::string& text) {
+  if (text.empty() || text.front() != '(') return std::nullopt;
+  try {
+    const std::vector<EquationNumber> eqs = parse_source(text).equations();
+    if (eqs.size() == 1 && equation_text(eqs.front()) == text) return eqs.front();
+  } catch (const std::invalid_argument&) {
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::vector<EquationEntry> parse_equation_inventory(std::string_view text) {
-  static const std::regex numbered(R"(\(\d+\.\d+\))");
   std::vector<EquationEntry> out;
   std::set<std::pair<std::string, std::string>> seen;
   detail::for_each_tsv_row(text, [&](int line_no, const std::vector<std::string>& f) {  // paper, equation, reason
@@ -39,7 +39,7 @@ std::vector<EquationEntry> parse_equation_inventory(std::string_view text) {
       e.problem = fmt::format("line {}: {} fields, not 3", line_no, f.size());
     else if (e.paper != "Roitenberg (1943)" && e.paper != "Merkin (1963)")
       e.problem = fmt::format("line {}: '{}' is neither paper", line_no, e.paper);
-    else if (!std::regex_match(e.equation, numbered))
+    else if (!one_equation(e.equation))
       e.problem = fmt::format("line {}: '{}' is not an equation number (N.M)", line_no, e.equation);
     else if (!seen.insert({e.paper, e.equation}).second)
       e.problem = fmt::format("line {}: a second row for {}", line_no, e.equation);
@@ -55,24 +55,18 @@ const std::vector<EquationEntry>& equation_inventory() {
 
 namespace {
 
-// "Roitenberg (1943) (5.30)" cites Roitenberg's equations; a source of no paper cites none.
-bool of_paper(const std::string& text, const std::string& paper) { return text.rfind(paper, 0) == 0; }
-
 std::string section_of(const std::string& equation) {  // "(5.30)" -> "§5"
   return "§" + equation.substr(1, equation.find('.') - 1);
+}
+
+std::string claim_ref(const ClaimRecord& c) {
+  return c.case_id + "/" + c.claim + (c.status == ClaimStatus::not_measured ? " (not measured)" : "");
 }
 
 }  // namespace
 
 std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& claims,
                                               const std::vector<CaseRecord>& cases) {
-  // Each source's citations parsed once, not once an equation.
-  std::vector<std::vector<std::string>> claim_cites, case_cites;
-  for (const ClaimRecord& c : claims) claim_cites.push_back(cited_equations(c.source));
-  for (const CaseRecord& c : cases) case_cites.push_back(cited_equations(c.equations));
-  auto cites = [](const std::vector<std::string>& v, const std::string& eq) {
-    return std::find(v.begin(), v.end(), eq) != v.end();
-  };
   std::vector<EquationRecord> out;
   for (const EquationEntry& e : equation_inventory()) {
     EquationRecord r{e.paper, e.equation, section_of(e.equation), {}, {}, e.reason, e.problem};
@@ -80,16 +74,16 @@ std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& cl
       out.push_back(std::move(r));
       continue;
     }
+    const Paper paper = paper_named(e.paper);
+    const EquationNumber number = *one_equation(e.equation);
     bool measured = false;  // a claim checks it (a statement listed unmeasured carries a reason only)
-    for (std::size_t i = 0; i < claims.size(); ++i) {
-      const ClaimRecord& c = claims[i];
-      if (!of_paper(c.source, r.paper) || !cites(claim_cites[i], r.equation)) continue;
-      const bool unmeasured = c.status == ClaimStatus::not_measured;
-      r.claims.push_back(c.case_id + "/" + c.claim + (unmeasured ? " (not measured)" : ""));
-      measured = measured || !unmeasured;
+    for (const ClaimRecord& c : claims) {
+      if (c.source.paper != paper || !c.source.cites_equation(number)) continue;
+      r.claims.push_back(claim_ref(c));
+      measured = measured || c.status != ClaimStatus::not_measured;
     }
-    for (std::size_t i = 0; i < cases.size(); ++i)
-      if (cases[i].paper == r.paper && cites(case_cites[i], r.equation)) r.cases.push_back(cases[i].id);
+    for (const CaseRecord& c : cases)
+      if (c.equations.paper == paper && c.equations.cites_equation(number)) r.cases.push_back(c.id);
     if (r.claims.empty() && r.reason.empty())
       r.problem = "no claim checks it and it has no reason";
     else if (measured && !r.reason.empty())
@@ -97,21 +91,14 @@ std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& cl
     out.push_back(std::move(r));
   }
   // The text's statements: each claim of a paper whose source cites no numbered equation.
-  for (std::size_t i = 0; i < claims.size(); ++i)
-    for (const std::string paper : {"Roitenberg (1943)", "Merkin (1963)"}) {
-      const ClaimRecord& c = claims[i];
-      if (!of_paper(c.source, paper) || !claim_cites[i].empty()) continue;
-      std::string where = c.source.substr(paper.size());
-      where.erase(0, where.find_first_not_of(' '));
-      const std::size_t sec = where.find("§");
-      const std::string section =
-          sec == std::string::npos ? where : where.substr(sec, where.find_first_of(" ,", sec) - sec);
-      const bool unmeasured = c.status == ClaimStatus::not_measured;
-      EquationRecord r{paper, where, section, {c.case_id + "/" + c.claim + (unmeasured ? " (not measured)" : "")},
-                       {},    {},    {}};
-      r.text = true;
-      out.push_back(std::move(r));
-    }
+  for (const ClaimRecord& c : claims) {
+    if (c.source.paper == Paper::none || !c.source.equations().empty()) continue;
+    const std::string where = c.source.cites_text(), section = c.source.first_section();
+    EquationRecord r{
+        std::string(paper_name(c.source.paper)), where, section.empty() ? where : section, {claim_ref(c)}, {}, {}, {}};
+    r.text = true;
+    out.push_back(std::move(r));
+  }
   return out;
 }
 

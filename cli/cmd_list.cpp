@@ -33,7 +33,7 @@ int list(bool json) {
   for (const auto& c : case_list()) {
     const CaseInfo i = c->info();
     std::cout << "  " << std::left << std::setw(cwi) << i.id << std::setw(11) << kind_name(i.kind) << i.paper << ' '
-              << i.section << ' ' << i.equations << "\n"
+              << i.section << ' ' << i.equations.text_beside(i.paper) << "\n"
               << std::string(static_cast<std::size_t>(cwi) + 13, ' ') << i.title << '\n';
   }
   std::cout << "\nsolvers:\n";

@@ -44,12 +44,13 @@ void add_csv(Report& out, const std::vector<CaseSection>& sections) {
     const std::string& id = s.info->id;
     for (const ClaimRecord* cl : s.claims) {
       c.rows.push_back({id, cl->claim, std::string(verdict_name(cl->verdict)),
-                        std::string(claim_status_name(cl->status)), std::string(claim_rule_id(cl->rule)), cl->source,
-                        opt(claim_expected(*cl)), opt(claim_observed(*cl)), cl->statement, cl->truth, cl->detail});
+                        std::string(claim_status_name(cl->status)), std::string(claim_rule_id(cl->rule)),
+                        cl->source.text(), opt(claim_expected(*cl)), opt(claim_observed(*cl)), cl->statement, cl->truth,
+                        cl->detail});
       for (const auto& p : cl->ladder)
         l.rows.push_back({id, cl->claim, "claim", e6(p.parameter), e6(p.rel_error), "0"});
       if (!cl->source.empty())
-        au.rows.push_back({s.info->paper, cl->source, id, cl->claim, cl->statement, cl->printed, cl->computed,
+        au.rows.push_back({s.info->paper, cl->source.text(), id, cl->claim, cl->statement, cl->printed, cl->computed,
                            opt(cl->rel_diff), std::string(claim_status_name(cl->status)), cl->detail});
     }
   }

@@ -87,7 +87,7 @@ void add_systems_section(Report& out, const VerifyDocument& results) {
     int measured = 0, findings = 0;
     for (const CaseRecord* c : cases[s]) {
       ids += (ids.empty() ? "" : ", ") + c->id;
-      where += (where.empty() ? "" : "; ") + c->paper + " " + c->section + " " + c->equations;
+      where += (where.empty() ? "" : "; ") + c->paper + " " + c->section + " " + c->equations.text_beside(c->paper);
       measured += claims[c->id][0];
       findings += claims[c->id][1];
     }

@@ -208,8 +208,8 @@ void audit(Doc& d, const std::vector<CaseSection>& sections) {
     for (const auto& s : sections)
       for (const ClaimRecord* c : s.claims)
         if (!c->source.empty() && (c->status == ClaimStatus::erratum || c->status == ClaimStatus::deviates))
-          rows.push_back(
-              {c->source, c->statement, c->printed, c->computed, std::string(claim_status_name(c->status)), c->detail});
+          rows.push_back({c->source.text(), c->statement, c->printed, c->computed,
+                          std::string(claim_status_name(c->status)), c->detail});
     d.table({"source", "statement", "printed", "gyrobench", "status", "numbers"}, rows);
   }
   d.h(2, "The papers' statements not measured");
@@ -219,7 +219,8 @@ void audit(Doc& d, const std::vector<CaseSection>& sections) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& s : sections)
       for (const ClaimRecord* c : s.claims)
-        if (c->status == ClaimStatus::not_measured) rows.push_back({c->source, s.info->id, c->statement, c->detail});
+        if (c->status == ClaimStatus::not_measured)
+          rows.push_back({c->source.text(), s.info->id, c->statement, c->detail});
     d.table({"source", "case", "statement", "why not"}, rows);
   }
   d.h(2, "The papers audited");
@@ -231,7 +232,7 @@ void audit(Doc& d, const std::vector<CaseSection>& sections) {
     for (const auto& s : sections)
       for (const ClaimRecord* c : s.claims)
         if (!c->source.empty())
-          rows.push_back({c->source, s.info->id, c->statement, c->printed, c->computed,
+          rows.push_back({c->source.text(), s.info->id, c->statement, c->printed, c->computed,
                           c->rel_diff ? sci(*c->rel_diff) : "", std::string(claim_status_name(c->status))});
     d.table({"source", "case", "statement", "printed", "gyrobench", "rel. diff.", "status"}, rows);
   }
@@ -254,8 +255,8 @@ void case_sections(Doc& d, const std::vector<CaseSection>& sections) {
   for (const auto& s : sections) {
     const CaseRecord& info = *s.info;
     d.h(3, info.id + " — " + info.title);
-    d.p(info.paper + " " + info.section + ", equations " + info.equations + "; kind: " + info.kind +
-        ". Reference: " + info.reference + ".");
+    d.p(info.paper + " " + info.section + ", equations " + info.equations.text_beside(info.paper) +
+        "; kind: " + info.kind + ". Reference: " + info.reference + ".");
     if (!info.parameters.empty()) {
       std::string ps = "Parameters: ";
       for (const auto& [k, v] : info.parameters)

@@ -67,8 +67,8 @@ Report build_study_report(const StudyDocument& study, const std::string& rendere
   const std::string& id = study.c.id;
   if (!is_file_name_part(id)) throw ReportInputError("case id '" + id + "' cannot be a file name");
   d.h(1, "Study: " + study.c.title);
-  d.p("Case `" + id + "` from `" + study.c.section + "`: " + study.c.equations + ".  Reference: " + study.c.reference +
-      ".");
+  d.p("Case `" + id + "` from `" + study.c.section + "`: " + study.c.equations.text_beside(study.c.paper) +
+      ".  Reference: " + study.c.reference + ".");
   {
     std::vector<std::vector<std::string>> rows;
     for (const auto& [k, v] : study.c.parameters) rows.push_back({k, fmt::format("{:.6g}", v)});

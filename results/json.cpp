@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 #include <type_traits>
 #include <utility>
@@ -116,6 +117,14 @@ void fields(Self& f, V& v) requires std::is_same_v<std::remove_const_t<Self>, Cl
 }
 
 std::string_view status_id(ClaimStatus s) { return claim_status_name(s); }
+std::string source_id(const Source& s) { return s.text(); }
+Source read_source(const std::string& text, Paper paper = Paper::none) {
+  try {
+    return parse_source(text, paper);
+  } catch (const std::invalid_argument& e) {
+    throw ResultsError(e.what());
+  }
+}
 std::string_view rule_id(ClaimRule r) { return claim_rule_id(r); }
 
 template <class Self, class V>
@@ -123,7 +132,8 @@ void fields(Self& c, V& v) requires std::is_same_v<std::remove_const_t<Self>, Cl
   v("case", c.case_id, R);
   v("claim", c.claim, R);
   v.enumerated("verdict", c.verdict, verdict_id, parse_verdict, R);
-  v("source", c.source, S);
+  v.enumerated(
+      "source", c.source, source_id, [](const std::string& t) { return read_source(t); }, S);
   v("statement", c.statement, S);
   v("truth", c.truth, S);
   v("printed", c.printed, S);
@@ -186,7 +196,9 @@ void fields(Self& c, V& v) requires std::is_same_v<std::remove_const_t<Self>, Ca
   v("title", c.title, A);
   v("paper", c.paper, A);
   v("section", c.section, A);
-  v("equations", c.equations, A);
+  v.enumerated(
+      "equations", c.equations, [&c](const Source& s) { return s.text_beside(c.paper); },
+      [&c](const std::string& t) { return read_source(t, paper_named(c.paper)); }, A);
   v("kind", c.kind, R);
   v.on_read(c, [](auto& rec) {
     if (rec.kind != "exact" && rec.kind != "asymptotic" && rec.kind != "invariant")

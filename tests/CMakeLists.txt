@@ -43,6 +43,7 @@ gyro_test(sweeps test_random_manoeuvre unit)
 target_compile_definitions(test_case_file PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(results test_results_schema unit)
 gyro_test(results test_owned_file unit)
+gyro_test(results test_source unit)
 target_link_libraries(test_results_schema PRIVATE gyro_cli)  # runs verify --json through the CLI
 if(GYRO_BUILD_BENCHMARKS)  # and reads what gyro_benchmarks writes
   target_compile_definitions(test_results_schema PRIVATE GYRO_BENCH_BIN="$<TARGET_FILE:gyro_benchmarks>")

@@ -43,7 +43,7 @@ nlohmann::ordered_json case_listing(const Case& c) {
           {"title", i.title},
           {"paper", i.paper},
           {"section", i.section},
-          {"equations", i.equations},
+          {"equations", i.equations.text_beside(i.paper)},
           {"kind", kind_name(i.kind)},
           {"reference", i.reference},
           {"system", i.system},

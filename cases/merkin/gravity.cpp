@@ -30,8 +30,6 @@ using namespace merkin;
 using namespace merkin_tracks;
 using constants::deg;
 
-std::string src(const char* eq) { return merkin_source(eq); }
-
 // ---- m1: the gyrocompass of Schuler's period (models/gyrocompass.hpp), its tilt against (1.6) ---
 namespace gc = gyrocompass;
 
@@ -55,7 +53,7 @@ std::vector<ClaimRecord> gyrocompass_claims(const ParamMap& v) {
       "tuned to omega^2 = g/R1 on its own frequency, 5-85 deg";
   std::vector<ClaimRecord> out;
   out.push_back(check_claim({.claim = "schuler-gyrocompass",
-                             .source = merkin_source("§1, (1.6)"),
+                             .source = merkin_1963({cite::sec(1), cite::eq(1, 6)}),
                              .statement = "a gyrocompass with Schuler's period shows beta_r on a fixed base exactly "
                                           "equal to the right side of (1.6), R1 U^2 sin 2phi / 2g",
                              .truth = truth},
@@ -92,7 +90,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap& v) {
   }
   ClaimRecord c = number_claim(
       {.claim = "max-deflection",
-       .source = src("§1"),
+       .source = merkin_1963({cite::sec(1)}),
        .statement = "the angle nu between the vertical and the pseudo-vertical reaches almost 6'",
        .truth = "the exact angle between gravity and attraction, 0-90 deg"},
       {.printed = "6",
@@ -115,7 +113,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap& v) {
     // angle is 1e-4 rad); 1e-14 rad allows 45 roundings.
     ClaimRecord g = check_claim(
         {.claim = "deflection-geographiclib",
-         .source = src("(1.3)"),
+         .source = merkin_1963({cite::eq(1, 3)}),
          .statement = "(1.3): the attraction is gravity plus the centrifugal term m w_e: the angle between them",
          .truth = gl::version() +
                   ": NormalGravity's U (gravity) against V0 (attraction) on the surface, 1-89 deg, Merkin's "
@@ -133,7 +131,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap& v) {
   // (1.6) keeps the first order in ε = U² R1 / g ≈ 3.4e-3: tan ν = ε s c/(1 + ε c²), so the
   // relative error of ν is ε cos²φ + O(ε²): order 1 (ladder in U², at 45 deg).
   out.push_back(ladder_claim({.claim = "first-order",
-                              .source = src("(1.6)"),
+                              .source = merkin_1963({cite::eq(1, 6)}),
                               .statement = "(1.6): nu = (R1 U^2/2g) sin 2 phi, first order",
                               .truth = "the exact angle"},
                              {.quantity = "nu",
@@ -154,7 +152,7 @@ std::vector<ClaimRecord> deflection_claims(const ParamMap& v) {
   // attraction; the printed reading is g times (1.6)'s nu: first order in U^2 R1/g, as (1.6).
   out.push_back(ladder_claim(
       {.claim = "accelerometer",
-       .source = src("§1"),
+       .source = merkin_1963({cite::sec(1)}),
        .statement = "§1: at rest an accelerometer in the pseudo-horizontal plane reads (1/2) R1 U^2 sin 2 phi",
        .truth = "g sin nu, nu the exact angle between gravity and attraction"},
       {.quantity = "the reading",
@@ -234,7 +232,7 @@ std::array<ClaimRecord, 3> small_speeds_claims(const Ellipsoid& E) {
       }
     }
   ClaimRecord much = check_claim({.claim = "50-knots-much-less",
-                                  .source = src("§4"),
+                                  .source = merkin_1963({cite::sec(4)}),
                                   .statement = "V^2/R1 << g at comparatively small speeds (v <= 50 knots)",
                                   .truth = "V of (2.5) over every course at 50 knots, 0-85 deg"},
                                  {.printed = "V^2/R1 << g",
@@ -250,7 +248,7 @@ std::array<ClaimRecord, 3> small_speeds_claims(const Ellipsoid& E) {
   limit /= deg;
   ClaimRecord below = check_claim(
       {.claim = "50-knots-v-below-V",
-       .source = src("§4"),
+       .source = merkin_1963({cite::sec(4)}),
        .statement = "v^2/R1 < V^2/R1 at comparatively small speeds (v <= 50 knots)",
        .truth = "V of (2.5) over every course at 50 knots, 0-85 deg"},
       {.printed = "v^2/R1 < V^2/R1",
@@ -263,7 +261,7 @@ std::array<ClaimRecord, 3> small_speeds_claims(const Ellipsoid& E) {
   below.detail = below.computed;
   ClaimRecord vertical = check_claim(
       {.claim = "50-knots-Qz",
-       .source = src("(4.1)-(4.2)"),
+       .source = merkin_1963({cite::eqs(4, 1, 2)}),
        .statement = "Q_z of (4.1) differs little from Q'_z of (4.2) at comparatively small speeds (v <= 50 knots)",
        .truth = "(4.1) with w* of (2.10), (4.2) with F of (1.3), every course at 50 knots, 0-85 deg"},
       {.printed = "Q_z ~ Q'_z",
@@ -284,7 +282,7 @@ std::vector<ClaimRecord> force_claims(const ParamMap& v) {
     hi = std::max(hi, r);
   }
   ClaimRecord c = number_claim({.claim = "ratio-2",
-                                .source = src("§4"),
+                                .source = merkin_1963({cite::sec(4)}),
                                 .statement = "Q_x : Q'_x ~ 2 for v_E = 0, v_N = const",
                                 .truth = "exact w* of (2.10) on the exact x° axis (3.1) against -m dV/dt, 5-85 deg"},
                                {.printed = "2",
@@ -323,12 +321,12 @@ std::vector<Figure> force_figures(const ParamMap& v) {
 void register_merkin_gravity_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m1-deflection", "The angle between gravity and attraction (the pseudo-vertical)", "Merkin (1963)", "§1",
-               "(1.3), (1.6)", CaseKind::asymptotic,
+               merkin_1963({cite::eq(1, 3), cite::eq(1, 6)}), CaseKind::asymptotic,
                "the run: a meridian transit by (2.6); the claims: (1.6) against the exact angle", kSystemEllipsoid},
       meridian_params(), meridian_run, deflection_claims, deflection_figures));
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m4-force-ratio", "True against pseudo-horizontal forces: Q_x : Q'_x", "Merkin (1963)", "§4",
-               "(4.1)-(4.2)", CaseKind::asymptotic,
+               merkin_1963({cite::eqs(4, 1, 2)}), CaseKind::asymptotic,
                "the run: the meridian transit of §4 (v_E = 0, v_N const); the claims: the exact ratio, and the "
                "components at 50 knots",
                kSystemEllipsoid},

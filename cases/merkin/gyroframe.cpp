@@ -121,7 +121,7 @@ ClaimRecord reduction_claim(const Ellipsoid& E, const Gyroframe& G) {
   // Rates built from terms ~omega by a few dozen operations and one division by 2B cos eps
   // (|cos eps| >= 1e-2): 1e-12 of omega allows 1e-16 times 1e4.
   return check_claim({.claim = "reduction-5.2-5.4",
-                      .source = "Merkin (1963) (5.2)-(5.4)",
+                      .source = merkin_1963({cite::eqs(5, 2, 4)}),
                       .statement = "(5.1) at alpha = beta = gamma = 0 reduces to (5.2), solved by (5.3): with its "
                                    "moments the angles stay still and eps follows (5.3); with the sphere's (3.10) "
                                    "(5.3) gives Ishlinsky's (5.4)",
@@ -184,7 +184,7 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
   // unit of 1/min|cos eps|, where (5.1) divides by 2B cos eps.
   ClaimRecord c = check_claim(
       {.claim = "true-vertical",
-       .source = "Merkin (1963) (5.3)",
+       .source = merkin_1963({cite::eq(5, 3)}),
        .statement = "with the moments (5.3) the frame keeps alpha = beta = gamma = 0 (the true vertical and meridian) "
                     "for any motion",
        .truth =
@@ -246,7 +246,7 @@ std::vector<ClaimRecord> merkin_frame_claims(const ParamMap& v) {
 void register_merkin_gyroframe_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m5-gyroframe-merkin", "Ishlinsky's gyroframe with Merkin's moments: the true vertical for any motion",
-               "Merkin (1963)", "§5", "(5.1)-(5.3)", CaseKind::invariant,
+               "Merkin (1963)", "§5", merkin_1963({cite::eqs(5, 1, 3)}), CaseKind::invariant,
                "alpha = beta = gamma = 0, eps from (5.3) along the motion, phi and lambda the exact rhumb line",
                kSystemMerkin},
       frame_params(15.0, 1.0),

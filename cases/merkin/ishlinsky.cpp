@@ -37,7 +37,7 @@ std::vector<ClaimRecord> ishlinsky_claims(const ParamMap& v) {
   // 3e-3 relative: a bound of 1e-2.
   ClaimRecord c = check_claim(
       {.claim = "pseudo-horizon",
-       .source = "Merkin (1963) §5, (5.4)",
+       .source = merkin_1963({cite::sec(5), cite::eq(5, 4)}),
        .statement = "with Ishlinsky's moments (5.4), made for a sphere, the frame shows the pseudo-horizon, tilted by "
                     "about nu of (1.6)",
        .truth = "the stationary equilibrium of (5.1) with (5.4) in the true-gravity model (R = R1 at the latitude) "
@@ -69,7 +69,7 @@ std::vector<ClaimRecord> ishlinsky_claims(const ParamMap& v) {
         d = INFINITY;
       out.push_back(check_claim(
           {.claim = "equilibrium-holds",
-           .source = "",
+           .source = {},
            .statement = "the tilted equilibrium is a rest point of (5.1) with (5.4)",
            .truth = "dopri5 at rtol 1e-12 from it, over T"},
           {.printed = "", .measured = d / b, .bound = 1e-6, .computed = fmt::format("drift / tilt = {:.1e}", d / b)}));
@@ -141,7 +141,8 @@ std::vector<Figure> ishlinsky_figures(const ParamMap& v) {
 void register_merkin_ishlinsky_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m5-gyroframe-ishlinsky", "Ishlinsky's moments (5.4) on the ellipsoid: the pseudo-horizon",
-               "Merkin (1963)", "§5", "(5.1), (5.4), (1.6)", CaseKind::asymptotic,
+               "Merkin (1963)", "§5", merkin_1963({cite::eq(5, 1), cite::eq(5, 4), cite::eq(1, 6)}),
+               CaseKind::asymptotic,
                "the run: the stationary tilted equilibrium (reference: itself); claims: the tilt against nu",
                kSystemIshlinsky},
       frame_params(3000.0, 1.0),

@@ -30,8 +30,6 @@ using namespace merkin;
 using namespace merkin_tracks;
 using constants::deg;
 
-std::string src(const char* eq) { return merkin_source(eq); }
-
 double rel3(const Vec3& a, const Vec3& b) {
   const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), m = std::hypot(b[0], b[1], b[2]);
   return d / m;
@@ -62,7 +60,7 @@ ClaimRecord sphere_claim(const ParamMap& v) {
   }
   // Accelerations ~V²/R ~ 3e-2 m/s² from positions ~6e6 m by second-order jets: ~1e-12 relative.
   return check_claim({.claim = "sphere-3.10",
-                      .source = src("(3.10)"),
+                      .source = merkin_1963({cite::eq(3, 10)}),
                       .statement = "(3.10): on a spherical Earth the full acceleration is V' along x°, omega0 V "
                                    "along y°, -V^2/R along z°, exactly",
                       .truth = "the inertial position on the rotating sphere (e^2 = 0) differentiated twice, "
@@ -97,7 +95,7 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
   // Rounding: accelerations ~1e-2 m/s² built from terms ~U²R ~ 3e-2 with R ~ 6e6 m: 1e-12 relative;
   // the bound is 1e-9.
   out.push_back(check_claim({.claim = "accel-2.9",
-                             .source = src("(2.9)"),
+                             .source = merkin_1963({cite::eq(2, 9)}),
                              .statement = "(2.9): the inertial acceleration of a point moving on the ellipsoid",
                              .truth = truth},
                             {.printed = "(2.9)",
@@ -105,7 +103,7 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
                              .bound = 1e-9,
                              .computed = fmt::format("max relative difference {:.1e}", d29)}));
   out.push_back(check_claim({.claim = "accel-2.8",
-                             .source = src("(2.8)"),
+                             .source = merkin_1963({cite::eq(2, 8)}),
                              .statement = "(2.8): the same in terms of V (the text drops the capitals)",
                              .truth = truth},
                             {.printed = "(2.8)",
@@ -113,7 +111,7 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
                              .bound = 1e-9,
                              .computed = fmt::format("max relative difference {:.1e}", d28)}));
   out.push_back(check_claim({.claim = "accel-2.10",
-                             .source = src("(2.10)"),
+                             .source = merkin_1963({cite::eq(2, 10)}),
                              .statement = "(2.10): w* = relative + Coriolis acceleration",
                              .truth = truth + ", U^2 part removed"},
                             {.printed = "(2.10)",
@@ -126,7 +124,7 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
     for (double phi = 0; phi < 89.5 * deg; phi += deg)
       d = std::max(d, std::abs(dR1cos_dphi(E, phi) + R2(E, phi) * std::sin(phi)) / E.a);
     out.push_back(check_claim({.claim = "identity-2.4",
-                               .source = src("(2.4)"),
+                               .source = merkin_1963({cite::eq(2, 4)}),
                                .statement = "(2.4): d(R1 cos phi)/d phi = -R2 sin phi",
                                .truth = "the derivative of (2.3) taken directly, 0-89 deg"},
                               {.printed = "(2.4)",
@@ -137,12 +135,12 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
   {
     const Ellipsoid W = wgs84();
     out.push_back(number_claim({.claim = "wgs84-meridian-50",
-                                .source = "WGS84 test value (open INS library)",
+                                .source = outside_source("WGS84 test value (open INS library)"),
                                 .statement = "meridian radius R2 at 50 deg = 6372955.9257 m",
                                 .truth = "(2.3) with WGS84"},
                                {.printed = "6372955.9257", .computed = R2(W, 50 * deg), .unit = " m"}));
     out.push_back(number_claim({.claim = "wgs84-prime-vertical-50",
-                                .source = "WGS84 test value (open INS library)",
+                                .source = outside_source("WGS84 test value (open INS library)"),
                                 .statement = "prime-vertical radius R1 at 50 deg = 6390702.0442 m",
                                 .truth = "(2.3) with WGS84"},
                                {.printed = "6390702.0442", .computed = R1(W, 50 * deg), .unit = " m"}));
@@ -156,7 +154,7 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
     // e^2: a few roundings of 1.1e-16 each, and the 3/2 power triples one: 1e-14 allows 45.
     out.push_back(
         check_claim({.claim = "radii-geographiclib",
-                     .source = src("(2.3)"),
+                     .source = merkin_1963({cite::eq(2, 3)}),
                      .statement = "(2.3): R1 (prime vertical) and R2 (meridian) of the ellipsoid",
                      .truth = gl::version() + ": Ellipsoid's TransverseCurvatureRadius and MeridionalCurvatureRadius, "
                                               "Merkin's ellipsoid and WGS84, 0-89.5 deg"},
@@ -171,7 +169,7 @@ std::vector<ClaimRecord> kinematics_claims(const ParamMap& v) {
     // Gauss-Legendre) and its Newton inverse add some tens: 1e-6 m is a thousand roundings.
     out.push_back(check_claim(
         {.claim = "rates-geographiclib",
-         .source = src("(2.6)"),
+         .source = merkin_1963({cite::eq(2, 6)}),
          .statement = "(2.6): phi' = v_N/R2, lambda' = v_E/(R1 cos phi) along a voyage",
          .truth = gl::version() + ": Rhumb (exact) leg by leg along the case's voyage, against the closed form"},
         {.printed = "(2.6)",
@@ -197,26 +195,26 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
   // so their O(mu^2) remainders are O(mu) of them: order 1; (3.9) keeps no mu term: order 1.
   struct Q {
     const char* name;
-    const char* eq;
+    EquationNumber eq;
     std::function<double(const FirstOrder&)> get;
     double expected;
   };
   const std::vector<Q> qs = {
-      {"R1/R2", "(2.14)", [](const FirstOrder& f) { return f.R1_over_R2; }, 2.0},
-      {"mu-dot", "(2.14)", [](const FirstOrder& f) { return f.mu_dot; }, 1.0},
-      {"tan-theta", "(3.2)", [](const FirstOrder& f) { return f.tan_theta; }, 2.0},
-      {"sin-theta", "(3.2)", [](const FirstOrder& f) { return f.sin_theta; }, 2.0},
-      {"cos-theta", "(3.2)", [](const FirstOrder& f) { return f.cos_theta; }, 2.0},
-      {"V-x", "(3.3)", [](const FirstOrder& f) { return f.Vx; }, 2.0},
-      {"V-y", "(3.3)", [](const FirstOrder& f) { return f.Vy; }, 1.0},
-      {"omega1", "(3.7)", [](const FirstOrder& f) { return f.omega1; }, 2.0},
-      {"omega", "(3.7)", [](const FirstOrder& f) { return f.omega; }, 2.0},
-      {"w-zeta", "(2.13)", [](const FirstOrder& f) { return f.w_zeta; }, 2.0},
-      {"w-x", "(3.4)", [](const FirstOrder& f) { return f.w_x; }, 2.0},
-      {"w-y", "(3.4)", [](const FirstOrder& f) { return f.w_y; }, 2.0},
-      {"w-x-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_x9; }, 1.0},
-      {"w-y-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_y9; }, 1.0},
-      {"w-z-3.9", "(3.9)", [](const FirstOrder& f) { return f.w_z9; }, 1.0},
+      {"R1/R2", {2, 14}, [](const FirstOrder& f) { return f.R1_over_R2; }, 2.0},
+      {"mu-dot", {2, 14}, [](const FirstOrder& f) { return f.mu_dot; }, 1.0},
+      {"tan-theta", {3, 2}, [](const FirstOrder& f) { return f.tan_theta; }, 2.0},
+      {"sin-theta", {3, 2}, [](const FirstOrder& f) { return f.sin_theta; }, 2.0},
+      {"cos-theta", {3, 2}, [](const FirstOrder& f) { return f.cos_theta; }, 2.0},
+      {"V-x", {3, 3}, [](const FirstOrder& f) { return f.Vx; }, 2.0},
+      {"V-y", {3, 3}, [](const FirstOrder& f) { return f.Vy; }, 1.0},
+      {"omega1", {3, 7}, [](const FirstOrder& f) { return f.omega1; }, 2.0},
+      {"omega", {3, 7}, [](const FirstOrder& f) { return f.omega; }, 2.0},
+      {"w-zeta", {2, 13}, [](const FirstOrder& f) { return f.w_zeta; }, 2.0},
+      {"w-x", {3, 4}, [](const FirstOrder& f) { return f.w_x; }, 2.0},
+      {"w-y", {3, 4}, [](const FirstOrder& f) { return f.w_y; }, 2.0},
+      {"w-x-3.9", {3, 9}, [](const FirstOrder& f) { return f.w_x9; }, 1.0},
+      {"w-y-3.9", {3, 9}, [](const FirstOrder& f) { return f.w_y9; }, 1.0},
+      {"w-z-3.9", {3, 9}, [](const FirstOrder& f) { return f.w_z9; }, 1.0},
   };
   // The ladder scales e² (and so μ) by 1/2 per rung at fixed latitude and motion.
   for (const Q& q : qs) {
@@ -228,9 +226,9 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
       m.phi = lat * deg;
       ClaimRecord c = ladder_claim(
           {.claim = std::string(q.name),
-           .source = src(q.eq),
-           .statement = std::string(q.eq) +
-                        (q.eq != std::string("(3.9)") ? ": first-order form of " : ": zeroth-order form of ") + q.name +
+           .source = merkin_1963({cite::eq(q.eq.section, q.eq.number)}),
+           .statement = equation_text(q.eq) +
+                        (q.eq != EquationNumber{3, 9} ? ": first-order form of " : ": zeroth-order form of ") + q.name +
                         " in mu = e^2 cos^2 phi",
            .truth = "the exact expression on the ellipsoid"},
           {.quantity = q.name,
@@ -281,7 +279,7 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
     }
     ClaimRecord c =
         check_claim({.claim = "w-xi-eta-2.13",
-                     .source = src("(2.13)"),
+                     .source = merkin_1963({cite::eq(2, 13)}),
                      .statement = "(2.13): w*_xi and w*_eta to first order in mu (in terms of V)",
                      .truth = "(2.10) on the ellipsoid at 10, 40, 70 deg"},
                     {.printed = "first order in mu",
@@ -299,7 +297,7 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
     const double alpha = 1 / 296.3, first = 2 * alpha;
     ClaimRecord c =
         number_claim({.claim = "mu-range",
-                      .source = src("§3"),
+                      .source = merkin_1963({cite::sec(3)}),
                       .statement = "0 <= mu <= 0.00675 (mu = 0 at the pole)",
                       .truth = "e^2 = 2 alpha to first order in the flattening alpha = 1/296.3 (the paper's premise)"},
                      {.printed = "0.00675",
@@ -325,7 +323,7 @@ std::vector<ClaimRecord> first_order_claims(const ParamMap& v) {
       worst = std::max(worst, std::abs(u[0] * std::cos(th) + u[1] * std::sin(th)) / std::hypot(u[0], u[1]));
     }
     out.push_back(check_claim({.claim = "omega-x-3.6",
-                               .source = src("(3.6)"),
+                               .source = merkin_1963({cite::eq(3, 6)}),
                                .statement = "(3.6): the frame x°y°z° turns about y° and z° only: omega_e on x° is 0",
                                .truth = "(2.7)'s rate projected on x° of (3.1), -80..80 deg at the case's motion"},
                               {.printed = "omega_ex° = 0",
@@ -346,7 +344,7 @@ void register_merkin_kinematics_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"m2-kinematics",
                "A ship on the ellipsoid: latitude and longitude from (2.6), accelerations (2.8)-(2.10)",
-               "Merkin (1963)", "§2", "(2.3)-(2.10)", CaseKind::exact,
+               "Merkin (1963)", "§2", merkin_1963({cite::eqs(2, 3, 10)}), CaseKind::exact,
                "the exact rhumb line per leg (meridian arc inverted by Newton, isometric latitude)", kSystemEllipsoid},
       std::vector<ParamSpec>{{"seed", 3.0, "", "seed of the random manoeuvre", Domain::count, 1e9},
                              {"legs", 5.0, "", "number of rhumb-line legs", Domain::count, 1000},
@@ -371,7 +369,7 @@ void register_merkin_kinematics_cases(CaseList& out) {
   out.push_back(with_unmeasured(
       std::make_unique<FunctionCase>(
           CaseInfo{"m3-first-order", "First-order expansions in mu = e^2 cos^2 phi", "Merkin (1963)", "§2-§3",
-                   "(2.11)-(2.14), (3.1)-(3.9)", CaseKind::asymptotic,
+                   merkin_1963({cite::eqs(2, 11, 14), cite::eqs(3, 1, 9)}), CaseKind::asymptotic,
                    "the run: a meridian transit by (2.6); the claims: each mu-expansion against its exact form",
                    kSystemEllipsoid},
           std::vector<ParamSpec>{

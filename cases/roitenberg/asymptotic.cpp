@@ -46,7 +46,7 @@ ClaimRecord rolling_order(const ParamMap& v, int component, bool with_s) {
   // With s = 0 only the in-phase corrections remain: α's coefficient is −(kr/m²)(1 + kr/m² +
   // O(ε⁴)), δ's −(k/m)(1 + kr/m² + ...): relative O(kr/m²) = O(ε²).
   return ladder_claim({.claim = std::string(component == 0 ? "pendulum" : "gyro") + (with_s ? "-order" : "-order-s0"),
-                       .source = "Roitenberg (1943) (4.4)",
+                       .source = roitenberg_1943({cite::eq(4, 4)}),
                        .statement = std::string("(4.4) approximates (4.3) for m >> k, r, s: ") + who +
                                     (with_s ? " (k, r, s scaled together)" : " (s = 0)"),
                        .truth = "(4.3) with the corrected coefficient (exact forced response of (4.1))"},
@@ -76,7 +76,7 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
     alpha_43 = std::max(alpha_43, std::abs(ex[0]));
     delta_43 = std::max(delta_43, std::abs(ex[1]));
   }
-  const std::string ex = "Roitenberg (1943) §4 example";
+  const Source ex = roitenberg_1943({cite::sec(4, "example")});
   // The example's inputs that it rounds from stated data carry half their last digit (rule (b), as
   // bulgakov-tau's s): m = 0.63 from T1 = 10 s (+-0.005), theta/g = 0.123 from 7 deg (+-0.0005); the
   // instrument's chosen k = r = 0.02 and s = 0.01 are exact.  alpha ~ (theta/g)/m^2, delta ~
@@ -106,7 +106,7 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
   // "m/r ~ 30": read 'about', one significant digit.
   out.push_back(
       number_claim({.claim = "ellipse-ratio",
-                    .source = "Roitenberg (1943) §4",
+                    .source = roitenberg_1943({cite::sec(4)}),
                     .statement = "the gyro-1 vertex ellipse has axis ratio m/r, about 30",
                     .truth = "ratio of the delta and alpha amplitudes of (4.3)"},
                    {.printed = "30", .computed = delta_43 / alpha_43, .reading = Reading::about, .unit = ""}));
@@ -132,8 +132,8 @@ std::vector<ClaimRecord> rolling_fast_claims(const ParamMap& v) {
 
 void register_roitenberg_asymptotic_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r4-rolling-fast", "Rolling, fast-wave approximation m >> k, r, s", "Roitenberg (1943)", "§4", "(4.4)",
-               CaseKind::asymptotic,
+      CaseInfo{"r4-rolling-fast", "Rolling, fast-wave approximation m >> k, r, s", "Roitenberg (1943)", "§4",
+               roitenberg_1943({cite::eq(4, 4)}), CaseKind::asymptotic,
                "the approximation (4.4); the truth it is measured against is (4.3) (exact forced "
                "response), the start being (4.3) at t = 0 with U = 0",
                kSystemPrecession},

@@ -220,9 +220,8 @@ const char* kExactKinematics =
 std::vector<ClaimRecord> section2_step_claims(const ParamMap& v) {
   const mb::Instrument m = instrument(v, v.at("mu"));
   std::vector<ClaimRecord> out;
-  auto src = [](const char* eq) { return std::string("Roitenberg (1943) ") + eq; };
   out.push_back(step_claim({.claim = "angular-velocity-2.5",
-                            .source = src("(2.5)"),
+                            .source = roitenberg_1943({cite::eq(2, 5)}),
                             .statement = "(2.5): gyro 1's absolute angular velocity along x' and y', to first order",
                             .truth = kExactKinematics},
                            "Omega1 along x', y'", 2, [&](double eps) {
@@ -237,7 +236,7 @@ std::vector<ClaimRecord> section2_step_claims(const ParamMap& v) {
   // first order; (2.5) keeps Ωζ only.  Γ1y = −H Ω1z carries the omission into (2.8); gyro 2's
   // opposite spin cancels it in the sum (2.10).
   out.push_back(step_claim({.claim = "angular-velocity-2.5-z",
-                            .source = src("(2.5)"),
+                            .source = roitenberg_1943({cite::eq(2, 5)}),
                             .statement = "(2.5): gyro 1's absolute angular velocity about z, U sin phi + omega + "
                                          "delta', to first order",
                             .truth = kExactKinematics},
@@ -253,7 +252,7 @@ std::vector<ClaimRecord> section2_step_claims(const ParamMap& v) {
       "psi, first order in the coordinates; (2.8)'s Gamma1y = -H Omega1z carries it, and gyro 2, spinning the "
       "other way, cancels it in the sum (2.10), which holds against the exact kinematics (moments-2.10)";
   out.push_back(step_claim({.claim = "momentum-2.6",
-                            .source = src("(2.6)"),
+                            .source = roitenberg_1943({cite::eq(2, 6)}),
                             .statement = "(2.6): gyro 1's own momentum (H, H delta, 0) in x', y', z",
                             .truth = kExactKinematics},
                            "H1", 2, [&](double eps) {
@@ -267,7 +266,7 @@ std::vector<ClaimRecord> section2_step_claims(const ParamMap& v) {
   // (2.8) from what it follows from: (2.6) x (2.5) as printed, multiplied out exactly.
   out.push_back(
       step_claim({.claim = "moment-2.8",
-                  .source = src("(2.7)-(2.8)"),
+                  .source = roitenberg_1943({cite::eqs(2, 7, 8)}),
                   .statement = "(2.8): gyro 1's gyroscopic moment H1 x Omega1 (2.7), to first order",
                   .truth = "the cross product (2.7) of (2.6) and (2.5) as printed, multiplied out"},
                  "Gamma1", 2, [&](double eps) {
@@ -280,7 +279,7 @@ std::vector<ClaimRecord> section2_step_claims(const ParamMap& v) {
                  }));
   out.push_back(step_claim(
       {.claim = "moments-2.10",
-       .source = src("(2.2), (2.9)-(2.10)"),
+       .source = roitenberg_1943({cite::eq(2, 2), cite::eqs(2, 9, 10)}),
        .statement = "(2.10): the four gyros' moments (2.2) on x', y' and, through the antiparallelograms (2.9), on "
                     "the housing axes z1, z2, to first order",
        .truth = std::string(kExactKinematics) +
@@ -296,7 +295,7 @@ std::vector<ClaimRecord> section2_step_claims(const ParamMap& v) {
       }));
   out.push_back(step_claim(
       {.claim = "moments-2.3",
-       .source = src("(2.3)"),
+       .source = roitenberg_1943({cite::eq(2, 3)}),
        .statement = "(2.3): the moments of gravity, of the support's acceleration and of the correction about x', y', "
                     "read as (2.11) reads them (lP beta - lP v'/g - S gamma, -lP alpha - lP v omega/g - S delta: the "
                     "scan's dots on beta, gamma, alpha, delta and the missing one on v are misreadings)",
@@ -328,7 +327,7 @@ std::vector<ClaimRecord> section2_model_claims(const ParamMap& v) {
     }
     out.push_back(erratum_claim(
         {.claim = "substitution-2.11",
-         .source = "Roitenberg (1943) (2.1), (2.4), (2.11)",
+         .source = roitenberg_1943({cite::eq(2, 1), cite::eq(2, 4), cite::eq(2, 11)}),
          .statement = "(2.11) is (2.3), (2.4) and (2.10) put into (2.1): C1 gamma'' = M_z1 + Gamma_z1, C2 delta'' = "
                       "M_z2 + Gamma_z2",
          .truth = "(2.1) with (2.3), (2.4), (2.10) substituted, solved for the accelerations at 32 random states, "
@@ -352,7 +351,7 @@ std::vector<ClaimRecord> section2_model_claims(const ParamMap& v) {
     }
     out.push_back(erratum_claim(
         {.claim = "inertias-2.1",
-         .source = "Roitenberg (1943) (2.1)",
+         .source = roitenberg_1943({cite::eq(2, 1)}),
          .statement = "(2.1): A alpha'' = M_y' + Gamma_y', B beta'' = -M_x' - Gamma_x', with A, B the inertias about "
                       "x' and y'",
          .truth = "the multibody model's mass matrix at the zero state, the pendulum's inertias A = 1.25 B"},
@@ -373,7 +372,7 @@ std::vector<ClaimRecord> section2_model_claims(const ParamMap& v) {
   for (double x : halving(mu)) rungs.push_back(x * n);
   out.push_back(ladder_claim(
       {.claim = "multibody-2.11",
-       .source = "Roitenberg (1943) (2.11)",
+       .source = roitenberg_1943({cite::eq(2, 11)}),
        .statement = "(2.11): the equations of motion of the four-gyro vertical, to first order in the coordinates "
                     "(with (2.1)'s inertias as inertias-2.1 corrects them)",
        .truth = "an independent multibody model (pendulum, massless outer ring, four housings with rotors; Kane's "

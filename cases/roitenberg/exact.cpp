@@ -24,7 +24,7 @@ using namespace rcases;
 void register_roitenberg_exact_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r3-fixed-base", "Gyro vertical on a fixed base: two decoupled damped oscillators", "Roitenberg (1943)",
-               "§3", "(3.2)-(3.7)", CaseKind::exact,
+               "§3", roitenberg_1943({cite::eqs(3, 2, 7)}), CaseKind::exact,
                "closed form (3.4)-(3.5) about the speed deviations (3.7); critically and "
                "over-damped forms of the same solution where kr <= s^2/4",
                kSystemPrecession},
@@ -33,15 +33,15 @@ void register_roitenberg_exact_cases(CaseList& out) {
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r3-straight-run", "Straight uniform run: the speed deviations (3.8)", "Roitenberg (1943)", "§3",
-               "(3.4)-(3.5), (3.8)", CaseKind::exact, "closed form (3.4)-(3.5) about the speed deviations (3.8)",
-               kSystemPrecession},
+               roitenberg_1943({cite::eqs(3, 4, 5), cite::eq(3, 8)}), CaseKind::exact,
+               "closed form (3.4)-(3.5) about the speed deviations (3.8)", kSystemPrecession},
       join(gyro_params(), earth_params(), initial_params(1e-3, -5e-4, 2e-4, 0.0),
            std::vector<ParamSpec>{{"v", 10.0, "m/s", "ship speed", Domain::any}}, time_params(1200, 240)),
       [](const ParamMap& v) { return straight(v, v.at("v")); }, claims_straight_run));
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r4-rolling", "Rolling: forced oscillation by the orbital motion of the ship", "Roitenberg (1943)", "§4",
-               "(4.1)-(4.3)", CaseKind::exact,
+               roitenberg_1943({cite::eqs(4, 1, 3)}), CaseKind::exact,
                "(4.3) with the corrected cos mt coefficient of delta, plus the free motion (3.4) "
                "about (3.7)/(3.8)",
                kSystemPrecession},
@@ -85,8 +85,8 @@ void register_roitenberg_exact_cases(CaseList& out) {
       claims_rolling));
 
   out.push_back(std::make_unique<FunctionCase>(
-      CaseInfo{"r5-acceleration", "Straight run with constant acceleration", "Roitenberg (1943)", "§5a", "(5.1)-(5.5)",
-               CaseKind::exact,
+      CaseInfo{"r5-acceleration", "Straight run with constant acceleration", "Roitenberg (1943)", "§5a",
+               roitenberg_1943({cite::eqs(5, 1, 5)}), CaseKind::exact,
                "(5.5) about beta* = j/g plus the free motion (3.4) for a non-zero start; U and "
                "v/R dropped as in §5",
                kSystemPrecession},
@@ -108,7 +108,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-circulation", "Steady circulation (constant speed and turn rate)", "Roitenberg (1943)", "§5b",
-               "(5.14), (5.19)-(5.20), (5.36)", CaseKind::exact,
+               roitenberg_1943({cite::eq(5, 14), cite::eqs(5, 19, 20), cite::eq(5, 36)}), CaseKind::exact,
                "the steady solution (5.36) plus the free motion in the turning frame; equals "
                "(5.20) for s = 0 from rest; U and v/R dropped as in §5",
                kSystemPrecession},
@@ -135,7 +135,7 @@ void register_roitenberg_exact_cases(CaseList& out) {
 
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-resonance", "Circulation at the free frequency, omega^2 = kr, with s > 0", "Roitenberg (1943)",
-               "§5b", "(5.35)-(5.37)", CaseKind::exact,
+               "§5b", roitenberg_1943({cite::eqs(5, 35, 37)}), CaseKind::exact,
                "(5.37), the finite value of (5.36) at resonance, plus the free motion of a start "
                "offset from it",
                kSystemPrecession},

@@ -16,10 +16,6 @@ namespace gyro::rcases {
 
 namespace {
 
-const char* R43 = "Roitenberg (1943) ";
-
-std::string src(const char* eq) { return std::string(R43) + eq; }
-
 PrecessionModel model_for(const VerticalParams& p, const ManoeuvreSegment& seg, double v0, double psi0) {
   return PrecessionModel(p, single_segment(seg, v0, psi0));
 }
@@ -56,7 +52,7 @@ std::vector<ClaimRecord> claims_fixed_base(const ParamMap& v) {
     if (eq[DELTA] != 0)
       out.push_back(erratum_claim(
           {.claim = "delta-bracket",
-           .source = src("(3.4)"),
+           .source = roitenberg_1943({cite::eq(3, 4)}),
            .statement = "(3.4), delta: the speed deviation delta* inside the factor exp(-st/2)"},
           {.printed = "delta = exp(-st/2)[{...} + delta*]",
            .corrected = "delta = exp(-st/2){...} + delta*",
@@ -71,7 +67,7 @@ std::vector<ClaimRecord> claims_fixed_base(const ParamMap& v) {
     double r = 0;
     for (double x : f) r = std::max(r, std::abs(x));
     out.push_back(check_claim({.claim = "speed-deviations",
-                               .source = src("(3.7)"),
+                               .source = roitenberg_1943({cite::eq(3, 7)}),
                                .statement = "(3.7): the speed deviations are the equilibrium of (3.2)-(3.3)",
                                .truth = "|f(x*)| / (U cos phi)"},
                               {.printed = "alpha*, beta*, gamma*, delta* of (3.7)",
@@ -93,7 +89,7 @@ std::vector<ClaimRecord> claims_straight_run(const ParamMap& v) {
   for (double x : f) r = std::max(r, std::abs(x));
   const double size = p.U * std::cos(p.phi) + std::abs(speed) / p.R;
   return {check_claim({.claim = "speed-deviations-run",
-                       .source = src("(3.8)"),
+                       .source = roitenberg_1943({cite::eq(3, 8)}),
                        .statement = "(3.8): with straight uniform motion v/R joins U cos phi sin psi in beta*, gamma*",
                        .truth = "|f(x*)| / (U cos phi + v/R)"},
                       {.printed = "beta*, gamma* of (3.8)",
@@ -118,12 +114,14 @@ std::vector<ClaimRecord> claims_rolling(const ParamMap& v) {
     };
   };
   const std::vector<double> ts = {0.3, 1.7, 4.1, 8.8};
-  return {erratum_claim(
-      {.claim = "forced-delta-cos", .source = src("(4.3)"), .statement = "(4.3): the coefficient of cos mt in delta"},
-      {.printed = "(m k^2 r - m^2 k)/Den",
-       .corrected = "(m k^2 r - m^3 k)/Den",
-       .residual_printed = max_over(ts, [&](double t) { return model_residual(model, as(true), t); }),
-       .residual_fixed = max_over(ts, [&](double t) { return model_residual(model, as(false), t); })})};
+  return {
+      erratum_claim({.claim = "forced-delta-cos",
+                     .source = roitenberg_1943({cite::eq(4, 3)}),
+                     .statement = "(4.3): the coefficient of cos mt in delta"},
+                    {.printed = "(m k^2 r - m^2 k)/Den",
+                     .corrected = "(m k^2 r - m^3 k)/Den",
+                     .residual_printed = max_over(ts, [&](double t) { return model_residual(model, as(true), t); }),
+                     .residual_fixed = max_over(ts, [&](double t) { return model_residual(model, as(false), t); })})};
 }
 
 std::vector<ClaimRecord> claims_acceleration(const ParamMap& v) {
@@ -139,7 +137,7 @@ std::vector<ClaimRecord> claims_acceleration(const ParamMap& v) {
       d = std::max({d, std::abs(bg[0] - x[BETA]), std::abs(bg[1] - x[GAMMA])});
     }
     out.push_back(check_claim({.claim = "formula-5.5",
-                               .source = src("(5.5)"),
+                               .source = roitenberg_1943({cite::eq(5, 5)}),
                                .statement = "(5.5): the straight-run response to a constant acceleration from rest",
                                .truth = "the solution of (5.2) (verified against every solver)"},
                               {.printed = "beta, gamma of (5.5)",
@@ -151,7 +149,7 @@ std::vector<ClaimRecord> claims_acceleration(const ParamMap& v) {
     // As a condition on (5.2) the printed alpha = gamma = 0 leaves beta(0) free (alpha is not one of
     // its unknowns): no residual can be formed, counted O(1); the corrected beta = gamma = 0 is (5.5)'s.
     ClaimRecord c = erratum_claim({.claim = "initial-condition",
-                                   .source = src("(5.4)"),
+                                   .source = roitenberg_1943({cite::eq(5, 4)}),
                                    .statement = "(5.4): the initial condition of (5.5) is alpha = gamma = 0"},
                                   {.printed = "alpha = gamma = 0",
                                    .corrected = "beta = gamma = 0",
@@ -196,7 +194,7 @@ std::vector<ClaimRecord> claims_circulation(const ParamMap& v) {
   }
   out.push_back(
       check_claim({.claim = "characteristic-polynomial",
-                   .source = src("(5.15)"),
+                   .source = roitenberg_1943({cite::eq(5, 15)}),
                    .statement = "(5.15) is the characteristic polynomial of (5.14)",
                    .truth = "the eigenvalues of the (5.14) matrix, 50 random parameter sets"},
                   {.printed = "(5.15)", .measured = poly, .bound = 1e-12, .computed = "|P(lambda)| at rounding"}));
@@ -205,7 +203,7 @@ std::vector<ClaimRecord> claims_circulation(const ParamMap& v) {
     // be dropped, and (5.18) is the condition.  Outside it (s = 0) the expression vanishes.
     ClaimRecord c = check_claim(
         {.claim = "hurwitz",
-         .source = src("(5.17)-(5.18)"),
+         .source = roitenberg_1943({cite::eqs(5, 17, 18)}),
          .statement = "(5.18): the Hurwitz condition is kr(4 omega^2 + s^2) > 0, true for any parameters",
          .truth = "(5.17) evaluated on (5.15), 50 random parameter sets; premise (the paper's): every coefficient of "
                   "(5.15) positive, i.e. s > 0"},
@@ -234,7 +232,7 @@ std::vector<ClaimRecord> claims_circulation(const ParamMap& v) {
     }
     out.push_back(
         check_claim({.claim = "formula-5.20",
-                     .source = src("(5.20)"),
+                     .source = roitenberg_1943({cite::eq(5, 20)}),
                      .statement = "(5.20): the circulation response from rest, s = 0",
                      .truth = "the solution of (5.14) (verified against every solver)"},
                     {.printed = "(5.20)", .measured = d / scale, .bound = 1e-11, .computed = "equal to rounding"}));
@@ -255,7 +253,9 @@ std::vector<ClaimRecord> claims_circulation(const ParamMap& v) {
       };
     };
     out.push_back(erratum_claim(
-        {.claim = "steady-factor", .source = src("(5.36)"), .statement = "(5.36): the factor of beta and gamma"},
+        {.claim = "steady-factor",
+         .source = roitenberg_1943({cite::eq(5, 36)}),
+         .statement = "(5.36): the factor of beta and gamma"},
         {.printed = "r omega/g",
          .corrected = "v omega/g",
          .residual_printed = max_over(kProbe, [&](double t) { return model_residual(model, steady(true), t); }),
@@ -279,7 +279,9 @@ std::vector<ClaimRecord> claims_resonance(const ParamMap& v) {
     };
   };
   return {erratum_claim(
-      {.claim = "resonance-factor", .source = src("(5.37)"), .statement = "(5.37): the factor of delta at resonance"},
+      {.claim = "resonance-factor",
+       .source = roitenberg_1943({cite::eq(5, 37)}),
+       .statement = "(5.37): the factor of delta at resonance"},
       {.printed = "-(k/s) r omega/g",
        .corrected = "-(k/s) v omega/g",
        .residual_printed = max_over(kProbe, [&](double t) { return model_residual(model, steady(true), t); }),

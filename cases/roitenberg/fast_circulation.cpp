@@ -54,7 +54,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
       const std::string who = part == 0 ? "pendulum" : "gyro";
       out.push_back(ladder_claim(
           {.claim = who + "-" + std::to_string(circ) + "-circ",
-           .source = "Roitenberg (1943) (5.23)",
+           .source = roitenberg_1943({cite::eq(5, 23)}),
            .statement =
                "(5.23): the " + who + " in a fast circulation, over " + std::to_string(circ) + " circulation(s)",
            .truth = truth},
@@ -83,7 +83,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
   for (int part : {0, 1}) {
     const std::string who = part == 0 ? "pendulum" : "gyro";
     out.push_back(ladder_claim({.claim = who + "-modulus",
-                                .source = "Roitenberg (1943) (5.28)",
+                                .source = roitenberg_1943({cite::eq(5, 28)}),
                                 .statement = "(5.28): |" + std::string(part == 0 ? "w" : "theta") +
                                              "| = 2|...| |sin(omega t/2)| in a fast circulation",
                                 .truth = truth},
@@ -124,7 +124,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
   // pi eps of that scale: order 1.
   out.push_back(
       ladder_claim({.claim = "pendulum-vanishes",
-                    .source = "Roitenberg (1943) (5.29)",
+                    .source = roitenberg_1943({cite::eq(5, 29)}),
                     .statement = "(5.29): |w| = 0 for a very fast circulation",
                     .truth = truth},
                    {.quantity = "|w|",
@@ -161,7 +161,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
     };
     ClaimRecord c = ladder_claim(
         {.claim = "pendulum-max-ratio",
-         .source = "Roitenberg (1943) (5.28)",
+         .source = roitenberg_1943({cite::eq(5, 28)}),
          .statement =
              "(5.28): the pendulum's largest deviation in a fast circulation is 2 (sqrt(kr)/omega) sqrt(kr) v/g",
          .truth = truth},
@@ -186,7 +186,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
     const bool pend = part == 0;
     out.push_back(ladder_claim(
         {.claim = pend ? "same-course-pendulum" : "same-course-gyro",
-         .source = "Roitenberg (1943) (5.30)",
+         .source = roitenberg_1943({cite::eq(5, 30)}),
          .statement = std::string("(5.30): ") + (pend ? "|w|" : "|theta|") + " = 0 after a full fast circulation",
          .truth = truth},
         {.quantity = pend ? "|w|" : "|theta|",
@@ -212,7 +212,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
   for (int part : {0, 1}) {
     const bool pend = part == 0;
     out.push_back(ladder_claim({.claim = pend ? "reversal-state-pendulum" : "reversal-state-gyro",
-                                .source = "Roitenberg (1943) (5.32)",
+                                .source = roitenberg_1943({cite::eq(5, 32)}),
                                 .statement = pend ? "(5.32): alpha = beta = 0 after a fast half circulation"
                                                   : "(5.32): gamma = -2kv/g, delta = 0 after a fast half circulation",
                                 .truth = truth},
@@ -235,7 +235,7 @@ std::vector<ClaimRecord> fast_circ_claims(const ParamMap& v) {
   // (5.34): after the reversal, ω = 0 and s = 0: β swings with amplitude
   // sqrt(β1² + (r/k)γ1²); β1 = O(ε) enters squared, γ1's error is O(ε²): order 2.
   out.push_back(ladder_claim({.claim = "reversal-beta-max",
-                              .source = "Roitenberg (1943) (5.34)",
+                              .source = roitenberg_1943({cite::eq(5, 34)}),
                               .statement = "(5.34): beta_max = 2 sqrt(kr) v/g after a fast reversal",
                               .truth = truth},
                              {.quantity = "beta_max",
@@ -283,7 +283,7 @@ std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
                             std::function<double(const std::function<double(double)>&)> search) {
     return ladder_claim(
         {.claim = id,
-         .source = "Roitenberg (1943) (5.27)",
+         .source = roitenberg_1943({cite::eq(5, 27)}),
          .statement = std::string("the largest deviation in a circulation is at omega t = 180 deg") + whose,
          .truth = truth + ", its largest " + how},
         {.quantity = quantity,
@@ -330,7 +330,7 @@ std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
     pf.s = 0;
     out.push_back(ladder_claim(
         {.claim = "max-quarter-period",
-         .source = "Roitenberg (1943) (5.33)-(5.34)",
+         .source = roitenberg_1943({cite::eqs(5, 33, 34)}),
          .statement = "after a fast reversal the pendulum's largest deviation comes t = pi/(2q) later",
          .truth = truth + " to the reversal, then the free motion (3.4)-(3.5) at s = 0"},
         {.quantity = "q t at the largest |beta|",
@@ -359,7 +359,7 @@ std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
     const bool b = comp == BETA;
     out.push_back(
         ladder_claim({.claim = b ? "law-5.33-beta" : "law-5.33-gamma",
-                      .source = "Roitenberg (1943) (5.33)",
+                      .source = roitenberg_1943({cite::eq(5, 33)}),
                       .statement = b ? "(5.33): beta = 2 (sqrt(kr) v/g) sin qt after a fast reversal"
                                      : "(5.33): gamma = -2 (kv/g) cos qt after a fast reversal",
                       .truth = truth + " to the reversal, then the free motion (3.4)-(3.5) at s = 0 from that state"},
@@ -391,8 +391,8 @@ std::vector<ClaimRecord> reversal_claims(const ParamMap& v) {
 void register_roitenberg_fast_circulation_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-fast-circulation", "A fast circulation, sqrt(kr) << omega, s = 0", "Roitenberg (1943)", "§5b",
-               "(5.21)-(5.34)", CaseKind::asymptotic, "(5.23) from rest; measured against the exact (5.20)",
-               kSystemPrecession},
+               roitenberg_1943({cite::eqs(5, 21, 34)}), CaseKind::asymptotic,
+               "(5.23) from rest; measured against the exact (5.20)", kSystemPrecession},
       join(
           std::vector<ParamSpec>{
               {"k", constants::roitenberg_k, "1/s", "pendulosity lP/2H (2.13)", Domain::positive},

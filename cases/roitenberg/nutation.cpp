@@ -98,7 +98,7 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
       const bool slow = start == Start::slow_manifold;
       out.push_back(
           ladder_claim({.claim = std::string(names[part]) + (slow ? "-limit-slow-start" : "-limit"),
-                        .source = "Roitenberg (1943) (2.11)-(2.12)",
+                        .source = roitenberg_1943({cite::eqs(2, 11, 12)}),
                         .statement = std::string("(2.12) is the limit of (2.11) for fast nutation: ") + names[part] +
                                      (slow ? ", started on the slow manifold" : ", started with the (2.12) velocities"),
                         .truth = truth_text},
@@ -115,7 +115,7 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
   // it falls at order 1 (gyros-limit-slow-start).  Ladder (a) on the gyros, as printed.
   out.push_back(ladder_claim(
       {.claim = "springs-2.13",
-       .source = "Roitenberg (1943) (2.13)",
+       .source = roitenberg_1943({cite::eq(2, 13)}),
        .statement = "(2.13): R1/2H = R2/H = r, with which (2.12) is the limit of (2.11)",
        .truth = truth_text + ", with the gamma equation's spring R2/2H = r/2 (R2/H = r as printed)"},
       {.quantity = "gyros",
@@ -188,7 +188,7 @@ std::vector<ClaimRecord> nutation_claims(const ParamMap& v) {
 void register_roitenberg_nutation_cases(CaseList& out) {
   auto c = std::make_unique<FunctionCase>(
       CaseInfo{"r2-nutation", "Full equations with nutation (2.11): the precession limit", "Roitenberg (1943)", "§2",
-               "(2.11)-(2.13)", CaseKind::asymptotic,
+               roitenberg_1943({cite::eqs(2, 11, 13)}), CaseKind::asymptotic,
                "the precession solution (3.4)-(3.7) with its (2.12) velocities; truth: (2.11) "
                "by expm",
                kSystemFull},

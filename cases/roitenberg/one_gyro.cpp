@@ -42,7 +42,7 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
   const double amp_exact_m = og::rolling_amplitude(p) / constants::arcmin;
   out.push_back(number_claim(
       {.claim = "one-gyro-13.4",
-       .source = "Roitenberg (1943) §4",
+       .source = roitenberg_1943({cite::sec(4)}),
        .statement =
            "an ordinary one-gyro pendulum with a vertical gyro swings by delta_max = 13.4' on the same rolling",
        .truth = "the one-gyro model's forced response to the rolling, its largest tilt |A+| + |A-| (exact), k = 0.02, "
@@ -66,7 +66,7 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
       "speed, turning back whenever that adds to |W|), F minimised over k by Brent's method";
   out.push_back(
       number_claim({.claim = "bulgakov-k-star",
-                    .source = "Roitenberg (1943) §7",
+                    .source = roitenberg_1943({cite::sec(7)}),
                     .statement = "Bulgakov's one-gyro pendulum: k = 1.118 nu is k*, the k that gives the "
                                  "least accumulated ballistic deviation at s = 0.866 nu",
                     .truth = truth7},
@@ -78,7 +78,7 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
   // v_m: "30 knots or 15 m/s" (30 kn = 15.43 m/s): the deviation is proportional to v_m.
   const double knots = 30 * 1852.0 / 3600;
   out.push_back(example_claim({.claim = "bulgakov-25",
-                               .source = "Roitenberg (1943) §7",
+                               .source = roitenberg_1943({cite::sec(7)}),
                                .statement = "the least accumulated ballistic deviation of that pendulum is 25' at "
                                             "v_m = 15 m/s",
                                .truth = truth7},
@@ -98,7 +98,7 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
     const double s4 = 1.73 * nu, kk = std::sqrt(2.0) * nu;
     const double four = roitenberg::worst_case_deviation({s4, kk, kk, v.at("g"), nu}, 15) / constants::arcmin;
     out.push_back(number_claim({.claim = "vs-one-gyro-model",
-                                .source = "Roitenberg (1943) §7",
+                                .source = roitenberg_1943({cite::sec(7)}),
                                 .statement = "the four-gyro vertical's greatest ballistic deviation is almost 2 times "
                                              "smaller than the one-gyro pendulum's of the same damping time",
                                 .truth = truth7 + "; the four-gyro's by (7.37) at s = 1.73 nu, kr = 2 nu^2"},
@@ -114,7 +114,7 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
   const double sc = og::aperiodic_threshold();
   out.push_back(number_claim(
       {.claim = "bulgakov-2.058",
-       .source = "Roitenberg (1943) §9",
+       .source = roitenberg_1943({cite::sec(9)}),
        .statement = "for a one-gyro pendulum with s > 2.058 nu the aperiodic gyro (k = 0) is the best",
        .truth = "the one-gyro model: the s where the curvature of F in k at k = 0 changes sign (bisection to 1e-7)"},
       {.printed = "2.058",
@@ -131,7 +131,7 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
   // Both are 2 (s + 1/s) in exact arithmetic; the model's maximisation over the direction is a
   // grid and Brent's method, exact here (the maximum is at the grid's first point): rounding.
   out.push_back(check_claim({.claim = "aperiodic-9.7",
-                             .source = "Roitenberg (1943) (9.7)",
+                             .source = roitenberg_1943({cite::eq(9, 7)}),
                              .statement = "(9.7): the aperiodic one-gyro pendulum's greatest ballistic deviation "
                                           "2 (nu^2 + s1^2)/(nu s1) v_m/sqrt(gR)",
                              .truth = "the one-gyro model's worst case at k = 0, s1 = 0.5, 1, 2.058, 3 nu"},
@@ -147,7 +147,7 @@ std::vector<ClaimRecord> rolling_claims(const ParamMap& v) {
 void register_roitenberg_one_gyro_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r4-one-gyro", "Bulgakov's one-gyro gyropendulum on rolling, and its ballistic deviations",
-               "Roitenberg (1943)", "§4, §7, §9", "(9.7)", CaseKind::exact,
+               "Roitenberg (1943)", "§4, §7, §9", roitenberg_1943({cite::eq(9, 7)}), CaseKind::exact,
                "the closed form of the gyropendulum on rolling (steady tilt, two counter-rotating forced parts, free "
                "decay)",
                kSystemOneGyro},

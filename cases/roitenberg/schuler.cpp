@@ -134,7 +134,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
   // Rounding of ~400 exact propagation steps on states of size ~3e-2 rad: 1e-12 rad.
   out.push_back(
       check_claim({.claim = "pendulum-on-vertical",
-                   .source = "Roitenberg (1943) (6.13)",
+                   .source = roitenberg_1943({cite::eq(6, 13)}),
                    .statement = "(6.13): with kr = g/R, s = 0 the pendulum stays on the true vertical for any motion",
                    .truth = "expm (exact for segment manoeuvres), 20 seeded random manoeuvres from (6.14)"},
                   {.printed = "w = 0 for any law of motion",
@@ -142,7 +142,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
                    .bound = 1e-12,
                    .computed = fmt::format("max |w| = {:.2e} rad over {} manoeuvres", tuned.max_pendulum, n)}));
   out.push_back(check_claim({.claim = "gyros-follow-velocity",
-                             .source = "Roitenberg (1943) (6.14)-(6.16)",
+                             .source = roitenberg_1943({cite::eqs(6, 14, 16)}),
                              .statement = "(6.14)-(6.16): the gyros follow the absolute velocity",
                              .truth = "expm, the same 20 manoeuvres"},
                             {.printed = "theta = -(v - iRU cos phi e^{i psi})/(rR)",
@@ -198,7 +198,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
     // The adaptive rule of verify.hpp: 1e-8 relative to the state's scale.
     ClaimRecord c = check_claim(
         {.claim = "pendulum-on-vertical-smooth",
-         .source = "Roitenberg (1943) (6.13)",
+         .source = roitenberg_1943({cite::eq(6, 13)}),
          .statement = "(6.13) along smooth manoeuvres (speed and turn rate sums of sinusoids), every adaptive solver",
          .truth = "the adaptive solvers at rtol 1e-10, atol 1e-10 x the gyro scale, 5 seeded manoeuvres"},
         {.printed = "w = 0 for any law of motion (smooth manoeuvres)",
@@ -220,7 +220,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
     // The printed 1e-4 g by rule (b) against the acceleration with the printed 45 m/s.
     ClaimRecord c = number_claim(
         {.claim = "footnote-30-knots",
-         .source = "Roitenberg (1943) §6 footnote",
+         .source = roitenberg_1943({cite::sec(6, "footnote")}),
          .statement = "§6 footnote: v_N = 30 knots = 45 m/s gives 1e-4 g, a plumb deflection of 0.3'",
          .truth = "v_N U sin(phi)/g at sin(phi) = 1, U = 7.3e-5 1/s, with the printed 45 m/s"},
         {.printed = "1e-4",
@@ -242,7 +242,7 @@ std::vector<ClaimRecord> schuler_claims(const ParamMap& v) {
     // §6: the Schuler period T = 2π sqrt(R/g) = 84.4 min with the paper's sqrt(gR) and g.
     const double T = 2 * std::numbers::pi * constants::roitenberg_R / constants::roitenberg_sqrt_gR / 60;
     out.push_back(number_claim({.claim = "schuler-period",
-                                .source = "Roitenberg (1943) §6",
+                                .source = roitenberg_1943({cite::sec(6)}),
                                 .statement = "the Schuler period is T = 84.4 min",
                                 .truth = "2 pi sqrt(R/g), sqrt(gR) = 7904.46 m/s, g = 9.81 m/s^2"},
                                {.printed = "84.4", .computed = T, .unit = " min"}));
@@ -297,7 +297,8 @@ void register_roitenberg_schuler_cases(CaseList& out) {
   out.push_back(with_unmeasured(
       std::make_unique<FunctionCase>(
           CaseInfo{"r6-schuler", "Schuler tuning: the pendulum on the true vertical for any motion",
-                   "Roitenberg (1943)", "§6", "(6.6), (6.13)-(6.16)", CaseKind::invariant,
+                   "Roitenberg (1943)", "§6", roitenberg_1943({cite::eq(6, 6), cite::eqs(6, 13, 16)}),
+                   CaseKind::invariant,
                    "(6.13) alpha = beta = 0 and the gyros of (6.16), along a seeded random segment "
                    "manoeuvre started from (6.14); exact only for detune = 1",
                    kSystemPrecession},

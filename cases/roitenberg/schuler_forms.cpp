@@ -124,7 +124,7 @@ std::vector<ClaimRecord> schuler_form_claims(unsigned seed, int samples) {
   // roundings, far below what a wrong sign or factor (O(1)) leaves.
   ClaimRecord c =
       check_claim({.claim = "forms-6.5-6.11",
-                   .source = "Roitenberg (1943) (6.5), (6.7), (6.9), (6.11)",
+                   .source = roitenberg_1943({cite::eq(6, 5), cite::eq(6, 7), cite::eq(6, 9), cite::eq(6, 11)}),
                    .statement = "(6.3) in the second-order forms (6.5) and, at kr = g/R, (6.7); v1' (6.9) and (6.11)",
                    .truth = fmt::format("(6.3) and its derivative (s = 0) at {} random states and inputs", samples)},
                   {.printed = "(6.5), (6.7), (6.9), (6.11)",
@@ -135,7 +135,7 @@ std::vector<ClaimRecord> schuler_form_claims(unsigned seed, int samples) {
   out.push_back(c);
   ClaimRecord e610 =
       erratum_claim({.claim = "6.10-omega-dot",
-                     .source = "Roitenberg (1943) (6.10)",
+                     .source = roitenberg_1943({cite::eq(6, 10)}),
                      .statement = "(6.10): v1'' = -i omega v1' - i omega v1' = -omega^2 v1 - i omega v1'"},
                     {.printed = "v1'' = -omega^2 v1 - i omega v1'",
                      .corrected = "v1'' = -omega^2 v1 - i omega' v1 (the dot on omega: a misreading or "
@@ -147,7 +147,7 @@ std::vector<ClaimRecord> schuler_form_claims(unsigned seed, int samples) {
   e610.detail.replace(0, e610.detail.find(':'), "residual against that derivative");
   out.push_back(e610);
   out.push_back(erratum_claim({.claim = "6.13-V-ddot",
-                               .source = "Roitenberg (1943) (6.13)",
+                               .source = roitenberg_1943({cite::eq(6, 13)}),
                                .statement = "(6.13): the bracket -(1/rR)[V-dot + 2 i omega V-dot + ...]"},
                               {.printed = "-(1/rR)[V' + 2i omega V' + (kr - omega^2 + i omega')V]",
                                .corrected = "-(1/rR)[V'' + 2i omega V' + (kr - omega^2 + i omega')V] (a misreading "

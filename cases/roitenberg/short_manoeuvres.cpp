@@ -55,7 +55,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
   // error s t1/2 + O(t1²) — order 1 with s > 0, order 2 with s = 0.
   out.push_back(ladder_claim(
       {.claim = "end-gamma",
-       .source = "Roitenberg (1943) (5.8)",
+       .source = roitenberg_1943({cite::eq(5, 8)}),
        .statement = "(5.8): gamma = -k dv/g at the end of a short acceleration (s as set)",
        .truth = truth},
       {.quantity = "gamma",
@@ -74,7 +74,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
   // first-order term).
   out.push_back(ladder_claim(
       {.claim = "end-beta",
-       .source = "Roitenberg (1943) (5.8)",
+       .source = roitenberg_1943({cite::eq(5, 8)}),
        .statement = "(5.8): beta = -s dv/(2g) at the end of a short acceleration (s as set)",
        .truth = truth},
       {.quantity = "beta",
@@ -88,7 +88,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
                            beta_scale};
        }}));
   out.push_back(ladder_claim({.claim = "end-beta-s0",
-                              .source = "Roitenberg (1943) (5.9)",
+                              .source = roitenberg_1943({cite::eq(5, 9)}),
                               .statement = "(5.9): beta = 0 at the end of a short acceleration (s = 0)",
                               .truth = truth},
                              {.quantity = "beta",
@@ -103,7 +103,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
   // s = 0: the free oscillation after t1 has β amplitude sqrt(β1² + (r/k)γ1²) =
   // (Δv/(g t1))·2 sin(q t1/2) = (sqrt(kr)Δv/g)(1 − (qt1)²/24 + ...): order 2.
   out.push_back(ladder_claim({.claim = "beta-max-s0",
-                              .source = "Roitenberg (1943) (5.13)",
+                              .source = roitenberg_1943({cite::eq(5, 13)}),
                               .statement = "(5.13): beta_max = sqrt(kr) dv/g after a short acceleration (s = 0)",
                               .truth = truth},
                              {.quantity = "beta_max",
@@ -125,7 +125,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
     const bool b = comp == BETA;
     out.push_back(ladder_claim(
         {.claim = b ? "after-s0-beta" : "after-s0-gamma",
-         .source = "Roitenberg (1943) (5.12)",
+         .source = roitenberg_1943({cite::eq(5, 12)}),
          .statement = std::string("(5.12): the free oscillation after a short acceleration (s = 0), one period: ") +
                       (b ? "beta" : "gamma"),
          .truth = truth},
@@ -153,7 +153,7 @@ std::vector<ClaimRecord> short_acc_claims(const ParamMap& v) {
 void register_roitenberg_short_manoeuvre_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r5-short-acceleration", "A short acceleration: impulse approximation q t1 << 1", "Roitenberg (1943)",
-               "§5a", "(5.6)-(5.13)", CaseKind::asymptotic,
+               "§5a", roitenberg_1943({cite::eqs(5, 6, 13)}), CaseKind::asymptotic,
                "(5.5) during the manoeuvre, then free motion from (5.8) ((5.12) for s = 0); "
                "measured against the exact (5.5) + (3.4)",
                kSystemPrecession},

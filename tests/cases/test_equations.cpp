@@ -12,16 +12,6 @@
 
 using namespace gyro;
 
-// Sources cite single equations, lists and ranges within a section.
-TEST(Equations, CitedEquations) {
-  EXPECT_EQ(cited_equations("Roitenberg (1943) (6.5), (6.7), (6.9)-(6.11)"),
-            (std::vector<std::string>{"(6.5)", "(6.7)", "(6.9)", "(6.10)", "(6.11)"}));
-  EXPECT_EQ(cited_equations("(7.29) - (7.38)").size(), 10u);
-  EXPECT_TRUE(cited_equations("Roitenberg (1943) §7 example").empty());  // a section is no equation
-  // A range across sections names its two ends only (nothing between them is implied).
-  EXPECT_EQ(cited_equations("(2.11)-(3.2)"), (std::vector<std::string>{"(2.11)", "(3.2)"}));
-}
-
 // The inventory: each equation once, 140 of Roitenberg's and 36 of Merkin's (the numbered
 // displays scripts/scan-equations.py finds in the papers' text).
 TEST(Equations, Inventory) {
@@ -75,6 +65,13 @@ TEST(Equations, EveryEquationAccounted) {
     r.equations = c->info().equations;
     cases.push_back(std::move(r));
   }
+  // Every source as the results store it reads back to its value (the report's --from path), and
+  // a built-in case's equations are of its own paper.
+  for (const ClaimRecord& cl : claims) EXPECT_EQ(parse_source(cl.source.text()), cl.source) << cl.claim;
+  for (const CaseRecord& r : cases) {
+    EXPECT_EQ(paper_name(r.equations.paper), r.paper) << r.id;
+    EXPECT_EQ(parse_source(r.equations.text_beside(r.paper), paper_named(r.paper)), r.equations) << r.id;
+  }
   int problems = 0;
   for (const EquationRecord& e : account_equations(claims, cases)) {
     problems += !e.problem.empty();
@@ -95,7 +92,7 @@ TEST(Equations, AccountFindsTheGaps) {
   ClaimRecord c;
   c.case_id = "r3-fixed-base";
   c.claim = "made-up";
-  c.source = "Roitenberg (1943) (3.6)";  // (3.6) carries a reason in the inventory
+  c.source = roitenberg_1943({cite::eq(3, 6)});  // (3.6) carries a reason in the inventory
   c.status = ClaimStatus::confirmed;
   bool left_over = false;
   for (const EquationRecord& e : account_equations({c}, {}))
@@ -109,7 +106,7 @@ TEST(Equations, TextStatementsHaveRows) {
   ClaimRecord c;
   c.case_id = "r7-worst-case";
   c.claim = "made-up";
-  c.source = "Roitenberg (1943) §7 example";
+  c.source = roitenberg_1943({cite::sec(7, "example")});
   c.status = ClaimStatus::confirmed;
   int rows = 0;
   for (const EquationRecord& e : account_equations({c}, {}))

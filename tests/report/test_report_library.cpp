@@ -42,7 +42,7 @@ gyro::CaseRecord a_case(const std::string& id, const std::string& kind) {
   c.title = "a hand-made case";
   c.paper = "Roitenberg (1943)";
   c.section = "§2";
-  c.equations = "(2.12)";
+  c.equations = gyro::roitenberg_1943({gyro::cite::eq(2, 12)});
   c.kind = kind;
   c.reference = "closed form";
   c.parameters = {{"s_nu", 1.5}};
@@ -53,7 +53,7 @@ gyro::ClaimRecord a_claim(const std::string& case_id, const std::string& id, con
   gyro::ClaimRecord c;
   c.case_id = case_id;
   c.claim = id;
-  c.source = "Roitenberg (1943) (7.15)";
+  c.source = gyro::roitenberg_1943({gyro::cite::eq(7, 15)});
   c.statement = "statement of " + id;
   c.truth = "the exact solution";
   c.printed = "23.14";
@@ -135,7 +135,7 @@ TEST(ReportLibrary, ObservationsAreNotCountedAsThePapersFindings) {
   gyro::VerifyDocument d;
   d.cases = {a_case("x-case", "asymptotic")};
   auto own = a_claim("x-case", "own-observation", "deviates");
-  own.source.clear();
+  own.source = {};
   own.status = gyro::ClaimStatus::none;
   d.claims = {a_claim("x-case", "wrong-one", "deviates"), own};
   const std::string md = build_report(d).doc.markdown();

@@ -59,7 +59,7 @@ VerifyDocument sample() {
   ClaimRecord c;
   c.case_id = "r9-short-period";
   c.claim = "B1-order";
-  c.source = "Roitenberg (1943) (9.4)";
+  c.source = roitenberg_1943({cite::eq(9, 4)});
   c.statement = "B1 = ...";
   c.status = gyro::ClaimStatus::approximation;
   c.verdict = Verdict::finding;

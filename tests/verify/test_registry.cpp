@@ -196,7 +196,7 @@ class GivenClaims : public Case {
  public:
   explicit GivenClaims(std::function<std::vector<ClaimRecord>()> f) : f_(std::move(f)) {}
   CaseInfo info() const override {
-    return {"test-given-claims", "claims given by a test", "-", "-", "-", CaseKind::asymptotic, "-"};
+    return {"test-given-claims", "claims given by a test", "-", "-", {}, CaseKind::asymptotic, "-"};
   }
   std::vector<ParamSpec> params() const override { return {}; }
   std::unique_ptr<CaseRun> build(const ParamMap&) const override { return nullptr; }

@@ -83,7 +83,7 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
         const double Wm = worst_case_deviation(s.bp, s.vm), Wlim = simulated_worst(s, 60);
         ClaimRecord c = check_claim(
             {.claim = "sigma1-negative",
-             .source = src("(7.28), (7.38)"),
+             .source = roitenberg_1943({cite::eq(7, 28), cite::eq(7, 38)}),
              .statement =
                  "(7.38) is the worst case for any s, kr (the analysis takes sigma_1 = (pi - eps - lambda)/q > 0)",
              .truth = "(7.7) by expm for the best manoeuvre of the (7.28) family (reversals at sigma_n > 0, with or "
@@ -119,7 +119,7 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
     // monotone counts as a failure too.
     ClaimRecord c =
         check_claim({.claim = "worst-case-limit",
-                     .source = src("(7.29)-(7.38)"),
+                     .source = roitenberg_1943({cite::eqs(7, 29, 38)}),
                      .statement = "the worst-case deviation W_m(t) rises monotonically to W_m(inf) = 2B v_m/sqrt(gR)",
                      .truth = "(7.7) by expm (exact between the jumps), the jumps applied exactly, 7 (s, kr) pairs"},
                     {.printed = "W_m(inf) of (7.37)-(7.38)",
@@ -151,18 +151,18 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
       }
     out.push_back(
         check_claim({.claim = "sin-eps-739",
-                     .source = src("(7.39)"),
+                     .source = roitenberg_1943({cite::eq(7, 39)}),
                      .statement = "(7.39): sin eps in terms of kr/nu^2 and s",
                      .truth = "(7.20) with a, b of (7.17), 26 (s, kr) pairs"},
                     {.printed = "(7.39)", .measured = d739, .bound = 1e-14, .computed = "equal to rounding"}));
     out.push_back(
         check_claim({.claim = "A-cos-lambda-736",
-                     .source = src("(7.36)"),
+                     .source = roitenberg_1943({cite::eq(7, 36)}),
                      .statement = "(7.36): A cos lambda in terms of kr, s, nu",
                      .truth = "(7.20) and (7.23)"},
                     {.printed = "(7.36)", .measured = d736, .bound = 1e-14, .computed = "equal to rounding"}));
     out.push_back(check_claim({.claim = "cos-eps-negative",
-                               .source = src("(7.32)"),
+                               .source = roitenberg_1943({cite::eq(7, 32)}),
                                .statement = "(7.32): cos eps < 0",
                                .truth = "(7.20), 26 (s, kr) pairs"},
                               {.printed = "cos eps < 0",
@@ -176,7 +176,7 @@ std::vector<ClaimRecord> worst_case_claims(const ParamMap& v) {
     // Rule (b) on each of the 180 cells; the claim holds when none is beyond its printed precision.
     ClaimRecord c = check_claim(
         {.claim = "table1",
-         .source = src("Table 1"),
+         .source = roitenberg_1943({cite::table(1)}),
          .statement = "Table 1 (s = 1.73 nu): q/nu, lambda, tg lambda, sin eps, eps, D, 1/(1-D), f2, f1, B, C1, C0 "
                       "against kr/nu^2",
          .truth = "the formulas (3.6), (7.23), (7.39), (7.34), (7.38), (8.14), (8.7) at s = 1.73 nu"},
@@ -268,7 +268,8 @@ std::vector<Figure> worst_case_figures(const ParamMap& v) {
 // reason: the audit lists them beside the measured claims (status "not measured").
 std::vector<UnmeasuredStatement> r7_worst_case_unmeasured() {
   return {
-      {"figs-9-10", "Roitenberg (1943) Figs. 9, 10", "the curves of B, C1, C0 against kr at s = 1.73 nu as printed",
+      {"figs-9-10", roitenberg_1943({cite::figs({9, 10})}),
+       "the curves of B, C1, C0 against kr at s = 1.73 nu as printed",
        "the key points the text gives are measured: B's minimum at kr = 2 nu^2 (B-minimum), C1 > C0 for kr > 1.25 nu^2 "
        "(C1-exceeds-C0), and Table 1, the curves' values, cell by cell (table1); the scanned curves carry no other "
        "readable numbers, so they are not digitised; a digitisation of the scanned curves would measure the rest"},
@@ -281,7 +282,9 @@ void register_roitenberg_ballistic_cases(CaseList& out) {
   out.push_back(with_unmeasured(
       std::make_unique<FunctionCase>(
           CaseInfo{"r7-worst-case", "Bulgakov's worst-case manoeuvre: accumulated ballistic deviation",
-                   "Roitenberg (1943)", "§7-§8", "(7.7)-(7.39), (8.7), (8.11)-(8.15), Table 1", CaseKind::exact,
+                   "Roitenberg (1943)", "§7-§8",
+                   roitenberg_1943({cite::eqs(7, 7, 39), cite::eq(8, 7), cite::eqs(8, 11, 15), cite::table(1)}),
+                   CaseKind::exact,
                    "the Duhamel solution (7.19) for the jump history (exact), mapped to w1, theta1 by (7.9), (7.12)",
                    kSystemPrecession},
           worst_case_params(),

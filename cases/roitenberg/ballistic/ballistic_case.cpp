@@ -82,8 +82,6 @@ std::unique_ptr<CaseRun> worst_case_run(const Setup& s, int n_out) {
       std::sqrt(s.bp.k * s.bp.r) + s.bp.s);
 }
 
-std::string src(const char* eq) { return std::string("Roitenberg (1943) ") + eq; }
-
 std::vector<ParamSpec> worst_case_params() {
   return {
       {"s_nu", 1.73, "", "s / nu (nu^2 = g/R); the paper's example 1.73", Domain::nonnegative},

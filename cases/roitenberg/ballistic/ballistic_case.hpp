@@ -31,7 +31,4 @@ double simulated_worst(const Setup& s, int N);
 // state, against the Duhamel solution (7.19).
 std::unique_ptr<CaseRun> worst_case_run(const Setup& s, int n_out);
 
-// "Roitenberg (1943) " + eq, for a claim's source.
-std::string src(const char* eq);
-
 }  // namespace gyro::ballistic_case

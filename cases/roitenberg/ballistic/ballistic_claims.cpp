@@ -118,7 +118,7 @@ ClaimRecord bound_claim(const Setup& s, unsigned seed) {
   // The optimiser approaches the bound from below; above it by more than rounding is a finding.
   ClaimRecord c = check_claim(
       {.claim = "bound",
-       .source = src("(7.27)-(7.38)"),
+       .source = roitenberg_1943({cite::eqs(7, 27, 38)}),
        .statement = "no admissible manoeuvre (|v_E + i v_N| <= v_m) exceeds W_m(inf)",
        .truth = "max_t |W| by (7.19) over 60 random bang-bang, 20 smooth random and 4 optimised 8-switch manoeuvres"},
       {.printed = "|W| <= W_m(inf)",
@@ -203,7 +203,7 @@ ClaimRecord duhamel_smooth_claim(const Setup& s, unsigned seed) {
   // fehlberg78 at rtol 1e-12 over two free periods: a global error of ~1e-11; 1e-9 bounds it.
   return check_claim(
       {.claim = "duhamel-smooth",
-       .source = src("(7.19)"),
+       .source = roitenberg_1943({cite::eq(7, 19)}),
        .statement = "(7.19) solves (7.16) for arbitrary f(t)",
        .truth =
            "(7.7) by fehlberg78 at rtol 1e-12, 4 seeded smooth random f, against (7.19) by Gauss-Legendre quadrature"},
@@ -267,7 +267,7 @@ ClaimRecord track_geographic_claim(const Setup& s, unsigned seed) {
   }
   return check_claim(
       {.claim = "track-geographic",
-       .source = src("(7.2)-(7.8)"),
+       .source = roitenberg_1943({cite::eqs(7, 2, 8)}),
        .statement = "(7.7) in geographic axes is (7.1) in track axes rotated by psi",
        .truth = "a seeded random turning, accelerating manoeuvre: (2.12) by expm, (7.7) by fehlberg78 at rtol 1e-12"},
       {.printed = "w = w1 e^{i psi}, theta = theta1 e^{i psi}",
@@ -316,7 +316,7 @@ ClaimRecord equilibrium_715_claim(const Setup& s, unsigned seed) {
   // expm is exact to rounding on these pieces (1e-12 of the state, its own accuracy rule).
   ClaimRecord c = check_claim(
       {.claim = "equilibrium-7.15",
-       .source = src("(7.15)"),
+       .source = roitenberg_1943({cite::eq(7, 15)}),
        .statement = "with s = 0 and Schuler tuning, w* = 0 and theta* = i(V_E + iV_N)/(rR), kept for any motion",
        .truth = "(7.7) by expm from that state, 8 seeded legs with accelerations and velocity jumps"},
       {.printed = "w* = 0, theta* = i(V_E + iV_N)/(rR)",

@@ -37,7 +37,7 @@ std::vector<ClaimRecord> section7_example_claims() {
     const double kr_precision = 2 * 1.41 * printed_precision("1.41", Reading::as_printed);
     out.push_back(number_claim(
         {.claim = "B-minimum",
-         .source = src("§7 example"),
+         .source = roitenberg_1943({cite::sec(7, "example")}),
          .statement = "at s = 1.73 nu, B is least at kr = 2 nu^2, (sqrt(kr))* = 1.41 nu",
          .truth = "Brent's minimum of (7.38) over kr/nu^2 in [1, 4]"},
         {.printed = "2",
@@ -53,7 +53,7 @@ std::vector<ClaimRecord> section7_example_claims() {
     auto Tstar_at = [&](double x) { return 2 * std::numbers::pi / (std::sqrt(x) * nu) / 60; };
     auto Wm_at = [&](double x) { return 2 * B_of(x) * 15.0 / constants::roitenberg_sqrt_gR; };  // (7.37), v_m = 15 m/s
     out.push_back(example_claim({.claim = "sqrt-kr-star",
-                                 .source = src("§7 example"),
+                                 .source = roitenberg_1943({cite::sec(7, "example")}),
                                  .statement = "(sqrt(kr))* = 1.41 nu",
                                  .truth = "sqrt of kr/nu^2"},
                                 {.number = {.printed = "1.41", .computed = std::sqrt(2.0), .unit = " nu"},
@@ -61,7 +61,7 @@ std::vector<ClaimRecord> section7_example_claims() {
                                  .found_point = found,
                                  .at_found = std::sqrt(xmin)}));
     out.push_back(example_claim({.claim = "T-star",
-                                 .source = src("§7 example"),
+                                 .source = roitenberg_1943({cite::sec(7, "example")}),
                                  .statement = "T* = 2 pi/(sqrt(kr))* = 60 min",
                                  .truth = "with nu = g/sqrt(gR)"},
                                 {.number = {.printed = "60", .computed = Tstar_at(2.0), .unit = " min"},
@@ -71,7 +71,7 @@ std::vector<ClaimRecord> section7_example_claims() {
     const double Wm = Wm_at(2.0), Wm_table = 2 * 1.12 * 15.0 / constants::roitenberg_sqrt_gR;
     out.push_back(example_claim(
         {.claim = "Wm-example-rad",
-         .source = src("§7 example"),
+         .source = roitenberg_1943({cite::sec(7, "example")}),
          .statement = "W_m(inf) = 4.25e-3 rad at v_m = 15 m/s",
          .truth = "(7.37) with B of (7.38), sqrt(gR) = 7904.46 m/s"},
         {.number = {.printed = "4.25e-3",
@@ -84,7 +84,7 @@ std::vector<ClaimRecord> section7_example_claims() {
          .at_found = Wm_at(xmin)}));
     out.push_back(
         example_claim({.claim = "Wm-example-arcmin",
-                       .source = src("§7 example"),
+                       .source = roitenberg_1943({cite::sec(7, "example")}),
                        .statement = "W_m(inf) = 14.5' at v_m = 15 m/s",
                        .truth = "(7.37) with B of (7.38)"},
                       {.number = {.printed = "14.5",
@@ -96,7 +96,7 @@ std::vector<ClaimRecord> section7_example_claims() {
                        .found_point = found,
                        .at_found = Wm_at(xmin) / constants::arcmin}));
     out.push_back(example_claim({.claim = "vs-one-gyro",
-                                 .source = src("§7 example"),
+                                 .source = roitenberg_1943({cite::sec(7, "example")}),
                                  .statement = "against Bulgakov's one-gyro pendulum (25') almost 2 times smaller",
                                  .truth = "25' / W_m(inf)"},
                                 {.number = {.printed = "2",
@@ -109,7 +109,7 @@ std::vector<ClaimRecord> section7_example_claims() {
     const double taus = 2 * std::numbers::pi / (1.73 * nu);
     out.push_back(number_claim(
         {.claim = "damping-time",
-         .source = src("§7 example"),
+         .source = roitenberg_1943({cite::sec(7, "example")}),
          .statement = "tau_s = 2 pi/s = 48 min 44 s gives s = 1.73 nu",
          .truth = "2 pi/(48 min 44 s)/nu"},
         {.printed = "1.73",
@@ -118,7 +118,7 @@ std::vector<ClaimRecord> section7_example_claims() {
          .detail = fmt::format("s = {:.4f} nu; conversely 2 pi/(1.73 nu) = {:.1f} s (48 min 44 s = 2924 s)",
                                2 * std::numbers::pi / 2924.0 / nu, taus)}));
     out.push_back(number_claim({.claim = "inv-sqrt-gR",
-                                .source = src("(7.38)"),
+                                .source = roitenberg_1943({cite::eq(7, 38)}),
                                 .statement = "1/sqrt(gR) = 1.27e-4 s/m",
                                 .truth = "1/7904.46"},
                                {.printed = "1.27e-4", .computed = 1 / constants::roitenberg_sqrt_gR, .unit = " s/m"}));
@@ -133,7 +133,7 @@ std::vector<ClaimRecord> section7_example_claims() {
     const auto at = table1_row(1.15, sn);
     out.push_back(number_claim(
         {.claim = "C1-exceeds-C0",
-         .source = src("§8, Fig. 10"),
+         .source = roitenberg_1943({cite::sec(8), cite::figs({10})}),
          .statement = "C1 > C0 for kr > 1.25 nu^2 (tau_s = 48 min 44 s)",
          .truth = "(8.14) against (8.7) at s = 1.73 nu, scanned over (nu^2, 3 nu^2]"},
         {.printed = "1.25",

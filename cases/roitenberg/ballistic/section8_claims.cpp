@@ -46,7 +46,7 @@ std::vector<ClaimRecord> single_change_claims(const Setup& s) {
   const double scale = dv * s.bp.nu / s.bp.g;  // |Δv| / sqrt(gR)
   const double W0 = W_at(tj), W1 = W_at(tj + t1);
   out.push_back(check_claim({.claim = "W0-C0",
-                             .source = src("(8.5)-(8.7)"),
+                             .source = roitenberg_1943({cite::eqs(8, 5, 7)}),
                              .statement = "right after a short manoeuvre W(0) = C0 |dv|/sqrt(gR)",
                              .truth = "(7.7) by expm, one reversal applied exactly"},
                             {.printed = "C0 = s nu/kr",
@@ -57,7 +57,7 @@ std::vector<ClaimRecord> single_change_claims(const Setup& s) {
       W1 >= W_at(tj + t1 * (1 - 1e-3)) && W1 >= W_at(tj + t1 * (1 + 1e-3)) && W1 >= grid_max * (1 - 1e-12);
   ClaimRecord c =
       check_claim({.claim = "Wmax-C1-t1",
-                   .source = src("(8.8)-(8.14)"),
+                   .source = roitenberg_1943({cite::eqs(8, 8, 14)}),
                    .statement = "the largest deviation after it is C1 |dv|/sqrt(gR), at t1 of (8.11)",
                    .truth = "(7.7) by expm on 4000 points over two free periods and at t1 +- 0.1%"},
                   {.printed = "C1 of (8.14) at t1 of (8.11)",
@@ -72,7 +72,7 @@ std::vector<ClaimRecord> single_change_claims(const Setup& s) {
   while (std::pow(s.wc.D, N) > 1e-13 && N < 60) ++N;
   const double ratio = simulated_worst(s2, N) / W1;
   out.push_back(check_claim({.claim = "accumulation-factor",
-                             .source = src("(8.15)"),
+                             .source = roitenberg_1943({cite::eq(8, 15)}),
                              .statement = "W_m(inf) / W(t1) = 1/(1 - D), the accumulation factor",
                              .truth = "both by expm: the worst-case manoeuvre and one reversal"},
                             {.printed = "1/(1 - D)",
@@ -104,7 +104,7 @@ ClaimRecord finite_duration_claim(const Setup& s) {
   const Leg before{0.0, -s.vm * dir.real(), -s.vm * dir.imag(), 0, 0};
   const VelocityHistory at_once({before, {tj, s.vm * dir.real(), s.vm * dir.imag(), 0, 0}});
   return ladder_claim({.claim = "finite-duration-8.1",
-                       .source = src("(8.1)-(8.4)"),
+                       .source = roitenberg_1943({cite::eqs(8, 1, 4)}),
                        .statement = "(8.1): over a short manoeuvre the exponential and cosine of (7.21) are frozen",
                        .truth = "(7.7) by expm: the reversal by a uniform acceleration over t1"},
                       {.quantity = "W",
@@ -158,7 +158,7 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
       printed_dev = std::max(printed_dev, std::abs(printed - std::abs(kernel_W(bp, t))));
     }
     ClaimRecord c = erratum_claim({.claim = "8.1-exponent",
-                                   .source = src("(8.1)"),
+                                   .source = roitenberg_1943({cite::eq(8, 1)}),
                                    .statement = "(8.1): W(t) = -A exp(s t/2) cos(qt + eps) times the velocity change"},
                                   {.printed = "exp(+s t/2)",
                                    .corrected = "exp(-s t/2), as (8.2) and (8.4) have it",
@@ -196,7 +196,7 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
       }
     ClaimRecord c = check_claim(
         {.claim = "8.10-second-quadrant",
-         .source = src("(8.10)"),
+         .source = roitenberg_1943({cite::eq(8, 10)}),
          .statement = "(8.10) gives sin and cos of lambda + eps; for kr > nu^2 the angle lies in the second quadrant",
          .truth = fmt::format("(7.20), (7.23) at {} points of s/nu in [0.3, 3], kr/nu^2 in (1, 6]", points)},
         {.printed = "(8.10)",
@@ -215,7 +215,7 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
     const double from_720 = wc.A * std::cos(wc.lambda), d = std::abs(from_720 - wc.A_cos_lambda_736) / from_720;
     // The cited (7.37) is another quantity (W_m(inf), not A cos lambda): its residual is O(1).
     ClaimRecord c = erratum_claim({.claim = "8.13-reference",
-                                   .source = src("(8.12)-(8.13)"),
+                                   .source = roitenberg_1943({cite::eqs(8, 12, 13)}),
                                    .statement = "(8.13) follows from (8.12) with A cos lambda from (7.37)"},
                                   {.printed = "A cos lambda from (7.37)",
                                    .corrected = "A cos lambda from (7.36)",
@@ -249,7 +249,7 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
     }
     ClaimRecord c = check_claim(
         {.claim = "accumulation-grows",
-         .source = src("(8.15)"),
+         .source = roitenberg_1943({cite::eq(8, 15)}),
          .statement = "the accumulation factor 1/(1 - D) grows as s falls (weaker radial correction)",
          .truth = "(7.34) at fixed kr = 0.5, 2, 6 nu^2, 200 values of s each"},
         {.printed = "grows as s falls",
@@ -261,9 +261,11 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
     out.push_back(c);
   }
   // "exp(pi) = 23.14" (the damping time's definition, §7 example).
-  out.push_back(
-      number_claim({.claim = "e-pi", .source = src("§7"), .statement = "exp(pi) = 23.14", .truth = "std::exp(pi)"},
-                   {.printed = "23.14", .computed = std::exp(std::numbers::pi), .unit = ""}));
+  out.push_back(number_claim({.claim = "e-pi",
+                              .source = roitenberg_1943({cite::sec(7)}),
+                              .statement = "exp(pi) = 23.14",
+                              .truth = "std::exp(pi)"},
+                             {.printed = "23.14", .computed = std::exp(std::numbers::pi), .unit = ""}));
   // Bulgakov's one-gyro pendulum: s = 0.866 nu and tau_s = pi/s = 48 min 44 s.  With 1/nu =
   // sqrt(R/g) = sqrt(gR)/g: pi/(0.866 nu); the printed s has 3 digits, so tau_s is known to
   // 0.0005/0.866 of itself (1.7 s), plus the printed second.
@@ -272,7 +274,7 @@ std::vector<ClaimRecord> section8_claims(const Setup& s) {
     const double spread = tau * printed_precision("0.866", Reading::as_printed) / 0.866;
     out.push_back(
         number_claim({.claim = "bulgakov-tau",
-                      .source = src("§7"),
+                      .source = roitenberg_1943({cite::sec(7)}),
                       .statement = "Bulgakov's s = 0.866 nu gives tau_s = pi/s = 48 min 44 s",
                       .truth = "pi/(0.866 nu), 1/nu = sqrt(gR)/g"},
                      {.printed = fmt::format("{:.0f}", printed),

@@ -72,7 +72,7 @@ ClaimRecord small_q_claim(const ParamMap& v) {
   }
   ClaimRecord c = check_claim(
       {.claim = "9.3-as-q-to-0",
-       .source = src("(9.3)"),
+       .source = roitenberg_1943({cite::eq(9, 3)}),
        .statement = "(9.3) stays valid for arbitrarily small q, down to the aperiodic limit",
        .truth = fmt::format("(7.7) by expm along the worst-case manoeuvre (7.28) at kr = {:.0f} nu^2, as q -> 0", x)},
       {.printed = "W_m(inf) = 2 B v_m/sqrt(gR) as q -> 0",
@@ -95,7 +95,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   const double first = 4 * std::sin(lam) * std::sin(lam) - 1;
   out.push_back(ladder_claim(
       {.claim = "B1-short-period",
-       .source = src("(9.1)-(9.4)"),
+       .source = roitenberg_1943({cite::eqs(9, 1, 4)}),
        .statement = "(9.3)-(9.4): B1 replaces B for kr >> nu^2",
        .truth = "(7.38) at the same s, kr"},
       {.quantity = "B",
@@ -114,7 +114,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   // (9.5): the limit of (9.4) as q → 0 (λ → π/2): (π/2 − λ) tg λ = δ cot δ → 1 − δ²/3 and
   // D = e^{−π tg λ} → 0, so B1 → sqrt(kr)/(e ν) with error O(δ²): order 2 in δ = π/2 − λ.
   out.push_back(ladder_claim({.claim = "aperiodic-limit",
-                              .source = src("(9.5)-(9.6)"),
+                              .source = roitenberg_1943({cite::eqs(9, 5, 6)}),
                               .statement = "(9.5): at sqrt(kr) = s/2, B1 = sqrt(kr)/(e nu)",
                               .truth = "(9.4) evaluated as lambda -> pi/2"},
                              {.quantity = "B1",
@@ -151,7 +151,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   };
   out.push_back(ladder_claim(
       {.claim = "9.6-vs-exact",
-       .source = src("(9.6)"),
+       .source = roitenberg_1943({cite::eq(9, 6)}),
        .statement = "(9.6): W_m(inf) = 2 (sqrt(kr)/nu)(1/e) v_m/sqrt(gR) at the aperiodic limit sqrt(kr) = s/2",
        .truth = "(7.38) at s = 2 sqrt(kr), q = 0"},
       in_nu2_over_kr(
@@ -171,7 +171,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
     auto ratio = [&](double x) { return ((1 + x) / std::sqrt(x)) / B_aperiodic(x); };
     ClaimRecord c =
         ladder_claim({.claim = "ratio-e",
-                      .source = src("(9.6)-(9.8)"),
+                      .source = roitenberg_1943({cite::eqs(9, 6, 8)}),
                       .statement = "the four-gyro vertical is e = 2.7 times better than the one-gyro pendulum",
                       .truth = "(9.7) over (7.38) at the aperiodic limit"},
                      in_nu2_over_kr(
@@ -204,7 +204,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
     const double deg = 180 / std::numbers::pi;
     ClaimRecord c = check_claim(
         {.claim = "least-at-pi-2",
-         .source = src("(9.3)-(9.6)"),
+         .source = roitenberg_1943({cite::eqs(9, 3, 6)}),
          .statement = "W_m(inf) is least at lambda = pi/2 (the aperiodic limit), against lambda < pi/2",
          .truth = fmt::format("(9.4) and the exact (7.38) at kr = {:.0f} nu^2 on {} values of lambda in (0, 90] deg",
                               x0, n)},
@@ -233,7 +233,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
     const bool worse_is_10 = std::abs(at10 - 9) - tol - spread10 > std::abs(at15 - 6) - tol - spread15;
     out.push_back(number_claim(
         {.claim = "periods-10-15-min",
-         .source = src("§9"),
+         .source = roitenberg_1943({cite::sec(9)}),
          .statement = "periods of the order of 10-15 min correspond to sqrt(kr) = 6 nu to 9 nu",
          .truth = "sqrt(kr)/nu = (2 pi/nu)/T at both ends; the worse end judged"},
         {.printed = worse_is_10 ? "9" : "6",
@@ -250,7 +250,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
   {
     // (9.7): (ν² + s1²)/(ν s1) ≈ s1/ν with s1 = sqrt(kr): relative error ν²/kr, order 1.
     out.push_back(ladder_claim({.claim = "one-gyro-approx",
-                                .source = src("(9.7)"),
+                                .source = roitenberg_1943({cite::eq(9, 7)}),
                                 .statement = "(9.7): 2 (nu^2 + s1^2)/(nu s1) ~ 2 s1/nu for the one-gyro pendulum",
                                 .truth = "the exact (9.7)"},
                                // The coefficient itself: its scale is its exact value.  Rule (c):
@@ -273,7 +273,7 @@ std::vector<ClaimRecord> short_period_claims(const ParamMap& v) {
 void register_roitenberg_short_period_cases(CaseList& out) {
   out.push_back(std::make_unique<FunctionCase>(
       CaseInfo{"r9-short-period", "Short free period kr >> nu^2: the ballistic coefficient B1", "Roitenberg (1943)",
-               "§9", "(9.1)-(9.8)", CaseKind::asymptotic,
+               "§9", roitenberg_1943({cite::eqs(9, 1, 8)}), CaseKind::asymptotic,
                "the run is the worst-case manoeuvre at kr >> nu^2 (reference: (7.19)); the claims measure "
                "(9.3)-(9.8) against (7.38) and the limits",
                kSystemPrecession},

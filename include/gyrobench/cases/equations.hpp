@@ -25,12 +25,9 @@ const std::vector<EquationEntry>& equation_inventory();
 // two papers, has other than three fields, or repeats one is kept with its problem.
 std::vector<EquationEntry> parse_equation_inventory(std::string_view text);
 
-// The equations a source cites, as "(N.M)": single ones and ranges "(7.29)-(7.38)" (within one
-// section), in the text's order.  "Roitenberg (1943) (6.5), (6.7), (6.9)-(6.11)" gives five.
-std::vector<std::string> cited_equations(const std::string& source);
-
 // Every equation of the inventory with the claims (of `claims`, by their source) and the cases
-// (by their equations) that cite it, and its problem where the account is wrong; then a row
+// (by their equations) that cite it, as the sources' values say (Source::cites_equation), and its problem where the
+// account is wrong; then a row
 // (`text`) for each claim on the text between the equations (a source that cites none).
 std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& claims,
                                               const std::vector<CaseRecord>& cases);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "gyrobench/ode/counters.hpp"
+#include "gyrobench/results/source.hpp"
 
 #include <map>
 #include <optional>
@@ -116,10 +117,11 @@ struct Table {
 
 // A case as run: its description, the parameters it ran with, and its own figures and tables.
 struct CaseRecord {
-  std::string id, title, paper, section, equations;
-  std::string kind;                                        // "exact", "asymptotic", "invariant"
-  std::string reference;                                   // what the reference is, in one line
-  std::string system;                                      // the system its model is of
+  std::string id, title, paper, section;
+  Source equations;       // of their paper (stored without it where it is the case's paper)
+  std::string kind;       // "exact", "asymptotic", "invariant"
+  std::string reference;  // what the reference is, in one line
+  std::string system;     // the system its model is of
   std::vector<std::pair<std::string, double>> parameters;  // by name
   std::vector<Figure> figures;
   std::vector<Table> tables;
@@ -174,7 +176,7 @@ struct ClaimSolverFailure {
 struct ClaimRecord {
   std::string case_id;
   std::string claim;              // short id within the case, e.g. "pendulum-order"
-  std::string source;             // "Roitenberg (1943) (4.4)"
+  Source source;                  // roitenberg_1943({cite::eq(4, 4)}); empty: the harness's own
   std::string statement;          // what the paper claims
   std::string truth;              // what it is measured against
   std::string printed, computed;  // the paper's number and gyrobench's, in words with units

@@ -26,9 +26,9 @@ std::string_view kind_name(CaseKind kind);
 struct CaseInfo {
   std::string id;
   std::string title;
-  std::string paper;      // "Roitenberg (1943)" / "Merkin (1963)"
-  std::string section;    // "§3"
-  std::string equations;  // "(3.4)-(3.8)"
+  std::string paper;    // "Roitenberg (1943)" / "Merkin (1963)"; "case file" for a user's
+  std::string section;  // "§3"
+  Source equations;     // the equations its model is: roitenberg_1943({cite::eqs(3, 4, 8)})
   CaseKind kind = CaseKind::exact;
   std::string reference;  // what the reference is, in one line
   // The system the case's model is of, as the report groups them ("the four-gyro vertical:
@@ -141,7 +141,7 @@ class CaseRun {
 // statement that becomes measurable moves into its case's claims.
 struct UnmeasuredStatement {
   std::string name;       // short id, e.g. "springs-2.13"
-  std::string source;     // "Roitenberg (1943) (2.13)"
+  Source source;          // roitenberg_1943({cite::eq(2, 13)})
   std::string statement;  // what the paper says
   std::string reason;     // why it is not measured, and what is measured instead
 };

@@ -83,7 +83,7 @@ inline LadderRung max_over(const std::function<std::array<double, 2>(double)>& e
 // every claim carries, given by name (ladder_claim({.claim = "...", .source = ..., ...}, ...)).
 struct ClaimText {
   std::string claim;      // short id within the case, e.g. "pendulum-order"
-  std::string source;     // "Roitenberg (1943) (4.4)"
+  Source source;          // roitenberg_1943({cite::eq(4, 4)})
   std::string statement;  // what the paper claims, with the equation
   std::string truth;      // what the claim is measured against
 };

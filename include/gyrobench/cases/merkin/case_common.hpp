@@ -1,4 +1,4 @@
-// What the Merkin cases share: the choice of ellipsoid, the source of a claim.
+// What the Merkin cases share: the choice of ellipsoid.
 #pragma once
 
 #include "gyrobench/verify/case.hpp"
@@ -21,8 +21,5 @@ inline merkin::Ellipsoid case_ellipsoid(const ParamMap& v) {
   const auto it = v.find("wgs84");
   return it != v.end() && it->second == 1 ? merkin::wgs84() : merkin::merkin_ellipsoid();
 }
-
-// "Merkin (1963) " + eq, for a claim's source.
-inline std::string merkin_source(const char* eq) { return std::string("Merkin (1963) ") + eq; }
 
 }  // namespace gyro
