@@ -16,55 +16,33 @@ namespace gyro {
 
 using namespace json_fields;
 
-// The records' fields, once each (record_fields.hpp); the documents around them, with their
-// schema headers, are written by hand below.
+// The records' fields and the documents', once each (record_fields.hpp).
 
-void to_json(json& j, const RunDocument& d) {
-  json o = json{{"schema", kRunSchema}, {"schema_version", kSchemaVersion},
-                {"case", d.case_id},    {"solver", d.solver},
-                {"form", d.form},       {"parameters", named_values(d.parameters, "parameters")}};
-  o["options"] = json{{"rtol", finite("rtol", d.rtol)}, {"atol", finite("atol", d.atol)}, {"dt", finite("dt", d.dt)}};
-  o["state_names"] = d.state_names;
-  for (double t : d.times) finite("times", t);
-  o["times"] = d.times;
-  for (const auto& x : d.states)
-    for (double v : x) finite("states", v);
-  o["states"] = d.states;
-  if (d.reference) {
-    for (const auto& x : *d.reference)
-      for (double v : x) finite("reference", v);
-    o["reference"] = *d.reference;
-  } else {
-    o["reference"] = nullptr;
-  }
-  if (d.errors)
-    o["errors"] = *d.errors;
-  else
-    o["errors"] = nullptr;
-  o["counters"] = d.counters;
-  j = std::move(o);  // assigned last: a throw above leaves j untouched (no leak)
+template <class Self, class V>
+void fields(Self& d, V& v) requires std::is_same_v<std::remove_const_t<Self>, RunDocument> {
+  v.schema(kRunSchema);
+  v("case", d.case_id, R);
+  v("solver", d.solver, R);
+  v("form", d.form, A);
+  v("parameters", d.parameters, A);
+  v.object("options", A, [&](auto& o) {
+    o("rtol", d.rtol, A);
+    o("atol", d.atol, A);
+    o("dt", d.dt, A);
+  });
+  v("state_names", d.state_names, R);
+  v("times", d.times, R);
+  v("states", d.states, R);
+  v.on_read(d, [](auto& doc) {
+    if (doc.states.size() != doc.times.size()) throw ResultsError("states and times differ in length");
+  });
+  v("reference", d.reference, N);
+  v("errors", d.errors, N);
+  v("counters", d.counters, A);
 }
 
-void from_json(const json& j, RunDocument& d) {
-  check_schema(j, kRunSchema);
-  require(j, "case", d.case_id);
-  require(j, "solver", d.solver);
-  get(j, "form", d.form);
-  get_named_values(j, "parameters", d.parameters);
-  if (const auto it = j.find("options"); it != j.end()) {
-    get(*it, "rtol", d.rtol);
-    get(*it, "atol", d.atol);
-    get(*it, "dt", d.dt);
-  }
-  require(j, "state_names", d.state_names);
-  require(j, "times", d.times);
-  require(j, "states", d.states);
-  if (d.states.size() != d.times.size()) throw ResultsError("states and times differ in length");
-  if (const auto it = j.find("reference"); it != j.end() && !it->is_null())
-    d.reference = as<std::vector<std::vector<double>>>(*it, "reference");
-  if (const auto it = j.find("errors"); it != j.end() && !it->is_null()) d.errors = as<ErrorMetrics>(*it, "errors");
-  get(j, "counters", d.counters);
-}
+void to_json(json& j, const RunDocument& d) { write_fields(j, d); }
+void from_json(const json& j, RunDocument& d) { read_fields(j, d); }
 
 std::string run_document_json(const RunDocument& d) { return json(d).dump(1) + '\n'; }
 RunDocument parse_run_document(std::string_view text, const std::string& name) {
@@ -97,39 +75,27 @@ double sweep_quantile_bound(const SweepStat& s, double q) {
   return s.max;
 }
 
-void to_json(json& j, const SweepStat& s) {
-  json o = json{{"name", s.name}, {"count", s.count}};
-  if (s.count > 0) {
-    put(o, "min", s.min);
-    o["argmin"] = s.argmin;
-    put(o, "max", s.max);
-    o["argmax"] = s.argmax;
-    put(o, "p50_at_most", sweep_quantile_bound(s, 0.5));
-    put(o, "p90_at_most", sweep_quantile_bound(s, 0.9));
-    put(o, "p99_at_most", sweep_quantile_bound(s, 0.99));
-  }
-  o["non_positive"] = s.non_positive;
-  json h = json::array();
-  for (const auto& [bin, n] : s.histogram) h.push_back(json::array({bin, n}));
-  o["log10_bins_50"] = std::move(h);
-  j = std::move(o);
+// The extremes where there are values, with upper bounds of three quantiles for a reader (computed
+// from the histogram, not read back); the histogram as [bin, count] pairs.
+template <class Self, class V>
+void fields(Self& s, V& v) requires std::is_same_v<std::remove_const_t<Self>, SweepStat> {
+  v("name", s.name, R);
+  v("count", s.count, R);
+  v.when(s.count > 0, [&] {
+    v("min", s.min, R);
+    v("argmin", s.argmin, R);
+    v("max", s.max, R);
+    v("argmax", s.argmax, R);
+    v.computed("p50_at_most", [&] { return sweep_quantile_bound(s, 0.5); });
+    v.computed("p90_at_most", [&] { return sweep_quantile_bound(s, 0.9); });
+    v.computed("p99_at_most", [&] { return sweep_quantile_bound(s, 0.99); });
+  });
+  v("non_positive", s.non_positive, A);
+  v("log10_bins_50", s.histogram, A);
 }
 
-void from_json(const json& j, SweepStat& s) {
-  require(j, "name", s.name);
-  require(j, "count", s.count);
-  if (s.count > 0) {
-    require(j, "min", s.min);
-    require(j, "argmin", s.argmin);
-    require(j, "max", s.max);
-    require(j, "argmax", s.argmax);
-  }
-  get(j, "non_positive", s.non_positive);
-  s.histogram.clear();
-  std::vector<std::pair<int, long>> h;
-  get(j, "log10_bins_50", h);
-  for (const auto& [bin, n] : h) s.histogram[bin] += n;
-}
+void to_json(json& j, const SweepStat& s) { write_fields(j, s); }
+void from_json(const json& j, SweepStat& s) { read_fields(j, s); }
 
 template <class Self, class V>
 void fields(Self& g, V& v) requires std::is_same_v<std::remove_const_t<Self>, SweepGroup> {

@@ -6,15 +6,21 @@
 //   always    always written; a reader takes it where present (older documents lack it)
 //   when_set  written only when set (a non-empty string or array, a true flag, a non-zero count,
 //             an optional with a value); a reader takes it where present
+//   nullable  an optional written as null where it has no value; read as none from null or absent
 //
 // A group (visitor.group(condition, ...)) is written only where its condition holds and always
-// read field by field; a reader-only step (visitor.on_read(record, f)) sets a default that depends
-// on fields read before it, or checks the record once it is read.
+// read field by field; a conditional part (visitor.when(condition, ...)) is written and read only
+// where its condition, on the fields before it, holds (so a required field in it is required
+// there only).  A nested object (visitor.object(key, presence, f)) holds the fields f declares on
+// the visitor it is given.  A computed field (visitor.computed(key, f)) is written from f() and
+// not read back (a quantile the reader recomputes).  A reader-only step (visitor.on_read(record,
+// f)) sets a default that depends on fields read before it, or checks the record once it is read.
 #pragma once
 
 #include "json_fields.hpp"
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -23,9 +29,9 @@
 
 namespace gyro::json_fields {
 
-enum class Presence { required, always, when_set };
+enum class Presence { required, always, when_set, nullable };
 // The short names the records' fields() declarations use.
-inline constexpr Presence R = Presence::required, A = Presence::always, S = Presence::when_set;
+inline constexpr Presence R = Presence::required, A = Presence::always, S = Presence::when_set, N = Presence::nullable;
 
 template <class T>
 struct is_vector : std::false_type {};
@@ -72,9 +78,16 @@ class FieldWriter {
     } else if constexpr (std::is_same_v<T, std::optional<double>>) {
       if (v) o_[key] = finite(key, *v);
     } else if constexpr (is_optional<T>::value) {
-      if (v) o_[key] = *v;
+      if (v)
+        (*this)(key, *v, Presence::always);
+      else if (p == Presence::nullable)
+        o_[key] = nullptr;
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
       for (double x : v) finite(key, x);
+      o_[key] = v;
+    } else if constexpr (std::is_same_v<T, std::vector<std::vector<double>>>) {
+      for (const auto& row : v)
+        for (double x : row) finite(key, x);
       o_[key] = v;
     } else if constexpr (std::is_same_v<T, std::vector<std::pair<std::string, double>>>) {
       o_[key] = named_values(v, key);  // an object of numbers, by name
@@ -91,6 +104,21 @@ class FieldWriter {
   template <class F>
   void group(bool condition, F&& f) {
     if (condition) f();
+  }
+  template <class F>
+  void when(bool condition, F&& f) {
+    if (condition) f();
+  }
+  template <class F>
+  void object(const char* key, Presence, F&& f) {
+    json sub = json::object();
+    FieldWriter w(sub);
+    f(w);
+    o_[key] = std::move(sub);
+  }
+  template <class F>
+  void computed(const char* key, F&& f) {
+    o_[key] = finite(key, f());
   }
   // A document's header: its schema and the schema's version.
   void schema(const char* id) {
@@ -120,11 +148,20 @@ class FieldReader {
   void operator()(const char* key, T& v, Presence p) {
     if constexpr (std::is_same_v<T, std::vector<std::pair<std::string, double>>>) {
       get_named_values(j_, key, v);
+    } else if constexpr (std::is_same_v<T, std::map<int, long>>) {
+      // Counts by bin, as [bin, count] pairs: a bin given twice counts twice.
+      std::vector<std::pair<int, long>> pairs;
+      if (p == Presence::required)
+        require(j_, key, pairs);
+      else
+        get(j_, key, pairs);
+      v.clear();
+      for (const auto& [bin, n] : pairs) v[bin] += n;
     } else if constexpr (is_record_array<T>()) {
       if (p == Presence::required || j_.contains(key)) require_array(j_, key, v);
     } else if constexpr (is_optional<T>::value && !std::is_same_v<T, std::optional<double>>) {
-      // An optional record: read where present, its errors naming the field.
-      if (const auto it = find(key, p); it != j_.end()) v = as<typename T::value_type>(*it, key);
+      // An optional record: read where present (and not null), its errors naming the field.
+      if (const auto it = find(key, p); it != j_.end() && !it->is_null()) v = as<typename T::value_type>(*it, key);
     } else if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string> && !is_vector<T>::value &&
                          !std::is_same_v<T, std::optional<double>>) {
       // A record: read where present, its errors naming the field.
@@ -151,6 +188,20 @@ class FieldReader {
   void group(bool, F&& f) {
     f();
   }
+  template <class F>
+  void when(bool condition, F&& f) {
+    if (condition) f();
+  }
+  template <class F>
+  void object(const char* key, Presence p, F&& f) {
+    const auto it = find(key, p);
+    if (it == j_.end()) return;
+    if (!it->is_object()) throw ResultsError(std::string("field '") + key + "' must be an object");
+    FieldReader r(*it);
+    f(r);
+  }
+  template <class F>
+  void computed(const char*, F&&) {}
   void schema(const char* id) { check_schema(j_, id); }
   void strings(const char* key, std::vector<std::pair<std::string, std::string>>& kv, Presence p) {
     const auto it = j_.find(key);

@@ -331,6 +331,52 @@ TEST(ResultsSchema, RunJsonIsTheSchema) {
   EXPECT_GT(d.counters.rhs_evals, 0);
 }
 
+// The run document's nulls and options, and a sweep statistic's conditional fields, as declared:
+// a case without a reference stores null and reads back none; a statistic of no values has no
+// extremes, and one of some values without them is refused; a histogram bin given twice counts
+// twice; the quantile bounds are written for a reader and not read back.
+TEST(ResultsSchema, RunNullsAndSweepStatisticsReadBack) {
+  RunDocument d;
+  d.case_id = "c";
+  d.solver = "s";
+  d.rtol = 1e-8;
+  d.times = {0, 1};
+  d.states = {{0.0}, {1.0}};
+  d.state_names = {"x"};
+  const std::string text = run_document_json(d);
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+  EXPECT_TRUE(j.at("reference").is_null());  // null, not absent: the field says the case has none
+  EXPECT_TRUE(j.at("errors").is_null());
+  EXPECT_EQ(j.at("options").at("rtol"), 1e-8);
+  const RunDocument back = parse_run_document(text, "r.json");
+  EXPECT_FALSE(back.reference || back.errors);
+  EXPECT_EQ(back.rtol, 1e-8);
+  EXPECT_EQ(run_document_json(back), text);
+  nlohmann::ordered_json bad = j;
+  bad["options"] = 3;  // an options that is no object
+  EXPECT_THROW(parse_run_document(bad.dump(), "r.json"), ResultsError);
+  bad = j;
+  bad["states"].push_back({2.0});  // one row more than times
+  EXPECT_THROW(parse_run_document(bad.dump(), "r.json"), ResultsError);
+
+  nlohmann::ordered_json none = {
+      {"name", "e"}, {"count", 0}, {"non_positive", 0}, {"log10_bins_50", nlohmann::ordered_json::array()}};
+  SweepStat s = none.get<SweepStat>();
+  EXPECT_EQ(s.count, 0);
+  nlohmann::ordered_json some = {
+      {"name", "e"}, {"count", 3}, {"non_positive", 0}, {"log10_bins_50", {{-600, 2}, {-600, 1}}}};
+  EXPECT_THROW(some.get<SweepStat>(), ResultsError);  // three values, no min or max
+  some["min"] = 1e-12;
+  some["argmin"] = 0;
+  some["max"] = 1.1e-12;
+  some["argmax"] = 2;
+  s = some.get<SweepStat>();
+  EXPECT_EQ(s.histogram.at(-600), 3);
+  const nlohmann::ordered_json out = s;
+  EXPECT_EQ(out.at("p99_at_most"), sweep_quantile_bound(s, 0.99));
+  EXPECT_FALSE(none.get<SweepStat>().count > 0 || nlohmann::ordered_json(none.get<SweepStat>()).contains("min"));
+}
+
 // Google Benchmark's JSON read into the schema: bare NaN read (as Google Benchmark writes an
 // undefined CV), the median aggregate preferred over the repetitions, ns converted to µs, the
 // counters under their schema names; a wp/ run without one of them is refused, naming it.
