@@ -50,28 +50,30 @@ LoadedCase make_file_case(const CaseFileSpec& spec) {
   }
   const double rate = std::max(std::sqrt(p.k * p.r) + p.s + forcing, std::isfinite(shortest) ? 4.0 / shortest : 0.0);
   auto build = [p, m, x0, times, rate](const ParamMap&) -> std::unique_ptr<CaseRun> {
-    Problem<4> real = roitenberg::make_problem(p, m, x0, times, roitenberg::Form::real);
-    Problem<4> cplx = roitenberg::make_problem(p, m, x0, times, roitenberg::Form::complex);
-    // The reference at any t: the exact propagator from t0 to t (cheap: one exponential per
-    // segment crossed).
-    auto reference = [real](double t) {
-      Problem<4> at = real;
-      at.times = t > real.t0 ? std::vector<double>{t} : std::vector<double>{real.t0};
-      const SolveResult<4> r = solve_reference(ReferenceKind::exact, at);
-      if (r.status != SolveStatus::ok) throw CaseInputError("the case file's reference failed: " + r.message);
-      return r.states.back();
-    };
-    // At many times: one solve (a huge track's reference at its outputs, not one solve each).
-    auto batch = [real](const std::vector<double>& ts) {
-      Problem<4> at = real;
-      at.times = ts;
+    // The reference is the exact propagator on the run's own problem at other times: its
+    // functions reach that problem through `own`, set once the run holds it, rather than each
+    // holding a copy (a recorded track's breakpoints are 8 MB a copy per 10^6 samples), and the
+    // complex form is built only when a run asks for it.
+    auto own = std::make_shared<const Problem<4>*>(nullptr);
+    auto solve_at = [own](std::vector<double> ts) {
+      Problem<4> at = **own;
+      at.times = std::move(ts);
       const SolveResult<4> r = solve_reference(ReferenceKind::exact, at);
       if (r.status != SolveStatus::ok) throw CaseInputError("the case file's reference failed: " + r.message);
       return r.states;
     };
+    // At any t: from t0 to t (cheap: one exponential per segment crossed).
+    auto reference = [own, solve_at](double t) {
+      const double t0 = (*own)->t0;
+      return solve_at(t > t0 ? std::vector<double>{t} : std::vector<double>{t0}).back();
+    };
+    auto complex = [p, m, x0, times] { return roitenberg::make_problem(p, m, x0, times, roitenberg::Form::complex); };
     auto run = std::make_unique<ProblemCaseRun<4>>(std::vector<std::string>{"alpha", "beta", "gamma", "delta"},
-                                                   std::move(real), std::move(cplx), reference, rate);
-    run->set_batch_reference(batch);
+                                                   roitenberg::make_problem(p, m, x0, times, roitenberg::Form::real),
+                                                   ProblemCaseRun<4>::ComplexBuilder(complex), reference, rate);
+    *own = &run->problem();
+    // At many times: one solve (a huge track's reference at its outputs, not one solve each).
+    run->set_batch_reference(solve_at);
     return run;
   };
   LoadedCase out;

@@ -83,6 +83,24 @@ TEST(SolverInterface, JumpsAppliedByEverySolver) {
   }
 }
 
+// The time line's stops do not depend on how the breakpoints are given: ascending and distinct
+// (walked where they are), or unordered with repeats, one at t0, one past the last output and one
+// not finite (sorted into a copy): every solver gives the same bits and the same work either way.
+TEST(SolverInterface, StopsDoNotDependOnTheBreakpointsOrder) {
+  Problem<2> a = oscillator({0.0, 0.7, 1.3, 2.0});
+  a.breakpoints = {0.25, 0.5, 1.0, 1.75};
+  Problem<2> b = a;
+  b.breakpoints = {1.75, 0.5, 0.0, 1.0, 0.25, 0.5, 9.0, std::numeric_limits<double>::quiet_NaN()};
+  for (const auto& info : solver_list()) {
+    const auto ra = solve<2>(info, a, tight()), rb = solve<2>(info, b, tight());
+    ASSERT_EQ(ra.status, SolveStatus::ok) << info.id << ": " << ra.message;
+    ASSERT_EQ(rb.status, SolveStatus::ok) << info.id << ": " << rb.message;
+    for (std::size_t i = 0; i < a.times.size(); ++i)
+      for (int k = 0; k < 2; ++k) EXPECT_EQ(ra.states[i][k], rb.states[i][k]) << info.id << " t " << a.times[i];
+    EXPECT_EQ(ra.counters.steps_accepted, rb.counters.steps_accepted) << info.id;
+  }
+}
+
 // A step budget that is too small ends the solve with status failed and a message, not a hang.
 // A fixed-step solver knows its step count in advance: it refuses the options at once (a usage
 // error naming the budget), before any step.

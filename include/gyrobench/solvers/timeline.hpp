@@ -100,14 +100,30 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
   if (p.times.empty()) return;
   const double t_last = p.times.back();
 
-  std::vector<double> stops;
-  for (double t : p.breakpoints)
-    if (t > p.t0 && t < t_last) stops.push_back(t);
-  for (const auto& j : p.jumps)
-    if (j.t > p.t0 && j.t <= t_last) stops.push_back(j.t);
-  stops.push_back(t_last);
-  std::sort(stops.begin(), stops.end());
-  stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+  // The stops: the breakpoints and jumps inside (t0, t_last], sorted and distinct, then t_last.
+  // Breakpoints already sorted and distinct with no jumps (a recorded track's 10^6 segment
+  // boundaries) are walked where they are, not copied.
+  std::vector<double> merged;
+  const double* first = nullptr;
+  const double* last = nullptr;
+  const auto& bp = p.breakpoints;
+  bool ascending = p.jumps.empty();  // and every breakpoint finite, each above the one before
+  for (std::size_t k = 0; ascending && k < bp.size(); ++k)
+    ascending = std::isfinite(bp[k]) && (k == 0 || bp[k] > bp[k - 1]);
+  if (ascending) {
+    first = bp.data() + (std::upper_bound(bp.begin(), bp.end(), p.t0) - bp.begin());
+    last = bp.data() + (std::lower_bound(bp.begin(), bp.end(), t_last) - bp.begin());
+  } else {
+    for (double t : bp)
+      if (t > p.t0 && t < t_last) merged.push_back(t);
+    for (const auto& j : p.jumps)
+      if (j.t > p.t0 && j.t <= t_last) merged.push_back(j.t);
+    std::sort(merged.begin(), merged.end());
+    merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+    if (!merged.empty() && merged.back() == t_last) merged.pop_back();  // t_last is the last stop below
+    first = merged.data();
+    last = merged.data() + merged.size();
+  }
 
   auto apply_jumps_at = [&](double t, State<N>& x) {
     for (const auto& j : p.jumps)
@@ -121,7 +137,8 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
   std::size_t i = 0;
   while (i < p.times.size() && p.times[i] == t) out[i++] = x;
 
-  for (double b : stops) {
+  for (const double* sp = first;; ++sp) {
+    const double b = sp < last ? *sp : t_last;
     interruption_point_now();
     // The outputs before b (times are sorted): ot[i, j).
     const std::size_t j = static_cast<std::size_t>(
@@ -144,6 +161,7 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
     apply_jumps_at(t, x);
     i = j;
     while (i < p.times.size() && p.times[i] == t) out[i++] = x;
+    if (sp >= last) break;  // t_last reached
   }
 }
 
