@@ -8,6 +8,7 @@ add_library(gyro_cases_roitenberg
   roitenberg/schuler_forms.cpp
   roitenberg/short_manoeuvres.cpp
   roitenberg/fast_circulation.cpp
+  roitenberg/fast_circulation_reversal.cpp
   roitenberg/nutation.cpp
   roitenberg/derivation.cpp
   roitenberg/one_gyro.cpp
