@@ -2,8 +2,8 @@
 // solution of (2.12) ((5.20), verified against every solver in r5-circulation).
 //
 //   r5-fast-circulation     (5.21)–(5.34), small parameter sqrt(kr)/ω
-#include "case_common.hpp"
 #include "fast_circulation.hpp"
+#include "case_common.hpp"
 #include "gyrobench/cases/roitenberg.hpp"
 #include "gyrobench/verify/claim_ladder.hpp"
 
