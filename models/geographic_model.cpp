@@ -111,6 +111,7 @@ Problem<4> make_geographic_problem(const GeographicParams& p, const VelocityHist
   const double t_end = pr.times.empty() ? pr.t0 : pr.times.back();
   PiecewiseLti<4> lti;
   const auto& legs = h.legs();
+  lti.segments.reserve(legs.size());  // 1.7 KB a segment: grown by doubling, each is moved again
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const double tb = legs[i].t_start;
     if (tb >= t_end && i > 0) break;
