@@ -157,6 +157,13 @@ void tally(std::map<long, SweepGroup>& groups, const SweepJob& job, SweepSample&
 // Every rank's groups to rank 0, combined there (exactly: any order gives the same bits), into
 // res.groups on rank 0.
 void combine(const SweepJob& job, std::map<long, SweepGroup>& total, SweepComm& comm, SweepResult& res) {
+  if (comm.size() == 1) {  // one rank: its groups are the total, without a JSON round trip to itself
+    for (auto& [id, g] : total) {
+      if (job.group_inputs) g.inputs = job.group_inputs(id);
+      res.groups.push_back(std::move(g));
+    }
+    return;
+  }
   std::string mine_text;
   {
     std::vector<SweepGroup> v;
