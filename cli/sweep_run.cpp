@@ -8,6 +8,7 @@
 #include "gyrobench/results/json.hpp"
 #include "gyrobench/results/owned_file.hpp"
 #include "gyrobench/sweeps/sweep.hpp"
+#include "gyrobench/verify/parallel.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -101,7 +102,13 @@ std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) 
 }
 
 void store(const SweepDocument& d, const SweepSettings& set) {
-  const std::string text = sweep_document_json(d);
+  // The groups' elements on the sweep's threads (a grid's summary is megabytes of histograms),
+  // spliced into the bytes one serialisation gives.
+  std::vector<std::string> elements(d.groups.size());
+  parallel_for(
+      d.groups.size(), threads_of(set), "summary",
+      [&](std::size_t i) { elements[i] = sweep_group_element(d.groups[i]); }, false);
+  const std::string text = sweep_document_json(d, elements);
   if (!set.out.empty()) write_owned_file(std::filesystem::path(set.out) / "summary.json", text);
   if (!set.json.empty()) write_output_file(set.json, text);
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -145,6 +146,49 @@ void to_json(json& j, const SweepDocument& d) { write_fields(j, d); }
 void from_json(const json& j, SweepDocument& d) { read_fields(j, d); }
 
 std::string sweep_document_json(const SweepDocument& d) { return json(d).dump(1) + '\n'; }
+
+std::string sweep_group_element(const SweepGroup& g) {
+  // As dump(1) writes an element of the document's "groups": two spaces in, its lines two more.
+  const std::string one = json(g).dump(1);
+  std::string out = "  ";
+  out.reserve(one.size() + one.size() / 8);
+  for (char c : one) {
+    out += c;
+    if (c == '\n') out += "  ";  // a line break in the text is always dump's: strings escape theirs
+  }
+  return out;
+}
+
+std::string sweep_document_json(const SweepDocument& d, const std::vector<std::string>& group_elements) {
+  if (group_elements.size() != d.groups.size())
+    throw std::logic_error("sweep_document_json: one element a group is needed");
+  if (d.groups.empty()) return sweep_document_json(d);
+  SweepDocument head;  // the document without its groups (not a copy of them)
+  head.sweep = d.sweep;
+  head.case_id = d.case_id;
+  head.solver = d.solver;
+  head.samples = d.samples;
+  head.summary = d.summary;
+  const std::string text = json(head).dump(1);
+  const std::string empty = "\n \"groups\": []";
+  const std::size_t at = text.rfind(empty);
+  if (at == std::string::npos) throw std::logic_error("sweep_document_json: no groups array");
+  // Built once at its final size: a megabyte string grown by doubling is copied and faulted in
+  // again at every step.
+  std::size_t size = text.size() + 32;
+  for (const std::string& e : group_elements) size += e.size() + 2;
+  std::string out;
+  out.reserve(size);
+  out.append(text, 0, at);
+  out += "\n \"groups\": [\n";
+  for (std::size_t i = 0; i < group_elements.size(); ++i) {
+    out += group_elements[i];
+    out += i + 1 < group_elements.size() ? ",\n" : "\n ]";
+  }
+  out.append(text, at + empty.size());
+  out += '\n';
+  return out;
+}
 SweepDocument parse_sweep_document(std::string_view text, const std::string& name) {
   return parse_document<SweepDocument>(text, name);
 }

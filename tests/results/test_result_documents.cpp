@@ -1,8 +1,10 @@
 // The documents beside verify's in the results schema: run --json's trajectory with its nulls and
 // options, a sweep statistic's conditional fields, and Google Benchmark's JSON read into the
-// schema (the work-precision rows and the runs against their limits).
+// schema (the work-precision rows and the runs against their limits), and a sweep summary spliced
+// from its groups serialised apart.
 #include "gyrobench/cli/run.hpp"
 #include "gyrobench/results/json.hpp"
+#include "gyrobench/sweeps/sweep.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +16,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -208,3 +212,41 @@ TEST(ResultsSchema, BenchmarkJsonIsTheSchema) {
   EXPECT_GT(b.limits[0].limit_us, 0);
 }
 #endif
+
+// A summary spliced from its groups' elements made apart (the sweep's threads) is the bytes of
+// one serialisation: random documents with random groups, statistics and failures, and the edge
+// cases of no group and one.
+TEST(ResultsSchema, SweepSummarySplicedFromItsGroupsIsTheSameBytes) {
+  std::mt19937 rng(11);
+  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  for (int trial = 0; trial < 40; ++trial) {
+    SweepDocument d;
+    d.sweep = trial % 2 ? "monte-carlo" : "ballistic-grid";
+    if (trial % 2) d.case_id = "r6-schuler", d.solver = "expm";
+    d.samples = 1000 + trial;
+    d.summary = {{"points", 1000.0 + trial}, {"max_rel", u(0, 1e-12)}};
+    const int ngroups = trial == 0 ? 0 : trial == 1 ? 1 : static_cast<int>(u(2, 30));
+    for (int g = 0; g < ngroups; ++g) {
+      SweepGroup grp;
+      grp.group = g;
+      grp.inputs = {{"s_nu", u(0.3, 3)}};
+      grp.samples = static_cast<long>(u(1, 200));
+      if (g % 7 == 3) grp.failed = 2, grp.first_failed = 5, grp.first_failure = "a \"quoted\"\nmessage";
+      for (const char* name : {"B", "rel_linf"}) {
+        SweepStat s;
+        s.name = name;
+        for (long i = 0; i < grp.samples; ++i) add_value(s, std::pow(10.0, u(-14, 2)), i);
+        grp.outputs.push_back(s);
+      }
+      grp.work.rhs_evals = g * 17;
+      d.groups.push_back(grp);
+    }
+    std::vector<std::string> elements;
+    for (const SweepGroup& g : d.groups) elements.push_back(sweep_group_element(g));
+    ASSERT_EQ(sweep_document_json(d, elements), sweep_document_json(d)) << "trial " << trial;
+  }
+  SweepDocument one;
+  one.sweep = "case";
+  one.groups.resize(2);
+  EXPECT_THROW(sweep_document_json(one, {"x"}), std::logic_error);  // one element a group
+}

@@ -117,6 +117,10 @@ VerifyDocument read_verify_document(const std::string& path);
 std::string run_document_json(const RunDocument& d);
 RunDocument parse_run_document(std::string_view text, const std::string& name);
 std::string sweep_document_json(const SweepDocument& d);
+// The same bytes from each group's element made apart (sweep_group_element, one a group in order):
+// a large summary's groups serialised on several threads.
+std::string sweep_group_element(const SweepGroup& g);
+std::string sweep_document_json(const SweepDocument& d, const std::vector<std::string>& group_elements);
 SweepDocument parse_sweep_document(std::string_view text, const std::string& name);
 SweepDocument read_sweep_document(const std::string& path);
 // One line of a shard, without its newline (compact JSON), and back; a line that cannot be read
