@@ -35,11 +35,14 @@ std::vector<EquationEntry> parse_equation_inventory(std::string_view text) {
   std::set<std::pair<std::string, std::string>> seen;
   detail::for_each_tsv_row(text, [&](int line_no, const std::vector<std::string>& f) {  // paper, equation, reason
     EquationEntry e{f[0], f.size() > 1 ? f[1] : std::string(), f.size() > 2 ? f[2] : std::string(), {}};
+    e.paper_id = paper_named(e.paper);
+    const std::optional<EquationNumber> number = one_equation(e.equation);
+    if (number) e.number = *number;
     if (f.size() != 3)
       e.problem = fmt::format("line {}: {} fields, not 3", line_no, f.size());
-    else if (e.paper != "Roitenberg (1943)" && e.paper != "Merkin (1963)")
+    else if (e.paper_id == Paper::none)
       e.problem = fmt::format("line {}: '{}' is neither paper", line_no, e.paper);
-    else if (!one_equation(e.equation))
+    else if (!number)
       e.problem = fmt::format("line {}: '{}' is not an equation number (N.M)", line_no, e.equation);
     else if (!seen.insert({e.paper, e.equation}).second)
       e.problem = fmt::format("line {}: a second row for {}", line_no, e.equation);
@@ -74,8 +77,8 @@ std::vector<EquationRecord> account_equations(const std::vector<ClaimRecord>& cl
       out.push_back(std::move(r));
       continue;
     }
-    const Paper paper = paper_named(e.paper);
-    const EquationNumber number = *one_equation(e.equation);
+    const Paper paper = e.paper_id;
+    const EquationNumber number = e.number;
     bool measured = false;  // a claim checks it (a statement listed unmeasured carries a reason only)
     for (const ClaimRecord& c : claims) {
       if (c.source.paper != paper || !c.source.cites_equation(number)) continue;

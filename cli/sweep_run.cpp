@@ -102,6 +102,7 @@ std::optional<SweepDocument> execute(SweepPlan& plan, const SweepSettings& set) 
 }
 
 void store(const SweepDocument& d, const SweepSettings& set) {
+  if (set.out.empty() && set.json.empty()) return;  // nothing is written: nothing to serialise
   // The groups' elements on the sweep's threads (a grid's summary is megabytes of histograms),
   // spliced into the bytes one serialisation gives.
   std::vector<std::string> elements(d.groups.size());

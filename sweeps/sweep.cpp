@@ -157,27 +157,24 @@ void tally(std::map<long, SweepGroup>& groups, const SweepJob& job, SweepSample&
 // Every rank's groups to rank 0, combined there (exactly: any order gives the same bits), into
 // res.groups on rank 0.
 void combine(const SweepJob& job, std::map<long, SweepGroup>& total, SweepComm& comm, SweepResult& res) {
-  if (comm.size() == 1) {  // one rank: its groups are the total, without a JSON round trip to itself
-    for (auto& [id, g] : total) {
-      if (job.group_inputs) g.inputs = job.group_inputs(id);
-      res.groups.push_back(std::move(g));
-    }
-    return;
-  }
-  std::string mine_text;
-  {
-    std::vector<SweepGroup> v;
-    for (auto& [id, g] : total) v.push_back(std::move(g));
-    SweepDocument d;
-    d.groups = std::move(v);
-    mine_text = sweep_document_json(d);
-  }
-  const std::vector<std::string> all = comm.gather(mine_text);
-  if (comm.rank() != 0) return;
   std::map<long, SweepGroup> merged;
-  for (std::size_t r = 0; r < all.size(); ++r)
-    for (const auto& g : parse_sweep_document(all[r], fmt::format("rank {}'s groups", r)).groups)
-      merge_into(merged[g.group], g);
+  if (comm.size() == 1) {  // one rank: its groups are the total, without a JSON round trip to itself
+    merged = std::move(total);
+  } else {
+    std::string mine_text;
+    {
+      std::vector<SweepGroup> v;
+      for (auto& [id, g] : total) v.push_back(std::move(g));
+      SweepDocument d;
+      d.groups = std::move(v);
+      mine_text = sweep_document_json(d);
+    }
+    const std::vector<std::string> all = comm.gather(mine_text);
+    if (comm.rank() != 0) return;
+    for (std::size_t r = 0; r < all.size(); ++r)
+      for (const auto& g : parse_sweep_document(all[r], fmt::format("rank {}'s groups", r)).groups)
+        merge_into(merged[g.group], g);
+  }
   for (auto& [id, g] : merged) {
     if (job.group_inputs) g.inputs = job.group_inputs(id);
     res.groups.push_back(std::move(g));

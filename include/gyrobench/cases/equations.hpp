@@ -16,6 +16,9 @@ struct EquationEntry {
   std::string equation;  // "(5.30)"
   std::string reason;    // why no claim checks it ("" where a claim does)
   std::string problem;   // what is wrong with its row of the table (empty: nothing)
+  // The same paper and equation as values (meaningful where there is no problem).
+  Paper paper_id = Paper::none;
+  EquationNumber number{};
 };
 
 // The inventory, in the papers' order (cases/equations.tsv).
