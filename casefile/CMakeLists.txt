@@ -7,7 +7,7 @@ add_library(gyro_casefile_reader
   track.cpp
   random.cpp
   gyroframe_spec.cpp)
-target_link_libraries(gyro_casefile_reader PUBLIC gyro_models gyro_tracks fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(gyro_casefile_reader PUBLIC gyro_models gyro_tracks gyro_results fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
 set_target_properties(gyro_casefile_reader PROPERTIES EXPORT_NAME casefile_reader)
 # The spec as a case (gyro_casefile): Roitenberg's vertical with expm as its reference, or
 # Merkin's gyroframe (gyrobench/cases/merkin/gyroframe_case.hpp).
