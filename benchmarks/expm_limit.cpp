@@ -12,18 +12,11 @@
 namespace gyro::bench {
 
 double run_limit(const ExpmLimit& w) {
-  const LimitSteps steps = run_limit_steps(w);
-  // The outputs: one x <- Φ x + c each, stored as a solve stores them (the result allocated per call).
+  // The outputs stored as a solve stores them (the result allocated per call).
   std::vector<std::array<double, 4>> out(w.outputs);
-  const Eigen::Matrix4d P = steps.Phi;
-  const Eigen::Vector4d c = steps.c;
-  Eigen::Vector4d x = Eigen::Vector4d::Constant(1e-3);
-  for (std::size_t k = 0; k < w.outputs; ++k) {
-    x = P * x + c;
-    for (int i = 0; i < 4; ++i) out[k][static_cast<std::size_t>(i)] = x[i];
-  }
+  const double sink = run_expm_limit(w, out.data());
   benchmark::DoNotOptimize(out.data());
-  return steps.sink + (out.empty() ? 0.0 : out.back()[0]);
+  return sink + (out.empty() ? 0.0 : out.back()[0]);
 }
 
 double thread_cpu_seconds() {

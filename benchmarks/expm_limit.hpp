@@ -1,11 +1,11 @@
 // The limit of the exact propagator on a problem, and a benchmark that times a solve beside it.
 //
 // The limit of expm on a piecewise-LTI problem of two complex equations is the work no
-// implementation of it can skip: the segments' part (gyrobench/solvers/expm_limit.hpp: each
-// segment's coefficients built and read as two complex equations, the closed-form step for every
-// distinct step length the propagator takes on it), and one bare x <- Φ x + c mat-vec per output
-// on fixed-size 4 x 4 types.  It does less than any solve: no generators carried, no result
-// beyond the states.
+// implementation of it can skip (gyrobench/solvers/expm_limit.hpp): each segment's coefficients
+// built and read as two complex equations, the closed-form step for every distinct step length
+// the propagator takes on it, and one bare product per output (x <- Φ x + c, or with the
+// generators of a ramping or rotating input carried, x <- Φ x + Γ z, z <- Ψ z).  It does less
+// than any solve: no time line walked, no look-up per output, no result beyond the states.
 //
 // timed_against_limit times the solve and the limit alternately in batches of equal count,
 // on the thread's CPU clock, in the same iteration, and reports the solve's time as the
@@ -28,9 +28,10 @@ namespace gyro::bench {
 
 using gyro::expm_limit;
 using gyro::ExpmLimit;
+using gyro::run_expm_limit;
 
-// The limit's work once (the segments', then one product per output); the returned value only
-// keeps the work from being optimised away.
+// The limit's work once, its outputs stored in a vector allocated per call as a solve's are; the
+// returned value only keeps the work from being optimised away.
 double run_limit(const ExpmLimit& w);
 
 // CPU seconds of the calling thread.

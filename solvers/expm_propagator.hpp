@@ -139,7 +139,7 @@ class ExpmPropagator {
       xn_.noalias() = E.Phi * x_;
       xn_.noalias() += E.Gamma.lazyProduct(z_);
       zn_.noalias() = E.Psi.lazyProduct(z_);
-      z_ = zn_;
+      z_.swap(zn_);  // the storage exchanged: no copy of a run-time size (a call to memcpy)
       x_ = xn_;
     }
     ++counters_.steps_accepted;
@@ -201,10 +201,12 @@ class ExpmPropagator {
     // |t - expected| <= tol, one compare: the two-sided form costs 1.4x the baseline loop at 1e5
     // outputs against 1.05x for this one (GCC 12, same run); the two differ only where a time sits
     // within rounding of the run's edge (r7-worst-case's expm error 4.17e-15 -> 3.99e-15).
-    const std::size_t end = static_cast<std::size_t>(std::upper_bound(ot + k + 1, ot + n_out, seg_end) - ot);
     auto on_clock = [t_run, h, tol, ot, k](std::size_t jj) {
       return std::abs(ot[jj] - (t_run + static_cast<double>(jj - k) * h)) <= tol;
     };
+    // No run (a recorded track's segment of one or two outputs): nothing searched or copied.
+    if (!(k + 1 < n_out && ot[k + 1] <= seg_end && on_clock(k + 1))) return k;
+    const std::size_t end = static_cast<std::size_t>(std::upper_bound(ot + k + 1, ot + n_out, seg_end) - ot);
     std::size_t j = k;  // the run is ot[k+1 .. j]
     if (last.constant_inputs) {
       // Local copies, and the stores element by element: copying through xl.data() would take
@@ -221,10 +223,36 @@ class ExpmPropagator {
       x_ = xl;
       counters_.steps_accepted += static_cast<long>(j - k);
     } else {
-      while (j + 1 < end && on_clock(j + 1)) {
-        apply(last);
-        store(x_, ox[++j]);
+      // The generators carried, apply's products on local copies, two steps per turn so that
+      // each step writes the other pair of vectors: a copy of z (its size known at run time) is a
+      // call to memcpy per output, 3% of a Monte Carlo sample of r6-schuler.
+      const Eigen::Matrix<double, N, N> Phi = last.Phi;
+      const auto Gamma = last.Gamma;
+      const auto Psi = last.Psi;
+      Vector xa = x_, xb;
+      GenVector za = z_, zb;
+      auto step = [&](const Vector& x, const GenVector& z, Vector& xn, GenVector& zn) {
+        xn.noalias() = Phi * x;
+        xn.noalias() += Gamma.lazyProduct(z);
+        zn.noalias() = Psi.lazyProduct(z);
+      };
+      for (;;) {
+        if (!(j + 1 < end && on_clock(j + 1))) break;
+        step(xa, za, xb, zb);
+        State<N>& o = ox[++j];
+        for (int i = 0; i < N; ++i) o[i] = xb[i];
+        if (!(j + 1 < end && on_clock(j + 1))) {
+          xa = xb;
+          za = zb;
+          break;
+        }
+        step(xb, zb, xa, za);
+        State<N>& p = ox[++j];
+        for (int i = 0; i < N; ++i) p[i] = xa[i];
       }
+      x_ = xa;
+      z_ = za;
+      counters_.steps_accepted += static_cast<long>(j - k);
     }
     return j;
   }

@@ -9,11 +9,13 @@
 // ||M h||_1) of the largest entry, as test_closed_form_step.cpp derives it for the blocks (both
 // sides are scaling and squaring, rounding that grows with log2 ||M h||).
 #include "gyrobench/ode/problem.hpp"
+#include "gyrobench/solvers/expm_limit.hpp"
 #include "solvers/expm_propagator.hpp"
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -159,30 +161,34 @@ TEST(ExpmPropagator, LoadsInOrderAndSharesEqualCoefficients) {
 
 // A run of equally spaced outputs (one step reused) lands on the same bits as stepping to each
 // output alone: the run reuses the very matrices of the single steps, so any difference would be
-// a step skipped or repeated.
+// a step skipped or repeated.  Runs of an odd and of an even length (39 and 40 steps after the
+// first output): the run takes its steps in pairs, and its last step may be the pair's first.
 TEST(ExpmPropagator, EqualStepsEqualSingleSteps) {
-  for (bool closed : {true, false}) {
-    std::vector<double> ot;
-    for (int k = 1; k <= 40; ++k) ot.push_back(0.25 * k);  // exact in binary
-    State<4> x0{0.01, -0.02, 0.005, 0.03};
-    Fixture run({segment(0, 10, closed)}), single({segment(0, 10, closed)});
-    ExpmPropagator<4> a(run.lti, run.ws, run.counters), b(single.lti, single.ws, single.counters);
-    a.start(0);
-    b.start(0);
-    std::vector<State<4>> xa(ot.size()), xb(ot.size());
-    State<4> sa = x0, sb = x0;
-    a.advance(sa, 0, 10, ot.data(), ot.size(), xa.data());
-    double t = 0;
-    for (std::size_t k = 0; k < ot.size(); ++k) {
-      b.advance(sb, t, ot[k], nullptr, 0, nullptr);
-      xb[k] = sb;
-      t = ot[k];
+  for (int n : {40, 41})
+    for (bool closed : {true, false}) {
+      std::vector<double> ot;
+      for (int k = 1; k <= n; ++k) ot.push_back(0.125 * k);  // exact in binary
+      State<4> x0{0.01, -0.02, 0.005, 0.03};
+      Fixture run({segment(0, 10, closed)}), single({segment(0, 10, closed)});
+      ExpmPropagator<4> a(run.lti, run.ws, run.counters), b(single.lti, single.ws, single.counters);
+      a.start(0);
+      b.start(0);
+      std::vector<State<4>> xa(ot.size()), xb(ot.size());
+      State<4> sa = x0, sb = x0;
+      a.advance(sa, 0, 10, ot.data(), ot.size(), xa.data());
+      double t = 0;
+      for (std::size_t k = 0; k < ot.size(); ++k) {
+        b.advance(sb, t, ot[k], nullptr, 0, nullptr);
+        xb[k] = sb;
+        t = ot[k];
+      }
+      b.advance(sb, t, 10, nullptr, 0, nullptr);  // on from the run's end: the state it left
+      for (std::size_t k = 0; k < ot.size(); ++k)
+        for (int i = 0; i < 4; ++i) ASSERT_EQ(xa[k][i], xb[k][i]) << "closed " << closed << " output " << k;
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(sa[i], sb[i]) << "closed " << closed << ", at the segment's end";
+      EXPECT_EQ(run.counters.steps_accepted, single.counters.steps_accepted);
+      EXPECT_EQ(run.counters.matrix_exponentials, 2);  // the output spacing, and the rest to 10
     }
-    for (std::size_t k = 0; k < ot.size(); ++k)
-      for (int i = 0; i < 4; ++i) ASSERT_EQ(xa[k][i], xb[k][i]) << "closed " << closed << " output " << k;
-    EXPECT_EQ(run.counters.steps_accepted, single.counters.steps_accepted);
-    EXPECT_EQ(run.counters.matrix_exponentials, 1);
-  }
 }
 
 // The segments must cover the outputs: one that begins after t0 is refused at the start, one
@@ -216,4 +222,42 @@ TEST(ExpmPropagator, CoverageIsChecked) {
     Counters c;
     EXPECT_THROW(ExpmPropagator<4>(none, ws, c), SolverUsageError);
   }
+}
+
+// The limit (gyrobench/solvers/expm_limit.hpp) counts the solve's own work: one closed-form step
+// for each step length the solve takes (three segments of different coefficients, outputs every
+// 0.75 s: the spacing and the partial steps at the segments' edges), and one product for every
+// output, each output written.  Its states are not the solution (it starts from a fixed x and
+// z = 1), only its work is the solve's.
+TEST(ExpmLimit, CountsTheSolvesStepsAndEveryOutput) {
+  Problem<4> p;
+  p.t0 = 0;
+  p.x0 = {0.01, -0.02, 0.005, 0.03};
+  std::vector<double> ts;
+  for (int k = 0; k <= 40; ++k) ts.push_back(0.75 * k);  // 0 .. 30 s, exact in binary
+  p.times = ts;
+  PiecewiseLti<4> lti;
+  lti.segments = {segment(0, 10, true, 1.0), segment(10, 21, true, 1.5), segment(21, 30, true, 2.0)};
+  p.lti = lti;
+  const ExpmLimit w = expm_limit(p);
+  std::size_t counted = 0;
+  for (std::size_t n : w.outputs_in) counted += n;
+  EXPECT_EQ(counted, p.times.size());
+  ASSERT_EQ(w.first_step.size(), 4u);
+
+  Fixture f({lti.segments});
+  ExpmPropagator<4> e(f.lti, f.ws, f.counters);
+  e.start(0);
+  std::vector<State<4>> xs(p.times.size());
+  State<4> x = p.x0;
+  e.advance(x, 0, 10, p.times.data() + 1, 13, xs.data() + 1);     // 0.75 .. 9.75
+  e.advance(x, 10, 21, p.times.data() + 14, 14, xs.data() + 14);  // 10.5 .. 20.25
+  e.advance(x, 21, 30, p.times.data() + 28, 13, xs.data() + 28);  // 21 .. 30
+  EXPECT_EQ(static_cast<long>(w.step_h.size()), f.counters.matrix_exponentials);
+
+  std::vector<std::array<double, 4>> out(w.outputs, {NAN, NAN, NAN, NAN});
+  const double sink = run_expm_limit(w, out.data());
+  EXPECT_TRUE(std::isfinite(sink));
+  for (std::size_t k = 0; k < out.size(); ++k)
+    for (double v : out[k]) ASSERT_TRUE(std::isfinite(v)) << "output " << k << " not written";
 }
