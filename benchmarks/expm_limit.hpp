@@ -3,9 +3,10 @@
 // The limit of expm on a piecewise-LTI problem of two complex equations is the work no
 // implementation of it can skip (gyrobench/solvers/expm_limit.hpp): each segment's coefficients
 // built and read as two complex equations, the closed-form step for every distinct step length
-// the propagator takes on it, and one bare product per output (x <- Φ x + c, or with the
-// generators of a ramping or rotating input carried, x <- Φ x + Γ z, z <- Ψ z).  It does less
-// than any solve: no time line walked, no look-up per output, no result beyond the states.
+// the propagator takes on it, and one bare product per step it takes, to each output and to
+// each segment's end (x <- Φ x + c, or with the generators of a ramping or rotating input
+// carried, x <- Φ x + Γ z, z <- Ψ z).  It does less than any solve: no time line walked, no
+// look-up per step, no result beyond the states.
 //
 // timed_against_limit times the solve and the limit alternately in batches of equal count,
 // on the thread's CPU clock, in the same iteration, and reports the solve's time as the

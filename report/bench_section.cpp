@@ -241,10 +241,10 @@ void limit_table(Doc& d, const BenchDocument& b) {
   d.h(3, "The exact propagator against its limit");
   d.p("Each benchmark beside its limit, timed in pairs in the same iterations (benchmarks/expm_limit.hpp): each "
       "segment's coefficients built and read as two complex equations, the closed-form step for every step length "
-      "the propagator takes on it, and one bare product per output: x ← Φx + c, or, where the segment's inputs "
-      "ramp or rotate, x ← Φx + Γz, z ← Ψz (the inputs' generators z carried). The limit does less than any solve "
-      "(no time line walked, nothing looked up per output); the ratio is the median over the iterations of the "
-      "paired ratios. "
+      "the propagator takes on it, and one bare product per step it takes (to each output and to each segment's "
+      "end): x ← Φx + c, or, where the segment's inputs ramp or rotate, x ← Φx + Γz, z ← Ψz (the inputs' "
+      "generators z carried). The limit does less than any solve (no time line walked, nothing looked up per "
+      "step); the ratio is the median over the iterations of the paired ratios. "
       "BM_expm_solve/N: r3-fixed-base at N outputs; rec/: the recorded examples as study times them; track/expm: "
       "10⁶ one-second samples; mc/sample: one Monte Carlo sample of r6-schuler (case built, solved, its error).");
   d.table({"benchmark", "solve (µs)", "limit (µs)", "ratio to the limit"}, rows);

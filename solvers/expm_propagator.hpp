@@ -74,7 +74,7 @@ class ExpmPropagator {
     if (i != si_) load(i);
     const auto& ps = prep_[slot_];
     const LtiSegment<N>& cur = seg_[slot_];
-    z_ = initial_generators<N>(ps);
+    initial_generators<N>(ps, z_);
     if (t != cur.t_begin) {
       const Eigen::Index q = z_.size();
       if (ps.closed) {

@@ -154,12 +154,13 @@ class BusyFlag {
   bool& b_;
 };
 
-// z~ of the kept generators at the segment start.
+// z~ of the kept generators at the segment start, written into z (resized in its own storage:
+// a returned vector would be copied, a call to memcpy per segment of a recorded track).
 template <int N>
-GenVector initial_generators(const PreparedSegment<N>& ps) {
-  GenVector z(static_cast<Eigen::Index>(ps.kept.size()));
-  for (std::size_t c = 0; c < ps.kept.size(); ++c) z[c] = ps.seg->z0[ps.kept[c]] / ps.scale[c];
-  return z;
+void initial_generators(const PreparedSegment<N>& ps, GenVector& z) {
+  z.resize(static_cast<Eigen::Index>(ps.kept.size()));
+  for (std::size_t c = 0; c < ps.kept.size(); ++c)
+    z[static_cast<Eigen::Index>(c)] = ps.seg->z0[ps.kept[c]] / ps.scale[c];
 }
 
 }  // namespace gyro::detail::expm

@@ -226,8 +226,8 @@ TEST(ExpmPropagator, CoverageIsChecked) {
 
 // The limit (gyrobench/solvers/expm_limit.hpp) counts the solve's own work: one closed-form step
 // for each step length the solve takes (three segments of different coefficients, outputs every
-// 0.75 s: the spacing and the partial steps at the segments' edges), and one product for every
-// output, each output written.  Its states are not the solution (it starts from a fixed x and
+// 0.75 s: the spacing and the partial steps at the segments' edges), one product for every step
+// it takes, and every output written.  Its states are not the solution (it starts from a fixed x and
 // z = 1), only its work is the solve's.
 TEST(ExpmLimit, CountsTheSolvesStepsAndEveryOutput) {
   Problem<4> p;
@@ -254,6 +254,9 @@ TEST(ExpmLimit, CountsTheSolvesStepsAndEveryOutput) {
   e.advance(x, 10, 21, p.times.data() + 14, 14, xs.data() + 14);  // 10.5 .. 20.25
   e.advance(x, 21, 30, p.times.data() + 28, 13, xs.data() + 28);  // 21 .. 30
   EXPECT_EQ(static_cast<long>(w.step_h.size()), f.counters.matrix_exponentials);
+  std::size_t steps = 0;
+  for (std::size_t n : w.steps_in) steps += n;
+  EXPECT_EQ(static_cast<long>(steps), f.counters.steps_accepted);
 
   std::vector<std::array<double, 4>> out(w.outputs, {NAN, NAN, NAN, NAN});
   const double sink = run_expm_limit(w, out.data());

@@ -140,9 +140,14 @@ void walk_timeline(const Problem<N>& p, std::vector<State<N>>& out, Advance&& ad
   for (const double* sp = first;; ++sp) {
     const double b = sp < last ? *sp : t_last;
     interruption_point_now();
-    // The outputs before b (times are sorted): ot[i, j).
-    const std::size_t j = static_cast<std::size_t>(
-        std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(i), p.times.end(), b) - p.times.begin());
+    // The outputs before b (times are sorted): ot[i, j).  A few are looked at one by one before
+    // a binary search (a recorded track's piece holds none or one or two); both give the first
+    // output at or after b.
+    std::size_t j = i;
+    for (int probe = 0; probe < 4 && j < p.times.size() && p.times[j] < b; ++probe) ++j;
+    if (j < p.times.size() && p.times[j] < b)
+      j = static_cast<std::size_t>(
+          std::lower_bound(p.times.begin() + static_cast<std::ptrdiff_t>(j), p.times.end(), b) - p.times.begin());
     constexpr bool without_functions =
         std::is_invocable_v<Advance&, State<N>&, double, double, const double*, std::size_t, State<N>*>;
     if (detail::short_piece(t, b)) {
