@@ -10,7 +10,10 @@ target_compile_definitions(gyro_bench PRIVATE
 install(TARGETS gyro_bench EXPORT gyrobenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 add_executable(gyro_benchmarks bench_main.cpp bench_baselines.cpp bench_track.cpp bench_monte_carlo.cpp bench_logs.cpp
-  bench_recorded.cpp expm_limit.cpp)
-# The recorded examples' case files (bench_recorded.cpp) are read from the source tree.
-target_compile_definitions(gyro_benchmarks PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  bench_recorded.cpp bench_sweep_command.cpp expm_limit.cpp)
+# The recorded examples' case files (bench_recorded.cpp) are read from the source tree; the sweep's
+# efficiency (bench_sweep_command.cpp) is the program's, run as a user runs it.
+target_compile_definitions(gyro_benchmarks PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GYRO_PROGRAM="$<TARGET_FILE:gyrobench>")
+add_dependencies(gyro_benchmarks gyrobench)
 target_link_libraries(gyro_benchmarks PRIVATE gyro_bench)

@@ -120,7 +120,14 @@ void BM_dopri5_raw_same_model(benchmark::State& st) {
   }
 }
 
-BENCHMARK(BM_expm_solve)->Arg(240)->Arg(100000)->UseManualTime()->Iterations(30)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_expm_solve)
+    ->Arg(240)
+    ->Arg(100000)
+    ->UseManualTime()
+    ->Iterations(30)
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", bench::range_min)
+    ->ComputeStatistics("max", bench::range_max);
 BENCHMARK(BM_rk4_wrapped)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_rk4_raw_same_model)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_rk4_raw_plain)->Unit(benchmark::kMicrosecond);

@@ -77,4 +77,10 @@ void BM_mc_sample(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_mc_sample)->Name("mc/sample")->UseManualTime()->Iterations(15)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mc_sample)
+    ->Name("mc/sample")
+    ->UseManualTime()
+    ->Iterations(15)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", bench::range_min)
+    ->ComputeStatistics("max", bench::range_max);

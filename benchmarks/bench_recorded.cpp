@@ -71,9 +71,13 @@ BENCHMARK_CAPTURE(BM_recorded_expm, zigzag, std::string("zigzag-20-20"))
     ->Name("rec/zigzag-20-20/expm")
     ->UseManualTime()
     ->Iterations(30)
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", bench::range_min)
+    ->ComputeStatistics("max", bench::range_max);
 BENCHMARK_CAPTURE(BM_recorded_expm, turning, std::string("turning-circle"))
     ->Name("rec/turning-circle/expm")
     ->UseManualTime()
     ->Iterations(30)
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", bench::range_min)
+    ->ComputeStatistics("max", bench::range_max);

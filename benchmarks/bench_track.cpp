@@ -100,7 +100,13 @@ void BM_track_expm(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_track_expm)->Name("track/expm")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_track_expm)
+    ->Name("track/expm")
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->ComputeStatistics("min", bench::range_min)
+    ->ComputeStatistics("max", bench::range_max);
 BENCHMARK(BM_track_expm_straight)
     ->Name("track/expm_straight")
     ->Unit(benchmark::kMillisecond)

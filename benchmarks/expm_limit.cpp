@@ -19,6 +19,9 @@ double run_limit(const ExpmLimit& w) {
   return sink + (out.empty() ? 0.0 : out.back()[0]);
 }
 
+double range_min(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+double range_max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
 double thread_cpu_seconds() {
   timespec ts{};
   if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) throw std::runtime_error("no thread CPU clock");

@@ -40,6 +40,12 @@ double thread_cpu_seconds();
 
 void timed_against_limit(benchmark::State& st, const std::function<void()>& solve, const std::function<void()>& limit);
 
+// The smallest and largest value over a benchmark's repetitions, as statistics
+// (->ComputeStatistics("min", range_min)->ComputeStatistics("max", range_max)): the report gives
+// ratio_to_limit's range over the repetitions beside its median.
+double range_min(const std::vector<double>& v);
+double range_max(const std::vector<double>& v);
+
 // expm on `p` timed against `limit` (expm_limit(p)); the counters of its last solve.
 Counters expm_against_limit(benchmark::State& st, const Problem<4>& p, const ExpmLimit& limit);
 

@@ -236,18 +236,26 @@ void exact_against_cheapest(Doc& d, Rows& r, const Kinds& k) {
 // The runs timed in pairs against their limit (benchmarks/expm_limit.hpp).
 void limit_table(Doc& d, const BenchDocument& b) {
   std::vector<std::vector<std::string>> rows;
-  for (const LimitRow& l : b.limits)
-    rows.push_back({l.name, us(l.cpu_time_us), us(l.limit_us), fmt::format("{:.2f}", l.ratio)});
-  d.h(3, "The exact propagator against its limit");
-  d.p("Each benchmark beside its limit, timed in pairs in the same iterations (benchmarks/expm_limit.hpp): each "
-      "segment's coefficients built and read as two complex equations, the closed-form step for every step length "
-      "the propagator takes on it, and one bare product per step it takes (to each output and to each segment's "
-      "end): x ← Φx + c, or, where the segment's inputs ramp or rotate, x ← Φx + Γz, z ← Ψz (the inputs' "
-      "generators z carried). The limit does less than any solve (no time line walked, nothing looked up per "
-      "step); the ratio is the median over the iterations of the paired ratios. "
-      "BM_expm_solve/N: r3-fixed-base at N outputs; rec/: the recorded examples as study times them; track/expm: "
-      "10⁶ one-second samples; mc/sample: one Monte Carlo sample of r6-schuler (case built, solved, its error).");
-  d.table({"benchmark", "solve (µs)", "limit (µs)", "ratio to the limit"}, rows);
+  for (const LimitRow& l : b.limits) {
+    const std::string range = l.ratio_min && l.ratio_max ? fmt::format("{:.2f}–{:.2f} ({} repetitions)", *l.ratio_min,
+                                                                       *l.ratio_max, l.repetitions)
+                                                         : std::string("one repetition");
+    rows.push_back({l.name, us(l.cpu_time_us), us(l.limit_us), fmt::format("{:.2f}", l.ratio), range});
+  }
+  d.h(3, "Against the limit");
+  d.p("Each benchmark beside its limit, timed in pairs in the same iterations. For the exact propagator "
+      "(benchmarks/expm_limit.hpp) the limit is each segment's coefficients built and read as two complex "
+      "equations, the closed-form step for every step length the propagator takes on it, and one bare product per "
+      "step it takes (to each output and to each segment's end): x ← Φx + c, or, where the segment's inputs ramp or "
+      "rotate, x ← Φx + Γz, z ← Ψz (the inputs' generators z carried). It does less than any solve (no time line "
+      "walked, nothing looked up per step). BM_expm_solve/N: r3-fixed-base at N outputs; rec/: the recorded "
+      "examples as study times them; track/expm: 10⁶ one-second samples; mc/sample: one Monte Carlo sample of "
+      "r6-schuler (case built, solved, its error), against its propagation's limit alone. For a sweep "
+      "(benchmarks/bench_sweep_command.cpp) the time is the whole command `gyrobench sweep ballistic-grid --points "
+      "N` on two threads and the limit half the same command's time on one (both cores, nothing serial): the "
+      "ratio is the reciprocal of the parallel efficiency. Each ratio is, in each repetition, the median over its "
+      "iterations of the paired ratios; the table gives their median over the repetitions and its range.");
+  d.table({"benchmark", "time (µs)", "limit (µs)", "ratio to the limit", "its range"}, rows);
 }
 
 void add_bench_section(Report& out, const BenchDocument& b, const std::vector<std::string>& lti_cases,

@@ -198,13 +198,26 @@ void read_counters(const json& e, BenchRow& p, const std::string& name, const st
   p.repetitions = e.contains("repetitions") ? count(e, "repetitions", 1, 1e6, name, run) : 1;
 }
 
+// The runs timed against a limit, by run: the row, whether it is the median aggregate, and the
+// min and max aggregates' ratio_to_limit where the run has them.
+struct LimitRuns {
+  std::map<std::string, std::pair<LimitRow, bool>> rows;
+  std::map<std::string, std::pair<std::optional<double>, std::optional<double>>> range;
+};
+
 // A run timed against its limit (counters limit_us and ratio_to_limit): its median aggregate, or
-// its first repetition when there are no aggregates.  The name without Google Benchmark's
-// suffixes ("/iterations:30/manual_time").
-void read_limit(const json& e, const std::string& run, std::map<std::string, std::pair<LimitRow, bool>>& limits,
-                const std::string& name) {
+// its first repetition when there are no aggregates; its min and max aggregates give the ratio's
+// range.  The name without Google Benchmark's suffixes ("/iterations:30/manual_time").
+void read_limit(const json& e, const std::string& run, LimitRuns& limits, const std::string& name) {
   const std::string type = str(e, "run_type", "iteration"), agg = str(e, "aggregate_name");
   const bool median = type == "aggregate";
+  if (median && (agg == "min" || agg == "max")) {
+    const double v = num(e, "ratio_to_limit", NAN);
+    if (!(std::isfinite(v) && v > 0))
+      throw ResultsError(name + ": " + printable(run) + " has a " + agg + " ratio_to_limit that is not positive");
+    (agg == "min" ? limits.range[run].first : limits.range[run].second) = v;
+    return;
+  }
   if (median && agg != "median") return;
   LimitRow r;
   r.name = run.substr(0, run.find("/iterations:"));
@@ -219,13 +232,13 @@ void read_limit(const json& e, const std::string& run, std::map<std::string, std
         r.ratio > 0))
     throw ResultsError(name + ": " + printable(run) + " has a time, limit_us or ratio_to_limit that is not positive");
   r.cpu_time_us = to_us(t, str(e, "time_unit", "ns"), name);
-  auto it = limits.find(run);
-  if (it == limits.end() || (median && !it->second.second)) limits[run] = {r, median};
+  if (median && e.contains("repetitions")) r.repetitions = static_cast<int>(count(e, "repetitions", 1, 1e6, name, run));
+  auto it = limits.rows.find(run);
+  if (it == limits.rows.end() || (median && !it->second.second)) limits.rows[run] = {r, median};
 }
 
 // One entry of "benchmarks" into its run: a repetition's time, or the median or CV aggregate.
-void read_entry(const json& e, std::map<std::string, Runs>& by_run,
-                std::map<std::string, std::pair<LimitRow, bool>>& limits, const std::string& name) {
+void read_entry(const json& e, std::map<std::string, Runs>& by_run, LimitRuns& limits, const std::string& name) {
   BenchRow p;
   const std::string run = str(e, "run_name", str(e, "name"));
   if (!split_name(run, p, name)) {
@@ -291,10 +304,19 @@ BenchDocument parse_google_benchmark(std::string_view text, const std::string& n
   b.source = name;
   b.context = context_of(doc);
   std::map<std::string, Runs> by_run;
-  std::map<std::string, std::pair<LimitRow, bool>> limits;  // by run: the row, and whether a median
+  LimitRuns limits;
   for (const json& e : *benches)
     if (e.is_object()) read_entry(e, by_run, limits, name);
-  for (auto& [run, l] : limits) b.limits.push_back(std::move(l.first));
+  for (auto& [run, l] : limits.rows) {
+    LimitRow& r = l.first;
+    if (auto it = limits.range.find(run); it != limits.range.end() && l.second && r.repetitions > 1) {
+      r.ratio_min = it->second.first;
+      r.ratio_max = it->second.second;
+      if (r.ratio_min && r.ratio_max && !(*r.ratio_min <= r.ratio && r.ratio <= *r.ratio_max))
+        throw ResultsError(name + ": " + printable(run) + " has a median ratio_to_limit outside its min and max");
+    }
+    b.limits.push_back(std::move(r));
+  }
   for (const auto& [run, r] : by_run) {
     if (!r.have_row) continue;
     BenchRow p = row_of(r);

@@ -227,6 +227,9 @@ void fields(Self& r, V& v) requires std::is_same_v<std::remove_const_t<Self>, Li
   v("cpu_time_us", r.cpu_time_us, R);
   v("limit_us", r.limit_us, R);
   v("ratio_to_limit", r.ratio, R);
+  v("repetitions", r.repetitions, A);
+  v("ratio_min", r.ratio_min, S);
+  v("ratio_max", r.ratio_max, S);
 }
 
 void to_json(json& j, const LimitRow& r) { write_fields(j, r); }

@@ -34,8 +34,8 @@ if [ -x "$build_dir"/gyrobench-python ] && "$build_dir"/gyrobench-python -c "imp
 else
   echo "main: no Python module with SciPy in this build: the report has no SciPy section" >&2
 fi
-echo "main: timing the work-precision ladders and expm against its limit (wp/ and the limit benchmarks, ~2 min) ..." >&2
-"$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^(wp/|rec/|BM_expm_solve/|mc/sample|track/expm/)' \
+echo "main: timing the work-precision ladders, expm and the sweep against their limits (~3 min) ..." >&2
+"$build_dir"/benchmarks/gyro_benchmarks --benchmark_filter='^(wp/|rec/|BM_expm_solve/|mc/sample|track/expm/|sweep/)' \
   --benchmark_repetitions=3 \
   --benchmark_min_time=0.01 --benchmark_report_aggregates_only=true --benchmark_format=console \
   --benchmark_out="$build_dir"/work_precision.json > "$build_dir"/work_precision.txt

@@ -175,6 +175,42 @@ TEST(ResultsSchema, RunsAgainstTheirLimitAreRead) {
   EXPECT_EQ(back.limits[0].limit_us, 62);
   EXPECT_THROW(gyro::parse_google_benchmark(with("-1", ""), "wp.json"), gyro::ResultsError);
   EXPECT_THROW(gyro::parse_google_benchmark(with("NaN", ""), "wp.json"), gyro::ResultsError);
+  EXPECT_FALSE(back.limits[0].ratio_min);  // no min and max aggregates: no range
+}
+
+// The ratio's range over the repetitions: the min and max aggregates (benchmarks' range_min and
+// range_max statistics) beside the median, kept through the schema's round trip; a median outside
+// its own range is a damaged file, refused.
+TEST(ResultsSchema, ALimitsRangeOverItsRepetitionsIsRead) {
+  auto doc = [](const std::string& lo, const std::string& hi) {
+    // A wp/ row: a benchmark file holds one at least.
+    std::string t = R"({"context": {}, "benchmarks": [
+  {"name": "wp/c/s/exact", "run_name": "wp/c/s/exact", "run_type": "iteration", "cpu_time": 10, "time_unit": "us",
+   "rel_error": 1e-16, "parameter": 0, "rhs_evals": 0, "jacobian_evals": 0, "steps_accepted": 5,
+   "steps_rejected": 0, "matrix_exponentials": 2},)";
+    for (const auto& [agg, ratio] : {std::pair<std::string, std::string>{"median", "1.3"}, {"min", lo}, {"max", hi}})
+      t += std::string(agg == "median" ? "" : ",") + R"({"name": "mc/sample/iterations:15/manual_time_)" + agg +
+           R"(", "run_name": "mc/sample/iterations:15/manual_time", "run_type": "aggregate", "repetitions": 3,
+           "aggregate_name": ")" +
+           agg + R"(", "real_time": 11, "cpu_time": 1, "time_unit": "ms", "limit_us": 4800,
+           "ratio_to_limit": )" +
+           ratio + "}";
+    return t + "]}";
+  };
+  const gyro::BenchDocument b = gyro::parse_google_benchmark(doc("1.25", "1.41"), "wp.json");
+  ASSERT_EQ(b.limits.size(), 1u);
+  EXPECT_EQ(b.limits[0].name, "mc/sample");
+  EXPECT_EQ(b.limits[0].repetitions, 3);
+  ASSERT_TRUE(b.limits[0].ratio_min && b.limits[0].ratio_max);
+  EXPECT_EQ(*b.limits[0].ratio_min, 1.25);
+  EXPECT_EQ(*b.limits[0].ratio_max, 1.41);
+  const gyro::BenchDocument back = gyro::parse_bench_document(gyro::bench_document_json(b), "b.json");
+  ASSERT_EQ(back.limits.size(), 1u);
+  EXPECT_EQ(back.limits[0].repetitions, 3);
+  EXPECT_EQ(back.limits[0].ratio_min, b.limits[0].ratio_min);
+  EXPECT_EQ(back.limits[0].ratio_max, b.limits[0].ratio_max);
+  EXPECT_THROW(gyro::parse_google_benchmark(doc("1.35", "1.41"), "wp.json"), gyro::ResultsError);  // 1.3 < min
+  EXPECT_THROW(gyro::parse_google_benchmark(doc("1.25", "-2"), "wp.json"), gyro::ResultsError);
 }
 
 #ifdef GYRO_BENCH_BIN

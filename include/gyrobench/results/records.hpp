@@ -308,6 +308,10 @@ struct LimitRow {
   double cpu_time_us = 0;  // the solve, µs per call
   double limit_us = 0;     // the limit, µs per call
   double ratio = 0;        // median over the iterations of solve / limit, each pair timed together
+  // The ratio's range over the benchmark's repetitions (Google Benchmark's min and max aggregates
+  // of ratio_to_limit), where it had more than one.
+  int repetitions = 1;
+  std::optional<double> ratio_min, ratio_max;
 };
 
 // A benchmark run as gyrobench reads it: where it came from, Google Benchmark's context (host,
