@@ -38,6 +38,14 @@ set_target_properties(gyrobench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # commit or the tree's state changes).
 set(GYRO_BUILD_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GYRO_BUILD_TYPE_UPPER}}")
 set(GYRO_BUILD_SUNDIALS "${SUNDIALS_VERSION}")
+set(GYRO_BUILD_MPI "")
+if(MPI_CXX_FOUND)
+  set(GYRO_BUILD_MPI "${MPI_CXX_VERSION}")
+endif()
+set(GYRO_BUILD_PYTHON "")
+if(GYRO_PYTHON)
+  set(GYRO_BUILD_PYTHON "${Python3_VERSION}")
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/build_config.hpp.in ${PROJECT_BINARY_DIR}/generated/gyrobench_build_config.hpp @ONLY)
 add_custom_target(gyro_commit_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

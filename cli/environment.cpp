@@ -4,6 +4,7 @@
 #include "gyrobench_commit.hpp"
 
 #include <fmt/chrono.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <ctime>
@@ -29,6 +30,7 @@ std::string cpu_model() {
 std::vector<std::pair<std::string, std::string>> build_environment() {
   std::vector<std::pair<std::string, std::string>> e;
   auto add = [&](std::string k, std::string v) { e.emplace_back(std::move(k), std::move(v)); };
+  add("gyrobench version", GYRO_VERSION);
   add("compiler", GYRO_BUILD_COMPILER);
   add("build type", GYRO_BUILD_TYPE);
   add("compiler flags", GYRO_BUILD_CXX_FLAGS);
@@ -46,6 +48,17 @@ std::vector<std::pair<std::string, std::string>> build_environment() {
   add("date", fmt::format("{:%Y-%m-%d %H:%M} UTC", fmt::gmtime(std::time(nullptr))));
   add("code commit", GYRO_BUILD_COMMIT);
   return e;
+}
+
+std::string version_text() {
+  auto part = [](const std::string& version, const std::string& built, const std::string& absent) {
+    return version.empty() ? absent : built + version;
+  };
+  return fmt::format("gyrobench {}\ncommit: {}\nbuild type: {} ({})\n", GYRO_VERSION, GYRO_BUILD_COMMIT,
+                     GYRO_BUILD_TYPE, GYRO_BUILD_COMPILER) +
+         "CVODE: " + part(GYRO_BUILD_SUNDIALS, "SUNDIALS ", "not built (no cvode_adams, cvode_bdf)") + "\n" +
+         "MPI: " + part(GYRO_BUILD_MPI, "the MPI standard ", "not built (sweeps run on one process)") + "\n" +
+         "Python module: " + part(GYRO_BUILD_PYTHON, "built for Python ", "not built") + "\n";
 }
 
 }  // namespace gyro::cli

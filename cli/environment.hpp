@@ -11,4 +11,8 @@ namespace gyro::cli {
 
 std::vector<std::pair<std::string, std::string>> build_environment();
 
+// `gyrobench --version`: the version, the commit, the build type and the optional parts (CVODE,
+// MPI, the Python module), one per line.
+std::string version_text();
+
 }  // namespace gyro::cli

@@ -2,6 +2,7 @@
 #include "gyrobench/cli/run.hpp"
 
 #include "args.hpp"
+#include "environment.hpp"
 #include "output.hpp"
 
 #include "gyrobench/solvers/solve_types.hpp"
@@ -103,6 +104,8 @@ int run(int argc, char** argv) {
   app.formatter(std::make_shared<Help>());  // before the commands: they inherit it
   app.footer(kFooter);
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", version_text(),
+                       "print the version, the commit, the build type and the optional parts, and exit");
   std::vector<std::pair<CLI::App*, Action>> commands;
   for (auto add : {add_list, add_run, add_verify, add_report, add_ballistic, add_sweep, add_study, add_track}) {
     Action action = add(app);
@@ -110,7 +113,7 @@ int run(int argc, char** argv) {
   }
   int rc = kExitOk;
   const std::string first = argc >= 2 ? argv[1] : "";
-  bool known = first == "--help" || first == "-h" || first == "help";
+  bool known = first == "--help" || first == "-h" || first == "help" || first == "--version";
   for (const auto& [cmd, action] : commands) known = known || first == cmd->get_name();
   if (argc < 2) {
     std::cerr << app.help();
@@ -128,6 +131,8 @@ int run(int argc, char** argv) {
     if (!app.get_subcommands().size()) std::cout << app.help();
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();  // the help of the deepest command given
+  } catch (const CLI::CallForVersion&) {
+    std::cout << version_text();
   } catch (const CLI::ParseError& e) {
     CLI::App* deepest = nullptr;
     const std::string where = command_path(app, &deepest);

@@ -9,8 +9,8 @@ if(GIT)
                   OUTPUT_VARIABLE commit RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(rc EQUAL 0 AND commit)
     set(GYRO_COMMIT "${commit}")
-    execute_process(COMMAND ${GIT} -C ${SOURCE_DIR} status --porcelain -- include ode reference solvers results
-                            verification report cli benchmarks CMakeLists.txt
+    execute_process(COMMAND ${GIT} -C ${SOURCE_DIR} status --porcelain -- include models solvers results report
+                            verify cases tracks casefile sweeps cli python benchmarks battery cmake CMakeLists.txt
                     OUTPUT_VARIABLE dirty ERROR_QUIET)
     if(dirty)
       set(GYRO_COMMIT "${GYRO_COMMIT} + uncommitted changes")

@@ -5,6 +5,7 @@
 # and no stripping.
 pybind11_add_module(gyro_python NO_EXTRAS module.cpp convert.cpp py_case.cpp py_solver.cpp)
 target_link_libraries(gyro_python PRIVATE gyro_sweeps fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(gyro_python PRIVATE GYRO_VERSION="${PROJECT_VERSION}")  # gyrobench.__version__
 set_target_properties(gyro_python PROPERTIES OUTPUT_NAME gyrobench LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 configure_file(gyrobench.pyi ${PROJECT_BINARY_DIR}/python/gyrobench.pyi COPYONLY)
 

@@ -10,6 +10,8 @@ FloatArray = npt.NDArray[np.float64]
 Rhs = Callable[[float, FloatArray], FloatArray]
 Solve = Callable[..., Tuple[Any, dict]]
 
+__version__: str  # the project's version, as `gyrobench --version` prints it
+
 class Case:
     def __init__(self, id: str, **parameters: float) -> None: ...
     @staticmethod

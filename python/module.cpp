@@ -165,6 +165,7 @@ every solver of gyrobench, and the rules that judge an integrator, from Python.
   gyrobench.verify_solver(case, solve, name, ...)    your own integrator under the same rules
 
 docs/python.md is the reference.)";
+  m.attr("__version__") = GYRO_VERSION;  // the project's version (CMake's), as `gyrobench --version` prints it
   register_exceptions(m);
   bind_case(m);
   bind_solver(m);

@@ -151,7 +151,8 @@ endif()
 # them, the sanitizer builds skip them (48 s of CI's ASan job).
 if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
   add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
-  set_tests_properties(layers PROPERTIES LABELS unit)
+  add_test(NAME package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layers package PROPERTIES LABELS unit)
   add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/own_solver_test.sh ${PROJECT_BINARY_DIR}
     ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
   set_tests_properties(own_solver PROPERTIES TIMEOUT 600 LABELS "slow;install")

@@ -179,6 +179,7 @@ def main():
         "schema": "gyrobench.scores",
         "schema_version": 1,
         "environment": {
+            "gyrobench version": gyrobench.__version__,
             "python": platform.python_version(),
             "numpy": np.__version__,
             "scipy": scipy.__version__,

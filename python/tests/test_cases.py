@@ -6,6 +6,15 @@ import pytest
 import gyrobench
 
 
+def test_version_is_the_command_lines(cli, source_dir):
+    # One version everywhere: the module's, the program's first line, CMake's project version.
+    rc, out, _ = cli("--version")
+    assert rc == 0
+    assert out.splitlines()[0] == "gyrobench " + gyrobench.__version__
+    cmake = (source_dir / "CMakeLists.txt").read_text()
+    assert f"project(gyrobench VERSION {gyrobench.__version__} " in cmake
+
+
 def test_listings_are_the_command_lines(cli_json):
     listed = cli_json("list", "--json")
     assert gyrobench.list_cases() == listed["cases"]

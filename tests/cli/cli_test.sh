@@ -20,6 +20,16 @@ expect() {  # expect CODE PATTERN -- args...
 if want usage; then
 expect 0 "" -- --help
 expect 0 "" -- list
+expect 0 "" -- --version
+# The version's lines: the project's version (CMake's), the commit, the build, each optional part.
+v=$("$bin" --version)
+src=$(cd "$(dirname "$0")/../.." && pwd)
+cmake_v=$(sed -n 's/^project(gyrobench VERSION \([0-9.]*\) .*/\1/p' "$src/CMakeLists.txt")
+[ "$(head -1 <<<"$v")" = "gyrobench $cmake_v" ] || { echo "FAIL: --version's first line is '$(head -1 <<<"$v")', not 'gyrobench $cmake_v'"; fail=1; }
+for k in "commit: " "build type: " "CVODE: " "MPI: " "Python module: "; do
+  grep -q "^$k" <<<"$v" || { echo "FAIL: --version has no line '$k...'"; fail=1; }
+done
+"$bin" --help | grep -q -- "--version" || { echo "FAIL: --help does not list --version"; fail=1; }
 expect 0 "" -- run --help
 expect 0 "" -- verify --help
 expect 2 "unknown command" -- frobnicate

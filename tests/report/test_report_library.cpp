@@ -284,9 +284,13 @@ TEST(ReportLibrary, BenchmarkSection) {
 TEST(ReportLibrary, EnvironmentFromTheResults) {
   gyro::VerifyDocument d;
   d.cases = {a_case("e-case", "asymptotic")};
-  d.environment = {{"compiler", "GNU 12.2.0"}, {"code commit", "abc1234"}};
+  d.environment = {{"gyrobench version", "0.9.1"}, {"compiler", "GNU 12.2.0"}, {"code commit", "abc1234"}};
   const std::string md = build_report(d, nullptr, "gnuplot 5.4").doc.markdown();
-  EXPECT_NE(md.find("results made on code commit abc1234."), std::string::npos);
+  EXPECT_NE(md.find("results made by gyrobench 0.9.1 on code commit abc1234."), std::string::npos);
+  // Results of a build before the version was recorded say so.
+  d.environment.erase(d.environment.begin());
+  EXPECT_NE(build_report(d, nullptr, "gnuplot 5.4").doc.markdown().find("a version not recorded in them"),
+            std::string::npos);
   EXPECT_NE(md.find("| compiler | GNU 12.2.0 |"), std::string::npos);
   EXPECT_NE(md.find("| figures drawn by | gnuplot 5.4 |"), std::string::npos);
 }
