@@ -34,7 +34,10 @@ using AugMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N + k
 
 template <int N>
 struct StepMatrices {
-  double h;
+  // User-provided, so that the cache's emplace_back() leaves the blocks as Eigen leaves them:
+  // value-initialising the implicit constructor would first zero all of them (1 kB a step).
+  StepMatrices() {}
+  double h = 0;
   Eigen::Matrix<double, N, N> Phi;                                                               // x <- Φ x
   Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxGenerators> Gamma;                          //    + Γ z
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGenerators, kMaxGenerators> Psi;  // z <- Ψ z
