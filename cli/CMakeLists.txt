@@ -33,6 +33,19 @@ add_executable(gyrobench main.cpp)
 target_link_libraries(gyrobench PRIVATE gyro_cli)
 # At the top of the build folder, where the README, the scripts and the docs run it (build/gyrobench).
 set_target_properties(gyrobench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The man page, from the program's --help of every command (scripts/make-man.sh), made with the
+# program; not in the sanitizer builds, whose program would run at build time without the tests'
+# suppressions.
+if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/gyrobench.1
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/make-man.sh $<TARGET_FILE:gyrobench> ${PROJECT_BINARY_DIR}/gyrobench.1
+    DEPENDS gyrobench ${PROJECT_SOURCE_DIR}/scripts/make-man.sh
+    COMMENT "gyrobench: the man page from --help")
+  add_custom_target(gyro_man ALL DEPENDS ${PROJECT_BINARY_DIR}/gyrobench.1)
+  install(FILES ${PROJECT_BINARY_DIR}/gyrobench.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/gyrobench-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME gyrobench)
 # What the results' environment says about this build: the configuration (configure_file) and
 # the commit (cmake/commit_info.cmake, run at every build; it rewrites its header only when the
 # commit or the tree's state changes).

@@ -40,6 +40,9 @@ if(GYRO_BUILD_TESTS)
   add_test(NAME python.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR}
            ${Python3_EXECUTABLE} ${CMAKE_INSTALL_PREFIX} ${GYRO_PYTHON_INSTALL_DIR})
   set_tests_properties(python.install PROPERTIES LABELS "python;install")
+  add_test(NAME python.wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/wheel_test.sh ${PROJECT_BINARY_DIR}
+           ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gyrobench>)
+  set_tests_properties(python.wheel PROPERTIES LABELS "python;install")
   foreach(suite ${_gyro_suites})
     add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)

@@ -10,8 +10,9 @@ packages=(cmake make g++ git libeigen3-dev libboost-dev nlohmann-json3-dev libfm
 # Open MPI, for sweeps over ranks (mpirun -np N gyrobench sweep ...); GYRO_WITH_MPI=OFF skips it.
 [ "${GYRO_WITH_MPI:-AUTO}" = OFF ] || packages+=(libopenmpi-dev openmpi-bin)
 # The Python module and its tests (python/; GYRO_WITH_PYTHON=OFF skips them): pybind11 on Debian's
-# Python 3, NumPy, pytest, and SciPy, whose solve_ivp methods the report scores beside gyrobench's.
-[ "${GYRO_WITH_PYTHON:-AUTO}" = OFF ] || packages+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-scipy)
+# Python 3, NumPy, pytest, and SciPy, whose solve_ivp methods the report scores beside gyrobench's;
+# venv and build for the wheel (python.wheel: built, installed into a virtual environment, tested).
+[ "${GYRO_WITH_PYTHON:-AUTO}" = OFF ] || packages+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-scipy python3-venv python3-build)
 # A clang build (CXX=clang++) needs clang; the fuzz targets also libFuzzer (libclang-rt-14-dev).
 case "${CXX:-}" in clang++*) packages+=(clang) ;; esac
 # Space-separated extra Debian packages a caller needs (scripts/run-fuzz.sh).
