@@ -182,6 +182,8 @@ configure_package_config_file(cmake/gyrobenchConfig.cmake.in ${CMAKE_CURRENT_BIN
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gyrobenchConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
+install(FILES LICENSE NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+include(cmake/packaging.cmake)  # cpack -G DEB: gyrobench_<version>_<arch>.deb
 
 if(GYRO_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -1,6 +1,6 @@
 # The Python module `gyrobench` (pybind11): the cases, their references, the runs and the rules,
 # over the public API (docs/python.md).  Built into build/python (PYTHONPATH=build/python) beside
-# its stub gyrobench.pyi; `cmake --install` puts both into GYRO_PYTHON_INSTALL_DIR.
+# its stub gyrobench.pyi; `cmake --install` puts both where the install prefix's Python reads them.
 # NO_EXTRAS: no link-time optimisation (its serial LTRANS note is a warning the build must not print)
 # and no stripping.
 pybind11_add_module(gyro_python NO_EXTRAS module.cpp convert.cpp py_case.cpp py_solver.cpp)
@@ -9,17 +9,35 @@ target_compile_definitions(gyro_python PRIVATE GYRO_VERSION="${PROJECT_VERSION}"
 set_target_properties(gyro_python PROPERTIES OUTPUT_NAME gyrobench LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 configure_file(gyrobench.pyi ${PROJECT_BINARY_DIR}/python/gyrobench.pyi COPYONLY)
 
-# Debian's interpreters read /usr/local/lib/python3.X/dist-packages (a prefix's dist-packages);
-# others site-packages.
+# Where the interpreter looks under the prefix the install is made to (decided when installing,
+# so that `cmake --install --prefix` and the .deb, made with prefix /usr, each put the module
+# where that prefix's Python reads it): under the interpreter's own prefix, its site directory
+# (Debian's /usr/lib/python3/dist-packages); under another, lib/python3.X/dist-packages (Debian's
+# interpreters read /usr/local/lib/python3.X/dist-packages) or site-packages (others).
+# GYRO_PYTHON_INSTALL_DIR set (relative: under the prefix) overrides it.
 if(Python3_SITEARCH MATCHES "dist-packages")
   set(_gyro_site dist-packages)
 else()
   set(_gyro_site site-packages)
 endif()
-set(GYRO_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_gyro_site}"
-    CACHE STRING "Where cmake --install puts the Python module (relative: under the install prefix)")
-install(TARGETS gyro_python LIBRARY DESTINATION ${GYRO_PYTHON_INSTALL_DIR})
-install(FILES gyrobench.pyi DESTINATION ${GYRO_PYTHON_INSTALL_DIR})
+set(GYRO_PYTHON_INSTALL_DIR "" CACHE STRING
+    "Where cmake --install puts the Python module (relative: under the install prefix; empty: where that prefix's Python reads it)")
+if(GYRO_PYTHON_INSTALL_DIR)
+  set(_gyro_py_dest "${GYRO_PYTHON_INSTALL_DIR}")
+else()
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.base_prefix)"
+                  OUTPUT_VARIABLE _gyro_py_prefix OUTPUT_STRIP_TRAILING_WHITESPACE)
+  file(RELATIVE_PATH _gyro_own_site "${_gyro_py_prefix}" "${Python3_SITEARCH}")
+  install(CODE "
+    if(CMAKE_INSTALL_PREFIX STREQUAL \"${_gyro_py_prefix}\")
+      set(GYRO_PY_DEST \"${_gyro_own_site}\")
+    else()
+      set(GYRO_PY_DEST \"lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_gyro_site}\")
+    endif()")
+  set(_gyro_py_dest "\${GYRO_PY_DEST}")
+endif()
+install(TARGETS gyro_python LIBRARY DESTINATION ${_gyro_py_dest})
+install(FILES gyrobench.pyi DESTINATION ${_gyro_py_dest})
 
 # The pytest suites, one ctest test each (label python).  No cache or bytecode is written into
 # the source tree.
@@ -38,7 +56,7 @@ if(GYRO_BUILD_TESTS)
     message(STATUS "gyrobench: no SciPy for ${Python3_EXECUTABLE} (apt-get install python3-scipy): python.score_scipy is not built")
   endif()
   add_test(NAME python.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR}
-           ${Python3_EXECUTABLE} ${CMAKE_INSTALL_PREFIX} ${GYRO_PYTHON_INSTALL_DIR})
+           ${Python3_EXECUTABLE} ${Python3_SITEARCH})
   set_tests_properties(python.install PROPERTIES LABELS "python;install")
   add_test(NAME python.wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/wheel_test.sh ${PROJECT_BINARY_DIR}
            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gyrobench>)

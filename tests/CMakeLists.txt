@@ -159,6 +159,10 @@ if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
   add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/own_solver_test.sh ${PROJECT_BINARY_DIR}
     ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
   set_tests_properties(own_solver PROPERTIES TIMEOUT 600 LABELS "slow;install")
+  add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_deb_test.sh ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.deb PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS "slow;install"
+    RESOURCE_LOCK system_packages)
 endif()
 # The sweeps' byte identity over ranks and threads, under mpirun (skipped, exit 77, without MPI).
 add_test(NAME mpi.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_test.sh $<TARGET_FILE:gyrobench>
