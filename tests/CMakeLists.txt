@@ -152,6 +152,13 @@ endif()
 if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
   add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
   add_test(NAME package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_SOURCE_DIR})
+  # The committed report in Debian's headless Chromium (tests/report/browser_test.py); its
+  # screenshots stay in build/browser/.  Skipped (77) where no Chromium is installed.
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME report.browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.py
+      ${PROJECT_SOURCE_DIR}/reports ${PROJECT_BINARY_DIR}/browser)
+    set_tests_properties(report.browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
+  endif()
   add_test(NAME cli.man_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_completion_test.sh
     $<TARGET_FILE:gyrobench> ${PROJECT_BINARY_DIR}/gyrobench.1 ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.man_completion PROPERTIES LABELS unit)
