@@ -159,6 +159,15 @@ if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
       ${PROJECT_SOURCE_DIR}/reports ${PROJECT_BINARY_DIR}/browser)
     set_tests_properties(report.browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
   endif()
+  # The documents' code blocks run (tests/docs_test.py): README.md, docs/python.md, docs/extending.md.
+  if(Python3_Interpreter_FOUND AND GYRO_PYTHON)
+    add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ${PROJECT_SOURCE_DIR}
+      ${PROJECT_BINARY_DIR})
+    add_test(NAME docs.slow COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ${PROJECT_SOURCE_DIR}
+      ${PROJECT_BINARY_DIR} --slow)
+    set_tests_properties(docs PROPERTIES LABELS docs)
+    set_tests_properties(docs.slow PROPERTIES LABELS "docs;slow" TIMEOUT 900)
+  endif()
   add_test(NAME cli.man_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_completion_test.sh
     $<TARGET_FILE:gyrobench> ${PROJECT_BINARY_DIR}/gyrobench.1 ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.man_completion PROPERTIES LABELS unit)
