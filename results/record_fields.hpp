@@ -120,10 +120,12 @@ class FieldWriter {
   void computed(const char* key, F&& f) {
     o_[key] = finite(key, f());
   }
-  // A document's header: its schema and the schema's version.
+  // A document's header: its schema, the schema's version and the version of gyrobench that
+  // wrote it (CMake's project version, as `gyrobench --version` prints it).
   void schema(const char* id) {
     o_["schema"] = id;
     o_["schema_version"] = kSchemaVersion;
+    o_["gyrobench_version"] = GYRO_VERSION;
   }
   // Name-value pairs of strings as an object (a document's environment, a benchmark's context);
   // when_set leaves an empty one out.
