@@ -2,8 +2,9 @@
 # The module as a Python user installs it: a wheel made from the checkout by `python3 -m build
 # --no-isolation --wheel` (setup.py builds CMake's gyro_python, here in the README's build folder,
 # already built), installed into a fresh virtual environment (python3 -m venv
-# --system-site-packages, for NumPy and pytest) by pip from that file alone, and the cases' and
-# runs' suites run against it with no PYTHONPATH: the import must come from the environment.
+# --system-site-packages, for NumPy and pytest) by pip from that file alone, and every Python suite
+# (SciPy's where SciPy is) run against it with no PYTHONPATH: the import must come from the
+# environment.
 # Usage: wheel_test.sh BUILD_DIR PYTHON SOURCE_DIR GYROBENCH
 set -euo pipefail
 build=$1 python=$2 src=$3 bin=$4
@@ -23,5 +24,7 @@ import gyrobench
 assert gyrobench.__file__.startswith(sys.argv[1]), gyrobench.__file__
 print(f"wheel: gyrobench {gyrobench.__version__} imported from {gyrobench.__file__}")
 PY
+suites=("$src"/python/tests/test_*.py)
+"$work/venv/bin/python" -c "import scipy" 2>/dev/null || suites=("${suites[@]/*test_score_scipy.py/}")
 PYTHONDONTWRITEBYTECODE=1 GYRO_BIN="$bin" GYRO_SOURCE_DIR="$src" \
-  "$work/venv/bin/python" -m pytest -q -p no:cacheprovider "$src/python/tests/test_cases.py" "$src/python/tests/test_run.py"
+  "$work/venv/bin/python" -m pytest -q -p no:cacheprovider ${suites[@]}
