@@ -43,7 +43,9 @@ def chromium():
 
 def run(browser, profile, *args):
     # --no-sandbox: ctest runs as root in CI, where Chromium's sandbox refuses to start.
-    cmd = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", f"--user-data-dir={profile}",
+    # --disable-dev-shm-usage: a container's small /dev/shm would crash the renderer.
+    cmd = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run",
+           f"--user-data-dir={profile}",
            "--enable-logging=stderr", "--v=0", "--window-size=1280,900", *args]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=120, check=False)
 
