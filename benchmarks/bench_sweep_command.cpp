@@ -20,7 +20,6 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
@@ -58,11 +57,6 @@ double run_sweep_command(long points, int threads, const fs::path& dir) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? secs : -1;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 void BM_sweep_command(benchmark::State& st) {
   const long points = st.range(0);
   std::error_code ec;
@@ -88,9 +82,8 @@ void BM_sweep_command(benchmark::State& st) {
     ratios.push_back(t2 / (t1 / 2));
   }
   fs::remove_all(base, ec);
-  st.counters["limit_us"] = median(limits) * 1e6;
-  st.counters["ratio_to_limit"] = median(ratios);
-  st.counters["efficiency"] = 1 / median(ratios);
+  gyro::bench::set_limit_counters(st, limits, ratios);
+  st.counters["efficiency"] = 1 / gyro::bench::median(ratios);
 }
 
 }  // namespace

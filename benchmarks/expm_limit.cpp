@@ -48,11 +48,16 @@ void timed_against_limit(benchmark::State& st, const std::function<void()>& solv
     ratios.push_back((t1 - t0) / (t2 - t1));
     limits.push_back((t2 - t1) / static_cast<double>(n));
   }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-  };
-  st.counters["limit_us"] = median(limits) * 1e6;
+  set_limit_counters(st, limits, ratios);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void set_limit_counters(benchmark::State& st, const std::vector<double>& limit_s, const std::vector<double>& ratios) {
+  st.counters["limit_us"] = median(limit_s) * 1e6;
   st.counters["ratio_to_limit"] = median(ratios);
 }
 

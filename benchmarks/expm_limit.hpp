@@ -40,6 +40,13 @@ double thread_cpu_seconds();
 
 void timed_against_limit(benchmark::State& st, const std::function<void()>& solve, const std::function<void()>& limit);
 
+// The median of v (its upper middle value; 0 for none).
+double median(std::vector<double> v);
+
+// The counters every run against a limit reports, from its iterations' limits (seconds per
+// call) and paired ratios: limit_us and ratio_to_limit, their medians.
+void set_limit_counters(benchmark::State& st, const std::vector<double>& limit_s, const std::vector<double>& ratios);
+
 // The smallest and largest value over a benchmark's repetitions, as statistics
 // (->ComputeStatistics("min", range_min)->ComputeStatistics("max", range_max)): the report gives
 // ratio_to_limit's range over the repetitions beside its median.
