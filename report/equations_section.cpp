@@ -15,9 +15,9 @@ namespace gyro::report {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& v) {
+std::string joined(const std::vector<std::string>& v, const std::string& by = " ") {
   return std::accumulate(v.begin(), v.end(), std::string(),
-                         [](std::string a, const std::string& b) { return a.empty() ? b : a + " " + b; });
+                         [&by](std::string a, const std::string& b) { return a.empty() ? b : a + by + b; });
 }
 
 }  // namespace
@@ -66,30 +66,57 @@ void add_equations_section(Report& out, const VerifyDocument& results) {
 }
 
 void add_systems_section(Report& out, const VerifyDocument& results) {
-  // The systems in the order their first case comes, each with its cases and their claims.
+  // The systems in the order their first case comes, each with its cases and their claims; a
+  // claim about another system than its case's (ClaimRecord::system) counts under that one, which
+  // lists the case with the claims' ids.
   std::vector<std::string> order;
   std::map<std::string, std::vector<const CaseRecord*>> cases;
+  std::map<std::string, const CaseRecord*> by_id;
   for (const CaseRecord& c : results.cases) {
+    by_id[c.id] = &c;
     if (c.system.empty()) continue;
     if (!cases.count(c.system)) order.push_back(c.system);
     cases[c.system].push_back(&c);
   }
   if (order.empty()) return;
-  std::map<std::string, std::array<int, 2>> claims;  // case -> claims measured, findings
+  struct Tally {
+    int measured = 0, findings = 0;
+    std::vector<std::string> claims;  // the ids of claims counted here from another system's case
+  };
+  std::map<std::pair<std::string, std::string>, Tally> claims;  // (system, case) -> its claims
+  std::map<std::string, std::vector<std::string>> borrowed;     // system -> cases lent by another
   for (const ClaimRecord& c : results.claims) {
-    if (c.verdict == Verdict::not_applicable) continue;
-    ++claims[c.case_id][0];
-    claims[c.case_id][1] += c.verdict == Verdict::finding && !c.source.empty();
+    if (c.verdict == Verdict::not_applicable || !by_id.count(c.case_id)) continue;
+    const std::string& system = c.system.empty() ? by_id[c.case_id]->system : c.system;
+    Tally& t = claims[{system, c.case_id}];
+    ++t.measured;
+    t.findings += c.verdict == Verdict::finding && !c.source.empty();
+    if (c.system.empty()) continue;
+    if (!cases.count(system) && !borrowed.count(system)) order.push_back(system);
+    auto& lent = borrowed[system];
+    if (t.claims.empty() && std::find(lent.begin(), lent.end(), c.case_id) == lent.end()) lent.push_back(c.case_id);
+    t.claims.push_back(c.claim);
   }
   std::vector<std::vector<std::string>> rows;
   for (const std::string& s : order) {
     std::string ids, where;
     int measured = 0, findings = 0;
-    for (const CaseRecord* c : cases[s]) {
-      ids += (ids.empty() ? "" : ", ") + c->id;
-      where += (where.empty() ? "" : "; ") + c->paper + " " + c->section + " " + c->equations.text_beside(c->paper);
-      measured += claims[c->id][0];
-      findings += claims[c->id][1];
+    const auto add = [&](const CaseRecord& c, const std::string& what) {
+      const Tally& t = claims[{s, c.id}];
+      ids += (ids.empty() ? "" : ", ") + c.id;
+      if (!t.claims.empty()) ids += " (its claims " + joined(t.claims, ", ") + ")";
+      where += (where.empty() ? "" : "; ") + what;
+      measured += t.measured;
+      findings += t.findings;
+    };
+    for (const CaseRecord* c : cases[s])
+      add(*c, c->paper + " " + c->section + " " + c->equations.text_beside(c->paper));
+    for (const std::string& id : borrowed[s]) {
+      std::string sources;
+      for (const ClaimRecord& c : results.claims)
+        if (c.case_id == id && c.system == s && !c.source.empty() && sources.find(c.source.text()) == std::string::npos)
+          sources += (sources.empty() ? "" : "; ") + c.source.text();
+      add(*by_id[id], sources);
     }
     rows.push_back({s, ids, where, std::to_string(measured), std::to_string(findings)});
   }
@@ -98,9 +125,9 @@ void add_systems_section(Report& out, const VerifyDocument& results) {
   d.p("Every system the papers write the equations of, or compare with, and the cases built on it: the model each "
       "case integrates is that system's, and its claims are the papers' statements about it.  The systems the papers "
       "only compare with (Bulgakov's one-gyro gyropendulum; the gyrocompass of Schuler's period, whose "
-      "equilibrium m1-deflection's claims measure) are derived here the way the papers derive theirs; a statement no "
-      "case measures is under \"The papers' statements not "
-      "measured\", with the reason.");
+      "equilibrium m1-deflection's claims measure) are derived here the way the papers derive theirs; a claim about "
+      "another system than its case's is counted under that system, with its id.  A statement no case measures is "
+      "under \"The papers' statements not measured\", with the reason.");
   d.table({"system", "cases", "where in the papers", "claims measured", "findings"}, rows);
 }
 

@@ -136,6 +136,7 @@ void fields(Self& c, V& v) requires std::is_same_v<std::remove_const_t<Self>, Cl
       "source", c.source, source_id, [](const std::string& t) { return read_source(t); }, S);
   v("statement", c.statement, S);
   v("truth", c.truth, S);
+  v("system", c.system, S);
   v("printed", c.printed, S);
   v("computed", c.computed, S);
   v("rel_diff", c.rel_diff, S);

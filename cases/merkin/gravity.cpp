@@ -73,6 +73,7 @@ std::vector<ClaimRecord> gyrocompass_claims(const ParamMap& v) {
        .bound = 1e-4,
        .computed = fmt::format("least relative difference {:.2e}", approx_least),
        .at_least = true}));
+  for (ClaimRecord& c : out) c.system = kSystemGyrocompass;
   return out;
 }
 

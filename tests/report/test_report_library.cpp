@@ -143,6 +143,24 @@ TEST(ReportLibrary, ObservationsAreNotCountedAsThePapersFindings) {
       << md.substr(0, 600);
 }
 
+// "The papers' systems" counts a claim under its case's system, or under the system it names
+// (a statement about a system no case integrates, as m1-deflection's gyrocompass claims): that
+// system gets a row of its own that lists the lending case with the claims' ids, and the case's
+// own system no longer counts them.
+TEST(ReportLibrary, SystemsCountAClaimWhereItsStatementIs) {
+  gyro::VerifyDocument d;
+  d.cases = {a_case("x-case", "exact")};
+  d.cases[0].system = "system A";
+  auto lent = a_claim("x-case", "about-b", "deviates");
+  lent.system = "system B";
+  d.claims = {a_claim("x-case", "about-a", "confirmed"), lent};
+  const std::string systems = section_of(build_report(d).doc.markdown(), "The papers' systems");
+  EXPECT_NE(systems.find("| system A | x-case | Roitenberg (1943) §2 (2.12) | 1 | 0 |"), std::string::npos) << systems;
+  EXPECT_NE(systems.find("| system B | x-case (its claims about-b) | Roitenberg (1943) (7.15) | 1 | 1 |"),
+            std::string::npos)
+      << systems;
+}
+
 // A failed check reaches the tally, the case's table and accuracy.csv: a failure is never lost
 // between the stored results and the page.
 TEST(ReportLibrary, FailedRowAppears) {

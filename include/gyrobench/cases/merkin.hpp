@@ -19,5 +19,10 @@ inline constexpr const char* kSystemIshlinsky =
     "Ishlinsky's gyroframe (the gyro-horizon-compass) with his moments (5.4)";
 inline constexpr const char* kSystemMerkin =
     "the gyro-horizon-compass on the ellipsoid with Merkin's moments (5.1)-(5.3)";
+// The system m1-deflection's gyrocompass claims are about (ClaimRecord::system): no case
+// integrates it, its equilibrium is the statement.
+inline constexpr const char* kSystemGyrocompass =
+    "the pendulous gyrocompass of Schuler's period, the paper's comparison (its equations derived here by Resal's "
+    "theorem)";
 
 }  // namespace gyro

@@ -176,10 +176,13 @@ struct ClaimSolverFailure {
 // not, not applicable where the statement is listed unmeasured.
 struct ClaimRecord {
   std::string case_id;
-  std::string claim;              // short id within the case, e.g. "pendulum-order"
-  Source source;                  // roitenberg_1943({cite::eq(4, 4)}); empty: the harness's own
-  std::string statement;          // what the paper claims
-  std::string truth;              // what it is measured against
+  std::string claim;      // short id within the case, e.g. "pendulum-order"
+  Source source;          // roitenberg_1943({cite::eq(4, 4)}); empty: the harness's own
+  std::string statement;  // what the paper claims
+  std::string truth;      // what it is measured against
+  // The system the statement is about where it is not its case's model (the report's "The
+  // papers' systems" counts the claim there); empty: its case's system.
+  std::string system;
   std::string printed, computed;  // the paper's number and gyrobench's, in words with units
   std::optional<double> rel_diff;
   // An asymptotic ladder: the observed order of the error beside the expected one.
