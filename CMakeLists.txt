@@ -171,7 +171,17 @@ install(TARGETS gyro_ode gyro_solvers gyro_models gyro_results gyro_report gyro_
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/gyrobench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Only the public headers: those the layers share among themselves alone are listed in
+# cmake/private-headers.txt and stay in the source tree.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cmake/private-headers.txt)
+file(STRINGS cmake/private-headers.txt gyro_private_lines REGEX "^gyrobench/")
+set(gyro_private_excludes "")
+foreach(line IN LISTS gyro_private_lines)
+  string(REGEX REPLACE "[ \t]*#.*$" "" header "${line}")
+  string(REPLACE "." "\\." header_regex "${header}")
+  list(APPEND gyro_private_excludes REGEX "/include/${header_regex}$" EXCLUDE)
+endforeach()
+install(DIRECTORY include/gyrobench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${gyro_private_excludes})
 install(EXPORT gyrobenchTargets NAMESPACE gyro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 include(CMakePackageConfigHelpers)
 set(GYRO_CONFIG_WITH_CVODE ${SUNDIALS_FOUND})

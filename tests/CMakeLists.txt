@@ -152,6 +152,7 @@ endif()
 if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
   add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
   add_test(NAME package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME install.headers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_headers_test.sh ${PROJECT_SOURCE_DIR})
   # The committed report in Debian's headless Chromium (tests/report/browser_test.py); its
   # screenshots stay in build/browser/.  Skipped (77) where no Chromium is installed.
   if(Python3_Interpreter_FOUND)
@@ -171,7 +172,7 @@ if(NOT GYRO_SANITIZE AND NOT GYRO_TSAN)
   add_test(NAME cli.man_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_completion_test.sh
     $<TARGET_FILE:gyrobench> ${PROJECT_BINARY_DIR}/gyrobench.1 ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.man_completion PROPERTIES LABELS unit)
-  set_tests_properties(layers package PROPERTIES LABELS unit)
+  set_tests_properties(layers package install.headers PROPERTIES LABELS unit)
   add_test(NAME own_solver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/own_solver_test.sh ${PROJECT_BINARY_DIR}
     ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE})
   set_tests_properties(own_solver PROPERTIES TIMEOUT 600 LABELS "slow;install")

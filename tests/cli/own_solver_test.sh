@@ -9,6 +9,17 @@ work=$build/own-solver-test
 rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build" --prefix "$work/install" >"$work/install.log" 2>&1 || { echo "FAIL: install"; tail -5 "$work/install.log"; exit 1; }
+# The install holds the public headers only, and each compiles on its own against the install.
+bash "$src/tests/install_headers_test.sh" "$src" "$work/install/include" || exit 1
+inc=$work/install/include
+check_header() {
+  echo "#include <$1>" | "$cxx" -std=c++20 -fsyntax-only -x c++ -I"$inc" -I/usr/include/eigen3 - \
+    2>"$work/header-${1//\//_}.log" || echo "FAIL: the installed $1 does not compile on its own"
+}
+export -f check_header
+export cxx inc work
+(cd "$inc" && find gyrobench -name '*.hpp' | sort) | xargs -P2 -n1 bash -c 'check_header "$0"' >"$work/headers.txt"
+! grep -q FAIL "$work/headers.txt" || { cat "$work/headers.txt"; exit 1; }
 cmake -S "$src/examples/own-solver" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/install" \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE="$type" >"$work/configure.log" 2>&1 ||
   { echo "FAIL: configure against the install"; tail -20 "$work/configure.log"; exit 1; }
