@@ -172,16 +172,22 @@ install(TARGETS gyro_ode gyro_solvers gyro_models gyro_results gyro_report gyro_
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Only the public headers: those the layers share among themselves alone are listed in
-# cmake/private-headers.txt and stay in the source tree.
+# cmake/private-headers.txt and stay in the source tree (file by file: no empty folder either).
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cmake/private-headers.txt)
 file(STRINGS cmake/private-headers.txt gyro_private_lines REGEX "^gyrobench/")
-set(gyro_private_excludes "")
+set(gyro_private_headers "")
 foreach(line IN LISTS gyro_private_lines)
   string(REGEX REPLACE "[ \t]*#.*$" "" header "${line}")
-  string(REPLACE "." "\\." header_regex "${header}")
-  list(APPEND gyro_private_excludes REGEX "/include/${header_regex}$" EXCLUDE)
+  list(APPEND gyro_private_headers "${header}")
 endforeach()
-install(DIRECTORY include/gyrobench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${gyro_private_excludes})
+file(GLOB_RECURSE gyro_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/gyrobench/*.hpp)
+foreach(header IN LISTS gyro_headers)
+  if(NOT header IN_LIST gyro_private_headers)
+    get_filename_component(header_dir "${header}" DIRECTORY)
+    install(FILES include/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${header_dir})
+  endif()
+endforeach()
 install(EXPORT gyrobenchTargets NAMESPACE gyro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrobench)
 include(CMakePackageConfigHelpers)
 set(GYRO_CONFIG_WITH_CVODE ${SUNDIALS_FOUND})

@@ -2,9 +2,9 @@
 # Only the public API is installed: the headers cmake/private-headers.txt lists exist, are included
 # by no header that is installed and by no example (a program built against an installed
 # gyrobench), so leaving them out of the install breaks nothing a user builds.  With INSTALL_DIR
-# (an install of this source tree), also: the installed headers are exactly include/ without the
-# private ones.  Usage: install_headers_test.sh SOURCE_DIR [INSTALL_DIR].  Exits 1 naming each
-# disagreement.
+# (the include folder of an install of this source tree), also: the installed headers are exactly
+# include/ without the private ones, and no folder is left empty.
+# Usage: install_headers_test.sh SOURCE_DIR [INSTALL_DIR].  Exits 1 naming each disagreement.
 set -u
 root=$1
 installed=${2:-}
@@ -27,6 +27,8 @@ for h in $private; do
 done
 if [ -n "$installed" ]; then
   got=$(cd "$installed" && find gyrobench -name '*.hpp' | sort)
+  empty=$(cd "$installed" && find gyrobench -type d -empty)
+  [ -z "$empty" ] || no "the install holds empty folders: $empty"
   [ "$got" = "$public" ] || no "the installed headers differ from include/ without the private ones: $(diff <(echo "$public") <(echo "$got") | grep '^[<>]' | tr '\n' ' ')"
 fi
 n_public=$(echo "$public" | wc -l)
