@@ -57,24 +57,37 @@ InputSample SegmentManoeuvre::at(double t) const { return at(t, t); }
 
 InputSample SegmentManoeuvre::at(double t, double hint) const { return at_segment(t, index(hint)); }
 
-void SegmentManoeuvre::at_sorted(const double* t, std::size_t n, InputSample* out) const {
+template <class F>
+void SegmentManoeuvre::walk_sorted(const double* t, std::size_t n, F&& f) const {
   std::size_t j = 0;
   for (std::size_t k = 0; k < n; ++k) {
     // index(t) is the last segment starting at or before t (the first for t before it).
     if (k == 0 || t[k] < t[k - 1]) j = index(t[k]);
     while (j + 1 < start_.size() && start_[j + 1] <= t[k]) ++j;
-    out[k] = at_segment(t[k], j);
+    f(k, j);
   }
+}
+
+void SegmentManoeuvre::at_sorted(const double* t, std::size_t n, InputSample* out) const {
+  walk_sorted(t, n, [&](std::size_t k, std::size_t j) { out[k] = at_segment(t[k], j); });
+}
+
+void SegmentManoeuvre::speed_course_sorted(const double* t, std::size_t n, double* v, double* psi) const {
+  walk_sorted(t, n, [&](std::size_t k, std::size_t j) {
+    const double tau = t[k] - start_[j];
+    v[k] = speed(tau, j);
+    psi[k] = course(tau, j);
+  });
 }
 
 InputSample SegmentManoeuvre::at_segment(double t, std::size_t i) const {
   const auto& s = segs_[i];
   const double tau = t - start_[i];
   InputSample in;
-  in.v = v_start_[i] + s.accel * tau;
+  in.v = speed(tau, i);
   in.v_dot = s.accel;
   in.omega = s.turn_rate;
-  in.psi = psi_start_[i] - s.turn_rate * tau;
+  in.psi = course(tau, i);
   in.latitude = s.latitude;
   if (s.roll_amp != 0) {  // no rolling: no trigonometry (a reference evaluates this per output)
     in.roll = s.roll_amp * std::sin(s.roll_freq * t);

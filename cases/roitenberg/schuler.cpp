@@ -15,7 +15,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 namespace gyro {
@@ -60,8 +62,12 @@ VerticalParams schuler_params(const ParamMap& v, double detune) {
 
 // (6.16): γ = −(v + RU cos φ sin ψ)/(rR), δ = (U cos φ cos ψ)/r; pendulum α = β = 0 (6.13).
 // `c` = U cos φ, given by a caller that evaluates the state at many instants.
+// `sin_psi`, `cos_psi`: the course's, computed once for the outputs of a straight segment.
+State4 schuler_state(const VerticalParams& p, double c, double v, double sin_psi, double cos_psi) {
+  return {0.0, 0.0, -(v + p.R * c * sin_psi) / (p.r * p.R), c * cos_psi / p.r};
+}
 State4 schuler_state(const VerticalParams& p, double c, const InputSample& in) {
-  return {0.0, 0.0, -(in.v + p.R * c * std::sin(in.psi)) / (p.r * p.R), c * std::cos(in.psi) / p.r};
+  return schuler_state(p, c, in.v, std::sin(in.psi), std::cos(in.psi));
 }
 State4 schuler_state(const VerticalParams& p, const InputSample& in) {
   return schuler_state(p, p.U * std::cos(p.phi), in);
@@ -313,13 +319,27 @@ void register_roitenberg_schuler_cases(CaseList& out) {
             double wmax = 0;
             for (const auto& s : m->segments()) wmax = std::max(wmax, std::abs(s.turn_rate));
             const double c = p.U * std::cos(p.phi);
-            // The reference at every output in one walk along the segments (the same bits as one
-            // evaluation per output, without a segment search for each: a Monte Carlo sample's share).
+            // The reference at every output in one walk along the segments, the speed and the
+            // course a chunk at a time on the stack, the course's sine and cosine once for the
+            // outputs of a straight segment (its course is one number): the same bits as one
+            // evaluation per output, at a Monte Carlo sample's share of the cost.
             auto batch = [p, m, c](const std::vector<double>& ts) {
-              std::vector<InputSample> in(ts.size());
-              m->at_sorted(ts.data(), ts.size(), in.data());
               std::vector<State4> ref(ts.size());
-              for (std::size_t i = 0; i < ts.size(); ++i) ref[i] = schuler_state(p, c, in[i]);
+              constexpr std::size_t kChunk = 64;
+              std::array<double, kChunk> speed, course;
+              double psi = std::numeric_limits<double>::quiet_NaN(), sin_psi = 0, cos_psi = 0;
+              for (std::size_t k = 0; k < ts.size(); k += kChunk) {
+                const std::size_t n = std::min(kChunk, ts.size() - k);
+                m->speed_course_sorted(ts.data() + k, n, speed.data(), course.data());
+                for (std::size_t i = 0; i < n; ++i) {
+                  if (!(course[i] == psi)) {
+                    psi = course[i];
+                    sin_psi = std::sin(psi);
+                    cos_psi = std::cos(psi);
+                  }
+                  ref[k + i] = schuler_state(p, c, speed[i], sin_psi, cos_psi);
+                }
+              }
               return ref;
             };
             return vertical_run(

@@ -51,6 +51,9 @@ class SegmentManoeuvre {
   // at(t[i]) for i < n, the same bits, walking the segments along times in ascending order
   // instead of searching for each (a reference evaluated at every output).
   void at_sorted(const double* t, std::size_t n, InputSample* out) const;
+  // The speed and the course of at(t[i]) for i < n, the same bits, and nothing else (a reference
+  // that needs only these, at every output).
+  void speed_course_sorted(const double* t, std::size_t n, double* v, double* psi) const;
   // Start of segment i, and speed and course there.
   double segment_start(std::size_t i) const { return start_[i]; }
   double speed_at_start(std::size_t i) const { return v_start_[i]; }
@@ -65,6 +68,11 @@ class SegmentManoeuvre {
  private:
   std::size_t index(double t) const;
   InputSample at_segment(double t, std::size_t i) const;
+  // f(k, j) for k < n, j the segment of t[k] (the last starting at or before it).
+  template <class F>
+  void walk_sorted(const double* t, std::size_t n, F&& f) const;
+  double speed(double tau, std::size_t i) const { return v_start_[i] + segs_[i].accel * tau; }
+  double course(double tau, std::size_t i) const { return psi_start_[i] - segs_[i].turn_rate * tau; }
   double t0_;
   std::vector<ManoeuvreSegment> segs_;
   std::vector<double> start_, v_start_, psi_start_;
