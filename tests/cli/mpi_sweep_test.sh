@@ -18,7 +18,13 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # libraries, so LeakSanitizer needs whole stacks through them (Open MPI is built without frame
 # pointers: fast_unwind_on_malloc=0) and its components still loaded at exit (no dlclose).
 export LSAN_OPTIONS="suppressions=$(dirname "$0")/lsan-openmpi.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-export ASAN_OPTIONS="fast_unwind_on_malloc=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+# LeakSanitizer's tracer can take a dynamic TLS block (Open MPI's dlopen'ed components) for a
+# glibc 2.19 header and scan an address range that does not exist (google/sanitizers#1322): at
+# exit it crashes ("Tracer caught signal 11", a DTLS range from 0x4a1c) in the ranks of
+# r6-schuler's Monte Carlo on 4 ranks, depending on the address layout.  So dynamic TLS is not
+# intercepted (intercept_tls_get_addr=0): LeakSanitizer still scans the stacks, the static TLS
+# (gyrobench's libraries are loaded at start, so theirs is static), the globals and the heap.
+export ASAN_OPTIONS="fast_unwind_on_malloc=0:intercept_tls_get_addr=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export OMPI_MCA_mca_base_component_disable_dlclose=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
