@@ -13,10 +13,15 @@ if(SUNDIALS_FOUND AND TARGET SUNDIALS::arkode)
 endif()
 if(GYRO_BUILD_TESTS)
   # Every verdict of the battery is the one the rules must give, on its five cases and on four
-  # hours of a chartplotter log (under a minute); its calibration lines, counted apart from the
-  # verdicts, must say no honest configuration failed, in all and on the log.
-  add_test(NAME battery COMMAND gyro_battery table --threads 2 --case-file
-                                ${PROJECT_SOURCE_DIR}/examples/cases/chartplotter-4h.toml)
+  # hours of a chartplotter log; its calibration lines, counted apart from the verdicts, must say
+  # no honest configuration failed, in all and on the log.  The sanitizer builds run every
+  # integrator on the five cases (50 s under AddressSanitizer) and leave the log (another 3.5
+  # minutes there, 200 s in the plain build) to the plain build.
+  set(battery_log --case-file ${PROJECT_SOURCE_DIR}/examples/cases/chartplotter-4h.toml)
+  if(GYRO_SANITIZE OR GYRO_TSAN)
+    set(battery_log)
+  endif()
+  add_test(NAME battery COMMAND gyro_battery table --threads 2 ${battery_log})
   set_tests_properties(
     battery PROPERTIES LABELS "unit;slow;battery" TIMEOUT 600 FAIL_REGULAR_EXPRESSION
                        "calibration: false failures: [1-9];calibration: beyond the five: [^:]*: [0-9]+ honest, [1-9]")
